@@ -1,0 +1,91 @@
+# antjam - a fixed-memory simulator of jams in counter-flowing ant traffic.
+# `make help` lists the targets. Everything builds under build/<BOARD>/.
+
+BOARD ?= host
+BUILD ?= build/$(BOARD)
+include boards/$(BOARD)/board.mk
+
+WARN := -std=c99 -Wall -Wextra -Wpedantic -Werror
+INC := -Icore -Iport -Itests
+CFLAGS_ALL = $(WARN) $(BOARD_CFLAGS) $(SAN_FLAGS) $(INC) -MMD -MP
+LDFLAGS_ALL = $(BOARD_LDFLAGS) $(SAN_FLAGS)
+
+CORE_SRC := $(wildcard core/*.c)
+TEST_SRC := $(filter-out tests/main_%.c tests/freestanding_%.c,$(wildcard tests/*.c))
+BENCH_SRC := tests/bench/bench.c
+
+obj = $(patsubst %.c,$(BUILD)/obj/%.o,$(1))
+CORE_OBJ := $(call obj,$(CORE_SRC))
+APP_OBJ := $(call obj,$(APP_SRC))
+TEST_OBJ := $(call obj,$(TEST_SRC))
+PORT_OBJ := $(call obj,boards/host/port_host.c)
+
+.PHONY: all help test check check-san check-freestanding cppcheck check-cli bench run rngtest clean
+
+all: $(BUILD)/antjam $(BUILD)/antjam-tests
+
+help:
+	@echo "antjam targets (BOARD=$(BOARD)):"
+	@echo "  make                 build build/host/antjam and the test runner"
+	@echo "  make run             the demo: L=500, f=0, rho=0.075, stats every 1000 MCS"
+	@echo "  make test            run the unit, rule, differential and statistical tests"
+	@echo "  make check           everything CI runs: -Werror builds, tests, sanitizers,"
+	@echo "                       the freestanding Cortex-M0 link check, cppcheck, CLI tests"
+	@echo "  make bench           ns per elementary update, packed engine vs naive reference"
+	@echo "  make rngtest         feed 'antjam rng --raw' to dieharder (slow, minutes)"
+	@echo "  make clean           remove build/"
+
+$(BUILD)/obj/%.o: %.c
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS_ALL) -c $< -o $@
+
+$(BUILD)/antjam: $(CORE_OBJ) $(APP_OBJ)
+	$(CC) $^ $(LDFLAGS_ALL) -o $@
+
+$(BUILD)/antjam-tests: $(CORE_OBJ) $(TEST_OBJ) $(PORT_OBJ) $(call obj,tests/main_host.c)
+	$(CC) $^ $(LDFLAGS_ALL) -lm -o $@
+
+$(BUILD)/antjam-bench: $(CORE_OBJ) $(call obj,$(BENCH_SRC) tests/ref_engine.c) $(PORT_OBJ)
+	$(CC) $^ $(LDFLAGS_ALL) -o $@
+
+test: $(BUILD)/antjam-tests
+	$(BUILD)/antjam-tests
+
+# The same tests built with AddressSanitizer and UBSan, no recovery.
+check-san:
+	$(MAKE) BUILD=build/host-san SAN_FLAGS="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer" test
+
+# core/ must compile freestanding for a Cortex-M0 and link without any libc.
+FS_CC := arm-none-eabi-gcc
+FS_FLAGS := -mcpu=cortex-m0 -mthumb -Os -ffreestanding -nostdlib $(WARN) -Icore
+check-freestanding:
+	@mkdir -p build/freestanding
+	$(FS_CC) $(FS_FLAGS) $(CORE_SRC) tests/freestanding_image.c -lgcc -o build/freestanding/core.elf
+	@if arm-none-eabi-nm -u build/freestanding/core.elf | grep .; then \
+	  echo "core references undefined symbols (above)"; exit 1; fi
+	@if grep -rnE '#\s*include\s*<' core | grep -vE '<(stdint|stddef|stdbool)\.h>'; then \
+	  echo "core includes a header other than stdint.h, stddef.h, stdbool.h"; exit 1; fi
+	@echo "core: freestanding Cortex-M0 image links with no libc symbol"
+
+cppcheck:
+	cppcheck --quiet --error-exitcode=1 --enable=warning,portability --std=c99 \
+	  --inline-suppr -Icore -Iport -Itests core port boards/host tests
+
+check-cli: $(BUILD)/antjam
+	sh tests/cli_test.sh $(BUILD)/antjam
+
+check: all test check-san check-freestanding cppcheck check-cli
+
+bench: $(BUILD)/antjam-bench
+	$(BUILD)/antjam-bench
+
+run: $(BUILD)/antjam
+	$(BUILD)/antjam sca --L 500 --rho 0.075 --f 0 --mcs 30000 --every 1000 --seed 1
+
+rngtest: $(BUILD)/antjam
+	sh tests/rngtest.sh $(BUILD)/antjam
+
+clean:
+	rm -rf build
+
+-include $(shell find build -name '*.d' 2>/dev/null)

@@ -1,0 +1,59 @@
+/* port_host.c - the port on a POSIX host: stdio for the serial line. */
+#define _POSIX_C_SOURCE 200809L
+#include <fcntl.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <time.h>
+#include <unistd.h>
+#include "port.h"
+
+void port_init(void)
+{
+}
+
+void port_putc(char c)
+{
+    putchar((unsigned char)c);
+}
+
+int port_getc(void)
+{
+    unsigned char c;
+    int fl = fcntl(STDIN_FILENO, F_GETFL);
+    ssize_t n;
+    if (fl < 0)
+        return -1;
+    fcntl(STDIN_FILENO, F_SETFL, fl | O_NONBLOCK);
+    n = read(STDIN_FILENO, &c, 1);
+    fcntl(STDIN_FILENO, F_SETFL, fl);
+    return n == 1 ? c : -1;
+}
+
+uint64_t port_cycles(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (uint64_t)ts.tv_sec * 1000000000u + (uint64_t)ts.tv_nsec;
+}
+
+const char *port_board(void)
+{
+    return "host";
+}
+
+uint32_t port_clock_hz(void)
+{
+    return 1000000000u; /* port_cycles counts nanoseconds here */
+}
+
+void port_exit(int status)
+{
+    fflush(stdout);
+    exit(status);
+}
+
+void port_put(void *ctx, char c)
+{
+    (void)ctx;
+    port_putc(c);
+}

@@ -1,0 +1,39 @@
+/* aj_config.h - every compile-time option of antjam's core, in one place.
+ *
+ * Each option is a plain macro that a build may set with -D; the defaults below
+ * are what every board gets unless its board.mk says otherwise. Nothing here
+ * changes results: for the same parameters and seed, every combination of
+ * options gives the same bytes (only capacities and speed differ).
+ */
+#ifndef AJ_CONFIG_H
+#define AJ_CONFIG_H
+
+/* ANTJAM_MAX_L: the largest lane length L the lattice can hold. The lattice is
+ * statically sized from it (6 bit planes of MAX_L + 2 bits). Must be at least 2
+ * and below 32768 (cluster sums are kept in 32-bit fixed point, see cluster.h). */
+#ifndef ANTJAM_MAX_L
+#define ANTJAM_MAX_L 500
+#endif
+
+/* ANTJAM_WORD_BITS: width of one lattice word, 8, 16 or 32. 32 suits 32-bit
+ * cores; 8 suits AVR, where a variable 32-bit shift is a loop. */
+#ifndef ANTJAM_WORD_BITS
+#define ANTJAM_WORD_BITS 32
+#endif
+
+/* ANTJAM_NO_INTRINSICS: define to use portable C instead of the compiler's
+ * count-trailing-zeros / count-leading-zeros / popcount builtins. */
+
+/* ANTJAM_NO_ERRSTR: define to drop the error message strings (aj_strerror then
+ * returns "" for every code) and save their ROM on the smallest boards. */
+
+#if ANTJAM_MAX_L < 2 || ANTJAM_MAX_L > 32767
+#error "ANTJAM_MAX_L must be in 2 .. 32767"
+#endif
+#if ANTJAM_WORD_BITS != 8 && ANTJAM_WORD_BITS != 16 && ANTJAM_WORD_BITS != 32
+#error "ANTJAM_WORD_BITS must be 8, 16 or 32"
+#endif
+
+#define ANTJAM_VERSION "0.1.0"
+
+#endif

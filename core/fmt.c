@@ -1,0 +1,93 @@
+/* fmt.c - integers and exact ratios as text. */
+#include "fmt.h"
+
+void fmt_char(const aj_out_t *o, char c)
+{
+    o->put(o->ctx, c);
+}
+
+void fmt_str(const aj_out_t *o, const char *s)
+{
+    while (*s)
+        o->put(o->ctx, *s++);
+}
+
+void fmt_u64(const aj_out_t *o, uint64_t v)
+{
+    char buf[20];
+    int n = 0;
+    do {
+        buf[n++] = (char)('0' + (int)(v % 10u));
+        v /= 10u;
+    } while (v);
+    while (n)
+        o->put(o->ctx, buf[--n]);
+}
+
+void fmt_i64(const aj_out_t *o, int64_t v)
+{
+    if (v < 0) {
+        o->put(o->ctx, '-');
+        fmt_u64(o, (uint64_t)0 - (uint64_t)v);
+    } else {
+        fmt_u64(o, (uint64_t)v);
+    }
+}
+
+/* Digits of num / den: the integer part, then `decimals` digits, rounded half up
+ * (a carry may ripple into the integer part). */
+static void ratio(const aj_out_t *o, uint64_t num, uint64_t den, unsigned decimals, int trim)
+{
+    char frac[18];
+    uint64_t ip, r;
+    unsigned i, n;
+    if (den == 0) {
+        fmt_str(o, "inf");
+        return;
+    }
+    if (decimals > sizeof frac)
+        decimals = sizeof frac;
+    /* Keep r * 10 from overflowing: only absurd denominators lose exactness. */
+    while (den > UINT64_MAX / 10u) {
+        num >>= 1;
+        den >>= 1;
+    }
+    ip = num / den;
+    r = num % den;
+    for (i = 0; i < decimals; i++) {
+        r *= 10u;
+        frac[i] = (char)('0' + (int)(r / den));
+        r %= den;
+    }
+    if (r >= den - r) { /* remainder >= half: round up */
+        for (i = decimals; i > 0; i--) {
+            if (frac[i - 1] != '9') {
+                frac[i - 1]++;
+                break;
+            }
+            frac[i - 1] = '0';
+        }
+        if (i == 0)
+            ip++;
+    }
+    fmt_u64(o, ip);
+    n = decimals;
+    if (trim)
+        while (n > 0 && frac[n - 1] == '0')
+            n--;
+    if (n) {
+        o->put(o->ctx, '.');
+        for (i = 0; i < n; i++)
+            o->put(o->ctx, frac[i]);
+    }
+}
+
+void fmt_ratio(const aj_out_t *o, uint64_t num, uint64_t den, unsigned decimals)
+{
+    ratio(o, num, den, decimals, 0);
+}
+
+void fmt_ratio_trim(const aj_out_t *o, uint64_t num, uint64_t den, unsigned decimals)
+{
+    ratio(o, num, den, decimals, 1);
+}

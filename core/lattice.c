@@ -1,0 +1,156 @@
+/* lattice.c - word-at-a-time scans of the bit-packed lattice. */
+#include "lattice.h"
+
+#define ALL_ONES ((lat_word_t)~(lat_word_t)0)
+
+/* Bit tricks on one word, with portable fallbacks (ANTJAM_NO_INTRINSICS). */
+static inline int word_ctz(lat_word_t m) /* m != 0 */
+{
+#ifndef ANTJAM_NO_INTRINSICS
+    return __builtin_ctzl((unsigned long)m);
+#else
+    int n = 0;
+    while (!(m & 1u)) {
+        m = (lat_word_t)(m >> 1);
+        n++;
+    }
+    return n;
+#endif
+}
+
+static inline int word_msb(lat_word_t m) /* m != 0: index of the highest set bit */
+{
+#ifndef ANTJAM_NO_INTRINSICS
+    return (int)(sizeof(unsigned long) * 8 - 1) - __builtin_clzl((unsigned long)m);
+#else
+    int n = 0;
+    while (m >>= 1)
+        n++;
+    return n;
+#endif
+}
+
+static inline unsigned word_popcount(lat_word_t m)
+{
+#ifndef ANTJAM_NO_INTRINSICS
+    return (unsigned)__builtin_popcountl((unsigned long)m);
+#else
+    unsigned n = 0;
+    while (m) {
+        m = (lat_word_t)(m & (m - 1u));
+        n++;
+    }
+    return n;
+#endif
+}
+
+static inline lat_word_t occ_word(const lat_t *lat, unsigned i)
+{
+    return (lat_word_t)(lat->w[LAT_OCC][0][i] | lat->w[LAT_OCC][1][i]);
+}
+
+/* Bit c of the result: columns c and c+1 are both empty. */
+static inline lat_word_t gap2_word(const lat_t *lat, unsigned i)
+{
+    lat_word_t e = (lat_word_t)~occ_word(lat, i);
+    lat_word_t next = (i + 1 < LAT_WORDS) ? (lat_word_t)~occ_word(lat, i + 1) : ALL_ONES;
+    return (lat_word_t)(e & ((lat_word_t)(e >> 1) | (lat_word_t)(next << (LAT_WBITS - 1))));
+}
+
+void lat_clear(lat_t *lat, uint16_t L)
+{
+    unsigned p, y, i;
+    for (p = 0; p < LAT_PLANES; p++)
+        for (y = 0; y < 2; y++)
+            for (i = 0; i < LAT_WORDS; i++)
+                lat->w[p][y][i] = 0;
+    lat->L = L;
+}
+
+lat_col_t lat_column(const lat_t *lat, int x)
+{
+    unsigned r = 0, y;
+    for (y = 0; y < 2; y++)
+        if (lat_get(lat, LAT_OCC, (int)y, x))
+            r |= lat_get(lat, LAT_DIR, (int)y, x) ? LAT_COL_RIGHT : LAT_COL_LEFT;
+    return (lat_col_t)r;
+}
+
+int lat_next_occ(const lat_t *lat, int from)
+{
+    unsigned i;
+    lat_word_t m;
+    if (from >= (int)lat->L)
+        return lat->L;
+    if (from < 0)
+        from = 0;
+    i = (unsigned)from / LAT_WBITS;
+    m = (lat_word_t)(occ_word(lat, i) & (lat_word_t)(ALL_ONES << ((unsigned)from % LAT_WBITS)));
+    while (!m) {
+        if (++i >= LAT_WORDS)
+            return lat->L;
+        m = occ_word(lat, i);
+    }
+    return (int)(i * LAT_WBITS) + word_ctz(m);
+}
+
+int lat_next_gap2(const lat_t *lat, int from)
+{
+    unsigned i;
+    lat_word_t m;
+    if (from < 0)
+        from = 0;
+    if (from >= (int)lat->L)
+        return from;
+    i = (unsigned)from / LAT_WBITS;
+    m = (lat_word_t)(gap2_word(lat, i) & (lat_word_t)(ALL_ONES << ((unsigned)from % LAT_WBITS)));
+    while (!m) {
+        if (++i >= LAT_WORDS)
+            return lat->L; /* unreachable: columns L and L+1 are empty */
+        m = gap2_word(lat, i);
+    }
+    return (int)(i * LAT_WBITS) + word_ctz(m);
+}
+
+int lat_prev_gap2(const lat_t *lat, int from)
+{
+    unsigned i;
+    lat_word_t m;
+    if (from < 0)
+        return -2;
+    if (from > (int)lat->L)
+        from = lat->L;
+    i = (unsigned)from / LAT_WBITS;
+    m = (lat_word_t)(gap2_word(lat, i) &
+                     (lat_word_t)(ALL_ONES >> (LAT_WBITS - 1 - (unsigned)from % LAT_WBITS)));
+    while (!m) {
+        if (i == 0)
+            return lat_col_occupied(lat, 0) ? -2 : -1;
+        m = gap2_word(lat, --i);
+    }
+    return (int)(i * LAT_WBITS) + word_msb(m);
+}
+
+unsigned lat_count(const lat_t *lat, int x0, int x1)
+{
+    unsigned i0 = (unsigned)x0 / LAT_WBITS, i1 = (unsigned)x1 / LAT_WBITS, i, y, n = 0;
+    lat_word_t lo = (lat_word_t)(ALL_ONES << ((unsigned)x0 % LAT_WBITS));
+    lat_word_t hi = (lat_word_t)(ALL_ONES >> (LAT_WBITS - 1 - (unsigned)x1 % LAT_WBITS));
+    for (y = 0; y < 2; y++) {
+        const lat_word_t *w = lat->w[LAT_OCC][y];
+        if (i0 == i1) {
+            n += word_popcount((lat_word_t)(w[i0] & lo & hi));
+            continue;
+        }
+        n += word_popcount((lat_word_t)(w[i0] & lo));
+        for (i = i0 + 1; i < i1; i++)
+            n += word_popcount(w[i]);
+        n += word_popcount((lat_word_t)(w[i1] & hi));
+    }
+    return n;
+}
+
+unsigned lat_particles(const lat_t *lat)
+{
+    return lat_count(lat, 0, lat->L - 1);
+}

@@ -1,0 +1,45 @@
+/* report.h - the SCA's stats line and summary as text, and the observables
+ * derived from its counters. Owns report_t.
+ *
+ * A stats line covers the MCS since the previous line (report_t remembers the
+ * counters then), so a jam forming or dissolving shows as it happens:
+ *   t=1000 J=0.0712 v=0.9311 S=2.43 n=3.1
+ * t: MCS since the start; J: flux events per MCS; v: moves per particle per MCS;
+ * S: mean cluster size in columns; n: mean particles in the PBC.
+ * The summary covers the whole measurement window, with the raw counts:
+ *   end mcs=10000 J=0.071234 v=0.931100 S=2.4312 n_bar=3.12 T_leaving=12.5 ...
+ * Every number is an exact ratio of integers rounded half up (fmt.h), so the
+ * host and every board print the same bytes.
+ */
+#ifndef REPORT_H
+#define REPORT_H
+
+#include "fmt.h"
+#include "sca.h"
+
+typedef struct {
+    sca_counts_t last; /* counters at the previous stats line */
+} report_t;
+
+/* Start counting intervals from the counters as they are now. */
+void report_start(report_t *r, const sca_t *s);
+
+/* Print one stats line (ending in "\n") for the MCS since the last one. */
+void report_line(report_t *r, const sca_t *s, const aj_out_t *o);
+
+/* Print the summary line of the window (ending in "\n"). */
+void report_summary(const sca_t *s, const aj_out_t *o);
+
+/* The observables of a window as exact ratios num / den (den 0: undefined, as
+ * for T_leaving without leaving events). */
+typedef struct {
+    uint64_t num, den;
+} aj_ratio_t;
+
+void sca_J(const sca_counts_t *c, aj_ratio_t *r);             /* flux events / MCS */
+void sca_v(const sca_counts_t *c, unsigned N, aj_ratio_t *r); /* moves / (N MCS) */
+void sca_S(const sca_counts_t *c, aj_ratio_t *r);             /* mean of S(t) */
+void sca_n_bar(const sca_counts_t *c, aj_ratio_t *r);         /* mean of n(t) */
+void sca_T_leaving(const sca_counts_t *c, aj_ratio_t *r);     /* MCS / leaving events */
+
+#endif

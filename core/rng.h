@@ -1,0 +1,66 @@
+/* rng.h - antjam's random numbers: xoshiro128** with unbiased bounded integers
+ * and Bernoulli draws from fixed-point thresholds. Owns rng_t (16 bytes).
+ *
+ * Why xoshiro128** (Blackman and Vigna, 2018):
+ * - Quality first. Plain xorshift32/xorshift128 fail linear-complexity and
+ *   matrix-rank tests (BigCrush), their low bits are weak, and xorshift128+ has
+ *   weak low bits too. xoshiro128** passes BigCrush and PractRand on all 32 output
+ *   bits, and its 2^128 - 1 period is far beyond a paper-scale run (1e10 updates,
+ *   a few draws each).
+ * - Cost second. Its state update is shifts, xors and one 11-bit rotation of
+ *   32-bit words; the ** scrambler multiplies by 5 and by 9, which compilers turn
+ *   into shift-and-add: no hardware multiplier needed, so it is cheap on
+ *   Cortex-M0 and on AVR (8-bit, no barrel shifter) alike. 64-bit generators
+ *   (xoshiro256, xorshift64*) would double the work on every 8- and 32-bit target;
+ *   xoroshiro64** saves 8 bytes of state but needs a full 32x32 multiply.
+ *
+ * Determinism: everything here is integer arithmetic on uint32_t/uint64_t, so
+ * every target produces the same stream from the same seed.
+ *
+ * Probabilities (prob_t) are fixed point with resolution 2^-31: p is stored as
+ * round(p * 2^31) in 0 .. 2^31 (RNG_PROB_ONE). A Bernoulli draw takes the top 31
+ * bits of one output u and succeeds when (u >> 1) < p, which is exact: the
+ * success probability is p / 2^31 with no bias. A draw with p == 0 or p == 1
+ * consumes no output (it is certain), a rule every engine shares.
+ */
+#ifndef RNG_H
+#define RNG_H
+
+#include <stdbool.h>
+#include <stdint.h>
+
+typedef struct {
+    uint32_t s[4];
+} rng_t;
+
+/* A probability in units of 2^-31: 0 .. RNG_PROB_ONE. */
+typedef uint32_t prob_t;
+#define RNG_PROB_ONE ((prob_t)1u << 31)
+#define RNG_PROB_HALF ((prob_t)1u << 30)
+
+/* Seed the state from a 64-bit seed by SplitMix64 (the seeding the xoshiro
+ * authors recommend): distinct seeds give unrelated streams, and no seed gives
+ * the all-zero state. */
+void rng_seed(rng_t *r, uint64_t seed);
+
+/* The next 32-bit output. */
+uint32_t rng_next(rng_t *r);
+
+/* A uniform integer in 0 .. n-1 (n >= 1; n == 0 is treated as 1). Unbiased:
+ * masks the output to the smallest power of two covering n and redraws values
+ * >= n, so it costs less than two outputs on average and no division. */
+uint32_t rng_below(rng_t *r, uint32_t n);
+
+/* true with probability p / 2^31; consumes one output unless p is 0 or >= 1. */
+bool rng_bernoulli(rng_t *r, prob_t p);
+
+/* A seed for one point of a sweep, from the run's seed and two values that name
+ * the point: the same (seed, a, b) always gives the same result, and different
+ * points give unrelated streams. */
+uint64_t rng_derive(uint64_t seed, uint64_t a, uint64_t b);
+
+/* SplitMix64's output function (a 64-bit bijective mixer), exposed because it
+ * is part of the seeding contract and tested against its definition. */
+uint64_t rng_splitmix64(uint64_t *state);
+
+#endif

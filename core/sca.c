@@ -1,0 +1,227 @@
+/* sca.c - the SCA's rules, move by move, and the per-MCS snapshot. */
+#include "sca.h"
+#include "aj_err.h"
+
+/* round(0.95 * 2^31) and round(0.25 * 2^31), as the parser gives them. */
+#define PROB_095 ((prob_t)2040109466u)
+#define PROB_025 ((prob_t)536870912u)
+
+void sca_params_default(sca_params_t *p)
+{
+    p->L = ANTJAM_MAX_L < 500 ? ANTJAM_MAX_L : 500;
+    p->N = (uint16_t)((p->L * 2u * 75u + 500u) / 1000u);
+    if (p->N < 1)
+        p->N = 1;
+    p->Q = PROB_095;
+    p->q = PROB_025;
+    p->f = 0;
+    p->seed = 1;
+    p->init = SCA_INIT_RANDOM;
+}
+
+int sca_validate(const sca_params_t *p)
+{
+    if (p->L < 2 || p->L > ANTJAM_MAX_L)
+        return AJ_ERR_L;
+    if (p->N < 1 || p->N >= 2u * p->L)
+        return AJ_ERR_N;
+    if (p->Q > RNG_PROB_ONE || p->q > RNG_PROB_ONE || p->f > RNG_PROB_ONE)
+        return AJ_ERR_PROB;
+    if (p->init != SCA_INIT_RANDOM && p->init != SCA_INIT_PBC)
+        return AJ_ERR_INIT;
+    if (p->init == SCA_INIT_PBC) {
+        if (p->N % 2u)
+            return AJ_ERR_PBC_N;
+        if (2u * p->L != p->N + 20u)
+            return AJ_ERR_PBC_L;
+    }
+    return AJ_OK;
+}
+
+static void place_random(sca_t *s)
+{
+    unsigned k, c;
+    int y, x;
+    for (k = 0; k < s->p.N; k++) {
+        do {
+            c = rng_below(&s->rng, s->cells);
+            y = c >= s->p.L;
+            x = (int)(y ? c - s->p.L : c);
+        } while (lat_get(&s->lat, LAT_OCC, y, x));
+        lat_set(&s->lat, LAT_OCC, y, x);
+        if (rng_bernoulli(&s->rng, RNG_PROB_HALF))
+            lat_set(&s->lat, LAT_DIR, y, x);
+    }
+}
+
+static void place_block(sca_t *s)
+{
+    unsigned m = s->p.N / 2u, x0 = (s->p.L - m) / 2u, i;
+    int y;
+    for (i = 0; i < m; i++)
+        for (y = 0; y < 2; y++) {
+            lat_set(&s->lat, LAT_OCC, y, (int)(x0 + i));
+            if (i < m / 2u)
+                lat_set(&s->lat, LAT_DIR, y, (int)(x0 + i));
+        }
+}
+
+int sca_init(sca_t *s, const sca_params_t *p)
+{
+    int err = sca_validate(p);
+    if (err)
+        return err;
+    s->p.L = p->L;
+    s->p.N = p->N;
+    s->p.Q = p->Q;
+    s->p.q = p->q;
+    s->p.f = p->f;
+    s->p.seed = p->seed;
+    s->p.init = p->init;
+    s->cells = (uint16_t)(2u * p->L);
+    s->t = 0;
+    lat_clear(&s->lat, p->L);
+    rng_seed(&s->rng, p->seed);
+    if (p->init == SCA_INIT_PBC)
+        place_block(s);
+    else
+        place_random(s);
+    clu_pbc_rescan(&s->lat, &s->pbc);
+    sca_reset_counts(s);
+    {
+        clu_census_t c;
+        sca_snapshot(s, &c);
+    }
+    return AJ_OK;
+}
+
+void sca_reset_counts(sca_t *s)
+{
+    sca_counts_t *c = &s->c;
+    c->mcs = c->moves = c->flux_events = c->leaving_events = 0;
+    c->n_sum = c->s_sum = c->cluster_sum = c->size_sum = 0;
+}
+
+void sca_counts_copy(sca_counts_t *dst, const sca_counts_t *src)
+{
+    dst->mcs = src->mcs;
+    dst->moves = src->moves;
+    dst->flux_events = src->flux_events;
+    dst->leaving_events = src->leaving_events;
+    dst->n_sum = src->n_sum;
+    dst->s_sum = src->s_sum;
+    dst->cluster_sum = src->cluster_sum;
+    dst->size_sum = src->size_sum;
+}
+
+/* Step 2's candidate order: forward, diagonally forward, side, diagonally
+ * backward, backward; the first inside the lattice and free of particles. */
+static inline bool pick_target(const lat_t *lat, int y, int x, int d, int *ty, int *tx)
+{
+    int o = 1 - y, xf = x + d, xb = x - d, L = lat->L;
+    if (xf >= 0 && xf < L) {
+        if (!lat_get(lat, LAT_OCC, y, xf)) {
+            *ty = y;
+            *tx = xf;
+            return true;
+        }
+        if (!lat_get(lat, LAT_OCC, o, xf)) {
+            *ty = o;
+            *tx = xf;
+            return true;
+        }
+    }
+    if (!lat_get(lat, LAT_OCC, o, x)) {
+        *ty = o;
+        *tx = x;
+        return true;
+    }
+    if (xb >= 0 && xb < L) {
+        if (!lat_get(lat, LAT_OCC, o, xb)) {
+            *ty = o;
+            *tx = xb;
+            return true;
+        }
+        if (!lat_get(lat, LAT_OCC, y, xb)) {
+            *ty = y;
+            *tx = xb;
+            return true;
+        }
+    }
+    return false;
+}
+
+void sca_update(sca_t *s)
+{
+    lat_t *lat = &s->lat;
+    unsigned c = rng_below(&s->rng, s->cells);
+    int y = c >= s->p.L;
+    int x = (int)(y ? c - s->p.L : c);
+    int ty, tx, d;
+    bool right, column_change, inside = false;
+
+    if (lat_get(lat, LAT_OCC, y, x)) {
+        right = lat_get(lat, LAT_DIR, y, x);
+        d = right ? 1 : -1;
+        if (!pick_target(lat, y, x, d, &ty, &tx))
+            return;
+        if (!rng_bernoulli(&s->rng, lat_get(lat, LAT_PHE, ty, tx) ? s->p.Q : s->p.q))
+            return;
+        /* The move changes which columns are occupied (and so the clusters)
+         * only if it empties the source column or fills the target column. */
+        column_change = tx != x && (!lat_get(lat, LAT_OCC, 1 - y, x) ||
+                                    !lat_get(lat, LAT_OCC, 1 - ty, tx));
+        if (column_change)
+            inside = clu_pbc_contains(&s->pbc, x);
+
+        lat_clr(lat, LAT_OCC, y, x);
+        lat_set(lat, LAT_OCC, ty, tx);
+        lat_set(lat, LAT_PHE, ty, tx);
+        if (right && tx == (int)s->p.L - 1)
+            right = false;
+        else if (!right && tx == 0) {
+            right = true;
+            s->c.flux_events++;
+        }
+        if (right)
+            lat_set(lat, LAT_DIR, ty, tx);
+        else
+            lat_clr(lat, LAT_DIR, ty, tx);
+        s->c.moves++;
+
+        if (column_change) {
+            clu_pbc_update(lat, &s->pbc, x < tx ? x : tx, x < tx ? tx : x);
+            if (inside && !clu_pbc_contains(&s->pbc, tx))
+                s->c.leaving_events++;
+        }
+    }
+    /* Step 4: the picked cell is empty now; its pheromone may evaporate. */
+    if (lat_get(lat, LAT_PHE, y, x) && rng_bernoulli(&s->rng, s->p.f))
+        lat_clr(lat, LAT_PHE, y, x);
+}
+
+void sca_snapshot(sca_t *s, clu_census_t *cen)
+{
+    clu_census(&s->lat, cen);
+    clu_pbc_from_census(&s->pbc, cen);
+    s->n_now = cen->pbc.count;
+    s->s_now = cen->clusters
+                   ? (((uint32_t)cen->size_sum << SCA_S_FRAC_BITS) + cen->clusters / 2u) /
+                         cen->clusters
+                   : 0;
+}
+
+void sca_mcs(sca_t *s)
+{
+    clu_census_t cen;
+    unsigned k;
+    for (k = 0; k < s->cells; k++)
+        sca_update(s);
+    s->t++;
+    sca_snapshot(s, &cen);
+    s->c.mcs++;
+    s->c.n_sum += s->n_now;
+    s->c.s_sum += s->s_now;
+    s->c.cluster_sum += cen.clusters;
+    s->c.size_sum += cen.size_sum;
+}

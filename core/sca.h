@@ -1,0 +1,95 @@
+/* sca.h - the stochastic cellular automaton of counter-flowing particles with
+ * pheromone (docs/model.md, section 1) and its observables (section 2).
+ * Owns sca_params_t, sca_counts_t and sca_t.
+ *
+ * Usage: fill sca_params_t (sca_params_default gives the paper's values), call
+ * sca_init on an sca_t you place (static or on the stack; it holds the whole
+ * state, about 6 * (ANTJAM_MAX_L + 2) / 8 + 120 bytes), then sca_mcs as often as
+ * you like. Counters accumulate from sca_init or the last sca_reset_counts; the
+ * observables are derived from them at the end (sca_J and friends in report.h).
+ */
+#ifndef SCA_H
+#define SCA_H
+
+#include <stdbool.h>
+#include <stdint.h>
+#include "cluster.h"
+#include "lattice.h"
+#include "rng.h"
+
+typedef enum {
+    SCA_INIT_RANDOM = 0, /* N distinct cells uniformly at random, random directions */
+    SCA_INIT_PBC = 1     /* a full block in the middle, right half leftward */
+} sca_init_t;
+
+/* Fixed-point scale of S(t): S(t) is accumulated as round(S(t) * 2^16). */
+#define SCA_S_FRAC_BITS 16
+
+typedef struct {
+    /* Lane length, 2 .. ANTJAM_MAX_L. */
+    uint16_t L;
+    /* Number of particles, 1 .. 2L-1 (init pbc: even, with L = (N + 20) / 2). */
+    uint16_t N;
+    /* Move probability onto a cell with pheromone (default 0.95). */
+    prob_t Q;
+    /* Move probability onto a cell without pheromone (default 0.25). */
+    prob_t q;
+    /* Evaporation probability of the pheromone of a picked empty cell (default 0). */
+    prob_t f;
+    /* Seed of the random stream. */
+    uint64_t seed;
+    /* Initial condition. */
+    sca_init_t init;
+} sca_params_t;
+
+/* Exact integer accumulations over the measurement window. */
+typedef struct {
+    uint64_t mcs;            /* Monte Carlo steps in the window */
+    uint64_t moves;          /* successful moves */
+    uint64_t flux_events;    /* leftward arrivals at x = 0 */
+    uint64_t leaving_events; /* moves out of the PBC's span */
+    uint64_t n_sum;          /* sum over MCS of n(t), particles in the PBC */
+    uint64_t s_sum;          /* sum over MCS of round(S(t) * 2^16) */
+    uint64_t cluster_sum;    /* sum over MCS of the number of clusters */
+    uint64_t size_sum;       /* sum over MCS of the summed cluster sizes */
+} sca_counts_t;
+
+typedef struct {
+    sca_params_t p;   /* the parameters it was started with */
+    lat_t lat;        /* the lattice */
+    rng_t rng;        /* the random stream */
+    clu_pbc_t pbc;    /* the PBC, kept current after every move */
+    sca_counts_t c;   /* the counters of the window */
+    uint64_t t;       /* MCS done since sca_init */
+    uint16_t cells;   /* 2L */
+    uint16_t n_now;   /* n(t) at the last snapshot */
+    uint32_t s_now;   /* round(S(t) * 2^16) at the last snapshot */
+} sca_t;
+
+/* The paper's defaults: L = 500, N = 75, Q = 0.95, q = 0.25, f = 0, seed 1,
+ * random initial condition (L is clamped to ANTJAM_MAX_L and N to rho = 0.075). */
+void sca_params_default(sca_params_t *p);
+
+/* AJ_OK, or the first rule the parameters break (aj_err.h). */
+int sca_validate(const sca_params_t *p);
+
+/* Validate, then place the particles and zero the counters. On an error the
+ * state is left untouched. */
+int sca_init(sca_t *s, const sca_params_t *p);
+
+/* One elementary update (model section 1, steps 1-4). */
+void sca_update(sca_t *s);
+
+/* One MCS: 2L updates, then the snapshot that feeds n(t) and S(t). */
+void sca_mcs(sca_t *s);
+
+/* Start a new measurement window: zero the counters (the lattice goes on). */
+void sca_reset_counts(sca_t *s);
+
+/* Copy counters field by field (no memcpy in a freestanding core). */
+void sca_counts_copy(sca_counts_t *dst, const sca_counts_t *src);
+
+/* Snapshot now: the census behind S(t) and n(t), also refreshing the PBC. */
+void sca_snapshot(sca_t *s, clu_census_t *out);
+
+#endif

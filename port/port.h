@@ -1,0 +1,36 @@
+/* port.h - the one seam between antjam and a platform. Each board implements
+ * these in boards/<name>/; nothing else of the platform reaches core/.
+ *
+ * Bytes are raw: port_putc writes exactly the byte it is given, and a board
+ * whose serial line wants CRLF turns "\n" into "\r\n" in port_putc.
+ */
+#ifndef PORT_H
+#define PORT_H
+
+#include <stdint.h>
+
+/* Bring up the serial line (or stdio), once, before anything else. */
+void port_init(void);
+
+/* Write one byte, blocking until the line takes it. */
+void port_putc(char c);
+
+/* Read one byte without blocking: 0 .. 255, or -1 when none is waiting. */
+int port_getc(void);
+
+/* A monotonic count of the board's cycles (or the host's nanoseconds), for
+ * timing; it may wrap. */
+uint64_t port_cycles(void);
+
+/* The board's name and core clock in Hz, for the banner. */
+const char *port_board(void);
+uint32_t port_clock_hz(void);
+
+/* End the program with a status (0: success): semihosting, the test device, or
+ * exit() on the host. Never returns. */
+void port_exit(int status) __attribute__((noreturn));
+
+/* An aj_out_t-style sink that writes through port_putc (ctx is unused). */
+void port_put(void *ctx, char c);
+
+#endif

@@ -1,0 +1,20 @@
+/* suites.h - every test suite, in the order they run. */
+#ifndef SUITES_H
+#define SUITES_H
+
+#include "unit.h"
+
+extern const ut_suite_t suite_rng;
+extern const ut_suite_t suite_fmt;
+extern const ut_suite_t suite_parse;
+extern const ut_suite_t suite_lattice;
+extern const ut_suite_t suite_cluster;
+extern const ut_suite_t suite_sca_rules;
+extern const ut_suite_t suite_observables;
+extern const ut_suite_t suite_differential;
+extern const ut_suite_t suite_statistics;
+
+extern const ut_suite_t *const all_suites[];
+extern const unsigned all_suites_n;
+
+#endif

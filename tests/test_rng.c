@@ -1,0 +1,147 @@
+/* test_rng.c - the generator against its published definition, and the draws
+ * built on it. */
+#include "rng.h"
+#include "unit.h"
+
+static void xoshiro128starstar_matches_reference_vectors_from_state_1_2_3_4(void)
+{
+    /* From the algorithm's definition (Blackman and Vigna), state {1, 2, 3, 4}. */
+    static const uint32_t want[8] = {11520u,      0u,          5927040u,    70819200u,
+                                     2031721883u, 1637235492u, 1287239034u, 3734860849u};
+    rng_t r = {{1, 2, 3, 4}};
+    unsigned i;
+    for (i = 0; i < 8; i++)
+        UT_EQ(rng_next(&r), want[i]);
+}
+
+static void splitmix64_matches_reference_vectors_from_seed_1234567(void)
+{
+    static const uint64_t want[5] = {6457827717110365317ull, 3203168211198807973ull,
+                                     9817491932198370423ull, 4593380528125082431ull,
+                                     16408922859458223821ull};
+    uint64_t st = 1234567u;
+    unsigned i;
+    for (i = 0; i < 5; i++)
+        UT_EQ(rng_splitmix64(&st), want[i]);
+}
+
+static void seeding_fills_the_state_from_two_splitmix64_outputs(void)
+{
+    rng_t r;
+    rng_seed(&r, 1);
+    UT_EQ(r.s[0], 2298633409u);
+    UT_EQ(r.s[1], 2433363436u);
+    UT_EQ(r.s[2], 1703865447u);
+    UT_EQ(r.s[3], 3203108257u);
+    UT_EQ(rng_next(&r), 1695105466u);
+    UT_EQ(rng_next(&r), 1423115009u);
+    UT_EQ(rng_next(&r), 634581793u);
+    UT_EQ(rng_next(&r), 1068227753u);
+}
+
+static void no_seed_gives_the_all_zero_state(void)
+{
+    uint64_t seed;
+    for (seed = 0; seed < 2000; seed++) {
+        rng_t r;
+        rng_seed(&r, seed);
+        UT_CHECK((r.s[0] | r.s[1] | r.s[2] | r.s[3]) != 0);
+    }
+}
+
+static void bounded_draws_stay_below_n_and_redraw_instead_of_folding(void)
+{
+    rng_t r, ref;
+    unsigned i;
+    rng_seed(&r, 7);
+    ref = r;
+    for (i = 0; i < 2000; i++) {
+        /* The rule: mask to the smallest power of two covering n, redraw >= n. */
+        uint32_t want, x;
+        do {
+            want = rng_next(&ref) & 1023u;
+        } while (want >= 1000u);
+        x = rng_below(&r, 1000u);
+        UT_EQ(x, want);
+        UT_CHECK(x < 1000u);
+    }
+    UT_EQ(rng_below(&r, 1), 0);
+    UT_EQ(rng_below(&r, 0), 0);
+}
+
+static void bounded_draws_are_uniform_by_chi_square(void)
+{
+    /* n = 6 wastes 2 of 8 masked values: a folding bug would show at once.
+     * 600000 draws, 5 degrees of freedom: chi^2 > 25 has p < 1.4e-4. */
+    uint32_t cnt[6] = {0, 0, 0, 0, 0, 0};
+    uint64_t chi_num = 0; /* sum (c - e)^2, e = 100000 */
+    rng_t r;
+    unsigned i;
+    rng_seed(&r, 12345);
+    for (i = 0; i < 600000u; i++)
+        cnt[rng_below(&r, 6)]++;
+    for (i = 0; i < 6; i++) {
+        int64_t d = (int64_t)cnt[i] - 100000;
+        chi_num += (uint64_t)(d * d);
+    }
+    UT_CHECK(chi_num < 25u * 100000u);
+}
+
+static void bernoulli_is_exactly_the_top_31_bits_below_the_threshold(void)
+{
+    rng_t r, ref;
+    prob_t p = 1234567890u;
+    unsigned i;
+    rng_seed(&r, 99);
+    ref = r;
+    for (i = 0; i < 5000; i++)
+        UT_EQ(rng_bernoulli(&r, p), (rng_next(&ref) >> 1) < p);
+}
+
+static void bernoulli_with_p_0_or_1_is_certain_and_consumes_nothing(void)
+{
+    rng_t r, before;
+    unsigned i;
+    rng_seed(&r, 5);
+    before = r;
+    for (i = 0; i < 100; i++) {
+        UT_CHECK(!rng_bernoulli(&r, 0));
+        UT_CHECK(rng_bernoulli(&r, RNG_PROB_ONE));
+    }
+    UT_EQ(r.s[0], before.s[0]);
+    UT_EQ(r.s[3], before.s[3]);
+}
+
+static void bernoulli_frequency_matches_p_within_four_sigma(void)
+{
+    /* p = 0.3, n = 1e6: sigma = sqrt(n p (1-p)) = 458.3. */
+    rng_t r;
+    uint32_t hits = 0, i;
+    rng_seed(&r, 2024);
+    for (i = 0; i < 1000000u; i++)
+        hits += rng_bernoulli(&r, 644245094u); /* round(0.3 * 2^31) */
+    UT_CHECK(hits > 300000u - 1834u && hits < 300000u + 1834u);
+}
+
+static void derived_seeds_depend_on_every_input_and_nothing_else(void)
+{
+    UT_EQ(rng_derive(1, 2, 3), rng_derive(1, 2, 3));
+    UT_CHECK(rng_derive(1, 2, 3) != rng_derive(2, 2, 3));
+    UT_CHECK(rng_derive(1, 2, 3) != rng_derive(1, 3, 3));
+    UT_CHECK(rng_derive(1, 2, 3) != rng_derive(1, 2, 4));
+    UT_CHECK(rng_derive(1, 2, 3) != rng_derive(1, 3, 2));
+}
+
+static const ut_case_t cases[] = {
+    UT_CASE(xoshiro128starstar_matches_reference_vectors_from_state_1_2_3_4),
+    UT_CASE(splitmix64_matches_reference_vectors_from_seed_1234567),
+    UT_CASE(seeding_fills_the_state_from_two_splitmix64_outputs),
+    UT_CASE(no_seed_gives_the_all_zero_state),
+    UT_CASE(bounded_draws_stay_below_n_and_redraw_instead_of_folding),
+    UT_CASE(bounded_draws_are_uniform_by_chi_square),
+    UT_CASE(bernoulli_is_exactly_the_top_31_bits_below_the_threshold),
+    UT_CASE(bernoulli_with_p_0_or_1_is_certain_and_consumes_nothing),
+    UT_CASE(bernoulli_frequency_matches_p_within_four_sigma),
+    UT_CASE(derived_seeds_depend_on_every_input_and_nothing_else),
+};
+UT_SUITE(suite_rng, "rng", cases, false);

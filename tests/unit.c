@@ -1,0 +1,95 @@
+/* unit.c - the test runner. */
+#include "unit.h"
+
+static const aj_out_t *out;
+static const char *current;
+static bool failed;
+
+const aj_out_t *ut_out(void)
+{
+    return out;
+}
+
+bool ut_failed(void)
+{
+    return failed;
+}
+
+static void fail_head(const char *file, int line, const char *what)
+{
+    failed = true;
+    fmt_str(out, file);
+    fmt_char(out, ':');
+    fmt_u64(out, (uint64_t)line);
+    fmt_str(out, ": ");
+    fmt_str(out, current);
+    fmt_str(out, ": ");
+    fmt_str(out, what);
+}
+
+void ut_fail(const char *file, int line, const char *what)
+{
+    fail_head(file, line, what);
+    fmt_char(out, '\n');
+}
+
+void ut_fail_u64(const char *file, int line, const char *what, uint64_t got, uint64_t want)
+{
+    fail_head(file, line, what);
+    fmt_str(out, " (got ");
+    fmt_u64(out, got);
+    fmt_str(out, ", want ");
+    fmt_u64(out, want);
+    fmt_str(out, ")\n");
+}
+
+void ut_fail_i64(const char *file, int line, const char *what, int64_t got, int64_t want)
+{
+    fail_head(file, line, what);
+    fmt_str(out, " (got ");
+    fmt_i64(out, got);
+    fmt_str(out, ", want ");
+    fmt_i64(out, want);
+    fmt_str(out, ")\n");
+}
+
+static bool contains(const char *s, const char *sub)
+{
+    const char *a, *b;
+    for (; *s; s++) {
+        for (a = s, b = sub; *a && *b && *a == *b; a++, b++)
+            ;
+        if (!*b)
+            return true;
+    }
+    return !*sub;
+}
+
+unsigned ut_run(const ut_suite_t *const *suites, unsigned nsuites, const aj_out_t *o,
+                const char *filter, bool with_host_only)
+{
+    unsigned s, i, passed = 0, nfailed = 0;
+    out = o;
+    for (s = 0; s < nsuites; s++) {
+        const ut_suite_t *su = suites[s];
+        if (su->host_only && !with_host_only)
+            continue;
+        for (i = 0; i < su->n; i++) {
+            const ut_case_t *c = &su->cases[i];
+            if (filter && !contains(su->name, filter) && !contains(c->name, filter))
+                continue;
+            current = c->name;
+            failed = false;
+            c->fn();
+            if (failed)
+                nfailed++;
+            else
+                passed++;
+        }
+    }
+    fmt_u64(o, passed);
+    fmt_str(o, " passed, ");
+    fmt_u64(o, nfailed);
+    fmt_str(o, " failed\n");
+    return nfailed;
+}
