@@ -2,7 +2,7 @@
 #include "parse.h"
 #include "aj_err.h"
 
-#define KEEP_BELOW 100000000000000000ull /* 1e17: the mantissa keeps 18 digits */
+#define KEEP_BELOW 1000000000000000000ull /* 1e18: the mantissa keeps 19 digits */
 #define EXP_CAP 100000L                  /* exponents beyond this are all alike */
 
 static bool is_digit(char c)
@@ -74,7 +74,7 @@ int parse_fixed(const char *s, unsigned scale, uint64_t max, bool whole, uint64_
     if (neg)
         return AJ_ERR_RANGE;
     if (exp10 > 0 && dropped)
-        return AJ_ERR_RANGE; /* 18 digits and more before the point: >= 1e18 */
+        return AJ_ERR_RANGE; /* more than 19 digits before the point: >= 1e19 */
     for (; exp10 > 0; exp10--) {
         if (mant > UINT64_MAX / 10u)
             return AJ_ERR_RANGE;

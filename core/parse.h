@@ -6,7 +6,8 @@
  * a leading '-', spaces, hexadecimal ("0x10"), "nan", "inf", trailing garbage.
  * A leading '-' on an otherwise valid number is AJ_ERR_RANGE (every antjam
  * parameter is non-negative), as is any value above the caller's maximum
- * ("1e999"). On an error *out is left unchanged.
+ * ("1e999"); so is a whole part of 20 or more digits (>= 1e19). Digits past
+ * the 19th significant one only round. On an error *out is left unchanged.
  */
 #ifndef PARSE_H
 #define PARSE_H
