@@ -20,7 +20,7 @@ APP_OBJ := $(call obj,$(APP_SRC))
 TEST_OBJ := $(call obj,$(TEST_SRC))
 PORT_OBJ := $(call obj,boards/host/port_host.c)
 
-.PHONY: all help test check check-san check-freestanding cppcheck check-cli bench run rngtest clean
+.PHONY: all help deps test check check-san check-freestanding cppcheck check-cli bench run rngtest clean
 
 all: $(BUILD)/antjam $(BUILD)/antjam-tests
 
@@ -33,6 +33,7 @@ help:
 	@echo "                       the freestanding Cortex-M0 link check, cppcheck, CLI tests"
 	@echo "  make bench           ns per elementary update, packed engine vs naive reference"
 	@echo "  make rngtest         feed 'antjam rng --raw' to dieharder (slow, minutes)"
+	@echo "  make deps            install the Debian packages the tests need (apt-get)"
 	@echo "  make clean           remove build/"
 
 $(BUILD)/obj/%.o: %.c
@@ -74,7 +75,10 @@ cppcheck:
 check-cli: $(BUILD)/antjam
 	sh tests/cli_test.sh $(BUILD)/antjam
 
-check: all test check-san check-freestanding cppcheck check-cli
+deps:
+	sh tools/deps.sh
+
+check: deps all test check-san check-freestanding cppcheck check-cli
 
 bench: $(BUILD)/antjam-bench
 	$(BUILD)/antjam-bench

@@ -1,0 +1,44 @@
+#!/bin/sh
+# deps.sh - install the Debian packages antjam's build and tests use, if missing.
+# Runs apt-get as root, or through sudo; otherwise prints the command to run.
+# Usage: tools/deps.sh   (make deps; make check runs it first)
+set -eu
+
+# command-or-file  package
+need='
+cc gcc
+make make
+cppcheck cppcheck
+arm-none-eabi-gcc gcc-arm-none-eabi
+/usr/lib/arm-none-eabi/newlib/libc.a libnewlib-arm-none-eabi
+riscv64-unknown-elf-gcc gcc-riscv64-unknown-elf
+clang clang
+dieharder dieharder
+'
+
+missing=
+while read -r what pkg; do
+    [ -n "$what" ] || continue
+    case $what in
+    /*) [ -e "$what" ] && continue ;;
+    *) command -v "$what" >/dev/null 2>&1 && continue ;;
+    esac
+    missing="$missing $pkg"
+done <<EOF2
+$need
+EOF2
+
+[ -n "$missing" ] || exit 0
+echo "deps: installing:$missing"
+if [ "$(id -u)" = 0 ]; then
+    SUDO=
+elif command -v sudo >/dev/null 2>&1; then
+    SUDO=sudo
+else
+    echo "deps: not root and no sudo; run as root: apt-get install$missing" >&2
+    exit 1
+fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+# shellcheck disable=SC2086
+$SUDO apt-get install -y -qq --no-install-recommends $missing
