@@ -1,0 +1,261 @@
+/* cli.c - table-driven flags, usage from the table, one-line errors. */
+#include <stdarg.h>
+#include <stdio.h>
+#include <string.h>
+#include "aj_err.h"
+#include "cli.h"
+#include "parse.h"
+#include "port.h"
+
+static const cli_flag_t help_flag = {"help", NULL, NULL, "print this help and exit"};
+
+static int find(const cli_args_t *a, const char *name, size_t len)
+{
+    unsigned i;
+    for (i = 0; i < a->n; i++)
+        if (strlen(a->flag[i]->name) == len && strncmp(a->flag[i]->name, name, len) == 0)
+            return (int)i;
+    return -1;
+}
+
+/* The index of a flag the code asks for by name: a name missing from the
+ * tables is a bug in the harness, not bad input. */
+static unsigned must_find(const cli_args_t *a, const char *name)
+{
+    int i = find(a, name, strlen(name));
+    if (i < 0) {
+        fprintf(stderr, "antjam %s: internal error: no flag --%s\n", a->cmd->name, name);
+        port_exit(CLI_EXIT_FAIL);
+    }
+    return (unsigned)i;
+}
+
+static void gather(cli_args_t *a, const cli_cmd_t *cmd)
+{
+    const cli_flag_t *const *t;
+    const cli_flag_t *f;
+    a->cmd = cmd;
+    a->n = 0;
+    for (t = cmd->tables; *t; t++)
+        for (f = *t; f->name; f++) {
+            if (a->n == CLI_MAX_FLAGS) {
+                fprintf(stderr, "antjam %s: internal error: more than %d flags\n", cmd->name,
+                        CLI_MAX_FLAGS);
+                port_exit(CLI_EXIT_FAIL);
+            }
+            a->flag[a->n] = f;
+            a->val[a->n++] = NULL;
+        }
+}
+
+int cli_fail(const cli_args_t *a, const char *name, const char *fmt, ...)
+{
+    va_list ap;
+    fprintf(stderr, "antjam %s: ", a->cmd->name);
+    if (name)
+        fprintf(stderr, "--%s: ", name);
+    va_start(ap, fmt);
+    vfprintf(stderr, fmt, ap);
+    va_end(ap);
+    fputc('\n', stderr);
+    return CLI_EXIT_USAGE;
+}
+
+int cli_parse(cli_args_t *a, const cli_cmd_t *cmd, int argc, char **argv)
+{
+    aj_out_t out = {port_put, NULL};
+    int i;
+    gather(a, cmd);
+    /* --help wins wherever it stands, so "antjam sca --f 2 --help" helps. */
+    for (i = 0; i < argc; i++)
+        if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
+            cli_usage(cmd, &out);
+            return CLI_HELP;
+        }
+    for (i = 0; i < argc; i++) {
+        const char *w = argv[i], *name, *eq;
+        size_t len;
+        int k;
+        if (strncmp(w, "--", 2) != 0)
+            return cli_fail(a, NULL, "unexpected argument '%s' (flags are --name value)", w);
+        name = w + 2;
+        eq = strchr(name, '=');
+        len = eq ? (size_t)(eq - name) : strlen(name);
+        k = find(a, name, len);
+        if (k < 0)
+            return cli_fail(a, NULL, "%.*s: unknown flag (antjam %s --help lists them)",
+                            (int)(len + 2), w, cmd->name);
+        if (a->val[k])
+            return cli_fail(a, a->flag[k]->name, "given twice");
+        if (!a->flag[k]->arg) {
+            if (eq)
+                return cli_fail(a, a->flag[k]->name, "takes no value (got '%s')", eq + 1);
+            a->val[k] = "";
+        } else if (eq) {
+            a->val[k] = eq + 1;
+        } else if (i + 1 < argc && strncmp(argv[i + 1], "--", 2) != 0) {
+            a->val[k] = argv[++i];
+        } else {
+            return cli_fail(a, a->flag[k]->name, "missing value (--%s %s)", a->flag[k]->name,
+                            a->flag[k]->arg);
+        }
+    }
+    return CLI_OK;
+}
+
+/* "--name arg", the left column of the usage. */
+static unsigned left(const cli_flag_t *f, const aj_out_t *o)
+{
+    unsigned n = 2u + (unsigned)strlen(f->name);
+    if (o) {
+        fmt_str(o, "--");
+        fmt_str(o, f->name);
+    }
+    if (f->arg) {
+        n += 1u + (unsigned)strlen(f->arg);
+        if (o) {
+            fmt_char(o, ' ');
+            fmt_str(o, f->arg);
+        }
+    }
+    return n;
+}
+
+/* Words of text after column `col`, wrapped before column 80 onto lines
+ * indented to `indent`. Returns the column reached. */
+static unsigned wrap(const char *text, unsigned col, unsigned indent, const aj_out_t *o)
+{
+    while (*text) {
+        unsigned len = 0, i;
+        while (text[len] && text[len] != ' ')
+            len++;
+        if (col > indent && col + 1u + len > 79u) {
+            fmt_char(o, '\n');
+            for (col = 0; col < indent; col++)
+                fmt_char(o, ' ');
+        } else if (col > indent) {
+            fmt_char(o, ' ');
+            col++;
+        }
+        for (i = 0; i < len; i++)
+            fmt_char(o, text[i]);
+        col += len;
+        text += len;
+        while (*text == ' ')
+            text++;
+    }
+    return col;
+}
+
+static void usage_line(const cli_flag_t *f, unsigned width, const aj_out_t *o)
+{
+    unsigned n, indent = width + 4u;
+    fmt_str(o, "  ");
+    n = 2u + left(f, o);
+    while (n < indent) {
+        fmt_char(o, ' ');
+        n++;
+    }
+    n = wrap(f->help, n, indent, o);
+    if (f->def) {
+        n = wrap("(default", n, indent, o);
+        fmt_char(o, ' ');
+        fmt_str(o, f->def);
+        fmt_char(o, ')');
+    }
+    fmt_char(o, '\n');
+}
+
+void cli_usage(const cli_cmd_t *cmd, const aj_out_t *o)
+{
+    const cli_flag_t *const *t;
+    const cli_flag_t *f;
+    unsigned width = left(&help_flag, NULL);
+    for (t = cmd->tables; *t; t++)
+        for (f = *t; f->name; f++)
+            if (left(f, NULL) > width)
+                width = left(f, NULL);
+    fmt_str(o, "usage: antjam ");
+    fmt_str(o, cmd->name);
+    fmt_char(o, ' ');
+    fmt_str(o, cmd->synopsis);
+    fmt_str(o, "\n\n");
+    fmt_str(o, cmd->about);
+    fmt_str(o, "\nflags (--name value or --name=value):\n");
+    for (t = cmd->tables; *t; t++)
+        for (f = *t; f->name; f++)
+            usage_line(f, width, o);
+    usage_line(&help_flag, width, o);
+    if (cmd->notes) {
+        fmt_char(o, '\n');
+        fmt_str(o, cmd->notes);
+    }
+}
+
+bool cli_given(const cli_args_t *a, const char *name)
+{
+    return a->val[must_find(a, name)] != NULL;
+}
+
+const char *cli_text(const cli_args_t *a, const char *name)
+{
+    unsigned i = must_find(a, name);
+    return a->val[i] ? a->val[i] : a->flag[i]->def;
+}
+
+static int parse_error(const cli_args_t *a, const char *name, const char *text, int err,
+                       uint64_t max)
+{
+    if (err == AJ_ERR_RANGE)
+        return cli_fail(a, name, "%s (got '%s'; at most %llu)", aj_strerror(err), text,
+                        (unsigned long long)max);
+    return cli_fail(a, name, "%s (got '%s')", aj_strerror(err), text);
+}
+
+int cli_u64(const cli_args_t *a, const char *name, const char *text, uint64_t max,
+            uint64_t *out)
+{
+    int err = parse_u64(text, max, out);
+    return err ? parse_error(a, name, text, err, max) : AJ_OK;
+}
+
+int cli_fixed(const cli_args_t *a, const char *name, const char *text, unsigned scale,
+              uint64_t max, uint64_t *out)
+{
+    int err = parse_fixed(text, scale, max, false, out);
+    uint64_t one = 1;
+    unsigned i;
+    if (err != AJ_ERR_RANGE)
+        return err ? parse_error(a, name, text, err, max) : AJ_OK;
+    /* The maximum in the flag's own units, not in units of 10^-scale. */
+    for (i = 0; i < scale; i++)
+        one *= 10u;
+    if (max % one == 0)
+        return cli_fail(a, name, "%s (got '%s'; at most %llu)", aj_strerror(err), text,
+                        (unsigned long long)(max / one));
+    return cli_fail(a, name, "%s (got '%s'; at most %llu.%0*llu)", aj_strerror(err), text,
+                    (unsigned long long)(max / one), (int)scale,
+                    (unsigned long long)(max % one));
+}
+
+int cli_prob(const cli_args_t *a, const char *name, const char *text, prob_t *out)
+{
+    int err = parse_prob(text, out);
+    return err ? parse_error(a, name, text, err, 0) : AJ_OK;
+}
+
+int cli_list_next(const char **pos, char *buf, unsigned size)
+{
+    const char *s = *pos, *end;
+    size_t len;
+    if (!s)
+        return 0;
+    end = strchr(s, ',');
+    len = end ? (size_t)(end - s) : strlen(s);
+    *pos = end ? end + 1 : NULL;
+    if (len + 1u > size)
+        return -1;
+    memcpy(buf, s, len);
+    buf[len] = '\0';
+    return 1;
+}

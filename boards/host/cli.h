@@ -1,0 +1,93 @@
+/* cli.h - the host harness's flag parser: one table of flags per subcommand,
+ * "--name value" or "--name=value", usage text generated from the same table,
+ * and one-line errors on stderr. Owns cli_flag_t, cli_cmd_t and cli_args_t.
+ *
+ * A subcommand parses everything it needs before it prints anything, so bad
+ * input always means: a message on stderr, nothing on stdout, exit status 2.
+ */
+#ifndef CLI_H
+#define CLI_H
+
+#include <stdbool.h>
+#include <stddef.h> /* NULL, which ends the tables */
+#include <stdint.h>
+#include "fmt.h"
+#include "rng.h"
+
+/* Exit statuses of the harness. */
+#define CLI_OK 0
+#define CLI_HELP 1       /* only from cli_parse: --help was given and answered */
+#define CLI_EXIT_FAIL 1  /* a run that went wrong (write error, child died) */
+#define CLI_EXIT_USAGE 2 /* bad input */
+
+/* The most flags one subcommand may have (its tables together). */
+#define CLI_MAX_FLAGS 24
+
+typedef struct {
+    /* The name without the leading "--"; NULL ends a table. */
+    const char *name;
+    /* The value's placeholder in the usage ("n", "p"); NULL for a switch. */
+    const char *arg;
+    /* The default as text, used as if given when the flag is absent; NULL when
+     * there is none or it is computed (the help text then says how). */
+    const char *def;
+    /* What the flag means, one line. */
+    const char *help;
+} cli_flag_t;
+
+typedef struct {
+    /* The subcommand's name, for "usage: antjam sca" and "antjam sca: ...". */
+    const char *name;
+    /* What follows the name in the usage line, e.g. "[flags]". */
+    const char *synopsis;
+    /* Lines printed between the usage line and the flags (each ends in "\n"). */
+    const char *about;
+    /* The flag tables, in the order the usage lists them; NULL ends the list. */
+    const cli_flag_t *const *tables;
+    /* Lines printed after the flags, or NULL. */
+    const char *notes;
+} cli_cmd_t;
+
+/* What one command line said, flag by flag. */
+typedef struct {
+    const cli_cmd_t *cmd;
+    unsigned n;                        /* flags in cmd's tables */
+    const cli_flag_t *flag[CLI_MAX_FLAGS];
+    const char *val[CLI_MAX_FLAGS];    /* given text ("" for a switch), NULL if absent */
+} cli_args_t;
+
+/* Parse argv[0 .. argc-1] (the words after the subcommand's name). Returns
+ * CLI_OK, CLI_HELP after printing the usage to stdout, or CLI_EXIT_USAGE after
+ * printing the problem to stderr. A flag given twice is an error: a sweep
+ * script that says --f twice has a bug, and silently taking one hides it. */
+int cli_parse(cli_args_t *a, const cli_cmd_t *cmd, int argc, char **argv);
+
+/* The usage of cmd, every flag with its default and meaning, --help included. */
+void cli_usage(const cli_cmd_t *cmd, const aj_out_t *o);
+
+/* Whether the flag was on the command line. */
+bool cli_given(const cli_args_t *a, const char *name);
+
+/* The flag's text: as given, else its default, else NULL. */
+const char *cli_text(const cli_args_t *a, const char *name);
+
+/* Print "antjam <cmd>: --<name>: <problem>\n" to stderr (printf-style) and
+ * return CLI_EXIT_USAGE, so callers can `return cli_fail(...)`. */
+int cli_fail(const cli_args_t *a, const char *name, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+
+/* The number parsers of core/parse.h, with the error reported for flag `name`
+ * as "<aj_strerror text> (got '<text>')". They return AJ_OK or CLI_EXIT_USAGE. */
+int cli_u64(const cli_args_t *a, const char *name, const char *text, uint64_t max,
+            uint64_t *out);
+int cli_fixed(const cli_args_t *a, const char *name, const char *text, unsigned scale,
+              uint64_t max, uint64_t *out);
+int cli_prob(const cli_args_t *a, const char *name, const char *text, prob_t *out);
+
+/* The next item of a comma-separated list: copies the text from *pos to the
+ * next comma (or the end) into buf and moves *pos past that comma. Returns 1
+ * for an item, 0 when the list is used up, -1 when the item does not fit in
+ * size - 1 bytes (cutting it could change the number it stands for). */
+int cli_list_next(const char **pos, char *buf, unsigned size);
+
+#endif

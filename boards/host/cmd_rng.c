@@ -1,0 +1,83 @@
+/* cmd_rng.c - antjam rng: the random stream itself, as decimal lines or as raw
+ * little-endian 32-bit words for statistical test suites (dieharder -g 200). */
+#define _POSIX_C_SOURCE 200809L
+#include <errno.h>
+#include <signal.h>
+#include <stdio.h>
+#include <string.h>
+#include "aj_err.h"
+#include "cli.h"
+#include "cmds.h"
+#include "port.h"
+#include "rng.h"
+
+/* 64 KiB per write: big enough that the generator, not the pipe, is the limit. */
+#define RAW_WORDS 16384u
+
+static const cli_flag_t rng_flags[] = {
+    {"raw", NULL, NULL, "write raw little-endian 32-bit words instead of decimal lines"},
+    {"seed", "n", "1", "seed, below 1e19, as for antjam sca --seed"},
+    {"count", "n", NULL, "outputs to write (default 10; with --raw: no end, until the "
+                         "reader stops)"},
+    {NULL, NULL, NULL, NULL}};
+
+static const cli_flag_t *const tables[] = {rng_flags, NULL};
+
+static const cli_cmd_t rng_cmd = {
+    "rng", "[flags]",
+    "Prints rng_next's outputs from rng_seed(--seed): the stream every engine\n"
+    "draws from, for checking it against other builds or feeding a test suite:\n"
+    "  antjam rng --raw --seed 1 | dieharder -a -g 200\n",
+    tables,
+    "A reader that closes the pipe ends --raw quietly, with exit status 0.\n"};
+
+static int raw(rng_t *r, uint64_t count, int endless)
+{
+    static unsigned char buf[4u * RAW_WORDS];
+    /* A closed pipe must show up as EPIPE from fwrite, not kill the process. */
+    signal(SIGPIPE, SIG_IGN);
+    while (endless || count) {
+        unsigned n = endless || count > RAW_WORDS ? RAW_WORDS : (unsigned)count, i;
+        for (i = 0; i < n; i++) { /* little-endian on every host */
+            uint32_t w = rng_next(r);
+            buf[4u * i] = (unsigned char)w;
+            buf[4u * i + 1u] = (unsigned char)(w >> 8);
+            buf[4u * i + 2u] = (unsigned char)(w >> 16);
+            buf[4u * i + 3u] = (unsigned char)(w >> 24);
+        }
+        if (fwrite(buf, 4u, n, stdout) != n || fflush(stdout) != 0) {
+            if (errno == EPIPE) {
+                clearerr(stdout);
+                return CLI_OK;
+            }
+            fprintf(stderr, "antjam rng: write error: %s\n", strerror(errno));
+            return CLI_EXIT_FAIL;
+        }
+        if (!endless)
+            count -= n;
+    }
+    return CLI_OK;
+}
+
+int cmd_rng(int argc, char **argv)
+{
+    cli_args_t a;
+    rng_t r;
+    uint64_t seed, count = 10, i;
+    aj_out_t out = {port_put, NULL};
+    int err = cli_parse(&a, &rng_cmd, argc, argv);
+    if (err)
+        return err == CLI_HELP ? CLI_OK : err;
+    if ((err = cli_u64(&a, "seed", cli_text(&a, "seed"), UINT64_MAX, &seed)) ||
+        (cli_given(&a, "count") &&
+         (err = cli_u64(&a, "count", cli_text(&a, "count"), UINT64_MAX, &count))))
+        return err;
+    rng_seed(&r, seed);
+    if (cli_given(&a, "raw"))
+        return raw(&r, count, !cli_given(&a, "count"));
+    for (i = 0; i < count; i++) {
+        fmt_u64(&out, rng_next(&r));
+        fmt_char(&out, '\n');
+    }
+    return CLI_OK;
+}

@@ -1,0 +1,108 @@
+/* cmd_sca.c - antjam sca: one SCA run, stats lines every K MCS and a summary,
+ * as text (the lines a board prints) or as JSON lines. */
+#include <stdbool.h>
+#include "aj_err.h"
+#include "cli.h"
+#include "cmds.h"
+#include "port.h"
+#include "record.h"
+#include "report.h"
+#include "scaopt.h"
+
+static const cli_flag_t point_flags[] = {
+    {"N", "n", NULL, "number of particles, 1 .. 2L-1 (even for --init pbc)"},
+    {"rho", "r", NULL, "density N / (2L) instead of --N: N = round(rho * 2L) "
+                       "(default " SCAOPT_RHO_DEFAULT " when --N is not given)"},
+    {"f", "p", "0", "evaporation probability of the pheromone of a picked empty cell"},
+    {NULL, NULL, NULL, NULL}};
+
+static const cli_flag_t out_flags[] = {
+    {"every", "K", NULL, "a stats line every K MCS of the window, 0 for none "
+                         "(default mcs/10, at least 1)"},
+    {"json", NULL, NULL, "JSON lines: one object per stats line, then one with everything"},
+    {NULL, NULL, NULL, NULL}};
+
+static const cli_flag_t *const tables[] = {point_flags, scaopt_flags, out_flags, NULL};
+
+static const cli_cmd_t sca_cmd = {
+    "sca", "[flags]",
+    "Runs the stochastic cellular automaton once: sca_init, --burn MCS of burn-in,\n"
+    "then a window of --mcs MCS, printing a stats line every --every MCS and a\n"
+    "summary at the end, the same text a board prints:\n"
+    "  t=1000 J=0.0712 v=0.9311 S=2.43 n=3.1      (the MCS since the last line)\n"
+    "  end mcs=10000 J=0.071234 v=0.931100 ...    (the whole window)\n"
+    "t: MCS since the start; J: flux events per MCS; v: moves per particle per MCS;\n"
+    "S: mean cluster size in columns; n, n_bar: mean particles in the PBC;\n"
+    "T_leaving: window MCS per leaving event (inf when there was none).\n",
+    tables,
+    "With --json each stats line is {\"t\":..,\"J\":..,\"v\":..,\"S\":..,\"n\":..} and the\n"
+    "last line holds the parameters, the observables to 9 decimals (T_leaving null\n"
+    "when undefined) and the raw counts. The same flags and seed give the same bytes.\n"};
+
+typedef struct {
+    aj_out_t out;
+    bool json;
+    report_t rep;      /* text: report_line's interval state */
+    sca_counts_t last; /* json: the counters at the previous line */
+} sca_lines_t;
+
+static void stats_line(sca_lines_t *l, const sca_t *s)
+{
+    sca_counts_t d;
+    if (!l->json) {
+        report_line(&l->rep, s, &l->out);
+        return;
+    }
+    rec_counts_diff(&d, &s->c, &l->last);
+    sca_counts_copy(&l->last, &s->c);
+    rec_json_line(&l->out, s->t, s->p.N, &d);
+}
+
+int cmd_sca(int argc, char **argv)
+{
+    static sca_t s; /* a few KB at ANTJAM_MAX_L = 4096: keep it off the stack */
+    cli_args_t a;
+    scaopt_t o;
+    scaopt_n_t n;
+    sca_lines_t l;
+    uint64_t every, k;
+    int err = cli_parse(&a, &sca_cmd, argc, argv);
+    if (err)
+        return err == CLI_HELP ? CLI_OK : err;
+    if ((err = scaopt_parse(&a, &o)) || (err = cli_prob(&a, "f", cli_text(&a, "f"), &o.p.f)))
+        return err;
+
+    if (cli_given(&a, "N") && cli_given(&a, "rho"))
+        return cli_fail(&a, "rho", "cannot be used with --N (give one of them)");
+    n.is_rho = !cli_given(&a, "N");
+    n.text = n.is_rho ? (cli_given(&a, "rho") ? cli_text(&a, "rho") : SCAOPT_RHO_DEFAULT)
+                      : cli_text(&a, "N");
+    err = n.is_rho ? cli_fixed(&a, "rho", n.text, 9, 1000000000u, &n.value)
+                   : cli_u64(&a, "N", n.text, UINT64_MAX, &n.value);
+    if (err || (err = scaopt_point(&a, &o, &n)))
+        return err;
+
+    if (cli_given(&a, "every")) {
+        if ((err = cli_u64(&a, "every", cli_text(&a, "every"), UINT64_MAX, &every)))
+            return err;
+    } else {
+        every = o.mcs / 10u ? o.mcs / 10u : 1u;
+    }
+
+    l.out.put = port_put;
+    l.out.ctx = NULL;
+    l.json = cli_given(&a, "json");
+    scaopt_start(&s, &o);
+    report_start(&l.rep, &s);
+    sca_counts_copy(&l.last, &s.c);
+    for (k = 1; k <= o.mcs; k++) {
+        sca_mcs(&s);
+        if (every && k % every == 0)
+            stats_line(&l, &s);
+    }
+    if (l.json)
+        rec_json(&l.out, &s.p, o.burn, &s.c);
+    else
+        report_summary(&s, &l.out);
+    return CLI_OK;
+}

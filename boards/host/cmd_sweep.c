@@ -1,0 +1,224 @@
+/* cmd_sweep.c - antjam sweep: the SCA over a grid of (f, N), one CSV row per
+ * point, each point seeded on its own so a row never depends on the others. */
+#include <stdbool.h>
+#include <string.h>
+#include "aj_config.h"
+#include "aj_err.h"
+#include "cli.h"
+#include "cmds.h"
+#include "jobs.h"
+#include "port.h"
+#include "record.h"
+#include "scaopt.h"
+
+/* Distinct N for one L fit in 2L - 1 values; a --N list may repeat some. */
+#define SWEEP_MAX_N (2u * ANTJAM_MAX_L)
+#define SWEEP_MAX_F 256u
+#define SWEEP_MAX_JOBS 256u
+#define ITEM_MAX 64u
+#define E9 1000000000u
+
+static const cli_flag_t point_flags[] = {
+    {"rho", "a[:b:step]", NULL,
+     "densities a, a+step, ... up to b inclusive (default " SCAOPT_RHO_DEFAULT ")"},
+    {"N", "list", NULL, "particle numbers instead of --rho, comma-separated: 10,20,40"},
+    {"f", "list", "0", "evaporation probabilities, comma-separated: 0,0.01,0.3,1"},
+    {NULL, NULL, NULL, NULL}};
+
+static const cli_flag_t run_flags[] = {
+    {"jobs", "K", "1", "run the points in K processes (rows identical to --jobs 1)"},
+    {NULL, NULL, NULL, NULL}};
+
+static const cli_flag_t *const tables[] = {point_flags, scaopt_flags, run_flags, NULL};
+
+static const cli_cmd_t sweep_cmd = {
+    "sweep", "[flags]",
+    "Runs the SCA at every point of a grid, f outer and N inner, and prints CSV:\n"
+    "  L,N,rho,f,Q,q,mcs,burn,seed,init,J,v,S,n_bar,T_leaving,flux_events,moves,\n"
+    "  leaving_events\n"
+    "one row per point. Observables have 9 decimals; T_leaving is empty when there\n"
+    "was no leaving event; rho is N / (2L) as run.\n",
+    tables,
+    "Each point's seed is rng_derive(--seed, N, f as a 2^-31 fixed-point integer)\n"
+    "shifted right by one bit (so it has at most 19 digits), and the seed column\n"
+    "prints that derived seed: `antjam sca --seed <seed>` with the row's other\n"
+    "parameters reproduces the row exactly.\n"
+    "A --rho range is stepped in exact units of 1e-9; each rho becomes\n"
+    "N = round(rho * 2L), and a point whose N equals the previous point's N is\n"
+    "dropped, so every N runs once. A --N list runs as given.\n"
+    "With --init pbc and no --L, each point has L = (N + 20) / 2 (use --N then).\n"};
+
+typedef struct {
+    scaopt_t o;
+    uint16_t L[SWEEP_MAX_N], N[SWEEP_MAX_N];
+    prob_t f[SWEEP_MAX_F];
+    unsigned nn, nf;
+} sweep_t;
+
+/* The seed of the point (N, f): rng_derive's 64 bits less the top one, so it
+ * is below 2^63 < 1e19 and `antjam sca --seed` can read it back (the one
+ * parser refuses whole parts of 20 digits). */
+static uint64_t point_seed(uint64_t seed, unsigned N, prob_t f)
+{
+    return rng_derive(seed, N, f) >> 1;
+}
+
+/* Point i of the grid, f outer and N inner. */
+static void run_point(void *ctx, unsigned i, const aj_out_t *out)
+{
+    static sca_t s;
+    const sweep_t *w = ctx;
+    scaopt_t o = w->o;
+    unsigned in = i % w->nn;
+    uint64_t k;
+    o.p.f = w->f[i / w->nn];
+    o.p.L = w->L[in];
+    o.p.N = w->N[in];
+    o.p.seed = point_seed(w->o.p.seed, o.p.N, o.p.f);
+    scaopt_start(&s, &o);
+    for (k = 0; k < o.mcs; k++)
+        sca_mcs(&s);
+    rec_csv_row(out, &s.p, o.burn, &s.c);
+}
+
+/* Check one point's N and keep it (rho ranges drop a repeated N). */
+static int add_n(const cli_args_t *a, sweep_t *w, const scaopt_n_t *n, bool dedup)
+{
+    int err = scaopt_point(a, &w->o, n);
+    if (err)
+        return err;
+    if (dedup && w->nn && w->N[w->nn - 1] == w->o.p.N && w->L[w->nn - 1] == w->o.p.L)
+        return AJ_OK;
+    if (w->nn == SWEEP_MAX_N)
+        return cli_fail(a, n->is_rho ? "rho" : "N", "more than %u points", SWEEP_MAX_N);
+    w->L[w->nn] = w->o.p.L;
+    w->N[w->nn++] = w->o.p.N;
+    return AJ_OK;
+}
+
+static int n_list(const cli_args_t *a, sweep_t *w)
+{
+    const char *pos = cli_text(a, "N");
+    char item[ITEM_MAX];
+    scaopt_n_t n;
+    int got, err;
+    n.is_rho = false;
+    n.text = item;
+    while ((got = cli_list_next(&pos, item, sizeof item)) != 0) {
+        if (got < 0)
+            return cli_fail(a, "N", "a list item is longer than %u characters", ITEM_MAX - 1u);
+        if ((err = cli_u64(a, "N", item, UINT64_MAX, &n.value)) || (err = add_n(a, w, &n, false)))
+            return err;
+    }
+    return AJ_OK;
+}
+
+/* Text into a char buffer, for a rho point in a message. */
+typedef struct {
+    char *p;
+    unsigned n, size;
+} sbuf_t;
+
+static void put_buf(void *ctx, char c)
+{
+    sbuf_t *b = ctx;
+    if (b->n + 1u < b->size)
+        b->p[b->n++] = c;
+    b->p[b->n] = '\0';
+}
+
+/* Copy text[0 .. len-1] into buf, a part of a:b:step. */
+static int part(const cli_args_t *a, char *buf, const char *text, size_t len)
+{
+    if (len >= ITEM_MAX)
+        return cli_fail(a, "rho", "a part is longer than %u characters", ITEM_MAX - 1u);
+    memcpy(buf, text, len);
+    buf[len] = '\0';
+    return AJ_OK;
+}
+
+/* "a" or "a:b:step", each part parsed as rho in units of 1e-9. */
+static int rho_range(const cli_args_t *a, sweep_t *w)
+{
+    const char *text = cli_given(a, "rho") ? cli_text(a, "rho") : SCAOPT_RHO_DEFAULT;
+    const char *c1 = strchr(text, ':'), *c2 = c1 ? strchr(c1 + 1, ':') : NULL;
+    char parts[3][ITEM_MAX], label[32];
+    sbuf_t lb = {label, 0, sizeof label};
+    aj_out_t lo = {put_buf, &lb};
+    uint64_t v[3], r;
+    unsigned np = c1 ? 3u : 1u, i;
+    scaopt_n_t n;
+    int err;
+    if ((c1 && !c2) || (c2 && strchr(c2 + 1, ':')))
+        return cli_fail(a, "rho", "give a or a:b:step (got '%s')", text);
+    if (!c1)
+        err = part(a, parts[0], text, strlen(text));
+    else if (!(err = part(a, parts[0], text, (size_t)(c1 - text))) &&
+             !(err = part(a, parts[1], c1 + 1, (size_t)(c2 - c1 - 1))))
+        err = part(a, parts[2], c2 + 1, strlen(c2 + 1));
+    if (err)
+        return err;
+    for (i = 0; i < np; i++)
+        if ((err = cli_fixed(a, "rho", parts[i], 9, E9, &v[i])))
+            return err;
+    if (np == 1) {
+        v[1] = v[0];
+        v[2] = 1;
+    }
+    if (v[2] == 0)
+        return cli_fail(a, "rho", "the step must be above 0 (got '%s')", parts[2]);
+    if (v[1] < v[0])
+        return cli_fail(a, "rho", "the range is empty, b < a (got '%s')", text);
+    n.is_rho = true;
+    n.text = label;
+    for (r = v[0]; r <= v[1]; r += v[2]) {
+        lb.n = 0; /* the point as text for messages, not the user's a:b:step */
+        fmt_ratio_trim(&lo, r, E9, 9);
+        n.value = r;
+        if ((err = add_n(a, w, &n, true)))
+            return err;
+    }
+    return AJ_OK;
+}
+
+static int f_list(const cli_args_t *a, sweep_t *w)
+{
+    const char *pos = cli_text(a, "f");
+    char item[ITEM_MAX];
+    int got, err;
+    while ((got = cli_list_next(&pos, item, sizeof item)) != 0) {
+        if (got < 0)
+            return cli_fail(a, "f", "a list item is longer than %u characters", ITEM_MAX - 1u);
+        if (w->nf == SWEEP_MAX_F)
+            return cli_fail(a, "f", "more than %u values", SWEEP_MAX_F);
+        if ((err = cli_prob(a, "f", item, &w->f[w->nf])))
+            return err;
+        w->nf++;
+    }
+    return AJ_OK;
+}
+
+int cmd_sweep(int argc, char **argv)
+{
+    static sweep_t w;
+    cli_args_t a;
+    uint64_t jobs;
+    aj_out_t out = {port_put, NULL};
+    int err = cli_parse(&a, &sweep_cmd, argc, argv);
+    if (err)
+        return err == CLI_HELP ? CLI_OK : err;
+    w.nn = w.nf = 0;
+    if ((err = scaopt_parse(&a, &w.o)) || (err = f_list(&a, &w)))
+        return err;
+    if (cli_given(&a, "N") && cli_given(&a, "rho"))
+        return cli_fail(&a, "rho", "cannot be used with --N (give one of them)");
+    if ((err = cli_given(&a, "N") ? n_list(&a, &w) : rho_range(&a, &w)))
+        return err;
+    if ((err = cli_u64(&a, "jobs", cli_text(&a, "jobs"), SWEEP_MAX_JOBS, &jobs)))
+        return err;
+    if (jobs == 0)
+        return cli_fail(&a, "jobs", "at least 1 process is needed (got '0')");
+
+    rec_csv_header(&out);
+    return jobs_run(w.nn * w.nf, (unsigned)jobs, run_point, &w);
+}

@@ -1,0 +1,116 @@
+/* jobs.c - forked workers with one pipe each, read back in point order. */
+#define _POSIX_C_SOURCE 200809L
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#include "cli.h"
+#include "jobs.h"
+#include "port.h"
+
+#define JOBS_MAX 256
+
+static void put_file(void *ctx, char c)
+{
+    putc((unsigned char)c, (FILE *)ctx);
+}
+
+static void worker(unsigned j, unsigned n, unsigned k, int fd, jobs_point_fn point, void *ctx)
+{
+    FILE *f = fdopen(fd, "w");
+    aj_out_t o;
+    unsigned i;
+    if (!f)
+        _exit(1);
+    o.put = put_file;
+    o.ctx = f;
+    for (i = j; i < n; i += k)
+        point(ctx, i, &o);
+    /* _exit skips stdio's exit flush, and so never flushes the parent's
+     * stdout buffer a second time; this pipe is flushed here by hand. */
+    _exit(fclose(f) == 0 ? 0 : 1);
+}
+
+/* Copy one line from r to stdout. */
+static int copy_line(FILE *r)
+{
+    int c;
+    while ((c = getc(r)) != EOF) {
+        port_putc((char)c);
+        if (c == '\n')
+            return 0;
+    }
+    return -1;
+}
+
+int jobs_run(unsigned n, unsigned k, jobs_point_fn point, void *ctx)
+{
+    FILE *r[JOBS_MAX];
+    pid_t pid[JOBS_MAX];
+    aj_out_t o = {port_put, NULL};
+    unsigned i, j, started = 0;
+    int status = 0;
+
+    if (k > n)
+        k = n;
+    if (k > JOBS_MAX)
+        k = JOBS_MAX;
+    if (k <= 1) {
+        for (i = 0; i < n; i++)
+            point(ctx, i, &o);
+        return 0;
+    }
+    fflush(stdout); /* the header must not be copied into every worker */
+    for (j = 0; j < k; j++) {
+        int fd[2];
+        if (pipe(fd) != 0) {
+            fprintf(stderr, "antjam: pipe: %s\n", strerror(errno));
+            status = 1;
+            break;
+        }
+        pid[j] = fork();
+        if (pid[j] < 0) {
+            fprintf(stderr, "antjam: fork: %s\n", strerror(errno));
+            close(fd[0]);
+            close(fd[1]);
+            status = 1;
+            break;
+        }
+        if (pid[j] == 0) {
+            unsigned m;
+            for (m = 0; m < j; m++) /* the earlier workers' read ends */
+                close(fileno(r[m]));
+            close(fd[0]);
+            worker(j, n, k, fd[1], point, ctx);
+        }
+        close(fd[1]);
+        r[j] = fdopen(fd[0], "r");
+        started++;
+        if (!r[j]) {
+            fprintf(stderr, "antjam: fdopen: %s\n", strerror(errno));
+            close(fd[0]);
+            status = 1;
+            break;
+        }
+    }
+    for (i = 0; status == 0 && i < n; i++)
+        if (copy_line(r[i % k]) != 0) {
+            fprintf(stderr, "antjam: worker %u ended before point %u\n", i % k, i);
+            status = 1;
+        }
+    for (j = 0; j < started; j++) {
+        int ws;
+        if (j < k && r[j])
+            fclose(r[j]); /* a worker still writing then gets EPIPE and ends */
+        while (waitpid(pid[j], &ws, 0) < 0 && errno == EINTR)
+            ;
+        if (status == 0 && !(WIFEXITED(ws) && WEXITSTATUS(ws) == 0)) {
+            fprintf(stderr, "antjam: worker %u failed\n", j);
+            status = 1;
+        }
+    }
+    return status;
+}

@@ -1,0 +1,22 @@
+/* jobs.h - run the points of a sweep in K forked worker processes and print
+ * their output in point order, so the result never depends on K.
+ *
+ * Each point writes exactly one line. Worker j runs points j, j + K, j + 2K, ...
+ * and writes their lines to its own pipe; the parent reads one line from worker
+ * i % K for point i = 0, 1, ..., which cannot deadlock: the line it waits for
+ * is always the oldest unread line of a worker that has nothing else to wait on.
+ */
+#ifndef JOBS_H
+#define JOBS_H
+
+#include "fmt.h"
+
+/* The work of one point: write its line (ending in "\n") to o. */
+typedef void (*jobs_point_fn)(void *ctx, unsigned i, const aj_out_t *o);
+
+/* Run points 0 .. n-1 with k workers (k <= 1: in this process) and print
+ * their lines to stdout through port_putc in order. Returns 0, or 1 after a
+ * message on stderr when a worker failed. */
+int jobs_run(unsigned n, unsigned k, jobs_point_fn point, void *ctx);
+
+#endif

@@ -1,0 +1,175 @@
+/* record.c - the columns of a run's record, printed as CSV or JSON. */
+#include <stdbool.h>
+#include "parse.h"
+#include "record.h"
+#include "report.h"
+#include "scaopt.h"
+
+#define E9 1000000000u
+#define DECIMALS 9u
+
+typedef enum {
+    COL_L, COL_N, COL_RHO, COL_F, COL_QQ, COL_Q, COL_MCS, COL_BURN, COL_SEED, COL_INIT,
+    COL_J, COL_V, COL_S, COL_N_BAR, COL_T_LEAVING, COL_FLUX, COL_MOVES, COL_LEAVING,
+    COL_CLUSTER_SUM, COL_SIZE_SUM, COL_N_SUM, COL_S_SUM, COL_UPDATES
+} col_t;
+
+static const struct {
+    const char *name;
+    col_t col;
+    bool csv; /* in the CSV too, not only in the JSON */
+} cols[] = {
+    {"L", COL_L, true},
+    {"N", COL_N, true},
+    {"rho", COL_RHO, true},
+    {"f", COL_F, true},
+    {"Q", COL_QQ, true},
+    {"q", COL_Q, true},
+    {"mcs", COL_MCS, true},
+    {"burn", COL_BURN, true},
+    {"seed", COL_SEED, true},
+    {"init", COL_INIT, true},
+    {"J", COL_J, true},
+    {"v", COL_V, true},
+    {"S", COL_S, true},
+    {"n_bar", COL_N_BAR, true},
+    {"T_leaving", COL_T_LEAVING, true},
+    {"flux_events", COL_FLUX, true},
+    {"moves", COL_MOVES, true},
+    {"leaving_events", COL_LEAVING, true},
+    {"cluster_sum", COL_CLUSTER_SUM, false},
+    {"size_sum", COL_SIZE_SUM, false},
+    {"n_sum", COL_N_SUM, false},
+    {"s_sum", COL_S_SUM, false},
+    {"updates", COL_UPDATES, false},
+};
+#define NCOLS (sizeof cols / sizeof cols[0])
+
+static void ratio(const aj_out_t *o, const aj_ratio_t *r, bool json)
+{
+    if (r->den)
+        fmt_ratio_trim(o, r->num, r->den, DECIMALS);
+    else if (json)
+        fmt_str(o, "null"); /* CSV leaves the field empty */
+}
+
+static void prob(const aj_out_t *o, prob_t p)
+{
+    fmt_ratio_trim(o, parse_prob_e9(p), E9, DECIMALS);
+}
+
+static void value(const aj_out_t *o, col_t col, const sca_params_t *p, uint64_t burn,
+                  const sca_counts_t *c, bool json)
+{
+    aj_ratio_t r;
+    switch (col) {
+    case COL_L: fmt_u64(o, p->L); break;
+    case COL_N: fmt_u64(o, p->N); break;
+    case COL_RHO: fmt_ratio_trim(o, p->N, 2u * (uint64_t)p->L, DECIMALS); break;
+    case COL_F: prob(o, p->f); break;
+    case COL_QQ: prob(o, p->Q); break;
+    case COL_Q: prob(o, p->q); break;
+    case COL_MCS: fmt_u64(o, c->mcs); break;
+    case COL_BURN: fmt_u64(o, burn); break;
+    case COL_SEED: fmt_u64(o, p->seed); break;
+    case COL_INIT:
+        if (json)
+            fmt_char(o, '"');
+        fmt_str(o, scaopt_init_name(p->init));
+        if (json)
+            fmt_char(o, '"');
+        break;
+    case COL_J: sca_J(c, &r); ratio(o, &r, json); break;
+    case COL_V: sca_v(c, p->N, &r); ratio(o, &r, json); break;
+    case COL_S: sca_S(c, &r); ratio(o, &r, json); break;
+    case COL_N_BAR: sca_n_bar(c, &r); ratio(o, &r, json); break;
+    case COL_T_LEAVING: sca_T_leaving(c, &r); ratio(o, &r, json); break;
+    case COL_FLUX: fmt_u64(o, c->flux_events); break;
+    case COL_MOVES: fmt_u64(o, c->moves); break;
+    case COL_LEAVING: fmt_u64(o, c->leaving_events); break;
+    case COL_CLUSTER_SUM: fmt_u64(o, c->cluster_sum); break;
+    case COL_SIZE_SUM: fmt_u64(o, c->size_sum); break;
+    case COL_N_SUM: fmt_u64(o, c->n_sum); break;
+    case COL_S_SUM: fmt_u64(o, c->s_sum); break;
+    case COL_UPDATES: fmt_u64(o, c->mcs * 2u * p->L); break;
+    }
+}
+
+void rec_csv_header(const aj_out_t *o)
+{
+    unsigned i;
+    const char *sep = "";
+    for (i = 0; i < NCOLS; i++)
+        if (cols[i].csv) {
+            fmt_str(o, sep);
+            fmt_str(o, cols[i].name);
+            sep = ",";
+        }
+    fmt_char(o, '\n');
+}
+
+void rec_csv_row(const aj_out_t *o, const sca_params_t *p, uint64_t burn,
+                 const sca_counts_t *c)
+{
+    unsigned i;
+    const char *sep = "";
+    for (i = 0; i < NCOLS; i++)
+        if (cols[i].csv) {
+            fmt_str(o, sep);
+            value(o, cols[i].col, p, burn, c, false);
+            sep = ",";
+        }
+    fmt_char(o, '\n');
+}
+
+static void key(const aj_out_t *o, const char *sep, const char *name)
+{
+    fmt_str(o, sep);
+    fmt_char(o, '"');
+    fmt_str(o, name);
+    fmt_str(o, "\":");
+}
+
+void rec_json(const aj_out_t *o, const sca_params_t *p, uint64_t burn, const sca_counts_t *c)
+{
+    unsigned i;
+    fmt_char(o, '{');
+    for (i = 0; i < NCOLS; i++) {
+        key(o, i ? "," : "", cols[i].name);
+        value(o, cols[i].col, p, burn, c, true);
+    }
+    fmt_str(o, "}\n");
+}
+
+void rec_json_line(const aj_out_t *o, uint64_t t, unsigned N, const sca_counts_t *d)
+{
+    aj_ratio_t r;
+    key(o, "{", "t");
+    fmt_u64(o, t);
+    /* The decimals of report_line: 4 for J and v, 2 for S, 1 for n. */
+    sca_J(d, &r);
+    key(o, ",", "J");
+    fmt_ratio(o, r.num, r.den, 4);
+    sca_v(d, N, &r);
+    key(o, ",", "v");
+    fmt_ratio(o, r.num, r.den, 4);
+    sca_S(d, &r);
+    key(o, ",", "S");
+    fmt_ratio(o, r.num, r.den, 2);
+    sca_n_bar(d, &r);
+    key(o, ",", "n");
+    fmt_ratio(o, r.num, r.den, 1);
+    fmt_str(o, "}\n");
+}
+
+void rec_counts_diff(sca_counts_t *d, const sca_counts_t *now, const sca_counts_t *then)
+{
+    d->mcs = now->mcs - then->mcs;
+    d->moves = now->moves - then->moves;
+    d->flux_events = now->flux_events - then->flux_events;
+    d->leaving_events = now->leaving_events - then->leaving_events;
+    d->n_sum = now->n_sum - then->n_sum;
+    d->s_sum = now->s_sum - then->s_sum;
+    d->cluster_sum = now->cluster_sum - then->cluster_sum;
+    d->size_sum = now->size_sum - then->size_sum;
+}

@@ -1,0 +1,35 @@
+/* record.h - a finished SCA run as one record: its parameters and observables
+ * as a CSV row (antjam sweep) or a JSON object (antjam sca --json), both from
+ * one list of columns so the two never disagree; and a stats line as JSON.
+ *
+ * Derived values are exact ratios of the integer counts rounded half up to 9
+ * decimals, trailing zeros trimmed (fmt.h); probabilities print as the
+ * 9-decimal value they were parsed from (0.95, not 0.949999999).
+ */
+#ifndef RECORD_H
+#define RECORD_H
+
+#include <stdint.h>
+#include "fmt.h"
+#include "sca.h"
+
+/* The CSV header line:
+ * L,N,rho,f,Q,q,mcs,burn,seed,init,J,v,S,n_bar,T_leaving,flux_events,moves,leaving_events */
+void rec_csv_header(const aj_out_t *o);
+
+/* One CSV row (T_leaving empty when there was no leaving event). */
+void rec_csv_row(const aj_out_t *o, const sca_params_t *p, uint64_t burn,
+                 const sca_counts_t *c);
+
+/* One JSON object on one line: the CSV's columns plus cluster_sum, size_sum,
+ * n_sum, s_sum and updates (T_leaving null when undefined). */
+void rec_json(const aj_out_t *o, const sca_params_t *p, uint64_t burn, const sca_counts_t *c);
+
+/* A stats line as JSON, {"t":..,"J":..,"v":..,"S":..,"n":..}, with the
+ * decimals of report_line, over the interval counts d. */
+void rec_json_line(const aj_out_t *o, uint64_t t, unsigned N, const sca_counts_t *d);
+
+/* d = now - then, field by field: the counts of an interval. */
+void rec_counts_diff(sca_counts_t *d, const sca_counts_t *now, const sca_counts_t *then);
+
+#endif

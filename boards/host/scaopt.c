@@ -1,0 +1,124 @@
+/* scaopt.c - the SCA's common flags, and L and N from --L, --N, --rho, --init. */
+#include <stdio.h>
+#include <string.h>
+#include "aj_config.h"
+#include "aj_err.h"
+#include "port.h"
+#include "scaopt.h"
+
+#define STR_(x) #x
+#define STR(x) STR_(x)
+
+const cli_flag_t scaopt_flags[] = {
+    {"L", "n", NULL,
+     "lane length, 2 .. " STR(ANTJAM_MAX_L) " (default 500, or (N+20)/2 with --init pbc)"},
+    {"Q", "p", "0.95", "move probability onto a cell with pheromone"},
+    {"q", "p", "0.25", "move probability onto a cell without pheromone"},
+    {"mcs", "n", "10000", "Monte Carlo steps (2L updates each) in the measurement window"},
+    {"burn", "n", "0", "MCS of burn-in before the window (not measured)"},
+    {"seed", "n", "1", "seed of the random stream, a whole number below 1e19"},
+    {"init", "name", "random",
+     "initial condition: random (N random cells) or pbc (a full middle block)"},
+    {NULL, NULL, NULL, NULL}};
+
+const char *scaopt_init_name(sca_init_t init)
+{
+    return init == SCA_INIT_PBC ? "pbc" : "random";
+}
+
+int scaopt_parse(const cli_args_t *a, scaopt_t *o)
+{
+    const char *init = cli_text(a, "init");
+    int err;
+    sca_params_default(&o->p);
+    o->L_given = cli_given(a, "L");
+    o->L = 0;
+    /* Parsed without a maximum here: the range of L is checked with N, where
+     * the message can name the real limit. */
+    if (o->L_given && (err = cli_u64(a, "L", cli_text(a, "L"), UINT64_MAX, &o->L)))
+        return err;
+    if ((err = cli_prob(a, "Q", cli_text(a, "Q"), &o->p.Q)) ||
+        (err = cli_prob(a, "q", cli_text(a, "q"), &o->p.q)) ||
+        (err = cli_u64(a, "mcs", cli_text(a, "mcs"), SCAOPT_MCS_MAX, &o->mcs)) ||
+        (err = cli_u64(a, "burn", cli_text(a, "burn"), SCAOPT_MCS_MAX, &o->burn)) ||
+        (err = cli_u64(a, "seed", cli_text(a, "seed"), UINT64_MAX, &o->p.seed)))
+        return err;
+    if (o->mcs == 0) /* every observable is a ratio over the window's MCS */
+        return cli_fail(a, "mcs", "the window needs at least 1 MCS (got '%s')",
+                        cli_text(a, "mcs"));
+    if (strcmp(init, "random") == 0)
+        o->p.init = SCA_INIT_RANDOM;
+    else if (strcmp(init, "pbc") == 0)
+        o->p.init = SCA_INIT_PBC;
+    else
+        return cli_fail(a, "init", "%s (got '%s')", aj_strerror(AJ_ERR_INIT), init);
+    return AJ_OK;
+}
+
+int scaopt_point(const cli_args_t *a, scaopt_t *o, const scaopt_n_t *n)
+{
+    const char *nf = n->is_rho ? "rho" : "N";
+    uint64_t L, N;
+    int err;
+
+    if (o->L_given) {
+        L = o->L;
+    } else if (o->p.init == SCA_INIT_PBC) {
+        if (n->is_rho)
+            return cli_fail(a, "init", "pbc without --L needs --N, not --rho "
+                                       "(L is then (N + 20) / 2)");
+        if (n->value > 2u * ANTJAM_MAX_L - 20u)
+            return cli_fail(a, nf, "init pbc makes L = (N + 20) / 2, so N must be at most %u "
+                                   "(ANTJAM_MAX_L is %u; got '%s')",
+                            2u * ANTJAM_MAX_L - 20u, (unsigned)ANTJAM_MAX_L, n->text);
+        L = (n->value + 20u) / 2u;
+    } else {
+        L = SCAOPT_L_DEFAULT;
+    }
+    if (L < 2u || L > ANTJAM_MAX_L)
+        return cli_fail(a, "L", "%s (got '%s'; ANTJAM_MAX_L is %u)", aj_strerror(AJ_ERR_L),
+                        cli_text(a, "L"), (unsigned)ANTJAM_MAX_L);
+
+    /* rho <= 1 was checked by the parser, so rho_e9 * 2L cannot overflow. */
+    N = n->is_rho ? (n->value * 2u * L + 500000000u) / 1000000000u : n->value;
+    if (N < 1u || N >= 2u * L) {
+        if (n->is_rho)
+            return cli_fail(a, nf, "%s (got '%s', which gives N = %llu at L = %llu)",
+                            aj_strerror(AJ_ERR_N), n->text, (unsigned long long)N,
+                            (unsigned long long)L);
+        return cli_fail(a, nf, "%s (got '%s'; L = %llu)", aj_strerror(AJ_ERR_N), n->text,
+                        (unsigned long long)L);
+    }
+    o->p.L = (uint16_t)L;
+    o->p.N = (uint16_t)N;
+
+    err = sca_validate(&o->p);
+    switch (err) {
+    case AJ_OK:
+        return AJ_OK;
+    case AJ_ERR_PBC_N:
+        if (n->is_rho)
+            return cli_fail(a, nf, "%s (got '%s', which gives N = %llu)",
+                            aj_strerror(err), n->text, (unsigned long long)N);
+        return cli_fail(a, nf, "%s (got '%s')", aj_strerror(err), n->text);
+    case AJ_ERR_PBC_L:
+        return cli_fail(a, "L", "%s (got '%s'; N = %llu needs L = %llu)", aj_strerror(err),
+                        cli_text(a, "L"), (unsigned long long)N,
+                        (unsigned long long)((N + 20u) / 2u));
+    default:
+        return cli_fail(a, NULL, "%s", aj_strerror(err));
+    }
+}
+
+void scaopt_start(sca_t *s, const scaopt_t *o)
+{
+    uint64_t k;
+    if (sca_init(s, &o->p) != AJ_OK) {
+        /* scaopt_point validated these parameters: this is a harness bug. */
+        fprintf(stderr, "antjam: internal error: sca_init refused validated parameters\n");
+        port_exit(CLI_EXIT_FAIL);
+    }
+    for (k = 0; k < o->burn; k++)
+        sca_mcs(s);
+    sca_reset_counts(s);
+}

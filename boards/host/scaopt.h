@@ -1,0 +1,54 @@
+/* scaopt.h - an SCA run as the command line describes it, shared by antjam sca
+ * and antjam sweep: the common flags, the rules that tie L and N together, and
+ * the start of the run (burn-in, then a fresh window). Owns scaopt_t.
+ */
+#ifndef SCAOPT_H
+#define SCAOPT_H
+
+#include <stdbool.h>
+#include <stdint.h>
+#include "cli.h"
+#include "sca.h"
+
+/* The density when neither --N nor --rho is given (paper Fig. 5). */
+#define SCAOPT_RHO_DEFAULT "0.075"
+/* L when --L is not given and the initial condition is random. */
+#define SCAOPT_L_DEFAULT 500u
+/* The longest window (and burn-in): the counters are 64-bit and s_sum grows by
+ * up to L * 2^16 < 2^28 per MCS, so 2^36 MCS is the hard limit; 1e10 MCS is
+ * 1000 times the paper's longest run. */
+#define SCAOPT_MCS_MAX 10000000000ull
+
+typedef struct {
+    sca_params_t p;  /* L and N are filled by scaopt_point */
+    uint64_t mcs;    /* the measurement window, 1 .. SCAOPT_MCS_MAX */
+    uint64_t burn;   /* burn-in MCS before the window */
+    bool L_given;    /* --L was on the command line */
+    uint64_t L;      /* its value then */
+} scaopt_t;
+
+/* One way of giving N: directly, or as rho (in units of 1e-9) with
+ * N = round(rho * 2L). text is what the user wrote, for messages. */
+typedef struct {
+    bool is_rho;
+    uint64_t value;
+    const char *text;
+} scaopt_n_t;
+
+/* --L --Q --q --mcs --burn --seed --init, as a cli table. */
+extern const cli_flag_t scaopt_flags[];
+
+/* Parse the flags of scaopt_flags into o (everything but L and N). */
+int scaopt_parse(const cli_args_t *a, scaopt_t *o);
+
+/* Fix L and N for one point and validate the whole parameter set, naming the
+ * responsible flag on failure (--N, --rho, --L or --init). */
+int scaopt_point(const cli_args_t *a, scaopt_t *o, const scaopt_n_t *n);
+
+/* sca_init, o->burn MCS of burn-in, then a fresh measurement window. */
+void scaopt_start(sca_t *s, const scaopt_t *o);
+
+/* "random" or "pbc". */
+const char *scaopt_init_name(sca_init_t init);
+
+#endif

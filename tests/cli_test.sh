@@ -1,0 +1,268 @@
+#!/bin/sh
+# cli_test.sh - the antjam host CLI's contract: help, bad input, exit statuses,
+# determinism, and one physical sanity check.
+#   usage: sh tests/cli_test.sh build/host/antjam
+# Prints "ok - name" or "FAIL - name" per check, then "N passed, M failed";
+# exits 1 when any check failed.
+set -eu
+
+if [ $# -ne 1 ] || [ ! -x "$1" ]; then
+    echo "usage: $0 path-to-antjam" >&2
+    exit 2
+fi
+AJ=$1
+T=$(mktemp -d)
+trap 'rm -rf "$T"' EXIT HUP INT TERM
+passed=0
+failed=0
+
+ok() {
+    passed=$((passed + 1))
+    echo "ok - $1"
+}
+fail() {
+    failed=$((failed + 1))
+    echo "FAIL - $1"
+    if [ $# -gt 1 ]; then echo "  $2"; fi
+}
+# check NAME CMD...: CMD must succeed.
+check() {
+    name=$1
+    shift
+    if "$@"; then ok "$name"; else fail "$name"; fi
+}
+
+# run ARGS...: run antjam, leaving stdout in $T/out, stderr in $T/err, status in $rc.
+run() {
+    rc=0
+    "$AJ" "$@" >"$T/out" 2>"$T/err" || rc=$?
+}
+
+# --- help ---------------------------------------------------------------------
+# help_mentions NAME FLAGS ARGS...: antjam ARGS exits 0 and its stdout names every
+# flag in the space-separated list FLAGS.
+help_mentions() {
+    name=$1 flags=$2
+    shift 2
+    run "$@"
+    if [ "$rc" -ne 0 ]; then
+        fail "$name" "exit status $rc"
+        return
+    fi
+    for fl in $flags; do
+        if ! grep -q -- "--${fl}[ =]" "$T/out" && ! grep -q -- "--$fl\$" "$T/out"; then
+            fail "$name" "no --$fl in the help"
+            return
+        fi
+    done
+    ok "$name"
+}
+SCA_FLAGS="N rho f L Q q mcs burn seed init every json help"
+SWEEP_FLAGS="rho N f L Q q mcs burn seed init jobs help"
+RNG_FLAGS="raw seed count help"
+help_mentions "sca --help exits 0 and lists every flag" "$SCA_FLAGS" sca --help
+help_mentions "sweep --help exits 0 and lists every flag" "$SWEEP_FLAGS" sweep --help
+help_mentions "rng --help exits 0 and lists every flag" "$RNG_FLAGS" rng --help
+help_mentions "help sca is sca --help" "$SCA_FLAGS" help sca
+help_mentions "--help wins over bad flags around it" "$SCA_FLAGS" sca --f 2 --help
+run help
+if [ "$rc" -eq 0 ] && grep -q sca "$T/out" && grep -q sweep "$T/out" && grep -q rng "$T/out"; then
+    ok "help lists every command"
+else
+    fail "help lists every command"
+fi
+run --help
+check "--help exits 0" [ "$rc" -eq 0 ]
+run --version
+if [ "$rc" -eq 0 ] && grep -q '^antjam [0-9]' "$T/out"; then ok "--version prints the version"
+else fail "--version prints the version"; fi
+
+# --- bad input: exit 2, one message on stderr naming the flag, nothing on stdout
+# bad NAME WANT ARGS...: antjam ARGS must exit 2 with an empty stdout and a
+# one-line stderr that contains WANT.
+bad() {
+    name=$1 want=$2
+    shift 2
+    run "$@"
+    if [ "$rc" -ne 2 ]; then
+        fail "$name" "exit status $rc, not 2"
+    elif [ -s "$T/out" ]; then
+        fail "$name" "stdout not empty"
+    elif [ "$(wc -l <"$T/err")" -ne 1 ]; then
+        fail "$name" "stderr is not one line: $(cat "$T/err")"
+    elif ! grep -q -- "$want" "$T/err"; then
+        fail "$name" "stderr lacks '$want': $(cat "$T/err")"
+    else
+        ok "$name"
+    fi
+}
+bad "--f 1.5 is out of [0, 1]" "antjam sca: --f: a probability must be in \[0, 1\] (got '1.5')" \
+    sca --f 1.5
+bad "--f -0.1 is out of [0, 1]" "--f: a probability" sca --f -0.1
+bad "--f abc is not a number" "--f: not a number (got 'abc')" sca --f abc
+bad "--f nan is not a number" "--f: not a number" sca --f nan
+bad "--L 0x10: no hexadecimal" "--L: not a number" sca --L 0x10
+bad "--N 0 is no particle" "--N: N must be in" sca --N 0
+bad "--L 1 is too short" "--L: L must be in" sca --L 1
+bad "--L above ANTJAM_MAX_L" "--L: L must be in" sca --L 100000
+bad "--N 2L is too many" "--N: N must be in" sca --L 10 --N 20
+bad "--rho too small for one particle" "--rho: N must be in" sca --rho 0.0001
+bad "--rho above 1" "--rho: number out of range" sca --rho 1.5
+bad "--mcs 1e999 is out of range" "--mcs: number out of range" sca --mcs 1e999
+bad "--mcs 0 is an empty window" "--mcs:" sca --mcs 0
+bad "--mcs 1.5 is not whole" "--mcs: not a whole number" sca --mcs 1.5
+bad "--seed of 20 digits is out of range" "--seed:" sca --seed 18446744073709551616
+bad "an unknown flag" "--bogus: unknown flag" sca --bogus 1
+bad "a missing value at the end" "--f: missing value" sca --f
+bad "a missing value before a flag" "--Q: missing value" sca --Q --f 0.3
+bad "--N together with --rho" "--rho: cannot be used with --N" sca --N 10 --rho 0.1
+bad "--init foo" "--init: init must be random or pbc (got 'foo')" sca --init foo
+bad "--init pbc with odd N" "--N: init pbc needs an even N" sca --init pbc --N 75
+bad "--init pbc with the wrong --L" "--L: init pbc needs L" sca --init pbc --N 76 --L 500
+bad "--init pbc with --rho and no --L" "--init:" sca --init pbc --rho 0.1
+bad "a flag given twice" "--f: given twice" sca --f 0 --f 0.3
+bad "a value for a switch" "--json: takes no value" sca --json=yes
+bad "--every 1.5" "--every: not a whole number" sca --every 1.5
+bad "a stray argument" "unexpected argument" sca 500
+bad "an unknown subcommand" "'frobnicate': unknown command" frobnicate
+bad "no subcommand at all" "no command given"
+bad "sweep --rho with two parts" "--rho: give a or a:b:step" sweep --rho 0.1:0.2
+bad "sweep --rho with step 0" "--rho: the step must be above 0" sweep --rho 0.1:0.2:0
+bad "sweep --rho with b < a" "--rho: the range is empty" sweep --rho 0.2:0.1:0.01
+bad "sweep --rho range reaching N = 0" "--rho: N must be in" sweep --rho 0:0.1:0.05
+bad "sweep --f list with a bad item" "--f: a probability" sweep --f 0,1.5
+bad "sweep --N list with an empty item" "--N: not a number" sweep --N 10,,20
+bad "sweep --jobs 0" "--jobs:" sweep --jobs 0
+bad "sweep has no --json" "--json: unknown flag" sweep --json
+bad "rng --count abc" "--count: not a number" rng --count abc
+
+# --- output shape ---------------------------------------------------------------
+run sca --L 100 --rho 0.1 --mcs 200 --seed 3
+if [ "$rc" -eq 0 ] && tail -n 1 "$T/out" | grep -q '^end '; then
+    ok "sca text output ends with the 'end ' summary"
+else
+    fail "sca text output ends with the 'end ' summary"
+fi
+if [ "$(grep -c '^t=[0-9]* J=[0-9.]* v=[0-9.]* S=[0-9.]* n=[0-9.]*$' "$T/out")" -eq 10 ]; then
+    ok "sca prints mcs/10 MCS apart by default: 10 stats lines"
+else
+    fail "sca prints mcs/10 MCS apart by default: 10 stats lines"
+fi
+
+# lines ARGS...: the number of lines antjam ARGS prints.
+lines() {
+    "$AJ" "$@" | wc -l | tr -d ' '
+}
+check "--every 30 of 200 MCS gives 6 lines and the summary" \
+    [ "$(lines sca --L 50 --N 10 --mcs 200 --every 30)" -eq 7 ]
+check "--every 0 prints only the summary" [ "$(lines sca --L 50 --N 10 --mcs 200 --every 0)" -eq 1 ]
+check "--every 1 prints one line per MCS" [ "$(lines sca --L 50 --N 10 --mcs 37 --every 1)" -eq 38 ]
+check "--every above --mcs prints only the summary" \
+    [ "$(lines sca --L 50 --N 10 --mcs 20 --every 21)" -eq 1 ]
+check "--json --every 25 of 100 MCS gives 4 objects and the final one" \
+    [ "$(lines sca --L 50 --N 10 --mcs 100 --every 25 --json)" -eq 5 ]
+
+run sca --L 50 --N 10 --mcs 100 --every 25 --json
+if [ "$(grep -c '^{"t":[0-9]*,"J":[0-9.]*,"v":[0-9.]*,"S":[0-9.]*,"n":[0-9.]*}$' "$T/out")" -eq 4 ]
+then ok "--json stats lines are {t, J, v, S, n}"
+else fail "--json stats lines are {t, J, v, S, n}"; fi
+tail -n 1 "$T/out" >"$T/final"
+missing=""
+for k in L N rho f Q q mcs burn seed init J v S n_bar T_leaving flux_events moves \
+    leaving_events cluster_sum size_sum n_sum s_sum updates; do
+    grep -q "\"$k\":" "$T/final" || missing="$missing $k"
+done
+if [ -z "$missing" ]; then ok "--json final line has every required key"
+else fail "--json final line has every required key" "missing:$missing"; fi
+if grep -q '"init":"random"' "$T/final" && grep -q '"Q":0.95,' "$T/final" &&
+    grep -q '"q":0.25,' "$T/final" && grep -q '"rho":0.1,' "$T/final" &&
+    grep -q '"updates":10000[,}]' "$T/final"; then
+    ok "--json prints parameters back as given (0.95, not 0.949999999)"
+else
+    fail "--json prints parameters back as given (0.95, not 0.949999999)" "$(cat "$T/final")"
+fi
+run sca --init pbc --N 20 --mcs 3 --every 0 --json
+if [ "$rc" -eq 0 ] && grep -q '"L":20,' "$T/out" && grep -q '"init":"pbc"' "$T/out"; then
+    ok "--init pbc without --L takes L = (N + 20) / 2"
+else
+    fail "--init pbc without --L takes L = (N + 20) / 2" "$(cat "$T/out" "$T/err")"
+fi
+run sca --L 200 --N 2 --mcs 5 --every 0 --json
+if [ "$rc" -eq 0 ] && grep -q '"T_leaving":null' "$T/out"; then
+    ok "T_leaving is null without leaving events"
+else
+    fail "T_leaving is null without leaving events" "$(cat "$T/out")"
+fi
+
+"$AJ" sca --L 80 --N 30 --f 0.3 --mcs 300 --seed 9 >"$T/a"
+"$AJ" sca --L=80 --N=30 --f=0.3 --mcs=300 --seed=9 >"$T/b"
+check "--name=value is --name value" cmp -s "$T/a" "$T/b"
+"$AJ" sca --L 80 --rho 0.05 --mcs 1e3 --every 0 >"$T/a"
+"$AJ" sca --L 80 --N 8 --mcs 1000 --every 0 >"$T/b"
+check "--rho 0.05 at L 80 is N 8, and --mcs 1e3 is 1000" cmp -s "$T/a" "$T/b"
+
+# --- determinism ------------------------------------------------------------------
+"$AJ" sca --L 300 --rho 0.1 --f 0.01 --mcs 2000 --seed 42 >"$T/a"
+"$AJ" sca --L 300 --rho 0.1 --f 0.01 --mcs 2000 --seed 42 >"$T/b"
+check "sca: the same command twice gives the same bytes" cmp -s "$T/a" "$T/b"
+"$AJ" sca --L 300 --rho 0.1 --f 0.01 --mcs 2000 --seed 43 >"$T/b"
+if cmp -s "$T/a" "$T/b"; then fail "sca: another seed gives another run"
+else ok "sca: another seed gives another run"; fi
+"$AJ" sca --L 300 --rho 0.1 --f 0.01 --mcs 2000 --seed 42 --json >"$T/b"
+ja=$(tail -n 1 "$T/a" | sed 's/.* flux_events=\([0-9]*\).*/\1/')
+jb=$(tail -n 1 "$T/b" | sed 's/.*"flux_events":\([0-9]*\).*/\1/')
+check "sca: text and --json are the same run" [ "$ja" = "$jb" ]
+
+SWEEP="sweep --L 200 --rho 0.02:0.1:0.04 --f 0,0.3 --mcs 500 --seed 7"
+# shellcheck disable=SC2086
+"$AJ" $SWEEP >"$T/s1"
+# shellcheck disable=SC2086
+"$AJ" $SWEEP >"$T/s2"
+check "sweep: the same command twice gives the same bytes" cmp -s "$T/s1" "$T/s2"
+check "sweep: header and one row per (f, N) point" [ "$(wc -l <"$T/s1")" -eq 7 ]
+check "sweep: the header is the documented one" [ "$(head -n 1 "$T/s1")" = \
+    "L,N,rho,f,Q,q,mcs,burn,seed,init,J,v,S,n_bar,T_leaving,flux_events,moves,leaving_events" ]
+# shellcheck disable=SC2086
+"$AJ" $SWEEP --jobs 3 >"$T/s2"
+check "sweep --jobs 3 gives the rows of --jobs 1" cmp -s "$T/s1" "$T/s2"
+"$AJ" sweep --L 200 --rho 0.1 --f 0.3 --mcs 500 --seed 7 >"$T/s2"
+check "sweep: a row does not depend on which other points ran" \
+    [ "$(tail -n 1 "$T/s1")" = "$(tail -n 1 "$T/s2")" ]
+# Every row, rerun as antjam sca with the row's seed, gives the row's J and flux.
+same=yes
+tail -n +2 "$T/s1" >"$T/rows"
+while IFS=, read -r L N _rho f Q q mcs burn seed init J _v _S _nb _Tl flux _rest; do
+    "$AJ" sca --L "$L" --N "$N" --f "$f" --Q "$Q" --q "$q" --mcs "$mcs" --burn "$burn" \
+        --seed "$seed" --init "$init" --json --every 0 >"$T/one"
+    grep -q "\"J\":$J,.*\"flux_events\":$flux," "$T/one" || same="no: N=$N f=$f seed=$seed"
+done <"$T/rows"
+if [ "$same" = yes ]; then ok "sweep: each row is antjam sca --json with the row's seed"
+else fail "sweep: each row is antjam sca --json with the row's seed" "$same"; fi
+run sweep --L 500 --rho 0.001:0.003:0.0001 --mcs 10
+check "sweep: a rho range drops points that round to the same N" [ "$(wc -l <"$T/out")" -eq 4 ]
+
+# --- rng --------------------------------------------------------------------------
+run rng --raw --count 1000
+check "rng --raw --count 1000 writes 4000 bytes" [ "$(wc -c <"$T/out")" -eq 4000 ]
+"$AJ" rng --count 2 --seed 5 >"$T/dec"
+"$AJ" rng --raw --count 2 --seed 5 | od -An -v -tu1 | tr -s ' ' '\n' | sed '/^$/d' >"$T/bytes"
+want=$(awk 'NR <= 8 { b[NR] = $1 } END {
+    printf "%.0f\n%.0f\n", b[1] + 256 * (b[2] + 256 * (b[3] + 256 * b[4])),
+        b[5] + 256 * (b[6] + 256 * (b[7] + 256 * b[8])) }' "$T/bytes")
+check "rng --raw is the decimal stream as little-endian words" [ "$want" = "$(cat "$T/dec")" ]
+rc=$( ("$AJ" rng --raw 2>"$T/err"; echo $? >"$T/rc") | dd bs=1000 count=100 2>/dev/null |
+    wc -c >/dev/null; cat "$T/rc")
+if [ "$rc" -eq 0 ] && [ ! -s "$T/err" ]; then ok "rng --raw ends quietly with 0 when the reader closes"
+else fail "rng --raw ends quietly with 0 when the reader closes" "status $rc $(cat "$T/err")"; fi
+
+# --- physics: the free-flow flux at f = 0 is rho * Q ------------------------------
+start=$(date +%s)
+run sca --L 500 --rho 0.05 --f 0 --mcs 100000 --seed 1 --json
+secs=$(($(date +%s) - start))
+J=$(tail -n 1 "$T/out" | awk -F'"J":' '{ split($2, a, ","); print a[1] }')
+if [ "$rc" -eq 0 ] && awk -v j="$J" 'BEGIN { d = j / 0.0475 - 1; exit !(d < 0.03 && d > -0.03) }'
+then ok "f = 0, rho = 0.05: J = $J is within 3% of rho * Q = 0.0475 (${secs}s)"
+else fail "f = 0, rho = 0.05: J = $J is within 3% of rho * Q = 0.0475"; fi
+
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]
