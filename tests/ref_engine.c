@@ -1,0 +1,222 @@
+/* ref_engine.c - the naive reference SCA (see ref_engine.h). Every rule is
+ * written out the way MODEL.md states it, in the same order; speed is not a
+ * goal. */
+#include "ref_engine.h"
+#include "aj_err.h"
+
+/* Cell index c of the pick, 0 .. 2L-1: lane 0 for c < L, else lane 1. */
+static void cell_of(int L, int c, int *y, int *x)
+{
+    *y = c < L ? 0 : 1;
+    *x = c < L ? c : c - L;
+}
+
+static bool inside(const ref_t *r, int x)
+{
+    return x >= 0 && x < r->L;
+}
+
+static void zero_counts(sca_counts_t *c)
+{
+    c->mcs = 0;
+    c->moves = 0;
+    c->flux_events = 0;
+    c->leaving_events = 0;
+    c->n_sum = 0;
+    c->s_sum = 0;
+    c->cluster_sum = 0;
+    c->size_sum = 0;
+}
+
+/* A finished run of columns start .. last holding count particles: it is a
+ * cluster when it holds more than one particle. A strictly larger count
+ * replaces the PBC, so among equals the leftmost (found first) stays. */
+static void close_run(ref_scan_t *out, int start, int last, unsigned count)
+{
+    if (count < 2)
+        return;
+    out->clusters++;
+    out->size_sum += (unsigned)(last - start + 1);
+    if (count > out->count) {
+        if (out->count > out->second)
+            out->second = out->count;
+        out->start = start;
+        out->end = last;
+        out->count = count;
+    } else if (count > out->second) {
+        out->second = count;
+    }
+}
+
+void ref_scan(const ref_t *r, ref_scan_t *out)
+{
+    int x, start = -1, last = -1;
+    unsigned count = 0;
+    out->start = 0;
+    out->end = 0;
+    out->count = 0;
+    out->clusters = 0;
+    out->size_sum = 0;
+    out->second = 0;
+    for (x = 0; x < r->L; x++) {
+        unsigned here = (unsigned)r->occ[0][x] + r->occ[1][x];
+        if (!here)
+            continue;
+        /* x - last - 1 empty columns lie between this column and the last
+         * occupied one; two or more of them separate clusters. */
+        if (start >= 0 && x - last - 1 >= 2) {
+            close_run(out, start, last, count);
+            start = -1;
+        }
+        if (start < 0) {
+            start = x;
+            count = 0;
+        }
+        last = x;
+        count += here;
+    }
+    if (start >= 0)
+        close_run(out, start, last, count);
+}
+
+unsigned ref_particles(const ref_t *r)
+{
+    unsigned n = 0;
+    int y, x;
+    for (y = 0; y < 2; y++)
+        for (x = 0; x < r->L; x++)
+            n += r->occ[y][x];
+    return n;
+}
+
+static bool in_pbc(const ref_scan_t *s, int x)
+{
+    return s->count > 0 && x >= s->start && x <= s->end;
+}
+
+/* S(t) * 2^16 rounded half up, and n(t), from a scan. */
+static void observe(ref_t *r, const ref_scan_t *s)
+{
+    r->n_now = s->count;
+    r->s_now = s->clusters
+                   ? (((uint32_t)s->size_sum << SCA_S_FRAC_BITS) + s->clusters / 2u) / s->clusters
+                   : 0;
+}
+
+int ref_init(ref_t *r, const sca_params_t *p)
+{
+    int err = sca_validate(p), y, x, k;
+    ref_scan_t s;
+    if (err)
+        return err;
+    if (p->L > REF_MAX_L)
+        return AJ_ERR_L;
+    r->p.L = p->L;
+    r->p.N = p->N;
+    r->p.Q = p->Q;
+    r->p.q = p->q;
+    r->p.f = p->f;
+    r->p.seed = p->seed;
+    r->p.init = p->init;
+    r->L = p->L;
+    r->t = 0;
+    zero_counts(&r->c);
+    for (y = 0; y < 2; y++)
+        for (x = 0; x < REF_MAX_L; x++)
+            r->occ[y][x] = r->dir[y][x] = r->phe[y][x] = 0;
+    rng_seed(&r->rng, p->seed);
+
+    if (p->init == SCA_INIT_PBC) {
+        /* m full columns from x0; the left half of them rightward. */
+        int m = p->N / 2, x0 = (p->L - m) / 2, i;
+        for (i = 0; i < m; i++)
+            for (y = 0; y < 2; y++) {
+                r->occ[y][x0 + i] = 1;
+                r->dir[y][x0 + i] = i < m / 2;
+            }
+    } else {
+        for (k = 0; k < p->N; k++) {
+            do
+                cell_of(r->L, (int)rng_below(&r->rng, 2u * p->L), &y, &x);
+            while (r->occ[y][x]);
+            r->occ[y][x] = 1;
+            r->dir[y][x] = rng_bernoulli(&r->rng, RNG_PROB_HALF);
+        }
+    }
+    ref_scan(r, &s);
+    observe(r, &s);
+    return AJ_OK;
+}
+
+/* Step 3: the particle at (y, x) with direction d moves to (ty, tx). The PBC
+ * is scanned in full just before and just after, for the leaving event. */
+static void move(ref_t *r, int y, int x, int d, int ty, int tx)
+{
+    ref_scan_t before, after;
+    ref_scan(r, &before);
+
+    r->occ[y][x] = 0;
+    r->dir[y][x] = 0;
+    r->occ[ty][tx] = 1;
+    r->phe[ty][tx] = 1;
+    if (d == +1 && tx == r->L - 1) {
+        d = -1;
+    } else if (d == -1 && tx == 0) {
+        d = +1;
+        r->c.flux_events++;
+    }
+    r->dir[ty][tx] = d == +1;
+    r->c.moves++;
+
+    ref_scan(r, &after);
+    if (in_pbc(&before, x) && !in_pbc(&after, tx))
+        r->c.leaving_events++;
+}
+
+void ref_update(ref_t *r)
+{
+    int y, x;
+    /* Step 1. */
+    cell_of(r->L, (int)rng_below(&r->rng, 2u * (unsigned)r->L), &y, &x);
+
+    /* Step 2: the first candidate inside the lattice and free of particles. */
+    if (r->occ[y][x]) {
+        int d = r->dir[y][x] ? +1 : -1;
+        int cy[5], cx[5], k;
+        cy[0] = y;     cx[0] = x + d; /* forward */
+        cy[1] = 1 - y; cx[1] = x + d; /* diagonally forward */
+        cy[2] = 1 - y; cx[2] = x;     /* side */
+        cy[3] = 1 - y; cx[3] = x - d; /* diagonally backward */
+        cy[4] = y;     cx[4] = x - d; /* backward */
+        for (k = 0; k < 5; k++)
+            if (inside(r, cx[k]) && !r->occ[cy[k]][cx[k]])
+                break;
+        if (k < 5 && rng_bernoulli(&r->rng, r->phe[cy[k]][cx[k]] ? r->p.Q : r->p.q))
+            move(r, y, x, d, cy[k], cx[k]);
+    }
+
+    /* Step 4: an empty picked cell may lose its pheromone. */
+    if (!r->occ[y][x] && r->phe[y][x] && rng_bernoulli(&r->rng, r->p.f))
+        r->phe[y][x] = 0;
+}
+
+void ref_snapshot(ref_t *r)
+{
+    ref_scan_t s;
+    ref_scan(r, &s);
+    observe(r, &s);
+    r->c.mcs++;
+    r->c.n_sum += r->n_now;
+    r->c.s_sum += r->s_now;
+    r->c.cluster_sum += s.clusters;
+    r->c.size_sum += s.size_sum;
+}
+
+void ref_mcs(ref_t *r)
+{
+    int k;
+    for (k = 0; k < 2 * r->L; k++)
+        ref_update(r);
+    r->t++;
+    ref_snapshot(r);
+}
