@@ -1,0 +1,402 @@
+/* test_cluster.c - the cluster rules of MODEL.md section 2 on hand-made
+ * lattices, the census against a column-by-column scan, and the incremental
+ * PBC tracker against a full rescan after random moves. No doubles, no big
+ * buffers: this suite runs on the smallest boards. */
+#include "cluster.h"
+#include "rng.h"
+#include "unit.h"
+
+#define WANT_L (3 * LAT_WBITS + 5)
+#define TL (ANTJAM_MAX_L < WANT_L ? ANTJAM_MAX_L : WANT_L)
+
+static lat_t lat;
+
+/* Put particles in lane 0 (and lane 1 too when both) at the given columns. */
+static void put(int x, bool both)
+{
+    lat_set(&lat, LAT_OCC, 0, x);
+    if (both)
+        lat_set(&lat, LAT_OCC, 1, x);
+}
+
+/* A census written the plain way: walk the columns, close a run at the second
+ * empty column in a row. */
+static void bf_census(const lat_t *l, clu_census_t *out)
+{
+    int x, start = -1, last = -1, empties = 0;
+    unsigned count = 0;
+    out->clusters = 0;
+    out->size_sum = 0;
+    out->pbc.count = 0;
+    out->pbc.start = out->pbc.end = 0;
+    out->second = 0;
+    for (x = 0; x <= (int)l->L + 1; x++) {
+        unsigned here = x < (int)l->L
+                            ? (unsigned)lat_get(l, LAT_OCC, 0, x) + lat_get(l, LAT_OCC, 1, x)
+                            : 0;
+        if (here) {
+            if (start < 0) {
+                start = x;
+                count = 0;
+            }
+            last = x;
+            count += here;
+            empties = 0;
+            continue;
+        }
+        if (++empties < 2 || start < 0)
+            continue;
+        if (count > 1) {
+            out->clusters++;
+            out->size_sum = (uint16_t)(out->size_sum + last - start + 1);
+            if (count > out->pbc.count) {
+                if (out->pbc.count > out->second)
+                    out->second = out->pbc.count;
+                clu_set(&out->pbc, (int16_t)start, (int16_t)last, (uint16_t)count);
+            } else if (count > out->second) {
+                out->second = (uint16_t)count;
+            }
+        }
+        start = -1;
+    }
+}
+
+static bool same_run(const clu_t *a, const clu_t *b)
+{
+    return a->count == b->count && (a->count == 0 || (a->start == b->start && a->end == b->end));
+}
+
+static void neighbouring_columns_belong_to_one_cluster(void)
+{
+    clu_census_t c;
+    lat_clear(&lat, TL);
+    put(5, false);
+    put(6, false);
+    clu_census(&lat, &c);
+    UT_EQ(c.clusters, 1);
+    UT_EQ_INT(c.pbc.start, 5);
+    UT_EQ_INT(c.pbc.end, 6);
+    UT_EQ(c.pbc.count, 2);
+}
+
+static void a_gap_of_one_empty_column_joins_clusters(void)
+{
+    clu_census_t c;
+    lat_clear(&lat, TL);
+    put(5, false);
+    lat_set(&lat, LAT_OCC, 1, 7); /* the other lane: still a column */
+    clu_census(&lat, &c);
+    UT_EQ(c.clusters, 1);
+    UT_EQ_INT(c.pbc.start, 5);
+    UT_EQ_INT(c.pbc.end, 7);
+    UT_EQ(c.pbc.count, 2);
+    UT_EQ(c.size_sum, 3);
+}
+
+static void a_gap_of_two_empty_columns_separates_clusters(void)
+{
+    clu_census_t c;
+    lat_clear(&lat, TL);
+    put(5, true);
+    put(8, true);
+    clu_census(&lat, &c);
+    UT_EQ(c.clusters, 2);
+    UT_EQ(c.size_sum, 2);
+    UT_EQ_INT(c.pbc.start, 5); /* a tie of 2 and 2: the leftmost */
+    UT_EQ_INT(c.pbc.end, 5);
+    UT_EQ(c.second, 2);
+    /* ... and two particles 2 columns apart are two lone particles. */
+    lat_clear(&lat, TL);
+    put(5, false);
+    put(8, false);
+    clu_census(&lat, &c);
+    UT_EQ(c.clusters, 0);
+    UT_EQ(c.pbc.count, 0);
+}
+
+static void a_group_of_one_particle_is_a_run_but_not_a_cluster(void)
+{
+    clu_census_t c;
+    clu_t r;
+    lat_clear(&lat, TL);
+    put(3, false);
+    UT_CHECK(clu_next(&lat, 0, &r));
+    UT_EQ_INT(r.start, 3);
+    UT_EQ_INT(r.end, 3);
+    UT_EQ(r.count, 1);
+    UT_CHECK(!clu_next(&lat, 4, &r));
+    clu_census(&lat, &c);
+    UT_EQ(c.clusters, 0);
+    UT_EQ(c.size_sum, 0);
+    UT_EQ(c.pbc.count, 0);
+}
+
+static void one_full_column_is_a_cluster_of_size_one(void)
+{
+    clu_census_t c;
+    lat_clear(&lat, TL);
+    put(0, true);
+    clu_census(&lat, &c);
+    UT_EQ(c.clusters, 1);
+    UT_EQ(c.size_sum, 1);
+    UT_EQ(c.pbc.count, 2);
+}
+
+static void size_is_last_column_minus_first_plus_one(void)
+{
+    clu_census_t c;
+    lat_clear(&lat, TL);
+    /* 3 . 5 . 7 . 9: every gap one column, so one cluster of 7 columns. */
+    put(3, false);
+    put(5, true);
+    put(7, false);
+    lat_set(&lat, LAT_OCC, 1, 9);
+    clu_census(&lat, &c);
+    UT_EQ(c.clusters, 1);
+    UT_EQ(c.size_sum, 7);
+    UT_EQ_INT(c.pbc.start, 3);
+    UT_EQ_INT(c.pbc.end, 9);
+    UT_EQ(c.pbc.count, 5);
+}
+
+static void clusters_at_both_edges_of_the_lattice_are_found(void)
+{
+    clu_census_t c;
+    lat_clear(&lat, TL);
+    put(0, false);
+    put(1, false);
+    put(TL - 2, false);
+    put(TL - 1, true);
+    clu_census(&lat, &c);
+    UT_EQ(c.clusters, 2);
+    UT_EQ_INT(c.pbc.start, TL - 2);
+    UT_EQ_INT(c.pbc.end, TL - 1);
+    UT_EQ(c.pbc.count, 3);
+    UT_EQ(c.second, 2);
+    UT_EQ(c.size_sum, 4);
+}
+
+static void pbc_is_the_cluster_with_most_particles_not_the_longest(void)
+{
+    clu_census_t c;
+    lat_clear(&lat, TL);
+    /* Left: 4 particles over 7 columns. Right: 6 particles over 3 columns. */
+    put(0, false);
+    put(2, false);
+    put(4, false);
+    put(6, false);
+    put(10, true);
+    put(11, true);
+    put(12, true);
+    clu_census(&lat, &c);
+    UT_EQ(c.clusters, 2);
+    UT_EQ_INT(c.pbc.start, 10);
+    UT_EQ_INT(c.pbc.end, 12);
+    UT_EQ(c.pbc.count, 6);
+    UT_EQ(c.second, 4);
+    UT_EQ(c.size_sum, 10);
+}
+
+static void pbc_ties_go_to_the_leftmost_cluster(void)
+{
+    clu_census_t c;
+    clu_pbc_t t;
+    lat_clear(&lat, TL);
+    put(12, true); /* 2 particles */
+    put(2, false); /* 2 particles, left of it */
+    put(3, false);
+    put(7, false);
+    put(8, false);
+    clu_census(&lat, &c);
+    UT_EQ(c.clusters, 3);
+    UT_EQ_INT(c.pbc.start, 2);
+    UT_EQ_INT(c.pbc.end, 3);
+    clu_pbc_rescan(&lat, &t);
+    UT_EQ_INT(t.pbc.start, 2);
+    /* Shrinking it to one column keeps it the leftmost of the equals. */
+    lat_clr(&lat, LAT_OCC, 0, 3);
+    lat_set(&lat, LAT_OCC, 1, 2);
+    clu_pbc_update(&lat, &t, 2, 3);
+    UT_EQ_INT(t.pbc.start, 2);
+    UT_EQ_INT(t.pbc.end, 2);
+    UT_EQ(t.pbc.count, 2);
+    /* Breaking it up (one particle jumps far right, alone) hands the PBC to
+     * the leftmost of the remaining equals. */
+    lat_clr(&lat, LAT_OCC, 0, 2);
+    lat_set(&lat, LAT_OCC, 0, 15);
+    clu_pbc_update(&lat, &t, 2, 15);
+    UT_EQ_INT(t.pbc.start, 7);
+    UT_EQ_INT(t.pbc.end, 8);
+    UT_EQ(t.pbc.count, 2);
+}
+
+static void no_cluster_gives_a_pbc_count_of_zero(void)
+{
+    clu_census_t c;
+    clu_pbc_t t;
+    int x;
+    lat_clear(&lat, TL);
+    clu_census(&lat, &c);
+    UT_EQ(c.clusters, 0);
+    UT_EQ(c.pbc.count, 0);
+    UT_EQ(c.second, 0);
+    clu_pbc_rescan(&lat, &t);
+    UT_EQ(t.pbc.count, 0);
+    UT_CHECK(!clu_pbc_contains(&t, 0));
+    for (x = 0; x < TL; x += 3)
+        put(x, false); /* lone particles only */
+    clu_census(&lat, &c);
+    UT_EQ(c.pbc.count, 0);
+    UT_EQ(c.clusters, 0);
+}
+
+static void contains_is_true_exactly_on_the_pbc_span(void)
+{
+    clu_pbc_t t;
+    int x;
+    lat_clear(&lat, TL);
+    put(4, false);
+    put(6, false);
+    clu_pbc_rescan(&lat, &t);
+    for (x = 0; x < TL; x++)
+        UT_EQ(clu_pbc_contains(&t, x), x >= 4 && x <= 6);
+}
+
+/* A random lattice, each cell occupied with probability k/8. */
+static void random_lattice(rng_t *r, uint16_t L, unsigned k)
+{
+    int y, x;
+    lat_clear(&lat, L);
+    for (y = 0; y < 2; y++)
+        for (x = 0; x < L; x++)
+            if (rng_below(r, 8) < k)
+                lat_set(&lat, LAT_OCC, y, x);
+}
+
+static void census_equals_a_column_by_column_scan_on_random_lattices(void)
+{
+    rng_t r;
+    unsigned k, rep;
+    clu_census_t got, want;
+    rng_seed(&r, 31337);
+    for (k = 0; k <= 8; k++)
+        for (rep = 0; rep < 20; rep++) {
+            random_lattice(&r, (uint16_t)(2u + rng_below(&r, TL - 1u)), k);
+            clu_census(&lat, &got);
+            bf_census(&lat, &want);
+            UT_EQ(got.clusters, want.clusters);
+            UT_EQ(got.size_sum, want.size_sum);
+            UT_CHECK(same_run(&got.pbc, &want.pbc));
+            UT_EQ(got.second, want.second);
+        }
+}
+
+/* Move a random particle to an empty cell: near (within one column, as the
+ * SCA moves) or anywhere; lo .. hi are the columns touched. false when no
+ * move was found. */
+static bool random_move(rng_t *r, bool near, int *lo, int *hi)
+{
+    int L = lat.L, y, x, ty, tx, tries;
+    for (tries = 0; tries < 100; tries++) {
+        y = (int)rng_below(r, 2);
+        x = (int)rng_below(r, (uint32_t)L);
+        if (!lat_get(&lat, LAT_OCC, y, x))
+            continue;
+        ty = (int)rng_below(r, 2);
+        tx = near ? x - 1 + (int)rng_below(r, 3) : (int)rng_below(r, (uint32_t)L);
+        if (tx < 0 || tx >= L || lat_get(&lat, LAT_OCC, ty, tx))
+            continue;
+        lat_clr(&lat, LAT_OCC, y, x);
+        lat_set(&lat, LAT_OCC, ty, tx);
+        *lo = x < tx ? x : tx;
+        *hi = x < tx ? tx : x;
+        return true;
+    }
+    return false;
+}
+
+static void pbc_update_equals_a_rescan_after_random_moves(void)
+{
+    /* Every density, near moves (the SCA's) and far jumps (which the tracker's
+     * contract also covers); after each, the tracked PBC must be the full
+     * scan's and the bound must cover every other cluster. */
+    rng_t r;
+    unsigned k, i, far;
+    int lo, hi;
+    clu_pbc_t t;
+    clu_census_t want;
+    rng_seed(&r, 2718);
+    for (far = 0; far < 2; far++)
+        for (k = 1; k <= 7; k++) {
+            random_lattice(&r, TL, k);
+            clu_pbc_rescan(&lat, &t);
+            for (i = 0; i < 1500u; i++) {
+                if (!random_move(&r, !far, &lo, &hi))
+                    break;
+                clu_pbc_update(&lat, &t, lo, hi);
+                bf_census(&lat, &want);
+                UT_CHECK(same_run(&t.pbc, &want.pbc));
+                UT_CHECK(t.bound >= want.second);
+            }
+        }
+}
+
+static void pbc_update_equals_a_rescan_when_equal_clusters_compete(void)
+{
+    /* Many clusters of 2 to 4 particles: ties everywhere, and the PBC changes
+     * hands often, including by a move far from it. */
+    rng_t r;
+    unsigned i;
+    int x, lo, hi;
+    clu_pbc_t t;
+    clu_census_t want;
+    rng_seed(&r, 99);
+    lat_clear(&lat, TL);
+    for (x = 0; x + 1 < TL; x += 4)
+        put(x, true);
+    clu_pbc_rescan(&lat, &t);
+    for (i = 0; i < 4000u; i++) {
+        if (!random_move(&r, true, &lo, &hi))
+            break;
+        clu_pbc_update(&lat, &t, lo, hi);
+        bf_census(&lat, &want);
+        UT_CHECK(same_run(&t.pbc, &want.pbc));
+        UT_CHECK(t.bound >= want.second);
+    }
+}
+
+static void from_census_takes_the_pbc_and_the_runner_up_as_bound(void)
+{
+    clu_census_t c;
+    clu_pbc_t t;
+    lat_clear(&lat, TL);
+    put(1, true);
+    put(2, true);
+    put(6, true);
+    put(10, false);
+    put(11, false);
+    clu_census(&lat, &c);
+    clu_pbc_from_census(&t, &c);
+    UT_EQ_INT(t.pbc.start, 1);
+    UT_EQ(t.pbc.count, 4);
+    UT_EQ(t.bound, 2);
+}
+
+static const ut_case_t cases[] = {
+    UT_CASE(neighbouring_columns_belong_to_one_cluster),
+    UT_CASE(a_gap_of_one_empty_column_joins_clusters),
+    UT_CASE(a_gap_of_two_empty_columns_separates_clusters),
+    UT_CASE(a_group_of_one_particle_is_a_run_but_not_a_cluster),
+    UT_CASE(one_full_column_is_a_cluster_of_size_one),
+    UT_CASE(size_is_last_column_minus_first_plus_one),
+    UT_CASE(clusters_at_both_edges_of_the_lattice_are_found),
+    UT_CASE(pbc_is_the_cluster_with_most_particles_not_the_longest),
+    UT_CASE(pbc_ties_go_to_the_leftmost_cluster),
+    UT_CASE(no_cluster_gives_a_pbc_count_of_zero),
+    UT_CASE(contains_is_true_exactly_on_the_pbc_span),
+    UT_CASE(census_equals_a_column_by_column_scan_on_random_lattices),
+    UT_CASE(pbc_update_equals_a_rescan_after_random_moves),
+    UT_CASE(pbc_update_equals_a_rescan_when_equal_clusters_compete),
+    UT_CASE(from_census_takes_the_pbc_and_the_runner_up_as_bound),
+};
+UT_SUITE(suite_cluster, "cluster", cases, false);
