@@ -1,0 +1,431 @@
+/* test_observables.c - the counters behind MODEL.md section 2 (leaving events,
+ * flux, moves, S(t), n(t)) on hand-made lattices, and the exact bytes of the
+ * stats line and the summary. Updates are steered as in test_sca_rules.c: the
+ * stream is advanced until the next pick is the wanted cell, and Q = q = 1,
+ * f = 0 make every move certain. No doubles, no big buffers. */
+#include "aj_err.h"
+#include "report.h"
+#include "sca.h"
+#include "unit.h"
+
+#define ONE RNG_PROB_ONE
+#define OL 16 /* the lane length of the hand-made lattices */
+
+static sca_t s;
+
+static void setup(prob_t Q, prob_t q)
+{
+    sca_params_t p;
+    sca_params_default(&p);
+    p.L = OL;
+    p.N = 1; /* only for the validation: the lattice is built by hand */
+    p.Q = Q;
+    p.q = q;
+    p.f = 0;
+    p.seed = 777;
+    if (sca_init(&s, &p) != AJ_OK)
+        ut_fail(__FILE__, __LINE__, "setup: sca_init refused");
+    lat_clear(&s.lat, OL);
+}
+
+static void place(int y, int x, int d)
+{
+    lat_set(&s.lat, LAT_OCC, y, x);
+    if (d > 0)
+        lat_set(&s.lat, LAT_DIR, y, x);
+}
+
+/* Both cells of column x, directions away from each other. */
+static void full(int x)
+{
+    place(0, x, 1);
+    place(1, x, -1);
+}
+
+static void built(void)
+{
+    clu_pbc_rescan(&s.lat, &s.pbc);
+}
+
+/* Make the next update pick (y, x), then do it. */
+static void update_at(int y, int x)
+{
+    uint32_t cell = (uint32_t)(y * OL + x);
+    for (;;) {
+        rng_t c = s.rng;
+        if (rng_below(&c, s.cells) == cell)
+            break;
+        (void)rng_next(&s.rng);
+    }
+    sca_update(&s);
+}
+
+static void stepping_out_of_the_pbc_span_so_a_double_gap_opens_is_a_leaving_event(void)
+{
+    /* Columns 3, 4 full and one particle at 6: one cluster 3 .. 6. The
+     * particle steps right to 7: columns 5, 6 are empty, the PBC is 3 .. 4,
+     * and the particle is outside it. */
+    setup(ONE, ONE);
+    UT_RETURN_IF_FAILED();
+    full(3);
+    full(4);
+    place(0, 6, 1);
+    built();
+    UT_EQ_INT(s.pbc.pbc.end, 6);
+    update_at(0, 6);
+    UT_CHECK(lat_get(&s.lat, LAT_OCC, 0, 7));
+    UT_EQ_INT(s.pbc.pbc.end, 4);
+    UT_EQ(s.c.leaving_events, 1);
+    UT_EQ(s.c.moves, 1);
+}
+
+static void stepping_within_one_empty_column_of_the_pbc_is_no_leaving_event(void)
+{
+    /* Columns 3, 4 full and one particle at 5 stepping to 6: a gap of one
+     * column keeps it in the cluster, whose span grows to 3 .. 6. */
+    setup(ONE, ONE);
+    UT_RETURN_IF_FAILED();
+    full(3);
+    full(4);
+    place(0, 5, 1);
+    built();
+    update_at(0, 5);
+    UT_EQ_INT(s.pbc.pbc.end, 6);
+    UT_EQ(s.c.leaving_events, 0);
+    UT_EQ(s.c.moves, 1);
+}
+
+static void leaving_with_the_smaller_part_of_a_split_cluster_is_a_leaving_event(void)
+{
+    /* 2 3 . 5 . 7 8 9: one cluster of 11 held together by the particle at 5.
+     * It steps left to 4: the cluster splits into 2 .. 4 (5 particles) and
+     * 7 .. 9 (6 particles); the PBC is now 7 .. 9 and 4 lies outside it. */
+    setup(ONE, ONE);
+    UT_RETURN_IF_FAILED();
+    full(2);
+    full(3);
+    place(0, 5, -1);
+    full(7);
+    full(8);
+    full(9);
+    built();
+    UT_EQ(s.pbc.pbc.count, 11);
+    update_at(0, 5);
+    UT_CHECK(lat_get(&s.lat, LAT_OCC, 0, 4));
+    UT_EQ_INT(s.pbc.pbc.start, 7);
+    UT_EQ(s.pbc.pbc.count, 6);
+    UT_EQ(s.c.leaving_events, 1);
+}
+
+static void staying_with_the_larger_part_of_a_split_cluster_is_no_leaving_event(void)
+{
+    /* The same cluster; the particle at 5 steps right to 6 and joins 6 .. 9. */
+    setup(ONE, ONE);
+    UT_RETURN_IF_FAILED();
+    full(2);
+    full(3);
+    place(0, 5, 1);
+    full(7);
+    full(8);
+    full(9);
+    built();
+    update_at(0, 5);
+    UT_EQ_INT(s.pbc.pbc.start, 6);
+    UT_EQ(s.pbc.pbc.count, 7);
+    UT_EQ(s.c.leaving_events, 0);
+}
+
+static void a_move_that_dissolves_the_only_cluster_is_a_leaving_event(void)
+{
+    /* Two particles at 3 and 5 form the only cluster; 5 steps to 6 and no
+     * cluster is left, so its target lies outside every PBC span. */
+    setup(ONE, ONE);
+    UT_RETURN_IF_FAILED();
+    place(0, 3, -1);
+    place(0, 5, 1);
+    built();
+    UT_EQ(s.pbc.pbc.count, 2);
+    update_at(0, 5);
+    UT_EQ(s.pbc.pbc.count, 0);
+    UT_EQ(s.c.leaving_events, 1);
+}
+
+static void a_particle_rejoining_the_pbc_is_no_leaving_event(void)
+{
+    /* Columns 3, 4 full; a lone particle at 7 steps left to 6 and joins. */
+    setup(ONE, ONE);
+    UT_RETURN_IF_FAILED();
+    full(3);
+    full(4);
+    place(1, 7, -1);
+    built();
+    update_at(1, 7);
+    UT_EQ_INT(s.pbc.pbc.end, 6);
+    UT_EQ(s.pbc.pbc.count, 5);
+    UT_EQ(s.c.leaving_events, 0);
+}
+
+static void a_move_without_a_pbc_before_it_is_no_leaving_event(void)
+{
+    /* Lone particles at 3 and 6; 6 steps to 5 and a cluster forms. */
+    setup(ONE, ONE);
+    UT_RETURN_IF_FAILED();
+    place(0, 3, 1);
+    place(0, 6, -1);
+    built();
+    UT_EQ(s.pbc.pbc.count, 0);
+    update_at(0, 6);
+    UT_EQ(s.pbc.pbc.count, 2);
+    UT_EQ(s.c.leaving_events, 0);
+}
+
+static void a_side_move_is_never_a_leaving_event(void)
+{
+    /* A leftward particle at the PBC's right end, column 6, with column 5
+     * full: forward and diagonally forward are taken, so it moves to the side
+     * cell (1, 6). Its column is the same before and after: inside. */
+    setup(ONE, ONE);
+    UT_RETURN_IF_FAILED();
+    full(4);
+    full(5);
+    place(0, 6, -1);
+    built();
+    update_at(0, 6);
+    UT_CHECK(lat_get(&s.lat, LAT_OCC, 1, 6));
+    UT_CHECK(!lat_get(&s.lat, LAT_OCC, 0, 6));
+    UT_EQ(s.c.moves, 1);
+    UT_EQ(s.c.leaving_events, 0);
+}
+
+static void a_move_from_one_lone_cell_to_another_is_no_leaving_event(void)
+{
+    /* A PBC at 3 .. 4 and a lone particle at 10 moving to 11. */
+    setup(ONE, ONE);
+    UT_RETURN_IF_FAILED();
+    full(3);
+    full(4);
+    place(0, 10, 1);
+    built();
+    update_at(0, 10);
+    UT_EQ(s.c.moves, 1);
+    UT_EQ(s.c.leaving_events, 0);
+}
+
+static void moves_and_flux_count_successful_moves_and_leftward_arrivals_at_x_0(void)
+{
+    /* A leftward particle at 2 walks to 0 (one flux event, two moves),
+     * reverses, and walks right; a blocked or failed update counts nothing. */
+    setup(ONE, ONE);
+    UT_RETURN_IF_FAILED();
+    place(0, 2, -1);
+    built();
+    update_at(0, 2);
+    update_at(0, 1);
+    UT_EQ(s.c.moves, 2);
+    UT_EQ(s.c.flux_events, 1);
+    UT_CHECK(lat_get(&s.lat, LAT_DIR, 0, 0));
+    update_at(0, 0);
+    update_at(0, 1);
+    UT_EQ(s.c.moves, 4);
+    UT_EQ(s.c.flux_events, 1);
+    update_at(1, 5); /* an empty cell */
+    UT_EQ(s.c.moves, 4);
+    /* q = 0: a bare target, no move. */
+    setup(ONE, 0);
+    UT_RETURN_IF_FAILED();
+    place(0, 1, -1);
+    built();
+    update_at(0, 1);
+    UT_EQ(s.c.moves, 0);
+    UT_EQ(s.c.flux_events, 0);
+    /* sca_reset_counts zeroes the counters, not the lattice. */
+    setup(ONE, ONE);
+    UT_RETURN_IF_FAILED();
+    place(0, 1, -1);
+    built();
+    update_at(0, 1);
+    sca_reset_counts(&s);
+    UT_EQ(s.c.moves, 0);
+    UT_EQ(s.c.flux_events, 0);
+    UT_CHECK(lat_get(&s.lat, LAT_OCC, 0, 0));
+}
+
+static void snapshot_gives_n_as_pbc_particles_and_S_in_16_bit_fixed_point(void)
+{
+    clu_census_t c;
+    /* Clusters 0 .. 0 (2 particles), 3 .. 4 (2), 7 .. 8 (3), a lone 13:
+     * S = 5/3 columns: 5 * 2^16 / 3 = 109226.67 rounds up to 109227;
+     * n = 3 (the most particles). */
+    setup(0, 0);
+    UT_RETURN_IF_FAILED();
+    full(0);
+    place(0, 3, 1);
+    place(0, 4, 1);
+    full(7);
+    place(0, 8, 1);
+    place(1, 13, 1);
+    built();
+    sca_snapshot(&s, &c);
+    UT_EQ(c.clusters, 3);
+    UT_EQ(c.size_sum, 5);
+    UT_EQ(s.s_now, 109227u);
+    UT_EQ(s.n_now, 3);
+    /* Sizes 1, 1, 2: S = 4/3, 87381.33 rounds down to 87381. */
+    lat_clr(&s.lat, LAT_OCC, 0, 4);
+    lat_set(&s.lat, LAT_OCC, 1, 3);
+    sca_snapshot(&s, &c);
+    UT_EQ(c.size_sum, 4);
+    UT_EQ(s.s_now, 87381u);
+    UT_EQ(s.n_now, 3);
+    /* No cluster: S(t) = 0 and n(t) = 0. */
+    lat_clear(&s.lat, OL);
+    place(0, 5, 1);
+    sca_snapshot(&s, &c);
+    UT_EQ(s.s_now, 0);
+    UT_EQ(s.n_now, 0);
+}
+
+static void each_mcs_adds_its_snapshot_to_the_sums(void)
+{
+    /* Q = q = 0 and f = 0: nothing changes, so k MCS add k times the same
+     * snapshot: n = 3, S = 5/3, 3 clusters of 5 columns in all. */
+    unsigned k;
+    setup(0, 0);
+    UT_RETURN_IF_FAILED();
+    full(0);
+    place(0, 3, 1);
+    place(0, 4, 1);
+    full(7);
+    place(0, 8, 1);
+    built();
+    for (k = 0; k < 4; k++)
+        sca_mcs(&s);
+    UT_EQ(s.c.mcs, 4);
+    UT_EQ(s.t, 4);
+    UT_EQ(s.c.n_sum, 12);
+    UT_EQ(s.c.s_sum, 4u * 109227u);
+    UT_EQ(s.c.cluster_sum, 12);
+    UT_EQ(s.c.size_sum, 20);
+    UT_EQ(s.c.moves, 0);
+}
+
+/* Text output into a buffer. */
+static char text[200];
+static unsigned text_n;
+
+static void to_text(void *ctx, char c)
+{
+    (void)ctx;
+    if (text_n + 1 < sizeof text)
+        text[text_n++] = c;
+    text[text_n] = 0;
+}
+
+static bool text_is(const char *want)
+{
+    unsigned i;
+    for (i = 0; want[i]; i++)
+        if (i >= text_n || text[i] != want[i])
+            return false;
+    return i == text_n;
+}
+
+static void set_counts(sca_counts_t *c, uint64_t mcs, uint64_t moves, uint64_t flux,
+                       uint64_t leaving, uint64_t n_sum, uint64_t s_sum)
+{
+    c->mcs = mcs;
+    c->moves = moves;
+    c->flux_events = flux;
+    c->leaving_events = leaving;
+    c->n_sum = n_sum;
+    c->s_sum = s_sum;
+    c->cluster_sum = 0;
+    c->size_sum = 0;
+}
+
+static void stats_line_covers_the_mcs_since_the_previous_line(void)
+{
+    aj_out_t o = {to_text, 0};
+    report_t r;
+    setup(ONE, ONE);
+    UT_RETURN_IF_FAILED();
+    s.p.N = 10;
+    s.t = 2;
+    set_counts(&s.c, 2, 5, 1, 0, 4, 65536);
+    report_start(&r, &s);
+    /* Interval: 3 MCS, 20 moves, 1 flux event, n_sum 10, S(t) sum 4.5. */
+    s.t = 5;
+    set_counts(&s.c, 5, 25, 2, 1, 14, 65536u + 294912u);
+    text_n = 0;
+    report_line(&r, &s, &o);
+    /* J = 1/3, v = 20/30 (rounds up), S = 1.5, n = 10/3. */
+    UT_CHECK(text_is("t=5 J=0.3333 v=0.6667 S=1.50 n=3.3\n"));
+    /* The next line starts from here. */
+    s.t = 13;
+    set_counts(&s.c, 13, 65, 10, 1, 30, 65536u + 294912u + 8u * 65536u);
+    text_n = 0;
+    report_line(&r, &s, &o);
+    UT_CHECK(text_is("t=13 J=1.0000 v=0.5000 S=1.00 n=2.0\n"));
+}
+
+static void summary_prints_the_window_observables_and_raw_counts(void)
+{
+    aj_out_t o = {to_text, 0};
+    setup(ONE, ONE);
+    UT_RETURN_IF_FAILED();
+    s.p.N = 10;
+    /* J = 2/5, v = 2/50, S = 5 * 87381 / (5 * 2^16) = 1.33332825 (4 places),
+     * n_bar = 7/5, T_leaving = 5/3. */
+    set_counts(&s.c, 5, 2, 2, 3, 7, 5u * 87381u);
+    text_n = 0;
+    report_summary(&s, &o);
+    UT_CHECK(text_is("end mcs=5 J=0.400000 v=0.040000 S=1.3333 n_bar=1.400 T_leaving=1.667"
+                     " flux_events=2 moves=2 leaving_events=3\n"));
+    /* Without leaving events T_leaving is undefined. */
+    s.c.leaving_events = 0;
+    text_n = 0;
+    report_summary(&s, &o);
+    UT_CHECK(text_is("end mcs=5 J=0.400000 v=0.040000 S=1.3333 n_bar=1.400 T_leaving=inf"
+                     " flux_events=2 moves=2 leaving_events=0\n"));
+}
+
+static void observable_ratios_are_exact_integer_fractions(void)
+{
+    sca_counts_t c;
+    aj_ratio_t r;
+    set_counts(&c, 7, 100, 3, 2, 40, 9u * 65536u);
+    sca_J(&c, &r);
+    UT_EQ(r.num, 3);
+    UT_EQ(r.den, 7);
+    sca_v(&c, 5, &r);
+    UT_EQ(r.num, 100);
+    UT_EQ(r.den, 35);
+    sca_S(&c, &r);
+    UT_EQ(r.num, 9u * 65536u);
+    UT_EQ(r.den, 7u * 65536u);
+    sca_n_bar(&c, &r);
+    UT_EQ(r.num, 40);
+    UT_EQ(r.den, 7);
+    sca_T_leaving(&c, &r);
+    UT_EQ(r.num, 7);
+    UT_EQ(r.den, 2);
+}
+
+static const ut_case_t cases[] = {
+    UT_CASE(stepping_out_of_the_pbc_span_so_a_double_gap_opens_is_a_leaving_event),
+    UT_CASE(stepping_within_one_empty_column_of_the_pbc_is_no_leaving_event),
+    UT_CASE(leaving_with_the_smaller_part_of_a_split_cluster_is_a_leaving_event),
+    UT_CASE(staying_with_the_larger_part_of_a_split_cluster_is_no_leaving_event),
+    UT_CASE(a_move_that_dissolves_the_only_cluster_is_a_leaving_event),
+    UT_CASE(a_particle_rejoining_the_pbc_is_no_leaving_event),
+    UT_CASE(a_move_without_a_pbc_before_it_is_no_leaving_event),
+    UT_CASE(a_side_move_is_never_a_leaving_event),
+    UT_CASE(a_move_from_one_lone_cell_to_another_is_no_leaving_event),
+    UT_CASE(moves_and_flux_count_successful_moves_and_leftward_arrivals_at_x_0),
+    UT_CASE(snapshot_gives_n_as_pbc_particles_and_S_in_16_bit_fixed_point),
+    UT_CASE(each_mcs_adds_its_snapshot_to_the_sums),
+    UT_CASE(stats_line_covers_the_mcs_since_the_previous_line),
+    UT_CASE(summary_prints_the_window_observables_and_raw_counts),
+    UT_CASE(observable_ratios_are_exact_integer_fractions),
+};
+UT_SUITE(suite_observables, "observables", cases, false);
