@@ -34,6 +34,13 @@
 #error "ANTJAM_WORD_BITS must be 8, 16 or 32"
 #endif
 
+/* AJ_HOT_INLINE: for the few functions on the update's hot path. */
+#if defined(__GNUC__) || defined(__clang__)
+#define AJ_HOT_INLINE static inline __attribute__((always_inline))
+#else
+#define AJ_HOT_INLINE static inline
+#endif
+
 #define ANTJAM_VERSION "0.1.0"
 
 #endif

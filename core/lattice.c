@@ -30,17 +30,18 @@ static inline int word_msb(lat_word_t m) /* m != 0: index of the highest set bit
 #endif
 }
 
+/* Popcount: the instruction where the target has one, else a SWAR sum (a
+ * libgcc call would cost more than these dozen operations). */
 static inline unsigned word_popcount(lat_word_t m)
 {
-#ifndef ANTJAM_NO_INTRINSICS
+#if !defined(ANTJAM_NO_INTRINSICS) && defined(__POPCNT__)
     return (unsigned)__builtin_popcountl((unsigned long)m);
 #else
-    unsigned n = 0;
-    while (m) {
-        m = (lat_word_t)(m & (m - 1u));
-        n++;
-    }
-    return n;
+    uint32_t v = m;
+    v = v - ((v >> 1) & 0x55555555u);
+    v = (v & 0x33333333u) + ((v >> 2) & 0x33333333u);
+    v = (v + (v >> 4)) & 0x0F0F0F0Fu;
+    return (unsigned)((v * 0x01010101u) >> 24);
 #endif
 }
 

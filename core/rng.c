@@ -22,49 +22,22 @@ void rng_seed(rng_t *r, uint64_t seed)
         r->s[0] = 1; /* the one state xoshiro cannot leave */
 }
 
-static inline uint32_t rotl32(uint32_t x, unsigned k)
+uint32_t rng_mask_for(uint32_t n)
 {
-    return (x << k) | (x >> (32u - k));
-}
-
-uint32_t rng_next(rng_t *r)
-{
-    uint32_t *s = r->s;
-    uint32_t result = rotl32(s[1] * 5u, 7) * 9u;
-    uint32_t t = s[1] << 9;
-    s[2] ^= s[0];
-    s[3] ^= s[1];
-    s[1] ^= s[2];
-    s[0] ^= s[3];
-    s[2] ^= t;
-    s[3] = rotl32(s[3], 11);
-    return result;
-}
-
-uint32_t rng_below(rng_t *r, uint32_t n)
-{
-    uint32_t mask, x;
-    if (n <= 1)
-        return 0;
-    mask = n - 1;
+    uint32_t mask = n > 1 ? n - 1 : 0;
     mask |= mask >> 1;
     mask |= mask >> 2;
     mask |= mask >> 4;
     mask |= mask >> 8;
     mask |= mask >> 16;
-    do {
-        x = rng_next(r) & mask;
-    } while (x >= n);
-    return x;
+    return mask;
 }
 
-bool rng_bernoulli(rng_t *r, prob_t p)
+uint32_t rng_below(rng_t *r, uint32_t n)
 {
-    if (p == 0)
-        return false;
-    if (p >= RNG_PROB_ONE)
-        return true;
-    return (rng_next(r) >> 1) < p;
+    if (n <= 1)
+        return 0;
+    return rng_below_masked(r, n, rng_mask_for(n));
 }
 
 uint64_t rng_derive(uint64_t seed, uint64_t a, uint64_t b)

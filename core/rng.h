@@ -43,16 +43,53 @@ typedef uint32_t prob_t;
  * the all-zero state. */
 void rng_seed(rng_t *r, uint64_t seed);
 
-/* The next 32-bit output. */
-uint32_t rng_next(rng_t *r);
+static inline uint32_t rng_rotl32_(uint32_t x, unsigned k)
+{
+    return (x << k) | (x >> (32u - k));
+}
+
+/* The next 32-bit output (inline: it is on every hot path). */
+static inline uint32_t rng_next(rng_t *r)
+{
+    uint32_t *s = r->s;
+    uint32_t result = rng_rotl32_(s[1] * 5u, 7) * 9u;
+    uint32_t t = s[1] << 9;
+    s[2] ^= s[0];
+    s[3] ^= s[1];
+    s[1] ^= s[2];
+    s[0] ^= s[3];
+    s[2] ^= t;
+    s[3] = rng_rotl32_(s[3], 11);
+    return result;
+}
 
 /* A uniform integer in 0 .. n-1 (n >= 1; n == 0 is treated as 1). Unbiased:
  * masks the output to the smallest power of two covering n and redraws values
  * >= n, so it costs less than two outputs on average and no division. */
 uint32_t rng_below(rng_t *r, uint32_t n);
 
+/* The mask rng_below(n) uses: the smallest 2^k - 1 >= n - 1. */
+uint32_t rng_mask_for(uint32_t n);
+
+/* rng_below(r, n) with its mask computed once by the caller: the same draws. */
+static inline uint32_t rng_below_masked(rng_t *r, uint32_t n, uint32_t mask)
+{
+    uint32_t x;
+    do {
+        x = rng_next(r) & mask;
+    } while (x >= n);
+    return x;
+}
+
 /* true with probability p / 2^31; consumes one output unless p is 0 or >= 1. */
-bool rng_bernoulli(rng_t *r, prob_t p);
+static inline bool rng_bernoulli(rng_t *r, prob_t p)
+{
+    if (p == 0)
+        return false;
+    if (p >= RNG_PROB_ONE)
+        return true;
+    return (rng_next(r) >> 1) < p;
+}
 
 /* A seed for one point of a sweep, from the run's seed and two values that name
  * the point: the same (seed, a, b) always gives the same result, and different

@@ -79,6 +79,7 @@ int sca_init(sca_t *s, const sca_params_t *p)
     s->p.seed = p->seed;
     s->p.init = p->init;
     s->cells = (uint16_t)(2u * p->L);
+    s->cell_mask = (uint16_t)rng_mask_for(s->cells);
     s->t = 0;
     lat_clear(&s->lat, p->L);
     rng_seed(&s->rng, p->seed);
@@ -114,35 +115,41 @@ void sca_counts_copy(sca_counts_t *dst, const sca_counts_t *src)
     dst->size_sum = src->size_sum;
 }
 
+/* Word and bit of column x in a plane. */
+#define WORD(x) ((unsigned)(x) / LAT_WBITS)
+#define BIT(x) ((lat_word_t)(1u << ((unsigned)(x) % LAT_WBITS)))
+
 /* Step 2's candidate order: forward, diagonally forward, side, diagonally
- * backward, backward; the first inside the lattice and free of particles. */
-static inline bool pick_target(const lat_t *lat, int y, int x, int d, int *ty, int *tx)
+ * backward, backward; the first inside the lattice and free of particles.
+ * own/other are the occupancy planes of the particle's lane and the other. */
+AJ_HOT_INLINE bool pick_target(const lat_word_t *own, const lat_word_t *other, int y, int x,
+                               int d, int L, int *ty, int *tx)
 {
-    int o = 1 - y, xf = x + d, xb = x - d, L = lat->L;
-    if (xf >= 0 && xf < L) {
-        if (!lat_get(lat, LAT_OCC, y, xf)) {
+    int xf = x + d, xb = x - d;
+    if ((unsigned)xf < (unsigned)L) {
+        if (!(own[WORD(xf)] & BIT(xf))) {
             *ty = y;
             *tx = xf;
             return true;
         }
-        if (!lat_get(lat, LAT_OCC, o, xf)) {
-            *ty = o;
+        if (!(other[WORD(xf)] & BIT(xf))) {
+            *ty = 1 - y;
             *tx = xf;
             return true;
         }
     }
-    if (!lat_get(lat, LAT_OCC, o, x)) {
-        *ty = o;
+    if (!(other[WORD(x)] & BIT(x))) {
+        *ty = 1 - y;
         *tx = x;
         return true;
     }
-    if (xb >= 0 && xb < L) {
-        if (!lat_get(lat, LAT_OCC, o, xb)) {
-            *ty = o;
+    if ((unsigned)xb < (unsigned)L) {
+        if (!(other[WORD(xb)] & BIT(xb))) {
+            *ty = 1 - y;
             *tx = xb;
             return true;
         }
-        if (!lat_get(lat, LAT_OCC, y, xb)) {
+        if (!(own[WORD(xb)] & BIT(xb))) {
             *ty = y;
             *tx = xb;
             return true;
@@ -151,53 +158,72 @@ static inline bool pick_target(const lat_t *lat, int y, int x, int d, int *ty, i
     return false;
 }
 
-void sca_update(sca_t *s)
+/* Steps 3 and 4 of a move that happens: (y, x) to (ty, tx). Kept out of line:
+ * most updates do not move, and the common path stays small. */
+static void move(sca_t *s, int y, int x, int ty, int tx, bool right)
 {
     lat_t *lat = &s->lat;
-    unsigned c = rng_below(&s->rng, s->cells);
-    int y = c >= s->p.L;
-    int x = (int)(y ? c - s->p.L : c);
-    int ty, tx, d;
-    bool right, column_change, inside = false;
+    unsigned wi = WORD(x), twi = WORD(tx);
+    lat_word_t b = BIT(x), tb = BIT(tx);
+    int L = s->p.L;
+    /* The move changes which columns are occupied (and so the clusters) only
+     * if it empties the source column or fills the target column. */
+    bool column_change = tx != x && (!(lat->w[LAT_OCC][1 - y][wi] & b) ||
+                                     !(lat->w[LAT_OCC][1 - ty][twi] & tb));
+    bool inside = column_change && clu_pbc_contains(&s->pbc, x);
 
-    if (lat_get(lat, LAT_OCC, y, x)) {
-        right = lat_get(lat, LAT_DIR, y, x);
-        d = right ? 1 : -1;
-        if (!pick_target(lat, y, x, d, &ty, &tx))
+    lat->w[LAT_OCC][y][wi] &= (lat_word_t)~b;
+    lat->w[LAT_OCC][ty][twi] |= tb;
+    lat->w[LAT_PHE][ty][twi] |= tb;
+    if (right && tx == L - 1) {
+        right = false;
+    } else if (!right && tx == 0) {
+        right = true;
+        s->c.flux_events++;
+    }
+    if (right)
+        lat->w[LAT_DIR][ty][twi] |= tb;
+    else
+        lat->w[LAT_DIR][ty][twi] &= (lat_word_t)~tb;
+    s->c.moves++;
+
+    if (column_change) {
+        clu_pbc_update(lat, &s->pbc, x < tx ? x : tx, x < tx ? tx : x);
+        if (inside && !clu_pbc_contains(&s->pbc, tx))
+            s->c.leaving_events++;
+    }
+}
+
+/* One update drawing from r, which is s->rng or the MCS loop's copy of it
+ * (a local copy lets the compiler keep the generator in registers). */
+AJ_HOT_INLINE void update(sca_t *s, rng_t *r)
+{
+    lat_t *lat = &s->lat;
+    unsigned c = rng_below_masked(r, s->cells, s->cell_mask);
+    int L = s->p.L;
+    int y = c >= (unsigned)L;
+    int x = (int)c - (y ? L : 0);
+    unsigned wi = WORD(x);
+    lat_word_t b = BIT(x);
+    const lat_word_t *own = lat->w[LAT_OCC][y];
+
+    if (own[wi] & b) {
+        int ty, tx;
+        bool right = (lat->w[LAT_DIR][y][wi] & b) != 0;
+        if (!pick_target(own, lat->w[LAT_OCC][1 - y], y, x, right ? 1 : -1, L, &ty, &tx))
             return;
-        if (!rng_bernoulli(&s->rng, lat_get(lat, LAT_PHE, ty, tx) ? s->p.Q : s->p.q))
+        if (!rng_bernoulli(r, (lat->w[LAT_PHE][ty][WORD(tx)] & BIT(tx)) ? s->p.Q : s->p.q))
             return;
-        /* The move changes which columns are occupied (and so the clusters)
-         * only if it empties the source column or fills the target column. */
-        column_change = tx != x && (!lat_get(lat, LAT_OCC, 1 - y, x) ||
-                                    !lat_get(lat, LAT_OCC, 1 - ty, tx));
-        if (column_change)
-            inside = clu_pbc_contains(&s->pbc, x);
-
-        lat_clr(lat, LAT_OCC, y, x);
-        lat_set(lat, LAT_OCC, ty, tx);
-        lat_set(lat, LAT_PHE, ty, tx);
-        if (right && tx == (int)s->p.L - 1)
-            right = false;
-        else if (!right && tx == 0) {
-            right = true;
-            s->c.flux_events++;
-        }
-        if (right)
-            lat_set(lat, LAT_DIR, ty, tx);
-        else
-            lat_clr(lat, LAT_DIR, ty, tx);
-        s->c.moves++;
-
-        if (column_change) {
-            clu_pbc_update(lat, &s->pbc, x < tx ? x : tx, x < tx ? tx : x);
-            if (inside && !clu_pbc_contains(&s->pbc, tx))
-                s->c.leaving_events++;
-        }
+        move(s, y, x, ty, tx, right);
     }
     /* Step 4: the picked cell is empty now; its pheromone may evaporate. */
-    if (lat_get(lat, LAT_PHE, y, x) && rng_bernoulli(&s->rng, s->p.f))
-        lat_clr(lat, LAT_PHE, y, x);
+    if ((lat->w[LAT_PHE][y][wi] & b) && rng_bernoulli(r, s->p.f))
+        lat->w[LAT_PHE][y][wi] &= (lat_word_t)~b;
+}
+
+void sca_update(sca_t *s)
+{
+    update(s, &s->rng);
 }
 
 void sca_snapshot(sca_t *s, clu_census_t *cen)
@@ -214,9 +240,14 @@ void sca_snapshot(sca_t *s, clu_census_t *cen)
 void sca_mcs(sca_t *s)
 {
     clu_census_t cen;
+    rng_t r;
     unsigned k;
+    for (k = 0; k < 4; k++)
+        r.s[k] = s->rng.s[k];
     for (k = 0; k < s->cells; k++)
-        sca_update(s);
+        update(s, &r);
+    for (k = 0; k < 4; k++)
+        s->rng.s[k] = r.s[k];
     s->t++;
     sca_snapshot(s, &cen);
     s->c.mcs++;

@@ -62,6 +62,7 @@ typedef struct {
     sca_counts_t c;   /* the counters of the window */
     uint64_t t;       /* MCS done since sca_init */
     uint16_t cells;   /* 2L */
+    uint16_t cell_mask; /* rng_mask_for(2L), for the cell pick */
     uint16_t n_now;   /* n(t) at the last snapshot */
     uint32_t s_now;   /* round(S(t) * 2^16) at the last snapshot */
 } sca_t;
