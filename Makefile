@@ -1,6 +1,8 @@
 # antjam - a fixed-memory simulator of jams in counter-flowing ant traffic.
 # `make help` lists the targets. Everything builds under build/<BOARD>/.
 
+MAKEFLAGS += --no-print-directory
+
 BOARD ?= host
 BUILD ?= build/$(BOARD)
 include boards/$(BOARD)/board.mk
@@ -20,14 +22,14 @@ APP_OBJ := $(call obj,$(APP_SRC))
 TEST_OBJ := $(call obj,$(TEST_SRC))
 PORT_OBJ := $(call obj,boards/host/port_host.c)
 
-.PHONY: all help deps test check check-san check-freestanding cppcheck check-cli bench run rngtest clean
+.PHONY: all help deps test check check-san check-freestanding freestanding-image cppcheck check-cli check-rng bench run rngtest clean
 
 all: $(BUILD)/antjam $(BUILD)/antjam-tests
 
 help:
 	@echo "antjam targets (BOARD=$(BOARD)):"
 	@echo "  make                 build build/host/antjam and the test runner"
-	@echo "  make run             the demo: L=500, f=0, rho=0.075, stats every 1000 MCS"
+	@echo "  make run             the demo: L=500, f=0, rho=0.075; a jam forms within a minute"
 	@echo "  make test            run the unit, rule, differential and statistical tests"
 	@echo "  make check           everything CI runs: -Werror builds, tests, sanitizers,"
 	@echo "                       the freestanding Cortex-M0 link check, cppcheck, CLI tests"
@@ -38,7 +40,8 @@ help:
 
 $(BUILD)/obj/%.o: %.c
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS_ALL) -c $< -o $@
+	@echo "  CC      $@"
+	@$(CC) $(CFLAGS_ALL) -c $< -o $@
 
 $(BUILD)/antjam: $(CORE_OBJ) $(APP_OBJ)
 	$(CC) $^ $(LDFLAGS_ALL) -o $@
@@ -50,7 +53,7 @@ $(BUILD)/antjam-bench: $(CORE_OBJ) $(call obj,$(BENCH_SRC) tests/ref_engine.c) $
 	$(CC) $^ $(LDFLAGS_ALL) -o $@
 
 test: $(BUILD)/antjam-tests
-	$(BUILD)/antjam-tests
+	@sh tools/counted.sh unit-$(notdir $(BUILD)) $(BUILD)/antjam-tests
 
 # The same tests built with AddressSanitizer and UBSan, no recovery.
 check-san:
@@ -60,6 +63,9 @@ check-san:
 FS_CC := arm-none-eabi-gcc
 FS_FLAGS := -mcpu=cortex-m0 -mthumb -Os -ffreestanding -nostdlib $(WARN) -Icore
 check-freestanding:
+	@sh tools/counted.sh freestanding $(MAKE) -s freestanding-image
+
+freestanding-image:
 	@mkdir -p build/freestanding
 	$(FS_CC) $(FS_FLAGS) $(CORE_SRC) tests/freestanding_image.c -lgcc -o build/freestanding/core.elf
 	@if arm-none-eabi-nm -u build/freestanding/core.elf | grep .; then \
@@ -69,25 +75,38 @@ check-freestanding:
 	@echo "core: freestanding Cortex-M0 image links with no libc symbol"
 
 cppcheck:
-	cppcheck --quiet --error-exitcode=1 --enable=warning,portability --std=c99 \
+	@sh tools/counted.sh cppcheck cppcheck --quiet --error-exitcode=1 --enable=warning,portability --std=c99 \
 	  --inline-suppr -Icore -Iport -Itests core port boards/host tests
 
 check-cli: $(BUILD)/antjam
-	sh tests/cli_test.sh $(BUILD)/antjam
+	@sh tools/counted.sh cli sh tests/cli_test.sh $(BUILD)/antjam
 
 deps:
 	sh tools/deps.sh
 
-check: deps all test check-san check-freestanding cppcheck check-cli
+check: deps
+	@rm -rf build/results
+	$(MAKE) all
+	$(MAKE) test
+	$(MAKE) check-san
+	$(MAKE) check-freestanding
+	$(MAKE) cppcheck
+	$(MAKE) check-cli
+	$(MAKE) check-rng
+	@sh tools/total.sh
 
 bench: $(BUILD)/antjam-bench
 	$(BUILD)/antjam-bench
 
 run: $(BUILD)/antjam
-	$(BUILD)/antjam sca --L 500 --rho 0.075 --f 0 --mcs 30000 --every 1000 --seed 1
+	$(BUILD)/antjam sca --L 500 --rho 0.075 --f 0 --mcs 3000000 --every 30000 --seed 1
 
 rngtest: $(BUILD)/antjam
 	sh tests/rngtest.sh $(BUILD)/antjam
+
+# A minute of dieharder (six tests) for `make check`; `make rngtest` runs all.
+check-rng: $(BUILD)/antjam
+	@RNGTEST_QUICK=1 sh tools/counted.sh rngtest sh tests/rngtest.sh $(BUILD)/antjam
 
 clean:
 	rm -rf build

@@ -34,10 +34,10 @@ T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT HUP INT TERM
 : >"$T/results"
 
-# battery ARGS...: one dieharder run on a fresh stream, results appended.
+# battery ARGS...: one dieharder run on a fresh stream, shown as it goes and
+# its result lines appended to the list.
 battery() {
-    "$AJ" rng --raw --seed "$SEED" | dieharder -g "$GEN" "$@" >"$T/run"
-    cat "$T/run"
+    "$AJ" rng --raw --seed "$SEED" | dieharder -g "$GEN" "$@" | tee "$T/run"
     grep -E '\|[[:space:]]*(PASSED|WEAK|FAILED)[[:space:]]*$' "$T/run" >>"$T/results" || true
 }
 
