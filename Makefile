@@ -5,6 +5,11 @@ MAKEFLAGS += --no-print-directory
 
 BOARD ?= host
 BUILD ?= build/$(BOARD)
+# Every board but the host, in the order check-boards runs them.
+BOARDS := lm3s6965 microbit bluepill rv32virt uno
+ifeq ($(wildcard boards/$(BOARD)/board.mk),)
+$(error unknown BOARD '$(BOARD)': one of host $(BOARDS))
+endif
 include boards/$(BOARD)/board.mk
 
 WARN := -std=c99 -Wall -Wextra -Wpedantic -Werror
@@ -13,16 +18,28 @@ CFLAGS_ALL = $(WARN) $(BOARD_CFLAGS) $(SAN_FLAGS) $(INC) -MMD -MP
 LDFLAGS_ALL = $(BOARD_LDFLAGS) $(SAN_FLAGS)
 
 CORE_SRC := $(wildcard core/*.c)
+# Suites too large or slow for a small board, and what only they use.
+HOST_ONLY_TEST_SRC := tests/test_differential.c tests/test_statistics.c tests/ref_engine.c
 TEST_SRC := $(filter-out tests/main_%.c tests/freestanding_%.c,$(wildcard tests/*.c))
-BENCH_SRC := tests/bench/bench.c
+BOARD_TEST_SRC := $(filter-out $(HOST_ONLY_TEST_SRC),$(TEST_SRC))
 
 obj = $(patsubst %.c,$(BUILD)/obj/%.o,$(1))
-CORE_OBJ := $(call obj,$(CORE_SRC))
+CORE_OBJ = $(call obj,$(CORE_SRC))
+
+$(BUILD)/obj/%.o: %.c
+	@mkdir -p $(dir $@)
+	@echo "  CC      $@"
+	@$(CC) $(CFLAGS_ALL) -c $< -o $@
+
+.PHONY: all help deps test run clean check-boards size bench-boards
+
+ifeq ($(BOARD),host)
+BENCH_SRC := tests/bench/bench.c
 APP_OBJ := $(call obj,$(APP_SRC))
 TEST_OBJ := $(call obj,$(TEST_SRC))
 PORT_OBJ := $(call obj,boards/host/port_host.c)
 
-.PHONY: all help deps test check check-san check-freestanding freestanding-image cppcheck check-cli check-rng bench run rngtest clean
+.PHONY: check check-san check-freestanding freestanding-image cppcheck check-cli check-rng bench rngtest
 
 all: $(BUILD)/antjam $(BUILD)/antjam-tests
 
@@ -36,12 +53,12 @@ help:
 	@echo "  make bench           ns per elementary update, packed engine vs naive reference"
 	@echo "  make rngtest         feed 'antjam rng --raw' to dieharder (slow, minutes)"
 	@echo "  make deps            install the Debian packages the tests need (apt-get)"
+	@echo "  make check-boards    build every board, run its tests and the identity check"
+	@echo "                       in its emulator, check the uno's footprint budget"
+	@echo "  make size            flash, static RAM and peak stack of every board"
+	@echo "  make bench-boards    cycles per update on uno, instructions on lm3s6965"
 	@echo "  make clean           remove build/"
-
-$(BUILD)/obj/%.o: %.c
-	@mkdir -p $(dir $@)
-	@echo "  CC      $@"
-	@$(CC) $(CFLAGS_ALL) -c $< -o $@
+	@echo "boards: $(BOARDS); with BOARD=<name>: make, make run, make test"
 
 $(BUILD)/antjam: $(CORE_OBJ) $(APP_OBJ)
 	$(CC) $^ $(LDFLAGS_ALL) -o $@
@@ -107,6 +124,13 @@ rngtest: $(BUILD)/antjam
 # A minute of dieharder (six tests) for `make check`; `make rngtest` runs all.
 check-rng: $(BUILD)/antjam
 	@RNGTEST_QUICK=1 sh tools/counted.sh rngtest sh tests/rngtest.sh $(BUILD)/antjam
+
+endif # host
+
+ifneq ($(BOARD),host)
+include boards/arch/$(ARCH)/arch.mk
+include boards/firmware.mk
+endif
 
 clean:
 	rm -rf build

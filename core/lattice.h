@@ -57,12 +57,12 @@ static inline bool lat_get(const lat_t *lat, int plane, int y, int x)
 
 static inline void lat_set(lat_t *lat, int plane, int y, int x)
 {
-    lat->w[plane][y][(unsigned)x / LAT_WBITS] |= (lat_word_t)(1u << ((unsigned)x % LAT_WBITS));
+    lat->w[plane][y][(unsigned)x / LAT_WBITS] |= (lat_word_t)((lat_word_t)1 << ((unsigned)x % LAT_WBITS));
 }
 
 static inline void lat_clr(lat_t *lat, int plane, int y, int x)
 {
-    lat->w[plane][y][(unsigned)x / LAT_WBITS] &= (lat_word_t)~(lat_word_t)(1u << ((unsigned)x % LAT_WBITS));
+    lat->w[plane][y][(unsigned)x / LAT_WBITS] &= (lat_word_t)~(lat_word_t)((lat_word_t)1 << ((unsigned)x % LAT_WBITS));
 }
 
 static inline bool lat_col_occupied(const lat_t *lat, int x)

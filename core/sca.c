@@ -9,7 +9,7 @@
 void sca_params_default(sca_params_t *p)
 {
     p->L = ANTJAM_MAX_L < 500 ? ANTJAM_MAX_L : 500;
-    p->N = (uint16_t)((p->L * 2u * 75u + 500u) / 1000u);
+    p->N = (uint16_t)(((uint32_t)p->L * 150u + 500u) / 1000u); /* round(0.075 * 2L) */
     if (p->N < 1)
         p->N = 1;
     p->Q = PROB_095;
@@ -117,7 +117,7 @@ void sca_counts_copy(sca_counts_t *dst, const sca_counts_t *src)
 
 /* Word and bit of column x in a plane. */
 #define WORD(x) ((unsigned)(x) / LAT_WBITS)
-#define BIT(x) ((lat_word_t)(1u << ((unsigned)(x) % LAT_WBITS)))
+#define BIT(x) ((lat_word_t)((lat_word_t)1 << ((unsigned)(x) % LAT_WBITS)))
 
 /* Step 2's candidate order: forward, diagonally forward, side, diagonally
  * backward, backward; the first inside the lattice and free of particles.

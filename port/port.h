@@ -30,6 +30,10 @@ uint32_t port_clock_hz(void);
  * exit() on the host. Never returns. */
 void port_exit(int status) __attribute__((noreturn));
 
+/* The deepest the stack has reached since reset, in bytes, measured by
+ * painting free RAM at reset (boards/common/stack_paint.c); 0 where unknown. */
+uint32_t port_stack_peak(void);
+
 /* An aj_out_t-style sink that writes through port_putc (ctx is unused). */
 void port_put(void *ctx, char c);
 

@@ -1,9 +1,19 @@
-/* suites.c - the list of suites the runners walk. */
+/* suites.c - the list of suites the runners walk. Host-only suites (and the
+ * files behind them, HOST_ONLY_TEST_SRC in the Makefile) are left out of a
+ * board build (ANTJAM_BOARD). */
 #include "suites.h"
 
 const ut_suite_t *const all_suites[] = {
-    &suite_rng,        &suite_fmt,          &suite_parse,
-    &suite_lattice,    &suite_cluster,      &suite_sca_rules,
-    &suite_observables, &suite_differential, &suite_statistics,
+    &suite_rng,
+    &suite_fmt,
+    &suite_parse,
+    &suite_lattice,
+    &suite_cluster,
+    &suite_sca_rules,
+    &suite_observables,
+#ifndef ANTJAM_BOARD
+    &suite_differential,
+    &suite_statistics,
+#endif
 };
 const unsigned all_suites_n = sizeof all_suites / sizeof all_suites[0];

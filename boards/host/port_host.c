@@ -46,6 +46,11 @@ uint32_t port_clock_hz(void)
     return 1000000000u; /* port_cycles counts nanoseconds here */
 }
 
+uint32_t port_stack_peak(void)
+{
+    return 0; /* not measured on the host */
+}
+
 void port_exit(int status)
 {
     fflush(stdout);

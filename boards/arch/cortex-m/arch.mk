@@ -1,0 +1,16 @@
+# Cortex-M boards: arm-none-eabi-gcc, no libc (boards/common/libc_min.c holds
+# the four functions the compiler may call), libgcc for 64-bit division, and
+# QEMU with semihosting for the exit status.
+CC := arm-none-eabi-gcc
+OBJCOPY := arm-none-eabi-objcopy
+SIZE := arm-none-eabi-size
+ARCH_CFLAGS := $(CPU_FLAGS) -ffreestanding -ffunction-sections -fdata-sections
+ARCH_SRC := boards/arch/cortex-m/startup.c boards/arch/cortex-m/semihost.c \
+            boards/common/libc_min.c boards/common/putc_crlf.c boards/common/stack_paint.c
+ARCH_LDFLAGS := $(CPU_FLAGS) -nostdlib -T $(LDSCRIPT) -Wl,--gc-sections -lgcc
+# EMU_RUN ELF: run to the program's exit; its status is the program's.
+EMU_RUN = timeout 900 $(QEMU_MACHINE) -nographic -monitor none -serial stdio \
+          -semihosting-config enable=on,target=native -kernel
+# EMU_PTY ELF: the same with the serial line on a pseudo-terminal.
+EMU_PTY = $(QEMU_MACHINE) -nographic -monitor none -serial pty \
+          -semihosting-config enable=on,target=native -kernel

@@ -1,0 +1,49 @@
+/* startup.c - reset and vectors for every Cortex-M board: copy .data, zero
+ * .bss, paint the free RAM below the stack (for port_stack_peak), call main.
+ * The linker script (sections.ld) provides the symbols. */
+#include <stdint.h>
+#include "port.h"
+#include "stack_paint.h"
+
+extern uint32_t _sidata[], _sdata[], _edata[], _sbss[], _ebss[], _estack[];
+extern int main(void);
+void Reset_Handler(void);
+void Default_Handler(void);
+void SysTick_Handler(void) __attribute__((weak, alias("Default_Handler")));
+
+void Reset_Handler(void)
+{
+    uint32_t *src = _sidata, *dst;
+    for (dst = _sdata; dst < _edata;)
+        *dst++ = *src++;
+    for (dst = _sbss; dst < _ebss;)
+        *dst++ = 0;
+    stack_paint((uint8_t *)_ebss, (uint8_t *)_estack);
+    port_exit(main());
+}
+
+/* A fault or stray interrupt: report it and stop with a failure status. */
+void Default_Handler(void)
+{
+    static const char msg[] = "\n*** fault ***\n";
+    const char *p;
+    for (p = msg; *p; p++)
+        port_putc(*p);
+    port_exit(3);
+}
+
+__attribute__((section(".vectors"), used)) static void (*const vectors[16])(void) = {
+    (void (*)(void))(uintptr_t)_estack, /* initial stack pointer */
+    Reset_Handler,
+    Default_Handler, /* NMI */
+    Default_Handler, /* HardFault */
+    Default_Handler, /* MemManage */
+    Default_Handler, /* BusFault */
+    Default_Handler, /* UsageFault */
+    0, 0, 0, 0,
+    Default_Handler, /* SVCall */
+    Default_Handler, /* DebugMon */
+    0,
+    Default_Handler, /* PendSV */
+    SysTick_Handler,
+};

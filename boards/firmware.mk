@@ -1,0 +1,68 @@
+# firmware.mk - building and running a board's firmware (BOARD != host).
+# A board.mk names ARCH, CPU_FLAGS, BOARD_SRC, LDSCRIPT, IMAGE and its emulator;
+# boards/arch/$(ARCH)/arch.mk names the toolchain, startup and EMU_RUN.
+#
+#   build/<board>/antjam.elf (+ .hex or .bin)  the demo firmware, streams for ever
+#   build/<board>/antjam-ident.elf             200 MCS of the default SCA, then exits
+#   build/<board>/antjam-tests.elf             the unit tests that fit a board
+
+FW_MAX_L ?= 500
+BOARD_CFLAGS += -Os -g -DANTJAM_MAX_L=$(FW_MAX_L) -DANTJAM_BOARD -fno-tree-loop-distribute-patterns
+CFLAGS_ALL = $(WARN) $(ARCH_CFLAGS) $(BOARD_CFLAGS) -Iboards/common -Iboards/arch/$(ARCH) \
+             $(INC) -MMD -MP
+FW_BASE_OBJ = $(CORE_OBJ) $(call obj,$(BOARD_SRC) $(ARCH_SRC))
+
+# The identity run: the same as `antjam sca` with these flags on the host.
+IDENT_MCS := 200
+IDENT_EVERY := 20
+IDENT_HOST_ARGS := sca --L 500 --rho 0.075 --f 0 --mcs $(IDENT_MCS) --every $(IDENT_EVERY) --seed 1
+
+.PHONY: ident size-row bench-row
+
+all: $(BUILD)/antjam.elf $(BUILD)/antjam.$(IMAGE)
+
+$(BUILD)/obj/fw/firmware.o: boards/common/firmware.c
+	@mkdir -p $(dir $@)
+	@echo "  CC      $@"
+	@$(CC) $(CFLAGS_ALL) -c $< -o $@
+
+$(BUILD)/obj/fw-ident/firmware.o: boards/common/firmware.c
+	@mkdir -p $(dir $@)
+	@echo "  CC      $@"
+	@$(CC) $(CFLAGS_ALL) -DFW_MCS=$(IDENT_MCS) -DFW_EVERY=$(IDENT_EVERY) -c $< -o $@
+
+$(BUILD)/antjam.elf: $(FW_BASE_OBJ) $(BUILD)/obj/fw/firmware.o
+	@echo "  LD      $@"
+	@$(CC) $^ $(ARCH_LDFLAGS) -o $@
+
+$(BUILD)/antjam-ident.elf: $(FW_BASE_OBJ) $(BUILD)/obj/fw-ident/firmware.o
+	@echo "  LD      $@"
+	@$(CC) $^ $(ARCH_LDFLAGS) -o $@
+
+$(BUILD)/antjam-tests.elf: $(FW_BASE_OBJ) $(call obj,$(BOARD_TEST_SRC) tests/main_board.c)
+	@echo "  LD      $@"
+	@$(CC) $^ $(ARCH_LDFLAGS) -o $@
+
+$(BUILD)/antjam.hex: $(BUILD)/antjam.elf
+	$(OBJCOPY) -O ihex $< $@
+
+$(BUILD)/antjam.bin: $(BUILD)/antjam.elf
+	$(OBJCOPY) -O binary $< $@
+
+# The demo on the terminal (Ctrl-C ends it).
+run: $(BUILD)/antjam.elf $(EMU_DEPS)
+	$(EMU_RUN) $<
+
+# The unit tests in the emulator: pass or fail is the emulator's exit status.
+test: $(BUILD)/antjam-tests.elf $(EMU_DEPS)
+	@sh tools/counted.sh unit-$(BOARD) $(EMU_RUN) $<
+
+# Byte-for-byte the same stats lines as the host.
+ident: $(BUILD)/antjam-ident.elf $(EMU_DEPS)
+	@$(MAKE) BOARD=host build/host/antjam
+	@sh tools/counted.sh ident-$(BOARD) sh tools/ident.sh "$(BOARD)" \
+	  "build/host/antjam $(IDENT_HOST_ARGS)" "$(EMU_RUN) $<"
+
+# One row of `make size`: flash, static RAM, peak stack of the identity run.
+size-row: $(BUILD)/antjam-ident.elf $(EMU_DEPS)
+	@sh tools/size.sh "$(BOARD)" "$(SIZE)" "$<" "$(EMU_RUN) $<" "$(SIZE_BUDGET)"
