@@ -2,6 +2,7 @@
 # `make help` lists the targets. Everything builds under build/<BOARD>/.
 
 MAKEFLAGS += --no-print-directory
+.DEFAULT_GOAL := all
 
 BOARD ?= host
 BUILD ?= build/$(BOARD)
@@ -23,12 +24,17 @@ HOST_ONLY_TEST_SRC := tests/test_differential.c tests/test_statistics.c tests/re
 TEST_SRC := $(filter-out tests/main_%.c tests/freestanding_%.c,$(wildcard tests/*.c))
 BOARD_TEST_SRC := $(filter-out $(HOST_ONLY_TEST_SRC),$(TEST_SRC))
 
-obj = $(patsubst %.c,$(BUILD)/obj/%.o,$(1))
+obj = $(patsubst %,$(BUILD)/obj/%.o,$(basename $(1)))
 CORE_OBJ = $(call obj,$(CORE_SRC))
 
 $(BUILD)/obj/%.o: %.c
 	@mkdir -p $(dir $@)
 	@echo "  CC      $@"
+	@$(CC) $(CFLAGS_ALL) -c $< -o $@
+
+$(BUILD)/obj/%.o: %.S
+	@mkdir -p $(dir $@)
+	@echo "  AS      $@"
 	@$(CC) $(CFLAGS_ALL) -c $< -o $@
 
 .PHONY: all help deps test run clean check-boards size bench-boards

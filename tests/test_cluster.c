@@ -66,7 +66,7 @@ static bool same_run(const clu_t *a, const clu_t *b)
     return a->count == b->count && (a->count == 0 || (a->start == b->start && a->end == b->end));
 }
 
-static void neighbouring_columns_belong_to_one_cluster(void)
+UT_TEST(neighbouring_columns_belong_to_one_cluster)
 {
     clu_census_t c;
     lat_clear(&lat, TL);
@@ -79,7 +79,7 @@ static void neighbouring_columns_belong_to_one_cluster(void)
     UT_EQ(c.pbc.count, 2);
 }
 
-static void a_gap_of_one_empty_column_joins_clusters(void)
+UT_TEST(a_gap_of_one_empty_column_joins_clusters)
 {
     clu_census_t c;
     lat_clear(&lat, TL);
@@ -93,7 +93,7 @@ static void a_gap_of_one_empty_column_joins_clusters(void)
     UT_EQ(c.size_sum, 3);
 }
 
-static void a_gap_of_two_empty_columns_separates_clusters(void)
+UT_TEST(a_gap_of_two_empty_columns_separates_clusters)
 {
     clu_census_t c;
     lat_clear(&lat, TL);
@@ -114,7 +114,7 @@ static void a_gap_of_two_empty_columns_separates_clusters(void)
     UT_EQ(c.pbc.count, 0);
 }
 
-static void a_group_of_one_particle_is_a_run_but_not_a_cluster(void)
+UT_TEST(a_group_of_one_particle_is_a_run_but_not_a_cluster)
 {
     clu_census_t c;
     clu_t r;
@@ -131,7 +131,7 @@ static void a_group_of_one_particle_is_a_run_but_not_a_cluster(void)
     UT_EQ(c.pbc.count, 0);
 }
 
-static void one_full_column_is_a_cluster_of_size_one(void)
+UT_TEST(one_full_column_is_a_cluster_of_size_one)
 {
     clu_census_t c;
     lat_clear(&lat, TL);
@@ -142,7 +142,7 @@ static void one_full_column_is_a_cluster_of_size_one(void)
     UT_EQ(c.pbc.count, 2);
 }
 
-static void size_is_last_column_minus_first_plus_one(void)
+UT_TEST(size_is_last_column_minus_first_plus_one)
 {
     clu_census_t c;
     lat_clear(&lat, TL);
@@ -159,7 +159,7 @@ static void size_is_last_column_minus_first_plus_one(void)
     UT_EQ(c.pbc.count, 5);
 }
 
-static void clusters_at_both_edges_of_the_lattice_are_found(void)
+UT_TEST(clusters_at_both_edges_of_the_lattice_are_found)
 {
     clu_census_t c;
     lat_clear(&lat, TL);
@@ -176,7 +176,7 @@ static void clusters_at_both_edges_of_the_lattice_are_found(void)
     UT_EQ(c.size_sum, 4);
 }
 
-static void pbc_is_the_cluster_with_most_particles_not_the_longest(void)
+UT_TEST(pbc_is_the_cluster_with_most_particles_not_the_longest)
 {
     clu_census_t c;
     lat_clear(&lat, TL);
@@ -197,7 +197,7 @@ static void pbc_is_the_cluster_with_most_particles_not_the_longest(void)
     UT_EQ(c.size_sum, 10);
 }
 
-static void pbc_ties_go_to_the_leftmost_cluster(void)
+UT_TEST(pbc_ties_go_to_the_leftmost_cluster)
 {
     clu_census_t c;
     clu_pbc_t t;
@@ -230,7 +230,7 @@ static void pbc_ties_go_to_the_leftmost_cluster(void)
     UT_EQ(t.pbc.count, 2);
 }
 
-static void no_cluster_gives_a_pbc_count_of_zero(void)
+UT_TEST(no_cluster_gives_a_pbc_count_of_zero)
 {
     clu_census_t c;
     clu_pbc_t t;
@@ -250,7 +250,7 @@ static void no_cluster_gives_a_pbc_count_of_zero(void)
     UT_EQ(c.clusters, 0);
 }
 
-static void contains_is_true_exactly_on_the_pbc_span(void)
+UT_TEST(contains_is_true_exactly_on_the_pbc_span)
 {
     clu_pbc_t t;
     int x;
@@ -268,12 +268,12 @@ static void random_lattice(rng_t *r, uint16_t L, unsigned k)
     int y, x;
     lat_clear(&lat, L);
     for (y = 0; y < 2; y++)
-        for (x = 0; x < L; x++)
+        for (x = 0; x < (int)L; x++)
             if (rng_below(r, 8) < k)
                 lat_set(&lat, LAT_OCC, y, x);
 }
 
-static void census_equals_a_column_by_column_scan_on_random_lattices(void)
+UT_TEST(census_equals_a_column_by_column_scan_on_random_lattices)
 {
     rng_t r;
     unsigned k, rep;
@@ -315,7 +315,7 @@ static bool random_move(rng_t *r, bool near, int *lo, int *hi)
     return false;
 }
 
-static void pbc_update_equals_a_rescan_after_random_moves(void)
+UT_TEST(pbc_update_equals_a_rescan_after_random_moves)
 {
     /* Every density, near moves (the SCA's) and far jumps (which the tracker's
      * contract also covers); after each, the tracked PBC must be the full
@@ -341,7 +341,7 @@ static void pbc_update_equals_a_rescan_after_random_moves(void)
         }
 }
 
-static void pbc_update_equals_a_rescan_when_equal_clusters_compete(void)
+UT_TEST(pbc_update_equals_a_rescan_when_equal_clusters_compete)
 {
     /* Many clusters of 2 to 4 particles: ties everywhere, and the PBC changes
      * hands often, including by a move far from it. */
@@ -365,7 +365,7 @@ static void pbc_update_equals_a_rescan_when_equal_clusters_compete(void)
     }
 }
 
-static void from_census_takes_the_pbc_and_the_runner_up_as_bound(void)
+UT_TEST(from_census_takes_the_pbc_and_the_runner_up_as_bound)
 {
     clu_census_t c;
     clu_pbc_t t;

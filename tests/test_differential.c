@@ -286,7 +286,7 @@ static uint64_t run_config(unsigned k, const diff_cfg_t *c)
     return u;
 }
 
-static void packed_engine_equals_naive_reference_after_every_update(void)
+UT_TEST(packed_engine_equals_naive_reference_after_every_update)
 {
     uint64_t total = 0, u;
     unsigned k;
@@ -305,7 +305,7 @@ static void packed_engine_equals_naive_reference_after_every_update(void)
     UT_CHECK(total >= 1000000u);
 }
 
-static void reference_counts_particles_moves_and_flux_like_the_packed_engine_on_long_runs(void)
+UT_TEST(reference_counts_particles_moves_and_flux_like_the_packed_engine_on_long_runs)
 {
     /* A long run (480000 updates) driven by sca_mcs and ref_mcs alone,
      * compared only at the end: the engines must still agree after stretches
@@ -334,7 +334,7 @@ static void reference_counts_particles_moves_and_flux_like_the_packed_engine_on_
     UT_CHECK(naive.c.flux_events > 0 && naive.c.leaving_events > 0 && naive.c.cluster_sum > 0);
 }
 
-static void reference_refuses_what_sca_validate_refuses_and_lattices_beyond_its_size(void)
+UT_TEST(reference_refuses_what_sca_validate_refuses_and_lattices_beyond_its_size)
 {
     sca_params_t p;
     sca_params_default(&p);

@@ -32,7 +32,7 @@ static bool same(const char *a, const char *b)
         const aj_out_t *o = &o_;            \
         call;                               \
         if (!same(sk_.buf, want)) {         \
-            ut_fail(__FILE__, __LINE__, #call " gives \"" want "\"");  \
+            UT_FAIL_SOFT(#call " gives \"" want "\"");  \
             fmt_str(ut_out(), "  got: ");   \
             fmt_str(ut_out(), sk_.buf);     \
             fmt_char(ut_out(), '\n');       \
@@ -40,7 +40,7 @@ static bool same(const char *a, const char *b)
         }                                   \
     } while (0)
 
-static void integers_print_in_decimal_including_extremes(void)
+UT_TEST(integers_print_in_decimal_including_extremes)
 {
     FMT_IS(fmt_u64(o, 0), "0");
     FMT_IS(fmt_u64(o, 1234567890123ull), "1234567890123");
@@ -49,7 +49,7 @@ static void integers_print_in_decimal_including_extremes(void)
     FMT_IS(fmt_i64(o, INT64_MIN), "-9223372036854775808");
 }
 
-static void ratios_round_half_up_at_the_last_decimal(void)
+UT_TEST(ratios_round_half_up_at_the_last_decimal)
 {
     FMT_IS(fmt_ratio(o, 1, 3, 4), "0.3333");
     FMT_IS(fmt_ratio(o, 2, 3, 4), "0.6667");
@@ -58,18 +58,18 @@ static void ratios_round_half_up_at_the_last_decimal(void)
     FMT_IS(fmt_ratio(o, 5, 1, 3), "5.000");
 }
 
-static void a_rounding_carry_ripples_into_the_integer_part(void)
+UT_TEST(a_rounding_carry_ripples_into_the_integer_part)
 {
     FMT_IS(fmt_ratio(o, 99999, 100000, 3), "1.000");
     FMT_IS(fmt_ratio(o, 19999, 2000, 2), "10.00");
 }
 
-static void a_zero_denominator_prints_inf(void)
+UT_TEST(a_zero_denominator_prints_inf)
 {
     FMT_IS(fmt_ratio(o, 3, 0, 3), "inf");
 }
 
-static void trimmed_ratios_drop_trailing_zeros_and_a_bare_point(void)
+UT_TEST(trimmed_ratios_drop_trailing_zeros_and_a_bare_point)
 {
     FMT_IS(fmt_ratio_trim(o, 950000000, 1000000000, 9), "0.95");
     FMT_IS(fmt_ratio_trim(o, 2, 1, 9), "2");
@@ -77,7 +77,7 @@ static void trimmed_ratios_drop_trailing_zeros_and_a_bare_point(void)
     FMT_IS(fmt_ratio_trim(o, 1, 3, 5), "0.33333");
 }
 
-static void huge_numerators_and_denominators_do_not_overflow(void)
+UT_TEST(huge_numerators_and_denominators_do_not_overflow)
 {
     FMT_IS(fmt_ratio(o, UINT64_MAX, UINT64_MAX, 3), "1.000");
     FMT_IS(fmt_ratio(o, UINT64_MAX, 1, 0), "18446744073709551615");

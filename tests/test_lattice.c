@@ -59,7 +59,7 @@ static void random_lattice(lat_t *l, uint16_t L, rng_t *r, unsigned k)
     int y, x;
     lat_clear(l, L);
     for (y = 0; y < 2; y++)
-        for (x = 0; x < L; x++) {
+        for (x = 0; x < (int)L; x++) {
             if (rng_below(r, 8) < k)
                 lat_set(l, LAT_OCC, y, x);
             if (rng_below(r, 2))
@@ -92,7 +92,7 @@ static bool all_clear(const lat_t *l)
     return true;
 }
 
-static void clear_empties_every_plane_and_sets_L(void)
+UT_TEST(clear_empties_every_plane_and_sets_L)
 {
     int p, y, i;
     for (p = 0; p < LAT_PLANES; p++)
@@ -104,7 +104,7 @@ static void clear_empties_every_plane_and_sets_L(void)
     UT_CHECK(all_clear(&lat));
 }
 
-static void set_and_clr_touch_exactly_one_bit_at_word_boundaries(void)
+UT_TEST(set_and_clr_touch_exactly_one_bit_at_word_boundaries)
 {
     /* Columns 0, the last of word 0, the first of word 1, and L-1. */
     int xs[4], p, y, k;
@@ -129,7 +129,7 @@ static void set_and_clr_touch_exactly_one_bit_at_word_boundaries(void)
     }
 }
 
-static void clr_leaves_the_neighbouring_bits_of_a_full_word(void)
+UT_TEST(clr_leaves_the_neighbouring_bits_of_a_full_word)
 {
     int x;
     lat_clear(&lat, TL);
@@ -141,7 +141,7 @@ static void clr_leaves_the_neighbouring_bits_of_a_full_word(void)
     UT_CHECK(!lat_get(&lat, LAT_PHE, 0, 0));
 }
 
-static void column_state_is_empty_right_left_or_both(void)
+UT_TEST(column_state_is_empty_right_left_or_both)
 {
     lat_clear(&lat, TL);
     UT_EQ(lat_column(&lat, 3), LAT_COL_EMPTY);
@@ -162,7 +162,7 @@ static void column_state_is_empty_right_left_or_both(void)
     UT_EQ(lat_column(&lat, 3), LAT_COL_EMPTY);
 }
 
-static void next_occ_finds_particles_on_either_side_of_a_word_boundary(void)
+UT_TEST(next_occ_finds_particles_on_either_side_of_a_word_boundary)
 {
     lat_clear(&lat, TL);
     UT_EQ_INT(lat_next_occ(&lat, 0), TL); /* none: L */
@@ -181,7 +181,7 @@ static void next_occ_finds_particles_on_either_side_of_a_word_boundary(void)
     UT_EQ_INT(lat_next_occ(&lat, TL), TL);
 }
 
-static void gap2_scans_treat_columns_outside_the_lattice_as_empty(void)
+UT_TEST(gap2_scans_treat_columns_outside_the_lattice_as_empty)
 {
     int x;
     lat_clear(&lat, TL);
@@ -196,7 +196,7 @@ static void gap2_scans_treat_columns_outside_the_lattice_as_empty(void)
     UT_EQ_INT(lat_next_gap2(&lat, 1), TL - 1); /* columns L-1, L */
 }
 
-static void gap2_scans_find_a_gap_straddling_a_word_boundary(void)
+UT_TEST(gap2_scans_find_a_gap_straddling_a_word_boundary)
 {
     int x;
     lat_clear(&lat, TL);
@@ -217,7 +217,7 @@ static void gap2_scans_find_a_gap_straddling_a_word_boundary(void)
     UT_EQ_INT(lat_prev_gap2(&lat, TL - 1), -2);
 }
 
-static void count_adds_both_lanes_across_words(void)
+UT_TEST(count_adds_both_lanes_across_words)
 {
     int x;
     lat_clear(&lat, TL);
@@ -233,7 +233,7 @@ static void count_adds_both_lanes_across_words(void)
     UT_EQ(lat_count(&lat, TL - 1, TL - 1), bf_count(&lat, TL - 1, TL - 1));
 }
 
-static void scans_equal_cell_by_cell_scans_on_random_lattices(void)
+UT_TEST(scans_equal_cell_by_cell_scans_on_random_lattices)
 {
     /* Densities from empty to full, and lane lengths that end inside a word,
      * on a word boundary and just after one. */
@@ -249,16 +249,16 @@ static void scans_equal_cell_by_cell_scans_on_random_lattices(void)
         for (k = 0; k <= 8; k++)
             for (rep = 0; rep < 3; rep++) {
                 random_lattice(&lat, L, &r, k);
-                for (from = 0; from <= L; from++) {
+                for (from = 0; from <= (int)L; from++) {
                     UT_EQ_INT(lat_next_occ(&lat, from), bf_next_occ(&lat, from));
                     UT_EQ_INT(lat_next_gap2(&lat, from), bf_next_gap2(&lat, from));
                     UT_EQ_INT(lat_prev_gap2(&lat, from), bf_prev_gap2(&lat, from));
                 }
-                for (from = 0; from < L; from++)
-                    for (x1 = from; x1 < L; x1++)
+                for (from = 0; from < (int)L; from++)
+                    for (x1 = from; x1 < (int)L; x1++)
                         UT_EQ(lat_count(&lat, from, x1), bf_count(&lat, from, x1));
                 UT_EQ(lat_particles(&lat), bf_count(&lat, 0, L - 1));
-                for (from = 0; from < L; from++) {
+                for (from = 0; from < (int)L; from++) {
                     lat_col_t want = LAT_COL_EMPTY;
                     int y;
                     for (y = 0; y < 2; y++)
@@ -272,7 +272,7 @@ static void scans_equal_cell_by_cell_scans_on_random_lattices(void)
     }
 }
 
-static void scans_equal_cell_by_cell_scans_at_the_largest_L(void)
+UT_TEST(scans_equal_cell_by_cell_scans_at_the_largest_L)
 {
     /* Sparse and dense lattices of ANTJAM_MAX_L columns, from random starts. */
     rng_t r;

@@ -24,7 +24,7 @@ static void setup(prob_t Q, prob_t q)
     p.f = 0;
     p.seed = 777;
     if (sca_init(&s, &p) != AJ_OK)
-        ut_fail(__FILE__, __LINE__, "setup: sca_init refused");
+        UT_FAIL_SOFT("setup: sca_init refused");
     lat_clear(&s.lat, OL);
 }
 
@@ -60,7 +60,7 @@ static void update_at(int y, int x)
     sca_update(&s);
 }
 
-static void stepping_out_of_the_pbc_span_so_a_double_gap_opens_is_a_leaving_event(void)
+UT_TEST(stepping_out_of_the_pbc_span_so_a_double_gap_opens_is_a_leaving_event)
 {
     /* Columns 3, 4 full and one particle at 6: one cluster 3 .. 6. The
      * particle steps right to 7: columns 5, 6 are empty, the PBC is 3 .. 4,
@@ -79,7 +79,7 @@ static void stepping_out_of_the_pbc_span_so_a_double_gap_opens_is_a_leaving_even
     UT_EQ(s.c.moves, 1);
 }
 
-static void stepping_within_one_empty_column_of_the_pbc_is_no_leaving_event(void)
+UT_TEST(stepping_within_one_empty_column_of_the_pbc_is_no_leaving_event)
 {
     /* Columns 3, 4 full and one particle at 5 stepping to 6: a gap of one
      * column keeps it in the cluster, whose span grows to 3 .. 6. */
@@ -95,7 +95,7 @@ static void stepping_within_one_empty_column_of_the_pbc_is_no_leaving_event(void
     UT_EQ(s.c.moves, 1);
 }
 
-static void leaving_with_the_smaller_part_of_a_split_cluster_is_a_leaving_event(void)
+UT_TEST(leaving_with_the_smaller_part_of_a_split_cluster_is_a_leaving_event)
 {
     /* 2 3 . 5 . 7 8 9: one cluster of 11 held together by the particle at 5.
      * It steps left to 4: the cluster splits into 2 .. 4 (5 particles) and
@@ -117,7 +117,7 @@ static void leaving_with_the_smaller_part_of_a_split_cluster_is_a_leaving_event(
     UT_EQ(s.c.leaving_events, 1);
 }
 
-static void staying_with_the_larger_part_of_a_split_cluster_is_no_leaving_event(void)
+UT_TEST(staying_with_the_larger_part_of_a_split_cluster_is_no_leaving_event)
 {
     /* The same cluster; the particle at 5 steps right to 6 and joins 6 .. 9. */
     setup(ONE, ONE);
@@ -135,7 +135,7 @@ static void staying_with_the_larger_part_of_a_split_cluster_is_no_leaving_event(
     UT_EQ(s.c.leaving_events, 0);
 }
 
-static void a_move_that_dissolves_the_only_cluster_is_a_leaving_event(void)
+UT_TEST(a_move_that_dissolves_the_only_cluster_is_a_leaving_event)
 {
     /* Two particles at 3 and 5 form the only cluster; 5 steps to 6 and no
      * cluster is left, so its target lies outside every PBC span. */
@@ -150,7 +150,7 @@ static void a_move_that_dissolves_the_only_cluster_is_a_leaving_event(void)
     UT_EQ(s.c.leaving_events, 1);
 }
 
-static void a_particle_rejoining_the_pbc_is_no_leaving_event(void)
+UT_TEST(a_particle_rejoining_the_pbc_is_no_leaving_event)
 {
     /* Columns 3, 4 full; a lone particle at 7 steps left to 6 and joins. */
     setup(ONE, ONE);
@@ -165,7 +165,7 @@ static void a_particle_rejoining_the_pbc_is_no_leaving_event(void)
     UT_EQ(s.c.leaving_events, 0);
 }
 
-static void a_move_without_a_pbc_before_it_is_no_leaving_event(void)
+UT_TEST(a_move_without_a_pbc_before_it_is_no_leaving_event)
 {
     /* Lone particles at 3 and 6; 6 steps to 5 and a cluster forms. */
     setup(ONE, ONE);
@@ -179,7 +179,7 @@ static void a_move_without_a_pbc_before_it_is_no_leaving_event(void)
     UT_EQ(s.c.leaving_events, 0);
 }
 
-static void a_side_move_is_never_a_leaving_event(void)
+UT_TEST(a_side_move_is_never_a_leaving_event)
 {
     /* A leftward particle at the PBC's right end, column 6, with column 5
      * full: forward and diagonally forward are taken, so it moves to the side
@@ -197,7 +197,7 @@ static void a_side_move_is_never_a_leaving_event(void)
     UT_EQ(s.c.leaving_events, 0);
 }
 
-static void a_move_from_one_lone_cell_to_another_is_no_leaving_event(void)
+UT_TEST(a_move_from_one_lone_cell_to_another_is_no_leaving_event)
 {
     /* A PBC at 3 .. 4 and a lone particle at 10 moving to 11. */
     setup(ONE, ONE);
@@ -211,7 +211,7 @@ static void a_move_from_one_lone_cell_to_another_is_no_leaving_event(void)
     UT_EQ(s.c.leaving_events, 0);
 }
 
-static void moves_and_flux_count_successful_moves_and_leftward_arrivals_at_x_0(void)
+UT_TEST(moves_and_flux_count_successful_moves_and_leftward_arrivals_at_x_0)
 {
     /* A leftward particle at 2 walks to 0 (one flux event, two moves),
      * reverses, and walks right; a blocked or failed update counts nothing. */
@@ -250,7 +250,7 @@ static void moves_and_flux_count_successful_moves_and_leftward_arrivals_at_x_0(v
     UT_CHECK(lat_get(&s.lat, LAT_OCC, 0, 0));
 }
 
-static void snapshot_gives_n_as_pbc_particles_and_S_in_16_bit_fixed_point(void)
+UT_TEST(snapshot_gives_n_as_pbc_particles_and_S_in_16_bit_fixed_point)
 {
     clu_census_t c;
     /* Clusters 0 .. 0 (2 particles), 3 .. 4 (2), 7 .. 8 (3), a lone 13:
@@ -285,7 +285,7 @@ static void snapshot_gives_n_as_pbc_particles_and_S_in_16_bit_fixed_point(void)
     UT_EQ(s.n_now, 0);
 }
 
-static void each_mcs_adds_its_snapshot_to_the_sums(void)
+UT_TEST(each_mcs_adds_its_snapshot_to_the_sums)
 {
     /* Q = q = 0 and f = 0: nothing changes, so k MCS add k times the same
      * snapshot: n = 3, S = 5/3, 3 clusters of 5 columns in all. */
@@ -343,7 +343,7 @@ static void set_counts(sca_counts_t *c, uint64_t mcs, uint64_t moves, uint64_t f
     c->size_sum = 0;
 }
 
-static void stats_line_covers_the_mcs_since_the_previous_line(void)
+UT_TEST(stats_line_covers_the_mcs_since_the_previous_line)
 {
     aj_out_t o = {to_text, 0};
     report_t r;
@@ -368,7 +368,7 @@ static void stats_line_covers_the_mcs_since_the_previous_line(void)
     UT_CHECK(text_is("t=13 J=1.0000 v=0.5000 S=1.00 n=2.0\n"));
 }
 
-static void summary_prints_the_window_observables_and_raw_counts(void)
+UT_TEST(summary_prints_the_window_observables_and_raw_counts)
 {
     aj_out_t o = {to_text, 0};
     setup(ONE, ONE);
@@ -389,7 +389,7 @@ static void summary_prints_the_window_observables_and_raw_counts(void)
                      " flux_events=2 moves=2 leaving_events=0\n"));
 }
 
-static void observable_ratios_are_exact_integer_fractions(void)
+UT_TEST(observable_ratios_are_exact_integer_fractions)
 {
     sca_counts_t c;
     aj_ratio_t r;

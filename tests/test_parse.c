@@ -20,7 +20,7 @@
         UT_EQ(v_, SENTINEL);                                        \
     } while (0)
 
-static void whole_numbers_parse_exactly_with_or_without_exponent(void)
+UT_TEST(whole_numbers_parse_exactly_with_or_without_exponent)
 {
     PARSES("0", 0, 100, true, 0);
     PARSES("500", 0, 1000, true, 500);
@@ -31,14 +31,14 @@ static void whole_numbers_parse_exactly_with_or_without_exponent(void)
     PARSES("007", 0, 100, true, 7);
 }
 
-static void a_fraction_where_a_whole_number_is_needed_is_refused(void)
+UT_TEST(a_fraction_where_a_whole_number_is_needed_is_refused)
 {
     REFUSES("1.5", 0, 100, true, AJ_ERR_NOT_INT);
     REFUSES("1e-1", 0, 100, true, AJ_ERR_NOT_INT);
     PARSES("1.0", 0, 100, true, 1);
 }
 
-static void decimals_scale_and_round_half_up(void)
+UT_TEST(decimals_scale_and_round_half_up)
 {
     PARSES("0.95", 9, 1000000000u, false, 950000000u);
     PARSES(".5", 2, 1000, false, 50);
@@ -51,7 +51,7 @@ static void decimals_scale_and_round_half_up(void)
     PARSES("0.99999999999", 9, 1000000000u, false, 1000000000u);
 }
 
-static void values_above_the_maximum_are_out_of_range(void)
+UT_TEST(values_above_the_maximum_are_out_of_range)
 {
     REFUSES("101", 0, 100, true, AJ_ERR_RANGE);
     REFUSES("1e999", 0, UINT64_MAX, true, AJ_ERR_RANGE);
@@ -61,7 +61,7 @@ static void values_above_the_maximum_are_out_of_range(void)
     REFUSES("1.5", 9, 1000000000u, false, AJ_ERR_RANGE);
 }
 
-static void negative_numbers_are_out_of_range_but_minus_zero_is_zero(void)
+UT_TEST(negative_numbers_are_out_of_range_but_minus_zero_is_zero)
 {
     REFUSES("-0.1", 9, 1000000000u, false, AJ_ERR_RANGE);
     REFUSES("-5", 0, 100, true, AJ_ERR_RANGE);
@@ -69,7 +69,7 @@ static void negative_numbers_are_out_of_range_but_minus_zero_is_zero(void)
     PARSES("0e999", 0, 100, true, 0);
 }
 
-static void malformed_text_is_a_syntax_error(void)
+UT_TEST(malformed_text_is_a_syntax_error)
 {
     static const char *const bad[] = {"",    "abc", "nan",  "inf",   "0x10", "1e",  "1e+",
                                       ".",   "-",   "+1",   " 1",    "1 ",   "1..2", "1.2.3",
@@ -79,7 +79,7 @@ static void malformed_text_is_a_syntax_error(void)
         uint64_t v = SENTINEL;
         int err = parse_fixed(bad[i], 9, UINT64_MAX, false, &v);
         if (err != AJ_ERR_SYNTAX || v != SENTINEL) {
-            ut_fail(__FILE__, __LINE__, "malformed text was accepted:");
+            UT_FAIL_SOFT("malformed text was accepted:");
             fmt_str(ut_out(), "  input: \"");
             fmt_str(ut_out(), bad[i]);
             fmt_str(ut_out(), "\"\n");
@@ -88,7 +88,7 @@ static void malformed_text_is_a_syntax_error(void)
     }
 }
 
-static void probabilities_round_to_the_nearest_multiple_of_2_pow_minus_31(void)
+UT_TEST(probabilities_round_to_the_nearest_multiple_of_2_pow_minus_31)
 {
     prob_t p = 7;
     UT_EQ_INT(parse_prob("0.95", &p), AJ_OK);
@@ -103,7 +103,7 @@ static void probabilities_round_to_the_nearest_multiple_of_2_pow_minus_31(void)
     UT_EQ(parse_prob_e9(RNG_PROB_ONE), 1000000000u);
 }
 
-static void probabilities_outside_0_1_are_refused_and_change_nothing(void)
+UT_TEST(probabilities_outside_0_1_are_refused_and_change_nothing)
 {
     prob_t p = 7;
     UT_EQ_INT(parse_prob("1.5", &p), AJ_ERR_PROB);
@@ -113,7 +113,7 @@ static void probabilities_outside_0_1_are_refused_and_change_nothing(void)
     UT_EQ(p, 7);
 }
 
-static void every_9_decimal_probability_round_trips(void)
+UT_TEST(every_9_decimal_probability_round_trips)
 {
     /* parse_prob then parse_prob_e9 gives back the 9-decimal value: 2^-31 is
      * finer than 1e-9, so nothing is lost. Checked on a stride through [0, 1]. */

@@ -3,7 +3,7 @@
 #include "rng.h"
 #include "unit.h"
 
-static void xoshiro128starstar_matches_reference_vectors_from_state_1_2_3_4(void)
+UT_TEST(xoshiro128starstar_matches_reference_vectors_from_state_1_2_3_4)
 {
     /* From the algorithm's definition (Blackman and Vigna), state {1, 2, 3, 4}. */
     static const uint32_t want[8] = {11520u,      0u,          5927040u,    70819200u,
@@ -14,7 +14,7 @@ static void xoshiro128starstar_matches_reference_vectors_from_state_1_2_3_4(void
         UT_EQ(rng_next(&r), want[i]);
 }
 
-static void splitmix64_matches_reference_vectors_from_seed_1234567(void)
+UT_TEST(splitmix64_matches_reference_vectors_from_seed_1234567)
 {
     static const uint64_t want[5] = {6457827717110365317ull, 3203168211198807973ull,
                                      9817491932198370423ull, 4593380528125082431ull,
@@ -25,7 +25,7 @@ static void splitmix64_matches_reference_vectors_from_seed_1234567(void)
         UT_EQ(rng_splitmix64(&st), want[i]);
 }
 
-static void seeding_fills_the_state_from_two_splitmix64_outputs(void)
+UT_TEST(seeding_fills_the_state_from_two_splitmix64_outputs)
 {
     rng_t r;
     rng_seed(&r, 1);
@@ -39,7 +39,7 @@ static void seeding_fills_the_state_from_two_splitmix64_outputs(void)
     UT_EQ(rng_next(&r), 1068227753u);
 }
 
-static void no_seed_gives_the_all_zero_state(void)
+UT_TEST(no_seed_gives_the_all_zero_state)
 {
     uint64_t seed;
     for (seed = 0; seed < 2000; seed++) {
@@ -49,7 +49,7 @@ static void no_seed_gives_the_all_zero_state(void)
     }
 }
 
-static void bounded_draws_stay_below_n_and_redraw_instead_of_folding(void)
+UT_TEST(bounded_draws_stay_below_n_and_redraw_instead_of_folding)
 {
     rng_t r, ref;
     unsigned i;
@@ -69,14 +69,14 @@ static void bounded_draws_stay_below_n_and_redraw_instead_of_folding(void)
     UT_EQ(rng_below(&r, 0), 0);
 }
 
-static void bounded_draws_are_uniform_by_chi_square(void)
+UT_TEST(bounded_draws_are_uniform_by_chi_square)
 {
     /* n = 6 wastes 2 of 8 masked values: a folding bug would show at once.
      * 600000 draws, 5 degrees of freedom: chi^2 > 25 has p < 1.4e-4. */
     uint32_t cnt[6] = {0, 0, 0, 0, 0, 0};
     uint64_t chi_num = 0; /* sum (c - e)^2, e = 100000 */
     rng_t r;
-    unsigned i;
+    uint32_t i;
     rng_seed(&r, 12345);
     for (i = 0; i < 600000u; i++)
         cnt[rng_below(&r, 6)]++;
@@ -87,7 +87,7 @@ static void bounded_draws_are_uniform_by_chi_square(void)
     UT_CHECK(chi_num < 25u * 100000u);
 }
 
-static void bernoulli_is_exactly_the_top_31_bits_below_the_threshold(void)
+UT_TEST(bernoulli_is_exactly_the_top_31_bits_below_the_threshold)
 {
     rng_t r, ref;
     prob_t p = 1234567890u;
@@ -98,7 +98,7 @@ static void bernoulli_is_exactly_the_top_31_bits_below_the_threshold(void)
         UT_EQ(rng_bernoulli(&r, p), (rng_next(&ref) >> 1) < p);
 }
 
-static void bernoulli_with_p_0_or_1_is_certain_and_consumes_nothing(void)
+UT_TEST(bernoulli_with_p_0_or_1_is_certain_and_consumes_nothing)
 {
     rng_t r, before;
     unsigned i;
@@ -112,7 +112,7 @@ static void bernoulli_with_p_0_or_1_is_certain_and_consumes_nothing(void)
     UT_EQ(r.s[3], before.s[3]);
 }
 
-static void bernoulli_frequency_matches_p_within_four_sigma(void)
+UT_TEST(bernoulli_frequency_matches_p_within_four_sigma)
 {
     /* p = 0.3, n = 1e6: sigma = sqrt(n p (1-p)) = 458.3. */
     rng_t r;
@@ -123,7 +123,7 @@ static void bernoulli_frequency_matches_p_within_four_sigma(void)
     UT_CHECK(hits > 300000u - 1834u && hits < 300000u + 1834u);
 }
 
-static void derived_seeds_depend_on_every_input_and_nothing_else(void)
+UT_TEST(derived_seeds_depend_on_every_input_and_nothing_else)
 {
     UT_EQ(rng_derive(1, 2, 3), rng_derive(1, 2, 3));
     UT_CHECK(rng_derive(1, 2, 3) != rng_derive(2, 2, 3));

@@ -33,7 +33,7 @@ static void setup(uint16_t L, prob_t Q, prob_t q, prob_t f)
     p.seed = 12345;
     p.init = SCA_INIT_RANDOM;
     if (sca_init(&s, &p) != AJ_OK)
-        ut_fail(__FILE__, __LINE__, "setup: sca_init refused");
+        UT_FAIL_SOFT("setup: sca_init refused");
     lat_clear(&s.lat, L);
 }
 
@@ -151,32 +151,32 @@ static void priority_case(unsigned k)
         }
 }
 
-static void forward_cell_is_taken_first_when_free(void)
+UT_TEST(forward_cell_is_taken_first_when_free)
 {
     priority_case(0);
 }
 
-static void diagonally_forward_cell_is_taken_when_forward_is_occupied(void)
+UT_TEST(diagonally_forward_cell_is_taken_when_forward_is_occupied)
 {
     priority_case(1);
 }
 
-static void side_cell_is_taken_when_both_forward_cells_are_occupied(void)
+UT_TEST(side_cell_is_taken_when_both_forward_cells_are_occupied)
 {
     priority_case(2);
 }
 
-static void diagonally_backward_cell_is_taken_when_forward_and_side_are_occupied(void)
+UT_TEST(diagonally_backward_cell_is_taken_when_forward_and_side_are_occupied)
 {
     priority_case(3);
 }
 
-static void backward_cell_is_taken_when_it_is_the_only_free_candidate(void)
+UT_TEST(backward_cell_is_taken_when_it_is_the_only_free_candidate)
 {
     priority_case(4);
 }
 
-static void fully_blocked_particle_stays_and_nothing_is_drawn_after_the_pick(void)
+UT_TEST(fully_blocked_particle_stays_and_nothing_is_drawn_after_the_pick)
 {
     /* Uncertain Q, q and f, and pheromone under the particle: still no draw,
      * because there is no target and the picked cell stays occupied. */
@@ -199,7 +199,7 @@ static void fully_blocked_particle_stays_and_nothing_is_drawn_after_the_pick(voi
     UT_EQ(s.c.moves, 0);
 }
 
-static void the_target_is_the_first_free_candidate_even_if_a_later_one_has_pheromone(void)
+UT_TEST(the_target_is_the_first_free_candidate_even_if_a_later_one_has_pheromone)
 {
     /* Q = 1, q = 0: forward is free but bare, diagonally forward has
      * pheromone. The target is forward, so the move (probability q) fails;
@@ -215,7 +215,7 @@ static void the_target_is_the_first_free_candidate_even_if_a_later_one_has_phero
     UT_EQ(s.c.moves, 0);
 }
 
-static void move_probability_is_Q_onto_pheromone_and_q_onto_a_bare_cell(void)
+UT_TEST(move_probability_is_Q_onto_pheromone_and_q_onto_a_bare_cell)
 {
     /* Q = 1, q = 0: moves only onto pheromone. */
     setup(RL, ONE, 0, 0);
@@ -250,7 +250,7 @@ static void move_probability_is_Q_onto_pheromone_and_q_onto_a_bare_cell(void)
     UT_CHECK(same_lattice(&s.lat, &want));
 }
 
-static void a_failed_move_draw_changes_nothing_and_costs_one_draw(void)
+UT_TEST(a_failed_move_draw_changes_nothing_and_costs_one_draw)
 {
     rng_t after_pick;
     setup(RL, HALF, HALF, ONE);
@@ -275,7 +275,7 @@ static void a_failed_move_draw_changes_nothing_and_costs_one_draw(void)
     UT_CHECK(same_rng(&s.rng, &after_pick));
 }
 
-static void right_edge_particle_skips_outside_candidates_and_takes_the_side(void)
+UT_TEST(right_edge_particle_skips_outside_candidates_and_takes_the_side)
 {
     /* d = +1 at x = L-1: forward and diagonally forward lie outside. The side
      * cell is at x = L-1, so arriving there reverses the particle. */
@@ -300,7 +300,7 @@ static void right_edge_particle_skips_outside_candidates_and_takes_the_side(void
     UT_CHECK(same_lattice(&s.lat, &want));
 }
 
-static void left_edge_particle_skips_outside_candidates_and_takes_the_side(void)
+UT_TEST(left_edge_particle_skips_outside_candidates_and_takes_the_side)
 {
     /* d = -1 at x = 0: the side cell is at x = 0, so the particle reverses
      * and, arriving leftward at x = 0, counts one flux event. */
@@ -326,7 +326,7 @@ static void left_edge_particle_skips_outside_candidates_and_takes_the_side(void)
     UT_EQ(s.c.flux_events, 0);
 }
 
-static void particles_on_the_smallest_lattice_never_leave_it(void)
+UT_TEST(particles_on_the_smallest_lattice_never_leave_it)
 {
     /* L = 2 with three particles, every move certain: 10^4 updates, every
      * bit beyond column 1 stays clear and the count stays 3. */
@@ -350,7 +350,7 @@ static void particles_on_the_smallest_lattice_never_leave_it(void)
     UT_CHECK(s.c.moves > 0);
 }
 
-static void rightward_particle_reverses_on_arriving_at_x_L_minus_1(void)
+UT_TEST(rightward_particle_reverses_on_arriving_at_x_L_minus_1)
 {
     setup(RL, ONE, ONE, 0);
     UT_RETURN_IF_FAILED();
@@ -363,7 +363,7 @@ static void rightward_particle_reverses_on_arriving_at_x_L_minus_1(void)
     UT_EQ(s.c.flux_events, 0); /* arrivals at L-1 are no flux */
 }
 
-static void leftward_particle_reverses_on_arriving_at_x_0_and_counts_one_flux_event(void)
+UT_TEST(leftward_particle_reverses_on_arriving_at_x_0_and_counts_one_flux_event)
 {
     setup(RL, ONE, ONE, 0);
     UT_RETURN_IF_FAILED();
@@ -377,7 +377,7 @@ static void leftward_particle_reverses_on_arriving_at_x_0_and_counts_one_flux_ev
     UT_EQ(s.c.moves, 1);
 }
 
-static void rightward_particle_arriving_at_x_0_counts_no_flux_and_keeps_its_direction(void)
+UT_TEST(rightward_particle_arriving_at_x_0_counts_no_flux_and_keeps_its_direction)
 {
     /* d = +1 at x = 1 with forward, diagonally forward, side and diagonally
      * backward blocked: it steps backward onto x = 0. */
@@ -397,7 +397,7 @@ static void rightward_particle_arriving_at_x_0_counts_no_flux_and_keeps_its_dire
     UT_EQ(s.c.flux_events, 0);
 }
 
-static void leftward_particle_arriving_at_x_L_minus_1_keeps_its_direction(void)
+UT_TEST(leftward_particle_arriving_at_x_L_minus_1_keeps_its_direction)
 {
     /* d = -1 at x = L-2, only backward free: onto x = L-1, still leftward. */
     int j, cy, cx;
@@ -416,7 +416,7 @@ static void leftward_particle_arriving_at_x_L_minus_1_keeps_its_direction(void)
     UT_EQ(s.c.flux_events, 0);
 }
 
-static void a_move_deposits_pheromone_on_the_target_and_f_0_keeps_the_source_s(void)
+UT_TEST(a_move_deposits_pheromone_on_the_target_and_f_0_keeps_the_source_s)
 {
     setup(RL, ONE, ONE, 0);
     UT_RETURN_IF_FAILED();
@@ -437,7 +437,7 @@ static void a_move_deposits_pheromone_on_the_target_and_f_0_keeps_the_source_s(v
     UT_CHECK(same_lattice(&s.lat, &want));
 }
 
-static void with_f_1_the_vacated_picked_cell_loses_its_pheromone(void)
+UT_TEST(with_f_1_the_vacated_picked_cell_loses_its_pheromone)
 {
     setup(RL, ONE, ONE, ONE);
     UT_RETURN_IF_FAILED();
@@ -452,7 +452,7 @@ static void with_f_1_the_vacated_picked_cell_loses_its_pheromone(void)
     UT_CHECK(same_lattice(&s.lat, &want));
 }
 
-static void evaporation_acts_on_a_picked_empty_cell(void)
+UT_TEST(evaporation_acts_on_a_picked_empty_cell)
 {
     rng_t after_pick;
     /* f = 1: certain, no draw. */
@@ -484,7 +484,7 @@ static void evaporation_acts_on_a_picked_empty_cell(void)
     UT_CHECK(same_rng(&s.rng, &after_pick));
 }
 
-static void no_evaporation_draw_is_made_for_a_picked_cell_without_pheromone(void)
+UT_TEST(no_evaporation_draw_is_made_for_a_picked_cell_without_pheromone)
 {
     rng_t after_pick;
     setup(RL, HALF, HALF, HALF);
@@ -497,7 +497,7 @@ static void no_evaporation_draw_is_made_for_a_picked_cell_without_pheromone(void
     UT_CHECK(same_rng(&s.rng, &after_pick));
 }
 
-static void pheromone_under_a_particle_that_stays_does_not_evaporate(void)
+UT_TEST(pheromone_under_a_particle_that_stays_does_not_evaporate)
 {
     /* f = 1, the particle is picked but its move fails (q = 0, bare target):
      * its cell is not empty, so its pheromone stays. */
@@ -563,7 +563,7 @@ static void run_checked(uint16_t L, uint16_t N, prob_t Q, prob_t q, prob_t f, un
 
 #define SMALL_L (ANTJAM_MAX_L < 40 ? ANTJAM_MAX_L : 40)
 
-static void particle_number_is_conserved_over_long_runs(void)
+UT_TEST(particle_number_is_conserved_over_long_runs)
 {
     run_checked(SMALL_L, 1, HALF, HALF, HALF, 300);
     UT_RETURN_IF_FAILED();
@@ -572,19 +572,19 @@ static void particle_number_is_conserved_over_long_runs(void)
     run_checked(SMALL_L, (uint16_t)(2 * SMALL_L - 1), ONE, ONE, HALF, 300);
 }
 
-static void with_f_1_pheromone_only_ever_sits_under_particles(void)
+UT_TEST(with_f_1_pheromone_only_ever_sits_under_particles)
 {
     run_checked(SMALL_L, SMALL_L / 2, 2040109466u, 536870912u, ONE, 300);
     UT_RETURN_IF_FAILED();
     run_checked(SMALL_L, (uint16_t)(3 * SMALL_L / 2), ONE, ONE, ONE, 200);
 }
 
-static void with_f_0_pheromone_is_never_removed(void)
+UT_TEST(with_f_0_pheromone_is_never_removed)
 {
     run_checked(SMALL_L, SMALL_L / 3, 2040109466u, 536870912u, 0, 300);
 }
 
-static void validation_names_the_first_broken_rule(void)
+UT_TEST(validation_names_the_first_broken_rule)
 {
     sca_params_t p;
     sca_params_default(&p);
@@ -632,7 +632,7 @@ static void validation_names_the_first_broken_rule(void)
     UT_EQ_INT(sca_validate(&p), AJ_OK);
 }
 
-static void sca_init_leaves_the_state_untouched_on_an_error(void)
+UT_TEST(sca_init_leaves_the_state_untouched_on_an_error)
 {
     static const uint16_t bad_L[] = {1, 10, 10, 10, 12};
     static const uint16_t bad_N[] = {1, 0, 20, 5, 5};
@@ -661,7 +661,7 @@ static void sca_init_leaves_the_state_untouched_on_an_error(void)
     }
 }
 
-static void pbc_start_fills_m_middle_columns_with_the_left_half_rightward(void)
+UT_TEST(pbc_start_fills_m_middle_columns_with_the_left_half_rightward)
 {
     /* N = 6: L = 13, m = 3, x0 = 5: columns 5, 6, 7 full; i < 1 rightward.
      * N = 20: L = 20, m = 10, x0 = 5: columns 5 .. 14; i < 5 rightward. */
@@ -697,7 +697,7 @@ static void pbc_start_fills_m_middle_columns_with_the_left_half_rightward(void)
     }
 }
 
-static void random_start_places_N_particles_on_distinct_cells_without_pheromone(void)
+UT_TEST(random_start_places_N_particles_on_distinct_cells_without_pheromone)
 {
     sca_params_t p;
     int i;
@@ -714,7 +714,7 @@ static void random_start_places_N_particles_on_distinct_cells_without_pheromone(
     UT_EQ(s.t, 0);
 }
 
-static void an_mcs_is_2L_updates_then_one_snapshot(void)
+UT_TEST(an_mcs_is_2L_updates_then_one_snapshot)
 {
     sca_params_t p;
     sca_t *a = &s;

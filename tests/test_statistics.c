@@ -69,7 +69,7 @@ static void start(uint16_t L, uint16_t N, prob_t f, uint64_t seed)
     p.f = f;
     p.seed = seed;
     if (sca_init(&s, &p) != AJ_OK)
-        ut_fail(__FILE__, __LINE__, "sca_init refused");
+        UT_FAIL_SOFT("sca_init refused");
 }
 
 static unsigned pheromone_cells(int lane)
@@ -128,7 +128,7 @@ static bool burn_until_covered(unsigned cap)
     return false;
 }
 
-static void lone_particle_moves_at_rate_Q_and_gives_J_equal_Q_over_2_L_minus_1(void)
+UT_TEST(lone_particle_moves_at_rate_Q_and_gives_J_equal_Q_over_2_L_minus_1)
 {
     const uint16_t L = 20;
     const unsigned T = 200000u;
@@ -155,7 +155,7 @@ static void lone_particle_moves_at_rate_Q_and_gives_J_equal_Q_over_2_L_minus_1(v
     UT_CHECK(fabs(J - Q / (2.0 * (L - 1))) <= SIGMAS * sd_J + 1.0 / T);
 }
 
-static void low_density_flux_is_rho_Q_L_over_L_minus_1(void)
+UT_TEST(low_density_flux_is_rho_Q_L_over_L_minus_1)
 {
     /* N = 4 on 2 x 100 cells (rho = 0.02), f = 0, after pheromone covers the
      * lattice. v is exactly Q in law: 3 other particles can never fill all
@@ -180,7 +180,7 @@ static void low_density_flux_is_rho_Q_L_over_L_minus_1(void)
                           sqrt(2.0 * L * T * p * (1.0 - p))));
 }
 
-static void f_0_and_f_1_differ_by_the_time_scale_Q_over_q_at_low_density(void)
+UT_TEST(f_0_and_f_1_differ_by_the_time_scale_Q_over_q_at_low_density)
 {
     /* Two independent runs, L = 50, N = 6 (rho = 0.06). The ratio's relative
      * error is the two relative errors added in quadrature. */

@@ -1,6 +1,12 @@
 /* unit.c - the test runner. */
 #include "unit.h"
 
+#ifdef __AVR__
+#define ROM_BYTE(p) ((char)pgm_read_byte(p))
+#else
+#define ROM_BYTE(p) (*(p))
+#endif
+
 static const aj_out_t *out;
 static const char *current;
 static bool failed;
@@ -15,16 +21,24 @@ bool ut_failed(void)
     return failed;
 }
 
+/* Print a UT_ROM_STR string. */
+static void put_rom(const char *s)
+{
+    char c;
+    while ((c = ROM_BYTE(s++)) != '\0')
+        fmt_char(out, c);
+}
+
 static void fail_head(const char *file, int line, const char *what)
 {
     failed = true;
-    fmt_str(out, file);
+    put_rom(file);
     fmt_char(out, ':');
     fmt_u64(out, (uint64_t)line);
     fmt_str(out, ": ");
-    fmt_str(out, current);
+    put_rom(current);
     fmt_str(out, ": ");
-    fmt_str(out, what);
+    put_rom(what);
 }
 
 void ut_fail(const char *file, int line, const char *what)
@@ -53,11 +67,28 @@ void ut_fail_i64(const char *file, int line, const char *what, int64_t got, int6
     fmt_str(out, ")\n");
 }
 
+bool ut_eq_u64(const char *file, int line, const char *what, uint64_t got, uint64_t want)
+{
+    if (got == want)
+        return true;
+    ut_fail_u64(file, line, what, got, want);
+    return false;
+}
+
+bool ut_eq_i64(const char *file, int line, const char *what, int64_t got, int64_t want)
+{
+    if (got == want)
+        return true;
+    ut_fail_i64(file, line, what, got, want);
+    return false;
+}
+
+/* true when the UT_ROM_STR string s contains the RAM string sub. */
 static bool contains(const char *s, const char *sub)
 {
     const char *a, *b;
-    for (; *s; s++) {
-        for (a = s, b = sub; *a && *b && *a == *b; a++, b++)
+    for (; ROM_BYTE(s); s++) {
+        for (a = s, b = sub; ROM_BYTE(a) && *b && ROM_BYTE(a) == *b; a++, b++)
             ;
         if (!*b)
             return true;

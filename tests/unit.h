@@ -10,53 +10,84 @@
 #include <stdint.h>
 #include "fmt.h"
 
+/* Strings the harness prints (test names, file names, failed expressions)
+ * live in flash on AVR, where RAM is 2 KiB and literals would be copied into
+ * it: UT_ROM_STR places one there, and the runner reads it back byte by byte.
+ * Elsewhere they are ordinary strings. */
+#ifdef __AVR__
+#include <avr/pgmspace.h>
+#define UT_ROM_STR(s) (__extension__({ static const char ut_s_[] PROGMEM = (s); &ut_s_[0]; }))
+#define UT_ROM_ATTR PROGMEM
+#else
+#define UT_ROM_STR(s) (s)
+#define UT_ROM_ATTR
+#endif
+
 typedef struct {
     const char *name;
     void (*fn)(void);
 } ut_case_t;
 
 typedef struct {
-    const char *name;
+    const char *name; /* a UT_ROM_STR string */
     const ut_case_t *cases;
     unsigned n;
     bool host_only; /* too big or too slow for the smallest boards */
 } ut_suite_t;
 
-#define UT_CASE(fn) {#fn, fn}
-#define UT_SUITE(var, name, cases, host_only) \
-    const ut_suite_t var = {name, cases, sizeof(cases) / sizeof(cases[0]), host_only}
+/* Define a test: UT_TEST(name_that_states_the_rule) { ... }, and list it in
+ * its suite's table with UT_CASE(name). */
+#define UT_TEST(fn)                                              \
+    static const char fn##_ut_name_[] UT_ROM_ATTR = #fn;         \
+    static void fn(void)
+#define UT_CASE(fn) {fn##_ut_name_, fn}
+#define UT_SUITE(var, name, cases, host_only)                       \
+    static const char var##_ut_name_[] UT_ROM_ATTR = name;            \
+    const ut_suite_t var = {var##_ut_name_, cases, sizeof(cases) / sizeof(cases[0]), host_only}
 
-/* Record a failure of the running test (the UT_ macros call these). */
+/* Record a failure of the running test (the UT_ macros call these; the
+ * strings are UT_ROM_STR strings). */
 void ut_fail(const char *file, int line, const char *what);
 void ut_fail_u64(const char *file, int line, const char *what, uint64_t got, uint64_t want);
 void ut_fail_i64(const char *file, int line, const char *what, int64_t got, int64_t want);
 /* true once the running test has failed (for checks inside helpers). */
 bool ut_failed(void);
 
-#define UT_CHECK(c)                                  \
-    do {                                             \
-        if (!(c)) {                                  \
-            ut_fail(__FILE__, __LINE__, #c);         \
-            return;                                  \
-        }                                            \
+/* Out of line, so that each check costs a call, not a comparison of 64-bit
+ * values inlined (that matters on AVR): true when the check holds. */
+bool ut_eq_u64(const char *file, int line, const char *what, uint64_t got, uint64_t want);
+bool ut_eq_i64(const char *file, int line, const char *what, int64_t got, int64_t want);
+
+/* Fail the running test with a message (a string literal) and end it. */
+#define UT_FAIL(msg)                                          \
+    do {                                                      \
+        ut_fail(UT_ROM_STR(__FILE__), __LINE__, UT_ROM_STR(msg)); \
+        return;                                               \
     } while (0)
 
-#define UT_EQ(got, want)                                                              \
-    do {                                                                              \
-        uint64_t ut_g_ = (uint64_t)(got), ut_w_ = (uint64_t)(want);                   \
-        if (ut_g_ != ut_w_) {                                                         \
-            ut_fail_u64(__FILE__, __LINE__, #got " == " #want, ut_g_, ut_w_);         \
-            return;                                                                   \
-        }                                                                             \
+/* The same, for use inside helpers that go on (check UT_RETURN_IF_FAILED). */
+#define UT_FAIL_SOFT(msg) ut_fail(UT_ROM_STR(__FILE__), __LINE__, UT_ROM_STR(msg))
+
+#define UT_CHECK(c)                                                   \
+    do {                                                              \
+        if (!(c)) {                                                   \
+            ut_fail(UT_ROM_STR(__FILE__), __LINE__, UT_ROM_STR(#c));  \
+            return;                                                   \
+        }                                                             \
     } while (0)
 
-#define UT_EQ_INT(got, want)                                                          \
-    do {                                                                              \
-        int64_t ut_g_ = (int64_t)(got), ut_w_ = (int64_t)(want);                      \
-        if (ut_g_ != ut_w_) {                                                         \
-            ut_fail_i64(__FILE__, __LINE__, #got " == " #want, ut_g_, ut_w_);         \
-            return;                                                                   \
-        }                                                                             \
+#define UT_EQ(got, want)                                                                  \
+    do {                                                                                  \
+        if (!ut_eq_u64(UT_ROM_STR(__FILE__), __LINE__, UT_ROM_STR(#got " == " #want),     \
+                       (uint64_t)(got), (uint64_t)(want)))                                \
+            return;                                                                       \
+    } while (0)
+
+#define UT_EQ_INT(got, want)                                                              \
+    do {                                                                                  \
+        if (!ut_eq_i64(UT_ROM_STR(__FILE__), __LINE__, UT_ROM_STR(#got " == " #want),     \
+                       (int64_t)(got), (int64_t)(want)))                                  \
+            return;                                                                       \
     } while (0)
 
 /* Stop the running test if a helper it called has already failed. */

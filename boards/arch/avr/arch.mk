@@ -1,0 +1,17 @@
+# AVR boards: avr-gcc with avr-libc's start-up code, run under simavr through
+# tools/simavr_run.c (libsimavr), which wires UART0 to stdio byte for byte and
+# returns the status port_exit leaves in GPIOR0.
+CC := avr-gcc
+OBJCOPY := avr-objcopy
+SIZE := avr-size
+ARCH_CFLAGS := $(CPU_FLAGS) -ffunction-sections -fdata-sections
+ARCH_SRC := boards/arch/avr/crt_avr.c boards/common/putc_crlf.c boards/common/stack_paint.c
+ARCH_LDFLAGS := $(CPU_FLAGS) -Wl,--gc-sections
+SIMAVR_RUN := build/tools/simavr_run
+EMU_DEPS := $(SIMAVR_RUN)
+EMU_RUN = timeout 900 $(SIMAVR_RUN) -m $(AVR_MCU) -f $(F_CPU)
+
+$(SIMAVR_RUN): tools/simavr_run.c
+	@mkdir -p $(dir $@)
+	@echo "  HOSTCC  $@"
+	@cc -std=c99 -O2 -Wall -Wextra -Werror $< -lsimavr -o $@

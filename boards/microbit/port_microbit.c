@@ -1,0 +1,89 @@
+/* port_microbit.c - BBC micro:bit (nRF51822): UART0 on the USB serial pins
+ * (TX P0.24, RX P0.25) at 115200 baud, polled; TIMER0 in 32-bit mode at
+ * 16 MHz as the cycle counter. The nRF51's Cortex-M0 has no SysTick. */
+#include <stdint.h>
+#include "board_uart.h"
+#include "port.h"
+
+#define REG(a) (*(volatile uint32_t *)(a))
+#define UART0 0x40002000u
+#define UART_STARTRX REG(UART0 + 0x000u)
+#define UART_STARTTX REG(UART0 + 0x008u)
+#define UART_RXDRDY REG(UART0 + 0x108u)
+#define UART_TXDRDY REG(UART0 + 0x11Cu)
+#define UART_ENABLE REG(UART0 + 0x500u)
+#define UART_PSELTXD REG(UART0 + 0x50Cu)
+#define UART_PSELRXD REG(UART0 + 0x514u)
+#define UART_RXD REG(UART0 + 0x518u)
+#define UART_TXD REG(UART0 + 0x51Cu)
+#define UART_BAUDRATE REG(UART0 + 0x524u)
+#define BAUD_115200 0x01D7E000u
+#define PIN_TX 24u
+#define PIN_RX 25u
+
+#define TIMER0 0x40008000u
+#define TIMER_START REG(TIMER0 + 0x000u)
+#define TIMER_CAPTURE0 REG(TIMER0 + 0x040u)
+#define TIMER_MODE REG(TIMER0 + 0x504u)
+#define TIMER_BITMODE REG(TIMER0 + 0x508u)
+#define TIMER_PRESCALER REG(TIMER0 + 0x510u)
+#define TIMER_CC0 REG(TIMER0 + 0x540u)
+
+#define CLOCK_HZ 16000000u
+
+static int tx_started; /* TXDRDY is only raised after a first byte */
+static uint32_t last_count, wraps;
+
+void port_init(void)
+{
+    UART_PSELTXD = PIN_TX;
+    UART_PSELRXD = PIN_RX;
+    UART_BAUDRATE = BAUD_115200;
+    UART_ENABLE = 4u;
+    UART_STARTTX = 1u;
+    UART_STARTRX = 1u;
+    TIMER_MODE = 0u;      /* timer */
+    TIMER_BITMODE = 3u;   /* 32 bits */
+    TIMER_PRESCALER = 0u; /* 16 MHz */
+    TIMER_START = 1u;
+}
+
+void board_uart_tx(char c)
+{
+    if (tx_started)
+        while (!UART_TXDRDY)
+            ;
+    UART_TXDRDY = 0u;
+    UART_TXD = (uint8_t)c;
+    tx_started = 1;
+}
+
+int port_getc(void)
+{
+    if (!UART_RXDRDY)
+        return -1;
+    UART_RXDRDY = 0u;
+    return (int)(UART_RXD & 0xFFu);
+}
+
+/* 32 bits at 16 MHz wrap every 268 s; callers poll far more often than that. */
+uint64_t port_cycles(void)
+{
+    uint32_t now;
+    TIMER_CAPTURE0 = 1u;
+    now = TIMER_CC0;
+    if (now < last_count)
+        wraps++;
+    last_count = now;
+    return ((uint64_t)wraps << 32) | now;
+}
+
+const char *port_board(void)
+{
+    return "microbit";
+}
+
+uint32_t port_clock_hz(void)
+{
+    return CLOCK_HZ;
+}
