@@ -116,6 +116,7 @@ check: deps
 	$(MAKE) cppcheck
 	$(MAKE) check-cli
 	$(MAKE) check-rng
+	$(MAKE) check-boards
 	@sh tools/total.sh
 
 bench: $(BUILD)/antjam-bench
@@ -130,6 +131,22 @@ rngtest: $(BUILD)/antjam
 # A minute of dieharder (six tests) for `make check`; `make rngtest` runs all.
 check-rng: $(BUILD)/antjam
 	@RNGTEST_QUICK=1 sh tools/counted.sh rngtest sh tests/rngtest.sh $(BUILD)/antjam
+
+# Every board: build, unit tests in the emulator, identity with the host,
+# then the footprint table (which fails when the uno is over its budget).
+check-boards:
+	@for b in $(BOARDS); do \
+	  $(MAKE) BOARD=$$b all test ident || exit 1; \
+	done
+	@sh tools/counted.sh size $(MAKE) size
+
+size:
+	@for b in $(BOARDS); do $(MAKE) BOARD=$$b build/$$b/antjam-ident.elf >/dev/null || exit 1; done
+	@printf '%-10s %8s %8s %8s\n' board flash ram stack
+	@st=0; for b in $(BOARDS); do $(MAKE) -s BOARD=$$b size-row || st=1; done; exit $$st
+
+bench-boards:
+	@sh tools/bench_boards.sh
 
 endif # host
 

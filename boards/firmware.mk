@@ -18,6 +18,7 @@ IDENT_EVERY := 20
 IDENT_HOST_ARGS := sca --L 500 --rho 0.075 --f 0 --mcs $(IDENT_MCS) --every $(IDENT_EVERY) --seed 1
 
 .PHONY: ident size-row bench-row
+.SECONDARY:
 
 all: $(BUILD)/antjam.elf $(BUILD)/antjam.$(IMAGE)
 
@@ -43,6 +44,10 @@ $(BUILD)/antjam-tests.elf: $(FW_BASE_OBJ) $(call obj,$(BOARD_TEST_SRC) tests/mai
 	@echo "  LD      $@"
 	@$(CC) $^ $(ARCH_LDFLAGS) -o $@
 
+$(BUILD)/antjam-bench.elf: $(FW_BASE_OBJ) $(call obj,boards/common/bench.c)
+	@echo "  LD      $@"
+	@$(CC) $^ $(ARCH_LDFLAGS) -o $@
+
 $(BUILD)/antjam.hex: $(BUILD)/antjam.elf
 	$(OBJCOPY) -O ihex $< $@
 
@@ -54,8 +59,32 @@ run: $(BUILD)/antjam.elf $(EMU_DEPS)
 	$(EMU_RUN) $<
 
 # The unit tests in the emulator: pass or fail is the emulator's exit status.
+# TEST_MAX_L (board.mk): build the tests with a smaller ANTJAM_MAX_L, in
+# $(BUILD)/t, to fit a small RAM; TEST_SPLIT = 1: one image per suite.
+ifneq ($(TEST_MAX_L),)
+test:
+	@$(MAKE) BOARD=$(BOARD) BUILD=$(BUILD)/t FW_MAX_L=$(TEST_MAX_L) TEST_MAX_L= test
+else ifeq ($(TEST_SPLIT),1)
+TEST_SUITES := $(patsubst tests/test_%.c,%,$(filter tests/test_%.c,$(BOARD_TEST_SRC)))
+TEST_ELFS := $(foreach s,$(TEST_SUITES),$(BUILD)/tests/$(s).elf)
+
+$(BUILD)/obj/suites-one/%.o: tests/suites_one.c
+	@mkdir -p $(dir $@)
+	@echo "  CC      $@"
+	@$(CC) $(CFLAGS_ALL) -DONLY_SUITE=suite_$* -c $< -o $@
+
+$(BUILD)/tests/%.elf: $(FW_BASE_OBJ) $(call obj,tests/unit.c tests/main_board.c) \
+                      $(BUILD)/obj/tests/test_%.o $(BUILD)/obj/suites-one/%.o
+	@mkdir -p $(dir $@)
+	@echo "  LD      $@"
+	@$(CC) $^ $(ARCH_LDFLAGS) -o $@
+
+test: $(TEST_ELFS) $(EMU_DEPS)
+	@sh tools/counted.sh unit-$(BOARD) sh tools/run_split.sh "$(EMU_RUN)" $(TEST_ELFS)
+else
 test: $(BUILD)/antjam-tests.elf $(EMU_DEPS)
 	@sh tools/counted.sh unit-$(BOARD) $(EMU_RUN) $<
+endif
 
 # Byte-for-byte the same stats lines as the host.
 ident: $(BUILD)/antjam-ident.elf $(EMU_DEPS)
@@ -66,3 +95,7 @@ ident: $(BUILD)/antjam-ident.elf $(EMU_DEPS)
 # One row of `make size`: flash, static RAM, peak stack of the identity run.
 size-row: $(BUILD)/antjam-ident.elf $(EMU_DEPS)
 	@sh tools/size.sh "$(BOARD)" "$(SIZE)" "$<" "$(EMU_RUN) $<" "$(SIZE_BUDGET)"
+
+# The benchmark firmware's lines (BENCH_RUN: the emulator in its counting mode).
+bench-row: $(BUILD)/antjam-bench.elf $(EMU_DEPS)
+	@$(BENCH_RUN) $< 2>/dev/null | tr -d '\r' | grep -E '^(bench|calib) '

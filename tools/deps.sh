@@ -14,6 +14,12 @@ arm-none-eabi-gcc gcc-arm-none-eabi
 riscv64-unknown-elf-gcc gcc-riscv64-unknown-elf
 clang clang
 dieharder dieharder
+qemu-system-arm qemu-system-arm
+qemu-system-riscv32 qemu-system-misc
+avr-gcc gcc-avr
+/usr/lib/avr/include/avr/io.h avr-libc
+simavr simavr
+/usr/include/simavr/sim_avr.h libsimavr-dev
 '
 
 missing=

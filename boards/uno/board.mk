@@ -9,3 +9,7 @@ BOARD_SRC := boards/uno/port_uno.c
 IMAGE := hex
 # make size checks these: flash, static RAM (.data + .bss), peak stack, bytes.
 SIZE_BUDGET := 24576 1024 512
+# The tests: one image per suite (the suite table and its strings would not
+# fit 32 KiB of flash at once), with a 64-column lattice to fit 2 KiB of RAM.
+TEST_SPLIT := 1
+TEST_MAX_L := 64

@@ -14,3 +14,7 @@ EMU_RUN = timeout 900 $(QEMU_MACHINE) -nographic -monitor none -serial stdio \
 # EMU_PTY ELF: the same with the serial line on a pseudo-terminal.
 EMU_PTY = $(QEMU_MACHINE) -nographic -monitor none -serial pty \
           -semihosting-config enable=on,target=native -kernel
+# BENCH_RUN ELF: one virtual nanosecond per instruction, so SysTick counts
+# instructions (after calibration, boards/common/bench.c).
+BENCH_RUN = timeout 900 $(QEMU_MACHINE) -icount shift=0 -nographic -monitor none \
+            -serial stdio -semihosting-config enable=on,target=native -kernel

@@ -7,6 +7,8 @@
 #define SYST_CSR (*(volatile uint32_t *)0xE000E010u)
 #define SYST_RVR (*(volatile uint32_t *)0xE000E014u)
 #define SYST_CVR (*(volatile uint32_t *)0xE000E018u)
+#define SCB_ICSR (*(volatile uint32_t *)0xE000ED04u)
+#define ICSR_PENDSTSET (1u << 26)
 
 static volatile uint32_t wraps;
 
@@ -20,6 +22,8 @@ void systick_start(void)
     SYST_RVR = 0x00FFFFFFu;
     SYST_CVR = 0;
     SYST_CSR = 7u; /* enable, interrupt, core clock */
+    while (SYST_CVR == 0)
+        ; /* the count reloads on the first tick; until then it reads 0 */
 }
 
 uint64_t port_cycles(void)
@@ -28,6 +32,10 @@ uint64_t port_cycles(void)
     do {
         w = wraps;
         v = SYST_CVR;
+        /* A wrap whose interrupt is still pending (masked, or not yet
+         * taken) has restarted the count: add it by hand. */
+        if ((SCB_ICSR & ICSR_PENDSTSET) && v > 0x00800000u)
+            w++;
     } while (w != wraps);
     return ((uint64_t)w << 24) | (0x00FFFFFFu - v);
 }
