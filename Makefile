@@ -21,7 +21,7 @@ LDFLAGS_ALL = $(BOARD_LDFLAGS) $(SAN_FLAGS)
 CORE_SRC := $(wildcard core/*.c)
 # Suites too large or slow for a small board, and what only they use.
 HOST_ONLY_TEST_SRC := tests/test_differential.c tests/test_statistics.c tests/ref_engine.c
-TEST_SRC := $(filter-out tests/main_%.c tests/freestanding_%.c,$(wildcard tests/*.c))
+TEST_SRC := $(filter-out tests/main_%.c tests/freestanding_%.c tests/suites_one.c,$(wildcard tests/*.c))
 BOARD_TEST_SRC := $(filter-out $(HOST_ONLY_TEST_SRC),$(TEST_SRC))
 
 obj = $(patsubst %,$(BUILD)/obj/%.o,$(basename $(1)))

@@ -1,6 +1,9 @@
 /* port_lm3s6965.c - TI Stellaris LM3S6965 (Cortex-M3): UART0, a PL011 at
- * 0x4000C000, polled. QEMU's model needs no set-up; a real chip also needs
- * the UART and GPIOA clocks and PA0/PA1 in UART mode, done in port_init. */
+ * 0x4000C000, on PA0 (RX) and PA1 (TX), polled, 115200 8N1.
+ * The chip resets onto its internal oscillator (12 MHz, but only to +-30%,
+ * too loose for a UART); port_init moves the system clock to the EVB's 8 MHz
+ * crystal, then enables the UART and GPIOA clocks and PA0/PA1's UART
+ * function. QEMU's model needs none of it but accepts all of it. */
 #include <stdint.h>
 #include "board_uart.h"
 #include "port.h"
@@ -21,18 +24,40 @@
 #define GPIOA_AFSEL (*(volatile uint32_t *)0x40004420u)
 #define GPIOA_DEN (*(volatile uint32_t *)0x4000451Cu)
 
-#define CLOCK_HZ 12000000u /* the internal oscillator the chip starts on */
+#define SYSCTL_RCC (*(volatile uint32_t *)0x400FE060u)
+#define RCC_MOSCDIS (1u << 0)
+#define RCC_OSCSRC_MASK (3u << 4)
+#define RCC_XTAL_MASK (0xFu << 6)
+#define RCC_XTAL_8MHZ (0xEu << 6)
+#define RCC_BYPASS (1u << 11)
+#define RCC_USESYSDIV (1u << 22)
+
+#define CLOCK_HZ 8000000u /* the EVB's crystal, PLL bypassed */
+
+/* The system clock from the 8 MHz main oscillator, undivided. */
+static void clock_crystal(void)
+{
+    volatile uint32_t n;
+    uint32_t rcc = SYSCTL_RCC;
+    rcc &= ~RCC_MOSCDIS; /* start the main oscillator */
+    SYSCTL_RCC = rcc;
+    for (n = 0; n < 20000u; n++)
+        ; /* let it settle (a few ms) */
+    rcc = (rcc & ~(RCC_OSCSRC_MASK | RCC_XTAL_MASK | RCC_USESYSDIV)) | RCC_XTAL_8MHZ | RCC_BYPASS;
+    SYSCTL_RCC = rcc;
+}
 
 void port_init(void)
 {
+    clock_crystal();
     RCGC1 |= 1u; /* UART0 clock */
     RCGC2 |= 1u; /* GPIOA clock */
     GPIOA_AFSEL |= 3u;
     GPIOA_DEN |= 3u;
     CTL = 0;
-    /* 115200 baud from 12 MHz: 12e6 / (16 * 115200) = 6.5104: 6 + 33/64. */
-    IBRD = 6;
-    FBRD = 33;
+    /* 115200 baud from 8 MHz: 8e6 / (16 * 115200) = 4.3403: 4 + 22/64. */
+    IBRD = 4;
+    FBRD = 22;
     LCRH = 0x60u; /* 8N1, no FIFO */
     CTL = 0x301u; /* UARTEN, TXE, RXE */
     systick_start();
