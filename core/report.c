@@ -66,14 +66,7 @@ void report_start(report_t *r, const sca_t *s)
 void report_line(report_t *r, const sca_t *s, const aj_out_t *o)
 {
     sca_counts_t d;
-    d.mcs = s->c.mcs - r->last.mcs;
-    d.moves = s->c.moves - r->last.moves;
-    d.flux_events = s->c.flux_events - r->last.flux_events;
-    d.leaving_events = s->c.leaving_events - r->last.leaving_events;
-    d.n_sum = s->c.n_sum - r->last.n_sum;
-    d.s_sum = s->c.s_sum - r->last.s_sum;
-    d.cluster_sum = s->c.cluster_sum - r->last.cluster_sum;
-    d.size_sum = s->c.size_sum - r->last.size_sum;
+    sca_counts_diff(&d, &s->c, &r->last);
     sca_counts_copy(&r->last, &s->c);
     fmt_str(o, "t=");
     fmt_u64(o, s->t);

@@ -103,6 +103,18 @@ void sca_reset_counts(sca_t *s)
     c->n_sum = c->s_sum = c->cluster_sum = c->size_sum = 0;
 }
 
+void sca_counts_diff(sca_counts_t *d, const sca_counts_t *now, const sca_counts_t *then)
+{
+    d->mcs = now->mcs - then->mcs;
+    d->moves = now->moves - then->moves;
+    d->flux_events = now->flux_events - then->flux_events;
+    d->leaving_events = now->leaving_events - then->leaving_events;
+    d->n_sum = now->n_sum - then->n_sum;
+    d->s_sum = now->s_sum - then->s_sum;
+    d->cluster_sum = now->cluster_sum - then->cluster_sum;
+    d->size_sum = now->size_sum - then->size_sum;
+}
+
 void sca_counts_copy(sca_counts_t *dst, const sca_counts_t *src)
 {
     dst->mcs = src->mcs;

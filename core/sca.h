@@ -90,6 +90,9 @@ void sca_reset_counts(sca_t *s);
 /* Copy counters field by field (no memcpy in a freestanding core). */
 void sca_counts_copy(sca_counts_t *dst, const sca_counts_t *src);
 
+/* d = now - then, counter by counter: the counts of an interval. */
+void sca_counts_diff(sca_counts_t *d, const sca_counts_t *now, const sca_counts_t *then);
+
 /* Snapshot now: the census behind S(t) and n(t), also refreshing the PBC. */
 void sca_snapshot(sca_t *s, clu_census_t *out);
 

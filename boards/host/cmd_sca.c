@@ -53,7 +53,7 @@ static void stats_line(sca_lines_t *l, const sca_t *s)
         report_line(&l->rep, s, &l->out);
         return;
     }
-    rec_counts_diff(&d, &s->c, &l->last);
+    sca_counts_diff(&d, &s->c, &l->last);
     sca_counts_copy(&l->last, &s->c);
     rec_json_line(&l->out, s->t, s->p.N, &d);
 }

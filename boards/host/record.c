@@ -162,14 +162,3 @@ void rec_json_line(const aj_out_t *o, uint64_t t, unsigned N, const sca_counts_t
     fmt_str(o, "}\n");
 }
 
-void rec_counts_diff(sca_counts_t *d, const sca_counts_t *now, const sca_counts_t *then)
-{
-    d->mcs = now->mcs - then->mcs;
-    d->moves = now->moves - then->moves;
-    d->flux_events = now->flux_events - then->flux_events;
-    d->leaving_events = now->leaving_events - then->leaving_events;
-    d->n_sum = now->n_sum - then->n_sum;
-    d->s_sum = now->s_sum - then->s_sum;
-    d->cluster_sum = now->cluster_sum - then->cluster_sum;
-    d->size_sum = now->size_sum - then->size_sum;
-}

@@ -29,7 +29,4 @@ void rec_json(const aj_out_t *o, const sca_params_t *p, uint64_t burn, const sca
  * decimals of report_line, over the interval counts d. */
 void rec_json_line(const aj_out_t *o, uint64_t t, unsigned N, const sca_counts_t *d);
 
-/* d = now - then, field by field: the counts of an interval. */
-void rec_counts_diff(sca_counts_t *d, const sca_counts_t *now, const sca_counts_t *then);
-
 #endif
