@@ -7,6 +7,7 @@
 #   build/<board>/antjam-tests.elf             the unit tests that fit a board
 
 FW_MAX_L ?= 500
+FW_DEMO_EVERY ?= 100
 BOARD_CFLAGS += -Os -g -DANTJAM_MAX_L=$(FW_MAX_L) -DANTJAM_BOARD -fno-tree-loop-distribute-patterns
 CFLAGS_ALL = $(WARN) $(ARCH_CFLAGS) $(BOARD_CFLAGS) -Iboards/common -Iboards/arch/$(ARCH) \
              $(INC) -MMD -MP
@@ -25,7 +26,7 @@ all: $(BUILD)/antjam.elf $(BUILD)/antjam.$(IMAGE)
 $(BUILD)/obj/fw/firmware.o: boards/common/firmware.c
 	@mkdir -p $(dir $@)
 	@echo "  CC      $@"
-	@$(CC) $(CFLAGS_ALL) -c $< -o $@
+	@$(CC) $(CFLAGS_ALL) -DFW_EVERY=$(FW_DEMO_EVERY) -c $< -o $@
 
 $(BUILD)/obj/fw-ident/firmware.o: boards/common/firmware.c
 	@mkdir -p $(dir $@)

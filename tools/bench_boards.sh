@@ -21,4 +21,4 @@ rows() {
 echo "| board     | rho   | f    | per elementary update | updates/s |"
 echo "|-----------|-------|------|-----------------------|-----------|"
 rows uno cycles 16000000
-rows lm3s6965 instructions 12000000
+rows lm3s6965 instructions 8000000

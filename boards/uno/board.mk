@@ -13,3 +13,4 @@ SIZE_BUDGET := 24576 1024 512
 # fit 32 KiB of flash at once), with a 64-column lattice to fit 2 KiB of RAM.
 TEST_SPLIT := 1
 TEST_MAX_L := 64
+FW_DEMO_EVERY := 20
