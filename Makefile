@@ -39,23 +39,14 @@ $(BUILD)/obj/%.o: %.S
 
 .PHONY: all help deps test run clean check-boards size bench-boards
 
-ifeq ($(BOARD),host)
-BENCH_SRC := tests/bench/bench.c
-APP_OBJ := $(call obj,$(APP_SRC))
-TEST_OBJ := $(call obj,$(TEST_SRC))
-PORT_OBJ := $(call obj,boards/host/port_host.c)
-
-.PHONY: check check-san check-freestanding freestanding-image cppcheck check-cli check-rng bench rngtest
-
-all: $(BUILD)/antjam $(BUILD)/antjam-tests
-
 help:
 	@echo "antjam targets (BOARD=$(BOARD)):"
 	@echo "  make                 build build/host/antjam and the test runner"
 	@echo "  make run             the demo: L=500, f=0, rho=0.075; a jam forms within a minute"
 	@echo "  make test            run the unit, rule, differential and statistical tests"
 	@echo "  make check           everything CI runs: -Werror builds, tests, sanitizers,"
-	@echo "                       the freestanding Cortex-M0 link check, cppcheck, CLI tests"
+	@echo "                       the freestanding Cortex-M0 link check, cppcheck, CLI tests,"
+	@echo "                       dieharder (quick), and check-boards"
 	@echo "  make bench           ns per elementary update, packed engine vs naive reference"
 	@echo "  make rngtest         feed 'antjam rng --raw' to dieharder (slow, minutes)"
 	@echo "  make deps            install the Debian packages the tests need (apt-get)"
@@ -65,6 +56,16 @@ help:
 	@echo "  make bench-boards    cycles per update on uno, instructions on lm3s6965"
 	@echo "  make clean           remove build/"
 	@echo "boards: $(BOARDS); with BOARD=<name>: make, make run, make test"
+
+ifeq ($(BOARD),host)
+BENCH_SRC := tests/bench/bench.c
+APP_OBJ := $(call obj,$(APP_SRC))
+TEST_OBJ := $(call obj,$(TEST_SRC))
+PORT_OBJ := $(call obj,boards/host/port_host.c)
+
+.PHONY: check check-san check-freestanding freestanding-image cppcheck check-cli check-rng bench rngtest
+
+all: $(BUILD)/antjam $(BUILD)/antjam-tests
 
 $(BUILD)/antjam: $(CORE_OBJ) $(APP_OBJ)
 	$(CC) $^ $(LDFLAGS_ALL) -o $@
