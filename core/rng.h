@@ -43,23 +43,57 @@ typedef uint32_t prob_t;
  * the all-zero state. */
 void rng_seed(rng_t *r, uint64_t seed);
 
+#ifdef __AVR__
+/* AVR has no barrel shifter, and avr-gcc turns a 32-bit shift by k into a
+ * k-step loop and a multiply into a library call (about 700 cycles a draw).
+ * The same operations spelled as byte moves, short shifts and adds give the
+ * same bits (the test vectors run on the uno too) at a fraction of that. */
+static inline uint32_t rng_rotl8_(uint32_t x)
+{
+    return (x << 8) | (x >> 24);
+}
+static inline uint32_t rng_rotl7_(uint32_t x) /* rotl 8, then rotr 1 */
+{
+    uint32_t y = rng_rotl8_(x);
+    return (y >> 1) | ((uint32_t)(-(int32_t)(y & 1u)) & 0x80000000u);
+}
+static inline uint32_t rng_rotl11_(uint32_t x) /* rotl 8, then rotl 3 */
+{
+    uint32_t y = rng_rotl8_(x);
+    return (y << 3) | (uint8_t)((uint8_t)(y >> 24) >> 5);
+}
+#define RNG_ROTL7(x) rng_rotl7_(x)
+#define RNG_ROTL11(x) rng_rotl11_(x)
+#define RNG_TIMES5(x) ((x) + ((x) << 2))
+#define RNG_TIMES9(x) ((x) + ((x) << 3))
+#define RNG_SHL9(x) (((x) << 8) << 1)
+#else
 static inline uint32_t rng_rotl32_(uint32_t x, unsigned k)
 {
     return (x << k) | (x >> (32u - k));
 }
+#define RNG_ROTL7(x) rng_rotl32_(x, 7)
+#define RNG_ROTL11(x) rng_rotl32_(x, 11)
+#define RNG_TIMES5(x) ((x) * 5u)
+#define RNG_TIMES9(x) ((x) * 9u)
+#define RNG_SHL9(x) ((x) << 9)
+#endif
 
 /* The next 32-bit output (inline: it is on every hot path). */
 static inline uint32_t rng_next(rng_t *r)
 {
     uint32_t *s = r->s;
-    uint32_t result = rng_rotl32_(s[1] * 5u, 7) * 9u;
-    uint32_t t = s[1] << 9;
+    uint32_t s1 = s[1];
+    uint32_t m = RNG_TIMES5(s1);
+    uint32_t q = RNG_ROTL7(m);
+    uint32_t result = RNG_TIMES9(q);
+    uint32_t t = RNG_SHL9(s1);
     s[2] ^= s[0];
     s[3] ^= s[1];
     s[1] ^= s[2];
     s[0] ^= s[3];
     s[2] ^= t;
-    s[3] = rng_rotl32_(s[3], 11);
+    s[3] = RNG_ROTL11(s[3]);
     return result;
 }
 
