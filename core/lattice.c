@@ -3,6 +3,10 @@
 
 #define ALL_ONES ((lat_word_t)~(lat_word_t)0)
 
+#if LAT_WBITS == 8
+const uint8_t lat_bit_mask[8] = {1u, 2u, 4u, 8u, 16u, 32u, 64u, 128u};
+#endif
+
 /* Bit tricks on one word, with portable fallbacks (ANTJAM_NO_INTRINSICS). */
 static inline int word_ctz(lat_word_t m) /* m != 0 */
 {

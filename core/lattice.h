@@ -47,22 +47,32 @@ typedef struct {
     uint16_t L;
 } lat_t;
 
+/* The mask of column x within its word. With 8-bit words (AVR, which has no
+ * barrel shifter) a table of eight masks beats a variable shift loop. */
+#if LAT_WBITS == 8
+extern const uint8_t lat_bit_mask[8];
+#define LAT_BIT(x) (lat_bit_mask[(unsigned)(x) & 7u])
+#else
+#define LAT_BIT(x) ((lat_word_t)((lat_word_t)1 << ((unsigned)(x) % LAT_WBITS)))
+#endif
+#define LAT_WORD(x) ((unsigned)(x) / LAT_WBITS)
+
 /* Empty every cell and set the lane length (L must already be valid). */
 void lat_clear(lat_t *lat, uint16_t L);
 
 static inline bool lat_get(const lat_t *lat, int plane, int y, int x)
 {
-    return (lat->w[plane][y][(unsigned)x / LAT_WBITS] >> ((unsigned)x % LAT_WBITS)) & 1u;
+    return (lat->w[plane][y][LAT_WORD(x)] & LAT_BIT(x)) != 0;
 }
 
 static inline void lat_set(lat_t *lat, int plane, int y, int x)
 {
-    lat->w[plane][y][(unsigned)x / LAT_WBITS] |= (lat_word_t)((lat_word_t)1 << ((unsigned)x % LAT_WBITS));
+    lat->w[plane][y][LAT_WORD(x)] |= LAT_BIT(x);
 }
 
 static inline void lat_clr(lat_t *lat, int plane, int y, int x)
 {
-    lat->w[plane][y][(unsigned)x / LAT_WBITS] &= (lat_word_t)~(lat_word_t)((lat_word_t)1 << ((unsigned)x % LAT_WBITS));
+    lat->w[plane][y][LAT_WORD(x)] &= (lat_word_t)~LAT_BIT(x);
 }
 
 static inline bool lat_col_occupied(const lat_t *lat, int x)

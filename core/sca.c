@@ -128,8 +128,8 @@ void sca_counts_copy(sca_counts_t *dst, const sca_counts_t *src)
 }
 
 /* Word and bit of column x in a plane. */
-#define WORD(x) ((unsigned)(x) / LAT_WBITS)
-#define BIT(x) ((lat_word_t)((lat_word_t)1 << ((unsigned)(x) % LAT_WBITS)))
+#define WORD(x) LAT_WORD(x)
+#define BIT(x) LAT_BIT(x)
 
 /* Step 2's candidate order: forward, diagonally forward, side, diagonally
  * backward, backward; the first inside the lattice and free of particles.
