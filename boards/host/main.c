@@ -15,6 +15,7 @@ static const struct {
     {"sca", cmd_sca, "run the SCA once: stats lines and a summary, or JSON lines"},
     {"sweep", cmd_sweep, "run the SCA over a grid of rho (or N) and f: CSV, one row a point"},
     {"rng", cmd_rng, "the random stream: decimal lines, or raw words for dieharder"},
+    {"monitor", cmd_monitor, "read a board's serial line: checked stats records, commands, CSV"},
 };
 #define NCMDS (sizeof cmds / sizeof cmds[0])
 

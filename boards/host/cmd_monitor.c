@@ -1,0 +1,590 @@
+/* cmd_monitor.c - antjam monitor DEVICE: listen to a board's serial line (a
+ * tty, a pseudo-terminal, or stdin), keep the stats records whose checksum
+ * holds (statline.h), send commands one at a time and wait for each reply,
+ * write the records to CSV, and show the run live when stdout is a terminal. */
+#define _POSIX_C_SOURCE 200809L
+#include <errno.h>
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/ioctl.h>
+#include <termios.h>
+#include <time.h>
+#include <unistd.h>
+#include "cli.h"
+#include "cmds.h"
+#include "statline.h"
+
+/* How long a command may wait for its OK or ERR. A board replies between two
+ * MCS; the slowest (the uno under simavr) takes well under a second for one. */
+#define MON_REPLY_MS 5000
+#define MON_MAX_SEND 32
+/* J values the sparkline remembers (it shows as many as the terminal fits). */
+#define MON_SPARK 64
+
+static const cli_flag_t monitor_flags[] = {
+    {"baud", "rate", "115200", "line speed of a tty DEVICE (raw, 8N1)"},
+    {"send", "cmd", NULL, "send cmd (with CR LF) and wait for its OK or ERR before the next; "
+                          "repeatable, sent in order"},
+    {"csv", "file", NULL, "write the accepted stats records to file: a header (t and the "
+                          "fields), then one row each"},
+    {"timeout", "s", "0", "give up after s seconds without the end line (0: wait for ever)"},
+    {NULL, NULL, NULL, NULL}};
+
+static const cli_flag_t *const tables[] = {monitor_flags, NULL};
+
+static const cli_cmd_t monitor_cmd = {
+    "monitor", "DEVICE [flags]",
+    "Reads the antjam serial protocol (docs/protocol.md) from DEVICE: a serial port\n"
+    "(/dev/ttyACM0), a pseudo-terminal (antjam console --pty, make BOARD=x run-pty),\n"
+    "or - for stdin. Only stats lines whose *hh checksum holds and whose fields have\n"
+    "the documented form are kept; the others are counted. It stops at the end-of-run\n"
+    "line (end ...) and prints on stderr how many lines were accepted, how many had\n"
+    "a bad checksum and how many were other lines (not data, not the console's own\n"
+    "banner, echo or replies).\n"
+    "On a terminal it redraws the latest t, J, S, n, v (n, J for Langevin), a\n"
+    "sparkline of J and the bad-line count; otherwise it prints each accepted\n"
+    "record as text (t=200 J=0.1000 ...). The end line is printed either way.\n",
+    tables,
+    "Exit status: 0 at the end line; 1 on an ERR reply (shown on stderr), a timeout,\n"
+    "or a device that closed; 2 for bad flags or a DEVICE that cannot be opened.\n"
+    "A command with no reply within 5 s is reported and the next one is sent.\n"
+    "Example: antjam monitor /dev/ttyACM0 --send 'set rho 0.08' --send run --csv run.csv\n"};
+
+static const struct {
+    unsigned long rate;
+    speed_t code;
+} speeds[] = {
+    {1200, B1200}, {2400, B2400}, {4800, B4800}, {9600, B9600}, {19200, B19200},
+    {38400, B38400},
+#ifdef B57600
+    {57600, B57600},
+#endif
+#ifdef B115200
+    {115200, B115200},
+#endif
+#ifdef B230400
+    {230400, B230400},
+#endif
+#ifdef B460800
+    {460800, B460800},
+#endif
+#ifdef B921600
+    {921600, B921600},
+#endif
+#ifdef B1000000
+    {1000000, B1000000},
+#endif
+#ifdef B2000000
+    {2000000, B2000000},
+#endif
+};
+#define NSPEEDS (sizeof speeds / sizeof speeds[0])
+
+typedef struct {
+    const char *dev;
+    int fd;
+    int tty_saved;
+    struct termios saved;
+    /* the line being received */
+    char buf[SL_MAX_LINE + 1];
+    size_t len; /* SL_MAX_LINE + 1: too long, the rest is dropped */
+    int cr;     /* the last byte was CR: an LF right after it ends nothing */
+    sl_state_t st;
+    sl_line_t line;
+    unsigned long accepted, bad, other;
+    /* commands */
+    const char *send[MON_MAX_SEND];
+    unsigned nsend, next;
+    int awaiting;
+    int64_t reply_deadline;
+    /* output */
+    FILE *csv;
+    const char *csv_path;
+    char csv_hdr[SL_MAX_LINE + 1]; /* the CSV's header line, "" until the first record */
+    int csv_warned;
+    int live;
+    int live_open; /* the live line is on the screen, without its line end */
+    char last[SL_MAX_LINE + 1]; /* the latest record as text, for the live view */
+    double spark[MON_SPARK];
+    unsigned nspark;
+    /* the end */
+    int done;
+    int status;
+} mon_t;
+
+static volatile sig_atomic_t interrupted;
+
+static void on_signal(int sig)
+{
+    (void)sig;
+    interrupted = 1;
+}
+
+static int64_t now_ms(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (int64_t)ts.tv_sec * 1000 + ts.tv_nsec / 1000000;
+}
+
+/* --send is the one repeatable flag, and DEVICE the one word that is not a
+ * flag: take them out here, so cli_parse sees a command line it knows. */
+static int take_words(cli_args_t *a, int argc, char **argv, char **rest, int *nrest,
+                      mon_t *m)
+{
+    int i, k = 0;
+    for (i = 0; i < argc; i++) {
+        const char *w = argv[i], *cmd = NULL;
+        const cli_flag_t *f;
+        if (strcmp(w, "--send") == 0 && i + 1 < argc && strncmp(argv[i + 1], "--", 2) != 0)
+            cmd = argv[++i];
+        else if (strncmp(w, "--send=", 7) == 0)
+            cmd = w + 7;
+        if (cmd) {
+            const char *c;
+            if (m->nsend == MON_MAX_SEND)
+                return cli_fail(a, "send", "at most %d commands", MON_MAX_SEND);
+            if (!*cmd)
+                return cli_fail(a, "send", "an empty command");
+            for (c = cmd; *c; c++)
+                if ((unsigned char)*c < 0x20 || (unsigned char)*c > 0x7E)
+                    return cli_fail(a, "send", "a command is one line of printable text");
+            m->send[m->nsend++] = cmd;
+            continue;
+        }
+        if (strcmp(w, "-") == 0 || w[0] != '-') {
+            if (m->dev)
+                return cli_fail(a, NULL, "one DEVICE only (got '%s' and '%s')", m->dev, w);
+            m->dev = w;
+            continue;
+        }
+        rest[k++] = argv[i];
+        /* A flag's value goes with it, even when it looks like a DEVICE. */
+        for (f = monitor_flags; f->name; f++)
+            if (strncmp(w, "--", 2) == 0 && strcmp(w + 2, f->name) == 0 && f->arg &&
+                i + 1 < argc && strncmp(argv[i + 1], "--", 2) != 0)
+                rest[k++] = argv[++i];
+    }
+    *nrest = k;
+    return CLI_OK;
+}
+
+static int parse_baud(const cli_args_t *a, speed_t *code)
+{
+    uint64_t rate;
+    unsigned i;
+    char list[160];
+    size_t n = 0;
+    int err = cli_u64(a, "baud", cli_text(a, "baud"), UINT64_MAX, &rate);
+    if (err)
+        return err;
+    for (i = 0; i < NSPEEDS; i++)
+        if (speeds[i].rate == rate) {
+            *code = speeds[i].code;
+            return CLI_OK;
+        }
+    list[0] = '\0';
+    for (i = 0; i < NSPEEDS && n < sizeof list - 12; i++)
+        n += (size_t)snprintf(list + n, sizeof list - n, "%s%lu", i ? " " : "", speeds[i].rate);
+    return cli_fail(a, "baud", "unsupported speed %s (one of %s)", cli_text(a, "baud"), list);
+}
+
+/* Raw 8N1 at the given speed: no echo, no line editing, no CR/LF translation,
+ * no flow control, and CLOCAL so a port without modem lines still opens. */
+static int set_line(mon_t *m, speed_t speed)
+{
+    struct termios t;
+    if (tcgetattr(m->fd, &m->saved) != 0)
+        return -1;
+    m->tty_saved = 1;
+    t = m->saved;
+    t.c_iflag &= ~(tcflag_t)(IGNBRK | BRKINT | PARMRK | ISTRIP | INLCR | IGNCR | ICRNL | IXON |
+                             IXOFF | IXANY);
+    t.c_oflag &= ~(tcflag_t)OPOST;
+    t.c_lflag &= ~(tcflag_t)(ECHO | ECHONL | ICANON | ISIG | IEXTEN);
+    t.c_cflag &= ~(tcflag_t)(CSIZE | PARENB | CSTOPB);
+#ifdef CRTSCTS
+    t.c_cflag &= ~(tcflag_t)CRTSCTS;
+#endif
+    t.c_cflag |= CS8 | CREAD | CLOCAL;
+    t.c_cc[VMIN] = 1;
+    t.c_cc[VTIME] = 0;
+    if (cfsetispeed(&t, speed) != 0 || cfsetospeed(&t, speed) != 0)
+        return -1;
+    return tcsetattr(m->fd, TCSANOW, &t);
+}
+
+/* ---- output ---------------------------------------------------------------- */
+
+/* "key=value key=value", the form antjam sca prints. */
+static void fields_text(const sl_line_t *l, unsigned from, char *out, size_t size)
+{
+    size_t n = 0;
+    unsigned i;
+    out[0] = '\0';
+    for (i = from; i < l->n && n < size; i++)
+        n += (size_t)snprintf(out + n, size - n, "%s%s=%s", i > from ? " " : "", l->key[i],
+                              l->val[i]);
+}
+
+static unsigned term_cols(void)
+{
+    struct winsize ws;
+    if (ioctl(STDOUT_FILENO, TIOCGWINSZ, &ws) == 0 && ws.ws_col > 0)
+        return ws.ws_col;
+    return 80;
+}
+
+/* The live view, one line redrawn in place: the latest values, a sparkline of
+ * J scaled to the range it shows, the bad-line count. */
+static void live_draw(mon_t *m)
+{
+    static const char *const blocks[8] = {"\u2581", "\u2582", "\u2583", "\u2584",
+                                          "\u2585", "\u2586", "\u2587", "\u2588"};
+    char tail[40];
+    unsigned cols = term_cols(), w, i;
+    size_t used;
+    double lo, hi;
+    snprintf(tail, sizeof tail, "  bad=%lu", m->bad);
+    used = strlen(m->last) + strlen(tail) + 2u;
+    w = m->nspark < MON_SPARK ? m->nspark : MON_SPARK;
+    if (used + w + 1u > cols)
+        w = used + 1u < cols ? (unsigned)(cols - 1u - used) : 0u;
+    m->live_open = 1;
+    fputs("\r\033[K", stdout);
+    fputs(m->last[0] ? m->last : "waiting for stats lines", stdout);
+    if (w) {
+        unsigned first = m->nspark - w;
+        lo = hi = m->spark[first % MON_SPARK];
+        for (i = first; i < m->nspark; i++) {
+            double v = m->spark[i % MON_SPARK];
+            lo = v < lo ? v : lo;
+            hi = v > hi ? v : hi;
+        }
+        fputs("  ", stdout);
+        for (i = first; i < m->nspark; i++) {
+            double v = m->spark[i % MON_SPARK];
+            int level = hi > lo ? (int)((v - lo) / (hi - lo) * 7.0 + 0.5) : (hi > 0 ? 3 : 0);
+            fputs(blocks[level < 0 ? 0 : level > 7 ? 7 : level], stdout);
+        }
+    }
+    fputs(tail, stdout);
+    fflush(stdout);
+}
+
+/* End the live line, so that what follows starts on a line of its own. */
+static void live_close(mon_t *m)
+{
+    if (m->live_open)
+        fputc('\n', stdout);
+    m->live_open = 0;
+}
+
+static void live_record(mon_t *m, const sl_line_t *l)
+{
+    /* SCA lines show J, S, n, v; Langevin lines (no S) show n, J. */
+    static const char *const sca_keys[] = {"J", "S", "n", "v", NULL};
+    static const char *const lgv_keys[] = {"n", "J", NULL};
+    const char *const *k = sl_field(l, "S") ? sca_keys : lgv_keys;
+    const char *j = sl_field(l, "J");
+    size_t n = (size_t)snprintf(m->last, sizeof m->last, "t=%s", l->val[0]);
+    for (; *k && n < sizeof m->last; k++) {
+        const char *v = sl_field(l, *k);
+        if (v)
+            n += (size_t)snprintf(m->last + n, sizeof m->last - n, "  %s=%s", *k, v);
+    }
+    if (j && strcmp(j, "inf") != 0) {
+        m->spark[m->nspark % MON_SPARK] = strtod(j, NULL);
+        m->nspark++;
+        /* keep the index small; the ring only needs it modulo MON_SPARK */
+        if (m->nspark >= 2u * MON_SPARK)
+            m->nspark -= MON_SPARK;
+    }
+    live_draw(m);
+}
+
+static void csv_record(mon_t *m, const sl_line_t *l)
+{
+    char hdr[SL_MAX_LINE + 1];
+    size_t n = 0;
+    unsigned i;
+    hdr[0] = '\0';
+    for (i = 0; i < l->n && n < sizeof hdr; i++)
+        n += (size_t)snprintf(hdr + n, sizeof hdr - n, "%s%s", i ? "," : "", l->key[i]);
+    if (!m->csv_hdr[0]) {
+        memcpy(m->csv_hdr, hdr, sizeof hdr);
+        fprintf(m->csv, "%s\n", hdr);
+    } else if (strcmp(hdr, m->csv_hdr) != 0) {
+        if (!m->csv_warned)
+            fprintf(stderr, "antjam monitor: %s: a record with the fields %s, not %s: "
+                            "not written\n", m->csv_path, hdr, m->csv_hdr);
+        m->csv_warned = 1;
+        return;
+    }
+    for (i = 0; i < l->n; i++)
+        fprintf(m->csv, "%s%s", i ? "," : "", l->val[i]);
+    fputc('\n', m->csv);
+}
+
+/* ---- input ----------------------------------------------------------------- */
+
+static void finish(mon_t *m, int status)
+{
+    m->done = 1;
+    m->status = status;
+}
+
+static void on_line(mon_t *m)
+{
+    sl_line_t *l = &m->line;
+    char text[SL_MAX_LINE + 8];
+    switch (sl_parse(&m->st, m->buf, m->len, l)) {
+    case SL_RECORD:
+        m->accepted++;
+        if (m->csv)
+            csv_record(m, l);
+        if (m->live) {
+            live_record(m, l);
+        } else {
+            fields_text(l, 0, text, sizeof text);
+            printf("%s\n", text);
+        }
+        break;
+    case SL_HEADER:
+        m->accepted++;
+        break;
+    case SL_END:
+        m->accepted++;
+        live_close(m);
+        fields_text(l, 0, text, sizeof text);
+        printf("end %s\n", text);
+        finish(m, CLI_OK);
+        break;
+    case SL_BAD_SUM:
+        m->bad++;
+        if (m->live)
+            live_draw(m);
+        break;
+    case SL_OK:
+        if (m->awaiting) {
+            m->awaiting = 0;
+            m->next++;
+        }
+        break;
+    case SL_ERR:
+        live_close(m);
+        if (m->awaiting)
+            fprintf(stderr, "antjam monitor: '%s': ERR %u %s\n", m->send[m->next], l->code,
+                    l->text);
+        else
+            fprintf(stderr, "antjam monitor: %s: ERR %u %s\n", m->dev, l->code, l->text);
+        finish(m, CLI_EXIT_FAIL);
+        break;
+    case SL_OTHER:
+        /* While a command's reply is awaited, its text (help, show, status)
+         * comes before the OK: that is the console talking, not noise. */
+        if (!m->awaiting)
+            m->other++;
+        break;
+    case SL_BLANK:
+    case SL_BANNER:
+    case SL_ECHO:
+        break;
+    }
+}
+
+static void feed(mon_t *m, const char *p, size_t n)
+{
+    size_t i;
+    for (i = 0; i < n && !m->done; i++) {
+        char c = p[i];
+        if (c == '\n' && m->cr) { /* the LF of a CR LF pair */
+            m->cr = 0;
+            continue;
+        }
+        m->cr = c == '\r';
+        if (c == '\r' || c == '\n') {
+            on_line(m);
+            m->len = 0;
+        } else if (m->len <= SL_MAX_LINE) {
+            m->buf[m->len++] = c;
+        }
+    }
+}
+
+static int send_cmd(mon_t *m, const char *cmd)
+{
+    char out[SL_MAX_LINE + 3];
+    size_t len = (size_t)snprintf(out, sizeof out, "%s\r\n", cmd), off = 0;
+    int64_t give_up = now_ms() + MON_REPLY_MS;
+    if (len >= sizeof out)
+        len = sizeof out - 1;
+    while (off < len) {
+        ssize_t w = write(m->fd, out + off, len - off);
+        if (w > 0) {
+            off += (size_t)w;
+        } else if (w < 0 && (errno == EAGAIN || errno == EINTR) && now_ms() < give_up) {
+            struct pollfd pfd = {m->fd, POLLOUT, 0};
+            poll(&pfd, 1, 100);
+        } else {
+            return -1;
+        }
+    }
+    return 0;
+}
+
+static void closed(mon_t *m)
+{
+    live_close(m);
+    fprintf(stderr, "antjam monitor: %s: device closed\n", m->dev);
+    finish(m, CLI_EXIT_FAIL);
+}
+
+static void run(mon_t *m, int64_t timeout_ms, const char *timeout_text)
+{
+    int64_t deadline = timeout_ms ? now_ms() + timeout_ms : 0;
+    char chunk[512];
+    while (!m->done) {
+        struct pollfd pfd = {m->fd, POLLIN, 0};
+        int64_t now, wait = -1;
+        ssize_t r;
+        if (interrupted) {
+            live_close(m);
+            fprintf(stderr, "antjam monitor: interrupted\n");
+            finish(m, CLI_EXIT_FAIL);
+            break;
+        }
+        now = now_ms();
+        if (!m->awaiting && m->next < m->nsend) {
+            if (send_cmd(m, m->send[m->next]) != 0) {
+                closed(m);
+                break;
+            }
+            m->awaiting = 1;
+            m->reply_deadline = now + MON_REPLY_MS;
+        }
+        if (m->awaiting && now >= m->reply_deadline) {
+            fprintf(stderr, "antjam monitor: no reply to '%s' within %d s\n", m->send[m->next],
+                    MON_REPLY_MS / 1000);
+            m->awaiting = 0;
+            m->next++;
+            continue;
+        }
+        if (deadline && now >= deadline) {
+            live_close(m);
+            fprintf(stderr, "antjam monitor: %s: timeout: no end line within %s s\n", m->dev,
+                    timeout_text);
+            finish(m, CLI_EXIT_FAIL);
+            break;
+        }
+        if (m->awaiting)
+            wait = m->reply_deadline - now;
+        if (deadline && (wait < 0 || deadline - now < wait))
+            wait = deadline - now;
+        if (poll(&pfd, 1, wait < 0 ? -1 : (int)(wait > 60000 ? 60000 : wait)) < 0) {
+            if (errno == EINTR)
+                continue;
+            closed(m);
+            break;
+        }
+        if (!pfd.revents)
+            continue;
+        /* Read what is there even on a hangup: a board's last lines may be
+         * waiting behind it. Then EOF or EIO says it is gone. */
+        r = read(m->fd, chunk, sizeof chunk);
+        if (r > 0)
+            feed(m, chunk, (size_t)r);
+        else if (r == 0 || (errno != EAGAIN && errno != EINTR))
+            closed(m);
+    }
+}
+
+int cmd_monitor(int argc, char **argv)
+{
+    static mon_t m; /* two line buffers and the state: keep them off the stack */
+    cli_args_t a;
+    char *rest[64];
+    int nrest = 0, err;
+    uint64_t timeout_ms;
+    speed_t speed = B115200;
+    struct sigaction sa;
+
+    memset(&m, 0, sizeof m);
+    a.cmd = &monitor_cmd;
+    if (argc > 64)
+        return cli_fail(&a, NULL, "too many arguments");
+    if ((err = take_words(&a, argc, argv, rest, &nrest, &m)))
+        return err;
+    err = cli_parse(&a, &monitor_cmd, nrest, rest);
+    if (err)
+        return err == CLI_HELP ? CLI_OK : err;
+    if (!m.dev)
+        return cli_fail(&a, NULL, "no DEVICE given (a tty, a pty, or - for stdin)");
+    if ((err = parse_baud(&a, &speed)))
+        return err;
+    if ((err = cli_fixed(&a, "timeout", cli_text(&a, "timeout"), 3, 1000000000000ull,
+                         &timeout_ms)))
+        return err;
+    if (m.nsend && strcmp(m.dev, "-") == 0)
+        return cli_fail(&a, "send", "needs a DEVICE to write to, not - (stdin)");
+
+    if (strcmp(m.dev, "-") == 0) {
+        m.fd = STDIN_FILENO;
+    } else {
+        m.fd = open(m.dev, (m.nsend ? O_RDWR : O_RDONLY) | O_NOCTTY | O_NONBLOCK);
+        if (m.fd < 0) {
+            fprintf(stderr, "antjam monitor: %s: %s\n", m.dev, strerror(errno));
+            return CLI_EXIT_USAGE;
+        }
+        if (isatty(m.fd) && set_line(&m, speed) != 0) {
+            fprintf(stderr, "antjam monitor: %s: cannot set the line: %s\n", m.dev,
+                    strerror(errno));
+            close(m.fd);
+            return CLI_EXIT_USAGE;
+        }
+    }
+    if (cli_given(&a, "csv")) {
+        m.csv_path = cli_text(&a, "csv");
+        m.csv = fopen(m.csv_path, "w");
+        if (!m.csv) {
+            fprintf(stderr, "antjam monitor: --csv: %s: %s\n", m.csv_path, strerror(errno));
+            if (m.tty_saved)
+                tcsetattr(m.fd, TCSANOW, &m.saved);
+            return CLI_EXIT_USAGE;
+        }
+    }
+    m.live = isatty(STDOUT_FILENO);
+    sl_init(&m.st);
+
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_signal; /* no SA_RESTART: poll must wake up */
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, NULL);
+    sigaction(SIGTERM, &sa, NULL);
+    sigaction(SIGHUP, &sa, NULL);
+
+    if (m.live)
+        live_draw(&m);
+    run(&m, (int64_t)timeout_ms, cli_text(&a, "timeout"));
+    live_close(&m);
+    fflush(stdout);
+    fprintf(stderr, "antjam monitor: %lu lines accepted, %lu with a bad checksum, %lu other "
+                    "lines\n", m.accepted, m.bad, m.other);
+    if (m.csv) {
+        int bad = ferror(m.csv);
+        if (fclose(m.csv) != 0 || bad) {
+            fprintf(stderr, "antjam monitor: %s: write error\n", m.csv_path);
+            m.status = CLI_EXIT_FAIL;
+        }
+    }
+    if (m.tty_saved)
+        tcsetattr(m.fd, TCSANOW, &m.saved);
+    if (m.fd != STDIN_FILENO)
+        close(m.fd);
+    return m.status;
+}

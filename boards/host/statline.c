@@ -1,0 +1,334 @@
+/* statline.c - the protocol's lines, checked byte by byte (docs/protocol.md). */
+#include <string.h>
+#include "statline.h"
+
+void sl_init(sl_state_t *st)
+{
+    st->ncols = 0;
+    st->hdr[0] = '\0';
+}
+
+unsigned sl_checksum(const char *s, size_t n)
+{
+    unsigned x = 0;
+    size_t i;
+    for (i = 0; i < n; i++)
+        x ^= (unsigned char)s[i];
+    return x;
+}
+
+static int is_digit(char c)
+{
+    return c >= '0' && c <= '9';
+}
+
+static int is_key_char(char c)
+{
+    return is_digit(c) || (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_';
+}
+
+/* Only uppercase: the protocol prints them so, and "*4f" is then no checksum. */
+static int hex_value(char c)
+{
+    if (is_digit(c))
+        return c - '0';
+    if (c >= 'A' && c <= 'F')
+        return c - 'A' + 10;
+    return -1;
+}
+
+static int printable(const char *s, size_t n)
+{
+    size_t i;
+    for (i = 0; i < n; i++)
+        if ((unsigned char)s[i] < 0x20 || (unsigned char)s[i] > 0x7E)
+            return 0;
+    return 1;
+}
+
+static int valid_key(const char *s)
+{
+    if (!*s)
+        return 0;
+    for (; *s; s++)
+        if (!is_key_char(*s))
+            return 0;
+    return 1;
+}
+
+static int valid_whole(const char *s)
+{
+    if (!*s)
+        return 0;
+    for (; *s; s++)
+        if (!is_digit(*s))
+            return 0;
+    return 1;
+}
+
+/* What fmt_ratio prints: digits with an optional fraction, or "inf" (a ratio
+ * over zero). The grammar's value rule admits more ("1.2.3"); no board sends
+ * that, so it is refused rather than guessed at. */
+static int valid_decimal(const char *s)
+{
+    if (strcmp(s, "inf") == 0)
+        return 1;
+    if (!is_digit(*s))
+        return 0;
+    while (is_digit(*s))
+        s++;
+    if (*s == '.') {
+        s++;
+        if (!is_digit(*s))
+            return 0;
+        while (is_digit(*s))
+            s++;
+    }
+    return *s == '\0';
+}
+
+/* Cut s at every sep into tok[]; returns the number of pieces (empty ones
+ * included), or 0 when there are more than max. */
+static unsigned split(char *s, char sep, char **tok, unsigned max)
+{
+    unsigned n = 0;
+    for (;;) {
+        char *e = strchr(s, sep);
+        if (n == max)
+            return 0;
+        tok[n++] = s;
+        if (!e)
+            return n;
+        *e = '\0';
+        s = e + 1;
+    }
+}
+
+static int has_duplicate(const char *const *key, unsigned n)
+{
+    unsigned i, j;
+    for (i = 0; i < n; i++)
+        for (j = i + 1; j < n; j++)
+            if (strcmp(key[i], key[j]) == 0)
+                return 1;
+    return 0;
+}
+
+static sl_kind_t reject(sl_line_t *out)
+{
+    out->n = 0;
+    out->text = "";
+    out->code = 0;
+    return out->kind = SL_OTHER;
+}
+
+/* "key=value key=value ...": the fields of a text stats line or end line. */
+static sl_kind_t text_fields(sl_line_t *out, char *s, sl_kind_t kind)
+{
+    char *tok[SL_MAX_FIELDS];
+    unsigned n = split(s, ' ', tok, SL_MAX_FIELDS), i;
+    if (n == 0)
+        return reject(out);
+    for (i = 0; i < n; i++) {
+        char *eq = strchr(tok[i], '=');
+        if (!eq)
+            return reject(out);
+        *eq = '\0';
+        out->key[i] = tok[i];
+        out->val[i] = eq + 1;
+        if (!valid_key(out->key[i]) || !valid_decimal(out->val[i]))
+            return reject(out);
+    }
+    out->n = n;
+    if (has_duplicate(out->key, n))
+        return reject(out);
+    if (kind == SL_RECORD &&
+        (n < 2 || strcmp(out->key[0], "t") != 0 || !valid_whole(out->val[0])))
+        return reject(out);
+    return out->kind = kind;
+}
+
+/* "t,J,v,S,n": kept in the state, so the rows that follow can be read. */
+static sl_kind_t csv_header(sl_state_t *st, sl_line_t *out, size_t len)
+{
+    char *tok[SL_MAX_FIELDS];
+    unsigned n = split(out->buf, ',', tok, SL_MAX_FIELDS), i;
+    if (n < 2 || strcmp(tok[0], "t") != 0)
+        return reject(out);
+    for (i = 0; i < n; i++)
+        if (!valid_key(tok[i]))
+            return reject(out);
+    if (has_duplicate((const char *const *)tok, n))
+        return reject(out);
+    memcpy(st->hdr, out->buf, len + 1);
+    for (i = 0; i < n; i++) {
+        st->col[i] = st->hdr + (tok[i] - out->buf);
+        out->key[i] = st->col[i];
+        out->val[i] = "";
+    }
+    st->ncols = n;
+    out->n = n;
+    return out->kind = SL_HEADER;
+}
+
+/* A csv row under the current header: "200,0.1000,..." or "end,0.075,...". */
+static sl_kind_t csv_row(sl_state_t *st, sl_line_t *out, sl_kind_t kind)
+{
+    char *tok[SL_MAX_FIELDS];
+    unsigned n, i, first;
+    if (st->ncols == 0)
+        return reject(out);
+    n = split(out->buf, ',', tok, SL_MAX_FIELDS);
+    if (n != st->ncols)
+        return reject(out);
+    if (kind == SL_RECORD ? !valid_whole(tok[0]) : strcmp(tok[0], "end") != 0)
+        return reject(out);
+    for (i = 1; i < n; i++)
+        if (!valid_decimal(tok[i]))
+            return reject(out);
+    /* The end row's t column holds the word "end", not a time. */
+    first = kind == SL_END ? 1u : 0u;
+    for (i = first; i < n; i++) {
+        out->key[i - first] = st->col[i];
+        out->val[i - first] = tok[i];
+    }
+    out->n = n - first;
+    if (kind == SL_END)
+        st->ncols = 0;
+    return out->kind = kind;
+}
+
+/* A line whose checksum held: it must be data, in full. */
+static sl_kind_t data_line(sl_state_t *st, sl_line_t *out, size_t len)
+{
+    char *b = out->buf;
+    sl_kind_t k;
+    if (!printable(b, len))
+        return reject(out);
+    if (strncmp(b, "t=", 2) == 0)
+        return text_fields(out, b, SL_RECORD);
+    if (strncmp(b, "end ", 4) == 0) {
+        k = text_fields(out, b + 4, SL_END);
+        if (k == SL_END)
+            st->ncols = 0;
+        return k;
+    }
+    if (strncmp(b, "t,", 2) == 0)
+        return csv_header(st, out, len);
+    if (strncmp(b, "end,", 4) == 0)
+        return csv_row(st, out, SL_END);
+    if (is_digit(b[0]))
+        return csv_row(st, out, SL_RECORD);
+    return reject(out);
+}
+
+/* "antjam 0.1.0 board=uno clock=16000000 max_l=500 protocol=1" */
+static sl_kind_t banner(sl_state_t *st, sl_line_t *out)
+{
+    char *tok[SL_MAX_FIELDS];
+    char *s = out->buf + 7; /* after "antjam " */
+    unsigned n = split(s, ' ', tok, SL_MAX_FIELDS), i;
+    const char *v;
+    if (n < 2)
+        return reject(out);
+    for (v = tok[0]; *v; v++)
+        if (!is_key_char(*v) && *v != '.' && *v != '-' && *v != '+')
+            return reject(out);
+    if (!*tok[0])
+        return reject(out);
+    out->key[0] = "version";
+    out->val[0] = tok[0];
+    for (i = 1; i < n; i++) {
+        char *eq = strchr(tok[i], '=');
+        if (!eq)
+            return reject(out);
+        *eq = '\0';
+        out->key[i] = tok[i];
+        out->val[i] = eq + 1;
+        if (!valid_key(out->key[i]) || !*out->val[i])
+            return reject(out);
+    }
+    out->n = n;
+    st->ncols = 0; /* a board that starts again starts without a header */
+    return out->kind = SL_BANNER;
+}
+
+/* Lines without a checksum: replies and the banner, all printable text. */
+static sl_kind_t plain_line(sl_state_t *st, sl_line_t *out, size_t len)
+{
+    char *b = out->buf;
+    if (!printable(b, len))
+        return reject(out);
+    if (strcmp(b, "OK") == 0) {
+        out->text = "";
+        return out->kind = SL_OK;
+    }
+    if (strncmp(b, "OK ", 3) == 0) {
+        out->text = b + 3;
+        if (!*out->text || strchr(out->text, ' '))
+            return reject(out);
+        return out->kind = SL_OK;
+    }
+    if (strncmp(b, "ERR ", 4) == 0) {
+        const char *s = b + 4;
+        unsigned code = 0, digits = 0;
+        while (is_digit(*s) && digits < 3) {
+            code = code * 10u + (unsigned)(*s++ - '0');
+            digits++;
+        }
+        if (digits == 0 || *s != ' ' || !s[1])
+            return reject(out);
+        out->code = code;
+        out->text = s + 1;
+        return out->kind = SL_ERR;
+    }
+    if (strncmp(b, "antjam ", 7) == 0)
+        return banner(st, out);
+    return reject(out);
+}
+
+sl_kind_t sl_parse(sl_state_t *st, const char *line, size_t len, sl_line_t *out)
+{
+    size_t body;
+    out->n = 0;
+    out->text = "";
+    out->code = 0;
+    out->buf[0] = '\0';
+    if (len == 0)
+        return out->kind = SL_BLANK;
+    if (len > SL_MAX_LINE)
+        return out->kind = SL_OTHER;
+    memcpy(out->buf, line, len);
+    out->buf[len] = '\0';
+    /* The prompt comes first: what a person types may end in anything. */
+    if (line[0] == '>' && (len == 1 || line[1] == ' ')) {
+        const char *t = out->buf;
+        if (!printable(t, len))
+            return reject(out);
+        while (t[0] == '>' && (t[1] == ' ' || t[1] == '\0'))
+            t += t[1] ? 2 : 1;
+        out->text = t;
+        return out->kind = SL_ECHO;
+    }
+    if (len >= 3 && line[len - 3] == '*' && hex_value(line[len - 2]) >= 0 &&
+        hex_value(line[len - 1]) >= 0) {
+        unsigned sum = (unsigned)(hex_value(line[len - 2]) * 16 + hex_value(line[len - 1]));
+        body = len - 3;
+        if (sl_checksum(line, body) != sum) {
+            out->buf[0] = '\0';
+            return out->kind = SL_BAD_SUM;
+        }
+        out->buf[body] = '\0';
+        return data_line(st, out, body);
+    }
+    return plain_line(st, out, len);
+}
+
+const char *sl_field(const sl_line_t *l, const char *key)
+{
+    unsigned i;
+    for (i = 0; i < l->n; i++)
+        if (strcmp(l->key[i], key) == 0)
+            return l->val[i];
+    return NULL;
+}

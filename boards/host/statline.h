@@ -1,0 +1,78 @@
+/* statline.h - one received line of the antjam serial protocol (docs/protocol.md,
+ * version 1), classified and checked: stats records (text key=value or csv rows),
+ * the end-of-run line, the csv header, the banner, replies, echoed commands, and
+ * lines whose *hh checksum fails. Owns sl_kind_t, sl_line_t and sl_state_t.
+ *
+ * No allocation, no I/O, no floating point: the parser copies the line into a
+ * caller-placed sl_line_t and keeps every number as its decimal text, so that
+ * whatever bytes arrive it reads and writes only inside the two structs (it has
+ * a libFuzzer target, tests/fuzz/fuzz_statline.c). A line is accepted only when
+ * its checksum holds and every field has the documented form; nothing is
+ * guessed or repaired.
+ */
+#ifndef STATLINE_H
+#define STATLINE_H
+
+#include <stddef.h>
+
+/* The longest line kept, line end excluded. A board's longest line (the SCA
+ * end line) is about 130 bytes; a longer one is not a protocol line. */
+#define SL_MAX_LINE 255
+/* The most fields (or csv columns) in one line. */
+#define SL_MAX_FIELDS 16
+
+typedef enum {
+    SL_BLANK,   /* an empty line */
+    SL_RECORD,  /* a stats line, "t=..." or a csv row, checksum good */
+    SL_END,     /* the end-of-run line, "end ..." or a csv "end,..." row, checksum good */
+    SL_HEADER,  /* a csv header "t,...", checksum good */
+    SL_BANNER,  /* "antjam <version> key=value ..." */
+    SL_OK,      /* "OK" or "OK <word>" */
+    SL_ERR,     /* "ERR <code> <message>" */
+    SL_ECHO,    /* the prompt "> " and whatever follows it (a typed command) */
+    SL_BAD_SUM, /* ends in "*hh" (two uppercase hex digits) that is not the XOR */
+    SL_OTHER    /* anything else: malformed, too long, unprintable, a csv row
+                   without its header */
+} sl_kind_t;
+
+/* A parsed line. key[i] and val[i] are NUL-terminated; they point into buf,
+ * except the keys of csv rows, which point into the sl_state_t's header: use
+ * them before the next sl_parse with that state. */
+typedef struct {
+    sl_kind_t kind;
+    /* SL_RECORD, SL_END, SL_HEADER, SL_BANNER: the fields. A record's first key
+     * is "t" with a whole number; an end line's fields follow the word "end"
+     * (for a csv end row: every column but t); a header has keys only (val[i]
+     * is ""); the banner's first field is version=<version>. */
+    unsigned n;
+    const char *key[SL_MAX_FIELDS];
+    const char *val[SL_MAX_FIELDS];
+    /* SL_OK: the word after "OK" ("" for none); SL_ERR: the message; SL_ECHO:
+     * the text after the prompt. "" for the other kinds. */
+    const char *text;
+    /* SL_ERR: the error code. */
+    unsigned code;
+    char buf[SL_MAX_LINE + 1];
+} sl_line_t;
+
+/* What a stream of lines has said so far: the csv header of the current run.
+ * A header lasts until the run's end line or a new banner (a reset board). */
+typedef struct {
+    unsigned ncols; /* 0: no header */
+    const char *col[SL_MAX_FIELDS];
+    char hdr[SL_MAX_LINE + 1];
+} sl_state_t;
+
+void sl_init(sl_state_t *st);
+
+/* Classify line[0 .. len-1] (the line end already removed; any bytes at all)
+ * into *out, updating *st on a csv header or an end line. Returns out->kind. */
+sl_kind_t sl_parse(sl_state_t *st, const char *line, size_t len, sl_line_t *out);
+
+/* The value of field `key` in a record or end line, or NULL. */
+const char *sl_field(const sl_line_t *l, const char *key);
+
+/* The protocol's checksum: the XOR of the n bytes at s. */
+unsigned sl_checksum(const char *s, size_t n);
+
+#endif
