@@ -18,7 +18,7 @@ IDENT_MCS := 200
 IDENT_EVERY := 20
 IDENT_HOST_ARGS := sca --L 500 --rho 0.075 --f 0 --mcs $(IDENT_MCS) --every $(IDENT_EVERY) --seed 1
 
-.PHONY: ident size-row bench-row
+.PHONY: ident size-row bench-row run-pty
 .SECONDARY:
 
 all: $(BUILD)/antjam.elf $(BUILD)/antjam.$(IMAGE)
@@ -58,6 +58,12 @@ $(BUILD)/antjam.bin: $(BUILD)/antjam.elf
 # The demo on the terminal (Ctrl-C ends it).
 run: $(BUILD)/antjam.elf $(EMU_DEPS)
 	$(EMU_RUN) $<
+
+# The demo with its serial line on a pseudo-terminal, for a terminal program
+# or antjam monitor: the emulator prints "... redirected to /dev/pts/N" and
+# runs until Ctrl-C.
+run-pty: $(BUILD)/antjam.elf $(EMU_DEPS)
+	$(EMU_PTY) $<
 
 # The unit tests in the emulator: pass or fail is the emulator's exit status.
 # TEST_MAX_L (board.mk): build the tests with a smaller ANTJAM_MAX_L, in

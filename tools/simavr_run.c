@@ -1,19 +1,30 @@
 /* simavr_run.c - run an AVR firmware under libsimavr with its UART0 wired to
- * stdin/stdout byte for byte, for tests, identity checks and benchmarks.
+ * stdin/stdout byte for byte, for tests, identity checks and benchmarks, or to
+ * a pseudo-terminal for a terminal program or antjam monitor.
  *
- *   simavr_run [-m atmega328p] [-f 16000000] [--cycles] [--max-cycles N] FW.elf
+ *   simavr_run [-m atmega328p] [-f 16000000] [--cycles] [--max-cycles N] [--pty] FW.elf
+ *
+ * --pty opens a pseudo-terminal (raw), prints "simavr_run: char device
+ * redirected to /dev/pts/N (label uart0)" on stderr, as QEMU's -serial pty
+ * does, and wires UART0 to it both ways instead of stdin/stdout. The runner
+ * keeps the terminal's other end open itself, so what the firmware prints
+ * before anyone attaches waits in the terminal (up to its buffer, then the
+ * firmware waits) instead of being lost.
  *
  * The run ends when the firmware sleeps with interrupts off (what port_exit
  * does on AVR); the exit status is then the byte in GPIOR0, where port_exit
  * left the program's status. A crash ends with 3, running past --max-cycles
  * with 124. --cycles prints "cycles=N" (simavr is cycle-accurate) on stderr.
  */
-#define _POSIX_C_SOURCE 200809L
+#define _XOPEN_SOURCE 700 /* posix_openpt, grantpt, ptsname */
+#include <errno.h>
 #include <fcntl.h>
+#include <poll.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/select.h>
+#include <termios.h>
 #include <unistd.h>
 
 #include <simavr/avr_uart.h>
@@ -24,12 +35,35 @@
 
 static avr_irq_t *uart_in;
 static int xoff, stdin_open = 1;
+static int in_fd = STDIN_FILENO;
+static int pty_fd = -1; /* the pseudo-terminal's master side with --pty */
+
+/* A byte to the pseudo-terminal; when its buffer is full, wait for the reader
+ * (the simulated CPU waits with us, as on a UART with flow control). */
+static void pty_put(unsigned char c)
+{
+    for (;;) {
+        ssize_t w = write(pty_fd, &c, 1);
+        struct pollfd p = {pty_fd, POLLOUT, 0};
+        if (w == 1)
+            return;
+        if (w < 0 && errno != EAGAIN && errno != EINTR) {
+            perror("simavr_run: pty");
+            exit(1);
+        }
+        poll(&p, 1, 100);
+    }
+}
 
 static void on_uart_out(struct avr_irq_t *irq, uint32_t value, void *param)
 {
     unsigned char c = (unsigned char)value;
     (void)irq;
     (void)param;
+    if (pty_fd >= 0) {
+        pty_put(c);
+        return;
+    }
     if (fwrite(&c, 1, 1, stdout) != 1)
         exit(0); /* the reader went away */
     if (c == '\n')
@@ -52,7 +86,7 @@ static void on_xoff(struct avr_irq_t *irq, uint32_t value, void *param)
     xoff = 1;
 }
 
-/* Feed one byte of stdin to the UART when it has room and one is waiting. */
+/* Feed one input byte to the UART when it has room and one is waiting. */
 static void feed_input(void)
 {
     fd_set fds;
@@ -61,19 +95,53 @@ static void feed_input(void)
     if (!stdin_open || xoff)
         return;
     FD_ZERO(&fds);
-    FD_SET(STDIN_FILENO, &fds);
-    if (select(STDIN_FILENO + 1, &fds, NULL, NULL, &tv) <= 0)
+    FD_SET(in_fd, &fds);
+    if (select(in_fd + 1, &fds, NULL, NULL, &tv) <= 0)
         return;
-    if (read(STDIN_FILENO, &c, 1) != 1) {
-        stdin_open = 0;
+    if (read(in_fd, &c, 1) != 1) {
+        /* stdin ends for good; a pty only has nothing just now */
+        if (pty_fd < 0)
+            stdin_open = 0;
         return;
     }
     avr_raise_irq(uart_in, c);
 }
 
+/* A raw pseudo-terminal (no echo, no CR/LF translation: the bytes as the UART
+ * sends them), its slave side held open; returns its path. */
+static const char *open_pty(void)
+{
+    struct termios t;
+    const char *name;
+    int slave;
+    pty_fd = posix_openpt(O_RDWR | O_NOCTTY);
+    if (pty_fd < 0 || grantpt(pty_fd) != 0 || unlockpt(pty_fd) != 0 ||
+        !(name = ptsname(pty_fd))) {
+        perror("simavr_run: cannot open a pseudo-terminal");
+        exit(2);
+    }
+    slave = open(name, O_RDWR | O_NOCTTY);
+    if (slave < 0 || tcgetattr(slave, &t) != 0) {
+        perror("simavr_run: cannot open the pseudo-terminal");
+        exit(2);
+    }
+    t.c_iflag &= ~(tcflag_t)(IGNBRK | BRKINT | PARMRK | ISTRIP | INLCR | IGNCR | ICRNL | IXON);
+    t.c_oflag &= ~(tcflag_t)OPOST;
+    t.c_lflag &= ~(tcflag_t)(ECHO | ECHONL | ICANON | ISIG | IEXTEN);
+    t.c_cflag &= ~(tcflag_t)(CSIZE | PARENB);
+    t.c_cflag |= CS8;
+    t.c_cc[VMIN] = 1;
+    t.c_cc[VTIME] = 0;
+    tcsetattr(slave, TCSANOW, &t);
+    fcntl(pty_fd, F_SETFL, fcntl(pty_fd, F_GETFL) | O_NONBLOCK);
+    in_fd = pty_fd;
+    return name; /* the slave stays open until the runner exits */
+}
+
 static void usage(void)
 {
-    fprintf(stderr, "usage: simavr_run [-m MCU] [-f HZ] [--cycles] [--max-cycles N] FW.elf\n");
+    fprintf(stderr,
+            "usage: simavr_run [-m MCU] [-f HZ] [--cycles] [--max-cycles N] [--pty] FW.elf\n");
     exit(2);
 }
 
@@ -82,7 +150,7 @@ int main(int argc, char **argv)
     const char *mcu = "atmega328p", *path = NULL;
     unsigned long freq = 16000000ul;
     unsigned long long max_cycles = 0;
-    int show_cycles = 0, i, saved, state;
+    int show_cycles = 0, use_pty = 0, i, saved, state;
     uint32_t flags = 0;
     elf_firmware_t fw;
     avr_t *avr;
@@ -95,6 +163,8 @@ int main(int argc, char **argv)
             freq = strtoul(argv[++i], NULL, 10);
         else if (!strcmp(argv[i], "--cycles"))
             show_cycles = 1;
+        else if (!strcmp(argv[i], "--pty"))
+            use_pty = 1;
         else if (!strcmp(argv[i], "--max-cycles") && i + 1 < argc)
             max_cycles = strtoull(argv[++i], NULL, 10);
         else if (argv[i][0] == '-' || path)
@@ -137,6 +207,10 @@ int main(int argc, char **argv)
     avr_irq_register_notify(avr_io_getirq(avr, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_OUT_XOFF),
                             on_xoff, NULL);
     uart_in = avr_io_getirq(avr, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_INPUT);
+    if (use_pty) {
+        fprintf(stderr, "simavr_run: char device redirected to %s (label uart0)\n", open_pty());
+        fflush(stderr);
+    }
 
     for (;;) {
         state = avr_run(avr);

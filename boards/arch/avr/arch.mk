@@ -10,6 +10,8 @@ ARCH_LDFLAGS := $(CPU_FLAGS) -Wl,--gc-sections
 SIMAVR_RUN := build/tools/simavr_run
 EMU_DEPS := $(SIMAVR_RUN)
 EMU_RUN = timeout 900 $(SIMAVR_RUN) -m $(AVR_MCU) -f $(F_CPU)
+# EMU_PTY ELF: the same with UART0 on a pseudo-terminal (its path on stderr).
+EMU_PTY = $(SIMAVR_RUN) --pty -m $(AVR_MCU) -f $(F_CPU)
 BENCH_RUN = $(EMU_RUN)
 
 $(SIMAVR_RUN): tools/simavr_run.c
