@@ -18,7 +18,7 @@ IDENT_MCS := 200
 IDENT_EVERY := 20
 IDENT_HOST_ARGS := sca --L 500 --rho 0.075 --f 0 --mcs $(IDENT_MCS) --every $(IDENT_EVERY) --seed 1
 
-.PHONY: ident size-row bench-row run-pty
+.PHONY: ident size-row bench-row run-pty pty-cmd
 .SECONDARY:
 
 all: $(BUILD)/antjam.elf $(BUILD)/antjam.$(IMAGE)
@@ -64,6 +64,11 @@ run: $(BUILD)/antjam.elf $(EMU_DEPS)
 # runs until Ctrl-C.
 run-pty: $(BUILD)/antjam.elf $(EMU_DEPS)
 	$(EMU_PTY) $<
+
+# The command run-pty runs, for scripts that start the emulator themselves
+# (tests/monitor_test.sh): `make -s BOARD=x pty-cmd`.
+pty-cmd:
+	@echo "$(EMU_PTY) $(BUILD)/antjam.elf"
 
 # The unit tests in the emulator: pass or fail is the emulator's exit status.
 # TEST_MAX_L (board.mk): build the tests with a smaller ANTJAM_MAX_L, in

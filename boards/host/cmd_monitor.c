@@ -441,7 +441,7 @@ static int send_cmd(mon_t *m, const char *cmd)
 static void closed(mon_t *m)
 {
     live_close(m);
-    fprintf(stderr, "antjam monitor: %s: device closed\n", m->dev);
+    fprintf(stderr, "antjam monitor: %s: device closed before the end line\n", m->dev);
     finish(m, CLI_EXIT_FAIL);
 }
 

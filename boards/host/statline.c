@@ -162,8 +162,8 @@ static sl_kind_t csv_header(sl_state_t *st, sl_line_t *out, size_t len)
         return reject(out);
     memcpy(st->hdr, out->buf, len + 1);
     for (i = 0; i < n; i++) {
-        st->col[i] = st->hdr + (tok[i] - out->buf);
-        out->key[i] = st->col[i];
+        st->col[i] = (unsigned short)(tok[i] - out->buf);
+        out->key[i] = st->hdr + st->col[i];
         out->val[i] = "";
     }
     st->ncols = n;
@@ -189,7 +189,7 @@ static sl_kind_t csv_row(sl_state_t *st, sl_line_t *out, sl_kind_t kind)
     /* The end row's t column holds the word "end", not a time. */
     first = kind == SL_END ? 1u : 0u;
     for (i = first; i < n; i++) {
-        out->key[i - first] = st->col[i];
+        out->key[i - first] = st->hdr + st->col[i];
         out->val[i - first] = tok[i];
     }
     out->n = n - first;

@@ -58,9 +58,9 @@ typedef struct {
 /* What a stream of lines has said so far: the csv header of the current run.
  * A header lasts until the run's end line or a new banner (a reset board). */
 typedef struct {
-    unsigned ncols; /* 0: no header */
-    const char *col[SL_MAX_FIELDS];
-    char hdr[SL_MAX_LINE + 1];
+    unsigned ncols;                    /* 0: no header */
+    unsigned short col[SL_MAX_FIELDS]; /* where each column's name starts in hdr */
+    char hdr[SL_MAX_LINE + 1];         /* the names, NUL-separated */
 } sl_state_t;
 
 void sl_init(sl_state_t *st);
