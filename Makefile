@@ -21,6 +21,9 @@ LDFLAGS_ALL = $(BOARD_LDFLAGS) $(SAN_FLAGS)
 CORE_SRC := $(wildcard core/*.c)
 # Suites too large or slow for a small board, and what only they use.
 HOST_ONLY_TEST_SRC := tests/test_differential.c tests/test_statistics.c tests/ref_engine.c
+# The reduced model's accuracy and long-run checks (libm, doubles, 10^7 steps).
+HOST_ONLY_TEST_SRC += tests/test_fixmath_libm.c tests/test_normal_stats.c \
+                      tests/test_reduced_host.c tests/test_langevin_stats.c
 TEST_SRC := $(filter-out tests/main_%.c tests/freestanding_%.c tests/suites_one.c,$(wildcard tests/*.c))
 BOARD_TEST_SRC := $(filter-out $(HOST_ONLY_TEST_SRC),$(TEST_SRC))
 

@@ -27,6 +27,24 @@
 /* ANTJAM_NO_ERRSTR: define to drop the error message strings (aj_strerror then
  * returns "" for every code) and save their ROM on the smallest boards. */
 
+/* ANTJAM_NO_INT128: define to do the 64x64 -> 128-bit products and 128/64
+ * divisions of fixmath.h in portable 32-bit pieces even where the compiler
+ * has unsigned __int128. Both ways give the same bits (tests/test_fixmath.c
+ * and `make check-langevin-identity` check it); only the speed differs. */
+
+/* AJ_ROM and AJ_ROM_READ_U32(ptr): where the constant tables of fixmath.c and
+ * normal.c live and how a uint32_t of them is read. By default they are
+ * ordinary const arrays. A Harvard-architecture board (AVR) keeps them in
+ * flash instead: its board.mk sets AJ_ROM to __attribute__((progmem)) and
+ * AJ_ROM_READ_U32 to a flash read (pgm_read_dword, via -include
+ * avr/pgmspace.h). The tables are about 1.2 KiB in all. */
+#ifndef AJ_ROM
+#define AJ_ROM
+#endif
+#ifndef AJ_ROM_READ_U32
+#define AJ_ROM_READ_U32(ptr) (*(ptr))
+#endif
+
 #if ANTJAM_MAX_L < 2 || ANTJAM_MAX_L > 32767
 #error "ANTJAM_MAX_L must be in 2 .. 32767"
 #endif

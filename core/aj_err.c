@@ -20,6 +20,10 @@ const char *aj_strerror(int err)
     case AJ_ERR_RANGE: return "number out of range";
     case AJ_ERR_ARG: return "argument not allowed";
     case AJ_ERR_NOT_INT: return "not a whole number";
+    case AJ_ERR_RED_L: return "L must be in 1 .. 32767";
+    case AJ_ERR_RED_N: return "N must be at least 1 and below 2L";
+    case AJ_ERR_GAMMA: return "Gamma must be in [0.001, 1000]";
+    case AJ_ERR_DT: return "dt must be above 0 and at most 100";
     default: return "unknown error";
     }
 #endif

@@ -1,11 +1,14 @@
 /* freestanding_image.c - an entry point that pulls every core module into a
  * -nostdlib Cortex-M0 link, so the link proves core/ needs no libc. */
 #include "aj_err.h"
+#include "langevin.h"
 #include "parse.h"
+#include "reduced.h"
 #include "report.h"
 
 static volatile char sink;
 static sca_t sim;
+static lgv_t lgv;
 
 static void put(void *ctx, char c)
 {
@@ -33,6 +36,29 @@ void _start(void)
         report_summary(&sim, &o);
     }
     fmt_str(&o, aj_strerror(AJ_ERR_N));
+    {
+        /* The reduced model: every entry point of reduced.h and langevin.h. */
+        lgv_params_t lp;
+        lgv_report_t lr;
+        red_model_t m;
+        red_fp_t fp[RED_FP_MAX];
+        red_stat_t st;
+        unsigned k;
+        fx_t Nc, nc;
+        lgv_params_default(&lp);
+        if (lgv_init(&lgv, &lp) == AJ_OK) {
+            lgv_report_start(&lr, &lgv);
+            lgv_run(&lgv, 10);
+            lgv_report_line(&lr, &lgv, &o);
+            lgv_report_summary(&lgv, &o);
+            lgv_fmt_fx(&o, lgv_J(&lgv) + lgv_reflect(-FX_ONE, FX_INT(5)), 3);
+        }
+        if (red_init(&m, &lp.model) == AJ_OK) {
+            red_fixed_points(&m, fp, &k);
+            if (red_saddle_node(&m, &Nc, &nc) && red_stationary(&m, lp.gamma, &st) == AJ_OK)
+                lgv_fmt_fx(&o, st.n_bar + red_map(&m, Nc) + red_potential_q40(&m, nc), 3);
+        }
+    }
     for (;;)
         ;
 }

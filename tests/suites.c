@@ -11,9 +11,17 @@ const ut_suite_t *const all_suites[] = {
     &suite_cluster,
     &suite_sca_rules,
     &suite_observables,
+    &suite_fixmath,
+    &suite_normal,
+    &suite_reduced,
+    &suite_langevin,
 #ifndef ANTJAM_BOARD
     &suite_differential,
     &suite_statistics,
+    &suite_fixmath_libm,
+    &suite_normal_stats,
+    &suite_reduced_host,
+    &suite_langevin_stats,
 #endif
 };
 const unsigned all_suites_n = sizeof all_suites / sizeof all_suites[0];

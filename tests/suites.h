@@ -13,6 +13,14 @@ extern const ut_suite_t suite_sca_rules;
 extern const ut_suite_t suite_observables;
 extern const ut_suite_t suite_differential;
 extern const ut_suite_t suite_statistics;
+extern const ut_suite_t suite_fixmath;
+extern const ut_suite_t suite_normal;
+extern const ut_suite_t suite_reduced;
+extern const ut_suite_t suite_langevin;
+extern const ut_suite_t suite_fixmath_libm;
+extern const ut_suite_t suite_normal_stats;
+extern const ut_suite_t suite_reduced_host;
+extern const ut_suite_t suite_langevin_stats;
 
 extern const ut_suite_t *const all_suites[];
 extern const unsigned all_suites_n;

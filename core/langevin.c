@@ -1,0 +1,149 @@
+/* langevin.c - Euler-Maruyama for the PBC size, its sums and report lines. */
+#include "langevin.h"
+#include "aj_err.h"
+#include "normal.h"
+
+void lgv_params_default(lgv_params_t *p)
+{
+    red_params_default(&p->model);
+    p->gamma = 1052266988; /* round(0.245 * 2^32) */
+    p->dt = FX_ONE;
+    p->seed = 1;
+    p->ou_k = 0;
+    p->ou_m = 0;
+}
+
+int lgv_init(lgv_t *s, const lgv_params_t *p)
+{
+    uint64_t u;
+    fx_u128_t t;
+    int err;
+    if (p->gamma < fx_from_e9(1000000u) || p->gamma > FX_INT(1000))
+        return AJ_ERR_GAMMA;
+    if (p->dt <= 0 || p->dt > FX_INT(100))
+        return AJ_ERR_DT;
+    if ((err = red_init(&s->m, &p->model)))
+        return err; /* red_init left s->m as it was */
+    s->dt = p->dt;
+    /* 2 Gamma dt <= 2e5 fits; its root is correctly rounded. */
+    s->sdev = fx_sqrt(2 * fx_mul(p->gamma, p->dt));
+    s->ou_k = p->ou_k;
+    s->ou_m = p->ou_m;
+    rng_seed(&s->rng, p->seed);
+    u = (uint64_t)rng_next(&s->rng) << 32;
+    u |= rng_next(&s->rng);
+    fx_umul128((uint64_t)(s->m.N - FX_ONE), u, &t);
+    s->n = FX_ONE + (fx_t)t.hi;
+    s->t = 0;
+    s->sum.hi = s->sum.lo = 0;
+    return AJ_OK;
+}
+
+fx_t lgv_reflect(fx_t n, fx_t N)
+{
+    fx_t two_n = 2 * N;
+    if (n >= 0 && n <= N)
+        return n;
+    if (n < 0)
+        n = -n;
+    if (n >= two_n)
+        n %= two_n;
+    return n > N ? two_n - n : n;
+}
+
+void lgv_run(lgv_t *s, uint64_t k)
+{
+    /* Locals, so the compiler keeps the state in registers (copied word by
+     * word: a struct assignment may become a memcpy call on small cores). */
+    rng_t g;
+    fx_t n = s->n, N = s->m.N, dt = s->dt, sdev = s->sdev;
+    fx_u128_t sum;
+    uint64_t i;
+    g.s[0] = s->rng.s[0];
+    g.s[1] = s->rng.s[1];
+    g.s[2] = s->rng.s[2];
+    g.s[3] = s->rng.s[3];
+    sum.hi = s->sum.hi;
+    sum.lo = s->sum.lo;
+    for (i = 0; i < k; i++) {
+        fx_t d = s->ou_k ? -fx_mul(s->ou_k, n - s->ou_m) : red_drift(&s->m, n);
+        n += fx_mul(d, dt) + fx_mul(sdev, nrm_draw(&g));
+        if (n < 0 || n > N)
+            n = lgv_reflect(n, N);
+        fx_u128_add64(&sum, (uint64_t)n);
+    }
+    s->rng.s[0] = g.s[0];
+    s->rng.s[1] = g.s[1];
+    s->rng.s[2] = g.s[2];
+    s->rng.s[3] = g.s[3];
+    s->n = n;
+    s->sum.hi = sum.hi;
+    s->sum.lo = sum.lo;
+    s->t += k;
+}
+
+/* round(sum / count) as Q32, 0 for no steps. */
+static fx_t mean(const fx_u128_t *sum, uint64_t count)
+{
+    return count ? (fx_t)fx_udiv128_round(sum, count) : 0;
+}
+
+fx_t lgv_n_bar(const lgv_t *s)
+{
+    return mean(&s->sum, s->t);
+}
+
+fx_t lgv_J(const lgv_t *s)
+{
+    return red_flux(&s->m, lgv_n_bar(s));
+}
+
+void lgv_report_start(lgv_report_t *r, const lgv_t *s)
+{
+    r->sum.hi = s->sum.hi;
+    r->sum.lo = s->sum.lo;
+    r->t = s->t;
+}
+
+fx_t lgv_report_interval(lgv_report_t *r, const lgv_t *s)
+{
+    fx_u128_t d;
+    fx_t n;
+    fx_u128_sub(&d, &s->sum, &r->sum);
+    n = mean(&d, s->t - r->t);
+    lgv_report_start(r, s);
+    return n;
+}
+
+void lgv_fmt_fx(const aj_out_t *o, fx_t x, unsigned decimals)
+{
+    fmt_ratio(o, (uint64_t)(x < 0 ? 0 : x), (uint64_t)FX_ONE, decimals);
+}
+
+static void field(const aj_out_t *o, const char *name, fx_t x, unsigned decimals)
+{
+    fmt_char(o, ' ');
+    fmt_str(o, name);
+    fmt_char(o, '=');
+    lgv_fmt_fx(o, x, decimals);
+}
+
+void lgv_report_line(lgv_report_t *r, const lgv_t *s, const aj_out_t *o)
+{
+    fx_t n = lgv_report_interval(r, s);
+    fmt_str(o, "t=");
+    fmt_u64(o, s->t);
+    field(o, "n", n, 2);
+    field(o, "J", red_flux(&s->m, n), 4);
+    fmt_char(o, '\n');
+}
+
+void lgv_report_summary(const lgv_t *s, const aj_out_t *o)
+{
+    fx_t n = lgv_n_bar(s);
+    fmt_str(o, "end steps=");
+    fmt_u64(o, s->t);
+    field(o, "n_bar", n, 6);
+    field(o, "J", red_flux(&s->m, n), 6);
+    fmt_char(o, '\n');
+}

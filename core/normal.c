@@ -1,0 +1,73 @@
+/* normal.c - the ziggurat's wedges and tail. */
+#include <stddef.h>
+#include "normal.h"
+#include "normal_tables.h"
+
+/* x_i as Q32. */
+static uint64_t edge(unsigned i)
+{
+    return (uint64_t)AJ_ROM_READ_U32(&nrm_x[i]) << 4;
+}
+
+/* exp(-x^2 / 2) as Q32 of x in Q32, x < 16. */
+static uint64_t density(uint64_t x)
+{
+    fx_u128_t sq;
+    int e;
+    uint64_t m;
+    fx_umul128(x, x, &sq); /* x^2 in Q64 */
+    /* x^2 / 2 in Q57: drop 8 bits (x^2 / 2 < 2^7 fits). */
+    m = fx_exp_m(-(int64_t)((sq.hi << 56) | (sq.lo >> 8)), &e);
+    return (uint64_t)fx_mul_m((uint64_t)FX_ONE, m, e);
+}
+
+/* -ln((2u + 1) / 2^33) in Q57, for a uniform u: ln 2 - ln((2u + 1) / 2^32). */
+static int64_t neg_ln_uniform(uint32_t u)
+{
+    static const int64_t ln2_q57 = INT64_C(99893036290645747); /* round(ln 2 * 2^57) */
+    return ln2_q57 - fx_ln_q57(2u * (uint64_t)u + 1u);
+}
+
+/* Marsaglia's tail beyond r = x_1, as Q32. */
+static uint64_t tail(rng_t *r)
+{
+    uint64_t x1 = AJ_ROM_READ_U32(&nrm_x[1]);
+    for (;;) {
+        uint64_t l1 = (uint64_t)neg_ln_uniform(rng_next(r));
+        uint64_t l2 = (uint64_t)neg_ln_uniform(rng_next(r));
+        fx_u128_t n, a2, b2;
+        uint64_t a;
+        /* a = l1 / 2^57 / (x1 / 2^28), in Q32: l1 * 8 / x1. */
+        n.hi = l1 >> 61;
+        n.lo = l1 << 3;
+        a = fx_udiv128(&n, x1, NULL);
+        fx_umul128(a, a, &a2); /* a^2 in Q64 */
+        b2.hi = l2 >> 56;      /* 2 b in Q64: l2 * 2 * 2^7 */
+        b2.lo = l2 << 8;
+        if (fx_u128_lt(&a2, &b2))
+            return edge(1) + a;
+    }
+}
+
+fx_t nrm_slow(rng_t *r, uint32_t u, uint64_t x)
+{
+    for (;;) {
+        unsigned i = u & 127u;
+        if (x < edge(i + 1u))
+            break;
+        if (i == 0) {
+            x = tail(r);
+            break;
+        }
+        {
+            uint64_t f0 = density(edge(i));
+            uint64_t f1 = i == 127u ? (uint64_t)FX_ONE : density(edge(i + 1u));
+            uint64_t y = f0 + (((f1 - f0) * rng_next(r)) >> 32);
+            if (y < density(x))
+                break;
+        }
+        u = rng_next(r);
+        x = ((uint64_t)((u >> 7) | 1u) * AJ_ROM_READ_U32(&nrm_x[u & 127u])) >> 21;
+    }
+    return (u & 128u) ? -(fx_t)x : (fx_t)x;
+}

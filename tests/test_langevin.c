@@ -1,0 +1,164 @@
+/* test_langevin.c - the integrator's rules on exact cases, and the golden text
+ * of a short run that every target must print byte for byte. Integers only
+ * (runs on the boards); test_langevin_stats.c checks long runs against the
+ * exact stationary answers. */
+#include "aj_err.h"
+#include "langevin.h"
+#include "normal.h"
+#include "unit.h"
+
+typedef struct {
+    char buf[200];
+    unsigned n;
+} sink_t;
+
+static void put(void *ctx, char c)
+{
+    sink_t *s = ctx;
+    if (s->n + 1u < sizeof s->buf)
+        s->buf[s->n++] = c;
+    s->buf[s->n] = '\0';
+}
+
+static bool same(const char *a, const char *b)
+{
+    while (*a && *a == *b) {
+        a++;
+        b++;
+    }
+    return *a == *b;
+}
+
+static lgv_t s;
+
+UT_TEST(reflection_folds_any_n_into_0_to_n_as_repeated_mirrors_at_the_walls)
+{
+    /* {n, folded into [0, 10]}: 23 -> -3 -> 3, -17 -> 17 -> 3. */
+    static const int8_t cases[8][2] = {{3, 3},   {-3, 3}, {12, 8}, {20, 0},
+                                       {23, 3},  {-17, 3}, {10, 10}, {0, 0}};
+    unsigned i;
+    for (i = 0; i < 8; i++)
+        UT_EQ_INT(lgv_reflect(FX_INT(cases[i][0]), FX_INT(10)), FX_INT(cases[i][1]));
+}
+
+UT_TEST(lgv_init_refuses_bad_gamma_dt_and_n_and_starts_n_in_1_to_n)
+{
+    lgv_params_t p;
+    lgv_params_default(&p);
+    p.gamma = 0;
+    UT_EQ_INT(lgv_init(&s, &p), AJ_ERR_GAMMA);
+    p.gamma = FX_INT(1001);
+    UT_EQ_INT(lgv_init(&s, &p), AJ_ERR_GAMMA);
+    lgv_params_default(&p);
+    p.dt = 0;
+    UT_EQ_INT(lgv_init(&s, &p), AJ_ERR_DT);
+    p.dt = FX_INT(101);
+    UT_EQ_INT(lgv_init(&s, &p), AJ_ERR_DT);
+    lgv_params_default(&p);
+    p.model.N = FX_INT(1000);
+    UT_EQ_INT(lgv_init(&s, &p), AJ_ERR_RED_N);
+    p.model.N = FX_INT(100);
+    UT_EQ_INT(lgv_init(&s, &p), AJ_OK);
+    UT_EQ_INT(s.n, INT64_C(172110408462)); /* 40.07, from the first two outputs */
+    UT_CHECK(s.n >= FX_ONE && s.n <= FX_INT(100));
+    UT_EQ(s.t, 0u);
+    UT_EQ_INT(lgv_n_bar(&s), 0);
+}
+
+/* Whether `count` steps of lgv_run each give n + drift dt + sqrt(2 Gamma dt) g,
+ * reflected, with the drift D(n) or the hook's -k (n - m). */
+static bool steps_follow_the_rule(const lgv_params_t *p, unsigned count)
+{
+    fx_t sdev = fx_sqrt(2 * fx_mul(p->gamma, p->dt));
+    unsigned i;
+    if (lgv_init(&s, p) != AJ_OK || s.sdev != sdev)
+        return false;
+    for (i = 0; i < count; i++) {
+        fx_t n0 = s.n, d, want;
+        rng_t g = s.rng;
+        d = p->ou_k ? -fx_mul(p->ou_k, n0 - p->ou_m) : red_drift(&s.m, n0);
+        want = lgv_reflect(n0 + fx_mul(d, p->dt) + fx_mul(sdev, nrm_draw(&g)), p->model.N);
+        lgv_run(&s, 1);
+        if (s.n != want)
+            return false;
+    }
+    return s.t == count;
+}
+
+UT_TEST(a_step_is_n_plus_drift_times_dt_plus_the_noise_then_reflected)
+{
+    lgv_params_t p;
+    lgv_params_default(&p);
+    p.model.N = FX_INT(100);
+    p.dt = FX_ONE / 4;
+    UT_CHECK(steps_follow_the_rule(&p, 20));
+    p.model.N = FX_INT(3); /* walls close by: reflections happen */
+    p.dt = FX_INT(2);
+    UT_CHECK(steps_follow_the_rule(&p, 20));
+}
+
+UT_TEST(the_ornstein_uhlenbeck_hook_replaces_the_drift_by_minus_k_times_n_minus_m)
+{
+    lgv_params_t p;
+    lgv_params_default(&p);
+    p.model.N = FX_INT(100);
+    p.ou_k = FX_ONE / 5;
+    p.ou_m = FX_INT(50);
+    UT_CHECK(steps_follow_the_rule(&p, 5));
+}
+
+UT_TEST(the_sum_of_n_is_exact_and_n_bar_is_it_over_the_steps)
+{
+    lgv_params_t p;
+    fx_u128_t sum = {0, 0};
+    unsigned i;
+    lgv_params_default(&p);
+    p.model.N = FX_INT(100);
+    UT_EQ_INT(lgv_init(&s, &p), AJ_OK);
+    for (i = 0; i < 30; i++) {
+        lgv_run(&s, 1);
+        fx_u128_add64(&sum, (uint64_t)s.n);
+    }
+    UT_EQ(s.sum.hi, sum.hi);
+    UT_EQ(s.sum.lo, sum.lo);
+    UT_EQ_INT(lgv_n_bar(&s), (fx_t)fx_udiv128_round(&sum, 30));
+    UT_EQ_INT(lgv_J(&s), red_flux(&s.m, lgv_n_bar(&s)));
+}
+
+UT_TEST(a_short_run_prints_the_golden_stats_lines_and_summary_on_every_target)
+{
+    static const char *const want[5] = {
+        "t=50 n=42.60 J=0.0545\n", "t=100 n=45.84 J=0.0515\n", "t=150 n=47.35 J=0.0500\n",
+        "t=200 n=42.66 J=0.0545\n", "end steps=200 n_bar=44.613368 J=0.052617\n"};
+    lgv_params_t p;
+    lgv_report_t rep;
+    sink_t out;
+    aj_out_t o;
+    unsigned i;
+    o.put = put;
+    o.ctx = &out;
+    lgv_params_default(&p);
+    p.model.N = FX_INT(100);
+    UT_EQ_INT(lgv_init(&s, &p), AJ_OK);
+    lgv_report_start(&rep, &s);
+    for (i = 0; i < 5; i++) {
+        out.n = 0;
+        if (i < 4) {
+            lgv_run(&s, 50);
+            lgv_report_line(&rep, &s, &o);
+        } else {
+            lgv_report_summary(&s, &o);
+        }
+        UT_CHECK(same(out.buf, want[i]));
+    }
+}
+
+static const ut_case_t cases[] = {
+    UT_CASE(reflection_folds_any_n_into_0_to_n_as_repeated_mirrors_at_the_walls),
+    UT_CASE(lgv_init_refuses_bad_gamma_dt_and_n_and_starts_n_in_1_to_n),
+    UT_CASE(a_step_is_n_plus_drift_times_dt_plus_the_noise_then_reflected),
+    UT_CASE(the_ornstein_uhlenbeck_hook_replaces_the_drift_by_minus_k_times_n_minus_m),
+    UT_CASE(the_sum_of_n_is_exact_and_n_bar_is_it_over_the_steps),
+    UT_CASE(a_short_run_prints_the_golden_stats_lines_and_summary_on_every_target),
+};
+UT_SUITE(suite_langevin, "langevin", cases, false);
