@@ -53,12 +53,15 @@ help:
 	@echo "  make bench           ns per elementary update, packed engine vs naive reference"
 	@echo "  make rngtest         feed 'antjam rng --raw' to dieharder (slow, minutes)"
 	@echo "  make deps            install the Debian packages the tests need (apt-get)"
+	@echo "  make check-monitor   antjam monitor: its parser, then end to end over ptys against"
+	@echo "                       antjam console --pty and every board (QEMU, simavr)"
+	@echo "  make check-fuzz      the libFuzzer targets, FUZZ_TIME=30 seconds each (clang)"
 	@echo "  make check-boards    build every board, run its tests and the identity check"
 	@echo "                       in its emulator, check the uno's footprint budget"
 	@echo "  make size            flash, static RAM and peak stack of every board"
 	@echo "  make bench-boards    cycles per update on uno, instructions on lm3s6965"
 	@echo "  make clean           remove build/"
-	@echo "boards: $(BOARDS); with BOARD=<name>: make, make run, make test"
+	@echo "boards: $(BOARDS); with BOARD=<name>: make, make run, make run-pty, make test"
 
 ifeq ($(BOARD),host)
 BENCH_SRC := tests/bench/bench.c
@@ -67,6 +70,7 @@ TEST_OBJ := $(call obj,$(TEST_SRC))
 PORT_OBJ := $(call obj,boards/host/port_host.c)
 
 .PHONY: check check-san check-freestanding freestanding-image cppcheck check-cli check-rng bench rngtest
+.PHONY: check-monitor check-fuzz fuzz-statline
 
 all: $(BUILD)/antjam $(BUILD)/antjam-tests
 
@@ -108,6 +112,30 @@ cppcheck:
 check-cli: $(BUILD)/antjam
 	@sh tools/counted.sh cli sh tests/cli_test.sh $(BUILD)/antjam
 
+# antjam monitor: its parser through stdin, then end to end over ptys against
+# antjam console --pty and every board's firmware in its emulator.
+MONITOR_BOARDS := $(BOARDS)
+check-monitor: $(BUILD)/antjam
+	@for b in $(MONITOR_BOARDS); do $(MAKE) BOARD=$$b pty-cmd >/dev/null || exit 1; done
+	@sh tools/counted.sh monitor sh tests/monitor_test.sh $(BUILD)/antjam \
+	  $(foreach b,$(MONITOR_BOARDS),"$(b)=$$($(MAKE) -s BOARD=$(b) pty-cmd)")
+
+# libFuzzer targets, each run FUZZ_TIME seconds from its corpus in
+# tests/fuzz/corpus/ (tools/fuzz.sh); check-fuzz runs them all.
+FUZZ_CC := clang
+FUZZ_FLAGS := -std=c99 -Wall -Wextra -Wpedantic -Werror -g -O1 \
+              -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
+FUZZ_TIME ?= 30
+check-fuzz: fuzz-statline
+
+build/fuzz/fuzz_statline: tests/fuzz/fuzz_statline.c boards/host/statline.c boards/host/statline.h
+	@mkdir -p $(dir $@)
+	@echo "  FUZZCC  $@"
+	@$(FUZZ_CC) $(FUZZ_FLAGS) -Iboards/host $(filter %.c,$^) -o $@
+
+fuzz-statline: build/fuzz/fuzz_statline
+	@sh tools/counted.sh fuzz-statline sh tools/fuzz.sh statline $< tests/fuzz/corpus/statline $(FUZZ_TIME)
+
 deps:
 	sh tools/deps.sh
 
@@ -121,6 +149,8 @@ check: deps
 	$(MAKE) check-cli
 	$(MAKE) check-rng
 	$(MAKE) check-boards
+	$(MAKE) check-monitor
+	$(MAKE) check-fuzz
 	@sh tools/total.sh
 
 bench: $(BUILD)/antjam-bench

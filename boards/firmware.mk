@@ -66,8 +66,8 @@ run-pty: $(BUILD)/antjam.elf $(EMU_DEPS)
 	$(EMU_PTY) $<
 
 # The command run-pty runs, for scripts that start the emulator themselves
-# (tests/monitor_test.sh): `make -s BOARD=x pty-cmd`.
-pty-cmd:
+# (tests/monitor_test.sh): `make -s BOARD=x pty-cmd`, once all is built.
+pty-cmd: $(BUILD)/antjam.elf $(EMU_DEPS)
 	@echo "$(EMU_PTY) $(BUILD)/antjam.elf"
 
 # The unit tests in the emulator: pass or fail is the emulator's exit status.

@@ -4,7 +4,7 @@
 # Usage: tools/deps.sh   (make deps; make check runs it first)
 set -eu
 
-# command-or-file  package
+# command-or-file  package (a file may be a glob: any match will do)
 need='
 cc gcc
 make make
@@ -13,6 +13,7 @@ arm-none-eabi-gcc gcc-arm-none-eabi
 /usr/lib/arm-none-eabi/newlib/libc.a libnewlib-arm-none-eabi
 riscv64-unknown-elf-gcc gcc-riscv64-unknown-elf
 clang clang
+/usr/lib/llvm-*/lib/clang/*/lib/linux/libclang_rt.fuzzer-*.a libclang-rt-dev
 dieharder dieharder
 qemu-system-arm qemu-system-arm
 qemu-system-riscv32 qemu-system-misc
@@ -26,7 +27,9 @@ missing=
 while read -r what pkg; do
     [ -n "$what" ] || continue
     case $what in
-    /*) [ -e "$what" ] && continue ;;
+    /*)
+        # unquoted on purpose: a glob such as llvm-*/ matches any version
+        for f in $what; do [ -e "$f" ] && continue 2; done ;;
     *) command -v "$what" >/dev/null 2>&1 && continue ;;
     esac
     missing="$missing $pkg"

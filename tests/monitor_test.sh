@@ -1,0 +1,342 @@
+#!/bin/sh
+# monitor_test.sh - antjam monitor: its line parser read through stdin, then
+# end to end over real pseudo-terminals against `antjam console --pty` and
+# emulated boards, where the monitor sends commands, records a run, and must
+# get the host's values exactly.
+#   usage: sh tests/monitor_test.sh build/host/antjam [BOARD=PTY-COMMAND ...]
+# Each BOARD=PTY-COMMAND starts that board's console firmware with its serial
+# line on a pseudo-terminal and prints the pty's path ("make -s BOARD=x
+# pty-cmd" gives it). Prints "ok - name" or "FAIL - name" per check, then
+# "N passed, M failed"; exits 1 when any check failed.
+set -eu
+
+if [ $# -lt 1 ] || [ ! -x "$1" ]; then
+    echo "usage: $0 path-to-antjam [BOARD=PTY-COMMAND ...]" >&2
+    exit 2
+fi
+AJ=$1
+shift
+# Bytes, not characters: the tests inject bytes that are not UTF-8.
+LC_ALL=C
+export LC_ALL
+T=$(mktemp -d)
+EMU_PID=
+stop_emu() {
+    if [ -n "$EMU_PID" ]; then
+        kill "$EMU_PID" 2>/dev/null || :
+        wait "$EMU_PID" 2>/dev/null || :
+        EMU_PID=
+    fi
+}
+trap 'stop_emu; rm -rf "$T"' EXIT
+trap 'exit 1' HUP INT TERM
+passed=0
+failed=0
+ok() {
+    passed=$((passed + 1))
+    echo "ok - $1"
+}
+fail() {
+    failed=$((failed + 1))
+    echo "FAIL - $1"
+    if [ $# -gt 1 ]; then printf '%s\n' "$2" | sed 's/^/  /'; fi
+}
+check() {
+    name=$1
+    shift
+    if "$@"; then ok "$name"; else fail "$name"; fi
+}
+
+# ck TEXT: TEXT as the board sends it, "*hh" (the XOR of its bytes) and CR LF.
+ck() {
+    x=0
+    for c in $(printf '%s' "$1" | od -An -v -tu1); do x=$((x ^ c)); done
+    printf '%s*%02X\r\n' "$1" "$x"
+}
+# mon ARGS... <input: run the monitor; stdout in $T/out, stderr in $T/err, status in $rc.
+mon() {
+    rc=0
+    "$AJ" monitor "$@" >"$T/out" 2>"$T/err" || rc=$?
+}
+# summary A B O: the closing line on stderr says A accepted, B bad checksum, O other.
+summary() {
+    grep -qx "antjam monitor: $1 lines accepted, $2 with a bad checksum, $3 other lines" "$T/err"
+}
+# to_csv FILE: the t= lines of antjam sca as the monitor's CSV (header, rows).
+to_csv() {
+    echo "t,J,v,S,n"
+    sed -n 's/^t=\([^ ]*\) J=\([^ ]*\) v=\([^ ]*\) S=\([^ ]*\) n=\([^ ]*\)$/\1,\2,\3,\4,\5/p' "$1"
+}
+
+# The reference: 200 MCS of the default SCA on the host, a line every 20 MCS.
+"$AJ" sca --L 500 --rho 0.075 --f 0 --mcs 200 --every 20 --seed 1 >"$T/host"
+to_csv "$T/host" >"$T/host.csv"
+# A board's session of the same run: banner, echo, replies, checksummed lines.
+{
+    printf 'antjam 0.1.0 board=uno clock=16000000 max_l=500 protocol=1\r\n'
+    printf '> set mcs 200\r\nOK\r\n> set every 20\r\nOK\r\n> run\r\nOK running\r\n'
+    while IFS= read -r line; do ck "$line"; done <"$T/host"
+    printf 'OK done\r\n> '
+} >"$T/session"
+
+# --- the parser, through stdin --------------------------------------------------
+mon - --csv "$T/rec.csv" <"$T/session"
+check "a clean session: exit 0 at the end line" [ "$rc" -eq 0 ]
+check "a clean session: every record and the end line printed as antjam sca prints them" \
+    cmp -s "$T/out" "$T/host"
+check "a clean session: 11 accepted, 0 bad, 0 other (banner, echo, replies are not 'other')" \
+    summary 11 0 0
+check "--csv: a header (t and the fields) and one row per record, the host's values" \
+    cmp -s "$T/rec.csv" "$T/host.csv"
+
+# One byte changed in the t=100 line (a digit of v), injected with sed.
+sed '/^t=100 /s/v=0\.8433/v=0.8443/' "$T/session" >"$T/corrupt"
+if cmp -s "$T/session" "$T/corrupt"; then fail "the corruption was injected"; fi
+mon - --csv "$T/rec.csv" <"$T/corrupt"
+if [ "$rc" -eq 0 ] && summary 10 1 0 && ! grep -q '^t=100 ' "$T/out" &&
+    [ "$(grep -c '^t=' "$T/out")" -eq 9 ] && ! grep -q '^100,' "$T/rec.csv"; then
+    ok "one corrupted digit: the line is dropped by its checksum and counted as bad"
+else
+    fail "one corrupted digit: the line is dropped by its checksum and counted as bad" \
+        "status $rc; $(cat "$T/err")"
+fi
+# A byte with the high bit set (a UART framing error, say) injected with printf.
+hi=$(printf '\202')
+{
+    ck "t=20 J=0.0000 v=0.3253 S=2.38 n=4.3" | sed "s/S=2/S=$hi/"
+    printf 't=40 J=0.0500 v=0.4507 S=2.74 n=5.4*\261\262\r\n'
+    ck "end mcs=40 J=0.1 v=0.3 S=2.5 n_bar=4.8 T_leaving=inf flux_events=2 moves=10 leaving_events=0"
+} >"$T/binary"
+mon - <"$T/binary"
+check "a non-ASCII byte in a line is a bad checksum, or other where it hits the *hh" \
+    summary 1 1 1
+
+# Every single-byte change of one line, at every position, is refused.
+good="t=120 J=0.2000 v=0.9453 S=2.77 n=4.8"
+full=$(ck "$good" | tr -d '\r\n')
+len=${#full}
+accepted=0
+i=1
+while [ "$i" -le "$len" ]; do
+    c=$(printf '%s' "$full" | cut -c "$i")
+    if [ "$c" = 7 ]; then r=3; else r=7; fi
+    pre=
+    if [ "$i" -gt 1 ]; then pre=$(printf '%s' "$full" | cut -c "1-$((i - 1))"); fi
+    printf '%s%s%s\r\n' "$pre" "$r" "$(printf '%s' "$full" | cut -c "$((i + 1))-")" >"$T/one"
+    mon - <"$T/one"
+    if ! summary 0 1 0 && ! summary 0 0 1; then accepted=$((accepted + 1)); fi
+    i=$((i + 1))
+done
+check "every one of the $len single-byte changes of a line is refused (bad or other)" \
+    [ "$accepted" -eq 0 ]
+
+# Lines that are not data: each counted once as other, none accepted.
+{
+    ck "t=200 J=0.1.0 v=0.9360 S=2.80 n=4.9" # a value with two points
+    ck "t=200  J=0.1000"                      # two spaces
+    ck "t=2e2 J=0.1000"                       # t is not a whole number
+    ck "t=200 J=0.1000 J=0.2000"              # a key twice
+    ck "t=200"                                # no field besides t
+    ck "J=0.1000 t=200"                       # t not first
+    ck "t=200 J=-0.1"                         # a sign
+    ck "t=200 J=0x10"                         # hexadecimal
+    ck "hello"                                # checksummed, but no stats line
+    printf 't=2000 n=52.31 J=0.0217*5e\r\n'          # lowercase hex (*5E is right)
+    printf 't=200 J=0.1000 v=0.9360 S=2.80 n=4.9\r\n'  # no checksum (old firmware)
+    printf 'J:0.1000 v:0.9360 S:2.80 n:4.9\r\n'        # plot format
+    printf '%0300d*00\r\n' 0                           # longer than any protocol line
+    printf '\001\002\003\r\n'                          # control bytes
+    ck "200,0.1000,0.9360,2.80,4.9"                   # a csv row with no header
+} >"$T/other"
+n_other=$(grep -c '' "$T/other")
+mon - <"$T/other"
+if [ "$rc" -eq 1 ] && summary 0 0 "$n_other" && [ ! -s "$T/out" ]; then
+    ok "$n_other malformed lines: all counted as other, none accepted"
+else
+    fail "$n_other malformed lines: all counted as other, none accepted" "$(cat "$T/err")"
+fi
+
+# csv format: a header, rows, the end row; and the Langevin model's lines.
+{
+    ck "t,J,v,S,n"
+    ck "20,0.0000,0.3253,2.38,4.3"
+    ck "40,0.0000,0.4507,2.74,5.4"
+    ck "end,0.000000,0.388000,2.5600,4.850"
+} >"$T/csv_in"
+mon - --csv "$T/rec.csv" <"$T/csv_in"
+if [ "$rc" -eq 0 ] && summary 4 0 0 && [ "$(cat "$T/out")" = "t=20 J=0.0000 v=0.3253 S=2.38 n=4.3
+t=40 J=0.0000 v=0.4507 S=2.74 n=5.4
+end J=0.000000 v=0.388000 S=2.5600 n=4.850" ] && [ "$(cat "$T/rec.csv")" = "t,J,v,S,n
+20,0.0000,0.3253,2.38,4.3
+40,0.0000,0.4507,2.74,5.4" ]; then
+    ok "csv format: header, rows and end row read with their column names"
+else
+    fail "csv format: header, rows and end row read with their column names" \
+        "$(cat "$T/out" "$T/err")"
+fi
+{
+    ck "t=2000 n=52.31 J=0.0217"
+    ck "t=4000 n=52.40 J=0.0219"
+    ck "end steps=4000 n_bar=52.355 J=0.021800"
+} >"$T/lgv"
+mon - --csv "$T/rec.csv" <"$T/lgv"
+if [ "$rc" -eq 0 ] && summary 3 0 0 && [ "$(head -n 1 "$T/rec.csv")" = "t,n,J" ] &&
+    [ "$(tail -n 1 "$T/out")" = "end steps=4000 n_bar=52.355 J=0.021800" ]; then
+    ok "Langevin lines: t, n, J records and the end line"
+else
+    fail "Langevin lines: t, n, J records and the end line" "$(cat "$T/out" "$T/err")"
+fi
+
+# The end of input, an ERR reply, a timeout.
+head -n 12 "$T/session" >"$T/cut"
+mon - <"$T/cut"
+check "input that ends before the end line: exit 1, 'device closed'" \
+    sh -c "[ $rc -eq 1 ] && grep -qx 'antjam monitor: -: device closed before the end line' '$T/err'"
+printf '> set f 2\r\nERR 5 out of range\r\n' >"$T/errin"
+mon - <"$T/errin"
+check "an ERR reply: exit 1 and the reply on stderr" \
+    sh -c "[ $rc -eq 1 ] && grep -qx 'antjam monitor: -: ERR 5 out of range' '$T/err'"
+# A pipe that stays open, silent, for longer than the timeout.
+(sleep 3; printf 'x\r\n') | {
+    st=0
+    "$AJ" monitor - --timeout 0.5 >"$T/out" 2>"$T/err" || st=$?
+    echo "$st" >"$T/rc"
+}
+if [ "$(cat "$T/rc")" -eq 1 ] && grep -qx 'antjam monitor: -: timeout: no end line within 0.5 s' "$T/err"
+then ok "--timeout 0.5: exit 1 with a clear message"
+else fail "--timeout 0.5: exit 1 with a clear message" "$(cat "$T/err")"; fi
+
+# Live view on a terminal: the line redrawn in place, the sparkline.
+if command -v script >/dev/null 2>&1; then
+    script -qc "'$AJ' monitor - <'$T/session'" /dev/null >"$T/tty" 2>&1 || :
+    if grep -q "$(printf '\r\033\\[K')t=200  J=0.1000  S=2.80  n=4.9  v=0.9360  " "$T/tty" &&
+        grep -q "$(printf '\342\226\201')" "$T/tty" && grep -q '  bad=0' "$T/tty"; then
+        ok "on a terminal: the latest J, S, n, v redrawn in place with a sparkline of J"
+    else
+        fail "on a terminal: the latest J, S, n, v redrawn in place with a sparkline of J" \
+            "$(od -c "$T/tty" | tail -n 5)"
+    fi
+else
+    ok "on a terminal: skipped (no script(1) to give the monitor a terminal)"
+fi
+
+# --- flags and devices ------------------------------------------------------------
+mon --help
+missing=
+for fl in baud send csv timeout help; do grep -q -- "--$fl" "$T/out" || missing="$missing $fl"; done
+check "--help exits 0 and lists every flag${missing:+ (missing:$missing)}" \
+    sh -c "[ $rc -eq 0 ] && [ -z '$missing' ]"
+mon "$T/ttyUSB9"
+check "a missing device: exit 2, 'antjam monitor: DEVICE: No such file or directory'" \
+    sh -c "[ $rc -eq 2 ] && [ \"\$(cat '$T/err')\" = 'antjam monitor: $T/ttyUSB9: No such file or directory' ]"
+mon - --baud 12345 </dev/null
+check "--baud 12345: refused, exit 2, the supported speeds listed" \
+    sh -c "[ $rc -eq 2 ] && grep -q 'unsupported speed 12345 (one of .*115200' '$T/err'"
+mon - --send run </dev/null
+check "--send with - (stdin): refused, exit 2" [ "$rc" -eq 2 ]
+mon </dev/null
+check "no DEVICE: exit 2" [ "$rc" -eq 2 ]
+
+# --- end to end over pseudo-terminals ---------------------------------------------
+# start_emu CMD: start CMD in the background (EMU_PID); its pty path in $PTY.
+start_emu() {
+    PTY=
+    sh -c "exec $1" >"$T/emu.out" 2>"$T/emu.err" &
+    EMU_PID=$!
+    n=0
+    while [ -z "$PTY" ] && [ "$n" -lt 100 ]; do
+        PTY=$(cat "$T/emu.out" "$T/emu.err" | grep -o '/dev/pts/[0-9]*' | head -n 1) || :
+        [ -n "$PTY" ] || sleep 0.1
+        n=$((n + 1))
+    done
+    [ -n "$PTY" ]
+}
+# session NAME TIMEOUT: on $PTY, send the identity run's commands, record it,
+# and compare with the host.
+session() {
+    mon "$PTY" --send 'set mcs 200' --send 'set every 20' --send run \
+        --csv "$T/rec.csv" --timeout "$2"
+    if [ "$rc" -eq 0 ] && cmp -s "$T/out" "$T/host" && cmp -s "$T/rec.csv" "$T/host.csv" &&
+        summary 11 0 0; then
+        ok "$1: set mcs 200, set every 20, run: the host's 10 records and end line, in CSV too"
+    else
+        fail "$1: set mcs 200, set every 20, run: the host's 10 records and end line, in CSV too" \
+            "status $rc; $(cat "$T/err"; diff "$T/host" "$T/out" | head -n 5)"
+    fi
+}
+
+if "$AJ" console --help >/dev/null 2>&1; then
+    start=$(date +%s)
+    if start_emu "'$AJ' console --pty"; then
+        session "antjam console --pty" 30
+    else
+        fail "antjam console --pty prints its pty path" "$(cat "$T/emu.err")"
+    fi
+    stop_emu
+    if start_emu "'$AJ' console --pty"; then
+        mon "$PTY" --send 'set format csv' --send 'set mcs 200' --send 'set every 20' --send run \
+            --csv "$T/rec.csv" --timeout 30
+        grep '^t=' "$T/host" >"$T/host.t"
+        if [ "$rc" -eq 0 ] && summary 12 0 0 && cmp -s "$T/rec.csv" "$T/host.csv" &&
+            [ "$(grep '^t=' "$T/out")" = "$(cat "$T/host.t")" ] &&
+            [ "$(tail -n 1 "$T/out")" = "end J=0.075000 v=0.766333 S=2.7855 n=5.170" ]; then
+            ok "antjam console --pty, set format csv: header, the host's values, the end row"
+        else
+            fail "antjam console --pty, set format csv: header, the host's values, the end row" \
+                "status $rc; $(cat "$T/err" "$T/out")"
+        fi
+    fi
+    stop_emu
+    if "$AJ" langevin --help >/dev/null 2>&1 && start_emu "'$AJ' console --pty"; then
+        "$AJ" langevin --L 500 --N 75 --f 0 --Gamma 0.245 --dt 1 --seed 1 --steps 3000 \
+            --every 300 >"$T/host.lgv"
+        mon "$PTY" --send 'set model langevin' --send 'set mcs 3000' --send 'set every 300' \
+            --send run --timeout 30
+        if [ "$rc" -eq 0 ] && summary 11 0 0 && cmp -s "$T/out" "$T/host.lgv"; then
+            ok "antjam console --pty, model langevin: antjam langevin's lines"
+        else
+            fail "antjam console --pty, model langevin: antjam langevin's lines" \
+                "status $rc; $(cat "$T/err"; diff "$T/host.lgv" "$T/out" | head -n 5)"
+        fi
+    else
+        echo "# skipped: model langevin (no antjam langevin to compare with yet)"
+    fi
+    stop_emu
+    if start_emu "'$AJ' console --pty"; then
+        mon "$PTY" --send 'set f 2' --send run --timeout 10
+        if [ "$rc" -eq 1 ] && [ ! -s "$T/out" ] &&
+            grep -qx "antjam monitor: 'set f 2': ERR 5 out of range" "$T/err"
+        then ok "antjam console --pty: ERR to --send 'set f 2' on stderr, exit 1 before any record"
+        else fail "antjam console --pty: ERR to --send 'set f 2' on stderr, exit 1 before any record" \
+            "status $rc; $(cat "$T/err")"; fi
+    fi
+    stop_emu
+    if start_emu "'$AJ' console --pty"; then
+        (sleep 1; kill "$EMU_PID" 2>/dev/null) &
+        mon "$PTY" --send 'set mcs 0' --send run --timeout 20
+        if [ "$rc" -eq 1 ] && grep -qx "antjam monitor: $PTY: device closed before the end line" "$T/err"
+        then ok "antjam console --pty killed mid-run: 'device closed', exit 1"
+        else fail "antjam console --pty killed mid-run: 'device closed', exit 1" \
+            "status $rc; $(cat "$T/err")"; fi
+        wait
+    fi
+    stop_emu
+    echo "# antjam console --pty: $(($(date +%s) - start)) s"
+else
+    fail "antjam console exists (for the end-to-end test over a pty)"
+fi
+
+for spec in "$@"; do
+    board=${spec%%=*}
+    start=$(date +%s)
+    if start_emu "${spec#*=}"; then
+        session "$board over its pty" 90
+    else
+        fail "$board: the emulator prints its pty path" "$(cat "$T/emu.err")"
+    fi
+    stop_emu
+    echo "# $board: $(($(date +%s) - start)) s"
+done
+
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]
