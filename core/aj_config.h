@@ -45,6 +45,18 @@
 #define AJ_ROM_READ_U32(ptr) (*(ptr))
 #endif
 
+/* ANTJAM_NO_LANGEVIN: define to build the console (console.h) with the SCA
+ * alone: `set model langevin` is then refused. For the uno, whose 32 KiB of
+ * flash cannot hold both models with the console (the Langevin model's
+ * 64- and 128-bit fixed point is large on an 8-bit core). */
+
+/* AJ_ROM_READ_U8(ptr): one byte of an AJ_ROM string (the console's texts and
+ * aj_strerror's messages; fmt_str_rom prints one). The uno's board.mk sets it
+ * to pgm_read_byte. */
+#ifndef AJ_ROM_READ_U8
+#define AJ_ROM_READ_U8(ptr) (*(ptr))
+#endif
+
 #if ANTJAM_MAX_L < 2 || ANTJAM_MAX_L > 32767
 #error "ANTJAM_MAX_L must be in 2 .. 32767"
 #endif

@@ -1,30 +1,53 @@
-/* aj_err.c - messages for antjam's error codes. */
+/* aj_err.c - messages for antjam's error codes, kept in AJ_ROM (flash on AVR,
+ * where the RAM could not spare them). */
 #include "aj_config.h"
 #include "aj_err.h"
 
+#ifdef ANTJAM_NO_ERRSTR
+static const char m_none[] AJ_ROM = "";
+
 const char *aj_strerror(int err)
 {
-#ifdef ANTJAM_NO_ERRSTR
     (void)err;
-    return "";
-#else
-    switch (err) {
-    case AJ_OK: return "ok";
-    case AJ_ERR_L: return "L must be in 2 .. ANTJAM_MAX_L";
-    case AJ_ERR_N: return "N must be in 1 .. 2L-1";
-    case AJ_ERR_PROB: return "a probability must be in [0, 1]";
-    case AJ_ERR_INIT: return "init must be random or pbc";
-    case AJ_ERR_PBC_N: return "init pbc needs an even N";
-    case AJ_ERR_PBC_L: return "init pbc needs L = (N + 20) / 2";
-    case AJ_ERR_SYNTAX: return "not a number";
-    case AJ_ERR_RANGE: return "number out of range";
-    case AJ_ERR_ARG: return "argument not allowed";
-    case AJ_ERR_NOT_INT: return "not a whole number";
-    case AJ_ERR_RED_L: return "L must be in 1 .. 32767";
-    case AJ_ERR_RED_N: return "N must be at least 1 and below 2L";
-    case AJ_ERR_GAMMA: return "Gamma must be in [0.001, 1000]";
-    case AJ_ERR_DT: return "dt must be above 0 and at most 100";
-    default: return "unknown error";
-    }
-#endif
+    return m_none;
 }
+#else
+static const char m_ok[] AJ_ROM = "ok";
+static const char m_L[] AJ_ROM = "L must be in 2 .. ANTJAM_MAX_L";
+static const char m_N[] AJ_ROM = "N must be in 1 .. 2L-1";
+static const char m_prob[] AJ_ROM = "a probability must be in [0, 1]";
+static const char m_init[] AJ_ROM = "init must be random or pbc";
+static const char m_pbc_n[] AJ_ROM = "init pbc needs an even N";
+static const char m_pbc_l[] AJ_ROM = "init pbc needs L = (N + 20) / 2";
+static const char m_syntax[] AJ_ROM = "not a number";
+static const char m_range[] AJ_ROM = "number out of range";
+static const char m_arg[] AJ_ROM = "argument not allowed";
+static const char m_not_int[] AJ_ROM = "not a whole number";
+static const char m_red_l[] AJ_ROM = "L must be in 1 .. 32767";
+static const char m_red_n[] AJ_ROM = "N must be at least 1 and below 2L";
+static const char m_gamma[] AJ_ROM = "Gamma must be in [0.001, 1000]";
+static const char m_dt[] AJ_ROM = "dt must be above 0 and at most 100";
+static const char m_unknown[] AJ_ROM = "unknown error";
+
+const char *aj_strerror(int err)
+{
+    switch (err) {
+    case AJ_OK: return m_ok;
+    case AJ_ERR_L: return m_L;
+    case AJ_ERR_N: return m_N;
+    case AJ_ERR_PROB: return m_prob;
+    case AJ_ERR_INIT: return m_init;
+    case AJ_ERR_PBC_N: return m_pbc_n;
+    case AJ_ERR_PBC_L: return m_pbc_l;
+    case AJ_ERR_SYNTAX: return m_syntax;
+    case AJ_ERR_RANGE: return m_range;
+    case AJ_ERR_ARG: return m_arg;
+    case AJ_ERR_NOT_INT: return m_not_int;
+    case AJ_ERR_RED_L: return m_red_l;
+    case AJ_ERR_RED_N: return m_red_n;
+    case AJ_ERR_GAMMA: return m_gamma;
+    case AJ_ERR_DT: return m_dt;
+    default: return m_unknown;
+    }
+}
+#endif

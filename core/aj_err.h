@@ -24,7 +24,9 @@ typedef enum {
     AJ_ERR_DT = -14       /* dt outside (0, 100] */
 } aj_err_t;
 
-/* A short message for an error code ("" when built with ANTJAM_NO_ERRSTR). */
+/* A short message for an error code ("" when built with ANTJAM_NO_ERRSTR).
+ * It lives in AJ_ROM (aj_config.h): on AVR read it with AJ_ROM_READ_U8 or
+ * print it with fmt_str_rom; elsewhere it is an ordinary string. */
 const char *aj_strerror(int err);
 
 #endif

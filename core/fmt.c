@@ -1,5 +1,6 @@
 /* fmt.c - integers and exact ratios as text. */
 #include "fmt.h"
+#include "aj_config.h"
 
 void fmt_char(const aj_out_t *o, char c)
 {
@@ -10,6 +11,15 @@ void fmt_str(const aj_out_t *o, const char *s)
 {
     while (*s)
         o->put(o->ctx, *s++);
+}
+
+void fmt_str_rom(const aj_out_t *o, const char *s)
+{
+    char c;
+    while ((c = (char)AJ_ROM_READ_U8(s)) != '\0') {
+        o->put(o->ctx, c);
+        s++;
+    }
 }
 
 void fmt_u64(const aj_out_t *o, uint64_t v)

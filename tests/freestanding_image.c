@@ -1,14 +1,18 @@
 /* freestanding_image.c - an entry point that pulls every core module into a
  * -nostdlib Cortex-M0 link, so the link proves core/ needs no libc. */
 #include "aj_err.h"
+#include "cksum.h"
+#include "console.h"
 #include "langevin.h"
 #include "parse.h"
 #include "reduced.h"
 #include "report.h"
+#include "statfmt.h"
 
 static volatile char sink;
 static sca_t sim;
 static lgv_t lgv;
+static con_t con;
 
 static void put(void *ctx, char c)
 {
@@ -35,7 +39,25 @@ void _start(void)
         report_line(&r, &sim, &o);
         report_summary(&sim, &o);
     }
-    fmt_str(&o, aj_strerror(AJ_ERR_N));
+    fmt_str_rom(&o, aj_strerror(AJ_ERR_N));
+    {
+        /* The console, its checksum filter and its other stats formats. */
+        static const char cmds[] = "set L 20\rset format csv\rrun\r\003set model langevin\rrun\r";
+        con_board_t b = {"freestanding", 1};
+        const char *c;
+        cks_t k;
+        console_init(&con, &o, &b);
+        for (c = cmds; *c; c++) {
+            console_feed(&con, *c);
+            console_poll(&con);
+        }
+        cks_init(&k, &o);
+        sfmt_sca_header(&k.out);
+        sfmt_sca_line(&r, &sim, &k.out, true);
+        sfmt_sca_end(&sim, &k.out);
+        sfmt_lgv_header(&k.out);
+        sink = (char)(cks_line_ok(cmds, 5) + cks_xor(cmds, 3));
+    }
     {
         /* The reduced model: every entry point of reduced.h and langevin.h. */
         lgv_params_t lp;

@@ -1,0 +1,117 @@
+/* console.h - the serial console of docs/protocol.md (version 1), fed byte by
+ * byte: line editing with echo, the commands, the parameters, and the runs
+ * whose stats lines it streams. Owns con_board_t, con_params_t and con_t.
+ *
+ * The same on every board and on the host (`antjam console`): the caller
+ * owns the con_t (about 600 bytes at ANTJAM_MAX_L = 500 on AVR, most of it
+ * the SCA's state, which shares a union with the Langevin model's), gives
+ * every received byte to console_feed and calls console_poll whenever it has
+ * nothing else to do:
+ *
+ *   static con_t con;
+ *   con_board_t b = {port_board(), port_clock_hz()};
+ *   console_init(&con, &out, &b);          // banner and prompt
+ *   for (;;) {
+ *       int c = port_getc();
+ *       if (c >= 0)
+ *           console_feed(&con, c);
+ *       console_poll(&con);                 // one MCS, or a few Langevin steps
+ *   }
+ *
+ * Everything goes out through one aj_out_t with "\n" line ends (a board's
+ * port turns them into CRLF). Nothing is allocated, nothing is global.
+ * Built with ANTJAM_NO_LANGEVIN (aj_config.h) it offers the SCA alone and
+ * refuses `set model langevin` with ERR 5.
+ */
+#ifndef CONSOLE_H
+#define CONSOLE_H
+
+#include <stdbool.h>
+#include <stdint.h>
+#include "aj_config.h"
+#include "cksum.h"
+#include "report.h"
+#ifndef ANTJAM_NO_LANGEVIN
+#include "langevin.h"
+#endif
+
+/* The protocol version the banner announces. */
+#define CON_PROTOCOL 1
+/* The longest command line, in characters; a longer one gets ERR 6. */
+#define CON_LINE_MAX 63
+/* CON_LGV_STEPS: the most Langevin steps one console_poll does (fewer when
+ * a stats line or the end comes first), so that stop is seen between them. */
+#ifndef CON_LGV_STEPS
+#define CON_LGV_STEPS 16u
+#endif
+
+/* What the banner says about the board. */
+typedef struct {
+    const char *name;  /* "uno", "host", ...; an ordinary string */
+    uint32_t clock_hz; /* the core clock */
+} con_board_t;
+
+/* The parameters `show` lists and `set` changes (docs/protocol.md). */
+typedef struct {
+    uint8_t model;     /* CON_MODEL_SCA or CON_MODEL_LANGEVIN */
+    uint8_t format;    /* CON_FORMAT_TEXT, _CSV or _PLOT */
+    uint8_t init;      /* sca_init_t */
+    uint8_t by_rho;    /* N follows rho when L changes (rho was set last) */
+    uint16_t L, N;     /* lane length; particles */
+    uint32_t rho_e9;   /* rho in units of 1e-9, when by_rho */
+    prob_t f, Q, q;    /* evaporation and move probabilities */
+    uint64_t seed;     /* seed of the random stream */
+    uint64_t mcs;      /* run length in MCS (Langevin: steps); 0: until stop */
+    uint64_t every;    /* MCS (steps) between stats lines, at least 1 */
+    uint64_t gamma_e9; /* Gamma in units of 1e-9 */
+    uint64_t dt_e9;    /* dt in units of 1e-9 */
+} con_params_t;
+
+enum { CON_MODEL_SCA = 0, CON_MODEL_LANGEVIN = 1 };
+enum { CON_FORMAT_TEXT = 0, CON_FORMAT_CSV = 1, CON_FORMAT_PLOT = 2 };
+
+typedef struct {
+    /* Where the text goes, and the two filters in front of it: o notes
+     * whether the terminal's cursor is mid-line; cks adds the checksums. */
+    const aj_out_t *down;
+    aj_out_t o;
+    cks_t cks;
+    con_params_t p;
+    /* The run's state: one model at a time. */
+    union {
+        struct {
+            sca_t s;
+            report_t rep;
+        } sca;
+#ifndef ANTJAM_NO_LANGEVIN
+        struct {
+            lgv_t s;
+            lgv_report_t rep;
+        } lgv;
+#endif
+    } run;
+    uint64_t to_line;  /* MCS (steps) left until the next stats line */
+    bool running;
+    bool mid;          /* the last byte sent was not a line end */
+    bool last_cr;      /* the previous byte received was CR */
+    uint8_t err;       /* the first problem of the line being typed, 0: none */
+    uint8_t len;       /* characters in line */
+    char line[CON_LINE_MAX + 1];
+} con_t;
+
+/* Set every parameter to its default, print the banner and the prompt. out
+ * must outlive c. */
+void console_init(con_t *c, const aj_out_t *out, const con_board_t *board);
+
+/* One received byte (0 .. 255; anything else is ignored). */
+void console_feed(con_t *c, int byte);
+
+/* Advance a run by one MCS or up to CON_LGV_STEPS Langevin steps, printing
+ * the stats lines and the end that fall due. Returns whether a run is still
+ * going; does nothing when idle. */
+bool console_poll(con_t *c);
+
+/* The parameters' defaults (docs/protocol.md): what `reset` restores. */
+void console_defaults(con_params_t *p);
+
+#endif

@@ -1,0 +1,204 @@
+/* test_console.c - the serial console of docs/protocol.md, byte by byte: the
+ * banner, echo and line editing, line ends, unprintable bytes and garbage,
+ * the line limit, the commands and their argument counts, and the checksum.
+ * (test_console_set.c: the parameters; test_console_run.c: runs.) */
+#include "aj_err.h"
+#include "cksum.h"
+#include "console_io.h"
+
+CIO_FILE();
+
+UT_TEST(the_banner_names_the_board_and_the_protocol_then_the_prompt)
+{
+    con_board_t b;
+    static const char name[] = "test";
+    b.name = name;
+    b.clock_hz = 16000000u;
+    cio_clear();
+    console_init(&cio_con, &cio_out, &b);
+    HAS("antjam " ANTJAM_VERSION " board=test clock=16000000 max_l=");
+    ENDS(" protocol=1\n> ");
+}
+
+UT_TEST(each_printable_byte_is_echoed_and_the_line_end_is_a_newline)
+{
+    cio_boot();
+    EXPECT("stat", "stat");
+    EXPECT("us\r", "us\nstate=idle\nOK\n> ");
+}
+
+UT_TEST(backspace_and_del_erase_the_last_character)
+{
+    cio_boot();
+    EXPECT("statuz\bs\r", "statuz\b \bs\nstate=idle\nOK\n> ");
+    EXPECT("statux\x7f" "s\r", "statux\b \bs\nstate=idle\nOK\n> ");
+    EXPECT("\b\x7f", ""); /* nothing to erase: nothing sent */
+}
+
+UT_TEST(cr_lf_and_crlf_each_end_one_line_and_an_empty_line_brings_the_prompt)
+{
+    cio_boot();
+    EXPECT("status\r\n", "status\nstate=idle\nOK\n> ");
+    EXPECT("status\n", "status\nstate=idle\nOK\n> ");
+    EXPECT("\n\n", "\n> \n> ");
+    EXPECT("\r", "\n> ");
+    EXPECT("\n", ""); /* the LF of that CR */
+    EXPECT("\n", "\n> ");
+    EXPECT("   \r", "   \n> ");
+}
+
+UT_TEST(words_may_be_separated_by_several_spaces)
+{
+    cio_boot();
+    EXPECT("  set   f  0.5 \r", "  set   f  0.5 \nOK\n> ");
+}
+
+UT_TEST(bytes_that_are_not_printable_are_not_echoed_and_make_the_line_invalid)
+{
+    cio_boot();
+    EXPECT("sta\x01tus\r", "status\nERR 4 invalid number\n> ");
+    EXPECT("\xff\xfe\x80\x1b[A\r", "[A\nERR 4 invalid number\n> ");
+    EXPECT("\t\r", "\nERR 4 invalid number\n> ");
+    /* A NUL too (it cannot sit in a C string, so it is fed on its own). */
+    cio_clear();
+    cio_type(UT_ROM_STR("sta"));
+    console_feed(&cio_con, 0);
+    cio_type(UT_ROM_STR("tus\r"));
+    IS("status\nERR 4 invalid number\n> ");
+    /* The next line is a line like any other. */
+    EXPECT("status\r", "status\nstate=idle\nOK\n> ");
+}
+
+UT_TEST(binary_garbage_gets_errors_and_the_console_still_answers)
+{
+    uint16_t i;
+    uint32_t x = 12345u;
+    cio_boot();
+    for (i = 0; i < 3000u; i++) {
+        x = x * 1103515245u + 12345u;
+        console_feed(&cio_con, (int)((x >> 16) & 0xFFu));
+        console_poll(&cio_con);
+    }
+    console_feed(&cio_con, 3); /* stop whatever it may have started */
+    EXPECT("\rreset\r", "\n> reset\nOK\n> ");
+    EXPECT("status\r", "status\nstate=idle\nOK\n> ");
+}
+
+UT_TEST(a_line_of_63_characters_is_kept_and_one_of_64_is_discarded_with_err_6)
+{
+    unsigned i;
+    cio_boot();
+    /* "set seed " and 54 digits: 63 characters, parsed (and too big). */
+    cio_clear();
+    cio_type(UT_ROM_STR("set seed "));
+    for (i = 0; i < 54u; i++)
+        console_feed(&cio_con, '1');
+    cio_type(UT_ROM_STR("\r"));
+    ENDS("11\nERR 5 out of range\n> ");
+    UT_EQ(cio_cap.total, 63u + 1u + 19u + 2u);
+    /* 64 characters: the 64th is neither stored nor echoed. */
+    cio_clear();
+    for (i = 0; i < 200u; i++)
+        console_feed(&cio_con, 'x');
+    UT_EQ(cio_cap.total, 63u);
+    cio_type(UT_ROM_STR("\r"));
+    ENDS("xxx\nERR 6 line too long\n> ");
+    /* Backspace cannot revive a discarded line. */
+    cio_clear();
+    for (i = 0; i < 70u; i++)
+        console_feed(&cio_con, 'x');
+    cio_type(UT_ROM_STR("\b\b\b\b\b\b\b\b\r"));
+    ENDS("xxx\nERR 6 line too long\n> ");
+    EXPECT("status\r", "status\nstate=idle\nOK\n> ");
+}
+
+UT_TEST(unknown_commands_get_err_1_and_commands_are_lowercase)
+{
+    cio_boot();
+    EXPECT("foo\r", "foo\nERR 1 unknown command\n> ");
+    EXPECT("HELP\r", "HELP\nERR 1 unknown command\n> ");
+    EXPECT("runrun\r", "runrun\nERR 1 unknown command\n> ");
+}
+
+UT_TEST(a_wrong_number_of_arguments_gets_err_2)
+{
+    cio_boot();
+    EXPECT("set\r", "set\nERR 2 wrong number of arguments\n> ");
+    EXPECT("set f\r", "set f\nERR 2 wrong number of arguments\n> ");
+    EXPECT("set f 1 2\r", "set f 1 2\nERR 2 wrong number of arguments\n> ");
+    EXPECT("set a b c d e\r", "set a b c d e\nERR 2 wrong number of arguments\n> ");
+    EXPECT("run now\r", "run now\nERR 2 wrong number of arguments\n> ");
+    EXPECT("help me\r", "help me\nERR 2 wrong number of arguments\n> ");
+    EXPECT("show x\r", "show x\nERR 2 wrong number of arguments\n> ");
+    EXPECT("stop x\r", "stop x\nERR 2 wrong number of arguments\n> ");
+    EXPECT("status x\r", "status x\nERR 2 wrong number of arguments\n> ");
+    EXPECT("reset x\r", "reset x\nERR 2 wrong number of arguments\n> ");
+}
+
+UT_TEST(help_lists_every_command_then_ok)
+{
+    cio_boot();
+    cio_clear();
+    cio_type(UT_ROM_STR("help\r"));
+    HAS("\nshow ");
+    HAS("\nset <name> <value>");
+    HAS("\nstop ");
+    ENDS("Gamma dt format\nOK\n> ");
+}
+
+UT_TEST(show_lists_every_parameter_with_its_default)
+{
+    cio_boot();
+    cio_clear();
+    cio_type(UT_ROM_STR("show\r"));
+    HAS("show\nmodel=sca\nL=");
+    HAS("\nrho=0.075\nf=0\nQ=0.95\nq=0.25\nseed=1\nmcs=10000\n"
+                                "every=100\ninit=random\nGamma=0.245\ndt=1\nformat=text\nOK\n> ");
+    UT_EQ(cio_con.p.L, ANTJAM_MAX_L < 500 ? ANTJAM_MAX_L : 500);
+    UT_EQ(cio_con.p.N, (cio_con.p.L * 150u + 500u) / 1000u);
+}
+
+UT_TEST(stop_and_ctrl_c_when_idle_just_say_ok)
+{
+    cio_boot();
+    EXPECT("stop\r", "stop\nOK\n> ");
+    EXPECT("sho\x03", "sho\nOK\n> "); /* the line typed so far is dropped */
+    EXPECT("status\r", "status\nstate=idle\nOK\n> ");
+}
+
+UT_TEST(the_checksum_is_the_xor_of_the_line_in_two_uppercase_hex_digits)
+{
+    cks_t k;
+    static const char doc[] = "t=200 J=0.1000 v=0.9360 S=2.80 n=4.9*40";
+    const char *s;
+    cio_clear();
+    cks_init(&k, &cio_out);
+    fmt_str_rom(&k.out, UT_ROM_STR("t=200 J=0.1000 v=0.9360 S=2.80 n=4.9\nabc\n\n"));
+    IS("t=200 J=0.1000 v=0.9360 S=2.80 n=4.9*40\nabc*60\n*00\n");
+    UT_CHECK(cks_line_ok(doc, sizeof doc - 1u));
+    UT_CHECK(!cks_line_ok(doc, sizeof doc - 2u));
+    UT_CHECK(!cks_line_ok("*", 1));
+    UT_CHECK(cks_line_ok("abc*60", 6));
+    UT_CHECK(!cks_line_ok("abd*60", 6)); /* one corrupted byte */
+    UT_CHECK(!cks_line_ok("abc*6a", 6) && cks_line_ok("J*4A", 4) && !cks_line_ok("J*4a", 4));
+    s = "end,0.075000,0.766333,2.7855,5.170";
+    UT_EQ(cks_xor(s, 34), 0x57);
+}
+
+static const ut_case_t cases[] = {
+    UT_CASE(the_banner_names_the_board_and_the_protocol_then_the_prompt),
+    UT_CASE(each_printable_byte_is_echoed_and_the_line_end_is_a_newline),
+    UT_CASE(backspace_and_del_erase_the_last_character),
+    UT_CASE(cr_lf_and_crlf_each_end_one_line_and_an_empty_line_brings_the_prompt),
+    UT_CASE(words_may_be_separated_by_several_spaces),
+    UT_CASE(bytes_that_are_not_printable_are_not_echoed_and_make_the_line_invalid),
+    UT_CASE(binary_garbage_gets_errors_and_the_console_still_answers),
+    UT_CASE(a_line_of_63_characters_is_kept_and_one_of_64_is_discarded_with_err_6),
+    UT_CASE(unknown_commands_get_err_1_and_commands_are_lowercase),
+    UT_CASE(a_wrong_number_of_arguments_gets_err_2),
+    UT_CASE(help_lists_every_command_then_ok),
+    UT_CASE(show_lists_every_parameter_with_its_default),
+    UT_CASE(stop_and_ctrl_c_when_idle_just_say_ok),
+    UT_CASE(the_checksum_is_the_xor_of_the_line_in_two_uppercase_hex_digits),
+};
+UT_SUITE(suite_console, "console", cases, false);

@@ -1,0 +1,274 @@
+/* test_console_run.c - runs from the console: stats lines in text, csv and
+ * plot, identical to report.h's and langevin.h's lines with a checksum; stop,
+ * Ctrl-C, busy, reset during a run, output breaking into a typed command, and
+ * run refusing a parameter set that makes no valid run. */
+#include "aj_err.h"
+#include "cksum.h"
+#include "console_io.h"
+#include "statfmt.h"
+
+CIO_FILE();
+
+static void small_sca(void)
+{
+    cio_boot();
+    cio_type(UT_ROM_STR("set L 16\rset N 6\rset f 0.1\rset seed 3\rset mcs 20\rset every 5\r"));
+    cio_clear();
+}
+
+static sca_t ref;
+
+UT_TEST(run_streams_stats_lines_then_the_end_line_then_ok_done)
+{
+    small_sca();
+    cio_type(UT_ROM_STR("run\r"));
+    RUN_OUT();
+    HAS("run\nOK running\nt=5 J=");
+    HAS("\nt=20 J=");
+    HAS("\nend mcs=20 J=");
+    ENDS("\nOK done\n> ");
+    UT_EQ_INT(cio_checked_lines(), 5);
+}
+
+UT_TEST(text_lines_are_report_lines_with_a_checksum)
+{
+    static const char head[] = "run\nOK running\n";
+    cio_cmp_t m = {sizeof head - 1u, false};
+    aj_out_t mo = {cio_cmp_put, &m};
+    cks_t k;
+    sca_params_t p;
+    report_t r;
+    unsigned t;
+    small_sca();
+    cio_type(UT_ROM_STR("run\r"));
+    RUN_OUT();
+    cks_init(&k, &mo);
+    sca_params_default(&p);
+    p.L = 16;
+    p.N = 6;
+    p.f = RNG_PROB_ONE / 10u + 1u; /* parse_prob("0.1") */
+    p.seed = 3;
+    UT_EQ_INT(sca_init(&ref, &p), AJ_OK);
+    report_start(&r, &ref);
+    for (t = 1; t <= 20u; t++) {
+        sca_mcs(&ref);
+        if (t % 5u == 0)
+            report_line(&r, &ref, &k.out);
+    }
+    report_summary(&ref, &k.out);
+    UT_CHECK(!m.bad);
+    UT_EQ(m.pos + 10u, cio_cap.total); /* then "OK done\n> " */
+}
+
+UT_TEST(csv_sends_a_header_then_rows_then_the_end_row_each_with_a_checksum)
+{
+    small_sca();
+    cio_type(UT_ROM_STR("set format csv\r"));
+    cio_clear();
+    cio_type(UT_ROM_STR("run\r"));
+    RUN_OUT();
+    HAS("run\nOK running\nt,J,v,S,n*75\n5,");
+    HAS("\n20,");
+    HAS("\nend,");
+    ENDS("\nOK done\n> ");
+    UT_EQ_INT(cio_checked_lines(), 6);
+}
+
+UT_TEST(plot_sends_label_value_pairs_without_checksum_or_end_row)
+{
+    small_sca();
+    cio_type(UT_ROM_STR("set format plot\r"));
+    cio_clear();
+    cio_type(UT_ROM_STR("run\r"));
+    RUN_OUT();
+    HAS("run\nOK running\nJ:");
+    HAS(" v:");
+    HAS(" S:");
+    HAS(" n:");
+    HAS_NOT("*");
+    HAS_NOT("end");
+    ENDS("\nOK done\n> ");
+}
+
+UT_TEST(stop_ends_a_run_between_two_mcs_with_its_end_line)
+{
+    small_sca();
+    cio_type(UT_ROM_STR("set mcs 0\r"));
+    cio_type(UT_ROM_STR("run\r"));
+    cio_polls(2); /* with the poll after the CR: 3 MCS */
+    cio_clear();
+    cio_type_raw(UT_ROM_STR("stop\r"));
+    HAS("stop\nend mcs=3 J=");
+    ENDS("\nOK stopped\n> ");
+    UT_EQ_INT(cio_checked_lines(), 1);
+    UT_CHECK(!console_poll(&cio_con));
+}
+
+UT_TEST(ctrl_c_stops_a_run_at_once_and_drops_the_line_being_typed)
+{
+    small_sca();
+    cio_type(UT_ROM_STR("set mcs 0\r"));
+    cio_type(UT_ROM_STR("run\r"));
+    cio_polls(6);
+    cio_clear();
+    cio_type_raw(UT_ROM_STR("sta\x03"));
+    HAS("sta\nend mcs=7 J=");
+    ENDS("\nOK stopped\n> ");
+    EXPECT("status\r", "status\nstate=idle\nOK\n> ");
+}
+
+UT_TEST(while_running_only_stop_status_and_reset_are_accepted)
+{
+    small_sca();
+    cio_type(UT_ROM_STR("set mcs 0\r"));
+    cio_type(UT_ROM_STR("run\r"));
+    cio_polls(3);
+    cio_clear();
+    cio_type_raw(UT_ROM_STR("status\r"));
+    IS("status\nstate=running t=4\nOK\n");
+    cio_clear();
+    cio_type_raw(UT_ROM_STR("set f 0.9\rshow\rrun\rhelp\r"));
+    IS("set f 0.9\nERR 7 busy\nshow\nERR 7 busy\n"
+                               "run\nERR 7 busy\nhelp\nERR 7 busy\n");
+    cio_clear();
+    cio_type_raw(UT_ROM_STR("nonsense\r"));
+    IS("nonsense\nERR 1 unknown command\n");
+    cio_type_raw(UT_ROM_STR("stop\r"));
+    UT_EQ(cio_con.p.f, RNG_PROB_ONE / 10u + 1u); /* the busy set changed nothing */
+}
+
+UT_TEST(a_half_typed_command_moves_below_a_stats_line_and_is_shown_again)
+{
+    small_sca();
+    cio_type(UT_ROM_STR("run\r"));
+    cio_clear();
+    cio_type_raw(UT_ROM_STR("sta"));
+    cio_polls(4); /* t = 5: a stats line */
+    HAS("sta\nt=5 J=");
+    ENDS("\nsta");
+    UT_EQ_INT(cio_checked_lines(), 1);
+    cio_clear();
+    cio_type_raw(UT_ROM_STR("tus\r"));
+    IS("tus\nstate=running t=5\nOK\n");
+    RUN_OUT();
+}
+
+UT_TEST(reset_during_a_run_ends_it_with_its_end_line)
+{
+    small_sca();
+    cio_type(UT_ROM_STR("set mcs 0\r"));
+    cio_type(UT_ROM_STR("run\r"));
+    cio_clear();
+    cio_type_raw(UT_ROM_STR("reset\r"));
+    HAS("reset\nend mcs=1 J=");
+    ENDS("\nOK\n> ");
+    UT_CHECK(!console_poll(&cio_con));
+    UT_EQ(cio_con.p.mcs, 10000u);
+}
+
+UT_TEST(run_checks_the_whole_set_first_and_says_why_it_will_not_start)
+{
+    cio_boot();
+    cio_type(UT_ROM_STR("set L 10\rset N 19\rset L 5\r"));
+    REFUSED_RUN(AJ_ERR_N);
+    cio_type(UT_ROM_STR("set L 20\rset N 7\rset init pbc\r"));
+    REFUSED_RUN(AJ_ERR_PBC_N);
+    cio_type(UT_ROM_STR("set N 8\r"));
+    REFUSED_RUN(AJ_ERR_PBC_L);
+    cio_type(UT_ROM_STR("set L 2\rset rho 0.1\rset init random\r")); /* N = round(0.4) = 0 */
+    REFUSED_RUN(AJ_ERR_N);
+    EXPECT("status\r", "status\nstate=idle\nOK\n> ");
+    cio_type(UT_ROM_STR("set L 14\rset N 8\rset init pbc\rset mcs 3\rset every 3\r"));
+    cio_clear();
+    cio_type(UT_ROM_STR("run\r"));
+    RUN_OUT();
+    ENDS("\nOK done\n> ");
+}
+
+#ifndef ANTJAM_NO_LANGEVIN
+static lgv_t lref;
+
+UT_TEST(langevin_runs_print_the_lines_of_lgv_report_with_a_checksum)
+{
+    static const char head[] = "run\nOK running\n";
+    cio_cmp_t m = {sizeof head - 1u, false};
+    aj_out_t mo = {cio_cmp_put, &m};
+    cks_t k;
+    lgv_params_t p;
+    lgv_report_t r;
+    unsigned n;
+    cio_boot();
+    cio_type(UT_ROM_STR("set model langevin\rset L 20\rset N 6\rset mcs 40\rset every 20\r"
+                    "set Gamma 0.5\rset seed 2\r"));
+    cio_clear();
+    cio_type(UT_ROM_STR("run\r"));
+    RUN_OUT();
+    UT_EQ_INT(cio_checked_lines(), 3);
+    cks_init(&k, &mo);
+    lgv_params_default(&p);
+    p.model.L = 20;
+    p.model.N = FX_INT(6);
+    p.gamma = FX_ONE / 2;
+    p.seed = 2;
+    UT_EQ_INT(lgv_init(&lref, &p), AJ_OK);
+    lgv_report_start(&r, &lref);
+    for (n = 0; n < 2u; n++) {
+        lgv_run(&lref, 20);
+        lgv_report_line(&r, &lref, &k.out);
+    }
+    lgv_report_summary(&lref, &k.out);
+    UT_CHECK(!m.bad);
+    UT_EQ(m.pos + 10u, cio_cap.total); /* then "OK done\n> " */
+}
+
+UT_TEST(langevin_csv_has_its_own_header_and_stop_works_between_steps)
+{
+    cio_boot();
+    cio_type(UT_ROM_STR("set model langevin\rset L 20\rset N 6\rset mcs 0\rset every 20\r"
+                    "set format csv\r"));
+    cio_clear();
+    cio_type(UT_ROM_STR("run\r"));
+    cio_polls(2); /* 16 + 4 + 16 steps: one row */
+    cio_type_raw(UT_ROM_STR("stop\r"));
+    HAS("run\nOK running\nt,n,J*50\n20,");
+    HAS("\nend,");
+    ENDS("\nOK stopped\n> ");
+    UT_EQ_INT(cio_checked_lines(), 3);
+}
+
+UT_TEST(langevin_runs_check_gamma_dt_and_n_first)
+{
+    cio_boot();
+    cio_type(UT_ROM_STR("set model langevin\rset L 10\rset N 19\rset L 5\r"));
+    REFUSED_RUN(AJ_ERR_RED_N);
+}
+
+#else
+UT_TEST(a_console_without_langevin_refuses_that_model)
+{
+    cio_boot();
+    REFUSED("set model langevin", cio_e5);
+}
+
+#endif
+
+static const ut_case_t cases[] = {
+    UT_CASE(run_streams_stats_lines_then_the_end_line_then_ok_done),
+    UT_CASE(text_lines_are_report_lines_with_a_checksum),
+    UT_CASE(csv_sends_a_header_then_rows_then_the_end_row_each_with_a_checksum),
+    UT_CASE(plot_sends_label_value_pairs_without_checksum_or_end_row),
+    UT_CASE(stop_ends_a_run_between_two_mcs_with_its_end_line),
+    UT_CASE(ctrl_c_stops_a_run_at_once_and_drops_the_line_being_typed),
+    UT_CASE(while_running_only_stop_status_and_reset_are_accepted),
+    UT_CASE(a_half_typed_command_moves_below_a_stats_line_and_is_shown_again),
+    UT_CASE(reset_during_a_run_ends_it_with_its_end_line),
+    UT_CASE(run_checks_the_whole_set_first_and_says_why_it_will_not_start),
+#ifndef ANTJAM_NO_LANGEVIN
+    UT_CASE(langevin_runs_print_the_lines_of_lgv_report_with_a_checksum),
+    UT_CASE(langevin_csv_has_its_own_header_and_stop_works_between_steps),
+    UT_CASE(langevin_runs_check_gamma_dt_and_n_first),
+#else
+    UT_CASE(a_console_without_langevin_refuses_that_model),
+#endif
+};
+UT_SUITE(suite_console_run, "console_run", cases, false);

@@ -1,0 +1,146 @@
+/* test_console_set.c - the console's parameters: set and show, rho and N,
+ * every kind of bad value refused with its code, a refused set changing
+ * nothing, reset. */
+#include "aj_err.h"
+#include "cksum.h"
+#include "console_io.h"
+
+CIO_FILE();
+
+UT_TEST(set_stores_each_parameter_as_show_then_shows_it)
+{
+    cio_boot();
+    EXPECT("set f 0.3\r", "set f 0.3\nOK\n> ");
+    EXPECT("set Q .5\r", "set Q .5\nOK\n> ");
+    EXPECT("set q 1e-1\r", "set q 1e-1\nOK\n> ");
+    EXPECT("set seed 9999999999999999999\r", "set seed 9999999999999999999\nOK\n> ");
+    EXPECT("set mcs 1e10\r", "set mcs 1e10\nOK\n> ");
+    EXPECT("set every 250\r", "set every 250\nOK\n> ");
+    EXPECT("set init pbc\r", "set init pbc\nOK\n> ");
+    EXPECT("set Gamma 0.001\r", "set Gamma 0.001\nOK\n> ");
+    EXPECT("set dt 0.5\r", "set dt 0.5\nOK\n> ");
+    EXPECT("set format csv\r", "set format csv\nOK\n> ");
+    EXPECT("set L 10\r", "set L 10\nOK\n> ");
+    cio_clear();
+    cio_type(UT_ROM_STR("show\r"));
+    HAS("\nL=10\nN=2\nrho=0.075\nf=0.3\nQ=0.5\nq=0.1\n"
+                                "seed=9999999999999999999\nmcs=10000000000\nevery=250\n"
+                                "init=pbc\nGamma=0.001\ndt=0.5\nformat=csv\nOK\n");
+}
+
+UT_TEST(rho_sets_n_from_l_and_n_follows_l_until_n_is_set)
+{
+    cio_boot();
+    EXPECT("set L 50\r", "set L 50\nOK\n> ");
+    UT_EQ(cio_con.p.N, 8); /* round(0.075 * 100) = 7.5 -> 8 */
+    EXPECT("set rho 0.2\r", "set rho 0.2\nOK\n> ");
+    UT_EQ(cio_con.p.N, 20);
+    EXPECT("set L 20\r", "set L 20\nOK\n> ");
+    UT_EQ(cio_con.p.N, 8);
+    EXPECT("set N 7\r", "set N 7\nOK\n> ");
+    EXPECT("set L 30\r", "set L 30\nOK\n> ");
+    UT_EQ(cio_con.p.N, 7);
+    cio_clear();
+    cio_type(UT_ROM_STR("show\r"));
+    HAS("\nL=30\nN=7\nrho=0.116667\n");
+}
+
+UT_TEST(invalid_numbers_get_err_4)
+{
+    cio_boot();
+    REFUSED("set f abc", cio_e4);
+    REFUSED("set f nan", cio_e4);
+    REFUSED("set f inf", cio_e4);
+    REFUSED("set L 0x10", cio_e4);
+    REFUSED("set L +5", cio_e4);
+    REFUSED("set L 1e", cio_e4);
+    REFUSED("set L 1,5", cio_e4);
+    REFUSED("set seed 5x", cio_e4);
+    REFUSED("set Gamma .", cio_e4);
+    REFUSED("set rho --1", cio_e4);
+}
+
+UT_TEST(values_out_of_range_get_err_5)
+{
+    cio_boot();
+    REFUSED("set f -0.1", cio_e5);
+    REFUSED("set f 1.5", cio_e5);
+    REFUSED("set Q 1e999", cio_e5);
+    REFUSED("set L 1e999", cio_e5);
+    REFUSED("set L 1", cio_e5);
+    REFUSED("set L 2.5", cio_e5);
+    REFUSED("set L 32768", cio_e5);
+    REFUSED("set N 0", cio_e5);
+    REFUSED("set N -3", cio_e5);
+    REFUSED("set rho 0", cio_e5);
+    REFUSED("set rho 1", cio_e5);
+    REFUSED("set seed 1e19", cio_e5);
+    REFUSED("set mcs 1e11", cio_e5);
+    REFUSED("set every 0", cio_e5);
+    REFUSED("set Gamma 0.0009", cio_e5);
+    REFUSED("set Gamma 1000.1", cio_e5);
+    REFUSED("set dt 0", cio_e5);
+    REFUSED("set dt 100.5", cio_e5);
+    REFUSED("set model ising", cio_e5);
+    REFUSED("set init full", cio_e5);
+    REFUSED("set format json", cio_e5);
+    REFUSED("set format TEXT", cio_e5);
+}
+
+UT_TEST(n_beyond_2l_minus_1_is_out_of_range)
+{
+    cio_boot();
+    EXPECT("set L 10\r", "set L 10\nOK\n> ");
+    REFUSED("set N 20", cio_e5);
+    EXPECT("set N 19\r", "set N 19\nOK\n> ");
+}
+
+UT_TEST(unknown_parameter_names_get_err_3_and_names_are_case_sensitive)
+{
+    cio_boot();
+    REFUSED("set foo 1", cio_e3);
+    REFUSED("set l 10", cio_e3);
+    REFUSED("set gamma 1", cio_e3);
+    REFUSED("set F 0", cio_e3);
+}
+
+UT_TEST(a_refused_set_changes_nothing)
+{
+    uint32_t before;
+    cio_boot();
+    cio_clear();
+    cio_type(UT_ROM_STR("show\r"));
+    before = cio_cap.hash;
+    cio_type(UT_ROM_STR("set f -0.1\rset f abc\rset L 1\rset L 0x10\rset N 0\rset rho 1\r"
+                    "set every 0\rset seed 1e19\rset Gamma 0\rset dt 0\rset model x\r"
+                    "set init x\rset format x\rset foo 1\rset mcs -1\rset Q 2\rset q nan\r"));
+    cio_clear();
+    cio_type(UT_ROM_STR("show\r"));
+    UT_EQ(cio_cap.hash, before);
+}
+
+UT_TEST(reset_brings_every_parameter_back_to_its_default)
+{
+    uint32_t before;
+    cio_boot();
+    cio_clear();
+    cio_type(UT_ROM_STR("show\r"));
+    before = cio_cap.hash;
+    cio_type(UT_ROM_STR("set f 0.3\rset L 20\rset N 3\rset format plot\rset seed 5\rset dt 2\r"));
+    EXPECT("reset\r", "reset\nOK\n> ");
+    cio_clear();
+    cio_type(UT_ROM_STR("show\r"));
+    UT_EQ(cio_cap.hash, before);
+}
+
+static const ut_case_t cases[] = {
+    UT_CASE(set_stores_each_parameter_as_show_then_shows_it),
+    UT_CASE(rho_sets_n_from_l_and_n_follows_l_until_n_is_set),
+    UT_CASE(invalid_numbers_get_err_4),
+    UT_CASE(values_out_of_range_get_err_5),
+    UT_CASE(n_beyond_2l_minus_1_is_out_of_range),
+    UT_CASE(unknown_parameter_names_get_err_3_and_names_are_case_sensitive),
+    UT_CASE(a_refused_set_changes_nothing),
+    UT_CASE(reset_brings_every_parameter_back_to_its_default),
+};
+UT_SUITE(suite_console_set, "console_set", cases, false);
