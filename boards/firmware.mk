@@ -2,42 +2,61 @@
 # A board.mk names ARCH, CPU_FLAGS, BOARD_SRC, LDSCRIPT, IMAGE and its emulator;
 # boards/arch/$(ARCH)/arch.mk names the toolchain, startup and EMU_RUN.
 #
-#   build/<board>/antjam.elf (+ .hex or .bin)  the demo firmware, streams for ever
-#   build/<board>/antjam-ident.elf             200 MCS of the default SCA, then exits
+#   build/<board>/antjam.elf (+ .hex or .bin)  the firmware: the serial console
+#   build/<board>/antjam-ident.elf             the console typing an SCA run to
+#                                              itself (200 MCS), then exiting
+#   build/<board>/antjam-ident-lgv.elf         the same for a Langevin run
 #   build/<board>/antjam-tests.elf             the unit tests that fit a board
 
 FW_MAX_L ?= 500
-FW_DEMO_EVERY ?= 100
 BOARD_CFLAGS += -Os -g -DANTJAM_MAX_L=$(FW_MAX_L) -DANTJAM_BOARD -fno-tree-loop-distribute-patterns
+# NO_LANGEVIN = 1 (board.mk): the console offers the SCA alone. The Langevin
+# identity firmware then runs the model without the console, and its stack
+# is not the firmware's: make size measures the SCA run only.
+ifeq ($(NO_LANGEVIN),1)
+BOARD_CFLAGS += -DANTJAM_NO_LANGEVIN
+SIZE_RUNS = $(EMU_RUN) $(BUILD)/antjam-ident.elf
+else
+SIZE_RUNS = $(EMU_RUN) $(BUILD)/antjam-ident.elf; $(EMU_RUN) $(BUILD)/antjam-ident-lgv.elf
+endif
 CFLAGS_ALL = $(WARN) $(ARCH_CFLAGS) $(BOARD_CFLAGS) -Iboards/common -Iboards/arch/$(ARCH) \
              $(INC) -MMD -MP
 FW_BASE_OBJ = $(CORE_OBJ) $(call obj,$(BOARD_SRC) $(ARCH_SRC))
 
-# The identity run: the same as `antjam sca` with these flags on the host.
+# The identity runs: the console's stats lines must be what the host prints
+# with these flags (boards/common/firmware.c types the same parameters).
 IDENT_MCS := 200
 IDENT_EVERY := 20
 IDENT_HOST_ARGS := sca --L 500 --rho 0.075 --f 0 --mcs $(IDENT_MCS) --every $(IDENT_EVERY) --seed 1
+LGV_IDENT_STEPS := 3000
+LGV_IDENT_EVERY := 300
+LGV_IDENT_HOST_ARGS := langevin --L 500 --N 75 --f 0 --Gamma 0.245 --dt 1 --seed 1 \
+                       --steps $(LGV_IDENT_STEPS) --every $(LGV_IDENT_EVERY)
 
 .PHONY: ident size-row bench-row run-pty pty-cmd
 .SECONDARY:
 
 all: $(BUILD)/antjam.elf $(BUILD)/antjam.$(IMAGE)
 
-$(BUILD)/obj/fw/firmware.o: boards/common/firmware.c
-	@mkdir -p $(dir $@)
-	@echo "  CC      $@"
-	@$(CC) $(CFLAGS_ALL) -DFW_EVERY=$(FW_DEMO_EVERY) -c $< -o $@
-
 $(BUILD)/obj/fw-ident/firmware.o: boards/common/firmware.c
 	@mkdir -p $(dir $@)
 	@echo "  CC      $@"
-	@$(CC) $(CFLAGS_ALL) -DFW_MCS=$(IDENT_MCS) -DFW_EVERY=$(IDENT_EVERY) -c $< -o $@
+	@$(CC) $(CFLAGS_ALL) -DFW_IDENT=1 -DFW_MCS=$(IDENT_MCS) -DFW_EVERY=$(IDENT_EVERY) -c $< -o $@
 
-$(BUILD)/antjam.elf: $(FW_BASE_OBJ) $(BUILD)/obj/fw/firmware.o
+$(BUILD)/obj/fw-ident-lgv/firmware.o: boards/common/firmware.c
+	@mkdir -p $(dir $@)
+	@echo "  CC      $@"
+	@$(CC) $(CFLAGS_ALL) -DFW_IDENT=2 -DFW_MCS=$(LGV_IDENT_STEPS) -DFW_EVERY=$(LGV_IDENT_EVERY) -c $< -o $@
+
+$(BUILD)/antjam.elf: $(FW_BASE_OBJ) $(call obj,boards/common/firmware.c)
 	@echo "  LD      $@"
 	@$(CC) $^ $(ARCH_LDFLAGS) -o $@
 
 $(BUILD)/antjam-ident.elf: $(FW_BASE_OBJ) $(BUILD)/obj/fw-ident/firmware.o
+	@echo "  LD      $@"
+	@$(CC) $^ $(ARCH_LDFLAGS) -o $@
+
+$(BUILD)/antjam-ident-lgv.elf: $(FW_BASE_OBJ) $(BUILD)/obj/fw-ident-lgv/firmware.o
 	@echo "  LD      $@"
 	@$(CC) $^ $(ARCH_LDFLAGS) -o $@
 
@@ -55,11 +74,11 @@ $(BUILD)/antjam.hex: $(BUILD)/antjam.elf
 $(BUILD)/antjam.bin: $(BUILD)/antjam.elf
 	$(OBJCOPY) -O binary $< $@
 
-# The demo on the terminal (Ctrl-C ends it).
+# The firmware's console on the terminal.
 run: $(BUILD)/antjam.elf $(EMU_DEPS)
 	$(EMU_RUN) $<
 
-# The demo with its serial line on a pseudo-terminal, for a terminal program
+# The firmware with its serial line on a pseudo-terminal, for a terminal program
 # or antjam monitor: the emulator prints "... redirected to /dev/pts/N" and
 # runs until Ctrl-C.
 run-pty: $(BUILD)/antjam.elf $(EMU_DEPS)
@@ -79,13 +98,16 @@ test:
 else ifeq ($(TEST_SPLIT),1)
 TEST_SUITES := $(patsubst tests/test_%.c,%,$(filter tests/test_%.c,$(BOARD_TEST_SRC)))
 TEST_ELFS := $(foreach s,$(TEST_SUITES),$(BUILD)/tests/$(s).elf)
+# What some suites share (tests/console_io.c), in every image: the linker
+# drops it where it is not used.
+TEST_HELPER_SRC := $(filter-out tests/test_%.c tests/unit.c tests/suites.c,$(BOARD_TEST_SRC))
 
 $(BUILD)/obj/suites-one/%.o: tests/suites_one.c
 	@mkdir -p $(dir $@)
 	@echo "  CC      $@"
 	@$(CC) $(CFLAGS_ALL) -DONLY_SUITE=suite_$* -c $< -o $@
 
-$(BUILD)/tests/%.elf: $(FW_BASE_OBJ) $(call obj,tests/unit.c tests/main_board.c) \
+$(BUILD)/tests/%.elf: $(FW_BASE_OBJ) $(call obj,tests/unit.c tests/main_board.c $(TEST_HELPER_SRC)) \
                       $(BUILD)/obj/tests/test_%.o $(BUILD)/obj/suites-one/%.o
 	@mkdir -p $(dir $@)
 	@echo "  LD      $@"
@@ -98,15 +120,18 @@ test: $(BUILD)/antjam-tests.elf $(EMU_DEPS)
 	@sh tools/counted.sh unit-$(BOARD) $(EMU_RUN) $<
 endif
 
-# Byte-for-byte the same stats lines as the host.
-ident: $(BUILD)/antjam-ident.elf $(EMU_DEPS)
+# Byte-for-byte the same stats lines as the host, SCA and Langevin.
+ident: $(BUILD)/antjam-ident.elf $(BUILD)/antjam-ident-lgv.elf $(EMU_DEPS)
 	@$(MAKE) BOARD=host build/host/antjam
-	@sh tools/counted.sh ident-$(BOARD) sh tools/ident.sh "$(BOARD)" \
-	  "build/host/antjam $(IDENT_HOST_ARGS)" "$(EMU_RUN) $<"
+	@sh tools/counted.sh ident-$(BOARD) sh tools/ident.sh "$(BOARD)" sca \
+	  "build/host/antjam $(IDENT_HOST_ARGS)" "$(EMU_RUN) $(BUILD)/antjam-ident.elf"
+	@sh tools/counted.sh ident-lgv-$(BOARD) sh tools/ident.sh "$(BOARD)" lgv \
+	  "build/host/antjam $(LGV_IDENT_HOST_ARGS)" "$(EMU_RUN) $(BUILD)/antjam-ident-lgv.elf"
 
-# One row of `make size`: flash, static RAM, peak stack of the identity run.
-size-row: $(BUILD)/antjam-ident.elf $(EMU_DEPS)
-	@sh tools/size.sh "$(BOARD)" "$(SIZE)" "$<" "$(EMU_RUN) $<" "$(SIZE_BUDGET)"
+# One row of `make size`: flash and static RAM of the identity firmware (the
+# console), the deepest stack of its SCA and Langevin runs.
+size-row: $(BUILD)/antjam-ident.elf $(BUILD)/antjam-ident-lgv.elf $(EMU_DEPS)
+	@sh tools/size.sh "$(BOARD)" "$(SIZE)" "$<" "$(SIZE_RUNS)" "$(SIZE_BUDGET)"
 
 # The benchmark firmware's lines (BENCH_RUN: the emulator in its counting mode).
 bench-row: $(BUILD)/antjam-bench.elf $(EMU_DEPS)

@@ -1,29 +1,42 @@
 #!/bin/sh
-# ident.sh BOARD HOST_CMD EMU_CMD - the cross-target identity check: the stats
-# lines ("t=..." and "end ...") a board prints must equal the host's, byte for
-# byte (the board's CRLF line ends aside).
+# ident.sh BOARD KIND HOST_CMD EMU_CMD - the cross-target identity check: the
+# stats lines ("t=..." and "end ...") a board's console prints must carry a
+# correct "*hh" checksum and, before it, equal the host's lines byte for byte
+# (the board's CRLF line ends aside). KIND names the run (sca, lgv) in the
+# messages and in the files kept in build/BOARD/ident-KIND-*.
 set -u
-board=$1
+board=$1 kind=$2
 dir=build/$board
+pre=$dir/ident-$kind
 mkdir -p "$dir"
-sh -c "$2" >"$dir/ident-host.txt"
-sh -c "$3" >"$dir/ident-board.raw" 2>"$dir/ident-board.err"
+sh -c "$3" >"$pre-host.txt"
+sh -c "$4" >"$pre-board.raw" 2>"$pre-board.err"
 status=$?
-tr -d '\r' <"$dir/ident-board.raw" | grep -E '^(t=|end )' >"$dir/ident-board.txt"
-grep -E '^(t=|end )' "$dir/ident-host.txt" >"$dir/ident-host-lines.txt"
+grep -E '^(t=|end )' "$pre-host.txt" >"$pre-host-lines.txt"
+# Check and strip the checksums: a line without a good one is kept whole, so
+# that it differs from the host's and shows in the diff.
+tr -d '\r' <"$pre-board.raw" | grep -E '^(t=|end )' | perl -ne '
+    chomp;
+    if (/^(.*)\*([0-9A-F]{2})$/) {
+        my ($text, $sum, $x) = ($1, hex($2), 0);
+        $x ^= ord($_) for split //, $text;
+        if ($x == $sum) { print "$text\n"; next; }
+    }
+    print "$_   <- bad or missing checksum\n";
+' >"$pre-board.txt"
 if [ "$status" != 0 ]; then
-    echo "FAIL - $board: the identity firmware exited with status $status"
-    cat "$dir/ident-board.err"
+    echo "FAIL - $board ($kind): the identity firmware exited with status $status"
+    cat "$pre-board.err"
     echo "0 passed, 1 failed"
     exit 1
 fi
-n=$(wc -l <"$dir/ident-host-lines.txt")
-if [ "$n" -gt 0 ] && cmp -s "$dir/ident-host-lines.txt" "$dir/ident-board.txt"; then
-    echo "ok - $board prints the host's $n stats lines byte for byte"
+n=$(wc -l <"$pre-host-lines.txt")
+if [ "$n" -gt 0 ] && cmp -s "$pre-host-lines.txt" "$pre-board.txt"; then
+    echo "ok - $board ($kind) prints the host's $n stats lines byte for byte, checksums good"
     echo "1 passed, 0 failed"
     exit 0
 fi
-echo "FAIL - $board differs from the host:"
-diff "$dir/ident-host-lines.txt" "$dir/ident-board.txt" | head -n 10
+echo "FAIL - $board ($kind) differs from the host:"
+diff "$pre-host-lines.txt" "$pre-board.txt" | head -n 10
 echo "0 passed, 1 failed"
 exit 1

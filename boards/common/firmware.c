@@ -1,59 +1,98 @@
-/* firmware.c - what every board runs: a banner, then the default SCA (L =
- * 500 or ANTJAM_MAX_L, rho = 0.075, f = 0, seed 1) streaming the same stats
- * lines as `antjam sca`. Built with FW_MCS = n it stops after n MCS with the
- * summary and the peak stack; otherwise it runs for ever.
- * FW_EVERY: MCS between stats lines (default 100). */
+/* firmware.c - what every board runs: the serial console of docs/protocol.md
+ * (core/console.h). The banner and the prompt, then every byte received goes
+ * to the console, which runs the SCA or the Langevin model as it is told and
+ * streams their stats lines.
+ *
+ * The identity builds (FW_IDENT = 1: SCA, 2: Langevin) type a fixed script
+ * into the same console instead of reading the serial line: the parameters
+ * of the host's identity command, FW_MCS MCS (steps) with a stats line every
+ * FW_EVERY, then `run`. When the run is over they print the peak stack and
+ * exit, so an emulator run is a test (tools/ident.sh, tools/size.sh). A
+ * console built without the Langevin model (ANTJAM_NO_LANGEVIN, the uno)
+ * cannot type that run: there the Langevin identity build runs the model
+ * itself and prints the same checksummed lines. */
 #include "aj_config.h"
+#include "console.h"
 #include "port.h"
-#include "report.h"
 
-#ifndef FW_MCS
-#define FW_MCS 0
+#ifndef FW_IDENT
+#define FW_IDENT 0
 #endif
-#ifndef FW_EVERY
-#define FW_EVERY 100
+#if FW_IDENT == 2 && defined(ANTJAM_NO_LANGEVIN)
+#define FW_DIRECT 1
+#include "langevin.h"
+#else
+#define FW_DIRECT 0
 #endif
-#define PROTOCOL_VERSION 1
 
-static sca_t sim;
+static con_t con;
 
-static void banner(const aj_out_t *o)
+#if FW_IDENT
+#define STR_(x) #x
+#define STR(x) STR_(x)
+#if FW_IDENT == 1
+#define FW_MODEL "sca"
+#else
+#define FW_MODEL "langevin\r\nset Gamma 0.245\r\nset dt 1"
+#endif
+static const char peak[] AJ_ROM = "\n# stack_peak=";
+#endif
+#if FW_IDENT && !FW_DIRECT
+static const char script[] AJ_ROM =
+    "set model " FW_MODEL "\r\nset L 500\r\nset N 75\r\nset f 0\r\nset seed 1\r\n"
+    "set mcs " STR(FW_MCS) "\r\nset every " STR(FW_EVERY) "\r\nrun\r\n";
+
+static void type_script(void)
 {
-    fmt_str(o, "antjam " ANTJAM_VERSION " board=");
-    fmt_str(o, port_board());
-    fmt_str(o, " clock=");
-    fmt_u64(o, port_clock_hz());
-    fmt_str(o, " max_l=");
-    fmt_u64(o, ANTJAM_MAX_L);
-    fmt_str(o, " protocol=");
-    fmt_u64(o, PROTOCOL_VERSION);
-    fmt_char(o, '\n');
+    const char *s;
+    char ch;
+    for (s = script; (ch = (char)AJ_ROM_READ_U8(s)) != '\0'; s++) {
+        console_feed(&con, (unsigned char)ch);
+        while (console_poll(&con))
+            ;
+    }
 }
+#elif FW_DIRECT
+static void type_script(void)
+{
+    static lgv_t g;
+    lgv_params_t p;
+    lgv_report_t r;
+    cks_t k;
+    uint32_t n;
+    lgv_params_default(&p); /* L 500, N 75, f 0, Gamma 0.245, dt 1, seed 1 */
+    cks_init(&k, con.down);
+    fmt_char(con.down, '\n'); /* off the prompt's line */
+    lgv_init(&g, &p);
+    lgv_report_start(&r, &g);
+    for (n = 0; n < FW_MCS / FW_EVERY; n++) {
+        lgv_run(&g, FW_EVERY);
+        lgv_report_line(&r, &g, &k.out);
+    }
+    lgv_report_summary(&g, &k.out);
+}
+#endif
 
 int main(void)
 {
     aj_out_t o = {port_put, 0};
-    sca_params_t p;
-    report_t r;
-    uint32_t k = 0;
+    con_board_t b;
     port_init();
-    banner(&o);
-    sca_params_default(&p);
-    sca_init(&sim, &p);
-    report_start(&r, &sim);
-    for (;;) {
-        sca_mcs(&sim);
-        k++;
-        if (k % FW_EVERY == 0)
-            report_line(&r, &sim, &o);
-#if FW_MCS
-        if (k >= FW_MCS)
-            break;
-#endif
-    }
-    report_summary(&sim, &o);
-    fmt_str(&o, "# stack_peak=");
+    b.name = port_board();
+    b.clock_hz = port_clock_hz();
+    console_init(&con, &o, &b);
+#if FW_IDENT
+    type_script();
+    fmt_str_rom(&o, peak);
     fmt_u64(&o, port_stack_peak());
     fmt_char(&o, '\n');
     return 0;
+#else
+    for (;;) {
+        int ch = port_getc();
+        if (ch >= 0)
+            console_feed(&con, ch);
+        console_poll(&con);
+    }
+#endif
 }

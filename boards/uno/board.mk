@@ -5,6 +5,13 @@ AVR_MCU := atmega328p
 F_CPU := 16000000
 CPU_FLAGS := -mmcu=$(AVR_MCU) -DF_CPU=$(F_CPU)UL
 BOARD_CFLAGS := -DANTJAM_WORD_BITS=8
+# The console with the SCA alone: both models do not fit 32 KiB of flash
+# (firmware.mk: ANTJAM_NO_LANGEVIN).
+NO_LANGEVIN := 1
+# Constant tables and texts in flash, not copied into the 2 KiB of RAM
+# (core/aj_config.h: AJ_ROM and its readers).
+BOARD_CFLAGS += -include avr/pgmspace.h '-DAJ_ROM=__attribute__((progmem))' \
+                -DAJ_ROM_READ_U8=pgm_read_byte -DAJ_ROM_READ_U32=pgm_read_dword
 BOARD_SRC := boards/uno/port_uno.c
 IMAGE := hex
 # make size checks these: flash, static RAM (.data + .bss), peak stack, bytes.
@@ -13,4 +20,3 @@ SIZE_BUDGET := 24576 1024 512
 # fit 32 KiB of flash at once), with a 64-column lattice to fit 2 KiB of RAM.
 TEST_SPLIT := 1
 TEST_MAX_L := 64
-FW_DEMO_EVERY := 20
