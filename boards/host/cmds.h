@@ -9,5 +9,6 @@ int cmd_sca(int argc, char **argv);
 int cmd_sweep(int argc, char **argv);
 int cmd_rng(int argc, char **argv);
 int cmd_monitor(int argc, char **argv);
+int cmd_console(int argc, char **argv);
 
 #endif

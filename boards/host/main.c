@@ -16,6 +16,7 @@ static const struct {
     {"sweep", cmd_sweep, "run the SCA over a grid of rho (or N) and f: CSV, one row a point"},
     {"rng", cmd_rng, "the random stream: decimal lines, or raw words for dieharder"},
     {"monitor", cmd_monitor, "read a board's serial line: checked stats records, commands, CSV"},
+    {"console", cmd_console, "the serial console of a board, on stdin/stdout or a pseudo-terminal"},
 };
 #define NCMDS (sizeof cmds / sizeof cmds[0])
 
