@@ -56,6 +56,8 @@ help:
 	@echo "  make check-monitor   antjam monitor: its parser, then end to end over ptys against"
 	@echo "                       antjam console --pty and every board (QEMU, simavr)"
 	@echo "  make check-fuzz      the libFuzzer targets, FUZZ_TIME=30 seconds each (clang)"
+	@echo "  make check-langevin-identity  the reduced model's output from gcc and clang,"
+	@echo "                       -O0 and -O2, with and without __int128: byte for byte"
 	@echo "  make check-boards    build every board, run its tests and the identity check"
 	@echo "                       in its emulator, check the uno's footprint budget"
 	@echo "  make size            flash, static RAM and peak stack of every board"
@@ -70,7 +72,8 @@ TEST_OBJ := $(call obj,$(TEST_SRC))
 PORT_OBJ := $(call obj,boards/host/port_host.c)
 
 .PHONY: check check-san check-freestanding freestanding-image cppcheck check-cli check-rng bench rngtest
-.PHONY: check-monitor check-fuzz fuzz-statline
+.PHONY: check-langevin-identity
+.PHONY: check-monitor check-fuzz fuzz-statline fuzz-console
 
 all: $(BUILD)/antjam $(BUILD)/antjam-tests
 
@@ -112,6 +115,17 @@ cppcheck:
 check-cli: $(BUILD)/antjam
 	@sh tools/counted.sh cli sh tests/cli_test.sh $(BUILD)/antjam
 
+# The reduced model prints the same bytes whatever builds it: the CLI built
+# with gcc and clang at -O0 and -O2, and with the portable 32-bit pieces
+# instead of __int128, each in build/ident-<name>/, against the same runs.
+IDENT_BUILDS := gcc-O0 gcc-O2 clang-O0 clang-O2 gcc-O2-portable
+ident_flags = $(if $(findstring O0,$(1)),-O0,-O2) $(if $(findstring portable,$(1)),-DANTJAM_NO_INT128 -DANTJAM_NO_INTRINSICS)
+check-langevin-identity:
+	@$(foreach b,$(IDENT_BUILDS),$(MAKE) BUILD=build/ident-$(b) CC=$(firstword $(subst -, ,$(b))) \
+	  BOARD_CFLAGS="$(call ident_flags,$(b)) -DANTJAM_MAX_L=4096" build/ident-$(b)/antjam >/dev/null || exit 1;)
+	@sh tools/counted.sh langevin-identity sh tests/ident_langevin.sh \
+	  $(foreach b,$(IDENT_BUILDS),build/ident-$(b)/antjam)
+
 # antjam monitor: its parser through stdin, then end to end over ptys against
 # antjam console --pty and every board's firmware in its emulator.
 MONITOR_BOARDS := $(BOARDS)
@@ -126,7 +140,7 @@ FUZZ_CC := clang
 FUZZ_FLAGS := -std=c99 -Wall -Wextra -Wpedantic -Werror -g -O1 \
               -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
 FUZZ_TIME ?= 30
-check-fuzz: fuzz-statline
+check-fuzz: fuzz-statline fuzz-console
 
 build/fuzz/fuzz_statline: tests/fuzz/fuzz_statline.c boards/host/statline.c boards/host/statline.h
 	@mkdir -p $(dir $@)
@@ -135,6 +149,15 @@ build/fuzz/fuzz_statline: tests/fuzz/fuzz_statline.c boards/host/statline.c boar
 
 fuzz-statline: build/fuzz/fuzz_statline
 	@sh tools/counted.sh fuzz-statline sh tools/fuzz.sh statline $< tests/fuzz/corpus/statline $(FUZZ_TIME)
+
+# The console's input: core/ as it is, with the host's capacity (ANTJAM_MAX_L).
+build/fuzz/fuzz_console: tests/fuzz/fuzz_console.c $(CORE_SRC) $(wildcard core/*.h)
+	@mkdir -p $(dir $@)
+	@echo "  FUZZCC  $@"
+	@$(FUZZ_CC) $(FUZZ_FLAGS) -Icore $(filter %.c,$^) -o $@
+
+fuzz-console: build/fuzz/fuzz_console
+	@sh tools/counted.sh fuzz-console sh tools/fuzz.sh console $< tests/fuzz/corpus/console $(FUZZ_TIME)
 
 deps:
 	sh tools/deps.sh
@@ -147,6 +170,7 @@ check: deps
 	$(MAKE) check-freestanding
 	$(MAKE) cppcheck
 	$(MAKE) check-cli
+	$(MAKE) check-langevin-identity
 	$(MAKE) check-rng
 	$(MAKE) check-boards
 	$(MAKE) check-monitor

@@ -57,6 +57,8 @@ void lgv_run(lgv_t *s, uint64_t k)
      * word: a struct assignment may become a memcpy call on small cores). */
     rng_t g;
     fx_t n = s->n, N = s->m.N, dt = s->dt, sdev = s->sdev;
+    const fx_t ou_k = s->ou_k, ou_m = s->ou_m;
+    const bool unit_dt = dt == FX_ONE; /* fx_mul(d, 1) is d: skip the product */
     fx_u128_t sum;
     uint64_t i;
     g.s[0] = s->rng.s[0];
@@ -66,8 +68,8 @@ void lgv_run(lgv_t *s, uint64_t k)
     sum.hi = s->sum.hi;
     sum.lo = s->sum.lo;
     for (i = 0; i < k; i++) {
-        fx_t d = s->ou_k ? -fx_mul(s->ou_k, n - s->ou_m) : red_drift(&s->m, n);
-        n += fx_mul(d, dt) + fx_mul(sdev, nrm_draw(&g));
+        fx_t d = ou_k ? -fx_mul(ou_k, n - ou_m) : red_drift(&s->m, n);
+        n += (unit_dt ? d : fx_mul(d, dt)) + fx_mul(sdev, nrm_draw(&g));
         if (n < 0 || n > N)
             n = lgv_reflect(n, N);
         fx_u128_add64(&sum, (uint64_t)n);

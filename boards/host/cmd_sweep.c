@@ -1,5 +1,6 @@
-/* cmd_sweep.c - antjam sweep: the SCA over a grid of (f, N), one CSV row per
- * point, each point seeded on its own so a row never depends on the others. */
+/* cmd_sweep.c - antjam sweep: the SCA, or the reduced model's Langevin run
+ * or exact stationary answer, over a grid of (f, N), one CSV row per point,
+ * each point seeded on its own so a row never depends on the others. */
 #include <stdbool.h>
 #include <string.h>
 #include "aj_config.h"
@@ -9,10 +10,13 @@
 #include "jobs.h"
 #include "port.h"
 #include "record.h"
+#include "redopt.h"
 #include "scaopt.h"
 
 /* Distinct N for one L fit in 2L - 1 values; a --N list may repeat some. */
 #define SWEEP_MAX_N (2u * ANTJAM_MAX_L)
+/* The longest Langevin run of one point, as antjam langevin allows. */
+#define SWEEP_STEPS_MAX 1000000000000ull
 #define SWEEP_MAX_F 256u
 #define SWEEP_MAX_JOBS 256u
 #define ITEM_MAX 64u
@@ -27,9 +31,21 @@ static const cli_flag_t point_flags[] = {
 
 static const cli_flag_t run_flags[] = {
     {"jobs", "K", "1", "run the points in K processes (rows identical to --jobs 1)"},
+    {"model", "name", "sca",
+     "sca (the cellular automaton), langevin (the Langevin equation, run) or "
+     "stationary (its exact long-run answer)"},
     {NULL, NULL, NULL, NULL}};
 
-static const cli_flag_t *const tables[] = {point_flags, scaopt_flags, run_flags, NULL};
+/* The reduced model's flags (--model langevin, stationary). */
+static const cli_flag_t red_flags[] = {
+    {"Gamma", "g", "0.245", "langevin, stationary: noise strength, 0.001 .. 1000"},
+    {"dt", "t", "1", "langevin: time step, above 0 and at most 100"},
+    {"steps", "n", "1e8", "langevin: steps of each run"},
+    {NULL, NULL, NULL, NULL}};
+
+static const cli_flag_t *const tables[] = {point_flags, scaopt_flags, run_flags, red_flags, NULL};
+
+typedef enum { MODEL_SCA, MODEL_LANGEVIN, MODEL_STATIONARY } model_t;
 
 static const cli_cmd_t sweep_cmd = {
     "sweep", "[flags]",
@@ -46,10 +62,18 @@ static const cli_cmd_t sweep_cmd = {
     "A --rho range is stepped in exact units of 1e-9; each rho becomes\n"
     "N = round(rho * 2L), and a point whose N equals the previous point's N is\n"
     "dropped, so every N runs once. A --N list runs as given.\n"
-    "With --init pbc and no --L, each point has L = (N + 20) / 2 (use --N then).\n"};
+    "With --init pbc and no --L, each point has L = (N + 20) / 2 (use --N then).\n"
+    "--model langevin runs antjam langevin at each point (--mcs, --burn, --init do\n"
+    "not apply; L may be up to 32767) and prints\n"
+    "  L,N,rho,f,Q,q,Gamma,dt,steps,seed,n_bar,J\n"
+    "with the seed derived as above (antjam langevin --seed <seed> reproduces the\n"
+    "row); --model stationary prints the exact answer (antjam stationary):\n"
+    "  L,N,rho,f,Q,q,Gamma,n_bar,J,n_bar_err\n"};
 
 typedef struct {
     scaopt_t o;
+    model_t model;
+    uint64_t gamma_e9, dt_e9, steps; /* the reduced model's */
     uint16_t L[SWEEP_MAX_N], N[SWEEP_MAX_N];
     prob_t f[SWEEP_MAX_F];
     unsigned nn, nf;
@@ -81,10 +105,102 @@ static void run_point(void *ctx, unsigned i, const aj_out_t *out)
     rec_csv_row(out, &s.p, o.burn, &s.c);
 }
 
+/* The reduced model's L and N for one point: L up to RED_L_MAX, any N in
+ * 1 .. 2L-1 (whole, like the SCA's, so the two sweeps share their grid). */
+static int red_point(const cli_args_t *a, sweep_t *w, const scaopt_n_t *n)
+{
+    const char *nf = n->is_rho ? "rho" : "N";
+    uint64_t L = w->o.L_given ? w->o.L : SCAOPT_L_DEFAULT, N;
+    if (L < 1u || L > RED_L_MAX)
+        return cli_fail(a, "L", "%s (got '%s')", aj_strerror(AJ_ERR_RED_L), cli_text(a, "L"));
+    N = n->is_rho ? (n->value * 2u * L + 500000000u) / 1000000000u : n->value;
+    if (N < 1u || N >= 2u * L)
+        return cli_fail(a, nf, "%s (got '%s', so N = %llu; L = %llu)",
+                        aj_strerror(AJ_ERR_RED_N), n->text, (unsigned long long)N,
+                        (unsigned long long)L);
+    w->o.p.L = (uint16_t)L;
+    w->o.p.N = (uint16_t)N;
+    return AJ_OK;
+}
+
+/* The reduced model at point i: its parameters, seed derived as for the SCA. */
+static void red_at(const sweep_t *w, unsigned i, lgv_params_t *p)
+{
+    unsigned in = i % w->nn;
+    lgv_params_default(p);
+    p->model.L = w->L[in];
+    p->model.N = FX_INT(w->N[in]);
+    p->model.Q = w->o.p.Q;
+    p->model.q = w->o.p.q;
+    p->model.f = w->f[i / w->nn];
+    p->gamma = fx_from_e9(w->gamma_e9);
+    p->dt = fx_from_e9(w->dt_e9);
+    p->seed = point_seed(w->o.p.seed, w->N[in], p->model.f);
+}
+
+/* L,N,rho,f,Q,q,Gamma, the columns both reduced rows start with. */
+static void red_columns(const aj_out_t *out, const sweep_t *w, const lgv_params_t *p)
+{
+    fmt_u64(out, p->model.L);
+    fmt_char(out, ',');
+    fmt_u64(out, (uint64_t)(p->model.N / FX_ONE));
+    fmt_char(out, ',');
+    fmt_ratio_trim(out, (uint64_t)(p->model.N / FX_ONE), 2u * (uint64_t)p->model.L, 9);
+    fmt_char(out, ',');
+    redopt_prob(out, p->model.f);
+    fmt_char(out, ',');
+    redopt_prob(out, p->model.Q);
+    fmt_char(out, ',');
+    redopt_prob(out, p->model.q);
+    fmt_char(out, ',');
+    redopt_e9(out, w->gamma_e9);
+    fmt_char(out, ',');
+}
+
+static void run_langevin(void *ctx, unsigned i, const aj_out_t *out)
+{
+    static lgv_t s;
+    const sweep_t *w = ctx;
+    lgv_params_t p;
+    red_at(w, i, &p);
+    if (lgv_init(&s, &p) != AJ_OK)
+        return; /* validated when the grid was built */
+    lgv_run(&s, w->steps);
+    red_columns(out, w, &p);
+    redopt_e9(out, w->dt_e9);
+    fmt_char(out, ',');
+    fmt_u64(out, w->steps);
+    fmt_char(out, ',');
+    fmt_u64(out, p.seed);
+    fmt_char(out, ',');
+    redopt_fx(out, lgv_n_bar(&s));
+    fmt_char(out, ',');
+    redopt_fx(out, lgv_J(&s));
+    fmt_char(out, '\n');
+}
+
+static void run_stationary(void *ctx, unsigned i, const aj_out_t *out)
+{
+    const sweep_t *w = ctx;
+    lgv_params_t p;
+    red_model_t m;
+    red_stat_t st;
+    red_at(w, i, &p);
+    if (red_init(&m, &p.model) != AJ_OK || red_stationary(&m, p.gamma, &st) != AJ_OK)
+        return;
+    red_columns(out, w, &p);
+    redopt_fx(out, st.n_bar);
+    fmt_char(out, ',');
+    redopt_fx(out, st.J);
+    fmt_char(out, ',');
+    fmt_ratio_trim(out, (uint64_t)st.err, (uint64_t)FX_ONE, 12);
+    fmt_char(out, '\n');
+}
+
 /* Check one point's N and keep it (rho ranges drop a repeated N). */
 static int add_n(const cli_args_t *a, sweep_t *w, const scaopt_n_t *n, bool dedup)
 {
-    int err = scaopt_point(a, &w->o, n);
+    int err = w->model == MODEL_SCA ? scaopt_point(a, &w->o, n) : red_point(a, w, n);
     if (err)
         return err;
     if (dedup && w->nn && w->N[w->nn - 1] == w->o.p.N && w->L[w->nn - 1] == w->o.p.L)
@@ -198,6 +314,48 @@ static int f_list(const cli_args_t *a, sweep_t *w)
     return AJ_OK;
 }
 
+/* --model and the flags that belong to one model only. */
+static int parse_model(const cli_args_t *a, sweep_t *w)
+{
+    static const char *const sca_only[3] = {"mcs", "burn", "init"};
+    const char *name = cli_text(a, "model");
+    unsigned i;
+    int err;
+    if (strcmp(name, "sca") == 0)
+        w->model = MODEL_SCA;
+    else if (strcmp(name, "langevin") == 0)
+        w->model = MODEL_LANGEVIN;
+    else if (strcmp(name, "stationary") == 0)
+        w->model = MODEL_STATIONARY;
+    else
+        return cli_fail(a, "model", "sca, langevin or stationary (got '%s')", name);
+    if (w->model == MODEL_SCA) {
+        if (cli_given(a, "Gamma") || cli_given(a, "dt") || cli_given(a, "steps"))
+            return cli_fail(a, cli_given(a, "Gamma") ? "Gamma" : cli_given(a, "dt") ? "dt" : "steps",
+                            "only with --model langevin or stationary");
+        return AJ_OK;
+    }
+    for (i = 0; i < 3; i++)
+        if (cli_given(a, sca_only[i]))
+            return cli_fail(a, sca_only[i], "only with --model sca");
+    if (w->model == MODEL_STATIONARY && (cli_given(a, "dt") || cli_given(a, "steps")))
+        return cli_fail(a, cli_given(a, "dt") ? "dt" : "steps", "only with --model langevin");
+    if ((err = cli_fixed(a, "Gamma", cli_text(a, "Gamma"), 9, 1000u * REDOPT_E9, &w->gamma_e9)))
+        return err;
+    if (w->gamma_e9 < 1000000u)
+        return cli_fail(a, "Gamma", "%s (got '%s')", aj_strerror(AJ_ERR_GAMMA),
+                        cli_text(a, "Gamma"));
+    if ((err = cli_fixed(a, "dt", cli_text(a, "dt"), 9, 100u * REDOPT_E9, &w->dt_e9)) ||
+        (err = cli_u64(a, "steps", cli_text(a, "steps"), SWEEP_STEPS_MAX, &w->steps)))
+        return err;
+    if (w->dt_e9 == 0)
+        return cli_fail(a, "dt", "%s (got '%s')", aj_strerror(AJ_ERR_DT), cli_text(a, "dt"));
+    if (w->steps == 0)
+        return cli_fail(a, "steps", "n_bar needs at least 1 step (got '%s')",
+                        cli_text(a, "steps"));
+    return AJ_OK;
+}
+
 int cmd_sweep(int argc, char **argv)
 {
     static sweep_t w;
@@ -208,7 +366,7 @@ int cmd_sweep(int argc, char **argv)
     if (err)
         return err == CLI_HELP ? CLI_OK : err;
     w.nn = w.nf = 0;
-    if ((err = scaopt_parse(&a, &w.o)) || (err = f_list(&a, &w)))
+    if ((err = parse_model(&a, &w)) || (err = scaopt_parse(&a, &w.o)) || (err = f_list(&a, &w)))
         return err;
     if (cli_given(&a, "N") && cli_given(&a, "rho"))
         return cli_fail(&a, "rho", "cannot be used with --N (give one of them)");
@@ -219,6 +377,15 @@ int cmd_sweep(int argc, char **argv)
     if (jobs == 0)
         return cli_fail(&a, "jobs", "at least 1 process is needed (got '0')");
 
-    rec_csv_header(&out);
-    return jobs_run(w.nn * w.nf, (unsigned)jobs, run_point, &w);
+    switch (w.model) {
+    case MODEL_LANGEVIN:
+        fmt_str(&out, "L,N,rho,f,Q,q,Gamma,dt,steps,seed,n_bar,J\n");
+        return jobs_run(w.nn * w.nf, (unsigned)jobs, run_langevin, &w);
+    case MODEL_STATIONARY:
+        fmt_str(&out, "L,N,rho,f,Q,q,Gamma,n_bar,J,n_bar_err\n");
+        return jobs_run(w.nn * w.nf, (unsigned)jobs, run_stationary, &w);
+    default:
+        rec_csv_header(&out);
+        return jobs_run(w.nn * w.nf, (unsigned)jobs, run_point, &w);
+    }
 }

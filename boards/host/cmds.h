@@ -8,6 +8,11 @@
 int cmd_sca(int argc, char **argv);
 int cmd_sweep(int argc, char **argv);
 int cmd_rng(int argc, char **argv);
+int cmd_langevin(int argc, char **argv);
+int cmd_map(int argc, char **argv);
+int cmd_fixed_points(int argc, char **argv);
+int cmd_saddle_node(int argc, char **argv);
+int cmd_stationary(int argc, char **argv);
 int cmd_monitor(int argc, char **argv);
 int cmd_console(int argc, char **argv);
 

@@ -1,22 +1,34 @@
 /* bench.c - ns per elementary update of the packed engine and of the naive
- * reference (tests/ref_engine.c), measured in one run from the same state.
+ * reference (tests/ref_engine.c), measured in one run from the same state;
+ * then ns per step of the reduced model's Langevin integrator (core/langevin.h).
  *
  * For each point both engines start from the same lattice and random stream
  * (the packed engine's state after a burn-in, copied into the reference), so
  * they run the very same trajectory and do the very same work per update;
  * the packed engine simply runs longer so that its time is well above the
  * clock's resolution. The target is a ratio of at least 2 at every point.
+ *
+ * A Langevin step is one normal draw, the drift D(n) (a 128/64-bit division
+ * and n^-1.85 through log2 and exp2 in fixed point), two Q32 products and the
+ * reflection. Each point runs LGV_CHUNKS chunks of LGV_STEPS steps after a
+ * burn-in, and the fastest chunk is reported (the machine is shared; the
+ * slow chunks are other work). The target is under 10 ns per step.
  */
 #include <stdio.h>
+#include "langevin.h"
 #include "port.h"
 #include "ref_engine.h"
 #include "sca.h"
 
 #define BURN_MCS 2000u
 #define TARGET_RATIO 2.0
+#define LGV_STEPS 4000000u
+#define LGV_CHUNKS 5u
+#define LGV_TARGET_NS 10.0
 
 static sca_t start, packed;
 static ref_t naive;
+static lgv_t lgv;
 
 /* The reference, set to exactly the packed engine's state. */
 static void ref_from_sca(ref_t *r, const sca_t *s)
@@ -36,6 +48,48 @@ static void ref_from_sca(ref_t *r, const sca_t *s)
 static double ns_per_update(uint64_t t0, uint64_t t1, unsigned mcs, unsigned L)
 {
     return (double)(t1 - t0) / ((double)mcs * 2.0 * L);
+}
+
+/* The Langevin table: 1 when every point is under the target. */
+static int bench_langevin(void)
+{
+    static const struct {
+        const char *what;
+        uint16_t N;
+        prob_t f;
+    } pts[] = {
+        {"free flow", 20, 0},
+        {"jam", 100, 0},
+        {"jam", 150, 644245094u}, /* f = 0.3 */
+    };
+    unsigned i, k, ok = 1;
+    printf("\nLangevin steps, L = 500, Gamma = 0.245, dt = 1, seed 1, fastest of %u x %u steps\n",
+           LGV_CHUNKS, LGV_STEPS);
+    printf("%-10s %-5s %-5s %12s %10s\n", "state", "N", "f", "ns/step", "n_bar");
+    for (i = 0; i < sizeof pts / sizeof pts[0]; i++) {
+        lgv_params_t p;
+        double best = 1e30;
+        lgv_params_default(&p);
+        p.model.N = FX_INT(pts[i].N);
+        p.model.f = pts[i].f;
+        lgv_init(&lgv, &p);
+        lgv_run(&lgv, LGV_STEPS / 4u);
+        for (k = 0; k < LGV_CHUNKS; k++) {
+            uint64_t t0 = port_cycles(), t1;
+            double ns;
+            lgv_run(&lgv, LGV_STEPS);
+            t1 = port_cycles();
+            ns = (double)(t1 - t0) / LGV_STEPS;
+            if (ns < best)
+                best = ns;
+        }
+        if (best >= LGV_TARGET_NS)
+            ok = 0;
+        printf("%-10s %-5u %-5s %12.2f %10.3f\n", pts[i].what, (unsigned)pts[i].N,
+               pts[i].f ? "0.3" : "0", best, (double)lgv_n_bar(&lgv) / 4294967296.0);
+    }
+    printf("target: under %.0f ns per Langevin step: %s\n", LGV_TARGET_NS, ok ? "met" : "NOT MET");
+    return (int)ok;
 }
 
 int main(void)
@@ -88,5 +142,5 @@ int main(void)
     }
     printf("target: packed at least %.0fx faster at every point: %s\n", TARGET_RATIO,
            worst_ok ? "met" : "NOT MET");
-    return worst_ok ? 0 : 1;
+    return bench_langevin() && worst_ok ? 0 : 1;
 }

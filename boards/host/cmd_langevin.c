@@ -1,0 +1,129 @@
+/* cmd_langevin.c - antjam langevin: the Langevin equation of the PBC size,
+ * stats lines every K steps and a summary, as text (the lines a board prints,
+ * from core/langevin.h) or as JSON lines. */
+#include "aj_err.h"
+#include "cli.h"
+#include "cmds.h"
+#include "langevin.h"
+#include "port.h"
+#include "redopt.h"
+
+/* The longest run: the 128-bit sum holds any, but 1e12 steps is 10^4 times
+ * the paper's 10^8. */
+#define LGV_STEPS_MAX 1000000000000ull
+
+static const cli_flag_t run_flags[] = {
+    {"dt", "t", "1", "time step, above 0 and at most 100"},
+    {"steps", "n", "1e8", "steps to run; n_bar is the mean of n after each of them"},
+    {"seed", "n", "1", "seed of the random stream, a whole number below 1e19"},
+    {"every", "K", NULL, "a stats line every K steps, 0 for none (default steps/10, at least 1)"},
+    {"json", NULL, NULL, "JSON lines: one object per stats line, then one with everything"},
+    {NULL, NULL, NULL, NULL}};
+
+static const cli_flag_t *const tables[] = {redopt_n_flag, redopt_model_flags, redopt_gamma_flag,
+                                           run_flags, NULL};
+
+static const cli_cmd_t langevin_cmd = {
+    "langevin", "--N n [flags]",
+    "Integrates dn/dt = D(n) + xi(t), <xi(t) xi(s)> = 2 Gamma delta(t - s), with\n"
+    "D(n) = 2v (N - n) / (2L - n) - alpha(n), by Euler-Maruyama in fixed point:\n"
+    "n <- n + D(n) dt + sqrt(2 Gamma dt) g, reflected into [0, N], from n uniform\n"
+    "in [1, N]. Prints a stats line every --every steps and a summary, the same\n"
+    "text a board prints:\n"
+    "  t=1000000 n=52.31 J=0.0217          (the steps since the last line)\n"
+    "  end steps=100000000 n_bar=52.284631 J=0.021744\n"
+    "n, n_bar: the mean of n; J = v (N - n_bar) / (2L), the model's flux.\n",
+    tables,
+    "With --json each stats line is {\"t\":..,\"n\":..,\"J\":..} and the last line holds\n"
+    "the inputs, n_bar and J to 9 decimals. The same flags and seed give the same\n"
+    "bytes on every build and board (integer arithmetic only).\n"};
+
+static void json_line(const aj_out_t *o, const lgv_t *s, fx_t n)
+{
+    redopt_key(o, "{", "t");
+    fmt_u64(o, s->t);
+    redopt_key(o, ",", "n");
+    lgv_fmt_fx(o, n, 2);
+    redopt_key(o, ",", "J");
+    lgv_fmt_fx(o, red_flux(&s->m, n), 4);
+    fmt_str(o, "}\n");
+}
+
+static void json_end(const aj_out_t *o, const redopt_t *r, const lgv_t *s, uint64_t dt_e9,
+                     uint64_t seed)
+{
+    fmt_char(o, '{');
+    redopt_json_inputs(o, r, true);
+    redopt_key(o, ",", "dt");
+    redopt_e9(o, dt_e9);
+    redopt_key(o, ",", "steps");
+    fmt_u64(o, s->t);
+    redopt_key(o, ",", "seed");
+    fmt_u64(o, seed);
+    redopt_key(o, ",", "n_bar");
+    redopt_fx(o, lgv_n_bar(s));
+    redopt_key(o, ",", "J");
+    redopt_fx(o, lgv_J(s));
+    fmt_str(o, "}\n");
+}
+
+int cmd_langevin(int argc, char **argv)
+{
+    static lgv_t s;
+    cli_args_t a;
+    redopt_t r;
+    red_model_t m;
+    lgv_params_t p;
+    lgv_report_t rep;
+    uint64_t N_e9, dt_e9, steps, every, done = 0;
+    aj_out_t out = {port_put, NULL};
+    bool json;
+    int err = cli_parse(&a, &langevin_cmd, argc, argv);
+    if (err)
+        return err == CLI_HELP ? CLI_OK : err;
+    if (!cli_given(&a, "N"))
+        return cli_fail(&a, "N", "required (the number of particles)");
+    if ((err = redopt_parse(&a, &r)) || (err = redopt_n(&a, "N", cli_text(&a, "N"), &N_e9)) ||
+        (err = redopt_model(&a, &r, N_e9, cli_text(&a, "N"), &m)) ||
+        (err = cli_fixed(&a, "dt", cli_text(&a, "dt"), 9, 100u * REDOPT_E9, &dt_e9)) ||
+        (err = cli_u64(&a, "steps", cli_text(&a, "steps"), LGV_STEPS_MAX, &steps)))
+        return err;
+    if (dt_e9 == 0)
+        return cli_fail(&a, "dt", "%s (got '%s')", aj_strerror(AJ_ERR_DT), cli_text(&a, "dt"));
+    if (steps == 0)
+        return cli_fail(&a, "steps", "n_bar needs at least 1 step (got '%s')",
+                        cli_text(&a, "steps"));
+    lgv_params_default(&p);
+    p.model = r.p;
+    p.gamma = r.gamma;
+    p.dt = fx_from_e9(dt_e9);
+    if ((err = cli_u64(&a, "seed", cli_text(&a, "seed"), UINT64_MAX, &p.seed)))
+        return err;
+    if (cli_given(&a, "every")) {
+        if ((err = cli_u64(&a, "every", cli_text(&a, "every"), UINT64_MAX, &every)))
+            return err;
+    } else {
+        every = steps / 10u ? steps / 10u : 1u;
+    }
+    if ((err = lgv_init(&s, &p)))
+        return cli_fail(&a, NULL, "%s", aj_strerror(err)); /* validated above: not reached */
+
+    json = cli_given(&a, "json");
+    lgv_report_start(&rep, &s);
+    while (done < steps) {
+        uint64_t k = every && every < steps - done ? every : steps - done;
+        lgv_run(&s, k);
+        done += k;
+        if (every && k == every) {
+            if (json)
+                json_line(&out, &s, lgv_report_interval(&rep, &s));
+            else
+                lgv_report_line(&rep, &s, &out);
+        }
+    }
+    if (json)
+        json_end(&out, &r, &s, dt_e9, p.seed);
+    else
+        lgv_report_summary(&s, &out);
+    return CLI_OK;
+}

@@ -1,0 +1,313 @@
+/* cmd_reduced.c - the deterministic side of the reduced model: antjam map,
+ * fixed-points, saddle-node and stationary (core/reduced.h). */
+#include <string.h>
+#include "aj_err.h"
+#include "cli.h"
+#include "cmds.h"
+#include "port.h"
+#include "redopt.h"
+
+#define MAP_STEPS_MAX 100000000ull
+#define FP_MAX_POINTS 1000000u
+#define ITEM_MAX 64u
+
+static const cli_flag_t json_flag[] = {
+    {"json", NULL, NULL, "JSON lines instead of text"},
+    {NULL, NULL, NULL, NULL}};
+
+static const char *stab_name(red_stab_t s)
+{
+    return s == RED_STABLE ? "stable" : s == RED_UNSTABLE ? "unstable" : "free-flow";
+}
+
+/* --N for the commands that need one value of it, into o and m. */
+static int one_model(const cli_args_t *a, redopt_t *o, red_model_t *m)
+{
+    uint64_t N_e9;
+    int err;
+    if (!cli_given(a, "N"))
+        return cli_fail(a, "N", "required (the number of particles)");
+    if ((err = redopt_parse(a, o)) || (err = redopt_n(a, "N", cli_text(a, "N"), &N_e9)))
+        return err;
+    return redopt_model(a, o, N_e9, cli_text(a, "N"), m);
+}
+
+/* ---- map ------------------------------------------------------------------------ */
+
+static const cli_flag_t map_flags[] = {
+    {"n0", "n", NULL, "the starting n, 0 <= n0 <= N (required)"},
+    {"steps", "n", "100", "steps of the map"},
+    {NULL, NULL, NULL, NULL}};
+
+static const cli_flag_t *const map_tables[] = {redopt_n_flag, redopt_model_flags, map_flags,
+                                               json_flag, NULL};
+
+static const cli_cmd_t map_cmd = {
+    "map", "--N n --n0 n [flags]",
+    "Iterates the deterministic map n_{t+1} = n_t + D(n_t), clamped into [0, N],\n"
+    "D(n) = 2v (N - n) / (2L - n) - alpha(n), and prints the trajectory n_0, n_1,\n"
+    "..., n_steps, one value per line (9 decimals, trailing zeros trimmed).\n",
+    map_tables,
+    "With --json each line is {\"t\":..,\"n\":..}.\n"};
+
+int cmd_map(int argc, char **argv)
+{
+    cli_args_t a;
+    redopt_t o;
+    red_model_t m;
+    uint64_t n0_e9, steps, t;
+    aj_out_t out = {port_put, NULL};
+    fx_t n;
+    bool json;
+    int err = cli_parse(&a, &map_cmd, argc, argv);
+    if (err)
+        return err == CLI_HELP ? CLI_OK : err;
+    if ((err = one_model(&a, &o, &m)))
+        return err;
+    if (!cli_given(&a, "n0"))
+        return cli_fail(&a, "n0", "required (the starting n)");
+    if ((err = cli_fixed(&a, "n0", cli_text(&a, "n0"), 9, o.N_e9, &n0_e9)) ||
+        (err = cli_u64(&a, "steps", cli_text(&a, "steps"), MAP_STEPS_MAX, &steps)))
+        return err;
+    json = cli_given(&a, "json");
+    n = fx_from_e9(n0_e9);
+    for (t = 0;; t++) {
+        if (json) {
+            redopt_key(&out, "{", "t");
+            fmt_u64(&out, t);
+            redopt_key(&out, ",", "n");
+            redopt_fx(&out, n);
+            fmt_str(&out, "}\n");
+        } else {
+            redopt_fx(&out, n);
+            fmt_char(&out, '\n');
+        }
+        if (t == steps)
+            break;
+        n = red_map(&m, n);
+    }
+    return CLI_OK;
+}
+
+/* ---- fixed-points ------------------------------------------------------------------ */
+
+static const cli_flag_t fp_flags[] = {
+    {"N", "a[:b:step]", NULL,
+     "particle numbers a, a+step, ... up to b inclusive, in exact steps of 1e-9 (required)"},
+    {NULL, NULL, NULL, NULL}};
+
+static const cli_flag_t *const fp_tables[] = {fp_flags, redopt_model_flags, json_flag, NULL};
+
+static const cli_cmd_t fp_cmd = {
+    "fixed-points", "--N a:b:step [flags]",
+    "Prints every fixed point of the map in [0, N], for each N of the range, as\n"
+    "CSV rows N,n,stability (paper Fig. 7):\n"
+    "  stable      D > 0 below n, D < 0 above: the map and the noise come back\n"
+    "  unstable    D < 0 below, D > 0 above: the threshold between the two\n"
+    "  free-flow   n = 0 with D(0) <= 0: no cluster grows\n"
+    "Roots are found to 2^-32 by bisection on the pieces n <= 10 and n > 10 of\n"
+    "D; the jump of alpha at n = 10 is never reported as a root. An N with no\n"
+    "fixed point prints no row.\n",
+    fp_tables,
+    "With --json each row is {\"N\":..,\"n\":..,\"stability\":\"..\"}.\n"};
+
+/* text[0 .. len-1] into buf, a part of a:b:step. */
+static int part(const cli_args_t *a, char *buf, const char *text, size_t len)
+{
+    if (len >= ITEM_MAX)
+        return cli_fail(a, "N", "a part is longer than %u characters", ITEM_MAX - 1u);
+    memcpy(buf, text, len);
+    buf[len] = '\0';
+    return AJ_OK;
+}
+
+/* "a" or "a:b:step" in units of 1e-9 into v[0..2]. */
+static int range(const cli_args_t *a, const char *name, const char *text, uint64_t v[3])
+{
+    const char *c1 = strchr(text, ':'), *c2 = c1 ? strchr(c1 + 1, ':') : NULL;
+    char parts[3][ITEM_MAX];
+    unsigned np = c1 ? 3u : 1u, i;
+    int err;
+    if ((c1 && !c2) || (c2 && strchr(c2 + 1, ':')))
+        return cli_fail(a, name, "give a or a:b:step (got '%s')", text);
+    if (!c1)
+        err = part(a, parts[0], text, strlen(text));
+    else if (!(err = part(a, parts[0], text, (size_t)(c1 - text))) &&
+             !(err = part(a, parts[1], c1 + 1, (size_t)(c2 - c1 - 1))))
+        err = part(a, parts[2], c2 + 1, strlen(c2 + 1));
+    if (err)
+        return err;
+    for (i = 0; i < np; i++)
+        if ((err = redopt_n(a, name, parts[i], &v[i])))
+            return err;
+    if (np == 1) {
+        v[1] = v[0];
+        v[2] = 1;
+    }
+    if (v[2] == 0)
+        return cli_fail(a, name, "the step must be above 0 (got '%s')", parts[2]);
+    if (v[1] < v[0])
+        return cli_fail(a, name, "the range is empty, b < a (got '%s')", text);
+    if ((v[1] - v[0]) / v[2] >= FP_MAX_POINTS)
+        return cli_fail(a, name, "more than %u points", FP_MAX_POINTS);
+    return AJ_OK;
+}
+
+int cmd_fixed_points(int argc, char **argv)
+{
+    cli_args_t a;
+    redopt_t o;
+    red_model_t m;
+    uint64_t v[3], N;
+    aj_out_t out = {port_put, NULL};
+    bool json;
+    int err = cli_parse(&a, &fp_cmd, argc, argv);
+    if (err)
+        return err == CLI_HELP ? CLI_OK : err;
+    if (!cli_given(&a, "N"))
+        return cli_fail(&a, "N", "required (a range a:b:step, or one N)");
+    if ((err = redopt_parse(&a, &o)) || (err = range(&a, "N", cli_text(&a, "N"), v)))
+        return err;
+    /* Check both ends before printing anything. */
+    if ((err = redopt_model(&a, &o, v[0], cli_text(&a, "N"), &m)) ||
+        (err = redopt_model(&a, &o, v[0] + (v[1] - v[0]) / v[2] * v[2], cli_text(&a, "N"), &m)))
+        return err;
+    json = cli_given(&a, "json");
+    if (!json)
+        fmt_str(&out, "N,n,stability\n");
+    for (N = v[0]; N <= v[1]; N += v[2]) {
+        red_fp_t fp[RED_FP_MAX];
+        unsigned k, i;
+        (void)redopt_model(&a, &o, N, cli_text(&a, "N"), &m);
+        red_fixed_points(&m, fp, &k);
+        for (i = 0; i < k; i++) {
+            if (json) {
+                redopt_key(&out, "{", "N");
+                redopt_e9(&out, N);
+                redopt_key(&out, ",", "n");
+                redopt_fx(&out, fp[i].n);
+                redopt_key(&out, ",", "stability");
+                fmt_char(&out, '"');
+                fmt_str(&out, stab_name(fp[i].stab));
+                fmt_str(&out, "\"}\n");
+            } else {
+                redopt_e9(&out, N);
+                fmt_char(&out, ',');
+                redopt_fx(&out, fp[i].n);
+                fmt_char(&out, ',');
+                fmt_str(&out, stab_name(fp[i].stab));
+                fmt_char(&out, '\n');
+            }
+        }
+    }
+    return CLI_OK;
+}
+
+/* ---- saddle-node ------------------------------------------------------------------- */
+
+static const cli_flag_t *const sn_tables[] = {redopt_model_flags, json_flag, NULL};
+
+static const cli_cmd_t sn_cmd = {
+    "saddle-node", "[flags]",
+    "Prints the saddle-node point of the map: the smallest N_c at which D has a\n"
+    "pair of roots above n = 10, and the n_c where they meet:\n"
+    "  N_c=47.874130186 n_c=31.264279023\n"
+    "(N_c = min g(n), g(n) = n + alpha(n) (2L - n) / (2v), found to 2^-32 in n).\n"
+    "When there is none (g has no minimum above 10) both are printed as none.\n",
+    sn_tables,
+    "With --json one object holds the inputs, N_c and n_c (null when none).\n"};
+
+int cmd_saddle_node(int argc, char **argv)
+{
+    cli_args_t a;
+    redopt_t o;
+    red_model_t m;
+    fx_t Nc, nc;
+    bool found;
+    aj_out_t out = {port_put, NULL};
+    int err = cli_parse(&a, &sn_cmd, argc, argv);
+    if (err)
+        return err == CLI_HELP ? CLI_OK : err;
+    if ((err = redopt_parse(&a, &o)) || (err = redopt_model(&a, &o, REDOPT_E9, "1", &m)))
+        return err;
+    found = red_saddle_node(&m, &Nc, &nc);
+    if (cli_given(&a, "json")) {
+        fmt_char(&out, '{');
+        redopt_json_inputs(&out, &o, false);
+        redopt_key(&out, ",", "N_c");
+        if (found)
+            redopt_fx(&out, Nc);
+        else
+            fmt_str(&out, "null");
+        redopt_key(&out, ",", "n_c");
+        if (found)
+            redopt_fx(&out, nc);
+        else
+            fmt_str(&out, "null");
+        fmt_str(&out, "}\n");
+    } else if (found) {
+        fmt_str(&out, "N_c=");
+        redopt_fx(&out, Nc);
+        fmt_str(&out, " n_c=");
+        redopt_fx(&out, nc);
+        fmt_char(&out, '\n');
+    } else {
+        fmt_str(&out, "N_c=none n_c=none\n");
+    }
+    return CLI_OK;
+}
+
+/* ---- stationary -------------------------------------------------------------------- */
+
+static const cli_flag_t *const st_tables[] = {redopt_n_flag, redopt_model_flags, redopt_gamma_flag,
+                                              json_flag, NULL};
+
+static const cli_cmd_t st_cmd = {
+    "stationary", "--N n [flags]",
+    "Prints the exact long-run answer of the Langevin equation: the mean of n\n"
+    "under the stationary density p(n) ~ exp(U(n) / Gamma) on [0, N], U the\n"
+    "integral of D from 0, by quadrature, and its flux J = v (N - n_bar) / (2L):\n"
+    "  n_bar=90.389260378 J=0.009130203 n_bar_err=0.000000012806\n"
+    "n_bar_err bounds |n_bar - exact|: the quadrature's Richardson estimate plus\n"
+    "the fixed-point arithmetic's bound (docs/model.md, section 3).\n",
+    st_tables,
+    "With --json one object holds the inputs, n_bar, J, n_bar_err and the number\n"
+    "of quadrature points.\n"};
+
+int cmd_stationary(int argc, char **argv)
+{
+    cli_args_t a;
+    redopt_t o;
+    red_model_t m;
+    red_stat_t st;
+    aj_out_t out = {port_put, NULL};
+    int err = cli_parse(&a, &st_cmd, argc, argv);
+    if (err)
+        return err == CLI_HELP ? CLI_OK : err;
+    if ((err = one_model(&a, &o, &m)))
+        return err;
+    if ((err = red_stationary(&m, o.gamma, &st)))
+        return cli_fail(&a, "Gamma", "%s (got '%s')", aj_strerror(err), cli_text(&a, "Gamma"));
+    if (cli_given(&a, "json")) {
+        fmt_char(&out, '{');
+        redopt_json_inputs(&out, &o, true);
+        redopt_key(&out, ",", "n_bar");
+        redopt_fx(&out, st.n_bar);
+        redopt_key(&out, ",", "J");
+        redopt_fx(&out, st.J);
+        redopt_key(&out, ",", "n_bar_err");
+        fmt_ratio_trim(&out, (uint64_t)st.err, (uint64_t)FX_ONE, 12);
+        redopt_key(&out, ",", "points");
+        fmt_u64(&out, st.points);
+        fmt_str(&out, "}\n");
+    } else {
+        fmt_str(&out, "n_bar=");
+        fmt_ratio(&out, (uint64_t)st.n_bar, (uint64_t)FX_ONE, 9);
+        fmt_str(&out, " J=");
+        fmt_ratio(&out, (uint64_t)st.J, (uint64_t)FX_ONE, 9);
+        fmt_str(&out, " n_bar_err=");
+        fmt_ratio(&out, (uint64_t)st.err, (uint64_t)FX_ONE, 12);
+        fmt_char(&out, '\n');
+    }
+    return CLI_OK;
+}

@@ -1,0 +1,61 @@
+/* redopt.h - the reduced model as the command line describes it, shared by
+ * antjam langevin, map, fixed-points, saddle-node, stationary and the reduced
+ * sweeps: the common flags, their parsing with messages that name the flag,
+ * and the printing of fixed-point values. Owns redopt_t.
+ */
+#ifndef REDOPT_H
+#define REDOPT_H
+
+#include <stdbool.h>
+#include <stdint.h>
+#include "cli.h"
+#include "fixmath.h"
+#include "fmt.h"
+#include "langevin.h"
+#include "reduced.h"
+
+/* The largest N and Gamma as parse_fixed maxima in units of 1e-9. */
+#define REDOPT_E9 UINT64_C(1000000000)
+
+typedef struct {
+    red_params_t p;     /* L, Q, q, f; N when the command has one */
+    uint64_t N_e9;      /* N as given, in units of 1e-9 */
+    uint64_t gamma_e9;  /* Gamma as given (0 when the command has none) */
+    fx_t gamma;
+} redopt_t;
+
+/* --L --f --Q --q, as a cli table. */
+extern const cli_flag_t redopt_model_flags[];
+/* --N (one value). */
+extern const cli_flag_t redopt_n_flag[];
+/* --Gamma. */
+extern const cli_flag_t redopt_gamma_flag[];
+
+/* Parse --L --f --Q --q into o->p (N left at 1) and, when the command has it,
+ * --Gamma into o->gamma. */
+int redopt_parse(const cli_args_t *a, redopt_t *o);
+
+/* Parse an N (text, in units of 1e-9 into *e9) for flag `name`. */
+int redopt_n(const cli_args_t *a, const char *name, const char *text, uint64_t *e9);
+
+/* Set o->p.N from N in units of 1e-9 and validate the whole model with
+ * red_init into *m, naming --N or --L on failure; `text` is N as the user
+ * wrote it (for the message). */
+int redopt_model(const cli_args_t *a, redopt_t *o, uint64_t N_e9, const char *text,
+                 red_model_t *m);
+
+/* A Q32 value >= 0 with 9 decimals, trailing zeros trimmed (0.95, 47.87413). */
+void redopt_fx(const aj_out_t *o, fx_t x);
+
+/* A probability or a 1e-9 decimal as it was given (0.95, not 0.949999999). */
+void redopt_prob(const aj_out_t *o, prob_t p);
+void redopt_e9(const aj_out_t *o, uint64_t v);
+
+/* "\"name\":" after sep, for JSON objects. */
+void redopt_key(const aj_out_t *o, const char *sep, const char *name);
+
+/* The model's inputs as JSON members: "L":..,"N":..,"f":..,"Q":..,"q":..
+ * (N only when with_N), then "Gamma":.. when the command has one. */
+void redopt_json_inputs(const aj_out_t *o, const redopt_t *r, bool with_N);
+
+#endif

@@ -1,0 +1,65 @@
+#!/bin/sh
+# ident_langevin.sh - same seed, same bytes: the reduced model's output must
+# not depend on the compiler, its optimisation level or the 128-bit path.
+#   usage: sh tests/ident_langevin.sh ANTJAM1 ANTJAM2 ...
+# Runs each command below with every binary and compares the outputs byte for
+# byte with the first binary's. Prints "ok - ..." or "FAIL - ..." per command,
+# then "N passed, M failed"; exits 1 when any differ.
+set -u
+
+if [ $# -lt 2 ]; then
+    echo "usage: $0 antjam-binary antjam-binary..." >&2
+    exit 2
+fi
+T=$(mktemp -d)
+trap 'rm -rf "$T"' EXIT HUP INT TERM
+passed=0
+failed=0
+
+# Each line one command: the default run, the bistable point (many wedge and
+# tail draws), a coarse step that reflects often, walls hit at every step,
+# JSON, and the deterministic commands.
+cat >"$T/cmds" <<'EOF'
+langevin --N 100 --steps 200000 --every 20000
+langevin --N 35 --L 100 --Gamma 2 --dt 0.05 --steps 200000 --every 25000 --seed 9
+langevin --N 80 --L 300 --f 0.3 --dt 3 --steps 50000 --every 10000 --json
+langevin --N 2.5 --L 2 --Gamma 50 --f 1 --steps 20000 --every 5000 --seed 12345678901234567
+langevin --N 600 --f 0.01 --Gamma 0.001 --dt 0.5 --steps 30000 --every 6000
+map --N 60 --n0 50 --steps 300
+fixed-points --N 1:400:3.5 --f 0.3
+saddle-node --f 0.01 --json
+stationary --N 35 --L 100 --Gamma 2 --json
+stationary --N 150 --f 0.3
+sweep --model langevin --rho 0.05:0.2:0.05 --f 0,1 --steps 20000 --seed 3
+sweep --model stationary --L 100 --rho 0.1:0.4:0.1 --f 0.3
+EOF
+
+i=0
+while read -r cmd; do
+    i=$((i + 1))
+    first=""
+    bad=""
+    for aj in "$@"; do
+        # shellcheck disable=SC2086
+        if ! "$aj" $cmd >"$T/out.$i" 2>"$T/err.$i"; then
+            bad="$bad $aj (exit status)"
+            continue
+        fi
+        if [ -z "$first" ]; then
+            first=$aj
+            cp "$T/out.$i" "$T/want.$i"
+        elif ! cmp -s "$T/out.$i" "$T/want.$i"; then
+            bad="$bad $aj"
+        fi
+    done
+    if [ -z "$bad" ] && [ -s "$T/want.$i" ]; then
+        passed=$((passed + 1))
+        echo "ok - antjam $cmd: $# builds, the same $(wc -c <"$T/want.$i" | tr -d ' ') bytes"
+    else
+        failed=$((failed + 1))
+        echo "FAIL - antjam $cmd: differs from $first in:$bad"
+    fi
+done <"$T/cmds"
+
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]
