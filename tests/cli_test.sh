@@ -417,5 +417,29 @@ done <"$T/rows"
 if [ "$same" = yes ]; then ok "sweep --model langevin: each row is antjam langevin with the row's seed"
 else fail "sweep --model langevin: each row is antjam langevin with the row's seed" "$same"; fi
 
+# --- console: the board's serial console on stdin/stdout -------------------------
+# both NAME CMD1 CMD2: both commands must succeed.
+both() {
+    if eval "$2" && eval "$3"; then ok "$1"; else fail "$1"; fi
+}
+run console --help
+both "console --help exits 0 and names --pty" '[ "$rc" -eq 0 ]' "grep -q -- '--pty' \"\$T/out\""
+run console --baud 9600
+both "console with an unknown flag: exit 2, nothing on stdout" '[ "$rc" -eq 2 ]' '[ ! -s "$T/out" ]'
+printf 'set L 100\nset mcs 30\nset every 10\nset seed 4\nrun\n' | "$AJ" console >"$T/c1"
+"$AJ" sca --L 100 --mcs 30 --every 10 --seed 4 >"$T/c2"
+grep -E '^(t=|end )' "$T/c1" | sed 's/\*[0-9A-F][0-9A-F]$//' >"$T/c3"
+check "console: a run typed on stdin prints antjam sca's lines before the checksums" \
+    cmp -s "$T/c2" "$T/c3"
+ver=$("$AJ" --version | cut -d' ' -f2)
+both "console: the banner, the prompt and the echo first, OK done and the prompt last" \
+    '[ "$(head -n 2 "$T/c1")" = "antjam $ver board=host clock=1000000000 max_l=4096 protocol=1
+> set L 100" ]' '[ "$(tail -n 2 "$T/c1")" = "OK done
+> " ]'
+printf 'set f -0.1\nset L 0x10\nfrob\n' | "$AJ" console | grep '^ERR' >"$T/c1"
+check "console: bad input gets ERR 5, ERR 4, ERR 1" [ "$(cat "$T/c1")" = "ERR 5 out of range
+ERR 4 invalid number
+ERR 1 unknown command" ]
+
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]
