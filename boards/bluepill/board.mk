@@ -7,3 +7,6 @@ BOARD_SRC := boards/bluepill/port_bluepill.c boards/arch/cortex-m/systick.c
 LDSCRIPT := boards/bluepill/memory.ld
 IMAGE := bin
 QEMU_MACHINE := qemu-system-arm -M stm32vldiscovery
+# The tests: one image per suite, as on the uno: all of them together (and
+# their strings) no longer fit 64 KiB of flash.
+TEST_SPLIT := 1
