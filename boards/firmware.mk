@@ -91,10 +91,11 @@ pty-cmd: $(BUILD)/antjam.elf $(EMU_DEPS)
 
 # The unit tests in the emulator: pass or fail is the emulator's exit status.
 # TEST_MAX_L (board.mk): build the tests with a smaller ANTJAM_MAX_L, in
-# $(BUILD)/t, to fit a small RAM; TEST_SPLIT = 1: one image per suite.
+# $(BUILD)/t, to fit a small RAM (that build has TEST_BUILD = 1, for any
+# flags of its own); TEST_SPLIT = 1: one image per suite.
 ifneq ($(TEST_MAX_L),)
 test:
-	@$(MAKE) BOARD=$(BOARD) BUILD=$(BUILD)/t FW_MAX_L=$(TEST_MAX_L) TEST_MAX_L= test
+	@$(MAKE) BOARD=$(BOARD) BUILD=$(BUILD)/t FW_MAX_L=$(TEST_MAX_L) TEST_MAX_L= TEST_BUILD=1 test
 else ifeq ($(TEST_SPLIT),1)
 TEST_SUITES := $(patsubst tests/test_%.c,%,$(filter tests/test_%.c,$(BOARD_TEST_SRC)))
 TEST_ELFS := $(foreach s,$(TEST_SUITES),$(BUILD)/tests/$(s).elf)

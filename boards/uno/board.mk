@@ -20,3 +20,9 @@ SIZE_BUDGET := 24576 1024 512
 # fit 32 KiB of flash at once), with a 64-column lattice to fit 2 KiB of RAM.
 TEST_SPLIT := 1
 TEST_MAX_L := 64
+# Some suites' images come close to 32 KiB: shared register saves in the
+# prologues and epilogues take 10% off them (not in the firmware, where they
+# would cost stack and speed).
+ifeq ($(TEST_BUILD),1)
+BOARD_CFLAGS += -mcall-prologues
+endif
