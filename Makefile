@@ -24,6 +24,8 @@ HOST_ONLY_TEST_SRC := tests/test_differential.c tests/test_statistics.c tests/re
 # The reduced model's accuracy and long-run checks (libm, doubles, 10^7 steps).
 HOST_ONLY_TEST_SRC += tests/test_fixmath_libm.c tests/test_normal_stats.c \
                       tests/test_reduced_host.c tests/test_langevin_stats.c
+# The host harness's power-law fit (boards/host/fit.c, linked into the runner).
+HOST_ONLY_TEST_SRC += tests/test_fit.c
 TEST_SRC := $(filter-out tests/main_%.c tests/freestanding_%.c tests/suites_one.c,$(wildcard tests/*.c))
 BOARD_TEST_SRC := $(filter-out $(HOST_ONLY_TEST_SRC),$(TEST_SRC))
 
@@ -78,9 +80,9 @@ PORT_OBJ := $(call obj,boards/host/port_host.c)
 all: $(BUILD)/antjam $(BUILD)/antjam-tests
 
 $(BUILD)/antjam: $(CORE_OBJ) $(APP_OBJ)
-	$(CC) $^ $(LDFLAGS_ALL) -o $@
+	$(CC) $^ $(LDFLAGS_ALL) -lm -o $@
 
-$(BUILD)/antjam-tests: $(CORE_OBJ) $(TEST_OBJ) $(PORT_OBJ) $(call obj,tests/main_host.c)
+$(BUILD)/antjam-tests: $(CORE_OBJ) $(TEST_OBJ) $(PORT_OBJ) $(call obj,tests/main_host.c boards/host/fit.c)
 	$(CC) $^ $(LDFLAGS_ALL) -lm -o $@
 
 $(BUILD)/antjam-bench: $(CORE_OBJ) $(call obj,$(BENCH_SRC) tests/ref_engine.c) $(PORT_OBJ)

@@ -441,5 +441,41 @@ check "console: bad input gets ERR 5, ERR 4, ERR 1" [ "$(cat "$T/c1")" = "ERR 5 
 ERR 4 invalid number
 ERR 1 unknown command" ]
 
+# --- diagram: the space-time matrix ---------------------------------------------
+run diagram --help
+both "diagram --help exits 0 and names --out" '[ "$rc" -eq 0 ]' "grep -q -- '--out' \"\$T/out\""
+run diagram --rho 0.075
+both "diagram without --out: exit 2, nothing on stdout" '[ "$rc" -eq 2 ]' '[ ! -s "$T/out" ]'
+run diagram --rho 0.075 --every 0 --out "$T/d0"
+both "diagram --every 0: exit 2, no file" '[ "$rc" -eq 2 ]' '[ ! -e "$T/d0" ]'
+run diagram --rho 2 --out "$T/d0"
+check "diagram --rho 2: exit 2" [ "$rc" -eq 2 ]
+"$AJ" diagram --L 40 --rho 0.2 --mcs 30 --every 3 --seed 5 --out "$T/d1"
+"$AJ" diagram --L 40 --rho 0.2 --mcs 30 --every 3 --seed 5 --out "$T/d2"
+check "diagram: the same flags give the same bytes" cmp -s "$T/d1" "$T/d2"
+check "diagram: mcs / every rows of L states 0 .. 3" [ "$(grep -v '^#' "$T/d1" | \
+    grep -cE '^[0-3]( [0-3]){39}$')" -eq 10 ]
+occ=$(grep -v '^#' "$T/d1" | head -n 1 | tr ' ' '\n' | grep -c '[123]')
+both "diagram: the first row has at most N = 16 occupied columns, and some" \
+    '[ "$occ" -ge 8 ]' '[ "$occ" -le 16 ]'
+
+# --- leaving: T_leaving against n_bar, with the fit -------------------------------
+run leaving --help
+both "leaving --help exits 0 and names --N" '[ "$rc" -eq 0 ]' "grep -q -- '--N' \"\$T/out\""
+run leaving --N 21 --mcs 10
+both "leaving with an odd N: exit 2, nothing on stdout" '[ "$rc" -eq 2 ]' '[ ! -s "$T/out" ]'
+run leaving --f 0 --mcs 10
+check "leaving without --N: exit 2" [ "$rc" -eq 2 ]
+"$AJ" leaving --N 20,40,60 --f 0,1 --mcs 2000 --jobs 1 >"$T/l1"
+"$AJ" leaving --N 20,40,60 --f 0,1 --mcs 2000 --jobs 2 >"$T/l2"
+check "leaving: --jobs 2 gives the bytes of --jobs 1" cmp -s "$T/l1" "$T/l2"
+lh=$(head -n 1 "$T/l1")
+lr=$(grep -cE '^[0-9]+,[0-9.]+,[0-9.]+,[0-9.]*,[0-9]+$' "$T/l1" || true)
+lf=$(grep -c '^# fit f=.*: b=.* +- .* A=.*; paper: b=1.85 A=' "$T/l1" || true)
+check "leaving: the header, 6 rows, then one fit line per f with the paper's b" \
+    [ "$lh,$lr,$lf" = "N,f,n_bar,T_leaving,leaving_events,6,2" ]
+check "leaving: the paper's A at f = 0 is 1 / (20 Q) = 0.0526316" \
+    grep -q '^# fit f=0: .*paper: b=1.85 A=0.0526316$' "$T/l1"
+
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -25,6 +25,7 @@ const ut_suite_t *const all_suites[] = {
     &suite_normal_stats,
     &suite_reduced_host,
     &suite_langevin_stats,
+    &suite_fit,
 #endif
 };
 const unsigned all_suites_n = sizeof all_suites / sizeof all_suites[0];

@@ -24,6 +24,7 @@ extern const ut_suite_t suite_fixmath_libm;
 extern const ut_suite_t suite_normal_stats;
 extern const ut_suite_t suite_reduced_host;
 extern const ut_suite_t suite_langevin_stats;
+extern const ut_suite_t suite_fit;
 
 extern const ut_suite_t *const all_suites[];
 extern const unsigned all_suites_n;

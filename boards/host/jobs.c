@@ -1,11 +1,13 @@
 /* jobs.c - forked workers with one pipe each, read back in point order. */
 #define _POSIX_C_SOURCE 200809L
 #include <errno.h>
+#include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/types.h>
 #include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
 #include "cli.h"
 #include "jobs.h"
@@ -34,33 +36,99 @@ static void worker(unsigned j, unsigned n, unsigned k, int fd, jobs_point_fn poi
     _exit(fclose(f) == 0 ? 0 : 1);
 }
 
+/* One point's line as it passes to stdout, for the caller's hook. */
+typedef struct {
+    char buf[JOBS_LINE_MAX];
+    unsigned len;
+} line_t;
+
+static void line_put(line_t *l, char c)
+{
+    port_putc(c);
+    if (l->len + 1u < sizeof l->buf)
+        l->buf[l->len++] = c;
+    l->buf[l->len] = '\0';
+}
+
+static void put_line(void *ctx, char c)
+{
+    line_put(ctx, c);
+}
+
 /* Copy one line from r to stdout. */
-static int copy_line(FILE *r)
+static int copy_line(FILE *r, line_t *l)
 {
     int c;
     while ((c = getc(r)) != EOF) {
-        port_putc((char)c);
+        line_put(l, (char)c);
         if (c == '\n')
             return 0;
     }
     return -1;
 }
 
+static double now_s(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* Points done, elapsed, time left, redrawn in place on a terminal's stderr. */
+static void progress(unsigned done, unsigned n, double t0, bool on)
+{
+    double el, left;
+    if (!on)
+        return;
+    el = now_s() - t0;
+    left = done ? el * (double)(n - done) / (double)done : 0.0;
+    fprintf(stderr, "\r\033[K%u/%u points, %.0f s elapsed, about %.0f s left", done, n, el,
+            left);
+    if (done == n)
+        fputc('\n', stderr);
+    fflush(stderr);
+}
+
+/* After each point: its line to the hook, then the progress line. */
+static void point_done(line_t *l, unsigned i, unsigned n, double t0, bool on,
+                       jobs_line_fn hook, void *ctx)
+{
+    fflush(stdout);
+    if (hook)
+        hook(ctx, i, l->buf);
+    l->len = 0;
+    l->buf[0] = '\0';
+    progress(i + 1u, n, t0, on);
+}
+
 int jobs_run(unsigned n, unsigned k, jobs_point_fn point, void *ctx)
 {
+    return jobs_run_lines(n, k, point, ctx, NULL);
+}
+
+int jobs_run_lines(unsigned n, unsigned k, jobs_point_fn point, void *ctx, jobs_line_fn hook)
+{
+    static line_t line;
     FILE *r[JOBS_MAX];
     pid_t pid[JOBS_MAX];
-    aj_out_t o = {port_put, NULL};
+    aj_out_t o = {put_line, &line};
     unsigned i, j, started = 0;
     int status = 0;
+    bool tty = isatty(2) == 1;
+    double t0 = now_s();
+
+    line.len = 0;
+    line.buf[0] = '\0';
 
     if (k > n)
         k = n;
     if (k > JOBS_MAX)
         k = JOBS_MAX;
     if (k <= 1) {
-        for (i = 0; i < n; i++)
+        for (i = 0; i < n; i++) {
             point(ctx, i, &o);
+            point_done(&line, i, n, t0, tty, hook, ctx);
+        }
         return 0;
     }
     fflush(stdout); /* the header must not be copied into every worker */
@@ -97,9 +165,11 @@ int jobs_run(unsigned n, unsigned k, jobs_point_fn point, void *ctx)
         }
     }
     for (i = 0; status == 0 && i < n; i++)
-        if (copy_line(r[i % k]) != 0) {
+        if (copy_line(r[i % k], &line) != 0) {
             fprintf(stderr, "antjam: worker %u ended before point %u\n", i % k, i);
             status = 1;
+        } else {
+            point_done(&line, i, n, t0, tty, hook, ctx);
         }
     for (j = 0; j < started; j++) {
         int ws;

@@ -19,4 +19,16 @@ typedef void (*jobs_point_fn)(void *ctx, unsigned i, const aj_out_t *o);
  * message on stderr when a worker failed. */
 int jobs_run(unsigned n, unsigned k, jobs_point_fn point, void *ctx);
 
+/* The longest line a hook sees whole (longer lines reach stdout whole, the
+ * hook their first JOBS_LINE_MAX - 1 bytes). */
+#define JOBS_LINE_MAX 1024
+
+/* Called in the printing process with point i's line, after it was printed. */
+typedef void (*jobs_line_fn)(void *ctx, unsigned i, const char *line);
+
+/* jobs_run, calling hook (if not NULL) with every line in point order. When
+ * stderr is a terminal, both redraw a progress line there after each point:
+ * points done, seconds elapsed, an estimate of the seconds left. */
+int jobs_run_lines(unsigned n, unsigned k, jobs_point_fn point, void *ctx, jobs_line_fn hook);
+
 #endif

@@ -1,0 +1,218 @@
+/* cmd_leaving.c - antjam leaving: the PBC's leaving interval T_leaving against
+ * its size n_bar (paper Fig. 6), from the pbc initial condition, with a power
+ * law T_leaving = A n^b fitted for each f next to the paper's. */
+#include <stdio.h>
+#include "aj_config.h"
+#include "aj_err.h"
+#include "cli.h"
+#include "cmds.h"
+#include "fit.h"
+#include "jobs.h"
+#include "port.h"
+#include "redopt.h"
+#include "report.h"
+#include "scaopt.h"
+
+#define LV_MAX_N 256u
+#define LV_MAX_F 16u
+#define LV_MAX_JOBS 256u
+#define ITEM_MAX 64u
+/* The fit uses the points whose PBC holds more than this many particles. */
+#define LV_FIT_MIN_N 10.0
+/* The paper's exponent. */
+#define LV_PAPER_B "1.85"
+
+static const cli_flag_t flags[] = {
+    {"N", "list", NULL, "even particle numbers, comma-separated: 20,40,80 (required)"},
+    {"f", "list", "0", "evaporation probabilities, comma-separated: 0,0.01,0.3,1"},
+    {"Q", "p", "0.95", "move probability onto a cell with pheromone"},
+    {"q", "p", "0.25", "move probability onto a cell without pheromone"},
+    {"mcs", "n", "10000", "Monte Carlo steps in each point's measurement window"},
+    {"burn", "n", "0", "MCS of burn-in before the window (not measured)"},
+    {"seed", "n", "1", "seed from which each point's seed is derived"},
+    {"jobs", "K", "1", "run the points in K processes (rows identical to --jobs 1)"},
+    {NULL, NULL, NULL, NULL}};
+
+static const cli_flag_t *const tables[] = {flags, NULL};
+
+static const cli_cmd_t leaving_cmd = {
+    "leaving", "--N list [flags]",
+    "Runs the SCA from the pbc initial condition (a full block in the middle,\n"
+    "L = (N + 20) / 2) at every (f, N), f outer and N inner, and prints CSV:\n"
+    "  N,f,n_bar,T_leaving,leaving_events\n"
+    "(T_leaving = window MCS per leaving event, empty when there was none). Then,\n"
+    "for each f, a comment line with the least-squares fit of ln T_leaving against\n"
+    "ln n_bar over the points with n_bar > 10:\n"
+    "  # fit f=0: b=1.80 +- 0.03 A=0.061 (6 points); paper: b=1.85 A=0.0526\n"
+    "where the paper's A = 1 / (20 [q + (Q - q)(1 - f)^3]).\n",
+    tables,
+    "Each point's seed is derived from --seed, N and f as in antjam sweep, so\n"
+    "`antjam sweep --init pbc --N <N> --f <f> --seed <seed>` gives the same run.\n"};
+
+typedef struct {
+    sca_params_t p; /* Q, q, seed, init pbc; N, L, f per point */
+    uint64_t mcs, burn;
+    uint16_t N[LV_MAX_N];
+    prob_t f[LV_MAX_F];
+    unsigned nn, nf;
+    double n_bar[LV_MAX_N * LV_MAX_F], T[LV_MAX_N * LV_MAX_F];
+} leaving_t;
+
+static void run_point(void *ctx, unsigned i, const aj_out_t *out)
+{
+    static sca_t s;
+    const leaving_t *w = ctx;
+    sca_params_t p = w->p;
+    aj_ratio_t r;
+    uint64_t k;
+    p.f = w->f[i / w->nn];
+    p.N = w->N[i % w->nn];
+    p.L = (uint16_t)((p.N + 20u) / 2u);
+    p.seed = rng_derive(w->p.seed, p.N, p.f) >> 1;
+    if (sca_init(&s, &p) != AJ_OK)
+        return; /* validated when the list was read */
+    for (k = 0; k < w->burn; k++)
+        sca_mcs(&s);
+    sca_reset_counts(&s);
+    for (k = 0; k < w->mcs; k++)
+        sca_mcs(&s);
+    fmt_u64(out, p.N);
+    fmt_char(out, ',');
+    redopt_prob(out, p.f);
+    fmt_char(out, ',');
+    sca_n_bar(&s.c, &r);
+    fmt_ratio_trim(out, r.num, r.den, 9);
+    fmt_char(out, ',');
+    sca_T_leaving(&s.c, &r);
+    if (r.den)
+        fmt_ratio_trim(out, r.num, r.den, 9);
+    fmt_char(out, ',');
+    fmt_u64(out, s.c.leaving_events);
+    fmt_char(out, '\n');
+}
+
+/* Keep each row's n_bar and T_leaving for the fit (T 0: none). */
+static void keep(void *ctx, unsigned i, const char *line)
+{
+    leaving_t *w = ctx;
+    double N, f;
+    w->T[i] = 0;
+    w->n_bar[i] = 0;
+    if (sscanf(line, "%lf,%lf,%lf,%lf", &N, &f, &w->n_bar[i], &w->T[i]) < 4)
+        w->T[i] = 0;
+}
+
+static double prob_d(prob_t p)
+{
+    return (double)p / (double)RNG_PROB_ONE;
+}
+
+static void fit_lines(const leaving_t *w)
+{
+    static double x[LV_MAX_N], y[LV_MAX_N];
+    aj_out_t out = {port_put, NULL};
+    unsigned jf, in, m;
+    for (jf = 0; jf < w->nf; jf++) {
+        double Q = prob_d(w->p.Q), q = prob_d(w->p.q), g = 1.0 - prob_d(w->f[jf]);
+        double A_paper = 1.0 / (20.0 * (q + (Q - q) * g * g * g));
+        fit_t ft;
+        for (in = m = 0; in < w->nn; in++) {
+            unsigned i = jf * w->nn + in;
+            if (w->n_bar[i] > LV_FIT_MIN_N && w->T[i] > 0) {
+                x[m] = w->n_bar[i];
+                y[m++] = w->T[i];
+            }
+        }
+        fflush(stdout);
+        fmt_str(&out, "# fit f=");
+        redopt_prob(&out, w->f[jf]);
+        fflush(stdout);
+        if (fit_power(x, y, m, &ft) == 0)
+            printf(": b=%.4f +- %.4f A=%.6g (%u points with n_bar > 10)", ft.b, ft.se_b, ft.A,
+                   ft.n);
+        else
+            printf(": no fit, %u points with n_bar > 10 and a leaving event", m);
+        printf("; paper: b=" LV_PAPER_B " A=%.6g\n", A_paper);
+        fflush(stdout);
+    }
+}
+
+static int n_list(const cli_args_t *a, leaving_t *w)
+{
+    const char *pos = cli_text(a, "N");
+    char item[ITEM_MAX];
+    uint64_t v;
+    int got, err;
+    while ((got = cli_list_next(&pos, item, sizeof item)) != 0) {
+        if (got < 0)
+            return cli_fail(a, "N", "a list item is longer than %u characters", ITEM_MAX - 1u);
+        if ((err = cli_u64(a, "N", item, UINT64_MAX, &v)))
+            return err;
+        if (v < 2u || v > 2u * ANTJAM_MAX_L - 20u || v % 2u)
+            return cli_fail(a, "N", "an even number 2 .. %u is needed, as L = (N + 20) / 2 "
+                                    "(got '%s')", 2u * ANTJAM_MAX_L - 20u, item);
+        if (w->nn == LV_MAX_N)
+            return cli_fail(a, "N", "more than %u values", LV_MAX_N);
+        w->N[w->nn++] = (uint16_t)v;
+    }
+    if (w->nn == 0)
+        return cli_fail(a, "N", "the list is empty");
+    return AJ_OK;
+}
+
+static int f_list(const cli_args_t *a, leaving_t *w)
+{
+    const char *pos = cli_text(a, "f");
+    char item[ITEM_MAX];
+    int got, err;
+    while ((got = cli_list_next(&pos, item, sizeof item)) != 0) {
+        if (got < 0)
+            return cli_fail(a, "f", "a list item is longer than %u characters", ITEM_MAX - 1u);
+        if (w->nf == LV_MAX_F)
+            return cli_fail(a, "f", "more than %u values", LV_MAX_F);
+        if ((err = cli_prob(a, "f", item, &w->f[w->nf])))
+            return err;
+        w->nf++;
+    }
+    if (w->nf == 0)
+        return cli_fail(a, "f", "the list is empty");
+    return AJ_OK;
+}
+
+int cmd_leaving(int argc, char **argv)
+{
+    static leaving_t w;
+    cli_args_t a;
+    uint64_t jobs;
+    int err = cli_parse(&a, &leaving_cmd, argc, argv), status;
+    if (err)
+        return err == CLI_HELP ? CLI_OK : err;
+    w.nn = w.nf = 0;
+    sca_params_default(&w.p);
+    w.p.init = SCA_INIT_PBC;
+    if (!cli_given(&a, "N"))
+        return cli_fail(&a, "N", "is required: the particle numbers to run");
+    if ((err = n_list(&a, &w)) || (err = f_list(&a, &w)) ||
+        (err = cli_prob(&a, "Q", cli_text(&a, "Q"), &w.p.Q)) ||
+        (err = cli_prob(&a, "q", cli_text(&a, "q"), &w.p.q)) ||
+        (err = cli_u64(&a, "mcs", cli_text(&a, "mcs"), SCAOPT_MCS_MAX, &w.mcs)) ||
+        (err = cli_u64(&a, "burn", cli_text(&a, "burn"), SCAOPT_MCS_MAX, &w.burn)) ||
+        (err = cli_u64(&a, "seed", cli_text(&a, "seed"), UINT64_MAX, &w.p.seed)) ||
+        (err = cli_u64(&a, "jobs", cli_text(&a, "jobs"), LV_MAX_JOBS, &jobs)))
+        return err;
+    if (w.mcs == 0)
+        return cli_fail(&a, "mcs", "the window needs at least 1 MCS (got '%s')",
+                        cli_text(&a, "mcs"));
+    if (jobs == 0)
+        return cli_fail(&a, "jobs", "at least 1 process is needed (got '0')");
+    w.p.N = w.N[0];
+    w.p.L = (uint16_t)((w.N[0] + 20u) / 2u);
+    if ((err = sca_validate(&w.p)) != AJ_OK)
+        return cli_fail(&a, NULL, "%s", aj_strerror(err));
+    printf("N,f,n_bar,T_leaving,leaving_events\n");
+    fflush(stdout);
+    status = jobs_run_lines(w.nn * w.nf, (unsigned)jobs, run_point, &w, keep);
+    if (status == 0)
+        fit_lines(&w);
+    return status;
+}
