@@ -64,6 +64,8 @@ help:
 	@echo "                       in its emulator, check the uno's footprint budget"
 	@echo "  make size            flash, static RAM and peak stack of every board"
 	@echo "  make bench-boards    cycles per update on uno, instructions on lm3s6965"
+	@echo "  make figures         the paper's Figs. 3-8: results/quick/*.csv and"
+	@echo "                       docs/figures/quick/*.png, *.svg (gnuplot); SCALE=paper for 10^7 MCS"
 	@echo "  make clean           remove build/"
 	@echo "boards: $(BOARDS); with BOARD=<name>: make, make run, make run-pty, make test"
 
@@ -75,7 +77,12 @@ PORT_OBJ := $(call obj,boards/host/port_host.c)
 
 .PHONY: check check-san check-freestanding freestanding-image cppcheck check-cli check-rng bench rngtest
 .PHONY: check-langevin-identity
-.PHONY: check-monitor check-fuzz fuzz-statline fuzz-console
+.PHONY: check-monitor check-fuzz fuzz-statline fuzz-console figures
+
+# The paper's figures (tools/figures.sh; seeds and windows in tools/figures/params.sh).
+SCALE ?= quick
+figures: $(BUILD)/antjam
+	@sh tools/figures.sh $(SCALE) $(BUILD)/antjam
 
 all: $(BUILD)/antjam $(BUILD)/antjam-tests
 

@@ -20,6 +20,7 @@ qemu-system-riscv32 qemu-system-misc
 avr-gcc gcc-avr
 /usr/lib/avr/include/avr/io.h avr-libc
 simavr simavr
+gnuplot gnuplot-nox
 /usr/include/simavr/sim_avr.h libsimavr-dev
 '
 

@@ -1,0 +1,12 @@
+# Fig. 4: the mean cluster size S against the density rho (SCA, L = 500).
+set title sprintf('Fig. 4: mean cluster size S vs density (SCA, L = 500, %s scale)', scale)
+set xlabel 'ρ'
+set ylabel 'S'
+set key top left
+set xrange [0:0.3]
+set yrange [0:*]
+F = R.'/sweep.csv'
+plot F using 3:(is($4,0)?$13:1/0) with points ls 1 title 'f = 0', \
+     F using 3:(is($4,0.01)?$13:1/0) with points ls 2 title 'f = 0.01', \
+     F using 3:(is($4,0.3)?$13:1/0) with points ls 3 title 'f = 0.3', \
+     F using 3:(is($4,1)?$13:1/0) with points ls 4 title 'f = 1'

@@ -1,0 +1,52 @@
+# params.sh - every seed, grid and window the figures are made from, per scale.
+# Sourced by tools/figures.sh with SCALE set (quick or paper); a rerun with the
+# same values gives the same CSV bytes and so the same pictures.
+
+SEED=1
+F_LIST=0,0.01,0.3,1
+RHO=0.01:0.3:0.01       # Figs. 3, 4, 8, 8b: the density grid (L = 500)
+L=500
+GAMMA=0.245
+# Fig. 6: the pbc runs (L = (N + 20) / 2); the fit uses n_bar > 10.
+LEAVING_N=12,16,20,24,30,40,50,60,80,100,120,160,200,240
+# Fig. 7: the map's fixed points, f = 0 and 0.3.
+FP_N=1:400:1
+FP_F="0 0.3"
+
+# Fig. 5: f = 0, L = 500, one row every DIAG_*_EVERY MCS. Found by scanning
+# `antjam sca --rho R --f 0 --every 5000 --seed S --mcs 3e6` for n jumping up
+# and down. (a) rho = 0.075, seed 1: n is about 4.5 up to t = 1.14e6, 29 at
+# 1.16e6 and 70 from 1.18e6 on (a jam forms and stays). (b) at rho = 0.075 no
+# jam dissolved in 4e6 MCS of seeds 1-4, so panel b is rho = 0.07, seed 2:
+# n is 4.2 at 1.365e6, 56-65 from 1.37e6, 44 at 1.385e6, 4.1 at 1.39e6.
+DIAG_F=0
+DIAG_A_RHO=0.075
+DIAG_A_SEED=1
+DIAG_A_BURN=1130000
+DIAG_A_MCS=60000
+DIAG_A_EVERY=50
+DIAG_B_RHO=0.07
+DIAG_B_SEED=2
+DIAG_B_BURN=1362000
+DIAG_B_MCS=36000
+DIAG_B_EVERY=30
+
+case $SCALE in
+quick)
+    SWEEP_MCS=100000
+    SWEEP_BURN=20000
+    LEAVING_MCS=200000
+    LGV_STEPS=1000000
+    ;;
+paper)
+    # The paper's 10^7 MCS and 10^8 Langevin steps.
+    SWEEP_MCS=10000000
+    SWEEP_BURN=100000
+    LEAVING_MCS=10000000
+    LGV_STEPS=100000000
+    ;;
+*)
+    echo "params.sh: SCALE must be quick or paper (got '$SCALE')" >&2
+    exit 2
+    ;;
+esac
