@@ -42,8 +42,17 @@ typedef struct {
     unsigned len;
 } line_t;
 
+/* A progress line stands on the terminal (cleared before the next row when
+ * stdout is the same terminal). */
+static bool shown;
+
 static void line_put(line_t *l, char c)
 {
+    if (shown && l->len == 0) {
+        fputs("\r\033[K", stderr);
+        fflush(stderr);
+        shown = false;
+    }
     port_putc(c);
     if (l->len + 1u < sizeof l->buf)
         l->buf[l->len++] = c;
@@ -86,6 +95,8 @@ static void progress(unsigned done, unsigned n, double t0, bool on)
             left);
     if (done == n)
         fputc('\n', stderr);
+    else
+        shown = isatty(1) == 1;
     fflush(stderr);
 }
 
