@@ -95,6 +95,26 @@ UT_TEST(stepping_within_one_empty_column_of_the_pbc_is_no_leaving_event)
     UT_EQ(s.c.moves, 1);
 }
 
+UT_TEST(stepping_out_one_column_then_a_second_is_one_leaving_event_on_the_second)
+{
+    /* Columns 3, 4 full and a particle at 5: first 5 -> 6 (one empty column, still in the PBC, no event), then
+     * 6 -> 7 (two empty columns open behind it: the event). */
+    setup(ONE, ONE);
+    UT_RETURN_IF_FAILED();
+    full(3);
+    full(4);
+    place(0, 5, 1);
+    built();
+    update_at(0, 5);
+    UT_EQ(s.c.leaving_events, 0);
+    UT_EQ_INT(s.pbc.pbc.end, 6);
+    update_at(0, 6);
+    UT_CHECK(lat_get(&s.lat, LAT_OCC, 0, 7));
+    UT_EQ_INT(s.pbc.pbc.end, 4);
+    UT_EQ(s.c.leaving_events, 1);
+    UT_EQ(s.c.moves, 2);
+}
+
 UT_TEST(leaving_with_the_smaller_part_of_a_split_cluster_is_a_leaving_event)
 {
     /* 2 3 . 5 . 7 8 9: one cluster of 11 held together by the particle at 5.
@@ -414,6 +434,7 @@ UT_TEST(observable_ratios_are_exact_integer_fractions)
 static const ut_case_t cases[] = {
     UT_CASE(stepping_out_of_the_pbc_span_so_a_double_gap_opens_is_a_leaving_event),
     UT_CASE(stepping_within_one_empty_column_of_the_pbc_is_no_leaving_event),
+    UT_CASE(stepping_out_one_column_then_a_second_is_one_leaving_event_on_the_second),
     UT_CASE(leaving_with_the_smaller_part_of_a_split_cluster_is_a_leaving_event),
     UT_CASE(staying_with_the_larger_part_of_a_split_cluster_is_no_leaving_event),
     UT_CASE(a_move_that_dissolves_the_only_cluster_is_a_leaving_event),
