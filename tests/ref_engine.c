@@ -1,5 +1,5 @@
 /* ref_engine.c - the naive reference SCA (see ref_engine.h). Every rule is
- * written out the way MODEL.md states it, in the same order; speed is not a
+ * written out the way docs/model.md states it, in the same order; speed is not a
  * goal. */
 #include "ref_engine.h"
 #include "aj_err.h"

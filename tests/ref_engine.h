@@ -1,5 +1,5 @@
 /* ref_engine.h - a naive reference engine for the SCA, written straight from
- * MODEL.md sections 1-2 so that the packed engine (core/sca.c) has something
+ * docs/model.md sections 1-2 so that the packed engine (core/sca.c) has something
  * obvious to be compared with. Owns ref_t and ref_scan_t.
  *
  * Deliberately slow and plain: one byte per cell and per property, clusters
@@ -61,7 +61,7 @@ typedef struct {
  * particles and zero the counters. On an error r is untouched. */
 int ref_init(ref_t *r, const sca_params_t *p);
 
-/* One elementary update, steps 1-4 of MODEL.md section 1. */
+/* One elementary update, steps 1-4 of docs/model.md section 1. */
 void ref_update(ref_t *r);
 
 /* The snapshot at the end of an MCS: a full scan, n(t) and S(t) into the

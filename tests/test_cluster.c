@@ -1,4 +1,4 @@
-/* test_cluster.c - the cluster rules of MODEL.md section 2 on hand-made
+/* test_cluster.c - the cluster rules of docs/model.md section 2 on hand-made
  * lattices, the census against a column-by-column scan, and the incremental
  * PBC tracker against a full rescan after random moves. No doubles, no big
  * buffers: this suite runs on the smallest boards. */

@@ -6,7 +6,7 @@
  * lattices (occupancy, direction of every particle, pheromone), the random
  * state, the counters and the PBC the packed tracker keeps incrementally must
  * equal what the reference finds by full scans. A disagreement is a bug in one
- * of the two, to be settled against MODEL.md.
+ * of the two, to be settled against docs/model.md.
  */
 #include "aj_err.h"
 #include "ref_engine.h"

@@ -1,4 +1,4 @@
-/* test_observables.c - the counters behind MODEL.md section 2 (leaving events,
+/* test_observables.c - the counters behind docs/model.md section 2 (leaving events,
  * flux, moves, S(t), n(t)) on hand-made lattices, and the exact bytes of the
  * stats line and the summary. Updates are steered as in test_sca_rules.c: the
  * stream is advanced until the next pick is the wanted cell, and Q = q = 1,

@@ -1,4 +1,4 @@
-/* test_sca_rules.c - the update rules of MODEL.md section 1, one by one, on
+/* test_sca_rules.c - the update rules of docs/model.md section 1, one by one, on
  * lattices built by hand.
  *
  * How an update is steered: the engine is started on a small L, its lattice

@@ -10,7 +10,7 @@
  *     flux count is M / (2(L-1)) to within one event: J = Q / (2(L-1)).
  *     A few particles at low density barely interact, so J is close to
  *     N Q / (2(L-1)) = rho Q L / (L-1); there the error comes from batch means.
- * (b) The f = 1 versus f = 0 time scale (MODEL.md section 1): with f = 1 every
+ * (b) The f = 1 versus f = 0 time scale (docs/model.md section 1): with f = 1 every
  *     move goes onto a bare cell (probability q), with f = 0 and pheromone
  *     everywhere onto a marked one (probability Q). The chain of states is the
  *     same, only slowed, so v and J scale by exactly Q / q.
