@@ -259,3 +259,23 @@ int cli_list_next(const char **pos, char *buf, unsigned size)
     buf[len] = '\0';
     return 1;
 }
+
+int cli_prob_list(const cli_args_t *a, const char *name, prob_t *out, unsigned max,
+                  unsigned *n)
+{
+    const char *pos = cli_text(a, name);
+    char item[64];
+    int got, err;
+    *n = 0;
+    while ((got = cli_list_next(&pos, item, sizeof item)) != 0) {
+        if (got < 0)
+            return cli_fail(a, name, "a list item is longer than %u characters",
+                            (unsigned)sizeof item - 1u);
+        if (*n == max)
+            return cli_fail(a, name, "more than %u values", max);
+        if ((err = cli_prob(a, name, item, &out[*n])))
+            return err;
+        (*n)++;
+    }
+    return AJ_OK;
+}

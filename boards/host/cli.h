@@ -90,4 +90,10 @@ int cli_prob(const cli_args_t *a, const char *name, const char *text, prob_t *ou
  * size - 1 bytes (cutting it could change the number it stands for). */
 int cli_list_next(const char **pos, char *buf, unsigned size);
 
+/* Flag `name` as a comma-separated list of probabilities into out[0 .. max-1],
+ * their number in *n (0 when the list is empty: the caller decides whether
+ * that is allowed). AJ_OK or CLI_EXIT_USAGE, with the message printed. */
+int cli_prob_list(const cli_args_t *a, const char *name, prob_t *out, unsigned max,
+                  unsigned *n);
+
 #endif

@@ -47,7 +47,6 @@ int cmd_diagram(int argc, char **argv)
     static char row[2u * ANTJAM_MAX_L + 1u];
     cli_args_t a;
     scaopt_t o;
-    scaopt_n_t n;
     uint64_t every, k;
     const char *path;
     FILE *fp;
@@ -57,14 +56,7 @@ int cmd_diagram(int argc, char **argv)
         return err == CLI_HELP ? CLI_OK : err;
     if ((err = scaopt_parse(&a, &o)) || (err = cli_prob(&a, "f", cli_text(&a, "f"), &o.p.f)))
         return err;
-    if (cli_given(&a, "N") && cli_given(&a, "rho"))
-        return cli_fail(&a, "rho", "cannot be used with --N (give one of them)");
-    n.is_rho = !cli_given(&a, "N");
-    n.text = n.is_rho ? (cli_given(&a, "rho") ? cli_text(&a, "rho") : SCAOPT_RHO_DEFAULT)
-                      : cli_text(&a, "N");
-    err = n.is_rho ? cli_fixed(&a, "rho", n.text, 9, 1000000000u, &n.value)
-                   : cli_u64(&a, "N", n.text, UINT64_MAX, &n.value);
-    if (err || (err = scaopt_point(&a, &o, &n)))
+    if ((err = scaopt_single_point(&a, &o)))
         return err;
     if ((err = cli_u64(&a, "every", cli_text(&a, "every"), SCAOPT_MCS_MAX, &every)))
         return err;

@@ -162,21 +162,10 @@ static int n_list(const cli_args_t *a, leaving_t *w)
 
 static int f_list(const cli_args_t *a, leaving_t *w)
 {
-    const char *pos = cli_text(a, "f");
-    char item[ITEM_MAX];
-    int got, err;
-    while ((got = cli_list_next(&pos, item, sizeof item)) != 0) {
-        if (got < 0)
-            return cli_fail(a, "f", "a list item is longer than %u characters", ITEM_MAX - 1u);
-        if (w->nf == LV_MAX_F)
-            return cli_fail(a, "f", "more than %u values", LV_MAX_F);
-        if ((err = cli_prob(a, "f", item, &w->f[w->nf])))
-            return err;
-        w->nf++;
-    }
-    if (w->nf == 0)
+    int err = cli_prob_list(a, "f", w->f, LV_MAX_F, &w->nf);
+    if (!err && w->nf == 0)
         return cli_fail(a, "f", "the list is empty");
-    return AJ_OK;
+    return err;
 }
 
 int cmd_leaving(int argc, char **argv)

@@ -63,7 +63,6 @@ int cmd_sca(int argc, char **argv)
     static sca_t s; /* a few KB at ANTJAM_MAX_L = 4096: keep it off the stack */
     cli_args_t a;
     scaopt_t o;
-    scaopt_n_t n;
     sca_lines_t l;
     uint64_t every, k;
     int err = cli_parse(&a, &sca_cmd, argc, argv);
@@ -72,14 +71,7 @@ int cmd_sca(int argc, char **argv)
     if ((err = scaopt_parse(&a, &o)) || (err = cli_prob(&a, "f", cli_text(&a, "f"), &o.p.f)))
         return err;
 
-    if (cli_given(&a, "N") && cli_given(&a, "rho"))
-        return cli_fail(&a, "rho", "cannot be used with --N (give one of them)");
-    n.is_rho = !cli_given(&a, "N");
-    n.text = n.is_rho ? (cli_given(&a, "rho") ? cli_text(&a, "rho") : SCAOPT_RHO_DEFAULT)
-                      : cli_text(&a, "N");
-    err = n.is_rho ? cli_fixed(&a, "rho", n.text, 9, 1000000000u, &n.value)
-                   : cli_u64(&a, "N", n.text, UINT64_MAX, &n.value);
-    if (err || (err = scaopt_point(&a, &o, &n)))
+    if ((err = scaopt_single_point(&a, &o)))
         return err;
 
     if (cli_given(&a, "every")) {

@@ -299,19 +299,7 @@ static int rho_range(const cli_args_t *a, sweep_t *w)
 
 static int f_list(const cli_args_t *a, sweep_t *w)
 {
-    const char *pos = cli_text(a, "f");
-    char item[ITEM_MAX];
-    int got, err;
-    while ((got = cli_list_next(&pos, item, sizeof item)) != 0) {
-        if (got < 0)
-            return cli_fail(a, "f", "a list item is longer than %u characters", ITEM_MAX - 1u);
-        if (w->nf == SWEEP_MAX_F)
-            return cli_fail(a, "f", "more than %u values", SWEEP_MAX_F);
-        if ((err = cli_prob(a, "f", item, &w->f[w->nf])))
-            return err;
-        w->nf++;
-    }
-    return AJ_OK;
+    return cli_prob_list(a, "f", w->f, SWEEP_MAX_F, &w->nf);
 }
 
 /* --model and the flags that belong to one model only. */

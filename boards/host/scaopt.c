@@ -122,3 +122,17 @@ void scaopt_start(sca_t *s, const scaopt_t *o)
         sca_mcs(s);
     sca_reset_counts(s);
 }
+
+int scaopt_single_point(const cli_args_t *a, scaopt_t *o)
+{
+    scaopt_n_t n;
+    int err;
+    if (cli_given(a, "N") && cli_given(a, "rho"))
+        return cli_fail(a, "rho", "cannot be used with --N (give one of them)");
+    n.is_rho = !cli_given(a, "N");
+    n.text = n.is_rho ? (cli_given(a, "rho") ? cli_text(a, "rho") : SCAOPT_RHO_DEFAULT)
+                      : cli_text(a, "N");
+    err = n.is_rho ? cli_fixed(a, "rho", n.text, 9, 1000000000u, &n.value)
+                   : cli_u64(a, "N", n.text, UINT64_MAX, &n.value);
+    return err ? err : scaopt_point(a, o, &n);
+}

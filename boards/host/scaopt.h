@@ -45,6 +45,10 @@ int scaopt_parse(const cli_args_t *a, scaopt_t *o);
  * responsible flag on failure (--N, --rho, --L or --init). */
 int scaopt_point(const cli_args_t *a, scaopt_t *o, const scaopt_n_t *n);
 
+/* The single point of a one-run command: --N or --rho (not both; rho 0.075
+ * when neither is given), then scaopt_point. */
+int scaopt_single_point(const cli_args_t *a, scaopt_t *o);
+
 /* sca_init, o->burn MCS of burn-in, then a fresh measurement window. */
 void scaopt_start(sca_t *s, const scaopt_t *o);
 
