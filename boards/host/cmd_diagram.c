@@ -9,19 +9,12 @@
 #include "lattice.h"
 #include "scaopt.h"
 
-static const cli_flag_t point_flags[] = {
-    {"N", "n", NULL, "number of particles, 1 .. 2L-1 (even for --init pbc)"},
-    {"rho", "r", NULL, "density N / (2L) instead of --N: N = round(rho * 2L) "
-                       "(default " SCAOPT_RHO_DEFAULT " when --N is not given)"},
-    {"f", "p", "0", "evaporation probability of the pheromone of a picked empty cell"},
-    {NULL, NULL, NULL, NULL}};
-
 static const cli_flag_t out_flags[] = {
     {"every", "K", "1", "a row every K MCS of the window, at least 1"},
     {"out", "FILE", NULL, "the file to write the matrix to (required; - for stdout)"},
     {NULL, NULL, NULL, NULL}};
 
-static const cli_flag_t *const tables[] = {point_flags, scaopt_flags, out_flags, NULL};
+static const cli_flag_t *const tables[] = {scaopt_point_flags, scaopt_flags, out_flags, NULL};
 
 static const cli_cmd_t diagram_cmd = {
     "diagram", "--out FILE [flags]",

@@ -9,20 +9,13 @@
 #include "report.h"
 #include "scaopt.h"
 
-static const cli_flag_t point_flags[] = {
-    {"N", "n", NULL, "number of particles, 1 .. 2L-1 (even for --init pbc)"},
-    {"rho", "r", NULL, "density N / (2L) instead of --N: N = round(rho * 2L) "
-                       "(default " SCAOPT_RHO_DEFAULT " when --N is not given)"},
-    {"f", "p", "0", "evaporation probability of the pheromone of a picked empty cell"},
-    {NULL, NULL, NULL, NULL}};
-
 static const cli_flag_t out_flags[] = {
     {"every", "K", NULL, "a stats line every K MCS of the window, 0 for none "
                          "(default mcs/10, at least 1)"},
     {"json", NULL, NULL, "JSON lines: one object per stats line, then one with everything"},
     {NULL, NULL, NULL, NULL}};
 
-static const cli_flag_t *const tables[] = {point_flags, scaopt_flags, out_flags, NULL};
+static const cli_flag_t *const tables[] = {scaopt_point_flags, scaopt_flags, out_flags, NULL};
 
 static const cli_cmd_t sca_cmd = {
     "sca", "[flags]",

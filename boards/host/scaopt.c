@@ -123,6 +123,13 @@ void scaopt_start(sca_t *s, const scaopt_t *o)
     sca_reset_counts(s);
 }
 
+const cli_flag_t scaopt_point_flags[] = {
+    {"N", "n", NULL, "number of particles, 1 .. 2L-1 (even for --init pbc)"},
+    {"rho", "r", NULL, "density N / (2L) instead of --N: N = round(rho * 2L) "
+                       "(default " SCAOPT_RHO_DEFAULT " when --N is not given)"},
+    {"f", "p", "0", "evaporation probability of the pheromone of a picked empty cell"},
+    {NULL, NULL, NULL, NULL}};
+
 int scaopt_single_point(const cli_args_t *a, scaopt_t *o)
 {
     scaopt_n_t n;

@@ -45,6 +45,9 @@ int scaopt_parse(const cli_args_t *a, scaopt_t *o);
  * responsible flag on failure (--N, --rho, --L or --init). */
 int scaopt_point(const cli_args_t *a, scaopt_t *o, const scaopt_n_t *n);
 
+/* --N, --rho and --f of a one-run command, as a cli table. */
+extern const cli_flag_t scaopt_point_flags[];
+
 /* The single point of a one-run command: --N or --rho (not both; rho 0.075
  * when neither is given), then scaopt_point. */
 int scaopt_single_point(const cli_args_t *a, scaopt_t *o);
