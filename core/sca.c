@@ -170,7 +170,7 @@ AJ_HOT_INLINE bool pick_target(const lat_word_t *own, const lat_word_t *other, i
     return false;
 }
 
-/* Steps 3 and 4 of a move that happens: (y, x) to (ty, tx). Kept out of line:
+/* Step 3 of a move that happens: (y, x) to (ty, tx). Kept out of line:
  * most updates do not move, and the common path stays small. */
 static void move(sca_t *s, int y, int x, int ty, int tx, bool right)
 {
@@ -236,6 +236,19 @@ AJ_HOT_INLINE void update(sca_t *s, rng_t *r)
 void sca_update(sca_t *s)
 {
     update(s, &s->rng);
+}
+
+bool sca_target(const sca_t *s, int y, int x, int *ty, int *tx)
+{
+    const lat_t *lat = &s->lat;
+    bool right = (lat->w[LAT_DIR][y][WORD(x)] & BIT(x)) != 0;
+    return pick_target(lat->w[LAT_OCC][y], lat->w[LAT_OCC][1 - y], y, x, right ? 1 : -1,
+                       s->p.L, ty, tx);
+}
+
+void sca_move(sca_t *s, int y, int x, int ty, int tx)
+{
+    move(s, y, x, ty, tx, (s->lat.w[LAT_DIR][y][WORD(x)] & BIT(x)) != 0);
 }
 
 void sca_snapshot(sca_t *s, clu_census_t *cen)

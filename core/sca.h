@@ -81,6 +81,14 @@ int sca_init(sca_t *s, const sca_params_t *p);
 /* One elementary update (model section 1, steps 1-4). */
 void sca_update(sca_t *s);
 
+/* The rules an update applies once its cell is chosen, for engines that
+ * choose cells another way (rfree.h). sca_target: the target of the particle
+ * at (y, x) by step 2's candidate order; false when it has none. sca_move:
+ * step 3 for the particle at (y, x) moving to (ty, tx), which must be that
+ * target: deposit, reversal, flux, moves, the PBC and leaving events. */
+bool sca_target(const sca_t *s, int y, int x, int *ty, int *tx);
+void sca_move(sca_t *s, int y, int x, int ty, int tx);
+
 /* One MCS: 2L updates, then the snapshot that feeds n(t) and S(t). */
 void sca_mcs(sca_t *s);
 

@@ -1,0 +1,71 @@
+/* engine.c - choosing an engine by name and running it. */
+#include "engine.h"
+#include "aj_err.h"
+
+static const char name_seq[] = "sequential";
+static const char name_rf[] = "rejection-free";
+
+bool eng_available(eng_kind_t kind)
+{
+#ifdef ANTJAM_NO_RFREE
+    return kind == ENG_SEQUENTIAL;
+#else
+    return kind == ENG_SEQUENTIAL || kind == ENG_REJECTION_FREE;
+#endif
+}
+
+const char *eng_name(eng_kind_t kind)
+{
+    switch (kind) {
+    case ENG_SEQUENTIAL: return name_seq;
+    case ENG_REJECTION_FREE: return name_rf;
+    default: return "";
+    }
+}
+
+static bool same(const char *a, size_t len, const char *b)
+{
+    size_t i;
+    for (i = 0; i < len; i++)
+        if (!b[i] || a[i] != b[i])
+            return false;
+    return b[len] == '\0';
+}
+
+int eng_from_name(const char *name, size_t len, eng_kind_t *kind)
+{
+    unsigned k;
+    for (k = 0; k < ENG_KINDS; k++)
+        if (eng_available((eng_kind_t)k) && same(name, len, eng_name((eng_kind_t)k))) {
+            *kind = (eng_kind_t)k;
+            return AJ_OK;
+        }
+    return AJ_ERR_ARG;
+}
+
+int eng_init(eng_t *e, eng_kind_t kind, const sca_params_t *p)
+{
+    int err;
+    if (!eng_available(kind))
+        return AJ_ERR_ARG;
+#ifdef ANTJAM_NO_RFREE
+    err = sca_init(&e->s, p);
+#else
+    err = kind == ENG_REJECTION_FREE ? rf_init(&e->rf, p) : sca_init(&e->rf.s, p);
+#endif
+    if (!err)
+        e->kind = kind;
+    return err;
+}
+
+void eng_mcs(eng_t *e)
+{
+#ifdef ANTJAM_NO_RFREE
+    sca_mcs(&e->s);
+#else
+    if (e->kind == ENG_REJECTION_FREE)
+        rf_mcs(&e->rf);
+    else
+        sca_mcs(&e->rf.s);
+#endif
+}

@@ -1,0 +1,85 @@
+/* rfree.h - the rejection-free engine: the same Markov chain as sca_update,
+ * in the same time unit (elementary updates, 2L per MCS), with no work spent
+ * on updates that cannot change anything. Owns rf_t.
+ *
+ * An update picks a cell c uniformly; it changes the state with probability
+ * r(c): Q or q for a particle with a free target (by that target's
+ * pheromone), f for an empty cell with pheromone, 0 otherwise. The cells
+ * with r(c) > 0 are kept in three classes (RF_Q, RF_QB for "q, bare target",
+ * RF_F), so the chance that an update is real is A / (2L), A = n_Q Q + n_q q
+ * + n_F f in units of 2^-31. The engine draws the number of no-op updates
+ * before the next real one from the geometric law of that chance, picks the
+ * class by weight and the cell uniformly inside it, and applies it with
+ * sca_move (a move is then certain; the mover's own cell evaporates with
+ * probability f afterwards, as step 4 says). A skip that crosses the end of
+ * an MCS leaves the state as it is there, so every MCS boundary it crosses
+ * records that unchanged state (the snapshot of sca_mcs).
+ *
+ * Exactness: the skip is drawn by thinning. With W >= A from a short ladder
+ * (W = m 2^e, 8 <= m <= 16), the updates up to the next candidate are
+ * geometric with chance W / (2L 2^31), drawn by inversion from one 32-bit
+ * uniform in fixed point; a candidate is real when a uniform u in [0, W) is
+ * below A, and u then also names the class. Each update is therefore real
+ * with chance exactly (W / 2L 2^31)(A / W) = A / (2L 2^31), as in the
+ * sequential engine. The inversion's resolution is that of its 32-bit
+ * uniform: each probability of the skip's law is within about 2^-31 of the
+ * geometric law's (docs/model.md, section 4). Integer arithmetic only, so
+ * every board prints the same bytes; the draw stream is the engine's own, not
+ * the sequential engine's, so the two agree in distribution, not in bytes.
+ *
+ * Memory: rf_t is an sca_t plus two arrays of 2 ANTJAM_MAX_L uint16_t (the
+ * cells grouped by class, and each cell's place there): 8 ANTJAM_MAX_L + 96
+ * bytes more than the sequential engine. ANTJAM_NO_RFREE leaves it out.
+ */
+#ifndef RFREE_H
+#define RFREE_H
+
+#include <stdbool.h>
+#include <stdint.h>
+#include "sca.h"
+
+/* The classes, in the order they sit in rf_t.cell. */
+enum { RF_Q = 0, RF_QB = 1, RF_F = 2, RF_CLASSES = 3, RF_NONE = 3 };
+
+/* Ladder entries whose inverse log is kept (a small cache). */
+#define RF_CACHE 8u
+
+typedef struct {
+    /* The state, random stream, PBC and counters, exactly as the sequential
+     * engine keeps them: report.h, the CLI and the console read rf.s. */
+    sca_t s;
+    /* cell[0 .. 2L): cell indices (lane * L + x), class RF_Q first, then
+     * RF_QB, then RF_F, then the cells of no class; pos[c] is c's index in
+     * cell. */
+    uint16_t cell[2 * ANTJAM_MAX_L];
+    uint16_t pos[2 * ANTJAM_MAX_L];
+    /* Members of each class; the classes start at 0, n[0], n[0] + n[1]. */
+    uint16_t n[RF_CLASSES];
+    /* No-op updates left before the next candidate; valid when have_gap. */
+    uint64_t gap;
+    bool have_gap;
+    /* The ladder value W the gap was drawn with (units of 2^-31). */
+    uint64_t w;
+    /* A cache of 1 / -log2(1 - W / (2L 2^31)) by W, Q32.32. */
+    uint64_t cache_w[RF_CACHE];
+    uint64_t cache_inv[RF_CACHE];
+} rf_t;
+
+/* sca_init, then the classes from the initial lattice. On an error rf is
+ * untouched. */
+int rf_init(rf_t *rf, const sca_params_t *p);
+
+/* Rebuild the classes after the caller changed rf->s.lat (tests set exact
+ * states this way); drops a pending skip, which the memoryless law allows. */
+void rf_rebuild(rf_t *rf);
+
+/* Exactly k elementary updates, with no snapshot. */
+void rf_updates(rf_t *rf, uint64_t k);
+
+/* One MCS: 2L elementary updates, then the snapshot sca_mcs takes. */
+void rf_mcs(rf_t *rf);
+
+/* The class a cell is in now, RF_Q .. RF_F or RF_NONE (for tests). */
+int rf_class_of(const rf_t *rf, int y, int x);
+
+#endif
