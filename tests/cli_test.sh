@@ -57,8 +57,8 @@ help_mentions() {
     done
     ok "$name"
 }
-SCA_FLAGS="N rho f L Q q mcs burn seed init every json help"
-SWEEP_FLAGS="rho N f L Q q mcs burn seed init jobs model Gamma dt steps help"
+SCA_FLAGS="N rho f L Q q mcs burn seed init engine every json help"
+SWEEP_FLAGS="rho N f L Q q mcs burn seed init engine jobs model Gamma dt steps help"
 RNG_FLAGS="raw seed count help"
 help_mentions "sca --help exits 0 and lists every flag" "$SCA_FLAGS" sca --help
 help_mentions "sweep --help exits 0 and lists every flag" "$SWEEP_FLAGS" sweep --help
@@ -117,6 +117,16 @@ bad "a missing value at the end" "--f: missing value" sca --f
 bad "a missing value before a flag" "--Q: missing value" sca --Q --f 0.3
 bad "--N together with --rho" "--rho: cannot be used with --N" sca --N 10 --rho 0.1
 bad "--init foo" "--init: init must be random or pbc (got 'foo')" sca --init foo
+bad "--engine foo" "antjam sca: --engine: the engine must be sequential or rejection-free (got 'foo')" \
+    sca --engine foo
+bad "--engine is case-sensitive" "--engine: the engine must be" sca --engine Sequential
+bad "--engine with nothing after it" "--engine: missing value" sca --engine
+bad "--engine given twice" "--engine: given twice" sca --engine sequential --engine sequential
+bad "sweep --engine foo" "antjam sweep: --engine: the engine must be" sweep --engine foo
+bad "diagram --engine foo" "antjam diagram: --engine: the engine must be" \
+    diagram --engine rejection --out -
+bad "leaving --engine foo" "antjam leaving: --engine: the engine must be" \
+    leaving --N 20 --engine rejection_free
 bad "--init pbc with odd N" "--N: init pbc needs an even N" sca --init pbc --N 75
 bad "--init pbc with the wrong --L" "--L: init pbc needs L" sca --init pbc --N 76 --L 500
 bad "--init pbc with --rho and no --L" "--init:" sca --init pbc --rho 0.1
@@ -168,13 +178,13 @@ then ok "--json stats lines are {t, J, v, S, n}"
 else fail "--json stats lines are {t, J, v, S, n}"; fi
 tail -n 1 "$T/out" >"$T/final"
 missing=""
-for k in L N rho f Q q mcs burn seed init J v S n_bar T_leaving flux_events moves \
+for k in L N rho f Q q mcs burn seed init engine J v S n_bar T_leaving flux_events moves \
     leaving_events cluster_sum size_sum n_sum s_sum updates; do
     grep -q "\"$k\":" "$T/final" || missing="$missing $k"
 done
 if [ -z "$missing" ]; then ok "--json final line has every required key"
 else fail "--json final line has every required key" "missing:$missing"; fi
-if grep -q '"init":"random"' "$T/final" && grep -q '"Q":0.95,' "$T/final" &&
+if grep -q '"init":"random","engine":"sequential",' "$T/final" && grep -q '"Q":0.95,' "$T/final" &&
     grep -q '"q":0.25,' "$T/final" && grep -q '"rho":0.1,' "$T/final" &&
     grep -q '"updates":10000[,}]' "$T/final"; then
     ok "--json prints parameters back as given (0.95, not 0.949999999)"
@@ -221,7 +231,7 @@ SWEEP="sweep --L 200 --rho 0.02:0.1:0.04 --f 0,0.3 --mcs 500 --seed 7"
 check "sweep: the same command twice gives the same bytes" cmp -s "$T/s1" "$T/s2"
 check "sweep: header and one row per (f, N) point" [ "$(wc -l <"$T/s1")" -eq 7 ]
 check "sweep: the header is the documented one" [ "$(head -n 1 "$T/s1")" = \
-    "L,N,rho,f,Q,q,mcs,burn,seed,init,J,v,S,n_bar,T_leaving,flux_events,moves,leaving_events" ]
+    "L,N,rho,f,Q,q,mcs,burn,seed,init,engine,J,v,S,n_bar,T_leaving,flux_events,moves,leaving_events" ]
 # shellcheck disable=SC2086
 "$AJ" $SWEEP --jobs 3 >"$T/s2"
 check "sweep --jobs 3 gives the rows of --jobs 1" cmp -s "$T/s1" "$T/s2"
@@ -229,17 +239,88 @@ check "sweep --jobs 3 gives the rows of --jobs 1" cmp -s "$T/s1" "$T/s2"
 check "sweep: a row does not depend on which other points ran" \
     [ "$(tail -n 1 "$T/s1")" = "$(tail -n 1 "$T/s2")" ]
 # Every row, rerun as antjam sca with the row's seed, gives the row's J and flux.
-same=yes
-tail -n +2 "$T/s1" >"$T/rows"
-while IFS=, read -r L N _rho f Q q mcs burn seed init J _v _S _nb _Tl flux _rest; do
-    "$AJ" sca --L "$L" --N "$N" --f "$f" --Q "$Q" --q "$q" --mcs "$mcs" --burn "$burn" \
-        --seed "$seed" --init "$init" --json --every 0 >"$T/one"
-    grep -q "\"J\":$J,.*\"flux_events\":$flux," "$T/one" || same="no: N=$N f=$f seed=$seed"
-done <"$T/rows"
-if [ "$same" = yes ]; then ok "sweep: each row is antjam sca --json with the row's seed"
-else fail "sweep: each row is antjam sca --json with the row's seed" "$same"; fi
+# rows_are_sca NAME CSV: check that for every row of the sweep CSV.
+rows_are_sca() {
+    same=yes
+    tail -n +2 "$2" >"$T/rows"
+    while IFS=, read -r L N _rho f Q q mcs burn seed init eng J _v _S _nb _Tl flux _rest; do
+        "$AJ" sca --L "$L" --N "$N" --f "$f" --Q "$Q" --q "$q" --mcs "$mcs" --burn "$burn" \
+            --seed "$seed" --init "$init" --engine "$eng" --json --every 0 >"$T/one"
+        grep -q "\"engine\":\"$eng\",\"J\":$J,.*\"flux_events\":$flux," "$T/one" ||
+            same="no: N=$N f=$f seed=$seed engine=$eng"
+    done <"$T/rows"
+    if [ "$same" = yes ]; then ok "$1"; else fail "$1" "$same"; fi
+}
+rows_are_sca "sweep: each row is antjam sca --json with the row's seed" "$T/s1"
 run sweep --L 500 --rho 0.001:0.003:0.0001 --mcs 10
 check "sweep: a rho range drops points that round to the same N" [ "$(wc -l <"$T/out")" -eq 4 ]
+
+# --- engines: --engine sequential is the default, rejection-free runs too -------------
+# same_bytes NAME ARGS...: antjam ARGS prints the same bytes with and without
+# --engine sequential (diagram: the same file).
+same_bytes() {
+    name=$1
+    shift
+    "$AJ" "$@" >"$T/e1"
+    "$AJ" "$@" --engine sequential >"$T/e2"
+    if cmp -s "$T/e1" "$T/e2" && [ -s "$T/e1" ]; then ok "$name"; else fail "$name"; fi
+}
+same_bytes "sca --engine sequential is byte-identical to the default" \
+    sca --L 300 --rho 0.1 --f 0.01 --mcs 2000 --seed 42
+same_bytes "sca --json --engine sequential is byte-identical to the default" \
+    sca --L 100 --N 20 --f 0.3 --mcs 300 --every 50 --seed 4 --json
+# shellcheck disable=SC2086
+same_bytes "sweep --engine sequential is byte-identical to the default" $SWEEP
+same_bytes "leaving --engine sequential is byte-identical to the default" \
+    leaving --N 20,40 --f 0,0.3 --mcs 500
+same_bytes "diagram --engine sequential is byte-identical to the default" \
+    diagram --L 40 --rho 0.2 --mcs 30 --every 3 --seed 5 --out -
+RF="--engine rejection-free"
+run sca --L 50 --N 10 --mcs 100 --every 25 --json $RF
+if [ "$rc" -eq 0 ] && tail -n 1 "$T/out" | grep -q '"init":"random","engine":"rejection-free",' &&
+    [ "$(grep -c '^{"t":[0-9]*,"J":[0-9.]*,"v":[0-9.]*,"S":[0-9.]*,"n":[0-9.]*}$' "$T/out")" -eq 4 ]
+then ok "sca --json --engine rejection-free names the engine in the last object"
+else fail "sca --json --engine rejection-free names the engine in the last object" "$(cat "$T/out" "$T/err")"; fi
+# shellcheck disable=SC2086
+"$AJ" sca --L 300 --rho 0.1 --f 0.01 --mcs 2000 --seed 42 $RF >"$T/a"
+# shellcheck disable=SC2086
+"$AJ" sca --L 300 --rho 0.1 --f 0.01 --mcs 2000 --seed 42 $RF >"$T/b"
+if cmp -s "$T/a" "$T/b" && [ "$(grep -c '^t=' "$T/a")" -eq 10 ] && tail -n 1 "$T/a" | grep -q '^end mcs=2000 '
+then ok "sca $RF: stats lines and the summary, the same bytes twice"
+else fail "sca $RF: stats lines and the summary, the same bytes twice"; fi
+# shellcheck disable=SC2086
+"$AJ" sca --L 300 --rho 0.1 --f 0.01 --mcs 2000 --seed 42 $RF --json >"$T/b"
+ja=$(tail -n 1 "$T/a" | sed 's/.* moves=\([0-9]*\).*/\1/')
+jb=$(tail -n 1 "$T/b" | sed 's/.*"moves":\([0-9]*\).*/\1/')
+check "sca $RF: text and --json are the same run" [ "$ja" = "$jb" ]
+# shellcheck disable=SC2086
+"$AJ" $SWEEP $RF >"$T/s2"
+if [ "$(wc -l <"$T/s2")" -eq 7 ] && [ "$(cut -d, -f11 "$T/s2" | sort -u | tr '\n' ' ')" = "engine rejection-free " ]
+then ok "sweep $RF: one row per point, each naming the engine"
+else fail "sweep $RF: one row per point, each naming the engine" "$(cat "$T/s2")"; fi
+# shellcheck disable=SC2086
+"$AJ" $SWEEP $RF --jobs 3 >"$T/s3"
+check "sweep $RF --jobs 3 gives the rows of --jobs 1" cmp -s "$T/s2" "$T/s3"
+rows_are_sca "sweep $RF: each row is antjam sca $RF --json with the row's seed" "$T/s2"
+# shellcheck disable=SC2086
+"$AJ" diagram --L 40 --rho 0.2 --mcs 30 --every 3 --seed 5 --out - $RF >"$T/d1"
+if grep -q '^# antjam diagram L=40 N=16 f=0 seed=5 burn=0 mcs=30 every=3 engine=rejection-free$' "$T/d1" &&
+    [ "$(grep -v '^#' "$T/d1" | grep -cE '^[0-3]( [0-3]){39}$')" -eq 10 ]
+then ok "diagram $RF: the comment names the engine, then mcs / every rows"
+else fail "diagram $RF: the comment names the engine, then mcs / every rows" "$(head -n 3 "$T/d1")"; fi
+# shellcheck disable=SC2086
+"$AJ" leaving --N 20,40,60 --f 0,1 --mcs 2000 $RF >"$T/l1"
+lr=$(grep -cE '^[0-9]+,[0-9.]+,rejection-free,[0-9.]+,[0-9.]*,[0-9]+$' "$T/l1" || true)
+lf=$(grep -c '^# fit f=.*; paper: b=1.85 A=' "$T/l1" || true)
+check "leaving $RF: the header, 6 rows naming the engine, 2 fit lines" \
+    [ "$(head -n 1 "$T/l1"),$lr,$lf" = "N,f,engine,n_bar,T_leaving,leaving_events,6,2" ]
+# Both engines hold the PBC of the pbc start: N = 100 in L = 60, 20 empty cells.
+for eng in sequential rejection-free; do
+    run sca --init pbc --N 100 --mcs 3000 --seed 2 --engine "$eng" --json --every 0
+    nb=$(tail -n 1 "$T/out" | sed 's/.*"n_bar":\([0-9.]*\),.*/\1/')
+    check "sca --init pbc --N 100 --engine $eng: the PBC holds, n_bar = $nb > 90" \
+        awk -v n="$nb" 'BEGIN { exit !(n > 90 && n <= 100) }'
+done
 
 # --- rng --------------------------------------------------------------------------
 run rng --raw --count 1000
@@ -255,14 +336,16 @@ rc=$( ("$AJ" rng --raw 2>"$T/err"; echo $? >"$T/rc") | dd bs=1000 count=100 2>/d
 if [ "$rc" -eq 0 ] && [ ! -s "$T/err" ]; then ok "rng --raw ends quietly with 0 when the reader closes"
 else fail "rng --raw ends quietly with 0 when the reader closes" "status $rc $(cat "$T/err")"; fi
 
-# --- physics: the free-flow flux at f = 0 is rho * Q ------------------------------
-start=$(date +%s)
-run sca --L 500 --rho 0.05 --f 0 --mcs 100000 --seed 1 --json
-secs=$(($(date +%s) - start))
-J=$(tail -n 1 "$T/out" | awk -F'"J":' '{ split($2, a, ","); print a[1] }')
-if [ "$rc" -eq 0 ] && awk -v j="$J" 'BEGIN { d = j / 0.0475 - 1; exit !(d < 0.03 && d > -0.03) }'
-then ok "f = 0, rho = 0.05: J = $J is within 3% of rho * Q = 0.0475 (${secs}s)"
-else fail "f = 0, rho = 0.05: J = $J is within 3% of rho * Q = 0.0475"; fi
+# --- physics: the free-flow flux at f = 0 is rho * Q, with either engine ----------
+for eng in sequential rejection-free; do
+    start=$(date +%s)
+    run sca --L 500 --rho 0.05 --f 0 --mcs 100000 --seed 1 --json --engine "$eng"
+    secs=$(($(date +%s) - start))
+    J=$(tail -n 1 "$T/out" | awk -F'"J":' '{ split($2, a, ","); print a[1] }')
+    if [ "$rc" -eq 0 ] && awk -v j="$J" 'BEGIN { d = j / 0.0475 - 1; exit !(d < 0.03 && d > -0.03) }'
+    then ok "$eng, f = 0, rho = 0.05: J = $J is within 3% of rho * Q = 0.0475 (${secs}s)"
+    else fail "$eng, f = 0, rho = 0.05: J = $J is within 3% of rho * Q = 0.0475"; fi
+done
 
 # --- the reduced model: langevin, map, fixed-points, saddle-node, stationary -------
 MODEL_FLAGS="L f Q q help"
@@ -309,6 +392,8 @@ bad "stationary --Gamma 0.0001" "--Gamma: Gamma must be in" stationary --N 50 --
 bad "sweep --model foo" "--model: sca, langevin or stationary (got 'foo')" sweep --model foo
 bad "sweep --model langevin refuses --mcs" "--mcs: only with --model sca" \
     sweep --model langevin --mcs 10
+bad "sweep --model langevin refuses --engine" "--engine: only with --model sca" \
+    sweep --model langevin --engine rejection-free
 bad "sweep --model sca refuses --Gamma" "--Gamma: only with --model langevin or stationary" \
     sweep --Gamma 1
 bad "sweep --model stationary refuses --steps" "--steps: only with --model langevin" \
@@ -442,8 +527,8 @@ ERR 4 invalid number
 ERR 1 unknown command" ]
 
 # --- diagram: the space-time matrix ---------------------------------------------
-run diagram --help
-both "diagram --help exits 0 and names --out" '[ "$rc" -eq 0 ]' "grep -q -- '--out' \"\$T/out\""
+help_mentions "diagram --help exits 0 and lists every flag" \
+    "N rho f L Q q mcs burn seed init engine every out help" diagram --help
 run diagram --rho 0.075
 both "diagram without --out: exit 2, nothing on stdout" '[ "$rc" -eq 2 ]' '[ ! -s "$T/out" ]'
 run diagram --rho 0.075 --every 0 --out "$T/d0"
@@ -453,6 +538,8 @@ check "diagram --rho 2: exit 2" [ "$rc" -eq 2 ]
 "$AJ" diagram --L 40 --rho 0.2 --mcs 30 --every 3 --seed 5 --out "$T/d1"
 "$AJ" diagram --L 40 --rho 0.2 --mcs 30 --every 3 --seed 5 --out "$T/d2"
 check "diagram: the same flags give the same bytes" cmp -s "$T/d1" "$T/d2"
+check "diagram: the first comment line gives the parameters and the engine" \
+    [ "$(head -n 1 "$T/d1")" = "# antjam diagram L=40 N=16 f=0 seed=5 burn=0 mcs=30 every=3 engine=sequential" ]
 check "diagram: mcs / every rows of L states 0 .. 3" [ "$(grep -v '^#' "$T/d1" | \
     grep -cE '^[0-3]( [0-3]){39}$')" -eq 10 ]
 occ=$(grep -v '^#' "$T/d1" | head -n 1 | tr ' ' '\n' | grep -c '[123]')
@@ -460,8 +547,8 @@ both "diagram: the first row has at most N = 16 occupied columns, and some" \
     '[ "$occ" -ge 8 ]' '[ "$occ" -le 16 ]'
 
 # --- leaving: T_leaving against n_bar, with the fit -------------------------------
-run leaving --help
-both "leaving --help exits 0 and names --N" '[ "$rc" -eq 0 ]' "grep -q -- '--N' \"\$T/out\""
+help_mentions "leaving --help exits 0 and lists every flag" \
+    "N f Q q mcs burn seed jobs engine help" leaving --help
 run leaving --N 21 --mcs 10
 both "leaving with an odd N: exit 2, nothing on stdout" '[ "$rc" -eq 2 ]' '[ ! -s "$T/out" ]'
 run leaving --f 0 --mcs 10
@@ -470,10 +557,10 @@ check "leaving without --N: exit 2" [ "$rc" -eq 2 ]
 "$AJ" leaving --N 20,40,60 --f 0,1 --mcs 2000 --jobs 2 >"$T/l2"
 check "leaving: --jobs 2 gives the bytes of --jobs 1" cmp -s "$T/l1" "$T/l2"
 lh=$(head -n 1 "$T/l1")
-lr=$(grep -cE '^[0-9]+,[0-9.]+,[0-9.]+,[0-9.]*,[0-9]+$' "$T/l1" || true)
+lr=$(grep -cE '^[0-9]+,[0-9.]+,sequential,[0-9.]+,[0-9.]*,[0-9]+$' "$T/l1" || true)
 lf=$(grep -c '^# fit f=.*: b=.* +- .* A=.*; paper: b=1.85 A=' "$T/l1" || true)
 check "leaving: the header, 6 rows, then one fit line per f with the paper's b" \
-    [ "$lh,$lr,$lf" = "N,f,n_bar,T_leaving,leaving_events,6,2" ]
+    [ "$lh,$lr,$lf" = "N,f,engine,n_bar,T_leaving,leaving_events,6,2" ]
 check "leaving: the paper's A at f = 0 is 1 / (20 Q) = 0.0526316" \
     grep -q '^# fit f=0: .*paper: b=1.85 A=0.0526316$' "$T/l1"
 

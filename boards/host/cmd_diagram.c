@@ -36,7 +36,8 @@ static void put_file(void *ctx, char c)
 
 int cmd_diagram(int argc, char **argv)
 {
-    static sca_t s;
+    static eng_t e;
+    const sca_t *s = eng_sca(&e);
     static char row[2u * ANTJAM_MAX_L + 1u];
     cli_args_t a;
     scaopt_t o;
@@ -78,15 +79,17 @@ int cmd_diagram(int argc, char **argv)
     fmt_u64(&out, o.mcs);
     fmt_str(&out, " every=");
     fmt_u64(&out, every);
+    fmt_str(&out, " engine=");
+    fmt_str(&out, eng_name(o.engine));
     fmt_str(&out, "\n# one row per sample, one column state per x: "
                   "0 empty, 1 right-only, 2 left-only, 3 both\n");
-    scaopt_start(&s, &o);
+    scaopt_start(&e, &o);
     for (k = 1; k <= o.mcs; k++) {
-        sca_mcs(&s);
+        eng_mcs(&e);
         if (k % every)
             continue;
         for (x = 0; x < (int)o.p.L; x++) {
-            row[2 * x] = (char)('0' + lat_column(&s.lat, x));
+            row[2 * x] = (char)('0' + lat_column(&s->lat, x));
             row[2 * x + 1] = ' ';
         }
         row[2 * o.p.L - 1u] = '\n';

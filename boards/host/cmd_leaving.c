@@ -33,13 +33,13 @@ static const cli_flag_t flags[] = {
     {"jobs", "K", "1", "run the points in K processes (rows identical to --jobs 1)"},
     {NULL, NULL, NULL, NULL}};
 
-static const cli_flag_t *const tables[] = {flags, NULL};
+static const cli_flag_t *const tables[] = {flags, scaopt_engine_flags, NULL};
 
 static const cli_cmd_t leaving_cmd = {
     "leaving", "--N list [flags]",
     "Runs the SCA from the pbc initial condition (a full block in the middle,\n"
     "L = (N + 20) / 2) at every (f, N), f outer and N inner, and prints CSV:\n"
-    "  N,f,n_bar,T_leaving,leaving_events\n"
+    "  N,f,engine,n_bar,T_leaving,leaving_events\n"
     "(T_leaving = window MCS per leaving event, empty when there was none). Then,\n"
     "for each f, a comment line with the least-squares fit of ln T_leaving against\n"
     "ln n_bar over the points with n_bar > 10:\n"
@@ -47,10 +47,12 @@ static const cli_cmd_t leaving_cmd = {
     "where the paper's A = 1 / (20 [q + (Q - q)(1 - f)^3]).\n",
     tables,
     "Each point's seed is derived from --seed, N and f as in antjam sweep, so\n"
-    "`antjam sweep --init pbc --N <N> --f <f> --seed <seed>` gives the same run.\n"};
+    "`antjam sweep --init pbc --N <N> --f <f> --seed <seed>` (with the same\n"
+    "--engine) gives the same run.\n"};
 
 typedef struct {
     sca_params_t p; /* Q, q, seed, init pbc; N, L, f per point */
+    eng_kind_t engine;
     uint64_t mcs, burn;
     uint16_t N[LV_MAX_N];
     prob_t f[LV_MAX_F];
@@ -60,7 +62,8 @@ typedef struct {
 
 static void run_point(void *ctx, unsigned i, const aj_out_t *out)
 {
-    static sca_t s;
+    static eng_t e;
+    const sca_t *s = eng_sca(&e);
     const leaving_t *w = ctx;
     sca_params_t p = w->p;
     aj_ratio_t r;
@@ -69,25 +72,27 @@ static void run_point(void *ctx, unsigned i, const aj_out_t *out)
     p.N = w->N[i % w->nn];
     p.L = (uint16_t)((p.N + 20u) / 2u);
     p.seed = rng_derive(w->p.seed, p.N, p.f) >> 1;
-    if (sca_init(&s, &p) != AJ_OK)
+    if (eng_init(&e, w->engine, &p) != AJ_OK)
         return; /* validated when the list was read */
     for (k = 0; k < w->burn; k++)
-        sca_mcs(&s);
-    sca_reset_counts(&s);
+        eng_mcs(&e);
+    sca_reset_counts(eng_sca(&e));
     for (k = 0; k < w->mcs; k++)
-        sca_mcs(&s);
+        eng_mcs(&e);
     fmt_u64(out, p.N);
     fmt_char(out, ',');
     redopt_prob(out, p.f);
     fmt_char(out, ',');
-    sca_n_bar(&s.c, &r);
+    fmt_str(out, eng_name(w->engine));
+    fmt_char(out, ',');
+    sca_n_bar(&s->c, &r);
     fmt_ratio_trim(out, r.num, r.den, 9);
     fmt_char(out, ',');
-    sca_T_leaving(&s.c, &r);
+    sca_T_leaving(&s->c, &r);
     if (r.den)
         fmt_ratio_trim(out, r.num, r.den, 9);
     fmt_char(out, ',');
-    fmt_u64(out, s.c.leaving_events);
+    fmt_u64(out, s->c.leaving_events);
     fmt_char(out, '\n');
 }
 
@@ -98,7 +103,7 @@ static void keep(void *ctx, unsigned i, const char *line)
     double N, f;
     w->T[i] = 0;
     w->n_bar[i] = 0;
-    if (sscanf(line, "%lf,%lf,%lf,%lf", &N, &f, &w->n_bar[i], &w->T[i]) < 4)
+    if (sscanf(line, "%lf,%lf,%*[a-z-],%lf,%lf", &N, &f, &w->n_bar[i], &w->T[i]) < 4)
         w->T[i] = 0;
 }
 
@@ -187,7 +192,8 @@ int cmd_leaving(int argc, char **argv)
         (err = cli_u64(&a, "mcs", cli_text(&a, "mcs"), SCAOPT_MCS_MAX, &w.mcs)) ||
         (err = cli_u64(&a, "burn", cli_text(&a, "burn"), SCAOPT_MCS_MAX, &w.burn)) ||
         (err = cli_u64(&a, "seed", cli_text(&a, "seed"), UINT64_MAX, &w.p.seed)) ||
-        (err = cli_u64(&a, "jobs", cli_text(&a, "jobs"), LV_MAX_JOBS, &jobs)))
+        (err = cli_u64(&a, "jobs", cli_text(&a, "jobs"), LV_MAX_JOBS, &jobs)) ||
+        (err = scaopt_engine(&a, &w.engine)))
         return err;
     if (w.mcs == 0)
         return cli_fail(&a, "mcs", "the window needs at least 1 MCS (got '%s')",
@@ -198,7 +204,7 @@ int cmd_leaving(int argc, char **argv)
     w.p.L = (uint16_t)((w.N[0] + 20u) / 2u);
     if ((err = sca_validate(&w.p)) != AJ_OK)
         return cli_fail(&a, NULL, "%s", aj_strerror(err));
-    printf("N,f,n_bar,T_leaving,leaving_events\n");
+    printf("N,f,engine,n_bar,T_leaving,leaving_events\n");
     fflush(stdout);
     status = jobs_run_lines(w.nn * w.nf, (unsigned)jobs, run_point, &w, keep);
     if (status == 0)

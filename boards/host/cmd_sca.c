@@ -26,11 +26,14 @@ static const cli_cmd_t sca_cmd = {
     "  end mcs=10000 J=0.071234 v=0.931100 ...    (the whole window)\n"
     "t: MCS since the start; J: flux events per MCS; v: moves per particle per MCS;\n"
     "S: mean cluster size in columns; n, n_bar: mean particles in the PBC;\n"
-    "T_leaving: window MCS per leaving event (inf when there was none).\n",
+    "T_leaving: window MCS per leaving event (inf when there was none).\n"
+    "--engine rejection-free runs the same Markov chain with its own random stream:\n"
+    "the same flags give the same bytes on the host and on a board, but not the\n"
+    "bytes of the sequential engine (they agree in distribution).\n",
     tables,
     "With --json each stats line is {\"t\":..,\"J\":..,\"v\":..,\"S\":..,\"n\":..} and the\n"
-    "last line holds the parameters, the observables to 9 decimals (T_leaving null\n"
-    "when undefined) and the raw counts. The same flags and seed give the same bytes.\n"};
+    "last line holds the parameters (the engine among them), the observables to 9\n"
+    "decimals (T_leaving null when undefined) and the raw counts. The same flags and seed give the same bytes.\n"};
 
 typedef struct {
     aj_out_t out;
@@ -53,7 +56,8 @@ static void stats_line(sca_lines_t *l, const sca_t *s)
 
 int cmd_sca(int argc, char **argv)
 {
-    static sca_t s; /* a few KB at ANTJAM_MAX_L = 4096: keep it off the stack */
+    static eng_t e; /* tens of KB at ANTJAM_MAX_L = 4096: keep it off the stack */
+    const sca_t *s = eng_sca(&e);
     cli_args_t a;
     scaopt_t o;
     sca_lines_t l;
@@ -77,17 +81,17 @@ int cmd_sca(int argc, char **argv)
     l.out.put = port_put;
     l.out.ctx = NULL;
     l.json = cli_given(&a, "json");
-    scaopt_start(&s, &o);
-    report_start(&l.rep, &s);
-    sca_counts_copy(&l.last, &s.c);
+    scaopt_start(&e, &o);
+    report_start(&l.rep, s);
+    sca_counts_copy(&l.last, &s->c);
     for (k = 1; k <= o.mcs; k++) {
-        sca_mcs(&s);
+        eng_mcs(&e);
         if (every && k % every == 0)
-            stats_line(&l, &s);
+            stats_line(&l, s);
     }
     if (l.json)
-        rec_json(&l.out, &s.p, o.burn, &s.c);
+        rec_json(&l.out, &s->p, o.engine, o.burn, &s->c);
     else
-        report_summary(&s, &l.out);
+        report_summary(s, &l.out);
     return CLI_OK;
 }

@@ -50,21 +50,21 @@ typedef enum { MODEL_SCA, MODEL_LANGEVIN, MODEL_STATIONARY } model_t;
 static const cli_cmd_t sweep_cmd = {
     "sweep", "[flags]",
     "Runs the SCA at every point of a grid, f outer and N inner, and prints CSV:\n"
-    "  L,N,rho,f,Q,q,mcs,burn,seed,init,J,v,S,n_bar,T_leaving,flux_events,moves,\n"
-    "  leaving_events\n"
+    "  L,N,rho,f,Q,q,mcs,burn,seed,init,engine,J,v,S,n_bar,T_leaving,flux_events,\n"
+    "  moves,leaving_events\n"
     "one row per point. Observables have 9 decimals; T_leaving is empty when there\n"
-    "was no leaving event; rho is N / (2L) as run.\n",
+    "was no leaving event; rho is N / (2L) as run; engine is the one that ran.\n",
     tables,
     "Each point's seed is rng_derive(--seed, N, f as a 2^-31 fixed-point integer)\n"
     "shifted right by one bit (so it has at most 19 digits), and the seed column\n"
     "prints that derived seed: `antjam sca --seed <seed>` with the row's other\n"
-    "parameters reproduces the row exactly.\n"
+    "parameters (--engine included) reproduces the row exactly.\n"
     "A --rho range is stepped in exact units of 1e-9; each rho becomes\n"
     "N = round(rho * 2L), and a point whose N equals the previous point's N is\n"
     "dropped, so every N runs once. A --N list runs as given.\n"
     "With --init pbc and no --L, each point has L = (N + 20) / 2 (use --N then).\n"
-    "--model langevin runs antjam langevin at each point (--mcs, --burn, --init do\n"
-    "not apply; L may be up to 32767) and prints\n"
+    "--model langevin runs antjam langevin at each point (--mcs, --burn, --init,\n"
+    "--engine do not apply; L may be up to 32767) and prints\n"
     "  L,N,rho,f,Q,q,Gamma,dt,steps,seed,n_bar,J\n"
     "with the seed derived as above (antjam langevin --seed <seed> reproduces the\n"
     "row); --model stationary prints the exact answer (antjam stationary):\n"
@@ -90,7 +90,8 @@ static uint64_t point_seed(uint64_t seed, unsigned N, prob_t f)
 /* Point i of the grid, f outer and N inner. */
 static void run_point(void *ctx, unsigned i, const aj_out_t *out)
 {
-    static sca_t s;
+    static eng_t e;
+    const sca_t *s = eng_sca(&e);
     const sweep_t *w = ctx;
     scaopt_t o = w->o;
     unsigned in = i % w->nn;
@@ -99,10 +100,10 @@ static void run_point(void *ctx, unsigned i, const aj_out_t *out)
     o.p.L = w->L[in];
     o.p.N = w->N[in];
     o.p.seed = point_seed(w->o.p.seed, o.p.N, o.p.f);
-    scaopt_start(&s, &o);
+    scaopt_start(&e, &o);
     for (k = 0; k < o.mcs; k++)
-        sca_mcs(&s);
-    rec_csv_row(out, &s.p, o.burn, &s.c);
+        eng_mcs(&e);
+    rec_csv_row(out, &s->p, o.engine, o.burn, &s->c);
 }
 
 /* The reduced model's L and N for one point: L up to RED_L_MAX, any N in
@@ -305,7 +306,7 @@ static int f_list(const cli_args_t *a, sweep_t *w)
 /* --model and the flags that belong to one model only. */
 static int parse_model(const cli_args_t *a, sweep_t *w)
 {
-    static const char *const sca_only[3] = {"mcs", "burn", "init"};
+    static const char *const sca_only[4] = {"mcs", "burn", "init", "engine"};
     const char *name = cli_text(a, "model");
     unsigned i;
     int err;
@@ -323,7 +324,7 @@ static int parse_model(const cli_args_t *a, sweep_t *w)
                             "only with --model langevin or stationary");
         return AJ_OK;
     }
-    for (i = 0; i < 3; i++)
+    for (i = 0; i < 4; i++)
         if (cli_given(a, sca_only[i]))
             return cli_fail(a, sca_only[i], "only with --model sca");
     if (w->model == MODEL_STATIONARY && (cli_given(a, "dt") || cli_given(a, "steps")))

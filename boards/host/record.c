@@ -10,6 +10,7 @@
 
 typedef enum {
     COL_L, COL_N, COL_RHO, COL_F, COL_QQ, COL_Q, COL_MCS, COL_BURN, COL_SEED, COL_INIT,
+    COL_ENGINE,
     COL_J, COL_V, COL_S, COL_N_BAR, COL_T_LEAVING, COL_FLUX, COL_MOVES, COL_LEAVING,
     COL_CLUSTER_SUM, COL_SIZE_SUM, COL_N_SUM, COL_S_SUM, COL_UPDATES
 } col_t;
@@ -29,6 +30,7 @@ static const struct {
     {"burn", COL_BURN, true},
     {"seed", COL_SEED, true},
     {"init", COL_INIT, true},
+    {"engine", COL_ENGINE, true},
     {"J", COL_J, true},
     {"v", COL_V, true},
     {"S", COL_S, true},
@@ -58,9 +60,28 @@ static void prob(const aj_out_t *o, prob_t p)
     fmt_ratio_trim(o, parse_prob_e9(p), E9, DECIMALS);
 }
 
-static void value(const aj_out_t *o, col_t col, const sca_params_t *p, uint64_t burn,
-                  const sca_counts_t *c, bool json)
+/* A word, quoted in JSON. */
+static void word(const aj_out_t *o, const char *w, bool json)
 {
+    if (json)
+        fmt_char(o, '"');
+    fmt_str(o, w);
+    if (json)
+        fmt_char(o, '"');
+}
+
+/* What one record is of. */
+typedef struct {
+    const sca_params_t *p;
+    eng_kind_t eng;
+    uint64_t burn;
+    const sca_counts_t *c;
+} run_t;
+
+static void value(const aj_out_t *o, col_t col, const run_t *run, bool json)
+{
+    const sca_params_t *p = run->p;
+    const sca_counts_t *c = run->c;
     aj_ratio_t r;
     switch (col) {
     case COL_L: fmt_u64(o, p->L); break;
@@ -70,15 +91,10 @@ static void value(const aj_out_t *o, col_t col, const sca_params_t *p, uint64_t 
     case COL_QQ: prob(o, p->Q); break;
     case COL_Q: prob(o, p->q); break;
     case COL_MCS: fmt_u64(o, c->mcs); break;
-    case COL_BURN: fmt_u64(o, burn); break;
+    case COL_BURN: fmt_u64(o, run->burn); break;
     case COL_SEED: fmt_u64(o, p->seed); break;
-    case COL_INIT:
-        if (json)
-            fmt_char(o, '"');
-        fmt_str(o, scaopt_init_name(p->init));
-        if (json)
-            fmt_char(o, '"');
-        break;
+    case COL_INIT: word(o, scaopt_init_name(p->init), json); break;
+    case COL_ENGINE: word(o, eng_name(run->eng), json); break;
     case COL_J: sca_J(c, &r); ratio(o, &r, json); break;
     case COL_V: sca_v(c, p->N, &r); ratio(o, &r, json); break;
     case COL_S: sca_S(c, &r); ratio(o, &r, json); break;
@@ -108,15 +124,16 @@ void rec_csv_header(const aj_out_t *o)
     fmt_char(o, '\n');
 }
 
-void rec_csv_row(const aj_out_t *o, const sca_params_t *p, uint64_t burn,
+void rec_csv_row(const aj_out_t *o, const sca_params_t *p, eng_kind_t eng, uint64_t burn,
                  const sca_counts_t *c)
 {
+    run_t run = {p, eng, burn, c};
     unsigned i;
     const char *sep = "";
     for (i = 0; i < NCOLS; i++)
         if (cols[i].csv) {
             fmt_str(o, sep);
-            value(o, cols[i].col, p, burn, c, false);
+            value(o, cols[i].col, &run, false);
             sep = ",";
         }
     fmt_char(o, '\n');
@@ -130,13 +147,15 @@ static void key(const aj_out_t *o, const char *sep, const char *name)
     fmt_str(o, "\":");
 }
 
-void rec_json(const aj_out_t *o, const sca_params_t *p, uint64_t burn, const sca_counts_t *c)
+void rec_json(const aj_out_t *o, const sca_params_t *p, eng_kind_t eng, uint64_t burn,
+              const sca_counts_t *c)
 {
+    run_t run = {p, eng, burn, c};
     unsigned i;
     fmt_char(o, '{');
     for (i = 0; i < NCOLS; i++) {
         key(o, i ? "," : "", cols[i].name);
-        value(o, cols[i].col, p, burn, c, true);
+        value(o, cols[i].col, &run, true);
     }
     fmt_str(o, "}\n");
 }

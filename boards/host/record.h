@@ -10,20 +10,23 @@
 #define RECORD_H
 
 #include <stdint.h>
+#include "engine.h"
 #include "fmt.h"
 #include "sca.h"
 
-/* The CSV header line:
- * L,N,rho,f,Q,q,mcs,burn,seed,init,J,v,S,n_bar,T_leaving,flux_events,moves,leaving_events */
+/* The CSV header line: L,N,rho,f,Q,q,mcs,burn,seed,init,engine,J,v,S,n_bar,
+ * T_leaving,flux_events,moves,leaving_events */
 void rec_csv_header(const aj_out_t *o);
 
-/* One CSV row (T_leaving empty when there was no leaving event). */
-void rec_csv_row(const aj_out_t *o, const sca_params_t *p, uint64_t burn,
+/* One CSV row of a run of engine eng (T_leaving empty when there was no
+ * leaving event). */
+void rec_csv_row(const aj_out_t *o, const sca_params_t *p, eng_kind_t eng, uint64_t burn,
                  const sca_counts_t *c);
 
 /* One JSON object on one line: the CSV's columns plus cluster_sum, size_sum,
  * n_sum, s_sum and updates (T_leaving null when undefined). */
-void rec_json(const aj_out_t *o, const sca_params_t *p, uint64_t burn, const sca_counts_t *c);
+void rec_json(const aj_out_t *o, const sca_params_t *p, eng_kind_t eng, uint64_t burn,
+              const sca_counts_t *c);
 
 /* A stats line as JSON, {"t":..,"J":..,"v":..,"S":..,"n":..}, with the
  * decimals of report_line, over the interval counts d. */

@@ -9,6 +9,12 @@
 #define STR_(x) #x
 #define STR(x) STR_(x)
 
+/* One --engine flag for every command that runs the SCA. */
+#define SCAOPT_ENGINE_FLAG                                                               \
+    {"engine", "name", "sequential",                                                     \
+     "sequential (the paper's random-sequential update) or rejection-free (the same "   \
+     "chain, skipping the updates that change nothing; its own random stream)"}
+
 const cli_flag_t scaopt_flags[] = {
     {"L", "n", NULL,
      "lane length, 2 .. " STR(ANTJAM_MAX_L) " (default 500, or (N+20)/2 with --init pbc)"},
@@ -19,7 +25,19 @@ const cli_flag_t scaopt_flags[] = {
     {"seed", "n", "1", "seed of the random stream, a whole number below 1e19"},
     {"init", "name", "random",
      "initial condition: random (N random cells) or pbc (a full middle block)"},
+    SCAOPT_ENGINE_FLAG,
     {NULL, NULL, NULL, NULL}};
+
+const cli_flag_t scaopt_engine_flags[] = {SCAOPT_ENGINE_FLAG, {NULL, NULL, NULL, NULL}};
+
+int scaopt_engine(const cli_args_t *a, eng_kind_t *kind)
+{
+    const char *name = cli_text(a, "engine");
+    if (eng_from_name(name, strlen(name), kind) != AJ_OK)
+        return cli_fail(a, "engine", "the engine must be %s or %s (got '%s')",
+                        eng_name(ENG_SEQUENTIAL), eng_name(ENG_REJECTION_FREE), name);
+    return AJ_OK;
+}
 
 const char *scaopt_init_name(sca_init_t init)
 {
@@ -41,7 +59,8 @@ int scaopt_parse(const cli_args_t *a, scaopt_t *o)
         (err = cli_prob(a, "q", cli_text(a, "q"), &o->p.q)) ||
         (err = cli_u64(a, "mcs", cli_text(a, "mcs"), SCAOPT_MCS_MAX, &o->mcs)) ||
         (err = cli_u64(a, "burn", cli_text(a, "burn"), SCAOPT_MCS_MAX, &o->burn)) ||
-        (err = cli_u64(a, "seed", cli_text(a, "seed"), UINT64_MAX, &o->p.seed)))
+        (err = cli_u64(a, "seed", cli_text(a, "seed"), UINT64_MAX, &o->p.seed)) ||
+        (err = scaopt_engine(a, &o->engine)))
         return err;
     if (o->mcs == 0) /* every observable is a ratio over the window's MCS */
         return cli_fail(a, "mcs", "the window needs at least 1 MCS (got '%s')",
@@ -110,17 +129,17 @@ int scaopt_point(const cli_args_t *a, scaopt_t *o, const scaopt_n_t *n)
     }
 }
 
-void scaopt_start(sca_t *s, const scaopt_t *o)
+void scaopt_start(eng_t *e, const scaopt_t *o)
 {
     uint64_t k;
-    if (sca_init(s, &o->p) != AJ_OK) {
+    if (eng_init(e, o->engine, &o->p) != AJ_OK) {
         /* scaopt_point validated these parameters: this is a harness bug. */
-        fprintf(stderr, "antjam: internal error: sca_init refused validated parameters\n");
+        fprintf(stderr, "antjam: internal error: eng_init refused validated parameters\n");
         port_exit(CLI_EXIT_FAIL);
     }
     for (k = 0; k < o->burn; k++)
-        sca_mcs(s);
-    sca_reset_counts(s);
+        eng_mcs(e);
+    sca_reset_counts(eng_sca(e));
 }
 
 const cli_flag_t scaopt_point_flags[] = {

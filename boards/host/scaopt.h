@@ -1,6 +1,7 @@
-/* scaopt.h - an SCA run as the command line describes it, shared by antjam sca
- * and antjam sweep: the common flags, the rules that tie L and N together, and
- * the start of the run (burn-in, then a fresh window). Owns scaopt_t.
+/* scaopt.h - an SCA run as the command line describes it, shared by antjam sca,
+ * sweep, diagram and leaving: the common flags, the engine, the rules that tie
+ * L and N together, and the start of the run (burn-in, then a fresh window).
+ * Owns scaopt_t.
  */
 #ifndef SCAOPT_H
 #define SCAOPT_H
@@ -8,6 +9,7 @@
 #include <stdbool.h>
 #include <stdint.h>
 #include "cli.h"
+#include "engine.h"
 #include "sca.h"
 
 /* The density when neither --N nor --rho is given (paper Fig. 5). */
@@ -21,6 +23,7 @@
 
 typedef struct {
     sca_params_t p;  /* L and N are filled by scaopt_point */
+    eng_kind_t engine; /* --engine, ENG_SEQUENTIAL by default */
     uint64_t mcs;    /* the measurement window, 1 .. SCAOPT_MCS_MAX */
     uint64_t burn;   /* burn-in MCS before the window */
     bool L_given;    /* --L was on the command line */
@@ -35,11 +38,17 @@ typedef struct {
     const char *text;
 } scaopt_n_t;
 
-/* --L --Q --q --mcs --burn --seed --init, as a cli table. */
+/* --L --Q --q --mcs --burn --seed --init --engine, as a cli table. */
 extern const cli_flag_t scaopt_flags[];
+
+/* --engine alone, for a command with a table of its own (antjam leaving). */
+extern const cli_flag_t scaopt_engine_flags[];
 
 /* Parse the flags of scaopt_flags into o (everything but L and N). */
 int scaopt_parse(const cli_args_t *a, scaopt_t *o);
+
+/* --engine into *kind: AJ_OK, or CLI_EXIT_USAGE with the message printed. */
+int scaopt_engine(const cli_args_t *a, eng_kind_t *kind);
 
 /* Fix L and N for one point and validate the whole parameter set, naming the
  * responsible flag on failure (--N, --rho, --L or --init). */
@@ -52,8 +61,9 @@ extern const cli_flag_t scaopt_point_flags[];
  * when neither is given), then scaopt_point. */
 int scaopt_single_point(const cli_args_t *a, scaopt_t *o);
 
-/* sca_init, o->burn MCS of burn-in, then a fresh measurement window. */
-void scaopt_start(sca_t *s, const scaopt_t *o);
+/* eng_init with o->engine, o->burn MCS of burn-in, then a fresh measurement
+ * window. The state and counters are eng_sca(e). */
+void scaopt_start(eng_t *e, const scaopt_t *o);
 
 /* "random" or "pbc". */
 const char *scaopt_init_name(sca_init_t init);
