@@ -1,9 +1,12 @@
 /* engine.c - choosing an engine by name and running it. */
 #include "engine.h"
+#include "aj_config.h"
 #include "aj_err.h"
 
-static const char name_seq[] = "sequential";
-static const char name_rf[] = "rejection-free";
+/* In AJ_ROM, as the console's other words: flash on the uno. */
+static const char name_seq[] AJ_ROM = "sequential";
+static const char name_rf[] AJ_ROM = "rejection-free";
+static const char name_none[] AJ_ROM = "";
 
 bool eng_available(eng_kind_t kind)
 {
@@ -19,17 +22,21 @@ const char *eng_name(eng_kind_t kind)
     switch (kind) {
     case ENG_SEQUENTIAL: return name_seq;
     case ENG_REJECTION_FREE: return name_rf;
-    default: return "";
+    default: return name_none;
     }
 }
 
+/* Whether a[0 .. len) is the AJ_ROM string b. */
 static bool same(const char *a, size_t len, const char *b)
 {
     size_t i;
-    for (i = 0; i < len; i++)
-        if (!b[i] || a[i] != b[i])
+    char ch;
+    for (i = 0; i < len; i++) {
+        ch = (char)AJ_ROM_READ_U8(b + i);
+        if (!ch || a[i] != ch)
             return false;
-    return b[len] == '\0';
+    }
+    return AJ_ROM_READ_U8(b + len) == '\0';
 }
 
 int eng_from_name(const char *name, size_t len, eng_kind_t *kind)
