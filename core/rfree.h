@@ -27,9 +27,10 @@
  * every board prints the same bytes; the draw stream is the engine's own, not
  * the sequential engine's, so the two agree in distribution, not in bytes.
  *
- * Memory: rf_t is an sca_t plus two arrays of 2 ANTJAM_MAX_L uint16_t (the
- * cells grouped by class, and each cell's place there): 8 ANTJAM_MAX_L + 96
- * bytes more than the sequential engine. ANTJAM_NO_RFREE leaves it out.
+ * Memory: rf_t is an sca_t plus three arrays of 2 ANTJAM_MAX_L uint16_t (the
+ * members of the classes, and each cell's place there) and three class bit
+ * planes: about 12.75 ANTJAM_MAX_L + 160 bytes more than the sequential
+ * engine (6.5 KB at ANTJAM_MAX_L = 500). ANTJAM_NO_RFREE leaves it out.
  */
 #ifndef RFREE_H
 #define RFREE_H
@@ -38,7 +39,7 @@
 #include <stdint.h>
 #include "sca.h"
 
-/* The classes, in the order they sit in rf_t.cell. */
+/* The classes. */
 enum { RF_Q = 0, RF_QB = 1, RF_F = 2, RF_CLASSES = 3, RF_NONE = 3 };
 
 /* Ladder entries whose inverse log is kept (a small cache). */
@@ -48,18 +49,24 @@ typedef struct {
     /* The state, random stream, PBC and counters, exactly as the sequential
      * engine keeps them: report.h, the CLI and the console read rf.s. */
     sca_t s;
-    /* cell[0 .. 2L): cell indices (lane * L + x), class RF_Q first, then
-     * RF_QB, then RF_F, then the cells of no class; pos[c] is c's index in
-     * cell. */
-    uint16_t cell[2 * ANTJAM_MAX_L];
+    /* The members of each class, as cell indices (lane * L + x): RF_Q in
+     * part[0 .. n[RF_Q]), RF_QB in part[2L - n[RF_QB] .. 2L) (the two
+     * particle classes share one array from both ends), RF_F in
+     * empty[0 .. n[RF_F]). pos[c] is cell c's index there. */
+    uint16_t part[2 * ANTJAM_MAX_L];
+    uint16_t empty[2 * ANTJAM_MAX_L];
     uint16_t pos[2 * ANTJAM_MAX_L];
+    /* cls[k][y]: bit x is set when cell (y, x) is in class k (a bit plane
+     * laid out like the lattice's, so a window of it reads in one go). */
+    lat_word_t cls[RF_CLASSES][2][LAT_WORDS];
     /* Members of each class; the classes start at 0, n[0], n[0] + n[1]. */
     uint16_t n[RF_CLASSES];
     /* No-op updates left before the next candidate; valid when have_gap. */
     uint64_t gap;
     bool have_gap;
-    /* The ladder value W the gap was drawn with (units of 2^-31). */
-    uint64_t w;
+    /* The ladder value W = w_m 2^w_e the gap was drawn with (units of 2^-31). */
+    uint32_t w_m;
+    uint8_t w_e;
     /* A cache of 1 / -log2(1 - W / (2L 2^31)) by W, Q32.32. */
     uint64_t cache_w[RF_CACHE];
     uint64_t cache_inv[RF_CACHE];

@@ -11,6 +11,9 @@ const ut_suite_t *const all_suites[] = {
     &suite_cluster,
     &suite_sca_rules,
     &suite_observables,
+#ifndef ANTJAM_NO_RFREE
+    &suite_rfree,
+#endif
     &suite_console,
     &suite_console_set,
     &suite_console_run,
@@ -26,6 +29,7 @@ const ut_suite_t *const all_suites[] = {
     &suite_reduced_host,
     &suite_langevin_stats,
     &suite_fit,
+    &suite_exact_chain,
 #endif
 };
 const unsigned all_suites_n = sizeof all_suites / sizeof all_suites[0];

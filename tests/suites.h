@@ -11,6 +11,7 @@ extern const ut_suite_t suite_lattice;
 extern const ut_suite_t suite_cluster;
 extern const ut_suite_t suite_sca_rules;
 extern const ut_suite_t suite_observables;
+extern const ut_suite_t suite_rfree;
 extern const ut_suite_t suite_console;
 extern const ut_suite_t suite_console_set;
 extern const ut_suite_t suite_console_run;
@@ -25,6 +26,7 @@ extern const ut_suite_t suite_normal_stats;
 extern const ut_suite_t suite_reduced_host;
 extern const ut_suite_t suite_langevin_stats;
 extern const ut_suite_t suite_fit;
+extern const ut_suite_t suite_exact_chain;
 
 extern const ut_suite_t *const all_suites[];
 extern const unsigned all_suites_n;

@@ -8,6 +8,10 @@ BOARD_CFLAGS := -DANTJAM_WORD_BITS=8
 # The console with the SCA alone: both models do not fit 32 KiB of flash
 # (firmware.mk: ANTJAM_NO_LANGEVIN).
 NO_LANGEVIN := 1
+# The sequential engine alone: the rejection-free engine's class arrays
+# (core/rfree.h, 6.5 KB at ANTJAM_MAX_L = 500) are three times the 2 KiB of RAM.
+BOARD_CFLAGS += -DANTJAM_NO_RFREE
+BOARD_TEST_EXCLUDE := tests/test_rfree.c
 # Constant tables and texts in flash, not copied into the 2 KiB of RAM
 # (core/aj_config.h: AJ_ROM and its readers).
 BOARD_CFLAGS += -include avr/pgmspace.h '-DAJ_ROM=__attribute__((progmem))' \

@@ -1,0 +1,255 @@
+/* test_rfree.c - the rejection-free engine's own bookkeeping (core/rfree.h):
+ * its classes always equal a cell-by-cell recount from the rules of
+ * docs/model.md, its time unit is the elementary update, and it gives the
+ * same bytes everywhere. That it runs the same chain as the sequential engine
+ * is proved in test_exact_chain.c and test_engine_equiv.c.
+ */
+#include "aj_err.h"
+#include "rfree.h"
+#include "unit.h"
+
+#define P_095 ((prob_t)2040109466u) /* round(0.95 * 2^31) */
+#define P_025 ((prob_t)536870912u)  /* 0.25 */
+#define P_030 ((prob_t)644245094u)  /* round(0.3 * 2^31) */
+#define P_001 ((prob_t)21474836u)   /* round(0.01 * 2^31) */
+#define ONE RNG_PROB_ONE
+
+static rf_t rf;
+static sca_t seq;
+
+/* The counts of a_run_gives_the_same_counts_on_every_target, from the host. */
+#define RF_GOLD_MOVES 3989u
+#define RF_GOLD_FLUX 19u
+#define RF_GOLD_LEAVING 36u
+#define RF_GOLD_NSUM 5835u
+#define RF_GOLD_SSUM 143795244u
+
+static void params(sca_params_t *p, uint16_t L, uint16_t N, prob_t Q, prob_t q, prob_t f,
+                   uint64_t seed)
+{
+    sca_params_default(p);
+    p->L = L;
+    p->N = N;
+    p->Q = Q;
+    p->q = q;
+    p->f = f;
+    p->seed = seed;
+}
+
+/* The class a cell belongs in, straight from step 2 and step 4. */
+static int recount(const rf_t *r, int y, int x)
+{
+    int ty, tx;
+    if (lat_get(&r->s.lat, LAT_OCC, y, x)) {
+        if (!sca_target(&r->s, y, x, &ty, &tx))
+            return RF_NONE;
+        return lat_get(&r->s.lat, LAT_PHE, ty, tx) ? RF_Q : RF_QB;
+    }
+    return r->s.p.f && lat_get(&r->s.lat, LAT_PHE, y, x) ? RF_F : RF_NONE;
+}
+
+/* The j-th member of class k, as rfree.h lays the classes out. */
+static unsigned member(const rf_t *r, int k, unsigned j)
+{
+    if (k == RF_Q)
+        return r->part[j];
+    if (k == RF_QB)
+        return r->part[r->s.cells - 1u - j];
+    return r->empty[j];
+}
+
+/* Every cell's class, the class sizes and the member lists agree. */
+static bool classes_hold(const rf_t *r)
+{
+    unsigned count[RF_CLASSES] = {0, 0, 0}, j;
+    int y, x, k;
+    for (y = 0; y < 2; y++)
+        for (x = 0; x < r->s.p.L; x++) {
+            int want = recount(r, y, x);
+            if (rf_class_of(r, y, x) != want) {
+                ut_fail_i64(UT_ROM_STR(__FILE__), __LINE__, UT_ROM_STR("class == recount"),
+                            rf_class_of(r, y, x), want);
+                return false;
+            }
+            if (want != RF_NONE)
+                count[want]++;
+        }
+    for (k = 0; k < RF_CLASSES; k++) {
+        if (r->n[k] != count[k]) {
+            ut_fail_u64(UT_ROM_STR(__FILE__), __LINE__, UT_ROM_STR("class size == recount"),
+                        r->n[k], count[k]);
+            return false;
+        }
+        for (j = 0; j < r->n[k]; j++) {
+            unsigned c = member(r, k, j);
+            int cy = c >= r->s.p.L, cx = (int)c - (cy ? r->s.p.L : 0);
+            if (c >= r->s.cells || r->pos[c] != j || rf_class_of(r, cy, cx) != k) {
+                UT_FAIL_SOFT("a member list disagrees with the class planes");
+                return false;
+            }
+        }
+    }
+    return true;
+}
+
+UT_TEST(the_initial_lattice_is_the_sequential_engines_for_the_same_seed)
+{
+    sca_params_t p;
+    int y, w;
+    params(&p, 40, 23, P_095, P_025, P_030, 77);
+    UT_EQ_INT(rf_init(&rf, &p), AJ_OK);
+    UT_EQ_INT(sca_init(&seq, &p), AJ_OK);
+    for (y = 0; y < 2; y++)
+        for (w = 0; w < (int)LAT_WORDS; w++) {
+            UT_EQ(rf.s.lat.w[LAT_OCC][y][w], seq.lat.w[LAT_OCC][y][w]);
+            UT_EQ(rf.s.lat.w[LAT_OCC][y][w] & rf.s.lat.w[LAT_DIR][y][w],
+                  seq.lat.w[LAT_OCC][y][w] & seq.lat.w[LAT_DIR][y][w]);
+        }
+}
+
+UT_TEST(init_refuses_what_the_sequential_engine_refuses_and_changes_nothing)
+{
+    sca_params_t p;
+    params(&p, 40, 23, P_095, P_025, P_030, 77);
+    UT_EQ_INT(rf_init(&rf, &p), AJ_OK);
+    p.N = 80;
+    UT_EQ_INT(rf_init(&rf, &p), AJ_ERR_N);
+    UT_EQ(rf.s.p.N, 23u);
+    UT_CHECK(classes_hold(&rf));
+}
+
+/* Corners: the smallest lattice, word edges, f = 0 and 1, q = 0, Q = 0. */
+static const struct {
+    uint16_t L, N;
+    prob_t Q, q, f;
+    sca_init_t init;
+} cfgs[] = {
+    {2, 1, P_095, P_025, 0, SCA_INIT_RANDOM},
+    {2, 3, P_095, P_025, P_030, SCA_INIT_RANDOM},
+    {3, 4, P_095, P_025, ONE, SCA_INIT_RANDOM},
+    {7, 9, ONE, ONE, ONE, SCA_INIT_RANDOM},
+    {31, 20, P_095, P_025, P_001, SCA_INIT_RANDOM},
+    {32, 40, P_095, 0, P_030, SCA_INIT_RANDOM},
+    {33, 50, 0, P_095, P_030, SCA_INIT_RANDOM},
+    {40, 60, P_095, P_025, 0, SCA_INIT_PBC},
+    {50, 80, P_095, P_025, P_030, SCA_INIT_PBC},
+    {64, 30, P_095, P_025, P_030, SCA_INIT_RANDOM},
+};
+
+UT_TEST(classes_equal_a_cell_by_cell_recount_after_every_update)
+{
+    unsigned i, k;
+    for (i = 0; i < sizeof cfgs / sizeof cfgs[0]; i++) {
+        sca_params_t p;
+        params(&p, cfgs[i].L, cfgs[i].N, cfgs[i].Q, cfgs[i].q, cfgs[i].f, 100u + i);
+        p.init = cfgs[i].init;
+        UT_EQ_INT(rf_init(&rf, &p), AJ_OK);
+        UT_CHECK(classes_hold(&rf));
+        for (k = 0; k < 3000u; k++) {
+            uint64_t moves = rf.s.c.moves;
+            rf_updates(&rf, 1);
+            if (rf.s.c.moves != moves || (k & 63u) == 0u) {
+                if (!classes_hold(&rf)) {
+                    UT_EQ(i, 999u); /* names the configuration */
+                    return;
+                }
+            }
+        }
+        UT_CHECK(rf.s.c.moves > 0 || !p.Q || !p.q);
+    }
+}
+
+UT_TEST(no_cell_is_in_the_evaporation_class_when_f_is_zero)
+{
+    sca_params_t p;
+    unsigned k;
+    params(&p, 30, 12, P_095, P_025, 0, 9);
+    UT_EQ_INT(rf_init(&rf, &p), AJ_OK);
+    for (k = 0; k < 50u; k++) {
+        rf_mcs(&rf);
+        UT_EQ(rf.n[RF_F], 0u);
+    }
+}
+
+UT_TEST(a_frozen_lattice_still_records_every_mcs)
+{
+    /* Q = q = 0 and f = 0: no update can change anything (A = 0). */
+    sca_params_t p;
+    unsigned k;
+    uint64_t n0;
+    params(&p, 20, 15, 0, 0, 0, 3);
+    UT_EQ_INT(rf_init(&rf, &p), AJ_OK);
+    n0 = rf.s.n_now;
+    for (k = 0; k < 25u; k++)
+        rf_mcs(&rf);
+    UT_EQ(rf.s.c.mcs, 25u);
+    UT_EQ(rf.s.t, 25u);
+    UT_EQ(rf.s.c.moves, 0u);
+    UT_EQ(rf.s.c.n_sum, 25u * n0);
+}
+
+UT_TEST(a_long_skip_records_the_unchanged_state_at_every_mcs_it_crosses)
+{
+    /* One particle moving with chance 2^-31 per pick: skips of many MCS. */
+    sca_params_t p;
+    unsigned k;
+    params(&p, 10, 1, 1, 1, 0, 5);
+    UT_EQ_INT(rf_init(&rf, &p), AJ_OK);
+    for (k = 0; k < 1000u; k++)
+        rf_mcs(&rf);
+    UT_EQ(rf.s.c.mcs, 1000u);
+    UT_EQ(rf.s.c.n_sum, 0u); /* one particle is never a cluster */
+    UT_EQ(rf.s.c.moves, 0u); /* 20000 picks at 2^-31: a move is a 1e-5 event */
+}
+
+UT_TEST(updates_split_into_pieces_give_the_same_run_as_in_one_piece)
+{
+    static rf_t whole;
+    sca_params_t p;
+    int y, w;
+    params(&p, 45, 30, P_095, P_025, P_030, 21);
+    UT_EQ_INT(rf_init(&whole, &p), AJ_OK);
+    UT_EQ_INT(rf_init(&rf, &p), AJ_OK);
+    rf_updates(&whole, 9000);
+    rf_updates(&rf, 1);
+    rf_updates(&rf, 4499);
+    rf_updates(&rf, 3);
+    rf_updates(&rf, 4497);
+    UT_EQ(rf.s.c.moves, whole.s.c.moves);
+    UT_EQ(rf.s.c.flux_events, whole.s.c.flux_events);
+    UT_EQ(rf.s.c.leaving_events, whole.s.c.leaving_events);
+    for (y = 0; y < 2; y++)
+        for (w = 0; w < (int)LAT_WORDS; w++) {
+            UT_EQ(rf.s.lat.w[LAT_OCC][y][w], whole.s.lat.w[LAT_OCC][y][w]);
+            UT_EQ(rf.s.lat.w[LAT_PHE][y][w], whole.s.lat.w[LAT_PHE][y][w]);
+        }
+}
+
+UT_TEST(a_run_gives_the_same_counts_on_every_target)
+{
+    /* Integer arithmetic only: these counts are the host's, and every board
+     * that has the engine must reproduce them. */
+    sca_params_t p;
+    unsigned k;
+    params(&p, 60, 40, P_095, P_025, P_030, 1234);
+    UT_EQ_INT(rf_init(&rf, &p), AJ_OK);
+    for (k = 0; k < 300u; k++)
+        rf_mcs(&rf);
+    UT_EQ(rf.s.c.moves, RF_GOLD_MOVES);
+    UT_EQ(rf.s.c.flux_events, RF_GOLD_FLUX);
+    UT_EQ(rf.s.c.leaving_events, RF_GOLD_LEAVING);
+    UT_EQ(rf.s.c.n_sum, RF_GOLD_NSUM);
+    UT_EQ(rf.s.c.s_sum, RF_GOLD_SSUM);
+}
+
+static const ut_case_t cases[] = {
+    UT_CASE(the_initial_lattice_is_the_sequential_engines_for_the_same_seed),
+    UT_CASE(init_refuses_what_the_sequential_engine_refuses_and_changes_nothing),
+    UT_CASE(classes_equal_a_cell_by_cell_recount_after_every_update),
+    UT_CASE(no_cell_is_in_the_evaporation_class_when_f_is_zero),
+    UT_CASE(a_frozen_lattice_still_records_every_mcs),
+    UT_CASE(a_long_skip_records_the_unchanged_state_at_every_mcs_it_crosses),
+    UT_CASE(updates_split_into_pieces_give_the_same_run_as_in_one_piece),
+    UT_CASE(a_run_gives_the_same_counts_on_every_target),
+};
+UT_SUITE(suite_rfree, "rfree", cases, false);
