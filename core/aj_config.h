@@ -50,6 +50,12 @@
  * flash cannot hold both models with the console (the Langevin model's
  * 64- and 128-bit fixed point is large on an 8-bit core). */
 
+/* ANTJAM_NO_RFREE: define to leave out the rejection-free engine (rfree.h):
+ * eng_t is then the sequential engine's sca_t alone, and the console refuses
+ * `set engine rejection-free`. Its state is 8 ANTJAM_MAX_L + 96 bytes more
+ * than the sequential engine's (4 KB at ANTJAM_MAX_L = 500), which the uno's
+ * 2 KiB of RAM cannot hold. */
+
 /* AJ_ROM_READ_U8(ptr): one byte of an AJ_ROM string (the console's texts and
  * aj_strerror's messages; fmt_str_rom prints one). The uno's board.mk sets it
  * to pgm_read_byte. */
