@@ -52,7 +52,8 @@ help:
 	@echo "  make check           everything CI runs: -Werror builds, tests, sanitizers,"
 	@echo "                       the freestanding Cortex-M0 link check, cppcheck, CLI tests,"
 	@echo "                       dieharder (quick), and check-boards"
-	@echo "  make bench           ns per elementary update, packed engine vs naive reference"
+	@echo "  make bench           ns per update: plain-C baseline, sequential and rejection-free"
+	@echo "                       engines (with their ratios and targets), and the Langevin step"
 	@echo "  make rngtest         feed 'antjam rng --raw' to dieharder (slow, minutes)"
 	@echo "  make deps            install the Debian packages the tests need (apt-get)"
 	@echo "  make check-monitor   antjam monitor: its parser, then end to end over ptys against"
@@ -70,7 +71,7 @@ help:
 	@echo "boards: $(BOARDS); with BOARD=<name>: make, make run, make run-pty, make test"
 
 ifeq ($(BOARD),host)
-BENCH_SRC := tests/bench/bench.c
+BENCH_SRC := tests/bench/bench.c tests/bench/baseline.c
 APP_OBJ := $(call obj,$(APP_SRC))
 TEST_OBJ := $(call obj,$(TEST_SRC))
 PORT_OBJ := $(call obj,boards/host/port_host.c)
@@ -92,8 +93,8 @@ $(BUILD)/antjam: $(CORE_OBJ) $(APP_OBJ)
 $(BUILD)/antjam-tests: $(CORE_OBJ) $(TEST_OBJ) $(PORT_OBJ) $(call obj,tests/main_host.c boards/host/fit.c)
 	$(CC) $^ $(LDFLAGS_ALL) -lm -o $@
 
-$(BUILD)/antjam-bench: $(CORE_OBJ) $(call obj,$(BENCH_SRC) tests/ref_engine.c) $(PORT_OBJ)
-	$(CC) $^ $(LDFLAGS_ALL) -o $@
+$(BUILD)/antjam-bench: $(CORE_OBJ) $(call obj,$(BENCH_SRC)) $(PORT_OBJ)
+	$(CC) $^ $(LDFLAGS_ALL) -lm -o $@
 
 test: $(BUILD)/antjam-tests
 	@sh tools/counted.sh unit-$(notdir $(BUILD)) $(BUILD)/antjam-tests

@@ -1,53 +1,280 @@
-/* bench.c - ns per elementary update of the packed engine and of the naive
- * reference (tests/ref_engine.c), measured in one run from the same state;
- * then ns per step of the reduced model's Langevin integrator (core/langevin.h).
+/* bench.c - ns per elementary update of the plain-C baseline
+ * (tests/bench/baseline.c), the sequential engine (core/sca.c) and the
+ * rejection-free engine (core/rfree.c), measured in one run; then ns per step
+ * of the reduced model's Langevin integrator (core/langevin.h).
  *
- * For each point both engines start from the same lattice and random stream
- * (the packed engine's state after a burn-in, copied into the reference), so
- * they run the very same trajectory and do the very same work per update;
- * the packed engine simply runs longer so that its time is well above the
- * clock's resolution. The target is a ratio of at least 2 at every point.
+ * First the baseline is shown to be a baseline: at every bench point it and
+ * the sequential engine each run SEEDS independent seeds from the random
+ * initial condition (the same burn-in and window), and their mean J and S
+ * must agree within AGREE_Z standard errors of the difference (each engine's
+ * error estimated from the spread of its seeds).
+ *
+ * Then the timing. At each point the sequential engine runs a burn-in from
+ * seed 1, and all three engines start from that state: the rejection-free
+ * engine from a copy of it (its classes rebuilt), the baseline from the same
+ * lattice with its own generator. They run in ROUNDS rounds, one chunk of at
+ * least CHUNK_NS of CPU time per engine and round, in turn, and each engine's
+ * fastest chunk is reported (the machine is shared; slower chunks are other
+ * work). Ratios are of times: sequential / baseline must be at most 0.8 at
+ * the three points of issue 9; the rejection-free engine must be at least
+ * 2.5x faster than the sequential one in free flow at rho = 0.075, f = 0,
+ * at least 4x in the formed jam, and never more than 10% slower anywhere.
  *
  * A Langevin step is one normal draw, the drift D(n) (a 128/64-bit division
  * and n^-1.85 through log2 and exp2 in fixed point), two Q32 products and the
  * reflection. Each point runs LGV_CHUNKS chunks of LGV_STEPS steps after a
- * burn-in, and the fastest chunk is reported (the machine is shared; the
- * slow chunks are other work). The target is under 10 ns per step.
+ * burn-in, and the fastest chunk is reported. The target is under 10 ns per
+ * step.
  */
+#define _POSIX_C_SOURCE 200809L
+#include <math.h>
 #include <stdio.h>
+#include <time.h>
+#include "baseline.h"
+#include "engine.h"
 #include "langevin.h"
 #include "port.h"
-#include "ref_engine.h"
 #include "sca.h"
 
-#define BURN_MCS 2000u
-#define TARGET_RATIO 2.0
+#define L_BENCH 500
+#define P_095 ((prob_t)2040109466u) /* round(0.95 * 2^31) */
+#define P_025 ((prob_t)536870912u)  /* 0.25 */
+#define P_030 ((prob_t)644245094u)  /* round(0.3 * 2^31) */
+#define P_001 ((prob_t)21474836u)   /* round(0.01 * 2^31) */
+
+#define SEEDS 8u
+#define AGREE_BURN 2000u
+#define AGREE_MCS 5000u
+#define AGREE_Z 4.0
+
+#define ROUNDS 5u
+#define CHUNK_NS 40000000.0
+#define CHUNK_STEP 16u
+
+#define SEQ_OVER_BASE 0.8
+#define RF_SPEEDUP_FREE 2.5
+#define RF_SPEEDUP_JAM 4.0
+#define RF_SLOWER_MAX 1.1
+
 #define LGV_STEPS 4000000u
 #define LGV_CHUNKS 5u
 #define LGV_TARGET_NS 10.0
 
-static sca_t start, packed;
-static ref_t naive;
+typedef struct {
+    const char *name, *rho, *f;
+    uint16_t N;
+    prob_t f_prob;
+    double f_dbl;
+    unsigned burn;    /* MCS before the timing */
+    bool seq_target;  /* sequential / baseline <= SEQ_OVER_BASE here */
+    double rf_speedup; /* sequential / rejection-free at least this (0: none) */
+} point_t;
+
+static const point_t pts[] = {
+    {"free", "0.075", "0", 75, 0, 0.0, 2000, true, RF_SPEEDUP_FREE},
+    {"free", "0.1", "0.3", 100, P_030, 0.3, 2000, true, 0},
+    {"jammed", "0.3", "0.3", 300, P_030, 0.3, 2000, true, 0},
+    {"jam", "0.3", "0", 300, 0, 0.0, 20000, false, RF_SPEEDUP_JAM},
+    {"f=0.01", "0.075", "0.01", 75, P_001, 0.01, 2000, false, 0},
+};
+#define N_PTS (sizeof pts / sizeof pts[0])
+
+static sca_t start, seq;
+static eng_t rf;
+static base_t base;
 static lgv_t lgv;
 
-/* The reference, set to exactly the packed engine's state. */
-static void ref_from_sca(ref_t *r, const sca_t *s)
+static double cpu_ns(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return (double)ts.tv_sec * 1e9 + (double)ts.tv_nsec;
+}
+
+static void params_at(sca_params_t *p, const point_t *pt, uint64_t seed)
+{
+    sca_params_default(p);
+    p->L = L_BENCH;
+    p->N = pt->N;
+    p->Q = P_095;
+    p->q = P_025;
+    p->f = pt->f_prob;
+    p->seed = seed;
+}
+
+/* Mean and standard error of the mean of n values. */
+static void mean_se(const double *v, unsigned n, double *mean, double *se)
+{
+    double m = 0, ss = 0;
+    unsigned i;
+    for (i = 0; i < n; i++)
+        m += v[i];
+    m /= n;
+    for (i = 0; i < n; i++)
+        ss += (v[i] - m) * (v[i] - m);
+    *mean = m;
+    *se = sqrt(ss / (n - 1) / n);
+}
+
+static double z_of(double ma, double sa, double mb, double sb)
+{
+    double s = sqrt(sa * sa + sb * sb);
+    return s > 0 ? (ma - mb) / s : (ma == mb ? 0.0 : 1e9);
+}
+
+/* J and S of the sequential engine and of the baseline over SEEDS seeds
+ * each: 1 when they agree at every point. */
+static int bench_agreement(void)
+{
+    unsigned i, k, m;
+    int ok = 1;
+    printf("baseline against the sequential engine: %u seeds each, %u MCS of burn-in, "
+           "then %u MCS\n", SEEDS, AGREE_BURN, AGREE_MCS);
+    printf("%-8s %-6s %-5s %19s %19s %6s %15s %15s %6s\n", "point", "rho", "f",
+           "J sequential", "J baseline", "z", "S sequential", "S baseline", "z");
+    for (i = 0; i < N_PTS; i++) {
+        double js[SEEDS], jb[SEEDS], ss[SEEDS], sb[SEEDS];
+        double mjs, ejs, mjb, ejb, mss, ess, msb, esb, zj, zs;
+        for (k = 0; k < SEEDS; k++) {
+            sca_params_t p;
+            params_at(&p, &pts[i], 1000u + k);
+            sca_init(&seq, &p);
+            for (m = 0; m < AGREE_BURN; m++)
+                sca_mcs(&seq);
+            sca_reset_counts(&seq);
+            for (m = 0; m < AGREE_MCS; m++)
+                sca_mcs(&seq);
+            js[k] = (double)seq.c.flux_events / (double)seq.c.mcs;
+            ss[k] = (double)seq.c.s_sum / 65536.0 / (double)seq.c.mcs;
+
+            base_init(&base, L_BENCH, pts[i].N, 0.95, 0.25, pts[i].f_dbl, 1000u + k);
+            base_place_random(&base);
+            for (m = 0; m < AGREE_BURN; m++)
+                base_mcs(&base);
+            base_reset(&base);
+            for (m = 0; m < AGREE_MCS; m++)
+                base_mcs(&base);
+            jb[k] = (double)base.flux / (double)base.mcs;
+            sb[k] = base.s_sum / (double)base.mcs;
+        }
+        mean_se(js, SEEDS, &mjs, &ejs);
+        mean_se(jb, SEEDS, &mjb, &ejb);
+        mean_se(ss, SEEDS, &mss, &ess);
+        mean_se(sb, SEEDS, &msb, &esb);
+        zj = z_of(mjs, ejs, mjb, ejb);
+        zs = z_of(mss, ess, msb, esb);
+        if (fabs(zj) > AGREE_Z || fabs(zs) > AGREE_Z)
+            ok = 0;
+        printf("%-8s %-6s %-5s %9.5f+-%.5f %9.5f+-%.5f %6.2f %7.2f+-%5.2f %7.2f+-%5.2f %6.2f\n",
+               pts[i].name, pts[i].rho, pts[i].f, mjs, ejs, mjb, ejb, zj, mss, ess, msb, esb, zs);
+    }
+    printf("agreement: J and S within %.0f standard errors at every point: %s\n\n", AGREE_Z,
+           ok ? "met" : "NOT MET");
+    return ok;
+}
+
+/* The baseline, set to the sequential engine's lattice (its own stream). */
+static void base_from_sca(base_t *b, const sca_t *s, double f)
 {
     int y, x;
-    ref_init(r, &s->p);
-    r->rng = s->rng;
-    r->t = s->t;
+    base_init(b, s->p.L, s->p.N, 0.95, 0.25, f, 1);
     for (y = 0; y < 2; y++)
         for (x = 0; x < s->p.L; x++) {
-            r->occ[y][x] = lat_get(&s->lat, LAT_OCC, y, x);
-            r->dir[y][x] = r->occ[y][x] && lat_get(&s->lat, LAT_DIR, y, x);
-            r->phe[y][x] = lat_get(&s->lat, LAT_PHE, y, x);
+            uint8_t c = 0;
+            if (lat_get(&s->lat, LAT_OCC, y, x))
+                c = (uint8_t)(BASE_ANT | (lat_get(&s->lat, LAT_DIR, y, x) ? BASE_RIGHT : 0));
+            if (lat_get(&s->lat, LAT_PHE, y, x))
+                c |= BASE_PHE;
+            b->cell[y][x] = c;
         }
 }
 
-static double ns_per_update(uint64_t t0, uint64_t t1, unsigned mcs, unsigned L)
+enum { E_BASE = 0, E_SEQ = 1, E_RF = 2, E_COUNT = 3 };
+
+/* One chunk of engine e: MCS in steps of CHUNK_STEP until CHUNK_NS of CPU
+ * time have passed; returns ns per elementary update. */
+static double chunk(int e)
 {
-    return (double)(t1 - t0) / ((double)mcs * 2.0 * L);
+    double t0 = cpu_ns(), t;
+    unsigned long mcs = 0;
+    unsigned k;
+    do {
+        for (k = 0; k < CHUNK_STEP; k++) {
+            if (e == E_BASE)
+                base_mcs(&base);
+            else if (e == E_SEQ)
+                sca_mcs(&seq);
+            else
+                eng_mcs(&rf);
+        }
+        mcs += CHUNK_STEP;
+        t = cpu_ns() - t0;
+    } while (t < CHUNK_NS);
+    return t / ((double)mcs * 2.0 * L_BENCH);
+}
+
+static const char *verdict(bool ok)
+{
+    return ok ? "met" : "NOT MET";
+}
+
+/* The timing table: 1 when every target holds. */
+static int bench_engines(void)
+{
+    double ns[N_PTS][E_COUNT];
+    unsigned i, k, r;
+    int e, ok = 1;
+    bool seq_ok = true, rf_slow_ok = true;
+    printf("elementary updates, L = %u, Q = 0.95, q = 0.25, seed 1; ns per update, the fastest "
+           "of %u chunks of >= %.0f ms CPU each\n", (unsigned)L_BENCH, ROUNDS, CHUNK_NS / 1e6);
+    printf("%-8s %-6s %-5s %6s %10s %10s %10s %9s %9s %9s\n", "point", "rho", "f", "burn",
+           "baseline", "sequential", "rej-free", "seq/base", "rf/base", "seq/rf");
+    for (i = 0; i < N_PTS; i++) {
+        sca_params_t p;
+        params_at(&p, &pts[i], 1);
+        sca_init(&start, &p);
+        for (k = 0; k < pts[i].burn; k++)
+            sca_mcs(&start);
+
+        seq = start;
+        eng_init(&rf, ENG_REJECTION_FREE, &p);
+        *eng_sca(&rf) = start;
+        rf_rebuild(&rf.rf);
+        base_from_sca(&base, &start, pts[i].f_dbl);
+
+        for (e = 0; e < E_COUNT; e++)
+            ns[i][e] = 1e30;
+        for (r = 0; r < ROUNDS; r++)
+            for (e = 0; e < E_COUNT; e++) {
+                double v = chunk(e);
+                if (v < ns[i][e])
+                    ns[i][e] = v;
+            }
+        printf("%-8s %-6s %-5s %6u %10.2f %10.2f %10.2f %8.2fx %8.2fx %8.2fx\n", pts[i].name,
+               pts[i].rho, pts[i].f, pts[i].burn, ns[i][E_BASE], ns[i][E_SEQ], ns[i][E_RF],
+               ns[i][E_SEQ] / ns[i][E_BASE], ns[i][E_RF] / ns[i][E_BASE],
+               ns[i][E_SEQ] / ns[i][E_RF]);
+    }
+    for (i = 0; i < N_PTS; i++) {
+        if (pts[i].seq_target && ns[i][E_SEQ] / ns[i][E_BASE] > SEQ_OVER_BASE)
+            seq_ok = false;
+        if (ns[i][E_RF] / ns[i][E_SEQ] > RF_SLOWER_MAX)
+            rf_slow_ok = false;
+    }
+    printf("target: sequential at most %.1fx the baseline's time at the first three points: %s\n",
+           SEQ_OVER_BASE, verdict(seq_ok));
+    for (i = 0; i < N_PTS; i++)
+        if (pts[i].rf_speedup > 0) {
+            bool met = ns[i][E_SEQ] / ns[i][E_RF] >= pts[i].rf_speedup;
+            printf("target: rejection-free at least %.1fx faster than sequential at %s "
+                   "rho = %s, f = %s: %s\n", pts[i].rf_speedup, pts[i].name, pts[i].rho,
+                   pts[i].f, verdict(met));
+            if (!met)
+                ok = 0;
+        }
+    printf("target: rejection-free at most %.0f%% slower than sequential at every point: %s\n",
+           (RF_SLOWER_MAX - 1) * 100, verdict(rf_slow_ok));
+    return ok && seq_ok && rf_slow_ok;
 }
 
 /* The Langevin table: 1 when every point is under the target. */
@@ -57,21 +284,21 @@ static int bench_langevin(void)
         const char *what;
         uint16_t N;
         prob_t f;
-    } pts[] = {
+    } lp[] = {
         {"free flow", 20, 0},
         {"jam", 100, 0},
-        {"jam", 150, 644245094u}, /* f = 0.3 */
+        {"jam", 150, P_030},
     };
     unsigned i, k, ok = 1;
     printf("\nLangevin steps, L = 500, Gamma = 0.245, dt = 1, seed 1, fastest of %u x %u steps\n",
            LGV_CHUNKS, LGV_STEPS);
     printf("%-10s %-5s %-5s %12s %10s\n", "state", "N", "f", "ns/step", "n_bar");
-    for (i = 0; i < sizeof pts / sizeof pts[0]; i++) {
+    for (i = 0; i < sizeof lp / sizeof lp[0]; i++) {
         lgv_params_t p;
         double best = 1e30;
         lgv_params_default(&p);
-        p.model.N = FX_INT(pts[i].N);
-        p.model.f = pts[i].f;
+        p.model.N = FX_INT(lp[i].N);
+        p.model.f = lp[i].f;
         lgv_init(&lgv, &p);
         lgv_run(&lgv, LGV_STEPS / 4u);
         for (k = 0; k < LGV_CHUNKS; k++) {
@@ -85,8 +312,8 @@ static int bench_langevin(void)
         }
         if (best >= LGV_TARGET_NS)
             ok = 0;
-        printf("%-10s %-5u %-5s %12.2f %10.3f\n", pts[i].what, (unsigned)pts[i].N,
-               pts[i].f ? "0.3" : "0", best, (double)lgv_n_bar(&lgv) / 4294967296.0);
+        printf("%-10s %-5u %-5s %12.2f %10.3f\n", lp[i].what, (unsigned)lp[i].N,
+               lp[i].f ? "0.3" : "0", best, (double)lgv_n_bar(&lgv) / 4294967296.0);
     }
     printf("target: under %.0f ns per Langevin step: %s\n", LGV_TARGET_NS, ok ? "met" : "NOT MET");
     return (int)ok;
@@ -94,53 +321,11 @@ static int bench_langevin(void)
 
 int main(void)
 {
-    static const struct {
-        const char *rho, *f;
-        uint16_t N;
-        prob_t f_prob;
-        unsigned packed_mcs, naive_mcs;
-    } pts[] = {
-        {"0.075", "0", 75, 0, 40000, 400},
-        {"0.1", "0.3", 100, 644245094u, 40000, 400}, /* round(0.3 * 2^31) */
-        {"0.3", "0.3", 300, 644245094u, 40000, 400},
-    };
-    unsigned i, k, worst_ok = 1;
+    int agree, engines, langevin;
     port_init();
-    printf("elementary updates, L = 500, Q = 0.95, q = 0.25, seed 1, after %u MCS of burn-in\n",
-           BURN_MCS);
-    printf("%-8s %-5s %16s %16s %8s\n", "rho", "f", "packed ns/upd", "naive ns/upd", "ratio");
-    for (i = 0; i < sizeof pts / sizeof pts[0]; i++) {
-        sca_params_t p;
-        uint64_t t0, t1;
-        double np, nn, ratio;
-        sca_params_default(&p);
-        p.L = 500;
-        p.N = pts[i].N;
-        p.f = pts[i].f_prob;
-        sca_init(&start, &p);
-        for (k = 0; k < BURN_MCS; k++)
-            sca_mcs(&start);
-
-        packed = start;
-        t0 = port_cycles();
-        for (k = 0; k < pts[i].packed_mcs; k++)
-            sca_mcs(&packed);
-        t1 = port_cycles();
-        np = ns_per_update(t0, t1, pts[i].packed_mcs, p.L);
-
-        ref_from_sca(&naive, &start);
-        t0 = port_cycles();
-        for (k = 0; k < pts[i].naive_mcs; k++)
-            ref_mcs(&naive);
-        t1 = port_cycles();
-        nn = ns_per_update(t0, t1, pts[i].naive_mcs, p.L);
-
-        ratio = nn / np;
-        if (ratio < TARGET_RATIO)
-            worst_ok = 0;
-        printf("%-8s %-5s %16.2f %16.2f %7.1fx\n", pts[i].rho, pts[i].f, np, nn, ratio);
-    }
-    printf("target: packed at least %.0fx faster at every point: %s\n", TARGET_RATIO,
-           worst_ok ? "met" : "NOT MET");
-    return bench_langevin() && worst_ok ? 0 : 1;
+    agree = bench_agreement();
+    engines = bench_engines();
+    langevin = bench_langevin();
+    fflush(stdout);
+    return agree && engines && langevin ? 0 : 1;
 }
