@@ -5,6 +5,38 @@
 
 #ifndef ANTJAM_NO_RFREE
 
+/* k uniform bits (1 <= k <= 16) from the engine's reservoir, refilled with
+ * one output of the stream when it runs short: the class and cell draws take
+ * a few bits each, not a whole output. */
+static inline uint32_t bits(rf_t *rf, unsigned k)
+{
+    uint32_t v;
+    if (rf->nbits < k) {
+        rf->bits = rng_next(&rf->s.rng);
+        rf->nbits = 32;
+    }
+    v = rf->bits & ((1u << k) - 1u);
+    rf->bits >>= k;
+    rf->nbits = (uint8_t)(rf->nbits - k);
+    return v;
+}
+
+/* A uniform integer in 0 .. n-1, 1 <= n <= 2^16: the fewest bits covering
+ * n, redrawn while the value is n or more. */
+static inline uint32_t below(rf_t *rf, uint32_t n)
+{
+    unsigned k = 0;
+    uint32_t v;
+    if (n <= 1u)
+        return 0;
+    while ((1u << k) < n)
+        k++;
+    do {
+        v = bits(rf, k);
+    } while (v >= n);
+    return v;
+}
+
 /* gap when no update can change anything (A = 0): the state is frozen. */
 #define GAP_NEVER UINT64_MAX
 /* The candidates' chance W / (2L 2^31) is kept at or above 2^-FLOOR_BITS, so
@@ -12,11 +44,6 @@
  * A is smaller still, most candidates are refused, which costs next to
  * nothing at one candidate per 2^16 updates. */
 #define FLOOR_BITS 16
-
-static inline int lane_of(const rf_t *rf, unsigned c)
-{
-    return c >= rf->s.p.L;
-}
 
 static inline int class_at(const rf_t *rf, int y, int x)
 {
@@ -112,6 +139,54 @@ static inline uint32_t targets(uint32_t free_o, uint32_t free_t, uint32_t phe_o,
     return f1 | f2 | f3 | f4 | f5;
 }
 
+/* Re-class cell (y, x), x inside the lattice, from the lattice as it is. */
+static void recheck(rf_t *rf, int y, int x)
+{
+    const lat_t *lat = &rf->s.lat;
+    int now, was = class_at(rf, y, x), ty, tx;
+    if (lat_get(lat, LAT_OCC, y, x))
+        now = !sca_target(&rf->s, y, x, &ty, &tx) ? RF_NONE
+              : lat_get(lat, LAT_PHE, ty, tx)     ? RF_Q
+                                                  : RF_QB;
+    else
+        now = rf->s.p.f && lat_get(lat, LAT_PHE, y, x) ? RF_F : RF_NONE;
+    if (now != was)
+        reclass(rf, y, x, was, now);
+}
+
+/* After an event that changed cells only in columns a and b (|a - b| <= 1):
+ * those cells, and the particles that have one of them among their
+ * candidates, all in columns min - 1 .. max + 1. An empty cell's class
+ * depends on that cell alone, so the empty cells in between are left be. */
+static void refresh_event(rf_t *rf, int ya, int xa, int yb, int xb)
+{
+    int L = rf->s.p.L, lo = (xa < xb ? xa : xb) - 1, hi = (xa < xb ? xb : xa) + 1, x0, y;
+    uint32_t span;
+    if (lo < 0)
+        lo = 0;
+    if (hi > L - 1)
+        hi = L - 1;
+    x0 = lo;
+    span = (1u << (hi - lo + 1)) - 1u;
+    recheck(rf, ya, xa);
+    if (yb != ya || xb != xa)
+        recheck(rf, yb, xb);
+    for (y = 0; y < 2; y++) {
+        uint32_t occ = win(rf->s.lat.w[LAT_OCC][y], x0) & span;
+        if (y == ya)
+            occ &= ~(1u << (xa - x0));
+        if (y == yb)
+            occ &= ~(1u << (xb - x0));
+        while (occ) {
+            unsigned i = 0;
+            while (!(occ & (1u << i)))
+                i++;
+            occ &= occ - 1u;
+            recheck(rf, y, x0 + (int)i);
+        }
+    }
+}
+
 /* Bring the classes of both lanes' cells in columns lo .. hi (at most 8
  * columns) up to date, all cells of a lane at once. */
 static void refresh(rf_t *rf, int lo, int hi)
@@ -169,6 +244,7 @@ void rf_rebuild(rf_t *rf)
                 rf->cls[k][y][i] = 0;
     }
     rf->have_gap = false;
+    rf->nbits = 0;
     for (k = 0; k < RF_CACHE; k++)
         rf->cache_w[k] = 0;
     for (x = 0; x < rf->s.p.L; x += 8)
@@ -206,15 +282,25 @@ static unsigned bitlen64(uint64_t x)
     return x ? 64u - fx_clz64(x) : 0u;
 }
 
-/* -log2(1 - W / M) in Q57 for 0 < W < M, through a small cache by W. */
-static int64_t neg_log2_miss(rf_t *rf, uint64_t w, uint64_t m)
+/* For the gap floor(x / l) of x = -log2(U) in Q57, with l = -log2(1 - W / M)
+ * in Q57 for 0 < W < M: l = ln 2^-sh with ln in [2^63, 2^64), and
+ * inv = floor(2^127 / ln), so that x / l = (x inv) / 2^(127 - sh). Kept in a
+ * small cache by W: W changes only when A crosses a rung of the ladder. */
+static const uint64_t *recip(rf_t *rf, uint64_t w, uint64_t m)
 {
     unsigned k = (unsigned)(w ^ (w >> 7) ^ (w >> 19) ^ (w >> 31)) % RF_CACHE;
     if (rf->cache_w[k] != w) {
+        uint64_t l = (uint64_t)(fx_log2_q57(m) - fx_log2_q57(m - w)), rem;
+        unsigned sh = fx_clz64(l);
+        fx_u128_t n;
+        l <<= sh;
+        n.hi = (uint64_t)1 << 63;
+        n.lo = 0;
         rf->cache_w[k] = w;
-        rf->cache_inv[k] = (uint64_t)(fx_log2_q57(m) - fx_log2_q57(m - w));
+        rf->cache_inv[k][0] = l == n.hi ? UINT64_MAX : fx_udiv128(&n, l, &rem);
+        rf->cache_inv[k][1] = sh;
     }
-    return (int64_t)rf->cache_inv[k];
+    return rf->cache_inv[k];
 }
 
 /* Draw the no-op updates before the next candidate. W >= A is A rounded up
@@ -248,22 +334,40 @@ static void draw_gap(rf_t *rf)
     }
     {
         uint64_t u1 = (uint64_t)rng_next(&rf->s.rng) + 1u; /* U = u1 / 2^32 in (0, 1] */
-        int64_t e2 = -fx_log2_q57(u1);                      /* -log2(U) in Q57, >= 0 */
-        rf->gap = (uint64_t)e2 / (uint64_t)neg_log2_miss(rf, w, m);
+        uint64_t x = (uint64_t)-fx_log2_q57(u1);            /* -log2(U) in Q57, < 2^62 */
+        const uint64_t *inv = recip(rf, w, m);
+        fx_u128_t pr;
+        fx_umul128(x, inv[0], &pr);
+        rf->gap = pr.hi >> (63u - (unsigned)inv[1]);
     }
 }
 
-/* A uniform integer in 0 .. m 2^e - 1, m < 2^32. */
-static uint64_t below_w(rng_t *r, uint32_t m, unsigned e)
+/* Which of the thresholds t[0] < t[1] < t[2] a uniform u in [0, m 2^e) lies
+ * below first (3: none). u = hi 2^e + lo; hi is drawn first, and the e low
+ * bits only when hi alone cannot decide (a threshold's top part equals hi). */
+static unsigned first_above(rf_t *rf, uint32_t m, unsigned e, const uint64_t t[3])
 {
-    uint64_t hi = rng_below(r, m), lo = 0;
-    if (e) {
-        lo = rng_next(r);
-        if (e > 32u)
-            lo = (lo << 32) | rng_next(r);
-        lo &= ((uint64_t)1 << e) - 1u;
+    rng_t *r = &rf->s.rng;
+    uint64_t hi = m <= 0x10000u ? below(rf, m) : rng_below(r, m), lo = 0, mask = e ? (((uint64_t)1 << e) - 1u) : 0u;
+    bool have_lo = false;
+    unsigned j;
+    for (j = 0; j < 3u; j++) {
+        uint64_t th = t[j] >> e;
+        if (hi < th)
+            return j;
+        if (hi == th && mask) {
+            if (!have_lo) {
+                lo = rng_next(r);
+                if (e > 32u)
+                    lo = (lo << 32) | rng_next(r);
+                lo &= mask;
+                have_lo = true;
+            }
+            if (lo < (t[j] & mask))
+                return j;
+        }
     }
-    return (hi << e) | lo;
+    return 3u;
 }
 
 /* The candidate update: real when u < A, and u names the class; then the
@@ -271,25 +375,21 @@ static uint64_t below_w(rng_t *r, uint32_t m, unsigned e)
 static void candidate(rf_t *rf)
 {
     sca_t *s = &rf->s;
-    uint64_t wq = (uint64_t)rf->n[RF_Q] * s->p.Q, wb = (uint64_t)rf->n[RF_QB] * s->p.q;
-    uint64_t wf = (uint64_t)rf->n[RF_F] * s->p.f;
-    uint64_t u = below_w(&s->rng, rf->w_m, rf->w_e);
+    uint64_t t[3];
     unsigned k, c;
     int L = s->p.L, y, x;
-    if (u < wq)
-        k = RF_Q;
-    else if (u < wq + wb)
-        k = RF_QB;
-    else if (u < wq + wb + wf)
-        k = RF_F;
-    else
+    t[0] = (uint64_t)rf->n[RF_Q] * s->p.Q;
+    t[1] = t[0] + (uint64_t)rf->n[RF_QB] * s->p.q;
+    t[2] = t[1] + (uint64_t)rf->n[RF_F] * s->p.f;
+    k = first_above(rf, rf->w_m, rf->w_e, t);
+    if (k == 3u)
         return; /* a no-op update */
-    c = *slot(rf, (int)k, rng_below(&s->rng, rf->n[k]));
-    y = lane_of(rf, c);
+    c = *slot(rf, (int)k, below(rf, rf->n[k]));
+    y = c >= (unsigned)L;
     x = (int)c - (y ? L : 0);
     if (k == RF_F) {
         lat_clr(&s->lat, LAT_PHE, y, x);
-        refresh(rf, x - 1, x + 1);
+        refresh_event(rf, y, x, y, x);
     } else {
         int ty, tx;
         sca_target(s, y, x, &ty, &tx);
@@ -297,7 +397,7 @@ static void candidate(rf_t *rf)
         /* Step 4 for the cell the particle left. */
         if (lat_get(&s->lat, LAT_PHE, y, x) && rng_bernoulli(&s->rng, s->p.f))
             lat_clr(&s->lat, LAT_PHE, y, x);
-        refresh(rf, (x < tx ? x : tx) - 1, (x < tx ? tx : x) + 1);
+        refresh_event(rf, y, x, ty, tx);
     }
 }
 

@@ -67,9 +67,13 @@ typedef struct {
     /* The ladder value W = w_m 2^w_e the gap was drawn with (units of 2^-31). */
     uint32_t w_m;
     uint8_t w_e;
-    /* A cache of 1 / -log2(1 - W / (2L 2^31)) by W, Q32.32. */
+    /* Random bits not used yet, nbits of them (rfree.c, bits). */
+    uint32_t bits;
+    uint8_t nbits;
+    /* A cache by W of 1 / -log2(1 - W / (2L 2^31)), as a 64-bit reciprocal
+     * and its shift (rfree.c, recip). */
     uint64_t cache_w[RF_CACHE];
-    uint64_t cache_inv[RF_CACHE];
+    uint64_t cache_inv[RF_CACHE][2];
 } rf_t;
 
 /* sca_init, then the classes from the initial lattice. On an error rf is
