@@ -26,6 +26,8 @@ HOST_ONLY_TEST_SRC += tests/test_fixmath_libm.c tests/test_normal_stats.c \
                       tests/test_reduced_host.c tests/test_langevin_stats.c
 # The host harness's power-law fit (boards/host/fit.c, linked into the runner).
 HOST_ONLY_TEST_SRC += tests/test_fit.c
+# The engines against the exact chain on tiny lattices, and against each other.
+HOST_ONLY_TEST_SRC += tests/test_exact_chain.c tests/test_engine_equiv.c
 TEST_SRC := $(filter-out tests/main_%.c tests/freestanding_%.c tests/suites_one.c,$(wildcard tests/*.c))
 BOARD_TEST_SRC := $(filter-out $(HOST_ONLY_TEST_SRC),$(TEST_SRC))
 

@@ -1,0 +1,868 @@
+/* test_exact_chain.c - every engine runs the Markov chain of docs/model.md
+ * section 1, checked exactly on lattices small enough to enumerate (host only:
+ * doubles, libm, and some 10^7 updates).
+ *
+ * On L = 2 and 3 a state is each cell's occupancy, its particle's direction
+ * and its pheromone: 6 values per cell, at most 6^6 = 46656 states. The
+ * one-update transition law is built here straight from docs/model.md (pick a
+ * cell with chance 1/(2L); the first free candidate in the priority order;
+ * move with chance Q or q by the target's pheromone, deposit, turn at the
+ * ends, count flux and leaving events; then evaporation at the picked cell if
+ * it is empty), with the probabilities the engines use (prob_t / 2^31), and
+ * the exact law of the state after k updates is propagated from the start:
+ * the `random` initial condition's law (N distinct cells uniformly, each
+ * direction with chance 1/2, no pheromone) or a fixed state written into the
+ * engine's lattice.
+ *
+ * Each engine (sequential, naive reference, rejection-free) then runs many
+ * independent times (one seed per run) for k updates, some through whole
+ * MCS first (the snapshots must not change the state, and a rejection-free
+ * skip must stop at every MCS boundary), some in pieces. The histogram of the
+ * final states is compared with the exact law by Pearson's chi-square: cells
+ * expecting fewer than 5 runs are pooled into one (with the smallest of the
+ * others until it expects 5), and the test fails when the upper-tail p-value
+ * of X^2 with (bins - 1) degrees of freedom is below 1e-6: X^2 above about
+ * df + 4.75 sqrt(2 df) + 15 (182 for df = 100, 1227 for df = 1000). A state
+ * the chain cannot reach fails at once. The mean counts of moves, flux events and leaving
+ * events, and of n(t) and S(t) summed over the snapshots, must lie within 5
+ * standard errors (from the runs' spread) of their exact expectations.
+ * The seeds are fixed, so a pass is reproducible.
+ */
+#include <math.h>
+#include "aj_err.h"
+#include "ref_engine.h"
+#include "rfree.h"
+#include "sca.h"
+#include "unit.h"
+
+#define P_095 ((prob_t)2040109466u) /* round(0.95 * 2^31) */
+#define P_025 ((prob_t)536870912u)  /* 0.25 */
+#define P_030 ((prob_t)644245094u)  /* round(0.3 * 2^31) */
+#define ONE RNG_PROB_ONE
+#define HALF RNG_PROB_HALF
+
+#define MAX_CELLS 6      /* 2L for L = 3 */
+#define MAX_STATES 46656 /* 6^MAX_CELLS */
+#define MIN_EXPECTED 5.0 /* chi-square cells expecting fewer runs are pooled */
+#define P_MIN 1e-6       /* the chi-square test fails below this p-value */
+#define SIGMAS 5.0       /* mean counts: within this many standard errors */
+
+/* ---- The exact chain, from docs/model.md ---- */
+
+/* A state, cell by cell; cell c is lane c / L, column c % L, the order in
+ * which the engines number their picks. */
+typedef struct {
+    int L, cells;
+    uint8_t occ[MAX_CELLS], right[MAX_CELLS], phe[MAX_CELLS];
+} tiny_t;
+
+/* A cell's value 0 .. 5: 3 * pheromone + (0 empty, 1 rightward, 2 leftward),
+ * and the state's index: the cells' values as the digits of a base-6 number. */
+static uint32_t index_of(const tiny_t *t)
+{
+    uint32_t i = 0;
+    int c;
+    for (c = t->cells - 1; c >= 0; c--)
+        i = i * 6u + 3u * t->phe[c] + (t->occ[c] ? (t->right[c] ? 1u : 2u) : 0u);
+    return i;
+}
+
+static void from_index(tiny_t *t, int L, uint32_t i)
+{
+    int c;
+    t->L = L;
+    t->cells = 2 * L;
+    for (c = 0; c < t->cells; c++, i /= 6u) {
+        unsigned v = i % 6u;
+        t->phe[c] = v >= 3u;
+        t->occ[c] = v % 3u != 0;
+        t->right[c] = v % 3u == 1;
+    }
+}
+
+static uint32_t states_for(int L)
+{
+    return L == 2 ? 1296u : MAX_STATES;
+}
+
+/* A fixed state written lane 0 then lane 1, L characters each: '.' empty,
+ * '*' empty with pheromone, 'r' / 'l' a rightward / leftward particle on a
+ * bare cell, 'R' / 'L' the same on pheromone. */
+static void from_text(tiny_t *t, int L, const char *s)
+{
+    int c;
+    t->L = L;
+    t->cells = 2 * L;
+    for (c = 0; c < t->cells; c++) {
+        char ch = s[c];
+        t->phe[c] = ch == '*' || ch == 'R' || ch == 'L';
+        t->occ[c] = ch != '.' && ch != '*';
+        t->right[c] = ch == 'r' || ch == 'R';
+    }
+}
+
+static int particles_of(const tiny_t *t)
+{
+    int c, n = 0;
+    for (c = 0; c < t->cells; c++)
+        n += t->occ[c];
+    return n;
+}
+
+/* What a full scan of the columns finds (docs/model.md section 2): runs of
+ * occupied columns split by two or more empty ones; runs of more than one
+ * particle are clusters; the PBC holds the most particles, the leftmost
+ * among equals. */
+typedef struct {
+    int start, end, count; /* the PBC; count 0 when there is no cluster */
+    int clusters, size_sum;
+} scan_t;
+
+static void scan(const tiny_t *t, scan_t *o)
+{
+    int x, start = -1, last = -1, count = 0, L = t->L;
+    o->start = o->end = o->count = o->clusters = o->size_sum = 0;
+    for (x = 0; x <= L + 1; x++) {
+        int here = x < L ? t->occ[x] + t->occ[L + x] : 0;
+        bool close = start >= 0 && (x >= L + 1 || (here && x - last - 1 >= 2));
+        if (close) {
+            if (count > 1) {
+                o->clusters++;
+                o->size_sum += last - start + 1;
+                if (count > o->count) {
+                    o->start = start;
+                    o->end = last;
+                    o->count = count;
+                }
+            }
+            start = -1;
+        }
+        if (here) {
+            if (start < 0) {
+                start = x;
+                count = 0;
+            }
+            last = x;
+            count += here;
+        }
+    }
+}
+
+static bool in_span(const scan_t *s, int x)
+{
+    return s->count > 0 && x >= s->start && x <= s->end;
+}
+
+/* n(t) and round(S(t) * 2^16), half up: what a snapshot adds to n_sum, s_sum. */
+static void snapshot_of(const tiny_t *t, double *n, double *s16)
+{
+    scan_t sc;
+    scan(t, &sc);
+    *n = sc.count;
+    *s16 = sc.clusters ? (double)((((uint32_t)sc.size_sum << SCA_S_FRAC_BITS) +
+                                   (uint32_t)sc.clusters / 2u) / (uint32_t)sc.clusters)
+                       : 0.0;
+}
+
+typedef struct {
+    int L;
+    double Q, q, f;
+} model_t;
+
+/* One possible result of an update of a given cell. */
+typedef struct {
+    uint32_t to;
+    double p;
+    bool moved, flux, leaving;
+} outcome_t;
+
+static unsigned add_outcome(outcome_t *o, unsigned n, uint32_t to, double p, bool moved,
+                            bool flux, bool leaving)
+{
+    if (p <= 0)
+        return n;
+    o[n].to = to;
+    o[n].p = p;
+    o[n].moved = moved;
+    o[n].flux = flux;
+    o[n].leaving = leaving;
+    return n + 1;
+}
+
+/* The results of picking cell c in state `from`, with their chances given
+ * the pick (they add up to 1). Steps 2-4 of docs/model.md section 1. */
+static unsigned outcomes_of(const model_t *m, uint32_t from, int c, outcome_t *o)
+{
+    tiny_t t;
+    int L = m->L, y = c / L, x = c % L;
+    unsigned n = 0;
+    from_index(&t, L, from);
+    if (t.occ[c]) {
+        int d = t.right[c] ? 1 : -1, k, ty = 0, tx = 0, tc;
+        const int lane[5] = {y, 1 - y, 1 - y, 1 - y, y};
+        const int col[5] = {x + d, x + d, x, x - d, x - d};
+        double p;
+        tiny_t moved;
+        scan_t before, after;
+        bool flux = false;
+        for (k = 0; k < 5; k++) {
+            ty = lane[k];
+            tx = col[k];
+            if (tx >= 0 && tx < L && !t.occ[ty * L + tx])
+                break;
+        }
+        if (k == 5)
+            return add_outcome(o, 0, from, 1.0, false, false, false);
+        tc = ty * L + tx;
+        p = t.phe[tc] ? m->Q : m->q;
+        n = add_outcome(o, 0, from, 1.0 - p, false, false, false);
+        moved = t;
+        moved.occ[c] = 0;
+        moved.right[c] = 0;
+        moved.occ[tc] = 1;
+        moved.phe[tc] = 1;
+        if (d == 1 && tx == L - 1) {
+            d = -1;
+        } else if (d == -1 && tx == 0) {
+            d = 1;
+            flux = true;
+        }
+        moved.right[tc] = d == 1;
+        scan(&t, &before);
+        scan(&moved, &after);
+        {
+            bool leaving = in_span(&before, x) && !in_span(&after, tx);
+            /* Step 4: c is empty now. */
+            if (moved.phe[c]) {
+                n = add_outcome(o, n, index_of(&moved), p * (1.0 - m->f), true, flux, leaving);
+                moved.phe[c] = 0;
+                n = add_outcome(o, n, index_of(&moved), p * m->f, true, flux, leaving);
+            } else {
+                n = add_outcome(o, n, index_of(&moved), p, true, flux, leaving);
+            }
+        }
+        return n;
+    }
+    if (!t.phe[c])
+        return add_outcome(o, 0, from, 1.0, false, false, false);
+    n = add_outcome(o, 0, from, 1.0 - m->f, false, false, false);
+    t.phe[c] = 0;
+    return add_outcome(o, n, index_of(&t), m->f, false, false, false);
+}
+
+/* The exact law after each update, and the expected counts it implies. */
+static double law[MAX_STATES], next_law[MAX_STATES];
+
+typedef struct {
+    double moves, flux, leaving; /* expected counts over the k updates */
+    double n_sum, s_sum;         /* expected snapshot sums at the MCS boundaries */
+} expect_t;
+
+static double prob(prob_t p)
+{
+    return (double)p / (double)RNG_PROB_ONE;
+}
+
+/* One update of the whole law; adds the chances of the counted events. */
+static void propagate(const model_t *m, expect_t *e)
+{
+    uint32_t n = states_for(m->L), i;
+    int c, cells = 2 * m->L;
+    for (i = 0; i < n; i++)
+        next_law[i] = 0;
+    for (i = 0; i < n; i++) {
+        if (law[i] == 0)
+            continue;
+        for (c = 0; c < cells; c++) {
+            outcome_t o[3];
+            unsigned k, no = outcomes_of(m, i, c, o);
+            for (k = 0; k < no; k++) {
+                double w = law[i] * o[k].p / cells;
+                next_law[o[k].to] += w;
+                e->moves += o[k].moved ? w : 0;
+                e->flux += o[k].flux ? w : 0;
+                e->leaving += o[k].leaving ? w : 0;
+            }
+        }
+    }
+    for (i = 0; i < n; i++)
+        law[i] = next_law[i];
+}
+
+/* The `random` initial condition's law: every set of N cells alike, every
+ * direction 1/2, no pheromone. */
+static void random_start_law(int L, int N)
+{
+    uint32_t n = states_for(L), i, sets = 0;
+    unsigned mask, cells = 2u * (unsigned)L;
+    for (i = 0; i < n; i++)
+        law[i] = 0;
+    for (mask = 0; mask < (1u << cells); mask++) {
+        unsigned dirs, bits = 0, c;
+        for (c = 0; c < cells; c++)
+            bits += (mask >> c) & 1u;
+        if (bits != (unsigned)N)
+            continue;
+        sets++;
+        for (dirs = 0; dirs < (1u << N); dirs++) {
+            tiny_t t;
+            unsigned j = 0;
+            t.L = L;
+            t.cells = (int)cells;
+            for (c = 0; c < cells; c++) {
+                t.phe[c] = 0;
+                t.occ[c] = (mask >> c) & 1u;
+                t.right[c] = t.occ[c] ? (dirs >> j++) & 1u : 0;
+            }
+            law[index_of(&t)] = 1;
+        }
+    }
+    for (i = 0; i < n; i++)
+        law[i] /= (double)sets * (double)(1u << N);
+}
+
+/* ---- The configurations ---- */
+
+/* How the k updates are made. */
+typedef enum {
+    BY_UPDATES, /* k single updates (rf_updates(rf, k) in one call) */
+    BY_MCS,     /* k / 2L whole MCS with their snapshots, then the rest */
+    BY_PIECES   /* rejection-free: rf_updates in pieces of 1, 2, 3, ... */
+} path_t;
+
+typedef struct {
+    uint16_t L, N;
+    prob_t Q, q, f;
+    const char *start; /* a fixed state (from_text), or 0 for `random` */
+    unsigned k;        /* updates */
+    unsigned runs;     /* per engine and path */
+} chain_cfg_t;
+
+static const chain_cfg_t cfgs[] = {
+    /* The initial condition alone. */
+    {3, 3, P_095, P_025, P_030, 0, 0, 40000},
+    /* L = 2: one particle, half full, N = 2L - 1; k across MCS boundaries. */
+    {2, 1, P_095, P_025, P_030, 0, 9, 60000},
+    {2, 2, P_095, P_025, P_030, 0, 5, 100000},
+    {2, 2, P_095, P_025, 0, 0, 6, 100000},
+    {2, 3, P_095, P_025, ONE, 0, 9, 100000},
+    /* L = 3, the three f, from `random`. */
+    {3, 2, P_095, P_025, P_030, 0, 7, 150000},
+    {3, 3, P_095, P_025, 0, 0, 13, 150000},
+    {3, 3, P_095, P_025, ONE, 0, 8, 150000},
+    {3, 5, P_095, P_025, P_030, 0, 7, 150000},
+    /* Fixed states with pheromone: all three classes present at once. */
+    {3, 4, P_095, P_025, P_030, "r.L" "*lR", 3, 100000},
+    {3, 3, P_095, P_025, P_030, "*R*" "l.L", 14, 150000},
+    {2, 2, P_095, P_025, ONE, "R*" "*l", 5, 100000},
+    /* Corners: moves only onto pheromone (q = 0), only off it (Q = 0),
+     * every move certain, Q = q, and a frozen lattice (q = 0, f = 1). */
+    {3, 3, ONE, 0, HALF, "r*L" ".l*", 8, 100000},
+    {3, 3, 0, ONE, P_030, "R.*" "l*r", 8, 100000},
+    {3, 3, ONE, ONE, HALF, 0, 7, 100000},
+    {3, 2, P_025, P_025, P_030, "*r." "L.*", 9, 100000},
+    {2, 2, ONE, 0, ONE, 0, 6, 20000},
+};
+#define N_CFGS (sizeof cfgs / sizeof cfgs[0])
+
+/* ---- The engines ---- */
+
+typedef enum { ENG_SEQ = 0, ENG_REF = 1, ENG_RF = 2 } which_t;
+
+static sca_t seq;
+static ref_t ref;
+static rf_t rf;
+
+/* What one run leaves. */
+typedef struct {
+    uint32_t state;
+    sca_counts_t c;
+} result_t;
+
+static void params_of(const chain_cfg_t *g, uint64_t seed, sca_params_t *p)
+{
+    sca_params_default(p);
+    p->L = g->L;
+    p->N = g->N;
+    p->Q = g->Q;
+    p->q = g->q;
+    p->f = g->f;
+    p->seed = seed;
+    p->init = SCA_INIT_RANDOM;
+}
+
+/* Write t into a packed lattice. */
+static void to_lattice(lat_t *lat, const tiny_t *t)
+{
+    int c;
+    lat_clear(lat, (uint16_t)t->L);
+    for (c = 0; c < t->cells; c++) {
+        int y = c / t->L, x = c % t->L;
+        if (t->occ[c])
+            lat_set(lat, LAT_OCC, y, x);
+        if (t->right[c])
+            lat_set(lat, LAT_DIR, y, x);
+        if (t->phe[c])
+            lat_set(lat, LAT_PHE, y, x);
+    }
+}
+
+static uint32_t from_lattice(const lat_t *lat, int L)
+{
+    tiny_t t;
+    int c;
+    t.L = L;
+    t.cells = 2 * L;
+    for (c = 0; c < t.cells; c++) {
+        int y = c / L, x = c % L;
+        t.occ[c] = lat_get(lat, LAT_OCC, y, x);
+        t.right[c] = t.occ[c] && lat_get(lat, LAT_DIR, y, x);
+        t.phe[c] = lat_get(lat, LAT_PHE, y, x);
+    }
+    return index_of(&t);
+}
+
+static uint32_t from_ref(const ref_t *r)
+{
+    tiny_t t;
+    int c;
+    t.L = r->L;
+    t.cells = 2 * r->L;
+    for (c = 0; c < t.cells; c++) {
+        int y = c / r->L, x = c % r->L;
+        t.occ[c] = r->occ[y][x];
+        t.right[c] = r->occ[y][x] && r->dir[y][x];
+        t.phe[c] = r->phe[y][x];
+    }
+    return index_of(&t);
+}
+
+static void copy_counts(sca_counts_t *d, const sca_counts_t *s)
+{
+    sca_counts_copy(d, s);
+}
+
+/* One run of engine w from a fresh seed: the start (the engine's own
+ * `random` placement, or the fixed state written in), then k updates. */
+static void run_once(which_t w, const chain_cfg_t *g, const tiny_t *start, path_t path,
+                     uint64_t seed, result_t *out)
+{
+    sca_params_t p;
+    unsigned cells = 2u * g->L, mcs = path == BY_MCS ? g->k / cells : 0;
+    unsigned rest = g->k - mcs * cells, i;
+    params_of(g, seed, &p);
+    switch (w) {
+    case ENG_SEQ:
+        (void)sca_init(&seq, &p);
+        if (start) {
+            to_lattice(&seq.lat, start);
+            clu_pbc_rescan(&seq.lat, &seq.pbc);
+        }
+        for (i = 0; i < mcs; i++)
+            sca_mcs(&seq);
+        for (i = 0; i < rest; i++)
+            sca_update(&seq);
+        out->state = from_lattice(&seq.lat, g->L);
+        copy_counts(&out->c, &seq.c);
+        break;
+    case ENG_REF: {
+        int y, x;
+        (void)ref_init(&ref, &p);
+        if (start)
+            for (y = 0; y < 2; y++)
+                for (x = 0; x < g->L; x++) {
+                    int c = y * g->L + x;
+                    ref.occ[y][x] = start->occ[c];
+                    ref.dir[y][x] = start->occ[c] && start->right[c];
+                    ref.phe[y][x] = start->phe[c];
+                }
+        for (i = 0; i < mcs; i++)
+            ref_mcs(&ref);
+        for (i = 0; i < rest; i++)
+            ref_update(&ref);
+        out->state = from_ref(&ref);
+        copy_counts(&out->c, &ref.c);
+        break;
+    }
+    case ENG_RF:
+        (void)rf_init(&rf, &p);
+        if (start) {
+            to_lattice(&rf.s.lat, start);
+            clu_pbc_rescan(&rf.s.lat, &rf.s.pbc);
+            rf_rebuild(&rf);
+        }
+        for (i = 0; i < mcs; i++)
+            rf_mcs(&rf);
+        if (path == BY_PIECES) {
+            unsigned piece = 1;
+            while (rest) {
+                unsigned now = piece < rest ? piece : rest;
+                rf_updates(&rf, now);
+                rest -= now;
+                piece++;
+            }
+        } else {
+            rf_updates(&rf, rest);
+        }
+        out->state = from_lattice(&rf.s.lat, g->L);
+        copy_counts(&out->c, &rf.s.c);
+        break;
+    }
+}
+
+/* ---- The comparison ---- */
+
+static uint32_t hist[MAX_STATES];
+
+static void show(const char *name, double v)
+{
+    const aj_out_t *o = ut_out();
+    fmt_str(o, "  ");
+    fmt_str(o, name);
+    fmt_char(o, '=');
+    if (v < 0)
+        fmt_char(o, '-');
+    fmt_ratio(o, (uint64_t)(fabs(v) * 1e6 + 0.5), 1000000u, 6);
+    fmt_char(o, '\n');
+}
+
+static void show_cfg(unsigned ci, which_t w, path_t path)
+{
+    static const char *const names[] = {"sequential", "reference", "rejection-free"};
+    static const char *const paths[] = {"updates", "mcs", "pieces"};
+    const aj_out_t *o = ut_out();
+    fmt_str(o, "  configuration ");
+    fmt_u64(o, ci);
+    fmt_str(o, ", ");
+    fmt_str(o, names[w]);
+    fmt_str(o, " engine, by ");
+    fmt_str(o, paths[path]);
+    fmt_char(o, '\n');
+}
+
+/* The upper tail of the chi-square law with df degrees of freedom at x: the
+ * regularized incomplete gamma Q(df/2, x/2), by its power series below
+ * a + 1 and its continued fraction (modified Lentz) above. */
+static double chi2_upper(double x, double df)
+{
+    double a = df / 2, z = x / 2, lead;
+    int n;
+    if (z <= 0)
+        return 1.0;
+    lead = exp(a * log(z) - z - lgamma(a));
+    if (z < a + 1) {
+        double term = 1.0 / a, sum = term;
+        for (n = 1; n < 100000; n++) {
+            term *= z / (a + n);
+            sum += term;
+            if (term < sum * 1e-16)
+                break;
+        }
+        return 1.0 - lead * sum;
+    } else {
+        const double tiny = 1e-300;
+        double b = z + 1 - a, c = 1 / tiny, d = 1 / b, h = d;
+        for (n = 1; n < 100000; n++) {
+            double an = -n * (n - a), delta;
+            b += 2;
+            d = an * d + b;
+            if (fabs(d) < tiny)
+                d = tiny;
+            c = b + an / c;
+            if (fabs(c) < tiny)
+                c = tiny;
+            d = 1 / d;
+            delta = d * c;
+            h *= delta;
+            if (fabs(delta - 1) < 1e-16)
+                break;
+        }
+        return lead * h;
+    }
+}
+
+/* Pearson's X^2 of hist (runs in all) against law, cells expecting fewer
+ * than MIN_EXPECTED pooled; false on a state of chance 0. */
+static bool chi_square(uint32_t nstates, unsigned runs, double *x2, unsigned *df)
+{
+    double pool_e = 0, pool_o = 0, x = 0;
+    unsigned bins = 0;
+    uint32_t i;
+    for (i = 0; i < nstates; i++) {
+        double e = law[i] * runs;
+        if (law[i] == 0 && hist[i]) {
+            fmt_str(ut_out(), "  a state the chain cannot reach: ");
+            fmt_u64(ut_out(), i);
+            fmt_char(ut_out(), '\n');
+            return false;
+        }
+        if (e < MIN_EXPECTED) {
+            pool_e += e;
+            pool_o += hist[i];
+        }
+    }
+    /* Too little in the pool: move the smallest other cells into it. */
+    while (pool_e > 0 && pool_e < MIN_EXPECTED) {
+        double best = 0;
+        uint32_t at = nstates;
+        for (i = 0; i < nstates; i++) {
+            double e = law[i] * runs;
+            if (e >= MIN_EXPECTED && (at == nstates || e < best)) {
+                best = e;
+                at = i;
+            }
+        }
+        if (at == nstates)
+            break;
+        pool_e += best;
+        pool_o += hist[at];
+        law[at] = -law[at]; /* marked as pooled; restored below */
+    }
+    for (i = 0; i < nstates; i++) {
+        double e = law[i] * runs;
+        if (e >= MIN_EXPECTED) {
+            x += (hist[i] - e) * (hist[i] - e) / e;
+            bins++;
+        }
+        if (law[i] < 0)
+            law[i] = -law[i];
+    }
+    if (pool_e > 0) {
+        x += (pool_o - pool_e) * (pool_o - pool_e) / pool_e;
+        bins++;
+    }
+    *x2 = x;
+    *df = bins > 1 ? bins - 1 : 0;
+    return true;
+}
+
+/* A mean count over the runs against its exact expectation. */
+static bool mean_agrees(const char *what, double sum, double sum_sq, unsigned runs, double want)
+{
+    double mean = sum / runs, var = sum_sq / runs - mean * mean, se;
+    if (var < 0)
+        var = 0;
+    se = sqrt(var / (runs - 1.0));
+    if (fabs(mean - want) <= SIGMAS * se + 1e-9 * (1 + fabs(want)))
+        return true;
+    fmt_str(ut_out(), "  ");
+    fmt_str(ut_out(), what);
+    fmt_str(ut_out(), ": mean off its exact expectation\n");
+    show("mean", mean);
+    show("exact", want);
+    show("standard error", se);
+    return false;
+}
+
+/* The exact law of the state after cfgs[ci].k updates into law[], and the
+ * expectations. */
+static void exact(unsigned ci, const tiny_t *start, expect_t *e)
+{
+    const chain_cfg_t *g = &cfgs[ci];
+    model_t m;
+    unsigned j, cells = 2u * g->L;
+    m.L = g->L;
+    m.Q = prob(g->Q);
+    m.q = prob(g->q);
+    m.f = prob(g->f);
+    e->moves = e->flux = e->leaving = e->n_sum = e->s_sum = 0;
+    if (start) {
+        uint32_t i, n = states_for(g->L);
+        for (i = 0; i < n; i++)
+            law[i] = 0;
+        law[index_of(start)] = 1;
+    } else {
+        random_start_law(g->L, g->N);
+    }
+    for (j = 1; j <= g->k; j++) {
+        propagate(&m, e);
+        if (j % cells == 0) {
+            uint32_t i, n = states_for(g->L);
+            for (i = 0; i < n; i++)
+                if (law[i] > 0) {
+                    tiny_t t;
+                    double nn, s16;
+                    from_index(&t, g->L, i);
+                    snapshot_of(&t, &nn, &s16);
+                    e->n_sum += law[i] * nn;
+                    e->s_sum += law[i] * s16;
+                }
+        }
+    }
+}
+
+/* Engine w by `path` on configuration ci against the exact chain; false (with
+ * the reason printed) when they disagree. */
+static bool agrees(which_t w, path_t path, unsigned ci)
+{
+    const chain_cfg_t *g = &cfgs[ci];
+    uint32_t nstates = states_for(g->L), i;
+    tiny_t fixed;
+    const tiny_t *start = 0;
+    expect_t e;
+    double sums[5] = {0, 0, 0, 0, 0}, sq[5] = {0, 0, 0, 0, 0}, x2 = 0, p;
+    unsigned r, df = 0, mcs = path == BY_MCS ? g->k / (2u * g->L) : 0;
+    bool ok;
+    if (g->start) {
+        from_text(&fixed, g->L, g->start);
+        if (particles_of(&fixed) != g->N) {
+            show_cfg(ci, w, path);
+            UT_FAIL_SOFT("a fixed start holds other than N particles");
+            return false;
+        }
+        start = &fixed;
+    }
+    exact(ci, start, &e);
+    for (i = 0; i < nstates; i++)
+        hist[i] = 0;
+    for (r = 0; r < g->runs; r++) {
+        result_t res;
+        double v[5];
+        unsigned j;
+        uint64_t seed = ((uint64_t)(ci + 1) << 40) + ((uint64_t)w << 36) +
+                        ((uint64_t)path << 32) + r;
+        run_once(w, g, start, path, seed, &res);
+        hist[res.state]++;
+        v[0] = (double)res.c.moves;
+        v[1] = (double)res.c.flux_events;
+        v[2] = (double)res.c.leaving_events;
+        v[3] = (double)res.c.n_sum;
+        v[4] = (double)res.c.s_sum;
+        for (j = 0; j < 5; j++) {
+            sums[j] += v[j];
+            sq[j] += v[j] * v[j];
+        }
+        if (res.c.mcs != mcs) {
+            show_cfg(ci, w, path);
+            UT_FAIL_SOFT("the counters hold other than the MCS made");
+            return false;
+        }
+    }
+    ok = chi_square(nstates, g->runs, &x2, &df);
+    p = ok ? chi2_upper(x2, df) : 0;
+    if (!ok || p < P_MIN) {
+        show_cfg(ci, w, path);
+        show("X^2", x2);
+        show("df", df);
+        show("p", p);
+        UT_FAIL_SOFT("the final state's law is not the exact chain's");
+        return false;
+    }
+    ok = mean_agrees("moves", sums[0], sq[0], g->runs, e.moves) &&
+         mean_agrees("flux events", sums[1], sq[1], g->runs, e.flux) &&
+         mean_agrees("leaving events", sums[2], sq[2], g->runs, e.leaving);
+    if (ok && path == BY_MCS)
+        ok = mean_agrees("n_sum", sums[3], sq[3], g->runs, e.n_sum) &&
+             mean_agrees("s_sum", sums[4], sq[4], g->runs, e.s_sum);
+    if (!ok) {
+        show_cfg(ci, w, path);
+        UT_FAIL_SOFT("a mean count is off the exact chain's");
+    }
+    return ok;
+}
+
+/* Engine w by `path` on every configuration (all of them, so that a failure
+ * shows every configuration it breaks). */
+static void check_engine(which_t w, path_t path)
+{
+    unsigned ci;
+    for (ci = 0; ci < N_CFGS; ci++)
+        (void)agrees(w, path, ci);
+}
+
+UT_TEST(the_exact_law_keeps_its_mass_and_the_particle_number)
+{
+    unsigned ci;
+    for (ci = 0; ci < N_CFGS; ci++) {
+        const chain_cfg_t *g = &cfgs[ci];
+        tiny_t fixed;
+        expect_t e;
+        uint32_t i, n = states_for(g->L);
+        double mass = 0;
+        if (g->start)
+            from_text(&fixed, g->L, g->start);
+        exact(ci, g->start ? &fixed : 0, &e);
+        for (i = 0; i < n; i++) {
+            tiny_t t;
+            if (law[i] == 0)
+                continue;
+            from_index(&t, g->L, i);
+            UT_EQ(particles_of(&t), g->N);
+            mass += law[i];
+        }
+        UT_CHECK(fabs(mass - 1) < 1e-12);
+    }
+}
+
+/* The chi-square tail in closed form: erfc(sqrt(x / 2)) for df = 1, and
+ * the sum of e^(-x/2) (x/2)^j / j! over j < df / 2 for an even df. */
+static double chi2_upper_closed(double x, unsigned df)
+{
+    double sum = 0;
+    unsigned j;
+    if (df == 1)
+        return erfc(sqrt(x / 2));
+    for (j = 0; j < df / 2; j++)
+        sum += exp(-x / 2 + j * log(x / 2) - lgamma(j + 1.0));
+    return sum;
+}
+
+UT_TEST(the_chi_square_tail_agrees_with_its_closed_forms)
+{
+    static const unsigned dfs[] = {1, 2, 10, 100, 1000, 4000};
+    unsigned i, j;
+    for (i = 0; i < sizeof dfs / sizeof dfs[0]; i++)
+        for (j = 0; j < 8; j++) {
+            /* From well below the mean to past the 1e-6 quantile. */
+            double x = dfs[i] * (0.5 + 0.25 * j) + 6.0 * j, want = chi2_upper_closed(x, dfs[i]);
+            UT_CHECK(fabs(chi2_upper(x, dfs[i]) - want) <= 1e-9 * want + 1e-13);
+        }
+}
+
+UT_TEST(the_sequential_engine_after_k_updates_has_the_exact_chain_s_law)
+{
+    check_engine(ENG_SEQ, BY_UPDATES);
+}
+
+UT_TEST(the_sequential_engine_after_whole_mcs_and_the_rest_has_the_exact_chain_s_law)
+{
+    check_engine(ENG_SEQ, BY_MCS);
+}
+
+UT_TEST(the_reference_engine_after_k_updates_has_the_exact_chain_s_law)
+{
+    check_engine(ENG_REF, BY_UPDATES);
+}
+
+UT_TEST(the_reference_engine_after_whole_mcs_and_the_rest_has_the_exact_chain_s_law)
+{
+    check_engine(ENG_REF, BY_MCS);
+}
+
+UT_TEST(the_rejection_free_engine_after_k_updates_has_the_exact_chain_s_law)
+{
+    check_engine(ENG_RF, BY_UPDATES);
+}
+
+UT_TEST(the_rejection_free_engine_after_whole_mcs_and_the_rest_has_the_exact_chain_s_law)
+{
+    check_engine(ENG_RF, BY_MCS);
+}
+
+UT_TEST(the_rejection_free_engine_with_updates_in_pieces_has_the_exact_chain_s_law)
+{
+    check_engine(ENG_RF, BY_PIECES);
+}
+
+static const ut_case_t cases[] = {
+    UT_CASE(the_exact_law_keeps_its_mass_and_the_particle_number),
+    UT_CASE(the_chi_square_tail_agrees_with_its_closed_forms),
+    UT_CASE(the_sequential_engine_after_k_updates_has_the_exact_chain_s_law),
+    UT_CASE(the_sequential_engine_after_whole_mcs_and_the_rest_has_the_exact_chain_s_law),
+    UT_CASE(the_reference_engine_after_k_updates_has_the_exact_chain_s_law),
+    UT_CASE(the_reference_engine_after_whole_mcs_and_the_rest_has_the_exact_chain_s_law),
+    UT_CASE(the_rejection_free_engine_after_k_updates_has_the_exact_chain_s_law),
+    UT_CASE(the_rejection_free_engine_after_whole_mcs_and_the_rest_has_the_exact_chain_s_law),
+    UT_CASE(the_rejection_free_engine_with_updates_in_pieces_has_the_exact_chain_s_law),
+};
+UT_SUITE(suite_exact_chain, "exact_chain", cases, true);
