@@ -154,39 +154,6 @@ static void recheck(rf_t *rf, int y, int x)
         reclass(rf, y, x, was, now);
 }
 
-/* After an event that changed cells only in columns a and b (|a - b| <= 1):
- * those cells, and the particles that have one of them among their
- * candidates, all in columns min - 1 .. max + 1. An empty cell's class
- * depends on that cell alone, so the empty cells in between are left be. */
-static void refresh_event(rf_t *rf, int ya, int xa, int yb, int xb)
-{
-    int L = rf->s.p.L, lo = (xa < xb ? xa : xb) - 1, hi = (xa < xb ? xb : xa) + 1, x0, y;
-    uint32_t span;
-    if (lo < 0)
-        lo = 0;
-    if (hi > L - 1)
-        hi = L - 1;
-    x0 = lo;
-    span = (1u << (hi - lo + 1)) - 1u;
-    recheck(rf, ya, xa);
-    if (yb != ya || xb != xa)
-        recheck(rf, yb, xb);
-    for (y = 0; y < 2; y++) {
-        uint32_t occ = win(rf->s.lat.w[LAT_OCC][y], x0) & span;
-        if (y == ya)
-            occ &= ~(1u << (xa - x0));
-        if (y == yb)
-            occ &= ~(1u << (xb - x0));
-        while (occ) {
-            unsigned i = 0;
-            while (!(occ & (1u << i)))
-                i++;
-            occ &= occ - 1u;
-            recheck(rf, y, x0 + (int)i);
-        }
-    }
-}
-
 /* Bring the classes of both lanes' cells in columns lo .. hi (at most 8
  * columns) up to date, all cells of a lane at once. */
 static void refresh(rf_t *rf, int lo, int hi)
@@ -228,6 +195,58 @@ static void refresh(rf_t *rf, int lo, int hi)
             changed &= ~bit;
             now = (q & bit) ? RF_Q : (b & bit) ? RF_QB : (f & bit) ? RF_F : RF_NONE;
             reclass(rf, y, x0 + (int)i, class_at(rf, y, x0 + (int)i), now);
+        }
+    }
+}
+
+/* After an event that changed cells only in columns a and b (|a - b| <= 1):
+ * those cells, and the particles that have one of them among their
+ * candidates, all in columns min - 1 .. max + 1. An empty cell's class
+ * depends on that cell alone, so the empty cells in between are left be. */
+static void refresh_event(rf_t *rf, int ya, int xa, int yb, int xb)
+{
+    int L = rf->s.p.L, lo = (xa < xb ? xa : xb) - 1, hi = (xa < xb ? xb : xa) + 1, x0, y;
+    uint32_t span;
+    if (lo < 0)
+        lo = 0;
+    if (hi > L - 1)
+        hi = L - 1;
+    x0 = lo;
+    span = (1u << (hi - lo + 1)) - 1u;
+    {
+        /* Many particles around (a jam): one pass of word operations beats
+         * a target search per particle. */
+        uint32_t o0 = win(rf->s.lat.w[LAT_OCC][0], x0) & span;
+        uint32_t o1 = win(rf->s.lat.w[LAT_OCC][1], x0) & span;
+        unsigned many = 0;
+        while (o0 && many < 4u) {
+            o0 &= o0 - 1u;
+            many++;
+        }
+        while (o1 && many < 4u) {
+            o1 &= o1 - 1u;
+            many++;
+        }
+        if (many >= 4u) {
+            refresh(rf, lo, hi);
+            return;
+        }
+    }
+    recheck(rf, ya, xa);
+    if (yb != ya || xb != xa)
+        recheck(rf, yb, xb);
+    for (y = 0; y < 2; y++) {
+        uint32_t occ = win(rf->s.lat.w[LAT_OCC][y], x0) & span;
+        if (y == ya)
+            occ &= ~(1u << (xa - x0));
+        if (y == yb)
+            occ &= ~(1u << (xb - x0));
+        while (occ) {
+            unsigned i = 0;
+            while (!(occ & (1u << i)))
+                i++;
+            occ &= occ - 1u;
+            recheck(rf, y, x0 + (int)i);
         }
     }
 }
