@@ -5,6 +5,8 @@
 #   build/<board>/antjam.elf (+ .hex or .bin)  the firmware: the serial console
 #   build/<board>/antjam-ident.elf             the console typing an SCA run to
 #                                              itself (200 MCS), then exiting
+#   build/<board>/antjam-ident-rf.elf          the same with the rejection-free
+#                                              engine (not with NO_RFREE)
 #   build/<board>/antjam-ident-lgv.elf         the same for a Langevin run
 #   build/<board>/antjam-tests.elf             the unit tests that fit a board
 
@@ -19,6 +21,17 @@ SIZE_RUNS = $(EMU_RUN) $(BUILD)/antjam-ident.elf
 else
 SIZE_RUNS = $(EMU_RUN) $(BUILD)/antjam-ident.elf; $(EMU_RUN) $(BUILD)/antjam-ident-lgv.elf
 endif
+# -DANTJAM_NO_RFREE (board.mk): the sequential engine alone, for a RAM that
+# cannot hold the rejection-free engine's state (core/rfree.h). Otherwise the
+# console has both, and the rejection-free identity firmware runs too: its
+# stack counts in make size, and its run is checked.
+NO_RFREE := $(if $(findstring -DANTJAM_NO_RFREE,$(BOARD_CFLAGS)),1)
+ifeq ($(NO_RFREE),1)
+IDENT_ELFS = $(BUILD)/antjam-ident.elf $(BUILD)/antjam-ident-lgv.elf
+else
+SIZE_RUNS += ; $(EMU_RUN) $(BUILD)/antjam-ident-rf.elf
+IDENT_ELFS = $(BUILD)/antjam-ident.elf $(BUILD)/antjam-ident-lgv.elf $(BUILD)/antjam-ident-rf.elf
+endif
 CFLAGS_ALL = $(WARN) $(ARCH_CFLAGS) $(BOARD_CFLAGS) -Iboards/common -Iboards/arch/$(ARCH) \
              $(INC) -MMD -MP
 FW_BASE_OBJ = $(CORE_OBJ) $(call obj,$(BOARD_SRC) $(ARCH_SRC))
@@ -28,6 +41,11 @@ FW_BASE_OBJ = $(CORE_OBJ) $(call obj,$(BOARD_SRC) $(ARCH_SRC))
 IDENT_MCS := 200
 IDENT_EVERY := 20
 IDENT_HOST_ARGS := sca --L 500 --rho 0.075 --f 0 --mcs $(IDENT_MCS) --every $(IDENT_EVERY) --seed 1
+# The rejection-free engine's run has f = 0.3, so that all three of its
+# classes (Q, q and evaporation) take part.
+RF_IDENT_F := 0.3
+RF_IDENT_HOST_ARGS := sca --L 500 --rho 0.075 --f $(RF_IDENT_F) --mcs $(IDENT_MCS) \
+                      --every $(IDENT_EVERY) --seed 1 --engine rejection-free
 LGV_IDENT_STEPS := 3000
 LGV_IDENT_EVERY := 300
 LGV_IDENT_HOST_ARGS := langevin --L 500 --N 75 --f 0 --Gamma 0.245 --dt 1 --seed 1 \
@@ -43,6 +61,12 @@ $(BUILD)/obj/fw-ident/firmware.o: boards/common/firmware.c
 	@echo "  CC      $@"
 	@$(CC) $(CFLAGS_ALL) -DFW_IDENT=1 -DFW_MCS=$(IDENT_MCS) -DFW_EVERY=$(IDENT_EVERY) -c $< -o $@
 
+$(BUILD)/obj/fw-ident-rf/firmware.o: boards/common/firmware.c
+	@mkdir -p $(dir $@)
+	@echo "  CC      $@"
+	@$(CC) $(CFLAGS_ALL) -DFW_IDENT=3 -DFW_MCS=$(IDENT_MCS) -DFW_EVERY=$(IDENT_EVERY) \
+	  -DFW_F=$(RF_IDENT_F) -c $< -o $@
+
 $(BUILD)/obj/fw-ident-lgv/firmware.o: boards/common/firmware.c
 	@mkdir -p $(dir $@)
 	@echo "  CC      $@"
@@ -57,6 +81,10 @@ $(BUILD)/antjam-ident.elf: $(FW_BASE_OBJ) $(BUILD)/obj/fw-ident/firmware.o
 	@$(CC) $^ $(ARCH_LDFLAGS) -o $@
 
 $(BUILD)/antjam-ident-lgv.elf: $(FW_BASE_OBJ) $(BUILD)/obj/fw-ident-lgv/firmware.o
+	@echo "  LD      $@"
+	@$(CC) $^ $(ARCH_LDFLAGS) -o $@
+
+$(BUILD)/antjam-ident-rf.elf: $(FW_BASE_OBJ) $(BUILD)/obj/fw-ident-rf/firmware.o
 	@echo "  LD      $@"
 	@$(CC) $^ $(ARCH_LDFLAGS) -o $@
 
@@ -121,17 +149,22 @@ test: $(BUILD)/antjam-tests.elf $(EMU_DEPS)
 	@sh tools/counted.sh unit-$(BOARD) $(EMU_RUN) $<
 endif
 
-# Byte-for-byte the same stats lines as the host, SCA and Langevin.
-ident: $(BUILD)/antjam-ident.elf $(BUILD)/antjam-ident-lgv.elf $(EMU_DEPS)
+# Byte-for-byte the same stats lines as the host: SCA (with each engine the
+# board has) and Langevin.
+ident: $(IDENT_ELFS) $(EMU_DEPS)
 	@$(MAKE) BOARD=host build/host/antjam
 	@sh tools/counted.sh ident-$(BOARD) sh tools/ident.sh "$(BOARD)" sca \
 	  "build/host/antjam $(IDENT_HOST_ARGS)" "$(EMU_RUN) $(BUILD)/antjam-ident.elf"
+ifneq ($(NO_RFREE),1)
+	@sh tools/counted.sh ident-rf-$(BOARD) sh tools/ident.sh "$(BOARD)" rf \
+	  "build/host/antjam $(RF_IDENT_HOST_ARGS)" "$(EMU_RUN) $(BUILD)/antjam-ident-rf.elf"
+endif
 	@sh tools/counted.sh ident-lgv-$(BOARD) sh tools/ident.sh "$(BOARD)" lgv \
 	  "build/host/antjam $(LGV_IDENT_HOST_ARGS)" "$(EMU_RUN) $(BUILD)/antjam-ident-lgv.elf"
 
 # One row of `make size`: flash and static RAM of the identity firmware (the
-# console), the deepest stack of its SCA and Langevin runs.
-size-row: $(BUILD)/antjam-ident.elf $(BUILD)/antjam-ident-lgv.elf $(EMU_DEPS)
+# console), the deepest stack of its SCA runs (each engine) and Langevin run.
+size-row: $(IDENT_ELFS) $(EMU_DEPS)
 	@sh tools/size.sh "$(BOARD)" "$(SIZE)" "$<" "$(SIZE_RUNS)" "$(SIZE_BUDGET)"
 
 # The benchmark firmware's lines (BENCH_RUN: the emulator in its counting mode).

@@ -33,12 +33,12 @@ static const char cmd_name[C_COUNT][7] AJ_ROM = {"help", "show", "set",  "run",
                                                  "stop", "status", "reset"};
 
 enum {
-    P_MODEL, P_L, P_N, P_RHO, P_F, P_Q, P_QL, P_SEED, P_MCS, P_EVERY, P_INIT, P_GAMMA, P_DT,
-    P_FORMAT, P_COUNT
+    P_MODEL, P_L, P_N, P_RHO, P_F, P_Q, P_QL, P_SEED, P_MCS, P_EVERY, P_INIT, P_ENGINE, P_GAMMA,
+    P_DT, P_FORMAT, P_COUNT
 };
-static const char par_name[P_COUNT][7] AJ_ROM = {"model", "L",     "N",     "rho",  "f",
-                                                 "Q",     "q",     "seed",  "mcs",  "every",
-                                                 "init",  "Gamma", "dt",    "format"};
+static const char par_name[P_COUNT][7] AJ_ROM = {"model", "L",      "N",     "rho",  "f",
+                                                 "Q",     "q",      "seed",  "mcs",  "every",
+                                                 "init",  "engine", "Gamma", "dt",   "format"};
 
 /* The words of the three word-valued parameters: model, init, format. */
 enum { W_MODEL = 0, W_INIT = 2, W_FORMAT = 4, W_COUNT = 7 };
@@ -66,7 +66,7 @@ static const char s_help[] AJ_ROM =
     "stop                end it (or Ctrl-C)\n"
     "status              idle, or running and t\n"
     "reset               every parameter to its default\n"
-    "names: model L N rho f Q q seed mcs every init Gamma dt format\n";
+    "names: model L N rho f Q q seed mcs every init engine Gamma dt format\n";
 
 #define MCS_MAX 10000000000ull  /* mcs and every: at most 1e10 */
 #define SEED_MAX 9999999999999999999ull
@@ -166,6 +166,7 @@ void console_defaults(con_params_t *p)
     p->model = CON_MODEL_SCA;
     p->format = CON_FORMAT_TEXT;
     p->init = (uint8_t)s.init;
+    p->engine = ENG_SEQUENTIAL;
     p->by_rho = 1;
     p->L = s.L;
     p->N = s.N; /* round(0.075 * 2L) */
@@ -215,6 +216,7 @@ static void show(con_t *c)
         case P_MCS: fmt_u64(&c->o, p->mcs); break;
         case P_EVERY: fmt_u64(&c->o, p->every); break;
         case P_INIT: rom(c, word[W_INIT + p->init]); break;
+        case P_ENGINE: rom(c, eng_name((eng_kind_t)p->engine)); break;
         case P_GAMMA: show_e9(c, p->gamma_e9); break;
         case P_DT: show_e9(c, p->dt_e9); break;
         default: rom(c, word[W_FORMAT + p->format]); break;
@@ -259,6 +261,19 @@ static unsigned choice(const char *s, unsigned first, unsigned n, uint8_t *out)
     return 0;
 }
 
+/* An engine this build has, by the name engine.h gives it. */
+static unsigned engine(const char *s, uint8_t *out)
+{
+    size_t n = 0;
+    eng_kind_t k;
+    while (s[n] != '\0')
+        n++;
+    if (eng_from_name(s, n, &k))
+        return E_RANGE;
+    *out = (uint8_t)k;
+    return 0;
+}
+
 /* set <name> <value>: parse into locals, store only when all is well, so a
  * refused set changes nothing. */
 static unsigned set(con_t *c, const char *name, const char *val)
@@ -272,6 +287,7 @@ static unsigned set(con_t *c, const char *name, const char *val)
     switch (i) {
     case P_MODEL: return choice(val, W_MODEL, HAVE_LANGEVIN ? 2 : 1, &p->model);
     case P_INIT: return choice(val, W_INIT, 2, &p->init);
+    case P_ENGINE: return engine(val, &p->engine);
     case P_FORMAT: return choice(val, W_FORMAT, 3, &p->format);
     case P_L:
         if ((e = whole(val, 2, ANTJAM_MAX_L, &v)))
@@ -352,27 +368,29 @@ static int sca_start(con_t *c)
     s.f = p->f;
     s.seed = p->seed;
     s.init = (sca_init_t)p->init;
-    if (!(err = sca_init(&c->run.sca.s, &s)))
-        report_start(&c->run.sca.rep, &c->run.sca.s);
+    if (!(err = eng_init(&c->run.sca.e, (eng_kind_t)p->engine, &s)))
+        report_start(&c->run.sca.rep, eng_sca(&c->run.sca.e));
     return err;
 }
 
 static void sca_line(con_t *c)
 {
+    const sca_t *s = eng_sca(&c->run.sca.e);
     if (c->p.format == CON_FORMAT_TEXT)
-        report_line(&c->run.sca.rep, &c->run.sca.s, &c->cks.out);
+        report_line(&c->run.sca.rep, s, &c->cks.out);
     else if (c->p.format == CON_FORMAT_CSV)
-        sfmt_sca_line(&c->run.sca.rep, &c->run.sca.s, &c->cks.out, false);
+        sfmt_sca_line(&c->run.sca.rep, s, &c->cks.out, false);
     else
-        sfmt_sca_line(&c->run.sca.rep, &c->run.sca.s, &c->o, true);
+        sfmt_sca_line(&c->run.sca.rep, s, &c->o, true);
 }
 
 static void sca_end(con_t *c)
 {
+    const sca_t *s = eng_sca(&c->run.sca.e);
     if (c->p.format == CON_FORMAT_TEXT)
-        report_summary(&c->run.sca.s, &c->cks.out);
+        report_summary(s, &c->cks.out);
     else if (c->p.format == CON_FORMAT_CSV)
-        sfmt_sca_end(&c->run.sca.s, &c->cks.out);
+        sfmt_sca_end(s, &c->cks.out);
 }
 
 #if HAVE_LANGEVIN
@@ -451,7 +469,7 @@ static bool sca_model(const con_t *c)
 
 static uint64_t run_t(const con_t *c)
 {
-    return sca_model(c) ? c->run.sca.s.t : lgv_time(c);
+    return sca_model(c) ? eng_sca_const(&c->run.sca.e)->t : lgv_time(c);
 }
 
 static void start(con_t *c)
@@ -490,7 +508,7 @@ bool console_poll(con_t *c)
     if (!c->running)
         return false;
     if (sca_model(c))
-        sca_mcs(&c->run.sca.s);
+        eng_mcs(&c->run.sca.e);
     else
         k = lgv_advance(c);
     t = run_t(c);

@@ -4,7 +4,8 @@
  *
  * The same on every board and on the host (`antjam console`): the caller
  * owns the con_t (about 600 bytes at ANTJAM_MAX_L = 500 on AVR, most of it
- * the SCA's state, which shares a union with the Langevin model's), gives
+ * the SCA's state, which shares a union with the Langevin model's; the
+ * rejection-free engine adds the bytes core/rfree.h gives, 6.5 KB at 500), gives
  * every received byte to console_feed and calls console_poll whenever it has
  * nothing else to do:
  *
@@ -21,7 +22,9 @@
  * Everything goes out through one aj_out_t with "\n" line ends (a board's
  * port turns them into CRLF). Nothing is allocated, nothing is global.
  * Built with ANTJAM_NO_LANGEVIN (aj_config.h) it offers the SCA alone and
- * refuses `set model langevin` with ERR 5.
+ * refuses `set model langevin` with ERR 5; built with ANTJAM_NO_RFREE it runs
+ * the sequential engine alone and refuses `set engine rejection-free` with
+ * ERR 5.
  */
 #ifndef CONSOLE_H
 #define CONSOLE_H
@@ -30,6 +33,7 @@
 #include <stdint.h>
 #include "aj_config.h"
 #include "cksum.h"
+#include "engine.h"
 #include "report.h"
 #ifndef ANTJAM_NO_LANGEVIN
 #include "langevin.h"
@@ -56,6 +60,7 @@ typedef struct {
     uint8_t model;     /* CON_MODEL_SCA or CON_MODEL_LANGEVIN */
     uint8_t format;    /* CON_FORMAT_TEXT, _CSV or _PLOT */
     uint8_t init;      /* sca_init_t */
+    uint8_t engine;    /* eng_kind_t: the SCA's engine */
     uint8_t by_rho;    /* N follows rho when L changes (rho was set last) */
     uint16_t L, N;     /* lane length; particles */
     uint32_t rho_e9;   /* rho in units of 1e-9, when by_rho */
@@ -80,7 +85,7 @@ typedef struct {
     /* The run's state: one model at a time. */
     union {
         struct {
-            sca_t s;
+            eng_t e; /* eng_sca(&e): the state and counters */
             report_t rep;
         } sca;
 #ifndef ANTJAM_NO_LANGEVIN

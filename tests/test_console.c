@@ -153,7 +153,8 @@ UT_TEST(show_lists_every_parameter_with_its_default)
     cio_type(UT_ROM_STR("show\r"));
     HAS("show\nmodel=sca\nL=");
     HAS("\nrho=0.075\nf=0\nQ=0.95\nq=0.25\nseed=1\nmcs=10000\n"
-                                "every=100\ninit=random\nGamma=0.245\ndt=1\nformat=text\nOK\n> ");
+                                "every=100\ninit=random\nengine=sequential\nGamma=0.245\ndt=1\n"
+                                "format=text\nOK\n> ");
     UT_EQ(cio_con.p.L, ANTJAM_MAX_L < 500 ? ANTJAM_MAX_L : 500);
     UT_EQ(cio_con.p.N, (cio_con.p.L * 150u + 500u) / 1000u);
 }

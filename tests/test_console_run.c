@@ -1,5 +1,6 @@
 /* test_console_run.c - runs from the console: stats lines in text, csv and
- * plot, identical to report.h's and langevin.h's lines with a checksum; stop,
+ * plot, identical to report.h's and langevin.h's lines with a checksum, with
+ * either engine; stop,
  * Ctrl-C, busy, reset during a run, output breaking into a typed command, and
  * run refusing a parameter set that makes no valid run. */
 #include "aj_err.h"
@@ -59,6 +60,44 @@ UT_TEST(text_lines_are_report_lines_with_a_checksum)
     UT_CHECK(!m.bad);
     UT_EQ(m.pos + 10u, cio_cap.total); /* then "OK done\n> " */
 }
+
+#ifndef ANTJAM_NO_RFREE
+UT_TEST(rejection_free_runs_print_the_lines_of_that_engine_with_a_checksum)
+{
+    static const char head[] = "run\nOK running\n";
+    cio_cmp_t m = {sizeof head - 1u, false};
+    aj_out_t mo = {cio_cmp_put, &m};
+    eng_t *e = &cio_con.run.sca.e;
+    cks_t k;
+    sca_params_t p;
+    report_t r;
+    unsigned t;
+    small_sca();
+    cio_type(UT_ROM_STR("set engine rejection-free\r"));
+    cio_clear();
+    cio_type(UT_ROM_STR("run\r"));
+    RUN_OUT();
+    UT_EQ_INT(cio_checked_lines(), 5);
+    /* The reference run uses the idle console's own engine: a second eng_t
+     * would not fit the 8 KiB of RAM the bluepill's emulator has. */
+    cks_init(&k, &mo);
+    sca_params_default(&p);
+    p.L = 16;
+    p.N = 6;
+    p.f = RNG_PROB_ONE / 10u + 1u; /* parse_prob("0.1") */
+    p.seed = 3;
+    UT_EQ_INT(eng_init(e, ENG_REJECTION_FREE, &p), AJ_OK);
+    report_start(&r, eng_sca(e));
+    for (t = 1; t <= 20u; t++) {
+        eng_mcs(e);
+        if (t % 5u == 0)
+            report_line(&r, eng_sca(e), &k.out);
+    }
+    report_summary(eng_sca(e), &k.out);
+    UT_CHECK(!m.bad);
+    UT_EQ(m.pos + 10u, cio_cap.total); /* then "OK done\n> " */
+}
+#endif
 
 UT_TEST(csv_sends_a_header_then_rows_then_the_end_row_each_with_a_checksum)
 {
@@ -255,6 +294,9 @@ UT_TEST(a_console_without_langevin_refuses_that_model)
 static const ut_case_t cases[] = {
     UT_CASE(run_streams_stats_lines_then_the_end_line_then_ok_done),
     UT_CASE(text_lines_are_report_lines_with_a_checksum),
+#ifndef ANTJAM_NO_RFREE
+    UT_CASE(rejection_free_runs_print_the_lines_of_that_engine_with_a_checksum),
+#endif
     UT_CASE(csv_sends_a_header_then_rows_then_the_end_row_each_with_a_checksum),
     UT_CASE(plot_sends_label_value_pairs_without_checksum_or_end_row),
     UT_CASE(stop_ends_a_run_between_two_mcs_with_its_end_line),

@@ -1,6 +1,6 @@
 /* test_console_set.c - the console's parameters: set and show, rho and N,
- * every kind of bad value refused with its code, a refused set changing
- * nothing, reset. */
+ * the engines of the build, every kind of bad value refused with its code, a
+ * refused set changing nothing, reset. */
 #include "aj_err.h"
 #include "cksum.h"
 #include "console_io.h"
@@ -17,6 +17,7 @@ UT_TEST(set_stores_each_parameter_as_show_then_shows_it)
     EXPECT("set mcs 1e10\r", "set mcs 1e10\nOK\n> ");
     EXPECT("set every 250\r", "set every 250\nOK\n> ");
     EXPECT("set init pbc\r", "set init pbc\nOK\n> ");
+    EXPECT("set engine sequential\r", "set engine sequential\nOK\n> ");
     EXPECT("set Gamma 0.001\r", "set Gamma 0.001\nOK\n> ");
     EXPECT("set dt 0.5\r", "set dt 0.5\nOK\n> ");
     EXPECT("set format csv\r", "set format csv\nOK\n> ");
@@ -25,8 +26,39 @@ UT_TEST(set_stores_each_parameter_as_show_then_shows_it)
     cio_type(UT_ROM_STR("show\r"));
     HAS("\nL=10\nN=2\nrho=0.075\nf=0.3\nQ=0.5\nq=0.1\n"
                                 "seed=9999999999999999999\nmcs=10000000000\nevery=250\n"
-                                "init=pbc\nGamma=0.001\ndt=0.5\nformat=csv\nOK\n");
+                                "init=pbc\nengine=sequential\nGamma=0.001\ndt=0.5\n"
+                                "format=csv\nOK\n");
 }
+
+#ifndef ANTJAM_NO_RFREE
+UT_TEST(set_engine_takes_rejection_free_and_sequential_and_show_lists_it)
+{
+    cio_boot();
+    EXPECT("set engine rejection-free\r", "set engine rejection-free\nOK\n> ");
+    UT_EQ(cio_con.p.engine, ENG_REJECTION_FREE);
+    cio_clear();
+    cio_type(UT_ROM_STR("show\r"));
+    HAS("\ninit=random\nengine=rejection-free\nGamma=0.245\n");
+    EXPECT("set engine sequential\r", "set engine sequential\nOK\n> ");
+    UT_EQ(cio_con.p.engine, ENG_SEQUENTIAL);
+}
+#else
+UT_TEST(a_console_without_the_rejection_free_engine_refuses_it_and_keeps_sequential)
+{
+    uint32_t before;
+    cio_boot();
+    cio_clear();
+    cio_type(UT_ROM_STR("show\r"));
+    HAS("\ninit=random\nengine=sequential\nGamma=0.245\n");
+    before = cio_cap.hash;
+    REFUSED("set engine rejection-free", cio_e5);
+    UT_EQ(cio_con.p.engine, ENG_SEQUENTIAL);
+    cio_clear();
+    cio_type(UT_ROM_STR("show\r"));
+    UT_EQ(cio_cap.hash, before);
+    EXPECT("set engine sequential\r", "set engine sequential\nOK\n> ");
+}
+#endif
 
 UT_TEST(rho_sets_n_from_l_and_n_follows_l_until_n_is_set)
 {
@@ -83,6 +115,10 @@ UT_TEST(values_out_of_range_get_err_5)
     REFUSED("set dt 100.5", cio_e5);
     REFUSED("set model ising", cio_e5);
     REFUSED("set init full", cio_e5);
+    REFUSED("set engine fast", cio_e5);
+    REFUSED("set engine Sequential", cio_e5);
+    REFUSED("set engine rejection", cio_e5);
+    REFUSED("set engine rejection-freex", cio_e5);
     REFUSED("set format json", cio_e5);
     REFUSED("set format TEXT", cio_e5);
 }
@@ -113,7 +149,8 @@ UT_TEST(a_refused_set_changes_nothing)
     before = cio_cap.hash;
     cio_type(UT_ROM_STR("set f -0.1\rset f abc\rset L 1\rset L 0x10\rset N 0\rset rho 1\r"
                     "set every 0\rset seed 1e19\rset Gamma 0\rset dt 0\rset model x\r"
-                    "set init x\rset format x\rset foo 1\rset mcs -1\rset Q 2\rset q nan\r"));
+                    "set init x\rset format x\rset foo 1\rset mcs -1\rset Q 2\rset q nan\r"
+                    "set engine x\rset engine sequentia\r"));
     cio_clear();
     cio_type(UT_ROM_STR("show\r"));
     UT_EQ(cio_cap.hash, before);
@@ -126,7 +163,8 @@ UT_TEST(reset_brings_every_parameter_back_to_its_default)
     cio_clear();
     cio_type(UT_ROM_STR("show\r"));
     before = cio_cap.hash;
-    cio_type(UT_ROM_STR("set f 0.3\rset L 20\rset N 3\rset format plot\rset seed 5\rset dt 2\r"));
+    cio_type(UT_ROM_STR("set f 0.3\rset L 20\rset N 3\rset format plot\rset seed 5\rset dt 2\r"
+                        "set engine rejection-free\r")); /* refused where not built */
     EXPECT("reset\r", "reset\nOK\n> ");
     cio_clear();
     cio_type(UT_ROM_STR("show\r"));
@@ -135,6 +173,11 @@ UT_TEST(reset_brings_every_parameter_back_to_its_default)
 
 static const ut_case_t cases[] = {
     UT_CASE(set_stores_each_parameter_as_show_then_shows_it),
+#ifndef ANTJAM_NO_RFREE
+    UT_CASE(set_engine_takes_rejection_free_and_sequential_and_show_lists_it),
+#else
+    UT_CASE(a_console_without_the_rejection_free_engine_refuses_it_and_keeps_sequential),
+#endif
     UT_CASE(rho_sets_n_from_l_and_n_follows_l_until_n_is_set),
     UT_CASE(invalid_numbers_get_err_4),
     UT_CASE(values_out_of_range_get_err_5),

@@ -3,10 +3,11 @@
  * to the console, which runs the SCA or the Langevin model as it is told and
  * streams their stats lines.
  *
- * The identity builds (FW_IDENT = 1: SCA, 2: Langevin) type a fixed script
- * into the same console instead of reading the serial line: the parameters
- * of the host's identity command, FW_MCS MCS (steps) with a stats line every
- * FW_EVERY, then `run`. When the run is over they print the peak stack and
+ * The identity builds (FW_IDENT = 1: SCA, 2: Langevin, 3: SCA with the
+ * rejection-free engine at f = FW_F) type a fixed script into the same
+ * console instead of reading the serial line: the parameters of the host's
+ * identity command, FW_MCS MCS (steps) with a stats line every FW_EVERY,
+ * then `run`. When the run is over they print the peak stack and
  * exit, so an emulator run is a test (tools/ident.sh, tools/size.sh). A
  * console built without the Langevin model (ANTJAM_NO_LANGEVIN, the uno)
  * cannot type that run: there the Langevin identity build runs the model
@@ -30,8 +31,13 @@ static con_t con;
 #if FW_IDENT
 #define STR_(x) #x
 #define STR(x) STR_(x)
+#ifndef FW_F
+#define FW_F 0
+#endif
 #if FW_IDENT == 1
 #define FW_MODEL "sca"
+#elif FW_IDENT == 3
+#define FW_MODEL "sca\r\nset engine rejection-free"
 #else
 #define FW_MODEL "langevin\r\nset Gamma 0.245\r\nset dt 1"
 #endif
@@ -39,7 +45,7 @@ static const char peak[] AJ_ROM = "\n# stack_peak=";
 #endif
 #if FW_IDENT && !FW_DIRECT
 static const char script[] AJ_ROM =
-    "set model " FW_MODEL "\r\nset L 500\r\nset N 75\r\nset f 0\r\nset seed 1\r\n"
+    "set model " FW_MODEL "\r\nset L 500\r\nset N 75\r\nset f " STR(FW_F) "\r\nset seed 1\r\n"
     "set mcs " STR(FW_MCS) "\r\nset every " STR(FW_EVERY) "\r\nrun\r\n";
 
 static void type_script(void)
