@@ -15,8 +15,9 @@
 #define ANTJAM_MAX_L 500
 #endif
 
-/* ANTJAM_WORD_BITS: width of one lattice word, 8, 16 or 32. 32 suits 32-bit
- * cores; 8 suits AVR, where a variable 32-bit shift is a loop. */
+/* ANTJAM_WORD_BITS: width of one lattice word, 8, 16, 32 or 64. 32 suits
+ * 32-bit cores; 8 suits AVR, where a variable 32-bit shift is a loop; 64 suits
+ * a 64-bit host (the PBC tracker's window is one word there). */
 #ifndef ANTJAM_WORD_BITS
 #define ANTJAM_WORD_BITS 32
 #endif
@@ -67,8 +68,9 @@
 #if ANTJAM_MAX_L < 2 || ANTJAM_MAX_L > 32767
 #error "ANTJAM_MAX_L must be in 2 .. 32767"
 #endif
-#if ANTJAM_WORD_BITS != 8 && ANTJAM_WORD_BITS != 16 && ANTJAM_WORD_BITS != 32
-#error "ANTJAM_WORD_BITS must be 8, 16 or 32"
+#if ANTJAM_WORD_BITS != 8 && ANTJAM_WORD_BITS != 16 && ANTJAM_WORD_BITS != 32 && \
+    ANTJAM_WORD_BITS != 64
+#error "ANTJAM_WORD_BITS must be 8, 16, 32 or 64"
 #endif
 
 /* AJ_HOT_INLINE: for the few functions on the update's hot path. */

@@ -11,27 +11,82 @@ bool clu_next(const lat_t *lat, int from, clu_t *run)
     return true;
 }
 
+/* A cluster the census found: count its size, and keep the PBC and the
+ * runner-up. Clusters arrive left to right, so a tie keeps the earlier one. */
+static inline void census_add(clu_census_t *out, int start, int end, unsigned count)
+{
+    out->clusters++;
+    out->size_sum = (uint16_t)(out->size_sum + (end - start + 1));
+    if (count > out->pbc.count) {
+        if (out->pbc.count > out->second)
+            out->second = out->pbc.count;
+        clu_set(&out->pbc, (int16_t)start, (int16_t)end, (uint16_t)count);
+    } else if (count > out->second) {
+        out->second = (uint16_t)count;
+    }
+}
+
+#define W_ONES ((lat_word_t)~(lat_word_t)0)
+
+/* One pass over the column map, a word at a time. In each word, the runs
+ * start at occupied columns whose two left neighbours are empty and end at
+ * occupied columns whose two right neighbours are empty (columns outside the
+ * lattice are empty); a run of one column and one particle is dropped at
+ * once, so only clusters are walked. Runs alternate start, end, start, ...,
+ * and a run may go on over several words. */
 void clu_census(const lat_t *lat, clu_census_t *out)
 {
-    clu_t r;
-    int from = 0;
+    const lat_word_t *l0 = lat->w[LAT_OCC][0], *l1 = lat->w[LAT_OCC][1];
+    unsigned nw = ((unsigned)lat->L - 1u) / LAT_WBITS + 1u, i;
+    lat_word_t prev = 0, cur = lat_col_word(lat, 0);
+    int run_start = -1;
+    unsigned run_count = 0;
+
     out->clusters = 0;
     out->size_sum = 0;
     clu_set(&out->pbc, 0, 0, 0);
     out->second = 0;
-    while (clu_next(lat, from, &r)) {
-        from = r.end + 1;
-        if (r.count < 2)
-            continue;
-        out->clusters++;
-        out->size_sum = (uint16_t)(out->size_sum + (r.end - r.start + 1));
-        if (clu_better(&r, &out->pbc)) {
-            if (out->pbc.count > out->second)
-                out->second = out->pbc.count;
-            clu_copy(&out->pbc, &r);
-        } else if (r.count > out->second) {
-            out->second = r.count;
+    for (i = 0; i < nw; i++) {
+        lat_word_t next = i + 1u < nw ? lat_col_word(lat, i + 1u) : 0;
+        lat_word_t left = (lat_word_t)((lat_word_t)(cur << 1) | (lat_word_t)(cur << 2) |
+                                       (lat_word_t)(prev >> (LAT_WBITS - 1)) |
+                                       (lat_word_t)(prev >> (LAT_WBITS - 2)));
+        lat_word_t right = (lat_word_t)((lat_word_t)(cur >> 1) | (lat_word_t)(cur >> 2) |
+                                        (lat_word_t)(next << (LAT_WBITS - 1)) |
+                                        (lat_word_t)(next << (LAT_WBITS - 2)));
+        lat_word_t a = l0[i], b = l1[i];
+        lat_word_t starts = (lat_word_t)(cur & ~left), ends = (lat_word_t)(cur & ~right);
+        lat_word_t single = (lat_word_t)(starts & ends & (a ^ b));
+        starts = (lat_word_t)(starts & ~single);
+        ends = (lat_word_t)(ends & ~single);
+        for (;;) {
+            lat_word_t from;
+            int e;
+            if (run_start < 0) {
+                int st;
+                if (!starts)
+                    break;
+                st = lat_ctz(starts);
+                starts = (lat_word_t)(starts & (starts - 1u));
+                run_start = (int)(i * LAT_WBITS) + st;
+                from = (lat_word_t)(W_ONES << st);
+            } else {
+                from = W_ONES;
+            }
+            if (!ends) { /* the run goes on into the next word */
+                run_count += lat_popcount((lat_word_t)(a & from)) + lat_popcount((lat_word_t)(b & from));
+                break;
+            }
+            e = lat_ctz(ends);
+            ends = (lat_word_t)(ends & (ends - 1u));
+            from = (lat_word_t)(from & (W_ONES >> (LAT_WBITS - 1 - e)));
+            run_count += lat_popcount((lat_word_t)(a & from)) + lat_popcount((lat_word_t)(b & from));
+            census_add(out, run_start, (int)(i * LAT_WBITS) + e, run_count);
+            run_start = -1;
+            run_count = 0;
         }
+        prev = cur;
+        cur = next;
     }
 }
 
@@ -53,48 +108,122 @@ static inline uint16_t max16(uint16_t a, uint16_t b)
     return a > b ? a : b;
 }
 
+/* A run the tracker re-measured: the best so far, or the others' maximum. */
+static inline void consider(clu_t *best, uint16_t *others, int start, int end, unsigned count)
+{
+    clu_t r;
+    if (count < 2)
+        return;
+    clu_set(&r, (int16_t)start, (int16_t)end, (uint16_t)count);
+    if (clu_better(&r, best)) {
+        *others = max16(*others, best->count);
+        clu_copy(best, &r);
+    } else {
+        *others = max16(*others, r.count);
+    }
+}
+
+/* The tracker after re-measuring every run that intersects w0 .. w1: best is
+ * the best of them, others the most particles in any other one. */
+static void settle(const lat_t *lat, clu_pbc_t *t, const clu_t *best, uint16_t others, int w0,
+                   int w1)
+{
+    const clu_t *old = &t->pbc;
+    if (!(old->count && old->start <= w1 && old->end >= w0)) {
+        /* The old PBC is unchanged and beat every unchanged cluster. */
+        if (clu_better(best, old)) {
+            t->bound = max16(max16(t->bound, others), old->count);
+            clu_copy(&t->pbc, best);
+        } else {
+            t->bound = max16(max16(t->bound, others), best->count);
+        }
+    } else if (best->count > t->bound) {
+        /* The old PBC changed, but a re-measured run beats every other one. */
+        t->bound = max16(t->bound, others);
+        clu_copy(&t->pbc, best);
+    } else {
+        clu_pbc_rescan(lat, t);
+    }
+}
+
+#if LAT_WBITS == 64
+/* Where the window of the fast path starts, relative to lo. */
+#define WIN_LEFT 30
+
+/* Columns base .. base + 63 of a lane as bits 0 .. 63 (base > -64); columns
+ * below 0 read as empty, like those at L and above. */
+static inline uint64_t lane_window(const lat_word_t *w, int base)
+{
+    unsigned i, j;
+    uint64_t v;
+    if (base < 0)
+        return w[0] << (unsigned)-base;
+    i = (unsigned)base / 64u;
+    j = (unsigned)base % 64u;
+    v = w[i] >> j;
+    if (j && i + 1u < LAT_WORDS)
+        v |= w[i + 1u] << (64u - j);
+    return v;
+}
+
+/* clu_pbc_update within one 64-column window around the move, when every
+ * run it must re-measure lies inside (runs of up to about 28 columns on
+ * either side); false, with nothing changed, when one does not. */
+static bool update_in_window(const lat_t *lat, clu_pbc_t *t, int lo, int hi)
+{
+    int base = lo - WIN_LEFT, p1 = hi + 2 - base;
+    uint64_t a = lane_window(lat->w[LAT_OCC][0], base);
+    uint64_t b = lane_window(lat->w[LAT_OCC][1], base);
+    uint64_t v = a | b, e = ~v;
+    uint64_t gap = e & (e >> 1); /* bit c: columns c, c+1 empty; bit 63 unknown, 0 */
+    uint64_t left = gap & ((2ull << (WIN_LEFT - 2)) - 1u), m;
+    clu_t best;
+    uint16_t others = 0;
+    if (!left || p1 > 40)
+        return false;
+    /* Runs starting after the last double gap at or before lo - 2. */
+    m = v & (~0ull << (lat_msb(left) + 2));
+    clu_set(&best, 0, 0, 0);
+    while (m) {
+        int st = lat_ctz(m), en;
+        uint64_t g, span;
+        if (st > p1)
+            break;
+        g = gap & (~0ull << st);
+        if (!g)
+            return false; /* the run goes on past the window */
+        en = lat_ctz(g) - 1;
+        span = (~0ull << st) & (~0ull >> (63 - en));
+        consider(&best, &others, base + st, base + en,
+                 lat_popcount(a & span) + lat_popcount(b & span));
+        m = v & (~0ull << (en + 2));
+    }
+    settle(lat, t, &best, others, lo - 2 < 0 ? 0 : lo - 2, hi + 2);
+    return true;
+}
+#endif
+
 /* Occupancy changed only in lo .. hi, so the bridged column map changed only in
  * lo-1 .. hi+1, and every run that differs from before intersects lo-2 .. hi+2.
  * Runs outside that window are the same runs with the same counts. */
 void clu_pbc_update(const lat_t *lat, clu_pbc_t *t, int lo, int hi)
 {
     int w0 = lo - 2, w1 = hi + 2, from;
-    clu_t r, best, old;
+    clu_t r, best;
     uint16_t others = 0;
-    bool touched;
 
+#if LAT_WBITS == 64
+    if (update_in_window(lat, t, lo, hi))
+        return;
+#endif
     clu_set(&best, 0, 0, 0);
-    clu_copy(&old, &t->pbc);
     if (w0 < 0)
         w0 = 0;
     /* Runs starting after a double gap at or before w0 are whole runs. */
     from = lat_prev_gap2(lat, w0) + 2;
     while (clu_next(lat, from, &r) && r.start <= w1) {
         from = r.end + 1;
-        if (r.count < 2)
-            continue;
-        if (clu_better(&r, &best)) {
-            others = max16(others, best.count);
-            clu_copy(&best, &r);
-        } else {
-            others = max16(others, r.count);
-        }
+        consider(&best, &others, r.start, r.end, r.count);
     }
-
-    touched = old.count && old.start <= w1 && old.end >= w0;
-    if (!touched) {
-        /* The old PBC is unchanged and beat every unchanged cluster. */
-        if (clu_better(&best, &old)) {
-            t->bound = max16(max16(t->bound, others), old.count);
-            clu_copy(&t->pbc, &best);
-        } else {
-            t->bound = max16(max16(t->bound, others), best.count);
-        }
-    } else if (best.count > t->bound) {
-        /* The old PBC changed, but a re-measured run beats every other one. */
-        t->bound = max16(t->bound, others);
-        clu_copy(&t->pbc, &best);
-    } else {
-        clu_pbc_rescan(lat, t);
-    }
+    settle(lat, t, &best, others, w0, w1);
 }

@@ -7,58 +7,11 @@
 const uint8_t lat_bit_mask[8] = {1u, 2u, 4u, 8u, 16u, 32u, 64u, 128u};
 #endif
 
-/* Bit tricks on one word, with portable fallbacks (ANTJAM_NO_INTRINSICS). */
-static inline int word_ctz(lat_word_t m) /* m != 0 */
-{
-#ifndef ANTJAM_NO_INTRINSICS
-    return __builtin_ctzl((unsigned long)m);
-#else
-    int n = 0;
-    while (!(m & 1u)) {
-        m = (lat_word_t)(m >> 1);
-        n++;
-    }
-    return n;
-#endif
-}
-
-static inline int word_msb(lat_word_t m) /* m != 0: index of the highest set bit */
-{
-#ifndef ANTJAM_NO_INTRINSICS
-    return (int)(sizeof(unsigned long) * 8 - 1) - __builtin_clzl((unsigned long)m);
-#else
-    int n = 0;
-    while (m >>= 1)
-        n++;
-    return n;
-#endif
-}
-
-/* Popcount: the instruction where the target has one, else a SWAR sum (a
- * libgcc call would cost more than these dozen operations). */
-static inline unsigned word_popcount(lat_word_t m)
-{
-#if !defined(ANTJAM_NO_INTRINSICS) && defined(__POPCNT__)
-    return (unsigned)__builtin_popcountl((unsigned long)m);
-#else
-    uint32_t v = m;
-    v = v - ((v >> 1) & 0x55555555u);
-    v = (v & 0x33333333u) + ((v >> 2) & 0x33333333u);
-    v = (v + (v >> 4)) & 0x0F0F0F0Fu;
-    return (unsigned)((v * 0x01010101u) >> 24);
-#endif
-}
-
-static inline lat_word_t occ_word(const lat_t *lat, unsigned i)
-{
-    return (lat_word_t)(lat->w[LAT_OCC][0][i] | lat->w[LAT_OCC][1][i]);
-}
-
 /* Bit c of the result: columns c and c+1 are both empty. */
 static inline lat_word_t gap2_word(const lat_t *lat, unsigned i)
 {
-    lat_word_t e = (lat_word_t)~occ_word(lat, i);
-    lat_word_t next = (i + 1 < LAT_WORDS) ? (lat_word_t)~occ_word(lat, i + 1) : ALL_ONES;
+    lat_word_t e = (lat_word_t)~lat_col_word(lat, i);
+    lat_word_t next = (i + 1 < LAT_WORDS) ? (lat_word_t)~lat_col_word(lat, i + 1) : ALL_ONES;
     return (lat_word_t)(e & ((lat_word_t)(e >> 1) | (lat_word_t)(next << (LAT_WBITS - 1))));
 }
 
@@ -90,13 +43,13 @@ int lat_next_occ(const lat_t *lat, int from)
     if (from < 0)
         from = 0;
     i = (unsigned)from / LAT_WBITS;
-    m = (lat_word_t)(occ_word(lat, i) & (lat_word_t)(ALL_ONES << ((unsigned)from % LAT_WBITS)));
+    m = (lat_word_t)(lat_col_word(lat, i) & (lat_word_t)(ALL_ONES << ((unsigned)from % LAT_WBITS)));
     while (!m) {
         if (++i >= LAT_WORDS)
             return lat->L;
-        m = occ_word(lat, i);
+        m = lat_col_word(lat, i);
     }
-    return (int)(i * LAT_WBITS) + word_ctz(m);
+    return (int)(i * LAT_WBITS) + lat_ctz(m);
 }
 
 int lat_next_gap2(const lat_t *lat, int from)
@@ -114,7 +67,7 @@ int lat_next_gap2(const lat_t *lat, int from)
             return lat->L; /* unreachable: columns L and L+1 are empty */
         m = gap2_word(lat, i);
     }
-    return (int)(i * LAT_WBITS) + word_ctz(m);
+    return (int)(i * LAT_WBITS) + lat_ctz(m);
 }
 
 int lat_prev_gap2(const lat_t *lat, int from)
@@ -133,7 +86,7 @@ int lat_prev_gap2(const lat_t *lat, int from)
             return lat_col_occupied(lat, 0) ? -2 : -1;
         m = gap2_word(lat, --i);
     }
-    return (int)(i * LAT_WBITS) + word_msb(m);
+    return (int)(i * LAT_WBITS) + lat_msb(m);
 }
 
 unsigned lat_count(const lat_t *lat, int x0, int x1)
@@ -144,13 +97,13 @@ unsigned lat_count(const lat_t *lat, int x0, int x1)
     for (y = 0; y < 2; y++) {
         const lat_word_t *w = lat->w[LAT_OCC][y];
         if (i0 == i1) {
-            n += word_popcount((lat_word_t)(w[i0] & lo & hi));
+            n += lat_popcount((lat_word_t)(w[i0] & lo & hi));
             continue;
         }
-        n += word_popcount((lat_word_t)(w[i0] & lo));
+        n += lat_popcount((lat_word_t)(w[i0] & lo));
         for (i = i0 + 1; i < i1; i++)
-            n += word_popcount(w[i]);
-        n += word_popcount((lat_word_t)(w[i1] & hi));
+            n += lat_popcount(w[i]);
+        n += lat_popcount((lat_word_t)(w[i1] & hi));
     }
     return n;
 }

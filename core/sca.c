@@ -206,36 +206,48 @@ static void move(sca_t *s, int y, int x, int ty, int tx, bool right)
     }
 }
 
-/* One update drawing from r, which is s->rng or the MCS loop's copy of it
- * (a local copy lets the compiler keep the generator in registers). */
-AJ_HOT_INLINE void update(sca_t *s, rng_t *r)
+/* Steps 2-4 for a picked cell (y, x), word wi and bit b, that holds a
+ * particle. Kept apart from the empty cell's path, which most updates take. */
+AJ_HOT_INLINE void occupied(sca_t *s, rng_t *r, int y, int x, unsigned wi, lat_word_t b)
 {
     lat_t *lat = &s->lat;
-    unsigned c = rng_below_masked(r, s->cells, s->cell_mask);
-    int L = s->p.L;
-    int y = c >= (unsigned)L;
-    int x = (int)c - (y ? L : 0);
-    unsigned wi = WORD(x);
-    lat_word_t b = BIT(x);
-    const lat_word_t *own = lat->w[LAT_OCC][y];
-
-    if (own[wi] & b) {
-        int ty, tx;
-        bool right = (lat->w[LAT_DIR][y][wi] & b) != 0;
-        if (!pick_target(own, lat->w[LAT_OCC][1 - y], y, x, right ? 1 : -1, L, &ty, &tx))
-            return;
-        if (!rng_bernoulli(r, (lat->w[LAT_PHE][ty][WORD(tx)] & BIT(tx)) ? s->p.Q : s->p.q))
-            return;
-        move(s, y, x, ty, tx, right);
-    }
-    /* Step 4: the picked cell is empty now; its pheromone may evaporate. */
+    int ty, tx;
+    bool right = (lat->w[LAT_DIR][y][wi] & b) != 0;
+    if (!pick_target(lat->w[LAT_OCC][y], lat->w[LAT_OCC][1 - y], y, x, right ? 1 : -1, s->p.L,
+                     &ty, &tx))
+        return;
+    if (!rng_bernoulli(r, (lat->w[LAT_PHE][ty][WORD(tx)] & BIT(tx)) ? s->p.Q : s->p.q))
+        return;
+    move(s, y, x, ty, tx, right);
+    /* Step 4 for the cell the particle just left. */
     if ((lat->w[LAT_PHE][y][wi] & b) && rng_bernoulli(r, s->p.f))
         lat->w[LAT_PHE][y][wi] &= (lat_word_t)~b;
 }
 
+/* One update drawing from r, which is s->rng or the MCS loop's copy of it
+ * (a local copy lets the compiler keep the generator in registers). cells,
+ * mask, L and f are s's, passed in so that the loop keeps them in registers
+ * too. The lane is chosen by a mask, not a branch: a branch on it would be
+ * mispredicted on half of the updates. */
+AJ_HOT_INLINE void update(sca_t *s, rng_t *r, unsigned cells, unsigned mask, unsigned L, prob_t f)
+{
+    lat_t *lat = &s->lat;
+    unsigned c = rng_below_masked(r, cells, mask);
+    unsigned lane1 = 0u - (unsigned)(c >= L); /* all ones for lane 1 */
+    unsigned x = c - (L & lane1);
+    int y = (int)(lane1 & 1u);
+    unsigned wi = WORD(x);
+    lat_word_t b = BIT(x);
+
+    if (lat->w[LAT_OCC][y][wi] & b)
+        occupied(s, r, y, (int)x, wi, b);
+    else if (f && (lat->w[LAT_PHE][y][wi] & b) && rng_bernoulli(r, f))
+        lat->w[LAT_PHE][y][wi] &= (lat_word_t)~b; /* step 4 for a picked empty cell */
+}
+
 void sca_update(sca_t *s)
 {
-    update(s, &s->rng);
+    update(s, &s->rng, s->cells, s->cell_mask, s->p.L, s->p.f);
 }
 
 bool sca_target(const sca_t *s, int y, int x, int *ty, int *tx)
@@ -266,11 +278,12 @@ void sca_mcs(sca_t *s)
 {
     clu_census_t cen;
     rng_t r;
-    unsigned k;
+    unsigned k, cells = s->cells, mask = s->cell_mask, L = s->p.L;
+    prob_t f = s->p.f;
     for (k = 0; k < 4; k++)
         r.s[k] = s->rng.s[k];
-    for (k = 0; k < s->cells; k++)
-        update(s, &r);
+    for (k = 0; k < cells; k++)
+        update(s, &r, cells, mask, L, f);
     for (k = 0; k < 4; k++)
         s->rng.s[k] = r.s[k];
     s->t++;
