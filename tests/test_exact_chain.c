@@ -2,8 +2,10 @@
  * section 1, checked exactly on lattices small enough to enumerate (host only:
  * doubles, libm, and some 10^7 updates).
  *
- * On L = 2 and 3 a state is each cell's occupancy, its particle's direction
- * and its pheromone: 6 values per cell, at most 6^6 = 46656 states. The
+ * On L = 2, 3 and 4 a state is each cell's occupancy, its particle's
+ * direction and its pheromone: 6 values per cell. On L <= 3 every particle
+ * is in the one run of columns, so L = 4 is where a cluster can split and a
+ * leaving event can happen. The
  * one-update transition law is built here straight from docs/model.md (pick a
  * cell with chance 1/(2L); the first free candidate in the priority order;
  * move with chance Q or q by the target's pheromone, deposit, turn at the
@@ -23,12 +25,14 @@
  * others until it expects 5), and the test fails when the upper-tail p-value
  * of X^2 with (bins - 1) degrees of freedom is below 1e-6: X^2 above about
  * df + 4.75 sqrt(2 df) + 15 (182 for df = 100, 1227 for df = 1000). A state
- * the chain cannot reach fails at once. The mean counts of moves, flux events and leaving
- * events, and of n(t) and S(t) summed over the snapshots, must lie within 5
- * standard errors (from the runs' spread) of their exact expectations.
+ * the chain cannot reach fails at once. The mean counts of moves, flux
+ * events and leaving events, and of n(t) and S(t) summed over the snapshots,
+ * must lie within 5 standard errors (from the runs' spread) of their exact
+ * expectations.
  * The seeds are fixed, so a pass is reproducible.
  */
 #include <math.h>
+#include <stdlib.h>
 #include "aj_err.h"
 #include "ref_engine.h"
 #include "rfree.h"
@@ -41,8 +45,9 @@
 #define ONE RNG_PROB_ONE
 #define HALF RNG_PROB_HALF
 
-#define MAX_CELLS 6      /* 2L for L = 3 */
-#define MAX_STATES 46656 /* 6^MAX_CELLS */
+#define MAX_CELLS 8      /* 2L for L = 4 */
+#define CAP (1u << 18)   /* hash slots for the reachable states of one law */
+#define POOL (1u << 19)  /* the final laws of all configurations, kept */
 #define MIN_EXPECTED 5.0 /* chi-square cells expecting fewer runs are pooled */
 #define P_MIN 1e-6       /* the chi-square test fails below this p-value */
 #define SIGMAS 5.0       /* mean counts: within this many standard errors */
@@ -78,11 +83,6 @@ static void from_index(tiny_t *t, int L, uint32_t i)
         t->occ[c] = v % 3u != 0;
         t->right[c] = v % 3u == 1;
     }
-}
-
-static uint32_t states_for(int L)
-{
-    return L == 2 ? 1296u : MAX_STATES;
 }
 
 /* A fixed state written lane 0 then lane 1, L characters each: '.' empty,
@@ -250,8 +250,33 @@ static unsigned outcomes_of(const model_t *m, uint32_t from, int c, outcome_t *o
     return add_outcome(o, n, index_of(&t), m->f, false, false, false);
 }
 
-/* The exact law after each update, and the expected counts it implies. */
-static double law[MAX_STATES], next_law[MAX_STATES];
+/* The law being propagated, over the states reached so far: an open-address
+ * hash table of state indices (key + 1; 0 marks a free slot), with each
+ * state's chance now and after the update under way. */
+static uint32_t slot_key[CAP], used[CAP], n_used;
+static double slot_p[CAP], slot_next[CAP];
+
+static void law_clear(void)
+{
+    uint32_t i;
+    for (i = 0; i < n_used; i++)
+        slot_key[used[i]] = 0;
+    n_used = 0;
+}
+
+/* The slot of a state, added with chance 0 if it is new. */
+static uint32_t slot_of(uint32_t key)
+{
+    uint32_t h = (key * 2654435761u) >> 14;
+    while (slot_key[h] && slot_key[h] != key + 1u)
+        h = (h + 1u) & (CAP - 1u);
+    if (!slot_key[h]) {
+        slot_key[h] = key + 1u;
+        slot_p[h] = slot_next[h] = 0;
+        used[n_used++] = h;
+    }
+    return h;
+}
 
 typedef struct {
     double moves, flux, leaving; /* expected counts over the k updates */
@@ -266,37 +291,37 @@ static double prob(prob_t p)
 /* One update of the whole law; adds the chances of the counted events. */
 static void propagate(const model_t *m, expect_t *e)
 {
-    uint32_t n = states_for(m->L), i;
+    uint32_t n = n_used, i;
     int c, cells = 2 * m->L;
-    for (i = 0; i < n; i++)
-        next_law[i] = 0;
     for (i = 0; i < n; i++) {
-        if (law[i] == 0)
+        uint32_t h = used[i];
+        if (slot_p[h] == 0)
             continue;
         for (c = 0; c < cells; c++) {
             outcome_t o[3];
-            unsigned k, no = outcomes_of(m, i, c, o);
+            unsigned k, no = outcomes_of(m, slot_key[h] - 1u, c, o);
             for (k = 0; k < no; k++) {
-                double w = law[i] * o[k].p / cells;
-                next_law[o[k].to] += w;
+                double w = slot_p[h] * o[k].p / cells;
+                slot_next[slot_of(o[k].to)] += w;
                 e->moves += o[k].moved ? w : 0;
                 e->flux += o[k].flux ? w : 0;
                 e->leaving += o[k].leaving ? w : 0;
             }
         }
     }
-    for (i = 0; i < n; i++)
-        law[i] = next_law[i];
+    for (i = 0; i < n_used; i++) {
+        slot_p[used[i]] = slot_next[used[i]];
+        slot_next[used[i]] = 0;
+    }
 }
 
 /* The `random` initial condition's law: every set of N cells alike, every
  * direction 1/2, no pheromone. */
 static void random_start_law(int L, int N)
 {
-    uint32_t n = states_for(L), i, sets = 0;
-    unsigned mask, cells = 2u * (unsigned)L;
-    for (i = 0; i < n; i++)
-        law[i] = 0;
+    unsigned mask, cells = 2u * (unsigned)L, sets = 0;
+    uint32_t i;
+    law_clear();
     for (mask = 0; mask < (1u << cells); mask++) {
         unsigned dirs, bits = 0, c;
         for (c = 0; c < cells; c++)
@@ -314,11 +339,11 @@ static void random_start_law(int L, int N)
                 t.occ[c] = (mask >> c) & 1u;
                 t.right[c] = t.occ[c] ? (dirs >> j++) & 1u : 0;
             }
-            law[index_of(&t)] = 1;
+            slot_p[slot_of(index_of(&t))] = 1;
         }
     }
-    for (i = 0; i < n; i++)
-        law[i] /= (double)sets * (double)(1u << N);
+    for (i = 0; i < n_used; i++)
+        slot_p[used[i]] /= (double)sets * (double)(1u << N);
 }
 
 /* ---- The configurations ---- */
@@ -362,6 +387,10 @@ static const chain_cfg_t cfgs[] = {
     {3, 3, ONE, ONE, HALF, 0, 7, 100000},
     {3, 2, P_025, P_025, P_030, "*r." "L.*", 9, 100000},
     {2, 2, ONE, 0, ONE, 0, 6, 20000},
+    /* L = 4: clusters split, so leaving events happen. */
+    {4, 2, P_095, P_025, P_030, 0, 9, 100000},
+    {4, 3, P_095, P_025, ONE, 0, 10, 100000},
+    {4, 3, P_095, P_025, P_030, "R.r*" "L..*", 6, 100000},
 };
 #define N_CFGS (sizeof cfgs / sizeof cfgs[0])
 
@@ -512,7 +541,17 @@ static void run_once(which_t w, const chain_cfg_t *g, const tiny_t *start, path_
 
 /* ---- The comparison ---- */
 
-static uint32_t hist[MAX_STATES];
+/* The law after k updates of every configuration, computed once: the
+ * states of chance > 0 sorted by index in pool_key[first .. first + n), their
+ * chances in pool_p, and the runs that ended there in pool_hist. */
+typedef struct {
+    bool done;
+    uint32_t first, n;
+    expect_t e;
+} kept_t;
+
+static uint32_t pool_key[POOL], pool_hist[POOL], pool_n;
+static double pool_p[POOL];
 
 static void show(const char *name, double v)
 {
@@ -581,59 +620,66 @@ static double chi2_upper(double x, double df)
     }
 }
 
-/* Pearson's X^2 of hist (runs in all) against law, cells expecting fewer
- * than MIN_EXPECTED pooled; false on a state of chance 0. */
-static bool chi_square(uint32_t nstates, unsigned runs, double *x2, unsigned *df)
+/* Pearson's X^2 of the runs (runs in all) against the law kept in k, cells
+ * expecting fewer than MIN_EXPECTED pooled. */
+static void chi_square(const kept_t *k, unsigned runs, double *x2, unsigned *df)
 {
     double pool_e = 0, pool_o = 0, x = 0;
     unsigned bins = 0;
-    uint32_t i;
-    for (i = 0; i < nstates; i++) {
-        double e = law[i] * runs;
-        if (law[i] == 0 && hist[i]) {
-            fmt_str(ut_out(), "  a state the chain cannot reach: ");
-            fmt_u64(ut_out(), i);
-            fmt_char(ut_out(), '\n');
-            return false;
-        }
-        if (e < MIN_EXPECTED) {
+    uint32_t i, end = k->first + k->n;
+    static uint8_t pooled[POOL];
+    for (i = k->first; i < end; i++) {
+        double e = pool_p[i] * runs;
+        pooled[i] = e < MIN_EXPECTED;
+        if (pooled[i]) {
             pool_e += e;
-            pool_o += hist[i];
+            pool_o += pool_hist[i];
         }
     }
     /* Too little in the pool: move the smallest other cells into it. */
     while (pool_e > 0 && pool_e < MIN_EXPECTED) {
-        double best = 0;
-        uint32_t at = nstates;
-        for (i = 0; i < nstates; i++) {
-            double e = law[i] * runs;
-            if (e >= MIN_EXPECTED && (at == nstates || e < best)) {
-                best = e;
+        uint32_t at = end;
+        for (i = k->first; i < end; i++)
+            if (!pooled[i] && (at == end || pool_p[i] < pool_p[at]))
                 at = i;
-            }
-        }
-        if (at == nstates)
+        if (at == end)
             break;
-        pool_e += best;
-        pool_o += hist[at];
-        law[at] = -law[at]; /* marked as pooled; restored below */
+        pooled[at] = 1;
+        pool_e += pool_p[at] * runs;
+        pool_o += pool_hist[at];
     }
-    for (i = 0; i < nstates; i++) {
-        double e = law[i] * runs;
-        if (e >= MIN_EXPECTED) {
-            x += (hist[i] - e) * (hist[i] - e) / e;
+    for (i = k->first; i < end; i++)
+        if (!pooled[i]) {
+            double e = pool_p[i] * runs;
+            x += (pool_hist[i] - e) * (pool_hist[i] - e) / e;
             bins++;
         }
-        if (law[i] < 0)
-            law[i] = -law[i];
-    }
     if (pool_e > 0) {
         x += (pool_o - pool_e) * (pool_o - pool_e) / pool_e;
         bins++;
     }
     *x2 = x;
     *df = bins > 1 ? bins - 1 : 0;
-    return true;
+}
+
+static int by_key(const void *a, const void *b)
+{
+    uint32_t x = pool_key[*(const uint32_t *)a], y = pool_key[*(const uint32_t *)b];
+    return x < y ? -1 : x > y;
+}
+
+/* The kept-law index of a state, or k->first + k->n when its chance is 0. */
+static uint32_t kept_index(const kept_t *k, uint32_t key)
+{
+    uint32_t lo = k->first, hi = k->first + k->n;
+    while (lo < hi) {
+        uint32_t mid = lo + (hi - lo) / 2u;
+        if (pool_key[mid] < key)
+            lo = mid + 1u;
+        else
+            hi = mid;
+    }
+    return lo < k->first + k->n && pool_key[lo] == key ? lo : k->first + k->n;
 }
 
 /* A mean count over the runs against its exact expectation. */
@@ -654,41 +700,93 @@ static bool mean_agrees(const char *what, double sum, double sum_sq, unsigned ru
     return false;
 }
 
-/* The exact law of the state after cfgs[ci].k updates into law[], and the
- * expectations. */
-static void exact(unsigned ci, const tiny_t *start, expect_t *e)
+static kept_t kept[N_CFGS];
+
+/* A configuration's fixed start into *t; false (and a failure) when it does
+ * not hold N particles. */
+static bool fixed_start(const chain_cfg_t *g, tiny_t *t)
+{
+    from_text(t, g->L, g->start);
+    if (particles_of(t) == g->N)
+        return true;
+    UT_FAIL_SOFT("a fixed start holds other than N particles");
+    return false;
+}
+
+/* The exact law of the state after cfgs[ci].k updates and the expectations,
+ * computed on first use and kept. NULL on a failure. */
+static const kept_t *exact(unsigned ci)
 {
     const chain_cfg_t *g = &cfgs[ci];
+    kept_t *k = &kept[ci];
     model_t m;
     unsigned j, cells = 2u * g->L;
+    uint32_t i;
+    static uint32_t order[CAP];
+    if (k->done)
+        return k;
     m.L = g->L;
     m.Q = prob(g->Q);
     m.q = prob(g->q);
     m.f = prob(g->f);
-    e->moves = e->flux = e->leaving = e->n_sum = e->s_sum = 0;
-    if (start) {
-        uint32_t i, n = states_for(g->L);
-        for (i = 0; i < n; i++)
-            law[i] = 0;
-        law[index_of(start)] = 1;
+    k->e.moves = k->e.flux = k->e.leaving = k->e.n_sum = k->e.s_sum = 0;
+    if (g->start) {
+        tiny_t t;
+        if (!fixed_start(g, &t))
+            return NULL;
+        law_clear();
+        slot_p[slot_of(index_of(&t))] = 1;
     } else {
         random_start_law(g->L, g->N);
     }
     for (j = 1; j <= g->k; j++) {
-        propagate(&m, e);
-        if (j % cells == 0) {
-            uint32_t i, n = states_for(g->L);
-            for (i = 0; i < n; i++)
-                if (law[i] > 0) {
-                    tiny_t t;
-                    double nn, s16;
-                    from_index(&t, g->L, i);
-                    snapshot_of(&t, &nn, &s16);
-                    e->n_sum += law[i] * nn;
-                    e->s_sum += law[i] * s16;
-                }
+        propagate(&m, &k->e);
+        if (n_used > CAP / 10u * 7u) {
+            UT_FAIL_SOFT("more states than the hash table holds");
+            return NULL;
+        }
+        if (j % cells == 0)
+            for (i = 0; i < n_used; i++) {
+                uint32_t h = used[i];
+                tiny_t t;
+                double nn, s16;
+                from_index(&t, g->L, slot_key[h] - 1u);
+                snapshot_of(&t, &nn, &s16);
+                k->e.n_sum += slot_p[h] * nn;
+                k->e.s_sum += slot_p[h] * s16;
+            }
+    }
+    k->first = pool_n;
+    for (i = 0; i < n_used; i++) {
+        uint32_t h = used[i];
+        if (slot_p[h] <= 0)
+            continue;
+        if (pool_n == POOL) {
+            UT_FAIL_SOFT("the kept laws fill the pool");
+            return NULL;
+        }
+        pool_key[pool_n] = slot_key[h] - 1u;
+        pool_p[pool_n++] = slot_p[h];
+    }
+    k->n = pool_n - k->first;
+    /* Sort the new entries by state index, through an order array. */
+    for (i = 0; i < k->n; i++)
+        order[i] = k->first + i;
+    qsort(order, k->n, sizeof order[0], by_key);
+    {
+        static uint32_t key_tmp[CAP];
+        static double p_tmp[CAP];
+        for (i = 0; i < k->n; i++) {
+            key_tmp[i] = pool_key[order[i]];
+            p_tmp[i] = pool_p[order[i]];
+        }
+        for (i = 0; i < k->n; i++) {
+            pool_key[k->first + i] = key_tmp[i];
+            pool_p[k->first + i] = p_tmp[i];
         }
     }
+    k->done = true;
+    return k;
 }
 
 /* Engine w by `path` on configuration ci against the exact chain; false (with
@@ -696,33 +794,31 @@ static void exact(unsigned ci, const tiny_t *start, expect_t *e)
 static bool agrees(which_t w, path_t path, unsigned ci)
 {
     const chain_cfg_t *g = &cfgs[ci];
-    uint32_t nstates = states_for(g->L), i;
+    const kept_t *k;
     tiny_t fixed;
-    const tiny_t *start = 0;
-    expect_t e;
     double sums[5] = {0, 0, 0, 0, 0}, sq[5] = {0, 0, 0, 0, 0}, x2 = 0, p;
-    unsigned r, df = 0, mcs = path == BY_MCS ? g->k / (2u * g->L) : 0;
+    unsigned r, df = 0, mcs = path == BY_MCS ? g->k / (2u * g->L) : 0, unreachable = 0;
+    uint32_t i;
     bool ok;
-    if (g->start) {
-        from_text(&fixed, g->L, g->start);
-        if (particles_of(&fixed) != g->N) {
-            show_cfg(ci, w, path);
-            UT_FAIL_SOFT("a fixed start holds other than N particles");
-            return false;
-        }
-        start = &fixed;
+    k = exact(ci);
+    if (!k || (g->start && !fixed_start(g, &fixed))) {
+        show_cfg(ci, w, path);
+        return false;
     }
-    exact(ci, start, &e);
-    for (i = 0; i < nstates; i++)
-        hist[i] = 0;
+    for (i = k->first; i < k->first + k->n; i++)
+        pool_hist[i] = 0;
     for (r = 0; r < g->runs; r++) {
         result_t res;
         double v[5];
         unsigned j;
         uint64_t seed = ((uint64_t)(ci + 1) << 40) + ((uint64_t)w << 36) +
                         ((uint64_t)path << 32) + r;
-        run_once(w, g, start, path, seed, &res);
-        hist[res.state]++;
+        run_once(w, g, g->start ? &fixed : NULL, path, seed, &res);
+        i = kept_index(k, res.state);
+        if (i < k->first + k->n)
+            pool_hist[i]++;
+        else
+            unreachable++;
         v[0] = (double)res.c.moves;
         v[1] = (double)res.c.flux_events;
         v[2] = (double)res.c.leaving_events;
@@ -738,9 +834,15 @@ static bool agrees(which_t w, path_t path, unsigned ci)
             return false;
         }
     }
-    ok = chi_square(nstates, g->runs, &x2, &df);
-    p = ok ? chi2_upper(x2, df) : 0;
-    if (!ok || p < P_MIN) {
+    if (unreachable) {
+        show_cfg(ci, w, path);
+        show("runs in states the chain cannot reach", unreachable);
+        UT_FAIL_SOFT("the engine reached a state of chance 0");
+        return false;
+    }
+    chi_square(k, g->runs, &x2, &df);
+    p = chi2_upper(x2, df);
+    if (p < P_MIN) {
         show_cfg(ci, w, path);
         show("X^2", x2);
         show("df", df);
@@ -748,12 +850,12 @@ static bool agrees(which_t w, path_t path, unsigned ci)
         UT_FAIL_SOFT("the final state's law is not the exact chain's");
         return false;
     }
-    ok = mean_agrees("moves", sums[0], sq[0], g->runs, e.moves) &&
-         mean_agrees("flux events", sums[1], sq[1], g->runs, e.flux) &&
-         mean_agrees("leaving events", sums[2], sq[2], g->runs, e.leaving);
+    ok = mean_agrees("moves", sums[0], sq[0], g->runs, k->e.moves) &&
+         mean_agrees("flux events", sums[1], sq[1], g->runs, k->e.flux) &&
+         mean_agrees("leaving events", sums[2], sq[2], g->runs, k->e.leaving);
     if (ok && path == BY_MCS)
-        ok = mean_agrees("n_sum", sums[3], sq[3], g->runs, e.n_sum) &&
-             mean_agrees("s_sum", sums[4], sq[4], g->runs, e.s_sum);
+        ok = mean_agrees("n_sum", sums[3], sq[3], g->runs, k->e.n_sum) &&
+             mean_agrees("s_sum", sums[4], sq[4], g->runs, k->e.s_sum);
     if (!ok) {
         show_cfg(ci, w, path);
         UT_FAIL_SOFT("a mean count is off the exact chain's");
@@ -775,23 +877,33 @@ UT_TEST(the_exact_law_keeps_its_mass_and_the_particle_number)
     unsigned ci;
     for (ci = 0; ci < N_CFGS; ci++) {
         const chain_cfg_t *g = &cfgs[ci];
-        tiny_t fixed;
-        expect_t e;
-        uint32_t i, n = states_for(g->L);
+        const kept_t *k = exact(ci);
         double mass = 0;
-        if (g->start)
-            from_text(&fixed, g->L, g->start);
-        exact(ci, g->start ? &fixed : 0, &e);
-        for (i = 0; i < n; i++) {
+        uint32_t i;
+        UT_CHECK(k != NULL);
+        for (i = k->first; i < k->first + k->n; i++) {
             tiny_t t;
-            if (law[i] == 0)
-                continue;
-            from_index(&t, g->L, i);
+            from_index(&t, g->L, pool_key[i]);
             UT_EQ(particles_of(&t), g->N);
-            mass += law[i];
+            mass += pool_p[i];
         }
         UT_CHECK(fabs(mass - 1) < 1e-12);
     }
+}
+
+UT_TEST(leaving_events_happen_on_L_4_so_the_counts_are_tested)
+{
+    unsigned ci;
+    double most = 0;
+    for (ci = 0; ci < N_CFGS; ci++) {
+        const kept_t *k = exact(ci);
+        UT_CHECK(k != NULL);
+        if (cfgs[ci].L <= 3)
+            UT_CHECK(k->e.leaving == 0);
+        else if (k->e.leaving > most)
+            most = k->e.leaving;
+    }
+    UT_CHECK(most > 0.05);
 }
 
 /* The chi-square tail in closed form: erfc(sqrt(x / 2)) for df = 1, and
@@ -856,6 +968,7 @@ UT_TEST(the_rejection_free_engine_with_updates_in_pieces_has_the_exact_chain_s_l
 
 static const ut_case_t cases[] = {
     UT_CASE(the_exact_law_keeps_its_mass_and_the_particle_number),
+    UT_CASE(leaving_events_happen_on_L_4_so_the_counts_are_tested),
     UT_CASE(the_chi_square_tail_agrees_with_its_closed_forms),
     UT_CASE(the_sequential_engine_after_k_updates_has_the_exact_chain_s_law),
     UT_CASE(the_sequential_engine_after_whole_mcs_and_the_rest_has_the_exact_chain_s_law),
