@@ -30,6 +30,7 @@ const ut_suite_t *const all_suites[] = {
     &suite_langevin_stats,
     &suite_fit,
     &suite_exact_chain,
+    &suite_engine_equiv,
 #endif
 };
 const unsigned all_suites_n = sizeof all_suites / sizeof all_suites[0];
