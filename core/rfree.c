@@ -5,36 +5,19 @@
 
 #ifndef ANTJAM_NO_RFREE
 
-/* k uniform bits (1 <= k <= 16) from the engine's reservoir, refilled with
- * one output of the stream when it runs short: the class and cell draws take
- * a few bits each, not a whole output. */
-static inline uint32_t bits(rf_t *rf, unsigned k)
+/* A uniform integer in 0 .. n-1, 1 <= n < 2^32, by the high word of
+ * n times one output (Lemire's method): the low word decides the rare
+ * redraw that removes the bias exactly, so no mispredicted loop on the hot
+ * path. */
+static inline uint32_t below(rng_t *r, uint32_t n)
 {
-    uint32_t v;
-    if (rf->nbits < k) {
-        rf->bits = rng_next(&rf->s.rng);
-        rf->nbits = 32;
+    uint64_t p = (uint64_t)rng_next(r) * n;
+    if (AJ_UNLIKELY((uint32_t)p < n)) {
+        uint32_t floor = (uint32_t)(0u - n) % n; /* 2^32 mod n */
+        while ((uint32_t)p < floor)
+            p = (uint64_t)rng_next(r) * n;
     }
-    v = rf->bits & ((1u << k) - 1u);
-    rf->bits >>= k;
-    rf->nbits = (uint8_t)(rf->nbits - k);
-    return v;
-}
-
-/* A uniform integer in 0 .. n-1, 1 <= n <= 2^16: the fewest bits covering
- * n, redrawn while the value is n or more. */
-static inline uint32_t below(rf_t *rf, uint32_t n)
-{
-    unsigned k = 0;
-    uint32_t v;
-    if (n <= 1u)
-        return 0;
-    while ((1u << k) < n)
-        k++;
-    do {
-        v = bits(rf, k);
-    } while (v >= n);
-    return v;
+    return (uint32_t)(p >> 32);
 }
 
 /* gap when no update can change anything (A = 0): the state is frozen. */
@@ -47,12 +30,7 @@ static inline uint32_t below(rf_t *rf, uint32_t n)
 
 static inline int class_at(const rf_t *rf, int y, int x)
 {
-    unsigned wi = LAT_WORD(x);
-    lat_word_t b = LAT_BIT(x);
-    return (rf->cls[RF_Q][y][wi] & b) ? RF_Q
-           : (rf->cls[RF_QB][y][wi] & b) ? RF_QB
-           : (rf->cls[RF_F][y][wi] & b) ? RF_F
-                                         : RF_NONE;
+    return rf->klass[y * rf->s.p.L + x];
 }
 
 /* The array and index of class k's j-th member (k < RF_CLASSES). */
@@ -85,6 +63,7 @@ static void reclass(rf_t *rf, int y, int x, int a, int b)
         rf->n[b]++;
         rf->cls[b][y][wi] |= bit;
     }
+    rf->klass[c] = (uint8_t)b;
 }
 
 /* Bits x0 .. x0 + 15 of a plane as bits 0 .. 15, for -1 <= x0 < L; columns
@@ -139,17 +118,23 @@ static inline uint32_t targets(uint32_t free_o, uint32_t free_t, uint32_t phe_o,
     return f1 | f2 | f3 | f4 | f5;
 }
 
-/* Re-class cell (y, x), x inside the lattice, from the lattice as it is. */
-static void recheck(rf_t *rf, int y, int x)
+/* The class of the particle at (y, x). */
+static inline int particle_class(const rf_t *rf, int y, int x)
 {
-    const lat_t *lat = &rf->s.lat;
-    int now, was = class_at(rf, y, x), ty, tx;
-    if (lat_get(lat, LAT_OCC, y, x))
-        now = !sca_target(&rf->s, y, x, &ty, &tx) ? RF_NONE
-              : lat_get(lat, LAT_PHE, ty, tx)     ? RF_Q
-                                                  : RF_QB;
-    else
-        now = rf->s.p.f && lat_get(lat, LAT_PHE, y, x) ? RF_F : RF_NONE;
+    int ty, tx;
+    if (!sca_target(&rf->s, y, x, &ty, &tx))
+        return RF_NONE;
+    return lat_get(&rf->s.lat, LAT_PHE, ty, tx) ? RF_Q : RF_QB;
+}
+
+/* The class of the empty cell (y, x). */
+static inline int empty_class(const rf_t *rf, int y, int x)
+{
+    return rf->s.p.f && lat_get(&rf->s.lat, LAT_PHE, y, x) ? RF_F : RF_NONE;
+}
+
+static inline void set_class(rf_t *rf, int y, int x, int was, int now)
+{
     if (now != was)
         reclass(rf, y, x, was, now);
 }
@@ -200,55 +185,41 @@ static void refresh(rf_t *rf, int lo, int hi)
 }
 
 /* After an event that changed cells only in columns a and b (|a - b| <= 1):
- * those cells, and the particles that have one of them among their
- * candidates, all in columns min - 1 .. max + 1. An empty cell's class
- * depends on that cell alone, so the empty cells in between are left be. */
-static void refresh_event(rf_t *rf, int ya, int xa, int yb, int xb)
+ * cell a, now empty, its class was ka; cell b (the same cell for an
+ * evaporation), its class was kb, holds the mover unless b == a. The
+ * particles that have one of them among their candidates are all in columns
+ * min - 1 .. max + 1. An empty cell's class depends on that cell alone, so
+ * the other empty cells there are left be. */
+static void refresh_event(rf_t *rf, int ya, int xa, int ka, int yb, int xb, int kb)
 {
-    int L = rf->s.p.L, lo = (xa < xb ? xa : xb) - 1, hi = (xa < xb ? xb : xa) + 1, x0, y;
-    uint32_t span;
+    int L = rf->s.p.L, lo = (xa < xb ? xa : xb) - 1, hi = (xa < xb ? xb : xa) + 1, y;
+    uint32_t span, occ[2];
+    unsigned many;
     if (lo < 0)
         lo = 0;
     if (hi > L - 1)
         hi = L - 1;
-    x0 = lo;
     span = (1u << (hi - lo + 1)) - 1u;
-    {
-        /* Many particles around (a jam): one pass of word operations beats
-         * a target search per particle. */
-        uint32_t o0 = win(rf->s.lat.w[LAT_OCC][0], x0) & span;
-        uint32_t o1 = win(rf->s.lat.w[LAT_OCC][1], x0) & span;
-        unsigned many = 0;
-        while (o0 && many < 4u) {
-            o0 &= o0 - 1u;
-            many++;
-        }
-        while (o1 && many < 4u) {
-            o1 &= o1 - 1u;
-            many++;
-        }
-        if (many >= 4u) {
-            refresh(rf, lo, hi);
-            return;
-        }
+    occ[0] = win(rf->s.lat.w[LAT_OCC][0], lo) & span;
+    occ[1] = win(rf->s.lat.w[LAT_OCC][1], lo) & span;
+    many = lat_popcount(occ[0]) + lat_popcount(occ[1]);
+    if (many >= 4u) {
+        /* A crowd (a jam): one pass of word operations beats a target
+         * search per particle. */
+        refresh(rf, lo, hi);
+        return;
     }
-    recheck(rf, ya, xa);
-    if (yb != ya || xb != xa)
-        recheck(rf, yb, xb);
-    for (y = 0; y < 2; y++) {
-        uint32_t occ = win(rf->s.lat.w[LAT_OCC][y], x0) & span;
-        if (y == ya)
-            occ &= ~(1u << (xa - x0));
-        if (y == yb)
-            occ &= ~(1u << (xb - x0));
-        while (occ) {
-            unsigned i = 0;
-            while (!(occ & (1u << i)))
-                i++;
-            occ &= occ - 1u;
-            recheck(rf, y, x0 + (int)i);
-        }
+    set_class(rf, ya, xa, ka, empty_class(rf, ya, xa));
+    if (yb != ya || xb != xa) {
+        set_class(rf, yb, xb, kb, particle_class(rf, yb, xb));
+        occ[yb] &= ~(1u << (xb - lo));
     }
+    for (y = 0; y < 2; y++)
+        while (occ[y]) {
+            int x = lo + lat_ctz(occ[y]);
+            occ[y] &= occ[y] - 1u;
+            set_class(rf, y, x, class_at(rf, y, x), particle_class(rf, y, x));
+        }
 }
 
 void rf_rebuild(rf_t *rf)
@@ -262,8 +233,9 @@ void rf_rebuild(rf_t *rf)
             for (i = 0; i < LAT_WORDS; i++)
                 rf->cls[k][y][i] = 0;
     }
+    for (k = 0; k < rf->s.cells; k++)
+        rf->klass[k] = RF_NONE;
     rf->have_gap = false;
-    rf->nbits = 0;
     for (k = 0; k < RF_CACHE; k++)
         rf->cache_w[k] = 0;
     for (x = 0; x < rf->s.p.L; x += 8)
@@ -364,10 +336,9 @@ static void draw_gap(rf_t *rf)
 /* Which of the thresholds t[0] < t[1] < t[2] a uniform u in [0, m 2^e) lies
  * below first (3: none). u = hi 2^e + lo; hi is drawn first, and the e low
  * bits only when hi alone cannot decide (a threshold's top part equals hi). */
-static unsigned first_above(rf_t *rf, uint32_t m, unsigned e, const uint64_t t[3])
+static unsigned first_above(rng_t *r, uint32_t m, unsigned e, const uint64_t t[3])
 {
-    rng_t *r = &rf->s.rng;
-    uint64_t hi = m <= 0x10000u ? below(rf, m) : rng_below(r, m), lo = 0, mask = e ? (((uint64_t)1 << e) - 1u) : 0u;
+    uint64_t hi = below(r, m), lo = 0, mask = e ? (((uint64_t)1 << e) - 1u) : 0u;
     bool have_lo = false;
     unsigned j;
     for (j = 0; j < 3u; j++) {
@@ -400,23 +371,24 @@ static void candidate(rf_t *rf)
     t[0] = (uint64_t)rf->n[RF_Q] * s->p.Q;
     t[1] = t[0] + (uint64_t)rf->n[RF_QB] * s->p.q;
     t[2] = t[1] + (uint64_t)rf->n[RF_F] * s->p.f;
-    k = first_above(rf, rf->w_m, rf->w_e, t);
+    k = first_above(&s->rng, rf->w_m, rf->w_e, t);
     if (k == 3u)
         return; /* a no-op update */
-    c = *slot(rf, (int)k, below(rf, rf->n[k]));
+    c = *slot(rf, (int)k, below(&s->rng, rf->n[k]));
     y = c >= (unsigned)L;
     x = (int)c - (y ? L : 0);
     if (k == RF_F) {
         lat_clr(&s->lat, LAT_PHE, y, x);
-        refresh_event(rf, y, x, y, x);
+        refresh_event(rf, y, x, RF_F, y, x, RF_F);
     } else {
-        int ty, tx;
+        int ty, tx, kt;
         sca_target(s, y, x, &ty, &tx);
+        kt = class_at(rf, ty, tx);
         sca_move(s, y, x, ty, tx);
         /* Step 4 for the cell the particle left. */
         if (lat_get(&s->lat, LAT_PHE, y, x) && rng_bernoulli(&s->rng, s->p.f))
             lat_clr(&s->lat, LAT_PHE, y, x);
-        refresh_event(rf, y, x, ty, tx);
+        refresh_event(rf, y, x, (int)k, ty, tx, kt);
     }
 }
 

@@ -28,9 +28,10 @@
  * the sequential engine's, so the two agree in distribution, not in bytes.
  *
  * Memory: rf_t is an sca_t plus three arrays of 2 ANTJAM_MAX_L uint16_t (the
- * members of the classes, and each cell's place there) and three class bit
- * planes: about 12.75 ANTJAM_MAX_L + 160 bytes more than the sequential
- * engine (6.5 KB at ANTJAM_MAX_L = 500). ANTJAM_NO_RFREE leaves it out.
+ * members of the classes, and each cell's place there), one of uint8_t
+ * (each cell's class) and three class bit
+ * planes: about 14.75 ANTJAM_MAX_L + 160 bytes more than the sequential
+ * engine (7.5 KB at ANTJAM_MAX_L = 500). ANTJAM_NO_RFREE leaves it out.
  */
 #ifndef RFREE_H
 #define RFREE_H
@@ -56,6 +57,8 @@ typedef struct {
     uint16_t part[2 * ANTJAM_MAX_L];
     uint16_t empty[2 * ANTJAM_MAX_L];
     uint16_t pos[2 * ANTJAM_MAX_L];
+    /* klass[c]: cell c's class, RF_Q .. RF_NONE. */
+    uint8_t klass[2 * ANTJAM_MAX_L];
     /* cls[k][y]: bit x is set when cell (y, x) is in class k (a bit plane
      * laid out like the lattice's, so a window of it reads in one go). */
     lat_word_t cls[RF_CLASSES][2][LAT_WORDS];
@@ -67,9 +70,6 @@ typedef struct {
     /* The ladder value W = w_m 2^w_e the gap was drawn with (units of 2^-31). */
     uint32_t w_m;
     uint8_t w_e;
-    /* Random bits not used yet, nbits of them (rfree.c, bits). */
-    uint32_t bits;
-    uint8_t nbits;
     /* A cache by W of 1 / -log2(1 - W / (2L 2^31)), as a 64-bit reciprocal
      * and its shift (rfree.c, recip). */
     uint64_t cache_w[RF_CACHE];

@@ -18,11 +18,11 @@ static rf_t rf;
 static sca_t seq;
 
 /* The counts of a_run_gives_the_same_counts_on_every_target, from the host. */
-#define RF_GOLD_MOVES 3734u
-#define RF_GOLD_FLUX 12u
-#define RF_GOLD_LEAVING 25u
-#define RF_GOLD_NSUM 6845u
-#define RF_GOLD_SSUM 137094603u
+#define RF_GOLD_MOVES 4174u
+#define RF_GOLD_FLUX 19u
+#define RF_GOLD_LEAVING 72u
+#define RF_GOLD_NSUM 4095u
+#define RF_GOLD_SSUM 126541069u
 
 static void params(sca_params_t *p, uint16_t L, uint16_t N, prob_t Q, prob_t q, prob_t f,
                    uint64_t seed)
