@@ -80,6 +80,13 @@
 #define AJ_HOT_INLINE static inline
 #endif
 
+/* AJ_UNLIKELY(cond): a branch the compiler should lay out as the rare one. */
+#if defined(__GNUC__) || defined(__clang__)
+#define AJ_UNLIKELY(cond) __builtin_expect(!!(cond), 0)
+#else
+#define AJ_UNLIKELY(cond) (cond)
+#endif
+
 #define ANTJAM_VERSION "0.1.0"
 
 #endif

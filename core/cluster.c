@@ -124,9 +124,12 @@ static inline void consider(clu_t *best, uint16_t *others, int start, int end, u
 }
 
 /* The tracker after re-measuring every run that intersects w0 .. w1: best is
- * the best of them, others the most particles in any other one. */
-static void settle(const lat_t *lat, clu_pbc_t *t, const clu_t *best, uint16_t others, int w0,
-                   int w1)
+ * the best of them, others the most particles in any other one. The runs
+ * that do not intersect w0 .. w1 are unchanged; before the move none held
+ * more particles than the old PBC, and those holding as many lay right of
+ * its end (the PBC is the leftmost of its count). */
+AJ_HOT_INLINE void settle(const lat_t *lat, clu_pbc_t *t, const clu_t *best, uint16_t others,
+                          int w0, int w1)
 {
     const clu_t *old = &t->pbc;
     if (!(old->count && old->start <= w1 && old->end >= w0)) {
@@ -137,8 +140,11 @@ static void settle(const lat_t *lat, clu_pbc_t *t, const clu_t *best, uint16_t o
         } else {
             t->bound = max16(max16(t->bound, others), best->count);
         }
-    } else if (best->count > t->bound) {
-        /* The old PBC changed, but a re-measured run beats every other one. */
+    } else if (best->count > t->bound ||
+               (best->count == old->count && best->start <= old->end + 1)) {
+        /* The old PBC changed, but a re-measured run beats every unchanged
+         * one: it has more particles, or as many and starts left of every
+         * unchanged run with as many. */
         t->bound = max16(t->bound, others);
         clu_copy(&t->pbc, best);
     } else {
@@ -177,9 +183,18 @@ static bool update_in_window(const lat_t *lat, clu_pbc_t *t, int lo, int hi)
     uint64_t v = a | b, e = ~v;
     uint64_t gap = e & (e >> 1); /* bit c: columns c, c+1 empty; bit 63 unknown, 0 */
     uint64_t left = gap & ((2ull << (WIN_LEFT - 2)) - 1u), m;
+    uint64_t near = (~0ull << (WIN_LEFT - 2)) & (~0ull >> (63 - p1)), na, nb;
     clu_t best;
     uint16_t others = 0;
-    if (!left || p1 > 40)
+    if (p1 > 40)
+        return false;
+    /* One particle in lo - 2 .. hi + 2, the one that moved: it was a run of
+     * its own before and is one after, and no cluster changed. */
+    na = a & near;
+    nb = b & near;
+    if (!((na | nb) & ((na | nb) - 1u)) && !(na & nb))
+        return true;
+    if (!left)
         return false;
     /* Runs starting after the last double gap at or before lo - 2. */
     m = v & (~0ull << (lat_msb(left) + 2));

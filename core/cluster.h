@@ -71,8 +71,9 @@ void clu_census(const lat_t *lat, clu_census_t *out);
 void clu_pbc_rescan(const lat_t *lat, clu_pbc_t *t);
 void clu_pbc_from_census(clu_pbc_t *t, const clu_census_t *c);
 
-/* Bring the tracker up to date after a move that changed which columns are
- * occupied only within columns lo .. hi. */
+/* Bring the tracker up to date after one particle moved from one cell to
+ * another within columns lo .. hi (so the particles there are as many as
+ * before), changing which columns are occupied only within lo .. hi. */
 void clu_pbc_update(const lat_t *lat, clu_pbc_t *t, int lo, int hi);
 
 /* true when column x lies in the PBC's span (false when there is no PBC). */

@@ -224,25 +224,35 @@ AJ_HOT_INLINE void occupied(sca_t *s, rng_t *r, int y, int x, unsigned wi, lat_w
         lat->w[LAT_PHE][y][wi] &= (lat_word_t)~b;
 }
 
+/* Lane 0 or 1 of a plane, chosen by a mask (0 or all ones): an offset, not
+ * a branch, which would be mispredicted on half of the updates. */
+static inline lat_word_t *lane_of(lat_t *lat, int plane, unsigned lane1)
+{
+    return (lat_word_t *)(void *)((char *)lat->w[plane] +
+                                  (lane1 & (unsigned)sizeof lat->w[plane][0]));
+}
+
 /* One update drawing from r, which is s->rng or the MCS loop's copy of it
  * (a local copy lets the compiler keep the generator in registers). cells,
  * mask, L and f are s's, passed in so that the loop keeps them in registers
- * too. The lane is chosen by a mask, not a branch: a branch on it would be
- * mispredicted on half of the updates. */
+ * too. The path of a picked empty cell is the short one; the occupied cell's
+ * is laid out apart and recomputes what it needs. */
 AJ_HOT_INLINE void update(sca_t *s, rng_t *r, unsigned cells, unsigned mask, unsigned L, prob_t f)
 {
     lat_t *lat = &s->lat;
     unsigned c = rng_below_masked(r, cells, mask);
     unsigned lane1 = 0u - (unsigned)(c >= L); /* all ones for lane 1 */
     unsigned x = c - (L & lane1);
-    int y = (int)(lane1 & 1u);
     unsigned wi = WORD(x);
-    lat_word_t b = BIT(x);
 
-    if (lat->w[LAT_OCC][y][wi] & b)
-        occupied(s, r, y, (int)x, wi, b);
-    else if (f && (lat->w[LAT_PHE][y][wi] & b) && rng_bernoulli(r, f))
-        lat->w[LAT_PHE][y][wi] &= (lat_word_t)~b; /* step 4 for a picked empty cell */
+    if (AJ_UNLIKELY((lane_of(lat, LAT_OCC, lane1)[wi] >> (x % LAT_WBITS)) & 1u)) {
+        occupied(s, r, (int)(lane1 & 1u), (int)x, wi, BIT(x));
+    } else if (f) {
+        /* Step 4 for a picked empty cell. */
+        lat_word_t *phe = lane_of(lat, LAT_PHE, lane1);
+        if (((phe[wi] >> (x % LAT_WBITS)) & 1u) && rng_bernoulli(r, f))
+            phe[wi] &= (lat_word_t)~BIT(x);
+    }
 }
 
 void sca_update(sca_t *s)
