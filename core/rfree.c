@@ -235,6 +235,7 @@ void rf_rebuild(rf_t *rf)
     }
     for (k = 0; k < rf->s.cells; k++)
         rf->klass[k] = RF_NONE;
+    rf->sweeping = false;
     rf->have_gap = false;
     for (k = 0; k < RF_CACHE; k++)
         rf->cache_w[k] = 0;
@@ -245,9 +246,19 @@ void rf_rebuild(rf_t *rf)
 int rf_init(rf_t *rf, const sca_params_t *p)
 {
     int err = sca_init(&rf->s, p);
-    if (!err)
+    if (!err) {
+        rf->policy = RF_AUTO;
+        rf->wait = RF_RECHECK_MCS;
         rf_rebuild(rf);
+    }
     return err;
+}
+
+void rf_set_policy(rf_t *rf, rf_policy_t policy)
+{
+    rf->policy = (uint8_t)policy;
+    if (rf->sweeping)
+        rf_rebuild(rf);
 }
 
 int rf_class_of(const rf_t *rf, int y, int x)
@@ -392,8 +403,35 @@ static void candidate(rf_t *rf)
     }
 }
 
+/* Whether events beat sweeping, by a cost model of the host's (fitted to
+ * make bench's points; the boards take the same decisions, so that their
+ * bytes stay the host's). Sweeping costs per MCS 2L C0 for the picks, N C1
+ * for the particles picked, and, when 0 < f < 1, n_F C2 for the Bernoulli
+ * draws on the empty cells with pheromone; events cost E CE with
+ * E = A / 2^31 the mean number of events per MCS. Costs in tenths of a
+ * nanosecond. Events are taken when their cost times num / den is below
+ * sweeping's: 4/5 to switch to sweeping, 5/4 to switch back (hysteresis). */
+#define RF_COST_C0 23u
+#define RF_COST_C1 480u
+#define RF_COST_C2 110u
+#define RF_COST_CE 1200u
+static bool rf_pays(const rf_t *rf, unsigned num, unsigned den)
+{
+    const sca_params_t *p = &rf->s.p;
+    uint64_t sweep = (uint64_t)rf->s.cells * RF_COST_C0 + (uint64_t)p->N * RF_COST_C1;
+    uint64_t events = (weight(rf) >> 31) * RF_COST_CE;
+    if (p->f && p->f < RNG_PROB_ONE)
+        sweep += (uint64_t)rf->n[RF_F] * RF_COST_C2;
+    return events * num < sweep * den;
+}
+
 void rf_updates(rf_t *rf, uint64_t k)
 {
+    if (rf->sweeping) {
+        while (k--)
+            sca_update(&rf->s);
+        return;
+    }
     while (k) {
         if (!rf->have_gap)
             draw_gap(rf);
@@ -408,10 +446,44 @@ void rf_updates(rf_t *rf, uint64_t k)
     }
 }
 
+/* At an MCS boundary: go on by events or by sweeping. */
+static void decide(rf_t *rf)
+{
+    if (rf->policy == RF_EVENTS_ONLY)
+        return;
+    if (rf->policy == RF_FLIP) {
+        if (rf->sweeping)
+            rf_rebuild(rf);
+        else
+            rf->sweeping = true;
+        return;
+    }
+    if (rf->sweeping) {
+        if (--rf->recheck)
+            return;
+        rf_rebuild(rf);
+        if (rf_pays(rf, 5u, 4u)) {
+            rf->wait = RF_RECHECK_MCS;
+            return;
+        }
+        if (rf->wait < RF_RECHECK_MAX)
+            rf->wait = (uint16_t)(rf->wait * 2u);
+    } else if (rf_pays(rf, 4u, 5u)) {
+        return;
+    }
+    rf->sweeping = true;
+    rf->recheck = rf->wait;
+}
+
 void rf_mcs(rf_t *rf)
 {
     sca_t *s = &rf->s;
     clu_census_t cen;
+    if (rf->sweeping) {
+        sca_mcs(s);
+        decide(rf);
+        return;
+    }
     rf_updates(rf, s->cells);
     s->t++;
     sca_snapshot(s, &cen);
@@ -420,6 +492,7 @@ void rf_mcs(rf_t *rf)
     s->c.s_sum += s->s_now;
     s->c.cluster_sum += cen.clusters;
     s->c.size_sum += cen.size_sum;
+    decide(rf);
 }
 
 #endif /* ANTJAM_NO_RFREE */

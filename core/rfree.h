@@ -27,6 +27,15 @@
  * every board prints the same bytes; the draw stream is the engine's own, not
  * the sequential engine's, so the two agree in distribution, not in bytes.
  *
+ * When events are so frequent that keeping the classes costs more than the
+ * no-op updates it saves (free flow at moderate density, on the host), the
+ * engine sweeps instead: it runs sca_update's own updates, which need no
+ * classes, and every RF_RECHECK_MCS MCS or more (doubling up to
+ * RF_RECHECK_MAX while sweeping still pays) it rebuilds the classes and
+ * decides again. The choice depends on the state alone (see rf_pays in
+ * rfree.c), so it is the same on every target; both ways are exact updates
+ * of the chain, and switching at an MCS boundary changes no law.
+ *
  * Memory: rf_t is an sca_t plus three arrays of 2 ANTJAM_MAX_L uint16_t (the
  * members of the classes, and each cell's place there), one of uint8_t
  * (each cell's class) and three class bit
@@ -42,6 +51,18 @@
 
 /* The classes. */
 enum { RF_Q = 0, RF_QB = 1, RF_F = 2, RF_CLASSES = 3, RF_NONE = 3 };
+
+/* MCS of sweeping before the classes are rebuilt to decide again, and the
+ * longest such wait. */
+#define RF_RECHECK_MCS 64u
+#define RF_RECHECK_MAX 1024u
+
+/* How rf_mcs chooses between events and sweeping. */
+typedef enum {
+    RF_AUTO = 0,        /* by the cost rule of rfree.c (the default) */
+    RF_EVENTS_ONLY = 1, /* always events: the rejection-free path alone */
+    RF_FLIP = 2         /* switch at every MCS boundary (tests of switching) */
+} rf_policy_t;
 
 /* Ladder entries whose inverse log is kept (a small cache). */
 #define RF_CACHE 8u
@@ -64,6 +85,11 @@ typedef struct {
     lat_word_t cls[RF_CLASSES][2][LAT_WORDS];
     /* Members of each class; the classes start at 0, n[0], n[0] + n[1]. */
     uint16_t n[RF_CLASSES];
+    /* Sweeping (sca_update's updates; the classes are stale) or events. */
+    bool sweeping;
+    uint8_t policy;   /* rf_policy_t */
+    uint16_t recheck; /* MCS of sweeping left before the next decision */
+    uint16_t wait;    /* the current wait between decisions */
     /* No-op updates left before the next candidate; valid when have_gap. */
     uint64_t gap;
     bool have_gap;
@@ -76,21 +102,27 @@ typedef struct {
     uint64_t cache_inv[RF_CACHE][2];
 } rf_t;
 
-/* sca_init, then the classes from the initial lattice. On an error rf is
- * untouched. */
+/* sca_init, then the classes from the initial lattice, policy RF_AUTO. On
+ * an error rf is untouched. */
 int rf_init(rf_t *rf, const sca_params_t *p);
 
 /* Rebuild the classes after the caller changed rf->s.lat (tests set exact
- * states this way); drops a pending skip, which the memoryless law allows. */
+ * states this way) and go on by events; drops a pending skip, which the
+ * memoryless law allows. */
 void rf_rebuild(rf_t *rf);
 
-/* Exactly k elementary updates, with no snapshot. */
+/* Set the policy (rebuilding the classes if the engine was sweeping). */
+void rf_set_policy(rf_t *rf, rf_policy_t policy);
+
+/* Exactly k elementary updates, with no snapshot (by events or by sweeping,
+ * whichever the engine is doing; only rf_mcs changes that). */
 void rf_updates(rf_t *rf, uint64_t k);
 
 /* One MCS: 2L elementary updates, then the snapshot sca_mcs takes. */
 void rf_mcs(rf_t *rf);
 
-/* The class a cell is in now, RF_Q .. RF_F or RF_NONE (for tests). */
+/* The class a cell is in now, RF_Q .. RF_F or RF_NONE (for tests; stale
+ * while sweeping). */
 int rf_class_of(const rf_t *rf, int y, int x);
 
 #endif

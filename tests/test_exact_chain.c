@@ -396,7 +396,10 @@ static const chain_cfg_t cfgs[] = {
 
 /* ---- The engines ---- */
 
-typedef enum { ENG_SEQ = 0, ENG_REF = 1, ENG_RF = 2 } which_t;
+/* ENG_RF: by events alone (RF_EVENTS_ONLY); ENG_RF_FLIP: switching between
+ * events and sweeping at every MCS boundary; ENG_RF_AUTO: the default policy,
+ * as antjam runs it. */
+typedef enum { ENG_SEQ = 0, ENG_REF = 1, ENG_RF = 2, ENG_RF_FLIP = 3, ENG_RF_AUTO = 4 } which_t;
 
 static sca_t seq;
 static ref_t ref;
@@ -514,12 +517,15 @@ static void run_once(which_t w, const chain_cfg_t *g, const tiny_t *start, path_
         break;
     }
     case ENG_RF:
+    case ENG_RF_FLIP:
+    case ENG_RF_AUTO:
         (void)rf_init(&rf, &p);
         if (start) {
             to_lattice(&rf.s.lat, start);
             clu_pbc_rescan(&rf.s.lat, &rf.s.pbc);
             rf_rebuild(&rf);
         }
+        rf_set_policy(&rf, w == ENG_RF ? RF_EVENTS_ONLY : w == ENG_RF_FLIP ? RF_FLIP : RF_AUTO);
         for (i = 0; i < mcs; i++)
             rf_mcs(&rf);
         if (path == BY_PIECES) {
@@ -567,7 +573,8 @@ static void show(const char *name, double v)
 
 static void show_cfg(unsigned ci, which_t w, path_t path)
 {
-    static const char *const names[] = {"sequential", "reference", "rejection-free"};
+    static const char *const names[] = {"sequential", "reference", "rejection-free",
+                                        "rejection-free, switching", "rejection-free, auto"};
     static const char *const paths[] = {"updates", "mcs", "pieces"};
     const aj_out_t *o = ut_out();
     fmt_str(o, "  configuration ");
@@ -966,6 +973,16 @@ UT_TEST(the_rejection_free_engine_with_updates_in_pieces_has_the_exact_chain_s_l
     check_engine(ENG_RF, BY_PIECES);
 }
 
+UT_TEST(the_rejection_free_engine_switching_at_every_mcs_has_the_exact_chain_s_law)
+{
+    check_engine(ENG_RF_FLIP, BY_MCS);
+}
+
+UT_TEST(the_rejection_free_engine_by_its_default_policy_has_the_exact_chain_s_law)
+{
+    check_engine(ENG_RF_AUTO, BY_MCS);
+}
+
 static const ut_case_t cases[] = {
     UT_CASE(the_exact_law_keeps_its_mass_and_the_particle_number),
     UT_CASE(leaving_events_happen_on_L_4_so_the_counts_are_tested),
@@ -977,5 +994,7 @@ static const ut_case_t cases[] = {
     UT_CASE(the_rejection_free_engine_after_k_updates_has_the_exact_chain_s_law),
     UT_CASE(the_rejection_free_engine_after_whole_mcs_and_the_rest_has_the_exact_chain_s_law),
     UT_CASE(the_rejection_free_engine_with_updates_in_pieces_has_the_exact_chain_s_law),
+    UT_CASE(the_rejection_free_engine_switching_at_every_mcs_has_the_exact_chain_s_law),
+    UT_CASE(the_rejection_free_engine_by_its_default_policy_has_the_exact_chain_s_law),
 };
 UT_SUITE(suite_exact_chain, "exact_chain", cases, true);

@@ -18,11 +18,11 @@ static rf_t rf;
 static sca_t seq;
 
 /* The counts of a_run_gives_the_same_counts_on_every_target, from the host. */
-#define RF_GOLD_MOVES 4174u
+#define RF_GOLD_MOVES 4235u
 #define RF_GOLD_FLUX 19u
-#define RF_GOLD_LEAVING 72u
-#define RF_GOLD_NSUM 4095u
-#define RF_GOLD_SSUM 126541069u
+#define RF_GOLD_LEAVING 43u
+#define RF_GOLD_NSUM 5005u
+#define RF_GOLD_SSUM 119607599u
 
 static void params(sca_params_t *p, uint16_t L, uint16_t N, prob_t Q, prob_t q, prob_t f,
                    uint64_t seed)
@@ -242,6 +242,42 @@ UT_TEST(a_run_gives_the_same_counts_on_every_target)
     UT_EQ(rf.s.c.s_sum, RF_GOLD_SSUM);
 }
 
+UT_TEST(the_default_policy_sweeps_in_free_flow_and_goes_by_events_in_a_jam)
+{
+    /* The cost rule of rfree.c: at L = 500, N = 75, f = 0 some 70 of the
+     * 1000 updates of an MCS move, and sweeping is cheaper; a full block
+     * (init pbc) leaves only its edges and holes to move. */
+    sca_params_t p;
+    unsigned k;
+    params(&p, ANTJAM_MAX_L < 500 ? ANTJAM_MAX_L : 500, 75, P_095, P_025, 0, 2);
+    p.N = (uint16_t)(p.L * 15u / 100u);
+    UT_EQ_INT(rf_init(&rf, &p), AJ_OK);
+    for (k = 0; k < 300u; k++)
+        rf_mcs(&rf);
+    UT_CHECK(rf.sweeping);
+    params(&p, 60, 100, P_095, P_025, 0, 2);
+    p.init = SCA_INIT_PBC;
+    UT_EQ_INT(rf_init(&rf, &p), AJ_OK);
+    for (k = 0; k < 20u; k++)
+        rf_mcs(&rf);
+    UT_CHECK(!rf.sweeping);
+}
+
+UT_TEST(switching_to_events_rebuilds_classes_that_equal_a_recount)
+{
+    sca_params_t p;
+    unsigned k;
+    params(&p, 50, 30, P_095, P_025, P_030, 8);
+    UT_EQ_INT(rf_init(&rf, &p), AJ_OK);
+    rf_set_policy(&rf, RF_FLIP);
+    for (k = 0; k < 40u; k++) {
+        rf_mcs(&rf);
+        if (!rf.sweeping)
+            UT_CHECK(classes_hold(&rf));
+    }
+    UT_EQ(rf.s.c.mcs, 40u);
+}
+
 static const ut_case_t cases[] = {
     UT_CASE(the_initial_lattice_is_the_sequential_engines_for_the_same_seed),
     UT_CASE(init_refuses_what_the_sequential_engine_refuses_and_changes_nothing),
@@ -251,5 +287,7 @@ static const ut_case_t cases[] = {
     UT_CASE(a_long_skip_records_the_unchanged_state_at_every_mcs_it_crosses),
     UT_CASE(updates_split_into_pieces_give_the_same_run_as_in_one_piece),
     UT_CASE(a_run_gives_the_same_counts_on_every_target),
+    UT_CASE(the_default_policy_sweeps_in_free_flow_and_goes_by_events_in_a_jam),
+    UT_CASE(switching_to_events_rebuilds_classes_that_equal_a_recount),
 };
 UT_SUITE(suite_rfree, "rfree", cases, false);
