@@ -2,16 +2,59 @@
  * flux, moves, S(t), n(t)) on hand-made lattices, and the exact bytes of the
  * stats line and the summary. Updates are steered as in test_sca_rules.c: the
  * stream is advanced until the next pick is the wanted cell, and Q = q = 1,
- * f = 0 make every move certain. No doubles, no big buffers. */
+ * f = 0 make every move certain. The counters count the chain's events, so
+ * the rejection-free engine, steered by conditioning on the first change
+ * (tests/steer.h), must count the same from the same lattice where the build
+ * has it (not ANTJAM_NO_RFREE). No doubles, no big buffers. */
 #include "aj_err.h"
 #include "report.h"
 #include "sca.h"
+#include "steer.h"
 #include "unit.h"
 
 #define ONE RNG_PROB_ONE
 #define OL 16 /* the lane length of the hand-made lattices */
 
 static sca_t s;
+
+#ifndef ANTJAM_NO_RFREE
+static rf_t rf;                 /* the rejection-free engine, on the same parameters */
+static lat_t start;             /* where its next update starts from */
+static sca_counts_t start_counts; /* the sequential engine's counters then */
+
+/* The rejection-free engine's next update starts from the lattice as it is. */
+static void rf_start_here(void)
+{
+    start = s.lat;
+    sca_counts_copy(&start_counts, &s.c);
+}
+
+/* Its update of (y, x) from `start` changes the state and leaves what the
+ * sequential engine's update left: the lattice, the PBC, and the counts of
+ * that update. */
+static bool rf_same_as_s(int y, int x)
+{
+    return steer_rf_update_of(&rf, &start, y, x) && steer_same_lattice(&rf.s.lat, &s.lat) &&
+           rf.s.c.moves == s.c.moves - start_counts.moves &&
+           rf.s.c.flux_events == s.c.flux_events - start_counts.flux_events &&
+           rf.s.c.leaving_events == s.c.leaving_events - start_counts.leaving_events &&
+           rf.s.pbc.pbc.count == s.pbc.pbc.count && rf.s.pbc.pbc.start == s.pbc.pbc.start &&
+           rf.s.pbc.pbc.end == s.pbc.pbc.end;
+}
+
+/* Its update of (y, x) from `start` never changes the state. */
+static bool rf_changes_nothing(int y, int x)
+{
+    return !steer_rf_update_of(&rf, &start, y, x);
+}
+
+/* A check on the rejection-free engine, where the build has it. */
+#define RF_CHECK(c) UT_CHECK(c)
+#define RF_START_HERE() rf_start_here()
+#else
+#define RF_CHECK(c) do { } while (0)
+#define RF_START_HERE() do { } while (0)
+#endif
 
 static void setup(prob_t Q, prob_t q)
 {
@@ -25,6 +68,10 @@ static void setup(prob_t Q, prob_t q)
     p.seed = 777;
     if (sca_init(&s, &p) != AJ_OK)
         UT_FAIL_SOFT("setup: sca_init refused");
+#ifndef ANTJAM_NO_RFREE
+    if (rf_init(&rf, &p) != AJ_OK)
+        UT_FAIL_SOFT("setup: rf_init refused");
+#endif
     lat_clear(&s.lat, OL);
 }
 
@@ -45,6 +92,7 @@ static void full(int x)
 static void built(void)
 {
     clu_pbc_rescan(&s.lat, &s.pbc);
+    RF_START_HERE();
 }
 
 /* Make the next update pick (y, x), then do it. */
@@ -77,6 +125,7 @@ UT_TEST(stepping_out_of_the_pbc_span_so_a_double_gap_opens_is_a_leaving_event)
     UT_EQ_INT(s.pbc.pbc.end, 4);
     UT_EQ(s.c.leaving_events, 1);
     UT_EQ(s.c.moves, 1);
+    RF_CHECK(rf_same_as_s(0, 6));
 }
 
 UT_TEST(stepping_within_one_empty_column_of_the_pbc_is_no_leaving_event)
@@ -93,6 +142,7 @@ UT_TEST(stepping_within_one_empty_column_of_the_pbc_is_no_leaving_event)
     UT_EQ_INT(s.pbc.pbc.end, 6);
     UT_EQ(s.c.leaving_events, 0);
     UT_EQ(s.c.moves, 1);
+    RF_CHECK(rf_same_as_s(0, 5));
 }
 
 UT_TEST(stepping_out_one_column_then_a_second_is_one_leaving_event_on_the_second)
@@ -108,11 +158,14 @@ UT_TEST(stepping_out_one_column_then_a_second_is_one_leaving_event_on_the_second
     update_at(0, 5);
     UT_EQ(s.c.leaving_events, 0);
     UT_EQ_INT(s.pbc.pbc.end, 6);
+    RF_CHECK(rf_same_as_s(0, 5));
+    RF_START_HERE();
     update_at(0, 6);
     UT_CHECK(lat_get(&s.lat, LAT_OCC, 0, 7));
     UT_EQ_INT(s.pbc.pbc.end, 4);
     UT_EQ(s.c.leaving_events, 1);
     UT_EQ(s.c.moves, 2);
+    RF_CHECK(rf_same_as_s(0, 6));
 }
 
 UT_TEST(leaving_with_the_smaller_part_of_a_split_cluster_is_a_leaving_event)
@@ -135,6 +188,7 @@ UT_TEST(leaving_with_the_smaller_part_of_a_split_cluster_is_a_leaving_event)
     UT_EQ_INT(s.pbc.pbc.start, 7);
     UT_EQ(s.pbc.pbc.count, 6);
     UT_EQ(s.c.leaving_events, 1);
+    RF_CHECK(rf_same_as_s(0, 5));
 }
 
 UT_TEST(staying_with_the_larger_part_of_a_split_cluster_is_no_leaving_event)
@@ -153,6 +207,7 @@ UT_TEST(staying_with_the_larger_part_of_a_split_cluster_is_no_leaving_event)
     UT_EQ_INT(s.pbc.pbc.start, 6);
     UT_EQ(s.pbc.pbc.count, 7);
     UT_EQ(s.c.leaving_events, 0);
+    RF_CHECK(rf_same_as_s(0, 5));
 }
 
 UT_TEST(a_move_that_dissolves_the_only_cluster_is_a_leaving_event)
@@ -168,6 +223,7 @@ UT_TEST(a_move_that_dissolves_the_only_cluster_is_a_leaving_event)
     update_at(0, 5);
     UT_EQ(s.pbc.pbc.count, 0);
     UT_EQ(s.c.leaving_events, 1);
+    RF_CHECK(rf_same_as_s(0, 5));
 }
 
 UT_TEST(a_particle_rejoining_the_pbc_is_no_leaving_event)
@@ -183,6 +239,7 @@ UT_TEST(a_particle_rejoining_the_pbc_is_no_leaving_event)
     UT_EQ_INT(s.pbc.pbc.end, 6);
     UT_EQ(s.pbc.pbc.count, 5);
     UT_EQ(s.c.leaving_events, 0);
+    RF_CHECK(rf_same_as_s(1, 7));
 }
 
 UT_TEST(a_move_without_a_pbc_before_it_is_no_leaving_event)
@@ -197,6 +254,7 @@ UT_TEST(a_move_without_a_pbc_before_it_is_no_leaving_event)
     update_at(0, 6);
     UT_EQ(s.pbc.pbc.count, 2);
     UT_EQ(s.c.leaving_events, 0);
+    RF_CHECK(rf_same_as_s(0, 6));
 }
 
 UT_TEST(a_side_move_is_never_a_leaving_event)
@@ -215,6 +273,7 @@ UT_TEST(a_side_move_is_never_a_leaving_event)
     UT_CHECK(!lat_get(&s.lat, LAT_OCC, 0, 6));
     UT_EQ(s.c.moves, 1);
     UT_EQ(s.c.leaving_events, 0);
+    RF_CHECK(rf_same_as_s(0, 6));
 }
 
 UT_TEST(a_move_from_one_lone_cell_to_another_is_no_leaving_event)
@@ -229,6 +288,7 @@ UT_TEST(a_move_from_one_lone_cell_to_another_is_no_leaving_event)
     update_at(0, 10);
     UT_EQ(s.c.moves, 1);
     UT_EQ(s.c.leaving_events, 0);
+    RF_CHECK(rf_same_as_s(0, 10));
 }
 
 UT_TEST(moves_and_flux_count_successful_moves_and_leftward_arrivals_at_x_0)
@@ -240,16 +300,25 @@ UT_TEST(moves_and_flux_count_successful_moves_and_leftward_arrivals_at_x_0)
     place(0, 2, -1);
     built();
     update_at(0, 2);
+    RF_CHECK(rf_same_as_s(0, 2));
+    RF_START_HERE();
     update_at(0, 1);
+    RF_CHECK(rf_same_as_s(0, 1));
+    RF_START_HERE();
     UT_EQ(s.c.moves, 2);
     UT_EQ(s.c.flux_events, 1);
     UT_CHECK(lat_get(&s.lat, LAT_DIR, 0, 0));
     update_at(0, 0);
+    RF_CHECK(rf_same_as_s(0, 0));
+    RF_START_HERE();
     update_at(0, 1);
+    RF_CHECK(rf_same_as_s(0, 1));
+    RF_START_HERE();
     UT_EQ(s.c.moves, 4);
     UT_EQ(s.c.flux_events, 1);
     update_at(1, 5); /* an empty cell */
     UT_EQ(s.c.moves, 4);
+    RF_CHECK(rf_changes_nothing(1, 5));
     /* q = 0: a bare target, no move. */
     setup(ONE, 0);
     UT_RETURN_IF_FAILED();
@@ -258,6 +327,7 @@ UT_TEST(moves_and_flux_count_successful_moves_and_leftward_arrivals_at_x_0)
     update_at(0, 1);
     UT_EQ(s.c.moves, 0);
     UT_EQ(s.c.flux_events, 0);
+    RF_CHECK(rf_changes_nothing(0, 1));
     /* sca_reset_counts zeroes the counters, not the lattice. */
     setup(ONE, ONE);
     UT_RETURN_IF_FAILED();
@@ -327,6 +397,19 @@ UT_TEST(each_mcs_adds_its_snapshot_to_the_sums)
     UT_EQ(s.c.cluster_sum, 12);
     UT_EQ(s.c.size_sum, 20);
     UT_EQ(s.c.moves, 0);
+#ifndef ANTJAM_NO_RFREE
+    /* The rejection-free engine has nothing to do, and still takes the
+     * snapshot at every MCS boundary. */
+    steer_rf_load(&rf, &start);
+    for (k = 0; k < 4; k++)
+        rf_mcs(&rf);
+    UT_EQ(rf.s.c.mcs, 4);
+    UT_EQ(rf.s.c.n_sum, 12);
+    UT_EQ(rf.s.c.s_sum, 4u * 109227u);
+    UT_EQ(rf.s.c.cluster_sum, 12);
+    UT_EQ(rf.s.c.size_sum, 20);
+    UT_EQ(rf.s.c.moves, 0);
+#endif
 }
 
 /* Text output into a buffer. */

@@ -6,10 +6,18 @@
  * the next pick, computed on a copy of the stream, is the wanted cell. With
  * Q = q = 1 and f in {0, 1} no draw follows the pick, so every move is certain
  * and the stream after the update must equal the stream after the pick.
+ *
+ * The rules are the chain's, so where a test is about what an update does
+ * (not about the sequential engine's draws) the rejection-free engine must
+ * do the same from the same lattice: steered by conditioning on the first
+ * change (tests/steer.h), its update of the cell must leave the same lattice
+ * and counts, or never change anything where the sequential one does not.
+ * Boards without that engine (ANTJAM_NO_RFREE) run the sequential checks.
  * No doubles, no big buffers: this suite runs on the smallest boards.
  */
 #include "aj_err.h"
 #include "sca.h"
+#include "steer.h"
 #include "unit.h"
 
 #define ONE RNG_PROB_ONE
@@ -18,6 +26,30 @@
 
 static sca_t s;
 static lat_t want; /* the lattice an update must leave */
+
+#ifndef ANTJAM_NO_RFREE
+static rf_t rf;      /* the rejection-free engine, on the same parameters */
+static lat_t start;  /* the lattice as built (built()), before the update */
+
+/* Its update of (y, x) from `start` leaves `want`, with `moves` moves and
+ * `flux` flux events. */
+static bool rf_update_gives(int y, int x, unsigned moves, unsigned flux)
+{
+    return steer_rf_update_of(&rf, &start, y, x) && steer_same_lattice(&rf.s.lat, &want) &&
+           rf.s.c.moves == moves && rf.s.c.flux_events == flux;
+}
+
+/* Its update of (y, x) from `start` never changes the state. */
+static bool rf_update_changes_nothing(int y, int x)
+{
+    return !steer_rf_update_of(&rf, &start, y, x);
+}
+
+/* A check on the rejection-free engine, where the build has it. */
+#define RF_CHECK(c) UT_CHECK(c)
+#else
+#define RF_CHECK(c) do { } while (0)
+#endif
 
 /* An engine on L cells per lane with an empty lattice. N = 1 only satisfies
  * the validation; the hand-made lattice decides what is there. */
@@ -34,6 +66,10 @@ static void setup(uint16_t L, prob_t Q, prob_t q, prob_t f)
     p.init = SCA_INIT_RANDOM;
     if (sca_init(&s, &p) != AJ_OK)
         UT_FAIL_SOFT("setup: sca_init refused");
+#ifndef ANTJAM_NO_RFREE
+    if (rf_init(&rf, &p) != AJ_OK)
+        UT_FAIL_SOFT("setup: rf_init refused");
+#endif
     lat_clear(&s.lat, L);
 }
 
@@ -57,6 +93,9 @@ static void built(void)
 {
     clu_pbc_rescan(&s.lat, &s.pbc);
     want = s.lat;
+#ifndef ANTJAM_NO_RFREE
+    start = s.lat;
+#endif
 }
 
 /* Advance the stream until the next update picks (y, x) and, when 0 < p < 1,
@@ -81,20 +120,20 @@ static bool same_rng(const rng_t *a, const rng_t *b)
     return a->s[0] == b->s[0] && a->s[1] == b->s[1] && a->s[2] == b->s[2] && a->s[3] == b->s[3];
 }
 
-/* Occupancy and pheromone bit for bit, directions where particles are (a
- * direction bit on an empty cell means nothing, lattice.h). */
-static bool same_lattice(const lat_t *a, const lat_t *b)
+/* Occupancy and pheromone bit for bit, directions where particles are. */
+#define same_lattice steer_same_lattice
+
+#ifndef ANTJAM_NO_RFREE
+/* rf_init on p starts where sca_init on p left s: the same lattice, PBC and
+ * first snapshot, with nothing counted yet. */
+static bool rf_starts_as_s(const sca_params_t *p)
 {
-    int y, i;
-    for (y = 0; y < 2; y++)
-        for (i = 0; i < LAT_WORDS; i++) {
-            lat_word_t occ = a->w[LAT_OCC][y][i];
-            if (occ != b->w[LAT_OCC][y][i] || a->w[LAT_PHE][y][i] != b->w[LAT_PHE][y][i] ||
-                (a->w[LAT_DIR][y][i] & occ) != (b->w[LAT_DIR][y][i] & occ))
-                return false;
-        }
-    return true;
+    return rf_init(&rf, p) == AJ_OK && same_lattice(&rf.s.lat, &s.lat) &&
+           rf.s.pbc.pbc.count == s.pbc.pbc.count && rf.s.pbc.pbc.start == s.pbc.pbc.start &&
+           rf.s.pbc.pbc.end == s.pbc.pbc.end && rf.s.n_now == s.n_now &&
+           rf.s.s_now == s.s_now && rf.s.t == 0 && rf.s.c.mcs == 0 && rf.s.c.moves == 0;
 }
+#endif
 
 /* In `want`: the particle at (y, x) goes to (ty, tx) with final direction d
  * and deposits pheromone there. */
@@ -148,6 +187,7 @@ static void priority_case(unsigned k)
             UT_CHECK(same_rng(&s.rng, &after_pick));
             UT_EQ(s.c.moves, k < 5 ? 1 : 0);
             UT_EQ(s.c.flux_events, 0);
+            RF_CHECK(k < 5 ? rf_update_gives(y, x, 1, 0) : rf_update_changes_nothing(y, x));
         }
 }
 
@@ -197,6 +237,7 @@ UT_TEST(fully_blocked_particle_stays_and_nothing_is_drawn_after_the_pick)
     UT_CHECK(same_lattice(&s.lat, &want));
     UT_CHECK(same_rng(&s.rng, &after_pick));
     UT_EQ(s.c.moves, 0);
+    RF_CHECK(rf_update_changes_nothing(0, 3));
 }
 
 UT_TEST(the_target_is_the_first_free_candidate_even_if_a_later_one_has_pheromone)
@@ -213,6 +254,7 @@ UT_TEST(the_target_is_the_first_free_candidate_even_if_a_later_one_has_pheromone
     sca_update(&s);
     UT_CHECK(same_lattice(&s.lat, &want));
     UT_EQ(s.c.moves, 0);
+    RF_CHECK(rf_update_changes_nothing(0, 3));
 }
 
 UT_TEST(move_probability_is_Q_onto_pheromone_and_q_onto_a_bare_cell)
@@ -225,6 +267,7 @@ UT_TEST(move_probability_is_Q_onto_pheromone_and_q_onto_a_bare_cell)
     aim(0, 3, 0, false);
     sca_update(&s);
     UT_CHECK(same_lattice(&s.lat, &want));
+    RF_CHECK(rf_update_changes_nothing(0, 3));
     pheromone(0, 4);
     built();
     aim(0, 3, 0, false);
@@ -232,6 +275,7 @@ UT_TEST(move_probability_is_Q_onto_pheromone_and_q_onto_a_bare_cell)
     want_move(0, 3, 0, 4, 1);
     UT_CHECK(same_lattice(&s.lat, &want));
     UT_EQ(s.c.moves, 1);
+    RF_CHECK(rf_update_gives(0, 3, 1, 0));
 
     /* Q = 0, q = 1: moves only onto bare cells. */
     setup(RL, 0, ONE, 0);
@@ -242,12 +286,14 @@ UT_TEST(move_probability_is_Q_onto_pheromone_and_q_onto_a_bare_cell)
     aim(0, 3, 0, false);
     sca_update(&s);
     UT_CHECK(same_lattice(&s.lat, &want));
+    RF_CHECK(rf_update_changes_nothing(0, 3));
     lat_clr(&s.lat, LAT_PHE, 0, 4);
     built();
     aim(0, 3, 0, false);
     sca_update(&s);
     want_move(0, 3, 0, 4, 1);
     UT_CHECK(same_lattice(&s.lat, &want));
+    RF_CHECK(rf_update_gives(0, 3, 1, 0));
 }
 
 UT_TEST(a_failed_move_draw_changes_nothing_and_costs_one_draw)
@@ -288,6 +334,7 @@ UT_TEST(right_edge_particle_skips_outside_candidates_and_takes_the_side)
     want_move(0, RL - 1, 1, RL - 1, -1);
     UT_CHECK(same_lattice(&s.lat, &want));
     UT_EQ(s.c.flux_events, 0);
+    RF_CHECK(rf_update_gives(0, RL - 1, 1, 0));
     /* Side blocked too: diagonally backward, at x = L-2, keeps d = +1. */
     setup(RL, ONE, ONE, 0);
     UT_RETURN_IF_FAILED();
@@ -298,6 +345,7 @@ UT_TEST(right_edge_particle_skips_outside_candidates_and_takes_the_side)
     sca_update(&s);
     want_move(0, RL - 1, 1, RL - 2, 1);
     UT_CHECK(same_lattice(&s.lat, &want));
+    RF_CHECK(rf_update_gives(0, RL - 1, 1, 0));
 }
 
 UT_TEST(left_edge_particle_skips_outside_candidates_and_takes_the_side)
@@ -313,6 +361,7 @@ UT_TEST(left_edge_particle_skips_outside_candidates_and_takes_the_side)
     want_move(1, 0, 0, 0, 1);
     UT_CHECK(same_lattice(&s.lat, &want));
     UT_EQ(s.c.flux_events, 1);
+    RF_CHECK(rf_update_gives(1, 0, 1, 1));
     /* Side blocked: backward lies outside too, diagonally backward is taken. */
     setup(RL, ONE, ONE, 0);
     UT_RETURN_IF_FAILED();
@@ -324,6 +373,7 @@ UT_TEST(left_edge_particle_skips_outside_candidates_and_takes_the_side)
     want_move(1, 0, 0, 1, -1);
     UT_CHECK(same_lattice(&s.lat, &want));
     UT_EQ(s.c.flux_events, 0);
+    RF_CHECK(rf_update_gives(1, 0, 1, 0));
 }
 
 UT_TEST(particles_on_the_smallest_lattice_never_leave_it)
@@ -348,6 +398,18 @@ UT_TEST(particles_on_the_smallest_lattice_never_leave_it)
                     UT_CHECK(!lat_get(&s.lat, pl, y, x));
     }
     UT_CHECK(s.c.moves > 0);
+#ifndef ANTJAM_NO_RFREE
+    UT_EQ_INT(rf_init(&rf, &p), AJ_OK);
+    for (i = 0; i < 10000u; i++) {
+        rf_updates(&rf, 1);
+        UT_EQ(lat_particles(&rf.s.lat), 3);
+        for (pl = 0; pl < LAT_PLANES; pl++)
+            for (y = 0; y < 2; y++)
+                for (x = 2; x < LAT_WORDS * LAT_WBITS; x++)
+                    UT_CHECK(!lat_get(&rf.s.lat, pl, y, x));
+    }
+    UT_CHECK(rf.s.c.moves > 0);
+#endif
 }
 
 UT_TEST(rightward_particle_reverses_on_arriving_at_x_L_minus_1)
@@ -361,6 +423,7 @@ UT_TEST(rightward_particle_reverses_on_arriving_at_x_L_minus_1)
     want_move(0, RL - 2, 0, RL - 1, -1);
     UT_CHECK(same_lattice(&s.lat, &want));
     UT_EQ(s.c.flux_events, 0); /* arrivals at L-1 are no flux */
+    RF_CHECK(rf_update_gives(0, RL - 2, 1, 0));
 }
 
 UT_TEST(leftward_particle_reverses_on_arriving_at_x_0_and_counts_one_flux_event)
@@ -375,6 +438,7 @@ UT_TEST(leftward_particle_reverses_on_arriving_at_x_0_and_counts_one_flux_event)
     UT_CHECK(same_lattice(&s.lat, &want));
     UT_EQ(s.c.flux_events, 1);
     UT_EQ(s.c.moves, 1);
+    RF_CHECK(rf_update_gives(0, 1, 1, 1));
 }
 
 UT_TEST(rightward_particle_arriving_at_x_0_counts_no_flux_and_keeps_its_direction)
@@ -395,6 +459,7 @@ UT_TEST(rightward_particle_arriving_at_x_0_counts_no_flux_and_keeps_its_directio
     want_move(0, 1, 0, 0, 1);
     UT_CHECK(same_lattice(&s.lat, &want));
     UT_EQ(s.c.flux_events, 0);
+    RF_CHECK(rf_update_gives(0, 1, 1, 0));
 }
 
 UT_TEST(leftward_particle_arriving_at_x_L_minus_1_keeps_its_direction)
@@ -414,6 +479,7 @@ UT_TEST(leftward_particle_arriving_at_x_L_minus_1_keeps_its_direction)
     want_move(1, RL - 2, 1, RL - 1, -1);
     UT_CHECK(same_lattice(&s.lat, &want));
     UT_EQ(s.c.flux_events, 0);
+    RF_CHECK(rf_update_gives(1, RL - 2, 1, 0));
 }
 
 UT_TEST(a_move_deposits_pheromone_on_the_target_and_f_0_keeps_the_source_s)
@@ -427,6 +493,8 @@ UT_TEST(a_move_deposits_pheromone_on_the_target_and_f_0_keeps_the_source_s)
     sca_update(&s);
     UT_CHECK(lat_get(&s.lat, LAT_PHE, 0, 4));
     UT_CHECK(lat_get(&s.lat, LAT_PHE, 0, 3)); /* f = 0: it never evaporates */
+    want_move(0, 3, 0, 4, 1);
+    RF_CHECK(rf_update_gives(0, 3, 1, 0));
     /* A target that already holds pheromone still holds one unit. */
     built();
     aim(0, 4, 0, false);
@@ -435,6 +503,7 @@ UT_TEST(a_move_deposits_pheromone_on_the_target_and_f_0_keeps_the_source_s)
     sca_update(&s);
     want_move(0, 4, 0, 5, 1);
     UT_CHECK(same_lattice(&s.lat, &want));
+    RF_CHECK(rf_update_gives(0, 4, 1, 0));
 }
 
 UT_TEST(with_f_1_the_vacated_picked_cell_loses_its_pheromone)
@@ -450,6 +519,7 @@ UT_TEST(with_f_1_the_vacated_picked_cell_loses_its_pheromone)
     want_move(0, 3, 0, 4, 1);
     lat_clr(&want, LAT_PHE, 0, 3);
     UT_CHECK(same_lattice(&s.lat, &want));
+    RF_CHECK(rf_update_gives(0, 3, 1, 0));
 }
 
 UT_TEST(evaporation_acts_on_a_picked_empty_cell)
@@ -466,6 +536,7 @@ UT_TEST(evaporation_acts_on_a_picked_empty_cell)
     lat_clr(&want, LAT_PHE, 1, 2);
     UT_CHECK(same_lattice(&s.lat, &want));
     UT_CHECK(same_rng(&s.rng, &after_pick));
+    RF_CHECK(rf_update_gives(1, 2, 0, 0));
     /* f = 1/2: one draw, and the cell is cleared exactly when it succeeds. */
     setup(RL, ONE, ONE, HALF);
     UT_RETURN_IF_FAILED();
@@ -482,6 +553,7 @@ UT_TEST(evaporation_acts_on_a_picked_empty_cell)
     lat_clr(&want, LAT_PHE, 1, 2);
     UT_CHECK(same_lattice(&s.lat, &want));
     UT_CHECK(same_rng(&s.rng, &after_pick));
+    RF_CHECK(rf_update_gives(1, 2, 0, 0));
 }
 
 UT_TEST(no_evaporation_draw_is_made_for_a_picked_cell_without_pheromone)
@@ -495,6 +567,7 @@ UT_TEST(no_evaporation_draw_is_made_for_a_picked_cell_without_pheromone)
     sca_update(&s);
     UT_CHECK(same_lattice(&s.lat, &want));
     UT_CHECK(same_rng(&s.rng, &after_pick));
+    RF_CHECK(rf_update_changes_nothing(0, 3));
 }
 
 UT_TEST(pheromone_under_a_particle_that_stays_does_not_evaporate)
@@ -509,6 +582,7 @@ UT_TEST(pheromone_under_a_particle_that_stays_does_not_evaporate)
     aim(0, 3, 0, false);
     sca_update(&s);
     UT_CHECK(same_lattice(&s.lat, &want));
+    RF_CHECK(rf_update_changes_nothing(0, 3));
     /* ... and blocked (all five candidates occupied), too. */
     setup(RL, ONE, ONE, ONE);
     UT_RETURN_IF_FAILED();
@@ -523,16 +597,53 @@ UT_TEST(pheromone_under_a_particle_that_stays_does_not_evaporate)
     aim(0, 3, 0, false);
     sca_update(&s);
     UT_CHECK(same_lattice(&s.lat, &want));
+    RF_CHECK(rf_update_changes_nothing(0, 3));
 }
 
-/* A random run of L, N with Q, q, f for `mcs` MCS, checking after every
- * update: N is conserved, and with f = 1 pheromone only under particles,
- * with f = 0 pheromone never disappears. */
+/* `mcs` MCS of single updates by `step` on the engine whose state is es,
+ * checking after every update: N is conserved, and with f = 1 pheromone only
+ * under particles, with f = 0 pheromone never disappears. */
+static void checked_updates(sca_t *es, void (*step)(void), uint16_t N, prob_t f, unsigned mcs)
+{
+    unsigned m, k;
+    int i;
+    for (m = 0; m < mcs; m++)
+        for (k = 0; k < es->cells; k++) {
+            lat_t before;
+            if (f == 0)
+                before = es->lat;
+            step();
+            UT_EQ(lat_particles(&es->lat), N);
+            for (i = 0; i < LAT_WORDS; i++) {
+                if (f >= ONE) {
+                    UT_EQ(es->lat.w[LAT_PHE][0][i] & ~es->lat.w[LAT_OCC][0][i], 0);
+                    UT_EQ(es->lat.w[LAT_PHE][1][i] & ~es->lat.w[LAT_OCC][1][i], 0);
+                }
+                if (f == 0) {
+                    UT_EQ(before.w[LAT_PHE][0][i] & ~es->lat.w[LAT_PHE][0][i], 0);
+                    UT_EQ(before.w[LAT_PHE][1][i] & ~es->lat.w[LAT_PHE][1][i], 0);
+                }
+            }
+        }
+}
+
+static void sequential_update(void)
+{
+    sca_update(&s);
+}
+
+#ifndef ANTJAM_NO_RFREE
+static void rejection_free_update(void)
+{
+    rf_updates(&rf, 1);
+}
+#endif
+
+/* A random run of L, N with Q, q, f for `mcs` MCS with those checks: the
+ * sequential engine, then the rejection-free one where the build has it. */
 static void run_checked(uint16_t L, uint16_t N, prob_t Q, prob_t q, prob_t f, unsigned mcs)
 {
     sca_params_t p;
-    unsigned m, k;
-    int i;
     sca_params_default(&p);
     p.L = L;
     p.N = N;
@@ -541,24 +652,12 @@ static void run_checked(uint16_t L, uint16_t N, prob_t Q, prob_t q, prob_t f, un
     p.f = f;
     p.seed = 1000u + N;
     UT_EQ_INT(sca_init(&s, &p), AJ_OK);
-    for (m = 0; m < mcs; m++)
-        for (k = 0; k < s.cells; k++) {
-            lat_t before;
-            if (f == 0)
-                before = s.lat;
-            sca_update(&s);
-            UT_EQ(lat_particles(&s.lat), N);
-            for (i = 0; i < LAT_WORDS; i++) {
-                if (f >= ONE) {
-                    UT_EQ(s.lat.w[LAT_PHE][0][i] & ~s.lat.w[LAT_OCC][0][i], 0);
-                    UT_EQ(s.lat.w[LAT_PHE][1][i] & ~s.lat.w[LAT_OCC][1][i], 0);
-                }
-                if (f == 0) {
-                    UT_EQ(before.w[LAT_PHE][0][i] & ~s.lat.w[LAT_PHE][0][i], 0);
-                    UT_EQ(before.w[LAT_PHE][1][i] & ~s.lat.w[LAT_PHE][1][i], 0);
-                }
-            }
-        }
+    checked_updates(&s, sequential_update, N, f, mcs);
+#ifndef ANTJAM_NO_RFREE
+    UT_RETURN_IF_FAILED();
+    UT_EQ_INT(rf_init(&rf, &p), AJ_OK);
+    checked_updates(&rf.s, rejection_free_update, N, f, mcs);
+#endif
 }
 
 #define SMALL_L (ANTJAM_MAX_L < 40 ? ANTJAM_MAX_L : 40)
@@ -658,6 +757,15 @@ UT_TEST(sca_init_leaves_the_state_untouched_on_an_error)
         UT_CHECK(sca_init(&s, &p) != AJ_OK);
         for (i = 0; i < sizeof s; i++)
             UT_EQ(b[i], (unsigned char)(i * 7u + 1u));
+#ifndef ANTJAM_NO_RFREE
+        /* rf_init refuses the same and leaves the whole rf_t as it was. */
+        b = (unsigned char *)&rf;
+        for (i = 0; i < sizeof rf; i++)
+            b[i] = (unsigned char)(i * 5u + 3u);
+        UT_CHECK(rf_init(&rf, &p) != AJ_OK);
+        for (i = 0; i < sizeof rf; i++)
+            UT_EQ(b[i], (unsigned char)(i * 5u + 3u));
+#endif
     }
 }
 
@@ -694,6 +802,7 @@ UT_TEST(pbc_start_fills_m_middle_columns_with_the_left_half_rightward)
         UT_EQ(s.pbc.pbc.count, Ns[k]);
         UT_EQ_INT(s.pbc.pbc.start, x0);
         UT_EQ(s.n_now, Ns[k]);
+        RF_CHECK(rf_starts_as_s(&p));
     }
 }
 
@@ -712,6 +821,7 @@ UT_TEST(random_start_places_N_particles_on_distinct_cells_without_pheromone)
     UT_EQ(s.c.moves, 0);
     UT_EQ(s.c.mcs, 0);
     UT_EQ(s.t, 0);
+    RF_CHECK(rf_starts_as_s(&p));
 }
 
 UT_TEST(an_mcs_is_2L_updates_then_one_snapshot)
@@ -733,6 +843,24 @@ UT_TEST(an_mcs_is_2L_updates_then_one_snapshot)
     UT_EQ(a->t, 1);
     UT_EQ(a->c.mcs, 1);
     UT_EQ(b.c.mcs, 0);
+#ifndef ANTJAM_NO_RFREE
+    {
+        /* rf_mcs is rf_updates(rf, 2L), then the snapshot. */
+        lat_t after;
+        rng_t r;
+        UT_EQ_INT(rf_init(&rf, &p), AJ_OK);
+        rf_mcs(&rf);
+        UT_EQ(rf.s.t, 1);
+        UT_EQ(rf.s.c.mcs, 1);
+        after = rf.s.lat;
+        r = rf.s.rng;
+        UT_EQ_INT(rf_init(&rf, &p), AJ_OK);
+        rf_updates(&rf, 2u * SMALL_L);
+        UT_CHECK(same_rng(&rf.s.rng, &r));
+        UT_CHECK(same_lattice(&rf.s.lat, &after));
+        UT_EQ(rf.s.c.mcs, 0);
+    }
+#endif
 }
 
 static const ut_case_t cases[] = {
