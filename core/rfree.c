@@ -70,20 +70,32 @@ static void reclass(rf_t *rf, int y, int x, int a, int b)
  * below 0 read as 0, like the always-empty columns at and above L. */
 static inline uint32_t win(const lat_word_t *p, int x0)
 {
-    unsigned wi, off, got;
-    uint64_t v;
+    unsigned wi, off;
     if (x0 < 0)
         return (win(p, 0) << 1) & 0xFFFFu;
     wi = LAT_WORD(x0);
     off = (unsigned)x0 % LAT_WBITS;
-    v = (uint64_t)p[wi] >> off;
-    got = LAT_WBITS - off;
-    while (got < 16u && wi + 1u < LAT_WORDS) {
-        wi++;
-        v |= (uint64_t)p[wi] << got;
-        got += LAT_WBITS;
+#if LAT_WBITS >= 32
+    {
+        /* The planes hold at least two columns past L, so a window that
+         * starts below L reads its second word only when that word exists. */
+        lat_word_t v = p[wi] >> off;
+        if (off > LAT_WBITS - 16u && wi + 1u < LAT_WORDS)
+            v |= p[wi + 1u] << (LAT_WBITS - off);
+        return (uint32_t)v & 0xFFFFu;
     }
-    return (uint32_t)v & 0xFFFFu;
+#else
+    {
+        unsigned got = LAT_WBITS - off;
+        uint32_t v = (uint32_t)(p[wi] >> off);
+        while (got < 16u && wi + 1u < LAT_WORDS) {
+            wi++;
+            v |= (uint32_t)p[wi] << got;
+            got += LAT_WBITS;
+        }
+        return v & 0xFFFFu;
+    }
+#endif
 }
 
 /* Step 2 for every particle of a window at once. In the window of lane
