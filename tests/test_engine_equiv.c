@@ -7,6 +7,9 @@
  * 0.01, 0.3, 1; the `random` and the `pbc` initial conditions) each engine
  * runs SEEDS independent times (seeds of its own, so the two samples are
  * independent) for the point's window, measured from t = 0 as the paper does.
+ * The rejection-free engine runs by events alone (RF_EVENTS_ONLY), so that
+ * its own path is what is compared whatever its default policy would choose
+ * here; switching between events and sweeping is the exact-chain test's.
  * Each run gives J, v, S, n_bar and T_leaving through report.h, as the CLI
  * prints them. For every observable the two engines' means over their runs
  * must agree within SIGMAS standard errors of the difference,
@@ -71,6 +74,8 @@ static int run_once(const point_t *pt, eng_kind_t kind, uint64_t seed, double *o
     err = eng_init(&eng, kind, &p);
     if (err)
         return err;
+    if (kind == ENG_REJECTION_FREE)
+        rf_set_policy(&eng.rf, RF_EVENTS_ONLY);
     for (m = 0; m < pt->mcs; m++)
         eng_mcs(&eng);
     c = &eng_sca(&eng)->c;
