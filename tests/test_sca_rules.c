@@ -845,10 +845,12 @@ UT_TEST(an_mcs_is_2L_updates_then_one_snapshot)
     UT_EQ(b.c.mcs, 0);
 #ifndef ANTJAM_NO_RFREE
     {
-        /* rf_mcs is rf_updates(rf, 2L), then the snapshot. */
+        /* rf_mcs is rf_updates(rf, 2L), then the snapshot (by events: the
+         * default policy may switch to sweeping at the boundary). */
         lat_t after;
         rng_t r;
         UT_EQ_INT(rf_init(&rf, &p), AJ_OK);
+        rf_set_policy(&rf, RF_EVENTS_ONLY);
         rf_mcs(&rf);
         UT_EQ(rf.s.t, 1);
         UT_EQ(rf.s.c.mcs, 1);
