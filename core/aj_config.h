@@ -80,10 +80,13 @@
 #define AJ_HOT_INLINE static inline
 #endif
 
-/* AJ_UNLIKELY(cond): a branch the compiler should lay out as the rare one. */
+/* AJ_LIKELY(cond), AJ_UNLIKELY(cond): a branch the compiler should lay out
+ * as the common one, or as the rare one. */
 #if defined(__GNUC__) || defined(__clang__)
+#define AJ_LIKELY(cond) __builtin_expect(!!(cond), 1)
 #define AJ_UNLIKELY(cond) __builtin_expect(!!(cond), 0)
 #else
+#define AJ_LIKELY(cond) (cond)
 #define AJ_UNLIKELY(cond) (cond)
 #endif
 

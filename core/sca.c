@@ -206,24 +206,6 @@ static void move(sca_t *s, int y, int x, int ty, int tx, bool right)
     }
 }
 
-/* Steps 2-4 for a picked cell (y, x), word wi and bit b, that holds a
- * particle. Kept apart from the empty cell's path, which most updates take. */
-AJ_HOT_INLINE void occupied(sca_t *s, rng_t *r, int y, int x, unsigned wi, lat_word_t b)
-{
-    lat_t *lat = &s->lat;
-    int ty, tx;
-    bool right = (lat->w[LAT_DIR][y][wi] & b) != 0;
-    if (!pick_target(lat->w[LAT_OCC][y], lat->w[LAT_OCC][1 - y], y, x, right ? 1 : -1, s->p.L,
-                     &ty, &tx))
-        return;
-    if (!rng_bernoulli(r, (lat->w[LAT_PHE][ty][WORD(tx)] & BIT(tx)) ? s->p.Q : s->p.q))
-        return;
-    move(s, y, x, ty, tx, right);
-    /* Step 4 for the cell the particle just left. */
-    if ((lat->w[LAT_PHE][y][wi] & b) && rng_bernoulli(r, s->p.f))
-        lat->w[LAT_PHE][y][wi] &= (lat_word_t)~b;
-}
-
 /* Lane 0 or 1 of a plane, chosen by a mask (0 or all ones): an offset, not
  * a branch, which would be mispredicted on half of the updates. */
 static inline lat_word_t *lane_of(lat_t *lat, int plane, unsigned lane1)
@@ -232,27 +214,141 @@ static inline lat_word_t *lane_of(lat_t *lat, int plane, unsigned lane1)
                                   (lane1 & (unsigned)sizeof lat->w[plane][0]));
 }
 
+/* Step 4 for the cell (lane mask lane1, column x), now empty. */
+AJ_HOT_INLINE void evaporate(lat_t *lat, rng_t *r, unsigned lane1, unsigned x, prob_t f)
+{
+    lat_word_t *phe = lane_of(lat, LAT_PHE, lane1);
+    if (((phe[WORD(x)] >> (x % LAT_WBITS)) & 1u) && rng_bernoulli(r, f))
+        phe[WORD(x)] &= (lat_word_t)~BIT(x);
+}
+
+#if LAT_WBITS == 64
+/* With 64-bit words (the host), step 2 can be one table look-up on the
+ * particle's neighbourhood instead of up to five tests, each a branch the
+ * processor cannot predict in a crowd. The draws are the same, in the same
+ * order. */
+
+/* Step 2's candidate order. Index: bit 6 the direction (1: rightward), bits
+ * 5, 4, 3 the other lane's columns x+1, x, x-1 occupied, bits 2, 1, 0 the
+ * own lane's, a column outside the lattice counting as occupied. Entry: 8
+ * when column x holds no particle or no candidate is free, else the first
+ * free candidate as (1 if in the other lane) << 2 | (its column - x + 1). */
+static const uint8_t step2[128] = {
+    8, 8, 0, 4, 8, 8, 0, 4, 8, 8, 0, 5, 8, 8, 0, 5,
+    8, 8, 0, 4, 8, 8, 0, 4, 8, 8, 0, 6, 8, 8, 0, 6,
+    8, 8, 0, 4, 8, 8, 0, 4, 8, 8, 0, 5, 8, 8, 0, 5,
+    8, 8, 0, 4, 8, 8, 0, 4, 8, 8, 0, 2, 8, 8, 0, 8,
+    8, 8, 2, 2, 8, 8, 6, 6, 8, 8, 2, 2, 8, 8, 6, 6,
+    8, 8, 2, 2, 8, 8, 6, 6, 8, 8, 2, 2, 8, 8, 6, 6,
+    8, 8, 2, 2, 8, 8, 5, 5, 8, 8, 2, 2, 8, 8, 5, 5,
+    8, 8, 2, 2, 8, 8, 4, 4, 8, 8, 2, 2, 8, 8, 0, 8,
+};
+#define STEP2_NONE 8u
+
+/* Columns x-1, x, x+1 of a lane as bits 0, 1, 2, at the lattice's ends or
+ * across a word boundary; a column outside the lattice reads as occupied. */
+static unsigned nbr3_edge(const lat_word_t *w, unsigned x, unsigned L)
+{
+    unsigned i = x / 64u, j = x % 64u, v;
+    v = (unsigned)((w[i] >> j) & 1u) << 1;
+    v |= x == 0u ? 1u : (unsigned)(w[(x - 1u) / 64u] >> ((x - 1u) % 64u)) & 1u;
+    v |= x + 1u == L ? 4u : (unsigned)((w[(x + 1u) / 64u] >> ((x + 1u) % 64u)) & 1u) << 2;
+    (void)i;
+    return v;
+}
+
+/* The step2[] entry of the picked cell (lane mask lane1, column x) whose
+ * direction bit is right. */
+AJ_HOT_INLINE unsigned target_code(lat_t *lat, unsigned lane1, unsigned x, unsigned L,
+                                   unsigned right)
+{
+    const lat_word_t *own = lane_of(lat, LAT_OCC, lane1), *oth = lane_of(lat, LAT_OCC, ~lane1);
+    unsigned i = x / 64u, j = x % 64u, o, t;
+    if (AJ_LIKELY(j - 1u < 62u && x - 1u < L - 2u)) {
+        o = (unsigned)(own[i] >> (j - 1u)) & 7u;
+        t = (unsigned)(oth[i] >> (j - 1u)) & 7u;
+    } else {
+        o = nbr3_edge(own, x, L);
+        t = nbr3_edge(oth, x, L);
+    }
+    return step2[(right << 6) | (t << 3) | o];
+}
+
+/* Steps 2-4 for the particle at (lane mask lane1, column x), whose step2[]
+ * entry code names a free target. */
+AJ_HOT_INLINE void move_to(sca_t *s, rng_t *r, unsigned lane1, unsigned x, unsigned right,
+                           unsigned code)
+{
+    lat_t *lat = &s->lat;
+    unsigned tlane1 = lane1 ^ (0u - ((code >> 2) & 1u)), tx = x + (code & 3u) - 1u;
+    if (!rng_bernoulli(r, ((lane_of(lat, LAT_PHE, tlane1)[tx / 64u] >> (tx % 64u)) & 1u)
+                              ? s->p.Q
+                              : s->p.q))
+        return;
+    move(s, (int)(lane1 & 1u), (int)x, (int)(tlane1 & 1u), (int)tx, right != 0);
+    evaporate(lat, r, lane1, x, s->p.f); /* the cell the particle just left */
+}
+
+/* One update for a crowded lattice, where a branch on "is the cell
+ * occupied" would be mispredicted on up to half of the updates: the target
+ * and the pheromone are looked up first, without branches, and the one
+ * branch is on whether the update can do anything (draw or change), which
+ * few updates can. The same draws as update(). */
+AJ_HOT_INLINE void update_crowded(sca_t *s, rng_t *r, unsigned cells, unsigned mask, unsigned L,
+                                  prob_t f)
+{
+    lat_t *lat = &s->lat;
+    unsigned c = rng_below_masked(r, cells, mask);
+    unsigned lane1 = 0u - (unsigned)(c >= L);
+    unsigned x = c - (L & lane1), wi = x / 64u, j = x % 64u;
+    unsigned right = (unsigned)(lane_of(lat, LAT_DIR, lane1)[wi] >> j) & 1u;
+    unsigned phe = (unsigned)(lane_of(lat, LAT_PHE, lane1)[wi] >> j) & 1u;
+    unsigned code = target_code(lat, lane1, x, L, right);
+    unsigned occ = (unsigned)(lane_of(lat, LAT_OCC, lane1)[wi] >> j) & 1u;
+    /* occupied with a target, or empty with pheromone that may evaporate:
+     * arithmetic, so that the compiler makes no branch of it */
+    unsigned act = ((~code >> 3) & 1u) | ((occ ^ 1u) & phe & (unsigned)(f != 0));
+    if (AJ_UNLIKELY(act)) {
+        if (occ)
+            move_to(s, r, lane1, x, right, code);
+        else if (rng_bernoulli(r, f))
+            lane_of(lat, LAT_PHE, lane1)[wi] &= (lat_word_t)~BIT(x);
+    }
+}
+#endif
+
+/* Steps 2-4 for the picked cell (lane mask lane1, column x), which holds a
+ * particle. */
+AJ_HOT_INLINE void occupied(sca_t *s, rng_t *r, unsigned lane1, unsigned x, unsigned L)
+{
+    lat_t *lat = &s->lat;
+    int y = (int)(lane1 & 1u), ty, tx;
+    bool right = (lat->w[LAT_DIR][y][WORD(x)] & BIT(x)) != 0;
+    if (!pick_target(lat->w[LAT_OCC][y], lat->w[LAT_OCC][1 - y], y, (int)x, right ? 1 : -1,
+                     (int)L, &ty, &tx))
+        return;
+    if (!rng_bernoulli(r, (lat->w[LAT_PHE][ty][WORD(tx)] & BIT(tx)) ? s->p.Q : s->p.q))
+        return;
+    move(s, y, (int)x, ty, tx, right);
+    evaporate(lat, r, lane1, x, s->p.f); /* the cell the particle just left */
+}
+
 /* One update drawing from r, which is s->rng or the MCS loop's copy of it
  * (a local copy lets the compiler keep the generator in registers). cells,
  * mask, L and f are s's, passed in so that the loop keeps them in registers
  * too. The path of a picked empty cell is the short one; the occupied cell's
- * is laid out apart and recomputes what it needs. */
+ * is laid out apart. */
 AJ_HOT_INLINE void update(sca_t *s, rng_t *r, unsigned cells, unsigned mask, unsigned L, prob_t f)
 {
     lat_t *lat = &s->lat;
     unsigned c = rng_below_masked(r, cells, mask);
     unsigned lane1 = 0u - (unsigned)(c >= L); /* all ones for lane 1 */
     unsigned x = c - (L & lane1);
-    unsigned wi = WORD(x);
 
-    if (AJ_UNLIKELY((lane_of(lat, LAT_OCC, lane1)[wi] >> (x % LAT_WBITS)) & 1u)) {
-        occupied(s, r, (int)(lane1 & 1u), (int)x, wi, BIT(x));
-    } else if (f) {
-        /* Step 4 for a picked empty cell. */
-        lat_word_t *phe = lane_of(lat, LAT_PHE, lane1);
-        if (((phe[wi] >> (x % LAT_WBITS)) & 1u) && rng_bernoulli(r, f))
-            phe[wi] &= (lat_word_t)~BIT(x);
-    }
+    if (AJ_UNLIKELY((lane_of(lat, LAT_OCC, lane1)[WORD(x)] >> (x % LAT_WBITS)) & 1u))
+        occupied(s, r, lane1, x, L);
+    else if (f)
+        evaporate(lat, r, lane1, x, f); /* a picked empty cell */
 }
 
 void sca_update(sca_t *s)
@@ -292,8 +388,16 @@ void sca_mcs(sca_t *s)
     prob_t f = s->p.f;
     for (k = 0; k < 4; k++)
         r.s[k] = s->rng.s[k];
-    for (k = 0; k < cells; k++)
-        update(s, &r, cells, mask, L, f);
+#if LAT_WBITS == 64
+    if (s->p.N * 4u >= cells) {
+        for (k = 0; k < cells; k++)
+            update_crowded(s, &r, cells, mask, L, f);
+    } else
+#endif
+    {
+        for (k = 0; k < cells; k++)
+            update(s, &r, cells, mask, L, f);
+    }
     for (k = 0; k < 4; k++)
         s->rng.s[k] = r.s[k];
     s->t++;
