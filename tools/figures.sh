@@ -2,8 +2,12 @@
 # figures.sh - the paper's Figs. 3-8 (and 8b) from the antjam CLI: CSV under
 # results/<scale>/, then gnuplot into docs/figures/<scale>/*.png and *.svg.
 #   usage: sh tools/figures.sh quick|paper [path-to-antjam]   (make figures [SCALE=paper])
-#   JOBS=2 processes for the sweeps; PLOTS_ONLY=1 to redraw from existing CSVs.
-# Every seed, grid and window comes from tools/figures/params.sh.
+#   JOBS=2 processes for the sweeps; PLOTS_ONLY=1 to redraw from existing CSVs;
+#   ESTIMATE_ONLY=1 to print the expected wall time and stop.
+# Every seed, grid, window and engine comes from tools/figures/params.sh.
+# Before the runs it prints their expected wall time, from a short
+# calibration run of each phase (about 1/30 of quick's work, 1/2000 of
+# paper's) scaled by the work of the real one.
 set -eu
 
 SCALE=${1:-quick}
@@ -18,23 +22,92 @@ mkdir -p "$R" "$D"
 t0=$(date +%s)
 step() { echo "figures: $1 ($(($(date +%s) - t0)) s)" >&2; }
 
+# --- the calibration: each phase on a small share of its work, timed --------
+# The CPU time (user + system) of each calibration command and its workers,
+# scaled by the real run's work and divided among the JOBS processes: the
+# wall time on JOBS otherwise idle cores. (Wall clocks of short runs on a
+# shared machine vary too much; the calibration's own wall time is printed
+# beside it.)
+TIMES=$(mktemp)
+trap 'rm -f "$TIMES"' EXIT
+now_ms() { date +%s%3N; }
+# cpu_ms: the CPU milliseconds of this shell's finished children so far, from
+# the second line of `times` (run here, not in a subshell, whose children
+# are not these), into $ms.
+cpu_ms() {
+    times >"$TIMES"
+    ms=$(awk 'NR == 2 { split($1, u, /[ms]/); split($2, s, /[ms]/)
+                        printf "%d\n", (u[1] * 60 + u[2] + s[1] * 60 + s[2]) * 1000 }' "$TIMES")
+}
+# timed CMD...: run CMD with its output dropped; its CPU milliseconds in $cpu.
+timed() {
+    cpu_ms
+    c=$ms
+    "$@" >/dev/null
+    cpu_ms
+    cpu=$((ms - c))
+}
+# The densities of a:b:step, and every CAL_RHO_EVERY-th of them.
+rho_count() { echo "$1" | awk -F: '{ print int(($2 - $1) / $3 + 1e-9) + 1 }'; }
+CAL_RHO=$(echo "$RHO" | awk -F: -v k="$CAL_RHO_EVERY" '{ printf "%s:%s:%.9g", $1, $2, $3 * k }')
+NR_FULL=$(rho_count "$RHO")
+NR_CAL=$(rho_count "$CAL_RHO")
+# est MS NUM DEN [K]: MS milliseconds scaled by NUM / DEN and shared by K
+# processes (default 1), in whole seconds.
+est() { awk -v t="$1" -v a="$2" -v b="$3" -v k="${4:-1}" 'BEGIN { printf "%.0f", t / 1000 * a / b / k }'; }
+mmss() { printf '%dm%02ds' $(($1 / 60)) $(($1 % 60)); }
+
+calibrate() {
+    w0=$(now_ms)
+    timed "$AJ" sweep --rho "$CAL_RHO" --f "$F_LIST" --L "$L" --mcs "$CAL_MCS" --burn "$CAL_BURN" \
+        --seed "$SEED" --engine "$ENGINE" --jobs "$JOBS"
+    e_sweep=$(est "$cpu" $((NR_FULL * (SWEEP_BURN + SWEEP_MCS))) $((NR_CAL * (CAL_BURN + CAL_MCS))) "$JOBS")
+    timed "$AJ" diagram --rho "$DIAG_A_RHO" --f "$DIAG_F" --L "$L" --seed "$DIAG_A_SEED" \
+        --mcs "$CAL_MCS" --every "$DIAG_A_EVERY" --engine "$DIAG_ENGINE" --out -
+    e_diag=$(est "$cpu" $((DIAG_A_BURN + DIAG_A_MCS)) "$CAL_MCS")
+    timed "$AJ" diagram --rho "$DIAG_B_RHO" --f "$DIAG_F" --L "$L" --seed "$DIAG_B_SEED" \
+        --mcs "$CAL_MCS" --every "$DIAG_B_EVERY" --engine "$DIAG_ENGINE" --out -
+    e=$(est "$cpu" $((DIAG_B_BURN + DIAG_B_MCS)) "$CAL_MCS")
+    # The two diagrams run side by side.
+    if [ "$JOBS" -lt 2 ]; then e_diag=$((e_diag + e)); elif [ "$e" -gt "$e_diag" ]; then e_diag=$e; fi
+    timed "$AJ" leaving --N "$LEAVING_N" --f "$F_LIST" --mcs "$CAL_MCS" --seed "$SEED" \
+        --engine "$ENGINE" --jobs "$JOBS"
+    e_leaving=$(est "$cpu" "$LEAVING_MCS" "$CAL_MCS" "$JOBS")
+    timed "$AJ" sweep --model langevin --rho "$CAL_RHO" --f "$F_LIST" --L "$L" --Gamma "$GAMMA" \
+        --steps "$CAL_STEPS" --seed "$SEED" --jobs "$JOBS"
+    e_lgv=$(est "$cpu" $((NR_FULL * LGV_STEPS)) $((NR_CAL * CAL_STEPS)) "$JOBS")
+    timed "$AJ" sweep --model stationary --rho "$CAL_RHO" --f "$F_LIST" --L "$L" --Gamma "$GAMMA" \
+        --jobs "$JOBS"
+    e_lgv=$((e_lgv + $(est "$cpu" "$NR_FULL" "$NR_CAL" "$JOBS")))
+    total=$((e_sweep + e_diag + e_leaving + e_lgv))
+    echo "figures: $SCALE scale, expected wall time $(mmss "$total") on $JOBS idle cores:" \
+        "Figs. 3-4 $(mmss "$e_sweep") ($ENGINE engine), Fig. 5 $(mmss "$e_diag")" \
+        "($DIAG_ENGINE), Fig. 6 $(mmss "$e_leaving") ($ENGINE), Figs. 8-8b $(mmss "$e_lgv");" \
+        "from a calibration of $(est $(($(now_ms) - w0)) 1 1) s" >&2
+}
+
 # PLOTS_ONLY=1 redraws the plots from the CSVs already in results/<scale>/.
 if [ "${PLOTS_ONLY:-0}" != 1 ]; then
-step "Figs. 3, 4: sweep, $SWEEP_MCS MCS per point"
-"$AJ" sweep --rho "$RHO" --f "$F_LIST" --L "$L" --mcs "$SWEEP_MCS" --burn "$SWEEP_BURN" \
-    --seed "$SEED" --jobs "$JOBS" >"$R/sweep.csv"
+calibrate
+if [ "${ESTIMATE_ONLY:-0}" = 1 ]; then exit 0; fi
 
-step "Fig. 5: diagrams"
+step "Figs. 3, 4: sweep, $SWEEP_MCS MCS per point, $ENGINE engine"
+"$AJ" sweep --rho "$RHO" --f "$F_LIST" --L "$L" --mcs "$SWEEP_MCS" --burn "$SWEEP_BURN" \
+    --seed "$SEED" --engine "$ENGINE" --jobs "$JOBS" >"$R/sweep.csv"
+
+step "Fig. 5: diagrams, $DIAG_ENGINE engine"
 "$AJ" diagram --rho "$DIAG_A_RHO" --f "$DIAG_F" --L "$L" --seed "$DIAG_A_SEED" \
-    --burn "$DIAG_A_BURN" --mcs "$DIAG_A_MCS" --every "$DIAG_A_EVERY" --out "$R/diagram_a.txt" &
+    --burn "$DIAG_A_BURN" --mcs "$DIAG_A_MCS" --every "$DIAG_A_EVERY" --engine "$DIAG_ENGINE" \
+    --out "$R/diagram_a.txt" &
 pa=$!
 "$AJ" diagram --rho "$DIAG_B_RHO" --f "$DIAG_F" --L "$L" --seed "$DIAG_B_SEED" \
-    --burn "$DIAG_B_BURN" --mcs "$DIAG_B_MCS" --every "$DIAG_B_EVERY" --out "$R/diagram_b.txt"
+    --burn "$DIAG_B_BURN" --mcs "$DIAG_B_MCS" --every "$DIAG_B_EVERY" --engine "$DIAG_ENGINE" \
+    --out "$R/diagram_b.txt"
 wait "$pa"
 
-step "Fig. 6: leaving, $LEAVING_MCS MCS per point"
+step "Fig. 6: leaving, $LEAVING_MCS MCS per point, $ENGINE engine"
 "$AJ" leaving --N "$LEAVING_N" --f "$F_LIST" --mcs "$LEAVING_MCS" --seed "$SEED" \
-    --jobs "$JOBS" >"$R/leaving.csv"
+    --engine "$ENGINE" --jobs "$JOBS" >"$R/leaving.csv"
 
 step "Fig. 7: fixed points"
 for f in $FP_F; do

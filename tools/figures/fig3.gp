@@ -4,8 +4,8 @@ set xlabel 'ρ'
 set ylabel 'J'
 set xrange [0:0.3]
 set yrange [0:*]
-F = R.'/sweep.csv'
-plot F using 3:(is($4,0)?$11:1/0) with points ls 1 title 'f = 0', \
-     F using 3:(is($4,0.01)?$11:1/0) with points ls 2 title 'f = 0.01', \
-     F using 3:(is($4,0.3)?$11:1/0) with points ls 3 title 'f = 0.3', \
-     F using 3:(is($4,1)?$11:1/0) with points ls 4 title 'f = 1'
+F = R.'/sweep.csv' # columns 3 rho, 4 f, 12 J (antjam sweep --help)
+plot F using 3:(is($4,0)?$12:1/0) with points ls 1 title 'f = 0', \
+     F using 3:(is($4,0.01)?$12:1/0) with points ls 2 title 'f = 0.01', \
+     F using 3:(is($4,0.3)?$12:1/0) with points ls 3 title 'f = 0.3', \
+     F using 3:(is($4,1)?$12:1/0) with points ls 4 title 'f = 1'

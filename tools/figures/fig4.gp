@@ -5,8 +5,8 @@ set ylabel 'S'
 set key top left
 set xrange [0:0.3]
 set yrange [0:*]
-F = R.'/sweep.csv'
-plot F using 3:(is($4,0)?$13:1/0) with points ls 1 title 'f = 0', \
-     F using 3:(is($4,0.01)?$13:1/0) with points ls 2 title 'f = 0.01', \
-     F using 3:(is($4,0.3)?$13:1/0) with points ls 3 title 'f = 0.3', \
-     F using 3:(is($4,1)?$13:1/0) with points ls 4 title 'f = 1'
+F = R.'/sweep.csv' # columns 3 rho, 4 f, 14 S (antjam sweep --help)
+plot F using 3:(is($4,0)?$14:1/0) with points ls 1 title 'f = 0', \
+     F using 3:(is($4,0.01)?$14:1/0) with points ls 2 title 'f = 0.01', \
+     F using 3:(is($4,0.3)?$14:1/0) with points ls 3 title 'f = 0.3', \
+     F using 3:(is($4,1)?$14:1/0) with points ls 4 title 'f = 1'

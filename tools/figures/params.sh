@@ -15,7 +15,9 @@ FP_F="0 0.3"
 
 # Fig. 5: f = 0, L = 500, one row every DIAG_*_EVERY MCS. Found by scanning
 # `antjam sca --rho R --f 0 --every 5000 --seed S --mcs 3e6` for n jumping up
-# and down. (a) rho = 0.075, seed 1: n is about 4.5 up to t = 1.14e6, 29 at
+# and down. A diagram is one given trajectory, not an average: these are the
+# sequential engine's (the rejection-free engine's stream is another), so
+# Fig. 5 runs that engine at both scales. (a) rho = 0.075, seed 1: n is about 4.5 up to t = 1.14e6, 29 at
 # 1.16e6 and 70 from 1.18e6 on (a jam forms and stays). (b) at rho = 0.075 no
 # jam dissolved in 4e6 MCS of seeds 1-4, so panel b is rho = 0.07, seed 2:
 # n is 4.2 at 1.365e6, 56-65 from 1.37e6, 44 at 1.385e6, 4.1 at 1.39e6.
@@ -30,16 +32,34 @@ DIAG_B_SEED=2
 DIAG_B_BURN=1362000
 DIAG_B_MCS=36000
 DIAG_B_EVERY=30
+DIAG_ENGINE=sequential
+
+# The calibration run before the figures (tools/figures.sh prints the wall
+# time it predicts): the sweep on every CAL_RHO_EVERY-th density of the grid
+# for every f, each point CAL_BURN + CAL_MCS MCS; Fig. 6 on its whole grid
+# for CAL_MCS MCS; each diagram for CAL_MCS MCS; the Langevin sweep on the
+# same points as the SCA's for CAL_STEPS steps. Each phase's time scales by
+# its work (MCS or steps per point, points) to the real run's.
+CAL_RHO_EVERY=5
+CAL_BURN=2000
+CAL_MCS=20000
+CAL_STEPS=1000000
 
 case $SCALE in
 quick)
+    # The sequential engine: these are the runs docs/results.md discusses.
+    ENGINE=sequential
     SWEEP_MCS=100000
     SWEEP_BURN=20000
     LEAVING_MCS=200000
     LGV_STEPS=1000000
+    CAL_MCS=5000
+    CAL_STEPS=100000
     ;;
 paper)
-    # The paper's 10^7 MCS and 10^8 Langevin steps.
+    # The paper's 10^7 MCS and 10^8 Langevin steps; the rejection-free engine
+    # (the same chain) for Figs. 3, 4 and 6.
+    ENGINE=rejection-free
     SWEEP_MCS=10000000
     SWEEP_BURN=100000
     LEAVING_MCS=10000000
