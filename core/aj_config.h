@@ -53,9 +53,9 @@
 
 /* ANTJAM_NO_RFREE: define to leave out the rejection-free engine (rfree.h):
  * eng_t is then the sequential engine's sca_t alone, and the console refuses
- * `set engine rejection-free`. Its state is about 13 bytes per cell of
- * ANTJAM_MAX_L more than the sequential engine's (rfree.h: 6.5 KB at 500),
- * which the uno's 2 KiB and the bluepill's 8 KiB of RAM cannot hold with the
+ * `set engine rejection-free`. Its state is several KB more than the
+ * sequential engine's at ANTJAM_MAX_L = 500 (rfree.h gives the size), which
+ * the uno's 2 KiB and the bluepill's 8 KiB of RAM cannot hold with the
  * console. */
 
 /* AJ_ROM_READ_U8(ptr): one byte of an AJ_ROM string (the console's texts and

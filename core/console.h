@@ -5,7 +5,7 @@
  * The same on every board and on the host (`antjam console`): the caller
  * owns the con_t (about 600 bytes at ANTJAM_MAX_L = 500 on AVR, most of it
  * the SCA's state, which shares a union with the Langevin model's; the
- * rejection-free engine adds the bytes core/rfree.h gives, 6.5 KB at 500), gives
+ * rejection-free engine adds the several KB core/rfree.h gives), gives
  * every received byte to console_feed and calls console_poll whenever it has
  * nothing else to do:
  *

@@ -11,8 +11,8 @@ QEMU_MACHINE := qemu-system-arm -M stm32vldiscovery
 # their strings) no longer fit 64 KiB of flash.
 TEST_SPLIT := 1
 # The sequential engine alone (core/aj_config.h: ANTJAM_NO_RFREE): with the
-# rejection-free engine (6.5 KB, core/rfree.h) the console's state is 7.4 KB,
-# and the 8 KiB the image is linked for (the emulated STM32F100's) would
-# leave less than 300 bytes above the deepest stack.
+# rejection-free engine (core/rfree.h) the console's state is over 8 KB,
+# more than the 8 KiB of RAM the image is linked for (the emulated
+# STM32F100's) can hold with a stack.
 BOARD_CFLAGS += -DANTJAM_NO_RFREE
 BOARD_TEST_EXCLUDE := tests/test_rfree.c

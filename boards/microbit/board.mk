@@ -7,6 +7,6 @@ LDSCRIPT := boards/microbit/memory.ld
 IMAGE := hex
 QEMU_MACHINE := qemu-system-arm -M microbit
 # The tests: one image per suite, as on the bluepill: the console's state
-# with the rejection-free engine (7.4 KB) and the engine's own suite do not
-# fit 16 KiB of RAM in one image.
+# with the rejection-free engine (over 8 KB) and the engine's own suites do
+# not fit 16 KiB of RAM in one image.
 TEST_SPLIT := 1
