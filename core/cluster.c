@@ -172,48 +172,64 @@ static inline uint64_t lane_window(const lat_word_t *w, int base)
     return v;
 }
 
+/* The particles of the two lanes in a mask of columns. */
+static inline unsigned count2(uint64_t a, uint64_t b, uint64_t span)
+{
+    return lat_popcount(a & span) + lat_popcount(b & span);
+}
+
 /* clu_pbc_update within one 64-column window around the move, when every
  * run it must re-measure lies inside (runs of up to about 28 columns on
  * either side); false, with nothing changed, when one does not. */
 static bool update_in_window(const lat_t *lat, clu_pbc_t *t, int lo, int hi)
 {
-    int base = lo - WIN_LEFT, p1 = hi + 2 - base;
-    uint64_t a = lane_window(lat->w[LAT_OCC][0], base);
-    uint64_t b = lane_window(lat->w[LAT_OCC][1], base);
-    uint64_t v = a | b, e = ~v;
-    uint64_t gap = e & (e >> 1); /* bit c: columns c, c+1 empty; bit 63 unknown, 0 */
-    uint64_t left = gap & ((2ull << (WIN_LEFT - 2)) - 1u), m;
-    uint64_t near = (~0ull << (WIN_LEFT - 2)) & (~0ull >> (63 - p1)), na, nb;
+    int base = lo - WIN_LEFT, p1 = hi + 2 - base, w0 = lo - 2 < 0 ? 0 : lo - 2, w1 = hi + 2;
+    uint64_t a, b, v, e, gap, left, right, near, na, nb, m;
+    const clu_t *old = &t->pbc;
     clu_t best;
     uint16_t others = 0;
     if (p1 > 40)
         return false;
+    a = lane_window(lat->w[LAT_OCC][0], base);
+    b = lane_window(lat->w[LAT_OCC][1], base);
+    v = a | b;
+    e = ~v;
+    gap = e & (e >> 1); /* bit c: columns c, c+1 empty; bit 63 unknown, 0 */
     /* One particle in lo - 2 .. hi + 2, the one that moved: it was a run of
      * its own before and is one after, and no cluster changed. */
+    near = (~0ull << (WIN_LEFT - 2)) & (~0ull >> (63 - p1));
     na = a & near;
     nb = b & near;
     if (!((na | nb) & ((na | nb) - 1u)) && !(na & nb))
         return true;
-    if (!left)
+    /* The runs to re-measure: after the last double gap at or before
+     * lo - 2, up to the first one at or after hi + 1, which ends the last
+     * run starting at or before hi + 2. */
+    left = gap & ((2ull << (WIN_LEFT - 2)) - 1u);
+    right = gap & (~0ull << (p1 - 1));
+    if (!left || !right)
         return false;
-    /* Runs starting after the last double gap at or before lo - 2. */
-    m = v & (~0ull << (lat_msb(left) + 2));
+    m = (~0ull << (lat_msb(left) + 2)) & (~0ull >> (64 - lat_ctz(right)));
+    /* Away from the PBC, and too few particles there to beat it or to
+     * raise the bound: nothing changes. */
+    if (!(old->count && old->start <= w1 && old->end >= w0)) {
+        unsigned n = count2(a, b, m);
+        if (n <= t->bound && n < old->count)
+            return true;
+    }
+    m &= v;
     clu_set(&best, 0, 0, 0);
     while (m) {
         int st = lat_ctz(m), en;
-        uint64_t g, span;
+        uint64_t span;
         if (st > p1)
             break;
-        g = gap & (~0ull << st);
-        if (!g)
-            return false; /* the run goes on past the window */
-        en = lat_ctz(g) - 1;
+        en = lat_ctz(gap & (~0ull << st)) - 1;
         span = (~0ull << st) & (~0ull >> (63 - en));
-        consider(&best, &others, base + st, base + en,
-                 lat_popcount(a & span) + lat_popcount(b & span));
-        m = v & (~0ull << (en + 2));
+        consider(&best, &others, base + st, base + en, count2(a, b, span));
+        m &= ~0ull << (en + 2);
     }
-    settle(lat, t, &best, others, lo - 2 < 0 ? 0 : lo - 2, hi + 2);
+    settle(lat, t, &best, others, w0, w1);
     return true;
 }
 #endif
