@@ -39,13 +39,17 @@ cpu_ms() {
     ms=$(awk 'NR == 2 { split($1, u, /[ms]/); split($2, s, /[ms]/)
                         printf "%d\n", (u[1] * 60 + u[2] + s[1] * 60 + s[2]) * 1000 }' "$TIMES")
 }
-# timed CMD...: run CMD with its output dropped; its CPU milliseconds in $cpu.
+# timed CMD...: run CMD CAL_REPEAT times with its output dropped; the least
+# CPU milliseconds of one run in $cpu (the others lost some to other work).
 timed() {
-    cpu_ms
-    c=$ms
-    "$@" >/dev/null
-    cpu_ms
-    cpu=$((ms - c))
+    cpu=
+    for rep in $(seq "$CAL_REPEAT"); do
+        cpu_ms
+        c=$ms
+        "$@" >/dev/null
+        cpu_ms
+        if [ -z "$cpu" ] || [ $((ms - c)) -lt "$cpu" ]; then cpu=$((ms - c)); fi
+    done
 }
 # The densities of a:b:step, and every CAL_RHO_EVERY-th of them.
 rho_count() { echo "$1" | awk -F: '{ print int(($2 - $1) / $3 + 1e-9) + 1 }'; }

@@ -39,8 +39,10 @@ DIAG_ENGINE=sequential
 # for every f, each point CAL_BURN + CAL_MCS MCS; Fig. 6 on its whole grid
 # for CAL_MCS MCS; each diagram for CAL_MCS MCS; the Langevin sweep on the
 # same points as the SCA's for CAL_STEPS steps. Each phase's time scales by
-# its work (MCS or steps per point, points) to the real run's.
+# its work (MCS or steps per point, points) to the real run's. Each runs
+# CAL_REPEAT times and the fastest counts.
 CAL_RHO_EVERY=5
+CAL_REPEAT=2
 CAL_BURN=2000
 CAL_MCS=20000
 CAL_STEPS=1000000
@@ -55,6 +57,7 @@ quick)
     LGV_STEPS=1000000
     CAL_MCS=5000
     CAL_STEPS=100000
+    CAL_REPEAT=1
     ;;
 paper)
     # The paper's 10^7 MCS and 10^8 Langevin steps; the rejection-free engine
