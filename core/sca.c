@@ -330,7 +330,8 @@ AJ_HOT_INLINE void occupied(sca_t *s, rng_t *r, unsigned lane1, unsigned x, unsi
     if (!rng_bernoulli(r, (lat->w[LAT_PHE][ty][WORD(tx)] & BIT(tx)) ? s->p.Q : s->p.q))
         return;
     move(s, y, (int)x, ty, tx, right);
-    evaporate(lat, r, lane1, x, s->p.f); /* the cell the particle just left */
+    if (s->p.f)
+        evaporate(lat, r, lane1, x, s->p.f); /* the cell the particle just left */
 }
 
 /* One update drawing from r, which is s->rng or the MCS loop's copy of it
@@ -380,6 +381,38 @@ void sca_snapshot(sca_t *s, clu_census_t *cen)
                    : 0;
 }
 
+#if LAT_WBITS == 64
+/* A word of a plane by a flat bit index, in which lane 1's column x is bit
+ * LAT_WORDS * 64 + x: the lane costs an add, not a select. */
+static inline lat_word_t flat_word(const lat_t *lat, int plane, unsigned bi)
+{
+    return *(const lat_word_t *)(const void *)((const char *)lat->w[plane] +
+                                               bi / 64u * sizeof(lat_word_t));
+}
+
+/* The updates of one MCS on a sparse lattice, as update() does them; with_f
+ * (a constant where this is inlined) leaves out every pheromone test when
+ * f = 0, where nothing evaporates and nothing is drawn for it. */
+AJ_HOT_INLINE void mcs_sparse(sca_t *s, rng_t *r, bool with_f)
+{
+    lat_t *lat = &s->lat;
+    unsigned k, cells = s->cells, mask = s->cell_mask, L = s->p.L, skew = LAT_WORDS * 64u - L;
+    prob_t f = s->p.f;
+    for (k = cells; k; k--) {
+        unsigned c = rng_below_masked(r, cells, mask);
+        unsigned bi = c >= L ? c + skew : c;
+        if (AJ_UNLIKELY((flat_word(lat, LAT_OCC, bi) >> (bi % 64u)) & 1u)) {
+            unsigned lane1 = 0u - (unsigned)(c >= L);
+            occupied(s, r, lane1, c - (L & lane1), L);
+        } else if (with_f && ((flat_word(lat, LAT_PHE, bi) >> (bi % 64u)) & 1u) &&
+                   rng_bernoulli(r, f)) {
+            unsigned lane1 = 0u - (unsigned)(c >= L);
+            lane_of(lat, LAT_PHE, lane1)[WORD(c - (L & lane1))] &= (lat_word_t)~BIT(c - (L & lane1));
+        }
+    }
+}
+#endif
+
 void sca_mcs(sca_t *s)
 {
     clu_census_t cen;
@@ -392,12 +425,15 @@ void sca_mcs(sca_t *s)
     if (s->p.N * 4u >= cells) {
         for (k = 0; k < cells; k++)
             update_crowded(s, &r, cells, mask, L, f);
-    } else
-#endif
-    {
-        for (k = 0; k < cells; k++)
-            update(s, &r, cells, mask, L, f);
+    } else if (f) {
+        mcs_sparse(s, &r, true);
+    } else {
+        mcs_sparse(s, &r, false);
     }
+#else
+    for (k = 0; k < cells; k++)
+        update(s, &r, cells, mask, L, f);
+#endif
     for (k = 0; k < 4; k++)
         s->rng.s[k] = r.s[k];
     s->t++;
