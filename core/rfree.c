@@ -133,7 +133,7 @@ static inline uint32_t targets(uint32_t free_o, uint32_t free_t, uint32_t phe_o,
 /* The class of the particle at (y, x). */
 static inline int particle_class(const rf_t *rf, int y, int x)
 {
-    int ty, tx;
+    int ty = 0, tx = 0;
     if (!sca_target(&rf->s, y, x, &ty, &tx))
         return RF_NONE;
     return lat_get(&rf->s.lat, LAT_PHE, ty, tx) ? RF_Q : RF_QB;
@@ -404,7 +404,7 @@ static void candidate(rf_t *rf)
         lat_clr(&s->lat, LAT_PHE, y, x);
         refresh_event(rf, y, x, RF_F, y, x, RF_F);
     } else {
-        int ty, tx, kt;
+        int ty = 0, tx = 0, kt;
         sca_target(s, y, x, &ty, &tx);
         kt = class_at(rf, ty, tx);
         sca_move(s, y, x, ty, tx);

@@ -131,45 +131,6 @@ void sca_counts_copy(sca_counts_t *dst, const sca_counts_t *src)
 #define WORD(x) LAT_WORD(x)
 #define BIT(x) LAT_BIT(x)
 
-/* Step 2's candidate order: forward, diagonally forward, side, diagonally
- * backward, backward; the first inside the lattice and free of particles.
- * own/other are the occupancy planes of the particle's lane and the other. */
-AJ_HOT_INLINE bool pick_target(const lat_word_t *own, const lat_word_t *other, int y, int x,
-                               int d, int L, int *ty, int *tx)
-{
-    int xf = x + d, xb = x - d;
-    if ((unsigned)xf < (unsigned)L) {
-        if (!(own[WORD(xf)] & BIT(xf))) {
-            *ty = y;
-            *tx = xf;
-            return true;
-        }
-        if (!(other[WORD(xf)] & BIT(xf))) {
-            *ty = 1 - y;
-            *tx = xf;
-            return true;
-        }
-    }
-    if (!(other[WORD(x)] & BIT(x))) {
-        *ty = 1 - y;
-        *tx = x;
-        return true;
-    }
-    if ((unsigned)xb < (unsigned)L) {
-        if (!(other[WORD(xb)] & BIT(xb))) {
-            *ty = 1 - y;
-            *tx = xb;
-            return true;
-        }
-        if (!(own[WORD(xb)] & BIT(xb))) {
-            *ty = y;
-            *tx = xb;
-            return true;
-        }
-    }
-    return false;
-}
-
 /* Step 3 of a move that happens: (y, x) to (ty, tx). Kept out of line:
  * most updates do not move, and the common path stays small. */
 static void move(sca_t *s, int y, int x, int ty, int tx, bool right)
@@ -324,7 +285,7 @@ AJ_HOT_INLINE void occupied(sca_t *s, rng_t *r, unsigned lane1, unsigned x, unsi
     lat_t *lat = &s->lat;
     int y = (int)(lane1 & 1u), ty, tx;
     bool right = (lat->w[LAT_DIR][y][WORD(x)] & BIT(x)) != 0;
-    if (!pick_target(lat->w[LAT_OCC][y], lat->w[LAT_OCC][1 - y], y, (int)x, right ? 1 : -1,
+    if (!sca_pick_target(lat->w[LAT_OCC][y], lat->w[LAT_OCC][1 - y], y, (int)x, right ? 1 : -1,
                      (int)L, &ty, &tx))
         return;
     if (!rng_bernoulli(r, (lat->w[LAT_PHE][ty][WORD(tx)] & BIT(tx)) ? s->p.Q : s->p.q))
@@ -355,14 +316,6 @@ AJ_HOT_INLINE void update(sca_t *s, rng_t *r, unsigned cells, unsigned mask, uns
 void sca_update(sca_t *s)
 {
     update(s, &s->rng, s->cells, s->cell_mask, s->p.L, s->p.f);
-}
-
-bool sca_target(const sca_t *s, int y, int x, int *ty, int *tx)
-{
-    const lat_t *lat = &s->lat;
-    bool right = (lat->w[LAT_DIR][y][WORD(x)] & BIT(x)) != 0;
-    return pick_target(lat->w[LAT_OCC][y], lat->w[LAT_OCC][1 - y], y, x, right ? 1 : -1,
-                       s->p.L, ty, tx);
 }
 
 void sca_move(sca_t *s, int y, int x, int ty, int tx)

@@ -86,7 +86,52 @@ void sca_update(sca_t *s);
  * at (y, x) by step 2's candidate order; false when it has none. sca_move:
  * step 3 for the particle at (y, x) moving to (ty, tx), which must be that
  * target: deposit, reversal, flux, moves, the PBC and leaving events. */
-bool sca_target(const sca_t *s, int y, int x, int *ty, int *tx);
+/* Step 2's candidate order: forward, diagonally forward, side, diagonally
+ * backward, backward; the first inside the lattice and free of particles.
+ * own/other are the occupancy planes of the particle's lane and the other. */
+AJ_HOT_INLINE bool sca_pick_target(const lat_word_t *own, const lat_word_t *other, int y, int x,
+                                   int d, int L, int *ty, int *tx)
+{
+    int xf = x + d, xb = x - d;
+    if ((unsigned)xf < (unsigned)L) {
+        if (!(own[LAT_WORD(xf)] & LAT_BIT(xf))) {
+            *ty = y;
+            *tx = xf;
+            return true;
+        }
+        if (!(other[LAT_WORD(xf)] & LAT_BIT(xf))) {
+            *ty = 1 - y;
+            *tx = xf;
+            return true;
+        }
+    }
+    if (!(other[LAT_WORD(x)] & LAT_BIT(x))) {
+        *ty = 1 - y;
+        *tx = x;
+        return true;
+    }
+    if ((unsigned)xb < (unsigned)L) {
+        if (!(other[LAT_WORD(xb)] & LAT_BIT(xb))) {
+            *ty = 1 - y;
+            *tx = xb;
+            return true;
+        }
+        if (!(own[LAT_WORD(xb)] & LAT_BIT(xb))) {
+            *ty = y;
+            *tx = xb;
+            return true;
+        }
+    }
+    return false;
+}
+
+static inline bool sca_target(const sca_t *s, int y, int x, int *ty, int *tx)
+{
+    const lat_t *lat = &s->lat;
+    bool right = (lat->w[LAT_DIR][y][LAT_WORD(x)] & LAT_BIT(x)) != 0;
+    return sca_pick_target(lat->w[LAT_OCC][y], lat->w[LAT_OCC][1 - y], y, x, right ? 1 : -1,
+                           s->p.L, ty, tx);
+}
 void sca_move(sca_t *s, int y, int x, int ty, int tx);
 
 /* One MCS: 2L updates, then the snapshot that feeds n(t) and S(t). */
