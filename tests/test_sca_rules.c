@@ -257,6 +257,33 @@ UT_TEST(the_target_is_the_first_free_candidate_even_if_a_later_one_has_pheromone
     RF_CHECK(rf_update_changes_nothing(0, 3));
 }
 
+UT_TEST(the_move_chance_is_the_target_s_even_when_a_later_free_candidate_differs)
+{
+    /* Forward and diagonally forward blocked: the side cell is the target,
+     * and diagonally backward, also free, has the other pheromone. Q = 1,
+     * q = 0 with pheromone on the side cell: the particle moves there; Q = 0,
+     * q = 1 with it bare: the same. */
+    unsigned k;
+    for (k = 0; k < 2; k++) {
+        setup(RL, k ? 0 : ONE, k ? ONE : 0, 0);
+        UT_RETURN_IF_FAILED();
+        place(0, 3, 1);
+        place(0, 4, 1);
+        place(1, 4, 1);
+        if (k)
+            pheromone(1, 2);
+        else
+            pheromone(1, 3);
+        built();
+        aim(0, 3, 0, false);
+        sca_update(&s);
+        want_move(0, 3, 1, 3, 1);
+        UT_CHECK(same_lattice(&s.lat, &want));
+        UT_EQ(s.c.moves, 1);
+        RF_CHECK(rf_update_gives(0, 3, 1, 0));
+    }
+}
+
 UT_TEST(move_probability_is_Q_onto_pheromone_and_q_onto_a_bare_cell)
 {
     /* Q = 1, q = 0: moves only onto pheromone. */
@@ -873,6 +900,7 @@ static const ut_case_t cases[] = {
     UT_CASE(backward_cell_is_taken_when_it_is_the_only_free_candidate),
     UT_CASE(fully_blocked_particle_stays_and_nothing_is_drawn_after_the_pick),
     UT_CASE(the_target_is_the_first_free_candidate_even_if_a_later_one_has_pheromone),
+    UT_CASE(the_move_chance_is_the_target_s_even_when_a_later_free_candidate_differs),
     UT_CASE(move_probability_is_Q_onto_pheromone_and_q_onto_a_bare_cell),
     UT_CASE(a_failed_move_draw_changes_nothing_and_costs_one_draw),
     UT_CASE(right_edge_particle_skips_outside_candidates_and_takes_the_side),
