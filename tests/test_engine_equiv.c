@@ -1,6 +1,6 @@
 /* test_engine_equiv.c - the sequential and the rejection-free engines give
- * the same observables in distribution (host only: doubles, and some 10^8
- * updates).
+ * the same observables in distribution (host only: doubles, and some 10^9
+ * elementary updates).
  *
  * The two engines draw from different streams, so they agree in law, not in
  * bytes. At each point below (free flow, near the threshold, jammed; f = 0,
@@ -19,7 +19,7 @@
  * inverse) is compared instead, which is the same question asked finitely.
  *
  * With 16 runs a side, |difference| / se is close to a t law with about 30
- * degrees of freedom: one comparison in about 2700 exceeds 4 by chance, so
+ * degrees of freedom: one comparison in about 2600 exceeds 4 by chance, so
  * the suite's 85 comparisons (observables are correlated, so fewer in effect)
  * pass for the same chain with a chance of about 97%. The seeds are fixed,
  * so a pass is reproducible.
