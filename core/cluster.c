@@ -184,7 +184,7 @@ static inline unsigned count2(uint64_t a, uint64_t b, uint64_t span)
 static bool update_in_window(const lat_t *lat, clu_pbc_t *t, int lo, int hi)
 {
     int base = lo - WIN_LEFT, p1 = hi + 2 - base, w0 = lo - 2 < 0 ? 0 : lo - 2, w1 = hi + 2;
-    uint64_t a, b, v, e, gap, left, right, near, na, nb, m;
+    uint64_t a, b, v, e, gap, left, right, m;
     const clu_t *old = &t->pbc;
     clu_t best;
     uint16_t others = 0;
@@ -195,13 +195,6 @@ static bool update_in_window(const lat_t *lat, clu_pbc_t *t, int lo, int hi)
     v = a | b;
     e = ~v;
     gap = e & (e >> 1); /* bit c: columns c, c+1 empty; bit 63 unknown, 0 */
-    /* One particle in lo - 2 .. hi + 2, the one that moved: it was a run of
-     * its own before and is one after, and no cluster changed. */
-    near = (~0ull << (WIN_LEFT - 2)) & (~0ull >> (63 - p1));
-    na = a & near;
-    nb = b & near;
-    if (!((na | nb) & ((na | nb) - 1u)) && !(na & nb))
-        return true;
     /* The runs to re-measure: after the last double gap at or before
      * lo - 2, up to the first one at or after hi + 1, which ends the last
      * run starting at or before hi + 2. */
@@ -210,11 +203,12 @@ static bool update_in_window(const lat_t *lat, clu_pbc_t *t, int lo, int hi)
     if (!left || !right)
         return false;
     m = (~0ull << (lat_msb(left) + 2)) & (~0ull >> (64 - lat_ctz(right)));
-    /* Away from the PBC, and too few particles there to beat it or to
-     * raise the bound: nothing changes. */
     if (!(old->count && old->start <= w1 && old->end >= w0)) {
+        /* Away from the PBC, and too few particles there to beat it or to
+         * raise the bound (or just the one that moved, in no cluster before
+         * or after): nothing changes. */
         unsigned n = count2(a, b, m);
-        if (n <= t->bound && n < old->count)
+        if ((n <= t->bound && n < old->count) || n < 2)
             return true;
     }
     m &= v;

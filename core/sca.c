@@ -161,7 +161,8 @@ static void move(sca_t *s, int y, int x, int ty, int tx, bool right)
     s->c.moves++;
 
     if (column_change) {
-        clu_pbc_update(lat, &s->pbc, x < tx ? x : tx, x < tx ? tx : x);
+        int lo = x < tx ? x : tx, hi = x < tx ? tx : x;
+        clu_pbc_update(lat, &s->pbc, lo, hi);
         if (inside && !clu_pbc_contains(&s->pbc, tx))
             s->c.leaving_events++;
     }
@@ -335,12 +336,65 @@ void sca_snapshot(sca_t *s, clu_census_t *cen)
 }
 
 #if LAT_WBITS == 64
-/* A word of a plane by a flat bit index, in which lane 1's column x is bit
- * LAT_WORDS * 64 + x: the lane costs an add, not a select. */
-static inline lat_word_t flat_word(const lat_t *lat, int plane, unsigned bi)
+/* Word i of a plane's two lanes seen as one array (lane 1's column x is
+ * bit LAT_WORDS * 64 + x): the lane costs an add, not a select. */
+static inline lat_word_t *flat_at(lat_t *lat, int plane, unsigned i)
 {
-    return *(const lat_word_t *)(const void *)((const char *)lat->w[plane] +
-                                               bi / 64u * sizeof(lat_word_t));
+    return (lat_word_t *)(void *)((char *)lat->w[plane] + i * sizeof(lat_word_t));
+}
+
+static inline lat_word_t flat_word(lat_t *lat, int plane, unsigned bi)
+{
+    return *flat_at(lat, plane, bi / 64u);
+}
+
+/* Steps 2-4 for a picked cell c that holds a particle, on a sparse lattice.
+ * Most such particles are away from the lattice's ends and from word
+ * boundaries and find their forward cell free: that move is done here, on
+ * the one word it touches, and when the particle is alone within two
+ * columns of where it was and where it goes (no cluster changes), without
+ * calling the PBC tracker. Everything else takes the general path. */
+AJ_HOT_INLINE void occupied_sparse(sca_t *s, rng_t *r, unsigned c, unsigned bi, lat_word_t ow,
+                                   bool with_f)
+{
+    lat_t *lat = &s->lat;
+    unsigned L = s->p.L, lane1 = 0u - (unsigned)(c >= L), x = c - (L & lane1);
+    unsigned fi = bi / 64u, j = bi % 64u; /* the word in the flat view, the bit */
+    lat_word_t *own = flat_at(lat, LAT_OCC, fi), *dir = flat_at(lat, LAT_DIR, fi);
+    if (AJ_LIKELY(j - 3u <= 57u && x - 3u <= L - 7u)) {
+        lat_word_t dw = *dir;
+        unsigned right = (unsigned)(dw >> j) & 1u, fj = right ? j + 1u : j - 1u;
+        if (AJ_LIKELY(!((ow >> fj) & 1u))) {
+            lat_word_t *phe = flat_at(lat, LAT_PHE, fi);
+            lat_word_t tw = *flat_at(lat, LAT_OCC, lane1 ? fi - LAT_WORDS : fi + LAT_WORDS);
+            lat_word_t xb = (lat_word_t)1 << j, fb = (lat_word_t)1 << fj, win, both;
+            unsigned lo = right ? j : fj;
+            int x0 = (int)x, fx = (int)(x - j + fj);
+            if (!rng_bernoulli(r, ((*phe >> fj) & 1u) ? s->p.Q : s->p.q))
+                return;
+            /* Step 3 within the word (the target is neither column 0 nor L-1). */
+            ow ^= xb | fb;
+            *own = ow;
+            *phe |= fb;
+            *dir = (dw & ~fb) | (right ? fb : 0u);
+            s->c.moves++;
+            /* The columns change if x empties or fx fills. */
+            if (!(tw & xb) || !(tw & fb)) {
+                win = ((ow | tw) >> (lo - 2u)) & 63u;
+                both = ((ow & tw) >> (lo - 2u)) & 63u;
+                if ((win & (win - 1u)) || both) {
+                    bool inside = clu_pbc_contains(&s->pbc, x0);
+                    clu_pbc_update(lat, &s->pbc, x0 < fx ? x0 : fx, x0 < fx ? fx : x0);
+                    if (inside && !clu_pbc_contains(&s->pbc, fx))
+                        s->c.leaving_events++;
+                }
+            }
+            if (with_f)
+                evaporate(lat, r, lane1, x, s->p.f); /* the cell just left */
+            return;
+        }
+    }
+    occupied(s, r, lane1, x, L);
 }
 
 /* The updates of one MCS on a sparse lattice, as update() does them; with_f
@@ -354,9 +408,9 @@ AJ_HOT_INLINE void mcs_sparse(sca_t *s, rng_t *r, bool with_f)
     for (k = cells; k; k--) {
         unsigned c = rng_below_masked(r, cells, mask);
         unsigned bi = c >= L ? c + skew : c;
-        if (AJ_UNLIKELY((flat_word(lat, LAT_OCC, bi) >> (bi % 64u)) & 1u)) {
-            unsigned lane1 = 0u - (unsigned)(c >= L);
-            occupied(s, r, lane1, c - (L & lane1), L);
+        lat_word_t ow = flat_word(lat, LAT_OCC, bi);
+        if (AJ_UNLIKELY((ow >> (bi % 64u)) & 1u)) {
+            occupied_sparse(s, r, c, bi, ow, with_f);
         } else if (with_f && ((flat_word(lat, LAT_PHE, bi) >> (bi % 64u)) & 1u) &&
                    rng_bernoulli(r, f)) {
             unsigned lane1 = 0u - (unsigned)(c >= L);
