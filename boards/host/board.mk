@@ -1,5 +1,8 @@
 # boards/host: the host harness (antjam CLI, test runner, benchmarks).
+# 64-bit lattice words (the PBC tracker's window is one word). Functions are
+# aligned to 64 bytes so that a hot loop's speed does not depend on where the
+# linker happens to place it (up to 8% either way otherwise).
 CC ?= cc
-BOARD_CFLAGS := -O2 -g -DANTJAM_MAX_L=4096 -DANTJAM_WORD_BITS=64
+BOARD_CFLAGS := -O2 -g -falign-functions=64 -DANTJAM_MAX_L=4096 -DANTJAM_WORD_BITS=64
 BOARD_LDFLAGS :=
 APP_SRC := $(wildcard boards/host/*.c)
