@@ -419,19 +419,23 @@ static void candidate(rf_t *rf)
  * make bench's points; the boards take the same decisions, so that their
  * bytes stay the host's). Sweeping costs per MCS 2L C0 for the picks, N C1
  * for the particles picked, and, when 0 < f < 1, n_F C2 for the Bernoulli
- * draws on the empty cells with pheromone; events cost E CE with
- * E = A / 2^31 the mean number of events per MCS. Costs in tenths of a
- * nanosecond. Events are taken when their cost times num / den is below
- * sweeping's: 4/5 to switch to sweeping, 5/4 to switch back (hysteresis). */
-#define RF_COST_C0 23u
-#define RF_COST_C1 480u
-#define RF_COST_C2 110u
-#define RF_COST_CE 1200u
+ * draws on the empty cells with pheromone; events cost CM per move and CV
+ * per evaporation, times their mean numbers per MCS (weights / 2^31).
+ * Costs in tenths of a nanosecond. Events are taken when their cost times
+ * num / den is below sweeping's: 5/4 to start them, 10/9 to keep them, so
+ * that the engine goes by events only where they clearly pay. */
+#define RF_COST_C0 32u
+#define RF_COST_C1 104u
+#define RF_COST_C2 64u
+#define RF_COST_CM 900u
+#define RF_COST_CV 500u
 static bool rf_pays(const rf_t *rf, unsigned num, unsigned den)
 {
     const sca_params_t *p = &rf->s.p;
     uint64_t sweep = (uint64_t)rf->s.cells * RF_COST_C0 + (uint64_t)p->N * RF_COST_C1;
-    uint64_t events = (weight(rf) >> 31) * RF_COST_CE;
+    uint64_t moves = ((uint64_t)rf->n[RF_Q] * p->Q + (uint64_t)rf->n[RF_QB] * p->q) >> 31;
+    uint64_t evaps = ((uint64_t)rf->n[RF_F] * p->f) >> 31;
+    uint64_t events = moves * RF_COST_CM + evaps * RF_COST_CV;
     if (p->f && p->f < RNG_PROB_ONE)
         sweep += (uint64_t)rf->n[RF_F] * RF_COST_C2;
     return events * num < sweep * den;
@@ -480,7 +484,7 @@ static void decide(rf_t *rf)
         }
         if (rf->wait < RF_RECHECK_MAX)
             rf->wait = (uint16_t)(rf->wait * 2u);
-    } else if (rf_pays(rf, 4u, 5u)) {
+    } else if (rf_pays(rf, 10u, 9u)) {
         return;
     }
     rf->sweeping = true;

@@ -18,11 +18,11 @@ static rf_t rf;
 static sca_t seq;
 
 /* The counts of a_run_gives_the_same_counts_on_every_target, from the host. */
-#define RF_GOLD_MOVES 4235u
-#define RF_GOLD_FLUX 19u
-#define RF_GOLD_LEAVING 43u
-#define RF_GOLD_NSUM 5005u
-#define RF_GOLD_SSUM 119607599u
+#define RF_GOLD_MOVES 3712u
+#define RF_GOLD_FLUX 12u
+#define RF_GOLD_LEAVING 14u
+#define RF_GOLD_NSUM 7458u
+#define RF_GOLD_SSUM 182761729u
 
 static void params(sca_params_t *p, uint16_t L, uint16_t N, prob_t Q, prob_t q, prob_t f,
                    uint64_t seed)
@@ -255,7 +255,7 @@ UT_TEST(the_default_policy_sweeps_in_free_flow_and_goes_by_events_in_a_jam)
     for (k = 0; k < 300u; k++)
         rf_mcs(&rf);
     UT_CHECK(rf.sweeping);
-    params(&p, 60, 100, P_095, P_025, 0, 2);
+    params(&p, 160, 300, P_095, P_025, 0, 2);
     p.init = SCA_INIT_PBC;
     UT_EQ_INT(rf_init(&rf, &p), AJ_OK);
     for (k = 0; k < 20u; k++)
