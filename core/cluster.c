@@ -28,6 +28,16 @@ static inline void census_add(clu_census_t *out, int start, int end, unsigned co
 
 #define W_ONES ((lat_word_t)~(lat_word_t)0)
 
+/* The particles of both lanes under a mask of one word. */
+static inline unsigned count_lanes(lat_word_t a, lat_word_t b, lat_word_t m)
+{
+#if LAT_WBITS == 64
+    return clu_count2(a, b, m);
+#else
+    return lat_popcount((lat_word_t)(a & m)) + lat_popcount((lat_word_t)(b & m));
+#endif
+}
+
 /* One pass over the column map, a word at a time. In each word, the runs
  * start at occupied columns whose two left neighbours are empty and end at
  * occupied columns whose two right neighbours are empty (columns outside the
@@ -74,13 +84,13 @@ void clu_census(const lat_t *lat, clu_census_t *out)
                 from = W_ONES;
             }
             if (!ends) { /* the run goes on into the next word */
-                run_count += lat_popcount((lat_word_t)(a & from)) + lat_popcount((lat_word_t)(b & from));
+                run_count += count_lanes(a, b, from);
                 break;
             }
             e = lat_ctz(ends);
             ends = (lat_word_t)(ends & (ends - 1u));
             from = (lat_word_t)(from & (W_ONES >> (LAT_WBITS - 1 - e)));
-            run_count += lat_popcount((lat_word_t)(a & from)) + lat_popcount((lat_word_t)(b & from));
+            run_count += count_lanes(a, b, from);
             census_add(out, run_start, (int)(i * LAT_WBITS) + e, run_count);
             run_start = -1;
             run_count = 0;
@@ -172,12 +182,6 @@ static inline uint64_t lane_window(const lat_word_t *w, int base)
     return v;
 }
 
-/* The particles of the two lanes in a mask of columns. */
-static inline unsigned count2(uint64_t a, uint64_t b, uint64_t span)
-{
-    return lat_popcount(a & span) + lat_popcount(b & span);
-}
-
 /* clu_pbc_update within one 64-column window around the move, when every
  * run it must re-measure lies inside (runs of up to about 28 columns on
  * either side); false, with nothing changed, when one does not. */
@@ -185,7 +189,6 @@ static bool update_in_window(const lat_t *lat, clu_pbc_t *t, int lo, int hi)
 {
     int base = lo - WIN_LEFT, p1 = hi + 2 - base, w0 = lo - 2 < 0 ? 0 : lo - 2, w1 = hi + 2;
     uint64_t a, b, v, e, gap, left, right, m;
-    const clu_t *old = &t->pbc;
     clu_t best;
     uint16_t others = 0;
     if (p1 > 40)
@@ -195,6 +198,8 @@ static bool update_in_window(const lat_t *lat, clu_pbc_t *t, int lo, int hi)
     v = a | b;
     e = ~v;
     gap = e & (e >> 1); /* bit c: columns c, c+1 empty; bit 63 unknown, 0 */
+    if (clu_pbc_quiet(t, a, b, base, lo, hi))
+        return true;
     /* The runs to re-measure: after the last double gap at or before
      * lo - 2, up to the first one at or after hi + 1, which ends the last
      * run starting at or before hi + 2. */
@@ -203,14 +208,6 @@ static bool update_in_window(const lat_t *lat, clu_pbc_t *t, int lo, int hi)
     if (!left || !right)
         return false;
     m = (~0ull << (lat_msb(left) + 2)) & (~0ull >> (64 - lat_ctz(right)));
-    if (!(old->count && old->start <= w1 && old->end >= w0)) {
-        /* Away from the PBC, and too few particles there to beat it or to
-         * raise the bound (or just the one that moved, in no cluster before
-         * or after): nothing changes. */
-        unsigned n = count2(a, b, m);
-        if ((n <= t->bound && n < old->count) || n < 2)
-            return true;
-    }
     m &= v;
     clu_set(&best, 0, 0, 0);
     while (m) {
@@ -220,7 +217,7 @@ static bool update_in_window(const lat_t *lat, clu_pbc_t *t, int lo, int hi)
             break;
         en = lat_ctz(gap & (~0ull << st)) - 1;
         span = (~0ull << st) & (~0ull >> (63 - en));
-        consider(&best, &others, base + st, base + en, count2(a, b, span));
+        consider(&best, &others, base + st, base + en, clu_count2(a, b, span));
         m &= ~0ull << (en + 2);
     }
     settle(lat, t, &best, others, w0, w1);

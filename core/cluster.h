@@ -76,6 +76,63 @@ void clu_pbc_from_census(clu_pbc_t *t, const clu_census_t *c);
  * before), changing which columns are occupied only within lo .. hi. */
 void clu_pbc_update(const lat_t *lat, clu_pbc_t *t, int lo, int hi);
 
+#if LAT_WBITS == 64
+/* The particles in two words under a mask (SWAR: no popcount instruction is
+ * assumed). */
+static inline unsigned clu_count2(uint64_t a, uint64_t b, uint64_t m)
+{
+    uint64_t x = a & m, y = b & m;
+    x = x - ((x >> 1) & 0x5555555555555555u);
+    y = y - ((y >> 1) & 0x5555555555555555u);
+    x = (x & 0x3333333333333333u) + ((x >> 2) & 0x3333333333333333u);
+    y = (y & 0x3333333333333333u) + ((y >> 2) & 0x3333333333333333u);
+    x += y;
+    x = (x & 0x0F0F0F0F0F0F0F0Fu) + ((x >> 4) & 0x0F0F0F0F0F0F0F0Fu);
+    return (unsigned)((x * 0x0101010101010101u) >> 56);
+}
+
+/* true when the tracker can be left as it is after a particle moved within
+ * columns lo .. hi = lo + 1: a and b are the two lanes (either order) over
+ * columns base .. base + 63, after the move, with lo - 2 >= base and
+ * hi + 2 <= base + 62. That is so when the runs around the move lie inside
+ * these columns, away from the PBC, with too few particles to beat it or to
+ * raise the bound, or with just the one that moved. false means "not known":
+ * call clu_pbc_update. */
+/* true when runs holding n particles in all, every one inside columns
+ * w0 .. w1 (and each holding what it held before the move, or the runs
+ * there holding just the one particle that moved), cannot change the
+ * tracker: w0 .. w1 is away from the PBC, and n is too few to beat it or to
+ * raise the bound, or n < 2. Without branches. */
+static inline unsigned clu_pbc_few(const clu_pbc_t *t, int w0, int w1, unsigned n)
+{
+    unsigned away = (unsigned)(t->pbc.count == 0) | (unsigned)(t->pbc.start > w1) |
+                    (unsigned)(t->pbc.end < w0);
+    unsigned few = ((unsigned)(n <= t->bound) & (unsigned)(n < t->pbc.count)) | (unsigned)(n < 2);
+    return away & few;
+}
+
+static inline bool clu_pbc_quiet(const clu_pbc_t *t, uint64_t a, uint64_t b, int base, int lo,
+                                 int hi)
+{
+    int p0 = lo - 2 - base, p1 = hi + 2 - base;
+    uint64_t v = a | b, e = ~v, gap = e & (e >> 1), left, right, m;
+    unsigned n, away, found, few;
+    /* After the last double gap at or before lo - 2, up to the first one at
+     * or after hi + 1 (bit 63's right neighbour is unknown: no gap there).
+     * Computed without branches, which would be mispredicted often here;
+     * when a gap is missing, m is garbage and found is 0. */
+    left = gap & ((2ull << p0) - 1u);
+    right = gap & (~0ull << (p1 - 1));
+    m = (~0ull << (lat_msb(left | 1u) + 2)) & (~0ull >> (64 - lat_ctz(right | (1ull << 63))));
+    n = clu_count2(a, b, m);
+    away = (unsigned)(t->pbc.count == 0) | (unsigned)(t->pbc.start > hi + 2) |
+           (unsigned)(t->pbc.end < lo - 2);
+    found = (unsigned)(left != 0) & (unsigned)(right != 0);
+    few = ((unsigned)(n <= t->bound) & (unsigned)(n < t->pbc.count)) | (unsigned)(n < 2);
+    return away & found & few;
+}
+#endif
+
 /* true when column x lies in the PBC's span (false when there is no PBC). */
 static inline bool clu_pbc_contains(const clu_pbc_t *t, int x)
 {

@@ -348,6 +348,12 @@ static inline lat_word_t flat_word(lat_t *lat, int plane, unsigned bi)
     return *flat_at(lat, plane, bi / 64u);
 }
 
+/* The number of set bits of a 6-bit value. */
+static const uint8_t pop6[64] = {
+    0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4, 1, 2, 2, 3, 2, 3, 3, 4, 2, 3, 3, 4, 3, 4, 4, 5,
+    1, 2, 2, 3, 2, 3, 3, 4, 2, 3, 3, 4, 3, 4, 4, 5, 2, 3, 3, 4, 3, 4, 4, 5, 3, 4, 4, 5, 4, 5, 5, 6,
+};
+
 /* Steps 2-4 for a picked cell c that holds a particle, on a sparse lattice.
  * Most such particles are away from the lattice's ends and from word
  * boundaries and find their forward cell free: that move is done here, on
@@ -361,28 +367,42 @@ AJ_HOT_INLINE void occupied_sparse(sca_t *s, rng_t *r, unsigned c, unsigned bi, 
     unsigned L = s->p.L, lane1 = 0u - (unsigned)(c >= L), x = c - (L & lane1);
     unsigned fi = bi / 64u, j = bi % 64u; /* the word in the flat view, the bit */
     lat_word_t *own = flat_at(lat, LAT_OCC, fi), *dir = flat_at(lat, LAT_DIR, fi);
-    if (AJ_LIKELY(j - 3u <= 57u && x - 3u <= L - 7u)) {
+    /* Bits j - 1 .. j + 1 in the word; the target neither column 0 nor L-1. */
+    if (AJ_LIKELY(j - 1u <= 61u && x - 2u <= L - 5u)) {
         lat_word_t dw = *dir;
         unsigned right = (unsigned)(dw >> j) & 1u, fj = right ? j + 1u : j - 1u;
         if (AJ_LIKELY(!((ow >> fj) & 1u))) {
             lat_word_t *phe = flat_at(lat, LAT_PHE, fi);
             lat_word_t tw = *flat_at(lat, LAT_OCC, lane1 ? fi - LAT_WORDS : fi + LAT_WORDS);
-            lat_word_t xb = (lat_word_t)1 << j, fb = (lat_word_t)1 << fj, win, both;
-            unsigned lo = right ? j : fj;
-            int x0 = (int)x, fx = (int)(x - j + fj);
+            lat_word_t xb = (lat_word_t)1 << j, fb = (lat_word_t)1 << fj;
+            unsigned lo = right ? j : fj; /* the bit of the lower of the two columns */
+            int x0 = (int)x, fx = (int)(x - j + fj), base = x0 - (int)j;
             if (!rng_bernoulli(r, ((*phe >> fj) & 1u) ? s->p.Q : s->p.q))
                 return;
-            /* Step 3 within the word (the target is neither column 0 nor L-1). */
+            /* Step 3 within the word. */
             ow ^= xb | fb;
             *own = ow;
             *phe |= fb;
             *dir = (dw & ~fb) | (right ? fb : 0u);
             s->c.moves++;
-            /* The columns change if x empties or fx fills. */
-            if (!(tw & xb) || !(tw & fb)) {
-                win = ((ow | tw) >> (lo - 2u)) & 63u;
-                both = ((ow & tw) >> (lo - 2u)) & 63u;
-                if ((win & (win - 1u)) || both) {
+            /* The columns change if x empties or fx fills. When the columns
+             * lo - 4 .. lo + 5 lie in the word, the tracker is left as it is
+             * if the mover is alone in lo - 2 .. lo + 3, or if double gaps
+             * at lo - 4 and lo + 4 keep every run there inside those six
+             * columns, which hold too few particles to matter (as
+             * clu_pbc_quiet says). All without branches: each would be
+             * mispredicted often. */
+            {
+                unsigned near = (unsigned)(lo - 4u <= 54u), at = near ? lo : 4u;
+                lat_word_t occ = ow | tw;
+                lat_word_t win = (occ >> (at - 2u)) & 63u, both = ((ow & tw) >> (at - 2u)) & 63u;
+                unsigned lone = (unsigned)!(win & (win - 1u)) & (unsigned)!both;
+                unsigned walled = (unsigned)!((occ >> (at - 4u)) & 0x303u);
+                unsigned n = pop6[win] + pop6[both];
+                unsigned quiet = lone | (walled & clu_pbc_few(&s->pbc, base + (int)at - 2,
+                                                             base + (int)at + 3, n));
+                unsigned change = (unsigned)!(tw & xb) | (unsigned)!(tw & fb);
+                if (change & ((near & quiet) ^ 1u)) {
                     bool inside = clu_pbc_contains(&s->pbc, x0);
                     clu_pbc_update(lat, &s->pbc, x0 < fx ? x0 : fx, x0 < fx ? fx : x0);
                     if (inside && !clu_pbc_contains(&s->pbc, fx))
