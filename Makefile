@@ -29,7 +29,8 @@ HOST_ONLY_TEST_SRC += tests/test_fit.c
 # The engines against the exact chain on tiny lattices, and against each other.
 HOST_ONLY_TEST_SRC += tests/test_exact_chain.c tests/test_engine_equiv.c
 TEST_SRC := $(filter-out tests/main_%.c tests/freestanding_%.c tests/suites_one.c,$(wildcard tests/*.c))
-BOARD_TEST_SRC := $(filter-out $(HOST_ONLY_TEST_SRC),$(TEST_SRC))
+# BOARD_TEST_EXCLUDE (board.mk): suites of features a board leaves out.
+BOARD_TEST_SRC := $(filter-out $(HOST_ONLY_TEST_SRC) $(BOARD_TEST_EXCLUDE),$(TEST_SRC))
 
 obj = $(patsubst %,$(BUILD)/obj/%.o,$(basename $(1)))
 CORE_OBJ = $(call obj,$(CORE_SRC))

@@ -64,7 +64,7 @@ static bool classes_hold(const rf_t *r)
     unsigned count[RF_CLASSES] = {0, 0, 0}, j;
     int y, x, k;
     for (y = 0; y < 2; y++)
-        for (x = 0; x < r->s.p.L; x++) {
+        for (x = 0; x < (int)r->s.p.L; x++) {
             int want = recount(r, y, x);
             if (rf_class_of(r, y, x) != want) {
                 ut_fail_i64(UT_ROM_STR(__FILE__), __LINE__, UT_ROM_STR("class == recount"),
@@ -204,24 +204,35 @@ UT_TEST(a_long_skip_records_the_unchanged_state_at_every_mcs_it_crosses)
 
 UT_TEST(updates_split_into_pieces_give_the_same_run_as_in_one_piece)
 {
-    static rf_t whole;
+    /* One engine at a time (two do not fit a small board's RAM): the run in
+     * one piece is kept as counts and lattice words, then replayed. */
+    static lat_word_t occ[2][LAT_WORDS], phe[2][LAT_WORDS];
     sca_params_t p;
+    uint64_t moves, flux, leaving;
     int y, w;
     params(&p, 45, 30, P_095, P_025, P_030, 21);
-    UT_EQ_INT(rf_init(&whole, &p), AJ_OK);
     UT_EQ_INT(rf_init(&rf, &p), AJ_OK);
-    rf_updates(&whole, 9000);
+    rf_updates(&rf, 9000);
+    moves = rf.s.c.moves;
+    flux = rf.s.c.flux_events;
+    leaving = rf.s.c.leaving_events;
+    for (y = 0; y < 2; y++)
+        for (w = 0; w < (int)LAT_WORDS; w++) {
+            occ[y][w] = rf.s.lat.w[LAT_OCC][y][w];
+            phe[y][w] = rf.s.lat.w[LAT_PHE][y][w];
+        }
+    UT_EQ_INT(rf_init(&rf, &p), AJ_OK);
     rf_updates(&rf, 1);
     rf_updates(&rf, 4499);
     rf_updates(&rf, 3);
     rf_updates(&rf, 4497);
-    UT_EQ(rf.s.c.moves, whole.s.c.moves);
-    UT_EQ(rf.s.c.flux_events, whole.s.c.flux_events);
-    UT_EQ(rf.s.c.leaving_events, whole.s.c.leaving_events);
+    UT_EQ(rf.s.c.moves, moves);
+    UT_EQ(rf.s.c.flux_events, flux);
+    UT_EQ(rf.s.c.leaving_events, leaving);
     for (y = 0; y < 2; y++)
         for (w = 0; w < (int)LAT_WORDS; w++) {
-            UT_EQ(rf.s.lat.w[LAT_OCC][y][w], whole.s.lat.w[LAT_OCC][y][w]);
-            UT_EQ(rf.s.lat.w[LAT_PHE][y][w], whole.s.lat.w[LAT_PHE][y][w]);
+            UT_EQ(rf.s.lat.w[LAT_OCC][y][w], occ[y][w]);
+            UT_EQ(rf.s.lat.w[LAT_PHE][y][w], phe[y][w]);
         }
 }
 
