@@ -1,0 +1,376 @@
+/* multispin.c - MS_SLOTS systems of the SCA updated together, one per bit. */
+#include "multispin.h"
+#include "aj_err.h"
+#include "cluster.h"
+
+#define ONES ((ms_word_t)~(ms_word_t)0)
+#define SLOT(s) ((ms_word_t)((ms_word_t)1 << (s)))
+
+/* SplitMix64's output number ctr of the stream whose state starts at key:
+ * a counter-based generator, so any word of it costs the same and none
+ * depends on which others were drawn. */
+static inline uint64_t ms_mix(uint64_t key, uint64_t ctr)
+{
+    uint64_t z = key + (ctr + 1u) * 0x9E3779B97F4A7C15u;
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9u;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBu;
+    return z ^ (z >> 31);
+}
+
+/* The slots of need whose Bernoulli draw number ctr / 32 succeeds: slot s
+ * uses probability khi where bit s of sel is set, klo where it is clear.
+ * A slot is decided at the first plane where its uniform's bit differs
+ * from its threshold's (u < p when p has the 1); ties to the end are u == p,
+ * a failure. */
+static inline ms_word_t ms_draw(const ms_t *m, uint64_t ctr, ms_word_t need, ms_word_t sel,
+                                int khi, int klo)
+{
+    const ms_word_t *hi = m->thr[khi], *lo = m->thr[klo];
+    ms_word_t nsel = (ms_word_t)~sel;
+    ms_word_t res = need & ((m->one[khi] & sel) | (m->one[klo] & nsel));
+    ms_word_t und = need & ((m->nz[khi] & sel) | (m->nz[klo] & nsel)) & (ms_word_t)~res;
+    unsigned b;
+    for (b = 0; und && b < MS_PLANES; b++) {
+        ms_word_t u = (ms_word_t)ms_mix(m->key, ctr + b);
+        ms_word_t p = (hi[b] & sel) | (lo[b] & nsel);
+        ms_word_t d = (u ^ p) & und;
+        res |= d & p;
+        und &= (ms_word_t)~d;
+    }
+    return res;
+}
+
+/* Add one to the bit-sliced counter v in the slots of carry. */
+static inline void vadd(ms_word_t *v, ms_word_t carry)
+{
+    unsigned i;
+    for (i = 0; carry && i < MS_VBITS; i++) {
+        ms_word_t t = v[i] & carry;
+        v[i] ^= carry;
+        carry = t;
+    }
+}
+
+static uint64_t vget(const ms_word_t *v, unsigned s)
+{
+    uint64_t n = 0;
+    unsigned i;
+    for (i = 0; i < MS_VBITS; i++)
+        n |= (uint64_t)((v[i] >> s) & 1u) << i;
+    return n;
+}
+
+static void fold(ms_t *m)
+{
+    unsigned s, i;
+    for (s = 0; s < m->nslots; s++) {
+        m->c[s].moves += vget(m->v_moves, s);
+        m->c[s].flux_events += vget(m->v_flux, s);
+    }
+    for (i = 0; i < MS_VBITS; i++)
+        m->v_moves[i] = m->v_flux[i] = 0;
+    m->pending = 0;
+}
+
+static bool slot_occ(const ms_t *m, unsigned s, unsigned y, unsigned x)
+{
+    return (m->w[LAT_OCC][y][x + 1u] >> s) & 1u;
+}
+
+static void slot_set(ms_t *m, int plane, unsigned s, unsigned y, unsigned x)
+{
+    m->w[plane][y][x + 1u] |= SLOT(s);
+}
+
+/* sca_init's place_random and place_block, into slot s. */
+static void place(ms_t *m, unsigned s, const sca_params_t *p)
+{
+    rng_t r;
+    unsigned k, c, y, x;
+    if (p->init == SCA_INIT_PBC) {
+        unsigned mm = p->N / 2u, x0 = (p->L - mm) / 2u, i;
+        for (i = 0; i < mm; i++)
+            for (y = 0; y < 2u; y++) {
+                slot_set(m, LAT_OCC, s, y, x0 + i);
+                if (i < mm / 2u)
+                    slot_set(m, LAT_DIR, s, y, x0 + i);
+            }
+        return;
+    }
+    rng_seed(&r, p->seed);
+    for (k = 0; k < p->N; k++) {
+        do {
+            c = rng_below(&r, m->cells);
+            y = c >= p->L;
+            x = y ? c - p->L : c;
+        } while (slot_occ(m, s, y, x));
+        slot_set(m, LAT_OCC, s, y, x);
+        if (rng_bernoulli(&r, RNG_PROB_HALF))
+            slot_set(m, LAT_DIR, s, y, x);
+    }
+}
+
+static void zero_counts(sca_counts_t *c)
+{
+    c->mcs = c->moves = c->flux_events = c->leaving_events = 0;
+    c->n_sum = c->s_sum = c->cluster_sum = c->size_sum = 0;
+}
+
+int ms_init(ms_t *m, uint16_t L, uint64_t seed, const sca_params_t *p, unsigned nslots)
+{
+    unsigned s, k, b, y, x;
+    if (L < 2 || L > ANTJAM_MAX_L)
+        return AJ_ERR_L;
+    if (nslots < 1 || nslots > MS_SLOTS)
+        return AJ_ERR_ARG;
+    for (s = 0; s < nslots; s++) {
+        int err = sca_validate(&p[s]);
+        if (err)
+            return err;
+        if (p[s].L != L)
+            return AJ_ERR_L;
+    }
+    m->L = L;
+    m->cells = (uint16_t)(2u * L);
+    m->cell_mask = (uint16_t)rng_mask_for(m->cells);
+    m->nslots = (uint8_t)nslots;
+    m->used = nslots == MS_SLOTS ? ONES : (ms_word_t)(SLOT(nslots) - 1u);
+    for (k = 0; k < LAT_PLANES; k++)
+        for (y = 0; y < 2u; y++)
+            for (x = 0; x < L + 2u; x++)
+                m->w[k][y][x] = 0;
+    for (y = 0; y < 2u; y++) {
+        m->w[LAT_OCC][y][0] = ONES;
+        m->w[LAT_OCC][y][L + 1u] = ONES;
+    }
+    for (k = 0; k < MS_PROBS; k++) {
+        m->one[k] = m->nz[k] = 0;
+        for (b = 0; b < MS_PLANES; b++)
+            m->thr[k][b] = 0;
+    }
+    for (b = 0; b < MS_VBITS; b++)
+        m->v_moves[b] = m->v_flux[b] = 0;
+    m->pending = 0;
+    for (s = 0; s < MS_SLOTS; s++) {
+        zero_counts(&m->c[s]);
+        m->N[s] = 0;
+    }
+    for (s = 0; s < nslots; s++) {
+        prob_t pr[MS_PROBS];
+        pr[MS_Q] = p[s].Q;
+        pr[MS_QB] = p[s].q;
+        pr[MS_F] = p[s].f;
+        for (k = 0; k < MS_PROBS; k++) {
+            if (pr[k] >= RNG_PROB_ONE)
+                m->one[k] |= SLOT(s);
+            else if (pr[k])
+                m->nz[k] |= SLOT(s);
+            for (b = 0; b < MS_PLANES; b++)
+                if (pr[k] < RNG_PROB_ONE && ((pr[k] >> (30u - b)) & 1u))
+                    m->thr[k][b] |= SLOT(s);
+        }
+        m->N[s] = p[s].N;
+        place(m, s, &p[s]);
+    }
+    rng_seed(&m->pick, seed);
+    m->key = rng_derive(seed, MS_KEY_A, MS_KEY_B);
+    m->upd = 0;
+    m->t = 0;
+    m->scratch.L = L;
+    return AJ_OK;
+}
+
+/* Step 3 into one target (lane ty, padded column tx) for the slots of mt;
+ * dr is the movers' direction word. Returns the flux events' slots. */
+static inline ms_word_t arrive(ms_t *m, unsigned ty, unsigned tx, ms_word_t mt, ms_word_t dr)
+{
+    ms_word_t *d = &m->w[LAT_DIR][ty][tx];
+    ms_word_t dnew = tx == m->L ? 0 : tx == 1u ? ONES : dr;
+    m->w[LAT_OCC][ty][tx] |= mt;
+    m->w[LAT_PHE][ty][tx] |= mt;
+    *d = (*d & (ms_word_t)~mt) | (mt & dnew);
+    return tx == 1u ? mt & (ms_word_t)~dr : 0;
+}
+
+void ms_update(ms_t *m)
+{
+    unsigned c = rng_below_masked(&m->pick, m->cells, m->cell_mask);
+    unsigned y = c >= m->L, x = (y ? c - m->L : c) + 1u, z = 1u - y;
+    ms_word_t *o0 = m->w[LAT_OCC][y], *o1 = m->w[LAT_OCC][z];
+    ms_word_t *p0 = m->w[LAT_PHE][y], *p1 = m->w[LAT_PHE][z];
+    ms_word_t o = o0[x];
+    uint64_t ctr = m->upd * 64u;
+
+    if (o) {
+        ms_word_t dr = m->w[LAT_DIR][y][x];
+        ms_word_t R = o & dr, Lf = o & (ms_word_t)~dr;
+        /* The five neighbours' free masks. */
+        ms_word_t a = (ms_word_t)~o0[x + 1u], b = (ms_word_t)~o1[x + 1u], sd = (ms_word_t)~o1[x];
+        ms_word_t e = (ms_word_t)~o1[x - 1u], g = (ms_word_t)~o0[x - 1u];
+        ms_word_t r1, r2, r3, r4, r5, l1, l2, l3, l4, l5, rem;
+        ms_word_t tf, tdf, ts, tdb, tb, ph, mv;
+        /* Rightward: (y,x+1) (z,x+1) (z,x) (z,x-1) (y,x-1). */
+        r1 = R & a;
+        rem = R & (ms_word_t)~a;
+        r2 = rem & b;
+        rem &= (ms_word_t)~b;
+        r3 = rem & sd;
+        rem &= (ms_word_t)~sd;
+        r4 = rem & e;
+        rem &= (ms_word_t)~e;
+        r5 = rem & g;
+        /* Leftward: (y,x-1) (z,x-1) (z,x) (z,x+1) (y,x+1). */
+        l1 = Lf & g;
+        rem = Lf & (ms_word_t)~g;
+        l2 = rem & e;
+        rem &= (ms_word_t)~e;
+        l3 = rem & sd;
+        rem &= (ms_word_t)~sd;
+        l4 = rem & b;
+        rem &= (ms_word_t)~b;
+        l5 = rem & a;
+        tf = r1 | l5;  /* (y, x+1) */
+        tdf = r2 | l4; /* (z, x+1) */
+        ts = r3 | l3;  /* (z, x) */
+        tdb = r4 | l2; /* (z, x-1) */
+        tb = r5 | l1;  /* (y, x-1) */
+        ph = (tf & p0[x + 1u]) | (tdf & p1[x + 1u]) | (ts & p1[x]) | (tdb & p1[x - 1u]) |
+             (tb & p0[x - 1u]);
+        mv = ms_draw(m, ctr, tf | tdf | ts | tdb | tb, ph, MS_Q, MS_QB);
+        if (mv) {
+            ms_word_t fl = 0;
+            if (tf & mv)
+                fl |= arrive(m, y, x + 1u, tf & mv, dr);
+            if (tdf & mv)
+                fl |= arrive(m, z, x + 1u, tdf & mv, dr);
+            if (ts & mv)
+                fl |= arrive(m, z, x, ts & mv, dr);
+            if (tdb & mv)
+                fl |= arrive(m, z, x - 1u, tdb & mv, dr);
+            if (tb & mv)
+                fl |= arrive(m, y, x - 1u, tb & mv, dr);
+            o0[x] &= (ms_word_t)~mv;
+            m->w[LAT_DIR][y][x] &= (ms_word_t)~mv;
+            vadd(m->v_moves, mv);
+            if (fl)
+                vadd(m->v_flux, fl);
+        }
+    }
+    {
+        /* Step 4: the slots where c is empty now and holds pheromone. */
+        ms_word_t need = (ms_word_t)~o0[x] & p0[x] & m->nz[MS_F];
+        ms_word_t gone = m->one[MS_F] & (ms_word_t)~o0[x];
+        if (need)
+            gone |= ms_draw(m, ctr + 32u, need, ONES, MS_F, MS_F);
+        p0[x] &= (ms_word_t)~gone;
+    }
+    m->upd++;
+    if (++m->pending == (1u << MS_VBITS) - 1u)
+        fold(m);
+}
+
+/* Transpose a square bit matrix: bit j of a[i] goes to bit i of a[j]. */
+static void transpose(ms_word_t *a)
+{
+    unsigned j, k;
+    ms_word_t mask = ONES >> (MS_SLOTS / 2);
+    for (j = MS_SLOTS / 2; j; j >>= 1, mask ^= (ms_word_t)(mask << j)) {
+        for (k = 0; k < MS_SLOTS; k = ((k | j) + 1u) & ~j) {
+            ms_word_t t = ((a[k] >> j) ^ a[k | j]) & mask;
+            a[k] ^= (ms_word_t)(t << j);
+            a[k | j] ^= t;
+        }
+    }
+}
+
+/* Columns xb .. xb + MS_SLOTS - 1 of one lane of a lat_t plane (zeroed). */
+static void put_cols(lat_word_t *dst, unsigned xb, ms_word_t bits)
+{
+#if LAT_WBITS >= ANTJAM_MS_BITS
+    dst[xb / LAT_WBITS] |= (lat_word_t)((lat_word_t)bits << (xb % LAT_WBITS));
+#else
+    unsigned k;
+    for (k = 0; k < ANTJAM_MS_BITS / LAT_WBITS; k++)
+        if (xb / LAT_WBITS + k < LAT_WORDS)
+            dst[xb / LAT_WBITS + k] = (lat_word_t)(bits >> (k * LAT_WBITS));
+#endif
+}
+
+/* sca_mcs's snapshot, slot by slot: transpose the occupancy into per-slot
+ * column words, then the lattice's own census. */
+static void census(ms_t *m)
+{
+    unsigned L = m->L, nb = (L + MS_SLOTS - 1u) / MS_SLOTS, nw = (L - 1u) / LAT_WBITS + 1u;
+    unsigned y, blk, j, s, i;
+    for (y = 0; y < 2u; y++)
+        for (blk = 0; blk < nb; blk++) {
+            ms_word_t *a = m->tr[y][blk];
+            for (j = 0; j < MS_SLOTS; j++) {
+                unsigned x = blk * MS_SLOTS + j;
+                a[j] = x < L ? m->w[LAT_OCC][y][x + 1u] : 0;
+            }
+            transpose(a);
+        }
+    for (s = 0; s < m->nslots; s++) {
+        clu_census_t cen;
+        sca_counts_t *c = &m->c[s];
+        uint32_t sn;
+        for (y = 0; y < 2u; y++) {
+            lat_word_t *w = m->scratch.w[LAT_OCC][y];
+            for (i = 0; i < nw; i++)
+                w[i] = 0;
+            for (blk = 0; blk < nb; blk++)
+                put_cols(w, blk * MS_SLOTS, m->tr[y][blk][s]);
+        }
+        clu_census(&m->scratch, &cen);
+        sn = cen.clusters ? (((uint32_t)cen.size_sum << SCA_S_FRAC_BITS) + cen.clusters / 2u) /
+                                cen.clusters
+                          : 0;
+        c->mcs++;
+        c->n_sum += cen.pbc.count;
+        c->s_sum += sn;
+        c->cluster_sum += cen.clusters;
+        c->size_sum += cen.size_sum;
+    }
+}
+
+void ms_mcs(ms_t *m)
+{
+    unsigned k;
+    for (k = 0; k < m->cells; k++)
+        ms_update(m);
+    fold(m);
+    m->t++;
+    census(m);
+}
+
+void ms_counts(const ms_t *m, unsigned s, sca_counts_t *out)
+{
+    sca_counts_copy(out, &m->c[s]);
+    out->moves += vget(m->v_moves, s);
+    out->flux_events += vget(m->v_flux, s);
+}
+
+void ms_reset_counts(ms_t *m)
+{
+    unsigned s;
+    fold(m);
+    for (s = 0; s < MS_SLOTS; s++)
+        zero_counts(&m->c[s]);
+}
+
+void ms_lattice(const ms_t *m, unsigned s, lat_t *out)
+{
+    unsigned y, x;
+    lat_clear(out, m->L);
+    for (y = 0; y < 2u; y++)
+        for (x = 0; x < m->L; x++) {
+            if (slot_occ(m, s, y, x)) {
+                lat_set(out, LAT_OCC, (int)y, (int)x);
+                if ((m->w[LAT_DIR][y][x + 1u] >> s) & 1u)
+                    lat_set(out, LAT_DIR, (int)y, (int)x);
+            }
+            if ((m->w[LAT_PHE][y][x + 1u] >> s) & 1u)
+                lat_set(out, LAT_PHE, (int)y, (int)x);
+        }
+}

@@ -1,0 +1,169 @@
+/* multispin.h - the multispin engine: up to MS_SLOTS systems of the SCA
+ * (docs/model.md, section 1) at one lane length L, one system per bit slot
+ * of a machine word, updated together with word operations. Owns ms_t.
+ *
+ * Slots: slot s is bit s of every word. Each slot has its own N, Q, q, f,
+ * initial condition and initial-condition seed (an sca_params_t whose L is
+ * the word's), its own particles, directions and pheromone, its own
+ * Bernoulli draws and its own counters. All slots share L and the cell
+ * pick: every elementary update picks one cell c uniformly among the 2L
+ * from one xoshiro128** stream (rng.h, rng_below), the same c for every
+ * slot, which for each slot alone is exactly the model's step 1. Steps 2-4
+ * are evaluated for all slots at once on the words of c and its neighbours
+ * (rightward and leftward particles by masks; the first free candidate of
+ * each slot peeled off in the candidate order).
+ *
+ * Bernoulli draws, bit-sliced: probabilities are prob_t (rng.h), resolution
+ * 2^-31, kept as 31 bit planes per probability (plane 0 = bit 30). A draw
+ * compares a 31-bit uniform u against the slot's threshold p, most
+ * significant plane first, and succeeds when u < p (p = 2^31: always). Bit
+ * plane b of u for all slots is one word B(update, draw, b) from a
+ * counter-based generator: SplitMix64's output number
+ * 64 update + 32 draw + b of a stream keyed by the word's seed (draw 0 is
+ * the move, draw 1 the evaporation; a 32-bit word keeps the low 32 bits).
+ * Planes are generated only until no slot that needs the draw is still
+ * tied, but since every word is a fixed function of its counter, how many
+ * planes were drawn (which depends on the other slots) never changes the
+ * bits a slot sees. So each slot's chance is exactly p / 2^31, and a slot's
+ * trajectory depends only on its own parameters and initial condition, the
+ * pick stream and the bit key: changing the other slots changes nothing in
+ * it (tests/test_multispin.c checks this).
+ *
+ * Slots that share a word share the pick stream, so they are not
+ * independent of one another: error bars come from independent words
+ * (different seeds) or batch means, never from the spread of the slots of
+ * one word.
+ *
+ * Measured per slot: moves, flux events, and once per MCS the census of
+ * sca_mcs (n(t), round(S(t) 2^16), clusters, their summed size) into an
+ * sca_counts_t, so that report.h's sca_J, sca_v, sca_S and sca_n_bar apply.
+ * Leaving events (T_leaving) are not measured: they need the PBC tracked
+ * slot by slot at every move, which would cost more than the rest of the
+ * engine; `leaving_events` stays 0, and T_leaving comes from the scalar
+ * engines (sca.h, rfree.h).
+ *
+ * Memory: ms_t holds 3 planes x 2 lanes x (ANTJAM_MAX_L + 2) words of
+ * MS_SLOTS bits, 93 threshold words, 2 x 16 bit-sliced counter words, one
+ * sca_counts_t (64 bytes) and an N per slot, and one lat_t for the census:
+ * about 6 (ANTJAM_MAX_L + 2) MS_SLOTS / 8 + 72 MS_SLOTS + 125 MS_SLOTS / 8
+ * + 6 ANTJAM_MAX_L / 8 + 100 bytes (28 KB at ANTJAM_MAX_L = 500 with 64
+ * slots; the host's ANTJAM_MAX_L = 4096 makes it 206 KB: place it static).
+ *
+ * Options: ANTJAM_MS_BITS, the word width and so the slot count, 32 or 64
+ * (default 64 where lattice words are 64 bits, the host; 32 elsewhere).
+ * Results of a slot do not depend on it except through the generator's
+ * word (a 32-bit word sees the low half of each 64-bit output).
+ */
+#ifndef MULTISPIN_H
+#define MULTISPIN_H
+
+#include <stdbool.h>
+#include <stdint.h>
+#include "lattice.h"
+#include "rng.h"
+#include "sca.h"
+
+#ifndef ANTJAM_MS_BITS
+#if ANTJAM_WORD_BITS == 64
+#define ANTJAM_MS_BITS 64
+#else
+#define ANTJAM_MS_BITS 32
+#endif
+#endif
+
+#if ANTJAM_MS_BITS == 64
+typedef uint64_t ms_word_t;
+#elif ANTJAM_MS_BITS == 32
+typedef uint32_t ms_word_t;
+#else
+#error "ANTJAM_MS_BITS must be 32 or 64"
+#endif
+
+/* Slots per word. */
+#define MS_SLOTS ANTJAM_MS_BITS
+/* Columns per lane in the words: L plus a full (never free) column either side. */
+#define MS_COLS (ANTJAM_MAX_L + 2)
+/* Blocks of MS_SLOTS columns per lane (the census transposes them). */
+#define MS_BLOCKS ((ANTJAM_MAX_L + MS_SLOTS - 1) / MS_SLOTS)
+/* Planes of a probability's threshold (bits 30 .. 0). */
+#define MS_PLANES 31
+/* Planes of the bit-sliced counters of moves and flux events: they are
+ * folded into the 64-bit totals before 2^16 - 1 updates have passed. */
+#define MS_VBITS 16
+
+enum { MS_Q = 0, MS_QB = 1, MS_F = 2, MS_PROBS = 3 };
+
+typedef struct {
+    /* w[plane][lane][x + 1]: bit s is slot s's cell (lane, x); planes as
+     * lattice.h's (LAT_OCC, LAT_DIR, LAT_PHE). Columns 0 and L + 1 are
+     * always occupied in every slot (no candidate there is ever free), and
+     * the direction bit of an empty cell is always 0. */
+    ms_word_t w[LAT_PLANES][2][MS_COLS];
+    /* thr[k][b]: bit s is bit 30 - b of slot s's probability k (Q, q, f);
+     * one[k]: the slots whose probability k is 1 (2^31). */
+    ms_word_t thr[MS_PROBS][MS_PLANES];
+    ms_word_t one[MS_PROBS];
+    /* The slots in use (the others stay empty and count nothing). */
+    ms_word_t used;
+    /* Bit-sliced counters of moves and flux events since the last fold:
+     * slot s's count is sum over i of bit s of v[i] times 2^i. */
+    ms_word_t v_moves[MS_VBITS];
+    ms_word_t v_flux[MS_VBITS];
+    /* Updates since the last fold (at most 2^16 - 1). */
+    uint32_t pending;
+    /* The counters of each slot (leaving_events is always 0), moves and
+     * flux events as of the last fold. */
+    sca_counts_t c[MS_SLOTS];
+    /* N of each slot (0 for an unused slot). */
+    uint16_t N[MS_SLOTS];
+    /* The cell pick stream, shared by all slots. */
+    rng_t pick;
+    /* The key of the counter-based bit stream of the Bernoulli draws. */
+    uint64_t key;
+    /* Elementary updates since ms_init (the draws' counter). */
+    uint64_t upd;
+    /* MCS done since ms_init. */
+    uint64_t t;
+    uint16_t L;
+    uint16_t cells;     /* 2L */
+    uint16_t cell_mask; /* rng_mask_for(2L) */
+    uint8_t nslots;     /* slots in use: 0 .. nslots - 1 */
+    /* The slots whose probability k is not 0 (the others need no draw). */
+    ms_word_t nz[MS_PROBS];
+    /* The census's transposed occupancy: tr[lane][block][s] holds slot s's
+     * columns MS_SLOTS block .. MS_SLOTS block + MS_SLOTS - 1, bit by column. */
+    ms_word_t tr[2][MS_BLOCKS][MS_SLOTS];
+    /* Scratch for the census of one slot. */
+    lat_t scratch;
+} ms_t;
+
+/* Start a word at lane length L (2 .. ANTJAM_MAX_L) with nslots (1 ..
+ * MS_SLOTS) slots: slot s runs p[s], whose L must be L (sca_validate's
+ * rules apply; p[s].seed seeds that slot's initial condition exactly as
+ * sca_init does, so slot s's initial lattice is sca_init's for p[s]). seed
+ * gives the pick stream (rng_seed(seed)) and the bit key
+ * (rng_derive(seed, MS_KEY_A, MS_KEY_B)). Slots nslots .. MS_SLOTS - 1 are
+ * unused. AJ_OK, or the first error (aj_err.h) of the first slot that has
+ * one, or AJ_ERR_L; on an error the word is not usable. */
+#define MS_KEY_A 0x6d756c7469737069u /* "multispi" */
+#define MS_KEY_B 1u
+int ms_init(ms_t *m, uint16_t L, uint64_t seed, const sca_params_t *p, unsigned nslots);
+
+/* One elementary update of every slot (model section 1, steps 1-4). */
+void ms_update(ms_t *m);
+
+/* One MCS: 2L updates, then each slot's census (sca_mcs's snapshot) into
+ * its counters. */
+void ms_mcs(ms_t *m);
+
+/* Slot s's counters now (moves and flux events exact, with the bit-sliced
+ * part added). */
+void ms_counts(const ms_t *m, unsigned s, sca_counts_t *out);
+
+/* Start a new measurement window in every slot (the lattices go on). */
+void ms_reset_counts(ms_t *m);
+
+/* Slot s's lattice as a lat_t (direction bits only on occupied cells). */
+void ms_lattice(const ms_t *m, unsigned s, lat_t *out);
+
+#endif
