@@ -31,6 +31,7 @@ const ut_suite_t *const all_suites[] = {
     &suite_fit,
     &suite_exact_chain,
     &suite_engine_equiv,
+    &suite_multispin,
 #endif
 };
 const unsigned all_suites_n = sizeof all_suites / sizeof all_suites[0];

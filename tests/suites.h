@@ -28,6 +28,7 @@ extern const ut_suite_t suite_langevin_stats;
 extern const ut_suite_t suite_fit;
 extern const ut_suite_t suite_exact_chain;
 extern const ut_suite_t suite_engine_equiv;
+extern const ut_suite_t suite_multispin;
 
 extern const ut_suite_t *const all_suites[];
 extern const unsigned all_suites_n;
