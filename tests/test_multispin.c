@@ -20,7 +20,10 @@
  *   df + 4.75 sqrt(2 df) + 15, an upper-tail chance below about 1e-6, or
  *   when a slot reaches a state of exact chance 0.
  * - Slot independence: a slot's lattice and counters do not change, bit
- *   for bit, when the other slots' parameters, seeds or number change.
+ *   for bit, when the other slots' parameters, seeds or number change; and
+ *   slots in one state, given the shared pick, draw independently (the
+ *   number that move, or whose picked empty cell loses its pheromone, is
+ *   binomial; the same chi-square threshold).
  * - Statistical equivalence with the sequential engine at 16 points (L =
  *   100; free flow, near the threshold, jammed, dense; f = 0, 0.01, 0.3,
  *   1): J, v, S and n_bar within SIGMAS standard errors of the difference.
@@ -424,6 +427,71 @@ UT_TEST(a_slots_lattice_and_counters_do_not_change_when_the_other_slots_change)
     UT_CHECK(differ >= 20u); /* the changed slots did change */
 }
 
+/* ---- Slots draw their own bits ---- */
+
+#define BI_WORDS 4000u
+
+/* X^2 of counts[0 .. MS_SLOTS] against Binomial(MS_SLOTS, 1/2), pooled
+ * tails; true when it passes the threshold of the exact-chain test. */
+static bool binomial_fits(const uint32_t *counts, unsigned n)
+{
+    static double law[MS_SLOTS + 1];
+    static uint32_t hist[MS_SLOTS + 1];
+    double x2, c = 1;
+    unsigned k, df;
+    for (k = 0; k <= MS_SLOTS; k++) {
+        law[k] = c * ldexp(1.0, -(int)MS_SLOTS);
+        c = c * (MS_SLOTS - k) / (k + 1.0);
+        hist[k] = counts[k];
+    }
+    if (!chi_square(hist, law, MS_SLOTS + 1u, n, &x2, &df))
+        return false;
+    return df > 5u && x2 <= df + 4.75 * sqrt(2.0 * df) + 15.0;
+}
+
+UT_TEST(slots_in_the_same_state_draw_independent_bits_so_their_moves_and_evaporations_are_binomial)
+{
+    static sca_params_t p[MS_SLOTS];
+    static uint32_t movers[MS_SLOTS + 1], evaps[MS_SLOTS + 1];
+    unsigned w, s, nm = 0, ne = 0, k;
+    for (k = 0; k <= MS_SLOTS; k++)
+        movers[k] = evaps[k] = 0;
+    /* Every slot the same: one particle on L = 2, Q = q = f = 1/2, and every
+     * cell marked with pheromone (written into the words). Given the shared
+     * pick, the slots' moves (the particle's cell) or evaporations (an
+     * empty cell) are then independent Bernoulli(1/2) draws. */
+    for (w = 0; w < 4u * BI_WORDS; w++) {
+        unsigned y, x, n = 0;
+        sca_counts_t c;
+        for (s = 0; s < MS_SLOTS; s++)
+            params(&p[s], 2, 1, P_050, P_050, P_050, 31u + w);
+        UT_EQ_INT(ms_init(&ms_a, 2, rng_derive(32u, w, 0), p, MS_SLOTS), AJ_OK);
+        for (y = 0; y < 2u; y++)
+            for (x = 0; x < 2u; x++)
+                ms_a.w[LAT_PHE][y][x + 1u] = (ms_word_t)~(ms_word_t)0;
+        ms_update(&ms_a);
+        for (s = 0; s < MS_SLOTS; s++) {
+            ms_counts(&ms_a, s, &c);
+            n += (unsigned)c.moves;
+        }
+        if (n) {
+            movers[n]++;
+            nm++;
+        } else { /* an empty cell was picked (or, with chance 2^-64, none moved) */
+            unsigned gone = 0;
+            for (y = 0; y < 2u; y++)
+                for (x = 0; x < 2u; x++)
+                    for (s = 0; s < MS_SLOTS; s++)
+                        gone += !slot_bit(&ms_a, LAT_PHE, s, y, x);
+            evaps[gone]++;
+            ne++;
+        }
+    }
+    UT_CHECK(nm > BI_WORDS / 2u && ne > BI_WORDS);
+    UT_CHECK(binomial_fits(movers, nm));
+    UT_CHECK(binomial_fits(evaps, ne));
+}
+
 /* ---- Statistical equivalence with the sequential engine ---- */
 
 #define EQ_L 100u
@@ -669,6 +737,7 @@ static const ut_case_t cases[] = {
     UT_CASE(each_slot_follows_the_exact_chain_on_L_2_after_k_updates),
     UT_CASE(each_slot_follows_the_exact_chain_on_L_3_after_k_updates),
     UT_CASE(a_slots_lattice_and_counters_do_not_change_when_the_other_slots_change),
+    UT_CASE(slots_in_the_same_state_draw_independent_bits_so_their_moves_and_evaporations_are_binomial),
     UT_CASE(each_slot_gives_the_sequential_engines_J_v_S_and_n_bar_at_16_points),
     UT_CASE(one_particle_and_a_full_lattice_keep_their_particles_and_unused_slots_stay_empty),
     UT_CASE(pheromone_sits_only_under_particles_at_f_1_and_never_goes_at_f_0),
