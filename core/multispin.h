@@ -43,11 +43,13 @@
  * engines (sca.h, rfree.h).
  *
  * Memory: ms_t holds 3 planes x 2 lanes x (ANTJAM_MAX_L + 2) words of
- * MS_SLOTS bits, 93 threshold words, 2 x 16 bit-sliced counter words, one
- * sca_counts_t (64 bytes) and an N per slot, and one lat_t for the census:
- * about 6 (ANTJAM_MAX_L + 2) MS_SLOTS / 8 + 72 MS_SLOTS + 125 MS_SLOTS / 8
- * + 6 ANTJAM_MAX_L / 8 + 100 bytes (28 KB at ANTJAM_MAX_L = 500 with 64
- * slots; the host's ANTJAM_MAX_L = 4096 makes it 206 KB: place it static).
+ * MS_SLOTS bits, the census's transposed occupancy (2 lanes x ANTJAM_MAX_L
+ * columns x MS_SLOTS bits, in whole blocks), 134 words of thresholds, masks
+ * and bit-sliced counters, an sca_counts_t (64 bytes) and an N per slot,
+ * and one lat_t for the census: about ANTJAM_MAX_L MS_SLOTS + 66 MS_SLOTS
+ * + 6 ANTJAM_MAX_L / 8 bytes. sizeof(ms_t) is 38016 bytes at ANTJAM_MAX_L
+ * = 500 with 64 slots, 19224 with 32, and 270704 on the host (ANTJAM_MAX_L
+ * = 4096, 64 slots): place it static.
  *
  * Options: ANTJAM_MS_BITS, the word width and so the slot count, 32 or 64
  * (default 64 where lattice words are 64 bits, the host; 32 elsewhere).
