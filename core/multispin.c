@@ -265,7 +265,7 @@ void ms_update(ms_t *m)
         p0[x] &= (ms_word_t)~gone;
     }
     m->upd++;
-    if (++m->pending == (1u << MS_VBITS) - 1u)
+    if (++m->pending == ((uint32_t)1 << MS_VBITS) - 1u)
         fold(m);
 }
 

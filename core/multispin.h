@@ -53,8 +53,8 @@
  *
  * Options: ANTJAM_MS_BITS, the word width and so the slot count, 32 or 64
  * (default 64 where lattice words are 64 bits, the host; 32 elsewhere).
- * Results of a slot do not depend on it except through the generator's
- * word (a 32-bit word sees the low half of each 64-bit output).
+ * A 32-bit word takes the low half of each 64-bit output, so slot s < 32
+ * sees the same bits at either width: its results are the same.
  */
 #ifndef MULTISPIN_H
 #define MULTISPIN_H
