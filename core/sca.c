@@ -38,6 +38,10 @@ int sca_validate(const sca_params_t *p)
     return AJ_OK;
 }
 
+#if LAT_WBITS == 64
+static void cell_bytes_make(sca_t *s);
+#endif
+
 static void place_random(sca_t *s)
 {
     unsigned k, c;
@@ -88,6 +92,9 @@ int sca_init(sca_t *s, const sca_params_t *p)
     else
         place_random(s);
     clu_pbc_rescan(&s->lat, &s->pbc);
+#if LAT_WBITS == 64
+    cell_bytes_make(s);
+#endif
     sca_reset_counts(s);
     {
         clu_census_t c;
@@ -281,19 +288,20 @@ AJ_HOT_INLINE void update_crowded(sca_t *s, rng_t *r, unsigned cells, unsigned m
 
 /* Steps 2-4 for the picked cell (lane mask lane1, column x), which holds a
  * particle. */
-AJ_HOT_INLINE void occupied(sca_t *s, rng_t *r, unsigned lane1, unsigned x, unsigned L)
+AJ_HOT_INLINE int occupied(sca_t *s, rng_t *r, unsigned lane1, unsigned x, unsigned L)
 {
     lat_t *lat = &s->lat;
     int y = (int)(lane1 & 1u), ty, tx;
     bool right = (lat->w[LAT_DIR][y][WORD(x)] & BIT(x)) != 0;
     if (!sca_pick_target(lat->w[LAT_OCC][y], lat->w[LAT_OCC][1 - y], y, (int)x, right ? 1 : -1,
                      (int)L, &ty, &tx))
-        return;
+        return -1;
     if (!rng_bernoulli(r, (lat->w[LAT_PHE][ty][WORD(tx)] & BIT(tx)) ? s->p.Q : s->p.q))
-        return;
+        return -1;
     move(s, y, (int)x, ty, tx, right);
     if (s->p.f)
         evaporate(lat, r, lane1, x, s->p.f); /* the cell the particle just left */
+    return ty * (int)L + tx; /* the cell it moved to */
 }
 
 /* One update drawing from r, which is s->rng or the MCS loop's copy of it
@@ -309,7 +317,7 @@ AJ_HOT_INLINE void update(sca_t *s, rng_t *r, unsigned cells, unsigned mask, uns
     unsigned x = c - (L & lane1);
 
     if (AJ_UNLIKELY((lane_of(lat, LAT_OCC, lane1)[WORD(x)] >> (x % LAT_WBITS)) & 1u))
-        occupied(s, r, lane1, x, L);
+        (void)occupied(s, r, lane1, x, L);
     else if (f)
         evaporate(lat, r, lane1, x, f); /* a picked empty cell */
 }
@@ -360,8 +368,8 @@ static const uint8_t pop6[64] = {
  * the one word it touches, and when the particle is alone within two
  * columns of where it was and where it goes (no cluster changes), without
  * calling the PBC tracker. Everything else takes the general path. */
-AJ_HOT_INLINE void occupied_sparse(sca_t *s, rng_t *r, unsigned c, unsigned bi, lat_word_t ow,
-                                   bool with_f)
+AJ_HOT_INLINE int occupied_sparse(sca_t *s, rng_t *r, unsigned c, unsigned bi, lat_word_t ow,
+                                  bool with_f)
 {
     lat_t *lat = &s->lat;
     unsigned L = s->p.L, lane1 = 0u - (unsigned)(c >= L), x = c - (L & lane1);
@@ -378,7 +386,7 @@ AJ_HOT_INLINE void occupied_sparse(sca_t *s, rng_t *r, unsigned c, unsigned bi, 
             unsigned lo = right ? j : fj; /* the bit of the lower of the two columns */
             int x0 = (int)x, fx = (int)(x - j + fj), base = x0 - (int)j;
             if (!rng_bernoulli(r, ((*phe >> fj) & 1u) ? s->p.Q : s->p.q))
-                return;
+                return -1;
             /* Step 3 within the word. */
             ow ^= xb | fb;
             *own = ow;
@@ -411,32 +419,88 @@ AJ_HOT_INLINE void occupied_sparse(sca_t *s, rng_t *r, unsigned c, unsigned bi, 
             }
             if (with_f)
                 evaporate(lat, r, lane1, x, s->p.f); /* the cell just left */
-            return;
+            return (int)c - (int)j + (int)fj;
         }
     }
-    occupied(s, r, lane1, x, L);
+    return occupied(s, r, lane1, x, L);
+}
+
+/* The bits of s->cell_byte. */
+#define CB_OCC 1u
+#define CB_PHE 2u
+
+/* Cell (lane, x)'s byte from the planes. */
+static inline uint8_t cell_byte_of(const lat_t *lat, unsigned y, unsigned x)
+{
+    return (uint8_t)(((lat->w[LAT_OCC][y][x / 64u] >> (x % 64u)) & 1u) |
+                     (((lat->w[LAT_PHE][y][x / 64u] >> (x % 64u)) & 1u) << 1));
+}
+
+/* Note the words s->cell_byte now mirrors: the first nw of each lane. */
+static void cell_bytes_seen(sca_t *s, unsigned nw)
+{
+    unsigned p, y, i;
+    for (p = 0; p < 2; p++)
+        for (y = 0; y < 2; y++)
+            for (i = 0; i < nw; i++)
+                s->seen[p][y][i] = s->lat.w[p ? LAT_PHE : LAT_OCC][y][i];
+}
+
+/* s->cell_byte made anew from the lattice. */
+static void cell_bytes_make(sca_t *s)
+{
+    unsigned y, x;
+    for (y = 0; y < 2; y++)
+        for (x = 0; x < s->p.L; x++)
+            s->cell_byte[y * s->p.L + x] = cell_byte_of(&s->lat, y, x);
+    cell_bytes_seen(s, LAT_WORDS);
+}
+
+/* s->cell_byte made anew when the lattice's words are not the ones it was
+ * made from (only the words holding columns 0 .. L-1 can differ). */
+static void cell_bytes_check(sca_t *s)
+{
+    unsigned p, y, i, nw = ((unsigned)s->p.L + 63u) / 64u;
+    bool same = true;
+    for (p = 0; p < 2; p++)
+        for (y = 0; y < 2; y++)
+            for (i = 0; i < nw; i++)
+                same &= s->seen[p][y][i] == s->lat.w[p ? LAT_PHE : LAT_OCC][y][i];
+    if (!same)
+        cell_bytes_make(s);
 }
 
 /* The updates of one MCS on a sparse lattice, as update() does them; with_f
  * (a constant where this is inlined) leaves out every pheromone test when
- * f = 0, where nothing evaporates and nothing is drawn for it. */
+ * f = 0, where nothing evaporates and nothing is drawn for it. The first
+ * tests, for a particle or pheromone in the picked cell, read
+ * s->cell_byte: a byte at the cell's index, where the planes' word needs the
+ * lane's offset, a shift and a bit test first, all on the chain that a
+ * mispredicted branch waits for. */
 AJ_HOT_INLINE void mcs_sparse(sca_t *s, rng_t *r, bool with_f)
 {
     lat_t *lat = &s->lat;
+    uint8_t *cb = s->cell_byte;
     unsigned k, cells = s->cells, mask = s->cell_mask, L = s->p.L, skew = LAT_WORDS * 64u - L;
     prob_t f = s->p.f;
+    cell_bytes_check(s);
     for (k = cells; k; k--) {
-        unsigned c = rng_below_masked(r, cells, mask);
-        unsigned bi = c >= L ? c + skew : c;
-        lat_word_t ow = flat_word(lat, LAT_OCC, bi);
-        if (AJ_UNLIKELY((ow >> (bi % 64u)) & 1u)) {
-            occupied_sparse(s, r, c, bi, ow, with_f);
-        } else if (with_f && ((flat_word(lat, LAT_PHE, bi) >> (bi % 64u)) & 1u) &&
-                   rng_bernoulli(r, f)) {
-            unsigned lane1 = 0u - (unsigned)(c >= L);
-            lane_of(lat, LAT_PHE, lane1)[WORD(c - (L & lane1))] &= (lat_word_t)~BIT(c - (L & lane1));
+        unsigned c = rng_below_masked(r, cells, mask), here = cb[c];
+        if (AJ_UNLIKELY(here & CB_OCC)) {
+            unsigned bi = c >= L ? c + skew : c;
+            int to = occupied_sparse(s, r, c, bi, flat_word(lat, LAT_OCC, bi), with_f);
+            if (to >= 0) {
+                /* The cell left keeps its pheromone unless it evaporated. */
+                cb[c] = (uint8_t)(((flat_word(lat, LAT_PHE, bi) >> (bi % 64u)) & 1u) << 1);
+                cb[to] = (uint8_t)(CB_OCC | CB_PHE);
+            }
+        } else if (with_f && (here & CB_PHE) && rng_bernoulli(r, f)) {
+            unsigned bi = c >= L ? c + skew : c;
+            *flat_at(lat, LAT_PHE, bi / 64u) &= ~((lat_word_t)1 << (bi % 64u));
+            cb[c] = 0;
         }
     }
+    cell_bytes_seen(s, (L + 63u) / 64u);
 }
 #endif
 

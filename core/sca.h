@@ -65,6 +65,16 @@ typedef struct {
     uint16_t cell_mask; /* rng_mask_for(2L), for the cell pick */
     uint16_t n_now;   /* n(t) at the last snapshot */
     uint32_t s_now;   /* round(S(t) * 2^16) at the last snapshot */
+#if LAT_WBITS == 64
+    /* With 64-bit words (the host; 2 ANTJAM_MAX_L + 32 LAT_WORDS bytes more):
+     * a byte per cell, cell index lane * L + x, bit 0 set where LAT_OCC has a
+     * particle and bit 1 where LAT_PHE has pheromone, for the first tests of
+     * sca_mcs's update on a sparse lattice; and the words it was made from.
+     * sca_mcs remakes it when the lattice's words differ from these (other
+     * code changed the lattice). */
+    uint8_t cell_byte[2 * ANTJAM_MAX_L];
+    lat_word_t seen[2][2][LAT_WORDS];
+#endif
 } sca_t;
 
 /* The paper's defaults: L = 500, N = 75, Q = 0.95, q = 0.25, f = 0, seed 1,
