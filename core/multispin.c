@@ -4,6 +4,7 @@
 #include "cluster.h"
 
 #define ONES ((ms_word_t)~(ms_word_t)0)
+#define MS_EAGER 6u
 #define SLOT(s) ((ms_word_t)((ms_word_t)1 << (s)))
 
 /* SplitMix64's output number ctr of the stream whose state starts at key:
@@ -30,7 +31,18 @@ static inline ms_word_t ms_draw(const ms_t *m, uint64_t ctr, ms_word_t need, ms_
     ms_word_t res = need & ((m->one[khi] & sel) | (m->one[klo] & nsel));
     ms_word_t und = need & ((m->nz[khi] & sel) | (m->nz[klo] & nsel)) & (ms_word_t)~res;
     unsigned b;
-    for (b = 0; und && b < MS_PLANES; b++) {
+    if (!und)
+        return res;
+    /* The first MS_EAGER planes without a test: the count a draw needs
+     * varies, and a loop's exit would be mispredicted on most draws. */
+    for (b = 0; b < MS_EAGER; b++) {
+        ms_word_t u = (ms_word_t)ms_mix(m->key, ctr + b);
+        ms_word_t p = (hi[b] & sel) | (lo[b] & nsel);
+        ms_word_t d = (u ^ p) & und;
+        res |= d & p;
+        und &= (ms_word_t)~d;
+    }
+    for (; und && b < MS_PLANES; b++) {
         ms_word_t u = (ms_word_t)ms_mix(m->key, ctr + b);
         ms_word_t p = (hi[b] & sel) | (lo[b] & nsel);
         ms_word_t d = (u ^ p) & und;
@@ -238,17 +250,13 @@ void ms_update(ms_t *m)
              (tb & p0[x - 1u]);
         mv = ms_draw(m, ctr, tf | tdf | ts | tdb | tb, ph, MS_Q, MS_QB);
         if (mv) {
-            ms_word_t fl = 0;
-            if (tf & mv)
-                fl |= arrive(m, y, x + 1u, tf & mv, dr);
-            if (tdf & mv)
-                fl |= arrive(m, z, x + 1u, tdf & mv, dr);
-            if (ts & mv)
-                fl |= arrive(m, z, x, ts & mv, dr);
-            if (tdb & mv)
-                fl |= arrive(m, z, x - 1u, tdb & mv, dr);
-            if (tb & mv)
-                fl |= arrive(m, y, x - 1u, tb & mv, dr);
+            /* All five, without branches (an empty mask changes nothing):
+             * which targets are taken varies from update to update. */
+            ms_word_t fl = arrive(m, y, x + 1u, tf & mv, dr);
+            fl |= arrive(m, z, x + 1u, tdf & mv, dr);
+            fl |= arrive(m, z, x, ts & mv, dr);
+            fl |= arrive(m, z, x - 1u, tdb & mv, dr);
+            fl |= arrive(m, y, x - 1u, tb & mv, dr);
             o0[x] &= (ms_word_t)~mv;
             m->w[LAT_DIR][y][x] &= (ms_word_t)~mv;
             vadd(m->v_moves, mv);
