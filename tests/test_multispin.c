@@ -26,8 +26,9 @@
  *   binomial; the same chi-square threshold).
  * - Statistical equivalence with the sequential engine at 16 points (L =
  *   100; free flow, near the threshold, jammed, dense; f = 0, 0.01, 0.3,
- *   1): J, v, S and n_bar within SIGMAS standard errors of the difference.
- *   Each point has COPIES slots in each of WORDS independent words; the
+ *   1), and at 8 more (the `pbc` start, and other Q and q): J, v, S and
+ *   n_bar within SIGMAS standard errors of the difference.
+ *   Each point has MS_SLOTS / points slots in each of WORDS independent words; the
  *   slots of one word share its picks, so their mean is one sample, and the
  *   error comes from the spread over words; the sequential engine runs
  *   WORDS independent seeds per point.
@@ -497,7 +498,6 @@ UT_TEST(slots_in_the_same_state_draw_independent_bits_so_their_moves_and_evapora
 #define EQ_L 100u
 #define EQ_MCS 3000u
 #define WORDS 16u
-#define COPIES (MS_SLOTS / 16u)
 #define SIGMAS 4.0
 enum { O_J, O_V, O_S, O_N, O_OBS };
 
@@ -514,49 +514,62 @@ static void observe(const sca_counts_t *c, unsigned N, double *o)
     o[O_N] = (double)r.num / (double)r.den;
 }
 
-UT_TEST(each_slot_gives_the_sequential_engines_J_v_S_and_n_bar_at_16_points)
+typedef struct {
+    uint16_t N;
+    prob_t Q, q, f;
+    sca_init_t init;
+} eq_point_t;
+
+/* npts points (npts divides MS_SLOTS), each in MS_SLOTS / npts slots of
+ * every word, against the sequential engine; the number of comparisons
+ * beyond SIGMAS. */
+static unsigned equiv(const eq_point_t *pts, unsigned npts, unsigned mcs, uint64_t base)
 {
-    static const uint16_t Ns[4] = {8, 24, 60, 150};
-    static const prob_t fs[4] = {0, P_001, P_030, ONE};
     static sca_params_t p[MS_SLOTS];
     static sca_t seq;
-    static double sm[16][O_OBS][2], ss[16][O_OBS][2]; /* sum, sum of squares */
+    static double sm[MS_SLOTS][O_OBS][2], ss[MS_SLOTS][O_OBS][2]; /* sums, sums of squares */
     static const char *names[O_OBS] = {"J", "v", "S", "n_bar"};
-    unsigned w, s, pt, o, t, bad = 0;
-    for (pt = 0; pt < 16; pt++)
+    unsigned w, s, pt, o, t, bad = 0, copies = MS_SLOTS / npts;
+    for (pt = 0; pt < npts; pt++)
         for (o = 0; o < O_OBS; o++)
             sm[pt][o][0] = sm[pt][o][1] = ss[pt][o][0] = ss[pt][o][1] = 0;
     for (w = 0; w < WORDS; w++) {
-        double acc[16][O_OBS];
+        double acc[MS_SLOTS][O_OBS];
         for (s = 0; s < MS_SLOTS; s++) {
-            pt = s % 16u;
-            params(&p[s], EQ_L, Ns[pt / 4u], P_095, P_025, fs[pt % 4u], rng_derive(77u, w, s));
+            const eq_point_t *e = &pts[s % npts];
+            params(&p[s], EQ_L, e->N, e->Q, e->q, e->f, rng_derive(base, w, s));
+            p[s].init = e->init;
         }
-        UT_EQ_INT(ms_init(&ms_a, EQ_L, rng_derive(78u, w, 0), p, MS_SLOTS), AJ_OK);
-        for (t = 0; t < EQ_MCS; t++)
+        if (ms_init(&ms_a, EQ_L, rng_derive(base + 1u, w, 0), p, MS_SLOTS) != AJ_OK)
+            return 1000;
+        for (t = 0; t < mcs; t++)
             ms_mcs(&ms_a);
-        for (pt = 0; pt < 16; pt++)
+        for (pt = 0; pt < npts; pt++)
             for (o = 0; o < O_OBS; o++)
                 acc[pt][o] = 0;
         for (s = 0; s < MS_SLOTS; s++) {
             sca_counts_t c;
             double ob[O_OBS];
             ms_counts(&ms_a, s, &c);
-            UT_EQ(c.mcs, EQ_MCS);
+            if (c.mcs != mcs)
+                return 1000;
             observe(&c, p[s].N, ob);
             for (o = 0; o < O_OBS; o++)
-                acc[s % 16u][o] += ob[o] / COPIES;
+                acc[s % npts][o] += ob[o] / copies;
         }
-        for (pt = 0; pt < 16; pt++)
+        for (pt = 0; pt < npts; pt++)
             for (o = 0; o < O_OBS; o++) {
                 sm[pt][o][0] += acc[pt][o];
                 sm[pt][o][1] += acc[pt][o] * acc[pt][o];
             }
-        for (pt = 0; pt < 16; pt++) {
+        for (pt = 0; pt < npts; pt++) {
             double ob[O_OBS];
-            params(&p[0], EQ_L, Ns[pt / 4u], P_095, P_025, fs[pt % 4u], rng_derive(79u, w, pt));
-            UT_EQ_INT(sca_init(&seq, &p[0]), AJ_OK);
-            for (t = 0; t < EQ_MCS; t++)
+            const eq_point_t *e = &pts[pt];
+            params(&p[0], EQ_L, e->N, e->Q, e->q, e->f, rng_derive(base + 2u, w, pt));
+            p[0].init = e->init;
+            if (sca_init(&seq, &p[0]) != AJ_OK)
+                return 1000;
+            for (t = 0; t < mcs; t++)
                 sca_mcs(&seq);
             observe(&seq.c, p[0].N, ob);
             for (o = 0; o < O_OBS; o++) {
@@ -565,7 +578,7 @@ UT_TEST(each_slot_gives_the_sequential_engines_J_v_S_and_n_bar_at_16_points)
             }
         }
     }
-    for (pt = 0; pt < 16; pt++)
+    for (pt = 0; pt < npts; pt++)
         for (o = 0; o < O_OBS; o++) {
             double ma = sm[pt][o][0] / WORDS, mb = ss[pt][o][0] / WORDS;
             double va = (sm[pt][o][1] / WORDS - ma * ma) * WORDS / (WORDS - 1.0);
@@ -575,17 +588,54 @@ UT_TEST(each_slot_gives_the_sequential_engines_J_v_S_and_n_bar_at_16_points)
             if (z > SIGMAS) {
                 bad++;
                 fmt_str(ut_out(), "  N=");
-                fmt_u64(ut_out(), Ns[pt / 4u]);
-                fmt_str(ut_out(), " f#");
-                fmt_u64(ut_out(), pt % 4u);
-                fmt_str(ut_out(), " ");
+                fmt_u64(ut_out(), pts[pt].N);
+                fmt_str(ut_out(), " f=");
+                fmt_ratio_trim(ut_out(), pts[pt].f, ONE, 4);
+                fmt_str(ut_out(), pts[pt].init == SCA_INIT_PBC ? " pbc " : " random ");
                 fmt_str(ut_out(), names[o]);
                 fmt_str(ut_out(), ": |difference| / se = ");
                 fmt_ratio(ut_out(), (uint64_t)(z * 100.0 + 0.5), 100u, 2);
                 fmt_char(ut_out(), '\n');
             }
         }
-    UT_EQ(bad, 0);
+    return bad;
+}
+
+UT_TEST(each_slot_gives_the_sequential_engines_J_v_S_and_n_bar_at_16_points)
+{
+    static const uint16_t Ns[4] = {8, 24, 60, 150};
+    static const prob_t fs[4] = {0, P_001, P_030, ONE};
+    eq_point_t pts[16];
+    unsigned pt;
+    for (pt = 0; pt < 16; pt++) {
+        pts[pt].N = Ns[pt / 4u];
+        pts[pt].Q = P_095;
+        pts[pt].q = P_025;
+        pts[pt].f = fs[pt % 4u];
+        pts[pt].init = SCA_INIT_RANDOM;
+    }
+    UT_EQ(equiv(pts, 16, EQ_MCS, 77u), 0);
+}
+
+UT_TEST(slots_from_the_pbc_start_and_at_other_Q_and_q_give_the_sequential_engines_observables)
+{
+    static const prob_t fs[4] = {0, P_001, P_030, ONE};
+    static const prob_t Qq[4][2] = {{P_050, P_075}, {ONE, P_030}, {P_075, 0}, {P_030, ONE}};
+    eq_point_t pts[8];
+    unsigned pt;
+    for (pt = 0; pt < 4; pt++) {
+        pts[pt].N = 180; /* L = (N + 20) / 2 */
+        pts[pt].Q = P_095;
+        pts[pt].q = P_025;
+        pts[pt].f = fs[pt];
+        pts[pt].init = SCA_INIT_PBC;
+        pts[pt + 4u].N = 40;
+        pts[pt + 4u].Q = Qq[pt][0];
+        pts[pt + 4u].q = Qq[pt][1];
+        pts[pt + 4u].f = fs[3u - pt];
+        pts[pt + 4u].init = SCA_INIT_RANDOM;
+    }
+    UT_EQ(equiv(pts, 8, EQ_MCS / 2u, 177u), 0);
 }
 
 /* ---- Corner cases ---- */
@@ -739,6 +789,7 @@ static const ut_case_t cases[] = {
     UT_CASE(a_slots_lattice_and_counters_do_not_change_when_the_other_slots_change),
     UT_CASE(slots_in_the_same_state_draw_independent_bits_so_their_moves_and_evaporations_are_binomial),
     UT_CASE(each_slot_gives_the_sequential_engines_J_v_S_and_n_bar_at_16_points),
+    UT_CASE(slots_from_the_pbc_start_and_at_other_Q_and_q_give_the_sequential_engines_observables),
     UT_CASE(one_particle_and_a_full_lattice_keep_their_particles_and_unused_slots_stay_empty),
     UT_CASE(pheromone_sits_only_under_particles_at_f_1_and_never_goes_at_f_0),
     UT_CASE(nothing_moves_at_q_0_from_a_lattice_without_pheromone_and_all_moves_at_Q_q_1),
