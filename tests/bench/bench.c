@@ -47,8 +47,8 @@
 #define AGREE_MCS 5000u
 #define AGREE_Z 4.0
 
-#define ROUNDS 5u
-#define CHUNK_NS 40000000.0
+#define ROUNDS 10u
+#define CHUNK_NS 20000000.0
 #define CHUNK_STEP 16u
 
 #define SEQ_OVER_BASE 0.8
