@@ -2,12 +2,14 @@
  * or exact stationary answer, over a grid of (f, N), one CSV row per point,
  * each point seeded on its own so a row never depends on the others. */
 #include <stdbool.h>
+#include <stdio.h>
 #include <string.h>
 #include "aj_config.h"
 #include "aj_err.h"
 #include "cli.h"
 #include "cmds.h"
 #include "jobs.h"
+#include "multispin.h"
 #include "port.h"
 #include "record.h"
 #include "redopt.h"
@@ -21,6 +23,9 @@
 #define SWEEP_MAX_JOBS 256u
 #define ITEM_MAX 64u
 #define E9 1000000000u
+#define STR_(x) #x
+#define STR(x) STR_(x)
+#define MS_SLOTS_TEXT STR(MS_SLOTS)
 
 static const cli_flag_t point_flags[] = {
     {"rho", "a[:b:step]", NULL,
@@ -59,6 +64,15 @@ static const cli_cmd_t sweep_cmd = {
     "shifted right by one bit (so it has at most 19 digits), and the seed column\n"
     "prints that derived seed: `antjam sca --seed <seed>` with the row's other\n"
     "parameters (--engine included) reproduces the row exactly.\n"
+    "--engine multispin runs the points (all at one L: --init pbc needs --L) in\n"
+    "words of up to " MS_SLOTS_TEXT " points, one point per bit slot, in grid order; it\n"
+    "measures J, v, S and n_bar, not leaving events: T_leaving and leaving_events\n"
+    "are empty. The rows of one word share its seed, rng_derive(--seed, N, f +\n"
+    "2^32) of its first point shifted right by one bit, printed in each of its\n"
+    "rows, and so share one stream of cell picks: they are not independent of one\n"
+    "another (error bars from independent words or runs, never from the rows of\n"
+    "one word). A slot's initial condition is seeded as the point's own. Rerunning\n"
+    "the same sweep reproduces a row; `antjam sca --seed` does not.\n"
     "A --rho range is stepped in exact units of 1e-9; each rho becomes\n"
     "N = round(rho * 2L), and a point whose N equals the previous point's N is\n"
     "dropped, so every N runs once. A --N list runs as given.\n"
@@ -104,6 +118,58 @@ static void run_point(void *ctx, unsigned i, const aj_out_t *out)
     for (k = 0; k < o.mcs; k++)
         eng_mcs(&e);
     rec_csv_row(out, &s->p, o.engine, o.burn, &s->c);
+}
+
+/* The multispin engine's word wi: points MS_SLOTS wi .. (the last word may
+ * hold fewer). */
+static unsigned word_rows(void *ctx, unsigned wi)
+{
+    const sweep_t *w = ctx;
+    unsigned n = w->nn * w->nf, first = wi * MS_SLOTS;
+    return n - first < MS_SLOTS ? n - first : MS_SLOTS;
+}
+
+/* A word's seed: rng_derive of its first point with f + 2^32 (never a
+ * point's own f), so the pick stream is not any slot's initial-condition
+ * stream; the top bit dropped as point_seed does. */
+static uint64_t word_seed(uint64_t seed, unsigned N, prob_t f)
+{
+    return rng_derive(seed, N, (uint64_t)f + 0x100000000ull) >> 1;
+}
+
+/* Word wi of the grid on the multispin engine: one row per slot, in point order. */
+static void run_word(void *ctx, unsigned wi, const aj_out_t *out)
+{
+    static ms_t m;
+    static sca_params_t p[MS_SLOTS];
+    const sweep_t *w = ctx;
+    unsigned first = wi * MS_SLOTS, ns = word_rows(ctx, wi), s;
+    uint64_t k, seed;
+    sca_counts_t c;
+    for (s = 0; s < ns; s++) {
+        unsigned i = first + s, in = i % w->nn;
+        p[s] = w->o.p;
+        p[s].f = w->f[i / w->nn];
+        p[s].L = w->L[in];
+        p[s].N = w->N[in];
+        p[s].seed = point_seed(w->o.p.seed, p[s].N, p[s].f);
+    }
+    seed = word_seed(w->o.p.seed, p[0].N, p[0].f);
+    if (ms_init(&m, p[0].L, seed, p, ns) != AJ_OK) {
+        /* every point was validated, all at one L: a harness bug */
+        fprintf(stderr, "antjam: internal error: ms_init refused validated parameters\n");
+        port_exit(CLI_EXIT_FAIL);
+    }
+    for (k = 0; k < w->o.burn; k++)
+        ms_mcs(&m);
+    ms_reset_counts(&m);
+    for (k = 0; k < w->o.mcs; k++)
+        ms_mcs(&m);
+    for (s = 0; s < ns; s++) {
+        ms_counts(&m, s, &c);
+        p[s].seed = seed;
+        rec_csv_row_ms(out, &p[s], w->o.burn, &c);
+    }
 }
 
 /* The reduced model's L and N for one point: L up to RED_L_MAX, any N in
@@ -355,10 +421,13 @@ int cmd_sweep(int argc, char **argv)
     if (err)
         return err == CLI_HELP ? CLI_OK : err;
     w.nn = w.nf = 0;
-    if ((err = parse_model(&a, &w)) || (err = scaopt_parse(&a, &w.o)) || (err = f_list(&a, &w)))
+    if ((err = parse_model(&a, &w)) || (err = scaopt_parse_ms(&a, &w.o, true)) || (err = f_list(&a, &w)))
         return err;
     if (cli_given(&a, "N") && cli_given(&a, "rho"))
         return cli_fail(&a, "rho", "cannot be used with --N (give one of them)");
+    if (w.o.multispin && w.o.p.init == SCA_INIT_PBC && !w.o.L_given)
+        return cli_fail(&a, "init", "pbc without --L gives each point its own L, and "
+                                    "--engine multispin runs all points at one L: give --L");
     if ((err = cli_given(&a, "N") ? n_list(&a, &w) : rho_range(&a, &w)))
         return err;
     if ((err = cli_u64(&a, "jobs", cli_text(&a, "jobs"), SWEEP_MAX_JOBS, &jobs)))
@@ -374,6 +443,12 @@ int cmd_sweep(int argc, char **argv)
         fmt_str(&out, "L,N,rho,f,Q,q,Gamma,n_bar,J,n_bar_err\n");
         return jobs_run(w.nn * w.nf, (unsigned)jobs, run_stationary, &w);
     default:
+        if (w.o.multispin) {
+            unsigned n = w.nn * w.nf;
+            rec_csv_header(&out);
+            return jobs_run_rows((n + MS_SLOTS - 1u) / MS_SLOTS, (unsigned)jobs, run_word, &w,
+                                 word_rows);
+        }
         rec_csv_header(&out);
         return jobs_run(w.nn * w.nf, (unsigned)jobs, run_point, &w);
     }

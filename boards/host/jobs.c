@@ -117,7 +117,31 @@ int jobs_run(unsigned n, unsigned k, jobs_point_fn point, void *ctx)
     return jobs_run_lines(n, k, point, ctx, NULL);
 }
 
+static int run_all(unsigned n, unsigned k, jobs_point_fn point, void *ctx, jobs_line_fn hook,
+                   jobs_rows_fn rows);
+
 int jobs_run_lines(unsigned n, unsigned k, jobs_point_fn point, void *ctx, jobs_line_fn hook)
+{
+    return run_all(n, k, point, ctx, hook, NULL);
+}
+
+int jobs_run_rows(unsigned n, unsigned k, jobs_point_fn point, void *ctx, jobs_rows_fn rows)
+{
+    return run_all(n, k, point, ctx, NULL, rows);
+}
+
+/* Lines of item i: rows(ctx, i), or 1. */
+static int copy_item(FILE *r, line_t *l, jobs_rows_fn rows, void *ctx, unsigned i)
+{
+    unsigned m, nl = rows ? rows(ctx, i) : 1u;
+    for (m = 0; m < nl; m++)
+        if (copy_line(r, l) != 0)
+            return -1;
+    return 0;
+}
+
+static int run_all(unsigned n, unsigned k, jobs_point_fn point, void *ctx, jobs_line_fn hook,
+                   jobs_rows_fn rows)
 {
     static line_t line;
     FILE *r[JOBS_MAX];
@@ -176,7 +200,7 @@ int jobs_run_lines(unsigned n, unsigned k, jobs_point_fn point, void *ctx, jobs_
         }
     }
     for (i = 0; status == 0 && i < n; i++)
-        if (copy_line(r[i % k], &line) != 0) {
+        if (copy_item(r[i % k], &line, rows, ctx, i) != 0) {
             fprintf(stderr, "antjam: worker %u ended before point %u\n", i % k, i);
             status = 1;
         } else {

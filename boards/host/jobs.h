@@ -31,4 +31,12 @@ typedef void (*jobs_line_fn)(void *ctx, unsigned i, const char *line);
  * points done, seconds elapsed, an estimate of the seconds left. */
 int jobs_run_lines(unsigned n, unsigned k, jobs_point_fn point, void *ctx, jobs_line_fn hook);
 
+/* The lines item i writes (at least 1). */
+typedef unsigned (*jobs_rows_fn)(void *ctx, unsigned i);
+
+/* jobs_run for items that write rows(ctx, i) lines each (a word of the
+ * multispin engine, one row per slot): the lines of item i, in its order,
+ * come before item i + 1's, whatever k. */
+int jobs_run_rows(unsigned n, unsigned k, jobs_point_fn point, void *ctx, jobs_rows_fn rows);
+
 #endif

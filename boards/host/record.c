@@ -76,6 +76,8 @@ typedef struct {
     eng_kind_t eng;
     uint64_t burn;
     const sca_counts_t *c;
+    const char *eng_text; /* the engine column instead of eng_name(eng), or NULL */
+    bool no_leaving;      /* T_leaving and leaving_events were not measured: empty */
 } run_t;
 
 static void value(const aj_out_t *o, col_t col, const run_t *run, bool json)
@@ -94,15 +96,25 @@ static void value(const aj_out_t *o, col_t col, const run_t *run, bool json)
     case COL_BURN: fmt_u64(o, run->burn); break;
     case COL_SEED: fmt_u64(o, p->seed); break;
     case COL_INIT: word(o, scaopt_init_name(p->init), json); break;
-    case COL_ENGINE: word(o, eng_name(run->eng), json); break;
+    case COL_ENGINE: word(o, run->eng_text ? run->eng_text : eng_name(run->eng), json); break;
     case COL_J: sca_J(c, &r); ratio(o, &r, json); break;
     case COL_V: sca_v(c, p->N, &r); ratio(o, &r, json); break;
     case COL_S: sca_S(c, &r); ratio(o, &r, json); break;
     case COL_N_BAR: sca_n_bar(c, &r); ratio(o, &r, json); break;
-    case COL_T_LEAVING: sca_T_leaving(c, &r); ratio(o, &r, json); break;
+    case COL_T_LEAVING:
+        sca_T_leaving(c, &r);
+        if (run->no_leaving)
+            r.den = 0;
+        ratio(o, &r, json);
+        break;
     case COL_FLUX: fmt_u64(o, c->flux_events); break;
     case COL_MOVES: fmt_u64(o, c->moves); break;
-    case COL_LEAVING: fmt_u64(o, c->leaving_events); break;
+    case COL_LEAVING:
+        if (!run->no_leaving)
+            fmt_u64(o, c->leaving_events);
+        else if (json)
+            fmt_str(o, "null");
+        break;
     case COL_CLUSTER_SUM: fmt_u64(o, c->cluster_sum); break;
     case COL_SIZE_SUM: fmt_u64(o, c->size_sum); break;
     case COL_N_SUM: fmt_u64(o, c->n_sum); break;
@@ -124,19 +136,31 @@ void rec_csv_header(const aj_out_t *o)
     fmt_char(o, '\n');
 }
 
-void rec_csv_row(const aj_out_t *o, const sca_params_t *p, eng_kind_t eng, uint64_t burn,
-                 const sca_counts_t *c)
+static void csv_row(const aj_out_t *o, const run_t *r)
 {
-    run_t run = {p, eng, burn, c};
     unsigned i;
     const char *sep = "";
     for (i = 0; i < NCOLS; i++)
         if (cols[i].csv) {
             fmt_str(o, sep);
-            value(o, cols[i].col, &run, false);
+            value(o, cols[i].col, r, false);
             sep = ",";
         }
     fmt_char(o, '\n');
+}
+
+void rec_csv_row_ms(const aj_out_t *o, const sca_params_t *p, uint64_t burn,
+                    const sca_counts_t *c)
+{
+    run_t run = {p, ENG_SEQUENTIAL, burn, c, "multispin", true};
+    csv_row(o, &run);
+}
+
+void rec_csv_row(const aj_out_t *o, const sca_params_t *p, eng_kind_t eng, uint64_t burn,
+                 const sca_counts_t *c)
+{
+    run_t run = {p, eng, burn, c, NULL, false};
+    csv_row(o, &run);
 }
 
 static void key(const aj_out_t *o, const char *sep, const char *name)
@@ -150,7 +174,7 @@ static void key(const aj_out_t *o, const char *sep, const char *name)
 void rec_json(const aj_out_t *o, const sca_params_t *p, eng_kind_t eng, uint64_t burn,
               const sca_counts_t *c)
 {
-    run_t run = {p, eng, burn, c};
+    run_t run = {p, eng, burn, c, NULL, false};
     unsigned i;
     fmt_char(o, '{');
     for (i = 0; i < NCOLS; i++) {

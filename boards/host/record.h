@@ -23,6 +23,11 @@ void rec_csv_header(const aj_out_t *o);
 void rec_csv_row(const aj_out_t *o, const sca_params_t *p, eng_kind_t eng, uint64_t burn,
                  const sca_counts_t *c);
 
+/* One CSV row of a slot of the multispin engine (core/multispin.h): engine
+ * "multispin", and T_leaving and leaving_events empty (not measured). */
+void rec_csv_row_ms(const aj_out_t *o, const sca_params_t *p, uint64_t burn,
+                    const sca_counts_t *c);
+
 /* One JSON object on one line: the CSV's columns plus cluster_sum, size_sum,
  * n_sum, s_sum and updates (T_leaving null when undefined). */
 void rec_json(const aj_out_t *o, const sca_params_t *p, eng_kind_t eng, uint64_t burn,

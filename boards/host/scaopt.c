@@ -3,6 +3,7 @@
 #include <string.h>
 #include "aj_config.h"
 #include "aj_err.h"
+#include "multispin.h"
 #include "port.h"
 #include "scaopt.h"
 
@@ -13,7 +14,8 @@
 #define SCAOPT_ENGINE_FLAG                                                               \
     {"engine", "name", "sequential",                                                     \
      "sequential (the paper's random-sequential update) or rejection-free (the same "   \
-     "chain, skipping the updates that change nothing; its own random stream)"}
+     "chain, skipping the updates that change nothing; its own random stream); sweep "  \
+     "also multispin (up to " STR(MS_SLOTS) " points in the bit slots of one word)"}
 
 const cli_flag_t scaopt_flags[] = {
     {"L", "n", NULL,
@@ -33,6 +35,15 @@ const cli_flag_t scaopt_engine_flags[] = {SCAOPT_ENGINE_FLAG, {NULL, NULL, NULL,
 int scaopt_engine(const cli_args_t *a, eng_kind_t *kind)
 {
     const char *name = cli_text(a, "engine");
+    if (strcmp(name, SCAOPT_MULTISPIN) == 0) {
+        if (strcmp(a->cmd->name, "leaving") == 0)
+            return cli_fail(a, "engine", "multispin does not measure T_leaving, which leaving "
+                                         "needs: use %s or %s",
+                            eng_name(ENG_SEQUENTIAL), eng_name(ENG_REJECTION_FREE));
+        return cli_fail(a, "engine", "multispin is a sweep engine (antjam sweep --engine "
+                                     "multispin): use %s or %s here",
+                        eng_name(ENG_SEQUENTIAL), eng_name(ENG_REJECTION_FREE));
+    }
     if (eng_from_name(name, strlen(name), kind) != AJ_OK)
         return cli_fail(a, "engine", "the engine must be %s or %s (got '%s')",
                         eng_name(ENG_SEQUENTIAL), eng_name(ENG_REJECTION_FREE), name);
@@ -46,9 +57,16 @@ const char *scaopt_init_name(sca_init_t init)
 
 int scaopt_parse(const cli_args_t *a, scaopt_t *o)
 {
+    return scaopt_parse_ms(a, o, false);
+}
+
+int scaopt_parse_ms(const cli_args_t *a, scaopt_t *o, bool multispin_ok)
+{
     const char *init = cli_text(a, "init");
     int err;
     sca_params_default(&o->p);
+    o->multispin = multispin_ok && strcmp(cli_text(a, "engine"), SCAOPT_MULTISPIN) == 0;
+    o->engine = ENG_SEQUENTIAL;
     o->L_given = cli_given(a, "L");
     o->L = 0;
     /* Parsed without a maximum here: the range of L is checked with N, where
@@ -60,7 +78,7 @@ int scaopt_parse(const cli_args_t *a, scaopt_t *o)
         (err = cli_u64(a, "mcs", cli_text(a, "mcs"), SCAOPT_MCS_MAX, &o->mcs)) ||
         (err = cli_u64(a, "burn", cli_text(a, "burn"), SCAOPT_MCS_MAX, &o->burn)) ||
         (err = cli_u64(a, "seed", cli_text(a, "seed"), UINT64_MAX, &o->p.seed)) ||
-        (err = scaopt_engine(a, &o->engine)))
+        (!o->multispin && (err = scaopt_engine(a, &o->engine))))
         return err;
     if (o->mcs == 0) /* every observable is a ratio over the window's MCS */
         return cli_fail(a, "mcs", "the window needs at least 1 MCS (got '%s')",

@@ -23,7 +23,8 @@
 
 typedef struct {
     sca_params_t p;  /* L and N are filled by scaopt_point */
-    eng_kind_t engine; /* --engine, ENG_SEQUENTIAL by default */
+    eng_kind_t engine; /* --engine, ENG_SEQUENTIAL by default (and with multispin) */
+    bool multispin;  /* --engine multispin (scaopt_parse_ms with multispin_ok only) */
     uint64_t mcs;    /* the measurement window, 1 .. SCAOPT_MCS_MAX */
     uint64_t burn;   /* burn-in MCS before the window */
     bool L_given;    /* --L was on the command line */
@@ -44,10 +45,20 @@ extern const cli_flag_t scaopt_flags[];
 /* --engine alone, for a command with a table of its own (antjam leaving). */
 extern const cli_flag_t scaopt_engine_flags[];
 
-/* Parse the flags of scaopt_flags into o (everything but L and N). */
+/* --engine's name of the multispin engine (core/multispin.h): not an
+ * eng_kind_t, since it runs a word of points at once; antjam sweep alone runs it. */
+#define SCAOPT_MULTISPIN "multispin"
+
+/* Parse the flags of scaopt_flags into o (everything but L and N);
+ * --engine multispin is refused (scaopt_engine's message). */
 int scaopt_parse(const cli_args_t *a, scaopt_t *o);
 
-/* --engine into *kind: AJ_OK, or CLI_EXIT_USAGE with the message printed. */
+/* scaopt_parse, but with multispin_ok --engine multispin sets o->multispin
+ * (o->engine is then ENG_SEQUENTIAL, unused). */
+int scaopt_parse_ms(const cli_args_t *a, scaopt_t *o, bool multispin_ok);
+
+/* --engine into *kind: AJ_OK, or CLI_EXIT_USAGE with the message printed
+ * (multispin too: a one-line refusal naming why, for sca, diagram, leaving). */
 int scaopt_engine(const cli_args_t *a, eng_kind_t *kind);
 
 /* Fix L and N for one point and validate the whole parameter set, naming the
