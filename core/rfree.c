@@ -494,20 +494,13 @@ static void decide(rf_t *rf)
 void rf_mcs(rf_t *rf)
 {
     sca_t *s = &rf->s;
-    clu_census_t cen;
     if (rf->sweeping) {
         sca_mcs(s);
         decide(rf);
         return;
     }
     rf_updates(rf, s->cells);
-    s->t++;
-    sca_snapshot(s, &cen);
-    s->c.mcs++;
-    s->c.n_sum += s->n_now;
-    s->c.s_sum += s->s_now;
-    s->c.cluster_sum += cen.clusters;
-    s->c.size_sum += cen.size_sum;
+    sca_mcs_end(s);
     decide(rf);
 }
 

@@ -506,7 +506,6 @@ AJ_HOT_INLINE void mcs_sparse(sca_t *s, rng_t *r, bool with_f)
 
 void sca_mcs(sca_t *s)
 {
-    clu_census_t cen;
     rng_t r;
     unsigned k, cells = s->cells, mask = s->cell_mask, L = s->p.L;
     prob_t f = s->p.f;
@@ -527,6 +526,12 @@ void sca_mcs(sca_t *s)
 #endif
     for (k = 0; k < 4; k++)
         s->rng.s[k] = r.s[k];
+    sca_mcs_end(s);
+}
+
+void sca_mcs_end(sca_t *s)
+{
+    clu_census_t cen;
     s->t++;
     sca_snapshot(s, &cen);
     s->c.mcs++;

@@ -144,6 +144,10 @@ static inline bool sca_target(const sca_t *s, int y, int x, int *ty, int *tx)
 }
 void sca_move(sca_t *s, int y, int x, int ty, int tx);
 
+/* The end of an MCS, after its 2L updates however they were made: t, the
+ * snapshot that feeds n(t) and S(t), and the window's MCS sums. */
+void sca_mcs_end(sca_t *s);
+
 /* One MCS: 2L updates, then the snapshot that feeds n(t) and S(t). */
 void sca_mcs(sca_t *s);
 
