@@ -298,6 +298,61 @@ check "sca $RF: text and --json are the same run" [ "$ja" = "$jb" ]
 if [ "$(wc -l <"$T/s2")" -eq 7 ] && [ "$(cut -d, -f11 "$T/s2" | sort -u | tr '\n' ' ')" = "engine rejection-free " ]
 then ok "sweep $RF: one row per point, each naming the engine"
 else fail "sweep $RF: one row per point, each naming the engine" "$(cat "$T/s2")"; fi
+
+# --- sweep --engine multispin: words of points, the sequential sweep's rows ---------
+# 17 N x 5 f = 85 points: a full word of 64 slots and one of 21.
+MS="sweep --L 100 --N 10,20,30,40,50,60,70,80,90,100,110,120,130,140,150,160,170 --f 0,0.01,0.3,1,0.5 --mcs 300 --burn 20 --seed 9"
+# shellcheck disable=SC2086
+"$AJ" $MS --engine multispin --jobs 1 >"$T/m1"
+# shellcheck disable=SC2086
+"$AJ" $MS --engine multispin --jobs 2 >"$T/m2"
+# shellcheck disable=SC2086
+"$AJ" $MS >"$T/m0"
+check "sweep --engine multispin: --jobs 2 gives the bytes of --jobs 1" cmp -s "$T/m1" "$T/m2"
+check "sweep --engine multispin: the header and row count of the sequential sweep" \
+    [ "$(head -n 1 "$T/m1"),$(wc -l <"$T/m1")" = "$(head -n 1 "$T/m0"),86" ]
+check "sweep --engine multispin: the points in the sequential sweep's order" \
+    [ "$(cut -d, -f1-8,10 "$T/m1")" = "$(cut -d, -f1-8,10 "$T/m0")" ]
+mr=$(grep -cE '^100,[0-9]+,[0-9.]+,[0-9.]+,0\.95,0\.25,300,20,[0-9]+,random,multispin,[0-9.]+,[0-9.]+,[0-9.]+,[0-9.]+,,[0-9]+,[0-9]+,$' "$T/m1" || true)
+check "sweep --engine multispin: 85 rows naming the engine, T_leaving and leaving_events empty" \
+    [ "$mr" = 85 ]
+ms1=$(sed -n '2,65p' "$T/m1" | cut -d, -f9 | sort -u | wc -l)
+ms2=$(sed -n '66,86p' "$T/m1" | cut -d, -f9 | sort -u | wc -l)
+msd=$(sed 1d "$T/m1" | cut -d, -f9 | sort -u | wc -l)
+check "sweep --engine multispin: one seed per word (64 rows, then 21), two words" \
+    [ "$ms1,$ms2,$msd" = "1,1,2" ]
+# shellcheck disable=SC2086
+"$AJ" $MS --engine multispin --seed 10 >"$T/m3" 2>/dev/null || true
+check "sweep --engine multispin: another --seed, other rows" \
+    [ "$(sed 1d "$T/m3" | cut -d, -f9,12-)" != "$(sed 1d "$T/m1" | cut -d, -f9,12-)" ]
+# The free flow: J at f = 0 close to the sequential engine's and to rho * Q.
+"$AJ" sweep --L 500 --rho 0.05 --f 0,0.01 --mcs 100000 --seed 1 --engine multispin >"$T/m4"
+"$AJ" sweep --L 500 --rho 0.05 --f 0,0.01 --mcs 100000 --seed 1 >"$T/m5"
+Jm=$(sed -n 2p "$T/m4" | cut -d, -f12)
+Js=$(sed -n 2p "$T/m5" | cut -d, -f12)
+if awk -v m="$Jm" -v s="$Js" 'BEGIN { d = m / s - 1; e = m / 0.0475 - 1
+    exit !(d < 0.05 && d > -0.05 && e < 0.03 && e > -0.03) }'
+then ok "multispin, f = 0, rho = 0.05: J = $Jm within 5% of sequential's $Js, 3% of rho * Q"
+else fail "multispin, f = 0, rho = 0.05: J = $Jm within 5% of sequential's $Js, 3% of rho * Q"; fi
+run sweep --help
+check "sweep --help: multispin, its shared seed and pick stream" \
+    sh -c "grep -q 'multispin' '$T/out' && grep -q 'not independent of one' '$T/out'"
+bad "sca --engine multispin is refused" \
+    "antjam sca: --engine: multispin is a sweep engine (antjam sweep --engine multispin)" \
+    sca --engine multispin
+bad "diagram --engine multispin is refused" \
+    "antjam diagram: --engine: multispin is a sweep engine" diagram --engine multispin --out -
+bad "leaving --engine multispin is refused: no T_leaving" \
+    "antjam leaving: --engine: multispin does not measure T_leaving" \
+    leaving --N 20 --engine multispin
+bad "sweep --engine multispin --init pbc without --L: one L is needed" \
+    "antjam sweep: --init: pbc without --L gives each point its own L" \
+    sweep --engine multispin --init pbc --N 20,40
+bad "sweep --engine multispin --init pbc: an L that does not fit a point" \
+    "antjam sweep: --L: init pbc needs L = (N + 20) / 2" \
+    sweep --engine multispin --init pbc --L 30 --N 40,20
+bad "sweep --model langevin refuses --engine multispin" "--engine: only with --model sca" \
+    sweep --model langevin --engine multispin
 # shellcheck disable=SC2086
 "$AJ" $SWEEP $RF --jobs 3 >"$T/s3"
 check "sweep $RF --jobs 3 gives the rows of --jobs 1" cmp -s "$T/s2" "$T/s3"
