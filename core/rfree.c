@@ -405,7 +405,13 @@ static void candidate(rf_t *rf)
         refresh_event(rf, y, x, RF_F, y, x, RF_F);
     } else {
         int ty = 0, tx = 0, kt;
-        sca_target(s, y, x, &ty, &tx);
+        if (AJ_UNLIKELY(!sca_target(s, y, x, &ty, &tx))) {
+            /* Cannot happen while the classes hold (the tests check they
+             * do); a broken invariant then costs an idle update, not the
+             * lattice. */
+            set_class(rf, y, x, (int)k, RF_NONE);
+            return;
+        }
         kt = class_at(rf, ty, tx);
         sca_move(s, y, x, ty, tx);
         /* Step 4 for the cell the particle left. */
@@ -421,14 +427,15 @@ static void candidate(rf_t *rf)
  * for the particles picked, and, when 0 < f < 1, n_F C2 for the Bernoulli
  * draws on the empty cells with pheromone; events cost CM per move and CV
  * per evaporation, times their mean numbers per MCS (weights / 2^31).
- * Costs in tenths of a nanosecond. Events are taken when their cost times
- * num / den is below sweeping's: 5/4 to start them, 10/9 to keep them, so
- * that the engine goes by events only where they clearly pay. */
-#define RF_COST_C0 32u
-#define RF_COST_C1 104u
-#define RF_COST_C2 64u
-#define RF_COST_CM 900u
-#define RF_COST_CV 500u
+ * Costs in tenths of a nanosecond. Events are taken while their cost is
+ * below 4/5 of sweeping's (an event in a crowd costs more than the model
+ * says, so the margin keeps the engine from going by events where they do
+ * not pay). */
+#define RF_COST_C0 30u
+#define RF_COST_C1 155u
+#define RF_COST_C2 69u
+#define RF_COST_CM 1000u
+#define RF_COST_CV 600u
 static bool rf_pays(const rf_t *rf, unsigned num, unsigned den)
 {
     const sca_params_t *p = &rf->s.p;
@@ -484,7 +491,7 @@ static void decide(rf_t *rf)
         }
         if (rf->wait < RF_RECHECK_MAX)
             rf->wait = (uint16_t)(rf->wait * 2u);
-    } else if (rf_pays(rf, 10u, 9u)) {
+    } else if (rf_pays(rf, 5u, 4u)) {
         return;
     }
     rf->sweeping = true;
