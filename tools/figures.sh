@@ -64,8 +64,18 @@ mmss() { printf '%dm%02ds' $(($1 / 60)) $(($1 % 60)); }
 calibrate() {
     w0=$(now_ms)
     timed "$AJ" sweep --rho "$CAL_RHO" --f "$F_LIST" --L "$L" --mcs "$CAL_MCS" --burn "$CAL_BURN" \
-        --seed "$SEED" --engine "$ENGINE" --jobs "$JOBS"
-    e_sweep=$(est "$cpu" $((NR_FULL * (SWEEP_BURN + SWEEP_MCS))) $((NR_CAL * (CAL_BURN + CAL_MCS))) "$JOBS")
+        --seed "$SEED" --engine "$SWEEP_ENGINE" --jobs "$JOBS"
+    if [ "$SWEEP_ENGINE" = multispin ]; then
+        # Whole words of MS_SLOTS points, each on one core.
+        nf=$(echo "$F_LIST" | awk -F, '{ print NF }')
+        w_full=$(((NR_FULL * nf + MS_SLOTS - 1) / MS_SLOTS))
+        w_cal=$(((NR_CAL * nf + MS_SLOTS - 1) / MS_SLOTS))
+        k=$JOBS
+        if [ "$w_full" -lt "$k" ]; then k=$w_full; fi
+        e_sweep=$(est "$cpu" $((w_full * (SWEEP_BURN + SWEEP_MCS))) $((w_cal * (CAL_BURN + CAL_MCS))) "$k")
+    else
+        e_sweep=$(est "$cpu" $((NR_FULL * (SWEEP_BURN + SWEEP_MCS))) $((NR_CAL * (CAL_BURN + CAL_MCS))) "$JOBS")
+    fi
     timed "$AJ" diagram --rho "$DIAG_A_RHO" --f "$DIAG_F" --L "$L" --seed "$DIAG_A_SEED" \
         --mcs "$CAL_MCS" --every "$DIAG_A_EVERY" --engine "$DIAG_ENGINE" --out -
     e_diag=$(est "$cpu" $((DIAG_A_BURN + DIAG_A_MCS)) "$CAL_MCS")
@@ -85,7 +95,7 @@ calibrate() {
     e_lgv=$((e_lgv + $(est "$cpu" "$NR_FULL" "$NR_CAL" "$JOBS")))
     total=$((e_sweep + e_diag + e_leaving + e_lgv))
     echo "figures: $SCALE scale, expected wall time $(mmss "$total") on $JOBS idle cores:" \
-        "Figs. 3-4 $(mmss "$e_sweep") ($ENGINE engine), Fig. 5 $(mmss "$e_diag")" \
+        "Figs. 3-4 $(mmss "$e_sweep") ($SWEEP_ENGINE engine), Fig. 5 $(mmss "$e_diag")" \
         "($DIAG_ENGINE), Fig. 6 $(mmss "$e_leaving") ($ENGINE), Figs. 8-8b $(mmss "$e_lgv");" \
         "from a calibration of $(est $(($(now_ms) - w0)) 1 1) s" >&2
 }
@@ -95,9 +105,9 @@ if [ "${PLOTS_ONLY:-0}" != 1 ]; then
 calibrate
 if [ "${ESTIMATE_ONLY:-0}" = 1 ]; then exit 0; fi
 
-step "Figs. 3, 4: sweep, $SWEEP_MCS MCS per point, $ENGINE engine"
+step "Figs. 3, 4: sweep, $SWEEP_MCS MCS per point, $SWEEP_ENGINE engine"
 "$AJ" sweep --rho "$RHO" --f "$F_LIST" --L "$L" --mcs "$SWEEP_MCS" --burn "$SWEEP_BURN" \
-    --seed "$SEED" --engine "$ENGINE" --jobs "$JOBS" >"$R/sweep.csv"
+    --seed "$SEED" --engine "$SWEEP_ENGINE" --jobs "$JOBS" >"$R/sweep.csv"
 
 step "Fig. 5: diagrams, $DIAG_ENGINE engine"
 "$AJ" diagram --rho "$DIAG_A_RHO" --f "$DIAG_F" --L "$L" --seed "$DIAG_A_SEED" \

@@ -42,6 +42,9 @@ DIAG_ENGINE=sequential
 # its work (MCS or steps per point, points) to the real run's. Each runs
 # CAL_REPEAT times and the fastest counts.
 CAL_RHO_EVERY=5
+# Systems in one word of the multispin engine (core/multispin.h, MS_SLOTS on
+# the host): a multispin sweep's cost goes by words, not points.
+MS_SLOTS=64
 CAL_REPEAT=2
 CAL_BURN=2000
 CAL_MCS=20000
@@ -51,6 +54,7 @@ case $SCALE in
 quick)
     # The sequential engine: these are the runs docs/results.md discusses.
     ENGINE=sequential
+    SWEEP_ENGINE=sequential
     SWEEP_MCS=100000
     SWEEP_BURN=20000
     LEAVING_MCS=200000
@@ -60,9 +64,12 @@ quick)
     CAL_REPEAT=1
     ;;
 paper)
-    # The paper's 10^7 MCS and 10^8 Langevin steps; the rejection-free engine
-    # (the same chain) for Figs. 3, 4 and 6.
+    # The paper's 10^7 MCS and 10^8 Langevin steps. Figs. 3 and 4 by the
+    # multispin engine (the whole grid in two words: the same chain in every
+    # slot, J and S measured as by the others); Fig. 6 needs T_leaving, which
+    # only the scalar engines measure: the rejection-free one.
     ENGINE=rejection-free
+    SWEEP_ENGINE=multispin
     SWEEP_MCS=10000000
     SWEEP_BURN=100000
     LEAVING_MCS=10000000
