@@ -191,100 +191,6 @@ AJ_HOT_INLINE void evaporate(lat_t *lat, rng_t *r, unsigned lane1, unsigned x, p
         phe[WORD(x)] &= (lat_word_t)~BIT(x);
 }
 
-#if LAT_WBITS == 64
-/* With 64-bit words (the host), step 2 can be one table look-up on the
- * particle's neighbourhood instead of up to five tests, each a branch the
- * processor cannot predict in a crowd. The draws are the same, in the same
- * order. */
-
-/* Step 2's candidate order. Index: bit 6 the direction (1: rightward), bits
- * 5, 4, 3 the other lane's columns x+1, x, x-1 occupied, bits 2, 1, 0 the
- * own lane's, a column outside the lattice counting as occupied. Entry: 8
- * when column x holds no particle or no candidate is free, else the first
- * free candidate as (1 if in the other lane) << 2 | (its column - x + 1). */
-static const uint8_t step2[128] = {
-    8, 8, 0, 4, 8, 8, 0, 4, 8, 8, 0, 5, 8, 8, 0, 5,
-    8, 8, 0, 4, 8, 8, 0, 4, 8, 8, 0, 6, 8, 8, 0, 6,
-    8, 8, 0, 4, 8, 8, 0, 4, 8, 8, 0, 5, 8, 8, 0, 5,
-    8, 8, 0, 4, 8, 8, 0, 4, 8, 8, 0, 2, 8, 8, 0, 8,
-    8, 8, 2, 2, 8, 8, 6, 6, 8, 8, 2, 2, 8, 8, 6, 6,
-    8, 8, 2, 2, 8, 8, 6, 6, 8, 8, 2, 2, 8, 8, 6, 6,
-    8, 8, 2, 2, 8, 8, 5, 5, 8, 8, 2, 2, 8, 8, 5, 5,
-    8, 8, 2, 2, 8, 8, 4, 4, 8, 8, 2, 2, 8, 8, 0, 8,
-};
-#define STEP2_NONE 8u
-
-/* Columns x-1, x, x+1 of a lane as bits 0, 1, 2, at the lattice's ends or
- * across a word boundary; a column outside the lattice reads as occupied. */
-static unsigned nbr3_edge(const lat_word_t *w, unsigned x, unsigned L)
-{
-    unsigned i = x / 64u, j = x % 64u, v;
-    v = (unsigned)((w[i] >> j) & 1u) << 1;
-    v |= x == 0u ? 1u : (unsigned)(w[(x - 1u) / 64u] >> ((x - 1u) % 64u)) & 1u;
-    v |= x + 1u == L ? 4u : (unsigned)((w[(x + 1u) / 64u] >> ((x + 1u) % 64u)) & 1u) << 2;
-    (void)i;
-    return v;
-}
-
-/* The step2[] entry of the picked cell (lane mask lane1, column x) whose
- * direction bit is right. */
-AJ_HOT_INLINE unsigned target_code(lat_t *lat, unsigned lane1, unsigned x, unsigned L,
-                                   unsigned right)
-{
-    const lat_word_t *own = lane_of(lat, LAT_OCC, lane1), *oth = lane_of(lat, LAT_OCC, ~lane1);
-    unsigned i = x / 64u, j = x % 64u, o, t;
-    if (AJ_LIKELY(j - 1u < 62u && x - 1u < L - 2u)) {
-        o = (unsigned)(own[i] >> (j - 1u)) & 7u;
-        t = (unsigned)(oth[i] >> (j - 1u)) & 7u;
-    } else {
-        o = nbr3_edge(own, x, L);
-        t = nbr3_edge(oth, x, L);
-    }
-    return step2[(right << 6) | (t << 3) | o];
-}
-
-/* Steps 2-4 for the particle at (lane mask lane1, column x), whose step2[]
- * entry code names a free target. */
-AJ_HOT_INLINE void move_to(sca_t *s, rng_t *r, unsigned lane1, unsigned x, unsigned right,
-                           unsigned code)
-{
-    lat_t *lat = &s->lat;
-    unsigned tlane1 = lane1 ^ (0u - ((code >> 2) & 1u)), tx = x + (code & 3u) - 1u;
-    if (!rng_bernoulli(r, ((lane_of(lat, LAT_PHE, tlane1)[tx / 64u] >> (tx % 64u)) & 1u)
-                              ? s->p.Q
-                              : s->p.q))
-        return;
-    move(s, (int)(lane1 & 1u), (int)x, (int)(tlane1 & 1u), (int)tx, right != 0);
-    evaporate(lat, r, lane1, x, s->p.f); /* the cell the particle just left */
-}
-
-/* One update for a crowded lattice, where a branch on "is the cell
- * occupied" would be mispredicted on up to half of the updates: the target
- * and the pheromone are looked up first, without branches, and the one
- * branch is on whether the update can do anything (draw or change), which
- * few updates can. The same draws as update(). */
-AJ_HOT_INLINE void update_crowded(sca_t *s, rng_t *r, unsigned cells, unsigned mask, unsigned L,
-                                  prob_t f)
-{
-    lat_t *lat = &s->lat;
-    unsigned c = rng_below_masked(r, cells, mask);
-    unsigned lane1 = 0u - (unsigned)(c >= L);
-    unsigned x = c - (L & lane1), wi = x / 64u, j = x % 64u;
-    unsigned right = (unsigned)(lane_of(lat, LAT_DIR, lane1)[wi] >> j) & 1u;
-    unsigned phe = (unsigned)(lane_of(lat, LAT_PHE, lane1)[wi] >> j) & 1u;
-    unsigned code = target_code(lat, lane1, x, L, right);
-    unsigned occ = (unsigned)(lane_of(lat, LAT_OCC, lane1)[wi] >> j) & 1u;
-    /* occupied with a target, or empty with pheromone that may evaporate:
-     * arithmetic, so that the compiler makes no branch of it */
-    unsigned act = ((~code >> 3) & 1u) | ((occ ^ 1u) & phe & (unsigned)(f != 0));
-    if (AJ_UNLIKELY(act)) {
-        if (occ)
-            move_to(s, r, lane1, x, right, code);
-        else if (rng_bernoulli(r, f))
-            lane_of(lat, LAT_PHE, lane1)[wi] &= (lat_word_t)~BIT(x);
-    }
-}
-#endif
 
 /* Steps 2-4 for the picked cell (lane mask lane1, column x), which holds a
  * particle. */
@@ -376,7 +282,7 @@ AJ_HOT_INLINE int occupied_sparse(sca_t *s, rng_t *r, unsigned c, unsigned bi, l
     unsigned fi = bi / 64u, j = bi % 64u; /* the word in the flat view, the bit */
     lat_word_t *own = flat_at(lat, LAT_OCC, fi), *dir = flat_at(lat, LAT_DIR, fi);
     /* Bits j - 1 .. j + 1 in the word; the target neither column 0 nor L-1. */
-    if (AJ_LIKELY(j - 1u <= 61u && x - 2u <= L - 5u)) {
+    if (AJ_LIKELY(j - 1u <= 61u && x >= 2u && x + 3u <= L)) {
         lat_word_t dw = *dir;
         unsigned right = (unsigned)(dw >> j) & 1u, fj = right ? j + 1u : j - 1u;
         if (AJ_LIKELY(!((ow >> fj) & 1u))) {
@@ -425,15 +331,36 @@ AJ_HOT_INLINE int occupied_sparse(sca_t *s, rng_t *r, unsigned c, unsigned bi, l
     return occupied(s, r, lane1, x, L);
 }
 
-/* The bits of s->cell_byte. */
+/* The bits of s->cell_byte: a particle, pheromone, and "this cell's update
+ * can draw or change something" (a particle with a free candidate cell, or
+ * an empty cell with pheromone and f > 0). */
 #define CB_OCC 1u
 #define CB_PHE 2u
+#define CB_ACT 4u
+
+static inline unsigned occ_at(const lat_t *lat, unsigned y, unsigned x)
+{
+    return (unsigned)(lat->w[LAT_OCC][y][x / 64u] >> (x % 64u)) & 1u;
+}
 
 /* Cell (lane, x)'s byte from the planes. */
-static inline uint8_t cell_byte_of(const lat_t *lat, unsigned y, unsigned x)
+static inline uint8_t cell_byte_of(const lat_t *lat, unsigned y, unsigned x, prob_t f)
 {
-    return (uint8_t)(((lat->w[LAT_OCC][y][x / 64u] >> (x % 64u)) & 1u) |
-                     (((lat->w[LAT_PHE][y][x / 64u] >> (x % 64u)) & 1u) << 1));
+    unsigned occ = occ_at(lat, y, x), L = lat->L, act;
+    unsigned phe = (unsigned)(lat->w[LAT_PHE][y][x / 64u] >> (x % 64u)) & 1u;
+    if (occ) {
+        /* Step 2's candidates are the other five cells of columns x-1 .. x+1
+         * (whatever the direction); one of them free inside the lattice. */
+        unsigned full = occ_at(lat, 1u - y, x);
+        if (x > 0)
+            full &= occ_at(lat, y, x - 1u) & occ_at(lat, 1u - y, x - 1u);
+        if (x + 1u < L)
+            full &= occ_at(lat, y, x + 1u) & occ_at(lat, 1u - y, x + 1u);
+        act = full ^ 1u;
+    } else {
+        act = phe & (unsigned)(f != 0);
+    }
+    return (uint8_t)(occ | (phe << 1) | (act << 2));
 }
 
 /* Note the words s->cell_byte now mirrors: the first nw of each lane. */
@@ -452,8 +379,9 @@ static void cell_bytes_make(sca_t *s)
     unsigned y, x;
     for (y = 0; y < 2; y++)
         for (x = 0; x < s->p.L; x++)
-            s->cell_byte[y * s->p.L + x] = cell_byte_of(&s->lat, y, x);
+            s->cell_byte[y * s->p.L + x] = cell_byte_of(&s->lat, y, x, s->p.f);
     cell_bytes_seen(s, LAT_WORDS);
+    s->cell_act = true;
 }
 
 /* s->cell_byte made anew when the lattice's words are not the ones it was
@@ -484,6 +412,7 @@ AJ_HOT_INLINE void mcs_sparse(sca_t *s, rng_t *r, bool with_f)
     unsigned k, cells = s->cells, mask = s->cell_mask, L = s->p.L, skew = LAT_WORDS * 64u - L;
     prob_t f = s->p.f;
     cell_bytes_check(s);
+    s->cell_act = false; /* CB_ACT is not kept here */
     for (k = cells; k; k--) {
         unsigned c = rng_below_masked(r, cells, mask), here = cb[c];
         if (AJ_UNLIKELY(here & CB_OCC)) {
@@ -502,27 +431,108 @@ AJ_HOT_INLINE void mcs_sparse(sca_t *s, rng_t *r, bool with_f)
     }
     cell_bytes_seen(s, (L + 63u) / 64u);
 }
+
+/* CB_ACT of the cells of columns x0 .. x1 (clipped to the lattice), both
+ * lanes, made anew from the bytes' CB_OCC and CB_PHE after a move between
+ * two of them: whether a particle has a free candidate changes only within
+ * a column of a cell that filled or emptied. */
+static void cell_acts_around(sca_t *s, int x0, int x1)
+{
+    uint8_t *cb = s->cell_byte;
+    unsigned y, x, L = s->p.L, fnz = s->p.f != 0;
+    if (x0 < 0)
+        x0 = 0;
+    if (x1 >= (int)L)
+        x1 = (int)L - 1;
+    for (y = 0; y < 2; y++) {
+        const uint8_t *own = cb + y * L, *oth = cb + (1u - y) * L;
+        for (x = (unsigned)x0; x <= (unsigned)x1; x++) {
+            unsigned here = own[x], act;
+            /* Step 2's candidates: the other five cells of columns
+             * x-1 .. x+1, whatever the direction; outside counts as full. */
+            unsigned full = oth[x] & 1u;
+            full &= x > 0 ? own[x - 1u] & oth[x - 1u] : 1u;
+            full &= x + 1u < L ? own[x + 1u] & oth[x + 1u] : 1u;
+            act = (here & CB_OCC) ? (full & 1u) ^ 1u : ((here >> 1) & fnz);
+            cb[y * L + x] = (uint8_t)((here & (CB_OCC | CB_PHE)) | (act << 2));
+        }
+    }
+}
+
+/* The update of a picked cell c whose CB_ACT is set, drawing from s->rng,
+ * with the cell bytes kept. Out of line (the loop below copies its
+ * generator to s->rng and back around the call, so that its own copy stays
+ * in registers). */
+#if defined(__GNUC__) || defined(__clang__)
+__attribute__((noinline))
+#endif
+static void acting(sca_t *s, unsigned c)
+{
+    lat_t *lat = &s->lat;
+    unsigned L = s->p.L, bi = c >= L ? c + LAT_WORDS * 64u - L : c;
+    if (s->cell_byte[c] & CB_OCC) {
+        int to = occupied_sparse(s, &s->rng, c, bi, flat_word(lat, LAT_OCC, bi), s->p.f != 0);
+        if (to >= 0) {
+            int x = (int)(c >= L ? c - L : c), tx = to >= (int)L ? to - (int)L : to;
+            /* The cell left keeps its pheromone unless it evaporated. */
+            s->cell_byte[c] = (uint8_t)(((flat_word(lat, LAT_PHE, bi) >> (bi % 64u)) & 1u) << 1);
+            s->cell_byte[to] = (uint8_t)(CB_OCC | CB_PHE);
+            cell_acts_around(s, (x < tx ? x : tx) - 1, (x < tx ? tx : x) + 1);
+        }
+    } else if (rng_bernoulli(&s->rng, s->p.f)) {
+        *flat_at(lat, LAT_PHE, bi / 64u) &= ~((lat_word_t)1 << (bi % 64u));
+        s->cell_byte[c] = 0;
+    }
+}
+
+/* The updates of one MCS on a crowded lattice, as update() does them. Most
+ * cells there cannot do anything when picked: particles with no free
+ * candidate and empty cells without pheromone (or f = 0). The one test of
+ * the common path is CB_ACT of the picked cell's byte, kept exact as the
+ * lattice changes, so that the branch is mispredicted only about as often
+ * as an update does something. */
+static void mcs_acting(sca_t *s, rng_t *rp)
+{
+    const uint8_t *cb = s->cell_byte;
+    unsigned k, i, cells = s->cells, mask = s->cell_mask, L = s->p.L;
+    rng_t r;
+    if (!s->cell_act)
+        cell_bytes_make(s);
+    cell_bytes_check(s);
+    for (i = 0; i < 4; i++)
+        r.s[i] = rp->s[i];
+    for (k = cells; k; k--) {
+        unsigned c = rng_below_masked(&r, cells, mask);
+        if (AJ_UNLIKELY(cb[c] & CB_ACT)) {
+            for (i = 0; i < 4; i++)
+                s->rng.s[i] = r.s[i];
+            acting(s, c);
+            for (i = 0; i < 4; i++)
+                r.s[i] = s->rng.s[i];
+        }
+    }
+    for (i = 0; i < 4; i++)
+        rp->s[i] = r.s[i];
+    cell_bytes_seen(s, (L + 63u) / 64u);
+}
 #endif
 
 void sca_mcs(sca_t *s)
 {
     rng_t r;
-    unsigned k, cells = s->cells, mask = s->cell_mask, L = s->p.L;
-    prob_t f = s->p.f;
+    unsigned k;
     for (k = 0; k < 4; k++)
         r.s[k] = s->rng.s[k];
 #if LAT_WBITS == 64
-    if (s->p.N * 4u >= cells) {
-        for (k = 0; k < cells; k++)
-            update_crowded(s, &r, cells, mask, L, f);
-    } else if (f) {
+    if (s->p.N * 4u >= s->cells)
+        mcs_acting(s, &r);
+    else if (s->p.f)
         mcs_sparse(s, &r, true);
-    } else {
+    else
         mcs_sparse(s, &r, false);
-    }
 #else
-    for (k = 0; k < cells; k++)
-        update(s, &r, cells, mask, L, f);
+    for (k = 0; k < s->cells; k++)
+        update(s, &r, s->cells, s->cell_mask, s->p.L, s->p.f);
 #endif
     for (k = 0; k < 4; k++)
         s->rng.s[k] = r.s[k];

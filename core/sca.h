@@ -66,14 +66,16 @@ typedef struct {
     uint16_t n_now;   /* n(t) at the last snapshot */
     uint32_t s_now;   /* round(S(t) * 2^16) at the last snapshot */
 #if LAT_WBITS == 64
-    /* With 64-bit words (the host; 2 ANTJAM_MAX_L + 32 LAT_WORDS bytes more):
-     * a byte per cell, cell index lane * L + x, bit 0 set where LAT_OCC has a
-     * particle and bit 1 where LAT_PHE has pheromone, for the first tests of
-     * sca_mcs's update on a sparse lattice; and the words it was made from.
-     * sca_mcs remakes it when the lattice's words differ from these (other
-     * code changed the lattice). */
+    /* With 64-bit words (the host; 2 ANTJAM_MAX_L + 32 LAT_WORDS + 1 bytes
+     * more): a byte per cell, cell index lane * L + x, for the first tests of
+     * sca_mcs's update: bit 0 set where LAT_OCC has a particle, bit 1 where
+     * LAT_PHE has pheromone, bit 2 where the cell's update can draw or change
+     * something (kept only while cell_act is true); and the words it was
+     * made from. sca_mcs remakes it when the lattice's words differ from
+     * these (other code changed the lattice). */
     uint8_t cell_byte[2 * ANTJAM_MAX_L];
     lat_word_t seen[2][2][LAT_WORDS];
+    bool cell_act;
 #endif
 } sca_t;
 
