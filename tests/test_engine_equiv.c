@@ -29,6 +29,7 @@
 #include "engine.h"
 #include "report.h"
 #include "rng.h"
+#include "sample.h"
 #include "unit.h"
 
 #define P_001 ((prob_t)21474836u)  /* round(0.01 * 2^31) */
@@ -93,19 +94,6 @@ static int run_once(const point_t *pt, eng_kind_t kind, uint64_t seed, double *o
     return AJ_OK;
 }
 
-static void mean_se(const double *x, unsigned n, double *mean, double *se)
-{
-    double m = 0, ss = 0;
-    unsigned i;
-    for (i = 0; i < n; i++)
-        m += x[i];
-    m /= n;
-    for (i = 0; i < n; i++)
-        ss += (x[i] - m) * (x[i] - m);
-    *mean = m;
-    *se = sqrt(ss / (n - 1) / n);
-}
-
 static void show(const char *name, double v)
 {
     const aj_out_t *o = ut_out();
@@ -162,7 +150,7 @@ static bool engines_agree(const point_t *pt, unsigned pi)
     for (o = 0; o < OBS_COUNT; o++) {
         double m[2], se[2], diff, tol;
         for (e = 0; e < 2; e++)
-            mean_se(obs[e][o], SEEDS, &m[e], &se[e]);
+            sample_mean_se(obs[e][o], SEEDS, &m[e], &se[e]);
         diff = m[1] - m[0];
         tol = SIGMAS * sqrt(se[0] * se[0] + se[1] * se[1]);
         if (fabs(diff) <= tol + 1e-12 * (fabs(m[0]) + fabs(m[1])))

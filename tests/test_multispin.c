@@ -41,6 +41,7 @@
 #include "multispin.h"
 #include "report.h"
 #include "sca.h"
+#include "fixture.h"
 #include "unit.h"
 
 #define P_095 ((prob_t)2040109466u) /* round(0.95 * 2^31) */
@@ -52,19 +53,6 @@
 #define ONE RNG_PROB_ONE
 
 static ms_t ms_a, ms_b;
-
-static void params(sca_params_t *p, uint16_t L, uint16_t N, prob_t Q, prob_t q, prob_t f,
-                   uint64_t seed)
-{
-    sca_params_default(p);
-    p->L = L;
-    p->N = N;
-    p->Q = Q;
-    p->q = q;
-    p->f = f;
-    p->seed = seed;
-    p->init = SCA_INIT_RANDOM;
-}
 
 /* Occupancy, directions of particles and pheromone equal on columns < L. */
 static bool same_lattice(const lat_t *a, const lat_t *b, unsigned L)
@@ -103,7 +91,7 @@ UT_TEST(each_slot_starts_with_the_lattice_sca_init_gives_its_parameters_and_seed
     static lat_t got;
     unsigned s;
     for (s = 0; s < MS_SLOTS; s++)
-        params(&p[s], 100, (uint16_t)(1u + (s * 37u) % 199u), P_095, P_025, 0, 1000u + s);
+        fixture_params(&p[s], 100, (uint16_t)(1u + (s * 37u) % 199u), P_095, P_025, 0, 1000u + s);
     p[3].N = 180; /* L = (N + 20) / 2 */
     p[3].init = SCA_INIT_PBC;
     p[5].N = 199;
@@ -118,8 +106,8 @@ UT_TEST(each_slot_starts_with_the_lattice_sca_init_gives_its_parameters_and_seed
 UT_TEST(a_word_refuses_a_slot_whose_L_is_not_the_words_or_whose_parameters_break_a_rule)
 {
     static sca_params_t p[2];
-    params(&p[0], 50, 10, P_095, P_025, 0, 1);
-    params(&p[1], 51, 10, P_095, P_025, 0, 1);
+    fixture_params(&p[0], 50, 10, P_095, P_025, 0, 1);
+    fixture_params(&p[1], 51, 10, P_095, P_025, 0, 1);
     UT_EQ_INT(ms_init(&ms_a, 50, 1u, p, 2), AJ_ERR_L);
     p[1].L = 50;
     p[1].N = 100;
@@ -325,7 +313,7 @@ static void exact_case(unsigned L, unsigned k, unsigned nslots, uint64_t base)
     for (r = 0; r < EX_RUNS; r++) {
         for (s = 0; s < nslots; s++) {
             unsigned iN = s % (2u * L - 1u), iF = (s / 2u) % 4u, iQ = (s / 5u) % 4u;
-            params(&p[s], (uint16_t)L, (uint16_t)(1u + iN), Qs[iQ][0], Qs[iQ][1], fs[iF],
+            fixture_params(&p[s], (uint16_t)L, (uint16_t)(1u + iN), Qs[iQ][0], Qs[iQ][1], fs[iF],
                    rng_derive(base, r, s));
         }
         if (ms_init(&ms_a, (uint16_t)L, rng_derive(base + 1u, r, 0), p, nslots) != AJ_OK) {
@@ -393,9 +381,9 @@ UT_TEST(a_slots_lattice_and_counters_do_not_change_when_the_other_slots_change)
     static const unsigned keep[4] = {0, 7, 21, 30};
     unsigned s, t, i, differ = 0;
     for (s = 0; s < MS_SLOTS; s++) {
-        params(&pa[s], 64, (uint16_t)(2u + (s * 11u) % 120u), P_095, P_025,
+        fixture_params(&pa[s], 64, (uint16_t)(2u + (s * 11u) % 120u), P_095, P_025,
                s % 3u ? P_030 : 0, 500u + s);
-        params(&pb[s], 64, (uint16_t)(1u + (s * 29u) % 127u), s % 2u ? ONE : P_050,
+        fixture_params(&pb[s], 64, (uint16_t)(1u + (s * 29u) % 127u), s % 2u ? ONE : P_050,
                s % 4u ? P_075 : 0, s % 3u ? ONE : P_001, 900u + s);
     }
     for (i = 0; i < 4; i++)
@@ -465,7 +453,7 @@ UT_TEST(slots_in_the_same_state_draw_independent_bits_so_their_moves_and_evapora
         unsigned y, x, n = 0;
         sca_counts_t c;
         for (s = 0; s < MS_SLOTS; s++)
-            params(&p[s], 2, 1, P_050, P_050, P_050, 31u + w);
+            fixture_params(&p[s], 2, 1, P_050, P_050, P_050, 31u + w);
         UT_EQ_INT(ms_init(&ms_a, 2, rng_derive(32u, w, 0), p, MS_SLOTS), AJ_OK);
         for (y = 0; y < 2u; y++)
             for (x = 0; x < 2u; x++)
@@ -537,7 +525,7 @@ static unsigned equiv(const eq_point_t *pts, unsigned npts, unsigned mcs, uint64
         double acc[MS_SLOTS][O_OBS];
         for (s = 0; s < MS_SLOTS; s++) {
             const eq_point_t *e = &pts[s % npts];
-            params(&p[s], EQ_L, e->N, e->Q, e->q, e->f, rng_derive(base, w, s));
+            fixture_params(&p[s], EQ_L, e->N, e->Q, e->q, e->f, rng_derive(base, w, s));
             p[s].init = e->init;
         }
         if (ms_init(&ms_a, EQ_L, rng_derive(base + 1u, w, 0), p, MS_SLOTS) != AJ_OK)
@@ -565,7 +553,7 @@ static unsigned equiv(const eq_point_t *pts, unsigned npts, unsigned mcs, uint64
         for (pt = 0; pt < npts; pt++) {
             double ob[O_OBS];
             const eq_point_t *e = &pts[pt];
-            params(&p[0], EQ_L, e->N, e->Q, e->q, e->f, rng_derive(base + 2u, w, pt));
+            fixture_params(&p[0], EQ_L, e->N, e->Q, e->q, e->f, rng_derive(base + 2u, w, pt));
             p[0].init = e->init;
             if (sca_init(&seq, &p[0]) != AJ_OK)
                 return 1000;
@@ -651,7 +639,7 @@ UT_TEST(one_particle_and_a_full_lattice_keep_their_particles_and_unused_slots_st
     static lat_t lat;
     unsigned s, t, n = MS_SLOTS - 7u;
     for (s = 0; s < n; s++)
-        params(&p[s], 40, (uint16_t)(s % 2u ? 1u : 79u), P_095, P_025, s % 3u ? ONE : 0, 60u + s);
+        fixture_params(&p[s], 40, (uint16_t)(s % 2u ? 1u : 79u), P_095, P_025, s % 3u ? ONE : 0, 60u + s);
     UT_EQ_INT(ms_init(&ms_a, 40, 5u, p, n), AJ_OK);
     for (t = 0; t < 500; t++)
         ms_mcs(&ms_a);
@@ -683,7 +671,7 @@ UT_TEST(pheromone_sits_only_under_particles_at_f_1_and_never_goes_at_f_0)
     static sca_params_t p[MS_SLOTS];
     unsigned s, t, y, x;
     for (s = 0; s < MS_SLOTS; s++)
-        params(&p[s], 30, (uint16_t)(1u + s % 59u), P_095, P_025, s % 2u ? ONE : 0, 300u + s);
+        fixture_params(&p[s], 30, (uint16_t)(1u + s % 59u), P_095, P_025, s % 2u ? ONE : 0, 300u + s);
     UT_EQ_INT(ms_init(&ms_a, 30, 9u, p, MS_SLOTS), AJ_OK);
     for (t = 0; t < 6000; t++) {
         ms_word_t before[2][32];
@@ -708,7 +696,7 @@ UT_TEST(nothing_moves_at_q_0_from_a_lattice_without_pheromone_and_all_moves_at_Q
     static sca_params_t p[MS_SLOTS];
     unsigned s, t;
     for (s = 0; s < MS_SLOTS; s++)
-        params(&p[s], 50, (uint16_t)(1u + (s * 7u) % 99u), s % 2u ? ONE : P_095,
+        fixture_params(&p[s], 50, (uint16_t)(1u + (s * 7u) % 99u), s % 2u ? ONE : P_095,
                s % 2u ? ONE : 0, s % 4u < 2u ? 0 : P_030, 40u + s);
     UT_EQ_INT(ms_init(&ms_a, 50, 11u, p, MS_SLOTS), AJ_OK);
     for (t = 0; t < 200; t++)
@@ -729,7 +717,7 @@ UT_TEST(the_census_of_each_slot_is_the_lattice_census_of_its_state)
     static lat_t lat;
     unsigned s, t;
     for (s = 0; s < MS_SLOTS; s++)
-        params(&p[s], 150, (uint16_t)(2u + (s * 13u) % 290u), P_095, P_025, s % 3u ? P_001 : 0,
+        fixture_params(&p[s], 150, (uint16_t)(2u + (s * 13u) % 290u), P_095, P_025, s % 3u ? P_001 : 0,
                800u + s);
     UT_EQ_INT(ms_init(&ms_a, 150, 12u, p, MS_SLOTS), AJ_OK);
     for (t = 0; t < 20; t++) {
@@ -763,7 +751,7 @@ UT_TEST(counters_stay_exact_across_the_fold_of_the_bit_sliced_counters)
     /* Q = q = 1, N = 1 on L = 2: the particle moves at every pick of its
      * cell, and it always has a free target. */
     for (s = 0; s < MS_SLOTS; s++)
-        params(&p[s], 2, 1, ONE, ONE, 0, 70u + s);
+        fixture_params(&p[s], 2, 1, ONE, ONE, 0, 70u + s);
     UT_EQ_INT(ms_init(&ms_a, 2, 13u, p, MS_SLOTS), AJ_OK);
     for (t = 0; t < 200000u; t++)
         ms_update(&ms_a);

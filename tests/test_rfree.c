@@ -6,6 +6,7 @@
  */
 #include "aj_err.h"
 #include "rfree.h"
+#include "fixture.h"
 #include "unit.h"
 
 #define P_095 ((prob_t)2040109466u) /* round(0.95 * 2^31) */
@@ -23,18 +24,6 @@ static sca_t seq;
 #define RF_GOLD_LEAVING 14u
 #define RF_GOLD_NSUM 7458u
 #define RF_GOLD_SSUM 182761729u
-
-static void params(sca_params_t *p, uint16_t L, uint16_t N, prob_t Q, prob_t q, prob_t f,
-                   uint64_t seed)
-{
-    sca_params_default(p);
-    p->L = L;
-    p->N = N;
-    p->Q = Q;
-    p->q = q;
-    p->f = f;
-    p->seed = seed;
-}
 
 /* The class a cell belongs in, straight from step 2 and step 4. */
 static int recount(const rf_t *r, int y, int x)
@@ -96,7 +85,7 @@ UT_TEST(the_initial_lattice_is_the_sequential_engines_for_the_same_seed)
 {
     sca_params_t p;
     int y, w;
-    params(&p, 40, 23, P_095, P_025, P_030, 77);
+    fixture_params(&p, 40, 23, P_095, P_025, P_030, 77);
     UT_EQ_INT(rf_init(&rf, &p), AJ_OK);
     UT_EQ_INT(sca_init(&seq, &p), AJ_OK);
     for (y = 0; y < 2; y++)
@@ -110,7 +99,7 @@ UT_TEST(the_initial_lattice_is_the_sequential_engines_for_the_same_seed)
 UT_TEST(init_refuses_what_the_sequential_engine_refuses_and_changes_nothing)
 {
     sca_params_t p;
-    params(&p, 40, 23, P_095, P_025, P_030, 77);
+    fixture_params(&p, 40, 23, P_095, P_025, P_030, 77);
     UT_EQ_INT(rf_init(&rf, &p), AJ_OK);
     p.N = 80;
     UT_EQ_INT(rf_init(&rf, &p), AJ_ERR_N);
@@ -141,7 +130,7 @@ UT_TEST(classes_equal_a_cell_by_cell_recount_after_every_update)
     unsigned i, k;
     for (i = 0; i < sizeof cfgs / sizeof cfgs[0]; i++) {
         sca_params_t p;
-        params(&p, cfgs[i].L, cfgs[i].N, cfgs[i].Q, cfgs[i].q, cfgs[i].f, 100u + i);
+        fixture_params(&p, cfgs[i].L, cfgs[i].N, cfgs[i].Q, cfgs[i].q, cfgs[i].f, 100u + i);
         p.init = cfgs[i].init;
         UT_EQ_INT(rf_init(&rf, &p), AJ_OK);
         UT_CHECK(classes_hold(&rf));
@@ -163,7 +152,7 @@ UT_TEST(no_cell_is_in_the_evaporation_class_when_f_is_zero)
 {
     sca_params_t p;
     unsigned k;
-    params(&p, 30, 12, P_095, P_025, 0, 9);
+    fixture_params(&p, 30, 12, P_095, P_025, 0, 9);
     UT_EQ_INT(rf_init(&rf, &p), AJ_OK);
     for (k = 0; k < 50u; k++) {
         rf_mcs(&rf);
@@ -177,7 +166,7 @@ UT_TEST(a_frozen_lattice_still_records_every_mcs)
     sca_params_t p;
     unsigned k;
     uint64_t n0;
-    params(&p, 20, 15, 0, 0, 0, 3);
+    fixture_params(&p, 20, 15, 0, 0, 0, 3);
     UT_EQ_INT(rf_init(&rf, &p), AJ_OK);
     n0 = rf.s.n_now;
     for (k = 0; k < 25u; k++)
@@ -193,7 +182,7 @@ UT_TEST(a_long_skip_records_the_unchanged_state_at_every_mcs_it_crosses)
     /* One particle moving with chance 2^-31 per pick: skips of many MCS. */
     sca_params_t p;
     unsigned k;
-    params(&p, 10, 1, 1, 1, 0, 5);
+    fixture_params(&p, 10, 1, 1, 1, 0, 5);
     UT_EQ_INT(rf_init(&rf, &p), AJ_OK);
     for (k = 0; k < 1000u; k++)
         rf_mcs(&rf);
@@ -210,7 +199,7 @@ UT_TEST(updates_split_into_pieces_give_the_same_run_as_in_one_piece)
     sca_params_t p;
     uint64_t moves, flux, leaving;
     int y, w;
-    params(&p, 45, 30, P_095, P_025, P_030, 21);
+    fixture_params(&p, 45, 30, P_095, P_025, P_030, 21);
     UT_EQ_INT(rf_init(&rf, &p), AJ_OK);
     rf_updates(&rf, 9000);
     moves = rf.s.c.moves;
@@ -242,7 +231,7 @@ UT_TEST(a_run_gives_the_same_counts_on_every_target)
      * that has the engine must reproduce them. */
     sca_params_t p;
     unsigned k;
-    params(&p, 60, 40, P_095, P_025, P_030, 1234);
+    fixture_params(&p, 60, 40, P_095, P_025, P_030, 1234);
     UT_EQ_INT(rf_init(&rf, &p), AJ_OK);
     for (k = 0; k < 300u; k++)
         rf_mcs(&rf);
@@ -260,13 +249,13 @@ UT_TEST(the_default_policy_sweeps_in_free_flow_and_goes_by_events_in_a_jam)
      * (init pbc) leaves only its edges and holes to move. */
     sca_params_t p;
     unsigned k;
-    params(&p, ANTJAM_MAX_L < 500 ? ANTJAM_MAX_L : 500, 75, P_095, P_025, 0, 2);
+    fixture_params(&p, ANTJAM_MAX_L < 500 ? ANTJAM_MAX_L : 500, 75, P_095, P_025, 0, 2);
     p.N = (uint16_t)(p.L * 15u / 100u);
     UT_EQ_INT(rf_init(&rf, &p), AJ_OK);
     for (k = 0; k < 300u; k++)
         rf_mcs(&rf);
     UT_CHECK(rf.sweeping);
-    params(&p, 160, 300, P_095, P_025, 0, 2);
+    fixture_params(&p, 160, 300, P_095, P_025, 0, 2);
     p.init = SCA_INIT_PBC;
     UT_EQ_INT(rf_init(&rf, &p), AJ_OK);
     for (k = 0; k < 20u; k++)
@@ -278,7 +267,7 @@ UT_TEST(switching_to_events_rebuilds_classes_that_equal_a_recount)
 {
     sca_params_t p;
     unsigned k;
-    params(&p, 50, 30, P_095, P_025, P_030, 8);
+    fixture_params(&p, 50, 30, P_095, P_025, P_030, 8);
     UT_EQ_INT(rf_init(&rf, &p), AJ_OK);
     rf_set_policy(&rf, RF_FLIP);
     for (k = 0; k < 40u; k++) {

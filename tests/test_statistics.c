@@ -21,6 +21,7 @@
 #include <math.h>
 #include "aj_err.h"
 #include "sca.h"
+#include "sample.h"
 #include "unit.h"
 
 #define P_095 ((prob_t)2040109466u) /* round(0.95 * 2^31) */
@@ -86,19 +87,6 @@ typedef struct {
     double v, v_se, J, J_se;
 } batch_est_t;
 
-static void mean_se(const double *x, unsigned n, double *mean, double *se)
-{
-    double m = 0, ss = 0;
-    unsigned i;
-    for (i = 0; i < n; i++)
-        m += x[i];
-    m /= n;
-    for (i = 0; i < n; i++)
-        ss += (x[i] - m) * (x[i] - m);
-    *mean = m;
-    *se = sqrt(ss / (n - 1) / n);
-}
-
 /* Measure T MCS (a multiple of BATCHES) in BATCHES batches. */
 static void measure(unsigned T, batch_est_t *e)
 {
@@ -112,8 +100,8 @@ static void measure(unsigned T, batch_est_t *e)
         v[b] = (double)(s.c.moves - moves) / ((double)s.p.N * per);
         J[b] = (double)(s.c.flux_events - flux) / per;
     }
-    mean_se(v, BATCHES, &e->v, &e->v_se);
-    mean_se(J, BATCHES, &e->J, &e->J_se);
+    sample_mean_se(v, BATCHES, &e->v, &e->v_se);
+    sample_mean_se(J, BATCHES, &e->J, &e->J_se);
 }
 
 /* Burn in f = 0 until pheromone covers both lanes (at most `cap` MCS). */

@@ -1,0 +1,10 @@
+/* sample.h - the mean of a sample of independent runs and its standard
+ * error, for the host's statistical tests (doubles and libm). */
+#ifndef SAMPLE_H
+#define SAMPLE_H
+
+/* *mean of x[0 .. n-1] and *se = sqrt(var / n) with the n - 1 variance;
+ * n >= 2. */
+void sample_mean_se(const double *x, unsigned n, double *mean, double *se);
+
+#endif
