@@ -70,6 +70,9 @@ static const diff_cfg_t fixed_cfgs[] = {
     {110, 200, P_095, P_025, P_001, PBC, 30},
     {200, 380, P_095, P_025, 0, PBC, 31},  /* pbc, largest */
     {200, 380, P_095, P_025, ONE, PBC, 32},
+    {3, 1, P_095, P_025, 0, RND, 33},      /* sparse and tiny: every cell at an end */
+    {4, 1, P_095, P_025, P_030, RND, 34},
+    {5, 2, P_095, P_025, 0, RND, 35},
 };
 #define N_FIXED (sizeof fixed_cfgs / sizeof fixed_cfgs[0])
 
