@@ -433,7 +433,7 @@ static void candidate(rf_t *rf)
  * not pay). */
 #define RF_COST_C0 30u
 #define RF_COST_C1 155u
-#define RF_COST_C2 69u
+#define RF_COST_C2 110u
 #define RF_COST_CM 1000u
 #define RF_COST_CV 600u
 static bool rf_pays(const rf_t *rf, unsigned num, unsigned den)
