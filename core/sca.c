@@ -405,30 +405,68 @@ static void cell_bytes_check(sca_t *s)
  * s->cell_byte: a byte at the cell's index, where the planes' word needs the
  * lane's offset, a shift and a bit test first, all on the chain that a
  * mispredicted branch waits for. */
-AJ_HOT_INLINE void mcs_sparse(sca_t *s, rng_t *r, bool with_f)
+/* The update of a picked cell c that holds a particle, on a sparse lattice,
+ * drawing from s->rng, with the cell bytes kept. Out of line: the loop below
+ * copies its generator to s->rng and back around the call, so that both
+ * the loop and this keep what they need in registers. */
+#if defined(__GNUC__) || defined(__clang__)
+__attribute__((noinline))
+#endif
+static void occupied_out(sca_t *s, unsigned c, bool with_f)
 {
     lat_t *lat = &s->lat;
-    uint8_t *cb = s->cell_byte;
-    unsigned k, cells = s->cells, mask = s->cell_mask, L = s->p.L, skew = LAT_WORDS * 64u - L;
+    unsigned L = s->p.L, bi = c >= L ? c + LAT_WORDS * 64u - L : c;
+    int to = occupied_sparse(s, &s->rng, c, bi, flat_word(lat, LAT_OCC, bi), with_f);
+    if (to >= 0) {
+        /* The cell left keeps its pheromone unless it evaporated. */
+        s->cell_byte[c] = (uint8_t)(((flat_word(lat, LAT_PHE, bi) >> (bi % 64u)) & 1u) << 1);
+        s->cell_byte[to] = (uint8_t)(CB_OCC | CB_PHE);
+    }
+}
+
+/* The same, inline, drawing from r (with f > 0). */
+AJ_HOT_INLINE void occupied_in(sca_t *s, rng_t *r, unsigned c)
+{
+    lat_t *lat = &s->lat;
+    unsigned L = s->p.L, bi = c >= L ? c + LAT_WORDS * 64u - L : c;
+    int to = occupied_sparse(s, r, c, bi, flat_word(lat, LAT_OCC, bi), true);
+    if (to >= 0) {
+        s->cell_byte[c] = (uint8_t)(((flat_word(lat, LAT_PHE, bi) >> (bi % 64u)) & 1u) << 1);
+        s->cell_byte[to] = (uint8_t)(CB_OCC | CB_PHE);
+    }
+}
+
+AJ_HOT_INLINE void mcs_sparse(sca_t *s, rng_t *rp, bool with_f)
+{
+    lat_t *lat = &s->lat;
+    const uint8_t *cb = s->cell_byte;
+    unsigned k, i, cells = s->cells, mask = s->cell_mask, L = s->p.L;
     prob_t f = s->p.f;
+    rng_t r;
     cell_bytes_check(s);
     s->cell_act = false; /* CB_ACT is not kept here */
+    for (i = 0; i < 4; i++)
+        r.s[i] = rp->s[i];
     for (k = cells; k; k--) {
-        unsigned c = rng_below_masked(r, cells, mask), here = cb[c];
+        unsigned c = rng_below_masked(&r, cells, mask), here = cb[c];
         if (AJ_UNLIKELY(here & CB_OCC)) {
-            unsigned bi = c >= L ? c + skew : c;
-            int to = occupied_sparse(s, r, c, bi, flat_word(lat, LAT_OCC, bi), with_f);
-            if (to >= 0) {
-                /* The cell left keeps its pheromone unless it evaporated. */
-                cb[c] = (uint8_t)(((flat_word(lat, LAT_PHE, bi) >> (bi % 64u)) & 1u) << 1);
-                cb[to] = (uint8_t)(CB_OCC | CB_PHE);
+            if (with_f) {
+                occupied_in(s, &r, c);
+            } else {
+                for (i = 0; i < 4; i++)
+                    s->rng.s[i] = r.s[i];
+                occupied_out(s, c, false);
+                for (i = 0; i < 4; i++)
+                    r.s[i] = s->rng.s[i];
             }
-        } else if (with_f && (here & CB_PHE) && rng_bernoulli(r, f)) {
-            unsigned bi = c >= L ? c + skew : c;
+        } else if (with_f && (here & CB_PHE) && rng_bernoulli(&r, f)) {
+            unsigned bi = c >= L ? c + LAT_WORDS * 64u - L : c;
             *flat_at(lat, LAT_PHE, bi / 64u) &= ~((lat_word_t)1 << (bi % 64u));
-            cb[c] = 0;
+            s->cell_byte[c] = 0;
         }
     }
+    for (i = 0; i < 4; i++)
+        rp->s[i] = r.s[i];
     cell_bytes_seen(s, (L + 63u) / 64u);
 }
 
