@@ -436,6 +436,10 @@ static void candidate(rf_t *rf)
 #define RF_COST_C2 110u
 #define RF_COST_CM 1000u
 #define RF_COST_CV 600u
+/* On a crowded lattice (N >= 2L / 4) the sequential engine tests one byte
+ * that says whether the cell's update can act at all: about CROWD per pick,
+ * whatever N and f (measured at N = 300, L = 500). */
+#define RF_COST_CROWD 37u
 static bool rf_pays(const rf_t *rf, unsigned num, unsigned den)
 {
     const sca_params_t *p = &rf->s.p;
@@ -443,6 +447,8 @@ static bool rf_pays(const rf_t *rf, unsigned num, unsigned den)
     uint64_t moves = ((uint64_t)rf->n[RF_Q] * p->Q + (uint64_t)rf->n[RF_QB] * p->q) >> 31;
     uint64_t evaps = ((uint64_t)rf->n[RF_F] * p->f) >> 31;
     uint64_t events = moves * RF_COST_CM + evaps * RF_COST_CV;
+    if (4u * p->N >= rf->s.cells)
+        sweep = (uint64_t)rf->s.cells * RF_COST_CROWD; /* sca.c's crowded update */
     if (p->f && p->f < RNG_PROB_ONE)
         sweep += (uint64_t)rf->n[RF_F] * RF_COST_C2;
     return events * num < sweep * den;

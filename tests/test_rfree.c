@@ -242,23 +242,23 @@ UT_TEST(a_run_gives_the_same_counts_on_every_target)
     UT_EQ(rf.s.c.s_sum, RF_GOLD_SSUM);
 }
 
-UT_TEST(the_default_policy_sweeps_in_free_flow_and_goes_by_events_in_a_jam)
+UT_TEST(the_default_policy_sweeps_in_free_flow_and_goes_by_events_at_f_0_01)
 {
-    /* The cost rule of rfree.c: at L = 500, N = 75, f = 0 some 70 of the
-     * 1000 updates of an MCS move, and sweeping is cheaper; a full block
-     * (init pbc) leaves only its edges and holes to move. */
+    /* The cost rule of rfree.c: at L = 500, rho = 0.075, f = 0 some 70 of
+     * the 1000 updates of an MCS move, and sweeping is cheaper; at f = 0.01
+     * fewer move, and sweeping would pay a Bernoulli draw on each of the
+     * hundreds of empty cells with pheromone: events win. */
     sca_params_t p;
     unsigned k;
-    fixture_params(&p, ANTJAM_MAX_L < 500 ? ANTJAM_MAX_L : 500, 75, P_095, P_025, 0, 2);
-    p.N = (uint16_t)(p.L * 15u / 100u);
+    uint16_t L = ANTJAM_MAX_L < 500 ? ANTJAM_MAX_L : 500;
+    fixture_params(&p, L, (uint16_t)(L * 15u / 100u), P_095, P_025, 0, 2);
     UT_EQ_INT(rf_init(&rf, &p), AJ_OK);
     for (k = 0; k < 300u; k++)
         rf_mcs(&rf);
     UT_CHECK(rf.sweeping);
-    fixture_params(&p, 160, 300, P_095, P_025, 0, 2);
-    p.init = SCA_INIT_PBC;
+    fixture_params(&p, L, (uint16_t)(L * 15u / 100u), P_095, P_025, P_001, 2);
     UT_EQ_INT(rf_init(&rf, &p), AJ_OK);
-    for (k = 0; k < 20u; k++)
+    for (k = 0; k < 300u; k++)
         rf_mcs(&rf);
     UT_CHECK(!rf.sweeping);
 }
@@ -287,7 +287,7 @@ static const ut_case_t cases[] = {
     UT_CASE(a_long_skip_records_the_unchanged_state_at_every_mcs_it_crosses),
     UT_CASE(updates_split_into_pieces_give_the_same_run_as_in_one_piece),
     UT_CASE(a_run_gives_the_same_counts_on_every_target),
-    UT_CASE(the_default_policy_sweeps_in_free_flow_and_goes_by_events_in_a_jam),
+    UT_CASE(the_default_policy_sweeps_in_free_flow_and_goes_by_events_at_f_0_01),
     UT_CASE(switching_to_events_rebuilds_classes_that_equal_a_recount),
 };
 UT_SUITE(suite_rfree, "rfree", cases, false);
