@@ -76,7 +76,7 @@ help:
 	@echo "boards: $(BOARDS); with BOARD=<name>: make, make run, make run-pty, make test"
 
 ifeq ($(BOARD),host)
-BENCH_SRC := tests/bench/bench.c tests/bench/baseline.c
+BENCH_SRC := tests/bench/bench.c tests/bench/baseline.c tests/sample.c
 APP_OBJ := $(call obj,$(APP_SRC))
 TEST_OBJ := $(call obj,$(TEST_SRC))
 PORT_OBJ := $(call obj,boards/host/port_host.c)

@@ -34,6 +34,7 @@
 #include "engine.h"
 #include "langevin.h"
 #include "port.h"
+#include "sample.h"
 #include "sca.h"
 
 #define L_BENCH 500
@@ -102,20 +103,6 @@ static void params_at(sca_params_t *p, const point_t *pt, uint64_t seed)
     p->seed = seed;
 }
 
-/* Mean and standard error of the mean of n values. */
-static void mean_se(const double *v, unsigned n, double *mean, double *se)
-{
-    double m = 0, ss = 0;
-    unsigned i;
-    for (i = 0; i < n; i++)
-        m += v[i];
-    m /= n;
-    for (i = 0; i < n; i++)
-        ss += (v[i] - m) * (v[i] - m);
-    *mean = m;
-    *se = sqrt(ss / (n - 1) / n);
-}
-
 static double z_of(double ma, double sa, double mb, double sb)
 {
     double s = sqrt(sa * sa + sb * sb);
@@ -157,10 +144,10 @@ static int bench_agreement(void)
             jb[k] = (double)base.flux / (double)base.mcs;
             sb[k] = base.s_sum / (double)base.mcs;
         }
-        mean_se(js, SEEDS, &mjs, &ejs);
-        mean_se(jb, SEEDS, &mjb, &ejb);
-        mean_se(ss, SEEDS, &mss, &ess);
-        mean_se(sb, SEEDS, &msb, &esb);
+        sample_mean_se(js, SEEDS, &mjs, &ejs);
+        sample_mean_se(jb, SEEDS, &mjb, &ejb);
+        sample_mean_se(ss, SEEDS, &mss, &ess);
+        sample_mean_se(sb, SEEDS, &msb, &esb);
         zj = z_of(mjs, ejs, mjb, ejb);
         zs = z_of(mss, ess, msb, esb);
         if (fabs(zj) > AGREE_Z || fabs(zs) > AGREE_Z)
