@@ -33,6 +33,7 @@
 #include "baseline.h"
 #include "engine.h"
 #include "langevin.h"
+#include "multispin.h"
 #include "port.h"
 #include "sample.h"
 #include "sca.h"
@@ -84,6 +85,7 @@ static sca_t start, seq;
 static eng_t rf;
 static base_t base;
 static lgv_t lgv;
+static ms_t ms;
 
 static double cpu_ns(void)
 {
@@ -306,13 +308,73 @@ static int bench_langevin(void)
     return (int)ok;
 }
 
+/* The multispin engine over one word of mixed points (16 densities x 4 f at
+ * L = 500, every point from its random start after MS_BURN MCS), in ns per
+ * slot-update, beside the sequential engine on the same points in the same
+ * run: the fastest of MS_ROUNDS rounds of MS_MCS MCS each. */
+#define MS_BURN 200u
+#define MS_MCS 200u
+#define MS_ROUNDS 3u
+#define MS_TARGET_NS 0.5
+static int bench_multispin(void)
+{
+    static const prob_t fs[4] = {0, 21474836u, 644245094u, RNG_PROB_ONE}; /* 0, 0.01, 0.3, 1 */
+    static sca_params_t mp[MS_SLOTS];
+    double best_ms = 1e30, best_seq = 1e30;
+    unsigned n = 0, i, k, r;
+    for (i = 0; i < 16u && n < MS_SLOTS; i++)
+        for (k = 0; k < 4u && n < MS_SLOTS; k++, n++) {
+            sca_params_default(&mp[n]);
+            mp[n].L = L_BENCH;
+            mp[n].N = (uint16_t)(L_BENCH * 2u * (2u + 2u * i) / 100u); /* rho 0.02 .. 0.32 */
+            mp[n].f = fs[k];
+            mp[n].seed = 100u + n;
+        }
+    if (ms_init(&ms, L_BENCH, 7u, mp, n) != 0)
+        return 0;
+    for (k = 0; k < MS_BURN; k++)
+        ms_mcs(&ms);
+    for (r = 0; r < MS_ROUNDS; r++) {
+        double t0 = cpu_ns(), t;
+        for (k = 0; k < MS_MCS; k++)
+            ms_mcs(&ms);
+        t = (cpu_ns() - t0) / ((double)MS_MCS * 2.0 * L_BENCH * n);
+        if (t < best_ms)
+            best_ms = t;
+    }
+    for (r = 0; r < MS_ROUNDS; r++) {
+        double total = 0;
+        for (i = 0; i < n; i++) {
+            double t0;
+            sca_init(&seq, &mp[i]);
+            for (k = 0; k < MS_BURN; k++)
+                sca_mcs(&seq);
+            t0 = cpu_ns();
+            for (k = 0; k < MS_MCS / 4u; k++)
+                sca_mcs(&seq);
+            total += cpu_ns() - t0;
+        }
+        total /= (double)(MS_MCS / 4u) * 2.0 * L_BENCH * n;
+        if (total < best_seq)
+            best_seq = total;
+    }
+    printf("\nmultispin, L = 500, one word of %u points (rho 0.02 .. 0.32 x f 0, 0.01, 0.3, 1),"
+           " after %u MCS, fastest of %u x %u MCS\n", n, MS_BURN, MS_ROUNDS, MS_MCS);
+    printf("%-28s %10.3f\n", "multispin ns/slot-update", best_ms);
+    printf("%-28s %10.3f\n", "sequential ns/update", best_seq);
+    printf("%-28s %9.1fx\n", "sequential / multispin", best_seq / best_ms);
+    printf("target: at most %.1f ns per slot-update: %s\n", MS_TARGET_NS, verdict(best_ms <= MS_TARGET_NS));
+    return best_ms <= MS_TARGET_NS;
+}
+
 int main(void)
 {
-    int agree, engines, langevin;
+    int agree, engines, multi, langevin;
     port_init();
     agree = bench_agreement();
     engines = bench_engines();
+    multi = bench_multispin();
     langevin = bench_langevin();
     fflush(stdout);
-    return agree && engines && langevin ? 0 : 1;
+    return agree && engines && multi && langevin ? 0 : 1;
 }
