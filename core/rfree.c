@@ -183,12 +183,9 @@ static void refresh(rf_t *rf, int lo, int hi)
                   (f ^ win(rf->cls[RF_F][y], x0));
         changed &= span;
         while (changed) {
-            unsigned i = 0;
-            uint32_t bit;
+            unsigned i = (unsigned)lat_ctz(changed);
+            uint32_t bit = 1u << i;
             int now;
-            while (!(changed & (1u << i)))
-                i++;
-            bit = 1u << i;
             changed &= ~bit;
             now = (q & bit) ? RF_Q : (b & bit) ? RF_QB : (f & bit) ? RF_F : RF_NONE;
             reclass(rf, y, x0 + (int)i, class_at(rf, y, x0 + (int)i), now);
@@ -278,17 +275,15 @@ int rf_class_of(const rf_t *rf, int y, int x)
     return class_at(rf, y, x);
 }
 
-/* A: the chance, times 2L 2^31, that an update changes the state. */
-static uint64_t weight(const rf_t *rf)
+/* The classes' weights, summed in class order: t[0] = n_Q Q, t[1] = t[0] +
+ * n_q q, t[2] = t[1] + n_f f = A, the chance times 2L 2^31 that an update
+ * changes the state. */
+static inline void weights(const rf_t *rf, uint64_t t[3])
 {
     const sca_params_t *p = &rf->s.p;
-    return (uint64_t)rf->n[RF_Q] * p->Q + (uint64_t)rf->n[RF_QB] * p->q +
-           (uint64_t)rf->n[RF_F] * p->f;
-}
-
-static inline uint32_t s_cells(const rf_t *rf)
-{
-    return rf->s.cells;
+    t[0] = (uint64_t)rf->n[RF_Q] * p->Q;
+    t[1] = t[0] + (uint64_t)rf->n[RF_QB] * p->q;
+    t[2] = t[1] + (uint64_t)rf->n[RF_F] * p->f;
 }
 
 static unsigned bitlen64(uint64_t x)
@@ -323,8 +318,10 @@ static const uint64_t *recip(rf_t *rf, uint64_t w, uint64_t m)
  * one 32-bit uniform U: floor(log2(U) / log2(1 - W / M)). */
 static void draw_gap(rf_t *rf)
 {
-    uint64_t a = weight(rf), m = (uint64_t)rf->s.cells << 31, w, floor_w;
+    uint64_t t[3], a, m = (uint64_t)rf->s.cells << 31, w, floor_w;
     unsigned e;
+    weights(rf, t);
+    a = t[2];
     rf->have_gap = true;
     if (!a) {
         rf->gap = GAP_NEVER;
@@ -337,11 +334,11 @@ static void draw_gap(rf_t *rf)
     floor_w = m >> FLOOR_BITS;
     if (w < floor_w) {
         w = floor_w;
-        rf->w_m = s_cells(rf);
+        rf->w_m = rf->s.cells;
         rf->w_e = 31 - FLOOR_BITS;
     }
     if (w >= m) {
-        rf->w_m = s_cells(rf);
+        rf->w_m = rf->s.cells;
         rf->w_e = 31;
         rf->gap = 0;
         return;
@@ -391,9 +388,7 @@ static void candidate(rf_t *rf)
     uint64_t t[3];
     unsigned k, c;
     int L = s->p.L, y, x;
-    t[0] = (uint64_t)rf->n[RF_Q] * s->p.Q;
-    t[1] = t[0] + (uint64_t)rf->n[RF_QB] * s->p.q;
-    t[2] = t[1] + (uint64_t)rf->n[RF_F] * s->p.f;
+    weights(rf, t);
     k = first_above(&s->rng, rf->w_m, rf->w_e, t);
     if (k == 3u)
         return; /* a no-op update */
@@ -443,10 +438,9 @@ static void candidate(rf_t *rf)
 static bool rf_pays(const rf_t *rf, unsigned num, unsigned den)
 {
     const sca_params_t *p = &rf->s.p;
-    uint64_t sweep = (uint64_t)rf->s.cells * RF_COST_C0 + (uint64_t)p->N * RF_COST_C1;
-    uint64_t moves = ((uint64_t)rf->n[RF_Q] * p->Q + (uint64_t)rf->n[RF_QB] * p->q) >> 31;
-    uint64_t evaps = ((uint64_t)rf->n[RF_F] * p->f) >> 31;
-    uint64_t events = moves * RF_COST_CM + evaps * RF_COST_CV;
+    uint64_t sweep = (uint64_t)rf->s.cells * RF_COST_C0 + (uint64_t)p->N * RF_COST_C1, t[3], events;
+    weights(rf, t);
+    events = (t[1] >> 31) * RF_COST_CM + ((t[2] - t[1]) >> 31) * RF_COST_CV;
     if (4u * p->N >= rf->s.cells)
         sweep = (uint64_t)rf->s.cells * RF_COST_CROWD; /* sca.c's crowded update */
     if (p->f && p->f < RNG_PROB_ONE)
