@@ -194,6 +194,23 @@ int ms_init(ms_t *m, uint16_t L, uint64_t seed, const sca_params_t *p, unsigned 
 
 /* Step 3 into one target (lane ty, padded column tx) for the slots of mt;
  * dr is the movers' direction word. Returns the flux events' slots. */
+/* Step 2's candidate order for the slots in mask m: of the free masks c1 ..
+ * c5, in priority order, t[i] gets the slots whose first free candidate is
+ * the i-th. */
+static inline void first_free(ms_word_t m, ms_word_t c1, ms_word_t c2, ms_word_t c3, ms_word_t c4,
+                              ms_word_t c5, ms_word_t t[5])
+{
+    t[0] = m & c1;
+    m &= (ms_word_t)~c1;
+    t[1] = m & c2;
+    m &= (ms_word_t)~c2;
+    t[2] = m & c3;
+    m &= (ms_word_t)~c3;
+    t[3] = m & c4;
+    m &= (ms_word_t)~c4;
+    t[4] = m & c5;
+}
+
 static inline ms_word_t arrive(ms_t *m, unsigned ty, unsigned tx, ms_word_t mt, ms_word_t dr)
 {
     ms_word_t *d = &m->w[LAT_DIR][ty][tx];
@@ -219,33 +236,17 @@ void ms_update(ms_t *m)
         /* The five neighbours' free masks. */
         ms_word_t a = (ms_word_t)~o0[x + 1u], b = (ms_word_t)~o1[x + 1u], sd = (ms_word_t)~o1[x];
         ms_word_t e = (ms_word_t)~o1[x - 1u], g = (ms_word_t)~o0[x - 1u];
-        ms_word_t r1, r2, r3, r4, r5, l1, l2, l3, l4, l5, rem;
+        ms_word_t r[5], l[5];
         ms_word_t tf, tdf, ts, tdb, tb, ph, mv;
         /* Rightward: (y,x+1) (z,x+1) (z,x) (z,x-1) (y,x-1). */
-        r1 = R & a;
-        rem = R & (ms_word_t)~a;
-        r2 = rem & b;
-        rem &= (ms_word_t)~b;
-        r3 = rem & sd;
-        rem &= (ms_word_t)~sd;
-        r4 = rem & e;
-        rem &= (ms_word_t)~e;
-        r5 = rem & g;
+        first_free(R, a, b, sd, e, g, r);
         /* Leftward: (y,x-1) (z,x-1) (z,x) (z,x+1) (y,x+1). */
-        l1 = Lf & g;
-        rem = Lf & (ms_word_t)~g;
-        l2 = rem & e;
-        rem &= (ms_word_t)~e;
-        l3 = rem & sd;
-        rem &= (ms_word_t)~sd;
-        l4 = rem & b;
-        rem &= (ms_word_t)~b;
-        l5 = rem & a;
-        tf = r1 | l5;  /* (y, x+1) */
-        tdf = r2 | l4; /* (z, x+1) */
-        ts = r3 | l3;  /* (z, x) */
-        tdb = r4 | l2; /* (z, x-1) */
-        tb = r5 | l1;  /* (y, x-1) */
+        first_free(Lf, g, e, sd, b, a, l);
+        tf = r[0] | l[4];  /* (y, x+1) */
+        tdf = r[1] | l[3]; /* (z, x+1) */
+        ts = r[2] | l[2];  /* (z, x) */
+        tdb = r[3] | l[1]; /* (z, x-1) */
+        tb = r[4] | l[0];  /* (y, x-1) */
         ph = (tf & p0[x + 1u]) | (tdf & p1[x + 1u]) | (ts & p1[x]) | (tdb & p1[x - 1u]) |
              (tb & p0[x - 1u]);
         mv = ms_draw(m, ctr, tf | tdf | ts | tdb | tb, ph, MS_Q, MS_QB);
