@@ -433,7 +433,9 @@ static void candidate(rf_t *rf)
 #define RF_COST_CV 600u
 /* On a crowded lattice (N >= 2L / 4) the sequential engine tests one byte
  * that says whether the cell's update can act at all: about CROWD per pick,
- * whatever N and f (measured at N = 300, L = 500). */
+ * whatever N and f (measured at N = 300, L = 500). Events there cost more
+ * than the model's CM (a crowd to re-class), so the rule counts no
+ * pheromone draws for sweeping: a crowded lattice is swept. */
 #define RF_COST_CROWD 37u
 static bool rf_pays(const rf_t *rf, unsigned num, unsigned den)
 {
@@ -443,7 +445,7 @@ static bool rf_pays(const rf_t *rf, unsigned num, unsigned den)
     events = (t[1] >> 31) * RF_COST_CM + ((t[2] - t[1]) >> 31) * RF_COST_CV;
     if (4u * p->N >= rf->s.cells)
         sweep = (uint64_t)rf->s.cells * RF_COST_CROWD; /* sca.c's crowded update */
-    if (p->f && p->f < RNG_PROB_ONE)
+    else if (p->f && p->f < RNG_PROB_ONE)
         sweep += (uint64_t)rf->n[RF_F] * RF_COST_C2;
     return events * num < sweep * den;
 }
