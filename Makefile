@@ -64,8 +64,9 @@ help:
 	@echo "  make check-monitor   antjam monitor: its parser, then end to end over ptys against"
 	@echo "                       antjam console --pty and every board (QEMU, simavr)"
 	@echo "  make check-fuzz      the libFuzzer targets, FUZZ_TIME=30 seconds each (clang)"
-	@echo "  make check-langevin-identity  the reduced model's output from gcc and clang,"
-	@echo "                       -O0 and -O2, with and without __int128: byte for byte"
+	@echo "  make check-identity  the reduced model's and the multispin engine's output from"
+	@echo "                       gcc and clang, -O0 and -O2, with and without __int128 and"
+	@echo "                       intrinsics, 64- and 32-bit multispin words: byte for byte"
 	@echo "  make check-boards    build every board, run its tests and the identity check"
 	@echo "                       in its emulator, check the uno's footprint budget"
 	@echo "  make size            flash, static RAM and peak stack of every board"
@@ -82,7 +83,7 @@ TEST_OBJ := $(call obj,$(TEST_SRC))
 PORT_OBJ := $(call obj,boards/host/port_host.c)
 
 .PHONY: check check-san check-freestanding freestanding-image cppcheck check-cli check-rng bench rngtest
-.PHONY: check-langevin-identity
+.PHONY: check-identity
 .PHONY: check-monitor check-fuzz fuzz-statline fuzz-console figures
 
 # The paper's figures (tools/figures.sh; seeds and windows in tools/figures/params.sh).
@@ -130,15 +131,16 @@ cppcheck:
 check-cli: $(BUILD)/antjam
 	@sh tools/counted.sh cli sh tests/cli_test.sh $(BUILD)/antjam
 
-# The reduced model prints the same bytes whatever builds it: the CLI built
-# with gcc and clang at -O0 and -O2, and with the portable 32-bit pieces
-# instead of __int128, each in build/ident-<name>/, against the same runs.
-IDENT_BUILDS := gcc-O0 gcc-O2 clang-O0 clang-O2 gcc-O2-portable
-ident_flags = $(if $(findstring O0,$(1)),-O0,-O2) $(if $(findstring portable,$(1)),-DANTJAM_NO_INT128 -DANTJAM_NO_INTRINSICS)
-check-langevin-identity:
+# The reduced model and the multispin engine print the same bytes whatever
+# builds them: the CLI built with gcc and clang at -O0 and -O2, with the
+# portable 32-bit pieces instead of __int128 and the bit intrinsics, and with
+# 32-bit multispin words, each in build/ident-<name>/, against the same runs.
+IDENT_BUILDS := gcc-O0 gcc-O2 clang-O0 clang-O2 gcc-O2-portable gcc-O2-ms32
+ident_flags = $(if $(findstring O0,$(1)),-O0,-O2) $(if $(findstring portable,$(1)),-DANTJAM_NO_INT128 -DANTJAM_NO_INTRINSICS) $(if $(findstring ms32,$(1)),-DANTJAM_MS_BITS=32)
+check-identity:
 	@$(foreach b,$(IDENT_BUILDS),$(MAKE) BUILD=build/ident-$(b) CC=$(firstword $(subst -, ,$(b))) \
 	  BOARD_CFLAGS="$(call ident_flags,$(b)) -DANTJAM_MAX_L=4096" build/ident-$(b)/antjam >/dev/null || exit 1;)
-	@sh tools/counted.sh langevin-identity sh tests/ident_langevin.sh \
+	@sh tools/counted.sh identity sh tests/ident_builds.sh \
 	  $(foreach b,$(IDENT_BUILDS),build/ident-$(b)/antjam)
 
 # antjam monitor: its parser through stdin, then end to end over ptys against
@@ -185,7 +187,7 @@ check: deps
 	$(MAKE) check-freestanding
 	$(MAKE) cppcheck
 	$(MAKE) check-cli
-	$(MAKE) check-langevin-identity
+	$(MAKE) check-identity
 	$(MAKE) check-rng
 	$(MAKE) check-boards
 	$(MAKE) check-monitor

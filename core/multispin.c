@@ -4,8 +4,26 @@
 #include "cluster.h"
 
 #define ONES ((ms_word_t)~(ms_word_t)0)
-#define MS_EAGER 6u
 #define SLOT(s) ((ms_word_t)((ms_word_t)1 << (s)))
+
+/* Index of the lowest set bit of m (m != 0). */
+static inline int ms_ctz(ms_word_t m)
+{
+#ifndef ANTJAM_NO_INTRINSICS
+#if ANTJAM_MS_BITS == 64
+    return __builtin_ctzll((unsigned long long)m);
+#else
+    return __builtin_ctzl((unsigned long)m);
+#endif
+#else
+    int n = 0;
+    while (!(m & 1u)) {
+        m = (ms_word_t)(m >> 1);
+        n++;
+    }
+    return n;
+#endif
+}
 
 /* SplitMix64's output number ctr of the stream whose state starts at key:
  * a counter-based generator, so any word of it costs the same and none
@@ -18,11 +36,13 @@ static inline uint64_t ms_mix(uint64_t key, uint64_t ctr)
     return z ^ (z >> 31);
 }
 
-/* The slots of need whose Bernoulli draw number ctr / 32 succeeds: slot s
- * uses probability khi where bit s of sel is set, klo where it is clear.
- * A slot is decided at the first plane where its uniform's bit differs
- * from its threshold's (u < p when p has the 1); ties to the end are u == p,
- * a failure. */
+/* The slots of need whose Bernoulli draw (update i, draw k) succeeds, ctr
+ * = 2 i + k: slot s uses probability khi where bit s of sel is set, klo
+ * where it is clear. u < p is settled at the first of the MS_SHARED shared
+ * planes where a slot's bit of u differs from its threshold's (u < p where
+ * p has the 1); a slot still tied after them compares the rest of u, its
+ * own word of the stream, with the rest of p as integers (ties to the end
+ * are u == p, a failure). */
 static inline ms_word_t ms_draw(const ms_t *m, uint64_t ctr, ms_word_t need, ms_word_t sel,
                                 int khi, int klo)
 {
@@ -30,24 +50,27 @@ static inline ms_word_t ms_draw(const ms_t *m, uint64_t ctr, ms_word_t need, ms_
     ms_word_t nsel = (ms_word_t)~sel;
     ms_word_t res = need & ((m->one[khi] & sel) | (m->one[klo] & nsel));
     ms_word_t und = need & ((m->nz[khi] & sel) | (m->nz[klo] & nsel)) & (ms_word_t)~res;
+    uint64_t base = ctr * MS_CTR_DRAW;
     unsigned b;
-    if (!und)
-        return res;
-    /* The first MS_EAGER planes without a test: the count a draw needs
-     * varies, and a loop's exit would be mispredicted on most draws. */
-    for (b = 0; b < MS_EAGER; b++) {
-        ms_word_t u = (ms_word_t)ms_mix(m->key, ctr + b);
+    /* All shared planes, whatever und: a test here would depend on the
+     * draw's inputs and be mispredicted often, and a mispredicted branch
+     * stops the next updates from overlapping this one. */
+#pragma GCC unroll 16
+    for (b = 0; b < MS_SHARED; b++) {
+        ms_word_t u = (ms_word_t)ms_mix(m->key, base + b);
         ms_word_t p = (hi[b] & sel) | (lo[b] & nsel);
         ms_word_t d = (u ^ p) & und;
         res |= d & p;
         und &= (ms_word_t)~d;
     }
-    for (; und && b < MS_PLANES; b++) {
-        ms_word_t u = (ms_word_t)ms_mix(m->key, ctr + b);
-        ms_word_t p = (hi[b] & sel) | (lo[b] & nsel);
-        ms_word_t d = (u ^ p) & und;
-        res |= d & p;
-        und &= (ms_word_t)~d;
+    while (und) {
+        unsigned s = (unsigned)ms_ctz(und);
+        ms_word_t bit = SLOT(s);
+        uint32_t p = ((sel & bit) ? m->prob[khi][s] : m->prob[klo][s]) & MS_TAIL_MASK;
+        uint32_t u = (uint32_t)ms_mix(m->key, base + MS_SHARED + s) & MS_TAIL_MASK;
+        if (u < p)
+            res |= bit;
+        und &= (ms_word_t)(und - 1u);
     }
     return res;
 }
@@ -63,11 +86,46 @@ static inline void vadd(ms_word_t *v, ms_word_t carry)
     }
 }
 
-static uint64_t vget(const ms_word_t *v, unsigned s)
+/* Add the MS_SBITS-bit bit-sliced counter sm into v (full adders). */
+static inline void vaddv(ms_word_t *v, const ms_word_t *sm)
+{
+    ms_word_t c = 0;
+    unsigned i;
+#pragma GCC unroll 16
+    for (i = 0; i < MS_VBITS; i++) {
+        ms_word_t a = v[i], b = i < MS_SBITS ? sm[i] : 0;
+        v[i] = a ^ b ^ c;
+        c = (a & b) | (c & (a ^ b));
+    }
+}
+
+/* Move the small counter of moves into v_moves. */
+static inline void flush_small(ms_t *m)
+{
+    unsigned i;
+    vaddv(m->v_moves, m->v_small);
+    for (i = 0; i < MS_SBITS; i++)
+        m->v_small[i] = 0;
+    m->small = 0;
+}
+
+/* Add one to the small counter in the slots of carry (MS_SBITS planes). */
+static inline void vadd_small(ms_word_t *v, ms_word_t carry)
+{
+    unsigned i;
+#pragma GCC unroll 8
+    for (i = 0; i < MS_SBITS; i++) {
+        ms_word_t t = v[i] & carry;
+        v[i] ^= carry;
+        carry = t;
+    }
+}
+
+static uint64_t vget(const ms_word_t *v, unsigned planes, unsigned s)
 {
     uint64_t n = 0;
     unsigned i;
-    for (i = 0; i < MS_VBITS; i++)
+    for (i = 0; i < planes; i++)
         n |= (uint64_t)((v[i] >> s) & 1u) << i;
     return n;
 }
@@ -75,9 +133,10 @@ static uint64_t vget(const ms_word_t *v, unsigned s)
 static void fold(ms_t *m)
 {
     unsigned s, i;
+    flush_small(m);
     for (s = 0; s < m->nslots; s++) {
-        m->c[s].moves += vget(m->v_moves, s);
-        m->c[s].flux_events += vget(m->v_flux, s);
+        m->c[s].moves += vget(m->v_moves, MS_VBITS, s);
+        m->c[s].flux_events += vget(m->v_flux, MS_VBITS, s);
     }
     for (i = 0; i < MS_VBITS; i++)
         m->v_moves[i] = m->v_flux[i] = 0;
@@ -157,12 +216,17 @@ int ms_init(ms_t *m, uint16_t L, uint64_t seed, const sca_params_t *p, unsigned 
     }
     for (k = 0; k < MS_PROBS; k++) {
         m->one[k] = m->nz[k] = 0;
-        for (b = 0; b < MS_PLANES; b++)
+        for (b = 0; b < MS_SHARED; b++)
             m->thr[k][b] = 0;
+        for (s = 0; s < MS_SLOTS; s++)
+            m->prob[k][s] = 0;
     }
     for (b = 0; b < MS_VBITS; b++)
         m->v_moves[b] = m->v_flux[b] = 0;
+    for (b = 0; b < MS_SBITS; b++)
+        m->v_small[b] = 0;
     m->pending = 0;
+    m->small = 0;
     for (s = 0; s < MS_SLOTS; s++) {
         zero_counts(&m->c[s]);
         m->N[s] = 0;
@@ -177,9 +241,12 @@ int ms_init(ms_t *m, uint16_t L, uint64_t seed, const sca_params_t *p, unsigned 
                 m->one[k] |= SLOT(s);
             else if (pr[k])
                 m->nz[k] |= SLOT(s);
-            for (b = 0; b < MS_PLANES; b++)
-                if (pr[k] < RNG_PROB_ONE && ((pr[k] >> (30u - b)) & 1u))
-                    m->thr[k][b] |= SLOT(s);
+            if (pr[k] < RNG_PROB_ONE) {
+                m->prob[k][s] = pr[k];
+                for (b = 0; b < MS_SHARED; b++)
+                    if ((pr[k] >> (30u - b)) & 1u)
+                        m->thr[k][b] |= SLOT(s);
+            }
         }
         m->N[s] = p[s].N;
         place(m, s, &p[s]);
@@ -192,8 +259,6 @@ int ms_init(ms_t *m, uint16_t L, uint64_t seed, const sca_params_t *p, unsigned 
     return AJ_OK;
 }
 
-/* Step 3 into one target (lane ty, padded column tx) for the slots of mt;
- * dr is the movers' direction word. Returns the flux events' slots. */
 /* Step 2's candidate order for the slots in mask m: of the free masks c1 ..
  * c5, in priority order, t[i] gets the slots whose first free candidate is
  * the i-th. */
@@ -211,14 +276,21 @@ static inline void first_free(ms_word_t m, ms_word_t c1, ms_word_t c2, ms_word_t
     t[4] = m & c5;
 }
 
-static inline ms_word_t arrive(ms_t *m, unsigned ty, unsigned tx, ms_word_t mt, ms_word_t dr)
+/* Step 3 into one target, column tx of a lane's rows o, d, ph, for the
+ * slots of mt: occupy, deposit, and set the direction dnew. */
+static inline void arrive(ms_word_t *o, ms_word_t *d, ms_word_t *ph, unsigned tx, ms_word_t mt,
+                          ms_word_t dnew)
 {
-    ms_word_t *d = &m->w[LAT_DIR][ty][tx];
-    ms_word_t dnew = tx == m->L ? 0 : tx == 1u ? ONES : dr;
-    m->w[LAT_OCC][ty][tx] |= mt;
-    m->w[LAT_PHE][ty][tx] |= mt;
-    *d = (*d & (ms_word_t)~mt) | (mt & dnew);
-    return tx == 1u ? mt & (ms_word_t)~dr : 0;
+    o[tx] |= mt;
+    ph[tx] |= mt;
+    d[tx] = (d[tx] & (ms_word_t)~mt) | (mt & dnew);
+}
+
+/* The direction a mover with direction word dr has after arriving in padded
+ * column tx: reversed at either end (x = L - 1 leftward, x = 0 rightward). */
+static inline ms_word_t dir_after(const ms_t *m, unsigned tx, ms_word_t dr)
+{
+    return tx == m->L ? 0 : tx == 1u ? ONES : dr;
 }
 
 void ms_update(ms_t *m)
@@ -227,52 +299,53 @@ void ms_update(ms_t *m)
     unsigned y = c >= m->L, x = (y ? c - m->L : c) + 1u, z = 1u - y;
     ms_word_t *o0 = m->w[LAT_OCC][y], *o1 = m->w[LAT_OCC][z];
     ms_word_t *p0 = m->w[LAT_PHE][y], *p1 = m->w[LAT_PHE][z];
+    ms_word_t *d0 = m->w[LAT_DIR][y], *d1 = m->w[LAT_DIR][z];
     ms_word_t o = o0[x];
-    uint64_t ctr = m->upd * 64u;
-
-    if (o) {
-        ms_word_t dr = m->w[LAT_DIR][y][x];
-        ms_word_t R = o & dr, Lf = o & (ms_word_t)~dr;
-        /* The five neighbours' free masks. */
-        ms_word_t a = (ms_word_t)~o0[x + 1u], b = (ms_word_t)~o1[x + 1u], sd = (ms_word_t)~o1[x];
-        ms_word_t e = (ms_word_t)~o1[x - 1u], g = (ms_word_t)~o0[x - 1u];
-        ms_word_t r[5], l[5];
-        ms_word_t tf, tdf, ts, tdb, tb, ph, mv;
-        /* Rightward: (y,x+1) (z,x+1) (z,x) (z,x-1) (y,x-1). */
-        first_free(R, a, b, sd, e, g, r);
-        /* Leftward: (y,x-1) (z,x-1) (z,x) (z,x+1) (y,x+1). */
-        first_free(Lf, g, e, sd, b, a, l);
-        tf = r[0] | l[4];  /* (y, x+1) */
-        tdf = r[1] | l[3]; /* (z, x+1) */
-        ts = r[2] | l[2];  /* (z, x) */
-        tdb = r[3] | l[1]; /* (z, x-1) */
-        tb = r[4] | l[0];  /* (y, x-1) */
-        ph = (tf & p0[x + 1u]) | (tdf & p1[x + 1u]) | (ts & p1[x]) | (tdb & p1[x - 1u]) |
-             (tb & p0[x - 1u]);
-        mv = ms_draw(m, ctr, tf | tdf | ts | tdb | tb, ph, MS_Q, MS_QB);
-        if (mv) {
-            /* All five, without branches (an empty mask changes nothing):
-             * which targets are taken varies from update to update. */
-            ms_word_t fl = arrive(m, y, x + 1u, tf & mv, dr);
-            fl |= arrive(m, z, x + 1u, tdf & mv, dr);
-            fl |= arrive(m, z, x, ts & mv, dr);
-            fl |= arrive(m, z, x - 1u, tdb & mv, dr);
-            fl |= arrive(m, y, x - 1u, tb & mv, dr);
-            o0[x] &= (ms_word_t)~mv;
-            m->w[LAT_DIR][y][x] &= (ms_word_t)~mv;
-            vadd(m->v_moves, mv);
-            if (fl)
-                vadd(m->v_flux, fl);
-        }
-    }
+    uint64_t ctr = m->upd * 2u;
+    /* No branch on the lattice's words anywhere below: an empty mask
+     * changes nothing, and the branches would be mispredicted. */
+    ms_word_t dr = d0[x];
+    ms_word_t R = o & dr, Lf = o & (ms_word_t)~dr;
+    /* The five neighbours' free masks. */
+    ms_word_t a = (ms_word_t)~o0[x + 1u], b = (ms_word_t)~o1[x + 1u], sd = (ms_word_t)~o1[x];
+    ms_word_t e = (ms_word_t)~o1[x - 1u], g = (ms_word_t)~o0[x - 1u];
+    ms_word_t r[5], l[5];
+    ms_word_t tf, tdf, ts, tdb, tb, ph, mv, fl, need, gone;
+    /* Rightward: (y,x+1) (z,x+1) (z,x) (z,x-1) (y,x-1). */
+    first_free(R, a, b, sd, e, g, r);
+    /* Leftward: (y,x-1) (z,x-1) (z,x) (z,x+1) (y,x+1). */
+    first_free(Lf, g, e, sd, b, a, l);
+    tf = r[0] | l[4];  /* (y, x+1) */
+    tdf = r[1] | l[3]; /* (z, x+1) */
+    ts = r[2] | l[2];  /* (z, x) */
+    tdb = r[3] | l[1]; /* (z, x-1) */
+    tb = r[4] | l[0];  /* (y, x-1) */
+    ph = (tf & p0[x + 1u]) | (tdf & p1[x + 1u]) | (ts & p1[x]) | (tdb & p1[x - 1u]) |
+         (tb & p0[x - 1u]);
+    mv = ms_draw(m, ctr, tf | tdf | ts | tdb | tb, ph, MS_Q, MS_QB);
     {
-        /* Step 4: the slots where c is empty now and holds pheromone. */
-        ms_word_t need = (ms_word_t)~o0[x] & p0[x] & m->nz[MS_F];
-        ms_word_t gone = m->one[MS_F] & (ms_word_t)~o0[x];
-        if (need)
-            gone |= ms_draw(m, ctr + 32u, need, ONES, MS_F, MS_F);
-        p0[x] &= (ms_word_t)~gone;
+        ms_word_t dn = dir_after(m, x + 1u, dr), d = dir_after(m, x, dr);
+        ms_word_t db = dir_after(m, x - 1u, dr);
+        arrive(o0, d0, p0, x + 1u, tf & mv, dn);
+        arrive(o1, d1, p1, x + 1u, tdf & mv, dn);
+        arrive(o1, d1, p1, x, ts & mv, d);
+        arrive(o1, d1, p1, x - 1u, tdb & mv, db);
+        arrive(o0, d0, p0, x - 1u, tb & mv, db);
     }
+    /* Flux events: leftward movers that arrived in column 0 (padded 1). */
+    fl = ((x == 2u ? tb | tdb : 0) | (x == 1u ? ts : 0)) & mv & (ms_word_t)~dr;
+    o &= (ms_word_t)~mv;
+    o0[x] = o;
+    d0[x] = dr & (ms_word_t)~mv;
+    vadd_small(m->v_small, mv);
+    if (++m->small == ((uint32_t)1 << MS_SBITS) - 1u)
+        flush_small(m);
+    if (fl) /* rare: only at the ends */
+        vadd(m->v_flux, fl);
+    /* Step 4: the slots where c is empty now and holds pheromone. */
+    need = (ms_word_t)~o & p0[x] & m->nz[MS_F];
+    gone = (m->one[MS_F] & (ms_word_t)~o) | ms_draw(m, ctr + 1u, need, ONES, MS_F, MS_F);
+    p0[x] &= (ms_word_t)~gone;
     m->upd++;
     if (++m->pending == ((uint32_t)1 << MS_VBITS) - 1u)
         fold(m);
@@ -348,7 +421,6 @@ void ms_mcs(ms_t *m)
     unsigned k;
     for (k = 0; k < m->cells; k++)
         ms_update(m);
-    fold(m);
     m->t++;
     census(m);
 }
@@ -356,8 +428,8 @@ void ms_mcs(ms_t *m)
 void ms_counts(const ms_t *m, unsigned s, sca_counts_t *out)
 {
     sca_counts_copy(out, &m->c[s]);
-    out->moves += vget(m->v_moves, s);
-    out->flux_events += vget(m->v_flux, s);
+    out->moves += vget(m->v_moves, MS_VBITS, s) + vget(m->v_small, MS_SBITS, s);
+    out->flux_events += vget(m->v_flux, MS_VBITS, s);
 }
 
 void ms_reset_counts(ms_t *m)

@@ -14,20 +14,21 @@
  * each slot peeled off in the candidate order).
  *
  * Bernoulli draws, bit-sliced: probabilities are prob_t (rng.h), resolution
- * 2^-31, kept as 31 bit planes per probability (plane 0 = bit 30). A draw
- * compares a 31-bit uniform u against the slot's threshold p, most
- * significant plane first, and succeeds when u < p (p = 2^31: always). Bit
- * plane b of u for all slots is one word B(update, draw, b) from a
- * counter-based generator: SplitMix64's output number
- * 64 update + 32 draw + b of a stream keyed by the word's seed (draw 0 is
- * the move, draw 1 the evaporation; a 32-bit word keeps the low 32 bits).
- * Planes are generated only until no slot that needs the draw is still
- * tied, but since every word is a fixed function of its counter, how many
- * planes were drawn (which depends on the other slots) never changes the
- * bits a slot sees. So each slot's chance is exactly p / 2^31, and a slot's
- * trajectory depends only on its own parameters and initial condition, the
- * pick stream and the bit key: changing the other slots changes nothing in
- * it (tests/test_multispin.c checks this).
+ * 2^-31. A draw compares a 31-bit uniform u against the slot's threshold
+ * p and succeeds when u < p (p = 2^31: always). Its top MS_SHARED bits are
+ * compared for all slots at once, plane by plane, most significant first:
+ * plane b of u for all slots is one word of a counter-based generator,
+ * SplitMix64's output number MS_CTR_DRAW (2 update + draw) + b of a stream
+ * keyed by the word's seed (draw 0 is the move, draw 1 the evaporation; a
+ * 32-bit word keeps the low 32 bits). A slot whose top bits of u equal p's
+ * (chance 2^-MS_SHARED) compares the rest of u, the low 31 - MS_SHARED bits
+ * of output number MS_CTR_DRAW (2 update + draw) + MS_SHARED + s, with the
+ * rest of p as integers. Every word is a fixed function of its counter, so
+ * which words were drawn (the tails depend on the other slots) never
+ * changes the bits a slot sees. So each slot's chance is exactly p / 2^31,
+ * and a slot's trajectory depends only on its own parameters and initial
+ * condition, the pick stream and the bit key: changing the other slots
+ * changes nothing in it (tests/test_multispin.c checks this).
  *
  * Slots that share a word share the pick stream, so they are not
  * independent of one another: error bars come from independent words
@@ -44,11 +45,12 @@
  *
  * Memory: ms_t holds 3 planes x 2 lanes x (ANTJAM_MAX_L + 2) words of
  * MS_SLOTS bits, the census's transposed occupancy (2 lanes x ANTJAM_MAX_L
- * columns x MS_SLOTS bits, in whole blocks), 134 words of thresholds, masks
- * and bit-sliced counters, an sca_counts_t (64 bytes) and an N per slot,
- * and one lat_t for the census: about ANTJAM_MAX_L MS_SLOTS + 66 MS_SLOTS
- * + 6 ANTJAM_MAX_L / 8 bytes. sizeof(ms_t) is 38016 bytes at ANTJAM_MAX_L
- * = 500 with 64 slots, 19224 with 32, and 270704 on the host (ANTJAM_MAX_L
+ * columns x MS_SLOTS bits, in whole blocks), 61 words of shared threshold
+ * planes, masks and bit-sliced counters, and per slot an sca_counts_t (64
+ * bytes), an N and three 32-bit probabilities, and one lat_t for the
+ * census: about ANTJAM_MAX_L MS_SLOTS + 86 MS_SLOTS + 6 ANTJAM_MAX_L / 8
+ * bytes. sizeof(ms_t) is 38216 bytes at ANTJAM_MAX_L = 500 with 64 slots,
+ * 19328 with 32, and 270904 on the host (ANTJAM_MAX_L
  * = 4096, 64 slots): place it static.
  *
  * Options: ANTJAM_MS_BITS, the word width and so the slot count, 32 or 64
@@ -87,11 +89,21 @@ typedef uint32_t ms_word_t;
 #define MS_COLS (ANTJAM_MAX_L + 2)
 /* Blocks of MS_SLOTS columns per lane (the census transposes them). */
 #define MS_BLOCKS ((ANTJAM_MAX_L + MS_SLOTS - 1) / MS_SLOTS)
-/* Planes of a probability's threshold (bits 30 .. 0). */
-#define MS_PLANES 31
+/* Planes of a probability's threshold shared by all slots (bits 30 ..
+ * 31 - MS_SHARED); the other 31 - MS_SHARED bits are compared slot by slot
+ * (MS_TAIL_MASK). Each stream counter of a draw (update i, draw k) is
+ * MS_CTR_DRAW (2 i + k) + j: j < MS_SHARED the shared planes, MS_SHARED + s
+ * slot s's tail. */
+#define MS_SHARED 6
+#define MS_TAIL_MASK (((uint32_t)1 << (31 - MS_SHARED)) - 1u)
+#define MS_CTR_DRAW 128u
 /* Planes of the bit-sliced counters of moves and flux events: they are
  * folded into the 64-bit totals before 2^16 - 1 updates have passed. */
 #define MS_VBITS 16
+/* Planes of the small counter of moves, added into the 16-bit one before
+ * it can overflow (every 2^MS_SBITS - 1 updates): one plane-wide add per
+ * update costs MS_SBITS word operations instead of MS_VBITS. */
+#define MS_SBITS 4
 
 enum { MS_Q = 0, MS_QB = 1, MS_F = 2, MS_PROBS = 3 };
 
@@ -103,16 +115,21 @@ typedef struct {
     ms_word_t w[LAT_PLANES][2][MS_COLS];
     /* thr[k][b]: bit s is bit 30 - b of slot s's probability k (Q, q, f);
      * one[k]: the slots whose probability k is 1 (2^31). */
-    ms_word_t thr[MS_PROBS][MS_PLANES];
+    ms_word_t thr[MS_PROBS][MS_SHARED];
     ms_word_t one[MS_PROBS];
+    /* prob[k][s]: slot s's probability k when it is below 1 (else 0). */
+    uint32_t prob[MS_PROBS][MS_SLOTS];
     /* The slots in use (the others stay empty and count nothing). */
     ms_word_t used;
     /* Bit-sliced counters of moves and flux events since the last fold:
      * slot s's count is sum over i of bit s of v[i] times 2^i. */
     ms_word_t v_moves[MS_VBITS];
     ms_word_t v_flux[MS_VBITS];
-    /* Updates since the last fold (at most 2^16 - 1). */
+    ms_word_t v_small[MS_SBITS];
+    /* Updates since the last fold (at most 2^16 - 1) and since the small
+     * counter was added in (at most 2^MS_SBITS - 1). */
     uint32_t pending;
+    uint32_t small;
     /* The counters of each slot (leaving_events is always 0), moves and
      * flux events as of the last fold. */
     sca_counts_t c[MS_SLOTS];

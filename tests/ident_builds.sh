@@ -1,7 +1,8 @@
 #!/bin/sh
-# ident_langevin.sh - same seed, same bytes: the reduced model's output must
-# not depend on the compiler, its optimisation level or the 128-bit path.
-#   usage: sh tests/ident_langevin.sh ANTJAM1 ANTJAM2 ...
+# ident_builds.sh - same seed, same bytes: the reduced model's output and the
+# multispin engine's must not depend on the compiler, its optimisation level,
+# the 128-bit path, the bit intrinsics or the multispin word's width.
+#   usage: sh tests/ident_builds.sh ANTJAM1 ANTJAM2 ...
 # Runs each command below with every binary and compares the outputs byte for
 # byte with the first binary's. Prints "ok - ..." or "FAIL - ..." per command,
 # then "N passed, M failed"; exits 1 when any differ.
@@ -18,7 +19,9 @@ failed=0
 
 # Each line one command: the default run, the bistable point (many wedge and
 # tail draws), a coarse step that reflects often, walls hit at every step,
-# JSON, and the deterministic commands.
+# JSON, and the deterministic commands; then multispin sweeps of at most 32
+# points (one word at either width: slot s sees the same bits in both), with
+# both initial conditions.
 cat >"$T/cmds" <<'EOF'
 langevin --N 100 --steps 200000 --every 20000
 langevin --N 35 --L 100 --Gamma 2 --dt 0.05 --steps 200000 --every 25000 --seed 9
@@ -32,6 +35,9 @@ stationary --N 35 --L 100 --Gamma 2 --json
 stationary --N 150 --f 0.3
 sweep --model langevin --rho 0.05:0.2:0.05 --f 0,1 --steps 20000 --seed 3
 sweep --model stationary --L 100 --rho 0.1:0.4:0.1 --f 0.3
+sweep --engine multispin --L 100 --rho 0.02:0.3:0.02 --f 0,0.3 --mcs 400 --seed 5
+sweep --engine multispin --L 37 --rho 0.1:0.8:0.1 --f 0.01,1 --Q 0.6 --q 0.4 --mcs 300 --burn 100
+sweep --engine multispin --init pbc --L 40 --N 60 --f 0,0.01,0.3,1 --mcs 500
 EOF
 
 i=0
