@@ -436,7 +436,7 @@ AJ_HOT_INLINE void occupied_in(sca_t *s, rng_t *r, unsigned c)
     }
 }
 
-AJ_HOT_INLINE void mcs_sparse(sca_t *s, rng_t *rp, bool with_f)
+AJ_HOT_INLINE void mcs_sparse(sca_t *s, rng_t *rp, bool with_f, bool ahead)
 {
     lat_t *lat = &s->lat;
     const uint8_t *cb = s->cell_byte;
@@ -448,7 +448,8 @@ AJ_HOT_INLINE void mcs_sparse(sca_t *s, rng_t *rp, bool with_f)
     for (i = 0; i < 4; i++)
         r.s[i] = rp->s[i];
     for (k = cells; k; k--) {
-        unsigned c = rng_below_masked(&r, cells, mask), here = cb[c];
+        unsigned c = ahead ? rng_below_ahead(&r, cells, mask) : rng_below_masked(&r, cells, mask);
+        unsigned here = cb[c];
         if (AJ_UNLIKELY(here & CB_OCC)) {
             if (with_f) {
                 occupied_in(s, &r, c);
@@ -529,7 +530,7 @@ static void acting(sca_t *s, unsigned c)
  * the common path is CB_ACT of the picked cell's byte, kept exact as the
  * lattice changes, so that the branch is mispredicted only about as often
  * as an update does something. */
-static void mcs_acting(sca_t *s, rng_t *rp)
+AJ_HOT_INLINE void mcs_acting(sca_t *s, rng_t *rp, bool ahead)
 {
     const uint8_t *cb = s->cell_byte;
     unsigned k, i, cells = s->cells, mask = s->cell_mask, L = s->p.L;
@@ -540,7 +541,7 @@ static void mcs_acting(sca_t *s, rng_t *rp)
     for (i = 0; i < 4; i++)
         r.s[i] = rp->s[i];
     for (k = cells; k; k--) {
-        unsigned c = rng_below_masked(&r, cells, mask);
+        unsigned c = ahead ? rng_below_ahead(&r, cells, mask) : rng_below_masked(&r, cells, mask);
         if (AJ_UNLIKELY(cb[c] & CB_ACT)) {
             for (i = 0; i < 4; i++)
                 s->rng.s[i] = r.s[i];
@@ -562,12 +563,23 @@ void sca_mcs(sca_t *s)
     for (k = 0; k < 4; k++)
         r.s[k] = s->rng.s[k];
 #if LAT_WBITS == 64
-    if (s->p.N * 4u >= s->cells)
-        mcs_acting(s, &r);
-    else if (s->p.f)
-        mcs_sparse(s, &r, true);
-    else
-        mcs_sparse(s, &r, false);
+    /* Each loop made twice, for either way of picking (rng.h: the same
+     * draws), so that the choice is not made per update. */
+    if (rng_ahead_pays(s->cells, s->cell_mask)) {
+        if (s->p.N * 4u >= s->cells)
+            mcs_acting(s, &r, true);
+        else if (s->p.f)
+            mcs_sparse(s, &r, true, true);
+        else
+            mcs_sparse(s, &r, false, true);
+    } else {
+        if (s->p.N * 4u >= s->cells)
+            mcs_acting(s, &r, false);
+        else if (s->p.f)
+            mcs_sparse(s, &r, true, false);
+        else
+            mcs_sparse(s, &r, false, false);
+    }
 #else
     for (k = 0; k < s->cells; k++)
         update(s, &r, s->cells, s->cell_mask, s->p.L, s->p.f);

@@ -69,6 +69,39 @@ UT_TEST(bounded_draws_stay_below_n_and_redraw_instead_of_folding)
     UT_EQ(rng_below(&r, 0), 0);
 }
 
+UT_TEST(bounded_draws_take_the_same_values_and_leave_the_same_state_for_every_n)
+{
+    /* rng_below_masked, rng_below_ahead (two outputs at a time) and the rule
+     * written out: the same value and the same state after every draw, at n
+     * just above a power of two (half the masked values refused) and
+     * everywhere between, with plain outputs in between. */
+    static const uint32_t ns[] = {1, 2, 3, 5, 6, 9, 17, 33, 65, 80, 129, 260, 513, 1000, 1025, 4097,
+                                  65537u, 100000u, 0x40000001u, 0x80000001u, 0xFFFFFFFFu};
+    rng_t r, a, ref;
+    unsigned k, i, j;
+    rng_seed(&r, 99);
+    ref = a = r;
+    for (k = 0; k < sizeof ns / sizeof ns[0]; k++) {
+        uint32_t n = ns[k], mask = rng_mask_for(n), want, x;
+        for (i = 0; i < 3000u; i++) {
+            do {
+                want = rng_next(&ref) & mask;
+            } while (want >= n);
+            x = rng_below_masked(&r, n, mask);
+            UT_EQ(x, want);
+            UT_EQ(rng_below_ahead(&a, n, mask), want);
+            for (j = 0; j < 4; j++) {
+                UT_EQ(r.s[j], ref.s[j]);
+                UT_EQ(a.s[j], ref.s[j]);
+            }
+            if (i % 7u == 0) {
+                UT_EQ(rng_next(&a), rng_next(&ref));
+                (void)rng_next(&r);
+            }
+        }
+    }
+}
+
 UT_TEST(bounded_draws_are_uniform_by_chi_square)
 {
     /* n = 6 wastes 2 of 8 masked values: a folding bug would show at once.
@@ -138,6 +171,7 @@ static const ut_case_t cases[] = {
     UT_CASE(seeding_fills_the_state_from_two_splitmix64_outputs),
     UT_CASE(no_seed_gives_the_all_zero_state),
     UT_CASE(bounded_draws_stay_below_n_and_redraw_instead_of_folding),
+    UT_CASE(bounded_draws_take_the_same_values_and_leave_the_same_state_for_every_n),
     UT_CASE(bounded_draws_are_uniform_by_chi_square),
     UT_CASE(bernoulli_is_exactly_the_top_31_bits_below_the_threshold),
     UT_CASE(bernoulli_with_p_0_or_1_is_certain_and_consumes_nothing),
