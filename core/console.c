@@ -181,12 +181,6 @@ void console_defaults(con_params_t *p)
     p->dt_e9 = E9;
 }
 
-/* N = round(rho * 2L); rho < 1 keeps it below 2L. */
-static uint16_t n_of_rho(uint32_t rho_e9, uint16_t L)
-{
-    return (uint16_t)(((uint64_t)rho_e9 * (2u * (uint32_t)L) + E9 / 2u) / E9);
-}
-
 static void show_e9(con_t *c, uint64_t v)
 {
     fmt_ratio_trim(&c->o, v, E9, 9);
@@ -294,7 +288,7 @@ static unsigned set(con_t *c, const char *name, const char *val)
             return e;
         p->L = (uint16_t)v;
         if (p->by_rho)
-            p->N = n_of_rho(p->rho_e9, p->L);
+            p->N = sca_N_of_rho(p->rho_e9, p->L);
         return 0;
     case P_N:
         if ((e = whole(val, 1, 2u * (uint32_t)p->L - 1u, &v)))
@@ -308,7 +302,7 @@ static unsigned set(con_t *c, const char *name, const char *val)
         if (v == E9)
             return E_RANGE;
         p->rho_e9 = (uint32_t)v;
-        p->N = n_of_rho(p->rho_e9, p->L);
+        p->N = sca_N_of_rho(p->rho_e9, p->L);
         p->by_rho = 1;
         return 0;
     case P_F:

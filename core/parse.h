@@ -16,6 +16,9 @@
 #include <stdint.h>
 #include "rng.h"
 
+/* The unit of a 9-decimal fixed-point value: v stands for v / PARSE_E9. */
+#define PARSE_E9 1000000000u
+
 /* round(x * 10^scale) (half up) into *out, which must not exceed max. With
  * whole = true the result must need no rounding (AJ_ERR_NOT_INT otherwise).
  * scale is at most 18. */

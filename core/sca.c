@@ -1,6 +1,7 @@
 /* sca.c - the SCA's rules, move by move, and the per-MCS snapshot. */
 #include "sca.h"
 #include "aj_err.h"
+#include "parse.h"
 
 /* round(0.95 * 2^31) and round(0.25 * 2^31), as the parser gives them. */
 #define PROB_095 ((prob_t)2040109466u)
@@ -39,6 +40,11 @@ int sca_validate(const sca_params_t *p)
 }
 
 #if LAT_WBITS == 64
+uint16_t sca_N_of_rho(uint32_t rho_e9, uint16_t L)
+{
+    return (uint16_t)(((uint64_t)rho_e9 * (2u * (uint32_t)L) + PARSE_E9 / 2u) / PARSE_E9);
+}
+
 static void cell_bytes_make(sca_t *s);
 #endif
 

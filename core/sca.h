@@ -86,6 +86,11 @@ void sca_params_default(sca_params_t *p);
 /* AJ_OK, or the first rule the parameters break (aj_err.h). */
 int sca_validate(const sca_params_t *p);
 
+/* N for a density given as rho_e9 = round(rho 1e9) (parse.h, PARSE_E9):
+ * N = round(rho 2L), half up. rho_e9 <= PARSE_E9 and L <= 32767 cannot
+ * overflow; rho < 1 keeps N below 2L (sca_validate still checks N >= 1). */
+uint16_t sca_N_of_rho(uint32_t rho_e9, uint16_t L);
+
 /* Validate, then place the particles and zero the counters. On an error the
  * state is left untouched. */
 int sca_init(sca_t *s, const sca_params_t *p);
