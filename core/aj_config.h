@@ -90,6 +90,15 @@
 #define AJ_UNLIKELY(cond) (cond)
 #endif
 
+/* AJ_UNROLL(n): unroll the loop that follows n times, where the compiler
+ * knows how (GCC 8 and later, clang); nothing elsewhere (the AVR's GCC 5). */
+#if (defined(__GNUC__) && __GNUC__ >= 8) || defined(__clang__)
+#define AJ_PRAGMA_(x) _Pragma(#x)
+#define AJ_UNROLL(n) AJ_PRAGMA_(GCC unroll n)
+#else
+#define AJ_UNROLL(n)
+#endif
+
 #define ANTJAM_VERSION "0.1.0"
 
 #endif

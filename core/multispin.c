@@ -55,7 +55,7 @@ static inline ms_word_t ms_draw(const ms_t *m, uint64_t ctr, ms_word_t need, ms_
     /* All shared planes, whatever und: a test here would depend on the
      * draw's inputs and be mispredicted often, and a mispredicted branch
      * stops the next updates from overlapping this one. */
-#pragma GCC unroll 16
+    AJ_UNROLL(16)
     for (b = 0; b < MS_SHARED; b++) {
         ms_word_t u = (ms_word_t)ms_mix(m->key, base + b);
         ms_word_t p = (hi[b] & sel) | (lo[b] & nsel);
@@ -91,7 +91,7 @@ static inline void vaddv(ms_word_t *v, const ms_word_t *sm)
 {
     ms_word_t c = 0;
     unsigned i;
-#pragma GCC unroll 16
+    AJ_UNROLL(16)
     for (i = 0; i < MS_VBITS; i++) {
         ms_word_t a = v[i], b = i < MS_SBITS ? sm[i] : 0;
         v[i] = a ^ b ^ c;
@@ -113,7 +113,7 @@ static inline void flush_small(ms_t *m)
 static inline void vadd_small(ms_word_t *v, ms_word_t carry)
 {
     unsigned i;
-#pragma GCC unroll 8
+    AJ_UNROLL(8)
     for (i = 0; i < MS_SBITS; i++) {
         ms_word_t t = v[i] & carry;
         v[i] ^= carry;
