@@ -64,6 +64,8 @@ help:
 	@echo "  make check-monitor   antjam monitor: its parser, then end to end over ptys against"
 	@echo "                       antjam console --pty and every board (QEMU, simavr)"
 	@echo "  make check-fuzz      the libFuzzer targets, FUZZ_TIME=30 seconds each (clang)"
+	@echo "  make soak            every engine for SOAK_UPDATES=1e9 updates, invariants at every MCS"
+	@echo "  make check-soak      the same for 1e7 updates per engine"
 	@echo "  make check-identity  the reduced model's and the multispin engine's output from"
 	@echo "                       gcc and clang, -O0 and -O2, with and without __int128 and"
 	@echo "                       intrinsics, 64- and 32-bit multispin words: byte for byte"
@@ -83,7 +85,7 @@ TEST_OBJ := $(call obj,$(TEST_SRC))
 PORT_OBJ := $(call obj,boards/host/port_host.c)
 
 .PHONY: check check-san check-freestanding freestanding-image cppcheck check-cli check-rng bench rngtest
-.PHONY: check-identity
+.PHONY: check-identity soak check-soak
 .PHONY: check-monitor check-fuzz fuzz-statline fuzz-console figures
 
 # The paper's figures (tools/figures.sh; seeds and windows in tools/figures/params.sh).
@@ -187,6 +189,7 @@ check: deps
 	$(MAKE) check-freestanding
 	$(MAKE) cppcheck
 	$(MAKE) check-cli
+	$(MAKE) check-soak
 	$(MAKE) check-identity
 	$(MAKE) check-rng
 	$(MAKE) check-boards
@@ -196,6 +199,19 @@ check: deps
 
 bench: $(BUILD)/antjam-bench
 	$(BUILD)/antjam-bench
+
+# Every engine long across the parameter space, the model's invariants checked
+# at every MCS (tests/soak/soak.c): SOAK_UPDATES per engine; check-soak is a
+# short one for `make check`.
+SOAK_UPDATES ?= 1e9
+$(BUILD)/antjam-soak: $(CORE_OBJ) $(call obj,tests/soak/soak.c tests/invariant.c)
+	$(CC) $^ $(LDFLAGS_ALL) -lm -o $@
+
+soak: $(BUILD)/antjam-soak
+	$(BUILD)/antjam-soak $(SOAK_UPDATES)
+
+check-soak: $(BUILD)/antjam-soak
+	@sh tools/counted.sh soak $(BUILD)/antjam-soak 1e7
 
 run: $(BUILD)/antjam
 	$(BUILD)/antjam sca --L 500 --rho 0.075 --f 0 --mcs 3000000 --every 30000 --seed 1

@@ -500,17 +500,24 @@ static void decide(rf_t *rf)
     rf->recheck = rf->wait;
 }
 
+void rf_mcs_updates(rf_t *rf)
+{
+    if (rf->sweeping)
+        sca_mcs_updates(&rf->s);
+    else
+        rf_updates(rf, rf->s.cells);
+}
+
+void rf_mcs_end(rf_t *rf)
+{
+    sca_mcs_end(&rf->s);
+    decide(rf);
+}
+
 void rf_mcs(rf_t *rf)
 {
-    sca_t *s = &rf->s;
-    if (rf->sweeping) {
-        sca_mcs(s);
-        decide(rf);
-        return;
-    }
-    rf_updates(rf, s->cells);
-    sca_mcs_end(s);
-    decide(rf);
+    rf_mcs_updates(rf);
+    rf_mcs_end(rf);
 }
 
 #endif /* ANTJAM_NO_RFREE */

@@ -121,6 +121,11 @@ void rf_updates(rf_t *rf, uint64_t k);
 /* One MCS: 2L elementary updates, then the snapshot sca_mcs takes. */
 void rf_mcs(rf_t *rf);
 
+/* rf_mcs in its two halves: the 2L updates, then the snapshot and the
+ * choice between events and sweeping (a test looks at the state between). */
+void rf_mcs_updates(rf_t *rf);
+void rf_mcs_end(rf_t *rf);
+
 /* The class a cell is in now, RF_Q .. RF_F or RF_NONE (for tests; stale
  * while sweeping). */
 int rf_class_of(const rf_t *rf, int y, int x);

@@ -39,12 +39,12 @@ int sca_validate(const sca_params_t *p)
     return AJ_OK;
 }
 
-#if LAT_WBITS == 64
 uint16_t sca_N_of_rho(uint32_t rho_e9, uint16_t L)
 {
     return (uint16_t)(((uint64_t)rho_e9 * (2u * (uint32_t)L) + PARSE_E9 / 2u) / PARSE_E9);
 }
 
+#if LAT_WBITS == 64
 static void cell_bytes_make(sca_t *s);
 #endif
 
@@ -159,6 +159,7 @@ static void move(sca_t *s, int y, int x, int ty, int tx, bool right)
     bool inside = column_change && clu_pbc_contains(&s->pbc, x);
 
     lat->w[LAT_OCC][y][wi] &= (lat_word_t)~b;
+    lat->w[LAT_DIR][y][wi] &= (lat_word_t)~b; /* direction bits only under particles */
     lat->w[LAT_OCC][ty][twi] |= tb;
     lat->w[LAT_PHE][ty][twi] |= tb;
     if (right && tx == L - 1) {
@@ -303,7 +304,7 @@ AJ_HOT_INLINE int occupied_sparse(sca_t *s, rng_t *r, unsigned c, unsigned bi, l
             ow ^= xb | fb;
             *own = ow;
             *phe |= fb;
-            *dir = (dw & ~fb) | (right ? fb : 0u);
+            *dir = (dw & ~(fb | xb)) | (right ? fb : 0u);
             s->c.moves++;
             /* The columns change if x empties or fx fills. When the columns
              * lo - 4 .. lo + 5 lie in the word, the tracker is left as it is
@@ -562,7 +563,7 @@ AJ_HOT_INLINE void mcs_acting(sca_t *s, rng_t *rp, bool ahead)
 }
 #endif
 
-void sca_mcs(sca_t *s)
+void sca_mcs_updates(sca_t *s)
 {
     rng_t r;
     unsigned k;
@@ -592,6 +593,11 @@ void sca_mcs(sca_t *s)
 #endif
     for (k = 0; k < 4; k++)
         s->rng.s[k] = r.s[k];
+}
+
+void sca_mcs(sca_t *s)
+{
+    sca_mcs_updates(s);
     sca_mcs_end(s);
 }
 

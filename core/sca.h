@@ -158,6 +158,10 @@ void sca_mcs_end(sca_t *s);
 /* One MCS: 2L updates, then the snapshot that feeds n(t) and S(t). */
 void sca_mcs(sca_t *s);
 
+/* sca_mcs's 2L updates alone, without the snapshot: sca_mcs is
+ * sca_mcs_updates then sca_mcs_end (a test looks at the state between). */
+void sca_mcs_updates(sca_t *s);
+
 /* Start a new measurement window: zero the counters (the lattice goes on). */
 void sca_reset_counts(sca_t *s);
 

@@ -14,6 +14,7 @@ const ut_suite_t *const all_suites[] = {
 #ifndef ANTJAM_NO_RFREE
     &suite_rfree,
 #endif
+    &suite_invariants,
     &suite_console,
     &suite_console_set,
     &suite_console_run,

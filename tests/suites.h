@@ -12,6 +12,7 @@ extern const ut_suite_t suite_cluster;
 extern const ut_suite_t suite_sca_rules;
 extern const ut_suite_t suite_observables;
 extern const ut_suite_t suite_rfree;
+extern const ut_suite_t suite_invariants;
 extern const ut_suite_t suite_console;
 extern const ut_suite_t suite_console_set;
 extern const ut_suite_t suite_console_run;

@@ -7,6 +7,8 @@
 #include "aj_err.h"
 #include "rfree.h"
 #include "fixture.h"
+#include "fmt.h"
+#include "invariant.h"
 #include "unit.h"
 
 #define P_095 ((prob_t)2040109466u) /* round(0.95 * 2^31) */
@@ -25,60 +27,18 @@ static sca_t seq;
 #define RF_GOLD_NSUM 7458u
 #define RF_GOLD_SSUM 182761729u
 
-/* The class a cell belongs in, straight from step 2 and step 4. */
-static int recount(const rf_t *r, int y, int x)
-{
-    int ty, tx;
-    if (lat_get(&r->s.lat, LAT_OCC, y, x)) {
-        if (!sca_target(&r->s, y, x, &ty, &tx))
-            return RF_NONE;
-        return lat_get(&r->s.lat, LAT_PHE, ty, tx) ? RF_Q : RF_QB;
-    }
-    return r->s.p.f && lat_get(&r->s.lat, LAT_PHE, y, x) ? RF_F : RF_NONE;
-}
-
-/* The j-th member of class k, as rfree.h lays the classes out. */
-static unsigned member(const rf_t *r, int k, unsigned j)
-{
-    if (k == RF_Q)
-        return r->part[j];
-    if (k == RF_QB)
-        return r->part[r->s.cells - 1u - j];
-    return r->empty[j];
-}
-
-/* Every cell's class, the class sizes and the member lists agree. */
+/* Every cell's class, the class sizes and the member lists agree with a
+ * recount (invariant.h). */
 static bool classes_hold(const rf_t *r)
 {
-    unsigned count[RF_CLASSES] = {0, 0, 0}, j;
-    int y, x, k;
-    for (y = 0; y < 2; y++)
-        for (x = 0; x < (int)r->s.p.L; x++) {
-            int want = recount(r, y, x);
-            if (rf_class_of(r, y, x) != want) {
-                ut_fail_i64(UT_ROM_STR(__FILE__), __LINE__, UT_ROM_STR("class == recount"),
-                            rf_class_of(r, y, x), want);
-                return false;
-            }
-            if (want != RF_NONE)
-                count[want]++;
-        }
-    for (k = 0; k < RF_CLASSES; k++) {
-        if (r->n[k] != count[k]) {
-            ut_fail_u64(UT_ROM_STR(__FILE__), __LINE__, UT_ROM_STR("class size == recount"),
-                        r->n[k], count[k]);
-            return false;
-        }
-        for (j = 0; j < r->n[k]; j++) {
-            unsigned c = member(r, k, j);
-            int cy = c >= r->s.p.L, cx = (int)c - (cy ? r->s.p.L : 0);
-            if (c >= r->s.cells || r->pos[c] != j || rf_class_of(r, cy, cx) != k) {
-                UT_FAIL_SOFT("a member list disagrees with the class planes");
-                return false;
-            }
-        }
+    const char *e = inv_rf_classes(r);
+    if (e) {
+        fmt_str(ut_out(), "  ");
+        fmt_str(ut_out(), e);
+        fmt_char(ut_out(), '\n');
+        UT_FAIL_SOFT("the classes equal a cell-by-cell recount");
     }
-    return true;
+    return !e;
 }
 
 UT_TEST(the_initial_lattice_is_the_sequential_engines_for_the_same_seed)
