@@ -38,18 +38,6 @@ const char *inv_lattice(const inv_t *iv, const lat_t *lat)
     return NULL;
 }
 
-static void counts_copy(sca_counts_t *d, const sca_counts_t *c)
-{
-    d->mcs = c->mcs;
-    d->moves = c->moves;
-    d->flux_events = c->flux_events;
-    d->leaving_events = c->leaving_events;
-    d->n_sum = c->n_sum;
-    d->s_sum = c->s_sum;
-    d->cluster_sum = c->cluster_sum;
-    d->size_sum = c->size_sum;
-}
-
 const char *inv_start(inv_t *iv, const lat_t *lat, uint16_t N, prob_t f, const sca_counts_t *c,
                       uint64_t t)
 {
@@ -62,7 +50,7 @@ const char *inv_start(inv_t *iv, const lat_t *lat, uint16_t N, prob_t f, const s
     iv->N = N;
     iv->f_one = f >= RNG_PROB_ONE;
     iv->t_prev = t;
-    counts_copy(&iv->prev, c);
+    sca_counts_copy(&iv->prev, c);
     return inv_lattice(iv, lat);
 }
 
@@ -91,7 +79,7 @@ const char *inv_step(inv_t *iv, const lat_t *lat, const sca_counts_t *c, uint64_
             iv->bare0.w[LAT_OCC][y][i] &=
                 (lat_word_t)(lat->w[LAT_OCC][y][i] & (lat_word_t)~lat->w[LAT_PHE][y][i]);
     iv->t_prev = t;
-    counts_copy(&iv->prev, c);
+    sca_counts_copy(&iv->prev, c);
     return NULL;
 }
 

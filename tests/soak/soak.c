@@ -101,43 +101,11 @@ static uint64_t mcs_for(uint64_t budget, const cfg_t *c)
 }
 
 static sca_t seq;
-
-static void soak_sequential(uint64_t budget)
-{
-    unsigned i;
-    for (i = 0; i < ncfg; i++) {
-        const cfg_t *c = &cfgs[i];
-        sca_params_t p;
-        inv_t iv;
-        const char *err;
-        uint64_t k, m = mcs_for(budget, c);
-        params_of(&p, c, 1000u + i);
-        if (sca_init(&seq, &p) != 0) {
-            report_fail("sequential", c, 0, "sca_init refused the configuration");
-            continue;
-        }
-        err = inv_start(&iv, &seq.lat, c->N, c->f, &seq.c, seq.t);
-        for (k = 0; !err && k < m; k++) {
-            sca_mcs_updates(&seq);
-            err = inv_sca_tracker(&seq);
-            sca_mcs_end(&seq);
-            if (!err)
-                err = inv_step(&iv, &seq.lat, &seq.c, seq.t);
-            if (!err)
-                err = inv_sca_snapshot(&seq);
-            mcs_checked++;
-        }
-        updates_done += k * 2u * c->L;
-        if (err)
-            report_fail("sequential", c, seq.t, err);
-        else
-            passed++;
-    }
-}
-
 static rf_t rf;
 
-static void soak_rfree(uint64_t budget, rf_policy_t policy, const char *name)
+/* A scalar engine over every configuration: the sequential one (policy < 0)
+ * or the rejection-free one with that policy. */
+static void soak_scalar(uint64_t budget, int policy, const char *name)
 {
     unsigned i;
     for (i = 0; i < ncfg; i++) {
@@ -145,31 +113,39 @@ static void soak_rfree(uint64_t budget, rf_policy_t policy, const char *name)
         sca_params_t p;
         inv_t iv;
         const char *err;
+        sca_t *s = policy < 0 ? &seq : &rf.s;
         uint64_t k, m = mcs_for(budget, c);
-        params_of(&p, c, 2000u + i);
-        if (rf_init(&rf, &p) != 0) {
-            report_fail(name, c, 0, "rf_init refused the configuration");
+        params_of(&p, c, (policy < 0 ? 1000u : 2000u) + i);
+        if ((policy < 0 ? sca_init(&seq, &p) : rf_init(&rf, &p)) != 0) {
+            report_fail(name, c, 0, "the engine refused the configuration");
             continue;
         }
-        rf_set_policy(&rf, policy);
-        err = inv_start(&iv, &rf.s.lat, c->N, c->f, &rf.s.c, rf.s.t);
-        if (!err)
+        if (policy >= 0)
+            rf_set_policy(&rf, (rf_policy_t)policy);
+        err = inv_start(&iv, &s->lat, c->N, c->f, &s->c, s->t);
+        if (!err && policy >= 0)
             err = inv_rf_classes(&rf);
         for (k = 0; !err && k < m; k++) {
-            rf_mcs_updates(&rf);
-            err = inv_sca_tracker(&rf.s);
-            if (!err)
+            if (policy < 0)
+                sca_mcs_updates(&seq);
+            else
+                rf_mcs_updates(&rf);
+            err = inv_sca_tracker(s);
+            if (!err && policy >= 0)
                 err = inv_rf_classes(&rf);
-            rf_mcs_end(&rf);
+            if (policy < 0)
+                sca_mcs_end(&seq);
+            else
+                rf_mcs_end(&rf);
             if (!err)
-                err = inv_step(&iv, &rf.s.lat, &rf.s.c, rf.s.t);
+                err = inv_step(&iv, &s->lat, &s->c, s->t);
             if (!err)
-                err = inv_sca_snapshot(&rf.s);
+                err = inv_sca_snapshot(s);
             mcs_checked++;
         }
         updates_done += k * 2u * c->L;
         if (err)
-            report_fail(name, c, rf.s.t, err);
+            report_fail(name, c, s->t, err);
         else
             passed++;
     }
@@ -280,14 +256,20 @@ int main(int argc, char **argv)
            " against a recount (rejection-free, by events); each slot's census against a full"
            " scan of its lattice (multispin)\n",
            (unsigned long long)budget);
-    soak_sequential(budget);
-    phase("sequential", &m0, &u0, &f0);
-    soak_rfree(budget, RF_AUTO, "rejection-free (rule)");
-    phase("rejection-free (rule)", &m0, &u0, &f0);
-    soak_rfree(budget, RF_EVENTS_ONLY, "rejection-free (events)");
-    phase("rejection-free (events)", &m0, &u0, &f0);
-    soak_rfree(budget, RF_FLIP, "rejection-free (switching)");
-    phase("rejection-free (switching)", &m0, &u0, &f0);
+    {
+        static const struct {
+            int policy;
+            const char *name;
+        } scalar[] = {{-1, "sequential"},
+                      {RF_AUTO, "rejection-free (rule)"},
+                      {RF_EVENTS_ONLY, "rejection-free (events)"},
+                      {RF_FLIP, "rejection-free (switching)"}};
+        unsigned e;
+        for (e = 0; e < sizeof scalar / sizeof scalar[0]; e++) {
+            soak_scalar(budget, scalar[e].policy, scalar[e].name);
+            phase(scalar[e].name, &m0, &u0, &f0);
+        }
+    }
     soak_multispin(budget);
     phase("multispin (slot-updates)", &m0, &u0, &f0);
     printf("soak: %llu updates, %llu MCS checked in all\n", (unsigned long long)updates_done,
