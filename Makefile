@@ -25,7 +25,7 @@ HOST_ONLY_TEST_SRC := tests/test_differential.c tests/test_statistics.c tests/re
 HOST_ONLY_TEST_SRC += tests/test_fixmath_libm.c tests/test_normal_stats.c \
                       tests/test_reduced_host.c tests/test_langevin_stats.c
 # The host harness's power-law fit (boards/host/fit.c, linked into the runner).
-HOST_ONLY_TEST_SRC += tests/test_fit.c
+HOST_ONLY_TEST_SRC += tests/test_fit.c tests/test_errbar.c
 # The engines against the exact chain on tiny lattices, and against each other.
 HOST_ONLY_TEST_SRC += tests/test_exact_chain.c tests/test_engine_equiv.c tests/sample.c
 # The multispin engine (a 270 KB state, doubles, some 10^8 slot-updates).
@@ -98,7 +98,7 @@ all: $(BUILD)/antjam $(BUILD)/antjam-tests
 $(BUILD)/antjam: $(CORE_OBJ) $(APP_OBJ)
 	$(CC) $^ $(LDFLAGS_ALL) -lm -o $@
 
-$(BUILD)/antjam-tests: $(CORE_OBJ) $(TEST_OBJ) $(PORT_OBJ) $(call obj,tests/main_host.c boards/host/fit.c)
+$(BUILD)/antjam-tests: $(CORE_OBJ) $(TEST_OBJ) $(PORT_OBJ) $(call obj,tests/main_host.c boards/host/fit.c boards/host/errbar.c)
 	$(CC) $^ $(LDFLAGS_ALL) -lm -o $@
 
 $(BUILD)/antjam-bench: $(CORE_OBJ) $(call obj,$(BENCH_SRC)) $(PORT_OBJ)
