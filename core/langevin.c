@@ -1,5 +1,6 @@
 /* langevin.c - Euler-Maruyama for the PBC size, its sums and report lines. */
 #include "langevin.h"
+#include "observables.h"
 #include "aj_err.h"
 #include "normal.h"
 
@@ -122,12 +123,20 @@ void lgv_fmt_fx(const aj_out_t *o, fx_t x, unsigned decimals)
     fmt_ratio(o, (uint64_t)(x < 0 ? 0 : x), (uint64_t)FX_ONE, decimals);
 }
 
-static void field(const aj_out_t *o, const char *name, fx_t x, unsigned decimals)
+/* " n=.. J=.." (a line) or " n_bar=.. J=.." (the summary) for mean n. */
+static void fields(const aj_out_t *o, const lgv_t *s, fx_t n, bool end)
 {
-    fmt_char(o, ' ');
-    fmt_str(o, name);
-    fmt_char(o, '=');
-    lgv_fmt_fx(o, x, decimals);
+    fx_t x[OBS_LGV_COUNT];
+    unsigned i;
+    x[OBS_LGV_N] = n;
+    x[OBS_LGV_J] = red_flux(&s->m, n);
+    for (i = 0; i < OBS_LGV_COUNT; i++) {
+        fmt_char(o, ' ');
+        obs_name(o, &obs_lgv[i], end);
+        fmt_char(o, '=');
+        lgv_fmt_fx(o, x[i], obs_decimals(&obs_lgv[i], end));
+    }
+    fmt_char(o, '\n');
 }
 
 void lgv_report_line(lgv_report_t *r, const lgv_t *s, const aj_out_t *o)
@@ -135,17 +144,12 @@ void lgv_report_line(lgv_report_t *r, const lgv_t *s, const aj_out_t *o)
     fx_t n = lgv_report_interval(r, s);
     fmt_str(o, "t=");
     fmt_u64(o, s->t);
-    field(o, "n", n, 2);
-    field(o, "J", red_flux(&s->m, n), 4);
-    fmt_char(o, '\n');
+    fields(o, s, n, false);
 }
 
 void lgv_report_summary(const lgv_t *s, const aj_out_t *o)
 {
-    fx_t n = lgv_n_bar(s);
     fmt_str(o, "end steps=");
     fmt_u64(o, s->t);
-    field(o, "n_bar", n, 6);
-    field(o, "J", red_flux(&s->m, n), 6);
-    fmt_char(o, '\n');
+    fields(o, s, lgv_n_bar(s), true);
 }

@@ -9,12 +9,14 @@
  * The summary covers the whole measurement window, with the raw counts:
  *   end mcs=10000 J=0.071234 v=0.931100 S=2.4312 n_bar=3.12 T_leaving=12.5 ...
  * Every number is an exact ratio of integers rounded half up (fmt.h), so the
- * host and every board print the same bytes.
+ * host and every board print the same bytes. Names and decimals come from
+ * observables.h's table.
  */
 #ifndef REPORT_H
 #define REPORT_H
 
 #include "fmt.h"
+#include "observables.h"
 #include "sca.h"
 
 typedef struct {
@@ -29,17 +31,5 @@ void report_line(report_t *r, const sca_t *s, const aj_out_t *o);
 
 /* Print the summary line of the window (ending in "\n"). */
 void report_summary(const sca_t *s, const aj_out_t *o);
-
-/* The observables of a window as exact ratios num / den (den 0: undefined, as
- * for T_leaving without leaving events). */
-typedef struct {
-    uint64_t num, den;
-} aj_ratio_t;
-
-void sca_J(const sca_counts_t *c, aj_ratio_t *r);             /* flux events / MCS */
-void sca_v(const sca_counts_t *c, unsigned N, aj_ratio_t *r); /* moves / (N MCS) */
-void sca_S(const sca_counts_t *c, aj_ratio_t *r);             /* mean of S(t) */
-void sca_n_bar(const sca_counts_t *c, aj_ratio_t *r);         /* mean of n(t) */
-void sca_T_leaving(const sca_counts_t *c, aj_ratio_t *r);     /* MCS / leaving events */
 
 #endif

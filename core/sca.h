@@ -6,7 +6,7 @@
  * sca_init on an sca_t you place (static or on the stack; it holds the whole
  * state, about 6 * (ANTJAM_MAX_L + 2) / 8 + 120 bytes), then sca_mcs as often as
  * you like. Counters accumulate from sca_init or the last sca_reset_counts; the
- * observables are derived from them at the end (sca_J and friends in report.h).
+ * observables are derived from them at the end (sca_J and friends below).
  */
 #ifndef SCA_H
 #define SCA_H
@@ -170,6 +170,19 @@ void sca_counts_copy(sca_counts_t *dst, const sca_counts_t *src);
 
 /* d = now - then, counter by counter: the counts of an interval. */
 void sca_counts_diff(sca_counts_t *d, const sca_counts_t *now, const sca_counts_t *then);
+
+/* The observables of a window's counters as exact ratios num / den (den 0:
+ * undefined, as for T_leaving without leaving events). Defined with their
+ * names and decimals in observables.c. */
+typedef struct {
+    uint64_t num, den;
+} aj_ratio_t;
+
+void sca_J(const sca_counts_t *c, aj_ratio_t *r);             /* flux events / MCS */
+void sca_v(const sca_counts_t *c, unsigned N, aj_ratio_t *r); /* moves / (N MCS) */
+void sca_S(const sca_counts_t *c, aj_ratio_t *r);             /* mean of S(t) */
+void sca_n_bar(const sca_counts_t *c, aj_ratio_t *r);         /* mean of n(t) */
+void sca_T_leaving(const sca_counts_t *c, aj_ratio_t *r);     /* MCS / leaving events */
 
 /* Snapshot now: the census behind S(t) and n(t), also refreshing the PBC. */
 void sca_snapshot(sca_t *s, clu_census_t *out);

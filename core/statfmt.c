@@ -2,13 +2,11 @@
 #include "statfmt.h"
 #include "aj_config.h"
 
-static const char sca_header[] AJ_ROM = "t,J,v,S,n\n";
-static const char lgv_header[] AJ_ROM = "t,n,J\n";
 static const char end_word[] AJ_ROM = "end";
 
-/* Before a value: "," in csv; " " and "label:" in a plot line (none before
+/* Before a value: "," in csv; " " and "name:" in a plot line (none before
  * the first). */
-static void sep(const aj_out_t *o, bool plot, char label, bool first)
+static void sep(const aj_out_t *o, bool plot, const obs_t *t, bool first)
 {
     if (!plot) {
         if (!first)
@@ -17,33 +15,45 @@ static void sep(const aj_out_t *o, bool plot, char label, bool first)
     }
     if (!first)
         fmt_char(o, ' ');
-    fmt_char(o, label);
+    obs_name(o, t, false);
     fmt_char(o, ':');
 }
 
-/* J v S n of counts c, with the decimals of a line or of the end line. */
+/* "t" and the brief names of a table's line observables, comma-separated. */
+static void header(const aj_out_t *o, const obs_t *table, unsigned n)
+{
+    unsigned i;
+    fmt_char(o, 't');
+    for (i = 0; i < n; i++)
+        if (obs_in_lines(&table[i])) {
+            fmt_char(o, ',');
+            obs_name(o, &table[i], false);
+        }
+    fmt_char(o, '\n');
+}
+
+/* The line observables of counts c, with the decimals of a line or of the
+ * end line. */
 static void sca_values(const aj_out_t *o, const sca_counts_t *c, unsigned N, bool plot,
                        bool end, bool first)
 {
-    aj_ratio_t v;
-    sca_J(c, &v);
-    sep(o, plot, 'J', first);
-    fmt_ratio(o, v.num, v.den, end ? 6 : 4);
-    sca_v(c, N, &v);
-    sep(o, plot, 'v', false);
-    fmt_ratio(o, v.num, v.den, end ? 6 : 4);
-    sca_S(c, &v);
-    sep(o, plot, 'S', false);
-    fmt_ratio(o, v.num, v.den, end ? 4 : 2);
-    sca_n_bar(c, &v);
-    sep(o, plot, 'n', false);
-    fmt_ratio(o, v.num, v.den, end ? 3 : 1);
+    unsigned i;
+    for (i = 0; i < OBS_SCA_COUNT; i++) {
+        const obs_t *t = &obs_sca[i];
+        aj_ratio_t v;
+        if (!obs_in_lines(t))
+            continue;
+        obs_sca_ratio(i, c, N, &v);
+        sep(o, plot, t, first);
+        fmt_ratio(o, v.num, v.den, obs_decimals(t, end));
+        first = false;
+    }
     fmt_char(o, '\n');
 }
 
 void sfmt_sca_header(const aj_out_t *o)
 {
-    fmt_str_rom(o, sca_header);
+    header(o, obs_sca, OBS_SCA_COUNT);
 }
 
 void sfmt_sca_line(report_t *r, const sca_t *s, const aj_out_t *o, bool plot)
@@ -65,18 +75,17 @@ void sfmt_sca_end(const sca_t *s, const aj_out_t *o)
 static void lgv_values(const aj_out_t *o, const red_model_t *m, fx_t n, bool plot, bool end,
                        bool first)
 {
-    sep(o, plot, 'n', first);
-    lgv_fmt_fx(o, n, end ? 6 : 2);
-    sep(o, plot, 'J', false);
-    lgv_fmt_fx(o, red_flux(m, n), end ? 6 : 4);
+    sep(o, plot, &obs_lgv[OBS_LGV_N], first);
+    lgv_fmt_fx(o, n, obs_decimals(&obs_lgv[OBS_LGV_N], end));
+    sep(o, plot, &obs_lgv[OBS_LGV_J], false);
+    lgv_fmt_fx(o, red_flux(m, n), obs_decimals(&obs_lgv[OBS_LGV_J], end));
     fmt_char(o, '\n');
 }
 
 void sfmt_lgv_header(const aj_out_t *o)
 {
-    fmt_str_rom(o, lgv_header);
+    header(o, obs_lgv, OBS_LGV_COUNT);
 }
-
 void sfmt_lgv_line(lgv_report_t *r, const lgv_t *s, const aj_out_t *o, bool plot)
 {
     fx_t n = lgv_report_interval(r, s);

@@ -19,6 +19,7 @@
 
 #include <stdbool.h>
 #include "langevin.h"
+#include "observables.h"
 #include "report.h"
 
 /* The csv header line. */

@@ -46,9 +46,8 @@ typedef struct {
     uint32_t mcs; /* the window, from t = 0 */
 } point_t;
 
-enum { OBS_J, OBS_V, OBS_S, OBS_N, OBS_T, OBS_COUNT };
 
-static const char *const obs_names[OBS_COUNT] = {"J", "v", "S", "n_bar", "T_leaving"};
+static const char *const obs_names[OBS_SCA_COUNT] = {"J", "v", "S", "n_bar", "T_leaving"};
 
 static eng_t eng;
 
@@ -124,13 +123,13 @@ static void show_point(const point_t *pt)
 static bool engines_agree(const point_t *pt, unsigned pi)
 {
     static const eng_kind_t kinds[2] = {ENG_SEQUENTIAL, ENG_REJECTION_FREE};
-    double obs[2][OBS_COUNT][SEEDS];
+    double obs[2][OBS_SCA_COUNT][SEEDS];
     uint64_t left[2][SEEDS];
     bool ok = true, every_run_left = true;
     unsigned e, j, o;
     for (e = 0; e < 2; e++)
         for (j = 0; j < SEEDS; j++) {
-            double one[OBS_COUNT];
+            double one[OBS_SCA_COUNT];
             uint64_t seed = rng_derive(SEED_BASE, pi, (uint64_t)kinds[e] * SEEDS + j);
             if (run_once(pt, kinds[e], seed, one, &left[e][j]) != AJ_OK) {
                 show_point(pt);
@@ -138,7 +137,7 @@ static bool engines_agree(const point_t *pt, unsigned pi)
                 UT_FAIL_SOFT("eng_init refused the point");
                 return false;
             }
-            for (o = 0; o < OBS_COUNT; o++)
+            for (o = 0; o < OBS_SCA_COUNT; o++)
                 obs[e][o][j] = one[o];
             every_run_left = every_run_left && left[e][j] > 0;
         }
@@ -147,7 +146,7 @@ static bool engines_agree(const point_t *pt, unsigned pi)
         for (e = 0; e < 2; e++)
             for (j = 0; j < SEEDS; j++)
                 obs[e][OBS_T][j] = (double)left[e][j] / pt->mcs;
-    for (o = 0; o < OBS_COUNT; o++) {
+    for (o = 0; o < OBS_SCA_COUNT; o++) {
         double m[2], se[2], diff, tol;
         for (e = 0; e < 2; e++)
             sample_mean_se(obs[e][o], SEEDS, &m[e], &se[e]);

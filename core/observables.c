@@ -1,0 +1,57 @@
+/* observables.c - the tables of what is printed, and the SCA's derivations. */
+#include "observables.h"
+
+const obs_t obs_sca[OBS_SCA_COUNT] AJ_ROM = {
+    {"J", "J", 4, 6},      /* flux events per MCS */
+    {"v", "v", 4, 6},      /* moves per particle per MCS */
+    {"S", "S", 2, 4},      /* mean cluster size, columns */
+    {"n", "n_bar", 1, 3},  /* mean particles in the PBC */
+    {"", "T_leaving", 0, 3} /* MCS per leaving event */
+};
+
+const obs_t obs_lgv[OBS_LGV_COUNT] AJ_ROM = {
+    {"n", "n_bar", 2, 6}, /* mean PBC size */
+    {"J", "J", 4, 6}      /* its flux (N - n) / (2L) */
+};
+
+static void ratio(aj_ratio_t *r, uint64_t num, uint64_t den)
+{
+    r->num = num;
+    r->den = den;
+}
+
+void sca_J(const sca_counts_t *c, aj_ratio_t *r)
+{
+    ratio(r, c->flux_events, c->mcs);
+}
+
+void sca_v(const sca_counts_t *c, unsigned N, aj_ratio_t *r)
+{
+    ratio(r, c->moves, c->mcs * N);
+}
+
+void sca_S(const sca_counts_t *c, aj_ratio_t *r)
+{
+    ratio(r, c->s_sum, c->mcs << SCA_S_FRAC_BITS);
+}
+
+void sca_n_bar(const sca_counts_t *c, aj_ratio_t *r)
+{
+    ratio(r, c->n_sum, c->mcs);
+}
+
+void sca_T_leaving(const sca_counts_t *c, aj_ratio_t *r)
+{
+    ratio(r, c->mcs, c->leaving_events);
+}
+
+void obs_sca_ratio(unsigned which, const sca_counts_t *c, unsigned N, aj_ratio_t *r)
+{
+    switch (which) {
+    case OBS_J: sca_J(c, r); break;
+    case OBS_V: sca_v(c, N, r); break;
+    case OBS_S: sca_S(c, r); break;
+    case OBS_N: sca_n_bar(c, r); break;
+    default: sca_T_leaving(c, r); break;
+    }
+}
