@@ -101,3 +101,21 @@ void fmt_ratio_trim(const aj_out_t *o, uint64_t num, uint64_t den, unsigned deci
 {
     ratio(o, num, den, decimals, 1);
 }
+
+static void buf_put(void *ctx, char c)
+{
+    fmt_buf_t *b = (fmt_buf_t *)ctx;
+    if (b->n + 1u < b->size)
+        b->buf[b->n++] = c;
+    b->buf[b->n] = '\0';
+}
+
+void fmt_buf_init(fmt_buf_t *b, aj_out_t *o, char *buf, unsigned size)
+{
+    b->buf = buf;
+    b->size = size;
+    b->n = 0;
+    buf[0] = '\0';
+    o->put = buf_put;
+    o->ctx = b;
+}

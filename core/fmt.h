@@ -31,4 +31,14 @@ void fmt_ratio(const aj_out_t *o, uint64_t num, uint64_t den, unsigned decimals)
 /* The same with trailing zeros (and a bare point) removed: 0.950000 -> 0.95. */
 void fmt_ratio_trim(const aj_out_t *o, uint64_t num, uint64_t den, unsigned decimals);
 
+/* Text into a caller's char buffer: kept NUL-terminated, and what does not
+ * fit (past size - 1 bytes) is dropped. fmt_buf_init empties buf and points
+ * o at it; b, buf and o belong to the caller. */
+typedef struct {
+    char *buf;
+    unsigned size, n; /* size >= 1 */
+} fmt_buf_t;
+
+void fmt_buf_init(fmt_buf_t *b, aj_out_t *o, char *buf, unsigned size);
+
 #endif

@@ -2,42 +2,16 @@
 #include "fmt.h"
 #include "unit.h"
 
-/* Formats into a small buffer so a test can compare the bytes. */
-typedef struct {
-    char buf[64];
-    unsigned n;
-} sink_t;
-
-static void sink_put(void *ctx, char c)
-{
-    sink_t *s = (sink_t *)ctx;
-    if (s->n < sizeof s->buf - 1)
-        s->buf[s->n++] = c;
-    s->buf[s->n] = '\0';
-}
-
-static bool same(const char *a, const char *b)
-{
-    while (*a && *a == *b) {
-        a++;
-        b++;
-    }
-    return *a == *b;
-}
-
-#define FMT_IS(call, want)                  \
-    do {                                    \
-        sink_t sk_ = {{0}, 0};              \
-        aj_out_t o_ = {sink_put, &sk_};     \
-        const aj_out_t *o = &o_;            \
-        call;                               \
-        if (!same(sk_.buf, want)) {         \
-            UT_FAIL_SOFT(#call " gives \"" want "\"");  \
-            fmt_str(ut_out(), "  got: ");   \
-            fmt_str(ut_out(), sk_.buf);     \
-            fmt_char(ut_out(), '\n');       \
-            return;                         \
-        }                                   \
+/* call, formatting into a small buffer through o, prints want. */
+#define FMT_IS(call, want)                      \
+    do {                                        \
+        char buf_[64];                          \
+        fmt_buf_t b_;                           \
+        aj_out_t o_;                            \
+        const aj_out_t *o = &o_;                \
+        fmt_buf_init(&b_, &o_, buf_, sizeof buf_); \
+        call;                                   \
+        UT_EQ_STR(buf_, want);                  \
     } while (0)
 
 UT_TEST(integers_print_in_decimal_including_extremes)

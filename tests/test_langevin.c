@@ -7,28 +7,6 @@
 #include "normal.h"
 #include "unit.h"
 
-typedef struct {
-    char buf[200];
-    unsigned n;
-} sink_t;
-
-static void put(void *ctx, char c)
-{
-    sink_t *s = ctx;
-    if (s->n + 1u < sizeof s->buf)
-        s->buf[s->n++] = c;
-    s->buf[s->n] = '\0';
-}
-
-static bool same(const char *a, const char *b)
-{
-    while (*a && *a == *b) {
-        a++;
-        b++;
-    }
-    return *a == *b;
-}
-
 static lgv_t s;
 
 UT_TEST(reflection_folds_any_n_into_0_to_n_as_repeated_mirrors_at_the_walls)
@@ -132,24 +110,23 @@ UT_TEST(a_short_run_prints_the_golden_stats_lines_and_summary_on_every_target)
         "t=200 n=42.66 J=0.0545\n", "end steps=200 n_bar=44.613368 J=0.052617\n"};
     lgv_params_t p;
     lgv_report_t rep;
-    sink_t out;
+    char buf[200];
+    fmt_buf_t out;
     aj_out_t o;
     unsigned i;
-    o.put = put;
-    o.ctx = &out;
     lgv_params_default(&p);
     p.model.N = FX_INT(100);
     UT_EQ_INT(lgv_init(&s, &p), AJ_OK);
     lgv_report_start(&rep, &s);
     for (i = 0; i < 5; i++) {
-        out.n = 0;
+        fmt_buf_init(&out, &o, buf, sizeof buf);
         if (i < 4) {
             lgv_run(&s, 50);
             lgv_report_line(&rep, &s, &o);
         } else {
             lgv_report_summary(&s, &o);
         }
-        UT_CHECK(same(out.buf, want[i]));
+        UT_EQ_STR(buf, want[i]);
     }
 }
 

@@ -83,6 +83,24 @@ bool ut_eq_i64(const char *file, int line, const char *what, int64_t got, int64_
     return false;
 }
 
+bool ut_eq_str(const char *file, int line, const char *what, const char *got, const char *want)
+{
+    const char *a = got, *b = want;
+    while (*a && *a == *b) {
+        a++;
+        b++;
+    }
+    if (*a == *b)
+        return true;
+    fail_head(file, line, what);
+    fmt_str(out, " (got \"");
+    fmt_str(out, got);
+    fmt_str(out, "\", want \"");
+    fmt_str(out, want);
+    fmt_str(out, "\")\n");
+    return false;
+}
+
 /* true when the UT_ROM_STR string s contains the RAM string sub. */
 static bool contains(const char *s, const char *sub)
 {

@@ -57,6 +57,8 @@ bool ut_failed(void);
  * values inlined (that matters on AVR): true when the check holds. */
 bool ut_eq_u64(const char *file, int line, const char *what, uint64_t got, uint64_t want);
 bool ut_eq_i64(const char *file, int line, const char *what, int64_t got, int64_t want);
+/* got and want (both in RAM) the same text; on a failure both are printed. */
+bool ut_eq_str(const char *file, int line, const char *what, const char *got, const char *want);
 
 /* Fail the running test with a message (a string literal) and end it. */
 #define UT_FAIL(msg)                                          \
@@ -87,6 +89,13 @@ bool ut_eq_i64(const char *file, int line, const char *what, int64_t got, int64_
     do {                                                                                  \
         if (!ut_eq_i64(UT_ROM_STR(__FILE__), __LINE__, UT_ROM_STR(#got " == " #want),     \
                        (int64_t)(got), (int64_t)(want)))                                  \
+            return;                                                                       \
+    } while (0)
+
+#define UT_EQ_STR(got, want)                                                              \
+    do {                                                                                  \
+        if (!ut_eq_str(UT_ROM_STR(__FILE__), __LINE__, UT_ROM_STR(#got " == " #want),     \
+                       (got), (want)))                                                    \
             return;                                                                       \
     } while (0)
 
