@@ -1,0 +1,151 @@
+/* console_cmd.c - the console's command words and their dispatch, and the
+ * replies (OK, ERR). Every text lives in AJ_ROM (flash on AVR, where RAM is
+ * 2 KiB). */
+#include "console_priv.h"
+#include "aj_config.h"
+#include "aj_err.h"
+
+static const char err_text[7][27] AJ_ROM = {
+    "unknown command", "wrong number of arguments", "unknown parameter", "invalid number",
+    "out of range",    "line too long",             "busy"};
+
+enum { C_HELP, C_SHOW, C_SET, C_RUN, C_STOP, C_STATUS, C_RESET, C_COUNT };
+static const char cmd_name[C_COUNT][7] AJ_ROM = {"help", "show", "set",  "run",
+                                                 "stop", "status", "reset"};
+
+static const char s_ok[] AJ_ROM = "OK";
+static const char s_err[] AJ_ROM = "ERR ";
+static const char s_idle[] AJ_ROM = "state=idle\n";
+static const char s_state_t[] AJ_ROM = "state=running t=";
+static const char s_help[] AJ_ROM =
+    "help                this list\n"
+    "show                every parameter\n"
+    "set <name> <value>  change one\n"
+    "run                 start a run\n"
+    "stop                end it (or Ctrl-C)\n"
+    "status              idle, or running and t\n"
+    "reset               every parameter to its default\n"
+    "names: model L N rho f Q q seed mcs every init engine Gamma dt format\n";
+
+/* ---- replies ----------------------------------------------------------------- */
+
+void con_ok(con_t *c, const char *what)
+{
+    con_rom(c, s_ok);
+    if (what)
+        con_rom(c, what);
+    con_newline(c);
+}
+
+void con_error(con_t *c, unsigned code, int why)
+{
+    con_rom(c, s_err);
+    fmt_u64(&c->o, code);
+    fmt_char(&c->o, ' ');
+    con_rom(c, code == E_RUN ? aj_strerror(why) : err_text[code - 1u]);
+    con_newline(c);
+}
+
+/* ---- words ------------------------------------------------------------------- */
+
+/* Whether the text w equals the AJ_ROM string r. */
+static bool is(const char *w, const char *r)
+{
+    char ch;
+    while ((ch = (char)AJ_ROM_READ_U8(r)) != '\0') {
+        if (*w != ch)
+            return false;
+        w++;
+        r++;
+    }
+    return *w == '\0';
+}
+
+int con_find(const char *w, const char *table, unsigned width, unsigned n)
+{
+    unsigned i;
+    for (i = 0; i < n; i++)
+        if (is(w, table + i * width))
+            return (int)i;
+    return -1;
+}
+
+/* ---- commands ---------------------------------------------------------------- */
+
+/* Split the line into at most 4 words (a 4th means too many for any
+ * command); returns how many. */
+static unsigned split(char *s, char *w[4])
+{
+    unsigned n = 0;
+    for (;;) {
+        while (*s == ' ')
+            s++;
+        if (*s == '\0' || n == 4u)
+            return n;
+        w[n++] = s;
+        while (*s != ' ' && *s != '\0')
+            s++;
+        if (*s == '\0')
+            return n;
+        *s++ = '\0';
+    }
+}
+
+void con_execute(con_t *c)
+{
+    static const uint8_t nargs[C_COUNT] AJ_ROM = {1, 1, 3, 1, 1, 1, 1};
+    char *w[4];
+    unsigned n, e;
+    int cmd;
+    c->line[c->len] = '\0';
+    n = split(c->line, w);
+    if (n == 0)
+        return;
+    cmd = con_find(w[0], cmd_name[0], sizeof cmd_name[0], C_COUNT);
+    if (cmd < 0) {
+        con_error(c, E_COMMAND, 0);
+        return;
+    }
+    if (c->running && cmd != C_STOP && cmd != C_STATUS && cmd != C_RESET) {
+        con_error(c, E_BUSY, 0);
+        return;
+    }
+    if (n != AJ_ROM_READ_U8(&nargs[cmd])) {
+        con_error(c, E_ARGS, 0);
+        return;
+    }
+    switch (cmd) {
+    case C_HELP:
+        con_rom(c, s_help);
+        con_ok(c, 0);
+        break;
+    case C_SHOW:
+        con_show(c);
+        con_ok(c, 0);
+        break;
+    case C_SET:
+        if ((e = con_set(c, w[1], w[2])))
+            con_error(c, e, 0);
+        else
+            con_ok(c, 0);
+        break;
+    case C_RUN: con_run(c); break;
+    case C_STOP: con_stop(c); break;
+    case C_STATUS:
+        if (c->running) {
+            con_rom(c, s_state_t);
+            fmt_u64(&c->o, con_run_t(c));
+            con_newline(c);
+        } else {
+            con_rom(c, s_idle);
+        }
+        con_ok(c, 0);
+        break;
+    default: /* C_RESET: a run in progress ends with its end line */
+        if (c->running)
+            con_finish(c);
+        console_defaults(&c->p);
+        con_ok(c, 0);
+        break;
+    }
+}

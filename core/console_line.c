@@ -1,0 +1,136 @@
+/* console_line.c - the console's line discipline: bytes in, echo, erase,
+ * line ends, Ctrl-C and overlong or unprintable lines; and the terminal's
+ * side of output, which knows whether the cursor is mid-line, so that output
+ * breaking into a half-typed command can show it again. */
+#include "console_priv.h"
+#include "aj_config.h"
+
+static const char s_banner[] AJ_ROM = "antjam " ANTJAM_VERSION " board=";
+static const char s_clock[] AJ_ROM = " clock=";
+static const char s_max_l[] AJ_ROM = " max_l=";
+static const char s_protocol[] AJ_ROM = " protocol=";
+static const char s_prompt[] AJ_ROM = "> ";
+static const char s_rubout[] AJ_ROM = "\b \b";
+
+/* ---- output ------------------------------------------------------------------ */
+
+/* Every byte goes through here, so the console knows whether the cursor is
+ * at the start of a line. */
+static void track(void *ctx, char ch)
+{
+    con_t *c = (con_t *)ctx;
+    c->mid = ch != '\n';
+    fmt_char(c->down, ch);
+}
+
+void con_rom(con_t *c, const char *s)
+{
+    fmt_str_rom(&c->o, s);
+}
+
+void con_newline(con_t *c)
+{
+    fmt_char(&c->o, '\n');
+}
+
+void con_fresh_line(con_t *c)
+{
+    if (c->mid)
+        con_newline(c);
+}
+
+void con_retype(con_t *c)
+{
+    unsigned i;
+    for (i = 0; i < c->len; i++)
+        fmt_char(&c->o, c->line[i]);
+}
+
+void con_prompt(con_t *c)
+{
+    con_rom(c, s_prompt);
+    con_retype(c);
+}
+
+/* ---- typing ------------------------------------------------------------------ */
+
+static void forget_line(con_t *c)
+{
+    c->len = 0;
+    c->err = 0;
+}
+
+static void line_end(con_t *c)
+{
+    con_fresh_line(c); /* the echo of the line end */
+    if (c->err)
+        con_error(c, c->err, 0);
+    else if (c->len)
+        con_execute(c);
+    forget_line(c);
+    if (!c->running)
+        con_prompt(c);
+}
+
+/* Ctrl-C: the line being typed is dropped, and a run stops at once. */
+static void interrupt(con_t *c)
+{
+    forget_line(c);
+    con_fresh_line(c);
+    con_stop(c);
+    con_prompt(c);
+}
+
+void console_feed(con_t *c, int byte)
+{
+    bool after_cr = c->last_cr;
+    c->last_cr = false;
+    if (byte < 0 || byte > 255)
+        return;
+    if (byte == '\r' || byte == '\n') {
+        c->last_cr = byte == '\r';
+        if (byte == '\n' && after_cr)
+            return; /* CR LF is one line end */
+        line_end(c);
+    } else if (byte == 3) {
+        interrupt(c);
+    } else if (byte == '\b' || byte == 127) {
+        if (c->len && c->err != E_LONG) {
+            c->len--;
+            con_rom(c, s_rubout);
+        }
+    } else if (byte < 0x20 || byte > 0x7E) {
+        if (!c->err)
+            c->err = E_NUMBER;
+    } else if (c->err == E_LONG) {
+        /* discarded: nothing more is stored or echoed */
+    } else if (c->len == CON_LINE_MAX) {
+        c->err = E_LONG;
+    } else {
+        c->line[c->len++] = (char)byte;
+        fmt_char(&c->o, (char)byte);
+    }
+}
+
+void console_init(con_t *c, const aj_out_t *out, const con_board_t *board)
+{
+    c->down = out;
+    c->o.put = track;
+    c->o.ctx = c;
+    cks_init(&c->cks, &c->o);
+    console_defaults(&c->p);
+    c->running = false;
+    c->mid = false;
+    c->last_cr = false;
+    forget_line(c);
+    con_rom(c, s_banner);
+    fmt_str(&c->o, board->name);
+    con_rom(c, s_clock);
+    fmt_u64(&c->o, board->clock_hz);
+    con_rom(c, s_max_l);
+    fmt_u64(&c->o, ANTJAM_MAX_L);
+    con_rom(c, s_protocol);
+    fmt_u64(&c->o, CON_PROTOCOL);
+    con_newline(c);
+    con_prompt(c);
+}

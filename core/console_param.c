@@ -1,0 +1,204 @@
+/* console_param.c - the console's parameters (docs/protocol.md): their
+ * names, defaults and ranges, how `set` parses each and how `show` prints
+ * it. */
+#include "console_priv.h"
+#include "aj_config.h"
+#include "aj_err.h"
+#include "parse.h"
+
+enum {
+    P_MODEL, P_L, P_N, P_RHO, P_F, P_Q, P_QL, P_SEED, P_MCS, P_EVERY, P_INIT, P_ENGINE, P_GAMMA,
+    P_DT, P_FORMAT, P_COUNT
+};
+static const char par_name[P_COUNT][7] AJ_ROM = {"model", "L",      "N",     "rho",  "f",
+                                                 "Q",     "q",      "seed",  "mcs",  "every",
+                                                 "init",  "engine", "Gamma", "dt",   "format"};
+
+/* The words of the three word-valued parameters: model, init, format. */
+enum { W_MODEL = 0, W_INIT = 2, W_FORMAT = 4, W_COUNT = 7 };
+static const char word[W_COUNT][9] AJ_ROM = {"sca",  "langevin", "random", "pbc",
+                                             "text", "csv",      "plot"};
+
+#define MCS_MAX 10000000000ull  /* mcs and every: at most 1e10 */
+#define SEED_MAX 9999999999999999999ull
+#define E9 1000000000u
+
+void console_defaults(con_params_t *p)
+{
+    sca_params_t s;
+    sca_params_default(&s);
+    p->model = CON_MODEL_SCA;
+    p->format = CON_FORMAT_TEXT;
+    p->init = (uint8_t)s.init;
+    p->engine = ENG_SEQUENTIAL;
+    p->by_rho = 1;
+    p->L = s.L;
+    p->N = s.N; /* round(0.075 * 2L) */
+    p->rho_e9 = 75000000u;
+    p->f = s.f;
+    p->Q = s.Q;
+    p->q = s.q;
+    p->seed = s.seed;
+    p->mcs = 10000u;
+    p->every = 100u;
+    p->gamma_e9 = 245000000u;
+    p->dt_e9 = E9;
+}
+
+static void show_e9(con_t *c, uint64_t v)
+{
+    fmt_ratio_trim(&c->o, v, E9, 9);
+}
+
+void con_show(con_t *c)
+{
+    const con_params_t *p = &c->p;
+    unsigned i;
+    for (i = 0; i < P_COUNT; i++) {
+        con_rom(c, par_name[i]);
+        fmt_char(&c->o, '=');
+        switch (i) {
+        case P_MODEL: con_rom(c, word[W_MODEL + p->model]); break;
+        case P_L: fmt_u64(&c->o, p->L); break;
+        case P_N: fmt_u64(&c->o, p->N); break;
+        case P_RHO:
+            if (p->by_rho)
+                show_e9(c, p->rho_e9);
+            else
+                fmt_ratio_trim(&c->o, p->N, 2u * (uint32_t)p->L, 6);
+            break;
+        case P_F: show_e9(c, parse_prob_e9(p->f)); break;
+        case P_Q: show_e9(c, parse_prob_e9(p->Q)); break;
+        case P_QL: show_e9(c, parse_prob_e9(p->q)); break;
+        case P_SEED: fmt_u64(&c->o, p->seed); break;
+        case P_MCS: fmt_u64(&c->o, p->mcs); break;
+        case P_EVERY: fmt_u64(&c->o, p->every); break;
+        case P_INIT: con_rom(c, word[W_INIT + p->init]); break;
+        case P_ENGINE: con_rom(c, eng_name((eng_kind_t)p->engine)); break;
+        case P_GAMMA: show_e9(c, p->gamma_e9); break;
+        case P_DT: show_e9(c, p->dt_e9); break;
+        default: con_rom(c, word[W_FORMAT + p->format]); break;
+        }
+        con_newline(c);
+    }
+}
+
+/* A parser's refusal as a reply code: text that is no number, or a number
+ * that is not allowed (too big, negative, a fraction where a whole number is
+ * needed, a probability above 1). */
+static unsigned refused(int err)
+{
+    return err == AJ_ERR_SYNTAX ? E_NUMBER : E_RANGE;
+}
+
+/* A whole number in lo .. hi into *v, or the reply code. */
+static unsigned whole(const char *s, uint64_t lo, uint64_t hi, uint64_t *v)
+{
+    int err = parse_u64(s, hi, v);
+    if (err)
+        return refused(err);
+    return *v < lo ? E_RANGE : 0u;
+}
+
+/* A decimal in units of 1e-9, above lo_e9 - 1 and at most hi_e9. */
+static unsigned decimal(const char *s, uint64_t lo_e9, uint64_t hi_e9, uint64_t *v)
+{
+    int err = parse_fixed(s, 9, hi_e9, false, v);
+    if (err)
+        return refused(err);
+    return *v < lo_e9 ? E_RANGE : 0u;
+}
+
+/* One of n words starting at index first of the word table. */
+static unsigned choice(const char *s, unsigned first, unsigned n, uint8_t *out)
+{
+    int i = con_find(s, word[first], sizeof word[0], n);
+    if (i < 0)
+        return E_RANGE;
+    *out = (uint8_t)i;
+    return 0;
+}
+
+/* An engine this build has, by the name engine.h gives it. */
+static unsigned engine(const char *s, uint8_t *out)
+{
+    size_t n = 0;
+    eng_kind_t k;
+    while (s[n] != '\0')
+        n++;
+    if (eng_from_name(s, n, &k))
+        return E_RANGE;
+    *out = (uint8_t)k;
+    return 0;
+}
+
+/* set <name> <value>: parse into locals, store only when all is well, so a
+ * refused set changes nothing. */
+unsigned con_set(con_t *c, const char *name, const char *val)
+{
+    con_params_t *p = &c->p;
+    int i = con_find(name, par_name[0], sizeof par_name[0], P_COUNT);
+    unsigned e;
+    uint64_t v;
+    prob_t pr;
+    int err;
+    switch (i) {
+    case P_MODEL: return choice(val, W_MODEL, HAVE_LANGEVIN ? 2 : 1, &p->model);
+    case P_INIT: return choice(val, W_INIT, 2, &p->init);
+    case P_ENGINE: return engine(val, &p->engine);
+    case P_FORMAT: return choice(val, W_FORMAT, 3, &p->format);
+    case P_L:
+        if ((e = whole(val, 2, ANTJAM_MAX_L, &v)))
+            return e;
+        p->L = (uint16_t)v;
+        if (p->by_rho)
+            p->N = sca_N_of_rho(p->rho_e9, p->L);
+        return 0;
+    case P_N:
+        if ((e = whole(val, 1, 2u * (uint32_t)p->L - 1u, &v)))
+            return e;
+        p->N = (uint16_t)v;
+        p->by_rho = 0;
+        return 0;
+    case P_RHO:
+        if ((e = decimal(val, 1, E9, &v)))
+            return e;
+        if (v == E9)
+            return E_RANGE;
+        p->rho_e9 = (uint32_t)v;
+        p->N = sca_N_of_rho(p->rho_e9, p->L);
+        p->by_rho = 1;
+        return 0;
+    case P_F:
+    case P_Q:
+    case P_QL:
+        if ((err = parse_prob(val, &pr)))
+            return refused(err);
+        if (i == P_F)
+            p->f = pr;
+        else if (i == P_Q)
+            p->Q = pr;
+        else
+            p->q = pr;
+        return 0;
+    case P_SEED: e = whole(val, 0, SEED_MAX, &v); break;
+    case P_MCS: e = whole(val, 0, MCS_MAX, &v); break;
+    case P_EVERY: e = whole(val, 1, MCS_MAX, &v); break;
+    case P_GAMMA: e = decimal(val, E9 / 1000u, 1000ull * E9, &v); break;
+    case P_DT: e = decimal(val, 1, 100ull * E9, &v); break;
+    default: return E_NAME;
+    }
+    if (e)
+        return e;
+    if (i == P_SEED)
+        p->seed = v;
+    else if (i == P_MCS)
+        p->mcs = v;
+    else if (i == P_EVERY)
+        p->every = v;
+    else if (i == P_GAMMA)
+        p->gamma_e9 = v;
+    else
+        p->dt_e9 = v;
+    return 0;
+}
