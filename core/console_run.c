@@ -1,6 +1,8 @@
 /* console_run.c - the console's run driver: start a run of the SCA or the
  * Langevin model, step it from console_poll, stream its stats lines and
- * end line, and end it on stop, Ctrl-C or reset. */
+ * end line, and end it on stop, Ctrl-C or reset. What differs between the
+ * models is one row of the table `models`; the driver never asks which
+ * model runs. */
 #include "console_priv.h"
 #include "aj_config.h"
 #include "aj_err.h"
@@ -10,14 +12,25 @@ static const char s_running[] AJ_ROM = " running";
 static const char s_done[] AJ_ROM = " done";
 static const char s_stopped[] AJ_ROM = " stopped";
 
-/* Each model's part of a run: start (validating the whole set first), the
- * csv header, advance, a stats line, the end line. out is the checksummed
- * output, or for plot lines the plain one. */
+/* A model's part of a run. o is the checksummed output, or for plot rows
+ * the plain one; the driver picks which line or end the format wants. */
+typedef struct {
+    /* Check the whole parameter set, then set the run up in c->run:
+     * AJ_OK or the reason (an AJ_ERR_ code) it makes no run. */
+    int (*start)(con_t *c);
+    /* Advance by one poll's worth, never past the next stats line or the
+     * end (c->to_line, c->p.mcs): how many MCS (steps) that was. */
+    uint64_t (*advance)(con_t *c);
+    /* MCS (steps) since the start. */
+    uint64_t (*time)(const con_t *c);
+    void (*text_line)(con_t *c, const aj_out_t *o);
+    void (*row)(con_t *c, const aj_out_t *o, bool plot); /* csv, or plot */
+    void (*text_end)(const con_t *c, const aj_out_t *o);
+    void (*csv_end)(const con_t *c, const aj_out_t *o);
+    void (*csv_header)(const aj_out_t *o);
+} model_t;
 
-static void sca_header(con_t *c)
-{
-    sfmt_sca_header(&c->cks.out);
-}
+/* ---- the SCA ----------------------------------------------------------------- */
 
 static int sca_start(con_t *c)
 {
@@ -36,32 +49,41 @@ static int sca_start(con_t *c)
     return err;
 }
 
-static void sca_line(con_t *c)
+/* One MCS: a stats line or the end is at least one MCS away. */
+static uint64_t sca_advance(con_t *c)
 {
-    const sca_t *s = eng_sca(&c->run.sca.e);
-    if (c->p.format == CON_FORMAT_TEXT)
-        report_line(&c->run.sca.rep, s, &c->cks.out);
-    else if (c->p.format == CON_FORMAT_CSV)
-        sfmt_sca_line(&c->run.sca.rep, s, &c->cks.out, false);
-    else
-        sfmt_sca_line(&c->run.sca.rep, s, &c->o, true);
+    eng_mcs(&c->run.sca.e);
+    return 1;
 }
 
-static void sca_end(con_t *c)
+static uint64_t sca_time(const con_t *c)
 {
-    const sca_t *s = eng_sca(&c->run.sca.e);
-    if (c->p.format == CON_FORMAT_TEXT)
-        report_summary(s, &c->cks.out);
-    else if (c->p.format == CON_FORMAT_CSV)
-        sfmt_sca_end(s, &c->cks.out);
+    return eng_sca_const(&c->run.sca.e)->t;
 }
+
+static void sca_text_line(con_t *c, const aj_out_t *o)
+{
+    report_line(&c->run.sca.rep, eng_sca(&c->run.sca.e), o);
+}
+
+static void sca_row(con_t *c, const aj_out_t *o, bool plot)
+{
+    sfmt_sca_line(&c->run.sca.rep, eng_sca(&c->run.sca.e), o, plot);
+}
+
+static void sca_text_end(const con_t *c, const aj_out_t *o)
+{
+    report_summary(eng_sca_const(&c->run.sca.e), o);
+}
+
+static void sca_csv_end(const con_t *c, const aj_out_t *o)
+{
+    sfmt_sca_end(eng_sca_const(&c->run.sca.e), o);
+}
+
+/* ---- the Langevin model ------------------------------------------------------ */
 
 #if HAVE_LANGEVIN
-static void lgv_header(con_t *c)
-{
-    sfmt_lgv_header(&c->cks.out);
-}
-
 static int lgv_start(con_t *c)
 {
     const con_params_t *p = &c->p;
@@ -81,7 +103,7 @@ static int lgv_start(con_t *c)
     return err;
 }
 
-/* Up to CON_LGV_STEPS steps, never past the next line or the end. */
+/* Up to CON_LGV_STEPS steps, so that stop is seen between them. */
 static uint64_t lgv_advance(con_t *c)
 {
     uint64_t k = CON_LGV_STEPS, t = c->run.lgv.s.t;
@@ -93,51 +115,65 @@ static uint64_t lgv_advance(con_t *c)
     return k;
 }
 
-static void lgv_line(con_t *c)
-{
-    if (c->p.format == CON_FORMAT_TEXT)
-        lgv_report_line(&c->run.lgv.rep, &c->run.lgv.s, &c->cks.out);
-    else if (c->p.format == CON_FORMAT_CSV)
-        sfmt_lgv_line(&c->run.lgv.rep, &c->run.lgv.s, &c->cks.out, false);
-    else
-        sfmt_lgv_line(&c->run.lgv.rep, &c->run.lgv.s, &c->o, true);
-}
-
-static void lgv_end(con_t *c)
-{
-    if (c->p.format == CON_FORMAT_TEXT)
-        lgv_report_summary(&c->run.lgv.s, &c->cks.out);
-    else if (c->p.format == CON_FORMAT_CSV)
-        sfmt_lgv_end(&c->run.lgv.s, &c->cks.out);
-}
-
 static uint64_t lgv_time(const con_t *c)
 {
     return c->run.lgv.s.t;
 }
 
-#else /* the SCA alone: `set model langevin` is refused, none of this runs */
-static void lgv_header(con_t *c) { (void)c; }
-static int lgv_start(con_t *c) { (void)c; return AJ_ERR_ARG; }
-static uint64_t lgv_advance(con_t *c) { (void)c; return 1; }
-static void lgv_line(con_t *c) { (void)c; }
-static void lgv_end(con_t *c) { (void)c; }
-static uint64_t lgv_time(const con_t *c) { (void)c; return 0; }
+static void lgv_text_line(con_t *c, const aj_out_t *o)
+{
+    lgv_report_line(&c->run.lgv.rep, &c->run.lgv.s, o);
+}
+
+static void lgv_row(con_t *c, const aj_out_t *o, bool plot)
+{
+    sfmt_lgv_line(&c->run.lgv.rep, &c->run.lgv.s, o, plot);
+}
+
+static void lgv_text_end(const con_t *c, const aj_out_t *o)
+{
+    lgv_report_summary(&c->run.lgv.s, o);
+}
+
+static void lgv_csv_end(const con_t *c, const aj_out_t *o)
+{
+    sfmt_lgv_end(&c->run.lgv.s, o);
+}
 #endif
 
-static bool sca_model(const con_t *c)
+/* Indexed by con_params_t.model. */
+static const model_t models[] = {
+    {sca_start, sca_advance, sca_time, sca_text_line, sca_row, sca_text_end, sca_csv_end,
+     sfmt_sca_header},
+#if HAVE_LANGEVIN
+    {lgv_start, lgv_advance, lgv_time, lgv_text_line, lgv_row, lgv_text_end, lgv_csv_end,
+     sfmt_lgv_header},
+#endif
+};
+
+/* Built with the SCA alone, `set model` takes nothing else and the index is
+ * a constant, so the compiler calls the SCA's functions directly. */
+static const model_t *model(const con_t *c)
 {
-    return !HAVE_LANGEVIN || c->p.model == CON_MODEL_SCA;
+#if HAVE_LANGEVIN
+    return &models[c->p.model];
+#else
+    (void)c;
+    return &models[0];
+#endif
 }
+
+/* ---- the driver -------------------------------------------------------------- */
 
 uint64_t con_run_t(const con_t *c)
 {
-    return sca_model(c) ? eng_sca_const(&c->run.sca.e)->t : lgv_time(c);
+    return model(c)->time(c);
 }
 
 void con_run(con_t *c)
 {
-    int err = sca_model(c) ? sca_start(c) : lgv_start(c);
+    const model_t *m = model(c);
+    int err = m->start(c);
     if (err) {
         con_error(c, E_RUN, err);
         return;
@@ -145,36 +181,42 @@ void con_run(con_t *c)
     c->running = true;
     c->to_line = c->p.every;
     con_ok(c, s_running);
-    if (c->p.format == CON_FORMAT_CSV) {
-        if (sca_model(c))
-            sca_header(c);
-        else
-            lgv_header(c);
-    }
+    if (c->p.format == CON_FORMAT_CSV)
+        m->csv_header(&c->cks.out);
 }
 
 /* The end line of the run so far (none in plot format); then idle. */
 void con_finish(con_t *c)
 {
+    const model_t *m = model(c);
     con_fresh_line(c);
-    if (sca_model(c))
-        sca_end(c);
-    else
-        lgv_end(c);
+    if (c->p.format == CON_FORMAT_TEXT)
+        m->text_end(c, &c->cks.out);
+    else if (c->p.format == CON_FORMAT_CSV)
+        m->csv_end(c, &c->cks.out);
     c->running = false;
+}
+
+static void stats_line(con_t *c, const model_t *m)
+{
+    if (c->p.format == CON_FORMAT_TEXT)
+        m->text_line(c, &c->cks.out);
+    else if (c->p.format == CON_FORMAT_CSV)
+        m->row(c, &c->cks.out, false);
+    else
+        m->row(c, &c->o, true);
 }
 
 bool console_poll(con_t *c)
 {
-    uint64_t k = 1, t;
+    const model_t *m;
+    uint64_t k, t;
     bool end;
     if (!c->running)
         return false;
-    if (sca_model(c))
-        eng_mcs(&c->run.sca.e);
-    else
-        k = lgv_advance(c);
-    t = con_run_t(c);
+    m = model(c);
+    k = m->advance(c);
+    t = m->time(c);
     c->to_line -= k;
     end = c->p.mcs && t >= c->p.mcs;
     if (c->to_line && !end)
@@ -183,10 +225,7 @@ bool console_poll(con_t *c)
      * own and is shown again afterwards. */
     con_fresh_line(c);
     if (c->to_line == 0) {
-        if (sca_model(c))
-            sca_line(c);
-        else
-            lgv_line(c);
+        stats_line(c, m);
         c->to_line = c->p.every;
     }
     if (!end) {
