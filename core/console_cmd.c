@@ -91,9 +91,16 @@ static unsigned split(char *s, char *w[4])
     }
 }
 
+/* Each command's words (itself included), and whether it is carried out
+ * while a run streams (the others get ERR 7 then). */
+#define WORDS 0x0Fu
+#define WHILE_RUNNING 0x10u
+static const uint8_t cmd_shape[C_COUNT] AJ_ROM = {
+    1, 1, 3, 1, 1 | WHILE_RUNNING, 1 | WHILE_RUNNING, 1 | WHILE_RUNNING};
+
 void con_execute(con_t *c)
 {
-    static const uint8_t nargs[C_COUNT] AJ_ROM = {1, 1, 3, 1, 1, 1, 1};
+    unsigned shape;
     char *w[4];
     unsigned n, e;
     int cmd;
@@ -106,11 +113,12 @@ void con_execute(con_t *c)
         con_error(c, E_COMMAND, 0);
         return;
     }
-    if (c->running && cmd != C_STOP && cmd != C_STATUS && cmd != C_RESET) {
+    shape = AJ_ROM_READ_U8(&cmd_shape[cmd]);
+    if (c->running && !(shape & WHILE_RUNNING)) {
         con_error(c, E_BUSY, 0);
         return;
     }
-    if (n != AJ_ROM_READ_U8(&nargs[cmd])) {
+    if (n != (shape & WORDS)) {
         con_error(c, E_ARGS, 0);
         return;
     }
