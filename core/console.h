@@ -43,6 +43,31 @@
 #define CON_PROTOCOL 1
 /* The longest command line, in characters; a longer one gets ERR 6. */
 #define CON_LINE_MAX 63
+/* The error codes of the replies "ERR <code> <text>" (docs/protocol.md),
+ * each with its text. ERR 8's text is not fixed: it is aj_strerror's
+ * message (aj_err.h) for why the parameter set makes no run. Macros rather
+ * than an enum, so that CON_ERR_REPLY can spell a reply as one string
+ * literal for whatever reads or tests a console. */
+#define CON_ERR_COMMAND 1 /* the first word is no command */
+#define CON_ERR_COMMAND_TEXT "unknown command"
+#define CON_ERR_ARGS 2 /* a command with too few or too many words */
+#define CON_ERR_ARGS_TEXT "wrong number of arguments"
+#define CON_ERR_NAME 3 /* set with a name that is no parameter */
+#define CON_ERR_NAME_TEXT "unknown parameter"
+#define CON_ERR_NUMBER 4 /* a value that does not parse, or a byte not printable */
+#define CON_ERR_NUMBER_TEXT "invalid number"
+#define CON_ERR_RANGE 5 /* a value that parses but is not allowed */
+#define CON_ERR_RANGE_TEXT "out of range"
+#define CON_ERR_LONG 6 /* a line of more than CON_LINE_MAX characters */
+#define CON_ERR_LONG_TEXT "line too long"
+#define CON_ERR_BUSY 7 /* a command that a streaming run does not accept */
+#define CON_ERR_BUSY_TEXT "busy"
+#define CON_ERR_RUN 8 /* run with a set that makes no valid run */
+/* CON_ERR_REPLY(RANGE) is "ERR 5 out of range" (codes 1 .. 7). */
+#define CON_ERR_REPLY(name) "ERR " CON_STR_(CON_ERR_##name) " " CON_ERR_##name##_TEXT
+#define CON_STR_(x) CON_STR2_(x)
+#define CON_STR2_(x) #x
+
 /* CON_LGV_STEPS: the most Langevin steps one console_poll does (fewer when
  * a stats line or the end comes first), so that stop is seen between them. */
 #ifndef CON_LGV_STEPS

@@ -5,9 +5,10 @@
 #include "aj_config.h"
 #include "aj_err.h"
 
+/* The texts of ERR 1 .. 7, in the order of their codes. */
 static const char err_text[7][27] AJ_ROM = {
-    "unknown command", "wrong number of arguments", "unknown parameter", "invalid number",
-    "out of range",    "line too long",             "busy"};
+    CON_ERR_COMMAND_TEXT, CON_ERR_ARGS_TEXT, CON_ERR_NAME_TEXT, CON_ERR_NUMBER_TEXT,
+    CON_ERR_RANGE_TEXT,   CON_ERR_LONG_TEXT, CON_ERR_BUSY_TEXT};
 
 enum { C_HELP, C_SHOW, C_SET, C_RUN, C_STOP, C_STATUS, C_RESET, C_COUNT };
 static const char cmd_name[C_COUNT][7] AJ_ROM = {"help", "show", "set",  "run",
@@ -42,7 +43,7 @@ void con_error(con_t *c, unsigned code, int why)
     con_rom(c, s_err);
     fmt_u64(&c->o, code);
     fmt_char(&c->o, ' ');
-    con_rom(c, code == E_RUN ? aj_strerror(why) : err_text[code - 1u]);
+    con_rom(c, code == CON_ERR_RUN ? aj_strerror(why) : err_text[code - 1u]);
     con_newline(c);
 }
 
@@ -110,16 +111,16 @@ void con_execute(con_t *c)
         return;
     cmd = con_find(w[0], cmd_name[0], sizeof cmd_name[0], C_COUNT);
     if (cmd < 0) {
-        con_error(c, E_COMMAND, 0);
+        con_error(c, CON_ERR_COMMAND, 0);
         return;
     }
     shape = AJ_ROM_READ_U8(&cmd_shape[cmd]);
     if (c->running && !(shape & WHILE_RUNNING)) {
-        con_error(c, E_BUSY, 0);
+        con_error(c, CON_ERR_BUSY, 0);
         return;
     }
     if (n != (shape & WORDS)) {
-        con_error(c, E_ARGS, 0);
+        con_error(c, CON_ERR_ARGS, 0);
         return;
     }
     switch (cmd) {

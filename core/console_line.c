@@ -95,17 +95,17 @@ void console_feed(con_t *c, int byte)
     } else if (byte == 3) {
         interrupt(c);
     } else if (byte == '\b' || byte == 127) {
-        if (c->len && c->err != E_LONG) {
+        if (c->len && c->err != CON_ERR_LONG) {
             c->len--;
             con_rom(c, s_rubout);
         }
     } else if (byte < 0x20 || byte > 0x7E) {
         if (!c->err)
-            c->err = E_NUMBER;
-    } else if (c->err == E_LONG) {
+            c->err = CON_ERR_NUMBER;
+    } else if (c->err == CON_ERR_LONG) {
         /* discarded: nothing more is stored or echoed */
     } else if (c->len == CON_LINE_MAX) {
-        c->err = E_LONG;
+        c->err = CON_ERR_LONG;
     } else {
         c->line[c->len++] = (char)byte;
         fmt_char(&c->o, (char)byte);

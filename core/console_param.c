@@ -88,7 +88,7 @@ void con_show(con_t *c)
  * needed, a probability above 1). */
 static unsigned refused(int err)
 {
-    return err == AJ_ERR_SYNTAX ? E_NUMBER : E_RANGE;
+    return err == AJ_ERR_SYNTAX ? CON_ERR_NUMBER : CON_ERR_RANGE;
 }
 
 /* A whole number in lo .. hi into *v, or the reply code. */
@@ -97,7 +97,7 @@ static unsigned whole(const char *s, uint64_t lo, uint64_t hi, uint64_t *v)
     int err = parse_u64(s, hi, v);
     if (err)
         return refused(err);
-    return *v < lo ? E_RANGE : 0u;
+    return *v < lo ? CON_ERR_RANGE : 0u;
 }
 
 /* A decimal in units of 1e-9, above lo_e9 - 1 and at most hi_e9. */
@@ -106,7 +106,7 @@ static unsigned decimal(const char *s, uint64_t lo_e9, uint64_t hi_e9, uint64_t 
     int err = parse_fixed(s, 9, hi_e9, false, v);
     if (err)
         return refused(err);
-    return *v < lo_e9 ? E_RANGE : 0u;
+    return *v < lo_e9 ? CON_ERR_RANGE : 0u;
 }
 
 /* One of n words starting at index first of the word table. */
@@ -114,7 +114,7 @@ static unsigned choice(const char *s, unsigned first, unsigned n, uint8_t *out)
 {
     int i = con_find(s, word[first], sizeof word[0], n);
     if (i < 0)
-        return E_RANGE;
+        return CON_ERR_RANGE;
     *out = (uint8_t)i;
     return 0;
 }
@@ -127,7 +127,7 @@ static unsigned engine(const char *s, uint8_t *out)
     while (s[n] != '\0')
         n++;
     if (eng_from_name(s, n, &k))
-        return E_RANGE;
+        return CON_ERR_RANGE;
     *out = (uint8_t)k;
     return 0;
 }
@@ -164,7 +164,7 @@ unsigned con_set(con_t *c, const char *name, const char *val)
         if ((e = decimal(val, 1, E9, &v)))
             return e;
         if (v == E9)
-            return E_RANGE;
+            return CON_ERR_RANGE;
         p->rho_e9 = (uint32_t)v;
         p->N = sca_N_of_rho(p->rho_e9, p->L);
         p->by_rho = 1;
@@ -186,7 +186,7 @@ unsigned con_set(con_t *c, const char *name, const char *val)
     case P_EVERY: e = whole(val, 1, MCS_MAX, &v); break;
     case P_GAMMA: e = decimal(val, E9 / 1000u, 1000ull * E9, &v); break;
     case P_DT: e = decimal(val, 1, 100ull * E9, &v); break;
-    default: return E_NAME;
+    default: return CON_ERR_NAME;
     }
     if (e)
         return e;

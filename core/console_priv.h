@@ -16,18 +16,6 @@
 #define HAVE_LANGEVIN 1
 #endif
 
-/* The error codes of the protocol's replies. */
-enum {
-    E_COMMAND = 1, /* unknown command */
-    E_ARGS = 2,    /* wrong number of arguments */
-    E_NAME = 3,    /* unknown parameter */
-    E_NUMBER = 4,  /* invalid number, or a byte that is not printable */
-    E_RANGE = 5,   /* out of range */
-    E_LONG = 6,    /* line too long */
-    E_BUSY = 7,    /* a run is streaming */
-    E_RUN = 8      /* the parameter set makes no valid run */
-};
-
 /* console_line.c: output through c->o, which notes where the cursor is. */
 void con_rom(con_t *c, const char *s); /* an AJ_ROM string */
 void con_newline(con_t *c);
@@ -40,7 +28,7 @@ void con_prompt(con_t *c);
 /* console_cmd.c: the replies, and a word among AJ_ROM strings. */
 /* "OK", or "OK" and the AJ_ROM word what ("OK running"). */
 void con_ok(con_t *c, const char *what);
-/* "ERR <code> <message>"; for E_RUN the message is aj_strerror(why). */
+/* "ERR <code> <message>"; for CON_ERR_RUN the message is aj_strerror(why). */
 void con_error(con_t *c, unsigned code, int why);
 /* The index of w among n AJ_ROM strings of `width` bytes from table, or -1. */
 int con_find(const char *w, const char *table, unsigned width, unsigned n);

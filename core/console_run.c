@@ -175,7 +175,7 @@ void con_run(con_t *c)
     const model_t *m = model(c);
     int err = m->start(c);
     if (err) {
-        con_error(c, E_RUN, err);
+        con_error(c, CON_ERR_RUN, err);
         return;
     }
     c->running = true;
