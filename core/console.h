@@ -63,7 +63,9 @@
 #define CON_ERR_BUSY 7 /* a command that a streaming run does not accept */
 #define CON_ERR_BUSY_TEXT "busy"
 #define CON_ERR_RUN 8 /* run with a set that makes no valid run */
-/* CON_ERR_REPLY(RANGE) is "ERR 5 out of range" (codes 1 .. 7). */
+#define CON_ERR_RUN_TEXT "" /* then aj_strerror's message */
+/* CON_ERR_REPLY(RANGE) is "ERR 5 out of range"; CON_ERR_REPLY(RUN) is the
+ * "ERR 8 " that the reason follows. */
 #define CON_ERR_REPLY(name) "ERR " CON_STR_(CON_ERR_##name) " " CON_ERR_##name##_TEXT
 #define CON_STR_(x) CON_STR2_(x)
 #define CON_STR2_(x) #x

@@ -6,9 +6,9 @@
 con_t cio_con;
 cio_cap_t cio_cap;
 
-const char cio_e3[] UT_ROM_ATTR = "3 unknown parameter";
-const char cio_e4[] UT_ROM_ATTR = "4 invalid number";
-const char cio_e5[] UT_ROM_ATTR = "5 out of range";
+const char cio_e3[] UT_ROM_ATTR = CON_ERR_REPLY(NAME);
+const char cio_e4[] UT_ROM_ATTR = CON_ERR_REPLY(NUMBER);
+const char cio_e5[] UT_ROM_ATTR = CON_ERR_REPLY(RANGE);
 
 static void cap_put(void *ctx, char c)
 {
@@ -185,22 +185,22 @@ static unsigned match(unsigned pos, const char *s)
     return pos;
 }
 
-static const char s_err[] UT_ROM_ATTR = "\nERR ";
+static const char s_nl[] UT_ROM_ATTR = "\n";
 static const char s_prompt[] UT_ROM_ATTR = "\n> ";
 static const char s_run[] UT_ROM_ATTR = "run\r";
-static const char s_run8[] UT_ROM_ATTR = "run\nERR 8 ";
+static const char s_run8[] UT_ROM_ATTR = "run\n" CON_ERR_REPLY(RUN);
 static const char refused_what[] UT_ROM_ATTR = "the line must be refused with";
 static const char run8_what[] UT_ROM_ATTR = "run must be refused with ERR 8 and this reason";
 
-bool cio_refused(const char *in, const char *code, const char *file, int line)
+bool cio_refused(const char *in, const char *reply, const char *file, int line)
 {
     cio_clear();
     cio_type(in);
     console_feed(&cio_con, '\r');
-    if (match(match(match(match(0, in), s_err), code), s_prompt) == cio_cap.total)
+    if (match(match(match(match(0, in), s_nl), reply), s_prompt) == cio_cap.total)
         return true;
     ut_fail(file, line, refused_what);
-    explain(code);
+    explain(reply);
     return false;
 }
 

@@ -52,9 +52,10 @@ bool cio_run_out(void);
  * (at most CIO_TAIL bytes). On failure they report file:line and the output. */
 enum { CIO_IS, CIO_HAS, CIO_HAS_NOT, CIO_ENDS };
 bool cio_check(int kind, const char *s, const char *file, int line);
-/* Typing in (printable) and CR gives its echo, "ERR <code>", the prompt. */
-bool cio_refused(const char *in, const char *code, const char *file, int line);
-/* run is refused with "ERR 8 " and aj_strerror(err). */
+/* Typing in (printable) and CR gives its echo, the reply "ERR <code> <text>"
+ * (one of cio_e3 .. cio_e5, or any CON_ERR_REPLY), the prompt. */
+bool cio_refused(const char *in, const char *reply, const char *file, int line);
+/* run is refused with CON_ERR_REPLY(RUN), "ERR 8 ", and aj_strerror(err). */
 bool cio_refused_run(int err, const char *file, int line);
 
 /* Every stats line, csv header or row, and end line in the output must have
@@ -68,7 +69,8 @@ typedef struct {
 } cio_cmp_t;
 void cio_cmp_put(void *ctx, char c);
 
-extern const char cio_e3[], cio_e4[], cio_e5[]; /* "3 unknown parameter", ... */
+/* CON_ERR_REPLY(NAME), (NUMBER), (RANGE): "ERR 3 unknown parameter", ... */
+extern const char cio_e3[], cio_e4[], cio_e5[];
 
 #define CIO_FILE() static const char cio_file_[] UT_ROM_ATTR = __FILE__
 #define CIO_CHECK_(kind, s)                                       \
@@ -87,9 +89,9 @@ extern const char cio_e3[], cio_e4[], cio_e5[]; /* "3 unknown parameter", ... */
         cio_type(UT_ROM_STR(in));    \
         IS(want);                    \
     } while (0)
-#define REFUSED(in, code)                                              \
+#define REFUSED(in, reply)                                             \
     do {                                                               \
-        if (!cio_refused(UT_ROM_STR(in), code, cio_file_, __LINE__))   \
+        if (!cio_refused(UT_ROM_STR(in), reply, cio_file_, __LINE__))  \
             return;                                                    \
     } while (0)
 #define REFUSED_RUN(err)                                    \

@@ -30,6 +30,19 @@ stop_emu() {
 }
 trap 'stop_emu; rm -rf "$T"' EXIT
 trap 'exit 1' HUP INT TERM
+# A console's reply "ERR <code> <text>" as core/console.h defines it
+# (CON_ERR_<name> and CON_ERR_<name>_TEXT).
+CONSOLE_H=$(dirname "$0")/../core/console.h
+err_reply() {
+    code=$(sed -n "s/^#define CON_ERR_$1 \([0-9][0-9]*\).*/\1/p" "$CONSOLE_H")
+    text=$(sed -n "s/^#define CON_ERR_$1_TEXT \"\(.*\)\".*/\1/p" "$CONSOLE_H")
+    if [ -z "$code" ] || [ -z "$text" ]; then
+        echo "$0: no CON_ERR_$1 in $CONSOLE_H" >&2
+        exit 2
+    fi
+    echo "ERR $code $text"
+}
+E_RANGE=$(err_reply RANGE)
 passed=0
 failed=0
 ok() {
@@ -192,10 +205,10 @@ head -n 12 "$T/session" >"$T/cut"
 mon - <"$T/cut"
 check "input that ends before the end line: exit 1, 'device closed'" \
     sh -c "[ $rc -eq 1 ] && grep -qx 'antjam monitor: -: device closed before the end line' '$T/err'"
-printf '> set f 2\r\nERR 5 out of range\r\n' >"$T/errin"
+printf '> set f 2\r\n%s\r\n' "$E_RANGE" >"$T/errin"
 mon - <"$T/errin"
 check "an ERR reply: exit 1 and the reply on stderr" \
-    sh -c "[ $rc -eq 1 ] && grep -qx 'antjam monitor: -: ERR 5 out of range' '$T/err'"
+    sh -c "[ $rc -eq 1 ] && grep -qx 'antjam monitor: -: $E_RANGE' '$T/err'"
 # A pipe that stays open, silent, for longer than the timeout.
 (sleep 3; printf 'x\r\n') | {
     st=0
@@ -305,7 +318,7 @@ if "$AJ" console --help >/dev/null 2>&1; then
     if start_emu "'$AJ' console --pty"; then
         mon "$PTY" --send 'set f 2' --send run --timeout 10
         if [ "$rc" -eq 1 ] && [ ! -s "$T/out" ] &&
-            grep -qx "antjam monitor: 'set f 2': ERR 5 out of range" "$T/err"
+            grep -qx "antjam monitor: 'set f 2': $E_RANGE" "$T/err"
         then ok "antjam console --pty: ERR to --send 'set f 2' on stderr, exit 1 before any record"
         else fail "antjam console --pty: ERR to --send 'set f 2' on stderr, exit 1 before any record" \
             "status $rc; $(cat "$T/err")"; fi

@@ -56,15 +56,15 @@ UT_TEST(words_may_be_separated_by_several_spaces)
 UT_TEST(bytes_that_are_not_printable_are_not_echoed_and_make_the_line_invalid)
 {
     cio_boot();
-    EXPECT("sta\x01tus\r", "status\nERR 4 invalid number\n> ");
-    EXPECT("\xff\xfe\x80\x1b[A\r", "[A\nERR 4 invalid number\n> ");
-    EXPECT("\t\r", "\nERR 4 invalid number\n> ");
+    EXPECT("sta\x01tus\r", "status\n" CON_ERR_REPLY(NUMBER) "\n> ");
+    EXPECT("\xff\xfe\x80\x1b[A\r", "[A\n" CON_ERR_REPLY(NUMBER) "\n> ");
+    EXPECT("\t\r", "\n" CON_ERR_REPLY(NUMBER) "\n> ");
     /* A NUL too (it cannot sit in a C string, so it is fed on its own). */
     cio_clear();
     cio_type(UT_ROM_STR("sta"));
     console_feed(&cio_con, 0);
     cio_type(UT_ROM_STR("tus\r"));
-    IS("status\nERR 4 invalid number\n> ");
+    IS("status\n" CON_ERR_REPLY(NUMBER) "\n> ");
     /* The next line is a line like any other. */
     EXPECT("status\r", "status\nstate=idle\nOK\n> ");
 }
@@ -94,45 +94,46 @@ UT_TEST(a_line_of_63_characters_is_kept_and_one_of_64_is_discarded_with_err_6)
     for (i = 0; i < 54u; i++)
         console_feed(&cio_con, '1');
     cio_type(UT_ROM_STR("\r"));
-    ENDS("11\nERR 5 out of range\n> ");
-    UT_EQ(cio_cap.total, 63u + 1u + 19u + 2u);
+    ENDS("11\n" CON_ERR_REPLY(RANGE) "\n> ");
+    /* the echo, its line end, the reply, its line end, the prompt */
+    UT_EQ(cio_cap.total, 63u + 1u + (sizeof CON_ERR_REPLY(RANGE) - 1u) + 1u + 2u);
     /* 64 characters: the 64th is neither stored nor echoed. */
     cio_clear();
     for (i = 0; i < 200u; i++)
         console_feed(&cio_con, 'x');
     UT_EQ(cio_cap.total, 63u);
     cio_type(UT_ROM_STR("\r"));
-    ENDS("xxx\nERR 6 line too long\n> ");
+    ENDS("xxx\n" CON_ERR_REPLY(LONG) "\n> ");
     /* Backspace cannot revive a discarded line. */
     cio_clear();
     for (i = 0; i < 70u; i++)
         console_feed(&cio_con, 'x');
     cio_type(UT_ROM_STR("\b\b\b\b\b\b\b\b\r"));
-    ENDS("xxx\nERR 6 line too long\n> ");
+    ENDS("xxx\n" CON_ERR_REPLY(LONG) "\n> ");
     EXPECT("status\r", "status\nstate=idle\nOK\n> ");
 }
 
 UT_TEST(unknown_commands_get_err_1_and_commands_are_lowercase)
 {
     cio_boot();
-    EXPECT("foo\r", "foo\nERR 1 unknown command\n> ");
-    EXPECT("HELP\r", "HELP\nERR 1 unknown command\n> ");
-    EXPECT("runrun\r", "runrun\nERR 1 unknown command\n> ");
+    EXPECT("foo\r", "foo\n" CON_ERR_REPLY(COMMAND) "\n> ");
+    EXPECT("HELP\r", "HELP\n" CON_ERR_REPLY(COMMAND) "\n> ");
+    EXPECT("runrun\r", "runrun\n" CON_ERR_REPLY(COMMAND) "\n> ");
 }
 
 UT_TEST(a_wrong_number_of_arguments_gets_err_2)
 {
     cio_boot();
-    EXPECT("set\r", "set\nERR 2 wrong number of arguments\n> ");
-    EXPECT("set f\r", "set f\nERR 2 wrong number of arguments\n> ");
-    EXPECT("set f 1 2\r", "set f 1 2\nERR 2 wrong number of arguments\n> ");
-    EXPECT("set a b c d e\r", "set a b c d e\nERR 2 wrong number of arguments\n> ");
-    EXPECT("run now\r", "run now\nERR 2 wrong number of arguments\n> ");
-    EXPECT("help me\r", "help me\nERR 2 wrong number of arguments\n> ");
-    EXPECT("show x\r", "show x\nERR 2 wrong number of arguments\n> ");
-    EXPECT("stop x\r", "stop x\nERR 2 wrong number of arguments\n> ");
-    EXPECT("status x\r", "status x\nERR 2 wrong number of arguments\n> ");
-    EXPECT("reset x\r", "reset x\nERR 2 wrong number of arguments\n> ");
+    EXPECT("set\r", "set\n" CON_ERR_REPLY(ARGS) "\n> ");
+    EXPECT("set f\r", "set f\n" CON_ERR_REPLY(ARGS) "\n> ");
+    EXPECT("set f 1 2\r", "set f 1 2\n" CON_ERR_REPLY(ARGS) "\n> ");
+    EXPECT("set a b c d e\r", "set a b c d e\n" CON_ERR_REPLY(ARGS) "\n> ");
+    EXPECT("run now\r", "run now\n" CON_ERR_REPLY(ARGS) "\n> ");
+    EXPECT("help me\r", "help me\n" CON_ERR_REPLY(ARGS) "\n> ");
+    EXPECT("show x\r", "show x\n" CON_ERR_REPLY(ARGS) "\n> ");
+    EXPECT("stop x\r", "stop x\n" CON_ERR_REPLY(ARGS) "\n> ");
+    EXPECT("status x\r", "status x\n" CON_ERR_REPLY(ARGS) "\n> ");
+    EXPECT("reset x\r", "reset x\n" CON_ERR_REPLY(ARGS) "\n> ");
 }
 
 UT_TEST(help_lists_every_command_then_ok)
@@ -186,6 +187,34 @@ UT_TEST(the_checksum_is_the_xor_of_the_line_in_two_uppercase_hex_digits)
     UT_EQ(cks_xor(s, 34), 0x57);
 }
 
+/* The one place the tests spell the replies out, as protocol version 1's
+ * table does and its readers rely on; elsewhere they are CON_ERR_REPLY, the
+ * console's own. */
+UT_TEST(the_error_replies_are_spelled_as_protocol_version_1_says)
+{
+    unsigned i;
+    cio_boot();
+    EXPECT("foo\r", "foo\nERR 1 unknown command\n> ");
+    EXPECT("run now\r", "run now\nERR 2 wrong number of arguments\n> ");
+    EXPECT("set foo 1\r", "set foo 1\nERR 3 unknown parameter\n> ");
+    EXPECT("set f x\r", "set f x\nERR 4 invalid number\n> ");
+    EXPECT("set f 2\r", "set f 2\nERR 5 out of range\n> ");
+    cio_clear();
+    for (i = 0; i < 64u; i++)
+        console_feed(&cio_con, 'x');
+    cio_type(UT_ROM_STR("\r"));
+    ENDS("x\nERR 6 line too long\n> ");
+    cio_type(UT_ROM_STR("set L 2\r")); /* N = round(0.075 * 4) = 0 */
+    cio_clear();
+    cio_type(UT_ROM_STR("run\r"));
+    HAS("run\nERR 8 ");
+    cio_type(UT_ROM_STR("reset\rset L 16\rset mcs 0\rrun\r"));
+    cio_clear();
+    cio_type_raw(UT_ROM_STR("help\r"));
+    IS("help\nERR 7 busy\n");
+    console_feed(&cio_con, 3);
+}
+
 static const ut_case_t cases[] = {
     UT_CASE(the_banner_names_the_board_and_the_protocol_then_the_prompt),
     UT_CASE(each_printable_byte_is_echoed_and_the_line_end_is_a_newline),
@@ -201,5 +230,6 @@ static const ut_case_t cases[] = {
     UT_CASE(show_lists_every_parameter_with_its_default),
     UT_CASE(stop_and_ctrl_c_when_idle_just_say_ok),
     UT_CASE(the_checksum_is_the_xor_of_the_line_in_two_uppercase_hex_digits),
+    UT_CASE(the_error_replies_are_spelled_as_protocol_version_1_says),
 };
 UT_SUITE(suite_console, "console", cases, false);

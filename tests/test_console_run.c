@@ -167,11 +167,11 @@ UT_TEST(while_running_only_stop_status_and_reset_are_accepted)
     IS("status\nstate=running t=4\nOK\n");
     cio_clear();
     cio_type_raw(UT_ROM_STR("set f 0.9\rshow\rrun\rhelp\r"));
-    IS("set f 0.9\nERR 7 busy\nshow\nERR 7 busy\n"
-                               "run\nERR 7 busy\nhelp\nERR 7 busy\n");
+    IS("set f 0.9\n" CON_ERR_REPLY(BUSY) "\nshow\n" CON_ERR_REPLY(BUSY) "\n"
+                               "run\n" CON_ERR_REPLY(BUSY) "\nhelp\n" CON_ERR_REPLY(BUSY) "\n");
     cio_clear();
     cio_type_raw(UT_ROM_STR("nonsense\r"));
-    IS("nonsense\nERR 1 unknown command\n");
+    IS("nonsense\n" CON_ERR_REPLY(COMMAND) "\n");
     cio_type_raw(UT_ROM_STR("stop\r"));
     UT_EQ(cio_con.p.f, RNG_PROB_ONE / 10u + 1u); /* the busy set changed nothing */
 }
