@@ -21,7 +21,6 @@ static const char word[W_COUNT][9] AJ_ROM = {"sca",  "langevin", "random", "pbc"
 
 #define MCS_MAX 10000000000ull  /* mcs and every: at most 1e10 */
 #define SEED_MAX 9999999999999999999ull
-#define E9 1000000000u
 
 void console_defaults(con_params_t *p)
 {
@@ -42,12 +41,12 @@ void console_defaults(con_params_t *p)
     p->mcs = 10000u;
     p->every = 100u;
     p->gamma_e9 = 245000000u;
-    p->dt_e9 = E9;
+    p->dt_e9 = PARSE_E9;
 }
 
 static void show_e9(con_t *c, uint64_t v)
 {
-    fmt_ratio_trim(&c->o, v, E9, 9);
+    fmt_ratio_trim(&c->o, v, PARSE_E9, 9);
 }
 
 void con_show(con_t *c)
@@ -91,22 +90,44 @@ static unsigned refused(int err)
     return err == AJ_ERR_SYNTAX ? CON_ERR_NUMBER : CON_ERR_RANGE;
 }
 
-/* A whole number in lo .. hi into *v, or the reply code. */
-static unsigned whole(const char *s, uint64_t lo, uint64_t hi, uint64_t *v)
+/* Each parser below stores into *out only what it accepts: 0, or the reply
+ * code and *out as it was. */
+
+/* A whole number in lo .. hi. */
+static unsigned whole(const char *s, uint64_t lo, uint64_t hi, uint64_t *out)
 {
-    int err = parse_u64(s, hi, v);
+    uint64_t v;
+    int err = parse_u64(s, hi, &v);
     if (err)
         return refused(err);
-    return *v < lo ? CON_ERR_RANGE : 0u;
+    if (v < lo)
+        return CON_ERR_RANGE;
+    *out = v;
+    return 0;
 }
 
 /* A decimal in units of 1e-9, above lo_e9 - 1 and at most hi_e9. */
-static unsigned decimal(const char *s, uint64_t lo_e9, uint64_t hi_e9, uint64_t *v)
+static unsigned decimal(const char *s, uint64_t lo_e9, uint64_t hi_e9, uint64_t *out)
 {
-    int err = parse_fixed(s, 9, hi_e9, false, v);
+    uint64_t v;
+    int err = parse_fixed(s, 9, hi_e9, false, &v);
     if (err)
         return refused(err);
-    return *v < lo_e9 ? CON_ERR_RANGE : 0u;
+    if (v < lo_e9)
+        return CON_ERR_RANGE;
+    *out = v;
+    return 0;
+}
+
+/* A probability, [0, 1]. */
+static unsigned probability(const char *s, prob_t *out)
+{
+    prob_t v;
+    int err = parse_prob(s, &v);
+    if (err)
+        return refused(err);
+    *out = v;
+    return 0;
 }
 
 /* One of n words starting at index first of the word table. */
@@ -132,17 +153,14 @@ static unsigned engine(const char *s, uint8_t *out)
     return 0;
 }
 
-/* set <name> <value>: parse into locals, store only when all is well, so a
- * refused set changes nothing. */
+/* set <name> <value>: a parameter changes only when its value is accepted,
+ * so a refused set changes nothing. */
 unsigned con_set(con_t *c, const char *name, const char *val)
 {
     con_params_t *p = &c->p;
-    int i = con_find(name, par_name[0], sizeof par_name[0], P_COUNT);
     unsigned e;
     uint64_t v;
-    prob_t pr;
-    int err;
-    switch (i) {
+    switch (con_find(name, par_name[0], sizeof par_name[0], P_COUNT)) {
     case P_MODEL: return choice(val, W_MODEL, HAVE_LANGEVIN ? 2 : 1, &p->model);
     case P_INIT: return choice(val, W_INIT, 2, &p->init);
     case P_ENGINE: return engine(val, &p->engine);
@@ -161,44 +179,22 @@ unsigned con_set(con_t *c, const char *name, const char *val)
         p->by_rho = 0;
         return 0;
     case P_RHO:
-        if ((e = decimal(val, 1, E9, &v)))
+        if ((e = decimal(val, 1, PARSE_E9, &v)))
             return e;
-        if (v == E9)
+        if (v == PARSE_E9)
             return CON_ERR_RANGE;
         p->rho_e9 = (uint32_t)v;
         p->N = sca_N_of_rho(p->rho_e9, p->L);
         p->by_rho = 1;
         return 0;
-    case P_F:
-    case P_Q:
-    case P_QL:
-        if ((err = parse_prob(val, &pr)))
-            return refused(err);
-        if (i == P_F)
-            p->f = pr;
-        else if (i == P_Q)
-            p->Q = pr;
-        else
-            p->q = pr;
-        return 0;
-    case P_SEED: e = whole(val, 0, SEED_MAX, &v); break;
-    case P_MCS: e = whole(val, 0, MCS_MAX, &v); break;
-    case P_EVERY: e = whole(val, 1, MCS_MAX, &v); break;
-    case P_GAMMA: e = decimal(val, E9 / 1000u, 1000ull * E9, &v); break;
-    case P_DT: e = decimal(val, 1, 100ull * E9, &v); break;
+    case P_F: return probability(val, &p->f);
+    case P_Q: return probability(val, &p->Q);
+    case P_QL: return probability(val, &p->q);
+    case P_SEED: return whole(val, 0, SEED_MAX, &p->seed);
+    case P_MCS: return whole(val, 0, MCS_MAX, &p->mcs);
+    case P_EVERY: return whole(val, 1, MCS_MAX, &p->every);
+    case P_GAMMA: return decimal(val, PARSE_E9 / 1000u, 1000ull * PARSE_E9, &p->gamma_e9);
+    case P_DT: return decimal(val, 1, 100ull * PARSE_E9, &p->dt_e9);
     default: return CON_ERR_NAME;
     }
-    if (e)
-        return e;
-    if (i == P_SEED)
-        p->seed = v;
-    else if (i == P_MCS)
-        p->mcs = v;
-    else if (i == P_EVERY)
-        p->every = v;
-    else if (i == P_GAMMA)
-        p->gamma_e9 = v;
-    else
-        p->dt_e9 = v;
-    return 0;
 }
