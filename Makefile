@@ -24,7 +24,7 @@ HOST_ONLY_TEST_SRC := tests/test_differential.c tests/test_statistics.c tests/re
 # The reduced model's accuracy and long-run checks (libm, doubles, 10^7 steps).
 HOST_ONLY_TEST_SRC += tests/test_fixmath_libm.c tests/test_normal_stats.c \
                       tests/test_reduced_host.c tests/test_langevin_stats.c
-# The host harness's power-law fit (boards/host/fit.c, linked into the runner).
+# The host application's modules (cli/cli.mk: CLI_LIB_SRC, linked into the runner).
 HOST_ONLY_TEST_SRC += tests/test_fit.c
 # The engines against the exact chain on tiny lattices, and against each other.
 HOST_ONLY_TEST_SRC += tests/test_exact_chain.c tests/test_engine_equiv.c tests/sample.c
@@ -77,104 +77,14 @@ help:
 	@echo "boards: $(BOARDS); with BOARD=<name>: make, make run, make run-pty, make test"
 
 ifeq ($(BOARD),host)
-BENCH_SRC := tests/bench/bench.c tests/bench/baseline.c tests/sample.c
-APP_OBJ := $(call obj,$(APP_SRC))
-TEST_OBJ := $(call obj,$(TEST_SRC))
-PORT_OBJ := $(call obj,boards/host/port_host.c)
+# The host: the antjam application (cli/cli.mk) and the host's tests and
+# checks (tests/host.mk); below, the checks that span every board.
+include cli/cli.mk
+include tests/host.mk
 
-.PHONY: check check-san check-freestanding freestanding-image cppcheck check-cli check-rng bench rngtest
-.PHONY: check-identity
-.PHONY: check-monitor check-fuzz fuzz-statline fuzz-console figures
-
-# The paper's figures (tools/figures.sh; seeds and windows in tools/figures/params.sh).
-SCALE ?= quick
-figures: $(BUILD)/antjam
-	@sh tools/figures.sh $(SCALE) $(BUILD)/antjam
+.PHONY: check
 
 all: $(BUILD)/antjam $(BUILD)/antjam-tests
-
-$(BUILD)/antjam: $(CORE_OBJ) $(APP_OBJ)
-	$(CC) $^ $(LDFLAGS_ALL) -lm -o $@
-
-$(BUILD)/antjam-tests: $(CORE_OBJ) $(TEST_OBJ) $(PORT_OBJ) $(call obj,tests/main_host.c boards/host/fit.c)
-	$(CC) $^ $(LDFLAGS_ALL) -lm -o $@
-
-$(BUILD)/antjam-bench: $(CORE_OBJ) $(call obj,$(BENCH_SRC)) $(PORT_OBJ)
-	$(CC) $^ $(LDFLAGS_ALL) -lm -o $@
-
-test: $(BUILD)/antjam-tests
-	@sh tools/counted.sh unit-$(notdir $(BUILD)) $(BUILD)/antjam-tests
-
-# The same tests built with AddressSanitizer and UBSan, no recovery.
-check-san:
-	$(MAKE) BUILD=build/host-san SAN_FLAGS="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer" test
-
-# core/ must compile freestanding for a Cortex-M0 and link without any libc.
-FS_CC := arm-none-eabi-gcc
-FS_FLAGS := -mcpu=cortex-m0 -mthumb -Os -ffreestanding -nostdlib $(WARN) -Icore
-check-freestanding:
-	@sh tools/counted.sh freestanding $(MAKE) -s freestanding-image
-
-freestanding-image:
-	@mkdir -p build/freestanding
-	$(FS_CC) $(FS_FLAGS) $(CORE_SRC) tests/freestanding_image.c -lgcc -o build/freestanding/core.elf
-	@if arm-none-eabi-nm -u build/freestanding/core.elf | grep .; then \
-	  echo "core references undefined symbols (above)"; exit 1; fi
-	@if grep -rnE '#\s*include\s*<' core | grep -vE '<(stdint|stddef|stdbool)\.h>'; then \
-	  echo "core includes a header other than stdint.h, stddef.h, stdbool.h"; exit 1; fi
-	@echo "core: freestanding Cortex-M0 image links with no libc symbol"
-
-cppcheck:
-	@sh tools/counted.sh cppcheck cppcheck --quiet --error-exitcode=1 --enable=warning,portability --std=c99 \
-	  --inline-suppr -Icore -Iport -Itests core port boards/host tests
-
-check-cli: $(BUILD)/antjam
-	@sh tools/counted.sh cli sh tests/cli_test.sh $(BUILD)/antjam
-
-# The reduced model and the multispin engine print the same bytes whatever
-# builds them: the CLI built with gcc and clang at -O0 and -O2, with the
-# portable 32-bit pieces instead of __int128 and the bit intrinsics, and with
-# 32-bit multispin words, each in build/ident-<name>/, against the same runs.
-IDENT_BUILDS := gcc-O0 gcc-O2 clang-O0 clang-O2 gcc-O2-portable gcc-O2-ms32
-ident_flags = $(if $(findstring O0,$(1)),-O0,-O2) $(if $(findstring portable,$(1)),-DANTJAM_NO_INT128 -DANTJAM_NO_INTRINSICS) $(if $(findstring ms32,$(1)),-DANTJAM_MS_BITS=32)
-check-identity:
-	@$(foreach b,$(IDENT_BUILDS),$(MAKE) BUILD=build/ident-$(b) CC=$(firstword $(subst -, ,$(b))) \
-	  BOARD_CFLAGS="$(call ident_flags,$(b)) -DANTJAM_MAX_L=4096" build/ident-$(b)/antjam >/dev/null || exit 1;)
-	@sh tools/counted.sh identity sh tests/ident_builds.sh \
-	  $(foreach b,$(IDENT_BUILDS),build/ident-$(b)/antjam)
-
-# antjam monitor: its parser through stdin, then end to end over ptys against
-# antjam console --pty and every board's firmware in its emulator.
-MONITOR_BOARDS := $(BOARDS)
-check-monitor: $(BUILD)/antjam
-	@for b in $(MONITOR_BOARDS); do $(MAKE) BOARD=$$b pty-cmd >/dev/null || exit 1; done
-	@sh tools/counted.sh monitor sh tests/monitor_test.sh $(BUILD)/antjam \
-	  $(foreach b,$(MONITOR_BOARDS),"$(b)=$$($(MAKE) -s BOARD=$(b) pty-cmd)")
-
-# libFuzzer targets, each run FUZZ_TIME seconds from its corpus in
-# tests/fuzz/corpus/ (tools/fuzz.sh); check-fuzz runs them all.
-FUZZ_CC := clang
-FUZZ_FLAGS := -std=c99 -Wall -Wextra -Wpedantic -Werror -g -O1 \
-              -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
-FUZZ_TIME ?= 30
-check-fuzz: fuzz-statline fuzz-console
-
-build/fuzz/fuzz_statline: tests/fuzz/fuzz_statline.c boards/host/statline.c boards/host/statline.h
-	@mkdir -p $(dir $@)
-	@echo "  FUZZCC  $@"
-	@$(FUZZ_CC) $(FUZZ_FLAGS) -Iboards/host $(filter %.c,$^) -o $@
-
-fuzz-statline: build/fuzz/fuzz_statline
-	@sh tools/counted.sh fuzz-statline sh tools/fuzz.sh statline $< tests/fuzz/corpus/statline $(FUZZ_TIME)
-
-# The console's input: core/ as it is, with the host's capacity (ANTJAM_MAX_L).
-build/fuzz/fuzz_console: tests/fuzz/fuzz_console.c $(CORE_SRC) $(wildcard core/*.h)
-	@mkdir -p $(dir $@)
-	@echo "  FUZZCC  $@"
-	@$(FUZZ_CC) $(FUZZ_FLAGS) -Icore $(filter %.c,$^) -o $@
-
-fuzz-console: build/fuzz/fuzz_console
-	@sh tools/counted.sh fuzz-console sh tools/fuzz.sh console $< tests/fuzz/corpus/console $(FUZZ_TIME)
 
 deps:
 	sh tools/deps.sh
@@ -194,19 +104,6 @@ check: deps
 	$(MAKE) check-fuzz
 	@sh tools/total.sh
 
-bench: $(BUILD)/antjam-bench
-	$(BUILD)/antjam-bench
-
-run: $(BUILD)/antjam
-	$(BUILD)/antjam sca --L 500 --rho 0.075 --f 0 --mcs 3000000 --every 30000 --seed 1
-
-rngtest: $(BUILD)/antjam
-	sh tests/rngtest.sh $(BUILD)/antjam
-
-# A minute of dieharder (six tests) for `make check`; `make rngtest` runs all.
-check-rng: $(BUILD)/antjam
-	@RNGTEST_QUICK=1 sh tools/counted.sh rngtest sh tests/rngtest.sh $(BUILD)/antjam
-
 # Every board: build, unit tests in the emulator, identity with the host,
 # then the footprint table (which fails when the uno is over its budget).
 check-boards:
@@ -223,12 +120,12 @@ size:
 bench-boards:
 	@sh tools/bench_boards.sh
 
-endif # host
-
-ifneq ($(BOARD),host)
+else
+# Every other board: its firmware, tests and identity runs (boards/firmware.mk).
 include boards/arch/$(ARCH)/arch.mk
 include boards/firmware.mk
 endif
+
 
 clean:
 	rm -rf build

@@ -1,6 +1,6 @@
-/* test_fit.c - the power-law fit of antjam leaving (boards/host/fit.c). */
+/* test_fit.c - the power-law fit of antjam leaving (cli/fit.c). */
 #include <math.h>
-#include "../boards/host/fit.h"
+#include "../cli/fit.h"
 #include "unit.h"
 
 UT_TEST(an_exact_power_law_gives_its_exponent_and_prefactor_with_zero_error)

@@ -1,5 +1,5 @@
 /* fuzz_statline.c - libFuzzer target for the monitor's line parser
- * (boards/host/statline.h): any bytes, cut into lines at LF as a serial line
+ * (cli/statline.h): any bytes, cut into lines at LF as a serial line
  * would be, go through one parser state. Besides what ASan and UBSan catch,
  * it checks the promises statline.h makes:
  *   - data (record, end, header) is accepted only with a matching *hh;

@@ -1,0 +1,57 @@
+# cli/cli.mk - the host application: build/host/antjam (the CLI and its
+# commands, on the host port boards/host/port_host.c) and the checks that run
+# it. Included by the top Makefile for BOARD=host only.
+#
+# CLI_LIB_SRC is everything in cli/ but main.c and the commands: the option
+# layer, the printers, jobs, statline, fit, tty. The test runner links it too
+# (tests/host.mk), so its unit tests (tests/test_options.c, tests/test_fit.c)
+# test the objects the binary is made of; the commands themselves are tested
+# through the binary (tests/cli_test.sh).
+
+CLI_SRC := $(wildcard cli/*.c)
+CLI_LIB_SRC := $(filter-out cli/main.c cli/cmd_%.c,$(CLI_SRC))
+CLI_LIB_OBJ := $(call obj,$(CLI_LIB_SRC))
+PORT_OBJ := $(call obj,$(BOARD_SRC))
+
+.PHONY: run figures check-cli check-identity check-monitor check-rng rngtest
+
+$(BUILD)/antjam: $(CORE_OBJ) $(call obj,$(CLI_SRC)) $(PORT_OBJ)
+	$(CC) $^ $(LDFLAGS_ALL) -lm -o $@
+
+run: $(BUILD)/antjam
+	$(BUILD)/antjam sca --L 500 --rho 0.075 --f 0 --mcs 3000000 --every 30000 --seed 1
+
+# The paper's figures (tools/figures.sh; seeds and windows in tools/figures/params.sh).
+SCALE ?= quick
+figures: $(BUILD)/antjam
+	@sh tools/figures.sh $(SCALE) $(BUILD)/antjam
+
+check-cli: $(BUILD)/antjam
+	@sh tools/counted.sh cli sh tests/cli_test.sh $(BUILD)/antjam
+
+# The reduced model and the multispin engine print the same bytes whatever
+# builds them: the CLI built with gcc and clang at -O0 and -O2, with the
+# portable 32-bit pieces instead of __int128 and the bit intrinsics, and with
+# 32-bit multispin words, each in build/ident-<name>/, against the same runs.
+IDENT_BUILDS := gcc-O0 gcc-O2 clang-O0 clang-O2 gcc-O2-portable gcc-O2-ms32
+ident_flags = $(if $(findstring O0,$(1)),-O0,-O2) $(if $(findstring portable,$(1)),-DANTJAM_NO_INT128 -DANTJAM_NO_INTRINSICS) $(if $(findstring ms32,$(1)),-DANTJAM_MS_BITS=32)
+check-identity:
+	@$(foreach b,$(IDENT_BUILDS),$(MAKE) BUILD=build/ident-$(b) CC=$(firstword $(subst -, ,$(b))) \
+	  BOARD_CFLAGS="$(call ident_flags,$(b)) -DANTJAM_MAX_L=4096" build/ident-$(b)/antjam >/dev/null || exit 1;)
+	@sh tools/counted.sh identity sh tests/ident_builds.sh \
+	  $(foreach b,$(IDENT_BUILDS),build/ident-$(b)/antjam)
+
+# antjam monitor: its parser through stdin, then end to end over ptys against
+# antjam console --pty and every board's firmware in its emulator.
+MONITOR_BOARDS := $(BOARDS)
+check-monitor: $(BUILD)/antjam
+	@for b in $(MONITOR_BOARDS); do $(MAKE) BOARD=$$b pty-cmd >/dev/null || exit 1; done
+	@sh tools/counted.sh monitor sh tests/monitor_test.sh $(BUILD)/antjam \
+	  $(foreach b,$(MONITOR_BOARDS),"$(b)=$$($(MAKE) -s BOARD=$(b) pty-cmd)")
+
+rngtest: $(BUILD)/antjam
+	sh tests/rngtest.sh $(BUILD)/antjam
+
+# A minute of dieharder (six tests) for `make check`; `make rngtest` runs all.
+check-rng: $(BUILD)/antjam
+	@RNGTEST_QUICK=1 sh tools/counted.sh rngtest sh tests/rngtest.sh $(BUILD)/antjam

@@ -1,0 +1,71 @@
+# tests/host.mk - the test runner, benchmarks, sanitizers, static checks and
+# fuzz targets on the host. Included by the top Makefile for BOARD=host only,
+# after cli/cli.mk (the runner links CLI_LIB_OBJ, the host application's
+# modules, for their unit tests).
+
+BENCH_SRC := tests/bench/bench.c tests/bench/baseline.c tests/sample.c
+TEST_OBJ := $(call obj,$(TEST_SRC))
+
+.PHONY: test check-san check-freestanding freestanding-image cppcheck bench
+.PHONY: check-fuzz fuzz-statline fuzz-console
+
+$(BUILD)/antjam-tests: $(CORE_OBJ) $(TEST_OBJ) $(PORT_OBJ) $(CLI_LIB_OBJ) $(call obj,tests/main_host.c)
+	$(CC) $^ $(LDFLAGS_ALL) -lm -o $@
+
+$(BUILD)/antjam-bench: $(CORE_OBJ) $(call obj,$(BENCH_SRC)) $(PORT_OBJ)
+	$(CC) $^ $(LDFLAGS_ALL) -lm -o $@
+
+test: $(BUILD)/antjam-tests
+	@sh tools/counted.sh unit-$(notdir $(BUILD)) $(BUILD)/antjam-tests
+
+bench: $(BUILD)/antjam-bench
+	$(BUILD)/antjam-bench
+
+# The same tests built with AddressSanitizer and UBSan, no recovery.
+check-san:
+	$(MAKE) BUILD=build/host-san SAN_FLAGS="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer" test
+
+# core/ must compile freestanding for a Cortex-M0 and link without any libc.
+FS_CC := arm-none-eabi-gcc
+FS_FLAGS := -mcpu=cortex-m0 -mthumb -Os -ffreestanding -nostdlib $(WARN) -Icore
+check-freestanding:
+	@sh tools/counted.sh freestanding $(MAKE) -s freestanding-image
+
+freestanding-image:
+	@mkdir -p build/freestanding
+	$(FS_CC) $(FS_FLAGS) $(CORE_SRC) tests/freestanding_image.c -lgcc -o build/freestanding/core.elf
+	@if arm-none-eabi-nm -u build/freestanding/core.elf | grep .; then \
+	  echo "core references undefined symbols (above)"; exit 1; fi
+	@if grep -rnE '#\s*include\s*<' core | grep -vE '<(stdint|stddef|stdbool)\.h>'; then \
+	  echo "core includes a header other than stdint.h, stddef.h, stdbool.h"; exit 1; fi
+	@echo "core: freestanding Cortex-M0 image links with no libc symbol"
+
+cppcheck:
+	@sh tools/counted.sh cppcheck cppcheck --quiet --error-exitcode=1 --enable=warning,portability --std=c99 \
+	  --inline-suppr -Icore -Iport -Itests core port boards/host cli tests
+
+# libFuzzer targets, each run FUZZ_TIME seconds from its corpus in
+# tests/fuzz/corpus/ (tools/fuzz.sh); check-fuzz runs them all.
+FUZZ_CC := clang
+FUZZ_FLAGS := -std=c99 -Wall -Wextra -Wpedantic -Werror -g -O1 \
+              -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
+FUZZ_TIME ?= 30
+check-fuzz: fuzz-statline fuzz-console
+
+# The monitor's line parser (cli/statline.c) with the checksum it uses (core/cksum.c).
+build/fuzz/fuzz_statline: tests/fuzz/fuzz_statline.c cli/statline.c cli/statline.h core/cksum.c
+	@mkdir -p $(dir $@)
+	@echo "  FUZZCC  $@"
+	@$(FUZZ_CC) $(FUZZ_FLAGS) -Icli -Icore $(filter %.c,$^) -o $@
+
+fuzz-statline: build/fuzz/fuzz_statline
+	@sh tools/counted.sh fuzz-statline sh tools/fuzz.sh statline $< tests/fuzz/corpus/statline $(FUZZ_TIME)
+
+# The console's input: core/ as it is, with the host's capacity (ANTJAM_MAX_L).
+build/fuzz/fuzz_console: tests/fuzz/fuzz_console.c $(CORE_SRC) $(wildcard core/*.h)
+	@mkdir -p $(dir $@)
+	@echo "  FUZZCC  $@"
+	@$(FUZZ_CC) $(FUZZ_FLAGS) -Icore $(filter %.c,$^) -o $@
+
+fuzz-console: build/fuzz/fuzz_console
+	@sh tools/counted.sh fuzz-console sh tools/fuzz.sh console $< tests/fuzz/corpus/console $(FUZZ_TIME)
