@@ -197,6 +197,11 @@ bool cli_given(const cli_args_t *a, const char *name)
     return a->val[must_find(a, name)] != NULL;
 }
 
+bool cli_has(const cli_args_t *a, const char *name)
+{
+    return find(a, name, strlen(name)) >= 0;
+}
+
 const char *cli_text(const cli_args_t *a, const char *name)
 {
     unsigned i = must_find(a, name);
@@ -260,22 +265,98 @@ int cli_list_next(const char **pos, char *buf, unsigned size)
     return 1;
 }
 
-int cli_prob_list(const cli_args_t *a, const char *name, prob_t *out, unsigned max,
-                  unsigned *n)
+int cli_every(const cli_args_t *a, uint64_t n, uint64_t *every)
+{
+    if (cli_given(a, "every"))
+        return cli_u64(a, "every", cli_text(a, "every"), UINT64_MAX, every);
+    *every = n / 10u ? n / 10u : 1u;
+    return AJ_OK;
+}
+
+int cli_list(const cli_args_t *a, const char *name, cli_item_fn each, void *ctx)
 {
     const char *pos = cli_text(a, name);
-    char item[64];
+    char item[CLI_ITEM_MAX];
     int got, err;
-    *n = 0;
     while ((got = cli_list_next(&pos, item, sizeof item)) != 0) {
         if (got < 0)
             return cli_fail(a, name, "a list item is longer than %u characters",
-                            (unsigned)sizeof item - 1u);
-        if (*n == max)
-            return cli_fail(a, name, "more than %u values", max);
-        if ((err = cli_prob(a, name, item, &out[*n])))
+                            CLI_ITEM_MAX - 1u);
+        if ((err = each(a, name, item, ctx)))
             return err;
-        (*n)++;
     }
     return AJ_OK;
+}
+
+/* text[0 .. len-1] into buf, a part of a:b:step. */
+static int part(const cli_args_t *a, const char *name, char *buf, const char *text, size_t len)
+{
+    if (len >= CLI_ITEM_MAX)
+        return cli_fail(a, name, "a part is longer than %u characters", CLI_ITEM_MAX - 1u);
+    memcpy(buf, text, len);
+    buf[len] = '\0';
+    return AJ_OK;
+}
+
+int cli_range(const cli_args_t *a, const char *name, const char *text, cli_value_fn value,
+              uint64_t v[3])
+{
+    const char *c1 = strchr(text, ':'), *c2 = c1 ? strchr(c1 + 1, ':') : NULL;
+    char parts[3][CLI_ITEM_MAX];
+    unsigned np = c1 ? 3u : 1u, i;
+    int err;
+    if ((c1 && !c2) || (c2 && strchr(c2 + 1, ':')))
+        return cli_fail(a, name, "give a or a:b:step (got '%s')", text);
+    if (!c1)
+        err = part(a, name, parts[0], text, strlen(text));
+    else if (!(err = part(a, name, parts[0], text, (size_t)(c1 - text))) &&
+             !(err = part(a, name, parts[1], c1 + 1, (size_t)(c2 - c1 - 1))))
+        err = part(a, name, parts[2], c2 + 1, strlen(c2 + 1));
+    if (err)
+        return err;
+    for (i = 0; i < np; i++)
+        if ((err = value(a, name, parts[i], &v[i])))
+            return err;
+    if (np == 1) {
+        v[1] = v[0];
+        v[2] = 1;
+    }
+    if (v[2] == 0)
+        return cli_fail(a, name, "the step must be above 0 (got '%s')", parts[2]);
+    if (v[1] < v[0])
+        return cli_fail(a, name, "the range is empty, b < a (got '%s')", text);
+    return AJ_OK;
+}
+
+typedef struct {
+    prob_t *out;
+    unsigned max, *n;
+} prob_list_t;
+
+static int prob_item(const cli_args_t *a, const char *name, const char *item, void *ctx)
+{
+    prob_list_t *l = ctx;
+    int err;
+    if (*l->n == l->max)
+        return cli_fail(a, name, "more than %u values", l->max);
+    if ((err = cli_prob(a, name, item, &l->out[*l->n])))
+        return err;
+    (*l->n)++;
+    return AJ_OK;
+}
+
+int cli_prob_list(const cli_args_t *a, const char *name, prob_t *out, unsigned max,
+                  unsigned *n)
+{
+    prob_list_t l;
+    l.out = out;
+    l.max = max;
+    l.n = n;
+    *n = 0;
+    return cli_list(a, name, prob_item, &l);
+}
+
+void cli_put_file(void *ctx, char c)
+{
+    putc((unsigned char)c, (FILE *)ctx);
 }

@@ -23,6 +23,14 @@
 /* The most flags one subcommand may have (its tables together). */
 #define CLI_MAX_FLAGS 24
 
+/* The room for one item of a list or one part of a range, its NUL included:
+ * an item of 64 characters or more is refused, not cut. */
+#define CLI_ITEM_MAX 64u
+
+/* A macro's value as a string, for usage texts ("2 .. " CLI_STR(ANTJAM_MAX_L)). */
+#define CLI_STR_(x) #x
+#define CLI_STR(x) CLI_STR_(x)
+
 typedef struct {
     /* The name without the leading "--"; NULL ends a table. */
     const char *name;
@@ -68,6 +76,10 @@ void cli_usage(const cli_cmd_t *cmd, const aj_out_t *o);
 /* Whether the flag was on the command line. */
 bool cli_given(const cli_args_t *a, const char *name);
 
+/* Whether the command's tables have the flag at all (a parser shared by
+ * commands with and without it asks this first). */
+bool cli_has(const cli_args_t *a, const char *name);
+
 /* The flag's text: as given, else its default, else NULL. */
 const char *cli_text(const cli_args_t *a, const char *name);
 
@@ -84,16 +96,42 @@ int cli_fixed(const cli_args_t *a, const char *name, const char *text, unsigned 
               uint64_t max, uint64_t *out);
 int cli_prob(const cli_args_t *a, const char *name, const char *text, prob_t *out);
 
+/* --every: the flag's value when given (0: no stats lines), else n / 10 and
+ * at least 1, n being the run's length (MCS or steps). */
+int cli_every(const cli_args_t *a, uint64_t n, uint64_t *every);
+
 /* The next item of a comma-separated list: copies the text from *pos to the
  * next comma (or the end) into buf and moves *pos past that comma. Returns 1
  * for an item, 0 when the list is used up, -1 when the item does not fit in
  * size - 1 bytes (cutting it could change the number it stands for). */
 int cli_list_next(const char **pos, char *buf, unsigned size);
 
+/* What a list or a range does with one item of flag `name`: AJ_OK, or
+ * CLI_EXIT_USAGE with the message printed. */
+typedef int (*cli_item_fn)(const cli_args_t *a, const char *name, const char *item, void *ctx);
+
+/* Flag `name` as a comma-separated list, each item handed to each(ctx) in
+ * order; an item longer than CLI_ITEM_MAX - 1 characters is refused. */
+int cli_list(const cli_args_t *a, const char *name, cli_item_fn each, void *ctx);
+
+/* One value of a range's part: AJ_OK or CLI_EXIT_USAGE, as cli_fixed. */
+typedef int (*cli_value_fn)(const cli_args_t *a, const char *name, const char *text,
+                            uint64_t *v);
+
+/* text as "a" or "a:b:step" for flag `name`, each part read by value, into
+ * v[0] = a, v[1] = b, v[2] = step ("a" alone: b = a, step 1). Refused: another
+ * form, a part longer than CLI_ITEM_MAX - 1 characters, step 0, b < a. The
+ * caller walks a, a + step, ... up to b and bounds the number of points. */
+int cli_range(const cli_args_t *a, const char *name, const char *text, cli_value_fn value,
+              uint64_t v[3]);
+
 /* Flag `name` as a comma-separated list of probabilities into out[0 .. max-1],
  * their number in *n (0 when the list is empty: the caller decides whether
  * that is allowed). AJ_OK or CLI_EXIT_USAGE, with the message printed. */
 int cli_prob_list(const cli_args_t *a, const char *name, prob_t *out, unsigned max,
                   unsigned *n);
+
+/* An aj_out_t hook writing to the stdio FILE * in ctx. */
+void cli_put_file(void *ctx, char c);
 
 #endif

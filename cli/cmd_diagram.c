@@ -29,11 +29,6 @@ static const cli_cmd_t diagram_cmd = {
     "  plot 'FILE' matrix using 2:1:3 with image\n"
     "The same flags and seed give the same bytes.\n"};
 
-static void put_file(void *ctx, char c)
-{
-    putc(c, (FILE *)ctx);
-}
-
 int cmd_diagram(int argc, char **argv)
 {
     static eng_t e;
@@ -48,9 +43,7 @@ int cmd_diagram(int argc, char **argv)
     int err = cli_parse(&a, &diagram_cmd, argc, argv), x;
     if (err)
         return err == CLI_HELP ? CLI_OK : err;
-    if ((err = scaopt_parse(&a, &o)) || (err = cli_prob(&a, "f", cli_text(&a, "f"), &o.p.f)))
-        return err;
-    if ((err = scaopt_single_point(&a, &o)))
+    if ((err = scaopt_parse(&a, &o)) || (err = scaopt_single_point(&a, &o)))
         return err;
     if ((err = cli_u64(&a, "every", cli_text(&a, "every"), SCAOPT_MCS_MAX, &every)))
         return err;
@@ -63,7 +56,7 @@ int cmd_diagram(int argc, char **argv)
     if (!fp)
         return cli_fail(&a, "out", "%s: %s", path, strerror(errno));
 
-    out.put = put_file;
+    out.put = cli_put_file;
     out.ctx = fp;
     fmt_str(&out, "# antjam diagram L=");
     fmt_u64(&out, o.p.L);

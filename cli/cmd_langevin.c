@@ -6,11 +6,8 @@
 #include "cmds.h"
 #include "langevin.h"
 #include "port.h"
+#include "record.h"
 #include "redopt.h"
-
-/* The longest run: the 128-bit sum holds any, but 1e12 steps is 10^4 times
- * the paper's 10^8. */
-#define LGV_STEPS_MAX 1000000000000ull
 
 static const cli_flag_t run_flags[] = {
     {"dt", "t", "1", "time step, above 0 and at most 100"},
@@ -40,11 +37,11 @@ static const cli_cmd_t langevin_cmd = {
 
 static void json_line(const aj_out_t *o, const lgv_t *s, fx_t n)
 {
-    redopt_key(o, "{", "t");
+    rec_key(o, "{", "t");
     fmt_u64(o, s->t);
-    redopt_key(o, ",", "n");
+    rec_key(o, ",", "n");
     lgv_fmt_fx(o, n, 2);
-    redopt_key(o, ",", "J");
+    rec_key(o, ",", "J");
     lgv_fmt_fx(o, red_flux(&s->m, n), 4);
     fmt_str(o, "}\n");
 }
@@ -54,15 +51,15 @@ static void json_end(const aj_out_t *o, const redopt_t *r, const lgv_t *s, uint6
 {
     fmt_char(o, '{');
     redopt_json_inputs(o, r, true);
-    redopt_key(o, ",", "dt");
-    redopt_e9(o, dt_e9);
-    redopt_key(o, ",", "steps");
+    rec_key(o, ",", "dt");
+    rec_e9(o, dt_e9);
+    rec_key(o, ",", "steps");
     fmt_u64(o, s->t);
-    redopt_key(o, ",", "seed");
+    rec_key(o, ",", "seed");
     fmt_u64(o, seed);
-    redopt_key(o, ",", "n_bar");
+    rec_key(o, ",", "n_bar");
     redopt_fx(o, lgv_n_bar(s));
-    redopt_key(o, ",", "J");
+    rec_key(o, ",", "J");
     redopt_fx(o, lgv_J(s));
     fmt_str(o, "}\n");
 }
@@ -75,36 +72,21 @@ int cmd_langevin(int argc, char **argv)
     red_model_t m;
     lgv_params_t p;
     lgv_report_t rep;
-    uint64_t N_e9, dt_e9, steps, every, done = 0;
+    uint64_t dt_e9, steps, every, done = 0;
     aj_out_t out = {port_put, NULL};
     bool json;
     int err = cli_parse(&a, &langevin_cmd, argc, argv);
     if (err)
         return err == CLI_HELP ? CLI_OK : err;
-    if (!cli_given(&a, "N"))
-        return cli_fail(&a, "N", "required (the number of particles)");
-    if ((err = redopt_parse(&a, &r)) || (err = redopt_n(&a, "N", cli_text(&a, "N"), &N_e9)) ||
-        (err = redopt_model(&a, &r, N_e9, cli_text(&a, "N"), &m)) ||
-        (err = cli_fixed(&a, "dt", cli_text(&a, "dt"), 9, 100u * REDOPT_E9, &dt_e9)) ||
-        (err = cli_u64(&a, "steps", cli_text(&a, "steps"), LGV_STEPS_MAX, &steps)))
+    if ((err = redopt_one(&a, &r, &m)) || (err = redopt_run(&a, &dt_e9, &steps)))
         return err;
-    if (dt_e9 == 0)
-        return cli_fail(&a, "dt", "%s (got '%s')", aj_strerror(AJ_ERR_DT), cli_text(&a, "dt"));
-    if (steps == 0)
-        return cli_fail(&a, "steps", "n_bar needs at least 1 step (got '%s')",
-                        cli_text(&a, "steps"));
     lgv_params_default(&p);
     p.model = r.p;
     p.gamma = r.gamma;
     p.dt = fx_from_e9(dt_e9);
-    if ((err = cli_u64(&a, "seed", cli_text(&a, "seed"), UINT64_MAX, &p.seed)))
+    if ((err = cli_u64(&a, "seed", cli_text(&a, "seed"), UINT64_MAX, &p.seed)) ||
+        (err = cli_every(&a, steps, &every)))
         return err;
-    if (cli_given(&a, "every")) {
-        if ((err = cli_u64(&a, "every", cli_text(&a, "every"), UINT64_MAX, &every)))
-            return err;
-    } else {
-        every = steps / 10u ? steps / 10u : 1u;
-    }
     if ((err = lgv_init(&s, &p)))
         return cli_fail(&a, NULL, "%s", aj_strerror(err)); /* validated above: not reached */
 

@@ -9,14 +9,12 @@
 #include "fit.h"
 #include "jobs.h"
 #include "port.h"
-#include "redopt.h"
+#include "record.h"
 #include "report.h"
 #include "scaopt.h"
 
 #define LV_MAX_N 256u
 #define LV_MAX_F 16u
-#define LV_MAX_JOBS 256u
-#define ITEM_MAX 64u
 /* The fit uses the points whose PBC holds more than this many particles. */
 #define LV_FIT_MIN_N 10.0
 /* The paper's exponent. */
@@ -24,13 +22,13 @@
 
 static const cli_flag_t flags[] = {
     {"N", "list", NULL, "even particle numbers, comma-separated: 20,40,80 (required)"},
-    {"f", "list", "0", "evaporation probabilities, comma-separated: 0,0.01,0.3,1"},
-    {"Q", "p", "0.95", "move probability onto a cell with pheromone"},
-    {"q", "p", "0.25", "move probability onto a cell without pheromone"},
+    SCAOPT_FLAG_F_LIST,
+    SCAOPT_FLAG_Q,
+    SCAOPT_FLAG_q,
     {"mcs", "n", "10000", "Monte Carlo steps in each point's measurement window"},
-    {"burn", "n", "0", "MCS of burn-in before the window (not measured)"},
+    SCAOPT_FLAG_BURN,
     {"seed", "n", "1", "seed from which each point's seed is derived"},
-    {"jobs", "K", "1", "run the points in K processes (rows identical to --jobs 1)"},
+    JOBS_FLAG,
     {NULL, NULL, NULL, NULL}};
 
 static const cli_flag_t *const tables[] = {flags, scaopt_engine_flags, NULL};
@@ -51,9 +49,7 @@ static const cli_cmd_t leaving_cmd = {
     "--engine) gives the same run.\n"};
 
 typedef struct {
-    sca_params_t p; /* Q, q, seed, init pbc; N, L, f per point */
-    eng_kind_t engine;
-    uint64_t mcs, burn;
+    scaopt_t o; /* Q, q, mcs, burn, seed, engine, init pbc; N, L, f per point */
     uint16_t N[LV_MAX_N];
     prob_t f[LV_MAX_F];
     unsigned nn, nf;
@@ -65,25 +61,21 @@ static void run_point(void *ctx, unsigned i, const aj_out_t *out)
     static eng_t e;
     const sca_t *s = eng_sca(&e);
     const leaving_t *w = ctx;
-    sca_params_t p = w->p;
+    scaopt_t o = w->o;
     aj_ratio_t r;
     uint64_t k;
-    p.f = w->f[i / w->nn];
-    p.N = w->N[i % w->nn];
-    p.L = (uint16_t)((p.N + 20u) / 2u);
-    p.seed = rng_derive(w->p.seed, p.N, p.f) >> 1;
-    if (eng_init(&e, w->engine, &p) != AJ_OK)
-        return; /* validated when the list was read */
-    for (k = 0; k < w->burn; k++)
+    o.p.f = w->f[i / w->nn];
+    o.p.N = w->N[i % w->nn];
+    o.p.L = (uint16_t)((o.p.N + 20u) / 2u);
+    o.p.seed = scaopt_point_seed(w->o.p.seed, o.p.N, o.p.f);
+    scaopt_start(&e, &o);
+    for (k = 0; k < o.mcs; k++)
         eng_mcs(&e);
-    sca_reset_counts(eng_sca(&e));
-    for (k = 0; k < w->mcs; k++)
-        eng_mcs(&e);
-    fmt_u64(out, p.N);
+    fmt_u64(out, o.p.N);
     fmt_char(out, ',');
-    redopt_prob(out, p.f);
+    rec_prob(out, o.p.f);
     fmt_char(out, ',');
-    fmt_str(out, eng_name(w->engine));
+    fmt_str(out, eng_name(o.engine));
     fmt_char(out, ',');
     sca_n_bar(&s->c, &r);
     fmt_ratio_trim(out, r.num, r.den, 9);
@@ -118,7 +110,7 @@ static void fit_lines(const leaving_t *w)
     aj_out_t out = {port_put, NULL};
     unsigned jf, in, m;
     for (jf = 0; jf < w->nf; jf++) {
-        double Q = prob_d(w->p.Q), q = prob_d(w->p.q), g = 1.0 - prob_d(w->f[jf]);
+        double Q = prob_d(w->o.p.Q), q = prob_d(w->o.p.q), g = 1.0 - prob_d(w->f[jf]);
         double A_paper = 1.0 / (20.0 * (q + (Q - q) * g * g * g));
         fit_t ft;
         for (in = m = 0; in < w->nn; in++) {
@@ -130,7 +122,7 @@ static void fit_lines(const leaving_t *w)
         }
         fflush(stdout);
         fmt_str(&out, "# fit f=");
-        redopt_prob(&out, w->f[jf]);
+        rec_prob(&out, w->f[jf]);
         fflush(stdout);
         if (fit_power(x, y, m, &ft) == 0)
             printf(": b=%.4f +- %.4f A=%.6g (%u points with n_bar > 10)", ft.b, ft.se_b, ft.A,
@@ -142,34 +134,28 @@ static void fit_lines(const leaving_t *w)
     }
 }
 
-static int n_list(const cli_args_t *a, leaving_t *w)
+/* One item of the --N list: an even N whose pbc L fits. */
+static int n_item(const cli_args_t *a, const char *name, const char *item, void *ctx)
 {
-    const char *pos = cli_text(a, "N");
-    char item[ITEM_MAX];
+    leaving_t *w = ctx;
     uint64_t v;
-    int got, err;
-    while ((got = cli_list_next(&pos, item, sizeof item)) != 0) {
-        if (got < 0)
-            return cli_fail(a, "N", "a list item is longer than %u characters", ITEM_MAX - 1u);
-        if ((err = cli_u64(a, "N", item, UINT64_MAX, &v)))
-            return err;
-        if (v < 2u || v > 2u * ANTJAM_MAX_L - 20u || v % 2u)
-            return cli_fail(a, "N", "an even number 2 .. %u is needed, as L = (N + 20) / 2 "
-                                    "(got '%s')", 2u * ANTJAM_MAX_L - 20u, item);
-        if (w->nn == LV_MAX_N)
-            return cli_fail(a, "N", "more than %u values", LV_MAX_N);
-        w->N[w->nn++] = (uint16_t)v;
-    }
-    if (w->nn == 0)
-        return cli_fail(a, "N", "the list is empty");
+    int err;
+    if ((err = cli_u64(a, name, item, UINT64_MAX, &v)))
+        return err;
+    if (v < 2u || v > 2u * ANTJAM_MAX_L - 20u || v % 2u)
+        return cli_fail(a, name, "an even number 2 .. %u is needed, as L = (N + 20) / 2 "
+                                 "(got '%s')", 2u * ANTJAM_MAX_L - 20u, item);
+    if (w->nn == LV_MAX_N)
+        return cli_fail(a, name, "more than %u values", LV_MAX_N);
+    w->N[w->nn++] = (uint16_t)v;
     return AJ_OK;
 }
 
-static int f_list(const cli_args_t *a, leaving_t *w)
+static int n_list(const cli_args_t *a, leaving_t *w)
 {
-    int err = cli_prob_list(a, "f", w->f, LV_MAX_F, &w->nf);
-    if (!err && w->nf == 0)
-        return cli_fail(a, "f", "the list is empty");
+    int err = cli_list(a, "N", n_item, w);
+    if (!err && w->nn == 0)
+        return cli_fail(a, "N", "the list is empty");
     return err;
 }
 
@@ -177,36 +163,27 @@ int cmd_leaving(int argc, char **argv)
 {
     static leaving_t w;
     cli_args_t a;
-    uint64_t jobs;
+    unsigned jobs;
     int err = cli_parse(&a, &leaving_cmd, argc, argv), status;
     if (err)
         return err == CLI_HELP ? CLI_OK : err;
     w.nn = w.nf = 0;
-    sca_params_default(&w.p);
-    w.p.init = SCA_INIT_PBC;
+    sca_params_default(&w.o.p);
+    w.o.p.init = SCA_INIT_PBC;
+    w.o.multispin = false;
     if (!cli_given(&a, "N"))
         return cli_fail(&a, "N", "is required: the particle numbers to run");
-    if ((err = n_list(&a, &w)) || (err = f_list(&a, &w)) ||
-        (err = cli_prob(&a, "Q", cli_text(&a, "Q"), &w.p.Q)) ||
-        (err = cli_prob(&a, "q", cli_text(&a, "q"), &w.p.q)) ||
-        (err = cli_u64(&a, "mcs", cli_text(&a, "mcs"), SCAOPT_MCS_MAX, &w.mcs)) ||
-        (err = cli_u64(&a, "burn", cli_text(&a, "burn"), SCAOPT_MCS_MAX, &w.burn)) ||
-        (err = cli_u64(&a, "seed", cli_text(&a, "seed"), UINT64_MAX, &w.p.seed)) ||
-        (err = cli_u64(&a, "jobs", cli_text(&a, "jobs"), LV_MAX_JOBS, &jobs)) ||
-        (err = scaopt_engine(&a, &w.engine)))
+    if ((err = n_list(&a, &w)) || (err = scaopt_f_list(&a, w.f, LV_MAX_F, &w.nf)) ||
+        (err = scaopt_run_flags(&a, &w.o)) || (err = jobs_count(&a, &jobs)) ||
+        (err = scaopt_engine(&a, &w.o.engine)) || (err = scaopt_window(&a, &w.o)))
         return err;
-    if (w.mcs == 0)
-        return cli_fail(&a, "mcs", "the window needs at least 1 MCS (got '%s')",
-                        cli_text(&a, "mcs"));
-    if (jobs == 0)
-        return cli_fail(&a, "jobs", "at least 1 process is needed (got '0')");
-    w.p.N = w.N[0];
-    w.p.L = (uint16_t)((w.N[0] + 20u) / 2u);
-    if ((err = sca_validate(&w.p)) != AJ_OK)
+    w.o.p.N = w.N[0];
+    w.o.p.L = (uint16_t)((w.N[0] + 20u) / 2u);
+    if ((err = sca_validate(&w.o.p)) != AJ_OK)
         return cli_fail(&a, NULL, "%s", aj_strerror(err));
     printf("N,f,engine,n_bar,T_leaving,leaving_events\n");
     fflush(stdout);
-    status = jobs_run_lines(w.nn * w.nf, (unsigned)jobs, run_point, &w, keep);
+    status = jobs_run_lines(w.nn * w.nf, jobs, run_point, &w, keep);
     if (status == 0)
         fit_lines(&w);
     return status;

@@ -1,15 +1,15 @@
 /* cmd_reduced.c - the deterministic side of the reduced model: antjam map,
  * fixed-points, saddle-node and stationary (core/reduced.h). */
-#include <string.h>
 #include "aj_err.h"
 #include "cli.h"
 #include "cmds.h"
+#include "parse.h"
 #include "port.h"
+#include "record.h"
 #include "redopt.h"
 
 #define MAP_STEPS_MAX 100000000ull
 #define FP_MAX_POINTS 1000000u
-#define ITEM_MAX 64u
 
 static const cli_flag_t json_flag[] = {
     {"json", NULL, NULL, "JSON lines instead of text"},
@@ -18,18 +18,6 @@ static const cli_flag_t json_flag[] = {
 static const char *stab_name(red_stab_t s)
 {
     return s == RED_STABLE ? "stable" : s == RED_UNSTABLE ? "unstable" : "free-flow";
-}
-
-/* --N for the commands that need one value of it, into o and m. */
-static int one_model(const cli_args_t *a, redopt_t *o, red_model_t *m)
-{
-    uint64_t N_e9;
-    int err;
-    if (!cli_given(a, "N"))
-        return cli_fail(a, "N", "required (the number of particles)");
-    if ((err = redopt_parse(a, o)) || (err = redopt_n(a, "N", cli_text(a, "N"), &N_e9)))
-        return err;
-    return redopt_model(a, o, N_e9, cli_text(a, "N"), m);
 }
 
 /* ---- map ------------------------------------------------------------------------ */
@@ -62,7 +50,7 @@ int cmd_map(int argc, char **argv)
     int err = cli_parse(&a, &map_cmd, argc, argv);
     if (err)
         return err == CLI_HELP ? CLI_OK : err;
-    if ((err = one_model(&a, &o, &m)))
+    if ((err = redopt_one(&a, &o, &m)))
         return err;
     if (!cli_given(&a, "n0"))
         return cli_fail(&a, "n0", "required (the starting n)");
@@ -73,9 +61,9 @@ int cmd_map(int argc, char **argv)
     n = fx_from_e9(n0_e9);
     for (t = 0;; t++) {
         if (json) {
-            redopt_key(&out, "{", "t");
+            rec_key(&out, "{", "t");
             fmt_u64(&out, t);
-            redopt_key(&out, ",", "n");
+            rec_key(&out, ",", "n");
             redopt_fx(&out, n);
             fmt_str(&out, "}\n");
         } else {
@@ -111,43 +99,12 @@ static const cli_cmd_t fp_cmd = {
     fp_tables,
     "With --json each row is {\"N\":..,\"n\":..,\"stability\":\"..\"}.\n"};
 
-/* text[0 .. len-1] into buf, a part of a:b:step. */
-static int part(const cli_args_t *a, char *buf, const char *text, size_t len)
-{
-    if (len >= ITEM_MAX)
-        return cli_fail(a, "N", "a part is longer than %u characters", ITEM_MAX - 1u);
-    memcpy(buf, text, len);
-    buf[len] = '\0';
-    return AJ_OK;
-}
-
-/* "a" or "a:b:step" in units of 1e-9 into v[0..2]. */
+/* "a" or "a:b:step" in units of 1e-9 into v[0..2], at most FP_MAX_POINTS. */
 static int range(const cli_args_t *a, const char *name, const char *text, uint64_t v[3])
 {
-    const char *c1 = strchr(text, ':'), *c2 = c1 ? strchr(c1 + 1, ':') : NULL;
-    char parts[3][ITEM_MAX];
-    unsigned np = c1 ? 3u : 1u, i;
-    int err;
-    if ((c1 && !c2) || (c2 && strchr(c2 + 1, ':')))
-        return cli_fail(a, name, "give a or a:b:step (got '%s')", text);
-    if (!c1)
-        err = part(a, parts[0], text, strlen(text));
-    else if (!(err = part(a, parts[0], text, (size_t)(c1 - text))) &&
-             !(err = part(a, parts[1], c1 + 1, (size_t)(c2 - c1 - 1))))
-        err = part(a, parts[2], c2 + 1, strlen(c2 + 1));
+    int err = cli_range(a, name, text, redopt_n, v);
     if (err)
         return err;
-    for (i = 0; i < np; i++)
-        if ((err = redopt_n(a, name, parts[i], &v[i])))
-            return err;
-    if (np == 1) {
-        v[1] = v[0];
-        v[2] = 1;
-    }
-    if (v[2] == 0)
-        return cli_fail(a, name, "the step must be above 0 (got '%s')", parts[2]);
-    if (v[1] < v[0])
-        return cli_fail(a, name, "the range is empty, b < a (got '%s')", text);
     if ((v[1] - v[0]) / v[2] >= FP_MAX_POINTS)
         return cli_fail(a, name, "more than %u points", FP_MAX_POINTS);
     return AJ_OK;
@@ -182,16 +139,16 @@ int cmd_fixed_points(int argc, char **argv)
         red_fixed_points(&m, fp, &k);
         for (i = 0; i < k; i++) {
             if (json) {
-                redopt_key(&out, "{", "N");
-                redopt_e9(&out, N);
-                redopt_key(&out, ",", "n");
+                rec_key(&out, "{", "N");
+                rec_e9(&out, N);
+                rec_key(&out, ",", "n");
                 redopt_fx(&out, fp[i].n);
-                redopt_key(&out, ",", "stability");
+                rec_key(&out, ",", "stability");
                 fmt_char(&out, '"');
                 fmt_str(&out, stab_name(fp[i].stab));
                 fmt_str(&out, "\"}\n");
             } else {
-                redopt_e9(&out, N);
+                rec_e9(&out, N);
                 fmt_char(&out, ',');
                 redopt_fx(&out, fp[i].n);
                 fmt_char(&out, ',');
@@ -228,18 +185,18 @@ int cmd_saddle_node(int argc, char **argv)
     int err = cli_parse(&a, &sn_cmd, argc, argv);
     if (err)
         return err == CLI_HELP ? CLI_OK : err;
-    if ((err = redopt_parse(&a, &o)) || (err = redopt_model(&a, &o, REDOPT_E9, "1", &m)))
+    if ((err = redopt_parse(&a, &o)) || (err = redopt_model(&a, &o, PARSE_E9, "1", &m)))
         return err;
     found = red_saddle_node(&m, &Nc, &nc);
     if (cli_given(&a, "json")) {
         fmt_char(&out, '{');
         redopt_json_inputs(&out, &o, false);
-        redopt_key(&out, ",", "N_c");
+        rec_key(&out, ",", "N_c");
         if (found)
             redopt_fx(&out, Nc);
         else
             fmt_str(&out, "null");
-        redopt_key(&out, ",", "n_c");
+        rec_key(&out, ",", "n_c");
         if (found)
             redopt_fx(&out, nc);
         else
@@ -284,20 +241,20 @@ int cmd_stationary(int argc, char **argv)
     int err = cli_parse(&a, &st_cmd, argc, argv);
     if (err)
         return err == CLI_HELP ? CLI_OK : err;
-    if ((err = one_model(&a, &o, &m)))
+    if ((err = redopt_one(&a, &o, &m)))
         return err;
     if ((err = red_stationary(&m, o.gamma, &st)))
         return cli_fail(&a, "Gamma", "%s (got '%s')", aj_strerror(err), cli_text(&a, "Gamma"));
     if (cli_given(&a, "json")) {
         fmt_char(&out, '{');
         redopt_json_inputs(&out, &o, true);
-        redopt_key(&out, ",", "n_bar");
+        rec_key(&out, ",", "n_bar");
         redopt_fx(&out, st.n_bar);
-        redopt_key(&out, ",", "J");
+        rec_key(&out, ",", "J");
         redopt_fx(&out, st.J);
-        redopt_key(&out, ",", "n_bar_err");
+        rec_key(&out, ",", "n_bar_err");
         fmt_ratio_trim(&out, (uint64_t)st.err, (uint64_t)FX_ONE, 12);
-        redopt_key(&out, ",", "points");
+        rec_key(&out, ",", "points");
         fmt_u64(&out, st.points);
         fmt_str(&out, "}\n");
     } else {

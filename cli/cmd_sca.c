@@ -65,18 +65,9 @@ int cmd_sca(int argc, char **argv)
     int err = cli_parse(&a, &sca_cmd, argc, argv);
     if (err)
         return err == CLI_HELP ? CLI_OK : err;
-    if ((err = scaopt_parse(&a, &o)) || (err = cli_prob(&a, "f", cli_text(&a, "f"), &o.p.f)))
+    if ((err = scaopt_parse(&a, &o)) || (err = scaopt_single_point(&a, &o)) ||
+        (err = cli_every(&a, o.mcs, &every)))
         return err;
-
-    if ((err = scaopt_single_point(&a, &o)))
-        return err;
-
-    if (cli_given(&a, "every")) {
-        if ((err = cli_u64(&a, "every", cli_text(&a, "every"), UINT64_MAX, &every)))
-            return err;
-    } else {
-        every = o.mcs / 10u ? o.mcs / 10u : 1u;
-    }
 
     l.out.put = port_put;
     l.out.ctx = NULL;

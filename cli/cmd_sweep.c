@@ -10,6 +10,7 @@
 #include "cmds.h"
 #include "jobs.h"
 #include "multispin.h"
+#include "parse.h"
 #include "port.h"
 #include "record.h"
 #include "redopt.h"
@@ -17,25 +18,18 @@
 
 /* Distinct N for one L fit in 2L - 1 values; a --N list may repeat some. */
 #define SWEEP_MAX_N (2u * ANTJAM_MAX_L)
-/* The longest Langevin run of one point, as antjam langevin allows. */
-#define SWEEP_STEPS_MAX 1000000000000ull
 #define SWEEP_MAX_F 256u
-#define SWEEP_MAX_JOBS 256u
-#define ITEM_MAX 64u
-#define E9 1000000000u
-#define STR_(x) #x
-#define STR(x) STR_(x)
-#define MS_SLOTS_TEXT STR(MS_SLOTS)
+#define MS_SLOTS_TEXT CLI_STR(MS_SLOTS)
 
 static const cli_flag_t point_flags[] = {
     {"rho", "a[:b:step]", NULL,
      "densities a, a+step, ... up to b inclusive (default " SCAOPT_RHO_DEFAULT ")"},
     {"N", "list", NULL, "particle numbers instead of --rho, comma-separated: 10,20,40"},
-    {"f", "list", "0", "evaporation probabilities, comma-separated: 0,0.01,0.3,1"},
+    SCAOPT_FLAG_F_LIST,
     {NULL, NULL, NULL, NULL}};
 
 static const cli_flag_t run_flags[] = {
-    {"jobs", "K", "1", "run the points in K processes (rows identical to --jobs 1)"},
+    JOBS_FLAG,
     {"model", "name", "sca",
      "sca (the cellular automaton), langevin (the Langevin equation, run) or "
      "stationary (its exact long-run answer)"},
@@ -93,14 +87,6 @@ typedef struct {
     unsigned nn, nf;
 } sweep_t;
 
-/* The seed of the point (N, f): rng_derive's 64 bits less the top one, so it
- * is below 2^63 < 1e19 and `antjam sca --seed` can read it back (the one
- * parser refuses whole parts of 20 digits). */
-static uint64_t point_seed(uint64_t seed, unsigned N, prob_t f)
-{
-    return rng_derive(seed, N, f) >> 1;
-}
-
 /* Point i of the grid, f outer and N inner. */
 static void run_point(void *ctx, unsigned i, const aj_out_t *out)
 {
@@ -113,7 +99,7 @@ static void run_point(void *ctx, unsigned i, const aj_out_t *out)
     o.p.f = w->f[i / w->nn];
     o.p.L = w->L[in];
     o.p.N = w->N[in];
-    o.p.seed = point_seed(w->o.p.seed, o.p.N, o.p.f);
+    o.p.seed = scaopt_point_seed(w->o.p.seed, o.p.N, o.p.f);
     scaopt_start(&e, &o);
     for (k = 0; k < o.mcs; k++)
         eng_mcs(&e);
@@ -127,14 +113,6 @@ static unsigned word_rows(void *ctx, unsigned wi)
     const sweep_t *w = ctx;
     unsigned n = w->nn * w->nf, first = wi * MS_SLOTS;
     return n - first < MS_SLOTS ? n - first : MS_SLOTS;
-}
-
-/* A word's seed: rng_derive of its first point with f + 2^32 (never a
- * point's own f), so the pick stream is not any slot's initial-condition
- * stream; the top bit dropped as point_seed does. */
-static uint64_t word_seed(uint64_t seed, unsigned N, prob_t f)
-{
-    return rng_derive(seed, N, (uint64_t)f + 0x100000000ull) >> 1;
 }
 
 /* Word wi of the grid on the multispin engine: one row per slot, in point order. */
@@ -152,9 +130,11 @@ static void run_word(void *ctx, unsigned wi, const aj_out_t *out)
         p[s].f = w->f[i / w->nn];
         p[s].L = w->L[in];
         p[s].N = w->N[in];
-        p[s].seed = point_seed(w->o.p.seed, p[s].N, p[s].f);
+        p[s].seed = scaopt_point_seed(w->o.p.seed, p[s].N, p[s].f);
     }
-    seed = word_seed(w->o.p.seed, p[0].N, p[0].f);
+    /* The word's seed: its first point's with f + 2^32 (never a point's own
+     * f), so the pick stream is not any slot's initial-condition stream. */
+    seed = scaopt_point_seed(w->o.p.seed, p[0].N, (uint64_t)p[0].f + 0x100000000ull);
     if (ms_init(&m, p[0].L, seed, p, ns) != AJ_OK) {
         /* every point was validated, all at one L: a harness bug */
         fprintf(stderr, "antjam: internal error: ms_init refused validated parameters\n");
@@ -180,7 +160,7 @@ static int red_point(const cli_args_t *a, sweep_t *w, const scaopt_n_t *n)
     uint64_t L = w->o.L_given ? w->o.L : SCAOPT_L_DEFAULT, N;
     if (L < 1u || L > RED_L_MAX)
         return cli_fail(a, "L", "%s (got '%s')", aj_strerror(AJ_ERR_RED_L), cli_text(a, "L"));
-    N = n->is_rho ? (n->value * 2u * L + 500000000u) / 1000000000u : n->value;
+    N = scaopt_N(n, L);
     if (N < 1u || N >= 2u * L)
         return cli_fail(a, nf, "%s (got '%s', so N = %llu; L = %llu)",
                         aj_strerror(AJ_ERR_RED_N), n->text, (unsigned long long)N,
@@ -202,7 +182,7 @@ static void red_at(const sweep_t *w, unsigned i, lgv_params_t *p)
     p->model.f = w->f[i / w->nn];
     p->gamma = fx_from_e9(w->gamma_e9);
     p->dt = fx_from_e9(w->dt_e9);
-    p->seed = point_seed(w->o.p.seed, w->N[in], p->model.f);
+    p->seed = scaopt_point_seed(w->o.p.seed, w->N[in], p->model.f);
 }
 
 /* L,N,rho,f,Q,q,Gamma, the columns both reduced rows start with. */
@@ -214,13 +194,13 @@ static void red_columns(const aj_out_t *out, const sweep_t *w, const lgv_params_
     fmt_char(out, ',');
     fmt_ratio_trim(out, (uint64_t)(p->model.N / FX_ONE), 2u * (uint64_t)p->model.L, 9);
     fmt_char(out, ',');
-    redopt_prob(out, p->model.f);
+    rec_prob(out, p->model.f);
     fmt_char(out, ',');
-    redopt_prob(out, p->model.Q);
+    rec_prob(out, p->model.Q);
     fmt_char(out, ',');
-    redopt_prob(out, p->model.q);
+    rec_prob(out, p->model.q);
     fmt_char(out, ',');
-    redopt_e9(out, w->gamma_e9);
+    rec_e9(out, w->gamma_e9);
     fmt_char(out, ',');
 }
 
@@ -234,7 +214,7 @@ static void run_langevin(void *ctx, unsigned i, const aj_out_t *out)
         return; /* validated when the grid was built */
     lgv_run(&s, w->steps);
     red_columns(out, w, &p);
-    redopt_e9(out, w->dt_e9);
+    rec_e9(out, w->dt_e9);
     fmt_char(out, ',');
     fmt_u64(out, w->steps);
     fmt_char(out, ',');
@@ -279,21 +259,16 @@ static int add_n(const cli_args_t *a, sweep_t *w, const scaopt_n_t *n, bool dedu
     return AJ_OK;
 }
 
-static int n_list(const cli_args_t *a, sweep_t *w)
+/* One item of a --N list, run as given. */
+static int n_item(const cli_args_t *a, const char *name, const char *item, void *ctx)
 {
-    const char *pos = cli_text(a, "N");
-    char item[ITEM_MAX];
     scaopt_n_t n;
-    int got, err;
+    int err;
     n.is_rho = false;
     n.text = item;
-    while ((got = cli_list_next(&pos, item, sizeof item)) != 0) {
-        if (got < 0)
-            return cli_fail(a, "N", "a list item is longer than %u characters", ITEM_MAX - 1u);
-        if ((err = cli_u64(a, "N", item, UINT64_MAX, &n.value)) || (err = add_n(a, w, &n, false)))
-            return err;
-    }
-    return AJ_OK;
+    if ((err = cli_u64(a, name, item, UINT64_MAX, &n.value)))
+        return err;
+    return add_n(a, ctx, &n, false);
 }
 
 /* Text into a char buffer, for a rho point in a message. */
@@ -310,63 +285,34 @@ static void put_buf(void *ctx, char c)
     b->p[b->n] = '\0';
 }
 
-/* Copy text[0 .. len-1] into buf, a part of a:b:step. */
-static int part(const cli_args_t *a, char *buf, const char *text, size_t len)
+/* One rho of a range, in units of 1e-9: 0 .. 1. */
+static int rho_value(const cli_args_t *a, const char *name, const char *text, uint64_t *v)
 {
-    if (len >= ITEM_MAX)
-        return cli_fail(a, "rho", "a part is longer than %u characters", ITEM_MAX - 1u);
-    memcpy(buf, text, len);
-    buf[len] = '\0';
-    return AJ_OK;
+    return cli_fixed(a, name, text, 9, PARSE_E9, v);
 }
 
-/* "a" or "a:b:step", each part parsed as rho in units of 1e-9. */
+/* "a" or "a:b:step" of rho; a point whose N repeats the previous one's is dropped. */
 static int rho_range(const cli_args_t *a, sweep_t *w)
 {
     const char *text = cli_given(a, "rho") ? cli_text(a, "rho") : SCAOPT_RHO_DEFAULT;
-    const char *c1 = strchr(text, ':'), *c2 = c1 ? strchr(c1 + 1, ':') : NULL;
-    char parts[3][ITEM_MAX], label[32];
+    char label[32];
     sbuf_t lb = {label, 0, sizeof label};
     aj_out_t lo = {put_buf, &lb};
     uint64_t v[3], r;
-    unsigned np = c1 ? 3u : 1u, i;
     scaopt_n_t n;
     int err;
-    if ((c1 && !c2) || (c2 && strchr(c2 + 1, ':')))
-        return cli_fail(a, "rho", "give a or a:b:step (got '%s')", text);
-    if (!c1)
-        err = part(a, parts[0], text, strlen(text));
-    else if (!(err = part(a, parts[0], text, (size_t)(c1 - text))) &&
-             !(err = part(a, parts[1], c1 + 1, (size_t)(c2 - c1 - 1))))
-        err = part(a, parts[2], c2 + 1, strlen(c2 + 1));
-    if (err)
+    if ((err = cli_range(a, "rho", text, rho_value, v)))
         return err;
-    for (i = 0; i < np; i++)
-        if ((err = cli_fixed(a, "rho", parts[i], 9, E9, &v[i])))
-            return err;
-    if (np == 1) {
-        v[1] = v[0];
-        v[2] = 1;
-    }
-    if (v[2] == 0)
-        return cli_fail(a, "rho", "the step must be above 0 (got '%s')", parts[2]);
-    if (v[1] < v[0])
-        return cli_fail(a, "rho", "the range is empty, b < a (got '%s')", text);
     n.is_rho = true;
     n.text = label;
     for (r = v[0]; r <= v[1]; r += v[2]) {
         lb.n = 0; /* the point as text for messages, not the user's a:b:step */
-        fmt_ratio_trim(&lo, r, E9, 9);
+        fmt_ratio_trim(&lo, r, PARSE_E9, 9);
         n.value = r;
         if ((err = add_n(a, w, &n, true)))
             return err;
     }
     return AJ_OK;
-}
-
-static int f_list(const cli_args_t *a, sweep_t *w)
-{
-    return cli_prob_list(a, "f", w->f, SWEEP_MAX_F, &w->nf);
 }
 
 /* --model and the flags that belong to one model only. */
@@ -395,61 +341,47 @@ static int parse_model(const cli_args_t *a, sweep_t *w)
             return cli_fail(a, sca_only[i], "only with --model sca");
     if (w->model == MODEL_STATIONARY && (cli_given(a, "dt") || cli_given(a, "steps")))
         return cli_fail(a, cli_given(a, "dt") ? "dt" : "steps", "only with --model langevin");
-    if ((err = cli_fixed(a, "Gamma", cli_text(a, "Gamma"), 9, 1000u * REDOPT_E9, &w->gamma_e9)))
+    if ((err = redopt_gamma(a, &w->gamma_e9)))
         return err;
-    if (w->gamma_e9 < 1000000u)
-        return cli_fail(a, "Gamma", "%s (got '%s')", aj_strerror(AJ_ERR_GAMMA),
-                        cli_text(a, "Gamma"));
-    if ((err = cli_fixed(a, "dt", cli_text(a, "dt"), 9, 100u * REDOPT_E9, &w->dt_e9)) ||
-        (err = cli_u64(a, "steps", cli_text(a, "steps"), SWEEP_STEPS_MAX, &w->steps)))
-        return err;
-    if (w->dt_e9 == 0)
-        return cli_fail(a, "dt", "%s (got '%s')", aj_strerror(AJ_ERR_DT), cli_text(a, "dt"));
-    if (w->steps == 0)
-        return cli_fail(a, "steps", "n_bar needs at least 1 step (got '%s')",
-                        cli_text(a, "steps"));
-    return AJ_OK;
+    return redopt_run(a, &w->dt_e9, &w->steps);
 }
 
 int cmd_sweep(int argc, char **argv)
 {
     static sweep_t w;
     cli_args_t a;
-    uint64_t jobs;
+    unsigned jobs;
     aj_out_t out = {port_put, NULL};
     int err = cli_parse(&a, &sweep_cmd, argc, argv);
     if (err)
         return err == CLI_HELP ? CLI_OK : err;
     w.nn = w.nf = 0;
-    if ((err = parse_model(&a, &w)) || (err = scaopt_parse_ms(&a, &w.o, true)) || (err = f_list(&a, &w)))
+    if ((err = parse_model(&a, &w)) || (err = scaopt_parse_ms(&a, &w.o, true)) || (err = scaopt_f_list(&a, w.f, SWEEP_MAX_F, &w.nf)))
         return err;
     if (cli_given(&a, "N") && cli_given(&a, "rho"))
         return cli_fail(&a, "rho", "cannot be used with --N (give one of them)");
     if (w.o.multispin && w.o.p.init == SCA_INIT_PBC && !w.o.L_given)
         return cli_fail(&a, "init", "pbc without --L gives each point its own L, and "
                                     "--engine multispin runs all points at one L: give --L");
-    if ((err = cli_given(&a, "N") ? n_list(&a, &w) : rho_range(&a, &w)))
+    if ((err = cli_given(&a, "N") ? cli_list(&a, "N", n_item, &w) : rho_range(&a, &w)) ||
+        (err = jobs_count(&a, &jobs)))
         return err;
-    if ((err = cli_u64(&a, "jobs", cli_text(&a, "jobs"), SWEEP_MAX_JOBS, &jobs)))
-        return err;
-    if (jobs == 0)
-        return cli_fail(&a, "jobs", "at least 1 process is needed (got '0')");
 
     switch (w.model) {
     case MODEL_LANGEVIN:
         fmt_str(&out, "L,N,rho,f,Q,q,Gamma,dt,steps,seed,n_bar,J\n");
-        return jobs_run(w.nn * w.nf, (unsigned)jobs, run_langevin, &w);
+        return jobs_run(w.nn * w.nf, jobs, run_langevin, &w);
     case MODEL_STATIONARY:
         fmt_str(&out, "L,N,rho,f,Q,q,Gamma,n_bar,J,n_bar_err\n");
-        return jobs_run(w.nn * w.nf, (unsigned)jobs, run_stationary, &w);
+        return jobs_run(w.nn * w.nf, jobs, run_stationary, &w);
     default:
         if (w.o.multispin) {
             unsigned n = w.nn * w.nf;
             rec_csv_header(&out);
-            return jobs_run_rows((n + MS_SLOTS - 1u) / MS_SLOTS, (unsigned)jobs, run_word, &w,
+            return jobs_run_rows((n + MS_SLOTS - 1u) / MS_SLOTS, jobs, run_word, &w,
                                  word_rows);
         }
         rec_csv_header(&out);
-        return jobs_run(w.nn * w.nf, (unsigned)jobs, run_point, &w);
+        return jobs_run(w.nn * w.nf, jobs, run_point, &w);
     }
 }

@@ -9,15 +9,21 @@
 #include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
+#include "aj_err.h"
 #include "cli.h"
 #include "jobs.h"
 #include "port.h"
 
-#define JOBS_MAX 256
-
-static void put_file(void *ctx, char c)
+int jobs_count(const cli_args_t *a, unsigned *k)
 {
-    putc((unsigned char)c, (FILE *)ctx);
+    uint64_t v;
+    int err = cli_u64(a, "jobs", cli_text(a, "jobs"), JOBS_MAX, &v);
+    if (err)
+        return err;
+    if (v == 0)
+        return cli_fail(a, "jobs", "at least 1 process is needed (got '0')");
+    *k = (unsigned)v;
+    return AJ_OK;
 }
 
 static void worker(unsigned j, unsigned n, unsigned k, int fd, jobs_point_fn point, void *ctx)
@@ -27,7 +33,7 @@ static void worker(unsigned j, unsigned n, unsigned k, int fd, jobs_point_fn poi
     unsigned i;
     if (!f)
         _exit(1);
-    o.put = put_file;
+    o.put = cli_put_file;
     o.ctx = f;
     for (i = j; i < n; i += k)
         point(ctx, i, &o);

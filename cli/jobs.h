@@ -9,7 +9,17 @@
 #ifndef JOBS_H
 #define JOBS_H
 
+#include "cli.h"
 #include "fmt.h"
+
+/* The most worker processes. */
+#define JOBS_MAX 256u
+
+/* --jobs, the entry of a command's cli table. */
+#define JOBS_FLAG {"jobs", "K", "1", "run the points in K processes (rows identical to --jobs 1)"}
+
+/* --jobs into *k: 1 .. JOBS_MAX, or CLI_EXIT_USAGE with the message printed. */
+int jobs_count(const cli_args_t *a, unsigned *k);
 
 /* The work of one point: write its line (ending in "\n") to o. */
 typedef void (*jobs_point_fn)(void *ctx, unsigned i, const aj_out_t *o);

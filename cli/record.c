@@ -5,7 +5,6 @@
 #include "report.h"
 #include "scaopt.h"
 
-#define E9 1000000000u
 #define DECIMALS 9u
 
 typedef enum {
@@ -55,9 +54,22 @@ static void ratio(const aj_out_t *o, const aj_ratio_t *r, bool json)
         fmt_str(o, "null"); /* CSV leaves the field empty */
 }
 
-static void prob(const aj_out_t *o, prob_t p)
+void rec_e9(const aj_out_t *o, uint64_t v)
 {
-    fmt_ratio_trim(o, parse_prob_e9(p), E9, DECIMALS);
+    fmt_ratio_trim(o, v, PARSE_E9, DECIMALS);
+}
+
+void rec_prob(const aj_out_t *o, prob_t p)
+{
+    rec_e9(o, parse_prob_e9(p));
+}
+
+void rec_key(const aj_out_t *o, const char *sep, const char *name)
+{
+    fmt_str(o, sep);
+    fmt_char(o, '"');
+    fmt_str(o, name);
+    fmt_str(o, "\":");
 }
 
 /* A word, quoted in JSON. */
@@ -89,9 +101,9 @@ static void value(const aj_out_t *o, col_t col, const run_t *run, bool json)
     case COL_L: fmt_u64(o, p->L); break;
     case COL_N: fmt_u64(o, p->N); break;
     case COL_RHO: fmt_ratio_trim(o, p->N, 2u * (uint64_t)p->L, DECIMALS); break;
-    case COL_F: prob(o, p->f); break;
-    case COL_QQ: prob(o, p->Q); break;
-    case COL_Q: prob(o, p->q); break;
+    case COL_F: rec_prob(o, p->f); break;
+    case COL_QQ: rec_prob(o, p->Q); break;
+    case COL_Q: rec_prob(o, p->q); break;
     case COL_MCS: fmt_u64(o, c->mcs); break;
     case COL_BURN: fmt_u64(o, run->burn); break;
     case COL_SEED: fmt_u64(o, p->seed); break;
@@ -163,14 +175,6 @@ void rec_csv_row(const aj_out_t *o, const sca_params_t *p, eng_kind_t eng, uint6
     csv_row(o, &run);
 }
 
-static void key(const aj_out_t *o, const char *sep, const char *name)
-{
-    fmt_str(o, sep);
-    fmt_char(o, '"');
-    fmt_str(o, name);
-    fmt_str(o, "\":");
-}
-
 void rec_json(const aj_out_t *o, const sca_params_t *p, eng_kind_t eng, uint64_t burn,
               const sca_counts_t *c)
 {
@@ -178,7 +182,7 @@ void rec_json(const aj_out_t *o, const sca_params_t *p, eng_kind_t eng, uint64_t
     unsigned i;
     fmt_char(o, '{');
     for (i = 0; i < NCOLS; i++) {
-        key(o, i ? "," : "", cols[i].name);
+        rec_key(o, i ? "," : "", cols[i].name);
         value(o, cols[i].col, &run, true);
     }
     fmt_str(o, "}\n");
@@ -187,20 +191,20 @@ void rec_json(const aj_out_t *o, const sca_params_t *p, eng_kind_t eng, uint64_t
 void rec_json_line(const aj_out_t *o, uint64_t t, unsigned N, const sca_counts_t *d)
 {
     aj_ratio_t r;
-    key(o, "{", "t");
+    rec_key(o, "{", "t");
     fmt_u64(o, t);
     /* The decimals of report_line: 4 for J and v, 2 for S, 1 for n. */
     sca_J(d, &r);
-    key(o, ",", "J");
+    rec_key(o, ",", "J");
     fmt_ratio(o, r.num, r.den, 4);
     sca_v(d, N, &r);
-    key(o, ",", "v");
+    rec_key(o, ",", "v");
     fmt_ratio(o, r.num, r.den, 4);
     sca_S(d, &r);
-    key(o, ",", "S");
+    rec_key(o, ",", "S");
     fmt_ratio(o, r.num, r.den, 2);
     sca_n_bar(d, &r);
-    key(o, ",", "n");
+    rec_key(o, ",", "n");
     fmt_ratio(o, r.num, r.den, 1);
     fmt_str(o, "}\n");
 }

@@ -12,7 +12,16 @@
 #include <stdint.h>
 #include "engine.h"
 #include "fmt.h"
+#include "rng.h"
 #include "sca.h"
+
+/* "\"name\":" after sep, a JSON object's key (sep "{" for the first, "," after). */
+void rec_key(const aj_out_t *o, const char *sep, const char *name);
+
+/* A probability or a 1e-9 decimal (parse.h, PARSE_E9) as it was given, 9
+ * decimals with trailing zeros trimmed: 0.95, not 0.949999999. */
+void rec_prob(const aj_out_t *o, prob_t p);
+void rec_e9(const aj_out_t *o, uint64_t v);
 
 /* The CSV header line: L,N,rho,f,Q,q,mcs,burn,seed,init,engine,J,v,S,n_bar,
  * T_leaving,flux_events,moves,leaving_events */

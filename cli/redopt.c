@@ -2,13 +2,11 @@
 #include <stdio.h>
 #include "aj_err.h"
 #include "parse.h"
+#include "record.h"
 #include "redopt.h"
 
-#define STR_(x) #x
-#define STR(x) STR_(x)
-
 const cli_flag_t redopt_model_flags[] = {
-    {"L", "n", "500", "lane length, 1 .. " STR(RED_L_MAX)},
+    {"L", "n", "500", "lane length, 1 .. " CLI_STR(RED_L_MAX)},
     {"f", "p", "0", "evaporation probability: c = q + (Q - q)(1 - f)^3, v = Q if f = 0 else q"},
     {"Q", "p", "0.95", "move probability onto a cell with pheromone"},
     {"q", "p", "0.25", "move probability onto a cell without pheromone"},
@@ -22,29 +20,13 @@ const cli_flag_t redopt_gamma_flag[] = {
     {"Gamma", "g", "0.245", "noise strength, 0.001 .. 1000: <xi(t) xi(s)> = 2 Gamma delta(t-s)"},
     {NULL, NULL, NULL, NULL}};
 
-/* Whether the command's tables have a flag of this name. */
-static bool has_flag(const cli_args_t *a, const char *name)
-{
-    unsigned i;
-    for (i = 0; i < a->n; i++) {
-        const char *x = a->flag[i]->name, *y = name;
-        while (*x && *x == *y) {
-            x++;
-            y++;
-        }
-        if (*x == *y)
-            return true;
-    }
-    return false;
-}
-
 int redopt_parse(const cli_args_t *a, redopt_t *o)
 {
     uint64_t L;
     int err;
     red_params_default(&o->p);
     o->p.N = FX_ONE;
-    o->N_e9 = REDOPT_E9;
+    o->N_e9 = PARSE_E9;
     o->gamma_e9 = 0;
     o->gamma = 0;
     if ((err = cli_u64(a, "L", cli_text(a, "L"), UINT64_MAX, &L)) ||
@@ -55,15 +37,36 @@ int redopt_parse(const cli_args_t *a, redopt_t *o)
     if (L < 1u || L > RED_L_MAX)
         return cli_fail(a, "L", "%s (got '%s')", aj_strerror(AJ_ERR_RED_L), cli_text(a, "L"));
     o->p.L = (uint32_t)L;
-    if (has_flag(a, "Gamma")) {
-        if ((err = cli_fixed(a, "Gamma", cli_text(a, "Gamma"), 9, 1000u * REDOPT_E9,
-                             &o->gamma_e9)))
+    if (cli_has(a, "Gamma")) {
+        if ((err = redopt_gamma(a, &o->gamma_e9)))
             return err;
         o->gamma = fx_from_e9(o->gamma_e9);
-        if (o->gamma_e9 < 1000000u)
-            return cli_fail(a, "Gamma", "%s (got '%s')", aj_strerror(AJ_ERR_GAMMA),
-                            cli_text(a, "Gamma"));
     }
+    return AJ_OK;
+}
+
+int redopt_gamma(const cli_args_t *a, uint64_t *e9)
+{
+    int err = cli_fixed(a, "Gamma", cli_text(a, "Gamma"), 9, 1000u * (uint64_t)PARSE_E9, e9);
+    if (err)
+        return err;
+    if (*e9 < PARSE_E9 / 1000u)
+        return cli_fail(a, "Gamma", "%s (got '%s')", aj_strerror(AJ_ERR_GAMMA),
+                        cli_text(a, "Gamma"));
+    return AJ_OK;
+}
+
+int redopt_run(const cli_args_t *a, uint64_t *dt_e9, uint64_t *steps)
+{
+    int err;
+    if ((err = cli_fixed(a, "dt", cli_text(a, "dt"), 9, 100u * (uint64_t)PARSE_E9, dt_e9)) ||
+        (err = cli_u64(a, "steps", cli_text(a, "steps"), REDOPT_STEPS_MAX, steps)))
+        return err;
+    if (*dt_e9 == 0)
+        return cli_fail(a, "dt", "%s (got '%s')", aj_strerror(AJ_ERR_DT), cli_text(a, "dt"));
+    if (*steps == 0)
+        return cli_fail(a, "steps", "n_bar needs at least 1 step (got '%s')",
+                        cli_text(a, "steps"));
     return AJ_OK;
 }
 
@@ -80,7 +83,7 @@ int redopt_model(const cli_args_t *a, redopt_t *o, uint64_t N_e9, const char *te
                  red_model_t *m)
 {
     int err;
-    if (N_e9 < REDOPT_E9 || N_e9 >= 2u * (uint64_t)o->p.L * REDOPT_E9)
+    if (N_e9 < PARSE_E9 || N_e9 >= 2u * (uint64_t)o->p.L * PARSE_E9)
         return cli_fail(a, "N", "%s (got '%s'; L = %u)", aj_strerror(AJ_ERR_RED_N), text,
                         (unsigned)o->p.L);
     o->N_e9 = N_e9;
@@ -92,45 +95,38 @@ int redopt_model(const cli_args_t *a, redopt_t *o, uint64_t N_e9, const char *te
     return AJ_OK;
 }
 
+int redopt_one(const cli_args_t *a, redopt_t *o, red_model_t *m)
+{
+    uint64_t N_e9;
+    int err;
+    if (!cli_given(a, "N"))
+        return cli_fail(a, "N", "required (the number of particles)");
+    if ((err = redopt_parse(a, o)) || (err = redopt_n(a, "N", cli_text(a, "N"), &N_e9)))
+        return err;
+    return redopt_model(a, o, N_e9, cli_text(a, "N"), m);
+}
+
 void redopt_fx(const aj_out_t *o, fx_t x)
 {
     fmt_ratio_trim(o, (uint64_t)(x < 0 ? 0 : x), (uint64_t)FX_ONE, 9);
 }
 
-void redopt_e9(const aj_out_t *o, uint64_t v)
-{
-    fmt_ratio_trim(o, v, REDOPT_E9, 9);
-}
-
-void redopt_prob(const aj_out_t *o, prob_t p)
-{
-    redopt_e9(o, parse_prob_e9(p));
-}
-
-void redopt_key(const aj_out_t *o, const char *sep, const char *name)
-{
-    fmt_str(o, sep);
-    fmt_char(o, '"');
-    fmt_str(o, name);
-    fmt_str(o, "\":");
-}
-
 void redopt_json_inputs(const aj_out_t *o, const redopt_t *r, bool with_N)
 {
-    redopt_key(o, "", "L");
+    rec_key(o, "", "L");
     fmt_u64(o, r->p.L);
     if (with_N) {
-        redopt_key(o, ",", "N");
-        redopt_e9(o, r->N_e9);
+        rec_key(o, ",", "N");
+        rec_e9(o, r->N_e9);
     }
-    redopt_key(o, ",", "f");
-    redopt_prob(o, r->p.f);
-    redopt_key(o, ",", "Q");
-    redopt_prob(o, r->p.Q);
-    redopt_key(o, ",", "q");
-    redopt_prob(o, r->p.q);
+    rec_key(o, ",", "f");
+    rec_prob(o, r->p.f);
+    rec_key(o, ",", "Q");
+    rec_prob(o, r->p.Q);
+    rec_key(o, ",", "q");
+    rec_prob(o, r->p.q);
     if (r->gamma_e9) {
-        redopt_key(o, ",", "Gamma");
-        redopt_e9(o, r->gamma_e9);
+        rec_key(o, ",", "Gamma");
+        rec_e9(o, r->gamma_e9);
     }
 }

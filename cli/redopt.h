@@ -1,7 +1,7 @@
 /* redopt.h - the reduced model as the command line describes it, shared by
  * antjam langevin, map, fixed-points, saddle-node, stationary and the reduced
- * sweeps: the common flags, their parsing with messages that name the flag,
- * and the printing of fixed-point values. Owns redopt_t.
+ * sweeps: the common flags and their checks (L, N, Gamma, dt, steps), with
+ * messages that name the flag. Owns redopt_t.
  */
 #ifndef REDOPT_H
 #define REDOPT_H
@@ -14,12 +14,13 @@
 #include "langevin.h"
 #include "reduced.h"
 
-/* The largest N and Gamma as parse_fixed maxima in units of 1e-9. */
-#define REDOPT_E9 UINT64_C(1000000000)
+/* The longest Langevin run: the 128-bit sum holds any, but 1e12 steps is 10^4
+ * times the paper's 10^8. */
+#define REDOPT_STEPS_MAX 1000000000000ull
 
 typedef struct {
     red_params_t p;     /* L, Q, q, f; N when the command has one */
-    uint64_t N_e9;      /* N as given, in units of 1e-9 */
+    uint64_t N_e9;      /* N as given, in units of 1e-9 (PARSE_E9) */
     uint64_t gamma_e9;  /* Gamma as given (0 when the command has none) */
     fx_t gamma;
 } redopt_t;
@@ -32,10 +33,17 @@ extern const cli_flag_t redopt_n_flag[];
 extern const cli_flag_t redopt_gamma_flag[];
 
 /* Parse --L --f --Q --q into o->p (N left at 1) and, when the command has it,
- * --Gamma into o->gamma. */
+ * --Gamma into o->gamma (redopt_gamma). */
 int redopt_parse(const cli_args_t *a, redopt_t *o);
 
-/* Parse an N (text, in units of 1e-9 into *e9) for flag `name`. */
+/* --Gamma in units of 1e-9 into *e9: 0.001 .. 1000. */
+int redopt_gamma(const cli_args_t *a, uint64_t *e9);
+
+/* --dt (in units of 1e-9, above 0 and at most 100) and --steps (1 ..
+ * REDOPT_STEPS_MAX) of a Langevin run; both parsed before either is checked. */
+int redopt_run(const cli_args_t *a, uint64_t *dt_e9, uint64_t *steps);
+
+/* Parse an N (text, in units of 1e-9 into *e9) for flag `name`; a cli_value_fn. */
 int redopt_n(const cli_args_t *a, const char *name, const char *text, uint64_t *e9);
 
 /* Set o->p.N from N in units of 1e-9 and validate the whole model with
@@ -44,15 +52,12 @@ int redopt_n(const cli_args_t *a, const char *name, const char *text, uint64_t *
 int redopt_model(const cli_args_t *a, redopt_t *o, uint64_t N_e9, const char *text,
                  red_model_t *m);
 
+/* The model of a command with one required --N: redopt_parse, --N, then
+ * redopt_model. */
+int redopt_one(const cli_args_t *a, redopt_t *o, red_model_t *m);
+
 /* A Q32 value >= 0 with 9 decimals, trailing zeros trimmed (0.95, 47.87413). */
 void redopt_fx(const aj_out_t *o, fx_t x);
-
-/* A probability or a 1e-9 decimal as it was given (0.95, not 0.949999999). */
-void redopt_prob(const aj_out_t *o, prob_t p);
-void redopt_e9(const aj_out_t *o, uint64_t v);
-
-/* "\"name\":" after sep, for JSON objects. */
-void redopt_key(const aj_out_t *o, const char *sep, const char *name);
 
 /* The model's inputs as JSON members: "L":..,"N":..,"f":..,"Q":..,"q":..
  * (N only when with_N), then "Gamma":.. when the command has one. */

@@ -4,26 +4,28 @@
 #include "aj_config.h"
 #include "aj_err.h"
 #include "multispin.h"
+#include "parse.h"
 #include "port.h"
+#include "reduced.h"
 #include "scaopt.h"
 
-#define STR_(x) #x
-#define STR(x) STR_(x)
+/* scaopt_N hands the reduced model's L to sca_N_of_rho too. */
+typedef char scaopt_red_L_fits[RED_L_MAX <= 32767u ? 1 : -1];
 
 /* One --engine flag for every command that runs the SCA. */
 #define SCAOPT_ENGINE_FLAG                                                               \
     {"engine", "name", "sequential",                                                     \
      "sequential (the paper's random-sequential update) or rejection-free (the same "   \
      "chain, skipping the updates that change nothing; its own random stream); sweep "  \
-     "also multispin (up to " STR(MS_SLOTS) " points in the bit slots of one word)"}
+     "also multispin (up to " CLI_STR(MS_SLOTS) " points in the bit slots of one word)"}
 
 const cli_flag_t scaopt_flags[] = {
     {"L", "n", NULL,
-     "lane length, 2 .. " STR(ANTJAM_MAX_L) " (default 500, or (N+20)/2 with --init pbc)"},
-    {"Q", "p", "0.95", "move probability onto a cell with pheromone"},
-    {"q", "p", "0.25", "move probability onto a cell without pheromone"},
+     "lane length, 2 .. " CLI_STR(ANTJAM_MAX_L) " (default 500, or (N+20)/2 with --init pbc)"},
+    SCAOPT_FLAG_Q,
+    SCAOPT_FLAG_q,
     {"mcs", "n", "10000", "Monte Carlo steps (2L updates each) in the measurement window"},
-    {"burn", "n", "0", "MCS of burn-in before the window (not measured)"},
+    SCAOPT_FLAG_BURN,
     {"seed", "n", "1", "seed of the random stream, a whole number below 1e19"},
     {"init", "name", "random",
      "initial condition: random (N random cells) or pbc (a full middle block)"},
@@ -73,16 +75,10 @@ int scaopt_parse_ms(const cli_args_t *a, scaopt_t *o, bool multispin_ok)
      * the message can name the real limit. */
     if (o->L_given && (err = cli_u64(a, "L", cli_text(a, "L"), UINT64_MAX, &o->L)))
         return err;
-    if ((err = cli_prob(a, "Q", cli_text(a, "Q"), &o->p.Q)) ||
-        (err = cli_prob(a, "q", cli_text(a, "q"), &o->p.q)) ||
-        (err = cli_u64(a, "mcs", cli_text(a, "mcs"), SCAOPT_MCS_MAX, &o->mcs)) ||
-        (err = cli_u64(a, "burn", cli_text(a, "burn"), SCAOPT_MCS_MAX, &o->burn)) ||
-        (err = cli_u64(a, "seed", cli_text(a, "seed"), UINT64_MAX, &o->p.seed)) ||
-        (!o->multispin && (err = scaopt_engine(a, &o->engine))))
+    if ((err = scaopt_run_flags(a, o)) ||
+        (!o->multispin && (err = scaopt_engine(a, &o->engine))) ||
+        (err = scaopt_window(a, o)))
         return err;
-    if (o->mcs == 0) /* every observable is a ratio over the window's MCS */
-        return cli_fail(a, "mcs", "the window needs at least 1 MCS (got '%s')",
-                        cli_text(a, "mcs"));
     if (strcmp(init, "random") == 0)
         o->p.init = SCA_INIT_RANDOM;
     else if (strcmp(init, "pbc") == 0)
@@ -90,6 +86,45 @@ int scaopt_parse_ms(const cli_args_t *a, scaopt_t *o, bool multispin_ok)
     else
         return cli_fail(a, "init", "%s (got '%s')", aj_strerror(AJ_ERR_INIT), init);
     return AJ_OK;
+}
+
+int scaopt_run_flags(const cli_args_t *a, scaopt_t *o)
+{
+    int err;
+    if ((err = cli_prob(a, "Q", cli_text(a, "Q"), &o->p.Q)) ||
+        (err = cli_prob(a, "q", cli_text(a, "q"), &o->p.q)) ||
+        (err = cli_u64(a, "mcs", cli_text(a, "mcs"), SCAOPT_MCS_MAX, &o->mcs)) ||
+        (err = cli_u64(a, "burn", cli_text(a, "burn"), SCAOPT_MCS_MAX, &o->burn)) ||
+        (err = cli_u64(a, "seed", cli_text(a, "seed"), UINT64_MAX, &o->p.seed)))
+        return err;
+    return AJ_OK;
+}
+
+int scaopt_window(const cli_args_t *a, const scaopt_t *o)
+{
+    if (o->mcs == 0) /* every observable is a ratio over the window's MCS */
+        return cli_fail(a, "mcs", "the window needs at least 1 MCS (got '%s')",
+                        cli_text(a, "mcs"));
+    return AJ_OK;
+}
+
+uint64_t scaopt_N(const scaopt_n_t *n, uint64_t L)
+{
+    /* rho <= 1 was checked by the parser: it fits sca_N_of_rho's uint32_t. */
+    return n->is_rho ? sca_N_of_rho((uint32_t)n->value, (uint16_t)L) : n->value;
+}
+
+uint64_t scaopt_point_seed(uint64_t seed, unsigned N, uint64_t f)
+{
+    return rng_derive(seed, N, f) >> 1;
+}
+
+int scaopt_f_list(const cli_args_t *a, prob_t *f, unsigned max, unsigned *n)
+{
+    int err = cli_prob_list(a, "f", f, max, n);
+    if (!err && *n == 0)
+        return cli_fail(a, "f", "the list is empty");
+    return err;
 }
 
 int scaopt_point(const cli_args_t *a, scaopt_t *o, const scaopt_n_t *n)
@@ -116,8 +151,7 @@ int scaopt_point(const cli_args_t *a, scaopt_t *o, const scaopt_n_t *n)
         return cli_fail(a, "L", "%s (got '%s'; ANTJAM_MAX_L is %u)", aj_strerror(AJ_ERR_L),
                         cli_text(a, "L"), (unsigned)ANTJAM_MAX_L);
 
-    /* rho <= 1 was checked by the parser, so rho_e9 * 2L cannot overflow. */
-    N = n->is_rho ? (n->value * 2u * L + 500000000u) / 1000000000u : n->value;
+    N = scaopt_N(n, L);
     if (N < 1u || N >= 2u * L) {
         if (n->is_rho)
             return cli_fail(a, nf, "%s (got '%s', which gives N = %llu at L = %llu)",
@@ -171,12 +205,14 @@ int scaopt_single_point(const cli_args_t *a, scaopt_t *o)
 {
     scaopt_n_t n;
     int err;
+    if ((err = cli_prob(a, "f", cli_text(a, "f"), &o->p.f)))
+        return err;
     if (cli_given(a, "N") && cli_given(a, "rho"))
         return cli_fail(a, "rho", "cannot be used with --N (give one of them)");
     n.is_rho = !cli_given(a, "N");
     n.text = n.is_rho ? (cli_given(a, "rho") ? cli_text(a, "rho") : SCAOPT_RHO_DEFAULT)
                       : cli_text(a, "N");
-    err = n.is_rho ? cli_fixed(a, "rho", n.text, 9, 1000000000u, &n.value)
+    err = n.is_rho ? cli_fixed(a, "rho", n.text, 9, PARSE_E9, &n.value)
                    : cli_u64(a, "N", n.text, UINT64_MAX, &n.value);
     return err ? err : scaopt_point(a, o, &n);
 }

@@ -1,7 +1,7 @@
 /* scaopt.h - an SCA run as the command line describes it, shared by antjam sca,
  * sweep, diagram and leaving: the common flags, the engine, the rules that tie
- * L and N together, and the start of the run (burn-in, then a fresh window).
- * Owns scaopt_t.
+ * L and N together (rho to N), the --f list, each point's seed, and the start
+ * of the run (burn-in, then a fresh window). Owns scaopt_t and scaopt_n_t.
  */
 #ifndef SCAOPT_H
 #define SCAOPT_H
@@ -39,6 +39,14 @@ typedef struct {
     const char *text;
 } scaopt_n_t;
 
+/* The flags whose text a command with a table of its own shares (antjam
+ * leaving): their entries in the cli tables. */
+#define SCAOPT_FLAG_Q {"Q", "p", "0.95", "move probability onto a cell with pheromone"}
+#define SCAOPT_FLAG_q {"q", "p", "0.25", "move probability onto a cell without pheromone"}
+#define SCAOPT_FLAG_BURN {"burn", "n", "0", "MCS of burn-in before the window (not measured)"}
+#define SCAOPT_FLAG_F_LIST                                                               \
+    {"f", "list", "0", "evaporation probabilities, comma-separated: 0,0.01,0.3,1"}
+
 /* --L --Q --q --mcs --burn --seed --init --engine, as a cli table. */
 extern const cli_flag_t scaopt_flags[];
 
@@ -50,8 +58,16 @@ extern const cli_flag_t scaopt_engine_flags[];
 #define SCAOPT_MULTISPIN "multispin"
 
 /* Parse the flags of scaopt_flags into o (everything but L and N);
- * --engine multispin is refused (scaopt_engine's message). */
+ * --engine multispin is refused (scaopt_engine's message). In this order:
+ * --L, scaopt_run_flags, --engine, scaopt_window, --init. */
 int scaopt_parse(const cli_args_t *a, scaopt_t *o);
+
+/* --Q --q --mcs --burn --seed into o->p and o (o->p must be set already:
+ * sca_params_default). */
+int scaopt_run_flags(const cli_args_t *a, scaopt_t *o);
+
+/* The window's rule, checked once every flag is parsed: --mcs at least 1. */
+int scaopt_window(const cli_args_t *a, const scaopt_t *o);
 
 /* scaopt_parse, but with multispin_ok --engine multispin sets o->multispin
  * (o->engine is then ENG_SEQUENTIAL, unused). */
@@ -61,6 +77,21 @@ int scaopt_parse_ms(const cli_args_t *a, scaopt_t *o, bool multispin_ok);
  * (multispin too: a one-line refusal naming why, for sca, diagram, leaving). */
 int scaopt_engine(const cli_args_t *a, eng_kind_t *kind);
 
+/* N for one point at lane length L: n's value, or N = round(rho * 2L) from a
+ * rho (sca_N_of_rho). L must be at most 32767, sca_N_of_rho's range: it is
+ * for the SCA (ANTJAM_MAX_L) and the reduced model's sweep (RED_L_MAX) alike. */
+uint64_t scaopt_N(const scaopt_n_t *n, uint64_t L);
+
+/* The seed of the point (N, f): rng_derive's 64 bits less the top one, so it
+ * is below 2^63 < 1e19 and `antjam sca --seed` can read it back (the one
+ * parser refuses whole parts of 20 digits). f is the prob_t, or (multispin's
+ * word seed) the prob_t plus 2^32, which no point's f is. */
+uint64_t scaopt_point_seed(uint64_t seed, unsigned N, uint64_t f);
+
+/* --f as a list of at most max probabilities into f[], their number in *n;
+ * an empty list is refused. */
+int scaopt_f_list(const cli_args_t *a, prob_t *f, unsigned max, unsigned *n);
+
 /* Fix L and N for one point and validate the whole parameter set, naming the
  * responsible flag on failure (--N, --rho, --L or --init). */
 int scaopt_point(const cli_args_t *a, scaopt_t *o, const scaopt_n_t *n);
@@ -68,8 +99,8 @@ int scaopt_point(const cli_args_t *a, scaopt_t *o, const scaopt_n_t *n);
 /* --N, --rho and --f of a one-run command, as a cli table. */
 extern const cli_flag_t scaopt_point_flags[];
 
-/* The single point of a one-run command: --N or --rho (not both; rho 0.075
- * when neither is given), then scaopt_point. */
+/* The single point of a one-run command: --f, then --N or --rho (not both;
+ * rho 0.075 when neither is given), then scaopt_point. */
 int scaopt_single_point(const cli_args_t *a, scaopt_t *o);
 
 /* eng_init with o->engine, o->burn MCS of burn-in, then a fresh measurement
