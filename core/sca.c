@@ -39,12 +39,12 @@ int sca_validate(const sca_params_t *p)
     return AJ_OK;
 }
 
-#if LAT_WBITS == 64
 uint16_t sca_N_of_rho(uint32_t rho_e9, uint16_t L)
 {
     return (uint16_t)(((uint64_t)rho_e9 * (2u * (uint32_t)L) + PARSE_E9 / 2u) / PARSE_E9);
 }
 
+#if LAT_WBITS == 64
 static void cell_bytes_make(sca_t *s);
 #endif
 
