@@ -5,6 +5,14 @@
 
 #define ONES ((ms_word_t)~(ms_word_t)0)
 #define SLOT(s) ((ms_word_t)((ms_word_t)1 << (s)))
+/* An unrolling hint where the compiler knows it (GCC 8 on, clang); older GCC
+ * (avr-gcc 5) would warn about an unknown pragma. Speed only, never results. */
+#if defined(__clang__) || (defined(__GNUC__) && __GNUC__ >= 8)
+#define MS_PRAGMA(x) _Pragma(#x)
+#define MS_UNROLL(n) MS_PRAGMA(GCC unroll n)
+#else
+#define MS_UNROLL(n)
+#endif
 
 /* Index of the lowest set bit of m (m != 0). */
 static inline int ms_ctz(ms_word_t m)
@@ -55,7 +63,7 @@ static inline ms_word_t ms_draw(const ms_t *m, uint64_t ctr, ms_word_t need, ms_
     /* All shared planes, whatever und: a test here would depend on the
      * draw's inputs and be mispredicted often, and a mispredicted branch
      * stops the next updates from overlapping this one. */
-#pragma GCC unroll 16
+    MS_UNROLL(16)
     for (b = 0; b < MS_SHARED; b++) {
         ms_word_t u = (ms_word_t)ms_mix(m->key, base + b);
         ms_word_t p = (hi[b] & sel) | (lo[b] & nsel);
@@ -91,7 +99,7 @@ static inline void vaddv(ms_word_t *v, const ms_word_t *sm)
 {
     ms_word_t c = 0;
     unsigned i;
-#pragma GCC unroll 16
+    MS_UNROLL(16)
     for (i = 0; i < MS_VBITS; i++) {
         ms_word_t a = v[i], b = i < MS_SBITS ? sm[i] : 0;
         v[i] = a ^ b ^ c;
@@ -113,7 +121,7 @@ static inline void flush_small(ms_t *m)
 static inline void vadd_small(ms_word_t *v, ms_word_t carry)
 {
     unsigned i;
-#pragma GCC unroll 8
+    MS_UNROLL(8)
     for (i = 0; i < MS_SBITS; i++) {
         ms_word_t t = v[i] & carry;
         v[i] ^= carry;
