@@ -9,13 +9,13 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <termios.h>
 #include <time.h>
 #include <unistd.h>
 #include "cli.h"
 #include "cmds.h"
 #include "console.h"
 #include "port.h"
+#include "tty.h"
 
 /* Console polls between two looks at the input while a run streams: a board
  * looks after every poll; the host need not pay a system call for each. */
@@ -135,7 +135,6 @@ static int serve(int in, sink_t *out, const char *board)
 /* A new pseudo-terminal in raw mode: the master's fd, the slave's path. */
 static int open_pty(char *path, size_t size)
 {
-    struct termios t;
     const char *name;
     int m = posix_openpt(O_RDWR | O_NOCTTY), s;
     if (m < 0 || grantpt(m) != 0 || unlockpt(m) != 0 || !(name = ptsname(m)) ||
@@ -145,26 +144,11 @@ static int open_pty(char *path, size_t size)
         return -1;
     }
     strcpy(path, name);
-    /* Raw on the slave side: no echo, no line editing, no CR/LF mapping, no
-     * signals, 8 bits: the board's line is a plain byte pipe. */
+    /* Raw on the slave side: the board's line is a plain byte pipe. */
     s = open(path, O_RDWR | O_NOCTTY);
-    if (s < 0 || tcgetattr(s, &t) != 0) {
+    if (s < 0 || tty_raw(s, B115200, NULL) != 0) {
         if (s >= 0)
             close(s);
-        close(m);
-        return -1;
-    }
-    t.c_iflag &= ~(tcflag_t)(IGNBRK | BRKINT | PARMRK | ISTRIP | INLCR | IGNCR | ICRNL | IXON);
-    t.c_oflag &= ~(tcflag_t)OPOST;
-    t.c_lflag &= ~(tcflag_t)(ECHO | ECHONL | ICANON | ISIG | IEXTEN);
-    t.c_cflag &= ~(tcflag_t)(CSIZE | PARENB);
-    t.c_cflag |= CS8;
-    t.c_cc[VMIN] = 1;
-    t.c_cc[VTIME] = 0;
-    cfsetispeed(&t, B115200);
-    cfsetospeed(&t, B115200);
-    if (tcsetattr(s, TCSANOW, &t) != 0) {
-        close(s);
         close(m);
         return -1;
     }

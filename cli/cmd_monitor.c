@@ -11,20 +11,17 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/ioctl.h>
-#include <termios.h>
 #include <time.h>
 #include <unistd.h>
 #include "cli.h"
 #include "cmds.h"
+#include "monitor.h"
 #include "statline.h"
+#include "tty.h"
 
 /* How long a command may wait for its OK or ERR. A board replies between two
  * MCS; the slowest (the uno under simavr) takes well under a second for one. */
 #define MON_REPLY_MS 5000
-#define MON_MAX_SEND 32
-/* J values the sparkline remembers (it shows as many as the terminal fits). */
-#define MON_SPARK 64
 
 static const cli_flag_t monitor_flags[] = {
     {"baud", "rate", "115200", "line speed of a tty DEVICE (raw, 8N1)"},
@@ -55,67 +52,6 @@ static const cli_cmd_t monitor_cmd = {
     "A command with no reply within 5 s is reported and the next one is sent.\n"
     "Example: antjam monitor /dev/ttyACM0 --send 'set rho 0.08' --send run --csv run.csv\n"};
 
-static const struct {
-    unsigned long rate;
-    speed_t code;
-} speeds[] = {
-    {1200, B1200}, {2400, B2400}, {4800, B4800}, {9600, B9600}, {19200, B19200},
-    {38400, B38400},
-#ifdef B57600
-    {57600, B57600},
-#endif
-#ifdef B115200
-    {115200, B115200},
-#endif
-#ifdef B230400
-    {230400, B230400},
-#endif
-#ifdef B460800
-    {460800, B460800},
-#endif
-#ifdef B921600
-    {921600, B921600},
-#endif
-#ifdef B1000000
-    {1000000, B1000000},
-#endif
-#ifdef B2000000
-    {2000000, B2000000},
-#endif
-};
-#define NSPEEDS (sizeof speeds / sizeof speeds[0])
-
-typedef struct {
-    const char *dev;
-    int fd;
-    int tty_saved;
-    struct termios saved;
-    /* the line being received */
-    char buf[SL_MAX_LINE + 1];
-    size_t len; /* SL_MAX_LINE + 1: too long, the rest is dropped */
-    int cr;     /* the last byte was CR: an LF right after it ends nothing */
-    sl_state_t st;
-    sl_line_t line;
-    unsigned long accepted, bad, other;
-    /* commands */
-    const char *send[MON_MAX_SEND];
-    unsigned nsend, next;
-    int awaiting;
-    int64_t reply_deadline;
-    /* output */
-    FILE *csv;
-    const char *csv_path;
-    char csv_hdr[SL_MAX_LINE + 1]; /* the CSV's header line, "" until the first record */
-    int csv_warned;
-    int live;
-    int live_open; /* the live line is on the screen, without its line end */
-    char last[SL_MAX_LINE + 1]; /* the latest record as text, for the live view */
-    double spark[MON_SPARK];
-    unsigned nspark;
-    /* the end */
-    int done;
-    int status;
-} mon_t;
 
 static volatile sig_atomic_t interrupted;
 
@@ -177,158 +113,14 @@ static int take_words(cli_args_t *a, int argc, char **argv, char **rest, int *nr
 static int parse_baud(const cli_args_t *a, speed_t *code)
 {
     uint64_t rate;
-    unsigned i;
     char list[160];
-    size_t n = 0;
     int err = cli_u64(a, "baud", cli_text(a, "baud"), UINT64_MAX, &rate);
     if (err)
         return err;
-    for (i = 0; i < NSPEEDS; i++)
-        if (speeds[i].rate == rate) {
-            *code = speeds[i].code;
-            return CLI_OK;
-        }
-    list[0] = '\0';
-    for (i = 0; i < NSPEEDS && n < sizeof list - 12; i++)
-        n += (size_t)snprintf(list + n, sizeof list - n, "%s%lu", i ? " " : "", speeds[i].rate);
+    if (rate <= 0xFFFFFFFFu && tty_speed((unsigned long)rate, code) == 0)
+        return CLI_OK;
+    tty_speed_list(list, sizeof list);
     return cli_fail(a, "baud", "unsupported speed %s (one of %s)", cli_text(a, "baud"), list);
-}
-
-/* Raw 8N1 at the given speed: no echo, no line editing, no CR/LF translation,
- * no flow control, and CLOCAL so a port without modem lines still opens. */
-static int set_line(mon_t *m, speed_t speed)
-{
-    struct termios t;
-    if (tcgetattr(m->fd, &m->saved) != 0)
-        return -1;
-    m->tty_saved = 1;
-    t = m->saved;
-    t.c_iflag &= ~(tcflag_t)(IGNBRK | BRKINT | PARMRK | ISTRIP | INLCR | IGNCR | ICRNL | IXON |
-                             IXOFF | IXANY);
-    t.c_oflag &= ~(tcflag_t)OPOST;
-    t.c_lflag &= ~(tcflag_t)(ECHO | ECHONL | ICANON | ISIG | IEXTEN);
-    t.c_cflag &= ~(tcflag_t)(CSIZE | PARENB | CSTOPB);
-#ifdef CRTSCTS
-    t.c_cflag &= ~(tcflag_t)CRTSCTS;
-#endif
-    t.c_cflag |= CS8 | CREAD | CLOCAL;
-    t.c_cc[VMIN] = 1;
-    t.c_cc[VTIME] = 0;
-    if (cfsetispeed(&t, speed) != 0 || cfsetospeed(&t, speed) != 0)
-        return -1;
-    return tcsetattr(m->fd, TCSANOW, &t);
-}
-
-/* ---- output ---------------------------------------------------------------- */
-
-/* "key=value key=value", the form antjam sca prints. */
-static void fields_text(const sl_line_t *l, unsigned from, char *out, size_t size)
-{
-    size_t n = 0;
-    unsigned i;
-    out[0] = '\0';
-    for (i = from; i < l->n && n < size; i++)
-        n += (size_t)snprintf(out + n, size - n, "%s%s=%s", i > from ? " " : "", l->key[i],
-                              l->val[i]);
-}
-
-static unsigned term_cols(void)
-{
-    struct winsize ws;
-    if (ioctl(STDOUT_FILENO, TIOCGWINSZ, &ws) == 0 && ws.ws_col > 0)
-        return ws.ws_col;
-    return 80;
-}
-
-/* The live view, one line redrawn in place: the latest values, a sparkline of
- * J scaled to the range it shows, the bad-line count. */
-static void live_draw(mon_t *m)
-{
-    static const char *const blocks[8] = {"\u2581", "\u2582", "\u2583", "\u2584",
-                                          "\u2585", "\u2586", "\u2587", "\u2588"};
-    char tail[40];
-    unsigned cols = term_cols(), w, i;
-    size_t used;
-    double lo, hi;
-    snprintf(tail, sizeof tail, "  bad=%lu", m->bad);
-    used = strlen(m->last) + strlen(tail) + 2u;
-    w = m->nspark < MON_SPARK ? m->nspark : MON_SPARK;
-    if (used + w + 1u > cols)
-        w = used + 1u < cols ? (unsigned)(cols - 1u - used) : 0u;
-    m->live_open = 1;
-    fputs("\r\033[K", stdout);
-    fputs(m->last[0] ? m->last : "waiting for stats lines", stdout);
-    if (w) {
-        unsigned first = m->nspark - w;
-        lo = hi = m->spark[first % MON_SPARK];
-        for (i = first; i < m->nspark; i++) {
-            double v = m->spark[i % MON_SPARK];
-            lo = v < lo ? v : lo;
-            hi = v > hi ? v : hi;
-        }
-        fputs("  ", stdout);
-        for (i = first; i < m->nspark; i++) {
-            double v = m->spark[i % MON_SPARK];
-            int level = hi > lo ? (int)((v - lo) / (hi - lo) * 7.0 + 0.5) : (hi > 0 ? 3 : 0);
-            fputs(blocks[level < 0 ? 0 : level > 7 ? 7 : level], stdout);
-        }
-    }
-    fputs(tail, stdout);
-    fflush(stdout);
-}
-
-/* End the live line, so that what follows starts on a line of its own. */
-static void live_close(mon_t *m)
-{
-    if (m->live_open)
-        fputc('\n', stdout);
-    m->live_open = 0;
-}
-
-static void live_record(mon_t *m, const sl_line_t *l)
-{
-    /* SCA lines show J, S, n, v; Langevin lines (no S) show n, J. */
-    static const char *const sca_keys[] = {"J", "S", "n", "v", NULL};
-    static const char *const lgv_keys[] = {"n", "J", NULL};
-    const char *const *k = sl_field(l, "S") ? sca_keys : lgv_keys;
-    const char *j = sl_field(l, "J");
-    size_t n = (size_t)snprintf(m->last, sizeof m->last, "t=%s", l->val[0]);
-    for (; *k && n < sizeof m->last; k++) {
-        const char *v = sl_field(l, *k);
-        if (v)
-            n += (size_t)snprintf(m->last + n, sizeof m->last - n, "  %s=%s", *k, v);
-    }
-    if (j && strcmp(j, "inf") != 0) {
-        m->spark[m->nspark % MON_SPARK] = strtod(j, NULL);
-        m->nspark++;
-        /* keep the index small; the ring only needs it modulo MON_SPARK */
-        if (m->nspark >= 2u * MON_SPARK)
-            m->nspark -= MON_SPARK;
-    }
-    live_draw(m);
-}
-
-static void csv_record(mon_t *m, const sl_line_t *l)
-{
-    char hdr[SL_MAX_LINE + 1];
-    size_t n = 0;
-    unsigned i;
-    hdr[0] = '\0';
-    for (i = 0; i < l->n && n < sizeof hdr; i++)
-        n += (size_t)snprintf(hdr + n, sizeof hdr - n, "%s%s", i ? "," : "", l->key[i]);
-    if (!m->csv_hdr[0]) {
-        memcpy(m->csv_hdr, hdr, sizeof hdr);
-        fprintf(m->csv, "%s\n", hdr);
-    } else if (strcmp(hdr, m->csv_hdr) != 0) {
-        if (!m->csv_warned)
-            fprintf(stderr, "antjam monitor: %s: a record with the fields %s, not %s: "
-                            "not written\n", m->csv_path, hdr, m->csv_hdr);
-        m->csv_warned = 1;
-        return;
-    }
-    for (i = 0; i < l->n; i++)
-        fprintf(m->csv, "%s%s", i ? "," : "", l->val[i]);
-    fputc('\n', m->csv);
 }
 
 /* ---- input ----------------------------------------------------------------- */
@@ -347,11 +139,11 @@ static void on_line(mon_t *m)
     case SL_RECORD:
         m->accepted++;
         if (m->csv)
-            csv_record(m, l);
+            mon_csv_record(m, l);
         if (m->live) {
-            live_record(m, l);
+            mon_live_record(m, l);
         } else {
-            fields_text(l, 0, text, sizeof text);
+            mon_fields_text(l, 0, text, sizeof text);
             printf("%s\n", text);
         }
         break;
@@ -360,15 +152,15 @@ static void on_line(mon_t *m)
         break;
     case SL_END:
         m->accepted++;
-        live_close(m);
-        fields_text(l, 0, text, sizeof text);
+        mon_live_close(m);
+        mon_fields_text(l, 0, text, sizeof text);
         printf("end %s\n", text);
         finish(m, CLI_OK);
         break;
     case SL_BAD_SUM:
         m->bad++;
         if (m->live)
-            live_draw(m);
+            mon_live_draw(m);
         break;
     case SL_OK:
         if (m->awaiting) {
@@ -377,7 +169,7 @@ static void on_line(mon_t *m)
         }
         break;
     case SL_ERR:
-        live_close(m);
+        mon_live_close(m);
         if (m->awaiting)
             fprintf(stderr, "antjam monitor: '%s': ERR %u %s\n", m->send[m->next], l->code,
                     l->text);
@@ -440,7 +232,7 @@ static int send_cmd(mon_t *m, const char *cmd)
 
 static void closed(mon_t *m)
 {
-    live_close(m);
+    mon_live_close(m);
     fprintf(stderr, "antjam monitor: %s: device closed before the end line\n", m->dev);
     finish(m, CLI_EXIT_FAIL);
 }
@@ -454,7 +246,7 @@ static void run(mon_t *m, int64_t timeout_ms, const char *timeout_text)
         int64_t now, wait = -1;
         ssize_t r;
         if (interrupted) {
-            live_close(m);
+            mon_live_close(m);
             fprintf(stderr, "antjam monitor: interrupted\n");
             finish(m, CLI_EXIT_FAIL);
             break;
@@ -476,7 +268,7 @@ static void run(mon_t *m, int64_t timeout_ms, const char *timeout_text)
             continue;
         }
         if (deadline && now >= deadline) {
-            live_close(m);
+            mon_live_close(m);
             fprintf(stderr, "antjam monitor: %s: timeout: no end line within %s s\n", m->dev,
                     timeout_text);
             finish(m, CLI_EXIT_FAIL);
@@ -541,11 +333,14 @@ int cmd_monitor(int argc, char **argv)
             fprintf(stderr, "antjam monitor: %s: %s\n", m.dev, strerror(errno));
             return CLI_EXIT_USAGE;
         }
-        if (isatty(m.fd) && set_line(&m, speed) != 0) {
-            fprintf(stderr, "antjam monitor: %s: cannot set the line: %s\n", m.dev,
-                    strerror(errno));
-            close(m.fd);
-            return CLI_EXIT_USAGE;
+        if (isatty(m.fd)) {
+            if (tty_raw(m.fd, speed, &m.saved) != 0) {
+                fprintf(stderr, "antjam monitor: %s: cannot set the line: %s\n", m.dev,
+                        strerror(errno));
+                close(m.fd);
+                return CLI_EXIT_USAGE;
+            }
+            m.tty_saved = 1;
         }
     }
     if (cli_given(&a, "csv")) {
@@ -569,9 +364,9 @@ int cmd_monitor(int argc, char **argv)
     sigaction(SIGHUP, &sa, NULL);
 
     if (m.live)
-        live_draw(&m);
+        mon_live_draw(&m);
     run(&m, (int64_t)timeout_ms, cli_text(&a, "timeout"));
-    live_close(&m);
+    mon_live_close(&m);
     fflush(stdout);
     fprintf(stderr, "antjam monitor: %lu lines accepted, %lu with a bad checksum, %lu other "
                     "lines\n", m.accepted, m.bad, m.other);

@@ -1,20 +1,12 @@
 /* statline.c - the protocol's lines, checked byte by byte (docs/protocol.md). */
 #include <string.h>
+#include "cksum.h"
 #include "statline.h"
 
 void sl_init(sl_state_t *st)
 {
     st->ncols = 0;
     st->hdr[0] = '\0';
-}
-
-unsigned sl_checksum(const char *s, size_t n)
-{
-    unsigned x = 0;
-    size_t i;
-    for (i = 0; i < n; i++)
-        x ^= (unsigned char)s[i];
-    return x;
 }
 
 static int is_digit(char c)
@@ -314,7 +306,7 @@ sl_kind_t sl_parse(sl_state_t *st, const char *line, size_t len, sl_line_t *out)
         hex_value(line[len - 1]) >= 0) {
         unsigned sum = (unsigned)(hex_value(line[len - 2]) * 16 + hex_value(line[len - 1]));
         body = len - 3;
-        if (sl_checksum(line, body) != sum) {
+        if (cks_xor(line, (unsigned)body) != sum) {
             out->buf[0] = '\0';
             return out->kind = SL_BAD_SUM;
         }

@@ -1,7 +1,7 @@
 /* statline.h - one received line of the antjam serial protocol (docs/protocol.md,
  * version 1), classified and checked: stats records (text key=value or csv rows),
  * the end-of-run line, the csv header, the banner, replies, echoed commands, and
- * lines whose *hh checksum fails. Owns sl_kind_t, sl_line_t and sl_state_t.
+ * lines whose *hh checksum (core/cksum.h) fails. Owns sl_kind_t, sl_line_t and sl_state_t.
  *
  * No allocation, no I/O, no floating point: the parser copies the line into a
  * caller-placed sl_line_t and keeps every number as its decimal text, so that
@@ -71,8 +71,5 @@ sl_kind_t sl_parse(sl_state_t *st, const char *line, size_t len, sl_line_t *out)
 
 /* The value of field `key` in a record or end line, or NULL. */
 const char *sl_field(const sl_line_t *l, const char *key);
-
-/* The protocol's checksum: the XOR of the n bytes at s. */
-unsigned sl_checksum(const char *s, size_t n);
 
 #endif

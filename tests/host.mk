@@ -52,8 +52,9 @@ FUZZ_FLAGS := -std=c99 -Wall -Wextra -Wpedantic -Werror -g -O1 \
 FUZZ_TIME ?= 30
 check-fuzz: fuzz-statline fuzz-console
 
-# The monitor's line parser (cli/statline.c) with the checksum it uses (core/cksum.c).
-build/fuzz/fuzz_statline: tests/fuzz/fuzz_statline.c cli/statline.c cli/statline.h core/cksum.c
+# The monitor's line parser (cli/statline.c) with the checksum it uses (core/cksum.c,
+# which prints through core/fmt.c).
+build/fuzz/fuzz_statline: tests/fuzz/fuzz_statline.c cli/statline.c cli/statline.h core/cksum.c core/fmt.c
 	@mkdir -p $(dir $@)
 	@echo "  FUZZCC  $@"
 	@$(FUZZ_CC) $(FUZZ_FLAGS) -Icli -Icore $(filter %.c,$^) -o $@

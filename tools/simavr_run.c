@@ -24,12 +24,12 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/select.h>
-#include <termios.h>
 #include <unistd.h>
 
 #include <simavr/avr_uart.h>
 #include <simavr/sim_avr.h>
 #include <simavr/sim_elf.h>
+#include "tty.h"
 
 #define GPIOR0_DATA_ADDR 0x3E /* I/O 0x1E */
 
@@ -111,7 +111,6 @@ static void feed_input(void)
  * sends them), its slave side held open; returns its path. */
 static const char *open_pty(void)
 {
-    struct termios t;
     const char *name;
     int slave;
     pty_fd = posix_openpt(O_RDWR | O_NOCTTY);
@@ -121,18 +120,10 @@ static const char *open_pty(void)
         exit(2);
     }
     slave = open(name, O_RDWR | O_NOCTTY);
-    if (slave < 0 || tcgetattr(slave, &t) != 0) {
+    if (slave < 0 || tty_raw(slave, B115200, NULL) != 0) {
         perror("simavr_run: cannot open the pseudo-terminal");
         exit(2);
     }
-    t.c_iflag &= ~(tcflag_t)(IGNBRK | BRKINT | PARMRK | ISTRIP | INLCR | IGNCR | ICRNL | IXON);
-    t.c_oflag &= ~(tcflag_t)OPOST;
-    t.c_lflag &= ~(tcflag_t)(ECHO | ECHONL | ICANON | ISIG | IEXTEN);
-    t.c_cflag &= ~(tcflag_t)(CSIZE | PARENB);
-    t.c_cflag |= CS8;
-    t.c_cc[VMIN] = 1;
-    t.c_cc[VTIME] = 0;
-    tcsetattr(slave, TCSANOW, &t);
     fcntl(pty_fd, F_SETFL, fcntl(pty_fd, F_GETFL) | O_NONBLOCK);
     in_fd = pty_fd;
     return name; /* the slave stays open until the runner exits */

@@ -14,7 +14,8 @@ EMU_RUN = timeout 900 $(SIMAVR_RUN) -m $(AVR_MCU) -f $(F_CPU)
 EMU_PTY = $(SIMAVR_RUN) --pty -m $(AVR_MCU) -f $(F_CPU)
 BENCH_RUN = $(EMU_RUN)
 
-$(SIMAVR_RUN): tools/simavr_run.c
+# The pty's raw set-up is the host application's (cli/tty.c).
+$(SIMAVR_RUN): tools/simavr_run.c cli/tty.c cli/tty.h
 	@mkdir -p $(dir $@)
 	@echo "  HOSTCC  $@"
-	@cc -std=c99 -O2 -Wall -Wextra -Werror $< -lsimavr -o $@
+	@cc -std=c99 -O2 -Wall -Wextra -Werror -Icli $(filter %.c,$^) -lsimavr -o $@

@@ -1,0 +1,70 @@
+/* monitor.h - antjam monitor's state (cmd_monitor.c reads the line and sends
+ * the commands) and its output side (monitor_out.c: the records as text, as
+ * CSV, and the live view on a terminal). Owns mon_t.
+ */
+#ifndef MONITOR_H
+#define MONITOR_H
+
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <termios.h>
+#include "statline.h"
+
+/* How long a command may wait for its OK or ERR. A board replies between two
+ * MCS; the slowest (the uno under simavr) takes well under a second for one. */
+#define MON_REPLY_MS 5000
+#define MON_MAX_SEND 32
+/* J values the sparkline remembers (it shows as many as the terminal fits). */
+#define MON_SPARK 64
+
+typedef struct {
+    const char *dev;
+    int fd;
+    int tty_saved;
+    struct termios saved;
+    /* the line being received */
+    char buf[SL_MAX_LINE + 1];
+    size_t len; /* SL_MAX_LINE + 1: too long, the rest is dropped */
+    int cr;     /* the last byte was CR: an LF right after it ends nothing */
+    sl_state_t st;
+    sl_line_t line;
+    unsigned long accepted, bad, other;
+    /* commands */
+    const char *send[MON_MAX_SEND];
+    unsigned nsend, next;
+    int awaiting;
+    int64_t reply_deadline;
+    /* output */
+    FILE *csv;
+    const char *csv_path;
+    char csv_hdr[SL_MAX_LINE + 1]; /* the CSV's header line, "" until the first record */
+    int csv_warned;
+    int live;
+    int live_open; /* the live line is on the screen, without its line end */
+    char last[SL_MAX_LINE + 1]; /* the latest record as text, for the live view */
+    double spark[MON_SPARK];
+    unsigned nspark;
+    /* the end */
+    int done;
+    int status;
+} mon_t;
+
+/* "key=value key=value" from field `from` on, the form antjam sca prints. */
+void mon_fields_text(const sl_line_t *l, unsigned from, char *out, size_t size);
+
+/* The live view, one line redrawn in place: the latest values, a sparkline of
+ * J scaled to the range it shows, the bad-line count. */
+void mon_live_draw(mon_t *m);
+
+/* End the live line, so that what follows starts on a line of its own. */
+void mon_live_close(mon_t *m);
+
+/* A record into the live view (its values, J into the sparkline), redrawn. */
+void mon_live_record(mon_t *m, const sl_line_t *l);
+
+/* A record as a CSV row under the header of the first; a record with other
+ * fields is not written (one warning on stderr). */
+void mon_csv_record(mon_t *m, const sl_line_t *l);
+
+#endif
