@@ -13,24 +13,7 @@ fi
 AJ=$1
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT HUP INT TERM
-passed=0
-failed=0
-
-ok() {
-    passed=$((passed + 1))
-    echo "ok - $1"
-}
-fail() {
-    failed=$((failed + 1))
-    echo "FAIL - $1"
-    if [ $# -gt 1 ]; then echo "  $2"; fi
-}
-# check NAME CMD...: CMD must succeed.
-check() {
-    name=$1
-    shift
-    if "$@"; then ok "$name"; else fail "$name"; fi
-}
+. "$(dirname "$0")/lib.sh"
 
 # run ARGS...: run antjam, leaving stdout in $T/out, stderr in $T/err, status in $rc.
 run() {
@@ -619,5 +602,4 @@ check "leaving: the header, 6 rows, then one fit line per f with the paper's b" 
 check "leaving: the paper's A at f = 0 is 1 / (20 Q) = 0.0526316" \
     grep -q '^# fit f=0: .*paper: b=1.85 A=0.0526316$' "$T/l1"
 
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+summary

@@ -14,8 +14,7 @@ if [ $# -lt 2 ]; then
 fi
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT HUP INT TERM
-passed=0
-failed=0
+. "$(dirname "$0")/lib.sh"
 
 # Each line one command: the default run, the bistable point (many wedge and
 # tail draws), a coarse step that reflects often, walls hit at every step,
@@ -59,13 +58,10 @@ while read -r cmd; do
         fi
     done
     if [ -z "$bad" ] && [ -s "$T/want.$i" ]; then
-        passed=$((passed + 1))
-        echo "ok - antjam $cmd: $# builds, the same $(wc -c <"$T/want.$i" | tr -d ' ') bytes"
+        ok "antjam $cmd: $# builds, the same $(wc -c <"$T/want.$i" | tr -d ' ') bytes"
     else
-        failed=$((failed + 1))
-        echo "FAIL - antjam $cmd: differs from $first in:$bad"
+        fail "antjam $cmd: differs from $first in:$bad"
     fi
 done <"$T/cmds"
 
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+summary

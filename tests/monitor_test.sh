@@ -30,22 +30,7 @@ stop_emu() {
 }
 trap 'stop_emu; rm -rf "$T"' EXIT
 trap 'exit 1' HUP INT TERM
-passed=0
-failed=0
-ok() {
-    passed=$((passed + 1))
-    echo "ok - $1"
-}
-fail() {
-    failed=$((failed + 1))
-    echo "FAIL - $1"
-    if [ $# -gt 1 ]; then printf '%s\n' "$2" | sed 's/^/  /'; fi
-}
-check() {
-    name=$1
-    shift
-    if "$@"; then ok "$name"; else fail "$name"; fi
-}
+. "$(dirname "$0")/lib.sh"
 
 # ck TEXT: TEXT as the board sends it, "*hh" (the XOR of its bytes) and CR LF.
 ck() {
@@ -338,5 +323,4 @@ for spec in "$@"; do
     echo "# $board: $(($(date +%s) - start)) s"
 done
 
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+summary

@@ -6,6 +6,7 @@
 # build/fuzz/NAME.log. Prints "ok - ..." or "FAIL - ...", then the closing
 # "N passed, M failed" that tools/counted.sh counts.
 set -u
+. "$(dirname "$0")/../tests/lib.sh"
 name=$1
 bin=$2
 corpus=$3
@@ -18,11 +19,10 @@ mkdir -p "$dir/$name-corpus"
 status=$?
 runs=$(sed -n 's/^Done \([0-9]*\) runs in \([0-9]*\) second.*/\1 runs in \2 s/p' "$dir/$name.log")
 if [ "$status" = 0 ]; then
-    echo "ok - $name: $runs from $(find "$corpus" -type f | wc -l | tr -d ' ') seeds, no crash"
-    echo "1 passed, 0 failed"
-    exit 0
+    ok "$name: $runs from $(find "$corpus" -type f | wc -l | tr -d ' ') seeds, no crash"
+    summary
+    exit
 fi
-echo "FAIL - $name: libFuzzer exited with status $status (log: $dir/$name.log)"
+fail "$name: libFuzzer exited with status $status (log: $dir/$name.log)"
 grep -E '^(==[0-9]+==ERROR|SUMMARY|artifact_prefix|Test unit written)' "$dir/$name.log" | head -n 10
-echo "0 passed, 1 failed"
-exit 1
+summary

@@ -5,6 +5,7 @@
 # (the board's CRLF line ends aside). KIND names the run (sca, lgv) in the
 # messages and in the files kept in build/BOARD/ident-KIND-*.
 set -u
+. "$(dirname "$0")/../tests/lib.sh"
 board=$1 kind=$2
 dir=build/$board
 pre=$dir/ident-$kind
@@ -25,18 +26,17 @@ tr -d '\r' <"$pre-board.raw" | grep -E '^(t=|end )' | perl -ne '
     print "$_   <- bad or missing checksum\n";
 ' >"$pre-board.txt"
 if [ "$status" != 0 ]; then
-    echo "FAIL - $board ($kind): the identity firmware exited with status $status"
+    fail "$board ($kind): the identity firmware exited with status $status"
     cat "$pre-board.err"
-    echo "0 passed, 1 failed"
-    exit 1
+    summary
+    exit
 fi
 n=$(wc -l <"$pre-host-lines.txt")
 if [ "$n" -gt 0 ] && cmp -s "$pre-host-lines.txt" "$pre-board.txt"; then
-    echo "ok - $board ($kind) prints the host's $n stats lines byte for byte, checksums good"
-    echo "1 passed, 0 failed"
-    exit 0
+    ok "$board ($kind) prints the host's $n stats lines byte for byte, checksums good"
+    summary
+    exit
 fi
-echo "FAIL - $board ($kind) differs from the host:"
+fail "$board ($kind) differs from the host:"
 diff "$pre-host-lines.txt" "$pre-board.txt" | head -n 10
-echo "0 passed, 1 failed"
-exit 1
+summary

@@ -1,0 +1,31 @@
+# lib.sh - what every test script shares: ok, fail and check print one line
+# per check and count it; summary prints the closing "N passed, M failed"
+# (the line tools/counted.sh reads, always a runner's last) and fails when a
+# check did. Sourced, from tests/ or tools/:
+#   . "$(dirname "$0")/lib.sh"          . "$(dirname "$0")/../tests/lib.sh"
+passed=0
+failed=0
+
+ok() {
+    passed=$((passed + 1))
+    echo "ok - $1"
+}
+
+# fail NAME [DETAIL]: DETAIL's lines follow, indented by two spaces.
+fail() {
+    failed=$((failed + 1))
+    echo "FAIL - $1"
+    if [ $# -gt 1 ]; then printf '%s\n' "$2" | sed 's/^/  /'; fi
+}
+
+# check NAME CMD...: CMD must succeed.
+check() {
+    name=$1
+    shift
+    if "$@"; then ok "$name"; else fail "$name"; fi
+}
+
+summary() {
+    echo "$passed passed, $failed failed"
+    [ "$failed" -eq 0 ]
+}
