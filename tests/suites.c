@@ -29,6 +29,7 @@ const ut_suite_t *const all_suites[] = {
     &suite_reduced_host,
     &suite_langevin_stats,
     &suite_fit,
+    &suite_options,
     &suite_exact_chain,
     &suite_engine_equiv,
     &suite_multispin,

@@ -26,6 +26,7 @@ extern const ut_suite_t suite_normal_stats;
 extern const ut_suite_t suite_reduced_host;
 extern const ut_suite_t suite_langevin_stats;
 extern const ut_suite_t suite_fit;
+extern const ut_suite_t suite_options;
 extern const ut_suite_t suite_exact_chain;
 extern const ut_suite_t suite_engine_equiv;
 extern const ut_suite_t suite_multispin;
