@@ -9,6 +9,40 @@
 #                                              engine (not with NO_RFREE)
 #   build/<board>/antjam-ident-lgv.elf         the same for a Langevin run
 #   build/<board>/antjam-tests.elf             the unit tests that fit a board
+#
+# Board options: every variable a board.mk may set, in one list (the README's
+# Boards section points here). Unset means the default.
+#
+#   Describing the board (required)
+#   ARCH               cortex-m, riscv or avr: boards/arch/$(ARCH)/arch.mk
+#   CPU_FLAGS          the compiler's CPU flags (-mcpu=..., -mmcu=...)
+#   BOARD_SRC          the port (port/port.h) and any board sources
+#   LDSCRIPT           the memory map (not avr: avr-libc's own)
+#   IMAGE              hex or bin: the image made next to antjam.elf
+#   QEMU_MACHINE       the emulator and machine (cortex-m, riscv)
+#   AVR_MCU, F_CPU     the MCU and clock in Hz (avr, for simavr)
+#
+#   Capacity and features
+#   BOARD_CFLAGS       added compiler flags; the core's own options
+#                      (ANTJAM_WORD_BITS, ANTJAM_NO_RFREE, AJ_ROM, ...) are
+#                      -D flags here, documented in core/aj_config.h
+#   FW_MAX_L           ANTJAM_MAX_L of the firmware (default 500)
+#   NO_LANGEVIN = 1    the console with the SCA alone (-DANTJAM_NO_LANGEVIN);
+#                      the Langevin identity firmware runs without the console
+#   -DANTJAM_NO_RFREE  (in BOARD_CFLAGS) the sequential engine alone: no
+#                      rejection-free identity firmware, and make size skips it
+#
+#   Tests
+#   BOARD_TEST_EXCLUDE suites of features the board leaves out (tests/*.c)
+#   TEST_MAX_L         build the tests with this ANTJAM_MAX_L, in $(BUILD)/t,
+#                      to fit a small RAM
+#   TEST_BUILD = 1     set by firmware.mk (not by a board) in that test build,
+#                      for a board.mk's flags of the tests only
+#   TEST_SPLIT = 1     one test image per suite, run one after another
+#
+#   Footprint
+#   SIZE_BUDGET        "flash ram stack" in bytes: make size fails a board
+#                      over any of them (tools/size.sh)
 
 FW_MAX_L ?= 500
 BOARD_CFLAGS += -Os -g -DANTJAM_MAX_L=$(FW_MAX_L) -DANTJAM_BOARD -fno-tree-loop-distribute-patterns
