@@ -61,21 +61,14 @@ static void run_point(void *ctx, unsigned i, const aj_out_t *out)
     static eng_t e;
     const sca_t *s = eng_sca(&e);
     const leaving_t *w = ctx;
-    scaopt_t o = w->o;
+    uint16_t N = w->N[i % w->nn];
     aj_ratio_t r;
-    uint64_t k;
-    o.p.f = w->f[i / w->nn];
-    o.p.N = w->N[i % w->nn];
-    o.p.L = (uint16_t)((o.p.N + 20u) / 2u);
-    o.p.seed = scaopt_point_seed(w->o.p.seed, o.p.N, o.p.f);
-    scaopt_start(&e, &o);
-    for (k = 0; k < o.mcs; k++)
-        eng_mcs(&e);
-    fmt_u64(out, o.p.N);
+    scaopt_run_point(&e, &w->o, w->f[i / w->nn], (uint16_t)((N + 20u) / 2u), N);
+    fmt_u64(out, s->p.N);
     fmt_char(out, ',');
-    rec_prob(out, o.p.f);
+    rec_prob(out, s->p.f);
     fmt_char(out, ',');
-    fmt_str(out, eng_name(o.engine));
+    fmt_str(out, eng_name(w->o.engine));
     fmt_char(out, ',');
     sca_n_bar(&s->c, &r);
     fmt_ratio_trim(out, r.num, r.den, 9);

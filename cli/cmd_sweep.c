@@ -93,17 +93,9 @@ static void run_point(void *ctx, unsigned i, const aj_out_t *out)
     static eng_t e;
     const sca_t *s = eng_sca(&e);
     const sweep_t *w = ctx;
-    scaopt_t o = w->o;
     unsigned in = i % w->nn;
-    uint64_t k;
-    o.p.f = w->f[i / w->nn];
-    o.p.L = w->L[in];
-    o.p.N = w->N[in];
-    o.p.seed = scaopt_point_seed(w->o.p.seed, o.p.N, o.p.f);
-    scaopt_start(&e, &o);
-    for (k = 0; k < o.mcs; k++)
-        eng_mcs(&e);
-    rec_csv_row(out, &s->p, o.engine, o.burn, &s->c);
+    scaopt_run_point(&e, &w->o, w->f[i / w->nn], w->L[in], w->N[in]);
+    rec_csv_row(out, &s->p, w->o.engine, w->o.burn, &s->c);
 }
 
 /* The multispin engine's word wi: points MS_SLOTS wi .. (the last word may

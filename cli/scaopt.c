@@ -194,6 +194,19 @@ void scaopt_start(eng_t *e, const scaopt_t *o)
     sca_reset_counts(eng_sca(e));
 }
 
+void scaopt_run_point(eng_t *e, const scaopt_t *o, prob_t f, uint16_t L, uint16_t N)
+{
+    scaopt_t pt = *o;
+    uint64_t k;
+    pt.p.f = f;
+    pt.p.L = L;
+    pt.p.N = N;
+    pt.p.seed = scaopt_point_seed(o->p.seed, N, f);
+    scaopt_start(e, &pt);
+    for (k = 0; k < pt.mcs; k++)
+        eng_mcs(e);
+}
+
 const cli_flag_t scaopt_point_flags[] = {
     {"N", "n", NULL, "number of particles, 1 .. 2L-1 (even for --init pbc)"},
     {"rho", "r", NULL, "density N / (2L) instead of --N: N = round(rho * 2L) "

@@ -38,24 +38,25 @@ static int printable(const char *s, size_t n)
     return 1;
 }
 
-static int valid_key(const char *s)
+/* Whether s is not empty and each of its characters is ok. */
+static int all_of(const char *s, int (*ok)(char))
 {
     if (!*s)
         return 0;
     for (; *s; s++)
-        if (!is_key_char(*s))
+        if (!ok(*s))
             return 0;
     return 1;
 }
 
+static int valid_key(const char *s)
+{
+    return all_of(s, is_key_char);
+}
+
 static int valid_whole(const char *s)
 {
-    if (!*s)
-        return 0;
-    for (; *s; s++)
-        if (!is_digit(*s))
-            return 0;
-    return 1;
+    return all_of(s, is_digit);
 }
 
 /* What fmt_ratio prints: digits with an optional fraction, or "inf" (a ratio
