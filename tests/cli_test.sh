@@ -602,4 +602,4 @@ check "leaving: the header, 6 rows, then one fit line per f with the paper's b" 
 check "leaving: the paper's A at f = 0 is 1 / (20 Q) = 0.0526316" \
     grep -q '^# fit f=0: .*paper: b=1.85 A=0.0526316$' "$T/l1"
 
-summary
+tally

@@ -64,4 +64,4 @@ while read -r cmd; do
     fi
 done <"$T/cmds"
 
-summary
+tally

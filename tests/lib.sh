@@ -1,5 +1,5 @@
 # lib.sh - what every test script shares: ok, fail and check print one line
-# per check and count it; summary prints the closing "N passed, M failed"
+# per check and count it; tally prints the closing "N passed, M failed"
 # (the line tools/counted.sh reads, always a runner's last) and fails when a
 # check did. Sourced, from tests/ or tools/:
 #   . "$(dirname "$0")/lib.sh"          . "$(dirname "$0")/../tests/lib.sh"
@@ -25,7 +25,7 @@ check() {
     if "$@"; then ok "$name"; else fail "$name"; fi
 }
 
-summary() {
+tally() {
     echo "$passed passed, $failed failed"
     [ "$failed" -eq 0 ]
 }

@@ -323,4 +323,4 @@ for spec in "$@"; do
     echo "# $board: $(($(date +%s) - start)) s"
 done
 
-summary
+tally

@@ -20,9 +20,9 @@ status=$?
 runs=$(sed -n 's/^Done \([0-9]*\) runs in \([0-9]*\) second.*/\1 runs in \2 s/p' "$dir/$name.log")
 if [ "$status" = 0 ]; then
     ok "$name: $runs from $(find "$corpus" -type f | wc -l | tr -d ' ') seeds, no crash"
-    summary
+    tally
     exit
 fi
 fail "$name: libFuzzer exited with status $status (log: $dir/$name.log)"
 grep -E '^(==[0-9]+==ERROR|SUMMARY|artifact_prefix|Test unit written)' "$dir/$name.log" | head -n 10
-summary
+tally

@@ -28,15 +28,15 @@ tr -d '\r' <"$pre-board.raw" | grep -E '^(t=|end )' | perl -ne '
 if [ "$status" != 0 ]; then
     fail "$board ($kind): the identity firmware exited with status $status"
     cat "$pre-board.err"
-    summary
+    tally
     exit
 fi
 n=$(wc -l <"$pre-host-lines.txt")
 if [ "$n" -gt 0 ] && cmp -s "$pre-host-lines.txt" "$pre-board.txt"; then
     ok "$board ($kind) prints the host's $n stats lines byte for byte, checksums good"
-    summary
+    tally
     exit
 fi
 fail "$board ($kind) differs from the host:"
 diff "$pre-host-lines.txt" "$pre-board.txt" | head -n 10
-summary
+tally
