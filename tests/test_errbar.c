@@ -1,4 +1,4 @@
-/* test_errbar.c - the sweep's error bars (boards/host/errbar.h) against the
+/* test_errbar.c - the sweep's error bars (cli/errbar.h) against the
  * spread of independent seeds, host only.
  *
  * At a fixed point, the variance sigma^2 of one run's estimate is measured
@@ -30,7 +30,7 @@
  *   this bound (ratios 0.1 and 0.008 at N = 100, L = 60): not checked here.
  */
 #include <math.h>
-#include "../boards/host/errbar.h"
+#include "../cli/errbar.h"
 #include "fixture.h"
 #include "fmt.h"
 #include "unit.h"
