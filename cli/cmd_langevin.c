@@ -3,6 +3,7 @@
  * from core/langevin.h) or as JSON lines. */
 #include "aj_err.h"
 #include "cli.h"
+#include "observables.h"
 #include "cmds.h"
 #include "langevin.h"
 #include "port.h"
@@ -40,9 +41,9 @@ static void json_line(const aj_out_t *o, const lgv_t *s, fx_t n)
     rec_key(o, "{", "t");
     fmt_u64(o, s->t);
     rec_key(o, ",", "n");
-    lgv_fmt_fx(o, n, 2);
+    fx_fmt(o, n, obs_decimals(&obs_lgv[OBS_LGV_N], false));
     rec_key(o, ",", "J");
-    lgv_fmt_fx(o, red_flux(&s->m, n), 4);
+    fx_fmt(o, red_flux(&s->m, n), obs_decimals(&obs_lgv[OBS_LGV_J], false));
     fmt_str(o, "}\n");
 }
 
@@ -58,9 +59,9 @@ static void json_end(const aj_out_t *o, const redopt_t *r, const lgv_t *s, uint6
     rec_key(o, ",", "seed");
     fmt_u64(o, seed);
     rec_key(o, ",", "n_bar");
-    redopt_fx(o, lgv_n_bar(s));
+    fx_fmt_trim(o, lgv_n_bar(s), 9);
     rec_key(o, ",", "J");
-    redopt_fx(o, lgv_J(s));
+    fx_fmt_trim(o, lgv_J(s), 9);
     fmt_str(o, "}\n");
 }
 

@@ -64,10 +64,10 @@ int cmd_map(int argc, char **argv)
             rec_key(&out, "{", "t");
             fmt_u64(&out, t);
             rec_key(&out, ",", "n");
-            redopt_fx(&out, n);
+            fx_fmt_trim(&out, n, 9);
             fmt_str(&out, "}\n");
         } else {
-            redopt_fx(&out, n);
+            fx_fmt_trim(&out, n, 9);
             fmt_char(&out, '\n');
         }
         if (t == steps)
@@ -142,7 +142,7 @@ int cmd_fixed_points(int argc, char **argv)
                 rec_key(&out, "{", "N");
                 rec_e9(&out, N);
                 rec_key(&out, ",", "n");
-                redopt_fx(&out, fp[i].n);
+                fx_fmt_trim(&out, fp[i].n, 9);
                 rec_key(&out, ",", "stability");
                 fmt_char(&out, '"');
                 fmt_str(&out, stab_name(fp[i].stab));
@@ -150,7 +150,7 @@ int cmd_fixed_points(int argc, char **argv)
             } else {
                 rec_e9(&out, N);
                 fmt_char(&out, ',');
-                redopt_fx(&out, fp[i].n);
+                fx_fmt_trim(&out, fp[i].n, 9);
                 fmt_char(&out, ',');
                 fmt_str(&out, stab_name(fp[i].stab));
                 fmt_char(&out, '\n');
@@ -193,20 +193,20 @@ int cmd_saddle_node(int argc, char **argv)
         redopt_json_inputs(&out, &o, false);
         rec_key(&out, ",", "N_c");
         if (found)
-            redopt_fx(&out, Nc);
+            fx_fmt_trim(&out, Nc, 9);
         else
             fmt_str(&out, "null");
         rec_key(&out, ",", "n_c");
         if (found)
-            redopt_fx(&out, nc);
+            fx_fmt_trim(&out, nc, 9);
         else
             fmt_str(&out, "null");
         fmt_str(&out, "}\n");
     } else if (found) {
         fmt_str(&out, "N_c=");
-        redopt_fx(&out, Nc);
+        fx_fmt_trim(&out, Nc, 9);
         fmt_str(&out, " n_c=");
-        redopt_fx(&out, nc);
+        fx_fmt_trim(&out, nc, 9);
         fmt_char(&out, '\n');
     } else {
         fmt_str(&out, "N_c=none n_c=none\n");
@@ -249,9 +249,9 @@ int cmd_stationary(int argc, char **argv)
         fmt_char(&out, '{');
         redopt_json_inputs(&out, &o, true);
         rec_key(&out, ",", "n_bar");
-        redopt_fx(&out, st.n_bar);
+        fx_fmt_trim(&out, st.n_bar, 9);
         rec_key(&out, ",", "J");
-        redopt_fx(&out, st.J);
+        fx_fmt_trim(&out, st.J, 9);
         rec_key(&out, ",", "n_bar_err");
         fmt_ratio_trim(&out, (uint64_t)st.err, (uint64_t)FX_ONE, 12);
         rec_key(&out, ",", "points");

@@ -212,9 +212,9 @@ static void run_langevin(void *ctx, unsigned i, const aj_out_t *out)
     fmt_char(out, ',');
     fmt_u64(out, p.seed);
     fmt_char(out, ',');
-    redopt_fx(out, lgv_n_bar(&s));
+    fx_fmt_trim(out, lgv_n_bar(&s), 9);
     fmt_char(out, ',');
-    redopt_fx(out, lgv_J(&s));
+    fx_fmt_trim(out, lgv_J(&s), 9);
     fmt_char(out, '\n');
 }
 
@@ -228,9 +228,9 @@ static void run_stationary(void *ctx, unsigned i, const aj_out_t *out)
     if (red_init(&m, &p.model) != AJ_OK || red_stationary(&m, p.gamma, &st) != AJ_OK)
         return;
     red_columns(out, w, &p);
-    redopt_fx(out, st.n_bar);
+    fx_fmt_trim(out, st.n_bar, 9);
     fmt_char(out, ',');
-    redopt_fx(out, st.J);
+    fx_fmt_trim(out, st.J, 9);
     fmt_char(out, ',');
     fmt_ratio_trim(out, (uint64_t)st.err, (uint64_t)FX_ONE, 12);
     fmt_char(out, '\n');

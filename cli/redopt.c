@@ -106,11 +106,6 @@ int redopt_one(const cli_args_t *a, redopt_t *o, red_model_t *m)
     return redopt_model(a, o, N_e9, cli_text(a, "N"), m);
 }
 
-void redopt_fx(const aj_out_t *o, fx_t x)
-{
-    fmt_ratio_trim(o, (uint64_t)(x < 0 ? 0 : x), (uint64_t)FX_ONE, 9);
-}
-
 void redopt_json_inputs(const aj_out_t *o, const redopt_t *r, bool with_N)
 {
     rec_key(o, "", "L");

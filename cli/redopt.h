@@ -56,8 +56,6 @@ int redopt_model(const cli_args_t *a, redopt_t *o, uint64_t N_e9, const char *te
  * redopt_model. */
 int redopt_one(const cli_args_t *a, redopt_t *o, red_model_t *m);
 
-/* A Q32 value >= 0 with 9 decimals, trailing zeros trimmed (0.95, 47.87413). */
-void redopt_fx(const aj_out_t *o, fx_t x);
 
 /* The model's inputs as JSON members: "L":..,"N":..,"f":..,"Q":..,"q":..
  * (N only when with_N), then "Gamma":.. when the command has one. */

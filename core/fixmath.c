@@ -401,3 +401,13 @@ uint64_t fx_m_to_fixed(uint64_t m, int e, unsigned frac)
     t.lo = m;
     return fx_u128_round_shr(&t, (unsigned)s);
 }
+
+void fx_fmt(const aj_out_t *o, fx_t x, unsigned decimals)
+{
+    fmt_ratio(o, (uint64_t)(x < 0 ? 0 : x), (uint64_t)FX_ONE, decimals);
+}
+
+void fx_fmt_trim(const aj_out_t *o, fx_t x, unsigned decimals)
+{
+    fmt_ratio_trim(o, (uint64_t)(x < 0 ? 0 : x), (uint64_t)FX_ONE, decimals);
+}

@@ -40,6 +40,7 @@
 #include <stdbool.h>
 #include <stdint.h>
 #include "aj_config.h"
+#include "fmt.h"
 
 typedef int64_t fx_t;
 #define FX_FRAC 32
@@ -179,5 +180,11 @@ int64_t fx_smul_portable(int64_t a, int64_t b, unsigned k, bool round);
 /* round(m * 2^(e - 63 + frac)) of a mantissa-exponent pair: the value in a
  * fixed-point format with frac fraction bits, saturating at UINT64_MAX. */
 uint64_t fx_m_to_fixed(uint64_t m, int e, unsigned frac);
+
+/* The one printer of fixed-point values: x (Q32; a negative x prints as 0)
+ * rounded half up to `decimals` digits (fmt.h's fmt_ratio, exact); fx_fmt_trim
+ * drops trailing zeros and a bare point (fmt_ratio_trim). */
+void fx_fmt(const aj_out_t *o, fx_t x, unsigned decimals);
+void fx_fmt_trim(const aj_out_t *o, fx_t x, unsigned decimals);
 
 #endif

@@ -118,11 +118,6 @@ fx_t lgv_report_interval(lgv_report_t *r, const lgv_t *s)
     return n;
 }
 
-void lgv_fmt_fx(const aj_out_t *o, fx_t x, unsigned decimals)
-{
-    fmt_ratio(o, (uint64_t)(x < 0 ? 0 : x), (uint64_t)FX_ONE, decimals);
-}
-
 /* " n=.. J=.." (a line) or " n_bar=.. J=.." (the summary) for mean n. */
 static void fields(const aj_out_t *o, const lgv_t *s, fx_t n, bool end)
 {
@@ -134,7 +129,7 @@ static void fields(const aj_out_t *o, const lgv_t *s, fx_t n, bool end)
         fmt_char(o, ' ');
         obs_name(o, &obs_lgv[i], end);
         fmt_char(o, '=');
-        lgv_fmt_fx(o, x[i], obs_decimals(&obs_lgv[i], end));
+        fx_fmt(o, x[i], obs_decimals(&obs_lgv[i], end));
     }
     fmt_char(o, '\n');
 }

@@ -102,7 +102,4 @@ void lgv_report_line(lgv_report_t *r, const lgv_t *s, const aj_out_t *o);
 /* Print the summary "end steps=.. n_bar=.. J=..\n" of all steps. */
 void lgv_report_summary(const lgv_t *s, const aj_out_t *o);
 
-/* Print a Q32 value x >= 0 rounded half up to `decimals` digits. */
-void lgv_fmt_fx(const aj_out_t *o, fx_t x, unsigned decimals);
-
 #endif

@@ -76,9 +76,9 @@ static void lgv_values(const aj_out_t *o, const red_model_t *m, fx_t n, bool plo
                        bool first)
 {
     sep(o, plot, &obs_lgv[OBS_LGV_N], first);
-    lgv_fmt_fx(o, n, obs_decimals(&obs_lgv[OBS_LGV_N], end));
+    fx_fmt(o, n, obs_decimals(&obs_lgv[OBS_LGV_N], end));
     sep(o, plot, &obs_lgv[OBS_LGV_J], false);
-    lgv_fmt_fx(o, red_flux(m, n), obs_decimals(&obs_lgv[OBS_LGV_J], end));
+    fx_fmt(o, red_flux(m, n), obs_decimals(&obs_lgv[OBS_LGV_J], end));
     fmt_char(o, '\n');
 }
 

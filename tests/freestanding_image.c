@@ -73,12 +73,12 @@ void _start(void)
             lgv_run(&lgv, 10);
             lgv_report_line(&lr, &lgv, &o);
             lgv_report_summary(&lgv, &o);
-            lgv_fmt_fx(&o, lgv_J(&lgv) + lgv_reflect(-FX_ONE, FX_INT(5)), 3);
+            fx_fmt(&o, lgv_J(&lgv) + lgv_reflect(-FX_ONE, FX_INT(5)), 3);
         }
         if (red_init(&m, &lp.model) == AJ_OK) {
             red_fixed_points(&m, fp, &k);
             if (red_saddle_node(&m, &Nc, &nc) && red_stationary(&m, lp.gamma, &st) == AJ_OK)
-                lgv_fmt_fx(&o, st.n_bar + red_map(&m, Nc) + red_potential_q40(&m, nc), 3);
+                fx_fmt(&o, st.n_bar + red_map(&m, Nc) + red_potential_q40(&m, nc), 3);
         }
     }
     for (;;)

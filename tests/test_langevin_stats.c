@@ -77,9 +77,9 @@ static bool matches(uint32_t L, unsigned N, prob_t f, uint64_t gamma_e9, uint64_
     if (fabs(rel) < 0.02)
         return true;
     fmt_str(ut_out(), "  Langevin n_bar ");
-    lgv_fmt_fx(ut_out(), lgv_n_bar(&s), 6);
+    fx_fmt(ut_out(), lgv_n_bar(&s), 6);
     fmt_str(ut_out(), ", stationary ");
-    lgv_fmt_fx(ut_out(), st.n_bar, 6);
+    fx_fmt(ut_out(), st.n_bar, 6);
     fmt_char(ut_out(), '\n');
     return false;
 }
