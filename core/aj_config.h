@@ -23,7 +23,8 @@
 #endif
 
 /* ANTJAM_NO_INTRINSICS: define to use portable C instead of the compiler's
- * count-trailing-zeros / count-leading-zeros / popcount builtins. */
+ * count-trailing-zeros / count-leading-zeros / popcount builtins (aj_util.h
+ * holds both). */
 
 /* ANTJAM_NO_ERRSTR: define to drop the error message strings (aj_strerror then
  * returns "" for every code) and save their ROM on the smallest boards. */
@@ -73,31 +74,9 @@
 #error "ANTJAM_WORD_BITS must be 8, 16, 32 or 64"
 #endif
 
-/* AJ_HOT_INLINE: for the few functions on the update's hot path. */
-#if defined(__GNUC__) || defined(__clang__)
-#define AJ_HOT_INLINE static inline __attribute__((always_inline))
-#else
-#define AJ_HOT_INLINE static inline
-#endif
-
-/* AJ_LIKELY(cond), AJ_UNLIKELY(cond): a branch the compiler should lay out
- * as the common one, or as the rare one. */
-#if defined(__GNUC__) || defined(__clang__)
-#define AJ_LIKELY(cond) __builtin_expect(!!(cond), 1)
-#define AJ_UNLIKELY(cond) __builtin_expect(!!(cond), 0)
-#else
-#define AJ_LIKELY(cond) (cond)
-#define AJ_UNLIKELY(cond) (cond)
-#endif
-
-/* AJ_UNROLL(n): unroll the loop that follows n times, where the compiler
- * knows how (GCC 8 and later, clang); nothing elsewhere (the AVR's GCC 5). */
-#if (defined(__GNUC__) && __GNUC__ >= 8) || defined(__clang__)
-#define AJ_PRAGMA_(x) _Pragma(#x)
-#define AJ_UNROLL(n) AJ_PRAGMA_(GCC unroll n)
-#else
-#define AJ_UNROLL(n)
-#endif
+/* The compiler's hints (AJ_HOT_INLINE, AJ_LIKELY, AJ_UNROLL, ...) and its
+ * bit-count builtins are not options but facts of the compiler and the
+ * target: they are in aj_util.h. */
 
 #define ANTJAM_VERSION "0.1.0"
 

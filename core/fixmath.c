@@ -2,6 +2,7 @@
 #include <stddef.h>
 #include "fixmath.h"
 #include "fixmath_tables.h"
+#include "aj_util.h"
 
 #define LO32(x) ((x) & UINT64_C(0xffffffff))
 #define Q62_ONE (UINT64_C(1) << 62)
@@ -19,18 +20,7 @@ void fx_umul128_portable(uint64_t a, uint64_t b, fx_u128_t *p)
 
 unsigned fx_clz64(uint64_t x)
 {
-#ifndef ANTJAM_NO_INTRINSICS
-    return x ? (unsigned)__builtin_clzll(x) : 64u;
-#else
-    unsigned n = 0;
-    if (!x)
-        return 64u;
-    while (!(x >> 63)) {
-        x <<= 1;
-        n++;
-    }
-    return n;
-#endif
+    return aj_clz64(x);
 }
 
 /* Long division in base 2^32 (Knuth's algorithm D for a two-digit divisor):

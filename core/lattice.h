@@ -17,6 +17,7 @@
 #include <stdbool.h>
 #include <stdint.h>
 #include "aj_config.h"
+#include "aj_util.h"
 
 #if ANTJAM_WORD_BITS == 8
 typedef uint8_t lat_word_t;
@@ -59,62 +60,18 @@ extern const uint8_t lat_bit_mask[8];
 #endif
 #define LAT_WORD(x) ((unsigned)(x) / LAT_WBITS)
 
-/* Bit tricks on one word, with portable fallbacks (ANTJAM_NO_INTRINSICS).
- * lat_ctz: index of the lowest set bit; lat_msb: of the highest (m != 0). */
-static inline int lat_ctz(lat_word_t m)
-{
-#ifndef ANTJAM_NO_INTRINSICS
+/* Bit counts on one word (aj_util.h gives them and their portable
+ * fallbacks). lat_ctz: index of the lowest set bit; lat_msb: of the highest
+ * (m != 0); lat_popcount: the number of set bits. */
 #if LAT_WBITS == 64
-    return __builtin_ctzll((unsigned long long)m);
+#define lat_ctz(m) aj_ctz64(m)
+#define lat_msb(m) aj_msb64(m)
+#define lat_popcount(m) aj_popcount64(m)
 #else
-    return __builtin_ctzl((unsigned long)m);
+#define lat_ctz(m) aj_ctz32(m)
+#define lat_msb(m) aj_msb32(m)
+#define lat_popcount(m) aj_popcount32(m)
 #endif
-#else
-    int n = 0;
-    while (!(m & 1u)) {
-        m = (lat_word_t)(m >> 1);
-        n++;
-    }
-    return n;
-#endif
-}
-
-static inline int lat_msb(lat_word_t m)
-{
-#ifndef ANTJAM_NO_INTRINSICS
-#if LAT_WBITS == 64
-    return 63 - __builtin_clzll((unsigned long long)m);
-#else
-    return (int)(sizeof(unsigned long) * 8 - 1) - __builtin_clzl((unsigned long)m);
-#endif
-#else
-    int n = 0;
-    while (m >>= 1)
-        n++;
-    return n;
-#endif
-}
-
-/* Popcount: the instruction where the target has one, else a SWAR sum (a
- * libgcc call would cost more than these dozen operations). */
-static inline unsigned lat_popcount(lat_word_t m)
-{
-#if !defined(ANTJAM_NO_INTRINSICS) && (defined(__POPCNT__) || defined(__aarch64__))
-    return (unsigned)__builtin_popcountll((unsigned long long)m);
-#elif LAT_WBITS == 64
-    uint64_t v = m;
-    v = v - ((v >> 1) & 0x5555555555555555u);
-    v = (v & 0x3333333333333333u) + ((v >> 2) & 0x3333333333333333u);
-    v = (v + (v >> 4)) & 0x0F0F0F0F0F0F0F0Fu;
-    return (unsigned)((v * 0x0101010101010101u) >> 56);
-#else
-    uint32_t v = m;
-    v = v - ((v >> 1) & 0x55555555u);
-    v = (v & 0x33333333u) + ((v >> 2) & 0x33333333u);
-    v = (v + (v >> 4)) & 0x0F0F0F0Fu;
-    return (unsigned)((v * 0x01010101u) >> 24);
-#endif
-}
 
 /* Word i of the column map: bit x % LAT_WBITS is set when column x holds a
  * particle in either lane. */

@@ -7,23 +7,11 @@
 #define SLOT(s) ((ms_word_t)((ms_word_t)1 << (s)))
 
 /* Index of the lowest set bit of m (m != 0). */
-static inline int ms_ctz(ms_word_t m)
-{
-#ifndef ANTJAM_NO_INTRINSICS
 #if ANTJAM_MS_BITS == 64
-    return __builtin_ctzll((unsigned long long)m);
+#define ms_ctz(m) aj_ctz64(m)
 #else
-    return __builtin_ctzl((unsigned long)m);
+#define ms_ctz(m) aj_ctz32(m)
 #endif
-#else
-    int n = 0;
-    while (!(m & 1u)) {
-        m = (ms_word_t)(m >> 1);
-        n++;
-    }
-    return n;
-#endif
-}
 
 /* SplitMix64's output number ctr of the stream whose state starts at key:
  * a counter-based generator, so any word of it costs the same and none

@@ -24,6 +24,7 @@
 
 #include <stdint.h>
 #include "aj_config.h"
+#include "aj_util.h"
 #include "fixmath.h"
 #include "rng.h"
 

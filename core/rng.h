@@ -27,6 +27,7 @@
 #define RNG_H
 
 #include "aj_config.h"
+#include "aj_util.h"
 #include <stdbool.h>
 #include <stdint.h>
 
@@ -44,7 +45,7 @@ typedef uint32_t prob_t;
  * the all-zero state. */
 void rng_seed(rng_t *r, uint64_t seed);
 
-#ifdef __AVR__
+#if AJ_NO_BARREL_SHIFTER
 /* AVR has no barrel shifter, and avr-gcc turns a 32-bit shift by k into a
  * k-step loop and a multiply into a library call (about 700 cycles a draw).
  * The same operations spelled as byte moves, short shifts and adds give the

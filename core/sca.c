@@ -416,10 +416,7 @@ static void cell_bytes_check(sca_t *s)
  * drawing from s->rng, with the cell bytes kept. Out of line: the loop below
  * copies its generator to s->rng and back around the call, so that both
  * the loop and this keep what they need in registers. */
-#if defined(__GNUC__) || defined(__clang__)
-__attribute__((noinline))
-#endif
-static void occupied_out(sca_t *s, unsigned c, bool with_f)
+AJ_NOINLINE static void occupied_out(sca_t *s, unsigned c, bool with_f)
 {
     lat_t *lat = &s->lat;
     unsigned L = s->p.L, bi = c >= L ? c + LAT_WORDS * 64u - L : c;
@@ -509,10 +506,7 @@ static void cell_acts_around(sca_t *s, int x0, int x1)
  * with the cell bytes kept. Out of line (the loop below copies its
  * generator to s->rng and back around the call, so that its own copy stays
  * in registers). */
-#if defined(__GNUC__) || defined(__clang__)
-__attribute__((noinline))
-#endif
-static void acting(sca_t *s, unsigned c)
+AJ_NOINLINE static void acting(sca_t *s, unsigned c)
 {
     lat_t *lat = &s->lat;
     unsigned L = s->p.L, bi = c >= L ? c + LAT_WORDS * 64u - L : c;

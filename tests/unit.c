@@ -1,12 +1,6 @@
 /* unit.c - the test runner. */
 #include "unit.h"
 
-#ifdef __AVR__
-#define ROM_BYTE(p) ((char)pgm_read_byte(p))
-#else
-#define ROM_BYTE(p) (*(p))
-#endif
-
 static const aj_out_t *out;
 static const char *current;
 static bool failed;
@@ -25,7 +19,7 @@ bool ut_failed(void)
 static void put_rom(const char *s)
 {
     char c;
-    while ((c = ROM_BYTE(s++)) != '\0')
+    while ((c = UT_ROM_BYTE(s++)) != '\0')
         fmt_char(out, c);
 }
 
@@ -87,8 +81,8 @@ bool ut_eq_i64(const char *file, int line, const char *what, int64_t got, int64_
 static bool contains(const char *s, const char *sub)
 {
     const char *a, *b;
-    for (; ROM_BYTE(s); s++) {
-        for (a = s, b = sub; ROM_BYTE(a) && *b && ROM_BYTE(a) == *b; a++, b++)
+    for (; UT_ROM_BYTE(s); s++) {
+        for (a = s, b = sub; UT_ROM_BYTE(a) && *b && UT_ROM_BYTE(a) == *b; a++, b++)
             ;
         if (!*b)
             return true;

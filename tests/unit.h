@@ -12,15 +12,18 @@
 
 /* Strings the harness prints (test names, file names, failed expressions)
  * live in flash on AVR, where RAM is 2 KiB and literals would be copied into
- * it: UT_ROM_STR places one there, and the runner reads it back byte by byte.
+ * it: UT_ROM_STR places one there, and the runner reads it back byte by byte
+ * (UT_ROM_BYTE).
  * Elsewhere they are ordinary strings. */
 #ifdef __AVR__
 #include <avr/pgmspace.h>
 #define UT_ROM_STR(s) (__extension__({ static const char ut_s_[] PROGMEM = (s); &ut_s_[0]; }))
 #define UT_ROM_ATTR PROGMEM
+#define UT_ROM_BYTE(p) ((char)pgm_read_byte(p))
 #else
 #define UT_ROM_STR(s) (s)
 #define UT_ROM_ATTR
+#define UT_ROM_BYTE(p) (*(p))
 #endif
 
 typedef struct {
