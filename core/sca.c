@@ -1,144 +1,9 @@
-/* sca.c - the SCA's rules, move by move, and the per-MCS snapshot. */
+/* sca.c - the SCA's rules, update by update, and the MCS loops that inline
+ * them (the host's fast paths among them): everything on the hot path, in one
+ * translation unit. Parameters, placement, counts and the snapshot are in
+ * sca_state.c; the host's byte-per-cell mirror is made in sca_cells.c. */
 #include "sca.h"
-#include "aj_err.h"
-#include "parse.h"
-
-/* round(0.95 * 2^31) and round(0.25 * 2^31), as the parser gives them. */
-#define PROB_095 ((prob_t)2040109466u)
-#define PROB_025 ((prob_t)536870912u)
-
-void sca_params_default(sca_params_t *p)
-{
-    p->L = ANTJAM_MAX_L < 500 ? ANTJAM_MAX_L : 500;
-    p->N = (uint16_t)(((uint32_t)p->L * 150u + 500u) / 1000u); /* round(0.075 * 2L) */
-    if (p->N < 1)
-        p->N = 1;
-    p->Q = PROB_095;
-    p->q = PROB_025;
-    p->f = 0;
-    p->seed = 1;
-    p->init = SCA_INIT_RANDOM;
-}
-
-int sca_validate(const sca_params_t *p)
-{
-    if (p->L < 2 || p->L > ANTJAM_MAX_L)
-        return AJ_ERR_L;
-    if (p->N < 1 || p->N >= 2u * p->L)
-        return AJ_ERR_N;
-    if (p->Q > RNG_PROB_ONE || p->q > RNG_PROB_ONE || p->f > RNG_PROB_ONE)
-        return AJ_ERR_PROB;
-    if (p->init != SCA_INIT_RANDOM && p->init != SCA_INIT_PBC)
-        return AJ_ERR_INIT;
-    if (p->init == SCA_INIT_PBC) {
-        if (p->N % 2u)
-            return AJ_ERR_PBC_N;
-        if (2u * p->L != p->N + 20u)
-            return AJ_ERR_PBC_L;
-    }
-    return AJ_OK;
-}
-
-uint16_t sca_N_of_rho(uint32_t rho_e9, uint16_t L)
-{
-    return (uint16_t)(((uint64_t)rho_e9 * (2u * (uint32_t)L) + PARSE_E9 / 2u) / PARSE_E9);
-}
-
-#if LAT_WBITS == 64
-static void cell_bytes_make(sca_t *s);
-#endif
-
-static void place_random(sca_t *s)
-{
-    unsigned k, c;
-    int y, x;
-    for (k = 0; k < s->p.N; k++) {
-        do {
-            c = rng_below(&s->rng, s->cells);
-            y = c >= s->p.L;
-            x = (int)(y ? c - s->p.L : c);
-        } while (lat_get(&s->lat, LAT_OCC, y, x));
-        lat_set(&s->lat, LAT_OCC, y, x);
-        if (rng_bernoulli(&s->rng, RNG_PROB_HALF))
-            lat_set(&s->lat, LAT_DIR, y, x);
-    }
-}
-
-static void place_block(sca_t *s)
-{
-    unsigned m = s->p.N / 2u, x0 = (s->p.L - m) / 2u, i;
-    int y;
-    for (i = 0; i < m; i++)
-        for (y = 0; y < 2; y++) {
-            lat_set(&s->lat, LAT_OCC, y, (int)(x0 + i));
-            if (i < m / 2u)
-                lat_set(&s->lat, LAT_DIR, y, (int)(x0 + i));
-        }
-}
-
-int sca_init(sca_t *s, const sca_params_t *p)
-{
-    int err = sca_validate(p);
-    if (err)
-        return err;
-    s->p.L = p->L;
-    s->p.N = p->N;
-    s->p.Q = p->Q;
-    s->p.q = p->q;
-    s->p.f = p->f;
-    s->p.seed = p->seed;
-    s->p.init = p->init;
-    s->cells = (uint16_t)(2u * p->L);
-    s->cell_mask = (uint16_t)rng_mask_for(s->cells);
-    s->t = 0;
-    lat_clear(&s->lat, p->L);
-    rng_seed(&s->rng, p->seed);
-    if (p->init == SCA_INIT_PBC)
-        place_block(s);
-    else
-        place_random(s);
-    clu_pbc_rescan(&s->lat, &s->pbc);
-#if LAT_WBITS == 64
-    cell_bytes_make(s);
-#endif
-    sca_reset_counts(s);
-    {
-        clu_census_t c;
-        sca_snapshot(s, &c);
-    }
-    return AJ_OK;
-}
-
-void sca_reset_counts(sca_t *s)
-{
-    sca_counts_t *c = &s->c;
-    c->mcs = c->moves = c->flux_events = c->leaving_events = 0;
-    c->n_sum = c->s_sum = c->cluster_sum = c->size_sum = 0;
-}
-
-void sca_counts_diff(sca_counts_t *d, const sca_counts_t *now, const sca_counts_t *then)
-{
-    d->mcs = now->mcs - then->mcs;
-    d->moves = now->moves - then->moves;
-    d->flux_events = now->flux_events - then->flux_events;
-    d->leaving_events = now->leaving_events - then->leaving_events;
-    d->n_sum = now->n_sum - then->n_sum;
-    d->s_sum = now->s_sum - then->s_sum;
-    d->cluster_sum = now->cluster_sum - then->cluster_sum;
-    d->size_sum = now->size_sum - then->size_sum;
-}
-
-void sca_counts_copy(sca_counts_t *dst, const sca_counts_t *src)
-{
-    dst->mcs = src->mcs;
-    dst->moves = src->moves;
-    dst->flux_events = src->flux_events;
-    dst->leaving_events = src->leaving_events;
-    dst->n_sum = src->n_sum;
-    dst->s_sum = src->s_sum;
-    dst->cluster_sum = src->cluster_sum;
-    dst->size_sum = src->size_sum;
-}
+#include "sca_impl.h"
 
 /* Word and bit of column x in a plane. */
 #define WORD(x) LAT_WORD(x)
@@ -245,17 +110,6 @@ void sca_move(sca_t *s, int y, int x, int ty, int tx)
     move(s, y, x, ty, tx, (s->lat.w[LAT_DIR][y][WORD(x)] & BIT(x)) != 0);
 }
 
-void sca_snapshot(sca_t *s, clu_census_t *cen)
-{
-    clu_census(&s->lat, cen);
-    clu_pbc_from_census(&s->pbc, cen);
-    s->n_now = cen->pbc.count;
-    s->s_now = cen->clusters
-                   ? (((uint32_t)cen->size_sum << SCA_S_FRAC_BITS) + cen->clusters / 2u) /
-                         cen->clusters
-                   : 0;
-}
-
 #if LAT_WBITS == 64
 /* Word i of a plane's two lanes seen as one array (lane 1's column x is
  * bit LAT_WORDS * 64 + x): the lane costs an add, not a select. */
@@ -338,73 +192,6 @@ AJ_HOT_INLINE int occupied_sparse(sca_t *s, rng_t *r, unsigned c, unsigned bi, l
     return occupied(s, r, lane1, x, L);
 }
 
-/* The bits of s->cell_byte: a particle, pheromone, and "this cell's update
- * can draw or change something" (a particle with a free candidate cell, or
- * an empty cell with pheromone and f > 0). */
-#define CB_OCC 1u
-#define CB_PHE 2u
-#define CB_ACT 4u
-
-static inline unsigned occ_at(const lat_t *lat, unsigned y, unsigned x)
-{
-    return (unsigned)(lat->w[LAT_OCC][y][x / 64u] >> (x % 64u)) & 1u;
-}
-
-/* Cell (lane, x)'s byte from the planes. */
-static inline uint8_t cell_byte_of(const lat_t *lat, unsigned y, unsigned x, prob_t f)
-{
-    unsigned occ = occ_at(lat, y, x), L = lat->L, act;
-    unsigned phe = (unsigned)(lat->w[LAT_PHE][y][x / 64u] >> (x % 64u)) & 1u;
-    if (occ) {
-        /* Step 2's candidates are the other five cells of columns x-1 .. x+1
-         * (whatever the direction); one of them free inside the lattice. */
-        unsigned full = occ_at(lat, 1u - y, x);
-        if (x > 0)
-            full &= occ_at(lat, y, x - 1u) & occ_at(lat, 1u - y, x - 1u);
-        if (x + 1u < L)
-            full &= occ_at(lat, y, x + 1u) & occ_at(lat, 1u - y, x + 1u);
-        act = full ^ 1u;
-    } else {
-        act = phe & (unsigned)(f != 0);
-    }
-    return (uint8_t)(occ | (phe << 1) | (act << 2));
-}
-
-/* Note the words s->cell_byte now mirrors: the first nw of each lane. */
-static void cell_bytes_seen(sca_t *s, unsigned nw)
-{
-    unsigned p, y, i;
-    for (p = 0; p < 2; p++)
-        for (y = 0; y < 2; y++)
-            for (i = 0; i < nw; i++)
-                s->seen[p][y][i] = s->lat.w[p ? LAT_PHE : LAT_OCC][y][i];
-}
-
-/* s->cell_byte made anew from the lattice. */
-static void cell_bytes_make(sca_t *s)
-{
-    unsigned y, x;
-    for (y = 0; y < 2; y++)
-        for (x = 0; x < s->p.L; x++)
-            s->cell_byte[y * s->p.L + x] = cell_byte_of(&s->lat, y, x, s->p.f);
-    cell_bytes_seen(s, LAT_WORDS);
-    s->cell_act = true;
-}
-
-/* s->cell_byte made anew when the lattice's words are not the ones it was
- * made from (only the words holding columns 0 .. L-1 can differ). */
-static void cell_bytes_check(sca_t *s)
-{
-    unsigned p, y, i, nw = ((unsigned)s->p.L + 63u) / 64u;
-    bool same = true;
-    for (p = 0; p < 2; p++)
-        for (y = 0; y < 2; y++)
-            for (i = 0; i < nw; i++)
-                same &= s->seen[p][y][i] == s->lat.w[p ? LAT_PHE : LAT_OCC][y][i];
-    if (!same)
-        cell_bytes_make(s);
-}
-
 /* The updates of one MCS on a sparse lattice, as update() does them; with_f
  * (a constant where this is inlined) leaves out every pheromone test when
  * f = 0, where nothing evaporates and nothing is drawn for it. The first
@@ -447,7 +234,7 @@ AJ_HOT_INLINE void mcs_sparse(sca_t *s, rng_t *rp, bool with_f, bool ahead)
     unsigned k, i, cells = s->cells, mask = s->cell_mask, L = s->p.L;
     prob_t f = s->p.f;
     rng_t r;
-    cell_bytes_check(s);
+    sca_cells_check(s);
     s->cell_act = false; /* CB_ACT is not kept here */
     for (i = 0; i < 4; i++)
         r.s[i] = rp->s[i];
@@ -472,7 +259,7 @@ AJ_HOT_INLINE void mcs_sparse(sca_t *s, rng_t *rp, bool with_f, bool ahead)
     }
     for (i = 0; i < 4; i++)
         rp->s[i] = r.s[i];
-    cell_bytes_seen(s, (L + 63u) / 64u);
+    sca_cells_seen(s, (L + 63u) / 64u);
 }
 
 /* CB_ACT of the cells of columns x0 .. x1 (clipped to the lattice), both
@@ -537,8 +324,8 @@ AJ_HOT_INLINE void mcs_acting(sca_t *s, rng_t *rp, bool ahead)
     unsigned k, i, cells = s->cells, mask = s->cell_mask, L = s->p.L;
     rng_t r;
     if (!s->cell_act)
-        cell_bytes_make(s);
-    cell_bytes_check(s);
+        sca_cells_make(s);
+    sca_cells_check(s);
     for (i = 0; i < 4; i++)
         r.s[i] = rp->s[i];
     for (k = cells; k; k--) {
@@ -553,7 +340,7 @@ AJ_HOT_INLINE void mcs_acting(sca_t *s, rng_t *rp, bool ahead)
     }
     for (i = 0; i < 4; i++)
         rp->s[i] = r.s[i];
-    cell_bytes_seen(s, (L + 63u) / 64u);
+    sca_cells_seen(s, (L + 63u) / 64u);
 }
 #endif
 
@@ -593,16 +380,4 @@ void sca_mcs(sca_t *s)
 {
     sca_mcs_updates(s);
     sca_mcs_end(s);
-}
-
-void sca_mcs_end(sca_t *s)
-{
-    clu_census_t cen;
-    s->t++;
-    sca_snapshot(s, &cen);
-    s->c.mcs++;
-    s->c.n_sum += s->n_now;
-    s->c.s_sum += s->s_now;
-    s->c.cluster_sum += cen.clusters;
-    s->c.size_sum += cen.size_sum;
 }
