@@ -27,7 +27,7 @@ HOST_ONLY_TEST_SRC += tests/test_fixmath_libm.c tests/test_normal_stats.c \
 # The host harness's power-law fit (boards/host/fit.c, linked into the runner).
 HOST_ONLY_TEST_SRC += tests/test_fit.c
 # The engines against the exact chain on tiny lattices, and against each other.
-HOST_ONLY_TEST_SRC += tests/test_exact_chain.c tests/test_engine_equiv.c tests/sample.c
+HOST_ONLY_TEST_SRC += tests/test_exact_chain.c tests/exact_chain.c tests/test_engine_equiv.c tests/sample.c
 # The multispin engine (a 270 KB state, doubles, some 10^8 slot-updates).
 HOST_ONLY_TEST_SRC += tests/test_multispin.c
 TEST_SRC := $(filter-out tests/main_%.c tests/freestanding_%.c tests/suites_one.c,$(wildcard tests/*.c))

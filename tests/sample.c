@@ -1,6 +1,7 @@
-/* sample.c - a sample's mean and standard error. */
+/* sample.c - a sample's mean and standard error, and how a test prints one. */
 #include <math.h>
 #include "sample.h"
+#include "unit.h"
 
 void sample_mean_se(const double *x, unsigned n, double *mean, double *se)
 {
@@ -13,4 +14,15 @@ void sample_mean_se(const double *x, unsigned n, double *mean, double *se)
         ss += (x[i] - m) * (x[i] - m);
     *mean = m;
     *se = sqrt(ss / (n - 1) / n);
+}
+
+void sample_show(const char *lead, const char *name, double v)
+{
+    const aj_out_t *o = ut_out();
+    fmt_str(o, lead);
+    fmt_str(o, name);
+    fmt_char(o, '=');
+    if (v < 0)
+        fmt_char(o, '-');
+    fmt_ratio(o, (uint64_t)(fabs(v) * 1e6 + 0.5), 1000000u, 6);
 }

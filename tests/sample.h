@@ -1,10 +1,15 @@
 /* sample.h - the mean of a sample of independent runs and its standard
- * error, for the host's statistical tests (doubles and libm). */
+ * error, for the host's statistical tests (doubles and libm), and the way
+ * they print a value when they fail. */
 #ifndef SAMPLE_H
 #define SAMPLE_H
 
 /* *mean of x[0 .. n-1] and *se = sqrt(var / n) with the n - 1 variance;
  * n >= 2. */
 void sample_mean_se(const double *x, unsigned n, double *mean, double *se);
+
+/* Print lead, name, '=' and v to 6 decimals (|v| < 1.8e13) on the test's
+ * output, with no newline. */
+void sample_show(const char *lead, const char *name, double v);
 
 #endif

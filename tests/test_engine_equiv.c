@@ -94,17 +94,6 @@ static int run_once(const point_t *pt, eng_kind_t kind, uint64_t seed, double *o
     return AJ_OK;
 }
 
-static void show(const char *name, double v)
-{
-    const aj_out_t *o = ut_out();
-    fmt_str(o, " ");
-    fmt_str(o, name);
-    fmt_char(o, '=');
-    if (v < 0)
-        fmt_char(o, '-');
-    fmt_ratio(o, (uint64_t)(fabs(v) * 1e6 + 0.5), 1000000u, 6);
-}
-
 static void show_point(const point_t *pt)
 {
     const aj_out_t *o = ut_out();
@@ -159,12 +148,12 @@ static bool engines_agree(const point_t *pt, unsigned pi)
         show_point(pt);
         fmt_str(ut_out(), ": ");
         fmt_str(ut_out(), o == OBS_T && !every_run_left ? "leaving rate" : obs_names[o]);
-        show("sequential", m[0]);
-        show("se", se[0]);
-        show("rejection-free", m[1]);
-        show("se", se[1]);
+        sample_show(" ", "sequential", m[0]);
+        sample_show(" ", "se", se[0]);
+        sample_show(" ", "rejection-free", m[1]);
+        sample_show(" ", "se", se[1]);
         if (tol > 0)
-            show("z", diff / (tol / SIGMAS));
+            sample_show(" ", "z", diff / (tol / SIGMAS));
         fmt_char(ut_out(), '\n');
     }
     return ok;

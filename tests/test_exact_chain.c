@@ -34,6 +34,8 @@
 #include <math.h>
 #include <stdlib.h>
 #include "aj_err.h"
+#include "exact_chain.h"
+#include "sample.h"
 #include "ref_engine.h"
 #include "rfree.h"
 #include "sca.h"
@@ -45,306 +47,10 @@
 #define ONE RNG_PROB_ONE
 #define HALF RNG_PROB_HALF
 
-#define MAX_CELLS 8      /* 2L for L = 4 */
-#define CAP (1u << 18)   /* hash slots for the reachable states of one law */
 #define POOL (1u << 19)  /* the final laws of all configurations, kept */
 #define MIN_EXPECTED 5.0 /* chi-square cells expecting fewer runs are pooled */
 #define P_MIN 1e-6       /* the chi-square test fails below this p-value */
 #define SIGMAS 5.0       /* mean counts: within this many standard errors */
-
-/* ---- The exact chain, from docs/model.md ---- */
-
-/* A state, cell by cell; cell c is lane c / L, column c % L, the order in
- * which the engines number their picks. */
-typedef struct {
-    int L, cells;
-    uint8_t occ[MAX_CELLS], right[MAX_CELLS], phe[MAX_CELLS];
-} tiny_t;
-
-/* A cell's value 0 .. 5: 3 * pheromone + (0 empty, 1 rightward, 2 leftward),
- * and the state's index: the cells' values as the digits of a base-6 number. */
-static uint32_t index_of(const tiny_t *t)
-{
-    uint32_t i = 0;
-    int c;
-    for (c = t->cells - 1; c >= 0; c--)
-        i = i * 6u + 3u * t->phe[c] + (t->occ[c] ? (t->right[c] ? 1u : 2u) : 0u);
-    return i;
-}
-
-static void from_index(tiny_t *t, int L, uint32_t i)
-{
-    int c;
-    t->L = L;
-    t->cells = 2 * L;
-    for (c = 0; c < t->cells; c++, i /= 6u) {
-        unsigned v = i % 6u;
-        t->phe[c] = v >= 3u;
-        t->occ[c] = v % 3u != 0;
-        t->right[c] = v % 3u == 1;
-    }
-}
-
-/* A fixed state written lane 0 then lane 1, L characters each: '.' empty,
- * '*' empty with pheromone, 'r' / 'l' a rightward / leftward particle on a
- * bare cell, 'R' / 'L' the same on pheromone. */
-static void from_text(tiny_t *t, int L, const char *s)
-{
-    int c;
-    t->L = L;
-    t->cells = 2 * L;
-    for (c = 0; c < t->cells; c++) {
-        char ch = s[c];
-        t->phe[c] = ch == '*' || ch == 'R' || ch == 'L';
-        t->occ[c] = ch != '.' && ch != '*';
-        t->right[c] = ch == 'r' || ch == 'R';
-    }
-}
-
-static int particles_of(const tiny_t *t)
-{
-    int c, n = 0;
-    for (c = 0; c < t->cells; c++)
-        n += t->occ[c];
-    return n;
-}
-
-/* What a full scan of the columns finds (docs/model.md section 2): runs of
- * occupied columns split by two or more empty ones; runs of more than one
- * particle are clusters; the PBC holds the most particles, the leftmost
- * among equals. */
-typedef struct {
-    int start, end, count; /* the PBC; count 0 when there is no cluster */
-    int clusters, size_sum;
-} scan_t;
-
-static void scan(const tiny_t *t, scan_t *o)
-{
-    int x, start = -1, last = -1, count = 0, L = t->L;
-    o->start = o->end = o->count = o->clusters = o->size_sum = 0;
-    for (x = 0; x <= L + 1; x++) {
-        int here = x < L ? t->occ[x] + t->occ[L + x] : 0;
-        bool close = start >= 0 && (x >= L + 1 || (here && x - last - 1 >= 2));
-        if (close) {
-            if (count > 1) {
-                o->clusters++;
-                o->size_sum += last - start + 1;
-                if (count > o->count) {
-                    o->start = start;
-                    o->end = last;
-                    o->count = count;
-                }
-            }
-            start = -1;
-        }
-        if (here) {
-            if (start < 0) {
-                start = x;
-                count = 0;
-            }
-            last = x;
-            count += here;
-        }
-    }
-}
-
-static bool in_span(const scan_t *s, int x)
-{
-    return s->count > 0 && x >= s->start && x <= s->end;
-}
-
-/* n(t) and round(S(t) * 2^16), half up: what a snapshot adds to n_sum, s_sum. */
-static void snapshot_of(const tiny_t *t, double *n, double *s16)
-{
-    scan_t sc;
-    scan(t, &sc);
-    *n = sc.count;
-    *s16 = sc.clusters ? (double)((((uint32_t)sc.size_sum << SCA_S_FRAC_BITS) +
-                                   (uint32_t)sc.clusters / 2u) / (uint32_t)sc.clusters)
-                       : 0.0;
-}
-
-typedef struct {
-    int L;
-    double Q, q, f;
-} model_t;
-
-/* One possible result of an update of a given cell. */
-typedef struct {
-    uint32_t to;
-    double p;
-    bool moved, flux, leaving;
-} outcome_t;
-
-static unsigned add_outcome(outcome_t *o, unsigned n, uint32_t to, double p, bool moved,
-                            bool flux, bool leaving)
-{
-    if (p <= 0)
-        return n;
-    o[n].to = to;
-    o[n].p = p;
-    o[n].moved = moved;
-    o[n].flux = flux;
-    o[n].leaving = leaving;
-    return n + 1;
-}
-
-/* The results of picking cell c in state `from`, with their chances given
- * the pick (they add up to 1). Steps 2-4 of docs/model.md section 1. */
-static unsigned outcomes_of(const model_t *m, uint32_t from, int c, outcome_t *o)
-{
-    tiny_t t;
-    int L = m->L, y = c / L, x = c % L;
-    unsigned n = 0;
-    from_index(&t, L, from);
-    if (t.occ[c]) {
-        int d = t.right[c] ? 1 : -1, k, ty = 0, tx = 0, tc;
-        const int lane[5] = {y, 1 - y, 1 - y, 1 - y, y};
-        const int col[5] = {x + d, x + d, x, x - d, x - d};
-        double p;
-        tiny_t moved;
-        scan_t before, after;
-        bool flux = false;
-        for (k = 0; k < 5; k++) {
-            ty = lane[k];
-            tx = col[k];
-            if (tx >= 0 && tx < L && !t.occ[ty * L + tx])
-                break;
-        }
-        if (k == 5)
-            return add_outcome(o, 0, from, 1.0, false, false, false);
-        tc = ty * L + tx;
-        p = t.phe[tc] ? m->Q : m->q;
-        n = add_outcome(o, 0, from, 1.0 - p, false, false, false);
-        moved = t;
-        moved.occ[c] = 0;
-        moved.right[c] = 0;
-        moved.occ[tc] = 1;
-        moved.phe[tc] = 1;
-        if (d == 1 && tx == L - 1) {
-            d = -1;
-        } else if (d == -1 && tx == 0) {
-            d = 1;
-            flux = true;
-        }
-        moved.right[tc] = d == 1;
-        scan(&t, &before);
-        scan(&moved, &after);
-        {
-            bool leaving = in_span(&before, x) && !in_span(&after, tx);
-            /* Step 4: c is empty now. */
-            if (moved.phe[c]) {
-                n = add_outcome(o, n, index_of(&moved), p * (1.0 - m->f), true, flux, leaving);
-                moved.phe[c] = 0;
-                n = add_outcome(o, n, index_of(&moved), p * m->f, true, flux, leaving);
-            } else {
-                n = add_outcome(o, n, index_of(&moved), p, true, flux, leaving);
-            }
-        }
-        return n;
-    }
-    if (!t.phe[c])
-        return add_outcome(o, 0, from, 1.0, false, false, false);
-    n = add_outcome(o, 0, from, 1.0 - m->f, false, false, false);
-    t.phe[c] = 0;
-    return add_outcome(o, n, index_of(&t), m->f, false, false, false);
-}
-
-/* The law being propagated, over the states reached so far: an open-address
- * hash table of state indices (key + 1; 0 marks a free slot), with each
- * state's chance now and after the update under way. */
-static uint32_t slot_key[CAP], used[CAP], n_used;
-static double slot_p[CAP], slot_next[CAP];
-
-static void law_clear(void)
-{
-    uint32_t i;
-    for (i = 0; i < n_used; i++)
-        slot_key[used[i]] = 0;
-    n_used = 0;
-}
-
-/* The slot of a state, added with chance 0 if it is new. */
-static uint32_t slot_of(uint32_t key)
-{
-    uint32_t h = (key * 2654435761u) >> 14;
-    while (slot_key[h] && slot_key[h] != key + 1u)
-        h = (h + 1u) & (CAP - 1u);
-    if (!slot_key[h]) {
-        slot_key[h] = key + 1u;
-        slot_p[h] = slot_next[h] = 0;
-        used[n_used++] = h;
-    }
-    return h;
-}
-
-typedef struct {
-    double moves, flux, leaving; /* expected counts over the k updates */
-    double n_sum, s_sum;         /* expected snapshot sums at the MCS boundaries */
-} expect_t;
-
-static double prob(prob_t p)
-{
-    return (double)p / (double)RNG_PROB_ONE;
-}
-
-/* One update of the whole law; adds the chances of the counted events. */
-static void propagate(const model_t *m, expect_t *e)
-{
-    uint32_t n = n_used, i;
-    int c, cells = 2 * m->L;
-    for (i = 0; i < n; i++) {
-        uint32_t h = used[i];
-        if (slot_p[h] == 0)
-            continue;
-        for (c = 0; c < cells; c++) {
-            outcome_t o[3];
-            unsigned k, no = outcomes_of(m, slot_key[h] - 1u, c, o);
-            for (k = 0; k < no; k++) {
-                double w = slot_p[h] * o[k].p / cells;
-                slot_next[slot_of(o[k].to)] += w;
-                e->moves += o[k].moved ? w : 0;
-                e->flux += o[k].flux ? w : 0;
-                e->leaving += o[k].leaving ? w : 0;
-            }
-        }
-    }
-    for (i = 0; i < n_used; i++) {
-        slot_p[used[i]] = slot_next[used[i]];
-        slot_next[used[i]] = 0;
-    }
-}
-
-/* The `random` initial condition's law: every set of N cells alike, every
- * direction 1/2, no pheromone. */
-static void random_start_law(int L, int N)
-{
-    unsigned mask, cells = 2u * (unsigned)L, sets = 0;
-    uint32_t i;
-    law_clear();
-    for (mask = 0; mask < (1u << cells); mask++) {
-        unsigned dirs, bits = 0, c;
-        for (c = 0; c < cells; c++)
-            bits += (mask >> c) & 1u;
-        if (bits != (unsigned)N)
-            continue;
-        sets++;
-        for (dirs = 0; dirs < (1u << N); dirs++) {
-            tiny_t t;
-            unsigned j = 0;
-            t.L = L;
-            t.cells = (int)cells;
-            for (c = 0; c < cells; c++) {
-                t.phe[c] = 0;
-                t.occ[c] = (mask >> c) & 1u;
-                t.right[c] = t.occ[c] ? (dirs >> j++) & 1u : 0;
-            }
-            slot_p[slot_of(index_of(&t))] = 1;
-        }
-    }
-    for (i = 0; i < n_used; i++)
-        slot_p[used[i]] /= (double)sets * (double)(1u << N);
-}
 
 /* ---- The configurations ---- */
 
@@ -358,7 +64,7 @@ typedef enum {
 typedef struct {
     uint16_t L, N;
     prob_t Q, q, f;
-    const char *start; /* a fixed state (from_text), or 0 for `random` */
+    const char *start; /* a fixed state (ch_from_text), or 0 for `random` */
     unsigned k;        /* updates */
     unsigned runs;     /* per engine and path */
 } chain_cfg_t;
@@ -424,7 +130,7 @@ static void params_of(const chain_cfg_t *g, uint64_t seed, sca_params_t *p)
 }
 
 /* Write t into a packed lattice. */
-static void to_lattice(lat_t *lat, const tiny_t *t)
+static void to_lattice(lat_t *lat, const ch_state_t *t)
 {
     int c;
     lat_clear(lat, (uint16_t)t->L);
@@ -441,7 +147,7 @@ static void to_lattice(lat_t *lat, const tiny_t *t)
 
 static uint32_t from_lattice(const lat_t *lat, int L)
 {
-    tiny_t t;
+    ch_state_t t;
     int c;
     t.L = L;
     t.cells = 2 * L;
@@ -451,12 +157,12 @@ static uint32_t from_lattice(const lat_t *lat, int L)
         t.right[c] = t.occ[c] && lat_get(lat, LAT_DIR, y, x);
         t.phe[c] = lat_get(lat, LAT_PHE, y, x);
     }
-    return index_of(&t);
+    return ch_index_of(&t);
 }
 
 static uint32_t from_ref(const ref_t *r)
 {
-    tiny_t t;
+    ch_state_t t;
     int c;
     t.L = r->L;
     t.cells = 2 * r->L;
@@ -466,7 +172,7 @@ static uint32_t from_ref(const ref_t *r)
         t.right[c] = r->occ[y][x] && r->dir[y][x];
         t.phe[c] = r->phe[y][x];
     }
-    return index_of(&t);
+    return ch_index_of(&t);
 }
 
 static void copy_counts(sca_counts_t *d, const sca_counts_t *s)
@@ -476,7 +182,7 @@ static void copy_counts(sca_counts_t *d, const sca_counts_t *s)
 
 /* One run of engine w from a fresh seed: the start (the engine's own
  * `random` placement, or the fixed state written in), then k updates. */
-static void run_once(which_t w, const chain_cfg_t *g, const tiny_t *start, path_t path,
+static void run_once(which_t w, const chain_cfg_t *g, const ch_state_t *start, path_t path,
                      uint64_t seed, result_t *out)
 {
     sca_params_t p;
@@ -553,22 +259,17 @@ static void run_once(which_t w, const chain_cfg_t *g, const tiny_t *start, path_
 typedef struct {
     bool done;
     uint32_t first, n;
-    expect_t e;
+    ch_expect_t e;
 } kept_t;
 
 static uint32_t pool_key[POOL], pool_hist[POOL], pool_n;
 static double pool_p[POOL];
 
+/* A value on a line of its own, under a failing configuration's line. */
 static void show(const char *name, double v)
 {
-    const aj_out_t *o = ut_out();
-    fmt_str(o, "  ");
-    fmt_str(o, name);
-    fmt_char(o, '=');
-    if (v < 0)
-        fmt_char(o, '-');
-    fmt_ratio(o, (uint64_t)(fabs(v) * 1e6 + 0.5), 1000000u, 6);
-    fmt_char(o, '\n');
+    sample_show("  ", name, v);
+    fmt_char(ut_out(), '\n');
 }
 
 static void show_cfg(unsigned ci, which_t w, path_t path)
@@ -711,10 +412,10 @@ static kept_t kept[N_CFGS];
 
 /* A configuration's fixed start into *t; false (and a failure) when it does
  * not hold N particles. */
-static bool fixed_start(const chain_cfg_t *g, tiny_t *t)
+static bool fixed_start(const chain_cfg_t *g, ch_state_t *t)
 {
-    from_text(t, g->L, g->start);
-    if (particles_of(t) == g->N)
+    ch_from_text(t, g->L, g->start);
+    if (ch_particles_of(t) == g->N)
         return true;
     UT_FAIL_SOFT("a fixed start holds other than N particles");
     return false;
@@ -726,54 +427,54 @@ static const kept_t *exact(unsigned ci)
 {
     const chain_cfg_t *g = &cfgs[ci];
     kept_t *k = &kept[ci];
-    model_t m;
+    ch_model_t m;
     unsigned j, cells = 2u * g->L;
     uint32_t i;
     static uint32_t order[CAP];
     if (k->done)
         return k;
     m.L = g->L;
-    m.Q = prob(g->Q);
-    m.q = prob(g->q);
-    m.f = prob(g->f);
+    m.Q = ch_prob(g->Q);
+    m.q = ch_prob(g->q);
+    m.f = ch_prob(g->f);
     k->e.moves = k->e.flux = k->e.leaving = k->e.n_sum = k->e.s_sum = 0;
     if (g->start) {
-        tiny_t t;
+        ch_state_t t;
         if (!fixed_start(g, &t))
             return NULL;
-        law_clear();
-        slot_p[slot_of(index_of(&t))] = 1;
+        ch_law_clear();
+        ch_slot_p[ch_slot_of(ch_index_of(&t))] = 1;
     } else {
-        random_start_law(g->L, g->N);
+        ch_random_start_law(g->L, g->N);
     }
     for (j = 1; j <= g->k; j++) {
-        propagate(&m, &k->e);
-        if (n_used > CAP / 10u * 7u) {
+        ch_propagate(&m, &k->e);
+        if (ch_n_used > CAP / 10u * 7u) {
             UT_FAIL_SOFT("more states than the hash table holds");
             return NULL;
         }
         if (j % cells == 0)
-            for (i = 0; i < n_used; i++) {
-                uint32_t h = used[i];
-                tiny_t t;
+            for (i = 0; i < ch_n_used; i++) {
+                uint32_t h = ch_used[i];
+                ch_state_t t;
                 double nn, s16;
-                from_index(&t, g->L, slot_key[h] - 1u);
-                snapshot_of(&t, &nn, &s16);
-                k->e.n_sum += slot_p[h] * nn;
-                k->e.s_sum += slot_p[h] * s16;
+                ch_from_index(&t, g->L, ch_slot_key[h] - 1u);
+                ch_snapshot_of(&t, &nn, &s16);
+                k->e.n_sum += ch_slot_p[h] * nn;
+                k->e.s_sum += ch_slot_p[h] * s16;
             }
     }
     k->first = pool_n;
-    for (i = 0; i < n_used; i++) {
-        uint32_t h = used[i];
-        if (slot_p[h] <= 0)
+    for (i = 0; i < ch_n_used; i++) {
+        uint32_t h = ch_used[i];
+        if (ch_slot_p[h] <= 0)
             continue;
         if (pool_n == POOL) {
             UT_FAIL_SOFT("the kept laws fill the pool");
             return NULL;
         }
-        pool_key[pool_n] = slot_key[h] - 1u;
-        pool_p[pool_n++] = slot_p[h];
+        pool_key[pool_n] = ch_slot_key[h] - 1u;
+        pool_p[pool_n++] = ch_slot_p[h];
     }
     k->n = pool_n - k->first;
     /* Sort the new entries by state index, through an order array. */
@@ -802,7 +503,7 @@ static bool agrees(which_t w, path_t path, unsigned ci)
 {
     const chain_cfg_t *g = &cfgs[ci];
     const kept_t *k;
-    tiny_t fixed;
+    ch_state_t fixed;
     double sums[5] = {0, 0, 0, 0, 0}, sq[5] = {0, 0, 0, 0, 0}, x2 = 0, p;
     unsigned r, df = 0, mcs = path == BY_MCS ? g->k / (2u * g->L) : 0, unreachable = 0;
     uint32_t i;
@@ -889,9 +590,9 @@ UT_TEST(the_exact_law_keeps_its_mass_and_the_particle_number)
         uint32_t i;
         UT_CHECK(k != NULL);
         for (i = k->first; i < k->first + k->n; i++) {
-            tiny_t t;
-            from_index(&t, g->L, pool_key[i]);
-            UT_EQ(particles_of(&t), g->N);
+            ch_state_t t;
+            ch_from_index(&t, g->L, pool_key[i]);
+            UT_EQ(ch_particles_of(&t), g->N);
             mass += pool_p[i];
         }
         UT_CHECK(fabs(mass - 1) < 1e-12);
