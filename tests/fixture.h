@@ -1,8 +1,19 @@
-/* fixture.h - SCA parameters for tests: the paper's defaults with the
- * values a test names. */
+/* fixture.h - what the SCA's tests set up: parameters (the paper's defaults
+ * with the values a test names), and an engine on an empty lattice that a
+ * test fills by hand and steers cell by cell (tests/fixture.c).
+ *
+ * A hand-made lattice: fixture_empty starts the sequential engine on lanes
+ * of L cells with nothing on them (N = 1 only satisfies the validation), the
+ * test places particles and pheromone with fixture_place and lat_set, then
+ * brings the PBC tracker up to date (clu_pbc_rescan). fixture_aim then
+ * advances the engine's stream until its next update picks the wanted cell.
+ * The state is the caller's: these functions keep none.
+ */
 #ifndef FIXTURE_H
 #define FIXTURE_H
 
+#include <stdbool.h>
+#include "rfree.h"
 #include "sca.h"
 
 static inline void fixture_params(sca_params_t *p, uint16_t L, uint16_t N, prob_t Q, prob_t q,
@@ -16,5 +27,23 @@ static inline void fixture_params(sca_params_t *p, uint16_t L, uint16_t N, prob_
     p->f = f;
     p->seed = seed;
 }
+
+/* s started on L (2 .. ANTJAM_MAX_L) cells per lane, Q, q, f and seed, with
+ * an empty lattice; a soft test failure if sca_init refuses. */
+void fixture_empty(sca_t *s, uint16_t L, prob_t Q, prob_t q, prob_t f, uint64_t seed);
+
+#ifndef ANTJAM_NO_RFREE
+/* rf started on s's parameters (its lattice is the test's to write); a soft
+ * test failure if rf_init refuses. */
+void fixture_rf_like(rf_t *rf, const sca_t *s);
+#endif
+
+/* A particle at (y, x) of lat with direction d (+1 right, -1 left). */
+void fixture_place(lat_t *lat, int y, int x, int d);
+
+/* Advance s's stream (by whole outputs) until the next update picks (y, x)
+ * and, when 0 < p < 1, the Bernoulli draw of p right after the pick comes
+ * out as outcome. Returns the stream as it will be just after the pick. */
+rng_t fixture_aim(sca_t *s, int y, int x, prob_t p, bool outcome);
 
 #endif

@@ -7,6 +7,7 @@
  * (tests/steer.h), must count the same from the same lattice where the build
  * has it (not ANTJAM_NO_RFREE). No doubles, no big buffers. */
 #include "aj_err.h"
+#include "fixture.h"
 #include "report.h"
 #include "sca.h"
 #include "steer.h"
@@ -56,30 +57,18 @@ static bool rf_changes_nothing(int y, int x)
 #define RF_START_HERE() do { } while (0)
 #endif
 
+/* An engine on OL cells per lane with an empty lattice (tests/fixture.h). */
 static void setup(prob_t Q, prob_t q)
 {
-    sca_params_t p;
-    sca_params_default(&p);
-    p.L = OL;
-    p.N = 1; /* only for the validation: the lattice is built by hand */
-    p.Q = Q;
-    p.q = q;
-    p.f = 0;
-    p.seed = 777;
-    if (sca_init(&s, &p) != AJ_OK)
-        UT_FAIL_SOFT("setup: sca_init refused");
+    fixture_empty(&s, OL, Q, q, 0, 777);
 #ifndef ANTJAM_NO_RFREE
-    if (rf_init(&rf, &p) != AJ_OK)
-        UT_FAIL_SOFT("setup: rf_init refused");
+    fixture_rf_like(&rf, &s);
 #endif
-    lat_clear(&s.lat, OL);
 }
 
 static void place(int y, int x, int d)
 {
-    lat_set(&s.lat, LAT_OCC, y, x);
-    if (d > 0)
-        lat_set(&s.lat, LAT_DIR, y, x);
+    fixture_place(&s.lat, y, x, d);
 }
 
 /* Both cells of column x, directions away from each other. */
@@ -98,13 +87,7 @@ static void built(void)
 /* Make the next update pick (y, x), then do it. */
 static void update_at(int y, int x)
 {
-    uint32_t cell = (uint32_t)(y * OL + x);
-    for (;;) {
-        rng_t c = s.rng;
-        if (rng_below(&c, s.cells) == cell)
-            break;
-        (void)rng_next(&s.rng);
-    }
+    (void)fixture_aim(&s, y, x, 0, false);
     sca_update(&s);
 }
 

@@ -16,6 +16,7 @@
  * No doubles, no big buffers: this suite runs on the smallest boards.
  */
 #include "aj_err.h"
+#include "fixture.h"
 #include "sca.h"
 #include "steer.h"
 #include "unit.h"
@@ -51,36 +52,19 @@ static bool rf_update_changes_nothing(int y, int x)
 #define RF_CHECK(c) do { } while (0)
 #endif
 
-/* An engine on L cells per lane with an empty lattice. N = 1 only satisfies
- * the validation; the hand-made lattice decides what is there. */
+/* An engine on L cells per lane with an empty lattice (tests/fixture.h). */
 static void setup(uint16_t L, prob_t Q, prob_t q, prob_t f)
 {
-    sca_params_t p;
-    sca_params_default(&p);
-    p.L = L;
-    p.N = 1;
-    p.Q = Q;
-    p.q = q;
-    p.f = f;
-    p.seed = 12345;
-    p.init = SCA_INIT_RANDOM;
-    if (sca_init(&s, &p) != AJ_OK)
-        UT_FAIL_SOFT("setup: sca_init refused");
+    fixture_empty(&s, L, Q, q, f, 12345);
 #ifndef ANTJAM_NO_RFREE
-    if (rf_init(&rf, &p) != AJ_OK)
-        UT_FAIL_SOFT("setup: rf_init refused");
+    fixture_rf_like(&rf, &s);
 #endif
-    lat_clear(&s.lat, L);
 }
 
 /* A particle at (y, x) with direction d (+1 or -1). */
 static void place(int y, int x, int d)
 {
-    lat_set(&s.lat, LAT_OCC, y, x);
-    if (d > 0)
-        lat_set(&s.lat, LAT_DIR, y, x);
-    else
-        lat_clr(&s.lat, LAT_DIR, y, x);
+    fixture_place(&s.lat, y, x, d);
 }
 
 static void pheromone(int y, int x)
@@ -98,21 +82,10 @@ static void built(void)
 #endif
 }
 
-/* Advance the stream until the next update picks (y, x) and, when 0 < p < 1,
- * the Bernoulli draw of p right after the pick comes out as `outcome`.
- * Returns the stream as it will be just after the pick. */
+/* Advance the stream until the next update picks (y, x) (fixture_aim). */
 static rng_t aim(int y, int x, prob_t p, bool outcome)
 {
-    uint32_t cell = (uint32_t)(y * s.p.L + x);
-    for (;;) {
-        rng_t c = s.rng;
-        if (rng_below(&c, s.cells) == cell) {
-            rng_t after_pick = c;
-            if (p == 0 || p >= ONE || rng_bernoulli(&c, p) == outcome)
-                return after_pick;
-        }
-        (void)rng_next(&s.rng);
-    }
+    return fixture_aim(&s, y, x, p, outcome);
 }
 
 static bool same_rng(const rng_t *a, const rng_t *b)

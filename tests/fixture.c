@@ -1,0 +1,46 @@
+/* fixture.c - an SCA on a hand-made lattice, steered cell by cell, for the
+ * rule and observable tests (fixture.h says how). */
+#include "fixture.h"
+#include "aj_err.h"
+#include "unit.h"
+
+void fixture_empty(sca_t *s, uint16_t L, prob_t Q, prob_t q, prob_t f, uint64_t seed)
+{
+    sca_params_t p;
+    fixture_params(&p, L, 1, Q, q, f, seed);
+    p.init = SCA_INIT_RANDOM;
+    if (sca_init(s, &p) != AJ_OK)
+        UT_FAIL_SOFT("setup: sca_init refused");
+    lat_clear(&s->lat, L);
+}
+
+#ifndef ANTJAM_NO_RFREE
+void fixture_rf_like(rf_t *rf, const sca_t *s)
+{
+    if (rf_init(rf, &s->p) != AJ_OK)
+        UT_FAIL_SOFT("setup: rf_init refused");
+}
+#endif
+
+void fixture_place(lat_t *lat, int y, int x, int d)
+{
+    lat_set(lat, LAT_OCC, y, x);
+    if (d > 0)
+        lat_set(lat, LAT_DIR, y, x);
+    else
+        lat_clr(lat, LAT_DIR, y, x);
+}
+
+rng_t fixture_aim(sca_t *s, int y, int x, prob_t p, bool outcome)
+{
+    uint32_t cell = (uint32_t)(y * s->p.L + x);
+    for (;;) {
+        rng_t c = s->rng;
+        if (rng_below(&c, s->cells) == cell) {
+            rng_t after_pick = c;
+            if (p == 0 || p >= RNG_PROB_ONE || rng_bernoulli(&c, p) == outcome)
+                return after_pick;
+        }
+        (void)rng_next(&s->rng);
+    }
+}
