@@ -46,4 +46,10 @@ void fixture_place(lat_t *lat, int y, int x, int d);
  * out as outcome. Returns the stream as it will be just after the pick. */
 rng_t fixture_aim(sca_t *s, int y, int x, prob_t p, bool outcome);
 
+/* The two streams are in the same state. */
+static inline bool fixture_same_rng(const rng_t *a, const rng_t *b)
+{
+    return a->s[0] == b->s[0] && a->s[1] == b->s[1] && a->s[2] == b->s[2] && a->s[3] == b->s[3];
+}
+
 #endif

@@ -10,6 +10,7 @@ const ut_suite_t *const all_suites[] = {
     &suite_lattice,
     &suite_cluster,
     &suite_sca_rules,
+    &suite_sca_runs,
     &suite_observables,
 #ifndef ANTJAM_NO_RFREE
     &suite_rfree,

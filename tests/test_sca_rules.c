@@ -88,25 +88,9 @@ static rng_t aim(int y, int x, prob_t p, bool outcome)
     return fixture_aim(&s, y, x, p, outcome);
 }
 
-static bool same_rng(const rng_t *a, const rng_t *b)
-{
-    return a->s[0] == b->s[0] && a->s[1] == b->s[1] && a->s[2] == b->s[2] && a->s[3] == b->s[3];
-}
 
 /* Occupancy and pheromone bit for bit, directions where particles are. */
 #define same_lattice steer_same_lattice
-
-#ifndef ANTJAM_NO_RFREE
-/* rf_init on p starts where sca_init on p left s: the same lattice, PBC and
- * first snapshot, with nothing counted yet. */
-static bool rf_starts_as_s(const sca_params_t *p)
-{
-    return rf_init(&rf, p) == AJ_OK && same_lattice(&rf.s.lat, &s.lat) &&
-           rf.s.pbc.pbc.count == s.pbc.pbc.count && rf.s.pbc.pbc.start == s.pbc.pbc.start &&
-           rf.s.pbc.pbc.end == s.pbc.pbc.end && rf.s.n_now == s.n_now &&
-           rf.s.s_now == s.s_now && rf.s.t == 0 && rf.s.c.mcs == 0 && rf.s.c.moves == 0;
-}
-#endif
 
 /* In `want`: the particle at (y, x) goes to (ty, tx) with final direction d
  * and deposits pheromone there. */
@@ -157,7 +141,7 @@ static void priority_case(unsigned k)
                 want_move(y, x, cy, cx, d);
             }
             UT_CHECK(same_lattice(&s.lat, &want));
-            UT_CHECK(same_rng(&s.rng, &after_pick));
+            UT_CHECK(fixture_same_rng(&s.rng, &after_pick));
             UT_EQ(s.c.moves, k < 5 ? 1 : 0);
             UT_EQ(s.c.flux_events, 0);
             RF_CHECK(k < 5 ? rf_update_gives(y, x, 1, 0) : rf_update_changes_nothing(y, x));
@@ -208,7 +192,7 @@ UT_TEST(fully_blocked_particle_stays_and_nothing_is_drawn_after_the_pick)
     after_pick = aim(0, 3, 0, false);
     sca_update(&s);
     UT_CHECK(same_lattice(&s.lat, &want));
-    UT_CHECK(same_rng(&s.rng, &after_pick));
+    UT_CHECK(fixture_same_rng(&s.rng, &after_pick));
     UT_EQ(s.c.moves, 0);
     RF_CHECK(rf_update_changes_nothing(0, 3));
 }
@@ -308,7 +292,7 @@ UT_TEST(a_failed_move_draw_changes_nothing_and_costs_one_draw)
     (void)rng_next(&after_pick);
     sca_update(&s);
     UT_CHECK(same_lattice(&s.lat, &want));
-    UT_CHECK(same_rng(&s.rng, &after_pick));
+    UT_CHECK(fixture_same_rng(&s.rng, &after_pick));
     UT_EQ(s.c.moves, 0);
     /* The same draw coming out true moves it. */
     built();
@@ -318,7 +302,7 @@ UT_TEST(a_failed_move_draw_changes_nothing_and_costs_one_draw)
     want_move(1, 5, 1, 4, -1);
     lat_clr(&want, LAT_PHE, 1, 5); /* f = 1 at the vacated picked cell */
     UT_CHECK(same_lattice(&s.lat, &want));
-    UT_CHECK(same_rng(&s.rng, &after_pick));
+    UT_CHECK(fixture_same_rng(&s.rng, &after_pick));
 }
 
 UT_TEST(right_edge_particle_skips_outside_candidates_and_takes_the_side)
@@ -535,7 +519,7 @@ UT_TEST(evaporation_acts_on_a_picked_empty_cell)
     sca_update(&s);
     lat_clr(&want, LAT_PHE, 1, 2);
     UT_CHECK(same_lattice(&s.lat, &want));
-    UT_CHECK(same_rng(&s.rng, &after_pick));
+    UT_CHECK(fixture_same_rng(&s.rng, &after_pick));
     RF_CHECK(rf_update_gives(1, 2, 0, 0));
     /* f = 1/2: one draw, and the cell is cleared exactly when it succeeds. */
     setup(RL, ONE, ONE, HALF);
@@ -546,13 +530,13 @@ UT_TEST(evaporation_acts_on_a_picked_empty_cell)
     (void)rng_next(&after_pick);
     sca_update(&s);
     UT_CHECK(same_lattice(&s.lat, &want));
-    UT_CHECK(same_rng(&s.rng, &after_pick));
+    UT_CHECK(fixture_same_rng(&s.rng, &after_pick));
     after_pick = aim(1, 2, HALF, true);
     (void)rng_next(&after_pick);
     sca_update(&s);
     lat_clr(&want, LAT_PHE, 1, 2);
     UT_CHECK(same_lattice(&s.lat, &want));
-    UT_CHECK(same_rng(&s.rng, &after_pick));
+    UT_CHECK(fixture_same_rng(&s.rng, &after_pick));
     RF_CHECK(rf_update_gives(1, 2, 0, 0));
 }
 
@@ -566,7 +550,7 @@ UT_TEST(no_evaporation_draw_is_made_for_a_picked_cell_without_pheromone)
     after_pick = aim(0, 3, 0, false);
     sca_update(&s);
     UT_CHECK(same_lattice(&s.lat, &want));
-    UT_CHECK(same_rng(&s.rng, &after_pick));
+    UT_CHECK(fixture_same_rng(&s.rng, &after_pick));
     RF_CHECK(rf_update_changes_nothing(0, 3));
 }
 
@@ -600,271 +584,6 @@ UT_TEST(pheromone_under_a_particle_that_stays_does_not_evaporate)
     RF_CHECK(rf_update_changes_nothing(0, 3));
 }
 
-/* `mcs` MCS of single updates by `step` on the engine whose state is es,
- * checking after every update: N is conserved, and with f = 1 pheromone only
- * under particles, with f = 0 pheromone never disappears. */
-static void checked_updates(sca_t *es, void (*step)(void), uint16_t N, prob_t f, unsigned mcs)
-{
-    unsigned m, k;
-    int i;
-    for (m = 0; m < mcs; m++)
-        for (k = 0; k < es->cells; k++) {
-            lat_t before;
-            if (f == 0)
-                before = es->lat;
-            step();
-            UT_EQ(lat_particles(&es->lat), N);
-            for (i = 0; i < LAT_WORDS; i++) {
-                if (f >= ONE) {
-                    UT_EQ(es->lat.w[LAT_PHE][0][i] & ~es->lat.w[LAT_OCC][0][i], 0);
-                    UT_EQ(es->lat.w[LAT_PHE][1][i] & ~es->lat.w[LAT_OCC][1][i], 0);
-                }
-                if (f == 0) {
-                    UT_EQ(before.w[LAT_PHE][0][i] & ~es->lat.w[LAT_PHE][0][i], 0);
-                    UT_EQ(before.w[LAT_PHE][1][i] & ~es->lat.w[LAT_PHE][1][i], 0);
-                }
-            }
-        }
-}
-
-static void sequential_update(void)
-{
-    sca_update(&s);
-}
-
-#ifndef ANTJAM_NO_RFREE
-static void rejection_free_update(void)
-{
-    rf_updates(&rf, 1);
-}
-#endif
-
-/* A random run of L, N with Q, q, f for `mcs` MCS with those checks: the
- * sequential engine, then the rejection-free one where the build has it. */
-static void run_checked(uint16_t L, uint16_t N, prob_t Q, prob_t q, prob_t f, unsigned mcs)
-{
-    sca_params_t p;
-    sca_params_default(&p);
-    p.L = L;
-    p.N = N;
-    p.Q = Q;
-    p.q = q;
-    p.f = f;
-    p.seed = 1000u + N;
-    UT_EQ_INT(sca_init(&s, &p), AJ_OK);
-    checked_updates(&s, sequential_update, N, f, mcs);
-#ifndef ANTJAM_NO_RFREE
-    UT_RETURN_IF_FAILED();
-    UT_EQ_INT(rf_init(&rf, &p), AJ_OK);
-    checked_updates(&rf.s, rejection_free_update, N, f, mcs);
-#endif
-}
-
-#define SMALL_L (ANTJAM_MAX_L < 40 ? ANTJAM_MAX_L : 40)
-
-UT_TEST(particle_number_is_conserved_over_long_runs)
-{
-    run_checked(SMALL_L, 1, HALF, HALF, HALF, 300);
-    UT_RETURN_IF_FAILED();
-    run_checked(SMALL_L, SMALL_L / 4, 2040109466u, 536870912u, 644245094u, 300);
-    UT_RETURN_IF_FAILED();
-    run_checked(SMALL_L, (uint16_t)(2 * SMALL_L - 1), ONE, ONE, HALF, 300);
-}
-
-UT_TEST(with_f_1_pheromone_only_ever_sits_under_particles)
-{
-    run_checked(SMALL_L, SMALL_L / 2, 2040109466u, 536870912u, ONE, 300);
-    UT_RETURN_IF_FAILED();
-    run_checked(SMALL_L, (uint16_t)(3 * SMALL_L / 2), ONE, ONE, ONE, 200);
-}
-
-UT_TEST(with_f_0_pheromone_is_never_removed)
-{
-    run_checked(SMALL_L, SMALL_L / 3, 2040109466u, 536870912u, 0, 300);
-}
-
-UT_TEST(validation_names_the_first_broken_rule)
-{
-    sca_params_t p;
-    sca_params_default(&p);
-    p.L = 10;
-    p.N = 5;
-    UT_EQ_INT(sca_validate(&p), AJ_OK);
-    p.L = 1;
-    UT_EQ_INT(sca_validate(&p), AJ_ERR_L);
-    p.L = ANTJAM_MAX_L + 1;
-    UT_EQ_INT(sca_validate(&p), AJ_ERR_L);
-    p.L = ANTJAM_MAX_L;
-    UT_EQ_INT(sca_validate(&p), AJ_OK);
-    p.L = 10;
-    p.N = 0;
-    UT_EQ_INT(sca_validate(&p), AJ_ERR_N);
-    p.N = 20; /* 2L */
-    UT_EQ_INT(sca_validate(&p), AJ_ERR_N);
-    p.N = 19; /* 2L - 1 */
-    UT_EQ_INT(sca_validate(&p), AJ_OK);
-    p.Q = ONE + 1u;
-    UT_EQ_INT(sca_validate(&p), AJ_ERR_PROB);
-    p.Q = ONE;
-    UT_EQ_INT(sca_validate(&p), AJ_OK);
-    p.q = ONE + 1u;
-    UT_EQ_INT(sca_validate(&p), AJ_ERR_PROB);
-    p.q = 0;
-    p.f = 0xFFFFFFFFu;
-    UT_EQ_INT(sca_validate(&p), AJ_ERR_PROB);
-    p.f = ONE;
-    UT_EQ_INT(sca_validate(&p), AJ_OK);
-    p.init = (sca_init_t)7;
-    UT_EQ_INT(sca_validate(&p), AJ_ERR_INIT);
-    p.init = SCA_INIT_PBC;
-    p.N = 5;
-    p.L = 12;
-    UT_EQ_INT(sca_validate(&p), AJ_ERR_PBC_N);
-    p.N = 4; /* L = (4 + 20) / 2 = 12 */
-    UT_EQ_INT(sca_validate(&p), AJ_OK);
-    p.L = 13;
-    UT_EQ_INT(sca_validate(&p), AJ_ERR_PBC_L);
-    p.L = 11;
-    UT_EQ_INT(sca_validate(&p), AJ_ERR_PBC_L);
-    p.N = 6; /* L = 13 */
-    p.L = 13;
-    UT_EQ_INT(sca_validate(&p), AJ_OK);
-}
-
-UT_TEST(sca_init_leaves_the_state_untouched_on_an_error)
-{
-    static const uint16_t bad_L[] = {1, 10, 10, 10, 12};
-    static const uint16_t bad_N[] = {1, 0, 20, 5, 5};
-    sca_params_t p;
-    unsigned k, i;
-    for (k = 0; k < 6; k++) {
-        unsigned char *b = (unsigned char *)&s;
-        sca_params_default(&p);
-        if (k < 5) {
-            p.L = bad_L[k];
-            p.N = bad_N[k];
-            if (k == 3)
-                p.f = ONE + 1u;
-            if (k == 4)
-                p.init = SCA_INIT_PBC;
-        } else {
-            p.L = 10;
-            p.N = 5;
-            p.init = (sca_init_t)2;
-        }
-        for (i = 0; i < sizeof s; i++)
-            b[i] = (unsigned char)(i * 7u + 1u);
-        UT_CHECK(sca_init(&s, &p) != AJ_OK);
-        for (i = 0; i < sizeof s; i++)
-            UT_EQ(b[i], (unsigned char)(i * 7u + 1u));
-#ifndef ANTJAM_NO_RFREE
-        /* rf_init refuses the same and leaves the whole rf_t as it was. */
-        b = (unsigned char *)&rf;
-        for (i = 0; i < sizeof rf; i++)
-            b[i] = (unsigned char)(i * 5u + 3u);
-        UT_CHECK(rf_init(&rf, &p) != AJ_OK);
-        for (i = 0; i < sizeof rf; i++)
-            UT_EQ(b[i], (unsigned char)(i * 5u + 3u));
-#endif
-    }
-}
-
-UT_TEST(pbc_start_fills_m_middle_columns_with_the_left_half_rightward)
-{
-    /* N = 6: L = 13, m = 3, x0 = 5: columns 5, 6, 7 full; i < 1 rightward.
-     * N = 20: L = 20, m = 10, x0 = 5: columns 5 .. 14; i < 5 rightward. */
-    static const uint16_t Ns[] = {6, 20};
-    sca_params_t p;
-    unsigned k;
-    int x, y;
-    for (k = 0; k < 2; k++) {
-        int m = Ns[k] / 2, L = (Ns[k] + 20) / 2, x0 = (L - m) / 2;
-        rng_t fresh;
-        if (L > ANTJAM_MAX_L)
-            continue;
-        sca_params_default(&p);
-        p.init = SCA_INIT_PBC;
-        p.N = Ns[k];
-        p.L = (uint16_t)L;
-        UT_EQ_INT(sca_init(&s, &p), AJ_OK);
-        for (x = 0; x < L; x++)
-            for (y = 0; y < 2; y++) {
-                bool in = x >= x0 && x < x0 + m;
-                UT_EQ(lat_get(&s.lat, LAT_OCC, y, x), in);
-                UT_CHECK(!lat_get(&s.lat, LAT_PHE, y, x));
-                if (in)
-                    UT_EQ(lat_get(&s.lat, LAT_DIR, y, x), x - x0 < m / 2);
-            }
-        /* No draw: the stream is as seeded. */
-        rng_seed(&fresh, p.seed);
-        UT_CHECK(same_rng(&s.rng, &fresh));
-        /* The tracker starts on the block. */
-        UT_EQ(s.pbc.pbc.count, Ns[k]);
-        UT_EQ_INT(s.pbc.pbc.start, x0);
-        UT_EQ(s.n_now, Ns[k]);
-        RF_CHECK(rf_starts_as_s(&p));
-    }
-}
-
-UT_TEST(random_start_places_N_particles_on_distinct_cells_without_pheromone)
-{
-    sca_params_t p;
-    int i;
-    sca_params_default(&p);
-    p.L = SMALL_L;
-    p.N = (uint16_t)(2 * SMALL_L - 1);
-    p.seed = 8;
-    UT_EQ_INT(sca_init(&s, &p), AJ_OK);
-    UT_EQ(lat_particles(&s.lat), p.N);
-    for (i = 0; i < LAT_WORDS; i++)
-        UT_CHECK(!s.lat.w[LAT_PHE][0][i] && !s.lat.w[LAT_PHE][1][i]);
-    UT_EQ(s.c.moves, 0);
-    UT_EQ(s.c.mcs, 0);
-    UT_EQ(s.t, 0);
-    RF_CHECK(rf_starts_as_s(&p));
-}
-
-UT_TEST(an_mcs_is_2L_updates_then_one_snapshot)
-{
-    sca_params_t p;
-    sca_t *a = &s;
-    static sca_t b;
-    unsigned k;
-    sca_params_default(&p);
-    p.L = SMALL_L;
-    p.N = SMALL_L / 2;
-    UT_EQ_INT(sca_init(a, &p), AJ_OK);
-    UT_EQ_INT(sca_init(&b, &p), AJ_OK);
-    sca_mcs(a);
-    for (k = 0; k < 2u * SMALL_L; k++)
-        sca_update(&b);
-    UT_CHECK(same_rng(&a->rng, &b.rng));
-    UT_CHECK(same_lattice(&a->lat, &b.lat));
-    UT_EQ(a->t, 1);
-    UT_EQ(a->c.mcs, 1);
-    UT_EQ(b.c.mcs, 0);
-#ifndef ANTJAM_NO_RFREE
-    {
-        /* rf_mcs is rf_updates(rf, 2L), then the snapshot (by events: the
-         * default policy may switch to sweeping at the boundary). */
-        lat_t after;
-        rng_t r;
-        UT_EQ_INT(rf_init(&rf, &p), AJ_OK);
-        rf_set_policy(&rf, RF_EVENTS_ONLY);
-        rf_mcs(&rf);
-        UT_EQ(rf.s.t, 1);
-        UT_EQ(rf.s.c.mcs, 1);
-        after = rf.s.lat;
-        r = rf.s.rng;
-        UT_EQ_INT(rf_init(&rf, &p), AJ_OK);
-        rf_updates(&rf, 2u * SMALL_L);
-        UT_CHECK(same_rng(&rf.s.rng, &r));
-        UT_CHECK(same_lattice(&rf.s.lat, &after));
-        UT_EQ(rf.s.c.mcs, 0);
-    }
-#endif
-}
-
 static const ut_case_t cases[] = {
     UT_CASE(forward_cell_is_taken_first_when_free),
     UT_CASE(diagonally_forward_cell_is_taken_when_forward_is_occupied),
@@ -888,13 +607,5 @@ static const ut_case_t cases[] = {
     UT_CASE(evaporation_acts_on_a_picked_empty_cell),
     UT_CASE(no_evaporation_draw_is_made_for_a_picked_cell_without_pheromone),
     UT_CASE(pheromone_under_a_particle_that_stays_does_not_evaporate),
-    UT_CASE(particle_number_is_conserved_over_long_runs),
-    UT_CASE(with_f_1_pheromone_only_ever_sits_under_particles),
-    UT_CASE(with_f_0_pheromone_is_never_removed),
-    UT_CASE(validation_names_the_first_broken_rule),
-    UT_CASE(sca_init_leaves_the_state_untouched_on_an_error),
-    UT_CASE(pbc_start_fills_m_middle_columns_with_the_left_half_rightward),
-    UT_CASE(random_start_places_N_particles_on_distinct_cells_without_pheromone),
-    UT_CASE(an_mcs_is_2L_updates_then_one_snapshot),
 };
 UT_SUITE(suite_sca_rules, "sca_rules", cases, false);
