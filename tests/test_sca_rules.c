@@ -305,59 +305,52 @@ UT_TEST(a_failed_move_draw_changes_nothing_and_costs_one_draw)
     UT_CHECK(fixture_same_rng(&s.rng, &after_pick));
 }
 
+/* One certain move (Q = q = 1, f = 0) of the particle at (y, x) with
+ * direction d, its candidates 0 .. blocked-1 that lie inside the lattice
+ * occupied by particles of direction bd: it goes to (ty, tx) with direction
+ * td, deposits pheromone there, and counts one move and `flux` flux events;
+ * the rejection-free engine's update of the cell does the same. */
+static void certain_move(int y, int x, int d, unsigned blocked, int bd, int ty, int tx, int td,
+                         unsigned flux)
+{
+    unsigned j;
+    int cy, cx;
+    setup(RL, ONE, ONE, 0);
+    UT_RETURN_IF_FAILED();
+    place(y, x, d);
+    for (j = 0; j < blocked; j++) {
+        candidate(j, y, x, d, &cy, &cx);
+        if (cx >= 0 && cx < RL)
+            place(cy, cx, bd);
+    }
+    built();
+    aim(y, x, 0, false);
+    sca_update(&s);
+    want_move(y, x, ty, tx, td);
+    UT_CHECK(same_lattice(&s.lat, &want));
+    UT_EQ(s.c.moves, 1);
+    UT_EQ(s.c.flux_events, flux);
+    RF_CHECK(rf_update_gives(y, x, 1, flux));
+}
+
 UT_TEST(right_edge_particle_skips_outside_candidates_and_takes_the_side)
 {
     /* d = +1 at x = L-1: forward and diagonally forward lie outside. The side
      * cell is at x = L-1, so arriving there reverses the particle. */
-    setup(RL, ONE, ONE, 0);
+    certain_move(0, RL - 1, 1, 0, 0, 1, RL - 1, -1, 0);
     UT_RETURN_IF_FAILED();
-    place(0, RL - 1, 1);
-    built();
-    aim(0, RL - 1, 0, false);
-    sca_update(&s);
-    want_move(0, RL - 1, 1, RL - 1, -1);
-    UT_CHECK(same_lattice(&s.lat, &want));
-    UT_EQ(s.c.flux_events, 0);
-    RF_CHECK(rf_update_gives(0, RL - 1, 1, 0));
     /* Side blocked too: diagonally backward, at x = L-2, keeps d = +1. */
-    setup(RL, ONE, ONE, 0);
-    UT_RETURN_IF_FAILED();
-    place(0, RL - 1, 1);
-    place(1, RL - 1, 1);
-    built();
-    aim(0, RL - 1, 0, false);
-    sca_update(&s);
-    want_move(0, RL - 1, 1, RL - 2, 1);
-    UT_CHECK(same_lattice(&s.lat, &want));
-    RF_CHECK(rf_update_gives(0, RL - 1, 1, 0));
+    certain_move(0, RL - 1, 1, 3, 1, 1, RL - 2, 1, 0);
 }
 
 UT_TEST(left_edge_particle_skips_outside_candidates_and_takes_the_side)
 {
     /* d = -1 at x = 0: the side cell is at x = 0, so the particle reverses
      * and, arriving leftward at x = 0, counts one flux event. */
-    setup(RL, ONE, ONE, 0);
+    certain_move(1, 0, -1, 0, 0, 0, 0, 1, 1);
     UT_RETURN_IF_FAILED();
-    place(1, 0, -1);
-    built();
-    aim(1, 0, 0, false);
-    sca_update(&s);
-    want_move(1, 0, 0, 0, 1);
-    UT_CHECK(same_lattice(&s.lat, &want));
-    UT_EQ(s.c.flux_events, 1);
-    RF_CHECK(rf_update_gives(1, 0, 1, 1));
     /* Side blocked: backward lies outside too, diagonally backward is taken. */
-    setup(RL, ONE, ONE, 0);
-    UT_RETURN_IF_FAILED();
-    place(1, 0, -1);
-    place(0, 0, 1);
-    built();
-    aim(1, 0, 0, false);
-    sca_update(&s);
-    want_move(1, 0, 0, 1, -1);
-    UT_CHECK(same_lattice(&s.lat, &want));
-    UT_EQ(s.c.flux_events, 0);
-    RF_CHECK(rf_update_gives(1, 0, 1, 0));
+    certain_move(1, 0, -1, 3, 1, 0, 1, -1, 0);
 }
 
 UT_TEST(particles_on_the_smallest_lattice_never_leave_it)
@@ -398,72 +391,25 @@ UT_TEST(particles_on_the_smallest_lattice_never_leave_it)
 
 UT_TEST(rightward_particle_reverses_on_arriving_at_x_L_minus_1)
 {
-    setup(RL, ONE, ONE, 0);
-    UT_RETURN_IF_FAILED();
-    place(0, RL - 2, 1);
-    built();
-    aim(0, RL - 2, 0, false);
-    sca_update(&s);
-    want_move(0, RL - 2, 0, RL - 1, -1);
-    UT_CHECK(same_lattice(&s.lat, &want));
-    UT_EQ(s.c.flux_events, 0); /* arrivals at L-1 are no flux */
-    RF_CHECK(rf_update_gives(0, RL - 2, 1, 0));
+    certain_move(0, RL - 2, 1, 0, 0, 0, RL - 1, -1, 0); /* arrivals at L-1 are no flux */
 }
 
 UT_TEST(leftward_particle_reverses_on_arriving_at_x_0_and_counts_one_flux_event)
 {
-    setup(RL, ONE, ONE, 0);
-    UT_RETURN_IF_FAILED();
-    place(0, 1, -1);
-    built();
-    aim(0, 1, 0, false);
-    sca_update(&s);
-    want_move(0, 1, 0, 0, 1);
-    UT_CHECK(same_lattice(&s.lat, &want));
-    UT_EQ(s.c.flux_events, 1);
-    UT_EQ(s.c.moves, 1);
-    RF_CHECK(rf_update_gives(0, 1, 1, 1));
+    certain_move(0, 1, -1, 0, 0, 0, 0, 1, 1);
 }
 
 UT_TEST(rightward_particle_arriving_at_x_0_counts_no_flux_and_keeps_its_direction)
 {
     /* d = +1 at x = 1 with forward, diagonally forward, side and diagonally
      * backward blocked: it steps backward onto x = 0. */
-    int j, cy, cx;
-    setup(RL, ONE, ONE, 0);
-    UT_RETURN_IF_FAILED();
-    place(0, 1, 1);
-    for (j = 0; j < 4; j++) {
-        candidate((unsigned)j, 0, 1, 1, &cy, &cx);
-        place(cy, cx, 1);
-    }
-    built();
-    aim(0, 1, 0, false);
-    sca_update(&s);
-    want_move(0, 1, 0, 0, 1);
-    UT_CHECK(same_lattice(&s.lat, &want));
-    UT_EQ(s.c.flux_events, 0);
-    RF_CHECK(rf_update_gives(0, 1, 1, 0));
+    certain_move(0, 1, 1, 4, 1, 0, 0, 1, 0);
 }
 
 UT_TEST(leftward_particle_arriving_at_x_L_minus_1_keeps_its_direction)
 {
     /* d = -1 at x = L-2, only backward free: onto x = L-1, still leftward. */
-    int j, cy, cx;
-    setup(RL, ONE, ONE, 0);
-    UT_RETURN_IF_FAILED();
-    place(1, RL - 2, -1);
-    for (j = 0; j < 4; j++) {
-        candidate((unsigned)j, 1, RL - 2, -1, &cy, &cx);
-        place(cy, cx, -1);
-    }
-    built();
-    aim(1, RL - 2, 0, false);
-    sca_update(&s);
-    want_move(1, RL - 2, 1, RL - 1, -1);
-    UT_CHECK(same_lattice(&s.lat, &want));
-    UT_EQ(s.c.flux_events, 0);
-    RF_CHECK(rf_update_gives(1, RL - 2, 1, 0));
+    certain_move(1, RL - 2, -1, 4, -1, 1, RL - 1, -1, 0);
 }
 
 UT_TEST(a_move_deposits_pheromone_on_the_target_and_f_0_keeps_the_source_s)
