@@ -353,42 +353,6 @@ UT_TEST(left_edge_particle_skips_outside_candidates_and_takes_the_side)
     certain_move(1, 0, -1, 3, 1, 0, 1, -1, 0);
 }
 
-UT_TEST(particles_on_the_smallest_lattice_never_leave_it)
-{
-    /* L = 2 with three particles, every move certain: 10^4 updates, every
-     * bit beyond column 1 stays clear and the count stays 3. */
-    sca_params_t p;
-    unsigned i;
-    int pl, y, x;
-    sca_params_default(&p);
-    p.L = 2;
-    p.N = 3;
-    p.Q = p.q = ONE;
-    p.f = HALF;
-    UT_EQ_INT(sca_init(&s, &p), AJ_OK);
-    for (i = 0; i < 10000u; i++) {
-        sca_update(&s);
-        UT_EQ(lat_particles(&s.lat), 3);
-        for (pl = 0; pl < LAT_PLANES; pl++)
-            for (y = 0; y < 2; y++)
-                for (x = 2; x < LAT_WORDS * LAT_WBITS; x++)
-                    UT_CHECK(!lat_get(&s.lat, pl, y, x));
-    }
-    UT_CHECK(s.c.moves > 0);
-#ifndef ANTJAM_NO_RFREE
-    UT_EQ_INT(rf_init(&rf, &p), AJ_OK);
-    for (i = 0; i < 10000u; i++) {
-        rf_updates(&rf, 1);
-        UT_EQ(lat_particles(&rf.s.lat), 3);
-        for (pl = 0; pl < LAT_PLANES; pl++)
-            for (y = 0; y < 2; y++)
-                for (x = 2; x < LAT_WORDS * LAT_WBITS; x++)
-                    UT_CHECK(!lat_get(&rf.s.lat, pl, y, x));
-    }
-    UT_CHECK(rf.s.c.moves > 0);
-#endif
-}
-
 UT_TEST(rightward_particle_reverses_on_arriving_at_x_L_minus_1)
 {
     certain_move(0, RL - 2, 1, 0, 0, 0, RL - 1, -1, 0); /* arrivals at L-1 are no flux */
@@ -543,7 +507,6 @@ static const ut_case_t cases[] = {
     UT_CASE(a_failed_move_draw_changes_nothing_and_costs_one_draw),
     UT_CASE(right_edge_particle_skips_outside_candidates_and_takes_the_side),
     UT_CASE(left_edge_particle_skips_outside_candidates_and_takes_the_side),
-    UT_CASE(particles_on_the_smallest_lattice_never_leave_it),
     UT_CASE(rightward_particle_reverses_on_arriving_at_x_L_minus_1),
     UT_CASE(leftward_particle_reverses_on_arriving_at_x_0_and_counts_one_flux_event),
     UT_CASE(rightward_particle_arriving_at_x_0_counts_no_flux_and_keeps_its_direction),

@@ -93,6 +93,42 @@ static void run_checked(uint16_t L, uint16_t N, prob_t Q, prob_t q, prob_t f, un
 
 #define SMALL_L (ANTJAM_MAX_L < 40 ? ANTJAM_MAX_L : 40)
 
+UT_TEST(particles_on_the_smallest_lattice_never_leave_it)
+{
+    /* L = 2 with three particles, every move certain: 10^4 updates, every
+     * bit beyond column 1 stays clear and the count stays 3. */
+    sca_params_t p;
+    unsigned i;
+    int pl, y, x;
+    sca_params_default(&p);
+    p.L = 2;
+    p.N = 3;
+    p.Q = p.q = ONE;
+    p.f = HALF;
+    UT_EQ_INT(sca_init(&s, &p), AJ_OK);
+    for (i = 0; i < 10000u; i++) {
+        sca_update(&s);
+        UT_EQ(lat_particles(&s.lat), 3);
+        for (pl = 0; pl < LAT_PLANES; pl++)
+            for (y = 0; y < 2; y++)
+                for (x = 2; x < LAT_WORDS * LAT_WBITS; x++)
+                    UT_CHECK(!lat_get(&s.lat, pl, y, x));
+    }
+    UT_CHECK(s.c.moves > 0);
+#ifndef ANTJAM_NO_RFREE
+    UT_EQ_INT(rf_init(&rf, &p), AJ_OK);
+    for (i = 0; i < 10000u; i++) {
+        rf_updates(&rf, 1);
+        UT_EQ(lat_particles(&rf.s.lat), 3);
+        for (pl = 0; pl < LAT_PLANES; pl++)
+            for (y = 0; y < 2; y++)
+                for (x = 2; x < LAT_WORDS * LAT_WBITS; x++)
+                    UT_CHECK(!lat_get(&rf.s.lat, pl, y, x));
+    }
+    UT_CHECK(rf.s.c.moves > 0);
+#endif
+}
+
 UT_TEST(particle_number_is_conserved_over_long_runs)
 {
     run_checked(SMALL_L, 1, HALF, HALF, HALF, 300);
@@ -297,6 +333,7 @@ UT_TEST(an_mcs_is_2L_updates_then_one_snapshot)
 }
 
 static const ut_case_t cases[] = {
+    UT_CASE(particles_on_the_smallest_lattice_never_leave_it),
     UT_CASE(particle_number_is_conserved_over_long_runs),
     UT_CASE(with_f_1_pheromone_only_ever_sits_under_particles),
     UT_CASE(with_f_0_pheromone_is_never_removed),
