@@ -11,6 +11,7 @@ const ut_suite_t *const all_suites[] = {
     &suite_cluster,
     &suite_sca_rules,
     &suite_sca_runs,
+    &suite_sca_pheromone,
     &suite_observables,
 #ifndef ANTJAM_NO_RFREE
     &suite_rfree,

@@ -11,6 +11,7 @@ extern const ut_suite_t suite_lattice;
 extern const ut_suite_t suite_cluster;
 extern const ut_suite_t suite_sca_rules;
 extern const ut_suite_t suite_sca_runs;
+extern const ut_suite_t suite_sca_pheromone;
 extern const ut_suite_t suite_observables;
 extern const ut_suite_t suite_rfree;
 extern const ut_suite_t suite_invariants;

@@ -1,0 +1,102 @@
+/* sca_hand.h - the harness of the rule tests on hand-made lattices
+ * (test_sca_rules.c, test_sca_pheromone.c): an engine on an empty lattice of
+ * RL cells per lane (tests/fixture.h), the lattice `want` an update must
+ * leave, and the rejection-free engine's update of the same cell from the
+ * lattice as built, where the build has that engine (not ANTJAM_NO_RFREE).
+ * Each suite that includes it has its own engines (static: the suites are
+ * separate images on the smallest boards).
+ */
+#ifndef SCA_HAND_H
+#define SCA_HAND_H
+
+#include "aj_err.h"
+#include "fixture.h"
+#include "sca.h"
+#include "steer.h"
+#include "unit.h"
+
+#define ONE RNG_PROB_ONE
+#define HALF RNG_PROB_HALF
+#define RL 8 /* the lane length of the hand-made lattices */
+
+static sca_t s;
+static lat_t want; /* the lattice an update must leave */
+
+#ifndef ANTJAM_NO_RFREE
+static rf_t rf;      /* the rejection-free engine, on the same parameters */
+static lat_t start;  /* the lattice as built (built()), before the update */
+
+/* Its update of (y, x) from `start` leaves `want`, with `moves` moves and
+ * `flux` flux events. */
+static inline bool rf_update_gives(int y, int x, unsigned moves, unsigned flux)
+{
+    return steer_rf_update_of(&rf, &start, y, x) && steer_same_lattice(&rf.s.lat, &want) &&
+           rf.s.c.moves == moves && rf.s.c.flux_events == flux;
+}
+
+/* Its update of (y, x) from `start` never changes the state. */
+static inline bool rf_update_changes_nothing(int y, int x)
+{
+    return !steer_rf_update_of(&rf, &start, y, x);
+}
+
+/* A check on the rejection-free engine, where the build has it. */
+#define RF_CHECK(c) UT_CHECK(c)
+#else
+#define RF_CHECK(c) do { } while (0)
+#endif
+
+/* An engine on L cells per lane with an empty lattice (tests/fixture.h). */
+static inline void setup(uint16_t L, prob_t Q, prob_t q, prob_t f)
+{
+    fixture_empty(&s, L, Q, q, f, 12345);
+#ifndef ANTJAM_NO_RFREE
+    fixture_rf_like(&rf, &s);
+#endif
+}
+
+/* A particle at (y, x) with direction d (+1 or -1). */
+static inline void place(int y, int x, int d)
+{
+    fixture_place(&s.lat, y, x, d);
+}
+
+static inline void pheromone(int y, int x)
+{
+    lat_set(&s.lat, LAT_PHE, y, x);
+}
+
+/* The lattice is built: bring the PBC tracker up to date, remember it. */
+static inline void built(void)
+{
+    clu_pbc_rescan(&s.lat, &s.pbc);
+    want = s.lat;
+#ifndef ANTJAM_NO_RFREE
+    start = s.lat;
+#endif
+}
+
+/* Advance the stream until the next update picks (y, x) (fixture_aim). */
+static inline rng_t aim(int y, int x, prob_t p, bool outcome)
+{
+    return fixture_aim(&s, y, x, p, outcome);
+}
+
+/* Occupancy and pheromone bit for bit, directions where particles are. */
+#define same_lattice steer_same_lattice
+
+/* In `want`: the particle at (y, x) goes to (ty, tx) with final direction d
+ * and deposits pheromone there. */
+static inline void want_move(int y, int x, int ty, int tx, int d)
+{
+    lat_clr(&want, LAT_OCC, y, x);
+    lat_clr(&want, LAT_DIR, y, x);
+    lat_set(&want, LAT_OCC, ty, tx);
+    lat_set(&want, LAT_PHE, ty, tx);
+    if (d > 0)
+        lat_set(&want, LAT_DIR, ty, tx);
+    else
+        lat_clr(&want, LAT_DIR, ty, tx);
+}
+
+#endif
