@@ -13,6 +13,7 @@ const ut_suite_t *const all_suites[] = {
     &suite_sca_runs,
     &suite_sca_pheromone,
     &suite_observables,
+    &suite_report,
 #ifndef ANTJAM_NO_RFREE
     &suite_rfree,
 #endif

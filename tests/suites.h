@@ -13,6 +13,7 @@ extern const ut_suite_t suite_sca_rules;
 extern const ut_suite_t suite_sca_runs;
 extern const ut_suite_t suite_sca_pheromone;
 extern const ut_suite_t suite_observables;
+extern const ut_suite_t suite_report;
 extern const ut_suite_t suite_rfree;
 extern const ut_suite_t suite_invariants;
 extern const ut_suite_t suite_console;

@@ -1,11 +1,11 @@
-/* test_observables.c - the counters behind docs/model.md section 2 (leaving events,
- * flux, moves, S(t), n(t)) on hand-made lattices, and the exact bytes of the
- * stats line and the summary. Updates are steered as in test_sca_rules.c: the
- * stream is advanced until the next pick is the wanted cell, and Q = q = 1,
- * f = 0 make every move certain. The counters count the chain's events, so
- * the rejection-free engine, steered by conditioning on the first change
- * (tests/steer.h), must count the same from the same lattice where the build
- * has it (not ANTJAM_NO_RFREE). No doubles, no big buffers. */
+/* test_observables.c - the counters behind docs/model.md section 2 (leaving
+ * events, flux, moves, S(t), n(t)) on hand-made lattices (the stats line and
+ * the summary that print them are test_report.c's). Updates are steered as in
+ * test_sca_rules.c: the stream is advanced until the next pick is the wanted
+ * cell, and Q = q = 1, f = 0 make every move certain. The counters count the
+ * chain's events, so the rejection-free engine, steered by conditioning on
+ * the first change (tests/steer.h), must count the same from the same lattice
+ * where the build has it (not ANTJAM_NO_RFREE). No doubles, no big buffers. */
 #include "aj_err.h"
 #include "fixture.h"
 #include "report.h"
@@ -395,108 +395,6 @@ UT_TEST(each_mcs_adds_its_snapshot_to_the_sums)
 #endif
 }
 
-/* Text output into a buffer. */
-static char text[200];
-static unsigned text_n;
-
-static void to_text(void *ctx, char c)
-{
-    (void)ctx;
-    if (text_n + 1 < sizeof text)
-        text[text_n++] = c;
-    text[text_n] = 0;
-}
-
-static bool text_is(const char *want)
-{
-    unsigned i;
-    for (i = 0; want[i]; i++)
-        if (i >= text_n || text[i] != want[i])
-            return false;
-    return i == text_n;
-}
-
-static void set_counts(sca_counts_t *c, uint64_t mcs, uint64_t moves, uint64_t flux,
-                       uint64_t leaving, uint64_t n_sum, uint64_t s_sum)
-{
-    c->mcs = mcs;
-    c->moves = moves;
-    c->flux_events = flux;
-    c->leaving_events = leaving;
-    c->n_sum = n_sum;
-    c->s_sum = s_sum;
-    c->cluster_sum = 0;
-    c->size_sum = 0;
-}
-
-UT_TEST(stats_line_covers_the_mcs_since_the_previous_line)
-{
-    aj_out_t o = {to_text, 0};
-    report_t r;
-    setup(ONE, ONE);
-    UT_RETURN_IF_FAILED();
-    s.p.N = 10;
-    s.t = 2;
-    set_counts(&s.c, 2, 5, 1, 0, 4, 65536);
-    report_start(&r, &s);
-    /* Interval: 3 MCS, 20 moves, 1 flux event, n_sum 10, S(t) sum 4.5. */
-    s.t = 5;
-    set_counts(&s.c, 5, 25, 2, 1, 14, 65536u + 294912u);
-    text_n = 0;
-    report_line(&r, &s, &o);
-    /* J = 1/3, v = 20/30 (rounds up), S = 1.5, n = 10/3. */
-    UT_CHECK(text_is("t=5 J=0.3333 v=0.6667 S=1.50 n=3.3\n"));
-    /* The next line starts from here. */
-    s.t = 13;
-    set_counts(&s.c, 13, 65, 10, 1, 30, 65536u + 294912u + 8u * 65536u);
-    text_n = 0;
-    report_line(&r, &s, &o);
-    UT_CHECK(text_is("t=13 J=1.0000 v=0.5000 S=1.00 n=2.0\n"));
-}
-
-UT_TEST(summary_prints_the_window_observables_and_raw_counts)
-{
-    aj_out_t o = {to_text, 0};
-    setup(ONE, ONE);
-    UT_RETURN_IF_FAILED();
-    s.p.N = 10;
-    /* J = 2/5, v = 2/50, S = 5 * 87381 / (5 * 2^16) = 1.33332825 (4 places),
-     * n_bar = 7/5, T_leaving = 5/3. */
-    set_counts(&s.c, 5, 2, 2, 3, 7, 5u * 87381u);
-    text_n = 0;
-    report_summary(&s, &o);
-    UT_CHECK(text_is("end mcs=5 J=0.400000 v=0.040000 S=1.3333 n_bar=1.400 T_leaving=1.667"
-                     " flux_events=2 moves=2 leaving_events=3\n"));
-    /* Without leaving events T_leaving is undefined. */
-    s.c.leaving_events = 0;
-    text_n = 0;
-    report_summary(&s, &o);
-    UT_CHECK(text_is("end mcs=5 J=0.400000 v=0.040000 S=1.3333 n_bar=1.400 T_leaving=inf"
-                     " flux_events=2 moves=2 leaving_events=0\n"));
-}
-
-UT_TEST(observable_ratios_are_exact_integer_fractions)
-{
-    sca_counts_t c;
-    aj_ratio_t r;
-    set_counts(&c, 7, 100, 3, 2, 40, 9u * 65536u);
-    sca_J(&c, &r);
-    UT_EQ(r.num, 3);
-    UT_EQ(r.den, 7);
-    sca_v(&c, 5, &r);
-    UT_EQ(r.num, 100);
-    UT_EQ(r.den, 35);
-    sca_S(&c, &r);
-    UT_EQ(r.num, 9u * 65536u);
-    UT_EQ(r.den, 7u * 65536u);
-    sca_n_bar(&c, &r);
-    UT_EQ(r.num, 40);
-    UT_EQ(r.den, 7);
-    sca_T_leaving(&c, &r);
-    UT_EQ(r.num, 7);
-    UT_EQ(r.den, 2);
-}
-
 static const ut_case_t cases[] = {
     UT_CASE(stepping_out_of_the_pbc_span_so_a_double_gap_opens_is_a_leaving_event),
     UT_CASE(stepping_within_one_empty_column_of_the_pbc_is_no_leaving_event),
@@ -511,8 +409,5 @@ static const ut_case_t cases[] = {
     UT_CASE(moves_and_flux_count_successful_moves_and_leftward_arrivals_at_x_0),
     UT_CASE(snapshot_gives_n_as_pbc_particles_and_S_in_16_bit_fixed_point),
     UT_CASE(each_mcs_adds_its_snapshot_to_the_sums),
-    UT_CASE(stats_line_covers_the_mcs_since_the_previous_line),
-    UT_CASE(summary_prints_the_window_observables_and_raw_counts),
-    UT_CASE(observable_ratios_are_exact_integer_fractions),
 };
 UT_SUITE(suite_observables, "observables", cases, false);
