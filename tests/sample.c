@@ -1,7 +1,7 @@
 /* sample.c - a sample's mean and standard error, and how a test prints one. */
 #include <math.h>
 #include "sample.h"
-#include "unit.h"
+#include "fmt.h"
 
 void sample_mean_se(const double *x, unsigned n, double *mean, double *se)
 {
@@ -16,9 +16,8 @@ void sample_mean_se(const double *x, unsigned n, double *mean, double *se)
     *se = sqrt(ss / (n - 1) / n);
 }
 
-void sample_show(const char *lead, const char *name, double v)
+void sample_show(const aj_out_t *o, const char *lead, const char *name, double v)
 {
-    const aj_out_t *o = ut_out();
     fmt_str(o, lead);
     fmt_str(o, name);
     fmt_char(o, '=');

@@ -4,12 +4,14 @@
 #ifndef SAMPLE_H
 #define SAMPLE_H
 
+#include "fmt.h"
+
 /* *mean of x[0 .. n-1] and *se = sqrt(var / n) with the n - 1 variance;
  * n >= 2. */
 void sample_mean_se(const double *x, unsigned n, double *mean, double *se);
 
-/* Print lead, name, '=' and v to 6 decimals (|v| < 1.8e13) on the test's
- * output, with no newline. */
-void sample_show(const char *lead, const char *name, double v);
+/* Print lead, name, '=' and v to 6 decimals (|v| < 1.8e13) on o (a test's
+ * ut_out()), with no newline. */
+void sample_show(const aj_out_t *o, const char *lead, const char *name, double v);
 
 #endif

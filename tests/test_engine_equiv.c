@@ -148,12 +148,12 @@ static bool engines_agree(const point_t *pt, unsigned pi)
         show_point(pt);
         fmt_str(ut_out(), ": ");
         fmt_str(ut_out(), o == OBS_T && !every_run_left ? "leaving rate" : obs_names[o]);
-        sample_show(" ", "sequential", m[0]);
-        sample_show(" ", "se", se[0]);
-        sample_show(" ", "rejection-free", m[1]);
-        sample_show(" ", "se", se[1]);
+        sample_show(ut_out(), " ", "sequential", m[0]);
+        sample_show(ut_out(), " ", "se", se[0]);
+        sample_show(ut_out(), " ", "rejection-free", m[1]);
+        sample_show(ut_out(), " ", "se", se[1]);
         if (tol > 0)
-            sample_show(" ", "z", diff / (tol / SIGMAS));
+            sample_show(ut_out(), " ", "z", diff / (tol / SIGMAS));
         fmt_char(ut_out(), '\n');
     }
     return ok;

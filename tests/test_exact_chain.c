@@ -268,7 +268,7 @@ static double pool_p[POOL];
 /* A value on a line of its own, under a failing configuration's line. */
 static void show(const char *name, double v)
 {
-    sample_show("  ", name, v);
+    sample_show(ut_out(), "  ", name, v);
     fmt_char(ut_out(), '\n');
 }
 
