@@ -3,8 +3,10 @@
  * RL cells per lane (tests/fixture.h), the lattice `want` an update must
  * leave, and the rejection-free engine's update of the same cell from the
  * lattice as built, where the build has that engine (not ANTJAM_NO_RFREE).
- * Each suite that includes it has its own engines (static: the suites are
- * separate images on the smallest boards).
+ * The engines are one set (tests/sca_hand.c) that every suite on hand-made
+ * or whole runs shares (test_sca_rules.c, test_sca_pheromone.c,
+ * test_sca_runs.c, test_report.c): one copy of the state in a board image
+ * that holds all suites, and only what a suite uses in one that holds one.
  */
 #ifndef SCA_HAND_H
 #define SCA_HAND_H
@@ -19,25 +21,25 @@
 #define HALF RNG_PROB_HALF
 #define RL 8 /* the lane length of the hand-made lattices */
 
-static sca_t s;
-static lat_t want; /* the lattice an update must leave */
+extern sca_t hand_s;
+extern lat_t hand_want; /* the lattice an update must leave */
 
 #ifndef ANTJAM_NO_RFREE
-static rf_t rf;      /* the rejection-free engine, on the same parameters */
-static lat_t start;  /* the lattice as built (built()), before the update */
+extern rf_t hand_rf;     /* the rejection-free engine, on the same parameters */
+extern lat_t hand_start; /* the lattice as built (built()), before the update */
 
 /* Its update of (y, x) from `start` leaves `want`, with `moves` moves and
  * `flux` flux events. */
 static inline bool rf_update_gives(int y, int x, unsigned moves, unsigned flux)
 {
-    return steer_rf_update_of(&rf, &start, y, x) && steer_same_lattice(&rf.s.lat, &want) &&
-           rf.s.c.moves == moves && rf.s.c.flux_events == flux;
+    return steer_rf_update_of(&hand_rf, &hand_start, y, x) && steer_same_lattice(&hand_rf.s.lat, &hand_want) &&
+           hand_rf.s.c.moves == moves && hand_rf.s.c.flux_events == flux;
 }
 
 /* Its update of (y, x) from `start` never changes the state. */
 static inline bool rf_update_changes_nothing(int y, int x)
 {
-    return !steer_rf_update_of(&rf, &start, y, x);
+    return !steer_rf_update_of(&hand_rf, &hand_start, y, x);
 }
 
 /* A check on the rejection-free engine, where the build has it. */
@@ -49,37 +51,37 @@ static inline bool rf_update_changes_nothing(int y, int x)
 /* An engine on L cells per lane with an empty lattice (tests/fixture.h). */
 static inline void setup(uint16_t L, prob_t Q, prob_t q, prob_t f)
 {
-    fixture_empty(&s, L, Q, q, f, 12345);
+    fixture_empty(&hand_s, L, Q, q, f, 12345);
 #ifndef ANTJAM_NO_RFREE
-    fixture_rf_like(&rf, &s);
+    fixture_rf_like(&hand_rf, &hand_s);
 #endif
 }
 
 /* A particle at (y, x) with direction d (+1 or -1). */
 static inline void place(int y, int x, int d)
 {
-    fixture_place(&s.lat, y, x, d);
+    fixture_place(&hand_s.lat, y, x, d);
 }
 
 static inline void pheromone(int y, int x)
 {
-    lat_set(&s.lat, LAT_PHE, y, x);
+    lat_set(&hand_s.lat, LAT_PHE, y, x);
 }
 
 /* The lattice is built: bring the PBC tracker up to date, remember it. */
 static inline void built(void)
 {
-    clu_pbc_rescan(&s.lat, &s.pbc);
-    want = s.lat;
+    clu_pbc_rescan(&hand_s.lat, &hand_s.pbc);
+    hand_want = hand_s.lat;
 #ifndef ANTJAM_NO_RFREE
-    start = s.lat;
+    hand_start = hand_s.lat;
 #endif
 }
 
 /* Advance the stream until the next update picks (y, x) (fixture_aim). */
 static inline rng_t aim(int y, int x, prob_t p, bool outcome)
 {
-    return fixture_aim(&s, y, x, p, outcome);
+    return fixture_aim(&hand_s, y, x, p, outcome);
 }
 
 /* Occupancy and pheromone bit for bit, directions where particles are. */
@@ -89,14 +91,14 @@ static inline rng_t aim(int y, int x, prob_t p, bool outcome)
  * and deposits pheromone there. */
 static inline void want_move(int y, int x, int ty, int tx, int d)
 {
-    lat_clr(&want, LAT_OCC, y, x);
-    lat_clr(&want, LAT_DIR, y, x);
-    lat_set(&want, LAT_OCC, ty, tx);
-    lat_set(&want, LAT_PHE, ty, tx);
+    lat_clr(&hand_want, LAT_OCC, y, x);
+    lat_clr(&hand_want, LAT_DIR, y, x);
+    lat_set(&hand_want, LAT_OCC, ty, tx);
+    lat_set(&hand_want, LAT_PHE, ty, tx);
     if (d > 0)
-        lat_set(&want, LAT_DIR, ty, tx);
+        lat_set(&hand_want, LAT_DIR, ty, tx);
     else
-        lat_clr(&want, LAT_DIR, ty, tx);
+        lat_clr(&hand_want, LAT_DIR, ty, tx);
 }
 
 #endif

@@ -5,12 +5,10 @@
 #include "fixture.h"
 #include "report.h"
 #include "sca.h"
+#include "sca_hand.h"
 #include "unit.h"
 
-#define ONE RNG_PROB_ONE
 #define OL 16 /* the lane length of the engine the lines are printed for */
-
-static sca_t s;
 
 /* Text output into a buffer. */
 static char text[200];
@@ -50,44 +48,44 @@ UT_TEST(stats_line_covers_the_mcs_since_the_previous_line)
 {
     aj_out_t o = {to_text, 0};
     report_t r;
-    fixture_empty(&s, OL, ONE, ONE, 0, 777);
+    fixture_empty(&hand_s, OL, ONE, ONE, 0, 777);
     UT_RETURN_IF_FAILED();
-    s.p.N = 10;
-    s.t = 2;
-    set_counts(&s.c, 2, 5, 1, 0, 4, 65536);
-    report_start(&r, &s);
+    hand_s.p.N = 10;
+    hand_s.t = 2;
+    set_counts(&hand_s.c, 2, 5, 1, 0, 4, 65536);
+    report_start(&r, &hand_s);
     /* Interval: 3 MCS, 20 moves, 1 flux event, n_sum 10, S(t) sum 4.5. */
-    s.t = 5;
-    set_counts(&s.c, 5, 25, 2, 1, 14, 65536u + 294912u);
+    hand_s.t = 5;
+    set_counts(&hand_s.c, 5, 25, 2, 1, 14, 65536u + 294912u);
     text_n = 0;
-    report_line(&r, &s, &o);
+    report_line(&r, &hand_s, &o);
     /* J = 1/3, v = 20/30 (rounds up), S = 1.5, n = 10/3. */
     UT_CHECK(text_is("t=5 J=0.3333 v=0.6667 S=1.50 n=3.3\n"));
     /* The next line starts from here. */
-    s.t = 13;
-    set_counts(&s.c, 13, 65, 10, 1, 30, 65536u + 294912u + 8u * 65536u);
+    hand_s.t = 13;
+    set_counts(&hand_s.c, 13, 65, 10, 1, 30, 65536u + 294912u + 8u * 65536u);
     text_n = 0;
-    report_line(&r, &s, &o);
+    report_line(&r, &hand_s, &o);
     UT_CHECK(text_is("t=13 J=1.0000 v=0.5000 S=1.00 n=2.0\n"));
 }
 
 UT_TEST(summary_prints_the_window_observables_and_raw_counts)
 {
     aj_out_t o = {to_text, 0};
-    fixture_empty(&s, OL, ONE, ONE, 0, 777);
+    fixture_empty(&hand_s, OL, ONE, ONE, 0, 777);
     UT_RETURN_IF_FAILED();
-    s.p.N = 10;
+    hand_s.p.N = 10;
     /* J = 2/5, v = 2/50, S = 5 * 87381 / (5 * 2^16) = 1.33332825 (4 places),
      * n_bar = 7/5, T_leaving = 5/3. */
-    set_counts(&s.c, 5, 2, 2, 3, 7, 5u * 87381u);
+    set_counts(&hand_s.c, 5, 2, 2, 3, 7, 5u * 87381u);
     text_n = 0;
-    report_summary(&s, &o);
+    report_summary(&hand_s, &o);
     UT_CHECK(text_is("end mcs=5 J=0.400000 v=0.040000 S=1.3333 n_bar=1.400 T_leaving=1.667"
                      " flux_events=2 moves=2 leaving_events=3\n"));
     /* Without leaving events T_leaving is undefined. */
-    s.c.leaving_events = 0;
+    hand_s.c.leaving_events = 0;
     text_n = 0;
-    report_summary(&s, &o);
+    report_summary(&hand_s, &o);
     UT_CHECK(text_is("end mcs=5 J=0.400000 v=0.040000 S=1.3333 n_bar=1.400 T_leaving=inf"
                      " flux_events=2 moves=2 leaving_events=0\n"));
 }

@@ -15,19 +15,19 @@ UT_TEST(a_move_deposits_pheromone_on_the_target_and_f_0_keeps_the_source_s)
     pheromone(0, 3);
     built();
     aim(0, 3, 0, false);
-    sca_update(&s);
-    UT_CHECK(lat_get(&s.lat, LAT_PHE, 0, 4));
-    UT_CHECK(lat_get(&s.lat, LAT_PHE, 0, 3)); /* f = 0: it never evaporates */
+    sca_update(&hand_s);
+    UT_CHECK(lat_get(&hand_s.lat, LAT_PHE, 0, 4));
+    UT_CHECK(lat_get(&hand_s.lat, LAT_PHE, 0, 3)); /* f = 0: it never evaporates */
     want_move(0, 3, 0, 4, 1);
     RF_CHECK(rf_update_gives(0, 3, 1, 0));
     /* A target that already holds pheromone still holds one unit. */
     built();
     aim(0, 4, 0, false);
-    lat_set(&s.lat, LAT_PHE, 0, 5);
+    lat_set(&hand_s.lat, LAT_PHE, 0, 5);
     built();
-    sca_update(&s);
+    sca_update(&hand_s);
     want_move(0, 4, 0, 5, 1);
-    UT_CHECK(same_lattice(&s.lat, &want));
+    UT_CHECK(same_lattice(&hand_s.lat, &hand_want));
     RF_CHECK(rf_update_gives(0, 4, 1, 0));
 }
 
@@ -40,10 +40,10 @@ UT_TEST(with_f_1_the_vacated_picked_cell_loses_its_pheromone)
     pheromone(1, 6); /* not picked: untouched */
     built();
     aim(0, 3, 0, false);
-    sca_update(&s);
+    sca_update(&hand_s);
     want_move(0, 3, 0, 4, 1);
-    lat_clr(&want, LAT_PHE, 0, 3);
-    UT_CHECK(same_lattice(&s.lat, &want));
+    lat_clr(&hand_want, LAT_PHE, 0, 3);
+    UT_CHECK(same_lattice(&hand_s.lat, &hand_want));
     RF_CHECK(rf_update_gives(0, 3, 1, 0));
 }
 
@@ -57,10 +57,10 @@ UT_TEST(evaporation_acts_on_a_picked_empty_cell)
     pheromone(1, 3);
     built();
     after_pick = aim(1, 2, 0, false);
-    sca_update(&s);
-    lat_clr(&want, LAT_PHE, 1, 2);
-    UT_CHECK(same_lattice(&s.lat, &want));
-    UT_CHECK(fixture_same_rng(&s.rng, &after_pick));
+    sca_update(&hand_s);
+    lat_clr(&hand_want, LAT_PHE, 1, 2);
+    UT_CHECK(same_lattice(&hand_s.lat, &hand_want));
+    UT_CHECK(fixture_same_rng(&hand_s.rng, &after_pick));
     RF_CHECK(rf_update_gives(1, 2, 0, 0));
     /* f = 1/2: one draw, and the cell is cleared exactly when it succeeds. */
     setup(RL, ONE, ONE, HALF);
@@ -69,15 +69,15 @@ UT_TEST(evaporation_acts_on_a_picked_empty_cell)
     built();
     after_pick = aim(1, 2, HALF, false);
     (void)rng_next(&after_pick);
-    sca_update(&s);
-    UT_CHECK(same_lattice(&s.lat, &want));
-    UT_CHECK(fixture_same_rng(&s.rng, &after_pick));
+    sca_update(&hand_s);
+    UT_CHECK(same_lattice(&hand_s.lat, &hand_want));
+    UT_CHECK(fixture_same_rng(&hand_s.rng, &after_pick));
     after_pick = aim(1, 2, HALF, true);
     (void)rng_next(&after_pick);
-    sca_update(&s);
-    lat_clr(&want, LAT_PHE, 1, 2);
-    UT_CHECK(same_lattice(&s.lat, &want));
-    UT_CHECK(fixture_same_rng(&s.rng, &after_pick));
+    sca_update(&hand_s);
+    lat_clr(&hand_want, LAT_PHE, 1, 2);
+    UT_CHECK(same_lattice(&hand_s.lat, &hand_want));
+    UT_CHECK(fixture_same_rng(&hand_s.rng, &after_pick));
     RF_CHECK(rf_update_gives(1, 2, 0, 0));
 }
 
@@ -89,9 +89,9 @@ UT_TEST(no_evaporation_draw_is_made_for_a_picked_cell_without_pheromone)
     pheromone(0, 2);
     built();
     after_pick = aim(0, 3, 0, false);
-    sca_update(&s);
-    UT_CHECK(same_lattice(&s.lat, &want));
-    UT_CHECK(fixture_same_rng(&s.rng, &after_pick));
+    sca_update(&hand_s);
+    UT_CHECK(same_lattice(&hand_s.lat, &hand_want));
+    UT_CHECK(fixture_same_rng(&hand_s.rng, &after_pick));
     RF_CHECK(rf_update_changes_nothing(0, 3));
 }
 
@@ -105,8 +105,8 @@ UT_TEST(pheromone_under_a_particle_that_stays_does_not_evaporate)
     pheromone(0, 3);
     built();
     aim(0, 3, 0, false);
-    sca_update(&s);
-    UT_CHECK(same_lattice(&s.lat, &want));
+    sca_update(&hand_s);
+    UT_CHECK(same_lattice(&hand_s.lat, &hand_want));
     RF_CHECK(rf_update_changes_nothing(0, 3));
     /* ... and blocked (all five candidates occupied), too. */
     setup(RL, ONE, ONE, ONE);
@@ -120,8 +120,8 @@ UT_TEST(pheromone_under_a_particle_that_stays_does_not_evaporate)
     place(0, 2, 1);
     built();
     aim(0, 3, 0, false);
-    sca_update(&s);
-    UT_CHECK(same_lattice(&s.lat, &want));
+    sca_update(&hand_s);
+    UT_CHECK(same_lattice(&hand_s.lat, &hand_want));
     RF_CHECK(rf_update_changes_nothing(0, 3));
 }
 

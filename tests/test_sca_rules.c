@@ -46,15 +46,15 @@ static void priority_case(unsigned k)
             }
             built();
             after_pick = aim(y, x, 0, false);
-            sca_update(&s);
+            sca_update(&hand_s);
             if (k < 5) {
                 candidate(k, y, x, d, &cy, &cx);
                 want_move(y, x, cy, cx, d);
             }
-            UT_CHECK(same_lattice(&s.lat, &want));
-            UT_CHECK(fixture_same_rng(&s.rng, &after_pick));
-            UT_EQ(s.c.moves, k < 5 ? 1 : 0);
-            UT_EQ(s.c.flux_events, 0);
+            UT_CHECK(same_lattice(&hand_s.lat, &hand_want));
+            UT_CHECK(fixture_same_rng(&hand_s.rng, &after_pick));
+            UT_EQ(hand_s.c.moves, k < 5 ? 1 : 0);
+            UT_EQ(hand_s.c.flux_events, 0);
             RF_CHECK(k < 5 ? rf_update_gives(y, x, 1, 0) : rf_update_changes_nothing(y, x));
         }
 }
@@ -101,10 +101,10 @@ UT_TEST(fully_blocked_particle_stays_and_nothing_is_drawn_after_the_pick)
     }
     built();
     after_pick = aim(0, 3, 0, false);
-    sca_update(&s);
-    UT_CHECK(same_lattice(&s.lat, &want));
-    UT_CHECK(fixture_same_rng(&s.rng, &after_pick));
-    UT_EQ(s.c.moves, 0);
+    sca_update(&hand_s);
+    UT_CHECK(same_lattice(&hand_s.lat, &hand_want));
+    UT_CHECK(fixture_same_rng(&hand_s.rng, &after_pick));
+    UT_EQ(hand_s.c.moves, 0);
     RF_CHECK(rf_update_changes_nothing(0, 3));
 }
 
@@ -119,9 +119,9 @@ UT_TEST(the_target_is_the_first_free_candidate_even_if_a_later_one_has_pheromone
     pheromone(1, 4);
     built();
     aim(0, 3, 0, false);
-    sca_update(&s);
-    UT_CHECK(same_lattice(&s.lat, &want));
-    UT_EQ(s.c.moves, 0);
+    sca_update(&hand_s);
+    UT_CHECK(same_lattice(&hand_s.lat, &hand_want));
+    UT_EQ(hand_s.c.moves, 0);
     RF_CHECK(rf_update_changes_nothing(0, 3));
 }
 
@@ -144,10 +144,10 @@ UT_TEST(the_move_chance_is_the_target_s_even_when_a_later_free_candidate_differs
             pheromone(1, 3);
         built();
         aim(0, 3, 0, false);
-        sca_update(&s);
+        sca_update(&hand_s);
         want_move(0, 3, 1, 3, 1);
-        UT_CHECK(same_lattice(&s.lat, &want));
-        UT_EQ(s.c.moves, 1);
+        UT_CHECK(same_lattice(&hand_s.lat, &hand_want));
+        UT_EQ(hand_s.c.moves, 1);
         RF_CHECK(rf_update_gives(0, 3, 1, 0));
     }
 }
@@ -160,16 +160,16 @@ UT_TEST(move_probability_is_Q_onto_pheromone_and_q_onto_a_bare_cell)
     place(0, 3, 1);
     built();
     aim(0, 3, 0, false);
-    sca_update(&s);
-    UT_CHECK(same_lattice(&s.lat, &want));
+    sca_update(&hand_s);
+    UT_CHECK(same_lattice(&hand_s.lat, &hand_want));
     RF_CHECK(rf_update_changes_nothing(0, 3));
     pheromone(0, 4);
     built();
     aim(0, 3, 0, false);
-    sca_update(&s);
+    sca_update(&hand_s);
     want_move(0, 3, 0, 4, 1);
-    UT_CHECK(same_lattice(&s.lat, &want));
-    UT_EQ(s.c.moves, 1);
+    UT_CHECK(same_lattice(&hand_s.lat, &hand_want));
+    UT_EQ(hand_s.c.moves, 1);
     RF_CHECK(rf_update_gives(0, 3, 1, 0));
 
     /* Q = 0, q = 1: moves only onto bare cells. */
@@ -179,15 +179,15 @@ UT_TEST(move_probability_is_Q_onto_pheromone_and_q_onto_a_bare_cell)
     pheromone(0, 4);
     built();
     aim(0, 3, 0, false);
-    sca_update(&s);
-    UT_CHECK(same_lattice(&s.lat, &want));
+    sca_update(&hand_s);
+    UT_CHECK(same_lattice(&hand_s.lat, &hand_want));
     RF_CHECK(rf_update_changes_nothing(0, 3));
-    lat_clr(&s.lat, LAT_PHE, 0, 4);
+    lat_clr(&hand_s.lat, LAT_PHE, 0, 4);
     built();
     aim(0, 3, 0, false);
-    sca_update(&s);
+    sca_update(&hand_s);
     want_move(0, 3, 0, 4, 1);
-    UT_CHECK(same_lattice(&s.lat, &want));
+    UT_CHECK(same_lattice(&hand_s.lat, &hand_want));
     RF_CHECK(rf_update_gives(0, 3, 1, 0));
 }
 
@@ -201,19 +201,19 @@ UT_TEST(a_failed_move_draw_changes_nothing_and_costs_one_draw)
     built();
     after_pick = aim(1, 5, HALF, false);
     (void)rng_next(&after_pick);
-    sca_update(&s);
-    UT_CHECK(same_lattice(&s.lat, &want));
-    UT_CHECK(fixture_same_rng(&s.rng, &after_pick));
-    UT_EQ(s.c.moves, 0);
+    sca_update(&hand_s);
+    UT_CHECK(same_lattice(&hand_s.lat, &hand_want));
+    UT_CHECK(fixture_same_rng(&hand_s.rng, &after_pick));
+    UT_EQ(hand_s.c.moves, 0);
     /* The same draw coming out true moves it. */
     built();
     after_pick = aim(1, 5, HALF, true);
     (void)rng_next(&after_pick);
-    sca_update(&s);
+    sca_update(&hand_s);
     want_move(1, 5, 1, 4, -1);
-    lat_clr(&want, LAT_PHE, 1, 5); /* f = 1 at the vacated picked cell */
-    UT_CHECK(same_lattice(&s.lat, &want));
-    UT_CHECK(fixture_same_rng(&s.rng, &after_pick));
+    lat_clr(&hand_want, LAT_PHE, 1, 5); /* f = 1 at the vacated picked cell */
+    UT_CHECK(same_lattice(&hand_s.lat, &hand_want));
+    UT_CHECK(fixture_same_rng(&hand_s.rng, &after_pick));
 }
 
 /* One certain move (Q = q = 1, f = 0) of the particle at (y, x) with
@@ -236,11 +236,11 @@ static void certain_move(int y, int x, int d, unsigned blocked, int bd, int ty, 
     }
     built();
     aim(y, x, 0, false);
-    sca_update(&s);
+    sca_update(&hand_s);
     want_move(y, x, ty, tx, td);
-    UT_CHECK(same_lattice(&s.lat, &want));
-    UT_EQ(s.c.moves, 1);
-    UT_EQ(s.c.flux_events, flux);
+    UT_CHECK(same_lattice(&hand_s.lat, &hand_want));
+    UT_EQ(hand_s.c.moves, 1);
+    UT_EQ(hand_s.c.flux_events, flux);
     RF_CHECK(rf_update_gives(y, x, 1, flux));
 }
 

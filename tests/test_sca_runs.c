@@ -5,35 +5,17 @@
  * are test_sca_rules.c's. No doubles, no big buffers: this suite runs on the
  * smallest boards.
  */
-#include "aj_err.h"
-#include "fixture.h"
-#include "sca.h"
-#include "steer.h"
-#include "unit.h"
-
-#define ONE RNG_PROB_ONE
-#define HALF RNG_PROB_HALF
-
-static sca_t s;
-
-#ifndef ANTJAM_NO_RFREE
-static rf_t rf; /* the rejection-free engine, on the same parameters */
-
-/* A check on the rejection-free engine, where the build has it. */
-#define RF_CHECK(c) UT_CHECK(c)
-#else
-#define RF_CHECK(c) do { } while (0)
-#endif
+#include "sca_hand.h"
 
 #ifndef ANTJAM_NO_RFREE
 /* rf_init on p starts where sca_init on p left s: the same lattice, PBC and
  * first snapshot, with nothing counted yet. */
 static bool rf_starts_as_s(const sca_params_t *p)
 {
-    return rf_init(&rf, p) == AJ_OK && steer_same_lattice(&rf.s.lat, &s.lat) &&
-           rf.s.pbc.pbc.count == s.pbc.pbc.count && rf.s.pbc.pbc.start == s.pbc.pbc.start &&
-           rf.s.pbc.pbc.end == s.pbc.pbc.end && rf.s.n_now == s.n_now &&
-           rf.s.s_now == s.s_now && rf.s.t == 0 && rf.s.c.mcs == 0 && rf.s.c.moves == 0;
+    return rf_init(&hand_rf, p) == AJ_OK && steer_same_lattice(&hand_rf.s.lat, &hand_s.lat) &&
+           hand_rf.s.pbc.pbc.count == hand_s.pbc.pbc.count && hand_rf.s.pbc.pbc.start == hand_s.pbc.pbc.start &&
+           hand_rf.s.pbc.pbc.end == hand_s.pbc.pbc.end && hand_rf.s.n_now == hand_s.n_now &&
+           hand_rf.s.s_now == hand_s.s_now && hand_rf.s.t == 0 && hand_rf.s.c.mcs == 0 && hand_rf.s.c.moves == 0;
 }
 #endif
 
@@ -66,13 +48,13 @@ static void checked_updates(sca_t *es, void (*step)(void), uint16_t N, prob_t f,
 
 static void sequential_update(void)
 {
-    sca_update(&s);
+    sca_update(&hand_s);
 }
 
 #ifndef ANTJAM_NO_RFREE
 static void rejection_free_update(void)
 {
-    rf_updates(&rf, 1);
+    rf_updates(&hand_rf, 1);
 }
 #endif
 
@@ -82,12 +64,12 @@ static void run_checked(uint16_t L, uint16_t N, prob_t Q, prob_t q, prob_t f, un
 {
     sca_params_t p;
     fixture_params(&p, L, N, Q, q, f, 1000u + N);
-    UT_EQ_INT(sca_init(&s, &p), AJ_OK);
-    checked_updates(&s, sequential_update, N, f, mcs);
+    UT_EQ_INT(sca_init(&hand_s, &p), AJ_OK);
+    checked_updates(&hand_s, sequential_update, N, f, mcs);
 #ifndef ANTJAM_NO_RFREE
     UT_RETURN_IF_FAILED();
-    UT_EQ_INT(rf_init(&rf, &p), AJ_OK);
-    checked_updates(&rf.s, rejection_free_update, N, f, mcs);
+    UT_EQ_INT(rf_init(&hand_rf, &p), AJ_OK);
+    checked_updates(&hand_rf.s, rejection_free_update, N, f, mcs);
 #endif
 }
 
@@ -105,27 +87,27 @@ UT_TEST(particles_on_the_smallest_lattice_never_leave_it)
     p.N = 3;
     p.Q = p.q = ONE;
     p.f = HALF;
-    UT_EQ_INT(sca_init(&s, &p), AJ_OK);
+    UT_EQ_INT(sca_init(&hand_s, &p), AJ_OK);
     for (i = 0; i < 10000u; i++) {
-        sca_update(&s);
-        UT_EQ(lat_particles(&s.lat), 3);
+        sca_update(&hand_s);
+        UT_EQ(lat_particles(&hand_s.lat), 3);
         for (pl = 0; pl < LAT_PLANES; pl++)
             for (y = 0; y < 2; y++)
                 for (x = 2; x < LAT_WORDS * LAT_WBITS; x++)
-                    UT_CHECK(!lat_get(&s.lat, pl, y, x));
+                    UT_CHECK(!lat_get(&hand_s.lat, pl, y, x));
     }
-    UT_CHECK(s.c.moves > 0);
+    UT_CHECK(hand_s.c.moves > 0);
 #ifndef ANTJAM_NO_RFREE
-    UT_EQ_INT(rf_init(&rf, &p), AJ_OK);
+    UT_EQ_INT(rf_init(&hand_rf, &p), AJ_OK);
     for (i = 0; i < 10000u; i++) {
-        rf_updates(&rf, 1);
-        UT_EQ(lat_particles(&rf.s.lat), 3);
+        rf_updates(&hand_rf, 1);
+        UT_EQ(lat_particles(&hand_rf.s.lat), 3);
         for (pl = 0; pl < LAT_PLANES; pl++)
             for (y = 0; y < 2; y++)
                 for (x = 2; x < LAT_WORDS * LAT_WBITS; x++)
-                    UT_CHECK(!lat_get(&rf.s.lat, pl, y, x));
+                    UT_CHECK(!lat_get(&hand_rf.s.lat, pl, y, x));
     }
-    UT_CHECK(rf.s.c.moves > 0);
+    UT_CHECK(hand_rf.s.c.moves > 0);
 #endif
 }
 
@@ -205,7 +187,7 @@ UT_TEST(sca_init_leaves_the_state_untouched_on_an_error)
     sca_params_t p;
     unsigned k, i;
     for (k = 0; k < 6; k++) {
-        unsigned char *b = (unsigned char *)&s;
+        unsigned char *b = (unsigned char *)&hand_s;
         sca_params_default(&p);
         if (k < 5) {
             p.L = bad_L[k];
@@ -219,18 +201,18 @@ UT_TEST(sca_init_leaves_the_state_untouched_on_an_error)
             p.N = 5;
             p.init = (sca_init_t)2;
         }
-        for (i = 0; i < sizeof s; i++)
+        for (i = 0; i < sizeof hand_s; i++)
             b[i] = (unsigned char)(i * 7u + 1u);
-        UT_CHECK(sca_init(&s, &p) != AJ_OK);
-        for (i = 0; i < sizeof s; i++)
+        UT_CHECK(sca_init(&hand_s, &p) != AJ_OK);
+        for (i = 0; i < sizeof hand_s; i++)
             UT_EQ(b[i], (unsigned char)(i * 7u + 1u));
 #ifndef ANTJAM_NO_RFREE
         /* rf_init refuses the same and leaves the whole rf_t as it was. */
-        b = (unsigned char *)&rf;
-        for (i = 0; i < sizeof rf; i++)
+        b = (unsigned char *)&hand_rf;
+        for (i = 0; i < sizeof hand_rf; i++)
             b[i] = (unsigned char)(i * 5u + 3u);
-        UT_CHECK(rf_init(&rf, &p) != AJ_OK);
-        for (i = 0; i < sizeof rf; i++)
+        UT_CHECK(rf_init(&hand_rf, &p) != AJ_OK);
+        for (i = 0; i < sizeof hand_rf; i++)
             UT_EQ(b[i], (unsigned char)(i * 5u + 3u));
 #endif
     }
@@ -253,22 +235,22 @@ UT_TEST(pbc_start_fills_m_middle_columns_with_the_left_half_rightward)
         p.init = SCA_INIT_PBC;
         p.N = Ns[k];
         p.L = (uint16_t)L;
-        UT_EQ_INT(sca_init(&s, &p), AJ_OK);
+        UT_EQ_INT(sca_init(&hand_s, &p), AJ_OK);
         for (x = 0; x < L; x++)
             for (y = 0; y < 2; y++) {
                 bool in = x >= x0 && x < x0 + m;
-                UT_EQ(lat_get(&s.lat, LAT_OCC, y, x), in);
-                UT_CHECK(!lat_get(&s.lat, LAT_PHE, y, x));
+                UT_EQ(lat_get(&hand_s.lat, LAT_OCC, y, x), in);
+                UT_CHECK(!lat_get(&hand_s.lat, LAT_PHE, y, x));
                 if (in)
-                    UT_EQ(lat_get(&s.lat, LAT_DIR, y, x), x - x0 < m / 2);
+                    UT_EQ(lat_get(&hand_s.lat, LAT_DIR, y, x), x - x0 < m / 2);
             }
         /* No draw: the stream is as seeded. */
         rng_seed(&fresh, p.seed);
-        UT_CHECK(fixture_same_rng(&s.rng, &fresh));
+        UT_CHECK(fixture_same_rng(&hand_s.rng, &fresh));
         /* The tracker starts on the block. */
-        UT_EQ(s.pbc.pbc.count, Ns[k]);
-        UT_EQ_INT(s.pbc.pbc.start, x0);
-        UT_EQ(s.n_now, Ns[k]);
+        UT_EQ(hand_s.pbc.pbc.count, Ns[k]);
+        UT_EQ_INT(hand_s.pbc.pbc.start, x0);
+        UT_EQ(hand_s.n_now, Ns[k]);
         RF_CHECK(rf_starts_as_s(&p));
     }
 }
@@ -281,20 +263,20 @@ UT_TEST(random_start_places_N_particles_on_distinct_cells_without_pheromone)
     p.L = SMALL_L;
     p.N = (uint16_t)(2 * SMALL_L - 1);
     p.seed = 8;
-    UT_EQ_INT(sca_init(&s, &p), AJ_OK);
-    UT_EQ(lat_particles(&s.lat), p.N);
+    UT_EQ_INT(sca_init(&hand_s, &p), AJ_OK);
+    UT_EQ(lat_particles(&hand_s.lat), p.N);
     for (i = 0; i < LAT_WORDS; i++)
-        UT_CHECK(!s.lat.w[LAT_PHE][0][i] && !s.lat.w[LAT_PHE][1][i]);
-    UT_EQ(s.c.moves, 0);
-    UT_EQ(s.c.mcs, 0);
-    UT_EQ(s.t, 0);
+        UT_CHECK(!hand_s.lat.w[LAT_PHE][0][i] && !hand_s.lat.w[LAT_PHE][1][i]);
+    UT_EQ(hand_s.c.moves, 0);
+    UT_EQ(hand_s.c.mcs, 0);
+    UT_EQ(hand_s.t, 0);
     RF_CHECK(rf_starts_as_s(&p));
 }
 
 UT_TEST(an_mcs_is_2L_updates_then_one_snapshot)
 {
     sca_params_t p;
-    sca_t *a = &s;
+    sca_t *a = &hand_s;
     static sca_t b;
     unsigned k;
     sca_params_default(&p);
@@ -316,18 +298,18 @@ UT_TEST(an_mcs_is_2L_updates_then_one_snapshot)
          * default policy may switch to sweeping at the boundary). */
         lat_t after;
         rng_t r;
-        UT_EQ_INT(rf_init(&rf, &p), AJ_OK);
-        rf_set_policy(&rf, RF_EVENTS_ONLY);
-        rf_mcs(&rf);
-        UT_EQ(rf.s.t, 1);
-        UT_EQ(rf.s.c.mcs, 1);
-        after = rf.s.lat;
-        r = rf.s.rng;
-        UT_EQ_INT(rf_init(&rf, &p), AJ_OK);
-        rf_updates(&rf, 2u * SMALL_L);
-        UT_CHECK(fixture_same_rng(&rf.s.rng, &r));
-        UT_CHECK(steer_same_lattice(&rf.s.lat, &after));
-        UT_EQ(rf.s.c.mcs, 0);
+        UT_EQ_INT(rf_init(&hand_rf, &p), AJ_OK);
+        rf_set_policy(&hand_rf, RF_EVENTS_ONLY);
+        rf_mcs(&hand_rf);
+        UT_EQ(hand_rf.s.t, 1);
+        UT_EQ(hand_rf.s.c.mcs, 1);
+        after = hand_rf.s.lat;
+        r = hand_rf.s.rng;
+        UT_EQ_INT(rf_init(&hand_rf, &p), AJ_OK);
+        rf_updates(&hand_rf, 2u * SMALL_L);
+        UT_CHECK(fixture_same_rng(&hand_rf.s.rng, &r));
+        UT_CHECK(steer_same_lattice(&hand_rf.s.lat, &after));
+        UT_EQ(hand_rf.s.c.mcs, 0);
     }
 #endif
 }
