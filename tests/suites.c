@@ -10,7 +10,10 @@ const ut_suite_t *const all_suites[] = {
     &suite_lattice,
     &suite_cluster,
     &suite_sca_rules,
+    &suite_sca_runs,
+    &suite_sca_pheromone,
     &suite_observables,
+    &suite_report,
 #ifndef ANTJAM_NO_RFREE
     &suite_rfree,
 #endif
