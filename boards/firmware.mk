@@ -24,7 +24,7 @@
 #
 #   Capacity and features
 #   BOARD_CFLAGS       added compiler flags; the core's own options
-#                      (ANTJAM_WORD_BITS, ANTJAM_NO_RFREE, AJ_ROM, ...) are
+#                      (ANTJAM_WORD_BITS, ANTJAM_NO_RFREE, ANTJAM_ROM, ...) are
 #                      -D flags here, documented in core/aj_config.h
 #   FW_MAX_L           ANTJAM_MAX_L of the firmware (default 500)
 #   NO_LANGEVIN = 1    the console with the SCA alone (-DANTJAM_NO_LANGEVIN);

@@ -101,9 +101,9 @@ static ssize_t input(int fd, char *buf, size_t size, int timeout_ms)
  * board, one console_poll follows every byte fed while a run streams. */
 static int serve(int in, sink_t *out, const char *board)
 {
-    static con_t con; /* the SCA's state at ANTJAM_MAX_L = 4096: off the stack */
+    static console_t con; /* the SCA's state at ANTJAM_MAX_L = 4096: off the stack */
     aj_out_t o = {sink_put, out};
-    con_board_t b = {board, port_clock_hz()};
+    console_board_t b = {board, port_clock_hz()};
     char buf[256];
     bool open = true;
     unsigned polls = 0;

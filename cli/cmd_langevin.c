@@ -43,7 +43,7 @@ static void json_line(const aj_out_t *o, const lgv_t *s, fx_t n)
     rec_key(o, ",", "n");
     fx_fmt(o, n, obs_decimals(&obs_lgv[OBS_LGV_N], false));
     rec_key(o, ",", "J");
-    fx_fmt(o, red_flux(&s->m, n), obs_decimals(&obs_lgv[OBS_LGV_J], false));
+    fx_fmt(o, reduced_flux(&s->m, n), obs_decimals(&obs_lgv[OBS_LGV_J], false));
     fmt_str(o, "}\n");
 }
 
@@ -70,7 +70,7 @@ int cmd_langevin(int argc, char **argv)
     static lgv_t s;
     cli_args_t a;
     redopt_t r;
-    red_model_t m;
+    reduced_model_t m;
     lgv_params_t p;
     lgv_report_t rep;
     uint64_t dt_e9, steps, every, done = 0;

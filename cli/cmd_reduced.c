@@ -15,9 +15,9 @@ static const cli_flag_t json_flag[] = {
     {"json", NULL, NULL, "JSON lines instead of text"},
     {NULL, NULL, NULL, NULL}};
 
-static const char *stab_name(red_stab_t s)
+static const char *stab_name(reduced_stab_t s)
 {
-    return s == RED_STABLE ? "stable" : s == RED_UNSTABLE ? "unstable" : "free-flow";
+    return s == REDUCED_STABLE ? "stable" : s == REDUCED_UNSTABLE ? "unstable" : "free-flow";
 }
 
 /* ---- map ------------------------------------------------------------------------ */
@@ -42,7 +42,7 @@ int cmd_map(int argc, char **argv)
 {
     cli_args_t a;
     redopt_t o;
-    red_model_t m;
+    reduced_model_t m;
     uint64_t n0_e9, steps, t;
     aj_out_t out = {port_put, NULL};
     fx_t n;
@@ -72,7 +72,7 @@ int cmd_map(int argc, char **argv)
         }
         if (t == steps)
             break;
-        n = red_map(&m, n);
+        n = reduced_map(&m, n);
     }
     return CLI_OK;
 }
@@ -114,7 +114,7 @@ int cmd_fixed_points(int argc, char **argv)
 {
     cli_args_t a;
     redopt_t o;
-    red_model_t m;
+    reduced_model_t m;
     uint64_t v[3], N;
     aj_out_t out = {port_put, NULL};
     bool json;
@@ -133,10 +133,10 @@ int cmd_fixed_points(int argc, char **argv)
     if (!json)
         fmt_str(&out, "N,n,stability\n");
     for (N = v[0]; N <= v[1]; N += v[2]) {
-        red_fp_t fp[RED_FP_MAX];
+        reduced_fp_t fp[REDUCED_FP_MAX];
         unsigned k, i;
         (void)redopt_model(&a, &o, N, cli_text(&a, "N"), &m);
-        red_fixed_points(&m, fp, &k);
+        reduced_fixed_points(&m, fp, &k);
         for (i = 0; i < k; i++) {
             if (json) {
                 rec_key(&out, "{", "N");
@@ -178,7 +178,7 @@ int cmd_saddle_node(int argc, char **argv)
 {
     cli_args_t a;
     redopt_t o;
-    red_model_t m;
+    reduced_model_t m;
     fx_t Nc, nc;
     bool found;
     aj_out_t out = {port_put, NULL};
@@ -187,7 +187,7 @@ int cmd_saddle_node(int argc, char **argv)
         return err == CLI_HELP ? CLI_OK : err;
     if ((err = redopt_parse(&a, &o)) || (err = redopt_model(&a, &o, PARSE_E9, "1", &m)))
         return err;
-    found = red_saddle_node(&m, &Nc, &nc);
+    found = reduced_saddle_node(&m, &Nc, &nc);
     if (cli_given(&a, "json")) {
         fmt_char(&out, '{');
         redopt_json_inputs(&out, &o, false);
@@ -235,15 +235,15 @@ int cmd_stationary(int argc, char **argv)
 {
     cli_args_t a;
     redopt_t o;
-    red_model_t m;
-    red_stat_t st;
+    reduced_model_t m;
+    reduced_stat_t st;
     aj_out_t out = {port_put, NULL};
     int err = cli_parse(&a, &st_cmd, argc, argv);
     if (err)
         return err == CLI_HELP ? CLI_OK : err;
     if ((err = redopt_one(&a, &o, &m)))
         return err;
-    if ((err = red_stationary(&m, o.gamma, &st)))
+    if ((err = reduced_stationary(&m, o.gamma, &st)))
         return cli_fail(&a, "Gamma", "%s (got '%s')", aj_strerror(err), cli_text(&a, "Gamma"));
     if (cli_given(&a, "json")) {
         fmt_char(&out, '{');

@@ -36,13 +36,13 @@ static const cli_flag_t run_flags[] = {
     {NULL, NULL, NULL, NULL}};
 
 /* The reduced model's flags (--model langevin, stationary). */
-static const cli_flag_t red_flags[] = {
+static const cli_flag_t reduced_flags[] = {
     {"Gamma", "g", "0.245", "langevin, stationary: noise strength, 0.001 .. 1000"},
     {"dt", "t", "1", "langevin: time step, above 0 and at most 100"},
     {"steps", "n", "1e8", "langevin: steps of each run"},
     {NULL, NULL, NULL, NULL}};
 
-static const cli_flag_t *const tables[] = {point_flags, scaopt_flags, run_flags, red_flags, NULL};
+static const cli_flag_t *const tables[] = {point_flags, scaopt_flags, run_flags, reduced_flags, NULL};
 
 typedef enum { MODEL_SCA, MODEL_LANGEVIN, MODEL_STATIONARY } model_t;
 
@@ -144,13 +144,13 @@ static void run_word(void *ctx, unsigned wi, const aj_out_t *out)
     }
 }
 
-/* The reduced model's L and N for one point: L up to RED_L_MAX, any N in
+/* The reduced model's L and N for one point: L up to REDUCED_L_MAX, any N in
  * 1 .. 2L-1 (whole, like the SCA's, so the two sweeps share their grid). */
-static int red_point(const cli_args_t *a, sweep_t *w, const scaopt_n_t *n)
+static int reduced_point(const cli_args_t *a, sweep_t *w, const scaopt_n_t *n)
 {
     const char *nf = n->is_rho ? "rho" : "N";
     uint64_t L = w->o.L_given ? w->o.L : SCAOPT_L_DEFAULT, N;
-    if (L < 1u || L > RED_L_MAX)
+    if (L < 1u || L > REDUCED_L_MAX)
         return cli_fail(a, "L", "%s (got '%s')", aj_strerror(AJ_ERR_RED_L), cli_text(a, "L"));
     N = scaopt_N(n, L);
     if (N < 1u || N >= 2u * L)
@@ -163,7 +163,7 @@ static int red_point(const cli_args_t *a, sweep_t *w, const scaopt_n_t *n)
 }
 
 /* The reduced model at point i: its parameters, seed derived as for the SCA. */
-static void red_at(const sweep_t *w, unsigned i, lgv_params_t *p)
+static void reduced_at(const sweep_t *w, unsigned i, lgv_params_t *p)
 {
     unsigned in = i % w->nn;
     lgv_params_default(p);
@@ -178,7 +178,7 @@ static void red_at(const sweep_t *w, unsigned i, lgv_params_t *p)
 }
 
 /* L,N,rho,f,Q,q,Gamma, the columns both reduced rows start with. */
-static void red_columns(const aj_out_t *out, const sweep_t *w, const lgv_params_t *p)
+static void reduced_columns(const aj_out_t *out, const sweep_t *w, const lgv_params_t *p)
 {
     fmt_u64(out, p->model.L);
     fmt_char(out, ',');
@@ -201,11 +201,11 @@ static void run_langevin(void *ctx, unsigned i, const aj_out_t *out)
     static lgv_t s;
     const sweep_t *w = ctx;
     lgv_params_t p;
-    red_at(w, i, &p);
+    reduced_at(w, i, &p);
     if (lgv_init(&s, &p) != AJ_OK)
         return; /* validated when the grid was built */
     lgv_run(&s, w->steps);
-    red_columns(out, w, &p);
+    reduced_columns(out, w, &p);
     rec_e9(out, w->dt_e9);
     fmt_char(out, ',');
     fmt_u64(out, w->steps);
@@ -222,12 +222,12 @@ static void run_stationary(void *ctx, unsigned i, const aj_out_t *out)
 {
     const sweep_t *w = ctx;
     lgv_params_t p;
-    red_model_t m;
-    red_stat_t st;
-    red_at(w, i, &p);
-    if (red_init(&m, &p.model) != AJ_OK || red_stationary(&m, p.gamma, &st) != AJ_OK)
+    reduced_model_t m;
+    reduced_stat_t st;
+    reduced_at(w, i, &p);
+    if (reduced_init(&m, &p.model) != AJ_OK || reduced_stationary(&m, p.gamma, &st) != AJ_OK)
         return;
-    red_columns(out, w, &p);
+    reduced_columns(out, w, &p);
     fx_fmt_trim(out, st.n_bar, 9);
     fmt_char(out, ',');
     fx_fmt_trim(out, st.J, 9);
@@ -239,7 +239,7 @@ static void run_stationary(void *ctx, unsigned i, const aj_out_t *out)
 /* Check one point's N and keep it (rho ranges drop a repeated N). */
 static int add_n(const cli_args_t *a, sweep_t *w, const scaopt_n_t *n, bool dedup)
 {
-    int err = w->model == MODEL_SCA ? scaopt_point(a, &w->o, n) : red_point(a, w, n);
+    int err = w->model == MODEL_SCA ? scaopt_point(a, &w->o, n) : reduced_point(a, w, n);
     if (err)
         return err;
     if (dedup && w->nn && w->N[w->nn - 1] == w->o.p.N && w->L[w->nn - 1] == w->o.p.L)

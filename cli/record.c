@@ -8,7 +8,7 @@
 #define DECIMALS 9u
 
 typedef enum {
-    COL_L, COL_N, COL_RHO, COL_F, COL_QQ, COL_Q, COL_MCS, COL_BURN, COL_SEED, COL_INIT,
+    COL_L, COL_N, COL_RHO, COL_F, COL_Q, COL_QL, COL_MCS, COL_BURN, COL_SEED, COL_INIT,
     COL_ENGINE,
     COL_J, COL_V, COL_S, COL_N_BAR, COL_T_LEAVING, COL_FLUX, COL_MOVES, COL_LEAVING,
     COL_CLUSTER_SUM, COL_SIZE_SUM, COL_N_SUM, COL_S_SUM, COL_UPDATES
@@ -23,8 +23,8 @@ static const struct {
     {"N", COL_N, true},
     {"rho", COL_RHO, true},
     {"f", COL_F, true},
-    {"Q", COL_QQ, true},
-    {"q", COL_Q, true},
+    {"Q", COL_Q, true},
+    {"q", COL_QL, true},
     {"mcs", COL_MCS, true},
     {"burn", COL_BURN, true},
     {"seed", COL_SEED, true},
@@ -102,8 +102,8 @@ static void value(const aj_out_t *o, col_t col, const run_t *run, bool json)
     case COL_N: fmt_u64(o, p->N); break;
     case COL_RHO: fmt_ratio_trim(o, p->N, 2u * (uint64_t)p->L, DECIMALS); break;
     case COL_F: rec_prob(o, p->f); break;
-    case COL_QQ: rec_prob(o, p->Q); break;
-    case COL_Q: rec_prob(o, p->q); break;
+    case COL_Q: rec_prob(o, p->Q); break;
+    case COL_QL: rec_prob(o, p->q); break;
     case COL_MCS: fmt_u64(o, c->mcs); break;
     case COL_BURN: fmt_u64(o, run->burn); break;
     case COL_SEED: fmt_u64(o, p->seed); break;

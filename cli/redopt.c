@@ -6,7 +6,7 @@
 #include "redopt.h"
 
 const cli_flag_t redopt_model_flags[] = {
-    {"L", "n", "500", "lane length, 1 .. " CLI_STR(RED_L_MAX)},
+    {"L", "n", "500", "lane length, 1 .. " CLI_STR(REDUCED_L_MAX)},
     {"f", "p", "0", "evaporation probability: c = q + (Q - q)(1 - f)^3, v = Q if f = 0 else q"},
     {"Q", "p", "0.95", "move probability onto a cell with pheromone"},
     {"q", "p", "0.25", "move probability onto a cell without pheromone"},
@@ -24,7 +24,7 @@ int redopt_parse(const cli_args_t *a, redopt_t *o)
 {
     uint64_t L;
     int err;
-    red_params_default(&o->p);
+    reduced_params_default(&o->p);
     o->p.N = FX_ONE;
     o->N_e9 = PARSE_E9;
     o->gamma_e9 = 0;
@@ -34,7 +34,7 @@ int redopt_parse(const cli_args_t *a, redopt_t *o)
         (err = cli_prob(a, "Q", cli_text(a, "Q"), &o->p.Q)) ||
         (err = cli_prob(a, "q", cli_text(a, "q"), &o->p.q)))
         return err;
-    if (L < 1u || L > RED_L_MAX)
+    if (L < 1u || L > REDUCED_L_MAX)
         return cli_fail(a, "L", "%s (got '%s')", aj_strerror(AJ_ERR_RED_L), cli_text(a, "L"));
     o->p.L = (uint32_t)L;
     if (cli_has(a, "Gamma")) {
@@ -72,7 +72,7 @@ int redopt_run(const cli_args_t *a, uint64_t *dt_e9, uint64_t *steps)
 
 int redopt_n(const cli_args_t *a, const char *name, const char *text, uint64_t *e9)
 {
-    /* Anything above 2 * RED_L_MAX is refused with the L-dependent message. */
+    /* Anything above 2 * REDUCED_L_MAX is refused with the L-dependent message. */
     int err = parse_fixed(text, 9, UINT64_MAX, false, e9);
     if (err == AJ_ERR_RANGE)
         return cli_fail(a, name, "%s (got '%s')", aj_strerror(AJ_ERR_RED_N), text);
@@ -80,7 +80,7 @@ int redopt_n(const cli_args_t *a, const char *name, const char *text, uint64_t *
 }
 
 int redopt_model(const cli_args_t *a, redopt_t *o, uint64_t N_e9, const char *text,
-                 red_model_t *m)
+                 reduced_model_t *m)
 {
     int err;
     if (N_e9 < PARSE_E9 || N_e9 >= 2u * (uint64_t)o->p.L * PARSE_E9)
@@ -88,14 +88,14 @@ int redopt_model(const cli_args_t *a, redopt_t *o, uint64_t N_e9, const char *te
                         (unsigned)o->p.L);
     o->N_e9 = N_e9;
     o->p.N = fx_from_e9(N_e9);
-    err = red_init(m, &o->p);
+    err = reduced_init(m, &o->p);
     if (err)
         return cli_fail(a, err == AJ_ERR_RED_N ? "N" : NULL, "%s (got '%s')", aj_strerror(err),
                         text);
     return AJ_OK;
 }
 
-int redopt_one(const cli_args_t *a, redopt_t *o, red_model_t *m)
+int redopt_one(const cli_args_t *a, redopt_t *o, reduced_model_t *m)
 {
     uint64_t N_e9;
     int err;

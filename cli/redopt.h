@@ -19,7 +19,7 @@
 #define REDOPT_STEPS_MAX 1000000000000ull
 
 typedef struct {
-    red_params_t p;     /* L, Q, q, f; N when the command has one */
+    reduced_params_t p;     /* L, Q, q, f; N when the command has one */
     uint64_t N_e9;      /* N as given, in units of 1e-9 (PARSE_E9) */
     uint64_t gamma_e9;  /* Gamma as given (0 when the command has none) */
     fx_t gamma;
@@ -47,14 +47,14 @@ int redopt_run(const cli_args_t *a, uint64_t *dt_e9, uint64_t *steps);
 int redopt_n(const cli_args_t *a, const char *name, const char *text, uint64_t *e9);
 
 /* Set o->p.N from N in units of 1e-9 and validate the whole model with
- * red_init into *m, naming --N or --L on failure; `text` is N as the user
+ * reduced_init into *m, naming --N or --L on failure; `text` is N as the user
  * wrote it (for the message). */
 int redopt_model(const cli_args_t *a, redopt_t *o, uint64_t N_e9, const char *text,
-                 red_model_t *m);
+                 reduced_model_t *m);
 
 /* The model of a command with one required --N: redopt_parse, --N, then
  * redopt_model. */
-int redopt_one(const cli_args_t *a, redopt_t *o, red_model_t *m);
+int redopt_one(const cli_args_t *a, redopt_t *o, reduced_model_t *m);
 
 
 /* The model's inputs as JSON members: "L":..,"N":..,"f":..,"Q":..,"q":..

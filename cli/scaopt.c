@@ -10,7 +10,7 @@
 #include "scaopt.h"
 
 /* scaopt_N hands the reduced model's L to sca_N_of_rho too. */
-typedef char scaopt_red_L_fits[RED_L_MAX <= 32767u ? 1 : -1];
+typedef char scaopt_red_L_fits[REDUCED_L_MAX <= 32767u ? 1 : -1];
 
 /* One --engine flag for every command that runs the SCA. */
 #define SCAOPT_ENGINE_FLAG                                                               \

@@ -79,7 +79,7 @@ int scaopt_engine(const cli_args_t *a, eng_kind_t *kind);
 
 /* N for one point at lane length L: n's value, or N = round(rho * 2L) from a
  * rho (sca_N_of_rho). L must be at most 32767, sca_N_of_rho's range: it is
- * for the SCA (ANTJAM_MAX_L) and the reduced model's sweep (RED_L_MAX) alike. */
+ * for the SCA (ANTJAM_MAX_L) and the reduced model's sweep (REDUCED_L_MAX) alike. */
 uint64_t scaopt_N(const scaopt_n_t *n, uint64_t L);
 
 /* The seed of the point (N, f): rng_derive's 64 bits less the top one, so it

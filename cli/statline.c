@@ -307,7 +307,7 @@ sl_kind_t sl_parse(sl_state_t *st, const char *line, size_t len, sl_line_t *out)
         hex_value(line[len - 1]) >= 0) {
         unsigned sum = (unsigned)(hex_value(line[len - 2]) * 16 + hex_value(line[len - 1]));
         body = len - 3;
-        if (cks_xor(line, (unsigned)body) != sum) {
+        if (cksum_xor(line, (unsigned)body) != sum) {
             out->buf[0] = '\0';
             return out->kind = SL_BAD_SUM;
         }

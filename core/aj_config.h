@@ -34,17 +34,17 @@
  * has unsigned __int128. Both ways give the same bits (tests/test_fixmath.c
  * and `make check-langevin-identity` check it); only the speed differs. */
 
-/* AJ_ROM and AJ_ROM_READ_U32(ptr): where the constant tables of fixmath.c and
+/* ANTJAM_ROM and ANTJAM_ROM_READ_U32(ptr): where the constant tables of fixmath.c and
  * normal.c live and how a uint32_t of them is read. By default they are
  * ordinary const arrays. A Harvard-architecture board (AVR) keeps them in
- * flash instead: its board.mk sets AJ_ROM to __attribute__((progmem)) and
- * AJ_ROM_READ_U32 to a flash read (pgm_read_dword, via -include
+ * flash instead: its board.mk sets ANTJAM_ROM to __attribute__((progmem)) and
+ * ANTJAM_ROM_READ_U32 to a flash read (pgm_read_dword, via -include
  * avr/pgmspace.h). The tables are about 1.2 KiB in all. */
-#ifndef AJ_ROM
-#define AJ_ROM
+#ifndef ANTJAM_ROM
+#define ANTJAM_ROM
 #endif
-#ifndef AJ_ROM_READ_U32
-#define AJ_ROM_READ_U32(ptr) (*(ptr))
+#ifndef ANTJAM_ROM_READ_U32
+#define ANTJAM_ROM_READ_U32(ptr) (*(ptr))
 #endif
 
 /* ANTJAM_NO_LANGEVIN: define to build the console (console.h) with the SCA
@@ -59,11 +59,11 @@
  * the uno's 2 KiB and the bluepill's 8 KiB of RAM cannot hold with the
  * console. */
 
-/* AJ_ROM_READ_U8(ptr): one byte of an AJ_ROM string (the console's texts and
+/* ANTJAM_ROM_READ_U8(ptr): one byte of an ANTJAM_ROM string (the console's texts and
  * aj_strerror's messages; fmt_str_rom prints one). The uno's board.mk sets it
  * to pgm_read_byte. */
-#ifndef AJ_ROM_READ_U8
-#define AJ_ROM_READ_U8(ptr) (*(ptr))
+#ifndef ANTJAM_ROM_READ_U8
+#define ANTJAM_ROM_READ_U8(ptr) (*(ptr))
 #endif
 
 #if ANTJAM_MAX_L < 2 || ANTJAM_MAX_L > 32767

@@ -1,10 +1,10 @@
-/* aj_err.c - messages for antjam's error codes, kept in AJ_ROM (flash on AVR,
+/* aj_err.c - messages for antjam's error codes, kept in ANTJAM_ROM (flash on AVR,
  * where the RAM could not spare them). */
 #include "aj_config.h"
 #include "aj_err.h"
 
 #ifdef ANTJAM_NO_ERRSTR
-static const char m_none[] AJ_ROM = "";
+static const char m_none[] ANTJAM_ROM = "";
 
 const char *aj_strerror(int err)
 {
@@ -12,22 +12,22 @@ const char *aj_strerror(int err)
     return m_none;
 }
 #else
-static const char m_ok[] AJ_ROM = "ok";
-static const char m_L[] AJ_ROM = "L must be in 2 .. ANTJAM_MAX_L";
-static const char m_N[] AJ_ROM = "N must be in 1 .. 2L-1";
-static const char m_prob[] AJ_ROM = "a probability must be in [0, 1]";
-static const char m_init[] AJ_ROM = "init must be random or pbc";
-static const char m_pbc_n[] AJ_ROM = "init pbc needs an even N";
-static const char m_pbc_l[] AJ_ROM = "init pbc needs L = (N + 20) / 2";
-static const char m_syntax[] AJ_ROM = "not a number";
-static const char m_range[] AJ_ROM = "number out of range";
-static const char m_arg[] AJ_ROM = "argument not allowed";
-static const char m_not_int[] AJ_ROM = "not a whole number";
-static const char m_red_l[] AJ_ROM = "L must be in 1 .. 32767";
-static const char m_red_n[] AJ_ROM = "N must be at least 1 and below 2L";
-static const char m_gamma[] AJ_ROM = "Gamma must be in [0.001, 1000]";
-static const char m_dt[] AJ_ROM = "dt must be above 0 and at most 100";
-static const char m_unknown[] AJ_ROM = "unknown error";
+static const char m_ok[] ANTJAM_ROM = "ok";
+static const char m_L[] ANTJAM_ROM = "L must be in 2 .. ANTJAM_MAX_L";
+static const char m_N[] ANTJAM_ROM = "N must be in 1 .. 2L-1";
+static const char m_prob[] ANTJAM_ROM = "a probability must be in [0, 1]";
+static const char m_init[] ANTJAM_ROM = "init must be random or pbc";
+static const char m_pbc_n[] ANTJAM_ROM = "init pbc needs an even N";
+static const char m_pbc_l[] ANTJAM_ROM = "init pbc needs L = (N + 20) / 2";
+static const char m_syntax[] ANTJAM_ROM = "not a number";
+static const char m_range[] ANTJAM_ROM = "number out of range";
+static const char m_arg[] ANTJAM_ROM = "argument not allowed";
+static const char m_not_int[] ANTJAM_ROM = "not a whole number";
+static const char m_red_l[] ANTJAM_ROM = "L must be in 1 .. 32767";
+static const char m_red_n[] ANTJAM_ROM = "N must be at least 1 and below 2L";
+static const char m_gamma[] ANTJAM_ROM = "Gamma must be in [0.001, 1000]";
+static const char m_dt[] ANTJAM_ROM = "dt must be above 0 and at most 100";
+static const char m_unknown[] ANTJAM_ROM = "unknown error";
 
 const char *aj_strerror(int err)
 {

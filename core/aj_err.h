@@ -18,14 +18,14 @@ typedef enum {
     AJ_ERR_RANGE = -8,    /* a number that parses but is out of range */
     AJ_ERR_ARG = -9,      /* an argument that is not allowed here */
     AJ_ERR_NOT_INT = -10, /* a number that must be whole and is not */
-    AJ_ERR_RED_L = -11,   /* reduced model: L outside 1 .. RED_L_MAX */
+    AJ_ERR_RED_L = -11,   /* reduced model: L outside 1 .. REDUCED_L_MAX */
     AJ_ERR_RED_N = -12,   /* reduced model: N outside [1, 2L) */
     AJ_ERR_GAMMA = -13,   /* Gamma outside [0.001, 1000] */
     AJ_ERR_DT = -14       /* dt outside (0, 100] */
 } aj_err_t;
 
 /* A short message for an error code ("" when built with ANTJAM_NO_ERRSTR).
- * It lives in AJ_ROM (aj_config.h): on AVR read it with AJ_ROM_READ_U8 or
+ * It lives in ANTJAM_ROM (aj_config.h): on AVR read it with ANTJAM_ROM_READ_U8 or
  * print it with fmt_str_rom; elsewhere it is an ordinary string. */
 const char *aj_strerror(int err);
 

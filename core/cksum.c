@@ -8,7 +8,7 @@ static char hex(unsigned v)
 
 static void put(void *ctx, char c)
 {
-    cks_t *k = (cks_t *)ctx;
+    cksum_t *k = (cksum_t *)ctx;
     if (c == '\n') {
         fmt_char(k->down, '*');
         fmt_char(k->down, hex(k->x >> 4));
@@ -20,7 +20,7 @@ static void put(void *ctx, char c)
     fmt_char(k->down, c);
 }
 
-void cks_init(cks_t *k, const aj_out_t *down)
+void cksum_init(cksum_t *k, const aj_out_t *down)
 {
     k->out.put = put;
     k->out.ctx = k;
@@ -28,7 +28,7 @@ void cks_init(cks_t *k, const aj_out_t *down)
     k->x = 0;
 }
 
-uint8_t cks_xor(const char *s, unsigned n)
+uint8_t cksum_xor(const char *s, unsigned n)
 {
     uint8_t x = 0;
     while (n--)
@@ -36,11 +36,11 @@ uint8_t cks_xor(const char *s, unsigned n)
     return x;
 }
 
-bool cks_line_ok(const char *s, unsigned n)
+bool cksum_line_ok(const char *s, unsigned n)
 {
     uint8_t x;
     if (n < 3u || s[n - 3u] != '*')
         return false;
-    x = cks_xor(s, n - 3u);
+    x = cksum_xor(s, n - 3u);
     return s[n - 2u] == hex(x >> 4) && s[n - 1u] == hex(x & 15u);
 }

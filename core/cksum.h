@@ -1,8 +1,8 @@
 /* cksum.h - the stats lines' checksum: "*hh" before each line end, hh the XOR
  * of every byte of the line before the '*', in two uppercase hex digits, as in
- * NMEA 0183 (docs/protocol.md). Owns cks_t.
+ * NMEA 0183 (docs/protocol.md). Owns cksum_t.
  *
- * cks_t is an output filter: text written to cks->out goes on to the output
+ * cksum_t is an output filter: text written to cks->out goes on to the output
  * it was given, with "*hh" inserted before every "\n". So any line printer
  * (report_line, lgv_report_line, ...) gains a checksum without changing.
  */
@@ -17,16 +17,16 @@ typedef struct {
     aj_out_t out;          /* write here: the filter's input */
     const aj_out_t *down;  /* where the checksummed text goes */
     uint8_t x;             /* XOR of the line so far */
-} cks_t;
+} cksum_t;
 
 /* Set up k to write checksummed lines to down (which must outlive k). */
-void cks_init(cks_t *k, const aj_out_t *down);
+void cksum_init(cksum_t *k, const aj_out_t *down);
 
 /* The XOR of n bytes. */
-uint8_t cks_xor(const char *s, unsigned n);
+uint8_t cksum_xor(const char *s, unsigned n);
 
 /* Whether a line (without its line end) of n bytes ends in a "*hh" that
  * matches the bytes before it. Lowercase hex digits do not match. */
-bool cks_line_ok(const char *s, unsigned n);
+bool cksum_line_ok(const char *s, unsigned n);
 
 #endif

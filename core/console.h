@@ -1,16 +1,16 @@
 /* console.h - the serial console of docs/protocol.md (version 1), fed byte by
  * byte: line editing with echo, the commands, the parameters, and the runs
- * whose stats lines it streams. Owns con_board_t, con_params_t and con_t.
+ * whose stats lines it streams. Owns console_board_t, console_params_t and console_t.
  *
  * The same on every board and on the host (`antjam console`): the caller
- * owns the con_t (about 600 bytes at ANTJAM_MAX_L = 500 on AVR, most of it
+ * owns the console_t (about 600 bytes at ANTJAM_MAX_L = 500 on AVR, most of it
  * the SCA's state, which shares a union with the Langevin model's; the
  * rejection-free engine adds the several KB core/rfree.h gives), gives
  * every received byte to console_feed and calls console_poll whenever it has
  * nothing else to do:
  *
- *   static con_t con;
- *   con_board_t b = {port_board(), port_clock_hz()};
+ *   static console_t con;
+ *   console_board_t b = {port_board(), port_clock_hz()};
  *   console_init(&con, &out, &b);          // banner and prompt
  *   for (;;) {
  *       int c = port_getc();
@@ -40,52 +40,52 @@
 #endif
 
 /* The protocol version the banner announces. */
-#define CON_PROTOCOL 1
+#define CONSOLE_PROTOCOL 1
 /* The longest command line, in characters; a longer one gets ERR 6. */
-#define CON_LINE_MAX 63
+#define CONSOLE_LINE_MAX 63
 /* The error codes of the replies "ERR <code> <text>" (docs/protocol.md),
  * each with its text. ERR 8's text is not fixed: it is aj_strerror's
  * message (aj_err.h) for why the parameter set makes no run. Macros rather
- * than an enum, so that CON_ERR_REPLY can spell a reply as one string
+ * than an enum, so that CONSOLE_ERR_REPLY can spell a reply as one string
  * literal for whatever reads or tests a console. */
-#define CON_ERR_COMMAND 1 /* the first word is no command */
-#define CON_ERR_COMMAND_TEXT "unknown command"
-#define CON_ERR_ARGS 2 /* a command with too few or too many words */
-#define CON_ERR_ARGS_TEXT "wrong number of arguments"
-#define CON_ERR_NAME 3 /* set with a name that is no parameter */
-#define CON_ERR_NAME_TEXT "unknown parameter"
-#define CON_ERR_NUMBER 4 /* a value that does not parse, or a byte not printable */
-#define CON_ERR_NUMBER_TEXT "invalid number"
-#define CON_ERR_RANGE 5 /* a value that parses but is not allowed */
-#define CON_ERR_RANGE_TEXT "out of range"
-#define CON_ERR_LONG 6 /* a line of more than CON_LINE_MAX characters */
-#define CON_ERR_LONG_TEXT "line too long"
-#define CON_ERR_BUSY 7 /* a command that a streaming run does not accept */
-#define CON_ERR_BUSY_TEXT "busy"
-#define CON_ERR_RUN 8 /* run with a set that makes no valid run */
-#define CON_ERR_RUN_TEXT "" /* then aj_strerror's message */
-/* CON_ERR_REPLY(RANGE) is "ERR 5 out of range"; CON_ERR_REPLY(RUN) is the
+#define CONSOLE_ERR_COMMAND 1 /* the first word is no command */
+#define CONSOLE_ERR_COMMAND_TEXT "unknown command"
+#define CONSOLE_ERR_ARGS 2 /* a command with too few or too many words */
+#define CONSOLE_ERR_ARGS_TEXT "wrong number of arguments"
+#define CONSOLE_ERR_NAME 3 /* set with a name that is no parameter */
+#define CONSOLE_ERR_NAME_TEXT "unknown parameter"
+#define CONSOLE_ERR_NUMBER 4 /* a value that does not parse, or a byte not printable */
+#define CONSOLE_ERR_NUMBER_TEXT "invalid number"
+#define CONSOLE_ERR_RANGE 5 /* a value that parses but is not allowed */
+#define CONSOLE_ERR_RANGE_TEXT "out of range"
+#define CONSOLE_ERR_LONG 6 /* a line of more than CONSOLE_LINE_MAX characters */
+#define CONSOLE_ERR_LONG_TEXT "line too long"
+#define CONSOLE_ERR_BUSY 7 /* a command that a streaming run does not accept */
+#define CONSOLE_ERR_BUSY_TEXT "busy"
+#define CONSOLE_ERR_RUN 8 /* run with a set that makes no valid run */
+#define CONSOLE_ERR_RUN_TEXT "" /* then aj_strerror's message */
+/* CONSOLE_ERR_REPLY(RANGE) is "ERR 5 out of range"; CONSOLE_ERR_REPLY(RUN) is the
  * "ERR 8 " that the reason follows. */
-#define CON_ERR_REPLY(name) "ERR " CON_STR_(CON_ERR_##name) " " CON_ERR_##name##_TEXT
-#define CON_STR_(x) CON_STR2_(x)
-#define CON_STR2_(x) #x
+#define CONSOLE_ERR_REPLY(name) "ERR " CONSOLE_STR_(CONSOLE_ERR_##name) " " CONSOLE_ERR_##name##_TEXT
+#define CONSOLE_STR_(x) CONSOLE_STR2_(x)
+#define CONSOLE_STR2_(x) #x
 
-/* CON_LGV_STEPS: the most Langevin steps one console_poll does (fewer when
+/* CONSOLE_LGV_STEPS: the most Langevin steps one console_poll does (fewer when
  * a stats line or the end comes first), so that stop is seen between them. */
-#ifndef CON_LGV_STEPS
-#define CON_LGV_STEPS 16u
+#ifndef CONSOLE_LGV_STEPS
+#define CONSOLE_LGV_STEPS 16u
 #endif
 
 /* What the banner says about the board. */
 typedef struct {
     const char *name;  /* "uno", "host", ...; an ordinary string */
     uint32_t clock_hz; /* the core clock */
-} con_board_t;
+} console_board_t;
 
 /* The parameters `show` lists and `set` changes (docs/protocol.md). */
 typedef struct {
-    uint8_t model;     /* CON_MODEL_SCA or CON_MODEL_LANGEVIN */
-    uint8_t format;    /* CON_FORMAT_TEXT, _CSV or _PLOT */
+    uint8_t model;     /* CONSOLE_MODEL_SCA or CONSOLE_MODEL_LANGEVIN */
+    uint8_t format;    /* CONSOLE_FORMAT_TEXT, _CSV or _PLOT */
     uint8_t init;      /* sca_init_t */
     uint8_t engine;    /* eng_kind_t: the SCA's engine */
     uint8_t by_rho;    /* N follows rho when L changes (rho was set last) */
@@ -97,18 +97,18 @@ typedef struct {
     uint64_t every;    /* MCS (steps) between stats lines, at least 1 */
     uint64_t gamma_e9; /* Gamma in units of 1e-9 */
     uint64_t dt_e9;    /* dt in units of 1e-9 */
-} con_params_t;
+} console_params_t;
 
-enum { CON_MODEL_SCA = 0, CON_MODEL_LANGEVIN = 1 };
-enum { CON_FORMAT_TEXT = 0, CON_FORMAT_CSV = 1, CON_FORMAT_PLOT = 2 };
+enum { CONSOLE_MODEL_SCA = 0, CONSOLE_MODEL_LANGEVIN = 1 };
+enum { CONSOLE_FORMAT_TEXT = 0, CONSOLE_FORMAT_CSV = 1, CONSOLE_FORMAT_PLOT = 2 };
 
 typedef struct {
     /* Where the text goes, and the two filters in front of it: o notes
      * whether the terminal's cursor is mid-line; cks adds the checksums. */
     const aj_out_t *down;
     aj_out_t o;
-    cks_t cks;
-    con_params_t p;
+    cksum_t cks;
+    console_params_t p;
     /* The run's state: one model at a time. */
     union {
         struct {
@@ -128,22 +128,22 @@ typedef struct {
     bool last_cr;      /* the previous byte received was CR */
     uint8_t err;       /* the first problem of the line being typed, 0: none */
     uint8_t len;       /* characters in line */
-    char line[CON_LINE_MAX + 1];
-} con_t;
+    char line[CONSOLE_LINE_MAX + 1];
+} console_t;
 
 /* Set every parameter to its default, print the banner and the prompt. out
  * must outlive c. */
-void console_init(con_t *c, const aj_out_t *out, const con_board_t *board);
+void console_init(console_t *c, const aj_out_t *out, const console_board_t *board);
 
 /* One received byte (0 .. 255; anything else is ignored). */
-void console_feed(con_t *c, int byte);
+void console_feed(console_t *c, int byte);
 
-/* Advance a run by one MCS or up to CON_LGV_STEPS Langevin steps, printing
+/* Advance a run by one MCS or up to CONSOLE_LGV_STEPS Langevin steps, printing
  * the stats lines and the end that fall due. Returns whether a run is still
  * going; does nothing when idle. */
-bool console_poll(con_t *c);
+bool console_poll(console_t *c);
 
 /* The parameters' defaults (docs/protocol.md): what `reset` restores. */
-void console_defaults(con_params_t *p);
+void console_defaults(console_params_t *p);
 
 #endif

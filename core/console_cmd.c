@@ -1,24 +1,24 @@
 /* console_cmd.c - the console's command words and their dispatch, and the
- * replies (OK, ERR). Every text lives in AJ_ROM (flash on AVR, where RAM is
+ * replies (OK, ERR). Every text lives in ANTJAM_ROM (flash on AVR, where RAM is
  * 2 KiB). */
 #include "console_priv.h"
 #include "aj_config.h"
 #include "aj_err.h"
 
 /* The texts of ERR 1 .. 7, in the order of their codes. */
-static const char err_text[7][27] AJ_ROM = {
-    CON_ERR_COMMAND_TEXT, CON_ERR_ARGS_TEXT, CON_ERR_NAME_TEXT, CON_ERR_NUMBER_TEXT,
-    CON_ERR_RANGE_TEXT,   CON_ERR_LONG_TEXT, CON_ERR_BUSY_TEXT};
+static const char err_text[7][27] ANTJAM_ROM = {
+    CONSOLE_ERR_COMMAND_TEXT, CONSOLE_ERR_ARGS_TEXT, CONSOLE_ERR_NAME_TEXT, CONSOLE_ERR_NUMBER_TEXT,
+    CONSOLE_ERR_RANGE_TEXT,   CONSOLE_ERR_LONG_TEXT, CONSOLE_ERR_BUSY_TEXT};
 
 enum { C_HELP, C_SHOW, C_SET, C_RUN, C_STOP, C_STATUS, C_RESET, C_COUNT };
-static const char cmd_name[C_COUNT][7] AJ_ROM = {"help", "show", "set",  "run",
+static const char cmd_name[C_COUNT][7] ANTJAM_ROM = {"help", "show", "set",  "run",
                                                  "stop", "status", "reset"};
 
-static const char s_ok[] AJ_ROM = "OK";
-static const char s_err[] AJ_ROM = "ERR ";
-static const char s_idle[] AJ_ROM = "state=idle\n";
-static const char s_state_t[] AJ_ROM = "state=running t=";
-static const char s_help[] AJ_ROM =
+static const char s_ok[] ANTJAM_ROM = "OK";
+static const char s_err[] ANTJAM_ROM = "ERR ";
+static const char s_idle[] ANTJAM_ROM = "state=idle\n";
+static const char s_state_t[] ANTJAM_ROM = "state=running t=";
+static const char s_help[] ANTJAM_ROM =
     "help                this list\n"
     "show                every parameter\n"
     "set <name> <value>  change one\n"
@@ -30,30 +30,30 @@ static const char s_help[] AJ_ROM =
 
 /* ---- replies ----------------------------------------------------------------- */
 
-void con_ok(con_t *c, const char *what)
+void console_ok(console_t *c, const char *what)
 {
-    con_rom(c, s_ok);
+    console_rom(c, s_ok);
     if (what)
-        con_rom(c, what);
-    con_newline(c);
+        console_rom(c, what);
+    console_newline(c);
 }
 
-void con_error(con_t *c, unsigned code, int why)
+void console_error(console_t *c, unsigned code, int why)
 {
-    con_rom(c, s_err);
+    console_rom(c, s_err);
     fmt_u64(&c->o, code);
     fmt_char(&c->o, ' ');
-    con_rom(c, code == CON_ERR_RUN ? aj_strerror(why) : err_text[code - 1u]);
-    con_newline(c);
+    console_rom(c, code == CONSOLE_ERR_RUN ? aj_strerror(why) : err_text[code - 1u]);
+    console_newline(c);
 }
 
 /* ---- words ------------------------------------------------------------------- */
 
-/* Whether the text w equals the AJ_ROM string r. */
+/* Whether the text w equals the ANTJAM_ROM string r. */
 static bool is(const char *w, const char *r)
 {
     char ch;
-    while ((ch = (char)AJ_ROM_READ_U8(r)) != '\0') {
+    while ((ch = (char)ANTJAM_ROM_READ_U8(r)) != '\0') {
         if (*w != ch)
             return false;
         w++;
@@ -62,7 +62,7 @@ static bool is(const char *w, const char *r)
     return *w == '\0';
 }
 
-int con_find(const char *w, const char *table, unsigned width, unsigned n)
+int console_find(const char *w, const char *table, unsigned width, unsigned n)
 {
     unsigned i;
     for (i = 0; i < n; i++)
@@ -96,10 +96,10 @@ static unsigned split(char *s, char *w[4])
  * while a run streams (the others get ERR 7 then). */
 #define WORDS 0x0Fu
 #define WHILE_RUNNING 0x10u
-static const uint8_t cmd_shape[C_COUNT] AJ_ROM = {
+static const uint8_t cmd_shape[C_COUNT] ANTJAM_ROM = {
     1, 1, 3, 1, 1 | WHILE_RUNNING, 1 | WHILE_RUNNING, 1 | WHILE_RUNNING};
 
-void con_execute(con_t *c)
+void console_execute(console_t *c)
 {
     unsigned shape;
     char *w[4];
@@ -109,52 +109,52 @@ void con_execute(con_t *c)
     n = split(c->line, w);
     if (n == 0)
         return;
-    cmd = con_find(w[0], cmd_name[0], sizeof cmd_name[0], C_COUNT);
+    cmd = console_find(w[0], cmd_name[0], sizeof cmd_name[0], C_COUNT);
     if (cmd < 0) {
-        con_error(c, CON_ERR_COMMAND, 0);
+        console_error(c, CONSOLE_ERR_COMMAND, 0);
         return;
     }
-    shape = AJ_ROM_READ_U8(&cmd_shape[cmd]);
+    shape = ANTJAM_ROM_READ_U8(&cmd_shape[cmd]);
     if (c->running && !(shape & WHILE_RUNNING)) {
-        con_error(c, CON_ERR_BUSY, 0);
+        console_error(c, CONSOLE_ERR_BUSY, 0);
         return;
     }
     if (n != (shape & WORDS)) {
-        con_error(c, CON_ERR_ARGS, 0);
+        console_error(c, CONSOLE_ERR_ARGS, 0);
         return;
     }
     switch (cmd) {
     case C_HELP:
-        con_rom(c, s_help);
-        con_ok(c, 0);
+        console_rom(c, s_help);
+        console_ok(c, 0);
         break;
     case C_SHOW:
-        con_show(c);
-        con_ok(c, 0);
+        console_show(c);
+        console_ok(c, 0);
         break;
     case C_SET:
-        if ((e = con_set(c, w[1], w[2])))
-            con_error(c, e, 0);
+        if ((e = console_set(c, w[1], w[2])))
+            console_error(c, e, 0);
         else
-            con_ok(c, 0);
+            console_ok(c, 0);
         break;
-    case C_RUN: con_run(c); break;
-    case C_STOP: con_stop(c); break;
+    case C_RUN: console_run(c); break;
+    case C_STOP: console_stop(c); break;
     case C_STATUS:
         if (c->running) {
-            con_rom(c, s_state_t);
-            fmt_u64(&c->o, con_run_t(c));
-            con_newline(c);
+            console_rom(c, s_state_t);
+            fmt_u64(&c->o, console_run_t(c));
+            console_newline(c);
         } else {
-            con_rom(c, s_idle);
+            console_rom(c, s_idle);
         }
-        con_ok(c, 0);
+        console_ok(c, 0);
         break;
     default: /* C_RESET: a run in progress ends with its end line */
         if (c->running)
-            con_finish(c);
+            console_finish(c);
         console_defaults(&c->p);
-        con_ok(c, 0);
+        console_ok(c, 0);
         break;
     }
 }

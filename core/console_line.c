@@ -5,12 +5,12 @@
 #include "console_priv.h"
 #include "aj_config.h"
 
-static const char s_banner[] AJ_ROM = "antjam " ANTJAM_VERSION " board=";
-static const char s_clock[] AJ_ROM = " clock=";
-static const char s_max_l[] AJ_ROM = " max_l=";
-static const char s_protocol[] AJ_ROM = " protocol=";
-static const char s_prompt[] AJ_ROM = "> ";
-static const char s_rubout[] AJ_ROM = "\b \b";
+static const char s_banner[] ANTJAM_ROM = "antjam " ANTJAM_VERSION " board=";
+static const char s_clock[] ANTJAM_ROM = " clock=";
+static const char s_max_l[] ANTJAM_ROM = " max_l=";
+static const char s_protocol[] ANTJAM_ROM = " protocol=";
+static const char s_prompt[] ANTJAM_ROM = "> ";
+static const char s_rubout[] ANTJAM_ROM = "\b \b";
 
 /* ---- output ------------------------------------------------------------------ */
 
@@ -18,70 +18,70 @@ static const char s_rubout[] AJ_ROM = "\b \b";
  * at the start of a line. */
 static void track(void *ctx, char ch)
 {
-    con_t *c = (con_t *)ctx;
+    console_t *c = (console_t *)ctx;
     c->mid = ch != '\n';
     fmt_char(c->down, ch);
 }
 
-void con_rom(con_t *c, const char *s)
+void console_rom(console_t *c, const char *s)
 {
     fmt_str_rom(&c->o, s);
 }
 
-void con_newline(con_t *c)
+void console_newline(console_t *c)
 {
     fmt_char(&c->o, '\n');
 }
 
-void con_fresh_line(con_t *c)
+void console_fresh_line(console_t *c)
 {
     if (c->mid)
-        con_newline(c);
+        console_newline(c);
 }
 
-void con_retype(con_t *c)
+void console_retype(console_t *c)
 {
     unsigned i;
     for (i = 0; i < c->len; i++)
         fmt_char(&c->o, c->line[i]);
 }
 
-void con_prompt(con_t *c)
+void console_prompt(console_t *c)
 {
-    con_rom(c, s_prompt);
-    con_retype(c);
+    console_rom(c, s_prompt);
+    console_retype(c);
 }
 
 /* ---- typing ------------------------------------------------------------------ */
 
-static void forget_line(con_t *c)
+static void forget_line(console_t *c)
 {
     c->len = 0;
     c->err = 0;
 }
 
-static void line_end(con_t *c)
+static void line_end(console_t *c)
 {
-    con_fresh_line(c); /* the echo of the line end */
+    console_fresh_line(c); /* the echo of the line end */
     if (c->err)
-        con_error(c, c->err, 0);
+        console_error(c, c->err, 0);
     else if (c->len)
-        con_execute(c);
+        console_execute(c);
     forget_line(c);
     if (!c->running)
-        con_prompt(c);
+        console_prompt(c);
 }
 
 /* Ctrl-C: the line being typed is dropped, and a run stops at once. */
-static void interrupt(con_t *c)
+static void interrupt(console_t *c)
 {
     forget_line(c);
-    con_fresh_line(c);
-    con_stop(c);
-    con_prompt(c);
+    console_fresh_line(c);
+    console_stop(c);
+    console_prompt(c);
 }
 
-void console_feed(con_t *c, int byte)
+void console_feed(console_t *c, int byte)
 {
     bool after_cr = c->last_cr;
     c->last_cr = false;
@@ -95,42 +95,42 @@ void console_feed(con_t *c, int byte)
     } else if (byte == 3) {
         interrupt(c);
     } else if (byte == '\b' || byte == 127) {
-        if (c->len && c->err != CON_ERR_LONG) {
+        if (c->len && c->err != CONSOLE_ERR_LONG) {
             c->len--;
-            con_rom(c, s_rubout);
+            console_rom(c, s_rubout);
         }
     } else if (byte < 0x20 || byte > 0x7E) {
         if (!c->err)
-            c->err = CON_ERR_NUMBER;
-    } else if (c->err == CON_ERR_LONG) {
+            c->err = CONSOLE_ERR_NUMBER;
+    } else if (c->err == CONSOLE_ERR_LONG) {
         /* discarded: nothing more is stored or echoed */
-    } else if (c->len == CON_LINE_MAX) {
-        c->err = CON_ERR_LONG;
+    } else if (c->len == CONSOLE_LINE_MAX) {
+        c->err = CONSOLE_ERR_LONG;
     } else {
         c->line[c->len++] = (char)byte;
         fmt_char(&c->o, (char)byte);
     }
 }
 
-void console_init(con_t *c, const aj_out_t *out, const con_board_t *board)
+void console_init(console_t *c, const aj_out_t *out, const console_board_t *board)
 {
     c->down = out;
     c->o.put = track;
     c->o.ctx = c;
-    cks_init(&c->cks, &c->o);
+    cksum_init(&c->cks, &c->o);
     console_defaults(&c->p);
     c->running = false;
     c->mid = false;
     c->last_cr = false;
     forget_line(c);
-    con_rom(c, s_banner);
+    console_rom(c, s_banner);
     fmt_str(&c->o, board->name);
-    con_rom(c, s_clock);
+    console_rom(c, s_clock);
     fmt_u64(&c->o, board->clock_hz);
-    con_rom(c, s_max_l);
+    console_rom(c, s_max_l);
     fmt_u64(&c->o, ANTJAM_MAX_L);
-    con_rom(c, s_protocol);
-    fmt_u64(&c->o, CON_PROTOCOL);
-    con_newline(c);
-    con_prompt(c);
+    console_rom(c, s_protocol);
+    fmt_u64(&c->o, CONSOLE_PROTOCOL);
+    console_newline(c);
+    console_prompt(c);
 }

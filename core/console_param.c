@@ -10,24 +10,24 @@ enum {
     P_MODEL, P_L, P_N, P_RHO, P_F, P_Q, P_QL, P_SEED, P_MCS, P_EVERY, P_INIT, P_ENGINE, P_GAMMA,
     P_DT, P_FORMAT, P_COUNT
 };
-static const char par_name[P_COUNT][7] AJ_ROM = {"model", "L",      "N",     "rho",  "f",
+static const char par_name[P_COUNT][7] ANTJAM_ROM = {"model", "L",      "N",     "rho",  "f",
                                                  "Q",     "q",      "seed",  "mcs",  "every",
                                                  "init",  "engine", "Gamma", "dt",   "format"};
 
 /* The words of the three word-valued parameters: model, init, format. */
 enum { W_MODEL = 0, W_INIT = 2, W_FORMAT = 4, W_COUNT = 7 };
-static const char word[W_COUNT][9] AJ_ROM = {"sca",  "langevin", "random", "pbc",
+static const char word[W_COUNT][9] ANTJAM_ROM = {"sca",  "langevin", "random", "pbc",
                                              "text", "csv",      "plot"};
 
 #define MCS_MAX 10000000000ull  /* mcs and every: at most 1e10 */
 #define SEED_MAX 9999999999999999999ull
 
-void console_defaults(con_params_t *p)
+void console_defaults(console_params_t *p)
 {
     sca_params_t s;
     sca_params_default(&s);
-    p->model = CON_MODEL_SCA;
-    p->format = CON_FORMAT_TEXT;
+    p->model = CONSOLE_MODEL_SCA;
+    p->format = CONSOLE_FORMAT_TEXT;
     p->init = (uint8_t)s.init;
     p->engine = ENG_SEQUENTIAL;
     p->by_rho = 1;
@@ -44,20 +44,20 @@ void console_defaults(con_params_t *p)
     p->dt_e9 = PARSE_E9;
 }
 
-static void show_e9(con_t *c, uint64_t v)
+static void show_e9(console_t *c, uint64_t v)
 {
     fmt_ratio_trim(&c->o, v, PARSE_E9, 9);
 }
 
-void con_show(con_t *c)
+void console_show(console_t *c)
 {
-    const con_params_t *p = &c->p;
+    const console_params_t *p = &c->p;
     unsigned i;
     for (i = 0; i < P_COUNT; i++) {
-        con_rom(c, par_name[i]);
+        console_rom(c, par_name[i]);
         fmt_char(&c->o, '=');
         switch (i) {
-        case P_MODEL: con_rom(c, word[W_MODEL + p->model]); break;
+        case P_MODEL: console_rom(c, word[W_MODEL + p->model]); break;
         case P_L: fmt_u64(&c->o, p->L); break;
         case P_N: fmt_u64(&c->o, p->N); break;
         case P_RHO:
@@ -72,13 +72,13 @@ void con_show(con_t *c)
         case P_SEED: fmt_u64(&c->o, p->seed); break;
         case P_MCS: fmt_u64(&c->o, p->mcs); break;
         case P_EVERY: fmt_u64(&c->o, p->every); break;
-        case P_INIT: con_rom(c, word[W_INIT + p->init]); break;
-        case P_ENGINE: con_rom(c, eng_name((eng_kind_t)p->engine)); break;
+        case P_INIT: console_rom(c, word[W_INIT + p->init]); break;
+        case P_ENGINE: console_rom(c, eng_name((eng_kind_t)p->engine)); break;
         case P_GAMMA: show_e9(c, p->gamma_e9); break;
         case P_DT: show_e9(c, p->dt_e9); break;
-        default: con_rom(c, word[W_FORMAT + p->format]); break;
+        default: console_rom(c, word[W_FORMAT + p->format]); break;
         }
-        con_newline(c);
+        console_newline(c);
     }
 }
 
@@ -87,7 +87,7 @@ void con_show(con_t *c)
  * needed, a probability above 1). */
 static unsigned refused(int err)
 {
-    return err == AJ_ERR_SYNTAX ? CON_ERR_NUMBER : CON_ERR_RANGE;
+    return err == AJ_ERR_SYNTAX ? CONSOLE_ERR_NUMBER : CONSOLE_ERR_RANGE;
 }
 
 /* Each parser below stores into *out only what it accepts: 0, or the reply
@@ -101,7 +101,7 @@ static unsigned whole(const char *s, uint64_t lo, uint64_t hi, uint64_t *out)
     if (err)
         return refused(err);
     if (v < lo)
-        return CON_ERR_RANGE;
+        return CONSOLE_ERR_RANGE;
     *out = v;
     return 0;
 }
@@ -114,7 +114,7 @@ static unsigned decimal(const char *s, uint64_t lo_e9, uint64_t hi_e9, uint64_t 
     if (err)
         return refused(err);
     if (v < lo_e9)
-        return CON_ERR_RANGE;
+        return CONSOLE_ERR_RANGE;
     *out = v;
     return 0;
 }
@@ -133,9 +133,9 @@ static unsigned probability(const char *s, prob_t *out)
 /* One of n words starting at index first of the word table. */
 static unsigned choice(const char *s, unsigned first, unsigned n, uint8_t *out)
 {
-    int i = con_find(s, word[first], sizeof word[0], n);
+    int i = console_find(s, word[first], sizeof word[0], n);
     if (i < 0)
-        return CON_ERR_RANGE;
+        return CONSOLE_ERR_RANGE;
     *out = (uint8_t)i;
     return 0;
 }
@@ -148,19 +148,19 @@ static unsigned engine(const char *s, uint8_t *out)
     while (s[n] != '\0')
         n++;
     if (eng_from_name(s, n, &k))
-        return CON_ERR_RANGE;
+        return CONSOLE_ERR_RANGE;
     *out = (uint8_t)k;
     return 0;
 }
 
 /* set <name> <value>: a parameter changes only when its value is accepted,
  * so a refused set changes nothing. */
-unsigned con_set(con_t *c, const char *name, const char *val)
+unsigned console_set(console_t *c, const char *name, const char *val)
 {
-    con_params_t *p = &c->p;
+    console_params_t *p = &c->p;
     unsigned e;
     uint64_t v;
-    switch (con_find(name, par_name[0], sizeof par_name[0], P_COUNT)) {
+    switch (console_find(name, par_name[0], sizeof par_name[0], P_COUNT)) {
     case P_MODEL: return choice(val, W_MODEL, HAVE_LANGEVIN ? 2 : 1, &p->model);
     case P_INIT: return choice(val, W_INIT, 2, &p->init);
     case P_ENGINE: return engine(val, &p->engine);
@@ -182,7 +182,7 @@ unsigned con_set(con_t *c, const char *name, const char *val)
         if ((e = decimal(val, 1, PARSE_E9, &v)))
             return e;
         if (v == PARSE_E9)
-            return CON_ERR_RANGE;
+            return CONSOLE_ERR_RANGE;
         p->rho_e9 = (uint32_t)v;
         p->N = sca_N_of_rho(p->rho_e9, p->L);
         p->by_rho = 1;
@@ -195,6 +195,6 @@ unsigned con_set(con_t *c, const char *name, const char *val)
     case P_EVERY: return whole(val, 1, MCS_MAX, &p->every);
     case P_GAMMA: return decimal(val, PARSE_E9 / 1000u, 1000ull * PARSE_E9, &p->gamma_e9);
     case P_DT: return decimal(val, 1, 100ull * PARSE_E9, &p->dt_e9);
-    default: return CON_ERR_NAME;
+    default: return CONSOLE_ERR_NAME;
     }
 }

@@ -8,33 +8,33 @@
 #include "aj_err.h"
 #include "statfmt.h"
 
-static const char s_running[] AJ_ROM = " running";
-static const char s_done[] AJ_ROM = " done";
-static const char s_stopped[] AJ_ROM = " stopped";
+static const char s_running[] ANTJAM_ROM = " running";
+static const char s_done[] ANTJAM_ROM = " done";
+static const char s_stopped[] ANTJAM_ROM = " stopped";
 
 /* A model's part of a run. o is the checksummed output, or for plot rows
  * the plain one; the driver picks which line or end the format wants. */
 typedef struct {
     /* Check the whole parameter set, then set the run up in c->run:
      * AJ_OK or the reason (an AJ_ERR_ code) it makes no run. */
-    int (*start)(con_t *c);
+    int (*start)(console_t *c);
     /* Advance by one poll's worth, never past the next stats line or the
      * end (c->to_line, c->p.mcs): how many MCS (steps) that was. */
-    uint64_t (*advance)(con_t *c);
+    uint64_t (*advance)(console_t *c);
     /* MCS (steps) since the start. */
-    uint64_t (*time)(const con_t *c);
-    void (*text_line)(con_t *c, const aj_out_t *o);
-    void (*row)(con_t *c, const aj_out_t *o, bool plot); /* csv, or plot */
-    void (*text_end)(const con_t *c, const aj_out_t *o);
-    void (*csv_end)(const con_t *c, const aj_out_t *o);
+    uint64_t (*time)(const console_t *c);
+    void (*text_line)(console_t *c, const aj_out_t *o);
+    void (*row)(console_t *c, const aj_out_t *o, bool plot); /* csv, or plot */
+    void (*text_end)(const console_t *c, const aj_out_t *o);
+    void (*csv_end)(const console_t *c, const aj_out_t *o);
     void (*csv_header)(const aj_out_t *o);
 } model_t;
 
 /* ---- the SCA ----------------------------------------------------------------- */
 
-static int sca_start(con_t *c)
+static int sca_start(console_t *c)
 {
-    const con_params_t *p = &c->p;
+    const console_params_t *p = &c->p;
     sca_params_t s;
     int err;
     s.L = p->L;
@@ -50,43 +50,43 @@ static int sca_start(con_t *c)
 }
 
 /* One MCS: a stats line or the end is at least one MCS away. */
-static uint64_t sca_advance(con_t *c)
+static uint64_t sca_advance(console_t *c)
 {
     eng_mcs(&c->run.sca.e);
     return 1;
 }
 
-static uint64_t sca_time(const con_t *c)
+static uint64_t sca_time(const console_t *c)
 {
     return eng_sca_const(&c->run.sca.e)->t;
 }
 
-static void sca_text_line(con_t *c, const aj_out_t *o)
+static void sca_text_line(console_t *c, const aj_out_t *o)
 {
     report_line(&c->run.sca.rep, eng_sca(&c->run.sca.e), o);
 }
 
-static void sca_row(con_t *c, const aj_out_t *o, bool plot)
+static void sca_row(console_t *c, const aj_out_t *o, bool plot)
 {
-    sfmt_sca_line(&c->run.sca.rep, eng_sca(&c->run.sca.e), o, plot);
+    statfmt_sca_line(&c->run.sca.rep, eng_sca(&c->run.sca.e), o, plot);
 }
 
-static void sca_text_end(const con_t *c, const aj_out_t *o)
+static void sca_text_end(const console_t *c, const aj_out_t *o)
 {
     report_summary(eng_sca_const(&c->run.sca.e), o);
 }
 
-static void sca_csv_end(const con_t *c, const aj_out_t *o)
+static void sca_csv_end(const console_t *c, const aj_out_t *o)
 {
-    sfmt_sca_end(eng_sca_const(&c->run.sca.e), o);
+    statfmt_sca_end(eng_sca_const(&c->run.sca.e), o);
 }
 
 /* ---- the Langevin model ------------------------------------------------------ */
 
 #if HAVE_LANGEVIN
-static int lgv_start(con_t *c)
+static int lgv_start(console_t *c)
 {
-    const con_params_t *p = &c->p;
+    const console_params_t *p = &c->p;
     lgv_params_t g;
     int err;
     lgv_params_default(&g);
@@ -103,10 +103,10 @@ static int lgv_start(con_t *c)
     return err;
 }
 
-/* Up to CON_LGV_STEPS steps, so that stop is seen between them. */
-static uint64_t lgv_advance(con_t *c)
+/* Up to CONSOLE_LGV_STEPS steps, so that stop is seen between them. */
+static uint64_t lgv_advance(console_t *c)
 {
-    uint64_t k = CON_LGV_STEPS, t = c->run.lgv.s.t;
+    uint64_t k = CONSOLE_LGV_STEPS, t = c->run.lgv.s.t;
     if (k > c->to_line)
         k = c->to_line;
     if (c->p.mcs && k > c->p.mcs - t)
@@ -115,45 +115,45 @@ static uint64_t lgv_advance(con_t *c)
     return k;
 }
 
-static uint64_t lgv_time(const con_t *c)
+static uint64_t lgv_time(const console_t *c)
 {
     return c->run.lgv.s.t;
 }
 
-static void lgv_text_line(con_t *c, const aj_out_t *o)
+static void lgv_text_line(console_t *c, const aj_out_t *o)
 {
     lgv_report_line(&c->run.lgv.rep, &c->run.lgv.s, o);
 }
 
-static void lgv_row(con_t *c, const aj_out_t *o, bool plot)
+static void lgv_row(console_t *c, const aj_out_t *o, bool plot)
 {
-    sfmt_lgv_line(&c->run.lgv.rep, &c->run.lgv.s, o, plot);
+    statfmt_lgv_line(&c->run.lgv.rep, &c->run.lgv.s, o, plot);
 }
 
-static void lgv_text_end(const con_t *c, const aj_out_t *o)
+static void lgv_text_end(const console_t *c, const aj_out_t *o)
 {
     lgv_report_summary(&c->run.lgv.s, o);
 }
 
-static void lgv_csv_end(const con_t *c, const aj_out_t *o)
+static void lgv_csv_end(const console_t *c, const aj_out_t *o)
 {
-    sfmt_lgv_end(&c->run.lgv.s, o);
+    statfmt_lgv_end(&c->run.lgv.s, o);
 }
 #endif
 
-/* Indexed by con_params_t.model. */
+/* Indexed by console_params_t.model. */
 static const model_t models[] = {
     {sca_start, sca_advance, sca_time, sca_text_line, sca_row, sca_text_end, sca_csv_end,
-     sfmt_sca_header},
+     statfmt_sca_header},
 #if HAVE_LANGEVIN
     {lgv_start, lgv_advance, lgv_time, lgv_text_line, lgv_row, lgv_text_end, lgv_csv_end,
-     sfmt_lgv_header},
+     statfmt_lgv_header},
 #endif
 };
 
 /* Built with the SCA alone, `set model` takes nothing else and the index is
  * a constant, so the compiler calls the SCA's functions directly. */
-static const model_t *model(const con_t *c)
+static const model_t *model(const console_t *c)
 {
 #if HAVE_LANGEVIN
     return &models[c->p.model];
@@ -165,49 +165,49 @@ static const model_t *model(const con_t *c)
 
 /* ---- the driver -------------------------------------------------------------- */
 
-uint64_t con_run_t(const con_t *c)
+uint64_t console_run_t(const console_t *c)
 {
     return model(c)->time(c);
 }
 
-void con_run(con_t *c)
+void console_run(console_t *c)
 {
     const model_t *m = model(c);
     int err = m->start(c);
     if (err) {
-        con_error(c, CON_ERR_RUN, err);
+        console_error(c, CONSOLE_ERR_RUN, err);
         return;
     }
     c->running = true;
     c->to_line = c->p.every;
-    con_ok(c, s_running);
-    if (c->p.format == CON_FORMAT_CSV)
+    console_ok(c, s_running);
+    if (c->p.format == CONSOLE_FORMAT_CSV)
         m->csv_header(&c->cks.out);
 }
 
 /* The end line of the run so far (none in plot format); then idle. */
-void con_finish(con_t *c)
+void console_finish(console_t *c)
 {
     const model_t *m = model(c);
-    con_fresh_line(c);
-    if (c->p.format == CON_FORMAT_TEXT)
+    console_fresh_line(c);
+    if (c->p.format == CONSOLE_FORMAT_TEXT)
         m->text_end(c, &c->cks.out);
-    else if (c->p.format == CON_FORMAT_CSV)
+    else if (c->p.format == CONSOLE_FORMAT_CSV)
         m->csv_end(c, &c->cks.out);
     c->running = false;
 }
 
-static void stats_line(con_t *c, const model_t *m)
+static void stats_line(console_t *c, const model_t *m)
 {
-    if (c->p.format == CON_FORMAT_TEXT)
+    if (c->p.format == CONSOLE_FORMAT_TEXT)
         m->text_line(c, &c->cks.out);
-    else if (c->p.format == CON_FORMAT_CSV)
+    else if (c->p.format == CONSOLE_FORMAT_CSV)
         m->row(c, &c->cks.out, false);
     else
         m->row(c, &c->o, true);
 }
 
-bool console_poll(con_t *c)
+bool console_poll(console_t *c)
 {
     const model_t *m;
     uint64_t k, t;
@@ -223,27 +223,27 @@ bool console_poll(con_t *c)
         return true;
     /* Output breaks into a half-typed command: that goes on a line of its
      * own and is shown again afterwards. */
-    con_fresh_line(c);
+    console_fresh_line(c);
     if (c->to_line == 0) {
         stats_line(c, m);
         c->to_line = c->p.every;
     }
     if (!end) {
-        con_retype(c);
+        console_retype(c);
         return true;
     }
-    con_finish(c);
-    con_ok(c, s_done);
-    con_prompt(c);
+    console_finish(c);
+    console_ok(c, s_done);
+    console_prompt(c);
     return false;
 }
 
-void con_stop(con_t *c)
+void console_stop(console_t *c)
 {
     if (c->running) {
-        con_finish(c);
-        con_ok(c, s_stopped);
+        console_finish(c);
+        console_ok(c, s_stopped);
     } else {
-        con_ok(c, 0);
+        console_ok(c, 0);
     }
 }

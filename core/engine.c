@@ -3,10 +3,10 @@
 #include "aj_config.h"
 #include "aj_err.h"
 
-/* In AJ_ROM, as the console's other words: flash on the uno. */
-static const char name_seq[] AJ_ROM = "sequential";
-static const char name_rf[] AJ_ROM = "rejection-free";
-static const char name_none[] AJ_ROM = "";
+/* In ANTJAM_ROM, as the console's other words: flash on the uno. */
+static const char name_seq[] ANTJAM_ROM = "sequential";
+static const char name_rf[] ANTJAM_ROM = "rejection-free";
+static const char name_none[] ANTJAM_ROM = "";
 
 bool eng_available(eng_kind_t kind)
 {
@@ -26,17 +26,17 @@ const char *eng_name(eng_kind_t kind)
     }
 }
 
-/* Whether a[0 .. len) is the AJ_ROM string b. */
+/* Whether a[0 .. len) is the ANTJAM_ROM string b. */
 static bool same(const char *a, size_t len, const char *b)
 {
     size_t i;
     char ch;
     for (i = 0; i < len; i++) {
-        ch = (char)AJ_ROM_READ_U8(b + i);
+        ch = (char)ANTJAM_ROM_READ_U8(b + i);
         if (!ch || a[i] != ch)
             return false;
     }
-    return AJ_ROM_READ_U8(b + len) == '\0';
+    return ANTJAM_ROM_READ_U8(b + len) == '\0';
 }
 
 int eng_from_name(const char *name, size_t len, eng_kind_t *kind)

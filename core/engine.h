@@ -32,7 +32,7 @@ typedef struct {
  * rejection-free one). */
 bool eng_available(eng_kind_t kind);
 
-/* "sequential", "rejection-free"; "" for anything else. An AJ_ROM string
+/* "sequential", "rejection-free"; "" for anything else. An ANTJAM_ROM string
  * (fmt_str_rom prints it on every board; on the host it is a plain string). */
 const char *eng_name(eng_kind_t kind);
 

@@ -252,7 +252,7 @@ fx_t fx_sqrt(fx_t x)
 
 static uint64_t rom_u64(const uint32_t *t, unsigned j)
 {
-    return ((uint64_t)AJ_ROM_READ_U32(&t[2u * j]) << 32) | AJ_ROM_READ_U32(&t[2u * j + 1u]);
+    return ((uint64_t)ANTJAM_ROM_READ_U32(&t[2u * j]) << 32) | ANTJAM_ROM_READ_U32(&t[2u * j + 1u]);
 }
 
 /* floor(a * b / 2^62) of signed Q62 values. */
@@ -289,7 +289,7 @@ int64_t fx_log2_q57(uint64_t x)
     if (m == UINT64_C(1) << 63)
         return e * ((int64_t)1 << 57); /* a power of two: exact */
     j = (unsigned)(m >> 58) & 31u;
-    r = AJ_ROM_READ_U32(&fx_log2_r[j]);
+    r = ANTJAM_ROM_READ_U32(&fx_log2_r[j]);
     fx_umul128(m, r, &p);
     /* m r / 2^32 in Q63 is 1 + z; z in Q62. */
     z = (int64_t)(((p.hi << 32) | (p.lo >> 32)) >> 1) - (int64_t)Q62_ONE;

@@ -9,7 +9,7 @@
 #include "aj_config.h"
 
 /* round(2^32 / (1 + (j + 1/2) / 32)), j = 0 .. 31 */
-static const uint32_t fx_log2_r[32] AJ_ROM = {
+static const uint32_t fx_log2_r[32] ANTJAM_ROM = {
     4228890876u, 4102655328u, 3983737782u, 3871519816u,
     3765450780u, 3665038759u, 3569842947u, 3479467177u,
     3393554407u, 3311782011u, 3233857729u, 3159516172u,
@@ -20,7 +20,7 @@ static const uint32_t fx_log2_r[32] AJ_ROM = {
     2271718239u, 2234779731u, 2199023256u, 2164392968u,
 };
 /* -log2(fx_log2_r[j] / 2^32) in Q62, as high and low words */
-static const uint32_t fx_log2_t[64] AJ_ROM = {
+static const uint32_t fx_log2_t[64] ANTJAM_ROM = {
     0x016e7968u, 0x61f27472u, 0x043ace27u, 0xba7d57e3u,
     0x06f21090u, 0x17385020u, 0x099574f1u, 0x47e1b0c2u,
     0x0c2615e8u, 0x1d472b58u, 0x0ea4f726u, 0x3495fcadu,
@@ -39,7 +39,7 @@ static const uint32_t fx_log2_t[64] AJ_ROM = {
     0x3dcf68e3u, 0x16882719u, 0x3f469c22u, 0xfb0f0a78u,
 };
 /* 2^(j/32) in Q63, as high and low words */
-static const uint32_t fx_exp2_t[64] AJ_ROM = {
+static const uint32_t fx_exp2_t[64] ANTJAM_ROM = {
     0x80000000u, 0x00000000u, 0x82cd8698u, 0xac2ba1d7u,
     0x85aac367u, 0xcc487b15u, 0x88980e80u, 0x92da8527u,
     0x8b95c1e3u, 0xea8bd6e7u, 0x8ea4398bu, 0x45cd53c0u,

@@ -16,7 +16,7 @@ void fmt_str(const aj_out_t *o, const char *s)
 void fmt_str_rom(const aj_out_t *o, const char *s)
 {
     char c;
-    while ((c = (char)AJ_ROM_READ_U8(s)) != '\0') {
+    while ((c = (char)ANTJAM_ROM_READ_U8(s)) != '\0') {
         o->put(o->ctx, c);
         s++;
     }

@@ -19,7 +19,7 @@ typedef struct {
 
 void fmt_char(const aj_out_t *o, char c);
 void fmt_str(const aj_out_t *o, const char *s);
-/* A string kept in AJ_ROM (aj_config.h): flash on AVR, read byte by byte. */
+/* A string kept in ANTJAM_ROM (aj_config.h): flash on AVR, read byte by byte. */
 void fmt_str_rom(const aj_out_t *o, const char *s);
 void fmt_u64(const aj_out_t *o, uint64_t v);
 void fmt_i64(const aj_out_t *o, int64_t v);

@@ -6,7 +6,7 @@
 
 void lgv_params_default(lgv_params_t *p)
 {
-    red_params_default(&p->model);
+    reduced_params_default(&p->model);
     p->gamma = 1052266988; /* round(0.245 * 2^32) */
     p->dt = FX_ONE;
     p->seed = 1;
@@ -23,8 +23,8 @@ int lgv_init(lgv_t *s, const lgv_params_t *p)
         return AJ_ERR_GAMMA;
     if (p->dt <= 0 || p->dt > FX_INT(100))
         return AJ_ERR_DT;
-    if ((err = red_init(&s->m, &p->model)))
-        return err; /* red_init left s->m as it was */
+    if ((err = reduced_init(&s->m, &p->model)))
+        return err; /* reduced_init left s->m as it was */
     s->dt = p->dt;
     /* 2 Gamma dt <= 2e5 fits; its root is correctly rounded. */
     s->sdev = fx_sqrt(2 * fx_mul(p->gamma, p->dt));
@@ -69,8 +69,8 @@ void lgv_run(lgv_t *s, uint64_t k)
     sum.hi = s->sum.hi;
     sum.lo = s->sum.lo;
     for (i = 0; i < k; i++) {
-        fx_t d = ou_k ? -fx_mul(ou_k, n - ou_m) : red_drift(&s->m, n);
-        n += (unit_dt ? d : fx_mul(d, dt)) + fx_mul(sdev, nrm_draw(&g));
+        fx_t d = ou_k ? -fx_mul(ou_k, n - ou_m) : reduced_drift(&s->m, n);
+        n += (unit_dt ? d : fx_mul(d, dt)) + fx_mul(sdev, normal_draw(&g));
         if (n < 0 || n > N)
             n = lgv_reflect(n, N);
         fx_u128_add64(&sum, (uint64_t)n);
@@ -98,7 +98,7 @@ fx_t lgv_n_bar(const lgv_t *s)
 
 fx_t lgv_J(const lgv_t *s)
 {
-    return red_flux(&s->m, lgv_n_bar(s));
+    return reduced_flux(&s->m, lgv_n_bar(s));
 }
 
 void lgv_report_start(lgv_report_t *r, const lgv_t *s)
@@ -124,7 +124,7 @@ static void fields(const aj_out_t *o, const lgv_t *s, fx_t n, bool end)
     fx_t x[OBS_LGV_COUNT];
     unsigned i;
     x[OBS_LGV_N] = n;
-    x[OBS_LGV_J] = red_flux(&s->m, n);
+    x[OBS_LGV_J] = reduced_flux(&s->m, n);
     for (i = 0; i < OBS_LGV_COUNT; i++) {
         fmt_char(o, ' ');
         obs_name(o, &obs_lgv[i], end);

@@ -41,7 +41,7 @@
 
 typedef struct {
     /* The reduced model: L, N, Q, q, f. */
-    red_params_t model;
+    reduced_params_t model;
     /* The noise strength Gamma, 0.001 .. 1000 (Q32.32; default 0.245). */
     fx_t gamma;
     /* The time step, above 0 and at most 100 (Q32.32; default 1). */
@@ -55,7 +55,7 @@ typedef struct {
 } lgv_params_t;
 
 typedef struct {
-    red_model_t m;     /* the model's constants */
+    reduced_model_t m;     /* the model's constants */
     rng_t rng;         /* the random stream */
     fx_t n;            /* the current n, in [0, N] */
     fx_t dt, sdev;     /* dt and sqrt(2 Gamma dt) */
@@ -64,10 +64,10 @@ typedef struct {
     fx_u128_t sum;     /* exact sum of n (Q32) after each of those steps */
 } lgv_t;
 
-/* Gamma 0.245, dt 1, seed 1, the model of red_params_default, no hook. */
+/* Gamma 0.245, dt 1, seed 1, the model of reduced_params_default, no hook. */
 void lgv_params_default(lgv_params_t *p);
 
-/* Validate (red_init's errors, AJ_ERR_GAMMA, AJ_ERR_DT), seed the stream and
+/* Validate (reduced_init's errors, AJ_ERR_GAMMA, AJ_ERR_DT), seed the stream and
  * draw the initial n uniformly in [1, N] (two outputs: a 64-bit uniform u,
  * n = 1 + (N - 1) u / 2^64, rounded down). On an error s is unchanged. */
 int lgv_init(lgv_t *s, const lgv_params_t *p);

@@ -6,7 +6,7 @@
 /* x_i as Q32. */
 static uint64_t edge(unsigned i)
 {
-    return (uint64_t)AJ_ROM_READ_U32(&nrm_x[i]) << 4;
+    return (uint64_t)ANTJAM_ROM_READ_U32(&normal_x[i]) << 4;
 }
 
 /* exp(-x^2 / 2) as Q32 of x in Q32, x < 16. */
@@ -31,7 +31,7 @@ static int64_t neg_ln_uniform(uint32_t u)
 /* Marsaglia's tail beyond r = x_1, as Q32. */
 static uint64_t tail(rng_t *r)
 {
-    uint64_t x1 = AJ_ROM_READ_U32(&nrm_x[1]);
+    uint64_t x1 = ANTJAM_ROM_READ_U32(&normal_x[1]);
     for (;;) {
         uint64_t l1 = (uint64_t)neg_ln_uniform(rng_next(r));
         uint64_t l2 = (uint64_t)neg_ln_uniform(rng_next(r));
@@ -49,7 +49,7 @@ static uint64_t tail(rng_t *r)
     }
 }
 
-fx_t nrm_slow(rng_t *r, uint32_t u, uint64_t x)
+fx_t normal_slow(rng_t *r, uint32_t u, uint64_t x)
 {
     for (;;) {
         unsigned i = u & 127u;
@@ -67,7 +67,7 @@ fx_t nrm_slow(rng_t *r, uint32_t u, uint64_t x)
                 break;
         }
         u = rng_next(r);
-        x = ((uint64_t)((u >> 7) | 1u) * AJ_ROM_READ_U32(&nrm_x[u & 127u])) >> 21;
+        x = ((uint64_t)((u >> 7) | 1u) * ANTJAM_ROM_READ_U32(&normal_x[u & 127u])) >> 21;
     }
     return (u & 128u) ? -(fx_t)x : (fx_t)x;
 }

@@ -29,21 +29,21 @@
 #include "rng.h"
 
 /* round(x_i * 2^28), i = 0 .. 128: the layer edges (normal_tables.h). */
-extern const uint32_t nrm_x[129];
+extern const uint32_t normal_x[129];
 
-/* The wedge, the tail and rejections: the rare part of nrm_draw, given the
+/* The wedge, the tail and rejections: the rare part of normal_draw, given the
  * first output u and its candidate x (Q32). */
-fx_t nrm_slow(rng_t *r, uint32_t u, uint64_t x);
+fx_t normal_slow(rng_t *r, uint32_t u, uint64_t x);
 
 /* A standard normal deviate in Q32.32 (inline: it is on the Langevin's hot
  * path). Consumes one output 97% of the time. */
-AJ_HOT_INLINE fx_t nrm_draw(rng_t *r)
+AJ_HOT_INLINE fx_t normal_draw(rng_t *r)
 {
     uint32_t u = rng_next(r);
     unsigned i = u & 127u;
     /* (u >> 7) | 1 is 2U + 1: the sign bit below U is replaced by the 1. */
-    uint64_t x = ((uint64_t)((u >> 7) | 1u) * AJ_ROM_READ_U32(&nrm_x[i])) >> 21;
-    if (x < ((uint64_t)AJ_ROM_READ_U32(&nrm_x[i + 1u]) << 4)) {
+    uint64_t x = ((uint64_t)((u >> 7) | 1u) * ANTJAM_ROM_READ_U32(&normal_x[i])) >> 21;
+    if (x < ((uint64_t)ANTJAM_ROM_READ_U32(&normal_x[i + 1u]) << 4)) {
         /* The sign without a branch: it is a coin flip, never predicted. */
         fx_t s = -(fx_t)((u >> 7) & 1u);
         return ((fx_t)x ^ s) - s;
@@ -57,7 +57,7 @@ AJ_HOT_INLINE fx_t nrm_draw(rng_t *r)
         t.s[1] = r->s[1];
         t.s[2] = r->s[2];
         t.s[3] = r->s[3];
-        g = nrm_slow(&t, u, x);
+        g = normal_slow(&t, u, x);
         r->s[0] = t.s[0];
         r->s[1] = t.s[1];
         r->s[2] = t.s[2];

@@ -1,7 +1,7 @@
 /* observables.c - the tables of what is printed, and the SCA's derivations. */
 #include "observables.h"
 
-const obs_t obs_sca[OBS_SCA_COUNT] AJ_ROM = {
+const obs_t obs_sca[OBS_SCA_COUNT] ANTJAM_ROM = {
     {"J", "J", 4, 6},      /* flux events per MCS */
     {"v", "v", 4, 6},      /* moves per particle per MCS */
     {"S", "S", 2, 4},      /* mean cluster size, columns */
@@ -9,7 +9,7 @@ const obs_t obs_sca[OBS_SCA_COUNT] AJ_ROM = {
     {"", "T_leaving", 0, 3} /* MCS per leaving event */
 };
 
-const obs_t obs_lgv[OBS_LGV_COUNT] AJ_ROM = {
+const obs_t obs_lgv[OBS_LGV_COUNT] ANTJAM_ROM = {
     {"n", "n_bar", 2, 6}, /* mean PBC size */
     {"J", "J", 4, 6}      /* its flux (N - n) / (2L) */
 };

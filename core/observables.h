@@ -37,14 +37,14 @@ extern const obs_t obs_sca[OBS_SCA_COUNT];
 enum { OBS_LGV_N, OBS_LGV_J, OBS_LGV_COUNT };
 extern const obs_t obs_lgv[OBS_LGV_COUNT];
 
-/* The table's fields (the tables live in AJ_ROM: flash on AVR). */
+/* The table's fields (the tables live in ANTJAM_ROM: flash on AVR). */
 static inline unsigned obs_decimals(const obs_t *t, bool end)
 {
-    return AJ_ROM_READ_U8(end ? &t->dec_end : &t->dec_line);
+    return ANTJAM_ROM_READ_U8(end ? &t->dec_end : &t->dec_line);
 }
 static inline bool obs_in_lines(const obs_t *t)
 {
-    return AJ_ROM_READ_U8(&t->brief[0]) != '\0';
+    return ANTJAM_ROM_READ_U8(&t->brief[0]) != '\0';
 }
 static inline void obs_name(const aj_out_t *o, const obs_t *t, bool full)
 {

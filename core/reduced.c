@@ -9,7 +9,7 @@
 #define POW_U FX_Q57(-17, 20)     /* -0.85, the power in the integral of alpha */
 #define U_FRAC 40                 /* U(n) is kept in Q40 */
 
-void red_params_default(red_params_t *p)
+void reduced_params_default(reduced_params_t *p)
 {
     p->L = 500;
     p->N = FX_INT(75);
@@ -31,10 +31,10 @@ static fx_t rate_c(prob_t Q, prob_t q, prob_t f)
     return (fx_t)(2u * (uint64_t)q) + (Q >= q ? (fx_t)corr : -(fx_t)corr);
 }
 
-int red_init(red_model_t *m, const red_params_t *p)
+int reduced_init(reduced_model_t *m, const reduced_params_t *p)
 {
     fx_t c;
-    if (p->L < 1u || p->L > RED_L_MAX)
+    if (p->L < 1u || p->L > REDUCED_L_MAX)
         return AJ_ERR_RED_L;
     if (p->N < FX_ONE || p->N >= FX_INT(2u * p->L))
         return AJ_ERR_RED_N;
@@ -62,19 +62,19 @@ static uint64_t mag(int64_t x)
 }
 
 /* 20 c n^-1.85, the power law, also at and below n = 10. */
-static fx_t alpha_pow(const red_model_t *m, fx_t n)
+static fx_t alpha_pow(const reduced_model_t *m, fx_t n)
 {
     int e;
     uint64_t mm = fx_pow_m((uint64_t)n, POW_ALPHA, &e);
     return fx_mul_m(m->A, mm, e);
 }
 
-fx_t red_alpha(const red_model_t *m, fx_t n)
+fx_t reduced_alpha(const reduced_model_t *m, fx_t n)
 {
     return n > TEN ? alpha_pow(m, n) : m->alpha_low;
 }
 
-fx_t red_reach(const red_model_t *m, fx_t n)
+fx_t reduced_reach(const reduced_model_t *m, fx_t n)
 {
     fx_u128_t num;
     n = clamp(n, 0, m->N);
@@ -83,19 +83,19 @@ fx_t red_reach(const red_model_t *m, fx_t n)
     return (fx_t)fx_udiv128_round(&num, (uint64_t)(m->L2 - n));
 }
 
-fx_t red_drift(const red_model_t *m, fx_t n)
+fx_t reduced_drift(const reduced_model_t *m, fx_t n)
 {
     n = clamp(n, 0, m->N);
-    return red_reach(m, n) - red_alpha(m, n);
+    return reduced_reach(m, n) - reduced_alpha(m, n);
 }
 
-fx_t red_map(const red_model_t *m, fx_t n)
+fx_t reduced_map(const reduced_model_t *m, fx_t n)
 {
     n = clamp(n, 0, m->N);
-    return clamp(n + red_drift(m, n), 0, m->N);
+    return clamp(n + reduced_drift(m, n), 0, m->N);
 }
 
-fx_t red_flux(const red_model_t *m, fx_t n_bar)
+fx_t reduced_flux(const reduced_model_t *m, fx_t n_bar)
 {
     n_bar = clamp(n_bar, 0, m->N);
     return (fx_t)fx_muldiv((uint64_t)m->v, (uint64_t)(m->N - n_bar), (uint64_t)m->L2);
@@ -104,22 +104,22 @@ fx_t red_flux(const red_model_t *m, fx_t n_bar)
 /* ---- fixed points ---------------------------------------------------------- */
 
 /* D on each piece, extended to the piece's closed ends. */
-static fx_t drift_low(const red_model_t *m, fx_t n)
+static fx_t drift_low(const reduced_model_t *m, fx_t n)
 {
-    return red_reach(m, n) - m->alpha_low;
+    return reduced_reach(m, n) - m->alpha_low;
 }
 
-static fx_t drift_high(const red_model_t *m, fx_t n)
+static fx_t drift_high(const reduced_model_t *m, fx_t n)
 {
-    return red_reach(m, n) - alpha_pow(m, n);
+    return reduced_reach(m, n) - alpha_pow(m, n);
 }
 
-typedef fx_t (*drift_fn)(const red_model_t *m, fx_t n);
+typedef fx_t (*drift_fn)(const reduced_model_t *m, fx_t n);
 
 /* A root of d in [lo, hi], where d(lo) > 0 >= d(hi) (falling) or
  * d(lo) < 0 <= d(hi) (rising), by bisection down to adjacent values; of the
  * last two, the one with the smaller |d|. */
-static fx_t bisect(const red_model_t *m, drift_fn d, fx_t lo, fx_t hi, bool falling)
+static fx_t bisect(const reduced_model_t *m, drift_fn d, fx_t lo, fx_t hi, bool falling)
 {
     fx_t dlo = d(m, lo), dhi = d(m, hi);
     while (hi - lo > 1) {
@@ -136,7 +136,7 @@ static fx_t bisect(const red_model_t *m, drift_fn d, fx_t lo, fx_t hi, bool fall
 }
 
 /* Whether D (above 10) rises at n: 1.85 alpha(n) / n > 2v (2L - N) / (2L - n)^2. */
-static bool rising(const red_model_t *m, fx_t n)
+static bool rising(const reduced_model_t *m, fx_t n)
 {
     uint64_t lhs = fx_muldiv(37u * (uint64_t)alpha_pow(m, n), (uint64_t)FX_ONE, 20u * (uint64_t)n);
     uint64_t t = fx_muldiv(2u * (uint64_t)m->v, (uint64_t)(m->L2 - m->N), (uint64_t)(m->L2 - n));
@@ -145,7 +145,7 @@ static bool rising(const red_model_t *m, fx_t n)
 
 /* Where D peaks on [10, N]: D' falls through zero at most once there (1.85
  * alpha / n falls and 2v (2L - N) / (2L - n)^2 rises), so bisect its sign. */
-static fx_t peak(const red_model_t *m)
+static fx_t peak(const reduced_model_t *m)
 {
     fx_t lo = TEN, hi = m->N;
     if (!rising(m, lo))
@@ -162,33 +162,33 @@ static fx_t peak(const red_model_t *m)
     return lo;
 }
 
-static void put_fp(red_fp_t *out, unsigned *k, fx_t n, red_stab_t stab)
+static void put_fp(reduced_fp_t *out, unsigned *k, fx_t n, reduced_stab_t stab)
 {
     out[*k].n = n;
     out[*k].stab = stab;
     (*k)++;
 }
 
-void red_fixed_points(const red_model_t *m, red_fp_t out[RED_FP_MAX], unsigned *count)
+void reduced_fixed_points(const reduced_model_t *m, reduced_fp_t out[REDUCED_FP_MAX], unsigned *count)
 {
     unsigned k = 0;
     fx_t b = m->N < TEN ? m->N : TEN;
     /* [0, min(10, N)]: alpha is constant, D decreasing. */
     if (drift_low(m, 0) <= 0)
-        put_fp(out, &k, 0, RED_FREE_FLOW);
+        put_fp(out, &k, 0, REDUCED_FREE_FLOW);
     else if (drift_low(m, b) <= 0)
-        put_fp(out, &k, bisect(m, drift_low, 0, b, true), RED_STABLE);
+        put_fp(out, &k, bisect(m, drift_low, 0, b, true), REDUCED_STABLE);
     /* (10, N]: D rises to its peak, then falls to D(N) = -alpha(N) < 0. */
     if (m->N > TEN) {
         fx_t top = peak(m), dtop = drift_high(m, top);
         if (dtop > 0) {
             if (drift_high(m, TEN) < 0) {
                 fx_t n = bisect(m, drift_high, TEN, top, false);
-                put_fp(out, &k, n > TEN ? n : TEN + 1, RED_UNSTABLE);
+                put_fp(out, &k, n > TEN ? n : TEN + 1, REDUCED_UNSTABLE);
             }
-            put_fp(out, &k, bisect(m, drift_high, top, m->N, true), RED_STABLE);
+            put_fp(out, &k, bisect(m, drift_high, top, m->N, true), REDUCED_STABLE);
         } else if (dtop == 0 && top > TEN) {
-            put_fp(out, &k, top, RED_UNSTABLE); /* the pair, just met */
+            put_fp(out, &k, top, REDUCED_UNSTABLE); /* the pair, just met */
         }
     }
     *count = k;
@@ -198,7 +198,7 @@ void red_fixed_points(const red_model_t *m, red_fp_t out[RED_FP_MAX], unsigned *
 
 /* 1 - g'(n) = alpha(n) (1 + 1.85 (2L - n) / n) / (2v)
  *           = A n^-1.85 (74 L - 17 n) / (40 v n). */
-static uint64_t slope(const red_model_t *m, fx_t n)
+static uint64_t slope(const reduced_model_t *m, fx_t n)
 {
     int e;
     uint64_t mm = fx_pow_m((uint64_t)n, POW_ALPHA, &e);
@@ -207,7 +207,7 @@ static uint64_t slope(const red_model_t *m, fx_t n)
     return (uint64_t)fx_mul_m(t, mm, e);
 }
 
-bool red_saddle_node(const red_model_t *m, fx_t *N_c, fx_t *n_c)
+bool reduced_saddle_node(const reduced_model_t *m, fx_t *N_c, fx_t *n_c)
 {
     fx_t lo = TEN, hi = m->L2;
     int e;
@@ -236,13 +236,13 @@ bool red_saddle_node(const red_model_t *m, fx_t *N_c, fx_t *n_c)
 
 /* What U(n) needs that does not depend on n. */
 typedef struct {
-    const red_model_t *m;
+    const reduced_model_t *m;
     int64_t ln_2L;   /* ln(2L), Q57 */
     uint64_t p10;    /* 10^-0.85, Q64 */
     uint64_t k20;    /* 20 A: with /17 the coefficient 20 A / 17 = 400 c / 17 */
 } upot_t;
 
-static void upot_init(upot_t *u, const red_model_t *m)
+static void upot_init(upot_t *u, const reduced_model_t *m)
 {
     int e;
     uint64_t mm = fx_pow_m((uint64_t)TEN, POW_U, &e);
@@ -252,12 +252,12 @@ static void upot_init(upot_t *u, const red_model_t *m)
     u->k20 = 20u * m->A;
 }
 
-/* U(n) in Q40; good to 2^-37 (see red_stationary). Its derivative is D with
+/* U(n) in Q40; good to 2^-37 (see reduced_stationary). Its derivative is D with
  * this file's own constants (alpha_low, A), so the Langevin equation and this
  * density describe the same drift. */
 static int64_t upot(const upot_t *u, fx_t n)
 {
-    const red_model_t *m = u->m;
+    const reduced_model_t *m = u->m;
     /* (2L - N) ln(1 - n / 2L), Q57 logarithms, product to Q40. */
     int64_t lr = fx_ln_q57((uint64_t)(m->L2 - n)) - u->ln_2L;
     int64_t base = n * ((int64_t)1 << (U_FRAC - 32)) + fx_smul(m->L2 - m->N, lr, 49, true);
@@ -280,7 +280,7 @@ static int64_t upot(const upot_t *u, fx_t n)
     return reach - a;
 }
 
-int64_t red_potential_q40(const red_model_t *m, fx_t n)
+int64_t reduced_potential_q40(const reduced_model_t *m, fx_t n)
 {
     upot_t u;
     upot_init(&u, m);
@@ -363,7 +363,7 @@ static void walk_piece(walk_t *w, fx_t a, fx_t b, unsigned k)
     }
 }
 
-static void walk(walk_t *w, const red_model_t *m, unsigned k)
+static void walk(walk_t *w, const reduced_model_t *m, unsigned k)
 {
     walk_piece(w, 0, m->N < TEN ? m->N : TEN, k);
     if (m->N > TEN)
@@ -384,7 +384,7 @@ static uint64_t ratio_q32(const fx_u128_t *num, const fx_u128_t *den)
     return fx_udiv128_round(&n, d.lo);
 }
 
-int red_stationary(const red_model_t *m, fx_t gamma, red_stat_t *out)
+int reduced_stationary(const reduced_model_t *m, fx_t gamma, reduced_stat_t *out)
 {
     upot_t u;
     walk_t w;
@@ -422,7 +422,7 @@ int red_stationary(const red_model_t *m, fx_t gamma, red_stat_t *out)
     rnd = ratio_q32(&ws, &w.q.s0);
     rnd = fx_muldiv(rnd, (uint64_t)(m->N + FX_ONE), (uint64_t)FX_ONE) + 1u;
     out->n_bar = (fx_t)nb;
-    out->J = red_flux(m, (fx_t)nb);
+    out->J = reduced_flux(m, (fx_t)nb);
     out->err = (fx_t)(dq + eps + rnd + 1u);
     out->points = w.q.points;
     return AJ_OK;

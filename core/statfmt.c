@@ -2,7 +2,7 @@
 #include "statfmt.h"
 #include "aj_config.h"
 
-static const char end_word[] AJ_ROM = "end";
+static const char end_word[] ANTJAM_ROM = "end";
 
 /* Before a value: "," in csv; " " and "name:" in a plot line (none before
  * the first). */
@@ -51,12 +51,12 @@ static void sca_values(const aj_out_t *o, const sca_counts_t *c, unsigned N, boo
     fmt_char(o, '\n');
 }
 
-void sfmt_sca_header(const aj_out_t *o)
+void statfmt_sca_header(const aj_out_t *o)
 {
     header(o, obs_sca, OBS_SCA_COUNT);
 }
 
-void sfmt_sca_line(report_t *r, const sca_t *s, const aj_out_t *o, bool plot)
+void statfmt_sca_line(report_t *r, const sca_t *s, const aj_out_t *o, bool plot)
 {
     sca_counts_t d;
     sca_counts_diff(&d, &s->c, &r->last);
@@ -66,27 +66,27 @@ void sfmt_sca_line(report_t *r, const sca_t *s, const aj_out_t *o, bool plot)
     sca_values(o, &d, s->p.N, plot, false, plot);
 }
 
-void sfmt_sca_end(const sca_t *s, const aj_out_t *o)
+void statfmt_sca_end(const sca_t *s, const aj_out_t *o)
 {
     fmt_str_rom(o, end_word);
     sca_values(o, &s->c, s->p.N, false, true, false);
 }
 
-static void lgv_values(const aj_out_t *o, const red_model_t *m, fx_t n, bool plot, bool end,
+static void lgv_values(const aj_out_t *o, const reduced_model_t *m, fx_t n, bool plot, bool end,
                        bool first)
 {
     sep(o, plot, &obs_lgv[OBS_LGV_N], first);
     fx_fmt(o, n, obs_decimals(&obs_lgv[OBS_LGV_N], end));
     sep(o, plot, &obs_lgv[OBS_LGV_J], false);
-    fx_fmt(o, red_flux(m, n), obs_decimals(&obs_lgv[OBS_LGV_J], end));
+    fx_fmt(o, reduced_flux(m, n), obs_decimals(&obs_lgv[OBS_LGV_J], end));
     fmt_char(o, '\n');
 }
 
-void sfmt_lgv_header(const aj_out_t *o)
+void statfmt_lgv_header(const aj_out_t *o)
 {
     header(o, obs_lgv, OBS_LGV_COUNT);
 }
-void sfmt_lgv_line(lgv_report_t *r, const lgv_t *s, const aj_out_t *o, bool plot)
+void statfmt_lgv_line(lgv_report_t *r, const lgv_t *s, const aj_out_t *o, bool plot)
 {
     fx_t n = lgv_report_interval(r, s);
     if (!plot)
@@ -94,7 +94,7 @@ void sfmt_lgv_line(lgv_report_t *r, const lgv_t *s, const aj_out_t *o, bool plot
     lgv_values(o, &s->m, n, plot, false, plot);
 }
 
-void sfmt_lgv_end(const lgv_t *s, const aj_out_t *o)
+void statfmt_lgv_end(const lgv_t *s, const aj_out_t *o)
 {
     fmt_str_rom(o, end_word);
     lgv_values(o, &s->m, lgv_n_bar(s), false, true, false);

@@ -23,16 +23,16 @@
 #include "report.h"
 
 /* The csv header line. */
-void sfmt_sca_header(const aj_out_t *o);
-void sfmt_lgv_header(const aj_out_t *o);
+void statfmt_sca_header(const aj_out_t *o);
+void statfmt_lgv_header(const aj_out_t *o);
 
 /* One csv row (plot = false) or plot line (plot = true) for the interval
  * since the last one, ending in "\n". */
-void sfmt_sca_line(report_t *r, const sca_t *s, const aj_out_t *o, bool plot);
-void sfmt_lgv_line(lgv_report_t *r, const lgv_t *s, const aj_out_t *o, bool plot);
+void statfmt_sca_line(report_t *r, const sca_t *s, const aj_out_t *o, bool plot);
+void statfmt_lgv_line(lgv_report_t *r, const lgv_t *s, const aj_out_t *o, bool plot);
 
 /* The csv end row: the whole run, in the header's order (without t). */
-void sfmt_sca_end(const sca_t *s, const aj_out_t *o);
-void sfmt_lgv_end(const lgv_t *s, const aj_out_t *o);
+void statfmt_sca_end(const sca_t *s, const aj_out_t *o);
+void statfmt_lgv_end(const lgv_t *s, const aj_out_t *o);
 
 #endif

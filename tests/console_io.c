@@ -3,12 +3,12 @@
 #include "aj_err.h"
 #include "cksum.h"
 
-con_t cio_con;
+console_t cio_con;
 cio_cap_t cio_cap;
 
-const char cio_e3[] UT_ROM_ATTR = CON_ERR_REPLY(NAME);
-const char cio_e4[] UT_ROM_ATTR = CON_ERR_REPLY(NUMBER);
-const char cio_e5[] UT_ROM_ATTR = CON_ERR_REPLY(RANGE);
+const char cio_e3[] UT_ROM_ATTR = CONSOLE_ERR_REPLY(NAME);
+const char cio_e4[] UT_ROM_ATTR = CONSOLE_ERR_REPLY(NUMBER);
+const char cio_e5[] UT_ROM_ATTR = CONSOLE_ERR_REPLY(RANGE);
 
 static void cap_put(void *ctx, char c)
 {
@@ -36,7 +36,7 @@ void cio_clear(void)
 void cio_boot(void)
 {
     static const char name[] = "test";
-    con_board_t b;
+    console_board_t b;
     b.name = name;
     b.clock_hz = 1;
     console_init(&cio_con, &cio_out, &b);
@@ -188,7 +188,7 @@ static unsigned match(unsigned pos, const char *s)
 static const char s_nl[] UT_ROM_ATTR = "\n";
 static const char s_prompt[] UT_ROM_ATTR = "\n> ";
 static const char s_run[] UT_ROM_ATTR = "run\r";
-static const char s_run8[] UT_ROM_ATTR = "run\n" CON_ERR_REPLY(RUN);
+static const char s_run8[] UT_ROM_ATTR = "run\n" CONSOLE_ERR_REPLY(RUN);
 static const char refused_what[] UT_ROM_ATTR = "the line must be refused with";
 static const char run8_what[] UT_ROM_ATTR = "run must be refused with ERR 8 and this reason";
 
@@ -206,7 +206,7 @@ bool cio_refused(const char *in, const char *reply, const char *file, int line)
 
 bool cio_refused_run(int err, const char *file, int line)
 {
-    const char *why = aj_strerror(err); /* an AJ_ROM string */
+    const char *why = aj_strerror(err); /* an ANTJAM_ROM string */
     cio_clear();
     cio_type(s_run);
     if (match(match(match(0, s_run8), why), s_prompt) == cio_cap.total)
@@ -230,7 +230,7 @@ int cio_checked_lines(void)
         /* "t=", "t,", "end ", "end,", or a csv row (a digit first) */
         if ((c == 't' && (d == '=' || d == ',')) || (c == 'e' && d == 'n') ||
             (c >= '0' && c <= '9')) {
-            if (!cks_line_ok(b + start, i - start))
+            if (!cksum_line_ok(b + start, i - start))
                 return -1;
             n++;
         }

@@ -1,4 +1,4 @@
-/* console_io.h - the console under test (tests/test_console*.c): one con_t
+/* console_io.h - the console under test (tests/test_console*.c): one console_t
  * that the tests type into byte by byte, its output kept in a short buffer
  * plus a running hash, and checks on that output that cost one flash string
  * each (the uno runs these tests, one suite per image).
@@ -32,7 +32,7 @@ typedef struct {
     char tail[CIO_TAIL];  /* the last CIO_TAIL bytes, a ring */
 } cio_cap_t;
 
-extern con_t cio_con;
+extern console_t cio_con;
 extern cio_cap_t cio_cap;
 extern const aj_out_t cio_out; /* writes into cio_cap */
 
@@ -53,9 +53,9 @@ bool cio_run_out(void);
 enum { CIO_IS, CIO_HAS, CIO_HAS_NOT, CIO_ENDS };
 bool cio_check(int kind, const char *s, const char *file, int line);
 /* Typing in (printable) and CR gives its echo, the reply "ERR <code> <text>"
- * (one of cio_e3 .. cio_e5, or any CON_ERR_REPLY), the prompt. */
+ * (one of cio_e3 .. cio_e5, or any CONSOLE_ERR_REPLY), the prompt. */
 bool cio_refused(const char *in, const char *reply, const char *file, int line);
-/* run is refused with CON_ERR_REPLY(RUN), "ERR 8 ", and aj_strerror(err). */
+/* run is refused with CONSOLE_ERR_REPLY(RUN), "ERR 8 ", and aj_strerror(err). */
 bool cio_refused_run(int err, const char *file, int line);
 
 /* Every stats line, csv header or row, and end line in the output must have
@@ -69,7 +69,7 @@ typedef struct {
 } cio_cmp_t;
 void cio_cmp_put(void *ctx, char c);
 
-/* CON_ERR_REPLY(NAME), (NUMBER), (RANGE): "ERR 3 unknown parameter", ... */
+/* CONSOLE_ERR_REPLY(NAME), (NUMBER), (RANGE): "ERR 3 unknown parameter", ... */
 extern const char cio_e3[], cio_e4[], cio_e5[];
 
 #define CIO_FILE() static const char cio_file_[] UT_ROM_ATTR = __FILE__

@@ -12,7 +12,7 @@
 static volatile char sink;
 static sca_t sim;
 static lgv_t lgv;
-static con_t con;
+static console_t con;
 
 static void put(void *ctx, char c)
 {
@@ -43,28 +43,28 @@ void _start(void)
     {
         /* The console, its checksum filter and its other stats formats. */
         static const char cmds[] = "set L 20\rset format csv\rrun\r\003set model langevin\rrun\r";
-        con_board_t b = {"freestanding", 1};
+        console_board_t b = {"freestanding", 1};
         const char *c;
-        cks_t k;
+        cksum_t k;
         console_init(&con, &o, &b);
         for (c = cmds; *c; c++) {
             console_feed(&con, *c);
             console_poll(&con);
         }
-        cks_init(&k, &o);
-        sfmt_sca_header(&k.out);
-        sfmt_sca_line(&r, &sim, &k.out, true);
-        sfmt_sca_end(&sim, &k.out);
-        sfmt_lgv_header(&k.out);
-        sink = (char)(cks_line_ok(cmds, 5) + cks_xor(cmds, 3));
+        cksum_init(&k, &o);
+        statfmt_sca_header(&k.out);
+        statfmt_sca_line(&r, &sim, &k.out, true);
+        statfmt_sca_end(&sim, &k.out);
+        statfmt_lgv_header(&k.out);
+        sink = (char)(cksum_line_ok(cmds, 5) + cksum_xor(cmds, 3));
     }
     {
         /* The reduced model: every entry point of reduced.h and langevin.h. */
         lgv_params_t lp;
         lgv_report_t lr;
-        red_model_t m;
-        red_fp_t fp[RED_FP_MAX];
-        red_stat_t st;
+        reduced_model_t m;
+        reduced_fp_t fp[REDUCED_FP_MAX];
+        reduced_stat_t st;
         unsigned k;
         fx_t Nc, nc;
         lgv_params_default(&lp);
@@ -75,10 +75,10 @@ void _start(void)
             lgv_report_summary(&lgv, &o);
             fx_fmt(&o, lgv_J(&lgv) + lgv_reflect(-FX_ONE, FX_INT(5)), 3);
         }
-        if (red_init(&m, &lp.model) == AJ_OK) {
-            red_fixed_points(&m, fp, &k);
-            if (red_saddle_node(&m, &Nc, &nc) && red_stationary(&m, lp.gamma, &st) == AJ_OK)
-                fx_fmt(&o, st.n_bar + red_map(&m, Nc) + red_potential_q40(&m, nc), 3);
+        if (reduced_init(&m, &lp.model) == AJ_OK) {
+            reduced_fixed_points(&m, fp, &k);
+            if (reduced_saddle_node(&m, &Nc, &nc) && reduced_stationary(&m, lp.gamma, &st) == AJ_OK)
+                fx_fmt(&o, st.n_bar + reduced_map(&m, Nc) + reduced_potential_q40(&m, nc), 3);
         }
     }
     for (;;)

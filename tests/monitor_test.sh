@@ -31,13 +31,13 @@ stop_emu() {
 trap 'stop_emu; rm -rf "$T"' EXIT
 trap 'exit 1' HUP INT TERM
 # A console's reply "ERR <code> <text>" as core/console.h defines it
-# (CON_ERR_<name> and CON_ERR_<name>_TEXT).
+# (CONSOLE_ERR_<name> and CONSOLE_ERR_<name>_TEXT).
 CONSOLE_H=$(dirname "$0")/../core/console.h
 err_reply() {
-    code=$(sed -n "s/^#define CON_ERR_$1 \([0-9][0-9]*\).*/\1/p" "$CONSOLE_H")
-    text=$(sed -n "s/^#define CON_ERR_$1_TEXT \"\(.*\)\".*/\1/p" "$CONSOLE_H")
+    code=$(sed -n "s/^#define CONSOLE_ERR_$1 \([0-9][0-9]*\).*/\1/p" "$CONSOLE_H")
+    text=$(sed -n "s/^#define CONSOLE_ERR_$1_TEXT \"\(.*\)\".*/\1/p" "$CONSOLE_H")
     if [ -z "$code" ] || [ -z "$text" ]; then
-        echo "$0: no CON_ERR_$1 in $CONSOLE_H" >&2
+        echo "$0: no CONSOLE_ERR_$1 in $CONSOLE_H" >&2
         exit 2
     fi
     echo "ERR $code $text"

@@ -10,7 +10,7 @@ CIO_FILE();
 
 UT_TEST(the_banner_names_the_board_and_the_protocol_then_the_prompt)
 {
-    con_board_t b;
+    console_board_t b;
     static const char name[] = "test";
     b.name = name;
     b.clock_hz = 16000000u;
@@ -56,15 +56,15 @@ UT_TEST(words_may_be_separated_by_several_spaces)
 UT_TEST(bytes_that_are_not_printable_are_not_echoed_and_make_the_line_invalid)
 {
     cio_boot();
-    EXPECT("sta\x01tus\r", "status\n" CON_ERR_REPLY(NUMBER) "\n> ");
-    EXPECT("\xff\xfe\x80\x1b[A\r", "[A\n" CON_ERR_REPLY(NUMBER) "\n> ");
-    EXPECT("\t\r", "\n" CON_ERR_REPLY(NUMBER) "\n> ");
+    EXPECT("sta\x01tus\r", "status\n" CONSOLE_ERR_REPLY(NUMBER) "\n> ");
+    EXPECT("\xff\xfe\x80\x1b[A\r", "[A\n" CONSOLE_ERR_REPLY(NUMBER) "\n> ");
+    EXPECT("\t\r", "\n" CONSOLE_ERR_REPLY(NUMBER) "\n> ");
     /* A NUL too (it cannot sit in a C string, so it is fed on its own). */
     cio_clear();
     cio_type(UT_ROM_STR("sta"));
     console_feed(&cio_con, 0);
     cio_type(UT_ROM_STR("tus\r"));
-    IS("status\n" CON_ERR_REPLY(NUMBER) "\n> ");
+    IS("status\n" CONSOLE_ERR_REPLY(NUMBER) "\n> ");
     /* The next line is a line like any other. */
     EXPECT("status\r", "status\nstate=idle\nOK\n> ");
 }
@@ -94,46 +94,46 @@ UT_TEST(a_line_of_63_characters_is_kept_and_one_of_64_is_discarded_with_err_6)
     for (i = 0; i < 54u; i++)
         console_feed(&cio_con, '1');
     cio_type(UT_ROM_STR("\r"));
-    ENDS("11\n" CON_ERR_REPLY(RANGE) "\n> ");
+    ENDS("11\n" CONSOLE_ERR_REPLY(RANGE) "\n> ");
     /* the echo, its line end, the reply, its line end, the prompt */
-    UT_EQ(cio_cap.total, 63u + 1u + (sizeof CON_ERR_REPLY(RANGE) - 1u) + 1u + 2u);
+    UT_EQ(cio_cap.total, 63u + 1u + (sizeof CONSOLE_ERR_REPLY(RANGE) - 1u) + 1u + 2u);
     /* 64 characters: the 64th is neither stored nor echoed. */
     cio_clear();
     for (i = 0; i < 200u; i++)
         console_feed(&cio_con, 'x');
     UT_EQ(cio_cap.total, 63u);
     cio_type(UT_ROM_STR("\r"));
-    ENDS("xxx\n" CON_ERR_REPLY(LONG) "\n> ");
+    ENDS("xxx\n" CONSOLE_ERR_REPLY(LONG) "\n> ");
     /* Backspace cannot revive a discarded line. */
     cio_clear();
     for (i = 0; i < 70u; i++)
         console_feed(&cio_con, 'x');
     cio_type(UT_ROM_STR("\b\b\b\b\b\b\b\b\r"));
-    ENDS("xxx\n" CON_ERR_REPLY(LONG) "\n> ");
+    ENDS("xxx\n" CONSOLE_ERR_REPLY(LONG) "\n> ");
     EXPECT("status\r", "status\nstate=idle\nOK\n> ");
 }
 
 UT_TEST(unknown_commands_get_err_1_and_commands_are_lowercase)
 {
     cio_boot();
-    EXPECT("foo\r", "foo\n" CON_ERR_REPLY(COMMAND) "\n> ");
-    EXPECT("HELP\r", "HELP\n" CON_ERR_REPLY(COMMAND) "\n> ");
-    EXPECT("runrun\r", "runrun\n" CON_ERR_REPLY(COMMAND) "\n> ");
+    EXPECT("foo\r", "foo\n" CONSOLE_ERR_REPLY(COMMAND) "\n> ");
+    EXPECT("HELP\r", "HELP\n" CONSOLE_ERR_REPLY(COMMAND) "\n> ");
+    EXPECT("runrun\r", "runrun\n" CONSOLE_ERR_REPLY(COMMAND) "\n> ");
 }
 
 UT_TEST(a_wrong_number_of_arguments_gets_err_2)
 {
     cio_boot();
-    EXPECT("set\r", "set\n" CON_ERR_REPLY(ARGS) "\n> ");
-    EXPECT("set f\r", "set f\n" CON_ERR_REPLY(ARGS) "\n> ");
-    EXPECT("set f 1 2\r", "set f 1 2\n" CON_ERR_REPLY(ARGS) "\n> ");
-    EXPECT("set a b c d e\r", "set a b c d e\n" CON_ERR_REPLY(ARGS) "\n> ");
-    EXPECT("run now\r", "run now\n" CON_ERR_REPLY(ARGS) "\n> ");
-    EXPECT("help me\r", "help me\n" CON_ERR_REPLY(ARGS) "\n> ");
-    EXPECT("show x\r", "show x\n" CON_ERR_REPLY(ARGS) "\n> ");
-    EXPECT("stop x\r", "stop x\n" CON_ERR_REPLY(ARGS) "\n> ");
-    EXPECT("status x\r", "status x\n" CON_ERR_REPLY(ARGS) "\n> ");
-    EXPECT("reset x\r", "reset x\n" CON_ERR_REPLY(ARGS) "\n> ");
+    EXPECT("set\r", "set\n" CONSOLE_ERR_REPLY(ARGS) "\n> ");
+    EXPECT("set f\r", "set f\n" CONSOLE_ERR_REPLY(ARGS) "\n> ");
+    EXPECT("set f 1 2\r", "set f 1 2\n" CONSOLE_ERR_REPLY(ARGS) "\n> ");
+    EXPECT("set a b c d e\r", "set a b c d e\n" CONSOLE_ERR_REPLY(ARGS) "\n> ");
+    EXPECT("run now\r", "run now\n" CONSOLE_ERR_REPLY(ARGS) "\n> ");
+    EXPECT("help me\r", "help me\n" CONSOLE_ERR_REPLY(ARGS) "\n> ");
+    EXPECT("show x\r", "show x\n" CONSOLE_ERR_REPLY(ARGS) "\n> ");
+    EXPECT("stop x\r", "stop x\n" CONSOLE_ERR_REPLY(ARGS) "\n> ");
+    EXPECT("status x\r", "status x\n" CONSOLE_ERR_REPLY(ARGS) "\n> ");
+    EXPECT("reset x\r", "reset x\n" CONSOLE_ERR_REPLY(ARGS) "\n> ");
 }
 
 UT_TEST(help_lists_every_command_then_ok)
@@ -170,25 +170,25 @@ UT_TEST(stop_and_ctrl_c_when_idle_just_say_ok)
 
 UT_TEST(the_checksum_is_the_xor_of_the_line_in_two_uppercase_hex_digits)
 {
-    cks_t k;
+    cksum_t k;
     static const char doc[] = "t=200 J=0.1000 v=0.9360 S=2.80 n=4.9*40";
     const char *s;
     cio_clear();
-    cks_init(&k, &cio_out);
+    cksum_init(&k, &cio_out);
     fmt_str_rom(&k.out, UT_ROM_STR("t=200 J=0.1000 v=0.9360 S=2.80 n=4.9\nabc\n\n"));
     IS("t=200 J=0.1000 v=0.9360 S=2.80 n=4.9*40\nabc*60\n*00\n");
-    UT_CHECK(cks_line_ok(doc, sizeof doc - 1u));
-    UT_CHECK(!cks_line_ok(doc, sizeof doc - 2u));
-    UT_CHECK(!cks_line_ok("*", 1));
-    UT_CHECK(cks_line_ok("abc*60", 6));
-    UT_CHECK(!cks_line_ok("abd*60", 6)); /* one corrupted byte */
-    UT_CHECK(!cks_line_ok("abc*6a", 6) && cks_line_ok("J*4A", 4) && !cks_line_ok("J*4a", 4));
+    UT_CHECK(cksum_line_ok(doc, sizeof doc - 1u));
+    UT_CHECK(!cksum_line_ok(doc, sizeof doc - 2u));
+    UT_CHECK(!cksum_line_ok("*", 1));
+    UT_CHECK(cksum_line_ok("abc*60", 6));
+    UT_CHECK(!cksum_line_ok("abd*60", 6)); /* one corrupted byte */
+    UT_CHECK(!cksum_line_ok("abc*6a", 6) && cksum_line_ok("J*4A", 4) && !cksum_line_ok("J*4a", 4));
     s = "end,0.075000,0.766333,2.7855,5.170";
-    UT_EQ(cks_xor(s, 34), 0x57);
+    UT_EQ(cksum_xor(s, 34), 0x57);
 }
 
 /* The one place the tests spell the replies out, as protocol version 1's
- * table does and its readers rely on; elsewhere they are CON_ERR_REPLY, the
+ * table does and its readers rely on; elsewhere they are CONSOLE_ERR_REPLY, the
  * console's own. */
 UT_TEST(the_error_replies_are_spelled_as_protocol_version_1_says)
 {

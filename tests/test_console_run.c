@@ -36,14 +36,14 @@ UT_TEST(text_lines_are_report_lines_with_a_checksum)
     static const char head[] = "run\nOK running\n";
     cio_cmp_t m = {sizeof head - 1u, false};
     aj_out_t mo = {cio_cmp_put, &m};
-    cks_t k;
+    cksum_t k;
     sca_params_t p;
     report_t r;
     unsigned t;
     small_sca();
     cio_type(UT_ROM_STR("run\r"));
     RUN_OUT();
-    cks_init(&k, &mo);
+    cksum_init(&k, &mo);
     sca_params_default(&p);
     p.L = 16;
     p.N = 6;
@@ -68,7 +68,7 @@ UT_TEST(rejection_free_runs_print_the_lines_of_that_engine_with_a_checksum)
     cio_cmp_t m = {sizeof head - 1u, false};
     aj_out_t mo = {cio_cmp_put, &m};
     eng_t *e = &cio_con.run.sca.e;
-    cks_t k;
+    cksum_t k;
     sca_params_t p;
     report_t r;
     unsigned t;
@@ -80,7 +80,7 @@ UT_TEST(rejection_free_runs_print_the_lines_of_that_engine_with_a_checksum)
     UT_EQ_INT(cio_checked_lines(), 5);
     /* The reference run uses the idle console's own engine: a second eng_t
      * would not fit the 8 KiB of RAM the bluepill's emulator has. */
-    cks_init(&k, &mo);
+    cksum_init(&k, &mo);
     sca_params_default(&p);
     p.L = 16;
     p.N = 6;
@@ -167,11 +167,11 @@ UT_TEST(while_running_only_stop_status_and_reset_are_accepted)
     IS("status\nstate=running t=4\nOK\n");
     cio_clear();
     cio_type_raw(UT_ROM_STR("set f 0.9\rshow\rrun\rhelp\r"));
-    IS("set f 0.9\n" CON_ERR_REPLY(BUSY) "\nshow\n" CON_ERR_REPLY(BUSY) "\n"
-                               "run\n" CON_ERR_REPLY(BUSY) "\nhelp\n" CON_ERR_REPLY(BUSY) "\n");
+    IS("set f 0.9\n" CONSOLE_ERR_REPLY(BUSY) "\nshow\n" CONSOLE_ERR_REPLY(BUSY) "\n"
+                               "run\n" CONSOLE_ERR_REPLY(BUSY) "\nhelp\n" CONSOLE_ERR_REPLY(BUSY) "\n");
     cio_clear();
     cio_type_raw(UT_ROM_STR("nonsense\r"));
-    IS("nonsense\n" CON_ERR_REPLY(COMMAND) "\n");
+    IS("nonsense\n" CONSOLE_ERR_REPLY(COMMAND) "\n");
     cio_type_raw(UT_ROM_STR("stop\r"));
     UT_EQ(cio_con.p.f, RNG_PROB_ONE / 10u + 1u); /* the busy set changed nothing */
 }
@@ -232,7 +232,7 @@ UT_TEST(langevin_runs_print_the_lines_of_lgv_report_with_a_checksum)
     static const char head[] = "run\nOK running\n";
     cio_cmp_t m = {sizeof head - 1u, false};
     aj_out_t mo = {cio_cmp_put, &m};
-    cks_t k;
+    cksum_t k;
     lgv_params_t p;
     lgv_report_t r;
     unsigned n;
@@ -243,7 +243,7 @@ UT_TEST(langevin_runs_print_the_lines_of_lgv_report_with_a_checksum)
     cio_type(UT_ROM_STR("run\r"));
     RUN_OUT();
     UT_EQ_INT(cio_checked_lines(), 3);
-    cks_init(&k, &mo);
+    cksum_init(&k, &mo);
     lgv_params_default(&p);
     p.model.L = 20;
     p.model.N = FX_INT(6);

@@ -54,8 +54,8 @@ static bool steps_follow_the_rule(const lgv_params_t *p, unsigned count)
     for (i = 0; i < count; i++) {
         fx_t n0 = s.n, d, want;
         rng_t g = s.rng;
-        d = p->ou_k ? -fx_mul(p->ou_k, n0 - p->ou_m) : red_drift(&s.m, n0);
-        want = lgv_reflect(n0 + fx_mul(d, p->dt) + fx_mul(sdev, nrm_draw(&g)), p->model.N);
+        d = p->ou_k ? -fx_mul(p->ou_k, n0 - p->ou_m) : reduced_drift(&s.m, n0);
+        want = lgv_reflect(n0 + fx_mul(d, p->dt) + fx_mul(sdev, normal_draw(&g)), p->model.N);
         lgv_run(&s, 1);
         if (s.n != want)
             return false;
@@ -100,7 +100,7 @@ UT_TEST(the_sum_of_n_is_exact_and_n_bar_is_it_over_the_steps)
     UT_EQ(s.sum.hi, sum.hi);
     UT_EQ(s.sum.lo, sum.lo);
     UT_EQ_INT(lgv_n_bar(&s), (fx_t)fx_udiv128_round(&sum, 30));
-    UT_EQ_INT(lgv_J(&s), red_flux(&s.m, lgv_n_bar(&s)));
+    UT_EQ_INT(lgv_J(&s), reduced_flux(&s.m, lgv_n_bar(&s)));
 }
 
 UT_TEST(a_short_run_prints_the_golden_stats_lines_and_summary_on_every_target)

@@ -9,7 +9,7 @@
  *     of n^2 is 1 / (2k), so about 10^5 independent samples). The walls are
  *     450 standard deviations away.
  * (b) With dt = 0.05, the long-run n_bar equals the exact stationary mean
- *     (red_stationary) up to a bias of order dt and the statistical error:
+ *     (reduced_stationary) up to a bias of order dt and the statistical error:
  *     measured spreads over seeds were 0.3% (a jam at f = 0), 0.5% (f = 1)
  *     and 1% (the bistable point over 4 * 10^7 steps, where n hops between
  *     free flow and the jam); the tolerance is 2%. The free-flow state
@@ -60,8 +60,8 @@ UT_TEST(with_drift_minus_k_n_the_stationary_variance_is_gamma_over_k_within_2_pe
 static bool matches(uint32_t L, unsigned N, prob_t f, uint64_t gamma_e9, uint64_t steps)
 {
     lgv_params_t p;
-    red_model_t m;
-    red_stat_t st;
+    reduced_model_t m;
+    reduced_stat_t st;
     double rel;
     lgv_params_default(&p);
     p.model.L = L;
@@ -69,8 +69,8 @@ static bool matches(uint32_t L, unsigned N, prob_t f, uint64_t gamma_e9, uint64_
     p.model.f = f;
     p.gamma = fx_from_e9(gamma_e9);
     p.dt = fx_from_e9(50000000u);
-    if (lgv_init(&s, &p) != 0 || red_init(&m, &p.model) != 0 ||
-        red_stationary(&m, p.gamma, &st) != 0)
+    if (lgv_init(&s, &p) != 0 || reduced_init(&m, &p.model) != 0 ||
+        reduced_stationary(&m, p.gamma, &st) != 0)
         return false;
     lgv_run(&s, steps);
     rel = fx(lgv_n_bar(&s)) / fx(st.n_bar) - 1;
@@ -102,16 +102,16 @@ UT_TEST(at_a_bistable_point_the_langevin_mean_matches_the_stationary_mean_within
      * at 10.5 and a stable jam at 32.3; with Gamma = 2 the density is
      * bimodal (p(10.5) / p(0) = 0.40, p(32.3) / p(0) = 0.74) and n hops
      * between the two often enough: n_bar = 17.80. */
-    red_model_t m;
-    red_params_t p;
-    red_fp_t fp[RED_FP_MAX];
+    reduced_model_t m;
+    reduced_params_t p;
+    reduced_fp_t fp[REDUCED_FP_MAX];
     unsigned k;
-    red_params_default(&p);
+    reduced_params_default(&p);
     p.L = 100;
     p.N = FX_INT(35);
-    UT_CHECK(red_init(&m, &p) == 0);
-    red_fixed_points(&m, fp, &k);
-    UT_CHECK(k == 3 && fp[0].stab == RED_FREE_FLOW && fp[2].stab == RED_STABLE);
+    UT_CHECK(reduced_init(&m, &p) == 0);
+    reduced_fixed_points(&m, fp, &k);
+    UT_CHECK(k == 3 && fp[0].stab == REDUCED_FREE_FLOW && fp[2].stab == REDUCED_STABLE);
     UT_CHECK(matches(100, 35, 0, 2000000000u, 40000000u));
 }
 

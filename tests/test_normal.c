@@ -8,9 +8,9 @@ UT_TEST(the_layer_edges_fall_strictly_from_the_base_to_zero_at_the_top)
 {
     unsigned i;
     for (i = 0; i < 128u; i++)
-        UT_CHECK(AJ_ROM_READ_U32(&nrm_x[i]) > AJ_ROM_READ_U32(&nrm_x[i + 1u]));
-    UT_EQ(AJ_ROM_READ_U32(&nrm_x[128]), 0u);
-    UT_EQ(AJ_ROM_READ_U32(&nrm_x[1]), 924121231u); /* r = 3.442619855896652 in Q28 */
+        UT_CHECK(ANTJAM_ROM_READ_U32(&normal_x[i]) > ANTJAM_ROM_READ_U32(&normal_x[i + 1u]));
+    UT_EQ(ANTJAM_ROM_READ_U32(&normal_x[128]), 0u);
+    UT_EQ(ANTJAM_ROM_READ_U32(&normal_x[1]), 924121231u); /* r = 3.442619855896652 in Q28 */
 }
 
 UT_TEST(the_draws_from_seed_1_are_the_golden_ones_on_every_target)
@@ -21,13 +21,13 @@ UT_TEST(the_draws_from_seed_1_are_the_golden_ones_on_every_target)
     uint64_t h = 0;
     unsigned i;
     rng_seed(&r, 1);
-    UT_EQ_INT(nrm_draw(&r), INT64_C(-2738659918));
-    UT_EQ_INT(nrm_draw(&r), INT64_C(4899244425));
-    UT_EQ_INT(nrm_draw(&r), INT64_C(1273056218));
-    UT_EQ_INT(nrm_draw(&r), INT64_C(-1996155613));
+    UT_EQ_INT(normal_draw(&r), INT64_C(-2738659918));
+    UT_EQ_INT(normal_draw(&r), INT64_C(4899244425));
+    UT_EQ_INT(normal_draw(&r), INT64_C(1273056218));
+    UT_EQ_INT(normal_draw(&r), INT64_C(-1996155613));
     rng_seed(&r, 1);
     for (i = 0; i < 5000u; i++)
-        h = (h ^ (uint64_t)nrm_draw(&r)) * UINT64_C(0x100000001b3);
+        h = (h ^ (uint64_t)normal_draw(&r)) * UINT64_C(0x100000001b3);
     UT_EQ(h, UINT64_C(194533426237844979));
 }
 
@@ -37,7 +37,7 @@ UT_TEST(half_the_draws_are_negative_within_four_standard_deviations)
     unsigned i, neg = 0;
     rng_seed(&r, 2);
     for (i = 0; i < 4000u; i++)
-        neg += nrm_draw(&r) < 0;
+        neg += normal_draw(&r) < 0;
     UT_CHECK(neg > 2000u - 127u && neg < 2000u + 127u); /* sd 31.6 */
 }
 

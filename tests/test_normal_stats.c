@@ -20,7 +20,7 @@ static void draw_all(uint64_t seed)
     unsigned i;
     rng_seed(&r, seed);
     for (i = 0; i < DRAWS; i++)
-        g[i] = (double)nrm_draw(&r) / Q32;
+        g[i] = (double)normal_draw(&r) / Q32;
 }
 
 static int cmp(const void *a, const void *b)
@@ -78,7 +78,7 @@ UT_TEST(the_tail_beyond_the_base_and_beyond_4_holds_its_share_of_ten_million_dra
     unsigned i;
     rng_seed(&r, 33);
     for (i = 0; i < 10000000u; i++) {
-        double x = fabs((double)nrm_draw(&r) / Q32);
+        double x = fabs((double)normal_draw(&r) / Q32);
         c1 += x > r_edge;
         c2 += x > 4;
     }

@@ -33,9 +33,9 @@ static const cli_flag_t run_flags[] = {
     {"dt", "t", "1", "time step"},
     {"steps", "n", "1e8", "steps"},
     {NULL, NULL, NULL, NULL}};
-static const cli_flag_t *const red_tables[] = {redopt_n_flag, redopt_model_flags,
+static const cli_flag_t *const reduced_tables[] = {redopt_n_flag, redopt_model_flags,
                                                redopt_gamma_flag, run_flags, NULL};
-static const cli_cmd_t red_cmd = {"langevin", "", "", red_tables, NULL};
+static const cli_cmd_t reduced_cmd = {"langevin", "", "", reduced_tables, NULL};
 
 static char words[512], err_text[512];
 static FILE *cap;
@@ -242,16 +242,16 @@ UT_TEST(gamma_is_0_001_to_1000_with_the_model_s_message)
     cli_args_t a;
     uint64_t g;
     char want[128];
-    UT_EQ_INT(parse(&a, &red_cmd, "--Gamma 0.001"), CLI_OK);
+    UT_EQ_INT(parse(&a, &reduced_cmd, "--Gamma 0.001"), CLI_OK);
     UT_EQ_INT(redopt_gamma(&a, &g), AJ_OK);
     UT_EQ(g, 1000000u);
-    UT_EQ_INT(parse(&a, &red_cmd, "--Gamma 0.0009"), CLI_OK);
+    UT_EQ_INT(parse(&a, &reduced_cmd, "--Gamma 0.0009"), CLI_OK);
     capture_begin();
     UT_EQ_INT(redopt_gamma(&a, &g), CLI_EXIT_USAGE);
     snprintf(want, sizeof want, "antjam langevin: --Gamma: %s (got '0.0009')",
              aj_strerror(AJ_ERR_GAMMA));
     UT_EQ_STR(capture_end(), want);
-    UT_EQ_INT(parse(&a, &red_cmd, "--Gamma 1000.5"), CLI_OK);
+    UT_EQ_INT(parse(&a, &reduced_cmd, "--Gamma 1000.5"), CLI_OK);
     capture_begin();
     UT_EQ_INT(redopt_gamma(&a, &g), CLI_EXIT_USAGE);
     UT_EQ_STR(capture_end(),
@@ -263,25 +263,25 @@ UT_TEST(dt_above_0_and_steps_at_least_1_are_checked_after_both_are_parsed)
     cli_args_t a;
     uint64_t dt, steps;
     char want[128];
-    UT_EQ_INT(parse(&a, &red_cmd, "--dt 0.5 --steps 1e3"), CLI_OK);
+    UT_EQ_INT(parse(&a, &reduced_cmd, "--dt 0.5 --steps 1e3"), CLI_OK);
     UT_EQ_INT(redopt_run(&a, &dt, &steps), AJ_OK);
     UT_EQ(dt, 500000000u);
     UT_EQ(steps, 1000u);
-    UT_EQ_INT(parse(&a, &red_cmd, "--dt 0"), CLI_OK);
+    UT_EQ_INT(parse(&a, &reduced_cmd, "--dt 0"), CLI_OK);
     capture_begin();
     UT_EQ_INT(redopt_run(&a, &dt, &steps), CLI_EXIT_USAGE);
     snprintf(want, sizeof want, "antjam langevin: --dt: %s (got '0')", aj_strerror(AJ_ERR_DT));
     UT_EQ_STR(capture_end(), want);
-    UT_EQ_INT(parse(&a, &red_cmd, "--steps 0"), CLI_OK);
+    UT_EQ_INT(parse(&a, &reduced_cmd, "--steps 0"), CLI_OK);
     capture_begin();
     UT_EQ_INT(redopt_run(&a, &dt, &steps), CLI_EXIT_USAGE);
     UT_EQ_STR(capture_end(), "antjam langevin: --steps: n_bar needs at least 1 step (got '0')");
     /* dt 0 is a rule, steps x a parse error: the parse error comes first. */
-    UT_EQ_INT(parse(&a, &red_cmd, "--dt 0 --steps x"), CLI_OK);
+    UT_EQ_INT(parse(&a, &reduced_cmd, "--dt 0 --steps x"), CLI_OK);
     capture_begin();
     UT_EQ_INT(redopt_run(&a, &dt, &steps), CLI_EXIT_USAGE);
     UT_EQ_STR(capture_end(), "antjam langevin: --steps: not a number (got 'x')");
-    UT_EQ_INT(parse(&a, &red_cmd, "--dt 101"), CLI_OK);
+    UT_EQ_INT(parse(&a, &reduced_cmd, "--dt 101"), CLI_OK);
     capture_begin();
     UT_EQ_INT(redopt_run(&a, &dt, &steps), CLI_EXIT_USAGE);
     UT_EQ_STR(capture_end(), "antjam langevin: --dt: number out of range (got '101'; at most 100)");
@@ -310,8 +310,8 @@ UT_TEST(rho_becomes_N_rounded_half_up_at_every_L_up_to_the_reduced_model_s)
     UT_EQ(scaopt_N(&n, 500), 1u);
     n.value = 499999u;
     UT_EQ(scaopt_N(&n, 500), 0u);
-    n.value = PARSE_E9; /* rho 1 at L = RED_L_MAX: 2L, above the SCA's range */
-    UT_EQ(scaopt_N(&n, RED_L_MAX), 2u * RED_L_MAX);
+    n.value = PARSE_E9; /* rho 1 at L = REDUCED_L_MAX: 2L, above the SCA's range */
+    UT_EQ(scaopt_N(&n, REDUCED_L_MAX), 2u * REDUCED_L_MAX);
     n.is_rho = false;
     n.value = 123456789u; /* a given N is N, whatever L */
     UT_EQ(scaopt_N(&n, 10), 123456789u);

@@ -5,7 +5,7 @@
  * potential, and the stationary mean within its stated bound. Host only.
  *
  * The reference uses the model's own rounded constants (c, v, c/2, 20c as the
- * Q32 values red_init derived), so it tests the arithmetic, not the rounding
+ * Q32 values reduced_init derived), so it tests the arithmetic, not the rounding
  * of 0.95 to 2^-31.
  */
 #include <math.h>
@@ -20,14 +20,14 @@ typedef struct {
     long double L2, N, v, A, al;
 } ref_t;
 
-static void model(red_model_t *m, ref_t *r, uint32_t L, fx_t N, prob_t f)
+static void model(reduced_model_t *m, ref_t *r, uint32_t L, fx_t N, prob_t f)
 {
-    red_params_t p;
-    red_params_default(&p);
+    reduced_params_t p;
+    reduced_params_default(&p);
     p.L = L;
     p.N = N;
     p.f = f;
-    (void)red_init(m, &p);
+    (void)reduced_init(m, &p);
     r->L2 = 2.0L * L;
     r->N = (long double)N / Q32;
     r->v = (long double)m->v / Q32;
@@ -56,29 +56,29 @@ UT_TEST(every_fixed_point_is_a_root_to_1e_9_with_the_stability_of_the_signs_arou
     for (fi = 0; fi < 4; fi++) {
         fx_t N;
         for (N = FX_ONE; N < FX_INT(999); N += FX_INT(73) / 10) {
-            red_model_t m;
+            reduced_model_t m;
             ref_t r;
-            red_fp_t fp[RED_FP_MAX];
+            reduced_fp_t fp[REDUCED_FP_MAX];
             unsigned k, i, scan = 0;
             long double prev;
             int x;
             model(&m, &r, 500, N, fs[fi]);
-            red_fixed_points(&m, fp, &k);
+            reduced_fixed_points(&m, fp, &k);
             for (i = 0; i < k; i++) {
                 long double n = fx(fp[i].n), gap = 1e-6L;
-                if (fp[i].stab == RED_FREE_FLOW) {
+                if (fp[i].stab == REDUCED_FREE_FLOW) {
                     UT_CHECK(fp[i].n == 0 && drift_ref(&r, 0) <= 1e-9L);
                     continue;
                 }
                 UT_CHECK(fabsl(drift_ref(&r, n)) < 1e-9L);
-                UT_CHECK(fabsl(fx(red_drift(&m, fp[i].n))) < 1e-9L);
+                UT_CHECK(fabsl(fx(reduced_drift(&m, fp[i].n))) < 1e-9L);
                 if (i > 0 && n - fx(fp[i - 1].n) < 3 * gap)
                     gap = (n - fx(fp[i - 1].n)) / 3;
                 if (i + 1 < k && fx(fp[i + 1].n) - n < 3 * gap)
                     gap = (fx(fp[i + 1].n) - n) / 3;
                 if (fabsl(n - 10) < 2 * gap)
                     continue; /* the sides would straddle the jump */
-                if (fp[i].stab == RED_STABLE)
+                if (fp[i].stab == REDUCED_STABLE)
                     UT_CHECK(drift_ref(&r, n - gap) > 0 && drift_ref(&r, n + gap) < 0);
                 else
                     UT_CHECK(drift_ref(&r, n - gap) < 0 && drift_ref(&r, n + gap) > 0);
@@ -106,13 +106,13 @@ UT_TEST(a_sign_change_of_the_drift_across_the_jump_at_10_is_never_reported)
 {
     unsigned N;
     for (N = 150; N <= 257; N++) {
-        red_model_t m;
+        reduced_model_t m;
         ref_t r;
-        red_fp_t fp[RED_FP_MAX];
+        reduced_fp_t fp[REDUCED_FP_MAX];
         unsigned k, i;
         model(&m, &r, 500, FX_INT(N), 0);
         UT_CHECK(drift_ref(&r, 10) < 0 && drift_ref(&r, 10.000001L) > 0);
-        red_fixed_points(&m, fp, &k);
+        reduced_fixed_points(&m, fp, &k);
         for (i = 0; i < k; i++)
             UT_CHECK(fabsl(fx(fp[i].n) - 10) > 0.01L);
     }
@@ -141,12 +141,12 @@ UT_TEST(the_saddle_node_point_and_its_n_c_are_within_1e_6_relative_of_the_refere
     unsigned fi, li;
     for (fi = 0; fi < 4; fi++)
         for (li = 0; li < 3; li++) {
-            red_model_t m;
+            reduced_model_t m;
             ref_t r;
             fx_t Nc, nc;
             long double Nr, nr;
             model(&m, &r, Ls[li], FX_INT(2), fs[fi]);
-            UT_CHECK(red_saddle_node(&m, &Nc, &nc));
+            UT_CHECK(reduced_saddle_node(&m, &Nc, &nc));
             saddle_ref(&r, &Nr, &nr);
             UT_CHECK(fabsl(fx(Nc) / Nr - 1) < 1e-6L);
             UT_CHECK(fabsl(fx(nc) / nr - 1) < 1e-6L);
@@ -156,12 +156,12 @@ UT_TEST(the_saddle_node_point_and_its_n_c_are_within_1e_6_relative_of_the_refere
 
 static unsigned interior_roots(uint32_t L, fx_t N, prob_t f)
 {
-    red_model_t m;
+    reduced_model_t m;
     ref_t r;
-    red_fp_t fp[RED_FP_MAX];
+    reduced_fp_t fp[REDUCED_FP_MAX];
     unsigned k, i, n = 0;
     model(&m, &r, L, N, f);
-    red_fixed_points(&m, fp, &k);
+    reduced_fixed_points(&m, fp, &k);
     for (i = 0; i < k; i++)
         n += fp[i].n > FX_INT(10);
     return n;
@@ -171,11 +171,11 @@ UT_TEST(just_below_the_saddle_node_there_is_no_interior_pair_and_just_above_ther
 {
     unsigned fi;
     for (fi = 0; fi < 4; fi++) {
-        red_model_t m;
+        reduced_model_t m;
         ref_t r;
         fx_t Nc, nc, d;
         model(&m, &r, 500, FX_INT(2), fs[fi]);
-        UT_CHECK(red_saddle_node(&m, &Nc, &nc));
+        UT_CHECK(reduced_saddle_node(&m, &Nc, &nc));
         d = Nc / 1000000; /* 1e-6 relative */
         UT_EQ(interior_roots(500, Nc - d, fs[fi]), 0u);
         UT_EQ(interior_roots(500, Nc + d, fs[fi]), 2u);
@@ -195,17 +195,17 @@ UT_TEST(the_map_started_near_a_stable_fixed_point_converges_to_it)
     } pts[3] = {{500, 60, 0}, {500, 150, 644245094u}, {100, 35, 0}};
     unsigned i, j, s;
     for (i = 0; i < 3; i++) {
-        red_model_t m;
+        reduced_model_t m;
         ref_t r;
-        red_fp_t fp[RED_FP_MAX];
+        reduced_fp_t fp[REDUCED_FP_MAX];
         unsigned k;
         model(&m, &r, pts[i].L, FX_INT(pts[i].N), pts[i].f);
-        red_fixed_points(&m, fp, &k);
-        UT_CHECK(k > 0 && fp[k - 1].stab == RED_STABLE);
+        reduced_fixed_points(&m, fp, &k);
+        UT_CHECK(k > 0 && fp[k - 1].stab == REDUCED_STABLE);
         for (s = 0; s < 2; s++) {
             fx_t n = fp[k - 1].n + (s ? FX_INT(2) : -FX_INT(2));
             for (j = 0; j < 100000u; j++)
-                n = red_map(&m, n);
+                n = reduced_map(&m, n);
             UT_CHECK(fabsl(fx(n - fp[k - 1].n)) < 1e-6L);
         }
     }
@@ -223,12 +223,12 @@ UT_TEST(the_potential_is_within_2_to_the_minus_37_of_the_closed_form)
 {
     unsigned fi, i;
     for (fi = 0; fi < 4; fi++) {
-        red_model_t m;
+        reduced_model_t m;
         ref_t r;
         model(&m, &r, 500, FX_INT(300), fs[fi]);
         for (i = 0; i <= 3000; i++) {
             fx_t n = (fx_t)i * FX_ONE / 10 - (fx_t)i * 7919; /* off the grid, up to N */
-            long double u = (long double)red_potential_q40(&m, n) / 1099511627776.0L;
+            long double u = (long double)reduced_potential_q40(&m, n) / 1099511627776.0L;
             UT_CHECK(fabsl(u - potential_ref(&r, fx(n))) < 7.3e-12L); /* 2^-37 */
         }
     }
@@ -273,12 +273,12 @@ UT_TEST(the_stationary_mean_is_within_its_stated_bound_of_a_fine_long_double_qua
                 {50, 7, 644245094u, 1000000000u}};
     unsigned i;
     for (i = 0; i < 5; i++) {
-        red_model_t m;
+        reduced_model_t m;
         ref_t r;
-        red_stat_t st;
+        reduced_stat_t st;
         long double ref;
         model(&m, &r, pts[i].L, FX_INT(pts[i].N), pts[i].f);
-        UT_CHECK(red_stationary(&m, fx_from_e9(pts[i].gamma_e9), &st) == 0);
+        UT_CHECK(reduced_stationary(&m, fx_from_e9(pts[i].gamma_e9), &st) == 0);
         /* The reference with Gamma as fixmath rounds it. */
         ref = stationary_ref(&r, (long double)fx_from_e9(pts[i].gamma_e9) / Q32);
         UT_CHECK(fabsl(fx(st.n_bar) - ref) <= fx(st.err));

@@ -25,7 +25,7 @@ def rnd(x):
 def words(v, name, comment):
     """A 64-bit table as pairs of 32-bit words, high word first."""
     out = ["/* %s */" % comment,
-           "static const uint32_t %s[%d] AJ_ROM = {" % (name, 2 * len(v))]
+           "static const uint32_t %s[%d] ANTJAM_ROM = {" % (name, 2 * len(v))]
     for i in range(0, len(v), 2):
         pair = v[i:i + 2]
         out.append("    " + " ".join("0x%08xu, 0x%08xu," % (x >> 32, x & 0xffffffff)
@@ -62,7 +62,7 @@ def main():
         '#include "aj_config.h"',
         "",
         "/* round(2^32 / (1 + (j + 1/2) / 32)), j = 0 .. 31 */",
-        "static const uint32_t fx_log2_r[32] AJ_ROM = {",
+        "static const uint32_t fx_log2_r[32] ANTJAM_ROM = {",
     ]
     for i in range(0, K, 4):
         lines.append("    " + " ".join("%du," % x for x in r[i:i + 4]))

@@ -26,7 +26,7 @@
 #define FW_DIRECT 0
 #endif
 
-static con_t con;
+static console_t con;
 
 #if FW_IDENT
 #define STR_(x) #x
@@ -41,10 +41,10 @@ static con_t con;
 #else
 #define FW_MODEL "langevin\r\nset Gamma 0.245\r\nset dt 1"
 #endif
-static const char peak[] AJ_ROM = "\n# stack_peak=";
+static const char peak[] ANTJAM_ROM = "\n# stack_peak=";
 #endif
 #if FW_IDENT && !FW_DIRECT
-static const char script[] AJ_ROM =
+static const char script[] ANTJAM_ROM =
     "set model " FW_MODEL "\r\nset L 500\r\nset N 75\r\nset f " STR(FW_F) "\r\nset seed 1\r\n"
     "set mcs " STR(FW_MCS) "\r\nset every " STR(FW_EVERY) "\r\nrun\r\n";
 
@@ -52,7 +52,7 @@ static void type_script(void)
 {
     const char *s;
     char ch;
-    for (s = script; (ch = (char)AJ_ROM_READ_U8(s)) != '\0'; s++) {
+    for (s = script; (ch = (char)ANTJAM_ROM_READ_U8(s)) != '\0'; s++) {
         console_feed(&con, (unsigned char)ch);
         while (console_poll(&con))
             ;
@@ -64,10 +64,10 @@ static void type_script(void)
     static lgv_t g;
     lgv_params_t p;
     lgv_report_t r;
-    cks_t k;
+    cksum_t k;
     uint32_t n;
     lgv_params_default(&p); /* L 500, N 75, f 0, Gamma 0.245, dt 1, seed 1 */
-    cks_init(&k, con.down);
+    cksum_init(&k, con.down);
     fmt_char(con.down, '\n'); /* off the prompt's line */
     lgv_init(&g, &p);
     lgv_report_start(&r, &g);
@@ -82,7 +82,7 @@ static void type_script(void)
 int main(void)
 {
     aj_out_t o = {port_put, 0};
-    con_board_t b;
+    console_board_t b;
     port_init();
     b.name = port_board();
     b.clock_hz = port_clock_hz();

@@ -13,9 +13,9 @@ NO_LANGEVIN := 1
 BOARD_CFLAGS += -DANTJAM_NO_RFREE
 BOARD_TEST_EXCLUDE := tests/test_rfree.c
 # Constant tables and texts in flash, not copied into the 2 KiB of RAM
-# (core/aj_config.h: AJ_ROM and its readers).
-BOARD_CFLAGS += -include avr/pgmspace.h '-DAJ_ROM=__attribute__((progmem))' \
-                -DAJ_ROM_READ_U8=pgm_read_byte -DAJ_ROM_READ_U32=pgm_read_dword
+# (core/aj_config.h: ANTJAM_ROM and its readers).
+BOARD_CFLAGS += -include avr/pgmspace.h '-DANTJAM_ROM=__attribute__((progmem))' \
+                -DANTJAM_ROM_READ_U8=pgm_read_byte -DANTJAM_ROM_READ_U32=pgm_read_dword
 BOARD_SRC := boards/uno/port_uno.c
 IMAGE := hex
 # make size checks these: flash, static RAM (.data + .bss), peak stack, bytes.

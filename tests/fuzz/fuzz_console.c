@@ -2,7 +2,7 @@
  * any bytes, fed one at a time with a console_poll after each, as a board's
  * loop does, so that runs start, stream and get stopped in between. Besides
  * what ASan and UBSan catch, it checks what the console promises:
- *   - the line being typed never holds more than CON_LINE_MAX characters;
+ *   - the line being typed never holds more than CONSOLE_LINE_MAX characters;
  *   - one byte and one poll never send more than a bounded amount of text;
  *   - whatever came before, Ctrl-C leaves it idle at the prompt, and then
  *     `status` gets exactly "state=idle" and OK.
@@ -22,7 +22,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
  * half-typed line shown again. */
 #define MAX_PER_BYTE 2048u
 
-static con_t con;
+static console_t con;
 static char tail[64];
 static unsigned sent;
 
@@ -47,13 +47,13 @@ static void feed(int byte)
     sent = 0;
     console_feed(&con, byte);
     console_poll(&con);
-    if (con.len > CON_LINE_MAX || sent > MAX_PER_BYTE)
+    if (con.len > CONSOLE_LINE_MAX || sent > MAX_PER_BYTE)
         abort();
 }
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
-    con_board_t b = {"fuzz", 1};
+    console_board_t b = {"fuzz", 1};
     const char *s;
     size_t i;
     memset(tail, 0, sizeof tail);

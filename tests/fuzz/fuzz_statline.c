@@ -33,7 +33,7 @@ static int sum_ok(const char *s, size_t n)
 {
     if (n < 3 || s[n - 3] != '*' || hex_up(s[n - 2]) < 0 || hex_up(s[n - 1]) < 0)
         return 0;
-    return cks_xor(s, (unsigned)(n - 3)) == (unsigned)(hex_up(s[n - 2]) * 16 + hex_up(s[n - 1]));
+    return cksum_xor(s, (unsigned)(n - 3)) == (unsigned)(hex_up(s[n - 2]) * 16 + hex_up(s[n - 1]));
 }
 
 static void check_line(sl_state_t *st, const char *s, size_t n)
@@ -82,7 +82,7 @@ static void fix_sum(char *s, size_t n)
     unsigned x;
     if (n < 3 || s[n - 3] != '*')
         return;
-    x = cks_xor(s, (unsigned)(n - 3));
+    x = cksum_xor(s, (unsigned)(n - 3));
     s[n - 2] = hex[x >> 4];
     s[n - 1] = hex[x & 15u];
 }
