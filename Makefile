@@ -29,7 +29,8 @@ HOST_ONLY_TEST_SRC += tests/test_fit.c tests/test_options.c tests/test_errbar.c
 # The engines against the exact chain on tiny lattices, and against each other.
 HOST_ONLY_TEST_SRC += tests/test_exact_chain.c tests/exact_chain.c tests/test_engine_equiv.c tests/sample.c
 # The multispin engine (a 270 KB state, doubles, some 10^8 slot-updates).
-HOST_ONLY_TEST_SRC += tests/test_multispin.c
+HOST_ONLY_TEST_SRC += tests/test_multispin.c tests/test_multispin_exact.c \
+                      tests/test_multispin_stats.c tests/ms_slots.c
 TEST_SRC := $(filter-out tests/main_%.c tests/freestanding_%.c tests/suites_one.c,$(wildcard tests/*.c))
 # BOARD_TEST_EXCLUDE (board.mk): suites of features a board leaves out.
 BOARD_TEST_SRC := $(filter-out $(HOST_ONLY_TEST_SRC) $(BOARD_TEST_EXCLUDE),$(TEST_SRC))

@@ -38,6 +38,8 @@ const ut_suite_t *const all_suites[] = {
     &suite_exact_chain,
     &suite_engine_equiv,
     &suite_multispin,
+    &suite_multispin_exact,
+    &suite_multispin_stats,
 #endif
 };
 const unsigned all_suites_n = sizeof all_suites / sizeof all_suites[0];

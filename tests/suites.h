@@ -35,6 +35,8 @@ extern const ut_suite_t suite_options;
 extern const ut_suite_t suite_exact_chain;
 extern const ut_suite_t suite_engine_equiv;
 extern const ut_suite_t suite_multispin;
+extern const ut_suite_t suite_multispin_exact;
+extern const ut_suite_t suite_multispin_stats;
 
 extern const ut_suite_t *const all_suites[];
 extern const unsigned all_suites_n;

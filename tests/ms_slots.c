@@ -1,0 +1,67 @@
+/* ms_slots.c - reading a multispin word slot by slot (ms_slots.h). */
+#include "ms_slots.h"
+
+ms_t ms_a, ms_b;
+
+bool slots_same_lattice(const lat_t *a, const lat_t *b, unsigned L)
+{
+    unsigned y, x;
+    for (y = 0; y < 2u; y++)
+        for (x = 0; x < L; x++) {
+            bool oa = lat_get(a, LAT_OCC, (int)y, (int)x), ob = lat_get(b, LAT_OCC, (int)y, (int)x);
+            if (oa != ob)
+                return false;
+            if (oa && lat_get(a, LAT_DIR, (int)y, (int)x) != lat_get(b, LAT_DIR, (int)y, (int)x))
+                return false;
+            if (lat_get(a, LAT_PHE, (int)y, (int)x) != lat_get(b, LAT_PHE, (int)y, (int)x))
+                return false;
+        }
+    return true;
+}
+
+bool slots_bit(const ms_t *m, int plane, unsigned s, unsigned y, unsigned x)
+{
+    return (m->w[plane][y][x + 1u] >> s) & 1u;
+}
+
+bool slots_same_counts(const sca_counts_t *a, const sca_counts_t *b)
+{
+    return a->mcs == b->mcs && a->moves == b->moves && a->flux_events == b->flux_events &&
+           a->leaving_events == b->leaving_events && a->n_sum == b->n_sum &&
+           a->s_sum == b->s_sum && a->cluster_sum == b->cluster_sum && a->size_sum == b->size_sum;
+}
+
+bool slots_chi_square(const uint32_t *hist, const double *law, unsigned ns, unsigned runs,
+                      double *x2, unsigned *df)
+{
+    double pool_e = 0, pool_o = 0, sum = 0, small_e = 1e300, small_o = 0;
+    unsigned bins = 0, st;
+    for (st = 0; st < ns; st++) {
+        double e = law[st] * runs;
+        if (hist[st] && law[st] <= 0)
+            return false;
+        if (e >= 5.0) {
+            sum += (hist[st] - e) * (hist[st] - e) / e;
+            bins++;
+            if (e < small_e)
+                small_e = e, small_o = hist[st];
+        } else {
+            pool_e += e;
+            pool_o += hist[st];
+        }
+    }
+    if (pool_e > 0 && pool_e < 5.0 && bins > 0) {
+        /* merge the pool with the smallest cell */
+        sum -= (small_o - small_e) * (small_o - small_e) / small_e;
+        pool_e += small_e;
+        pool_o += small_o;
+        bins--;
+    }
+    if (pool_e > 0) {
+        sum += (pool_o - pool_e) * (pool_o - pool_e) / pool_e;
+        bins++;
+    }
+    *x2 = sum;
+    *df = bins > 1 ? bins - 1u : 0u;
+    return true;
+}

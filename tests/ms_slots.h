@@ -1,0 +1,41 @@
+/* ms_slots.h - reading a multispin word (core/multispin.h) slot by slot, for
+ * the multispin suites (tests/ms_slots.c; host only): the two words they run,
+ * the chances they set, a slot's bits and counters compared with a lattice's,
+ * and the pooled Pearson chi-square their statistical tests judge by.
+ */
+#ifndef MS_SLOTS_H
+#define MS_SLOTS_H
+
+#include <stdbool.h>
+#include <stdint.h>
+#include "multispin.h"
+#include "sca.h"
+
+#define P_095 ((prob_t)2040109466u) /* round(0.95 * 2^31) */
+#define P_025 ((prob_t)536870912u)  /* 0.25 */
+#define P_030 ((prob_t)644245094u)  /* round(0.3 * 2^31) */
+#define P_001 ((prob_t)21474836u)   /* round(0.01 * 2^31) */
+#define P_050 ((prob_t)1073741824u) /* 0.5 */
+#define P_075 ((prob_t)1610612736u) /* 0.75 */
+#define ONE RNG_PROB_ONE
+
+/* The words the tests run (270 KB each, so shared by the suites). */
+extern ms_t ms_a, ms_b;
+
+/* Occupancy, directions of particles and pheromone equal on columns < L. */
+bool slots_same_lattice(const lat_t *a, const lat_t *b, unsigned L);
+
+/* Bit s of cell (y, x) of a plane, from the words. */
+bool slots_bit(const ms_t *m, int plane, unsigned s, unsigned y, unsigned x);
+
+/* Every counter equal. */
+bool slots_same_counts(const sca_counts_t *a, const sca_counts_t *b);
+
+/* Pearson's X^2 of hist (runs samples) against law over ns cells: cells
+ * expecting fewer than 5 runs are pooled into one (merged with the smallest
+ * other cell while it expects fewer than 5); false when a cell of chance 0
+ * was seen. */
+bool slots_chi_square(const uint32_t *hist, const double *law, unsigned ns, unsigned runs,
+                      double *x2, unsigned *df);
+
+#endif
