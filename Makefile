@@ -28,6 +28,9 @@ HOST_ONLY_TEST_SRC += tests/test_fixmath_libm.c tests/test_normal_stats.c \
 HOST_ONLY_TEST_SRC += tests/test_fit.c tests/test_options.c tests/test_errbar.c
 # The engines against the exact chain on tiny lattices, and against each other.
 HOST_ONLY_TEST_SRC += tests/test_exact_chain.c tests/exact_chain.c tests/test_engine_equiv.c tests/sample.c
+HOST_ONLY_TEST_SRC += tests/test_exact_sequential.c tests/test_exact_reference.c \
+                      tests/test_exact_rfree.c tests/chain_runs.c tests/chain_agree.c \
+                      tests/chi2_tail.c
 # The multispin engine (a 270 KB state, doubles, some 10^8 slot-updates).
 HOST_ONLY_TEST_SRC += tests/test_multispin.c tests/test_multispin_exact.c \
                       tests/test_multispin_stats.c tests/ms_slots.c
