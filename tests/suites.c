@@ -36,8 +36,13 @@ const ut_suite_t *const all_suites[] = {
     &suite_errbar,
     &suite_options,
     &suite_exact_chain,
+    &suite_exact_sequential,
+    &suite_exact_reference,
+    &suite_exact_rfree,
     &suite_engine_equiv,
     &suite_multispin,
+    &suite_multispin_exact,
+    &suite_multispin_stats,
 #endif
 };
 const unsigned all_suites_n = sizeof all_suites / sizeof all_suites[0];
