@@ -28,7 +28,7 @@
  * changes the bits a slot sees. So each slot's chance is exactly p / 2^31,
  * and a slot's trajectory depends only on its own parameters and initial
  * condition, the pick stream and the bit key: changing the other slots
- * changes nothing in it (tests/test_multispin.c checks this).
+ * changes nothing in it (tests/test_multispin_stats.c checks this).
  *
  * Slots that share a word share the pick stream, so they are not
  * independent of one another: error bars come from independent words

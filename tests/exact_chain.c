@@ -1,7 +1,7 @@
 /* exact_chain.c - the one-update transition law of docs/model.md section 1,
  * built straight from the rules on lattices small enough to enumerate
  * (L = 2 .. 4), and the exact law of the state after k updates propagated
- * from a start (host only: doubles). test_exact_chain.c compares every
+ * from a start (host only: doubles). test_exact_<engine>.c compare every
  * engine's runs with it; exact_chain.h says what each part gives. */
 #include "exact_chain.h"
 

@@ -2,7 +2,7 @@
  * its classes always equal a cell-by-cell recount from the rules of
  * docs/model.md, its time unit is the elementary update, and it gives the
  * same bytes everywhere. That it runs the same chain as the sequential engine
- * is proved in test_exact_chain.c and test_engine_equiv.c.
+ * is proved in test_exact_rfree.c and test_engine_equiv.c.
  */
 #include "aj_err.h"
 #include "rfree.h"
