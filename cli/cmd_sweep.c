@@ -263,20 +263,6 @@ static int n_item(const cli_args_t *a, const char *name, const char *item, void 
     return add_n(a, ctx, &n, false);
 }
 
-/* Text into a char buffer, for a rho point in a message. */
-typedef struct {
-    char *p;
-    unsigned n, size;
-} sbuf_t;
-
-static void put_buf(void *ctx, char c)
-{
-    sbuf_t *b = ctx;
-    if (b->n + 1u < b->size)
-        b->p[b->n++] = c;
-    b->p[b->n] = '\0';
-}
-
 /* One rho of a range, in units of 1e-9: 0 .. 1. */
 static int rho_value(const cli_args_t *a, const char *name, const char *text, uint64_t *v)
 {
@@ -288,8 +274,8 @@ static int rho_range(const cli_args_t *a, sweep_t *w)
 {
     const char *text = cli_given(a, "rho") ? cli_text(a, "rho") : SCAOPT_RHO_DEFAULT;
     char label[32];
-    sbuf_t lb = {label, 0, sizeof label};
-    aj_out_t lo = {put_buf, &lb};
+    fmt_buf_t lb;
+    aj_out_t lo;
     uint64_t v[3], r;
     scaopt_n_t n;
     int err;
@@ -298,7 +284,8 @@ static int rho_range(const cli_args_t *a, sweep_t *w)
     n.is_rho = true;
     n.text = label;
     for (r = v[0]; r <= v[1]; r += v[2]) {
-        lb.n = 0; /* the point as text for messages, not the user's a:b:step */
+        /* the point as text for messages, not the user's a:b:step */
+        fmt_buf_init(&lb, &lo, label, sizeof label);
         fmt_ratio_trim(&lo, r, PARSE_E9, 9);
         n.value = r;
         if ((err = add_n(a, w, &n, true)))
