@@ -11,7 +11,7 @@ int main(void)
     fmt_str(&o, "antjam tests on ");
     fmt_str(&o, port_board());
     fmt_char(&o, '\n');
-    failed = ut_run(all_suites, all_suites_n, &o, 0, false);
+    failed = ut_run(all_suites, all_suites_n, &o, 0);
     fmt_str(&o, "# stack_peak=");
     fmt_u64(&o, port_stack_peak());
     fmt_char(&o, '\n');

@@ -13,7 +13,7 @@ int main(int argc, char **argv)
         return 2;
     }
     port_init();
-    failed = ut_run(all_suites, all_suites_n, &o, argc == 2 ? argv[1] : NULL, true);
+    failed = ut_run(all_suites, all_suites_n, &o, argc == 2 ? argv[1] : NULL);
     fflush(stdout);
     return failed ? 1 : 0;
 }

@@ -399,4 +399,4 @@ static const ut_case_t cases[] = {
     UT_CASE(pbc_update_equals_a_rescan_when_equal_clusters_compete),
     UT_CASE(from_census_takes_the_pbc_and_the_runner_up_as_bound),
 };
-UT_SUITE(suite_cluster, "cluster", cases, false);
+UT_SUITE(suite_cluster, "cluster", cases);

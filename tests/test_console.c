@@ -232,4 +232,4 @@ static const ut_case_t cases[] = {
     UT_CASE(the_checksum_is_the_xor_of_the_line_in_two_uppercase_hex_digits),
     UT_CASE(the_error_replies_are_spelled_as_protocol_version_1_says),
 };
-UT_SUITE(suite_console, "console", cases, false);
+UT_SUITE(suite_console, "console", cases);

@@ -313,4 +313,4 @@ static const ut_case_t cases[] = {
     UT_CASE(a_console_without_langevin_refuses_that_model),
 #endif
 };
-UT_SUITE(suite_console_run, "console_run", cases, false);
+UT_SUITE(suite_console_run, "console_run", cases);

@@ -186,4 +186,4 @@ static const ut_case_t cases[] = {
     UT_CASE(a_refused_set_changes_nothing),
     UT_CASE(reset_brings_every_parameter_back_to_its_default),
 };
-UT_SUITE(suite_console_set, "console_set", cases, false);
+UT_SUITE(suite_console_set, "console_set", cases);

@@ -358,4 +358,4 @@ static const ut_case_t cases[] = {
     UT_CASE(reference_counts_particles_moves_and_flux_like_the_packed_engine_on_long_runs),
     UT_CASE(reference_refuses_what_sca_validate_refuses_and_lattices_beyond_its_size),
 };
-UT_SUITE(suite_differential, "differential", cases, true);
+UT_SUITE(suite_differential, "differential", cases);

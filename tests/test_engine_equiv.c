@@ -232,4 +232,4 @@ static const ut_case_t cases[] = {
     UT_CASE(jammed_observables_agree_between_the_sequential_and_rejection_free_engines),
     UT_CASE(pbc_start_observables_agree_between_the_sequential_and_rejection_free_engines),
 };
-UT_SUITE(suite_engine_equiv, "engine_equiv", cases, true);
+UT_SUITE(suite_engine_equiv, "engine_equiv", cases);

@@ -165,4 +165,4 @@ static const ut_case_t cases[] = {
     UT_CASE(replica_and_batch_errors_agree_with_the_spread_of_seeds_in_free_flow),
     UT_CASE(replica_and_batch_errors_agree_with_the_spread_of_seeds_for_a_pbc),
 };
-UT_SUITE(suite_errbar, "errbar", cases, true);
+UT_SUITE(suite_errbar, "errbar", cases);

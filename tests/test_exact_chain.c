@@ -107,4 +107,4 @@ static const ut_case_t cases[] = {
     UT_CASE(leaving_events_happen_on_L_4_so_the_counts_are_tested),
     UT_CASE(the_chi_square_tail_agrees_with_its_closed_forms),
 };
-UT_SUITE(suite_exact_chain, "exact_chain", cases, true);
+UT_SUITE(suite_exact_chain, "exact_chain", cases);

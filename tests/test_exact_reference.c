@@ -23,4 +23,4 @@ static const ut_case_t cases[] = {
     UT_CASE(the_reference_engine_after_k_updates_has_the_exact_chain_s_law),
     UT_CASE(the_reference_engine_after_whole_mcs_and_the_rest_has_the_exact_chain_s_law),
 };
-UT_SUITE(suite_exact_reference, "exact_reference", cases, true);
+UT_SUITE(suite_exact_reference, "exact_reference", cases);

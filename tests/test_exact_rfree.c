@@ -43,4 +43,4 @@ static const ut_case_t cases[] = {
     UT_CASE(the_rejection_free_engine_switching_at_every_mcs_has_the_exact_chain_s_law),
     UT_CASE(the_rejection_free_engine_by_its_default_policy_has_the_exact_chain_s_law),
 };
-UT_SUITE(suite_exact_rfree, "exact_rfree", cases, true);
+UT_SUITE(suite_exact_rfree, "exact_rfree", cases);

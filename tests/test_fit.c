@@ -59,4 +59,4 @@ static const ut_case_t cases[] = {
     UT_CASE(known_noise_gives_the_least_squares_slope_and_its_textbook_standard_error),
     UT_CASE(points_with_zero_values_are_skipped_and_too_few_points_is_an_error),
 };
-UT_SUITE(suite_fit, "fit", cases, true);
+UT_SUITE(suite_fit, "fit", cases);

@@ -241,4 +241,4 @@ static const ut_case_t cases[] = {
     UT_CASE(scaling_by_a_mantissa_and_exponent_rounds_once_and_saturates),
     UT_CASE(shifts_sums_and_comparisons_of_128_bit_values_carry_across_the_words),
 };
-UT_SUITE(suite_fixmath, "fixmath", cases, false);
+UT_SUITE(suite_fixmath, "fixmath", cases);

@@ -183,4 +183,4 @@ static const ut_case_t cases[] = {
     UT_CASE(sqrt_is_within_4e_9_relative_of_libm_over_1e_minus_3_to_1e4),
     UT_CASE(the_native_primitives_equal_the_portable_ones_on_a_million_random_operands),
 };
-UT_SUITE(suite_fixmath_libm, "fixmath_libm", cases, true);
+UT_SUITE(suite_fixmath_libm, "fixmath_libm", cases);

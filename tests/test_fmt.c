@@ -66,4 +66,4 @@ static const ut_case_t cases[] = {
     UT_CASE(trimmed_ratios_drop_trailing_zeros_and_a_bare_point),
     UT_CASE(huge_numerators_and_denominators_do_not_overflow),
 };
-UT_SUITE(suite_fmt, "fmt", cases, false);
+UT_SUITE(suite_fmt, "fmt", cases);

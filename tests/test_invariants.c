@@ -126,4 +126,4 @@ static const ut_case_t cases[] = {
 #endif
     UT_CASE(the_checks_see_a_direction_bit_on_an_empty_cell_and_a_lost_particle),
 };
-UT_SUITE(suite_invariants, "invariants", cases, false);
+UT_SUITE(suite_invariants, "invariants", cases);

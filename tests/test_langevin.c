@@ -138,4 +138,4 @@ static const ut_case_t cases[] = {
     UT_CASE(the_sum_of_n_is_exact_and_n_bar_is_it_over_the_steps),
     UT_CASE(a_short_run_prints_the_golden_stats_lines_and_summary_on_every_target),
 };
-UT_SUITE(suite_langevin, "langevin", cases, false);
+UT_SUITE(suite_langevin, "langevin", cases);

@@ -121,4 +121,4 @@ static const ut_case_t cases[] = {
     UT_CASE(at_a_jam_with_f_1_the_langevin_mean_matches_the_stationary_mean_within_2_percent),
     UT_CASE(at_a_bistable_point_the_langevin_mean_matches_the_stationary_mean_within_2_percent),
 };
-UT_SUITE(suite_langevin_stats, "langevin_stats", cases, true);
+UT_SUITE(suite_langevin_stats, "langevin_stats", cases);

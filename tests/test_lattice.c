@@ -305,4 +305,4 @@ static const ut_case_t cases[] = {
     UT_CASE(scans_equal_cell_by_cell_scans_on_random_lattices),
     UT_CASE(scans_equal_cell_by_cell_scans_at_the_largest_L),
 };
-UT_SUITE(suite_lattice, "lattice", cases, false);
+UT_SUITE(suite_lattice, "lattice", cases);

@@ -204,4 +204,4 @@ static const ut_case_t cases[] = {
     UT_CASE(the_census_of_each_slot_is_the_lattice_census_of_its_state),
     UT_CASE(counters_stay_exact_across_the_fold_of_the_bit_sliced_counters),
 };
-UT_SUITE(suite_multispin, "multispin", cases, true);
+UT_SUITE(suite_multispin, "multispin", cases);

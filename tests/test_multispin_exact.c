@@ -251,4 +251,4 @@ static const ut_case_t cases[] = {
     UT_CASE(each_slot_follows_the_exact_chain_on_L_2_after_k_updates),
     UT_CASE(each_slot_follows_the_exact_chain_on_L_3_after_k_updates),
 };
-UT_SUITE(suite_multispin_exact, "multispin_exact", cases, true);
+UT_SUITE(suite_multispin_exact, "multispin_exact", cases);

@@ -289,4 +289,4 @@ static const ut_case_t cases[] = {
     UT_CASE(each_slot_gives_the_sequential_engines_J_v_S_and_n_bar_at_16_points),
     UT_CASE(slots_from_the_pbc_start_and_at_other_Q_and_q_give_the_sequential_engines_observables),
 };
-UT_SUITE(suite_multispin_stats, "multispin_stats", cases, true);
+UT_SUITE(suite_multispin_stats, "multispin_stats", cases);

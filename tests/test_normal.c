@@ -46,4 +46,4 @@ static const ut_case_t cases[] = {
     UT_CASE(the_draws_from_seed_1_are_the_golden_ones_on_every_target),
     UT_CASE(half_the_draws_are_negative_within_four_standard_deviations),
 };
-UT_SUITE(suite_normal, "normal", cases, false);
+UT_SUITE(suite_normal, "normal", cases);

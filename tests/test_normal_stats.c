@@ -91,4 +91,4 @@ static const ut_case_t cases[] = {
     UT_CASE(the_kolmogorov_smirnov_distance_to_the_normal_cdf_is_below_its_0_1_percent_point),
     UT_CASE(the_tail_beyond_the_base_and_beyond_4_holds_its_share_of_ten_million_draws),
 };
-UT_SUITE(suite_normal_stats, "normal_stats", cases, true);
+UT_SUITE(suite_normal_stats, "normal_stats", cases);

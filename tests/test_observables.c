@@ -410,4 +410,4 @@ static const ut_case_t cases[] = {
     UT_CASE(snapshot_gives_n_as_pbc_particles_and_S_in_16_bit_fixed_point),
     UT_CASE(each_mcs_adds_its_snapshot_to_the_sums),
 };
-UT_SUITE(suite_observables, "observables", cases, false);
+UT_SUITE(suite_observables, "observables", cases);

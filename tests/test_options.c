@@ -400,4 +400,4 @@ static const ut_case_t cases[] = {
     UT_CASE(pbc_without_L_takes_L_from_N_and_refuses_rho),
     UT_CASE(a_point_s_seed_is_rng_derive_without_its_top_bit),
 };
-UT_SUITE(suite_options, "options", cases, true);
+UT_SUITE(suite_options, "options", cases);

@@ -146,4 +146,4 @@ static const ut_case_t cases[] = {
     UT_CASE(probabilities_outside_0_1_are_refused_and_change_nothing),
     UT_CASE(every_9_decimal_probability_round_trips),
 };
-UT_SUITE(suite_parse, "parse", cases, false);
+UT_SUITE(suite_parse, "parse", cases);

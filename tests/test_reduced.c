@@ -173,4 +173,4 @@ static const ut_case_t cases[] = {
     UT_CASE(the_flux_is_v_times_the_free_particles_over_2l),
     UT_CASE(the_potential_is_the_golden_one_at_a_small_case),
 };
-UT_SUITE(suite_reduced, "reduced", cases, false);
+UT_SUITE(suite_reduced, "reduced", cases);

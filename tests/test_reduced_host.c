@@ -296,4 +296,4 @@ static const ut_case_t cases[] = {
     UT_CASE(the_potential_is_within_2_to_the_minus_37_of_the_closed_form),
     UT_CASE(the_stationary_mean_is_within_its_stated_bound_of_a_fine_long_double_quadrature),
 };
-UT_SUITE(suite_reduced_host, "reduced_host", cases, true);
+UT_SUITE(suite_reduced_host, "reduced_host", cases);

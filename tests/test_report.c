@@ -117,4 +117,4 @@ static const ut_case_t cases[] = {
     UT_CASE(summary_prints_the_window_observables_and_raw_counts),
     UT_CASE(observable_ratios_are_exact_integer_fractions),
 };
-UT_SUITE(suite_report, "report", cases, false);
+UT_SUITE(suite_report, "report", cases);

@@ -250,4 +250,4 @@ static const ut_case_t cases[] = {
     UT_CASE(the_default_policy_sweeps_in_free_flow_and_goes_by_events_at_f_0_01),
     UT_CASE(switching_to_events_rebuilds_classes_that_equal_a_recount),
 };
-UT_SUITE(suite_rfree, "rfree", cases, false);
+UT_SUITE(suite_rfree, "rfree", cases);

@@ -178,4 +178,4 @@ static const ut_case_t cases[] = {
     UT_CASE(bernoulli_frequency_matches_p_within_four_sigma),
     UT_CASE(derived_seeds_depend_on_every_input_and_nothing_else),
 };
-UT_SUITE(suite_rng, "rng", cases, false);
+UT_SUITE(suite_rng, "rng", cases);

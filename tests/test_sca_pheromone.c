@@ -132,4 +132,4 @@ static const ut_case_t cases[] = {
     UT_CASE(no_evaporation_draw_is_made_for_a_picked_cell_without_pheromone),
     UT_CASE(pheromone_under_a_particle_that_stays_does_not_evaporate),
 };
-UT_SUITE(suite_sca_pheromone, "sca_pheromone", cases, false);
+UT_SUITE(suite_sca_pheromone, "sca_pheromone", cases);

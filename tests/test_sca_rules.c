@@ -305,4 +305,4 @@ static const ut_case_t cases[] = {
     UT_CASE(rightward_particle_arriving_at_x_0_counts_no_flux_and_keeps_its_direction),
     UT_CASE(leftward_particle_arriving_at_x_L_minus_1_keeps_its_direction),
 };
-UT_SUITE(suite_sca_rules, "sca_rules", cases, false);
+UT_SUITE(suite_sca_rules, "sca_rules", cases);

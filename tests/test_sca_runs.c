@@ -325,4 +325,4 @@ static const ut_case_t cases[] = {
     UT_CASE(random_start_places_N_particles_on_distinct_cells_without_pheromone),
     UT_CASE(an_mcs_is_2L_updates_then_one_snapshot),
 };
-UT_SUITE(suite_sca_runs, "sca_runs", cases, false);
+UT_SUITE(suite_sca_runs, "sca_runs", cases);

@@ -201,4 +201,4 @@ static const ut_case_t cases[] = {
     UT_CASE(low_density_flux_is_rho_Q_L_over_L_minus_1),
     UT_CASE(f_0_and_f_1_differ_by_the_time_scale_Q_over_q_at_low_density),
 };
-UT_SUITE(suite_statistics, "statistics", cases, true);
+UT_SUITE(suite_statistics, "statistics", cases);

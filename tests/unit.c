@@ -109,14 +109,12 @@ static bool contains(const char *s, const char *sub)
 }
 
 unsigned ut_run(const ut_suite_t *const *suites, unsigned nsuites, const aj_out_t *o,
-                const char *filter, bool with_host_only)
+                const char *filter)
 {
     unsigned s, i, passed = 0, nfailed = 0;
     out = o;
     for (s = 0; s < nsuites; s++) {
         const ut_suite_t *su = suites[s];
-        if (su->host_only && !with_host_only)
-            continue;
         for (i = 0; i < su->n; i++) {
             const ut_case_t *c = &su->cases[i];
             if (filter && !contains(su->name, filter) && !contains(c->name, filter))

@@ -35,7 +35,6 @@ typedef struct {
     const char *name; /* a UT_ROM_STR string */
     const ut_case_t *cases;
     unsigned n;
-    bool host_only; /* too big or too slow for the smallest boards */
 } ut_suite_t;
 
 /* Define a test: UT_TEST(name_that_states_the_rule) { ... }, and list it in
@@ -44,9 +43,12 @@ typedef struct {
     static const char fn##_ut_name_[] UT_ROM_ATTR = #fn;         \
     static void fn(void)
 #define UT_CASE(fn) {fn##_ut_name_, fn}
-#define UT_SUITE(var, name, cases, host_only)                       \
+/* A suite: the test table `cases` under `name`. Which suites a board builds
+ * is decided in one place, the top Makefile's HOST_ONLY_TEST_SRC (the files a
+ * board leaves out), mirrored by tests/suites.c's #ifndef ANTJAM_BOARD. */
+#define UT_SUITE(var, name, cases)                                  \
     static const char var##_ut_name_[] UT_ROM_ATTR = name;            \
-    const ut_suite_t var = {var##_ut_name_, cases, sizeof(cases) / sizeof(cases[0]), host_only}
+    const ut_suite_t var = {var##_ut_name_, cases, sizeof(cases) / sizeof(cases[0])}
 
 /* Record a failure of the running test (the UT_ macros call these; the
  * strings are UT_ROM_STR strings). */
@@ -109,11 +111,11 @@ bool ut_eq_str(const char *file, int line, const char *what, const char *got, co
             return;           \
     } while (0)
 
-/* Run every suite (host_only ones only when with_host_only), or only the tests
+/* Run every suite, or only the tests
  * whose suite or test name contains filter (NULL: all). Prints failures and the
  * closing line to o; returns the number of failed tests. */
 unsigned ut_run(const ut_suite_t *const *suites, unsigned nsuites, const aj_out_t *o,
-                const char *filter, bool with_host_only);
+                const char *filter);
 
 /* The output the running tests print extra detail to (valid during ut_run). */
 const aj_out_t *ut_out(void);
