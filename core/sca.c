@@ -227,7 +227,7 @@ AJ_HOT_INLINE void occupied_in(sca_t *s, rng_t *r, unsigned c)
     }
 }
 
-AJ_HOT_INLINE void mcs_sparse(sca_t *s, rng_t *rp, bool with_f, bool ahead)
+AJ_HOT_INLINE void mcs_sparse(sca_t *s, rng_t *rp, bool with_f)
 {
     lat_t *lat = &s->lat;
     const uint8_t *cb = s->cell_byte;
@@ -239,8 +239,7 @@ AJ_HOT_INLINE void mcs_sparse(sca_t *s, rng_t *rp, bool with_f, bool ahead)
     for (i = 0; i < 4; i++)
         r.s[i] = rp->s[i];
     for (k = cells; k; k--) {
-        unsigned c = ahead ? rng_below_ahead(&r, cells, mask) : rng_below_masked(&r, cells, mask);
-        unsigned here = cb[c];
+        unsigned c = rng_below_masked(&r, cells, mask), here = cb[c];
         if (AJ_UNLIKELY(here & CB_OCC)) {
             if (with_f) {
                 occupied_in(s, &r, c);
@@ -351,23 +350,17 @@ void sca_mcs_updates(sca_t *s)
     for (k = 0; k < 4; k++)
         r.s[k] = s->rng.s[k];
 #if LAT_WBITS == 64
-    /* Each loop made twice, for either way of picking (rng.h: the same
-     * draws), so that the choice is not made per update. */
-    if (rng_ahead_pays(s->cells, s->cell_mask)) {
-        if (s->p.N * 4u >= s->cells)
-            mcs_acting(s, &r, true);
-        else if (s->p.f)
-            mcs_sparse(s, &r, true, true);
-        else
-            mcs_sparse(s, &r, false, true);
-    } else {
-        if (s->p.N * 4u >= s->cells)
-            mcs_acting(s, &r, false);
-        else if (s->p.f)
-            mcs_sparse(s, &r, true, false);
-        else
-            mcs_sparse(s, &r, false, false);
-    }
+    /* The crowded loop is made twice, for either way of picking (rng.h: the
+     * same draws), so that the choice is not made per update; it is the loop
+     * of the small pbc lattices, where many picks are refused. The sparse
+     * loops keep the plain pick: a second copy of them made the common
+     * L = 500 loop 11% slower (code layout; instructions +0.5%). */
+    if (s->p.N * 4u >= s->cells)
+        mcs_acting(s, &r, rng_ahead_pays(s->cells, s->cell_mask));
+    else if (s->p.f)
+        mcs_sparse(s, &r, true);
+    else
+        mcs_sparse(s, &r, false);
 #else
     for (k = 0; k < s->cells; k++)
         update(s, &r, s->cells, s->cell_mask, s->p.L, s->p.f);
