@@ -1,12 +1,10 @@
 /* chain_runs.c - the exact-chain suites' configurations and one engine run
  * on one of them (chain_runs.h). */
 #include "chain_runs.h"
+#include "fixture.h"
 #include "ref_engine.h"
 #include "rfree.h"
 
-#define P_095 ((prob_t)2040109466u) /* round(0.95 * 2^31) */
-#define P_025 ((prob_t)536870912u)  /* 0.25 */
-#define P_030 ((prob_t)644245094u)  /* round(0.3 * 2^31) */
 #define ONE RNG_PROB_ONE
 #define HALF RNG_PROB_HALF
 

@@ -16,6 +16,13 @@
 #include "rfree.h"
 #include "sca.h"
 
+/* The probabilities the tests use most, as parse_prob gives them (2^-31
+ * units, rng.h). */
+#define P_095 ((prob_t)2040109466u) /* round(0.95 * 2^31) */
+#define P_025 ((prob_t)536870912u)  /* 0.25, exact */
+#define P_030 ((prob_t)644245094u)  /* round(0.3 * 2^31) */
+#define P_001 ((prob_t)21474836u)   /* round(0.01 * 2^31) */
+
 static inline void fixture_params(sca_params_t *p, uint16_t L, uint16_t N, prob_t Q, prob_t q,
                                   prob_t f, uint64_t seed)
 {

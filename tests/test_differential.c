@@ -9,14 +9,11 @@
  * of the two, to be settled against docs/model.md.
  */
 #include "aj_err.h"
+#include "fixture.h"
 #include "ref_engine.h"
 #include "sca.h"
 #include "unit.h"
 
-#define P_095 ((prob_t)2040109466u) /* round(0.95 * 2^31) */
-#define P_025 ((prob_t)536870912u)  /* 0.25 */
-#define P_030 ((prob_t)644245094u)  /* round(0.3 * 2^31) */
-#define P_001 ((prob_t)21474836u)   /* round(0.01 * 2^31) */
 #define ONE RNG_PROB_ONE
 #define HALF RNG_PROB_HALF
 #define RND SCA_INIT_RANDOM

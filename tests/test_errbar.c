@@ -35,9 +35,6 @@
 #include "fmt.h"
 #include "unit.h"
 
-#define P_095 ((prob_t)2040109466u) /* round(0.95 * 2^31) */
-#define P_025 ((prob_t)536870912u)  /* 0.25 */
-#define P_030 ((prob_t)644245094u)  /* round(0.3 * 2^31) */
 
 #define KA 32u   /* seeds for sigma^2 */
 #define KB 32u   /* seeds for the error bars */

@@ -20,12 +20,11 @@
  */
 #include <math.h>
 #include "aj_err.h"
+#include "fixture.h"
 #include "sca.h"
 #include "sample.h"
 #include "unit.h"
 
-#define P_095 ((prob_t)2040109466u) /* round(0.95 * 2^31) */
-#define P_025 ((prob_t)536870912u)  /* 0.25, exact */
 #define BATCHES 20u
 #define SIGMAS 5.0
 

@@ -192,9 +192,7 @@ static void soak_multispin(uint64_t budget)
                 report_fail("multispin", &cfgs[idx[s]], 0, "ms_init refused the word");
             continue;
         }
-        m = budget / ncfg / (2u * L);
-        if (!m)
-            m = 1;
+        m = mcs_for(budget, &cfgs[idx[0]]);
         for (s = 0; s < n; s++) {
             sca_counts_t c0;
             ms_counts(&ms, s, &c0);
