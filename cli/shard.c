@@ -40,10 +40,9 @@ int shard_parse(const char *text, shard_t *s, char *err, size_t errlen)
     return 0;
 }
 
-unsigned shard_item_rows(unsigned items, unsigned per, unsigned rows, unsigned i)
+unsigned shard_item_rows(unsigned per, unsigned rows, unsigned i)
 {
     unsigned first = i * per;
-    (void)items;
     if (first >= rows)
         return 0;
     return rows - first < per ? rows - first : per;
@@ -158,7 +157,7 @@ static unsigned owned_rows(const part_t *p, unsigned k)
 {
     unsigned i, n = 0;
     for (i = k; i < p->items; i += p->s.m)
-        n += shard_item_rows(p->items, p->per, p->rows, i);
+        n += shard_item_rows(p->per, p->rows, i);
     return n;
 }
 
@@ -233,7 +232,7 @@ int shard_merge(const char *const *paths, unsigned n, FILE *out)
     fwrite(pt[0].header, 1, line_len(pt[0].header), out);
     for (i = 0; i < pt[0].items; i++) {
         part_t *p = by_k[i % pt[0].s.m];
-        for (r = shard_item_rows(p->items, p->per, p->rows, i); r; r--) {
+        for (r = shard_item_rows(p->per, p->rows, i); r; r--) {
             size_t len = line_len(p->next);
             fwrite(p->next, 1, len, out);
             p->next += len;

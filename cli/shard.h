@@ -38,9 +38,9 @@ static inline bool shard_has(const shard_t *s, unsigned i)
     return i % s->m == s->k;
 }
 
-/* The rows item i of a sweep of `items` items, `per` rows each, `rows` in
- * all, writes. */
-unsigned shard_item_rows(unsigned items, unsigned per, unsigned rows, unsigned i);
+/* The rows item i writes in a sweep of `rows` rows, `per` to an item (the
+ * last item may write fewer). */
+unsigned shard_item_rows(unsigned per, unsigned rows, unsigned i);
 
 /* The tag line of shard s (ending in "\n"). */
 void shard_write_tag(FILE *out, const shard_t *s, unsigned items, unsigned per, unsigned rows,
