@@ -5,6 +5,8 @@
 #   JOBS=2 processes for the sweeps; PLOTS_ONLY=1 to redraw from existing CSVs;
 #   ESTIMATE_ONLY=1 to print the expected wall time and stop.
 # Every seed, grid, window and engine comes from tools/figures/params.sh.
+# Figs. 3, 4 and 6 draw error bars when their CSV has error columns (sweep
+# and leaving run with --replicas or --batches), plain points when not.
 # Before the runs it prints their expected wall time, from a short
 # calibration run of each phase (about 1/30 of quick's work, 1/2000 of
 # paper's) scaled by the work of the real one.
@@ -137,14 +139,53 @@ step "Figs. 8, 8b: Langevin, $LGV_STEPS steps per point, and the stationary answ
 fi
 
 step "plots"
-# Fig. 6's fit lines, as gnuplot assignments b0=..;A0=.. (f = 0, 0.01, 0.3, 1).
-fits=$(awk -F'[ =:;]+' '/^# fit f=/ {
-        k = ($4 == "0") ? 0 : ($4 == "0.01") ? 1 : ($4 == "0.3") ? 2 : 3
-        for (i = 5; i < NF; i++) {
-            if ($i == "b" && !("b" k in seen)) { printf "b%d=%s;", k, $(i + 1); seen["b" k] = 1 }
-            if ($i == "A" && !("A" k in seen)) { printf "A%d=%s;", k, $(i + 1); seen["A" k] = 1 }
+# Fig. 6's fit lines, as gnuplot assignments b0=..;be0=..;A0=.. (f = 0, 0.01,
+# 0.3, 1; be the standard error of b). Each value is the first b= or A= after
+# `# fit f=`, in the part of the line before `paper:` (the paper's b and A,
+# which a line without a fit still prints), and be the number after the
+# `+-` that follows b's value. Both forms of the line are read:
+#   # fit f=0: b=1.8012 +- 0.0300 A=0.061 (6 points with n_bar > 10); paper: ...
+#   # fit f=0: b=1.8012 +- 0.0300 A=0.0611 +- 0.0021 chi2/dof=1.23 (6 points ...,
+#     weighted); paper: ...
+# Only numbers are passed on; a missing one stays undefined (NaN in fig6.gp).
+fits=$(awk '/^# fit f=/ {
+        s = $0
+        sub(/paper:.*/, "", s)
+        f = substr(s, 9)
+        sub(/:.*/, "", f)
+        k = (f == "0") ? 0 : (f == "0.01") ? 1 : (f == "0.3") ? 2 : (f == "1") ? 3 : -1
+        if (k < 0 || k in seen) next
+        seen[k] = 1
+        num = "^[-+]?[0-9.]+([eE][-+]?[0-9]+)?$"
+        n = split(s, t, " ")
+        gotb = gotA = 0
+        for (i = 1; i <= n; i++) {
+            if (!gotb && t[i] ~ /^b=/) {
+                gotb = 1
+                v = substr(t[i], 3)
+                if (v ~ num) printf "b%d=%s;", k, v
+                if (i + 2 <= n && t[i + 1] == "+-" && t[i + 2] ~ num) printf "be%d=%s;", k, t[i + 2]
+            }
+            if (!gotA && t[i] ~ /^A=/) {
+                gotA = 1
+                v = substr(t[i], 3)
+                if (v ~ num) printf "A%d=%s;", k, v
+            }
         }
     }' "$R/leaving.csv")
+# The error columns of sweep.csv (J_err, S_err: sweep --replicas or
+# --batches) and leaving.csv (T_leaving_err), found by name in the header;
+# 0 when the file has none, and the figure draws plain points.
+errcol() {
+    if [ -f "$1" ]; then
+        awk -F, -v name="$2" 'NR == 1 { c = 0; for (i = 1; i <= NF; i++) if ($i == name) { c = i; break }
+                                        print c; exit }' "$1"
+    else
+        echo 0
+    fi
+}
+errcols="J_err_col=$(errcol "$R/sweep.csv" J_err); S_err_col=$(errcol "$R/sweep.csv" S_err);"
+errcols="$errcols T_err_col=$(errcol "$R/leaving.csv" T_leaving_err);"
 # Fig. 7's branches as separate line blocks (a blank line where N jumps):
 # free-flow n = 0, and stable and unstable each split at n = 10, where alpha
 # jumps, since a stable point below 10 and one above can share an N.
@@ -161,7 +202,7 @@ for f in $FP_F; do
 done
 for fig in fig3 fig4 fig5 fig6 fig7 fig8 fig8b; do
     for term in png svg; do
-        gnuplot -e "R='$R'; OUT='$D/$fig.$term'; TERM='$term'; $fits \
+        gnuplot -e "R='$R'; OUT='$D/$fig.$term'; TERM='$term'; $fits $errcols \
             ea=$DIAG_A_EVERY; eb=$DIAG_B_EVERY; t0a=$DIAG_A_BURN; t0b=$DIAG_B_BURN; \
             ra='$DIAG_A_RHO'; rb='$DIAG_B_RHO'; scale='$SCALE'" \
             "$G/common.gp" "$G/$fig.gp"
