@@ -6,6 +6,7 @@
 #include "aj_err.h"
 #include "cli.h"
 #include "cmds.h"
+#include "errbar.h"
 #include "fit.h"
 #include "jobs.h"
 #include "port.h"
@@ -29,6 +30,7 @@ static const cli_flag_t flags[] = {
     SCAOPT_FLAG_BURN,
     {"seed", "n", "1", "seed from which each point's seed is derived"},
     JOBS_FLAG,
+    EB_FLAGS,
     {NULL, NULL, NULL, NULL}};
 
 static const cli_flag_t *const tables[] = {flags, scaopt_engine_flags, NULL};
@@ -38,7 +40,10 @@ static const cli_cmd_t leaving_cmd = {
     "Runs the SCA from the pbc initial condition (a full block in the middle,\n"
     "L = (N + 20) / 2) at every (f, N), f outer and N inner, and prints CSV:\n"
     "  N,f,engine,n_bar,T_leaving,leaving_events\n"
-    "(T_leaving = window MCS per leaving event, empty when there was none). Then,\n"
+    "(T_leaving = window MCS per leaving event, empty when there was none), and\n"
+    "with --replicas R or --batches B the columns replicas,batches,n_bar_err,\n"
+    "T_leaving_err (standard errors; n_bar and T_leaving then pool the counts of\n"
+    "the R runs, replica r seeded as in antjam sweep --replicas). Then,\n"
     "for each f, a comment line with the least-squares fit of ln T_leaving against\n"
     "ln n_bar over the points with n_bar > 10:\n"
     "  # fit f=0: b=1.80 +- 0.03 A=0.061 (6 points); paper: b=1.85 A=0.0526\n"
@@ -50,46 +55,63 @@ static const cli_cmd_t leaving_cmd = {
 
 typedef struct {
     scaopt_t o; /* Q, q, mcs, burn, seed, engine, init pbc; N, L, f per point */
+    eb_plan_t eb; /* --replicas, --batches */
     uint16_t N[LV_MAX_N];
     prob_t f[LV_MAX_F];
     unsigned nn, nf;
     double n_bar[LV_MAX_N * LV_MAX_F], T[LV_MAX_N * LV_MAX_F];
+    double T_err[LV_MAX_N * LV_MAX_F]; /* 0: none */
 } leaving_t;
+
+static const int eb_which[] = {EB_N, EB_T, EB_OBS};
 
 static void run_point(void *ctx, unsigned i, const aj_out_t *out)
 {
     static eng_t e;
-    const sca_t *s = eng_sca(&e);
     const leaving_t *w = ctx;
     uint16_t N = w->N[i % w->nn];
+    scaopt_t pt = w->o;
+    sca_counts_t c;
+    eb_acc_t acc;
     aj_ratio_t r;
-    scaopt_run_point(&e, &w->o, w->f[i / w->nn], (uint16_t)((N + 20u) / 2u), N);
-    fmt_u64(out, s->p.N);
+    pt.p.f = w->f[i / w->nn];
+    pt.p.L = (uint16_t)((N + 20u) / 2u);
+    pt.p.N = N;
+    pt.p.seed = scaopt_point_seed(w->o.p.seed, N, pt.p.f);
+    eb_run_point(&e, &pt, &w->eb, &c, &acc);
+    fmt_u64(out, N);
     fmt_char(out, ',');
-    rec_prob(out, s->p.f);
+    rec_prob(out, pt.p.f);
     fmt_char(out, ',');
     fmt_str(out, eng_name(w->o.engine));
     fmt_char(out, ',');
-    sca_n_bar(&s->c, &r);
+    sca_n_bar(&c, &r);
     fmt_ratio_trim(out, r.num, r.den, 9);
     fmt_char(out, ',');
-    sca_T_leaving(&s->c, &r);
+    sca_T_leaving(&c, &r);
     if (r.den)
         fmt_ratio_trim(out, r.num, r.den, 9);
     fmt_char(out, ',');
-    fmt_u64(out, s->c.leaving_events);
+    fmt_u64(out, c.leaving_events);
+    if (eb_on(&w->eb))
+        eb_columns(out, &w->eb, &acc, eb_which);
     fmt_char(out, '\n');
 }
 
-/* Keep each row's n_bar and T_leaving for the fit (T 0: none). */
+/* Keep each row's n_bar, T_leaving and T_leaving_err for the fit (T 0:
+ * none; T_err 0: none). */
 static void keep(void *ctx, unsigned i, const char *line)
 {
     leaving_t *w = ctx;
-    double N, f;
-    w->T[i] = 0;
-    w->n_bar[i] = 0;
+    double N, f, nerr;
+    unsigned long ev, rep, bat;
+    w->T[i] = w->n_bar[i] = w->T_err[i] = 0;
     if (sscanf(line, "%lf,%lf,%*[a-z-],%lf,%lf", &N, &f, &w->n_bar[i], &w->T[i]) < 4)
         w->T[i] = 0;
+    else if (eb_on(&w->eb) &&
+             sscanf(line, "%*[^,],%*[^,],%*[^,],%*[^,],%*[^,],%lu,%lu,%lu,%lf,%lf", &ev, &rep,
+                    &bat, &nerr, &w->T_err[i]) < 5)
+        w->T_err[i] = 0;
 }
 
 static double prob_d(prob_t p)
@@ -174,7 +196,10 @@ int cmd_leaving(int argc, char **argv)
     w.o.p.L = (uint16_t)((w.N[0] + 20u) / 2u);
     if ((err = sca_validate(&w.o.p)) != AJ_OK)
         return cli_fail(&a, NULL, "%s", aj_strerror(err));
-    printf("N,f,engine,n_bar,T_leaving,leaving_events\n");
+    if ((err = eb_parse(&a, w.o.mcs, &w.eb)))
+        return err;
+    printf("N,f,engine,n_bar,T_leaving,leaving_events%s\n",
+           eb_on(&w.eb) ? ",replicas,batches,n_bar_err,T_leaving_err" : "");
     fflush(stdout);
     status = jobs_run_lines(w.nn * w.nf, jobs, run_point, &w, keep);
     if (status == 0)

@@ -8,6 +8,7 @@
 #include "aj_err.h"
 #include "cli.h"
 #include "cmds.h"
+#include "errbar.h"
 #include "jobs.h"
 #include "multispin.h"
 #include "parse.h"
@@ -15,6 +16,7 @@
 #include "record.h"
 #include "redopt.h"
 #include "scaopt.h"
+#include "shard.h"
 
 /* Distinct N for one L fit in 2L - 1 values; a --N list may repeat some. */
 #define SWEEP_MAX_N (2u * ANTJAM_MAX_L)
@@ -30,6 +32,11 @@ static const cli_flag_t point_flags[] = {
 
 static const cli_flag_t run_flags[] = {
     JOBS_FLAG,
+    EB_FLAGS,
+    {"shard", "k/m", NULL,
+     "run only part k of m (k = 0 .. m-1: items k, k+m, ...), tagged for antjam merge"},
+    {"resume", "file", NULL,
+     "append to file the rows it does not yet have (a stopped run, same flags)"},
     {"model", "name", "sca",
      "sca (the cellular automaton), langevin (the Langevin equation, run) or "
      "stationary (its exact long-run answer)"},
@@ -80,6 +87,7 @@ static const cli_cmd_t sweep_cmd = {
 
 typedef struct {
     scaopt_t o;
+    eb_plan_t eb;   /* --replicas, --batches (the SCA only) */
     model_t model;
     uint64_t gamma_e9, dt_e9, steps; /* the reduced model's */
     uint16_t L[SWEEP_MAX_N], N[SWEEP_MAX_N];
@@ -87,15 +95,43 @@ typedef struct {
     unsigned nn, nf;
 } sweep_t;
 
+/* The observables with error columns, in the CSV's order. */
+static const int eb_which[] = {EB_J, EB_V, EB_S, EB_N, EB_T, EB_OBS};
+static const char *const eb_names[] = {"J", "v", "S", "n_bar", "T_leaving", NULL};
+
+/* The SCA's parameters at point i of the grid, f outer and N inner, its
+ * seed derived. */
+static void sca_at(const sweep_t *w, unsigned i, sca_params_t *p)
+{
+    unsigned in = i % w->nn;
+    *p = w->o.p;
+    p->f = w->f[i / w->nn];
+    p->L = w->L[in];
+    p->N = w->N[in];
+    p->seed = scaopt_point_seed(w->o.p.seed, p->N, p->f);
+}
+
+/* One row of the SCA: its values, then the error columns when asked for. */
+static void sca_row(const aj_out_t *out, const sweep_t *w, const sca_params_t *p, bool ms,
+                    const sca_counts_t *c, const eb_acc_t *acc)
+{
+    rec_csv_values(out, p, w->o.engine, ms, w->o.burn, c);
+    if (eb_on(&w->eb))
+        eb_columns(out, &w->eb, acc, eb_which);
+    fmt_char(out, '\n');
+}
+
 /* Point i of the grid, f outer and N inner. */
 static void run_point(void *ctx, unsigned i, const aj_out_t *out)
 {
     static eng_t e;
-    const sca_t *s = eng_sca(&e);
     const sweep_t *w = ctx;
-    unsigned in = i % w->nn;
-    scaopt_run_point(&e, &w->o, w->f[i / w->nn], w->L[in], w->N[in]);
-    rec_csv_row(out, &s->p, w->o.engine, w->o.burn, &s->c);
+    scaopt_t pt = w->o;
+    sca_counts_t total;
+    eb_acc_t acc;
+    sca_at(w, i, &pt.p);
+    eb_run_point(&e, &pt, &w->eb, &total, &acc);
+    sca_row(out, w, &pt.p, false, &total, &acc);
 }
 
 /* The multispin engine's word wi: points MS_SLOTS wi .. (the last word may
@@ -107,40 +143,35 @@ static unsigned word_rows(void *ctx, unsigned wi)
     return n - first < MS_SLOTS ? n - first : MS_SLOTS;
 }
 
+/* The seed of word wi: its first point's with f + 2^32 (never a point's own
+ * f), so the pick stream is not any slot's initial-condition stream. */
+static uint64_t word_seed(const sweep_t *w, unsigned wi)
+{
+    sca_params_t p;
+    sca_at(w, wi * MS_SLOTS, &p);
+    return scaopt_point_seed(w->o.p.seed, p.N, (uint64_t)p.f + 0x100000000ull);
+}
+
 /* Word wi of the grid on the multispin engine: one row per slot, in point order. */
 static void run_word(void *ctx, unsigned wi, const aj_out_t *out)
 {
     static ms_t m;
     static sca_params_t p[MS_SLOTS];
+    static sca_counts_t total[MS_SLOTS];
+    static eb_acc_t acc[MS_SLOTS];
     const sweep_t *w = ctx;
-    unsigned first = wi * MS_SLOTS, ns = word_rows(ctx, wi), s;
-    uint64_t k, seed;
-    sca_counts_t c;
-    for (s = 0; s < ns; s++) {
-        unsigned i = first + s, in = i % w->nn;
-        p[s] = w->o.p;
-        p[s].f = w->f[i / w->nn];
-        p[s].L = w->L[in];
-        p[s].N = w->N[in];
-        p[s].seed = scaopt_point_seed(w->o.p.seed, p[s].N, p[s].f);
-    }
-    /* The word's seed: its first point's with f + 2^32 (never a point's own
-     * f), so the pick stream is not any slot's initial-condition stream. */
-    seed = scaopt_point_seed(w->o.p.seed, p[0].N, (uint64_t)p[0].f + 0x100000000ull);
-    if (ms_init(&m, p[0].L, seed, p, ns) != AJ_OK) {
+    unsigned ns = word_rows(ctx, wi), s;
+    uint64_t seed = word_seed(w, wi);
+    for (s = 0; s < ns; s++)
+        sca_at(w, wi * MS_SLOTS + s, &p[s]);
+    if (eb_run_word(&m, p[0].L, seed, p, ns, w->o.burn, w->o.mcs, &w->eb, total, acc)) {
         /* every point was validated, all at one L: a harness bug */
         fprintf(stderr, "antjam: internal error: ms_init refused validated parameters\n");
         port_exit(CLI_EXIT_FAIL);
     }
-    for (k = 0; k < w->o.burn; k++)
-        ms_mcs(&m);
-    ms_reset_counts(&m);
-    for (k = 0; k < w->o.mcs; k++)
-        ms_mcs(&m);
     for (s = 0; s < ns; s++) {
-        ms_counts(&m, s, &c);
         p[s].seed = seed;
-        rec_csv_row_ms(out, &p[s], w->o.burn, &c);
+        sca_row(out, w, &p[s], true, &total[s], &acc[s]);
     }
 }
 
@@ -297,7 +328,8 @@ static int rho_range(const cli_args_t *a, sweep_t *w)
 /* --model and the flags that belong to one model only. */
 static int parse_model(const cli_args_t *a, sweep_t *w)
 {
-    static const char *const sca_only[4] = {"mcs", "burn", "init", "engine"};
+    static const char *const sca_only[6] = {"mcs", "burn", "init", "engine", "replicas",
+                                            "batches"};
     const char *name = cli_text(a, "model");
     unsigned i;
     int err;
@@ -315,7 +347,7 @@ static int parse_model(const cli_args_t *a, sweep_t *w)
                             "only with --model langevin or stationary");
         return AJ_OK;
     }
-    for (i = 0; i < 4; i++)
+    for (i = 0; i < 6; i++)
         if (cli_given(a, sca_only[i]))
             return cli_fail(a, sca_only[i], "only with --model sca");
     if (w->model == MODEL_STATIONARY && (cli_given(a, "dt") || cli_given(a, "steps")))
@@ -325,17 +357,169 @@ static int parse_model(const cli_args_t *a, sweep_t *w)
     return redopt_run(a, &w->dt_e9, &w->steps);
 }
 
+/* The parameter columns row r of item it would start with, each followed
+ * by its comma: what --resume checks a kept row against. */
+static void row_params(const sweep_t *w, unsigned it, unsigned r, const aj_out_t *o)
+{
+    lgv_params_t lp;
+    sca_params_t p;
+    sca_counts_t c;
+    char row[512];
+    fmt_buf_t b;
+    aj_out_t ro;
+    unsigned i, commas;
+    if (w->model != MODEL_SCA) {
+        reduced_at(w, it, &lp);
+        reduced_columns(o, w, &lp);
+        if (w->model == MODEL_LANGEVIN) {
+            rec_e9(o, w->dt_e9);
+            fmt_char(o, ',');
+            fmt_u64(o, w->steps);
+            fmt_char(o, ',');
+            fmt_u64(o, lp.seed);
+            fmt_char(o, ',');
+        }
+        return;
+    }
+    /* The SCA's row with no counts but its MCS, up to the engine column. */
+    sca_at(w, w->o.multispin ? it * MS_SLOTS + r : it, &p);
+    if (w->o.multispin)
+        p.seed = word_seed(w, it);
+    sca_counts_copy(&c, &(sca_counts_t){0});
+    c.mcs = w->o.mcs * w->eb.replicas;
+    fmt_buf_init(&b, &ro, row, sizeof row);
+    rec_csv_values(&ro, &p, w->o.engine, w->o.multispin, w->o.burn, &c);
+    for (i = commas = 0; row[i] && commas < 11u; i++) {
+        fmt_char(o, row[i]);
+        commas += row[i] == ',';
+    }
+}
+
+/* What runs: the sweep's items (points, or multispin words), or the shard's. */
+typedef struct {
+    sweep_t *w;
+    unsigned items;     /* the whole sweep's */
+    shard_t sh;         /* 0/1 without --shard */
+    unsigned skip;      /* the shard's items already done (--resume) */
+    jobs_point_fn run;  /* one item */
+} plan_t;
+
+/* The sweep's item of the j-th item this run prints. */
+static unsigned plan_item(const plan_t *pl, unsigned j)
+{
+    return pl->sh.k + (pl->skip + j) * pl->sh.m;
+}
+
+/* The items of the shard. */
+static unsigned plan_count(const plan_t *pl)
+{
+    return pl->items > pl->sh.k ? (pl->items - pl->sh.k - 1u) / pl->sh.m + 1u : 0u;
+}
+
+static unsigned item_rows(const plan_t *pl, unsigned it)
+{
+    return pl->w->model == MODEL_SCA && pl->w->o.multispin ? word_rows(pl->w, it) : 1u;
+}
+
+static void plan_run(void *ctx, unsigned j, const aj_out_t *out)
+{
+    const plan_t *pl = ctx;
+    pl->run(pl->w, plan_item(pl, j), out);
+}
+
+static unsigned plan_rows(void *ctx, unsigned j)
+{
+    const plan_t *pl = ctx;
+    return item_rows(pl, plan_item(pl, j));
+}
+
+static bool plan_row_ok(void *ctx, unsigned j, unsigned r, const char *line, size_t len)
+{
+    const plan_t *pl = ctx;
+    char want[512];
+    fmt_buf_t b;
+    aj_out_t o;
+    size_t n;
+    fmt_buf_init(&b, &o, want, sizeof want);
+    row_params(pl->w, plan_item(pl, j), r, &o);
+    n = strlen(want);
+    return len >= n && memcmp(line, want, n) == 0;
+}
+
+/* The CSV header, and before it the tag of a shard, into head. */
+static int plan_head(const cli_args_t *a, const plan_t *pl, char *head, size_t size)
+{
+    static const char *const not_in_key[] = {"jobs", "shard", "resume", NULL};
+    static char key[4096];
+    fmt_buf_t b;
+    aj_out_t o;
+    size_t n = 0;
+    unsigned per = item_rows(pl, 0), rows = 0, i;
+    if (cli_given(a, "shard")) {
+        for (i = 0; i < pl->items; i++)
+            rows += item_rows(pl, i);
+        if (shard_key(a, not_in_key, key, sizeof key) ||
+            shard_tag(head, size, &pl->sh, pl->items, per, rows, key))
+            return cli_fail(a, "shard", "the flags are too long for a shard's tag line");
+        n = strlen(head);
+    }
+    fmt_buf_init(&b, &o, head + n, (unsigned)(size - n));
+    switch (pl->w->model) {
+    case MODEL_LANGEVIN: fmt_str(&o, "L,N,rho,f,Q,q,Gamma,dt,steps,seed,n_bar,J"); break;
+    case MODEL_STATIONARY: fmt_str(&o, "L,N,rho,f,Q,q,Gamma,n_bar,J,n_bar_err"); break;
+    default:
+        rec_csv_names(&o);
+        if (eb_on(&pl->w->eb))
+            eb_header(&o, eb_names);
+    }
+    fmt_char(&o, '\n');
+    return AJ_OK;
+}
+
+/* --shard and --resume into the plan; the head printed unless the resumed
+ * file has it. */
+static int plan_start(const cli_args_t *a, plan_t *pl)
+{
+    static char head[8192];
+    char msg[160];
+    shard_run_t run;
+    bool fresh = true;
+    int err;
+    pl->sh.k = 0;
+    pl->sh.m = 1;
+    pl->skip = 0;
+    if (cli_given(a, "shard") && shard_parse(cli_text(a, "shard"), &pl->sh, msg, sizeof msg))
+        return cli_fail(a, "shard", "%s", msg);
+    if ((err = plan_head(a, pl, head, sizeof head)))
+        return err;
+    if (cli_given(a, "resume")) {
+        unsigned done;
+        run.head = head;
+        run.items = plan_count(pl);
+        run.rows = plan_rows;
+        run.row_ok = plan_row_ok;
+        run.ctx = pl;
+        if (shard_resume(cli_text(a, "resume"), &run, &done, &fresh))
+            return CLI_EXIT_FAIL;
+        pl->skip = done;
+    }
+    if (fresh)
+        fputs(head, stdout);
+    return AJ_OK;
+}
+
 int cmd_sweep(int argc, char **argv)
 {
     static sweep_t w;
+    static plan_t pl;
     cli_args_t a;
     unsigned jobs;
-    aj_out_t out = {port_put, NULL};
     int err = cli_parse(&a, &sweep_cmd, argc, argv);
     if (err)
         return err == CLI_HELP ? CLI_OK : err;
     w.nn = w.nf = 0;
-    if ((err = parse_model(&a, &w)) || (err = scaopt_parse_ms(&a, &w.o, true)) || (err = scaopt_f_list(&a, w.f, SWEEP_MAX_F, &w.nf)))
+    if ((err = parse_model(&a, &w)) || (err = scaopt_parse_ms(&a, &w.o, true)) ||
+        (err = scaopt_f_list(&a, w.f, SWEEP_MAX_F, &w.nf)))
         return err;
     if (cli_given(&a, "N") && cli_given(&a, "rho"))
         return cli_fail(&a, "rho", "cannot be used with --N (give one of them)");
@@ -343,24 +527,20 @@ int cmd_sweep(int argc, char **argv)
         return cli_fail(&a, "init", "pbc without --L gives each point its own L, and "
                                     "--engine multispin runs all points at one L: give --L");
     if ((err = cli_given(&a, "N") ? cli_list(&a, "N", n_item, &w) : rho_range(&a, &w)) ||
-        (err = jobs_count(&a, &jobs)))
+        (err = jobs_count(&a, &jobs)) || (err = eb_parse(&a, w.o.mcs, &w.eb)))
         return err;
 
+    pl.w = &w;
+    pl.items = w.nn * w.nf;
     switch (w.model) {
-    case MODEL_LANGEVIN:
-        fmt_str(&out, "L,N,rho,f,Q,q,Gamma,dt,steps,seed,n_bar,J\n");
-        return jobs_run(w.nn * w.nf, jobs, run_langevin, &w);
-    case MODEL_STATIONARY:
-        fmt_str(&out, "L,N,rho,f,Q,q,Gamma,n_bar,J,n_bar_err\n");
-        return jobs_run(w.nn * w.nf, jobs, run_stationary, &w);
+    case MODEL_LANGEVIN: pl.run = run_langevin; break;
+    case MODEL_STATIONARY: pl.run = run_stationary; break;
     default:
-        if (w.o.multispin) {
-            unsigned n = w.nn * w.nf;
-            rec_csv_header(&out);
-            return jobs_run_rows((n + MS_SLOTS - 1u) / MS_SLOTS, jobs, run_word, &w,
-                                 word_rows);
-        }
-        rec_csv_header(&out);
-        return jobs_run(w.nn * w.nf, jobs, run_point, &w);
+        pl.run = w.o.multispin ? run_word : run_point;
+        if (w.o.multispin)
+            pl.items = (pl.items + MS_SLOTS - 1u) / MS_SLOTS;
     }
+    if ((err = plan_start(&a, &pl)))
+        return err;
+    return jobs_run_rows(plan_count(&pl) - pl.skip, jobs, plan_run, &pl, plan_rows);
 }

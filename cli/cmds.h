@@ -9,6 +9,7 @@ int cmd_sca(int argc, char **argv);
 int cmd_sweep(int argc, char **argv);
 int cmd_diagram(int argc, char **argv);
 int cmd_leaving(int argc, char **argv);
+int cmd_merge(int argc, char **argv);
 int cmd_rng(int argc, char **argv);
 int cmd_langevin(int argc, char **argv);
 int cmd_map(int argc, char **argv);

@@ -1,7 +1,11 @@
-/* errbar.c - means and standard errors of the sweep's observables. */
+/* errbar.c - means and standard errors of the sweep's observables, and the
+ * replicas and batches of a point that give them. */
 #include "errbar.h"
 #include <math.h>
+#include <stdio.h>
+#include "aj_err.h"
 #include "report.h"
+#include "rng.h"
 
 static double value(const aj_ratio_t *r)
 {
@@ -50,4 +54,176 @@ double eb_se(const eb_acc_t *a, int which)
 {
     unsigned n = a->n[which];
     return n < 2u ? NAN : sqrt(a->m2[which] / (n - 1u) / n);
+}
+
+int eb_parse(const cli_args_t *a, uint64_t mcs, eb_plan_t *pl)
+{
+    static const char *const names[2] = {"replicas", "batches"};
+    uint64_t v[2];
+    unsigned i;
+    int err;
+    for (i = 0; i < 2; i++) {
+        if ((err = cli_u64(a, names[i], cli_text(a, names[i]), EB_MAX, &v[i])))
+            return err;
+        if (v[i] == 0)
+            return cli_fail(a, names[i], "at least 1 is needed (got '0')");
+    }
+    if (v[0] > 1u && v[1] > 1u)
+        return cli_fail(a, "batches", "cannot be used with --replicas (the errors come from "
+                                      "one or the other: give one)");
+    if (v[1] > mcs)
+        return cli_fail(a, "batches", "more batches than MCS in the window (%llu > --mcs %llu)",
+                        (unsigned long long)v[1], (unsigned long long)mcs);
+    pl->replicas = (unsigned)v[0];
+    pl->batches = (unsigned)v[1];
+    return AJ_OK;
+}
+
+uint64_t eb_replica_seed(uint64_t seed, unsigned r)
+{
+    return r ? rng_derive(seed, r, 1ull << 34) >> 1 : seed;
+}
+
+/* total += c, counter by counter. */
+static void counts_add(sca_counts_t *total, const sca_counts_t *c)
+{
+    total->mcs += c->mcs;
+    total->moves += c->moves;
+    total->flux_events += c->flux_events;
+    total->leaving_events += c->leaving_events;
+    total->n_sum += c->n_sum;
+    total->s_sum += c->s_sum;
+    total->cluster_sum += c->cluster_sum;
+    total->size_sum += c->size_sum;
+}
+
+static void counts_zero(sca_counts_t *c)
+{
+    static const sca_counts_t zero;
+    sca_counts_copy(c, &zero);
+}
+
+/* The end of batch b of pl's batches in a window of mcs MCS. */
+static uint64_t batch_end(const eb_plan_t *pl, uint64_t mcs, unsigned b)
+{
+    return mcs / pl->batches * (b + 1u) + mcs % pl->batches * (b + 1u) / pl->batches;
+}
+
+/* A window that has ended: its counts into the total, and, with replicas,
+ * its observables as one estimate. */
+static void window_done(const eb_plan_t *pl, const sca_counts_t *c, unsigned N,
+                        sca_counts_t *total, eb_acc_t *acc)
+{
+    double x[EB_OBS];
+    counts_add(total, c);
+    if (pl->replicas > 1u) {
+        eb_observables(c, N, x);
+        eb_add(acc, x);
+    }
+}
+
+/* A batch that has ended (counts now, then at its start): with batches, its
+ * observables as one estimate. */
+static void batch_done(const eb_plan_t *pl, const sca_counts_t *now, const sca_counts_t *then,
+                       unsigned N, eb_acc_t *acc)
+{
+    sca_counts_t d;
+    double x[EB_OBS];
+    if (pl->batches < 2u)
+        return;
+    sca_counts_diff(&d, now, then);
+    eb_observables(&d, N, x);
+    eb_add(acc, x);
+}
+
+void eb_run_point(eng_t *e, const scaopt_t *o, const eb_plan_t *pl, sca_counts_t *total,
+                  eb_acc_t *acc)
+{
+    scaopt_t pt = *o;
+    sca_counts_t then;
+    unsigned r, b;
+    uint64_t k;
+    counts_zero(total);
+    eb_clear(acc);
+    for (r = 0; r < pl->replicas; r++) {
+        const sca_t *s = eng_sca(e);
+        pt.p.seed = eb_replica_seed(o->p.seed, r);
+        scaopt_start(e, &pt);
+        counts_zero(&then);
+        for (k = 0, b = 0; b < pl->batches; b++) {
+            for (; k < batch_end(pl, o->mcs, b); k++)
+                eng_mcs(e);
+            batch_done(pl, &s->c, &then, o->p.N, acc);
+            sca_counts_copy(&then, &s->c);
+        }
+        window_done(pl, &s->c, o->p.N, total, acc);
+    }
+}
+
+int eb_run_word(ms_t *m, uint16_t L, uint64_t seed, const sca_params_t *p, unsigned ns,
+                uint64_t burn, uint64_t mcs, const eb_plan_t *pl, sca_counts_t *total,
+                eb_acc_t *acc)
+{
+    static sca_params_t rp[MS_SLOTS];
+    static sca_counts_t then[MS_SLOTS];
+    sca_counts_t c;
+    unsigned r, b, s;
+    uint64_t k;
+    for (s = 0; s < ns; s++) {
+        counts_zero(&total[s]);
+        eb_clear(&acc[s]);
+    }
+    for (r = 0; r < pl->replicas; r++) {
+        for (s = 0; s < ns; s++) {
+            rp[s] = p[s];
+            rp[s].seed = eb_replica_seed(p[s].seed, r);
+            counts_zero(&then[s]);
+        }
+        if (ms_init(m, L, eb_replica_seed(seed, r), rp, ns) != AJ_OK)
+            return -1;
+        for (k = 0; k < burn; k++)
+            ms_mcs(m);
+        ms_reset_counts(m);
+        for (k = 0, b = 0; b < pl->batches; b++) {
+            for (; k < batch_end(pl, mcs, b); k++)
+                ms_mcs(m);
+            for (s = 0; s < ns && pl->batches > 1u; s++) {
+                ms_counts(m, s, &c);
+                batch_done(pl, &c, &then[s], p[s].N, &acc[s]);
+                sca_counts_copy(&then[s], &c);
+            }
+        }
+        for (s = 0; s < ns; s++) {
+            ms_counts(m, s, &c);
+            window_done(pl, &c, p[s].N, &total[s], &acc[s]);
+        }
+    }
+    return 0;
+}
+
+void eb_header(const aj_out_t *o, const char *const *names)
+{
+    fmt_str(o, ",replicas,batches");
+    for (; *names; names++) {
+        fmt_char(o, ',');
+        fmt_str(o, *names);
+        fmt_str(o, "_err");
+    }
+}
+
+void eb_columns(const aj_out_t *o, const eb_plan_t *pl, const eb_acc_t *acc, const int *which)
+{
+    char buf[32];
+    fmt_char(o, ',');
+    fmt_u64(o, pl->replicas);
+    fmt_char(o, ',');
+    fmt_u64(o, pl->batches);
+    for (; *which != EB_OBS; which++) {
+        double se = eb_se(acc, *which);
+        fmt_char(o, ',');
+        if (!isnan(se)) {
+            snprintf(buf, sizeof buf, "%.6g", se);
+            fmt_str(o, buf);
+        }
+    }
 }

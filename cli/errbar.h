@@ -1,6 +1,7 @@
 /* errbar.h - error bars for the sweep's observables: the mean and standard
  * error of independent estimates, from independent runs (replicas) or from
- * the batches of one run (batch means).
+ * the batches of one run (batch means); the runs of one point that give
+ * them (--replicas, --batches) and their CSV columns.
  *
  * The observables are those of report.h, J, v, S, n_bar and T_leaving, as
  * doubles from a window's counters. An estimate that is undefined (T_leaving
@@ -15,7 +16,14 @@
 #ifndef ERRBAR_H
 #define ERRBAR_H
 
+#include <stdbool.h>
+#include <stdint.h>
+#include "cli.h"
+#include "engine.h"
+#include "fmt.h"
+#include "multispin.h"
 #include "sca.h"
+#include "scaopt.h"
 
 enum { EB_J, EB_V, EB_S, EB_N, EB_T, EB_OBS };
 
@@ -37,5 +45,60 @@ void eb_add(eb_acc_t *a, const double x[EB_OBS]);
 /* The sample's standard error of the mean, sqrt(var / n) with the n - 1
  * variance; NaN with fewer than two estimates. */
 double eb_se(const eb_acc_t *a, int which);
+
+/* --replicas and --batches, the entries of a command's cli table. */
+#define EB_FLAGS                                                                          \
+    {"replicas", "R", "1",                                                                \
+     "independent runs per point: mean and standard error (the *_err columns)"},          \
+    {"batches", "B", "1", "batches of each point's window: batch-means standard errors"}
+
+/* The most replicas, and the most batches. */
+#define EB_MAX 10000u
+
+/* How a point is run for its error bars: replicas runs of batches batches
+ * each; one of the two is 1. Both 1: one run, no error columns. */
+typedef struct {
+    unsigned replicas, batches;
+} eb_plan_t;
+
+/* --replicas and --batches into *pl, checked against the window of mcs MCS
+ * (a batch needs at least one MCS): AJ_OK, or CLI_EXIT_USAGE with the
+ * message printed. Refused: 0, more than EB_MAX, both above 1. */
+int eb_parse(const cli_args_t *a, uint64_t mcs, eb_plan_t *pl);
+
+/* Whether the rows get error columns (replicas or batches above 1). */
+static inline bool eb_on(const eb_plan_t *pl)
+{
+    return pl->replicas > 1u || pl->batches > 1u;
+}
+
+/* The seed of replica r of a run seeded seed: seed itself for r = 0, so
+ * replica 0 is the run without --replicas; else rng_derive(seed, r, 2^34)
+ * less its top bit (2^34 is no point's f and no multispin word's). */
+uint64_t eb_replica_seed(uint64_t seed, unsigned r);
+
+/* The point o->p (L, N, f and its seed set) on e by pl: each replica from
+ * scaopt_start with its seed, its window cut into the batches. *total gets
+ * the counts summed over the replicas (the row's observables and counts),
+ * *acc the estimates the errors come from (each replica's or each batch's). */
+void eb_run_point(eng_t *e, const scaopt_t *o, const eb_plan_t *pl, sca_counts_t *total,
+                  eb_acc_t *acc);
+
+/* The multispin word of ns slots p[0 .. ns-1] (each with its point's seed)
+ * at lane length L, its pick stream seeded seed, by pl: burn MCS of burn-in,
+ * then a window of mcs MCS, per replica (seeds by eb_replica_seed, of the
+ * word's and each slot's) and batch. total[s] and acc[s] as eb_run_point's,
+ * for slot s. 0, or -1 when ms_init refuses the word. */
+int eb_run_word(ms_t *m, uint16_t L, uint64_t seed, const sca_params_t *p, unsigned ns,
+                uint64_t burn, uint64_t mcs, const eb_plan_t *pl, sca_counts_t *total,
+                eb_acc_t *acc);
+
+/* ",replicas,batches" and then ",<name>_err" for each name in names (NULL
+ * ends it): the columns eb_columns prints. */
+void eb_header(const aj_out_t *o, const char *const *names);
+
+/* ",R,B" and then the standard error of each observable in which (EB_OBS
+ * ends it), %.6g, empty when undefined (fewer than two estimates). */
+void eb_columns(const aj_out_t *o, const eb_plan_t *pl, const eb_acc_t *acc, const int *which);
 
 #endif

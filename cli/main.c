@@ -14,6 +14,7 @@ static const struct {
 } cmds[] = {
     {"sca", cmd_sca, "run the SCA once: stats lines and a summary, or JSON lines"},
     {"sweep", cmd_sweep, "run the SCA or the reduced model over a grid of rho (or N) and f: CSV"},
+    {"merge", cmd_merge, "the shards of one sweep (sweep --shard k/m) back into its CSV"},
     {"diagram", cmd_diagram, "the space-time diagram: column states every K MCS, a matrix"},
     {"leaving", cmd_leaving, "the PBC's leaving interval T_leaving over N and f, with a power-law fit"},
     {"rng", cmd_rng, "the random stream: decimal lines, or raw words for dieharder"},

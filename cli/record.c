@@ -135,7 +135,7 @@ static void value(const aj_out_t *o, col_t col, const run_t *run, bool json)
     }
 }
 
-void rec_csv_header(const aj_out_t *o)
+void rec_csv_names(const aj_out_t *o)
 {
     unsigned i;
     const char *sep = "";
@@ -145,10 +145,15 @@ void rec_csv_header(const aj_out_t *o)
             fmt_str(o, cols[i].name);
             sep = ",";
         }
+}
+
+void rec_csv_header(const aj_out_t *o)
+{
+    rec_csv_names(o);
     fmt_char(o, '\n');
 }
 
-static void csv_row(const aj_out_t *o, const run_t *r)
+static void csv_values(const aj_out_t *o, const run_t *r)
 {
     unsigned i;
     const char *sep = "";
@@ -158,21 +163,27 @@ static void csv_row(const aj_out_t *o, const run_t *r)
             value(o, cols[i].col, r, false);
             sep = ",";
         }
-    fmt_char(o, '\n');
+}
+
+void rec_csv_values(const aj_out_t *o, const sca_params_t *p, eng_kind_t eng, bool ms,
+                    uint64_t burn, const sca_counts_t *c)
+{
+    run_t run = {p, eng, burn, c, ms ? "multispin" : NULL, ms};
+    csv_values(o, &run);
 }
 
 void rec_csv_row_ms(const aj_out_t *o, const sca_params_t *p, uint64_t burn,
                     const sca_counts_t *c)
 {
-    run_t run = {p, ENG_SEQUENTIAL, burn, c, "multispin", true};
-    csv_row(o, &run);
+    rec_csv_values(o, p, ENG_SEQUENTIAL, true, burn, c);
+    fmt_char(o, '\n');
 }
 
 void rec_csv_row(const aj_out_t *o, const sca_params_t *p, eng_kind_t eng, uint64_t burn,
                  const sca_counts_t *c)
 {
-    run_t run = {p, eng, burn, c, NULL, false};
-    csv_row(o, &run);
+    rec_csv_values(o, p, eng, false, burn, c);
+    fmt_char(o, '\n');
 }
 
 void rec_json(const aj_out_t *o, const sca_params_t *p, eng_kind_t eng, uint64_t burn,

@@ -9,6 +9,7 @@
 #ifndef RECORD_H
 #define RECORD_H
 
+#include <stdbool.h>
 #include <stdint.h>
 #include "engine.h"
 #include "fmt.h"
@@ -26,6 +27,15 @@ void rec_e9(const aj_out_t *o, uint64_t v);
 /* The CSV header line: L,N,rho,f,Q,q,mcs,burn,seed,init,engine,J,v,S,n_bar,
  * T_leaving,flux_events,moves,leaving_events */
 void rec_csv_header(const aj_out_t *o);
+
+/* The header's names without the newline, for a caller that appends more. */
+void rec_csv_names(const aj_out_t *o);
+
+/* One row's values without the newline (rec_csv_row's with ms false,
+ * rec_csv_row_ms's with ms true, eng then unused), for a caller that appends
+ * more columns. */
+void rec_csv_values(const aj_out_t *o, const sca_params_t *p, eng_kind_t eng, bool ms,
+                    uint64_t burn, const sca_counts_t *c);
 
 /* One CSV row of a run of engine eng (T_leaving empty when there was no
  * leaving event). */

@@ -1,7 +1,11 @@
-/* shard.c - a sweep's parts: their tag, and merging them back in order. */
+/* shard.c - a sweep's parts: their tag and key, merging them back in order,
+ * and resuming a run that stopped. */
+#define _POSIX_C_SOURCE 200809L
 #include "shard.h"
 #include <stdlib.h>
 #include <string.h>
+#include <sys/types.h>
+#include <unistd.h>
 
 #define TAG "# antjam shard "
 
@@ -48,10 +52,12 @@ unsigned shard_item_rows(unsigned per, unsigned rows, unsigned i)
     return rows - first < per ? rows - first : per;
 }
 
-void shard_write_tag(FILE *out, const shard_t *s, unsigned items, unsigned per, unsigned rows,
-                     const char *key)
+int shard_tag(char *buf, size_t size, const shard_t *s, unsigned items, unsigned per,
+              unsigned rows, const char *key)
 {
-    fprintf(out, TAG "%u/%u items=%u per=%u rows=%u of: %s\n", s->k, s->m, items, per, rows, key);
+    int n = snprintf(buf, size, TAG "%u/%u items=%u per=%u rows=%u of:%s\n", s->k, s->m, items,
+                     per, rows, key);
+    return n < 0 || (size_t)n >= size ? -1 : 0;
 }
 
 typedef struct {
@@ -123,12 +129,12 @@ static int read_part(part_t *p)
         p->s.k >= p->s.m || strncmp(q, " items=", 7) || (q += 7, !whole(&q, ~0u, &p->items)) ||
         strncmp(q, " per=", 5) || (q += 5, !whole(&q, ~0u, &p->per)) || !p->per ||
         strncmp(q, " rows=", 6) || (q += 6, !whole(&q, ~0u, &p->rows)) ||
-        strncmp(q, " of: ", 5) || p->rows > (unsigned long long)p->items * p->per ||
+        strncmp(q, " of:", 4) || p->rows > (unsigned long long)p->items * p->per ||
         (p->items && p->rows <= (unsigned long long)(p->items - 1u) * p->per)) {
         fprintf(stderr, "antjam merge: %s: its shard tag is damaged\n", p->path);
         return 1;
     }
-    p->key = q + 5;
+    p->key = q + 4;
     p->key_len = line_len(p->key);
     if (!p->key_len || p->key[p->key_len - 1u] != '\n') {
         fprintf(stderr, "antjam merge: %s: nothing after its shard tag\n", p->path);
@@ -249,4 +255,129 @@ done:
     free(pt);
     free(by_k);
     return st;
+}
+
+int shard_key(const cli_args_t *a, const char *const *skip, char *buf, size_t size)
+{
+    size_t len = 0;
+    unsigned i;
+    buf[0] = '\0';
+    for (i = 0; i < a->n; i++) {
+        const char *name = a->flag[i]->name, *v = cli_text(a, name);
+        const char *const *k;
+        int n;
+        for (k = skip; *k && strcmp(*k, name); k++)
+            ;
+        if (*k || !v)
+            continue;
+        n = snprintf(buf + len, size - len, a->flag[i]->arg ? " --%s=%s" : " --%s", name, v);
+        if (n < 0 || (size_t)n >= size - len)
+            return -1;
+        for (; *(buf + len); len++)
+            if ((unsigned char)buf[len] < 0x20u || buf[len] == 0x7f)
+                buf[len] = '?';
+    }
+    return 0;
+}
+
+/* Whether the first len bytes of text are a start of head. */
+static bool head_start(const char *text, size_t len, const char *head)
+{
+    return len <= strlen(head) && memcmp(text, head, len) == 0;
+}
+
+/* Check what path holds against the run; the bytes to keep into *keep. */
+static int resume_scan(const char *path, const char *text, const shard_run_t *run,
+                       unsigned *done, size_t *keep)
+{
+    size_t hl = strlen(run->head), len = strlen(text);
+    const char *q;
+    unsigned j, r, nr, row = 0;
+    *done = 0;
+    *keep = 0;
+    if (len < hl) {
+        if (head_start(text, len, run->head))
+            return 0;
+        fprintf(stderr, "antjam sweep: --resume %s: its first lines are not this sweep's"
+                        " (other flags, or another file)\n", path);
+        return 1;
+    }
+    if (memcmp(text, run->head, hl)) {
+        fprintf(stderr, "antjam sweep: --resume %s: its first lines are not this sweep's"
+                        " (other flags, or another file)\n", path);
+        return 1;
+    }
+    q = text + hl;
+    *keep = hl;
+    for (j = 0; j < run->items; j++) {
+        nr = run->rows(run->ctx, j);
+        for (r = 0; r < nr; r++) {
+            size_t l = line_len(q);
+            if (!l || q[l - 1u] != '\n')
+                return 0; /* the item is incomplete: it runs again */
+            if (!run->row_ok(run->ctx, j, r, q, l - 1u)) {
+                fprintf(stderr, "antjam sweep: --resume %s: row %u after the header is not"
+                                " this sweep's (other flags?): %.*s\n",
+                        path, row + 1u, (int)(l - 1u < 60u ? l - 1u : 60u), q);
+                return 1;
+            }
+            q += l;
+            row++;
+        }
+        *keep = (size_t)(q - text);
+        ++*done;
+    }
+    if (*q) {
+        fprintf(stderr, "antjam sweep: --resume %s: it has more rows than this sweep\n", path);
+        return 1;
+    }
+    return 0;
+}
+
+int shard_resume(const char *path, const shard_run_t *run, unsigned *done, bool *fresh)
+{
+    FILE *f = fopen(path, "rb");
+    char *text;
+    size_t keep;
+    *done = 0;
+    *fresh = true;
+    if (!f) {
+        /* A new file: the whole run goes into it. */
+        if (!freopen(path, "wb", stdout)) {
+            fprintf(stderr, "antjam sweep: --resume %s: cannot create it\n", path);
+            return 1;
+        }
+        return 0;
+    }
+    fclose(f);
+    if (!(text = slurp(path))) {
+        fprintf(stderr, "antjam sweep: --resume %s: cannot read it\n", path);
+        return 1;
+    }
+    if (resume_scan(path, text, run, done, &keep)) {
+        free(text);
+        return 1;
+    }
+    *fresh = keep < strlen(run->head);
+    if (*fresh)
+        keep = 0;
+    if (keep < strlen(text)) {
+        /* Cut what runs again; rows complete but of an incomplete item too. */
+        f = fopen(path, "r+b");
+        if (!f || ftruncate(fileno(f), (off_t)keep) != 0) {
+            fprintf(stderr, "antjam sweep: --resume %s: cannot cut its last, incomplete"
+                            " rows\n", path);
+            if (f)
+                fclose(f);
+            free(text);
+            return 1;
+        }
+        fclose(f);
+    }
+    free(text);
+    if (!freopen(path, "ab", stdout)) {
+        fprintf(stderr, "antjam sweep: --resume %s: cannot append to it\n", path);
+        return 1;
+    }
+    return 0;
 }

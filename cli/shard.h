@@ -9,7 +9,7 @@
  *
  * A shard's output starts with one tag line, then the CSV header, then its
  * rows in item order:
- *   # antjam shard 1/3 items=30 per=1 rows=30 of: <the sweep's key>
+ *   # antjam shard 1/3 items=30 per=1 rows=30 of: --rho=0.02:0.3:0.02 --f=0,0.3 ...
  * where items, per and rows describe the whole sweep and the key is its
  * every output-changing flag (so two shards with equal keys are parts of one
  * sweep). shard_merge checks the parts and writes the header and every row
@@ -20,6 +20,7 @@
 
 #include <stdbool.h>
 #include <stdio.h>
+#include "cli.h"
 
 /* At most this many parts. */
 #define SHARD_MAX 100000u
@@ -42,9 +43,10 @@ static inline bool shard_has(const shard_t *s, unsigned i)
  * last item may write fewer). */
 unsigned shard_item_rows(unsigned per, unsigned rows, unsigned i);
 
-/* The tag line of shard s (ending in "\n"). */
-void shard_write_tag(FILE *out, const shard_t *s, unsigned items, unsigned per, unsigned rows,
-                     const char *key);
+/* The tag line of shard s (ending in "\n") into buf (size bytes); key is
+ * shard_key's, starting with a space. 0, or -1 when it does not fit. */
+int shard_tag(char *buf, size_t size, const shard_t *s, unsigned items, unsigned per,
+              unsigned rows, const char *key);
 
 /* Read the shards in paths[0 .. n-1] and write the merged sweep to out.
  * Refuses, with a message on stderr naming the file and what is wrong and
@@ -53,5 +55,35 @@ void shard_write_tag(FILE *out, const shard_t *s, unsigned items, unsigned per, 
  * that differs, a shard with rows missing or extra or a last row cut short.
  * 0 on success, 1 on a refusal or a read or write error. */
 int shard_merge(const char *const *paths, unsigned n, FILE *out);
+
+/* The key of a sweep: " --name=value" for every flag of a's tables that
+ * has a value (given or its default), in table order, but the flags named
+ * in skip (NULL ends it: those that change no output byte, such as --jobs),
+ * into buf (size bytes, NUL-terminated). Two runs with equal keys print the
+ * same rows. A control character in a value prints as '?' (the key is one
+ * line). 0, or -1 when it does not fit. */
+int shard_key(const cli_args_t *a, const char *const *skip, char *buf, size_t size);
+
+/* One run of a sweep or of its part, as --resume sees it. */
+typedef struct {
+    const char *head;  /* what comes before the rows: the tag (a part), the CSV header */
+    unsigned items;    /* the items the run has, in the order it prints them */
+    unsigned (*rows)(void *ctx, unsigned j);  /* the rows of its j-th item */
+    /* Whether line (len bytes, no newline) can be row r of its j-th item:
+     * the parameter columns this run would print there. */
+    bool (*row_ok)(void *ctx, unsigned j, unsigned r, const char *line, size_t len);
+    void *ctx;
+} shard_run_t;
+
+/* --resume path for the run: path's complete items are kept and the rest
+ * of it cut off (a row cut short, a word of the multispin engine with rows
+ * missing), and stdout reopened to append to it. *done is the number of
+ * items kept; *fresh is true when path was missing, empty, or held only a
+ * start of the head (which is then written again: the caller prints it).
+ * Refused, with a message naming path and nothing changed: a head that is
+ * not this run's, a row whose parameters are not this run's (the flags
+ * differ), more rows than the run has; or a read or write error. 0, or 1
+ * after the message. */
+int shard_resume(const char *path, const shard_run_t *run, unsigned *done, bool *fresh);
 
 #endif

@@ -53,6 +53,10 @@ timed() {
 }
 # The densities of a:b:step, and every CAL_RHO_EVERY-th of them.
 rho_count() { echo "$1" | awk -F: '{ print int(($2 - $1) / $3 + 1e-9) + 1 }'; }
+# The replicas of each sweep point (--replicas R in SWEEP_ERRORS), for the
+# estimate: R times the work of one run.
+REPLICAS=$(echo "${SWEEP_ERRORS:-}" | awk '{ for (i = 1; i < NF; i++) if ($i == "--replicas") r = $(i + 1) }
+                                           END { print r ? r : 1 }')
 CAL_RHO=$(echo "$RHO" | awk -F: -v k="$CAL_RHO_EVERY" '{ printf "%s:%s:%.9g", $1, $2, $3 * k }')
 NR_FULL=$(rho_count "$RHO")
 NR_CAL=$(rho_count "$CAL_RHO")
@@ -72,9 +76,9 @@ calibrate() {
         w_cal=$(((NR_CAL * nf + MS_SLOTS - 1) / MS_SLOTS))
         k=$JOBS
         if [ "$w_full" -lt "$k" ]; then k=$w_full; fi
-        e_sweep=$(est "$cpu" $((w_full * (SWEEP_BURN + SWEEP_MCS))) $((w_cal * (CAL_BURN + CAL_MCS))) "$k")
+        e_sweep=$(est "$cpu" $((w_full * (SWEEP_BURN + SWEEP_MCS) * REPLICAS)) $((w_cal * (CAL_BURN + CAL_MCS))) "$k")
     else
-        e_sweep=$(est "$cpu" $((NR_FULL * (SWEEP_BURN + SWEEP_MCS))) $((NR_CAL * (CAL_BURN + CAL_MCS))) "$JOBS")
+        e_sweep=$(est "$cpu" $((NR_FULL * (SWEEP_BURN + SWEEP_MCS) * REPLICAS)) $((NR_CAL * (CAL_BURN + CAL_MCS))) "$JOBS")
     fi
     timed "$AJ" diagram --rho "$DIAG_A_RHO" --f "$DIAG_F" --L "$L" --seed "$DIAG_A_SEED" \
         --mcs "$CAL_MCS" --every "$DIAG_A_EVERY" --engine "$DIAG_ENGINE" --out -
@@ -107,7 +111,7 @@ if [ "${ESTIMATE_ONLY:-0}" = 1 ]; then exit 0; fi
 
 step "Figs. 3, 4: sweep, $SWEEP_MCS MCS per point, $SWEEP_ENGINE engine"
 "$AJ" sweep --rho "$RHO" --f "$F_LIST" --L "$L" --mcs "$SWEEP_MCS" --burn "$SWEEP_BURN" \
-    --seed "$SEED" --engine "$SWEEP_ENGINE" --jobs "$JOBS" >"$R/sweep.csv"
+    --seed "$SEED" --engine "$SWEEP_ENGINE" --jobs "$JOBS" $SWEEP_ERRORS >"$R/sweep.csv"
 
 step "Fig. 5: diagrams, $DIAG_ENGINE engine"
 "$AJ" diagram --rho "$DIAG_A_RHO" --f "$DIAG_F" --L "$L" --seed "$DIAG_A_SEED" \
@@ -121,7 +125,7 @@ wait "$pa"
 
 step "Fig. 6: leaving, $LEAVING_MCS MCS per point, $ENGINE engine"
 "$AJ" leaving --N "$LEAVING_N" --f "$F_LIST" --mcs "$LEAVING_MCS" --seed "$SEED" \
-    --engine "$ENGINE" --jobs "$JOBS" >"$R/leaving.csv"
+    --engine "$ENGINE" --jobs "$JOBS" $LEAVING_ERRORS >"$R/leaving.csv"
 
 step "Fig. 7: fixed points"
 for f in $FP_F; do

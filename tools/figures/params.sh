@@ -59,6 +59,8 @@ quick)
     SWEEP_BURN=20000
     LEAVING_MCS=200000
     LGV_STEPS=1000000
+    SWEEP_ERRORS=
+    LEAVING_ERRORS=
     CAL_MCS=5000
     CAL_STEPS=100000
     CAL_REPEAT=1
@@ -67,8 +69,14 @@ paper)
     # The paper's 10^7 MCS and 10^8 Langevin steps. Figs. 3 and 4 by the
     # multispin engine (the whole grid in two words: the same chain in every
     # slot, J and S measured as by the others); Fig. 6 needs T_leaving, which
-    # only the scalar engines measure: the rejection-free one.
+    # only the scalar engines measure: the rejection-free one. Error bars:
+    # Figs. 3-4 from 4 independent replicas of each point (4 times the
+    # work); Fig. 6 from 10 batches of 10^6 MCS of each point's one run
+    # (free; a batch holds hundreds of leaving events or more, and is far
+    # longer than T_leaving and the PBC's relaxation).
     ENGINE=rejection-free
+    SWEEP_ERRORS="--replicas 4"
+    LEAVING_ERRORS="--batches 10"
     SWEEP_ENGINE=multispin
     SWEEP_MCS=10000000
     SWEEP_BURN=100000
