@@ -13,7 +13,7 @@ CLI_LIB_SRC := $(filter-out cli/main.c cli/cmd_%.c,$(CLI_SRC))
 CLI_LIB_OBJ := $(call obj,$(CLI_LIB_SRC))
 PORT_OBJ := $(call obj,$(BOARD_SRC))
 
-.PHONY: run figures check-cli check-identity check-monitor check-rng rngtest
+.PHONY: run figures check-cli check-shard check-identity check-monitor check-rng rngtest
 
 $(BUILD)/antjam: $(CORE_OBJ) $(call obj,$(CLI_SRC)) $(PORT_OBJ)
 	$(CC) $^ $(LDFLAGS_ALL) -lm -o $@
@@ -28,6 +28,10 @@ figures: $(BUILD)/antjam
 
 check-cli: $(BUILD)/antjam
 	@sh tools/counted.sh cli sh tests/cli_test.sh $(BUILD)/antjam
+
+# A sweep split (--shard, antjam merge) and stopped (--resume), and its error columns.
+check-shard: $(BUILD)/antjam
+	@sh tools/counted.sh shard sh tests/shard_test.sh $(BUILD)/antjam
 
 # The reduced model and the multispin engine print the same bytes whatever
 # builds them: the CLI built with gcc and clang at -O0 and -O2, with the

@@ -17,10 +17,8 @@
 #include "redopt.h"
 #include "scaopt.h"
 #include "shard.h"
+#include "sweep.h"
 
-/* Distinct N for one L fit in 2L - 1 values; a --N list may repeat some. */
-#define SWEEP_MAX_N (2u * ANTJAM_MAX_L)
-#define SWEEP_MAX_F 256u
 #define MS_SLOTS_TEXT CLI_STR(MS_SLOTS)
 
 static const cli_flag_t point_flags[] = {
@@ -51,15 +49,16 @@ static const cli_flag_t reduced_flags[] = {
 
 static const cli_flag_t *const tables[] = {point_flags, scaopt_flags, run_flags, reduced_flags, NULL};
 
-typedef enum { MODEL_SCA, MODEL_LANGEVIN, MODEL_STATIONARY } model_t;
-
 static const cli_cmd_t sweep_cmd = {
     "sweep", "[flags]",
     "Runs the SCA at every point of a grid, f outer and N inner, and prints CSV:\n"
     "  L,N,rho,f,Q,q,mcs,burn,seed,init,engine,J,v,S,n_bar,T_leaving,flux_events,\n"
     "  moves,leaving_events\n"
     "one row per point. Observables have 9 decimals; T_leaving is empty when there\n"
-    "was no leaving event; rho is N / (2L) as run; engine is the one that ran.\n",
+    "was no leaving event; rho is N / (2L) as run; engine is the one that ran.\n"
+    "With --replicas R or --batches B (R, B > 1) each row also has\n"
+    "  replicas,batches,J_err,v_err,S_err,n_bar_err,T_leaving_err\n"
+    "the standard errors of J, v, S, n_bar and T_leaving (empty when undefined).\n",
     tables,
     "Each point's seed is rng_derive(--seed, N, f as a 2^-31 fixed-point integer)\n"
     "shifted right by one bit (so it has at most 19 digits), and the seed column\n"
@@ -83,97 +82,25 @@ static const cli_cmd_t sweep_cmd = {
     "  L,N,rho,f,Q,q,Gamma,dt,steps,seed,n_bar,J\n"
     "with the seed derived as above (antjam langevin --seed <seed> reproduces the\n"
     "row); --model stationary prints the exact answer (antjam stationary):\n"
-    "  L,N,rho,f,Q,q,Gamma,n_bar,J,n_bar_err\n"};
+    "  L,N,rho,f,Q,q,Gamma,n_bar,J,n_bar_err\n"
+    "Error bars (--model sca): --replicas R runs each point R times, replica r\n"
+    "seeded rng_derive(<the row's seed>, r, 2^34) shifted right by one bit\n"
+    "(replica 0: the row's seed, so --replicas 1 is the plain sweep), multispin words\n"
+    "likewise (their pick stream and every slot); the row's observables and\n"
+    "counts pool the R runs (mcs is R times --mcs) and *_err is the standard\n"
+    "error of the R runs' mean. --batches B cuts each point's one window into B\n"
+    "batches: the columns are those of the plain sweep, and *_err the batch-means\n"
+    "standard error, good only when a batch is far longer than the correlation\n"
+    "time (and conservative for J, whose neighbouring batches anticorrelate).\n"
+    "--shard k/m runs items k, k + m, ... (items: the points, or the multispin\n"
+    "engine's words) and prints a tag line before the header; antjam merge puts\n"
+    "the m parts back into the unsplit sweep's bytes. With SLURM: --array=0-(m-1)\n"
+    "and --shard $SLURM_ARRAY_TASK_ID/m. --resume FILE appends to FILE (created\n"
+    "if missing) the rows it does not have: a stopped run started again with the\n"
+    "same flags ends byte-identical to an uninterrupted one; a row cut short (and\n"
+    "a multispin word with rows missing) runs again; a FILE from other flags is\n"
+    "refused and left as it is.\n"};
 
-typedef struct {
-    scaopt_t o;
-    eb_plan_t eb;   /* --replicas, --batches (the SCA only) */
-    model_t model;
-    uint64_t gamma_e9, dt_e9, steps; /* the reduced model's */
-    uint16_t L[SWEEP_MAX_N], N[SWEEP_MAX_N];
-    prob_t f[SWEEP_MAX_F];
-    unsigned nn, nf;
-} sweep_t;
-
-/* The observables with error columns, in the CSV's order. */
-static const int eb_which[] = {EB_J, EB_V, EB_S, EB_N, EB_T, EB_OBS};
-static const char *const eb_names[] = {"J", "v", "S", "n_bar", "T_leaving", NULL};
-
-/* The SCA's parameters at point i of the grid, f outer and N inner, its
- * seed derived. */
-static void sca_at(const sweep_t *w, unsigned i, sca_params_t *p)
-{
-    unsigned in = i % w->nn;
-    *p = w->o.p;
-    p->f = w->f[i / w->nn];
-    p->L = w->L[in];
-    p->N = w->N[in];
-    p->seed = scaopt_point_seed(w->o.p.seed, p->N, p->f);
-}
-
-/* One row of the SCA: its values, then the error columns when asked for. */
-static void sca_row(const aj_out_t *out, const sweep_t *w, const sca_params_t *p, bool ms,
-                    const sca_counts_t *c, const eb_acc_t *acc)
-{
-    rec_csv_values(out, p, w->o.engine, ms, w->o.burn, c);
-    if (eb_on(&w->eb))
-        eb_columns(out, &w->eb, acc, eb_which);
-    fmt_char(out, '\n');
-}
-
-/* Point i of the grid, f outer and N inner. */
-static void run_point(void *ctx, unsigned i, const aj_out_t *out)
-{
-    static eng_t e;
-    const sweep_t *w = ctx;
-    scaopt_t pt = w->o;
-    sca_counts_t total;
-    eb_acc_t acc;
-    sca_at(w, i, &pt.p);
-    eb_run_point(&e, &pt, &w->eb, &total, &acc);
-    sca_row(out, w, &pt.p, false, &total, &acc);
-}
-
-/* The multispin engine's word wi: points MS_SLOTS wi .. (the last word may
- * hold fewer). */
-static unsigned word_rows(void *ctx, unsigned wi)
-{
-    const sweep_t *w = ctx;
-    unsigned n = w->nn * w->nf, first = wi * MS_SLOTS;
-    return n - first < MS_SLOTS ? n - first : MS_SLOTS;
-}
-
-/* The seed of word wi: its first point's with f + 2^32 (never a point's own
- * f), so the pick stream is not any slot's initial-condition stream. */
-static uint64_t word_seed(const sweep_t *w, unsigned wi)
-{
-    sca_params_t p;
-    sca_at(w, wi * MS_SLOTS, &p);
-    return scaopt_point_seed(w->o.p.seed, p.N, (uint64_t)p.f + 0x100000000ull);
-}
-
-/* Word wi of the grid on the multispin engine: one row per slot, in point order. */
-static void run_word(void *ctx, unsigned wi, const aj_out_t *out)
-{
-    static ms_t m;
-    static sca_params_t p[MS_SLOTS];
-    static sca_counts_t total[MS_SLOTS];
-    static eb_acc_t acc[MS_SLOTS];
-    const sweep_t *w = ctx;
-    unsigned ns = word_rows(ctx, wi), s;
-    uint64_t seed = word_seed(w, wi);
-    for (s = 0; s < ns; s++)
-        sca_at(w, wi * MS_SLOTS + s, &p[s]);
-    if (eb_run_word(&m, p[0].L, seed, p, ns, w->o.burn, w->o.mcs, &w->eb, total, acc)) {
-        /* every point was validated, all at one L: a harness bug */
-        fprintf(stderr, "antjam: internal error: ms_init refused validated parameters\n");
-        port_exit(CLI_EXIT_FAIL);
-    }
-    for (s = 0; s < ns; s++) {
-        p[s].seed = seed;
-        sca_row(out, w, &p[s], true, &total[s], &acc[s]);
-    }
-}
 
 /* The reduced model's L and N for one point: L up to REDUCED_L_MAX, any N in
  * 1 .. 2L-1 (whole, like the SCA's, so the two sweeps share their grid). */
@@ -191,80 +118,6 @@ static int reduced_point(const cli_args_t *a, sweep_t *w, const scaopt_n_t *n)
     w->o.p.L = (uint16_t)L;
     w->o.p.N = (uint16_t)N;
     return AJ_OK;
-}
-
-/* The reduced model at point i: its parameters, seed derived as for the SCA. */
-static void reduced_at(const sweep_t *w, unsigned i, lgv_params_t *p)
-{
-    unsigned in = i % w->nn;
-    lgv_params_default(p);
-    p->model.L = w->L[in];
-    p->model.N = FX_INT(w->N[in]);
-    p->model.Q = w->o.p.Q;
-    p->model.q = w->o.p.q;
-    p->model.f = w->f[i / w->nn];
-    p->gamma = fx_from_e9(w->gamma_e9);
-    p->dt = fx_from_e9(w->dt_e9);
-    p->seed = scaopt_point_seed(w->o.p.seed, w->N[in], p->model.f);
-}
-
-/* L,N,rho,f,Q,q,Gamma, the columns both reduced rows start with. */
-static void reduced_columns(const aj_out_t *out, const sweep_t *w, const lgv_params_t *p)
-{
-    fmt_u64(out, p->model.L);
-    fmt_char(out, ',');
-    fmt_u64(out, (uint64_t)(p->model.N / FX_ONE));
-    fmt_char(out, ',');
-    fmt_ratio_trim(out, (uint64_t)(p->model.N / FX_ONE), 2u * (uint64_t)p->model.L, 9);
-    fmt_char(out, ',');
-    rec_prob(out, p->model.f);
-    fmt_char(out, ',');
-    rec_prob(out, p->model.Q);
-    fmt_char(out, ',');
-    rec_prob(out, p->model.q);
-    fmt_char(out, ',');
-    rec_e9(out, w->gamma_e9);
-    fmt_char(out, ',');
-}
-
-static void run_langevin(void *ctx, unsigned i, const aj_out_t *out)
-{
-    static lgv_t s;
-    const sweep_t *w = ctx;
-    lgv_params_t p;
-    reduced_at(w, i, &p);
-    if (lgv_init(&s, &p) != AJ_OK)
-        return; /* validated when the grid was built */
-    lgv_run(&s, w->steps);
-    reduced_columns(out, w, &p);
-    rec_e9(out, w->dt_e9);
-    fmt_char(out, ',');
-    fmt_u64(out, w->steps);
-    fmt_char(out, ',');
-    fmt_u64(out, p.seed);
-    fmt_char(out, ',');
-    fx_fmt_trim(out, lgv_n_bar(&s), 9);
-    fmt_char(out, ',');
-    fx_fmt_trim(out, lgv_J(&s), 9);
-    fmt_char(out, '\n');
-}
-
-static void run_stationary(void *ctx, unsigned i, const aj_out_t *out)
-{
-    const sweep_t *w = ctx;
-    lgv_params_t p;
-    reduced_model_t m;
-    reduced_stat_t st;
-    reduced_at(w, i, &p);
-    if (reduced_init(&m, &p.model) != AJ_OK || reduced_stationary(&m, p.gamma, &st) != AJ_OK)
-        return;
-    reduced_columns(out, w, &p);
-    fx_fmt_trim(out, st.n_bar, 9);
-    fmt_char(out, ',');
-    fx_fmt_trim(out, st.J, 9);
-    fmt_char(out, ',');
-    fmt_ratio_trim(out, (uint64_t)st.err, (uint64_t)FX_ONE, 12);
-    fmt_char(out, '\n');
 }
 
 /* Check one point's N and keep it (rho ranges drop a repeated N). */
@@ -357,51 +210,12 @@ static int parse_model(const cli_args_t *a, sweep_t *w)
     return redopt_run(a, &w->dt_e9, &w->steps);
 }
 
-/* The parameter columns row r of item it would start with, each followed
- * by its comma: what --resume checks a kept row against. */
-static void row_params(const sweep_t *w, unsigned it, unsigned r, const aj_out_t *o)
-{
-    lgv_params_t lp;
-    sca_params_t p;
-    sca_counts_t c;
-    char row[512];
-    fmt_buf_t b;
-    aj_out_t ro;
-    unsigned i, commas;
-    if (w->model != MODEL_SCA) {
-        reduced_at(w, it, &lp);
-        reduced_columns(o, w, &lp);
-        if (w->model == MODEL_LANGEVIN) {
-            rec_e9(o, w->dt_e9);
-            fmt_char(o, ',');
-            fmt_u64(o, w->steps);
-            fmt_char(o, ',');
-            fmt_u64(o, lp.seed);
-            fmt_char(o, ',');
-        }
-        return;
-    }
-    /* The SCA's row with no counts but its MCS, up to the engine column. */
-    sca_at(w, w->o.multispin ? it * MS_SLOTS + r : it, &p);
-    if (w->o.multispin)
-        p.seed = word_seed(w, it);
-    sca_counts_copy(&c, &(sca_counts_t){0});
-    c.mcs = w->o.mcs * w->eb.replicas;
-    fmt_buf_init(&b, &ro, row, sizeof row);
-    rec_csv_values(&ro, &p, w->o.engine, w->o.multispin, w->o.burn, &c);
-    for (i = commas = 0; row[i] && commas < 11u; i++) {
-        fmt_char(o, row[i]);
-        commas += row[i] == ',';
-    }
-}
-
 /* What runs: the sweep's items (points, or multispin words), or the shard's. */
 typedef struct {
     sweep_t *w;
     unsigned items;     /* the whole sweep's */
     shard_t sh;         /* 0/1 without --shard */
     unsigned skip;      /* the shard's items already done (--resume) */
-    jobs_point_fn run;  /* one item */
 } plan_t;
 
 /* The sweep's item of the j-th item this run prints. */
@@ -416,21 +230,16 @@ static unsigned plan_count(const plan_t *pl)
     return pl->items > pl->sh.k ? (pl->items - pl->sh.k - 1u) / pl->sh.m + 1u : 0u;
 }
 
-static unsigned item_rows(const plan_t *pl, unsigned it)
-{
-    return pl->w->model == MODEL_SCA && pl->w->o.multispin ? word_rows(pl->w, it) : 1u;
-}
-
 static void plan_run(void *ctx, unsigned j, const aj_out_t *out)
 {
     const plan_t *pl = ctx;
-    pl->run(pl->w, plan_item(pl, j), out);
+    sweep_run_item(pl->w, plan_item(pl, j), out);
 }
 
 static unsigned plan_rows(void *ctx, unsigned j)
 {
     const plan_t *pl = ctx;
-    return item_rows(pl, plan_item(pl, j));
+    return sweep_item_rows(pl->w, plan_item(pl, j));
 }
 
 static bool plan_row_ok(void *ctx, unsigned j, unsigned r, const char *line, size_t len)
@@ -441,7 +250,7 @@ static bool plan_row_ok(void *ctx, unsigned j, unsigned r, const char *line, siz
     aj_out_t o;
     size_t n;
     fmt_buf_init(&b, &o, want, sizeof want);
-    row_params(pl->w, plan_item(pl, j), r, &o);
+    sweep_row_params(pl->w, plan_item(pl, j), r, &o);
     n = strlen(want);
     return len >= n && memcmp(line, want, n) == 0;
 }
@@ -454,25 +263,17 @@ static int plan_head(const cli_args_t *a, const plan_t *pl, char *head, size_t s
     fmt_buf_t b;
     aj_out_t o;
     size_t n = 0;
-    unsigned per = item_rows(pl, 0), rows = 0, i;
+    unsigned per = sweep_item_rows(pl->w, 0), rows = 0, i;
     if (cli_given(a, "shard")) {
         for (i = 0; i < pl->items; i++)
-            rows += item_rows(pl, i);
+            rows += sweep_item_rows(pl->w, i);
         if (shard_key(a, not_in_key, key, sizeof key) ||
             shard_tag(head, size, &pl->sh, pl->items, per, rows, key))
             return cli_fail(a, "shard", "the flags are too long for a shard's tag line");
         n = strlen(head);
     }
     fmt_buf_init(&b, &o, head + n, (unsigned)(size - n));
-    switch (pl->w->model) {
-    case MODEL_LANGEVIN: fmt_str(&o, "L,N,rho,f,Q,q,Gamma,dt,steps,seed,n_bar,J"); break;
-    case MODEL_STATIONARY: fmt_str(&o, "L,N,rho,f,Q,q,Gamma,n_bar,J,n_bar_err"); break;
-    default:
-        rec_csv_names(&o);
-        if (eb_on(&pl->w->eb))
-            eb_header(&o, eb_names);
-    }
-    fmt_char(&o, '\n');
+    sweep_header(pl->w, &o);
     return AJ_OK;
 }
 
@@ -531,15 +332,7 @@ int cmd_sweep(int argc, char **argv)
         return err;
 
     pl.w = &w;
-    pl.items = w.nn * w.nf;
-    switch (w.model) {
-    case MODEL_LANGEVIN: pl.run = run_langevin; break;
-    case MODEL_STATIONARY: pl.run = run_stationary; break;
-    default:
-        pl.run = w.o.multispin ? run_word : run_point;
-        if (w.o.multispin)
-            pl.items = (pl.items + MS_SLOTS - 1u) / MS_SLOTS;
-    }
+    pl.items = sweep_items(&w);
     if ((err = plan_start(&a, &pl)))
         return err;
     return jobs_run_rows(plan_count(&pl) - pl.skip, jobs, plan_run, &pl, plan_rows);

@@ -33,6 +33,7 @@
 #include "../cli/errbar.h"
 #include "fixture.h"
 #include "fmt.h"
+#include "rng.h"
 #include "unit.h"
 
 
@@ -42,32 +43,26 @@
 #define B 10u    /* batches per run */
 #define Z 3.9
 
-static sca_t s;
+static eng_t e;
 
-/* One run from seed: burn MCS of burn-in, then a window of B batches of
- * batch MCS; whole[] gets the window's observables, per[b][] each batch's. */
+/* One run of the point p0 from seed by plan pl, with the sweep's own code
+ * (eb_run_point): burn MCS of burn-in, a window of B batches of batch MCS.
+ * whole[] gets the observables of the pooled counts, *acc the estimates. */
 static void run(const sca_params_t *p0, uint64_t seed, unsigned burn, unsigned batch,
-                double whole[EB_OBS], double per[B][EB_OBS])
+                const eb_plan_t *pl, double whole[EB_OBS], eb_acc_t *acc)
 {
-    sca_params_t p = *p0;
-    sca_counts_t then, d;
-    unsigned b, k;
-    p.seed = seed;
-    if (sca_init(&s, &p) != 0) {
-        UT_FAIL_SOFT("sca_init refused the test's point");
-        return;
-    }
-    for (k = 0; k < burn; k++)
-        sca_mcs(&s);
-    sca_reset_counts(&s);
-    for (b = 0; b < B; b++) {
-        sca_counts_copy(&then, &s.c);
-        for (k = 0; k < batch; k++)
-            sca_mcs(&s);
-        sca_counts_diff(&d, &s.c, &then);
-        eb_observables(&d, p.N, per[b]);
-    }
-    eb_observables(&s.c, p.N, whole);
+    scaopt_t o;
+    sca_counts_t total;
+    o.p = *p0;
+    o.p.seed = seed;
+    o.engine = ENG_SEQUENTIAL;
+    o.multispin = false;
+    o.burn = burn;
+    o.mcs = (uint64_t)B * batch;
+    o.L_given = false;
+    o.L = 0;
+    eb_run_point(&e, &o, pl, &total, acc);
+    eb_observables(&total, p0->N, whole);
 }
 
 static bool agree(const char *what, int obs, double var, double want, unsigned d1, unsigned d2)
@@ -93,39 +88,30 @@ static bool agree(const char *what, int obs, double var, double want, unsigned d
 static void point(const sca_params_t *p, unsigned burn, unsigned batch, const int *obs,
                   unsigned nobs, bool j_one_sided)
 {
-    static double whole[EB_OBS], per[B][EB_OBS];
-    eb_acc_t a, grp, bat, grp_var, bat_var;
-    unsigned i, j, b, fails = 0;
+    static const eb_plan_t one = {1, 1}, bat = {1, B}, rep = {R, 1};
+    double whole[EB_OBS], v[EB_OBS];
+    eb_acc_t a, acc, grp_var, bat_var;
+    unsigned i, j, fails = 0;
     eb_clear(&a);
     for (i = 0; i < KA; i++) {
-        run(p, 1000u + i, burn, batch, whole, per);
+        run(p, 1000u + i, burn, batch, &one, whole, &acc);
         eb_add(&a, whole);
     }
-    /* Set B: mean over runs of B se_batch^2 and over groups of R se_rep^2,
-     * kept as the mean field of an accumulator. */
+    /* Set B: the mean over runs of se_batch^2, and over groups of R
+     * replicas of R se_rep^2, kept as the mean field of an accumulator. */
     eb_clear(&grp_var);
     eb_clear(&bat_var);
-    eb_clear(&grp);
     for (i = 0; i < KB; i++) {
-        double v[EB_OBS];
-        run(p, 5000u + i, burn, batch, whole, per);
-        eb_add(&grp, whole);
-        eb_clear(&bat);
-        for (b = 0; b < B; b++)
-            eb_add(&bat, per[b]);
-        for (j = 0; j < EB_OBS; j++) {
-            double se = eb_se(&bat, (int)j);
-            v[j] = se * se; /* the window's variance, from its batches */
-        }
+        run(p, 5000u + i, burn, batch, &bat, whole, &acc);
+        for (j = 0; j < EB_OBS; j++)
+            v[j] = eb_se(&acc, (int)j) * eb_se(&acc, (int)j); /* the window's variance */
         eb_add(&bat_var, v);
-        if (grp.n[EB_J] == R) {
-            for (j = 0; j < EB_OBS; j++) {
-                double se = eb_se(&grp, (int)j);
-                v[j] = R * se * se;
-            }
-            eb_add(&grp_var, v);
-            eb_clear(&grp);
-        }
+    }
+    for (i = 0; i < KB / R; i++) {
+        run(p, 9000u + i, burn, batch, &rep, whole, &acc);
+        for (j = 0; j < EB_OBS; j++)
+            v[j] = R * eb_se(&acc, (int)j) * eb_se(&acc, (int)j);
+        eb_add(&grp_var, v);
     }
     for (j = 0; j < nobs; j++) {
         int o = obs[j];
@@ -139,6 +125,127 @@ static void point(const sca_params_t *p, unsigned burn, unsigned batch, const in
     }
     if (fails)
         UT_FAIL_SOFT("an error bar disagrees with the spread of independent seeds");
+}
+
+/* Counts equal field by field. */
+static bool counts_equal(const sca_counts_t *a, const sca_counts_t *b)
+{
+    return a->mcs == b->mcs && a->moves == b->moves && a->flux_events == b->flux_events &&
+           a->leaving_events == b->leaving_events && a->n_sum == b->n_sum &&
+           a->s_sum == b->s_sum && a->cluster_sum == b->cluster_sum &&
+           a->size_sum == b->size_sum;
+}
+
+static void counts_add(sca_counts_t *t, const sca_counts_t *c)
+{
+    t->mcs += c->mcs;
+    t->moves += c->moves;
+    t->flux_events += c->flux_events;
+    t->leaving_events += c->leaving_events;
+    t->n_sum += c->n_sum;
+    t->s_sum += c->s_sum;
+    t->cluster_sum += c->cluster_sum;
+    t->size_sum += c->size_sum;
+}
+
+UT_TEST(replica_seeds_are_the_point_seed_then_derived_ones_all_distinct)
+{
+    unsigned r, q;
+    uint64_t s[8];
+    UT_CHECK(eb_replica_seed(12345u, 0) == 12345u);
+    for (r = 0; r < 8; r++) {
+        s[r] = eb_replica_seed(777u, r);
+        if (r)
+            UT_CHECK(s[r] == rng_derive(777u, r, 1ull << 34) >> 1);
+        UT_CHECK(s[r] < (1ull << 63));
+        for (q = 0; q < r; q++)
+            UT_CHECK(s[q] != s[r]);
+    }
+}
+
+UT_TEST(replicas_pool_the_counts_of_runs_from_their_own_seeds)
+{
+    static const eb_plan_t rep = {3, 1};
+    scaopt_t o;
+    sca_counts_t total, sum = {0};
+    eb_acc_t acc;
+    unsigned r;
+    fixture_params(&o.p, 40, 12, P_095, P_025, P_030, 99);
+    o.engine = ENG_SEQUENTIAL;
+    o.multispin = false;
+    o.burn = 30;
+    o.mcs = 200;
+    eb_run_point(&e, &o, &rep, &total, &acc);
+    for (r = 0; r < 3; r++) {
+        scaopt_t one = o;
+        uint64_t k;
+        one.p.seed = eb_replica_seed(o.p.seed, r);
+        scaopt_start(&e, &one);
+        for (k = 0; k < one.mcs; k++)
+            eng_mcs(&e);
+        counts_add(&sum, &eng_sca(&e)->c);
+    }
+    UT_CHECK(counts_equal(&total, &sum));
+    UT_EQ_INT(acc.n[EB_J], 3);
+    UT_EQ_INT(acc.n[EB_S], 3);
+}
+
+UT_TEST(batches_leave_the_window_and_its_counts_as_one_run)
+{
+    static const eb_plan_t one = {1, 1}, bat = {1, 7};
+    scaopt_t o;
+    sca_counts_t plain, cut;
+    eb_acc_t acc;
+    fixture_params(&o.p, 40, 12, P_095, P_025, P_030, 5);
+    o.engine = ENG_REJECTION_FREE;
+    o.multispin = false;
+    o.burn = 10;
+    o.mcs = 100; /* not a multiple of 7: batches of 14 and 15 MCS */
+    eb_run_point(&e, &o, &one, &plain, &acc);
+    UT_EQ_INT(acc.n[EB_J], 0);
+    eb_run_point(&e, &o, &bat, &cut, &acc);
+    UT_CHECK(counts_equal(&plain, &cut));
+    UT_EQ_INT(acc.n[EB_J], 7);
+}
+
+UT_TEST(a_multispin_word_s_replicas_and_batches_are_its_runs_from_the_replica_seeds)
+{
+    static const eb_plan_t one = {1, 1}, rep = {2, 1}, bat = {1, 4};
+    static ms_t m;
+    sca_params_t p[3];
+    sca_counts_t t1[3], t2[3], t3[3], c, sum[3] = {{0}};
+    eb_acc_t acc[3];
+    unsigned s, r;
+    uint64_t k;
+    for (s = 0; s < 3; s++)
+        fixture_params(&p[s], 30, (uint16_t)(10 + 4 * s), P_095, P_025, P_030, 40u + s);
+    UT_EQ_INT(eb_run_word(&m, 30, 77u, p, 3, 20, 90, &one, t1, acc), 0);
+    UT_EQ_INT(eb_run_word(&m, 30, 77u, p, 3, 20, 90, &bat, t3, acc), 0);
+    UT_EQ_INT(eb_run_word(&m, 30, 77u, p, 3, 20, 90, &rep, t2, acc), 0);
+    for (r = 0; r < 2; r++) {
+        sca_params_t rp[3];
+        for (s = 0; s < 3; s++) {
+            rp[s] = p[s];
+            rp[s].seed = eb_replica_seed(p[s].seed, r);
+        }
+        UT_EQ_INT(ms_init(&m, 30, eb_replica_seed(77u, r), rp, 3), 0);
+        for (k = 0; k < 20; k++)
+            ms_mcs(&m);
+        ms_reset_counts(&m);
+        for (k = 0; k < 90; k++)
+            ms_mcs(&m);
+        for (s = 0; s < 3; s++) {
+            ms_counts(&m, s, &c);
+            counts_add(&sum[s], &c);
+            if (r == 0)
+                UT_CHECK(counts_equal(&c, &t1[s]));
+        }
+    }
+    for (s = 0; s < 3; s++) {
+        UT_CHECK(counts_equal(&t1[s], &t3[s]));
+        UT_CHECK(counts_equal(&t2[s], &sum[s]));
+        UT_EQ_INT(acc[s].n[EB_S], 2);
+    }
 }
 
 UT_TEST(replica_and_batch_errors_agree_with_the_spread_of_seeds_in_free_flow)
@@ -159,6 +266,10 @@ UT_TEST(replica_and_batch_errors_agree_with_the_spread_of_seeds_for_a_pbc)
 }
 
 static const ut_case_t cases[] = {
+    UT_CASE(replica_seeds_are_the_point_seed_then_derived_ones_all_distinct),
+    UT_CASE(replicas_pool_the_counts_of_runs_from_their_own_seeds),
+    UT_CASE(batches_leave_the_window_and_its_counts_as_one_run),
+    UT_CASE(a_multispin_word_s_replicas_and_batches_are_its_runs_from_the_replica_seeds),
     UT_CASE(replica_and_batch_errors_agree_with_the_spread_of_seeds_in_free_flow),
     UT_CASE(replica_and_batch_errors_agree_with_the_spread_of_seeds_for_a_pbc),
 };
