@@ -8,6 +8,7 @@
 #include "aj_err.h"
 #include "cli.h"
 #include "cmds.h"
+#include "errbar.h"
 #include "jobs.h"
 #include "multispin.h"
 #include "parse.h"
@@ -15,10 +16,9 @@
 #include "record.h"
 #include "redopt.h"
 #include "scaopt.h"
+#include "shard.h"
+#include "sweep.h"
 
-/* Distinct N for one L fit in 2L - 1 values; a --N list may repeat some. */
-#define SWEEP_MAX_N (2u * ANTJAM_MAX_L)
-#define SWEEP_MAX_F 256u
 #define MS_SLOTS_TEXT CLI_STR(MS_SLOTS)
 
 static const cli_flag_t point_flags[] = {
@@ -30,6 +30,11 @@ static const cli_flag_t point_flags[] = {
 
 static const cli_flag_t run_flags[] = {
     JOBS_FLAG,
+    EB_FLAGS,
+    {"shard", "k/m", NULL,
+     "run only part k of m (k = 0 .. m-1: items k, k+m, ...), tagged for antjam merge"},
+    {"resume", "file", NULL,
+     "append to file the rows it does not yet have (a stopped run, same flags)"},
     {"model", "name", "sca",
      "sca (the cellular automaton), langevin (the Langevin equation, run) or "
      "stationary (its exact long-run answer)"},
@@ -44,15 +49,16 @@ static const cli_flag_t reduced_flags[] = {
 
 static const cli_flag_t *const tables[] = {point_flags, scaopt_flags, run_flags, reduced_flags, NULL};
 
-typedef enum { MODEL_SCA, MODEL_LANGEVIN, MODEL_STATIONARY } model_t;
-
 static const cli_cmd_t sweep_cmd = {
     "sweep", "[flags]",
     "Runs the SCA at every point of a grid, f outer and N inner, and prints CSV:\n"
     "  L,N,rho,f,Q,q,mcs,burn,seed,init,engine,J,v,S,n_bar,T_leaving,flux_events,\n"
     "  moves,leaving_events\n"
     "one row per point. Observables have 9 decimals; T_leaving is empty when there\n"
-    "was no leaving event; rho is N / (2L) as run; engine is the one that ran.\n",
+    "was no leaving event; rho is N / (2L) as run; engine is the one that ran.\n"
+    "With --replicas R or --batches B (R, B > 1) each row also has\n"
+    "  replicas,batches,J_err,v_err,S_err,n_bar_err,T_leaving_err\n"
+    "the standard errors of J, v, S, n_bar and T_leaving (empty when undefined).\n",
     tables,
     "Each point's seed is rng_derive(--seed, N, f as a 2^-31 fixed-point integer)\n"
     "shifted right by one bit (so it has at most 19 digits), and the seed column\n"
@@ -76,73 +82,25 @@ static const cli_cmd_t sweep_cmd = {
     "  L,N,rho,f,Q,q,Gamma,dt,steps,seed,n_bar,J\n"
     "with the seed derived as above (antjam langevin --seed <seed> reproduces the\n"
     "row); --model stationary prints the exact answer (antjam stationary):\n"
-    "  L,N,rho,f,Q,q,Gamma,n_bar,J,n_bar_err\n"};
+    "  L,N,rho,f,Q,q,Gamma,n_bar,J,n_bar_err\n"
+    "Error bars (--model sca): --replicas R runs each point R times, replica r\n"
+    "seeded rng_derive(<the row's seed>, r, 2^34) shifted right by one bit\n"
+    "(replica 0: the row's seed, so --replicas 1 is the plain sweep), multispin words\n"
+    "likewise (their pick stream and every slot); the row's observables and\n"
+    "counts pool the R runs (mcs is R times --mcs) and *_err is the standard\n"
+    "error of the R runs' mean. --batches B cuts each point's one window into B\n"
+    "batches: the columns are those of the plain sweep, and *_err the batch-means\n"
+    "standard error, good only when a batch is far longer than the correlation\n"
+    "time (and conservative for J, whose neighbouring batches anticorrelate).\n"
+    "--shard k/m runs items k, k + m, ... (items: the points, or the multispin\n"
+    "engine's words) and prints a tag line before the header; antjam merge puts\n"
+    "the m parts back into the unsplit sweep's bytes. With SLURM: --array=0-(m-1)\n"
+    "and --shard $SLURM_ARRAY_TASK_ID/m. --resume FILE appends to FILE (created\n"
+    "if missing) the rows it does not have: a stopped run started again with the\n"
+    "same flags ends byte-identical to an uninterrupted one; a row cut short (and\n"
+    "a multispin word with rows missing) runs again; a FILE from other flags is\n"
+    "refused and left as it is.\n"};
 
-typedef struct {
-    scaopt_t o;
-    model_t model;
-    uint64_t gamma_e9, dt_e9, steps; /* the reduced model's */
-    uint16_t L[SWEEP_MAX_N], N[SWEEP_MAX_N];
-    prob_t f[SWEEP_MAX_F];
-    unsigned nn, nf;
-} sweep_t;
-
-/* Point i of the grid, f outer and N inner. */
-static void run_point(void *ctx, unsigned i, const aj_out_t *out)
-{
-    static eng_t e;
-    const sca_t *s = eng_sca(&e);
-    const sweep_t *w = ctx;
-    unsigned in = i % w->nn;
-    scaopt_run_point(&e, &w->o, w->f[i / w->nn], w->L[in], w->N[in]);
-    rec_csv_row(out, &s->p, w->o.engine, w->o.burn, &s->c);
-}
-
-/* The multispin engine's word wi: points MS_SLOTS wi .. (the last word may
- * hold fewer). */
-static unsigned word_rows(void *ctx, unsigned wi)
-{
-    const sweep_t *w = ctx;
-    unsigned n = w->nn * w->nf, first = wi * MS_SLOTS;
-    return n - first < MS_SLOTS ? n - first : MS_SLOTS;
-}
-
-/* Word wi of the grid on the multispin engine: one row per slot, in point order. */
-static void run_word(void *ctx, unsigned wi, const aj_out_t *out)
-{
-    static ms_t m;
-    static sca_params_t p[MS_SLOTS];
-    const sweep_t *w = ctx;
-    unsigned first = wi * MS_SLOTS, ns = word_rows(ctx, wi), s;
-    uint64_t k, seed;
-    sca_counts_t c;
-    for (s = 0; s < ns; s++) {
-        unsigned i = first + s, in = i % w->nn;
-        p[s] = w->o.p;
-        p[s].f = w->f[i / w->nn];
-        p[s].L = w->L[in];
-        p[s].N = w->N[in];
-        p[s].seed = scaopt_point_seed(w->o.p.seed, p[s].N, p[s].f);
-    }
-    /* The word's seed: its first point's with f + 2^32 (never a point's own
-     * f), so the pick stream is not any slot's initial-condition stream. */
-    seed = scaopt_point_seed(w->o.p.seed, p[0].N, (uint64_t)p[0].f + 0x100000000ull);
-    if (ms_init(&m, p[0].L, seed, p, ns) != AJ_OK) {
-        /* every point was validated, all at one L: a harness bug */
-        fprintf(stderr, "antjam: internal error: ms_init refused validated parameters\n");
-        port_exit(CLI_EXIT_FAIL);
-    }
-    for (k = 0; k < w->o.burn; k++)
-        ms_mcs(&m);
-    ms_reset_counts(&m);
-    for (k = 0; k < w->o.mcs; k++)
-        ms_mcs(&m);
-    for (s = 0; s < ns; s++) {
-        ms_counts(&m, s, &c);
-        p[s].seed = seed;
-        rec_csv_row_ms(out, &p[s], w->o.burn, &c);
-    }
-}
 
 /* The reduced model's L and N for one point: L up to REDUCED_L_MAX, any N in
  * 1 .. 2L-1 (whole, like the SCA's, so the two sweeps share their grid). */
@@ -160,80 +118,6 @@ static int reduced_point(const cli_args_t *a, sweep_t *w, const scaopt_n_t *n)
     w->o.p.L = (uint16_t)L;
     w->o.p.N = (uint16_t)N;
     return AJ_OK;
-}
-
-/* The reduced model at point i: its parameters, seed derived as for the SCA. */
-static void reduced_at(const sweep_t *w, unsigned i, lgv_params_t *p)
-{
-    unsigned in = i % w->nn;
-    lgv_params_default(p);
-    p->model.L = w->L[in];
-    p->model.N = FX_INT(w->N[in]);
-    p->model.Q = w->o.p.Q;
-    p->model.q = w->o.p.q;
-    p->model.f = w->f[i / w->nn];
-    p->gamma = fx_from_e9(w->gamma_e9);
-    p->dt = fx_from_e9(w->dt_e9);
-    p->seed = scaopt_point_seed(w->o.p.seed, w->N[in], p->model.f);
-}
-
-/* L,N,rho,f,Q,q,Gamma, the columns both reduced rows start with. */
-static void reduced_columns(const aj_out_t *out, const sweep_t *w, const lgv_params_t *p)
-{
-    fmt_u64(out, p->model.L);
-    fmt_char(out, ',');
-    fmt_u64(out, (uint64_t)(p->model.N / FX_ONE));
-    fmt_char(out, ',');
-    fmt_ratio_trim(out, (uint64_t)(p->model.N / FX_ONE), 2u * (uint64_t)p->model.L, 9);
-    fmt_char(out, ',');
-    rec_prob(out, p->model.f);
-    fmt_char(out, ',');
-    rec_prob(out, p->model.Q);
-    fmt_char(out, ',');
-    rec_prob(out, p->model.q);
-    fmt_char(out, ',');
-    rec_e9(out, w->gamma_e9);
-    fmt_char(out, ',');
-}
-
-static void run_langevin(void *ctx, unsigned i, const aj_out_t *out)
-{
-    static lgv_t s;
-    const sweep_t *w = ctx;
-    lgv_params_t p;
-    reduced_at(w, i, &p);
-    if (lgv_init(&s, &p) != AJ_OK)
-        return; /* validated when the grid was built */
-    lgv_run(&s, w->steps);
-    reduced_columns(out, w, &p);
-    rec_e9(out, w->dt_e9);
-    fmt_char(out, ',');
-    fmt_u64(out, w->steps);
-    fmt_char(out, ',');
-    fmt_u64(out, p.seed);
-    fmt_char(out, ',');
-    fx_fmt_trim(out, lgv_n_bar(&s), 9);
-    fmt_char(out, ',');
-    fx_fmt_trim(out, lgv_J(&s), 9);
-    fmt_char(out, '\n');
-}
-
-static void run_stationary(void *ctx, unsigned i, const aj_out_t *out)
-{
-    const sweep_t *w = ctx;
-    lgv_params_t p;
-    reduced_model_t m;
-    reduced_stat_t st;
-    reduced_at(w, i, &p);
-    if (reduced_init(&m, &p.model) != AJ_OK || reduced_stationary(&m, p.gamma, &st) != AJ_OK)
-        return;
-    reduced_columns(out, w, &p);
-    fx_fmt_trim(out, st.n_bar, 9);
-    fmt_char(out, ',');
-    fx_fmt_trim(out, st.J, 9);
-    fmt_char(out, ',');
-    fmt_ratio_trim(out, (uint64_t)st.err, (uint64_t)FX_ONE, 12);
-    fmt_char(out, '\n');
 }
 
 /* Check one point's N and keep it (rho ranges drop a repeated N). */
@@ -297,7 +181,8 @@ static int rho_range(const cli_args_t *a, sweep_t *w)
 /* --model and the flags that belong to one model only. */
 static int parse_model(const cli_args_t *a, sweep_t *w)
 {
-    static const char *const sca_only[4] = {"mcs", "burn", "init", "engine"};
+    static const char *const sca_only[6] = {"mcs", "burn", "init", "engine", "replicas",
+                                            "batches"};
     const char *name = cli_text(a, "model");
     unsigned i;
     int err;
@@ -315,7 +200,7 @@ static int parse_model(const cli_args_t *a, sweep_t *w)
                             "only with --model langevin or stationary");
         return AJ_OK;
     }
-    for (i = 0; i < 4; i++)
+    for (i = 0; i < 6; i++)
         if (cli_given(a, sca_only[i]))
             return cli_fail(a, sca_only[i], "only with --model sca");
     if (w->model == MODEL_STATIONARY && (cli_given(a, "dt") || cli_given(a, "steps")))
@@ -325,17 +210,117 @@ static int parse_model(const cli_args_t *a, sweep_t *w)
     return redopt_run(a, &w->dt_e9, &w->steps);
 }
 
+/* What runs: the sweep's items (points, or multispin words), or the shard's. */
+typedef struct {
+    sweep_t *w;
+    unsigned items;     /* the whole sweep's */
+    shard_t sh;         /* 0/1 without --shard */
+    unsigned skip;      /* the shard's items already done (--resume) */
+} plan_t;
+
+/* The sweep's item of the j-th item this run prints. */
+static unsigned plan_item(const plan_t *pl, unsigned j)
+{
+    return pl->sh.k + (pl->skip + j) * pl->sh.m;
+}
+
+/* The items of the shard. */
+static unsigned plan_count(const plan_t *pl)
+{
+    return pl->items > pl->sh.k ? (pl->items - pl->sh.k - 1u) / pl->sh.m + 1u : 0u;
+}
+
+static void plan_run(void *ctx, unsigned j, const aj_out_t *out)
+{
+    const plan_t *pl = ctx;
+    sweep_run_item(pl->w, plan_item(pl, j), out);
+}
+
+static unsigned plan_rows(void *ctx, unsigned j)
+{
+    const plan_t *pl = ctx;
+    return sweep_item_rows(pl->w, plan_item(pl, j));
+}
+
+static bool plan_row_ok(void *ctx, unsigned j, unsigned r, const char *line, size_t len)
+{
+    const plan_t *pl = ctx;
+    char want[512];
+    fmt_buf_t b;
+    aj_out_t o;
+    size_t n;
+    fmt_buf_init(&b, &o, want, sizeof want);
+    sweep_row_params(pl->w, plan_item(pl, j), r, &o);
+    n = strlen(want);
+    return len >= n && memcmp(line, want, n) == 0;
+}
+
+/* The CSV header, and before it the tag of a shard, into head. */
+static int plan_head(const cli_args_t *a, const plan_t *pl, char *head, size_t size)
+{
+    static const char *const not_in_key[] = {"jobs", "shard", "resume", NULL};
+    static char key[4096];
+    fmt_buf_t b;
+    aj_out_t o;
+    size_t n = 0;
+    unsigned per = sweep_item_rows(pl->w, 0), rows = 0, i;
+    if (cli_given(a, "shard")) {
+        for (i = 0; i < pl->items; i++)
+            rows += sweep_item_rows(pl->w, i);
+        if (shard_key(a, not_in_key, key, sizeof key) ||
+            shard_tag(head, size, &pl->sh, pl->items, per, rows, key))
+            return cli_fail(a, "shard", "the flags are too long for a shard's tag line");
+        n = strlen(head);
+    }
+    fmt_buf_init(&b, &o, head + n, (unsigned)(size - n));
+    sweep_header(pl->w, &o);
+    return AJ_OK;
+}
+
+/* --shard and --resume into the plan; the head printed unless the resumed
+ * file has it. */
+static int plan_start(const cli_args_t *a, plan_t *pl)
+{
+    static char head[8192];
+    char msg[160];
+    shard_run_t run;
+    bool fresh = true;
+    int err;
+    pl->sh.k = 0;
+    pl->sh.m = 1;
+    pl->skip = 0;
+    if (cli_given(a, "shard") && shard_parse(cli_text(a, "shard"), &pl->sh, msg, sizeof msg))
+        return cli_fail(a, "shard", "%s", msg);
+    if ((err = plan_head(a, pl, head, sizeof head)))
+        return err;
+    if (cli_given(a, "resume")) {
+        unsigned done;
+        run.head = head;
+        run.items = plan_count(pl);
+        run.rows = plan_rows;
+        run.row_ok = plan_row_ok;
+        run.ctx = pl;
+        if (shard_resume(cli_text(a, "resume"), &run, &done, &fresh))
+            return CLI_EXIT_FAIL;
+        pl->skip = done;
+    }
+    if (fresh)
+        fputs(head, stdout);
+    return AJ_OK;
+}
+
 int cmd_sweep(int argc, char **argv)
 {
     static sweep_t w;
+    static plan_t pl;
     cli_args_t a;
     unsigned jobs;
-    aj_out_t out = {port_put, NULL};
     int err = cli_parse(&a, &sweep_cmd, argc, argv);
     if (err)
         return err == CLI_HELP ? CLI_OK : err;
     w.nn = w.nf = 0;
-    if ((err = parse_model(&a, &w)) || (err = scaopt_parse_ms(&a, &w.o, true)) || (err = scaopt_f_list(&a, w.f, SWEEP_MAX_F, &w.nf)))
+    if ((err = parse_model(&a, &w)) || (err = scaopt_parse_ms(&a, &w.o, true)) ||
+        (err = scaopt_f_list(&a, w.f, SWEEP_MAX_F, &w.nf)))
         return err;
     if (cli_given(&a, "N") && cli_given(&a, "rho"))
         return cli_fail(&a, "rho", "cannot be used with --N (give one of them)");
@@ -343,24 +328,12 @@ int cmd_sweep(int argc, char **argv)
         return cli_fail(&a, "init", "pbc without --L gives each point its own L, and "
                                     "--engine multispin runs all points at one L: give --L");
     if ((err = cli_given(&a, "N") ? cli_list(&a, "N", n_item, &w) : rho_range(&a, &w)) ||
-        (err = jobs_count(&a, &jobs)))
+        (err = jobs_count(&a, &jobs)) || (err = eb_parse(&a, w.o.mcs, &w.eb)))
         return err;
 
-    switch (w.model) {
-    case MODEL_LANGEVIN:
-        fmt_str(&out, "L,N,rho,f,Q,q,Gamma,dt,steps,seed,n_bar,J\n");
-        return jobs_run(w.nn * w.nf, jobs, run_langevin, &w);
-    case MODEL_STATIONARY:
-        fmt_str(&out, "L,N,rho,f,Q,q,Gamma,n_bar,J,n_bar_err\n");
-        return jobs_run(w.nn * w.nf, jobs, run_stationary, &w);
-    default:
-        if (w.o.multispin) {
-            unsigned n = w.nn * w.nf;
-            rec_csv_header(&out);
-            return jobs_run_rows((n + MS_SLOTS - 1u) / MS_SLOTS, jobs, run_word, &w,
-                                 word_rows);
-        }
-        rec_csv_header(&out);
-        return jobs_run(w.nn * w.nf, jobs, run_point, &w);
-    }
+    pl.w = &w;
+    pl.items = sweep_items(&w);
+    if ((err = plan_start(&a, &pl)))
+        return err;
+    return jobs_run_rows(plan_count(&pl) - pl.skip, jobs, plan_run, &pl, plan_rows);
 }
