@@ -47,6 +47,9 @@ static const cli_cmd_t leaving_cmd = {
     "for each f, a comment line with the least-squares fit of ln T_leaving against\n"
     "ln n_bar over the points with n_bar > 10:\n"
     "  # fit f=0: b=1.80 +- 0.03 A=0.061 (6 points); paper: b=1.85 A=0.0526\n"
+    "weighted by 1 / (T_leaving_err / T_leaving)^2 with --replicas or --batches,\n"
+    "with A's error and chi2/dof (the errors multiplied by sqrt(chi2/dof) when it\n"
+    "is above 1: the points' scatter, not only their error bars);\n"
     "where the paper's A = 1 / (20 [q + (Q - q)(1 - f)^3]).\n",
     tables,
     "Each point's seed is derived from --seed, N and f as in antjam sweep, so\n"
@@ -121,17 +124,19 @@ static double prob_d(prob_t p)
 
 static void fit_lines(const leaving_t *w)
 {
-    static double x[LV_MAX_N], y[LV_MAX_N];
+    static double x[LV_MAX_N], y[LV_MAX_N], sy[LV_MAX_N];
     aj_out_t out = {port_put, NULL};
     unsigned jf, in, m;
     for (jf = 0; jf < w->nf; jf++) {
         double Q = prob_d(w->o.p.Q), q = prob_d(w->o.p.q), g = 1.0 - prob_d(w->f[jf]);
         double A_paper = 1.0 / (20.0 * (q + (Q - q) * g * g * g));
         fit_t ft;
+        fitw_t fw;
         for (in = m = 0; in < w->nn; in++) {
             unsigned i = jf * w->nn + in;
             if (w->n_bar[i] > LV_FIT_MIN_N && w->T[i] > 0) {
                 x[m] = w->n_bar[i];
+                sy[m] = w->T_err[i];
                 y[m++] = w->T[i];
             }
         }
@@ -139,11 +144,16 @@ static void fit_lines(const leaving_t *w)
         fmt_str(&out, "# fit f=");
         rec_prob(&out, w->f[jf]);
         fflush(stdout);
-        if (fit_power(x, y, m, &ft) == 0)
+        if (eb_on(&w->eb) && fit_power_weighted(x, y, sy, m, &fw) == 0)
+            printf(": b=%.4f +- %.4f A=%.6g +- %.2g chi2/dof=%.3g (%u points with n_bar > 10,"
+                   " weighted by T_leaving_err; errors x sqrt(chi2/dof) when above 1)",
+                   fw.b, fw.se_b_scaled, fw.A, fw.se_A_scaled, fw.chi2_dof, fw.n);
+        else if (!eb_on(&w->eb) && fit_power(x, y, m, &ft) == 0)
             printf(": b=%.4f +- %.4f A=%.6g (%u points with n_bar > 10)", ft.b, ft.se_b, ft.A,
                    ft.n);
         else
-            printf(": no fit, %u points with n_bar > 10 and a leaving event", m);
+            printf(": no fit, %u points with n_bar > 10 and a leaving event%s", m,
+                   eb_on(&w->eb) ? " and an error" : "");
         printf("; paper: b=" LV_PAPER_B " A=%.6g\n", A_paper);
         fflush(stdout);
     }

@@ -51,7 +51,7 @@ static eng_t e;
 static void run(const sca_params_t *p0, uint64_t seed, unsigned burn, unsigned batch,
                 const eb_plan_t *pl, double whole[EB_OBS], eb_acc_t *acc)
 {
-    scaopt_t o;
+    scaopt_t o = {0};
     sca_counts_t total;
     o.p = *p0;
     o.p.seed = seed;
@@ -166,7 +166,7 @@ UT_TEST(replica_seeds_are_the_point_seed_then_derived_ones_all_distinct)
 UT_TEST(replicas_pool_the_counts_of_runs_from_their_own_seeds)
 {
     static const eb_plan_t rep = {3, 1};
-    scaopt_t o;
+    scaopt_t o = {0};
     sca_counts_t total, sum = {0};
     eb_acc_t acc;
     unsigned r;
@@ -193,7 +193,7 @@ UT_TEST(replicas_pool_the_counts_of_runs_from_their_own_seeds)
 UT_TEST(batches_leave_the_window_and_its_counts_as_one_run)
 {
     static const eb_plan_t one = {1, 1}, bat = {1, 7};
-    scaopt_t o;
+    scaopt_t o = {0};
     sca_counts_t plain, cut;
     eb_acc_t acc;
     fixture_params(&o.p, 40, 12, P_095, P_025, P_030, 5);
