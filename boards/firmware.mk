@@ -3,6 +3,8 @@
 # boards/arch/$(ARCH)/arch.mk names the toolchain, startup and EMU_RUN.
 #
 #   build/<board>/antjam.elf (+ .hex or .bin)  the firmware: the serial console
+#   build/<board>/antjam-demo.elf (+ image)    the same, typing `demo` at
+#                                              power-on (a board on a shelf)
 #   build/<board>/antjam-ident.elf             the console typing an SCA run to
 #                                              itself (200 MCS), then exiting
 #   build/<board>/antjam-ident-rf.elf          the same with the rejection-free
@@ -88,7 +90,13 @@ LGV_IDENT_HOST_ARGS := langevin --L 500 --N 75 --f 0 --Gamma 0.245 --dt 1 --seed
 .PHONY: ident size-row bench-row run-pty pty-cmd
 .SECONDARY:
 
-all: $(BUILD)/antjam.elf $(BUILD)/antjam.$(IMAGE)
+all: $(BUILD)/antjam.elf $(BUILD)/antjam.$(IMAGE) $(BUILD)/antjam-demo.elf \
+     $(BUILD)/antjam-demo.$(IMAGE)
+
+$(BUILD)/obj/fw-demo/firmware.o: boards/common/firmware.c
+	@mkdir -p $(dir $@)
+	@echo "  CC      $@"
+	@$(CC) $(CFLAGS_ALL) -DFW_DEMO=1 -c $< -o $@
 
 $(BUILD)/obj/fw-ident/firmware.o: boards/common/firmware.c
 	@mkdir -p $(dir $@)
@@ -107,6 +115,10 @@ $(BUILD)/obj/fw-ident-lgv/firmware.o: boards/common/firmware.c
 	@$(CC) $(CFLAGS_ALL) -DFW_IDENT=2 -DFW_MCS=$(LGV_IDENT_STEPS) -DFW_EVERY=$(LGV_IDENT_EVERY) -c $< -o $@
 
 $(BUILD)/antjam.elf: $(FW_BASE_OBJ) $(call obj,boards/common/firmware.c)
+	@echo "  LD      $@"
+	@$(CC) $^ $(ARCH_LDFLAGS) -o $@
+
+$(BUILD)/antjam-demo.elf: $(FW_BASE_OBJ) $(BUILD)/obj/fw-demo/firmware.o
 	@echo "  LD      $@"
 	@$(CC) $^ $(ARCH_LDFLAGS) -o $@
 
@@ -130,10 +142,10 @@ $(BUILD)/antjam-bench.elf: $(FW_BASE_OBJ) $(call obj,boards/common/bench.c)
 	@echo "  LD      $@"
 	@$(CC) $^ $(ARCH_LDFLAGS) -o $@
 
-$(BUILD)/antjam.hex: $(BUILD)/antjam.elf
+$(BUILD)/%.hex: $(BUILD)/%.elf
 	$(OBJCOPY) -O ihex $< $@
 
-$(BUILD)/antjam.bin: $(BUILD)/antjam.elf
+$(BUILD)/%.bin: $(BUILD)/%.elf
 	$(OBJCOPY) -O binary $< $@
 
 # The firmware's console on the terminal.

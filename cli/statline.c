@@ -191,11 +191,39 @@ static sl_kind_t csv_row(sl_state_t *st, sl_line_t *out, sl_kind_t kind)
     return out->kind = kind;
 }
 
+/* The picture in front of a view line's fields (docs/protocol.md, format
+ * view): column characters and the SGR colour sequences ESC [ digits m, then
+ * one space. Returns where the fields start, or NULL when s has no picture. */
+static char *skip_view(char *s)
+{
+    char *p = s;
+    for (;;) {
+        if (*p == '.' || *p == '>' || *p == '<' || *p == 'X') {
+            p++;
+        } else if (p[0] == '\033' && p[1] == '[') {
+            p += 2;
+            while (is_digit(*p))
+                p++;
+            if (*p++ != 'm')
+                return NULL;
+        } else {
+            break;
+        }
+    }
+    return p != s && *p == ' ' ? p + 1 : NULL;
+}
+
 /* A line whose checksum held: it must be data, in full. */
 static sl_kind_t data_line(sl_state_t *st, sl_line_t *out, size_t len)
 {
-    char *b = out->buf;
+    char *b = out->buf, *f;
     sl_kind_t k;
+    /* A view line: its fields are a text stats line's, after the picture. */
+    if ((f = skip_view(b)) != NULL) {
+        if (!printable(f, len - (size_t)(f - b)) || strncmp(f, "t=", 2) != 0)
+            return reject(out);
+        return text_fields(out, f, SL_RECORD);
+    }
     if (!printable(b, len))
         return reject(out);
     if (strncmp(b, "t=", 2) == 0)

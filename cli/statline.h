@@ -1,5 +1,6 @@
 /* statline.h - one received line of the antjam serial protocol (docs/protocol.md,
- * version 1), classified and checked: stats records (text key=value or csv rows),
+ * version 1), classified and checked: stats records (text key=value, csv rows,
+ * or the fields of a view line after its picture),
  * the end-of-run line, the csv header, the banner, replies, echoed commands, and
  * lines whose *hh checksum (core/cksum.h) fails. Owns sl_kind_t, sl_line_t and sl_state_t.
  *
@@ -15,15 +16,16 @@
 
 #include <stddef.h>
 
-/* The longest line kept, line end excluded. A board's longest line (the SCA
- * end line) is about 130 bytes; a longer one is not a protocol line. */
-#define SL_MAX_LINE 255
+/* The longest line kept, line end excluded. A board's longest line (a view
+ * line in colour, with a colour change at each of its 64 characters) is
+ * under 450 bytes; a longer one is not a protocol line. */
+#define SL_MAX_LINE 511
 /* The most fields (or csv columns) in one line. */
 #define SL_MAX_FIELDS 16
 
 typedef enum {
     SL_BLANK,   /* an empty line */
-    SL_RECORD,  /* a stats line, "t=..." or a csv row, checksum good */
+    SL_RECORD,  /* a stats line, "t=...", a csv row or a view line, checksum good */
     SL_END,     /* the end-of-run line, "end ..." or a csv "end,..." row, checksum good */
     SL_HEADER,  /* a csv header "t,...", checksum good */
     SL_BANNER,  /* "antjam <version> key=value ..." */

@@ -76,6 +76,28 @@
 #define CONSOLE_LGV_STEPS 16u
 #endif
 
+/* CONSOLE_VIEW_COLS: the most characters in the picture of a view line
+ * (format view): a lattice of L <= CONSOLE_VIEW_COLS columns gets one
+ * character per column, a wider one ceil(L / CONSOLE_VIEW_COLS) columns per
+ * character (statfmt.h). With the stats beside it a line of the full width
+ * is about CONSOLE_VIEW_COLS + 35 characters. */
+#ifndef CONSOLE_VIEW_COLS
+#define CONSOLE_VIEW_COLS 64u
+#endif
+
+/* The demo (`demo`, docs/protocol.md): these parameters, format view, run
+ * until stop; every other parameter at its default but color. Chosen by
+ * measurement (README, "The demo") so that on the uno a jam forms within
+ * seconds and forms and dissolves again several times within the first
+ * minute. */
+#define CONSOLE_DEMO_L 64u
+#define CONSOLE_DEMO_N 24u
+#define CONSOLE_DEMO_SEED 1u
+#define CONSOLE_DEMO_EVERY 16u
+#if ANTJAM_MAX_L < CONSOLE_DEMO_L
+#error "the demo needs ANTJAM_MAX_L >= CONSOLE_DEMO_L"
+#endif
+
 /* What the banner says about the board. */
 typedef struct {
     const char *name;  /* "uno", "host", ...; an ordinary string */
@@ -85,7 +107,8 @@ typedef struct {
 /* The parameters `show` lists and `set` changes (docs/protocol.md). */
 typedef struct {
     uint8_t model;     /* CONSOLE_MODEL_SCA or CONSOLE_MODEL_LANGEVIN */
-    uint8_t format;    /* CONSOLE_FORMAT_TEXT, _CSV or _PLOT */
+    uint8_t format;    /* CONSOLE_FORMAT_TEXT, _CSV, _PLOT or _VIEW */
+    uint8_t color;     /* view lines with ANSI colours (1) or plain (0) */
     uint8_t init;      /* sca_init_t */
     uint8_t engine;    /* eng_kind_t: the SCA's engine */
     uint8_t by_rho;    /* N follows rho when L changes (rho was set last) */
@@ -100,7 +123,7 @@ typedef struct {
 } console_params_t;
 
 enum { CONSOLE_MODEL_SCA = 0, CONSOLE_MODEL_LANGEVIN = 1 };
-enum { CONSOLE_FORMAT_TEXT = 0, CONSOLE_FORMAT_CSV = 1, CONSOLE_FORMAT_PLOT = 2 };
+enum { CONSOLE_FORMAT_TEXT = 0, CONSOLE_FORMAT_CSV = 1, CONSOLE_FORMAT_PLOT = 2, CONSOLE_FORMAT_VIEW = 3 };
 
 typedef struct {
     /* Where the text goes, and the two filters in front of it: o notes
@@ -124,6 +147,7 @@ typedef struct {
     } run;
     uint64_t to_line;  /* MCS (steps) left until the next stats line */
     bool running;
+    bool jam;          /* console_jam */
     bool mid;          /* the last byte sent was not a line end */
     bool last_cr;      /* the previous byte received was CR */
     uint8_t err;       /* the first problem of the line being typed, 0: none */
@@ -145,5 +169,16 @@ bool console_poll(console_t *c);
 
 /* The parameters' defaults (docs/protocol.md): what `reset` restores. */
 void console_defaults(console_params_t *p);
+
+/* Whether a path-blocking cluster holds: what a board's LED shows
+ * (port_led). Set at the end of an MCS (a poll of the Langevin model) whose
+ * PBC holds at least three quarters of the N particles (4n >= 3N), cleared
+ * at the end of one where it holds fewer than a third (3n < N), unchanged in
+ * between, so that a cluster forming or melting does not make it flicker;
+ * false while idle. */
+static inline bool console_jam(const console_t *c)
+{
+    return c->jam;
+}
 
 #endif

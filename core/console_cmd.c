@@ -10,9 +10,9 @@ static const char err_text[7][27] ANTJAM_ROM = {
     CONSOLE_ERR_COMMAND_TEXT, CONSOLE_ERR_ARGS_TEXT, CONSOLE_ERR_NAME_TEXT, CONSOLE_ERR_NUMBER_TEXT,
     CONSOLE_ERR_RANGE_TEXT,   CONSOLE_ERR_LONG_TEXT, CONSOLE_ERR_BUSY_TEXT};
 
-enum { C_HELP, C_SHOW, C_SET, C_RUN, C_STOP, C_STATUS, C_RESET, C_COUNT };
-static const char cmd_name[C_COUNT][7] ANTJAM_ROM = {"help", "show", "set",  "run",
-                                                 "stop", "status", "reset"};
+enum { C_HELP, C_SHOW, C_SET, C_RUN, C_STOP, C_STATUS, C_RESET, C_DEMO, C_COUNT };
+static const char cmd_name[C_COUNT][7] ANTJAM_ROM = {"help", "show",   "set",   "run",
+                                                 "stop", "status", "reset", "demo"};
 
 static const char s_ok[] ANTJAM_ROM = "OK";
 static const char s_err[] ANTJAM_ROM = "ERR ";
@@ -26,7 +26,8 @@ static const char s_help[] ANTJAM_ROM =
     "stop                end it (or Ctrl-C)\n"
     "status              idle, or running and t\n"
     "reset               every parameter to its default\n"
-    "names: model L N rho f Q q seed mcs every init engine Gamma dt format\n";
+    "demo                jams forming and dissolving, live\n"
+    "names: model L N rho f Q q seed mcs every init engine Gamma dt format color\n";
 
 /* ---- replies ----------------------------------------------------------------- */
 
@@ -97,7 +98,7 @@ static unsigned split(char *s, char *w[4])
 #define WORDS 0x0Fu
 #define WHILE_RUNNING 0x10u
 static const uint8_t cmd_shape[C_COUNT] ANTJAM_ROM = {
-    1, 1, 3, 1, 1 | WHILE_RUNNING, 1 | WHILE_RUNNING, 1 | WHILE_RUNNING};
+    1, 1, 3, 1, 1 | WHILE_RUNNING, 1 | WHILE_RUNNING, 1 | WHILE_RUNNING, 1};
 
 void console_execute(console_t *c)
 {
@@ -139,6 +140,10 @@ void console_execute(console_t *c)
             console_ok(c, 0);
         break;
     case C_RUN: console_run(c); break;
+    case C_DEMO:
+        console_demo_params(&c->p);
+        console_run(c);
+        break;
     case C_STOP: console_stop(c); break;
     case C_STATUS:
         if (c->running) {

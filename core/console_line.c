@@ -120,6 +120,7 @@ void console_init(console_t *c, const aj_out_t *out, const console_board_t *boar
     cksum_init(&c->cks, &c->o);
     console_defaults(&c->p);
     c->running = false;
+    c->jam = false;
     c->mid = false;
     c->last_cr = false;
     forget_line(c);

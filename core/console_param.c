@@ -8,16 +8,17 @@
 
 enum {
     P_MODEL, P_L, P_N, P_RHO, P_F, P_Q, P_QL, P_SEED, P_MCS, P_EVERY, P_INIT, P_ENGINE, P_GAMMA,
-    P_DT, P_FORMAT, P_COUNT
+    P_DT, P_FORMAT, P_COLOR, P_COUNT
 };
 static const char par_name[P_COUNT][7] ANTJAM_ROM = {"model", "L",      "N",     "rho",  "f",
                                                  "Q",     "q",      "seed",  "mcs",  "every",
-                                                 "init",  "engine", "Gamma", "dt",   "format"};
+                                                 "init",  "engine", "Gamma", "dt",   "format",
+                                                 "color"};
 
-/* The words of the three word-valued parameters: model, init, format. */
-enum { W_MODEL = 0, W_INIT = 2, W_FORMAT = 4, W_COUNT = 7 };
-static const char word[W_COUNT][9] ANTJAM_ROM = {"sca",  "langevin", "random", "pbc",
-                                             "text", "csv",      "plot"};
+/* The words of the word-valued parameters: model, init, format, color. */
+enum { W_MODEL = 0, W_INIT = 2, W_FORMAT = 4, W_COLOR = 8, W_COUNT = 10 };
+static const char word[W_COUNT][9] ANTJAM_ROM = {"sca",  "langevin", "random", "pbc", "text",
+                                             "csv",  "plot",     "view",   "off", "on"};
 
 #define MCS_MAX 10000000000ull  /* mcs and every: at most 1e10 */
 #define SEED_MAX 9999999999999999999ull
@@ -28,6 +29,7 @@ void console_defaults(console_params_t *p)
     sca_params_default(&s);
     p->model = CONSOLE_MODEL_SCA;
     p->format = CONSOLE_FORMAT_TEXT;
+    p->color = 0;
     p->init = (uint8_t)s.init;
     p->engine = ENG_SEQUENTIAL;
     p->by_rho = 1;
@@ -42,6 +44,20 @@ void console_defaults(console_params_t *p)
     p->every = 100u;
     p->gamma_e9 = 245000000u;
     p->dt_e9 = PARSE_E9;
+}
+
+void console_demo_params(console_params_t *p)
+{
+    uint8_t color = p->color;
+    console_defaults(p);
+    p->color = color;
+    p->format = CONSOLE_FORMAT_VIEW;
+    p->L = CONSOLE_DEMO_L;
+    p->N = CONSOLE_DEMO_N;
+    p->by_rho = 0;
+    p->seed = CONSOLE_DEMO_SEED;
+    p->every = CONSOLE_DEMO_EVERY;
+    p->mcs = 0;
 }
 
 static void show_e9(console_t *c, uint64_t v)
@@ -76,7 +92,8 @@ void console_show(console_t *c)
         case P_ENGINE: console_rom(c, eng_name((eng_kind_t)p->engine)); break;
         case P_GAMMA: show_e9(c, p->gamma_e9); break;
         case P_DT: show_e9(c, p->dt_e9); break;
-        default: console_rom(c, word[W_FORMAT + p->format]); break;
+        case P_FORMAT: console_rom(c, word[W_FORMAT + p->format]); break;
+        default: console_rom(c, word[W_COLOR + p->color]); break;
         }
         console_newline(c);
     }
@@ -164,7 +181,8 @@ unsigned console_set(console_t *c, const char *name, const char *val)
     case P_MODEL: return choice(val, W_MODEL, HAVE_LANGEVIN ? 2 : 1, &p->model);
     case P_INIT: return choice(val, W_INIT, 2, &p->init);
     case P_ENGINE: return engine(val, &p->engine);
-    case P_FORMAT: return choice(val, W_FORMAT, 3, &p->format);
+    case P_FORMAT: return choice(val, W_FORMAT, 4, &p->format);
+    case P_COLOR: return choice(val, W_COLOR, 2, &p->color);
     case P_L:
         if ((e = whole(val, 2, ANTJAM_MAX_L, &v)))
             return e;

@@ -39,6 +39,9 @@ void console_execute(console_t *c);
  * changes nothing). */
 void console_show(console_t *c);
 unsigned console_set(console_t *c, const char *name, const char *val);
+/* The demo's parameters (console.h, CONSOLE_DEMO_*): every other one at its
+ * default, color as it was. */
+void console_demo_params(console_params_t *p);
 
 /* console_run.c: run starts one (or replies ERR 8); finish prints the end
  * line of the run so far and leaves it idle; stop is `stop` and Ctrl-C;

@@ -23,8 +23,12 @@ typedef struct {
     uint64_t (*advance)(console_t *c);
     /* MCS (steps) since the start. */
     uint64_t (*time)(const console_t *c);
+    /* Particles in the PBC now (Langevin: n's whole part), for the jam. */
+    unsigned (*pbc_n)(const console_t *c);
     void (*text_line)(console_t *c, const aj_out_t *o);
     void (*row)(console_t *c, const aj_out_t *o, bool plot); /* csv, or plot */
+    /* The view line (the Langevin model has no lattice: its text line). */
+    void (*view_line)(console_t *c, const aj_out_t *o);
     void (*text_end)(const console_t *c, const aj_out_t *o);
     void (*csv_end)(const console_t *c, const aj_out_t *o);
     void (*csv_header)(const aj_out_t *o);
@@ -61,9 +65,20 @@ static uint64_t sca_time(const console_t *c)
     return eng_sca_const(&c->run.sca.e)->t;
 }
 
+static unsigned sca_pbc_n(const console_t *c)
+{
+    return eng_sca_const(&c->run.sca.e)->n_now;
+}
+
 static void sca_text_line(console_t *c, const aj_out_t *o)
 {
     report_line(&c->run.sca.rep, eng_sca(&c->run.sca.e), o);
+}
+
+static void sca_view_line(console_t *c, const aj_out_t *o)
+{
+    statfmt_sca_view(&c->run.sca.rep, eng_sca(&c->run.sca.e), o, CONSOLE_VIEW_COLS,
+                     c->p.color != 0);
 }
 
 static void sca_row(console_t *c, const aj_out_t *o, bool plot)
@@ -120,6 +135,11 @@ static uint64_t lgv_time(const console_t *c)
     return c->run.lgv.s.t;
 }
 
+static unsigned lgv_pbc_n(const console_t *c)
+{
+    return (unsigned)(c->run.lgv.s.n >> FX_FRAC); /* n >= 0 */
+}
+
 static void lgv_text_line(console_t *c, const aj_out_t *o)
 {
     lgv_report_line(&c->run.lgv.rep, &c->run.lgv.s, o);
@@ -143,11 +163,11 @@ static void lgv_csv_end(const console_t *c, const aj_out_t *o)
 
 /* Indexed by console_params_t.model. */
 static const model_t models[] = {
-    {sca_start, sca_advance, sca_time, sca_text_line, sca_row, sca_text_end, sca_csv_end,
-     statfmt_sca_header},
+    {sca_start, sca_advance, sca_time, sca_pbc_n, sca_text_line, sca_row, sca_view_line,
+     sca_text_end, sca_csv_end, statfmt_sca_header},
 #if HAVE_LANGEVIN
-    {lgv_start, lgv_advance, lgv_time, lgv_text_line, lgv_row, lgv_text_end, lgv_csv_end,
-     statfmt_lgv_header},
+    {lgv_start, lgv_advance, lgv_time, lgv_pbc_n, lgv_text_line, lgv_row, lgv_text_line,
+     lgv_text_end, lgv_csv_end, statfmt_lgv_header},
 #endif
 };
 
@@ -179,32 +199,45 @@ void console_run(console_t *c)
         return;
     }
     c->running = true;
+    c->jam = false;
     c->to_line = c->p.every;
     console_ok(c, s_running);
     if (c->p.format == CONSOLE_FORMAT_CSV)
         m->csv_header(&c->cks.out);
 }
 
-/* The end line of the run so far (none in plot format); then idle. */
+/* The end line of the run so far (none in plot format; the text one in
+ * view format); then idle. */
 void console_finish(console_t *c)
 {
     const model_t *m = model(c);
     console_fresh_line(c);
-    if (c->p.format == CONSOLE_FORMAT_TEXT)
-        m->text_end(c, &c->cks.out);
-    else if (c->p.format == CONSOLE_FORMAT_CSV)
+    if (c->p.format == CONSOLE_FORMAT_CSV)
         m->csv_end(c, &c->cks.out);
+    else if (c->p.format != CONSOLE_FORMAT_PLOT)
+        m->text_end(c, &c->cks.out);
     c->running = false;
+    c->jam = false;
 }
 
 static void stats_line(console_t *c, const model_t *m)
 {
-    if (c->p.format == CONSOLE_FORMAT_TEXT)
-        m->text_line(c, &c->cks.out);
-    else if (c->p.format == CONSOLE_FORMAT_CSV)
-        m->row(c, &c->cks.out, false);
-    else
-        m->row(c, &c->o, true);
+    switch (c->p.format) {
+    case CONSOLE_FORMAT_TEXT: m->text_line(c, &c->cks.out); break;
+    case CONSOLE_FORMAT_CSV: m->row(c, &c->cks.out, false); break;
+    case CONSOLE_FORMAT_PLOT: m->row(c, &c->o, true); break;
+    default: m->view_line(c, &c->cks.out); break;
+    }
+}
+
+/* console_jam's rule, at the end of each poll's MCS (steps). */
+static void update_jam(console_t *c, const model_t *m)
+{
+    unsigned n = m->pbc_n(c), N = c->p.N;
+    if (4u * n >= 3u * N)
+        c->jam = true;
+    else if (3u * n < N)
+        c->jam = false;
 }
 
 bool console_poll(console_t *c)
@@ -217,6 +250,7 @@ bool console_poll(console_t *c)
     m = model(c);
     k = m->advance(c);
     t = m->time(c);
+    update_jam(c, m);
     c->to_line -= k;
     end = c->p.mcs && t >= c->p.mcs;
     if (c->to_line && !end)

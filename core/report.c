@@ -26,7 +26,7 @@ void report_start(report_t *r, const sca_t *s)
     sca_counts_copy(&r->last, &s->c);
 }
 
-void report_line(report_t *r, const sca_t *s, const aj_out_t *o)
+void report_line_fields(report_t *r, const sca_t *s, const aj_out_t *o, unsigned fields)
 {
     sca_counts_t d;
     unsigned i;
@@ -35,9 +35,14 @@ void report_line(report_t *r, const sca_t *s, const aj_out_t *o)
     fmt_str(o, "t=");
     fmt_u64(o, s->t);
     for (i = 0; i < OBS_SCA_COUNT; i++)
-        if (obs_in_lines(&obs_sca[i]))
+        if (obs_in_lines(&obs_sca[i]) && (fields >> i & 1u))
             field(o, i, &d, s->p.N, false);
     fmt_char(o, '\n');
+}
+
+void report_line(report_t *r, const sca_t *s, const aj_out_t *o)
+{
+    report_line_fields(r, s, o, ~0u);
 }
 
 void report_summary(const sca_t *s, const aj_out_t *o)

@@ -29,6 +29,10 @@ void report_start(report_t *r, const sca_t *s);
 /* Print one stats line (ending in "\n") for the MCS since the last one. */
 void report_line(report_t *r, const sca_t *s, const aj_out_t *o);
 
+/* The same line with only the observables whose bit (1u << OBS_J, ...) is
+ * set in fields: the view format's t, J, S and n (statfmt.h). */
+void report_line_fields(report_t *r, const sca_t *s, const aj_out_t *o, unsigned fields);
+
 /* Print the summary line of the window (ending in "\n"). */
 void report_summary(const sca_t *s, const aj_out_t *o);
 

@@ -1,4 +1,4 @@
-/* statfmt.c - csv rows and plot pairs. */
+/* statfmt.c - csv rows, plot pairs and view lines. */
 #include "statfmt.h"
 #include "aj_config.h"
 
@@ -98,4 +98,46 @@ void statfmt_lgv_end(const lgv_t *s, const aj_out_t *o)
 {
     fmt_str_rom(o, end_word);
     lgv_values(o, &s->m, lgv_n_bar(s), false, true, false);
+}
+
+/* ---- the view ---------------------------------------------------------------- */
+
+/* By column state (lat_col_t): the character, and the digit of its SGR
+ * background colour ESC[4<digit>m (9: the terminal's own background). */
+static const char view_char[4] ANTJAM_ROM = {'.', '>', '<', 'X'};
+static const char view_sgr[4] ANTJAM_ROM = {'9', '1', '4', '2'};
+
+static void sgr(const aj_out_t *o, unsigned state)
+{
+    fmt_char(o, '\033');
+    fmt_char(o, '[');
+    fmt_char(o, '4');
+    fmt_char(o, (char)ANTJAM_ROM_READ_U8(&view_sgr[state]));
+    fmt_char(o, 'm');
+}
+
+void statfmt_view_cells(const aj_out_t *o, const lat_t *lat, unsigned cols, bool color)
+{
+    unsigned L = lat->L, g = 1, x = 0, shown = 0;
+    while (g * cols < L)
+        g++;
+    while (x < L) {
+        unsigned state = 0, k;
+        for (k = 0; k < g && x < L; k++, x++)
+            state |= (unsigned)lat_column(lat, (int)x);
+        if (color && state != shown) {
+            sgr(o, state);
+            shown = state;
+        }
+        fmt_char(o, (char)ANTJAM_ROM_READ_U8(&view_char[state]));
+    }
+    if (shown)
+        sgr(o, 0);
+}
+
+void statfmt_sca_view(report_t *r, const sca_t *s, const aj_out_t *o, unsigned cols, bool color)
+{
+    statfmt_view_cells(o, &s->lat, cols, color);
+    fmt_char(o, ' ');
+    report_line_fields(r, s, o, ~(1u << OBS_V));
 }

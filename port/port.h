@@ -7,6 +7,7 @@
 #ifndef PORT_H
 #define PORT_H
 
+#include <stdbool.h>
 #include <stdint.h>
 
 /* Bring up the serial line (or stdio), once, before anything else. */
@@ -33,6 +34,14 @@ void port_exit(int status) __attribute__((noreturn));
 /* The deepest the stack has reached since reset, in bytes, measured by
  * painting free RAM at reset (boards/common/stack_paint.c); 0 where unknown. */
 uint32_t port_stack_peak(void);
+
+/* The board's LED on or off: the firmware's loop passes it console_jam, so
+ * it lights while a path-blocking cluster holds. uno: D13 (PB5), the LED
+ * marked L; bluepill: PC13 (active low); microbit: the middle row of the
+ * matrix, x = 0, 2, 4 (row 2 and columns 1-3 of the nRF51's 3 x 9 wiring);
+ * lm3s6965: the status LED on PF0. A no-op where there is none (rv32virt,
+ * the host). Cheap enough to call after every console_poll. */
+void port_led(bool on);
 
 /* An aj_out_t-style sink that writes through port_putc (ctx is unused). */
 void port_put(void *ctx, char c);

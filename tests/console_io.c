@@ -227,9 +227,11 @@ int cio_checked_lines(void)
             i++;
         c = b[start];
         d = i > start + 1u ? b[start + 1u] : '\0';
-        /* "t=", "t,", "end ", "end,", or a csv row (a digit first) */
+        /* "t=", "t,", "end ", "end,", a csv row (a digit first), or a view
+         * line (a column's character or a colour first) */
         if ((c == 't' && (d == '=' || d == ',')) || (c == 'e' && d == 'n') ||
-            (c >= '0' && c <= '9')) {
+            (c >= '0' && c <= '9') || c == '.' || c == '<' || c == 'X' || c == '\033' ||
+            (c == '>' && d != ' ')) {
             if (!cksum_line_ok(b + start, i - start))
                 return -1;
             n++;

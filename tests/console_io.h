@@ -58,8 +58,8 @@ bool cio_refused(const char *in, const char *reply, const char *file, int line);
 /* run is refused with CONSOLE_ERR_REPLY(RUN), "ERR 8 ", and aj_strerror(err). */
 bool cio_refused_run(int err, const char *file, int line);
 
-/* Every stats line, csv header or row, and end line in the output must have
- * a good checksum: how many there are, or -1 at the first bad one. */
+/* Every stats line, csv header or row, view line and end line in the output
+ * must have a good checksum: how many there are, or -1 at the first bad one. */
 int cio_checked_lines(void);
 
 /* An aj_out_t that compares what it is given with the output from pos on. */

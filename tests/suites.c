@@ -21,6 +21,7 @@ const ut_suite_t *const all_suites[] = {
     &suite_console,
     &suite_console_set,
     &suite_console_run,
+    &suite_console_view,
     &suite_fixmath,
     &suite_normal,
     &suite_reduced,

@@ -19,6 +19,7 @@ extern const ut_suite_t suite_invariants;
 extern const ut_suite_t suite_console;
 extern const ut_suite_t suite_console_set;
 extern const ut_suite_t suite_console_run;
+extern const ut_suite_t suite_console_view;
 extern const ut_suite_t suite_differential;
 extern const ut_suite_t suite_statistics;
 extern const ut_suite_t suite_fixmath;

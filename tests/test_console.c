@@ -144,7 +144,8 @@ UT_TEST(help_lists_every_command_then_ok)
     HAS("\nshow ");
     HAS("\nset <name> <value>");
     HAS("\nstop ");
-    ENDS("Gamma dt format\nOK\n> ");
+    HAS("\ndemo ");
+    ENDS("Gamma dt format color\nOK\n> ");
 }
 
 UT_TEST(show_lists_every_parameter_with_its_default)
@@ -155,7 +156,7 @@ UT_TEST(show_lists_every_parameter_with_its_default)
     HAS("show\nmodel=sca\nL=");
     HAS("\nrho=0.075\nf=0\nQ=0.95\nq=0.25\nseed=1\nmcs=10000\n"
                                 "every=100\ninit=random\nengine=sequential\nGamma=0.245\ndt=1\n"
-                                "format=text\nOK\n> ");
+                                "format=text\ncolor=off\nOK\n> ");
     UT_EQ(cio_con.p.L, ANTJAM_MAX_L < 500 ? ANTJAM_MAX_L : 500);
     UT_EQ(cio_con.p.N, (cio_con.p.L * 150u + 500u) / 1000u);
 }

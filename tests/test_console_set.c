@@ -21,13 +21,14 @@ UT_TEST(set_stores_each_parameter_as_show_then_shows_it)
     EXPECT("set Gamma 0.001\r", "set Gamma 0.001\nOK\n> ");
     EXPECT("set dt 0.5\r", "set dt 0.5\nOK\n> ");
     EXPECT("set format csv\r", "set format csv\nOK\n> ");
+    EXPECT("set color on\r", "set color on\nOK\n> ");
     EXPECT("set L 10\r", "set L 10\nOK\n> ");
     cio_clear();
     cio_type(UT_ROM_STR("show\r"));
     HAS("\nL=10\nN=2\nrho=0.075\nf=0.3\nQ=0.5\nq=0.1\n"
                                 "seed=9999999999999999999\nmcs=10000000000\nevery=250\n"
                                 "init=pbc\nengine=sequential\nGamma=0.001\ndt=0.5\n"
-                                "format=csv\nOK\n");
+                                "format=csv\ncolor=on\nOK\n");
 }
 
 #ifndef ANTJAM_NO_RFREE
@@ -121,6 +122,10 @@ UT_TEST(values_out_of_range_get_err_5)
     REFUSED("set engine rejection-freex", cio_e5);
     REFUSED("set format json", cio_e5);
     REFUSED("set format TEXT", cio_e5);
+    REFUSED("set format View", cio_e5);
+    REFUSED("set color 1", cio_e5);
+    REFUSED("set color ON", cio_e5);
+    REFUSED("set color yes", cio_e5);
 }
 
 UT_TEST(n_beyond_2l_minus_1_is_out_of_range)
@@ -150,7 +155,7 @@ UT_TEST(a_refused_set_changes_nothing)
     cio_type(UT_ROM_STR("set f -0.1\rset f abc\rset L 1\rset L 0x10\rset N 0\rset rho 1\r"
                     "set every 0\rset seed 1e19\rset Gamma 0\rset dt 0\rset model x\r"
                     "set init x\rset format x\rset foo 1\rset mcs -1\rset Q 2\rset q nan\r"
-                    "set engine x\rset engine sequentia\r"));
+                    "set engine x\rset engine sequentia\rset color x\rset color\r"));
     cio_clear();
     cio_type(UT_ROM_STR("show\r"));
     UT_EQ(cio_cap.hash, before);
@@ -163,7 +168,8 @@ UT_TEST(reset_brings_every_parameter_back_to_its_default)
     cio_clear();
     cio_type(UT_ROM_STR("show\r"));
     before = cio_cap.hash;
-    cio_type(UT_ROM_STR("set f 0.3\rset L 20\rset N 3\rset format plot\rset seed 5\rset dt 2\r"
+    cio_type(UT_ROM_STR("set f 0.3\rset L 20\rset N 3\rset format view\rset seed 5\rset dt 2\r"
+                        "set color on\r"
                         "set engine rejection-free\r")); /* refused where not built */
     EXPECT("reset\r", "reset\nOK\n> ");
     cio_clear();

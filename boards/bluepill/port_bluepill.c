@@ -1,5 +1,6 @@
 /* port_bluepill.c - STM32F103 "Blue Pill": USART1 on PA9 (TX) and PA10 (RX)
- * at 115200 8N1, polled, register level.
+ * at 115200 8N1, polled, register level; the green LED on PC13, which lights
+ * when the pin is low.
  *
  * Clock tree: a real Blue Pill has an 8 MHz crystal; port_init starts it
  * (HSE), runs the PLL at x9 for 72 MHz (flash at 2 wait states, APB1 at
@@ -18,6 +19,9 @@
 #define RCC_APB2ENR REG(0x40021018u)
 #define FLASH_ACR REG(0x40022000u)
 #define GPIOA_CRH REG(0x40010804u)
+#define GPIOC_CRH REG(0x40011004u)
+#define GPIOC_BSRR REG(0x40011010u)
+#define LED_PIN 13u
 #define USART1 0x40013800u
 #define USART_SR REG(USART1 + 0x0u)
 #define USART_DR REG(USART1 + 0x4u)
@@ -61,9 +65,12 @@ static void clock_72mhz(void)
 void port_init(void)
 {
     clock_72mhz();
-    RCC_APB2ENR |= (1u << 14) | (1u << 2); /* USART1, GPIOA */
+    RCC_APB2ENR |= (1u << 14) | (1u << 4) | (1u << 2); /* USART1, GPIOC, GPIOA */
     /* PA9: alternate push-pull, 50 MHz (0xB); PA10: floating input (0x4). */
     GPIOA_CRH = (GPIOA_CRH & ~0xFF0u) | (0xBu << 4) | (0x4u << 8);
+    /* PC13 high (the LED dark), then a push-pull output at 2 MHz (0x2). */
+    GPIOC_BSRR = 1u << LED_PIN;
+    GPIOC_CRH = (GPIOC_CRH & ~(0xFu << 20)) | (0x2u << 20);
     USART_BRR = (clock_hz + 115200u / 2u) / 115200u;
     USART_CR1 = (1u << 13) | (1u << 3) | (1u << 2); /* UE, TE, RE */
     systick_start();
@@ -91,4 +98,9 @@ const char *port_board(void)
 uint32_t port_clock_hz(void)
 {
     return clock_hz;
+}
+
+void port_led(bool on)
+{
+    GPIOC_BSRR = on ? 1u << (LED_PIN + 16u) : 1u << LED_PIN; /* reset: low, lit */
 }

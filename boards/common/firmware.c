@@ -1,7 +1,11 @@
 /* firmware.c - what every board runs: the serial console of docs/protocol.md
  * (core/console.h). The banner and the prompt, then every byte received goes
  * to the console, which runs the SCA or the Langevin model as it is told and
- * streams their stats lines.
+ * streams their stats lines. After every poll the board's LED shows whether
+ * a path-blocking cluster holds (console_jam, port_led).
+ *
+ * The demo build (FW_DEMO = 1, antjam-demo.elf) types `demo` at power-on,
+ * for a board on a shelf; Ctrl-C stops it and the console is as ever.
  *
  * The identity builds (FW_IDENT = 1: SCA, 2: Langevin, 3: SCA with the
  * rejection-free engine at f = FW_F) type a fixed script into the same
@@ -18,6 +22,9 @@
 
 #ifndef FW_IDENT
 #define FW_IDENT 0
+#endif
+#ifndef FW_DEMO
+#define FW_DEMO 0
 #endif
 #if FW_IDENT == 2 && defined(ANTJAM_NO_LANGEVIN)
 #define FW_DIRECT 1
@@ -55,7 +62,8 @@ static void type_script(void)
     for (s = script; (ch = (char)ANTJAM_ROM_READ_U8(s)) != '\0'; s++) {
         console_feed(&con, (unsigned char)ch);
         while (console_poll(&con))
-            ;
+            port_led(console_jam(&con));
+        port_led(console_jam(&con));
     }
 }
 #elif FW_DIRECT
@@ -79,6 +87,10 @@ static void type_script(void)
 }
 #endif
 
+#if FW_DEMO
+static const char demo[] ANTJAM_ROM = "demo\r";
+#endif
+
 int main(void)
 {
     aj_out_t o = {port_put, 0};
@@ -94,11 +106,20 @@ int main(void)
     fmt_char(&o, '\n');
     return 0;
 #else
+#if FW_DEMO
+    {
+        const char *s;
+        char ch;
+        for (s = demo; (ch = (char)ANTJAM_ROM_READ_U8(s)) != '\0'; s++)
+            console_feed(&con, (unsigned char)ch);
+    }
+#endif
     for (;;) {
         int ch = port_getc();
         if (ch >= 0)
             console_feed(&con, ch);
         console_poll(&con);
+        port_led(console_jam(&con));
     }
 #endif
 }

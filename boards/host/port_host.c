@@ -51,6 +51,12 @@ uint32_t port_stack_peak(void)
     return 0; /* not measured on the host */
 }
 
+/* No LED on the host. */
+void port_led(bool on)
+{
+    (void)on;
+}
+
 void port_exit(int status)
 {
     fflush(stdout);

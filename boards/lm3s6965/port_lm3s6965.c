@@ -3,7 +3,8 @@
  * The chip resets onto its internal oscillator (12 MHz, but only to +-30%,
  * too loose for a UART); port_init moves the system clock to the EVB's 8 MHz
  * crystal, then enables the UART and GPIOA clocks and PA0/PA1's UART
- * function. QEMU's model needs none of it but accepts all of it. */
+ * function. QEMU's model needs none of it but accepts all of it. The
+ * EVB's user LED is on PF0, lit when the pin is high. */
 #include <stdint.h>
 #include "board_uart.h"
 #include "port.h"
@@ -23,6 +24,10 @@
 #define RCGC2 (*(volatile uint32_t *)0x400FE108u)
 #define GPIOA_AFSEL (*(volatile uint32_t *)0x40004420u)
 #define GPIOA_DEN (*(volatile uint32_t *)0x4000451Cu)
+/* Port F's data register at the address that masks pin 0 alone. */
+#define GPIOF_DATA_PF0 (*(volatile uint32_t *)0x40025004u)
+#define GPIOF_DIR (*(volatile uint32_t *)0x40025400u)
+#define GPIOF_DEN (*(volatile uint32_t *)0x4002551Cu)
 
 #define SYSCTL_RCC (*(volatile uint32_t *)0x400FE060u)
 #define RCC_MOSCDIS (1u << 0)
@@ -51,9 +56,12 @@ void port_init(void)
 {
     clock_crystal();
     RCGC1 |= 1u; /* UART0 clock */
-    RCGC2 |= 1u; /* GPIOA clock */
+    RCGC2 |= 1u | (1u << 5); /* GPIOA and GPIOF clocks */
     GPIOA_AFSEL |= 3u;
     GPIOA_DEN |= 3u;
+    GPIOF_DATA_PF0 = 0; /* PF0, the LED: an output, low (dark) */
+    GPIOF_DIR |= 1u;
+    GPIOF_DEN |= 1u;
     CTL = 0;
     /* 115200 baud from 8 MHz: 8e6 / (16 * 115200) = 4.3403: 4 + 22/64. */
     IBRD = 4;
@@ -85,4 +93,9 @@ const char *port_board(void)
 uint32_t port_clock_hz(void)
 {
     return CLOCK_HZ;
+}
+
+void port_led(bool on)
+{
+    GPIOF_DATA_PF0 = on ? 1u : 0u;
 }

@@ -1,6 +1,13 @@
 /* port_microbit.c - BBC micro:bit (nRF51822): UART0 on the USB serial pins
  * (TX P0.24, RX P0.25) at 115200 baud, polled; TIMER0 in 32-bit mode at
- * 16 MHz as the cycle counter. The nRF51's Cortex-M0 has no SysTick. */
+ * 16 MHz as the cycle counter. The nRF51's Cortex-M0 has no SysTick.
+ *
+ * The LED: the v1's 5 x 5 matrix is wired as 3 rows (P0.13-P0.15, the
+ * anodes, active high) by 9 columns (P0.4-P0.12, the cathodes, active low).
+ * Without scanning, a row pin and some column pins light the LEDs where they
+ * cross: row 2 with columns 1, 2 and 3 are the three LEDs x = 4, 0 and 2 of
+ * the display's middle row (y = 2), a dashed bar across it. The columns stay
+ * low and the row pin is the switch; the other pins are left as inputs. */
 #include <stdint.h>
 #include "board_uart.h"
 #include "port.h"
@@ -29,6 +36,13 @@
 #define TIMER_PRESCALER REG(TIMER0 + 0x510u)
 #define TIMER_CC0 REG(TIMER0 + 0x540u)
 
+#define GPIO 0x50000000u
+#define GPIO_OUTSET REG(GPIO + 0x508u)
+#define GPIO_OUTCLR REG(GPIO + 0x50Cu)
+#define GPIO_DIRSET REG(GPIO + 0x518u)
+#define LED_ROW (1u << 14)                         /* ROW2 */
+#define LED_COLS ((1u << 4) | (1u << 5) | (1u << 6)) /* COL1-COL3 */
+
 #define CLOCK_HZ 16000000u
 
 static int tx_started; /* TXDRDY is only raised after a first byte */
@@ -46,6 +60,8 @@ void port_init(void)
     TIMER_BITMODE = 3u;   /* 32 bits */
     TIMER_PRESCALER = 0u; /* 16 MHz */
     TIMER_START = 1u;
+    GPIO_OUTCLR = LED_ROW | LED_COLS; /* all low: dark */
+    GPIO_DIRSET = LED_ROW | LED_COLS;
 }
 
 void board_uart_tx(char c)
@@ -86,4 +102,12 @@ const char *port_board(void)
 uint32_t port_clock_hz(void)
 {
     return CLOCK_HZ;
+}
+
+void port_led(bool on)
+{
+    if (on)
+        GPIO_OUTSET = LED_ROW;
+    else
+        GPIO_OUTCLR = LED_ROW;
 }

@@ -40,6 +40,12 @@ uint32_t port_clock_hz(void)
     return 10000000u; /* virt's timebase; mcycle counts instructions under QEMU */
 }
 
+/* The virt machine has no LED. */
+void port_led(bool on)
+{
+    (void)on;
+}
+
 void port_exit(int status)
 {
     for (;;)
