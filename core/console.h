@@ -85,15 +85,26 @@
 #define CONSOLE_VIEW_COLS 64u
 #endif
 
-/* The demo (`demo`, docs/protocol.md): these parameters, format view, run
- * until stop; every other parameter at its default but color. Chosen by
- * measurement (README, "The demo") so that on the uno a jam forms within
- * seconds and forms and dissolves again several times within the first
- * minute. */
+/* The demo (`demo`, docs/protocol.md): L = 64, rho = 0.195 (N = 25),
+ * f = 0, seed 202, a view line every 16 MCS, format view, run until stop;
+ * every other parameter at its default but color. Chosen by measurement
+ * (README, "The demo"; tools/demo_scan.sh) so that on the uno a jam forms
+ * within a second and forms and dissolves again some eight times within the
+ * first minute. A build may set CONSOLE_DEMO_N (rho then follows from it),
+ * _SEED, _EVERY, and _L with _N (L at most ANTJAM_MAX_L). */
+#ifndef CONSOLE_DEMO_L
 #define CONSOLE_DEMO_L 64u
-#define CONSOLE_DEMO_N 24u
-#define CONSOLE_DEMO_SEED 1u
+#endif
+#ifndef CONSOLE_DEMO_N
+#define CONSOLE_DEMO_N 25u              /* round(rho * 2L) */
+#define CONSOLE_DEMO_RHO_E9 195000000u  /* rho = 0.195, as show says */
+#endif
+#ifndef CONSOLE_DEMO_SEED
+#define CONSOLE_DEMO_SEED 202u
+#endif
+#ifndef CONSOLE_DEMO_EVERY
 #define CONSOLE_DEMO_EVERY 16u
+#endif
 #if ANTJAM_MAX_L < CONSOLE_DEMO_L
 #error "the demo needs ANTJAM_MAX_L >= CONSOLE_DEMO_L"
 #endif

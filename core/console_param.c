@@ -54,7 +54,11 @@ void console_demo_params(console_params_t *p)
     p->format = CONSOLE_FORMAT_VIEW;
     p->L = CONSOLE_DEMO_L;
     p->N = CONSOLE_DEMO_N;
+#ifdef CONSOLE_DEMO_RHO_E9
+    p->rho_e9 = CONSOLE_DEMO_RHO_E9;
+#else
     p->by_rho = 0;
+#endif
     p->seed = CONSOLE_DEMO_SEED;
     p->every = CONSOLE_DEMO_EVERY;
     p->mcs = 0;

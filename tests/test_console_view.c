@@ -249,7 +249,7 @@ UT_TEST(demo_runs_its_parameters_in_view_format_until_stop)
     ENDS("\nOK stopped\n> ");
     cio_clear();
     cio_type(UT_ROM_STR("show\r"));
-    HAS("\nL=64\nN=24\nrho=0.1875\nf=0\nQ=0.95\nq=0.25\nseed=1\nmcs=0\nevery=16\n");
+    HAS("\nL=64\nN=25\nrho=0.195\nf=0\nQ=0.95\nq=0.25\nseed=202\nmcs=0\nevery=16\n");
     HAS("\nformat=view\ncolor=off\nOK\n");
 }
 

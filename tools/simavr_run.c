@@ -2,7 +2,7 @@
  * stdin/stdout byte for byte, for tests, identity checks and benchmarks, or to
  * a pseudo-terminal for a terminal program or antjam monitor.
  *
- *   simavr_run [-m atmega328p] [-f 16000000] [--cycles] [--max-cycles N] [--pty] FW.elf
+ *   simavr_run [-m atmega328p] [-f 16000000] [--cycles] [--max-cycles N] [--led] [--pty] FW.elf
  *
  * --pty opens a pseudo-terminal (raw), prints "simavr_run: char device
  * redirected to /dev/pts/N (label uart0)" on stderr, as QEMU's -serial pty
@@ -10,6 +10,10 @@
  * keeps the terminal's other end open itself, so what the firmware prints
  * before anyone attaches waits in the terminal (up to its buffer, then the
  * firmware waits) instead of being lost.
+ *
+ * --led reports each change of pin PB5 (the Uno's LED, D13) as a line
+ * "# led on cycle=N" or "# led off cycle=N" (N the CPU cycle it happened at)
+ * on stdout, in order with the UART's bytes, or on stderr with --pty.
  *
  * The run ends when the firmware sleeps with interrupts off (what port_exit
  * does on AVR); the exit status is then the byte in GPIOR0, where port_exit
@@ -26,6 +30,7 @@
 #include <sys/select.h>
 #include <unistd.h>
 
+#include <simavr/avr_ioport.h>
 #include <simavr/avr_uart.h>
 #include <simavr/sim_avr.h>
 #include <simavr/sim_elf.h>
@@ -68,6 +73,20 @@ static void on_uart_out(struct avr_irq_t *irq, uint32_t value, void *param)
         exit(0); /* the reader went away */
     if (c == '\n')
         fflush(stdout);
+}
+
+/* PB5: the LED, reported when it changes. */
+static void on_led(struct avr_irq_t *irq, uint32_t value, void *param)
+{
+    static int lit;
+    const avr_t *avr = (const avr_t *)param;
+    (void)irq;
+    if ((value != 0) == lit)
+        return;
+    lit = value != 0;
+    fprintf(pty_fd >= 0 ? stderr : stdout, "# led %s cycle=%llu\n", lit ? "on" : "off",
+            (unsigned long long)avr->cycle);
+    fflush(pty_fd >= 0 ? stderr : stdout);
 }
 
 static void on_xon(struct avr_irq_t *irq, uint32_t value, void *param)
@@ -132,7 +151,8 @@ static const char *open_pty(void)
 static void usage(void)
 {
     fprintf(stderr,
-            "usage: simavr_run [-m MCU] [-f HZ] [--cycles] [--max-cycles N] [--pty] FW.elf\n");
+            "usage: simavr_run [-m MCU] [-f HZ] [--cycles] [--max-cycles N] [--led] [--pty] "
+            "FW.elf\n");
     exit(2);
 }
 
@@ -141,7 +161,7 @@ int main(int argc, char **argv)
     const char *mcu = "atmega328p", *path = NULL;
     unsigned long freq = 16000000ul;
     unsigned long long max_cycles = 0;
-    int show_cycles = 0, use_pty = 0, i, saved, state;
+    int show_cycles = 0, use_pty = 0, led = 0, i, saved, state;
     uint32_t flags = 0;
     elf_firmware_t fw;
     avr_t *avr;
@@ -156,6 +176,8 @@ int main(int argc, char **argv)
             show_cycles = 1;
         else if (!strcmp(argv[i], "--pty"))
             use_pty = 1;
+        else if (!strcmp(argv[i], "--led"))
+            led = 1;
         else if (!strcmp(argv[i], "--max-cycles") && i + 1 < argc)
             max_cycles = strtoull(argv[++i], NULL, 10);
         else if (argv[i][0] == '-' || path)
@@ -198,6 +220,9 @@ int main(int argc, char **argv)
     avr_irq_register_notify(avr_io_getirq(avr, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_OUT_XOFF),
                             on_xoff, NULL);
     uart_in = avr_io_getirq(avr, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_INPUT);
+    if (led)
+        avr_irq_register_notify(avr_io_getirq(avr, AVR_IOCTL_IOPORT_GETIRQ('B'), IOPORT_IRQ_PIN5),
+                                on_led, avr);
     if (use_pty) {
         fprintf(stderr, "simavr_run: char device redirected to %s (label uart0)\n", open_pty());
         fflush(stderr);
