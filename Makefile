@@ -60,8 +60,8 @@ help:
 	@echo "  make test            run the unit, rule, differential and statistical tests"
 	@echo "  make check           everything CI runs, in this order: make, test, check-san,"
 	@echo "                       check-freestanding, cppcheck, check-cli, check-shard, check-soak,"
-	@echo "                       check-identity, check-rng, check-boards, check-monitor,"
-	@echo "                       check-fuzz"
+	@echo "                       check-identity, check-rng, check-boards, check-demo,"
+	@echo "                       check-monitor, check-fuzz"
 	@echo "  make check-san       the unit tests built with AddressSanitizer and UBSan"
 	@echo "  make check-freestanding  core/ linked for a Cortex-M0 with no libc at all"
 	@echo "  make cppcheck        cppcheck over core, port, boards/host, cli and tests"
@@ -74,6 +74,8 @@ help:
 	@echo "                       engines (with their ratios and targets), and the Langevin step"
 	@echo "  make rngtest         feed 'antjam rng --raw' to dieharder (slow, minutes)"
 	@echo "  make deps            install the Debian packages the tests need (apt-get)"
+	@echo "  make check-demo      the demo on the uno under simavr: a minute of it, its bytes"
+	@echo "                       against antjam console's, its LED (PB5) against the jam rule"
 	@echo "  make check-monitor   antjam monitor: its parser, then end to end over ptys against"
 	@echo "                       antjam console --pty and every board (QEMU, simavr)"
 	@echo "  make check-fuzz      the libFuzzer targets, FUZZ_TIME=30 seconds each (clang)"
@@ -115,6 +117,7 @@ check: deps
 	$(MAKE) check-identity
 	$(MAKE) check-rng
 	$(MAKE) check-boards
+	$(MAKE) check-demo
 	$(MAKE) check-monitor
 	$(MAKE) check-fuzz
 	@sh tools/total.sh

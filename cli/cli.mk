@@ -13,7 +13,7 @@ CLI_LIB_SRC := $(filter-out cli/main.c cli/cmd_%.c,$(CLI_SRC))
 CLI_LIB_OBJ := $(call obj,$(CLI_LIB_SRC))
 PORT_OBJ := $(call obj,$(BOARD_SRC))
 
-.PHONY: run figures check-cli check-shard check-identity check-monitor check-rng rngtest
+.PHONY: run figures check-cli check-shard check-identity check-monitor check-demo check-rng rngtest
 
 $(BUILD)/antjam: $(CORE_OBJ) $(call obj,$(CLI_SRC)) $(PORT_OBJ)
 	$(CC) $^ $(LDFLAGS_ALL) -lm -o $@
@@ -52,6 +52,14 @@ check-monitor: $(BUILD)/antjam
 	@for b in $(MONITOR_BOARDS); do $(MAKE) BOARD=$$b pty-cmd >/dev/null || exit 1; done
 	@sh tools/counted.sh monitor sh tests/monitor_test.sh $(BUILD)/antjam \
 	  $(foreach b,$(MONITOR_BOARDS),"$(b)=$$($(MAKE) -s BOARD=$(b) pty-cmd)")
+
+# The demo on the uno under simavr: a minute of the power-on demo firmware,
+# its view lines against antjam console's, its LED (PB5) against the jam
+# rule on the host's n(t) (tests/demo_test.sh).
+check-demo: $(BUILD)/antjam
+	@$(MAKE) BOARD=uno all build/tools/simavr_run >/dev/null
+	@sh tools/counted.sh demo sh tests/demo_test.sh $(BUILD)/antjam build/tools/simavr_run \
+	  build/uno/antjam-demo.elf build/uno/antjam.elf
 
 rngtest: $(BUILD)/antjam
 	sh tests/rngtest.sh $(BUILD)/antjam

@@ -132,25 +132,47 @@ static void small_view(void)
     cio_clear();
 }
 
-/* The console's run from run\r on must be: "run\nOK running\n", a view line
- * of ref every 5 MCS and the end line, each with its checksum, then "OK
- * done\n> ". */
-static void same_as_ref(bool color)
+/* A sink that counts and hashes what it is given as cio_cap does (FNV-1a),
+ * so that a reference output can be checked against the console's whole
+ * output, however long (the uno keeps only 320 bytes of it). */
+typedef struct {
+    uint32_t n, hash;
+} fnv_t;
+
+static void fnv_put(void *ctx, char c)
 {
-    static const char head[] = "run\nOK running\n";
-    cio_cmp_t m = {sizeof head - 1u, false};
-    aj_out_t mo = {cio_cmp_put, &m};
+    fnv_t *h = (fnv_t *)ctx;
+    h->n++;
+    h->hash = (h->hash ^ (uint8_t)c) * 16777619u;
+}
+
+static void fnv_rom(const aj_out_t *o, const char *s)
+{
+    char c;
+    while ((c = CIO_ROM_BYTE(s++)) != '\0')
+        fmt_char(o, c);
+}
+
+/* The console's output from run\r on must be "run\nOK running\n", a view
+ * line of ref every 5 MCS and the end line, each with its checksum, then "OK
+ * done\n> ". */
+static bool same_as_ref(bool color)
+{
+    fnv_t h = {0, 2166136261u};
+    aj_out_t ho = {fnv_put, &h};
     cksum_t k;
     sca_params_t p;
     report_t r;
     unsigned t;
-    cksum_init(&k, &mo);
+    cksum_init(&k, &ho);
     sca_params_default(&p);
     p.L = 16;
     p.N = 6;
     p.f = RNG_PROB_ONE / 10u + 1u; /* parse_prob("0.1") */
     p.seed = 3;
-    UT_EQ_INT(sca_init(&ref, &p), AJ_OK);
+    if (sca_init(&ref, &p) != AJ_OK)
+        return false;
+    fnv_rom(&ho, UT_ROM_STR("run\nOK running\n"));
     report_start(&r, &ref);
     for (t = 1; t <= 20u; t++) {
         sca_mcs(&ref);
@@ -158,8 +180,8 @@ static void same_as_ref(bool color)
             statfmt_sca_view(&r, &ref, &k.out, CONSOLE_VIEW_COLS, color);
     }
     report_summary(&ref, &k.out);
-    UT_CHECK(!m.bad);
-    UT_EQ(m.pos + 10u, cio_cap.total);
+    fnv_rom(&ho, UT_ROM_STR("OK done\n> "));
+    return h.n == cio_cap.total && h.hash == cio_cap.hash;
 }
 
 UT_TEST(set_format_view_streams_view_lines_with_a_checksum_then_the_text_end_line)
@@ -173,7 +195,7 @@ UT_TEST(set_format_view_streams_view_lines_with_a_checksum_then_the_text_end_lin
     HAS("\nend mcs=20 J=");
     ENDS("\nOK done\n> ");
     UT_EQ_INT(cio_checked_lines(), 5);
-    same_as_ref(false);
+    UT_CHECK(same_as_ref(false));
 }
 
 UT_TEST(set_color_on_paints_the_same_view_lines)
@@ -184,8 +206,7 @@ UT_TEST(set_color_on_paints_the_same_view_lines)
     cio_type(UT_ROM_STR("run\r"));
     RUN_OUT();
     HAS("\033[4");
-    UT_EQ_INT(cio_checked_lines(), 5);
-    same_as_ref(true);
+    UT_CHECK(same_as_ref(true)); /* the checksums included */
     /* set color off: plain again */
     small_view();
     cio_type(UT_ROM_STR("set color on\rset color off\r"));
@@ -211,9 +232,8 @@ UT_TEST(the_langevin_model_has_no_lattice_and_prints_its_text_lines_in_view_form
 
 UT_TEST(demo_runs_its_parameters_in_view_format_until_stop)
 {
-    static const char head[] = "demo\nOK running\n";
-    cio_cmp_t m = {sizeof head - 1u, false};
-    aj_out_t mo = {cio_cmp_put, &m};
+    fnv_t h = {0, 2166136261u};
+    aj_out_t ho = {fnv_put, &h};
     cksum_t k;
     sca_params_t p;
     report_t r;
@@ -225,7 +245,8 @@ UT_TEST(demo_runs_its_parameters_in_view_format_until_stop)
     cio_polls(2u * CONSOLE_DEMO_EVERY - 1u);
     HAS("demo\nOK running\n");
     /* the lines of the demo's run, whatever was set before */
-    cksum_init(&k, &mo);
+    cksum_init(&k, &ho);
+    fnv_rom(&ho, UT_ROM_STR("demo\nOK running\n"));
     sca_params_default(&p);
     p.L = CONSOLE_DEMO_L;
     p.N = CONSOLE_DEMO_N;
@@ -237,8 +258,8 @@ UT_TEST(demo_runs_its_parameters_in_view_format_until_stop)
         if (t % CONSOLE_DEMO_EVERY == 0)
             statfmt_sca_view(&r, &ref, &k.out, CONSOLE_VIEW_COLS, false);
     }
-    UT_CHECK(!m.bad);
-    UT_EQ(m.pos, cio_cap.total);
+    UT_EQ(h.n, cio_cap.total);
+    UT_EQ(h.hash, cio_cap.hash);
     UT_EQ_INT(cio_checked_lines(), 2);
     /* it runs until stopped (mcs = 0) */
     cio_polls(100);
