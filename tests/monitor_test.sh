@@ -142,7 +142,7 @@ check "every one of the $len single-byte changes of a line is refused (bad or ot
     printf 't=2000 n=52.31 J=0.0217*5e\r\n'          # lowercase hex (*5E is right)
     printf 't=200 J=0.1000 v=0.9360 S=2.80 n=4.9\r\n'  # no checksum (old firmware)
     printf 'J:0.1000 v:0.9360 S:2.80 n:4.9\r\n'        # plot format
-    printf '%0300d*00\r\n' 0                           # longer than any protocol line
+    printf '%0600d*00\r\n' 0                           # longer than any protocol line
     printf '\001\002\003\r\n'                          # control bytes
     ck "200,0.1000,0.9360,2.80,4.9"                   # a csv row with no header
 } >"$T/other"
@@ -184,6 +184,29 @@ if [ "$rc" -eq 0 ] && summary 3 0 0 && [ "$(head -n 1 "$T/rec.csv")" = "t,n,J" ]
 else
     fail "Langevin lines: t, n, J records and the end line" "$(cat "$T/out" "$T/err")"
 fi
+
+# view format: the picture is skipped, its t, J, S, n are the record (plain
+# or in colour), the end line as ever; a changed picture is a bad checksum.
+VIEW_SET='set L 16\nset N 6\nset seed 3\nset mcs 100\nset every 10\nset format view\n'
+# the records have no v; the end line is the text one
+"$AJ" sca --L 16 --N 6 --seed 3 --mcs 100 --every 10 |
+    sed '/^t=/s/ v=[^ ]*//' >"$T/view.want"
+sed -n 's/^t=\([^ ]*\) J=\([^ ]*\) S=\([^ ]*\) n=\([^ ]*\)$/\1,\2,\3,\4/p' "$T/view.want" |
+    sed '1i t,J,S,n' >"$T/view.csv"
+for colour in off on; do
+    printf "${VIEW_SET}set color $colour\nrun\n" | "$AJ" console >"$T/view_in"
+    mon - --csv "$T/rec.csv" <"$T/view_in"
+    if [ "$rc" -eq 0 ] && summary 11 0 0 && cmp -s "$T/out" "$T/view.want" &&
+        cmp -s "$T/rec.csv" "$T/view.csv"; then
+        ok "view format, color $colour: 10 view lines read as t, J, S, n records, then the end line"
+    else
+        fail "view format, color $colour: 10 view lines read as t, J, S, n records, then the end line" \
+            "status $rc; $(cat "$T/err"; diff "$T/view.want" "$T/out" | head -n 5)"
+    fi
+done
+printf "${VIEW_SET}run\n" | "$AJ" console | sed '/ t=30 /s/\./X/' >"$T/view_in"
+mon - <"$T/view_in"
+check "view format: a changed character in the picture is a bad checksum" summary 10 1 0
 
 # The end of input, an ERR reply, a timeout.
 head -n 12 "$T/session" >"$T/cut"
