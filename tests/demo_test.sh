@@ -86,6 +86,18 @@ sed "s/$E\[4[0-9]m//g; s/\*..\$//" "$T/color.view" >"$T/color.plain"
 sed 's/\*..$//' "$T/host.view" | head -n "$NC" >"$T/plain.head"
 check "stripped of its colours a coloured line is the plain one" cmp -s "$T/color.plain" "$T/plain.head"
 
+# The README's recorded sessions are still what the uno prints: their view
+# lines (the LED lines' cycle counts move with any change to the firmware's
+# timing; the lines do not).
+DOCS=$(dirname "$0")/../docs/demo
+view_lines "$DOCS/uno-demo.txt" >"$T/rec.view"
+check "docs/demo/uno-demo.txt: its view lines are the uno's now" cmp -s "$T/rec.view" "$T/uno.view"
+view_lines "$DOCS/uno-demo-color.txt" >"$T/rec.color"
+printf 'set color on\ndemo\n' | "$AJ" console |
+    grep -a -m "$(grep -c '' "$T/rec.color")" ' t=[0-9]* J=' >"$T/host.rec.color" || :
+check "docs/demo/uno-demo-color.txt: its view lines are the console's now" \
+    cmp -s "$T/rec.color" "$T/host.rec.color"
+
 # --- the LED -----------------------------------------------------------------
 # Where the runner saw PB5 change: after which view line (t; 0 before the first).
 awk '/ t=[0-9]* J=/ { sub(/.* t=/, ""); sub(/ .*/, ""); t = $0 }
