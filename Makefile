@@ -59,13 +59,15 @@ help:
 	@echo "  make run             the demo: L=500, f=0, rho=0.075; a jam forms within a minute"
 	@echo "  make test            run the unit, rule, differential and statistical tests"
 	@echo "  make check           everything CI runs, in this order: make, test, check-san,"
-	@echo "                       check-freestanding, cppcheck, check-cli, check-soak,"
-	@echo "                       check-identity, check-rng, check-boards, check-monitor,"
-	@echo "                       check-fuzz"
+	@echo "                       check-freestanding, cppcheck, check-cli, check-slurm,"
+	@echo "                       check-soak, check-identity, check-rng, check-boards,"
+	@echo "                       check-monitor, check-fuzz"
 	@echo "  make check-san       the unit tests built with AddressSanitizer and UBSan"
 	@echo "  make check-freestanding  core/ linked for a Cortex-M0 with no libc at all"
 	@echo "  make cppcheck        cppcheck over core, port, boards/host, cli and tests"
 	@echo "  make check-cli       the CLI's golden tests (tests/cli_test.sh)"
+	@echo "  make check-slurm     a sweep in shards merged back: the README's GNU parallel line,"
+	@echo "                       and tools/slurm/ on a one-node SLURM it starts (root)"
 	@echo "  make check-rng       a minute of dieharder on antjam rng --raw"
 	@echo "  make check-soak      every engine for 1e7 updates, the model's invariants at every MCS"
 	@echo "  make soak            the same for SOAK_UPDATES=1e9 updates per engine (minutes)"
@@ -109,6 +111,7 @@ check: deps
 	$(MAKE) check-freestanding
 	$(MAKE) cppcheck
 	$(MAKE) check-cli
+	$(MAKE) check-slurm
 	$(MAKE) check-soak
 	$(MAKE) check-identity
 	$(MAKE) check-rng

@@ -29,6 +29,14 @@ figures: $(BUILD)/antjam
 check-cli: $(BUILD)/antjam
 	@sh tools/counted.sh cli sh tests/cli_test.sh $(BUILD)/antjam
 
+# A sweep split into shards and merged back: through the README's GNU
+# parallel line, then as a SLURM job array on a one-node cluster that
+# tests/slurm_test.sh starts (as root) and stops.
+.PHONY: check-slurm
+check-slurm: $(BUILD)/antjam
+	@sh tools/counted.sh parallel sh tests/parallel_test.sh $(BUILD)/antjam
+	@sh tools/counted.sh slurm sh tests/slurm_test.sh $(BUILD)/antjam
+
 # The reduced model and the multispin engine print the same bytes whatever
 # builds them: the CLI built with gcc and clang at -O0 and -O2, with the
 # portable 32-bit pieces instead of __int128 and the bit intrinsics, and with

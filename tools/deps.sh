@@ -22,6 +22,11 @@ avr-gcc gcc-avr
 simavr simavr
 gnuplot gnuplot-nox
 /usr/include/simavr/sim_avr.h libsimavr-dev
+parallel parallel
+munged munge
+slurmctld slurmctld
+slurmd slurmd
+sbatch slurm-client
 '
 
 missing=
