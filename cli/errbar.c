@@ -84,19 +84,6 @@ uint64_t eb_replica_seed(uint64_t seed, unsigned r)
     return r ? rng_derive(seed, r, 1ull << 34) >> 1 : seed;
 }
 
-/* total += c, counter by counter. */
-static void counts_add(sca_counts_t *total, const sca_counts_t *c)
-{
-    total->mcs += c->mcs;
-    total->moves += c->moves;
-    total->flux_events += c->flux_events;
-    total->leaving_events += c->leaving_events;
-    total->n_sum += c->n_sum;
-    total->s_sum += c->s_sum;
-    total->cluster_sum += c->cluster_sum;
-    total->size_sum += c->size_sum;
-}
-
 static void counts_zero(sca_counts_t *c)
 {
     static const sca_counts_t zero;
@@ -115,7 +102,7 @@ static void window_done(const eb_plan_t *pl, const sca_counts_t *c, unsigned N,
                         sca_counts_t *total, eb_acc_t *acc)
 {
     double x[EB_OBS];
-    counts_add(total, c);
+    sca_counts_add(total, c);
     if (pl->replicas > 1u) {
         eb_observables(c, N, x);
         eb_add(acc, x);

@@ -127,6 +127,19 @@ static void reduced_columns(const aj_out_t *out, const sweep_t *w, const lgv_par
     fmt_char(out, ',');
 }
 
+/* dt,steps,seed, the Langevin row's next columns, each with its comma. */
+static void langevin_columns(const aj_out_t *out, const sweep_t *w, const lgv_params_t *p)
+{
+    const uint64_t v[2] = {w->steps, p->seed};
+    unsigned i;
+    rec_e9(out, w->dt_e9);
+    for (i = 0; i < 2; i++) {
+        fmt_char(out, ',');
+        fmt_u64(out, v[i]);
+    }
+    fmt_char(out, ',');
+}
+
 static void run_langevin(void *ctx, unsigned i, const aj_out_t *out)
 {
     static lgv_t s;
@@ -137,12 +150,7 @@ static void run_langevin(void *ctx, unsigned i, const aj_out_t *out)
         return; /* validated when the grid was built */
     lgv_run(&s, w->steps);
     reduced_columns(out, w, &p);
-    rec_e9(out, w->dt_e9);
-    fmt_char(out, ',');
-    fmt_u64(out, w->steps);
-    fmt_char(out, ',');
-    fmt_u64(out, p.seed);
-    fmt_char(out, ',');
+    langevin_columns(out, w, &p);
     fx_fmt_trim(out, lgv_n_bar(&s), 9);
     fmt_char(out, ',');
     fx_fmt_trim(out, lgv_J(&s), 9);
@@ -181,14 +189,8 @@ void sweep_row_params(const sweep_t *w, unsigned it, unsigned r, const aj_out_t 
     if (w->model != MODEL_SCA) {
         reduced_at(w, it, &lp);
         reduced_columns(o, w, &lp);
-        if (w->model == MODEL_LANGEVIN) {
-            rec_e9(o, w->dt_e9);
-            fmt_char(o, ',');
-            fmt_u64(o, w->steps);
-            fmt_char(o, ',');
-            fmt_u64(o, lp.seed);
-            fmt_char(o, ',');
-        }
+        if (w->model == MODEL_LANGEVIN)
+            langevin_columns(o, w, &lp);
         return;
     }
     /* The SCA's row with no counts but its MCS, up to the engine column. */

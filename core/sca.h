@@ -171,6 +171,9 @@ void sca_counts_copy(sca_counts_t *dst, const sca_counts_t *src);
 /* d = now - then, counter by counter: the counts of an interval. */
 void sca_counts_diff(sca_counts_t *d, const sca_counts_t *now, const sca_counts_t *then);
 
+/* total += c, counter by counter: the counts of windows pooled. */
+void sca_counts_add(sca_counts_t *total, const sca_counts_t *c);
+
 /* The observables of a window's counters as exact ratios num / den (den 0:
  * undefined, as for T_leaving without leaving events). Defined with their
  * names and decimals in observables.c. */

@@ -127,6 +127,18 @@ void sca_counts_diff(sca_counts_t *d, const sca_counts_t *now, const sca_counts_
     d->size_sum = now->size_sum - then->size_sum;
 }
 
+void sca_counts_add(sca_counts_t *total, const sca_counts_t *c)
+{
+    total->mcs += c->mcs;
+    total->moves += c->moves;
+    total->flux_events += c->flux_events;
+    total->leaving_events += c->leaving_events;
+    total->n_sum += c->n_sum;
+    total->s_sum += c->s_sum;
+    total->cluster_sum += c->cluster_sum;
+    total->size_sum += c->size_sum;
+}
+
 void sca_counts_copy(sca_counts_t *dst, const sca_counts_t *src)
 {
     dst->mcs = src->mcs;

@@ -6,14 +6,9 @@
 # exits 1 when any check failed.
 set -eu
 
-if [ $# -ne 1 ] || [ ! -x "$1" ]; then
-    echo "usage: $0 path-to-antjam" >&2
-    exit 2
-fi
-AJ=$1
-T=$(mktemp -d)
-trap 'rm -rf "$T"' EXIT HUP INT TERM
 . "$(dirname "$0")/lib.sh"
+need_antjam "$@"
+scratch
 
 # run ARGS...: run antjam, leaving stdout in $T/out, stderr in $T/err, status in $rc.
 run() {

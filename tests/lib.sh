@@ -6,6 +6,22 @@
 passed=0
 failed=0
 
+# need_antjam "$@": a script whose one argument is the antjam binary; into $AJ,
+# else the usage and exit 2.
+need_antjam() {
+    if [ $# -ne 1 ] || [ ! -x "$1" ]; then
+        echo "usage: $0 path-to-antjam" >&2
+        exit 2
+    fi
+    AJ=$1
+}
+
+# scratch: a temporary directory in $T, removed when the script ends.
+scratch() {
+    T=$(mktemp -d)
+    trap 'rm -rf "$T"' EXIT HUP INT TERM
+}
+
 ok() {
     passed=$((passed + 1))
     echo "ok - $1"

@@ -7,14 +7,9 @@
 # Prints "ok - name" or "FAIL - name" per check, then "N passed, M failed".
 set -eu
 
-if [ $# -ne 1 ] || [ ! -x "$1" ]; then
-    echo "usage: $0 path-to-antjam" >&2
-    exit 2
-fi
-AJ=$1
-T=$(mktemp -d)
-trap 'rm -rf "$T"' EXIT HUP INT TERM
 . "$(dirname "$0")/lib.sh"
+need_antjam "$@"
+scratch
 
 # same NAME A B: files A and B are byte-identical.
 same() {

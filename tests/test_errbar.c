@@ -136,18 +136,6 @@ static bool counts_equal(const sca_counts_t *a, const sca_counts_t *b)
            a->size_sum == b->size_sum;
 }
 
-static void counts_add(sca_counts_t *t, const sca_counts_t *c)
-{
-    t->mcs += c->mcs;
-    t->moves += c->moves;
-    t->flux_events += c->flux_events;
-    t->leaving_events += c->leaving_events;
-    t->n_sum += c->n_sum;
-    t->s_sum += c->s_sum;
-    t->cluster_sum += c->cluster_sum;
-    t->size_sum += c->size_sum;
-}
-
 UT_TEST(replica_seeds_are_the_point_seed_then_derived_ones_all_distinct)
 {
     unsigned r, q;
@@ -183,7 +171,7 @@ UT_TEST(replicas_pool_the_counts_of_runs_from_their_own_seeds)
         scaopt_start(&e, &one);
         for (k = 0; k < one.mcs; k++)
             eng_mcs(&e);
-        counts_add(&sum, &eng_sca(&e)->c);
+        sca_counts_add(&sum, &eng_sca(&e)->c);
     }
     UT_CHECK(counts_equal(&total, &sum));
     UT_EQ_INT(acc.n[EB_J], 3);
@@ -236,7 +224,7 @@ UT_TEST(a_multispin_word_s_replicas_and_batches_are_its_runs_from_the_replica_se
             ms_mcs(&m);
         for (s = 0; s < 3; s++) {
             ms_counts(&m, s, &c);
-            counts_add(&sum[s], &c);
+            sca_counts_add(&sum[s], &c);
             if (r == 0)
                 UT_CHECK(counts_equal(&c, &t1[s]));
         }

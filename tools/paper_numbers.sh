@@ -29,6 +29,12 @@ cje=$(col J_err "$S") cse=$(col S_err "$S") cq=$(col Q "$S") cql=$(col q "$S")
 awk -F, -v cr="$cr" -v cf="$cf" -v cj="$cj" -v cs="$cs" -v cje="$cje" -v cse="$cse" \
     -v cq="$cq" -v cql="$cql" '
 function pm(x, e, d) { return sprintf("%." d "f +- %." d "f", x, e) }
+# A section title, then a markdown table head of the |-separated columns.
+function table(title, cols,    n, c, sep, i) {
+    n = split(cols, c, "|"); sep = "|"
+    for (i = 1; i <= n; i++) sep = sep "---|"
+    print "### " title; print ""; print "| " cols " |"; print sep
+}
 NR == 1 { next }
 {
     f = $cf; r = $cr + 0
@@ -48,10 +54,7 @@ END {
         }
         v0[f] = swx / sw; v0e[f] = sqrt(1 / sw)
     }
-    print "### The linear law and where J leaves it"
-    print ""
-    print "| f | v0 = J / rho for rho <= 0.05 | last rho on the law | J / rho there | first rho off it | J / rho there |"
-    print "|---|---|---|---|---|---|"
+    table("The linear law and where J leaves it", "f | v0 = J / rho for rho <= 0.05 | last rho on the law | J / rho there | first rho off it | J / rho there")
     for (i = 1; i <= nf; i++) {
         f = fs[i]; last = ""; brk = ""
         for (k = 1; k <= n[f]; k++) {
@@ -95,10 +98,7 @@ END {
             prev, pm(J["0.3", prev], Je["0.3", prev], 5), pm(J["0", prev], Je["0", prev], 5)
         print ""
     }
-    print "### S at low density and its jump"
-    print ""
-    print "| f | S at rho = 0.01 | 0.02 | 0.05 | first rho with S > 10 | S there | S at the rho before |"
-    print "|---|---|---|---|---|---|---|"
+    table("S at low density and its jump", "f | S at rho = 0.01 | 0.02 | 0.05 | first rho with S > 10 | S there | S at the rho before")
     for (i = 1; i <= nf; i++) {
         f = fs[i]; jr = ""; pr = ""
         for (k = 1; k <= n[f]; k++) { r = rho[f, k]; if (Sv[f, r] > 10) { jr = r; break } pr = r }
