@@ -143,6 +143,32 @@ stop_and_resume "a sweep stopped by SIGINT and resumed is the uninterrupted one"
 stop_and_resume "a sweep stopped by SIGTERM and resumed is the uninterrupted one" TERM
 stop_and_resume "a sweep killed (SIGKILL) and resumed is the uninterrupted one" KILL
 
+# A full disk, as a file-size limit: antjam stops with a write error (the
+# signal ignored: EFBIG) or is killed by SIGXFSZ, mid-row either way, and the
+# run resumed without the limit ends as the uninterrupted one.
+for how in error signal; do
+    rm -f "$T/fd.csv"
+    rc=0
+    if [ $how = error ]; then
+        # shellcheck disable=SC2086
+        (trap '' XFSZ; ulimit -f 4; exec "$AJ" sweep $R --resume "$T/fd.csv") 2>"$T/fd.err" || rc=$?
+    else
+        # shellcheck disable=SC2086
+        (ulimit -f 4; exec "$AJ" sweep $R --resume "$T/fd.csv") 2>"$T/fd.err" || rc=$?
+    fi
+    got=$(wc -c <"$T/fd.csv")
+    # shellcheck disable=SC2086
+    "$AJ" sweep $R --resume "$T/fd.csv"
+    said=yes
+    if [ $how = error ] && ! grep -q "write error" "$T/fd.err"; then said=no; fi
+    if [ "$rc" -ne 0 ] && [ $said = yes ] && [ "$got" -lt "$full" ] && cmp -s "$T/fd.csv" "$T/r.csv"; then
+        ok "a sweep stopped by a full disk ($how, status $rc, $got bytes) resumes to the uninterrupted one"
+    else
+        fail "a sweep stopped by a full disk ($how) resumes to the uninterrupted one" \
+            "status $rc, $got of $full bytes: $(cat "$T/fd.err")"
+    fi
+done
+
 # A multispin word with rows missing runs again whole; a shard resumes too.
 head -c 5000 "$T/m.csv" >"$T/mp.csv"
 # shellcheck disable=SC2086
