@@ -1,6 +1,7 @@
 /* cli.c - table-driven flags, usage from the table, one-line errors. */
 #include <stdarg.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include "aj_err.h"
 #include "cli.h"
@@ -51,12 +52,26 @@ static void gather(cli_args_t *a, const cli_cmd_t *cmd)
 int cli_fail(const cli_args_t *a, const char *name, const char *fmt, ...)
 {
     va_list ap;
+    char *msg;
+    int n;
     fprintf(stderr, "antjam %s: ", a->cmd->name);
     if (name)
         fprintf(stderr, "--%s: ", name);
     va_start(ap, fmt);
-    vfprintf(stderr, fmt, ap);
+    n = vsnprintf(NULL, 0, fmt, ap);
     va_end(ap);
+    msg = n > 0 ? malloc((size_t)n + 1u) : NULL;
+    if (msg) {
+        va_start(ap, fmt);
+        vsnprintf(msg, (size_t)n + 1u, fmt, ap);
+        va_end(ap);
+        if ((unsigned)n <= CLI_MSG_MAX)
+            fputs(msg, stderr);
+        else /* a huge argument quoted: its start, its end (the limit), not all */
+            fprintf(stderr, "%.*s[... %u characters ...]%s", (int)(CLI_MSG_MAX / 2u), msg,
+                    (unsigned)n - CLI_MSG_MAX * 3u / 4u, msg + n - CLI_MSG_MAX / 4u);
+        free(msg);
+    }
     fputc('\n', stderr);
     return CLI_EXIT_USAGE;
 }
@@ -211,10 +226,21 @@ const char *cli_text(const cli_args_t *a, const char *name)
 static int parse_error(const cli_args_t *a, const char *name, const char *text, int err,
                        uint64_t max)
 {
-    if (err == AJ_ERR_RANGE)
+    const char *t = text;
+    while (*t == ' ' || *t == '\t')
+        t++;
+    if (err == AJ_ERR_RANGE && *t == '-')
+        return cli_fail(a, name, "%s (got '%s'; it cannot be negative)", aj_strerror(err), text);
+    /* UINT64_MAX is no flag's own limit: the caller checks that and says it. */
+    if (err == AJ_ERR_RANGE && max != UINT64_MAX)
         return cli_fail(a, name, "%s (got '%s'; at most %llu)", aj_strerror(err), text,
                         (unsigned long long)max);
     return cli_fail(a, name, "%s (got '%s')", aj_strerror(err), text);
+}
+
+int cli_seed(const cli_args_t *a, const char *name, uint64_t *seed)
+{
+    return cli_u64(a, name, cli_text(a, name), CLI_SEED_MAX, seed);
 }
 
 int cli_u64(const cli_args_t *a, const char *name, const char *text, uint64_t max,
@@ -325,6 +351,9 @@ int cli_range(const cli_args_t *a, const char *name, const char *text, cli_value
         return cli_fail(a, name, "the step must be above 0 (got '%s')", parts[2]);
     if (v[1] < v[0])
         return cli_fail(a, name, "the range is empty, b < a (got '%s')", text);
+    if ((v[1] - v[0]) / v[2] >= CLI_RANGE_MAX)
+        return cli_fail(a, name, "the range has %llu values, at most %u (got '%s')",
+                        (unsigned long long)((v[1] - v[0]) / v[2]) + 1u, CLI_RANGE_MAX, text);
     return AJ_OK;
 }
 

@@ -83,6 +83,10 @@ bool cli_has(const cli_args_t *a, const char *name);
 /* The flag's text: as given, else its default, else NULL. */
 const char *cli_text(const cli_args_t *a, const char *name);
 
+/* The longest message cli_fail prints whole: a longer one (quoting a huge
+ * argument) keeps its start and its end and says how much it left out. */
+#define CLI_MSG_MAX 400u
+
 /* Print "antjam <cmd>: --<name>: <problem>\n" to stderr (printf-style) and
  * return CLI_EXIT_USAGE, so callers can `return cli_fail(...)`. */
 int cli_fail(const cli_args_t *a, const char *name, const char *fmt, ...)
@@ -95,6 +99,13 @@ int cli_u64(const cli_args_t *a, const char *name, const char *text, uint64_t ma
 int cli_fixed(const cli_args_t *a, const char *name, const char *text, unsigned scale,
               uint64_t max, uint64_t *out);
 int cli_prob(const cli_args_t *a, const char *name, const char *text, prob_t *out);
+
+/* The largest seed: 19 nines, so every seed has at most 19 digits and the
+ * help's "below 1e19" holds (a point's derived seed is below 2^63). */
+#define CLI_SEED_MAX 9999999999999999999ull
+
+/* The seed flag `name` (given or its default) into *seed, 0 .. CLI_SEED_MAX. */
+int cli_seed(const cli_args_t *a, const char *name, uint64_t *seed);
 
 /* --every: the flag's value when given (0: no stats lines), else n / 10 and
  * at least 1, n being the run's length (MCS or steps). */
@@ -118,10 +129,15 @@ int cli_list(const cli_args_t *a, const char *name, cli_item_fn each, void *ctx)
 typedef int (*cli_value_fn)(const cli_args_t *a, const char *name, const char *text,
                             uint64_t *v);
 
+/* The most values one a:b:step range may have (a caller's own bound on
+ * points is usually lower; this one keeps walking the range quick). */
+#define CLI_RANGE_MAX 1000000u
+
 /* text as "a" or "a:b:step" for flag `name`, each part read by value, into
  * v[0] = a, v[1] = b, v[2] = step ("a" alone: b = a, step 1). Refused: another
- * form, a part longer than CLI_ITEM_MAX - 1 characters, step 0, b < a. The
- * caller walks a, a + step, ... up to b and bounds the number of points. */
+ * form, a part longer than CLI_ITEM_MAX - 1 characters, step 0, b < a, more
+ * than CLI_RANGE_MAX values. The caller walks a, a + step, ... up to b and
+ * bounds the number of points. */
 int cli_range(const cli_args_t *a, const char *name, const char *text, cli_value_fn value,
               uint64_t v[3]);
 

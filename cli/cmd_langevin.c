@@ -85,7 +85,7 @@ int cmd_langevin(int argc, char **argv)
     p.model = r.p;
     p.gamma = r.gamma;
     p.dt = fx_from_e9(dt_e9);
-    if ((err = cli_u64(&a, "seed", cli_text(&a, "seed"), UINT64_MAX, &p.seed)) ||
+    if ((err = cli_seed(&a, "seed", &p.seed)) ||
         (err = cli_every(&a, steps, &every)))
         return err;
     if ((err = lgv_init(&s, &p)))

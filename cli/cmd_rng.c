@@ -68,7 +68,7 @@ int cmd_rng(int argc, char **argv)
     int err = cli_parse(&a, &rng_cmd, argc, argv);
     if (err)
         return err == CLI_HELP ? CLI_OK : err;
-    if ((err = cli_u64(&a, "seed", cli_text(&a, "seed"), UINT64_MAX, &seed)) ||
+    if ((err = cli_seed(&a, "seed", &seed)) ||
         (cli_given(&a, "count") &&
          (err = cli_u64(&a, "count", cli_text(&a, "count"), UINT64_MAX, &count))))
         return err;

@@ -95,7 +95,7 @@ int scaopt_run_flags(const cli_args_t *a, scaopt_t *o)
         (err = cli_prob(a, "q", cli_text(a, "q"), &o->p.q)) ||
         (err = cli_u64(a, "mcs", cli_text(a, "mcs"), SCAOPT_MCS_MAX, &o->mcs)) ||
         (err = cli_u64(a, "burn", cli_text(a, "burn"), SCAOPT_MCS_MAX, &o->burn)) ||
-        (err = cli_u64(a, "seed", cli_text(a, "seed"), UINT64_MAX, &o->p.seed)))
+        (err = cli_seed(a, "seed", &o->p.seed)))
         return err;
     return AJ_OK;
 }

@@ -90,6 +90,32 @@ bad "--mcs 1e999 is out of range" "--mcs: number out of range" sca --mcs 1e999
 bad "--mcs 0 is an empty window" "--mcs:" sca --mcs 0
 bad "--mcs 1.5 is not whole" "--mcs: not a whole number" sca --mcs 1.5
 bad "--seed of 20 digits is out of range" "--seed:" sca --seed 18446744073709551616
+# The help says seeds are below 1e19: 1e19 itself and 1.8e19 are refused, and
+# the message gives the real limit, 19 nines (not 2^64 - 1, which it refuses).
+bad "--seed 1e19 is refused, as the help says" "at most 9999999999999999999)" sca --seed 1e19
+bad "--seed 1.8e19 is refused" "at most 9999999999999999999)" sca --seed 1.8e19
+bad "--seed 2^64 - 1 is refused with the real limit" "at most 9999999999999999999)" \
+    rng --seed 18446744073709551615
+run sca --seed 9999999999999999999 --mcs 1
+if [ "$rc" -eq 0 ]; then ok "--seed 9999999999999999999 (19 digits) is taken"
+else fail "--seed 9999999999999999999 (19 digits) is taken" "$(cat "$T/err")"; fi
+bad "--L -5 says it cannot be negative" "--L: number out of range (got '-5'; it cannot be negative)" \
+    sca --L -5
+bad "--N -3 says it cannot be negative" "cannot be negative" sweep --N -3
+run sca --L -5
+if grep -q 18446744073709551615 "$T/err"; then fail "--L -5 names no limit of 2^64 - 1" "$(cat "$T/err")"
+else ok "--L -5 names no limit of 2^64 - 1"; fi
+run langevin --help
+if grep -q "32767u" "$T/out"; then fail "langevin --help says 32767, not 32767u" "$(grep 32767 "$T/out")"
+else ok "langevin --help says 32767, not 32767u"; fi
+# An argument of 100 kB is not echoed whole: its start, what was left out, the end.
+big=$(head -c 100000 /dev/zero | tr '\0' 9)
+bad "a 100 kB --L is refused in one short line" "characters ...\]" sca --L "$big"
+if [ "$(wc -c <"$T/err")" -lt 600 ]; then ok "the message for a 100 kB --L is under 600 bytes"
+else fail "the message for a 100 kB --L is under 600 bytes" "$(wc -c <"$T/err") bytes"; fi
+# A range with a billion steps is refused at once, not walked for minutes.
+bad "a --rho range of 9e8 steps is refused" "the range has 900000001 values, at most 1000000" \
+    sweep --rho 0.05:0.95:0.000000001 --L 20 --mcs 1
 bad "an unknown flag" "--bogus: unknown flag" sca --bogus 1
 bad "a missing value at the end" "--f: missing value" sca --f
 bad "a missing value before a flag" "--Q: missing value" sca --Q --f 0.3

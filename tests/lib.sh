@@ -16,10 +16,12 @@ need_antjam() {
     AJ=$1
 }
 
-# scratch: a temporary directory in $T, removed when the script ends.
+# scratch: a temporary directory in $T, removed when the script ends, also
+# when a signal ends it (the signal's trap exits, and exiting runs EXIT's).
 scratch() {
     T=$(mktemp -d)
-    trap 'rm -rf "$T"' EXIT HUP INT TERM
+    trap 'rm -rf "$T"' EXIT
+    trap 'exit 1' HUP INT TERM
 }
 
 ok() {
