@@ -46,7 +46,8 @@ static const cli_cmd_t console_cmd = {
 typedef struct {
     int fd;
     bool crlf;
-    bool failed; /* a write failed: the peer is gone */
+    bool failed; /* a write failed: the peer is gone, or the disk full */
+    int err;     /* its errno */
     unsigned n;
     char buf[4096];
 } sink_t;
@@ -58,8 +59,10 @@ static void sink_flush(sink_t *k)
         ssize_t w = write(k->fd, k->buf + off, k->n - off);
         if (w > 0)
             off += (unsigned)w;
-        else if (w < 0 && errno != EINTR && errno != EAGAIN)
+        else if (w < 0 && errno != EINTR && errno != EAGAIN) {
             k->failed = true;
+            k->err = errno;
+        }
     }
     k->n = 0;
 }
@@ -129,6 +132,12 @@ static int serve(int in, sink_t *out, const char *board)
         }
     }
     sink_flush(out);
+    /* On stdout a failed write is an error (a full disk, a closed stdout),
+     * but for a reader that went away (EPIPE); on a pty, the peer's close. */
+    if (out->failed && !out->crlf && out->err != EPIPE) {
+        fprintf(stderr, "antjam console: write error on stdout: %s\n", strerror(out->err));
+        return CLI_EXIT_FAIL;
+    }
     return CLI_OK;
 }
 
@@ -174,7 +183,7 @@ int cmd_console(int argc, char **argv)
 {
     cli_args_t a;
     static sink_t out;
-    char path[128];
+    char path[129];
     int m, err = cli_parse(&a, &console_cmd, argc, argv);
     if (err)
         return err == CLI_HELP ? CLI_OK : err;
@@ -183,15 +192,24 @@ int cmd_console(int argc, char **argv)
     if (!cli_given(&a, "pty")) {
         out.fd = STDOUT_FILENO;
         out.crlf = false;
+        out.failed = false;
         return serve(STDIN_FILENO, &out, port_board());
     }
-    m = open_pty(path, sizeof path);
+    m = open_pty(path, sizeof path - 1u); /* room for the newline */
     if (m < 0) {
         fprintf(stderr, "antjam console: cannot open a pseudo-terminal: %s\n", strerror(errno));
         return CLI_EXIT_FAIL;
     }
-    printf("%s\n", path);
+    /* Written directly: a failure is known now, and nothing stays buffered. */
     fflush(stdout);
+    strcat(path, "\n");
+    if (write(STDOUT_FILENO, path, strlen(path)) != (ssize_t)strlen(path)) {
+        /* Nobody can learn the path: waiting for a peer would be for ever. */
+        fprintf(stderr, "antjam console: cannot print the pseudo-terminal's path: %s\n",
+                strerror(errno));
+        close(m);
+        return CLI_EXIT_FAIL;
+    }
     wait_for_peer(m);
     out.fd = m;
     out.crlf = true;

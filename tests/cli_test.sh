@@ -108,6 +108,26 @@ else ok "--L -5 names no limit of 2^64 - 1"; fi
 run langevin --help
 if grep -q "32767u" "$T/out"; then fail "langevin --help says 32767, not 32767u" "$(grep 32767 "$T/out")"
 else ok "langevin --help says 32767, not 32767u"; fi
+# A write error ends a long run at once with a message and status 1: a run
+# of 10^7 MCS (a minute) into /dev/full stops at its first stats line.
+# wfail NAME WORD CMD...: CMD, with stdout on /dev/full unless it redirects
+# itself, ends within 20 s with status 1 and WORD in its message.
+wfail() {
+    name=$1 word=$2
+    shift 2
+    rc=0
+    timeout 20 "$@" 2>"$T/err" || rc=$?
+    if [ "$rc" -eq 1 ] && grep -q -- "$word" "$T/err"; then ok "$name"
+    else fail "$name" "status $rc: $(cat "$T/err")"; fi
+}
+wfail "sca into a full disk stops at its first line" "write error" \
+    sh -c "exec '$AJ' sca --mcs 10000000 --every 1000 >/dev/full"
+wfail "console into a full disk says so (status 1)" "write error on stdout" \
+    sh -c "printf 'set mcs 100000\nset L 100\nset every 1\nrun\n' | '$AJ' console >/dev/full"
+wfail "console with stdout closed says so (status 1)" "write error on stdout" \
+    sh -c "printf 'set mcs 1000\nrun\n' | '$AJ' console >&-"
+wfail "console --pty that cannot print its path does not wait for ever" "cannot print" \
+    sh -c "exec '$AJ' console --pty >/dev/full"
 # An argument of 100 kB is not echoed whole: its start, what was left out, the end.
 big=$(head -c 100000 /dev/zero | tr '\0' 9)
 bad "a 100 kB --L is refused in one short line" "characters ...\]" sca --L "$big"

@@ -1,8 +1,10 @@
 /* port_host.c - the port on a POSIX host: stdio for the serial line. */
 #define _POSIX_C_SOURCE 200809L
+#include <errno.h>
 #include <fcntl.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <time.h>
 #include <unistd.h>
 #include "port.h"
@@ -11,9 +13,31 @@ void port_init(void)
 {
 }
 
+/* A write to stdout failed (a full disk, a closed file): say so and end the
+ * run now, not at its end (exit's flush of what is left fails quietly). */
+static void write_failed(void)
+{
+    fprintf(stderr, "antjam: write error on stdout: %s\n", strerror(errno));
+    exit(1);
+}
+
+/* A buffered write fails when the buffer goes out, seen here at once; a line
+ * ending 100 ms or more after the last flush is flushed too, so a slow run
+ * (a stats line every few seconds) meets a failing write at the line it
+ * wrote, not minutes later. Fast output fills the buffer well within that. */
 void port_putc(char c)
 {
-    putchar((unsigned char)c);
+    static uint64_t last;
+    if (putchar((unsigned char)c) == EOF)
+        write_failed();
+    if (c == '\n') {
+        uint64_t now = port_cycles();
+        if (now - last >= 100000000u) {
+            last = now;
+            if (fflush(stdout) != 0)
+                write_failed();
+        }
+    }
 }
 
 int port_getc(void)
