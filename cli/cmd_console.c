@@ -37,7 +37,7 @@ static const cli_cmd_t console_cmd = {
     "With --pty it opens a pseudo-terminal in raw mode, prints its path (one\n"
     "line) on stdout and waits for a terminal program or `antjam monitor` to\n"
     "open it; then the banner, and the console with CRLF line ends, until that\n"
-    "peer closes it or a signal ends antjam:\n"
+    "peer closes it (a run in progress ends with it) or a signal ends antjam:\n"
     "  antjam console --pty          # prints e.g. /dev/pts/3\n"
     "  picocom /dev/pts/3\n",
     tables, NULL};
@@ -57,9 +57,19 @@ static void sink_flush(sink_t *k)
     unsigned off = 0;
     while (off < k->n && !k->failed) {
         ssize_t w = write(k->fd, k->buf + off, k->n - off);
-        if (w > 0)
+        if (w > 0) {
             off += (unsigned)w;
-        else if (w < 0 && errno != EINTR && errno != EAGAIN) {
+        } else if (w < 0 && errno == EAGAIN) {
+            /* A pty's buffer is full (its fd does not block): wait for room,
+             * or for the peer's hang-up, which ends the console. */
+            struct pollfd p;
+            p.fd = k->fd;
+            p.events = POLLOUT;
+            if (poll(&p, 1, 100) > 0 && (p.revents & (POLLHUP | POLLERR))) {
+                k->failed = true;
+                k->err = EIO;
+            }
+        } else if (w < 0 && errno != EINTR) {
             k->failed = true;
             k->err = errno;
         }
@@ -123,6 +133,8 @@ static int serve(int in, sink_t *out, const char *board)
             continue;
         sink_flush(out);
         n = input(in, buf, sizeof buf, running ? 0 : -1);
+        if (n == 0 && out->crlf)
+            break; /* the pty's peer hung up: no one is left to serve */
         if (n == 0)
             open = false;
         for (i = 0; i < n; i++) {
@@ -211,6 +223,7 @@ int cmd_console(int argc, char **argv)
         return CLI_EXIT_FAIL;
     }
     wait_for_peer(m);
+    fcntl(m, F_SETFL, fcntl(m, F_GETFL) | O_NONBLOCK);
     out.fd = m;
     out.crlf = true;
     err = serve(m, &out, port_board());

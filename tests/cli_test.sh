@@ -128,6 +128,37 @@ wfail "console with stdout closed says so (status 1)" "write error on stdout" \
     sh -c "printf 'set mcs 1000\nrun\n' | '$AJ' console >&-"
 wfail "console --pty that cannot print its path does not wait for ever" "cannot print" \
     sh -c "exec '$AJ' console --pty >/dev/full"
+# console --pty ends when its peer closes during a run: a run with no output
+# due (it spun at 100% CPU) and one streaming a line every MCS (it blocked in
+# write), each left by antjam monitor after 1 s.
+# pty_left NAME SETTINGS...: the console's pid is gone within 5 s.
+pty_left() {
+    name=$1
+    shift
+    rm -f "$T/pty"
+    "$AJ" console --pty >"$T/pty" &
+    cpid=$!
+    n=0
+    while [ ! -s "$T/pty" ] && [ $n -lt 100 ]; do sleep 0.05; n=$((n + 1)); done
+    sends=
+    for c in "$@"; do sends="$sends --send '$c'"; done
+    eval "\"\$AJ\" monitor \"$(head -n 1 "$T/pty")\" $sends --send run --timeout 1" \
+        >/dev/null 2>&1 || true
+    n=0
+    while kill -0 "$cpid" 2>/dev/null && [ $n -lt 50 ]; do sleep 0.1; n=$((n + 1)); done
+    if kill -0 "$cpid" 2>/dev/null; then
+        kill "$cpid"
+        wait "$cpid" 2>/dev/null || true
+        fail "$name" "still running 5 s after its peer left"
+    else
+        wait "$cpid" 2>/dev/null || true
+        ok "$name"
+    fi
+}
+pty_left "console --pty ends when its peer leaves a run with no output due" \
+    "set mcs 0" "set every 1e10"
+pty_left "console --pty ends when its peer leaves a run streaming every MCS" \
+    "set mcs 0" "set every 1"
 # An argument of 100 kB is not echoed whole: its start, what was left out, the end.
 big=$(head -c 100000 /dev/zero | tr '\0' 9)
 bad "a 100 kB --L is refused in one short line" "characters ...\]" sca --L "$big"
