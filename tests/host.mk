@@ -7,7 +7,7 @@ BENCH_SRC := tests/bench/bench.c tests/bench/baseline.c tests/sample.c
 TEST_OBJ := $(call obj,$(TEST_SRC))
 
 .PHONY: test check-san check-freestanding freestanding-image cppcheck bench soak check-soak
-.PHONY: check-fuzz fuzz-statline fuzz-console
+.PHONY: check-fuzz fuzz-statline fuzz-console fuzz-cli
 
 $(BUILD)/antjam-tests: $(CORE_OBJ) $(TEST_OBJ) $(PORT_OBJ) $(CLI_LIB_OBJ) $(call obj,tests/main_host.c)
 	$(CC) $^ $(LDFLAGS_ALL) -lm -o $@
@@ -63,7 +63,7 @@ FUZZ_CC := clang
 FUZZ_FLAGS := -std=c99 -Wall -Wextra -Wpedantic -Werror -g -O1 \
               -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
 FUZZ_TIME ?= 30
-check-fuzz: fuzz-statline fuzz-console
+check-fuzz: fuzz-statline fuzz-console fuzz-cli
 
 # The monitor's line parser (cli/statline.c) with the checksum it uses (core/cksum.c,
 # which prints through core/fmt.c).
@@ -83,3 +83,15 @@ build/fuzz/fuzz_console: tests/fuzz/fuzz_console.c $(CORE_SRC) $(wildcard core/*
 
 fuzz-console: build/fuzz/fuzz_console
 	@sh tools/counted.sh fuzz-console sh tools/fuzz.sh console $< tests/fuzz/corpus/console $(FUZZ_TIME)
+
+# The CLI's flag parsers: the option base (cli/cli.c) and the SCA's option
+# layer (cli/scaopt.c), on core/ and the host's port.
+FUZZ_CLI_SRC := tests/fuzz/fuzz_cli.c cli/cli.c cli/scaopt.c $(CORE_SRC) boards/host/port_host.c
+build/fuzz/fuzz_cli: $(FUZZ_CLI_SRC) $(wildcard core/*.h cli/*.h)
+	@mkdir -p $(dir $@)
+	@echo "  FUZZCC  $@"
+	@$(FUZZ_CC) $(FUZZ_FLAGS) -Icli -Icore -Iport $(FUZZ_CLI_SRC) -o $@
+
+fuzz-cli: build/fuzz/fuzz_cli
+	@sh tools/counted.sh fuzz-cli sh tools/fuzz.sh cli $< tests/fuzz/corpus/cli $(FUZZ_TIME) \
+	  -close_fd_mask=3

@@ -1,6 +1,7 @@
 #!/bin/sh
-# fuzz.sh NAME BINARY CORPUS SECONDS - run a libFuzzer target for a bounded
-# time, starting from the corpus kept in the tree.
+# fuzz.sh NAME BINARY CORPUS SECONDS [FLAG...] - run a libFuzzer target for a
+# bounded time, starting from the corpus kept in the tree, with libFuzzer's
+# FLAGs (e.g. -close_fd_mask=3 for a target that prints).
 # The tree's corpus is only read: new inputs go to build/fuzz/NAME-corpus, a
 # crashing input to build/fuzz/NAME-crash-*, the whole log to
 # build/fuzz/NAME.log. Prints "ok - ..." or "FAIL - ...", then the closing
@@ -11,10 +12,11 @@ name=$1
 bin=$2
 corpus=$3
 secs=$4
+shift 4
 dir=build/fuzz
 rm -rf "$dir/$name-corpus"
 mkdir -p "$dir/$name-corpus"
-"$bin" -max_total_time="$secs" -artifact_prefix="$dir/$name-" \
+"$bin" "$@" -max_total_time="$secs" -artifact_prefix="$dir/$name-" \
     "$dir/$name-corpus" "$corpus" >"$dir/$name.log" 2>&1
 status=$?
 runs=$(sed -n 's/^Done \([0-9]*\) runs in \([0-9]*\) second.*/\1 runs in \2 s/p' "$dir/$name.log")
