@@ -37,7 +37,7 @@ static const cli_cmd_t console_cmd = {
     "With --pty it opens a pseudo-terminal in raw mode, prints its path (one\n"
     "line) on stdout and waits for a terminal program or `antjam monitor` to\n"
     "open it; then the banner, and the console with CRLF line ends, until that\n"
-    "peer closes it or a signal ends antjam:\n"
+    "peer closes it (a run in progress ends with it) or a signal ends antjam:\n"
     "  antjam console --pty          # prints e.g. /dev/pts/3\n"
     "  picocom /dev/pts/3\n",
     tables, NULL};
@@ -46,7 +46,8 @@ static const cli_cmd_t console_cmd = {
 typedef struct {
     int fd;
     bool crlf;
-    bool failed; /* a write failed: the peer is gone */
+    bool failed; /* a write failed: the peer is gone, or the disk full */
+    int err;     /* its errno */
     unsigned n;
     char buf[4096];
 } sink_t;
@@ -56,10 +57,22 @@ static void sink_flush(sink_t *k)
     unsigned off = 0;
     while (off < k->n && !k->failed) {
         ssize_t w = write(k->fd, k->buf + off, k->n - off);
-        if (w > 0)
+        if (w > 0) {
             off += (unsigned)w;
-        else if (w < 0 && errno != EINTR && errno != EAGAIN)
+        } else if (w < 0 && errno == EAGAIN) {
+            /* A pty's buffer is full (its fd does not block): wait for room,
+             * or for the peer's hang-up, which ends the console. */
+            struct pollfd p;
+            p.fd = k->fd;
+            p.events = POLLOUT;
+            if (poll(&p, 1, 100) > 0 && (p.revents & (POLLHUP | POLLERR))) {
+                k->failed = true;
+                k->err = EIO;
+            }
+        } else if (w < 0 && errno != EINTR) {
             k->failed = true;
+            k->err = errno;
+        }
     }
     k->n = 0;
 }
@@ -120,6 +133,8 @@ static int serve(int in, sink_t *out, const char *board)
             continue;
         sink_flush(out);
         n = input(in, buf, sizeof buf, running ? 0 : -1);
+        if (n == 0 && out->crlf)
+            break; /* the pty's peer hung up: no one is left to serve */
         if (n == 0)
             open = false;
         for (i = 0; i < n; i++) {
@@ -129,6 +144,12 @@ static int serve(int in, sink_t *out, const char *board)
         }
     }
     sink_flush(out);
+    /* On stdout a failed write is an error (a full disk, a closed stdout),
+     * but for a reader that went away (EPIPE); on a pty, the peer's close. */
+    if (out->failed && !out->crlf && out->err != EPIPE) {
+        fprintf(stderr, "antjam console: write error on stdout: %s\n", strerror(out->err));
+        return CLI_EXIT_FAIL;
+    }
     return CLI_OK;
 }
 
@@ -174,7 +195,7 @@ int cmd_console(int argc, char **argv)
 {
     cli_args_t a;
     static sink_t out;
-    char path[128];
+    char path[129];
     int m, err = cli_parse(&a, &console_cmd, argc, argv);
     if (err)
         return err == CLI_HELP ? CLI_OK : err;
@@ -183,16 +204,26 @@ int cmd_console(int argc, char **argv)
     if (!cli_given(&a, "pty")) {
         out.fd = STDOUT_FILENO;
         out.crlf = false;
+        out.failed = false;
         return serve(STDIN_FILENO, &out, port_board());
     }
-    m = open_pty(path, sizeof path);
+    m = open_pty(path, sizeof path - 1u); /* room for the newline */
     if (m < 0) {
         fprintf(stderr, "antjam console: cannot open a pseudo-terminal: %s\n", strerror(errno));
         return CLI_EXIT_FAIL;
     }
-    printf("%s\n", path);
+    /* Written directly: a failure is known now, and nothing stays buffered. */
     fflush(stdout);
+    strcat(path, "\n");
+    if (write(STDOUT_FILENO, path, strlen(path)) != (ssize_t)strlen(path)) {
+        /* Nobody can learn the path: waiting for a peer would be for ever. */
+        fprintf(stderr, "antjam console: cannot print the pseudo-terminal's path: %s\n",
+                strerror(errno));
+        close(m);
+        return CLI_EXIT_FAIL;
+    }
     wait_for_peer(m);
+    fcntl(m, F_SETFL, fcntl(m, F_GETFL) | O_NONBLOCK);
     out.fd = m;
     out.crlf = true;
     err = serve(m, &out, port_board());
