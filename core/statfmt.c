@@ -106,12 +106,11 @@ void statfmt_lgv_end(const lgv_t *s, const aj_out_t *o)
  * background colour ESC[4<digit>m (9: the terminal's own background). */
 static const char view_char[4] ANTJAM_ROM = {'.', '>', '<', 'X'};
 static const char view_sgr[4] ANTJAM_ROM = {'9', '1', '4', '2'};
+static const char sgr_start[] ANTJAM_ROM = "\033[4";
 
 static void sgr(const aj_out_t *o, unsigned state)
 {
-    fmt_char(o, '\033');
-    fmt_char(o, '[');
-    fmt_char(o, '4');
+    fmt_str_rom(o, sgr_start);
     fmt_char(o, (char)ANTJAM_ROM_READ_U8(&view_sgr[state]));
     fmt_char(o, 'm');
 }
