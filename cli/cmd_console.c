@@ -103,7 +103,7 @@ static int serve(int in, sink_t *out, const char *board)
 {
     static console_t con; /* the SCA's state at ANTJAM_MAX_L = 4096: off the stack */
     aj_out_t o = {sink_put, out};
-    console_board_t b = {board, port_clock_hz()};
+    console_board_t b = {board, port_clock_hz(), NULL}; /* stdin loses nothing */
     char buf[256];
     bool open = true;
     unsigned polls = 0;

@@ -7,14 +7,14 @@
  * the SCA's state, which shares a union with the Langevin model's; the
  * rejection-free engine adds the several KB core/rfree.h gives), gives
  * every received byte to console_feed and calls console_poll whenever it has
- * nothing else to do:
+ * nothing else to do, taking every byte that waits before each poll:
  *
  *   static console_t con;
- *   console_board_t b = {port_board(), port_clock_hz()};
+ *   console_board_t b = {port_board(), port_clock_hz(), port_rx_lost};
  *   console_init(&con, &out, &b);          // banner and prompt
  *   for (;;) {
- *       int c = port_getc();
- *       if (c >= 0)
+ *       int c;
+ *       while ((c = port_getc()) >= 0)
  *           console_feed(&con, c);
  *       console_poll(&con);                 // one MCS, or a few Langevin steps
  *   }
@@ -76,10 +76,14 @@
 #define CONSOLE_LGV_STEPS 16u
 #endif
 
-/* What the banner says about the board. */
+/* What the banner says about the board, and what `status` asks it. */
 typedef struct {
     const char *name;  /* "uno", "host", ...; an ordinary string */
     uint32_t clock_hz; /* the core clock */
+    /* The received bytes the board has lost since reset (port_rx_lost), for
+     * `status`; NULL where input cannot be lost (`antjam console`), and then
+     * `status` does not mention it. */
+    uint32_t (*rx_lost)(void);
 } console_board_t;
 
 /* The parameters `show` lists and `set` changes (docs/protocol.md). */
@@ -106,6 +110,7 @@ typedef struct {
     /* Where the text goes, and the two filters in front of it: o notes
      * whether the terminal's cursor is mid-line; cks adds the checksums. */
     const aj_out_t *down;
+    const console_board_t *board; /* for the banner again, and status */
     aj_out_t o;
     cksum_t cks;
     console_params_t p;
@@ -132,7 +137,7 @@ typedef struct {
 } console_t;
 
 /* Set every parameter to its default, print the banner and the prompt. out
- * must outlive c. */
+ * and board must outlive c. */
 void console_init(console_t *c, const aj_out_t *out, const console_board_t *board);
 
 /* One received byte (0 .. 255; anything else is ignored). */

@@ -16,8 +16,9 @@ static const char cmd_name[C_COUNT][7] ANTJAM_ROM = {"help", "show", "set",  "ru
 
 static const char s_ok[] ANTJAM_ROM = "OK";
 static const char s_err[] ANTJAM_ROM = "ERR ";
-static const char s_idle[] ANTJAM_ROM = "state=idle\n";
+static const char s_idle[] ANTJAM_ROM = "state=idle";
 static const char s_state_t[] ANTJAM_ROM = "state=running t=";
+static const char s_rx_lost[] ANTJAM_ROM = " rx_lost=";
 static const char s_help[] ANTJAM_ROM =
     "help                this list\n"
     "show                every parameter\n"
@@ -144,10 +145,14 @@ void console_execute(console_t *c)
         if (c->running) {
             console_rom(c, s_state_t);
             fmt_u64(&c->o, console_run_t(c));
-            console_newline(c);
         } else {
             console_rom(c, s_idle);
         }
+        if (c->board->rx_lost) {
+            console_rom(c, s_rx_lost);
+            fmt_u64(&c->o, c->board->rx_lost());
+        }
+        console_newline(c);
         console_ok(c, 0);
         break;
     default: /* C_RESET: a run in progress ends with its end line */

@@ -60,6 +60,8 @@ static void forget_line(console_t *c)
     c->err = 0;
 }
 
+/* An empty line while idle brings the banner back before the prompt, for a
+ * terminal that was opened after the reset's banner went by. */
 static void line_end(console_t *c)
 {
     console_fresh_line(c); /* the echo of the line end */
@@ -67,6 +69,8 @@ static void line_end(console_t *c)
         console_error(c, c->err, 0);
     else if (c->len)
         console_execute(c);
+    else if (!c->running)
+        console_banner(c);
     forget_line(c);
     if (!c->running)
         console_prompt(c);
@@ -112,9 +116,23 @@ void console_feed(console_t *c, int byte)
     }
 }
 
+void console_banner(console_t *c)
+{
+    console_rom(c, s_banner);
+    fmt_str(&c->o, c->board->name);
+    console_rom(c, s_clock);
+    fmt_u64(&c->o, c->board->clock_hz);
+    console_rom(c, s_max_l);
+    fmt_u64(&c->o, ANTJAM_MAX_L);
+    console_rom(c, s_protocol);
+    fmt_u64(&c->o, CONSOLE_PROTOCOL);
+    console_newline(c);
+}
+
 void console_init(console_t *c, const aj_out_t *out, const console_board_t *board)
 {
     c->down = out;
+    c->board = board;
     c->o.put = track;
     c->o.ctx = c;
     cksum_init(&c->cks, &c->o);
@@ -123,14 +141,6 @@ void console_init(console_t *c, const aj_out_t *out, const console_board_t *boar
     c->mid = false;
     c->last_cr = false;
     forget_line(c);
-    console_rom(c, s_banner);
-    fmt_str(&c->o, board->name);
-    console_rom(c, s_clock);
-    fmt_u64(&c->o, board->clock_hz);
-    console_rom(c, s_max_l);
-    fmt_u64(&c->o, ANTJAM_MAX_L);
-    console_rom(c, s_protocol);
-    fmt_u64(&c->o, CONSOLE_PROTOCOL);
-    console_newline(c);
+    console_banner(c);
     console_prompt(c);
 }

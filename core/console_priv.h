@@ -24,6 +24,8 @@ void console_fresh_line(console_t *c);
 /* What the person has typed so far, again (after output broke into it). */
 void console_retype(console_t *c);
 void console_prompt(console_t *c);
+/* The banner line: version, board, clock, capacity, protocol. */
+void console_banner(console_t *c);
 
 /* console_cmd.c: the replies, and a word among ANTJAM_ROM strings. */
 /* "OK", or "OK" and the ANTJAM_ROM word what ("OK running"). */

@@ -15,8 +15,16 @@ void port_init(void);
 /* Write one byte, blocking until the line takes it. */
 void port_putc(char c);
 
-/* Read one byte without blocking: 0 .. 255, or -1 when none is waiting. */
+/* Read one byte without blocking: 0 .. 255, or -1 when none is waiting. A
+ * serial board's receive interrupt keeps what arrives in a ring
+ * (boards/common/rx_ring.h) until it is read, so bytes are not lost while
+ * the caller is busy, up to the ring's size. */
 int port_getc(void);
+
+/* How many received bytes were lost since reset because the receive ring
+ * (or the UART itself) had no room for them; 0 where input cannot be lost
+ * (the host's stdin). */
+uint32_t port_rx_lost(void);
 
 /* A monotonic count of the board's cycles (or the host's nanoseconds), for
  * timing; it may wrap. */

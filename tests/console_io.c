@@ -36,9 +36,10 @@ void cio_clear(void)
 void cio_boot(void)
 {
     static const char name[] = "test";
-    console_board_t b;
+    static console_board_t b; /* the console keeps a pointer to it */
     b.name = name;
     b.clock_hz = 1;
+    b.rx_lost = 0; /* status then has no rx_lost field */
     console_init(&cio_con, &cio_out, &b);
     cio_clear();
 }

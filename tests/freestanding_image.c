@@ -43,7 +43,7 @@ void _start(void)
     {
         /* The console, its checksum filter and its other stats formats. */
         static const char cmds[] = "set L 20\rset format csv\rrun\r\003set model langevin\rrun\r";
-        console_board_t b = {"freestanding", 1};
+        static const console_board_t b = {"freestanding", 1, 0};
         const char *c;
         cksum_t k;
         console_init(&con, &o, &b);

@@ -10,14 +10,49 @@ CIO_FILE();
 
 UT_TEST(the_banner_names_the_board_and_the_protocol_then_the_prompt)
 {
-    console_board_t b;
+    static console_board_t b; /* the console keeps a pointer to it */
     static const char name[] = "test";
     b.name = name;
     b.clock_hz = 16000000u;
+    b.rx_lost = 0;
     cio_clear();
     console_init(&cio_con, &cio_out, &b);
     HAS("antjam " ANTJAM_VERSION " board=test clock=16000000 max_l=");
     ENDS(" protocol=1\n> ");
+}
+
+UT_TEST(an_empty_line_when_idle_brings_the_banner_back_then_the_prompt)
+{
+    cio_boot();
+    cio_clear();
+    cio_type(UT_ROM_STR("\r"));
+    HAS("\nantjam " ANTJAM_VERSION " board=test clock=1 max_l=");
+    ENDS(" protocol=1\n> ");
+    UT_EQ(cio_cap.buf[0], '\n'); /* the echo of the line end comes first */
+    EXPECT("\n", ""); /* the LF of that CR */
+    cio_clear();
+    cio_type(UT_ROM_STR("\n"));
+    HAS("\nantjam " ANTJAM_VERSION " board=test");
+    /* Spaces make a line that is not empty: just the prompt. */
+    EXPECT("   \r", "   \n> ");
+}
+
+static uint32_t lost_seven(void)
+{
+    return 7u;
+}
+
+UT_TEST(status_shows_the_bytes_the_board_lost_when_it_counts_them)
+{
+    static console_board_t b;
+    static const char name[] = "test";
+    b.name = name;
+    b.clock_hz = 1u;
+    b.rx_lost = lost_seven;
+    console_init(&cio_con, &cio_out, &b);
+    EXPECT("status\r", "status\nstate=idle rx_lost=7\nOK\n> ");
+    cio_boot(); /* a board that does not count them: no field */
+    EXPECT("status\r", "status\nstate=idle\nOK\n> ");
 }
 
 UT_TEST(each_printable_byte_is_echoed_and_the_line_end_is_a_newline)
@@ -35,16 +70,12 @@ UT_TEST(backspace_and_del_erase_the_last_character)
     EXPECT("\b\x7f", ""); /* nothing to erase: nothing sent */
 }
 
-UT_TEST(cr_lf_and_crlf_each_end_one_line_and_an_empty_line_brings_the_prompt)
+UT_TEST(cr_lf_and_crlf_each_end_one_line)
 {
     cio_boot();
     EXPECT("status\r\n", "status\nstate=idle\nOK\n> ");
     EXPECT("status\n", "status\nstate=idle\nOK\n> ");
-    EXPECT("\n\n", "\n> \n> ");
-    EXPECT("\r", "\n> ");
-    EXPECT("\n", ""); /* the LF of that CR */
-    EXPECT("\n", "\n> ");
-    EXPECT("   \r", "   \n> ");
+    EXPECT("stop\rstop\r", "stop\nOK\n> stop\nOK\n> ");
 }
 
 UT_TEST(words_may_be_separated_by_several_spaces)
@@ -80,7 +111,7 @@ UT_TEST(binary_garbage_gets_errors_and_the_console_still_answers)
         console_poll(&cio_con);
     }
     console_feed(&cio_con, 3); /* stop whatever it may have started */
-    EXPECT("\rreset\r", "\n> reset\nOK\n> ");
+    EXPECT("reset\r", "reset\nOK\n> ");
     EXPECT("status\r", "status\nstate=idle\nOK\n> ");
 }
 
@@ -217,9 +248,11 @@ UT_TEST(the_error_replies_are_spelled_as_protocol_version_1_says)
 
 static const ut_case_t cases[] = {
     UT_CASE(the_banner_names_the_board_and_the_protocol_then_the_prompt),
+    UT_CASE(an_empty_line_when_idle_brings_the_banner_back_then_the_prompt),
+    UT_CASE(status_shows_the_bytes_the_board_lost_when_it_counts_them),
     UT_CASE(each_printable_byte_is_echoed_and_the_line_end_is_a_newline),
     UT_CASE(backspace_and_del_erase_the_last_character),
-    UT_CASE(cr_lf_and_crlf_each_end_one_line_and_an_empty_line_brings_the_prompt),
+    UT_CASE(cr_lf_and_crlf_each_end_one_line),
     UT_CASE(words_may_be_separated_by_several_spaces),
     UT_CASE(bytes_that_are_not_printable_are_not_echoed_and_make_the_line_invalid),
     UT_CASE(binary_garbage_gets_errors_and_the_console_still_answers),

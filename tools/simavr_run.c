@@ -2,7 +2,8 @@
  * stdin/stdout byte for byte, for tests, identity checks and benchmarks, or to
  * a pseudo-terminal for a terminal program or antjam monitor.
  *
- *   simavr_run [-m atmega328p] [-f 16000000] [--cycles] [--max-cycles N] [--pty] FW.elf
+ *   simavr_run [-m atmega328p] [-f 16000000] [--cycles] [--max-cycles N] [--pty]
+ *              [--real-uart] FW.elf
  *
  * --pty opens a pseudo-terminal (raw), prints "simavr_run: char device
  * redirected to /dev/pts/N (label uart0)" on stderr, as QEMU's -serial pty
@@ -10,6 +11,21 @@
  * keeps the terminal's other end open itself, so what the firmware prints
  * before anyone attaches waits in the terminal (up to its buffer, then the
  * firmware waits) instead of being lost.
+ *
+ * Input waits until the firmware has turned its receiver on, so a script
+ * piped in loses none of its first bytes. By default it then goes in as fast
+ * as simavr's UART takes it, which holds up to 63 bytes and tells the runner
+ * when it is full (flow control no real line has). --real-uart makes the line
+ * a real one: the bytes arrive at 115200 baud, 8N1 (one every 10 bit times
+ * of the -f clock), whether or not the firmware reads them, and the UART holds
+ * RX_DEPTH of them unread, as the ATmega328P's USART does (a 2-byte FIFO and
+ * its shift register); a byte that arrives while RX_DEPTH wait is lost, an
+ * overrun. simavr's UART cannot take bytes that fast: it raises RXC once per
+ * byte time of its own, which counts a parity bit (11 bits at the 117647 baud
+ * of UBRR0 = 16 with U2X0: 1496 cycles at 16 MHz, where 115200 8N1 is 1389),
+ * so a firmware that reads every byte at once would still fall behind by one
+ * byte in 13. Where its byte time is the longer, the bytes come at that pace. At the end (or on SIGTERM or SIGINT) the runner then says on
+ * stderr "simavr_run: real UART: N bytes received, M lost to overrun".
  *
  * The run ends when the firmware sleeps with interrupts off (what port_exit
  * does on AVR); the exit status is then the byte in GPIOR0, where port_exit
@@ -20,6 +36,7 @@
 #include <errno.h>
 #include <fcntl.h>
 #include <poll.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -32,11 +49,25 @@
 #include "tty.h"
 
 #define GPIOR0_DATA_ADDR 0x3E /* I/O 0x1E */
+#define LINE_BAUD 115200u
+#define RX_DEPTH 3u /* bytes the USART holds unread: its FIFO of 2, the shift register */
 
 static avr_irq_t *uart_in;
-static int xoff, stdin_open = 1;
+/* xoff: simavr's UART has no room, or (until its first XON) the firmware has
+ * not turned the receiver on yet; listening: it has. */
+static int xoff = 1, listening, stdin_open = 1;
 static int in_fd = STDIN_FILENO;
 static int pty_fd = -1; /* the pseudo-terminal's master side with --pty */
+static int out_dirty;   /* stdout has bytes not flushed yet */
+static volatile sig_atomic_t stop_signal;
+
+/* --real-uart: the line's timing and what it lost. */
+static int real_uart;
+static avr_uart_t *uart0;             /* its receive FIFO's fill */
+static avr_cycle_count_t byte_cycles; /* one byte on the line at LINE_BAUD */
+static avr_cycle_count_t next_byte;   /* when the line is free for the next */
+static int pending = -1;              /* a byte read from the input, not yet sent */
+static unsigned long rx_in, rx_overrun;
 
 /* A byte to the pseudo-terminal; when its buffer is full, wait for the reader
  * (the simulated CPU waits with us, as on a UART with flow control). */
@@ -66,8 +97,11 @@ static void on_uart_out(struct avr_irq_t *irq, uint32_t value, void *param)
     }
     if (fwrite(&c, 1, 1, stdout) != 1)
         exit(0); /* the reader went away */
-    if (c == '\n')
+    out_dirty = 1;
+    if (c == '\n') {
         fflush(stdout);
+        out_dirty = 0;
+    }
 }
 
 static void on_xon(struct avr_irq_t *irq, uint32_t value, void *param)
@@ -76,6 +110,7 @@ static void on_xon(struct avr_irq_t *irq, uint32_t value, void *param)
     (void)value;
     (void)param;
     xoff = 0;
+    listening = 1;
 }
 
 static void on_xoff(struct avr_irq_t *irq, uint32_t value, void *param)
@@ -86,25 +121,76 @@ static void on_xoff(struct avr_irq_t *irq, uint32_t value, void *param)
     xoff = 1;
 }
 
-/* Feed one input byte to the UART when it has room and one is waiting. */
-static void feed_input(void)
+/* One byte of input if one is waiting (never blocks), or -1. */
+static int read_input(void)
 {
     fd_set fds;
     struct timeval tv = {0, 0};
     unsigned char c;
-    if (!stdin_open || xoff)
-        return;
+    if (!stdin_open)
+        return -1;
     FD_ZERO(&fds);
     FD_SET(in_fd, &fds);
     if (select(in_fd + 1, &fds, NULL, NULL, &tv) <= 0)
-        return;
+        return -1;
     if (read(in_fd, &c, 1) != 1) {
         /* stdin ends for good; a pty only has nothing just now */
         if (pty_fd < 0)
             stdin_open = 0;
+        return -1;
+    }
+    return c;
+}
+
+/* Feed one input byte to the UART when it has room and one is waiting. */
+static void feed_input(void)
+{
+    int c;
+    if (xoff || (c = read_input()) < 0)
+        return;
+    avr_raise_irq(uart_in, (uint32_t)c);
+}
+
+/* --real-uart, once the line is free (avr->cycle >= next_byte): the next
+ * byte goes out on it, into the UART unless RX_DEPTH bytes wait unread. */
+static void line_step(avr_t *avr)
+{
+    unsigned fill;
+    if (!listening)
+        return;
+    if (pending < 0) {
+        pending = read_input();
+        if (pending < 0)
+            return;
+        if (next_byte < avr->cycle)
+            next_byte = avr->cycle; /* the line was idle: this byte starts now */
         return;
     }
-    avr_raise_irq(uart_in, c);
+    rx_in++;
+    fill = (unsigned)(uart0->input.write - uart0->input.read) & (uart_fifo_fifo_size - 1u);
+    if (fill >= RX_DEPTH)
+        rx_overrun++;
+    else
+        avr_raise_irq(uart_in, (uint32_t)pending);
+    /* simavr sets its byte time when the firmware sets the baud rate */
+    next_byte += byte_cycles > uart0->cycles_per_byte ? byte_cycles : uart0->cycles_per_byte;
+    pending = read_input(); /* the next one, if it is there already */
+}
+
+static void on_stop_signal(int sig)
+{
+    stop_signal = sig;
+}
+
+/* UART0's state, for the fill of its receive FIFO: the io module of kind
+ * "uart" named '0'. */
+static avr_uart_t *find_uart0(avr_t *avr)
+{
+    avr_io_t *io;
+    for (io = avr->io_port; io; io = io->next)
+        if (io->kind && !strcmp(io->kind, "uart") && ((avr_uart_t *)io)->name == '0')
+            return (avr_uart_t *)io;
+    return NULL;
 }
 
 /* A raw pseudo-terminal (no echo, no CR/LF translation: the bytes as the UART
@@ -132,7 +218,8 @@ static const char *open_pty(void)
 static void usage(void)
 {
     fprintf(stderr,
-            "usage: simavr_run [-m MCU] [-f HZ] [--cycles] [--max-cycles N] [--pty] FW.elf\n");
+            "usage: simavr_run [-m MCU] [-f HZ] [--cycles] [--max-cycles N] [--pty] "
+            "[--real-uart] FW.elf\n");
     exit(2);
 }
 
@@ -156,6 +243,8 @@ int main(int argc, char **argv)
             show_cycles = 1;
         else if (!strcmp(argv[i], "--pty"))
             use_pty = 1;
+        else if (!strcmp(argv[i], "--real-uart"))
+            real_uart = 1;
         else if (!strcmp(argv[i], "--max-cycles") && i + 1 < argc)
             max_cycles = strtoull(argv[++i], NULL, 10);
         else if (argv[i][0] == '-' || path)
@@ -198,17 +287,42 @@ int main(int argc, char **argv)
     avr_irq_register_notify(avr_io_getirq(avr, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_OUT_XOFF),
                             on_xoff, NULL);
     uart_in = avr_io_getirq(avr, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_INPUT);
+    if (real_uart) {
+        uart0 = find_uart0(avr);
+        if (!uart0) {
+            fprintf(stderr, "simavr_run: --real-uart: no UART0 on %s\n", mcu);
+            return 2;
+        }
+        byte_cycles = (avr_cycle_count_t)((freq * 10ull + LINE_BAUD / 2u) / LINE_BAUD);
+    }
     if (use_pty) {
         fprintf(stderr, "simavr_run: char device redirected to %s (label uart0)\n", open_pty());
         fflush(stderr);
     }
+    signal(SIGTERM, on_stop_signal);
+    signal(SIGINT, on_stop_signal);
 
     for (;;) {
         state = avr_run(avr);
         if (state == cpu_Done || state == cpu_Crashed)
             break;
-        if ((++n & 0x3FFu) == 0)
+        ++n;
+        if (real_uart) {
+            /* Poll the input every 1024 instructions; a burst already read
+             * goes on at the line's pace. */
+            if (avr->cycle >= next_byte && (pending >= 0 || (n & 0x3FFu) == 0))
+                line_step(avr);
+        } else if ((n & 0x3FFu) == 0) {
             feed_input();
+        }
+        if ((n & 0x3FFu) == 0) {
+            if (out_dirty) { /* a prompt has no line end to flush it */
+                fflush(stdout);
+                out_dirty = 0;
+            }
+            if (stop_signal)
+                break;
+        }
         if (max_cycles && avr->cycle > max_cycles) {
             fflush(stdout);
             fprintf(stderr, "simavr_run: over %llu cycles\n", max_cycles);
@@ -216,6 +330,11 @@ int main(int argc, char **argv)
         }
     }
     fflush(stdout);
+    if (real_uart)
+        fprintf(stderr, "simavr_run: real UART: %lu bytes received, %lu lost to overrun\n",
+                rx_in, rx_overrun);
+    if (stop_signal)
+        return 128 + stop_signal;
     if (show_cycles)
         fprintf(stderr, "cycles=%llu\n", (unsigned long long)avr->cycle);
     if (state == cpu_Crashed) {

@@ -16,3 +16,8 @@ TEST_SPLIT := 1
 # STM32F100's) can hold with a stack.
 BOARD_CFLAGS += -DANTJAM_NO_RFREE
 BOARD_TEST_EXCLUDE := tests/test_rfree.c
+# USART1's interrupt (its vector: board_uart_irq), and a receive ring
+# (boards/common/rx_ring.h) of 256 bytes: more than a 64-byte paste, and more
+# than arrives at 115200 baud during one MCS at L = 500.
+UART_IRQ := 37
+BOARD_CFLAGS += -DRX_RING_SIZE=256

@@ -1,5 +1,7 @@
 /* port_bluepill.c - STM32F103 "Blue Pill": USART1 on PA9 (TX) and PA10 (RX)
- * at 115200 8N1, polled, register level.
+ * at 115200 8N1, register level. Received bytes come in by the USART1
+ * interrupt (IRQ 37, on RXNE), into the ring of rx_ring.h; sending waits on
+ * TXE.
  *
  * Clock tree: a real Blue Pill has an 8 MHz crystal; port_init starts it
  * (HSE), runs the PLL at x9 for 72 MHz (flash at 2 wait states, APB1 at
@@ -9,7 +11,9 @@
  * the divisor is set for 8 MHz instead, so the line works either way. */
 #include <stdint.h>
 #include "board_uart.h"
+#include "nvic.h"
 #include "port.h"
+#include "rx_ring.h"
 #include "systick.h"
 
 #define REG(a) (*(volatile uint32_t *)(a))
@@ -28,7 +32,9 @@
 #define CR_HSERDY (1u << 17)
 #define CR_PLLON (1u << 24)
 #define CR_PLLRDY (1u << 25)
+#define SR_ORE (1u << 3) /* a byte came while DR was still full: lost */
 #define SR_RXNE (1u << 5)
+#define CR1_RXNEIE (1u << 5)
 #define SR_TXE (1u << 7)
 #define READY_TRIES 100000u
 
@@ -65,8 +71,20 @@ void port_init(void)
     /* PA9: alternate push-pull, 50 MHz (0xB); PA10: floating input (0x4). */
     GPIOA_CRH = (GPIOA_CRH & ~0xFF0u) | (0xBu << 4) | (0x4u << 8);
     USART_BRR = (clock_hz + 115200u / 2u) / 115200u;
-    USART_CR1 = (1u << 13) | (1u << 3) | (1u << 2); /* UE, TE, RE */
+    USART_CR1 = (1u << 13) | CR1_RXNEIE | (1u << 3) | (1u << 2); /* UE, TE, RE */
+    nvic_enable_uart_irq();
     systick_start();
+}
+
+/* The one byte DR holds into the ring. Reading SR, then DR, also clears an
+ * overrun, which raises this interrupt too. */
+void board_uart_irq(void)
+{
+    uint32_t sr = USART_SR;
+    if (sr & SR_ORE)
+        rx_ring_overrun();
+    if (sr & (SR_RXNE | SR_ORE))
+        rx_ring_put((uint8_t)USART_DR);
 }
 
 void board_uart_tx(char c)
@@ -78,9 +96,12 @@ void board_uart_tx(char c)
 
 int port_getc(void)
 {
-    if (!(USART_SR & SR_RXNE))
-        return -1;
-    return (int)(USART_DR & 0xFFu);
+    return rx_ring_get();
+}
+
+uint32_t port_rx_lost(void)
+{
+    return rx_ring_lost();
 }
 
 const char *port_board(void)

@@ -1,7 +1,10 @@
 /* firmware.c - what every board runs: the serial console of docs/protocol.md
  * (core/console.h). The banner and the prompt, then every byte received goes
  * to the console, which runs the SCA or the Langevin model as it is told and
- * streams their stats lines.
+ * streams their stats lines. Between two polls (an MCS each while a run
+ * streams) the loop takes every byte the port's receive ring holds, so a
+ * paste of up to the ring's size is never lost (port_rx_lost counts any
+ * byte that was).
  *
  * The identity builds (FW_IDENT = 1: SCA, 2: Langevin, 3: SCA with the
  * rejection-free engine at f = FW_F) type a fixed script into the same
@@ -86,7 +89,8 @@ int main(void)
     port_init();
     b.name = port_board();
     b.clock_hz = port_clock_hz();
-    console_init(&con, &o, &b);
+    b.rx_lost = port_rx_lost;
+    console_init(&con, &o, &b); /* b lives as long as main */
 #if FW_IDENT
     type_script();
     fmt_str_rom(&o, peak);
@@ -95,8 +99,8 @@ int main(void)
     return 0;
 #else
     for (;;) {
-        int ch = port_getc();
-        if (ch >= 0)
+        int ch;
+        while ((ch = port_getc()) >= 0)
             console_feed(&con, ch);
         console_poll(&con);
     }

@@ -29,6 +29,11 @@ int port_getc(void)
     return n == 1 ? c : -1;
 }
 
+uint32_t port_rx_lost(void)
+{
+    return 0; /* stdin waits for its reader */
+}
+
 uint64_t port_cycles(void)
 {
     struct timespec ts;

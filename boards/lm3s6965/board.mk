@@ -6,3 +6,8 @@ BOARD_SRC := boards/lm3s6965/port_lm3s6965.c boards/arch/cortex-m/systick.c
 LDSCRIPT := boards/lm3s6965/memory.ld
 IMAGE := bin
 QEMU_MACHINE := qemu-system-arm -M lm3s6965evb
+# UART0's interrupt (its vector: board_uart_irq), and a receive ring
+# (boards/common/rx_ring.h) of 256 bytes: more than a 64-byte paste, and more
+# than arrives at 115200 baud during one MCS at L = 500 (about 15 ms at 8 MHz).
+UART_IRQ := 5
+BOARD_CFLAGS += -DRX_RING_SIZE=256

@@ -1,12 +1,16 @@
 /* port_lm3s6965.c - TI Stellaris LM3S6965 (Cortex-M3): UART0, a PL011 at
- * 0x4000C000, on PA0 (RX) and PA1 (TX), polled, 115200 8N1.
+ * 0x4000C000, on PA0 (RX) and PA1 (TX), 115200 8N1, its 16-byte FIFOs on.
+ * Received bytes come in by the UART0 interrupt (IRQ 5), into the ring of
+ * rx_ring.h; sending waits on the transmit FIFO.
  * The chip resets onto its internal oscillator (12 MHz, but only to +-30%,
  * too loose for a UART); port_init moves the system clock to the EVB's 8 MHz
  * crystal, then enables the UART and GPIOA clocks and PA0/PA1's UART
  * function. QEMU's model needs none of it but accepts all of it. */
 #include <stdint.h>
 #include "board_uart.h"
+#include "nvic.h"
 #include "port.h"
+#include "rx_ring.h"
 #include "systick.h"
 
 #define UART0 0x4000C000u
@@ -16,8 +20,14 @@
 #define FBRD (*(volatile uint32_t *)(UART0 + 0x028u))
 #define LCRH (*(volatile uint32_t *)(UART0 + 0x02Cu))
 #define CTL (*(volatile uint32_t *)(UART0 + 0x030u))
+#define IFLS (*(volatile uint32_t *)(UART0 + 0x034u))
+#define IM (*(volatile uint32_t *)(UART0 + 0x038u))
+#define ICR (*(volatile uint32_t *)(UART0 + 0x044u))
 #define FR_RXFE (1u << 4)
 #define FR_TXFF (1u << 5)
+#define DR_OE (1u << 11)  /* the FIFO was full and a byte was lost */
+#define INT_RX (1u << 4)  /* the receive FIFO at its trigger level */
+#define INT_RT (1u << 6)  /* bytes in the FIFO, the line quiet for 32 bits */
 
 #define RCGC1 (*(volatile uint32_t *)0x400FE104u)
 #define RCGC2 (*(volatile uint32_t *)0x400FE108u)
@@ -58,9 +68,24 @@ void port_init(void)
     /* 115200 baud from 8 MHz: 8e6 / (16 * 115200) = 4.3403: 4 + 22/64. */
     IBRD = 4;
     FBRD = 22;
-    LCRH = 0x60u; /* 8N1, no FIFO */
+    LCRH = 0x70u; /* 8N1, FIFOs on */
+    IFLS = 0;     /* the receive interrupt at 2 of 16 bytes, the timeout for fewer */
+    IM = INT_RX | INT_RT;
     CTL = 0x301u; /* UARTEN, TXE, RXE */
+    nvic_enable_uart_irq();
     systick_start();
+}
+
+/* Empty the receive FIFO into the ring. */
+void board_uart_irq(void)
+{
+    while (!(FR & FR_RXFE)) {
+        uint32_t d = DR;
+        if (d & DR_OE)
+            rx_ring_overrun();
+        rx_ring_put((uint8_t)d);
+    }
+    ICR = INT_RX | INT_RT;
 }
 
 void board_uart_tx(char c)
@@ -72,9 +97,12 @@ void board_uart_tx(char c)
 
 int port_getc(void)
 {
-    if (FR & FR_RXFE)
-        return -1;
-    return (int)(DR & 0xFFu);
+    return rx_ring_get();
+}
+
+uint32_t port_rx_lost(void)
+{
+    return rx_ring_lost();
 }
 
 const char *port_board(void)

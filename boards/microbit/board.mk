@@ -10,3 +10,8 @@ QEMU_MACHINE := qemu-system-arm -M microbit
 # with the rejection-free engine (over 8 KB) and the engine's own suites do
 # not fit 16 KiB of RAM in one image.
 TEST_SPLIT := 1
+# UART0's interrupt (its vector: board_uart_irq), and a receive ring
+# (boards/common/rx_ring.h) of 256 bytes: more than a 64-byte paste, and more
+# than arrives at 115200 baud during one MCS at L = 500.
+UART_IRQ := 2
+BOARD_CFLAGS += -DRX_RING_SIZE=256

@@ -1,9 +1,13 @@
 /* port_microbit.c - BBC micro:bit (nRF51822): UART0 on the USB serial pins
- * (TX P0.24, RX P0.25) at 115200 baud, polled; TIMER0 in 32-bit mode at
- * 16 MHz as the cycle counter. The nRF51's Cortex-M0 has no SysTick. */
+ * (TX P0.24, RX P0.25) at 115200 baud; TIMER0 in 32-bit mode at 16 MHz as
+ * the cycle counter. The nRF51's Cortex-M0 has no SysTick. Received bytes
+ * come in by the UART0 interrupt (IRQ 2, on RXDRDY), into the ring of
+ * rx_ring.h; sending waits on TXDRDY. */
 #include <stdint.h>
 #include "board_uart.h"
+#include "nvic.h"
 #include "port.h"
+#include "rx_ring.h"
 
 #define REG(a) (*(volatile uint32_t *)(a))
 #define UART0 0x40002000u
@@ -11,6 +15,10 @@
 #define UART_STARTTX REG(UART0 + 0x008u)
 #define UART_RXDRDY REG(UART0 + 0x108u)
 #define UART_TXDRDY REG(UART0 + 0x11Cu)
+#define UART_INTENSET REG(UART0 + 0x304u)
+#define UART_ERRORSRC REG(UART0 + 0x480u)
+#define INT_RXDRDY (1u << 2)
+#define ERR_OVERRUN (1u << 0) /* a byte came with the 6-byte FIFO full */
 #define UART_ENABLE REG(UART0 + 0x500u)
 #define UART_PSELTXD REG(UART0 + 0x50Cu)
 #define UART_PSELRXD REG(UART0 + 0x514u)
@@ -41,6 +49,8 @@ void port_init(void)
     UART_BAUDRATE = BAUD_115200;
     UART_ENABLE = 4u;
     UART_STARTTX = 1u;
+    UART_INTENSET = INT_RXDRDY;
+    nvic_enable_uart_irq();
     UART_STARTRX = 1u;
     TIMER_MODE = 0u;      /* timer */
     TIMER_BITMODE = 3u;   /* 32 bits */
@@ -58,12 +68,28 @@ void board_uart_tx(char c)
     tx_started = 1;
 }
 
+/* Every byte of the receive FIFO into the ring: each read of RXD takes one,
+ * and RXDRDY comes back while more wait. */
+void board_uart_irq(void)
+{
+    while (UART_RXDRDY) {
+        UART_RXDRDY = 0u;
+        rx_ring_put((uint8_t)UART_RXD);
+    }
+    if (UART_ERRORSRC & ERR_OVERRUN) {
+        UART_ERRORSRC = ERR_OVERRUN; /* written 1 to clear */
+        rx_ring_overrun();
+    }
+}
+
 int port_getc(void)
 {
-    if (!UART_RXDRDY)
-        return -1;
-    UART_RXDRDY = 0u;
-    return (int)(UART_RXD & 0xFFu);
+    return rx_ring_get();
+}
+
+uint32_t port_rx_lost(void)
+{
+    return rx_ring_lost();
 }
 
 /* 32 bits at 16 MHz wrap every 268 s; callers poll far more often than that. */

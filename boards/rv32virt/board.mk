@@ -6,3 +6,6 @@ BOARD_SRC := boards/rv32virt/port_rv32virt.c
 LDSCRIPT := boards/rv32virt/memory.ld
 IMAGE := bin
 QEMU_MACHINE := qemu-system-riscv32 -M virt -bios none
+# A receive ring (boards/common/rx_ring.h) of 256 bytes: more than a 64-byte
+# paste, and more than arrives at 115200 baud during one MCS at L = 500.
+BOARD_CFLAGS += -DRX_RING_SIZE=256

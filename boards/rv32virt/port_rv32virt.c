@@ -1,19 +1,59 @@
-/* port_rv32virt.c - QEMU RISC-V virt: the NS16550 UART at 0x10000000,
- * polled, and the test device at 0x100000 that ends the emulator. */
+/* port_rv32virt.c - QEMU RISC-V virt: the NS16550 UART at 0x10000000, its
+ * 16-byte FIFOs on, and the test device at 0x100000 that ends the emulator.
+ * Received bytes come in by the UART's interrupt (PLIC source 10, to hart 0
+ * in machine mode), into the ring of rx_ring.h; sending waits on THRE. */
 #include <stdint.h>
 #include "board_uart.h"
 #include "port.h"
+#include "rv_irq.h"
+#include "rx_ring.h"
 
 #define UART ((volatile uint8_t *)0x10000000u)
 #define THR 0u
 #define RBR 0u
+#define IER 1u
+#define FCR 2u
+#define MCR 4u
 #define LSR 5u
+#define IER_RDA 0x01u  /* interrupt when received data is available */
+#define FCR_FIFO 0x07u /* FIFOs on and cleared; the interrupt from 1 byte */
+#define MCR_OUT2 0x08u /* a PC-style 16550 gates its interrupt line with OUT2 */
 #define LSR_DR 0x01u
+#define LSR_OE 0x02u   /* the FIFO was full and a byte was lost */
 #define LSR_THRE 0x20u
 #define TEST_DEVICE (*(volatile uint32_t *)0x00100000u)
 
+#define UART_IRQ 10u
+#define PLIC 0x0C000000u
+#define PLIC_PRIORITY(n) (*(volatile uint32_t *)(PLIC + 4u * (n)))
+#define PLIC_ENABLE0 (*(volatile uint32_t *)(PLIC + 0x2000u))  /* context 0: hart 0, M */
+#define PLIC_THRESHOLD0 (*(volatile uint32_t *)(PLIC + 0x200000u))
+#define PLIC_CLAIM0 (*(volatile uint32_t *)(PLIC + 0x200004u))
+
 void port_init(void)
 {
+    UART[FCR] = FCR_FIFO;
+    UART[MCR] |= MCR_OUT2;
+    UART[IER] = IER_RDA;
+    PLIC_PRIORITY(UART_IRQ) = 1u;
+    PLIC_THRESHOLD0 = 0u;
+    PLIC_ENABLE0 = 1u << UART_IRQ;
+    rv_irq_enable_external();
+}
+
+/* The machine external interrupt: claim it from the PLIC, empty the receive
+ * FIFO into the ring, complete it. */
+void board_uart_irq(void)
+{
+    uint32_t src = PLIC_CLAIM0;
+    uint8_t lsr;
+    while ((lsr = UART[LSR]) & LSR_DR) {
+        if (lsr & LSR_OE)
+            rx_ring_overrun();
+        rx_ring_put(UART[RBR]);
+    }
+    if (src)
+        PLIC_CLAIM0 = src;
 }
 
 void board_uart_tx(char c)
@@ -25,9 +65,12 @@ void board_uart_tx(char c)
 
 int port_getc(void)
 {
-    if (!(UART[LSR] & LSR_DR))
-        return -1;
-    return UART[RBR];
+    return rx_ring_get();
+}
+
+uint32_t port_rx_lost(void)
+{
+    return rx_ring_lost();
 }
 
 const char *port_board(void)

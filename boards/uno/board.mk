@@ -16,6 +16,9 @@ BOARD_TEST_EXCLUDE := tests/test_rfree.c
 # (core/aj_config.h: ANTJAM_ROM and its readers).
 BOARD_CFLAGS += -include avr/pgmspace.h '-DANTJAM_ROM=__attribute__((progmem))' \
                 -DANTJAM_ROM_READ_U8=pgm_read_byte -DANTJAM_ROM_READ_U32=pgm_read_dword
+# The receive ring (boards/common/rx_ring.h): 64 bytes, a paste of 64 bytes
+# whole even while an MCS (50 ms at L = 500) keeps the main loop away.
+BOARD_CFLAGS += -DRX_RING_SIZE=64
 BOARD_SRC := boards/uno/port_uno.c
 IMAGE := hex
 # make size checks these: flash, static RAM (.data + .bss), peak stack, bytes.

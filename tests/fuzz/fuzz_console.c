@@ -53,7 +53,7 @@ static void feed(int byte)
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
-    console_board_t b = {"fuzz", 1};
+    static const console_board_t b = {"fuzz", 1, NULL};
     const char *s;
     size_t i;
     memset(tail, 0, sizeof tail);

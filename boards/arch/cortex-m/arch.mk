@@ -4,7 +4,9 @@
 CC := arm-none-eabi-gcc
 OBJCOPY := arm-none-eabi-objcopy
 SIZE := arm-none-eabi-size
-ARCH_CFLAGS := $(CPU_FLAGS) -ffreestanding -ffunction-sections -fdata-sections
+# UART_IRQ (board.mk): the UART's interrupt number, for the vector table.
+ARCH_CFLAGS := $(CPU_FLAGS) -ffreestanding -ffunction-sections -fdata-sections \
+               -DBOARD_UART_IRQ=$(UART_IRQ)
 ARCH_SRC := boards/arch/cortex-m/startup.c boards/arch/cortex-m/semihost.c \
             boards/common/libc_min.c boards/common/putc_crlf.c boards/common/stack_paint.c
 ARCH_LDFLAGS := $(CPU_FLAGS) -nostdlib -T $(LDSCRIPT) -Wl,--gc-sections -lgcc
