@@ -85,7 +85,7 @@ LGV_IDENT_EVERY := 300
 LGV_IDENT_HOST_ARGS := langevin --L 500 --N 75 --f 0 --Gamma 0.245 --dt 1 --seed 1 \
                        --steps $(LGV_IDENT_STEPS) --every $(LGV_IDENT_EVERY)
 
-.PHONY: ident size-row bench-row run-pty pty-cmd
+.PHONY: ident size-row bench-row run-pty pty-cmd term-cmd
 .SECONDARY:
 
 all: $(BUILD)/antjam.elf $(BUILD)/antjam.$(IMAGE)
@@ -136,9 +136,21 @@ $(BUILD)/antjam.hex: $(BUILD)/antjam.elf
 $(BUILD)/antjam.bin: $(BUILD)/antjam.elf
 	$(OBJCOPY) -O binary $< $@
 
-# The firmware's console on the terminal.
-run: $(BUILD)/antjam.elf $(EMU_DEPS)
-	$(EMU_RUN) $<
+# The firmware's console on the terminal (tools/term_run.c): raw while the
+# emulator runs, so Ctrl-C goes to the board; Ctrl-A x quits.
+TERM_RUN := build/tools/term_run
+$(TERM_RUN): tools/term_run.c
+	@mkdir -p $(dir $@)
+	@echo "  HOSTCC  $@"
+	@cc -std=c99 -O2 -Wall -Wextra -Werror $< -o $@
+
+run: $(BUILD)/antjam.elf $(EMU_DEPS) $(TERM_RUN)
+	$(TERM_RUN) $(EMU_TERM) $<
+
+# The command run runs, for scripts (tests/input_test.sh): `make -s BOARD=x
+# term-cmd`, once all is built.
+term-cmd: $(BUILD)/antjam.elf $(EMU_DEPS) $(TERM_RUN)
+	@echo "$(TERM_RUN) $(EMU_TERM) $(BUILD)/antjam.elf"
 
 # The firmware with its serial line on a pseudo-terminal, for a terminal program
 # or antjam monitor: the emulator prints "... redirected to /dev/pts/N" and

@@ -19,10 +19,6 @@
 #include "statline.h"
 #include "tty.h"
 
-/* How long a command may wait for its OK or ERR. A board replies between two
- * MCS; the slowest (the uno under simavr) takes well under a second for one. */
-#define MON_REPLY_MS 5000
-
 static const cli_flag_t monitor_flags[] = {
     {"baud", "rate", "115200", "line speed of a tty DEVICE (raw, 8N1)"},
     {"send", "cmd", NULL, "send cmd (with CR LF) and wait for its OK or ERR before the next; "
@@ -49,7 +45,10 @@ static const cli_cmd_t monitor_cmd = {
     tables,
     "Exit status: 0 at the end line; 1 on an ERR reply (shown on stderr), a timeout,\n"
     "or a device that closed; 2 for bad flags or a DEVICE that cannot be opened.\n"
-    "A command with no reply within 5 s is reported and the next one is sent.\n"
+    "Before the first --send it waits for the board's prompt (opening an Uno's port\n"
+    "resets it), sending an empty line each second to ask an idle board for it;\n"
+    "after 10 s without one the commands are sent anyway. A command with no reply\n"
+    "within 5 s is reported and the next one is sent.\n"
     "Example: antjam monitor /dev/ttyACM0 --send 'set rho 0.08' --send run --csv run.csv\n"};
 
 
@@ -205,10 +204,14 @@ static void feed(mon_t *m, const char *p, size_t n)
             m->len = 0;
         } else if (m->len <= SL_MAX_LINE) {
             m->buf[m->len++] = c;
+            /* The idle prompt "> " at the start of a line: the board listens. */
+            if (m->len == 2 && m->buf[0] == '>' && m->buf[1] == ' ')
+                m->prompted = 1;
         }
     }
 }
 
+/* cmd and CR LF to the board ("" for an empty line); 0, or -1 when it is gone. */
 static int send_cmd(mon_t *m, const char *cmd)
 {
     char out[SL_MAX_LINE + 3];
@@ -252,7 +255,20 @@ static void run(mon_t *m, int64_t timeout_ms, const char *timeout_text)
             break;
         }
         now = now_ms();
-        if (!m->awaiting && m->next < m->nsend) {
+        if (!m->prompted && now >= m->prompt_deadline) {
+            mon_live_close(m);
+            fprintf(stderr, "antjam monitor: %s: no prompt within %d s; sending anyway\n",
+                    m->dev, MON_PROMPT_MS / 1000);
+            m->prompted = 1;
+        }
+        if (!m->prompted && now >= m->nudge_at) {
+            if (send_cmd(m, "") != 0) {
+                closed(m);
+                break;
+            }
+            m->nudge_at = now + MON_NUDGE_MS;
+        }
+        if (m->prompted && !m->awaiting && m->next < m->nsend) {
             if (send_cmd(m, m->send[m->next]) != 0) {
                 closed(m);
                 break;
@@ -276,6 +292,8 @@ static void run(mon_t *m, int64_t timeout_ms, const char *timeout_text)
         }
         if (m->awaiting)
             wait = m->reply_deadline - now;
+        if (!m->prompted)
+            wait = (m->nudge_at < m->prompt_deadline ? m->nudge_at : m->prompt_deadline) - now;
         if (deadline && (wait < 0 || deadline - now < wait))
             wait = deadline - now;
         if (poll(&pfd, 1, wait < 0 ? -1 : (int)(wait > 60000 ? 60000 : wait)) < 0) {
@@ -355,6 +373,10 @@ int cmd_monitor(int argc, char **argv)
     }
     m.live = isatty(STDOUT_FILENO);
     sl_init(&m.st);
+    /* Commands wait for the prompt; a monitor that only listens need not. */
+    m.prompted = m.nsend == 0;
+    m.nudge_at = now_ms() + MON_NUDGE_FIRST_MS;
+    m.prompt_deadline = now_ms() + MON_PROMPT_MS;
 
     memset(&sa, 0, sizeof sa);
     sa.sa_handler = on_signal; /* no SA_RESTART: poll must wake up */

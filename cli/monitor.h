@@ -14,6 +14,15 @@
 /* How long a command may wait for its OK or ERR. A board replies between two
  * MCS; the slowest (the uno under simavr) takes well under a second for one. */
 #define MON_REPLY_MS 5000
+/* Before the first --send, the board's prompt is awaited: opening a real
+ * Uno's port resets it, and its bootloader takes what arrives in the first
+ * second or so. An empty line asks an idle board for its banner and prompt
+ * again (one that had sent them before the port was open): the first after
+ * MON_NUDGE_FIRST_MS, then one every MON_NUDGE_MS, until MON_PROMPT_MS,
+ * after which the commands go anyway. */
+#define MON_NUDGE_FIRST_MS 250
+#define MON_NUDGE_MS 1000
+#define MON_PROMPT_MS 10000
 #define MON_MAX_SEND 32
 /* J values the sparkline remembers (it shows as many as the terminal fits). */
 #define MON_SPARK 64
@@ -33,6 +42,9 @@ typedef struct {
     /* commands */
     const char *send[MON_MAX_SEND];
     unsigned nsend, next;
+    int prompted;          /* the board's prompt has come: commands may go */
+    int64_t nudge_at;      /* when to send the next empty line while it has not */
+    int64_t prompt_deadline;
     int awaiting;
     int64_t reply_deadline;
     /* output */

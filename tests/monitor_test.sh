@@ -334,6 +334,20 @@ for spec in "$@"; do
     fi
     stop_emu
     echo "# $board: $(($(date +%s) - start)) s"
+    # An Uno whose port, once opened, resets it: its bootloader throws away
+    # what comes in the first 1.5 s (simavr_run --boot-ms). The monitor must
+    # wait for the prompt before its first command, or that command is lost.
+    cmd=${spec#*=}
+    case ${cmd%% *} in
+    *simavr_run)
+        if start_emu "${cmd%% *} --boot-ms 1500 ${cmd#* }"; then
+            session "$board, its first 1.5 s swallowed as by a bootloader" 90
+        else
+            fail "$board --boot-ms: the emulator prints its pty path" "$(cat "$T/emu.err")"
+        fi
+        stop_emu
+        ;;
+    esac
 done
 
 tally

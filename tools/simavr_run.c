@@ -3,7 +3,7 @@
  * a pseudo-terminal for a terminal program or antjam monitor.
  *
  *   simavr_run [-m atmega328p] [-f 16000000] [--cycles] [--max-cycles N] [--pty]
- *              [--real-uart] FW.elf
+ *              [--real-uart] [--boot-ms N] FW.elf
  *
  * --pty opens a pseudo-terminal (raw), prints "simavr_run: char device
  * redirected to /dev/pts/N (label uart0)" on stderr, as QEMU's -serial pty
@@ -27,6 +27,11 @@
  * byte in 13. Where its byte time is the longer, the bytes come at that pace. At the end (or on SIGTERM or SIGINT) the runner then says on
  * stderr "simavr_run: real UART: N bytes received, M lost to overrun".
  *
+ * --boot-ms N plays an Uno's bootloader after the reset that opening its
+ * port causes: for N ms the firmware does not start, and whatever comes in
+ * meanwhile is read and thrown away (tests/monitor_test.sh: antjam monitor
+ * must wait for the prompt).
+ *
  * The run ends when the firmware sleeps with interrupts off (what port_exit
  * does on AVR); the exit status is then the byte in GPIOR0, where port_exit
  * left the program's status. A crash ends with 3, running past --max-cycles
@@ -40,6 +45,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 #include <sys/select.h>
 #include <unistd.h>
 
@@ -177,6 +183,25 @@ static void line_step(avr_t *avr)
     pending = read_input(); /* the next one, if it is there already */
 }
 
+/* --boot-ms: for ms milliseconds, read whatever comes in and drop it. */
+static void swallow_input(unsigned long ms)
+{
+    struct timespec t0, t;
+    clock_gettime(CLOCK_MONOTONIC, &t0);
+    for (;;) {
+        struct pollfd p = {in_fd, POLLIN, 0};
+        unsigned char c[64];
+        long left;
+        clock_gettime(CLOCK_MONOTONIC, &t);
+        left = (long)ms - ((t.tv_sec - t0.tv_sec) * 1000L + (t.tv_nsec - t0.tv_nsec) / 1000000L);
+        if (left <= 0)
+            return;
+        if (poll(&p, 1, (int)left) > 0 && (p.revents & POLLIN))
+            if (read(in_fd, c, sizeof c) == 0 && pty_fd < 0)
+                return; /* stdin ended */
+    }
+}
+
 static void on_stop_signal(int sig)
 {
     stop_signal = sig;
@@ -219,7 +244,7 @@ static void usage(void)
 {
     fprintf(stderr,
             "usage: simavr_run [-m MCU] [-f HZ] [--cycles] [--max-cycles N] [--pty] "
-            "[--real-uart] FW.elf\n");
+            "[--real-uart] [--boot-ms N] FW.elf\n");
     exit(2);
 }
 
@@ -229,6 +254,7 @@ int main(int argc, char **argv)
     unsigned long freq = 16000000ul;
     unsigned long long max_cycles = 0;
     int show_cycles = 0, use_pty = 0, i, saved, state;
+    unsigned long boot_ms = 0;
     uint32_t flags = 0;
     elf_firmware_t fw;
     avr_t *avr;
@@ -245,6 +271,8 @@ int main(int argc, char **argv)
             use_pty = 1;
         else if (!strcmp(argv[i], "--real-uart"))
             real_uart = 1;
+        else if (!strcmp(argv[i], "--boot-ms") && i + 1 < argc)
+            boot_ms = strtoul(argv[++i], NULL, 10);
         else if (!strcmp(argv[i], "--max-cycles") && i + 1 < argc)
             max_cycles = strtoull(argv[++i], NULL, 10);
         else if (argv[i][0] == '-' || path)
@@ -301,6 +329,8 @@ int main(int argc, char **argv)
     }
     signal(SIGTERM, on_stop_signal);
     signal(SIGINT, on_stop_signal);
+    if (boot_ms)
+        swallow_input(boot_ms);
 
     for (;;) {
         state = avr_run(avr);

@@ -10,8 +10,11 @@ ARCH_LDFLAGS := $(CPU_FLAGS) -Wl,--gc-sections
 SIMAVR_RUN := build/tools/simavr_run
 EMU_DEPS := $(SIMAVR_RUN)
 EMU_RUN = timeout 900 $(SIMAVR_RUN) -m $(AVR_MCU) -f $(F_CPU)
-# EMU_PTY ELF: the same with UART0 on a pseudo-terminal (its path on stderr).
-EMU_PTY = $(SIMAVR_RUN) --pty -m $(AVR_MCU) -f $(F_CPU)
+# EMU_TERM ELF (make run, through tools/term_run) and EMU_PTY ELF (UART0 on
+# a pseudo-terminal, its path on stderr): input as a real line brings it, at
+# line rate into a 3-byte receive buffer (simavr_run --real-uart), no limit.
+EMU_TERM = $(SIMAVR_RUN) --real-uart -m $(AVR_MCU) -f $(F_CPU)
+EMU_PTY = $(SIMAVR_RUN) --pty --real-uart -m $(AVR_MCU) -f $(F_CPU)
 BENCH_RUN = $(EMU_RUN)
 
 # The pty's raw set-up is the host application's (cli/tty.c).

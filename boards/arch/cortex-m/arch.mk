@@ -13,6 +13,9 @@ ARCH_LDFLAGS := $(CPU_FLAGS) -nostdlib -T $(LDSCRIPT) -Wl,--gc-sections -lgcc
 # EMU_RUN ELF: run to the program's exit; its status is the program's.
 EMU_RUN = timeout 900 $(QEMU_MACHINE) -nographic -monitor none -serial stdio \
           -semihosting-config enable=on,target=native -kernel
+# EMU_TERM ELF: the same with no time limit, for tools/term_run (make run).
+EMU_TERM = $(QEMU_MACHINE) -nographic -monitor none -serial stdio \
+           -semihosting-config enable=on,target=native -kernel
 # EMU_PTY ELF: the same with the serial line on a pseudo-terminal.
 EMU_PTY = $(QEMU_MACHINE) -nographic -monitor none -serial pty \
           -semihosting-config enable=on,target=native -kernel
