@@ -75,7 +75,10 @@ help:
 	@echo "  make rngtest         feed 'antjam rng --raw' to dieharder (slow, minutes)"
 	@echo "  make deps            install the Debian packages the tests need (apt-get)"
 	@echo "  make check-monitor   antjam monitor: its parser, then end to end over ptys against"
-	@echo "                       antjam console --pty and every board (QEMU, simavr)"
+	@echo "                       antjam console --pty and every board (QEMU, simavr); then"
+	@echo "                       check-input"
+	@echo "  make check-input     every board's serial input: pastes and bursts over its pty,"
+	@echo "                       a script piped into make run, make run at a terminal"
 	@echo "  make check-fuzz      the libFuzzer targets, FUZZ_TIME=30 seconds each (clang)"
 	@echo "  make check-identity  the reduced model's and the multispin engine's output from"
 	@echo "                       gcc and clang, -O0 and -O2, with and without __int128 and"
@@ -87,7 +90,8 @@ help:
 	@echo "  make figures         the paper's Figs. 3-8: results/quick/*.csv and"
 	@echo "                       docs/figures/quick/*.png, *.svg (gnuplot); SCALE=paper for 10^7 MCS"
 	@echo "  make clean           remove build/"
-	@echo "boards: $(BOARDS); with BOARD=<name>: make, make run, make run-pty, make test"
+	@echo "boards: $(BOARDS); with BOARD=<name>: make, make run (Ctrl-A x quits),"
+	@echo "        make run-pty, make test"
 
 ifeq ($(BOARD),host)
 # The host: the antjam application (cli/cli.mk) and the host's tests and

@@ -13,7 +13,7 @@ CLI_LIB_SRC := $(filter-out cli/main.c cli/cmd_%.c,$(CLI_SRC))
 CLI_LIB_OBJ := $(call obj,$(CLI_LIB_SRC))
 PORT_OBJ := $(call obj,$(BOARD_SRC))
 
-.PHONY: run figures check-cli check-shard check-identity check-monitor check-rng rngtest
+.PHONY: run figures check-cli check-shard check-identity check-monitor check-input check-rng rngtest
 
 $(BUILD)/antjam: $(CORE_OBJ) $(call obj,$(CLI_SRC)) $(PORT_OBJ)
 	$(CC) $^ $(LDFLAGS_ALL) -lm -o $@
@@ -46,12 +46,22 @@ check-identity:
 	  $(foreach b,$(IDENT_BUILDS),build/ident-$(b)/antjam)
 
 # antjam monitor: its parser through stdin, then end to end over ptys against
-# antjam console --pty and every board's firmware in its emulator.
+# antjam console --pty and every board's firmware in its emulator; then the
+# boards' serial input (check-input).
 MONITOR_BOARDS := $(BOARDS)
 check-monitor: $(BUILD)/antjam
-	@for b in $(MONITOR_BOARDS); do $(MAKE) BOARD=$$b pty-cmd >/dev/null || exit 1; done
+	@for b in $(MONITOR_BOARDS); do $(MAKE) BOARD=$$b pty-cmd term-cmd >/dev/null || exit 1; done
 	@sh tools/counted.sh monitor sh tests/monitor_test.sh $(BUILD)/antjam \
 	  $(foreach b,$(MONITOR_BOARDS),"$(b)=$$($(MAKE) -s BOARD=$(b) pty-cmd)")
+	@sh tools/counted.sh input sh tests/input_test.sh $(MONITOR_BOARDS)
+
+# Every board's serial input in its emulator (tests/input_test.sh): a late
+# terminal's banner, a paste while idle, bursts during a run, a script piped
+# into make run, make run at a terminal. INPUT_BOARDS picks some.
+INPUT_BOARDS ?= $(BOARDS)
+check-input:
+	@for b in $(INPUT_BOARDS); do $(MAKE) BOARD=$$b pty-cmd term-cmd >/dev/null || exit 1; done
+	@sh tools/counted.sh input sh tests/input_test.sh $(INPUT_BOARDS)
 
 rngtest: $(BUILD)/antjam
 	sh tests/rngtest.sh $(BUILD)/antjam

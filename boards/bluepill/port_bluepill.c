@@ -81,10 +81,8 @@ void port_init(void)
 void board_uart_irq(void)
 {
     uint32_t sr = USART_SR;
-    if (sr & SR_ORE)
-        rx_ring_overrun();
     if (sr & (SR_RXNE | SR_ORE))
-        rx_ring_put((uint8_t)USART_DR);
+        rx_ring_put((uint8_t)USART_DR, (sr & SR_ORE) != 0);
 }
 
 void board_uart_tx(char c)

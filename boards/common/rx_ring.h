@@ -1,6 +1,7 @@
 /* rx_ring.h - the serial boards' receive ring: the UART's receive interrupt
  * puts each byte in, port_getc takes them out, and a byte that finds the ring
- * full is counted, never dropped silently (port_rx_lost).
+ * full is counted, never dropped silently (port_rx_lost), and so is one the
+ * UART itself lost.
  *
  * Include it from the board's port file only, once: the ring is that file's
  * static state, shared by its interrupt handler (the one writer of rx_head
@@ -33,26 +34,36 @@ typedef uint8_t rx_index_t;
 typedef uint16_t rx_index_t;
 #endif
 
+/* The lost count: 16 bits on AVR, where each byte of a counter costs code in
+ * the interrupt handler, stopping at 65535 ("at least"); 32 bits elsewhere. */
+#ifdef __AVR__
+typedef uint16_t rx_count_t;
+#define RX_COUNT_MAX 0xFFFFu
+#else
+typedef uint32_t rx_count_t;
+#define RX_COUNT_MAX 0xFFFFFFFFu
+#endif
+
 static volatile uint8_t rx_buf[RX_RING_SIZE];
 static volatile rx_index_t rx_head, rx_tail;
-static volatile uint32_t rx_lost_n;
+static volatile rx_count_t rx_lost_n;
 
-/* From the interrupt handler: one byte received. */
-static inline void rx_ring_put(uint8_t c)
+/* From the interrupt handler: one byte received, and whether the UART lost
+ * one before it (an overrun: its own buffer was full). */
+static inline void rx_ring_put(uint8_t c, int overrun)
 {
     rx_index_t h = rx_head;
+    uint8_t lost = overrun ? 1u : 0u;
     if ((rx_index_t)(h - rx_tail) == RX_RING_SIZE) {
-        rx_lost_n++;
-        return;
+        lost++;
+    } else {
+        rx_buf[h & (RX_RING_SIZE - 1u)] = c;
+        rx_head = (rx_index_t)(h + 1u);
     }
-    rx_buf[h & (RX_RING_SIZE - 1u)] = c;
-    rx_head = (rx_index_t)(h + 1u);
-}
-
-/* From the interrupt handler: a byte the UART itself lost (an overrun). */
-static inline void rx_ring_overrun(void)
-{
-    rx_lost_n++;
+    if (lost) {
+        rx_count_t n = (rx_count_t)(rx_lost_n + lost);
+        rx_lost_n = n < lost ? (rx_count_t)RX_COUNT_MAX : n; /* it wrapped: stay at the top */
+    }
 }
 
 /* From the main loop: the oldest byte, or -1 when none waits. */
@@ -71,7 +82,7 @@ static inline int rx_ring_get(void)
  * interrupt may change it halfway through a read on an 8-bit CPU. */
 static inline uint32_t rx_ring_lost(void)
 {
-    uint32_t n;
+    rx_count_t n;
     do
         n = rx_lost_n;
     while (n != rx_lost_n);

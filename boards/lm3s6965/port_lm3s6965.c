@@ -81,9 +81,7 @@ void board_uart_irq(void)
 {
     while (!(FR & FR_RXFE)) {
         uint32_t d = DR;
-        if (d & DR_OE)
-            rx_ring_overrun();
-        rx_ring_put((uint8_t)d);
+        rx_ring_put((uint8_t)d, (d & DR_OE) != 0);
     }
     ICR = INT_RX | INT_RT;
 }

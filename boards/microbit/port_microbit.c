@@ -73,12 +73,11 @@ void board_uart_tx(char c)
 void board_uart_irq(void)
 {
     while (UART_RXDRDY) {
+        int overrun = (UART_ERRORSRC & ERR_OVERRUN) != 0;
+        if (overrun)
+            UART_ERRORSRC = ERR_OVERRUN; /* written 1 to clear */
         UART_RXDRDY = 0u;
-        rx_ring_put((uint8_t)UART_RXD);
-    }
-    if (UART_ERRORSRC & ERR_OVERRUN) {
-        UART_ERRORSRC = ERR_OVERRUN; /* written 1 to clear */
-        rx_ring_overrun();
+        rx_ring_put((uint8_t)UART_RXD, overrun);
     }
 }
 

@@ -47,11 +47,8 @@ void board_uart_irq(void)
 {
     uint32_t src = PLIC_CLAIM0;
     uint8_t lsr;
-    while ((lsr = UART[LSR]) & LSR_DR) {
-        if (lsr & LSR_OE)
-            rx_ring_overrun();
-        rx_ring_put(UART[RBR]);
-    }
+    while ((lsr = UART[LSR]) & LSR_DR)
+        rx_ring_put(UART[RBR], (lsr & LSR_OE) != 0);
     if (src)
         PLIC_CLAIM0 = src;
 }

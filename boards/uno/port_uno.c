@@ -18,10 +18,7 @@ void avr_cycles_start(void);
 ISR(USART_RX_vect)
 {
     uint8_t st = UCSR0A;
-    uint8_t c = UDR0;
-    if (st & _BV(DOR0))
-        rx_ring_overrun();
-    rx_ring_put(c);
+    rx_ring_put(UDR0, st & _BV(DOR0));
 }
 
 void port_init(void)
