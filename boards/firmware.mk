@@ -21,6 +21,13 @@
 #   IMAGE              hex or bin: the image made next to antjam.elf
 #   QEMU_MACHINE       the emulator and machine (cortex-m, riscv)
 #   AVR_MCU, F_CPU     the MCU and clock in Hz (avr, for simavr)
+#   UART_IRQ           the UART's interrupt number (cortex-m): the vector
+#                      table's entry for board_uart_irq
+#
+#   Serial input
+#   -DRX_RING_SIZE=N   (in BOARD_CFLAGS) the receive ring's bytes, a power of
+#                      two (boards/common/rx_ring.h; default 64, at most 128
+#                      on AVR): the longest burst never lost
 #
 #   Capacity and features
 #   BOARD_CFLAGS       added compiler flags; the core's own options
