@@ -76,14 +76,15 @@ void port_init(void)
     systick_start();
 }
 
-/* Empty the receive FIFO into the ring. */
+/* Empty the receive FIFO into the ring. The interrupts are cleared first,
+ * so a byte that comes after the last read raises them again. */
 void board_uart_irq(void)
 {
+    ICR = INT_RX | INT_RT;
     while (!(FR & FR_RXFE)) {
         uint32_t d = DR;
         rx_ring_put((uint8_t)d, (d & DR_OE) != 0);
     }
-    ICR = INT_RX | INT_RT;
 }
 
 void board_uart_tx(char c)

@@ -9,7 +9,7 @@ ARCH_SRC := boards/arch/avr/crt_avr.c boards/common/putc_crlf.c boards/common/st
 ARCH_LDFLAGS := $(CPU_FLAGS) -Wl,--gc-sections
 SIMAVR_RUN := build/tools/simavr_run
 EMU_DEPS := $(SIMAVR_RUN)
-EMU_RUN = timeout 900 $(SIMAVR_RUN) -m $(AVR_MCU) -f $(F_CPU)
+EMU_RUN = timeout 900 $(SIMAVR_RUN) -m $(AVR_MCU) -f $(F_CPU) </dev/null
 # EMU_TERM ELF (make run, through tools/term_run) and EMU_PTY ELF (UART0 on
 # a pseudo-terminal, its path on stderr): input as a real line brings it, at
 # line rate into a 3-byte receive buffer (simavr_run --real-uart), no limit.

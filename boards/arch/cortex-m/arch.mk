@@ -10,9 +10,12 @@ ARCH_CFLAGS := $(CPU_FLAGS) -ffreestanding -ffunction-sections -fdata-sections \
 ARCH_SRC := boards/arch/cortex-m/startup.c boards/arch/cortex-m/semihost.c \
             boards/common/libc_min.c boards/common/putc_crlf.c boards/common/stack_paint.c
 ARCH_LDFLAGS := $(CPU_FLAGS) -nostdlib -T $(LDSCRIPT) -Wl,--gc-sections -lgcc
-# EMU_RUN ELF: run to the program's exit; its status is the program's.
+# EMU_RUN ELF: run to the program's exit; its status is the program's. No
+# input: under timeout the emulator is not in the terminal's foreground, and
+# QEMU, which sets up a terminal on stdin, would be stopped (SIGTTOU). The
+# redirection sits among the words, as a shell allows, since ELF follows.
 EMU_RUN = timeout 900 $(QEMU_MACHINE) -nographic -monitor none -serial stdio \
-          -semihosting-config enable=on,target=native -kernel
+          -semihosting-config enable=on,target=native </dev/null -kernel
 # EMU_TERM ELF: the same with no time limit, for tools/term_run (make run).
 EMU_TERM = $(QEMU_MACHINE) -nographic -monitor none -serial stdio \
            -semihosting-config enable=on,target=native -kernel
@@ -22,4 +25,4 @@ EMU_PTY = $(QEMU_MACHINE) -nographic -monitor none -serial pty \
 # BENCH_RUN ELF: one virtual nanosecond per instruction, so SysTick counts
 # instructions (after calibration, boards/common/bench.c).
 BENCH_RUN = timeout 900 $(QEMU_MACHINE) -icount shift=0 -nographic -monitor none \
-            -serial stdio -semihosting-config enable=on,target=native -kernel
+            -serial stdio -semihosting-config enable=on,target=native </dev/null -kernel

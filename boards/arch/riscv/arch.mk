@@ -8,6 +8,7 @@ ARCH_CFLAGS := $(CPU_FLAGS) -ffreestanding -ffunction-sections -fdata-sections
 ARCH_SRC := boards/arch/riscv/start.S boards/arch/riscv/crt.c \
             boards/common/libc_min.c boards/common/putc_crlf.c boards/common/stack_paint.c
 ARCH_LDFLAGS := $(CPU_FLAGS) -nostdlib -nostartfiles -T $(LDSCRIPT) -Wl,--gc-sections -Wl,--no-warn-rwx-segments -lgcc
-EMU_RUN = timeout 900 $(QEMU_MACHINE) -nographic -monitor none -serial stdio -kernel
+# EMU_RUN ELF: no input, as on cortex-m (arch.mk there says why).
+EMU_RUN = timeout 900 $(QEMU_MACHINE) -nographic -monitor none -serial stdio </dev/null -kernel
 EMU_TERM = $(QEMU_MACHINE) -nographic -monitor none -serial stdio -kernel
 EMU_PTY = $(QEMU_MACHINE) -nographic -monitor none -serial pty -kernel
