@@ -64,6 +64,29 @@ wait_since() {
     done
     return 1
 }
+# wait_end TEXT SECONDS: until what came since the mark ends with TEXT
+# (printf escapes; it must not end in a newline), as a reply's last lines and
+# the prompt do.
+wait_end() {
+    want=$(printf "$1")
+    n=0
+    while [ "$n" -lt $(($2 * 10)) ]; do
+        if [ "$(since | tail -c ${#want})" = "$want" ]; then return 0; fi
+        sleep 0.1
+        n=$((n + 1))
+    done
+    return 1
+}
+# quiet: until the pty's output has not grown for half a second.
+quiet() {
+    n=0
+    while [ "$n" -lt 40 ]; do
+        a=$(wc -c <"$T/rx")
+        sleep 0.5
+        [ "$a" -ne "$(wc -c <"$T/rx")" ] || return 0
+        n=$((n + 1))
+    done
+}
 # send TEXT: TEXT (printf escapes) to the board in one write.
 send() {
     printf "$1" >"$T/burst"
@@ -115,7 +138,7 @@ for b in "$@"; do
         n=$((n + 1))
     done
     wait_for "$T/rx" '^> $' 5 || :
-    sleep 0.2
+    quiet
     mark
     send '\r\n'
     wait_since '^> $' 30 || :
@@ -132,8 +155,7 @@ for b in "$@"; do
     # A 4-line paste while idle, one write of 64 bytes.
     mark
     send "$PASTE"
-    wait_since '^format=' 60 && wait_since '^OK$' 5 || :
-    sleep 0.5
+    wait_end 'format=text\nOK\n> ' 60 || :
     since >"$T/seg"
     oks=$(grep -c '^OK$' "$T/seg" || :)
     echoed=$(printf "$PASTE" | tr -d '\r\n' | wc -c)
@@ -155,8 +177,7 @@ for b in "$@"; do
     if wait_since '^t=50 ' 60; then
         mark
         send 'status\r\n'
-        wait_since '^state=' 60 || :
-        sleep 0.3
+        wait_since '^state=' 60 && wait_since '^OK$' 10 || :
         since >"$T/seg"
         if grep -q '^state=running t=[0-9]* rx_lost=0$' "$T/seg" &&
             [ "$(sed -n "$(($(line_no "$T/seg" '^state=') + 1))p" "$T/seg")" = OK ]; then
@@ -167,8 +188,7 @@ for b in "$@"; do
         fi
         mark
         send 'stop\r\nshow\r\n'
-        wait_since '^format=' 60 && wait_since '^OK$' 5 || :
-        sleep 0.3
+        wait_end 'format=text\nOK\n> ' 60 || :
         since >"$T/seg"
         e=$(line_no "$T/seg" '^end mcs=')
         s=$(line_no "$T/seg" '^OK stopped$')
@@ -193,8 +213,7 @@ for b in "$@"; do
         if wait_since '^t=50 ' 60; then
             mark
             send "${burst}stop\\r\\nshow\\r\\n"
-            wait_since '^format=' 60 && wait_since '^OK$' 5 || :
-            sleep 0.3
+            wait_end 'format=text\nOK\n> ' 60 || :
             since >"$T/seg"
             n=$(grep -c '^state=running t=[0-9]* rx_lost=0$' "$T/seg" || :)
             e=$(line_no "$T/seg" '^end mcs=')
@@ -216,7 +235,9 @@ for b in "$@"; do
     fi
 
     # The uno's ring holds 64 bytes: a long burst during a run overflows it,
-    # and status says how many bytes were lost. (Under QEMU nothing is lost.)
+    # and status says how many bytes were lost. (Under QEMU the bytes come as
+    # fast as the interrupt takes them, at a pace the host sets, so how many
+    # a burst loses is not fixed there: this test is the uno's.)
     case $b in
     uno)
         mark
@@ -227,15 +248,20 @@ for b in "$@"; do
             xs=
             while [ "$i" -lt 60 ]; do xs="${xs}xxxxxxxxxx"; i=$((i + 1)); done
             send "$xs"
-            sleep 2 # the 600 bytes take 56 ms at line rate; then the line end, alone
-            send '\r\n'
-            wait_since '^ERR 6 ' 60 || :
+            # The 600 bytes take 56 ms at line rate; then the line end, alone
+            # (again if it found the ring full too).
+            n=0
+            while [ "$n" -lt 20 ] && ! since | grep -q '^ERR 6 '; do
+                sleep 1
+                send '\r\n'
+                wait_since '^ERR 6 ' 3 || :
+                n=$((n + 1))
+            done
             send 'stop\r\n'
             wait_since '^OK stopped$' 60 || :
             mark
             send 'status\r\n'
-            wait_since '^state=' 60 || :
-            sleep 0.3
+            wait_end 'OK\n> ' 60 || :
             lost=$(since | sed -n 's/^state=idle rx_lost=\([0-9]*\)$/\1/p')
             if [ -n "$lost" ] && [ "$lost" -gt 0 ] && [ "$lost" -lt 600 ]; then
                 ok "$b: 600 bytes in one write during a run overflow the 64-byte ring: status counts them (rx_lost=$lost)"
@@ -251,8 +277,7 @@ for b in "$@"; do
     esac
     mark
     send 'status\r\n'
-    wait_since '^state=idle' 30 || :
-    sleep 0.3
+    wait_end 'OK\n> ' 30 || :
     echo "# $b: at the end: $(since | grep '^state=')"
     kill "$CAT_PID" 2>/dev/null || :
     kill "$EMU_PID" 2>/dev/null || :
@@ -275,7 +300,6 @@ for b in "$@"; do
     sh -c "exec $term_cmd" <"$T/script" >"$T/pipe.out" 2>"$T/pipe.err" &
     BG_PID=$!
     wait_for "$T/pipe.out" '^format=' 60 || :
-    sleep 0.3
     stop_bg
     tr -d '\r' <"$T/pipe.out" >"$T/seg"
     if grep -q '^> status$' "$T/seg" && grep -q '^state=idle rx_lost=0$' "$T/seg" &&
