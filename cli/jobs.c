@@ -35,8 +35,13 @@ static void worker(unsigned j, unsigned n, unsigned k, int fd, jobs_point_fn poi
         _exit(1);
     o.put = cli_put_file;
     o.ctx = f;
-    for (i = j; i < n; i += k)
+    for (i = j; i < n; i += k) {
         point(ctx, i, &o);
+        /* Each point's lines go out when done: the parent prints them (and
+         * its progress) as they come, and a run stopped keeps them. */
+        if (fflush(f) != 0)
+            _exit(1);
+    }
     /* _exit skips stdio's exit flush, and so never flushes the parent's
      * stdout buffer a second time; this pipe is flushed here by hand. */
     _exit(fclose(f) == 0 ? 0 : 1);

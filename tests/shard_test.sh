@@ -117,12 +117,14 @@ same "resume of a missing file creates it with the whole sweep" "$T/r.csv" "$T/n
 # cancelled (SIGTERM) and killed (SIGKILL). A shell's background job ignores
 # SIGINT, so perl (Debian's perl-base is always there) restores its default
 # before running antjam.
-# stop_and_resume NAME SIGNAL
+# stop_and_resume NAME SIGNAL [JOBS]: the run stopped once 4 lines are out
+# (with --jobs, each worker's rows reach the file as they are done).
 K="--rho 0.01:0.3:0.01 --f 0,0.3 --mcs 10000"
 stop_and_resume() {
     rm -f "$T/k.csv"
     # shellcheck disable=SC2086
-    perl -e '$SIG{INT} = "DEFAULT"; exec @ARGV or die' "$AJ" sweep $K --resume "$T/k.csv" &
+    perl -e '$SIG{INT} = "DEFAULT"; exec @ARGV or die' "$AJ" sweep $K --jobs "${3:-1}" \
+        --resume "$T/k.csv" &
     pid=$!
     n=0
     while [ "$(cat "$T/k.csv" 2>/dev/null | wc -l)" -lt 4 ] && [ $n -lt 600 ]; do
@@ -134,7 +136,8 @@ stop_and_resume() {
     got=$(wc -l <"$T/k.csv")
     # shellcheck disable=SC2086
     "$AJ" sweep $K --resume "$T/k.csv"
-    if [ "$got" -lt 61 ] && cmp -s "$T/k.csv" "$T/k_full.csv"; then ok "$1 ($got of 61 lines kept)"
+    if [ "$got" -ge 4 ] && [ "$got" -lt 61 ] && cmp -s "$T/k.csv" "$T/k_full.csv"; then
+        ok "$1 ($got of 61 lines kept)"
     else fail "$1" "$got lines when stopped; $(cmp "$T/k.csv" "$T/k_full.csv" 2>&1)"; fi
 }
 # shellcheck disable=SC2086
@@ -142,6 +145,7 @@ stop_and_resume() {
 stop_and_resume "a sweep stopped by SIGINT and resumed is the uninterrupted one" INT
 stop_and_resume "a sweep stopped by SIGTERM and resumed is the uninterrupted one" TERM
 stop_and_resume "a sweep killed (SIGKILL) and resumed is the uninterrupted one" KILL
+stop_and_resume "a sweep with --jobs 2 killed keeps its finished rows and resumes" KILL 2
 
 # A full disk, as a file-size limit: antjam stops with a write error (the
 # signal ignored: EFBIG) or is killed by SIGXFSZ, mid-row either way, and the
