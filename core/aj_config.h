@@ -59,6 +59,12 @@
  * the uno's 2 KiB and the bluepill's 8 KiB of RAM cannot hold with the
  * console. */
 
+/* ANTJAM_TERSE_HELP: define to make the console's `help` two lines, the
+ * command words and the parameter names, without a description of each
+ * (docs/protocol.md has them): some 260 bytes less of flash. For the uno,
+ * whose console with the view format and the demo does not fit its flash
+ * budget otherwise. */
+
 /* ANTJAM_ROM_READ_U8(ptr): one byte of an ANTJAM_ROM string (the console's texts and
  * aj_strerror's messages; fmt_str_rom prints one). The uno's board.mk sets it
  * to pgm_read_byte. */

@@ -1,8 +1,11 @@
 /* firmware.c - what every board runs: the serial console of docs/protocol.md
  * (core/console.h). The banner and the prompt, then every byte received goes
  * to the console, which runs the SCA or the Langevin model as it is told and
- * streams their stats lines. After every poll the board's LED shows whether
- * a path-blocking cluster holds (console_jam, port_led).
+ * streams their stats lines. Between two polls (an MCS each while a run
+ * streams) the loop takes every byte the port's receive ring holds, so a
+ * paste of up to the ring's size is never lost (port_rx_lost counts any
+ * byte that was). After every poll the board's LED shows whether a
+ * path-blocking cluster holds (console_jam, port_led).
  *
  * The demo build (FW_DEMO = 1, antjam-demo.elf) types `demo` at power-on,
  * for a board on a shelf; Ctrl-C stops it and the console is as ever.
@@ -98,7 +101,8 @@ int main(void)
     port_init();
     b.name = port_board();
     b.clock_hz = port_clock_hz();
-    console_init(&con, &o, &b);
+    b.rx_lost = port_rx_lost;
+    console_init(&con, &o, &b); /* b lives as long as main */
 #if FW_IDENT
     type_script();
     fmt_str_rom(&o, peak);
@@ -115,8 +119,8 @@ int main(void)
     }
 #endif
     for (;;) {
-        int ch = port_getc();
-        if (ch >= 0)
+        int ch;
+        while ((ch = port_getc()) >= 0)
             console_feed(&con, ch);
         console_poll(&con);
         port_led(console_jam(&con));

@@ -11,11 +11,18 @@ NO_LANGEVIN := 1
 # The sequential engine alone: the rejection-free engine's class arrays
 # (core/rfree.h, 6.5 KB at ANTJAM_MAX_L = 500) are three times the 2 KiB of RAM.
 BOARD_CFLAGS += -DANTJAM_NO_RFREE
+# A two-line help, the command words and the parameter names (core/aj_config.h:
+# ANTJAM_TERSE_HELP): with the view format, the demo and the receive ring the
+# console is otherwise some 100 bytes over the flash budget below.
+BOARD_CFLAGS += -DANTJAM_TERSE_HELP
 BOARD_TEST_EXCLUDE := tests/test_rfree.c
 # Constant tables and texts in flash, not copied into the 2 KiB of RAM
 # (core/aj_config.h: ANTJAM_ROM and its readers).
 BOARD_CFLAGS += -include avr/pgmspace.h '-DANTJAM_ROM=__attribute__((progmem))' \
                 -DANTJAM_ROM_READ_U8=pgm_read_byte -DANTJAM_ROM_READ_U32=pgm_read_dword
+# The receive ring (boards/common/rx_ring.h): 64 bytes, a paste of 64 bytes
+# whole even while an MCS (50 ms at L = 500) keeps the main loop away.
+BOARD_CFLAGS += -DRX_RING_SIZE=64
 BOARD_SRC := boards/uno/port_uno.c
 IMAGE := hex
 # make size checks these: flash, static RAM (.data + .bss), peak stack, bytes.
