@@ -155,7 +155,7 @@ for b in "$@"; do
     # A 4-line paste while idle, one write of 64 bytes.
     mark
     send "$PASTE"
-    wait_end 'format=text\nOK\n> ' 60 || :
+    wait_end 'color=off\nOK\n> ' 60 || :
     since >"$T/seg"
     oks=$(grep -c '^OK$' "$T/seg" || :)
     echoed=$(printf "$PASTE" | tr -d '\r\n' | wc -c)
@@ -188,12 +188,12 @@ for b in "$@"; do
         fi
         mark
         send 'stop\r\nshow\r\n'
-        wait_end 'format=text\nOK\n> ' 60 || :
+        wait_end 'color=off\nOK\n> ' 60 || :
         since >"$T/seg"
         e=$(line_no "$T/seg" '^end mcs=')
         s=$(line_no "$T/seg" '^OK stopped$')
         m=$(line_no "$T/seg" '^model=sca$')
-        f=$(line_no "$T/seg" '^format=text$')
+        f=$(line_no "$T/seg" '^color=off$')
         if [ "$e" -gt 0 ] && [ "$s" -eq $((e + 1)) ] && [ "$m" -gt "$s" ] && [ "$f" -gt "$m" ] &&
             [ "$(sed -n "$((f + 1))p" "$T/seg")" = OK ] && ! grep -q '^ERR' "$T/seg"; then
             ok "$b: stop and show in one write during a run: the end line, OK stopped, then show"
@@ -213,12 +213,12 @@ for b in "$@"; do
         if wait_since '^t=50 ' 60; then
             mark
             send "${burst}stop\\r\\nshow\\r\\n"
-            wait_end 'format=text\nOK\n> ' 60 || :
+            wait_end 'color=off\nOK\n> ' 60 || :
             since >"$T/seg"
             n=$(grep -c '^state=running t=[0-9]* rx_lost=0$' "$T/seg" || :)
             e=$(line_no "$T/seg" '^end mcs=')
             s=$(line_no "$T/seg" '^OK stopped$')
-            f=$(line_no "$T/seg" '^format=text$')
+            f=$(line_no "$T/seg" '^color=off$')
             if [ "$n" -eq "$k" ] && [ "$e" -gt 0 ] && [ "$s" -eq $((e + 1)) ] && [ "$f" -gt "$s" ] &&
                 ! grep -q '^ERR' "$T/seg"; then
                 ok "$b: $((k * 8 + 12)) bytes in one write during a run (ring ${ring}): $k status replies, then stop and show"
