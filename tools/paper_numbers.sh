@@ -167,3 +167,38 @@ END {
     printf "T_leaving(f = 1) / T_leaving(f = 0) at equal N (%d values of N with n_bar > 10): %.3f +- %.3f (weighted mean in ln; chi2/dof %.2f).\n",
         m, exp(mean), exp(mean) * sqrt(1 / sw), (m > 1 ? c2 / (m - 1) : 0)
 }' "$LV"
+
+# The fit again from the rows over n_bar > nmin for several nmin, by the
+# formulas of cli/fit.c's fit_power_weighted (weights 1 / (T_err / T)^2 in
+# ln T; errors multiplied by sqrt(chi2/dof) when it is above 1). nmin = 10
+# repeats antjam leaving's own fit lines, a check of both.
+echo ""
+echo "### Fig. 6 refitted over n_bar > nmin (the same weighted fit)"
+echo ""
+echo "| nmin | f | b | (b - 1.85) / se | A | chi2/dof | points |"
+echo "|---|---|---|---|---|---|---|"
+for nmin in 10 20 30; do
+    awk -F, -v nmin="$nmin" -v cnb="$cnb" -v ct="$ct" -v cte="$cte" -v cf="$cfl" '
+    NR == 1 || /^#/ { next }
+    $cnb > nmin && $ct > 0 && $cte > 0 {
+        f = $cf; if (!(f in W)) fs[++nf] = f
+        x = log($cnb); y = log($ct); s = $cte / $ct; w = 1 / (s * s)
+        W[f] += w; Sx[f] += w * x; Sy[f] += w * y; m[f]++
+        X[f, m[f]] = x; Y[f, m[f]] = y; Wt[f, m[f]] = w
+    }
+    END {
+        for (k = 1; k <= nf; k++) {
+            f = fs[k]; if (m[f] < 3) continue
+            xb = Sx[f] / W[f]; yb = Sy[f] / W[f]; suu = 0; suv = 0
+            for (i = 1; i <= m[f]; i++) {
+                suu += Wt[f, i] * (X[f, i] - xb) ^ 2; suv += Wt[f, i] * (X[f, i] - xb) * (Y[f, i] - yb)
+            }
+            b = suv / suu; a = yb - b * xb; c2 = 0
+            for (i = 1; i <= m[f]; i++) c2 += Wt[f, i] * (Y[f, i] - a - b * X[f, i]) ^ 2
+            dof = c2 / (m[f] - 2); se = sqrt(1 / suu) * (dof > 1 ? sqrt(dof) : 1)
+            sa = sqrt(1 / W[f] + xb * xb / suu) * (dof > 1 ? sqrt(dof) : 1)
+            printf "| %s | %s | %.3f +- %.3f | %.1f | %.4f +- %.4f | %.2f | %d |\n",
+                nmin, f, b, se, (b - 1.85) / se, exp(a), exp(a) * sa, dof, m[f]
+        }
+    }' "$LV"
+done
