@@ -28,7 +28,11 @@ cje=$(col J_err "$S") cse=$(col S_err "$S") cq=$(col Q "$S") cql=$(col q "$S")
 
 awk -F, -v cr="$cr" -v cf="$cf" -v cj="$cj" -v cs="$cs" -v cje="$cje" -v cse="$cse" \
     -v cq="$cq" -v cql="$cql" '
-function pm(x, e, d) { return sprintf("%." d "f +- %." d "f", x, e) }
+# x +- e with at least d decimals, and enough for two significant digits of e.
+function pm(x, e, d,    k) {
+    if (e > 0) { k = int(-log(e) / log(10)) + 2; if (k > d) d = (k > 8 ? 8 : k) }
+    return sprintf("%." d "f +- %." d "f", x, e)
+}
 # A section title, then a markdown table head of the |-separated columns.
 function table(title, cols,    n, c, sep, i) {
     n = split(cols, c, "|"); sep = "|"
