@@ -98,19 +98,6 @@ line_no() {
     echo "${n:-0}"
 }
 
-# start_emu CMD: start CMD in the background (EMU_PID); its pty path in $PTY.
-start_emu() {
-    PTY=
-    sh -c "exec $1" >"$T/emu.out" 2>"$T/emu.err" &
-    EMU_PID=$!
-    n=0
-    while [ -z "$PTY" ] && [ "$n" -lt 100 ]; do
-        PTY=$(cat "$T/emu.out" "$T/emu.err" | grep -o '/dev/pts/[0-9]*' | head -n 1) || :
-        [ -n "$PTY" ] || sleep 0.1
-        n=$((n + 1))
-    done
-    [ -n "$PTY" ]
-}
 
 # A 4-line paste of 64 bytes, the last line `show`.
 PASTE='set seed 123456789012345\r\nset every 2500\r\nset mcs 120000\r\nshow\r\n'

@@ -47,3 +47,19 @@ tally() {
     echo "$passed passed, $failed failed"
     [ "$failed" -eq 0 ]
 }
+
+# start_emu CMD: start CMD (an emulator or antjam console --pty that prints its
+# pty's path) in the background (EMU_PID); the path in $PTY, its output in
+# $T/emu.out and $T/emu.err. Fails when no path shows within 10 s.
+start_emu() {
+    PTY=
+    sh -c "exec $1" >"$T/emu.out" 2>"$T/emu.err" &
+    EMU_PID=$!
+    n=0
+    while [ -z "$PTY" ] && [ "$n" -lt 100 ]; do
+        PTY=$(cat "$T/emu.out" "$T/emu.err" | grep -o '/dev/pts/[0-9]*' | head -n 1) || :
+        [ -n "$PTY" ] || sleep 0.1
+        n=$((n + 1))
+    done
+    [ -n "$PTY" ]
+}

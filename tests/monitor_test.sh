@@ -236,19 +236,6 @@ mon </dev/null
 check "no DEVICE: exit 2" [ "$rc" -eq 2 ]
 
 # --- end to end over pseudo-terminals ---------------------------------------------
-# start_emu CMD: start CMD in the background (EMU_PID); its pty path in $PTY.
-start_emu() {
-    PTY=
-    sh -c "exec $1" >"$T/emu.out" 2>"$T/emu.err" &
-    EMU_PID=$!
-    n=0
-    while [ -z "$PTY" ] && [ "$n" -lt 100 ]; do
-        PTY=$(cat "$T/emu.out" "$T/emu.err" | grep -o '/dev/pts/[0-9]*' | head -n 1) || :
-        [ -n "$PTY" ] || sleep 0.1
-        n=$((n + 1))
-    done
-    [ -n "$PTY" ]
-}
 # session NAME TIMEOUT: on $PTY, send the identity run's commands, record it,
 # and compare with the host.
 session() {
