@@ -77,10 +77,7 @@ static void run_point(void *ctx, unsigned i, const aj_out_t *out)
     sca_counts_t c;
     eb_acc_t acc;
     aj_ratio_t r;
-    pt.p.f = w->f[i / w->nn];
-    pt.p.L = (uint16_t)((N + 20u) / 2u);
-    pt.p.N = N;
-    pt.p.seed = scaopt_point_seed(w->o.p.seed, N, pt.p.f);
+    scaopt_point_params(&w->o, w->f[i / w->nn], (uint16_t)((N + 20u) / 2u), N, &pt.p);
     eb_run_point(&e, &pt, &w->eb, &c, &acc);
     fmt_u64(out, N);
     fmt_char(out, ',');

@@ -129,7 +129,7 @@ void eb_run_point(eng_t *e, const scaopt_t *o, const eb_plan_t *pl, sca_counts_t
     scaopt_t pt = *o;
     sca_counts_t then;
     unsigned r, b;
-    uint64_t k;
+    uint64_t k, end;
     counts_zero(total);
     eb_clear(acc);
     for (r = 0; r < pl->replicas; r++) {
@@ -138,7 +138,7 @@ void eb_run_point(eng_t *e, const scaopt_t *o, const eb_plan_t *pl, sca_counts_t
         scaopt_start(e, &pt);
         counts_zero(&then);
         for (k = 0, b = 0; b < pl->batches; b++) {
-            for (; k < batch_end(pl, o->mcs, b); k++)
+            for (end = batch_end(pl, o->mcs, b); k < end; k++)
                 eng_mcs(e);
             batch_done(pl, &s->c, &then, o->p.N, acc);
             sca_counts_copy(&then, &s->c);
@@ -155,7 +155,7 @@ int eb_run_word(ms_t *m, uint16_t L, uint64_t seed, const sca_params_t *p, unsig
     static sca_counts_t then[MS_SLOTS];
     sca_counts_t c;
     unsigned r, b, s;
-    uint64_t k;
+    uint64_t k, end;
     for (s = 0; s < ns; s++) {
         counts_zero(&total[s]);
         eb_clear(&acc[s]);
@@ -172,7 +172,7 @@ int eb_run_word(ms_t *m, uint16_t L, uint64_t seed, const sca_params_t *p, unsig
             ms_mcs(m);
         ms_reset_counts(m);
         for (k = 0, b = 0; b < pl->batches; b++) {
-            for (; k < batch_end(pl, mcs, b); k++)
+            for (end = batch_end(pl, mcs, b); k < end; k++)
                 ms_mcs(m);
             for (s = 0; s < ns && pl->batches > 1u; s++) {
                 ms_counts(m, s, &c);

@@ -194,17 +194,13 @@ void scaopt_start(eng_t *e, const scaopt_t *o)
     sca_reset_counts(eng_sca(e));
 }
 
-void scaopt_run_point(eng_t *e, const scaopt_t *o, prob_t f, uint16_t L, uint16_t N)
+void scaopt_point_params(const scaopt_t *o, prob_t f, uint16_t L, uint16_t N, sca_params_t *p)
 {
-    scaopt_t pt = *o;
-    uint64_t k;
-    pt.p.f = f;
-    pt.p.L = L;
-    pt.p.N = N;
-    pt.p.seed = scaopt_point_seed(o->p.seed, N, f);
-    scaopt_start(e, &pt);
-    for (k = 0; k < pt.mcs; k++)
-        eng_mcs(e);
+    *p = o->p;
+    p->f = f;
+    p->L = L;
+    p->N = N;
+    p->seed = scaopt_point_seed(o->p.seed, N, f);
 }
 
 const cli_flag_t scaopt_point_flags[] = {

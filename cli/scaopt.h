@@ -107,10 +107,9 @@ int scaopt_single_point(const cli_args_t *a, scaopt_t *o);
  * window. The state and counters are eng_sca(e). */
 void scaopt_start(eng_t *e, const scaopt_t *o);
 
-/* One point of a grid on e: o->p with f, L and N of the point and its seed
- * derived from o->p.seed (scaopt_point_seed), scaopt_start, then the window.
- * The state, parameters and counts are eng_sca(e). */
-void scaopt_run_point(eng_t *e, const scaopt_t *o, prob_t f, uint16_t L, uint16_t N);
+/* One point of a grid: *p is o->p with the point's f, L and N and its seed
+ * derived from o->p.seed (scaopt_point_seed). */
+void scaopt_point_params(const scaopt_t *o, prob_t f, uint16_t L, uint16_t N, sca_params_t *p);
 
 /* "random" or "pbc". */
 const char *scaopt_init_name(sca_init_t init);

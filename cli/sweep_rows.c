@@ -22,11 +22,7 @@ static const char *const eb_names[] = {"J", "v", "S", "n_bar", "T_leaving", NULL
 static void sca_at(const sweep_t *w, unsigned i, sca_params_t *p)
 {
     unsigned in = i % w->nn;
-    *p = w->o.p;
-    p->f = w->f[i / w->nn];
-    p->L = w->L[in];
-    p->N = w->N[in];
-    p->seed = scaopt_point_seed(w->o.p.seed, p->N, p->f);
+    scaopt_point_params(&w->o, w->f[i / w->nn], w->L[in], w->N[in], p);
 }
 
 /* One row of the SCA: its values, then the error columns when asked for. */
