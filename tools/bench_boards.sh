@@ -1,24 +1,39 @@
 #!/bin/sh
-# bench_boards.sh - the table of `make bench-boards`: exact cycles per
-# elementary update on uno (simavr is cycle-accurate; Timer1 counts core
-# clocks) and instructions per update on lm3s6965 (QEMU -icount shift=0: one
-# virtual ns per instruction; SysTick ticks are turned into instructions by
-# the firmware's calibration loop), with updates per second at each board's
-# clock (for lm3s6965 at one instruction per cycle).
+# bench_boards.sh - the table of `make bench-boards`: the SCA's elementary
+# updates at L = 500 in steady state (boards/common/bench.c: 300 MCS of
+# burn-in, then 100 MCS timed), at a free-flow point and a jammed one, on
+# every board:
+# - uno: exact core cycles per update (simavr is cycle-accurate; Timer1
+#   counts core clocks);
+# - lm3s6965, microbit, bluepill, rv32virt: instructions per update (QEMU
+#   -icount shift=0 runs one virtual ns per instruction and models no cycle
+#   timing; the firmware's calibration loop turns its timer's units, SysTick,
+#   TIMER0 or mcycle, into instructions).
+# updates/s is at the clock in the table: the uno's 16 MHz, the clock each
+# QEMU board's firmware reports (port_clock_hz) at one instruction per cycle,
+# except the bluepill's 72 MHz (its PLL clock on the chip; QEMU's STM32F100
+# model stays at the 8 MHz crystal). rv32virt has no core clock: its 10 MHz
+# is virt's timebase, so its updates/s is per 10 MHz at one instruction per
+# cycle. n is the PBC's particles at the end of the timed MCS.
 set -eu
 rows() {
     board=$1
+    mkdir -p "build/$board"
     make -s BOARD="$board" bench-row >"build/$board/bench.txt"
-    awk -v board="$board" -v unit="$2" -v hz="$3" '
+    awk -v board="$board" -v unit="$2" -v hz_set="${3:-0}" '
         /^calib / { for (i = 2; i <= NF; i++) { split($i, kv, "="); c[kv[1]] = kv[2] }
-                    scale = c["instructions"] / c["cycles"] }
+                    scale = c["cycles"] ? c["instructions"] / c["cycles"] : 1
+                    hz = hz_set ? hz_set : c["hz"] }
         /^bench / { for (i = 2; i <= NF; i++) { split($i, kv, "="); b[kv[1]] = kv[2] }
-                    per = b["cycles"] * (scale ? scale : 1) / b["updates"]
-                    printf "| %-9s | %-5s | %-4s | %8.1f %-12s | %9.0f |\n",
-                        board, b["rho"], b["f"], per, unit, hz / per }
+                    per = b["cycles"] * scale / b["updates"]
+                    printf "| %-9s | %-5s | %-4s | %3d | %8.1f %-12s | %4g MHz | %9.0f |\n",
+                        board, b["rho"], b["f"], b["n"], per, unit, hz / 1e6, hz / per }
     ' "build/$board/bench.txt"
 }
-echo "| board     | rho   | f    | per elementary update | updates/s |"
-echo "|-----------|-------|------|-----------------------|-----------|"
-rows uno cycles 16000000
-rows lm3s6965 instructions 8000000
+echo "| board     | rho   | f    | n   | per elementary update | clock    | updates/s |"
+echo "|-----------|-------|------|-----|-----------------------|----------|-----------|"
+rows uno cycles
+rows lm3s6965 instructions
+rows microbit instructions
+rows bluepill instructions 72000000
+rows rv32virt instructions

@@ -12,3 +12,7 @@ ARCH_LDFLAGS := $(CPU_FLAGS) -nostdlib -nostartfiles -T $(LDSCRIPT) -Wl,--gc-sec
 EMU_RUN = timeout 900 $(QEMU_MACHINE) -nographic -monitor none -serial stdio </dev/null -kernel
 EMU_TERM = $(QEMU_MACHINE) -nographic -monitor none -serial stdio -kernel
 EMU_PTY = $(QEMU_MACHINE) -nographic -monitor none -serial pty -kernel
+# BENCH_RUN ELF: one virtual nanosecond per instruction; mcycle then counts
+# instructions (boards/common/bench.c calibrates it all the same).
+BENCH_RUN = timeout 900 $(QEMU_MACHINE) -icount shift=0 -nographic -monitor none \
+            -serial stdio </dev/null -kernel
