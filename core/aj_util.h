@@ -80,6 +80,17 @@
 #endif
 #endif
 
+/* AJ_AVR_ASM: 1 where core/ uses its AVR assembly (rng.c's generator step,
+ * the same bits as the C spelling: the test vectors run on the uno), 0 for
+ * the C spelling alone (a board may set -DAJ_AVR_ASM=0 to compare). */
+#ifndef AJ_AVR_ASM
+#ifdef __AVR__
+#define AJ_AVR_ASM 1
+#else
+#define AJ_AVR_ASM 0
+#endif
+#endif
+
 /* ---- bit counts ------------------------------------------------------------ */
 
 /* AJ_BUILTIN_BITS_: the compiler's count-zeros builtins are used. */

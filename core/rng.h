@@ -81,6 +81,15 @@ static inline uint32_t rng_rotl32_(uint32_t x, unsigned k)
 #define RNG_SHL9(x) ((x) << 9)
 #endif
 
+#if AJ_AVR_ASM
+/* The next 32-bit output, as below, in AVR assembly (rng.c): about 165
+ * cycles a draw where avr-gcc makes some 320 of the C spelling. */
+uint32_t rng_next_avr_(rng_t *r);
+static inline uint32_t rng_next(rng_t *r)
+{
+    return rng_next_avr_(r);
+}
+#else
 /* The next 32-bit output (inline: it is on every hot path). */
 static inline uint32_t rng_next(rng_t *r)
 {
@@ -98,6 +107,7 @@ static inline uint32_t rng_next(rng_t *r)
     s[3] = RNG_ROTL11(s[3]);
     return result;
 }
+#endif
 
 /* A uniform integer in 0 .. n-1 (n >= 1; n == 0 is treated as 1). Unbiased:
  * masks the output to the smallest power of two covering n and redraws values

@@ -14,6 +14,55 @@ UT_TEST(xoshiro128starstar_matches_reference_vectors_from_state_1_2_3_4)
         UT_EQ(rng_next(&r), want[i]);
 }
 
+/* xoshiro128** spelled as its definition, with plain shifts and products:
+ * the reference for rng_next, whichever spelling a target builds (the C of
+ * rng.h, or AVR assembly). */
+static uint32_t ref_rotl(uint32_t x, unsigned k)
+{
+    return (x << k) | (x >> (32u - k));
+}
+
+static uint32_t ref_next(uint32_t s[4])
+{
+    uint32_t result = ref_rotl(s[1] * 5u, 7) * 9u, t = s[1] << 9;
+    s[2] ^= s[0];
+    s[3] ^= s[1];
+    s[1] ^= s[2];
+    s[0] ^= s[3];
+    s[2] ^= t;
+    s[3] = ref_rotl(s[3], 11);
+    return result;
+}
+
+UT_TEST(xoshiro128starstar_matches_its_definition_over_many_outputs_and_states)
+{
+    /* States with every byte's carries and rotations at work: seeded ones,
+     * and ones of single bits and all ones in a word. */
+    static const uint32_t starts[4][4] = {{0x80000000u, 0u, 0u, 1u},
+                                          {0xFFFFFFFFu, 0xFFFFFFFFu, 0u, 0x80808080u},
+                                          {0x01010101u, 0x80000001u, 0x7FFFFFFFu, 0xFFFFFFFEu},
+                                          {0u, 0x00FF00FFu, 0xFF00FF00u, 0x0F0F0F0Fu}};
+    unsigned k, i, j;
+    for (k = 0; k < 6; k++) {
+        rng_t r;
+        uint32_t ref[4];
+        if (k < 4) {
+            for (j = 0; j < 4; j++)
+                r.s[j] = starts[k][j];
+        } else {
+            rng_seed(&r, 12345u + k);
+        }
+        for (j = 0; j < 4; j++)
+            ref[j] = r.s[j];
+        for (i = 0; i < 500; i++) {
+            uint32_t want = ref_next(ref);
+            UT_EQ(rng_next(&r), want);
+        }
+        for (j = 0; j < 4; j++)
+            UT_EQ(r.s[j], ref[j]);
+    }
+}
+
 UT_TEST(splitmix64_matches_reference_vectors_from_seed_1234567)
 {
     static const uint64_t want[5] = {6457827717110365317ull, 3203168211198807973ull,
@@ -167,6 +216,7 @@ UT_TEST(derived_seeds_depend_on_every_input_and_nothing_else)
 
 static const ut_case_t cases[] = {
     UT_CASE(xoshiro128starstar_matches_reference_vectors_from_state_1_2_3_4),
+    UT_CASE(xoshiro128starstar_matches_its_definition_over_many_outputs_and_states),
     UT_CASE(splitmix64_matches_reference_vectors_from_seed_1234567),
     UT_CASE(seeding_fills_the_state_from_two_splitmix64_outputs),
     UT_CASE(no_seed_gives_the_all_zero_state),
