@@ -76,6 +76,19 @@ void clu_pbc_from_census(clu_pbc_t *t, const clu_census_t *c);
  * before), changing which columns are occupied only within lo .. hi. */
 void clu_pbc_update(const lat_t *lat, clu_pbc_t *t, int lo, int hi);
 
+/* true when runs holding n particles in all, every one inside columns
+ * w0 .. w1 (and each holding what it held before the move, or the runs
+ * there holding just the one particle that moved), cannot change the
+ * tracker: w0 .. w1 is away from the PBC, and n is too few to beat it or to
+ * raise the bound, or n < 2. Without branches. */
+static inline unsigned clu_pbc_few(const clu_pbc_t *t, int w0, int w1, unsigned n)
+{
+    unsigned away = (unsigned)(t->pbc.count == 0) | (unsigned)(t->pbc.start > w1) |
+                    (unsigned)(t->pbc.end < w0);
+    unsigned few = ((unsigned)(n <= t->bound) & (unsigned)(n < t->pbc.count)) | (unsigned)(n < 2);
+    return away & few;
+}
+
 #if LAT_WBITS == 64
 /* The particles in two words under a mask (SWAR: no popcount instruction is
  * assumed). */
@@ -98,19 +111,6 @@ static inline unsigned clu_count2(uint64_t a, uint64_t b, uint64_t m)
  * these columns, away from the PBC, with too few particles to beat it or to
  * raise the bound, or with just the one that moved. false means "not known":
  * call clu_pbc_update. */
-/* true when runs holding n particles in all, every one inside columns
- * w0 .. w1 (and each holding what it held before the move, or the runs
- * there holding just the one particle that moved), cannot change the
- * tracker: w0 .. w1 is away from the PBC, and n is too few to beat it or to
- * raise the bound, or n < 2. Without branches. */
-static inline unsigned clu_pbc_few(const clu_pbc_t *t, int w0, int w1, unsigned n)
-{
-    unsigned away = (unsigned)(t->pbc.count == 0) | (unsigned)(t->pbc.start > w1) |
-                    (unsigned)(t->pbc.end < w0);
-    unsigned few = ((unsigned)(n <= t->bound) & (unsigned)(n < t->pbc.count)) | (unsigned)(n < 2);
-    return away & few;
-}
-
 static inline bool clu_pbc_quiet(const clu_pbc_t *t, uint64_t a, uint64_t b, int base, int lo,
                                  int hi)
 {

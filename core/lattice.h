@@ -67,6 +67,44 @@ extern const uint8_t lat_bit_mask[8];
 #define lat_ctz(m) aj_ctz64(m)
 #define lat_msb(m) aj_msb64(m)
 #define lat_popcount(m) aj_popcount64(m)
+#elif LAT_WBITS == 8
+/* With 8-bit words (AVR) on bytes: the 32-bit builtins are library calls
+ * there, and the 32-bit SWAR sum a 32-bit multiply (another call). */
+static inline int lat_ctz8_(uint8_t m)
+{
+    int n = 0;
+    if (!(m & 15u)) {
+        n = 4;
+        m = (uint8_t)(m >> 4);
+    }
+    if (!(m & 3u)) {
+        n += 2;
+        m = (uint8_t)(m >> 2);
+    }
+    return n + !(m & 1u);
+}
+static inline int lat_msb8_(uint8_t m)
+{
+    int n = 0;
+    if (m & 0xF0u) {
+        n = 4;
+        m = (uint8_t)(m >> 4);
+    }
+    if (m & 0x0Cu) {
+        n += 2;
+        m = (uint8_t)(m >> 2);
+    }
+    return n + ((m >> 1) & 1);
+}
+static inline unsigned lat_popcount8_(uint8_t m)
+{
+    uint8_t v = (uint8_t)(m - ((m >> 1) & 0x55u));
+    v = (uint8_t)((v & 0x33u) + ((v >> 2) & 0x33u));
+    return (uint8_t)((v + (v >> 4)) & 0x0Fu);
+}
+#define lat_ctz(m) lat_ctz8_((uint8_t)(m))
+#define lat_msb(m) lat_msb8_((uint8_t)(m))
+#define lat_popcount(m) lat_popcount8_((uint8_t)(m))
 #else
 #define lat_ctz(m) aj_ctz32(m)
 #define lat_msb(m) aj_msb32(m)

@@ -9,12 +9,51 @@
 #define WORD(x) LAT_WORD(x)
 #define BIT(x) LAT_BIT(x)
 
-/* Step 3 of a move that happens: (y, x) to (ty, tx). Kept out of line:
- * most updates do not move, and the common path stays small. */
-static void move(sca_t *s, int y, int x, int ty, int tx, bool right)
+/* The events of a move, for callers that count them themselves. */
+#define EV_FLUX 1u  /* a flux event */
+#define EV_LEAVE 2u /* a leaving event */
+
+#if LAT_WBITS == 8
+/* Whether the tracker is left as it is by a move between columns lo and
+ * lo + 1 that changed which columns are occupied, as clu_pbc_update would
+ * leave it (false: not known, call it). With 8-bit words (AVR), where that
+ * call costs over a thousand cycles: the columns lo - 4 .. lo + 5 after the
+ * move, as bits 0 .. 9. The mover alone in lo - 2 .. lo + 3 (its run is
+ * itself before and after: no cluster changed), or double gaps at lo - 4
+ * and lo + 4 keeping every run that can have changed inside lo - 2 ..
+ * lo + 3 with too few particles to matter (clu_pbc_few): quiet. Near the
+ * lattice's ends the call is made. */
+static bool quiet8(const sca_t *s, int lo)
+{
+    const uint8_t *a = s->lat.w[LAT_OCC][0], *b = s->lat.w[LAT_OCC][1];
+    unsigned base = (unsigned)(lo - 4), wb = base / 8u, j = base % 8u;
+    uint32_t col, both;
+    uint8_t win, two;
+    if (lo < 4 || (base + 9u) / 8u >= LAT_WORDS)
+        return false;
+    col = (uint32_t)(uint8_t)(a[wb] | b[wb]) | (uint32_t)(uint8_t)(a[wb + 1u] | b[wb + 1u]) << 8;
+    both = (uint32_t)(uint8_t)(a[wb] & b[wb]) | (uint32_t)(uint8_t)(a[wb + 1u] & b[wb + 1u]) << 8;
+    if (j > 6u) { /* column lo + 5 is in the third word */
+        col |= (uint32_t)(uint8_t)(a[wb + 2u] | b[wb + 2u]) << 16;
+        both |= (uint32_t)(uint8_t)(a[wb + 2u] & b[wb + 2u]) << 16;
+    }
+    col >>= j;
+    both >>= j;
+    win = (uint8_t)((col >> 2) & 63u);
+    two = (uint8_t)((both >> 2) & 63u);
+    if (!(win & (win - 1u)) && !two)
+        return true;
+    return !(col & 0x303u) &&
+           clu_pbc_few(&s->pbc, lo - 2, lo + 3, lat_popcount(win) + lat_popcount(two));
+}
+#endif
+
+/* Step 3 of a move that happens: (y, x) to (ty, tx); its events. The
+ * moves and the events are the caller's to count. */
+AJ_HOT_INLINE unsigned move_events(sca_t *s, int y, int x, int ty, int tx, bool right)
 {
     lat_t *lat = &s->lat;
-    unsigned wi = WORD(x), twi = WORD(tx);
+    unsigned wi = WORD(x), twi = WORD(tx), ev = 0;
     lat_word_t b = BIT(x), tb = BIT(tx);
     int L = s->p.L;
     /* The move changes which columns are occupied (and so the clusters) only
@@ -31,20 +70,36 @@ static void move(sca_t *s, int y, int x, int ty, int tx, bool right)
         right = false;
     } else if (!right && tx == 0) {
         right = true;
-        s->c.flux_events++;
+        ev = EV_FLUX;
     }
     if (right)
         lat->w[LAT_DIR][ty][twi] |= tb;
     else
         lat->w[LAT_DIR][ty][twi] &= (lat_word_t)~tb;
-    s->c.moves++;
 
     if (column_change) {
         int lo = x < tx ? x : tx, hi = x < tx ? tx : x;
+#if LAT_WBITS == 8
+        if (quiet8(s, lo)) /* hi = lo + 1: a column change needs tx != x */
+            return ev;
+#endif
         clu_pbc_update(lat, &s->pbc, lo, hi);
         if (inside && !clu_pbc_contains(&s->pbc, tx))
-            s->c.leaving_events++;
+            ev |= EV_LEAVE;
     }
+    return ev;
+}
+
+/* The same, counted in s->c. Kept out of line: most updates do not move,
+ * and the common path stays small. */
+static void move(sca_t *s, int y, int x, int ty, int tx, bool right)
+{
+    unsigned ev = move_events(s, y, x, ty, tx, right);
+    s->c.moves++;
+    if (ev & EV_FLUX)
+        s->c.flux_events++;
+    if (ev & EV_LEAVE)
+        s->c.leaving_events++;
 }
 
 /* Lane 0 or 1 of a plane, chosen by a mask (0 or all ones): an offset, not
@@ -343,8 +398,87 @@ AJ_HOT_INLINE void mcs_acting(sca_t *s, rng_t *rp, bool ahead)
 }
 #endif
 
+#if LAT_WBITS == 8
+/* The word of column x, x / 8 in bytes: avr-gcc makes a loop of a 16-bit
+ * shift by 3. */
+static inline uint8_t word8(uint16_t x)
+{
+#if LAT_WORDS <= 256
+    return (uint8_t)((uint8_t)((uint8_t)(x >> 8) << 5) | (uint8_t)((uint8_t)x >> 3));
+#else
+    return (uint8_t)(x / 8u);
+#endif
+}
+
+/* Steps 2-4 for the picked cell (y, x), which holds a particle, with 8-bit
+ * words (AVR): 1 + its events when the particle moved, else 0. */
+AJ_NOINLINE static unsigned occupied8(sca_t *s, int y, int x)
+{
+    lat_t *lat = &s->lat;
+    int ty, tx;
+    unsigned ev;
+    bool right = (lat->w[LAT_DIR][y][WORD(x)] & BIT(x)) != 0;
+    if (!sca_pick_target(lat->w[LAT_OCC][y], lat->w[LAT_OCC][1 - y], y, x, right ? 1 : -1,
+                         s->p.L, &ty, &tx))
+        return 0;
+    if (!rng_bernoulli(&s->rng, (lat->w[LAT_PHE][ty][WORD(tx)] & BIT(tx)) ? s->p.Q : s->p.q))
+        return 0;
+    ev = move_events(s, y, x, ty, tx, right);
+    if (s->p.f) { /* step 4 for the cell the particle just left */
+        lat_word_t *phe = &lat->w[LAT_PHE][y][WORD(x)];
+        if ((*phe & BIT(x)) && rng_bernoulli(&s->rng, s->p.f))
+            *phe &= (lat_word_t)~BIT(x);
+    }
+    return 1u + ev;
+}
+
+/* An MCS's updates with 8-bit words (AVR), as update() makes them: the
+ * pick spelled in bytes, and the moves and events counted in 16 bits
+ * (2L <= 65534 updates) and added to the 64-bit totals at the end. */
+static void mcs_updates8(sca_t *s)
+{
+    lat_t *lat = &s->lat;
+    const uint16_t cells = s->cells, mask = s->cell_mask, L = s->p.L;
+    const bool with_f = s->p.f != 0;
+    uint16_t k, moves = 0, flux = 0, leaving = 0;
+    for (k = cells; k; k--) {
+        uint16_t c;
+        uint8_t y = 0, b, wi;
+        const uint8_t *occ = lat->w[LAT_OCC][0];
+        do
+            c = (uint16_t)rng_next(&s->rng) & mask;
+        while (c >= cells);
+        if (c >= L) {
+            c -= L;
+            y = 1;
+            occ = lat->w[LAT_OCC][1];
+        }
+        wi = word8(c);
+        b = lat_bit_mask[c & 7u];
+        if (AJ_UNLIKELY(occ[wi] & b)) {
+            unsigned ev = occupied8(s, y, (int)c);
+            if (ev) {
+                moves++;
+                flux += (ev - 1u) & EV_FLUX;
+                leaving += (ev - 1u) >> 1;
+            }
+        } else if (with_f) {
+            uint8_t *phe = &lat->w[LAT_PHE][y][wi];
+            if ((*phe & b) && rng_bernoulli(&s->rng, s->p.f))
+                *phe &= (uint8_t)~b;
+        }
+    }
+    s->c.moves += moves;
+    s->c.flux_events += flux;
+    s->c.leaving_events += leaving;
+}
+#endif
+
 void sca_mcs_updates(sca_t *s)
 {
+#if LAT_WBITS == 8
+    mcs_updates8(s); /* from s->rng itself: the generator is a call there */
+#else
     rng_t r;
     unsigned k;
     for (k = 0; k < 4; k++)
@@ -367,6 +501,7 @@ void sca_mcs_updates(sca_t *s)
 #endif
     for (k = 0; k < 4; k++)
         s->rng.s[k] = r.s[k];
+#endif
 }
 
 void sca_mcs(sca_t *s)

@@ -293,8 +293,35 @@ UT_TEST(scans_equal_cell_by_cell_scans_at_the_largest_L)
     }
 }
 
+/* lat_ctz, lat_msb and lat_popcount, whatever the word's width, bit by bit:
+ * every byte's value, each at the bottom and (where the word is wider) at
+ * the top of a word. */
+UT_TEST(bit_counts_on_a_word_equal_bit_by_bit_counts)
+{
+    unsigned v, sh;
+    for (v = 1; v < 256u; v++)
+        for (sh = 0; sh + 8u <= LAT_WBITS; sh += LAT_WBITS - 8u) {
+            lat_word_t m = (lat_word_t)((lat_word_t)v << sh);
+            int lo = -1, hi = -1;
+            unsigned b, n = 0;
+            for (b = 0; b < LAT_WBITS; b++)
+                if ((m >> b) & 1u) {
+                    if (lo < 0)
+                        lo = (int)b;
+                    hi = (int)b;
+                    n++;
+                }
+            UT_EQ_INT(lat_ctz(m), lo);
+            UT_EQ_INT(lat_msb(m), hi);
+            UT_EQ(lat_popcount(m), n);
+            if (LAT_WBITS == 8)
+                break;
+        }
+}
+
 static const ut_case_t cases[] = {
     UT_CASE(clear_empties_every_plane_and_sets_L),
+    UT_CASE(bit_counts_on_a_word_equal_bit_by_bit_counts),
     UT_CASE(set_and_clr_touch_exactly_one_bit_at_word_boundaries),
     UT_CASE(clr_leaves_the_neighbouring_bits_of_a_full_word),
     UT_CASE(column_state_is_empty_right_left_or_both),
