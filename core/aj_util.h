@@ -91,6 +91,18 @@
 #endif
 #endif
 
+/* aj_shr3_u8(v): v >> 3 on a byte. avr-gcc widens it to a 16-bit shift
+ * loop; three single shifts on AVR. */
+AJ_HOT_INLINE uint8_t aj_shr3_u8(uint8_t v)
+{
+#if AJ_AVR_ASM
+    __asm__("lsr %0\n\tlsr %0\n\tlsr %0" : "+r"(v));
+    return v;
+#else
+    return (uint8_t)(v >> 3);
+#endif
+}
+
 /* ---- bit counts ------------------------------------------------------------ */
 
 /* AJ_BUILTIN_BITS_: the compiler's count-zeros builtins are used. */

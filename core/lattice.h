@@ -58,7 +58,16 @@ extern const uint8_t lat_bit_mask[8];
 #else
 #define LAT_BIT(x) ((lat_word_t)((lat_word_t)1 << ((unsigned)(x) % LAT_WBITS)))
 #endif
+#if LAT_WBITS == 8 && LAT_WORDS <= 256
+/* x / 8 in bytes (x < 2048): avr-gcc makes a loop of a 16-bit shift by 3. */
+AJ_HOT_INLINE uint8_t lat_word8_(unsigned x)
+{
+    return (uint8_t)((uint8_t)((uint8_t)(x >> 8) << 5) | aj_shr3_u8((uint8_t)x));
+}
+#define LAT_WORD(x) lat_word8_((unsigned)(x))
+#else
 #define LAT_WORD(x) ((unsigned)(x) / LAT_WBITS)
+#endif
 
 /* Bit counts on one word (aj_util.h gives them and their portable
  * fallbacks). lat_ctz: index of the lowest set bit; lat_msb: of the highest

@@ -159,8 +159,9 @@ static inline bool rng_ahead_pays(uint32_t n, uint32_t mask)
     return mask - n + 1u > (mask >> 3);
 }
 
-/* true with probability p / 2^31; consumes one output unless p is 0 or >= 1. */
-static inline bool rng_bernoulli(rng_t *r, prob_t p)
+/* true with probability p / 2^31; consumes one output unless p is 0 or >= 1
+ * (always inline: out of line on AVR, its call cost more than its work). */
+AJ_HOT_INLINE bool rng_bernoulli(rng_t *r, prob_t p)
 {
     if (p == 0)
         return false;

@@ -399,15 +399,18 @@ AJ_HOT_INLINE void mcs_acting(sca_t *s, rng_t *rp, bool ahead)
 #endif
 
 #if LAT_WBITS == 8
-/* The word of column x, x / 8 in bytes: avr-gcc makes a loop of a 16-bit
- * shift by 3. */
-static inline uint8_t word8(uint16_t x)
+/* Steps 3 and 4 of the move of the particle at (y, x) to (ty, tx), with
+ * 8-bit words (AVR): 1 + its events. Apart from occupied8, so that the
+ * picks that do not move (most, in a jam) do not pay for its registers. */
+AJ_NOINLINE static unsigned move8(sca_t *s, int y, int x, int ty, int tx, bool right)
 {
-#if LAT_WORDS <= 256
-    return (uint8_t)((uint8_t)((uint8_t)(x >> 8) << 5) | (uint8_t)((uint8_t)x >> 3));
-#else
-    return (uint8_t)(x / 8u);
-#endif
+    unsigned ev = move_events(s, y, x, ty, tx, right);
+    if (s->p.f) { /* step 4 for the cell the particle just left */
+        lat_word_t *phe = &s->lat.w[LAT_PHE][y][WORD(x)];
+        if ((*phe & BIT(x)) && rng_bernoulli(&s->rng, s->p.f))
+            *phe &= (lat_word_t)~BIT(x);
+    }
+    return 1u + ev;
 }
 
 /* Steps 2-4 for the picked cell (y, x), which holds a particle, with 8-bit
@@ -416,20 +419,13 @@ AJ_NOINLINE static unsigned occupied8(sca_t *s, int y, int x)
 {
     lat_t *lat = &s->lat;
     int ty, tx;
-    unsigned ev;
     bool right = (lat->w[LAT_DIR][y][WORD(x)] & BIT(x)) != 0;
     if (!sca_pick_target(lat->w[LAT_OCC][y], lat->w[LAT_OCC][1 - y], y, x, right ? 1 : -1,
                          s->p.L, &ty, &tx))
         return 0;
     if (!rng_bernoulli(&s->rng, (lat->w[LAT_PHE][ty][WORD(tx)] & BIT(tx)) ? s->p.Q : s->p.q))
         return 0;
-    ev = move_events(s, y, x, ty, tx, right);
-    if (s->p.f) { /* step 4 for the cell the particle just left */
-        lat_word_t *phe = &lat->w[LAT_PHE][y][WORD(x)];
-        if ((*phe & BIT(x)) && rng_bernoulli(&s->rng, s->p.f))
-            *phe &= (lat_word_t)~BIT(x);
-    }
-    return 1u + ev;
+    return move8(s, y, x, ty, tx, right);
 }
 
 /* An MCS's updates with 8-bit words (AVR), as update() makes them: the
@@ -453,7 +449,7 @@ static void mcs_updates8(sca_t *s)
             y = 1;
             occ = lat->w[LAT_OCC][1];
         }
-        wi = word8(c);
+        wi = LAT_WORD(c);
         b = lat_bit_mask[c & 7u];
         if (AJ_UNLIKELY(occ[wi] & b)) {
             unsigned ev = occupied8(s, y, (int)c);
