@@ -4,6 +4,7 @@
  * sca_state.c; the host's byte-per-cell mirror is made in sca_cells.c. */
 #include "sca.h"
 #include "sca_impl.h"
+#include <stddef.h>
 
 /* Word and bit of column x in a plane. */
 #define WORD(x) LAT_WORD(x)
@@ -428,6 +429,374 @@ AJ_NOINLINE static unsigned occupied8(sca_t *s, int y, int x)
     return move8(s, y, x, ty, tx, right);
 }
 
+#if AJ_AVR_ASM
+/* What sca_scan_avr_ reads and keeps (the offsets are the assembly's). */
+typedef struct {
+    uint16_t k;             /* 0: updates left in the MCS */
+    uint16_t cells;         /* 2: 2L */
+    uint16_t mask;          /* 4: the pick's mask */
+    uint16_t L;             /* 6 */
+    const uint8_t *occ0;    /* 8: lane 0's occupancy */
+    uint16_t lane1;         /* 10: bytes from lane 0's words to lane 1's */
+    uint16_t to_phe;        /* 12: bytes from a plane's word to LAT_PHE's */
+    prob_t f;               /* 14 */
+    uint8_t fmode;          /* 18: 0 f = 0, 1 draw for it, 2 f >= 1 (no draw) */
+    rng_t *rng;             /* 19: the generator (s->rng) */
+} sca_scan_t;
+typedef char sca_scan_layout_[offsetof(sca_scan_t, rng) == 19 ? 1 : -1];
+
+/* The updates of an MCS that need no more than the pick, in AVR assembly,
+ * with the generator's state in r2..r17 throughout: picks cells as update()
+ * does (rng_below_masked) and makes the updates of empty cells there (step
+ * 4: a draw and the pheromone's removal when f > 0), k of them at most,
+ * until a cell holds a particle. Returns that cell (its update counted in
+ * k) for the C below to make, or 0xFFFF when k is 0. The state goes back
+ * to ctx->rng at the end, so the C draws from it in between. Its draws:
+ *   xoshiro128** as in rng.c, the state update shared (the subroutine at
+ *   7) between the pick, which needs the output's low 16 bits alone
+ *   (rotl(5 s1, 7) 9 mod 2^16: bytes m3, m0 and a bit of m1 of m = 5 s1),
+ *   and step 4's Bernoulli draw, (u >> 1) < f on all 32 bits.
+ * The column's word is x / 8 spelled in bytes (x < 2048) and its bit
+ * 1 << (x % 8) made by three skips. Registers: Y the context, X k, Z the
+ * lattice's word, r22 the bit; r1 is 0 throughout (the rotations' carry
+ * adds it). */
+uint16_t sca_scan_avr_(sca_scan_t *ctx);
+__attribute__((naked, used)) uint16_t sca_scan_avr_(sca_scan_t *ctx __attribute__((unused)))
+{
+    __asm__ volatile(
+        "push r2\n\t"
+        "push r3\n\t"
+        "push r4\n\t"
+        "push r5\n\t"
+        "push r6\n\t"
+        "push r7\n\t"
+        "push r8\n\t"
+        "push r9\n\t"
+        "push r10\n\t"
+        "push r11\n\t"
+        "push r12\n\t"
+        "push r13\n\t"
+        "push r14\n\t"
+        "push r15\n\t"
+        "push r16\n\t"
+        "push r17\n\t"
+        "push r28\n\t"
+        "push r29\n\t"
+        "movw r28, r24\n\t"
+        "ldd r30, Y+19\n\t"
+        "ldd r31, Y+20\n\t"
+        "ld r2, Z+\n\t"
+        "ld r3, Z+\n\t"
+        "ld r4, Z+\n\t"
+        "ld r5, Z+\n\t"
+        "ld r6, Z+\n\t"
+        "ld r7, Z+\n\t"
+        "ld r8, Z+\n\t"
+        "ld r9, Z+\n\t"
+        "ld r10, Z+\n\t"
+        "ld r11, Z+\n\t"
+        "ld r12, Z+\n\t"
+        "ld r13, Z+\n\t"
+        "ld r14, Z+\n\t"
+        "ld r15, Z+\n\t"
+        "ld r16, Z+\n\t"
+        "ld r17, Z+\n\t"
+        "ldd r26, Y+0\n\t"
+        "ldd r27, Y+1\n\t"
+        "1:\n\t"
+        "mov r0, r26\n\t"
+        "or r0, r27\n\t"
+        "brne 2f\n\t"
+        "rjmp 9f\n\t"
+        "2:\n\t"
+        "movw r18, r6\n\t"
+        "movw r20, r8\n\t"
+        "lsl r18\n\t"
+        "rol r19\n\t"
+        "rol r20\n\t"
+        "rol r21\n\t"
+        "lsl r18\n\t"
+        "rol r19\n\t"
+        "rol r20\n\t"
+        "rol r21\n\t"
+        "add r18, r6\n\t"
+        "adc r19, r7\n\t"
+        "adc r20, r8\n\t"
+        "adc r21, r9\n\t"
+        "mov r24, r21\n\t"
+        "mov r25, r18\n\t"
+        "bst r19, 0\n\t"
+        "lsr r25\n\t"
+        "ror r24\n\t"
+        "bld r25, 7\n\t"
+        "movw r22, r24\n\t"
+        "lsl r22\n\t"
+        "rol r23\n\t"
+        "lsl r22\n\t"
+        "rol r23\n\t"
+        "lsl r22\n\t"
+        "rol r23\n\t"
+        "add r24, r22\n\t"
+        "adc r25, r23\n\t"
+        "rcall 7f\n\t"
+        "ldd r18, Y+4\n\t"
+        "ldd r19, Y+5\n\t"
+        "and r24, r18\n\t"
+        "and r25, r19\n\t"
+        "ldd r18, Y+2\n\t"
+        "ldd r19, Y+3\n\t"
+        "cp r24, r18\n\t"
+        "cpc r25, r19\n\t"
+        "brsh 2b\n\t"
+        "sbiw r26, 1\n\t"
+        "ldd r18, Y+6\n\t"
+        "ldd r19, Y+7\n\t"
+        "ldd r30, Y+8\n\t"
+        "ldd r31, Y+9\n\t"
+        "movw r20, r24\n\t"
+        "cp r24, r18\n\t"
+        "cpc r25, r19\n\t"
+        "brlo 3f\n\t"
+        "sub r20, r18\n\t"
+        "sbc r21, r19\n\t"
+        "ldd r18, Y+10\n\t"
+        "ldd r19, Y+11\n\t"
+        "add r30, r18\n\t"
+        "adc r31, r19\n\t"
+        "3:\n\t"
+        "mov r22, r20\n\t"
+        "lsr r22\n\t"
+        "lsr r22\n\t"
+        "lsr r22\n\t"
+        "mov r23, r21\n\t"
+        "swap r23\n\t"
+        "lsl r23\n\t"
+        "andi r23, 0xE0\n\t"
+        "or r22, r23\n\t"
+        "add r30, r22\n\t"
+        "adc r31, r1\n\t"
+        "ldi r22, 1\n\t"
+        "sbrc r20, 1\n\t"
+        "ldi r22, 4\n\t"
+        "sbrc r20, 0\n\t"
+        "lsl r22\n\t"
+        "sbrc r20, 2\n\t"
+        "swap r22\n\t"
+        "ld r23, Z\n\t"
+        "and r23, r22\n\t"
+        "breq 11f\n\t"
+        "rjmp 6f\n\t"
+        "11:\n\t"
+        "ldd r23, Y+18\n\t"
+        "tst r23\n\t"
+        "brne 12f\n\t"
+        "rjmp 1b\n\t"
+        "12:\n\t"
+        "ldd r18, Y+12\n\t"
+        "ldd r19, Y+13\n\t"
+        "add r30, r18\n\t"
+        "adc r31, r19\n\t"
+        "ld r18, Z\n\t"
+        "and r18, r22\n\t"
+        "brne 13f\n\t"
+        "rjmp 1b\n\t"
+        "13:\n\t"
+        "cpi r23, 2\n\t"
+        "breq 5f\n\t"
+        "movw r18, r6\n\t"
+        "movw r20, r8\n\t"
+        "lsl r18\n\t"
+        "rol r19\n\t"
+        "rol r20\n\t"
+        "rol r21\n\t"
+        "lsl r18\n\t"
+        "rol r19\n\t"
+        "rol r20\n\t"
+        "rol r21\n\t"
+        "add r18, r6\n\t"
+        "adc r19, r7\n\t"
+        "adc r20, r8\n\t"
+        "adc r21, r9\n\t"
+        "mov r24, r21\n\t"
+        "mov r25, r18\n\t"
+        "mov r23, r19\n\t"
+        "mov r0, r20\n\t"
+        "bst r24, 0\n\t"
+        "lsr r0\n\t"
+        "ror r23\n\t"
+        "ror r25\n\t"
+        "ror r24\n\t"
+        "bld r0, 7\n\t"
+        "movw r18, r24\n\t"
+        "mov r20, r23\n\t"
+        "mov r21, r0\n\t"
+        "lsl r18\n\t"
+        "rol r19\n\t"
+        "rol r20\n\t"
+        "rol r21\n\t"
+        "lsl r18\n\t"
+        "rol r19\n\t"
+        "rol r20\n\t"
+        "rol r21\n\t"
+        "lsl r18\n\t"
+        "rol r19\n\t"
+        "rol r20\n\t"
+        "rol r21\n\t"
+        "add r18, r24\n\t"
+        "adc r19, r25\n\t"
+        "adc r20, r23\n\t"
+        "adc r21, r0\n\t"
+        "lsr r21\n\t"
+        "ror r20\n\t"
+        "ror r19\n\t"
+        "ror r18\n\t"
+        "ldd r24, Y+14\n\t"
+        "ldd r25, Y+15\n\t"
+        "ldd r23, Y+16\n\t"
+        "ldd r0, Y+17\n\t"
+        "clt\n\t"
+        "cp r18, r24\n\t"
+        "cpc r19, r25\n\t"
+        "cpc r20, r23\n\t"
+        "cpc r21, r0\n\t"
+        "brsh 4f\n\t"
+        "set\n\t"
+        "4:\n\t"
+        "rcall 7f\n\t"
+        "brts 5f\n\t"
+        "rjmp 1b\n\t"
+        "5:\n\t"
+        "ld r18, Z\n\t"
+        "com r22\n\t"
+        "and r18, r22\n\t"
+        "st Z, r18\n\t"
+        "rjmp 1b\n\t"
+        "7:\n\t"
+        "mov r19, r6\n\t"
+        "mov r20, r7\n\t"
+        "mov r21, r8\n\t"
+        "lsl r19\n\t"
+        "rol r20\n\t"
+        "rol r21\n\t"
+        "eor r10, r2\n\t"
+        "eor r11, r3\n\t"
+        "eor r12, r4\n\t"
+        "eor r13, r5\n\t"
+        "eor r14, r6\n\t"
+        "eor r15, r7\n\t"
+        "eor r16, r8\n\t"
+        "eor r17, r9\n\t"
+        "eor r6, r10\n\t"
+        "eor r7, r11\n\t"
+        "eor r8, r12\n\t"
+        "eor r9, r13\n\t"
+        "eor r2, r14\n\t"
+        "eor r3, r15\n\t"
+        "eor r4, r16\n\t"
+        "eor r5, r17\n\t"
+        "eor r11, r19\n\t"
+        "eor r12, r20\n\t"
+        "eor r13, r21\n\t"
+        "mov r0, r17\n\t"
+        "mov r17, r16\n\t"
+        "mov r16, r15\n\t"
+        "mov r15, r14\n\t"
+        "mov r14, r0\n\t"
+        "lsl r14\n\t"
+        "rol r15\n\t"
+        "rol r16\n\t"
+        "rol r17\n\t"
+        "adc r14, r1\n\t"
+        "lsl r14\n\t"
+        "rol r15\n\t"
+        "rol r16\n\t"
+        "rol r17\n\t"
+        "adc r14, r1\n\t"
+        "lsl r14\n\t"
+        "rol r15\n\t"
+        "rol r16\n\t"
+        "rol r17\n\t"
+        "adc r14, r1\n\t"
+        "ret\n\t"
+        "9:\n\t"
+        "ldi r24, 0xFF\n\t"
+        "ldi r25, 0xFF\n\t"
+        "6:\n\t"
+        "std Y+0, r26\n\t"
+        "std Y+1, r27\n\t"
+        "ldd r30, Y+19\n\t"
+        "ldd r31, Y+20\n\t"
+        "st Z+, r2\n\t"
+        "st Z+, r3\n\t"
+        "st Z+, r4\n\t"
+        "st Z+, r5\n\t"
+        "st Z+, r6\n\t"
+        "st Z+, r7\n\t"
+        "st Z+, r8\n\t"
+        "st Z+, r9\n\t"
+        "st Z+, r10\n\t"
+        "st Z+, r11\n\t"
+        "st Z+, r12\n\t"
+        "st Z+, r13\n\t"
+        "st Z+, r14\n\t"
+        "st Z+, r15\n\t"
+        "st Z+, r16\n\t"
+        "st Z+, r17\n\t"
+        "clr r1\n\t"
+        "pop r29\n\t"
+        "pop r28\n\t"
+        "pop r17\n\t"
+        "pop r16\n\t"
+        "pop r15\n\t"
+        "pop r14\n\t"
+        "pop r13\n\t"
+        "pop r12\n\t"
+        "pop r11\n\t"
+        "pop r10\n\t"
+        "pop r9\n\t"
+        "pop r8\n\t"
+        "pop r7\n\t"
+        "pop r6\n\t"
+        "pop r5\n\t"
+        "pop r4\n\t"
+        "pop r3\n\t"
+        "pop r2\n\t"
+        "ret\n\t"
+    );
+}
+
+/* An MCS's updates with 8-bit words on AVR: the assembly above up to each
+ * pick of a particle, occupied8 for it; the moves and events counted in 16
+ * bits (2L <= 65534 updates) and added to the 64-bit totals at the end. */
+static void mcs_updates8(sca_t *s)
+{
+    lat_t *lat = &s->lat;
+    const uint16_t L = s->p.L;
+    uint16_t moves = 0, flux = 0, leaving = 0, c;
+    sca_scan_t sc;
+    sc.k = s->cells;
+    sc.cells = s->cells;
+    sc.mask = s->cell_mask;
+    sc.L = L;
+    sc.occ0 = lat->w[LAT_OCC][0];
+    sc.lane1 = (uint16_t)(lat->w[LAT_OCC][1] - lat->w[LAT_OCC][0]);
+    sc.to_phe = (uint16_t)(lat->w[LAT_PHE][0] - lat->w[LAT_OCC][0]);
+    sc.f = s->p.f;
+    sc.fmode = (uint8_t)(s->p.f == 0 ? 0 : s->p.f >= RNG_PROB_ONE ? 2 : 1);
+    sc.rng = &s->rng;
+    while ((c = sca_scan_avr_(&sc)) != 0xFFFFu) {
+        unsigned ev = c >= L ? occupied8(s, 1, (int)(c - L)) : occupied8(s, 0, (int)c);
+        if (ev) {
+            moves++;
+            flux += (ev - 1u) & EV_FLUX;
+            leaving += (ev - 1u) >> 1;
+        }
+    }
+    s->c.moves += moves;
+    s->c.flux_events += flux;
+    s->c.leaving_events += leaving;
+}
+#else
 /* An MCS's updates with 8-bit words (AVR), as update() makes them: the
  * pick spelled in bytes, and the moves and events counted in 16 bits
  * (2L <= 65534 updates) and added to the 64-bit totals at the end. */
@@ -468,6 +837,7 @@ static void mcs_updates8(sca_t *s)
     s->c.flux_events += flux;
     s->c.leaving_events += leaving;
 }
+#endif
 #endif
 
 void sca_mcs_updates(sca_t *s)

@@ -5,7 +5,9 @@
  *   rho = 0.3, f = 0.3: jammed (J = 0 after the burn-in, a PBC of 52 to 63
  *   particles over the timed MCS, seed 1).
  * Prints one line per point:
- *   bench rho=0.075 f=0 updates=100000 cycles=123456789
+ *   bench rho=0.075 f=0 updates=100000 cycles=123456789 n=5 moves=71234
+ * (n: the PBC's particles at the end; moves: those of the timed MCS, the
+ * same on every board and on the host: antjam sca --burn 300 --mcs 100).
  * Under QEMU -icount shift=0 (one virtual ns per instruction) the timers
  * count virtual time; the "calib" line times a loop of known length (2
  * instructions per turn) so the host can turn the timer's units into
@@ -62,7 +64,7 @@ static void calibrate(const aj_out_t *o)
 static void point(const aj_out_t *o, const char *rho, uint16_t N, const char *f, prob_t fp)
 {
     sca_params_t p;
-    uint64_t t0, t1;
+    uint64_t t0, t1, moves;
     unsigned k;
     sca_params_default(&p);
     p.N = N;
@@ -70,17 +72,20 @@ static void point(const aj_out_t *o, const char *rho, uint16_t N, const char *f,
     sca_init(&sim, &p);
     for (k = 0; k < BURN_MCS; k++)
         sca_mcs(&sim);
+    moves = sim.c.moves;
     t0 = port_cycles();
     for (k = 0; k < BENCH_MCS; k++)
         sca_mcs(&sim);
     t1 = port_cycles();
+    moves = sim.c.moves - moves;
     fmt_str(o, "bench rho=");
     fmt_str(o, rho);
     fmt_str(o, " f=");
     fmt_str(o, f);
     put_kv(o, "updates", (uint64_t)BENCH_MCS * sim.cells);
     put_kv(o, "cycles", t1 - t0);
-    put_kv(o, "n", sim.n_now); /* the PBC's particles at the end */
+    put_kv(o, "n", sim.n_now);    /* the PBC's particles at the end */
+    put_kv(o, "moves", moves);    /* the same on every board (bench_boards.sh) */
     fmt_char(o, '\n');
 }
 
