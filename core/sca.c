@@ -442,26 +442,28 @@ typedef struct {
     prob_t f;               /* 14 */
     uint8_t fmode;          /* 18: 0 f = 0, 1 draw for it, 2 f >= 1 (no draw) */
     rng_t *rng;             /* 19: the generator (s->rng) */
+    sca_t *s;               /* the state, for sca_scan_hit_ */
+    uint16_t moves, flux, leaving; /* what sca_scan_hit_ counted */
 } sca_scan_t;
 typedef char sca_scan_layout_[offsetof(sca_scan_t, rng) == 19 ? 1 : -1];
 
-/* The updates of an MCS that need no more than the pick, in AVR assembly,
- * with the generator's state in r2..r17 throughout: picks cells as update()
- * does (rng_below_masked) and makes the updates of empty cells there (step
- * 4: a draw and the pheromone's removal when f > 0), k of them at most,
- * until a cell holds a particle. Returns that cell (its update counted in
- * k) for the C below to make, or 0xFFFF when k is 0. The state goes back
- * to ctx->rng at the end, so the C draws from it in between. Its draws:
+/* The updates of an MCS, ctx->k of them, in AVR assembly with the
+ * generator's state in r2..r17 throughout: picks cells as update() does
+ * (rng_below_masked), makes the updates of empty cells itself (step 4: a
+ * draw and the pheromone's removal when f > 0), and calls sca_scan_hit_
+ * (C) for each cell that holds a particle, with the state stored in
+ * ctx->rng around the call, so the C draws from it. Its draws:
  *   xoshiro128** as in rng.c, the state update shared (the subroutine at
  *   7) between the pick, which needs the output's low 16 bits alone
  *   (rotl(5 s1, 7) 9 mod 2^16: bytes m3, m0 and a bit of m1 of m = 5 s1),
  *   and step 4's Bernoulli draw, (u >> 1) < f on all 32 bits.
  * The column's word is x / 8 spelled in bytes (x < 2048) and its bit
- * 1 << (x % 8) made by three skips. Registers: Y the context, X k, Z the
- * lattice's word, r22 the bit; r1 is 0 throughout (the rotations' carry
- * adds it). */
-uint16_t sca_scan_avr_(sca_scan_t *ctx);
-__attribute__((naked, used)) uint16_t sca_scan_avr_(sca_scan_t *ctx __attribute__((unused)))
+ * 1 << (x % 8) made by three skips. Registers: Y the context (kept by the
+ * C called), X k, Z the lattice's word, r22 the bit; r1 is 0 throughout
+ * (the rotations' carry adds it). */
+void sca_scan_hit_(sca_scan_t *sc, uint16_t c);
+void sca_scan_avr_(sca_scan_t *ctx);
+__attribute__((naked, used)) void sca_scan_avr_(sca_scan_t *ctx __attribute__((unused)))
 {
     __asm__ volatile(
         "push r2\n\t"
@@ -483,24 +485,7 @@ __attribute__((naked, used)) uint16_t sca_scan_avr_(sca_scan_t *ctx __attribute_
         "push r28\n\t"
         "push r29\n\t"
         "movw r28, r24\n\t"
-        "ldd r30, Y+19\n\t"
-        "ldd r31, Y+20\n\t"
-        "ld r2, Z+\n\t"
-        "ld r3, Z+\n\t"
-        "ld r4, Z+\n\t"
-        "ld r5, Z+\n\t"
-        "ld r6, Z+\n\t"
-        "ld r7, Z+\n\t"
-        "ld r8, Z+\n\t"
-        "ld r9, Z+\n\t"
-        "ld r10, Z+\n\t"
-        "ld r11, Z+\n\t"
-        "ld r12, Z+\n\t"
-        "ld r13, Z+\n\t"
-        "ld r14, Z+\n\t"
-        "ld r15, Z+\n\t"
-        "ld r16, Z+\n\t"
-        "ld r17, Z+\n\t"
+        "rcall 20f\n\t"
         "ldd r26, Y+0\n\t"
         "ldd r27, Y+1\n\t"
         "1:\n\t"
@@ -585,7 +570,7 @@ __attribute__((naked, used)) uint16_t sca_scan_avr_(sca_scan_t *ctx __attribute_
         "ld r23, Z\n\t"
         "and r23, r22\n\t"
         "breq 11f\n\t"
-        "rjmp 6f\n\t"
+        "rjmp 10f\n\t"
         "11:\n\t"
         "ldd r23, Y+18\n\t"
         "tst r23\n\t"
@@ -671,6 +656,17 @@ __attribute__((naked, used)) uint16_t sca_scan_avr_(sca_scan_t *ctx __attribute_
         "and r18, r22\n\t"
         "st Z, r18\n\t"
         "rjmp 1b\n\t"
+        "10:\n\t"
+        "std Y+0, r26\n\t"
+        "std Y+1, r27\n\t"
+        "rcall 21f\n\t"
+        "movw r22, r24\n\t"
+        "movw r24, r28\n\t"
+        "call sca_scan_hit_\n\t"
+        "rcall 20f\n\t"
+        "ldd r26, Y+0\n\t"
+        "ldd r27, Y+1\n\t"
+        "rjmp 1b\n\t"
         "7:\n\t"
         "mov r19, r6\n\t"
         "mov r20, r7\n\t"
@@ -719,29 +715,9 @@ __attribute__((naked, used)) uint16_t sca_scan_avr_(sca_scan_t *ctx __attribute_
         "adc r14, r1\n\t"
         "ret\n\t"
         "9:\n\t"
-        "ldi r24, 0xFF\n\t"
-        "ldi r25, 0xFF\n\t"
-        "6:\n\t"
         "std Y+0, r26\n\t"
         "std Y+1, r27\n\t"
-        "ldd r30, Y+19\n\t"
-        "ldd r31, Y+20\n\t"
-        "st Z+, r2\n\t"
-        "st Z+, r3\n\t"
-        "st Z+, r4\n\t"
-        "st Z+, r5\n\t"
-        "st Z+, r6\n\t"
-        "st Z+, r7\n\t"
-        "st Z+, r8\n\t"
-        "st Z+, r9\n\t"
-        "st Z+, r10\n\t"
-        "st Z+, r11\n\t"
-        "st Z+, r12\n\t"
-        "st Z+, r13\n\t"
-        "st Z+, r14\n\t"
-        "st Z+, r15\n\t"
-        "st Z+, r16\n\t"
-        "st Z+, r17\n\t"
+        "rcall 21f\n\t"
         "clr r1\n\t"
         "pop r29\n\t"
         "pop r28\n\t"
@@ -762,39 +738,87 @@ __attribute__((naked, used)) uint16_t sca_scan_avr_(sca_scan_t *ctx __attribute_
         "pop r3\n\t"
         "pop r2\n\t"
         "ret\n\t"
+        "20:\n\t"
+        "ldd r30, Y+19\n\t"
+        "ldd r31, Y+20\n\t"
+        "ld r2, Z+\n\t"
+        "ld r3, Z+\n\t"
+        "ld r4, Z+\n\t"
+        "ld r5, Z+\n\t"
+        "ld r6, Z+\n\t"
+        "ld r7, Z+\n\t"
+        "ld r8, Z+\n\t"
+        "ld r9, Z+\n\t"
+        "ld r10, Z+\n\t"
+        "ld r11, Z+\n\t"
+        "ld r12, Z+\n\t"
+        "ld r13, Z+\n\t"
+        "ld r14, Z+\n\t"
+        "ld r15, Z+\n\t"
+        "ld r16, Z+\n\t"
+        "ld r17, Z+\n\t"
+        "ret\n\t"
+        "21:\n\t"
+        "ldd r30, Y+19\n\t"
+        "ldd r31, Y+20\n\t"
+        "st Z+, r2\n\t"
+        "st Z+, r3\n\t"
+        "st Z+, r4\n\t"
+        "st Z+, r5\n\t"
+        "st Z+, r6\n\t"
+        "st Z+, r7\n\t"
+        "st Z+, r8\n\t"
+        "st Z+, r9\n\t"
+        "st Z+, r10\n\t"
+        "st Z+, r11\n\t"
+        "st Z+, r12\n\t"
+        "st Z+, r13\n\t"
+        "st Z+, r14\n\t"
+        "st Z+, r15\n\t"
+        "st Z+, r16\n\t"
+        "st Z+, r17\n\t"
+        "ret\n\t"
     );
 }
 
-/* An MCS's updates with 8-bit words on AVR: the assembly above up to each
- * pick of a particle, occupied8 for it; the moves and events counted in 16
- * bits (2L <= 65534 updates) and added to the 64-bit totals at the end. */
+/* The update of a picked cell c that holds a particle, called from
+ * sca_scan_avr_ (the generator's state in s->rng meanwhile): occupied8, its
+ * move and events counted in 16 bits (2L <= 65534 updates). */
+__attribute__((used)) void sca_scan_hit_(sca_scan_t *sc, uint16_t c)
+{
+    sca_t *s = sc->s;
+    uint16_t L = s->p.L;
+    unsigned ev = c >= L ? occupied8(s, 1, (int)(c - L)) : occupied8(s, 0, (int)c);
+    if (ev) {
+        sc->moves++;
+        sc->flux += (ev - 1u) & EV_FLUX;
+        sc->leaving += (ev - 1u) >> 1;
+    }
+}
+
+/* An MCS's updates with 8-bit words on AVR: the assembly above, calling
+ * sca_scan_hit_ for each particle picked; the moves and events added to
+ * the 64-bit totals at the end. */
 static void mcs_updates8(sca_t *s)
 {
     lat_t *lat = &s->lat;
-    const uint16_t L = s->p.L;
-    uint16_t moves = 0, flux = 0, leaving = 0, c;
     sca_scan_t sc;
     sc.k = s->cells;
     sc.cells = s->cells;
     sc.mask = s->cell_mask;
-    sc.L = L;
+    sc.L = s->p.L;
     sc.occ0 = lat->w[LAT_OCC][0];
     sc.lane1 = (uint16_t)(lat->w[LAT_OCC][1] - lat->w[LAT_OCC][0]);
     sc.to_phe = (uint16_t)(lat->w[LAT_PHE][0] - lat->w[LAT_OCC][0]);
     sc.f = s->p.f;
     sc.fmode = (uint8_t)(s->p.f == 0 ? 0 : s->p.f >= RNG_PROB_ONE ? 2 : 1);
     sc.rng = &s->rng;
-    while ((c = sca_scan_avr_(&sc)) != 0xFFFFu) {
-        unsigned ev = c >= L ? occupied8(s, 1, (int)(c - L)) : occupied8(s, 0, (int)c);
-        if (ev) {
-            moves++;
-            flux += (ev - 1u) & EV_FLUX;
-            leaving += (ev - 1u) >> 1;
-        }
-    }
-    s->c.moves += moves;
-    s->c.flux_events += flux;
-    s->c.leaving_events += leaving;
+    sc.s = s;
+    sc.moves = sc.flux = sc.leaving = 0;
+    sca_scan_avr_(&sc);
+    s->c.moves += sc.moves;
+    s->c.flux_events += sc.flux;
+    s->c.leaving_events += sc.leaving;
 }
 #else
 /* An MCS's updates with 8-bit words (AVR), as update() makes them: the
