@@ -28,18 +28,19 @@ static bool quiet8(const sca_t *s, int lo)
 {
     const uint8_t *a = s->lat.w[LAT_OCC][0], *b = s->lat.w[LAT_OCC][1];
     unsigned base = (unsigned)(lo - 4), wb = base / 8u, j = base % 8u;
-    uint32_t col, both;
+    uint16_t col, both;
     uint8_t win, two;
     if (lo < 4 || (base + 9u) / 8u >= LAT_WORDS)
         return false;
-    col = (uint32_t)(uint8_t)(a[wb] | b[wb]) | (uint32_t)(uint8_t)(a[wb + 1u] | b[wb + 1u]) << 8;
-    both = (uint32_t)(uint8_t)(a[wb] & b[wb]) | (uint32_t)(uint8_t)(a[wb + 1u] & b[wb + 1u]) << 8;
-    if (j > 6u) { /* column lo + 5 is in the third word */
-        col |= (uint32_t)(uint8_t)(a[wb + 2u] | b[wb + 2u]) << 16;
-        both |= (uint32_t)(uint8_t)(a[wb + 2u] & b[wb + 2u]) << 16;
+    if (j == 7u) { /* column base is bit 7 of its word, lo + 5 in the third */
+        col = (uint16_t)(((uint16_t)(a[wb + 1u] | b[wb + 1u]) << 1) |
+                         ((uint16_t)(a[wb + 2u] | b[wb + 2u]) << 9) | ((a[wb] | b[wb]) >> 7));
+        both = (uint16_t)(((uint16_t)(a[wb + 1u] & b[wb + 1u]) << 1) |
+                          ((uint16_t)(a[wb + 2u] & b[wb + 2u]) << 9) | ((a[wb] & b[wb]) >> 7));
+    } else {
+        col = (uint16_t)((uint16_t)(a[wb] | b[wb]) | ((uint16_t)(a[wb + 1u] | b[wb + 1u]) << 8)) >> j;
+        both = (uint16_t)((uint16_t)(a[wb] & b[wb]) | ((uint16_t)(a[wb + 1u] & b[wb + 1u]) << 8)) >> j;
     }
-    col >>= j;
-    both >>= j;
     win = (uint8_t)((col >> 2) & 63u);
     two = (uint8_t)((both >> 2) & 63u);
     if (!(win & (win - 1u)) && !two)
@@ -415,8 +416,9 @@ AJ_NOINLINE static unsigned move8(sca_t *s, int y, int x, int ty, int tx, bool r
 }
 
 /* Steps 2-4 for the picked cell (y, x), which holds a particle, with 8-bit
- * words (AVR): 1 + its events when the particle moved, else 0. */
-AJ_NOINLINE static unsigned occupied8(sca_t *s, int y, int x)
+ * words (AVR): 1 + its events when the particle moved, else 0. drawn: the
+ * move's draw was made and succeeded (sca_scan_avr_), make the move. */
+AJ_NOINLINE static unsigned occupied8(sca_t *s, int y, int x, bool drawn)
 {
     lat_t *lat = &s->lat;
     int ty, tx;
@@ -424,7 +426,8 @@ AJ_NOINLINE static unsigned occupied8(sca_t *s, int y, int x)
     if (!sca_pick_target(lat->w[LAT_OCC][y], lat->w[LAT_OCC][1 - y], y, x, right ? 1 : -1,
                          s->p.L, &ty, &tx))
         return 0;
-    if (!rng_bernoulli(&s->rng, (lat->w[LAT_PHE][ty][WORD(tx)] & BIT(tx)) ? s->p.Q : s->p.q))
+    if (!drawn &&
+        !rng_bernoulli(&s->rng, (lat->w[LAT_PHE][ty][WORD(tx)] & BIT(tx)) ? s->p.Q : s->p.q))
         return 0;
     return move8(s, y, x, ty, tx, right);
 }
@@ -442,10 +445,16 @@ typedef struct {
     prob_t f;               /* 14 */
     uint8_t fmode;          /* 18: 0 f = 0, 1 draw for it, 2 f >= 1 (no draw) */
     rng_t *rng;             /* 19: the generator (s->rng) */
+    prob_t Q, q;            /* 21, 25 */
+    uint16_t to_dir;        /* 29: bytes from LAT_OCC's word to LAT_DIR's */
+    uint16_t L1;            /* 31: L - 1 */
+    uint16_t c;             /* 33: the cell of the particle picked */
+    uint8_t drawn;          /* 35: its move drawn for, and to be made */
+    uint8_t fast;           /* 36: 0 < q, Q < 1: the target and draw in assembly */
     sca_t *s;               /* the state, for sca_scan_hit_ */
-    uint16_t moves, flux, leaving; /* what sca_scan_hit_ counted */
+    uint16_t moves, flux, leaving; /* what it counted */
 } sca_scan_t;
-typedef char sca_scan_layout_[offsetof(sca_scan_t, rng) == 19 ? 1 : -1];
+typedef char sca_scan_layout_[offsetof(sca_scan_t, fast) == 36 ? 1 : -1];
 
 /* The updates of an MCS, ctx->k of them, in AVR assembly with the
  * generator's state in r2..r17 throughout: picks cells as update() does
@@ -466,6 +475,7 @@ void sca_scan_avr_(sca_scan_t *ctx);
 __attribute__((naked, used)) void sca_scan_avr_(sca_scan_t *ctx __attribute__((unused)))
 {
     __asm__ volatile(
+        /* save the registers the C keeps, Y = ctx, the state in (20), X = k */
         "push r2\n\t"
         "push r3\n\t"
         "push r4\n\t"
@@ -488,6 +498,7 @@ __attribute__((naked, used)) void sca_scan_avr_(sca_scan_t *ctx __attribute__((u
         "rcall 20f\n\t"
         "ldd r26, Y+0\n\t"
         "ldd r27, Y+1\n\t"
+        /* 1: an update, while k > 0; 2: the pick's draw, low 16 bits in r24:r25 */
         "1:\n\t"
         "mov r0, r26\n\t"
         "or r0, r27\n\t"
@@ -524,6 +535,7 @@ __attribute__((naked, used)) void sca_scan_avr_(sca_scan_t *ctx __attribute__((u
         "add r24, r22\n\t"
         "adc r25, r23\n\t"
         "rcall 7f\n\t"
+        /* c = draw & mask, redrawn while >= 2L; then lane and column x (r20:r21), Z = the occupancy word, r22 = the bit */
         "ldd r18, Y+4\n\t"
         "ldd r19, Y+5\n\t"
         "and r24, r18\n\t"
@@ -572,6 +584,7 @@ __attribute__((naked, used)) void sca_scan_avr_(sca_scan_t *ctx __attribute__((u
         "breq 11f\n\t"
         "rjmp 10f\n\t"
         "11:\n\t"
+        /* an empty cell: step 4 when f > 0 and it holds pheromone (fmode 2: f >= 1, no draw) */
         "ldd r23, Y+18\n\t"
         "tst r23\n\t"
         "brne 12f\n\t"
@@ -588,6 +601,143 @@ __attribute__((naked, used)) void sca_scan_avr_(sca_scan_t *ctx __attribute__((u
         "13:\n\t"
         "cpi r23, 2\n\t"
         "breq 5f\n\t"
+        "std Y+0, r26\n\t"
+        "std Y+1, r27\n\t"
+        "movw r26, r28\n\t"
+        "adiw r26, 14\n\t"
+        "rcall 50f\n\t"
+        "ldd r26, Y+0\n\t"
+        "ldd r27, Y+1\n\t"
+        "brts 5f\n\t"
+        "rjmp 1b\n\t"
+        "5:\n\t"
+        "ld r18, Z\n\t"
+        "com r22\n\t"
+        "and r18, r22\n\t"
+        "st Z, r18\n\t"
+        "rjmp 1b\n\t"
+        /* 10: a particle. At a word's edge, at x = L - 1, or with Q or q 0 or 1 (fast = 0): all of it in C (sca_scan_hit_, drawn = 0) */
+        "10:\n\t"
+        "std Y+0, r26\n\t"
+        "std Y+1, r27\n\t"
+        "std Y+33, r24\n\t"
+        "std Y+34, r25\n\t"
+        "ldd r18, Y+36\n\t"
+        "tst r18\n\t"
+        "breq 30f\n\t"
+        "cpi r22, 1\n\t"
+        "breq 30f\n\t"
+        "cpi r22, 0x80\n\t"
+        "breq 30f\n\t"
+        "ldd r18, Y+31\n\t"
+        "ldd r19, Y+32\n\t"
+        "cp r20, r18\n\t"
+        "cpc r21, r19\n\t"
+        "brne 34f\n\t"
+        "30:\n\t"
+        "std Y+35, r1\n\t"
+        "rcall 21f\n\t"
+        "movw r22, r24\n\t"
+        "movw r24, r28\n\t"
+        "call sca_scan_hit_\n\t"
+        "rcall 20f\n\t"
+        "ldd r26, Y+0\n\t"
+        "ldd r27, Y+1\n\t"
+        "rjmp 1b\n\t"
+        "34:\n\t"
+        /* r23 = its lane's word, X = the other lane's word and r21 its byte, r0 = the direction word */
+        "ld r23, Z\n\t"
+        "movw r26, r30\n\t"
+        "ldd r18, Y+10\n\t"
+        "ldd r19, Y+11\n\t"
+        "ldd r20, Y+6\n\t"
+        "ldd r21, Y+7\n\t"
+        "cp r24, r20\n\t"
+        "cpc r25, r21\n\t"
+        "brsh 31f\n\t"
+        "add r26, r18\n\t"
+        "adc r27, r19\n\t"
+        "rjmp 32f\n\t"
+        "31:\n\t"
+        "sub r26, r18\n\t"
+        "sbc r27, r19\n\t"
+        "32:\n\t"
+        "ld r21, X\n\t"
+        "ldd r18, Y+29\n\t"
+        "ldd r19, Y+30\n\t"
+        "add r30, r18\n\t"
+        "adc r31, r19\n\t"
+        "ld r0, Z\n\t"
+        "sub r30, r18\n\t"
+        "sbc r31, r19\n\t"
+        /* r19 = the forward column's bit, r20 = the backward one's (x + d, x - d) */
+        "mov r19, r22\n\t"
+        "lsl r19\n\t"
+        "mov r20, r22\n\t"
+        "lsr r20\n\t"
+        "and r0, r22\n\t"
+        "brne 33f\n\t"
+        "mov r18, r19\n\t"
+        "mov r19, r20\n\t"
+        "mov r20, r18\n\t"
+        "33:\n\t"
+        /* step 2's candidates in order: the first free one is the target, Z its word, r19 its bit */
+        "mov r0, r23\n\t"
+        "and r0, r19\n\t"
+        "breq 45f\n\t"
+        "mov r0, r21\n\t"
+        "and r0, r19\n\t"
+        "breq 41f\n\t"
+        "mov r0, r21\n\t"
+        "and r0, r22\n\t"
+        "breq 42f\n\t"
+        "mov r0, r21\n\t"
+        "and r0, r20\n\t"
+        "breq 43f\n\t"
+        "mov r0, r23\n\t"
+        "and r0, r20\n\t"
+        "breq 44f\n\t"
+        "rjmp 39f\n\t"
+        "41:\n\t"
+        "movw r30, r26\n\t"
+        "rjmp 45f\n\t"
+        "42:\n\t"
+        "movw r30, r26\n\t"
+        "mov r19, r22\n\t"
+        "rjmp 45f\n\t"
+        "43:\n\t"
+        "movw r30, r26\n\t"
+        "44:\n\t"
+        "mov r19, r20\n\t"
+        /* 45: the move's draw, with Q if the target holds pheromone, else q; the move in C (sca_scan_hit_ with drawn = 1) */
+        "45:\n\t"
+        "ldd r20, Y+12\n\t"
+        "ldd r21, Y+13\n\t"
+        "add r30, r20\n\t"
+        "adc r31, r21\n\t"
+        "ld r0, Z\n\t"
+        "movw r26, r28\n\t"
+        "adiw r26, 21\n\t"
+        "and r0, r19\n\t"
+        "brne 46f\n\t"
+        "adiw r26, 4\n\t"
+        "46:\n\t"
+        "rcall 50f\n\t"
+        "brtc 39f\n\t"
+        "ldi r18, 1\n\t"
+        "std Y+35, r18\n\t"
+        "rcall 21f\n\t"
+        "ldd r22, Y+33\n\t"
+        "ldd r23, Y+34\n\t"
+        "movw r24, r28\n\t"
+        "call sca_scan_hit_\n\t"
+        "rcall 20f\n\t"
+        "39:\n\t"
+        "ldd r26, Y+0\n\t"
+        "ldd r27, Y+1\n\t"
+        "rjmp 1b\n\t"
+        /* 50: a Bernoulli draw, p at X: T = (u >> 1) < p, then the state's step */
+        "50:\n\t"
         "movw r18, r6\n\t"
         "movw r20, r8\n\t"
         "lsl r18\n\t"
@@ -635,38 +785,18 @@ __attribute__((naked, used)) void sca_scan_avr_(sca_scan_t *ctx __attribute__((u
         "ror r20\n\t"
         "ror r19\n\t"
         "ror r18\n\t"
-        "ldd r24, Y+14\n\t"
-        "ldd r25, Y+15\n\t"
-        "ldd r23, Y+16\n\t"
-        "ldd r0, Y+17\n\t"
+        "ld r24, X+\n\t"
+        "ld r25, X+\n\t"
+        "ld r23, X+\n\t"
+        "ld r0, X\n\t"
         "clt\n\t"
         "cp r18, r24\n\t"
         "cpc r19, r25\n\t"
         "cpc r20, r23\n\t"
         "cpc r21, r0\n\t"
-        "brsh 4f\n\t"
+        "brsh 7f\n\t"
         "set\n\t"
-        "4:\n\t"
-        "rcall 7f\n\t"
-        "brts 5f\n\t"
-        "rjmp 1b\n\t"
-        "5:\n\t"
-        "ld r18, Z\n\t"
-        "com r22\n\t"
-        "and r18, r22\n\t"
-        "st Z, r18\n\t"
-        "rjmp 1b\n\t"
-        "10:\n\t"
-        "std Y+0, r26\n\t"
-        "std Y+1, r27\n\t"
-        "rcall 21f\n\t"
-        "movw r22, r24\n\t"
-        "movw r24, r28\n\t"
-        "call sca_scan_hit_\n\t"
-        "rcall 20f\n\t"
-        "ldd r26, Y+0\n\t"
-        "ldd r27, Y+1\n\t"
-        "rjmp 1b\n\t"
+        /* 7: xoshiro128**'s state update, t = s1 << 9 in r19..r21, s3's rotl 11 as a byte move and three rotl 1 */
         "7:\n\t"
         "mov r19, r6\n\t"
         "mov r20, r7\n\t"
@@ -714,6 +844,7 @@ __attribute__((naked, used)) void sca_scan_avr_(sca_scan_t *ctx __attribute__((u
         "rol r17\n\t"
         "adc r14, r1\n\t"
         "ret\n\t"
+        /* 9: k = 0: the state out, the registers back */
         "9:\n\t"
         "std Y+0, r26\n\t"
         "std Y+1, r27\n\t"
@@ -738,6 +869,7 @@ __attribute__((naked, used)) void sca_scan_avr_(sca_scan_t *ctx __attribute__((u
         "pop r3\n\t"
         "pop r2\n\t"
         "ret\n\t"
+        /* 20: the state in from ctx->rng; 21: out to it */
         "20:\n\t"
         "ldd r30, Y+19\n\t"
         "ldd r31, Y+20\n\t"
@@ -788,7 +920,8 @@ __attribute__((used)) void sca_scan_hit_(sca_scan_t *sc, uint16_t c)
 {
     sca_t *s = sc->s;
     uint16_t L = s->p.L;
-    unsigned ev = c >= L ? occupied8(s, 1, (int)(c - L)) : occupied8(s, 0, (int)c);
+    unsigned ev = c >= L ? occupied8(s, 1, (int)(c - L), sc->drawn)
+                         : occupied8(s, 0, (int)c, sc->drawn);
     if (ev) {
         sc->moves++;
         sc->flux += (ev - 1u) & EV_FLUX;
@@ -813,6 +946,11 @@ static void mcs_updates8(sca_t *s)
     sc.f = s->p.f;
     sc.fmode = (uint8_t)(s->p.f == 0 ? 0 : s->p.f >= RNG_PROB_ONE ? 2 : 1);
     sc.rng = &s->rng;
+    sc.Q = s->p.Q;
+    sc.q = s->p.q;
+    sc.to_dir = (uint16_t)(lat->w[LAT_DIR][0] - lat->w[LAT_OCC][0]);
+    sc.L1 = (uint16_t)(s->p.L - 1u);
+    sc.fast = (uint8_t)(s->p.Q && s->p.q && s->p.Q < RNG_PROB_ONE && s->p.q < RNG_PROB_ONE);
     sc.s = s;
     sc.moves = sc.flux = sc.leaving = 0;
     sca_scan_avr_(&sc);
@@ -845,7 +983,7 @@ static void mcs_updates8(sca_t *s)
         wi = LAT_WORD(c);
         b = lat_bit_mask[c & 7u];
         if (AJ_UNLIKELY(occ[wi] & b)) {
-            unsigned ev = occupied8(s, y, (int)c);
+            unsigned ev = occupied8(s, y, (int)c, false);
             if (ev) {
                 moves++;
                 flux += (ev - 1u) & EV_FLUX;

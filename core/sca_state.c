@@ -115,40 +115,58 @@ void sca_reset_counts(sca_t *s)
     c->n_sum = c->s_sum = c->cluster_sum = c->size_sum = 0;
 }
 
+/* One counter of the counts below: out of line, so that each counter costs
+ * a call instead of a 64-bit operation spelled out (some 300 bytes a
+ * function on an 8-bit core; these are not on a hot path). */
+AJ_NOINLINE static void u64_diff(uint64_t *d, const uint64_t *now, const uint64_t *then)
+{
+    *d = *now - *then;
+}
+
+AJ_NOINLINE static void u64_add(uint64_t *total, const uint64_t *c)
+{
+    *total += *c;
+}
+
+AJ_NOINLINE static void u64_copy(uint64_t *dst, const uint64_t *src)
+{
+    *dst = *src;
+}
+
 void sca_counts_diff(sca_counts_t *d, const sca_counts_t *now, const sca_counts_t *then)
 {
-    d->mcs = now->mcs - then->mcs;
-    d->moves = now->moves - then->moves;
-    d->flux_events = now->flux_events - then->flux_events;
-    d->leaving_events = now->leaving_events - then->leaving_events;
-    d->n_sum = now->n_sum - then->n_sum;
-    d->s_sum = now->s_sum - then->s_sum;
-    d->cluster_sum = now->cluster_sum - then->cluster_sum;
-    d->size_sum = now->size_sum - then->size_sum;
+    u64_diff(&d->mcs, &now->mcs, &then->mcs);
+    u64_diff(&d->moves, &now->moves, &then->moves);
+    u64_diff(&d->flux_events, &now->flux_events, &then->flux_events);
+    u64_diff(&d->leaving_events, &now->leaving_events, &then->leaving_events);
+    u64_diff(&d->n_sum, &now->n_sum, &then->n_sum);
+    u64_diff(&d->s_sum, &now->s_sum, &then->s_sum);
+    u64_diff(&d->cluster_sum, &now->cluster_sum, &then->cluster_sum);
+    u64_diff(&d->size_sum, &now->size_sum, &then->size_sum);
 }
 
 void sca_counts_add(sca_counts_t *total, const sca_counts_t *c)
 {
-    total->mcs += c->mcs;
-    total->moves += c->moves;
-    total->flux_events += c->flux_events;
-    total->leaving_events += c->leaving_events;
-    total->n_sum += c->n_sum;
-    total->s_sum += c->s_sum;
-    total->cluster_sum += c->cluster_sum;
-    total->size_sum += c->size_sum;
+    u64_add(&total->mcs, &c->mcs);
+    u64_add(&total->moves, &c->moves);
+    u64_add(&total->flux_events, &c->flux_events);
+    u64_add(&total->leaving_events, &c->leaving_events);
+    u64_add(&total->n_sum, &c->n_sum);
+    u64_add(&total->s_sum, &c->s_sum);
+    u64_add(&total->cluster_sum, &c->cluster_sum);
+    u64_add(&total->size_sum, &c->size_sum);
 }
 
 void sca_counts_copy(sca_counts_t *dst, const sca_counts_t *src)
 {
-    dst->mcs = src->mcs;
-    dst->moves = src->moves;
-    dst->flux_events = src->flux_events;
-    dst->leaving_events = src->leaving_events;
-    dst->n_sum = src->n_sum;
-    dst->s_sum = src->s_sum;
-    dst->cluster_sum = src->cluster_sum;
-    dst->size_sum = src->size_sum;
+    u64_copy(&dst->mcs, &src->mcs);
+    u64_copy(&dst->moves, &src->moves);
+    u64_copy(&dst->flux_events, &src->flux_events);
+    u64_copy(&dst->leaving_events, &src->leaving_events);
+    u64_copy(&dst->n_sum, &src->n_sum);
+    u64_copy(&dst->s_sum, &src->s_sum);
+    u64_copy(&dst->cluster_sum, &src->cluster_sum);
+    u64_copy(&dst->size_sum, &src->size_sum);
 }
 
 void sca_snapshot(sca_t *s, clu_census_t *cen)
