@@ -90,7 +90,7 @@ help:
 	@echo "  make check-boards    build every board, run its tests and the identity check"
 	@echo "                       in its emulator, check the uno's footprint budget"
 	@echo "  make size            flash, static RAM and peak stack of every board"
-	@echo "  make bench-boards    cycles per update on uno, instructions on lm3s6965"
+	@echo "  make bench-boards    per update in steady state: uno cycles, the others instructions"
 	@echo "  make figures         the paper's Figs. 3-8: results/quick/*.csv and"
 	@echo "                       docs/figures/quick/*.png, *.svg (gnuplot); SCALE=paper for 10^7 MCS"
 	@echo "  make clean           remove build/"
