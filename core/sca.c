@@ -38,8 +38,10 @@ static bool quiet8(const sca_t *s, int lo)
         both = (uint16_t)(((uint16_t)(a[wb + 1u] & b[wb + 1u]) << 1) |
                           ((uint16_t)(a[wb + 2u] & b[wb + 2u]) << 9) | ((a[wb] & b[wb]) >> 7));
     } else {
-        col = (uint16_t)((uint16_t)(a[wb] | b[wb]) | ((uint16_t)(a[wb + 1u] | b[wb + 1u]) << 8)) >> j;
-        both = (uint16_t)((uint16_t)(a[wb] & b[wb]) | ((uint16_t)(a[wb + 1u] & b[wb + 1u]) << 8)) >> j;
+        col = (uint16_t)((uint16_t)(a[wb] | b[wb]) |
+                         ((uint16_t)(a[wb + 1u] | b[wb + 1u]) << 8)) >> j;
+        both = (uint16_t)((uint16_t)(a[wb] & b[wb]) |
+                          ((uint16_t)(a[wb + 1u] & b[wb + 1u]) << 8)) >> j;
     }
     win = (uint8_t)((col >> 2) & 63u);
     two = (uint8_t)((both >> 2) & 63u);
@@ -457,19 +459,21 @@ typedef struct {
 typedef char sca_scan_layout_[offsetof(sca_scan_t, fast) == 36 ? 1 : -1];
 
 /* The updates of an MCS, ctx->k of them, in AVR assembly with the
- * generator's state in r2..r17 throughout: picks cells as update() does
- * (rng_below_masked), makes the updates of empty cells itself (step 4: a
- * draw and the pheromone's removal when f > 0), and calls sca_scan_hit_
- * (C) for each cell that holds a particle, with the state stored in
- * ctx->rng around the call, so the C draws from it. Its draws:
- *   xoshiro128** as in rng.c, the state update shared (the subroutine at
- *   7) between the pick, which needs the output's low 16 bits alone
- *   (rotl(5 s1, 7) 9 mod 2^16: bytes m3, m0 and a bit of m1 of m = 5 s1),
- *   and step 4's Bernoulli draw, (u >> 1) < f on all 32 bits.
- * The column's word is x / 8 spelled in bytes (x < 2048) and its bit
- * 1 << (x % 8) made by three skips. Registers: Y the context (kept by the
- * C called), X k, Z the lattice's word, r22 the bit; r1 is 0 throughout
- * (the rotations' carry adds it). */
+ * generator's state in r2..r17 throughout. It picks cells as update() does
+ * (rng_below_masked) and makes these updates itself: an empty cell's (step
+ * 4: the draw and the pheromone's removal when f > 0), and a particle's
+ * away from its word's edges and from x = L - 1 (step 2's candidates, and
+ * the move's draw with Q or q). It calls sca_scan_hit_ (C) for each move
+ * to make (drawn = 1) and for the particles it leaves to the C (drawn =
+ * 0), with the state stored in ctx->rng around the call, so the C draws
+ * from it. Its draws are xoshiro128** as in rng.c: a pick needs the
+ * output's low 16 bits alone (rotl(5 s1, 7) 9 mod 2^16, from bytes m3, m0
+ * and a bit of m1 of m = 5 s1), a Bernoulli draw (the subroutine at 50)
+ * all 32, (u >> 1) < p; the state's step is the subroutine at 7, and a
+ * copy of it in the pick. The column's word is x / 8 spelled in bytes
+ * (x < 2048) and its bit 1 << (x % 8) made by three skips. Registers: Y
+ * the context (kept by the C called), X k, Z the lattice's word, r22 the
+ * bit; r1 is 0 throughout (the rotations' carry adds it). */
 void sca_scan_hit_(sca_scan_t *sc, uint16_t c);
 void sca_scan_avr_(sca_scan_t *ctx);
 __attribute__((naked, used)) void sca_scan_avr_(sca_scan_t *ctx __attribute__((unused)))
@@ -498,7 +502,8 @@ __attribute__((naked, used)) void sca_scan_avr_(sca_scan_t *ctx __attribute__((u
         "rcall 20f\n\t"
         "ldd r26, Y+0\n\t"
         "ldd r27, Y+1\n\t"
-        /* 1: an update, while k > 0; 2: the pick's draw, low 16 bits in r24:r25 */
+        /* 1: an update, while k > 0; 2: the pick's draw, low 16 bits in r24:r25, and the
+         * state's step (as at 7) */
         "1:\n\t"
         "mov r0, r26\n\t"
         "or r0, r27\n\t"
@@ -534,8 +539,53 @@ __attribute__((naked, used)) void sca_scan_avr_(sca_scan_t *ctx __attribute__((u
         "rol r23\n\t"
         "add r24, r22\n\t"
         "adc r25, r23\n\t"
-        "rcall 7f\n\t"
-        /* c = draw & mask, redrawn while >= 2L; then lane and column x (r20:r21), Z = the occupancy word, r22 = the bit */
+        "mov r19, r6\n\t"
+        "mov r20, r7\n\t"
+        "mov r21, r8\n\t"
+        "lsl r19\n\t"
+        "rol r20\n\t"
+        "rol r21\n\t"
+        "eor r10, r2\n\t"
+        "eor r11, r3\n\t"
+        "eor r12, r4\n\t"
+        "eor r13, r5\n\t"
+        "eor r14, r6\n\t"
+        "eor r15, r7\n\t"
+        "eor r16, r8\n\t"
+        "eor r17, r9\n\t"
+        "eor r6, r10\n\t"
+        "eor r7, r11\n\t"
+        "eor r8, r12\n\t"
+        "eor r9, r13\n\t"
+        "eor r2, r14\n\t"
+        "eor r3, r15\n\t"
+        "eor r4, r16\n\t"
+        "eor r5, r17\n\t"
+        "eor r11, r19\n\t"
+        "eor r12, r20\n\t"
+        "eor r13, r21\n\t"
+        "mov r0, r17\n\t"
+        "mov r17, r16\n\t"
+        "mov r16, r15\n\t"
+        "mov r15, r14\n\t"
+        "mov r14, r0\n\t"
+        "lsl r14\n\t"
+        "rol r15\n\t"
+        "rol r16\n\t"
+        "rol r17\n\t"
+        "adc r14, r1\n\t"
+        "lsl r14\n\t"
+        "rol r15\n\t"
+        "rol r16\n\t"
+        "rol r17\n\t"
+        "adc r14, r1\n\t"
+        "lsl r14\n\t"
+        "rol r15\n\t"
+        "rol r16\n\t"
+        "rol r17\n\t"
+        "adc r14, r1\n\t"
+        /* c = draw & mask, redrawn while >= 2L; then lane and column x (r20:r21), Z = the
+         * occupancy word, r22 = the bit */
         "ldd r18, Y+4\n\t"
         "ldd r19, Y+5\n\t"
         "and r24, r18\n\t"
@@ -544,7 +594,9 @@ __attribute__((naked, used)) void sca_scan_avr_(sca_scan_t *ctx __attribute__((u
         "ldd r19, Y+3\n\t"
         "cp r24, r18\n\t"
         "cpc r25, r19\n\t"
-        "brsh 2b\n\t"
+        "brlo 14f\n\t"
+        "rjmp 2b\n\t"
+        "14:\n\t"
         "sbiw r26, 1\n\t"
         "ldd r18, Y+6\n\t"
         "ldd r19, Y+7\n\t"
@@ -616,7 +668,8 @@ __attribute__((naked, used)) void sca_scan_avr_(sca_scan_t *ctx __attribute__((u
         "and r18, r22\n\t"
         "st Z, r18\n\t"
         "rjmp 1b\n\t"
-        /* 10: a particle. At a word's edge, at x = L - 1, or with Q or q 0 or 1 (fast = 0): all of it in C (sca_scan_hit_, drawn = 0) */
+        /* 10: a particle. At a word's edge, at x = L - 1, or with Q or q 0 or 1 (fast = 0):
+         * all of it in C (sca_scan_hit_, drawn = 0) */
         "10:\n\t"
         "std Y+0, r26\n\t"
         "std Y+1, r27\n\t"
@@ -645,7 +698,8 @@ __attribute__((naked, used)) void sca_scan_avr_(sca_scan_t *ctx __attribute__((u
         "ldd r27, Y+1\n\t"
         "rjmp 1b\n\t"
         "34:\n\t"
-        /* r23 = its lane's word, X = the other lane's word and r21 its byte, r0 = the direction word */
+        /* r23 = its lane's word, X = the other lane's word and r21 its byte, r0 = the
+         * direction word */
         "ld r23, Z\n\t"
         "movw r26, r30\n\t"
         "ldd r18, Y+10\n\t"
@@ -681,7 +735,8 @@ __attribute__((naked, used)) void sca_scan_avr_(sca_scan_t *ctx __attribute__((u
         "mov r19, r20\n\t"
         "mov r20, r18\n\t"
         "33:\n\t"
-        /* step 2's candidates in order: the first free one is the target, Z its word, r19 its bit */
+        /* step 2's candidates in order: the first free one is the target, Z its word, r19 its
+         * bit */
         "mov r0, r23\n\t"
         "and r0, r19\n\t"
         "breq 45f\n\t"
@@ -709,7 +764,8 @@ __attribute__((naked, used)) void sca_scan_avr_(sca_scan_t *ctx __attribute__((u
         "movw r30, r26\n\t"
         "44:\n\t"
         "mov r19, r20\n\t"
-        /* 45: the move's draw, with Q if the target holds pheromone, else q; the move in C (sca_scan_hit_ with drawn = 1) */
+        /* 45: the move's draw, with Q if the target holds pheromone, else q; the move in C
+         * (sca_scan_hit_ with drawn = 1) */
         "45:\n\t"
         "ldd r20, Y+12\n\t"
         "ldd r21, Y+13\n\t"
@@ -796,7 +852,8 @@ __attribute__((naked, used)) void sca_scan_avr_(sca_scan_t *ctx __attribute__((u
         "cpc r21, r0\n\t"
         "brsh 7f\n\t"
         "set\n\t"
-        /* 7: xoshiro128**'s state update, t = s1 << 9 in r19..r21, s3's rotl 11 as a byte move and three rotl 1 */
+        /* 7: xoshiro128**'s state update, t = s1 << 9 in r19..r21, s3's rotl 11 as a byte move
+         * and three rotl 1 */
         "7:\n\t"
         "mov r19, r6\n\t"
         "mov r20, r7\n\t"
