@@ -314,6 +314,65 @@ UT_TEST(an_mcs_is_2L_updates_then_one_snapshot)
 #endif
 }
 
+/* sca_mcs_updates, whichever loop a build makes it with (the host's byte per
+ * cell, the uno's assembly), is 2L updates by sca_update: the same draws,
+ * lattice, tracker and counts, MCS after MCS, at points that take each of
+ * its paths: sparse and crowded, f = 0, 0 < f < 1 and f = 1, Q = 1 and
+ * q = 0 (no draw for a move), lane lengths that are not a multiple of a
+ * word, the pbc start, and the smallest lattice. */
+UT_TEST(an_mcs_of_updates_is_2L_single_updates_at_every_kind_of_point)
+{
+    static const struct {
+        uint16_t L, N;
+        prob_t Q, q, f;
+        uint8_t pbc;
+    } pts[] = {
+        {64, 20, 2040109466u, 536870912u, 0, 0},
+        {64, 90, 2040109466u, 536870912u, 644245094u, 0},
+        {37, 30, 2040109466u, 536870912u, ONE, 0},
+        {9, 10, ONE, 536870912u, 21474836u, 0},
+        {23, 12, 2040109466u, 0, 644245094u, 0},
+        {2, 3, HALF, HALF, 644245094u, 0},
+        {40, 60, 2040109466u, 536870912u, 0, 1},
+    };
+    static sca_t b;
+    sca_t *a = &hand_s;
+    unsigned i, m, k;
+    for (i = 0; i < sizeof pts / sizeof pts[0]; i++) {
+        sca_params_t p;
+        sca_params_default(&p);
+        p.L = pts[i].L <= ANTJAM_MAX_L ? pts[i].L : ANTJAM_MAX_L;
+        p.N = pts[i].N < 2u * p.L ? pts[i].N : (uint16_t)(p.L / 2u + 1u);
+        p.Q = pts[i].Q;
+        p.q = pts[i].q;
+        p.f = pts[i].f;
+        p.seed = 77u + i;
+        if (pts[i].pbc) {
+            p.init = SCA_INIT_PBC;
+            p.N = (uint16_t)(2u * p.L - 20u);
+        }
+        UT_EQ_INT(sca_init(a, &p), AJ_OK);
+        UT_EQ_INT(sca_init(&b, &p), AJ_OK);
+        for (m = 0; m < 40; m++) {
+            sca_mcs_updates(a);
+            for (k = 0; k < 2u * p.L; k++)
+                sca_update(&b);
+            UT_CHECK(fixture_same_rng(&a->rng, &b.rng));
+            UT_CHECK(steer_same_lattice(&a->lat, &b.lat));
+            UT_EQ(a->c.moves, b.c.moves);
+            UT_EQ(a->c.flux_events, b.c.flux_events);
+            UT_EQ(a->c.leaving_events, b.c.leaving_events);
+            UT_EQ(a->pbc.pbc.count, b.pbc.pbc.count);
+            UT_EQ_INT(a->pbc.pbc.start, b.pbc.pbc.start);
+            UT_EQ_INT(a->pbc.pbc.end, b.pbc.pbc.end);
+            sca_mcs_end(a);
+            sca_mcs_end(&b);
+        }
+        if (p.q)
+            UT_CHECK(a->c.moves > 0); /* q = 0: nothing ever moves from a start without pheromone */
+    }
+}
+
 static const ut_case_t cases[] = {
     UT_CASE(particles_on_the_smallest_lattice_never_leave_it),
     UT_CASE(particle_number_is_conserved_over_long_runs),
@@ -324,5 +383,6 @@ static const ut_case_t cases[] = {
     UT_CASE(pbc_start_fills_m_middle_columns_with_the_left_half_rightward),
     UT_CASE(random_start_places_N_particles_on_distinct_cells_without_pheromone),
     UT_CASE(an_mcs_is_2L_updates_then_one_snapshot),
+    UT_CASE(an_mcs_of_updates_is_2L_single_updates_at_every_kind_of_point),
 };
 UT_SUITE(suite_sca_runs, "sca_runs", cases);
