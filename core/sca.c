@@ -418,9 +418,8 @@ AJ_NOINLINE static unsigned move8(sca_t *s, int y, int x, int ty, int tx, bool r
 }
 
 /* Steps 2-4 for the picked cell (y, x), which holds a particle, with 8-bit
- * words (AVR): 1 + its events when the particle moved, else 0. drawn: the
- * move's draw was made and succeeded (sca_scan_avr_), make the move. */
-AJ_NOINLINE static unsigned occupied8(sca_t *s, int y, int x, bool drawn)
+ * words (AVR): 1 + its events when the particle moved, else 0. */
+AJ_NOINLINE static unsigned occupied8(sca_t *s, int y, int x)
 {
     lat_t *lat = &s->lat;
     int ty, tx;
@@ -428,8 +427,7 @@ AJ_NOINLINE static unsigned occupied8(sca_t *s, int y, int x, bool drawn)
     if (!sca_pick_target(lat->w[LAT_OCC][y], lat->w[LAT_OCC][1 - y], y, x, right ? 1 : -1,
                          s->p.L, &ty, &tx))
         return 0;
-    if (!drawn &&
-        !rng_bernoulli(&s->rng, (lat->w[LAT_PHE][ty][WORD(tx)] & BIT(tx)) ? s->p.Q : s->p.q))
+    if (!rng_bernoulli(&s->rng, (lat->w[LAT_PHE][ty][WORD(tx)] & BIT(tx)) ? s->p.Q : s->p.q))
         return 0;
     return move8(s, y, x, ty, tx, right);
 }
@@ -451,12 +449,14 @@ typedef struct {
     uint16_t to_dir;        /* 29: bytes from LAT_OCC's word to LAT_DIR's */
     uint16_t L1;            /* 31: L - 1 */
     uint16_t c;             /* 33: the cell of the particle picked */
-    uint8_t drawn;          /* 35: its move drawn for, and to be made */
+    uint8_t drawn;          /* 35: its move drawn for, 1 + its target's place in
+                             * step 2's order; 0: not drawn, all in C */
     uint8_t fast;           /* 36: 0 < q, Q < 1: the target and draw in assembly */
+    uint8_t right;          /* 37: not 0: the particle picked moves rightward */
     sca_t *s;               /* the state, for sca_scan_hit_ */
     uint16_t moves, flux, leaving; /* what it counted */
 } sca_scan_t;
-typedef char sca_scan_layout_[offsetof(sca_scan_t, fast) == 36 ? 1 : -1];
+typedef char sca_scan_layout_[offsetof(sca_scan_t, right) == 37 ? 1 : -1];
 
 /* The updates of an MCS, ctx->k of them, in AVR assembly with the
  * generator's state in r2..r17 throughout. It picks cells as update() does
@@ -724,31 +724,37 @@ __attribute__((naked, used)) void sca_scan_avr_(sca_scan_t *ctx __attribute__((u
         "ld r0, Z\n\t"
         "sub r30, r18\n\t"
         "sbc r31, r19\n\t"
-        /* r19 = the forward column's bit, r20 = the backward one's (x + d, x - d) */
+        /* r19 = the forward column's bit, r20 = the backward one's (x + d, x - d); ctx->right */
         "mov r19, r22\n\t"
         "lsl r19\n\t"
         "mov r20, r22\n\t"
         "lsr r20\n\t"
         "and r0, r22\n\t"
+        "std Y+37, r0\n\t"
         "brne 33f\n\t"
         "mov r18, r19\n\t"
         "mov r19, r20\n\t"
         "mov r20, r18\n\t"
         "33:\n\t"
-        /* step 2's candidates in order: the first free one is the target, Z its word, r19 its
-         * bit */
+        /* step 2's candidates in order: the first free one is the target (r18 = 1 + its place
+         * in the order), Z its word, r19 its bit */
+        "ldi r18, 1\n\t"
         "mov r0, r23\n\t"
         "and r0, r19\n\t"
         "breq 45f\n\t"
+        "ldi r18, 2\n\t"
         "mov r0, r21\n\t"
         "and r0, r19\n\t"
         "breq 41f\n\t"
+        "ldi r18, 3\n\t"
         "mov r0, r21\n\t"
         "and r0, r22\n\t"
         "breq 42f\n\t"
+        "ldi r18, 4\n\t"
         "mov r0, r21\n\t"
         "and r0, r20\n\t"
         "breq 43f\n\t"
+        "ldi r18, 5\n\t"
         "mov r0, r23\n\t"
         "and r0, r20\n\t"
         "breq 44f\n\t"
@@ -765,8 +771,9 @@ __attribute__((naked, used)) void sca_scan_avr_(sca_scan_t *ctx __attribute__((u
         "44:\n\t"
         "mov r19, r20\n\t"
         /* 45: the move's draw, with Q if the target holds pheromone, else q; the move in C
-         * (sca_scan_hit_ with drawn = 1) */
+         * (sca_scan_hit_, drawn = 1 + the target's place) */
         "45:\n\t"
+        "std Y+35, r18\n\t"
         "ldd r20, Y+12\n\t"
         "ldd r21, Y+13\n\t"
         "add r30, r20\n\t"
@@ -780,8 +787,6 @@ __attribute__((naked, used)) void sca_scan_avr_(sca_scan_t *ctx __attribute__((u
         "46:\n\t"
         "rcall 50f\n\t"
         "brtc 39f\n\t"
-        "ldi r18, 1\n\t"
-        "std Y+35, r18\n\t"
         "rcall 21f\n\t"
         "ldd r22, Y+33\n\t"
         "ldd r23, Y+34\n\t"
@@ -977,8 +982,16 @@ __attribute__((used)) void sca_scan_hit_(sca_scan_t *sc, uint16_t c)
 {
     sca_t *s = sc->s;
     uint16_t L = s->p.L;
-    unsigned ev = c >= L ? occupied8(s, 1, (int)(c - L), sc->drawn)
-                         : occupied8(s, 0, (int)c, sc->drawn);
+    int y = c >= L, x = (int)(y ? c - L : c);
+    unsigned ev;
+    if (sc->drawn) { /* the target (all inside: x is not 0 or L - 1), its draw made */
+        uint8_t k = (uint8_t)(sc->drawn - 1u); /* forward, diagonally, side, ..., backward */
+        bool right = sc->right != 0;
+        int step = (k < 2u) - (k > 2u);
+        ev = move8(s, y, x, y ^ ((k & 3u) != 0), right ? x + step : x - step, right);
+    } else {
+        ev = occupied8(s, y, x);
+    }
     if (ev) {
         sc->moves++;
         sc->flux += (ev - 1u) & EV_FLUX;
@@ -1011,9 +1024,9 @@ static void mcs_updates8(sca_t *s)
     sc.s = s;
     sc.moves = sc.flux = sc.leaving = 0;
     sca_scan_avr_(&sc);
-    s->c.moves += sc.moves;
-    s->c.flux_events += sc.flux;
-    s->c.leaving_events += sc.leaving;
+    sca_u64_add(&s->c.moves, sc.moves);
+    sca_u64_add(&s->c.flux_events, sc.flux);
+    sca_u64_add(&s->c.leaving_events, sc.leaving);
 }
 #else
 /* An MCS's updates with 8-bit words (AVR), as update() makes them: the
@@ -1040,7 +1053,7 @@ static void mcs_updates8(sca_t *s)
         wi = LAT_WORD(c);
         b = lat_bit_mask[c & 7u];
         if (AJ_UNLIKELY(occ[wi] & b)) {
-            unsigned ev = occupied8(s, y, (int)c, false);
+            unsigned ev = occupied8(s, y, (int)c);
             if (ev) {
                 moves++;
                 flux += (ev - 1u) & EV_FLUX;
@@ -1052,9 +1065,9 @@ static void mcs_updates8(sca_t *s)
                 *phe &= (uint8_t)~b;
         }
     }
-    s->c.moves += moves;
-    s->c.flux_events += flux;
-    s->c.leaving_events += leaving;
+    sca_u64_add(&s->c.moves, moves);
+    sca_u64_add(&s->c.flux_events, flux);
+    sca_u64_add(&s->c.leaving_events, leaving);
 }
 #endif
 #endif

@@ -13,6 +13,10 @@
 
 #include "sca.h"
 
+/* *total += v, out of line: a 64-bit addition spelled out is some 40
+ * instructions on an 8-bit core, and these are once per MCS. */
+void sca_u64_add(uint64_t *total, uint32_t v);
+
 #if LAT_WBITS == 64
 /* The bits of s->cell_byte: a particle, pheromone, and "this cell's update
  * can draw or change something" (a particle with a free candidate cell, or

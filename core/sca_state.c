@@ -180,14 +180,19 @@ void sca_snapshot(sca_t *s, clu_census_t *cen)
                    : 0;
 }
 
+AJ_NOINLINE void sca_u64_add(uint64_t *total, uint32_t v)
+{
+    *total += v;
+}
+
 void sca_mcs_end(sca_t *s)
 {
     clu_census_t cen;
-    s->t++;
+    sca_u64_add(&s->t, 1);
     sca_snapshot(s, &cen);
-    s->c.mcs++;
-    s->c.n_sum += s->n_now;
-    s->c.s_sum += s->s_now;
-    s->c.cluster_sum += cen.clusters;
-    s->c.size_sum += cen.size_sum;
+    sca_u64_add(&s->c.mcs, 1);
+    sca_u64_add(&s->c.n_sum, s->n_now);
+    sca_u64_add(&s->c.s_sum, s->s_now);
+    sca_u64_add(&s->c.cluster_sum, cen.clusters);
+    sca_u64_add(&s->c.size_sum, cen.size_sum);
 }
