@@ -15,6 +15,7 @@
 #include <unistd.h>
 #include "cli.h"
 #include "cmds.h"
+#include "console.h"
 #include "monitor.h"
 #include "statline.h"
 #include "tty.h"
@@ -22,10 +23,14 @@
 static const cli_flag_t monitor_flags[] = {
     {"baud", "rate", "115200", "line speed of a tty DEVICE (raw, 8N1)"},
     {"send", "cmd", NULL, "send cmd (with CR LF) and wait for its OK or ERR before the next; "
-                          "repeatable, sent in order"},
+                          "repeatable, sent in order; at most 63 characters, the console's "
+                          "line limit"},
     {"csv", "file", NULL, "write the accepted stats records to file: a header (t and the "
                           "fields), then one row each"},
-    {"timeout", "s", "0", "give up after s seconds without the end line (0: wait for ever)"},
+    {"timeout", "s", "0", "give up after s seconds without the end line (0: wait for ever; "
+                          "to the millisecond, and a positive s below 0.001 waits 0.001 s)"},
+    {"protocol", "v", "2", "read the lines as protocol version v (1 or 2) until a banner "
+                           "names its version"},
     {NULL, NULL, NULL, NULL}};
 
 static const cli_flag_t *const tables[] = {monitor_flags, NULL};
@@ -34,8 +39,10 @@ static const cli_cmd_t monitor_cmd = {
     "monitor", "DEVICE [flags]",
     "Reads the antjam serial protocol (docs/protocol.md) from DEVICE: a serial port\n"
     "(/dev/ttyACM0), a pseudo-terminal (antjam console --pty, make BOARD=x run-pty),\n"
-    "or - for stdin. Only stats lines whose *hh checksum holds and whose fields have\n"
-    "the documented form are kept; the others are counted. It stops at the end-of-run\n"
+    "or - for stdin. Only stats lines whose checksum holds and whose fields have\n"
+    "the documented form are kept; the others are counted. The checksum is the one\n"
+    "of the protocol version the board's banner names (protocol=2: a CRC-16, *hhhh;\n"
+    "protocol=1: an XOR, *hh), or --protocol before a banner has come. It stops at the end-of-run\n"
     "line (end ...) and prints on stderr how many lines were accepted, how many had\n"
     "a bad checksum and how many were other lines (not data, not the console's own\n"
     "banner, echo or replies).\n"
@@ -86,6 +93,11 @@ static int take_words(cli_args_t *a, int argc, char **argv, char **rest, int *nr
                 return cli_fail(a, "send", "at most %d commands", MON_MAX_SEND);
             if (!*cmd)
                 return cli_fail(a, "send", "an empty command");
+            if (strlen(cmd) > CONSOLE_LINE_MAX)
+                return cli_fail(a, "send",
+                                "a command of %zu characters; the console takes lines of at "
+                                "most %d (nothing was sent)",
+                                strlen(cmd), CONSOLE_LINE_MAX);
             for (c = cmd; *c; c++)
                 if ((unsigned char)*c < 0x20 || (unsigned char)*c > 0x7E)
                     return cli_fail(a, "send", "a command is one line of printable text");
@@ -120,6 +132,16 @@ static int parse_baud(const cli_args_t *a, speed_t *code)
         return CLI_OK;
     tty_speed_list(list, sizeof list);
     return cli_fail(a, "baud", "unsupported speed %s (one of %s)", cli_text(a, "baud"), list);
+}
+
+/* Whether a number that parsed (digits, a point, an exponent) is above 0:
+ * whether its digits before any exponent hold one that is not 0. */
+static int positive(const char *s)
+{
+    for (; *s && *s != 'e' && *s != 'E'; s++)
+        if (*s >= '1' && *s <= '9')
+            return 1;
+    return 0;
 }
 
 /* ---- input ----------------------------------------------------------------- */
@@ -182,8 +204,16 @@ static void on_line(mon_t *m)
         if (!m->awaiting)
             m->other++;
         break;
-    case SL_BLANK:
     case SL_BANNER:
+        if (m->st.proto == 0 && !m->proto_warned) {
+            mon_live_close(m);
+            fprintf(stderr, "antjam monitor: %s: the board speaks protocol=%s, which this "
+                            "monitor cannot read (it reads 1 and 2): no line is taken for "
+                            "data\n", m->dev, sl_field(l, "protocol"));
+            m->proto_warned = 1;
+        }
+        break;
+    case SL_BLANK:
     case SL_ECHO:
         break;
     }
@@ -320,7 +350,7 @@ int cmd_monitor(int argc, char **argv)
     cli_args_t a;
     char *rest[64];
     int nrest = 0, err;
-    uint64_t timeout_ms;
+    uint64_t timeout_ms, proto;
     speed_t speed = B115200;
     struct sigaction sa;
 
@@ -340,6 +370,13 @@ int cmd_monitor(int argc, char **argv)
     if ((err = cli_fixed(&a, "timeout", cli_text(&a, "timeout"), 3, 1000000000000ull,
                          &timeout_ms)))
         return err;
+    /* 0 means for ever: a positive timeout that rounds to 0 ms waits 1 ms. */
+    if (timeout_ms == 0 && positive(cli_text(&a, "timeout")))
+        timeout_ms = 1;
+    if ((err = cli_u64(&a, "protocol", cli_text(&a, "protocol"), 2, &proto)))
+        return err;
+    if (proto == 0)
+        return cli_fail(&a, "protocol", "version 1 or 2 (got '%s')", cli_text(&a, "protocol"));
     if (m.nsend && strcmp(m.dev, "-") == 0)
         return cli_fail(&a, "send", "needs a DEVICE to write to, not - (stdin)");
 
@@ -373,6 +410,7 @@ int cmd_monitor(int argc, char **argv)
     }
     m.live = isatty(STDOUT_FILENO);
     sl_init(&m.st);
+    m.st.proto = (unsigned)proto;
     /* Commands wait for the prompt; a monitor that only listens need not. */
     m.prompted = m.nsend == 0;
     m.nudge_at = now_ms() + MON_NUDGE_FIRST_MS;

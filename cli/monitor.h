@@ -39,6 +39,7 @@ typedef struct {
     sl_state_t st;
     sl_line_t line;
     unsigned long accepted, bad, other;
+    int proto_warned; /* said once that the banner's protocol is not one read here */
     /* commands */
     const char *send[MON_MAX_SEND];
     unsigned nsend, next;

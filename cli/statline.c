@@ -5,8 +5,17 @@
 
 void sl_init(sl_state_t *st)
 {
+    st->proto = SL_PROTOCOL;
     st->ncols = 0;
     st->hdr[0] = '\0';
+}
+
+unsigned sl_xor(const char *s, size_t n)
+{
+    unsigned x = 0;
+    while (n--)
+        x ^= (unsigned char)*s++;
+    return x;
 }
 
 static int is_digit(char c)
@@ -271,6 +280,8 @@ static sl_kind_t banner(sl_state_t *st, sl_line_t *out)
     }
     out->n = n;
     st->ncols = 0; /* a board that starts again starts without a header */
+    if ((v = sl_field(out, "protocol")) != NULL)
+        st->proto = strcmp(v, "1") == 0 ? 1u : strcmp(v, "2") == 0 ? 2u : 0u;
     return out->kind = SL_BANNER;
 }
 
@@ -308,9 +319,32 @@ static sl_kind_t plain_line(sl_state_t *st, sl_line_t *out, size_t len)
     return reject(out);
 }
 
+/* The checksum's hex digits: 4 in version 2, 2 in version 1, none in a
+ * version not known here. */
+static size_t digits(const sl_state_t *st)
+{
+    return st->proto == 2 ? 4u : st->proto == 1 ? 2u : 0u;
+}
+
+/* Whether the line ends in "*" and the checksum's digits, and their value. */
+static int has_sum(const sl_state_t *st, const char *line, size_t len, unsigned *sum)
+{
+    size_t d = digits(st), i;
+    if (d == 0 || len < d + 1u || line[len - d - 1u] != '*')
+        return 0;
+    *sum = 0;
+    for (i = len - d; i < len; i++) {
+        if (hex_value(line[i]) < 0)
+            return 0;
+        *sum = *sum * 16u + (unsigned)hex_value(line[i]);
+    }
+    return 1;
+}
+
 sl_kind_t sl_parse(sl_state_t *st, const char *line, size_t len, sl_line_t *out)
 {
     size_t body;
+    unsigned sum;
     out->n = 0;
     out->text = "";
     out->code = 0;
@@ -331,11 +365,9 @@ sl_kind_t sl_parse(sl_state_t *st, const char *line, size_t len, sl_line_t *out)
         out->text = t;
         return out->kind = SL_ECHO;
     }
-    if (len >= 3 && line[len - 3] == '*' && hex_value(line[len - 2]) >= 0 &&
-        hex_value(line[len - 1]) >= 0) {
-        unsigned sum = (unsigned)(hex_value(line[len - 2]) * 16 + hex_value(line[len - 1]));
-        body = len - 3;
-        if (cksum_xor(line, (unsigned)body) != sum) {
+    if (has_sum(st, line, len, &sum)) {
+        body = len - 1u - digits(st);
+        if ((st->proto == 1 ? sl_xor(line, body) : cksum_crc(line, (unsigned)body)) != sum) {
             out->buf[0] = '\0';
             return out->kind = SL_BAD_SUM;
         }

@@ -1,8 +1,10 @@
 /* statline.h - one received line of the antjam serial protocol (docs/protocol.md,
- * version 1), classified and checked: stats records (text key=value, csv rows,
- * or the fields of a view line after its picture),
+ * versions 1 and 2), classified and checked: stats records (text key=value, csv
+ * rows, or the fields of a view line after its picture),
  * the end-of-run line, the csv header, the banner, replies, echoed commands, and
- * lines whose *hh checksum (core/cksum.h) fails. Owns sl_kind_t, sl_line_t and sl_state_t.
+ * lines whose checksum fails: version 2's "*hhhh" CRC-16 (core/cksum.h), or
+ * version 1's "*hh" XOR for a board whose banner says protocol=1. Owns
+ * sl_kind_t, sl_line_t and sl_state_t.
  *
  * No allocation, no I/O, no floating point: the parser copies the line into a
  * caller-placed sl_line_t and keeps every number as its decimal text, so that
@@ -20,6 +22,9 @@
  * line in colour, with a colour change at each of its 64 characters) is
  * under 450 bytes; a longer one is not a protocol line. */
 #define SL_MAX_LINE 511
+/* The protocol version read until a banner names one: the one this antjam's
+ * console speaks (CONSOLE_PROTOCOL in core/console.h). */
+#define SL_PROTOCOL 2
 /* The most fields (or csv columns) in one line. */
 #define SL_MAX_FIELDS 16
 
@@ -32,7 +37,8 @@ typedef enum {
     SL_OK,      /* "OK" or "OK <word>" */
     SL_ERR,     /* "ERR <code> <message>" */
     SL_ECHO,    /* the prompt "> " and whatever follows it (a typed command) */
-    SL_BAD_SUM, /* ends in "*hh" (two uppercase hex digits) that is not the XOR */
+    SL_BAD_SUM, /* ends in the checksum's form ("*hhhh", version 1: "*hh", in
+                   uppercase hex digits) with a value that does not match */
     SL_OTHER    /* anything else: malformed, too long, unprintable, a csv row
                    without its header */
 } sl_kind_t;
@@ -57,15 +63,25 @@ typedef struct {
     char buf[SL_MAX_LINE + 1];
 } sl_line_t;
 
-/* What a stream of lines has said so far: the csv header of the current run.
- * A header lasts until the run's end line or a new banner (a reset board). */
+/* What a stream of lines has said so far: the protocol version of its last
+ * banner, and the csv header of the current run. A header lasts until the
+ * run's end line or a new banner (a reset board). */
 typedef struct {
+    /* How the checksum is read: 2 (SL_PROTOCOL, until a banner says
+     * otherwise), 1 after a banner with protocol=1, 0 after a banner with a
+     * version this parser does not know (then no line is taken for data). A
+     * banner without a protocol field leaves it as it is. */
+    unsigned proto;
     unsigned ncols;                    /* 0: no header */
     unsigned short col[SL_MAX_FIELDS]; /* where each column's name starts in hdr */
     char hdr[SL_MAX_LINE + 1];         /* the names, NUL-separated */
 } sl_state_t;
 
+/* A fresh stream, read as version SL_PROTOCOL. */
 void sl_init(sl_state_t *st);
+
+/* The XOR of n bytes: version 1's checksum. */
+unsigned sl_xor(const char *s, size_t n);
 
 /* Classify line[0 .. len-1] (the line end already removed; any bytes at all)
  * into *out, updating *st on a csv header or an end line. Returns out->kind. */

@@ -1,21 +1,38 @@
-/* cksum.c - "*hh" before every line end. */
+/* cksum.c - "*hhhh", the line's CRC-16, before every line end. */
 #include "cksum.h"
 
 static char hex(unsigned v)
 {
+    v &= 15u;
     return (char)(v < 10u ? '0' + v : 'A' + (v - 10u));
+}
+
+uint16_t cksum_crc16(uint16_t crc, char c)
+{
+    unsigned i;
+    crc ^= (uint16_t)((uint16_t)(uint8_t)c << 8);
+    for (i = 0; i < 8u; i++) {
+        bool top = (crc & 0x8000u) != 0u;
+        crc = (uint16_t)(crc << 1);
+        if (top)
+            crc ^= CKSUM_POLY;
+    }
+    return crc;
 }
 
 static void put(void *ctx, char c)
 {
     cksum_t *k = (cksum_t *)ctx;
     if (c == '\n') {
+        unsigned sh = 16u;
         fmt_char(k->down, '*');
-        fmt_char(k->down, hex(k->x >> 4));
-        fmt_char(k->down, hex(k->x & 15u));
-        k->x = 0;
+        while (sh) {
+            sh -= 4u;
+            fmt_char(k->down, hex(k->crc >> sh));
+        }
+        k->crc = CKSUM_INIT;
     } else {
-        k->x ^= (uint8_t)c;
+        k->crc = cksum_crc16(k->crc, c);
     }
     fmt_char(k->down, c);
 }
@@ -25,22 +42,26 @@ void cksum_init(cksum_t *k, const aj_out_t *down)
     k->out.put = put;
     k->out.ctx = k;
     k->down = down;
-    k->x = 0;
+    k->crc = CKSUM_INIT;
 }
 
-uint8_t cksum_xor(const char *s, unsigned n)
+uint16_t cksum_crc(const char *s, unsigned n)
 {
-    uint8_t x = 0;
+    uint16_t crc = CKSUM_INIT;
     while (n--)
-        x ^= (uint8_t)*s++;
-    return x;
+        crc = cksum_crc16(crc, *s++);
+    return crc;
 }
 
 bool cksum_line_ok(const char *s, unsigned n)
 {
-    uint8_t x;
-    if (n < 3u || s[n - 3u] != '*')
+    uint16_t crc;
+    unsigned i;
+    if (n < 5u || s[n - 5u] != '*')
         return false;
-    x = cksum_xor(s, n - 3u);
-    return s[n - 2u] == hex(x >> 4) && s[n - 1u] == hex(x & 15u);
+    crc = cksum_crc(s, n - 5u);
+    for (i = 0; i < 4u; i++)
+        if (s[n - 4u + i] != hex(crc >> (12u - 4u * i)))
+            return false;
+    return true;
 }

@@ -1,4 +1,4 @@
-/* console.h - the serial console of docs/protocol.md (version 1), fed byte by
+/* console.h - the serial console of docs/protocol.md (version 2), fed byte by
  * byte: line editing with echo, the commands, the parameters, and the runs
  * whose stats lines it streams. Owns console_board_t, console_params_t and console_t.
  *
@@ -40,7 +40,7 @@
 #endif
 
 /* The protocol version the banner announces. */
-#define CONSOLE_PROTOCOL 1
+#define CONSOLE_PROTOCOL 2
 /* The longest command line, in characters; a longer one gets ERR 6. */
 #define CONSOLE_LINE_MAX 63
 /* The error codes of the replies "ERR <code> <text>" (docs/protocol.md),

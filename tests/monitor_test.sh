@@ -45,8 +45,19 @@ err_reply() {
 E_RANGE=$(err_reply RANGE)
 . "$(dirname "$0")/lib.sh"
 
-# ck TEXT: TEXT as the board sends it, "*hh" (the XOR of its bytes) and CR LF.
+# ck TEXT: TEXT as a protocol 2 board sends it, "*hhhh" (the CRC-16 of its
+# bytes, docs/protocol.md, computed here apart from core/cksum.c) and CR LF.
 ck() {
+    printf '%s' "$1" | perl -e '
+        local $/; my $t = <STDIN>; my $x = 0xFFFF;
+        for my $b (unpack "C*", $t) {
+            $x ^= $b << 8;
+            $x = $x & 0x8000 ? (($x << 1) ^ 0x1021) & 0xFFFF : ($x << 1) & 0xFFFF for 1 .. 8;
+        }
+        printf "%s*%04X\r\n", $t, $x;'
+}
+# ck1 TEXT: the same as a protocol 1 board sent it: "*hh", the XOR of its bytes.
+ck1() {
     x=0
     for c in $(printf '%s' "$1" | od -An -v -tu1); do x=$((x ^ c)); done
     printf '%s*%02X\r\n' "$1" "$x"
@@ -60,6 +71,11 @@ mon() {
 summary() {
     grep -qx "antjam monitor: $1 lines accepted, $2 with a bad checksum, $3 other lines" "$T/err"
 }
+# expect NAME CONDITION: the shell CONDITION (run here, where summary is
+# defined) must hold; else the status and the monitor's stderr are shown.
+expect() {
+    if eval "$2"; then ok "$1"; else fail "$1" "status $rc; $(cat "$T/err")"; fi
+}
 # to_csv FILE: the t= lines of antjam sca as the monitor's CSV (header, rows).
 to_csv() {
     echo "t,J,v,S,n"
@@ -69,13 +85,18 @@ to_csv() {
 # The reference: 200 MCS of the default SCA on the host, a line every 20 MCS.
 "$AJ" sca --L 500 --rho 0.075 --f 0 --mcs 200 --every 20 --seed 1 >"$T/host"
 to_csv "$T/host" >"$T/host.csv"
-# A board's session of the same run: banner, echo, replies, checksummed lines.
-{
-    printf 'antjam 0.1.0 board=uno clock=16000000 max_l=500 protocol=1\r\n'
-    printf '> set mcs 200\r\nOK\r\n> set every 20\r\nOK\r\n> run\r\nOK running\r\n'
-    while IFS= read -r line; do ck "$line"; done <"$T/host"
-    printf 'OK done\r\n> '
-} >"$T/session"
+# A board's session of the same run: banner, echo, replies, checksummed lines;
+# and the same as a board of protocol 1 sent it (a recording of one).
+for v in 2 1; do
+    if [ "$v" = 2 ]; then sum=ck; else sum=ck1; fi
+    {
+        printf 'antjam 0.1.0 board=uno clock=16000000 max_l=500 protocol=%s\r\n' "$v"
+        printf '> set mcs 200\r\nOK\r\n> set every 20\r\nOK\r\n> run\r\nOK running\r\n'
+        while IFS= read -r line; do $sum "$line"; done <"$T/host"
+        printf 'OK done\r\n> '
+    } >"$T/session$v"
+done
+cp "$T/session2" "$T/session"
 
 # --- the parser, through stdin --------------------------------------------------
 mon - --csv "$T/rec.csv" <"$T/session"
@@ -98,11 +119,59 @@ else
     fail "one corrupted digit: the line is dropped by its checksum and counted as bad" \
         "status $rc; $(cat "$T/err")"
 fi
+# Two adjacent digits swapped (v=0.8433 to v=0.8343), and the same bit flipped
+# in two digits (J=0.0500 to J=0.1510, bit 0 of two bytes): version 1's XOR
+# let both through; the CRC must not.
+sed '/^t=100 /s/v=0\.8433/v=0.8343/' "$T/session" >"$T/corrupt"
+mon - <"$T/corrupt"
+expect "two adjacent digits swapped: the line is a bad checksum" \
+    '! cmp -s "$T/session" "$T/corrupt" && [ $rc -eq 0 ] && summary 10 1 0'
+sed '/^t=100 /s/J=0\.0500/J=0.1510/' "$T/session" >"$T/corrupt"
+mon - <"$T/corrupt"
+expect "the same bit flipped in two digits: the line is a bad checksum" \
+    '! cmp -s "$T/session" "$T/corrupt" && [ $rc -eq 0 ] && summary 10 1 0'
+
+# A recording of a protocol 1 board: read by its XOR, as before.
+mon - --csv "$T/rec.csv" <"$T/session1"
+expect "protocol=1 in the banner: version 1's *hh lines read, the host's records and CSV" \
+    '[ $rc -eq 0 ] && cmp -s "$T/out" "$T/host" && cmp -s "$T/rec.csv" "$T/host.csv" &&
+     summary 11 0 0'
+sed '/^t=100 /s/v=0\.8433/v=0.8443/' "$T/session1" >"$T/corrupt"
+mon - <"$T/corrupt"
+expect "protocol=1: one corrupted digit is still a bad checksum" '[ $rc -eq 0 ] && summary 10 1 0'
+# Without a banner the lines are read as version 2, or as --protocol says.
+grep -v '^antjam ' "$T/session1" >"$T/nobanner1"
+mon - <"$T/nobanner1"
+expect "version 1 lines with no banner: other lines, not data, under version 2" \
+    '[ $rc -eq 1 ] && summary 0 0 11 && [ ! -s "$T/out" ]'
+mon - --protocol 1 <"$T/nobanner1"
+expect "--protocol 1: version 1 lines with no banner read" \
+    '[ $rc -eq 0 ] && summary 11 0 0 && cmp -s "$T/out" "$T/host"'
+mon - --protocol 1 <"$T/session"
+expect "--protocol 1, then a banner with protocol=2: the banner's version holds" \
+    '[ $rc -eq 0 ] && summary 11 0 0 && cmp -s "$T/out" "$T/host"'
+# (the first 8 lines of the version 1 session end with its t=20 line)
+{ head -n 8 "$T/session1"; printf '\r\n'; cat "$T/session"; } >"$T/both"
+{ head -n 1 "$T/host"; cat "$T/host"; } >"$T/both.want"
+mon - <"$T/both"
+expect "a board of protocol 1, then one of protocol 2 (a new banner): each read by its own" \
+    '[ $rc -eq 0 ] && summary 12 0 0 && cmp -s "$T/out" "$T/both.want"'
+sed 's/protocol=2/protocol=7/' "$T/session" >"$T/proto7"
+mon - <"$T/proto7"
+expect "protocol=7: said on stderr, and no line taken for data" \
+    '[ $rc -eq 1 ] && [ ! -s "$T/out" ] && summary 0 0 11 &&
+     grep -q "protocol=7, which this monitor cannot read" "$T/err"'
+for v in 0 3 x; do
+    mon - --protocol "$v" <"$T/session"
+    expect "--protocol $v: refused, exit 2, with a message" \
+        '[ $rc -eq 2 ] && grep -q -- "--protocol" "$T/err" && [ ! -s "$T/out" ]'
+done
+
 # A byte with the high bit set (a UART framing error, say) injected with printf.
 hi=$(printf '\202')
 {
     ck "t=20 J=0.0000 v=0.3253 S=2.38 n=4.3" | sed "s/S=2/S=$hi/"
-    printf 't=40 J=0.0500 v=0.4507 S=2.74 n=5.4*\261\262\r\n'
+    printf 't=40 J=0.0500 v=0.4507 S=2.74 n=5.4*\261\262\263\264\r\n'
     ck "end mcs=40 J=0.1 v=0.3 S=2.5 n_bar=4.8 T_leaving=inf flux_events=2 moves=10 leaving_events=0"
 } >"$T/binary"
 mon - <"$T/binary"
@@ -139,10 +208,11 @@ check "every one of the $len single-byte changes of a line is refused (bad or ot
     ck "t=200 J=-0.1"                         # a sign
     ck "t=200 J=0x10"                         # hexadecimal
     ck "hello"                                # checksummed, but no stats line
-    printf 't=2000 n=52.31 J=0.0217*5e\r\n'          # lowercase hex (*5E is right)
+    ck "t=2000 n=52.31 J=0.0217" | tr F f            # lowercase hex (*9F1C is right)
+    ck1 "t=2000 n=52.31 J=0.0217"                    # version 1's *hh, no banner
     printf 't=200 J=0.1000 v=0.9360 S=2.80 n=4.9\r\n'  # no checksum (old firmware)
     printf 'J:0.1000 v:0.9360 S:2.80 n:4.9\r\n'        # plot format
-    printf '%0600d*00\r\n' 0                           # longer than any protocol line
+    printf '%0600d*0000\r\n' 0                         # longer than any protocol line
     printf '\001\002\003\r\n'                          # control bytes
     ck "200,0.1000,0.9360,2.80,4.9"                   # a csv row with no header
 } >"$T/other"
@@ -226,6 +296,15 @@ check "an ERR reply: exit 1 and the reply on stderr" \
 if [ "$(cat "$T/rc")" -eq 1 ] && grep -qx 'antjam monitor: -: timeout: no end line within 0.5 s' "$T/err"
 then ok "--timeout 0.5: exit 1 with a clear message"
 else fail "--timeout 0.5: exit 1 with a clear message" "$(cat "$T/err")"; fi
+# A positive timeout below the millisecond waits a millisecond, not for ever
+# (0.0004 s rounded to 0 ms, which is "wait for ever"). /dev/zero never ends
+# a line; timeout(1) stops a monitor that would wait for ever.
+for t in 0.0004 4e-10; do
+    rc=0
+    timeout 10 "$AJ" monitor /dev/zero --timeout "$t" >"$T/out" 2>"$T/err" || rc=$?
+    check "--timeout $t on /dev/zero: a timeout within 10 s, exit 1, not a wait for ever" \
+        sh -c "[ $rc -eq 1 ] && grep -qx 'antjam monitor: /dev/zero: timeout: no end line within $t s' '$T/err'"
+done
 
 # Live view on a terminal: the line redrawn in place, the sparkline.
 if command -v script >/dev/null 2>&1; then
@@ -255,6 +334,18 @@ check "--baud 12345: refused, exit 2, the supported speeds listed" \
     sh -c "[ $rc -eq 2 ] && grep -q 'unsupported speed 12345 (one of .*115200' '$T/err'"
 mon - --send run </dev/null
 check "--send with - (stdin): refused, exit 2" [ "$rc" -eq 2 ]
+# A command longer than the console's line (63 characters) is refused before
+# anything is sent: the board would answer ERR 6 only after its CR LF.
+long=$(printf 'set seed %0291d' 1)
+: >"$T/dev"
+mon "$T/dev" --send 'set mcs 10' --send "$long" --send run
+check "--send with a command of 300 characters: refused, exit 2, the limit said, nothing sent" \
+    sh -c "[ $rc -eq 2 ] && [ ! -s '$T/dev' ] && [ ! -s '$T/out' ] &&
+           grep -q 'a command of 300 characters; the console takes lines of at most 63' '$T/err' &&
+           [ \$(wc -c <'$T/err') -lt 300 ]"
+mon "$T/dev" --send "$(printf 'set seed %055d' 1)"
+expect "--send with a command of 64 characters: refused, exit 2" \
+    '[ $rc -eq 2 ] && [ ! -s "$T/dev" ] && grep -q "of 64 characters" "$T/err"'
 mon </dev/null
 check "no DEVICE: exit 2" [ "$rc" -eq 2 ]
 
@@ -308,6 +399,16 @@ if "$AJ" console --help >/dev/null 2>&1; then
         fi
     else
         echo "# skipped: model langevin (no antjam langevin to compare with yet)"
+    fi
+    stop_emu
+    if start_emu "'$AJ' console --pty"; then
+        # 63 characters, the most a command may have: sent whole and obeyed.
+        mon "$PTY" --send "$(printf 'set seed %054d' 1)" --send 'set mcs 200' \
+            --send 'set every 20' --send run --timeout 30
+        if [ "$rc" -eq 0 ] && cmp -s "$T/out" "$T/host"
+        then ok "antjam console --pty: a --send of 63 characters is sent whole and obeyed"
+        else fail "antjam console --pty: a --send of 63 characters is sent whole and obeyed" \
+            "status $rc; $(cat "$T/err")"; fi
     fi
     stop_emu
     if start_emu "'$AJ' console --pty"; then

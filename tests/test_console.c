@@ -18,7 +18,7 @@ UT_TEST(the_banner_names_the_board_and_the_protocol_then_the_prompt)
     cio_clear();
     console_init(&cio_con, &cio_out, &b);
     HAS("antjam " ANTJAM_VERSION " board=test clock=16000000 max_l=");
-    ENDS(" protocol=1\n> ");
+    ENDS(" protocol=2\n> ");
 }
 
 UT_TEST(an_empty_line_when_idle_brings_the_banner_back_then_the_prompt)
@@ -27,7 +27,7 @@ UT_TEST(an_empty_line_when_idle_brings_the_banner_back_then_the_prompt)
     cio_clear();
     cio_type(UT_ROM_STR("\r"));
     HAS("\nantjam " ANTJAM_VERSION " board=test clock=1 max_l=");
-    ENDS(" protocol=1\n> ");
+    ENDS(" protocol=2\n> ");
     UT_EQ(cio_cap.buf[0], '\n'); /* the echo of the line end comes first */
     EXPECT("\n", ""); /* the LF of that CR */
     cio_clear();
@@ -203,23 +203,26 @@ UT_TEST(stop_and_ctrl_c_when_idle_just_say_ok)
     EXPECT("status\r", "status\nstate=idle\nOK\n> ");
 }
 
-UT_TEST(the_checksum_is_the_xor_of_the_line_in_two_uppercase_hex_digits)
+UT_TEST(the_checksum_is_the_crc16_of_the_line_in_four_uppercase_hex_digits)
 {
     cksum_t k;
-    static const char doc[] = "t=200 J=0.1000 v=0.9360 S=2.80 n=4.9*40";
-    const char *s;
+    static const char doc[] = "t=200 J=0.1000 v=0.9360 S=2.80 n=4.9*CC29";
     cio_clear();
     cksum_init(&k, &cio_out);
     fmt_str_rom(&k.out, UT_ROM_STR("t=200 J=0.1000 v=0.9360 S=2.80 n=4.9\nabc\n\n"));
-    IS("t=200 J=0.1000 v=0.9360 S=2.80 n=4.9*40\nabc*60\n*00\n");
+    IS("t=200 J=0.1000 v=0.9360 S=2.80 n=4.9*CC29\nabc*514A\n*FFFF\n");
     UT_CHECK(cksum_line_ok(doc, sizeof doc - 1u));
     UT_CHECK(!cksum_line_ok(doc, sizeof doc - 2u));
-    UT_CHECK(!cksum_line_ok("*", 1));
-    UT_CHECK(cksum_line_ok("abc*60", 6));
-    UT_CHECK(!cksum_line_ok("abd*60", 6)); /* one corrupted byte */
-    UT_CHECK(!cksum_line_ok("abc*6a", 6) && cksum_line_ok("J*4A", 4) && !cksum_line_ok("J*4a", 4));
-    s = "end,0.075000,0.766333,2.7855,5.170";
-    UT_EQ(cksum_xor(s, 34), 0x57);
+    UT_CHECK(!cksum_line_ok("*FFF", 4) && cksum_line_ok("*FFFF", 5));
+    UT_CHECK(cksum_line_ok("abc*514A", 8));
+    UT_CHECK(!cksum_line_ok("abd*514A", 8) && cksum_line_ok("abd*21AD", 8)); /* one byte */
+    UT_CHECK(!cksum_line_ok("bac*514A", 8)); /* two bytes swapped */
+    UT_CHECK(!cksum_line_ok("abc*514a", 8) && cksum_line_ok("J*087E", 6) &&
+             !cksum_line_ok("J*087e", 6));
+    UT_CHECK(!cksum_line_ok("abc*60", 6)); /* version 1's XOR is no CRC */
+    /* CRC-16/CCITT-FALSE's check value, and a csv end row's */
+    UT_EQ(cksum_crc("123456789", 9), 0x29B1);
+    UT_EQ(cksum_crc("end,0.075000,0.766333,2.7855,5.170", 34), 0x47D0);
 }
 
 /* The one place the tests spell the replies out, as protocol version 1's
@@ -266,7 +269,7 @@ static const ut_case_t cases[] = {
     UT_CASE(help_lists_every_command_then_ok),
     UT_CASE(show_lists_every_parameter_with_its_default),
     UT_CASE(stop_and_ctrl_c_when_idle_just_say_ok),
-    UT_CASE(the_checksum_is_the_xor_of_the_line_in_two_uppercase_hex_digits),
+    UT_CASE(the_checksum_is_the_crc16_of_the_line_in_four_uppercase_hex_digits),
     UT_CASE(the_error_replies_are_spelled_as_protocol_version_1_says),
 };
 UT_SUITE(suite_console, "console", cases);

@@ -106,7 +106,7 @@ UT_TEST(csv_sends_a_header_then_rows_then_the_end_row_each_with_a_checksum)
     cio_clear();
     cio_type(UT_ROM_STR("run\r"));
     RUN_OUT();
-    HAS("run\nOK running\nt,J,v,S,n*75\n5,");
+    HAS("run\nOK running\nt,J,v,S,n*34D2\n5,");
     HAS("\n20,");
     HAS("\nend,");
     ENDS("\nOK done\n> ");
@@ -269,7 +269,7 @@ UT_TEST(langevin_csv_has_its_own_header_and_stop_works_between_steps)
     cio_type(UT_ROM_STR("run\r"));
     cio_polls(2); /* 16 + 4 + 16 steps: one row */
     cio_type_raw(UT_ROM_STR("stop\r"));
-    HAS("run\nOK running\nt,n,J*50\n20,");
+    HAS("run\nOK running\nt,n,J*D79F\n20,");
     HAS("\nend,");
     ENDS("\nOK stopped\n> ");
     UT_EQ_INT(cio_checked_lines(), 3);

@@ -1,7 +1,8 @@
 #!/bin/sh
 # ident.sh BOARD KIND HOST_CMD EMU_CMD - the cross-target identity check: the
 # stats lines ("t=..." and "end ...") a board's console prints must carry a
-# correct "*hh" checksum and, before it, equal the host's lines byte for byte
+# correct "*hhhh" checksum (the CRC-16 of docs/protocol.md, recomputed here
+# apart from core/cksum.c) and, before it, equal the host's lines byte for byte
 # (the board's CRLF line ends aside). KIND names the run (sca, lgv) in the
 # messages and in the files kept in build/BOARD/ident-KIND-*.
 set -u
@@ -18,9 +19,12 @@ grep -E '^(t=|end )' "$pre-host.txt" >"$pre-host-lines.txt"
 # that it differs from the host's and shows in the diff.
 tr -d '\r' <"$pre-board.raw" | grep -E '^(t=|end )' | perl -ne '
     chomp;
-    if (/^(.*)\*([0-9A-F]{2})$/) {
-        my ($text, $sum, $x) = ($1, hex($2), 0);
-        $x ^= ord($_) for split //, $text;
+    if (/^(.*)\*([0-9A-F]{4})$/) {
+        my ($text, $sum, $x) = ($1, hex($2), 0xFFFF);
+        for my $b (unpack "C*", $text) {
+            $x ^= $b << 8;
+            $x = $x & 0x8000 ? (($x << 1) ^ 0x1021) & 0xFFFF : ($x << 1) & 0xFFFF for 1 .. 8;
+        }
         if ($x == $sum) { print "$text\n"; next; }
     }
     print "$_   <- bad or missing checksum\n";

@@ -2,8 +2,11 @@
  * (cli/statline.h): any bytes, cut into lines at LF as a serial line
  * would be, go through one parser state. Besides what ASan and UBSan catch,
  * it checks the promises statline.h makes:
- *   - data (record, end, header) is accepted only with a matching *hh;
- *   - a bad checksum is reported only when *hh is there and does not match;
+ *   - data (record, end, header) is accepted only with a matching checksum,
+ *     the one of the protocol version the state holds: "*hhhh" (CRC-16) for
+ *     2, "*hh" (XOR) for 1, none for a version not known;
+ *   - a bad checksum is reported only when the checksum's form is there and
+ *     its value does not match;
  *   - a record starts with t=<whole number> and has at least one more field;
  *   - every key and value is a NUL-terminated string inside the line's copy
  *     or the state's header;
@@ -28,12 +31,33 @@ static int hex_up(char c)
     return (c >= '0' && c <= '9') ? c - '0' : (c >= 'A' && c <= 'F') ? c - 'A' + 10 : -1;
 }
 
-/* Whether s[0 .. n-1] ends in a "*hh" that matches, by a second reading. */
-static int sum_ok(const char *s, size_t n)
+/* The checksum's hex digits under version proto (0: none). */
+static size_t digits(unsigned proto)
 {
-    if (n < 3 || s[n - 3] != '*' || hex_up(s[n - 2]) < 0 || hex_up(s[n - 1]) < 0)
+    return proto == 2 ? 4u : proto == 1 ? 2u : 0u;
+}
+
+/* Whether s[0 .. n-1] ends in "*" and the version's hex digits. */
+static int sum_form(unsigned proto, const char *s, size_t n)
+{
+    size_t d = digits(proto), i;
+    if (d == 0 || n < d + 1 || s[n - d - 1] != '*')
         return 0;
-    return cksum_xor(s, (unsigned)(n - 3)) == (unsigned)(hex_up(s[n - 2]) * 16 + hex_up(s[n - 1]));
+    for (i = n - d; i < n; i++)
+        if (hex_up(s[i]) < 0)
+            return 0;
+    return 1;
+}
+
+/* Whether s[0 .. n-1] ends in a checksum that matches, by a second reading:
+ * version 2 through cksum_line_ok (core/cksum.h), version 1 by hand. */
+static int sum_ok(unsigned proto, const char *s, size_t n)
+{
+    if (!sum_form(proto, s, n))
+        return 0;
+    if (proto == 2)
+        return cksum_line_ok(s, (unsigned)n);
+    return sl_xor(s, n - 3) == (unsigned)(hex_up(s[n - 2]) * 16 + hex_up(s[n - 1]));
 }
 
 static void check_line(sl_state_t *st, const char *s, size_t n)
@@ -46,9 +70,11 @@ static void check_line(sl_state_t *st, const char *s, size_t n)
     k = sl_parse(st, s, n, &l);
     if (k != l.kind)
         abort();
-    if ((k == SL_RECORD || k == SL_END || k == SL_HEADER) && !sum_ok(s, n))
+    if ((k == SL_RECORD || k == SL_END || k == SL_HEADER) && !sum_ok(before.proto, s, n))
         abort();
-    if (k == SL_BAD_SUM && (n < 3 || s[n - 3] != '*' || sum_ok(s, n)))
+    if (k == SL_BAD_SUM && (!sum_form(before.proto, s, n) || sum_ok(before.proto, s, n)))
+        abort();
+    if (st->proto > 2)
         abort();
     if (k == SL_RECORD &&
         (l.n < 2 || strcmp(l.key[0], "t") != 0 || !l.val[0][0] || !sl_field(&l, "t")))
@@ -75,16 +101,18 @@ static void check_line(sl_state_t *st, const char *s, size_t n)
 
 /* Random bytes almost never carry a matching checksum, so the grammar behind
  * it would go untested: when the input's first byte is odd, every line that
- * ends in "*??" gets its true checksum written there first. */
-static void fix_sum(char *s, size_t n)
+ * ends in "*" and as many characters as the state's version has digits
+ * ("*????" or "*??") gets its true checksum written there first. */
+static void fix_sum(unsigned proto, char *s, size_t n)
 {
     static const char hex[] = "0123456789ABCDEF";
+    size_t d = digits(proto), i;
     unsigned x;
-    if (n < 3 || s[n - 3] != '*')
+    if (d == 0 || n < d + 1 || s[n - d - 1] != '*')
         return;
-    x = cksum_xor(s, (unsigned)(n - 3));
-    s[n - 2] = hex[x >> 4];
-    s[n - 1] = hex[x & 15u];
+    x = proto == 2 ? cksum_crc(s, (unsigned)(n - d - 1)) : sl_xor(s, n - d - 1);
+    for (i = 0; i < d; i++)
+        s[n - 1 - i] = hex[(x >> (4 * i)) & 15u];
 }
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
@@ -105,7 +133,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             n--;
         if (fix && n <= sizeof copy) {
             memcpy(copy, s, n);
-            fix_sum(copy, n);
+            fix_sum(st.proto, copy, n);
             check_line(&st, copy, n);
         } else {
             check_line(&st, s, n);
