@@ -25,7 +25,8 @@ HOST_ONLY_TEST_SRC := tests/test_differential.c tests/test_statistics.c tests/re
 HOST_ONLY_TEST_SRC += tests/test_fixmath_libm.c tests/test_normal_stats.c \
                       tests/test_reduced_host.c tests/test_langevin_stats.c
 # The host application's modules (cli/cli.mk: CLI_LIB_SRC, linked into the runner).
-HOST_ONLY_TEST_SRC += tests/test_fit.c tests/test_options.c tests/test_errbar.c
+HOST_ONLY_TEST_SRC += tests/test_fit.c tests/test_options.c tests/test_errbar.c \
+                      tests/test_statline.c
 # The engines against the exact chain on tiny lattices, and against each other.
 HOST_ONLY_TEST_SRC += tests/test_exact_chain.c tests/exact_chain.c tests/test_engine_equiv.c tests/sample.c
 HOST_ONLY_TEST_SRC += tests/test_exact_sequential.c tests/test_exact_reference.c \

@@ -252,7 +252,7 @@ static sl_kind_t data_line(sl_state_t *st, sl_line_t *out, size_t len)
     return reject(out);
 }
 
-/* "antjam 0.1.0 board=uno clock=16000000 max_l=500 protocol=1" */
+/* "antjam 0.1.0 board=uno clock=16000000 max_l=500 protocol=2" */
 static sl_kind_t banner(sl_state_t *st, sl_line_t *out)
 {
     char *tok[SL_MAX_FIELDS];

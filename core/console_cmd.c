@@ -111,7 +111,8 @@ void console_execute(console_t *c)
 {
     unsigned shape;
     char *w[4];
-    unsigned n, e;
+    unsigned n;
+    int set;
     int cmd;
     c->line[c->len] = '\0';
     n = split(c->line, w);
@@ -141,8 +142,10 @@ void console_execute(console_t *c)
         console_ok(c, 0);
         break;
     case C_SET:
-        if ((e = console_set(c, w[1], w[2])))
-            console_error(c, e, 0);
+        if ((set = console_set(c, w[1], w[2])) < 0)
+            console_error(c, CONSOLE_ERR_RUN, set);
+        else if (set)
+            console_error(c, (unsigned)set, 0);
         else
             console_ok(c, 0);
         break;

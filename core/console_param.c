@@ -175,12 +175,15 @@ static unsigned engine(const char *s, uint8_t *out)
 }
 
 /* set <name> <value>: a parameter changes only when its value is accepted,
- * so a refused set changes nothing. */
-unsigned console_set(console_t *c, const char *name, const char *val)
+ * so a refused set changes nothing. L and rho also move N (N = round(rho *
+ * 2L) when rho was set last); a value that would leave N outside 1 .. 2L-1
+ * is refused with AJ_ERR_N: ERR 8 and its reason (console_priv.h). */
+int console_set(console_t *c, const char *name, const char *val)
 {
     console_params_t *p = &c->p;
     unsigned e;
     uint64_t v;
+    uint16_t n;
     switch (console_find(name, par_name[0], sizeof par_name[0], P_COUNT)) {
     case P_MODEL: return choice(val, W_MODEL, HAVE_LANGEVIN ? 2 : 1, &p->model);
     case P_INIT: return choice(val, W_INIT, 2, &p->init);
@@ -190,9 +193,11 @@ unsigned console_set(console_t *c, const char *name, const char *val)
     case P_L:
         if ((e = whole(val, 2, ANTJAM_MAX_L, &v)))
             return e;
+        n = p->by_rho ? sca_N_of_rho(p->rho_e9, (uint16_t)v) : p->N;
+        if (n < 1u || n >= 2u * (uint32_t)v)
+            return AJ_ERR_N;
         p->L = (uint16_t)v;
-        if (p->by_rho)
-            p->N = sca_N_of_rho(p->rho_e9, p->L);
+        p->N = n;
         return 0;
     case P_N:
         if ((e = whole(val, 1, 2u * (uint32_t)p->L - 1u, &v)))
@@ -205,8 +210,11 @@ unsigned console_set(console_t *c, const char *name, const char *val)
             return e;
         if (v == PARSE_E9)
             return CONSOLE_ERR_RANGE;
+        n = sca_N_of_rho((uint32_t)v, p->L);
+        if (n < 1u || n >= 2u * (uint32_t)p->L)
+            return AJ_ERR_N;
         p->rho_e9 = (uint32_t)v;
-        p->N = sca_N_of_rho(p->rho_e9, p->L);
+        p->N = n;
         p->by_rho = 1;
         return 0;
     case P_F: return probability(val, &p->f);

@@ -623,18 +623,25 @@ run console --baud 9600
 both "console with an unknown flag: exit 2, nothing on stdout" '[ "$rc" -eq 2 ]' '[ ! -s "$T/out" ]'
 printf 'set L 100\nset mcs 30\nset every 10\nset seed 4\nrun\n' | "$AJ" console >"$T/c1"
 "$AJ" sca --L 100 --mcs 30 --every 10 --seed 4 >"$T/c2"
-grep -E '^(t=|end )' "$T/c1" | sed 's/\*[0-9A-F][0-9A-F]$//' >"$T/c3"
+grep -E '^(t=|end )' "$T/c1" | sed 's/\*[0-9A-F]\{4\}$//' >"$T/c3"
 check "console: a run typed on stdin prints antjam sca's lines before the checksums" \
     cmp -s "$T/c2" "$T/c3"
 ver=$("$AJ" --version | cut -d' ' -f2)
 both "console: the banner, the prompt and the echo first, OK done and the prompt last" \
-    '[ "$(head -n 2 "$T/c1")" = "antjam $ver board=host clock=1000000000 max_l=4096 protocol=1
+    '[ "$(head -n 2 "$T/c1")" = "antjam $ver board=host clock=1000000000 max_l=4096 protocol=2
 > set L 100" ]' '[ "$(tail -n 2 "$T/c1")" = "OK done
 > " ]'
 printf 'set f -0.1\nset L 0x10\nfrob\n' | "$AJ" console | grep '^ERR' >"$T/c1"
 check "console: bad input gets ERR 5, ERR 4, ERR 1" [ "$(cat "$T/c1")" = "ERR 5 out of range
 ERR 4 invalid number
 ERR 1 unknown command" ]
+# N, L and rho checked together at set: set N 900 then set L 10 (N would be
+# above 2L - 1 = 19) is refused with the reason, and show is unchanged.
+printf 'set N 900\nset L 10\nset rho 0.0001\nshow\n' | "$AJ" console >"$T/c1"
+both "console: set L 10 after set N 900, set rho 0.0001 (N = 0): ERR 8 with the reason, nothing changed" \
+    '[ "$(grep "^ERR" "$T/c1")" = "ERR 8 N must be in 1 .. 2L-1
+ERR 8 N must be in 1 .. 2L-1" ]' 'grep -q "^L=500$" "$T/c1" && grep -q "^N=900$" "$T/c1" &&
+    grep -q "^rho=0.9$" "$T/c1"'
 
 # --- diagram: the space-time matrix ---------------------------------------------
 help_mentions "diagram --help exits 0 and lists every flag" \

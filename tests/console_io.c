@@ -192,6 +192,8 @@ static const char s_run[] UT_ROM_ATTR = "run\r";
 static const char s_run8[] UT_ROM_ATTR = "run\n" CONSOLE_ERR_REPLY(RUN);
 static const char refused_what[] UT_ROM_ATTR = "the line must be refused with";
 static const char run8_what[] UT_ROM_ATTR = "run must be refused with ERR 8 and this reason";
+static const char s_err8[] UT_ROM_ATTR = CONSOLE_ERR_REPLY(RUN);
+static const char why_what[] UT_ROM_ATTR = "the line must be refused with ERR 8 and this reason";
 
 bool cio_refused(const char *in, const char *reply, const char *file, int line)
 {
@@ -213,6 +215,19 @@ bool cio_refused_run(int err, const char *file, int line)
     if (match(match(match(0, s_run8), why), s_prompt) == cio_cap.total)
         return true;
     ut_fail(file, line, run8_what);
+    explain(why);
+    return false;
+}
+
+bool cio_refused_why(const char *in, int err, const char *file, int line)
+{
+    const char *why = aj_strerror(err); /* an ANTJAM_ROM string */
+    cio_clear();
+    cio_type(in);
+    console_feed(&cio_con, '\r');
+    if (match(match(match(match(match(0, in), s_nl), s_err8), why), s_prompt) == cio_cap.total)
+        return true;
+    ut_fail(file, line, why_what);
     explain(why);
     return false;
 }

@@ -57,6 +57,9 @@ bool cio_check(int kind, const char *s, const char *file, int line);
 bool cio_refused(const char *in, const char *reply, const char *file, int line);
 /* run is refused with CONSOLE_ERR_REPLY(RUN), "ERR 8 ", and aj_strerror(err). */
 bool cio_refused_run(int err, const char *file, int line);
+/* Typing in (printable) and CR gives its echo, "ERR 8 " and aj_strerror(err),
+ * the prompt: a set that would make a parameter set no run accepts. */
+bool cio_refused_why(const char *in, int err, const char *file, int line);
 
 /* Every stats line, csv header or row, view line and end line in the output
  * must have a good checksum: how many there are, or -1 at the first bad one. */
@@ -93,6 +96,11 @@ extern const char cio_e3[], cio_e4[], cio_e5[];
     do {                                                               \
         if (!cio_refused(UT_ROM_STR(in), reply, cio_file_, __LINE__))  \
             return;                                                    \
+    } while (0)
+#define REFUSED_WHY(in, err)                                            \
+    do {                                                                \
+        if (!cio_refused_why(UT_ROM_STR(in), err, cio_file_, __LINE__)) \
+            return;                                                     \
     } while (0)
 #define REFUSED_RUN(err)                                    \
     do {                                                    \

@@ -58,10 +58,10 @@ check "the uno's $n view lines are the host's antjam console demo, byte for byte
     cmp -s "$T/uno.view" "$T/host.view"
 # Each is the picture (L characters of . > < X), a space, t J S n and the checksum.
 well_formed() {
-    ! grep -av "^[.<>X]\{$L\} t=[0-9]* J=[0-9.]* S=[0-9.]* n=[0-9.]*\*[0-9A-F][0-9A-F]\$" \
+    ! grep -av "^[.<>X]\{$L\} t=[0-9]* J=[0-9.]* S=[0-9.]* n=[0-9.]*\*[0-9A-F]\{4\}\$" \
         "$T/uno.view" | grep -q .
 }
-check "each view line: $L column characters, then t, J, S, n and *hh" well_formed
+check "each view line: $L column characters, then t, J, S, n and *hhhh" well_formed
 
 # In colour, from the console firmware: set color on, then demo (typed
 # after the banner, a line at a time: the UART holds a byte or two), until
@@ -82,8 +82,8 @@ colours() {
 }
 check "the colours are ANSI SGR backgrounds: 41 red >, 44 blue <, 42 green X, 49 ." colours
 # Without the colours they are the plain lines but for their checksums.
-sed "s/$E\[4[0-9]m//g; s/\*..\$//" "$T/color.view" >"$T/color.plain"
-sed 's/\*..$//' "$T/host.view" | head -n "$NC" >"$T/plain.head"
+sed "s/$E\[4[0-9]m//g; s/\*....\$//" "$T/color.view" >"$T/color.plain"
+sed 's/\*....$//' "$T/host.view" | head -n "$NC" >"$T/plain.head"
 check "stripped of its colours a coloured line is the plain one" cmp -s "$T/color.plain" "$T/plain.head"
 
 # The README's recorded sessions are still what the uno prints: their view

@@ -56,7 +56,7 @@ void _start(void)
         statfmt_sca_line(&r, &sim, &k.out, true);
         statfmt_sca_end(&sim, &k.out);
         statfmt_lgv_header(&k.out);
-        sink = (char)(cksum_line_ok(cmds, 5) + cksum_xor(cmds, 3));
+        sink = (char)(cksum_line_ok(cmds, 5) + cksum_crc(cmds, 3));
     }
     {
         /* The reduced model: every entry point of reduced.h and langevin.h. */

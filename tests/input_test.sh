@@ -131,7 +131,7 @@ for b in "$@"; do
     wait_since '^> $' 30 || :
     since >"$T/seg"
     if [ "$(sed -n 1p "$T/seg")" = "" ] &&
-        sed -n 2p "$T/seg" | grep -q "^antjam [0-9.]* board=$b clock=[0-9]* max_l=[0-9]* protocol=1$" &&
+        sed -n 2p "$T/seg" | grep -q "^antjam [0-9.]* board=$b clock=[0-9]* max_l=[0-9]* protocol=2$" &&
         [ "$(sed -n 3p "$T/seg")" = "> " ] && [ "$(wc -l <"$T/seg")" -eq 2 ]; then
         ok "$b: an empty line when idle brings the banner back, then the prompt (a late terminal)"
     else
@@ -306,7 +306,7 @@ for b in "$@"; do
             /dev/null <"$T/tty_in" >"$T/tty.out" 2>&1 &
         BG_PID=$!
         exec 5>"$T/tty_in"
-        wait_for "$T/tty.out" 'protocol=1' 60 || :
+        wait_for "$T/tty.out" 'protocol=2' 60 || :
         printf 'set mcs 0\r' >&5
         wait_for "$T/tty.out" '^OK$' 30 || :
         printf 'run\r' >&5

@@ -35,6 +35,7 @@ const ut_suite_t *const all_suites[] = {
     &suite_langevin_stats,
     &suite_fit,
     &suite_errbar,
+    &suite_statline,
     &suite_options,
     &suite_exact_chain,
     &suite_exact_sequential,

@@ -32,6 +32,7 @@ extern const ut_suite_t suite_reduced_host;
 extern const ut_suite_t suite_langevin_stats;
 extern const ut_suite_t suite_fit;
 extern const ut_suite_t suite_errbar;
+extern const ut_suite_t suite_statline;
 extern const ut_suite_t suite_options;
 extern const ut_suite_t suite_exact_chain;
 extern const ut_suite_t suite_exact_sequential;

@@ -225,10 +225,10 @@ UT_TEST(the_checksum_is_the_crc16_of_the_line_in_four_uppercase_hex_digits)
     UT_EQ(cksum_crc("end,0.075000,0.766333,2.7855,5.170", 34), 0x47D0);
 }
 
-/* The one place the tests spell the replies out, as protocol version 1's
- * table does and its readers rely on; elsewhere they are CONSOLE_ERR_REPLY, the
+/* The one place the tests spell the replies out, as the protocol's table
+ * does (the same in versions 1 and 2) and its readers rely on; elsewhere they are CONSOLE_ERR_REPLY, the
  * console's own. */
-UT_TEST(the_error_replies_are_spelled_as_protocol_version_1_says)
+UT_TEST(the_error_replies_are_spelled_as_the_protocol_says)
 {
     unsigned i;
     cio_boot();
@@ -242,7 +242,10 @@ UT_TEST(the_error_replies_are_spelled_as_protocol_version_1_says)
         console_feed(&cio_con, 'x');
     cio_type(UT_ROM_STR("\r"));
     ENDS("x\nERR 6 line too long\n> ");
+    cio_clear();
     cio_type(UT_ROM_STR("set L 2\r")); /* N = round(0.075 * 4) = 0 */
+    HAS("set L 2\nERR 8 ");
+    cio_type(UT_ROM_STR("set init pbc\r")); /* N = 75 is odd */
     cio_clear();
     cio_type(UT_ROM_STR("run\r"));
     HAS("run\nERR 8 ");
@@ -270,6 +273,6 @@ static const ut_case_t cases[] = {
     UT_CASE(show_lists_every_parameter_with_its_default),
     UT_CASE(stop_and_ctrl_c_when_idle_just_say_ok),
     UT_CASE(the_checksum_is_the_crc16_of_the_line_in_four_uppercase_hex_digits),
-    UT_CASE(the_error_replies_are_spelled_as_protocol_version_1_says),
+    UT_CASE(the_error_replies_are_spelled_as_the_protocol_says),
 };
 UT_SUITE(suite_console, "console", cases);

@@ -205,17 +205,15 @@ UT_TEST(reset_during_a_run_ends_it_with_its_end_line)
     UT_EQ(cio_con.p.mcs, 10000u);
 }
 
+/* N against L is checked at set (test_console_set.c); what only the whole
+ * set decides, init pbc's N and L, is checked at run. */
 UT_TEST(run_checks_the_whole_set_first_and_says_why_it_will_not_start)
 {
     cio_boot();
-    cio_type(UT_ROM_STR("set L 10\rset N 19\rset L 5\r"));
-    REFUSED_RUN(AJ_ERR_N);
     cio_type(UT_ROM_STR("set L 20\rset N 7\rset init pbc\r"));
     REFUSED_RUN(AJ_ERR_PBC_N);
     cio_type(UT_ROM_STR("set N 8\r"));
     REFUSED_RUN(AJ_ERR_PBC_L);
-    cio_type(UT_ROM_STR("set L 2\rset rho 0.1\rset init random\r")); /* N = round(0.4) = 0 */
-    REFUSED_RUN(AJ_ERR_N);
     EXPECT("status\r", "status\nstate=idle\nOK\n> ");
     cio_type(UT_ROM_STR("set L 14\rset N 8\rset init pbc\rset mcs 3\rset every 3\r"));
     cio_clear();
@@ -275,11 +273,19 @@ UT_TEST(langevin_csv_has_its_own_header_and_stop_works_between_steps)
     UT_EQ_INT(cio_checked_lines(), 3);
 }
 
-UT_TEST(langevin_runs_check_gamma_dt_and_n_first)
+/* The Langevin model has the SCA's bound, N below 2L (AJ_ERR_RED_N at run):
+ * a set that breaks it is refused at once, as for the SCA. */
+UT_TEST(langevin_sets_refuse_an_l_that_leaves_n_outside_1_to_2l_minus_1)
 {
     cio_boot();
-    cio_type(UT_ROM_STR("set model langevin\rset L 10\rset N 19\rset L 5\r"));
-    REFUSED_RUN(AJ_ERR_RED_N);
+    cio_type(UT_ROM_STR("set model langevin\rset L 10\rset N 19\r"));
+    REFUSED_WHY("set L 5", AJ_ERR_N);
+    UT_EQ(cio_con.p.L, 10u);
+    cio_type(UT_ROM_STR("set mcs 20\rset every 20\r"));
+    cio_clear();
+    cio_type(UT_ROM_STR("run\r"));
+    RUN_OUT();
+    ENDS("\nOK done\n> ");
 }
 
 #else
@@ -308,7 +314,7 @@ static const ut_case_t cases[] = {
 #ifndef ANTJAM_NO_LANGEVIN
     UT_CASE(langevin_runs_print_the_lines_of_lgv_report_with_a_checksum),
     UT_CASE(langevin_csv_has_its_own_header_and_stop_works_between_steps),
-    UT_CASE(langevin_runs_check_gamma_dt_and_n_first),
+    UT_CASE(langevin_sets_refuse_an_l_that_leaves_n_outside_1_to_2l_minus_1),
 #else
     UT_CASE(a_console_without_langevin_refuses_that_model),
 #endif

@@ -136,6 +136,45 @@ UT_TEST(n_beyond_2l_minus_1_is_out_of_range)
     EXPECT("set N 19\r", "set N 19\nOK\n> ");
 }
 
+/* N, L and rho are checked together at set, not only at run: a set that
+ * would leave N outside 1 .. 2L-1 gets ERR 8 with the reason and changes
+ * nothing (show stays the same). */
+UT_TEST(a_set_of_l_or_rho_that_would_leave_n_outside_1_to_2l_minus_1_gets_err_8)
+{
+    uint32_t before;
+    cio_boot();
+    cio_type(UT_ROM_STR("set L 100\rset N 150\r"));
+    cio_clear();
+    cio_type(UT_ROM_STR("show\r"));
+    before = cio_cap.hash;
+    REFUSED_WHY("set L 10", AJ_ERR_N); /* N = 150 stays: 2L - 1 = 19 */
+    REFUSED_WHY("set L 75", AJ_ERR_N); /* 149 */
+    cio_clear();
+    cio_type(UT_ROM_STR("show\r"));
+    UT_EQ(cio_con.p.L, 100u);
+    UT_EQ(cio_con.p.N, 150u);
+    UT_EQ(cio_cap.hash, before);
+    EXPECT("set L 76\r", "set L 76\nOK\n> "); /* 151 */
+    UT_EQ(cio_con.p.N, 150u);
+    /* rho set last: N = round(rho * 2L) must be in 1 .. 2L-1 too */
+    cio_type(UT_ROM_STR("reset\rset L 100\r"));
+    REFUSED_WHY("set rho 0.002", AJ_ERR_N); /* round(0.4) = 0 */
+    REFUSED_WHY("set rho 0.998", AJ_ERR_N); /* round(199.6) = 200 = 2L */
+    UT_EQ(cio_con.p.N, 15u);
+    EXPECT("set rho 0.003\r", "set rho 0.003\nOK\n> "); /* round(0.6) = 1 */
+    UT_EQ(cio_con.p.N, 1u);
+    EXPECT("set rho 0.997\r", "set rho 0.997\nOK\n> "); /* round(199.4) = 199 */
+    UT_EQ(cio_con.p.N, 199u);
+    cio_type(UT_ROM_STR("set rho 0.075\r"));
+    REFUSED_WHY("set L 3", AJ_ERR_N); /* round(0.45) = 0 */
+    REFUSED_WHY("set L 2", AJ_ERR_N);
+    UT_EQ(cio_con.p.L, 100u);
+    EXPECT("set L 4\r", "set L 4\nOK\n> "); /* round(0.6) = 1 */
+    cio_clear();
+    cio_type(UT_ROM_STR("show\r"));
+    HAS("\nL=4\nN=1\nrho=0.075\n");
+}
+
 UT_TEST(unknown_parameter_names_get_err_3_and_names_are_case_sensitive)
 {
     cio_boot();
@@ -185,6 +224,7 @@ static const ut_case_t cases[] = {
     UT_CASE(a_console_without_the_rejection_free_engine_refuses_it_and_keeps_sequential),
 #endif
     UT_CASE(rho_sets_n_from_l_and_n_follows_l_until_n_is_set),
+    UT_CASE(a_set_of_l_or_rho_that_would_leave_n_outside_1_to_2l_minus_1_gets_err_8),
     UT_CASE(invalid_numbers_get_err_4),
     UT_CASE(values_out_of_range_get_err_5),
     UT_CASE(n_beyond_2l_minus_1_is_out_of_range),
