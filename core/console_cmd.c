@@ -111,8 +111,7 @@ void console_execute(console_t *c)
 {
     unsigned shape;
     char *w[4];
-    unsigned n;
-    int set;
+    unsigned n, e;
     int cmd;
     c->line[c->len] = '\0';
     n = split(c->line, w);
@@ -142,10 +141,9 @@ void console_execute(console_t *c)
         console_ok(c, 0);
         break;
     case C_SET:
-        if ((set = console_set(c, w[1], w[2])) < 0)
-            console_error(c, CONSOLE_ERR_RUN, set);
-        else if (set)
-            console_error(c, (unsigned)set, 0);
+        /* the reason matters only for ERR 8, an N outside 1 .. 2L-1 */
+        if ((e = console_set(c, w[1], w[2])))
+            console_error(c, e, AJ_ERR_N);
         else
             console_ok(c, 0);
         break;

@@ -176,46 +176,50 @@ static unsigned engine(const char *s, uint8_t *out)
 
 /* set <name> <value>: a parameter changes only when its value is accepted,
  * so a refused set changes nothing. L and rho also move N (N = round(rho *
- * 2L) when rho was set last); a value that would leave N outside 1 .. 2L-1
- * is refused with AJ_ERR_N: ERR 8 and its reason (console_priv.h). */
-int console_set(console_t *c, const char *name, const char *val)
+ * 2L) when rho was set last): a value that would put N outside 1 .. 2L-1
+ * is refused with CONSOLE_ERR_RUN, whose reason is then AJ_ERR_N. */
+unsigned console_set(console_t *c, const char *name, const char *val)
 {
     console_params_t *p = &c->p;
     unsigned e;
     uint64_t v;
-    uint16_t n;
-    switch (console_find(name, par_name[0], sizeof par_name[0], P_COUNT)) {
+    int i = console_find(name, par_name[0], sizeof par_name[0], P_COUNT);
+    switch (i) {
     case P_MODEL: return choice(val, W_MODEL, HAVE_LANGEVIN ? 2 : 1, &p->model);
     case P_INIT: return choice(val, W_INIT, 2, &p->init);
     case P_ENGINE: return engine(val, &p->engine);
     case P_FORMAT: return choice(val, W_FORMAT, 4, &p->format);
     case P_COLOR: return choice(val, W_COLOR, 2, &p->color);
     case P_L:
-        if ((e = whole(val, 2, ANTJAM_MAX_L, &v)))
-            return e;
-        n = p->by_rho ? sca_N_of_rho(p->rho_e9, (uint16_t)v) : p->N;
-        if (n < 1u || n >= 2u * (uint32_t)v)
-            return AJ_ERR_N;
-        p->L = (uint16_t)v;
+    case P_RHO: {
+        uint16_t L = p->L, n;
+        uint32_t rho = p->rho_e9;
+        uint8_t by_rho = p->by_rho;
+        if (i == P_L) {
+            if ((e = whole(val, 2, ANTJAM_MAX_L, &v)))
+                return e;
+            L = (uint16_t)v;
+        } else {
+            /* 0 < rho < 1: 1 (or what rounds to it) is out of range */
+            if ((e = decimal(val, 1, PARSE_E9 - 1u, &v)))
+                return e;
+            rho = (uint32_t)v;
+            by_rho = 1;
+        }
+        n = by_rho ? sca_N_of_rho(rho, L) : p->N;
+        if (n < 1u || n >= 2u * (uint32_t)L)
+            return CONSOLE_ERR_RUN;
+        p->L = L;
         p->N = n;
+        p->rho_e9 = rho;
+        p->by_rho = by_rho;
         return 0;
+    }
     case P_N:
         if ((e = whole(val, 1, 2u * (uint32_t)p->L - 1u, &v)))
             return e;
         p->N = (uint16_t)v;
         p->by_rho = 0;
-        return 0;
-    case P_RHO:
-        if ((e = decimal(val, 1, PARSE_E9, &v)))
-            return e;
-        if (v == PARSE_E9)
-            return CONSOLE_ERR_RANGE;
-        n = sca_N_of_rho((uint32_t)v, p->L);
-        if (n < 1u || n >= 2u * (uint32_t)p->L)
-            return AJ_ERR_N;
-        p->rho_e9 = (uint32_t)v;
-        p->N = n;
-        p->by_rho = 1;
         return 0;
     case P_F: return probability(val, &p->f);
     case P_Q: return probability(val, &p->Q);

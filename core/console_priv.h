@@ -37,12 +37,11 @@ int console_find(const char *w, const char *table, unsigned width, unsigned n);
 /* The complete line in c->line: split into words and carried out. */
 void console_execute(console_t *c);
 
-/* console_param.c: show, and set: 0, a reply code (CONSOLE_ERR_*), or an
- * AJ_ERR_ code (negative) when the value would make the parameter set one
- * that no run accepts, for ERR 8 and aj_strerror's reason. A refused set
- * changes nothing. */
+/* console_param.c: show, and set (0 or the reply code; a refused set
+ * changes nothing). The code is CONSOLE_ERR_RUN for a value that would put N
+ * outside 1 .. 2L-1, and its reason then AJ_ERR_N. */
 void console_show(console_t *c);
-int console_set(console_t *c, const char *name, const char *val);
+unsigned console_set(console_t *c, const char *name, const char *val);
 /* The demo's parameters (console.h, CONSOLE_DEMO_*): every other one at its
  * default, color as it was. */
 void console_demo_params(console_params_t *p);

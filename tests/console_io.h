@@ -16,7 +16,7 @@
 
 #ifdef __AVR__
 #define CIO_ROM_BYTE(p) ((char)pgm_read_byte(p))
-#define CIO_CAP 320u
+#define CIO_CAP 352u
 #else
 #define CIO_ROM_BYTE(p) (*(p))
 #define CIO_CAP 1024u

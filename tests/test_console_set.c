@@ -143,32 +143,32 @@ UT_TEST(a_set_of_l_or_rho_that_would_leave_n_outside_1_to_2l_minus_1_gets_err_8)
 {
     uint32_t before;
     cio_boot();
-    cio_type(UT_ROM_STR("set L 100\rset N 150\r"));
+    cio_type(UT_ROM_STR("set L 40\rset N 60\r"));
     cio_clear();
     cio_type(UT_ROM_STR("show\r"));
     before = cio_cap.hash;
-    REFUSED_WHY("set L 10", AJ_ERR_N); /* N = 150 stays: 2L - 1 = 19 */
-    REFUSED_WHY("set L 75", AJ_ERR_N); /* 149 */
+    REFUSED_WHY("set L 10", AJ_ERR_N); /* N = 60 stays: 2L - 1 = 19 */
+    REFUSED_WHY("set L 30", AJ_ERR_N); /* 59 */
     cio_clear();
     cio_type(UT_ROM_STR("show\r"));
-    UT_EQ(cio_con.p.L, 100u);
-    UT_EQ(cio_con.p.N, 150u);
+    UT_EQ(cio_con.p.L, 40u);
+    UT_EQ(cio_con.p.N, 60u);
     UT_EQ(cio_cap.hash, before);
-    EXPECT("set L 76\r", "set L 76\nOK\n> "); /* 151 */
-    UT_EQ(cio_con.p.N, 150u);
+    EXPECT("set L 31\r", "set L 31\nOK\n> "); /* 61 */
+    UT_EQ(cio_con.p.N, 60u);
     /* rho set last: N = round(rho * 2L) must be in 1 .. 2L-1 too */
-    cio_type(UT_ROM_STR("reset\rset L 100\r"));
-    REFUSED_WHY("set rho 0.002", AJ_ERR_N); /* round(0.4) = 0 */
-    REFUSED_WHY("set rho 0.998", AJ_ERR_N); /* round(199.6) = 200 = 2L */
-    UT_EQ(cio_con.p.N, 15u);
-    EXPECT("set rho 0.003\r", "set rho 0.003\nOK\n> "); /* round(0.6) = 1 */
+    cio_type(UT_ROM_STR("reset\rset L 50\r"));
+    REFUSED_WHY("set rho 0.004", AJ_ERR_N); /* round(0.4) = 0 */
+    REFUSED_WHY("set rho 0.996", AJ_ERR_N); /* round(99.6) = 100 = 2L */
+    UT_EQ(cio_con.p.N, 8u);
+    EXPECT("set rho 0.005\r", "set rho 0.005\nOK\n> "); /* round(0.5) = 1 */
     UT_EQ(cio_con.p.N, 1u);
-    EXPECT("set rho 0.997\r", "set rho 0.997\nOK\n> "); /* round(199.4) = 199 */
-    UT_EQ(cio_con.p.N, 199u);
+    EXPECT("set rho 0.994\r", "set rho 0.994\nOK\n> "); /* round(99.4) = 99 */
+    UT_EQ(cio_con.p.N, 99u);
     cio_type(UT_ROM_STR("set rho 0.075\r"));
     REFUSED_WHY("set L 3", AJ_ERR_N); /* round(0.45) = 0 */
     REFUSED_WHY("set L 2", AJ_ERR_N);
-    UT_EQ(cio_con.p.L, 100u);
+    UT_EQ(cio_con.p.L, 50u);
     EXPECT("set L 4\r", "set L 4\nOK\n> "); /* round(0.6) = 1 */
     cio_clear();
     cio_type(UT_ROM_STR("show\r"));
