@@ -312,7 +312,7 @@ UT_TEST(one_bit_flip_in_the_text_and_one_in_a_check_digit_never_cancel_in_any_li
     static const char hex[] = "0123456789ABCDEF";
     static char z[SL_MAX_LINE - 5u];
     unsigned d, b, k, i, nd = 0;
-    uint16_t delta[16], base;
+    uint16_t delta[16] = {0}, base;
     /* the changes of a digit's value that one bit flip of its character makes */
     for (d = 0; d < 16u; d++)
         for (b = 0; b < 8u; b++) {
