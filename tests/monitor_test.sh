@@ -323,7 +323,7 @@ fi
 # --- flags and devices ------------------------------------------------------------
 mon --help
 missing=
-for fl in baud send csv timeout help; do grep -q -- "--$fl" "$T/out" || missing="$missing $fl"; done
+for fl in baud send csv timeout protocol help; do grep -q -- "--$fl" "$T/out" || missing="$missing $fl"; done
 check "--help exits 0 and lists every flag${missing:+ (missing:$missing)}" \
     sh -c "[ $rc -eq 0 ] && [ -z '$missing' ]"
 mon "$T/ttyUSB9"
