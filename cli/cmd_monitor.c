@@ -154,9 +154,20 @@ static void finish(mon_t *m, int status)
 
 static void on_line(mon_t *m)
 {
+    static sl_state_t before;
     sl_line_t *l = &m->line;
     char text[SL_MAX_LINE + 8];
-    switch (sl_parse(&m->st, m->buf, m->len, l)) {
+    sl_kind_t k;
+    if (m->cut)
+        before = m->st;
+    k = sl_parse(&m->st, m->buf, m->len, l);
+    /* The rest of a cut line may look like a line of its own (a view line
+     * cut in its picture) but is no data, whatever its checksum says. */
+    if (m->cut && (k == SL_RECORD || k == SL_END || k == SL_HEADER)) {
+        m->st = before;
+        k = SL_BAD_SUM;
+    }
+    switch (k) {
     case SL_RECORD:
         m->accepted++;
         if (m->csv)
@@ -226,11 +237,18 @@ static void feed(mon_t *m, const char *p, size_t n)
         char c = p[i];
         if (c == '\n' && m->cr) { /* the LF of a CR LF pair */
             m->cr = 0;
+            m->crlf = 1;
             continue;
         }
+        /* On a line whose lines end in CR LF, as a board's do, a CR or LF
+         * alone is a corrupted byte: what follows it, up to the next line
+         * end, is the rest of a line. A CR was alone if no LF came next. */
+        if (m->cr && m->crlf)
+            m->cut = 1;
         m->cr = c == '\r';
         if (c == '\r' || c == '\n') {
             on_line(m);
+            m->cut = c == '\n' && m->crlf;
             m->len = 0;
         } else if (m->len <= SL_MAX_LINE) {
             m->buf[m->len++] = c;

@@ -36,6 +36,10 @@ typedef struct {
     char buf[SL_MAX_LINE + 1];
     size_t len; /* SL_MAX_LINE + 1: too long, the rest is dropped */
     int cr;     /* the last byte was CR: an LF right after it ends nothing */
+    int crlf;   /* a CR LF pair has come: this line's lines end in CR LF */
+    int cut;    /* the line being received follows a CR or LF that came alone
+                   on a CR LF line: a byte turned into a line end cut a line
+                   there, and this is the rest of it */
     sl_state_t st;
     sl_line_t line;
     unsigned long accepted, bad, other;

@@ -277,6 +277,27 @@ done
 printf "${VIEW_SET}run\n" | "$AJ" console | sed '/ t=30 /s/\./X/' >"$T/view_in"
 mon - <"$T/view_in"
 check "view format: a changed character in the picture is a bad checksum" summary 10 1 0
+# A byte of a view line's picture turned into LF or CR cuts the line, and its
+# rest is a view line of a narrower picture under the whole line's checksum,
+# which passes 1 time in 65536. Here the rest is given a checksum that holds:
+# on a CR LF line (a board's), a line after a CR or LF alone is not data.
+printf "${VIEW_SET}run\n" | "$AJ" console | sed 's/$/\r/' >"$T/view_crlf"
+for end in LF CR; do
+    if [ "$end" = LF ]; then e='\n'; else e='\r'; fi
+    while IFS= read -r line; do
+        case $line in
+        *" t=30 "*)
+            rest=$(printf '%s' "$line" | cut -c 4- | sed 's/\*[0-9A-F]*.$//')
+            printf '%s'"$e" "$(printf '%s' "$line" | cut -c 1-2)"
+            ck "$rest" ;;
+        *) printf '%s\n' "$line" ;;
+        esac
+    done <"$T/view_crlf" >"$T/view_cut"
+    mon - <"$T/view_cut"
+    # (its first two characters are a line of their own: other)
+    expect "a CR LF stream, a picture byte turned into $end: the rest of the line is not data" \
+        '[ $rc -eq 0 ] && summary 10 1 1 && ! grep -q "^t=30 " "$T/out"'
+done
 
 # The end of input, an ERR reply, a timeout.
 head -n 12 "$T/session" >"$T/cut"

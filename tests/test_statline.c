@@ -16,7 +16,8 @@
  * serial line: each piece is read on its own. The part after the cut keeps
  * the whole line's checksum, which it matches by chance only (1 in 65536,
  * docs/protocol.md): those changes are counted apart and reported, not
- * promised. The same harness on version 1's XOR must find swaps that get
+ * promised by the parser (antjam monitor drops such a rest on a CR LF line,
+ * tests/monitor_test.sh). The same harness on version 1's XOR must find swaps that get
  * through, or it would not be testing anything.
  *
  * A pair of bit flips with one in the text and one in a check digit is
