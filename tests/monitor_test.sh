@@ -139,6 +139,18 @@ expect "protocol=1 in the banner: version 1's *hh lines read, the host's records
 sed '/^t=100 /s/v=0\.8433/v=0.8443/' "$T/session1" >"$T/corrupt"
 mon - <"$T/corrupt"
 expect "protocol=1: one corrupted digit is still a bad checksum" '[ $rc -eq 0 ] && summary 10 1 0'
+# A real recording of protocol 1: the uno's first 35 view lines of the demo
+# under simavr, as docs/demo/uno-demo.txt held them before version 2.
+REC=$(dirname "$0")/recorded/uno-demo-v1.txt
+printf 'demo\n' | "$AJ" console | grep -a -m 35 ' t=[0-9]* J=' |
+    sed 's/^[^ ]* //; s/\*[0-9A-F]*$//' >"$T/demo.want"
+mon - <"$REC"
+expect "a recorded protocol 1 session (the uno's demo): its 35 view lines read as the host's" \
+    '[ $rc -eq 1 ] && summary 35 0 0 && cmp -s "$T/out" "$T/demo.want"'
+sed '20s/J=0\.0625/J=0.0626/' "$REC" >"$T/corrupt"
+mon - <"$T/corrupt"
+expect "the recorded protocol 1 session with a digit changed: that line is a bad checksum" \
+    '! cmp -s "$REC" "$T/corrupt" && [ $rc -eq 1 ] && summary 34 1 0'
 # Without a banner the lines are read as version 2, or as --protocol says.
 grep -v '^antjam ' "$T/session1" >"$T/nobanner1"
 mon - <"$T/nobanner1"
