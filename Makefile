@@ -41,6 +41,21 @@ BOARD_TEST_SRC := $(filter-out $(HOST_ONLY_TEST_SRC) $(BOARD_TEST_EXCLUDE),$(TES
 obj = $(patsubst %,$(BUILD)/obj/%.o,$(basename $(1)))
 CORE_OBJ = $(call obj,$(CORE_SRC))
 
+# The suites a build's runner walks (tests/suites.c): suite_<name> of every
+# tests/test_<name>.c it links, in name order. $(BUILD)/suites.list changes
+# when they do, so that suites.o is rebuilt with a suite added or left out.
+SUITES = $(sort $(patsubst tests/test_%.c,%,$(filter tests/test_%.c,\
+           $(if $(filter host,$(BOARD)),$(TEST_SRC),$(BOARD_TEST_SRC)))))
+
+$(BUILD)/suites.list: FORCE
+	@mkdir -p $(dir $@)
+	@echo '$(SUITES)' | cmp -s - $@ || echo '$(SUITES)' >$@
+
+$(BUILD)/obj/tests/suites.o: tests/suites.c $(BUILD)/suites.list
+	@mkdir -p $(dir $@)
+	@echo "  CC      $@"
+	@$(CC) $(CFLAGS_ALL) '-DUT_SUITES=$(foreach s,$(SUITES),X($(s)))' -c $< -o $@
+
 $(BUILD)/obj/%.o: %.c
 	@mkdir -p $(dir $@)
 	@echo "  CC      $@"
@@ -51,7 +66,7 @@ $(BUILD)/obj/%.o: %.S
 	@echo "  AS      $@"
 	@$(CC) $(CFLAGS_ALL) -c $< -o $@
 
-.PHONY: all help deps test run clean check-boards size bench-boards
+.PHONY: all help deps test run clean check-boards size bench-boards FORCE
 
 help:
 	@echo "antjam targets (BOARD=$(BOARD)):"

@@ -1,49 +1,19 @@
-/* suites.c - the list of suites the runners walk. Host-only suites (and the
- * files behind them, HOST_ONLY_TEST_SRC in the Makefile) are left out of a
- * board build (ANTJAM_BOARD). */
+/* suites.c - the list of suites the runners walk: suite_<name> of every
+ * tests/test_<name>.c the build links, named by the Makefile in UT_SUITES
+ * (X(name) X(name) ...). Which files a build links is decided there alone:
+ * HOST_ONLY_TEST_SRC (suites too large or slow for a board) and a board's
+ * BOARD_TEST_EXCLUDE (suites of features it leaves out). */
 #include "suites.h"
 
-const ut_suite_t *const all_suites[] = {
-    &suite_rng,
-    &suite_fmt,
-    &suite_parse,
-    &suite_lattice,
-    &suite_cluster,
-    &suite_sca_rules,
-    &suite_sca_runs,
-    &suite_sca_pheromone,
-    &suite_observables,
-    &suite_report,
-#ifndef ANTJAM_NO_RFREE
-    &suite_rfree,
+#ifndef UT_SUITES
+#error "build suites.c with -DUT_SUITES='X(name) ...' (the Makefile's SUITES)"
 #endif
-    &suite_invariants,
-    &suite_console,
-    &suite_console_set,
-    &suite_console_run,
-    &suite_console_view,
-    &suite_fixmath,
-    &suite_normal,
-    &suite_reduced,
-    &suite_langevin,
-#ifndef ANTJAM_BOARD
-    &suite_differential,
-    &suite_statistics,
-    &suite_fixmath_libm,
-    &suite_normal_stats,
-    &suite_reduced_host,
-    &suite_langevin_stats,
-    &suite_fit,
-    &suite_errbar,
-    &suite_options,
-    &suite_exact_chain,
-    &suite_exact_sequential,
-    &suite_exact_reference,
-    &suite_exact_rfree,
-    &suite_engine_equiv,
-    &suite_multispin,
-    &suite_multispin_exact,
-    &suite_multispin_stats,
-#endif
-};
+
+#define X(name) extern const ut_suite_t suite_##name;
+UT_SUITES
+#undef X
+
+#define X(name) &suite_##name,
+const ut_suite_t *const all_suites[] = {UT_SUITES};
+#undef X
 const unsigned all_suites_n = sizeof all_suites / sizeof all_suites[0];

@@ -6,5 +6,6 @@
 #error "build suites_one.c with -DONLY_SUITE=suite_<name>"
 #endif
 
+extern const ut_suite_t ONLY_SUITE;
 const ut_suite_t *const all_suites[] = {&ONLY_SUITE};
 const unsigned all_suites_n = 1;
