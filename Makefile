@@ -25,7 +25,8 @@ HOST_ONLY_TEST_SRC := tests/test_differential.c tests/test_statistics.c tests/re
 HOST_ONLY_TEST_SRC += tests/test_fixmath_libm.c tests/test_normal_stats.c \
                       tests/test_reduced_host.c tests/test_langevin_stats.c
 # The host application's modules (cli/cli.mk: CLI_LIB_SRC, linked into the runner).
-HOST_ONLY_TEST_SRC += tests/test_fit.c tests/test_options.c tests/test_errbar.c
+HOST_ONLY_TEST_SRC += tests/test_fit.c tests/test_options.c tests/test_errbar.c \
+                      tests/test_statline.c
 # The engines against the exact chain on tiny lattices, and against each other.
 HOST_ONLY_TEST_SRC += tests/test_exact_chain.c tests/exact_chain.c tests/test_engine_equiv.c tests/sample.c
 HOST_ONLY_TEST_SRC += tests/test_exact_sequential.c tests/test_exact_reference.c \
@@ -41,6 +42,21 @@ BOARD_TEST_SRC := $(filter-out $(HOST_ONLY_TEST_SRC) $(BOARD_TEST_EXCLUDE),$(TES
 obj = $(patsubst %,$(BUILD)/obj/%.o,$(basename $(1)))
 CORE_OBJ = $(call obj,$(CORE_SRC))
 
+# The suites a build's runner walks (tests/suites.c): suite_<name> of every
+# tests/test_<name>.c it links, in name order. $(BUILD)/suites.list changes
+# when they do, so that suites.o is rebuilt with a suite added or left out.
+SUITES = $(sort $(patsubst tests/test_%.c,%,$(filter tests/test_%.c,\
+           $(if $(filter host,$(BOARD)),$(TEST_SRC),$(BOARD_TEST_SRC)))))
+
+$(BUILD)/suites.list: FORCE
+	@mkdir -p $(dir $@)
+	@echo '$(SUITES)' | cmp -s - $@ || echo '$(SUITES)' >$@
+
+$(BUILD)/obj/tests/suites.o: tests/suites.c $(BUILD)/suites.list
+	@mkdir -p $(dir $@)
+	@echo "  CC      $@"
+	@$(CC) $(CFLAGS_ALL) '-DUT_SUITES=$(foreach s,$(SUITES),X($(s)))' -c $< -o $@
+
 $(BUILD)/obj/%.o: %.c
 	@mkdir -p $(dir $@)
 	@echo "  CC      $@"
@@ -51,7 +67,7 @@ $(BUILD)/obj/%.o: %.S
 	@echo "  AS      $@"
 	@$(CC) $(CFLAGS_ALL) -c $< -o $@
 
-.PHONY: all help deps test run clean check-boards size bench-boards
+.PHONY: all help deps test run clean check-boards size bench-boards FORCE
 
 help:
 	@echo "antjam targets (BOARD=$(BOARD)):"
