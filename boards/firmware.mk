@@ -77,6 +77,13 @@ IDENT_ELFS = $(BUILD)/antjam-ident.elf $(BUILD)/antjam-ident-lgv.elf $(BUILD)/an
 endif
 CFLAGS_ALL = $(WARN) $(ARCH_CFLAGS) $(BOARD_CFLAGS) -Iboards/common -Iboards/arch/$(ARCH) \
              $(INC) -MMD -MP
+# COLD_CFLAGS (board.mk): added flags for every core source but the SCA's
+# hot path (HOT_SRC), e.g. shared register saves that cost time on each call.
+HOT_SRC := core/sca.c core/sca_cells.c core/sca_state.c core/cluster.c core/rng.c \
+           core/lattice.c core/engine.c
+ifneq ($(COLD_CFLAGS),)
+$(call obj,$(filter-out $(HOT_SRC),$(CORE_SRC))): BOARD_CFLAGS += $(COLD_CFLAGS)
+endif
 FW_BASE_OBJ = $(CORE_OBJ) $(call obj,$(BOARD_SRC) $(ARCH_SRC))
 
 # The identity runs: the console's stats lines must be what the host prints

@@ -9,6 +9,157 @@
 
 /* ---- 128-bit integers ------------------------------------------------------ */
 
+unsigned fx_clz64(uint64_t x)
+{
+    return aj_clz64(x);
+}
+
+#ifdef ANTJAM_FX_SMALL
+/* The helpers as loops over the numbers' bytes, lowest first: on an 8-bit
+ * core every 64-bit operation is a long run of instructions, and these take a
+ * fraction of the flash of the word-wise code below (and more time). The same
+ * exact integer results. */
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ != __ORDER_LITTLE_ENDIAN__
+#error "ANTJAM_FX_SMALL reads the bytes of a number lowest first: a little-endian target"
+#endif
+
+typedef unsigned char byte_t;
+
+#define BYTES(p) ((byte_t *)(void *)(p))
+#define CBYTES(p) ((const byte_t *)(const void *)(p))
+
+/* r = a + b (sub: a - b) over n bytes; the carry out (sub: 1 when no borrow).
+ * r may be a or b. */
+static unsigned bsum(byte_t *r, const byte_t *a, const byte_t *b, unsigned n, unsigned sub)
+{
+    unsigned c = sub, i;
+    byte_t m = (byte_t)(0u - sub);
+    for (i = 0; i < n; i++) {
+        c += (unsigned)a[i] + (byte_t)(b[i] ^ m);
+        r[i] = (byte_t)c;
+        c >>= 8;
+    }
+    return c;
+}
+
+/* n bytes from a to r. */
+static void bcopy(byte_t *r, const byte_t *a, unsigned n)
+{
+    while (n--)
+        *r++ = *a++;
+}
+
+void fx_umul128_portable(uint64_t a, uint64_t b, fx_u128_t *p)
+{
+    const byte_t *x = CBYTES(&a), *y = CBYTES(&b);
+    byte_t *r = BYTES(p);
+    unsigned i, j;
+    for (i = 0; i < 16; i++)
+        r[i] = 0;
+    for (i = 0; i < 8; i++) {
+        unsigned c = 0; /* x_i y_j + r + c < 2^16 */
+        for (j = 0; j < 8; j++) {
+            c += (unsigned)x[i] * y[j] + r[i + j];
+            r[i + j] = (byte_t)c;
+            c >>= 8;
+        }
+        r[i + 8] = (byte_t)c;
+    }
+}
+
+/* Restoring division a bit at a time: the 128-bit n and a ninth high byte
+ * shift left through the partial remainder (bytes 8 .. 16, below 2d), and
+ * each quotient bit enters at the bottom. */
+uint64_t fx_udiv128_portable(const fx_u128_t *n, uint64_t d, uint64_t *rem)
+{
+    byte_t x[17], t[8];
+    uint64_t q;
+    unsigned i, j;
+    bcopy(x, CBYTES(n), 16);
+    x[16] = 0;
+    for (i = 0; i < 64; i++) {
+        unsigned c = 0;
+        for (j = 0; j < 17; j++) {
+            c |= (unsigned)x[j] << 1;
+            x[j] = (byte_t)c;
+            c >>= 8;
+        }
+        c = bsum(t, x + 8, CBYTES(&d), 8, 1) + x[16] + 0xffu;
+        if (c >> 8) { /* no borrow: the remainder is at least d */
+            bcopy(x + 8, t, 8);
+            x[16] = (byte_t)c;
+            x[0] |= 1u;
+        }
+    }
+    bcopy(BYTES(&q), x, 8);
+    if (rem)
+        bcopy(BYTES(rem), x + 8, 8);
+    return q;
+}
+
+void fx_u128_add(fx_u128_t *r, const fx_u128_t *a, const fx_u128_t *b)
+{
+    bsum(BYTES(r), CBYTES(a), CBYTES(b), 16, 0);
+}
+
+void fx_u128_sub(fx_u128_t *r, const fx_u128_t *a, const fx_u128_t *b)
+{
+    bsum(BYTES(r), CBYTES(a), CBYTES(b), 16, 1);
+}
+
+void fx_u128_add64(fx_u128_t *r, uint64_t v)
+{
+    fx_u128_t w;
+    w.lo = v;
+    w.hi = 0;
+    fx_u128_add(r, r, &w);
+}
+
+/* Byte i of a 128-bit a, 0 outside 0 .. 15. */
+static unsigned byte_at(const byte_t *a, int i)
+{
+    return i >= 0 && i < 16 ? a[i] : 0u;
+}
+
+void fx_u128_shr(fx_u128_t *r, const fx_u128_t *a, unsigned k)
+{
+    const byte_t *x = CBYTES(a);
+    byte_t t[16];
+    int i, j = (int)(k >> 3);
+    for (i = 0; i < 16; i++)
+        t[i] = (byte_t)((byte_at(x, i + j) | byte_at(x, i + j + 1) << 8) >> (k & 7u));
+    bcopy(BYTES(r), t, 16);
+}
+
+void fx_u128_shl(fx_u128_t *r, const fx_u128_t *a, unsigned k)
+{
+    const byte_t *x = CBYTES(a);
+    byte_t t[16];
+    int i, j = (int)(k >> 3);
+    for (i = 0; i < 16; i++)
+        t[i] = (byte_t)(((byte_at(x, i - j) << 8 | byte_at(x, i - j - 1)) << (k & 7u)) >> 8);
+    bcopy(BYTES(r), t, 16);
+}
+
+bool fx_u128_lt(const fx_u128_t *a, const fx_u128_t *b)
+{
+    fx_u128_t t;
+    return !bsum(BYTES(&t), CBYTES(a), CBYTES(b), 16, 1); /* a - b borrows */
+}
+
+/* The low word of (a + 2^(k-1)) / 2^k (mod 2^128), which is what the
+ * word-wise version computes for every 1 <= k <= 127. */
+uint64_t fx_u128_round_shr(const fx_u128_t *a, unsigned k)
+{
+    fx_u128_t t, h;
+    h.lo = 1;
+    h.hi = 0;
+    fx_u128_shl(&h, &h, k - 1u);
+    fx_u128_add(&t, a, &h);
+    fx_u128_shr(&t, &t, k);
+    return t.lo;
+}
+#else
 void fx_umul128_portable(uint64_t a, uint64_t b, fx_u128_t *p)
 {
     uint64_t a0 = LO32(a), a1 = a >> 32, b0 = LO32(b), b1 = b >> 32;
@@ -17,12 +168,6 @@ void fx_umul128_portable(uint64_t a, uint64_t b, fx_u128_t *p)
     p->lo = (mid << 32) | LO32(p00);
     p->hi = p11 + (p01 >> 32) + (p10 >> 32) + (mid >> 32);
 }
-
-unsigned fx_clz64(uint64_t x)
-{
-    return aj_clz64(x);
-}
-
 /* Long division in base 2^32 (Knuth's algorithm D for a two-digit divisor):
  * normalize d so its top bit is set, then find two 32-bit quotient digits,
  * each from an estimate by the divisor's top digit that is at most two too
@@ -56,19 +201,6 @@ uint64_t fx_udiv128_portable(const fx_u128_t *n, uint64_t d, uint64_t *rem)
     if (rem)
         *rem = ((u21 << 32) + u0l - q0 * dn) >> s;
     return (q1 << 32) | q0;
-}
-
-uint64_t fx_udiv128(const fx_u128_t *n, uint64_t d, uint64_t *rem)
-{
-#if FX_HAVE_INT128
-    fx_u128n_ x = ((fx_u128n_)n->hi << 64) | n->lo;
-    uint64_t q = (uint64_t)(x / d);
-    if (rem)
-        *rem = n->lo - q * d; /* x - q d < d, so mod 2^64 is exact */
-    return q;
-#else
-    return fx_udiv128_portable(n, d, rem);
-#endif
 }
 
 void fx_u128_add(fx_u128_t *r, const fx_u128_t *a, const fx_u128_t *b)
@@ -126,6 +258,20 @@ uint64_t fx_u128_round_shr(const fx_u128_t *a, unsigned k)
     return fx_u128_round_shr_(a, k);
 }
 #endif
+#endif
+
+uint64_t fx_udiv128(const fx_u128_t *n, uint64_t d, uint64_t *rem)
+{
+#if FX_HAVE_INT128
+    fx_u128n_ x = ((fx_u128n_)n->hi << 64) | n->lo;
+    uint64_t q = (uint64_t)(x / d);
+    if (rem)
+        *rem = n->lo - q * d; /* x - q d < d, so mod 2^64 is exact */
+    return q;
+#else
+    return fx_udiv128_portable(n, d, rem);
+#endif
+}
 
 uint64_t fx_udiv128_round(const fx_u128_t *n, uint64_t d)
 {
@@ -160,7 +306,12 @@ int64_t fx_smul_portable(int64_t a, int64_t b, unsigned k, bool round)
     else
         bias = round ? UINT64_C(1) << (k - 1u) : 0u;
     fx_u128_add64(&p, bias);
+#ifdef ANTJAM_FX_SMALL
+    fx_u128_shr(&p, &p, k);
+    q = p.lo;
+#else
     q = (p.lo >> k) | (p.hi << (64u - k));
+#endif
     return neg ? -(int64_t)q : (int64_t)q;
 }
 
@@ -261,12 +412,24 @@ static int64_t mul62(int64_t a, int64_t b)
     return smul_shr(a, b, 62, false);
 }
 
-/* floor(a * b / 2^62) of unsigned values (the result must fit). */
-static uint64_t mul62u(uint64_t a, uint64_t b)
+/* The series' coefficients (fixmath_tables.h) as words for rom_u64: the
+ * log2 series' C1 .. C8, then the exp2 series' C1 .. C7 and a zero. */
+#define ROM_W(c) (uint32_t)((uint64_t)(c) >> 32), (uint32_t)(uint64_t)(c)
+static const uint32_t series_c[32] ANTJAM_ROM = {
+    ROM_W(FX_LOG2_C1), ROM_W(FX_LOG2_C2), ROM_W(FX_LOG2_C3), ROM_W(FX_LOG2_C4),
+    ROM_W(FX_LOG2_C5), ROM_W(FX_LOG2_C6), ROM_W(FX_LOG2_C7), ROM_W(FX_LOG2_C8),
+    ROM_W(FX_EXP2_C1), ROM_W(FX_EXP2_C2), ROM_W(FX_EXP2_C3), ROM_W(FX_EXP2_C4),
+    ROM_W(FX_EXP2_C5), ROM_W(FX_EXP2_C6), ROM_W(FX_EXP2_C7), ROM_W(0)};
+
+/* c_0 + z c_1 + z2 (c_2 + z c_3) for the coefficients c_j = series_c's
+ * words j0 + j, each product floored to Q62 (mul62): one half of Estrin's
+ * scheme. The exp2 series' values are all positive, where mul62 is the
+ * unsigned floor too. */
+static int64_t estrin4(int64_t z, int64_t z2, unsigned j0)
 {
-    fx_u128_t p;
-    fx_umul128(a, b, &p);
-    return (p.hi << 2) | (p.lo >> 62);
+    int64_t c3 = (int64_t)rom_u64(series_c, j0 + 3u);
+    return (int64_t)rom_u64(series_c, j0) + mul62(z, (int64_t)rom_u64(series_c, j0 + 1u)) +
+           mul62(z2, (int64_t)rom_u64(series_c, j0 + 2u) + mul62(z, c3));
 }
 
 /* x = 2^e * m / 2^63 with m in [2^63, 2^64); m lies in the interval j of
@@ -295,8 +458,8 @@ int64_t fx_log2_q57(uint64_t x)
     z = (int64_t)(((p.hi << 32) | (p.lo >> 32)) >> 1) - (int64_t)Q62_ONE;
     z2 = mul62(z, z);
     z4 = mul62(z2, z2);
-    q0 = FX_LOG2_C1 + mul62(z, FX_LOG2_C2) + mul62(z2, FX_LOG2_C3 + mul62(z, FX_LOG2_C4));
-    q1 = FX_LOG2_C5 + mul62(z, FX_LOG2_C6) + mul62(z2, FX_LOG2_C7 + mul62(z, FX_LOG2_C8));
+    q0 = estrin4(z, z2, 0); /* C1 + z C2 + z^2 (C3 + z C4) */
+    q1 = estrin4(z, z2, 4); /* C5 + z C6 + z^2 (C7 + z C8) */
     h = mul62(z, q0 + mul62(z4, q1)) + (int64_t)rom_u64(fx_log2_t, j); /* log2(m/2^63), Q62 */
     return e * ((int64_t)1 << 57) + asr(h + 16, 5);
 }
@@ -316,13 +479,13 @@ uint64_t fx_exp2_m(int64_t y, int *e)
     int64_t i = asr(y, 57);
     uint64_t f = (uint64_t)(y - i * ((int64_t)1 << 57)); /* [0, 2^57) */
     unsigned j = (unsigned)(f >> 52);
-    uint64_t g = (f & ((UINT64_C(1) << 52) - 1u)) << 5; /* Q62, < 2^57 */
-    uint64_t g2 = mul62u(g, g), g4 = mul62u(g2, g2), q0, q1, h;
+    int64_t g = (int64_t)((f & ((UINT64_C(1) << 52) - 1u)) << 5); /* Q62, < 2^57 */
+    int64_t g2 = mul62(g, g), g4 = mul62(g2, g2), q0, q1, h;
     fx_u128_t p;
-    q0 = FX_EXP2_C1 + mul62u(g, FX_EXP2_C2) + mul62u(g2, FX_EXP2_C3 + mul62u(g, FX_EXP2_C4));
-    q1 = FX_EXP2_C5 + mul62u(g, FX_EXP2_C6) + mul62u(g2, FX_EXP2_C7);
-    h = Q62_ONE + mul62u(g, q0 + mul62u(g4, q1)); /* 2^g in Q62 */
-    fx_umul128(rom_u64(fx_exp2_t, j), h, &p);
+    q0 = estrin4(g, g2, 8);  /* C1 + g C2 + g^2 (C3 + g C4) */
+    q1 = estrin4(g, g2, 12); /* C5 + g C6 + g^2 C7 */
+    h = (int64_t)Q62_ONE + mul62(g, q0 + mul62(g4, q1)); /* 2^g in Q62 */
+    fx_umul128(rom_u64(fx_exp2_t, j), (uint64_t)h, &p);
     *e = (int)i;
     return fx_u128_round_shr(&p, 62); /* in [2^63, 2^64): 2^(j/32 + g) < 2 */
 }

@@ -53,9 +53,11 @@ typedef int64_t fx_t;
 #define FX_Q57(p, q) \
     ((int64_t)(((p) < 0 ? -1 : 1) * (((((p) < 0 ? -(p) : (p)) * (INT64_C(1) << 57)) + (q) / 2) / (q))))
 
-/* An unsigned 128-bit integer as two words. */
+/* An unsigned 128-bit integer as two words, the low one first (so that on a
+ * little-endian target its 16 bytes are the number's, lowest first, which the
+ * byte loops of ANTJAM_FX_SMALL rely on). */
 typedef struct {
-    uint64_t hi, lo;
+    uint64_t lo, hi;
 } fx_u128_t;
 
 #if defined(__SIZEOF_INT128__) && !defined(ANTJAM_NO_INT128)
@@ -97,12 +99,16 @@ void fx_u128_shl(fx_u128_t *r, const fx_u128_t *a, unsigned k);
 bool fx_u128_lt(const fx_u128_t *a, const fx_u128_t *b);
 unsigned fx_clz64(uint64_t x); /* 64 for x == 0 */
 
-/* r += v, the accumulator of exact sums. */
+/* r += v, the accumulator of exact sums (a call with ANTJAM_FX_SMALL). */
+#ifdef ANTJAM_FX_SMALL
+void fx_u128_add64(fx_u128_t *r, uint64_t v);
+#else
 static inline void fx_u128_add64(fx_u128_t *r, uint64_t v)
 {
     r->lo += v;
     r->hi += r->lo < v;
 }
+#endif
 
 /* round(a / 2^k) of a 128-bit a (ties upward), for 1 <= k <= 127, when the
  * result fits in 64 bits (and a + 2^(k-1) does not wrap). Inline where
@@ -119,7 +125,7 @@ static inline uint64_t fx_u128_round_shr_(const fx_u128_t *a, unsigned k)
         return a->hi + (a->lo >> 63);
     return (a->hi + (UINT64_C(1) << (k - 65u))) >> (k - 64u);
 }
-#if FX_HAVE_INT128
+#if FX_HAVE_INT128 && !defined(ANTJAM_FX_SMALL)
 #define fx_u128_round_shr fx_u128_round_shr_
 #else
 uint64_t fx_u128_round_shr(const fx_u128_t *a, unsigned k);

@@ -4,6 +4,12 @@
 #include "aj_err.h"
 #include "normal.h"
 
+#ifdef ANTJAM_FX_SMALL
+#define LGV_NEXT normal_u32 /* one copy of rng_next in the flash */
+#else
+#define LGV_NEXT rng_next
+#endif
+
 void lgv_params_default(lgv_params_t *p)
 {
     reduced_params_default(&p->model);
@@ -31,8 +37,8 @@ int lgv_init(lgv_t *s, const lgv_params_t *p)
     s->ou_k = p->ou_k;
     s->ou_m = p->ou_m;
     rng_seed(&s->rng, p->seed);
-    u = (uint64_t)rng_next(&s->rng) << 32;
-    u |= rng_next(&s->rng);
+    u = (uint64_t)LGV_NEXT(&s->rng) << 32;
+    u |= LGV_NEXT(&s->rng);
     fx_umul128((uint64_t)(s->m.N - FX_ONE), u, &t);
     s->n = FX_ONE + (fx_t)t.hi;
     s->t = 0;
@@ -52,6 +58,29 @@ fx_t lgv_reflect(fx_t n, fx_t N)
     return n > N ? two_n - n : n;
 }
 
+#ifdef ANTJAM_FX_SMALL
+/* For size: one step at a time on the state itself, the same arithmetic in
+ * the same order as the loop below. */
+static void step(lgv_t *s)
+{
+    fx_t n = s->n, d = s->ou_k ? -fx_mul(s->ou_k, n - s->ou_m) : reduced_drift(&s->m, n);
+    if (s->dt != FX_ONE)
+        d = fx_mul(d, s->dt);
+    n += d + fx_mul(s->sdev, normal_draw(&s->rng));
+    if (n < 0 || n > s->m.N)
+        n = lgv_reflect(n, s->m.N);
+    s->n = n;
+    fx_u128_add64(&s->sum, (uint64_t)n);
+}
+
+void lgv_run(lgv_t *s, uint64_t k)
+{
+    uint64_t i;
+    for (i = 0; i < k; i++)
+        step(s);
+    s->t += k;
+}
+#else
 void lgv_run(lgv_t *s, uint64_t k)
 {
     /* Locals, so the compiler keeps the state in registers (copied word by
@@ -84,6 +113,7 @@ void lgv_run(lgv_t *s, uint64_t k)
     s->sum.lo = sum.lo;
     s->t += k;
 }
+#endif
 
 /* round(sum / count) as Q32, 0 for no steps. */
 static fx_t mean(const fx_u128_t *sum, uint64_t count)

@@ -3,6 +3,12 @@
 #include "normal.h"
 #include "normal_tables.h"
 
+#ifdef ANTJAM_FX_SMALL
+#define NEXT normal_u32
+#else
+#define NEXT rng_next
+#endif
+
 /* x_i as Q32. */
 static uint64_t edge(unsigned i)
 {
@@ -33,8 +39,8 @@ static uint64_t tail(rng_t *r)
 {
     uint64_t x1 = ANTJAM_ROM_READ_U32(&normal_x[1]);
     for (;;) {
-        uint64_t l1 = (uint64_t)neg_ln_uniform(rng_next(r));
-        uint64_t l2 = (uint64_t)neg_ln_uniform(rng_next(r));
+        uint64_t l1 = (uint64_t)neg_ln_uniform(NEXT(r));
+        uint64_t l2 = (uint64_t)neg_ln_uniform(NEXT(r));
         fx_u128_t n, a2, b2;
         uint64_t a;
         /* a = l1 / 2^57 / (x1 / 2^28), in Q32: l1 * 8 / x1. */
@@ -62,12 +68,30 @@ fx_t normal_slow(rng_t *r, uint32_t u, uint64_t x)
         {
             uint64_t f0 = density(edge(i));
             uint64_t f1 = i == 127u ? (uint64_t)FX_ONE : density(edge(i + 1u));
-            uint64_t y = f0 + (((f1 - f0) * rng_next(r)) >> 32);
+            uint64_t y = f0 + (((f1 - f0) * NEXT(r)) >> 32);
             if (y < density(x))
                 break;
         }
-        u = rng_next(r);
+        u = NEXT(r);
         x = ((uint64_t)((u >> 7) | 1u) * ANTJAM_ROM_READ_U32(&normal_x[u & 127u])) >> 21;
     }
     return (u & 128u) ? -(fx_t)x : (fx_t)x;
 }
+
+#ifdef ANTJAM_FX_SMALL
+uint32_t normal_u32(rng_t *r)
+{
+    return rng_next(r);
+}
+
+/* The fast path of the inline version in normal.h, the same draws. */
+fx_t normal_draw(rng_t *r)
+{
+    uint32_t u = normal_u32(r);
+    unsigned i = u & 127u;
+    uint64_t x = ((uint64_t)((u >> 7) | 1u) * ANTJAM_ROM_READ_U32(&normal_x[i])) >> 21;
+    if (x < edge(i + 1u))
+        return (u & 128u) ? -(fx_t)x : (fx_t)x;
+    return normal_slow(r, u, x);
+}
+#endif

@@ -36,7 +36,13 @@ extern const uint32_t normal_x[129];
 fx_t normal_slow(rng_t *r, uint32_t u, uint64_t x);
 
 /* A standard normal deviate in Q32.32 (inline: it is on the Langevin's hot
- * path). Consumes one output 97% of the time. */
+ * path; with ANTJAM_FX_SMALL a call, and the stream's outputs too, through
+ * normal_u32: one copy of each in the flash). Consumes one output 97% of the
+ * time. */
+#ifdef ANTJAM_FX_SMALL
+uint32_t normal_u32(rng_t *r); /* rng_next */
+fx_t normal_draw(rng_t *r);
+#else
 AJ_HOT_INLINE fx_t normal_draw(rng_t *r)
 {
     uint32_t u = rng_next(r);
@@ -65,5 +71,6 @@ AJ_HOT_INLINE fx_t normal_draw(rng_t *r)
         return g;
     }
 }
+#endif
 
 #endif

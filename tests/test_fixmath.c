@@ -208,7 +208,11 @@ UT_TEST(scaling_by_a_mantissa_and_exponent_rounds_once_and_saturates)
 
 UT_TEST(shifts_sums_and_comparisons_of_128_bit_values_carry_across_the_words)
 {
-    fx_u128_t a = {0, UINT64_MAX}, b = {0, 1}, c;
+    fx_u128_t a, b, c;
+    a.hi = 0;
+    a.lo = UINT64_MAX;
+    b.hi = 0;
+    b.lo = 1;
     fx_u128_add(&c, &a, &b);
     UT_EQ(c.hi, 1u);
     UT_EQ(c.lo, 0u);
