@@ -139,7 +139,7 @@ check-boards:
 
 size:
 	@for b in $(BOARDS); do $(MAKE) BOARD=$$b build/$$b/antjam-ident.elf >/dev/null || exit 1; done
-	@printf '%-10s %8s %8s %8s\n' board flash ram stack
+	@printf '%-10s %8s %8s %8s %6s %6s %6s %6s\n' board flash ram stack sca rf lgv con
 	@st=0; for b in $(BOARDS); do $(MAKE) -s BOARD=$$b size-row || st=1; done; exit $$st
 
 bench-boards:

@@ -10,6 +10,8 @@
 #   build/<board>/antjam-ident-rf.elf          the same with the rejection-free
 #                                              engine (not with NO_RFREE)
 #   build/<board>/antjam-ident-lgv.elf         the same for a Langevin run
+#   build/<board>/antjam-ident-con.elf         the console typing its other
+#                                              commands to itself (make size)
 #   build/<board>/antjam-tests.elf             the unit tests that fit a board
 #
 # Board options: every variable a board.mk may set, in one list (the README's
@@ -50,37 +52,33 @@
 #   TEST_SPLIT = 1     one test image per suite, run one after another
 #
 #   Footprint
-#   SIZE_BUDGET        "flash ram stack" in bytes: make size fails a board
-#                      over any of them (tools/size.sh)
+#   SIZE_BUDGET        "flash ram stack" in bytes (required): make size
+#                      fails a board over any of them, its stack the deepest
+#                      of the SCA, Langevin and console runs (tools/size.sh)
 
 FW_MAX_L ?= 500
 BOARD_CFLAGS += -Os -g -DANTJAM_MAX_L=$(FW_MAX_L) -DANTJAM_BOARD -fno-tree-loop-distribute-patterns
 # NO_LANGEVIN = 1 (board.mk): the console offers the SCA alone. The Langevin
-# identity firmware then runs the model without the console, and its stack
-# is not the firmware's: make size measures the SCA run only.
+# identity firmware then runs the model without the console.
 ifeq ($(NO_LANGEVIN),1)
 BOARD_CFLAGS += -DANTJAM_NO_LANGEVIN
-SIZE_RUNS = $(EMU_RUN) $(BUILD)/antjam-ident.elf
-else
-SIZE_RUNS = $(EMU_RUN) $(BUILD)/antjam-ident.elf; $(EMU_RUN) $(BUILD)/antjam-ident-lgv.elf
 endif
 # -DANTJAM_NO_RFREE (board.mk): the sequential engine alone, for a RAM that
 # cannot hold the rejection-free engine's state (core/rfree.h). Otherwise the
-# console has both, and the rejection-free identity firmware runs too: its
-# stack counts in make size, and its run is checked.
+# console has both, and the rejection-free identity firmware runs too.
 NO_RFREE := $(if $(findstring -DANTJAM_NO_RFREE,$(BOARD_CFLAGS)),1)
-ifeq ($(NO_RFREE),1)
 IDENT_ELFS = $(BUILD)/antjam-ident.elf $(BUILD)/antjam-ident-lgv.elf
-else
-SIZE_RUNS += ; $(EMU_RUN) $(BUILD)/antjam-ident-rf.elf
-IDENT_ELFS = $(BUILD)/antjam-ident.elf $(BUILD)/antjam-ident-lgv.elf $(BUILD)/antjam-ident-rf.elf
+ifneq ($(NO_RFREE),1)
+IDENT_ELFS += $(BUILD)/antjam-ident-rf.elf
 endif
+# make size: each identity run's peak stack (tools/size.sh), and the console's.
+SIZE_RUNS = sca=$(BUILD)/antjam-ident.elf lgv=$(BUILD)/antjam-ident-lgv.elf \
+            con=$(BUILD)/antjam-ident-con.elf $(if $(NO_RFREE),,rf=$(BUILD)/antjam-ident-rf.elf)
 CFLAGS_ALL = $(WARN) $(ARCH_CFLAGS) $(BOARD_CFLAGS) -Iboards/common -Iboards/arch/$(ARCH) \
              $(INC) -MMD -MP
 # COLD_CFLAGS (board.mk): added flags for every core source but the SCA's
 # hot path (HOT_SRC), e.g. shared register saves that cost time on each call.
-HOT_SRC := core/sca.c core/sca_cells.c core/sca_state.c core/cluster.c core/rng.c \
-           core/lattice.c core/engine.c
+HOT_SRC := core/sca.c core/sca_cells.c core/cluster.c core/rng.c core/lattice.c
 ifneq ($(COLD_CFLAGS),)
 $(call obj,$(filter-out $(HOT_SRC),$(CORE_SRC))): BOARD_CFLAGS += $(COLD_CFLAGS)
 endif
@@ -127,6 +125,15 @@ $(BUILD)/obj/fw-ident-lgv/firmware.o: boards/common/firmware.c
 	@mkdir -p $(dir $@)
 	@echo "  CC      $@"
 	@$(CC) $(CFLAGS_ALL) -DFW_IDENT=2 -DFW_MCS=$(LGV_IDENT_STEPS) -DFW_EVERY=$(LGV_IDENT_EVERY) -c $< -o $@
+
+$(BUILD)/obj/fw-ident-con/firmware.o: boards/common/firmware.c
+	@mkdir -p $(dir $@)
+	@echo "  CC      $@"
+	@$(CC) $(CFLAGS_ALL) -DFW_IDENT=4 -c $< -o $@
+
+$(BUILD)/antjam-ident-con.elf: $(FW_BASE_OBJ) $(BUILD)/obj/fw-ident-con/firmware.o
+	@echo "  LD      $@"
+	@$(CC) $^ $(ARCH_LDFLAGS) -o $@
 
 $(BUILD)/antjam.elf: $(FW_BASE_OBJ) $(call obj,boards/common/firmware.c)
 	@echo "  LD      $@"
@@ -234,10 +241,12 @@ endif
 	@sh tools/counted.sh ident-lgv-$(BOARD) sh tools/ident.sh "$(BOARD)" lgv \
 	  "build/host/antjam $(LGV_IDENT_HOST_ARGS)" "$(EMU_RUN) $(BUILD)/antjam-ident-lgv.elf"
 
-# One row of `make size`: flash and static RAM of the identity firmware (the
-# console), the deepest stack of its SCA runs (each engine) and Langevin run.
-size-row: $(IDENT_ELFS) $(EMU_DEPS)
-	@sh tools/size.sh "$(BOARD)" "$(SIZE)" "$<" "$(SIZE_RUNS)" "$(SIZE_BUDGET)"
+# One row of `make size`: flash and static RAM of the identity firmwares (the
+# console), the deepest stack of their runs and each run's: the SCA (each
+# engine), the Langevin model and the console's commands; each against
+# SIZE_BUDGET.
+size-row: $(IDENT_ELFS) $(BUILD)/antjam-ident-con.elf $(EMU_DEPS)
+	@sh tools/size.sh "$(BOARD)" "$(SIZE)" "$(EMU_RUN)" "$(SIZE_RUNS)" "$(SIZE_BUDGET)"
 
 # The benchmark firmware's lines (BENCH_RUN: the emulator in its counting mode).
 bench-row: $(BUILD)/antjam-bench.elf $(EMU_DEPS)

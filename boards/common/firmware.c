@@ -14,8 +14,11 @@
  * rejection-free engine at f = FW_F) type a fixed script into the same
  * console instead of reading the serial line: the parameters of the host's
  * identity command, FW_MCS MCS (steps) with a stats line every FW_EVERY,
- * then `run`. When the run is over they print the peak stack and
- * exit, so an emulator run is a test (tools/ident.sh, tools/size.sh). A
+ * then `run`. The console build (FW_IDENT = 4) types the other commands
+ * instead: help, show, status, sets good and bad, an unknown command, a
+ * line too long, a short run in csv, then stop and reset. When the script is
+ * over they print the peak stack and exit, so an emulator run is a test
+ * (tools/ident.sh, tools/size.sh). A
  * console built without the Langevin model (ANTJAM_NO_LANGEVIN, the uno)
  * cannot type that run: there the Langevin identity build runs the model
  * itself and prints the same checksummed lines. */
@@ -44,7 +47,9 @@ static console_t con;
 #ifndef FW_F
 #define FW_F 0
 #endif
-#if FW_IDENT == 1
+#if FW_IDENT == 4
+#define FW_MODEL ""
+#elif FW_IDENT == 1
 #define FW_MODEL "sca"
 #elif FW_IDENT == 3
 #define FW_MODEL "sca\r\nset engine rejection-free"
@@ -53,10 +58,18 @@ static console_t con;
 #endif
 static const char peak[] ANTJAM_ROM = "\n# stack_peak=";
 #endif
-#if FW_IDENT && !FW_DIRECT
+#if FW_IDENT == 4
+static const char script[] ANTJAM_ROM =
+    "help\r\nshow\r\nstatus\r\nset L 100\r\nset rho 0.1\r\nset Gamma 2.5\r\n"
+    "set f 2\r\nset q x\r\nset nothing 1\r\nbogus\r\nrun now\r\n"
+    "set L 10000000000000000000000000000000000000000000000000000000000000000000\r\n"
+    "set format csv\r\nset mcs 30\r\nset every 10\r\nrun\r\nshow\r\nstop\r\nreset\r\nshow\r\n";
+#elif FW_IDENT && !FW_DIRECT
 static const char script[] ANTJAM_ROM =
     "set model " FW_MODEL "\r\nset L 500\r\nset N 75\r\nset f " STR(FW_F) "\r\nset seed 1\r\n"
     "set mcs " STR(FW_MCS) "\r\nset every " STR(FW_EVERY) "\r\nrun\r\n";
+#endif
+#if FW_IDENT && !FW_DIRECT
 
 static void type_script(void)
 {

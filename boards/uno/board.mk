@@ -5,9 +5,15 @@ AVR_MCU := atmega328p
 F_CPU := 16000000
 CPU_FLAGS := -mmcu=$(AVR_MCU) -DF_CPU=$(F_CPU)UL
 BOARD_CFLAGS := -DANTJAM_WORD_BITS=8
-# The console with the SCA alone: both models do not fit 32 KiB of flash
-# (firmware.mk: ANTJAM_NO_LANGEVIN).
+# The fixed-point library's 128-bit helpers as byte loops (core/aj_config.h:
+# ANTJAM_FX_SMALL): the Langevin model in a third of the flash.
+BOARD_CFLAGS += -DANTJAM_FX_SMALL
 NO_LANGEVIN := 1
+# Off the SCA's hot path (firmware.mk: COLD_CFLAGS), code size before speed:
+# shared register saves in the prologues and epilogues, X not used as a
+# pointer with an offset, and no inlining of small functions.
+COLD_CFLAGS := -mcall-prologues -mstrict-X -fno-inline-small-functions \
+               -fno-inline-functions-called-once
 # The sequential engine alone: the rejection-free engine's class arrays
 # (core/rfree.h, 6.5 KB at ANTJAM_MAX_L = 500) are three times the 2 KiB of RAM.
 BOARD_CFLAGS += -DANTJAM_NO_RFREE
