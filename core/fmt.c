@@ -51,8 +51,9 @@ static void ratio(const aj_out_t *o, uint64_t num, uint64_t den, unsigned decima
     char frac[18];
     uint64_t ip, r;
     unsigned i, n;
+    static const char inf[] ANTJAM_ROM = "inf";
     if (den == 0) {
-        fmt_str(o, "inf");
+        fmt_str_rom(o, inf);
         return;
     }
     if (decimals > sizeof frac)

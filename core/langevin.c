@@ -167,14 +167,16 @@ static void fields(const aj_out_t *o, const lgv_t *s, fx_t n, bool end)
 void lgv_report_line(lgv_report_t *r, const lgv_t *s, const aj_out_t *o)
 {
     fx_t n = lgv_report_interval(r, s);
-    fmt_str(o, "t=");
+    static const char t_is[] ANTJAM_ROM = "t=";
+    fmt_str_rom(o, t_is);
     fmt_u64(o, s->t);
     fields(o, s, n, false);
 }
 
 void lgv_report_summary(const lgv_t *s, const aj_out_t *o)
 {
-    fmt_str(o, "end steps=");
+    static const char end_steps[] ANTJAM_ROM = "end steps=";
+    fmt_str_rom(o, end_steps);
     fmt_u64(o, s->t);
     fields(o, s, lgv_n_bar(s), true);
 }

@@ -9,3 +9,8 @@ QEMU_MACHINE := qemu-system-riscv32 -M virt -bios none
 # A receive ring (boards/common/rx_ring.h) of 256 bytes: more than a 64-byte
 # paste, and more than arrives at 115200 baud during one MCS at L = 500.
 BOARD_CFLAGS += -DRX_RING_SIZE=256
+# make size checks these (tools/size.sh): flash, static RAM (.data + .bss)
+# and the deepest peak stack of the SCA, Langevin and console runs, in bytes.
+# Measured 29570, 8680 and 608; the budget is 10% more flash and RAM (to
+# 1 KiB and 256 B) and 25% more stack (to 64 B).
+SIZE_BUDGET := 32768 9728 768

@@ -11,9 +11,11 @@ BOARD_CFLAGS += -DANTJAM_FX_SMALL
 NO_LANGEVIN := 1
 # Off the SCA's hot path (firmware.mk: COLD_CFLAGS), code size before speed:
 # shared register saves in the prologues and epilogues, X not used as a
-# pointer with an offset, and no inlining of small functions.
+# pointer with an offset, and no inlining of small functions (together 2 KB
+# less of the SCA's console, 4.6 KB less of the Langevin model's code); and
+# no switch turned into a table, which avr-gcc would copy into RAM.
 COLD_CFLAGS := -mcall-prologues -mstrict-X -fno-inline-small-functions \
-               -fno-inline-functions-called-once
+               -fno-inline-functions-called-once -fno-tree-switch-conversion
 # The sequential engine alone: the rejection-free engine's class arrays
 # (core/rfree.h, 6.5 KB at ANTJAM_MAX_L = 500) are three times the 2 KiB of RAM.
 BOARD_CFLAGS += -DANTJAM_NO_RFREE
@@ -31,8 +33,11 @@ BOARD_CFLAGS += -include avr/pgmspace.h '-DANTJAM_ROM=__attribute__((progmem))' 
 BOARD_CFLAGS += -DRX_RING_SIZE=64
 BOARD_SRC := boards/uno/port_uno.c
 IMAGE := hex
-# make size checks these: flash, static RAM (.data + .bss), peak stack, bytes.
-SIZE_BUDGET := 24576 1024 512
+# make size checks these (tools/size.sh): flash, static RAM (.data + .bss)
+# and the deepest peak stack of the SCA, Langevin and console runs, in bytes:
+# the 32 KiB less the 512 B bootloader, and the RAM and stack that issue 13
+# gives the uno with both models.
+SIZE_BUDGET := 32256 768 512
 # The tests: one image per suite (the suite table and its strings would not
 # fit 32 KiB of flash at once), with a 64-column lattice to fit 2 KiB of RAM.
 TEST_SPLIT := 1
