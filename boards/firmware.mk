@@ -42,6 +42,8 @@
 #                      the Langevin identity firmware runs without the console
 #   -DANTJAM_NO_RFREE  (in BOARD_CFLAGS) the sequential engine alone: no
 #                      rejection-free identity firmware, and make size skips it
+#   COLD_CFLAGS        flags added for the core's sources off the SCA's hot
+#                      path (HOT_SRC below), e.g. for size before speed
 #
 #   Tests
 #   BOARD_TEST_EXCLUDE suites of features the board leaves out (tests/*.c)

@@ -49,8 +49,14 @@
 
 /* ANTJAM_NO_LANGEVIN: define to build the console (console.h) with the SCA
  * alone: `set model langevin` is then refused. For the uno, whose 32 KiB of
- * flash cannot hold both models with the console (the Langevin model's
- * 64- and 128-bit fixed point is large on an 8-bit core). */
+ * flash does not yet hold both models with the console (the Langevin
+ * model's 64- and 128-bit fixed point is large on an 8-bit core). */
+
+/* ANTJAM_FX_SMALL: define to build fixmath.h's 128-bit helpers as loops over
+ * the numbers' bytes, and the Langevin step and the normal draw (normal.h)
+ * as calls rather than inlined: the same exact integer results in a fraction
+ * of the flash on an 8-bit core, and slower. Needs a little-endian target.
+ * `make check-identity` compares a host build with it byte for byte. */
 
 /* ANTJAM_NO_RFREE: define to leave out the rejection-free engine (rfree.h):
  * eng_t is then the sequential engine's sca_t alone, and the console refuses
