@@ -5,9 +5,12 @@ AVR_MCU := atmega328p
 F_CPU := 16000000
 CPU_FLAGS := -mmcu=$(AVR_MCU) -DF_CPU=$(F_CPU)UL
 BOARD_CFLAGS := -DANTJAM_WORD_BITS=8
-# The fixed-point library's 128-bit helpers as byte loops (core/aj_config.h:
-# ANTJAM_FX_SMALL): the Langevin model in a third of the flash.
+# The fixed-point library's 128-bit helpers as byte loops, the Langevin step
+# and the normal draw as calls (core/aj_config.h: ANTJAM_FX_SMALL): with
+# COLD_CFLAGS below the Langevin model's code is 14.1 KB instead of 21.9.
 BOARD_CFLAGS += -DANTJAM_FX_SMALL
+# The console with the SCA alone (firmware.mk, ANTJAM_NO_LANGEVIN): with both
+# models it is still some 4.2 KB over the flash budget below.
 NO_LANGEVIN := 1
 # Off the SCA's hot path (firmware.mk: COLD_CFLAGS), code size before speed:
 # shared register saves in the prologues and epilogues, X not used as a
@@ -20,8 +23,7 @@ COLD_CFLAGS := -mcall-prologues -mstrict-X -fno-inline-small-functions \
 # (core/rfree.h, 6.5 KB at ANTJAM_MAX_L = 500) are three times the 2 KiB of RAM.
 BOARD_CFLAGS += -DANTJAM_NO_RFREE
 # A two-line help, the command words and the parameter names (core/aj_config.h:
-# ANTJAM_TERSE_HELP): with the view format, the demo and the receive ring the
-# console is otherwise some 100 bytes over the flash budget below.
+# ANTJAM_TERSE_HELP): 258 bytes of flash less, which the Langevin model needs.
 BOARD_CFLAGS += -DANTJAM_TERSE_HELP
 BOARD_TEST_EXCLUDE := tests/test_rfree.c
 # Constant tables and texts in flash, not copied into the 2 KiB of RAM
