@@ -373,6 +373,33 @@ fx_t fx_from_e9(uint64_t v)
 
 /* ---- square root ------------------------------------------------------------- */
 
+#ifdef ANTJAM_FX_SMALL
+/* The same root digit by digit (base 4) in 128-bit words: floor(sqrt(X))
+ * and the remainder X - root^2, then the same rounding. */
+fx_t fx_sqrt(fx_t x)
+{
+    fx_u128_t rem, root, bit, t;
+    if (x <= 0)
+        return 0;
+    rem.hi = (uint64_t)x >> 32;
+    rem.lo = (uint64_t)x << 32;
+    root.hi = root.lo = 0;
+    bit.hi = UINT64_C(1) << 62; /* 4^63 */
+    bit.lo = 0;
+    while (fx_u128_lt(&rem, &bit))
+        fx_u128_shr(&bit, &bit, 2);
+    while (bit.hi | bit.lo) {
+        fx_u128_add(&t, &root, &bit);
+        fx_u128_shr(&root, &root, 1);
+        if (!fx_u128_lt(&rem, &t)) {
+            fx_u128_sub(&rem, &rem, &t);
+            fx_u128_add(&root, &root, &bit);
+        }
+        fx_u128_shr(&bit, &bit, 2);
+    }
+    return (fx_t)(root.lo + fx_u128_lt(&root, &rem)); /* up when X - s^2 > s */
+}
+#else
 fx_t fx_sqrt(fx_t x)
 {
     fx_u128_t X, sq;
@@ -398,6 +425,7 @@ fx_t fx_sqrt(fx_t x)
     fx_u128_sub(&sq, &X, &sq);
     return (fx_t)(s + (sq.hi || sq.lo > s));
 }
+#endif
 
 /* ---- log2, exp2, pow ------------------------------------------------------------ */
 

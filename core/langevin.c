@@ -49,8 +49,6 @@ int lgv_init(lgv_t *s, const lgv_params_t *p)
 fx_t lgv_reflect(fx_t n, fx_t N)
 {
     fx_t two_n = 2 * N;
-    if (n >= 0 && n <= N)
-        return n;
     if (n < 0)
         n = -n;
     if (n >= two_n)

@@ -55,13 +55,15 @@ typedef struct {
 } lgv_params_t;
 
 typedef struct {
-    reduced_model_t m;     /* the model's constants */
-    rng_t rng;         /* the random stream */
+    /* What each step reads first: within the 64-byte reach of AVR's
+     * displacement loads. */
     fx_t n;            /* the current n, in [0, N] */
+    fx_u128_t sum;     /* exact sum of n (Q32) after each of those steps */
     fx_t dt, sdev;     /* dt and sqrt(2 Gamma dt) */
     fx_t ou_k, ou_m;   /* the test hook (lgv_params_t) */
     uint64_t t;        /* steps done since lgv_init */
-    fx_u128_t sum;     /* exact sum of n (Q32) after each of those steps */
+    rng_t rng;         /* the random stream */
+    reduced_model_t m;     /* the model's constants */
 } lgv_t;
 
 /* Gamma 0.245, dt 1, seed 1, the model of reduced_params_default, no hook. */

@@ -44,12 +44,14 @@ static uint64_t tail(rng_t *r)
         fx_u128_t n, a2, b2;
         uint64_t a;
         /* a = l1 / 2^57 / (x1 / 2^28), in Q32: l1 * 8 / x1. */
-        n.hi = l1 >> 61;
-        n.lo = l1 << 3;
+        n.hi = 0;
+        n.lo = l1;
+        fx_u128_shl(&n, &n, 3);
         a = fx_udiv128(&n, x1, NULL);
         fx_umul128(a, a, &a2); /* a^2 in Q64 */
-        b2.hi = l2 >> 56;      /* 2 b in Q64: l2 * 2 * 2^7 */
-        b2.lo = l2 << 8;
+        b2.hi = 0;             /* 2 b in Q64: l2 * 2 * 2^7 */
+        b2.lo = l2;
+        fx_u128_shl(&b2, &b2, 8);
         if (fx_u128_lt(&a2, &b2))
             return edge(1) + a;
     }

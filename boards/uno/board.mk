@@ -16,7 +16,7 @@ NO_LANGEVIN := 1
 # shared register saves in the prologues and epilogues, X not used as a
 # pointer with an offset, and no inlining of small functions (together 2 KB
 # less of the SCA's console, 4.6 KB less of the Langevin model's code); and
-# no switch turned into a table, which avr-gcc would copy into RAM.
+# no switch turned into a table of values, which avr-gcc would copy into RAM.
 COLD_CFLAGS := -mcall-prologues -mstrict-X -fno-inline-small-functions \
                -fno-inline-functions-called-once -fno-tree-switch-conversion
 # The sequential engine alone: the rejection-free engine's class arrays

@@ -6,7 +6,9 @@ OBJCOPY := avr-objcopy
 SIZE := avr-size
 ARCH_CFLAGS := $(CPU_FLAGS) -ffunction-sections -fdata-sections
 ARCH_SRC := boards/arch/avr/crt_avr.c boards/common/putc_crlf.c boards/common/stack_paint.c
-ARCH_LDFLAGS := $(CPU_FLAGS) -Wl,--gc-sections
+# --relax: a call or jump within reach becomes the 2-byte rcall or rjmp (a
+# cycle faster, too).
+ARCH_LDFLAGS := $(CPU_FLAGS) -Wl,--gc-sections -Wl,--relax
 SIMAVR_RUN := build/tools/simavr_run
 EMU_DEPS := $(SIMAVR_RUN)
 EMU_RUN = timeout 900 $(SIMAVR_RUN) -m $(AVR_MCU) -f $(F_CPU) </dev/null
