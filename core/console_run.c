@@ -104,7 +104,7 @@ static int lgv_start(console_t *c)
     const console_params_t *p = &c->p;
     lgv_params_t g;
     int err;
-    lgv_params_default(&g);
+    g.ou_k = g.ou_m = 0; /* every other field is set below */
     g.model.L = p->L;
     g.model.N = FX_INT(p->N);
     g.model.Q = p->Q;
@@ -121,11 +121,12 @@ static int lgv_start(console_t *c)
 /* Up to CONSOLE_LGV_STEPS steps, so that stop is seen between them. */
 static uint64_t lgv_advance(console_t *c)
 {
-    uint64_t k = CONSOLE_LGV_STEPS, t = c->run.lgv.s.t;
-    if (k > c->to_line)
-        k = c->to_line;
-    if (c->p.mcs && k > c->p.mcs - t)
-        k = c->p.mcs - t;
+    unsigned k = CONSOLE_LGV_STEPS;
+    uint64_t left = c->p.mcs - c->run.lgv.s.t;
+    if (c->to_line < k)
+        k = (unsigned)c->to_line;
+    if (c->p.mcs && left < k)
+        k = (unsigned)left;
     lgv_run(&c->run.lgv.s, k);
     return k;
 }

@@ -455,9 +455,10 @@ static const uint32_t series_c[32] ANTJAM_ROM = {
  * unsigned floor too. */
 static int64_t estrin4(int64_t z, int64_t z2, unsigned j0)
 {
-    int64_t c3 = (int64_t)rom_u64(series_c, j0 + 3u);
-    return (int64_t)rom_u64(series_c, j0) + mul62(z, (int64_t)rom_u64(series_c, j0 + 1u)) +
-           mul62(z2, (int64_t)rom_u64(series_c, j0 + 2u) + mul62(z, c3));
+    const uint32_t *c = series_c + 2u * j0;
+    int64_t h = mul62(z2, (int64_t)rom_u64(c, 2) + mul62(z, (int64_t)rom_u64(c, 3)));
+    h += mul62(z, (int64_t)rom_u64(c, 1));
+    return h + (int64_t)rom_u64(c, 0);
 }
 
 /* x = 2^e * m / 2^63 with m in [2^63, 2^64); m lies in the interval j of
@@ -469,27 +470,27 @@ static int64_t estrin4(int64_t z, int64_t z2, unsigned j0)
 int64_t fx_log2_q57(uint64_t x)
 {
     unsigned k, j;
-    uint64_t m, r;
-    int64_t z, z2, z4, q0, q1, h, e;
+    uint64_t m;
+    int64_t z, z2, h, e;
     fx_u128_t p;
     if (!x)
         return INT64_MIN;
     k = fx_clz64(x);
     m = x << k;
-    e = 31 - (int64_t)k;
+    e = (31 - (int64_t)k) * ((int64_t)1 << 57);
     if (m == UINT64_C(1) << 63)
-        return e * ((int64_t)1 << 57); /* a power of two: exact */
+        return e; /* a power of two: exact */
     j = (unsigned)(m >> 58) & 31u;
-    r = ANTJAM_ROM_READ_U32(&fx_log2_r[j]);
-    fx_umul128(m, r, &p);
-    /* m r / 2^32 in Q63 is 1 + z; z in Q62. */
-    z = (int64_t)(((p.hi << 32) | (p.lo >> 32)) >> 1) - (int64_t)Q62_ONE;
+    fx_umul128(m, ANTJAM_ROM_READ_U32(&fx_log2_r[j]), &p);
+    /* m r / 2^32 in Q63 is 1 + z; z in Q62 (m r < 2^96). */
+    fx_u128_shr(&p, &p, 33);
+    z = (int64_t)p.lo - (int64_t)Q62_ONE;
     z2 = mul62(z, z);
-    z4 = mul62(z2, z2);
-    q0 = estrin4(z, z2, 0); /* C1 + z C2 + z^2 (C3 + z C4) */
-    q1 = estrin4(z, z2, 4); /* C5 + z C6 + z^2 (C7 + z C8) */
-    h = mul62(z, q0 + mul62(z4, q1)) + (int64_t)rom_u64(fx_log2_t, j); /* log2(m/2^63), Q62 */
-    return e * ((int64_t)1 << 57) + asr(h + 16, 5);
+    /* q0 + z^4 q1 with q0 = C1 + z C2 + z^2 (C3 + z C4) and
+     * q1 = C5 + z C6 + z^2 (C7 + z C8) */
+    h = mul62(mul62(z2, z2), estrin4(z, z2, 4));
+    h = mul62(z, estrin4(z, z2, 0) + h) + (int64_t)rom_u64(fx_log2_t, j); /* log2(m/2^63), Q62 */
+    return e + asr(h + 16, 5);
 }
 
 fx_t fx_log2(uint64_t x)
@@ -504,17 +505,16 @@ fx_t fx_log2(uint64_t x)
  * scheme like fx_log2_q57. */
 uint64_t fx_exp2_m(int64_t y, int *e)
 {
-    int64_t i = asr(y, 57);
-    uint64_t f = (uint64_t)(y - i * ((int64_t)1 << 57)); /* [0, 2^57) */
-    unsigned j = (unsigned)(f >> 52);
-    int64_t g = (int64_t)((f & ((UINT64_C(1) << 52) - 1u)) << 5); /* Q62, < 2^57 */
-    int64_t g2 = mul62(g, g), g4 = mul62(g2, g2), q0, q1, h;
+    /* j and g are bits 52 .. 56 and 0 .. 51 of y - i 2^57, which are y's. */
+    unsigned j = (unsigned)((uint64_t)y >> 52) & 31u;
+    int64_t g = (int64_t)(((uint64_t)y & ((UINT64_C(1) << 52) - 1u)) << 5), g2, h; /* Q62 */
     fx_u128_t p;
-    q0 = estrin4(g, g2, 8);  /* C1 + g C2 + g^2 (C3 + g C4) */
-    q1 = estrin4(g, g2, 12); /* C5 + g C6 + g^2 C7 */
-    h = (int64_t)Q62_ONE + mul62(g, q0 + mul62(g4, q1)); /* 2^g in Q62 */
+    *e = (int)asr(y, 57); /* i */
+    g2 = mul62(g, g);
+    /* q0 + g^4 q1 with q0 = C1 + g C2 + g^2 (C3 + g C4), q1 = C5 + g C6 + g^2 C7 */
+    h = mul62(mul62(g2, g2), estrin4(g, g2, 12));
+    h = (int64_t)Q62_ONE + mul62(g, estrin4(g, g2, 8) + h); /* 2^g in Q62 */
     fx_umul128(rom_u64(fx_exp2_t, j), (uint64_t)h, &p);
-    *e = (int)i;
     return fx_u128_round_shr(&p, 62); /* in [2^63, 2^64): 2^(j/32 + g) < 2 */
 }
 

@@ -25,7 +25,7 @@ int lgv_init(lgv_t *s, const lgv_params_t *p)
     uint64_t u;
     fx_u128_t t;
     int err;
-    if (p->gamma < fx_from_e9(1000000u) || p->gamma > FX_INT(1000))
+    if (p->gamma < LGV_GAMMA_MIN || p->gamma > FX_INT(1000))
         return AJ_ERR_GAMMA;
     if (p->dt <= 0 || p->dt > FX_INT(100))
         return AJ_ERR_DT;
@@ -61,22 +61,19 @@ fx_t lgv_reflect(fx_t n, fx_t N)
  * the same order as the loop below. */
 static void step(lgv_t *s)
 {
-    fx_t n = s->n, d = s->ou_k ? -fx_mul(s->ou_k, n - s->ou_m) : reduced_drift(&s->m, n);
+    fx_t d = s->ou_k ? -fx_mul(s->ou_k, s->n - s->ou_m) : reduced_drift(&s->m, s->n);
     if (s->dt != FX_ONE)
         d = fx_mul(d, s->dt);
-    n += d + fx_mul(s->sdev, normal_draw(&s->rng));
-    if (n < 0 || n > s->m.N)
-        n = lgv_reflect(n, s->m.N);
-    s->n = n;
-    fx_u128_add64(&s->sum, (uint64_t)n);
+    d += fx_mul(s->sdev, normal_draw(&s->rng));
+    s->n = lgv_reflect(s->n + d, s->m.N);
+    fx_u128_add64(&s->sum, (uint64_t)s->n);
 }
 
 void lgv_run(lgv_t *s, uint64_t k)
 {
-    uint64_t i;
-    for (i = 0; i < k; i++)
-        step(s);
     s->t += k;
+    for (; k; k--)
+        step(s);
 }
 #else
 void lgv_run(lgv_t *s, uint64_t k)

@@ -66,6 +66,9 @@ typedef struct {
     reduced_model_t m;     /* the model's constants */
 } lgv_t;
 
+/* The least Gamma, 0.001 as fx_from_e9 gives it (round(0.001 * 2^32)). */
+#define LGV_GAMMA_MIN ((fx_t)4294967)
+
 /* Gamma 0.245, dt 1, seed 1, the model of reduced_params_default, no hook. */
 void lgv_params_default(lgv_params_t *p);
 

@@ -40,13 +40,12 @@ int reduced_init(reduced_model_t *m, const reduced_params_t *p)
         return AJ_ERR_RED_N;
     if (p->Q > RNG_PROB_ONE || p->q > RNG_PROB_ONE || p->f > RNG_PROB_ONE)
         return AJ_ERR_PROB;
-    c = rate_c(p->Q, p->q, p->f);
+    m->c = c = rate_c(p->Q, p->q, p->f); /* c >= 2 min(Q, q) >= 0 */
     m->N = p->N;
     m->L = p->L;
     m->L2 = FX_INT(2u * p->L);
-    m->c = c;
     m->v = 2 * (fx_t)(p->f == 0 ? p->Q : p->q);
-    m->alpha_low = (c + 1) / 2;
+    m->alpha_low = (fx_t)(((uint64_t)c + 1u) >> 1); /* (c + 1) / 2 */
     m->A = 20u * (uint64_t)c;
     return AJ_OK;
 }

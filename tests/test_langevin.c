@@ -27,6 +27,12 @@ UT_TEST(lgv_init_refuses_bad_gamma_dt_and_n_and_starts_n_in_1_to_n)
     UT_EQ_INT(lgv_init(&s, &p), AJ_ERR_GAMMA);
     p.gamma = FX_INT(1001);
     UT_EQ_INT(lgv_init(&s, &p), AJ_ERR_GAMMA);
+    /* The least Gamma is 0.001 as a parameter parses to it. */
+    UT_EQ_INT(LGV_GAMMA_MIN, fx_from_e9(1000000u));
+    p.gamma = LGV_GAMMA_MIN - 1;
+    UT_EQ_INT(lgv_init(&s, &p), AJ_ERR_GAMMA);
+    p.gamma = LGV_GAMMA_MIN;
+    UT_EQ_INT(lgv_init(&s, &p), AJ_OK);
     lgv_params_default(&p);
     p.dt = 0;
     UT_EQ_INT(lgv_init(&s, &p), AJ_ERR_DT);
