@@ -23,7 +23,8 @@ static uint64_t density(uint64_t x)
     uint64_t m;
     fx_umul128(x, x, &sq); /* x^2 in Q64 */
     /* x^2 / 2 in Q57: drop 8 bits (x^2 / 2 < 2^7 fits). */
-    m = fx_exp_m(-(int64_t)((sq.hi << 56) | (sq.lo >> 8)), &e);
+    fx_u128_shr(&sq, &sq, 8);
+    m = fx_exp_m(-(int64_t)sq.lo, &e);
     return (uint64_t)fx_mul_m((uint64_t)FX_ONE, m, e);
 }
 
@@ -37,24 +38,27 @@ static int64_t neg_ln_uniform(uint32_t u)
 /* Marsaglia's tail beyond r = x_1, as Q32. */
 static uint64_t tail(rng_t *r)
 {
-    uint64_t x1 = ANTJAM_ROM_READ_U32(&normal_x[1]);
     for (;;) {
-        uint64_t l1 = (uint64_t)neg_ln_uniform(NEXT(r));
-        uint64_t l2 = (uint64_t)neg_ln_uniform(NEXT(r));
-        fx_u128_t n, a2, b2;
+        fx_u128_t n, b2;
         uint64_t a;
         /* a = l1 / 2^57 / (x1 / 2^28), in Q32: l1 * 8 / x1. */
         n.hi = 0;
-        n.lo = l1;
+        n.lo = (uint64_t)neg_ln_uniform(NEXT(r)); /* l1 */
         fx_u128_shl(&n, &n, 3);
-        a = fx_udiv128(&n, x1, NULL);
-        fx_umul128(a, a, &a2); /* a^2 in Q64 */
-        b2.hi = 0;             /* 2 b in Q64: l2 * 2 * 2^7 */
-        b2.lo = l2;
+        a = fx_udiv128(&n, ANTJAM_ROM_READ_U32(&normal_x[1]), NULL);
+        b2.hi = 0; /* 2 b in Q64: l2 * 2 * 2^7 */
+        b2.lo = (uint64_t)neg_ln_uniform(NEXT(r)); /* l2 */
         fx_u128_shl(&b2, &b2, 8);
-        if (fx_u128_lt(&a2, &b2))
+        fx_umul128(a, a, &n); /* a^2 in Q64 */
+        if (fx_u128_lt(&n, &b2))
             return edge(1) + a;
     }
+}
+
+/* The candidate x_i (2U + 1) / 2^25 of an output u, in Q32. */
+static uint64_t candidate(uint32_t u)
+{
+    return ((uint64_t)((u >> 7) | 1u) * ANTJAM_ROM_READ_U32(&normal_x[u & 127u])) >> 21;
 }
 
 fx_t normal_slow(rng_t *r, uint32_t u, uint64_t x)
@@ -75,7 +79,7 @@ fx_t normal_slow(rng_t *r, uint32_t u, uint64_t x)
                 break;
         }
         u = NEXT(r);
-        x = ((uint64_t)((u >> 7) | 1u) * ANTJAM_ROM_READ_U32(&normal_x[u & 127u])) >> 21;
+        x = candidate(u);
     }
     return (u & 128u) ? -(fx_t)x : (fx_t)x;
 }
@@ -86,14 +90,11 @@ uint32_t normal_u32(rng_t *r)
     return rng_next(r);
 }
 
-/* The fast path of the inline version in normal.h, the same draws. */
+/* The inline version in normal.h, the same draws: normal_slow begins with
+ * its fast path's test. */
 fx_t normal_draw(rng_t *r)
 {
     uint32_t u = normal_u32(r);
-    unsigned i = u & 127u;
-    uint64_t x = ((uint64_t)((u >> 7) | 1u) * ANTJAM_ROM_READ_U32(&normal_x[i])) >> 21;
-    if (x < edge(i + 1u))
-        return (u & 128u) ? -(fx_t)x : (fx_t)x;
-    return normal_slow(r, u, x);
+    return normal_slow(r, u, candidate(u));
 }
 #endif
