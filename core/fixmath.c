@@ -379,16 +379,15 @@ fx_t fx_from_e9(uint64_t v)
 fx_t fx_sqrt(fx_t x)
 {
     fx_u128_t rem, root, bit, t;
+    unsigned i;
     if (x <= 0)
         return 0;
     rem.hi = (uint64_t)x >> 32;
     rem.lo = (uint64_t)x << 32;
     root.hi = root.lo = 0;
-    bit.hi = UINT64_C(1) << 62; /* 4^63 */
+    bit.hi = UINT64_C(1) << 30; /* 4^47 = 2^94 > X / 2 (X < 2^95) */
     bit.lo = 0;
-    while (fx_u128_lt(&rem, &bit))
-        fx_u128_shr(&bit, &bit, 2);
-    while (bit.hi | bit.lo) {
+    for (i = 0; i < 48; i++) { /* bit = 4^47 .. 4^0 */
         fx_u128_add(&t, &root, &bit);
         fx_u128_shr(&root, &root, 1);
         if (!fx_u128_lt(&rem, &t)) {
