@@ -466,12 +466,22 @@ static int64_t estrin4(int64_t z, int64_t z2, unsigned j0)
  * and the series of log2(1 + z) to z^8 leaves an error below 8e-18. The
  * series is evaluated by Estrin's scheme (pairs, then z^2 and z^4), which
  * takes half the sequential multiplications of Horner's rule. */
+/* z for m in the interval j: m r_j / 2^32 in Q63 is 1 + z; z in Q62
+ * (m r_j < 2^96). Apart, so that the product's words are not on the stack
+ * while the series is summed. */
+static int64_t log2_z(uint64_t m, unsigned j)
+{
+    fx_u128_t p;
+    fx_umul128(m, ANTJAM_ROM_READ_U32(&fx_log2_r[j]), &p);
+    fx_u128_shr(&p, &p, 33);
+    return (int64_t)p.lo - (int64_t)Q62_ONE;
+}
+
 int64_t fx_log2_q57(uint64_t x)
 {
     unsigned k, j;
     uint64_t m;
     int64_t z, z2, h, e;
-    fx_u128_t p;
     if (!x)
         return INT64_MIN;
     k = fx_clz64(x);
@@ -480,10 +490,7 @@ int64_t fx_log2_q57(uint64_t x)
     if (m == UINT64_C(1) << 63)
         return e; /* a power of two: exact */
     j = (unsigned)(m >> 58) & 31u;
-    fx_umul128(m, ANTJAM_ROM_READ_U32(&fx_log2_r[j]), &p);
-    /* m r / 2^32 in Q63 is 1 + z; z in Q62 (m r < 2^96). */
-    fx_u128_shr(&p, &p, 33);
-    z = (int64_t)p.lo - (int64_t)Q62_ONE;
+    z = log2_z(m, j);
     z2 = mul62(z, z);
     /* q0 + z^4 q1 with q0 = C1 + z C2 + z^2 (C3 + z C4) and
      * q1 = C5 + z C6 + z^2 (C7 + z C8) */
