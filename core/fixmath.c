@@ -430,7 +430,20 @@ fx_t fx_sqrt(fx_t x)
 
 static uint64_t rom_u64(const uint32_t *t, unsigned j)
 {
+#ifdef ANTJAM_FX_SMALL
+    /* The low word's bytes, then the high word's, lowest first. */
+    uint64_t v;
+    byte_t *b = BYTES(&v);
+    const char *lo = (const char *)&t[2u * j + 1u], *hi = (const char *)&t[2u * j];
+    unsigned k;
+    for (k = 0; k < 4u; k++) {
+        b[k] = (byte_t)ANTJAM_ROM_READ_U8(lo + k);
+        b[k + 4u] = (byte_t)ANTJAM_ROM_READ_U8(hi + k);
+    }
+    return v;
+#else
     return ((uint64_t)ANTJAM_ROM_READ_U32(&t[2u * j]) << 32) | ANTJAM_ROM_READ_U32(&t[2u * j + 1u]);
+#endif
 }
 
 /* floor(a * b / 2^62) of signed Q62 values. */

@@ -143,19 +143,20 @@ fx_t lgv_report_interval(lgv_report_t *r, const lgv_t *s)
     return n;
 }
 
+/* " name=value" of the observable i, as a line or the summary names it. */
+static void field(const aj_out_t *o, unsigned i, fx_t v, bool end)
+{
+    fmt_char(o, ' ');
+    obs_name(o, &obs_lgv[i], end);
+    fmt_char(o, '=');
+    fx_fmt(o, v, obs_decimals(&obs_lgv[i], end));
+}
+
 /* " n=.. J=.." (a line) or " n_bar=.. J=.." (the summary) for mean n. */
 static void fields(const aj_out_t *o, const lgv_t *s, fx_t n, bool end)
 {
-    fx_t x[OBS_LGV_COUNT];
-    unsigned i;
-    x[OBS_LGV_N] = n;
-    x[OBS_LGV_J] = reduced_flux(&s->m, n);
-    for (i = 0; i < OBS_LGV_COUNT; i++) {
-        fmt_char(o, ' ');
-        obs_name(o, &obs_lgv[i], end);
-        fmt_char(o, '=');
-        fx_fmt(o, x[i], obs_decimals(&obs_lgv[i], end));
-    }
+    field(o, OBS_LGV_N, n, end);
+    field(o, OBS_LGV_J, reduced_flux(&s->m, n), end);
     fmt_char(o, '\n');
 }
 
