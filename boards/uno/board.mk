@@ -7,7 +7,7 @@ CPU_FLAGS := -mmcu=$(AVR_MCU) -DF_CPU=$(F_CPU)UL
 BOARD_CFLAGS := -DANTJAM_WORD_BITS=8
 # The fixed-point library's 128-bit helpers as byte loops, the Langevin step
 # and the normal draw as calls (core/aj_config.h: ANTJAM_FX_SMALL): with
-# COLD_CFLAGS below the Langevin model's code is 12.7 KB instead of 21.9.
+# COLD_CFLAGS below the Langevin model's code is 12.6 KB instead of 21.9.
 BOARD_CFLAGS += -DANTJAM_FX_SMALL
 # The console with the SCA alone (firmware.mk, ANTJAM_NO_LANGEVIN): with both
 # models it is still 2.3 KB over the flash budget below (README, Footprint).
