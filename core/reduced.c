@@ -22,28 +22,29 @@ void reduced_params_default(reduced_params_t *p)
  * 2^-31 units), the correction term rounded once (half away from zero). */
 static fx_t rate_c(prob_t Q, prob_t q, prob_t f)
 {
-    uint64_t a = RNG_PROB_ONE - f, d = Q >= q ? Q - q : q - Q, corr;
-    fx_u128_t a3, t;
-    fx_umul128(a * a, a, &a3); /* a^3 <= 2^93 */
-    fx_umul128(a3.lo, d, &t);  /* (Q - q) a^3 < 2^125 */
-    t.hi += a3.hi * d;
-    corr = fx_u128_round_shr(&t, 92);
-    return (fx_t)(2u * (uint64_t)q) + (Q >= q ? (fx_t)corr : -(fx_t)corr);
+    uint64_t a = RNG_PROB_ONE - f, d = Q >= q ? Q - q : q - Q;
+    fx_u128_t x, y;
+    fx_umul128(a, d, &x);       /* a |Q - q| < 2^62 */
+    fx_umul128(a, a, &y);       /* a^2 <= 2^62 */
+    fx_umul128(x.lo, y.lo, &x); /* |Q - q| a^3 < 2^124 */
+    d = fx_u128_round_shr(&x, 92); /* the correction */
+    return (fx_t)(2u * (uint64_t)q) + (Q >= q ? (fx_t)d : -(fx_t)d);
 }
 
 int reduced_init(reduced_model_t *m, const reduced_params_t *p)
 {
-    fx_t c;
+    fx_t c, L2;
     if (p->L < 1u || p->L > REDUCED_L_MAX)
         return AJ_ERR_RED_L;
-    if (p->N < FX_ONE || p->N >= FX_INT(2u * p->L))
+    L2 = FX_INT(2u * p->L);
+    if (p->N < FX_ONE || p->N >= L2)
         return AJ_ERR_RED_N;
     if (p->Q > RNG_PROB_ONE || p->q > RNG_PROB_ONE || p->f > RNG_PROB_ONE)
         return AJ_ERR_PROB;
+    m->L2 = L2;
     m->c = c = rate_c(p->Q, p->q, p->f); /* c >= 2 min(Q, q) >= 0 */
     m->N = p->N;
     m->L = p->L;
-    m->L2 = FX_INT(2u * p->L);
     m->v = 2 * (fx_t)(p->f == 0 ? p->Q : p->q);
     m->alpha_low = (fx_t)(((uint64_t)c + 1u) >> 1); /* (c + 1) / 2 */
     m->A = 20u * (uint64_t)c;
