@@ -7,10 +7,10 @@ CPU_FLAGS := -mmcu=$(AVR_MCU) -DF_CPU=$(F_CPU)UL
 BOARD_CFLAGS := -DANTJAM_WORD_BITS=8
 # The fixed-point library's 128-bit helpers as byte loops, the Langevin step
 # and the normal draw as calls (core/aj_config.h: ANTJAM_FX_SMALL): with
-# COLD_CFLAGS below the Langevin model's code is 12.6 KB instead of 21.9.
+# COLD_CFLAGS below the Langevin model's code is 12.4 KB instead of 21.9.
 BOARD_CFLAGS += -DANTJAM_FX_SMALL
 # The console with the SCA alone (firmware.mk, ANTJAM_NO_LANGEVIN): with both
-# models it is still 2.3 KB over the flash budget below (README, Footprint).
+# models it is still 2.1 KB over the flash budget below (README, Footprint).
 NO_LANGEVIN := 1
 # Off the SCA's hot path (firmware.mk: COLD_CFLAGS), code size before speed:
 # shared register saves in the prologues and epilogues, X not used as a
