@@ -141,8 +141,9 @@ void console_execute(console_t *c)
         console_ok(c, 0);
         break;
     case C_SET:
+        /* the reason matters only for ERR 8, an N outside 1 .. 2L-1 */
         if ((e = console_set(c, w[1], w[2])))
-            console_error(c, e, 0);
+            console_error(c, e, AJ_ERR_N);
         else
             console_ok(c, 0);
         break;

@@ -38,7 +38,8 @@ int console_find(const char *w, const char *table, unsigned width, unsigned n);
 void console_execute(console_t *c);
 
 /* console_param.c: show, and set (0 or the reply code; a refused set
- * changes nothing). */
+ * changes nothing). The code is CONSOLE_ERR_RUN for a value that would put N
+ * outside 1 .. 2L-1, and its reason then AJ_ERR_N. */
 void console_show(console_t *c);
 unsigned console_set(console_t *c, const char *name, const char *val);
 /* The demo's parameters (console.h, CONSOLE_DEMO_*): every other one at its
