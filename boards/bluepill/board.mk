@@ -23,6 +23,6 @@ UART_IRQ := 37
 BOARD_CFLAGS += -DRX_RING_SIZE=256
 # make size checks these (tools/size.sh): flash, static RAM (.data + .bss)
 # and the deepest peak stack of the SCA, Langevin and console runs, in bytes.
-# Measured 19928, 1076 and 564; the budget is 10% more flash and RAM (to
+# Measured 19952, 1076 and 564; the budget is 10% more flash and RAM (to
 # 1 KiB and 256 B) and 25% more stack (to 64 B).
 SIZE_BUDGET := 22528 1280 768

@@ -17,6 +17,6 @@ UART_IRQ := 2
 BOARD_CFLAGS += -DRX_RING_SIZE=256
 # make size checks these (tools/size.sh): flash, static RAM (.data + .bss)
 # and the deepest peak stack of the SCA, Langevin and console runs, in bytes.
-# Measured 25228, 8688 and 700; the budget is 10% more flash and RAM (to
+# Measured 25268, 8688 and 700; the budget is 10% more flash and RAM (to
 # 1 KiB and 256 B) and 25% more stack (to 64 B).
 SIZE_BUDGET := 28672 9728 896

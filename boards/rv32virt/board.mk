@@ -11,6 +11,6 @@ QEMU_MACHINE := qemu-system-riscv32 -M virt -bios none
 BOARD_CFLAGS += -DRX_RING_SIZE=256
 # make size checks these (tools/size.sh): flash, static RAM (.data + .bss)
 # and the deepest peak stack of the SCA, Langevin and console runs, in bytes.
-# Measured 29518, 8680 and 544; the budget is 10% more flash and RAM (to
+# Measured 29598, 8680 and 544; the budget is 10% more flash and RAM (to
 # 1 KiB and 256 B) and 25% more stack (to 64 B).
 SIZE_BUDGET := 32768 9728 704
