@@ -4,6 +4,12 @@
 #include "aj_err.h"
 #include "normal.h"
 
+#ifdef ANTJAM_FX_SMALL
+#define LGV_NEXT normal_u32 /* one copy of rng_next in the flash */
+#else
+#define LGV_NEXT rng_next
+#endif
+
 void lgv_params_default(lgv_params_t *p)
 {
     reduced_params_default(&p->model);
@@ -19,7 +25,7 @@ int lgv_init(lgv_t *s, const lgv_params_t *p)
     uint64_t u;
     fx_u128_t t;
     int err;
-    if (p->gamma < fx_from_e9(1000000u) || p->gamma > FX_INT(1000))
+    if (p->gamma < LGV_GAMMA_MIN || p->gamma > FX_INT(1000))
         return AJ_ERR_GAMMA;
     if (p->dt <= 0 || p->dt > FX_INT(100))
         return AJ_ERR_DT;
@@ -31,8 +37,8 @@ int lgv_init(lgv_t *s, const lgv_params_t *p)
     s->ou_k = p->ou_k;
     s->ou_m = p->ou_m;
     rng_seed(&s->rng, p->seed);
-    u = (uint64_t)rng_next(&s->rng) << 32;
-    u |= rng_next(&s->rng);
+    u = (uint64_t)LGV_NEXT(&s->rng) << 32;
+    u |= LGV_NEXT(&s->rng);
     fx_umul128((uint64_t)(s->m.N - FX_ONE), u, &t);
     s->n = FX_ONE + (fx_t)t.hi;
     s->t = 0;
@@ -43,8 +49,6 @@ int lgv_init(lgv_t *s, const lgv_params_t *p)
 fx_t lgv_reflect(fx_t n, fx_t N)
 {
     fx_t two_n = 2 * N;
-    if (n >= 0 && n <= N)
-        return n;
     if (n < 0)
         n = -n;
     if (n >= two_n)
@@ -52,6 +56,26 @@ fx_t lgv_reflect(fx_t n, fx_t N)
     return n > N ? two_n - n : n;
 }
 
+#ifdef ANTJAM_FX_SMALL
+/* For size: one step at a time on the state itself, the same arithmetic in
+ * the same order as the loop below. */
+static void step(lgv_t *s)
+{
+    fx_t d = s->ou_k ? -fx_mul(s->ou_k, s->n - s->ou_m) : reduced_drift(&s->m, s->n);
+    if (s->dt != FX_ONE)
+        d = fx_mul(d, s->dt);
+    d += fx_mul(s->sdev, normal_draw(&s->rng));
+    s->n = lgv_reflect(s->n + d, s->m.N);
+    fx_u128_add64(&s->sum, (uint64_t)s->n);
+}
+
+void lgv_run(lgv_t *s, uint64_t k)
+{
+    s->t += k;
+    for (; k; k--)
+        step(s);
+}
+#else
 void lgv_run(lgv_t *s, uint64_t k)
 {
     /* Locals, so the compiler keeps the state in registers (copied word by
@@ -84,6 +108,7 @@ void lgv_run(lgv_t *s, uint64_t k)
     s->sum.lo = sum.lo;
     s->t += k;
 }
+#endif
 
 /* round(sum / count) as Q32, 0 for no steps. */
 static fx_t mean(const fx_u128_t *sum, uint64_t count)
@@ -118,33 +143,36 @@ fx_t lgv_report_interval(lgv_report_t *r, const lgv_t *s)
     return n;
 }
 
+/* " name=value" of the observable i, as a line or the summary names it. */
+static void field(const aj_out_t *o, unsigned i, fx_t v, bool end)
+{
+    fmt_char(o, ' ');
+    obs_name(o, &obs_lgv[i], end);
+    fmt_char(o, '=');
+    fx_fmt(o, v, obs_decimals(&obs_lgv[i], end));
+}
+
 /* " n=.. J=.." (a line) or " n_bar=.. J=.." (the summary) for mean n. */
 static void fields(const aj_out_t *o, const lgv_t *s, fx_t n, bool end)
 {
-    fx_t x[OBS_LGV_COUNT];
-    unsigned i;
-    x[OBS_LGV_N] = n;
-    x[OBS_LGV_J] = reduced_flux(&s->m, n);
-    for (i = 0; i < OBS_LGV_COUNT; i++) {
-        fmt_char(o, ' ');
-        obs_name(o, &obs_lgv[i], end);
-        fmt_char(o, '=');
-        fx_fmt(o, x[i], obs_decimals(&obs_lgv[i], end));
-    }
+    field(o, OBS_LGV_N, n, end);
+    field(o, OBS_LGV_J, reduced_flux(&s->m, n), end);
     fmt_char(o, '\n');
 }
 
 void lgv_report_line(lgv_report_t *r, const lgv_t *s, const aj_out_t *o)
 {
     fx_t n = lgv_report_interval(r, s);
-    fmt_str(o, "t=");
+    static const char t_is[] ANTJAM_ROM = "t=";
+    fmt_str_rom(o, t_is);
     fmt_u64(o, s->t);
     fields(o, s, n, false);
 }
 
 void lgv_report_summary(const lgv_t *s, const aj_out_t *o)
 {
-    fmt_str(o, "end steps=");
+    static const char end_steps[] ANTJAM_ROM = "end steps=";
+    fmt_str_rom(o, end_steps);
     fmt_u64(o, s->t);
     fields(o, s, lgv_n_bar(s), true);
 }
