@@ -5,6 +5,41 @@
 
 #if LAT_WBITS == 8
 const uint8_t lat_bit_mask[8] = {1u, 2u, 4u, 8u, 16u, 32u, 64u, 128u};
+
+int lat_ctz8_(uint8_t m)
+{
+    int n = 0;
+    if (!(m & 15u)) {
+        n = 4;
+        m = (uint8_t)(m >> 4);
+    }
+    if (!(m & 3u)) {
+        n += 2;
+        m = (uint8_t)(m >> 2);
+    }
+    return n + !(m & 1u);
+}
+
+int lat_msb8_(uint8_t m)
+{
+    int n = 0;
+    if (m & 0xF0u) {
+        n = 4;
+        m = (uint8_t)(m >> 4);
+    }
+    if (m & 0x0Cu) {
+        n += 2;
+        m = (uint8_t)(m >> 2);
+    }
+    return n + ((m >> 1) & 1);
+}
+
+unsigned lat_popcount8_(uint8_t m)
+{
+    uint8_t v = (uint8_t)(m - ((m >> 1) & 0x55u));
+    v = (uint8_t)((v & 0x33u) + ((v >> 2) & 0x33u));
+    return (uint8_t)((v + (v >> 4)) & 0x0Fu);
+}
 #endif
 
 /* Bit c of the result: columns c and c+1 are both empty. */

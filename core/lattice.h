@@ -77,40 +77,12 @@ AJ_HOT_INLINE uint8_t lat_word8_(unsigned x)
 #define lat_msb(m) aj_msb64(m)
 #define lat_popcount(m) aj_popcount64(m)
 #elif LAT_WBITS == 8
-/* With 8-bit words (AVR) on bytes: the 32-bit builtins are library calls
- * there, and the 32-bit SWAR sum a 32-bit multiply (another call). */
-static inline int lat_ctz8_(uint8_t m)
-{
-    int n = 0;
-    if (!(m & 15u)) {
-        n = 4;
-        m = (uint8_t)(m >> 4);
-    }
-    if (!(m & 3u)) {
-        n += 2;
-        m = (uint8_t)(m >> 2);
-    }
-    return n + !(m & 1u);
-}
-static inline int lat_msb8_(uint8_t m)
-{
-    int n = 0;
-    if (m & 0xF0u) {
-        n = 4;
-        m = (uint8_t)(m >> 4);
-    }
-    if (m & 0x0Cu) {
-        n += 2;
-        m = (uint8_t)(m >> 2);
-    }
-    return n + ((m >> 1) & 1);
-}
-static inline unsigned lat_popcount8_(uint8_t m)
-{
-    uint8_t v = (uint8_t)(m - ((m >> 1) & 0x55u));
-    v = (uint8_t)((v & 0x33u) + ((v >> 2) & 0x33u));
-    return (uint8_t)((v + (v >> 4)) & 0x0Fu);
-}
+/* With 8-bit words (AVR) on bytes (lattice.c): the 32-bit builtins are
+ * library calls there, and the 32-bit SWAR sum a 32-bit multiply (another
+ * call). One copy of each, not one per file that uses them. */
+int lat_ctz8_(uint8_t m);
+int lat_msb8_(uint8_t m);
+unsigned lat_popcount8_(uint8_t m);
 #define lat_ctz(m) lat_ctz8_((uint8_t)(m))
 #define lat_msb(m) lat_msb8_((uint8_t)(m))
 #define lat_popcount(m) lat_popcount8_((uint8_t)(m))
