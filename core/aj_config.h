@@ -78,6 +78,13 @@
 #define ANTJAM_ROM_READ_U8(ptr) (*(ptr))
 #endif
 
+/* ANTJAM_ROM_READ_FN(type, ptr): a function pointer of that type from an
+ * ANTJAM_ROM table (the console's table of the models). The uno's board.mk
+ * reads it with pgm_read_word. */
+#ifndef ANTJAM_ROM_READ_FN
+#define ANTJAM_ROM_READ_FN(type, ptr) (*(ptr))
+#endif
+
 #if ANTJAM_MAX_L < 2 || ANTJAM_MAX_L > 32767
 #error "ANTJAM_MAX_L must be in 2 .. 32767"
 #endif

@@ -14,25 +14,36 @@ static const char s_stopped[] ANTJAM_ROM = " stopped";
 
 /* A model's part of a run. o is the checksummed output, or for plot rows
  * the plain one; the driver picks which line or end the format wants. */
+typedef int (*start_fn)(console_t *c);
+typedef uint64_t (*advance_fn)(console_t *c);
+typedef uint64_t (*time_fn)(const console_t *c);
+typedef unsigned (*pbc_fn)(const console_t *c);
+typedef void (*line_fn)(console_t *c, const aj_out_t *o);
+typedef void (*row_fn)(console_t *c, const aj_out_t *o, bool plot);
+typedef void (*end_fn)(const console_t *c, const aj_out_t *o);
+typedef void (*header_fn)(const aj_out_t *o);
 typedef struct {
     /* Check the whole parameter set, then set the run up in c->run:
      * AJ_OK or the reason (an AJ_ERR_ code) it makes no run. */
-    int (*start)(console_t *c);
+    start_fn start;
     /* Advance by one poll's worth, never past the next stats line or the
      * end (c->to_line, c->p.mcs): how many MCS (steps) that was. */
-    uint64_t (*advance)(console_t *c);
+    advance_fn advance;
     /* MCS (steps) since the start. */
-    uint64_t (*time)(const console_t *c);
+    time_fn time;
     /* Particles in the PBC now (Langevin: n's whole part), for the jam. */
-    unsigned (*pbc_n)(const console_t *c);
-    void (*text_line)(console_t *c, const aj_out_t *o);
-    void (*row)(console_t *c, const aj_out_t *o, bool plot); /* csv, or plot */
+    pbc_fn pbc_n;
+    line_fn text_line;
+    row_fn row; /* csv, or plot */
     /* The view line (the Langevin model has no lattice: its text line). */
-    void (*view_line)(console_t *c, const aj_out_t *o);
-    void (*text_end)(const console_t *c, const aj_out_t *o);
-    void (*csv_end)(const console_t *c, const aj_out_t *o);
-    void (*csv_header)(const aj_out_t *o);
+    line_fn view_line;
+    end_fn text_end;
+    end_fn csv_end;
+    header_fn csv_header;
 } model_t;
+
+/* The function f of a row of models (an ANTJAM_ROM table), of type t. */
+#define FN(m, f, t) ANTJAM_ROM_READ_FN(t, &(m)->f)
 
 /* ---- the SCA ----------------------------------------------------------------- */
 
@@ -163,7 +174,7 @@ static void lgv_csv_end(const console_t *c, const aj_out_t *o)
 #endif
 
 /* Indexed by console_params_t.model. */
-static const model_t models[] = {
+static const model_t models[] ANTJAM_ROM = {
     {sca_start, sca_advance, sca_time, sca_pbc_n, sca_text_line, sca_row, sca_view_line,
      sca_text_end, sca_csv_end, statfmt_sca_header},
 #if HAVE_LANGEVIN
@@ -188,13 +199,13 @@ static const model_t *model(const console_t *c)
 
 uint64_t console_run_t(const console_t *c)
 {
-    return model(c)->time(c);
+    return FN(model(c), time, time_fn)(c);
 }
 
 void console_run(console_t *c)
 {
     const model_t *m = model(c);
-    int err = m->start(c);
+    int err = FN(m, start, start_fn)(c);
     if (err) {
         console_error(c, CONSOLE_ERR_RUN, err);
         return;
@@ -204,7 +215,7 @@ void console_run(console_t *c)
     c->to_line = c->p.every;
     console_ok(c, s_running);
     if (c->p.format == CONSOLE_FORMAT_CSV)
-        m->csv_header(&c->cks.out);
+        FN(m, csv_header, header_fn)(&c->cks.out);
 }
 
 /* The end line of the run so far (none in plot format; the text one in
@@ -214,9 +225,9 @@ void console_finish(console_t *c)
     const model_t *m = model(c);
     console_fresh_line(c);
     if (c->p.format == CONSOLE_FORMAT_CSV)
-        m->csv_end(c, &c->cks.out);
+        FN(m, csv_end, end_fn)(c, &c->cks.out);
     else if (c->p.format != CONSOLE_FORMAT_PLOT)
-        m->text_end(c, &c->cks.out);
+        FN(m, text_end, end_fn)(c, &c->cks.out);
     c->running = false;
     c->jam = false;
 }
@@ -224,17 +235,17 @@ void console_finish(console_t *c)
 static void stats_line(console_t *c, const model_t *m)
 {
     switch (c->p.format) {
-    case CONSOLE_FORMAT_TEXT: m->text_line(c, &c->cks.out); break;
-    case CONSOLE_FORMAT_CSV: m->row(c, &c->cks.out, false); break;
-    case CONSOLE_FORMAT_PLOT: m->row(c, &c->o, true); break;
-    default: m->view_line(c, &c->cks.out); break;
+    case CONSOLE_FORMAT_TEXT: FN(m, text_line, line_fn)(c, &c->cks.out); break;
+    case CONSOLE_FORMAT_CSV: FN(m, row, row_fn)(c, &c->cks.out, false); break;
+    case CONSOLE_FORMAT_PLOT: FN(m, row, row_fn)(c, &c->o, true); break;
+    default: FN(m, view_line, line_fn)(c, &c->cks.out); break;
     }
 }
 
 /* console_jam's rule, at the end of each poll's MCS (steps). */
 static void update_jam(console_t *c, const model_t *m)
 {
-    unsigned n = m->pbc_n(c), N = c->p.N;
+    unsigned n = FN(m, pbc_n, pbc_fn)(c), N = c->p.N;
     if (4u * n >= 3u * N)
         c->jam = true;
     else if (3u * n < N)
@@ -249,8 +260,8 @@ bool console_poll(console_t *c)
     if (!c->running)
         return false;
     m = model(c);
-    k = m->advance(c);
-    t = m->time(c);
+    k = FN(m, advance, advance_fn)(c);
+    t = FN(m, time, time_fn)(c);
     update_jam(c, m);
     c->to_line -= k;
     end = c->p.mcs && t >= c->p.mcs;

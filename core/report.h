@@ -19,12 +19,19 @@
 #include "observables.h"
 #include "sca.h"
 
+/* The counters a stats line's observables need (J, v, S, n: not the
+ * leaving events or the cluster sums), at the previous stats line. */
 typedef struct {
-    sca_counts_t last; /* counters at the previous stats line */
+    uint64_t mcs, moves, flux_events, n_sum, s_sum;
 } report_t;
 
 /* Start counting intervals from the counters as they are now. */
 void report_start(report_t *r, const sca_t *s);
+
+/* The counters since the previous stats line into d (the ones a stats line
+ * needs; the others 0), and start the next interval from now: what each
+ * format's stats line does first (report_line, statfmt.h's rows). */
+void report_interval(report_t *r, const sca_t *s, sca_counts_t *d);
 
 /* Print one stats line (ending in "\n") for the MCS since the last one. */
 void report_line(report_t *r, const sca_t *s, const aj_out_t *o);

@@ -59,8 +59,7 @@ void statfmt_sca_header(const aj_out_t *o)
 void statfmt_sca_line(report_t *r, const sca_t *s, const aj_out_t *o, bool plot)
 {
     sca_counts_t d;
-    sca_counts_diff(&d, &s->c, &r->last);
-    sca_counts_copy(&r->last, &s->c);
+    report_interval(r, s, &d);
     if (!plot)
         fmt_u64(o, s->t);
     sca_values(o, &d, s->p.N, plot, false, plot);

@@ -29,7 +29,8 @@ BOARD_TEST_EXCLUDE := tests/test_rfree.c
 # Constant tables and texts in flash, not copied into the 2 KiB of RAM
 # (core/aj_config.h: ANTJAM_ROM and its readers).
 BOARD_CFLAGS += -include avr/pgmspace.h '-DANTJAM_ROM=__attribute__((progmem))' \
-                -DANTJAM_ROM_READ_U8=pgm_read_byte -DANTJAM_ROM_READ_U32=pgm_read_dword
+                -DANTJAM_ROM_READ_U8=pgm_read_byte -DANTJAM_ROM_READ_U32=pgm_read_dword \
+                '-DANTJAM_ROM_READ_FN(type,ptr)=((type)pgm_read_word(ptr))'
 # The receive ring (boards/common/rx_ring.h): 64 bytes, a paste of 64 bytes
 # whole even while an MCS (50 ms at L = 500) keeps the main loop away.
 BOARD_CFLAGS += -DRX_RING_SIZE=64
