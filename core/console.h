@@ -111,7 +111,7 @@
 
 /* What the banner says about the board, and what `status` asks it. */
 typedef struct {
-    const char *name;  /* "uno", "host", ...; an ordinary string */
+    const char *name;  /* "uno", "host", ...; an ANTJAM_ROM string */
     uint32_t clock_hz; /* the core clock */
     /* The received bytes the board has lost since reset (port_rx_lost), for
      * `status`; NULL where input cannot be lost (`antjam console`), and then

@@ -119,7 +119,7 @@ void console_feed(console_t *c, int byte)
 void console_banner(console_t *c)
 {
     console_rom(c, s_banner);
-    fmt_str(&c->o, c->board->name);
+    fmt_str_rom(&c->o, c->board->name);
     console_rom(c, s_clock);
     fmt_u64(&c->o, c->board->clock_hz);
     console_rom(c, s_max_l);

@@ -59,9 +59,9 @@ int eng_init(eng_t *e, eng_kind_t kind, const sca_params_t *p)
     err = sca_init(&e->s, p);
 #else
     err = kind == ENG_REJECTION_FREE ? rf_init(&e->rf, p) : sca_init(&e->rf.s, p);
-#endif
     if (!err)
         e->kind = kind;
+#endif
     return err;
 }
 

@@ -20,10 +20,10 @@ typedef enum {
 } eng_kind_t;
 
 typedef struct {
-    eng_kind_t kind;
 #ifdef ANTJAM_NO_RFREE
-    sca_t s;
+    sca_t s; /* the sequential engine, the only kind */
 #else
+    eng_kind_t kind;
     rf_t rf; /* the sequential engine uses rf.s alone */
 #endif
 } eng_t;

@@ -31,7 +31,8 @@ uint32_t port_rx_lost(void);
  * timing; it may wrap. */
 uint64_t port_cycles(void);
 
-/* The board's name and core clock in Hz, for the banner. */
+/* The board's name (an ANTJAM_ROM string: in flash on the uno, fmt_str_rom
+ * prints it) and core clock in Hz, for the banner. */
 const char *port_board(void);
 uint32_t port_clock_hz(void);
 

@@ -9,7 +9,7 @@ int main(void)
     unsigned failed;
     port_init();
     fmt_str(&o, "antjam tests on ");
-    fmt_str(&o, port_board());
+    fmt_str_rom(&o, port_board());
     fmt_char(&o, '\n');
     failed = ut_run(all_suites, all_suites_n, &o, 0);
     fmt_str(&o, "# stack_peak=");

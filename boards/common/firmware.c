@@ -34,12 +34,26 @@
 #endif
 #if FW_IDENT == 2 && defined(ANTJAM_NO_LANGEVIN)
 #define FW_DIRECT 1
+#include <stddef.h>
 #include "langevin.h"
 #else
 #define FW_DIRECT 0
 #endif
 
+#if FW_DIRECT
+/* The model's state where an idle console keeps a run's (con.run), so that
+ * this firmware needs no more RAM than the console. */
+static union {
+    console_t con;
+    struct {
+        unsigned char idle[offsetof(console_t, run)];
+        lgv_t g;
+    } direct;
+} fw;
+#define con fw.con
+#else
 static console_t con;
+#endif
 
 #if FW_IDENT
 #define STR_(x) #x
@@ -85,21 +99,22 @@ static void type_script(void)
 #elif FW_DIRECT
 static void type_script(void)
 {
-    static lgv_t g;
+    lgv_t *g = &fw.direct.g;
+    const aj_out_t *down = con.down;
     lgv_params_t p;
     lgv_report_t r;
     cksum_t k;
     uint32_t n;
     lgv_params_default(&p); /* L 500, N 75, f 0, Gamma 0.245, dt 1, seed 1 */
-    cksum_init(&k, con.down);
-    fmt_char(con.down, '\n'); /* off the prompt's line */
-    lgv_init(&g, &p);
-    lgv_report_start(&r, &g);
+    cksum_init(&k, down);
+    fmt_char(down, '\n'); /* off the prompt's line */
+    lgv_init(g, &p);
+    lgv_report_start(&r, g);
     for (n = 0; n < FW_MCS / FW_EVERY; n++) {
-        lgv_run(&g, FW_EVERY);
-        lgv_report_line(&r, &g, &k.out);
+        lgv_run(g, FW_EVERY);
+        lgv_report_line(&r, g, &k.out);
     }
-    lgv_report_summary(&g, &k.out);
+    lgv_report_summary(g, &k.out);
 }
 #endif
 

@@ -9,6 +9,7 @@
 #include <avr/io.h>
 #include <stdint.h>
 #include "board_uart.h"
+#include "aj_config.h"
 #include "port.h"
 #include "rx_ring.h"
 
@@ -49,9 +50,11 @@ uint32_t port_rx_lost(void)
     return rx_ring_lost();
 }
 
+static const char board_name[] ANTJAM_ROM = "uno";
+
 const char *port_board(void)
 {
-    return "uno";
+    return board_name;
 }
 
 uint32_t port_clock_hz(void)
