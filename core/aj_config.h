@@ -65,6 +65,14 @@
  * the uno's 2 KiB and the bluepill's 8 KiB of RAM cannot hold with the
  * console. */
 
+/* ANTJAM_NO_RECORD: define to leave out of the SCA's state what only the
+ * host's records print (cli/record.c), never the console: the number of
+ * clusters and their summed sizes in the counters (sca_counts_t:
+ * cluster_sum, size_sum), and the seed and initial condition in sca_t.p
+ * (sca_kept_params_t). 26 bytes of RAM less for the uno; a build with the
+ * rejection-free engine needs it off (rf_init takes sca_t.p whole in the
+ * tests). */
+
 /* ANTJAM_TERSE_HELP: define to make the console's `help` two lines, the
  * command words and the parameter names, without a description of each
  * (docs/protocol.md has them): some 260 bytes less of flash. For the uno,

@@ -172,7 +172,10 @@ static void place(ms_t *m, unsigned s, const sca_params_t *p)
 static void zero_counts(sca_counts_t *c)
 {
     c->mcs = c->moves = c->flux_events = c->leaving_events = 0;
-    c->n_sum = c->s_sum = c->cluster_sum = c->size_sum = 0;
+    c->n_sum = c->s_sum = 0;
+#ifndef ANTJAM_NO_RECORD
+    c->cluster_sum = c->size_sum = 0;
+#endif
 }
 
 int ms_init(ms_t *m, uint16_t L, uint64_t seed, const sca_params_t *p, unsigned nslots)
@@ -399,8 +402,10 @@ static void census(ms_t *m)
         c->mcs++;
         c->n_sum += cen.pbc.count;
         c->s_sum += sn;
+#ifndef ANTJAM_NO_RECORD
         c->cluster_sum += cen.clusters;
         c->size_sum += cen.size_sum;
+#endif
     }
 }
 

@@ -47,7 +47,7 @@ void rf_set_policy(rf_t *rf, rf_policy_t policy)
 #define RF_COST_CROWD 37u
 static bool rf_pays(const rf_t *rf, unsigned num, unsigned den)
 {
-    const sca_params_t *p = &rf->s.p;
+    const sca_kept_params_t *p = &rf->s.p;
     uint64_t sweep = (uint64_t)rf->s.cells * RF_COST_C0 + (uint64_t)p->N * RF_COST_C1, t[3], events;
     weights(rf, t);
     events = (t[1] >> 31) * RF_COST_CM + ((t[2] - t[1]) >> 31) * RF_COST_CV;

@@ -42,6 +42,18 @@ typedef struct {
     sca_init_t init;
 } sca_params_t;
 
+/* What an sca_t keeps of its parameters: all of them, or with
+ * ANTJAM_NO_RECORD (aj_config.h) the ones the model's update reads (the
+ * same fields but the seed and the initial condition). */
+#ifdef ANTJAM_NO_RECORD
+typedef struct {
+    uint16_t L, N;
+    prob_t Q, q, f;
+} sca_kept_params_t;
+#else
+typedef sca_params_t sca_kept_params_t;
+#endif
+
 /* Exact integer accumulations over the measurement window. */
 typedef struct {
     uint64_t mcs;            /* Monte Carlo steps in the window */
@@ -50,12 +62,14 @@ typedef struct {
     uint64_t leaving_events; /* moves out of the PBC's span */
     uint64_t n_sum;          /* sum over MCS of n(t), particles in the PBC */
     uint64_t s_sum;          /* sum over MCS of round(S(t) * 2^16) */
+#ifndef ANTJAM_NO_RECORD /* aj_config.h */
     uint64_t cluster_sum;    /* sum over MCS of the number of clusters */
     uint64_t size_sum;       /* sum over MCS of the summed cluster sizes */
+#endif
 } sca_counts_t;
 
 typedef struct {
-    sca_params_t p;   /* the parameters it was started with */
+    sca_kept_params_t p; /* the parameters it was started with */
     lat_t lat;        /* the lattice */
     rng_t rng;        /* the random stream */
     clu_pbc_t pbc;    /* the PBC, kept current after every move */

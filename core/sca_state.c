@@ -85,8 +85,10 @@ int sca_init(sca_t *s, const sca_params_t *p)
     s->p.Q = p->Q;
     s->p.q = p->q;
     s->p.f = p->f;
+#ifndef ANTJAM_NO_RECORD
     s->p.seed = p->seed;
     s->p.init = p->init;
+#endif
     s->cells = (uint16_t)(2u * p->L);
     s->cell_mask = (uint16_t)rng_mask_for(s->cells);
     s->t = 0;
@@ -112,7 +114,10 @@ void sca_reset_counts(sca_t *s)
 {
     sca_counts_t *c = &s->c;
     c->mcs = c->moves = c->flux_events = c->leaving_events = 0;
-    c->n_sum = c->s_sum = c->cluster_sum = c->size_sum = 0;
+    c->n_sum = c->s_sum = 0;
+#ifndef ANTJAM_NO_RECORD
+    c->cluster_sum = c->size_sum = 0;
+#endif
 }
 
 /* One counter of the counts below: out of line, so that each counter costs
@@ -141,8 +146,10 @@ void sca_counts_diff(sca_counts_t *d, const sca_counts_t *now, const sca_counts_
     u64_diff(&d->leaving_events, &now->leaving_events, &then->leaving_events);
     u64_diff(&d->n_sum, &now->n_sum, &then->n_sum);
     u64_diff(&d->s_sum, &now->s_sum, &then->s_sum);
+#ifndef ANTJAM_NO_RECORD
     u64_diff(&d->cluster_sum, &now->cluster_sum, &then->cluster_sum);
     u64_diff(&d->size_sum, &now->size_sum, &then->size_sum);
+#endif
 }
 
 void sca_counts_add(sca_counts_t *total, const sca_counts_t *c)
@@ -153,8 +160,10 @@ void sca_counts_add(sca_counts_t *total, const sca_counts_t *c)
     u64_add(&total->leaving_events, &c->leaving_events);
     u64_add(&total->n_sum, &c->n_sum);
     u64_add(&total->s_sum, &c->s_sum);
+#ifndef ANTJAM_NO_RECORD
     u64_add(&total->cluster_sum, &c->cluster_sum);
     u64_add(&total->size_sum, &c->size_sum);
+#endif
 }
 
 void sca_counts_copy(sca_counts_t *dst, const sca_counts_t *src)
@@ -165,8 +174,10 @@ void sca_counts_copy(sca_counts_t *dst, const sca_counts_t *src)
     u64_copy(&dst->leaving_events, &src->leaving_events);
     u64_copy(&dst->n_sum, &src->n_sum);
     u64_copy(&dst->s_sum, &src->s_sum);
+#ifndef ANTJAM_NO_RECORD
     u64_copy(&dst->cluster_sum, &src->cluster_sum);
     u64_copy(&dst->size_sum, &src->size_sum);
+#endif
 }
 
 void sca_snapshot(sca_t *s, clu_census_t *cen)
@@ -193,6 +204,8 @@ void sca_mcs_end(sca_t *s)
     sca_u64_add(&s->c.mcs, 1);
     sca_u64_add(&s->c.n_sum, s->n_now);
     sca_u64_add(&s->c.s_sum, s->s_now);
+#ifndef ANTJAM_NO_RECORD
     sca_u64_add(&s->c.cluster_sum, cen.clusters);
     sca_u64_add(&s->c.size_sum, cen.size_sum);
+#endif
 }

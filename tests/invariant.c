@@ -64,8 +64,11 @@ const char *inv_step(inv_t *iv, const lat_t *lat, const sca_counts_t *c, uint64_
     if (t != iv->t_prev + 1u || c->mcs != p->mcs + 1u)
         return "not exactly one MCS more";
     if (c->moves < p->moves || c->flux_events < p->flux_events ||
-        c->leaving_events < p->leaving_events || c->n_sum < p->n_sum || c->s_sum < p->s_sum ||
-        c->cluster_sum < p->cluster_sum || c->size_sum < p->size_sum)
+        c->leaving_events < p->leaving_events || c->n_sum < p->n_sum || c->s_sum < p->s_sum
+#ifndef ANTJAM_NO_RECORD
+        || c->cluster_sum < p->cluster_sum || c->size_sum < p->size_sum
+#endif
+    )
         return "a counter went down";
     if (c->flux_events - p->flux_events > c->moves - p->moves ||
         c->leaving_events - p->leaving_events > c->moves - p->moves)

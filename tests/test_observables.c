@@ -377,8 +377,10 @@ UT_TEST(each_mcs_adds_its_snapshot_to_the_sums)
     UT_EQ(s.t, 4);
     UT_EQ(s.c.n_sum, 12);
     UT_EQ(s.c.s_sum, 4u * 109227u);
+#ifndef ANTJAM_NO_RECORD
     UT_EQ(s.c.cluster_sum, 12);
     UT_EQ(s.c.size_sum, 20);
+#endif
     UT_EQ(s.c.moves, 0);
 #ifndef ANTJAM_NO_RFREE
     /* The rejection-free engine has nothing to do, and still takes the
@@ -389,8 +391,10 @@ UT_TEST(each_mcs_adds_its_snapshot_to_the_sums)
     UT_EQ(rf.s.c.mcs, 4);
     UT_EQ(rf.s.c.n_sum, 12);
     UT_EQ(rf.s.c.s_sum, 4u * 109227u);
+#ifndef ANTJAM_NO_RECORD
     UT_EQ(rf.s.c.cluster_sum, 12);
     UT_EQ(rf.s.c.size_sum, 20);
+#endif
     UT_EQ(rf.s.c.moves, 0);
 #endif
 }

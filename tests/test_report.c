@@ -40,8 +40,10 @@ static void set_counts(sca_counts_t *c, uint64_t mcs, uint64_t moves, uint64_t f
     c->leaving_events = leaving;
     c->n_sum = n_sum;
     c->s_sum = s_sum;
+#ifndef ANTJAM_NO_RECORD
     c->cluster_sum = 0;
     c->size_sum = 0;
+#endif
 }
 
 UT_TEST(stats_line_covers_the_mcs_since_the_previous_line)
