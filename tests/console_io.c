@@ -35,7 +35,7 @@ void cio_clear(void)
 
 void cio_boot(void)
 {
-    static const char name[] = "test";
+    static const char name[] ANTJAM_ROM = "test";
     static console_board_t b; /* the console keeps a pointer to it */
     b.name = name;
     b.clock_hz = 1;

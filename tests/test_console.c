@@ -11,7 +11,7 @@ CIO_FILE();
 UT_TEST(the_banner_names_the_board_and_the_protocol_then_the_prompt)
 {
     static console_board_t b; /* the console keeps a pointer to it */
-    static const char name[] = "test";
+    static const char name[] ANTJAM_ROM = "test";
     b.name = name;
     b.clock_hz = 16000000u;
     b.rx_lost = 0;
@@ -45,7 +45,7 @@ static uint32_t lost_seven(void)
 UT_TEST(status_shows_the_bytes_the_board_lost_when_it_counts_them)
 {
     static console_board_t b;
-    static const char name[] = "test";
+    static const char name[] ANTJAM_ROM = "test";
     b.name = name;
     b.clock_hz = 1u;
     b.rx_lost = lost_seven;
