@@ -21,7 +21,8 @@
  * (tools/ident.sh, tools/size.sh). A
  * console built without the Langevin model (ANTJAM_NO_LANGEVIN, the uno)
  * cannot type that run: there the Langevin identity build runs the model
- * itself and prints the same checksummed lines. */
+ * itself, its state where the idle console keeps a run's, and prints the
+ * same checksummed lines. */
 #include "aj_config.h"
 #include "console.h"
 #include "port.h"

@@ -10,7 +10,7 @@ BOARD_CFLAGS := -DANTJAM_WORD_BITS=8
 # COLD_CFLAGS below the Langevin model's code is 12.4 KB instead of 21.9.
 BOARD_CFLAGS += -DANTJAM_FX_SMALL
 # The console with the SCA alone (firmware.mk, ANTJAM_NO_LANGEVIN): with both
-# models it is still 2.1 KB over the flash budget below (README, Footprint).
+# models it is still 1.5 KB over the flash budget below (README, Footprint).
 NO_LANGEVIN := 1
 # Off the SCA's hot path (firmware.mk: COLD_CFLAGS), code size before speed:
 # shared register saves in the prologues and epilogues, X not used as a
@@ -36,7 +36,7 @@ BOARD_CFLAGS += -include avr/pgmspace.h '-DANTJAM_ROM=__attribute__((progmem))' 
                 -DANTJAM_ROM_READ_U8=pgm_read_byte -DANTJAM_ROM_READ_U32=pgm_read_dword \
                 '-DANTJAM_ROM_READ_FN(type,ptr)=((type)pgm_read_word(ptr))'
 # The receive ring (boards/common/rx_ring.h): 64 bytes, a paste of 64 bytes
-# whole even while an MCS (50 ms at L = 500) keeps the main loop away.
+# whole even while an MCS (about 20 ms at L = 500) keeps the main loop away.
 BOARD_CFLAGS += -DRX_RING_SIZE=64
 BOARD_SRC := boards/uno/port_uno.c
 IMAGE := hex
