@@ -87,11 +87,15 @@ sed 's/\*....$//' "$T/host.view" | head -n "$NC" >"$T/plain.head"
 check "stripped of its colours a coloured line is the plain one" cmp -s "$T/color.plain" "$T/plain.head"
 
 # The README's recorded sessions are still what the uno prints: their view
-# lines (the LED lines' cycle counts move with any change to the firmware's
-# timing; the lines do not).
+# lines, the first of the uno's minute (how many lines a minute holds and
+# the LED lines' cycle counts move with any change to the firmware's timing;
+# the lines do not).
 DOCS=$(dirname "$0")/../docs/demo
 view_lines "$DOCS/uno-demo.txt" >"$T/rec.view"
-check "docs/demo/uno-demo.txt: its view lines are the uno's now" cmp -s "$T/rec.view" "$T/uno.view"
+NR=$(grep -c '' "$T/rec.view" || :)
+head -n "$NR" "$T/uno.view" >"$T/uno.head"
+check "docs/demo/uno-demo.txt: its $NR view lines are the uno's first now" \
+    eval '[ "$NR" -ge 100 ] && cmp -s "$T/rec.view" "$T/uno.head"'
 view_lines "$DOCS/uno-demo-color.txt" >"$T/rec.color"
 printf 'set color on\ndemo\n' | "$AJ" console |
     grep -a -m "$(grep -c '' "$T/rec.color")" ' t=[0-9]* J=' >"$T/host.rec.color" || :
