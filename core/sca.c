@@ -474,6 +474,55 @@ typedef char sca_scan_layout_[offsetof(sca_scan_t, right) == 37 ? 1 : -1];
  * (x < 2048) and its bit 1 << (x % 8) made by three skips. Registers: Y
  * the context (kept by the C called), X k, Z the lattice's word, r22 the
  * bit; r1 is 0 throughout (the rotations' carry adds it). */
+/* The state's step, in the pick and in the subroutine at 7: xoshiro128**'s
+ * update of s0..s3 in r2..r17, t = s1 << 9 in r19..r21, s3's rotl 11 as a
+ * byte move and three rotl 1. */
+#define SCA_AVR_STATE_STEP \
+    "mov r19, r6\n\t" \
+    "mov r20, r7\n\t" \
+    "mov r21, r8\n\t" \
+    "lsl r19\n\t" \
+    "rol r20\n\t" \
+    "rol r21\n\t" \
+    "eor r10, r2\n\t" \
+    "eor r11, r3\n\t" \
+    "eor r12, r4\n\t" \
+    "eor r13, r5\n\t" \
+    "eor r14, r6\n\t" \
+    "eor r15, r7\n\t" \
+    "eor r16, r8\n\t" \
+    "eor r17, r9\n\t" \
+    "eor r6, r10\n\t" \
+    "eor r7, r11\n\t" \
+    "eor r8, r12\n\t" \
+    "eor r9, r13\n\t" \
+    "eor r2, r14\n\t" \
+    "eor r3, r15\n\t" \
+    "eor r4, r16\n\t" \
+    "eor r5, r17\n\t" \
+    "eor r11, r19\n\t" \
+    "eor r12, r20\n\t" \
+    "eor r13, r21\n\t" \
+    "mov r0, r17\n\t" \
+    "mov r17, r16\n\t" \
+    "mov r16, r15\n\t" \
+    "mov r15, r14\n\t" \
+    "mov r14, r0\n\t" \
+    "lsl r14\n\t" \
+    "rol r15\n\t" \
+    "rol r16\n\t" \
+    "rol r17\n\t" \
+    "adc r14, r1\n\t" \
+    "lsl r14\n\t" \
+    "rol r15\n\t" \
+    "rol r16\n\t" \
+    "rol r17\n\t" \
+    "adc r14, r1\n\t" \
+    "lsl r14\n\t" \
+    "rol r15\n\t" \
+    "rol r16\n\t" \
+    "rol r17\n\t" \
+    "adc r14, r1\n\t"
 void sca_scan_hit_(sca_scan_t *sc, uint16_t c);
 void sca_scan_avr_(sca_scan_t *ctx);
 __attribute__((naked, used)) void sca_scan_avr_(sca_scan_t *ctx __attribute__((unused)))
@@ -539,51 +588,7 @@ __attribute__((naked, used)) void sca_scan_avr_(sca_scan_t *ctx __attribute__((u
         "rol r23\n\t"
         "add r24, r22\n\t"
         "adc r25, r23\n\t"
-        "mov r19, r6\n\t"
-        "mov r20, r7\n\t"
-        "mov r21, r8\n\t"
-        "lsl r19\n\t"
-        "rol r20\n\t"
-        "rol r21\n\t"
-        "eor r10, r2\n\t"
-        "eor r11, r3\n\t"
-        "eor r12, r4\n\t"
-        "eor r13, r5\n\t"
-        "eor r14, r6\n\t"
-        "eor r15, r7\n\t"
-        "eor r16, r8\n\t"
-        "eor r17, r9\n\t"
-        "eor r6, r10\n\t"
-        "eor r7, r11\n\t"
-        "eor r8, r12\n\t"
-        "eor r9, r13\n\t"
-        "eor r2, r14\n\t"
-        "eor r3, r15\n\t"
-        "eor r4, r16\n\t"
-        "eor r5, r17\n\t"
-        "eor r11, r19\n\t"
-        "eor r12, r20\n\t"
-        "eor r13, r21\n\t"
-        "mov r0, r17\n\t"
-        "mov r17, r16\n\t"
-        "mov r16, r15\n\t"
-        "mov r15, r14\n\t"
-        "mov r14, r0\n\t"
-        "lsl r14\n\t"
-        "rol r15\n\t"
-        "rol r16\n\t"
-        "rol r17\n\t"
-        "adc r14, r1\n\t"
-        "lsl r14\n\t"
-        "rol r15\n\t"
-        "rol r16\n\t"
-        "rol r17\n\t"
-        "adc r14, r1\n\t"
-        "lsl r14\n\t"
-        "rol r15\n\t"
-        "rol r16\n\t"
-        "rol r17\n\t"
-        "adc r14, r1\n\t"
+        SCA_AVR_STATE_STEP
         /* c = draw & mask, redrawn while >= 2L; then lane and column x (r20:r21), Z = the
          * occupancy word, r22 = the bit */
         "ldd r18, Y+4\n\t"
@@ -860,51 +865,7 @@ __attribute__((naked, used)) void sca_scan_avr_(sca_scan_t *ctx __attribute__((u
         /* 7: xoshiro128**'s state update, t = s1 << 9 in r19..r21, s3's rotl 11 as a byte move
          * and three rotl 1 */
         "7:\n\t"
-        "mov r19, r6\n\t"
-        "mov r20, r7\n\t"
-        "mov r21, r8\n\t"
-        "lsl r19\n\t"
-        "rol r20\n\t"
-        "rol r21\n\t"
-        "eor r10, r2\n\t"
-        "eor r11, r3\n\t"
-        "eor r12, r4\n\t"
-        "eor r13, r5\n\t"
-        "eor r14, r6\n\t"
-        "eor r15, r7\n\t"
-        "eor r16, r8\n\t"
-        "eor r17, r9\n\t"
-        "eor r6, r10\n\t"
-        "eor r7, r11\n\t"
-        "eor r8, r12\n\t"
-        "eor r9, r13\n\t"
-        "eor r2, r14\n\t"
-        "eor r3, r15\n\t"
-        "eor r4, r16\n\t"
-        "eor r5, r17\n\t"
-        "eor r11, r19\n\t"
-        "eor r12, r20\n\t"
-        "eor r13, r21\n\t"
-        "mov r0, r17\n\t"
-        "mov r17, r16\n\t"
-        "mov r16, r15\n\t"
-        "mov r15, r14\n\t"
-        "mov r14, r0\n\t"
-        "lsl r14\n\t"
-        "rol r15\n\t"
-        "rol r16\n\t"
-        "rol r17\n\t"
-        "adc r14, r1\n\t"
-        "lsl r14\n\t"
-        "rol r15\n\t"
-        "rol r16\n\t"
-        "rol r17\n\t"
-        "adc r14, r1\n\t"
-        "lsl r14\n\t"
-        "rol r15\n\t"
-        "rol r16\n\t"
-        "rol r17\n\t"
-        "adc r14, r1\n\t"
+        SCA_AVR_STATE_STEP
         "ret\n\t"
         /* 9: k = 0: the state out, the registers back */
         "9:\n\t"
