@@ -21,6 +21,24 @@
  * (x < 2048) and its bit 1 << (x % 8) made by three skips. Registers: Y
  * the context (kept by the C called), X k, Z the lattice's word, r22 the
  * bit; r1 is 0 throughout (the rotations' carry adds it). */
+/* m = 5 s1 in r18..r21 (s1 in r6..r9): s1 << 2, plus s1; the start of an
+ * output (rotl(m, 7) 9), in the pick and in the Bernoulli draw. */
+#define SCA_AVR_TIMES5_S1 \
+    "movw r18, r6\n\t" \
+    "movw r20, r8\n\t" \
+    "lsl r18\n\t" \
+    "rol r19\n\t" \
+    "rol r20\n\t" \
+    "rol r21\n\t" \
+    "lsl r18\n\t" \
+    "rol r19\n\t" \
+    "rol r20\n\t" \
+    "rol r21\n\t" \
+    "add r18, r6\n\t" \
+    "adc r19, r7\n\t" \
+    "adc r20, r8\n\t" \
+    "adc r21, r9\n\t"
+
 /* The state's step, in the pick and in the subroutine at 7: xoshiro128**'s
  * update of s0..s3 in r2..r17, t = s1 << 9 in r19..r21, s3's rotl 11 as a
  * byte move and three rotl 1. */
@@ -89,20 +107,7 @@ __attribute__((naked, used)) void sca_scan_avr_(sca_scan_t *ctx __attribute__((u
         "brne 2f\n\t"
         "rjmp 9f\n\t"
         "2:\n\t"
-        "movw r18, r6\n\t"
-        "movw r20, r8\n\t"
-        "lsl r18\n\t"
-        "rol r19\n\t"
-        "rol r20\n\t"
-        "rol r21\n\t"
-        "lsl r18\n\t"
-        "rol r19\n\t"
-        "rol r20\n\t"
-        "rol r21\n\t"
-        "add r18, r6\n\t"
-        "adc r19, r7\n\t"
-        "adc r20, r8\n\t"
-        "adc r21, r9\n\t"
+        SCA_AVR_TIMES5_S1
         "mov r24, r21\n\t"
         "mov r25, r18\n\t"
         "bst r19, 0\n\t"
@@ -334,20 +339,7 @@ __attribute__((naked, used)) void sca_scan_avr_(sca_scan_t *ctx __attribute__((u
         "rjmp 1b\n\t"
         /* 50: a Bernoulli draw, p at X: T = (u >> 1) < p, then the state's step */
         "50:\n\t"
-        "movw r18, r6\n\t"
-        "movw r20, r8\n\t"
-        "lsl r18\n\t"
-        "rol r19\n\t"
-        "rol r20\n\t"
-        "rol r21\n\t"
-        "lsl r18\n\t"
-        "rol r19\n\t"
-        "rol r20\n\t"
-        "rol r21\n\t"
-        "add r18, r6\n\t"
-        "adc r19, r7\n\t"
-        "adc r20, r8\n\t"
-        "adc r21, r9\n\t"
+        SCA_AVR_TIMES5_S1
         "mov r24, r21\n\t"
         "mov r25, r18\n\t"
         "mov r23, r19\n\t"
