@@ -81,7 +81,7 @@ help:
 	@echo "  make check-san       the unit tests built with AddressSanitizer and UBSan"
 	@echo "  make check-freestanding  core/ linked for a Cortex-M0 with no libc at all"
 	@echo "  make cppcheck        cppcheck over core, port, boards/host, cli and tests"
-	@echo "  make check-cli       the CLI's golden tests (tests/cli_test.sh)"
+	@echo "  make check-cli       the CLI's golden tests (tests/cli_*test.sh)"
 	@echo "  make check-shard     sweep --shard, antjam merge, --resume and the error columns"
 	@echo "  make check-slurm     a sweep in shards merged back: the README's GNU parallel line,"
 	@echo "                       and tools/slurm/ on a one-node SLURM it starts (root)"

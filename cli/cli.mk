@@ -6,7 +6,7 @@
 # layer, the printers, jobs, statline, fit, tty. The test runner links it too
 # (tests/host.mk), so its unit tests (tests/test_options.c, tests/test_fit.c)
 # test the objects the binary is made of; the commands themselves are tested
-# through the binary (tests/cli_test.sh).
+# through the binary (tests/cli_test.sh, cli_errors_test.sh, cli_reduced_test.sh).
 
 CLI_SRC := $(wildcard cli/*.c)
 CLI_LIB_SRC := $(filter-out cli/main.c cli/cmd_%.c,$(CLI_SRC))
@@ -29,6 +29,8 @@ figures: $(BUILD)/antjam
 
 check-cli: $(BUILD)/antjam
 	@sh tools/counted.sh cli sh tests/cli_test.sh $(BUILD)/antjam
+	@sh tools/counted.sh cli-errors sh tests/cli_errors_test.sh $(BUILD)/antjam
+	@sh tools/counted.sh cli-reduced sh tests/cli_reduced_test.sh $(BUILD)/antjam
 
 # A sweep split (--shard, antjam merge) and stopped (--resume), and its error columns.
 check-shard: $(BUILD)/antjam

@@ -1,0 +1,51 @@
+# cli_lib.sh - what the CLI's shell checks (cli_test.sh, cli_errors_test.sh,
+# cli_reduced_test.sh) share; sourced after lib.sh, need_antjam and scratch.
+
+# run ARGS...: run antjam, leaving stdout in $T/out, stderr in $T/err, status in $rc.
+run() {
+    rc=0
+    "$AJ" "$@" >"$T/out" 2>"$T/err" || rc=$?
+}
+
+# help_mentions NAME FLAGS ARGS...: antjam ARGS exits 0 and its stdout names every
+# flag in the space-separated list FLAGS.
+help_mentions() {
+    name=$1 flags=$2
+    shift 2
+    run "$@"
+    if [ "$rc" -ne 0 ]; then
+        fail "$name" "exit status $rc"
+        return
+    fi
+    for fl in $flags; do
+        if ! grep -q -- "--${fl}[ =]" "$T/out" && ! grep -q -- "--$fl\$" "$T/out"; then
+            fail "$name" "no --$fl in the help"
+            return
+        fi
+    done
+    ok "$name"
+}
+
+# bad NAME WANT ARGS...: antjam ARGS must exit 2 with an empty stdout and a
+# one-line stderr that contains WANT.
+bad() {
+    name=$1 want=$2
+    shift 2
+    run "$@"
+    if [ "$rc" -ne 2 ]; then
+        fail "$name" "exit status $rc, not 2"
+    elif [ -s "$T/out" ]; then
+        fail "$name" "stdout not empty"
+    elif [ "$(wc -l <"$T/err")" -ne 1 ]; then
+        fail "$name" "stderr is not one line: $(cat "$T/err")"
+    elif ! grep -q -- "$want" "$T/err"; then
+        fail "$name" "stderr lacks '$want': $(cat "$T/err")"
+    else
+        ok "$name"
+    fi
+}
+
+# lines ARGS...: the number of lines antjam ARGS prints.
+lines() {
+    "$AJ" "$@" | wc -l | tr -d ' '
+}
