@@ -144,121 +144,6 @@ static int positive(const char *s)
     return 0;
 }
 
-/* ---- input ----------------------------------------------------------------- */
-
-static void finish(mon_t *m, int status)
-{
-    m->done = 1;
-    m->status = status;
-}
-
-static void on_line(mon_t *m)
-{
-    static sl_state_t before;
-    sl_line_t *l = &m->line;
-    char text[SL_MAX_LINE + 8];
-    sl_kind_t k;
-    if (m->cut)
-        before = m->st;
-    k = sl_parse(&m->st, m->buf, m->len, l);
-    /* The rest of a cut line may look like a line of its own (a view line
-     * cut in its picture) but is no data, whatever its checksum says. */
-    if (m->cut && (k == SL_RECORD || k == SL_END || k == SL_HEADER)) {
-        m->st = before;
-        k = SL_BAD_SUM;
-    }
-    switch (k) {
-    case SL_RECORD:
-        m->accepted++;
-        if (m->csv)
-            mon_csv_record(m, l);
-        if (m->live) {
-            mon_live_record(m, l);
-        } else {
-            mon_fields_text(l, 0, text, sizeof text);
-            printf("%s\n", text);
-        }
-        break;
-    case SL_HEADER:
-        m->accepted++;
-        break;
-    case SL_END:
-        m->accepted++;
-        mon_live_close(m);
-        mon_fields_text(l, 0, text, sizeof text);
-        printf("end %s\n", text);
-        finish(m, CLI_OK);
-        break;
-    case SL_BAD_SUM:
-        m->bad++;
-        if (m->live)
-            mon_live_draw(m);
-        break;
-    case SL_OK:
-        if (m->awaiting) {
-            m->awaiting = 0;
-            m->next++;
-        }
-        break;
-    case SL_ERR:
-        mon_live_close(m);
-        if (m->awaiting)
-            fprintf(stderr, "antjam monitor: '%s': ERR %u %s\n", m->send[m->next], l->code,
-                    l->text);
-        else
-            fprintf(stderr, "antjam monitor: %s: ERR %u %s\n", m->dev, l->code, l->text);
-        finish(m, CLI_EXIT_FAIL);
-        break;
-    case SL_OTHER:
-        /* While a command's reply is awaited, its text (help, show, status)
-         * comes before the OK: that is the console talking, not noise. */
-        if (!m->awaiting)
-            m->other++;
-        break;
-    case SL_BANNER:
-        if (m->st.proto == 0 && !m->proto_warned) {
-            mon_live_close(m);
-            fprintf(stderr, "antjam monitor: %s: the board speaks protocol=%s, which this "
-                            "monitor cannot read (it reads 1 and 2): no line is taken for "
-                            "data\n", m->dev, sl_field(l, "protocol"));
-            m->proto_warned = 1;
-        }
-        break;
-    case SL_BLANK:
-    case SL_ECHO:
-        break;
-    }
-}
-
-static void feed(mon_t *m, const char *p, size_t n)
-{
-    size_t i;
-    for (i = 0; i < n && !m->done; i++) {
-        char c = p[i];
-        if (c == '\n' && m->cr) { /* the LF of a CR LF pair */
-            m->cr = 0;
-            m->crlf = 1;
-            continue;
-        }
-        /* On a line whose lines end in CR LF, as a board's do, a CR or LF
-         * alone is a corrupted byte: what follows it, up to the next line
-         * end, is the rest of a line. A CR was alone if no LF came next. */
-        if (m->cr && m->crlf)
-            m->cut = 1;
-        m->cr = c == '\r';
-        if (c == '\r' || c == '\n') {
-            on_line(m);
-            m->cut = c == '\n' && m->crlf;
-            m->len = 0;
-        } else if (m->len <= SL_MAX_LINE) {
-            m->buf[m->len++] = c;
-            /* The idle prompt "> " at the start of a line: the board listens. */
-            if (m->len == 2 && m->buf[0] == '>' && m->buf[1] == ' ')
-                m->prompted = 1;
-        }
-    }
-}
-
 /* cmd and CR LF to the board ("" for an empty line); 0, or -1 when it is gone. */
 static int send_cmd(mon_t *m, const char *cmd)
 {
@@ -285,7 +170,7 @@ static void closed(mon_t *m)
 {
     mon_live_close(m);
     fprintf(stderr, "antjam monitor: %s: device closed before the end line\n", m->dev);
-    finish(m, CLI_EXIT_FAIL);
+    mon_finish(m, CLI_EXIT_FAIL);
 }
 
 static void run(mon_t *m, int64_t timeout_ms, const char *timeout_text)
@@ -299,7 +184,7 @@ static void run(mon_t *m, int64_t timeout_ms, const char *timeout_text)
         if (interrupted) {
             mon_live_close(m);
             fprintf(stderr, "antjam monitor: interrupted\n");
-            finish(m, CLI_EXIT_FAIL);
+            mon_finish(m, CLI_EXIT_FAIL);
             break;
         }
         now = now_ms();
@@ -335,7 +220,7 @@ static void run(mon_t *m, int64_t timeout_ms, const char *timeout_text)
             mon_live_close(m);
             fprintf(stderr, "antjam monitor: %s: timeout: no end line within %s s\n", m->dev,
                     timeout_text);
-            finish(m, CLI_EXIT_FAIL);
+            mon_finish(m, CLI_EXIT_FAIL);
             break;
         }
         if (m->awaiting)
@@ -356,7 +241,7 @@ static void run(mon_t *m, int64_t timeout_ms, const char *timeout_text)
          * waiting behind it. Then EOF or EIO says it is gone. */
         r = read(m->fd, chunk, sizeof chunk);
         if (r > 0)
-            feed(m, chunk, (size_t)r);
+            mon_feed(m, chunk, (size_t)r);
         else if (r == 0 || (errno != EAGAIN && errno != EINTR))
             closed(m);
     }

@@ -1,6 +1,7 @@
-/* monitor.h - antjam monitor's state (cmd_monitor.c reads the line and sends
- * the commands) and its output side (monitor_out.c: the records as text, as
- * CSV, and the live view on a terminal). Owns mon_t.
+/* monitor.h - antjam monitor's state (cmd_monitor.c opens the line and sends
+ * the commands), its input side (monitor_in.c: bytes to lines, each acted on)
+ * and its output side (monitor_out.c: the records as text, as CSV, and the
+ * live view on a terminal). Owns mon_t.
  */
 #ifndef MONITOR_H
 #define MONITOR_H
@@ -66,6 +67,12 @@ typedef struct {
     int done;
     int status;
 } mon_t;
+
+/* Bytes from the line (monitor_in.c): lines made of them and acted on, until
+ * the end line, an ERR or the end of the commands sets done. */
+void mon_feed(mon_t *m, const char *p, size_t n);
+/* The run is over, with this exit status. */
+void mon_finish(mon_t *m, int status);
 
 /* "key=value key=value" from field `from` on, the form antjam sca prints. */
 void mon_fields_text(const sl_line_t *l, unsigned from, char *out, size_t size);
