@@ -63,7 +63,8 @@ check-identity:
 MONITOR_BOARDS := $(BOARDS)
 check-monitor: $(BUILD)/antjam
 	@for b in $(MONITOR_BOARDS); do $(MAKE) BOARD=$$b pty-cmd term-cmd >/dev/null || exit 1; done
-	@sh tools/counted.sh monitor sh tests/monitor_test.sh $(BUILD)/antjam \
+	@sh tools/counted.sh monitor sh tests/monitor_test.sh $(BUILD)/antjam
+	@sh tools/counted.sh monitor-pty sh tests/monitor_pty_test.sh $(BUILD)/antjam \
 	  $(foreach b,$(MONITOR_BOARDS),"$(b)=$$($(MAKE) -s BOARD=$(b) pty-cmd)")
 	@sh tools/counted.sh input sh tests/input_test.sh $(MONITOR_BOARDS)
 

@@ -1,102 +1,19 @@
 #!/bin/sh
-# monitor_test.sh - antjam monitor: its line parser read through stdin, then
-# end to end over real pseudo-terminals against `antjam console --pty` and
-# emulated boards, where the monitor sends commands, records a run, and must
-# get the host's values exactly.
-#   usage: sh tests/monitor_test.sh build/host/antjam [BOARD=PTY-COMMAND ...]
-# Each BOARD=PTY-COMMAND starts that board's console firmware with its serial
-# line on a pseudo-terminal and prints the pty's path ("make -s BOARD=x
-# pty-cmd" gives it). Prints "ok - name" or "FAIL - name" per check, then
-# "N passed, M failed"; exits 1 when any check failed.
+# monitor_test.sh - antjam monitor's line parser, read through stdin (protocol 2
+# and protocol 1 lines, corrupted lines, commands and their replies), and its
+# flags and devices.
+#   usage: sh tests/monitor_test.sh build/host/antjam
+# Prints "ok - name" or "FAIL - name" per check, then "N passed, M failed";
+# exits 1 when any check failed.
 set -eu
 
 if [ $# -lt 1 ] || [ ! -x "$1" ]; then
-    echo "usage: $0 path-to-antjam [BOARD=PTY-COMMAND ...]" >&2
+    echo "usage: $0 path-to-antjam" >&2
     exit 2
 fi
 AJ=$1
 shift
-# Bytes, not characters: the tests inject bytes that are not UTF-8.
-LC_ALL=C
-export LC_ALL
-T=$(mktemp -d)
-EMU_PID=
-stop_emu() {
-    if [ -n "$EMU_PID" ]; then
-        kill "$EMU_PID" 2>/dev/null || :
-        wait "$EMU_PID" 2>/dev/null || :
-        EMU_PID=
-    fi
-}
-trap 'stop_emu; rm -rf "$T"' EXIT
-trap 'exit 1' HUP INT TERM
-# A console's reply "ERR <code> <text>" as core/console.h defines it
-# (CONSOLE_ERR_<name> and CONSOLE_ERR_<name>_TEXT).
-CONSOLE_H=$(dirname "$0")/../core/console.h
-err_reply() {
-    code=$(sed -n "s/^#define CONSOLE_ERR_$1 \([0-9][0-9]*\).*/\1/p" "$CONSOLE_H")
-    text=$(sed -n "s/^#define CONSOLE_ERR_$1_TEXT \"\(.*\)\".*/\1/p" "$CONSOLE_H")
-    if [ -z "$code" ] || [ -z "$text" ]; then
-        echo "$0: no CONSOLE_ERR_$1 in $CONSOLE_H" >&2
-        exit 2
-    fi
-    echo "ERR $code $text"
-}
-E_RANGE=$(err_reply RANGE)
-. "$(dirname "$0")/lib.sh"
-
-# ck TEXT: TEXT as a protocol 2 board sends it, "*hhhh" (the CRC-16 of its
-# bytes, docs/protocol.md, computed here apart from core/cksum.c) and CR LF.
-ck() {
-    printf '%s' "$1" | perl -e '
-        local $/; my $t = <STDIN>; my $x = 0xFFFF;
-        for my $b (unpack "C*", $t) {
-            $x ^= $b << 8;
-            $x = $x & 0x8000 ? (($x << 1) ^ 0x1021) & 0xFFFF : ($x << 1) & 0xFFFF for 1 .. 8;
-        }
-        printf "%s*%04X\r\n", $t, $x;'
-}
-# ck1 TEXT: the same as a protocol 1 board sent it: "*hh", the XOR of its bytes.
-ck1() {
-    x=0
-    for c in $(printf '%s' "$1" | od -An -v -tu1); do x=$((x ^ c)); done
-    printf '%s*%02X\r\n' "$1" "$x"
-}
-# mon ARGS... <input: run the monitor; stdout in $T/out, stderr in $T/err, status in $rc.
-mon() {
-    rc=0
-    "$AJ" monitor "$@" >"$T/out" 2>"$T/err" || rc=$?
-}
-# summary A B O: the closing line on stderr says A accepted, B bad checksum, O other.
-summary() {
-    grep -qx "antjam monitor: $1 lines accepted, $2 with a bad checksum, $3 other lines" "$T/err"
-}
-# expect NAME CONDITION: the shell CONDITION (run here, where summary is
-# defined) must hold; else the status and the monitor's stderr are shown.
-expect() {
-    if eval "$2"; then ok "$1"; else fail "$1" "status $rc; $(cat "$T/err")"; fi
-}
-# to_csv FILE: the t= lines of antjam sca as the monitor's CSV (header, rows).
-to_csv() {
-    echo "t,J,v,S,n"
-    sed -n 's/^t=\([^ ]*\) J=\([^ ]*\) v=\([^ ]*\) S=\([^ ]*\) n=\([^ ]*\)$/\1,\2,\3,\4,\5/p' "$1"
-}
-
-# The reference: 200 MCS of the default SCA on the host, a line every 20 MCS.
-"$AJ" sca --L 500 --rho 0.075 --f 0 --mcs 200 --every 20 --seed 1 >"$T/host"
-to_csv "$T/host" >"$T/host.csv"
-# A board's session of the same run: banner, echo, replies, checksummed lines;
-# and the same as a board of protocol 1 sent it (a recording of one).
-for v in 2 1; do
-    if [ "$v" = 2 ]; then sum=ck; else sum=ck1; fi
-    {
-        printf 'antjam 0.1.0 board=uno clock=16000000 max_l=500 protocol=%s\r\n' "$v"
-        printf '> set mcs 200\r\nOK\r\n> set every 20\r\nOK\r\n> run\r\nOK running\r\n'
-        while IFS= read -r line; do $sum "$line"; done <"$T/host"
-        printf 'OK done\r\n> '
-    } >"$T/session$v"
-done
-cp "$T/session2" "$T/session"
+. "$(dirname "$0")/monitor_lib.sh"
 
 # --- the parser, through stdin --------------------------------------------------
 mon - --csv "$T/rec.csv" <"$T/session"
@@ -382,116 +299,5 @@ expect "--send with a command of 64 characters: refused, exit 2" \
 mon </dev/null
 check "no DEVICE: exit 2" [ "$rc" -eq 2 ]
 
-# --- end to end over pseudo-terminals ---------------------------------------------
-# session NAME TIMEOUT: on $PTY, send the identity run's commands, record it,
-# and compare with the host.
-session() {
-    mon "$PTY" --send 'set mcs 200' --send 'set every 20' --send run \
-        --csv "$T/rec.csv" --timeout "$2"
-    if [ "$rc" -eq 0 ] && cmp -s "$T/out" "$T/host" && cmp -s "$T/rec.csv" "$T/host.csv" &&
-        summary 11 0 0; then
-        ok "$1: set mcs 200, set every 20, run: the host's 10 records and end line, in CSV too"
-    else
-        fail "$1: set mcs 200, set every 20, run: the host's 10 records and end line, in CSV too" \
-            "status $rc; $(cat "$T/err"; diff "$T/host" "$T/out" | head -n 5)"
-    fi
-}
-
-if "$AJ" console --help >/dev/null 2>&1; then
-    start=$(date +%s)
-    if start_emu "'$AJ' console --pty"; then
-        session "antjam console --pty" 30
-    else
-        fail "antjam console --pty prints its pty path" "$(cat "$T/emu.err")"
-    fi
-    stop_emu
-    if start_emu "'$AJ' console --pty"; then
-        mon "$PTY" --send 'set format csv' --send 'set mcs 200' --send 'set every 20' --send run \
-            --csv "$T/rec.csv" --timeout 30
-        grep '^t=' "$T/host" >"$T/host.t"
-        if [ "$rc" -eq 0 ] && summary 12 0 0 && cmp -s "$T/rec.csv" "$T/host.csv" &&
-            [ "$(grep '^t=' "$T/out")" = "$(cat "$T/host.t")" ] &&
-            [ "$(tail -n 1 "$T/out")" = "end J=0.075000 v=0.766333 S=2.7855 n=5.170" ]; then
-            ok "antjam console --pty, set format csv: header, the host's values, the end row"
-        else
-            fail "antjam console --pty, set format csv: header, the host's values, the end row" \
-                "status $rc; $(cat "$T/err" "$T/out")"
-        fi
-    fi
-    stop_emu
-    if "$AJ" langevin --help >/dev/null 2>&1 && start_emu "'$AJ' console --pty"; then
-        "$AJ" langevin --L 500 --N 75 --f 0 --Gamma 0.245 --dt 1 --seed 1 --steps 3000 \
-            --every 300 >"$T/host.lgv"
-        mon "$PTY" --send 'set model langevin' --send 'set mcs 3000' --send 'set every 300' \
-            --send run --timeout 30
-        if [ "$rc" -eq 0 ] && summary 11 0 0 && cmp -s "$T/out" "$T/host.lgv"; then
-            ok "antjam console --pty, model langevin: antjam langevin's lines"
-        else
-            fail "antjam console --pty, model langevin: antjam langevin's lines" \
-                "status $rc; $(cat "$T/err"; diff "$T/host.lgv" "$T/out" | head -n 5)"
-        fi
-    else
-        echo "# skipped: model langevin (no antjam langevin to compare with yet)"
-    fi
-    stop_emu
-    if start_emu "'$AJ' console --pty"; then
-        # 63 characters, the most a command may have: sent whole and obeyed.
-        mon "$PTY" --send "$(printf 'set seed %054d' 1)" --send 'set mcs 200' \
-            --send 'set every 20' --send run --timeout 30
-        if [ "$rc" -eq 0 ] && cmp -s "$T/out" "$T/host"
-        then ok "antjam console --pty: a --send of 63 characters is sent whole and obeyed"
-        else fail "antjam console --pty: a --send of 63 characters is sent whole and obeyed" \
-            "status $rc; $(cat "$T/err")"; fi
-    fi
-    stop_emu
-    if start_emu "'$AJ' console --pty"; then
-        mon "$PTY" --send 'set f 2' --send run --timeout 10
-        if [ "$rc" -eq 1 ] && [ ! -s "$T/out" ] &&
-            grep -qx "antjam monitor: 'set f 2': $E_RANGE" "$T/err"
-        then ok "antjam console --pty: ERR to --send 'set f 2' on stderr, exit 1 before any record"
-        else fail "antjam console --pty: ERR to --send 'set f 2' on stderr, exit 1 before any record" \
-            "status $rc; $(cat "$T/err")"; fi
-    fi
-    stop_emu
-    if start_emu "'$AJ' console --pty"; then
-        (sleep 1; kill "$EMU_PID" 2>/dev/null) &
-        mon "$PTY" --send 'set mcs 0' --send run --timeout 20
-        if [ "$rc" -eq 1 ] && grep -qx "antjam monitor: $PTY: device closed before the end line" "$T/err"
-        then ok "antjam console --pty killed mid-run: 'device closed', exit 1"
-        else fail "antjam console --pty killed mid-run: 'device closed', exit 1" \
-            "status $rc; $(cat "$T/err")"; fi
-        wait
-    fi
-    stop_emu
-    echo "# antjam console --pty: $(($(date +%s) - start)) s"
-else
-    fail "antjam console exists (for the end-to-end test over a pty)"
-fi
-
-for spec in "$@"; do
-    board=${spec%%=*}
-    start=$(date +%s)
-    if start_emu "${spec#*=}"; then
-        session "$board over its pty" 90
-    else
-        fail "$board: the emulator prints its pty path" "$(cat "$T/emu.err")"
-    fi
-    stop_emu
-    echo "# $board: $(($(date +%s) - start)) s"
-    # An Uno whose port, once opened, resets it: its bootloader throws away
-    # what comes in the first 1.5 s (simavr_run --boot-ms). The monitor must
-    # wait for the prompt before its first command, or that command is lost.
-    cmd=${spec#*=}
-    case ${cmd%% *} in
-    *simavr_run)
-        if start_emu "${cmd%% *} --boot-ms 1500 ${cmd#* }"; then
-            session "$board, its first 1.5 s swallowed as by a bootloader" 90
-        else
-            fail "$board --boot-ms: the emulator prints its pty path" "$(cat "$T/emu.err")"
-        fi
-        stop_emu
-        ;;
-    esac
-done
 
 tally

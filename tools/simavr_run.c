@@ -29,7 +29,7 @@
  *
  * --boot-ms N plays an Uno's bootloader after the reset that opening its
  * port causes: for N ms the firmware does not start, and whatever comes in
- * meanwhile is read and thrown away (tests/monitor_test.sh: antjam monitor
+ * meanwhile is read and thrown away (tests/monitor_pty_test.sh: antjam monitor
  * must wait for the prompt).
  *
  * --led reports each change of pin PB5 (the Uno's LED, D13) as a line
