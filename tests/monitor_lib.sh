@@ -2,7 +2,14 @@
 # monitor_pty_test.sh) share: the scratch folder and the emulator's stop,
 # the console's ERR texts, lines checksummed as protocols 2 and 1 send them,
 # the monitor's run and its closing line, and the host's reference run and
-# a board's session of it. Sourced with AJ set.
+# a board's session of it. Sourced with USAGE set (the script's arguments
+# after $0); takes the first, the antjam binary, into AJ and shifts it off.
+if [ $# -lt 1 ] || [ ! -x "$1" ]; then
+    echo "usage: $0 $USAGE" >&2
+    exit 2
+fi
+AJ=$1
+shift
 # Bytes, not characters: the tests inject bytes that are not UTF-8.
 LC_ALL=C
 export LC_ALL

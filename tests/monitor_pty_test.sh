@@ -10,12 +10,7 @@
 # exits 1 when any check failed.
 set -eu
 
-if [ $# -lt 1 ] || [ ! -x "$1" ]; then
-    echo "usage: $0 path-to-antjam [BOARD=PTY-COMMAND ...]" >&2
-    exit 2
-fi
-AJ=$1
-shift
+USAGE="path-to-antjam [BOARD=PTY-COMMAND ...]"
 . "$(dirname "$0")/monitor_lib.sh"
 
 # --- end to end over pseudo-terminals ---------------------------------------------

@@ -7,12 +7,7 @@
 # exits 1 when any check failed.
 set -eu
 
-if [ $# -lt 1 ] || [ ! -x "$1" ]; then
-    echo "usage: $0 path-to-antjam" >&2
-    exit 2
-fi
-AJ=$1
-shift
+USAGE="path-to-antjam"
 . "$(dirname "$0")/monitor_lib.sh"
 
 # --- the parser, through stdin --------------------------------------------------
