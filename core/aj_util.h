@@ -81,9 +81,9 @@
 #endif
 
 /* AJ_AVR_ASM: 1 where core/ uses its AVR assembly (rng.c's generator step,
- * sca.c's MCS loop, aj_shr3_u8 below), which gives the same bits as the C
- * (the unit suites and the identity runs on the uno check it), 0 for the C
- * alone (a board may set -DAJ_AVR_ASM=0 to compare). */
+ * the MCS loop of sca_avr_scan.c, aj_shr3_u8 below), which gives the same
+ * bits as the C (the unit suites and the identity runs on the uno check
+ * it), 0 for the C alone (a board may set -DAJ_AVR_ASM=0 to compare). */
 #ifndef AJ_AVR_ASM
 #ifdef __AVR__
 #define AJ_AVR_ASM 1

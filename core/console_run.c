@@ -115,7 +115,7 @@ static int lgv_start(console_t *c)
     const console_params_t *p = &c->p;
     lgv_params_t g;
     int err;
-    g.ou_k = g.ou_m = 0; /* every other field is set below */
+    lgv_params_default(&g);
     g.model.L = p->L;
     g.model.N = FX_INT(p->N);
     g.model.Q = p->Q;

@@ -169,15 +169,6 @@ static void place(ms_t *m, unsigned s, const sca_params_t *p)
     }
 }
 
-static void zero_counts(sca_counts_t *c)
-{
-    c->mcs = c->moves = c->flux_events = c->leaving_events = 0;
-    c->n_sum = c->s_sum = 0;
-#ifndef ANTJAM_NO_RECORD
-    c->cluster_sum = c->size_sum = 0;
-#endif
-}
-
 int ms_init(ms_t *m, uint16_t L, uint64_t seed, const sca_params_t *p, unsigned nslots)
 {
     unsigned s, k, b, y, x;
@@ -219,7 +210,7 @@ int ms_init(ms_t *m, uint16_t L, uint64_t seed, const sca_params_t *p, unsigned 
     m->pending = 0;
     m->small = 0;
     for (s = 0; s < MS_SLOTS; s++) {
-        zero_counts(&m->c[s]);
+        sca_counts_zero(&m->c[s]);
         m->N[s] = 0;
     }
     for (s = 0; s < nslots; s++) {
@@ -430,7 +421,7 @@ void ms_reset_counts(ms_t *m)
     unsigned s;
     fold(m);
     for (s = 0; s < MS_SLOTS; s++)
-        zero_counts(&m->c[s]);
+        sca_counts_zero(&m->c[s]);
 }
 
 void ms_lattice(const ms_t *m, unsigned s, lat_t *out)

@@ -6,16 +6,13 @@
  * mirror is made in sca_cells.c. */
 #include "sca.h"
 #include "sca_impl.h"
-#include <stddef.h>
-
 
 /* Word and bit of column x in a plane. */
 #define WORD(x) LAT_WORD(x)
 #define BIT(x) LAT_BIT(x)
 
-
-/* The same, counted in s->c. Kept out of line: most updates do not move,
- * and the common path stays small. */
+/* Step 3 of a move that happens, its events counted in s->c. Kept out of
+ * line: most updates do not move, and the common path stays small. */
 static void move(sca_t *s, int y, int x, int ty, int tx, bool right)
 {
     unsigned ev = sca_move_events(s, y, x, ty, tx, right);
@@ -321,7 +318,6 @@ AJ_HOT_INLINE void mcs_acting(sca_t *s, rng_t *rp, bool ahead)
     sca_cells_seen(s, (L + 63u) / 64u);
 }
 #endif
-
 
 void sca_mcs_updates(sca_t *s)
 {

@@ -179,6 +179,9 @@ void sca_mcs_updates(sca_t *s);
 /* Start a new measurement window: zero the counters (the lattice goes on). */
 void sca_reset_counts(sca_t *s);
 
+/* Every counter 0. */
+void sca_counts_zero(sca_counts_t *c);
+
 /* Copy counters field by field (no memcpy in a freestanding core). */
 void sca_counts_copy(sca_counts_t *dst, const sca_counts_t *src);
 

@@ -110,14 +110,18 @@ int sca_init(sca_t *s, const sca_params_t *p)
     return AJ_OK;
 }
 
-void sca_reset_counts(sca_t *s)
+void sca_counts_zero(sca_counts_t *c)
 {
-    sca_counts_t *c = &s->c;
     c->mcs = c->moves = c->flux_events = c->leaving_events = 0;
     c->n_sum = c->s_sum = 0;
 #ifndef ANTJAM_NO_RECORD
     c->cluster_sum = c->size_sum = 0;
 #endif
+}
+
+void sca_reset_counts(sca_t *s)
+{
+    sca_counts_zero(&s->c);
 }
 
 /* One counter of the counts below: out of line, so that each counter costs
