@@ -114,77 +114,70 @@ AJ_HOT_INLINE uint8_t aj_shr3_u8(uint8_t v)
 #endif
 
 /* aj_ctz32, aj_ctz64: the index of the lowest set bit of m, 0 .. 31 or
- * 0 .. 63 (m != 0). The 32-bit one goes through unsigned long, which is at
- * least 32 bits on every target (int is 16 on AVR). */
+ * 0 .. 63 (m != 0). aj_msb32, aj_msb64: the index of the highest set bit of
+ * m (m != 0). aj_clz64: the number of leading zero bits of x, 0 .. 64 (64
+ * for x = 0). The builtins where the compiler has them (the 32-bit ones go
+ * through unsigned long, which is at least 32 bits on every target: int is
+ * 16 on AVR); else one portable loop each, on 64 bits for either width. */
+#if AJ_BUILTIN_BITS_
 static inline int aj_ctz32(uint32_t m)
 {
-#if AJ_BUILTIN_BITS_
     return __builtin_ctzl((unsigned long)m);
-#else
-    int n = 0;
-    while (!(m & 1u)) {
-        m >>= 1;
-        n++;
-    }
-    return n;
-#endif
 }
 
 static inline int aj_ctz64(uint64_t m)
 {
-#if AJ_BUILTIN_BITS_
     return __builtin_ctzll((unsigned long long)m);
+}
+
+static inline int aj_msb32(uint32_t m)
+{
+    return (int)(sizeof(unsigned long) * 8 - 1) - __builtin_clzl((unsigned long)m);
+}
+
+static inline int aj_msb64(uint64_t m)
+{
+    return 63 - __builtin_clzll((unsigned long long)m);
+}
+
+static inline unsigned aj_clz64(uint64_t x)
+{
+    return x ? (unsigned)__builtin_clzll(x) : 64u;
+}
 #else
+static inline int aj_ctz64(uint64_t m)
+{
     int n = 0;
     while (!(m & 1u)) {
         m >>= 1;
         n++;
     }
     return n;
-#endif
-}
-
-/* aj_msb32, aj_msb64: the index of the highest set bit of m (m != 0). */
-static inline int aj_msb32(uint32_t m)
-{
-#if AJ_BUILTIN_BITS_
-    return (int)(sizeof(unsigned long) * 8 - 1) - __builtin_clzl((unsigned long)m);
-#else
-    int n = 0;
-    while (m >>= 1)
-        n++;
-    return n;
-#endif
 }
 
 static inline int aj_msb64(uint64_t m)
 {
-#if AJ_BUILTIN_BITS_
-    return 63 - __builtin_clzll((unsigned long long)m);
-#else
     int n = 0;
     while (m >>= 1)
         n++;
     return n;
-#endif
 }
 
-/* aj_clz64: the number of leading zero bits of x, 0 .. 64 (64 for x = 0). */
+static inline int aj_ctz32(uint32_t m)
+{
+    return aj_ctz64(m);
+}
+
+static inline int aj_msb32(uint32_t m)
+{
+    return aj_msb64(m);
+}
+
 static inline unsigned aj_clz64(uint64_t x)
 {
-#if AJ_BUILTIN_BITS_
-    return x ? (unsigned)__builtin_clzll(x) : 64u;
-#else
-    unsigned n = 0;
-    if (!x)
-        return 64u;
-    while (!(x >> 63)) {
-        x <<= 1;
-        n++;
-    }
-    return n;
-#endif
+    return x ? 63u - (unsigned)aj_msb64(x) : 64u;
 }
+#endif
 
 /* aj_popcount32, aj_popcount64: the number of set bits of m. The instruction
  * where the target has one, else a SWAR sum (a libgcc call would cost more
