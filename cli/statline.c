@@ -124,23 +124,31 @@ static sl_kind_t reject(sl_line_t *out)
     return out->kind = SL_OTHER;
 }
 
+/* Tokens i0 .. n-1 as key=value fields of out, each key valid and each
+ * value a decimal (decimal) or any non-empty text; false when one is not. */
+static bool kv_fields(sl_line_t *out, char *const *tok, unsigned i0, unsigned n, bool decimal)
+{
+    unsigned i;
+    for (i = i0; i < n; i++) {
+        char *eq = strchr(tok[i], '=');
+        if (!eq)
+            return false;
+        *eq = '\0';
+        out->key[i] = tok[i];
+        out->val[i] = eq + 1;
+        if (!valid_key(out->key[i]) || !(decimal ? valid_decimal(out->val[i]) : *out->val[i] != 0))
+            return false;
+    }
+    return true;
+}
+
 /* "key=value key=value ...": the fields of a text stats line or end line. */
 static sl_kind_t text_fields(sl_line_t *out, char *s, sl_kind_t kind)
 {
     char *tok[SL_MAX_FIELDS];
-    unsigned n = split(s, ' ', tok, SL_MAX_FIELDS), i;
-    if (n == 0)
+    unsigned n = split(s, ' ', tok, SL_MAX_FIELDS);
+    if (n == 0 || !kv_fields(out, tok, 0, n, true))
         return reject(out);
-    for (i = 0; i < n; i++) {
-        char *eq = strchr(tok[i], '=');
-        if (!eq)
-            return reject(out);
-        *eq = '\0';
-        out->key[i] = tok[i];
-        out->val[i] = eq + 1;
-        if (!valid_key(out->key[i]) || !valid_decimal(out->val[i]))
-            return reject(out);
-    }
     out->n = n;
     if (has_duplicate(out->key, n))
         return reject(out);
@@ -257,7 +265,7 @@ static sl_kind_t banner(sl_state_t *st, sl_line_t *out)
 {
     char *tok[SL_MAX_FIELDS];
     char *s = out->buf + 7; /* after "antjam " */
-    unsigned n = split(s, ' ', tok, SL_MAX_FIELDS), i;
+    unsigned n = split(s, ' ', tok, SL_MAX_FIELDS);
     const char *v;
     if (n < 2)
         return reject(out);
@@ -268,16 +276,8 @@ static sl_kind_t banner(sl_state_t *st, sl_line_t *out)
         return reject(out);
     out->key[0] = "version";
     out->val[0] = tok[0];
-    for (i = 1; i < n; i++) {
-        char *eq = strchr(tok[i], '=');
-        if (!eq)
-            return reject(out);
-        *eq = '\0';
-        out->key[i] = tok[i];
-        out->val[i] = eq + 1;
-        if (!valid_key(out->key[i]) || !*out->val[i])
-            return reject(out);
-    }
+    if (!kv_fields(out, tok, 1, n, false))
+        return reject(out);
     out->n = n;
     st->ncols = 0; /* a board that starts again starts without a header */
     if ((v = sl_field(out, "protocol")) != NULL)
