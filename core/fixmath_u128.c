@@ -161,6 +161,21 @@ void fx_umul128_portable(uint64_t a, uint64_t b, fx_u128_t *p)
     p->lo = (mid << 32) | LO32(p00);
     p->hi = p11 + (p01 >> 32) + (p10 >> 32) + (mid >> 32);
 }
+/* One quotient digit of the long division below: the estimate u / d1 of
+ * the digit of u 2^32 + next by dn = d1 2^32 + d0, corrected down while it
+ * is too big (at most twice). */
+static uint64_t qdigit(uint64_t u, uint64_t next, uint64_t d1, uint64_t d0)
+{
+    uint64_t q = u / d1, r = u - q * d1;
+    while ((q >> 32) || q * d0 > ((r << 32) | next)) {
+        q--;
+        r += d1;
+        if (r >> 32)
+            break;
+    }
+    return q;
+}
+
 /* Long division in base 2^32 (Knuth's algorithm D for a two-digit divisor):
  * normalize d so its top bit is set, then find two 32-bit quotient digits,
  * each from an estimate by the divisor's top digit that is at most two too
@@ -171,26 +186,10 @@ uint64_t fx_udiv128_portable(const fx_u128_t *n, uint64_t d, uint64_t *rem)
     uint64_t dn = d << s, d1 = dn >> 32, d0 = LO32(dn);
     uint64_t u1 = s ? (n->hi << s) | (n->lo >> (64u - s)) : n->hi; /* < dn */
     uint64_t u0 = n->lo << s, u0h = u0 >> 32, u0l = LO32(u0);
-    uint64_t q1, q0, r, u21;
-
-    q1 = u1 / d1;
-    r = u1 - q1 * d1;
-    while ((q1 >> 32) || q1 * d0 > ((r << 32) | u0h)) {
-        q1--;
-        r += d1;
-        if (r >> 32)
-            break;
-    }
+    uint64_t q1 = qdigit(u1, u0h, d1, d0), q0, u21;
     /* The partial remainder is below dn, so arithmetic mod 2^64 is exact. */
     u21 = (u1 << 32) + u0h - q1 * dn;
-    q0 = u21 / d1;
-    r = u21 - q0 * d1;
-    while ((q0 >> 32) || q0 * d0 > ((r << 32) | u0l)) {
-        q0--;
-        r += d1;
-        if (r >> 32)
-            break;
-    }
+    q0 = qdigit(u21, u0l, d1, d0);
     if (rem)
         *rem = ((u21 << 32) + u0l - q0 * dn) >> s;
     return (q1 << 32) | q0;
