@@ -110,13 +110,23 @@ int sca_init(sca_t *s, const sca_params_t *p)
     return AJ_OK;
 }
 
+/* Every counter of sca_counts_t, for the operations on all of them below
+ * (the check after it keeps the list whole: every field is one of them). */
+#ifndef ANTJAM_NO_RECORD
+#define COUNTERS_RECORD(X) X(cluster_sum) X(size_sum)
+#else
+#define COUNTERS_RECORD(X)
+#endif
+#define COUNTERS(X)                                                                          \
+    X(mcs) X(moves) X(flux_events) X(leaving_events) X(n_sum) X(s_sum) COUNTERS_RECORD(X)
+#define ONE_MORE(f) +1
+typedef char counters_whole_[sizeof(sca_counts_t) == 8u * (0 COUNTERS(ONE_MORE)) ? 1 : -1];
+
 void sca_counts_zero(sca_counts_t *c)
 {
-    c->mcs = c->moves = c->flux_events = c->leaving_events = 0;
-    c->n_sum = c->s_sum = 0;
-#ifndef ANTJAM_NO_RECORD
-    c->cluster_sum = c->size_sum = 0;
-#endif
+#define ZERO(f) c->f = 0;
+    COUNTERS(ZERO)
+#undef ZERO
 }
 
 void sca_reset_counts(sca_t *s)
@@ -144,44 +154,23 @@ AJ_NOINLINE static void u64_copy(uint64_t *dst, const uint64_t *src)
 
 void sca_counts_diff(sca_counts_t *d, const sca_counts_t *now, const sca_counts_t *then)
 {
-    u64_diff(&d->mcs, &now->mcs, &then->mcs);
-    u64_diff(&d->moves, &now->moves, &then->moves);
-    u64_diff(&d->flux_events, &now->flux_events, &then->flux_events);
-    u64_diff(&d->leaving_events, &now->leaving_events, &then->leaving_events);
-    u64_diff(&d->n_sum, &now->n_sum, &then->n_sum);
-    u64_diff(&d->s_sum, &now->s_sum, &then->s_sum);
-#ifndef ANTJAM_NO_RECORD
-    u64_diff(&d->cluster_sum, &now->cluster_sum, &then->cluster_sum);
-    u64_diff(&d->size_sum, &now->size_sum, &then->size_sum);
-#endif
+#define DIFF(f) u64_diff(&d->f, &now->f, &then->f);
+    COUNTERS(DIFF)
+#undef DIFF
 }
 
 void sca_counts_add(sca_counts_t *total, const sca_counts_t *c)
 {
-    u64_add(&total->mcs, &c->mcs);
-    u64_add(&total->moves, &c->moves);
-    u64_add(&total->flux_events, &c->flux_events);
-    u64_add(&total->leaving_events, &c->leaving_events);
-    u64_add(&total->n_sum, &c->n_sum);
-    u64_add(&total->s_sum, &c->s_sum);
-#ifndef ANTJAM_NO_RECORD
-    u64_add(&total->cluster_sum, &c->cluster_sum);
-    u64_add(&total->size_sum, &c->size_sum);
-#endif
+#define ADD(f) u64_add(&total->f, &c->f);
+    COUNTERS(ADD)
+#undef ADD
 }
 
 void sca_counts_copy(sca_counts_t *dst, const sca_counts_t *src)
 {
-    u64_copy(&dst->mcs, &src->mcs);
-    u64_copy(&dst->moves, &src->moves);
-    u64_copy(&dst->flux_events, &src->flux_events);
-    u64_copy(&dst->leaving_events, &src->leaving_events);
-    u64_copy(&dst->n_sum, &src->n_sum);
-    u64_copy(&dst->s_sum, &src->s_sum);
-#ifndef ANTJAM_NO_RECORD
-    u64_copy(&dst->cluster_sum, &src->cluster_sum);
-    u64_copy(&dst->size_sum, &src->size_sum);
-#endif
+#define COPY(f) u64_copy(&dst->f, &src->f);
+    COUNTERS(COPY)
+#undef COPY
 }
 
 void sca_snapshot(sca_t *s, clu_census_t *cen)
