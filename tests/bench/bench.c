@@ -12,10 +12,14 @@
  * Then the timing. At each point the sequential engine runs a burn-in from
  * seed 1, and all three engines start from that state: the rejection-free
  * engine from a copy of it (its classes rebuilt), the baseline from the same
- * lattice with its own generator. They run in ROUNDS rounds, one chunk of at
- * least CHUNK_NS of CPU time per engine and round, in turn, and each engine's
- * fastest chunk is reported (the machine is shared; slower chunks are other
- * work). Ratios are of times: sequential / baseline must be at most 0.8 at
+ * lattice with its own generator. They run in ROUNDS rounds, one chunk of
+ * CHUNK_MCS MCS per engine and round, in turn, every chunk from that same
+ * state (the engines' trajectories part at once, and where the state itself
+ * wanders, as at f = 0.01, where jams form and dissolve over thousands of
+ * MCS, chunks that went on from where the last one ended would time each
+ * engine in a state of its own), and each engine's fastest chunk is
+ * reported (the machine is shared; slower chunks are other work). Ratios
+ * are of times: sequential / baseline must be at most 0.8 at
  * the three points of issue 9; the rejection-free engine must be at least
  * 2.5x faster than the sequential one in free flow at rho = 0.075, f = 0,
  * at least 4x in the formed jam, and never more than 10% slower anywhere.
@@ -49,9 +53,8 @@
 #define AGREE_MCS 5000u
 #define AGREE_Z 4.0
 
-#define ROUNDS 10u
-#define CHUNK_NS 20000000.0
-#define CHUNK_STEP 16u
+#define ROUNDS 15u
+#define CHUNK_MCS 1000u
 
 #define SEQ_OVER_BASE 0.8
 #define RF_SPEEDUP_FREE 2.5
@@ -180,26 +183,33 @@ static void base_from_sca(base_t *b, const sca_t *s, double f)
 
 enum { E_BASE = 0, E_SEQ = 1, E_RF = 2, E_COUNT = 3 };
 
-/* One chunk of engine e: MCS in steps of CHUNK_STEP until CHUNK_NS of CPU
- * time have passed; returns ns per elementary update. */
-static double chunk(int e)
+/* One chunk of engine e from the state start (the baseline from start's
+ * lattice, the rejection-free engine with its classes rebuilt): CHUNK_MCS
+ * MCS; returns ns per elementary update. The set-up is not timed. */
+static double chunk(int e, const sca_params_t *p, double f)
 {
-    double t0 = cpu_ns(), t;
-    unsigned long mcs = 0;
+    double t0, t;
     unsigned k;
-    do {
-        for (k = 0; k < CHUNK_STEP; k++) {
-            if (e == E_BASE)
-                base_mcs(&base);
-            else if (e == E_SEQ)
-                sca_mcs(&seq);
-            else
-                eng_mcs(&rf);
-        }
-        mcs += CHUNK_STEP;
-        t = cpu_ns() - t0;
-    } while (t < CHUNK_NS);
-    return t / ((double)mcs * 2.0 * L_BENCH);
+    if (e == E_BASE) {
+        base_from_sca(&base, &start, f);
+    } else if (e == E_SEQ) {
+        seq = start;
+    } else {
+        eng_init(&rf, ENG_REJECTION_FREE, p);
+        *eng_sca(&rf) = start;
+        rf_rebuild(&rf.rf);
+    }
+    t0 = cpu_ns();
+    for (k = 0; k < CHUNK_MCS; k++) {
+        if (e == E_BASE)
+            base_mcs(&base);
+        else if (e == E_SEQ)
+            sca_mcs(&seq);
+        else
+            eng_mcs(&rf);
+    }
+    t = cpu_ns() - t0;
+    return t / ((double)CHUNK_MCS * 2.0 * L_BENCH);
 }
 
 static const char *verdict(bool ok)
@@ -215,7 +225,8 @@ static int bench_engines(void)
     int e, ok = 1;
     bool seq_ok = true, rf_slow_ok = true;
     printf("elementary updates, L = %u, Q = 0.95, q = 0.25, seed 1; ns per update, the fastest "
-           "of %u chunks of >= %.0f ms CPU each\n", (unsigned)L_BENCH, ROUNDS, CHUNK_NS / 1e6);
+           "of %u chunks of %u MCS each, every chunk from the state after the burn-in\n",
+           (unsigned)L_BENCH, ROUNDS, CHUNK_MCS);
     printf("%-8s %-6s %-5s %6s %10s %10s %10s %9s %9s %9s\n", "point", "rho", "f", "burn",
            "baseline", "sequential", "rej-free", "seq/base", "rf/base", "seq/rf");
     for (i = 0; i < N_PTS; i++) {
@@ -225,17 +236,11 @@ static int bench_engines(void)
         for (k = 0; k < pts[i].burn; k++)
             sca_mcs(&start);
 
-        seq = start;
-        eng_init(&rf, ENG_REJECTION_FREE, &p);
-        *eng_sca(&rf) = start;
-        rf_rebuild(&rf.rf);
-        base_from_sca(&base, &start, pts[i].f_dbl);
-
         for (e = 0; e < E_COUNT; e++)
             ns[i][e] = 1e30;
         for (r = 0; r < ROUNDS; r++)
             for (e = 0; e < E_COUNT; e++) {
-                double v = chunk(e);
+                double v = chunk(e, &p, pts[i].f_dbl);
                 if (v < ns[i][e])
                     ns[i][e] = v;
             }
