@@ -98,16 +98,6 @@ void board_uart_tx(char c)
     USART_DR = (uint8_t)c;
 }
 
-int port_getc(void)
-{
-    return rx_ring_get();
-}
-
-uint32_t port_rx_lost(void)
-{
-    return rx_ring_lost();
-}
-
 const char *port_board(void)
 {
     return "bluepill";

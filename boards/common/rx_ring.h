@@ -1,7 +1,8 @@
 /* rx_ring.h - the serial boards' receive ring: the UART's receive interrupt
  * puts each byte in, port_getc takes them out, and a byte that finds the ring
  * full is counted, never dropped silently (port_rx_lost), and so is one the
- * UART itself lost.
+ * UART itself lost. It defines the port's port_getc and port_rx_lost
+ * (port.h): a board that includes it has them.
  *
  * Include it from the board's port file only, once: the ring is that file's
  * static state, shared by its interrupt handler (the one writer of rx_head
@@ -15,6 +16,7 @@
 #define RX_RING_H
 
 #include <stdint.h>
+#include "port.h"
 
 #ifndef RX_RING_SIZE
 #define RX_RING_SIZE 64
@@ -67,7 +69,7 @@ static inline void rx_ring_put(uint8_t c, int overrun)
 }
 
 /* From the main loop: the oldest byte, or -1 when none waits. */
-static inline int rx_ring_get(void)
+int port_getc(void)
 {
     rx_index_t t = rx_tail;
     int c;
@@ -80,7 +82,7 @@ static inline int rx_ring_get(void)
 
 /* From the main loop: the lost count, read until two reads agree, since the
  * interrupt may change it halfway through a read on an 8-bit CPU. */
-static inline uint32_t rx_ring_lost(void)
+uint32_t port_rx_lost(void)
 {
     rx_count_t n;
     do

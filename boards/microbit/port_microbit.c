@@ -97,16 +97,6 @@ void board_uart_irq(void)
     }
 }
 
-int port_getc(void)
-{
-    return rx_ring_get();
-}
-
-uint32_t port_rx_lost(void)
-{
-    return rx_ring_lost();
-}
-
 /* 32 bits at 16 MHz wrap every 268 s; callers poll far more often than that. */
 uint64_t port_cycles(void)
 {

@@ -60,16 +60,6 @@ void board_uart_tx(char c)
     UART[THR] = (uint8_t)c;
 }
 
-int port_getc(void)
-{
-    return rx_ring_get();
-}
-
-uint32_t port_rx_lost(void)
-{
-    return rx_ring_lost();
-}
-
 const char *port_board(void)
 {
     return "rv32virt";

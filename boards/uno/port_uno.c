@@ -40,16 +40,6 @@ void board_uart_tx(char c)
     UDR0 = (uint8_t)c;
 }
 
-int port_getc(void)
-{
-    return rx_ring_get();
-}
-
-uint32_t port_rx_lost(void)
-{
-    return rx_ring_lost();
-}
-
 static const char board_name[] ANTJAM_ROM = "uno";
 
 const char *port_board(void)
