@@ -5,18 +5,32 @@
 #ifndef CMDS_H
 #define CMDS_H
 
-int cmd_sca(int argc, char **argv);
-int cmd_sweep(int argc, char **argv);
-int cmd_diagram(int argc, char **argv);
-int cmd_leaving(int argc, char **argv);
-int cmd_merge(int argc, char **argv);
-int cmd_rng(int argc, char **argv);
-int cmd_langevin(int argc, char **argv);
-int cmd_map(int argc, char **argv);
-int cmd_fixed_points(int argc, char **argv);
-int cmd_saddle_node(int argc, char **argv);
-int cmd_stationary(int argc, char **argv);
-int cmd_monitor(int argc, char **argv);
-int cmd_console(int argc, char **argv);
+/* Every command, in the order antjam help lists them: X(name, function,
+ * what it does). main.c makes its table from this list, and each
+ * function is declared from it, so a new command is one line here. */
+#define CLI_COMMANDS(X)                                                                        \
+    X("sca", cmd_sca, "run the SCA once: stats lines and a summary, or JSON lines")            \
+    X("sweep", cmd_sweep,                                                                      \
+      "run the SCA or the reduced model over a grid of rho (or N) and f: CSV")                 \
+    X("merge", cmd_merge, "the shards of one sweep (sweep --shard k/m) back into its CSV")     \
+    X("diagram", cmd_diagram, "the space-time diagram: column states every K MCS, a matrix")  \
+    X("leaving", cmd_leaving,                                                                  \
+      "the PBC's leaving interval T_leaving over N and f, with a power-law fit")               \
+    X("rng", cmd_rng, "the random stream: decimal lines, or raw words for dieharder")          \
+    X("langevin", cmd_langevin,                                                                \
+      "the reduced model's Langevin equation: stats lines and n_bar, J")                       \
+    X("map", cmd_map, "the reduced model's deterministic map: the trajectory of n")            \
+    X("fixed-points", cmd_fixed_points,                                                        \
+      "the map's fixed points and their stability over N: CSV")                                \
+    X("saddle-node", cmd_saddle_node, "the saddle-node point N_c, n_c where the jam appears")  \
+    X("stationary", cmd_stationary, "the Langevin equation's exact long-run n_bar and J")      \
+    X("monitor", cmd_monitor,                                                                  \
+      "read a board's serial line: checked stats records, commands, CSV")                      \
+    X("console", cmd_console,                                                                  \
+      "the serial console of a board, on stdin/stdout or a pseudo-terminal")
+
+#define CLI_COMMAND_DECL(name, fn, what) int fn(int argc, char **argv);
+CLI_COMMANDS(CLI_COMMAND_DECL)
+#undef CLI_COMMAND_DECL
 
 #endif

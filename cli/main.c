@@ -12,19 +12,9 @@ static const struct {
     int (*run)(int argc, char **argv);
     const char *what;
 } cmds[] = {
-    {"sca", cmd_sca, "run the SCA once: stats lines and a summary, or JSON lines"},
-    {"sweep", cmd_sweep, "run the SCA or the reduced model over a grid of rho (or N) and f: CSV"},
-    {"merge", cmd_merge, "the shards of one sweep (sweep --shard k/m) back into its CSV"},
-    {"diagram", cmd_diagram, "the space-time diagram: column states every K MCS, a matrix"},
-    {"leaving", cmd_leaving, "the PBC's leaving interval T_leaving over N and f, with a power-law fit"},
-    {"rng", cmd_rng, "the random stream: decimal lines, or raw words for dieharder"},
-    {"langevin", cmd_langevin, "the reduced model's Langevin equation: stats lines and n_bar, J"},
-    {"map", cmd_map, "the reduced model's deterministic map: the trajectory of n"},
-    {"fixed-points", cmd_fixed_points, "the map's fixed points and their stability over N: CSV"},
-    {"saddle-node", cmd_saddle_node, "the saddle-node point N_c, n_c where the jam appears"},
-    {"stationary", cmd_stationary, "the Langevin equation's exact long-run n_bar and J"},
-    {"monitor", cmd_monitor, "read a board's serial line: checked stats records, commands, CSV"},
-    {"console", cmd_console, "the serial console of a board, on stdin/stdout or a pseudo-terminal"},
+#define CLI_COMMAND_ROW(name, fn, what) {name, fn, what},
+    CLI_COMMANDS(CLI_COMMAND_ROW)
+#undef CLI_COMMAND_ROW
 };
 #define NCMDS (sizeof cmds / sizeof cmds[0])
 
