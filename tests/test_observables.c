@@ -57,29 +57,22 @@ static bool rf_changes_nothing(int y, int x)
 #define RF_START_HERE() do { } while (0)
 #endif
 
-/* An engine on OL cells per lane with an empty lattice (tests/fixture.h). */
-static void setup(prob_t Q, prob_t q)
+/* An engine on OL cells per lane (tests/fixture.h) with the lattice drawn by
+ * lane0 and lane1, left to right from x = 0: '>' a rightward particle, '<' a
+ * leftward one, '.' an empty cell, and empty past the string's end; the PBC
+ * tracker brought up to date. The caller checks UT_RETURN_IF_FAILED. */
+static void drawn(prob_t Q, prob_t q, const char *lane0, const char *lane1)
 {
+    const char *lane[2] = {lane0, lane1};
+    int y, x;
     fixture_empty(&s, OL, Q, q, 0, 777);
 #ifndef ANTJAM_NO_RFREE
     fixture_rf_like(&rf, &s);
 #endif
-}
-
-static void place(int y, int x, int d)
-{
-    fixture_place(&s.lat, y, x, d);
-}
-
-/* Both cells of column x, directions away from each other. */
-static void full(int x)
-{
-    place(0, x, 1);
-    place(1, x, -1);
-}
-
-static void built(void)
-{
+    for (y = 0; y < 2; y++)
+        for (x = 0; lane[y][x] != '\0'; x++)
+            if (lane[y][x] != '.')
+                fixture_place(&s.lat, y, x, lane[y][x] == '>' ? 1 : -1);
     clu_pbc_rescan(&s.lat, &s.pbc);
     RF_START_HERE();
 }
@@ -91,57 +84,109 @@ static void update_at(int y, int x)
     sca_update(&s);
 }
 
+/* The PBC's span and particles (count 0: no PBC, its span unchecked). */
+typedef struct {
+    int8_t start, end;
+    uint8_t count;
+} span_t;
+
+/* One certain move (Q = q = 1) on a drawn lattice, and whether it is a
+ * leaving event: a row of the leaving-event tests below. */
+typedef struct {
+    const char *lane0, *lane1;
+    int8_t y, x;       /* the updated cell */
+    int8_t to_y, to_x; /* where its particle moves */
+    span_t before;     /* the PBC before the update */
+    span_t after;      /* and after it */
+    uint8_t leaving;   /* leaving events it counts (0 or 1) */
+} leave_row_t;
+
+static void check_span(const span_t *want)
+{
+    UT_EQ(s.pbc.pbc.count, want->count);
+    if (want->count == 0)
+        return;
+    UT_EQ_INT(s.pbc.pbc.start, want->start);
+    UT_EQ_INT(s.pbc.pbc.end, want->end);
+}
+
+/* Draw r's lattice, check its PBC, move the particle at (r->y, r->x) and check
+ * the move, the PBC and the counters after it; the rejection-free engine's
+ * update of the same cell must leave the same. */
+static void leave_case(const leave_row_t *r)
+{
+    drawn(ONE, ONE, r->lane0, r->lane1);
+    UT_RETURN_IF_FAILED();
+    check_span(&r->before);
+    UT_RETURN_IF_FAILED();
+    update_at(r->y, r->x);
+    UT_CHECK(lat_get(&s.lat, LAT_OCC, r->to_y, r->to_x));
+    UT_CHECK(!lat_get(&s.lat, LAT_OCC, r->y, r->x));
+    check_span(&r->after);
+    UT_RETURN_IF_FAILED();
+    UT_EQ(s.c.leaving_events, r->leaving);
+    UT_EQ(s.c.moves, 1);
+    RF_CHECK(rf_same_as_s(r->y, r->x));
+}
+
+/* The rows of the leaving-event tests, in the order of the tests. */
+enum {
+    OUT_PAST_A_DOUBLE_GAP,
+    OUT_BY_ONE_COLUMN,
+    WITH_THE_SMALLER_PART,
+    WITH_THE_LARGER_PART,
+    DISSOLVING_THE_ONLY_CLUSTER,
+    REJOINING,
+    WITHOUT_A_PBC,
+    TO_THE_SIDE,
+    LONE_TO_LONE,
+};
+
+static const leave_row_t leave_rows[] = {
+    /* Columns 3, 4 full and one particle at 6: one cluster 3 .. 6. The particle
+     * steps right to 7: columns 5, 6 are empty, the PBC is 3 .. 4, and the
+     * particle is outside it. */
+    {"...>>.>", "...<<", 0, 6, 0, 7, {3, 6, 5}, {3, 4, 4}, 1},
+    /* Columns 3, 4 full and one particle at 5 stepping to 6: a gap of one column
+     * keeps it in the cluster, whose span grows to 3 .. 6. */
+    {"...>>>", "...<<", 0, 5, 0, 6, {3, 5, 5}, {3, 6, 5}, 0},
+    /* 2 3 . 5 . 7 8 9: one cluster of 11 held together by the particle at 5.
+     * It steps left to 4: the cluster splits into 2 .. 4 (5 particles) and
+     * 7 .. 9 (6 particles); the PBC is now 7 .. 9 and 4 lies outside it. */
+    {"..>>.<.>>>", "..<<...<<<", 0, 5, 0, 4, {2, 9, 11}, {7, 9, 6}, 1},
+    /* The same cluster; the particle at 5 steps right to 6 and joins 6 .. 9. */
+    {"..>>.>.>>>", "..<<...<<<", 0, 5, 0, 6, {2, 9, 11}, {6, 9, 7}, 0},
+    /* Two particles at 3 and 5 form the only cluster; 5 steps to 6 and no
+     * cluster is left, so its target lies outside every PBC span. */
+    {"...<.>", "", 0, 5, 0, 6, {3, 5, 2}, {0, 0, 0}, 1},
+    /* Columns 3, 4 full; a lone particle at 7 steps left to 6 and joins. */
+    {"...>>", "...<<..<", 1, 7, 1, 6, {3, 4, 4}, {3, 6, 5}, 0},
+    /* Lone particles at 3 and 6; 6 steps to 5 and a cluster forms. */
+    {"...>..<", "", 0, 6, 0, 5, {0, 0, 0}, {3, 5, 2}, 0},
+    /* A leftward particle at the PBC's right end, column 6, with column 5 full:
+     * forward and diagonally forward are taken, so it moves to the side cell
+     * (1, 6). Its column is the same before and after: inside. */
+    {"....>><", "....<<", 0, 6, 1, 6, {4, 6, 5}, {4, 6, 5}, 0},
+    /* A PBC at 3 .. 4 and a lone particle at 10 moving to 11. */
+    {"...>>.....>", "...<<", 0, 10, 0, 11, {3, 4, 4}, {3, 4, 4}, 0},
+};
+
 UT_TEST(stepping_out_of_the_pbc_span_so_a_double_gap_opens_is_a_leaving_event)
 {
-    /* Columns 3, 4 full and one particle at 6: one cluster 3 .. 6. The
-     * particle steps right to 7: columns 5, 6 are empty, the PBC is 3 .. 4,
-     * and the particle is outside it. */
-    setup(ONE, ONE);
-    UT_RETURN_IF_FAILED();
-    full(3);
-    full(4);
-    place(0, 6, 1);
-    built();
-    UT_EQ_INT(s.pbc.pbc.end, 6);
-    update_at(0, 6);
-    UT_CHECK(lat_get(&s.lat, LAT_OCC, 0, 7));
-    UT_EQ_INT(s.pbc.pbc.end, 4);
-    UT_EQ(s.c.leaving_events, 1);
-    UT_EQ(s.c.moves, 1);
-    RF_CHECK(rf_same_as_s(0, 6));
+    leave_case(&leave_rows[OUT_PAST_A_DOUBLE_GAP]);
 }
 
 UT_TEST(stepping_within_one_empty_column_of_the_pbc_is_no_leaving_event)
 {
-    /* Columns 3, 4 full and one particle at 5 stepping to 6: a gap of one
-     * column keeps it in the cluster, whose span grows to 3 .. 6. */
-    setup(ONE, ONE);
-    UT_RETURN_IF_FAILED();
-    full(3);
-    full(4);
-    place(0, 5, 1);
-    built();
-    update_at(0, 5);
-    UT_EQ_INT(s.pbc.pbc.end, 6);
-    UT_EQ(s.c.leaving_events, 0);
-    UT_EQ(s.c.moves, 1);
-    RF_CHECK(rf_same_as_s(0, 5));
+    leave_case(&leave_rows[OUT_BY_ONE_COLUMN]);
 }
 
 UT_TEST(stepping_out_one_column_then_a_second_is_one_leaving_event_on_the_second)
 {
-    /* Columns 3, 4 full and a particle at 5: first 5 -> 6 (one empty column, still in the PBC, no event), then
-     * 6 -> 7 (two empty columns open behind it: the event). */
-    setup(ONE, ONE);
+    /* First 5 -> 6 as above (one empty column, still in the PBC, no event),
+     * then 6 -> 7 (two empty columns open behind it: the event). */
+    leave_case(&leave_rows[OUT_BY_ONE_COLUMN]);
     UT_RETURN_IF_FAILED();
-    full(3);
-    full(4);
-    place(0, 5, 1);
-    built();
-    update_at(0, 5);
-    UT_EQ(s.c.leaving_events, 0);
-    UT_EQ_INT(s.pbc.pbc.end, 6);
-    RF_CHECK(rf_same_as_s(0, 5));
     RF_START_HERE();
     update_at(0, 6);
     UT_CHECK(lat_get(&s.lat, LAT_OCC, 0, 7));
@@ -153,135 +198,45 @@ UT_TEST(stepping_out_one_column_then_a_second_is_one_leaving_event_on_the_second
 
 UT_TEST(leaving_with_the_smaller_part_of_a_split_cluster_is_a_leaving_event)
 {
-    /* 2 3 . 5 . 7 8 9: one cluster of 11 held together by the particle at 5.
-     * It steps left to 4: the cluster splits into 2 .. 4 (5 particles) and
-     * 7 .. 9 (6 particles); the PBC is now 7 .. 9 and 4 lies outside it. */
-    setup(ONE, ONE);
-    UT_RETURN_IF_FAILED();
-    full(2);
-    full(3);
-    place(0, 5, -1);
-    full(7);
-    full(8);
-    full(9);
-    built();
-    UT_EQ(s.pbc.pbc.count, 11);
-    update_at(0, 5);
-    UT_CHECK(lat_get(&s.lat, LAT_OCC, 0, 4));
-    UT_EQ_INT(s.pbc.pbc.start, 7);
-    UT_EQ(s.pbc.pbc.count, 6);
-    UT_EQ(s.c.leaving_events, 1);
-    RF_CHECK(rf_same_as_s(0, 5));
+    leave_case(&leave_rows[WITH_THE_SMALLER_PART]);
 }
 
 UT_TEST(staying_with_the_larger_part_of_a_split_cluster_is_no_leaving_event)
 {
-    /* The same cluster; the particle at 5 steps right to 6 and joins 6 .. 9. */
-    setup(ONE, ONE);
-    UT_RETURN_IF_FAILED();
-    full(2);
-    full(3);
-    place(0, 5, 1);
-    full(7);
-    full(8);
-    full(9);
-    built();
-    update_at(0, 5);
-    UT_EQ_INT(s.pbc.pbc.start, 6);
-    UT_EQ(s.pbc.pbc.count, 7);
-    UT_EQ(s.c.leaving_events, 0);
-    RF_CHECK(rf_same_as_s(0, 5));
+    leave_case(&leave_rows[WITH_THE_LARGER_PART]);
 }
 
 UT_TEST(a_move_that_dissolves_the_only_cluster_is_a_leaving_event)
 {
-    /* Two particles at 3 and 5 form the only cluster; 5 steps to 6 and no
-     * cluster is left, so its target lies outside every PBC span. */
-    setup(ONE, ONE);
-    UT_RETURN_IF_FAILED();
-    place(0, 3, -1);
-    place(0, 5, 1);
-    built();
-    UT_EQ(s.pbc.pbc.count, 2);
-    update_at(0, 5);
-    UT_EQ(s.pbc.pbc.count, 0);
-    UT_EQ(s.c.leaving_events, 1);
-    RF_CHECK(rf_same_as_s(0, 5));
+    leave_case(&leave_rows[DISSOLVING_THE_ONLY_CLUSTER]);
 }
 
 UT_TEST(a_particle_rejoining_the_pbc_is_no_leaving_event)
 {
-    /* Columns 3, 4 full; a lone particle at 7 steps left to 6 and joins. */
-    setup(ONE, ONE);
-    UT_RETURN_IF_FAILED();
-    full(3);
-    full(4);
-    place(1, 7, -1);
-    built();
-    update_at(1, 7);
-    UT_EQ_INT(s.pbc.pbc.end, 6);
-    UT_EQ(s.pbc.pbc.count, 5);
-    UT_EQ(s.c.leaving_events, 0);
-    RF_CHECK(rf_same_as_s(1, 7));
+    leave_case(&leave_rows[REJOINING]);
 }
 
 UT_TEST(a_move_without_a_pbc_before_it_is_no_leaving_event)
 {
-    /* Lone particles at 3 and 6; 6 steps to 5 and a cluster forms. */
-    setup(ONE, ONE);
-    UT_RETURN_IF_FAILED();
-    place(0, 3, 1);
-    place(0, 6, -1);
-    built();
-    UT_EQ(s.pbc.pbc.count, 0);
-    update_at(0, 6);
-    UT_EQ(s.pbc.pbc.count, 2);
-    UT_EQ(s.c.leaving_events, 0);
-    RF_CHECK(rf_same_as_s(0, 6));
+    leave_case(&leave_rows[WITHOUT_A_PBC]);
 }
 
 UT_TEST(a_side_move_is_never_a_leaving_event)
 {
-    /* A leftward particle at the PBC's right end, column 6, with column 5
-     * full: forward and diagonally forward are taken, so it moves to the side
-     * cell (1, 6). Its column is the same before and after: inside. */
-    setup(ONE, ONE);
-    UT_RETURN_IF_FAILED();
-    full(4);
-    full(5);
-    place(0, 6, -1);
-    built();
-    update_at(0, 6);
-    UT_CHECK(lat_get(&s.lat, LAT_OCC, 1, 6));
-    UT_CHECK(!lat_get(&s.lat, LAT_OCC, 0, 6));
-    UT_EQ(s.c.moves, 1);
-    UT_EQ(s.c.leaving_events, 0);
-    RF_CHECK(rf_same_as_s(0, 6));
+    leave_case(&leave_rows[TO_THE_SIDE]);
 }
 
 UT_TEST(a_move_from_one_lone_cell_to_another_is_no_leaving_event)
 {
-    /* A PBC at 3 .. 4 and a lone particle at 10 moving to 11. */
-    setup(ONE, ONE);
-    UT_RETURN_IF_FAILED();
-    full(3);
-    full(4);
-    place(0, 10, 1);
-    built();
-    update_at(0, 10);
-    UT_EQ(s.c.moves, 1);
-    UT_EQ(s.c.leaving_events, 0);
-    RF_CHECK(rf_same_as_s(0, 10));
+    leave_case(&leave_rows[LONE_TO_LONE]);
 }
 
 UT_TEST(moves_and_flux_count_successful_moves_and_leftward_arrivals_at_x_0)
 {
     /* A leftward particle at 2 walks to 0 (one flux event, two moves),
      * reverses, and walks right; a blocked or failed update counts nothing. */
-    setup(ONE, ONE);
+    drawn(ONE, ONE, "..<", "");
     UT_RETURN_IF_FAILED();
-    place(0, 2, -1);
-    built();
     update_at(0, 2);
     RF_CHECK(rf_same_as_s(0, 2));
     RF_START_HERE();
@@ -303,19 +258,15 @@ UT_TEST(moves_and_flux_count_successful_moves_and_leftward_arrivals_at_x_0)
     UT_EQ(s.c.moves, 4);
     RF_CHECK(rf_changes_nothing(1, 5));
     /* q = 0: a bare target, no move. */
-    setup(ONE, 0);
+    drawn(ONE, 0, ".<", "");
     UT_RETURN_IF_FAILED();
-    place(0, 1, -1);
-    built();
     update_at(0, 1);
     UT_EQ(s.c.moves, 0);
     UT_EQ(s.c.flux_events, 0);
     RF_CHECK(rf_changes_nothing(0, 1));
     /* sca_reset_counts zeroes the counters, not the lattice. */
-    setup(ONE, ONE);
+    drawn(ONE, ONE, ".<", "");
     UT_RETURN_IF_FAILED();
-    place(0, 1, -1);
-    built();
     update_at(0, 1);
     sca_reset_counts(&s);
     UT_EQ(s.c.moves, 0);
@@ -323,21 +274,17 @@ UT_TEST(moves_and_flux_count_successful_moves_and_leftward_arrivals_at_x_0)
     UT_CHECK(lat_get(&s.lat, LAT_OCC, 0, 0));
 }
 
+/* Lane 0 of clusters 0 .. 0, 3 .. 4 and 7 .. 8, with "<......<" in lane 1. */
+#define THREE_CLUSTERS ">..>>..>>"
+
 UT_TEST(snapshot_gives_n_as_pbc_particles_and_S_in_16_bit_fixed_point)
 {
     clu_census_t c;
     /* Clusters 0 .. 0 (2 particles), 3 .. 4 (2), 7 .. 8 (3), a lone 13:
      * S = 5/3 columns: 5 * 2^16 / 3 = 109226.67 rounds up to 109227;
      * n = 3 (the most particles). */
-    setup(0, 0);
+    drawn(0, 0, THREE_CLUSTERS, "<......<.....>");
     UT_RETURN_IF_FAILED();
-    full(0);
-    place(0, 3, 1);
-    place(0, 4, 1);
-    full(7);
-    place(0, 8, 1);
-    place(1, 13, 1);
-    built();
     sca_snapshot(&s, &c);
     UT_EQ(c.clusters, 3);
     UT_EQ(c.size_sum, 5);
@@ -352,7 +299,7 @@ UT_TEST(snapshot_gives_n_as_pbc_particles_and_S_in_16_bit_fixed_point)
     UT_EQ(s.n_now, 3);
     /* No cluster: S(t) = 0 and n(t) = 0. */
     lat_clear(&s.lat, OL);
-    place(0, 5, 1);
+    fixture_place(&s.lat, 0, 5, 1);
     sca_snapshot(&s, &c);
     UT_EQ(s.s_now, 0);
     UT_EQ(s.n_now, 0);
@@ -363,14 +310,8 @@ UT_TEST(each_mcs_adds_its_snapshot_to_the_sums)
     /* Q = q = 0 and f = 0: nothing changes, so k MCS add k times the same
      * snapshot: n = 3, S = 5/3, 3 clusters of 5 columns in all. */
     unsigned k;
-    setup(0, 0);
+    drawn(0, 0, THREE_CLUSTERS, "<......<");
     UT_RETURN_IF_FAILED();
-    full(0);
-    place(0, 3, 1);
-    place(0, 4, 1);
-    full(7);
-    place(0, 8, 1);
-    built();
     for (k = 0; k < 4; k++)
         sca_mcs(&s);
     UT_EQ(s.c.mcs, 4);
