@@ -31,6 +31,16 @@ void fixture_place(lat_t *lat, int y, int x, int d)
         lat_clr(lat, LAT_DIR, y, x);
 }
 
+void fixture_draw(lat_t *lat, const char *lane0, const char *lane1)
+{
+    const char *lane[2] = {lane0, lane1};
+    int y, x;
+    for (y = 0; y < 2; y++)
+        for (x = 0; lane[y][x] != '\0'; x++)
+            if (lane[y][x] != '.')
+                fixture_place(lat, y, x, lane[y][x] == '>' ? 1 : -1);
+}
+
 rng_t fixture_aim(sca_t *s, int y, int x, prob_t p, bool outcome)
 {
     uint32_t cell = (uint32_t)(y * s->p.L + x);

@@ -48,6 +48,11 @@ void fixture_rf_like(rf_t *rf, const sca_t *s);
 /* A particle at (y, x) of lat with direction d (+1 right, -1 left). */
 void fixture_place(lat_t *lat, int y, int x, int d);
 
+/* Particles placed on lat as lane0 and lane1 (y = 0, 1) draw them, left to
+ * right from x = 0: '>' a rightward particle, '<' a leftward one, '.' an
+ * empty cell; the rest of each lane, past its string, is left as it is. */
+void fixture_draw(lat_t *lat, const char *lane0, const char *lane1);
+
 /* Advance s's stream (by whole outputs) until the next update picks (y, x)
  * and, when 0 < p < 1, the Bernoulli draw of p right after the pick comes
  * out as outcome. Returns the stream as it will be just after the pick. */

@@ -3,6 +3,7 @@
  * PBC tracker against a full rescan after random moves. No doubles, no big
  * buffers: this suite runs on the smallest boards. */
 #include "cluster.h"
+#include "fixture.h"
 #include "rng.h"
 #include "unit.h"
 
@@ -66,52 +67,72 @@ static bool same_run(const clu_t *a, const clu_t *b)
     return a->count == b->count && (a->count == 0 || (a->start == b->start && a->end == b->end));
 }
 
-UT_TEST(neighbouring_columns_belong_to_one_cluster)
+/* r is the run start .. end of count particles. */
+static void check_run(const clu_t *r, int start, int end, unsigned count)
+{
+    UT_EQ_INT(r->start, start);
+    UT_EQ_INT(r->end, end);
+    UT_EQ(r->count, count);
+}
+
+/* A drawn lattice (tests/fixture.h: fixture_draw; a particle's direction
+ * does not matter here) and its census: a row of the tests below. */
+typedef struct {
+    const char *lane0, *lane1;
+    uint8_t clusters, size_sum;
+    clu_t pbc; /* count 0: no PBC, its span unchecked */
+    uint8_t second;
+} census_row_t;
+
+/* lat as r draws it has r's census, every field. */
+static void census_case(const census_row_t *r)
 {
     clu_census_t c;
     lat_clear(&lat, TL);
-    put(5, false);
-    put(6, false);
+    fixture_draw(&lat, r->lane0, r->lane1);
     clu_census(&lat, &c);
-    UT_EQ(c.clusters, 1);
-    UT_EQ_INT(c.pbc.start, 5);
-    UT_EQ_INT(c.pbc.end, 6);
-    UT_EQ(c.pbc.count, 2);
+    UT_EQ(c.clusters, r->clusters);
+    UT_EQ(c.size_sum, r->size_sum);
+    UT_EQ(c.second, r->second);
+    if (r->pbc.count == 0)
+        UT_EQ(c.pbc.count, 0);
+    else
+        check_run(&c.pbc, r->pbc.start, r->pbc.end, r->pbc.count);
+}
+
+/* The rows, in the order of the tests. */
+enum { NEIGHBOURS, ONE_GAP, TWO_GAPS, TWO_GAPS_LONE, FULL_COLUMN, SPAN, MOST_NOT_LONGEST };
+
+static const census_row_t census_rows[] = {
+    {".....>>", "", 1, 2, {5, 6, 2}, 0},
+    /* 7 in the other lane: still a column. */
+    {".....>", ".......<", 1, 3, {5, 7, 2}, 0},
+    /* A tie of 2 and 2: the leftmost. */
+    {".....>..>", ".....<..<", 2, 2, {5, 5, 2}, 2},
+    /* Two particles 2 columns apart are two lone particles. */
+    {".....>..>", "", 0, 0, {0, 0, 0}, 0},
+    {">", "<", 1, 1, {0, 0, 2}, 0},
+    /* 3 . 5 . 7 . 9: every gap one column, so one cluster of 7 columns. */
+    {"...>.>.>", ".....<...<", 1, 7, {3, 9, 5}, 0},
+    /* Left: 4 particles over 7 columns. Right: 6 particles over 3 columns. */
+    {">.>.>.>...>>>", "..........<<<", 2, 10, {10, 12, 6}, 4},
+};
+
+UT_TEST(neighbouring_columns_belong_to_one_cluster)
+{
+    census_case(&census_rows[NEIGHBOURS]);
 }
 
 UT_TEST(a_gap_of_one_empty_column_joins_clusters)
 {
-    clu_census_t c;
-    lat_clear(&lat, TL);
-    put(5, false);
-    lat_set(&lat, LAT_OCC, 1, 7); /* the other lane: still a column */
-    clu_census(&lat, &c);
-    UT_EQ(c.clusters, 1);
-    UT_EQ_INT(c.pbc.start, 5);
-    UT_EQ_INT(c.pbc.end, 7);
-    UT_EQ(c.pbc.count, 2);
-    UT_EQ(c.size_sum, 3);
+    census_case(&census_rows[ONE_GAP]);
 }
 
 UT_TEST(a_gap_of_two_empty_columns_separates_clusters)
 {
-    clu_census_t c;
-    lat_clear(&lat, TL);
-    put(5, true);
-    put(8, true);
-    clu_census(&lat, &c);
-    UT_EQ(c.clusters, 2);
-    UT_EQ(c.size_sum, 2);
-    UT_EQ_INT(c.pbc.start, 5); /* a tie of 2 and 2: the leftmost */
-    UT_EQ_INT(c.pbc.end, 5);
-    UT_EQ(c.second, 2);
-    /* ... and two particles 2 columns apart are two lone particles. */
-    lat_clear(&lat, TL);
-    put(5, false);
-    put(8, false);
-    clu_census(&lat, &c);
-    UT_EQ(c.clusters, 0);
-    UT_EQ(c.pbc.count, 0);
+    census_case(&census_rows[TWO_GAPS]);
+    UT_RETURN_IF_FAILED();
+    census_case(&census_rows[TWO_GAPS_LONE]);
 }
 
 UT_TEST(a_group_of_one_particle_is_a_run_but_not_a_cluster)
@@ -133,30 +154,12 @@ UT_TEST(a_group_of_one_particle_is_a_run_but_not_a_cluster)
 
 UT_TEST(one_full_column_is_a_cluster_of_size_one)
 {
-    clu_census_t c;
-    lat_clear(&lat, TL);
-    put(0, true);
-    clu_census(&lat, &c);
-    UT_EQ(c.clusters, 1);
-    UT_EQ(c.size_sum, 1);
-    UT_EQ(c.pbc.count, 2);
+    census_case(&census_rows[FULL_COLUMN]);
 }
 
 UT_TEST(size_is_last_column_minus_first_plus_one)
 {
-    clu_census_t c;
-    lat_clear(&lat, TL);
-    /* 3 . 5 . 7 . 9: every gap one column, so one cluster of 7 columns. */
-    put(3, false);
-    put(5, true);
-    put(7, false);
-    lat_set(&lat, LAT_OCC, 1, 9);
-    clu_census(&lat, &c);
-    UT_EQ(c.clusters, 1);
-    UT_EQ(c.size_sum, 7);
-    UT_EQ_INT(c.pbc.start, 3);
-    UT_EQ_INT(c.pbc.end, 9);
-    UT_EQ(c.pbc.count, 5);
+    census_case(&census_rows[SPAN]);
 }
 
 UT_TEST(clusters_at_both_edges_of_the_lattice_are_found)
@@ -178,23 +181,7 @@ UT_TEST(clusters_at_both_edges_of_the_lattice_are_found)
 
 UT_TEST(pbc_is_the_cluster_with_most_particles_not_the_longest)
 {
-    clu_census_t c;
-    lat_clear(&lat, TL);
-    /* Left: 4 particles over 7 columns. Right: 6 particles over 3 columns. */
-    put(0, false);
-    put(2, false);
-    put(4, false);
-    put(6, false);
-    put(10, true);
-    put(11, true);
-    put(12, true);
-    clu_census(&lat, &c);
-    UT_EQ(c.clusters, 2);
-    UT_EQ_INT(c.pbc.start, 10);
-    UT_EQ_INT(c.pbc.end, 12);
-    UT_EQ(c.pbc.count, 6);
-    UT_EQ(c.second, 4);
-    UT_EQ(c.size_sum, 10);
+    census_case(&census_rows[MOST_NOT_LONGEST]);
 }
 
 UT_TEST(pbc_ties_go_to_the_leftmost_cluster)
@@ -217,17 +204,14 @@ UT_TEST(pbc_ties_go_to_the_leftmost_cluster)
     lat_clr(&lat, LAT_OCC, 0, 3);
     lat_set(&lat, LAT_OCC, 1, 2);
     clu_pbc_update(&lat, &t, 2, 3);
-    UT_EQ_INT(t.pbc.start, 2);
-    UT_EQ_INT(t.pbc.end, 2);
-    UT_EQ(t.pbc.count, 2);
+    check_run(&t.pbc, 2, 2, 2);
+    UT_RETURN_IF_FAILED();
     /* Breaking it up (one particle jumps far right, alone) hands the PBC to
      * the leftmost of the remaining equals. */
     lat_clr(&lat, LAT_OCC, 0, 2);
     lat_set(&lat, LAT_OCC, 0, 15);
     clu_pbc_update(&lat, &t, 2, 15);
-    UT_EQ_INT(t.pbc.start, 7);
-    UT_EQ_INT(t.pbc.end, 8);
-    UT_EQ(t.pbc.count, 2);
+    check_run(&t.pbc, 7, 8, 2);
 }
 
 UT_TEST(no_cluster_gives_a_pbc_count_of_zero)
@@ -315,29 +299,38 @@ static bool random_move(rng_t *r, bool near, int *lo, int *hi)
     return false;
 }
 
-UT_TEST(pbc_update_equals_a_rescan_after_random_moves)
+/* The PBC tracker, started on lat by a rescan, through up to `moves` random
+ * moves (random_move): after each, the tracked PBC must be the full scan's
+ * and the bound must cover every other cluster. */
+static void tracker_follows(rng_t *r, bool near, unsigned moves)
 {
-    /* Every density, near moves (the SCA's) and far jumps (which the tracker's
-     * contract also covers); after each, the tracked PBC must be the full
-     * scan's and the bound must cover every other cluster. */
-    rng_t r;
-    unsigned k, i, far;
+    unsigned i;
     int lo, hi;
     clu_pbc_t t;
     clu_census_t want;
+    clu_pbc_rescan(&lat, &t);
+    for (i = 0; i < moves; i++) {
+        if (!random_move(r, near, &lo, &hi))
+            break;
+        clu_pbc_update(&lat, &t, lo, hi);
+        bf_census(&lat, &want);
+        UT_CHECK(same_run(&t.pbc, &want.pbc));
+        UT_CHECK(t.bound >= want.second);
+    }
+}
+
+UT_TEST(pbc_update_equals_a_rescan_after_random_moves)
+{
+    /* Every density, near moves (the SCA's) and far jumps (which the tracker's
+     * contract also covers). */
+    rng_t r;
+    unsigned k, far;
     rng_seed(&r, 2718);
     for (far = 0; far < 2; far++)
         for (k = 1; k <= 7; k++) {
             random_lattice(&r, TL, k);
-            clu_pbc_rescan(&lat, &t);
-            for (i = 0; i < 1500u; i++) {
-                if (!random_move(&r, !far, &lo, &hi))
-                    break;
-                clu_pbc_update(&lat, &t, lo, hi);
-                bf_census(&lat, &want);
-                UT_CHECK(same_run(&t.pbc, &want.pbc));
-                UT_CHECK(t.bound >= want.second);
-            }
+            tracker_follows(&r, !far, 1500u);
+            UT_RETURN_IF_FAILED();
         }
 }
 
@@ -346,23 +339,12 @@ UT_TEST(pbc_update_equals_a_rescan_when_equal_clusters_compete)
     /* Many clusters of 2 to 4 particles: ties everywhere, and the PBC changes
      * hands often, including by a move far from it. */
     rng_t r;
-    unsigned i;
-    int x, lo, hi;
-    clu_pbc_t t;
-    clu_census_t want;
+    int x;
     rng_seed(&r, 99);
     lat_clear(&lat, TL);
     for (x = 0; x + 1 < TL; x += 4)
         put(x, true);
-    clu_pbc_rescan(&lat, &t);
-    for (i = 0; i < 4000u; i++) {
-        if (!random_move(&r, true, &lo, &hi))
-            break;
-        clu_pbc_update(&lat, &t, lo, hi);
-        bf_census(&lat, &want);
-        UT_CHECK(same_run(&t.pbc, &want.pbc));
-        UT_CHECK(t.bound >= want.second);
-    }
+    tracker_follows(&r, true, 4000u);
 }
 
 UT_TEST(from_census_takes_the_pbc_and_the_runner_up_as_bound)

@@ -57,22 +57,16 @@ static bool rf_changes_nothing(int y, int x)
 #define RF_START_HERE() do { } while (0)
 #endif
 
-/* An engine on OL cells per lane (tests/fixture.h) with the lattice drawn by
- * lane0 and lane1, left to right from x = 0: '>' a rightward particle, '<' a
- * leftward one, '.' an empty cell, and empty past the string's end; the PBC
- * tracker brought up to date. The caller checks UT_RETURN_IF_FAILED. */
+/* An engine on OL cells per lane with the lattice lane0 and lane1 draw
+ * (tests/fixture.h: fixture_draw), the PBC tracker brought up to date. The
+ * caller checks UT_RETURN_IF_FAILED. */
 static void drawn(prob_t Q, prob_t q, const char *lane0, const char *lane1)
 {
-    const char *lane[2] = {lane0, lane1};
-    int y, x;
     fixture_empty(&s, OL, Q, q, 0, 777);
 #ifndef ANTJAM_NO_RFREE
     fixture_rf_like(&rf, &s);
 #endif
-    for (y = 0; y < 2; y++)
-        for (x = 0; lane[y][x] != '\0'; x++)
-            if (lane[y][x] != '.')
-                fixture_place(&s.lat, y, x, lane[y][x] == '>' ? 1 : -1);
+    fixture_draw(&s.lat, lane0, lane1);
     clu_pbc_rescan(&s.lat, &s.pbc);
     RF_START_HERE();
 }
@@ -82,6 +76,19 @@ static void update_at(int y, int x)
 {
     (void)fixture_aim(&s, y, x, 0, false);
     sca_update(&s);
+}
+
+/* Update (y, xa), then (y, xb), in both engines: each time the rejection-free
+ * engine's update from where the last left off must leave what the
+ * sequential engine's did, and the next starts from there. */
+static void steps_both(int y, int xa, int xb)
+{
+    update_at(y, xa);
+    RF_CHECK(rf_same_as_s(y, xa));
+    RF_START_HERE();
+    update_at(y, xb);
+    RF_CHECK(rf_same_as_s(y, xb));
+    RF_START_HERE();
 }
 
 /* The PBC's span and particles (count 0: no PBC, its span unchecked). */
@@ -171,15 +178,15 @@ static const leave_row_t leave_rows[] = {
     {"...>>.....>", "...<<", 0, 10, 0, 11, {3, 4, 4}, {3, 4, 4}, 0},
 };
 
-UT_TEST(stepping_out_of_the_pbc_span_so_a_double_gap_opens_is_a_leaving_event)
-{
-    leave_case(&leave_rows[OUT_PAST_A_DOUBLE_GAP]);
-}
+/* A leaving-event test: its row of leave_rows, checked by leave_case. */
+#define LEAVE_TEST(name, row)              \
+    UT_TEST(name)                          \
+    {                                      \
+        leave_case(&leave_rows[row]);      \
+    }
 
-UT_TEST(stepping_within_one_empty_column_of_the_pbc_is_no_leaving_event)
-{
-    leave_case(&leave_rows[OUT_BY_ONE_COLUMN]);
-}
+LEAVE_TEST(stepping_out_of_the_pbc_span_so_a_double_gap_opens_is_a_leaving_event, OUT_PAST_A_DOUBLE_GAP)
+LEAVE_TEST(stepping_within_one_empty_column_of_the_pbc_is_no_leaving_event, OUT_BY_ONE_COLUMN)
 
 UT_TEST(stepping_out_one_column_then_a_second_is_one_leaving_event_on_the_second)
 {
@@ -196,40 +203,13 @@ UT_TEST(stepping_out_one_column_then_a_second_is_one_leaving_event_on_the_second
     RF_CHECK(rf_same_as_s(0, 6));
 }
 
-UT_TEST(leaving_with_the_smaller_part_of_a_split_cluster_is_a_leaving_event)
-{
-    leave_case(&leave_rows[WITH_THE_SMALLER_PART]);
-}
-
-UT_TEST(staying_with_the_larger_part_of_a_split_cluster_is_no_leaving_event)
-{
-    leave_case(&leave_rows[WITH_THE_LARGER_PART]);
-}
-
-UT_TEST(a_move_that_dissolves_the_only_cluster_is_a_leaving_event)
-{
-    leave_case(&leave_rows[DISSOLVING_THE_ONLY_CLUSTER]);
-}
-
-UT_TEST(a_particle_rejoining_the_pbc_is_no_leaving_event)
-{
-    leave_case(&leave_rows[REJOINING]);
-}
-
-UT_TEST(a_move_without_a_pbc_before_it_is_no_leaving_event)
-{
-    leave_case(&leave_rows[WITHOUT_A_PBC]);
-}
-
-UT_TEST(a_side_move_is_never_a_leaving_event)
-{
-    leave_case(&leave_rows[TO_THE_SIDE]);
-}
-
-UT_TEST(a_move_from_one_lone_cell_to_another_is_no_leaving_event)
-{
-    leave_case(&leave_rows[LONE_TO_LONE]);
-}
+LEAVE_TEST(leaving_with_the_smaller_part_of_a_split_cluster_is_a_leaving_event, WITH_THE_SMALLER_PART)
+LEAVE_TEST(staying_with_the_larger_part_of_a_split_cluster_is_no_leaving_event, WITH_THE_LARGER_PART)
+LEAVE_TEST(a_move_that_dissolves_the_only_cluster_is_a_leaving_event, DISSOLVING_THE_ONLY_CLUSTER)
+LEAVE_TEST(a_particle_rejoining_the_pbc_is_no_leaving_event, REJOINING)
+LEAVE_TEST(a_move_without_a_pbc_before_it_is_no_leaving_event, WITHOUT_A_PBC)
+LEAVE_TEST(a_side_move_is_never_a_leaving_event, TO_THE_SIDE)
+LEAVE_TEST(a_move_from_one_lone_cell_to_another_is_no_leaving_event, LONE_TO_LONE)
 
 UT_TEST(moves_and_flux_count_successful_moves_and_leftward_arrivals_at_x_0)
 {
@@ -237,21 +217,13 @@ UT_TEST(moves_and_flux_count_successful_moves_and_leftward_arrivals_at_x_0)
      * reverses, and walks right; a blocked or failed update counts nothing. */
     drawn(ONE, ONE, "..<", "");
     UT_RETURN_IF_FAILED();
-    update_at(0, 2);
-    RF_CHECK(rf_same_as_s(0, 2));
-    RF_START_HERE();
-    update_at(0, 1);
-    RF_CHECK(rf_same_as_s(0, 1));
-    RF_START_HERE();
+    steps_both(0, 2, 1);
+    UT_RETURN_IF_FAILED();
     UT_EQ(s.c.moves, 2);
     UT_EQ(s.c.flux_events, 1);
     UT_CHECK(lat_get(&s.lat, LAT_DIR, 0, 0));
-    update_at(0, 0);
-    RF_CHECK(rf_same_as_s(0, 0));
-    RF_START_HERE();
-    update_at(0, 1);
-    RF_CHECK(rf_same_as_s(0, 1));
-    RF_START_HERE();
+    steps_both(0, 0, 1);
+    UT_RETURN_IF_FAILED();
     UT_EQ(s.c.moves, 4);
     UT_EQ(s.c.flux_events, 1);
     update_at(1, 5); /* an empty cell */
