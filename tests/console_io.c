@@ -264,3 +264,35 @@ void cio_cmp_put(void *ctx, char c)
         m->bad = true;
     m->pos++;
 }
+
+void cio_small_params(sca_params_t *p)
+{
+    sca_params_default(p);
+    p->L = 16;
+    p->N = 6;
+    p->f = RNG_PROB_ONE / 10u + 1u; /* parse_prob("0.1") */
+    p->seed = 3;
+}
+
+static const char s_run_head[] UT_ROM_ATTR = "run\nOK running\n";
+static const char ref_what[] UT_ROM_ATTR = "the run's lines must be the reference run's";
+static const char ref_end_what[] UT_ROM_ATTR = "only OK done and the prompt may follow them";
+
+void cio_ref_start(cio_ref_t *r)
+{
+    r->m.pos = match(0, s_run_head);
+    r->m.bad = false;
+    r->mo.put = cio_cmp_put;
+    r->mo.ctx = &r->m;
+    cksum_init(&r->k, &r->mo);
+}
+
+bool cio_ref_whole(const cio_ref_t *r, const char *file, int line)
+{
+    if (r->m.bad) {
+        ut_fail(file, line, ref_what);
+        return false;
+    }
+    /* then "OK done\n> " */
+    return ut_eq_u64(file, line, ref_end_what, r->m.pos + 10u, cio_cap.total);
+}

@@ -11,6 +11,7 @@
 
 #include <stdbool.h>
 #include <stdint.h>
+#include "cksum.h"
 #include "console.h"
 #include "unit.h"
 
@@ -72,6 +73,24 @@ typedef struct {
 } cio_cmp_t;
 void cio_cmp_put(void *ctx, char c);
 
+/* The small SCA run the run tests type in, then set mcs 20 and every 5
+ * (CIO_SMALL_SCA), and the same parameters as a reference run starts from
+ * (cio_small_params). */
+#define CIO_SMALL_SCA "set L 16\rset N 6\rset f 0.1\rset seed 3\r"
+void cio_small_params(sca_params_t *p);
+
+/* The console's output after "run\nOK running\n", compared byte by byte
+ * with what a reference run prints to k.out (a checksum filter on the
+ * comparer): cio_ref_start before it prints, then REF_WHOLE(r): every byte
+ * the same, and nothing but "OK done\n> " after them. r must stay put. */
+typedef struct {
+    cio_cmp_t m;
+    aj_out_t mo;
+    cksum_t k;
+} cio_ref_t;
+void cio_ref_start(cio_ref_t *r);
+bool cio_ref_whole(const cio_ref_t *r, const char *file, int line);
+
 /* CONSOLE_ERR_REPLY(NAME), (NUMBER), (RANGE): "ERR 3 unknown parameter", ... */
 extern const char cio_e3[], cio_e4[], cio_e5[];
 
@@ -106,6 +125,11 @@ extern const char cio_e3[], cio_e4[], cio_e5[];
     do {                                                    \
         if (!cio_refused_run(err, cio_file_, __LINE__))     \
             return;                                         \
+    } while (0)
+#define REF_WHOLE(r)                                    \
+    do {                                                \
+        if (!cio_ref_whole(r, cio_file_, __LINE__))     \
+            return;                                     \
     } while (0)
 #define RUN_OUT()                         \
     do {                                  \

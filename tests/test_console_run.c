@@ -13,11 +13,28 @@ CIO_FILE();
 static void small_sca(void)
 {
     cio_boot();
-    cio_type(UT_ROM_STR("set L 16\rset N 6\rset f 0.1\rset seed 3\rset mcs 20\rset every 5\r"));
+    cio_type(UT_ROM_STR(CIO_SMALL_SCA "set mcs 20\rset every 5\r"));
     cio_clear();
 }
 
-static sca_t ref;
+/* What small_sca's run prints after its head, from engine `kind` on e, to
+ * out. The reference runs use the idle console's own engine: a second eng_t
+ * would not fit the 8 KiB of RAM the bluepill's emulator has. */
+static void small_reference(eng_t *e, eng_kind_t kind, const aj_out_t *out)
+{
+    sca_params_t p;
+    report_t r;
+    unsigned t;
+    cio_small_params(&p);
+    UT_EQ_INT(eng_init(e, kind, &p), AJ_OK);
+    report_start(&r, eng_sca(e));
+    for (t = 1; t <= 20u; t++) {
+        eng_mcs(e);
+        if (t % 5u == 0)
+            report_line(&r, eng_sca(e), out);
+    }
+    report_summary(eng_sca(e), out);
+}
 
 UT_TEST(run_streams_stats_lines_then_the_end_line_then_ok_done)
 {
@@ -33,69 +50,30 @@ UT_TEST(run_streams_stats_lines_then_the_end_line_then_ok_done)
 
 UT_TEST(text_lines_are_report_lines_with_a_checksum)
 {
-    static const char head[] = "run\nOK running\n";
-    cio_cmp_t m = {sizeof head - 1u, false};
-    aj_out_t mo = {cio_cmp_put, &m};
-    cksum_t k;
-    sca_params_t p;
-    report_t r;
-    unsigned t;
+    cio_ref_t ref;
     small_sca();
     cio_type(UT_ROM_STR("run\r"));
     RUN_OUT();
-    cksum_init(&k, &mo);
-    sca_params_default(&p);
-    p.L = 16;
-    p.N = 6;
-    p.f = RNG_PROB_ONE / 10u + 1u; /* parse_prob("0.1") */
-    p.seed = 3;
-    UT_EQ_INT(sca_init(&ref, &p), AJ_OK);
-    report_start(&r, &ref);
-    for (t = 1; t <= 20u; t++) {
-        sca_mcs(&ref);
-        if (t % 5u == 0)
-            report_line(&r, &ref, &k.out);
-    }
-    report_summary(&ref, &k.out);
-    UT_CHECK(!m.bad);
-    UT_EQ(m.pos + 10u, cio_cap.total); /* then "OK done\n> " */
+    cio_ref_start(&ref);
+    small_reference(&cio_con.run.sca.e, ENG_SEQUENTIAL, &ref.k.out);
+    UT_RETURN_IF_FAILED();
+    REF_WHOLE(&ref);
 }
 
 #ifndef ANTJAM_NO_RFREE
 UT_TEST(rejection_free_runs_print_the_lines_of_that_engine_with_a_checksum)
 {
-    static const char head[] = "run\nOK running\n";
-    cio_cmp_t m = {sizeof head - 1u, false};
-    aj_out_t mo = {cio_cmp_put, &m};
-    eng_t *e = &cio_con.run.sca.e;
-    cksum_t k;
-    sca_params_t p;
-    report_t r;
-    unsigned t;
+    cio_ref_t ref;
     small_sca();
     cio_type(UT_ROM_STR("set engine rejection-free\r"));
     cio_clear();
     cio_type(UT_ROM_STR("run\r"));
     RUN_OUT();
     UT_EQ_INT(cio_checked_lines(), 5);
-    /* The reference run uses the idle console's own engine: a second eng_t
-     * would not fit the 8 KiB of RAM the bluepill's emulator has. */
-    cksum_init(&k, &mo);
-    sca_params_default(&p);
-    p.L = 16;
-    p.N = 6;
-    p.f = RNG_PROB_ONE / 10u + 1u; /* parse_prob("0.1") */
-    p.seed = 3;
-    UT_EQ_INT(eng_init(e, ENG_REJECTION_FREE, &p), AJ_OK);
-    report_start(&r, eng_sca(e));
-    for (t = 1; t <= 20u; t++) {
-        eng_mcs(e);
-        if (t % 5u == 0)
-            report_line(&r, eng_sca(e), &k.out);
-    }
-    report_summary(eng_sca(e), &k.out);
-    UT_CHECK(!m.bad);
-    UT_EQ(m.pos + 10u, cio_cap.total); /* then "OK done\n> " */
+    cio_ref_start(&ref);
+    small_reference(&cio_con.run.sca.e, ENG_REJECTION_FREE, &ref.k.out);
+    UT_RETURN_IF_FAILED();
+    REF_WHOLE(&ref);
 }
 #endif
 
@@ -227,10 +205,7 @@ static lgv_t lref;
 
 UT_TEST(langevin_runs_print_the_lines_of_lgv_report_with_a_checksum)
 {
-    static const char head[] = "run\nOK running\n";
-    cio_cmp_t m = {sizeof head - 1u, false};
-    aj_out_t mo = {cio_cmp_put, &m};
-    cksum_t k;
+    cio_ref_t ref;
     lgv_params_t p;
     lgv_report_t r;
     unsigned n;
@@ -241,7 +216,7 @@ UT_TEST(langevin_runs_print_the_lines_of_lgv_report_with_a_checksum)
     cio_type(UT_ROM_STR("run\r"));
     RUN_OUT();
     UT_EQ_INT(cio_checked_lines(), 3);
-    cksum_init(&k, &mo);
+    cio_ref_start(&ref);
     lgv_params_default(&p);
     p.model.L = 20;
     p.model.N = FX_INT(6);
@@ -251,11 +226,10 @@ UT_TEST(langevin_runs_print_the_lines_of_lgv_report_with_a_checksum)
     lgv_report_start(&r, &lref);
     for (n = 0; n < 2u; n++) {
         lgv_run(&lref, 20);
-        lgv_report_line(&r, &lref, &k.out);
+        lgv_report_line(&r, &lref, &ref.k.out);
     }
-    lgv_report_summary(&lref, &k.out);
-    UT_CHECK(!m.bad);
-    UT_EQ(m.pos + 10u, cio_cap.total); /* then "OK done\n> " */
+    lgv_report_summary(&lref, &ref.k.out);
+    REF_WHOLE(&ref);
 }
 
 UT_TEST(langevin_csv_has_its_own_header_and_stop_works_between_steps)

@@ -127,8 +127,7 @@ UT_TEST(a_view_line_is_the_picture_a_space_and_the_text_line_without_v)
 static void small_view(void)
 {
     cio_boot();
-    cio_type(UT_ROM_STR("set L 16\rset N 6\rset f 0.1\rset seed 3\rset mcs 20\rset every 5\r"
-                        "set format view\r"));
+    cio_type(UT_ROM_STR(CIO_SMALL_SCA "set mcs 20\rset every 5\rset format view\r"));
     cio_clear();
 }
 
@@ -153,6 +152,24 @@ static void fnv_rom(const aj_out_t *o, const char *s)
         fmt_char(o, c);
 }
 
+/* ref started on p prints `lines` view lines to out, one every `every` MCS;
+ * false if sca_init refuses p. */
+static bool view_lines(const sca_params_t *p, unsigned every, unsigned lines, bool color,
+                       const aj_out_t *out)
+{
+    report_t r;
+    unsigned t;
+    if (sca_init(&ref, p) != AJ_OK)
+        return false;
+    report_start(&r, &ref);
+    for (t = 1; t <= every * lines; t++) {
+        sca_mcs(&ref);
+        if (t % every == 0)
+            statfmt_sca_view(&r, &ref, out, CONSOLE_VIEW_COLS, color);
+    }
+    return true;
+}
+
 /* The console's output from run\r on must be "run\nOK running\n", a view
  * line of ref every 5 MCS and the end line, each with its checksum, then "OK
  * done\n> ". */
@@ -162,23 +179,11 @@ static bool same_as_ref(bool color)
     aj_out_t ho = {fnv_put, &h};
     cksum_t k;
     sca_params_t p;
-    report_t r;
-    unsigned t;
     cksum_init(&k, &ho);
-    sca_params_default(&p);
-    p.L = 16;
-    p.N = 6;
-    p.f = RNG_PROB_ONE / 10u + 1u; /* parse_prob("0.1") */
-    p.seed = 3;
-    if (sca_init(&ref, &p) != AJ_OK)
-        return false;
+    cio_small_params(&p);
     fnv_rom(&ho, UT_ROM_STR("run\nOK running\n"));
-    report_start(&r, &ref);
-    for (t = 1; t <= 20u; t++) {
-        sca_mcs(&ref);
-        if (t % 5u == 0)
-            statfmt_sca_view(&r, &ref, &k.out, CONSOLE_VIEW_COLS, color);
-    }
+    if (!view_lines(&p, 5, 4, color, &k.out))
+        return false;
     report_summary(&ref, &k.out);
     fnv_rom(&ho, UT_ROM_STR("OK done\n> "));
     return h.n == cio_cap.total && h.hash == cio_cap.hash;
@@ -236,8 +241,6 @@ UT_TEST(demo_runs_its_parameters_in_view_format_until_stop)
     aj_out_t ho = {fnv_put, &h};
     cksum_t k;
     sca_params_t p;
-    report_t r;
-    unsigned t;
     cio_boot();
     cio_type(UT_ROM_STR("set f 0.3\rset Q 0.5\rset mcs 7\rset format csv\r"));
     cio_clear();
@@ -251,13 +254,7 @@ UT_TEST(demo_runs_its_parameters_in_view_format_until_stop)
     p.L = CONSOLE_DEMO_L;
     p.N = CONSOLE_DEMO_N;
     p.seed = CONSOLE_DEMO_SEED;
-    UT_EQ_INT(sca_init(&ref, &p), AJ_OK);
-    report_start(&r, &ref);
-    for (t = 1; t <= 2u * CONSOLE_DEMO_EVERY; t++) {
-        sca_mcs(&ref);
-        if (t % CONSOLE_DEMO_EVERY == 0)
-            statfmt_sca_view(&r, &ref, &k.out, CONSOLE_VIEW_COLS, false);
-    }
+    UT_CHECK(view_lines(&p, CONSOLE_DEMO_EVERY, 2, false, &k.out));
     UT_EQ(h.n, cio_cap.total);
     UT_EQ(h.hash, cio_cap.hash);
     UT_EQ_INT(cio_checked_lines(), 2);
