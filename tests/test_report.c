@@ -34,16 +34,10 @@ static bool text_is(const char *want)
 static void set_counts(sca_counts_t *c, uint64_t mcs, uint64_t moves, uint64_t flux,
                        uint64_t leaving, uint64_t n_sum, uint64_t s_sum)
 {
-    c->mcs = mcs;
-    c->moves = moves;
-    c->flux_events = flux;
-    c->leaving_events = leaving;
-    c->n_sum = n_sum;
-    c->s_sum = s_sum;
-#ifndef ANTJAM_NO_RECORD
-    c->cluster_sum = 0;
-    c->size_sum = 0;
-#endif
+    /* The fields not named (the cluster sums, where the build has them) 0. */
+    const sca_counts_t want = {.mcs = mcs, .moves = moves, .flux_events = flux,
+                               .leaving_events = leaving, .n_sum = n_sum, .s_sum = s_sum};
+    *c = want;
 }
 
 UT_TEST(stats_line_covers_the_mcs_since_the_previous_line)

@@ -28,11 +28,8 @@
 
 #define P(x) ((prob_t)((x) * 2147483648.0 + 0.5))
 
-typedef struct {
-    uint16_t L, N;
-    prob_t Q, q, f;
-    sca_init_t init;
-} cfg_t;
+/* A configuration: its parameters but the seed, which each run sets. */
+typedef sca_params_t cfg_t;
 
 #define MAX_CFG 256
 static cfg_t cfgs[MAX_CFG];
@@ -42,11 +39,7 @@ static void add(uint16_t L, uint16_t N, prob_t Q, prob_t q, prob_t f, sca_init_t
 {
     if (ncfg < MAX_CFG && N >= 1 && N < 2u * L) {
         cfg_t *c = &cfgs[ncfg++];
-        c->L = L;
-        c->N = N;
-        c->Q = Q;
-        c->q = q;
-        c->f = f;
+        fixture_params(c, L, N, Q, q, f, 0);
         c->init = init;
     }
 }
@@ -78,8 +71,8 @@ static void make_grid(void)
 
 static void params_of(sca_params_t *p, const cfg_t *c, uint64_t seed)
 {
-    fixture_params(p, c->L, c->N, c->Q, c->q, c->f, seed);
-    p->init = c->init;
+    *p = *c;
+    p->seed = seed;
 }
 
 static unsigned passed, failed;
