@@ -106,50 +106,71 @@ static int range_of(const char *line, uint64_t v[3])
 
 /* ---- ranges and lists ------------------------------------------------------ */
 
-UT_TEST(a_range_of_one_value_is_that_value_with_step_one)
+/* --rho's text gives AJ_OK and the range a .. b by step, in units of 1e-9. */
+static void range_gives(const char *line, uint64_t a, uint64_t b, uint64_t step)
 {
     uint64_t v[3];
-    UT_EQ_INT(range_of("--rho 0.075", v), AJ_OK);
-    UT_EQ(v[0], 75000000u);
-    UT_EQ(v[1], 75000000u);
-    UT_EQ(v[2], 1u);
+    UT_EQ_INT(range_of(line, v), AJ_OK);
+    UT_EQ(v[0], a);
+    UT_EQ(v[1], b);
+    UT_EQ(v[2], step);
+}
+
+/* A --rho text that is refused, and the message it is refused with. */
+typedef struct {
+    const char *line, *err;
+} range_no_t;
+
+/* Every row's text is refused as a usage error, with its message. */
+static void range_refused(const range_no_t *rows, unsigned n)
+{
+    uint64_t v[3];
+    unsigned i;
+    for (i = 0; i < n; i++) {
+        UT_EQ_INT(range_of(rows[i].line, v), CLI_EXIT_USAGE);
+        UT_EQ_STR(err_text, rows[i].err);
+    }
+}
+#define RANGE_REFUSED(rows) range_refused(rows, sizeof rows / sizeof rows[0])
+
+UT_TEST(a_range_of_one_value_is_that_value_with_step_one)
+{
+    range_gives("--rho 0.075", 75000000u, 75000000u, 1u);
 }
 
 UT_TEST(a_range_a_b_step_gives_its_parts_in_units_of_1e9)
 {
-    uint64_t v[3];
-    UT_EQ_INT(range_of("--rho 0.02:0.2:0.04", v), AJ_OK);
-    UT_EQ(v[0], 20000000u);
-    UT_EQ(v[1], 200000000u);
-    UT_EQ(v[2], 40000000u);
+    range_gives("--rho 0.02:0.2:0.04", 20000000u, 200000000u, 40000000u);
 }
 
 UT_TEST(a_range_that_is_not_a_or_a_b_step_is_refused_naming_the_flag)
 {
-    uint64_t v[3];
-    UT_EQ_INT(range_of("--rho 0.1:0.2", v), CLI_EXIT_USAGE);
-    UT_EQ_STR(err_text, "antjam t: --rho: give a or a:b:step (got '0.1:0.2')");
-    UT_EQ_INT(range_of("--rho 0.1:0.2:0.01:4", v), CLI_EXIT_USAGE);
-    UT_EQ_STR(err_text, "antjam t: --rho: give a or a:b:step (got '0.1:0.2:0.01:4')");
+    static const range_no_t rows[] = {
+        {"--rho 0.1:0.2", "antjam t: --rho: give a or a:b:step (got '0.1:0.2')"},
+        {"--rho 0.1:0.2:0.01:4", "antjam t: --rho: give a or a:b:step (got '0.1:0.2:0.01:4')"},
+    };
+    RANGE_REFUSED(rows);
 }
 
 UT_TEST(a_range_with_step_zero_or_b_below_a_is_refused)
 {
-    uint64_t v[3];
-    UT_EQ_INT(range_of("--rho 0.1:0.2:0", v), CLI_EXIT_USAGE);
-    UT_EQ_STR(err_text, "antjam t: --rho: the step must be above 0 (got '0')");
-    UT_EQ_INT(range_of("--rho 0.3:0.1:0.02", v), CLI_EXIT_USAGE);
-    UT_EQ_STR(err_text, "antjam t: --rho: the range is empty, b < a (got '0.3:0.1:0.02')");
+    static const range_no_t rows[] = {
+        {"--rho 0.1:0.2:0", "antjam t: --rho: the step must be above 0 (got '0')"},
+        {"--rho 0.3:0.1:0.02", "antjam t: --rho: the range is empty, b < a (got '0.3:0.1:0.02')"},
+    };
+    RANGE_REFUSED(rows);
 }
 
 UT_TEST(a_range_part_that_is_no_number_or_too_long_is_refused_before_any_rule)
 {
+    static const range_no_t rows[] = {
+        {"--rho 0.1:x:0", "antjam t: --rho: not a number (got 'x')"},
+        {"--rho 0.1:2:0.1", "antjam t: --rho: number out of range (got '2'; at most 1)"},
+    };
     char line[160];
     uint64_t v[3];
-    UT_EQ_INT(range_of("--rho 0.1:x:0", v), CLI_EXIT_USAGE);
-    UT_EQ_STR(err_text, "antjam t: --rho: not a number (got 'x')");
-    UT_EQ_INT(range_of("--rho 0.1:2:0.1", v), CLI_EXIT_USAGE);
-    UT_EQ_STR(err_text, "antjam t: --rho: number out of range (got '2'; at most 1)");
+    RANGE_REFUSED(rows);
+    UT_RETURN_IF_FAILED();
     /* 63 characters are a part; 64 are refused, not cut. */
     strcpy(line, "--rho 0.");
     memset(line + 8, '1', 61);
