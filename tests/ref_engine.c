@@ -16,18 +16,6 @@ static bool inside(const ref_t *r, int x)
     return x >= 0 && x < r->L;
 }
 
-static void zero_counts(sca_counts_t *c)
-{
-    c->mcs = 0;
-    c->moves = 0;
-    c->flux_events = 0;
-    c->leaving_events = 0;
-    c->n_sum = 0;
-    c->s_sum = 0;
-    c->cluster_sum = 0;
-    c->size_sum = 0;
-}
-
 /* A finished run of columns start .. last holding count particles: it is a
  * cluster when it holds more than one particle. A strictly larger count
  * replaces the PBC, so among equals the leftmost (found first) stays. */
@@ -52,12 +40,8 @@ void ref_scan(const ref_t *r, ref_scan_t *out)
 {
     int x, start = -1, last = -1;
     unsigned count = 0;
-    out->start = 0;
-    out->end = 0;
-    out->count = 0;
-    out->clusters = 0;
-    out->size_sum = 0;
-    out->second = 0;
+    static const ref_scan_t none; /* no PBC, no cluster */
+    *out = none;
     for (x = 0; x < r->L; x++) {
         unsigned here = (unsigned)r->occ[0][x] + r->occ[1][x];
         if (!here)
@@ -111,16 +95,10 @@ int ref_init(ref_t *r, const sca_params_t *p)
         return err;
     if (p->L > REF_MAX_L)
         return AJ_ERR_L;
-    r->p.L = p->L;
-    r->p.N = p->N;
-    r->p.Q = p->Q;
-    r->p.q = p->q;
-    r->p.f = p->f;
-    r->p.seed = p->seed;
-    r->p.init = p->init;
+    r->p = *p;
     r->L = p->L;
     r->t = 0;
-    zero_counts(&r->c);
+    sca_counts_zero(&r->c);
     for (y = 0; y < 2; y++)
         for (x = 0; x < REF_MAX_L; x++)
             r->occ[y][x] = r->dir[y][x] = r->phe[y][x] = 0;
