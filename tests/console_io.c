@@ -296,3 +296,11 @@ bool cio_ref_whole(const cio_ref_t *r, const char *file, int line)
     /* then "OK done\n> " */
     return ut_eq_u64(file, line, ref_end_what, r->m.pos + 10u, cio_cap.total);
 }
+
+static const char s_show[] UT_ROM_ATTR = "show\r";
+
+void cio_show(void)
+{
+    cio_clear();
+    cio_type(s_show);
+}

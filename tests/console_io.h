@@ -46,6 +46,8 @@ void cio_clear(void);
 void cio_type(const char *s);
 void cio_type_raw(const char *s);
 void cio_polls(unsigned n);
+/* The output cleared, then show typed: what show prints is all there is. */
+void cio_show(void);
 /* Poll until the run is over; false if it does not end. */
 bool cio_run_out(void);
 

@@ -185,8 +185,7 @@ UT_TEST(help_lists_every_command_then_ok)
 UT_TEST(show_lists_every_parameter_with_its_default)
 {
     cio_boot();
-    cio_clear();
-    cio_type(UT_ROM_STR("show\r"));
+    cio_show();
     HAS("show\nmodel=sca\nL=");
     HAS("\nrho=0.075\nf=0\nQ=0.95\nq=0.25\nseed=1\nmcs=10000\n"
                                 "every=100\ninit=random\nengine=sequential\nGamma=0.245\ndt=1\n"

@@ -23,8 +23,7 @@ UT_TEST(set_stores_each_parameter_as_show_then_shows_it)
     EXPECT("set format csv\r", "set format csv\nOK\n> ");
     EXPECT("set color on\r", "set color on\nOK\n> ");
     EXPECT("set L 10\r", "set L 10\nOK\n> ");
-    cio_clear();
-    cio_type(UT_ROM_STR("show\r"));
+    cio_show();
     HAS("\nL=10\nN=2\nrho=0.075\nf=0.3\nQ=0.5\nq=0.1\n"
                                 "seed=9999999999999999999\nmcs=10000000000\nevery=250\n"
                                 "init=pbc\nengine=sequential\nGamma=0.001\ndt=0.5\n"
@@ -37,8 +36,7 @@ UT_TEST(set_engine_takes_rejection_free_and_sequential_and_show_lists_it)
     cio_boot();
     EXPECT("set engine rejection-free\r", "set engine rejection-free\nOK\n> ");
     UT_EQ(cio_con.p.engine, ENG_REJECTION_FREE);
-    cio_clear();
-    cio_type(UT_ROM_STR("show\r"));
+    cio_show();
     HAS("\ninit=random\nengine=rejection-free\nGamma=0.245\n");
     EXPECT("set engine sequential\r", "set engine sequential\nOK\n> ");
     UT_EQ(cio_con.p.engine, ENG_SEQUENTIAL);
@@ -48,14 +46,12 @@ UT_TEST(a_console_without_the_rejection_free_engine_refuses_it_and_keeps_sequent
 {
     uint32_t before;
     cio_boot();
-    cio_clear();
-    cio_type(UT_ROM_STR("show\r"));
+    cio_show();
     HAS("\ninit=random\nengine=sequential\nGamma=0.245\n");
     before = cio_cap.hash;
     REFUSED("set engine rejection-free", cio_e5);
     UT_EQ(cio_con.p.engine, ENG_SEQUENTIAL);
-    cio_clear();
-    cio_type(UT_ROM_STR("show\r"));
+    cio_show();
     UT_EQ(cio_cap.hash, before);
     EXPECT("set engine sequential\r", "set engine sequential\nOK\n> ");
 }
@@ -73,8 +69,7 @@ UT_TEST(rho_sets_n_from_l_and_n_follows_l_until_n_is_set)
     EXPECT("set N 7\r", "set N 7\nOK\n> ");
     EXPECT("set L 30\r", "set L 30\nOK\n> ");
     UT_EQ(cio_con.p.N, 7);
-    cio_clear();
-    cio_type(UT_ROM_STR("show\r"));
+    cio_show();
     HAS("\nL=30\nN=7\nrho=0.116667\n");
 }
 
@@ -144,13 +139,11 @@ UT_TEST(a_set_of_l_or_rho_that_would_leave_n_outside_1_to_2l_minus_1_gets_err_8)
     uint32_t before;
     cio_boot();
     cio_type(UT_ROM_STR("set L 40\rset N 60\r"));
-    cio_clear();
-    cio_type(UT_ROM_STR("show\r"));
+    cio_show();
     before = cio_cap.hash;
     REFUSED_WHY("set L 10", AJ_ERR_N); /* N = 60 stays: 2L - 1 = 19 */
     REFUSED_WHY("set L 30", AJ_ERR_N); /* 59 */
-    cio_clear();
-    cio_type(UT_ROM_STR("show\r"));
+    cio_show();
     UT_EQ(cio_con.p.L, 40u);
     UT_EQ(cio_con.p.N, 60u);
     UT_EQ(cio_cap.hash, before);
@@ -170,8 +163,7 @@ UT_TEST(a_set_of_l_or_rho_that_would_leave_n_outside_1_to_2l_minus_1_gets_err_8)
     REFUSED_WHY("set L 2", AJ_ERR_N);
     UT_EQ(cio_con.p.L, 50u);
     EXPECT("set L 4\r", "set L 4\nOK\n> "); /* round(0.6) = 1 */
-    cio_clear();
-    cio_type(UT_ROM_STR("show\r"));
+    cio_show();
     HAS("\nL=4\nN=1\nrho=0.075\n");
 }
 
@@ -188,15 +180,13 @@ UT_TEST(a_refused_set_changes_nothing)
 {
     uint32_t before;
     cio_boot();
-    cio_clear();
-    cio_type(UT_ROM_STR("show\r"));
+    cio_show();
     before = cio_cap.hash;
     cio_type(UT_ROM_STR("set f -0.1\rset f abc\rset L 1\rset L 0x10\rset N 0\rset rho 1\r"
                     "set every 0\rset seed 1e19\rset Gamma 0\rset dt 0\rset model x\r"
                     "set init x\rset format x\rset foo 1\rset mcs -1\rset Q 2\rset q nan\r"
                     "set engine x\rset engine sequentia\rset color x\rset color\r"));
-    cio_clear();
-    cio_type(UT_ROM_STR("show\r"));
+    cio_show();
     UT_EQ(cio_cap.hash, before);
 }
 
@@ -204,15 +194,13 @@ UT_TEST(reset_brings_every_parameter_back_to_its_default)
 {
     uint32_t before;
     cio_boot();
-    cio_clear();
-    cio_type(UT_ROM_STR("show\r"));
+    cio_show();
     before = cio_cap.hash;
     cio_type(UT_ROM_STR("set f 0.3\rset L 20\rset N 3\rset format view\rset seed 5\rset dt 2\r"
                         "set color on\r"
                         "set engine rejection-free\r")); /* refused where not built */
     EXPECT("reset\r", "reset\nOK\n> ");
-    cio_clear();
-    cio_type(UT_ROM_STR("show\r"));
+    cio_show();
     UT_EQ(cio_cap.hash, before);
 }
 

@@ -265,8 +265,7 @@ UT_TEST(demo_runs_its_parameters_in_view_format_until_stop)
     cio_type_raw(UT_ROM_STR("stop\r"));
     HAS("stop\nend mcs=132 J=");
     ENDS("\nOK stopped\n> ");
-    cio_clear();
-    cio_type(UT_ROM_STR("show\r"));
+    cio_show();
     HAS("\nL=64\nN=25\nrho=0.195\nf=0\nQ=0.95\nq=0.25\nseed=202\nmcs=0\nevery=16\n");
     HAS("\nformat=view\ncolor=off\nOK\n");
 }
