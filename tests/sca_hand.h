@@ -84,8 +84,44 @@ static inline rng_t aim(int y, int x, prob_t p, bool outcome)
     return fixture_aim(&hand_s, y, x, p, outcome);
 }
 
+/* Make the next update pick (y, x) (aim), then do it: returns the stream
+ * as it was just after the pick. */
+static inline rng_t update_at(int y, int x, prob_t p, bool outcome)
+{
+    rng_t after_pick = aim(y, x, p, outcome);
+    sca_update(&hand_s);
+    return after_pick;
+}
+
 /* Occupancy and pheromone bit for bit, directions where particles are. */
 #define same_lattice steer_same_lattice
+
+/* The next update picks (y, x) and its draw of p right after the pick comes
+ * out as outcome (aim): it must leave `want` and have used that one draw. */
+#define HAND_ONE_DRAW(y, x, p, outcome)                                   \
+    do {                                                                  \
+        rng_t after_draw_ = aim(y, x, p, outcome);                        \
+        (void)rng_next(&after_draw_);                                     \
+        sca_update(&hand_s);                                              \
+        UT_CHECK(same_lattice(&hand_s.lat, &hand_want));                  \
+        UT_CHECK(fixture_same_rng(&hand_s.rng, &after_draw_));            \
+    } while (0)
+
+/* The update of (y, x) left `want`, and so does the rejection-free
+ * engine's, with `moves` moves and `flux` flux events (rf_update_gives). */
+#define HAND_GIVES(y, x, moves, flux)                          \
+    do {                                                       \
+        UT_CHECK(same_lattice(&hand_s.lat, &hand_want));       \
+        RF_CHECK(rf_update_gives(y, x, moves, flux));          \
+    } while (0)
+
+/* The update of (y, x) left the lattice as built (`want`), and the
+ * rejection-free engine's update of that cell changes nothing. */
+#define HAND_UNCHANGED(y, x)                                \
+    do {                                                    \
+        UT_CHECK(same_lattice(&hand_s.lat, &hand_want));    \
+        RF_CHECK(rf_update_changes_nothing(y, x));          \
+    } while (0)
 
 /* In `want`: the particle at (y, x) goes to (ty, tx) with final direction d
  * and deposits pheromone there. */

@@ -14,8 +14,7 @@ UT_TEST(a_move_deposits_pheromone_on_the_target_and_f_0_keeps_the_source_s)
     place(0, 3, 1);
     pheromone(0, 3);
     built();
-    aim(0, 3, 0, false);
-    sca_update(&hand_s);
+    (void)update_at(0, 3, 0, false);
     UT_CHECK(lat_get(&hand_s.lat, LAT_PHE, 0, 4));
     UT_CHECK(lat_get(&hand_s.lat, LAT_PHE, 0, 3)); /* f = 0: it never evaporates */
     want_move(0, 3, 0, 4, 1);
@@ -27,8 +26,7 @@ UT_TEST(a_move_deposits_pheromone_on_the_target_and_f_0_keeps_the_source_s)
     built();
     sca_update(&hand_s);
     want_move(0, 4, 0, 5, 1);
-    UT_CHECK(same_lattice(&hand_s.lat, &hand_want));
-    RF_CHECK(rf_update_gives(0, 4, 1, 0));
+    HAND_GIVES(0, 4, 1, 0);
 }
 
 UT_TEST(with_f_1_the_vacated_picked_cell_loses_its_pheromone)
@@ -39,12 +37,10 @@ UT_TEST(with_f_1_the_vacated_picked_cell_loses_its_pheromone)
     pheromone(0, 3);
     pheromone(1, 6); /* not picked: untouched */
     built();
-    aim(0, 3, 0, false);
-    sca_update(&hand_s);
+    (void)update_at(0, 3, 0, false);
     want_move(0, 3, 0, 4, 1);
     lat_clr(&hand_want, LAT_PHE, 0, 3);
-    UT_CHECK(same_lattice(&hand_s.lat, &hand_want));
-    RF_CHECK(rf_update_gives(0, 3, 1, 0));
+    HAND_GIVES(0, 3, 1, 0);
 }
 
 UT_TEST(evaporation_acts_on_a_picked_empty_cell)
@@ -56,8 +52,7 @@ UT_TEST(evaporation_acts_on_a_picked_empty_cell)
     pheromone(1, 2);
     pheromone(1, 3);
     built();
-    after_pick = aim(1, 2, 0, false);
-    sca_update(&hand_s);
+    after_pick = update_at(1, 2, 0, false);
     lat_clr(&hand_want, LAT_PHE, 1, 2);
     UT_CHECK(same_lattice(&hand_s.lat, &hand_want));
     UT_CHECK(fixture_same_rng(&hand_s.rng, &after_pick));
@@ -67,17 +62,9 @@ UT_TEST(evaporation_acts_on_a_picked_empty_cell)
     UT_RETURN_IF_FAILED();
     pheromone(1, 2);
     built();
-    after_pick = aim(1, 2, HALF, false);
-    (void)rng_next(&after_pick);
-    sca_update(&hand_s);
-    UT_CHECK(same_lattice(&hand_s.lat, &hand_want));
-    UT_CHECK(fixture_same_rng(&hand_s.rng, &after_pick));
-    after_pick = aim(1, 2, HALF, true);
-    (void)rng_next(&after_pick);
-    sca_update(&hand_s);
+    HAND_ONE_DRAW(1, 2, HALF, false);
     lat_clr(&hand_want, LAT_PHE, 1, 2);
-    UT_CHECK(same_lattice(&hand_s.lat, &hand_want));
-    UT_CHECK(fixture_same_rng(&hand_s.rng, &after_pick));
+    HAND_ONE_DRAW(1, 2, HALF, true);
     RF_CHECK(rf_update_gives(1, 2, 0, 0));
 }
 
@@ -88,8 +75,7 @@ UT_TEST(no_evaporation_draw_is_made_for_a_picked_cell_without_pheromone)
     UT_RETURN_IF_FAILED();
     pheromone(0, 2);
     built();
-    after_pick = aim(0, 3, 0, false);
-    sca_update(&hand_s);
+    after_pick = update_at(0, 3, 0, false);
     UT_CHECK(same_lattice(&hand_s.lat, &hand_want));
     UT_CHECK(fixture_same_rng(&hand_s.rng, &after_pick));
     RF_CHECK(rf_update_changes_nothing(0, 3));
@@ -104,10 +90,8 @@ UT_TEST(pheromone_under_a_particle_that_stays_does_not_evaporate)
     place(0, 3, 1);
     pheromone(0, 3);
     built();
-    aim(0, 3, 0, false);
-    sca_update(&hand_s);
-    UT_CHECK(same_lattice(&hand_s.lat, &hand_want));
-    RF_CHECK(rf_update_changes_nothing(0, 3));
+    (void)update_at(0, 3, 0, false);
+    HAND_UNCHANGED(0, 3);
     /* ... and blocked (all five candidates occupied), too. */
     setup(RL, ONE, ONE, ONE);
     UT_RETURN_IF_FAILED();
@@ -119,10 +103,8 @@ UT_TEST(pheromone_under_a_particle_that_stays_does_not_evaporate)
     place(1, 2, 1);
     place(0, 2, 1);
     built();
-    aim(0, 3, 0, false);
-    sca_update(&hand_s);
-    UT_CHECK(same_lattice(&hand_s.lat, &hand_want));
-    RF_CHECK(rf_update_changes_nothing(0, 3));
+    (void)update_at(0, 3, 0, false);
+    HAND_UNCHANGED(0, 3);
 }
 
 static const ut_case_t cases[] = {

@@ -45,8 +45,7 @@ static void priority_case(unsigned k)
                 place(cy, cx, (int)j % 2 ? 1 : -1);
             }
             built();
-            after_pick = aim(y, x, 0, false);
-            sca_update(&hand_s);
+            after_pick = update_at(y, x, 0, false);
             if (k < 5) {
                 candidate(k, y, x, d, &cy, &cx);
                 want_move(y, x, cy, cx, d);
@@ -100,8 +99,7 @@ UT_TEST(fully_blocked_particle_stays_and_nothing_is_drawn_after_the_pick)
         pheromone(cy, cx);
     }
     built();
-    after_pick = aim(0, 3, 0, false);
-    sca_update(&hand_s);
+    after_pick = update_at(0, 3, 0, false);
     UT_CHECK(same_lattice(&hand_s.lat, &hand_want));
     UT_CHECK(fixture_same_rng(&hand_s.rng, &after_pick));
     UT_EQ(hand_s.c.moves, 0);
@@ -118,8 +116,7 @@ UT_TEST(the_target_is_the_first_free_candidate_even_if_a_later_one_has_pheromone
     place(0, 3, 1);
     pheromone(1, 4);
     built();
-    aim(0, 3, 0, false);
-    sca_update(&hand_s);
+    (void)update_at(0, 3, 0, false);
     UT_CHECK(same_lattice(&hand_s.lat, &hand_want));
     UT_EQ(hand_s.c.moves, 0);
     RF_CHECK(rf_update_changes_nothing(0, 3));
@@ -143,8 +140,7 @@ UT_TEST(the_move_chance_is_the_target_s_even_when_a_later_free_candidate_differs
         else
             pheromone(1, 3);
         built();
-        aim(0, 3, 0, false);
-        sca_update(&hand_s);
+        (void)update_at(0, 3, 0, false);
         want_move(0, 3, 1, 3, 1);
         UT_CHECK(same_lattice(&hand_s.lat, &hand_want));
         UT_EQ(hand_s.c.moves, 1);
@@ -159,14 +155,11 @@ UT_TEST(move_probability_is_Q_onto_pheromone_and_q_onto_a_bare_cell)
     UT_RETURN_IF_FAILED();
     place(0, 3, 1);
     built();
-    aim(0, 3, 0, false);
-    sca_update(&hand_s);
-    UT_CHECK(same_lattice(&hand_s.lat, &hand_want));
-    RF_CHECK(rf_update_changes_nothing(0, 3));
+    (void)update_at(0, 3, 0, false);
+    HAND_UNCHANGED(0, 3);
     pheromone(0, 4);
     built();
-    aim(0, 3, 0, false);
-    sca_update(&hand_s);
+    (void)update_at(0, 3, 0, false);
     want_move(0, 3, 0, 4, 1);
     UT_CHECK(same_lattice(&hand_s.lat, &hand_want));
     UT_EQ(hand_s.c.moves, 1);
@@ -178,42 +171,29 @@ UT_TEST(move_probability_is_Q_onto_pheromone_and_q_onto_a_bare_cell)
     place(0, 3, 1);
     pheromone(0, 4);
     built();
-    aim(0, 3, 0, false);
-    sca_update(&hand_s);
-    UT_CHECK(same_lattice(&hand_s.lat, &hand_want));
-    RF_CHECK(rf_update_changes_nothing(0, 3));
+    (void)update_at(0, 3, 0, false);
+    HAND_UNCHANGED(0, 3);
     lat_clr(&hand_s.lat, LAT_PHE, 0, 4);
     built();
-    aim(0, 3, 0, false);
-    sca_update(&hand_s);
+    (void)update_at(0, 3, 0, false);
     want_move(0, 3, 0, 4, 1);
-    UT_CHECK(same_lattice(&hand_s.lat, &hand_want));
-    RF_CHECK(rf_update_gives(0, 3, 1, 0));
+    HAND_GIVES(0, 3, 1, 0);
 }
 
 UT_TEST(a_failed_move_draw_changes_nothing_and_costs_one_draw)
 {
-    rng_t after_pick;
     setup(RL, HALF, HALF, ONE);
     UT_RETURN_IF_FAILED();
     place(1, 5, -1);
     pheromone(1, 5); /* stays under the particle: it did not leave */
     built();
-    after_pick = aim(1, 5, HALF, false);
-    (void)rng_next(&after_pick);
-    sca_update(&hand_s);
-    UT_CHECK(same_lattice(&hand_s.lat, &hand_want));
-    UT_CHECK(fixture_same_rng(&hand_s.rng, &after_pick));
+    HAND_ONE_DRAW(1, 5, HALF, false);
     UT_EQ(hand_s.c.moves, 0);
     /* The same draw coming out true moves it. */
     built();
-    after_pick = aim(1, 5, HALF, true);
-    (void)rng_next(&after_pick);
-    sca_update(&hand_s);
     want_move(1, 5, 1, 4, -1);
     lat_clr(&hand_want, LAT_PHE, 1, 5); /* f = 1 at the vacated picked cell */
-    UT_CHECK(same_lattice(&hand_s.lat, &hand_want));
-    UT_CHECK(fixture_same_rng(&hand_s.rng, &after_pick));
+    HAND_ONE_DRAW(1, 5, HALF, true);
 }
 
 /* One certain move (Q = q = 1, f = 0) of the particle at (y, x) with
@@ -235,8 +215,7 @@ static void certain_move(int y, int x, int d, unsigned blocked, int bd, int ty, 
             place(cy, cx, bd);
     }
     built();
-    aim(y, x, 0, false);
-    sca_update(&hand_s);
+    (void)update_at(y, x, 0, false);
     want_move(y, x, ty, tx, td);
     UT_CHECK(same_lattice(&hand_s.lat, &hand_want));
     UT_EQ(hand_s.c.moves, 1);
