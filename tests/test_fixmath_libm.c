@@ -17,6 +17,7 @@
 #include "unit.h"
 
 #define POINTS 200000u
+#define Q57 1.44115188075855872e17L /* 2^57: a Q57 value's 1 */
 
 /* The bounds, or a double's resolution when long double has no more. */
 #if LDBL_MANT_DIG >= 64
@@ -63,86 +64,99 @@ static bool within(const char *what, long double err, long double bound)
     return false;
 }
 
-UT_TEST(n_to_the_minus_1_85_is_within_1e_16_relative_of_libm_over_1e_minus_3_to_1e4)
+/* The largest error over POINTS points drawn from a stream seeded with seed,
+ * err giving a point's error from the stream (a NaN is passed over, as a
+ * comparison with it is false). The same seed gives the same points. */
+static long double worst_of(uint64_t seed, long double (*err)(rng_t *r))
 {
-    const int64_t y = FX_Q57(-37, 20);
-    const long double ye = (long double)y / 1.44115188075855872e17L; /* y / 2^57, exact */
     long double worst = 0;
     rng_t r;
     unsigned i;
-    rng_seed(&r, 21);
-    for (i = 0; i < POINTS; i++) {
-        long double x, err;
-        int e;
-        uint64_t m = fx_pow_m(model_range(&r, &x), y, &e);
-        err = fabsl(from_m(m, e) / powl(x, ye) - 1);
-        if (err > worst)
-            worst = err;
-    }
-    UT_CHECK(within("n^-1.85", worst, 1e-16L));
+    rng_seed(&r, seed);
+    for (i = 0; i < POINTS; i++)
+        worst = fmaxl(worst, err(&r));
+    return worst;
+}
+
+/* The Q57 exponent -1.85, and it as a long double (y / 2^57, exact). */
+static const int64_t pow_y = FX_Q57(-37, 20);
+#define POW_Y ((long double)pow_y / Q57)
+
+static long double pow_err(rng_t *r)
+{
+    long double x;
+    int e;
+    uint64_t m = fx_pow_m(model_range(r, &x), pow_y, &e);
+    return fabsl(from_m(m, e) / powl(x, POW_Y) - 1);
+}
+
+static long double log2_err(rng_t *r)
+{
+    long double x;
+    uint64_t q = model_range(r, &x);
+    return fabsl((long double)fx_log2_q57(q) / Q57 - log2l(x));
+}
+
+static long double ln_err(rng_t *r)
+{
+    long double x;
+    uint64_t q = model_range(r, &x);
+    return fabsl((long double)fx_ln_q57(q) / Q57 - logl(x));
+}
+
+/* A Q57 exponent uniform in [-40, 40]. */
+static int64_t exponent(rng_t *r)
+{
+    return (int64_t)((uniform(r) * 80 - 40) * Q57);
+}
+
+static long double exp2_err(rng_t *r)
+{
+    int64_t y = exponent(r);
+    int e;
+    uint64_t m = fx_exp2_m(y, &e);
+    return fabsl(from_m(m, e) / exp2l((long double)y / Q57) - 1);
+}
+
+static long double exp_err(rng_t *r)
+{
+    int64_t y = exponent(r);
+    int e;
+    uint64_t m = fx_exp_m(y, &e);
+    return fabsl(from_m(m, e) / expl((long double)y / Q57) - 1);
+}
+
+static long double sqrt_err(rng_t *r)
+{
+    long double x;
+    uint64_t q = model_range(r, &x);
+    return fabsl((long double)fx_sqrt((fx_t)q) / 4294967296.0L / sqrtl(x) - 1);
+}
+
+UT_TEST(n_to_the_minus_1_85_is_within_1e_16_relative_of_libm_over_1e_minus_3_to_1e4)
+{
+    UT_CHECK(within("n^-1.85", worst_of(21, pow_err), 1e-16L));
     /* The Q57 exponent is -1.85 to 1.4e-18. */
-    UT_CHECK(fabsl(ye + 1.85L) < 2e-18L + FLOOR_ERR);
+    UT_CHECK(fabsl(POW_Y + 1.85L) < 2e-18L + FLOOR_ERR);
 }
 
 UT_TEST(log2_and_ln_are_within_2e_17_of_libm_over_1e_minus_3_to_1e4)
 {
-    long double worst = 0, worst_ln = 0;
-    rng_t r;
-    unsigned i;
-    rng_seed(&r, 22);
-    for (i = 0; i < POINTS; i++) {
-        long double x;
-        uint64_t q = model_range(&r, &x);
-        long double e2 = fabsl((long double)fx_log2_q57(q) / 1.44115188075855872e17L - log2l(x));
-        long double el = fabsl((long double)fx_ln_q57(q) / 1.44115188075855872e17L - logl(x));
-        if (e2 > worst)
-            worst = e2;
-        if (el > worst_ln)
-            worst_ln = el;
-    }
-    UT_CHECK(within("log2", worst, 2e-17L));
-    UT_CHECK(within("ln", worst_ln, 2e-17L));
+    UT_CHECK(within("log2", worst_of(22, log2_err), 2e-17L));
+    UT_CHECK(within("ln", worst_of(22, ln_err), 2e-17L));
 }
 
 UT_TEST(exp2_and_exp_are_within_1e_17_relative_of_libm_for_exponents_within_40)
 {
-    long double worst = 0, worst_e = 0;
-    rng_t r;
-    unsigned i;
-    rng_seed(&r, 23);
-    for (i = 0; i < POINTS; i++) {
-        int64_t y = (int64_t)((uniform(&r) * 80 - 40) * 1.44115188075855872e17L);
-        long double ye = (long double)y / 1.44115188075855872e17L;
-        int e;
-        uint64_t m = fx_exp2_m(y, &e);
-        long double err = fabsl(from_m(m, e) / exp2l(ye) - 1);
-        if (err > worst)
-            worst = err;
-        m = fx_exp_m(y, &e);
-        err = fabsl(from_m(m, e) / expl(ye) - 1);
-        if (err > worst_e)
-            worst_e = err;
-    }
-    UT_CHECK(within("exp2", worst, 1e-17L));
+    UT_CHECK(within("exp2", worst_of(23, exp2_err), 1e-17L));
     /* exp rounds y log2(e) to Q57 first: 2^-58 * |y| log2(e) ln 2 more. */
-    UT_CHECK(within("exp", worst_e, 1e-17L + 40 * 3.5e-18L));
+    UT_CHECK(within("exp", worst_of(23, exp_err), 1e-17L + 40 * 3.5e-18L));
 }
 
 UT_TEST(sqrt_is_within_4e_9_relative_of_libm_over_1e_minus_3_to_1e4)
 {
-    long double worst = 0;
-    rng_t r;
-    unsigned i;
-    rng_seed(&r, 24);
-    for (i = 0; i < POINTS; i++) {
-        long double x;
-        uint64_t q = model_range(&r, &x);
-        long double err = fabsl((long double)fx_sqrt((fx_t)q) / 4294967296.0L / sqrtl(x) - 1);
-        if (err > worst)
-            worst = err;
-    }
     /* Correct rounding to 2^-33 of sqrt(0.001) = 0.0316 is 3.7e-9. */
-    UT_CHECK(within("sqrt", worst, 3.7e-9L));
+    UT_CHECK(within("sqrt", worst_of(24, sqrt_err), 3.7e-9L));
 }
 
 UT_TEST(the_native_primitives_equal_the_portable_ones_on_a_million_random_operands)
