@@ -92,6 +92,15 @@ static bool all_clear(const lat_t *l)
     return true;
 }
 
+/* lat cleared on TL cells, then every bit of lane y of plane p set. */
+static void filled(int p, int y)
+{
+    int x;
+    lat_clear(&lat, TL);
+    for (x = 0; x < TL; x++)
+        lat_set(&lat, p, y, x);
+}
+
 UT_TEST(clear_empties_every_plane_and_sets_L)
 {
     int p, y, i;
@@ -132,9 +141,7 @@ UT_TEST(set_and_clr_touch_exactly_one_bit_at_word_boundaries)
 UT_TEST(clr_leaves_the_neighbouring_bits_of_a_full_word)
 {
     int x;
-    lat_clear(&lat, TL);
-    for (x = 0; x < TL; x++)
-        lat_set(&lat, LAT_PHE, 1, x);
+    filled(LAT_PHE, 1);
     lat_clr(&lat, LAT_PHE, 1, LAT_WBITS - 1);
     for (x = 0; x < TL; x++)
         UT_EQ(lat_get(&lat, LAT_PHE, 1, x), x != LAT_WBITS - 1);
@@ -143,23 +150,30 @@ UT_TEST(clr_leaves_the_neighbouring_bits_of_a_full_word)
 
 UT_TEST(column_state_is_empty_right_left_or_both)
 {
+    /* Column 3, one bit set or cleared at a time, and its state after each. */
+    static const struct {
+        bool set;
+        uint8_t plane, y, want;
+    } steps[] = {
+        {true, LAT_DIR, 0, LAT_COL_EMPTY}, /* a direction bit on an empty cell means nothing */
+        {true, LAT_OCC, 0, LAT_COL_RIGHT},
+        {true, LAT_OCC, 1, LAT_COL_BOTH},
+        {true, LAT_DIR, 1, LAT_COL_RIGHT},
+        {false, LAT_DIR, 0, LAT_COL_BOTH},
+        {false, LAT_DIR, 1, LAT_COL_LEFT},
+        {false, LAT_OCC, 0, LAT_COL_LEFT},
+        {false, LAT_OCC, 1, LAT_COL_EMPTY},
+    };
+    unsigned k;
     lat_clear(&lat, TL);
     UT_EQ(lat_column(&lat, 3), LAT_COL_EMPTY);
-    lat_set(&lat, LAT_DIR, 0, 3); /* a direction bit on an empty cell means nothing */
-    UT_EQ(lat_column(&lat, 3), LAT_COL_EMPTY);
-    lat_set(&lat, LAT_OCC, 0, 3);
-    UT_EQ(lat_column(&lat, 3), LAT_COL_RIGHT);
-    lat_set(&lat, LAT_OCC, 1, 3);
-    UT_EQ(lat_column(&lat, 3), LAT_COL_BOTH);
-    lat_set(&lat, LAT_DIR, 1, 3);
-    UT_EQ(lat_column(&lat, 3), LAT_COL_RIGHT);
-    lat_clr(&lat, LAT_DIR, 0, 3);
-    lat_clr(&lat, LAT_DIR, 1, 3);
-    UT_EQ(lat_column(&lat, 3), LAT_COL_LEFT);
-    lat_clr(&lat, LAT_OCC, 0, 3);
-    UT_EQ(lat_column(&lat, 3), LAT_COL_LEFT);
-    lat_clr(&lat, LAT_OCC, 1, 3);
-    UT_EQ(lat_column(&lat, 3), LAT_COL_EMPTY);
+    for (k = 0; k < sizeof steps / sizeof steps[0]; k++) {
+        if (steps[k].set)
+            lat_set(&lat, steps[k].plane, steps[k].y, 3);
+        else
+            lat_clr(&lat, steps[k].plane, steps[k].y, 3);
+        UT_EQ(lat_column(&lat, 3), steps[k].want);
+    }
 }
 
 UT_TEST(next_occ_finds_particles_on_either_side_of_a_word_boundary)
@@ -198,10 +212,7 @@ UT_TEST(gap2_scans_treat_columns_outside_the_lattice_as_empty)
 
 UT_TEST(gap2_scans_find_a_gap_straddling_a_word_boundary)
 {
-    int x;
-    lat_clear(&lat, TL);
-    for (x = 0; x < TL; x++)
-        lat_set(&lat, LAT_OCC, 0, x);
+    filled(LAT_OCC, 0);
     /* Columns W-1 and W are the only gap of two. */
     lat_clr(&lat, LAT_OCC, 0, LAT_WBITS - 1);
     lat_clr(&lat, LAT_OCC, 0, LAT_WBITS);
@@ -220,12 +231,9 @@ UT_TEST(gap2_scans_find_a_gap_straddling_a_word_boundary)
 UT_TEST(count_adds_both_lanes_across_words)
 {
     int x;
-    lat_clear(&lat, TL);
-    for (x = 0; x < TL; x++) {
-        lat_set(&lat, LAT_OCC, 0, x);
-        if (x % 3 == 0)
-            lat_set(&lat, LAT_OCC, 1, x);
-    }
+    filled(LAT_OCC, 0);
+    for (x = 0; x < TL; x += 3)
+        lat_set(&lat, LAT_OCC, 1, x);
     UT_EQ(lat_count(&lat, 0, 0), 2);
     UT_EQ(lat_count(&lat, LAT_WBITS - 1, LAT_WBITS), bf_count(&lat, LAT_WBITS - 1, LAT_WBITS));
     UT_EQ(lat_count(&lat, 0, TL - 1), bf_count(&lat, 0, TL - 1));
