@@ -1,6 +1,7 @@
 /* fixture.h - what the SCA's tests set up: parameters (the paper's defaults
- * with the values a test names), and an engine on an empty lattice that a
- * test fills by hand and steers cell by cell (tests/fixture.c).
+ * with the values a test names; the reduced model's too), and an engine on
+ * an empty lattice that a test fills by hand and steers cell by cell
+ * (tests/fixture.c).
  *
  * A hand-made lattice: fixture_empty starts the sequential engine on lanes
  * of L cells with nothing on them (N = 1 only satisfies the validation), the
@@ -13,6 +14,7 @@
 #define FIXTURE_H
 
 #include <stdbool.h>
+#include "reduced.h"
 #include "rfree.h"
 #include "sca.h"
 
@@ -33,6 +35,18 @@ static inline void fixture_params(sca_params_t *p, uint16_t L, uint16_t N, prob_
     p->q = q;
     p->f = f;
     p->seed = seed;
+}
+
+/* m started on the reduced model's defaults with L, N and f (the tests
+ * give values reduced_init takes). */
+static inline void fixture_reduced(reduced_model_t *m, uint32_t L, fx_t N, prob_t f)
+{
+    reduced_params_t p;
+    reduced_params_default(&p);
+    p.L = L;
+    p.N = N;
+    p.f = f;
+    (void)reduced_init(m, &p);
 }
 
 /* s started on L (2 .. ANTJAM_MAX_L) cells per lane, Q, q, f and seed, with

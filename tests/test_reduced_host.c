@@ -9,12 +9,13 @@
  * of 0.95 to 2^-31.
  */
 #include <math.h>
+#include "fixture.h"
 #include "reduced.h"
 #include "unit.h"
 
 #define Q32 4294967296.0L
 
-static const prob_t fs[4] = {0, 21474836u, 644245094u, RNG_PROB_ONE}; /* 0, 0.01, 0.3, 1 */
+static const prob_t fs[4] = {0, P_001, P_030, RNG_PROB_ONE};
 
 typedef struct {
     long double L2, N, v, A, al;
@@ -22,12 +23,7 @@ typedef struct {
 
 static void model(reduced_model_t *m, ref_t *r, uint32_t L, fx_t N, prob_t f)
 {
-    reduced_params_t p;
-    reduced_params_default(&p);
-    p.L = L;
-    p.N = N;
-    p.f = f;
-    (void)reduced_init(m, &p);
+    fixture_reduced(m, L, N, f);
     r->L2 = 2.0L * L;
     r->N = (long double)N / Q32;
     r->v = (long double)m->v / Q32;
