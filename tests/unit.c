@@ -41,24 +41,40 @@ void ut_fail(const char *file, int line, const char *what)
     fmt_char(out, '\n');
 }
 
-void ut_fail_u64(const char *file, int line, const char *what, uint64_t got, uint64_t want)
+/* v as unsigned, or when sign as the int64_t whose bits it holds (int64_t is
+ * two's complement; read through a union, which C99 defines). */
+static void put_num(uint64_t v, bool sign)
+{
+    union {
+        uint64_t u;
+        int64_t i;
+    } n;
+    n.u = v;
+    if (sign)
+        fmt_i64(out, n.i);
+    else
+        fmt_u64(out, v);
+}
+
+static void fail_got_want(const char *file, int line, const char *what, uint64_t got,
+                          uint64_t want, bool sign)
 {
     fail_head(file, line, what);
     fmt_str(out, " (got ");
-    fmt_u64(out, got);
+    put_num(got, sign);
     fmt_str(out, ", want ");
-    fmt_u64(out, want);
+    put_num(want, sign);
     fmt_str(out, ")\n");
+}
+
+void ut_fail_u64(const char *file, int line, const char *what, uint64_t got, uint64_t want)
+{
+    fail_got_want(file, line, what, got, want, false);
 }
 
 void ut_fail_i64(const char *file, int line, const char *what, int64_t got, int64_t want)
 {
-    fail_head(file, line, what);
-    fmt_str(out, " (got ");
-    fmt_i64(out, got);
-    fmt_str(out, ", want ");
-    fmt_i64(out, want);
-    fmt_str(out, ")\n");
+    fail_got_want(file, line, what, (uint64_t)got, (uint64_t)want, true);
 }
 
 bool ut_eq_u64(const char *file, int line, const char *what, uint64_t got, uint64_t want)
