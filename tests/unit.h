@@ -84,26 +84,17 @@ bool ut_eq_str(const char *file, int line, const char *what, const char *got, co
         }                                                             \
     } while (0)
 
-#define UT_EQ(got, want)                                                                  \
-    do {                                                                                  \
-        if (!ut_eq_u64(UT_ROM_STR(__FILE__), __LINE__, UT_ROM_STR(#got " == " #want),     \
-                       (uint64_t)(got), (uint64_t)(want)))                                \
-            return;                                                                       \
+/* got == want by eq (ut_eq_u64, ut_eq_i64, ut_eq_str), what the expression
+ * as written (stringified by the check itself, before its names expand). */
+#define UT_EQ_BY_(eq, what, got, want)                                      \
+    do {                                                                    \
+        if (!eq(UT_ROM_STR(__FILE__), __LINE__, UT_ROM_STR(what), got, want)) \
+            return;                                                         \
     } while (0)
 
-#define UT_EQ_INT(got, want)                                                              \
-    do {                                                                                  \
-        if (!ut_eq_i64(UT_ROM_STR(__FILE__), __LINE__, UT_ROM_STR(#got " == " #want),     \
-                       (int64_t)(got), (int64_t)(want)))                                  \
-            return;                                                                       \
-    } while (0)
-
-#define UT_EQ_STR(got, want)                                                              \
-    do {                                                                                  \
-        if (!ut_eq_str(UT_ROM_STR(__FILE__), __LINE__, UT_ROM_STR(#got " == " #want),     \
-                       (got), (want)))                                                    \
-            return;                                                                       \
-    } while (0)
+#define UT_EQ(got, want) UT_EQ_BY_(ut_eq_u64, #got " == " #want, (uint64_t)(got), (uint64_t)(want))
+#define UT_EQ_INT(got, want) UT_EQ_BY_(ut_eq_i64, #got " == " #want, (int64_t)(got), (int64_t)(want))
+#define UT_EQ_STR(got, want) UT_EQ_BY_(ut_eq_str, #got " == " #want, (got), (want))
 
 /* Stop the running test if a helper it called has already failed. */
 #define UT_RETURN_IF_FAILED() \
