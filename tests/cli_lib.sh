@@ -7,16 +7,21 @@ run() {
     "$AJ" "$@" >"$T/out" 2>"$T/err" || rc=$?
 }
 
+# exited NAME WANT: the last run's status is WANT; if not, NAME fails and
+# exited returns 1.
+exited() {
+    [ "$rc" -eq "$2" ] && return 0
+    fail "$1" "exit status $rc, not $2"
+    return 1
+}
+
 # help_mentions NAME FLAGS ARGS...: antjam ARGS exits 0 and its stdout names every
 # flag in the space-separated list FLAGS.
 help_mentions() {
     name=$1 flags=$2
     shift 2
     run "$@"
-    if [ "$rc" -ne 0 ]; then
-        fail "$name" "exit status $rc"
-        return
-    fi
+    exited "$name" 0 || return 0
     for fl in $flags; do
         if ! grep -q -- "--${fl}[ =]" "$T/out" && ! grep -q -- "--$fl\$" "$T/out"; then
             fail "$name" "no --$fl in the help"
@@ -32,9 +37,8 @@ bad() {
     name=$1 want=$2
     shift 2
     run "$@"
-    if [ "$rc" -ne 2 ]; then
-        fail "$name" "exit status $rc, not 2"
-    elif [ -s "$T/out" ]; then
+    exited "$name" 2 || return 0
+    if [ -s "$T/out" ]; then
         fail "$name" "stdout not empty"
     elif [ "$(wc -l <"$T/err")" -ne 1 ]; then
         fail "$name" "stderr is not one line: $(cat "$T/err")"
