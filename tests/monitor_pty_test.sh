@@ -28,14 +28,20 @@ session() {
     fi
 }
 
-if "$AJ" console --help >/dev/null 2>&1; then
-    start=$(date +%s)
-    if start_emu "'$AJ' console --pty"; then
-        session "antjam console --pty" 30
+# session_on NAME COMMAND TIMEOUT: start COMMAND (start_emu), run the session
+# on its pty under NAME, stop it; a COMMAND that prints no pty path fails.
+session_on() {
+    if start_emu "$2"; then
+        session "$1" "$3"
     else
-        fail "antjam console --pty prints its pty path" "$(cat "$T/emu.err")"
+        fail "$1: the emulator prints its pty path" "$(cat "$T/emu.err")"
     fi
     stop_emu
+}
+
+if "$AJ" console --help >/dev/null 2>&1; then
+    start=$(date +%s)
+    session_on "antjam console --pty" "'$AJ' console --pty" 30
     if start_emu "'$AJ' console --pty"; then
         mon "$PTY" --send 'set format csv' --send 'set mcs 200' --send 'set every 20' --send run \
             --csv "$T/rec.csv" --timeout 30
@@ -102,12 +108,7 @@ fi
 for spec in "$@"; do
     board=${spec%%=*}
     start=$(date +%s)
-    if start_emu "${spec#*=}"; then
-        session "$board over its pty" 90
-    else
-        fail "$board: the emulator prints its pty path" "$(cat "$T/emu.err")"
-    fi
-    stop_emu
+    session_on "$board over its pty" "${spec#*=}" 90
     echo "# $board: $(($(date +%s) - start)) s"
     # An Uno whose port, once opened, resets it: its bootloader throws away
     # what comes in the first 1.5 s (simavr_run --boot-ms). The monitor must
@@ -115,12 +116,8 @@ for spec in "$@"; do
     cmd=${spec#*=}
     case ${cmd%% *} in
     *simavr_run)
-        if start_emu "${cmd%% *} --boot-ms 1500 ${cmd#* }"; then
-            session "$board, its first 1.5 s swallowed as by a bootloader" 90
-        else
-            fail "$board --boot-ms: the emulator prints its pty path" "$(cat "$T/emu.err")"
-        fi
-        stop_emu
+        session_on "$board, its first 1.5 s swallowed as by a bootloader" \
+            "${cmd%% *} --boot-ms 1500 ${cmd#* }" 90
         ;;
     esac
 done
