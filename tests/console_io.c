@@ -304,3 +304,11 @@ void cio_show(void)
     cio_clear();
     cio_type(s_show);
 }
+
+bool cio_run_with(const char *sets)
+{
+    cio_type(sets);
+    cio_clear();
+    cio_type(s_run);
+    return cio_run_out();
+}

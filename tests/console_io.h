@@ -50,6 +50,9 @@ void cio_polls(unsigned n);
 void cio_show(void);
 /* Poll until the run is over; false if it does not end. */
 bool cio_run_out(void);
+/* Type sets (commands, each with its CR), clear the output, type run and
+ * poll until the run is over: false if it does not end. */
+bool cio_run_with(const char *sets);
 
 /* The checks: the whole output is s, contains s, does not, ends with s
  * (at most CIO_TAIL bytes). On failure they report file:line and the output. */
@@ -132,6 +135,11 @@ extern const char cio_e3[], cio_e4[], cio_e5[];
     do {                                                \
         if (!cio_ref_whole(r, cio_file_, __LINE__))     \
             return;                                     \
+    } while (0)
+#define RUN_WITH(sets)                        \
+    do {                                      \
+        if (!cio_run_with(UT_ROM_STR(sets)))  \
+            UT_FAIL("the run must end");      \
     } while (0)
 #define RUN_OUT()                         \
     do {                                  \

@@ -65,10 +65,7 @@ UT_TEST(rejection_free_runs_print_the_lines_of_that_engine_with_a_checksum)
 {
     cio_ref_t ref;
     small_sca();
-    cio_type(UT_ROM_STR("set engine rejection-free\r"));
-    cio_clear();
-    cio_type(UT_ROM_STR("run\r"));
-    RUN_OUT();
+    RUN_WITH("set engine rejection-free\r");
     UT_EQ_INT(cio_checked_lines(), 5);
     cio_ref_start(&ref);
     small_reference(&cio_con.run.sca.e, ENG_REJECTION_FREE, &ref.k.out);
@@ -80,10 +77,7 @@ UT_TEST(rejection_free_runs_print_the_lines_of_that_engine_with_a_checksum)
 UT_TEST(csv_sends_a_header_then_rows_then_the_end_row_each_with_a_checksum)
 {
     small_sca();
-    cio_type(UT_ROM_STR("set format csv\r"));
-    cio_clear();
-    cio_type(UT_ROM_STR("run\r"));
-    RUN_OUT();
+    RUN_WITH("set format csv\r");
     HAS("run\nOK running\nt,J,v,S,n*34D2\n5,");
     HAS("\n20,");
     HAS("\nend,");
@@ -94,10 +88,7 @@ UT_TEST(csv_sends_a_header_then_rows_then_the_end_row_each_with_a_checksum)
 UT_TEST(plot_sends_label_value_pairs_without_checksum_or_end_row)
 {
     small_sca();
-    cio_type(UT_ROM_STR("set format plot\r"));
-    cio_clear();
-    cio_type(UT_ROM_STR("run\r"));
-    RUN_OUT();
+    RUN_WITH("set format plot\r");
     HAS("run\nOK running\nJ:");
     HAS(" v:");
     HAS(" S:");
@@ -193,10 +184,7 @@ UT_TEST(run_checks_the_whole_set_first_and_says_why_it_will_not_start)
     cio_type(UT_ROM_STR("set N 8\r"));
     REFUSED_RUN(AJ_ERR_PBC_L);
     EXPECT("status\r", "status\nstate=idle\nOK\n> ");
-    cio_type(UT_ROM_STR("set L 14\rset N 8\rset init pbc\rset mcs 3\rset every 3\r"));
-    cio_clear();
-    cio_type(UT_ROM_STR("run\r"));
-    RUN_OUT();
+    RUN_WITH("set L 14\rset N 8\rset init pbc\rset mcs 3\rset every 3\r");
     ENDS("\nOK done\n> ");
 }
 
@@ -210,11 +198,8 @@ UT_TEST(langevin_runs_print_the_lines_of_lgv_report_with_a_checksum)
     lgv_report_t r;
     unsigned n;
     cio_boot();
-    cio_type(UT_ROM_STR("set model langevin\rset L 20\rset N 6\rset mcs 40\rset every 20\r"
-                    "set Gamma 0.5\rset seed 2\r"));
-    cio_clear();
-    cio_type(UT_ROM_STR("run\r"));
-    RUN_OUT();
+    RUN_WITH("set model langevin\rset L 20\rset N 6\rset mcs 40\rset every 20\r"
+             "set Gamma 0.5\rset seed 2\r");
     UT_EQ_INT(cio_checked_lines(), 3);
     cio_ref_start(&ref);
     lgv_params_default(&p);
@@ -255,10 +240,7 @@ UT_TEST(langevin_sets_refuse_an_l_that_leaves_n_outside_1_to_2l_minus_1)
     cio_type(UT_ROM_STR("set model langevin\rset L 10\rset N 19\r"));
     REFUSED_WHY("set L 5", AJ_ERR_N);
     UT_EQ(cio_con.p.L, 10u);
-    cio_type(UT_ROM_STR("set mcs 20\rset every 20\r"));
-    cio_clear();
-    cio_type(UT_ROM_STR("run\r"));
-    RUN_OUT();
+    RUN_WITH("set mcs 20\rset every 20\r");
     ENDS("\nOK done\n> ");
 }
 

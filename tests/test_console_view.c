@@ -206,18 +206,12 @@ UT_TEST(set_format_view_streams_view_lines_with_a_checksum_then_the_text_end_lin
 UT_TEST(set_color_on_paints_the_same_view_lines)
 {
     small_view();
-    cio_type(UT_ROM_STR("set color on\r"));
-    cio_clear();
-    cio_type(UT_ROM_STR("run\r"));
-    RUN_OUT();
+    RUN_WITH("set color on\r");
     HAS("\033[4");
     UT_CHECK(same_as_ref(true)); /* the checksums included */
     /* set color off: plain again */
     small_view();
-    cio_type(UT_ROM_STR("set color on\rset color off\r"));
-    cio_clear();
-    cio_type(UT_ROM_STR("run\r"));
-    RUN_OUT();
+    RUN_WITH("set color on\rset color off\r");
     HAS_NOT("\033");
 }
 
@@ -225,10 +219,7 @@ UT_TEST(set_color_on_paints_the_same_view_lines)
 UT_TEST(the_langevin_model_has_no_lattice_and_prints_its_text_lines_in_view_format)
 {
     cio_boot();
-    cio_type(UT_ROM_STR("set model langevin\rset format view\rset mcs 40\rset every 20\r"));
-    cio_clear();
-    cio_type(UT_ROM_STR("run\r"));
-    RUN_OUT();
+    RUN_WITH("set model langevin\rset format view\rset mcs 40\rset every 20\r");
     HAS("run\nOK running\nt=20 n=");
     HAS("\nend steps=40 n_bar=");
     UT_EQ_INT(cio_checked_lines(), 3);
