@@ -98,13 +98,19 @@ UT_TEST(plot_sends_label_value_pairs_without_checksum_or_end_row)
     ENDS("\nOK done\n> ");
 }
 
-UT_TEST(stop_ends_a_run_between_two_mcs_with_its_end_line)
+/* small_sca's run with mcs 0 (until it is stopped) started, polled n times
+ * after the poll that follows run's CR, and the output cleared. */
+static void endless_run(unsigned n)
 {
     small_sca();
-    cio_type(UT_ROM_STR("set mcs 0\r"));
-    cio_type(UT_ROM_STR("run\r"));
-    cio_polls(2); /* with the poll after the CR: 3 MCS */
+    cio_type(UT_ROM_STR("set mcs 0\rrun\r"));
+    cio_polls(n);
     cio_clear();
+}
+
+UT_TEST(stop_ends_a_run_between_two_mcs_with_its_end_line)
+{
+    endless_run(2); /* with the poll after the CR: 3 MCS */
     cio_type_raw(UT_ROM_STR("stop\r"));
     HAS("stop\nend mcs=3 J=");
     ENDS("\nOK stopped\n> ");
@@ -114,11 +120,7 @@ UT_TEST(stop_ends_a_run_between_two_mcs_with_its_end_line)
 
 UT_TEST(ctrl_c_stops_a_run_at_once_and_drops_the_line_being_typed)
 {
-    small_sca();
-    cio_type(UT_ROM_STR("set mcs 0\r"));
-    cio_type(UT_ROM_STR("run\r"));
-    cio_polls(6);
-    cio_clear();
+    endless_run(6);
     cio_type_raw(UT_ROM_STR("sta\x03"));
     HAS("sta\nend mcs=7 J=");
     ENDS("\nOK stopped\n> ");
@@ -127,11 +129,7 @@ UT_TEST(ctrl_c_stops_a_run_at_once_and_drops_the_line_being_typed)
 
 UT_TEST(while_running_only_stop_status_and_reset_are_accepted)
 {
-    small_sca();
-    cio_type(UT_ROM_STR("set mcs 0\r"));
-    cio_type(UT_ROM_STR("run\r"));
-    cio_polls(3);
-    cio_clear();
+    endless_run(3);
     cio_type_raw(UT_ROM_STR("status\r"));
     IS("status\nstate=running t=4\nOK\n");
     cio_clear();
@@ -163,10 +161,7 @@ UT_TEST(a_half_typed_command_moves_below_a_stats_line_and_is_shown_again)
 
 UT_TEST(reset_during_a_run_ends_it_with_its_end_line)
 {
-    small_sca();
-    cio_type(UT_ROM_STR("set mcs 0\r"));
-    cio_type(UT_ROM_STR("run\r"));
-    cio_clear();
+    endless_run(0);
     cio_type_raw(UT_ROM_STR("reset\r"));
     HAS("reset\nend mcs=1 J=");
     ENDS("\nOK\n> ");
