@@ -4,6 +4,7 @@
  * from a start (host only: doubles). test_exact_<engine>.c compare every
  * engine's runs with it; exact_chain.h says what each part gives. */
 #include "exact_chain.h"
+#include "plain_census.h"
 
 /* The law being propagated, over the states reached so far: an open-address
  * hash table of state indices (key + 1; 0 marks a free slot), with each
@@ -61,56 +62,30 @@ int ch_particles_of(const ch_state_t *t)
     return n;
 }
 
-/* What a full ch_scan of the columns finds (docs/model.md section 2): runs of
- * occupied columns split by two or more empty ones; runs of more than one
- * particle are clusters; the PBC holds the most particles, the leftmost
- * among equals. */
-typedef struct {
-    int start, end, count; /* the PBC; count 0 when there is no cluster */
-    int clusters, size_sum;
-} ch_scan_t;
-
-static void ch_scan(const ch_state_t *t, ch_scan_t *o)
+/* Column x's particles, both lanes, of a ch_state_t. */
+static unsigned ch_column(const void *ctx, int x)
 {
-    int x, start = -1, last = -1, count = 0, L = t->L;
-    o->start = o->end = o->count = o->clusters = o->size_sum = 0;
-    for (x = 0; x <= L + 1; x++) {
-        int here = x < L ? t->occ[x] + t->occ[L + x] : 0;
-        bool close = start >= 0 && (x >= L + 1 || (here && x - last - 1 >= 2));
-        if (close) {
-            if (count > 1) {
-                o->clusters++;
-                o->size_sum += last - start + 1;
-                if (count > o->count) {
-                    o->start = start;
-                    o->end = last;
-                    o->count = count;
-                }
-            }
-            start = -1;
-        }
-        if (here) {
-            if (start < 0) {
-                start = x;
-                count = 0;
-            }
-            last = x;
-            count += here;
-        }
-    }
+    const ch_state_t *t = (const ch_state_t *)ctx;
+    return (unsigned)t->occ[x] + t->occ[t->L + x];
 }
 
-static bool ch_in_span(const ch_scan_t *s, int x)
+/* What a full scan of t's columns finds (tests/plain_census.h). */
+static void ch_scan(const ch_state_t *t, clu_census_t *o)
 {
-    return s->count > 0 && x >= s->start && x <= s->end;
+    plain_census(ch_column, t, t->L, o);
+}
+
+static bool ch_in_span(const clu_census_t *s, int x)
+{
+    return s->pbc.count > 0 && x >= s->pbc.start && x <= s->pbc.end;
 }
 
 /* n(t) and round(S(t) * 2^16), half up: what a snapshot adds to n_sum, s_sum. */
 void ch_snapshot_of(const ch_state_t *t, double *n, double *s16)
 {
-    ch_scan_t sc;
+    clu_census_t sc;
     ch_scan(t, &sc);
-    *n = sc.count;
+    *n = sc.pbc.count;
     *s16 = sc.clusters ? (double)((((uint32_t)sc.size_sum << SCA_S_FRAC_BITS) +
                                    (uint32_t)sc.clusters / 2u) / (uint32_t)sc.clusters)
                        : 0.0;
@@ -151,7 +126,7 @@ static unsigned ch_outcomes_of(const ch_model_t *m, uint32_t from, int c, ch_out
         const int col[5] = {x + d, x + d, x, x - d, x - d};
         double p;
         ch_state_t moved;
-        ch_scan_t before, after;
+        clu_census_t before, after;
         bool flux = false;
         for (k = 0; k < 5; k++) {
             ty = lane[k];

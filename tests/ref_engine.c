@@ -16,51 +16,16 @@ static bool inside(const ref_t *r, int x)
     return x >= 0 && x < r->L;
 }
 
-/* A finished run of columns start .. last holding count particles: it is a
- * cluster when it holds more than one particle. A strictly larger count
- * replaces the PBC, so among equals the leftmost (found first) stays. */
-static void close_run(ref_scan_t *out, int start, int last, unsigned count)
+/* Column x's particles, both lanes. */
+static unsigned column(const void *ctx, int x)
 {
-    if (count < 2)
-        return;
-    out->clusters++;
-    out->size_sum += (unsigned)(last - start + 1);
-    if (count > out->count) {
-        if (out->count > out->second)
-            out->second = out->count;
-        out->start = start;
-        out->end = last;
-        out->count = count;
-    } else if (count > out->second) {
-        out->second = count;
-    }
+    const ref_t *r = (const ref_t *)ctx;
+    return (unsigned)r->occ[0][x] + r->occ[1][x];
 }
 
 void ref_scan(const ref_t *r, ref_scan_t *out)
 {
-    int x, start = -1, last = -1;
-    unsigned count = 0;
-    static const ref_scan_t none; /* no PBC, no cluster */
-    *out = none;
-    for (x = 0; x < r->L; x++) {
-        unsigned here = (unsigned)r->occ[0][x] + r->occ[1][x];
-        if (!here)
-            continue;
-        /* x - last - 1 empty columns lie between this column and the last
-         * occupied one; two or more of them separate clusters. */
-        if (start >= 0 && x - last - 1 >= 2) {
-            close_run(out, start, last, count);
-            start = -1;
-        }
-        if (start < 0) {
-            start = x;
-            count = 0;
-        }
-        last = x;
-        count += here;
-    }
-    if (start >= 0)
-        close_run(out, start, last, count);
+    plain_census(column, r, r->L, out);
 }
 
 unsigned ref_particles(const ref_t *r)
@@ -75,13 +40,13 @@ unsigned ref_particles(const ref_t *r)
 
 static bool in_pbc(const ref_scan_t *s, int x)
 {
-    return s->count > 0 && x >= s->start && x <= s->end;
+    return s->pbc.count > 0 && x >= s->pbc.start && x <= s->pbc.end;
 }
 
 /* S(t) * 2^16 rounded half up, and n(t), from a scan. */
 static void observe(ref_t *r, const ref_scan_t *s)
 {
-    r->n_now = s->count;
+    r->n_now = s->pbc.count;
     r->s_now = s->clusters
                    ? (((uint32_t)s->size_sum << SCA_S_FRAC_BITS) + s->clusters / 2u) / s->clusters
                    : 0;

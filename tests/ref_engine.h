@@ -27,6 +27,7 @@
 #include <stdbool.h>
 #include <stdint.h>
 #include "rng.h"
+#include "plain_census.h"
 #include "sca.h"
 
 /* The largest L the reference holds: 6 bytes per column. Override with -D to
@@ -35,14 +36,9 @@
 #define REF_MAX_L 600
 #endif
 
-/* What a full scan of the columns finds. A run of count 0 means "none". */
-typedef struct {
-    int start, end;     /* first and last column of the PBC */
-    unsigned count;     /* particles in the PBC, 0 when there is no cluster */
-    unsigned clusters;  /* runs holding more than one particle */
-    unsigned size_sum;  /* their summed sizes, in columns */
-    unsigned second;    /* most particles in a cluster other than the PBC */
-} ref_scan_t;
+/* What a full scan of the columns finds: the census column by column
+ * (tests/plain_census.h), the PBC's count 0 when there is no cluster. */
+typedef clu_census_t ref_scan_t;
 
 typedef struct {
     sca_params_t p;

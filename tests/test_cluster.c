@@ -4,6 +4,7 @@
  * buffers: this suite runs on the smallest boards. */
 #include "cluster.h"
 #include "fixture.h"
+#include "plain_census.h"
 #include "rng.h"
 #include "unit.h"
 
@@ -20,46 +21,17 @@ static void put(int x, bool both)
         lat_set(&lat, LAT_OCC, 1, x);
 }
 
-/* A census written the plain way: walk the columns, close a run at the second
- * empty column in a row. */
+/* Column x's particles, for the census written the plain way. */
+static unsigned lat_column_particles(const void *ctx, int x)
+{
+    const lat_t *l = (const lat_t *)ctx;
+    return (unsigned)lat_get(l, LAT_OCC, 0, x) + lat_get(l, LAT_OCC, 1, x);
+}
+
+/* The census written the plain way (tests/plain_census.h). */
 static void bf_census(const lat_t *l, clu_census_t *out)
 {
-    int x, start = -1, last = -1, empties = 0;
-    unsigned count = 0;
-    out->clusters = 0;
-    out->size_sum = 0;
-    out->pbc.count = 0;
-    out->pbc.start = out->pbc.end = 0;
-    out->second = 0;
-    for (x = 0; x <= (int)l->L + 1; x++) {
-        unsigned here = x < (int)l->L
-                            ? (unsigned)lat_get(l, LAT_OCC, 0, x) + lat_get(l, LAT_OCC, 1, x)
-                            : 0;
-        if (here) {
-            if (start < 0) {
-                start = x;
-                count = 0;
-            }
-            last = x;
-            count += here;
-            empties = 0;
-            continue;
-        }
-        if (++empties < 2 || start < 0)
-            continue;
-        if (count > 1) {
-            out->clusters++;
-            out->size_sum = (uint16_t)(out->size_sum + last - start + 1);
-            if (count > out->pbc.count) {
-                if (out->pbc.count > out->second)
-                    out->second = out->pbc.count;
-                clu_set(&out->pbc, (int16_t)start, (int16_t)last, (uint16_t)count);
-            } else if (count > out->second) {
-                out->second = (uint16_t)count;
-            }
-        }
-        start = -1;
-    }
+    plain_census(lat_column_particles, l, l->L, out);
 }
 
 static bool same_run(const clu_t *a, const clu_t *b)

@@ -191,9 +191,9 @@ static bool same_pbc(const sca_t *s, const ref_t *r)
 {
     ref_scan_t sc;
     ref_scan(r, &sc);
-    if (s->pbc.pbc.count != sc.count || s->pbc.bound < sc.second)
+    if (s->pbc.pbc.count != sc.pbc.count || s->pbc.bound < sc.second)
         return false;
-    return sc.count == 0 || (s->pbc.pbc.start == sc.start && s->pbc.pbc.end == sc.end);
+    return sc.pbc.count == 0 || (s->pbc.pbc.start == sc.pbc.start && s->pbc.pbc.end == sc.pbc.end);
 }
 
 static bool same_lattice_words(const lat_t *a, const lat_t *b)
