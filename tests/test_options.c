@@ -241,21 +241,58 @@ UT_TEST(every_defaults_to_a_tenth_of_the_run_and_at_least_one)
     UT_EQ(every, 0u);
 }
 
+/* The option readers under test, their values thrown away. */
+static int read_jobs(const cli_args_t *a)
+{
+    unsigned k;
+    return jobs_count(a, &k);
+}
+
+static int read_gamma(const cli_args_t *a)
+{
+    uint64_t g;
+    return redopt_gamma(a, &g);
+}
+
+static int read_run(const cli_args_t *a)
+{
+    uint64_t dt, steps;
+    return redopt_run(a, &dt, &steps);
+}
+
+/* cmd's line parses, and read refuses it as a usage error with message want. */
+static void refused_by(const cli_cmd_t *cmd, int (*read)(const cli_args_t *a), const char *line,
+                       const char *want)
+{
+    cli_args_t a;
+    UT_EQ_INT(parse(&a, cmd, line), CLI_OK);
+    capture_begin();
+    UT_EQ_INT(read(&a), CLI_EXIT_USAGE);
+    UT_EQ_STR(capture_end(), want);
+}
+
+/* refused_by on each row (range_no_t: a line and its message) in turn. */
+static void refused_all(const cli_cmd_t *cmd, int (*read)(const cli_args_t *a),
+                        const range_no_t *rows, unsigned n)
+{
+    unsigned i;
+    for (i = 0; i < n && !ut_failed(); i++)
+        refused_by(cmd, read, rows[i].line, rows[i].err);
+}
+#define REFUSED_BY(cmd, read, rows) refused_all(cmd, read, rows, sizeof rows / sizeof rows[0])
+
 UT_TEST(jobs_is_one_to_256_processes)
 {
+    static const range_no_t refused[] = {
+        {"--jobs 0", "antjam t: --jobs: at least 1 process is needed (got '0')"},
+        {"--jobs 257", "antjam t: --jobs: number out of range (got '257'; at most 256)"},
+    };
     cli_args_t a;
     unsigned k;
     UT_EQ_INT(parse(&a, &range_cmd, "--jobs 256"), CLI_OK);
     UT_EQ_INT(jobs_count(&a, &k), AJ_OK);
     UT_EQ_INT(k, 256);
-    UT_EQ_INT(parse(&a, &range_cmd, "--jobs 0"), CLI_OK);
-    capture_begin();
-    UT_EQ_INT(jobs_count(&a, &k), CLI_EXIT_USAGE);
-    UT_EQ_STR(capture_end(), "antjam t: --jobs: at least 1 process is needed (got '0')");
-    UT_EQ_INT(parse(&a, &range_cmd, "--jobs 257"), CLI_OK);
-    capture_begin();
-    UT_EQ_INT(jobs_count(&a, &k), CLI_EXIT_USAGE);
-    UT_EQ_STR(capture_end(), "antjam t: --jobs: number out of range (got '257'; at most 256)");
+    REFUSED_BY(&range_cmd, read_jobs, refused);
 }
 
 UT_TEST(gamma_is_0_001_to_1000_with_the_model_s_message)
@@ -266,21 +303,22 @@ UT_TEST(gamma_is_0_001_to_1000_with_the_model_s_message)
     UT_EQ_INT(parse(&a, &reduced_cmd, "--Gamma 0.001"), CLI_OK);
     UT_EQ_INT(redopt_gamma(&a, &g), AJ_OK);
     UT_EQ(g, 1000000u);
-    UT_EQ_INT(parse(&a, &reduced_cmd, "--Gamma 0.0009"), CLI_OK);
-    capture_begin();
-    UT_EQ_INT(redopt_gamma(&a, &g), CLI_EXIT_USAGE);
     snprintf(want, sizeof want, "antjam langevin: --Gamma: %s (got '0.0009')",
              aj_strerror(AJ_ERR_GAMMA));
-    UT_EQ_STR(capture_end(), want);
-    UT_EQ_INT(parse(&a, &reduced_cmd, "--Gamma 1000.5"), CLI_OK);
-    capture_begin();
-    UT_EQ_INT(redopt_gamma(&a, &g), CLI_EXIT_USAGE);
-    UT_EQ_STR(capture_end(),
-              "antjam langevin: --Gamma: number out of range (got '1000.5'; at most 1000)");
+    refused_by(&reduced_cmd, read_gamma, "--Gamma 0.0009", want);
+    UT_RETURN_IF_FAILED();
+    refused_by(&reduced_cmd, read_gamma, "--Gamma 1000.5",
+               "antjam langevin: --Gamma: number out of range (got '1000.5'; at most 1000)");
 }
 
 UT_TEST(dt_above_0_and_steps_at_least_1_are_checked_after_both_are_parsed)
 {
+    static const range_no_t refused[] = {
+        {"--steps 0", "antjam langevin: --steps: n_bar needs at least 1 step (got '0')"},
+        /* dt 0 is a rule, steps x a parse error: the parse error comes first. */
+        {"--dt 0 --steps x", "antjam langevin: --steps: not a number (got 'x')"},
+        {"--dt 101", "antjam langevin: --dt: number out of range (got '101'; at most 100)"},
+    };
     cli_args_t a;
     uint64_t dt, steps;
     char want[128];
@@ -288,24 +326,10 @@ UT_TEST(dt_above_0_and_steps_at_least_1_are_checked_after_both_are_parsed)
     UT_EQ_INT(redopt_run(&a, &dt, &steps), AJ_OK);
     UT_EQ(dt, 500000000u);
     UT_EQ(steps, 1000u);
-    UT_EQ_INT(parse(&a, &reduced_cmd, "--dt 0"), CLI_OK);
-    capture_begin();
-    UT_EQ_INT(redopt_run(&a, &dt, &steps), CLI_EXIT_USAGE);
     snprintf(want, sizeof want, "antjam langevin: --dt: %s (got '0')", aj_strerror(AJ_ERR_DT));
-    UT_EQ_STR(capture_end(), want);
-    UT_EQ_INT(parse(&a, &reduced_cmd, "--steps 0"), CLI_OK);
-    capture_begin();
-    UT_EQ_INT(redopt_run(&a, &dt, &steps), CLI_EXIT_USAGE);
-    UT_EQ_STR(capture_end(), "antjam langevin: --steps: n_bar needs at least 1 step (got '0')");
-    /* dt 0 is a rule, steps x a parse error: the parse error comes first. */
-    UT_EQ_INT(parse(&a, &reduced_cmd, "--dt 0 --steps x"), CLI_OK);
-    capture_begin();
-    UT_EQ_INT(redopt_run(&a, &dt, &steps), CLI_EXIT_USAGE);
-    UT_EQ_STR(capture_end(), "antjam langevin: --steps: not a number (got 'x')");
-    UT_EQ_INT(parse(&a, &reduced_cmd, "--dt 101"), CLI_OK);
-    capture_begin();
-    UT_EQ_INT(redopt_run(&a, &dt, &steps), CLI_EXIT_USAGE);
-    UT_EQ_STR(capture_end(), "antjam langevin: --dt: number out of range (got '101'; at most 100)");
+    refused_by(&reduced_cmd, read_run, "--dt 0", want);
+    UT_RETURN_IF_FAILED();
+    REFUSED_BY(&reduced_cmd, read_run, refused);
 }
 
 UT_TEST(the_window_needs_one_mcs)
