@@ -1,6 +1,7 @@
 /* fixture.h - what the SCA's tests set up: parameters (the paper's defaults
- * with the values a test names), and an engine on an empty lattice that a
- * test fills by hand and steers cell by cell (tests/fixture.c).
+ * with the values a test names; the reduced model's too), and an engine on
+ * an empty lattice that a test fills by hand and steers cell by cell
+ * (tests/fixture.c).
  *
  * A hand-made lattice: fixture_empty starts the sequential engine on lanes
  * of L cells with nothing on them (N = 1 only satisfies the validation), the
@@ -13,6 +14,7 @@
 #define FIXTURE_H
 
 #include <stdbool.h>
+#include "reduced.h"
 #include "rfree.h"
 #include "sca.h"
 
@@ -35,6 +37,18 @@ static inline void fixture_params(sca_params_t *p, uint16_t L, uint16_t N, prob_
     p->seed = seed;
 }
 
+/* m started on the reduced model's defaults with L, N and f (the tests
+ * give values reduced_init takes). */
+static inline void fixture_reduced(reduced_model_t *m, uint32_t L, fx_t N, prob_t f)
+{
+    reduced_params_t p;
+    reduced_params_default(&p);
+    p.L = L;
+    p.N = N;
+    p.f = f;
+    (void)reduced_init(m, &p);
+}
+
 /* s started on L (2 .. ANTJAM_MAX_L) cells per lane, Q, q, f and seed, with
  * an empty lattice; a soft test failure if sca_init refuses. */
 void fixture_empty(sca_t *s, uint16_t L, prob_t Q, prob_t q, prob_t f, uint64_t seed);
@@ -47,6 +61,11 @@ void fixture_rf_like(rf_t *rf, const sca_t *s);
 
 /* A particle at (y, x) of lat with direction d (+1 right, -1 left). */
 void fixture_place(lat_t *lat, int y, int x, int d);
+
+/* Particles placed on lat as lane0 and lane1 (y = 0, 1) draw them, left to
+ * right from x = 0: '>' a rightward particle, '<' a leftward one, '.' an
+ * empty cell; the rest of each lane, past its string, is left as it is. */
+void fixture_draw(lat_t *lat, const char *lane0, const char *lane1);
 
 /* Advance s's stream (by whole outputs) until the next update picks (y, x)
  * and, when 0 < p < 1, the Bernoulli draw of p right after the pick comes

@@ -16,67 +16,16 @@ static bool inside(const ref_t *r, int x)
     return x >= 0 && x < r->L;
 }
 
-static void zero_counts(sca_counts_t *c)
+/* Column x's particles, both lanes. */
+static unsigned column(const void *ctx, int x)
 {
-    c->mcs = 0;
-    c->moves = 0;
-    c->flux_events = 0;
-    c->leaving_events = 0;
-    c->n_sum = 0;
-    c->s_sum = 0;
-    c->cluster_sum = 0;
-    c->size_sum = 0;
-}
-
-/* A finished run of columns start .. last holding count particles: it is a
- * cluster when it holds more than one particle. A strictly larger count
- * replaces the PBC, so among equals the leftmost (found first) stays. */
-static void close_run(ref_scan_t *out, int start, int last, unsigned count)
-{
-    if (count < 2)
-        return;
-    out->clusters++;
-    out->size_sum += (unsigned)(last - start + 1);
-    if (count > out->count) {
-        if (out->count > out->second)
-            out->second = out->count;
-        out->start = start;
-        out->end = last;
-        out->count = count;
-    } else if (count > out->second) {
-        out->second = count;
-    }
+    const ref_t *r = (const ref_t *)ctx;
+    return (unsigned)r->occ[0][x] + r->occ[1][x];
 }
 
 void ref_scan(const ref_t *r, ref_scan_t *out)
 {
-    int x, start = -1, last = -1;
-    unsigned count = 0;
-    out->start = 0;
-    out->end = 0;
-    out->count = 0;
-    out->clusters = 0;
-    out->size_sum = 0;
-    out->second = 0;
-    for (x = 0; x < r->L; x++) {
-        unsigned here = (unsigned)r->occ[0][x] + r->occ[1][x];
-        if (!here)
-            continue;
-        /* x - last - 1 empty columns lie between this column and the last
-         * occupied one; two or more of them separate clusters. */
-        if (start >= 0 && x - last - 1 >= 2) {
-            close_run(out, start, last, count);
-            start = -1;
-        }
-        if (start < 0) {
-            start = x;
-            count = 0;
-        }
-        last = x;
-        count += here;
-    }
-    if (start >= 0)
-        close_run(out, start, last, count);
+    plain_census(column, r, r->L, out);
 }
 
 unsigned ref_particles(const ref_t *r)
@@ -91,13 +40,13 @@ unsigned ref_particles(const ref_t *r)
 
 static bool in_pbc(const ref_scan_t *s, int x)
 {
-    return s->count > 0 && x >= s->start && x <= s->end;
+    return s->pbc.count > 0 && x >= s->pbc.start && x <= s->pbc.end;
 }
 
 /* S(t) * 2^16 rounded half up, and n(t), from a scan. */
 static void observe(ref_t *r, const ref_scan_t *s)
 {
-    r->n_now = s->count;
+    r->n_now = s->pbc.count;
     r->s_now = s->clusters
                    ? (((uint32_t)s->size_sum << SCA_S_FRAC_BITS) + s->clusters / 2u) / s->clusters
                    : 0;
@@ -111,16 +60,10 @@ int ref_init(ref_t *r, const sca_params_t *p)
         return err;
     if (p->L > REF_MAX_L)
         return AJ_ERR_L;
-    r->p.L = p->L;
-    r->p.N = p->N;
-    r->p.Q = p->Q;
-    r->p.q = p->q;
-    r->p.f = p->f;
-    r->p.seed = p->seed;
-    r->p.init = p->init;
+    r->p = *p;
     r->L = p->L;
     r->t = 0;
-    zero_counts(&r->c);
+    sca_counts_zero(&r->c);
     for (y = 0; y < 2; y++)
         for (x = 0; x < REF_MAX_L; x++)
             r->occ[y][x] = r->dir[y][x] = r->phe[y][x] = 0;

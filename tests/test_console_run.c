@@ -13,11 +13,28 @@ CIO_FILE();
 static void small_sca(void)
 {
     cio_boot();
-    cio_type(UT_ROM_STR("set L 16\rset N 6\rset f 0.1\rset seed 3\rset mcs 20\rset every 5\r"));
+    cio_type(UT_ROM_STR(CIO_SMALL_SCA "set mcs 20\rset every 5\r"));
     cio_clear();
 }
 
-static sca_t ref;
+/* What small_sca's run prints after its head, from engine `kind` on e, to
+ * out. The reference runs use the idle console's own engine: a second eng_t
+ * would not fit the 8 KiB of RAM the bluepill's emulator has. */
+static void small_reference(eng_t *e, eng_kind_t kind, const aj_out_t *out)
+{
+    sca_params_t p;
+    report_t r;
+    unsigned t;
+    cio_small_params(&p);
+    UT_EQ_INT(eng_init(e, kind, &p), AJ_OK);
+    report_start(&r, eng_sca(e));
+    for (t = 1; t <= 20u; t++) {
+        eng_mcs(e);
+        if (t % 5u == 0)
+            report_line(&r, eng_sca(e), out);
+    }
+    report_summary(eng_sca(e), out);
+}
 
 UT_TEST(run_streams_stats_lines_then_the_end_line_then_ok_done)
 {
@@ -33,79 +50,34 @@ UT_TEST(run_streams_stats_lines_then_the_end_line_then_ok_done)
 
 UT_TEST(text_lines_are_report_lines_with_a_checksum)
 {
-    static const char head[] = "run\nOK running\n";
-    cio_cmp_t m = {sizeof head - 1u, false};
-    aj_out_t mo = {cio_cmp_put, &m};
-    cksum_t k;
-    sca_params_t p;
-    report_t r;
-    unsigned t;
+    cio_ref_t ref;
     small_sca();
     cio_type(UT_ROM_STR("run\r"));
     RUN_OUT();
-    cksum_init(&k, &mo);
-    sca_params_default(&p);
-    p.L = 16;
-    p.N = 6;
-    p.f = RNG_PROB_ONE / 10u + 1u; /* parse_prob("0.1") */
-    p.seed = 3;
-    UT_EQ_INT(sca_init(&ref, &p), AJ_OK);
-    report_start(&r, &ref);
-    for (t = 1; t <= 20u; t++) {
-        sca_mcs(&ref);
-        if (t % 5u == 0)
-            report_line(&r, &ref, &k.out);
-    }
-    report_summary(&ref, &k.out);
-    UT_CHECK(!m.bad);
-    UT_EQ(m.pos + 10u, cio_cap.total); /* then "OK done\n> " */
+    cio_ref_start(&ref);
+    small_reference(&cio_con.run.sca.e, ENG_SEQUENTIAL, &ref.k.out);
+    UT_RETURN_IF_FAILED();
+    REF_WHOLE(&ref);
 }
 
 #ifndef ANTJAM_NO_RFREE
 UT_TEST(rejection_free_runs_print_the_lines_of_that_engine_with_a_checksum)
 {
-    static const char head[] = "run\nOK running\n";
-    cio_cmp_t m = {sizeof head - 1u, false};
-    aj_out_t mo = {cio_cmp_put, &m};
-    eng_t *e = &cio_con.run.sca.e;
-    cksum_t k;
-    sca_params_t p;
-    report_t r;
-    unsigned t;
+    cio_ref_t ref;
     small_sca();
-    cio_type(UT_ROM_STR("set engine rejection-free\r"));
-    cio_clear();
-    cio_type(UT_ROM_STR("run\r"));
-    RUN_OUT();
+    RUN_WITH("set engine rejection-free\r");
     UT_EQ_INT(cio_checked_lines(), 5);
-    /* The reference run uses the idle console's own engine: a second eng_t
-     * would not fit the 8 KiB of RAM the bluepill's emulator has. */
-    cksum_init(&k, &mo);
-    sca_params_default(&p);
-    p.L = 16;
-    p.N = 6;
-    p.f = RNG_PROB_ONE / 10u + 1u; /* parse_prob("0.1") */
-    p.seed = 3;
-    UT_EQ_INT(eng_init(e, ENG_REJECTION_FREE, &p), AJ_OK);
-    report_start(&r, eng_sca(e));
-    for (t = 1; t <= 20u; t++) {
-        eng_mcs(e);
-        if (t % 5u == 0)
-            report_line(&r, eng_sca(e), &k.out);
-    }
-    report_summary(eng_sca(e), &k.out);
-    UT_CHECK(!m.bad);
-    UT_EQ(m.pos + 10u, cio_cap.total); /* then "OK done\n> " */
+    cio_ref_start(&ref);
+    small_reference(&cio_con.run.sca.e, ENG_REJECTION_FREE, &ref.k.out);
+    UT_RETURN_IF_FAILED();
+    REF_WHOLE(&ref);
 }
 #endif
 
 UT_TEST(csv_sends_a_header_then_rows_then_the_end_row_each_with_a_checksum)
 {
     small_sca();
-    cio_type(UT_ROM_STR("set format csv\r"));
-    cio_clear();
-    cio_type(UT_ROM_STR("run\r"));
-    RUN_OUT();
+    RUN_WITH("set format csv\r");
     HAS("run\nOK running\nt,J,v,S,n*34D2\n5,");
     HAS("\n20,");
     HAS("\nend,");
@@ -116,10 +88,7 @@ UT_TEST(csv_sends_a_header_then_rows_then_the_end_row_each_with_a_checksum)
 UT_TEST(plot_sends_label_value_pairs_without_checksum_or_end_row)
 {
     small_sca();
-    cio_type(UT_ROM_STR("set format plot\r"));
-    cio_clear();
-    cio_type(UT_ROM_STR("run\r"));
-    RUN_OUT();
+    RUN_WITH("set format plot\r");
     HAS("run\nOK running\nJ:");
     HAS(" v:");
     HAS(" S:");
@@ -129,13 +98,19 @@ UT_TEST(plot_sends_label_value_pairs_without_checksum_or_end_row)
     ENDS("\nOK done\n> ");
 }
 
-UT_TEST(stop_ends_a_run_between_two_mcs_with_its_end_line)
+/* small_sca's run with mcs 0 (until it is stopped) started, polled n times
+ * after the poll that follows run's CR, and the output cleared. */
+static void endless_run(unsigned n)
 {
     small_sca();
-    cio_type(UT_ROM_STR("set mcs 0\r"));
-    cio_type(UT_ROM_STR("run\r"));
-    cio_polls(2); /* with the poll after the CR: 3 MCS */
+    cio_type(UT_ROM_STR("set mcs 0\rrun\r"));
+    cio_polls(n);
     cio_clear();
+}
+
+UT_TEST(stop_ends_a_run_between_two_mcs_with_its_end_line)
+{
+    endless_run(2); /* with the poll after the CR: 3 MCS */
     cio_type_raw(UT_ROM_STR("stop\r"));
     HAS("stop\nend mcs=3 J=");
     ENDS("\nOK stopped\n> ");
@@ -145,11 +120,7 @@ UT_TEST(stop_ends_a_run_between_two_mcs_with_its_end_line)
 
 UT_TEST(ctrl_c_stops_a_run_at_once_and_drops_the_line_being_typed)
 {
-    small_sca();
-    cio_type(UT_ROM_STR("set mcs 0\r"));
-    cio_type(UT_ROM_STR("run\r"));
-    cio_polls(6);
-    cio_clear();
+    endless_run(6);
     cio_type_raw(UT_ROM_STR("sta\x03"));
     HAS("sta\nend mcs=7 J=");
     ENDS("\nOK stopped\n> ");
@@ -158,11 +129,7 @@ UT_TEST(ctrl_c_stops_a_run_at_once_and_drops_the_line_being_typed)
 
 UT_TEST(while_running_only_stop_status_and_reset_are_accepted)
 {
-    small_sca();
-    cio_type(UT_ROM_STR("set mcs 0\r"));
-    cio_type(UT_ROM_STR("run\r"));
-    cio_polls(3);
-    cio_clear();
+    endless_run(3);
     cio_type_raw(UT_ROM_STR("status\r"));
     IS("status\nstate=running t=4\nOK\n");
     cio_clear();
@@ -194,10 +161,7 @@ UT_TEST(a_half_typed_command_moves_below_a_stats_line_and_is_shown_again)
 
 UT_TEST(reset_during_a_run_ends_it_with_its_end_line)
 {
-    small_sca();
-    cio_type(UT_ROM_STR("set mcs 0\r"));
-    cio_type(UT_ROM_STR("run\r"));
-    cio_clear();
+    endless_run(0);
     cio_type_raw(UT_ROM_STR("reset\r"));
     HAS("reset\nend mcs=1 J=");
     ENDS("\nOK\n> ");
@@ -215,10 +179,7 @@ UT_TEST(run_checks_the_whole_set_first_and_says_why_it_will_not_start)
     cio_type(UT_ROM_STR("set N 8\r"));
     REFUSED_RUN(AJ_ERR_PBC_L);
     EXPECT("status\r", "status\nstate=idle\nOK\n> ");
-    cio_type(UT_ROM_STR("set L 14\rset N 8\rset init pbc\rset mcs 3\rset every 3\r"));
-    cio_clear();
-    cio_type(UT_ROM_STR("run\r"));
-    RUN_OUT();
+    RUN_WITH("set L 14\rset N 8\rset init pbc\rset mcs 3\rset every 3\r");
     ENDS("\nOK done\n> ");
 }
 
@@ -227,21 +188,15 @@ static lgv_t lref;
 
 UT_TEST(langevin_runs_print_the_lines_of_lgv_report_with_a_checksum)
 {
-    static const char head[] = "run\nOK running\n";
-    cio_cmp_t m = {sizeof head - 1u, false};
-    aj_out_t mo = {cio_cmp_put, &m};
-    cksum_t k;
+    cio_ref_t ref;
     lgv_params_t p;
     lgv_report_t r;
     unsigned n;
     cio_boot();
-    cio_type(UT_ROM_STR("set model langevin\rset L 20\rset N 6\rset mcs 40\rset every 20\r"
-                    "set Gamma 0.5\rset seed 2\r"));
-    cio_clear();
-    cio_type(UT_ROM_STR("run\r"));
-    RUN_OUT();
+    RUN_WITH("set model langevin\rset L 20\rset N 6\rset mcs 40\rset every 20\r"
+             "set Gamma 0.5\rset seed 2\r");
     UT_EQ_INT(cio_checked_lines(), 3);
-    cksum_init(&k, &mo);
+    cio_ref_start(&ref);
     lgv_params_default(&p);
     p.model.L = 20;
     p.model.N = FX_INT(6);
@@ -251,11 +206,10 @@ UT_TEST(langevin_runs_print_the_lines_of_lgv_report_with_a_checksum)
     lgv_report_start(&r, &lref);
     for (n = 0; n < 2u; n++) {
         lgv_run(&lref, 20);
-        lgv_report_line(&r, &lref, &k.out);
+        lgv_report_line(&r, &lref, &ref.k.out);
     }
-    lgv_report_summary(&lref, &k.out);
-    UT_CHECK(!m.bad);
-    UT_EQ(m.pos + 10u, cio_cap.total); /* then "OK done\n> " */
+    lgv_report_summary(&lref, &ref.k.out);
+    REF_WHOLE(&ref);
 }
 
 UT_TEST(langevin_csv_has_its_own_header_and_stop_works_between_steps)
@@ -281,10 +235,7 @@ UT_TEST(langevin_sets_refuse_an_l_that_leaves_n_outside_1_to_2l_minus_1)
     cio_type(UT_ROM_STR("set model langevin\rset L 10\rset N 19\r"));
     REFUSED_WHY("set L 5", AJ_ERR_N);
     UT_EQ(cio_con.p.L, 10u);
-    cio_type(UT_ROM_STR("set mcs 20\rset every 20\r"));
-    cio_clear();
-    cio_type(UT_ROM_STR("run\r"));
-    RUN_OUT();
+    RUN_WITH("set mcs 20\rset every 20\r");
     ENDS("\nOK done\n> ");
 }
 

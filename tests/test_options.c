@@ -106,50 +106,71 @@ static int range_of(const char *line, uint64_t v[3])
 
 /* ---- ranges and lists ------------------------------------------------------ */
 
-UT_TEST(a_range_of_one_value_is_that_value_with_step_one)
+/* --rho's text gives AJ_OK and the range a .. b by step, in units of 1e-9. */
+static void range_gives(const char *line, uint64_t a, uint64_t b, uint64_t step)
 {
     uint64_t v[3];
-    UT_EQ_INT(range_of("--rho 0.075", v), AJ_OK);
-    UT_EQ(v[0], 75000000u);
-    UT_EQ(v[1], 75000000u);
-    UT_EQ(v[2], 1u);
+    UT_EQ_INT(range_of(line, v), AJ_OK);
+    UT_EQ(v[0], a);
+    UT_EQ(v[1], b);
+    UT_EQ(v[2], step);
+}
+
+/* A --rho text that is refused, and the message it is refused with. */
+typedef struct {
+    const char *line, *err;
+} range_no_t;
+
+/* Every row's text is refused as a usage error, with its message. */
+static void range_refused(const range_no_t *rows, unsigned n)
+{
+    uint64_t v[3];
+    unsigned i;
+    for (i = 0; i < n; i++) {
+        UT_EQ_INT(range_of(rows[i].line, v), CLI_EXIT_USAGE);
+        UT_EQ_STR(err_text, rows[i].err);
+    }
+}
+#define RANGE_REFUSED(rows) range_refused(rows, sizeof rows / sizeof rows[0])
+
+UT_TEST(a_range_of_one_value_is_that_value_with_step_one)
+{
+    range_gives("--rho 0.075", 75000000u, 75000000u, 1u);
 }
 
 UT_TEST(a_range_a_b_step_gives_its_parts_in_units_of_1e9)
 {
-    uint64_t v[3];
-    UT_EQ_INT(range_of("--rho 0.02:0.2:0.04", v), AJ_OK);
-    UT_EQ(v[0], 20000000u);
-    UT_EQ(v[1], 200000000u);
-    UT_EQ(v[2], 40000000u);
+    range_gives("--rho 0.02:0.2:0.04", 20000000u, 200000000u, 40000000u);
 }
 
 UT_TEST(a_range_that_is_not_a_or_a_b_step_is_refused_naming_the_flag)
 {
-    uint64_t v[3];
-    UT_EQ_INT(range_of("--rho 0.1:0.2", v), CLI_EXIT_USAGE);
-    UT_EQ_STR(err_text, "antjam t: --rho: give a or a:b:step (got '0.1:0.2')");
-    UT_EQ_INT(range_of("--rho 0.1:0.2:0.01:4", v), CLI_EXIT_USAGE);
-    UT_EQ_STR(err_text, "antjam t: --rho: give a or a:b:step (got '0.1:0.2:0.01:4')");
+    static const range_no_t rows[] = {
+        {"--rho 0.1:0.2", "antjam t: --rho: give a or a:b:step (got '0.1:0.2')"},
+        {"--rho 0.1:0.2:0.01:4", "antjam t: --rho: give a or a:b:step (got '0.1:0.2:0.01:4')"},
+    };
+    RANGE_REFUSED(rows);
 }
 
 UT_TEST(a_range_with_step_zero_or_b_below_a_is_refused)
 {
-    uint64_t v[3];
-    UT_EQ_INT(range_of("--rho 0.1:0.2:0", v), CLI_EXIT_USAGE);
-    UT_EQ_STR(err_text, "antjam t: --rho: the step must be above 0 (got '0')");
-    UT_EQ_INT(range_of("--rho 0.3:0.1:0.02", v), CLI_EXIT_USAGE);
-    UT_EQ_STR(err_text, "antjam t: --rho: the range is empty, b < a (got '0.3:0.1:0.02')");
+    static const range_no_t rows[] = {
+        {"--rho 0.1:0.2:0", "antjam t: --rho: the step must be above 0 (got '0')"},
+        {"--rho 0.3:0.1:0.02", "antjam t: --rho: the range is empty, b < a (got '0.3:0.1:0.02')"},
+    };
+    RANGE_REFUSED(rows);
 }
 
 UT_TEST(a_range_part_that_is_no_number_or_too_long_is_refused_before_any_rule)
 {
+    static const range_no_t rows[] = {
+        {"--rho 0.1:x:0", "antjam t: --rho: not a number (got 'x')"},
+        {"--rho 0.1:2:0.1", "antjam t: --rho: number out of range (got '2'; at most 1)"},
+    };
     char line[160];
     uint64_t v[3];
-    UT_EQ_INT(range_of("--rho 0.1:x:0", v), CLI_EXIT_USAGE);
-    UT_EQ_STR(err_text, "antjam t: --rho: not a number (got 'x')");
-    UT_EQ_INT(range_of("--rho 0.1:2:0.1", v), CLI_EXIT_USAGE);
-    UT_EQ_STR(err_text, "antjam t: --rho: number out of range (got '2'; at most 1)");
+    RANGE_REFUSED(rows);
+    UT_RETURN_IF_FAILED();
     /* 63 characters are a part; 64 are refused, not cut. */
     strcpy(line, "--rho 0.");
     memset(line + 8, '1', 61);
@@ -220,21 +241,58 @@ UT_TEST(every_defaults_to_a_tenth_of_the_run_and_at_least_one)
     UT_EQ(every, 0u);
 }
 
+/* The option readers under test, their values thrown away. */
+static int read_jobs(const cli_args_t *a)
+{
+    unsigned k;
+    return jobs_count(a, &k);
+}
+
+static int read_gamma(const cli_args_t *a)
+{
+    uint64_t g;
+    return redopt_gamma(a, &g);
+}
+
+static int read_run(const cli_args_t *a)
+{
+    uint64_t dt, steps;
+    return redopt_run(a, &dt, &steps);
+}
+
+/* cmd's line parses, and read refuses it as a usage error with message want. */
+static void refused_by(const cli_cmd_t *cmd, int (*read)(const cli_args_t *a), const char *line,
+                       const char *want)
+{
+    cli_args_t a;
+    UT_EQ_INT(parse(&a, cmd, line), CLI_OK);
+    capture_begin();
+    UT_EQ_INT(read(&a), CLI_EXIT_USAGE);
+    UT_EQ_STR(capture_end(), want);
+}
+
+/* refused_by on each row (range_no_t: a line and its message) in turn. */
+static void refused_all(const cli_cmd_t *cmd, int (*read)(const cli_args_t *a),
+                        const range_no_t *rows, unsigned n)
+{
+    unsigned i;
+    for (i = 0; i < n && !ut_failed(); i++)
+        refused_by(cmd, read, rows[i].line, rows[i].err);
+}
+#define REFUSED_BY(cmd, read, rows) refused_all(cmd, read, rows, sizeof rows / sizeof rows[0])
+
 UT_TEST(jobs_is_one_to_256_processes)
 {
+    static const range_no_t refused[] = {
+        {"--jobs 0", "antjam t: --jobs: at least 1 process is needed (got '0')"},
+        {"--jobs 257", "antjam t: --jobs: number out of range (got '257'; at most 256)"},
+    };
     cli_args_t a;
     unsigned k;
     UT_EQ_INT(parse(&a, &range_cmd, "--jobs 256"), CLI_OK);
     UT_EQ_INT(jobs_count(&a, &k), AJ_OK);
     UT_EQ_INT(k, 256);
-    UT_EQ_INT(parse(&a, &range_cmd, "--jobs 0"), CLI_OK);
-    capture_begin();
-    UT_EQ_INT(jobs_count(&a, &k), CLI_EXIT_USAGE);
-    UT_EQ_STR(capture_end(), "antjam t: --jobs: at least 1 process is needed (got '0')");
-    UT_EQ_INT(parse(&a, &range_cmd, "--jobs 257"), CLI_OK);
-    capture_begin();
-    UT_EQ_INT(jobs_count(&a, &k), CLI_EXIT_USAGE);
-    UT_EQ_STR(capture_end(), "antjam t: --jobs: number out of range (got '257'; at most 256)");
+    REFUSED_BY(&range_cmd, read_jobs, refused);
 }
 
 UT_TEST(gamma_is_0_001_to_1000_with_the_model_s_message)
@@ -245,21 +303,22 @@ UT_TEST(gamma_is_0_001_to_1000_with_the_model_s_message)
     UT_EQ_INT(parse(&a, &reduced_cmd, "--Gamma 0.001"), CLI_OK);
     UT_EQ_INT(redopt_gamma(&a, &g), AJ_OK);
     UT_EQ(g, 1000000u);
-    UT_EQ_INT(parse(&a, &reduced_cmd, "--Gamma 0.0009"), CLI_OK);
-    capture_begin();
-    UT_EQ_INT(redopt_gamma(&a, &g), CLI_EXIT_USAGE);
     snprintf(want, sizeof want, "antjam langevin: --Gamma: %s (got '0.0009')",
              aj_strerror(AJ_ERR_GAMMA));
-    UT_EQ_STR(capture_end(), want);
-    UT_EQ_INT(parse(&a, &reduced_cmd, "--Gamma 1000.5"), CLI_OK);
-    capture_begin();
-    UT_EQ_INT(redopt_gamma(&a, &g), CLI_EXIT_USAGE);
-    UT_EQ_STR(capture_end(),
-              "antjam langevin: --Gamma: number out of range (got '1000.5'; at most 1000)");
+    refused_by(&reduced_cmd, read_gamma, "--Gamma 0.0009", want);
+    UT_RETURN_IF_FAILED();
+    refused_by(&reduced_cmd, read_gamma, "--Gamma 1000.5",
+               "antjam langevin: --Gamma: number out of range (got '1000.5'; at most 1000)");
 }
 
 UT_TEST(dt_above_0_and_steps_at_least_1_are_checked_after_both_are_parsed)
 {
+    static const range_no_t refused[] = {
+        {"--steps 0", "antjam langevin: --steps: n_bar needs at least 1 step (got '0')"},
+        /* dt 0 is a rule, steps x a parse error: the parse error comes first. */
+        {"--dt 0 --steps x", "antjam langevin: --steps: not a number (got 'x')"},
+        {"--dt 101", "antjam langevin: --dt: number out of range (got '101'; at most 100)"},
+    };
     cli_args_t a;
     uint64_t dt, steps;
     char want[128];
@@ -267,24 +326,10 @@ UT_TEST(dt_above_0_and_steps_at_least_1_are_checked_after_both_are_parsed)
     UT_EQ_INT(redopt_run(&a, &dt, &steps), AJ_OK);
     UT_EQ(dt, 500000000u);
     UT_EQ(steps, 1000u);
-    UT_EQ_INT(parse(&a, &reduced_cmd, "--dt 0"), CLI_OK);
-    capture_begin();
-    UT_EQ_INT(redopt_run(&a, &dt, &steps), CLI_EXIT_USAGE);
     snprintf(want, sizeof want, "antjam langevin: --dt: %s (got '0')", aj_strerror(AJ_ERR_DT));
-    UT_EQ_STR(capture_end(), want);
-    UT_EQ_INT(parse(&a, &reduced_cmd, "--steps 0"), CLI_OK);
-    capture_begin();
-    UT_EQ_INT(redopt_run(&a, &dt, &steps), CLI_EXIT_USAGE);
-    UT_EQ_STR(capture_end(), "antjam langevin: --steps: n_bar needs at least 1 step (got '0')");
-    /* dt 0 is a rule, steps x a parse error: the parse error comes first. */
-    UT_EQ_INT(parse(&a, &reduced_cmd, "--dt 0 --steps x"), CLI_OK);
-    capture_begin();
-    UT_EQ_INT(redopt_run(&a, &dt, &steps), CLI_EXIT_USAGE);
-    UT_EQ_STR(capture_end(), "antjam langevin: --steps: not a number (got 'x')");
-    UT_EQ_INT(parse(&a, &reduced_cmd, "--dt 101"), CLI_OK);
-    capture_begin();
-    UT_EQ_INT(redopt_run(&a, &dt, &steps), CLI_EXIT_USAGE);
-    UT_EQ_STR(capture_end(), "antjam langevin: --dt: number out of range (got '101'; at most 100)");
+    refused_by(&reduced_cmd, read_run, "--dt 0", want);
+    UT_RETURN_IF_FAILED();
+    REFUSED_BY(&reduced_cmd, read_run, refused);
 }
 
 UT_TEST(the_window_needs_one_mcs)
