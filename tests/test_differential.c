@@ -123,19 +123,16 @@ static void to_params(const diff_cfg_t *c, sca_params_t *p)
 /* Where a run went wrong, printed before the failed check. */
 static void where(unsigned cfg, const diff_cfg_t *c, uint64_t update, const char *what)
 {
+    static const char *const name[] = {" (L=", " N=", " Q=", " q=", " f="};
+    const uint64_t value[] = {c->L, c->N, c->Q, c->q, c->f};
     const aj_out_t *o = ut_out();
+    unsigned i;
     fmt_str(o, "  differential: config ");
     fmt_u64(o, cfg);
-    fmt_str(o, " (L=");
-    fmt_u64(o, c->L);
-    fmt_str(o, " N=");
-    fmt_u64(o, c->N);
-    fmt_str(o, " Q=");
-    fmt_u64(o, c->Q);
-    fmt_str(o, " q=");
-    fmt_u64(o, c->q);
-    fmt_str(o, " f=");
-    fmt_u64(o, c->f);
+    for (i = 0; i < sizeof value / sizeof value[0]; i++) {
+        fmt_str(o, name[i]);
+        fmt_u64(o, value[i]);
+    }
     fmt_str(o, c->init == PBC ? " pbc" : " random");
     fmt_str(o, ") after update ");
     fmt_u64(o, update);
