@@ -1,6 +1,7 @@
 /* fmt.c - integers and exact ratios as text. */
 #include "fmt.h"
 #include "aj_config.h"
+#include "u64.h"
 
 void fmt_char(const aj_out_t *o, char c)
 {
@@ -26,10 +27,9 @@ void fmt_u64(const aj_out_t *o, uint64_t v)
 {
     char buf[20];
     int n = 0;
-    do {
-        buf[n++] = (char)('0' + (int)(v % 10u));
-        v /= 10u;
-    } while (v);
+    do
+        buf[n++] = (char)('0' + u64_div(&v, 10u));
+    while (v);
     while (n)
         o->put(o->ctx, buf[--n]);
 }
@@ -49,7 +49,7 @@ void fmt_i64(const aj_out_t *o, int64_t v)
 static void ratio(const aj_out_t *o, uint64_t num, uint64_t den, unsigned decimals, int trim)
 {
     char frac[18];
-    uint64_t ip, r;
+    uint64_t ip;
     unsigned i, n;
     static const char inf[] ANTJAM_ROM = "inf";
     if (den == 0) {
@@ -59,18 +59,23 @@ static void ratio(const aj_out_t *o, uint64_t num, uint64_t den, unsigned decima
     if (decimals > sizeof frac)
         decimals = sizeof frac;
     /* Keep r * 10 from overflowing: only absurd denominators lose exactness. */
-    while (den > UINT64_MAX / 10u) {
-        num >>= 1;
-        den >>= 1;
+    for (;;) {
+        uint64_t t = den;
+        if (!u64_mul_add(&t, 10u, 0))
+            break;
+        u64_div(&num, 2u);
+        u64_div(&den, 2u);
     }
-    ip = num / den;
-    r = num % den;
+    u64_divmod(&ip, &num, &den); /* num: the remainder r, below den */
     for (i = 0; i < decimals; i++) {
-        r *= 10u;
-        frac[i] = (char)('0' + (int)(r / den));
-        r %= den;
+        char d = '0';
+        u64_mul_add(&num, 10u, 0); /* below 10 den: at most nine subtractions */
+        while (u64_sub_if(&num, &den))
+            d++;
+        frac[i] = d;
     }
-    if (r >= den - r) { /* remainder >= half: round up */
+    u64_mul_add(&num, 2u, 0); /* 2 r < 2^64: r < den < 2^61 */
+    if (u64_sub_if(&num, &den)) { /* remainder >= half: round up */
         for (i = decimals; i > 0; i--) {
             if (frac[i - 1] != '9') {
                 frac[i - 1]++;
@@ -79,7 +84,7 @@ static void ratio(const aj_out_t *o, uint64_t num, uint64_t den, unsigned decima
             frac[i - 1] = '0';
         }
         if (i == 0)
-            ip++;
+            u64_mul_add(&ip, 1u, 1u);
     }
     fmt_u64(o, ip);
     n = decimals;

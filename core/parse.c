@@ -1,8 +1,9 @@
 /* parse.c - decimal text to exact fixed point. */
 #include "parse.h"
 #include "aj_err.h"
+#include "u64.h"
 
-#define KEEP_BELOW 1000000000000000000ull /* 1e18: the mantissa keeps 19 digits */
+#define KEEP_DIGITS 19 /* the mantissa keeps 19 digits: below 1e18 it takes one more */
 #define EXP_CAP 100000L                  /* exponents beyond this are all alike */
 
 static bool is_digit(char c)
@@ -14,10 +15,11 @@ int parse_fixed(const char *s, unsigned scale, uint64_t max, bool whole, uint64_
 {
     uint64_t mant = 0;
     long exp10 = (long)scale, e = 0;
+    unsigned digits = 0; /* mant's, without leading zeros: mant < 10^digits */
     unsigned next = 0; /* the first digit below the mantissa's last one */
     bool more = false; /* a nonzero digit below `next` */
     bool neg = false, any = false, point = false, eneg = false, edig = false;
-    bool dropped = false; /* digits beyond 18 were seen */
+    bool dropped = false; /* digits beyond 19 were seen */
 
     if (!s || scale > 18)
         return AJ_ERR_ARG;
@@ -35,8 +37,10 @@ int parse_fixed(const char *s, unsigned scale, uint64_t max, bool whole, uint64_
         }
         any = true;
         d = (unsigned)(*s - '0');
-        if (mant < KEEP_BELOW) {
-            mant = mant * 10u + d;
+        if (digits < KEEP_DIGITS) {
+            if (digits || d)
+                digits++;
+            u64_mul_add(&mant, 10u, d);
             if (point)
                 exp10--;
         } else {
@@ -67,7 +71,7 @@ int parse_fixed(const char *s, unsigned scale, uint64_t max, bool whole, uint64_
         return AJ_ERR_SYNTAX;
     exp10 += eneg ? -e : e;
 
-    if (mant == 0) {
+    if (digits == 0) {
         *out = 0; /* zero, also "-0" and "0e999", is never out of range */
         return AJ_OK;
     }
@@ -75,26 +79,23 @@ int parse_fixed(const char *s, unsigned scale, uint64_t max, bool whole, uint64_
         return AJ_ERR_RANGE;
     if (exp10 > 0 && dropped)
         return AJ_ERR_RANGE; /* more than 19 digits before the point: >= 1e19 */
-    for (; exp10 > 0; exp10--) {
-        if (mant > UINT64_MAX / 10u)
+    for (; exp10 > 0; exp10--)
+        if (u64_mul_add(&mant, 10u, 0))
             return AJ_ERR_RANGE;
-        mant *= 10u;
-    }
     for (; exp10 < 0; exp10++) {
-        if (mant == 0) { /* what is left is below a tenth of the last place */
-            more = more || next != 0;
+        more = more || next != 0;
+        if (digits == 0) { /* what is left is below a tenth of the last place */
             next = 0;
             break;
         }
-        more = more || next != 0;
-        next = (unsigned)(mant % 10u);
-        mant /= 10u;
+        digits--;
+        next = u64_div(&mant, 10u);
     }
     if (next || more) {
         if (whole)
             return AJ_ERR_NOT_INT;
         if (next >= 5)
-            mant++;
+            u64_mul_add(&mant, 1u, 1u);
     }
     if (mant > max)
         return AJ_ERR_RANGE;

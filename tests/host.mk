@@ -66,8 +66,9 @@ FUZZ_TIME ?= 30
 check-fuzz: fuzz-statline fuzz-console fuzz-cli
 
 # The monitor's line parser (cli/statline.c) with the checksum it uses (core/cksum.c,
-# which prints through core/fmt.c).
-build/fuzz/fuzz_statline: tests/fuzz/fuzz_statline.c cli/statline.c cli/statline.h core/cksum.c core/fmt.c
+# which prints through core/fmt.c and its core/u64.c).
+build/fuzz/fuzz_statline: tests/fuzz/fuzz_statline.c cli/statline.c cli/statline.h core/cksum.c core/fmt.c \
+                          core/u64.c
 	@mkdir -p $(dir $@)
 	@echo "  FUZZCC  $@"
 	@$(FUZZ_CC) $(FUZZ_FLAGS) -Icli -Icore $(filter %.c,$^) -o $@

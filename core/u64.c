@@ -1,0 +1,81 @@
+/* u64.c - a 64-bit unsigned integer times or divided by a small number
+ * (u64.h): with ANTJAM_FX_SMALL as loops over its bytes, otherwise in the
+ * compiler's 64-bit arithmetic (the same exact results). */
+#include "u64.h"
+#include "aj_config.h"
+
+#ifdef ANTJAM_FX_SMALL
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ != __ORDER_LITTLE_ENDIAN__
+#error "ANTJAM_FX_SMALL reads the bytes of a number lowest first: a little-endian target"
+#endif
+
+unsigned u64_mul_add(uint64_t *v, unsigned m, unsigned a)
+{
+    unsigned char *b = (unsigned char *)v;
+    unsigned i, c = a; /* below 2^16: 255 * 255 + 255 + 255 */
+    for (i = 0; i < 8; i++) {
+        c += b[i] * m;
+        b[i] = (unsigned char)c;
+        c >>= 8;
+    }
+    return c;
+}
+
+bool u64_sub_if(uint64_t *r, const uint64_t *d)
+{
+    unsigned char *b = (unsigned char *)r, t[8];
+    const unsigned char *e = (const unsigned char *)d;
+    unsigned i, c = 1; /* 1 - the borrow */
+    for (i = 0; i < 8; i++) {
+        c += b[i] + (unsigned char)~e[i];
+        t[i] = (unsigned char)c;
+        c >>= 8;
+    }
+    if (c)
+        for (i = 0; i < 8; i++)
+            b[i] = t[i];
+    return c != 0;
+}
+
+unsigned u64_div(uint64_t *v, unsigned d)
+{
+    unsigned char *b = (unsigned char *)v;
+    unsigned i = 8, r = 0; /* below d */
+    while (i--) {
+        r = r << 8 | b[i]; /* below 256 d, at most 65535 */
+        b[i] = (unsigned char)(r / d);
+        r %= d;
+    }
+    return r;
+}
+#else
+unsigned u64_mul_add(uint64_t *v, unsigned m, unsigned a)
+{
+    uint64_t lo = (*v & 0xffffffffu) * m + a, hi = (*v >> 32) * m + (lo >> 32);
+    *v = hi << 32 | (lo & 0xffffffffu);
+    return (unsigned)(hi >> 32);
+}
+
+bool u64_sub_if(uint64_t *r, const uint64_t *d)
+{
+    if (*r < *d)
+        return false;
+    *r -= *d;
+    return true;
+}
+
+unsigned u64_div(uint64_t *v, unsigned d)
+{
+    unsigned r = (unsigned)(*v % d);
+    *v /= d;
+    return r;
+}
+#endif
+
+/* The compiler's division on every target: the library's 64-bit division
+ * is linked anyway. */
+void u64_divmod(uint64_t *q, uint64_t *n, const uint64_t *d)
+{
+    *q = *n / *d;
+    *n %= *d;
+}
