@@ -64,9 +64,44 @@ void console_demo_params(console_params_t *p)
     p->mcs = 0;
 }
 
-static void show_e9(console_t *c, uint64_t v)
+/* The numeric parameters, L .. dt in the order of P_*: the least and the
+ * greatest value (hi_low + 2^32 hi_high), the decimals (0: whole numbers,
+ * 9: units of 1e-9) and the field (offsetof in console_params_t: L and N
+ * uint16_t, rho_e9 uint32_t, f, Q and q prob_t, seed .. dt uint64_t), for
+ * `set` and `show`: one table, not a call with its two 64-bit constants for
+ * each. N's greatest is 2L - 1, and init and engine take words. */
+typedef struct {
+    uint32_t lo, hi_low, hi_high;
+    uint8_t scale, at;
+} range_t;
+#define HI(v) (uint32_t)((uint64_t)(v) & 0xffffffffu), (uint32_t)((uint64_t)(v) >> 32)
+#define AT(field) (uint8_t)offsetof(console_params_t, field)
+static const range_t range[P_DT - P_L + 1] ANTJAM_ROM = {
+    [P_L - P_L] = {2, HI(ANTJAM_MAX_L), 0, AT(L)},
+    [P_N - P_L] = {1, HI(0), 0, AT(N)},
+    [P_RHO - P_L] = {1, HI(PARSE_E9 - 1u), 9, AT(rho_e9)}, /* 0 < rho < 1 */
+    [P_F - P_L] = {0, HI(PARSE_E9), 9, AT(f)},
+    [P_Q - P_L] = {0, HI(PARSE_E9), 9, AT(Q)},
+    [P_QL - P_L] = {0, HI(PARSE_E9), 9, AT(q)},
+    [P_SEED - P_L] = {0, HI(SEED_MAX), 0, AT(seed)},
+    [P_MCS - P_L] = {0, HI(MCS_MAX), 0, AT(mcs)},
+    [P_EVERY - P_L] = {1, HI(MCS_MAX), 0, AT(every)},
+    [P_GAMMA - P_L] = {PARSE_E9 / 1000u, HI(1000ull * PARSE_E9), 9, AT(gamma_e9)},
+    [P_DT - P_L] = {1, HI(100ull * PARSE_E9), 9, AT(dt_e9)},
+};
+
+/* Numeric parameter i's value (L .. dt, not init or engine), a probability
+ * as round(p * 1e9). */
+static uint64_t value(const console_params_t *p, unsigned i, unsigned at)
 {
-    fmt_ratio_trim(&c->o, v, PARSE_E9, 9);
+    const void *f = (const char *)p + at;
+    if (i <= P_N)
+        return *(const uint16_t *)f;
+    if (i == P_RHO)
+        return *(const uint32_t *)f;
+    if (i <= P_QL)
+        return parse_prob_e9(*(const prob_t *)f);
+    return *(const uint64_t *)f;
 }
 
 void console_show(console_t *c)
@@ -78,26 +113,24 @@ void console_show(console_t *c)
         fmt_char(&c->o, '=');
         switch (i) {
         case P_MODEL: console_rom(c, word[W_MODEL + p->model]); break;
-        case P_L: fmt_u64(&c->o, p->L); break;
-        case P_N: fmt_u64(&c->o, p->N); break;
-        case P_RHO:
-            if (p->by_rho)
-                show_e9(c, p->rho_e9);
-            else
-                fmt_ratio_trim(&c->o, p->N, 2u * (uint32_t)p->L, 6);
-            break;
-        case P_F: show_e9(c, parse_prob_e9(p->f)); break;
-        case P_Q: show_e9(c, parse_prob_e9(p->Q)); break;
-        case P_QL: show_e9(c, parse_prob_e9(p->q)); break;
-        case P_SEED: fmt_u64(&c->o, p->seed); break;
-        case P_MCS: fmt_u64(&c->o, p->mcs); break;
-        case P_EVERY: fmt_u64(&c->o, p->every); break;
         case P_INIT: console_rom(c, word[W_INIT + p->init]); break;
         case P_ENGINE: console_rom(c, eng_name((eng_kind_t)p->engine)); break;
-        case P_GAMMA: show_e9(c, p->gamma_e9); break;
-        case P_DT: show_e9(c, p->dt_e9); break;
         case P_FORMAT: console_rom(c, word[W_FORMAT + p->format]); break;
-        default: console_rom(c, word[W_COLOR + p->color]); break;
+        case P_COLOR: console_rom(c, word[W_COLOR + p->color]); break;
+        case P_RHO:
+            if (!p->by_rho) {
+                fmt_ratio_trim(&c->o, p->N, 2u * (uint32_t)p->L, 6);
+                break;
+            }
+            /* fall through */
+        default: {
+            const range_t *r = &range[i - P_L];
+            uint64_t v = value(p, i, ANTJAM_ROM_READ_U8(&r->at));
+            if (ANTJAM_ROM_READ_U8(&r->scale))
+                fmt_ratio_trim(&c->o, v, PARSE_E9, 9);
+            else
+                fmt_u64(&c->o, v);
+        }
         }
         console_newline(c);
     }
@@ -113,43 +146,6 @@ static unsigned refused(int err)
 
 /* Each parser below stores into *out only what it accepts: 0, or the reply
  * code and *out as it was. */
-
-/* A whole number in lo .. hi. */
-static unsigned whole(const char *s, uint64_t lo, uint64_t hi, uint64_t *out)
-{
-    uint64_t v;
-    int err = parse_u64(s, hi, &v);
-    if (err)
-        return refused(err);
-    if (v < lo)
-        return CONSOLE_ERR_RANGE;
-    *out = v;
-    return 0;
-}
-
-/* A decimal in units of 1e-9, above lo_e9 - 1 and at most hi_e9. */
-static unsigned decimal(const char *s, uint64_t lo_e9, uint64_t hi_e9, uint64_t *out)
-{
-    uint64_t v;
-    int err = parse_fixed(s, 9, hi_e9, false, &v);
-    if (err)
-        return refused(err);
-    if (v < lo_e9)
-        return CONSOLE_ERR_RANGE;
-    *out = v;
-    return 0;
-}
-
-/* A probability, [0, 1]. */
-static unsigned probability(const char *s, prob_t *out)
-{
-    prob_t v;
-    int err = parse_prob(s, &v);
-    if (err)
-        return refused(err);
-    *out = v;
-    return 0;
-}
 
 /* One of n words starting at index first of the word table. */
 static unsigned choice(const char *s, unsigned first, unsigned n, uint8_t *out)
@@ -174,6 +170,26 @@ static unsigned engine(const char *s, uint8_t *out)
     return 0;
 }
 
+/* The value of numeric parameter i (L .. dt, not init or engine) as the
+ * table says, N at most 2L - 1. */
+static unsigned number(const console_params_t *p, int i, const char *s, uint64_t *out)
+{
+    const range_t *r = &range[i - P_L];
+    uint64_t v, hi = ANTJAM_ROM_READ_U32(&r->hi_high);
+    unsigned scale = ANTJAM_ROM_READ_U8(&r->scale);
+    int err;
+    hi = hi << 32 | ANTJAM_ROM_READ_U32(&r->hi_low);
+    if (i == P_N)
+        hi = 2u * (uint32_t)p->L - 1u;
+    err = parse_fixed(s, scale, hi, scale == 0, &v);
+    if (err)
+        return refused(err);
+    if (v < ANTJAM_ROM_READ_U32(&r->lo))
+        return CONSOLE_ERR_RANGE;
+    *out = v;
+    return 0;
+}
+
 /* set <name> <value>: a parameter changes only when its value is accepted,
  * so a refused set changes nothing. L and rho also move N (N = round(rho *
  * 2L) when rho was set last): a value that would put N outside 1 .. 2L-1
@@ -181,28 +197,30 @@ static unsigned engine(const char *s, uint8_t *out)
 unsigned console_set(console_t *c, const char *name, const char *val)
 {
     console_params_t *p = &c->p;
-    unsigned e;
+    unsigned e, at;
     uint64_t v;
     int i = console_find(name, par_name[0], sizeof par_name[0], P_COUNT);
     switch (i) {
+    case -1: return CONSOLE_ERR_NAME;
     case P_MODEL: return choice(val, W_MODEL, HAVE_LANGEVIN ? 2 : 1, &p->model);
     case P_INIT: return choice(val, W_INIT, 2, &p->init);
     case P_ENGINE: return engine(val, &p->engine);
     case P_FORMAT: return choice(val, W_FORMAT, 4, &p->format);
     case P_COLOR: return choice(val, W_COLOR, 2, &p->color);
+    default: break;
+    }
+    if ((e = number(p, i, val, &v)))
+        return e;
+    at = ANTJAM_ROM_READ_U8(&range[i - P_L].at);
+    switch (i) {
     case P_L:
     case P_RHO: {
         uint16_t L = p->L, n;
         uint32_t rho = p->rho_e9;
         uint8_t by_rho = p->by_rho;
         if (i == P_L) {
-            if ((e = whole(val, 2, ANTJAM_MAX_L, &v)))
-                return e;
             L = (uint16_t)v;
         } else {
-            /* 0 < rho < 1: 1 (or what rounds to it) is out of range */
-            if ((e = decimal(val, 1, PARSE_E9 - 1u, &v)))
-                return e;
             rho = (uint32_t)v;
             by_rho = 1;
         }
@@ -216,19 +234,14 @@ unsigned console_set(console_t *c, const char *name, const char *val)
         return 0;
     }
     case P_N:
-        if ((e = whole(val, 1, 2u * (uint32_t)p->L - 1u, &v)))
-            return e;
         p->N = (uint16_t)v;
         p->by_rho = 0;
         return 0;
-    case P_F: return probability(val, &p->f);
-    case P_Q: return probability(val, &p->Q);
-    case P_QL: return probability(val, &p->q);
-    case P_SEED: return whole(val, 0, SEED_MAX, &p->seed);
-    case P_MCS: return whole(val, 0, MCS_MAX, &p->mcs);
-    case P_EVERY: return whole(val, 1, MCS_MAX, &p->every);
-    case P_GAMMA: return decimal(val, PARSE_E9 / 1000u, 1000ull * PARSE_E9, &p->gamma_e9);
-    case P_DT: return decimal(val, 1, 100ull * PARSE_E9, &p->dt_e9);
-    default: return CONSOLE_ERR_NAME;
+    default:
+        if (i <= P_QL)
+            *(prob_t *)(void *)((char *)p + at) = parse_prob_of_e9(v);
+        else
+            *(uint64_t *)(void *)((char *)p + at) = v;
+        return 0;
     }
 }

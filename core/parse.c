@@ -114,8 +114,13 @@ int parse_prob(const char *s, prob_t *out)
     int err = parse_fixed(s, 9, 1000000000u, false, &v);
     if (err)
         return err == AJ_ERR_RANGE ? AJ_ERR_PROB : err;
-    *out = (prob_t)((v * RNG_PROB_ONE + 500000000u) / 1000000000u);
+    *out = parse_prob_of_e9(v);
     return AJ_OK;
+}
+
+prob_t parse_prob_of_e9(uint64_t v)
+{
+    return (prob_t)((v * RNG_PROB_ONE + 500000000u) / 1000000000u);
 }
 
 uint64_t parse_prob_e9(prob_t p)

@@ -30,6 +30,9 @@ int parse_u64(const char *s, uint64_t max, uint64_t *out);
 /* A probability in [0, 1] as prob_t: the decimal rounded to 9 places, then to
  * the nearest multiple of 2^-31 (rng.h). */
 int parse_prob(const char *s, prob_t *out);
+/* The prob_t that parse_prob gives for a decimal of 9 places, v / 1e9 with
+ * v <= 1e9 (what parse_fixed(s, 9, PARSE_E9, false, &v) accepts). */
+prob_t parse_prob_of_e9(uint64_t v);
 
 /* prob_t back to the probability it stands for, rounded to 9 decimals, as
  * round(p * 1e9): the inverse of parse_prob for up to 9 decimals. */
