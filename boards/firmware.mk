@@ -80,7 +80,10 @@ CFLAGS_ALL = $(WARN) $(ARCH_CFLAGS) $(BOARD_CFLAGS) -Iboards/common -Iboards/arc
              $(INC) -MMD -MP
 # COLD_CFLAGS (board.mk): added flags for every core source but the SCA's
 # hot path (HOT_SRC), e.g. shared register saves that cost time on each call.
-HOT_SRC := core/sca.c core/sca_avr.c core/sca_avr_scan.c core/sca_cells.c core/cluster.c core/rng.c core/lattice.c
+# Not core/rng.c: its generator step is inline in rng.h, or on AVR naked
+# assembly that no flag changes; its C is the seeding and the draws of an
+# initial condition.
+HOT_SRC := core/sca.c core/sca_avr.c core/sca_avr_scan.c core/sca_cells.c core/cluster.c core/lattice.c
 ifneq ($(COLD_CFLAGS),)
 $(call obj,$(filter-out $(HOT_SRC),$(CORE_SRC))): BOARD_CFLAGS += $(COLD_CFLAGS)
 endif

@@ -48,12 +48,12 @@ int lgv_init(lgv_t *s, const lgv_params_t *p)
 
 fx_t lgv_reflect(fx_t n, fx_t N)
 {
-    fx_t two_n = 2 * N;
-    if (n < 0)
-        n = -n;
-    if (n >= two_n)
-        n %= two_n;
-    return n > N ? two_n - n : n;
+    /* |n| mod 2N, then folded at N: 2N - m < m is m > N. */
+    uint64_t m = n < 0 ? (uint64_t)0 - (uint64_t)n : (uint64_t)n, two_n = 2u * (uint64_t)N, r;
+    if (m >= two_n)
+        m %= two_n;
+    r = two_n - m;
+    return (fx_t)(r < m ? r : m);
 }
 
 #ifdef ANTJAM_FX_SMALL
