@@ -8,10 +8,26 @@
 
 #define Q62_ONE (UINT64_C(1) << 62)
 
+#ifdef ANTJAM_FX_SMALL
+/* The top nonzero byte, then its bits: on an 8-bit core the library's
+ * count through 64-, 32- and 16-bit steps is twice the flash. */
+unsigned fx_clz64(uint64_t x)
+{
+    const unsigned char *b = (const unsigned char *)(const void *)&x + 8;
+    unsigned n = 0;
+    while (n < 64u && !*--b)
+        n += 8;
+    if (n < 64u)
+        for (unsigned char v = *b; !(v & 0x80u); v = (unsigned char)(v << 1))
+            n++;
+    return n;
+}
+#else
 unsigned fx_clz64(uint64_t x)
 {
     return aj_clz64(x);
 }
+#endif
 
 /* ---- signed products -------------------------------------------------------- */
 
