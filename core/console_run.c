@@ -7,6 +7,7 @@
 #include "aj_config.h"
 #include "aj_err.h"
 #include "statfmt.h"
+#include "u64.h"
 
 static const char s_running[] ANTJAM_ROM = " running";
 static const char s_done[] ANTJAM_ROM = " done";
@@ -212,7 +213,7 @@ void console_run(console_t *c)
     }
     c->running = true;
     c->jam = false;
-    c->to_line = c->p.every;
+    u64_copy(&c->to_line, &c->p.every);
     console_ok(c, s_running);
     if (c->p.format == CONSOLE_FORMAT_CSV)
         FN(m, csv_header, header_fn)(&c->cks.out);
@@ -272,7 +273,7 @@ bool console_poll(console_t *c)
     console_fresh_line(c);
     if (c->to_line == 0) {
         stats_line(c, m);
-        c->to_line = c->p.every;
+        u64_copy(&c->to_line, &c->p.every);
     }
     if (!end) {
         console_retype(c);

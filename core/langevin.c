@@ -3,6 +3,7 @@
 #include "observables.h"
 #include "aj_err.h"
 #include "normal.h"
+#include "u64.h"
 
 #ifdef ANTJAM_FX_SMALL
 #define LGV_NEXT normal_u32 /* one copy of rng_next in the flash */
@@ -34,8 +35,8 @@ int lgv_init(lgv_t *s, const lgv_params_t *p)
     s->dt = p->dt;
     /* 2 Gamma dt <= 2e5 fits; its root is correctly rounded. */
     s->sdev = fx_sqrt(2 * fx_mul(p->gamma, p->dt));
-    s->ou_k = p->ou_k;
-    s->ou_m = p->ou_m;
+    u64_copy(&s->ou_k, &p->ou_k);
+    u64_copy(&s->ou_m, &p->ou_m);
     rng_seed(&s->rng, p->seed);
     u = (uint64_t)LGV_NEXT(&s->rng) << 32;
     u |= LGV_NEXT(&s->rng);

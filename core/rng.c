@@ -74,35 +74,43 @@ __attribute__((naked, used)) uint32_t rng_next_avr_(rng_t *r __attribute__((unus
 }
 #endif
 
+/* One of splitmix64's mixing steps: (z ^ (z >> s)) k. Apart, so that an
+ * 8-bit core has one copy of the 64-bit shift and product (seeding is off
+ * every hot path). */
+static uint64_t mix(uint64_t z, unsigned s, uint64_t k)
+{
+    return (z ^ (z >> s)) * k;
+}
+
 uint64_t rng_splitmix64(uint64_t *state)
 {
     uint64_t z = (*state += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
+    z = mix(z, 30, 0xBF58476D1CE4E5B9ull);
+    z = mix(z, 27, 0x94D049BB133111EBull);
+    return mix(z, 31, 1);
 }
 
 void rng_seed(rng_t *r, uint64_t seed)
 {
     uint64_t sm = seed;
-    uint64_t a = rng_splitmix64(&sm);
-    uint64_t b = rng_splitmix64(&sm);
-    r->s[0] = (uint32_t)a;
-    r->s[1] = (uint32_t)(a >> 32);
-    r->s[2] = (uint32_t)b;
-    r->s[3] = (uint32_t)(b >> 32);
-    if ((r->s[0] | r->s[1] | r->s[2] | r->s[3]) == 0)
+    uint32_t any = 0;
+    unsigned i;
+    for (i = 0; i < 4u; i += 2u) {
+        uint64_t a = rng_splitmix64(&sm);
+        r->s[i] = (uint32_t)a;
+        r->s[i + 1u] = (uint32_t)(a >> 32);
+        any |= r->s[i] | r->s[i + 1u];
+    }
+    if (any == 0)
         r->s[0] = 1; /* the one state xoshiro cannot leave */
 }
 
 uint32_t rng_mask_for(uint32_t n)
 {
     uint32_t mask = n > 1 ? n - 1 : 0;
-    mask |= mask >> 1;
-    mask |= mask >> 2;
-    mask |= mask >> 4;
-    mask |= mask >> 8;
-    mask |= mask >> 16;
+    unsigned k;
+    for (k = 1; k < 32u; k <<= 1)
+        mask |= mask >> k;
     return mask;
 }
 

@@ -21,6 +21,15 @@ unsigned u64_mul_add(uint64_t *v, unsigned m, unsigned a)
     return c;
 }
 
+void u64_copy(void *dst, const void *src)
+{
+    unsigned char *d = dst;
+    const unsigned char *s = src;
+    unsigned i;
+    for (i = 0; i < 8u; i++)
+        d[i] = s[i];
+}
+
 bool u64_sub_if(uint64_t *r, const uint64_t *d)
 {
     unsigned char *b = (unsigned char *)r, t[8];
@@ -54,6 +63,11 @@ unsigned u64_mul_add(uint64_t *v, unsigned m, unsigned a)
     uint64_t lo = (*v & 0xffffffffu) * m + a, hi = (*v >> 32) * m + (lo >> 32);
     *v = hi << 32 | (lo & 0xffffffffu);
     return (unsigned)(hi >> 32);
+}
+
+void u64_copy(void *dst, const void *src)
+{
+    *(uint64_t *)dst = *(const uint64_t *)src;
 }
 
 bool u64_sub_if(uint64_t *r, const uint64_t *d)

@@ -14,6 +14,11 @@
  * result fits. */
 unsigned u64_mul_add(uint64_t *v, unsigned m, unsigned a);
 
+/* The 64-bit word at src to dst (a uint64_t or int64_t each): one call
+ * where an 8-bit core copies a word between two structures a byte and a
+ * pointer swap at a time. */
+void u64_copy(void *dst, const void *src);
+
 /* *r -= *d when *r >= *d: whether it did (a step of a long division). */
 bool u64_sub_if(uint64_t *r, const uint64_t *d);
 
