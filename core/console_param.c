@@ -64,30 +64,30 @@ void console_demo_params(console_params_t *p)
     p->mcs = 0;
 }
 
-/* The numeric parameters, L .. dt in the order of P_*: the least and the
- * greatest value (hi_low + 2^32 hi_high), the decimals (0: whole numbers,
- * 9: units of 1e-9) and the field (offsetof in console_params_t: L and N
- * uint16_t, rho_e9 uint32_t, f, Q and q prob_t, seed .. dt uint64_t), for
- * `set` and `show`: one table, not a call with its two 64-bit constants for
- * each. N's greatest is 2L - 1, and init and engine take words. */
+/* The numeric parameters, L .. dt in the order of P_*: the greatest and the
+ * least value, the decimals (0: whole numbers, 9: units of 1e-9) and the
+ * field (offsetof in console_params_t: L and N uint16_t, rho_e9 uint32_t,
+ * f, Q and q prob_t, seed .. dt uint64_t), for `set` and `show`: one table,
+ * not a call with its two 64-bit constants for each. N's greatest is 2L - 1,
+ * and init and engine take words. */
 typedef struct {
-    uint32_t lo, hi_low, hi_high;
+    uint64_t hi;
+    uint32_t lo;
     uint8_t scale, at;
 } range_t;
-#define HI(v) (uint32_t)((uint64_t)(v) & 0xffffffffu), (uint32_t)((uint64_t)(v) >> 32)
 #define AT(field) (uint8_t)offsetof(console_params_t, field)
 static const range_t range[P_DT - P_L + 1] ANTJAM_ROM = {
-    [P_L - P_L] = {2, HI(ANTJAM_MAX_L), 0, AT(L)},
-    [P_N - P_L] = {1, HI(0), 0, AT(N)},
-    [P_RHO - P_L] = {1, HI(PARSE_E9 - 1u), 9, AT(rho_e9)}, /* 0 < rho < 1 */
-    [P_F - P_L] = {0, HI(PARSE_E9), 9, AT(f)},
-    [P_Q - P_L] = {0, HI(PARSE_E9), 9, AT(Q)},
-    [P_QL - P_L] = {0, HI(PARSE_E9), 9, AT(q)},
-    [P_SEED - P_L] = {0, HI(SEED_MAX), 0, AT(seed)},
-    [P_MCS - P_L] = {0, HI(MCS_MAX), 0, AT(mcs)},
-    [P_EVERY - P_L] = {1, HI(MCS_MAX), 0, AT(every)},
-    [P_GAMMA - P_L] = {PARSE_E9 / 1000u, HI(1000ull * PARSE_E9), 9, AT(gamma_e9)},
-    [P_DT - P_L] = {1, HI(100ull * PARSE_E9), 9, AT(dt_e9)},
+    [P_L - P_L] = {ANTJAM_MAX_L, 2, 0, AT(L)},
+    [P_N - P_L] = {0, 1, 0, AT(N)},
+    [P_RHO - P_L] = {PARSE_E9 - 1u, 1, 9, AT(rho_e9)}, /* 0 < rho < 1 */
+    [P_F - P_L] = {PARSE_E9, 0, 9, AT(f)},
+    [P_Q - P_L] = {PARSE_E9, 0, 9, AT(Q)},
+    [P_QL - P_L] = {PARSE_E9, 0, 9, AT(q)},
+    [P_SEED - P_L] = {SEED_MAX, 0, 0, AT(seed)},
+    [P_MCS - P_L] = {MCS_MAX, 0, 0, AT(mcs)},
+    [P_EVERY - P_L] = {MCS_MAX, 1, 0, AT(every)},
+    [P_GAMMA - P_L] = {1000ull * PARSE_E9, PARSE_E9 / 1000u, 9, AT(gamma_e9)},
+    [P_DT - P_L] = {100ull * PARSE_E9, 1, 9, AT(dt_e9)},
 };
 
 /* Numeric parameter i's value (L .. dt, not init or engine), a probability
@@ -170,21 +170,25 @@ static unsigned engine(const char *s, uint8_t *out)
     return 0;
 }
 
-/* The value of numeric parameter i (L .. dt, not init or engine) as the
- * table says, N at most 2L - 1. */
+/* The value of numeric parameter i (L .. dt, not init or engine) as its
+ * row of the table says, N at most 2L - 1. The row is read into RAM whole,
+ * byte by byte: the same words on every target. */
 static unsigned number(const console_params_t *p, int i, const char *s, uint64_t *out)
 {
-    const range_t *r = &range[i - P_L];
-    uint64_t v, hi = ANTJAM_ROM_READ_U32(&r->hi_high);
-    unsigned scale = ANTJAM_ROM_READ_U8(&r->scale);
+    range_t r;
+    unsigned char *d = (unsigned char *)&r;
+    const char *src = (const char *)&range[i - P_L];
+    uint64_t v;
+    unsigned k;
     int err;
-    hi = hi << 32 | ANTJAM_ROM_READ_U32(&r->hi_low);
+    for (k = 0; k < sizeof r; k++)
+        d[k] = (unsigned char)ANTJAM_ROM_READ_U8(src + k);
     if (i == P_N)
-        hi = 2u * (uint32_t)p->L - 1u;
-    err = parse_fixed(s, scale, hi, scale == 0, &v);
+        r.hi = 2u * (uint32_t)p->L - 1u;
+    err = parse_fixed(s, r.scale, r.hi, r.scale == 0, &v);
     if (err)
         return refused(err);
-    if (v < ANTJAM_ROM_READ_U32(&r->lo))
+    if (v < r.lo)
         return CONSOLE_ERR_RANGE;
     *out = v;
     return 0;
