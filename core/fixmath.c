@@ -223,6 +223,15 @@ static int64_t estrin4(int64_t z, int64_t z2, unsigned j0)
     return h + (int64_t)rom_u64(c, 0);
 }
 
+/* z (q0 + z^4 q1) in Q62, with q0 and q1 the halves of Estrin's scheme
+ * from series_c's words j0 and j0 + 4: both series' last steps. */
+static int64_t series(int64_t z, unsigned j0)
+{
+    int64_t z2 = mul62(z, z);
+    int64_t h = mul62(mul62(z2, z2), estrin4(z, z2, j0 + 4u));
+    return mul62(z, estrin4(z, z2, j0) + h);
+}
+
 /* x = 2^e * m / 2^63 with m in [2^63, 2^64); m lies in the interval j of
  * [1, 2) split in 32, and r_j ~ 1 / (middle of that interval), so
  * m r_j = 1 + z with |z| < 0.0154. Then log2(m) = log2(1 + z) - log2(r_j),
@@ -244,7 +253,7 @@ int64_t fx_log2_q57(uint64_t x)
 {
     unsigned k, j;
     uint64_t m;
-    int64_t z, z2, h, e;
+    int64_t z, h, e;
     if (!x)
         return INT64_MIN;
     k = fx_clz64(x);
@@ -254,11 +263,9 @@ int64_t fx_log2_q57(uint64_t x)
         return e; /* a power of two: exact */
     j = (unsigned)(m >> 58) & 31u;
     z = log2_z(m, j);
-    z2 = mul62(z, z);
-    /* q0 + z^4 q1 with q0 = C1 + z C2 + z^2 (C3 + z C4) and
+    /* z (q0 + z^4 q1) with q0 = C1 + z C2 + z^2 (C3 + z C4) and
      * q1 = C5 + z C6 + z^2 (C7 + z C8) */
-    h = mul62(mul62(z2, z2), estrin4(z, z2, 4));
-    h = mul62(z, estrin4(z, z2, 0) + h) + (int64_t)rom_u64(fx_log2_t, j); /* log2(m/2^63), Q62 */
+    h = series(z, 0) + (int64_t)rom_u64(fx_log2_t, j); /* log2(m/2^63), Q62 */
     return e + asr(h + 16, 5);
 }
 
@@ -276,13 +283,11 @@ uint64_t fx_exp2_m(int64_t y, int *e)
 {
     /* j and g are bits 52 .. 56 and 0 .. 51 of y - i 2^57, which are y's. */
     unsigned j = (unsigned)((uint64_t)y >> 52) & 31u;
-    int64_t g = (int64_t)(((uint64_t)y & ((UINT64_C(1) << 52) - 1u)) << 5), g2, h; /* Q62 */
+    int64_t g = (int64_t)(((uint64_t)y & ((UINT64_C(1) << 52) - 1u)) << 5), h; /* Q62 */
     fx_u128_t p;
     *e = (int)asr(y, 57); /* i */
-    g2 = mul62(g, g);
-    /* q0 + g^4 q1 with q0 = C1 + g C2 + g^2 (C3 + g C4), q1 = C5 + g C6 + g^2 C7 */
-    h = mul62(mul62(g2, g2), estrin4(g, g2, 12));
-    h = (int64_t)Q62_ONE + mul62(g, estrin4(g, g2, 8) + h); /* 2^g in Q62 */
+    /* 1 + g (q0 + g^4 q1) with q0 = C1 + g C2 + g^2 (C3 + g C4), q1 = C5 + g C6 + g^2 C7 */
+    h = (int64_t)Q62_ONE + series(g, 8); /* 2^g in Q62 */
     fx_umul128(rom_u64(fx_exp2_t, j), (uint64_t)h, &p);
     return fx_u128_round_shr(&p, 62); /* in [2^63, 2^64): 2^(j/32 + g) < 2 */
 }
