@@ -58,7 +58,7 @@ static int sca_start(console_t *c)
     s.Q = p->Q;
     s.q = p->q;
     s.f = p->f;
-    s.seed = p->seed;
+    u64_copy(&s.seed, &p->seed);
     s.init = (sca_init_t)p->init;
     if (!(err = eng_init(&c->run.sca.e, (eng_kind_t)p->engine, &s)))
         report_start(&c->run.sca.rep, eng_sca(&c->run.sca.e));
@@ -124,7 +124,7 @@ static int lgv_start(console_t *c)
     g.model.f = p->f;
     g.gamma = fx_from_e9(p->gamma_e9);
     g.dt = fx_from_e9(p->dt_e9);
-    g.seed = p->seed;
+    u64_copy(&g.seed, &p->seed);
     if (!(err = lgv_init(&c->run.lgv.s, &g)))
         lgv_report_start(&c->run.lgv.rep, &c->run.lgv.s);
     return err;

@@ -32,7 +32,7 @@ int lgv_init(lgv_t *s, const lgv_params_t *p)
         return AJ_ERR_DT;
     if ((err = reduced_init(&s->m, &p->model)))
         return err; /* reduced_init left s->m as it was */
-    s->dt = p->dt;
+    u64_copy(&s->dt, &p->dt);
     /* 2 Gamma dt <= 2e5 fits; its root is correctly rounded. */
     s->sdev = fx_sqrt(2 * fx_mul(p->gamma, p->dt));
     u64_copy(&s->ou_k, &p->ou_k);
@@ -129,9 +129,9 @@ fx_t lgv_J(const lgv_t *s)
 
 void lgv_report_start(lgv_report_t *r, const lgv_t *s)
 {
-    r->sum.hi = s->sum.hi;
-    r->sum.lo = s->sum.lo;
-    r->t = s->t;
+    u64_copy(&r->sum.hi, &s->sum.hi);
+    u64_copy(&r->sum.lo, &s->sum.lo);
+    u64_copy(&r->t, &s->t);
 }
 
 fx_t lgv_report_interval(lgv_report_t *r, const lgv_t *s)
