@@ -132,8 +132,9 @@ fx_t fx_sqrt(fx_t x)
     unsigned i;
     if (x <= 0)
         return 0;
-    rem.hi = (uint64_t)x >> 32;
-    rem.lo = (uint64_t)x << 32;
+    rem.hi = 0;
+    rem.lo = (uint64_t)x;
+    fx_u128_shl(&rem, &rem, 32); /* X = x 2^32 */
     root.hi = root.lo = 0;
     bit.hi = UINT64_C(1) << 30; /* 4^47 = 2^94 > X / 2 (X < 2^95) */
     bit.lo = 0;
