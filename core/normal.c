@@ -35,15 +35,6 @@ static int64_t neg_ln_uniform(uint32_t u)
     return ln2_q57 - fx_ln_q57(2u * (uint64_t)u + 1u);
 }
 
-/* -ln of a uniform (neg_ln_uniform of the next output) times 2^k, in 128
- * bits. */
-static void neg_ln_shl(rng_t *r, fx_u128_t *x, unsigned k)
-{
-    x->hi = 0;
-    x->lo = (uint64_t)neg_ln_uniform(NEXT(r));
-    fx_u128_shl(x, x, k);
-}
-
 /* Marsaglia's tail beyond r = x_1, as Q32. */
 static uint64_t tail(rng_t *r)
 {
@@ -51,9 +42,13 @@ static uint64_t tail(rng_t *r)
         fx_u128_t n, b2;
         uint64_t a;
         /* a = l1 / 2^57 / (x1 / 2^28), in Q32: l1 * 8 / x1. */
-        neg_ln_shl(r, &n, 3); /* l1 */
+        n.hi = 0;
+        n.lo = (uint64_t)neg_ln_uniform(NEXT(r)); /* l1 */
+        fx_u128_shl(&n, &n, 3);
         a = fx_udiv128(&n, ANTJAM_ROM_READ_U32(&normal_x[1]), NULL);
-        neg_ln_shl(r, &b2, 8); /* 2 b in Q64: l2 * 2 * 2^7 */
+        b2.hi = 0; /* 2 b in Q64: l2 * 2 * 2^7 */
+        b2.lo = (uint64_t)neg_ln_uniform(NEXT(r)); /* l2 */
+        fx_u128_shl(&b2, &b2, 8);
         fx_umul128(a, a, &n); /* a^2 in Q64 */
         if (fx_u128_lt(&n, &b2))
             return edge(1) + a;
