@@ -48,9 +48,11 @@
 #endif
 
 /* ANTJAM_NO_LANGEVIN: define to build the console (console.h) with the SCA
- * alone: `set model langevin` is then refused. For the uno, whose 32 KiB of
- * flash does not yet hold both models with the console (the Langevin
- * model's 64- and 128-bit fixed point is large on an 8-bit core). */
+ * alone: `set model langevin` is then refused. For a board whose flash does
+ * not hold both models with the console (the Langevin model's 64- and
+ * 128-bit fixed point is large on an 8-bit core). Every board's firmware has
+ * both; the uno's unit tests are built with it, as its console suites with
+ * both models would not fit 32 KiB with the test harness. */
 
 /* ANTJAM_FX_SMALL: define to build fixmath.h's 128-bit helpers as loops over
  * the numbers' bytes, and the Langevin step and the normal draw (normal.h)

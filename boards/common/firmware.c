@@ -19,8 +19,8 @@
  * line too long, a short run in csv, then stop and reset. When the script is
  * over they print the peak stack and exit, so an emulator run is a test
  * (tools/ident.sh, tools/size.sh). A
- * console built without the Langevin model (ANTJAM_NO_LANGEVIN, the uno)
- * cannot type that run: there the Langevin identity build runs the model
+ * console built without the Langevin model (ANTJAM_NO_LANGEVIN, a board.mk's
+ * NO_LANGEVIN; no board's now) cannot type that run: there the Langevin identity build runs the model
  * itself, its state where the idle console keeps a run's, and prints the
  * same checksummed lines. */
 #include "aj_config.h"

@@ -9,9 +9,6 @@ BOARD_CFLAGS := -DANTJAM_WORD_BITS=8
 # and the normal draw as calls (core/aj_config.h: ANTJAM_FX_SMALL): with
 # COLD_CFLAGS below the Langevin model's code is 12.4 KB instead of 21.9.
 BOARD_CFLAGS += -DANTJAM_FX_SMALL
-# The console with the SCA alone (firmware.mk, ANTJAM_NO_LANGEVIN): with both
-# models it is still 1.5 KB over the flash budget below (README, Footprint).
-NO_LANGEVIN := 1
 # Off the SCA's hot path (firmware.mk: COLD_CFLAGS), code size before speed:
 # shared register saves in the prologues and epilogues, X not used as a
 # pointer with an offset, and no inlining of small functions (together 2 KB
@@ -51,7 +48,12 @@ TEST_SPLIT := 1
 TEST_MAX_L := 64
 # Some suites' images come close to 32 KiB: shared register saves in the
 # prologues and epilogues take 10% off them (not in the firmware, where they
-# would cost stack and speed).
+# would cost stack and speed). The tests' console has the SCA alone
+# (NO_LANGEVIN): with both models the console suites' images are some 8.5 KB
+# over 32 KiB. The Langevin model's own suites (langevin, normal, reduced,
+# fixmath) still run here, and the Langevin identity firmware types its run
+# into the console with both models (make ident).
 ifeq ($(TEST_BUILD),1)
 BOARD_CFLAGS += -mcall-prologues
+NO_LANGEVIN := 1
 endif
