@@ -52,6 +52,10 @@ unsigned u64_div(uint64_t *v, unsigned d)
     unsigned i = 8, r = 0; /* below d */
     while (i--) {
         r = r << 8 | b[i]; /* below 256 d, at most 65535 */
+        if (r < d) { /* a leading zero digit in base 256: no division */
+            b[i] = 0;
+            continue;
+        }
         b[i] = (unsigned char)(r / d);
         r %= d;
     }
