@@ -1,6 +1,6 @@
-/* u64.c - a 64-bit unsigned integer times or divided by a small number
- * (u64.h): with ANTJAM_FX_SMALL as loops over its bytes, otherwise in the
- * compiler's 64-bit arithmetic (the same exact results). */
+/* u64.c - 64-bit unsigned words by pointer (u64.h): with ANTJAM_FX_SMALL as
+ * loops over their bytes, otherwise in the compiler's 64-bit arithmetic
+ * (the same exact results). */
 #include "u64.h"
 #include "aj_config.h"
 
@@ -52,7 +52,7 @@ unsigned u64_div(uint64_t *v, unsigned d)
     unsigned i = 8, r = 0; /* below d */
     while (i--) {
         r = r << 8 | b[i]; /* below 256 d, at most 65535 */
-        if (r < d) { /* a leading zero digit in base 256: no division */
+        if (r < d) { /* this byte of the quotient is 0: no division */
             b[i] = 0;
             continue;
         }

@@ -1,9 +1,10 @@
-/* u64.h - a 64-bit unsigned integer times or divided by a small number, out
- * of line, for the one parser and the one formatter (parse.h, fmt.h).
+/* u64.h - 64-bit unsigned words by pointer, out of line: times or divided
+ * by a small number, a step of a long division, a copy.
  *
- * On an 8-bit core each inline 64-bit multiply, divide or compare is a long
- * run of instructions; the decimal digits of a number need only these two,
- * kept in one place. Owns nothing.
+ * On an 8-bit core each inline 64-bit multiply, divide, compare or copy is
+ * a long run of instructions; the parser's and the formatter's digits
+ * (parse.h, fmt.h) and the copies between the console's and the models'
+ * structures go through these instead. Owns nothing.
  */
 #ifndef U64_H
 #define U64_H
@@ -22,7 +23,7 @@ void u64_copy(void *dst, const void *src);
 /* *r -= *d when *r >= *d: whether it did (a step of a long division). */
 bool u64_sub_if(uint64_t *r, const uint64_t *d);
 
-/* *q = *n / *d and *n = *n % *d (0 < *d < 2^63). */
+/* *q = *n / *d and *n = *n % *d (*d > 0). */
 void u64_divmod(uint64_t *q, uint64_t *n, const uint64_t *d);
 
 /* *v = *v / d (1 <= d <= 255): the remainder. */

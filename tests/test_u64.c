@@ -1,6 +1,5 @@
-/* test_u64.c - a 64-bit number times or divided by a small one (u64.h): the
- * same results as the compiler's 64-bit arithmetic, at the ends of the range
- * too. */
+/* test_u64.c - 64-bit words by pointer (u64.h): the same results as the
+ * compiler's 64-bit arithmetic, at the ends of the range too. */
 #include "u64.h"
 #include "unit.h"
 
@@ -65,12 +64,23 @@ UT_TEST(long_division_gives_quotient_and_remainder)
     for (i = 0; i < N_VALUES; i++)
         for (j = 1; j < N_VALUES; j++) {
             uint64_t q, n = values[i];
-            if (values[j] >> 63)
-                continue;
             u64_divmod(&q, &n, &values[j]);
             UT_EQ(q, values[i] / values[j]);
             UT_EQ(n, values[i] % values[j]);
         }
+}
+
+UT_TEST(a_copy_moves_the_whole_word_signed_or_not)
+{
+    int64_t s = INT64_MIN + 12345, t = 0;
+    uint64_t u = 0;
+    unsigned i;
+    u64_copy(&t, &s);
+    UT_EQ(t == s, 1);
+    for (i = 0; i < N_VALUES; i++) {
+        u64_copy(&u, &values[i]);
+        UT_EQ(u, values[i]);
+    }
 }
 
 static const ut_case_t cases[] = {
@@ -79,5 +89,6 @@ static const ut_case_t cases[] = {
     UT_CASE(division_by_a_small_number_gives_quotient_and_remainder),
     UT_CASE(a_subtraction_happens_only_when_it_does_not_borrow),
     UT_CASE(long_division_gives_quotient_and_remainder),
+    UT_CASE(a_copy_moves_the_whole_word_signed_or_not),
 };
 UT_SUITE(suite_u64, "u64", cases);
