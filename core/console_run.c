@@ -7,6 +7,7 @@
 #include "aj_config.h"
 #include "aj_err.h"
 #include "statfmt.h"
+#include "u64.h"
 
 static const char s_running[] ANTJAM_ROM = " running";
 static const char s_done[] ANTJAM_ROM = " done";
@@ -57,7 +58,7 @@ static int sca_start(console_t *c)
     s.Q = p->Q;
     s.q = p->q;
     s.f = p->f;
-    s.seed = p->seed;
+    u64_copy(&s.seed, &p->seed);
     s.init = (sca_init_t)p->init;
     if (!(err = eng_init(&c->run.sca.e, (eng_kind_t)p->engine, &s)))
         report_start(&c->run.sca.rep, eng_sca(&c->run.sca.e));
@@ -123,7 +124,7 @@ static int lgv_start(console_t *c)
     g.model.f = p->f;
     g.gamma = fx_from_e9(p->gamma_e9);
     g.dt = fx_from_e9(p->dt_e9);
-    g.seed = p->seed;
+    u64_copy(&g.seed, &p->seed);
     if (!(err = lgv_init(&c->run.lgv.s, &g)))
         lgv_report_start(&c->run.lgv.rep, &c->run.lgv.s);
     return err;
@@ -212,7 +213,7 @@ void console_run(console_t *c)
     }
     c->running = true;
     c->jam = false;
-    c->to_line = c->p.every;
+    u64_copy(&c->to_line, &c->p.every);
     console_ok(c, s_running);
     if (c->p.format == CONSOLE_FORMAT_CSV)
         FN(m, csv_header, header_fn)(&c->cks.out);
@@ -272,7 +273,7 @@ bool console_poll(console_t *c)
     console_fresh_line(c);
     if (c->to_line == 0) {
         stats_line(c, m);
-        c->to_line = c->p.every;
+        u64_copy(&c->to_line, &c->p.every);
     }
     if (!end) {
         console_retype(c);

@@ -3,6 +3,7 @@
 #include "observables.h"
 #include "aj_err.h"
 #include "normal.h"
+#include "u64.h"
 
 #ifdef ANTJAM_FX_SMALL
 #define LGV_NEXT normal_u32 /* one copy of rng_next in the flash */
@@ -31,11 +32,11 @@ int lgv_init(lgv_t *s, const lgv_params_t *p)
         return AJ_ERR_DT;
     if ((err = reduced_init(&s->m, &p->model)))
         return err; /* reduced_init left s->m as it was */
-    s->dt = p->dt;
+    u64_copy(&s->dt, &p->dt);
     /* 2 Gamma dt <= 2e5 fits; its root is correctly rounded. */
     s->sdev = fx_sqrt(2 * fx_mul(p->gamma, p->dt));
-    s->ou_k = p->ou_k;
-    s->ou_m = p->ou_m;
+    u64_copy(&s->ou_k, &p->ou_k);
+    u64_copy(&s->ou_m, &p->ou_m);
     rng_seed(&s->rng, p->seed);
     u = (uint64_t)LGV_NEXT(&s->rng) << 32;
     u |= LGV_NEXT(&s->rng);
@@ -48,12 +49,12 @@ int lgv_init(lgv_t *s, const lgv_params_t *p)
 
 fx_t lgv_reflect(fx_t n, fx_t N)
 {
-    fx_t two_n = 2 * N;
-    if (n < 0)
-        n = -n;
-    if (n >= two_n)
-        n %= two_n;
-    return n > N ? two_n - n : n;
+    /* |n| mod 2N, then folded at N: 2N - m < m is m > N. */
+    uint64_t m = n < 0 ? (uint64_t)0 - (uint64_t)n : (uint64_t)n, two_n = 2u * (uint64_t)N, r;
+    if (m >= two_n)
+        m %= two_n;
+    r = two_n - m;
+    return (fx_t)(r < m ? r : m);
 }
 
 #ifdef ANTJAM_FX_SMALL
@@ -128,9 +129,9 @@ fx_t lgv_J(const lgv_t *s)
 
 void lgv_report_start(lgv_report_t *r, const lgv_t *s)
 {
-    r->sum.hi = s->sum.hi;
-    r->sum.lo = s->sum.lo;
-    r->t = s->t;
+    u64_copy(&r->sum.hi, &s->sum.hi);
+    u64_copy(&r->sum.lo, &s->sum.lo);
+    u64_copy(&r->t, &s->t);
 }
 
 fx_t lgv_report_interval(lgv_report_t *r, const lgv_t *s)
