@@ -128,9 +128,9 @@ void sca_mcs_updates8(sca_t *s)
     sc.s = s;
     sc.moves = sc.flux = sc.leaving = 0;
     sca_scan_avr_(&sc);
-    sca_u64_add(&s->c.moves, sc.moves);
-    sca_u64_add(&s->c.flux_events, sc.flux);
-    sca_u64_add(&s->c.leaving_events, sc.leaving);
+    u64_add32(&s->c.moves, sc.moves);
+    u64_add32(&s->c.flux_events, sc.flux);
+    u64_add32(&s->c.leaving_events, sc.leaving);
 }
 #else
 /* An MCS's updates with 8-bit words (AVR), as update() makes them: the
@@ -169,9 +169,9 @@ void sca_mcs_updates8(sca_t *s)
                 *phe &= (uint8_t)~b;
         }
     }
-    sca_u64_add(&s->c.moves, moves);
-    sca_u64_add(&s->c.flux_events, flux);
-    sca_u64_add(&s->c.leaving_events, leaving);
+    u64_add32(&s->c.moves, moves);
+    u64_add32(&s->c.flux_events, flux);
+    u64_add32(&s->c.leaving_events, leaving);
 }
 #endif
 #endif

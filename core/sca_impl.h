@@ -13,11 +13,12 @@
 #define SCA_IMPL_H
 
 #include "sca.h"
+#include "u64.h"
 #include <stddef.h>
 
-/* *total += v, out of line: a 64-bit addition spelled out is some 40
- * instructions on an 8-bit core, and these are once per MCS. */
-void sca_u64_add(uint64_t *total, uint32_t v);
+/* The counters' 64-bit sums are u64.h's, out of line: a 64-bit addition
+ * spelled out is some 40 instructions on an 8-bit core, and these are once
+ * per MCS. */
 
 #if LAT_WBITS == 64
 /* The bits of s->cell_byte: a particle, pheromone, and "this cell's update

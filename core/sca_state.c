@@ -134,27 +134,9 @@ void sca_reset_counts(sca_t *s)
     sca_counts_zero(&s->c);
 }
 
-/* One counter of the counts below: out of line, so that each counter costs
- * a call instead of a 64-bit operation spelled out (some 300 bytes a
- * function on an 8-bit core; these are not on a hot path). */
-AJ_NOINLINE static void u64_diff(uint64_t *d, const uint64_t *now, const uint64_t *then)
-{
-    *d = *now - *then;
-}
-
-AJ_NOINLINE static void u64_add(uint64_t *total, const uint64_t *c)
-{
-    *total += *c;
-}
-
-AJ_NOINLINE static void u64_copy(uint64_t *dst, const uint64_t *src)
-{
-    *dst = *src;
-}
-
 void sca_counts_diff(sca_counts_t *d, const sca_counts_t *now, const sca_counts_t *then)
 {
-#define DIFF(f) u64_diff(&d->f, &now->f, &then->f);
+#define DIFF(f) u64_sub(&d->f, &now->f, &then->f);
     COUNTERS(DIFF)
 #undef DIFF
 }
@@ -184,21 +166,16 @@ void sca_snapshot(sca_t *s, clu_census_t *cen)
                    : 0;
 }
 
-AJ_NOINLINE void sca_u64_add(uint64_t *total, uint32_t v)
-{
-    *total += v;
-}
-
 void sca_mcs_end(sca_t *s)
 {
     clu_census_t cen;
-    sca_u64_add(&s->t, 1);
+    u64_add32(&s->t, 1);
     sca_snapshot(s, &cen);
-    sca_u64_add(&s->c.mcs, 1);
-    sca_u64_add(&s->c.n_sum, s->n_now);
-    sca_u64_add(&s->c.s_sum, s->s_now);
+    u64_add32(&s->c.mcs, 1);
+    u64_add32(&s->c.n_sum, s->n_now);
+    u64_add32(&s->c.s_sum, s->s_now);
 #ifndef ANTJAM_NO_RECORD
-    sca_u64_add(&s->c.cluster_sum, cen.clusters);
-    sca_u64_add(&s->c.size_sum, cen.size_sum);
+    u64_add32(&s->c.cluster_sum, cen.clusters);
+    u64_add32(&s->c.size_sum, cen.size_sum);
 #endif
 }

@@ -97,3 +97,20 @@ void u64_divmod(uint64_t *q, uint64_t *n, const uint64_t *d)
     *q = *n / *d;
     *n %= *d;
 }
+
+/* The compiler's addition and subtraction on every target: out of line, a
+ * call each instead of the inline 64-bit operation. */
+void u64_add(uint64_t *total, const uint64_t *v)
+{
+    *total += *v;
+}
+
+void u64_add32(uint64_t *total, uint32_t v)
+{
+    *total += v;
+}
+
+void u64_sub(uint64_t *d, const uint64_t *a, const uint64_t *b)
+{
+    *d = *a - *b;
+}

@@ -1,10 +1,11 @@
 /* u64.h - 64-bit unsigned words by pointer, out of line: times or divided
- * by a small number, a step of a long division, a copy.
+ * by a small number, a step of a long division, a copy, a sum and a
+ * difference.
  *
  * On an 8-bit core each inline 64-bit multiply, divide, compare or copy is
  * a long run of instructions; the parser's and the formatter's digits
- * (parse.h, fmt.h) and the copies between the console's and the models'
- * structures go through these instead. Owns nothing.
+ * (parse.h, fmt.h), the copies between the console's and the models'
+ * structures and the SCA's counters (sca.h) go through these instead. Owns nothing.
  */
 #ifndef U64_H
 #define U64_H
@@ -28,4 +29,9 @@ void u64_divmod(uint64_t *q, uint64_t *n, const uint64_t *d);
 
 /* *v = *v / d (1 <= d <= 255): the remainder. */
 unsigned u64_div(uint64_t *v, unsigned d);
+
+/* *total += *v; *total += v; *d = *a - *b (all modulo 2^64). */
+void u64_add(uint64_t *total, const uint64_t *v);
+void u64_add32(uint64_t *total, uint32_t v);
+void u64_sub(uint64_t *d, const uint64_t *a, const uint64_t *b);
 #endif
