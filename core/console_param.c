@@ -185,6 +185,8 @@ static unsigned number(const console_params_t *p, int i, const char *s, uint64_t
         d[k] = (unsigned char)ANTJAM_ROM_READ_U8(src + k);
     if (i == P_N)
         r.hi = 2u * (uint32_t)p->L - 1u;
+    /* Every byte of r was read above; cppcheck cannot see it through d. */
+    /* cppcheck-suppress uninitvar */
     err = parse_fixed(s, r.scale, r.hi, r.scale == 0, &v);
     if (err)
         return refused(err);
