@@ -110,53 +110,26 @@ LGV_IDENT_HOST_ARGS := langevin --L 500 --N 75 --f 0 --Gamma 0.245 --dt 1 --seed
 all: $(BUILD)/antjam.elf $(BUILD)/antjam.$(IMAGE) $(BUILD)/antjam-demo.elf \
      $(BUILD)/antjam-demo.$(IMAGE)
 
-$(BUILD)/obj/fw-demo/firmware.o: boards/common/firmware.c
+# The firmware's variants (the list at the top): boards/common/firmware.c
+# built with each one's defines, FW_DEFS_<variant>, into
+# build/<board>/antjam-<variant>.elf.
+FW_DEFS_demo := -DFW_DEMO=1
+FW_DEFS_ident := -DFW_IDENT=1 -DFW_MCS=$(IDENT_MCS) -DFW_EVERY=$(IDENT_EVERY)
+FW_DEFS_ident-rf := -DFW_IDENT=3 -DFW_MCS=$(IDENT_MCS) -DFW_EVERY=$(IDENT_EVERY) \
+                    -DFW_F=$(RF_IDENT_F)
+FW_DEFS_ident-lgv := -DFW_IDENT=2 -DFW_MCS=$(LGV_IDENT_STEPS) -DFW_EVERY=$(LGV_IDENT_EVERY)
+FW_DEFS_ident-con := -DFW_IDENT=4
+
+$(BUILD)/obj/fw-%/firmware.o: boards/common/firmware.c
 	@mkdir -p $(dir $@)
 	@echo "  CC      $@"
-	@$(CC) $(CFLAGS_ALL) -DFW_DEMO=1 -c $< -o $@
-
-$(BUILD)/obj/fw-ident/firmware.o: boards/common/firmware.c
-	@mkdir -p $(dir $@)
-	@echo "  CC      $@"
-	@$(CC) $(CFLAGS_ALL) -DFW_IDENT=1 -DFW_MCS=$(IDENT_MCS) -DFW_EVERY=$(IDENT_EVERY) -c $< -o $@
-
-$(BUILD)/obj/fw-ident-rf/firmware.o: boards/common/firmware.c
-	@mkdir -p $(dir $@)
-	@echo "  CC      $@"
-	@$(CC) $(CFLAGS_ALL) -DFW_IDENT=3 -DFW_MCS=$(IDENT_MCS) -DFW_EVERY=$(IDENT_EVERY) \
-	  -DFW_F=$(RF_IDENT_F) -c $< -o $@
-
-$(BUILD)/obj/fw-ident-lgv/firmware.o: boards/common/firmware.c
-	@mkdir -p $(dir $@)
-	@echo "  CC      $@"
-	@$(CC) $(CFLAGS_ALL) -DFW_IDENT=2 -DFW_MCS=$(LGV_IDENT_STEPS) -DFW_EVERY=$(LGV_IDENT_EVERY) -c $< -o $@
-
-$(BUILD)/obj/fw-ident-con/firmware.o: boards/common/firmware.c
-	@mkdir -p $(dir $@)
-	@echo "  CC      $@"
-	@$(CC) $(CFLAGS_ALL) -DFW_IDENT=4 -c $< -o $@
-
-$(BUILD)/antjam-ident-con.elf: $(FW_BASE_OBJ) $(BUILD)/obj/fw-ident-con/firmware.o
-	@echo "  LD      $@"
-	@$(CC) $^ $(ARCH_LDFLAGS) -o $@
+	@$(CC) $(CFLAGS_ALL) $(FW_DEFS_$*) -c $< -o $@
 
 $(BUILD)/antjam.elf: $(FW_BASE_OBJ) $(call obj,boards/common/firmware.c)
 	@echo "  LD      $@"
 	@$(CC) $^ $(ARCH_LDFLAGS) -o $@
 
-$(BUILD)/antjam-demo.elf: $(FW_BASE_OBJ) $(BUILD)/obj/fw-demo/firmware.o
-	@echo "  LD      $@"
-	@$(CC) $^ $(ARCH_LDFLAGS) -o $@
-
-$(BUILD)/antjam-ident.elf: $(FW_BASE_OBJ) $(BUILD)/obj/fw-ident/firmware.o
-	@echo "  LD      $@"
-	@$(CC) $^ $(ARCH_LDFLAGS) -o $@
-
-$(BUILD)/antjam-ident-lgv.elf: $(FW_BASE_OBJ) $(BUILD)/obj/fw-ident-lgv/firmware.o
-	@echo "  LD      $@"
-	@$(CC) $^ $(ARCH_LDFLAGS) -o $@
-
-$(BUILD)/antjam-ident-rf.elf: $(FW_BASE_OBJ) $(BUILD)/obj/fw-ident-rf/firmware.o
+$(BUILD)/antjam-%.elf: $(FW_BASE_OBJ) $(BUILD)/obj/fw-%/firmware.o
 	@echo "  LD      $@"
 	@$(CC) $^ $(ARCH_LDFLAGS) -o $@
 
