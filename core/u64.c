@@ -1,6 +1,6 @@
-/* u64.c - 64-bit unsigned words by pointer (u64.h): with ANTJAM_FX_SMALL as
- * loops over their bytes, otherwise in the compiler's 64-bit arithmetic
- * (the same exact results). */
+/* u64.c - 64-bit unsigned words by pointer (u64.h), out of line: with
+ * ANTJAM_FX_SMALL as loops over their bytes (elsewhere u64.h has them
+ * inline), and the division on every target. */
 #include "u64.h"
 #include "aj_config.h"
 
@@ -61,45 +61,9 @@ unsigned u64_div(uint64_t *v, unsigned d)
     }
     return r;
 }
-#else
-unsigned u64_mul_add(uint64_t *v, unsigned m, unsigned a)
-{
-    uint64_t lo = (*v & 0xffffffffu) * m + a, hi = (*v >> 32) * m + (lo >> 32);
-    *v = hi << 32 | (lo & 0xffffffffu);
-    return (unsigned)(hi >> 32);
-}
 
-void u64_copy(void *dst, const void *src)
-{
-    *(uint64_t *)dst = *(const uint64_t *)src;
-}
-
-bool u64_sub_if(uint64_t *r, const uint64_t *d)
-{
-    if (*r < *d)
-        return false;
-    *r -= *d;
-    return true;
-}
-
-unsigned u64_div(uint64_t *v, unsigned d)
-{
-    unsigned r = (unsigned)(*v % d);
-    *v /= d;
-    return r;
-}
-#endif
-
-/* The compiler's division on every target: the library's 64-bit division
- * is linked anyway. */
-void u64_divmod(uint64_t *q, uint64_t *n, const uint64_t *d)
-{
-    *q = *n / *d;
-    *n %= *d;
-}
-
-/* The compiler's addition and subtraction on every target: out of line, a
- * call each instead of the inline 64-bit operation. */
+/* The compiler's addition and subtraction, out of line: a call each instead
+ * of the inline 64-bit operation. */
 void u64_add(uint64_t *total, const uint64_t *v)
 {
     *total += *v;
@@ -113,4 +77,11 @@ void u64_add32(uint64_t *total, uint32_t v)
 void u64_sub(uint64_t *d, const uint64_t *a, const uint64_t *b)
 {
     *d = *a - *b;
+}
+#endif
+
+void u64_divmod(uint64_t *q, uint64_t *n, const uint64_t *d)
+{
+    *q = *n / *d;
+    *n %= *d;
 }
