@@ -243,24 +243,30 @@ AJ_HOT_INLINE void mcs_sparse(sca_t *s, rng_t *rp, bool with_f)
  * a column of a cell that filled or emptied. */
 static void cell_acts_around(sca_t *s, int x0, int x1)
 {
-    uint8_t *cb = s->cell_byte;
-    unsigned y, x, L = s->p.L, fnz = s->p.f != 0;
+    uint8_t *c0 = s->cell_byte, *c1 = s->cell_byte + s->p.L;
+    unsigned x, L = s->p.L, fnz = s->p.f != 0, full_prev, full_here;
     if (x0 < 0)
         x0 = 0;
     if (x1 >= (int)L)
         x1 = (int)L - 1;
-    for (y = 0; y < 2; y++) {
-        const uint8_t *own = cb + y * L, *oth = cb + (1u - y) * L;
-        for (x = (unsigned)x0; x <= (unsigned)x1; x++) {
-            unsigned here = own[x], act;
-            /* Step 2's candidates: the other five cells of columns
-             * x-1 .. x+1, whatever the direction; outside counts as full. */
-            unsigned full = oth[x] & 1u;
-            full &= x > 0 ? own[x - 1u] & oth[x - 1u] : 1u;
-            full &= x + 1u < L ? own[x + 1u] & oth[x + 1u] : 1u;
-            act = (here & CB_OCC) ? (full & 1u) ^ 1u : ((here >> 1) & fnz);
-            cb[y * L + x] = (uint8_t)((here & (CB_OCC | CB_PHE)) | (act << 2));
-        }
+    /* full_prev, full_here: whether columns x - 1 and x hold two particles
+     * (outside counts as full); the bytes' CB_ACT bits, the only ones
+     * written, are not read. */
+    full_prev = x0 > 0 ? c0[x0 - 1] & c1[x0 - 1] & 1u : 1u;
+    full_here = c0[x0] & c1[x0] & 1u;
+    for (x = (unsigned)x0; x <= (unsigned)x1; x++) {
+        unsigned a = c0[x], b = c1[x], o0 = a & CB_OCC, o1 = b & CB_OCC;
+        unsigned full_next = x + 1u < L ? c0[x + 1u] & c1[x + 1u] & 1u : 1u;
+        unsigned sides = full_prev & full_next;
+        /* Step 2's candidates: the other five cells of columns x-1 .. x+1,
+         * whatever the direction; an empty cell acts when f can take its
+         * pheromone. */
+        unsigned act0 = (o0 & ((o1 & sides) ^ 1u)) | ((o0 ^ 1u) & (a >> 1) & fnz);
+        unsigned act1 = (o1 & ((o0 & sides) ^ 1u)) | ((o1 ^ 1u) & (b >> 1) & fnz);
+        c0[x] = (uint8_t)((a & (CB_OCC | CB_PHE)) | (act0 << 2));
+        c1[x] = (uint8_t)((b & (CB_OCC | CB_PHE)) | (act1 << 2));
+        full_prev = full_here;
+        full_here = full_next;
     }
 }
 
