@@ -42,17 +42,15 @@ static inline unsigned count_lanes(lat_word_t a, lat_word_t b, lat_word_t m)
  * start at occupied columns whose two left neighbours are empty and end at
  * occupied columns whose two right neighbours are empty (columns outside the
  * lattice are empty); a run of one column and one particle is dropped at
- * once, so only clusters are walked. Runs alternate start, end, start, ...:
- * a run still open from the words before ends at the word's first end, and
- * each other end closes the run of the start before it. A run may go on over
- * several words. */
+ * once, so only clusters are walked. Runs alternate start, end, start, ...,
+ * and a run may go on over several words. */
 void clu_census(const lat_t *lat, clu_census_t *out)
 {
     const lat_word_t *l0 = lat->w[LAT_OCC][0], *l1 = lat->w[LAT_OCC][1];
     unsigned nw = ((unsigned)lat->L - 1u) / LAT_WBITS + 1u, i;
     lat_word_t prev = 0, cur = lat_col_word(lat, 0);
-    int open_start = -1; /* the start of the run still open, -1: none */
-    unsigned open_count = 0;
+    int run_start = -1;
+    unsigned run_count = 0;
 
     out->clusters = 0;
     out->size_sum = 0;
@@ -69,31 +67,33 @@ void clu_census(const lat_t *lat, clu_census_t *out)
         lat_word_t a = l0[i], b = l1[i];
         lat_word_t starts = (lat_word_t)(cur & ~left), ends = (lat_word_t)(cur & ~right);
         lat_word_t single = (lat_word_t)(starts & ends & (a ^ b));
-        int at = (int)(i * LAT_WBITS);
         starts = (lat_word_t)(starts & ~single);
         ends = (lat_word_t)(ends & ~single);
-        if (open_start >= 0 && !ends) {
-            /* The whole word lies inside the run (so it has no start). */
-            open_count += count_lanes(a, b, W_ONES);
-        } else if (open_start >= 0) {
-            lat_word_t eb = (lat_word_t)(ends & (lat_word_t)(0u - ends));
-            census_add(out, open_start, at + lat_ctz(ends),
-                       open_count + count_lanes(a, b, (lat_word_t)((eb - 1u) | eb)));
+        for (;;) {
+            lat_word_t from;
+            int e;
+            if (run_start < 0) {
+                int st;
+                if (!starts)
+                    break;
+                st = lat_ctz(starts);
+                starts = (lat_word_t)(starts & (starts - 1u));
+                run_start = (int)(i * LAT_WBITS) + st;
+                from = (lat_word_t)(W_ONES << st);
+            } else {
+                from = W_ONES;
+            }
+            if (!ends) { /* the run goes on into the next word */
+                run_count += count_lanes(a, b, from);
+                break;
+            }
+            e = lat_ctz(ends);
             ends = (lat_word_t)(ends & (ends - 1u));
-            open_start = -1;
-        }
-        while (ends) {
-            /* The lowest start is at or below the lowest end. */
-            lat_word_t sb = (lat_word_t)(starts & (lat_word_t)(0u - starts));
-            lat_word_t eb = (lat_word_t)(ends & (lat_word_t)(0u - ends));
-            census_add(out, at + lat_ctz(starts), at + lat_ctz(ends),
-                       count_lanes(a, b, (lat_word_t)((eb - sb) | eb)));
-            starts = (lat_word_t)(starts & (starts - 1u));
-            ends = (lat_word_t)(ends & (ends - 1u));
-        }
-        if (starts) { /* a run goes on into the next word */
-            open_start = at + lat_ctz(starts);
-            open_count = count_lanes(a, b, (lat_word_t)(0u - starts));
+            from = (lat_word_t)(from & (W_ONES >> (LAT_WBITS - 1 - e)));
+            run_count += count_lanes(a, b, from);
+            census_add(out, run_start, (int)(i * LAT_WBITS) + e, run_count);
+            run_start = -1;
+            run_count = 0;
         }
         prev = cur;
         cur = next;
