@@ -6,6 +6,8 @@
 console_t cio_con;
 cio_cap_t cio_cap;
 
+const char cio_e1[] UT_ROM_ATTR = CONSOLE_ERR_REPLY(COMMAND);
+const char cio_e2[] UT_ROM_ATTR = CONSOLE_ERR_REPLY(ARGS);
 const char cio_e3[] UT_ROM_ATTR = CONSOLE_ERR_REPLY(NAME);
 const char cio_e4[] UT_ROM_ATTR = CONSOLE_ERR_REPLY(NUMBER);
 const char cio_e5[] UT_ROM_ATTR = CONSOLE_ERR_REPLY(RANGE);

@@ -59,7 +59,7 @@ bool cio_run_with(const char *sets);
 enum { CIO_IS, CIO_HAS, CIO_HAS_NOT, CIO_ENDS };
 bool cio_check(int kind, const char *s, const char *file, int line);
 /* Typing in (printable) and CR gives its echo, the reply "ERR <code> <text>"
- * (one of cio_e3 .. cio_e5, or any CONSOLE_ERR_REPLY), the prompt. */
+ * (one of cio_e1 .. cio_e5, or any CONSOLE_ERR_REPLY), the prompt. */
 bool cio_refused(const char *in, const char *reply, const char *file, int line);
 /* run is refused with CONSOLE_ERR_REPLY(RUN), "ERR 8 ", and aj_strerror(err). */
 bool cio_refused_run(int err, const char *file, int line);
@@ -96,8 +96,9 @@ typedef struct {
 void cio_ref_start(cio_ref_t *r);
 bool cio_ref_whole(const cio_ref_t *r, const char *file, int line);
 
-/* CONSOLE_ERR_REPLY(NAME), (NUMBER), (RANGE): "ERR 3 unknown parameter", ... */
-extern const char cio_e3[], cio_e4[], cio_e5[];
+/* CONSOLE_ERR_REPLY(COMMAND), (ARGS), (NAME), (NUMBER), (RANGE): "ERR 1
+ * unknown command", ..., "ERR 5 out of range". */
+extern const char cio_e1[], cio_e2[], cio_e3[], cio_e4[], cio_e5[];
 
 #define CIO_FILE() static const char cio_file_[] UT_ROM_ATTR = __FILE__
 #define CIO_CHECK_(kind, s)                                       \

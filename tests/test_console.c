@@ -147,24 +147,24 @@ UT_TEST(a_line_of_63_characters_is_kept_and_one_of_64_is_discarded_with_err_6)
 UT_TEST(unknown_commands_get_err_1_and_commands_are_lowercase)
 {
     cio_boot();
-    EXPECT("foo\r", "foo\n" CONSOLE_ERR_REPLY(COMMAND) "\n> ");
-    EXPECT("HELP\r", "HELP\n" CONSOLE_ERR_REPLY(COMMAND) "\n> ");
-    EXPECT("runrun\r", "runrun\n" CONSOLE_ERR_REPLY(COMMAND) "\n> ");
+    REFUSED("foo", cio_e1);
+    REFUSED("HELP", cio_e1);
+    REFUSED("runrun", cio_e1);
 }
 
 UT_TEST(a_wrong_number_of_arguments_gets_err_2)
 {
     cio_boot();
-    EXPECT("set\r", "set\n" CONSOLE_ERR_REPLY(ARGS) "\n> ");
-    EXPECT("set f\r", "set f\n" CONSOLE_ERR_REPLY(ARGS) "\n> ");
-    EXPECT("set f 1 2\r", "set f 1 2\n" CONSOLE_ERR_REPLY(ARGS) "\n> ");
-    EXPECT("set a b c d e\r", "set a b c d e\n" CONSOLE_ERR_REPLY(ARGS) "\n> ");
-    EXPECT("run now\r", "run now\n" CONSOLE_ERR_REPLY(ARGS) "\n> ");
-    EXPECT("help me\r", "help me\n" CONSOLE_ERR_REPLY(ARGS) "\n> ");
-    EXPECT("show x\r", "show x\n" CONSOLE_ERR_REPLY(ARGS) "\n> ");
-    EXPECT("stop x\r", "stop x\n" CONSOLE_ERR_REPLY(ARGS) "\n> ");
-    EXPECT("status x\r", "status x\n" CONSOLE_ERR_REPLY(ARGS) "\n> ");
-    EXPECT("reset x\r", "reset x\n" CONSOLE_ERR_REPLY(ARGS) "\n> ");
+    REFUSED("set", cio_e2);
+    REFUSED("set f", cio_e2);
+    REFUSED("set f 1 2", cio_e2);
+    REFUSED("set a b c d e", cio_e2);
+    REFUSED("run now", cio_e2);
+    REFUSED("help me", cio_e2);
+    REFUSED("show x", cio_e2);
+    REFUSED("stop x", cio_e2);
+    REFUSED("status x", cio_e2);
+    REFUSED("reset x", cio_e2);
 }
 
 UT_TEST(help_lists_every_command_then_ok)

@@ -278,8 +278,8 @@ UT_TEST(demo_keeps_color_as_it_was)
 UT_TEST(demo_takes_no_argument_and_is_busy_while_a_run_streams)
 {
     cio_boot();
-    EXPECT("demo now\r", "demo now\n" CONSOLE_ERR_REPLY(ARGS) "\n> ");
-    EXPECT("Demo\r", "Demo\n" CONSOLE_ERR_REPLY(COMMAND) "\n> ");
+    REFUSED("demo now", cio_e2);
+    REFUSED("Demo", cio_e1);
     cio_type(UT_ROM_STR("set mcs 0\rrun\r"));
     cio_clear();
     cio_type_raw(UT_ROM_STR("demo\r"));

@@ -84,6 +84,18 @@ static const char *capture_end(void)
     return err_text;
 }
 
+/* line parsed for cmd into *a, then stderr captured (capture_begin); false
+ * (a soft failure, nothing captured) when the test's own line does not parse. */
+static bool parse_captured(cli_args_t *a, const cli_cmd_t *cmd, const char *line)
+{
+    if (parse(a, cmd, line) != CLI_OK) {
+        UT_FAIL_SOFT("the test's command line parses");
+        return false;
+    }
+    capture_begin();
+    return true;
+}
+
 static int rho_value(const cli_args_t *a, const char *name, const char *text, uint64_t *v)
 {
     return cli_fixed(a, name, text, 9, PARSE_E9, v);
@@ -94,11 +106,8 @@ static int range_of(const char *line, uint64_t v[3])
 {
     cli_args_t a;
     int st;
-    if (parse(&a, &range_cmd, line) != CLI_OK) {
-        UT_FAIL_SOFT("the test's command line parses");
+    if (!parse_captured(&a, &range_cmd, line))
         return -1;
-    }
-    capture_begin();
     st = cli_range(&a, "rho", cli_text(&a, "rho"), rho_value, v);
     capture_end();
     return st;
@@ -195,8 +204,7 @@ UT_TEST(a_probability_list_is_read_in_order_and_bounded)
     capture_begin();
     UT_EQ_INT(cli_prob_list(&a, "f", f, 2, &n), CLI_EXIT_USAGE);
     UT_EQ_STR(capture_end(), "antjam t: --f: more than 2 values");
-    UT_EQ_INT(parse(&a, &range_cmd, "--f 0,1.5"), CLI_OK);
-    capture_begin();
+    UT_CHECK(parse_captured(&a, &range_cmd, "--f 0,1.5"));
     UT_EQ_INT(scaopt_f_list(&a, f, 3, &n), CLI_EXIT_USAGE);
     UT_EQ_STR(capture_end(), "antjam t: --f: a probability must be in [0, 1] (got '1.5')");
 }
@@ -218,8 +226,7 @@ UT_TEST(a_list_item_of_64_characters_is_refused_not_cut)
     strcpy(line, "--f 1,");
     memset(line + 6, '0', 64);
     line[70] = '\0';
-    UT_EQ_INT(parse(&a, &range_cmd, line), CLI_OK);
-    capture_begin();
+    UT_CHECK(parse_captured(&a, &range_cmd, line));
     UT_EQ_INT(cli_list(&a, "f", count_item, &n), CLI_EXIT_USAGE);
     UT_EQ_STR(capture_end(), "antjam t: --f: a list item is longer than 63 characters");
     UT_EQ_INT(n, 1);
@@ -265,8 +272,7 @@ static void refused_by(const cli_cmd_t *cmd, int (*read)(const cli_args_t *a), c
                        const char *want)
 {
     cli_args_t a;
-    UT_EQ_INT(parse(&a, cmd, line), CLI_OK);
-    capture_begin();
+    UT_CHECK(parse_captured(&a, cmd, line));
     UT_EQ_INT(read(&a), CLI_EXIT_USAGE);
     UT_EQ_STR(capture_end(), want);
 }
@@ -336,8 +342,7 @@ UT_TEST(the_window_needs_one_mcs)
 {
     cli_args_t a;
     scaopt_t o;
-    UT_EQ_INT(parse(&a, &sca_cmd, "--mcs 0"), CLI_OK);
-    capture_begin();
+    UT_CHECK(parse_captured(&a, &sca_cmd, "--mcs 0"));
     UT_EQ_INT(scaopt_parse(&a, &o), CLI_EXIT_USAGE);
     UT_EQ_STR(capture_end(), "antjam sca: --mcs: the window needs at least 1 MCS (got '0')");
 }
@@ -367,11 +372,8 @@ static int point_of(const char *line, scaopt_t *o)
 {
     cli_args_t a;
     int st;
-    if (parse(&a, &sca_cmd, line) != CLI_OK) {
-        UT_FAIL_SOFT("the test's command line parses");
+    if (!parse_captured(&a, &sca_cmd, line))
         return -1;
-    }
-    capture_begin();
     st = scaopt_parse(&a, o);
     if (!st)
         st = scaopt_single_point(&a, o);

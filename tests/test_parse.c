@@ -6,19 +6,16 @@
 
 #define SENTINEL 0xDEADBEEFull
 
-/* parse_fixed(s, scale, max, whole) must give err and, on success, want. */
-#define PARSES(s, scale, max, whole, want)                          \
-    do {                                                            \
-        uint64_t v_ = SENTINEL;                                     \
-        UT_EQ_INT(parse_fixed(s, scale, max, whole, &v_), AJ_OK);   \
-        UT_EQ(v_, want);                                            \
-    } while (0)
-#define REFUSES(s, scale, max, whole, err)                          \
+/* parse_fixed(s, scale, max, whole) must give err and leave want in the
+ * result: the value on success, the untouched SENTINEL on a refusal. */
+#define PARSE_GIVES(s, scale, max, whole, err, want)                \
     do {                                                            \
         uint64_t v_ = SENTINEL;                                     \
         UT_EQ_INT(parse_fixed(s, scale, max, whole, &v_), err);     \
-        UT_EQ(v_, SENTINEL);                                        \
+        UT_EQ(v_, want);                                            \
     } while (0)
+#define PARSES(s, scale, max, whole, want) PARSE_GIVES(s, scale, max, whole, AJ_OK, want)
+#define REFUSES(s, scale, max, whole, err) PARSE_GIVES(s, scale, max, whole, err, SENTINEL)
 
 UT_TEST(whole_numbers_parse_exactly_with_or_without_exponent)
 {

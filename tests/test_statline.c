@@ -208,27 +208,22 @@ static unsigned kind_of(const line_t *l)
 
 static void report(const char *what, const tally_t *t)
 {
+    /* each count, then the words that follow it */
+    const unsigned long count[] = {t->lines, t->bytes, t->singles, t->swaps, t->doubles,
+                                   t->doubles_lines, t->got_through, t->cuts, t->cuts_through};
+    static const char *const then[] = {
+        " lines (", " bytes), ", " single-byte changes, ", " adjacent swaps, ",
+        " double bit flips in ", " lines; taken for data: ", "; besides, ",
+        " of the changes made a CR or LF, cutting the line, and ",
+        " of those were taken for data\n"};
+    unsigned i;
     fmt_str(ut_out(), "  ");
     fmt_str(ut_out(), what);
     fmt_str(ut_out(), ": ");
-    fmt_u64(ut_out(), t->lines);
-    fmt_str(ut_out(), " lines (");
-    fmt_u64(ut_out(), t->bytes);
-    fmt_str(ut_out(), " bytes), ");
-    fmt_u64(ut_out(), t->singles);
-    fmt_str(ut_out(), " single-byte changes, ");
-    fmt_u64(ut_out(), t->swaps);
-    fmt_str(ut_out(), " adjacent swaps, ");
-    fmt_u64(ut_out(), t->doubles);
-    fmt_str(ut_out(), " double bit flips in ");
-    fmt_u64(ut_out(), t->doubles_lines);
-    fmt_str(ut_out(), " lines; taken for data: ");
-    fmt_u64(ut_out(), t->got_through);
-    fmt_str(ut_out(), "; besides, ");
-    fmt_u64(ut_out(), t->cuts);
-    fmt_str(ut_out(), " of the changes made a CR or LF, cutting the line, and ");
-    fmt_u64(ut_out(), t->cuts_through);
-    fmt_str(ut_out(), " of those were taken for data\n");
+    for (i = 0; i < sizeof then / sizeof then[0]; i++) {
+        fmt_u64(ut_out(), count[i]);
+        fmt_str(ut_out(), then[i]);
+    }
 }
 
 /* The corpus: every format of both models. */
