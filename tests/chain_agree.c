@@ -104,19 +104,11 @@ static uint32_t kept_index(const kept_t *k, uint32_t key)
 /* A mean count over the runs against its exact expectation. */
 static bool mean_agrees(const char *what, double sum, double sum_sq, unsigned runs, double want)
 {
-    double mean = sum / runs, var = sum_sq / runs - mean * mean, se;
+    double mean = sum / runs, var = sum_sq / runs - mean * mean;
     if (var < 0)
         var = 0;
-    se = sqrt(var / (runs - 1.0));
-    if (fabs(mean - want) <= SIGMAS * se + 1e-9 * (1 + fabs(want)))
-        return true;
-    fmt_str(ut_out(), "  ");
-    fmt_str(ut_out(), what);
-    fmt_str(ut_out(), ": mean off its exact expectation\n");
-    show("mean", mean);
-    show("exact", want);
-    show("standard error", se);
-    return false;
+    return sample_within(ut_out(), what, mean, want, sqrt(var / (runs - 1.0)), SIGMAS,
+                         1e-9 * (1 + fabs(want)));
 }
 
 static kept_t kept[CHAIN_N_CFGS];

@@ -5,6 +5,7 @@
  * engine's runs with it; exact_chain.h says what each part gives. */
 #include "exact_chain.h"
 #include "plain_census.h"
+#include "plain_moves.h"
 
 /* The law being propagated, over the states reached so far: an open-address
  * hash table of state indices (key + 1; 0 marks a free slot), with each
@@ -121,20 +122,18 @@ static unsigned ch_outcomes_of(const ch_model_t *m, uint32_t from, int c, ch_out
     unsigned n = 0;
     ch_from_index(&t, L, from);
     if (t.occ[c]) {
-        int d = t.right[c] ? 1 : -1, k, ty = 0, tx = 0, tc;
-        const int lane[5] = {y, 1 - y, 1 - y, 1 - y, y};
-        const int col[5] = {x + d, x + d, x, x - d, x - d};
+        int d = t.right[c] ? 1 : -1, ty = 0, tx = 0, tc;
+        unsigned k;
         double p;
         ch_state_t moved;
         clu_census_t before, after;
         bool flux = false;
-        for (k = 0; k < 5; k++) {
-            ty = lane[k];
-            tx = col[k];
+        for (k = 0; k < PLAIN_CANDIDATES; k++) {
+            plain_candidate(k, y, x, d, &ty, &tx);
             if (tx >= 0 && tx < L && !t.occ[ty * L + tx])
                 break;
         }
-        if (k == 5)
+        if (k == PLAIN_CANDIDATES)
             return ch_add_outcome(o, 0, from, 1.0, false, false, false);
         tc = ty * L + tx;
         p = t.phe[tc] ? m->Q : m->q;

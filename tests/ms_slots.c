@@ -1,5 +1,6 @@
 /* ms_slots.c - reading a multispin word slot by slot (ms_slots.h). */
 #include "ms_slots.h"
+#include "aj_err.h"
 
 ms_t ms_a, ms_b;
 
@@ -64,4 +65,16 @@ bool slots_chi_square(const uint32_t *hist, const double *law, unsigned ns, unsi
     *x2 = sum;
     *df = bins > 1 ? bins - 1u : 0u;
     return true;
+}
+
+int slots_run(ms_t *m, uint16_t L, uint64_t seed, const sca_params_t *p, unsigned nslots,
+              uint32_t mcs)
+{
+    uint32_t t;
+    int err = ms_init(m, L, seed, p, nslots);
+    if (err != AJ_OK)
+        return err;
+    for (t = 0; t < mcs; t++)
+        ms_mcs(m);
+    return AJ_OK;
 }

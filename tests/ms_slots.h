@@ -19,6 +19,12 @@
 /* The words the tests run (270 KB each, so shared by the suites). */
 extern ms_t ms_a, ms_b;
 
+/* m started (ms_init) on the nslots slots p at lane length L, its pick
+ * stream seeded seed, then mcs MCS run: ms_init's code (AJ_OK; else nothing
+ * was run). */
+int slots_run(ms_t *m, uint16_t L, uint64_t seed, const sca_params_t *p, unsigned nslots,
+              uint32_t mcs);
+
 /* Occupancy, directions of particles and pheromone equal on columns < L. */
 bool slots_same_lattice(const lat_t *a, const lat_t *b, unsigned L);
 

@@ -3,6 +3,7 @@
  * goal. */
 #include "ref_engine.h"
 #include "aj_err.h"
+#include "plain_moves.h"
 
 /* Cell index c of the pick, 0 .. 2L-1: lane 0 for c < L, else lane 1. */
 static void cell_of(int L, int c, int *y, int *x)
@@ -124,18 +125,15 @@ void ref_update(ref_t *r)
 
     /* Step 2: the first candidate inside the lattice and free of particles. */
     if (r->occ[y][x]) {
-        int d = r->dir[y][x] ? +1 : -1;
-        int cy[5], cx[5], k;
-        cy[0] = y;     cx[0] = x + d; /* forward */
-        cy[1] = 1 - y; cx[1] = x + d; /* diagonally forward */
-        cy[2] = 1 - y; cx[2] = x;     /* side */
-        cy[3] = 1 - y; cx[3] = x - d; /* diagonally backward */
-        cy[4] = y;     cx[4] = x - d; /* backward */
-        for (k = 0; k < 5; k++)
-            if (inside(r, cx[k]) && !r->occ[cy[k]][cx[k]])
+        int d = r->dir[y][x] ? +1 : -1, cy = 0, cx = 0;
+        unsigned k;
+        for (k = 0; k < PLAIN_CANDIDATES; k++) {
+            plain_candidate(k, y, x, d, &cy, &cx);
+            if (inside(r, cx) && !r->occ[cy][cx])
                 break;
-        if (k < 5 && rng_bernoulli(&r->rng, r->phe[cy[k]][cx[k]] ? r->p.Q : r->p.q))
-            move(r, y, x, d, cy[k], cx[k]);
+        }
+        if (k < PLAIN_CANDIDATES && rng_bernoulli(&r->rng, r->phe[cy][cx] ? r->p.Q : r->p.q))
+            move(r, y, x, d, cy, cx);
     }
 
     /* Step 4: an empty picked cell may lose its pheromone. */

@@ -48,14 +48,20 @@ static inline bool rf_update_changes_nothing(int y, int x)
 #define RF_CHECK(c) do { } while (0)
 #endif
 
-/* An engine on L cells per lane with an empty lattice (tests/fixture.h). */
-static inline void setup(uint16_t L, prob_t Q, prob_t q, prob_t f)
+/* An engine on L cells per lane with an empty lattice (tests/fixture.h);
+ * SETUP ends the test (or helper) there if either engine refused. */
+static inline void hand_setup(uint16_t L, prob_t Q, prob_t q, prob_t f)
 {
     fixture_empty(&hand_s, L, Q, q, f, 12345);
 #ifndef ANTJAM_NO_RFREE
     fixture_rf_like(&hand_rf, &hand_s);
 #endif
 }
+#define SETUP(L, Q, q, f)                \
+    do {                                 \
+        hand_setup(L, Q, q, f);          \
+        UT_RETURN_IF_FAILED();           \
+    } while (0)
 
 /* A particle at (y, x) with direction d (+1 or -1). */
 static inline void place(int y, int x, int d)
@@ -91,6 +97,14 @@ static inline rng_t update_at(int y, int x, prob_t p, bool outcome)
     rng_t after_pick = aim(y, x, p, outcome);
     sca_update(&hand_s);
     return after_pick;
+}
+
+/* The lattice is built (built()), then the next update picks (y, x), no
+ * draw steered: the certain cases, Q, q and f each 0 or 1. */
+static inline void built_update(int y, int x)
+{
+    built();
+    (void)update_at(y, x, 0, false);
 }
 
 /* Occupancy and pheromone bit for bit, directions where particles are. */
@@ -136,5 +150,28 @@ static inline void want_move(int y, int x, int ty, int tx, int d)
     else
         lat_clr(&hand_want, LAT_DIR, ty, tx);
 }
+
+/* The certain update of (y, x) from the lattice as built (built_update)
+ * leaves it as it was, with no move since SETUP, and the rejection-free
+ * engine's update of the cell changes nothing (HAND_UNCHANGED). */
+#define HAND_STAYS(y, x)              \
+    do {                              \
+        built_update(y, x);           \
+        UT_EQ(hand_s.c.moves, 0);     \
+        HAND_UNCHANGED(y, x);         \
+    } while (0)
+
+/* The certain update of (y, x) from the lattice as built (built_update)
+ * moves its particle to (ty, tx) with final direction d (want_move), the
+ * first move since SETUP, with `flux` flux events; the rejection-free
+ * engine's update of the cell does the same (HAND_GIVES). */
+#define HAND_MOVES(y, x, ty, tx, d, flux)                 \
+    do {                                                  \
+        built_update(y, x);                               \
+        want_move(y, x, ty, tx, d);                       \
+        UT_EQ(hand_s.c.moves, 1);                         \
+        UT_EQ(hand_s.c.flux_events, flux);                \
+        HAND_GIVES(y, x, 1, flux);                        \
+    } while (0)
 
 #endif

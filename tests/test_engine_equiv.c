@@ -10,8 +10,8 @@
  * The rejection-free engine runs by events alone (RF_EVENTS_ONLY), so that
  * its own path is what is compared whatever its default policy would choose
  * here; switching between events and sweeping is the exact-chain test's.
- * Each run gives J, v, S, n_bar and T_leaving through report.h, as the CLI
- * prints them. For every observable the two engines' means over their runs
+ * Each run gives J, v, S, n_bar and T_leaving by eb_observables
+ * (cli/errbar.c), as the sweep computes them. For every observable the two engines' means over their runs
  * must agree within SIGMAS standard errors of the difference,
  * sqrt(se_seq^2 + se_rf^2), each se the spread of that engine's runs over
  * sqrt(SEEDS). T_leaving is infinite in a run without leaving events; where
@@ -25,9 +25,9 @@
  * so a pass is reproducible.
  */
 #include <math.h>
+#include "../cli/errbar.h"
 #include "aj_err.h"
 #include "engine.h"
-#include "report.h"
 #include "rng.h"
 #include "sample.h"
 #include "unit.h"
@@ -47,14 +47,9 @@ typedef struct {
 } point_t;
 
 
-static const char *const obs_names[OBS_SCA_COUNT] = {"J", "v", "S", "n_bar", "T_leaving"};
+static const char *const obs_names[EB_OBS] = {"J", "v", "S", "n_bar", "T_leaving"};
 
 static eng_t eng;
-
-static double ratio_of(const aj_ratio_t *r)
-{
-    return r->den ? (double)r->num / (double)r->den : 0.0;
-}
 
 /* One run's observables; *left: its leaving events. */
 static int run_once(const point_t *pt, eng_kind_t kind, uint64_t seed, double *obs,
@@ -62,7 +57,6 @@ static int run_once(const point_t *pt, eng_kind_t kind, uint64_t seed, double *o
 {
     sca_params_t p;
     const sca_counts_t *c;
-    aj_ratio_t r;
     uint32_t m;
     int err;
     sca_params_default(&p);
@@ -79,16 +73,9 @@ static int run_once(const point_t *pt, eng_kind_t kind, uint64_t seed, double *o
     for (m = 0; m < pt->mcs; m++)
         eng_mcs(&eng);
     c = &eng_sca(&eng)->c;
-    sca_J(c, &r);
-    obs[OBS_J] = ratio_of(&r);
-    sca_v(c, pt->N, &r);
-    obs[OBS_V] = ratio_of(&r);
-    sca_S(c, &r);
-    obs[OBS_S] = ratio_of(&r);
-    sca_n_bar(c, &r);
-    obs[OBS_N] = ratio_of(&r);
-    sca_T_leaving(c, &r);
-    obs[OBS_T] = ratio_of(&r); /* 0 when undefined; replaced below */
+    /* as the sweep computes them (cli/errbar.c): T_leaving NaN without a
+     * leaving event, replaced below */
+    eb_observables(c, pt->N, obs);
     *left = c->leaving_events;
     return AJ_OK;
 }
@@ -112,13 +99,13 @@ static void show_point(const point_t *pt)
 static bool engines_agree(const point_t *pt, unsigned pi)
 {
     static const eng_kind_t kinds[2] = {ENG_SEQUENTIAL, ENG_REJECTION_FREE};
-    double obs[2][OBS_SCA_COUNT][SEEDS];
+    double obs[2][EB_OBS][SEEDS];
     uint64_t left[2][SEEDS];
     bool ok = true, every_run_left = true;
     unsigned e, j, o;
     for (e = 0; e < 2; e++)
         for (j = 0; j < SEEDS; j++) {
-            double one[OBS_SCA_COUNT];
+            double one[EB_OBS];
             uint64_t seed = rng_derive(SEED_BASE, pi, (uint64_t)kinds[e] * SEEDS + j);
             if (run_once(pt, kinds[e], seed, one, &left[e][j]) != AJ_OK) {
                 show_point(pt);
@@ -126,7 +113,7 @@ static bool engines_agree(const point_t *pt, unsigned pi)
                 UT_FAIL_SOFT("eng_init refused the point");
                 return false;
             }
-            for (o = 0; o < OBS_SCA_COUNT; o++)
+            for (o = 0; o < EB_OBS; o++)
                 obs[e][o][j] = one[o];
             every_run_left = every_run_left && left[e][j] > 0;
         }
@@ -134,8 +121,8 @@ static bool engines_agree(const point_t *pt, unsigned pi)
     if (!every_run_left)
         for (e = 0; e < 2; e++)
             for (j = 0; j < SEEDS; j++)
-                obs[e][OBS_T][j] = (double)left[e][j] / pt->mcs;
-    for (o = 0; o < OBS_SCA_COUNT; o++) {
+                obs[e][EB_T][j] = (double)left[e][j] / pt->mcs;
+    for (o = 0; o < EB_OBS; o++) {
         double m[2], se[2], diff, tol;
         for (e = 0; e < 2; e++)
             sample_mean_se(obs[e][o], SEEDS, &m[e], &se[e]);
@@ -146,7 +133,7 @@ static bool engines_agree(const point_t *pt, unsigned pi)
         ok = false;
         show_point(pt);
         fmt_str(ut_out(), ": ");
-        fmt_str(ut_out(), o == OBS_T && !every_run_left ? "leaving rate" : obs_names[o]);
+        fmt_str(ut_out(), o == EB_T && !every_run_left ? "leaving rate" : obs_names[o]);
         sample_show(ut_out(), " ", "sequential", m[0]);
         sample_show(ut_out(), " ", "se", se[0]);
         sample_show(ut_out(), " ", "rejection-free", m[1]);
@@ -172,30 +159,37 @@ static void all_agree(const point_t *pts, unsigned n, unsigned first_index)
 #define PBC SCA_INIT_PBC
 #define N_OF(a) (sizeof(a) / sizeof((a)[0]))
 
-/* L = 100: rho = 0.05 flows freely at every f. */
-static const point_t free_flow[] = {
-    {100, 10, 0, RND, 20000},
-    {100, 10, P_001, RND, 20000},
-    {100, 10, P_030, RND, 20000},
-    {100, 10, ONE, RND, 20000},
-};
+/* A row of points at L = 100 from the random start: N at each f of
+ * row_f, the same window. */
+static const prob_t row_f[4] = {0, P_001, P_030, ONE};
+typedef struct {
+    uint16_t N[4];
+    uint32_t mcs;
+} row_t;
+
+/* rho = 0.05 flows freely at every f. */
+static const row_t free_flow = {{10, 10, 10, 10}, 20000};
 
 /* Around the threshold (N_c of the reduced model is 27 for f = 0 and 33 for
  * f = 0.3 at L = 100): jams form and dissolve within the window. */
-static const point_t near_threshold[] = {
-    {100, 30, 0, RND, 20000},
-    {100, 25, P_001, RND, 20000},
-    {100, 35, P_030, RND, 20000},
-    {100, 30, ONE, RND, 20000},
-};
+static const row_t near_threshold = {{30, 25, 35, 30}, 20000};
 
 /* rho = 0.3: a jam forms early and holds. */
-static const point_t jammed[] = {
-    {100, 60, 0, RND, 16000},
-    {100, 60, P_001, RND, 16000},
-    {100, 60, P_030, RND, 16000},
-    {100, 60, ONE, RND, 16000},
-};
+static const row_t jammed = {{60, 60, 60, 60}, 16000};
+
+static void row_agrees(const row_t *row, unsigned first_index)
+{
+    point_t pts[4];
+    unsigned i;
+    for (i = 0; i < 4; i++) {
+        pts[i].L = 100;
+        pts[i].N = row->N[i];
+        pts[i].f = row_f[i];
+        pts[i].init = RND;
+        pts[i].mcs = row->mcs;
+    }
+    all_agree(pts, 4, first_index);
+}
 
 /* The `pbc` start (L = (N + 20) / 2): a formed jam that holds or melts. */
 static const point_t pbc_start[] = {
@@ -208,17 +202,17 @@ static const point_t pbc_start[] = {
 
 UT_TEST(free_flow_observables_agree_between_the_sequential_and_rejection_free_engines)
 {
-    all_agree(free_flow, N_OF(free_flow), 0);
+    row_agrees(&free_flow, 0);
 }
 
 UT_TEST(near_threshold_observables_agree_between_the_sequential_and_rejection_free_engines)
 {
-    all_agree(near_threshold, N_OF(near_threshold), 10);
+    row_agrees(&near_threshold, 10);
 }
 
 UT_TEST(jammed_observables_agree_between_the_sequential_and_rejection_free_engines)
 {
-    all_agree(jammed, N_OF(jammed), 20);
+    row_agrees(&jammed, 20);
 }
 
 UT_TEST(pbc_start_observables_agree_between_the_sequential_and_rejection_free_engines)

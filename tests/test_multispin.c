@@ -63,12 +63,10 @@ UT_TEST(one_particle_and_a_full_lattice_keep_their_particles_and_unused_slots_st
 {
     static sca_params_t p[MS_SLOTS];
     static lat_t lat;
-    unsigned s, t, n = MS_SLOTS - 7u;
+    unsigned s, n = MS_SLOTS - 7u;
     for (s = 0; s < n; s++)
         fixture_params(&p[s], 40, (uint16_t)(s % 2u ? 1u : 79u), P_095, P_025, s % 3u ? ONE : 0, 60u + s);
-    UT_EQ_INT(ms_init(&ms_a, 40, 5u, p, n), AJ_OK);
-    for (t = 0; t < 500; t++)
-        ms_mcs(&ms_a);
+    UT_EQ_INT(slots_run(&ms_a, 40, 5u, p, n, 500), AJ_OK);
     for (s = 0; s < MS_SLOTS; s++) {
         sca_counts_t c;
         ms_lattice(&ms_a, s, &lat);
@@ -120,13 +118,11 @@ UT_TEST(pheromone_sits_only_under_particles_at_f_1_and_never_goes_at_f_0)
 UT_TEST(nothing_moves_at_q_0_from_a_lattice_without_pheromone_and_all_moves_at_Q_q_1)
 {
     static sca_params_t p[MS_SLOTS];
-    unsigned s, t;
+    unsigned s;
     for (s = 0; s < MS_SLOTS; s++)
         fixture_params(&p[s], 50, (uint16_t)(1u + (s * 7u) % 99u), s % 2u ? ONE : P_095,
                s % 2u ? ONE : 0, s % 4u < 2u ? 0 : P_030, 40u + s);
-    UT_EQ_INT(ms_init(&ms_a, 50, 11u, p, MS_SLOTS), AJ_OK);
-    for (t = 0; t < 200; t++)
-        ms_mcs(&ms_a);
+    UT_EQ_INT(slots_run(&ms_a, 50, 11u, p, MS_SLOTS, 200), AJ_OK);
     for (s = 0; s < MS_SLOTS; s++) {
         sca_counts_t c;
         ms_counts(&ms_a, s, &c);

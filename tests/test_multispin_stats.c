@@ -185,10 +185,8 @@ static unsigned equiv(const eq_point_t *pts, unsigned npts, unsigned mcs, uint64
             fixture_params(&p[s], EQ_L, e->N, e->Q, e->q, e->f, rng_derive(base, w, s));
             p[s].init = e->init;
         }
-        if (ms_init(&ms_a, EQ_L, rng_derive(base + 1u, w, 0), p, MS_SLOTS) != AJ_OK)
+        if (slots_run(&ms_a, EQ_L, rng_derive(base + 1u, w, 0), p, MS_SLOTS, mcs) != AJ_OK)
             return 1000;
-        for (t = 0; t < mcs; t++)
-            ms_mcs(&ms_a);
         for (pt = 0; pt < npts; pt++)
             for (o = 0; o < O_OBS; o++)
                 acc[pt][o] = 0;

@@ -9,12 +9,10 @@
 
 UT_TEST(a_move_deposits_pheromone_on_the_target_and_f_0_keeps_the_source_s)
 {
-    setup(RL, ONE, ONE, 0);
-    UT_RETURN_IF_FAILED();
+    SETUP(RL, ONE, ONE, 0);
     place(0, 3, 1);
     pheromone(0, 3);
-    built();
-    (void)update_at(0, 3, 0, false);
+    built_update(0, 3);
     UT_CHECK(lat_get(&hand_s.lat, LAT_PHE, 0, 4));
     UT_CHECK(lat_get(&hand_s.lat, LAT_PHE, 0, 3)); /* f = 0: it never evaporates */
     want_move(0, 3, 0, 4, 1);
@@ -31,13 +29,11 @@ UT_TEST(a_move_deposits_pheromone_on_the_target_and_f_0_keeps_the_source_s)
 
 UT_TEST(with_f_1_the_vacated_picked_cell_loses_its_pheromone)
 {
-    setup(RL, ONE, ONE, ONE);
-    UT_RETURN_IF_FAILED();
+    SETUP(RL, ONE, ONE, ONE);
     place(0, 3, 1);
     pheromone(0, 3);
     pheromone(1, 6); /* not picked: untouched */
-    built();
-    (void)update_at(0, 3, 0, false);
+    built_update(0, 3);
     want_move(0, 3, 0, 4, 1);
     lat_clr(&hand_want, LAT_PHE, 0, 3);
     HAND_GIVES(0, 3, 1, 0);
@@ -47,8 +43,7 @@ UT_TEST(evaporation_acts_on_a_picked_empty_cell)
 {
     rng_t after_pick;
     /* f = 1: certain, no draw. */
-    setup(RL, ONE, ONE, ONE);
-    UT_RETURN_IF_FAILED();
+    SETUP(RL, ONE, ONE, ONE);
     pheromone(1, 2);
     pheromone(1, 3);
     built();
@@ -58,8 +53,7 @@ UT_TEST(evaporation_acts_on_a_picked_empty_cell)
     UT_CHECK(fixture_same_rng(&hand_s.rng, &after_pick));
     RF_CHECK(rf_update_gives(1, 2, 0, 0));
     /* f = 1/2: one draw, and the cell is cleared exactly when it succeeds. */
-    setup(RL, ONE, ONE, HALF);
-    UT_RETURN_IF_FAILED();
+    SETUP(RL, ONE, ONE, HALF);
     pheromone(1, 2);
     built();
     HAND_ONE_DRAW(1, 2, HALF, false);
@@ -71,8 +65,7 @@ UT_TEST(evaporation_acts_on_a_picked_empty_cell)
 UT_TEST(no_evaporation_draw_is_made_for_a_picked_cell_without_pheromone)
 {
     rng_t after_pick;
-    setup(RL, HALF, HALF, HALF);
-    UT_RETURN_IF_FAILED();
+    SETUP(RL, HALF, HALF, HALF);
     pheromone(0, 2);
     built();
     after_pick = update_at(0, 3, 0, false);
@@ -85,16 +78,12 @@ UT_TEST(pheromone_under_a_particle_that_stays_does_not_evaporate)
 {
     /* f = 1, the particle is picked but its move fails (q = 0, bare target):
      * its cell is not empty, so its pheromone stays. */
-    setup(RL, ONE, 0, ONE);
-    UT_RETURN_IF_FAILED();
+    SETUP(RL, ONE, 0, ONE);
     place(0, 3, 1);
     pheromone(0, 3);
-    built();
-    (void)update_at(0, 3, 0, false);
-    HAND_UNCHANGED(0, 3);
+    HAND_STAYS(0, 3);
     /* ... and blocked (all five candidates occupied), too. */
-    setup(RL, ONE, ONE, ONE);
-    UT_RETURN_IF_FAILED();
+    SETUP(RL, ONE, ONE, ONE);
     place(0, 3, 1);
     pheromone(0, 3);
     place(0, 4, 1);
@@ -102,9 +91,7 @@ UT_TEST(pheromone_under_a_particle_that_stays_does_not_evaporate)
     place(1, 3, 1);
     place(1, 2, 1);
     place(0, 2, 1);
-    built();
-    (void)update_at(0, 3, 0, false);
-    HAND_UNCHANGED(0, 3);
+    HAND_STAYS(0, 3);
 }
 
 static const ut_case_t cases[] = {

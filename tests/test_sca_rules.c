@@ -15,16 +15,8 @@
  * Boards without that engine (ANTJAM_NO_RFREE) run the sequential checks.
  * No doubles, no big buffers: this suite runs on the smallest boards.
  */
+#include "plain_moves.h"
 #include "sca_hand.h"
-
-/* Candidate k of step 2 for a particle at (y, x) with direction d. */
-static void candidate(unsigned k, int y, int x, int d, int *cy, int *cx)
-{
-    static const int other_lane[5] = {0, 1, 1, 1, 0};
-    static const int step[5] = {1, 1, 0, -1, -1}; /* in units of d */
-    *cy = other_lane[k] ? 1 - y : y;
-    *cx = x + step[k] * d;
-}
 
 /* With candidates 0 .. k-1 blocked, the particle takes candidate k (k < 5),
  * or stays (k = 5); for both lanes and both directions, nothing else changes
@@ -37,17 +29,16 @@ static void priority_case(unsigned k)
             int d = di ? 1 : -1, x = 3, cy, cx;
             unsigned j;
             rng_t after_pick;
-            setup(RL, ONE, ONE, 0);
-            UT_RETURN_IF_FAILED();
+            SETUP(RL, ONE, ONE, 0);
             place(y, x, d);
             for (j = 0; j < k; j++) {
-                candidate(j, y, x, d, &cy, &cx);
+                plain_candidate(j, y, x, d, &cy, &cx);
                 place(cy, cx, (int)j % 2 ? 1 : -1);
             }
             built();
             after_pick = update_at(y, x, 0, false);
             if (k < 5) {
-                candidate(k, y, x, d, &cy, &cx);
+                plain_candidate(k, y, x, d, &cy, &cx);
                 want_move(y, x, cy, cx, d);
             }
             UT_CHECK(same_lattice(&hand_s.lat, &hand_want));
@@ -89,12 +80,11 @@ UT_TEST(fully_blocked_particle_stays_and_nothing_is_drawn_after_the_pick)
      * because there is no target and the picked cell stays occupied. */
     int j, cy, cx;
     rng_t after_pick;
-    setup(RL, HALF, HALF, HALF);
-    UT_RETURN_IF_FAILED();
+    SETUP(RL, HALF, HALF, HALF);
     place(0, 3, 1);
     pheromone(0, 3);
     for (j = 0; j < 5; j++) {
-        candidate((unsigned)j, 0, 3, 1, &cy, &cx);
+        plain_candidate((unsigned)j, 0, 3, 1, &cy, &cx);
         place(cy, cx, -1);
         pheromone(cy, cx);
     }
@@ -111,15 +101,10 @@ UT_TEST(the_target_is_the_first_free_candidate_even_if_a_later_one_has_pheromone
     /* Q = 1, q = 0: forward is free but bare, diagonally forward has
      * pheromone. The target is forward, so the move (probability q) fails;
      * the particle is not drawn to the pheromone. */
-    setup(RL, ONE, 0, 0);
-    UT_RETURN_IF_FAILED();
+    SETUP(RL, ONE, 0, 0);
     place(0, 3, 1);
     pheromone(1, 4);
-    built();
-    (void)update_at(0, 3, 0, false);
-    UT_CHECK(same_lattice(&hand_s.lat, &hand_want));
-    UT_EQ(hand_s.c.moves, 0);
-    RF_CHECK(rf_update_changes_nothing(0, 3));
+    HAND_STAYS(0, 3);
 }
 
 UT_TEST(the_move_chance_is_the_target_s_even_when_a_later_free_candidate_differs)
@@ -130,8 +115,7 @@ UT_TEST(the_move_chance_is_the_target_s_even_when_a_later_free_candidate_differs
      * q = 1 with it bare: the same. */
     unsigned k;
     for (k = 0; k < 2; k++) {
-        setup(RL, k ? 0 : ONE, k ? ONE : 0, 0);
-        UT_RETURN_IF_FAILED();
+        SETUP(RL, k ? 0 : ONE, k ? ONE : 0, 0);
         place(0, 3, 1);
         place(0, 4, 1);
         place(1, 4, 1);
@@ -139,51 +123,31 @@ UT_TEST(the_move_chance_is_the_target_s_even_when_a_later_free_candidate_differs
             pheromone(1, 2);
         else
             pheromone(1, 3);
-        built();
-        (void)update_at(0, 3, 0, false);
-        want_move(0, 3, 1, 3, 1);
-        UT_CHECK(same_lattice(&hand_s.lat, &hand_want));
-        UT_EQ(hand_s.c.moves, 1);
-        RF_CHECK(rf_update_gives(0, 3, 1, 0));
+        HAND_MOVES(0, 3, 1, 3, 1, 0);
     }
 }
 
 UT_TEST(move_probability_is_Q_onto_pheromone_and_q_onto_a_bare_cell)
 {
     /* Q = 1, q = 0: moves only onto pheromone. */
-    setup(RL, ONE, 0, 0);
-    UT_RETURN_IF_FAILED();
+    SETUP(RL, ONE, 0, 0);
     place(0, 3, 1);
-    built();
-    (void)update_at(0, 3, 0, false);
-    HAND_UNCHANGED(0, 3);
+    HAND_STAYS(0, 3);
     pheromone(0, 4);
-    built();
-    (void)update_at(0, 3, 0, false);
-    want_move(0, 3, 0, 4, 1);
-    UT_CHECK(same_lattice(&hand_s.lat, &hand_want));
-    UT_EQ(hand_s.c.moves, 1);
-    RF_CHECK(rf_update_gives(0, 3, 1, 0));
+    HAND_MOVES(0, 3, 0, 4, 1, 0);
 
     /* Q = 0, q = 1: moves only onto bare cells. */
-    setup(RL, 0, ONE, 0);
-    UT_RETURN_IF_FAILED();
+    SETUP(RL, 0, ONE, 0);
     place(0, 3, 1);
     pheromone(0, 4);
-    built();
-    (void)update_at(0, 3, 0, false);
-    HAND_UNCHANGED(0, 3);
+    HAND_STAYS(0, 3);
     lat_clr(&hand_s.lat, LAT_PHE, 0, 4);
-    built();
-    (void)update_at(0, 3, 0, false);
-    want_move(0, 3, 0, 4, 1);
-    HAND_GIVES(0, 3, 1, 0);
+    HAND_MOVES(0, 3, 0, 4, 1, 0);
 }
 
 UT_TEST(a_failed_move_draw_changes_nothing_and_costs_one_draw)
 {
-    setup(RL, HALF, HALF, ONE);
-    UT_RETURN_IF_FAILED();
+    SETUP(RL, HALF, HALF, ONE);
     place(1, 5, -1);
     pheromone(1, 5); /* stays under the particle: it did not leave */
     built();
@@ -206,21 +170,14 @@ static void certain_move(int y, int x, int d, unsigned blocked, int bd, int ty, 
 {
     unsigned j;
     int cy, cx;
-    setup(RL, ONE, ONE, 0);
-    UT_RETURN_IF_FAILED();
+    SETUP(RL, ONE, ONE, 0);
     place(y, x, d);
     for (j = 0; j < blocked; j++) {
-        candidate(j, y, x, d, &cy, &cx);
+        plain_candidate(j, y, x, d, &cy, &cx);
         if (cx >= 0 && cx < RL)
             place(cy, cx, bd);
     }
-    built();
-    (void)update_at(y, x, 0, false);
-    want_move(y, x, ty, tx, td);
-    UT_CHECK(same_lattice(&hand_s.lat, &hand_want));
-    UT_EQ(hand_s.c.moves, 1);
-    UT_EQ(hand_s.c.flux_events, flux);
-    RF_CHECK(rf_update_gives(y, x, 1, flux));
+    HAND_MOVES(y, x, ty, tx, td, flux);
 }
 
 UT_TEST(right_edge_particle_skips_outside_candidates_and_takes_the_side)

@@ -35,27 +35,9 @@ static double prob(prob_t p)
     return (double)p / (double)RNG_PROB_ONE;
 }
 
-/* Print "  name=value" (value >= 0, 6 decimals) to explain a failure. */
-static void show(const char *name, double v)
-{
-    const aj_out_t *o = ut_out();
-    fmt_str(o, "  ");
-    fmt_str(o, name);
-    fmt_char(o, '=');
-    fmt_ratio(o, (uint64_t)(fabs(v) * 1e9 + 0.5), 1000000000u, 6);
-    fmt_char(o, '\n');
-}
-
 static bool close_enough(const char *what, double got, double want, double sigma)
 {
-    if (fabs(got - want) <= SIGMAS * sigma)
-        return true;
-    fmt_str(ut_out(), what);
-    fmt_char(ut_out(), '\n');
-    show("got", got);
-    show("want", want);
-    show("sigma", sigma);
-    return false;
+    return sample_within(ut_out(), what, got, want, sigma, SIGMAS, 0);
 }
 
 static void start(uint16_t L, uint16_t N, prob_t f, uint64_t seed)
