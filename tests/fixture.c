@@ -22,6 +22,17 @@ void fixture_rf_like(rf_t *rf, const sca_t *s)
 }
 #endif
 
+bool fixture_clear_from(const lat_t *lat, int x0)
+{
+    int p, y, x;
+    for (p = 0; p < LAT_PLANES; p++)
+        for (y = 0; y < 2; y++)
+            for (x = x0; x < LAT_WORDS * LAT_WBITS; x++)
+                if (lat_get(lat, p, y, x))
+                    return false;
+    return true;
+}
+
 void fixture_place(lat_t *lat, int y, int x, int d)
 {
     lat_set(lat, LAT_OCC, y, x);

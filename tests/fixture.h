@@ -67,6 +67,12 @@ void fixture_place(lat_t *lat, int y, int x, int d);
  * empty cell; the rest of each lane, past its string, is left as it is. */
 void fixture_draw(lat_t *lat, const char *lane0, const char *lane1);
 
+/* No bit of any plane, in either lane, is set at a column x0 or above (up
+ * to the last of the words, LAT_WORDS * LAT_WBITS - 1): from x0 = L the
+ * packed layout's promise of zero bits past the lattice, from 0 an empty
+ * lattice. */
+bool fixture_clear_from(const lat_t *lat, int x0);
+
 /* Advance s's stream (by whole outputs) until the next update picks (y, x)
  * and, when 0 < p < 1, the Bernoulli draw of p right after the pick comes
  * out as outcome. Returns the stream as it will be just after the pick. */

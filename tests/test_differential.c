@@ -158,18 +158,6 @@ static bool same_cells(const sca_t *s, const ref_t *r)
     return true;
 }
 
-/* The packed layout promises zero bits at every column >= L. */
-static bool clean_beyond_L(const sca_t *s)
-{
-    int p, y, x;
-    for (p = 0; p < LAT_PLANES; p++)
-        for (y = 0; y < 2; y++)
-            for (x = s->lat.L; x < LAT_WORDS * LAT_WBITS; x++)
-                if (lat_get(&s->lat, p, y, x))
-                    return false;
-    return true;
-}
-
 static bool same_rng(const rng_t *a, const rng_t *b)
 {
     return a->s[0] == b->s[0] && a->s[1] == b->s[1] && a->s[2] == b->s[2] && a->s[3] == b->s[3];
@@ -265,7 +253,7 @@ static uint64_t run_config(unsigned k, const diff_cfg_t *c)
             where(k, c, u, "snapshot differs");
             return 0;
         }
-        if (!clean_beyond_L(&packed)) {
+        if (!fixture_clear_from(&packed.lat, packed.lat.L)) {
             where(k, c, u, "a bit is set at a column >= L");
             return 0;
         }

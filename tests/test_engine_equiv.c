@@ -11,10 +11,10 @@
  * its own path is what is compared whatever its default policy would choose
  * here; switching between events and sweeping is the exact-chain test's.
  * Each run gives J, v, S, n_bar and T_leaving by eb_observables
- * (cli/errbar.c), as the sweep computes them. For every observable the two engines' means over their runs
- * must agree within SIGMAS standard errors of the difference,
- * sqrt(se_seq^2 + se_rf^2), each se the spread of that engine's runs over
- * sqrt(SEEDS). T_leaving is infinite in a run without leaving events; where
+ * (cli/errbar.c), as the sweep computes them. For every observable the two
+ * engines' means over their runs must agree within SIGMAS standard errors
+ * of the difference, sqrt(se_seq^2 + se_rf^2), each se the spread of that
+ * engine's runs over sqrt(SEEDS). T_leaving is infinite in a run without leaving events; where
  * any run of either engine has none, the leaving rate (events per MCS, its
  * inverse) is compared instead, which is the same question asked finitely.
  *

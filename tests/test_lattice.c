@@ -1,6 +1,7 @@
 /* test_lattice.c - the bit planes and the word-at-a-time column scans against
  * cell-by-cell scans, on hand-made lattices at word boundaries and on random
  * ones. No doubles, no big buffers: this suite runs on the smallest boards. */
+#include "fixture.h"
 #include "lattice.h"
 #include "rng.h"
 #include "unit.h"
@@ -81,17 +82,6 @@ static bool only_bit(const lat_t *l, int plane, int y, int x)
     return true;
 }
 
-static bool all_clear(const lat_t *l)
-{
-    int p, y, i;
-    for (p = 0; p < LAT_PLANES; p++)
-        for (y = 0; y < 2; y++)
-            for (i = 0; i < LAT_WORDS; i++)
-                if (l->w[p][y][i])
-                    return false;
-    return true;
-}
-
 /* lat cleared on TL cells, then every bit of lane y of plane p set. */
 static void filled(int p, int y)
 {
@@ -110,7 +100,7 @@ UT_TEST(clear_empties_every_plane_and_sets_L)
                 lat.w[p][y][i] = (lat_word_t)~(lat_word_t)0;
     lat_clear(&lat, TL);
     UT_EQ(lat.L, TL);
-    UT_CHECK(all_clear(&lat));
+    UT_CHECK(fixture_clear_from(&lat, 0));
 }
 
 UT_TEST(set_and_clr_touch_exactly_one_bit_at_word_boundaries)
@@ -133,7 +123,7 @@ UT_TEST(set_and_clr_touch_exactly_one_bit_at_word_boundaries)
                 lat_set(&lat, p, y, xs[k]); /* setting twice is still one bit */
                 UT_CHECK(only_bit(&lat, p, y, xs[k]));
                 lat_clr(&lat, p, y, xs[k]);
-                UT_CHECK(all_clear(&lat));
+                UT_CHECK(fixture_clear_from(&lat, 0));
             }
     }
 }

@@ -81,7 +81,6 @@ UT_TEST(particles_on_the_smallest_lattice_never_leave_it)
      * bit beyond column 1 stays clear and the count stays 3. */
     sca_params_t p;
     unsigned i;
-    int pl, y, x;
     sca_params_default(&p);
     p.L = 2;
     p.N = 3;
@@ -91,10 +90,7 @@ UT_TEST(particles_on_the_smallest_lattice_never_leave_it)
     for (i = 0; i < 10000u; i++) {
         sca_update(&hand_s);
         UT_EQ(lat_particles(&hand_s.lat), 3);
-        for (pl = 0; pl < LAT_PLANES; pl++)
-            for (y = 0; y < 2; y++)
-                for (x = 2; x < LAT_WORDS * LAT_WBITS; x++)
-                    UT_CHECK(!lat_get(&hand_s.lat, pl, y, x));
+        UT_CHECK(fixture_clear_from(&hand_s.lat, 2));
     }
     UT_CHECK(hand_s.c.moves > 0);
 #ifndef ANTJAM_NO_RFREE
@@ -102,10 +98,7 @@ UT_TEST(particles_on_the_smallest_lattice_never_leave_it)
     for (i = 0; i < 10000u; i++) {
         rf_updates(&hand_rf, 1);
         UT_EQ(lat_particles(&hand_rf.s.lat), 3);
-        for (pl = 0; pl < LAT_PLANES; pl++)
-            for (y = 0; y < 2; y++)
-                for (x = 2; x < LAT_WORDS * LAT_WBITS; x++)
-                    UT_CHECK(!lat_get(&hand_rf.s.lat, pl, y, x));
+        UT_CHECK(fixture_clear_from(&hand_rf.s.lat, 2));
     }
     UT_CHECK(hand_rf.s.c.moves > 0);
 #endif
