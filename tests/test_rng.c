@@ -98,12 +98,19 @@ UT_TEST(no_seed_gives_the_all_zero_state)
     }
 }
 
+/* r seeded with seed; returns a copy, the stream the test replays by hand
+ * (or holds the state against). */
+static rng_t seeded(rng_t *r, uint64_t seed)
+{
+    rng_seed(r, seed);
+    return *r;
+}
+
 UT_TEST(bounded_draws_stay_below_n_and_redraw_instead_of_folding)
 {
     rng_t r, ref;
     unsigned i;
-    rng_seed(&r, 7);
-    ref = r;
+    ref = seeded(&r, 7);
     for (i = 0; i < 2000; i++) {
         /* The rule: mask to the smallest power of two covering n, redraw >= n. */
         uint32_t want, x;
@@ -128,8 +135,7 @@ UT_TEST(bounded_draws_take_the_same_values_and_leave_the_same_state_for_every_n)
                                   65537u, 100000u, 0x40000001u, 0x80000001u, 0xFFFFFFFFu};
     rng_t r, a, ref;
     unsigned k, i, j;
-    rng_seed(&r, 99);
-    ref = a = r;
+    ref = a = seeded(&r, 99);
     for (k = 0; k < sizeof ns / sizeof ns[0]; k++) {
         uint32_t n = ns[k], mask = rng_mask_for(n), want, x;
         for (i = 0; i < 3000u; i++) {
@@ -174,8 +180,7 @@ UT_TEST(bernoulli_is_exactly_the_top_31_bits_below_the_threshold)
     rng_t r, ref;
     prob_t p = 1234567890u;
     unsigned i;
-    rng_seed(&r, 99);
-    ref = r;
+    ref = seeded(&r, 99);
     for (i = 0; i < 5000; i++)
         UT_EQ(rng_bernoulli(&r, p), (rng_next(&ref) >> 1) < p);
 }
@@ -184,8 +189,7 @@ UT_TEST(bernoulli_with_p_0_or_1_is_certain_and_consumes_nothing)
 {
     rng_t r, before;
     unsigned i;
-    rng_seed(&r, 5);
-    before = r;
+    before = seeded(&r, 5);
     for (i = 0; i < 100; i++) {
         UT_CHECK(!rng_bernoulli(&r, 0));
         UT_CHECK(rng_bernoulli(&r, RNG_PROB_ONE));
