@@ -188,30 +188,30 @@ static inline unsigned aj_clz64(uint64_t x)
 #define AJ_POPCOUNT_INSN_ 0
 #endif
 
+/* The one body of both widths, for an unsigned type T: the instruction, or
+ * the SWAR sum of bit pairs, nibbles and bytes, whose masks are T's all-ones
+ * divided (~0 / 3 = 0x55.., ~0 / 15 * 3 = 0x33.., ~0 / 255 * 15 = 0x0F..);
+ * the multiply by ~0 / 255 = 0x01.. adds the bytes into the top one. */
+#define AJ_ONES_(T) ((T)~(T)0)
+#if AJ_POPCOUNT_INSN_
+#define AJ_POPCOUNT_BODY_(T, m) return (unsigned)__builtin_popcountll((unsigned long long)(m))
+#else
+#define AJ_POPCOUNT_BODY_(T, m)                                                          \
+    T v = (m);                                                                           \
+    v = (T)(v - ((v >> 1) & (T)(AJ_ONES_(T) / 3u)));                                     \
+    v = (T)((v & (T)(AJ_ONES_(T) / 15u * 3u)) + ((v >> 2) & (T)(AJ_ONES_(T) / 15u * 3u))); \
+    v = (T)((v + (v >> 4)) & (T)(AJ_ONES_(T) / 255u * 15u));                             \
+    return (unsigned)((T)(v * (T)(AJ_ONES_(T) / 255u)) >> (sizeof(T) - 1u) * 8u)
+#endif
+
 static inline unsigned aj_popcount32(uint32_t m)
 {
-#if AJ_POPCOUNT_INSN_
-    return (unsigned)__builtin_popcountll((unsigned long long)m);
-#else
-    uint32_t v = m;
-    v = v - ((v >> 1) & 0x55555555u);
-    v = (v & 0x33333333u) + ((v >> 2) & 0x33333333u);
-    v = (v + (v >> 4)) & 0x0F0F0F0Fu;
-    return (unsigned)((v * 0x01010101u) >> 24);
-#endif
+    AJ_POPCOUNT_BODY_(uint32_t, m);
 }
 
 static inline unsigned aj_popcount64(uint64_t m)
 {
-#if AJ_POPCOUNT_INSN_
-    return (unsigned)__builtin_popcountll((unsigned long long)m);
-#else
-    uint64_t v = m;
-    v = v - ((v >> 1) & 0x5555555555555555u);
-    v = (v & 0x3333333333333333u) + ((v >> 2) & 0x3333333333333333u);
-    v = (v + (v >> 4)) & 0x0F0F0F0F0F0F0F0Fu;
-    return (unsigned)((v * 0x0101010101010101u) >> 56);
-#endif
+    AJ_POPCOUNT_BODY_(uint64_t, m);
 }
 
 #endif

@@ -69,40 +69,39 @@ lat_col_t lat_column(const lat_t *lat, int x)
     return (lat_col_t)r;
 }
 
-int lat_next_occ(const lat_t *lat, int from)
+/* The words a forward scan reads: the occupied columns, or the gaps of two. */
+typedef lat_word_t (*lat_word_fn)(const lat_t *lat, unsigned i);
+
+/* The first set bit at or after bit from (0 <= from < L) of word(lat, 0),
+ * word(lat, 1), ..., or L when there is none: the one forward scan, inlined
+ * into each caller so that word is a direct call there. */
+AJ_HOT_INLINE int scan_up(const lat_t *lat, int from, lat_word_fn word)
 {
-    unsigned i;
-    lat_word_t m;
-    if (from >= (int)lat->L)
-        return lat->L;
-    if (from < 0)
-        from = 0;
-    i = (unsigned)from / LAT_WBITS;
-    m = (lat_word_t)(lat_col_word(lat, i) & (lat_word_t)(ALL_ONES << ((unsigned)from % LAT_WBITS)));
+    unsigned i = (unsigned)from / LAT_WBITS;
+    lat_word_t m = (lat_word_t)(word(lat, i) &
+                                (lat_word_t)(ALL_ONES << ((unsigned)from % LAT_WBITS)));
     while (!m) {
         if (++i >= LAT_WORDS)
-            return lat->L;
-        m = lat_col_word(lat, i);
+            return lat->L; /* for gaps unreachable: columns L and L+1 are empty */
+        m = word(lat, i);
     }
     return (int)(i * LAT_WBITS) + lat_ctz(m);
 }
 
+int lat_next_occ(const lat_t *lat, int from)
+{
+    if (from >= (int)lat->L)
+        return lat->L;
+    return scan_up(lat, from < 0 ? 0 : from, lat_col_word);
+}
+
 int lat_next_gap2(const lat_t *lat, int from)
 {
-    unsigned i;
-    lat_word_t m;
     if (from < 0)
         from = 0;
     if (from >= (int)lat->L)
         return from;
-    i = (unsigned)from / LAT_WBITS;
-    m = (lat_word_t)(gap2_word(lat, i) & (lat_word_t)(ALL_ONES << ((unsigned)from % LAT_WBITS)));
-    while (!m) {
-        if (++i >= LAT_WORDS)
-            return lat->L; /* unreachable: columns L and L+1 are empty */
-        m = gap2_word(lat, i);
-    }
-    return (int)(i * LAT_WBITS) + lat_ctz(m);
+    return scan_up(lat, from, gap2_word);
 }
 
 int lat_prev_gap2(const lat_t *lat, int from)
