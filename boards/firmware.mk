@@ -148,12 +148,13 @@ $(BUILD)/%.bin: $(BUILD)/%.elf
 	$(OBJCOPY) -O binary $< $@
 
 # The firmware's console on the terminal (tools/term_run.c): raw while the
-# emulator runs, so Ctrl-C goes to the board; Ctrl-A x quits.
+# emulator runs, so Ctrl-C goes to the board; Ctrl-A x quits. Its signal
+# set-up is the host application's (cli/tty.c).
 TERM_RUN := build/tools/term_run
-$(TERM_RUN): tools/term_run.c
+$(TERM_RUN): tools/term_run.c cli/tty.c cli/tty.h
 	@mkdir -p $(dir $@)
 	@echo "  HOSTCC  $@"
-	@cc -std=c99 -O2 -Wall -Wextra -Werror $< -o $@
+	@cc -std=c99 -O2 -Wall -Wextra -Werror -Icli $(filter %.c,$^) -o $@
 
 run: $(BUILD)/antjam.elf $(EMU_DEPS) $(TERM_RUN)
 	$(TERM_RUN) $(EMU_TERM) $<

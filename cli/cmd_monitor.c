@@ -255,7 +255,6 @@ int cmd_monitor(int argc, char **argv)
     int nrest = 0, err;
     uint64_t timeout_ms, proto;
     speed_t speed = B115200;
-    struct sigaction sa;
 
     memset(&m, 0, sizeof m);
     a.cmd = &monitor_cmd;
@@ -319,12 +318,7 @@ int cmd_monitor(int argc, char **argv)
     m.nudge_at = now_ms() + MON_NUDGE_FIRST_MS;
     m.prompt_deadline = now_ms() + MON_PROMPT_MS;
 
-    memset(&sa, 0, sizeof sa);
-    sa.sa_handler = on_signal; /* no SA_RESTART: poll must wake up */
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, NULL);
-    sigaction(SIGTERM, &sa, NULL);
-    sigaction(SIGHUP, &sa, NULL);
+    tty_catch_signals(on_signal);
 
     if (m.live)
         mon_live_draw(&m);

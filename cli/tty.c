@@ -1,6 +1,8 @@
 /* tty.c - raw termios, once. */
 #define _POSIX_C_SOURCE 200809L
+#include <signal.h>
 #include <stdio.h>
+#include <string.h>
 #include "tty.h"
 
 static const struct {
@@ -74,4 +76,15 @@ int tty_raw(int fd, speed_t speed, struct termios *saved)
     if (cfsetispeed(&t, speed) != 0 || cfsetospeed(&t, speed) != 0)
         return -1;
     return tcsetattr(fd, TCSANOW, &t);
+}
+
+void tty_catch_signals(void (*handler)(int sig))
+{
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = handler; /* no SA_RESTART: poll must wake up */
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, NULL);
+    sigaction(SIGTERM, &sa, NULL);
+    sigaction(SIGHUP, &sa, NULL);
 }

@@ -1,7 +1,7 @@
 /* tty.h - a serial line or pseudo-terminal as a plain byte pipe: raw 8N1 at a
- * given speed, and the speeds a --baud flag may name. Shared by antjam
- * monitor (a board's port), antjam console --pty and tools/simavr_run.c (the
- * pty they serve).
+ * given speed, the speeds a --baud flag may name, and the signals that end
+ * a program serving a line. Shared by antjam monitor (a board's port), antjam
+ * console --pty, tools/simavr_run.c (the pty they serve) and tools/term_run.c.
  */
 #ifndef TTY_H
 #define TTY_H
@@ -20,5 +20,10 @@ int tty_speed(unsigned long rate, speed_t *code);
 
 /* The rates tty_speed knows, separated by spaces, into buf. */
 void tty_speed_list(char *buf, size_t size);
+
+/* Call handler on SIGINT, SIGTERM and SIGHUP, without SA_RESTART: a poll
+ * waiting on the line then returns (EINTR), and the caller can set its
+ * terminal back and end cleanly instead of dying with it raw. */
+void tty_catch_signals(void (*handler)(int sig));
 
 #endif

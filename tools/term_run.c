@@ -35,6 +35,7 @@
 #include <sys/wait.h>
 #include <termios.h>
 #include <unistd.h>
+#include "tty.h"
 
 #define CTRL_A 0x01
 #define INBUF 4096
@@ -124,7 +125,6 @@ int main(int argc, char **argv)
     size_t in_len = 0;
     int heard = 0, stdin_open = 1, child_in = 1, child_err = 1, esc = 0, st = 0, last_cr = 0;
     pid_t child;
-    struct sigaction sa;
 
     if (argc < 2) {
         fprintf(stderr, "usage: term_run EMULATOR [ARG...]\n");
@@ -158,12 +158,7 @@ int main(int argc, char **argv)
     close(err_child[1]);
     fcntl(to_child[1], F_SETFL, fcntl(to_child[1], F_GETFL) | O_NONBLOCK);
 
-    memset(&sa, 0, sizeof sa);
-    sa.sa_handler = on_signal; /* no SA_RESTART: poll must wake up */
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGTERM, &sa, NULL);
-    sigaction(SIGHUP, &sa, NULL);
-    sigaction(SIGINT, &sa, NULL);
+    tty_catch_signals(on_signal);
     signal(SIGPIPE, SIG_IGN);
 
     make_raw();
