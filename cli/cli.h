@@ -43,6 +43,13 @@ typedef struct {
     const char *help;
 } cli_flag_t;
 
+/* The row that ends a flag table. */
+#define CLI_FLAGS_END {NULL, NULL, NULL, NULL}
+
+/* A command's list of flag tables for cli_cmd_t's tables, in the order the
+ * usage lists them, with the NULL that ends the list put on here. */
+#define CLI_TABLES(...) ((const cli_flag_t *const[]){__VA_ARGS__, NULL})
+
 typedef struct {
     /* The subcommand's name, for "usage: antjam sca" and "antjam sca: ...". */
     const char *name;
@@ -107,9 +114,20 @@ int cli_prob(const cli_args_t *a, const char *name, const char *text, prob_t *ou
 /* The seed flag `name` (given or its default) into *seed, 0 .. CLI_SEED_MAX. */
 int cli_seed(const cli_args_t *a, const char *name, uint64_t *seed);
 
+/* The --seed row of a model's own random stream, for cli_seed. */
+#define CLI_SEED_FLAG {"seed", "n", "1", "seed of the random stream, a whole number below 1e19"}
+
 /* --every: the flag's value when given (0: no stats lines), else n / 10 and
  * at least 1, n being the run's length (MCS or steps). */
 int cli_every(const cli_args_t *a, uint64_t n, uint64_t *every);
+
+/* The rows of a run that prints stats lines and a summary: --every, for
+ * cli_every, its K counting `unit` of a run of `length` (a flag's name), and
+ * --json. */
+#define CLI_STATS_FLAGS(unit, length)                                                     \
+    {"every", "K", NULL,                                                                 \
+     "a stats line every K " unit ", 0 for none (default " length "/10, at least 1)"},    \
+    {"json", NULL, NULL, "JSON lines: one object per stats line, then one with everything"}
 
 /* The next item of a comma-separated list: copies the text from *pos to the
  * next comma (or the end) into buf and moves *pos past that comma. Returns 1

@@ -23,9 +23,7 @@
 
 static const cli_flag_t console_flags[] = {
     {"pty", NULL, NULL, "serve on a new pseudo-terminal (CRLF line ends) and print its path"},
-    {NULL, NULL, NULL, NULL}};
-
-static const cli_flag_t *const tables[] = {console_flags, NULL};
+    CLI_FLAGS_END};
 
 static const cli_cmd_t console_cmd = {
     "console", "[--pty]",
@@ -40,7 +38,7 @@ static const cli_cmd_t console_cmd = {
     "peer closes it (a run in progress ends with it) or a signal ends antjam:\n"
     "  antjam console --pty          # prints e.g. /dev/pts/3\n"
     "  picocom /dev/pts/3\n",
-    tables, NULL};
+    CLI_TABLES(console_flags), NULL};
 
 /* Output: buffered, flushed whenever the console waits for input. */
 typedef struct {

@@ -12,9 +12,7 @@
 static const cli_flag_t out_flags[] = {
     {"every", "K", "1", "a row every K MCS of the window, at least 1"},
     {"out", "FILE", NULL, "the file to write the matrix to (required; - for stdout)"},
-    {NULL, NULL, NULL, NULL}};
-
-static const cli_flag_t *const tables[] = {scaopt_point_flags, scaopt_flags, out_flags, NULL};
+    CLI_FLAGS_END};
 
 static const cli_cmd_t diagram_cmd = {
     "diagram", "--out FILE [flags]",
@@ -24,7 +22,7 @@ static const cli_cmd_t diagram_cmd = {
     "  0 empty, 1 right-only, 2 left-only, 3 both directions\n"
     "Comment lines (#) first give the parameters. Row r (from 0) is the state at\n"
     "MCS burn + (r + 1) * every since the start.\n",
-    tables,
+    CLI_TABLES(scaopt_point_flags, scaopt_flags, out_flags),
     "gnuplot reads the file as a matrix; time horizontal, column vertical:\n"
     "  plot 'FILE' matrix using 2:1:3 with image\n"
     "The same flags and seed give the same bytes.\n"};

@@ -13,13 +13,9 @@
 static const cli_flag_t run_flags[] = {
     {"dt", "t", "1", "time step, above 0 and at most 100"},
     {"steps", "n", "1e8", "steps to run; n_bar is the mean of n after each of them"},
-    {"seed", "n", "1", "seed of the random stream, a whole number below 1e19"},
-    {"every", "K", NULL, "a stats line every K steps, 0 for none (default steps/10, at least 1)"},
-    {"json", NULL, NULL, "JSON lines: one object per stats line, then one with everything"},
-    {NULL, NULL, NULL, NULL}};
-
-static const cli_flag_t *const tables[] = {redopt_n_flag, redopt_model_flags, redopt_gamma_flag,
-                                           run_flags, NULL};
+    CLI_SEED_FLAG,
+    CLI_STATS_FLAGS("steps", "steps"),
+    CLI_FLAGS_END};
 
 static const cli_cmd_t langevin_cmd = {
     "langevin", "--N n [flags]",
@@ -31,7 +27,7 @@ static const cli_cmd_t langevin_cmd = {
     "  t=1000000 n=52.31 J=0.0217          (the steps since the last line)\n"
     "  end steps=100000000 n_bar=52.284631 J=0.021744\n"
     "n, n_bar: the mean of n; J = v (N - n_bar) / (2L), the model's flux.\n",
-    tables,
+    CLI_TABLES(redopt_n_flag, redopt_model_flags, redopt_gamma_flag, run_flags),
     "With --json each stats line is {\"t\":..,\"n\":..,\"J\":..} and the last line holds\n"
     "the inputs, n_bar and J to 9 decimals. The same flags and seed give the same\n"
     "bytes on every build and board (integer arithmetic only).\n"};

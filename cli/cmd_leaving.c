@@ -31,9 +31,7 @@ static const cli_flag_t flags[] = {
     {"seed", "n", "1", "seed from which each point's seed is derived"},
     JOBS_FLAG,
     EB_FLAGS,
-    {NULL, NULL, NULL, NULL}};
-
-static const cli_flag_t *const tables[] = {flags, scaopt_engine_flags, NULL};
+    CLI_FLAGS_END};
 
 static const cli_cmd_t leaving_cmd = {
     "leaving", "--N list [flags]",
@@ -51,7 +49,7 @@ static const cli_cmd_t leaving_cmd = {
     "with A's error and chi2/dof (the errors multiplied by sqrt(chi2/dof) when it\n"
     "is above 1: the points' scatter, not only their error bars);\n"
     "where the paper's A = 1 / (20 [q + (Q - q)(1 - f)^3]).\n",
-    tables,
+    CLI_TABLES(flags, scaopt_engine_flags),
     "Each point's seed is derived from --seed, N and f as in antjam sweep, so\n"
     "`antjam sweep --init pbc --N <N> --f <f> --seed <seed>` (with the same\n"
     "--engine) gives the same run.\n"};

@@ -31,9 +31,7 @@ static const cli_flag_t monitor_flags[] = {
                           "to the millisecond, and a positive s below 0.001 waits 0.001 s)"},
     {"protocol", "v", "2", "read the lines as protocol version v (1 or 2) until a banner "
                            "names its version"},
-    {NULL, NULL, NULL, NULL}};
-
-static const cli_flag_t *const tables[] = {monitor_flags, NULL};
+    CLI_FLAGS_END};
 
 static const cli_cmd_t monitor_cmd = {
     "monitor", "DEVICE [flags]",
@@ -49,7 +47,7 @@ static const cli_cmd_t monitor_cmd = {
     "On a terminal it redraws the latest t, J, S, n, v (n, J for Langevin), a\n"
     "sparkline of J and the bad-line count; otherwise it prints each accepted\n"
     "record as text (t=200 J=0.1000 ...). The end line is printed either way.\n",
-    tables,
+    CLI_TABLES(monitor_flags),
     "Exit status: 0 at the end line; 1 on an ERR reply (shown on stderr), a timeout,\n"
     "or a device that closed; 2 for bad flags or a DEVICE that cannot be opened.\n"
     "Before the first --send it waits for the board's prompt (opening an Uno's port\n"

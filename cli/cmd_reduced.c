@@ -13,7 +13,7 @@
 
 static const cli_flag_t json_flag[] = {
     {"json", NULL, NULL, "JSON lines instead of text"},
-    {NULL, NULL, NULL, NULL}};
+    CLI_FLAGS_END};
 
 static const char *stab_name(reduced_stab_t s)
 {
@@ -25,17 +25,14 @@ static const char *stab_name(reduced_stab_t s)
 static const cli_flag_t map_flags[] = {
     {"n0", "n", NULL, "the starting n, 0 <= n0 <= N (required)"},
     {"steps", "n", "100", "steps of the map"},
-    {NULL, NULL, NULL, NULL}};
-
-static const cli_flag_t *const map_tables[] = {redopt_n_flag, redopt_model_flags, map_flags,
-                                               json_flag, NULL};
+    CLI_FLAGS_END};
 
 static const cli_cmd_t map_cmd = {
     "map", "--N n --n0 n [flags]",
     "Iterates the deterministic map n_{t+1} = n_t + D(n_t), clamped into [0, N],\n"
     "D(n) = 2v (N - n) / (2L - n) - alpha(n), and prints the trajectory n_0, n_1,\n"
     "..., n_steps, one value per line (9 decimals, trailing zeros trimmed).\n",
-    map_tables,
+    CLI_TABLES(redopt_n_flag, redopt_model_flags, map_flags, json_flag),
     "With --json each line is {\"t\":..,\"n\":..}.\n"};
 
 int cmd_map(int argc, char **argv)
@@ -82,9 +79,7 @@ int cmd_map(int argc, char **argv)
 static const cli_flag_t fp_flags[] = {
     {"N", "a[:b:step]", NULL,
      "particle numbers a, a+step, ... up to b inclusive, in exact steps of 1e-9 (required)"},
-    {NULL, NULL, NULL, NULL}};
-
-static const cli_flag_t *const fp_tables[] = {fp_flags, redopt_model_flags, json_flag, NULL};
+    CLI_FLAGS_END};
 
 static const cli_cmd_t fp_cmd = {
     "fixed-points", "--N a:b:step [flags]",
@@ -96,7 +91,7 @@ static const cli_cmd_t fp_cmd = {
     "Roots are found to 2^-32 by bisection on the pieces n <= 10 and n > 10 of\n"
     "D; the jump of alpha at n = 10 is never reported as a root. An N with no\n"
     "fixed point prints no row.\n",
-    fp_tables,
+    CLI_TABLES(fp_flags, redopt_model_flags, json_flag),
     "With --json each row is {\"N\":..,\"n\":..,\"stability\":\"..\"}.\n"};
 
 /* "a" or "a:b:step" in units of 1e-9 into v[0..2], at most FP_MAX_POINTS. */
@@ -162,8 +157,6 @@ int cmd_fixed_points(int argc, char **argv)
 
 /* ---- saddle-node ------------------------------------------------------------------- */
 
-static const cli_flag_t *const sn_tables[] = {redopt_model_flags, json_flag, NULL};
-
 static const cli_cmd_t sn_cmd = {
     "saddle-node", "[flags]",
     "Prints the saddle-node point of the map: the smallest N_c at which D has a\n"
@@ -171,7 +164,7 @@ static const cli_cmd_t sn_cmd = {
     "  N_c=47.874130186 n_c=31.264279023\n"
     "(N_c = min g(n), g(n) = n + alpha(n) (2L - n) / (2v), found to 2^-32 in n).\n"
     "When there is none (g has no minimum above 10) both are printed as none.\n",
-    sn_tables,
+    CLI_TABLES(redopt_model_flags, json_flag),
     "With --json one object holds the inputs, N_c and n_c (null when none).\n"};
 
 int cmd_saddle_node(int argc, char **argv)
@@ -216,9 +209,6 @@ int cmd_saddle_node(int argc, char **argv)
 
 /* ---- stationary -------------------------------------------------------------------- */
 
-static const cli_flag_t *const st_tables[] = {redopt_n_flag, redopt_model_flags, redopt_gamma_flag,
-                                              json_flag, NULL};
-
 static const cli_cmd_t st_cmd = {
     "stationary", "--N n [flags]",
     "Prints the exact long-run answer of the Langevin equation: the mean of n\n"
@@ -227,7 +217,7 @@ static const cli_cmd_t st_cmd = {
     "  n_bar=90.389260378 J=0.009130203 n_bar_err=0.000000012806\n"
     "n_bar_err bounds |n_bar - exact|: the quadrature's Richardson estimate plus\n"
     "the fixed-point arithmetic's bound (docs/model.md, section 3).\n",
-    st_tables,
+    CLI_TABLES(redopt_n_flag, redopt_model_flags, redopt_gamma_flag, json_flag),
     "With --json one object holds the inputs, n_bar, J, n_bar_err and the number\n"
     "of quadrature points.\n"};
 

@@ -19,16 +19,14 @@ static const cli_flag_t rng_flags[] = {
     {"seed", "n", "1", "seed, below 1e19, as for antjam sca --seed"},
     {"count", "n", NULL, "outputs to write (default 10; with --raw: no end, until the "
                          "reader stops)"},
-    {NULL, NULL, NULL, NULL}};
-
-static const cli_flag_t *const tables[] = {rng_flags, NULL};
+    CLI_FLAGS_END};
 
 static const cli_cmd_t rng_cmd = {
     "rng", "[flags]",
     "Prints rng_next's outputs from rng_seed(--seed): the stream every engine\n"
     "draws from, for checking it against other builds or feeding a test suite:\n"
     "  antjam rng --raw --seed 1 | dieharder -a -g 200\n",
-    tables,
+    CLI_TABLES(rng_flags),
     "A reader that closes the pipe ends --raw quietly, with exit status 0.\n"};
 
 static int raw(rng_t *r, uint64_t count, int endless)

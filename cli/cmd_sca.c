@@ -10,12 +10,8 @@
 #include "scaopt.h"
 
 static const cli_flag_t out_flags[] = {
-    {"every", "K", NULL, "a stats line every K MCS of the window, 0 for none "
-                         "(default mcs/10, at least 1)"},
-    {"json", NULL, NULL, "JSON lines: one object per stats line, then one with everything"},
-    {NULL, NULL, NULL, NULL}};
-
-static const cli_flag_t *const tables[] = {scaopt_point_flags, scaopt_flags, out_flags, NULL};
+    CLI_STATS_FLAGS("MCS of the window", "mcs"),
+    CLI_FLAGS_END};
 
 static const cli_cmd_t sca_cmd = {
     "sca", "[flags]",
@@ -30,7 +26,7 @@ static const cli_cmd_t sca_cmd = {
     "--engine rejection-free runs the same Markov chain with its own random stream:\n"
     "the same flags give the same bytes on the host and on a board, but not the\n"
     "bytes of the sequential engine (they agree in distribution).\n",
-    tables,
+    CLI_TABLES(scaopt_point_flags, scaopt_flags, out_flags),
     "With --json each stats line is {\"t\":..,\"J\":..,\"v\":..,\"S\":..,\"n\":..} and the\n"
     "last line holds the parameters (the engine among them), the observables to 9\n"
     "decimals (T_leaving null when undefined) and the raw counts. The same flags and seed give the same bytes.\n"};

@@ -26,7 +26,7 @@ static const cli_flag_t point_flags[] = {
      "densities a, a+step, ... up to b inclusive (default " SCAOPT_RHO_DEFAULT ")"},
     {"N", "list", NULL, "particle numbers instead of --rho, comma-separated: 10,20,40"},
     SCAOPT_FLAG_F_LIST,
-    {NULL, NULL, NULL, NULL}};
+    CLI_FLAGS_END};
 
 static const cli_flag_t run_flags[] = {
     JOBS_FLAG,
@@ -38,16 +38,7 @@ static const cli_flag_t run_flags[] = {
     {"model", "name", "sca",
      "sca (the cellular automaton), langevin (the Langevin equation, run) or "
      "stationary (its exact long-run answer)"},
-    {NULL, NULL, NULL, NULL}};
-
-/* The reduced model's flags (--model langevin, stationary). */
-static const cli_flag_t reduced_flags[] = {
-    {"Gamma", "g", "0.245", "langevin, stationary: noise strength, 0.001 .. 1000"},
-    {"dt", "t", "1", "langevin: time step, above 0 and at most 100"},
-    {"steps", "n", "1e8", "langevin: steps of each run"},
-    {NULL, NULL, NULL, NULL}};
-
-static const cli_flag_t *const tables[] = {point_flags, scaopt_flags, run_flags, reduced_flags, NULL};
+    CLI_FLAGS_END};
 
 static const cli_cmd_t sweep_cmd = {
     "sweep", "[flags]",
@@ -59,7 +50,7 @@ static const cli_cmd_t sweep_cmd = {
     "With --replicas R or --batches B (R, B > 1) each row also has\n"
     "  replicas,batches,J_err,v_err,S_err,n_bar_err,T_leaving_err\n"
     "the standard errors of J, v, S, n_bar and T_leaving (empty when undefined).\n",
-    tables,
+    CLI_TABLES(point_flags, scaopt_flags, run_flags, redopt_sweep_flags),
     "Each point's seed is rng_derive(--seed, N, f as a 2^-31 fixed-point integer)\n"
     "shifted right by one bit (so it has at most 19 digits), and the seed column\n"
     "prints that derived seed: `antjam sca --seed <seed>` with the row's other\n"

@@ -14,15 +14,21 @@ const cli_flag_t redopt_model_flags[] = {
     {"f", "p", "0", "evaporation probability: c = q + (Q - q)(1 - f)^3, v = Q if f = 0 else q"},
     {"Q", "p", "0.95", "move probability onto a cell with pheromone"},
     {"q", "p", "0.25", "move probability onto a cell without pheromone"},
-    {NULL, NULL, NULL, NULL}};
+    CLI_FLAGS_END};
 
 const cli_flag_t redopt_n_flag[] = {
     {"N", "n", NULL, "number of particles, 1 <= N < 2L, need not be whole (required)"},
-    {NULL, NULL, NULL, NULL}};
+    CLI_FLAGS_END};
 
 const cli_flag_t redopt_gamma_flag[] = {
     {"Gamma", "g", "0.245", "noise strength, 0.001 .. 1000: <xi(t) xi(s)> = 2 Gamma delta(t-s)"},
-    {NULL, NULL, NULL, NULL}};
+    CLI_FLAGS_END};
+
+const cli_flag_t redopt_sweep_flags[] = {
+    {"Gamma", "g", "0.245", "langevin, stationary: noise strength, 0.001 .. 1000"},
+    {"dt", "t", "1", "langevin: time step, above 0 and at most 100"},
+    {"steps", "n", "1e8", "langevin: steps of each run"},
+    CLI_FLAGS_END};
 
 int redopt_parse(const cli_args_t *a, redopt_t *o)
 {

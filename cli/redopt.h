@@ -31,6 +31,9 @@ extern const cli_flag_t redopt_model_flags[];
 extern const cli_flag_t redopt_n_flag[];
 /* --Gamma. */
 extern const cli_flag_t redopt_gamma_flag[];
+/* --Gamma, --dt and --steps as antjam sweep has them, for --model langevin
+ * and stationary (their help says which model reads each). */
+extern const cli_flag_t redopt_sweep_flags[];
 
 /* Parse --L --f --Q --q into o->p (N left at 1) and, when the command has it,
  * --Gamma into o->gamma (redopt_gamma). */

@@ -26,13 +26,13 @@ const cli_flag_t scaopt_flags[] = {
     SCAOPT_FLAG_q,
     {"mcs", "n", "10000", "Monte Carlo steps (2L updates each) in the measurement window"},
     SCAOPT_FLAG_BURN,
-    {"seed", "n", "1", "seed of the random stream, a whole number below 1e19"},
+    CLI_SEED_FLAG,
     {"init", "name", "random",
      "initial condition: random (N random cells) or pbc (a full middle block)"},
     SCAOPT_ENGINE_FLAG,
-    {NULL, NULL, NULL, NULL}};
+    CLI_FLAGS_END};
 
-const cli_flag_t scaopt_engine_flags[] = {SCAOPT_ENGINE_FLAG, {NULL, NULL, NULL, NULL}};
+const cli_flag_t scaopt_engine_flags[] = {SCAOPT_ENGINE_FLAG, CLI_FLAGS_END};
 
 int scaopt_engine(const cli_args_t *a, eng_kind_t *kind)
 {
@@ -208,7 +208,7 @@ const cli_flag_t scaopt_point_flags[] = {
     {"rho", "r", NULL, "density N / (2L) instead of --N: N = round(rho * 2L) "
                        "(default " SCAOPT_RHO_DEFAULT " when --N is not given)"},
     {"f", "p", "0", "evaporation probability of the pheromone of a picked empty cell"},
-    {NULL, NULL, NULL, NULL}};
+    CLI_FLAGS_END};
 
 int scaopt_single_point(const cli_args_t *a, scaopt_t *o)
 {
