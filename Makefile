@@ -163,6 +163,9 @@ bench-boards:
 
 else
 # Every other board: its firmware, tests and identity runs (boards/firmware.mk).
+# Its memory map is boards/<name>/memory.ld (avr: avr-libc's own), read by
+# the arch.mk's link flags.
+LDSCRIPT := boards/$(BOARD)/memory.ld
 include boards/arch/$(ARCH)/arch.mk
 include boards/firmware.mk
 endif

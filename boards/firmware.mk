@@ -1,5 +1,6 @@
 # firmware.mk - building and running a board's firmware (BOARD != host).
-# A board.mk names ARCH, CPU_FLAGS, BOARD_SRC, LDSCRIPT, IMAGE and its emulator;
+# A board.mk names ARCH, CPU_FLAGS, IMAGE and its emulator; its port is
+# boards/<name>/port_<name>.c and its memory map boards/<name>/memory.ld.
 # boards/arch/$(ARCH)/arch.mk names the toolchain, startup and EMU_RUN.
 #
 #   build/<board>/antjam.elf (+ .hex or .bin)  the firmware: the serial console
@@ -20,8 +21,8 @@
 #   Describing the board (required)
 #   ARCH               cortex-m, riscv or avr: boards/arch/$(ARCH)/arch.mk
 #   CPU_FLAGS          the compiler's CPU flags (-mcpu=..., -mmcu=...)
-#   BOARD_SRC          the port (port/port.h) and any board sources
-#   LDSCRIPT           the memory map (not avr: avr-libc's own)
+#   BOARD_SRC          the board's sources besides its port (port/port.h),
+#                      boards/<name>/port_<name>.c, which every board has
 #   IMAGE              hex or bin: the image made next to antjam.elf
 #   QEMU_MACHINE       the emulator and machine (cortex-m, riscv)
 #   AVR_MCU, F_CPU     the MCU and clock in Hz (avr, for simavr)
@@ -87,7 +88,8 @@ HOT_SRC := core/sca.c core/sca_avr.c core/sca_avr_scan.c core/sca_cells.c core/c
 ifneq ($(COLD_CFLAGS),)
 $(call obj,$(filter-out $(HOT_SRC),$(CORE_SRC))): BOARD_CFLAGS += $(COLD_CFLAGS)
 endif
-FW_BASE_OBJ = $(CORE_OBJ) $(call obj,$(BOARD_SRC) $(ARCH_SRC))
+PORT_SRC := boards/$(BOARD)/port_$(BOARD).c
+FW_BASE_OBJ = $(CORE_OBJ) $(call obj,$(PORT_SRC) $(BOARD_SRC) $(ARCH_SRC))
 
 # The identity runs: the console's stats lines must be what the host prints
 # with these flags (boards/common/firmware.c types the same parameters).

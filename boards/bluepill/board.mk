@@ -1,11 +1,7 @@
 # boards/bluepill: STM32F103C8 "Blue Pill" (Cortex-M3, 64 KiB flash, 20 KiB
 # RAM), emulated by QEMU's stm32vldiscovery (STM32F100RB, the same USART1).
 # The image is linked for what both chips have: 64 KiB flash, 8 KiB RAM.
-ARCH := cortex-m
-CPU_FLAGS := -mcpu=cortex-m3 -mthumb
-BOARD_SRC := boards/bluepill/port_bluepill.c boards/arch/cortex-m/systick.c
-LDSCRIPT := boards/bluepill/memory.ld
-IMAGE := bin
+include boards/arch/cortex-m/cortex-m3.mk
 QEMU_MACHINE := qemu-system-arm -M stm32vldiscovery
 # The tests: one image per suite, as on the uno: all of them together (and
 # their strings) no longer fit 64 KiB of flash.

@@ -1,10 +1,6 @@
 # boards/lm3s6965: TI Stellaris LM3S6965 evaluation board (Cortex-M3, 256 KiB
 # flash, 64 KiB RAM), emulated by QEMU's lm3s6965evb.
-ARCH := cortex-m
-CPU_FLAGS := -mcpu=cortex-m3 -mthumb
-BOARD_SRC := boards/lm3s6965/port_lm3s6965.c boards/arch/cortex-m/systick.c
-LDSCRIPT := boards/lm3s6965/memory.ld
-IMAGE := bin
+include boards/arch/cortex-m/cortex-m3.mk
 QEMU_MACHINE := qemu-system-arm -M lm3s6965evb
 # UART0's interrupt (its vector: board_uart_irq), and a receive ring
 # (boards/common/rx_ring.h) of 256 bytes: more than a 64-byte paste, and more

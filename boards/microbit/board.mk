@@ -2,8 +2,6 @@
 # 16 KiB RAM), emulated by QEMU's microbit machine.
 ARCH := cortex-m
 CPU_FLAGS := -mcpu=cortex-m0 -mthumb
-BOARD_SRC := boards/microbit/port_microbit.c
-LDSCRIPT := boards/microbit/memory.ld
 IMAGE := hex
 QEMU_MACHINE := qemu-system-arm -M microbit
 # The tests: one image per suite, as on the bluepill: the console's state

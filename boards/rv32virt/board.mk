@@ -2,8 +2,6 @@
 # SiFive test device for the exit status), the image loaded into RAM.
 ARCH := riscv
 CPU_FLAGS := -march=rv32imac -mabi=ilp32 -mcmodel=medany
-BOARD_SRC := boards/rv32virt/port_rv32virt.c
-LDSCRIPT := boards/rv32virt/memory.ld
 IMAGE := bin
 QEMU_MACHINE := qemu-system-riscv32 -M virt -bios none
 # A receive ring (boards/common/rx_ring.h) of 256 bytes: more than a 64-byte

@@ -35,7 +35,6 @@ BOARD_CFLAGS += -include avr/pgmspace.h '-DANTJAM_ROM=__attribute__((progmem))' 
 # The receive ring (boards/common/rx_ring.h): 64 bytes, a paste of 64 bytes
 # whole even while an MCS (about 20 ms at L = 500) keeps the main loop away.
 BOARD_CFLAGS += -DRX_RING_SIZE=64
-BOARD_SRC := boards/uno/port_uno.c
 IMAGE := hex
 # make size checks these (tools/size.sh): flash, static RAM (.data + .bss)
 # and the deepest peak stack of the SCA, Langevin and console runs, in bytes:
