@@ -88,8 +88,10 @@ HOT_SRC := core/sca.c core/sca_avr.c core/sca_avr_scan.c core/sca_cells.c core/c
 ifneq ($(COLD_CFLAGS),)
 $(call obj,$(filter-out $(HOT_SRC),$(CORE_SRC))): BOARD_CFLAGS += $(COLD_CFLAGS)
 endif
-PORT_SRC := boards/$(BOARD)/port_$(BOARD).c
+PORT_SRC := boards/$(BOARD)/port_$(BOARD).c boards/common/board_name.c
 FW_BASE_OBJ = $(CORE_OBJ) $(call obj,$(PORT_SRC) $(BOARD_SRC) $(ARCH_SRC))
+# port_board's answer (boards/common/board_name.c): the board's directory name.
+$(call obj,boards/common/board_name.c): CFLAGS_ALL += '-DBOARD_NAME="$(BOARD)"'
 
 # The identity runs: the console's stats lines must be what the host prints
 # with these flags (boards/common/firmware.c types the same parameters).

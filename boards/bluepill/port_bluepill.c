@@ -98,11 +98,6 @@ void board_uart_tx(char c)
     USART_DR = (uint8_t)c;
 }
 
-const char *port_board(void)
-{
-    return "bluepill";
-}
-
 uint32_t port_clock_hz(void)
 {
     return clock_hz;

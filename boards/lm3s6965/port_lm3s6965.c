@@ -102,11 +102,6 @@ void board_uart_tx(char c)
     DR = (uint8_t)c;
 }
 
-const char *port_board(void)
-{
-    return "lm3s6965";
-}
-
 uint32_t port_clock_hz(void)
 {
     return CLOCK_HZ;

@@ -109,11 +109,6 @@ uint64_t port_cycles(void)
     return ((uint64_t)wraps << 32) | now;
 }
 
-const char *port_board(void)
-{
-    return "microbit";
-}
-
 uint32_t port_clock_hz(void)
 {
     return CLOCK_HZ;

@@ -60,11 +60,6 @@ void board_uart_tx(char c)
     UART[THR] = (uint8_t)c;
 }
 
-const char *port_board(void)
-{
-    return "rv32virt";
-}
-
 uint32_t port_clock_hz(void)
 {
     return 10000000u; /* virt's timebase; mcycle counts instructions under QEMU */

@@ -40,13 +40,6 @@ void board_uart_tx(char c)
     UDR0 = (uint8_t)c;
 }
 
-static const char board_name[] ANTJAM_ROM = "uno";
-
-const char *port_board(void)
-{
-    return board_name;
-}
-
 uint32_t port_clock_hz(void)
 {
     return F_CPU;
