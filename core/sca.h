@@ -176,11 +176,15 @@ void sca_mcs(sca_t *s);
  * sca_mcs_updates then sca_mcs_end (a test looks at the state between). */
 void sca_mcs_updates(sca_t *s);
 
-/* Start a new measurement window: zero the counters (the lattice goes on). */
-void sca_reset_counts(sca_t *s);
-
 /* Every counter 0. */
 void sca_counts_zero(sca_counts_t *c);
+
+/* Start a new measurement window: the state's counters zeroed by
+ * sca_counts_zero, the one place that knows them (the lattice goes on). */
+static inline void sca_reset_counts(sca_t *s)
+{
+    sca_counts_zero(&s->c);
+}
 
 /* Copy counters field by field (no memcpy in a freestanding core). */
 void sca_counts_copy(sca_counts_t *dst, const sca_counts_t *src);

@@ -129,11 +129,6 @@ void sca_counts_zero(sca_counts_t *c)
 #undef ZERO
 }
 
-void sca_reset_counts(sca_t *s)
-{
-    sca_counts_zero(&s->c);
-}
-
 void sca_counts_diff(sca_counts_t *d, const sca_counts_t *now, const sca_counts_t *then)
 {
 #define DIFF(f) u64_sub(&d->f, &now->f, &then->f);
