@@ -1,5 +1,6 @@
 # firmware.mk - building and running a board's firmware (BOARD != host).
-# A board.mk names ARCH, CPU_FLAGS, BOARD_SRC, LDSCRIPT, IMAGE and its emulator;
+# A board.mk names ARCH, CPU_FLAGS, IMAGE and its emulator; its port is
+# boards/<name>/port_<name>.c and its memory map boards/<name>/memory.ld.
 # boards/arch/$(ARCH)/arch.mk names the toolchain, startup and EMU_RUN.
 #
 #   build/<board>/antjam.elf (+ .hex or .bin)  the firmware: the serial console
@@ -20,8 +21,8 @@
 #   Describing the board (required)
 #   ARCH               cortex-m, riscv or avr: boards/arch/$(ARCH)/arch.mk
 #   CPU_FLAGS          the compiler's CPU flags (-mcpu=..., -mmcu=...)
-#   BOARD_SRC          the port (port/port.h) and any board sources
-#   LDSCRIPT           the memory map (not avr: avr-libc's own)
+#   BOARD_SRC          the board's sources besides its port (port/port.h),
+#                      boards/<name>/port_<name>.c, which every board has
 #   IMAGE              hex or bin: the image made next to antjam.elf
 #   QEMU_MACHINE       the emulator and machine (cortex-m, riscv)
 #   AVR_MCU, F_CPU     the MCU and clock in Hz (avr, for simavr)
@@ -87,7 +88,10 @@ HOT_SRC := core/sca.c core/sca_avr.c core/sca_avr_scan.c core/sca_cells.c core/c
 ifneq ($(COLD_CFLAGS),)
 $(call obj,$(filter-out $(HOT_SRC),$(CORE_SRC))): BOARD_CFLAGS += $(COLD_CFLAGS)
 endif
-FW_BASE_OBJ = $(CORE_OBJ) $(call obj,$(BOARD_SRC) $(ARCH_SRC))
+PORT_SRC := boards/$(BOARD)/port_$(BOARD).c boards/common/board_name.c
+FW_BASE_OBJ = $(CORE_OBJ) $(call obj,$(PORT_SRC) $(BOARD_SRC) $(ARCH_SRC))
+# port_board's answer (boards/common/board_name.c): the board's directory name.
+$(call obj,boards/common/board_name.c): CFLAGS_ALL += '-DBOARD_NAME="$(BOARD)"'
 
 # The identity runs: the console's stats lines must be what the host prints
 # with these flags (boards/common/firmware.c types the same parameters).
@@ -148,12 +152,13 @@ $(BUILD)/%.bin: $(BUILD)/%.elf
 	$(OBJCOPY) -O binary $< $@
 
 # The firmware's console on the terminal (tools/term_run.c): raw while the
-# emulator runs, so Ctrl-C goes to the board; Ctrl-A x quits.
+# emulator runs, so Ctrl-C goes to the board; Ctrl-A x quits. Its signal
+# set-up is the host application's (cli/tty.c).
 TERM_RUN := build/tools/term_run
-$(TERM_RUN): tools/term_run.c
+$(TERM_RUN): tools/term_run.c cli/tty.c cli/tty.h
 	@mkdir -p $(dir $@)
 	@echo "  HOSTCC  $@"
-	@cc -std=c99 -O2 -Wall -Wextra -Werror $< -o $@
+	@cc -std=c99 -O2 -Wall -Wextra -Werror -Icli $(filter %.c,$^) -o $@
 
 run: $(BUILD)/antjam.elf $(EMU_DEPS) $(TERM_RUN)
 	$(TERM_RUN) $(EMU_TERM) $<
