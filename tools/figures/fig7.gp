@@ -8,13 +8,18 @@ set key top left
 set xrange [0:400]
 set yrange [-5:*]
 B(f, k) = sprintf('%s/fixed_points_f%s_%s.dat', R, f, k)
-plot B('0', 'stable-hi') with lines ls 1 dt 1 title 'f = 0 stable', \
-     B('0', 'stable-lo') with lines ls 1 dt 1 notitle, \
-     B('0', 'free-flow') with lines ls 1 dt 1 notitle, \
-     B('0', 'unstable-hi') with lines ls 1 dt 2 title 'f = 0 unstable', \
-     B('0', 'unstable-lo') with lines ls 1 dt 2 notitle, \
-     B('0.3', 'stable-hi') with lines ls 3 dt 1 title 'f = 0.3 stable', \
-     B('0.3', 'stable-lo') with lines ls 3 dt 1 notitle, \
-     B('0.3', 'free-flow') with lines ls 3 dt 1 notitle, \
-     B('0.3', 'unstable-hi') with lines ls 3 dt 2 title 'f = 0.3 unstable', \
-     B('0.3', 'unstable-lo') with lines ls 3 dt 2 notitle
+# A branch that has no points at this f (an empty file) is left out of the
+# plot, so gnuplot has no empty file to warn about.
+nonempty(f, k) = int(system(sprintf("test -s '%s' && echo 1 || echo 0", B(f, k))))
+item(f, k, style) = nonempty(f, k) ? sprintf(", '%s' with lines %s", B(f, k), style) : ''
+plot_items = item('0', 'stable-hi', "ls 1 dt 1 title 'f = 0 stable'") . \
+             item('0', 'stable-lo', 'ls 1 dt 1 notitle') . \
+             item('0', 'free-flow', 'ls 1 dt 1 notitle') . \
+             item('0', 'unstable-hi', "ls 1 dt 2 title 'f = 0 unstable'") . \
+             item('0', 'unstable-lo', 'ls 1 dt 2 notitle') . \
+             item('0.3', 'stable-hi', "ls 3 dt 1 title 'f = 0.3 stable'") . \
+             item('0.3', 'stable-lo', 'ls 3 dt 1 notitle') . \
+             item('0.3', 'free-flow', 'ls 3 dt 1 notitle') . \
+             item('0.3', 'unstable-hi', "ls 3 dt 2 title 'f = 0.3 unstable'") . \
+             item('0.3', 'unstable-lo', 'ls 3 dt 2 notitle')
+eval('plot ' . plot_items[3:*])
