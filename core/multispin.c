@@ -326,7 +326,13 @@ void ms_update(ms_t *m)
         vadd(m->v_flux, fl);
     /* Step 4: the slots where c is empty now and holds pheromone. */
     need = (ms_word_t)~o & p0[x] & m->nz[MS_F];
-    gone = (m->one[MS_F] & (ms_word_t)~o) | ms_draw(m, ctr + 1u, need, ONES, MS_F, MS_F);
+    gone = m->one[MS_F] & (ms_word_t)~o;
+    /* A word with no slot at 0 < f < 1 draws nothing here: a branch on the
+     * word's parameters, the same at every update. The draws are counted by
+     * update, not taken from a stream, so leaving them out changes no other
+     * draw. */
+    if (m->nz[MS_F])
+        gone |= ms_draw(m, ctr + 1u, need, ONES, MS_F, MS_F);
     p0[x] &= (ms_word_t)~gone;
     m->upd++;
     if (++m->pending == ((uint32_t)1 << MS_VBITS) - 1u)
