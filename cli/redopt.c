@@ -4,6 +4,7 @@
 #include "parse.h"
 #include "record.h"
 #include "redopt.h"
+#include "scaopt.h"
 
 /* REDUCED_L_MAX as the help prints it (the macro itself is "32767u"). */
 #define RED_L_MAX_TEXT "32767"
@@ -12,8 +13,9 @@ typedef char redopt_l_max_text[REDUCED_L_MAX == 32767u ? 1 : -1];
 const cli_flag_t redopt_model_flags[] = {
     {"L", "n", "500", "lane length, 1 .. " RED_L_MAX_TEXT},
     {"f", "p", "0", "evaporation probability: c = q + (Q - q)(1 - f)^3, v = Q if f = 0 else q"},
-    {"Q", "p", "0.95", "move probability onto a cell with pheromone"},
-    {"q", "p", "0.25", "move probability onto a cell without pheromone"},
+    /* The cellular automaton's Q and q, which c(f) and v are made of. */
+    SCAOPT_FLAG_Q,
+    SCAOPT_FLAG_q,
     CLI_FLAGS_END};
 
 const cli_flag_t redopt_n_flag[] = {

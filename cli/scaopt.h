@@ -40,7 +40,8 @@ typedef struct {
 } scaopt_n_t;
 
 /* The flags whose text a command with a table of its own shares (antjam
- * leaving): their entries in the cli tables. */
+ * leaving; Q and q also the reduced model's table, cli/redopt.c): their
+ * entries in the cli tables. */
 #define SCAOPT_FLAG_Q {"Q", "p", "0.95", "move probability onto a cell with pheromone"}
 #define SCAOPT_FLAG_q {"q", "p", "0.25", "move probability onto a cell without pheromone"}
 #define SCAOPT_FLAG_BURN {"burn", "n", "0", "MCS of burn-in before the window (not measured)"}
