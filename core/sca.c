@@ -252,11 +252,11 @@ static void cell_acts_around(sca_t *s, int x0, int x1)
     /* full_prev, full_here: whether columns x - 1 and x hold two particles
      * (outside counts as full); the bytes' CB_ACT bits, the only ones
      * written, are not read. */
-    full_prev = x0 > 0 ? c0[x0 - 1] & c1[x0 - 1] & 1u : 1u;
-    full_here = c0[x0] & c1[x0] & 1u;
+    full_prev = x0 > 0 ? c0[x0 - 1] & c1[x0 - 1] & CB_OCC : 1u;
+    full_here = c0[x0] & c1[x0] & CB_OCC;
     for (x = (unsigned)x0; x <= (unsigned)x1; x++) {
         unsigned a = c0[x], b = c1[x], o0 = a & CB_OCC, o1 = b & CB_OCC;
-        unsigned full_next = x + 1u < L ? c0[x + 1u] & c1[x + 1u] & 1u : 1u;
+        unsigned full_next = x + 1u < L ? c0[x + 1u] & c1[x + 1u] & CB_OCC : 1u;
         unsigned sides = full_prev & full_next;
         /* Step 2's candidates: the other five cells of columns x-1 .. x+1,
          * whatever the direction; an empty cell acts when f can take its

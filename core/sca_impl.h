@@ -13,12 +13,10 @@
 #define SCA_IMPL_H
 
 #include "sca.h"
+/* The counters' 64-bit sums (sca_state.c, sca_avr.c) are u64.h's: out of line
+ * on an 8-bit core, where one spelled out is some 40 instructions. */
 #include "u64.h"
 #include <stddef.h>
-
-/* The counters' 64-bit sums are u64.h's, out of line: a 64-bit addition
- * spelled out is some 40 instructions on an 8-bit core, and these are once
- * per MCS. */
 
 #if LAT_WBITS == 64
 /* The bits of s->cell_byte: a particle, pheromone, and "this cell's update
