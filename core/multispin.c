@@ -339,18 +339,31 @@ void ms_update(ms_t *m)
         fold(m);
 }
 
-/* Transpose a square bit matrix: bit j of a[i] goes to bit i of a[j]. */
+/* One level of transpose: swap the j x j blocks off the diagonal of each
+ * 2j x 2j block (mask: the low j bits of every 2j). */
+static inline void transpose_level(ms_word_t *a, unsigned j, ms_word_t mask)
+{
+    unsigned k0, k;
+    for (k0 = 0; k0 < MS_SLOTS; k0 += 2u * j)
+        for (k = k0; k < k0 + j; k++) {
+            ms_word_t t = ((a[k] >> j) ^ a[k + j]) & mask;
+            a[k] ^= (ms_word_t)(t << j);
+            a[k + j] ^= t;
+        }
+}
+
+/* Transpose a square bit matrix: bit j of a[i] goes to bit i of a[j]. The
+ * levels are written out, so each one's loop has a constant stride. */
 static void transpose(ms_word_t *a)
 {
-    unsigned j, k;
-    ms_word_t mask = ONES >> (MS_SLOTS / 2);
-    for (j = MS_SLOTS / 2; j; j >>= 1, mask ^= (ms_word_t)(mask << j)) {
-        for (k = 0; k < MS_SLOTS; k = ((k | j) + 1u) & ~j) {
-            ms_word_t t = ((a[k] >> j) ^ a[k | j]) & mask;
-            a[k] ^= (ms_word_t)(t << j);
-            a[k | j] ^= t;
-        }
-    }
+#if ANTJAM_MS_BITS == 64
+    transpose_level(a, 32u, (ms_word_t)0x00000000FFFFFFFFu);
+#endif
+    transpose_level(a, 16u, (ms_word_t)0x0000FFFF0000FFFFu);
+    transpose_level(a, 8u, (ms_word_t)0x00FF00FF00FF00FFu);
+    transpose_level(a, 4u, (ms_word_t)0x0F0F0F0F0F0F0F0Fu);
+    transpose_level(a, 2u, (ms_word_t)0x3333333333333333u);
+    transpose_level(a, 1u, (ms_word_t)0x5555555555555555u);
 }
 
 /* Columns xb .. xb + MS_SLOTS - 1 of one lane of a lat_t plane (zeroed). */

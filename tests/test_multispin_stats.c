@@ -77,65 +77,103 @@ UT_TEST(a_slots_lattice_and_counters_do_not_change_when_the_other_slots_change)
 
 #define BI_WORDS 4000u
 
-/* X^2 of counts[0 .. MS_SLOTS] against Binomial(MS_SLOTS, 1/2), pooled
- * tails; true when it passes the threshold of the exact-chain test. */
-static bool binomial_fits(const uint32_t *counts, unsigned n)
+/* X^2 of counts[0 .. MS_SLOTS] against Binomial(MS_SLOTS, pr), pooled
+ * tails; true when it passes the threshold of the exact-chain test, with
+ * more than min_df degrees of freedom. */
+static bool binomial_fits(const uint32_t *counts, unsigned n, double pr, unsigned min_df)
 {
     static double law[MS_SLOTS + 1];
     static uint32_t hist[MS_SLOTS + 1];
     double x2, c = 1;
     unsigned k, df;
     for (k = 0; k <= MS_SLOTS; k++) {
-        law[k] = c * ldexp(1.0, -(int)MS_SLOTS);
+        law[k] = c * pow(pr, (double)k) * pow(1.0 - pr, (double)(MS_SLOTS - k));
         c = c * (MS_SLOTS - k) / (k + 1.0);
         hist[k] = counts[k];
     }
     if (!slots_chi_square(hist, law, MS_SLOTS + 1u, n, &x2, &df))
         return false;
-    return df > 5u && x2 <= df + 4.75 * sqrt(2.0 * df) + 15.0;
+    return df > min_df && x2 <= df + 4.75 * sqrt(2.0 * df) + 15.0;
+}
+
+/* Every slot the same: one particle on L = 2, Q = q = f = pr, and every
+ * cell marked with pheromone (written into the words). Given the shared
+ * pick, the slots' moves (the particle's cell) or evaporations (an empty
+ * cell) are then independent Bernoulli(pr) draws. words runs of one update
+ * each: the number of slots that moved or lost pheromone against the
+ * binomial law and, when pairs is set, how often each pair of slots
+ * succeeded together against words pr^2, by X^2 over the pairs (a pair that
+ * shared a bit would succeed together more often). */
+static bool same_state_draws(prob_t pr, unsigned words, unsigned min_df, bool pairs)
+{
+    static sca_params_t p[MS_SLOTS];
+    static uint32_t movers[MS_SLOTS + 1], evaps[MS_SLOTS + 1], both[MS_SLOTS][MS_SLOTS];
+    double prd = (double)pr / (double)ONE, x2 = 0, e = words * prd * prd;
+    const double npairs = MS_SLOTS * (MS_SLOTS - 1) / 2.0;
+    unsigned w, s, t, nm = 0, ne = 0, k;
+    for (k = 0; k <= MS_SLOTS; k++)
+        movers[k] = evaps[k] = 0;
+    for (s = 0; s < MS_SLOTS; s++)
+        for (t = 0; t < MS_SLOTS; t++)
+            both[s][t] = 0;
+    for (w = 0; w < words; w++) {
+        unsigned y, x, n = 0, hit[MS_SLOTS];
+        rng_t pick;
+        bool occupied;
+        for (s = 0; s < MS_SLOTS; s++)
+            fixture_params(&p[s], 2, 1, pr, pr, pr, 31u + w);
+        if (ms_init(&ms_a, 2, rng_derive(32u, w, pr), p, MS_SLOTS) != AJ_OK)
+            return false;
+        for (y = 0; y < 2u; y++)
+            for (x = 0; x < 2u; x++)
+                ms_a.w[LAT_PHE][y][x + 1u] = (ms_word_t)~(ms_word_t)0;
+        /* The cell the update picks (a copy of the pick stream tells), and
+         * whether it holds the particle (in every slot alike). */
+        pick = ms_a.pick;
+        k = rng_below_masked(&pick, ms_a.cells, ms_a.cell_mask);
+        y = k / 2u;
+        x = k % 2u;
+        occupied = slots_bit(&ms_a, LAT_OCC, 0, y, x);
+        ms_update(&ms_a);
+        for (s = 0; s < MS_SLOTS; s++) {
+            bool ok;
+            if (occupied) {
+                sca_counts_t c;
+                ms_counts(&ms_a, s, &c);
+                ok = c.moves != 0;
+            } else {
+                ok = !slots_bit(&ms_a, LAT_PHE, s, y, x);
+            }
+            if (ok)
+                hit[n++] = s;
+        }
+        for (s = 0; s < n; s++)
+            for (t = s + 1u; t < n; t++)
+                both[hit[s]][hit[t]]++;
+        if (occupied) {
+            movers[n]++;
+            nm++;
+        } else {
+            evaps[n]++;
+            ne++;
+        }
+    }
+    for (s = 0; s < MS_SLOTS; s++)
+        for (t = s + 1u; t < MS_SLOTS; t++)
+            x2 += (both[s][t] - e) * (both[s][t] - e) / e;
+    return nm > words / 8u && ne > words / 2u && binomial_fits(movers, nm, prd, min_df) &&
+           binomial_fits(evaps, ne, prd, min_df) &&
+           (!pairs || x2 <= npairs + 4.75 * sqrt(2.0 * npairs) + 15.0);
 }
 
 UT_TEST(slots_in_the_same_state_draw_independent_bits_so_their_moves_and_evaporations_are_binomial)
 {
-    static sca_params_t p[MS_SLOTS];
-    static uint32_t movers[MS_SLOTS + 1], evaps[MS_SLOTS + 1];
-    unsigned w, s, nm = 0, ne = 0, k;
-    for (k = 0; k <= MS_SLOTS; k++)
-        movers[k] = evaps[k] = 0;
-    /* Every slot the same: one particle on L = 2, Q = q = f = 1/2, and every
-     * cell marked with pheromone (written into the words). Given the shared
-     * pick, the slots' moves (the particle's cell) or evaporations (an
-     * empty cell) are then independent Bernoulli(1/2) draws. */
-    for (w = 0; w < 4u * BI_WORDS; w++) {
-        unsigned y, x, n = 0;
-        sca_counts_t c;
-        for (s = 0; s < MS_SLOTS; s++)
-            fixture_params(&p[s], 2, 1, P_050, P_050, P_050, 31u + w);
-        UT_EQ_INT(ms_init(&ms_a, 2, rng_derive(32u, w, 0), p, MS_SLOTS), AJ_OK);
-        for (y = 0; y < 2u; y++)
-            for (x = 0; x < 2u; x++)
-                ms_a.w[LAT_PHE][y][x + 1u] = (ms_word_t)~(ms_word_t)0;
-        ms_update(&ms_a);
-        for (s = 0; s < MS_SLOTS; s++) {
-            ms_counts(&ms_a, s, &c);
-            n += (unsigned)c.moves;
-        }
-        if (n) {
-            movers[n]++;
-            nm++;
-        } else { /* an empty cell was picked (or, with chance 2^-64, none moved) */
-            unsigned gone = 0;
-            for (y = 0; y < 2u; y++)
-                for (x = 0; x < 2u; x++)
-                    for (s = 0; s < MS_SLOTS; s++)
-                        gone += !slots_bit(&ms_a, LAT_PHE, s, y, x);
-            evaps[gone]++;
-            ne++;
-        }
-    }
-    UT_CHECK(nm > BI_WORDS / 2u && ne > BI_WORDS);
-    UT_CHECK(binomial_fits(movers, nm));
-    UT_CHECK(binomial_fits(evaps, ne));
+    /* 1/2: settled by the first shared plane. 2^-7: every success comes
+     * from the slot's own tail (the shared planes of 2^-7 are all 0, so a
+     * slot succeeds only when its top MS_SHARED bits are all 0 and its
+     * tail is below 2^24), and about one slot in 64 reaches it. */
+    UT_CHECK(same_state_draws(RNG_PROB_HALF, 4u * BI_WORDS, 5u, false));
+    UT_CHECK(same_state_draws((prob_t)1 << 24, 100u * BI_WORDS, 3u, true));
 }
 
 /* ---- Statistical equivalence with the sequential engine ---- */
