@@ -1,27 +1,37 @@
 /* multispin.c - MS_SLOTS systems of the SCA updated together, one per bit. */
 #include "multispin.h"
 #include "aj_err.h"
-#include "cluster.h"
+#include "fixmath.h"
 
-#define ONES ((ms_word_t)~(ms_word_t)0)
-#define SLOT(s) ((ms_word_t)((ms_word_t)1 << (s)))
+#define ONES MS_ONES
+#define ZERO MS_ZERO
+
+/* The word with slot s alone set. */
+static inline ms_word_t ms_slot(unsigned s)
+{
+    ms_word_t w = ZERO;
+    MS_LANE(w, s / MS_LANE_BITS) = (ms_lane_t)((ms_lane_t)1 << (s % MS_LANE_BITS));
+    return w;
+}
 
 /* Index of the lowest set bit of m (m != 0). */
-#if ANTJAM_MS_BITS == 64
+#if MS_LANE_BITS == 64
 #define ms_ctz(m) aj_ctz64(m)
 #else
 #define ms_ctz(m) aj_ctz32(m)
 #endif
 
-/* SplitMix64's output number ctr of the stream whose state starts at key:
- * a counter-based generator, so any word of it costs the same and none
+/* Output number ctr of a wyrand stream whose state starts at key: the state
+ * after ctr + 1 steps of its Weyl sequence, key + (ctr + 1) W, folded by one
+ * 64 x 64 -> 128-bit product (the high and low halves xored). A
+ * counter-based generator, so any word of it costs the same and none
  * depends on which others were drawn. */
 static inline uint64_t ms_mix(uint64_t key, uint64_t ctr)
 {
-    uint64_t z = key + (ctr + 1u) * 0x9E3779B97F4A7C15u;
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9u;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBu;
-    return z ^ (z >> 31);
+    uint64_t z = key + (ctr + 1u) * 0xA0761D6478BD642Fu;
+    fx_u128_t p;
+    fx_umul128(z, z ^ 0xE7037ED1A0B428DBu, &p);
+    return p.hi ^ p.lo;
 }
 
 /* The slots of need whose Bernoulli draw (update i, draw k) succeeds, ctr
@@ -31,35 +41,42 @@ static inline uint64_t ms_mix(uint64_t key, uint64_t ctr)
  * p has the 1); a slot still tied after them compares the rest of u, its
  * own word of the stream, with the rest of p as integers (ties to the end
  * are u == p, a failure). */
-static inline ms_word_t ms_draw(const ms_t *m, uint64_t ctr, ms_word_t need, ms_word_t sel,
+AJ_HOT_INLINE ms_word_t ms_draw(const ms_t *m, uint64_t ctr, ms_word_t need, ms_word_t sel,
                                 int khi, int klo)
 {
     const ms_word_t *hi = m->thr[khi], *lo = m->thr[klo];
-    ms_word_t nsel = (ms_word_t)~sel;
+    ms_word_t nsel = ~sel;
     ms_word_t res = need & ((m->one[khi] & sel) | (m->one[klo] & nsel));
-    ms_word_t und = need & ((m->nz[khi] & sel) | (m->nz[klo] & nsel)) & (ms_word_t)~res;
+    ms_word_t und = need & ((m->nz[khi] & sel) | (m->nz[klo] & nsel)) & ~res;
     uint64_t base = ctr * MS_CTR_DRAW;
-    unsigned b;
+    unsigned b, i;
     /* All shared planes, whatever und: a test here would depend on the
      * draw's inputs and be mispredicted often, and a mispredicted branch
      * stops the next updates from overlapping this one. */
     AJ_UNROLL(16)
     for (b = 0; b < MS_SHARED; b++) {
-        ms_word_t u = (ms_word_t)ms_mix(m->key, base + b);
-        ms_word_t p = (hi[b] & sel) | (lo[b] & nsel);
-        ms_word_t d = (u ^ p) & und;
+        ms_word_t u, p, d;
+        for (i = 0; i < MS_LANES; i++)
+            MS_LANE(u, i) = (ms_lane_t)ms_mix(m->key[i], base + b);
+        p = (hi[b] & sel) | (lo[b] & nsel);
+        d = (u ^ p) & und;
         res |= d & p;
-        und &= (ms_word_t)~d;
+        und &= ~d;
     }
-    while (und) {
-        unsigned s = (unsigned)ms_ctz(und);
-        ms_word_t bit = SLOT(s);
-        uint32_t p = ((sel & bit) ? m->prob[khi][s] : m->prob[klo][s]) & MS_TAIL_MASK;
-        uint32_t u = (uint32_t)ms_mix(m->key, base + MS_SHARED + s) & MS_TAIL_MASK;
-        if (u < p)
-            res |= bit;
-        und &= (ms_word_t)(und - 1u);
-    }
+    if (ms_any(und))
+        for (i = 0; i < MS_LANES; i++) {
+            ms_lane_t ul = MS_LANE(und, i);
+            while (ul) {
+                unsigned j = (unsigned)ms_ctz(ul), s = i * MS_LANE_BITS + j;
+                ms_lane_t bit = (ms_lane_t)((ms_lane_t)1 << j);
+                uint32_t p = ((MS_LANE(sel, i) & bit) ? m->prob[khi][s] : m->prob[klo][s]) &
+                             MS_TAIL_MASK;
+                uint32_t u = (uint32_t)ms_mix(m->key[i], base + MS_SHARED + j) & MS_TAIL_MASK;
+                if (u < p)
+                    MS_LANE(res, i) |= bit;
+                ul &= (ms_lane_t)(ul - 1u);
+            }
+        }
     return res;
 }
 
@@ -67,7 +84,7 @@ static inline ms_word_t ms_draw(const ms_t *m, uint64_t ctr, ms_word_t need, ms_
 static inline void vadd(ms_word_t *v, ms_word_t carry)
 {
     unsigned i;
-    for (i = 0; carry && i < MS_VBITS; i++) {
+    for (i = 0; ms_any(carry) && i < MS_VBITS; i++) {
         ms_word_t t = v[i] & carry;
         v[i] ^= carry;
         carry = t;
@@ -77,11 +94,11 @@ static inline void vadd(ms_word_t *v, ms_word_t carry)
 /* Add the MS_SBITS-bit bit-sliced counter sm into v (full adders). */
 static inline void vaddv(ms_word_t *v, const ms_word_t *sm)
 {
-    ms_word_t c = 0;
+    ms_word_t c = ZERO;
     unsigned i;
     AJ_UNROLL(16)
     for (i = 0; i < MS_VBITS; i++) {
-        ms_word_t a = v[i], b = i < MS_SBITS ? sm[i] : 0;
+        ms_word_t a = v[i], b = i < MS_SBITS ? sm[i] : ZERO;
         v[i] = a ^ b ^ c;
         c = (a & b) | (c & (a ^ b));
     }
@@ -93,7 +110,7 @@ static inline void flush_small(ms_t *m)
     unsigned i;
     vaddv(m->v_moves, m->v_small);
     for (i = 0; i < MS_SBITS; i++)
-        m->v_small[i] = 0;
+        m->v_small[i] = ZERO;
     m->small = 0;
 }
 
@@ -114,7 +131,7 @@ static uint64_t vget(const ms_word_t *v, unsigned planes, unsigned s)
     uint64_t n = 0;
     unsigned i;
     for (i = 0; i < planes; i++)
-        n |= (uint64_t)((v[i] >> s) & 1u) << i;
+        n |= (uint64_t)ms_bit(v[i], s) << i;
     return n;
 }
 
@@ -127,18 +144,18 @@ static void fold(ms_t *m)
         m->c[s].flux_events += vget(m->v_flux, MS_VBITS, s);
     }
     for (i = 0; i < MS_VBITS; i++)
-        m->v_moves[i] = m->v_flux[i] = 0;
+        m->v_moves[i] = m->v_flux[i] = ZERO;
     m->pending = 0;
 }
 
 static bool slot_occ(const ms_t *m, unsigned s, unsigned y, unsigned x)
 {
-    return (m->w[LAT_OCC][y][x + 1u] >> s) & 1u;
+    return ms_bit(m->w[LAT_OCC][y][x + 1u], s) != 0;
 }
 
 static void slot_set(ms_t *m, int plane, unsigned s, unsigned y, unsigned x)
 {
-    m->w[plane][y][x + 1u] |= SLOT(s);
+    m->w[plane][y][x + 1u] |= ms_slot(s);
 }
 
 /* sca_init's place_random and place_block, into slot s. */
@@ -187,26 +204,28 @@ int ms_init(ms_t *m, uint16_t L, uint64_t seed, const sca_params_t *p, unsigned 
     m->cells = (uint16_t)(2u * L);
     m->cell_mask = (uint16_t)rng_mask_for(m->cells);
     m->nslots = (uint8_t)nslots;
-    m->used = nslots == MS_SLOTS ? ONES : (ms_word_t)(SLOT(nslots) - 1u);
+    m->used = ZERO;
+    for (s = 0; s < nslots; s++)
+        m->used |= ms_slot(s);
     for (k = 0; k < LAT_PLANES; k++)
         for (y = 0; y < 2u; y++)
             for (x = 0; x < L + 2u; x++)
-                m->w[k][y][x] = 0;
+                m->w[k][y][x] = ZERO;
     for (y = 0; y < 2u; y++) {
         m->w[LAT_OCC][y][0] = ONES;
         m->w[LAT_OCC][y][L + 1u] = ONES;
     }
     for (k = 0; k < MS_PROBS; k++) {
-        m->one[k] = m->nz[k] = 0;
+        m->one[k] = m->nz[k] = ZERO;
         for (b = 0; b < MS_SHARED; b++)
-            m->thr[k][b] = 0;
+            m->thr[k][b] = ZERO;
         for (s = 0; s < MS_SLOTS; s++)
             m->prob[k][s] = 0;
     }
     for (b = 0; b < MS_VBITS; b++)
-        m->v_moves[b] = m->v_flux[b] = 0;
+        m->v_moves[b] = m->v_flux[b] = ZERO;
     for (b = 0; b < MS_SBITS; b++)
-        m->v_small[b] = 0;
+        m->v_small[b] = ZERO;
     m->pending = 0;
     m->small = 0;
     for (s = 0; s < MS_SLOTS; s++) {
@@ -220,24 +239,24 @@ int ms_init(ms_t *m, uint16_t L, uint64_t seed, const sca_params_t *p, unsigned 
         pr[MS_F] = p[s].f;
         for (k = 0; k < MS_PROBS; k++) {
             if (pr[k] >= RNG_PROB_ONE)
-                m->one[k] |= SLOT(s);
+                m->one[k] |= ms_slot(s);
             else if (pr[k])
-                m->nz[k] |= SLOT(s);
+                m->nz[k] |= ms_slot(s);
             if (pr[k] < RNG_PROB_ONE) {
                 m->prob[k][s] = pr[k];
                 for (b = 0; b < MS_SHARED; b++)
                     if ((pr[k] >> (30u - b)) & 1u)
-                        m->thr[k][b] |= SLOT(s);
+                        m->thr[k][b] |= ms_slot(s);
             }
         }
         m->N[s] = p[s].N;
         place(m, s, &p[s]);
     }
     rng_seed(&m->pick, seed);
-    m->key = rng_derive(seed, MS_KEY_A, MS_KEY_B);
+    for (k = 0; k < MS_LANES; k++)
+        m->key[k] = rng_derive(seed, MS_KEY_A, MS_KEY_B + k);
     m->upd = 0;
     m->t = 0;
-    m->scratch.L = L;
     return AJ_OK;
 }
 
@@ -265,14 +284,14 @@ static inline void arrive(ms_word_t *o, ms_word_t *d, ms_word_t *ph, unsigned tx
 {
     o[tx] |= mt;
     ph[tx] |= mt;
-    d[tx] = (d[tx] & (ms_word_t)~mt) | (mt & dnew);
+    d[tx] |= mt & dnew; /* an empty cell's direction bit is 0 already */
 }
 
 /* The direction a mover with direction word dr has after arriving in padded
  * column tx: reversed at either end (x = L - 1 leftward, x = 0 rightward). */
 static inline ms_word_t dir_after(const ms_t *m, unsigned tx, ms_word_t dr)
 {
-    return tx == m->L ? 0 : tx == 1u ? ONES : dr;
+    return tx == m->L ? ZERO : tx == 1u ? ONES : dr;
 }
 
 void ms_update(ms_t *m)
@@ -315,14 +334,14 @@ void ms_update(ms_t *m)
         arrive(o0, d0, p0, x - 1u, tb & mv, db);
     }
     /* Flux events: leftward movers that arrived in column 0 (padded 1). */
-    fl = ((x == 2u ? tb | tdb : 0) | (x == 1u ? ts : 0)) & mv & (ms_word_t)~dr;
+    fl = ((x == 2u ? tb | tdb : ZERO) | (x == 1u ? ts : ZERO)) & mv & (ms_word_t)~dr;
     o &= (ms_word_t)~mv;
     o0[x] = o;
     d0[x] = dr & (ms_word_t)~mv;
     vadd_small(m->v_small, mv);
     if (++m->small == ((uint32_t)1 << MS_SBITS) - 1u)
         flush_small(m);
-    if (fl) /* rare: only at the ends */
+    if (ms_any(fl)) /* rare: only at the ends */
         vadd(m->v_flux, fl);
     /* Step 4: the slots where c is empty now and holds pheromone. */
     need = (ms_word_t)~o & p0[x] & m->nz[MS_F];
@@ -331,7 +350,7 @@ void ms_update(ms_t *m)
      * word's parameters, the same at every update. The draws are counted by
      * update, not taken from a stream, so leaving them out changes no other
      * draw. */
-    if (m->nz[MS_F])
+    if (ms_any(m->nz[MS_F]))
         gone |= ms_draw(m, ctr + 1u, need, ONES, MS_F, MS_F);
     p0[x] &= (ms_word_t)~gone;
     m->upd++;
@@ -339,83 +358,177 @@ void ms_update(ms_t *m)
         fold(m);
 }
 
-/* One level of transpose: swap the j x j blocks off the diagonal of each
- * 2j x 2j block (mask: the low j bits of every 2j). */
-static inline void transpose_level(ms_word_t *a, unsigned j, ms_word_t mask)
+/* Planes enough for the numbers 0 .. v. */
+static unsigned planes_for(unsigned v)
+{
+    unsigned n = 1;
+    while (v >> n)
+        n++;
+    return n;
+}
+
+/* Add one to the bit-sliced counter v (planes 0 .. MS_CSMALL - 1) in the
+ * slots of carry. */
+static inline void csmall_add(ms_word_t *v, ms_word_t carry)
+{
+    unsigned i;
+    AJ_UNROLL(8)
+    for (i = 0; i < MS_CSMALL; i++) {
+        ms_word_t t = v[i] & carry;
+        v[i] ^= carry;
+        carry = t;
+    }
+}
+
+/* Add the small counter sm (MS_CSMALL planes) into the np-plane counter v,
+ * and clear it. */
+static inline void csmall_fold(ms_word_t *v, ms_word_t *sm, unsigned np)
+{
+    ms_word_t c = ZERO;
+    unsigned i;
+    for (i = 0; i < np; i++) {
+        ms_word_t a = v[i], b = i < MS_CSMALL ? sm[i] : ZERO;
+        v[i] = a ^ b ^ c;
+        c = (a & b) | (c & (a ^ b));
+    }
+    for (i = 0; i < MS_CSMALL; i++)
+        sm[i] = ZERO;
+}
+
+/* One level of a lane transpose: swap the j x j blocks off the diagonal of
+ * each 2j x 2j block (mask: the low j bits of every 2j). */
+static inline void transpose_level(ms_lane_t *a, unsigned j, ms_lane_t mask)
 {
     unsigned k0, k;
-    for (k0 = 0; k0 < MS_SLOTS; k0 += 2u * j)
+    for (k0 = 0; k0 < MS_LANE_BITS; k0 += 2u * j)
         for (k = k0; k < k0 + j; k++) {
-            ms_word_t t = ((a[k] >> j) ^ a[k + j]) & mask;
-            a[k] ^= (ms_word_t)(t << j);
+            ms_lane_t t = (ms_lane_t)(((a[k] >> j) ^ a[k + j]) & mask);
+            a[k] ^= (ms_lane_t)(t << j);
             a[k + j] ^= t;
         }
 }
 
-/* Transpose a square bit matrix: bit j of a[i] goes to bit i of a[j]. The
- * levels are written out, so each one's loop has a constant stride. */
-static void transpose(ms_word_t *a)
+/* Transpose a square bit matrix of lanes: bit j of a[i] goes to bit i of a[j]. */
+static void transpose(ms_lane_t *a)
 {
-#if ANTJAM_MS_BITS == 64
-    transpose_level(a, 32u, (ms_word_t)0x00000000FFFFFFFFu);
+#if MS_LANE_BITS == 64
+    transpose_level(a, 32u, (ms_lane_t)0x00000000FFFFFFFFu);
 #endif
-    transpose_level(a, 16u, (ms_word_t)0x0000FFFF0000FFFFu);
-    transpose_level(a, 8u, (ms_word_t)0x00FF00FF00FF00FFu);
-    transpose_level(a, 4u, (ms_word_t)0x0F0F0F0F0F0F0F0Fu);
-    transpose_level(a, 2u, (ms_word_t)0x3333333333333333u);
-    transpose_level(a, 1u, (ms_word_t)0x5555555555555555u);
+    transpose_level(a, 16u, (ms_lane_t)0x0000FFFF0000FFFFu);
+    transpose_level(a, 8u, (ms_lane_t)0x00FF00FF00FF00FFu);
+    transpose_level(a, 4u, (ms_lane_t)0x0F0F0F0F0F0F0F0Fu);
+    transpose_level(a, 2u, (ms_lane_t)0x3333333333333333u);
+    transpose_level(a, 1u, (ms_lane_t)0x5555555555555555u);
 }
 
-/* Columns xb .. xb + MS_SLOTS - 1 of one lane of a lat_t plane (zeroed). */
-static void put_cols(lat_word_t *dst, unsigned xb, ms_word_t bits)
+/* The census's three bit-sliced counts of lane i's slots, by transposes:
+ * v[j] holds slot j's M in bits 0-15, clusters in bits 16-31 and summed
+ * size in bits 32-47 (plane b of the counts is bit b of those 48). */
+static void counts_of_lane(const ms_word_t *M, const ms_word_t *nc, const ms_word_t *ns,
+                           unsigned i, uint64_t *v)
 {
-#if LAT_WBITS >= ANTJAM_MS_BITS
-    dst[xb / LAT_WBITS] |= (lat_word_t)((lat_word_t)bits << (xb % LAT_WBITS));
-#else
-    unsigned k;
-    for (k = 0; k < ANTJAM_MS_BITS / LAT_WBITS; k++)
-        if (xb / LAT_WBITS + k < LAT_WORDS)
-            dst[xb / LAT_WBITS + k] = (lat_word_t)(bits >> (k * LAT_WBITS));
-#endif
+    const ms_word_t *cnt[3];
+    unsigned g, k;
+    cnt[0] = M;
+    cnt[1] = nc;
+    cnt[2] = ns;
+    for (k = 0; k < MS_LANE_BITS; k++)
+        v[k] = 0;
+    for (g = 0; g * MS_LANE_BITS < 3u * MS_CBITS; g++) {
+        ms_lane_t a[MS_LANE_BITS];
+        for (k = 0; k < MS_LANE_BITS; k++) {
+            unsigned b = g * MS_LANE_BITS + k;
+            a[k] = b < 3u * MS_CBITS ? MS_LANE(cnt[b / MS_CBITS][b % MS_CBITS], i) : 0;
+        }
+        transpose(a);
+        for (k = 0; k < MS_LANE_BITS; k++)
+            v[k] |= (uint64_t)a[k] << (g * MS_LANE_BITS);
+    }
 }
 
-/* sca_mcs's snapshot, slot by slot: transpose the occupancy into per-slot
- * column words, then the lattice's own census. */
+/* sca_mcs's snapshot (cluster.h's clusters) in every slot at once, on the
+ * occupancy words, column by column from the left. Column x is occupied (C)
+ * where either lane holds a particle, double (D) where both do. A run covers
+ * its occupied columns and the single empty columns between them: F = C |
+ * (C of x - 1 & C of x + 1), columns outside the lattice empty. A run starts
+ * where F does and ends where F stops; a run of one column and one particle
+ * is not a cluster, every other run is. Bit-sliced per slot: the clusters,
+ * counted where they start; their summed size, one per column of F; and the
+ * particles P of the run under way, which at its end is compared with the
+ * most any run held so far (M), and cleared. n(t) is M when M > 1. */
 static void census(ms_t *m)
 {
-    unsigned L = m->L, nb = (L + MS_SLOTS - 1u) / MS_SLOTS, nw = (L - 1u) / LAT_WBITS + 1u;
-    unsigned y, blk, j, s, i;
-    for (y = 0; y < 2u; y++)
-        for (blk = 0; blk < nb; blk++) {
-            ms_word_t *a = m->tr[y][blk];
-            for (j = 0; j < MS_SLOTS; j++) {
-                unsigned x = blk * MS_SLOTS + j;
-                a[j] = x < L ? m->w[LAT_OCC][y][x + 1u] : 0;
-            }
-            transpose(a);
+    const ms_word_t *a = m->w[LAT_OCC][0] + 1, *b = m->w[LAT_OCC][1] + 1;
+    unsigned L = m->L, wp = planes_for(2u * L), wk = planes_for(L), x, i, j, s;
+    ms_word_t P[MS_CBITS], M[MS_CBITS], nc[MS_CBITS], ns[MS_CBITS];
+    ms_word_t smc[MS_CSMALL], sms[MS_CSMALL];
+    ms_word_t fl = ZERO, c = a[0] | b[0], cn = a[1] | b[1], f = c, fn;
+    for (i = 0; i < MS_CBITS; i++)
+        P[i] = M[i] = nc[i] = ns[i] = ZERO;
+    for (i = 0; i < MS_CSMALL; i++)
+        smc[i] = sms[i] = ZERO;
+    for (x = 0; x < L; x++) {
+        ms_word_t d = a[x] & b[x], cnn = x + 2u < L ? a[x + 2u] | b[x + 2u] : ZERO;
+        ms_word_t rs, re, one, cy, gt, eq;
+        if (x + 1u == L)
+            cn = ZERO;
+        fn = cn | (c & cnn);
+        rs = f & (ms_word_t)~fl;
+        re = f & (ms_word_t)~fn;
+        one = rs & re & (ms_word_t)~d;
+        csmall_add(smc, rs & (ms_word_t)~one);
+        csmall_add(sms, f & (ms_word_t)~one);
+        if (x % ((1u << MS_CSMALL) - 1u) == (1u << MS_CSMALL) - 2u) {
+            csmall_fold(nc, smc, wk);
+            csmall_fold(ns, sms, wk);
         }
-    for (s = 0; s < m->nslots; s++) {
-        clu_census_t cen;
-        sca_counts_t *c = &m->c[s];
-        uint32_t sn;
-        for (y = 0; y < 2u; y++) {
-            lat_word_t *w = m->scratch.w[LAT_OCC][y];
-            for (i = 0; i < nw; i++)
-                w[i] = 0;
-            for (blk = 0; blk < nb; blk++)
-                put_cols(w, blk * MS_SLOTS, m->tr[y][blk][s]);
+        /* P += C + D: bit 0 of that is C & ~D; D and the carry out of
+         * bit 0 never meet, as D clears bit 0. */
+        cy = P[0] & c & (ms_word_t)~d;
+        P[0] ^= c & (ms_word_t)~d;
+        cy |= d;
+        AJ_UNROLL(16)
+        for (i = 1; i < wp; i++) {
+            ms_word_t t = P[i] & cy;
+            P[i] ^= cy;
+            cy = t;
         }
-        clu_census(&m->scratch, &cen);
-        sn = cen.clusters ? (((uint32_t)cen.size_sum << SCA_S_FRAC_BITS) + cen.clusters / 2u) /
-                                cen.clusters
-                          : 0;
-        c->mcs++;
-        c->n_sum += cen.pbc.count;
-        c->s_sum += sn;
+        /* At the runs' ends: M = max(M, P), most significant plane first. */
+        gt = ZERO;
+        eq = re;
+        AJ_UNROLL(16)
+        for (i = wp; i-- > 0;) {
+            ms_word_t df = P[i] ^ M[i];
+            gt |= eq & df & P[i];
+            eq &= (ms_word_t)~df;
+        }
+        AJ_UNROLL(16)
+        for (i = 0; i < wp; i++) {
+            M[i] ^= (M[i] ^ P[i]) & gt;
+            P[i] &= (ms_word_t)~re;
+        }
+        fl = f;
+        f = fn;
+        c = cn;
+        cn = cnn;
+    }
+    csmall_fold(nc, smc, wk);
+    csmall_fold(ns, sms, wk);
+    for (i = 0; i < MS_LANES; i++) {
+        uint64_t v[MS_LANE_BITS];
+        counts_of_lane(M, nc, ns, i, v);
+        for (j = 0; j < MS_LANE_BITS && (s = i * MS_LANE_BITS + j) < m->nslots; j++) {
+            sca_counts_t *k = &m->c[s];
+            uint32_t most = (uint32_t)(v[j] & 0xFFFFu), clusters = (uint32_t)((v[j] >> 16) & 0xFFFFu);
+            uint32_t size = (uint32_t)((v[j] >> 32) & 0xFFFFu);
+            k->mcs++;
+            k->n_sum += most > 1u ? most : 0u;
+            k->s_sum += clusters ? ((size << SCA_S_FRAC_BITS) + clusters / 2u) / clusters : 0u;
 #ifndef ANTJAM_NO_RECORD
-        c->cluster_sum += cen.clusters;
-        c->size_sum += cen.size_sum;
+            k->cluster_sum += clusters;
+            k->size_sum += size;
 #endif
+        }
     }
 }
 
@@ -451,10 +564,10 @@ void ms_lattice(const ms_t *m, unsigned s, lat_t *out)
         for (x = 0; x < m->L; x++) {
             if (slot_occ(m, s, y, x)) {
                 lat_set(out, LAT_OCC, (int)y, (int)x);
-                if ((m->w[LAT_DIR][y][x + 1u] >> s) & 1u)
+                if (ms_bit(m->w[LAT_DIR][y][x + 1u], s))
                     lat_set(out, LAT_DIR, (int)y, (int)x);
             }
-            if ((m->w[LAT_PHE][y][x + 1u] >> s) & 1u)
+            if (ms_bit(m->w[LAT_PHE][y][x + 1u], s))
                 lat_set(out, LAT_PHE, (int)y, (int)x);
         }
 }

@@ -68,27 +68,64 @@
 #include "sca.h"
 
 #ifndef ANTJAM_MS_BITS
-#if ANTJAM_WORD_BITS == 64
+#if ANTJAM_WORD_BITS == 64 && (defined(__GNUC__) || defined(__clang__))
+#define ANTJAM_MS_BITS 128
+#elif ANTJAM_WORD_BITS == 64
 #define ANTJAM_MS_BITS 64
 #else
 #define ANTJAM_MS_BITS 32
 #endif
 #endif
 
-#if ANTJAM_MS_BITS == 64
+/* A word is MS_LANES lanes of MS_LANE_BITS slots: slot s is bit s %
+ * MS_LANE_BITS of lane s / MS_LANE_BITS. A 128-bit word is a vector of two
+ * 64-bit lanes (the GCC and Clang vector extension: one SIMD register where
+ * the machine has them, two 64-bit registers where not); MS_LANE(w, i) is
+ * lane i of w, as a value or to assign. */
+#if ANTJAM_MS_BITS == 128
+typedef uint64_t ms_lane_t;
+typedef uint64_t ms_word_t __attribute__((vector_size(16)));
+#define MS_LANES 2
+#define MS_LANE(w, i) ((w)[i])
+#elif ANTJAM_MS_BITS == 64
+typedef uint64_t ms_lane_t;
 typedef uint64_t ms_word_t;
+#define MS_LANES 1
+#define MS_LANE(w, i) (*((void)(i), &(w)))
 #elif ANTJAM_MS_BITS == 32
+typedef uint32_t ms_lane_t;
 typedef uint32_t ms_word_t;
+#define MS_LANES 1
+#define MS_LANE(w, i) (*((void)(i), &(w)))
 #else
-#error "ANTJAM_MS_BITS must be 32 or 64"
+#error "ANTJAM_MS_BITS must be 32, 64 or 128"
 #endif
+#define MS_LANE_BITS (ANTJAM_MS_BITS / MS_LANES)
 
 /* Slots per word. */
 #define MS_SLOTS ANTJAM_MS_BITS
+/* The word with no slot set, and with every slot set. */
+#define MS_ZERO ((ms_word_t){0})
+#define MS_ONES (~(ms_word_t){0})
+
+/* Bit s of w, 0 or 1. */
+static inline unsigned ms_bit(ms_word_t w, unsigned s)
+{
+    return (unsigned)(MS_LANE(w, s / MS_LANE_BITS) >> (s % MS_LANE_BITS)) & 1u;
+}
+
+/* true when some slot of w is set. */
+static inline bool ms_any(ms_word_t w)
+{
+#if MS_LANES == 2
+    return (MS_LANE(w, 0) | MS_LANE(w, 1)) != 0;
+#else
+    return w != 0;
+#endif
+}
+
 /* Columns per lane in the words: L plus a full (never free) column either side. */
 #define MS_COLS (ANTJAM_MAX_L + 2)
-/* Blocks of MS_SLOTS columns per lane (the census transposes them). */
-#define MS_BLOCKS ((ANTJAM_MAX_L + MS_SLOTS - 1) / MS_SLOTS)
 /* Planes of a probability's threshold shared by all slots (bits 30 ..
  * 31 - MS_SHARED); the other 31 - MS_SHARED bits are compared slot by slot
  * (MS_TAIL_MASK). Each stream counter of a draw (update i, draw k) is
@@ -104,6 +141,11 @@ typedef uint32_t ms_word_t;
  * it can overflow (every 2^MS_SBITS - 1 updates): one plane-wide add per
  * update costs MS_SBITS word operations instead of MS_VBITS. */
 #define MS_SBITS 4
+/* Planes of the census's bit-sliced counts (particles of a run, up to
+ * 2 ANTJAM_MAX_L < 2^16), and of the small counters it adds into them
+ * every 2^MS_CSMALL - 1 columns. */
+#define MS_CBITS 16
+#define MS_CSMALL 4
 
 enum { MS_Q = 0, MS_QB = 1, MS_F = 2, MS_PROBS = 3 };
 
@@ -137,8 +179,9 @@ typedef struct {
     uint16_t N[MS_SLOTS];
     /* The cell pick stream, shared by all slots. */
     rng_t pick;
-    /* The key of the counter-based bit stream of the Bernoulli draws. */
-    uint64_t key;
+    /* The keys of the counter-based bit streams of the Bernoulli draws,
+     * one per lane. */
+    uint64_t key[MS_LANES];
     /* Elementary updates since ms_init (the draws' counter). */
     uint64_t upd;
     /* MCS done since ms_init. */
@@ -149,11 +192,6 @@ typedef struct {
     uint8_t nslots;     /* slots in use: 0 .. nslots - 1 */
     /* The slots whose probability k is not 0 (the others need no draw). */
     ms_word_t nz[MS_PROBS];
-    /* The census's transposed occupancy: tr[lane][block][s] holds slot s's
-     * columns MS_SLOTS block .. MS_SLOTS block + MS_SLOTS - 1, bit by column. */
-    ms_word_t tr[2][MS_BLOCKS][MS_SLOTS];
-    /* Scratch for the census of one slot. */
-    lat_t scratch;
 } ms_t;
 
 /* Start a word at lane length L (2 .. ANTJAM_MAX_L) with nslots (1 ..

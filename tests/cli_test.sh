@@ -184,8 +184,10 @@ then ok "sweep $RF: one row per point, each naming the engine"
 else fail "sweep $RF: one row per point, each naming the engine" "$(cat "$T/s2")"; fi
 
 # --- sweep --engine multispin: words of points, the sequential sweep's rows ---------
-# 17 N x 5 f = 85 points: a full word of 64 slots and one of 21.
-MS="sweep --L 100 --N 10,20,30,40,50,60,70,80,90,100,110,120,130,140,150,160,170 --f 0,0.01,0.3,1,0.5 --mcs 300 --burn 20 --seed 9"
+# 17 N x 9 f = 153 points: a full word of W slots (W, from the help: 128 on
+# this host, 64 or 32 elsewhere) and one of 153 - W.
+MSW=$("$AJ" sweep --help | sed -n 's/.*words of up to \([0-9][0-9]*\) points.*/\1/p')
+MS="sweep --L 100 --N 10,20,30,40,50,60,70,80,90,100,110,120,130,140,150,160,170 --f 0,0.01,0.3,1,0.5,0.1,0.05,0.2,0.7 --mcs 300 --burn 20 --seed 9"
 # shellcheck disable=SC2086
 "$AJ" $MS --engine multispin --jobs 1 >"$T/m1"
 # shellcheck disable=SC2086
@@ -194,17 +196,17 @@ MS="sweep --L 100 --N 10,20,30,40,50,60,70,80,90,100,110,120,130,140,150,160,170
 "$AJ" $MS >"$T/m0"
 check "sweep --engine multispin: --jobs 2 gives the bytes of --jobs 1" cmp -s "$T/m1" "$T/m2"
 check "sweep --engine multispin: the header and row count of the sequential sweep" \
-    [ "$(head -n 1 "$T/m1"),$(wc -l <"$T/m1")" = "$(head -n 1 "$T/m0"),86" ]
+    [ "$(head -n 1 "$T/m1"),$(wc -l <"$T/m1")" = "$(head -n 1 "$T/m0"),154" ]
 check "sweep --engine multispin: the points in the sequential sweep's order" \
     [ "$(cut -d, -f1-8,10 "$T/m1")" = "$(cut -d, -f1-8,10 "$T/m0")" ]
 mr=$(grep -cE '^100,[0-9]+,[0-9.]+,[0-9.]+,0\.95,0\.25,300,20,[0-9]+,random,multispin,[0-9.]+,[0-9.]+,[0-9.]+,[0-9.]+,,[0-9]+,[0-9]+,$' "$T/m1" || true)
-check "sweep --engine multispin: 85 rows naming the engine, T_leaving and leaving_events empty" \
-    [ "$mr" = 85 ]
-ms1=$(sed -n '2,65p' "$T/m1" | cut -d, -f9 | sort -u | wc -l)
-ms2=$(sed -n '66,86p' "$T/m1" | cut -d, -f9 | sort -u | wc -l)
+check "sweep --engine multispin: 153 rows naming the engine, T_leaving and leaving_events empty" \
+    [ "$mr" = 153 ]
+ms1=$(sed -n "2,$((MSW + 1))p" "$T/m1" | cut -d, -f9 | sort -u | wc -l)
+ms2=$(sed -n "$((MSW + 2)),154p" "$T/m1" | cut -d, -f9 | sort -u | wc -l)
 msd=$(sed 1d "$T/m1" | cut -d, -f9 | sort -u | wc -l)
-check "sweep --engine multispin: one seed per word (64 rows, then 21), two words" \
-    [ "$ms1,$ms2,$msd" = "1,1,2" ]
+check "sweep --engine multispin: one seed per word ($MSW rows, then $((153 - MSW))), two words" \
+    [ "$MSW,$ms1,$ms2,$msd" = "$MSW,1,1,2" ]
 # shellcheck disable=SC2086
 "$AJ" $MS --engine multispin --seed 10 >"$T/m3" 2>/dev/null || true
 check "sweep --engine multispin: another --seed, other rows" \

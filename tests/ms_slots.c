@@ -22,7 +22,7 @@ bool slots_same_lattice(const lat_t *a, const lat_t *b, unsigned L)
 
 bool slots_bit(const ms_t *m, int plane, unsigned s, unsigned y, unsigned x)
 {
-    return (m->w[plane][y][x + 1u] >> s) & 1u;
+    return ms_bit(m->w[plane][y][x + 1u], s) != 0;
 }
 
 bool slots_same_counts(const sca_counts_t *a, const sca_counts_t *b)

@@ -109,7 +109,7 @@ UT_TEST(pheromone_sits_only_under_particles_at_f_1_and_never_goes_at_f_0)
                     bool ph = slots_bit(&ms_a, LAT_PHE, s, y, x);
                     if (s % 2u)
                         UT_CHECK(!ph || slots_bit(&ms_a, LAT_OCC, s, y, x));
-                    else if ((before[y][x] >> s) & 1u)
+                    else if (ms_bit(before[y][x], s))
                         UT_CHECK(ph);
                 }
     }

@@ -126,7 +126,7 @@ static bool same_state_draws(prob_t pr, unsigned words, unsigned min_df, bool pa
             return false;
         for (y = 0; y < 2u; y++)
             for (x = 0; x < 2u; x++)
-                ms_a.w[LAT_PHE][y][x + 1u] = (ms_word_t)~(ms_word_t)0;
+                ms_a.w[LAT_PHE][y][x + 1u] = MS_ONES;
         /* The cell the update picks (a copy of the pick stream tells), and
          * whether it holds the particle (in every slot alike). */
         pick = ms_a.pick;

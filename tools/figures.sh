@@ -72,7 +72,9 @@ calibrate() {
     timed "$AJ" sweep --rho "$CAL_RHO" --f "$F_LIST" --L "$L" --mcs "$CAL_MCS" --burn "$CAL_BURN" \
         --seed "$SEED" --engine "$SWEEP_ENGINE" --jobs "$JOBS"
     if [ "$SWEEP_ENGINE" = multispin ]; then
-        # Whole words of MS_SLOTS points, each on one core.
+        # Whole words of MS_SLOTS points (the host's word: antjam sweep --help
+        # says), each on one core.
+        MS_SLOTS=$("$AJ" sweep --help | sed -n 's/.*words of up to \([0-9][0-9]*\) points.*/\1/p')
         nf=$(echo "$F_LIST" | awk -F, '{ print NF }')
         w_full=$(((NR_FULL * nf + MS_SLOTS - 1) / MS_SLOTS))
         w_cal=$(((NR_CAL * nf + MS_SLOTS - 1) / MS_SLOTS))

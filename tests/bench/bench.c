@@ -327,14 +327,17 @@ static int bench_multispin(void)
     static sca_params_t mp[MS_SLOTS];
     double best_ms = 1e30, best_seq = 1e30;
     unsigned n = 0, i, k, r;
-    for (i = 0; i < 16u && n < MS_SLOTS; i++)
-        for (k = 0; k < 4u && n < MS_SLOTS; k++, n++) {
-            sca_params_default(&mp[n]);
-            mp[n].L = L_BENCH;
-            mp[n].N = (uint16_t)(L_BENCH * 2u * (2u + 2u * i) / 100u); /* rho 0.02 .. 0.32 */
-            mp[n].f = fs[k];
-            mp[n].seed = 100u + n;
-        }
+    /* A full word: the 64 points as often as it holds them (twice in the
+     * host's 128 slots, half of them in 32), each copy its own start. */
+    for (n = 0; n < MS_SLOTS; n++) {
+        i = (n / 4u) % 16u;
+        k = n % 4u;
+        sca_params_default(&mp[n]);
+        mp[n].L = L_BENCH;
+        mp[n].N = (uint16_t)(L_BENCH * 2u * (2u + 2u * i) / 100u); /* rho 0.02 .. 0.32 */
+        mp[n].f = fs[k];
+        mp[n].seed = 100u + n;
+    }
     if (ms_init(&ms, L_BENCH, 7u, mp, n) != 0)
         return 0;
     for (k = 0; k < MS_BURN; k++)
@@ -363,8 +366,10 @@ static int bench_multispin(void)
         if (total < best_seq)
             best_seq = total;
     }
-    printf("\nmultispin, L = 500, one word of %u points (rho 0.02 .. 0.32 x f 0, 0.01, 0.3, 1),"
-           " after %u MCS, fastest of %u x %u MCS\n", n, MS_BURN, MS_ROUNDS, MS_MCS);
+    printf("\nmultispin, L = 500, one word of %u points (rho 0.02 .. 0.32 x f 0, 0.01, 0.3, 1"
+           "%s), after %u MCS, fastest of %u x %u MCS\n", n,
+           n > 64u ? ", each twice from its own start" : n < 64u ? ": the first 32" : "", MS_BURN,
+           MS_ROUNDS, MS_MCS);
     printf("%-28s %10.3f\n", "multispin ns/slot-update", best_ms);
     printf("%-28s %10.3f\n", "sequential ns/update", best_seq);
     printf("%-28s %9.1fx\n", "sequential / multispin", best_seq / best_ms);

@@ -42,9 +42,6 @@ DIAG_ENGINE=sequential
 # its work (MCS or steps per point, points) to the real run's. Each runs
 # CAL_REPEAT times and the fastest counts.
 CAL_RHO_EVERY=5
-# Systems in one word of the multispin engine (core/multispin.h, MS_SLOTS on
-# the host): a multispin sweep's cost goes by words, not points.
-MS_SLOTS=64
 CAL_REPEAT=2
 CAL_BURN=2000
 CAL_MCS=20000
