@@ -305,7 +305,7 @@ int cmd_sweep(int argc, char **argv)
     static sweep_t w;
     static plan_t pl;
     cli_args_t a;
-    unsigned jobs;
+    unsigned jobs, n;
     int err = cli_parse(&a, &sweep_cmd, argc, argv);
     if (err)
         return err == CLI_HELP ? CLI_OK : err;
@@ -326,5 +326,10 @@ int cmd_sweep(int argc, char **argv)
     pl.items = sweep_items(&w);
     if ((err = plan_start(&a, &pl)))
         return err;
-    return jobs_run_rows(plan_count(&pl) - pl.skip, jobs, plan_run, &pl, plan_rows);
+    /* Fewer multispin words than processes: the spare processes share each
+     * word's replicas (the bytes do not change). */
+    n = plan_count(&pl) - pl.skip;
+    if (w.o.multispin && n && n < jobs)
+        w.eb.workers = jobs / n;
+    return jobs_run_rows(n, jobs, plan_run, &pl, plan_rows);
 }

@@ -4,6 +4,7 @@
 #include <math.h>
 #include <stdio.h>
 #include "aj_err.h"
+#include "jobs.h"
 #include "report.h"
 #include "rng.h"
 
@@ -76,6 +77,7 @@ int eb_parse(const cli_args_t *a, uint64_t mcs, eb_plan_t *pl)
                         (unsigned long long)v[1], (unsigned long long)mcs);
     pl->replicas = (unsigned)v[0];
     pl->batches = (unsigned)v[1];
+    pl->workers = 1;
     return AJ_OK;
 }
 
@@ -147,45 +149,106 @@ void eb_run_point(eng_t *e, const scaopt_t *o, const eb_plan_t *pl, sca_counts_t
     }
 }
 
+/* One replica of a word, as a task of jobs_map: its slots' counts at the
+ * end of the window. */
+typedef struct {
+    ms_t *m;
+    uint16_t L;
+    uint64_t seed, burn, mcs;
+    const sca_params_t *p;
+    unsigned ns;
+    const eb_plan_t *pl;
+    sca_counts_t *total;
+    eb_acc_t *acc;
+    int err; /* the first replica's ms_init refusal, or AJ_OK */
+} word_run_t;
+
+typedef struct {
+    int err;
+    sca_counts_t c[MS_SLOTS];
+} word_end_t;
+
+/* Replica r of the word, batch by batch (with batches, there is one
+ * replica), into acc as the batches end and into *e at the window's end. */
+static void word_replica(const word_run_t *w, unsigned r, word_end_t *e)
+{
+    static sca_params_t rp[MS_SLOTS];
+    static sca_counts_t then[MS_SLOTS];
+    const eb_plan_t *pl = w->pl;
+    sca_counts_t c;
+    unsigned b, s;
+    uint64_t k, end;
+    for (s = 0; s < w->ns; s++) {
+        rp[s] = w->p[s];
+        rp[s].seed = eb_replica_seed(w->p[s].seed, r);
+        counts_zero(&then[s]);
+    }
+    e->err = ms_init(w->m, w->L, eb_replica_seed(w->seed, r), rp, w->ns);
+    if (e->err != AJ_OK)
+        return;
+    for (k = 0; k < w->burn; k++)
+        ms_mcs(w->m);
+    ms_reset_counts(w->m);
+    for (k = 0, b = 0; b < pl->batches; b++) {
+        for (end = batch_end(pl, w->mcs, b); k < end; k++)
+            ms_mcs(w->m);
+        for (s = 0; s < w->ns && pl->batches > 1u; s++) {
+            ms_counts(w->m, s, &c);
+            batch_done(pl, &c, &then[s], w->p[s].N, &w->acc[s]);
+            sca_counts_copy(&then[s], &c);
+        }
+    }
+    for (s = 0; s < w->ns; s++)
+        ms_counts(w->m, s, &e->c[s]);
+}
+
+static void word_task(void *ctx, unsigned r, void *out)
+{
+    word_replica(ctx, r, out);
+}
+
+/* A replica's end, in replica order: into the totals and the estimates. */
+static void word_done(void *ctx, unsigned r, const void *res)
+{
+    word_run_t *w = ctx;
+    const word_end_t *e = res;
+    unsigned s;
+    (void)r;
+    if (e->err != AJ_OK) {
+        w->err = e->err;
+        return;
+    }
+    for (s = 0; s < w->ns; s++)
+        window_done(w->pl, &e->c[s], w->p[s].N, &w->total[s], &w->acc[s]);
+}
+
 int eb_run_word(ms_t *m, uint16_t L, uint64_t seed, const sca_params_t *p, unsigned ns,
                 uint64_t burn, uint64_t mcs, const eb_plan_t *pl, sca_counts_t *total,
                 eb_acc_t *acc)
 {
-    static sca_params_t rp[MS_SLOTS];
-    static sca_counts_t then[MS_SLOTS];
-    sca_counts_t c;
-    unsigned r, b, s;
-    uint64_t k, end;
+    word_run_t w;
+    unsigned s;
     for (s = 0; s < ns; s++) {
         counts_zero(&total[s]);
         eb_clear(&acc[s]);
     }
-    for (r = 0; r < pl->replicas; r++) {
-        for (s = 0; s < ns; s++) {
-            rp[s] = p[s];
-            rp[s].seed = eb_replica_seed(p[s].seed, r);
-            counts_zero(&then[s]);
-        }
-        if (ms_init(m, L, eb_replica_seed(seed, r), rp, ns) != AJ_OK)
-            return -1;
-        for (k = 0; k < burn; k++)
-            ms_mcs(m);
-        ms_reset_counts(m);
-        for (k = 0, b = 0; b < pl->batches; b++) {
-            for (end = batch_end(pl, mcs, b); k < end; k++)
-                ms_mcs(m);
-            for (s = 0; s < ns && pl->batches > 1u; s++) {
-                ms_counts(m, s, &c);
-                batch_done(pl, &c, &then[s], p[s].N, &acc[s]);
-                sca_counts_copy(&then[s], &c);
-            }
-        }
-        for (s = 0; s < ns; s++) {
-            ms_counts(m, s, &c);
-            window_done(pl, &c, p[s].N, &total[s], &acc[s]);
-        }
-    }
-    return 0;
+    w.m = m;
+    w.L = L;
+    w.seed = seed;
+    w.burn = burn;
+    w.mcs = mcs;
+    w.p = p;
+    w.ns = ns;
+    w.pl = pl;
+    w.total = total;
+    w.acc = acc;
+    w.err = AJ_OK;
+    /* Replicas side by side in pl->workers processes; batches (one replica,
+     * their estimates made as they end) in this one. */
+    if (jobs_map(pl->replicas, pl->batches > 1u ? 1u : pl->workers, word_task, word_done, &w,
+                 sizeof(word_end_t)) != 0)
+        return -2;
+    return w.err != AJ_OK ? -1 : 0;
 }
 
 void eb_header(const aj_out_t *o, const char *const *names)

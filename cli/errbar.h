@@ -59,6 +59,9 @@ double eb_se(const eb_acc_t *a, int which);
  * each; one of the two is 1. Both 1: one run, no error columns. */
 typedef struct {
     unsigned replicas, batches;
+    /* Processes for the replicas of one multispin word (jobs.h's jobs_map;
+     * 1: in this process). The rows are the same bytes whatever it is. */
+    unsigned workers;
 } eb_plan_t;
 
 /* --replicas and --batches into *pl, checked against the window of mcs MCS
@@ -88,7 +91,9 @@ void eb_run_point(eng_t *e, const scaopt_t *o, const eb_plan_t *pl, sca_counts_t
  * at lane length L, its pick stream seeded seed, by pl: burn MCS of burn-in,
  * then a window of mcs MCS, per replica (seeds by eb_replica_seed, of the
  * word's and each slot's) and batch. total[s] and acc[s] as eb_run_point's,
- * for slot s. 0, or -1 when ms_init refuses the word. */
+ * for slot s; the replicas in pl->workers processes. 0, -1 when ms_init
+ * refuses the word, or -2 when a replica's process failed (a message said
+ * why). */
 int eb_run_word(ms_t *m, uint16_t L, uint64_t seed, const sca_params_t *p, unsigned ns,
                 uint64_t burn, uint64_t mcs, const eb_plan_t *pl, sca_counts_t *total,
                 eb_acc_t *acc);

@@ -230,3 +230,96 @@ static int run_all(unsigned n, unsigned k, jobs_point_fn point, void *ctx, jobs_
     }
     return status;
 }
+
+/* Write or read all of n bytes on fd (EINTR retried): 0, or -1. */
+static int fd_all(int fd, void *buf, size_t n, bool wr)
+{
+    char *b = buf;
+    while (n) {
+        ssize_t d = wr ? write(fd, b, n) : read(fd, b, n);
+        if (d < 0 && errno == EINTR)
+            continue;
+        if (d <= 0)
+            return -1;
+        b += d;
+        n -= (size_t)d;
+    }
+    return 0;
+}
+
+int jobs_map(unsigned n, unsigned k, jobs_task_fn task, jobs_result_fn done, void *ctx,
+             size_t size)
+{
+    int fd[JOBS_MAX];
+    pid_t pid[JOBS_MAX];
+    unsigned i, j, started = 0;
+    int status = 0;
+    void *buf = malloc(size ? size : 1u);
+    if (!buf) {
+        fprintf(stderr, "antjam: out of memory\n");
+        return 1;
+    }
+    if (k > n)
+        k = n;
+    if (k > JOBS_MAX)
+        k = JOBS_MAX;
+    if (k <= 1) {
+        for (i = 0; i < n; i++) {
+            task(ctx, i, buf);
+            done(ctx, i, buf);
+        }
+        free(buf);
+        return 0;
+    }
+    fflush(stdout);
+    for (j = 0; j < k; j++) {
+        int p[2];
+        if (pipe(p) != 0) {
+            fprintf(stderr, "antjam: pipe: %s\n", strerror(errno));
+            status = 1;
+            break;
+        }
+        pid[j] = fork();
+        if (pid[j] < 0) {
+            fprintf(stderr, "antjam: fork: %s\n", strerror(errno));
+            close(p[0]);
+            close(p[1]);
+            status = 1;
+            break;
+        }
+        if (pid[j] == 0) {
+            unsigned m;
+            for (m = 0; m < j; m++) /* the earlier workers' read ends */
+                close(fd[m]);
+            close(p[0]);
+            for (i = j; i < n; i += k) {
+                task(ctx, i, buf);
+                if (fd_all(p[1], buf, size, true) != 0)
+                    _exit(1);
+            }
+            _exit(close(p[1]) == 0 ? 0 : 1);
+        }
+        close(p[1]);
+        fd[j] = p[0];
+        started++;
+    }
+    for (i = 0; status == 0 && i < n; i++)
+        if (fd_all(fd[i % k], buf, size, false) != 0) {
+            fprintf(stderr, "antjam: worker %u ended before task %u\n", i % k, i);
+            status = 1;
+        } else {
+            done(ctx, i, buf);
+        }
+    for (j = 0; j < started; j++) {
+        int ws;
+        close(fd[j]); /* a worker still writing then gets EPIPE and ends */
+        while (waitpid(pid[j], &ws, 0) < 0 && errno == EINTR)
+            ;
+        if (status == 0 && !(WIFEXITED(ws) && WEXITSTATUS(ws) == 0)) {
+            fprintf(stderr, "antjam: worker %u failed\n", j);
+            status = 1;
+        }
+    }
+    free(buf);
+    return status;
+}

@@ -49,4 +49,18 @@ typedef unsigned (*jobs_rows_fn)(void *ctx, unsigned i);
  * come before item i + 1's, whatever k. */
 int jobs_run_rows(unsigned n, unsigned k, jobs_point_fn point, void *ctx, jobs_rows_fn rows);
 
+/* A task of jobs_map: task i's result, size bytes, into out. */
+typedef void (*jobs_task_fn)(void *ctx, unsigned i, void *out);
+
+/* Its result, in the calling process, in task order. */
+typedef void (*jobs_result_fn)(void *ctx, unsigned i, const void *res);
+
+/* Run tasks 0 .. n-1 in k forked workers (k <= 1 or n <= 1: in this
+ * process), worker j the tasks j, j + k, ...; each result of size bytes
+ * comes back through the worker's pipe, and done sees them in task order, so
+ * what it makes of them never depends on k. Returns 0, or 1 after a message
+ * on stderr when a worker failed. */
+int jobs_map(unsigned n, unsigned k, jobs_task_fn task, jobs_result_fn done, void *ctx,
+             size_t size);
+
 #endif

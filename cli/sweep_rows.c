@@ -78,10 +78,16 @@ static void run_word(void *ctx, unsigned wi, const aj_out_t *out)
     uint64_t seed = word_seed(w, wi);
     for (s = 0; s < ns; s++)
         sca_at(w, wi * MS_SLOTS + s, &p[s]);
-    if (eb_run_word(&m, p[0].L, seed, p, ns, w->o.burn, w->o.mcs, &w->eb, total, acc)) {
-        /* every point was validated, all at one L: a harness bug */
+    switch (eb_run_word(&m, p[0].L, seed, p, ns, w->o.burn, w->o.mcs, &w->eb, total, acc)) {
+    case 0:
+        break;
+    case -1: /* every point was validated, all at one L: a harness bug */
         fprintf(stderr, "antjam: internal error: ms_init refused validated parameters\n");
         port_exit(CLI_EXIT_FAIL);
+        break;
+    default: /* a replica's process failed: jobs_map said why */
+        port_exit(CLI_EXIT_FAIL);
+        break;
     }
     for (s = 0; s < ns; s++) {
         p[s].seed = seed;

@@ -56,8 +56,9 @@ else
     fail "a shard is its tag line, the header and its 10 rows" "$(head -n 2 "$T/a1.csv")"
 fi
 
-# The multispin engine shards by words: 120 points are 2 words, so 3 parts
-# leave part 2 empty.
+# The multispin engine shards by words: 120 points are 1 word of 128 slots
+# (2 of 64, 4 of 32), so 3 parts leave part 2 empty. With more processes than
+# words, a word's replicas run side by side, in the same bytes.
 M="--rho 0.01:0.3:0.01 --f 0,0.01,0.3,1 --mcs 300 --engine multispin --replicas 2"
 # shellcheck disable=SC2086
 "$AJ" sweep $M >"$T/m.csv"
@@ -70,6 +71,13 @@ same "multispin --replicas 2 in 3 shards of its 2 words, merged, is the unsplit 
     "$T/m.csv" "$T/mm.csv"
 if [ "$(wc -l <"$T/m2.csv")" -eq 2 ]; then ok "a shard with no word is its tag and header"
 else fail "a shard with no word is its tag and header" "$(wc -l <"$T/m2.csv") lines"; fi
+M3="--rho 0.01:0.3:0.01 --f 0,0.01,0.3,1 --mcs 300 --engine multispin --replicas 3"
+# shellcheck disable=SC2086
+"$AJ" sweep $M3 --jobs 3 >"$T/mr3.csv"
+# shellcheck disable=SC2086
+"$AJ" sweep $M3 >"$T/mr1.csv"
+same "multispin --replicas 3: --jobs 3, the replicas side by side, is --jobs 1" \
+    "$T/mr1.csv" "$T/mr3.csv"
 
 # --- merge refuses what does not belong together ------------------------------
 refused "merge refuses a missing shard" 1 "shard 1/3 is missing" \
