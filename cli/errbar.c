@@ -226,23 +226,12 @@ int eb_run_word(ms_t *m, uint16_t L, uint64_t seed, const sca_params_t *p, unsig
                 uint64_t burn, uint64_t mcs, const eb_plan_t *pl, sca_counts_t *total,
                 eb_acc_t *acc)
 {
-    word_run_t w;
+    word_run_t w = {m, L, seed, burn, mcs, p, ns, pl, total, acc, AJ_OK};
     unsigned s;
     for (s = 0; s < ns; s++) {
         counts_zero(&total[s]);
         eb_clear(&acc[s]);
     }
-    w.m = m;
-    w.L = L;
-    w.seed = seed;
-    w.burn = burn;
-    w.mcs = mcs;
-    w.p = p;
-    w.ns = ns;
-    w.pl = pl;
-    w.total = total;
-    w.acc = acc;
-    w.err = AJ_OK;
     /* Replicas side by side in pl->workers processes; batches (one replica,
      * their estimates made as they end) in this one. */
     if (jobs_map(pl->replicas, pl->batches > 1u ? 1u : pl->workers, word_task, word_done, &w,

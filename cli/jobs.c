@@ -151,11 +151,52 @@ static int copy_item(FILE *r, line_t *l, jobs_rows_fn rows, void *ctx, unsigned 
     return 0;
 }
 
+/* The workers k processes need for n points: no more than n or JOBS_MAX. */
+static unsigned workers_for(unsigned n, unsigned k)
+{
+    if (k > n)
+        k = n;
+    return k > JOBS_MAX ? JOBS_MAX : k;
+}
+
+/* Start worker j with a pipe back to this process: in the worker, 0, with
+ * the pipe's write end in *wfd and the read ends rfd[0 .. j-1] of the
+ * earlier workers closed; here, the worker's pid, with the read end in
+ * rfd[j]; -1 after a message when the pipe or the fork failed. */
+static pid_t spawn(unsigned j, int *rfd, int *wfd)
+{
+    int fd[2];
+    pid_t pid;
+    if (pipe(fd) != 0) {
+        fprintf(stderr, "antjam: pipe: %s\n", strerror(errno));
+        return -1;
+    }
+    pid = fork();
+    if (pid < 0) {
+        fprintf(stderr, "antjam: fork: %s\n", strerror(errno));
+        close(fd[0]);
+        close(fd[1]);
+        return -1;
+    }
+    if (pid == 0) {
+        unsigned m;
+        for (m = 0; m < j; m++)
+            close(rfd[m]);
+        close(fd[0]);
+        *wfd = fd[1];
+        return 0;
+    }
+    close(fd[1]);
+    rfd[j] = fd[0];
+    return pid;
+}
+
 static int run_all(unsigned n, unsigned k, jobs_point_fn point, void *ctx, jobs_line_fn hook,
                    jobs_rows_fn rows)
 {
     static line_t line;
     FILE *r[JOBS_MAX];
+    int rfd[JOBS_MAX];
     pid_t pid[JOBS_MAX];
     aj_out_t o = {put_line, &line};
     unsigned i, j, started = 0;
@@ -166,10 +207,7 @@ static int run_all(unsigned n, unsigned k, jobs_point_fn point, void *ctx, jobs_
     line.len = 0;
     line.buf[0] = '\0';
 
-    if (k > n)
-        k = n;
-    if (k > JOBS_MAX)
-        k = JOBS_MAX;
+    k = workers_for(n, k);
     if (k <= 1) {
         for (i = 0; i < n; i++) {
             point(ctx, i, &o);
@@ -179,33 +217,19 @@ static int run_all(unsigned n, unsigned k, jobs_point_fn point, void *ctx, jobs_
     }
     fflush(stdout); /* the header must not be copied into every worker */
     for (j = 0; j < k; j++) {
-        int fd[2];
-        if (pipe(fd) != 0) {
-            fprintf(stderr, "antjam: pipe: %s\n", strerror(errno));
-            status = 1;
-            break;
-        }
-        pid[j] = fork();
+        int wfd;
+        pid[j] = spawn(j, rfd, &wfd);
         if (pid[j] < 0) {
-            fprintf(stderr, "antjam: fork: %s\n", strerror(errno));
-            close(fd[0]);
-            close(fd[1]);
             status = 1;
             break;
         }
-        if (pid[j] == 0) {
-            unsigned m;
-            for (m = 0; m < j; m++) /* the earlier workers' read ends */
-                close(fileno(r[m]));
-            close(fd[0]);
-            worker(j, n, k, fd[1], point, ctx);
-        }
-        close(fd[1]);
-        r[j] = fdopen(fd[0], "r");
+        if (pid[j] == 0)
+            worker(j, n, k, wfd, point, ctx);
+        r[j] = fdopen(rfd[j], "r");
         started++;
         if (!r[j]) {
             fprintf(stderr, "antjam: fdopen: %s\n", strerror(errno));
-            close(fd[0]);
+            close(rfd[j]);
             status = 1;
             break;
         }
@@ -259,10 +283,7 @@ int jobs_map(unsigned n, unsigned k, jobs_task_fn task, jobs_result_fn done, voi
         fprintf(stderr, "antjam: out of memory\n");
         return 1;
     }
-    if (k > n)
-        k = n;
-    if (k > JOBS_MAX)
-        k = JOBS_MAX;
+    k = workers_for(n, k);
     if (k <= 1) {
         for (i = 0; i < n; i++) {
             task(ctx, i, buf);
@@ -273,34 +294,20 @@ int jobs_map(unsigned n, unsigned k, jobs_task_fn task, jobs_result_fn done, voi
     }
     fflush(stdout);
     for (j = 0; j < k; j++) {
-        int p[2];
-        if (pipe(p) != 0) {
-            fprintf(stderr, "antjam: pipe: %s\n", strerror(errno));
-            status = 1;
-            break;
-        }
-        pid[j] = fork();
+        int wfd;
+        pid[j] = spawn(j, fd, &wfd);
         if (pid[j] < 0) {
-            fprintf(stderr, "antjam: fork: %s\n", strerror(errno));
-            close(p[0]);
-            close(p[1]);
             status = 1;
             break;
         }
         if (pid[j] == 0) {
-            unsigned m;
-            for (m = 0; m < j; m++) /* the earlier workers' read ends */
-                close(fd[m]);
-            close(p[0]);
             for (i = j; i < n; i += k) {
                 task(ctx, i, buf);
-                if (fd_all(p[1], buf, size, true) != 0)
+                if (fd_all(wfd, buf, size, true) != 0)
                     _exit(1);
             }
-            _exit(close(p[1]) == 0 ? 0 : 1);
+            _exit(close(wfd) == 0 ? 0 : 1);
         }
-        close(p[1]);
-        fd[j] = p[0];
         started++;
     }
     for (i = 0; status == 0 && i < n; i++)

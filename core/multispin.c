@@ -80,50 +80,40 @@ AJ_HOT_INLINE ms_word_t ms_draw(const ms_t *m, uint64_t ctr, ms_word_t need, ms_
     return res;
 }
 
-/* Add one to the bit-sliced counter v in the slots of carry. */
-static inline void vadd(ms_word_t *v, ms_word_t carry)
+/* Add one to the np-plane bit-sliced counter v in the slots of carry (a
+ * carry out of the top plane is lost: callers fold before it can be). */
+static inline void vinc(ms_word_t *v, unsigned np, ms_word_t carry)
 {
     unsigned i;
-    for (i = 0; ms_any(carry) && i < MS_VBITS; i++) {
+    AJ_UNROLL(16)
+    for (i = 0; i < np; i++) {
         ms_word_t t = v[i] & carry;
         v[i] ^= carry;
         carry = t;
     }
 }
 
-/* Add the MS_SBITS-bit bit-sliced counter sm into v (full adders). */
-static inline void vaddv(ms_word_t *v, const ms_word_t *sm)
+/* Add the ns-plane bit-sliced counter sm into the np-plane one v (full
+ * adders; the sum must fit in np planes), and clear sm. */
+static inline void vfold(ms_word_t *v, unsigned np, ms_word_t *sm, unsigned ns)
 {
     ms_word_t c = ZERO;
     unsigned i;
     AJ_UNROLL(16)
-    for (i = 0; i < MS_VBITS; i++) {
-        ms_word_t a = v[i], b = i < MS_SBITS ? sm[i] : ZERO;
+    for (i = 0; i < np; i++) {
+        ms_word_t a = v[i], b = i < ns ? sm[i] : ZERO;
         v[i] = a ^ b ^ c;
         c = (a & b) | (c & (a ^ b));
     }
+    for (i = 0; i < ns; i++)
+        sm[i] = ZERO;
 }
 
 /* Move the small counter of moves into v_moves. */
 static inline void flush_small(ms_t *m)
 {
-    unsigned i;
-    vaddv(m->v_moves, m->v_small);
-    for (i = 0; i < MS_SBITS; i++)
-        m->v_small[i] = ZERO;
+    vfold(m->v_moves, MS_VBITS, m->v_small, MS_SBITS);
     m->small = 0;
-}
-
-/* Add one to the small counter in the slots of carry (MS_SBITS planes). */
-static inline void vadd_small(ms_word_t *v, ms_word_t carry)
-{
-    unsigned i;
-    AJ_UNROLL(8)
-    for (i = 0; i < MS_SBITS; i++) {
-        ms_word_t t = v[i] & carry;
-        v[i] ^= carry;
-        carry = t;
-    }
 }
 
 static uint64_t vget(const ms_word_t *v, unsigned planes, unsigned s)
@@ -338,11 +328,11 @@ void ms_update(ms_t *m)
     o &= (ms_word_t)~mv;
     o0[x] = o;
     d0[x] = dr & (ms_word_t)~mv;
-    vadd_small(m->v_small, mv);
+    vinc(m->v_small, MS_SBITS, mv);
     if (++m->small == ((uint32_t)1 << MS_SBITS) - 1u)
         flush_small(m);
     if (ms_any(fl)) /* rare: only at the ends */
-        vadd(m->v_flux, fl);
+        vinc(m->v_flux, MS_VBITS, fl);
     /* Step 4: the slots where c is empty now and holds pheromone. */
     need = (ms_word_t)~o & p0[x] & m->nz[MS_F];
     gone = m->one[MS_F] & (ms_word_t)~o;
@@ -365,34 +355,6 @@ static unsigned planes_for(unsigned v)
     while (v >> n)
         n++;
     return n;
-}
-
-/* Add one to the bit-sliced counter v (planes 0 .. MS_CSMALL - 1) in the
- * slots of carry. */
-static inline void csmall_add(ms_word_t *v, ms_word_t carry)
-{
-    unsigned i;
-    AJ_UNROLL(8)
-    for (i = 0; i < MS_CSMALL; i++) {
-        ms_word_t t = v[i] & carry;
-        v[i] ^= carry;
-        carry = t;
-    }
-}
-
-/* Add the small counter sm (MS_CSMALL planes) into the np-plane counter v,
- * and clear it. */
-static inline void csmall_fold(ms_word_t *v, ms_word_t *sm, unsigned np)
-{
-    ms_word_t c = ZERO;
-    unsigned i;
-    for (i = 0; i < np; i++) {
-        ms_word_t a = v[i], b = i < MS_CSMALL ? sm[i] : ZERO;
-        v[i] = a ^ b ^ c;
-        c = (a & b) | (c & (a ^ b));
-    }
-    for (i = 0; i < MS_CSMALL; i++)
-        sm[i] = ZERO;
 }
 
 /* One level of a lane transpose: swap the j x j blocks off the diagonal of
@@ -476,11 +438,11 @@ static void census(ms_t *m)
         rs = f & (ms_word_t)~fl;
         re = f & (ms_word_t)~fn;
         one = rs & re & (ms_word_t)~d;
-        csmall_add(smc, rs & (ms_word_t)~one);
-        csmall_add(sms, f & (ms_word_t)~one);
+        vinc(smc, MS_CSMALL, rs & (ms_word_t)~one);
+        vinc(sms, MS_CSMALL, f & (ms_word_t)~one);
         if (x % ((1u << MS_CSMALL) - 1u) == (1u << MS_CSMALL) - 2u) {
-            csmall_fold(nc, smc, wk);
-            csmall_fold(ns, sms, wk);
+            vfold(nc, wk, smc, MS_CSMALL);
+            vfold(ns, wk, sms, MS_CSMALL);
         }
         /* P += C + D: bit 0 of that is C & ~D; D and the carry out of
          * bit 0 never meet, as D clears bit 0. */
@@ -512,8 +474,8 @@ static void census(ms_t *m)
         c = cn;
         cn = cnn;
     }
-    csmall_fold(nc, smc, wk);
-    csmall_fold(ns, sms, wk);
+    vfold(nc, wk, smc, MS_CSMALL);
+    vfold(ns, wk, sms, MS_CSMALL);
     for (i = 0; i < MS_LANES; i++) {
         uint64_t v[MS_LANE_BITS];
         counts_of_lane(M, nc, ns, i, v);

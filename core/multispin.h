@@ -1,34 +1,38 @@
 /* multispin.h - the multispin engine: up to MS_SLOTS systems of the SCA
  * (docs/model.md, section 1) at one lane length L, one system per bit slot
- * of a machine word, updated together with word operations. Owns ms_t.
+ * of a word, updated together with word operations. Owns ms_t.
  *
- * Slots: slot s is bit s of every word. Each slot has its own N, Q, q, f,
- * initial condition and initial-condition seed (an sca_params_t whose L is
- * the word's), its own particles, directions and pheromone, its own
- * Bernoulli draws and its own counters. All slots share L and the cell
- * pick: every elementary update picks one cell c uniformly among the 2L
- * from one xoshiro128** stream (rng.h, rng_below), the same c for every
- * slot, which for each slot alone is exactly the model's step 1. Steps 2-4
- * are evaluated for all slots at once on the words of c and its neighbours
- * (rightward and leftward particles by masks; the first free candidate of
- * each slot peeled off in the candidate order).
+ * Slots: slot s is bit s of every word (bit s % MS_LANE_BITS of lane
+ * s / MS_LANE_BITS). Each slot has its own N, Q, q, f, initial condition
+ * and initial-condition seed (an sca_params_t whose L is the word's), its
+ * own particles, directions and pheromone, its own Bernoulli draws and its
+ * own counters. All slots share L and the cell pick: every elementary
+ * update picks one cell c uniformly among the 2L from one xoshiro128**
+ * stream (rng.h, rng_below), the same c for every slot, which for each
+ * slot alone is exactly the model's step 1. Steps 2-4 are evaluated for
+ * all slots at once on the words of c and its neighbours (rightward and
+ * leftward particles by masks; the first free candidate of each slot
+ * peeled off in the candidate order).
  *
  * Bernoulli draws, bit-sliced: probabilities are prob_t (rng.h), resolution
  * 2^-31. A draw compares a 31-bit uniform u against the slot's threshold
  * p and succeeds when u < p (p = 2^31: always). Its top MS_SHARED bits are
  * compared for all slots at once, plane by plane, most significant first:
- * plane b of u for all slots is one word of a counter-based generator,
- * SplitMix64's output number MS_CTR_DRAW (2 update + draw) + b of a stream
- * keyed by the word's seed (draw 0 is the move, draw 1 the evaporation; a
- * 32-bit word keeps the low 32 bits). A slot whose top bits of u equal p's
- * (chance 2^-MS_SHARED) compares the rest of u, the low 31 - MS_SHARED bits
- * of output number MS_CTR_DRAW (2 update + draw) + MS_SHARED + s, with the
- * rest of p as integers. Every word is a fixed function of its counter, so
- * which words were drawn (the tails depend on the other slots) never
- * changes the bits a slot sees. So each slot's chance is exactly p / 2^31,
- * and a slot's trajectory depends only on its own parameters and initial
- * condition, the pick stream and the bit key: changing the other slots
- * changes nothing in it (tests/test_multispin_stats.c checks this).
+ * plane b of u for the slots of lane l is one output of a counter-based
+ * generator, wyrand's output number MS_CTR_DRAW (2 update + draw) + b of
+ * the stream keyed by key[l] (draw 0 is the move, draw 1 the evaporation;
+ * a 32-bit lane keeps the low 32 bits). A slot whose top bits of u equal
+ * p's (chance 2^-MS_SHARED) compares the rest of u, the low 31 - MS_SHARED
+ * bits of output number MS_CTR_DRAW (2 update + draw) + MS_SHARED + j of
+ * its lane's stream (j its bit in the lane), with the rest of p as
+ * integers. Every output is a fixed function of its counter, so which were
+ * drawn (the tails depend on the other slots) never changes the bits a
+ * slot sees. So each slot's chance is exactly p / 2^31, and a slot's
+ * trajectory depends only on its own parameters and initial condition,
+ * the pick stream and its lane's key: changing the other slots changes
+ * nothing in it (tests/test_multispin_stats.c checks this). Lane 0 is the
+ * same at every width, so a word of up to 32 points gives the same bytes
+ * with 128-, 64- and 32-bit words, and one of up to 64 with 128 and 64.
  *
  * Slots that share a word share the pick stream, so they are not
  * independent of one another: error bars come from independent words
@@ -36,27 +40,27 @@
  * one word.
  *
  * Measured per slot: moves, flux events, and once per MCS the census of
- * sca_mcs (n(t), round(S(t) 2^16), clusters, their summed size) into an
- * sca_counts_t, so that report.h's sca_J, sca_v, sca_S and sca_n_bar apply.
- * Leaving events (T_leaving) are not measured: they need the PBC tracked
- * slot by slot at every move, which would cost more than the rest of the
- * engine; `leaving_events` stays 0, and T_leaving comes from the scalar
- * engines (sca.h, rfree.h).
+ * sca_mcs (n(t), round(S(t) 2^16), clusters, their summed size), computed
+ * for all slots at once on the occupancy words, into an sca_counts_t, so
+ * that report.h's sca_J, sca_v, sca_S and sca_n_bar apply. Leaving events
+ * (T_leaving) are not measured: they need the PBC tracked slot by slot at
+ * every move, which would cost more than the rest of the engine;
+ * `leaving_events` stays 0, and T_leaving comes from the scalar engines
+ * (sca.h, rfree.h).
  *
  * Memory: ms_t holds 3 planes x 2 lanes x (ANTJAM_MAX_L + 2) words of
- * MS_SLOTS bits, the census's transposed occupancy (2 lanes x ANTJAM_MAX_L
- * columns x MS_SLOTS bits, in whole blocks), 61 words of shared threshold
- * planes, masks and bit-sliced counters, and per slot an sca_counts_t (64
- * bytes), an N and three 32-bit probabilities, and one lat_t for the
- * census: about ANTJAM_MAX_L MS_SLOTS + 86 MS_SLOTS + 6 ANTJAM_MAX_L / 8
- * bytes. sizeof(ms_t) is 38216 bytes at ANTJAM_MAX_L = 500 with 64 slots,
- * 19328 with 32, and 270904 on the host (ANTJAM_MAX_L
- * = 4096, 64 slots): place it static.
+ * MS_SLOTS bits, 61 words of shared threshold planes, masks and bit-sliced
+ * counters, and per slot an sca_counts_t (64 bytes), an N and three 32-bit
+ * probabilities: about (6 ANTJAM_MAX_L + 73) MS_SLOTS / 8 + 78 MS_SLOTS
+ * bytes. sizeof(ms_t) at ANTJAM_MAX_L = 500 is 59216 bytes with 128 slots,
+ * 29632 with 64 and 14848 with 32; on the host (ANTJAM_MAX_L = 4096, 128
+ * slots) 404432: place it static. The census needs some 4 MS_CBITS words
+ * of stack.
  *
- * Options: ANTJAM_MS_BITS, the word width and so the slot count, 32 or 64
- * (default 64 where lattice words are 64 bits, the host; 32 elsewhere).
- * A 32-bit word takes the low half of each 64-bit output, so slot s < 32
- * sees the same bits at either width: its results are the same.
+ * Options: ANTJAM_MS_BITS, the word width and so the slot count: 128 (two
+ * 64-bit lanes in a GCC/Clang vector; the default where lattice words are
+ * 64 bits and the compiler has the extension, the host), 64, or 32 (the
+ * default elsewhere).
  */
 #ifndef MULTISPIN_H
 #define MULTISPIN_H

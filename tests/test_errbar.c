@@ -30,6 +30,7 @@
  *   this bound (ratios 0.1 and 0.008 at N = 100, L = 60): not checked here.
  */
 #include <math.h>
+#include <string.h>
 #include "../cli/errbar.h"
 #include "fixture.h"
 #include "fmt.h"
@@ -88,7 +89,7 @@ static bool agree(const char *what, int obs, double var, double want, unsigned d
 static void point(const sca_params_t *p, unsigned burn, unsigned batch, const int *obs,
                   unsigned nobs, bool j_one_sided)
 {
-    static const eb_plan_t one = {1, 1}, bat = {1, B}, rep = {R, 1};
+    static const eb_plan_t one = {1, 1, 1}, bat = {1, B, 1}, rep = {R, 1, 1};
     double whole[EB_OBS], v[EB_OBS];
     eb_acc_t a, acc, grp_var, bat_var;
     unsigned i, j, fails = 0;
@@ -153,7 +154,7 @@ UT_TEST(replica_seeds_are_the_point_seed_then_derived_ones_all_distinct)
 
 UT_TEST(replicas_pool_the_counts_of_runs_from_their_own_seeds)
 {
-    static const eb_plan_t rep = {3, 1};
+    static const eb_plan_t rep = {3, 1, 1};
     scaopt_t o = {0};
     sca_counts_t total, sum = {0};
     eb_acc_t acc;
@@ -180,7 +181,7 @@ UT_TEST(replicas_pool_the_counts_of_runs_from_their_own_seeds)
 
 UT_TEST(batches_leave_the_window_and_its_counts_as_one_run)
 {
-    static const eb_plan_t one = {1, 1}, bat = {1, 7};
+    static const eb_plan_t one = {1, 1, 1}, bat = {1, 7, 1};
     scaopt_t o = {0};
     sca_counts_t plain, cut;
     eb_acc_t acc;
@@ -198,7 +199,7 @@ UT_TEST(batches_leave_the_window_and_its_counts_as_one_run)
 
 UT_TEST(a_multispin_word_s_replicas_and_batches_are_its_runs_from_the_replica_seeds)
 {
-    static const eb_plan_t one = {1, 1}, rep = {2, 1}, bat = {1, 4};
+    static const eb_plan_t one = {1, 1, 1}, rep = {2, 1, 1}, bat = {1, 4, 1};
     static ms_t m;
     sca_params_t p[3];
     sca_counts_t t1[3], t2[3], t3[3], c, sum[3] = {{0}};
@@ -236,6 +237,29 @@ UT_TEST(a_multispin_word_s_replicas_and_batches_are_its_runs_from_the_replica_se
     }
 }
 
+UT_TEST(a_multispin_word_s_replicas_in_three_processes_give_its_counts_and_errors_in_one)
+{
+    static const eb_plan_t here = {3, 1, 1}, side = {3, 1, 3};
+    static ms_t m;
+    sca_params_t p[3];
+    sca_counts_t t1[3], t3[3];
+    eb_acc_t a1[3], a3[3];
+    unsigned s, o;
+    for (s = 0; s < 3; s++)
+        fixture_params(&p[s], 30, (uint16_t)(10 + 4 * s), P_095, P_025, P_030, 60u + s);
+    UT_EQ_INT(eb_run_word(&m, 30, 78u, p, 3, 20, 90, &here, t1, a1), 0);
+    UT_EQ_INT(eb_run_word(&m, 30, 78u, p, 3, 20, 90, &side, t3, a3), 0);
+    for (s = 0; s < 3; s++) {
+        UT_CHECK(counts_equal(&t1[s], &t3[s]));
+        for (o = 0; o < EB_OBS; o++) {
+            UT_EQ_INT(a1[s].n[o], a3[s].n[o]);
+            UT_CHECK(memcmp(&a1[s].mean[o], &a3[s].mean[o], sizeof(double)) == 0);
+            UT_CHECK(memcmp(&a1[s].m2[o], &a3[s].m2[o], sizeof(double)) == 0);
+        }
+        UT_EQ_INT(a3[s].n[EB_J], 3);
+    }
+}
+
 UT_TEST(replica_and_batch_errors_agree_with_the_spread_of_seeds_in_free_flow)
 {
     sca_params_t p;
@@ -258,6 +282,7 @@ static const ut_case_t cases[] = {
     UT_CASE(replicas_pool_the_counts_of_runs_from_their_own_seeds),
     UT_CASE(batches_leave_the_window_and_its_counts_as_one_run),
     UT_CASE(a_multispin_word_s_replicas_and_batches_are_its_runs_from_the_replica_seeds),
+    UT_CASE(a_multispin_word_s_replicas_in_three_processes_give_its_counts_and_errors_in_one),
     UT_CASE(replica_and_batch_errors_agree_with_the_spread_of_seeds_in_free_flow),
     UT_CASE(replica_and_batch_errors_agree_with_the_spread_of_seeds_for_a_pbc),
 };

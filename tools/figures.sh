@@ -78,9 +78,15 @@ calibrate() {
         nf=$(echo "$F_LIST" | awk -F, '{ print NF }')
         w_full=$(((NR_FULL * nf + MS_SLOTS - 1) / MS_SLOTS))
         w_cal=$(((NR_CAL * nf + MS_SLOTS - 1) / MS_SLOTS))
-        k=$JOBS
-        if [ "$w_full" -lt "$k" ]; then k=$w_full; fi
-        e_sweep=$(est "$cpu" $((w_full * (SWEEP_BURN + SWEEP_MCS) * REPLICAS)) $((w_cal * (CAL_BURN + CAL_MCS))) "$k")
+        # A process runs its words one after another; with fewer words than
+        # processes, the spare ones share each word's replicas.
+        if [ "$w_full" -lt "$JOBS" ]; then
+            rw=$((JOBS / w_full))
+            rounds=$(((REPLICAS + rw - 1) / rw))
+        else
+            rounds=$((((w_full + JOBS - 1) / JOBS) * REPLICAS))
+        fi
+        e_sweep=$(est "$cpu" $((rounds * (SWEEP_BURN + SWEEP_MCS))) $((w_cal * (CAL_BURN + CAL_MCS))))
     else
         e_sweep=$(est "$cpu" $((NR_FULL * (SWEEP_BURN + SWEEP_MCS) * REPLICAS)) $((NR_CAL * (CAL_BURN + CAL_MCS))) "$JOBS")
     fi

@@ -64,7 +64,8 @@ quick)
     ;;
 paper)
     # The paper's 10^7 MCS and 10^8 Langevin steps. Figs. 3 and 4 by the
-    # multispin engine (the whole grid in two words: the same chain in every
+    # multispin engine (the whole grid in one word of 128 slots, its replicas
+    # side by side on the 2 cores: the same chain in every
     # slot, J and S measured as by the others); Fig. 6 needs T_leaving, which
     # only the scalar engines measure: the rejection-free one. Error bars:
     # Figs. 3-4 from 4 independent replicas of each point (4 times the
