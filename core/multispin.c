@@ -418,23 +418,20 @@ static void counts_of_lane(const ms_word_t *M, const ms_word_t *nc, const ms_wor
  * counted where they start; their summed size, one per column of F; and the
  * particles P of the run under way, which at its end is compared with the
  * most any run held so far (M), and cleared. n(t) is M when M > 1. */
-/* The census's pass over the columns (census, below) with W planes for the
- * particles of a run (2 L < 2^W): inline, so that W is a constant and the
- * planes stay in registers where they fit. */
-AJ_HOT_INLINE void census_cols(const ms_t *m, unsigned W, ms_word_t *M, ms_word_t *nc,
-                               ms_word_t *ns)
+static void census(ms_t *m)
 {
     const ms_word_t *a = m->w[LAT_OCC][0] + 1, *b = m->w[LAT_OCC][1] + 1;
-    unsigned L = m->L, wk = planes_for(L), x, i;
-    ms_word_t P[MS_CBITS], smc[MS_CSMALL], sms[MS_CSMALL];
+    unsigned L = m->L, wp = planes_for(2u * L), wk = planes_for(L), x, i, j, s;
+    ms_word_t P[MS_CBITS], M[MS_CBITS], nc[MS_CBITS], ns[MS_CBITS];
+    ms_word_t smc[MS_CSMALL], sms[MS_CSMALL];
     ms_word_t fl = ZERO, c = a[0] | b[0], cn = a[1] | b[1], f = c, fn;
-    for (i = 0; i < W; i++)
-        P[i] = ZERO;
+    for (i = 0; i < MS_CBITS; i++)
+        P[i] = M[i] = nc[i] = ns[i] = ZERO;
     for (i = 0; i < MS_CSMALL; i++)
         smc[i] = sms[i] = ZERO;
     for (x = 0; x < L; x++) {
         ms_word_t d = a[x] & b[x], cnn = x + 2u < L ? a[x + 2u] | b[x + 2u] : ZERO;
-        ms_word_t rs, re, one, b0, cy, bw;
+        ms_word_t rs, re, one, cy, gt, eq;
         if (x + 1u == L)
             cn = ZERO;
         fn = cn | (c & cnn);
@@ -447,25 +444,29 @@ AJ_HOT_INLINE void census_cols(const ms_t *m, unsigned W, ms_word_t *M, ms_word_
             vfold(nc, wk, smc, MS_CSMALL);
             vfold(ns, wk, sms, MS_CSMALL);
         }
-        /* P += C + D, least significant plane first: bit 0 of C + D is
-         * C & ~D, and D never meets the carry out of bit 0, as D clears bit
-         * 0. Beside it, the borrow of M - P: set where P > M. */
-        b0 = c & (ms_word_t)~d;
-        cy = (P[0] & b0) | d;
-        P[0] ^= b0;
-        bw = P[0] & (ms_word_t)~M[0];
+        /* P += C + D: bit 0 of that is C & ~D; D and the carry out of
+         * bit 0 never meet, as D clears bit 0. */
+        cy = P[0] & c & (ms_word_t)~d;
+        P[0] ^= c & (ms_word_t)~d;
+        cy |= d;
         AJ_UNROLL(16)
-        for (i = 1; i < W; i++) {
+        for (i = 1; i < wp; i++) {
             ms_word_t t = P[i] & cy;
             P[i] ^= cy;
             cy = t;
-            bw = ((ms_word_t)~M[i] & (P[i] | bw)) | (P[i] & bw);
         }
-        /* At the runs' ends: M = max(M, P), and the run's count cleared. */
-        bw &= re;
+        /* At the runs' ends: M = max(M, P), most significant plane first. */
+        gt = ZERO;
+        eq = re;
         AJ_UNROLL(16)
-        for (i = 0; i < W; i++) {
-            M[i] ^= (M[i] ^ P[i]) & bw;
+        for (i = wp; i-- > 0;) {
+            ms_word_t df = P[i] ^ M[i];
+            gt |= eq & df & P[i];
+            eq &= (ms_word_t)~df;
+        }
+        AJ_UNROLL(16)
+        for (i = 0; i < wp; i++) {
+            M[i] ^= (M[i] ^ P[i]) & gt;
             P[i] &= (ms_word_t)~re;
         }
         fl = f;
@@ -475,22 +476,6 @@ AJ_HOT_INLINE void census_cols(const ms_t *m, unsigned W, ms_word_t *M, ms_word_
     }
     vfold(nc, wk, smc, MS_CSMALL);
     vfold(ns, wk, sms, MS_CSMALL);
-}
-
-/* The most planes census_cols is built for besides MS_CBITS: the words of
- * L up to 511, the paper's and most sweeps'. */
-#define MS_CBITS_SHORT 10
-
-static void census(ms_t *m)
-{
-    unsigned i, j, s;
-    ms_word_t M[MS_CBITS], nc[MS_CBITS], ns[MS_CBITS];
-    for (i = 0; i < MS_CBITS; i++)
-        M[i] = nc[i] = ns[i] = ZERO;
-    if (planes_for(2u * m->L) <= MS_CBITS_SHORT)
-        census_cols(m, MS_CBITS_SHORT, M, nc, ns);
-    else
-        census_cols(m, MS_CBITS, M, nc, ns);
     for (i = 0; i < MS_LANES; i++) {
         uint64_t v[MS_LANE_BITS];
         counts_of_lane(M, nc, ns, i, v);
