@@ -7,7 +7,7 @@
 # linear law, the f = 0 / f = 0.3 crossover, S at low density and its jump,
 # Fig. 6's fits against the paper's b and A, and the f = 1 / f = 0 time-scale
 # ratios against Q / q. Definitions (so the numbers can be checked):
-# - v0(f): the error-weighted mean of J / rho over rho <= 0.05, the slope of
+# - v0(f): the mean of J / rho over rho <= 0.05 (each density alike), the slope of
 #   the linear law; a point is "on the law" while J / rho is within 3
 #   standard errors (its own and v0's, combined) of v0 or above 0.9 v0.
 #   The break is the first rho that is neither.
@@ -48,15 +48,17 @@ NR == 1 { next }
     Q = $cq; q = $cql
 }
 END {
-    # v0 per f: weighted mean of J / rho over rho <= 0.05.
+    # v0 per f: the plain mean of J / rho over rho <= 0.05 (J / rho drifts
+    # with rho there, so a mean weighted by the noisy errors of 4 replicas
+    # would be a different average in every run).
     for (i = 1; i <= nf; i++) {
-        f = fs[i]; sw = 0; swx = 0
+        f = fs[i]; m = 0; sx = 0; se2 = 0
         for (k = 1; k <= n[f]; k++) {
             r = rho[f, k]; if (r > 0.05 + 1e-9) continue
-            x = J[f, r] / r; e = Je[f, r] / r; if (e <= 0) continue
-            sw += 1 / (e * e); swx += x / (e * e)
+            e = Je[f, r] / r
+            m++; sx += J[f, r] / r; se2 += e * e
         }
-        v0[f] = swx / sw; v0e[f] = sqrt(1 / sw)
+        v0[f] = sx / m; v0e[f] = sqrt(se2) / m
     }
     table("The linear law and where J leaves it", "f | v0 = J / rho for rho <= 0.05 | last rho on the law | J / rho there | first rho off it | J / rho there")
     for (i = 1; i <= nf; i++) {
