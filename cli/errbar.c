@@ -168,10 +168,13 @@ typedef struct {
     sca_counts_t c[MS_SLOTS];
 } word_end_t;
 
-/* Replica r of the word, batch by batch (with batches, there is one
- * replica), into acc as the batches end and into *e at the window's end. */
-static void word_replica(const word_run_t *w, unsigned r, word_end_t *e)
+/* Replica r of the word (a jobs_map task), batch by batch (with batches,
+ * there is one replica, run here), into acc as the batches end and into
+ * *out, a word_end_t, at the window's end. */
+static void word_replica(void *ctx, unsigned r, void *out)
 {
+    const word_run_t *w = ctx;
+    word_end_t *e = out;
     static sca_params_t rp[MS_SLOTS];
     static sca_counts_t then[MS_SLOTS];
     const eb_plan_t *pl = w->pl;
@@ -202,11 +205,6 @@ static void word_replica(const word_run_t *w, unsigned r, word_end_t *e)
         ms_counts(w->m, s, &e->c[s]);
 }
 
-static void word_task(void *ctx, unsigned r, void *out)
-{
-    word_replica(ctx, r, out);
-}
-
 /* A replica's end, in replica order: into the totals and the estimates. */
 static void word_done(void *ctx, unsigned r, const void *res)
 {
@@ -234,7 +232,7 @@ int eb_run_word(ms_t *m, uint16_t L, uint64_t seed, const sca_params_t *p, unsig
     }
     /* Replicas side by side in pl->workers processes; batches (one replica,
      * their estimates made as they end) in this one. */
-    if (jobs_map(pl->replicas, pl->batches > 1u ? 1u : pl->workers, word_task, word_done, &w,
+    if (jobs_map(pl->replicas, pl->batches > 1u ? 1u : pl->workers, word_replica, word_done, &w,
                  sizeof(word_end_t)) != 0)
         return -2;
     return w.err != AJ_OK ? -1 : 0;

@@ -191,6 +191,24 @@ static pid_t spawn(unsigned j, int *rfd, int *wfd)
     return pid;
 }
 
+/* Wait for workers pid[0 .. n-1], whose read ends are closed (one still
+ * writing gets EPIPE and ends): status, or 1 after a message when status
+ * was 0 and a worker failed. */
+static int reap(const pid_t *pid, unsigned n, int status)
+{
+    unsigned j;
+    for (j = 0; j < n; j++) {
+        int ws;
+        while (waitpid(pid[j], &ws, 0) < 0 && errno == EINTR)
+            ;
+        if (status == 0 && !(WIFEXITED(ws) && WEXITSTATUS(ws) == 0)) {
+            fprintf(stderr, "antjam: worker %u failed\n", j);
+            status = 1;
+        }
+    }
+    return status;
+}
+
 static int run_all(unsigned n, unsigned k, jobs_point_fn point, void *ctx, jobs_line_fn hook,
                    jobs_rows_fn rows)
 {
@@ -241,18 +259,10 @@ static int run_all(unsigned n, unsigned k, jobs_point_fn point, void *ctx, jobs_
         } else {
             point_done(&line, i, n, t0, tty, hook, ctx);
         }
-    for (j = 0; j < started; j++) {
-        int ws;
-        if (j < k && r[j])
-            fclose(r[j]); /* a worker still writing then gets EPIPE and ends */
-        while (waitpid(pid[j], &ws, 0) < 0 && errno == EINTR)
-            ;
-        if (status == 0 && !(WIFEXITED(ws) && WEXITSTATUS(ws) == 0)) {
-            fprintf(stderr, "antjam: worker %u failed\n", j);
-            status = 1;
-        }
-    }
-    return status;
+    for (j = 0; j < started; j++)
+        if (r[j])
+            fclose(r[j]);
+    return reap(pid, started, status);
 }
 
 /* Write or read all of n bytes on fd (EINTR retried): 0, or -1. */
@@ -317,16 +327,8 @@ int jobs_map(unsigned n, unsigned k, jobs_task_fn task, jobs_result_fn done, voi
         } else {
             done(ctx, i, buf);
         }
-    for (j = 0; j < started; j++) {
-        int ws;
-        close(fd[j]); /* a worker still writing then gets EPIPE and ends */
-        while (waitpid(pid[j], &ws, 0) < 0 && errno == EINTR)
-            ;
-        if (status == 0 && !(WIFEXITED(ws) && WEXITSTATUS(ws) == 0)) {
-            fprintf(stderr, "antjam: worker %u failed\n", j);
-            status = 1;
-        }
-    }
+    for (j = 0; j < started; j++)
+        close(fd[j]);
     free(buf);
-    return status;
+    return reap(pid, started, status);
 }

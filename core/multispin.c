@@ -351,10 +351,7 @@ void ms_update(ms_t *m)
 /* Planes enough for the numbers 0 .. v. */
 static unsigned planes_for(unsigned v)
 {
-    unsigned n = 1;
-    while (v >> n)
-        n++;
-    return n;
+    return 64u - aj_clz64((uint64_t)v | 1u);
 }
 
 /* One level of a lane transpose: swap the j x j blocks off the diagonal of
@@ -389,11 +386,8 @@ static void transpose(ms_lane_t *a)
 static void counts_of_lane(const ms_word_t *M, const ms_word_t *nc, const ms_word_t *ns,
                            unsigned i, uint64_t *v)
 {
-    const ms_word_t *cnt[3];
+    const ms_word_t *cnt[3] = {M, nc, ns};
     unsigned g, k;
-    cnt[0] = M;
-    cnt[1] = nc;
-    cnt[2] = ns;
     for (k = 0; k < MS_LANE_BITS; k++)
         v[k] = 0;
     for (g = 0; g * MS_LANE_BITS < 3u * MS_CBITS; g++) {
@@ -432,8 +426,6 @@ static void census(ms_t *m)
     for (x = 0; x < L; x++) {
         ms_word_t d = a[x] & b[x], cnn = x + 2u < L ? a[x + 2u] | b[x + 2u] : ZERO;
         ms_word_t rs, re, one, cy, gt, eq;
-        if (x + 1u == L)
-            cn = ZERO;
         fn = cn | (c & cnn);
         rs = f & (ms_word_t)~fl;
         re = f & (ms_word_t)~fn;
