@@ -351,7 +351,10 @@ void ms_update(ms_t *m)
 /* Planes enough for the numbers 0 .. v. */
 static unsigned planes_for(unsigned v)
 {
-    return 64u - aj_clz64((uint64_t)v | 1u);
+    unsigned n = 1;
+    while (v >> n)
+        n++;
+    return n;
 }
 
 /* One level of a lane transpose: swap the j x j blocks off the diagonal of
