@@ -14,45 +14,34 @@ endif
 include boards/$(BOARD)/board.mk
 
 WARN := -std=c99 -Wall -Wextra -Wpedantic -Werror
-INC := -Icore -Iport -Itests
+INC := -Icore -Iport -Icli -Itests/harness -Itests/lib -Itests/host/lib
 CFLAGS_ALL = $(WARN) $(BOARD_CFLAGS) $(SAN_FLAGS) $(INC) -MMD -MP
 LDFLAGS_ALL = $(BOARD_LDFLAGS) $(SAN_FLAGS)
 
-CORE_SRC := $(wildcard core/*.c)
-# Suites too large or slow for a small board, and what only they use.
-HOST_ONLY_TEST_SRC := tests/test_differential.c tests/test_statistics.c tests/ref_engine.c
-# The reduced model's accuracy and long-run checks (libm, doubles, 10^7 steps).
-HOST_ONLY_TEST_SRC += tests/test_fixmath_libm.c tests/test_normal_stats.c \
-                      tests/test_reduced_host.c tests/test_langevin_stats.c
-# The host application's modules (cli/cli.mk: CLI_LIB_SRC, linked into the runner).
-HOST_ONLY_TEST_SRC += tests/test_fit.c tests/test_options.c tests/test_errbar.c \
-                      tests/test_statline.c
-# The engines against the exact chain on tiny lattices, and against each other.
-HOST_ONLY_TEST_SRC += tests/test_exact_chain.c tests/exact_chain.c tests/test_engine_equiv.c tests/sample.c
-HOST_ONLY_TEST_SRC += tests/test_exact_sequential.c tests/test_exact_reference.c \
-                      tests/test_exact_rfree.c tests/chain_runs.c tests/chain_agree.c \
-                      tests/chi2_tail.c
-# The multispin engine (a 270 KB state, doubles, some 10^8 slot-updates).
-HOST_ONLY_TEST_SRC += tests/test_multispin.c tests/test_multispin_exact.c \
-                      tests/test_multispin_stats.c tests/ms_slots.c
-TEST_SRC := $(filter-out tests/main_%.c tests/freestanding_%.c tests/suites_one.c,$(wildcard tests/*.c))
+CORE_SRC := $(wildcard core/*/*.c)
+# The tests (docs/testing.md): tests/harness/ (the runner), tests/unit/ (the
+# suites every board runs) and tests/lib/ (their helpers), tests/host/ (suites
+# and helpers of the host only: libm, doubles, the CLI's modules, long runs).
+UNIT_TEST_SRC := $(wildcard tests/unit/*.c tests/lib/*.c) tests/harness/unit.c tests/harness/suites.c
+HOST_TEST_SRC := $(wildcard tests/host/*.c tests/host/lib/*.c)
+TEST_SRC := $(UNIT_TEST_SRC) $(HOST_TEST_SRC)
 # BOARD_TEST_EXCLUDE (board.mk): suites of features a board leaves out.
-BOARD_TEST_SRC := $(filter-out $(HOST_ONLY_TEST_SRC) $(BOARD_TEST_EXCLUDE),$(TEST_SRC))
+BOARD_TEST_SRC := $(filter-out $(BOARD_TEST_EXCLUDE),$(UNIT_TEST_SRC))
 
 obj = $(patsubst %,$(BUILD)/obj/%.o,$(basename $(1)))
 CORE_OBJ = $(call obj,$(CORE_SRC))
 
-# The suites a build's runner walks (tests/suites.c): suite_<name> of every
+# The suites a build's runner walks (tests/harness/suites.c): suite_<name> of every
 # tests/test_<name>.c it links, in name order. $(BUILD)/suites.list changes
 # when they do, so that suites.o is rebuilt with a suite added or left out.
-SUITES = $(sort $(patsubst tests/test_%.c,%,$(filter tests/test_%.c,\
-           $(if $(filter host,$(BOARD)),$(TEST_SRC),$(BOARD_TEST_SRC)))))
+SUITES = $(sort $(patsubst test_%.c,%,$(filter test_%.c,$(notdir\
+           $(if $(filter host,$(BOARD)),$(TEST_SRC),$(BOARD_TEST_SRC))))))
 
 $(BUILD)/suites.list: FORCE
 	@mkdir -p $(dir $@)
 	@echo '$(SUITES)' | cmp -s - $@ || echo '$(SUITES)' >$@
 
-$(BUILD)/obj/tests/suites.o: tests/suites.c $(BUILD)/suites.list
+$(BUILD)/obj/tests/harness/suites.o: tests/harness/suites.c $(BUILD)/suites.list
 	@mkdir -p $(dir $@)
 	@echo "  CC      $@"
 	@$(CC) $(CFLAGS_ALL) '-DUT_SUITES=$(foreach s,$(SUITES),X($(s)))' -c $< -o $@

@@ -37,7 +37,7 @@
 #   Capacity and features
 #   BOARD_CFLAGS       added compiler flags; the core's own options
 #                      (ANTJAM_WORD_BITS, ANTJAM_NO_RFREE, ANTJAM_ROM, ...) are
-#                      -D flags here, documented in core/aj_config.h
+#                      -D flags here, documented in core/base/aj_config.h
 #   FW_MAX_L           ANTJAM_MAX_L of the firmware (default 500)
 #   NO_LANGEVIN = 1    the console with the SCA alone (-DANTJAM_NO_LANGEVIN);
 #                      the Langevin identity firmware runs without the console
@@ -67,7 +67,7 @@ ifeq ($(NO_LANGEVIN),1)
 BOARD_CFLAGS += -DANTJAM_NO_LANGEVIN
 endif
 # -DANTJAM_NO_RFREE (board.mk): the sequential engine alone, for a RAM that
-# cannot hold the rejection-free engine's state (core/rfree.h). Otherwise the
+# cannot hold the rejection-free engine's state (core/sca/rfree.h). Otherwise the
 # console has both, and the rejection-free identity firmware runs too.
 NO_RFREE := $(if $(findstring -DANTJAM_NO_RFREE,$(BOARD_CFLAGS)),1)
 IDENT_ELFS = $(BUILD)/antjam-ident.elf $(BUILD)/antjam-ident-lgv.elf
@@ -81,10 +81,10 @@ CFLAGS_ALL = $(WARN) $(ARCH_CFLAGS) $(BOARD_CFLAGS) -Iboards/common -Iboards/arc
              $(INC) -MMD -MP
 # COLD_CFLAGS (board.mk): added flags for every core source but the SCA's
 # hot path (HOT_SRC), e.g. shared register saves that cost time on each call.
-# Not core/rng.c: its generator step is inline in rng.h, or on AVR naked
+# Not core/base/rng.c: its generator step is inline in rng.h, or on AVR naked
 # assembly that no flag changes; its C is the seeding and the draws of an
 # initial condition.
-HOT_SRC := core/sca.c core/sca_avr.c core/sca_avr_scan.c core/sca_cells.c core/cluster.c core/lattice.c
+HOT_SRC := $(addprefix core/sca/,sca.c sca_avr.c sca_avr_scan.c sca_cells.c cluster.c lattice.c)
 ifneq ($(COLD_CFLAGS),)
 $(call obj,$(filter-out $(HOT_SRC),$(CORE_SRC))): BOARD_CFLAGS += $(COLD_CFLAGS)
 endif
@@ -100,13 +100,13 @@ IDENT_EVERY := 20
 IDENT_HOST_ARGS := sca --L 500 --rho 0.075 --f 0 --mcs $(IDENT_MCS) --every $(IDENT_EVERY) --seed 1
 # The rejection-free engine's run has f = 0.3, so that all three of its
 # classes (Q, q and evaporation) take part.
-RF_IDENT_F := 0.3
-RF_IDENT_HOST_ARGS := sca --L 500 --rho 0.075 --f $(RF_IDENT_F) --mcs $(IDENT_MCS) \
+RFREE_IDENT_F := 0.3
+RFREE_IDENT_HOST_ARGS := sca --L 500 --rho 0.075 --f $(RFREE_IDENT_F) --mcs $(IDENT_MCS) \
                       --every $(IDENT_EVERY) --seed 1 --engine rejection-free
-LGV_IDENT_STEPS := 3000
-LGV_IDENT_EVERY := 300
-LGV_IDENT_HOST_ARGS := langevin --L 500 --N 75 --f 0 --Gamma 0.245 --dt 1 --seed 1 \
-                       --steps $(LGV_IDENT_STEPS) --every $(LGV_IDENT_EVERY)
+LANGEVIN_IDENT_STEPS := 3000
+LANGEVIN_IDENT_EVERY := 300
+LANGEVIN_IDENT_HOST_ARGS := langevin --L 500 --N 75 --f 0 --Gamma 0.245 --dt 1 --seed 1 \
+                       --steps $(LANGEVIN_IDENT_STEPS) --every $(LANGEVIN_IDENT_EVERY)
 
 .PHONY: ident size-row bench-row run-pty pty-cmd term-cmd
 .SECONDARY:
@@ -120,8 +120,8 @@ all: $(BUILD)/antjam.elf $(BUILD)/antjam.$(IMAGE) $(BUILD)/antjam-demo.elf \
 FW_DEFS_demo := -DFW_DEMO=1
 FW_DEFS_ident := -DFW_IDENT=1 -DFW_MCS=$(IDENT_MCS) -DFW_EVERY=$(IDENT_EVERY)
 FW_DEFS_ident-rf := -DFW_IDENT=3 -DFW_MCS=$(IDENT_MCS) -DFW_EVERY=$(IDENT_EVERY) \
-                    -DFW_F=$(RF_IDENT_F)
-FW_DEFS_ident-lgv := -DFW_IDENT=2 -DFW_MCS=$(LGV_IDENT_STEPS) -DFW_EVERY=$(LGV_IDENT_EVERY)
+                    -DFW_F=$(RFREE_IDENT_F)
+FW_DEFS_ident-lgv := -DFW_IDENT=2 -DFW_MCS=$(LANGEVIN_IDENT_STEPS) -DFW_EVERY=$(LANGEVIN_IDENT_EVERY)
 FW_DEFS_ident-con := -DFW_IDENT=4
 
 $(BUILD)/obj/fw-%/firmware.o: boards/common/firmware.c
@@ -137,7 +137,7 @@ $(BUILD)/antjam-%.elf: $(FW_BASE_OBJ) $(BUILD)/obj/fw-%/firmware.o
 	@echo "  LD      $@"
 	@$(CC) $^ $(ARCH_LDFLAGS) -o $@
 
-$(BUILD)/antjam-tests.elf: $(FW_BASE_OBJ) $(call obj,$(BOARD_TEST_SRC) tests/main_board.c)
+$(BUILD)/antjam-tests.elf: $(FW_BASE_OBJ) $(call obj,$(BOARD_TEST_SRC) tests/harness/main_board.c)
 	@echo "  LD      $@"
 	@$(CC) $^ $(ARCH_LDFLAGS) -o $@
 
@@ -153,9 +153,9 @@ $(BUILD)/%.bin: $(BUILD)/%.elf
 
 # The firmware's console on the terminal (tools/term_run.c): raw while the
 # emulator runs, so Ctrl-C goes to the board; Ctrl-A x quits. Its signal
-# set-up is the host application's (cli/tty.c).
+# set-up is the host application's (cli/monitor/tty.c).
 TERM_RUN := build/tools/term_run
-$(TERM_RUN): tools/term_run.c cli/tty.c cli/tty.h
+$(TERM_RUN): tools/term_run.c cli/monitor/tty.c cli/monitor/tty.h
 	@mkdir -p $(dir $@)
 	@echo "  HOSTCC  $@"
 	@cc -std=c99 -O2 -Wall -Wextra -Werror -Icli $(filter %.c,$^) -o $@
@@ -163,7 +163,7 @@ $(TERM_RUN): tools/term_run.c cli/tty.c cli/tty.h
 run: $(BUILD)/antjam.elf $(EMU_DEPS) $(TERM_RUN)
 	$(TERM_RUN) $(EMU_TERM) $<
 
-# The command run runs, for scripts (tests/input_test.sh): `make -s BOARD=x
+# The command run runs, for scripts (tests/scripts/input_test.sh): `make -s BOARD=x
 # term-cmd`, once all is built.
 term-cmd: $(BUILD)/antjam.elf $(EMU_DEPS) $(TERM_RUN)
 	@echo "$(TERM_RUN) $(EMU_TERM) $(BUILD)/antjam.elf"
@@ -175,7 +175,7 @@ run-pty: $(BUILD)/antjam.elf $(EMU_DEPS)
 	$(EMU_PTY) $<
 
 # The command run-pty runs, for scripts that start the emulator themselves
-# (tests/monitor_test.sh): `make -s BOARD=x pty-cmd`, once all is built.
+# (tests/scripts/monitor_test.sh): `make -s BOARD=x pty-cmd`, once all is built.
 pty-cmd: $(BUILD)/antjam.elf $(EMU_DEPS)
 	@echo "$(EMU_PTY) $(BUILD)/antjam.elf"
 
@@ -187,19 +187,19 @@ ifneq ($(TEST_MAX_L),)
 test:
 	@$(MAKE) BOARD=$(BOARD) BUILD=$(BUILD)/t FW_MAX_L=$(TEST_MAX_L) TEST_MAX_L= TEST_BUILD=1 test
 else ifeq ($(TEST_SPLIT),1)
-TEST_SUITES := $(patsubst tests/test_%.c,%,$(filter tests/test_%.c,$(BOARD_TEST_SRC)))
+TEST_SUITES := $(patsubst tests/unit/test_%.c,%,$(filter tests/unit/test_%.c,$(BOARD_TEST_SRC)))
 TEST_ELFS := $(foreach s,$(TEST_SUITES),$(BUILD)/tests/$(s).elf)
-# What some suites share (tests/console_io.c), in every image: the linker
+# What some suites share (tests/lib/), in every image: the linker
 # drops it where it is not used.
-TEST_HELPER_SRC := $(filter-out tests/test_%.c tests/unit.c tests/suites.c,$(BOARD_TEST_SRC))
+TEST_HELPER_SRC := $(filter tests/lib/%.c,$(BOARD_TEST_SRC))
 
-$(BUILD)/obj/suites-one/%.o: tests/suites_one.c
+$(BUILD)/obj/suites-one/%.o: tests/harness/suites_one.c
 	@mkdir -p $(dir $@)
 	@echo "  CC      $@"
 	@$(CC) $(CFLAGS_ALL) -DONLY_SUITE=suite_$* -c $< -o $@
 
-$(BUILD)/tests/%.elf: $(FW_BASE_OBJ) $(call obj,tests/unit.c tests/main_board.c $(TEST_HELPER_SRC)) \
-                      $(BUILD)/obj/tests/test_%.o $(BUILD)/obj/suites-one/%.o
+$(BUILD)/tests/%.elf: $(FW_BASE_OBJ) $(call obj,tests/harness/unit.c tests/harness/main_board.c $(TEST_HELPER_SRC)) \
+                      $(BUILD)/obj/tests/unit/test_%.o $(BUILD)/obj/suites-one/%.o
 	@mkdir -p $(dir $@)
 	@echo "  LD      $@"
 	@$(CC) $^ $(ARCH_LDFLAGS) -o $@
@@ -219,10 +219,10 @@ ident: $(IDENT_ELFS) $(EMU_DEPS)
 	  "build/host/antjam $(IDENT_HOST_ARGS)" "$(EMU_RUN) $(BUILD)/antjam-ident.elf"
 ifneq ($(NO_RFREE),1)
 	@sh tools/counted.sh ident-rf-$(BOARD) sh tools/ident.sh "$(BOARD)" rf \
-	  "build/host/antjam $(RF_IDENT_HOST_ARGS)" "$(EMU_RUN) $(BUILD)/antjam-ident-rf.elf"
+	  "build/host/antjam $(RFREE_IDENT_HOST_ARGS)" "$(EMU_RUN) $(BUILD)/antjam-ident-rf.elf"
 endif
 	@sh tools/counted.sh ident-lgv-$(BOARD) sh tools/ident.sh "$(BOARD)" lgv \
-	  "build/host/antjam $(LGV_IDENT_HOST_ARGS)" "$(EMU_RUN) $(BUILD)/antjam-ident-lgv.elf"
+	  "build/host/antjam $(LANGEVIN_IDENT_HOST_ARGS)" "$(EMU_RUN) $(BUILD)/antjam-ident-lgv.elf"
 
 # One row of `make size`: flash and static RAM of the identity firmwares (the
 # console), the deepest stack of their runs and each run's: the SCA (each

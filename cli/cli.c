@@ -3,9 +3,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include "aj_err.h"
+#include "base/aj_err.h"
 #include "cli.h"
-#include "parse.h"
+#include "text/parse.h"
 #include "port.h"
 
 static const cli_flag_t help_flag = {"help", NULL, NULL, "print this help and exit"};

@@ -11,8 +11,8 @@
 #include <stdbool.h>
 #include <stddef.h> /* NULL, which ends the tables */
 #include <stdint.h>
-#include "fmt.h"
-#include "rng.h"
+#include "text/fmt.h"
+#include "base/rng.h"
 
 /* Exit statuses of the harness. */
 #define CLI_OK 0
@@ -99,7 +99,7 @@ const char *cli_text(const cli_args_t *a, const char *name);
 int cli_fail(const cli_args_t *a, const char *name, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
 
-/* The number parsers of core/parse.h, with the error reported for flag `name`
+/* The number parsers of core/text/parse.h, with the error reported for flag `name`
  * as "<aj_strerror text> (got '<text>')". They return AJ_OK or CLI_EXIT_USAGE. */
 int cli_u64(const cli_args_t *a, const char *name, const char *text, uint64_t max,
             uint64_t *out);

@@ -4,11 +4,11 @@
 #
 # CLI_LIB_SRC is everything in cli/ but main.c and the commands: the option
 # layer, the printers, jobs, statline, fit, tty. The test runner links it too
-# (tests/host.mk), so its unit tests (tests/test_options.c, tests/test_fit.c)
+# (tests/host.mk), so its unit tests (tests/host/test_options.c, tests/host/test_fit.c)
 # test the objects the binary is made of; the commands themselves are tested
-# through the binary (tests/cli_test.sh, cli_errors_test.sh, cli_reduced_test.sh).
+# through the binary (tests/scripts/cli_test.sh, cli_errors_test.sh, cli_reduced_test.sh).
 
-CLI_SRC := $(wildcard cli/*.c)
+CLI_SRC := $(wildcard cli/*.c cli/*/*.c)
 CLI_LIB_SRC := $(filter-out cli/main.c cli/cmd_%.c,$(CLI_SRC))
 CLI_LIB_OBJ := $(call obj,$(CLI_LIB_SRC))
 PORT_OBJ := $(call obj,$(BOARD_SRC))
@@ -28,21 +28,21 @@ figures: $(BUILD)/antjam
 	@sh tools/figures.sh $(SCALE) $(BUILD)/antjam
 
 check-cli: $(BUILD)/antjam
-	@sh tools/counted.sh cli sh tests/cli_test.sh $(BUILD)/antjam
-	@sh tools/counted.sh cli-errors sh tests/cli_errors_test.sh $(BUILD)/antjam
-	@sh tools/counted.sh cli-reduced sh tests/cli_reduced_test.sh $(BUILD)/antjam
+	@sh tools/counted.sh cli sh tests/scripts/cli_test.sh $(BUILD)/antjam
+	@sh tools/counted.sh cli-errors sh tests/scripts/cli_errors_test.sh $(BUILD)/antjam
+	@sh tools/counted.sh cli-reduced sh tests/scripts/cli_reduced_test.sh $(BUILD)/antjam
 
 # A sweep split (--shard, antjam merge) and stopped (--resume), and its error columns.
 check-shard: $(BUILD)/antjam
-	@sh tools/counted.sh shard sh tests/shard_test.sh $(BUILD)/antjam
+	@sh tools/counted.sh shard sh tests/scripts/shard_test.sh $(BUILD)/antjam
 
 # A sweep split into shards and merged back: through the README's GNU
 # parallel line, then as a SLURM job array on a one-node cluster that
-# tests/slurm_test.sh starts (as root) and stops.
+# tests/scripts/slurm_test.sh starts (as root) and stops.
 .PHONY: check-slurm
 check-slurm: $(BUILD)/antjam
-	@sh tools/counted.sh parallel sh tests/parallel_test.sh $(BUILD)/antjam
-	@sh tools/counted.sh slurm sh tests/slurm_test.sh $(BUILD)/antjam
+	@sh tools/counted.sh parallel sh tests/scripts/parallel_test.sh $(BUILD)/antjam
+	@sh tools/counted.sh slurm sh tests/scripts/slurm_test.sh $(BUILD)/antjam
 
 # The reduced model and the multispin engine print the same bytes whatever
 # builds them: the CLI built with gcc and clang at -O0 and -O2, with the
@@ -54,7 +54,7 @@ ident_flags = $(if $(findstring O0,$(1)),-O0,-O2) $(if $(findstring portable,$(1
 check-identity:
 	@$(foreach b,$(IDENT_BUILDS),$(MAKE) BUILD=build/ident-$(b) CC=$(firstword $(subst -, ,$(b))) \
 	  BOARD_CFLAGS="$(call ident_flags,$(b)) -DANTJAM_MAX_L=4096" build/ident-$(b)/antjam >/dev/null || exit 1;)
-	@sh tools/counted.sh identity sh tests/ident_builds.sh \
+	@sh tools/counted.sh identity sh tests/scripts/ident_builds.sh \
 	  $(foreach b,$(IDENT_BUILDS),build/ident-$(b)/antjam)
 
 # antjam monitor: its parser through stdin, then end to end over ptys against
@@ -63,30 +63,30 @@ check-identity:
 MONITOR_BOARDS := $(BOARDS)
 check-monitor: $(BUILD)/antjam
 	@for b in $(MONITOR_BOARDS); do $(MAKE) BOARD=$$b pty-cmd term-cmd >/dev/null || exit 1; done
-	@sh tools/counted.sh monitor sh tests/monitor_test.sh $(BUILD)/antjam
-	@sh tools/counted.sh monitor-pty sh tests/monitor_pty_test.sh $(BUILD)/antjam \
+	@sh tools/counted.sh monitor sh tests/scripts/monitor_test.sh $(BUILD)/antjam
+	@sh tools/counted.sh monitor-pty sh tests/scripts/monitor_pty_test.sh $(BUILD)/antjam \
 	  $(foreach b,$(MONITOR_BOARDS),"$(b)=$$($(MAKE) -s BOARD=$(b) pty-cmd)")
-	@sh tools/counted.sh input sh tests/input_test.sh $(MONITOR_BOARDS)
+	@sh tools/counted.sh input sh tests/scripts/input_test.sh $(MONITOR_BOARDS)
 
-# Every board's serial input in its emulator (tests/input_test.sh): a late
+# Every board's serial input in its emulator (tests/scripts/input_test.sh): a late
 # terminal's banner, a paste while idle, bursts during a run, a script piped
 # into make run, make run at a terminal. INPUT_BOARDS picks some.
 INPUT_BOARDS ?= $(BOARDS)
 check-input:
 	@for b in $(INPUT_BOARDS); do $(MAKE) BOARD=$$b pty-cmd term-cmd >/dev/null || exit 1; done
-	@sh tools/counted.sh input sh tests/input_test.sh $(INPUT_BOARDS)
+	@sh tools/counted.sh input sh tests/scripts/input_test.sh $(INPUT_BOARDS)
 
 # The demo on the uno under simavr: a minute of the power-on demo firmware,
 # its view lines against antjam console's, its LED (PB5) against the jam
-# rule on the host's n(t) (tests/demo_test.sh).
+# rule on the host's n(t) (tests/scripts/demo_test.sh).
 check-demo: $(BUILD)/antjam
 	@$(MAKE) BOARD=uno all build/tools/simavr_run >/dev/null
-	@sh tools/counted.sh demo sh tests/demo_test.sh $(BUILD)/antjam build/tools/simavr_run \
+	@sh tools/counted.sh demo sh tests/scripts/demo_test.sh $(BUILD)/antjam build/tools/simavr_run \
 	  build/uno/antjam-demo.elf build/uno/antjam.elf
 
 rngtest: $(BUILD)/antjam
-	sh tests/rngtest.sh $(BUILD)/antjam
+	sh tests/scripts/rngtest.sh $(BUILD)/antjam
 
 # A minute of dieharder (six tests) for `make check`; `make rngtest` runs all.
 check-rng: $(BUILD)/antjam
-	@RNGTEST_QUICK=1 sh tools/counted.sh rngtest sh tests/rngtest.sh $(BUILD)/antjam
+	@RNGTEST_QUICK=1 sh tools/counted.sh rngtest sh tests/scripts/rngtest.sh $(BUILD)/antjam

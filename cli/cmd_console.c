@@ -1,4 +1,4 @@
-/* cmd_console.c - antjam console: the board's serial console (core/console.h)
+/* cmd_console.c - antjam console: the board's serial console (core/console/console.h)
  * on the host, on stdin/stdout with LF line ends, or on a new pseudo-terminal
  * with CRLF line ends, exactly as a board speaks on its serial line. */
 #define _XOPEN_SOURCE 600
@@ -13,9 +13,9 @@
 #include <unistd.h>
 #include "cli.h"
 #include "cmds.h"
-#include "console.h"
+#include "console/console.h"
 #include "port.h"
-#include "tty.h"
+#include "monitor/tty.h"
 
 /* Console polls between two looks at the input while a run streams: a board
  * looks after every poll; the host need not pay a system call for each. */

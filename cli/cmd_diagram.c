@@ -3,10 +3,10 @@
 #include <errno.h>
 #include <stdio.h>
 #include <string.h>
-#include "aj_err.h"
+#include "base/aj_err.h"
 #include "cli.h"
 #include "cmds.h"
-#include "lattice.h"
+#include "sca/lattice.h"
 #include "scaopt.h"
 
 static const cli_flag_t out_flags[] = {
@@ -29,8 +29,8 @@ static const cli_cmd_t diagram_cmd = {
 
 int cmd_diagram(int argc, char **argv)
 {
-    static eng_t e;
-    const sca_t *s = eng_sca(&e);
+    static engine_t e;
+    const sca_t *s = engine_sca(&e);
     static char row[2u * ANTJAM_MAX_L + 1u];
     cli_args_t a;
     scaopt_t o;
@@ -71,16 +71,16 @@ int cmd_diagram(int argc, char **argv)
     fmt_str(&out, " every=");
     fmt_u64(&out, every);
     fmt_str(&out, " engine=");
-    fmt_str(&out, eng_name(o.engine));
+    fmt_str(&out, engine_name(o.engine));
     fmt_str(&out, "\n# one row per sample, one column state per x: "
                   "0 empty, 1 right-only, 2 left-only, 3 both\n");
     scaopt_start(&e, &o);
     for (k = 1; k <= o.mcs; k++) {
-        eng_mcs(&e);
+        engine_mcs(&e);
         if (k % every)
             continue;
         for (x = 0; x < (int)o.p.L; x++) {
-            row[2 * x] = (char)('0' + lat_column(&s->lat, x));
+            row[2 * x] = (char)('0' + lattice_column(&s->lat, x));
             row[2 * x + 1] = ' ';
         }
         row[2 * o.p.L - 1u] = '\n';

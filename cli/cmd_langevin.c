@@ -1,11 +1,11 @@
 /* cmd_langevin.c - antjam langevin: the Langevin equation of the PBC size,
  * stats lines every K steps and a summary, as text (the lines a board prints,
- * from core/langevin.h) or as JSON lines. */
-#include "aj_err.h"
+ * from core/reduced/langevin.h) or as JSON lines. */
+#include "base/aj_err.h"
 #include "cli.h"
-#include "observables.h"
+#include "text/observables.h"
 #include "cmds.h"
-#include "langevin.h"
+#include "reduced/langevin.h"
 #include "port.h"
 #include "record.h"
 #include "redopt.h"
@@ -32,43 +32,43 @@ static const cli_cmd_t langevin_cmd = {
     "the inputs, n_bar and J to 9 decimals. The same flags and seed give the same\n"
     "bytes on every build and board (integer arithmetic only).\n"};
 
-static void json_line(const aj_out_t *o, const lgv_t *s, fx_t n)
+static void json_line(const aj_out_t *o, const langevin_t *s, fx_t n)
 {
-    rec_key(o, "{", "t");
+    record_key(o, "{", "t");
     fmt_u64(o, s->t);
-    rec_key(o, ",", "n");
-    fx_fmt(o, n, obs_decimals(&obs_lgv[OBS_LGV_N], false));
-    rec_key(o, ",", "J");
-    fx_fmt(o, reduced_flux(&s->m, n), obs_decimals(&obs_lgv[OBS_LGV_J], false));
+    record_key(o, ",", "n");
+    fx_fmt(o, n, observables_decimals(&observables_langevin[OBSERVABLES_LANGEVIN_N], false));
+    record_key(o, ",", "J");
+    fx_fmt(o, reduced_flux(&s->m, n), observables_decimals(&observables_langevin[OBSERVABLES_LANGEVIN_J], false));
     fmt_str(o, "}\n");
 }
 
-static void json_end(const aj_out_t *o, const redopt_t *r, const lgv_t *s, uint64_t dt_e9,
+static void json_end(const aj_out_t *o, const redopt_t *r, const langevin_t *s, uint64_t dt_e9,
                      uint64_t seed)
 {
     fmt_char(o, '{');
     redopt_json_inputs(o, r, true);
-    rec_key(o, ",", "dt");
-    rec_e9(o, dt_e9);
-    rec_key(o, ",", "steps");
+    record_key(o, ",", "dt");
+    record_e9(o, dt_e9);
+    record_key(o, ",", "steps");
     fmt_u64(o, s->t);
-    rec_key(o, ",", "seed");
+    record_key(o, ",", "seed");
     fmt_u64(o, seed);
-    rec_key(o, ",", "n_bar");
-    fx_fmt_trim(o, lgv_n_bar(s), 9);
-    rec_key(o, ",", "J");
-    fx_fmt_trim(o, lgv_J(s), 9);
+    record_key(o, ",", "n_bar");
+    fx_fmt_trim(o, langevin_n_bar(s), 9);
+    record_key(o, ",", "J");
+    fx_fmt_trim(o, langevin_J(s), 9);
     fmt_str(o, "}\n");
 }
 
 int cmd_langevin(int argc, char **argv)
 {
-    static lgv_t s;
+    static langevin_t s;
     cli_args_t a;
     redopt_t r;
     reduced_model_t m;
-    lgv_params_t p;
-    lgv_report_t rep;
+    langevin_params_t p;
+    langevin_report_t rep;
     uint64_t dt_e9, steps, every, done = 0;
     aj_out_t out = {port_put, NULL};
     bool json;
@@ -77,32 +77,32 @@ int cmd_langevin(int argc, char **argv)
         return err == CLI_HELP ? CLI_OK : err;
     if ((err = redopt_one(&a, &r, &m)) || (err = redopt_run(&a, &dt_e9, &steps)))
         return err;
-    lgv_params_default(&p);
+    langevin_params_default(&p);
     p.model = r.p;
     p.gamma = r.gamma;
     p.dt = fx_from_e9(dt_e9);
     if ((err = cli_seed(&a, "seed", &p.seed)) ||
         (err = cli_every(&a, steps, &every)))
         return err;
-    if ((err = lgv_init(&s, &p)))
+    if ((err = langevin_init(&s, &p)))
         return cli_fail(&a, NULL, "%s", aj_strerror(err)); /* validated above: not reached */
 
     json = cli_given(&a, "json");
-    lgv_report_start(&rep, &s);
+    langevin_report_start(&rep, &s);
     while (done < steps) {
         uint64_t k = every && every < steps - done ? every : steps - done;
-        lgv_run(&s, k);
+        langevin_run(&s, k);
         done += k;
         if (every && k == every) {
             if (json)
-                json_line(&out, &s, lgv_report_interval(&rep, &s));
+                json_line(&out, &s, langevin_report_interval(&rep, &s));
             else
-                lgv_report_line(&rep, &s, &out);
+                langevin_report_line(&rep, &s, &out);
         }
     }
     if (json)
         json_end(&out, &r, &s, dt_e9, p.seed);
     else
-        lgv_report_summary(&s, &out);
+        langevin_report_summary(&s, &out);
     return CLI_OK;
 }

@@ -2,16 +2,16 @@
  * its size n_bar (paper Fig. 6), from the pbc initial condition, with a power
  * law T_leaving = A n^b fitted for each f next to the paper's. */
 #include <stdio.h>
-#include "aj_config.h"
-#include "aj_err.h"
+#include "base/aj_config.h"
+#include "base/aj_err.h"
 #include "cli.h"
 #include "cmds.h"
-#include "errbar.h"
+#include "sweep/errbar.h"
 #include "fit.h"
-#include "jobs.h"
+#include "sweep/jobs.h"
 #include "port.h"
 #include "record.h"
-#include "report.h"
+#include "text/report.h"
 #include "scaopt.h"
 
 #define LV_MAX_N 256u
@@ -30,7 +30,7 @@ static const cli_flag_t flags[] = {
     SCAOPT_FLAG_BURN,
     {"seed", "n", "1", "seed from which each point's seed is derived"},
     JOBS_FLAG,
-    EB_FLAGS,
+    ERRBAR_FLAGS,
     CLI_FLAGS_END};
 
 static const cli_cmd_t leaving_cmd = {
@@ -56,7 +56,7 @@ static const cli_cmd_t leaving_cmd = {
 
 typedef struct {
     scaopt_t o; /* Q, q, mcs, burn, seed, engine, init pbc; N, L, f per point */
-    eb_plan_t eb; /* --replicas, --batches */
+    errbar_plan_t eb; /* --replicas, --batches */
     uint16_t N[LV_MAX_N];
     prob_t f[LV_MAX_F];
     unsigned nn, nf;
@@ -64,24 +64,24 @@ typedef struct {
     double T_err[LV_MAX_N * LV_MAX_F]; /* 0: none */
 } leaving_t;
 
-static const int eb_which[] = {EB_N, EB_T, EB_OBS};
+static const int errbar_which[] = {ERRBAR_N, ERRBAR_T, ERRBAR_OBS};
 
 static void run_point(void *ctx, unsigned i, const aj_out_t *out)
 {
-    static eng_t e;
+    static engine_t e;
     const leaving_t *w = ctx;
     uint16_t N = w->N[i % w->nn];
     scaopt_t pt = w->o;
     sca_counts_t c;
-    eb_acc_t acc;
+    errbar_acc_t acc;
     aj_ratio_t r;
     scaopt_point_params(&w->o, w->f[i / w->nn], (uint16_t)((N + 20u) / 2u), N, &pt.p);
-    eb_run_point(&e, &pt, &w->eb, &c, &acc);
+    errbar_run_point(&e, &pt, &w->eb, &c, &acc);
     fmt_u64(out, N);
     fmt_char(out, ',');
-    rec_prob(out, pt.p.f);
+    record_prob(out, pt.p.f);
     fmt_char(out, ',');
-    fmt_str(out, eng_name(w->o.engine));
+    fmt_str(out, engine_name(w->o.engine));
     fmt_char(out, ',');
     sca_n_bar(&c, &r);
     fmt_ratio_trim(out, r.num, r.den, 9);
@@ -91,8 +91,8 @@ static void run_point(void *ctx, unsigned i, const aj_out_t *out)
         fmt_ratio_trim(out, r.num, r.den, 9);
     fmt_char(out, ',');
     fmt_u64(out, c.leaving_events);
-    if (eb_on(&w->eb))
-        eb_columns(out, &w->eb, &acc, eb_which);
+    if (errbar_on(&w->eb))
+        errbar_columns(out, &w->eb, &acc, errbar_which);
     fmt_char(out, '\n');
 }
 
@@ -106,7 +106,7 @@ static void keep(void *ctx, unsigned i, const char *line)
     w->T[i] = w->n_bar[i] = w->T_err[i] = 0;
     if (sscanf(line, "%lf,%lf,%*[a-z-],%lf,%lf", &N, &f, &w->n_bar[i], &w->T[i]) < 4)
         w->T[i] = 0;
-    else if (eb_on(&w->eb) &&
+    else if (errbar_on(&w->eb) &&
              sscanf(line, "%*[^,],%*[^,],%*[^,],%*[^,],%*[^,],%lu,%lu,%lu,%lf,%lf", &ev, &rep,
                     &bat, &nerr, &w->T_err[i]) < 5)
         w->T_err[i] = 0;
@@ -137,18 +137,18 @@ static void fit_lines(const leaving_t *w)
         }
         fflush(stdout);
         fmt_str(&out, "# fit f=");
-        rec_prob(&out, w->f[jf]);
+        record_prob(&out, w->f[jf]);
         fflush(stdout);
-        if (eb_on(&w->eb) && fit_power_weighted(x, y, sy, m, &fw) == 0)
+        if (errbar_on(&w->eb) && fit_power_weighted(x, y, sy, m, &fw) == 0)
             printf(": b=%.4f +- %.4f A=%.6g +- %.2g chi2/dof=%.3g (%u points with n_bar > 10,"
                    " weighted by T_leaving_err; errors x sqrt(chi2/dof) when above 1)",
                    fw.b, fw.se_b_scaled, fw.A, fw.se_A_scaled, fw.chi2_dof, fw.n);
-        else if (!eb_on(&w->eb) && fit_power(x, y, m, &ft) == 0)
+        else if (!errbar_on(&w->eb) && fit_power(x, y, m, &ft) == 0)
             printf(": b=%.4f +- %.4f A=%.6g (%u points with n_bar > 10)", ft.b, ft.se_b, ft.A,
                    ft.n);
         else
             printf(": no fit, %u points with n_bar > 10 and a leaving event%s", m,
-                   eb_on(&w->eb) ? " and an error" : "");
+                   errbar_on(&w->eb) ? " and an error" : "");
         printf("; paper: b=" LV_PAPER_B " A=%.6g\n", A_paper);
         fflush(stdout);
     }
@@ -201,10 +201,10 @@ int cmd_leaving(int argc, char **argv)
     w.o.p.L = (uint16_t)((w.N[0] + 20u) / 2u);
     if ((err = sca_validate(&w.o.p)) != AJ_OK)
         return cli_fail(&a, NULL, "%s", aj_strerror(err));
-    if ((err = eb_parse(&a, w.o.mcs, &w.eb)))
+    if ((err = errbar_parse(&a, w.o.mcs, &w.eb)))
         return err;
     printf("N,f,engine,n_bar,T_leaving,leaving_events%s\n",
-           eb_on(&w.eb) ? ",replicas,batches,n_bar_err,T_leaving_err" : "");
+           errbar_on(&w.eb) ? ",replicas,batches,n_bar_err,T_leaving_err" : "");
     fflush(stdout);
     status = jobs_run_lines(w.nn * w.nf, jobs, run_point, &w, keep);
     if (status == 0)

@@ -4,7 +4,7 @@
 #include <string.h>
 #include "cli.h"
 #include "cmds.h"
-#include "shard.h"
+#include "sweep/shard.h"
 
 static const char usage_text[] =
     "usage: antjam merge SHARD...\n\n"

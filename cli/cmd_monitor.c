@@ -15,10 +15,10 @@
 #include <unistd.h>
 #include "cli.h"
 #include "cmds.h"
-#include "console.h"
-#include "monitor.h"
-#include "statline.h"
-#include "tty.h"
+#include "console/console.h"
+#include "monitor/monitor.h"
+#include "monitor/statline.h"
+#include "monitor/tty.h"
 
 static const cli_flag_t monitor_flags[] = {
     {"baud", "rate", "115200", "line speed of a tty DEVICE (raw, 8N1)"},
@@ -75,7 +75,7 @@ static int64_t now_ms(void)
 /* --send is the one repeatable flag, and DEVICE the one word that is not a
  * flag: take them out here, so cli_parse sees a command line it knows. */
 static int take_words(cli_args_t *a, int argc, char **argv, char **rest, int *nrest,
-                      mon_t *m)
+                      monitor_t *m)
 {
     int i, k = 0;
     for (i = 0; i < argc; i++) {
@@ -87,8 +87,8 @@ static int take_words(cli_args_t *a, int argc, char **argv, char **rest, int *nr
             cmd = w + 7;
         if (cmd) {
             const char *c;
-            if (m->nsend == MON_MAX_SEND)
-                return cli_fail(a, "send", "at most %d commands", MON_MAX_SEND);
+            if (m->nsend == MONITOR_MAX_SEND)
+                return cli_fail(a, "send", "at most %d commands", MONITOR_MAX_SEND);
             if (!*cmd)
                 return cli_fail(a, "send", "an empty command");
             if (strlen(cmd) > CONSOLE_LINE_MAX)
@@ -143,11 +143,11 @@ static int positive(const char *s)
 }
 
 /* cmd and CR LF to the board ("" for an empty line); 0, or -1 when it is gone. */
-static int send_cmd(mon_t *m, const char *cmd)
+static int send_cmd(monitor_t *m, const char *cmd)
 {
-    char out[SL_MAX_LINE + 3];
+    char out[STATLINE_MAX_LINE + 3];
     size_t len = (size_t)snprintf(out, sizeof out, "%s\r\n", cmd), off = 0;
-    int64_t give_up = now_ms() + MON_REPLY_MS;
+    int64_t give_up = now_ms() + MONITOR_REPLY_MS;
     if (len >= sizeof out)
         len = sizeof out - 1;
     while (off < len) {
@@ -164,14 +164,14 @@ static int send_cmd(mon_t *m, const char *cmd)
     return 0;
 }
 
-static void closed(mon_t *m)
+static void closed(monitor_t *m)
 {
-    mon_live_close(m);
+    monitor_live_close(m);
     fprintf(stderr, "antjam monitor: %s: device closed before the end line\n", m->dev);
-    mon_finish(m, CLI_EXIT_FAIL);
+    monitor_finish(m, CLI_EXIT_FAIL);
 }
 
-static void run(mon_t *m, int64_t timeout_ms, const char *timeout_text)
+static void run(monitor_t *m, int64_t timeout_ms, const char *timeout_text)
 {
     int64_t deadline = timeout_ms ? now_ms() + timeout_ms : 0;
     char chunk[512];
@@ -180,16 +180,16 @@ static void run(mon_t *m, int64_t timeout_ms, const char *timeout_text)
         int64_t now, wait = -1;
         ssize_t r;
         if (interrupted) {
-            mon_live_close(m);
+            monitor_live_close(m);
             fprintf(stderr, "antjam monitor: interrupted\n");
-            mon_finish(m, CLI_EXIT_FAIL);
+            monitor_finish(m, CLI_EXIT_FAIL);
             break;
         }
         now = now_ms();
         if (!m->prompted && now >= m->prompt_deadline) {
-            mon_live_close(m);
+            monitor_live_close(m);
             fprintf(stderr, "antjam monitor: %s: no prompt within %d s; sending anyway\n",
-                    m->dev, MON_PROMPT_MS / 1000);
+                    m->dev, MONITOR_PROMPT_MS / 1000);
             m->prompted = 1;
         }
         if (!m->prompted && now >= m->nudge_at) {
@@ -197,7 +197,7 @@ static void run(mon_t *m, int64_t timeout_ms, const char *timeout_text)
                 closed(m);
                 break;
             }
-            m->nudge_at = now + MON_NUDGE_MS;
+            m->nudge_at = now + MONITOR_NUDGE_MS;
         }
         if (m->prompted && !m->awaiting && m->next < m->nsend) {
             if (send_cmd(m, m->send[m->next]) != 0) {
@@ -205,20 +205,20 @@ static void run(mon_t *m, int64_t timeout_ms, const char *timeout_text)
                 break;
             }
             m->awaiting = 1;
-            m->reply_deadline = now + MON_REPLY_MS;
+            m->reply_deadline = now + MONITOR_REPLY_MS;
         }
         if (m->awaiting && now >= m->reply_deadline) {
             fprintf(stderr, "antjam monitor: no reply to '%s' within %d s\n", m->send[m->next],
-                    MON_REPLY_MS / 1000);
+                    MONITOR_REPLY_MS / 1000);
             m->awaiting = 0;
             m->next++;
             continue;
         }
         if (deadline && now >= deadline) {
-            mon_live_close(m);
+            monitor_live_close(m);
             fprintf(stderr, "antjam monitor: %s: timeout: no end line within %s s\n", m->dev,
                     timeout_text);
-            mon_finish(m, CLI_EXIT_FAIL);
+            monitor_finish(m, CLI_EXIT_FAIL);
             break;
         }
         if (m->awaiting)
@@ -239,7 +239,7 @@ static void run(mon_t *m, int64_t timeout_ms, const char *timeout_text)
          * waiting behind it. Then EOF or EIO says it is gone. */
         r = read(m->fd, chunk, sizeof chunk);
         if (r > 0)
-            mon_feed(m, chunk, (size_t)r);
+            monitor_feed(m, chunk, (size_t)r);
         else if (r == 0 || (errno != EAGAIN && errno != EINTR))
             closed(m);
     }
@@ -247,7 +247,7 @@ static void run(mon_t *m, int64_t timeout_ms, const char *timeout_text)
 
 int cmd_monitor(int argc, char **argv)
 {
-    static mon_t m; /* two line buffers and the state: keep them off the stack */
+    static monitor_t m; /* two line buffers and the state: keep them off the stack */
     cli_args_t a;
     char *rest[64];
     int nrest = 0, err;
@@ -309,19 +309,19 @@ int cmd_monitor(int argc, char **argv)
         }
     }
     m.live = isatty(STDOUT_FILENO);
-    sl_init(&m.st);
+    statline_init(&m.st);
     m.st.proto = (unsigned)proto;
     /* Commands wait for the prompt; a monitor that only listens need not. */
     m.prompted = m.nsend == 0;
-    m.nudge_at = now_ms() + MON_NUDGE_FIRST_MS;
-    m.prompt_deadline = now_ms() + MON_PROMPT_MS;
+    m.nudge_at = now_ms() + MONITOR_NUDGE_FIRST_MS;
+    m.prompt_deadline = now_ms() + MONITOR_PROMPT_MS;
 
     tty_catch_signals(on_signal);
 
     if (m.live)
-        mon_live_draw(&m);
+        monitor_live_draw(&m);
     run(&m, (int64_t)timeout_ms, cli_text(&a, "timeout"));
-    mon_live_close(&m);
+    monitor_live_close(&m);
     fflush(stdout);
     fprintf(stderr, "antjam monitor: %lu lines accepted, %lu with a bad checksum, %lu other "
                     "lines\n", m.accepted, m.bad, m.other);

@@ -1,9 +1,9 @@
 /* cmd_reduced.c - the deterministic side of the reduced model: antjam map,
- * fixed-points, saddle-node and stationary (core/reduced.h). */
-#include "aj_err.h"
+ * fixed-points, saddle-node and stationary (core/reduced/reduced.h). */
+#include "base/aj_err.h"
 #include "cli.h"
 #include "cmds.h"
-#include "parse.h"
+#include "text/parse.h"
 #include "port.h"
 #include "record.h"
 #include "redopt.h"
@@ -58,9 +58,9 @@ int cmd_map(int argc, char **argv)
     n = fx_from_e9(n0_e9);
     for (t = 0;; t++) {
         if (json) {
-            rec_key(&out, "{", "t");
+            record_key(&out, "{", "t");
             fmt_u64(&out, t);
-            rec_key(&out, ",", "n");
+            record_key(&out, ",", "n");
             fx_fmt_trim(&out, n, 9);
             fmt_str(&out, "}\n");
         } else {
@@ -134,16 +134,16 @@ int cmd_fixed_points(int argc, char **argv)
         reduced_fixed_points(&m, fp, &k);
         for (i = 0; i < k; i++) {
             if (json) {
-                rec_key(&out, "{", "N");
-                rec_e9(&out, N);
-                rec_key(&out, ",", "n");
+                record_key(&out, "{", "N");
+                record_e9(&out, N);
+                record_key(&out, ",", "n");
                 fx_fmt_trim(&out, fp[i].n, 9);
-                rec_key(&out, ",", "stability");
+                record_key(&out, ",", "stability");
                 fmt_char(&out, '"');
                 fmt_str(&out, stab_name(fp[i].stab));
                 fmt_str(&out, "\"}\n");
             } else {
-                rec_e9(&out, N);
+                record_e9(&out, N);
                 fmt_char(&out, ',');
                 fx_fmt_trim(&out, fp[i].n, 9);
                 fmt_char(&out, ',');
@@ -184,12 +184,12 @@ int cmd_saddle_node(int argc, char **argv)
     if (cli_given(&a, "json")) {
         fmt_char(&out, '{');
         redopt_json_inputs(&out, &o, false);
-        rec_key(&out, ",", "N_c");
+        record_key(&out, ",", "N_c");
         if (found)
             fx_fmt_trim(&out, Nc, 9);
         else
             fmt_str(&out, "null");
-        rec_key(&out, ",", "n_c");
+        record_key(&out, ",", "n_c");
         if (found)
             fx_fmt_trim(&out, nc, 9);
         else
@@ -238,13 +238,13 @@ int cmd_stationary(int argc, char **argv)
     if (cli_given(&a, "json")) {
         fmt_char(&out, '{');
         redopt_json_inputs(&out, &o, true);
-        rec_key(&out, ",", "n_bar");
+        record_key(&out, ",", "n_bar");
         fx_fmt_trim(&out, st.n_bar, 9);
-        rec_key(&out, ",", "J");
+        record_key(&out, ",", "J");
         fx_fmt_trim(&out, st.J, 9);
-        rec_key(&out, ",", "n_bar_err");
+        record_key(&out, ",", "n_bar_err");
         fmt_ratio_trim(&out, (uint64_t)st.err, (uint64_t)FX_ONE, 12);
-        rec_key(&out, ",", "points");
+        record_key(&out, ",", "points");
         fmt_u64(&out, st.points);
         fmt_str(&out, "}\n");
     } else {

@@ -5,11 +5,11 @@
 #include <signal.h>
 #include <stdio.h>
 #include <string.h>
-#include "aj_err.h"
+#include "base/aj_err.h"
 #include "cli.h"
 #include "cmds.h"
 #include "port.h"
-#include "rng.h"
+#include "base/rng.h"
 
 /* 64 KiB per write: big enough that the generator, not the pipe, is the limit. */
 #define RAW_WORDS 16384u

@@ -1,12 +1,12 @@
 /* cmd_sca.c - antjam sca: one SCA run, stats lines every K MCS and a summary,
  * as text (the lines a board prints) or as JSON lines. */
 #include <stdbool.h>
-#include "aj_err.h"
+#include "base/aj_err.h"
 #include "cli.h"
 #include "cmds.h"
 #include "port.h"
 #include "record.h"
-#include "report.h"
+#include "text/report.h"
 #include "scaopt.h"
 
 static const cli_flag_t out_flags[] = {
@@ -47,13 +47,13 @@ static void stats_line(sca_lines_t *l, const sca_t *s)
     }
     sca_counts_diff(&d, &s->c, &l->last);
     sca_counts_copy(&l->last, &s->c);
-    rec_json_line(&l->out, s->t, s->p.N, &d);
+    record_json_line(&l->out, s->t, s->p.N, &d);
 }
 
 int cmd_sca(int argc, char **argv)
 {
-    static eng_t e; /* tens of KB at ANTJAM_MAX_L = 4096: keep it off the stack */
-    const sca_t *s = eng_sca(&e);
+    static engine_t e; /* tens of KB at ANTJAM_MAX_L = 4096: keep it off the stack */
+    const sca_t *s = engine_sca(&e);
     cli_args_t a;
     scaopt_t o;
     sca_lines_t l;
@@ -72,12 +72,12 @@ int cmd_sca(int argc, char **argv)
     report_start(&l.rep, s);
     sca_counts_copy(&l.last, &s->c);
     for (k = 1; k <= o.mcs; k++) {
-        eng_mcs(&e);
+        engine_mcs(&e);
         if (every && k % every == 0)
             stats_line(&l, s);
     }
     if (l.json)
-        rec_json(&l.out, &s->p, o.engine, o.burn, &s->c);
+        record_json(&l.out, &s->p, o.engine, o.burn, &s->c);
     else
         report_summary(s, &l.out);
     return CLI_OK;

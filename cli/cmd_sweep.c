@@ -4,22 +4,22 @@
 #include <stdbool.h>
 #include <stdio.h>
 #include <string.h>
-#include "aj_config.h"
-#include "aj_err.h"
+#include "base/aj_config.h"
+#include "base/aj_err.h"
 #include "cli.h"
 #include "cmds.h"
-#include "errbar.h"
-#include "jobs.h"
-#include "multispin.h"
-#include "parse.h"
+#include "sweep/errbar.h"
+#include "sweep/jobs.h"
+#include "sca/multispin.h"
+#include "text/parse.h"
 #include "port.h"
 #include "record.h"
 #include "redopt.h"
 #include "scaopt.h"
-#include "shard.h"
-#include "sweep.h"
+#include "sweep/shard.h"
+#include "sweep/sweep.h"
 
-#define MS_SLOTS_TEXT CLI_STR(MS_SLOTS)
+#define MULTISPIN_SLOTS_TEXT CLI_STR(MULTISPIN_SLOTS)
 
 static const cli_flag_t point_flags[] = {
     {"rho", "a[:b:step]", NULL,
@@ -30,7 +30,7 @@ static const cli_flag_t point_flags[] = {
 
 static const cli_flag_t run_flags[] = {
     JOBS_FLAG,
-    EB_FLAGS,
+    ERRBAR_FLAGS,
     {"shard", "k/m", NULL,
      "run only part k of m (k = 0 .. m-1: items k, k+m, ...), tagged for antjam merge"},
     {"resume", "file", NULL,
@@ -56,7 +56,7 @@ static const cli_cmd_t sweep_cmd = {
     "prints that derived seed: `antjam sca --seed <seed>` with the row's other\n"
     "parameters (--engine included) reproduces the row exactly.\n"
     "--engine multispin runs the points (all at one L: --init pbc needs --L) in\n"
-    "words of up to " MS_SLOTS_TEXT " points, one point per bit slot, in grid order; it\n"
+    "words of up to " MULTISPIN_SLOTS_TEXT " points, one point per bit slot, in grid order; it\n"
     "measures J, v, S and n_bar, not leaving events: T_leaving and leaving_events\n"
     "are empty. The rows of one word share its seed, rng_derive(--seed, N, f +\n"
     "2^32) of its first point shifted right by one bit, printed in each of its\n"
@@ -319,7 +319,7 @@ int cmd_sweep(int argc, char **argv)
         return cli_fail(&a, "init", "pbc without --L gives each point its own L, and "
                                     "--engine multispin runs all points at one L: give --L");
     if ((err = cli_given(&a, "N") ? cli_list(&a, "N", n_item, &w) : rho_range(&a, &w)) ||
-        (err = jobs_count(&a, &jobs)) || (err = eb_parse(&a, w.o.mcs, &w.eb)))
+        (err = jobs_count(&a, &jobs)) || (err = errbar_parse(&a, w.o.mcs, &w.eb)))
         return err;
 
     pl.w = &w;

@@ -1,10 +1,10 @@
 /* main.c - the antjam host harness: antjam <command> [flags]. */
 #include <stdio.h>
 #include <string.h>
-#include "aj_config.h"
+#include "base/aj_config.h"
 #include "cli.h"
 #include "cmds.h"
-#include "fmt.h"
+#include "text/fmt.h"
 #include "port.h"
 
 static const struct {

@@ -1,8 +1,8 @@
 /* record.c - the columns of a run's record, printed as CSV or JSON. */
 #include <stdbool.h>
-#include "parse.h"
+#include "text/parse.h"
 #include "record.h"
-#include "report.h"
+#include "text/report.h"
 #include "scaopt.h"
 
 #define DECIMALS 9u
@@ -54,17 +54,17 @@ static void ratio(const aj_out_t *o, const aj_ratio_t *r, bool json)
         fmt_str(o, "null"); /* CSV leaves the field empty */
 }
 
-void rec_e9(const aj_out_t *o, uint64_t v)
+void record_e9(const aj_out_t *o, uint64_t v)
 {
     fmt_ratio_trim(o, v, PARSE_E9, DECIMALS);
 }
 
-void rec_prob(const aj_out_t *o, prob_t p)
+void record_prob(const aj_out_t *o, prob_t p)
 {
-    rec_e9(o, parse_prob_e9(p));
+    record_e9(o, parse_prob_e9(p));
 }
 
-void rec_key(const aj_out_t *o, const char *sep, const char *name)
+void record_key(const aj_out_t *o, const char *sep, const char *name)
 {
     fmt_str(o, sep);
     fmt_char(o, '"');
@@ -85,10 +85,10 @@ static void word(const aj_out_t *o, const char *w, bool json)
 /* What one record is of. */
 typedef struct {
     const sca_params_t *p;
-    eng_kind_t eng;
+    engine_kind_t eng;
     uint64_t burn;
     const sca_counts_t *c;
-    const char *eng_text; /* the engine column instead of eng_name(eng), or NULL */
+    const char *engine_text; /* the engine column instead of engine_name(eng), or NULL */
     bool no_leaving;      /* T_leaving and leaving_events were not measured: empty */
 } run_t;
 
@@ -101,14 +101,14 @@ static void value(const aj_out_t *o, col_t col, const run_t *run, bool json)
     case COL_L: fmt_u64(o, p->L); break;
     case COL_N: fmt_u64(o, p->N); break;
     case COL_RHO: fmt_ratio_trim(o, p->N, 2u * (uint64_t)p->L, DECIMALS); break;
-    case COL_F: rec_prob(o, p->f); break;
-    case COL_Q: rec_prob(o, p->Q); break;
-    case COL_QL: rec_prob(o, p->q); break;
+    case COL_F: record_prob(o, p->f); break;
+    case COL_Q: record_prob(o, p->Q); break;
+    case COL_QL: record_prob(o, p->q); break;
     case COL_MCS: fmt_u64(o, c->mcs); break;
     case COL_BURN: fmt_u64(o, run->burn); break;
     case COL_SEED: fmt_u64(o, p->seed); break;
     case COL_INIT: word(o, scaopt_init_name(p->init), json); break;
-    case COL_ENGINE: word(o, run->eng_text ? run->eng_text : eng_name(run->eng), json); break;
+    case COL_ENGINE: word(o, run->engine_text ? run->engine_text : engine_name(run->eng), json); break;
     case COL_J: sca_J(c, &r); ratio(o, &r, json); break;
     case COL_V: sca_v(c, p->N, &r); ratio(o, &r, json); break;
     case COL_S: sca_S(c, &r); ratio(o, &r, json); break;
@@ -135,7 +135,7 @@ static void value(const aj_out_t *o, col_t col, const run_t *run, bool json)
     }
 }
 
-void rec_csv_names(const aj_out_t *o)
+void record_csv_names(const aj_out_t *o)
 {
     unsigned i;
     const char *sep = "";
@@ -147,9 +147,9 @@ void rec_csv_names(const aj_out_t *o)
         }
 }
 
-void rec_csv_header(const aj_out_t *o)
+void record_csv_header(const aj_out_t *o)
 {
-    rec_csv_names(o);
+    record_csv_names(o);
     fmt_char(o, '\n');
 }
 
@@ -165,57 +165,57 @@ static void csv_values(const aj_out_t *o, const run_t *r)
         }
 }
 
-void rec_csv_values(const aj_out_t *o, const sca_params_t *p, eng_kind_t eng, bool ms,
+void record_csv_values(const aj_out_t *o, const sca_params_t *p, engine_kind_t eng, bool ms,
                     uint64_t burn, const sca_counts_t *c)
 {
     run_t run = {p, eng, burn, c, ms ? "multispin" : NULL, ms};
     csv_values(o, &run);
 }
 
-void rec_csv_row_ms(const aj_out_t *o, const sca_params_t *p, uint64_t burn,
+void record_csv_row_ms(const aj_out_t *o, const sca_params_t *p, uint64_t burn,
                     const sca_counts_t *c)
 {
-    rec_csv_values(o, p, ENG_SEQUENTIAL, true, burn, c);
+    record_csv_values(o, p, ENGINE_SEQUENTIAL, true, burn, c);
     fmt_char(o, '\n');
 }
 
-void rec_csv_row(const aj_out_t *o, const sca_params_t *p, eng_kind_t eng, uint64_t burn,
+void record_csv_row(const aj_out_t *o, const sca_params_t *p, engine_kind_t eng, uint64_t burn,
                  const sca_counts_t *c)
 {
-    rec_csv_values(o, p, eng, false, burn, c);
+    record_csv_values(o, p, eng, false, burn, c);
     fmt_char(o, '\n');
 }
 
-void rec_json(const aj_out_t *o, const sca_params_t *p, eng_kind_t eng, uint64_t burn,
+void record_json(const aj_out_t *o, const sca_params_t *p, engine_kind_t eng, uint64_t burn,
               const sca_counts_t *c)
 {
     run_t run = {p, eng, burn, c, NULL, false};
     unsigned i;
     fmt_char(o, '{');
     for (i = 0; i < NCOLS; i++) {
-        rec_key(o, i ? "," : "", cols[i].name);
+        record_key(o, i ? "," : "", cols[i].name);
         value(o, cols[i].col, &run, true);
     }
     fmt_str(o, "}\n");
 }
 
-void rec_json_line(const aj_out_t *o, uint64_t t, unsigned N, const sca_counts_t *d)
+void record_json_line(const aj_out_t *o, uint64_t t, unsigned N, const sca_counts_t *d)
 {
     aj_ratio_t r;
-    rec_key(o, "{", "t");
+    record_key(o, "{", "t");
     fmt_u64(o, t);
     /* The decimals of report_line: 4 for J and v, 2 for S, 1 for n. */
     sca_J(d, &r);
-    rec_key(o, ",", "J");
+    record_key(o, ",", "J");
     fmt_ratio(o, r.num, r.den, 4);
     sca_v(d, N, &r);
-    rec_key(o, ",", "v");
+    record_key(o, ",", "v");
     fmt_ratio(o, r.num, r.den, 4);
     sca_S(d, &r);
-    rec_key(o, ",", "S");
+    record_key(o, ",", "S");
     fmt_ratio(o, r.num, r.den, 2);
     sca_n_bar(d, &r);
-    rec_key(o, ",", "n");
+    record_key(o, ",", "n");
     fmt_ratio(o, r.num, r.den, 1);
     fmt_str(o, "}\n");
 }

@@ -11,49 +11,49 @@
 
 #include <stdbool.h>
 #include <stdint.h>
-#include "engine.h"
-#include "fmt.h"
-#include "rng.h"
-#include "sca.h"
+#include "sca/engine.h"
+#include "text/fmt.h"
+#include "base/rng.h"
+#include "sca/sca.h"
 
 /* "\"name\":" after sep, a JSON object's key (sep "{" for the first, "," after). */
-void rec_key(const aj_out_t *o, const char *sep, const char *name);
+void record_key(const aj_out_t *o, const char *sep, const char *name);
 
 /* A probability or a 1e-9 decimal (parse.h, PARSE_E9) as it was given, 9
  * decimals with trailing zeros trimmed: 0.95, not 0.949999999. */
-void rec_prob(const aj_out_t *o, prob_t p);
-void rec_e9(const aj_out_t *o, uint64_t v);
+void record_prob(const aj_out_t *o, prob_t p);
+void record_e9(const aj_out_t *o, uint64_t v);
 
 /* The CSV header line: L,N,rho,f,Q,q,mcs,burn,seed,init,engine,J,v,S,n_bar,
  * T_leaving,flux_events,moves,leaving_events */
-void rec_csv_header(const aj_out_t *o);
+void record_csv_header(const aj_out_t *o);
 
 /* The header's names without the newline, for a caller that appends more. */
-void rec_csv_names(const aj_out_t *o);
+void record_csv_names(const aj_out_t *o);
 
-/* One row's values without the newline (rec_csv_row's with ms false,
- * rec_csv_row_ms's with ms true, eng then unused), for a caller that appends
+/* One row's values without the newline (record_csv_row's with ms false,
+ * record_csv_row_ms's with ms true, eng then unused), for a caller that appends
  * more columns. */
-void rec_csv_values(const aj_out_t *o, const sca_params_t *p, eng_kind_t eng, bool ms,
+void record_csv_values(const aj_out_t *o, const sca_params_t *p, engine_kind_t eng, bool ms,
                     uint64_t burn, const sca_counts_t *c);
 
 /* One CSV row of a run of engine eng (T_leaving empty when there was no
  * leaving event). */
-void rec_csv_row(const aj_out_t *o, const sca_params_t *p, eng_kind_t eng, uint64_t burn,
+void record_csv_row(const aj_out_t *o, const sca_params_t *p, engine_kind_t eng, uint64_t burn,
                  const sca_counts_t *c);
 
-/* One CSV row of a slot of the multispin engine (core/multispin.h): engine
+/* One CSV row of a slot of the multispin engine (core/sca/multispin.h): engine
  * "multispin", and T_leaving and leaving_events empty (not measured). */
-void rec_csv_row_ms(const aj_out_t *o, const sca_params_t *p, uint64_t burn,
+void record_csv_row_ms(const aj_out_t *o, const sca_params_t *p, uint64_t burn,
                     const sca_counts_t *c);
 
 /* One JSON object on one line: the CSV's columns plus cluster_sum, size_sum,
  * n_sum, s_sum and updates (T_leaving null when undefined). */
-void rec_json(const aj_out_t *o, const sca_params_t *p, eng_kind_t eng, uint64_t burn,
+void record_json(const aj_out_t *o, const sca_params_t *p, engine_kind_t eng, uint64_t burn,
               const sca_counts_t *c);
 
 /* A stats line as JSON, {"t":..,"J":..,"v":..,"S":..,"n":..}, with the
  * decimals of report_line, over the interval counts d. */
-void rec_json_line(const aj_out_t *o, uint64_t t, unsigned N, const sca_counts_t *d);
+void record_json_line(const aj_out_t *o, uint64_t t, unsigned N, const sca_counts_t *d);
 
 #endif

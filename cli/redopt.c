@@ -1,7 +1,7 @@
 /* redopt.c - the reduced model's common flags, parsed and validated. */
 #include <stdio.h>
-#include "aj_err.h"
-#include "parse.h"
+#include "base/aj_err.h"
+#include "text/parse.h"
 #include "record.h"
 #include "redopt.h"
 #include "scaopt.h"
@@ -120,20 +120,20 @@ int redopt_one(const cli_args_t *a, redopt_t *o, reduced_model_t *m)
 
 void redopt_json_inputs(const aj_out_t *o, const redopt_t *r, bool with_N)
 {
-    rec_key(o, "", "L");
+    record_key(o, "", "L");
     fmt_u64(o, r->p.L);
     if (with_N) {
-        rec_key(o, ",", "N");
-        rec_e9(o, r->N_e9);
+        record_key(o, ",", "N");
+        record_e9(o, r->N_e9);
     }
-    rec_key(o, ",", "f");
-    rec_prob(o, r->p.f);
-    rec_key(o, ",", "Q");
-    rec_prob(o, r->p.Q);
-    rec_key(o, ",", "q");
-    rec_prob(o, r->p.q);
+    record_key(o, ",", "f");
+    record_prob(o, r->p.f);
+    record_key(o, ",", "Q");
+    record_prob(o, r->p.Q);
+    record_key(o, ",", "q");
+    record_prob(o, r->p.q);
     if (r->gamma_e9) {
-        rec_key(o, ",", "Gamma");
-        rec_e9(o, r->gamma_e9);
+        record_key(o, ",", "Gamma");
+        record_e9(o, r->gamma_e9);
     }
 }

@@ -9,10 +9,10 @@
 #include <stdbool.h>
 #include <stdint.h>
 #include "cli.h"
-#include "fixmath.h"
-#include "fmt.h"
-#include "langevin.h"
-#include "reduced.h"
+#include "reduced/fx.h"
+#include "text/fmt.h"
+#include "reduced/langevin.h"
+#include "reduced/reduced.h"
 
 /* The longest Langevin run: the 128-bit sum holds any, but 1e12 steps is 10^4
  * times the paper's 10^8. */

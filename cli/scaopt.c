@@ -1,12 +1,12 @@
 /* scaopt.c - the SCA's common flags, and L and N from --L, --N, --rho, --init. */
 #include <stdio.h>
 #include <string.h>
-#include "aj_config.h"
-#include "aj_err.h"
-#include "multispin.h"
-#include "parse.h"
+#include "base/aj_config.h"
+#include "base/aj_err.h"
+#include "sca/multispin.h"
+#include "text/parse.h"
 #include "port.h"
-#include "reduced.h"
+#include "reduced/reduced.h"
 #include "scaopt.h"
 
 /* scaopt_N hands the reduced model's L to sca_N_of_rho too. */
@@ -17,7 +17,7 @@ typedef char scaopt_red_L_fits[REDUCED_L_MAX <= 32767u ? 1 : -1];
     {"engine", "name", "sequential",                                                     \
      "sequential (the paper's random-sequential update) or rejection-free (the same "   \
      "chain, skipping the updates that change nothing; its own random stream); sweep "  \
-     "also multispin (up to " CLI_STR(MS_SLOTS) " points in the bit slots of one word)"}
+     "also multispin (up to " CLI_STR(MULTISPIN_SLOTS) " points in the bit slots of one word)"}
 
 const cli_flag_t scaopt_flags[] = {
     {"L", "n", NULL,
@@ -34,21 +34,21 @@ const cli_flag_t scaopt_flags[] = {
 
 const cli_flag_t scaopt_engine_flags[] = {SCAOPT_ENGINE_FLAG, CLI_FLAGS_END};
 
-int scaopt_engine(const cli_args_t *a, eng_kind_t *kind)
+int scaopt_engine(const cli_args_t *a, engine_kind_t *kind)
 {
     const char *name = cli_text(a, "engine");
     if (strcmp(name, SCAOPT_MULTISPIN) == 0) {
         if (strcmp(a->cmd->name, "leaving") == 0)
             return cli_fail(a, "engine", "multispin does not measure T_leaving, which leaving "
                                          "needs: use %s or %s",
-                            eng_name(ENG_SEQUENTIAL), eng_name(ENG_REJECTION_FREE));
+                            engine_name(ENGINE_SEQUENTIAL), engine_name(ENGINE_RFREE));
         return cli_fail(a, "engine", "multispin is a sweep engine (antjam sweep --engine "
                                      "multispin): use %s or %s here",
-                        eng_name(ENG_SEQUENTIAL), eng_name(ENG_REJECTION_FREE));
+                        engine_name(ENGINE_SEQUENTIAL), engine_name(ENGINE_RFREE));
     }
-    if (eng_from_name(name, strlen(name), kind) != AJ_OK)
+    if (engine_from_name(name, strlen(name), kind) != AJ_OK)
         return cli_fail(a, "engine", "the engine must be %s or %s (got '%s')",
-                        eng_name(ENG_SEQUENTIAL), eng_name(ENG_REJECTION_FREE), name);
+                        engine_name(ENGINE_SEQUENTIAL), engine_name(ENGINE_RFREE), name);
     return AJ_OK;
 }
 
@@ -68,7 +68,7 @@ int scaopt_parse_ms(const cli_args_t *a, scaopt_t *o, bool multispin_ok)
     int err;
     sca_params_default(&o->p);
     o->multispin = multispin_ok && strcmp(cli_text(a, "engine"), SCAOPT_MULTISPIN) == 0;
-    o->engine = ENG_SEQUENTIAL;
+    o->engine = ENGINE_SEQUENTIAL;
     o->L_given = cli_given(a, "L");
     o->L = 0;
     /* Parsed without a maximum here: the range of L is checked with N, where
@@ -181,17 +181,17 @@ int scaopt_point(const cli_args_t *a, scaopt_t *o, const scaopt_n_t *n)
     }
 }
 
-void scaopt_start(eng_t *e, const scaopt_t *o)
+void scaopt_start(engine_t *e, const scaopt_t *o)
 {
     uint64_t k;
-    if (eng_init(e, o->engine, &o->p) != AJ_OK) {
+    if (engine_init(e, o->engine, &o->p) != AJ_OK) {
         /* scaopt_point validated these parameters: this is a harness bug. */
-        fprintf(stderr, "antjam: internal error: eng_init refused validated parameters\n");
+        fprintf(stderr, "antjam: internal error: engine_init refused validated parameters\n");
         port_exit(CLI_EXIT_FAIL);
     }
     for (k = 0; k < o->burn; k++)
-        eng_mcs(e);
-    sca_reset_counts(eng_sca(e));
+        engine_mcs(e);
+    sca_reset_counts(engine_sca(e));
 }
 
 void scaopt_point_params(const scaopt_t *o, prob_t f, uint16_t L, uint16_t N, sca_params_t *p)

@@ -9,8 +9,8 @@
 #include <stdbool.h>
 #include <stdint.h>
 #include "cli.h"
-#include "engine.h"
-#include "sca.h"
+#include "sca/engine.h"
+#include "sca/sca.h"
 
 /* The density when neither --N nor --rho is given (paper Fig. 5). */
 #define SCAOPT_RHO_DEFAULT "0.075"
@@ -23,7 +23,7 @@
 
 typedef struct {
     sca_params_t p;  /* L and N are filled by scaopt_point */
-    eng_kind_t engine; /* --engine, ENG_SEQUENTIAL by default (and with multispin) */
+    engine_kind_t engine; /* --engine, ENGINE_SEQUENTIAL by default (and with multispin) */
     bool multispin;  /* --engine multispin (scaopt_parse_ms with multispin_ok only) */
     uint64_t mcs;    /* the measurement window, 1 .. SCAOPT_MCS_MAX */
     uint64_t burn;   /* burn-in MCS before the window */
@@ -54,8 +54,8 @@ extern const cli_flag_t scaopt_flags[];
 /* --engine alone, for a command with a table of its own (antjam leaving). */
 extern const cli_flag_t scaopt_engine_flags[];
 
-/* --engine's name of the multispin engine (core/multispin.h): not an
- * eng_kind_t, since it runs a word of points at once; antjam sweep alone runs it. */
+/* --engine's name of the multispin engine (core/sca/multispin.h): not an
+ * engine_kind_t, since it runs a word of points at once; antjam sweep alone runs it. */
 #define SCAOPT_MULTISPIN "multispin"
 
 /* Parse the flags of scaopt_flags into o (everything but L and N);
@@ -71,12 +71,12 @@ int scaopt_run_flags(const cli_args_t *a, scaopt_t *o);
 int scaopt_window(const cli_args_t *a, const scaopt_t *o);
 
 /* scaopt_parse, but with multispin_ok --engine multispin sets o->multispin
- * (o->engine is then ENG_SEQUENTIAL, unused). */
+ * (o->engine is then ENGINE_SEQUENTIAL, unused). */
 int scaopt_parse_ms(const cli_args_t *a, scaopt_t *o, bool multispin_ok);
 
 /* --engine into *kind: AJ_OK, or CLI_EXIT_USAGE with the message printed
  * (multispin too: a one-line refusal naming why, for sca, diagram, leaving). */
-int scaopt_engine(const cli_args_t *a, eng_kind_t *kind);
+int scaopt_engine(const cli_args_t *a, engine_kind_t *kind);
 
 /* N for one point at lane length L: n's value, or N = round(rho * 2L) from a
  * rho (sca_N_of_rho). L must be at most 32767, sca_N_of_rho's range: it is
@@ -104,9 +104,9 @@ extern const cli_flag_t scaopt_point_flags[];
  * rho 0.075 when neither is given), then scaopt_point. */
 int scaopt_single_point(const cli_args_t *a, scaopt_t *o);
 
-/* eng_init with o->engine, o->burn MCS of burn-in, then a fresh measurement
- * window. The state and counters are eng_sca(e). */
-void scaopt_start(eng_t *e, const scaopt_t *o);
+/* engine_init with o->engine, o->burn MCS of burn-in, then a fresh measurement
+ * window. The state and counters are engine_sca(e). */
+void scaopt_start(engine_t *e, const scaopt_t *o);
 
 /* One point of a grid: *p is o->p with the point's f, L and N and its seed
  * derived from o->p.seed (scaopt_point_seed). */

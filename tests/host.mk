@@ -3,13 +3,13 @@
 # after cli/cli.mk (the runner links CLI_LIB_OBJ, the host application's
 # modules, for their unit tests).
 
-BENCH_SRC := tests/bench/bench.c tests/bench/baseline.c tests/sample.c
+BENCH_SRC := tests/bench/bench.c tests/bench/baseline.c tests/host/lib/sample.c
 TEST_OBJ := $(call obj,$(TEST_SRC))
 
 .PHONY: test check-san check-freestanding freestanding-image cppcheck bench soak check-soak
 .PHONY: check-fuzz fuzz-statline fuzz-console fuzz-cli
 
-$(BUILD)/antjam-tests: $(CORE_OBJ) $(TEST_OBJ) $(PORT_OBJ) $(CLI_LIB_OBJ) $(call obj,tests/main_host.c)
+$(BUILD)/antjam-tests: $(CORE_OBJ) $(TEST_OBJ) $(PORT_OBJ) $(CLI_LIB_OBJ) $(call obj,tests/harness/main_host.c)
 	$(CC) $^ $(LDFLAGS_ALL) -lm -o $@
 
 $(BUILD)/antjam-bench: $(CORE_OBJ) $(call obj,$(BENCH_SRC)) $(PORT_OBJ)
@@ -25,7 +25,7 @@ bench: $(BUILD)/antjam-bench
 # at every MCS (tests/soak/soak.c): SOAK_UPDATES per engine; check-soak is a
 # short one for `make check`.
 SOAK_UPDATES ?= 1e9
-$(BUILD)/antjam-soak: $(CORE_OBJ) $(call obj,tests/soak/soak.c tests/invariant.c)
+$(BUILD)/antjam-soak: $(CORE_OBJ) $(call obj,tests/soak/soak.c tests/lib/invariant.c)
 	$(CC) $^ $(LDFLAGS_ALL) -lm -o $@
 
 soak: $(BUILD)/antjam-soak
@@ -46,7 +46,7 @@ check-freestanding:
 
 freestanding-image:
 	@mkdir -p build/freestanding
-	$(FS_CC) $(FS_FLAGS) $(CORE_SRC) tests/freestanding_image.c -lgcc -o build/freestanding/core.elf
+	$(FS_CC) $(FS_FLAGS) $(CORE_SRC) tests/harness/freestanding_image.c -lgcc -o build/freestanding/core.elf
 	@if arm-none-eabi-nm -u build/freestanding/core.elf | grep .; then \
 	  echo "core references undefined symbols (above)"; exit 1; fi
 	@if grep -rnE '#\s*include\s*<' core | grep -vE '<(stdint|stddef|stdbool)\.h>'; then \
@@ -55,7 +55,7 @@ freestanding-image:
 
 cppcheck:
 	@sh tools/counted.sh cppcheck cppcheck --quiet --error-exitcode=1 --enable=warning,portability --std=c99 \
-	  --inline-suppr -Icore -Iport -Itests core port boards/host cli tests
+	  --inline-suppr -Icore -Iport -Itests/harness -Itests/lib -Itests/host/lib -Icli core port boards/host cli tests
 
 # libFuzzer targets, each run FUZZ_TIME seconds from its corpus in
 # tests/fuzz/corpus/ (tools/fuzz.sh); check-fuzz runs them all.
@@ -65,10 +65,10 @@ FUZZ_FLAGS := -std=c99 -Wall -Wextra -Wpedantic -Werror -g -O1 \
 FUZZ_TIME ?= 30
 check-fuzz: fuzz-statline fuzz-console fuzz-cli
 
-# The monitor's line parser (cli/statline.c) with the checksum it uses (core/cksum.c,
-# which prints through core/fmt.c and its core/u64.c).
-build/fuzz/fuzz_statline: tests/fuzz/fuzz_statline.c cli/statline.c cli/statline.h core/cksum.c core/fmt.c \
-                          core/u64.c
+# The monitor's line parser (cli/monitor/statline.c) with the checksum it uses (core/text/cksum.c,
+# which prints through core/text/fmt.c and its core/base/u64.c).
+build/fuzz/fuzz_statline: tests/fuzz/fuzz_statline.c cli/monitor/statline.c cli/monitor/statline.h core/text/cksum.c \
+                          core/text/fmt.c core/base/u64.c
 	@mkdir -p $(dir $@)
 	@echo "  FUZZCC  $@"
 	@$(FUZZ_CC) $(FUZZ_FLAGS) -Icli -Icore $(filter %.c,$^) -o $@
@@ -77,7 +77,7 @@ fuzz-statline: build/fuzz/fuzz_statline
 	@sh tools/counted.sh fuzz-statline sh tools/fuzz.sh statline $< tests/fuzz/corpus/statline $(FUZZ_TIME)
 
 # The console's input: core/ as it is, with the host's capacity (ANTJAM_MAX_L).
-build/fuzz/fuzz_console: tests/fuzz/fuzz_console.c $(CORE_SRC) $(wildcard core/*.h)
+build/fuzz/fuzz_console: tests/fuzz/fuzz_console.c $(CORE_SRC) $(wildcard core/*/*.h)
 	@mkdir -p $(dir $@)
 	@echo "  FUZZCC  $@"
 	@$(FUZZ_CC) $(FUZZ_FLAGS) -Icore $(filter %.c,$^) -o $@
@@ -88,7 +88,7 @@ fuzz-console: build/fuzz/fuzz_console
 # The CLI's flag parsers: the option base (cli/cli.c) and the SCA's option
 # layer (cli/scaopt.c), on core/ and the host's port.
 FUZZ_CLI_SRC := tests/fuzz/fuzz_cli.c cli/cli.c cli/scaopt.c $(CORE_SRC) boards/host/port_host.c
-build/fuzz/fuzz_cli: $(FUZZ_CLI_SRC) $(wildcard core/*.h cli/*.h)
+build/fuzz/fuzz_cli: $(FUZZ_CLI_SRC) $(wildcard core/*/*.h cli/*.h cli/*/*.h)
 	@mkdir -p $(dir $@)
 	@echo "  FUZZCC  $@"
 	@$(FUZZ_CC) $(FUZZ_FLAGS) -Icli -Icore -Iport $(FUZZ_CLI_SRC) -o $@

@@ -72,12 +72,12 @@ calibrate() {
     timed "$AJ" sweep --rho "$CAL_RHO" --f "$F_LIST" --L "$L" --mcs "$CAL_MCS" --burn "$CAL_BURN" \
         --seed "$SEED" --engine "$SWEEP_ENGINE" --jobs "$JOBS"
     if [ "$SWEEP_ENGINE" = multispin ]; then
-        # Whole words of MS_SLOTS points (the host's word: antjam sweep --help
+        # Whole words of MULTISPIN_SLOTS points (the host's word: antjam sweep --help
         # says), each on one core.
-        MS_SLOTS=$("$AJ" sweep --help | sed -n 's/.*words of up to \([0-9][0-9]*\) points.*/\1/p')
+        MULTISPIN_SLOTS=$("$AJ" sweep --help | sed -n 's/.*words of up to \([0-9][0-9]*\) points.*/\1/p')
         nf=$(echo "$F_LIST" | awk -F, '{ print NF }')
-        w_full=$(((NR_FULL * nf + MS_SLOTS - 1) / MS_SLOTS))
-        w_cal=$(((NR_CAL * nf + MS_SLOTS - 1) / MS_SLOTS))
+        w_full=$(((NR_FULL * nf + MULTISPIN_SLOTS - 1) / MULTISPIN_SLOTS))
+        w_cal=$(((NR_CAL * nf + MULTISPIN_SLOTS - 1) / MULTISPIN_SLOTS))
         # A process runs its words one after another; with fewer words than
         # processes, the spare ones share each word's replicas.
         if [ "$w_full" -lt "$JOBS" ]; then
@@ -103,14 +103,14 @@ calibrate() {
     e_leaving=$(est "$cpu" "$LEAVING_MCS" "$CAL_MCS" "$JOBS")
     timed "$AJ" sweep --model langevin --rho "$CAL_RHO" --f "$F_LIST" --L "$L" --Gamma "$GAMMA" \
         --steps "$CAL_STEPS" --seed "$SEED" --jobs "$JOBS"
-    e_lgv=$(est "$cpu" $((NR_FULL * LGV_STEPS)) $((NR_CAL * CAL_STEPS)) "$JOBS")
+    e_langevin=$(est "$cpu" $((NR_FULL * LANGEVIN_STEPS)) $((NR_CAL * CAL_STEPS)) "$JOBS")
     timed "$AJ" sweep --model stationary --rho "$CAL_RHO" --f "$F_LIST" --L "$L" --Gamma "$GAMMA" \
         --jobs "$JOBS"
-    e_lgv=$((e_lgv + $(est "$cpu" "$NR_FULL" "$NR_CAL" "$JOBS")))
-    total=$((e_sweep + e_diag + e_leaving + e_lgv))
+    e_langevin=$((e_langevin + $(est "$cpu" "$NR_FULL" "$NR_CAL" "$JOBS")))
+    total=$((e_sweep + e_diag + e_leaving + e_langevin))
     echo "figures: $SCALE scale, expected wall time $(mmss "$total") on $JOBS idle cores:" \
         "Figs. 3-4 $(mmss "$e_sweep") ($SWEEP_ENGINE engine), Fig. 5 $(mmss "$e_diag")" \
-        "($DIAG_ENGINE), Fig. 6 $(mmss "$e_leaving") ($ENGINE), Figs. 8-8b $(mmss "$e_lgv");" \
+        "($DIAG_ENGINE), Fig. 6 $(mmss "$e_leaving") ($ENGINE), Figs. 8-8b $(mmss "$e_langevin");" \
         "from a calibration of $(est $(($(now_ms) - w0)) 1 1) s" >&2
 }
 
@@ -142,9 +142,9 @@ for f in $FP_F; do
     "$AJ" fixed-points --N "$FP_N" --L "$L" --f "$f" >"$R/fixed_points_f$f.csv"
 done
 
-step "Figs. 8, 8b: Langevin, $LGV_STEPS steps per point, and the stationary answer"
+step "Figs. 8, 8b: Langevin, $LANGEVIN_STEPS steps per point, and the stationary answer"
 "$AJ" sweep --model langevin --rho "$RHO" --f "$F_LIST" --L "$L" --Gamma "$GAMMA" \
-    --steps "$LGV_STEPS" --seed "$SEED" --jobs "$JOBS" >"$R/langevin.csv"
+    --steps "$LANGEVIN_STEPS" --seed "$SEED" --jobs "$JOBS" >"$R/langevin.csv"
 "$AJ" sweep --model stationary --rho "$RHO" --f "$F_LIST" --L "$L" --Gamma "$GAMMA" \
     --jobs "$JOBS" >"$R/stationary.csv"
 

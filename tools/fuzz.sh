@@ -7,7 +7,7 @@
 # build/fuzz/NAME.log. Prints "ok - ..." or "FAIL - ...", then the closing
 # "N passed, M failed" that tools/counted.sh counts.
 set -u
-. "$(dirname "$0")/../tests/lib.sh"
+. "$(dirname "$0")/../tests/scripts/lib.sh"
 name=$1
 bin=$2
 corpus=$3

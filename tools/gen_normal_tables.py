@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
-"""gen_normal_tables.py - write core/normal_tables.h, the layer edges of
-core/normal.c's ziggurat for the standard normal.
+"""gen_normal_tables.py - write core/reduced/normal_tables.h, the layer edges of
+core/reduced/normal.c's ziggurat for the standard normal.
 
-    python3 tools/gen_normal_tables.py > core/normal_tables.h
+    python3 tools/gen_normal_tables.py > core/reduced/normal_tables.h
 
 The ziggurat covers f(x) = exp(-x^2 / 2), x >= 0, with 128 layers of equal
 area V: layer 0 is the rectangle [0, r] x [0, f(r)] plus the tail beyond r

@@ -2,11 +2,11 @@
 # ident.sh BOARD KIND HOST_CMD EMU_CMD - the cross-target identity check: the
 # stats lines ("t=..." and "end ...") a board's console prints must carry a
 # correct "*hhhh" checksum (the CRC-16 of docs/protocol.md, recomputed here
-# apart from core/cksum.c) and, before it, equal the host's lines byte for byte
+# apart from core/text/cksum.c) and, before it, equal the host's lines byte for byte
 # (the board's CRLF line ends aside). KIND names the run (sca, lgv) in the
 # messages and in the files kept in build/BOARD/ident-KIND-*.
 set -u
-. "$(dirname "$0")/../tests/lib.sh"
+. "$(dirname "$0")/../tests/scripts/lib.sh"
 board=$1 kind=$2
 dir=build/$board
 pre=$dir/ident-$kind

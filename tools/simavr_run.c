@@ -29,7 +29,7 @@
  *
  * --boot-ms N plays an Uno's bootloader after the reset that opening its
  * port causes: for N ms the firmware does not start, and whatever comes in
- * meanwhile is read and thrown away (tests/monitor_pty_test.sh: antjam monitor
+ * meanwhile is read and thrown away (tests/scripts/monitor_pty_test.sh: antjam monitor
  * must wait for the prompt).
  *
  * --led reports each change of pin PB5 (the Uno's LED, D13) as a line
@@ -57,7 +57,7 @@
 #include <simavr/avr_uart.h>
 #include <simavr/sim_avr.h>
 #include <simavr/sim_elf.h>
-#include "tty.h"
+#include "monitor/tty.h"
 
 #define GPIOR0_DATA_ADDR 0x3E /* I/O 0x1E */
 #define LINE_BAUD 115200u

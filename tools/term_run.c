@@ -35,7 +35,7 @@
 #include <sys/wait.h>
 #include <termios.h>
 #include <unistd.h>
-#include "tty.h"
+#include "monitor/tty.h"
 
 #define CTRL_A 0x01
 #define INBUF 4096

@@ -6,12 +6,12 @@ QEMU_MACHINE := qemu-system-arm -M stm32vldiscovery
 # The tests: one image per suite, as on the uno: all of them together (and
 # their strings) no longer fit 64 KiB of flash.
 TEST_SPLIT := 1
-# The sequential engine alone (core/aj_config.h: ANTJAM_NO_RFREE): with the
-# rejection-free engine (core/rfree.h) the console's state is over 8 KB,
+# The sequential engine alone (core/base/aj_config.h: ANTJAM_NO_RFREE): with the
+# rejection-free engine (core/sca/rfree.h) the console's state is over 8 KB,
 # more than the 8 KiB of RAM the image is linked for (the emulated
 # STM32F100's) can hold with a stack.
 BOARD_CFLAGS += -DANTJAM_NO_RFREE
-BOARD_TEST_EXCLUDE := tests/test_rfree.c
+BOARD_TEST_EXCLUDE := tests/unit/test_rfree.c
 # USART1's interrupt (its vector: board_uart_irq), and a receive ring
 # (boards/common/rx_ring.h) of 256 bytes: more than a 64-byte paste, and more
 # than arrives at 115200 baud during one MCS at L = 500.

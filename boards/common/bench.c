@@ -12,10 +12,10 @@
  * count virtual time; the "calib" line times a loop of known length (2
  * instructions per turn) so the host can turn the timer's units into
  * instructions. BENCH_ONLY=1 or 2 (-D) runs one point alone, for a profile. */
-#include "aj_config.h"
+#include "base/aj_config.h"
 #include "port.h"
-#include "fmt.h"
-#include "sca.h"
+#include "text/fmt.h"
+#include "sca/sca.h"
 
 #ifndef BENCH_MCS
 #define BENCH_MCS 100

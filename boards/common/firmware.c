@@ -1,5 +1,5 @@
 /* firmware.c - what every board runs: the serial console of docs/protocol.md
- * (core/console.h). The banner and the prompt, then every byte received goes
+ * (core/console/console.h). The banner and the prompt, then every byte received goes
  * to the console, which runs the SCA or the Langevin model as it is told and
  * streams their stats lines. Between two polls (an MCS each while a run
  * streams) the loop takes every byte the port's receive ring holds, so a
@@ -23,8 +23,8 @@
  * NO_LANGEVIN; no board's now) cannot type that run: there the Langevin identity build runs the model
  * itself, its state where the idle console keeps a run's, and prints the
  * same checksummed lines. */
-#include "aj_config.h"
-#include "console.h"
+#include "base/aj_config.h"
+#include "console/console.h"
 #include "port.h"
 
 #ifndef FW_IDENT
@@ -36,7 +36,7 @@
 #if FW_IDENT == 2 && defined(ANTJAM_NO_LANGEVIN)
 #define FW_DIRECT 1
 #include <stddef.h>
-#include "langevin.h"
+#include "reduced/langevin.h"
 #else
 #define FW_DIRECT 0
 #endif
@@ -48,7 +48,7 @@ static union {
     console_t con;
     struct {
         unsigned char idle[offsetof(console_t, run)];
-        lgv_t g;
+        langevin_t g;
     } direct;
 } fw;
 #define con fw.con
@@ -100,22 +100,22 @@ static void type_script(void)
 #elif FW_DIRECT
 static void type_script(void)
 {
-    lgv_t *g = &fw.direct.g;
+    langevin_t *g = &fw.direct.g;
     const aj_out_t *down = con.down;
-    lgv_params_t p;
-    lgv_report_t r;
+    langevin_params_t p;
+    langevin_report_t r;
     cksum_t k;
     uint32_t n;
-    lgv_params_default(&p); /* L 500, N 75, f 0, Gamma 0.245, dt 1, seed 1 */
+    langevin_params_default(&p); /* L 500, N 75, f 0, Gamma 0.245, dt 1, seed 1 */
     cksum_init(&k, down);
     fmt_char(down, '\n'); /* off the prompt's line */
-    lgv_init(g, &p);
-    lgv_report_start(&r, g);
+    langevin_init(g, &p);
+    langevin_report_start(&r, g);
     for (n = 0; n < FW_MCS / FW_EVERY; n++) {
-        lgv_run(g, FW_EVERY);
-        lgv_report_line(&r, g, &k.out);
+        langevin_run(g, FW_EVERY);
+        langevin_report_line(&r, g, &k.out);
     }
-    lgv_report_summary(g, &k.out);
+    langevin_report_summary(g, &k.out);
 }
 #endif
 

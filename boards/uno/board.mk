@@ -6,7 +6,7 @@ F_CPU := 16000000
 CPU_FLAGS := -mmcu=$(AVR_MCU) -DF_CPU=$(F_CPU)UL
 BOARD_CFLAGS := -DANTJAM_WORD_BITS=8
 # The fixed-point library's 128-bit helpers as byte loops, the Langevin step
-# and the normal draw as calls (core/aj_config.h: ANTJAM_FX_SMALL): with
+# and the normal draw as calls (core/base/aj_config.h: ANTJAM_FX_SMALL): with
 # COLD_CFLAGS below the Langevin model's code is 12.4 KB instead of 21.9.
 BOARD_CFLAGS += -DANTJAM_FX_SMALL
 # Off the SCA's hot path (firmware.mk: COLD_CFLAGS), code size before speed:
@@ -17,18 +17,18 @@ BOARD_CFLAGS += -DANTJAM_FX_SMALL
 COLD_CFLAGS := -mcall-prologues -mstrict-X -fno-inline-small-functions \
                -fno-inline-functions-called-once -fno-tree-switch-conversion
 # The sequential engine alone: the rejection-free engine's class arrays
-# (core/rfree.h, 6.5 KB at ANTJAM_MAX_L = 500) are three times the 2 KiB of RAM.
+# (core/sca/rfree.h, 6.5 KB at ANTJAM_MAX_L = 500) are three times the 2 KiB of RAM.
 BOARD_CFLAGS += -DANTJAM_NO_RFREE
-# A two-line help, the command words and the parameter names (core/aj_config.h:
+# A two-line help, the command words and the parameter names (core/base/aj_config.h:
 # ANTJAM_TERSE_HELP): 258 bytes of flash less, which the Langevin model needs.
 BOARD_CFLAGS += -DANTJAM_TERSE_HELP
 # No cluster counts in the SCA's counters and no seed in its state
-# (core/aj_config.h: ANTJAM_NO_RECORD): the console never prints them;
+# (core/base/aj_config.h: ANTJAM_NO_RECORD): the console never prints them;
 # 26 bytes of RAM.
 BOARD_CFLAGS += -DANTJAM_NO_RECORD
-BOARD_TEST_EXCLUDE := tests/test_rfree.c
+BOARD_TEST_EXCLUDE := tests/unit/test_rfree.c
 # Constant tables and texts in flash, not copied into the 2 KiB of RAM
-# (core/aj_config.h: ANTJAM_ROM and its readers).
+# (core/base/aj_config.h: ANTJAM_ROM and its readers).
 BOARD_CFLAGS += -include avr/pgmspace.h '-DANTJAM_ROM=__attribute__((progmem))' \
                 -DANTJAM_ROM_READ_U8=pgm_read_byte -DANTJAM_ROM_READ_U32=pgm_read_dword \
                 '-DANTJAM_ROM_READ_FN(type,ptr)=((type)pgm_read_word(ptr))'
@@ -38,8 +38,8 @@ BOARD_CFLAGS += -DRX_RING_SIZE=64
 IMAGE := hex
 # make size checks these (tools/size.sh): flash, static RAM (.data + .bss)
 # and the deepest peak stack of the SCA, Langevin and console runs, in bytes:
-# the 32 KiB less the 512 B bootloader, and the RAM and stack that issue 13
-# gives the uno with both models.
+# the 32 KiB less the 512 B bootloader, and the RAM and stack the uno has
+# to spare with both models beside the console.
 SIZE_BUDGET := 32256 768 512
 # The tests: one image per suite (the suite table and its strings would not
 # fit 32 KiB of flash at once), with a 64-column lattice to fit 2 KiB of RAM.
@@ -50,7 +50,7 @@ TEST_MAX_L := 64
 # would cost stack and speed). The tests' console has the SCA alone
 # (NO_LANGEVIN): with both models the console suites' images are some 8.5 KB
 # over 32 KiB. The Langevin model's own suites (langevin, normal, reduced,
-# fixmath) still run here, and the Langevin identity firmware types its run
+# fx) still run here, and the Langevin identity firmware types its run
 # into the console with both models (make ident).
 ifeq ($(TEST_BUILD),1)
 BOARD_CFLAGS += -mcall-prologues

@@ -9,7 +9,7 @@
 #include <avr/io.h>
 #include <stdint.h>
 #include "board_uart.h"
-#include "aj_config.h"
+#include "base/aj_config.h"
 #include "port.h"
 #include "rx_ring.h"
 

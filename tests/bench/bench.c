@@ -1,7 +1,7 @@
 /* bench.c - ns per elementary update of the plain-C baseline
- * (tests/bench/baseline.c), the sequential engine (core/sca.c) and the
- * rejection-free engine (core/rfree.c), measured in one run; then ns per step
- * of the reduced model's Langevin integrator (core/langevin.h).
+ * (tests/bench/baseline.c), the sequential engine (core/sca/sca.c) and the
+ * rejection-free engine (core/sca/rfree.c), measured in one run; then ns per step
+ * of the reduced model's Langevin integrator (core/reduced/langevin.h).
  *
  * First the baseline is shown to be a baseline: at every bench point it and
  * the sequential engine each run SEEDS independent seeds from the random
@@ -20,13 +20,13 @@
  * engine in a state of its own), and each engine's fastest chunk is
  * reported (the machine is shared; slower chunks are other work). Ratios
  * are of times: sequential / baseline must be at most 0.8 at
- * the three points of issue 9; the rejection-free engine must be at least
+ * the three points below; the rejection-free engine must be at least
  * 2.5x faster than the sequential one in free flow at rho = 0.075, f = 0,
  * at least 4x in the formed jam, and never more than 10% slower anywhere.
  *
  * A Langevin step is one normal draw, the drift D(n) (a 128/64-bit division
  * and n^-1.85 through log2 and exp2 in fixed point), two Q32 products and the
- * reflection. Each point runs LGV_CHUNKS chunks of LGV_STEPS steps after a
+ * reflection. Each point runs LANGEVIN_CHUNKS chunks of LANGEVIN_STEPS steps after a
  * burn-in, and the fastest chunk is reported. The target is under 10 ns per
  * step.
  */
@@ -35,12 +35,12 @@
 #include <stdio.h>
 #include <time.h>
 #include "baseline.h"
-#include "engine.h"
-#include "langevin.h"
-#include "multispin.h"
+#include "sca/engine.h"
+#include "reduced/langevin.h"
+#include "sca/multispin.h"
 #include "port.h"
 #include "sample.h"
-#include "sca.h"
+#include "sca/sca.h"
 
 #define L_BENCH 500
 #define P_095 ((prob_t)2040109466u) /* round(0.95 * 2^31) */
@@ -57,13 +57,13 @@
 #define CHUNK_MCS 1000u
 
 #define SEQ_OVER_BASE 0.8
-#define RF_SPEEDUP_FREE 2.5
-#define RF_SPEEDUP_JAM 4.0
-#define RF_SLOWER_MAX 1.1
+#define RFREE_SPEEDUP_FREE 2.5
+#define RFREE_SPEEDUP_JAM 4.0
+#define RFREE_SLOWER_MAX 1.1
 
-#define LGV_STEPS 4000000u
-#define LGV_CHUNKS 5u
-#define LGV_TARGET_NS 10.0
+#define LANGEVIN_STEPS 4000000u
+#define LANGEVIN_CHUNKS 5u
+#define LANGEVIN_TARGET_NS 10.0
 
 typedef struct {
     const char *name, *rho, *f;
@@ -72,23 +72,23 @@ typedef struct {
     double f_dbl;
     unsigned burn;    /* MCS before the timing */
     bool seq_target;  /* sequential / baseline <= SEQ_OVER_BASE here */
-    double rf_speedup; /* sequential / rejection-free at least this (0: none) */
+    double rfree_speedup; /* sequential / rejection-free at least this (0: none) */
 } point_t;
 
 static const point_t pts[] = {
-    {"free", "0.075", "0", 75, 0, 0.0, 2000, true, RF_SPEEDUP_FREE},
+    {"free", "0.075", "0", 75, 0, 0.0, 2000, true, RFREE_SPEEDUP_FREE},
     {"free", "0.1", "0.3", 100, P_030, 0.3, 2000, true, 0},
     {"jammed", "0.3", "0.3", 300, P_030, 0.3, 2000, true, 0},
-    {"jam", "0.3", "0", 300, 0, 0.0, 20000, false, RF_SPEEDUP_JAM},
+    {"jam", "0.3", "0", 300, 0, 0.0, 20000, false, RFREE_SPEEDUP_JAM},
     {"f=0.01", "0.075", "0.01", 75, P_001, 0.01, 2000, false, 0},
 };
 #define N_PTS (sizeof pts / sizeof pts[0])
 
 static sca_t start, seq;
-static eng_t rf;
+static engine_t rf;
 static base_t base;
-static lgv_t lgv;
-static ms_t ms;
+static langevin_t lgv;
+static multispin_t ms;
 
 static double cpu_ns(void)
 {
@@ -173,9 +173,9 @@ static void base_from_sca(base_t *b, const sca_t *s, double f)
     for (y = 0; y < 2; y++)
         for (x = 0; x < s->p.L; x++) {
             uint8_t c = 0;
-            if (lat_get(&s->lat, LAT_OCC, y, x))
-                c = (uint8_t)(BASE_ANT | (lat_get(&s->lat, LAT_DIR, y, x) ? BASE_RIGHT : 0));
-            if (lat_get(&s->lat, LAT_PHE, y, x))
+            if (lattice_get(&s->lat, LATTICE_OCC, y, x))
+                c = (uint8_t)(BASE_ANT | (lattice_get(&s->lat, LATTICE_DIR, y, x) ? BASE_RIGHT : 0));
+            if (lattice_get(&s->lat, LATTICE_PHE, y, x))
                 c |= BASE_PHE;
             b->cell[y][x] = c;
         }
@@ -195,9 +195,9 @@ static double chunk(int e, const sca_params_t *p, double f)
     } else if (e == E_SEQ) {
         seq = start;
     } else {
-        eng_init(&rf, ENG_REJECTION_FREE, p);
-        *eng_sca(&rf) = start;
-        rf_rebuild(&rf.rf);
+        engine_init(&rf, ENGINE_RFREE, p);
+        *engine_sca(&rf) = start;
+        rfree_rebuild(&rf.rf);
     }
     t0 = cpu_ns();
     for (k = 0; k < CHUNK_MCS; k++) {
@@ -206,7 +206,7 @@ static double chunk(int e, const sca_params_t *p, double f)
         else if (e == E_SEQ)
             sca_mcs(&seq);
         else
-            eng_mcs(&rf);
+            engine_mcs(&rf);
     }
     t = cpu_ns() - t0;
     return t / ((double)CHUNK_MCS * 2.0 * L_BENCH);
@@ -223,7 +223,7 @@ static int bench_engines(void)
     double ns[N_PTS][E_COUNT];
     unsigned i, k, r;
     int e, ok = 1;
-    bool seq_ok = true, rf_slow_ok = true;
+    bool seq_ok = true, rfree_slow_ok = true;
     printf("elementary updates, L = %u, Q = 0.95, q = 0.25, seed 1; ns per update, the fastest "
            "of %u chunks of %u MCS each, every chunk from the state after the burn-in\n",
            (unsigned)L_BENCH, ROUNDS, CHUNK_MCS);
@@ -252,23 +252,23 @@ static int bench_engines(void)
     for (i = 0; i < N_PTS; i++) {
         if (pts[i].seq_target && ns[i][E_SEQ] / ns[i][E_BASE] > SEQ_OVER_BASE)
             seq_ok = false;
-        if (ns[i][E_RF] / ns[i][E_SEQ] > RF_SLOWER_MAX)
-            rf_slow_ok = false;
+        if (ns[i][E_RF] / ns[i][E_SEQ] > RFREE_SLOWER_MAX)
+            rfree_slow_ok = false;
     }
     printf("target: sequential at most %.1fx the baseline's time at the first three points: %s\n",
            SEQ_OVER_BASE, verdict(seq_ok));
     for (i = 0; i < N_PTS; i++)
-        if (pts[i].rf_speedup > 0) {
-            bool met = ns[i][E_SEQ] / ns[i][E_RF] >= pts[i].rf_speedup;
+        if (pts[i].rfree_speedup > 0) {
+            bool met = ns[i][E_SEQ] / ns[i][E_RF] >= pts[i].rfree_speedup;
             printf("target: rejection-free at least %.1fx faster than sequential at %s "
-                   "rho = %s, f = %s: %s\n", pts[i].rf_speedup, pts[i].name, pts[i].rho,
+                   "rho = %s, f = %s: %s\n", pts[i].rfree_speedup, pts[i].name, pts[i].rho,
                    pts[i].f, verdict(met));
             if (!met)
                 ok = 0;
         }
     printf("target: rejection-free at most %.0f%% slower than sequential at every point: %s\n",
-           (RF_SLOWER_MAX - 1) * 100, verdict(rf_slow_ok));
-    return ok && seq_ok && rf_slow_ok;
+           (RFREE_SLOWER_MAX - 1) * 100, verdict(rfree_slow_ok));
+    return ok && seq_ok && rfree_slow_ok;
 }
 
 /* The Langevin table: 1 when every point is under the target. */
@@ -285,51 +285,51 @@ static int bench_langevin(void)
     };
     unsigned i, k, ok = 1;
     printf("\nLangevin steps, L = 500, Gamma = 0.245, dt = 1, seed 1, fastest of %u x %u steps\n",
-           LGV_CHUNKS, LGV_STEPS);
+           LANGEVIN_CHUNKS, LANGEVIN_STEPS);
     printf("%-10s %-5s %-5s %12s %10s\n", "state", "N", "f", "ns/step", "n_bar");
     for (i = 0; i < sizeof lp / sizeof lp[0]; i++) {
-        lgv_params_t p;
+        langevin_params_t p;
         double best = 1e30;
-        lgv_params_default(&p);
+        langevin_params_default(&p);
         p.model.N = FX_INT(lp[i].N);
         p.model.f = lp[i].f;
-        lgv_init(&lgv, &p);
-        lgv_run(&lgv, LGV_STEPS / 4u);
-        for (k = 0; k < LGV_CHUNKS; k++) {
+        langevin_init(&lgv, &p);
+        langevin_run(&lgv, LANGEVIN_STEPS / 4u);
+        for (k = 0; k < LANGEVIN_CHUNKS; k++) {
             uint64_t t0 = port_cycles(), t1;
             double ns;
-            lgv_run(&lgv, LGV_STEPS);
+            langevin_run(&lgv, LANGEVIN_STEPS);
             t1 = port_cycles();
-            ns = (double)(t1 - t0) / LGV_STEPS;
+            ns = (double)(t1 - t0) / LANGEVIN_STEPS;
             if (ns < best)
                 best = ns;
         }
-        if (best >= LGV_TARGET_NS)
+        if (best >= LANGEVIN_TARGET_NS)
             ok = 0;
         printf("%-10s %-5u %-5s %12.2f %10.3f\n", lp[i].what, (unsigned)lp[i].N,
-               lp[i].f ? "0.3" : "0", best, (double)lgv_n_bar(&lgv) / 4294967296.0);
+               lp[i].f ? "0.3" : "0", best, (double)langevin_n_bar(&lgv) / 4294967296.0);
     }
-    printf("target: under %.0f ns per Langevin step: %s\n", LGV_TARGET_NS, ok ? "met" : "NOT MET");
+    printf("target: under %.0f ns per Langevin step: %s\n", LANGEVIN_TARGET_NS, ok ? "met" : "NOT MET");
     return (int)ok;
 }
 
 /* The multispin engine over one word of mixed points (16 densities x 4 f at
- * L = 500, every point from its random start after MS_BURN MCS), in ns per
+ * L = 500, every point from its random start after MULTISPIN_BURN MCS), in ns per
  * slot-update, beside the sequential engine on the same points in the same
- * run: the fastest of MS_ROUNDS rounds of MS_MCS MCS each. */
-#define MS_BURN 200u
-#define MS_MCS 200u
-#define MS_ROUNDS 3u
-#define MS_TARGET_NS 0.5
+ * run: the fastest of MULTISPIN_ROUNDS rounds of MULTISPIN_MCS MCS each. */
+#define MULTISPIN_BURN 200u
+#define MULTISPIN_MCS 200u
+#define MULTISPIN_ROUNDS 3u
+#define MULTISPIN_TARGET_NS 0.5
 static int bench_multispin(void)
 {
     static const prob_t fs[4] = {0, 21474836u, 644245094u, RNG_PROB_ONE}; /* 0, 0.01, 0.3, 1 */
-    static sca_params_t mp[MS_SLOTS];
+    static sca_params_t mp[MULTISPIN_SLOTS];
     double best_ms = 1e30, best_seq = 1e30;
     unsigned n = 0, i, k, r;
     /* A full word: the 64 points as often as it holds them (twice in the
      * host's 128 slots, half of them in 32), each copy its own start. */
-    for (n = 0; n < MS_SLOTS; n++) {
+    for (n = 0; n < MULTISPIN_SLOTS; n++) {
         i = (n / 4u) % 16u;
         k = n % 4u;
         sca_params_default(&mp[n]);
@@ -338,43 +338,43 @@ static int bench_multispin(void)
         mp[n].f = fs[k];
         mp[n].seed = 100u + n;
     }
-    if (ms_init(&ms, L_BENCH, 7u, mp, n) != 0)
+    if (multispin_init(&ms, L_BENCH, 7u, mp, n) != 0)
         return 0;
-    for (k = 0; k < MS_BURN; k++)
-        ms_mcs(&ms);
-    for (r = 0; r < MS_ROUNDS; r++) {
+    for (k = 0; k < MULTISPIN_BURN; k++)
+        multispin_mcs(&ms);
+    for (r = 0; r < MULTISPIN_ROUNDS; r++) {
         double t0 = cpu_ns(), t;
-        for (k = 0; k < MS_MCS; k++)
-            ms_mcs(&ms);
-        t = (cpu_ns() - t0) / ((double)MS_MCS * 2.0 * L_BENCH * n);
+        for (k = 0; k < MULTISPIN_MCS; k++)
+            multispin_mcs(&ms);
+        t = (cpu_ns() - t0) / ((double)MULTISPIN_MCS * 2.0 * L_BENCH * n);
         if (t < best_ms)
             best_ms = t;
     }
-    for (r = 0; r < MS_ROUNDS; r++) {
+    for (r = 0; r < MULTISPIN_ROUNDS; r++) {
         double total = 0;
         for (i = 0; i < n; i++) {
             double t0;
             sca_init(&seq, &mp[i]);
-            for (k = 0; k < MS_BURN; k++)
+            for (k = 0; k < MULTISPIN_BURN; k++)
                 sca_mcs(&seq);
             t0 = cpu_ns();
-            for (k = 0; k < MS_MCS / 4u; k++)
+            for (k = 0; k < MULTISPIN_MCS / 4u; k++)
                 sca_mcs(&seq);
             total += cpu_ns() - t0;
         }
-        total /= (double)(MS_MCS / 4u) * 2.0 * L_BENCH * n;
+        total /= (double)(MULTISPIN_MCS / 4u) * 2.0 * L_BENCH * n;
         if (total < best_seq)
             best_seq = total;
     }
     printf("\nmultispin, L = 500, one word of %u points (rho 0.02 .. 0.32 x f 0, 0.01, 0.3, 1"
            "%s), after %u MCS, fastest of %u x %u MCS\n", n,
-           n > 64u ? ", each twice from its own start" : n < 64u ? ": the first 32" : "", MS_BURN,
-           MS_ROUNDS, MS_MCS);
+           n > 64u ? ", each twice from its own start" : n < 64u ? ": the first 32" : "", MULTISPIN_BURN,
+           MULTISPIN_ROUNDS, MULTISPIN_MCS);
     printf("%-28s %10.3f\n", "multispin ns/slot-update", best_ms);
     printf("%-28s %10.3f\n", "sequential ns/update", best_seq);
     printf("%-28s %9.1fx\n", "sequential / multispin", best_seq / best_ms);
-    printf("target: at most %.1f ns per slot-update: %s\n", MS_TARGET_NS, verdict(best_ms <= MS_TARGET_NS));
-    return best_ms <= MS_TARGET_NS;
+    printf("target: at most %.1f ns per slot-update: %s\n", MULTISPIN_TARGET_NS, verdict(best_ms <= MULTISPIN_TARGET_NS));
+    return best_ms <= MULTISPIN_TARGET_NS;
 }
 
 int main(void)

@@ -20,10 +20,10 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include "aj_config.h"
-#include "aj_err.h"
+#include "base/aj_config.h"
+#include "base/aj_err.h"
 #include "cli.h"
-#include "parse.h"
+#include "text/parse.h"
 #include "scaopt.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);

@@ -1,4 +1,4 @@
-/* fuzz_console.c - libFuzzer target for the console's input (core/console.h):
+/* fuzz_console.c - libFuzzer target for the console's input (core/console/console.h):
  * any bytes, fed one at a time with a console_poll after each, as a board's
  * loop does, so that runs start, stream and get stopped in between. Besides
  * what ASan and UBSan catch, it checks what the console promises:
@@ -13,7 +13,7 @@
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
-#include "console.h"
+#include "console/console.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 

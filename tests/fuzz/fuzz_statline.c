@@ -1,5 +1,5 @@
 /* fuzz_statline.c - libFuzzer target for the monitor's line parser
- * (cli/statline.h): any bytes, cut into lines at LF as a serial line
+ * (cli/monitor/statline.h): any bytes, cut into lines at LF as a serial line
  * would be, go through one parser state. Besides what ASan and UBSan catch,
  * it checks the promises statline.h makes:
  *   - data (record, end, header) is accepted only with a matching checksum,
@@ -16,14 +16,14 @@
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
-#include "cksum.h"
-#include "statline.h"
+#include "text/cksum.h"
+#include "monitor/statline.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
 static int inside(const char *p, const char *buf)
 {
-    return p >= buf && p <= buf + SL_MAX_LINE && memchr(p, '\0', (size_t)(buf + SL_MAX_LINE + 1 - p));
+    return p >= buf && p <= buf + STATLINE_MAX_LINE && memchr(p, '\0', (size_t)(buf + STATLINE_MAX_LINE + 1 - p));
 }
 
 static int hex_up(char c)
@@ -50,36 +50,36 @@ static int sum_form(unsigned proto, const char *s, size_t n)
 }
 
 /* Whether s[0 .. n-1] ends in a checksum that matches, by a second reading:
- * version 2 through cksum_line_ok (core/cksum.h), version 1 by hand. */
+ * version 2 through cksum_line_ok (core/text/cksum.h), version 1 by hand. */
 static int sum_ok(unsigned proto, const char *s, size_t n)
 {
     if (!sum_form(proto, s, n))
         return 0;
     if (proto == 2)
         return cksum_line_ok(s, (unsigned)n);
-    return sl_xor(s, n - 3) == (unsigned)(hex_up(s[n - 2]) * 16 + hex_up(s[n - 1]));
+    return statline_xor(s, n - 3) == (unsigned)(hex_up(s[n - 2]) * 16 + hex_up(s[n - 1]));
 }
 
-static void check_line(sl_state_t *st, const char *s, size_t n)
+static void check_line(statline_state_t *st, const char *s, size_t n)
 {
-    static sl_line_t l, again;
-    static sl_state_t before, st2;
-    sl_kind_t k, k2;
+    static statline_line_t l, again;
+    static statline_state_t before, st2;
+    statline_kind_t k, k2;
     unsigned i;
     before = *st;
-    k = sl_parse(st, s, n, &l);
+    k = statline_parse(st, s, n, &l);
     if (k != l.kind)
         abort();
-    if ((k == SL_RECORD || k == SL_END || k == SL_HEADER) && !sum_ok(before.proto, s, n))
+    if ((k == STATLINE_RECORD || k == STATLINE_END || k == STATLINE_HEADER) && !sum_ok(before.proto, s, n))
         abort();
-    if (k == SL_BAD_SUM && (!sum_form(before.proto, s, n) || sum_ok(before.proto, s, n)))
+    if (k == STATLINE_BAD_SUM && (!sum_form(before.proto, s, n) || sum_ok(before.proto, s, n)))
         abort();
     if (st->proto > 2)
         abort();
-    if (k == SL_RECORD &&
-        (l.n < 2 || strcmp(l.key[0], "t") != 0 || !l.val[0][0] || !sl_field(&l, "t")))
+    if (k == STATLINE_RECORD &&
+        (l.n < 2 || strcmp(l.key[0], "t") != 0 || !l.val[0][0] || !statline_field(&l, "t")))
         abort();
-    if (l.n > SL_MAX_FIELDS)
+    if (l.n > STATLINE_MAX_FIELDS)
         abort();
     for (i = 0; i < l.n; i++) {
         if (!inside(l.key[i], l.buf) && !inside(l.key[i], st->hdr) &&
@@ -90,11 +90,11 @@ static void check_line(sl_state_t *st, const char *s, size_t n)
         if (!l.key[i][0])
             abort();
     }
-    if (strlen(l.text) > SL_MAX_LINE)
+    if (strlen(l.text) > STATLINE_MAX_LINE)
         abort();
     /* The same line under the state it met gives the same kind. */
     st2 = before;
-    k2 = sl_parse(&st2, s, n, &again);
+    k2 = statline_parse(&st2, s, n, &again);
     if (k2 != k || again.n != l.n)
         abort();
 }
@@ -110,21 +110,21 @@ static void fix_sum(unsigned proto, char *s, size_t n)
     unsigned x;
     if (d == 0 || n < d + 1 || s[n - d - 1] != '*')
         return;
-    x = proto == 2 ? cksum_crc(s, (unsigned)(n - d - 1)) : sl_xor(s, n - d - 1);
+    x = proto == 2 ? cksum_crc(s, (unsigned)(n - d - 1)) : statline_xor(s, n - d - 1);
     for (i = 0; i < d; i++)
         s[n - 1 - i] = hex[(x >> (4 * i)) & 15u];
 }
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
-    static sl_state_t st;
-    static char copy[4 * SL_MAX_LINE];
+    static statline_state_t st;
+    static char copy[4 * STATLINE_MAX_LINE];
     const char *s = (const char *)data, *end = s + size;
     int fix = size > 0 && (data[0] & 1u);
-    sl_init(&st);
+    statline_init(&st);
     /* The whole input as one line, then line by line. */
     check_line(&st, s, size);
-    sl_init(&st);
+    statline_init(&st);
     while (s < end) {
         const char *nl = memchr(s, '\n', (size_t)(end - s));
         size_t n = nl ? (size_t)(nl - s) : (size_t)(end - s);

@@ -1,5 +1,5 @@
 /* soak.c - every engine run long across the parameter space, with the rules
- * of tests/invariant.h checked at every MCS (`make soak`; a short run in
+ * of tests/lib/invariant.h checked at every MCS (`make soak`; a short run in
  * `make check`).
  *
  *   usage: antjam-soak [UPDATES]   (default 1e9 elementary updates per engine)
@@ -19,12 +19,12 @@
  */
 #include <stdio.h>
 #include <stdlib.h>
-#include "cluster.h"
+#include "sca/cluster.h"
 #include "fixture.h"
 #include "invariant.h"
-#include "multispin.h"
-#include "rfree.h"
-#include "sca.h"
+#include "sca/multispin.h"
+#include "sca/rfree.h"
+#include "sca/sca.h"
 
 #define P(x) ((prob_t)((x) * 2147483648.0 + 0.5))
 
@@ -94,7 +94,7 @@ static uint64_t mcs_for(uint64_t budget, const cfg_t *c)
 }
 
 static sca_t seq;
-static rf_t rf;
+static rfree_t rf;
 
 /* A scalar engine over every configuration: the sequential one (policy < 0)
  * or the rejection-free one with that policy. */
@@ -109,27 +109,27 @@ static void soak_scalar(uint64_t budget, int policy, const char *name)
         sca_t *s = policy < 0 ? &seq : &rf.s;
         uint64_t k, m = mcs_for(budget, c);
         params_of(&p, c, (policy < 0 ? 1000u : 2000u) + i);
-        if ((policy < 0 ? sca_init(&seq, &p) : rf_init(&rf, &p)) != 0) {
+        if ((policy < 0 ? sca_init(&seq, &p) : rfree_init(&rf, &p)) != 0) {
             report_fail(name, c, 0, "the engine refused the configuration");
             continue;
         }
         if (policy >= 0)
-            rf_set_policy(&rf, (rf_policy_t)policy);
+            rfree_set_policy(&rf, (rfree_policy_t)policy);
         err = inv_start(&iv, &s->lat, c->N, c->f, &s->c, s->t);
         if (!err && policy >= 0)
-            err = inv_rf_classes(&rf);
+            err = inv_rfree_classes(&rf);
         for (k = 0; !err && k < m; k++) {
             if (policy < 0)
                 sca_mcs_updates(&seq);
             else
-                rf_mcs_updates(&rf);
+                rfree_mcs_updates(&rf);
             err = inv_sca_tracker(s);
             if (!err && policy >= 0)
-                err = inv_rf_classes(&rf);
+                err = inv_rfree_classes(&rf);
             if (policy < 0)
                 sca_mcs_end(&seq);
             else
-                rf_mcs_end(&rf);
+                rfree_mcs_end(&rf);
             if (!err)
                 err = inv_step(&iv, &s->lat, &s->c, s->t);
             if (!err)
@@ -144,15 +144,15 @@ static void soak_scalar(uint64_t budget, int policy, const char *name)
     }
 }
 
-static ms_t ms;
-static lat_t slot_lat;
+static multispin_t ms;
+static lattice_t slot_lat;
 
 /* Slot s's census sums for the last MCS against a full scan of its lattice. */
-static const char *slot_census(const sca_counts_t *now, const sca_counts_t *then, const lat_t *lat)
+static const char *slot_census(const sca_counts_t *now, const sca_counts_t *then, const lattice_t *lat)
 {
-    clu_census_t cen;
+    cluster_census_t cen;
     uint32_t sn;
-    clu_census(lat, &cen);
+    cluster_census(lat, &cen);
     sn = cen.clusters
              ? (((uint32_t)cen.size_sum << SCA_S_FRAC_BITS) + cen.clusters / 2u) / cen.clusters
              : 0;
@@ -165,10 +165,10 @@ static const char *slot_census(const sca_counts_t *now, const sca_counts_t *then
 
 static void soak_multispin(uint64_t budget)
 {
-    static sca_params_t p[MS_SLOTS];
-    static unsigned idx[MS_SLOTS];
-    static inv_t iv[MS_SLOTS];
-    static const char *err[MS_SLOTS];
+    static sca_params_t p[MULTISPIN_SLOTS];
+    static unsigned idx[MULTISPIN_SLOTS];
+    static inv_t iv[MULTISPIN_SLOTS];
+    static const char *err[MULTISPIN_SLOTS];
     unsigned i = 0;
     while (i < ncfg) {
         /* One word: the next configurations with this L (random starts; a
@@ -176,30 +176,30 @@ static void soak_multispin(uint64_t budget)
         uint16_t L = cfgs[i].L;
         unsigned n = 0, s;
         uint64_t k, m;
-        while (i < ncfg && cfgs[i].L == L && n < MS_SLOTS) {
+        while (i < ncfg && cfgs[i].L == L && n < MULTISPIN_SLOTS) {
             params_of(&p[n], &cfgs[i], 3000u + i);
             idx[n++] = i++;
         }
-        if (ms_init(&ms, L, 77u + i, p, n) != 0) {
+        if (multispin_init(&ms, L, 77u + i, p, n) != 0) {
             for (s = 0; s < n; s++)
-                report_fail("multispin", &cfgs[idx[s]], 0, "ms_init refused the word");
+                report_fail("multispin", &cfgs[idx[s]], 0, "multispin_init refused the word");
             continue;
         }
         m = mcs_for(budget, &cfgs[idx[0]]);
         for (s = 0; s < n; s++) {
             sca_counts_t c0;
-            ms_counts(&ms, s, &c0);
-            ms_lattice(&ms, s, &slot_lat);
+            multispin_counts(&ms, s, &c0);
+            multispin_lattice(&ms, s, &slot_lat);
             err[s] = inv_start(&iv[s], &slot_lat, p[s].N, p[s].f, &c0, ms.t);
         }
         for (k = 0; k < m; k++) {
-            ms_mcs(&ms);
+            multispin_mcs(&ms);
             for (s = 0; s < n; s++) {
                 sca_counts_t now;
                 if (err[s])
                     continue;
-                ms_counts(&ms, s, &now);
-                ms_lattice(&ms, s, &slot_lat);
+                multispin_counts(&ms, s, &now);
+                multispin_lattice(&ms, s, &slot_lat);
                 err[s] = slot_census(&now, &iv[s].prev, &slot_lat);
                 if (!err[s])
                     err[s] = inv_step(&iv[s], &slot_lat, &now, ms.t);
@@ -252,9 +252,9 @@ int main(int argc, char **argv)
             int policy;
             const char *name;
         } scalar[] = {{-1, "sequential"},
-                      {RF_AUTO, "rejection-free (rule)"},
-                      {RF_EVENTS_ONLY, "rejection-free (events)"},
-                      {RF_FLIP, "rejection-free (switching)"}};
+                      {RFREE_AUTO, "rejection-free (rule)"},
+                      {RFREE_EVENTS_ONLY, "rejection-free (events)"},
+                      {RFREE_FLIP, "rejection-free (switching)"}};
         unsigned e;
         for (e = 0; e < sizeof scalar / sizeof scalar[0]; e++) {
             soak_scalar(budget, scalar[e].policy, scalar[e].name);

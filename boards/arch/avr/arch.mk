@@ -19,8 +19,8 @@ EMU_TERM = $(SIMAVR_RUN) --real-uart -m $(AVR_MCU) -f $(F_CPU)
 EMU_PTY = $(SIMAVR_RUN) --pty --real-uart -m $(AVR_MCU) -f $(F_CPU)
 BENCH_RUN = $(EMU_RUN)
 
-# The pty's raw set-up is the host application's (cli/tty.c).
-$(SIMAVR_RUN): tools/simavr_run.c cli/tty.c cli/tty.h
+# The pty's raw set-up is the host application's (cli/monitor/tty.c).
+$(SIMAVR_RUN): tools/simavr_run.c cli/monitor/tty.c cli/monitor/tty.h
 	@mkdir -p $(dir $@)
 	@echo "  HOSTCC  $@"
 	@cc -std=c99 -O2 -Wall -Wextra -Werror -Icli $(filter %.c,$^) -lsimavr -o $@

@@ -1,0 +1,266 @@
+/* errbar.c - means and standard errors of the sweep's observables, and the
+ * replicas and batches of a point that give them. */
+#include "sweep/errbar.h"
+#include <math.h>
+#include <stdio.h>
+#include "base/aj_err.h"
+#include "sweep/jobs.h"
+#include "text/report.h"
+#include "base/rng.h"
+
+static double value(const aj_ratio_t *r)
+{
+    return r->den ? (double)r->num / (double)r->den : NAN;
+}
+
+void errbar_observables(const sca_counts_t *c, unsigned N, double x[ERRBAR_OBS])
+{
+    aj_ratio_t r;
+    sca_J(c, &r);
+    x[ERRBAR_J] = value(&r);
+    sca_v(c, N, &r);
+    x[ERRBAR_V] = value(&r);
+    sca_S(c, &r);
+    x[ERRBAR_S] = value(&r);
+    sca_n_bar(c, &r);
+    x[ERRBAR_N] = value(&r);
+    sca_T_leaving(c, &r);
+    x[ERRBAR_T] = c->mcs ? value(&r) : NAN;
+}
+
+void errbar_clear(errbar_acc_t *a)
+{
+    int i;
+    for (i = 0; i < ERRBAR_OBS; i++) {
+        a->n[i] = 0;
+        a->mean[i] = a->m2[i] = 0;
+    }
+}
+
+void errbar_add(errbar_acc_t *a, const double x[ERRBAR_OBS])
+{
+    int i;
+    for (i = 0; i < ERRBAR_OBS; i++) {
+        double d;
+        if (isnan(x[i]))
+            continue;
+        a->n[i]++;
+        d = x[i] - a->mean[i];
+        a->mean[i] += d / a->n[i];
+        a->m2[i] += d * (x[i] - a->mean[i]);
+    }
+}
+
+double errbar_se(const errbar_acc_t *a, int which)
+{
+    unsigned n = a->n[which];
+    return n < 2u ? NAN : sqrt(a->m2[which] / (n - 1u) / n);
+}
+
+int errbar_parse(const cli_args_t *a, uint64_t mcs, errbar_plan_t *pl)
+{
+    static const char *const names[2] = {"replicas", "batches"};
+    uint64_t v[2];
+    unsigned i;
+    int err;
+    for (i = 0; i < 2; i++) {
+        if ((err = cli_u64(a, names[i], cli_text(a, names[i]), ERRBAR_MAX, &v[i])))
+            return err;
+        if (v[i] == 0)
+            return cli_fail(a, names[i], "at least 1 is needed (got '0')");
+    }
+    if (v[0] > 1u && v[1] > 1u)
+        return cli_fail(a, "batches", "cannot be used with --replicas (the errors come from "
+                                      "one or the other: give one)");
+    if (v[1] > mcs)
+        return cli_fail(a, "batches", "more batches than MCS in the window (%llu > --mcs %llu)",
+                        (unsigned long long)v[1], (unsigned long long)mcs);
+    pl->replicas = (unsigned)v[0];
+    pl->batches = (unsigned)v[1];
+    pl->workers = 1;
+    return AJ_OK;
+}
+
+uint64_t errbar_replica_seed(uint64_t seed, unsigned r)
+{
+    return r ? rng_derive(seed, r, 1ull << 34) >> 1 : seed;
+}
+
+static void counts_zero(sca_counts_t *c)
+{
+    static const sca_counts_t zero;
+    sca_counts_copy(c, &zero);
+}
+
+/* The end of batch b of pl's batches in a window of mcs MCS. */
+static uint64_t batch_end(const errbar_plan_t *pl, uint64_t mcs, unsigned b)
+{
+    return mcs / pl->batches * (b + 1u) + mcs % pl->batches * (b + 1u) / pl->batches;
+}
+
+/* A window that has ended: its counts into the total, and, with replicas,
+ * its observables as one estimate. */
+static void window_done(const errbar_plan_t *pl, const sca_counts_t *c, unsigned N,
+                        sca_counts_t *total, errbar_acc_t *acc)
+{
+    double x[ERRBAR_OBS];
+    sca_counts_add(total, c);
+    if (pl->replicas > 1u) {
+        errbar_observables(c, N, x);
+        errbar_add(acc, x);
+    }
+}
+
+/* A batch that has ended (counts now, then at its start): with batches, its
+ * observables as one estimate. */
+static void batch_done(const errbar_plan_t *pl, const sca_counts_t *now, const sca_counts_t *then,
+                       unsigned N, errbar_acc_t *acc)
+{
+    sca_counts_t d;
+    double x[ERRBAR_OBS];
+    if (pl->batches < 2u)
+        return;
+    sca_counts_diff(&d, now, then);
+    errbar_observables(&d, N, x);
+    errbar_add(acc, x);
+}
+
+void errbar_run_point(engine_t *e, const scaopt_t *o, const errbar_plan_t *pl, sca_counts_t *total,
+                  errbar_acc_t *acc)
+{
+    scaopt_t pt = *o;
+    sca_counts_t then;
+    unsigned r, b;
+    uint64_t k, end;
+    counts_zero(total);
+    errbar_clear(acc);
+    for (r = 0; r < pl->replicas; r++) {
+        const sca_t *s = engine_sca(e);
+        pt.p.seed = errbar_replica_seed(o->p.seed, r);
+        scaopt_start(e, &pt);
+        counts_zero(&then);
+        for (k = 0, b = 0; b < pl->batches; b++) {
+            for (end = batch_end(pl, o->mcs, b); k < end; k++)
+                engine_mcs(e);
+            batch_done(pl, &s->c, &then, o->p.N, acc);
+            sca_counts_copy(&then, &s->c);
+        }
+        window_done(pl, &s->c, o->p.N, total, acc);
+    }
+}
+
+/* One replica of a word, as a task of jobs_map: its slots' counts at the
+ * end of the window. */
+typedef struct {
+    multispin_t *m;
+    uint16_t L;
+    uint64_t seed, burn, mcs;
+    const sca_params_t *p;
+    unsigned ns;
+    const errbar_plan_t *pl;
+    sca_counts_t *total;
+    errbar_acc_t *acc;
+    int err; /* the first replica's multispin_init refusal, or AJ_OK */
+} word_run_t;
+
+typedef struct {
+    int err;
+    sca_counts_t c[MULTISPIN_SLOTS];
+} word_end_t;
+
+/* Replica r of the word (a jobs_map task), batch by batch (with batches,
+ * there is one replica, run here), into acc as the batches end and into
+ * *out, a word_end_t, at the window's end. */
+static void word_replica(void *ctx, unsigned r, void *out)
+{
+    const word_run_t *w = ctx;
+    word_end_t *e = out;
+    static sca_params_t rp[MULTISPIN_SLOTS];
+    static sca_counts_t then[MULTISPIN_SLOTS];
+    const errbar_plan_t *pl = w->pl;
+    sca_counts_t c;
+    unsigned b, s;
+    uint64_t k, end;
+    for (s = 0; s < w->ns; s++) {
+        rp[s] = w->p[s];
+        rp[s].seed = errbar_replica_seed(w->p[s].seed, r);
+        counts_zero(&then[s]);
+    }
+    e->err = multispin_init(w->m, w->L, errbar_replica_seed(w->seed, r), rp, w->ns);
+    if (e->err != AJ_OK)
+        return;
+    for (k = 0; k < w->burn; k++)
+        multispin_mcs(w->m);
+    multispin_reset_counts(w->m);
+    for (k = 0, b = 0; b < pl->batches; b++) {
+        for (end = batch_end(pl, w->mcs, b); k < end; k++)
+            multispin_mcs(w->m);
+        for (s = 0; s < w->ns && pl->batches > 1u; s++) {
+            multispin_counts(w->m, s, &c);
+            batch_done(pl, &c, &then[s], w->p[s].N, &w->acc[s]);
+            sca_counts_copy(&then[s], &c);
+        }
+    }
+    for (s = 0; s < w->ns; s++)
+        multispin_counts(w->m, s, &e->c[s]);
+}
+
+/* A replica's end, in replica order: into the totals and the estimates. */
+static void word_done(void *ctx, unsigned r, const void *res)
+{
+    word_run_t *w = ctx;
+    const word_end_t *e = res;
+    unsigned s;
+    (void)r;
+    if (e->err != AJ_OK) {
+        w->err = e->err;
+        return;
+    }
+    for (s = 0; s < w->ns; s++)
+        window_done(w->pl, &e->c[s], w->p[s].N, &w->total[s], &w->acc[s]);
+}
+
+int errbar_run_word(multispin_t *m, uint16_t L, uint64_t seed, const sca_params_t *p, unsigned ns,
+                uint64_t burn, uint64_t mcs, const errbar_plan_t *pl, sca_counts_t *total,
+                errbar_acc_t *acc)
+{
+    word_run_t w = {m, L, seed, burn, mcs, p, ns, pl, total, acc, AJ_OK};
+    unsigned s;
+    for (s = 0; s < ns; s++) {
+        counts_zero(&total[s]);
+        errbar_clear(&acc[s]);
+    }
+    /* Replicas side by side in pl->workers processes; batches (one replica,
+     * their estimates made as they end) in this one. */
+    if (jobs_map(pl->replicas, pl->batches > 1u ? 1u : pl->workers, word_replica, word_done, &w,
+                 sizeof(word_end_t)) != 0)
+        return -2;
+    return w.err != AJ_OK ? -1 : 0;
+}
+
+void errbar_header(const aj_out_t *o, const char *const *names)
+{
+    fmt_str(o, ",replicas,batches");
+    for (; *names; names++) {
+        fmt_char(o, ',');
+        fmt_str(o, *names);
+        fmt_str(o, "_err");
+    }
+}
+
+void errbar_columns(const aj_out_t *o, const errbar_plan_t *pl, const errbar_acc_t *acc, const int *which)
+{
+    char buf[32];
+    fmt_char(o, ',');
+    fmt_u64(o, pl->replicas);
+    fmt_char(o, ',');
+    fmt_u64(o, pl->batches);
+    for (; *which != ERRBAR_OBS; which++) {
+        double se = errbar_se(acc, *which);
+        fmt_char(o, ',');
+        if (!isnan(se)) {
+            snprintf(buf, sizeof buf, "%.6g", se);
+            fmt_str(o, buf);
+        }
+    }
+}

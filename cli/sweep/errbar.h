@@ -1,0 +1,109 @@
+/* errbar.h - error bars for the sweep's observables: the mean and standard
+ * error of independent estimates, from independent runs (replicas) or from
+ * the batches of one run (batch means); the runs of one point that give
+ * them (--replicas, --batches) and their CSV columns.
+ *
+ * The observables are those of report.h, J, v, S, n_bar and T_leaving, as
+ * doubles from a window's counters. An estimate that is undefined (T_leaving
+ * of a window without a leaving event) is left out of that observable's
+ * sample; an error needs two estimates or more.
+ *
+ * Replicas are independent by construction, so their standard error is
+ * exact in expectation. Batch means are only as good as the batches are
+ * long against the correlation time: tests/host/test_errbar.c checks both against
+ * the spread of independent seeds at a fixed point.
+ */
+#ifndef ERRBAR_H
+#define ERRBAR_H
+
+#include <stdbool.h>
+#include <stdint.h>
+#include "cli.h"
+#include "sca/engine.h"
+#include "text/fmt.h"
+#include "sca/multispin.h"
+#include "sca/sca.h"
+#include "scaopt.h"
+
+enum { ERRBAR_J, ERRBAR_V, ERRBAR_S, ERRBAR_N, ERRBAR_T, ERRBAR_OBS };
+
+/* The observables of the counters c of a window with N particles; x[ERRBAR_T] is
+ * NaN without a leaving event (and every one is NaN without an MCS). */
+void errbar_observables(const sca_counts_t *c, unsigned N, double x[ERRBAR_OBS]);
+
+/* A running sample per observable (Welford's update). */
+typedef struct {
+    unsigned n[ERRBAR_OBS];
+    double mean[ERRBAR_OBS], m2[ERRBAR_OBS];
+} errbar_acc_t;
+
+void errbar_clear(errbar_acc_t *a);
+
+/* Add one estimate of each observable (NaN ones are left out). */
+void errbar_add(errbar_acc_t *a, const double x[ERRBAR_OBS]);
+
+/* The sample's standard error of the mean, sqrt(var / n) with the n - 1
+ * variance; NaN with fewer than two estimates. */
+double errbar_se(const errbar_acc_t *a, int which);
+
+/* --replicas and --batches, the entries of a command's cli table. */
+#define ERRBAR_FLAGS                                                                          \
+    {"replicas", "R", "1",                                                                \
+     "independent runs per point: mean and standard error (the *_err columns)"},          \
+    {"batches", "B", "1", "batches of each point's window: batch-means standard errors"}
+
+/* The most replicas, and the most batches. */
+#define ERRBAR_MAX 10000u
+
+/* How a point is run for its error bars: replicas runs of batches batches
+ * each; one of the two is 1. Both 1: one run, no error columns. */
+typedef struct {
+    unsigned replicas, batches;
+    /* Processes for the replicas of one multispin word (jobs.h's jobs_map;
+     * 1: in this process). The rows are the same bytes whatever it is. */
+    unsigned workers;
+} errbar_plan_t;
+
+/* --replicas and --batches into *pl, checked against the window of mcs MCS
+ * (a batch needs at least one MCS): AJ_OK, or CLI_EXIT_USAGE with the
+ * message printed. Refused: 0, more than ERRBAR_MAX, both above 1. */
+int errbar_parse(const cli_args_t *a, uint64_t mcs, errbar_plan_t *pl);
+
+/* Whether the rows get error columns (replicas or batches above 1). */
+static inline bool errbar_on(const errbar_plan_t *pl)
+{
+    return pl->replicas > 1u || pl->batches > 1u;
+}
+
+/* The seed of replica r of a run seeded seed: seed itself for r = 0, so
+ * replica 0 is the run without --replicas; else rng_derive(seed, r, 2^34)
+ * less its top bit (2^34 is no point's f and no multispin word's). */
+uint64_t errbar_replica_seed(uint64_t seed, unsigned r);
+
+/* The point o->p (L, N, f and its seed set) on e by pl: each replica from
+ * scaopt_start with its seed, its window cut into the batches. *total gets
+ * the counts summed over the replicas (the row's observables and counts),
+ * *acc the estimates the errors come from (each replica's or each batch's). */
+void errbar_run_point(engine_t *e, const scaopt_t *o, const errbar_plan_t *pl, sca_counts_t *total,
+                  errbar_acc_t *acc);
+
+/* The multispin word of ns slots p[0 .. ns-1] (each with its point's seed)
+ * at lane length L, its pick stream seeded seed, by pl: burn MCS of burn-in,
+ * then a window of mcs MCS, per replica (seeds by errbar_replica_seed, of the
+ * word's and each slot's) and batch. total[s] and acc[s] as errbar_run_point's,
+ * for slot s; the replicas in pl->workers processes. 0, -1 when multispin_init
+ * refuses the word, or -2 when a replica's process failed (a message said
+ * why). */
+int errbar_run_word(multispin_t *m, uint16_t L, uint64_t seed, const sca_params_t *p, unsigned ns,
+                uint64_t burn, uint64_t mcs, const errbar_plan_t *pl, sca_counts_t *total,
+                errbar_acc_t *acc);
+
+/* ",replicas,batches" and then ",<name>_err" for each name in names (NULL
+ * ends it): the columns errbar_columns prints. */
+void errbar_header(const aj_out_t *o, const char *const *names);
+
+/* ",R,B" and then the standard error of each observable in which (ERRBAR_OBS
+ * ends it), %.6g, empty when undefined (fewer than two estimates). */
+void errbar_columns(const aj_out_t *o, const errbar_plan_t *pl, const errbar_acc_t *acc, const int *which);
+
+#endif

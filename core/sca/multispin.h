@@ -1,0 +1,230 @@
+/* multispin.h - the multispin engine: up to MULTISPIN_SLOTS systems of the SCA
+ * (docs/model.md, section 1) at one lane length L, one system per bit slot
+ * of a word, updated together with word operations. Owns multispin_t.
+ *
+ * Slots: slot s is bit s of every word (bit s % MULTISPIN_LANE_BITS of lane
+ * s / MULTISPIN_LANE_BITS). Each slot has its own N, Q, q, f, initial condition
+ * and initial-condition seed (an sca_params_t whose L is the word's), its
+ * own particles, directions and pheromone, its own Bernoulli draws and its
+ * own counters. All slots share L and the cell pick: every elementary
+ * update picks one cell c uniformly among the 2L from one xoshiro128**
+ * stream (rng.h, rng_below), the same c for every slot, which for each
+ * slot alone is exactly the model's step 1. Steps 2-4 are evaluated for
+ * all slots at once on the words of c and its neighbours (rightward and
+ * leftward particles by masks; the first free candidate of each slot
+ * peeled off in the candidate order).
+ *
+ * Bernoulli draws, bit-sliced: probabilities are prob_t (rng.h), resolution
+ * 2^-31. A draw compares a 31-bit uniform u against the slot's threshold
+ * p and succeeds when u < p (p = 2^31: always). Its top MULTISPIN_SHARED bits are
+ * compared for all slots at once, plane by plane, most significant first:
+ * plane b of u for the slots of lane l is one output of a counter-based
+ * generator, wyrand's output number MULTISPIN_CTR_DRAW (2 update + draw) + b of
+ * the stream keyed by key[l] (draw 0 is the move, draw 1 the evaporation;
+ * a 32-bit lane keeps the low 32 bits). A slot whose top bits of u equal
+ * p's (chance 2^-MULTISPIN_SHARED) compares the rest of u, the low 31 - MULTISPIN_SHARED
+ * bits of output number MULTISPIN_CTR_DRAW (2 update + draw) + MULTISPIN_SHARED + j of
+ * its lane's stream (j its bit in the lane), with the rest of p as
+ * integers. Every output is a fixed function of its counter, so which were
+ * drawn (the tails depend on the other slots) never changes the bits a
+ * slot sees. So each slot's chance is exactly p / 2^31, and a slot's
+ * trajectory depends only on its own parameters and initial condition,
+ * the pick stream and its lane's key: changing the other slots changes
+ * nothing in it (tests/host/test_multispin_stats.c checks this). Lane 0 is the
+ * same at every width, so a word of up to 32 points gives the same bytes
+ * with 128-, 64- and 32-bit words, and one of up to 64 with 128 and 64.
+ *
+ * Slots that share a word share the pick stream, so they are not
+ * independent of one another: error bars come from independent words
+ * (different seeds) or batch means, never from the spread of the slots of
+ * one word.
+ *
+ * Measured per slot: moves, flux events, and once per MCS the census of
+ * sca_mcs (n(t), round(S(t) 2^16), clusters, their summed size), computed
+ * for all slots at once on the occupancy words, into an sca_counts_t, so
+ * that report.h's sca_J, sca_v, sca_S and sca_n_bar apply. Leaving events
+ * (T_leaving) are not measured: they need the PBC tracked slot by slot at
+ * every move, which would cost more than the rest of the engine;
+ * `leaving_events` stays 0, and T_leaving comes from the scalar engines
+ * (sca.h, rfree.h).
+ *
+ * Memory: multispin_t holds 3 planes x 2 lanes x (ANTJAM_MAX_L + 2) words of
+ * MULTISPIN_SLOTS bits, 61 words of shared threshold planes, masks and bit-sliced
+ * counters, and per slot an sca_counts_t (64 bytes), an N and three 32-bit
+ * probabilities: about (6 ANTJAM_MAX_L + 73) MULTISPIN_SLOTS / 8 + 78 MULTISPIN_SLOTS
+ * bytes. sizeof(multispin_t) at ANTJAM_MAX_L = 500 is 59216 bytes with 128 slots,
+ * 29632 with 64 and 14848 with 32; on the host (ANTJAM_MAX_L = 4096, 128
+ * slots) 404432: place it static. The census needs some 4 MULTISPIN_CBITS words
+ * of stack.
+ *
+ * Options: ANTJAM_MS_BITS, the word width and so the slot count: 128 (two
+ * 64-bit lanes in a GCC/Clang vector; the default where lattice words are
+ * 64 bits and the compiler has the extension, the host), 64, or 32 (the
+ * default elsewhere).
+ */
+#ifndef MULTISPIN_H
+#define MULTISPIN_H
+
+#include <stdbool.h>
+#include <stdint.h>
+#include "sca/lattice.h"
+#include "base/rng.h"
+#include "sca/sca.h"
+
+#ifndef ANTJAM_MS_BITS
+#if ANTJAM_WORD_BITS == 64 && (defined(__GNUC__) || defined(__clang__))
+#define ANTJAM_MS_BITS 128
+#elif ANTJAM_WORD_BITS == 64
+#define ANTJAM_MS_BITS 64
+#else
+#define ANTJAM_MS_BITS 32
+#endif
+#endif
+
+/* A word is MULTISPIN_LANES lanes of MULTISPIN_LANE_BITS slots: slot s is bit s %
+ * MULTISPIN_LANE_BITS of lane s / MULTISPIN_LANE_BITS. A 128-bit word is a vector of two
+ * 64-bit lanes (the GCC and Clang vector extension: one SIMD register where
+ * the machine has them, two 64-bit registers where not); MULTISPIN_LANE(w, i) is
+ * lane i of w, as a value or to assign. */
+#if ANTJAM_MS_BITS == 128
+typedef uint64_t multispin_lane_t;
+typedef uint64_t multispin_word_t __attribute__((vector_size(16)));
+#define MULTISPIN_LANES 2
+#define MULTISPIN_LANE(w, i) ((w)[i])
+#elif ANTJAM_MS_BITS == 64
+typedef uint64_t multispin_lane_t;
+typedef uint64_t multispin_word_t;
+#define MULTISPIN_LANES 1
+#define MULTISPIN_LANE(w, i) (*((void)(i), &(w)))
+#elif ANTJAM_MS_BITS == 32
+typedef uint32_t multispin_lane_t;
+typedef uint32_t multispin_word_t;
+#define MULTISPIN_LANES 1
+#define MULTISPIN_LANE(w, i) (*((void)(i), &(w)))
+#else
+#error "ANTJAM_MS_BITS must be 32, 64 or 128"
+#endif
+#define MULTISPIN_LANE_BITS (ANTJAM_MS_BITS / MULTISPIN_LANES)
+
+/* Slots per word. */
+#define MULTISPIN_SLOTS ANTJAM_MS_BITS
+/* The word with no slot set, and with every slot set. */
+#define MULTISPIN_ZERO ((multispin_word_t){0})
+#define MULTISPIN_ONES (~(multispin_word_t){0})
+
+/* Bit s of w, 0 or 1. */
+static inline unsigned multispin_bit(multispin_word_t w, unsigned s)
+{
+    return (unsigned)(MULTISPIN_LANE(w, s / MULTISPIN_LANE_BITS) >> (s % MULTISPIN_LANE_BITS)) & 1u;
+}
+
+/* true when some slot of w is set. */
+static inline bool multispin_any(multispin_word_t w)
+{
+#if MULTISPIN_LANES == 2
+    return (MULTISPIN_LANE(w, 0) | MULTISPIN_LANE(w, 1)) != 0;
+#else
+    return w != 0;
+#endif
+}
+
+/* Columns per lane in the words: L plus a full (never free) column either side. */
+#define MULTISPIN_COLS (ANTJAM_MAX_L + 2)
+/* Planes of a probability's threshold shared by all slots (bits 30 ..
+ * 31 - MULTISPIN_SHARED); the other 31 - MULTISPIN_SHARED bits are compared slot by slot
+ * (MULTISPIN_TAIL_MASK). Each stream counter of a draw (update i, draw k) is
+ * MULTISPIN_CTR_DRAW (2 i + k) + j: j < MULTISPIN_SHARED the shared planes, MULTISPIN_SHARED + s
+ * slot s's tail. */
+#define MULTISPIN_SHARED 6
+#define MULTISPIN_TAIL_MASK (((uint32_t)1 << (31 - MULTISPIN_SHARED)) - 1u)
+#define MULTISPIN_CTR_DRAW 128u
+/* Planes of the bit-sliced counters of moves and flux events: they are
+ * folded into the 64-bit totals before 2^16 - 1 updates have passed. */
+#define MULTISPIN_VBITS 16
+/* Planes of the small counter of moves, added into the 16-bit one before
+ * it can overflow (every 2^MULTISPIN_SBITS - 1 updates): one plane-wide add per
+ * update costs MULTISPIN_SBITS word operations instead of MULTISPIN_VBITS. */
+#define MULTISPIN_SBITS 4
+/* Planes of the census's bit-sliced counts (particles of a run, up to
+ * 2 ANTJAM_MAX_L < 2^16), and of the small counters it adds into them
+ * every 2^MULTISPIN_CSMALL - 1 columns. */
+#define MULTISPIN_CBITS 16
+#define MULTISPIN_CSMALL 4
+
+enum { MULTISPIN_Q = 0, MULTISPIN_QB = 1, MULTISPIN_F = 2, MULTISPIN_PROBS = 3 };
+
+typedef struct {
+    /* w[plane][lane][x + 1]: bit s is slot s's cell (lane, x); planes as
+     * lattice.h's (LATTICE_OCC, LATTICE_DIR, LATTICE_PHE). Columns 0 and L + 1 are
+     * always occupied in every slot (no candidate there is ever free), and
+     * the direction bit of an empty cell is always 0. */
+    multispin_word_t w[LATTICE_PLANES][2][MULTISPIN_COLS];
+    /* thr[k][b]: bit s is bit 30 - b of slot s's probability k (Q, q, f);
+     * one[k]: the slots whose probability k is 1 (2^31). */
+    multispin_word_t thr[MULTISPIN_PROBS][MULTISPIN_SHARED];
+    multispin_word_t one[MULTISPIN_PROBS];
+    /* prob[k][s]: slot s's probability k when it is below 1 (else 0). */
+    uint32_t prob[MULTISPIN_PROBS][MULTISPIN_SLOTS];
+    /* The slots in use (the others stay empty and count nothing). */
+    multispin_word_t used;
+    /* Bit-sliced counters of moves and flux events since the last fold:
+     * slot s's count is sum over i of bit s of v[i] times 2^i. */
+    multispin_word_t v_moves[MULTISPIN_VBITS];
+    multispin_word_t v_flux[MULTISPIN_VBITS];
+    multispin_word_t v_small[MULTISPIN_SBITS];
+    /* Updates since the last fold (at most 2^16 - 1) and since the small
+     * counter was added in (at most 2^MULTISPIN_SBITS - 1). */
+    uint32_t pending;
+    uint32_t small;
+    /* The counters of each slot (leaving_events is always 0), moves and
+     * flux events as of the last fold. */
+    sca_counts_t c[MULTISPIN_SLOTS];
+    /* N of each slot (0 for an unused slot). */
+    uint16_t N[MULTISPIN_SLOTS];
+    /* The cell pick stream, shared by all slots. */
+    rng_t pick;
+    /* The keys of the counter-based bit streams of the Bernoulli draws,
+     * one per lane. */
+    uint64_t key[MULTISPIN_LANES];
+    /* Elementary updates since multispin_init (the draws' counter). */
+    uint64_t upd;
+    /* MCS done since multispin_init. */
+    uint64_t t;
+    uint16_t L;
+    uint16_t cells;     /* 2L */
+    uint16_t cell_mask; /* rng_mask_for(2L) */
+    uint8_t nslots;     /* slots in use: 0 .. nslots - 1 */
+    /* The slots whose probability k is not 0 (the others need no draw). */
+    multispin_word_t nz[MULTISPIN_PROBS];
+} multispin_t;
+
+/* Start a word at lane length L (2 .. ANTJAM_MAX_L) with nslots (1 ..
+ * MULTISPIN_SLOTS) slots: slot s runs p[s], whose L must be L (sca_validate's
+ * rules apply; p[s].seed seeds that slot's initial condition exactly as
+ * sca_init does, so slot s's initial lattice is sca_init's for p[s]). seed
+ * gives the pick stream (rng_seed(seed)) and the bit key
+ * (rng_derive(seed, MULTISPIN_KEY_A, MULTISPIN_KEY_B)). Slots nslots .. MULTISPIN_SLOTS - 1 are
+ * unused. AJ_OK, or the first error (aj_err.h) of the first slot that has
+ * one, or AJ_ERR_L; on an error the word is not usable. */
+#define MULTISPIN_KEY_A 0x6d756c7469737069u /* "multispi" */
+#define MULTISPIN_KEY_B 1u
+int multispin_init(multispin_t *m, uint16_t L, uint64_t seed, const sca_params_t *p, unsigned nslots);
+
+/* One elementary update of every slot (model section 1, steps 1-4). */
+void multispin_update(multispin_t *m);
+
+/* One MCS: 2L updates, then each slot's census (sca_mcs's snapshot) into
+ * its counters. */
+void multispin_mcs(multispin_t *m);
+
+/* Slot s's counters now (moves and flux events exact, with the bit-sliced
+ * part added). */
+void multispin_counts(const multispin_t *m, unsigned s, sca_counts_t *out);
+
+/* Start a new measurement window in every slot (the lattices go on). */
+void multispin_reset_counts(multispin_t *m);
+
+/* Slot s's lattice as a lattice_t (direction bits only on occupied cells). */
+void multispin_lattice(const multispin_t *m, unsigned s, lattice_t *out);
+
+#endif

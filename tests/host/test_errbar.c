@@ -1,0 +1,289 @@
+/* test_errbar.c - the sweep's error bars (cli/sweep/errbar.h) against the
+ * spread of independent seeds, host only.
+ *
+ * At a fixed point, the variance sigma^2 of one run's estimate is measured
+ * from KA independent seeds (set A). Set B, KB other seeds, gives the two
+ * error bars the sweep prints: replicas (groups of R runs, the standard
+ * error of each group's mean) and batch means (each run's window cut into B
+ * batches, the standard error of the batches' mean). If the error bars are
+ * right, R se_replica^2 and se_batch^2 both average to sigma^2 too. Under the model's own assumptions
+ * (normal estimates, independent batches) the ratio of the two sample
+ * variances is F-distributed, with d1 = groups (R - 1) or KB (B - 1) and
+ * d2 = KA - 1 degrees of freedom, and ln F is close to normal with variance
+ * 2/d1 + 2/d2. So each check asks |ln ratio| <= Z sqrt(2/d1 + 2/d2) with
+ * Z = 3.9 (two-sided 1e-4; 10 checks: a 0.1% chance that a right answer
+ * fails at some seed). Batches that are too short for the correlation time
+ * give a batch variance that is too small, and fail.
+ *
+ * What this found, and the checks were set to:
+ * - Batches must be long: at L = 100, rho = 0.1, f = 0.3 batches of 400 MCS
+ *   gave 0.22 of the variance for S and n_bar (correlated batches), 2000
+ *   MCS 0.48, 4000 MCS 0.64-0.85: within the bound.
+ * - J's batch error is too large, 6 to 10 times the variance at every
+ *   batch length tried: J counts leftward arrivals at x = 0, and an arrival
+ *   late in one batch is one fewer early in the next, so neighbouring
+ *   batches are anticorrelated. Batch means are conservative for J; the
+ *   check is one-sided there (not below the bound), and the sweep's J_err
+ *   should come from replicas.
+ * - T_leaving of one run is a ratio MCS / events with a long tail (a run
+ *   with few leaving events), so its sample variance is itself too noisy for
+ *   this bound (ratios 0.1 and 0.008 at N = 100, L = 60): not checked here.
+ */
+#include <math.h>
+#include <string.h>
+#include "sweep/errbar.h"
+#include "fixture.h"
+#include "text/fmt.h"
+#include "base/rng.h"
+#include "unit.h"
+
+
+#define KA 32u   /* seeds for sigma^2 */
+#define KB 32u   /* seeds for the error bars */
+#define R 4u     /* replicas per group */
+#define B 10u    /* batches per run */
+#define Z 3.9
+
+static engine_t e;
+
+/* One run of the point p0 from seed by plan pl, with the sweep's own code
+ * (errbar_run_point): burn MCS of burn-in, a window of B batches of batch MCS.
+ * whole[] gets the observables of the pooled counts, *acc the estimates. */
+static void run(const sca_params_t *p0, uint64_t seed, unsigned burn, unsigned batch,
+                const errbar_plan_t *pl, double whole[ERRBAR_OBS], errbar_acc_t *acc)
+{
+    scaopt_t o = {0};
+    sca_counts_t total;
+    o.p = *p0;
+    o.p.seed = seed;
+    o.engine = ENGINE_SEQUENTIAL;
+    o.multispin = false;
+    o.burn = burn;
+    o.mcs = (uint64_t)B * batch;
+    o.L_given = false;
+    o.L = 0;
+    errbar_run_point(&e, &o, pl, &total, acc);
+    errbar_observables(&total, p0->N, whole);
+}
+
+static bool agree(const char *what, int obs, double var, double want, unsigned d1, unsigned d2)
+{
+    static const char *const names[ERRBAR_OBS] = {"J", "v", "S", "n_bar", "T_leaving"};
+    double lim = Z * sqrt(2.0 / d1 + 2.0 / d2), lr = log(var / want);
+    bool ok = fabs(lr) <= lim && var > 0 && want > 0;
+    fmt_str(ut_out(), "  ");
+    fmt_str(ut_out(), what);
+    fmt_char(ut_out(), ' ');
+    fmt_str(ut_out(), names[obs]);
+    fmt_str(ut_out(), ": variance ratio ");
+    fmt_ratio(ut_out(), (uint64_t)(var / want * 1000.0 + 0.5), 1000u, 3);
+    fmt_str(ut_out(), ", allowed ");
+    fmt_ratio(ut_out(), (uint64_t)(exp(-lim) * 1000.0 + 0.5), 1000u, 3);
+    fmt_str(ut_out(), " .. ");
+    fmt_ratio(ut_out(), (uint64_t)(exp(lim) * 1000.0 + 0.5), 1000u, 3);
+    fmt_char(ut_out(), '\n');
+    return ok;
+}
+
+/* The checks at one point for the observables in obs[0 .. nobs-1]. */
+static void point(const sca_params_t *p, unsigned burn, unsigned batch, const int *obs,
+                  unsigned nobs, bool j_one_sided)
+{
+    static const errbar_plan_t one = {1, 1, 1}, bat = {1, B, 1}, rep = {R, 1, 1};
+    double whole[ERRBAR_OBS], v[ERRBAR_OBS];
+    errbar_acc_t a, acc, grp_var, bat_var;
+    unsigned i, j, fails = 0;
+    errbar_clear(&a);
+    for (i = 0; i < KA; i++) {
+        run(p, 1000u + i, burn, batch, &one, whole, &acc);
+        errbar_add(&a, whole);
+    }
+    /* Set B: the mean over runs of se_batch^2, and over groups of R
+     * replicas of R se_rep^2, kept as the mean field of an accumulator. */
+    errbar_clear(&grp_var);
+    errbar_clear(&bat_var);
+    for (i = 0; i < KB; i++) {
+        run(p, 5000u + i, burn, batch, &bat, whole, &acc);
+        for (j = 0; j < ERRBAR_OBS; j++)
+            v[j] = errbar_se(&acc, (int)j) * errbar_se(&acc, (int)j); /* the window's variance */
+        errbar_add(&bat_var, v);
+    }
+    for (i = 0; i < KB / R; i++) {
+        run(p, 9000u + i, burn, batch, &rep, whole, &acc);
+        for (j = 0; j < ERRBAR_OBS; j++)
+            v[j] = R * errbar_se(&acc, (int)j) * errbar_se(&acc, (int)j);
+        errbar_add(&grp_var, v);
+    }
+    for (j = 0; j < nobs; j++) {
+        int o = obs[j];
+        double sa = errbar_se(&a, o), var_a = sa * sa * a.n[o]; /* one run's variance */
+        if (!agree("replicas", o, grp_var.mean[o], var_a, (KB / R) * (R - 1u), a.n[o] - 1u))
+            fails++;
+        if (!agree("batches", o, bat_var.mean[o], var_a, KB * (B - 1u), a.n[o] - 1u) &&
+            !(o == ERRBAR_J && j_one_sided &&
+              bat_var.mean[o] > var_a)) /* conservative: see the top */
+            fails++;
+    }
+    if (fails)
+        UT_FAIL_SOFT("an error bar disagrees with the spread of independent seeds");
+}
+
+/* Counts equal field by field. */
+static bool counts_equal(const sca_counts_t *a, const sca_counts_t *b)
+{
+    return a->mcs == b->mcs && a->moves == b->moves && a->flux_events == b->flux_events &&
+           a->leaving_events == b->leaving_events && a->n_sum == b->n_sum &&
+           a->s_sum == b->s_sum && a->cluster_sum == b->cluster_sum &&
+           a->size_sum == b->size_sum;
+}
+
+UT_TEST(replica_seeds_are_the_point_seed_then_derived_ones_all_distinct)
+{
+    unsigned r, q;
+    uint64_t s[8];
+    UT_CHECK(errbar_replica_seed(12345u, 0) == 12345u);
+    for (r = 0; r < 8; r++) {
+        s[r] = errbar_replica_seed(777u, r);
+        if (r)
+            UT_CHECK(s[r] == rng_derive(777u, r, 1ull << 34) >> 1);
+        UT_CHECK(s[r] < (1ull << 63));
+        for (q = 0; q < r; q++)
+            UT_CHECK(s[q] != s[r]);
+    }
+}
+
+UT_TEST(replicas_pool_the_counts_of_runs_from_their_own_seeds)
+{
+    static const errbar_plan_t rep = {3, 1, 1};
+    scaopt_t o = {0};
+    sca_counts_t total, sum = {0};
+    errbar_acc_t acc;
+    unsigned r;
+    fixture_params(&o.p, 40, 12, P_095, P_025, P_030, 99);
+    o.engine = ENGINE_SEQUENTIAL;
+    o.multispin = false;
+    o.burn = 30;
+    o.mcs = 200;
+    errbar_run_point(&e, &o, &rep, &total, &acc);
+    for (r = 0; r < 3; r++) {
+        scaopt_t one = o;
+        uint64_t k;
+        one.p.seed = errbar_replica_seed(o.p.seed, r);
+        scaopt_start(&e, &one);
+        for (k = 0; k < one.mcs; k++)
+            engine_mcs(&e);
+        sca_counts_add(&sum, &engine_sca(&e)->c);
+    }
+    UT_CHECK(counts_equal(&total, &sum));
+    UT_EQ_INT(acc.n[ERRBAR_J], 3);
+    UT_EQ_INT(acc.n[ERRBAR_S], 3);
+}
+
+UT_TEST(batches_leave_the_window_and_its_counts_as_one_run)
+{
+    static const errbar_plan_t one = {1, 1, 1}, bat = {1, 7, 1};
+    scaopt_t o = {0};
+    sca_counts_t plain, cut;
+    errbar_acc_t acc;
+    fixture_params(&o.p, 40, 12, P_095, P_025, P_030, 5);
+    o.engine = ENGINE_RFREE;
+    o.multispin = false;
+    o.burn = 10;
+    o.mcs = 100; /* not a multiple of 7: batches of 14 and 15 MCS */
+    errbar_run_point(&e, &o, &one, &plain, &acc);
+    UT_EQ_INT(acc.n[ERRBAR_J], 0);
+    errbar_run_point(&e, &o, &bat, &cut, &acc);
+    UT_CHECK(counts_equal(&plain, &cut));
+    UT_EQ_INT(acc.n[ERRBAR_J], 7);
+}
+
+UT_TEST(a_multispin_word_s_replicas_and_batches_are_its_runs_from_the_replica_seeds)
+{
+    static const errbar_plan_t one = {1, 1, 1}, rep = {2, 1, 1}, bat = {1, 4, 1};
+    static multispin_t m;
+    sca_params_t p[3];
+    sca_counts_t t1[3], t2[3], t3[3], c, sum[3] = {{0}};
+    errbar_acc_t acc[3];
+    unsigned s, r;
+    uint64_t k;
+    for (s = 0; s < 3; s++)
+        fixture_params(&p[s], 30, (uint16_t)(10 + 4 * s), P_095, P_025, P_030, 40u + s);
+    UT_EQ_INT(errbar_run_word(&m, 30, 77u, p, 3, 20, 90, &one, t1, acc), 0);
+    UT_EQ_INT(errbar_run_word(&m, 30, 77u, p, 3, 20, 90, &bat, t3, acc), 0);
+    UT_EQ_INT(errbar_run_word(&m, 30, 77u, p, 3, 20, 90, &rep, t2, acc), 0);
+    for (r = 0; r < 2; r++) {
+        sca_params_t rp[3];
+        for (s = 0; s < 3; s++) {
+            rp[s] = p[s];
+            rp[s].seed = errbar_replica_seed(p[s].seed, r);
+        }
+        UT_EQ_INT(multispin_init(&m, 30, errbar_replica_seed(77u, r), rp, 3), 0);
+        for (k = 0; k < 20; k++)
+            multispin_mcs(&m);
+        multispin_reset_counts(&m);
+        for (k = 0; k < 90; k++)
+            multispin_mcs(&m);
+        for (s = 0; s < 3; s++) {
+            multispin_counts(&m, s, &c);
+            sca_counts_add(&sum[s], &c);
+            if (r == 0)
+                UT_CHECK(counts_equal(&c, &t1[s]));
+        }
+    }
+    for (s = 0; s < 3; s++) {
+        UT_CHECK(counts_equal(&t1[s], &t3[s]));
+        UT_CHECK(counts_equal(&t2[s], &sum[s]));
+        UT_EQ_INT(acc[s].n[ERRBAR_S], 2);
+    }
+}
+
+UT_TEST(a_multispin_word_s_replicas_in_three_processes_give_its_counts_and_errors_in_one)
+{
+    static const errbar_plan_t here = {3, 1, 1}, side = {3, 1, 3};
+    static multispin_t m;
+    sca_params_t p[3];
+    sca_counts_t t1[3], t3[3];
+    errbar_acc_t a1[3], a3[3];
+    unsigned s, o;
+    for (s = 0; s < 3; s++)
+        fixture_params(&p[s], 30, (uint16_t)(10 + 4 * s), P_095, P_025, P_030, 60u + s);
+    UT_EQ_INT(errbar_run_word(&m, 30, 78u, p, 3, 20, 90, &here, t1, a1), 0);
+    UT_EQ_INT(errbar_run_word(&m, 30, 78u, p, 3, 20, 90, &side, t3, a3), 0);
+    for (s = 0; s < 3; s++) {
+        UT_CHECK(counts_equal(&t1[s], &t3[s]));
+        for (o = 0; o < ERRBAR_OBS; o++) {
+            UT_EQ_INT(a1[s].n[o], a3[s].n[o]);
+            UT_CHECK(memcmp(&a1[s].mean[o], &a3[s].mean[o], sizeof(double)) == 0);
+            UT_CHECK(memcmp(&a1[s].m2[o], &a3[s].m2[o], sizeof(double)) == 0);
+        }
+        UT_EQ_INT(a3[s].n[ERRBAR_J], 3);
+    }
+}
+
+UT_TEST(replica_and_batch_errors_agree_with_the_spread_of_seeds_in_free_flow)
+{
+    sca_params_t p;
+    static const int obs[] = {ERRBAR_J, ERRBAR_V, ERRBAR_S, ERRBAR_N};
+    fixture_params(&p, 100, 20, P_095, P_025, P_030, 1);
+    point(&p, 500u, 4000u, obs, 4, true);
+}
+
+UT_TEST(replica_and_batch_errors_agree_with_the_spread_of_seeds_for_a_pbc)
+{
+    sca_params_t p;
+    static const int obs[] = {ERRBAR_N};
+    fixture_params(&p, 60, 100, P_095, P_025, P_030, 1);
+    p.init = SCA_INIT_PBC;
+    point(&p, 200u, 1000u, obs, 1, false);
+}
+
+static const ut_case_t cases[] = {
+    UT_CASE(replica_seeds_are_the_point_seed_then_derived_ones_all_distinct),
+    UT_CASE(replicas_pool_the_counts_of_runs_from_their_own_seeds),
+    UT_CASE(batches_leave_the_window_and_its_counts_as_one_run),
+    UT_CASE(a_multispin_word_s_replicas_and_batches_are_its_runs_from_the_replica_seeds),
+    UT_CASE(a_multispin_word_s_replicas_in_three_processes_give_its_counts_and_errors_in_one),
+    UT_CASE(replica_and_batch_errors_agree_with_the_spread_of_seeds_in_free_flow),
+    UT_CASE(replica_and_batch_errors_agree_with_the_spread_of_seeds_for_a_pbc),
+};
+UT_SUITE(suite_errbar, "errbar", cases);

@@ -1,9 +1,0 @@
-/* sca_hand.c - the engines the SCA's suites share (sca_hand.h says which). */
-#include "sca_hand.h"
-
-sca_t hand_s;
-lat_t hand_want;
-#ifndef ANTJAM_NO_RFREE
-rf_t hand_rf;
-lat_t hand_start;
-#endif

@@ -1,0 +1,67 @@
+#!/bin/sh
+# ident_builds.sh - same seed, same bytes: the reduced model's output and the
+# multispin engine's must not depend on the compiler, its optimisation level,
+# the 128-bit path, the bit intrinsics or the multispin word's width.
+#   usage: sh tests/scripts/ident_builds.sh ANTJAM1 ANTJAM2 ...
+# Runs each command below with every binary and compares the outputs byte for
+# byte with the first binary's. Prints "ok - ..." or "FAIL - ..." per command,
+# then "N passed, M failed"; exits 1 when any differ.
+set -u
+
+if [ $# -lt 2 ]; then
+    echo "usage: $0 antjam-binary antjam-binary..." >&2
+    exit 2
+fi
+T=$(mktemp -d)
+trap 'rm -rf "$T"' EXIT HUP INT TERM
+. "$(dirname "$0")/lib.sh"
+
+# Each line one command: the default run, the bistable point (many wedge and
+# tail draws), a coarse step that reflects often, walls hit at every step,
+# JSON, and the deterministic commands; then multispin sweeps of at most 32
+# points (one word at either width: slot s sees the same bits in both), with
+# both initial conditions.
+cat >"$T/cmds" <<'EOF'
+langevin --N 100 --steps 200000 --every 20000
+langevin --N 35 --L 100 --Gamma 2 --dt 0.05 --steps 200000 --every 25000 --seed 9
+langevin --N 80 --L 300 --f 0.3 --dt 3 --steps 50000 --every 10000 --json
+langevin --N 2.5 --L 2 --Gamma 50 --f 1 --steps 20000 --every 5000 --seed 12345678901234567
+langevin --N 600 --f 0.01 --Gamma 0.001 --dt 0.5 --steps 30000 --every 6000
+map --N 60 --n0 50 --steps 300
+fixed-points --N 1:400:3.5 --f 0.3
+saddle-node --f 0.01 --json
+stationary --N 35 --L 100 --Gamma 2 --json
+stationary --N 150 --f 0.3
+sweep --model langevin --rho 0.05:0.2:0.05 --f 0,1 --steps 20000 --seed 3
+sweep --model stationary --L 100 --rho 0.1:0.4:0.1 --f 0.3
+sweep --engine multispin --L 100 --rho 0.02:0.3:0.02 --f 0,0.3 --mcs 400 --seed 5
+sweep --engine multispin --L 37 --rho 0.1:0.8:0.1 --f 0.01,1 --Q 0.6 --q 0.4 --mcs 300 --burn 100
+sweep --engine multispin --init pbc --L 40 --N 60 --f 0,0.01,0.3,1 --mcs 500
+EOF
+
+i=0
+while read -r cmd; do
+    i=$((i + 1))
+    first=""
+    bad=""
+    for aj in "$@"; do
+        # shellcheck disable=SC2086
+        if ! "$aj" $cmd >"$T/out.$i" 2>"$T/err.$i"; then
+            bad="$bad $aj (exit status)"
+            continue
+        fi
+        if [ -z "$first" ]; then
+            first=$aj
+            cp "$T/out.$i" "$T/want.$i"
+        elif ! cmp -s "$T/out.$i" "$T/want.$i"; then
+            bad="$bad $aj"
+        fi
+    done
+    if [ -z "$bad" ] && [ -s "$T/want.$i" ]; then
+        ok "antjam $cmd: $# builds, the same $(wc -c <"$T/want.$i" | tr -d ' ') bytes"
+    else
+        fail "antjam $cmd: differs from $first in:$bad"
+    fi
+done <"$T/cmds"
+
+tally

@@ -1,0 +1,65 @@
+# lib.sh - what every test script shares: ok, fail and check print one line
+# per check and count it; tally prints the closing "N passed, M failed"
+# (the line tools/counted.sh reads, always a runner's last) and fails when a
+# check did. Sourced, from tests/ or tools/:
+#   . "$(dirname "$0")/lib.sh"          . "$(dirname "$0")/../tests/scripts/lib.sh"
+passed=0
+failed=0
+
+# need_antjam "$@": a script whose one argument is the antjam binary; into $AJ,
+# else the usage and exit 2.
+need_antjam() {
+    if [ $# -ne 1 ] || [ ! -x "$1" ]; then
+        echo "usage: $0 path-to-antjam" >&2
+        exit 2
+    fi
+    AJ=$1
+}
+
+# scratch: a temporary directory in $T, removed when the script ends, also
+# when a signal ends it (the signal's trap exits, and exiting runs EXIT's).
+scratch() {
+    T=$(mktemp -d)
+    trap 'rm -rf "$T"' EXIT
+    trap 'exit 1' HUP INT TERM
+}
+
+ok() {
+    passed=$((passed + 1))
+    echo "ok - $1"
+}
+
+# fail NAME [DETAIL]: DETAIL's lines follow, indented by two spaces.
+fail() {
+    failed=$((failed + 1))
+    echo "FAIL - $1"
+    if [ $# -gt 1 ]; then printf '%s\n' "$2" | sed 's/^/  /'; fi
+}
+
+# check NAME CMD...: CMD must succeed.
+check() {
+    name=$1
+    shift
+    if "$@"; then ok "$name"; else fail "$name"; fi
+}
+
+tally() {
+    echo "$passed passed, $failed failed"
+    [ "$failed" -eq 0 ]
+}
+
+# start_emu CMD: start CMD (an emulator or antjam console --pty that prints its
+# pty's path) in the background (EMU_PID); the path in $PTY, its output in
+# $T/emu.out and $T/emu.err. Fails when no path shows within 10 s.
+start_emu() {
+    PTY=
+    sh -c "exec $1" >"$T/emu.out" 2>"$T/emu.err" &
+    EMU_PID=$!
+    n=0
+    while [ -z "$PTY" ] && [ "$n" -lt 100 ]; do
+        PTY=$(cat "$T/emu.out" "$T/emu.err" | grep -o '/dev/pts/[0-9]*' | head -n 1) || :
+        [ -n "$PTY" ] || sleep 0.1
+        n=$((n + 1))
+    done
+    [ -n "$PTY" ]
+}

@@ -1,0 +1,247 @@
+#!/bin/sh
+# shard_test.sh - a sweep split and stopped: antjam sweep --shard k/m, antjam
+# merge and --resume give exactly the bytes of the unsplit, uninterrupted run,
+# and refuse what does not belong together; --replicas and --batches keep the
+# plain sweep's columns where they promise to.
+#   usage: sh tests/scripts/shard_test.sh build/host/antjam
+# Prints "ok - name" or "FAIL - name" per check, then "N passed, M failed".
+set -eu
+
+. "$(dirname "$0")/lib.sh"
+need_antjam "$@"
+scratch
+
+# same NAME A B: files A and B are byte-identical.
+same() {
+    if cmp -s "$2" "$3"; then ok "$1"; else fail "$1" "$(cmp "$2" "$3" 2>&1 | head -n 3)"; fi
+}
+
+# refused NAME STATUS WORD CMD...: CMD exits STATUS, prints nothing on stdout,
+# and its message on stderr contains WORD.
+refused() {
+    name=$1 want=$2 word=$3
+    shift 3
+    rc=0
+    "$@" >"$T/r.out" 2>"$T/r.err" || rc=$?
+    if [ "$rc" -ne "$want" ]; then
+        fail "$name" "exit status $rc, not $want: $(cat "$T/r.err")"
+    elif [ -s "$T/r.out" ]; then
+        fail "$name" "it printed on stdout: $(head -c 200 "$T/r.out")"
+    elif ! grep -q -- "$word" "$T/r.err"; then
+        fail "$name" "no '$word' in the message: $(cat "$T/r.err")"
+    else
+        ok "$name"
+    fi
+}
+
+# --- shards merged are the unsplit sweep -------------------------------------
+# The acceptance's own sweep: 15 densities x 2 f, 4 replicas each, in 3 parts.
+A="--rho 0.02:0.3:0.02 --f 0,0.3 --mcs 20000 --replicas 4"
+# shellcheck disable=SC2086
+"$AJ" sweep $A --jobs 2 >"$T/a.csv"
+for k in 0 1 2; do
+    # shellcheck disable=SC2086
+    "$AJ" sweep $A --shard "$k/3" >"$T/a$k.csv"
+done
+"$AJ" merge "$T/a0.csv" "$T/a1.csv" "$T/a2.csv" >"$T/am.csv"
+same "sweep --replicas 4 in shards 0/3, 1/3, 2/3, merged, is the unsplit sweep" \
+    "$T/a.csv" "$T/am.csv"
+"$AJ" merge "$T/a2.csv" "$T/a0.csv" "$T/a1.csv" >"$T/am.csv"
+same "merge takes the shards in any order" "$T/a.csv" "$T/am.csv"
+if [ "$(head -n 1 "$T/a1.csv" | cut -c1-30)" = "# antjam shard 1/3 items=30 pe" ] &&
+    [ "$(sed -n 2p "$T/a1.csv")" = "$(head -n 1 "$T/a.csv")" ] &&
+    [ "$(wc -l <"$T/a1.csv")" -eq 12 ]; then
+    ok "a shard is its tag line, the header and its 10 rows"
+else
+    fail "a shard is its tag line, the header and its 10 rows" "$(head -n 2 "$T/a1.csv")"
+fi
+
+# The multispin engine shards by words: 120 points are 1 word of 128 slots
+# (2 of 64, 4 of 32), so 3 parts leave part 2 empty. With more processes than
+# words, a word's replicas run side by side, in the same bytes.
+M="--rho 0.01:0.3:0.01 --f 0,0.01,0.3,1 --mcs 300 --engine multispin --replicas 2"
+# shellcheck disable=SC2086
+"$AJ" sweep $M >"$T/m.csv"
+for k in 0 1 2; do
+    # shellcheck disable=SC2086
+    "$AJ" sweep $M --shard "$k/3" --jobs 2 >"$T/m$k.csv"
+done
+"$AJ" merge "$T/m0.csv" "$T/m1.csv" "$T/m2.csv" >"$T/mm.csv"
+same "multispin --replicas 2 in 3 shards of its 2 words, merged, is the unsplit sweep" \
+    "$T/m.csv" "$T/mm.csv"
+if [ "$(wc -l <"$T/m2.csv")" -eq 2 ]; then ok "a shard with no word is its tag and header"
+else fail "a shard with no word is its tag and header" "$(wc -l <"$T/m2.csv") lines"; fi
+M3="--rho 0.01:0.3:0.01 --f 0,0.01,0.3,1 --mcs 300 --engine multispin --replicas 3"
+# shellcheck disable=SC2086
+"$AJ" sweep $M3 --jobs 3 >"$T/mr3.csv"
+# shellcheck disable=SC2086
+"$AJ" sweep $M3 >"$T/mr1.csv"
+same "multispin --replicas 3: --jobs 3, the replicas side by side, is --jobs 1" \
+    "$T/mr1.csv" "$T/mr3.csv"
+
+# --- merge refuses what does not belong together ------------------------------
+refused "merge refuses a missing shard" 1 "shard 1/3 is missing" \
+    "$AJ" merge "$T/a0.csv" "$T/a2.csv"
+refused "merge refuses a shard given twice" 1 "given twice" \
+    "$AJ" merge "$T/a0.csv" "$T/a1.csv" "$T/a1.csv" "$T/a2.csv"
+# shellcheck disable=SC2086
+"$AJ" sweep --rho 0.02:0.3:0.02 --f 0,0.3 --mcs 2000 --replicas 4 --shard 1/3 >"$T/x1.csv"
+refused "merge refuses shards of different sweeps (another --mcs)" 1 "different sweeps" \
+    "$AJ" merge "$T/a0.csv" "$T/x1.csv" "$T/a2.csv"
+refused "merge refuses shards of different splits (1/3 with 0/2)" 1 "different" \
+    "$AJ" merge "$T/m0.csv" "$T/a1.csv"
+refused "merge refuses a file that is not a shard" 1 "not a shard" \
+    "$AJ" merge "$T/a.csv"
+head -c 900 "$T/a1.csv" >"$T/cut.csv"
+refused "merge refuses a shard cut short" 1 "cut short" \
+    "$AJ" merge "$T/a0.csv" "$T/cut.csv" "$T/a2.csv"
+refused "merge with no file" 2 "no shard" "$AJ" merge
+
+# --- resume: a stopped run started again ends as the uninterrupted one -----
+R="--rho 0.01:0.3:0.01 --f 0,0.3 --mcs 3000"
+# shellcheck disable=SC2086
+"$AJ" sweep $R >"$T/r.csv"
+# resumed_from NAME BYTES [FLAGS]: the first BYTES of the full run, resumed.
+resumed_from() {
+    head -c "$2" "$T/r.csv" >"$T/p.csv"
+    # shellcheck disable=SC2086
+    "$AJ" sweep $R --resume "$T/p.csv" >"$T/p.out"
+    if cmp -s "$T/p.csv" "$T/r.csv" && [ ! -s "$T/p.out" ]; then ok "$1"
+    else fail "$1" "$(cmp "$T/p.csv" "$T/r.csv" 2>&1)"; fi
+}
+full=$(wc -c <"$T/r.csv")
+rows2=$(head -n 3 "$T/r.csv" | wc -c)
+resumed_from "resume of an empty file runs the whole sweep" 0
+resumed_from "resume of a half-written header" 40
+resumed_from "resume after two whole rows" "$rows2"
+resumed_from "resume after a half-written row redoes that row" $((rows2 + 37))
+resumed_from "resume of a complete file changes nothing" "$full"
+rm -f "$T/new.csv"
+# shellcheck disable=SC2086
+"$AJ" sweep $R --resume "$T/new.csv"
+same "resume of a missing file creates it with the whole sweep" "$T/r.csv" "$T/new.csv"
+
+# A run really stopped once some rows are out: Ctrl-C (SIGINT), a job
+# cancelled (SIGTERM) and killed (SIGKILL). A shell's background job ignores
+# SIGINT, so perl (Debian's perl-base is always there) restores its default
+# before running antjam.
+# stop_and_resume NAME SIGNAL [JOBS]: the run stopped once 4 lines are out
+# (with --jobs, each worker's rows reach the file as they are done).
+K="--rho 0.01:0.3:0.01 --f 0,0.3 --mcs 10000"
+stop_and_resume() {
+    rm -f "$T/k.csv"
+    # shellcheck disable=SC2086
+    perl -e '$SIG{INT} = "DEFAULT"; exec @ARGV or die' "$AJ" sweep $K --jobs "${3:-1}" \
+        --resume "$T/k.csv" &
+    pid=$!
+    n=0
+    while [ "$(cat "$T/k.csv" 2>/dev/null | wc -l)" -lt 4 ] && [ $n -lt 600 ]; do
+        sleep 0.05
+        n=$((n + 1))
+    done
+    kill "-$2" "$pid" 2>/dev/null || true
+    wait "$pid" 2>/dev/null || true
+    got=$(wc -l <"$T/k.csv")
+    # shellcheck disable=SC2086
+    "$AJ" sweep $K --resume "$T/k.csv"
+    if [ "$got" -ge 4 ] && [ "$got" -lt 61 ] && cmp -s "$T/k.csv" "$T/k_full.csv"; then
+        ok "$1 ($got of 61 lines kept)"
+    else fail "$1" "$got lines when stopped; $(cmp "$T/k.csv" "$T/k_full.csv" 2>&1)"; fi
+}
+# shellcheck disable=SC2086
+"$AJ" sweep $K --jobs 2 >"$T/k_full.csv"
+stop_and_resume "a sweep stopped by SIGINT and resumed is the uninterrupted one" INT
+stop_and_resume "a sweep stopped by SIGTERM and resumed is the uninterrupted one" TERM
+stop_and_resume "a sweep killed (SIGKILL) and resumed is the uninterrupted one" KILL
+stop_and_resume "a sweep with --jobs 2 killed keeps its finished rows and resumes" KILL 2
+
+# A full disk, as a file-size limit: antjam stops with a write error (the
+# signal ignored: EFBIG) or is killed by SIGXFSZ, mid-row either way, and the
+# run resumed without the limit ends as the uninterrupted one.
+for how in error signal; do
+    rm -f "$T/fd.csv"
+    rc=0
+    if [ $how = error ]; then
+        # shellcheck disable=SC2086
+        (trap '' XFSZ; ulimit -f 4; exec "$AJ" sweep $R --resume "$T/fd.csv") 2>"$T/fd.err" || rc=$?
+    else
+        # shellcheck disable=SC2086
+        (ulimit -f 4; exec "$AJ" sweep $R --resume "$T/fd.csv") 2>"$T/fd.err" || rc=$?
+    fi
+    got=$(wc -c <"$T/fd.csv")
+    # shellcheck disable=SC2086
+    "$AJ" sweep $R --resume "$T/fd.csv"
+    said=yes
+    if [ $how = error ] && ! grep -q "write error" "$T/fd.err"; then said=no; fi
+    if [ "$rc" -ne 0 ] && [ $said = yes ] && [ "$got" -lt "$full" ] && cmp -s "$T/fd.csv" "$T/r.csv"; then
+        ok "a sweep stopped by a full disk ($how, status $rc, $got bytes) resumes to the uninterrupted one"
+    else
+        fail "a sweep stopped by a full disk ($how) resumes to the uninterrupted one" \
+            "status $rc, $got of $full bytes: $(cat "$T/fd.err")"
+    fi
+done
+
+# A multispin word with rows missing runs again whole; a shard resumes too.
+head -c 5000 "$T/m.csv" >"$T/mp.csv"
+# shellcheck disable=SC2086
+"$AJ" sweep $M --resume "$T/mp.csv"
+same "resume of a multispin word cut after some of its rows" "$T/m.csv" "$T/mp.csv"
+head -c 3000 "$T/m1.csv" >"$T/mp1.csv"
+# shellcheck disable=SC2086
+"$AJ" sweep $M --shard 1/3 --resume "$T/mp1.csv"
+same "resume of a shard" "$T/m1.csv" "$T/mp1.csv"
+
+# Resume refuses another sweep's file and leaves it as it was.
+head -c "$rows2" "$T/r.csv" >"$T/o.csv"
+cp "$T/o.csv" "$T/o_copy.csv"
+# shellcheck disable=SC2086
+refused "resume refuses the file of a sweep with another --seed" 1 "not this sweep" \
+    "$AJ" sweep $R --seed 2 --resume "$T/o.csv"
+same "and leaves that file unchanged" "$T/o.csv" "$T/o_copy.csv"
+# shellcheck disable=SC2086
+refused "resume refuses a shard's file for the unsplit sweep" 1 "first lines" \
+    "$AJ" sweep $M --resume "$T/m1.csv"
+cp "$T/r.csv" "$T/extra.csv"
+tail -n 1 "$T/r.csv" >>"$T/extra.csv"
+# shellcheck disable=SC2086
+refused "resume refuses a file with more rows than the sweep" 1 "more rows" \
+    "$AJ" sweep $R --resume "$T/extra.csv"
+
+# --- error columns keep the plain sweep's ---------------------------------------
+# shellcheck disable=SC2086
+"$AJ" sweep $R --replicas 1 >"$T/e1.csv"
+same "--replicas 1 is the plain sweep" "$T/r.csv" "$T/e1.csv"
+# shellcheck disable=SC2086
+"$AJ" sweep $R --batches 10 | cut -d, -f1-19 >"$T/eb.csv"
+same "--batches 10 keeps every column of the plain sweep" "$T/r.csv" "$T/eb.csv"
+hdr=$(head -n 1 "$T/a.csv" | cut -d, -f20-)
+if [ "$hdr" = "replicas,batches,J_err,v_err,S_err,n_bar_err,T_leaving_err" ]; then
+    ok "--replicas adds replicas,batches and the five *_err columns"
+else
+    fail "--replicas adds replicas,batches and the five *_err columns" "$hdr"
+fi
+# Every J_err of the replicas sweep is a positive number below J.
+bad=$(awk -F, 'NR > 1 && !($22 > 0 && $22 < $12) { print NR": "$0 }' "$T/a.csv" | head -n 2)
+if [ -z "$bad" ]; then ok "every J_err is positive and below J"; else fail "every J_err is positive and below J" "$bad"; fi
+# shellcheck disable=SC2086
+"$AJ" leaving --N 20,40 --f 0 --mcs 5000 --batches 5 >"$T/l.csv"
+"$AJ" leaving --N 20,40 --f 0 --mcs 5000 | cut -d, -f1-6 >"$T/l1.csv"
+cut -d, -f1-6 "$T/l.csv" | grep -v '^#' >"$T/l2.csv"
+grep -v '^#' "$T/l1.csv" >"$T/l3.csv"
+same "leaving --batches keeps the plain columns" "$T/l3.csv" "$T/l2.csv"
+
+# --- bad flags: a message, status 2, nothing on stdout --------------------------
+refused "--shard 3/3 is refused" 2 "below m" "$AJ" sweep --shard 3/3
+refused "--shard 1/0 is refused" 2 "below m" "$AJ" sweep --shard 1/0
+refused "--shard a/b is refused" 2 "k/m" "$AJ" sweep --shard a/b
+refused "--shard 1/3x is refused" 2 "k/m" "$AJ" sweep --shard 1/3x
+refused "--replicas 0 is refused" 2 "at least 1" "$AJ" sweep --replicas 0
+refused "--replicas above the most is refused" 2 "replicas" "$AJ" sweep --replicas 10001
+refused "--batches with --replicas is refused" 2 "cannot be used" \
+    "$AJ" sweep --replicas 2 --batches 2
+refused "more --batches than --mcs is refused" 2 "more batches" "$AJ" sweep --mcs 5 --batches 6
+refused "--replicas with --model langevin is refused" 2 "only with --model sca" \
+    "$AJ" sweep --model langevin --replicas 2
+refused "leaving --replicas 0 is refused" 2 "at least 1" "$AJ" leaving --N 20 --replicas 0
+
+tally
