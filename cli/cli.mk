@@ -14,6 +14,7 @@ CLI_LIB_OBJ := $(call obj,$(CLI_LIB_SRC))
 PORT_OBJ := $(call obj,$(BOARD_SRC))
 
 .PHONY: run figures check-cli check-shard check-identity check-monitor check-input check-demo
+.PHONY: cli-docs check-cli-docs
 .PHONY: check-rng rngtest
 
 $(BUILD)/antjam: $(CORE_OBJ) $(call obj,$(CLI_SRC)) $(PORT_OBJ)
@@ -31,6 +32,17 @@ check-cli: $(BUILD)/antjam
 	@sh tools/counted.sh cli sh tests/scripts/cli_test.sh $(BUILD)/antjam
 	@sh tools/counted.sh cli-errors sh tests/scripts/cli_errors_test.sh $(BUILD)/antjam
 	@sh tools/counted.sh cli-reduced sh tests/scripts/cli_reduced_test.sh $(BUILD)/antjam
+	@$(MAKE) check-cli-docs
+
+# docs/cli.md is antjam's help, word for word (tools/cli_docs.sh): cli-docs
+# writes it, check-cli-docs makes it again in $(BUILD)/cli.md and fails when
+# the two differ.
+cli-docs: $(BUILD)/antjam
+	sh tools/cli_docs.sh $(BUILD)/antjam >docs/cli.md
+
+check-cli-docs: $(BUILD)/antjam
+	@sh tools/counted.sh cli-docs sh tools/cli_docs.sh --check $(BUILD)/antjam docs/cli.md \
+	  $(BUILD)/cli.md
 
 # A sweep split (--shard, antjam merge) and stopped (--resume), and its error columns.
 check-shard: $(BUILD)/antjam
