@@ -142,15 +142,25 @@ check-boards:
 	@for b in $(BOARDS); do \
 	  $(MAKE) BOARD=$$b all test ident || exit 1; \
 	done
-	@sh tools/counted.sh size $(MAKE) size
+	@sh tools/counted.sh size $(MAKE) size SIZE_MD=
+
+# make size and make bench-boards also write their tables as Markdown, with
+# the commit, date and machine, into SIZE_MD and BENCH_BOARDS_MD
+# (tools/results_table.sh; docs/performance.md links them). Empty: none.
+SIZE_MD ?= results/bench/size.md
+BENCH_BOARDS_MD ?= results/bench/boards.md
 
 size:
 	@for b in $(BOARDS); do $(MAKE) BOARD=$$b build/$$b/antjam-ident.elf >/dev/null || exit 1; done
+	@sh tools/results_table.sh size "$(SIZE_MD)" $(MAKE) -s size-table
+
+.PHONY: size-table
+size-table:
 	@printf '%-10s %8s %8s %8s %6s %6s %6s %6s\n' board flash ram stack sca rf lgv con
 	@st=0; for b in $(BOARDS); do $(MAKE) -s BOARD=$$b size-row || st=1; done; exit $$st
 
 bench-boards:
-	@sh tools/bench_boards.sh
+	@sh tools/results_table.sh boards "$(BENCH_BOARDS_MD)" sh tools/bench_boards.sh
 
 else
 # Every other board: its firmware, tests and identity runs (boards/firmware.mk).

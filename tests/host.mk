@@ -18,8 +18,12 @@ $(BUILD)/antjam-bench: $(CORE_OBJ) $(call obj,$(BENCH_SRC)) $(PORT_OBJ)
 test: $(BUILD)/antjam-tests
 	@sh tools/counted.sh unit-$(notdir $(BUILD)) $(BUILD)/antjam-tests
 
+# make bench also writes its tables as Markdown, with the commit, date and
+# machine, into BENCH_MD (tools/results_table.sh; docs/performance.md links
+# it). Empty: none.
+BENCH_MD ?= results/bench/host.md
 bench: $(BUILD)/antjam-bench
-	$(BUILD)/antjam-bench
+	@CC="$(CC)" sh tools/results_table.sh host "$(BENCH_MD)" $(BUILD)/antjam-bench
 
 # Every engine long across the parameter space, the model's invariants checked
 # at every MCS (tests/soak/soak.c): SOAK_UPDATES per engine; check-soak is a
