@@ -15,8 +15,8 @@
 #                                              commands to itself (make size)
 #   build/<board>/antjam-tests.elf             the unit tests that fit a board
 #
-# Board options: every variable a board.mk may set, in one list (the README's
-# Boards section points here). Unset means the default.
+# Board options: every variable a board.mk may set, in one list
+# (docs/boards.md points here). Unset means the default.
 #
 #   Describing the board (required)
 #   ARCH               cortex-m, riscv or avr: boards/arch/$(ARCH)/arch.mk
@@ -47,7 +47,7 @@
 #                      path (HOT_SRC below), e.g. for size before speed
 #
 #   Tests
-#   BOARD_TEST_EXCLUDE suites of features the board leaves out (tests/*.c)
+#   BOARD_TEST_EXCLUDE suites of features the board leaves out (tests/unit/*.c)
 #   TEST_MAX_L         build the tests with this ANTJAM_MAX_L, in $(BUILD)/t,
 #                      to fit a small RAM
 #   TEST_BUILD = 1     set by firmware.mk (not by a board) in that test build,

@@ -1,19 +1,19 @@
 #!/bin/sh
-# demo_scan.sh - how the demo's seed was chosen (README, "The demo"): for
+# demo_scan.sh - how the demo's seed was chosen (docs/boards.md, "The demo"): for
 # each seed, the jam's transitions as console_jam sets them (on when the PBC
 # holds 4n >= 3N particles at the end of an MCS, off when 3n < N), from
 # `antjam sca --every 1` on the host (the same chain and bytes as the board),
-# and their times in seconds of uno board time at MULTISPIN_PER_MCS milliseconds per
+# and their times in seconds of uno board time at MS_PER_MCS milliseconds per
 # MCS (measured under simavr with the view lines going out: tests/scripts/demo_test.sh
 # prints it).
-#   usage: sh tools/demo_scan.sh ANTJAM L N SEEDS MULTISPIN_PER_MCS [SECONDS]
+#   usage: sh tools/demo_scan.sh ANTJAM L N SEEDS MS_PER_MCS [SECONDS]
 # One line per seed, best first: the jams within SECONDS (default 60) that
 # formed and dissolved, each lasting at least 1.5 s and (but the first)
 # after at least 1.5 s of free flow ("cycles"), then the board times in
 # seconds of every transition (+ on, - off).
 set -eu
 if [ $# -lt 5 ]; then
-    echo "usage: $0 ANTJAM L N SEEDS MULTISPIN_PER_MCS [SECONDS]" >&2
+    echo "usage: $0 ANTJAM L N SEEDS MS_PER_MCS [SECONDS]" >&2
     exit 2
 fi
 AJ=$1 L=$2 N=$3 SEEDS=$4 MS=$5 SECS=${6:-60}

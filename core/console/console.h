@@ -88,7 +88,7 @@
 /* The demo (`demo`, docs/protocol.md): L = 64, rho = 0.195 (N = 25),
  * f = 0, seed 202, a view line every 16 MCS, format view, run until stop;
  * every other parameter at its default but color. Chosen by measurement
- * (README, "The demo"; tools/demo_scan.sh) so that on the uno a jam forms
+ * (docs/boards.md, "The demo"; tools/demo_scan.sh) so that on the uno a jam forms
  * within a second and forms and dissolves again some eight times within the
  * first minute. A build may set CONSOLE_DEMO_N (rho then follows from it),
  * _SEED, _EVERY, and _L with _N (L at most ANTJAM_MAX_L). */
