@@ -32,7 +32,7 @@ obj = $(patsubst %,$(BUILD)/obj/%.o,$(basename $(1)))
 CORE_OBJ = $(call obj,$(CORE_SRC))
 
 # The suites a build's runner walks (tests/harness/suites.c): suite_<name> of every
-# tests/test_<name>.c it links, in name order. $(BUILD)/suites.list changes
+# tests/{unit,host}/test_<name>.c it links, in name order. $(BUILD)/suites.list changes
 # when they do, so that suites.o is rebuilt with a suite added or left out.
 SUITES = $(sort $(patsubst test_%.c,%,$(filter test_%.c,$(notdir\
            $(if $(filter host,$(BOARD)),$(TEST_SRC),$(BOARD_TEST_SRC))))))

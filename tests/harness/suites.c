@@ -1,8 +1,9 @@
 /* suites.c - the list of suites the runners walk: suite_<name> of every
- * tests/test_<name>.c the build links, named by the Makefile in UT_SUITES
- * (X(name) X(name) ...). Which files a build links is decided there alone:
- * HOST_ONLY_TEST_SRC (suites too large or slow for a board) and a board's
- * BOARD_TEST_EXCLUDE (suites of features it leaves out). */
+ * tests/unit/test_<name>.c and tests/host/test_<name>.c the build links,
+ * named by the Makefile in UT_SUITES (X(name) X(name) ...). Which files a
+ * build links is decided there alone: tests/host/ is the host's (suites too
+ * large or slow for a board), and a board's BOARD_TEST_EXCLUDE leaves out
+ * suites of features it does not have. */
 #include "suites.h"
 
 #ifndef UT_SUITES

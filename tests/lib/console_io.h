@@ -1,4 +1,4 @@
-/* console_io.h - the console under test (tests/test_console*.c): one console_t
+/* console_io.h - the console under test (tests/unit/test_console*.c): one console_t
  * that the tests type into byte by byte, its output kept in a short buffer
  * plus a running hash, and checks on that output that cost one flash string
  * each (the uno runs these tests, one suite per image).
