@@ -77,8 +77,10 @@ cat <<'EOF'
 The engines behind `--engine` are described in [model.md](model.md), the
 serial protocol that `monitor` and `console` speak in
 [protocol.md](protocol.md), and their use with a board in
-[boards.md](boards.md). A sweep shared among processes and machines (GNU
-parallel, SLURM) is in [tools/slurm/README.md](../tools/slurm/README.md).
+[boards.md](boards.md). A sweep shared among processes and machines runs
+in parts with `sweep --shard` and `--resume`, put back together by `merge`;
+[tools/slurm/README.md](../tools/slurm/README.md) runs the parts as a SLURM
+job array.
 
 ## Commands
 
