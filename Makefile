@@ -112,9 +112,6 @@ include tests/host.mk
 
 all: $(BUILD)/antjam $(BUILD)/antjam-tests
 
-deps:
-	sh tools/deps.sh
-
 check: deps
 	@rm -rf build/results
 	$(MAKE) all
@@ -159,6 +156,18 @@ include boards/arch/$(ARCH)/arch.mk
 include boards/firmware.mk
 endif
 
+# make deps: every target's Debian packages on the host (what make check
+# needs), a board's and the host's with BOARD=<name> (tools/deps.sh).
+deps:
+	sh tools/deps.sh $(if $(filter host,$(BOARD)),,$(BOARD))
+
+# Without its compiler a build stops here, naming the Debian packages the
+# board needs, before any rule runs one.
+ifeq ($(filter help clean deps,$(MAKECMDGOALS)),)
+ifeq ($(shell command -v $(firstword $(CC)) 2>/dev/null),)
+$(error $(firstword $(CC)) not found: BOARD=$(BOARD) needs Debian's $(shell sh tools/deps.sh --packages $(BOARD)) (sh tools/deps.sh $(BOARD) installs them))
+endif
+endif
 
 clean:
 	rm -rf build
