@@ -56,51 +56,54 @@ $(BUILD)/obj/%.o: %.S
 	@echo "  AS      $@"
 	@$(CC) $(CFLAGS_ALL) -c $< -o $@
 
-.PHONY: all help deps test run clean check-boards size bench-boards FORCE
+.PHONY: all help help-checks deps test run clean check-boards size bench-boards FORCE
+
+# The checks `make check` runs, in this order, each with the line `make help`
+# prints for it (make help-checks: the list alone, which docs/testing.md
+# shows). A check is added here, and nowhere else.
+CHECKS := all test check-san check-freestanding cppcheck check-cli check-docs check-shard \
+          check-slurm check-soak check-identity check-rng check-boards check-demo \
+          check-monitor check-fuzz
+about_all := build/host/antjam and the test runner, warnings as errors
+about_test := the unit, rule, differential and statistical suites
+about_check-san := the same suites under AddressSanitizer and UBSan
+about_check-freestanding := core/ linked for a Cortex-M0 with no libc at all
+about_cppcheck := cppcheck over core, port, boards/host, cli and tests
+about_check-cli := every antjam command: golden output and errors
+about_check-docs := the docs' console blocks and links, the C example
+about_check-shard := sweep --shard, antjam merge, --resume, the error columns
+about_check-slurm := a sweep through GNU parallel and a one-node SLURM (root)
+about_check-soak := every engine for 1e7 updates, invariants at every MCS
+about_check-identity := the reduced model and multispin: same bytes from 8 builds
+about_check-rng := a minute of dieharder on antjam rng --raw
+about_check-boards := every board: tests, identity in its emulator, footprint
+about_check-demo := the uno's demo under simavr: its bytes and its LED
+about_check-monitor := antjam monitor over ptys, every board's serial input
+about_check-fuzz := the libFuzzer targets, FUZZ_TIME=30 seconds each (clang)
+print_checks = $(foreach c,$(CHECKS),printf '  %-20s %s\n' 'make$(if $(filter all,$(c)),, $(c))' \
+                 '$(subst ','\'',$(about_$(c)))';)
 
 help:
 	@echo "antjam targets (BOARD=$(BOARD)):"
-	@echo "  make                 build build/host/antjam and the test runner"
-	@echo "  make run             the demo: L=500, f=0, rho=0.075; a jam forms within a minute"
-	@echo "  make test            run the unit, rule, differential and statistical tests"
-	@echo "  make check           everything CI runs, in this order: make, test, check-san,"
-	@echo "                       check-freestanding, cppcheck, check-cli, check-shard,"
-	@echo "                       check-slurm, check-soak, check-identity, check-rng,"
-	@echo "                       check-boards, check-demo, check-monitor, check-fuzz"
-	@echo "  make check-san       the unit tests built with AddressSanitizer and UBSan"
-	@echo "  make check-freestanding  core/ linked for a Cortex-M0 with no libc at all"
-	@echo "  make cppcheck        cppcheck over core, port, boards/host, cli and tests"
-	@echo "  make check-cli       the CLI's golden tests (tests/cli_*test.sh)"
-	@echo "  make check-shard     sweep --shard, antjam merge, --resume and the error columns"
-	@echo "  make check-slurm     a sweep in shards merged back: the README's GNU parallel line,"
-	@echo "                       and tools/slurm/ on a one-node SLURM it starts (root)"
-	@echo "  make check-rng       a minute of dieharder on antjam rng --raw"
-	@echo "  make check-soak      every engine for 1e7 updates, the model's invariants at every MCS"
-	@echo "  make soak            the same for SOAK_UPDATES=1e9 updates per engine (minutes)"
-	@echo "  make bench           ns per update: plain-C baseline, sequential and rejection-free"
-	@echo "                       engines (with their ratios and targets), and the Langevin step"
-	@echo "  make rngtest         feed 'antjam rng --raw' to dieharder (slow, minutes)"
-	@echo "  make deps            install the Debian packages the tests need (apt-get)"
-	@echo "  make check-demo      the demo on the uno under simavr: a minute of it, its bytes"
-	@echo "                       against antjam console's, its LED (PB5) against the jam rule"
-	@echo "  make check-monitor   antjam monitor: its parser, then end to end over ptys against"
-	@echo "                       antjam console --pty and every board (QEMU, simavr); then"
-	@echo "                       check-input"
-	@echo "  make check-input     every board's serial input: pastes and bursts over its pty,"
-	@echo "                       a script piped into make run, make run at a terminal"
-	@echo "  make check-fuzz      the libFuzzer targets, FUZZ_TIME=30 seconds each (clang)"
-	@echo "  make check-identity  the reduced model's and the multispin engine's output from"
-	@echo "                       gcc and clang, -O0 and -O2, with and without __int128 and"
-	@echo "                       intrinsics, 64- and 32-bit multispin words: byte for byte"
-	@echo "  make check-boards    build every board, run its tests and the identity check"
-	@echo "                       in its emulator, check the uno's footprint budget"
+	@echo "  make run             the paper's near-threshold run: L=500, rho=0.075, f=0"
+	@echo "  make check           what CI runs: make deps, then the checks below, in order"
+	@echo "  make deps            install the Debian packages (tools/deps.sh, apt-get as root)"
+	@echo "  make check-input     every board's serial input (a part of check-monitor)"
+	@echo "  make soak            check-soak with SOAK_UPDATES=1e9 per engine (minutes)"
+	@echo "  make bench           ns per update: plain-C baseline, engines, Langevin step"
+	@echo "  make rngtest         the whole dieharder battery on antjam rng --raw (slow)"
 	@echo "  make size            flash, static RAM and peak stack of every board"
-	@echo "  make bench-boards    per update in steady state: uno cycles, the others instructions"
-	@echo "  make figures         the paper's Figs. 3-8: results/quick/*.csv and"
-	@echo "                       docs/figures/quick/*.png, *.svg (gnuplot); SCALE=paper for 10^7 MCS"
+	@echo "  make bench-boards    per update: uno cycles, the other boards' instructions"
+	@echo "  make figures         the paper's Figs. 3-8 (gnuplot); SCALE=paper for 10^7 MCS"
 	@echo "  make clean           remove build/"
-	@echo "boards: $(BOARDS); with BOARD=<name>: make, make run (Ctrl-A x quits),"
-	@echo "        make run-pty, make test"
+	@echo "the checks, in the order make check runs them:"
+	@$(print_checks)
+	@echo "boards: $(BOARDS);"
+	@echo "  with BOARD=<name>: make, make run (Ctrl-A x quits), make run-pty, make test,"
+	@echo "  make deps"
+
+help-checks:
+	@$(print_checks)
 
 ifeq ($(BOARD),host)
 # The host: the antjam application (cli/cli.mk) and the host's tests and
@@ -114,21 +117,7 @@ all: $(BUILD)/antjam $(BUILD)/antjam-tests
 
 check: deps
 	@rm -rf build/results
-	$(MAKE) all
-	$(MAKE) test
-	$(MAKE) check-san
-	$(MAKE) check-freestanding
-	$(MAKE) cppcheck
-	$(MAKE) check-cli
-	$(MAKE) check-shard
-	$(MAKE) check-slurm
-	$(MAKE) check-soak
-	$(MAKE) check-identity
-	$(MAKE) check-rng
-	$(MAKE) check-boards
-	$(MAKE) check-demo
-	$(MAKE) check-monitor
-	$(MAKE) check-fuzz
+	@set -e; for c in $(CHECKS); do echo "make $$c"; $(MAKE) $$c; done
 	@sh tools/total.sh
 
 # Every board: build, unit tests in the emulator, identity with the host,
@@ -163,7 +152,7 @@ deps:
 
 # Without its compiler a build stops here, naming the Debian packages the
 # board needs, before any rule runs one.
-ifeq ($(filter help clean deps,$(MAKECMDGOALS)),)
+ifeq ($(filter help help-checks clean deps,$(MAKECMDGOALS)),)
 ifeq ($(shell command -v $(firstword $(CC)) 2>/dev/null),)
 $(error $(firstword $(CC)) not found: BOARD=$(BOARD) needs Debian's $(shell sh tools/deps.sh --packages $(BOARD)) (sh tools/deps.sh $(BOARD) installs them))
 endif
