@@ -7,7 +7,7 @@ BENCH_SRC := tests/bench/bench.c tests/bench/baseline.c tests/host/lib/sample.c
 TEST_OBJ := $(call obj,$(TEST_SRC))
 
 .PHONY: test check-san check-freestanding freestanding-image cppcheck bench soak check-soak
-.PHONY: check-fuzz fuzz-statline fuzz-console fuzz-cli
+.PHONY: check-fuzz fuzz-statline fuzz-console fuzz-cli check-docs
 
 $(BUILD)/antjam-tests: $(CORE_OBJ) $(TEST_OBJ) $(PORT_OBJ) $(CLI_LIB_OBJ) $(call obj,tests/harness/main_host.c)
 	$(CC) $^ $(LDFLAGS_ALL) -lm -o $@
@@ -52,6 +52,12 @@ freestanding-image:
 	@if grep -rnE '#\s*include\s*<' core | grep -vE '<(stdint|stddef|stdbool)\.h>'; then \
 	  echo "core includes a header other than stdint.h, stddef.h, stdbool.h"; exit 1; fi
 	@echo "core: freestanding Cortex-M0 image links with no libc symbol"
+
+# The docs (docs/testing.md): their console blocks run through cram3 from
+# the root, with the host's binaries built and on PATH; a block marked
+# <!-- file: PATH --> is PATH's text; every relative link resolves.
+check-docs: all
+	@sh tools/counted.sh docs python3 tools/check_docs.py
 
 cppcheck:
 	@sh tools/counted.sh cppcheck cppcheck --quiet --error-exitcode=1 --enable=warning,portability --std=c99 \
