@@ -1,6 +1,6 @@
 #!/bin/sh
-# parallel_test.sh - the README's GNU parallel line for a sweep across cores
-# (section "Sweeps across cores and machines"), run as it is written there:
+# parallel_test.sh - the GNU parallel line for a sweep across cores
+# (tools/slurm/README.md, "Without SLURM: GNU parallel"), run as it is written there:
 # its shards merged must be the unsharded sweep byte for byte, and so after an
 # interruption and a rerun of the same line; then the same with the shards
 # written through '>', with the multispin engine, and antjam merge refusing
@@ -33,7 +33,7 @@ FLAGS="--rho 0.02:0.3:0.02 --f 0,0.3 --mcs 2000 --replicas 2"
 mkdir "$T/a" "$T/b" "$T/ms"
 cd "$T/a"
 
-# The README's line, with antjam and the sweep's flags as here.
+# tools/slurm/README.md's line, with antjam and the sweep's flags as here.
 readme_line() {
     # shellcheck disable=SC2086
     parallel "$AJ" sweep $FLAGS --shard {}/4 --resume part{}.csv ::: 0 1 2 3 &&
@@ -41,9 +41,9 @@ readme_line() {
 }
 s=$(date +%s)
 if readme_line 2>"$T/err" && cmp -s "$T/whole.csv" all.csv; then
-    ok "parallel: the README's line over 4 shards gives the unsharded sweep's bytes ($(($(date +%s) - s)) s)"
+    ok "parallel: the documented line over 4 shards gives the unsharded sweep's bytes ($(($(date +%s) - s)) s)"
 else
-    fail "parallel: the README's line over 4 shards gives the unsharded sweep's bytes" "$(cat "$T/err")"
+    fail "parallel: the documented line over 4 shards gives the unsharded sweep's bytes" "$(cat "$T/err")"
 fi
 tags=$(for k in 0 1 2 3; do head -n 1 part$k.csv | cut -d' ' -f1-4; done | tr '\n' ';')
 check "parallel: part{}.csv holds shard {}/4" [ "$tags" = \
