@@ -15,8 +15,8 @@
 #                                              commands to itself (make size)
 #   build/<board>/antjam-tests.elf             the unit tests that fit a board
 #
-# Board options: every variable a board.mk may set, in one list (the README's
-# Boards section points here). Unset means the default.
+# Board options: every variable a board.mk may set, in one list (the docs
+# point here). Unset means the default.
 #
 #   Describing the board (required)
 #   ARCH               cortex-m, riscv or avr: boards/arch/$(ARCH)/arch.mk

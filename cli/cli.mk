@@ -36,8 +36,8 @@ check-cli: $(BUILD)/antjam
 check-shard: $(BUILD)/antjam
 	@sh tools/counted.sh shard sh tests/scripts/shard_test.sh $(BUILD)/antjam
 
-# A sweep split into shards and merged back: through the README's GNU
-# parallel line, then as a SLURM job array on a one-node cluster that
+# A sweep split into shards and merged back: through the GNU parallel line
+# of tools/slurm/README.md, then as a SLURM job array on a one-node cluster that
 # tests/scripts/slurm_test.sh starts (as root) and stops.
 .PHONY: check-slurm
 check-slurm: $(BUILD)/antjam

@@ -1,5 +1,5 @@
 #!/bin/sh
-# demo_scan.sh - how the demo's seed was chosen (README, "The demo"): for
+# demo_scan.sh - how the demo's seed was chosen (docs/boards.md, the demo): for
 # each seed, the jam's transitions as console_jam sets them (on when the PBC
 # holds 4n >= 3N particles at the end of an MCS, off when 3n < N), from
 # `antjam sca --every 1` on the host (the same chain and bytes as the board),

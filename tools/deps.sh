@@ -65,7 +65,7 @@ packages() {
 case ${1-} in
 --list)
     [ $# = 1 ] || usage
-    for t in $targets; do printf '%-9s%s\n' "$t" "$(packages "$t")"; done
+    for t in $targets; do printf '%-9s%s\n' "$t" "$(packages "$t" | sed 's/^ //')"; done
     exit 0 ;;
 --packages)
     [ $# = 2 ] && known "$2" || usage

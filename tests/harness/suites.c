@@ -1,8 +1,9 @@
 /* suites.c - the list of suites the runners walk: suite_<name> of every
- * tests/test_<name>.c the build links, named by the Makefile in UT_SUITES
+ * test_<name>.c the build links, named by the Makefile in UT_SUITES
  * (X(name) X(name) ...). Which files a build links is decided there alone:
- * HOST_ONLY_TEST_SRC (suites too large or slow for a board) and a board's
- * BOARD_TEST_EXCLUDE (suites of features it leaves out). */
+ * tests/unit/ on every board, tests/host/ (suites too large or slow for a
+ * board) on the host only, and a board's BOARD_TEST_EXCLUDE (suites of
+ * features it leaves out). */
 #include "suites.h"
 
 #ifndef UT_SUITES

@@ -43,10 +43,11 @@ typedef struct {
     static const char fn##_ut_name_[] UT_ROM_ATTR = #fn;         \
     static void fn(void)
 #define UT_CASE(fn) {fn##_ut_name_, fn}
-/* A suite: the test table `cases` under `name`; tests/test_<name>.c defines
+/* A suite: the test table `cases` under `name`; test_<name>.c defines
  * suite_<name>. A build runs the suite of every such file it links (the
  * Makefile's SUITES, tests/harness/suites.c), and which it links is decided in the
- * Makefile alone: HOST_ONLY_TEST_SRC and a board's BOARD_TEST_EXCLUDE. */
+ * Makefile alone: tests/unit/ on every board, tests/host/ on the host only,
+ * and a board's BOARD_TEST_EXCLUDE (docs/testing.md). */
 #define UT_SUITE(var, name, cases)                                  \
     static const char var##_ut_name_[] UT_ROM_ATTR = name;            \
     const ut_suite_t var = {var##_ut_name_, cases, sizeof(cases) / sizeof(cases[0])}

@@ -86,7 +86,7 @@ sed "s/$E\[4[0-9]m//g; s/\*....\$//" "$T/color.view" >"$T/color.plain"
 sed 's/\*....$//' "$T/host.view" | head -n "$NC" >"$T/plain.head"
 check "stripped of its colours a coloured line is the plain one" cmp -s "$T/color.plain" "$T/plain.head"
 
-# The README's recorded sessions are still what the uno prints: their view
+# The recorded sessions (docs/demo/) are still what the uno prints: their view
 # lines, the first of the uno's minute (how many lines a minute holds and
 # the LED lines' cycle counts move with any change to the firmware's timing;
 # the lines do not).
@@ -128,7 +128,7 @@ check "the LED is dark at power-on: its first change is on" \
     [ "$(head -n 1 "$T/led.seen" | cut -d ' ' -f 1)" = on ]
 check "in the first minute jams form and dissolve at least twice" [ "$offs" -ge 2 ]
 
-# The board times, for the README.
+# The board times, for docs/boards.md.
 awk -v hz="$HZ" -v last="$last" '
     /^# led on/ && !first_on { first_on = substr($4, 7) / hz }
     /^# led off/ && !first_off { first_off = substr($4, 7) / hz }
