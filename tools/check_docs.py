@@ -110,7 +110,7 @@ def unquote(line):
                 pattern += {'*': '.*', '?': '.'}.get(c, re.escape(c))
             i += 1
         return pattern + ' (re)'
-    return re.escape(line) + ' (re)'
+    return '\\x3e' + line[1:].replace('\\', '\\\\') + ' (esc)'
 
 
 def cram_text(body):
