@@ -83,6 +83,7 @@ static const cli_cmd_t sweep_cmd = {
     "batches: the columns are those of the plain sweep, and *_err the batch-means\n"
     "standard error, good only when a batch is far longer than the correlation\n"
     "time (and conservative for J, whose neighbouring batches anticorrelate).\n"
+    ERRBAR_T_HELP
     "--shard k/m runs items k, k + m, ... (items: the points, or the multispin\n"
     "engine's words) and prints a tag line before the header; antjam merge puts\n"
     "the m parts back into the unsplit sweep's bytes. With SLURM: --array=0-(m-1)\n"

@@ -35,26 +35,53 @@ void errbar_clear(errbar_acc_t *a)
         a->n[i] = 0;
         a->mean[i] = a->m2[i] = 0;
     }
+    a->e_mean = a->e_m2 = a->te_c2 = 0;
 }
 
-void errbar_add(errbar_acc_t *a, const double x[ERRBAR_OBS])
+/* Welford's update: the sample (mean, m2) of n - 1 values, and x its n-th. */
+static void welford(unsigned n, double *mean, double *m2, double x)
 {
+    double d = x - *mean;
+    *mean += d / n;
+    *m2 += d * (x - *mean);
+}
+
+void errbar_add(errbar_acc_t *a, const sca_counts_t *c, unsigned N)
+{
+    double x[ERRBAR_OBS], t = (double)c->mcs, e = (double)c->leaving_events, de;
     int i;
-    for (i = 0; i < ERRBAR_OBS; i++) {
-        double d;
-        if (isnan(x[i]))
-            continue;
+    if (!c->mcs)
+        return;
+    errbar_observables(c, N, x);
+    for (i = 0; i < ERRBAR_T; i++) {
         a->n[i]++;
-        d = x[i] - a->mean[i];
-        a->mean[i] += d / a->n[i];
-        a->m2[i] += d * (x[i] - a->mean[i]);
+        welford(a->n[i], &a->mean[i], &a->m2[i], x[i]);
     }
+    /* T_leaving: the window's time and its events, an empty window as well
+     * (its time and 0 events), with their co-moment: the ratio estimator. */
+    a->n[ERRBAR_T]++;
+    de = e - a->e_mean;
+    welford(a->n[ERRBAR_T], &a->e_mean, &a->e_m2, e);
+    welford(a->n[ERRBAR_T], &a->mean[ERRBAR_T], &a->m2[ERRBAR_T], t);
+    a->te_c2 += de * (t - a->mean[ERRBAR_T]);
 }
 
 double errbar_se(const errbar_acc_t *a, int which)
 {
     unsigned n = a->n[which];
-    return n < 2u ? NAN : sqrt(a->m2[which] / (n - 1u) / n);
+    double T, var;
+    if (n < 2u)
+        return NAN;
+    if (which != ERRBAR_T)
+        return sqrt(a->m2[which] / (n - 1u) / n);
+    if (!(a->e_mean > 0))
+        return NAN;
+    /* T = tbar / ebar; the residuals t - T e (mean 0) have the sample
+     * variance (Stt - 2 T Ste + T^2 See) / (n - 1), and T's standard error
+     * is that over n, divided by ebar (the delta method). */
+    T = a->mean[ERRBAR_T] / a->e_mean;
+    var = (a->m2[ERRBAR_T] - 2.0 * T * a->te_c2 + T * T * a->e_m2) / (n - 1u);
+    return sqrt((var > 0 ? var : 0) / n) / a->e_mean;
 }
 
 int errbar_parse(const cli_args_t *a, uint64_t mcs, errbar_plan_t *pl)
@@ -103,12 +130,9 @@ static uint64_t batch_end(const errbar_plan_t *pl, uint64_t mcs, unsigned b)
 static void window_done(const errbar_plan_t *pl, const sca_counts_t *c, unsigned N,
                         sca_counts_t *total, errbar_acc_t *acc)
 {
-    double x[ERRBAR_OBS];
     sca_counts_add(total, c);
-    if (pl->replicas > 1u) {
-        errbar_observables(c, N, x);
-        errbar_add(acc, x);
-    }
+    if (pl->replicas > 1u)
+        errbar_add(acc, c, N);
 }
 
 /* A batch that has ended (counts now, then at its start): with batches, its
@@ -117,12 +141,10 @@ static void batch_done(const errbar_plan_t *pl, const sca_counts_t *now, const s
                        unsigned N, errbar_acc_t *acc)
 {
     sca_counts_t d;
-    double x[ERRBAR_OBS];
     if (pl->batches < 2u)
         return;
     sca_counts_diff(&d, now, then);
-    errbar_observables(&d, N, x);
-    errbar_add(acc, x);
+    errbar_add(acc, &d, N);
 }
 
 void errbar_run_point(engine_t *e, const scaopt_t *o, const errbar_plan_t *pl, sca_counts_t *total,

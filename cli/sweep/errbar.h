@@ -4,9 +4,14 @@
  * them (--replicas, --batches) and their CSV columns.
  *
  * The observables are those of report.h, J, v, S, n_bar and T_leaving, as
- * doubles from a window's counters. An estimate that is undefined (T_leaving
- * of a window without a leaving event) is left out of that observable's
- * sample; an error needs two estimates or more.
+ * doubles from a window's counters; an error needs two estimates or more.
+ * J, v, S and n_bar: the standard error of the mean of the estimates.
+ * T_leaving is a ratio, the time over the leaving events, pooled over the
+ * windows (the row's value): its error comes from the spread of both, time
+ * and events, over the windows (the ratio estimator, by the delta method).
+ * A window without a leaving event is no outlier to drop: it contributes
+ * its time and 0 events. The error is undefined (empty) when no window had
+ * an event.
  *
  * Replicas are independent by construction, so their standard error is
  * exact in expectation. Batch means are only as good as the batches are
@@ -31,19 +36,27 @@ enum { ERRBAR_J, ERRBAR_V, ERRBAR_S, ERRBAR_N, ERRBAR_T, ERRBAR_OBS };
  * NaN without a leaving event (and every one is NaN without an MCS). */
 void errbar_observables(const sca_counts_t *c, unsigned N, double x[ERRBAR_OBS]);
 
-/* A running sample per observable (Welford's update). */
+/* A running sample per observable (Welford's update): n[i] estimates, their
+ * mean and sum of squared deviations m2; for ERRBAR_T, those of the windows'
+ * times (MCS), and e_ those of their leaving events, te_c2 the sum of the
+ * products of the deviations of both. */
 typedef struct {
     unsigned n[ERRBAR_OBS];
     double mean[ERRBAR_OBS], m2[ERRBAR_OBS];
+    double e_mean, e_m2, te_c2;
 } errbar_acc_t;
 
 void errbar_clear(errbar_acc_t *a);
 
-/* Add one estimate of each observable (NaN ones are left out). */
-void errbar_add(errbar_acc_t *a, const double x[ERRBAR_OBS]);
+/* Add the estimates of one window, its counters c with N particles (a
+ * window without an MCS adds none). */
+void errbar_add(errbar_acc_t *a, const sca_counts_t *c, unsigned N);
 
-/* The sample's standard error of the mean, sqrt(var / n) with the n - 1
- * variance; NaN with fewer than two estimates. */
+/* The standard error of an observable: for J, v, S and n_bar that of the
+ * sample's mean, sqrt(var / n) with the n - 1 variance; for T_leaving, that
+ * of the ratio sum(t) / sum(e) of the windows' times t and events e,
+ * sqrt(var(t - T e) / n) / mean(e) with T that ratio. NaN with fewer than
+ * two estimates, and for T_leaving without any leaving event. */
 double errbar_se(const errbar_acc_t *a, int which);
 
 /* --replicas and --batches, the entries of a command's cli table. */
@@ -51,6 +64,13 @@ double errbar_se(const errbar_acc_t *a, int which);
     {"replicas", "R", "1",                                                                \
      "independent runs per point: mean and standard error (the *_err columns)"},          \
     {"batches", "B", "1", "batches of each point's window: batch-means standard errors"}
+
+/* What the help of a command with ERRBAR_FLAGS says of T_leaving_err. */
+#define ERRBAR_T_HELP                                                                   \
+    "T_leaving_err is the error of the pooled ratio T_leaving = MCS / leaving\n"          \
+    "events, from the spread of both over the runs or batches (the ratio\n"               \
+    "estimator): a run or batch without a leaving event counts, with its MCS and\n"       \
+    "0 events. It is empty when there was no leaving event at all.\n"
 
 /* The most replicas, and the most batches. */
 #define ERRBAR_MAX 10000u
@@ -103,7 +123,7 @@ int errbar_run_word(multispin_t *m, uint16_t L, uint64_t seed, const sca_params_
 void errbar_header(const aj_out_t *o, const char *const *names);
 
 /* ",R,B" and then the standard error of each observable in which (ERRBAR_OBS
- * ends it), %.6g, empty when undefined (fewer than two estimates). */
+ * ends it), %.6g, empty when undefined (errbar_se's NaN). */
 void errbar_columns(const aj_out_t *o, const errbar_plan_t *pl, const errbar_acc_t *acc, const int *which);
 
 #endif

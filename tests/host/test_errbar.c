@@ -11,8 +11,8 @@
  * variances is F-distributed, with d1 = groups (R - 1) or KB (B - 1) and
  * d2 = KA - 1 degrees of freedom, and ln F is close to normal with variance
  * 2/d1 + 2/d2. So each check asks |ln ratio| <= Z sqrt(2/d1 + 2/d2) with
- * Z = 3.9 (two-sided 1e-4; 10 checks: a 0.1% chance that a right answer
- * fails at some seed). Batches that are too short for the correlation time
+ * Z = 3.9 (two-sided 1e-4; 12 checks: about a 0.1% chance that a right
+ * answer fails at some seed). Batches that are too short for the correlation time
  * give a batch variance that is too small, and fail.
  *
  * What this found, and the checks were set to:
@@ -25,9 +25,13 @@
  *   batches are anticorrelated. Batch means are conservative for J; the
  *   check is one-sided there (not below the bound), and the sweep's J_err
  *   should come from replicas.
- * - T_leaving of one run is a ratio MCS / events with a long tail (a run
- *   with few leaving events), so its sample variance is itself too noisy for
- *   this bound (ratios 0.1 and 0.008 at N = 100, L = 60): not checked here.
+ * - T_leaving is a ratio, MCS over leaving events: a window's own ratio has
+ *   a long tail (a window with few events) and none at all without an
+ *   event, so the error is that of the pooled ratio (errbar.h), from the
+ *   spread of both. At N = 40, L = 30, f = 0 (about 7 events per 1000 MCS)
+ *   replicas give 0.97 to 1.5 of the variance; batches of 1000 MCS 0.54 to
+ *   0.65 (the PBC's size drifts slowly, so neighbouring batches correlate),
+ *   of 2000 MCS 0.83, the length checked.
  */
 #include <math.h>
 #include <string.h>
@@ -48,12 +52,11 @@ static engine_t e;
 
 /* One run of the point p0 from seed by plan pl, with the sweep's own code
  * (errbar_run_point): burn MCS of burn-in, a window of B batches of batch MCS.
- * whole[] gets the observables of the pooled counts, *acc the estimates. */
+ * *total gets the pooled counts, *acc the estimates. */
 static void run(const sca_params_t *p0, uint64_t seed, unsigned burn, unsigned batch,
-                const errbar_plan_t *pl, double whole[ERRBAR_OBS], errbar_acc_t *acc)
+                const errbar_plan_t *pl, sca_counts_t *total, errbar_acc_t *acc)
 {
     scaopt_t o = {0};
-    sca_counts_t total;
     o.p = *p0;
     o.p.seed = seed;
     o.engine = ENGINE_SEQUENTIAL;
@@ -62,8 +65,7 @@ static void run(const sca_params_t *p0, uint64_t seed, unsigned burn, unsigned b
     o.mcs = (uint64_t)B * batch;
     o.L_given = false;
     o.L = 0;
-    errbar_run_point(&e, &o, pl, &total, acc);
-    errbar_observables(&total, p0->N, whole);
+    errbar_run_point(&e, &o, pl, total, acc);
 }
 
 static bool agree(const char *what, int obs, double var, double want, unsigned d1, unsigned d2)
@@ -90,38 +92,35 @@ static void point(const sca_params_t *p, unsigned burn, unsigned batch, const in
                   unsigned nobs, bool j_one_sided)
 {
     static const errbar_plan_t one = {1, 1, 1}, bat = {1, B, 1}, rep = {R, 1, 1};
-    double whole[ERRBAR_OBS], v[ERRBAR_OBS];
-    errbar_acc_t a, acc, grp_var, bat_var;
+    sca_counts_t total;
+    double grp_var[ERRBAR_OBS] = {0}, bat_var[ERRBAR_OBS] = {0};
+    errbar_acc_t a, acc;
     unsigned i, j, fails = 0;
+    /* Set A: the whole runs as the estimates of one sample. */
     errbar_clear(&a);
     for (i = 0; i < KA; i++) {
-        run(p, 1000u + i, burn, batch, &one, whole, &acc);
-        errbar_add(&a, whole);
+        run(p, 1000u + i, burn, batch, &one, &total, &acc);
+        errbar_add(&a, &total, p->N);
     }
     /* Set B: the mean over runs of se_batch^2, and over groups of R
-     * replicas of R se_rep^2, kept as the mean field of an accumulator. */
-    errbar_clear(&grp_var);
-    errbar_clear(&bat_var);
+     * replicas of R se_rep^2. */
     for (i = 0; i < KB; i++) {
-        run(p, 5000u + i, burn, batch, &bat, whole, &acc);
-        for (j = 0; j < ERRBAR_OBS; j++)
-            v[j] = errbar_se(&acc, (int)j) * errbar_se(&acc, (int)j); /* the window's variance */
-        errbar_add(&bat_var, v);
+        run(p, 5000u + i, burn, batch, &bat, &total, &acc);
+        for (j = 0; j < ERRBAR_OBS; j++) /* the window's variance */
+            bat_var[j] += errbar_se(&acc, (int)j) * errbar_se(&acc, (int)j) / KB;
     }
     for (i = 0; i < KB / R; i++) {
-        run(p, 9000u + i, burn, batch, &rep, whole, &acc);
+        run(p, 9000u + i, burn, batch, &rep, &total, &acc);
         for (j = 0; j < ERRBAR_OBS; j++)
-            v[j] = R * errbar_se(&acc, (int)j) * errbar_se(&acc, (int)j);
-        errbar_add(&grp_var, v);
+            grp_var[j] += R * errbar_se(&acc, (int)j) * errbar_se(&acc, (int)j) / (KB / R);
     }
     for (j = 0; j < nobs; j++) {
         int o = obs[j];
         double sa = errbar_se(&a, o), var_a = sa * sa * a.n[o]; /* one run's variance */
-        if (!agree("replicas", o, grp_var.mean[o], var_a, (KB / R) * (R - 1u), a.n[o] - 1u))
+        if (!agree("replicas", o, grp_var[o], var_a, (KB / R) * (R - 1u), a.n[o] - 1u))
             fails++;
-        if (!agree("batches", o, bat_var.mean[o], var_a, KB * (B - 1u), a.n[o] - 1u) &&
-            !(o == ERRBAR_J && j_one_sided &&
-              bat_var.mean[o] > var_a)) /* conservative: see the top */
+        if (!agree("batches", o, bat_var[o], var_a, KB * (B - 1u), a.n[o] - 1u) &&
+            !(o == ERRBAR_J && j_one_sided && bat_var[o] > var_a)) /* conservative: see the top */
             fails++;
     }
     if (fails)
@@ -150,6 +149,58 @@ UT_TEST(replica_seeds_are_the_point_seed_then_derived_ones_all_distinct)
         for (q = 0; q < r; q++)
             UT_CHECK(s[q] != s[r]);
     }
+}
+
+/* Windows of mcs[i] MCS with ev[i] leaving events, i < n, into a fresh sample. */
+static void windows(errbar_acc_t *a, const unsigned *mcs, const unsigned *ev, unsigned n)
+{
+    unsigned i;
+    errbar_clear(a);
+    for (i = 0; i < n; i++) {
+        sca_counts_t c = {0};
+        c.mcs = mcs[i];
+        c.leaving_events = ev[i];
+        c.n_sum = 3u * mcs[i];
+        errbar_add(a, &c, 10);
+    }
+}
+
+UT_TEST(t_leaving_err_counts_the_windows_without_an_event_as_their_time_and_no_event)
+{
+    /* 10 batches of 1 MCS, one event in two of them: T = 10 / 2 = 5, the
+     * residuals t - T e are -4 twice and 1 eight times, so the error is
+     * sqrt(40 / 9 / 10) / (2 / 10) = 10 / 3, not 0 (the two batches with an
+     * event alone agree exactly). */
+    static const unsigned one[10] = {1, 1, 1, 1, 1, 1, 1, 1, 1, 1};
+    static const unsigned ev[10] = {0, 0, 1, 0, 0, 0, 0, 1, 0, 0};
+    errbar_acc_t a;
+    windows(&a, one, ev, 10);
+    UT_EQ_INT(a.n[ERRBAR_T], 10);
+    UT_CHECK(fabs(errbar_se(&a, ERRBAR_T) - 10.0 / 3.0) < 1e-12);
+    UT_CHECK(errbar_se(&a, ERRBAR_N) == 0); /* n_bar 3 in every window */
+}
+
+UT_TEST(t_leaving_err_is_that_of_the_pooled_ratio_of_time_to_events)
+{
+    /* Windows of 3, 4 and 5 MCS with 1, 2 and 0 events: T = 12 / 3 = 4,
+     * residuals -1, -4, 5, their n - 1 variance 21, so the error is
+     * sqrt(21 / 3) / (3 / 3) = sqrt(7). */
+    static const unsigned mcs[3] = {3, 4, 5}, ev[3] = {1, 2, 0};
+    errbar_acc_t a;
+    windows(&a, mcs, ev, 3);
+    UT_CHECK(fabs(errbar_se(&a, ERRBAR_T) - sqrt(7.0)) < 1e-12);
+}
+
+UT_TEST(t_leaving_err_is_undefined_without_an_event_or_with_one_window)
+{
+    static const unsigned mcs[3] = {5, 5, 5}, none[3] = {0, 0, 0}, ev[3] = {2, 1, 0};
+    errbar_acc_t a;
+    windows(&a, mcs, none, 3);
+    UT_CHECK(isnan(errbar_se(&a, ERRBAR_T)));
+    UT_CHECK(errbar_se(&a, ERRBAR_N) == 0);
+    windows(&a, mcs, ev, 1);
+    UT_CHECK(isnan(errbar_se(&a, ERRBAR_T)));
+    UT_CHECK(isnan(errbar_se(&a, ERRBAR_N)));
 }
 
 UT_TEST(replicas_pool_the_counts_of_runs_from_their_own_seeds)
@@ -256,6 +307,9 @@ UT_TEST(a_multispin_word_s_replicas_in_three_processes_give_its_counts_and_error
             UT_CHECK(memcmp(&a1[s].mean[o], &a3[s].mean[o], sizeof(double)) == 0);
             UT_CHECK(memcmp(&a1[s].m2[o], &a3[s].m2[o], sizeof(double)) == 0);
         }
+        UT_CHECK(memcmp(&a1[s].e_mean, &a3[s].e_mean, sizeof(double)) == 0);
+        UT_CHECK(memcmp(&a1[s].e_m2, &a3[s].e_m2, sizeof(double)) == 0);
+        UT_CHECK(memcmp(&a1[s].te_c2, &a3[s].te_c2, sizeof(double)) == 0);
         UT_EQ_INT(a3[s].n[ERRBAR_J], 3);
     }
 }
@@ -277,13 +331,26 @@ UT_TEST(replica_and_batch_errors_agree_with_the_spread_of_seeds_for_a_pbc)
     point(&p, 200u, 1000u, obs, 1, false);
 }
 
+UT_TEST(replica_and_batch_errors_of_t_leaving_agree_with_the_spread_of_seeds)
+{
+    sca_params_t p;
+    static const int obs[] = {ERRBAR_T};
+    fixture_params(&p, 30, 40, P_095, P_025, 0, 1);
+    p.init = SCA_INIT_PBC;
+    point(&p, 200u, 2000u, obs, 1, false);
+}
+
 static const ut_case_t cases[] = {
     UT_CASE(replica_seeds_are_the_point_seed_then_derived_ones_all_distinct),
+    UT_CASE(t_leaving_err_counts_the_windows_without_an_event_as_their_time_and_no_event),
+    UT_CASE(t_leaving_err_is_that_of_the_pooled_ratio_of_time_to_events),
+    UT_CASE(t_leaving_err_is_undefined_without_an_event_or_with_one_window),
     UT_CASE(replicas_pool_the_counts_of_runs_from_their_own_seeds),
     UT_CASE(batches_leave_the_window_and_its_counts_as_one_run),
     UT_CASE(a_multispin_word_s_replicas_and_batches_are_its_runs_from_the_replica_seeds),
     UT_CASE(a_multispin_word_s_replicas_in_three_processes_give_its_counts_and_errors_in_one),
     UT_CASE(replica_and_batch_errors_agree_with_the_spread_of_seeds_in_free_flow),
     UT_CASE(replica_and_batch_errors_agree_with_the_spread_of_seeds_for_a_pbc),
+    UT_CASE(replica_and_batch_errors_of_t_leaving_agree_with_the_spread_of_seeds),
 };
 UT_SUITE(suite_errbar, "errbar", cases);
