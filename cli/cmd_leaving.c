@@ -1,6 +1,7 @@
 /* cmd_leaving.c - antjam leaving: the PBC's leaving interval T_leaving against
  * its size n_bar (paper Fig. 6), from the pbc initial condition, with a power
  * law T_leaving = A n^b fitted for each f next to the paper's. */
+#include <math.h>
 #include <stdio.h>
 #include "base/aj_config.h"
 #include "base/aj_err.h"
@@ -41,14 +42,16 @@ static const cli_cmd_t leaving_cmd = {
     "(T_leaving = window MCS per leaving event, empty when there was none), and\n"
     "with --replicas R or --batches B the columns replicas,batches,n_bar_err,\n"
     "T_leaving_err (standard errors; n_bar and T_leaving then pool the counts of\n"
-    "the R runs, replica r seeded as in antjam sweep --replicas). Then,\n"
-    "for each f, a comment line with the least-squares fit of ln T_leaving against\n"
-    "ln n_bar over the points with n_bar > 10:\n"
+    "the R runs, replica r seeded as in antjam sweep --replicas).\n"
+    ERRBAR_T_HELP
+    "Then, for each f, a comment line with the least-squares fit of ln T_leaving\n"
+    "against ln n_bar over the points with n_bar > 10:\n"
     "  # fit f=0: b=1.80 +- 0.03 A=0.061 (6 points); paper: b=1.85 A=0.0526\n"
     "weighted by 1 / (T_leaving_err / T_leaving)^2 with --replicas or --batches,\n"
     "with A's error and chi2/dof (the errors multiplied by sqrt(chi2/dof) when it\n"
     "is above 1: the points' scatter, not only their error bars);\n"
-    "where the paper's A = 1 / (20 [q + (Q - q)(1 - f)^3]).\n",
+    "where the paper's A = 1 / (20 [q + (Q - q)(1 - f)^3]). Two points leave no\n"
+    "degree of freedom: the line then gives b and A with \"no error\".\n",
     CLI_TABLES(flags, scaopt_engine_flags),
     "Each point's seed is derived from --seed, N and f as in antjam sweep, so\n"
     "`antjam sweep --init pbc --N <N> --f <f> --seed <seed>` (with the same\n"
@@ -125,6 +128,7 @@ static void fit_lines(const leaving_t *w)
     for (jf = 0; jf < w->nf; jf++) {
         double Q = prob_d(w->o.p.Q), q = prob_d(w->o.p.q), g = 1.0 - prob_d(w->f[jf]);
         double A_paper = 1.0 / (20.0 * (q + (Q - q) * g * g * g));
+        bool wt = errbar_on(&w->eb), fitted;
         fit_t ft;
         fitw_t fw;
         for (in = m = 0; in < w->nn; in++) {
@@ -139,16 +143,23 @@ static void fit_lines(const leaving_t *w)
         fmt_str(&out, "# fit f=");
         record_prob(&out, w->f[jf]);
         fflush(stdout);
-        if (errbar_on(&w->eb) && fit_power_weighted(x, y, sy, m, &fw) == 0)
+        fitted = wt ? fit_power_weighted(x, y, sy, m, &fw) == 0 : fit_power(x, y, m, &ft) == 0;
+        /* Two points leave no degree of freedom: the line through both, and
+         * no error (fit.h's NaN), which the line says rather than print. */
+        if (fitted && (wt ? isnan(fw.se_b_scaled) : isnan(ft.se_b)))
+            printf(": b=%.4f A=%.6g (no error: %u points with n_bar > 10, 0 degrees of"
+                   " freedom%s)", wt ? fw.b : ft.b, wt ? fw.A : ft.A, wt ? fw.n : ft.n,
+                   wt ? "; weighted by T_leaving_err" : "");
+        else if (fitted && wt)
             printf(": b=%.4f +- %.4f A=%.6g +- %.2g chi2/dof=%.3g (%u points with n_bar > 10,"
                    " weighted by T_leaving_err; errors x sqrt(chi2/dof) when above 1)",
                    fw.b, fw.se_b_scaled, fw.A, fw.se_A_scaled, fw.chi2_dof, fw.n);
-        else if (!errbar_on(&w->eb) && fit_power(x, y, m, &ft) == 0)
+        else if (fitted)
             printf(": b=%.4f +- %.4f A=%.6g (%u points with n_bar > 10)", ft.b, ft.se_b, ft.A,
                    ft.n);
         else
-            printf(": no fit, %u points with n_bar > 10 and a leaving event%s", m,
-                   errbar_on(&w->eb) ? " and an error" : "");
+            printf(": no fit, %u point%s with n_bar > 10 and a leaving event%s", m,
+                   m == 1u ? "" : "s", wt ? " and an error" : "");
         printf("; paper: b=" LV_PAPER_B " A=%.6g\n", A_paper);
         fflush(stdout);
     }

@@ -78,7 +78,7 @@ int fit_power(const double *x, const double *y, unsigned n, fit_t *out)
             double r = v - (s.vbar + out->b * (u - s.ubar));
             rss += r * r;
         }
-    out->se_b = s.m > 2 ? sqrt(rss / (s.m - 2) / s.suu) : 0.0;
+    out->se_b = s.m > 2 ? sqrt(rss / (s.m - 2) / s.suu) : NAN; /* no residual, no error */
     return 0;
 }
 
@@ -105,7 +105,8 @@ int fit_power_weighted(const double *x, const double *y, const double *sy, unsig
     out->se_A = out->A * out->se_lnA;
     out->chi2 = chi2;
     out->chi2_dof = s.m > 2 ? chi2 / (s.m - 2) : NAN;
-    scale = s.m > 2 && out->chi2_dof > 1 ? sqrt(out->chi2_dof) : 1.0;
+    /* Without a degree of freedom the scatter cannot be judged: no error. */
+    scale = s.m < 3 ? NAN : out->chi2_dof > 1 ? sqrt(out->chi2_dof) : 1.0;
     out->se_b_scaled = out->se_b * scale;
     out->se_A_scaled = out->se_A * scale;
     return 0;

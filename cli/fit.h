@@ -11,7 +11,8 @@ typedef struct {
     unsigned n;  /* points used (x > 0 and y > 0) */
     double b;    /* the exponent: slope of ln y against ln x */
     double A;    /* the prefactor: exp of the intercept */
-    double se_b; /* standard error of b (residual variance over n - 2); 0 for n = 2 */
+    double se_b; /* standard error of b (residual variance over n - 2); NaN for n = 2
+                  * (the line passes through both points: no degree of freedom) */
 } fit_t;
 
 /* Fit the points (x[i], y[i]), i < n, skipping any with x <= 0 or y <= 0.
@@ -48,7 +49,8 @@ typedef struct {
     double chi2_dof;    /* chi2 / (n - 2), about 1 when the sy are right and y
                          * follows the power law; NaN for n = 2 (no degree of
                          * freedom) */
-    double se_b_scaled; /* se_b * sqrt(chi2_dof) when chi2_dof > 1, else se_b */
+    double se_b_scaled; /* se_b * sqrt(chi2_dof) when chi2_dof > 1, else se_b;
+                         * NaN for n = 2 */
     double se_A_scaled; /* se_A scaled the same way */
 } fitw_t;
 
@@ -59,7 +61,9 @@ typedef struct {
  * of the errors from the scatter itself (as an unweighted fit does, while
  * keeping the relative weights). They are never scaled down: with a few
  * degrees of freedom a chi2_dof below 1 is mostly chance. With equal weights
- * and chi2_dof > 1, se_b_scaled is fit_power's se_b.
+ * and chi2_dof > 1, se_b_scaled is fit_power's se_b. With two points there
+ * is no degree of freedom, nothing to judge the scatter by, and the scaled
+ * errors are NaN, as fit_power's se_b is.
  *
  * The sy are taken as exact. Errors estimated from a few replicas or batches
  * are themselves noisy, and points whose sy came out small by chance get too

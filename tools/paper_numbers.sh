@@ -137,9 +137,10 @@ awk '/^# fit f=/ {
         else if (w[i] == "A" && A == "") { A = w[i + 1]; if (w[i + 2] == "+-") Ae = w[i + 3] }
         else if (w[i] == "chi2/dof") c = w[i + 1]
         else if (w[i] == "points" && np == "") np = w[i - 1]
-        else if (w[i] == "paper") { for (j = i; j <= length(w); j++) if (w[j] == "A") Ap = w[j + 1] }
+        else if (w[i] == "paper") { for (j = i; j <= length(w); j++) if (w[j] == "A") Ap = w[j + 1]; break }
     }
     if (b == "") { printf "| %s | no fit | | | | | | |\n", f; next }
+    if (be == "") { printf "| %s | %s (no error) | | %s | %s | | | %s |\n", f, b, A, Ap, np; next }
     Af[f] = A; Aef[f] = Ae
     printf "| %s | %.3f +- %.3f | %.1f | %.4f +- %.4f | %.4f | %.2f +- %.2f | %s | %s |\n",
         f, b, be, (b - 1.85) / be, A, Ae, Ap, A / Ap, Ae / Ap, c, np

@@ -58,6 +58,24 @@ UT_TEST(points_with_zero_values_are_skipped_and_too_few_points_is_an_error)
     UT_EQ_INT(fit_power(x, y, 3, &ft), -1);
 }
 
+/* Two points: the line through both, with no degree of freedom left to
+ * judge an error by; the error is NaN, not 0 (nor, weighted, the sy's alone). */
+UT_TEST(two_points_give_the_line_through_both_and_no_error)
+{
+    double x[2] = {20.0, 40.0}, y[2] = {12.0, 300.0}, sy[2] = {3.0, 40.0};
+    fit_t ft;
+    fitw_t fw;
+    UT_EQ_INT(fit_power(x, y, 2, &ft), 0);
+    UT_EQ_INT(ft.n, 2);
+    UT_CHECK(fabs(ft.b - log(25.0) / log(2.0)) < 1e-12);
+    UT_CHECK(isnan(ft.se_b));
+    UT_EQ_INT(fit_power_weighted(x, y, sy, 2, &fw), 0);
+    UT_EQ_INT(fw.n, 2);
+    UT_CHECK(fabs(fw.b - log(25.0) / log(2.0)) < 1e-12);
+    UT_CHECK(isnan(fw.chi2_dof));
+    UT_CHECK(isnan(fw.se_b_scaled) && isnan(fw.se_A_scaled));
+}
+
 /* |got - want| <= tol * |want| (or tol when want is 0). */
 static bool near(double got, double want, double tol)
 {
@@ -190,7 +208,7 @@ UT_TEST(weighted_skips_points_without_a_positive_finite_error_and_needs_two_poin
     UT_EQ_INT(fit_power_weighted(x, y, sy, 8, &ft), 0);
     UT_EQ_INT(ft.n, 2);
     UT_CHECK(isnan(ft.chi2_dof));
-    UT_CHECK(ft.se_b_scaled == ft.se_b);
+    UT_CHECK(isnan(ft.se_b_scaled) && isnan(ft.se_A_scaled));
     /* One point left, then two at the same x: no fit. */
     UT_EQ_INT(fit_power_weighted(x, y, sy, 6, &ft), -1);
     x[6] = 10;
@@ -283,6 +301,7 @@ static const ut_case_t cases[] = {
     UT_CASE(an_exact_power_law_gives_its_exponent_and_prefactor_with_zero_error),
     UT_CASE(known_noise_gives_the_least_squares_slope_and_its_textbook_standard_error),
     UT_CASE(points_with_zero_values_are_skipped_and_too_few_points_is_an_error),
+    UT_CASE(two_points_give_the_line_through_both_and_no_error),
     UT_CASE(weighted_an_exact_power_law_gives_zero_chi2_and_its_exponent_and_prefactor),
     UT_CASE(weighted_three_points_give_the_hand_computed_slope_intercept_errors_and_chi2),
     UT_CASE(weighted_errors_are_scaled_by_the_root_of_chi2_per_dof_only_above_one),

@@ -356,6 +356,28 @@ check "leaving: the header, 6 rows, then one fit line per f with the paper's b" 
     [ "$lh,$lr,$lf" = "N,f,engine,n_bar,T_leaving,leaving_events,6,2" ]
 check "leaving: the paper's A at f = 0 is 1 / (20 Q) = 0.0526316" \
     grep -q '^# fit f=0: .*paper: b=1.85 A=0.0526316$' "$T/l1"
+# Two points with n_bar > 10 leave no degree of freedom: b and A, no error
+# (not "+- 0.0000"), weighted or not; one point is "1 point".
+"$AJ" leaving --N 20,40,60,80 --mcs 300 --f 0,1 >"$T/l2"
+check "leaving: a fit of 2 points says it has no error, 0 degrees of freedom" \
+    grep -qx '# fit f=0: b=4.5398 A=1.60798e-05 (no error: 2 points with n_bar > 10, 0 degrees of freedom); paper: b=1.85 A=0.0526316' "$T/l2"
+check "leaving: one point left is '1 point'" \
+    grep -q '^# fit f=1: no fit, 1 point with n_bar > 10 and a leaving event; paper' "$T/l2"
+"$AJ" leaving --N 20,40,60,80 --mcs 300 --f 0,1 --replicas 3 >"$T/l3"
+check "leaving --replicas: a weighted fit of 2 points has no error and no chi2/dof" \
+    grep -qx '# fit f=0: b=3.0902 A=0.00169049 (no error: 2 points with n_bar > 10, 0 degrees of freedom; weighted by T_leaving_err); paper: b=1.85 A=0.0526316' "$T/l3"
+# T_leaving_err is that of the pooled ratio, the replicas or batches without
+# a leaving event counted (their MCS, 0 events), and empty with no event.
+check "leaving --replicas: T_leaving_err from every replica, those without an event too" \
+    grep -qx '40,0,sequential,39.923333333,150,6,3,1,0.0226895,43.3013' "$T/l3"
+check "leaving --replicas: no leaving event at all, T_leaving and its error empty" \
+    grep -qx '60,0,sequential,60,,0,3,1,0,' "$T/l3"
+"$AJ" leaving --N 40 --mcs 300 --batches 3 >"$T/l4"
+check "leaving --batches: one event in three batches, T_leaving 300 +- 300" \
+    grep -qx '40,0,sequential,39.956666667,300,1,1,3,0.0433333,300' "$T/l4"
+"$AJ" sweep --rho 0.1 --L 50 --mcs 10 --batches 10 >"$T/s4"
+check "sweep --batches 10: 2 of 10 batches with an event, T_leaving 5 +- 3.33333, not +- 0" \
+    [ "$(tail -n 1 "$T/s4" | cut -d, -f16,19,26)" = "5,2,3.33333" ]
 
 
 tally
