@@ -94,11 +94,14 @@ int parse_fixed(const char *s, unsigned scale, uint64_t max, bool whole, uint64_
     if (next || more) {
         if (whole)
             return AJ_ERR_NOT_INT;
-        if (next >= 5)
-            u64_mul_add(&mant, 1u, 1u);
+        more = true; /* x is above mant */
     }
-    if (mant > max)
+    /* The range is x's, before the rounding: above max when mant is, or
+     * when mant is max and digits below it are not all 0. */
+    if (mant + more > max)
         return AJ_ERR_RANGE;
+    if (next >= 5)
+        u64_mul_add(&mant, 1u, 1u);
     *out = mant;
     return AJ_OK;
 }

@@ -19,9 +19,10 @@
 /* The unit of a 9-decimal fixed-point value: v stands for v / PARSE_E9. */
 #define PARSE_E9 1000000000u
 
-/* round(x * 10^scale) (half up) into *out, which must not exceed max. With
- * whole = true the result must need no rounding (AJ_ERR_NOT_INT otherwise).
- * scale is at most 18. */
+/* round(x * 10^scale) (half up) into *out. x itself, not the rounded value,
+ * must not exceed max / 10^scale: "1.0000000004" at scale 9 is above a max
+ * of 1e9, though it rounds to it. With whole = true the result must need no
+ * rounding (AJ_ERR_NOT_INT otherwise). scale is at most 18. */
 int parse_fixed(const char *s, unsigned scale, uint64_t max, bool whole, uint64_t *out);
 
 /* A whole number in 0 .. max ("1e8" is fine, "1.5" is AJ_ERR_NOT_INT). */

@@ -15,6 +15,14 @@ scratch
 bad "--f 1.5 is out of [0, 1]" "antjam sca: --f: a probability must be in \[0, 1\] (got '1.5')" \
     sca --f 1.5
 bad "--f -0.1 is out of [0, 1]" "--f: a probability" sca --f -0.1
+# Just outside [0, 1] is outside, at either end, though 9 decimals round it in.
+bad "--f 1.0000000004 is out of [0, 1]" "--f: a probability must be in \[0, 1\]" sca --f 1.0000000004
+bad "--q 1.0000000004 is out of [0, 1]" "--q: a probability must be in \[0, 1\]" sca --q 1.0000000004
+bad "--q -0.0000000004 is out of [0, 1]" "--q: a probability must be in \[0, 1\]" sca --q -0.0000000004
+bad "sweep --f 1.0000000004 is out of [0, 1]" "--f: a probability" sweep --f 0,1.0000000004
+printf 'set Q 1.0000000004\nshow\n' | "$AJ" console >"$T/con" 2>&1 || :
+check "console: set Q 1.0000000004 is out of range and Q stays 0.95" \
+    [ "$(grep -c '^> set Q 1.0000000004$' "$T/con"),$(grep -c '^ERR 5 out of range$' "$T/con"),$(grep -c '^Q=0.95$' "$T/con")" = 1,1,1 ]
 bad "--f abc is not a number" "--f: not a number (got 'abc')" sca --f abc
 bad "--f nan is not a number" "--f: not a number" sca --f nan
 bad "--L 0x10: no hexadecimal" "--L: not a number" sca --L 0x10

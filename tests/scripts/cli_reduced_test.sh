@@ -39,6 +39,15 @@ bad "langevin --Gamma 0 is too small" "--Gamma: Gamma must be in" langevin --N 1
 bad "langevin --Gamma 2000 is too big" "--Gamma: number out of range" langevin --N 10 --Gamma 2000
 bad "langevin --dt 0" "--dt: dt must be above 0" langevin --N 10 --dt 0
 bad "langevin --dt 101" "--dt: number out of range" langevin --N 10 --dt 101
+# A value just over a range's top is over it, though 9 decimals round it in.
+bad "langevin --Gamma 1000.0000000004 is above 1000" \
+    "--Gamma: number out of range (got '1000.0000000004'; at most 1000)" \
+    langevin --N 10 --Gamma 1000.0000000004
+bad "langevin --dt 100.0000000004 is above 100" \
+    "--dt: number out of range (got '100.0000000004'; at most 100)" \
+    langevin --N 10 --dt 100.0000000004
+bad "sweep --model langevin --Gamma 1000.0000000004 is above 1000" "--Gamma: number out of range" \
+    sweep --model langevin --Gamma 1000.0000000004
 bad "langevin --steps 0" "--steps:" langevin --N 10 --steps 0
 bad "langevin --steps 1.5 is not whole" "--steps: not a whole number" langevin --N 10 --steps 1.5
 bad "langevin --f 2" "--f: a probability must be in" langevin --N 10 --f 2

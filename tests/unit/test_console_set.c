@@ -123,6 +123,15 @@ UT_TEST(values_out_of_range_get_err_5)
     REFUSED("set color yes", cio_e5);
 }
 
+UT_TEST(a_value_just_above_a_range_s_top_gets_err_5_though_it_rounds_into_it)
+{
+    cio_boot();
+    REFUSED("set Q 1.0000000004", cio_e5);
+    REFUSED("set f 1.0000000004", cio_e5);
+    REFUSED("set Gamma 1000.0000000004", cio_e5);
+    REFUSED("set dt 100.0000000004", cio_e5);
+}
+
 UT_TEST(n_beyond_2l_minus_1_is_out_of_range)
 {
     cio_boot();
@@ -215,6 +224,7 @@ static const ut_case_t cases[] = {
     UT_CASE(a_set_of_l_or_rho_that_would_leave_n_outside_1_to_2l_minus_1_gets_err_8),
     UT_CASE(invalid_numbers_get_err_4),
     UT_CASE(values_out_of_range_get_err_5),
+    UT_CASE(a_value_just_above_a_range_s_top_gets_err_5_though_it_rounds_into_it),
     UT_CASE(n_beyond_2l_minus_1_is_out_of_range),
     UT_CASE(unknown_parameter_names_get_err_3_and_names_are_case_sensitive),
     UT_CASE(a_refused_set_changes_nothing),

@@ -58,6 +58,18 @@ UT_TEST(values_above_the_maximum_are_out_of_range)
     REFUSES("1.5", 9, 1000000000u, false, AJ_ERR_RANGE);
 }
 
+UT_TEST(a_value_just_above_the_maximum_is_out_of_range_though_it_rounds_to_it)
+{
+    REFUSES("1.0000000004", 9, 1000000000u, false, AJ_ERR_RANGE);
+    REFUSES("100.0000000004", 9, 100000000000ull, false, AJ_ERR_RANGE);
+    REFUSES("1000.0000000004", 9, 1000000000000ull, false, AJ_ERR_RANGE);
+    REFUSES("1.00000000000000000001", 9, 1000000000u, false, AJ_ERR_RANGE);
+    REFUSES("100.4", 0, 100, false, AJ_ERR_RANGE);
+    PARSES("1.0000000000", 9, 1000000000u, false, 1000000000u);
+    PARSES("0.9999999996", 9, 1000000000u, false, 1000000000u); /* below, rounded up */
+    PARSES("99.6", 0, 100, false, 100);
+}
+
 UT_TEST(negative_numbers_are_out_of_range_but_minus_zero_is_zero)
 {
     REFUSES("-0.1", 9, 1000000000u, false, AJ_ERR_RANGE);
@@ -106,6 +118,7 @@ UT_TEST(probabilities_outside_0_1_are_refused_and_change_nothing)
     UT_EQ_INT(parse_prob("1.5", &p), AJ_ERR_PROB);
     UT_EQ_INT(parse_prob("-0.1", &p), AJ_ERR_PROB);
     UT_EQ_INT(parse_prob("1e999", &p), AJ_ERR_PROB);
+    UT_EQ_INT(parse_prob("1.0000000004", &p), AJ_ERR_PROB);
     UT_EQ_INT(parse_prob("nan", &p), AJ_ERR_SYNTAX);
     UT_EQ(p, 7);
 }
@@ -137,6 +150,7 @@ static const ut_case_t cases[] = {
     UT_CASE(a_fraction_where_a_whole_number_is_needed_is_refused),
     UT_CASE(decimals_scale_and_round_half_up),
     UT_CASE(values_above_the_maximum_are_out_of_range),
+    UT_CASE(a_value_just_above_the_maximum_is_out_of_range_though_it_rounds_to_it),
     UT_CASE(negative_numbers_are_out_of_range_but_minus_zero_is_zero),
     UT_CASE(malformed_text_is_a_syntax_error),
     UT_CASE(probabilities_round_to_the_nearest_multiple_of_2_pow_minus_31),
