@@ -1,5 +1,6 @@
 /* cmd_reduced.c - the deterministic side of the reduced model: antjam map,
  * fixed-points, saddle-node and stationary (core/reduced/reduced.h). */
+#include <stdio.h>
 #include "base/aj_err.h"
 #include "cli.h"
 #include "cmds.h"
@@ -35,6 +36,24 @@ static const cli_cmd_t map_cmd = {
     CLI_TABLES(redopt_n_flag, redopt_model_flags, map_flags, json_flag),
     "With --json each line is {\"t\":..,\"n\":..}.\n"};
 
+/* --n0 into *n0_e9: 0 .. N (N_e9, N in units of 1e-9); out of it, a message
+ * with both ends. */
+static int map_n0(const cli_args_t *a, uint64_t N_e9, uint64_t *n0_e9)
+{
+    const char *text = cli_text(a, "n0");
+    char frac[16];
+    unsigned k;
+    int err = parse_fixed(text, 9, N_e9, false, n0_e9);
+    if (err != AJ_ERR_RANGE)
+        return err ? cli_fixed(a, "n0", text, 9, N_e9, n0_e9) : AJ_OK;
+    snprintf(frac, sizeof frac, ".%09llu", (unsigned long long)(N_e9 % PARSE_E9));
+    for (k = 9; k > 0 && frac[k] == '0'; k--)
+        frac[k] = '\0';
+    return cli_fail(a, "n0", "%s (got '%s'; n0 must be from 0 to N = %llu%s)",
+                    aj_strerror(err), text, (unsigned long long)(N_e9 / PARSE_E9),
+                    k ? frac : "");
+}
+
 int cmd_map(int argc, char **argv)
 {
     cli_args_t a;
@@ -51,7 +70,7 @@ int cmd_map(int argc, char **argv)
         return err;
     if (!cli_given(&a, "n0"))
         return cli_fail(&a, "n0", "required (the starting n)");
-    if ((err = cli_fixed(&a, "n0", cli_text(&a, "n0"), 9, o.N_e9, &n0_e9)) ||
+    if ((err = map_n0(&a, o.N_e9, &n0_e9)) ||
         (err = cli_u64(&a, "steps", cli_text(&a, "steps"), MAP_STEPS_MAX, &steps)))
         return err;
     json = cli_given(&a, "json");

@@ -50,6 +50,10 @@ static int dispatch(int argc, char **argv)
     }
     name = argv[1];
     if (strcmp(name, "--version") == 0 || strcmp(name, "version") == 0) {
+        if (argc > 2) {
+            fprintf(stderr, "antjam %s: takes no arguments (got '%s')\n", name, argv[2]);
+            return CLI_EXIT_USAGE;
+        }
         fmt_str(&out, "antjam " ANTJAM_VERSION " (board ");
         fmt_str(&out, port_board());
         fmt_str(&out, ", ANTJAM_MAX_L ");

@@ -137,8 +137,8 @@ int scaopt_point(const cli_args_t *a, scaopt_t *o, const scaopt_n_t *n)
         L = o->L;
     } else if (o->p.init == SCA_INIT_PBC) {
         if (n->is_rho)
-            return cli_fail(a, "init", "pbc without --L needs --N, not --rho "
-                                       "(L is then (N + 20) / 2)");
+            return cli_fail(a, "init", "pbc without --L needs --N%s (L is then (N + 20) / 2)",
+                            cli_given(a, "rho") ? ", not --rho" : "");
         if (n->value > 2u * ANTJAM_MAX_L - 20u)
             return cli_fail(a, nf, "init pbc makes L = (N + 20) / 2, so N must be at most %u "
                                    "(ANTJAM_MAX_L is %u; got '%s')",

@@ -131,6 +131,17 @@ bad "leaving --engine foo" "antjam leaving: --engine: the engine must be" \
 bad "--init pbc with odd N" "--N: init pbc needs an even N" sca --init pbc --N 75
 bad "--init pbc with the wrong --L" "--L: init pbc needs L" sca --init pbc --N 76 --L 500
 bad "--init pbc with --rho and no --L" "--init:" sca --init pbc --rho 0.1
+bad "--init pbc with --rho and no --L names --rho" "needs --N, not --rho (L is" \
+    sca --init pbc --rho 0.1
+bad "--init pbc alone needs --N, with no word of a --rho not given" \
+    "antjam sca: --init: pbc without --L needs --N (L is then (N + 20) / 2)" sca --init pbc
+bad "sweep --init pbc alone needs --N, with no word of a --rho not given" \
+    "antjam sweep: --init: pbc without --L needs --N (L is then (N + 20) / 2)" sweep --init pbc
+bad "--version takes no arguments" "antjam --version: takes no arguments (got 'extra')" \
+    --version extra
+bad "version takes no arguments" "antjam version: takes no arguments (got 'x')" version x
+bad "--rho -0.1 says it cannot be negative, not 'at most 1'" \
+    "--rho: number out of range (got '-0.1'; it cannot be negative)" sca --rho -0.1
 bad "a flag given twice" "--f: given twice" sca --f 0 --f 0.3
 bad "a value for a switch" "--json: takes no value" sca --json=yes
 bad "--every 1.5" "--every: not a whole number" sca --every 1.5

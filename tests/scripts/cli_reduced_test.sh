@@ -55,6 +55,12 @@ bad "langevin --every -1" "--every:" langevin --N 10 --every -1
 bad "langevin has no --mcs" "--mcs: unknown flag" langevin --N 10 --mcs 5
 bad "map without --n0" "--n0: required" map --N 60
 bad "map --n0 above N" "--n0: number out of range" map --N 60 --n0 61
+bad "map --n0 -1 gives the range, 0 to N" \
+    "--n0: number out of range (got '-1'; n0 must be from 0 to N = 60)" map --N 60 --n0 -1
+bad "map --n0 above N gives the range, 0 to N" \
+    "--n0: number out of range (got '61'; n0 must be from 0 to N = 60.5)" map --N 60.5 --n0 61
+bad "langevin --Gamma -1 says it cannot be negative, not 'at most 1000'" \
+    "--Gamma: number out of range (got '-1'; it cannot be negative)" langevin --N 10 --Gamma -1
 bad "fixed-points without --N" "--N: required" fixed-points
 bad "fixed-points --N with two parts" "--N: give a or a:b:step" fixed-points --N 1:2
 bad "fixed-points --N with step 0" "--N: the step must be above 0" fixed-points --N 1:2:0
