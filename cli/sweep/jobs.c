@@ -1,6 +1,7 @@
 /* jobs.c - forked workers with one pipe each, read back in point order. */
 #define _POSIX_C_SOURCE 200809L
 #include <errno.h>
+#include <signal.h>
 #include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -9,6 +10,9 @@
 #include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
+#ifdef __linux__
+#include <sys/prctl.h>
+#endif
 #include "base/aj_err.h"
 #include "cli.h"
 #include "sweep/jobs.h"
@@ -159,6 +163,22 @@ static unsigned workers_for(unsigned n, unsigned k)
     return k > JOBS_MAX ? JOBS_MAX : k;
 }
 
+/* A worker dies with the process that started it, whatever ended that
+ * (SIGTERM, SIGKILL, SIGHUP): on Linux the kernel sends it SIGKILL then.
+ * The parent may have died before the request was made, leaving the worker
+ * to another parent already: getppid() tells, and the worker ends. Where
+ * there is no such request, a worker ends at its next write to the pipe,
+ * at the end of its point. */
+static void die_with(pid_t parent)
+{
+#ifdef __linux__
+    if (prctl(PR_SET_PDEATHSIG, SIGKILL) != 0 || getppid() != parent)
+        _exit(1);
+#else
+    (void)parent;
+#endif
+}
+
 /* Start worker j with a pipe back to this process: in the worker, 0, with
  * the pipe's write end in *wfd and the read ends rfd[0 .. j-1] of the
  * earlier workers closed; here, the worker's pid, with the read end in
@@ -166,7 +186,7 @@ static unsigned workers_for(unsigned n, unsigned k)
 static pid_t spawn(unsigned j, int *rfd, int *wfd)
 {
     int fd[2];
-    pid_t pid;
+    pid_t pid, parent = getpid();
     if (pipe(fd) != 0) {
         fprintf(stderr, "antjam: pipe: %s\n", strerror(errno));
         return -1;
@@ -180,6 +200,7 @@ static pid_t spawn(unsigned j, int *rfd, int *wfd)
     }
     if (pid == 0) {
         unsigned m;
+        die_with(parent);
         for (m = 0; m < j; m++)
             close(rfd[m]);
         close(fd[0]);

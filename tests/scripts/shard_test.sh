@@ -1,8 +1,9 @@
 #!/bin/sh
 # shard_test.sh - a sweep split and stopped: antjam sweep --shard k/m, antjam
 # merge and --resume give exactly the bytes of the unsplit, uninterrupted run,
-# and refuse what does not belong together; --replicas and --batches keep the
-# plain sweep's columns where they promise to.
+# and refuse what does not belong together; the workers of --jobs die with
+# their parent; --replicas and --batches keep the plain sweep's columns where
+# they promise to.
 #   usage: sh tests/scripts/shard_test.sh build/host/antjam
 # Prints "ok - name" or "FAIL - name" per check, then "N passed, M failed".
 set -eu
@@ -154,6 +155,47 @@ stop_and_resume "a sweep stopped by SIGINT and resumed is the uninterrupted one"
 stop_and_resume "a sweep stopped by SIGTERM and resumed is the uninterrupted one" TERM
 stop_and_resume "a sweep killed (SIGKILL) and resumed is the uninterrupted one" KILL
 stop_and_resume "a sweep with --jobs 2 killed keeps its finished rows and resumes" KILL 2
+
+# Workers die with their parent, whatever ended it: within a second of the
+# parent's end no worker is left (a zombie waiting for its new parent to
+# reap it is gone). Each point runs far longer than this check, so a worker
+# that outlived its parent would still be running; it is killed here by its pid.
+# workers_die SIGNAL
+workers_die() {
+    rm -f "$T/w.csv"
+    "$AJ" sweep --N 75,150 --mcs 1e6 --jobs 2 --resume "$T/w.csv" 2>/dev/null &
+    pid=$!
+    kids='' n=0
+    while [ "$(echo "$kids" | wc -w)" -lt 2 ] && [ $n -lt 200 ]; do
+        sleep 0.05
+        kids=$(ps -o pid= --ppid "$pid" || :)
+        n=$((n + 1))
+    done
+    kill "-$1" "$pid" 2>/dev/null || :
+    wait "$pid" 2>/dev/null || :
+    n=0
+    while :; do
+        left=''
+        for k in $kids; do
+            st=$(ps -o stat= -p "$k" || :)
+            case $st in '' | Z*) ;; *) left="$left $k" ;; esac
+        done
+        if [ -z "$left" ] || [ $n -ge 10 ]; then break; fi
+        sleep 0.1
+        n=$((n + 1))
+    done
+    if [ "$(echo "$kids" | wc -w)" -ne 2 ]; then
+        fail "sweep --jobs 2: the workers die with their parent (SIG$1)" "workers: '$kids'"
+    elif [ -z "$left" ]; then
+        ok "sweep --jobs 2: the workers die within a second of their parent (SIG$1)"
+    else
+        # shellcheck disable=SC2086
+        kill -KILL $left 2>/dev/null || :
+        fail "sweep --jobs 2: the workers die within a second of their parent (SIG$1)" \
+            "still running a second after it:$left"
+    fi
+}
+for sig in TERM KILL HUP; do workers_die $sig; done
 
 # A full disk, as a file-size limit: antjam stops with a write error (the
 # signal ignored: EFBIG) or is killed by SIGXFSZ, mid-row either way, and the
