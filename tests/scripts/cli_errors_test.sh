@@ -15,6 +15,14 @@ scratch
 bad "--f 1.5 is out of [0, 1]" "antjam sca: --f: a probability must be in \[0, 1\] (got '1.5')" \
     sca --f 1.5
 bad "--f -0.1 is out of [0, 1]" "--f: a probability" sca --f -0.1
+# Just outside [0, 1] is outside, at either end, though 9 decimals round it in.
+bad "--f 1.0000000004 is out of [0, 1]" "--f: a probability must be in \[0, 1\]" sca --f 1.0000000004
+bad "--q 1.0000000004 is out of [0, 1]" "--q: a probability must be in \[0, 1\]" sca --q 1.0000000004
+bad "--q -0.0000000004 is out of [0, 1]" "--q: a probability must be in \[0, 1\]" sca --q -0.0000000004
+bad "sweep --f 1.0000000004 is out of [0, 1]" "--f: a probability" sweep --f 0,1.0000000004
+printf 'set Q 1.0000000004\nshow\n' | "$AJ" console >"$T/con" 2>&1 || :
+check "console: set Q 1.0000000004 is out of range and Q stays 0.95" \
+    [ "$(grep -c '^> set Q 1.0000000004$' "$T/con"),$(grep -c '^ERR 5 out of range$' "$T/con"),$(grep -c '^Q=0.95$' "$T/con")" = 1,1,1 ]
 bad "--f abc is not a number" "--f: not a number (got 'abc')" sca --f abc
 bad "--f nan is not a number" "--f: not a number" sca --f nan
 bad "--L 0x10: no hexadecimal" "--L: not a number" sca --L 0x10
@@ -123,6 +131,17 @@ bad "leaving --engine foo" "antjam leaving: --engine: the engine must be" \
 bad "--init pbc with odd N" "--N: init pbc needs an even N" sca --init pbc --N 75
 bad "--init pbc with the wrong --L" "--L: init pbc needs L" sca --init pbc --N 76 --L 500
 bad "--init pbc with --rho and no --L" "--init:" sca --init pbc --rho 0.1
+bad "--init pbc with --rho and no --L names --rho" "needs --N, not --rho (L is" \
+    sca --init pbc --rho 0.1
+bad "--init pbc alone needs --N, with no word of a --rho not given" \
+    "antjam sca: --init: pbc without --L needs --N (L is then (N + 20) / 2)" sca --init pbc
+bad "sweep --init pbc alone needs --N, with no word of a --rho not given" \
+    "antjam sweep: --init: pbc without --L needs --N (L is then (N + 20) / 2)" sweep --init pbc
+bad "--version takes no arguments" "antjam --version: takes no arguments (got 'extra')" \
+    --version extra
+bad "version takes no arguments" "antjam version: takes no arguments (got 'x')" version x
+bad "--rho -0.1 says it cannot be negative, not 'at most 1'" \
+    "--rho: number out of range (got '-0.1'; it cannot be negative)" sca --rho -0.1
 bad "a flag given twice" "--f: given twice" sca --f 0 --f 0.3
 bad "a value for a switch" "--json: takes no value" sca --json=yes
 bad "--every 1.5" "--every: not a whole number" sca --every 1.5
