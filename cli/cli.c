@@ -256,7 +256,8 @@ int cli_fixed(const cli_args_t *a, const char *name, const char *text, unsigned 
     int err = parse_fixed(text, scale, max, false, out);
     uint64_t one = 1;
     unsigned i;
-    if (err != AJ_ERR_RANGE)
+    /* A negative value is out of range at the other end (parse_error says so). */
+    if (err != AJ_ERR_RANGE || *text == '-')
         return err ? parse_error(a, name, text, err, max) : AJ_OK;
     /* The maximum in the flag's own units, not in units of 10^-scale. */
     for (i = 0; i < scale; i++)

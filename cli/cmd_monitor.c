@@ -11,6 +11,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
 #include "cli.h"
@@ -48,12 +49,18 @@ static const cli_cmd_t monitor_cmd = {
     "sparkline of J and the bad-line count; otherwise it prints each accepted\n"
     "record as text (t=200 J=0.1000 ...). The end line is printed either way.\n",
     CLI_TABLES(monitor_flags),
-    "Exit status: 0 at the end line; 1 on an ERR reply (shown on stderr), a timeout,\n"
-    "or a device that closed; 2 for bad flags or a DEVICE that cannot be opened.\n"
+    "Exit status: 0 at the end line, or when --send's commands start no run, once\n"
+    "the last has its OK; 1 on an ERR reply (shown on stderr), a run that ended\n"
+    "(OK done, OK stopped, the prompt) or a board that started again (its banner)\n"
+    "before the end line was read, a timeout, or a device that closed; 2 for bad\n"
+    "flags or a DEVICE that cannot be opened (then the --csv file is not touched).\n"
     "Before the first --send it waits for the board's prompt (opening an Uno's port\n"
     "resets it), sending an empty line each second to ask an idle board for it;\n"
     "after 10 s without one the commands are sent anyway. A command with no reply\n"
-    "within 5 s is reported and the next one is sent.\n"
+    "within 5 s is reported and the next one is sent. With --send only the lines\n"
+    "after its own run's OK running are its run: a run already going when the\n"
+    "port was opened is left out (stderr says how many of its lines).\n"
+    "docs/protocol.md, \"Recording a run\", gives the monitor's states.\n"
     "Example: antjam monitor /dev/ttyACM0 --send 'set rho 0.08' --send run --csv run.csv\n"};
 
 
@@ -164,42 +171,76 @@ static int send_cmd(monitor_t *m, const char *cmd)
     return 0;
 }
 
+/* What the monitor waits for in its state, for a message: "prompt". */
+static const char *awaited(const monitor_t *m, char *buf, size_t size)
+{
+    if (m->state == MONITOR_PROMPT)
+        return "prompt";
+    if (m->state == MONITOR_SENT && m->awaiting) {
+        snprintf(buf, size, "reply to '%s'", m->send[m->next]);
+        return buf;
+    }
+    return "end line";
+}
+
 static void closed(monitor_t *m)
 {
-    monitor_live_close(m);
-    fprintf(stderr, "antjam monitor: %s: device closed before the end line\n", m->dev);
-    monitor_finish(m, CLI_EXIT_FAIL);
+    char what[CONSOLE_LINE_MAX + 20];
+    monitor_fail(m, "%s: device closed before the %s", m->dev, awaited(m, what, sizeof what));
+}
+
+/* The step of MONITOR_PROMPT that time brings: the prompt taken once quiet,
+ * the commands sent anyway after MONITOR_PROMPT_MS, an empty line to ask. */
+static void prompt_step(monitor_t *m, int64_t now)
+{
+    if (m->at_prompt && now - m->last_rx >= MONITOR_QUIET_MS) {
+        m->state = MONITOR_SENT;
+    } else if (now >= m->prompt_deadline) {
+        monitor_live_close(m);
+        fprintf(stderr, "antjam monitor: %s: no prompt within %d s; sending anyway\n", m->dev,
+                MONITOR_PROMPT_MS / 1000);
+        m->state = MONITOR_SENT;
+    } else if (!m->at_prompt && now >= m->nudge_at) {
+        if (send_cmd(m, "") != 0)
+            closed(m);
+        m->nudge_at = now + MONITOR_NUDGE_MS;
+    }
+}
+
+/* How long poll may wait before time brings a step (at least 0), or -1:
+ * for ever. */
+static int64_t next_wait(const monitor_t *m, int64_t now, int64_t deadline)
+{
+    int64_t due = -1;
+    if (m->awaiting)
+        due = m->reply_deadline;
+    if (m->state == MONITOR_PROMPT) {
+        due = m->at_prompt ? m->last_rx + MONITOR_QUIET_MS : m->nudge_at;
+        if (m->prompt_deadline < due)
+            due = m->prompt_deadline;
+    }
+    if (deadline && (due < 0 || deadline < due))
+        due = deadline;
+    return due < 0 ? -1 : due > now ? due - now : 0;
 }
 
 static void run(monitor_t *m, int64_t timeout_ms, const char *timeout_text)
 {
     int64_t deadline = timeout_ms ? now_ms() + timeout_ms : 0;
     char chunk[512];
-    while (!m->done) {
+    while (m->state < MONITOR_ENDED) {
         struct pollfd pfd = {m->fd, POLLIN, 0};
-        int64_t now, wait = -1;
+        int64_t now, wait;
         ssize_t r;
         if (interrupted) {
-            monitor_live_close(m);
-            fprintf(stderr, "antjam monitor: interrupted\n");
-            monitor_finish(m, CLI_EXIT_FAIL);
+            monitor_fail(m, "interrupted");
             break;
         }
         now = now_ms();
-        if (!m->prompted && now >= m->prompt_deadline) {
-            monitor_live_close(m);
-            fprintf(stderr, "antjam monitor: %s: no prompt within %d s; sending anyway\n",
-                    m->dev, MONITOR_PROMPT_MS / 1000);
-            m->prompted = 1;
-        }
-        if (!m->prompted && now >= m->nudge_at) {
-            if (send_cmd(m, "") != 0) {
-                closed(m);
-                break;
-            }
-            m->nudge_at = now + MONITOR_NUDGE_MS;
-        }
-        if (m->prompted && !m->awaiting && m->next < m->nsend) {
+        if (m->state == MONITOR_PROMPT)
+            prompt_step(m, now);
+        if ((m->state == MONITOR_SENT || m->state == MONITOR_RUNNING) && !m->awaiting &&
+            m->next < m->nsend) {
             if (send_cmd(m, m->send[m->next]) != 0) {
                 closed(m);
                 break;
@@ -210,23 +251,19 @@ static void run(monitor_t *m, int64_t timeout_ms, const char *timeout_text)
         if (m->awaiting && now >= m->reply_deadline) {
             fprintf(stderr, "antjam monitor: no reply to '%s' within %d s\n", m->send[m->next],
                     MONITOR_REPLY_MS / 1000);
-            m->awaiting = 0;
-            m->next++;
+            m->missed = 1;
+            monitor_next(m);
             continue;
         }
+        if (m->state >= MONITOR_ENDED)
+            break;
         if (deadline && now >= deadline) {
-            monitor_live_close(m);
-            fprintf(stderr, "antjam monitor: %s: timeout: no end line within %s s\n", m->dev,
-                    timeout_text);
-            monitor_finish(m, CLI_EXIT_FAIL);
+            char what[CONSOLE_LINE_MAX + 20];
+            monitor_fail(m, "%s: timeout: no %s within %s s", m->dev,
+                         awaited(m, what, sizeof what), timeout_text);
             break;
         }
-        if (m->awaiting)
-            wait = m->reply_deadline - now;
-        if (!m->prompted)
-            wait = (m->nudge_at < m->prompt_deadline ? m->nudge_at : m->prompt_deadline) - now;
-        if (deadline && (wait < 0 || deadline - now < wait))
-            wait = deadline - now;
+        wait = next_wait(m, now, deadline);
         if (poll(&pfd, 1, wait < 0 ? -1 : (int)(wait > 60000 ? 60000 : wait)) < 0) {
             if (errno == EINTR)
                 continue;
@@ -238,10 +275,12 @@ static void run(monitor_t *m, int64_t timeout_ms, const char *timeout_text)
         /* Read what is there even on a hangup: a board's last lines may be
          * waiting behind it. Then EOF or EIO says it is gone. */
         r = read(m->fd, chunk, sizeof chunk);
-        if (r > 0)
+        if (r > 0) {
+            m->last_rx = now_ms();
             monitor_feed(m, chunk, (size_t)r);
-        else if (r == 0 || (errno != EAGAIN && errno != EINTR))
+        } else if (r == 0 || (errno != EAGAIN && errno != EINTR)) {
             closed(m);
+        }
     }
 }
 
@@ -250,8 +289,9 @@ int cmd_monitor(int argc, char **argv)
     static monitor_t m; /* two line buffers and the state: keep them off the stack */
     cli_args_t a;
     char *rest[64];
-    int nrest = 0, err;
+    int nrest = 0, err, status;
     uint64_t timeout_ms, proto;
+    struct stat sb;
     speed_t speed = B115200;
 
     memset(&m, 0, sizeof m);
@@ -284,6 +324,12 @@ int cmd_monitor(int argc, char **argv)
         m.fd = STDIN_FILENO;
     } else {
         m.fd = open(m.dev, (m.nsend ? O_RDWR : O_RDONLY) | O_NOCTTY | O_NONBLOCK);
+        /* A directory opens for reading, but no line comes out of it. */
+        if (m.fd >= 0 && fstat(m.fd, &sb) == 0 && S_ISDIR(sb.st_mode)) {
+            close(m.fd);
+            m.fd = -1;
+            errno = EISDIR;
+        }
         if (m.fd < 0) {
             fprintf(stderr, "antjam monitor: %s: %s\n", m.dev, strerror(errno));
             return CLI_EXIT_USAGE;
@@ -312,7 +358,8 @@ int cmd_monitor(int argc, char **argv)
     statline_init(&m.st);
     m.st.proto = (unsigned)proto;
     /* Commands wait for the prompt; a monitor that only listens need not. */
-    m.prompted = m.nsend == 0;
+    m.listen = m.nsend == 0;
+    m.state = m.listen ? MONITOR_RUNNING : MONITOR_PROMPT;
     m.nudge_at = now_ms() + MONITOR_NUDGE_FIRST_MS;
     m.prompt_deadline = now_ms() + MONITOR_PROMPT_MS;
 
@@ -323,18 +370,22 @@ int cmd_monitor(int argc, char **argv)
     run(&m, (int64_t)timeout_ms, cli_text(&a, "timeout"));
     monitor_live_close(&m);
     fflush(stdout);
+    if (m.stale)
+        fprintf(stderr, "antjam monitor: %s: %lu stats lines came before the run's OK running "
+                        "(another run's) and were not taken\n", m.dev, m.stale);
     fprintf(stderr, "antjam monitor: %lu lines accepted, %lu with a bad checksum, %lu other "
                     "lines\n", m.accepted, m.bad, m.other);
+    status = monitor_status(&m);
     if (m.csv) {
         int bad = ferror(m.csv);
         if (fclose(m.csv) != 0 || bad) {
             fprintf(stderr, "antjam monitor: %s: write error\n", m.csv_path);
-            m.status = CLI_EXIT_FAIL;
+            status = CLI_EXIT_FAIL;
         }
     }
     if (m.tty_saved)
         tcsetattr(m.fd, TCSANOW, &m.saved);
     if (m.fd != STDIN_FILENO)
         close(m.fd);
-    return m.status;
+    return status;
 }

@@ -1,7 +1,7 @@
 /* monitor.h - antjam monitor's state (cmd_monitor.c opens the line and sends
  * the commands), its input side (monitor_in.c: bytes to lines, each acted on)
  * and its output side (monitor_out.c: the records as text, as CSV, and the
- * live view on a terminal). Owns monitor_t.
+ * live view on a terminal). Owns monitor_state_t and monitor_t.
  */
 #ifndef MONITOR_H
 #define MONITOR_H
@@ -24,9 +24,25 @@
 #define MONITOR_NUDGE_FIRST_MS 250
 #define MONITOR_NUDGE_MS 1000
 #define MONITOR_PROMPT_MS 10000
+/* "> " at the start of a line is the idle board's prompt only when nothing
+ * follows it for this long: what a board said before the port was opened
+ * waits in the line's buffer, and there "> " starts every echoed command. */
+#define MONITOR_QUIET_MS 100
 #define MONITOR_MAX_SEND 32
 /* J values the sparkline remembers (it shows as many as the terminal fits). */
 #define MONITOR_SPARK 64
+
+/* Where a monitor is (docs/protocol.md, "Recording a run"). One that sends
+ * commands starts in MONITOR_PROMPT and takes records only in
+ * MONITOR_RUNNING, after its own run's OK running; one that only listens
+ * starts in MONITOR_RUNNING and takes whatever run the line carries. */
+typedef enum {
+    MONITOR_PROMPT,  /* waiting for the idle board's prompt; empty lines ask for it */
+    MONITOR_SENT,    /* commands sent one at a time, each waiting for its OK or ERR */
+    MONITOR_RUNNING, /* its run's records taken, until the end line */
+    MONITOR_ENDED,   /* the end line, or every set-up command answered: exit 0 */
+    MONITOR_FAILED   /* said on stderr why: exit 1 */
+} monitor_state_t;
 
 typedef struct {
     const char *dev;
@@ -44,14 +60,19 @@ typedef struct {
     statline_state_t st;
     statline_line_t line;
     unsigned long accepted, bad, other;
+    unsigned long stale; /* data lines (and bad ones) before the own run began */
     int proto_warned; /* said once that the banner's protocol is not one read here */
-    /* commands */
+    /* where it is, and the commands */
+    monitor_state_t state;
+    int listen;            /* no commands: any run on the line is taken */
     const char *send[MONITOR_MAX_SEND];
-    unsigned nsend, next;
-    int prompted;          /* the board's prompt has come: commands may go */
-    int64_t nudge_at;      /* when to send the next empty line while it has not */
+    unsigned nsend, next;  /* next: the command sent or to send */
+    int at_prompt;         /* the line so far is "> ": maybe the idle prompt */
+    int64_t last_rx;       /* when the last bytes came */
+    int64_t nudge_at;      /* when to send the next empty line in MONITOR_PROMPT */
     int64_t prompt_deadline;
-    int awaiting;
+    int awaiting;          /* send[next] is sent, its OK or ERR not yet come */
+    int missed;            /* a command got no reply within MONITOR_REPLY_MS */
     int64_t reply_deadline;
     /* output */
     FILE *csv;
@@ -63,16 +84,21 @@ typedef struct {
     char last[STATLINE_MAX_LINE + 1]; /* the latest record as text, for the live view */
     double spark[MONITOR_SPARK];
     unsigned nspark;
-    /* the end */
-    int done;
-    int status;
 } monitor_t;
 
 /* Bytes from the line (monitor_in.c): lines made of them and acted on, until
- * the end line, an ERR or the end of the commands sets done. */
+ * the state is MONITOR_ENDED or MONITOR_FAILED. */
 void monitor_feed(monitor_t *m, const char *p, size_t n);
-/* The run is over, with this exit status. */
-void monitor_finish(monitor_t *m, int status);
+/* MONITOR_ENDED. */
+void monitor_end(monitor_t *m);
+/* MONITOR_FAILED, after "antjam monitor: " and the printf-style message (and
+ * a line end) on stderr; no message for fmt NULL. */
+void monitor_fail(monitor_t *m, const char *fmt, ...);
+/* send[next] is done with, answered or not: the next one may go; after the
+ * last, set-up commands alone (no run started) end the monitor. */
+void monitor_next(monitor_t *m);
+/* The exit status of a monitor that has ended or failed. */
+int monitor_status(const monitor_t *m);
 
 /* "key=value key=value" from field `from` on, the form antjam sca prints. */
 void monitor_fields_text(const statline_line_t *l, unsigned from, char *out, size_t size);
