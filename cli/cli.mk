@@ -57,13 +57,14 @@ check-identity:
 	@sh tools/counted.sh identity sh tests/scripts/ident_builds.sh \
 	  $(foreach b,$(IDENT_BUILDS),build/ident-$(b)/antjam)
 
-# antjam monitor: its parser through stdin, then end to end over ptys against
-# antjam console --pty and every board's firmware in its emulator; then the
-# boards' serial input (check-input).
+# antjam monitor: its parser through stdin, its states against a scripted
+# board, then end to end over ptys against antjam console --pty and every
+# board's firmware in its emulator; then the boards' serial input (check-input).
 MONITOR_BOARDS := $(BOARDS)
 check-monitor: $(BUILD)/antjam
 	@for b in $(MONITOR_BOARDS); do $(MAKE) BOARD=$$b pty-cmd term-cmd >/dev/null || exit 1; done
 	@sh tools/counted.sh monitor sh tests/scripts/monitor_test.sh $(BUILD)/antjam
+	@sh tools/counted.sh monitor-state sh tests/scripts/monitor_state_test.sh $(BUILD)/antjam
 	@sh tools/counted.sh monitor-pty sh tests/scripts/monitor_pty_test.sh $(BUILD)/antjam \
 	  $(foreach b,$(MONITOR_BOARDS),"$(b)=$$($(MAKE) -s BOARD=$(b) pty-cmd)")
 	@sh tools/counted.sh input sh tests/scripts/input_test.sh $(MONITOR_BOARDS)

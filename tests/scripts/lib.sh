@@ -53,6 +53,10 @@ tally() {
 # $T/emu.out and $T/emu.err. Fails when no path shows within 10 s.
 start_emu() {
     PTY=
+    # Emptied here, not only by the redirection: that happens in the child,
+    # which may come after the first look for the path.
+    : >"$T/emu.out"
+    : >"$T/emu.err"
     sh -c "exec $1" >"$T/emu.out" 2>"$T/emu.err" &
     EMU_PID=$!
     n=0

@@ -39,6 +39,37 @@ session_on() {
     stop_emu
 }
 
+# stale_run NAME COMMAND: a run started from another terminal (which read
+# what the board said, up to OK running, and closed) is still going when the
+# monitor opens the port: its records and end line from then on are not the
+# monitor's run, which must be the host's. Under simavr the uno runs 400 MCS
+# at L = 500 in about 2 s; the monitor opens the port within 0.1 s or so of
+# that run's OK running.
+stale_run() {
+    if start_emu "$2"; then
+        cat "$PTY" >"$T/first.out" &
+        cat_pid=$!
+        printf 'set mcs 400\r\nset every 100\r\nrun\r\n' >"$PTY"
+        n=0
+        while ! grep -q 'OK running' "$T/first.out" && [ "$n" -lt 200 ]; do
+            sleep 0.05
+            n=$((n + 1))
+        done
+        kill "$cat_pid"
+        wait "$cat_pid" 2>/dev/null || :
+        mon "$PTY" --send 'set L 64' --send 'set N 25' --send 'set mcs 40' --send 'set every 10' \
+            --send run --csv "$T/rec.csv" --timeout 90
+        "$AJ" sca --L 64 --N 25 --f 0 --mcs 40 --every 10 --seed 1 >"$T/want"
+        to_csv "$T/want" >"$T/want.csv"
+        expect "$1: a run from another terminal still going: its lines left out, the own run recorded" \
+            '[ $rc -eq 0 ] && cmp -s "$T/out" "$T/want" && cmp -s "$T/rec.csv" "$T/want.csv" &&
+             grep -qx "antjam monitor: $PTY: [1-5] stats lines came before the run'"'"'s OK running (another run'"'"'s) and were not taken" "$T/err"'
+    else
+        fail "$1: the emulator prints its pty path" "$(cat "$T/emu.err")"
+    fi
+    stop_emu
+}
+
 if "$AJ" console --help >/dev/null 2>&1; then
     start=$(date +%s)
     session_on "antjam console --pty" "'$AJ' console --pty" 30
@@ -118,6 +149,7 @@ for spec in "$@"; do
     *simavr_run)
         session_on "$board, its first 1.5 s swallowed as by a bootloader" \
             "${cmd%% *} --boot-ms 1500 ${cmd#* }" 90
+        stale_run "$board" "$cmd"
         ;;
     esac
 done

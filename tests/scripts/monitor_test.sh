@@ -228,6 +228,12 @@ head -n 12 "$T/session" >"$T/cut"
 mon - <"$T/cut"
 check "input that ends before the end line: exit 1, 'device closed'" \
     sh -c "[ $rc -eq 1 ] && grep -qx 'antjam monitor: -: device closed before the end line' '$T/err'"
+# The end line corrupted: the run's OK done ends the monitor, with the reason.
+sed '/^end /s/n_bar=5/n_bar=6/' "$T/session" >"$T/corrupt"
+mon - <"$T/corrupt"
+expect "the end line corrupted, then OK done: exit 1 there, 'no end line read'" \
+    '! cmp -s "$T/session" "$T/corrupt" && [ $rc -eq 1 ] && summary 10 1 0 &&
+     grep -qx "antjam monitor: -: the run ended (OK done) with no end line read: it was corrupted or lost" "$T/err"'
 printf '> set f 2\r\n%s\r\n' "$E_RANGE" >"$T/errin"
 mon - <"$T/errin"
 check "an ERR reply: exit 1 and the reply on stderr" \
@@ -274,6 +280,19 @@ check "--help exits 0 and lists every flag${missing:+ (missing:$missing)}" \
 mon "$T/ttyUSB9"
 check "a missing device: exit 2, 'antjam monitor: DEVICE: No such file or directory'" \
     sh -c "[ $rc -eq 2 ] && [ \"\$(cat '$T/err')\" = 'antjam monitor: $T/ttyUSB9: No such file or directory' ]"
+# A DEVICE that cannot be opened leaves the --csv file as it was.
+printf 'kept\n' >"$T/kept.csv"
+mon "$T/ttyUSB9" --csv "$T/kept.csv"
+expect "a missing device with --csv: exit 2, the CSV file untouched" \
+    '[ $rc -eq 2 ] && [ "$(cat "$T/kept.csv")" = kept ]'
+mkdir "$T/dir"
+mon "$T/dir" --csv "$T/kept.csv"
+expect "a directory as DEVICE: exit 2, 'Is a directory', the CSV file untouched" \
+    '[ $rc -eq 2 ] && [ "$(cat "$T/err")" = "antjam monitor: $T/dir: Is a directory" ] &&
+     [ "$(cat "$T/kept.csv")" = kept ]'
+mon - --timeout -1 </dev/null
+expect "--timeout -1: exit 2, 'it cannot be negative'" \
+    '[ $rc -eq 2 ] && [ "$(cat "$T/err")" = "antjam monitor: --timeout: number out of range (got '"'"'-1'"'"'; it cannot be negative)" ]'
 mon - --baud 12345 </dev/null
 check "--baud 12345: refused, exit 2, the supported speeds listed" \
     sh -c "[ $rc -eq 2 ] && grep -q 'unsupported speed 12345 (one of .*115200' '$T/err'"
