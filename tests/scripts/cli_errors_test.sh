@@ -40,6 +40,8 @@ else fail "--seed 9999999999999999999 (19 digits) is taken" "$(cat "$T/err")"; f
 bad "--L -5 says it cannot be negative" "--L: number out of range (got '-5'; it cannot be negative)" \
     sca --L -5
 bad "--N -3 says it cannot be negative" "cannot be negative" sweep --N -3
+bad "--rho -0.1 (a decimal) says it cannot be negative" \
+    "--rho: number out of range (got '-0.1'; it cannot be negative)" sca --rho -0.1
 run sca --L -5
 if grep -q 18446744073709551615 "$T/err"; then fail "--L -5 names no limit of 2^64 - 1" "$(cat "$T/err")"
 else ok "--L -5 names no limit of 2^64 - 1"; fi

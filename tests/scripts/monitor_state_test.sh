@@ -38,6 +38,13 @@ fake() {
     : >"$T/$1.log"
     start_emu "python3 '$FAKE' '$T/$1.play' '$T/$1.log'"
 }
+# mon ARGS...: as monitor_lib.sh's, but stopped by timeout(1) after 60 s, so
+# that a monitor that would wait for ever fails its check (status 124)
+# rather than hold up the suite.
+mon() {
+    rc=0
+    timeout 60 "$AJ" monitor "$@" >"$T/out" 2>"$T/err" || rc=$?
+}
 # std ARGS...: on $PTY, the reference run's commands, as monitor_pty_test.sh sends them.
 std() { mon "$PTY" --send 'set mcs 200' --send 'set every 20' --send run "$@"; }
 # said TEXT: the monitor's stderr has the line "antjam monitor: TEXT".
@@ -68,6 +75,25 @@ if fake stale; then
     expect "waiting for the prompt: another run's lines, its ERR, its end line are not taken" \
         '[ $rc -eq 0 ] && host_run && cmp -s "$T/rec.csv" "$T/host.csv" &&
          said "$PTY: 3 stats lines came before the run'"'"'s OK running (another run'"'"'s) and were not taken"'
+fi
+stop_emu
+# The same while the board still answers commands pasted there: each "> "
+# is followed by the next echo 20 ms later, so it is no prompt yet. (The
+# board's first answer waits for the monitor's first empty line, so that the
+# monitor is reading.)
+{
+    step "<" "> > set mcs 100\\r\\nOK\\r\\n> " "~ 0.02" "> set every 50\\r\\nOK\\r\\n> " "~ 0.02"
+    step "> run\\r\\nOK running\\r\\n" "~ 0.3" "= t=50 J=0.0000 v=0.4264 S=2.63 n=5.3"
+    step "= end mcs=100 J=0.030000 v=0.598533 S=2.7912 n_bar=5.470 T_leaving=2.273" \
+        "> OK done\\r\\n> "
+    setup
+    the_run
+} >"$T/paste.play"
+if fake paste; then
+    std --timeout 30
+    expect "waiting for the prompt: a '> ' that an echo follows within 0.1 s is not the prompt" \
+        '[ $rc -eq 0 ] && host_run &&
+         said "$PTY: 2 stats lines came before the run'"'"'s OK running (another run'"'"'s) and were not taken"'
 fi
 stop_emu
 # A board that never sends its prompt (and ignores empty lines) but answers.
