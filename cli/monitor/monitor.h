@@ -93,7 +93,7 @@ void monitor_feed(monitor_t *m, const char *p, size_t n);
 void monitor_end(monitor_t *m);
 /* MONITOR_FAILED, after "antjam monitor: " and the printf-style message (and
  * a line end) on stderr; no message for fmt NULL. */
-void monitor_fail(monitor_t *m, const char *fmt, ...);
+void monitor_fail(monitor_t *m, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 /* send[next] is done with, answered or not: the next one may go; after the
  * last, set-up commands alone (no run started) end the monitor. */
 void monitor_next(monitor_t *m);
