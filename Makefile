@@ -78,7 +78,7 @@ about_check-identity := the reduced model and multispin: same bytes from 8 build
 about_check-rng := a minute of dieharder on antjam rng --raw
 about_check-boards := every board: tests, identity in its emulator, footprint
 about_check-demo := the uno's demo under simavr: its bytes and its LED
-about_check-monitor := antjam monitor over ptys, every board's serial input
+about_check-monitor := antjam monitor: its states, over ptys, every board's serial input
 about_check-fuzz := the libFuzzer targets, FUZZ_TIME=30 seconds each (clang)
 print_checks = $(foreach c,$(CHECKS),printf '  %-20s %s\n' 'make$(if $(filter all,$(c)),, $(c))' \
                  '$(subst ','\'',$(about_$(c)))';)
