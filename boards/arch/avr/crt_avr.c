@@ -1,14 +1,30 @@
-/* crt_avr.c - what AVR boards add to avr-libc's start-up: stack painting
- * before main, Timer1 as the cycle counter, and an exit that simavr sees. */
+/* crt_avr.c - what AVR boards add to avr-libc's start-up: the watchdog off,
+ * stack painting before main, Timer1 as the cycle counter, and an exit that
+ * simavr sees. */
 #include <avr/interrupt.h>
 #include <avr/io.h>
 #include <avr/sleep.h>
+#include <avr/wdt.h>
 #include <stdint.h>
 #include "port.h"
 #include "stack_paint.h"
 
 extern uint8_t __bss_end;
+void avr_wdt_off(void) __attribute__((naked, used, section(".init3")));
 void avr_paint(void) __attribute__((naked, used, section(".init8")));
+
+/* First thing after the stack is set up: the watchdog off. A watchdog reset
+ * leaves it running at its shortest period, 16 ms (WDRF in MCUSR holds WDE
+ * on until it is cleared), and a bootloader may start the firmware without
+ * turning it off: optiboot does after its timeout or an upload, and
+ * Debian's build of it for the Uno cannot (its jump to the application, the
+ * image's last 20 bytes, lies past the end of the flash), so the firmware
+ * would restart every 16 ms. */
+void avr_wdt_off(void)
+{
+    MCUSR = 0;
+    wdt_disable();
+}
 
 /* Runs after .data and .bss are set up, before main. */
 void avr_paint(void)
