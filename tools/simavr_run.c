@@ -4,6 +4,7 @@
  *
  *   simavr_run [-m atmega328p] [-f 16000000] [--cycles] [--max-cycles N] [--pty]
  *              [--real-uart] [--boot-ms N] [--led] FW.elf
+ *   simavr_run --pty --bootloader HEX [--check-flash HEX] [options] [FW.elf]
  *
  * --pty opens a pseudo-terminal (raw), prints "simavr_run: char device
  * redirected to /dev/pts/N (label uart0)" on stderr, as QEMU's -serial pty
@@ -36,6 +37,10 @@
  * "# led on cycle=N" or "# led off cycle=N" (N the CPU cycle it happened at)
  * on stdout, in order with the UART's bytes, or on stderr with --pty.
  *
+ * --bootloader HEX runs a bootloader from the boot section, reset each time a
+ * program opens the pty, and --check-flash HEX compares the flash with an
+ * image at the end: tools/simavr_boot.c.
+ *
  * The run ends when the firmware sleeps with interrupts off (what port_exit
  * does on AVR); the exit status is then the byte in GPIOR0, where port_exit
  * left the program's status. A crash ends with 3, running past --max-cycles
@@ -58,6 +63,7 @@
 #include <simavr/sim_avr.h>
 #include <simavr/sim_elf.h>
 #include "monitor/tty.h"
+#include "simavr_boot.h"
 
 #define GPIOR0_DATA_ADDR 0x3E /* I/O 0x1E */
 #define LINE_BAUD 115200u
@@ -103,7 +109,8 @@ static void on_uart_out(struct avr_irq_t *irq, uint32_t value, void *param)
     (void)irq;
     (void)param;
     if (pty_fd >= 0) {
-        pty_put(c);
+        if (!boot_line_closed())
+            pty_put(c);
         return;
     }
     if (fwrite(&c, 1, 1, stdout) != 1)
@@ -263,7 +270,8 @@ static void usage(void)
 {
     fprintf(stderr,
             "usage: simavr_run [-m MCU] [-f HZ] [--cycles] [--max-cycles N] [--pty] "
-            "[--real-uart] [--boot-ms N] [--led] FW.elf\n");
+            "[--real-uart] [--boot-ms N] [--led] FW.elf\n"
+            "       simavr_run --pty --bootloader HEX [--check-flash HEX] [options] [FW.elf]\n");
     exit(2);
 }
 
@@ -296,12 +304,14 @@ int main(int argc, char **argv)
             boot_ms = strtoul(argv[++i], NULL, 10);
         else if (!strcmp(argv[i], "--max-cycles") && i + 1 < argc)
             max_cycles = strtoull(argv[++i], NULL, 10);
+        else if (boot_option(argc, argv, &i))
+            ;
         else if (argv[i][0] == '-' || path)
             usage();
         else
             path = argv[i];
     }
-    if (!path)
+    if (!path && !boot_mode())
         usage();
 
     /* The ELF loader talks on stdout; keep stdout for the UART alone. */
@@ -309,7 +319,7 @@ int main(int argc, char **argv)
     saved = dup(STDOUT_FILENO);
     dup2(STDERR_FILENO, STDOUT_FILENO);
     memset(&fw, 0, sizeof fw);
-    if (elf_read_firmware(path, &fw) != 0) {
+    if (path && elf_read_firmware(path, &fw) != 0) {
         fprintf(stderr, "simavr_run: cannot read %s\n", path);
         return 2;
     }
@@ -320,7 +330,8 @@ int main(int argc, char **argv)
     }
     avr_init(avr);
     fw.frequency = (uint32_t)freq;
-    avr_load_firmware(avr, &fw);
+    if (path)
+        avr_load_firmware(avr, &fw);
     avr->frequency = (uint32_t)freq;
     fflush(stdout);
     dup2(saved, STDOUT_FILENO);
@@ -347,9 +358,12 @@ int main(int argc, char **argv)
         }
         byte_cycles = (avr_cycle_count_t)((freq * 10ull + LINE_BAUD / 2u) / LINE_BAUD);
     }
+    boot_load(avr, use_pty);
     if (use_pty) {
-        fprintf(stderr, "simavr_run: char device redirected to %s (label uart0)\n", open_pty());
+        const char *pty_name = open_pty();
+        fprintf(stderr, "simavr_run: char device redirected to %s (label uart0)\n", pty_name);
         fflush(stderr);
+        boot_watch(pty_name);
     }
     signal(SIGTERM, on_stop_signal);
     signal(SIGINT, on_stop_signal);
@@ -376,6 +390,7 @@ int main(int argc, char **argv)
             }
             if (stop_signal)
                 break;
+            boot_step(avr);
         }
         if (max_cycles && avr->cycle > max_cycles) {
             fflush(stdout);
@@ -387,6 +402,8 @@ int main(int argc, char **argv)
     if (real_uart)
         fprintf(stderr, "simavr_run: real UART: %lu bytes received, %lu lost to overrun\n",
                 rx_in, rx_overrun);
+    if (boot_finish(avr) && !stop_signal)
+        return 1;
     if (stop_signal)
         return 128 + stop_signal;
     if (show_cycles)

@@ -20,7 +20,7 @@ EMU_PTY = $(SIMAVR_RUN) --pty --real-uart -m $(AVR_MCU) -f $(F_CPU)
 BENCH_RUN = $(EMU_RUN)
 
 # The pty's raw set-up is the host application's (cli/monitor/tty.c).
-$(SIMAVR_RUN): tools/simavr_run.c cli/monitor/tty.c cli/monitor/tty.h
+$(SIMAVR_RUN): tools/simavr_run.c tools/simavr_boot.c tools/simavr_boot.h cli/monitor/tty.c cli/monitor/tty.h
 	@mkdir -p $(dir $@)
 	@echo "  HOSTCC  $@"
 	@cc -std=c99 -O2 -Wall -Wextra -Werror -Icli $(filter %.c,$^) -lsimavr -o $@
