@@ -56,7 +56,7 @@ $(BUILD)/obj/%.o: %.S
 	@echo "  AS      $@"
 	@$(CC) $(CFLAGS_ALL) -c $< -o $@
 
-.PHONY: all help deps test run clean check-boards size bench-boards FORCE
+.PHONY: all help deps test run clean check-boards size bench-boards flash FORCE
 
 help:
 	@echo "antjam targets (BOARD=$(BOARD)):"
@@ -102,7 +102,8 @@ help:
 	@echo "                       docs/figures/quick/*.png, *.svg (gnuplot); SCALE=paper for 10^7 MCS"
 	@echo "  make clean           remove build/"
 	@echo "boards: $(BOARDS); with BOARD=<name>: make, make run (Ctrl-A x quits),"
-	@echo "        make run-pty, make test"
+	@echo "        make run-pty, make test, make flash (uno: PORT=/dev/ttyACM0;"
+	@echo "        FIRMWARE=antjam-demo for the demo at power-on; docs/boards.md)"
 
 ifeq ($(BOARD),host)
 # The host: the antjam application (cli/cli.mk) and the host's tests and
@@ -116,6 +117,11 @@ all: $(BUILD)/antjam $(BUILD)/antjam-tests
 
 deps:
 	sh tools/deps.sh
+
+# make flash is for the boards (boards/firmware.mk).
+flash:
+	@echo "make flash: BOARD=host is this computer, not a board: there is nothing to flash" \
+	  "(make BOARD=<name> flash, for uno, bluepill, lm3s6965 or microbit)" >&2; exit 2
 
 check: deps
 	@rm -rf build/results

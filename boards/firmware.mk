@@ -58,6 +58,16 @@
 #   SIZE_BUDGET        "flash ram stack" in bytes (required): make size
 #                      fails a board over any of them, its stack the deepest
 #                      of the SCA, Langevin and console runs (tools/size.sh)
+#
+#   Flashing (make flash, below)
+#   FLASH_CMD          the command that writes FLASH_IMAGE (or FLASH_ELF),
+#                      the FIRMWARE's image, onto the board at hand
+#   FLASH_NONE         why a board has no FLASH_CMD (an emulated machine):
+#                      what make flash says then
+#   FLASH_TOOL         program:package, the program FLASH_CMD runs and its
+#                      Debian package, both named when the program is missing
+#   FLASH_PORT         an example of the serial port FLASH_CMD writes through:
+#                      when set, make flash needs PORT=... and gives it
 
 FW_MAX_L ?= 500
 BOARD_CFLAGS += -Os -g -DANTJAM_MAX_L=$(FW_MAX_L) -DANTJAM_BOARD -fno-tree-loop-distribute-patterns
@@ -108,7 +118,7 @@ LANGEVIN_IDENT_EVERY := 300
 LANGEVIN_IDENT_HOST_ARGS := langevin --L 500 --N 75 --f 0 --Gamma 0.245 --dt 1 --seed 1 \
                        --steps $(LANGEVIN_IDENT_STEPS) --every $(LANGEVIN_IDENT_EVERY)
 
-.PHONY: ident size-row bench-row run-pty pty-cmd term-cmd
+.PHONY: ident size-row bench-row run-pty pty-cmd term-cmd flash flash-ready
 .SECONDARY:
 
 all: $(BUILD)/antjam.elf $(BUILD)/antjam.$(IMAGE) $(BUILD)/antjam-demo.elf \
@@ -178,6 +188,37 @@ run-pty: $(BUILD)/antjam.elf $(EMU_DEPS)
 # (tests/scripts/monitor_test.sh): `make -s BOARD=x pty-cmd`, once all is built.
 pty-cmd: $(BUILD)/antjam.elf $(EMU_DEPS)
 	@echo "$(EMU_PTY) $(BUILD)/antjam.elf"
+
+# The firmware onto a board at hand: make BOARD=<name> flash [PORT=...]
+# [FIRMWARE=antjam-demo]. Its errors come before anything is built: a board
+# with no FLASH_CMD, a PORT missing or not there, FLASH_TOOL's program not
+# installed, a FIRMWARE other than antjam (the console) or antjam-demo.
+FIRMWARE ?= antjam
+FLASH_ELF = $(BUILD)/$(FIRMWARE).elf
+FLASH_IMAGE = $(BUILD)/$(FIRMWARE).$(IMAGE)
+flash_tool = $(word 1,$(subst :, ,$(FLASH_TOOL)))
+flash_pkg = $(word 2,$(subst :, ,$(FLASH_TOOL)))
+ifeq ($(FLASH_CMD),)
+flash:
+	@echo "make flash: $(or $(FLASH_NONE),BOARD=$(BOARD) has no FLASH_CMD (boards/$(BOARD)/board.mk))" >&2; exit 2
+else
+flash: flash-ready $(FLASH_ELF) $(FLASH_IMAGE)
+	$(FLASH_CMD)
+
+flash-ready:
+	@case '$(FIRMWARE)' in antjam|antjam-demo) ;; *) echo "make flash: FIRMWARE=$(FIRMWARE):" \
+	  "antjam (the console, the default) or antjam-demo (the demo at power-on)" >&2; exit 2;; esac
+ifneq ($(FLASH_PORT),)
+	@[ -n '$(PORT)' ] || { echo "make flash: BOARD=$(BOARD) needs PORT, the board's serial port:" \
+	  "make BOARD=$(BOARD) flash PORT=$(FLASH_PORT)" >&2; exit 2; }
+	@[ -e '$(PORT)' ] || { echo "make flash: PORT=$(PORT): no such port (is the board" \
+	  "plugged in? ls /dev/ttyACM* /dev/ttyUSB*)" >&2; exit 2; }
+endif
+ifneq ($(FLASH_TOOL),)
+	@command -v $(flash_tool) >/dev/null 2>&1 || { echo "make flash: $(flash_tool) not found:" \
+	  "it is in Debian's package $(flash_pkg) (sudo apt-get install $(flash_pkg))" >&2; exit 2; }
+endif
+endif
 
 # The unit tests in the emulator: pass or fail is the emulator's exit status.
 # TEST_MAX_L (board.mk): build the tests with a smaller ANTJAM_MAX_L, in

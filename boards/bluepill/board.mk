@@ -22,3 +22,16 @@ BOARD_CFLAGS += -DRX_RING_SIZE=256
 # Measured 19952, 1076 and 564; the budget is 10% more flash and RAM (to
 # 1 KiB and 256 B) and 25% more stack (to 64 B).
 SIZE_BUDGET := 22528 1280 768
+# make flash (boards/firmware.mk): through an ST-Link on the SWD pins, with
+# st-flash, or with OpenOCD when FLASH_WITH=openocd.
+FLASH_WITH ?= st-flash
+ifeq ($(FLASH_WITH),st-flash)
+FLASH_TOOL := st-flash:stlink-tools
+FLASH_CMD = st-flash --reset write $(FLASH_IMAGE) 0x08000000
+else ifeq ($(FLASH_WITH),openocd)
+FLASH_TOOL := openocd:openocd
+FLASH_CMD = openocd -f interface/stlink.cfg -f target/stm32f1x.cfg \
+            -c 'program $(FLASH_ELF) verify reset exit'
+else
+FLASH_NONE = FLASH_WITH=$(FLASH_WITH): st-flash (the default) or openocd
+endif

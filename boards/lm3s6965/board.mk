@@ -12,3 +12,7 @@ BOARD_CFLAGS += -DRX_RING_SIZE=256
 # Measured 23900, 8688 and 572; the budget is 10% more flash and RAM (to
 # 1 KiB and 256 B) and 25% more stack (to 64 B).
 SIZE_BUDGET := 26624 9728 768
+# make flash (boards/firmware.mk): OpenOCD through the board's own debugger
+# (its USB port).
+FLASH_TOOL := openocd:openocd
+FLASH_CMD = openocd -f board/ek-lm3s6965.cfg -c 'program $(FLASH_ELF) verify reset exit'

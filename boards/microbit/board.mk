@@ -18,3 +18,7 @@ BOARD_CFLAGS += -DRX_RING_SIZE=256
 # Measured 25268, 8688 and 700; the budget is 10% more flash and RAM (to
 # 1 KiB and 256 B) and 25% more stack (to 64 B).
 SIZE_BUDGET := 28672 9728 896
+# make flash (boards/firmware.mk): the image copied onto the MICROBIT drive
+# the board's interface chip mounts, found or given as MICROBIT_DRIVE=path
+# (tools/flash_microbit.sh).
+FLASH_CMD = sh tools/flash_microbit.sh $(FLASH_IMAGE) '$(MICROBIT_DRIVE)'

@@ -12,3 +12,6 @@ BOARD_CFLAGS += -DRX_RING_SIZE=256
 # Measured 29598, 8680 and 544; the budget is 10% more flash and RAM (to
 # 1 KiB and 256 B) and 25% more stack (to 64 B).
 SIZE_BUDGET := 32768 9728 704
+# No make flash: no board but QEMU's (FLASH_NONE, boards/firmware.mk).
+FLASH_NONE = BOARD=rv32virt is QEMU's virt machine, not a board: there is nothing to flash \
+             (make BOARD=rv32virt run starts it)

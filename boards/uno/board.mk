@@ -56,3 +56,9 @@ ifeq ($(TEST_BUILD),1)
 BOARD_CFLAGS += -mcall-prologues
 NO_LANGEVIN := 1
 endif
+# make flash (boards/firmware.mk): avrdude through the bootloader the Uno
+# comes with (optiboot, 115200 baud), which runs when opening the port
+# resets the board; PORT is its USB serial port.
+FLASH_TOOL := avrdude:avrdude
+FLASH_PORT := /dev/ttyACM0
+FLASH_CMD = avrdude -c arduino -p $(AVR_MCU) -P '$(PORT)' -b 115200 -U flash:w:$(FLASH_IMAGE):i
