@@ -66,7 +66,8 @@ help:
 	@echo "  make check           everything CI runs, in this order: make, test, check-san,"
 	@echo "                       check-freestanding, cppcheck, check-cli, check-shard,"
 	@echo "                       check-slurm, check-soak, check-identity, check-rng,"
-	@echo "                       check-boards, check-demo, check-monitor, check-fuzz"
+	@echo "                       check-boards, check-demo, check-flash, check-monitor,"
+	@echo "                       check-fuzz"
 	@echo "  make check-san       the unit tests built with AddressSanitizer and UBSan"
 	@echo "  make check-freestanding  core/ linked for a Cortex-M0 with no libc at all"
 	@echo "  make cppcheck        cppcheck over core, port, boards/host, cli and tests"
@@ -85,6 +86,9 @@ help:
 	@echo "  make deps            install the Debian packages the tests need (apt-get)"
 	@echo "  make check-demo      the demo on the uno under simavr: a minute of it, its bytes"
 	@echo "                       against antjam console's, its LED (PB5) against the jam rule"
+	@echo "  make check-flash     make flash: its errors, the micro:bit's copy onto a drive, and"
+	@echo "                       the uno's under simavr: avrdude through Debian's optiboot,"
+	@echo "                       then the flashed firmware's status on the same line"
 	@echo "  make check-monitor   antjam monitor: its parser, then end to end over ptys against"
 	@echo "                       antjam console --pty and every board (QEMU, simavr); then"
 	@echo "                       check-input"
@@ -138,6 +142,7 @@ check: deps
 	$(MAKE) check-rng
 	$(MAKE) check-boards
 	$(MAKE) check-demo
+	$(MAKE) check-flash
 	$(MAKE) check-monitor
 	$(MAKE) check-fuzz
 	@sh tools/total.sh

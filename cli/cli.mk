@@ -13,7 +13,8 @@ CLI_LIB_SRC := $(filter-out cli/main.c cli/cmd_%.c,$(CLI_SRC))
 CLI_LIB_OBJ := $(call obj,$(CLI_LIB_SRC))
 PORT_OBJ := $(call obj,$(BOARD_SRC))
 
-.PHONY: run figures check-cli check-shard check-identity check-monitor check-input check-demo
+.PHONY: run figures check-cli check-shard check-identity check-monitor check-input check-demo \
+        check-flash
 .PHONY: cli-docs check-cli-docs
 .PHONY: check-rng rngtest
 
@@ -95,6 +96,18 @@ check-demo: $(BUILD)/antjam
 	@$(MAKE) BOARD=uno all build/tools/simavr_run >/dev/null
 	@sh tools/counted.sh demo sh tests/scripts/demo_test.sh $(BUILD)/antjam build/tools/simavr_run \
 	  build/uno/antjam-demo.elf build/uno/antjam.elf
+
+# make flash (boards/firmware.mk): its errors for each board and cause, the
+# micro:bit's copy onto a drive, and the uno end to end under simavr: avrdude
+# writes antjam.hex through Debian's optiboot, run from the boot section with
+# the demo firmware as the application, and the console firmware then
+# answers status on the same line (tests/scripts/flash_test.sh).
+OPTIBOOT_HEX := /usr/share/arduino/hardware/arduino/avr/bootloaders/optiboot/optiboot_atmega328.hex
+check-flash:
+	@$(MAKE) BOARD=uno all build/tools/simavr_run >/dev/null
+	@$(MAKE) BOARD=microbit all >/dev/null
+	@sh tools/counted.sh flash sh tests/scripts/flash_test.sh build/tools/simavr_run \
+	  $(OPTIBOOT_HEX) "$(MAKE)"
 
 rngtest: $(BUILD)/antjam
 	sh tests/scripts/rngtest.sh $(BUILD)/antjam

@@ -20,6 +20,8 @@ qemu-system-riscv32 qemu-system-misc
 avr-gcc gcc-avr
 /usr/lib/avr/include/avr/io.h avr-libc
 simavr simavr
+avrdude avrdude
+/usr/share/arduino/hardware/arduino/avr/bootloaders/optiboot/optiboot_atmega328.hex arduino-core-avr
 gnuplot gnuplot-nox
 /usr/include/simavr/sim_avr.h libsimavr-dev
 parallel parallel
