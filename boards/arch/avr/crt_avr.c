@@ -4,7 +4,6 @@
 #include <avr/interrupt.h>
 #include <avr/io.h>
 #include <avr/sleep.h>
-#include <avr/wdt.h>
 #include <stdint.h>
 #include "port.h"
 #include "stack_paint.h"
@@ -22,8 +21,11 @@ void avr_paint(void) __attribute__((naked, used, section(".init8")));
  * would restart every 16 ms. */
 void avr_wdt_off(void)
 {
+    /* avr-libc's wdt_disable without its interrupt save: none are on yet.
+     * WDE clears within 4 cycles of setting WDCE with it. */
     MCUSR = 0;
-    wdt_disable();
+    WDTCSR = _BV(WDCE) | _BV(WDE);
+    WDTCSR = 0;
 }
 
 /* Runs after .data and .bss are set up, before main. */
