@@ -21,11 +21,11 @@ LC_ALL=C
 export LC_ALL
 . "$(dirname "$0")/lib.sh"
 T=$(mktemp -d)
-EMU_PID= CAT_PID=
+EMU_PID='' CAT_PID=''
 stop() {
     [ -z "$CAT_PID" ] || { kill "$CAT_PID" 2>/dev/null; wait "$CAT_PID" 2>/dev/null; }
     [ -z "$EMU_PID" ] || { kill "$EMU_PID" 2>/dev/null; wait "$EMU_PID" 2>/dev/null; }
-    CAT_PID= EMU_PID=
+    CAT_PID='' EMU_PID=''
 }
 trap 'stop; rm -rf "$T"' EXIT
 trap 'exit 1' HUP INT TERM
