@@ -56,14 +56,14 @@ $(BUILD)/obj/%.o: %.S
 	@echo "  AS      $@"
 	@$(CC) $(CFLAGS_ALL) -c $< -o $@
 
-.PHONY: all help help-checks deps test run clean check-boards size bench-boards FORCE
+.PHONY: all help help-checks deps test run clean check-boards size bench-boards flash FORCE
 
 # The checks `make check` runs, in this order, each with the line `make help`
 # prints for it (make help-checks: the list alone, which docs/testing.md
 # shows). A check is added here, and nowhere else.
 CHECKS := all test check-san check-freestanding cppcheck check-cli check-docs check-shard \
           check-slurm check-soak check-identity check-rng check-boards check-demo \
-          check-monitor check-fuzz
+          check-flash check-monitor check-fuzz
 about_all := build/host/antjam and the test runner, warnings as errors
 about_test := the unit, rule, differential and statistical suites
 about_check-san := the same suites under AddressSanitizer and UBSan
@@ -78,6 +78,7 @@ about_check-identity := the reduced model and multispin: same bytes from 8 build
 about_check-rng := a minute of dieharder on antjam rng --raw
 about_check-boards := every board: tests, identity in its emulator, footprint
 about_check-demo := the uno's demo under simavr: its bytes and its LED
+about_check-flash := make flash's errors; the uno flashed by avrdude through optiboot
 about_check-monitor := antjam monitor: its states, over ptys, every board's serial input
 about_check-fuzz := the libFuzzer targets, FUZZ_TIME=30 seconds each (clang)
 print_checks = $(foreach c,$(CHECKS),printf '  %-20s %s\n' 'make$(if $(filter all,$(c)),, $(c))' \
@@ -101,7 +102,8 @@ help:
 	@$(print_checks)
 	@echo "boards: $(BOARDS);"
 	@echo "  with BOARD=<name>: make, make run (Ctrl-A x quits), make run-pty, make test,"
-	@echo "  make deps"
+	@echo "  make deps, make flash (uno: PORT=/dev/ttyACM0; FIRMWARE=antjam-demo for the"
+	@echo "  demo at power-on; docs/boards.md)"
 
 help-checks:
 	@$(print_checks)
@@ -115,6 +117,11 @@ include tests/host.mk
 .PHONY: check
 
 all: $(BUILD)/antjam $(BUILD)/antjam-tests
+
+# make flash is for the boards (boards/firmware.mk).
+flash:
+	@echo "make flash: BOARD=host is this computer, not a board: there is nothing to flash" \
+	  "(make BOARD=<name> flash, for uno, bluepill, lm3s6965 or microbit)" >&2; exit 2
 
 check: deps
 	@rm -rf build/results

@@ -37,6 +37,9 @@ uno                        avr-gcc                     gcc-avr
 uno                        /usr/lib/avr/include/avr/io.h avr-libc
 uno                        simavr                      simavr
 uno                        /usr/include/simavr/sim_avr.h libsimavr-dev
+uno                        avrdude                     avrdude
+check                      avrdude                     avrdude
+check                      /usr/share/arduino/hardware/arduino/avr/bootloaders/optiboot/optiboot_atmega328.hex arduino-core-avr
 '
 targets='host check figures lm3s6965 microbit bluepill rv32virt uno'
 
