@@ -179,4 +179,7 @@ endif
 clean:
 	rm -rf build
 
--include $(shell find build -name '*.d' 2>/dev/null)
+# The compiler's dependency files: included, never remade (a .d matching a
+# pattern rule's stem would otherwise be rebuilt through make's %: %.o).
+%.d: ;
+-include $(shell find $(BUILD) -name '*.d' 2>/dev/null)
