@@ -5,6 +5,7 @@
 #include "base/aj_err.h"
 #include "text/cksum.h"
 #include "console_io.h"
+#include "sca/spell.h"
 #include "text/statfmt.h"
 
 CIO_FILE();
@@ -288,10 +289,13 @@ UT_TEST(demo_takes_no_argument_and_is_busy_while_a_run_streams)
     cio_type_raw(UT_ROM_STR("stop\r"));
 }
 
-/* Whether n particles of N in the PBC set (1), clear (0) or keep (2) the jam. */
+/* Whether n particles of N in the PBC set (1), clear (0) or keep (2) the jam,
+ * by the spells' rule (core/sca/spell.h) with the LED's thresholds. */
 static unsigned rule(unsigned n, unsigned N)
 {
-    return 4u * n >= 3u * N ? 1u : 3u * n < N ? 0u : 2u;
+    static const spell_rule_t led = SPELL_RULE_LED;
+    bool from_free = spell_next(&led, false, n, N), from_jam = spell_next(&led, true, n, N);
+    return from_free == from_jam ? (unsigned)from_jam : 2u;
 }
 
 UT_TEST(the_jam_is_set_at_three_quarters_of_n_in_the_pbc_and_cleared_below_a_third)
@@ -299,6 +303,8 @@ UT_TEST(the_jam_is_set_at_three_quarters_of_n_in_the_pbc_and_cleared_below_a_thi
     const sca_t *s = engine_sca_const(&cio_con.run.sca.e);
     bool want = false;
     unsigned t, on = 0, off = 0, kept = 0;
+    /* the spells' rule as the LED's is written: 4n >= 3N on, 3n < N off */
+    UT_CHECK(rule(9, 12) == 1u && rule(8, 12) == 2u && rule(4, 12) == 2u && rule(3, 12) == 0u);
     cio_boot();
     UT_CHECK(!console_jam(&cio_con)); /* idle */
     cio_type(UT_ROM_STR("set L 32\rset N 12\rset seed 2\rset mcs 0\rset every 1000\rrun"));
