@@ -27,7 +27,9 @@
     X("fixed-points", cmd_fixed_points,                                                        \
       "the map's fixed points and their stability over N: CSV")                                \
     X("saddle-node", cmd_saddle_node, "the saddle-node point N_c, n_c where the jam appears")  \
-    X("stationary", cmd_stationary, "the Langevin equation's exact long-run n_bar and J")
+    X("stationary", cmd_stationary, "the Langevin equation's exact long-run n_bar and J")    \
+    X("mfpt", cmd_mfpt,                                                                        \
+      "the Langevin equation's exact mean times of free flow and of the jam: CSV")
 
 #define CLI_BOARD_COMMANDS(X)                                                                  \
     X("monitor", cmd_monitor,                                                                  \

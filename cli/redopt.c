@@ -6,12 +6,10 @@
 #include "redopt.h"
 #include "scaopt.h"
 
-/* REDUCED_L_MAX as the help prints it (the macro itself is "32767u"). */
-#define RED_L_MAX_TEXT "32767"
 typedef char redopt_l_max_text[REDUCED_L_MAX == 32767u ? 1 : -1];
 
 const cli_flag_t redopt_model_flags[] = {
-    {"L", "n", "500", "lane length, 1 .. " RED_L_MAX_TEXT},
+    REDOPT_FLAG_L,
     {"f", "p", "0", "evaporation probability: c = q + (Q - q)(1 - f)^3, v = Q if f = 0 else q"},
     /* The cellular automaton's Q and q, which c(f) and v are made of. */
     SCAOPT_FLAG_Q,
@@ -32,7 +30,8 @@ const cli_flag_t redopt_sweep_flags[] = {
     {"steps", "n", "1e8", "langevin: steps of each run"},
     CLI_FLAGS_END};
 
-int redopt_parse(const cli_args_t *a, redopt_t *o)
+/* --L, --f (with_f), --Q, --q, then --L's range and --Gamma. */
+static int parse(const cli_args_t *a, redopt_t *o, bool with_f)
 {
     uint64_t L;
     int err;
@@ -42,7 +41,7 @@ int redopt_parse(const cli_args_t *a, redopt_t *o)
     o->gamma_e9 = 0;
     o->gamma = 0;
     if ((err = cli_u64(a, "L", cli_text(a, "L"), UINT64_MAX, &L)) ||
-        (err = cli_prob(a, "f", cli_text(a, "f"), &o->p.f)) ||
+        (with_f && (err = cli_prob(a, "f", cli_text(a, "f"), &o->p.f))) ||
         (err = cli_prob(a, "Q", cli_text(a, "Q"), &o->p.Q)) ||
         (err = cli_prob(a, "q", cli_text(a, "q"), &o->p.q)))
         return err;
@@ -55,6 +54,16 @@ int redopt_parse(const cli_args_t *a, redopt_t *o)
         o->gamma = fx_from_e9(o->gamma_e9);
     }
     return AJ_OK;
+}
+
+int redopt_parse(const cli_args_t *a, redopt_t *o)
+{
+    return parse(a, o, true);
+}
+
+int redopt_parse_no_f(const cli_args_t *a, redopt_t *o)
+{
+    return parse(a, o, false);
 }
 
 int redopt_gamma(const cli_args_t *a, uint64_t *e9)

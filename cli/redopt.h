@@ -25,6 +25,10 @@ typedef struct {
     fx_t gamma;
 } redopt_t;
 
+/* --L as a row of a cli table (REDUCED_L_MAX as the help prints it). */
+#define REDOPT_L_MAX_TEXT "32767"
+#define REDOPT_FLAG_L {"L", "n", "500", "lane length, 1 .. " REDOPT_L_MAX_TEXT}
+
 /* --L --f --Q --q, as a cli table. */
 extern const cli_flag_t redopt_model_flags[];
 /* --N (one value). */
@@ -38,6 +42,10 @@ extern const cli_flag_t redopt_sweep_flags[];
 /* Parse --L --f --Q --q into o->p (N left at 1) and, when the command has it,
  * --Gamma into o->gamma (redopt_gamma). */
 int redopt_parse(const cli_args_t *a, redopt_t *o);
+
+/* redopt_parse without --f (o->p.f left at 0): for a command whose --f is a
+ * list. */
+int redopt_parse_no_f(const cli_args_t *a, redopt_t *o);
 
 /* --Gamma in units of 1e-9 into *e9: 0.001 .. 1000. */
 int redopt_gamma(const cli_args_t *a, uint64_t *e9);

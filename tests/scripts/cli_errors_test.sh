@@ -138,6 +138,45 @@ bad "sweep --N list with an empty item" "--N: not a number" sweep --N 10,,20
 bad "sweep --jobs 0" "--jobs:" sweep --jobs 0
 bad "sweep has no --json" "--json: unknown flag" sweep --json
 bad "rng --count abc" "--count: not a number" rng --count abc
+bad "mfpt without --N" "antjam mfpt: --N: required" mfpt
+bad "mfpt --N 2L is too many" "--N: N must be at least 1 and below 2L (got '1000'; L = 500)" \
+    mfpt --N 75,1000
+bad "mfpt --N with an empty range" "--N: the range is empty" mfpt --N 70:60:1
+bad "mfpt --f list with a bad item" "--f: a probability" mfpt --N 75 --f 0,2
+bad "mfpt --Gamma 0" "--Gamma: Gamma must be in" mfpt --N 75 --Gamma 0
+bad "mfpt --up above 1" "--up: a fraction of N above 0 and at most 1 (got '3/2')" \
+    mfpt --N 75 --up 3/2
+bad "mfpt --up 1/0" "--up: a fraction a/b of whole numbers, b 1 .. 10000 (got '1/0')" \
+    mfpt --N 75 --up 1/0
+bad "mfpt --up with 5 decimals" "--up: a fraction a/b or a decimal of at most 4 places" \
+    mfpt --N 75 --up 0.33333
+bad "mfpt --down 0" "--down: a fraction of N above 0" mfpt --N 75 --down 0
+bad "mfpt --down at --up" "--down: must be below --up (got '3/4' and --up '0.75')" \
+    mfpt --N 75 --down 3/4 --up 0.75
+bad "mfpt: a T beyond a double" "--Gamma: T_free at N = 85, f = 0 is beyond a double" \
+    mfpt --N 85 --Gamma 0.001
+bad "mfpt --drift-table missing" "--drift-table: $T/none.csv: cannot open it" \
+    mfpt --N 30 --drift-table "$T/none.csv"
+bad "mfpt --drift-table with --f" "--f: only without --drift-table" \
+    mfpt --N 30 --drift-table "$T/none.csv" --f 0.3
+printf 'n,Gamma\n1,1\n2,1\n' >"$T/t.csv"
+bad "mfpt --drift-table without a D column" "$T/t.csv: line 1: the header needs the columns n, D and Gamma" \
+    mfpt --N 30 --drift-table "$T/t.csv"
+printf '# from antjam drift\nn,D,Gamma\n1,0.1,1\n1,0.2,1\n' >"$T/t.csv"
+bad "mfpt --drift-table: n must increase" "$T/t.csv: line 4: n must increase from row to row" \
+    mfpt --N 30 --drift-table "$T/t.csv"
+printf 'n,D,Gamma\n1,0.1,1\n2,0.2,-1\n' >"$T/t.csv"
+bad "mfpt --drift-table: Gamma at most 0" "$T/t.csv: line 3: Gamma must be above 0 (got '-1')" \
+    mfpt --N 30 --drift-table "$T/t.csv"
+printf 'n,D,Gamma\n1,0.1x,1\n2,0.2,1\n' >"$T/t.csv"
+bad "mfpt --drift-table: D not a number" "$T/t.csv: line 2: D is not a number (got '0.1x')" \
+    mfpt --N 30 --drift-table "$T/t.csv"
+printf 'n,D,Gamma\n1,0.1,1\n2,,1\n' >"$T/t.csv"
+bad "mfpt --drift-table with one row of data" "$T/t.csv: fewer than 2 rows with data" \
+    mfpt --N 30 --drift-table "$T/t.csv"
+bad "langevin --up without --spells" "--up: only with --spells" langevin --N 30 --up 0.7
+bad "langevin --spells --down above --up" "--down: must be below --up" \
+    langevin --N 30 --spells --down 0.8
 
 
 tally

@@ -1,6 +1,7 @@
 #!/bin/sh
 # cli_reduced_test.sh - the antjam host CLI's reduced model: langevin, map,
-# fixed-points, saddle-node, stationary, and sweep --model langevin.
+# fixed-points, saddle-node, stationary, mfpt, sweep --model langevin, and
+# langevin --spells against mfpt.
 #   usage: sh tests/scripts/cli_reduced_test.sh build/host/antjam
 # Prints "ok - name" or "FAIL - name" per check, then "N passed, M failed";
 # exits 1 when any check failed.
@@ -14,7 +15,7 @@ scratch
 # --- the reduced model: langevin, map, fixed-points, saddle-node, stationary -------
 MODEL_FLAGS="L f Q q help"
 help_mentions "langevin --help exits 0 and lists every flag" \
-    "N $MODEL_FLAGS Gamma dt steps seed every json" langevin --help
+    "N $MODEL_FLAGS Gamma dt steps seed every json spells up down" langevin --help
 help_mentions "map --help exits 0 and lists every flag" "N n0 steps json $MODEL_FLAGS" map --help
 help_mentions "fixed-points --help exits 0 and lists every flag" "N json $MODEL_FLAGS" \
     fixed-points --help
@@ -22,9 +23,11 @@ help_mentions "saddle-node --help exits 0 and lists every flag" "json $MODEL_FLA
     saddle-node --help
 help_mentions "stationary --help exits 0 and lists every flag" "N Gamma json $MODEL_FLAGS" \
     stationary --help
+help_mentions "mfpt --help exits 0 and lists every flag" \
+    "N Gamma up down drift-table json $MODEL_FLAGS" mfpt --help
 run help
 missing=""
-for c in langevin map fixed-points saddle-node stationary; do
+for c in langevin map fixed-points saddle-node stationary mfpt; do
     grep -q "^  $c " "$T/out" || missing="$missing $c"
 done
 if [ -z "$missing" ]; then ok "help lists the reduced model's commands"
@@ -166,5 +169,94 @@ done <"$T/rows"
 if [ "$same" = yes ]; then ok "sweep --model langevin: each row is antjam langevin with the row's seed"
 else fail "sweep --model langevin: each row is antjam langevin with the row's seed" "$same"; fi
 
+# --- mfpt: exact first-passage times ---------------------------------------------
+MFPT_HEAD="L,N,rho,f,Q,q,Gamma,up,down,T_free,T_free_err,T_jam,T_jam_err,jam_fraction"
+run mfpt --N 75
+if [ "$rc" -eq 0 ] && [ "$(cat "$T/out")" = "$MFPT_HEAD
+500,75,0.075,0,0.95,0.25,0.245,3/4,1/3,19086511.7,1.39,253683.1498,0.0164,0.013116887" ]
+then ok "mfpt L = 500, f = 0, N = 75: T_free = 1.9087e7, T_jam = 2.5368e5 and their bounds"
+else fail "mfpt L = 500, f = 0, N = 75: T_free = 1.9087e7, T_jam = 2.5368e5 and their bounds" \
+    "$(cat "$T/out" "$T/err")"; fi
+run mfpt --N 65:85:5
+if [ "$(wc -l <"$T/out")" -eq 6 ] && tail -n +2 "$T/out" | awk -F, '
+    NR > 1 && !($10 < f && $12 > j) { bad = 1 } { f = $10; j = $12 } END { exit bad }'
+then ok "mfpt --N 65:85:5: the jam forms faster and lasts longer as N grows"
+else fail "mfpt --N 65:85:5: the jam forms faster and lasts longer as N grows" "$(cat "$T/out")"; fi
+run mfpt --N 70,75 --f 0,1
+check "mfpt --f 0,1 --N 70,75: f outer, N inner" \
+    [ "$(tail -n +2 "$T/out" | cut -d, -f2,4 | tr '\n' ' ')" = "70,0 75,0 70,1 75,1 " ]
+run mfpt --N 75 --up 0.75 --down 2/6
+check "mfpt: --up 0.75 --down 2/6 is the default rule, printed reduced" \
+    [ "$(tail -n 1 "$T/out")" = "$("$AJ" mfpt --N 75 | tail -n 1)" ]
+run mfpt --N 75 --json
+missing=""
+for k in L N rho f Q q Gamma up down T_free T_free_err T_jam T_jam_err jam_fraction steps; do
+    grep -q "\"$k\":" "$T/out" || missing="$missing $k"
+done
+if [ -z "$missing" ] && grep -q '"up":"3/4","down":"1/3"' "$T/out"; then
+    ok "mfpt --json has the inputs, both times, their bounds and the steps"
+else fail "mfpt --json has the inputs, both times, their bounds and the steps" "missing:$missing"; fi
+
+# A flat table, D = 0 and Gamma = 0.5 on n = 0 .. 30: T = difference of squares / (2 Gamma),
+# T_free = (22.5^2 - 10^2) / 1 = 406.25, T_jam = (20^2 - 7.5^2) / 1 = 343.75.
+{ echo "n,D,D_err,Gamma,Gamma_err"; i=0
+  while [ $i -le 30 ]; do echo "$i,0,0.001,0.5,0.01"; i=$((i + 1)); done
+  echo "# a comment line"; } >"$T/flat.csv"
+run mfpt --N 30 --drift-table "$T/flat.csv"
+if [ "$(head -n 1 "$T/out")" = "N,Gamma,up,down,T_free,T_free_err,T_jam,T_jam_err,jam_fraction" ] &&
+    tail -n 1 "$T/out" | grep -q '^30,,3/4,1/3,406\.25,[0-9.e-]*,343\.75,[0-9.e-]*,0\.458333333$'
+then ok "mfpt --drift-table: a flat potential gives (b^2 - a^2) / (2 Gamma)"
+else fail "mfpt --drift-table: a flat potential gives (b^2 - a^2) / (2 Gamma)" "$(cat "$T/out" "$T/err")"; fi
+run mfpt --N 30 --drift-table "$T/flat.csv" --Gamma 1
+if tail -n 1 "$T/out" | grep -q '^30,1,3/4,1/3,203\.125,[0-9.e-]*,171\.875,'; then
+    ok "mfpt --drift-table --Gamma 1 replaces the Gamma column: half the times"
+else fail "mfpt --drift-table --Gamma 1 replaces the Gamma column: half the times" "$(cat "$T/out")"; fi
+{ echo "N,n,D,Gamma"; i=0
+  while [ $i -le 40 ]; do echo "30,$i,0,0.5"; echo "40,$i,,"; echo "40,$i,0,1"; i=$((i + 1)); done; } \
+    >"$T/two.csv"
+run mfpt --N 30,40 --drift-table "$T/two.csv"
+if tail -n 1 "$T/out" | grep -q '^40,,3/4,1/3,361\.1111111,' && [ "$(wc -l <"$T/out")" -eq 3 ]; then
+    ok "mfpt --drift-table with a column N takes each N's rows, leaving out empty ones"
+else fail "mfpt --drift-table with a column N takes each N's rows, leaving out empty ones" \
+    "$(cat "$T/out" "$T/err")"; fi
+
+# --- langevin --spells against mfpt -------------------------------------------------
+run langevin --N 34 --L 100 --steps 1000 --every 500 --spells
+if [ "$(grep -c '^t=' "$T/out")" -eq 2 ] && sed -n 3p "$T/out" | grep -q '^end steps=1000 ' &&
+    sed -n 4p "$T/out" | grep -q '^spells T_free=[0-9.a-z]* T_free_err=[0-9.a-z]* spells_free=[0-9]* T_jam=[0-9.a-z]* T_jam_err=[0-9.a-z]* spells_jam=[0-9]* jam_fraction=[0-9.]*$' &&
+    [ "$(head -n 3 "$T/out")" = "$("$AJ" langevin --N 34 --L 100 --steps 1000 --every 500)" ]
+then ok "langevin --spells adds one line after the same run"
+else fail "langevin --spells adds one line after the same run" "$(cat "$T/out" "$T/err")"; fi
+run langevin --N 34 --L 100 --steps 1000 --spells --json --every 0
+if grep -q '"J":[0-9.]*,"up":"3/4","down":"1/3","T_free":[0-9.nul]*,"T_free_err":' "$T/out" &&
+    grep -q '"spells_jam":[0-9]*,"jam_fraction":[0-9.]*}$' "$T/out"
+then ok "langevin --spells --json adds the rule and the spells to the last object"
+else fail "langevin --spells --json adds the rule and the spells to the last object" "$(cat "$T/out")"; fi
+
+# L = 100, N = 34, Gamma = 1 hops between free flow and a jam every few hundred
+# time units (T_free = 401.5, T_jam = 360.0). A run sees a level only at its
+# steps, so its spells are those of levels d = 0.5826 sqrt(2 Gamma dt) further
+# apart (the continuity correction of Brownian motion): the comparison is with
+# mfpt at down N - d and up N + d, within 4 standard errors (2500 spells of
+# each, 2.3%). Without the correction the spells at dt = 1 are 10% and 14% (4
+# and 6 errors) longer than mfpt's.
+spells_agree() {
+    dt=$1 steps=$2
+    "$AJ" langevin --N 34 --L 100 --Gamma 1 --dt "$dt" --steps "$steps" --every 0 --spells \
+        >"$T/lgv" || return 1
+    levels=$(awk -v dt="$dt" 'BEGIN { d = 0.5826 * sqrt(2 * dt)
+        printf "--up %.4f --down %.4f", (25.5 + d) / 34, (34 / 3 - d) / 34 }')
+    # shellcheck disable=SC2086
+    "$AJ" mfpt --N 34 --L 100 --Gamma 1 $levels >"$T/mf" || return 1
+    tail -n 1 "$T/lgv" | cut -d ' ' -f 2- | tr ' =' '\n\n' | paste - - >"$T/kv"
+    awk -F, -v kv="$T/kv" 'NR == 2 { while ((getline l < kv) > 0) { split(l, p, "\t"); v[p[1]] = p[2] }
+        zf = (v["T_free"] - $10) / v["T_free_err"]; zj = (v["T_jam"] - $12) / v["T_jam_err"]
+        printf "z_free=%.2f z_jam=%.2f\n", zf, zj
+        exit !(zf < 4 && zf > -4 && zj < 4 && zj > -4 && v["spells_free"] > 1000) }' "$T/mf"
+}
+if spells_agree 0.05 4e7 >"$T/z"; then ok "langevin --spells, dt = 0.05: T_free, T_jam are mfpt's ($(cat "$T/z"))"
+else fail "langevin --spells, dt = 0.05: T_free, T_jam are mfpt's" "$(cat "$T/z" "$T/lgv" "$T/mf")"; fi
+if spells_agree 1 2e6 >"$T/z"; then ok "langevin --spells, dt = 1: T_free, T_jam are mfpt's ($(cat "$T/z"))"
+else fail "langevin --spells, dt = 1: T_free, T_jam are mfpt's" "$(cat "$T/z" "$T/lgv" "$T/mf")"; fi
 
 tally
