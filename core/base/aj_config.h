@@ -8,6 +8,15 @@
 #ifndef AJ_CONFIG_H
 #define AJ_CONFIG_H
 
+/* ANTJAM_BOARD: defined by every board build of this tree (boards/firmware.mk),
+ * which sets the options below with -D flags. An AVR build without it, as
+ * the Arduino IDE's of the antjam library, which passes no flags of its own,
+ * gets the options the target needs from aj_target.h, chosen from the
+ * compiler's macros; any it does set are kept. */
+#if defined(__AVR__) && !defined(ANTJAM_BOARD)
+#include "base/aj_target.h"
+#endif
+
 /* ANTJAM_MAX_L: the largest lane length L the lattice can hold. The lattice is
  * statically sized from it (6 bit planes of MAX_L + 2 bits). Must be at least 2
  * and below 32768 (cluster sums are kept in 32-bit fixed point, see cluster.h). */

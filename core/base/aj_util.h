@@ -4,7 +4,8 @@
  *
  * aj_config.h holds the options a build chooses; this header holds what the
  * compiler and the target decide, so that no other file of core/ names a
- * builtin or tests a compiler or target macro. Each bit count has a portable
+ * builtin or tests a compiler or target macro (but aj_target.h, the options
+ * of a build that sets none, from the target's macros). Each bit count has a portable
  * fallback that gives the same result (ANTJAM_NO_INTRINSICS selects it, and
  * `make check-identity` compares a build with it byte for byte). Each hint
  * is wrapped in #ifndef, so that a board can give its own with -D.
