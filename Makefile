@@ -66,7 +66,8 @@ help:
 	@echo "  make check           everything CI runs, in this order: make, test, check-san,"
 	@echo "                       check-freestanding, cppcheck, check-cli, check-shard,"
 	@echo "                       check-slurm, check-soak, check-identity, check-rng,"
-	@echo "                       check-boards, check-demo, check-monitor, check-fuzz"
+	@echo "                       check-boards, check-demo, check-arduino, check-monitor,"
+	@echo "                       check-fuzz"
 	@echo "  make check-san       the unit tests built with AddressSanitizer and UBSan"
 	@echo "  make check-freestanding  core/ linked for a Cortex-M0 with no libc at all"
 	@echo "  make cppcheck        cppcheck over core, port, boards/host, cli and tests"
@@ -85,6 +86,12 @@ help:
 	@echo "  make deps            install the Debian packages the tests need (apt-get)"
 	@echo "  make check-demo      the demo on the uno under simavr: a minute of it, its bytes"
 	@echo "                       against antjam console's, its LED (PB5) against the jam rule"
+	@echo "  make arduino         the Arduino library: build/arduino/antjam/ (library.properties,"
+	@echo "                       src/ from core/, examples/) and build/arduino/antjam.zip"
+	@echo "  make check-arduino   every example built by arduino-builder for the Uno and the"
+	@echo "                       Mega 2560 (flash, RAM); the Uno's under simavr against"
+	@echo "                       antjam console, its LED against the jam rule; the Mega's"
+	@echo "                       Demo through a Langevin run"
 	@echo "  make check-monitor   antjam monitor: its parser, then end to end over ptys against"
 	@echo "                       antjam console --pty and every board (QEMU, simavr); then"
 	@echo "                       check-input"
@@ -109,6 +116,7 @@ ifeq ($(BOARD),host)
 # checks (tests/host.mk); below, the checks that span every board.
 include cli/cli.mk
 include tests/host.mk
+include boards/arduino/arduino.mk
 
 .PHONY: check
 
@@ -132,6 +140,7 @@ check: deps
 	$(MAKE) check-rng
 	$(MAKE) check-boards
 	$(MAKE) check-demo
+	$(MAKE) check-arduino
 	$(MAKE) check-monitor
 	$(MAKE) check-fuzz
 	@sh tools/total.sh
