@@ -68,6 +68,7 @@ check "antjam.zip: the folder antjam/ and nothing else, the same bytes" zip_same
 build() { # EXAMPLE BOARD FQBN
     d=$OUT/build/$1-$2
     mkdir -p "$d"
+    rm -f "$d/$1.ino.elf" # the runs below: never an old build's
     arduino-builder -compile -hardware "$HW" -hardware "$BD" -tools "$BD" -libraries "$OUT" \
         -fqbn "$3" -build-path "$d" -prefs compiler.cpp.extra_flags=-DDECIMAL_DIG=17 \
         "$LIB/examples/$1/$1.ino" >"$T/$1-$2.log" 2>&1
@@ -123,7 +124,7 @@ n=$(grep -c ' t=[0-9]* J=' "$T/demo.lines" || :)
 check "the Demo types demo at power-on and streams ($n view lines in $SECONDS_RUN s)" \
     eval '[ "$(sed -n 1p "$T/demo.lines")" = "> demo" ] && [ "$n" -ge 100 ]'
 check "the Demo's $((k - 1)) lines after the banner are antjam console's for demo, byte for byte" \
-    cmp -s "$T/demo.lines" "$T/host.lines"
+    eval '[ "$n" -ge 100 ] && cmp -s "$T/demo.lines" "$T/host.lines"'
 check "its banner: antjam $version board=arduino clock=$HZ max_l=500" \
     [ "$(head -n 1 "$T/demo.txt")" = "antjam $version board=arduino clock=$HZ max_l=500 protocol=2" ]
 # The LED (PB5, LED_BUILTIN) against console_jam's rule for the host's n(t)
@@ -164,7 +165,7 @@ check "the Plotter (L=$L rho=$RHO every=$EVERY) prints plot lines alone ($k in $
 printf 'set L %s\nset rho %s\nset every %s\nset format plot\nrun\n' "$L" "$RHO" "$EVERY" |
     "$AJ" console | grep '^J:' | head -n "$k" >"$T/host.plot" || :
 check "they are antjam console's for the same parameters, byte for byte" \
-    cmp -s "$T/plot.lines" "$T/host.plot"
+    eval '[ "$k" -ge 10 ] && cmp -s "$T/plot.lines" "$T/host.plot"'
 
 # --- the Mega's Demo: the Langevin model ------------------------------------------
 # Ctrl-C, then the run a line at a time (a reply of the console's keeps the
