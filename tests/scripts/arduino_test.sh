@@ -162,7 +162,7 @@ only_plot() {
     [ "$k" -ge 10 ] && ! grep -v '^J:[0-9.]* v:[0-9.]* S:[0-9.]* n:[0-9.]*$' "$T/plot.lines" | grep -q .
 }
 check "the Plotter (L=$L rho=$RHO every=$EVERY) prints plot lines alone ($k in $SECONDS_RUN s)" only_plot
-printf 'set L %s\nset rho %s\nset every %s\nset format plot\nrun\n' "$L" "$RHO" "$EVERY" |
+printf 'set L %s\nset rho %s\nset every %s\nset mcs 0\nset format plot\nrun\n' "$L" "$RHO" "$EVERY" |
     "$AJ" console | grep '^J:' | head -n "$k" >"$T/host.plot" || :
 check "they are antjam console's for the same parameters, byte for byte" \
     eval '[ "$k" -ge 10 ] && cmp -s "$T/plot.lines" "$T/host.plot"'

@@ -1,16 +1,17 @@
-// Demo: counter-flowing ants on a ring of 64 cells that jam and clear again,
-// on the serial line at 115200 baud (Tools > Serial Monitor), with the LED
-// lit while a jam holds.
+// Demo: ants walking both ways along two lanes of 64 cells, that jam where
+// they meet and clear again, on the serial line at 115200 baud (Tools >
+// Serial Monitor), with the LED lit while a jam holds.
 //
-// At power-on the sketch types `demo` into antjam's console: 25 ants, a line
-// every 16 Monte Carlo sweeps with the ring drawn as . (empty) > and < (ants
-// walking either way) and X (two ants that meet), then t, the flux J, the
-// mean cluster size S and n, the ants in the largest cluster. The LED
-// (LED_BUILTIN, pin 13 on the Uno) lights when one cluster holds three
-// quarters of the ants and goes dark when it falls below a third.
+// At power-on the sketch types `demo` into antjam's console: 25 ants, and a
+// line every 16 Monte Carlo sweeps with a character per column, . (empty),
+// > and < (ants walking right or left only) and X (both), then t, the flux
+// J, the mean cluster size S and n, the ants in the path-blocking cluster
+// (the jam). The LED (LED_BUILTIN, pin 13 on the Uno) lights when that
+// cluster holds three quarters of the ants and goes dark when it falls
+// below a third.
 //
-// Send `stop` (or Ctrl-C) to end it; then the console takes every command of
-// docs/protocol.md: help, show, set NAME VALUE, run, demo, status, reset.
+// Send `stop` to end it; then the console takes every command of its
+// protocol: help, show, set NAME VALUE, run, demo, status, reset.
 #include <antjam.h>
 
 static console_t con;

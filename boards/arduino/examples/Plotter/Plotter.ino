@@ -1,17 +1,17 @@
 // Plotter: the ants' statistics as curves in the Serial Plotter (Tools >
-// Serial Plotter, 115200 baud), for a ring of RING_L cells at density
-// RING_RHO.
+// Serial Plotter, 115200 baud), for two lanes of RING_L cells at density
+// RING_RHO: 2 RING_L RING_RHO ants walking both ways.
 //
 // Every LINE_EVERY Monte Carlo sweeps a line such as
 //   J:0.0938 v:0.9516 S:3.08 n:5.2
 // gives the flux J, the mean velocity v, the mean cluster size S and n, the
-// ants in the largest cluster, over those sweeps: the labels name the
-// curves. A jam shows as n climbing towards the number of ants (2 RING_L RING_RHO)
-// while J and v fall; the LED lights while one holds.
+// ants in the path-blocking cluster, over those sweeps: the labels name the
+// curves. A jam shows as n climbing towards the number of ants while J and
+// v fall; the LED lights while one holds. The run goes on until `stop`.
 //
 // The console's replies to the commands below are not sent, so that the
-// plotter sees nothing but these lines. Send `stop` to end the run; the
-// console then answers as ever (docs/protocol.md), for instance to `run`.
+// plotter sees nothing but these lines. After `stop` the console answers
+// as ever, for instance to `show` or `run`.
 #include <antjam.h>
 
 // The run: change them here (RING_L in 2 .. 500, RING_RHO below 1).
@@ -23,7 +23,8 @@ static console_t con;
 static const char board_name[] ANTJAM_ROM = "arduino";
 static const console_board_t board = {board_name, F_CPU, NULL};
 static const char script[] ANTJAM_ROM =
-    "set L " RING_L "\rset rho " RING_RHO "\rset every " LINE_EVERY "\rset format plot\rrun\r";
+    "set L " RING_L "\rset rho " RING_RHO "\rset every " LINE_EVERY "\r"
+    "set mcs 0\rset format plot\rrun\r";
 static bool quiet; // while the script is typed
 
 static void put(void *ctx, char c)
