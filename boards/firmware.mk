@@ -60,6 +60,8 @@
 #                      of the SCA, Langevin and console runs (tools/size.sh)
 
 FW_MAX_L ?= 500
+# ANTJAM_BOARD: the core's options are these flags alone, never the ones
+# core/base/aj_target.h picks from the target for a build that sets none.
 BOARD_CFLAGS += -Os -g -DANTJAM_MAX_L=$(FW_MAX_L) -DANTJAM_BOARD -fno-tree-loop-distribute-patterns
 # NO_LANGEVIN = 1 (board.mk): the console offers the SCA alone. The Langevin
 # identity firmware then runs the model without the console.

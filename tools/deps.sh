@@ -22,6 +22,10 @@ avr-gcc gcc-avr
 simavr simavr
 gnuplot gnuplot-nox
 /usr/include/simavr/sim_avr.h libsimavr-dev
+arduino-builder arduino-builder
+/usr/share/arduino/hardware/arduino/avr/platform.txt arduino-core-avr
+zip zip
+unzip unzip
 parallel parallel
 munged munge
 slurmctld slurmctld
