@@ -35,9 +35,12 @@
 #endif
 
 #ifndef __AVR_HAVE_ELPM__
-/* At most 64 KiB of flash: the small fixed point and the terse help. The
- * Langevin model does not fit beside the Arduino core's 2 KB or so with
- * the console in 32 KiB (docs/boards.md, "Arduino"): the SCA alone. */
+/* At most 64 KiB of flash: the small fixed point, the terse help and the
+ * SCA alone. With the Langevin model beside the console and the Arduino
+ * core the Uno's Demo needs 36,712 B, over the 32,256 B its bootloader
+ * leaves (docs/boards.md, "The Arduino IDE"); a part of 64 KiB
+ * (ATmega644) goes without it too, as the compiler does not tell the two
+ * apart. */
 #ifndef ANTJAM_FX_SMALL
 #define ANTJAM_FX_SMALL
 #endif
@@ -49,13 +52,12 @@
 #endif
 #endif
 
-/* Constant tables and texts in flash, read with LPM (every ATmega has its
- * LPM Rd, Z+ form). The data lie in the first 64 KiB of flash, where the
- * linker puts .progmem on every part, so Z alone reaches them. */
+/* Constant tables and texts in flash, read with LPM in its LPM Rd, Z+ form,
+ * which every ATmega has (the Uno's, the Mega's, the Leonardo's); a part
+ * small enough to lack it cannot hold the core anyway. The data lie in
+ * the first 64 KiB of flash, where the linker puts .progmem on every part,
+ * so Z alone reaches them. */
 #ifndef ANTJAM_ROM
-#ifndef __AVR_HAVE_LPMX__
-#error "antjam: this AVR has no LPM Rd, Z+; build with -DANTJAM_ROM= (tables in RAM)"
-#endif
 #define ANTJAM_ROM __attribute__((progmem))
 
 static inline uint8_t aj_rom_u8_(const void *p)
