@@ -63,7 +63,7 @@ $(BUILD)/obj/%.o: %.S
 # shows). A check is added here, and nowhere else.
 CHECKS := all test check-san check-freestanding cppcheck check-cli check-docs check-shard \
           check-slurm check-soak check-identity check-rng check-boards check-demo \
-          check-flash check-monitor check-fuzz
+          check-arduino check-flash check-monitor check-fuzz
 about_all := build/host/antjam and the test runner, warnings as errors
 about_test := the unit, rule, differential and statistical suites
 about_check-san := the same suites under AddressSanitizer and UBSan
@@ -78,6 +78,7 @@ about_check-identity := the reduced model and multispin: same bytes from 8 build
 about_check-rng := a minute of dieharder on antjam rng --raw
 about_check-boards := every board: tests, identity in its emulator, footprint
 about_check-demo := the uno's demo under simavr: its bytes and its LED
+about_check-arduino := the Arduino library: examples built for Uno and Mega, run in simavr
 about_check-flash := make flash's errors; the uno flashed by avrdude through optiboot
 about_check-monitor := antjam monitor: its states, over ptys, every board's serial input
 about_check-fuzz := the libFuzzer targets, FUZZ_TIME=30 seconds each (clang)
@@ -95,6 +96,7 @@ help:
 	@echo "  make rngtest         the whole dieharder battery on antjam rng --raw (slow)"
 	@echo "  make size            flash, static RAM and peak stack of every board"
 	@echo "  make bench-boards    per update: uno cycles, the other boards' instructions"
+	@echo "  make arduino         the Arduino IDE library: build/arduino/antjam.zip (docs/boards.md)"
 	@echo "  make cli-docs        rewrite docs/cli.md from antjam's help (check-cli holds it)"
 	@echo "  make figures         the paper's Figs. 3-8 (gnuplot); SCALE=paper for 10^7 MCS"
 	@echo "  make clean           remove build/"
@@ -113,6 +115,7 @@ ifeq ($(BOARD),host)
 # checks (tests/host.mk); below, the checks that span every board.
 include cli/cli.mk
 include tests/host.mk
+include boards/arduino/arduino.mk
 
 .PHONY: check
 

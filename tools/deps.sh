@@ -40,6 +40,9 @@ uno                        /usr/include/simavr/sim_avr.h libsimavr-dev
 uno                        avrdude                     avrdude
 check                      avrdude                     avrdude
 check                      /usr/share/arduino/hardware/arduino/avr/bootloaders/optiboot/optiboot_atmega328.hex arduino-core-avr
+check                      arduino-builder             arduino-builder
+check                      zip                         zip
+check                      unzip                       unzip
 '
 targets='host check figures lm3s6965 microbit bluepill rv32virt uno'
 
