@@ -1,205 +1,17 @@
 /* cmd_sweep.c - antjam sweep: the SCA, or the reduced model's Langevin run
  * or exact stationary answer, over a grid of (f, N), one CSV row per point,
- * each point seeded on its own so a row never depends on the others. */
+ * each point seeded on its own so a row never depends on the others. The
+ * flags and the grid are sweep_parse's (cli/sweep/sweep_parse.c); here, which
+ * items run (--shard, --resume) and where their rows go. */
 #include <stdbool.h>
 #include <stdio.h>
 #include <string.h>
-#include "base/aj_config.h"
 #include "base/aj_err.h"
 #include "cli.h"
 #include "cmds.h"
-#include "sweep/errbar.h"
 #include "sweep/jobs.h"
-#include "sca/multispin.h"
-#include "text/parse.h"
-#include "port.h"
-#include "record.h"
-#include "redopt.h"
-#include "scaopt.h"
 #include "sweep/shard.h"
 #include "sweep/sweep.h"
-
-#define MULTISPIN_SLOTS_TEXT CLI_STR(MULTISPIN_SLOTS)
-
-static const cli_flag_t point_flags[] = {
-    {"rho", "a[:b:step]", NULL,
-     "densities a, a+step, ... up to b inclusive (default " SCAOPT_RHO_DEFAULT ")"},
-    {"N", "list", NULL, "particle numbers instead of --rho, comma-separated: 10,20,40"},
-    SCAOPT_FLAG_F_LIST,
-    CLI_FLAGS_END};
-
-static const cli_flag_t run_flags[] = {
-    JOBS_FLAG,
-    ERRBAR_FLAGS,
-    {"shard", "k/m", NULL,
-     "run only part k of m (k = 0 .. m-1: items k, k+m, ...), tagged for antjam merge"},
-    {"resume", "file", NULL,
-     "append to file the rows it does not yet have (a stopped run, same flags)"},
-    {"model", "name", "sca",
-     "sca (the cellular automaton), langevin (the Langevin equation, run) or "
-     "stationary (its exact long-run answer)"},
-    CLI_FLAGS_END};
-
-static const cli_cmd_t sweep_cmd = {
-    "sweep", "[flags]",
-    "Runs the SCA at every point of a grid, f outer and N inner, and prints CSV:\n"
-    "  L,N,rho,f,Q,q,mcs,burn,seed,init,engine,J,v,S,n_bar,T_leaving,flux_events,\n"
-    "  moves,leaving_events\n"
-    "one row per point. Observables have 9 decimals; T_leaving is empty when there\n"
-    "was no leaving event; rho is N / (2L) as run; engine is the one that ran.\n"
-    "With --replicas R or --batches B (R, B > 1) each row also has\n"
-    "  replicas,batches,J_err,v_err,S_err,n_bar_err,T_leaving_err\n"
-    "the standard errors of J, v, S, n_bar and T_leaving (empty when undefined).\n",
-    CLI_TABLES(point_flags, scaopt_flags, run_flags, redopt_sweep_flags),
-    "Each point's seed is rng_derive(--seed, N, f as a 2^-31 fixed-point integer)\n"
-    "shifted right by one bit (so it has at most 19 digits), and the seed column\n"
-    "prints that derived seed: `antjam sca --seed <seed>` with the row's other\n"
-    "parameters (--engine included) reproduces the row exactly.\n"
-    "--engine multispin runs the points (all at one L: --init pbc needs --L) in\n"
-    "words of up to " MULTISPIN_SLOTS_TEXT " points, one point per bit slot, in grid order; it\n"
-    "measures J, v, S and n_bar, not leaving events: T_leaving and leaving_events\n"
-    "are empty. The rows of one word share its seed, rng_derive(--seed, N, f +\n"
-    "2^32) of its first point shifted right by one bit, printed in each of its\n"
-    "rows, and so share one stream of cell picks: they are not independent of one\n"
-    "another (error bars from independent words or runs, never from the rows of\n"
-    "one word). A slot's initial condition is seeded as the point's own. Rerunning\n"
-    "the same sweep reproduces a row; `antjam sca --seed` does not.\n"
-    "A --rho range is stepped in exact units of 1e-9; each rho becomes\n"
-    "N = round(rho * 2L), and a point whose N equals the previous point's N is\n"
-    "dropped, so every N runs once. A --N list runs as given.\n"
-    "With --init pbc and no --L, each point has L = (N + 20) / 2 (use --N then).\n"
-    "--model langevin runs antjam langevin at each point (--mcs, --burn, --init,\n"
-    "--engine do not apply; L may be up to 32767) and prints\n"
-    "  L,N,rho,f,Q,q,Gamma,dt,steps,seed,n_bar,J\n"
-    "with the seed derived as above (antjam langevin --seed <seed> reproduces the\n"
-    "row); --model stationary prints the exact answer (antjam stationary):\n"
-    "  L,N,rho,f,Q,q,Gamma,n_bar,J,n_bar_err\n"
-    "Error bars (--model sca): --replicas R runs each point R times, replica r\n"
-    "seeded rng_derive(<the row's seed>, r, 2^34) shifted right by one bit\n"
-    "(replica 0: the row's seed, so --replicas 1 is the plain sweep), multispin words\n"
-    "likewise (their pick stream and every slot); the row's observables and\n"
-    "counts pool the R runs (mcs is R times --mcs) and *_err is the standard\n"
-    "error of the R runs' mean. --batches B cuts each point's one window into B\n"
-    "batches: the columns are those of the plain sweep, and *_err the batch-means\n"
-    "standard error, good only when a batch is far longer than the correlation\n"
-    "time (and conservative for J, whose neighbouring batches anticorrelate).\n"
-    "--shard k/m runs items k, k + m, ... (items: the points, or the multispin\n"
-    "engine's words) and prints a tag line before the header; antjam merge puts\n"
-    "the m parts back into the unsplit sweep's bytes. With SLURM: --array=0-(m-1)\n"
-    "and --shard $SLURM_ARRAY_TASK_ID/m. --resume FILE appends to FILE (created\n"
-    "if missing) the rows it does not have: a stopped run started again with the\n"
-    "same flags ends byte-identical to an uninterrupted one; a row cut short (and\n"
-    "a multispin word with rows missing) runs again; a FILE from other flags is\n"
-    "refused and left as it is.\n"};
-
-
-/* The reduced model's L and N for one point: L up to REDUCED_L_MAX, any N in
- * 1 .. 2L-1 (whole, like the SCA's, so the two sweeps share their grid). */
-static int reduced_point(const cli_args_t *a, sweep_t *w, const scaopt_n_t *n)
-{
-    const char *nf = n->is_rho ? "rho" : "N";
-    uint64_t L = w->o.L_given ? w->o.L : SCAOPT_L_DEFAULT, N;
-    if (L < 1u || L > REDUCED_L_MAX)
-        return cli_fail(a, "L", "%s (got '%s')", aj_strerror(AJ_ERR_RED_L), cli_text(a, "L"));
-    N = scaopt_N(n, L);
-    if (N < 1u || N >= 2u * L)
-        return cli_fail(a, nf, "%s (got '%s', so N = %llu; L = %llu)",
-                        aj_strerror(AJ_ERR_RED_N), n->text, (unsigned long long)N,
-                        (unsigned long long)L);
-    w->o.p.L = (uint16_t)L;
-    w->o.p.N = (uint16_t)N;
-    return AJ_OK;
-}
-
-/* Check one point's N and keep it (rho ranges drop a repeated N). */
-static int add_n(const cli_args_t *a, sweep_t *w, const scaopt_n_t *n, bool dedup)
-{
-    int err = w->model == MODEL_SCA ? scaopt_point(a, &w->o, n) : reduced_point(a, w, n);
-    if (err)
-        return err;
-    if (dedup && w->nn && w->N[w->nn - 1] == w->o.p.N && w->L[w->nn - 1] == w->o.p.L)
-        return AJ_OK;
-    if (w->nn == SWEEP_MAX_N)
-        return cli_fail(a, n->is_rho ? "rho" : "N", "more than %u points", SWEEP_MAX_N);
-    w->L[w->nn] = w->o.p.L;
-    w->N[w->nn++] = w->o.p.N;
-    return AJ_OK;
-}
-
-/* One item of a --N list, run as given. */
-static int n_item(const cli_args_t *a, const char *name, const char *item, void *ctx)
-{
-    scaopt_n_t n;
-    int err;
-    n.is_rho = false;
-    n.text = item;
-    if ((err = cli_u64(a, name, item, UINT64_MAX, &n.value)))
-        return err;
-    return add_n(a, ctx, &n, false);
-}
-
-/* One rho of a range, in units of 1e-9: 0 .. 1. */
-static int rho_value(const cli_args_t *a, const char *name, const char *text, uint64_t *v)
-{
-    return cli_fixed(a, name, text, 9, PARSE_E9, v);
-}
-
-/* "a" or "a:b:step" of rho; a point whose N repeats the previous one's is dropped. */
-static int rho_range(const cli_args_t *a, sweep_t *w)
-{
-    const char *text = cli_given(a, "rho") ? cli_text(a, "rho") : SCAOPT_RHO_DEFAULT;
-    char label[32];
-    fmt_buf_t lb;
-    aj_out_t lo;
-    uint64_t v[3], r;
-    scaopt_n_t n;
-    int err;
-    if ((err = cli_range(a, "rho", text, rho_value, v)))
-        return err;
-    n.is_rho = true;
-    n.text = label;
-    for (r = v[0]; r <= v[1]; r += v[2]) {
-        /* the point as text for messages, not the user's a:b:step */
-        fmt_buf_init(&lb, &lo, label, sizeof label);
-        fmt_ratio_trim(&lo, r, PARSE_E9, 9);
-        n.value = r;
-        if ((err = add_n(a, w, &n, true)))
-            return err;
-    }
-    return AJ_OK;
-}
-
-/* --model and the flags that belong to one model only. */
-static int parse_model(const cli_args_t *a, sweep_t *w)
-{
-    static const char *const sca_only[6] = {"mcs", "burn", "init", "engine", "replicas",
-                                            "batches"};
-    const char *name = cli_text(a, "model");
-    unsigned i;
-    int err;
-    if (strcmp(name, "sca") == 0)
-        w->model = MODEL_SCA;
-    else if (strcmp(name, "langevin") == 0)
-        w->model = MODEL_LANGEVIN;
-    else if (strcmp(name, "stationary") == 0)
-        w->model = MODEL_STATIONARY;
-    else
-        return cli_fail(a, "model", "sca, langevin or stationary (got '%s')", name);
-    if (w->model == MODEL_SCA) {
-        if (cli_given(a, "Gamma") || cli_given(a, "dt") || cli_given(a, "steps"))
-            return cli_fail(a, cli_given(a, "Gamma") ? "Gamma" : cli_given(a, "dt") ? "dt" : "steps",
-                            "only with --model langevin or stationary");
-        return AJ_OK;
-    }
-    for (i = 0; i < 6; i++)
-        if (cli_given(a, sca_only[i]))
-            return cli_fail(a, sca_only[i], "only with --model sca");
-    if (w->model == MODEL_STATIONARY && (cli_given(a, "dt") || cli_given(a, "steps")))
-        return cli_fail(a, cli_given(a, "dt") ? "dt" : "steps", "only with --model langevin");
-    if ((err = redopt_gamma(a, &w->gamma_e9)))
-        return err;
-    return redopt_run(a, &w->dt_e9, &w->steps);
-}
 
 /* What runs: the sweep's items (points, or multispin words), or the shard's. */
 typedef struct {
@@ -233,24 +45,17 @@ static unsigned plan_rows(void *ctx, unsigned j)
     return sweep_item_rows(pl->w, plan_item(pl, j));
 }
 
-static bool plan_row_ok(void *ctx, unsigned j, unsigned r, const char *line, size_t len)
+static bool plan_row_ok(void *ctx, unsigned j, unsigned r, const char *line, size_t len,
+                        char *why, size_t size)
 {
     const plan_t *pl = ctx;
-    char want[512];
-    fmt_buf_t b;
-    aj_out_t o;
-    size_t n;
-    fmt_buf_init(&b, &o, want, sizeof want);
-    sweep_row_params(pl->w, plan_item(pl, j), r, &o);
-    n = strlen(want);
-    return len >= n && memcmp(line, want, n) == 0;
+    return sweep_row_ok(pl->w, plan_item(pl, j), r, line, len, why, size);
 }
 
 /* The CSV header, and before it the tag of a shard, into head. */
 static int plan_head(const cli_args_t *a, const plan_t *pl, char *head, size_t size)
 {
-    static const char *const not_in_key[] = {"jobs", "shard", "resume", NULL};
-    static char key[4096];
+    static char key[SWEEP_KEY_MAX];
     fmt_buf_t b;
     aj_out_t o;
     size_t n = 0;
@@ -258,7 +63,7 @@ static int plan_head(const cli_args_t *a, const plan_t *pl, char *head, size_t s
     if (cli_given(a, "shard")) {
         for (i = 0; i < pl->items; i++)
             rows += sweep_item_rows(pl->w, i);
-        if (shard_key(a, not_in_key, key, sizeof key) ||
+        if (sweep_key(pl->w, key, sizeof key) ||
             shard_tag(head, size, &pl->sh, pl->items, per, rows, key))
             return cli_fail(a, "shard", "the flags are too long for a shard's tag line");
         n = strlen(head);
@@ -272,7 +77,7 @@ static int plan_head(const cli_args_t *a, const plan_t *pl, char *head, size_t s
  * file has it. */
 static int plan_start(const cli_args_t *a, plan_t *pl)
 {
-    static char head[8192];
+    static char head[SWEEP_KEY_MAX + SHARD_TAG_EXTRA + SHARD_ROW_MAX];
     char msg[160];
     shard_run_t run;
     bool fresh = true;
@@ -305,23 +110,10 @@ int cmd_sweep(int argc, char **argv)
     static sweep_t w;
     static plan_t pl;
     cli_args_t a;
-    unsigned jobs, n;
-    int err = cli_parse(&a, &sweep_cmd, argc, argv);
+    unsigned n;
+    int err = sweep_parse(&a, &sweep_cmd, argc, argv, &w);
     if (err)
         return err == CLI_HELP ? CLI_OK : err;
-    w.nn = w.nf = 0;
-    if ((err = parse_model(&a, &w)) || (err = scaopt_parse_ms(&a, &w.o, true)) ||
-        (err = scaopt_f_list(&a, w.f, SWEEP_MAX_F, &w.nf)))
-        return err;
-    if (cli_given(&a, "N") && cli_given(&a, "rho"))
-        return cli_fail(&a, "rho", "cannot be used with --N (give one of them)");
-    if (w.o.multispin && w.o.p.init == SCA_INIT_PBC && !w.o.L_given)
-        return cli_fail(&a, "init", "pbc without --L gives each point its own L, and "
-                                    "--engine multispin runs all points at one L: give --L");
-    if ((err = cli_given(&a, "N") ? cli_list(&a, "N", n_item, &w) : rho_range(&a, &w)) ||
-        (err = jobs_count(&a, &jobs)) || (err = errbar_parse(&a, w.o.mcs, &w.eb)))
-        return err;
-
     pl.w = &w;
     pl.items = sweep_items(&w);
     if ((err = plan_start(&a, &pl)))
@@ -329,7 +121,7 @@ int cmd_sweep(int argc, char **argv)
     /* Fewer multispin words than processes: the spare processes share each
      * word's replicas (the bytes do not change). */
     n = plan_count(&pl) - pl.skip;
-    if (w.o.multispin && n && n < jobs)
-        w.eb.workers = jobs / n;
-    return jobs_run_rows(n, jobs, plan_run, &pl, plan_rows);
+    if (w.o.multispin && n && n < w.jobs)
+        w.eb.workers = w.jobs / n;
+    return jobs_run_rows(n, w.jobs, plan_run, &pl, plan_rows);
 }

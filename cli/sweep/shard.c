@@ -1,9 +1,12 @@
-/* shard.c - a sweep's parts: their tag and key, merging them back in order,
- * and resuming a run that stopped. */
+/* shard.c - a sweep's parts: their tag, the files merge and --resume read,
+ * and merging the parts back in order. */
 #define _POSIX_C_SOURCE 200809L
 #include "sweep/shard.h"
+#include <errno.h>
+#include <fcntl.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <sys/types.h>
 #include <unistd.h>
 
@@ -60,47 +63,85 @@ int shard_tag(char *buf, size_t size, const shard_t *s, unsigned items, unsigned
     return n < 0 || (size_t)n >= size ? -1 : 0;
 }
 
+/* What a file that is not a regular one is, for the message. */
+static const char *file_kind(mode_t m)
+{
+    if (S_ISDIR(m))
+        return "a directory";
+    if (S_ISFIFO(m))
+        return "a FIFO or pipe";
+    if (S_ISCHR(m) || S_ISBLK(m))
+        return "a device";
+    if (S_ISSOCK(m))
+        return "a socket";
+    return "not a file";
+}
+
+int shard_open(const char *who, const char *path, bool missing_ok, int *fd, size_t *size)
+{
+    struct stat st;
+    /* O_NONBLOCK: opening a FIFO with no writer does not wait for one. */
+    int f = open(path, O_RDONLY | O_NONBLOCK | O_NOCTTY);
+    if (f < 0) {
+        if (missing_ok && errno == ENOENT)
+            return -1;
+        fprintf(stderr, "%s%s: cannot read it (%s)\n", who, path, strerror(errno));
+        return 1;
+    }
+    if (fstat(f, &st) != 0 || !S_ISREG(st.st_mode)) {
+        fprintf(stderr, "%s%s: %s, not a regular file (only a regular file is read)\n", who,
+                path, file_kind(st.st_mode));
+        close(f);
+        return 1;
+    }
+    *fd = f;
+    *size = (size_t)st.st_size;
+    return 0;
+}
+
+int shard_read(const char *who, const char *path, int fd, size_t max, bool line, char **buf,
+               size_t *len)
+{
+    size_t cap = *buf ? *len + 1u : 0;
+    ssize_t got;
+    do {
+        if (line && *buf && memchr(*buf, '\n', *len))
+            return 0;
+        if (cap - *len < 65537u) {
+            char *nb;
+            if (*len >= max + 1u)
+                return 2;
+            cap = *len + 65537u;
+            if (!(nb = realloc(*buf, cap))) {
+                fprintf(stderr, "%s%s: out of memory\n", who, path);
+                return 1;
+            }
+            *buf = nb;
+        }
+        got = read(fd, *buf + *len, cap - *len - 1u);
+        if (got < 0 && errno == EINTR)
+            continue;
+        if (got < 0) {
+            fprintf(stderr, "%s%s: read error (%s)\n", who, path, strerror(errno));
+            return 1;
+        }
+        *len += (size_t)got;
+        (*buf)[*len] = '\0';
+    } while (got > 0);
+    return *len > max ? 2 : 0;
+}
+
 typedef struct {
     const char *path;
-    char *text;      /* the whole file */
+    char *text;      /* the whole file, NUL-terminated */
+    size_t len;
     shard_t s;
     unsigned items, per, rows;
-    const char *key; /* in text, up to its newline */
-    size_t key_len;
     char *header;    /* the CSV header line, with its newline */
     char *next;      /* the next row to take */
     unsigned nrows;  /* complete rows after the header */
+    unsigned seen;   /* rows checked */
 } part_t;
-
-static char *slurp(const char *path)
-{
-    FILE *f = fopen(path, "rb");
-    char *buf = NULL;
-    size_t len = 0, cap = 0, got;
-    if (!f)
-        return NULL;
-    do {
-        if (cap - len < 65536u) {
-            char *nb = realloc(buf, cap = cap * 2u + 65536u);
-            if (!nb) {
-                free(buf);
-                fclose(f);
-                return NULL;
-            }
-            buf = nb;
-        }
-        got = fread(buf + len, 1, cap - len - 1u, f);
-        len += got;
-    } while (got);
-    if (ferror(f)) {
-        free(buf);
-        fclose(f);
-        return NULL;
-    }
-    fclose(f);
-    buf[len] = '\0';
-    return buf;
-}
 
 static size_t line_len(const char *s)
 {
@@ -108,17 +149,22 @@ static size_t line_len(const char *s)
     return e ? (size_t)(e - s) + 1u : strlen(s);
 }
 
-/* Read and check one part on its own. 0, or 1 after a message. */
-static int read_part(part_t *p)
+/* The rows shard k of m owns in a sweep of items items, per rows each,
+ * rows in all. */
+static unsigned owned_rows(unsigned items, unsigned per, unsigned rows, unsigned k, unsigned m)
 {
-    const char *q;
-    char *r;
-    p->text = slurp(p->path);
-    if (!p->text) {
-        fprintf(stderr, "antjam merge: %s: cannot read it\n", p->path);
-        return 1;
-    }
-    q = p->text;
+    unsigned i, n = 0;
+    for (i = k; i < items; i += m)
+        n += shard_item_rows(per, rows, i);
+    return n;
+}
+
+/* The tag line of p's text into p: 0, or 1 after a message. key and *klen
+ * get the key (up to its newline). */
+static int parse_tag(part_t *p, const char **key, size_t *klen)
+{
+    const char *q = p->text;
+    size_t l;
     if (strncmp(q, TAG, sizeof TAG - 1u)) {
         fprintf(stderr, "antjam merge: %s: not a shard (no '" TAG "k/m ...' first line)\n",
                 p->path);
@@ -127,25 +173,70 @@ static int read_part(part_t *p)
     q += sizeof TAG - 1u;
     if (!whole(&q, SHARD_MAX, &p->s.k) || *q++ != '/' || !whole(&q, SHARD_MAX, &p->s.m) ||
         p->s.k >= p->s.m || strncmp(q, " items=", 7) || (q += 7, !whole(&q, ~0u, &p->items)) ||
-        strncmp(q, " per=", 5) || (q += 5, !whole(&q, ~0u, &p->per)) || !p->per ||
+        strncmp(q, " per=", 5) || (q += 5, !whole(&q, ~0u, &p->per)) ||
         strncmp(q, " rows=", 6) || (q += 6, !whole(&q, ~0u, &p->rows)) ||
-        strncmp(q, " of:", 4) || p->rows > (unsigned long long)p->items * p->per ||
-        (p->items && p->rows <= (unsigned long long)(p->items - 1u) * p->per)) {
+        strncmp(q, " of:", 4)) {
         fprintf(stderr, "antjam merge: %s: its shard tag is damaged\n", p->path);
         return 1;
     }
-    p->key = q + 4;
-    p->key_len = line_len(p->key);
-    if (!p->key_len || p->key[p->key_len - 1u] != '\n') {
+    *key = q + 4;
+    l = line_len(*key);
+    if (!l || (*key)[l - 1u] != '\n') {
         fprintf(stderr, "antjam merge: %s: nothing after its shard tag\n", p->path);
         return 1;
     }
-    p->header = (char *)p->key + p->key_len;
-    if (!*p->header || p->header[line_len(p->header) - 1u] != '\n') {
-        fprintf(stderr, "antjam merge: %s: no CSV header after its shard tag\n", p->path);
+    *klen = l - 1u;
+    p->header = (char *)*key + l;
+    return 0;
+}
+
+/* Read part p and check it against its sweep, rebuilt by load into *sw. 0,
+ * or 1 after a message. */
+static int read_part(part_t *p, shard_load_fn load, void *ctx, shard_sweep_t *sw)
+{
+    const char *key;
+    size_t size, klen, max, hl;
+    unsigned owned;
+    char *r;
+    int fd, st = shard_open("antjam merge: ", p->path, false, &fd, &size);
+    if (st)
+        return 1;
+    /* The tag first, then no more than the rows of its part can be. */
+    st = shard_read("antjam merge: ", p->path, fd, SHARD_TAG_MAX, true, &p->text, &p->len);
+    if (st == 2)
+        fprintf(stderr, "antjam merge: %s: not a shard (no shard tag line in its first %u"
+                        " bytes)\n", p->path, SHARD_TAG_MAX);
+    if (st || !p->text || parse_tag(p, &key, &klen) || load(ctx, p->path, key, klen, sw)) {
+        close(fd);
         return 1;
     }
-    p->next = p->header + line_len(p->header);
+    if (p->items != sw->items || p->per != sw->per || p->rows != sw->rows) {
+        fprintf(stderr, "antjam merge: %s: its shard tag says items=%u per=%u rows=%u, but"
+                        " its sweep has items=%u per=%u rows=%u (a damaged tag)\n", p->path,
+                p->items, p->per, p->rows, sw->items, sw->per, sw->rows);
+        close(fd);
+        return 1;
+    }
+    hl = (size_t)(p->header - p->text);
+    owned = owned_rows(sw->items, sw->per, sw->rows, p->s.k, p->s.m);
+    max = hl + strlen(sw->header) + (size_t)owned * SHARD_ROW_MAX;
+    st = size > max ? 2 : shard_read("antjam merge: ", p->path, fd, max, false, &p->text, &p->len);
+    close(fd);
+    if (st == 2)
+        fprintf(stderr, "antjam merge: %s: larger than shard %u/%u of its sweep can be (%u"
+                        " rows, at most %zu bytes)\n", p->path, p->s.k, p->s.m, owned, max);
+    if (st)
+        return 1;
+    p->header = p->text + hl;
+    if (strlen(p->text) != p->len) {
+        fprintf(stderr, "antjam merge: %s: it holds a NUL byte (a damaged file)\n", p->path);
+        return 1;
+    }
+    if (strncmp(p->header, sw->header, strlen(sw->header))) {
+        fprintf(stderr, "antjam merge: %s: its CSV header is not its sweep's\n", p->path);
+        return 1;
+    }
+    p->next = p->header + strlen(sw->header);
     p->nrows = 0;
     for (r = p->next; *r; r += line_len(r)) {
         if (r[line_len(r) - 1u] != '\n') {
@@ -155,66 +246,48 @@ static int read_part(part_t *p)
         }
         p->nrows++;
     }
+    if (p->nrows != owned) {
+        fprintf(stderr, "antjam merge: %s: %u rows, but shard %u/%u of this sweep has %u"
+                        " (%s)\n", p->path, p->nrows, p->s.k, p->s.m, owned,
+                p->nrows < owned ? "a run cut short: rerun or resume it" : "rows extra");
+        return 1;
+    }
     return 0;
 }
 
-/* The rows shard k of the split of p owns. */
-static unsigned owned_rows(const part_t *p, unsigned k)
+/* Every row of every part against the sweep, in the unsplit order: 0, or 1
+ * after a message. */
+static int check_rows(part_t *const *by_k, const shard_sweep_t *sw)
 {
-    unsigned i, n = 0;
-    for (i = k; i < p->items; i += p->s.m)
-        n += shard_item_rows(p->per, p->rows, i);
-    return n;
-}
-
-static int check_parts(part_t *pt, unsigned n)
-{
-    unsigned i, j, m = pt[0].s.m;
-    for (i = 0; i < n; i++) {
-        const part_t *a = &pt[0], *b = &pt[i];
-        unsigned want;
-        if (b->s.m != m || b->items != a->items || b->per != a->per || b->rows != a->rows ||
-            b->key_len != a->key_len || memcmp(b->key, a->key, a->key_len)) {
-            fprintf(stderr, "antjam merge: %s and %s are shards of different sweeps (or of"
-                            " different splits)\n", a->path, b->path);
-            return 1;
-        }
-        if (line_len(b->header) != line_len(a->header) ||
-            memcmp(b->header, a->header, line_len(a->header))) {
-            fprintf(stderr, "antjam merge: %s and %s have different CSV headers\n", a->path,
-                    b->path);
-            return 1;
-        }
-        for (j = 0; j < i; j++)
-            if (pt[j].s.k == b->s.k) {
-                fprintf(stderr, "antjam merge: shard %u/%u is given twice: %s and %s\n", b->s.k,
-                        m, pt[j].path, b->path);
+    unsigned i, r, m = by_k[0]->s.m;
+    for (i = 0; i < sw->items; i++) {
+        part_t *p = by_k[i % m];
+        const char *q = p->next;
+        for (r = 0; r < shard_item_rows(sw->per, sw->rows, i); r++) {
+            size_t l = line_len(q);
+            char why[200];
+            if (!sw->row_ok(sw->ctx, i, r, q, l - 1u, why, sizeof why)) {
+                fprintf(stderr, "antjam merge: %s: row %u after its header is not the row its"
+                                " sweep has there (moved or edited): %s\n", p->path,
+                        p->seen + 1u, why);
                 return 1;
             }
-        want = owned_rows(b, b->s.k);
-        if (b->nrows != want) {
-            fprintf(stderr, "antjam merge: %s: %u rows, but shard %u/%u of this sweep has %u"
-                            " (%s)\n", b->path, b->nrows, b->s.k, m, want,
-                    b->nrows < want ? "a run cut short: rerun or resume it" : "rows extra");
-            return 1;
+            q += l;
+            p->seen++;
         }
-    }
-    for (i = 0; i < m; i++) {
-        for (j = 0; j < n && pt[j].s.k != i; j++)
-            ;
-        if (j == n) {
-            fprintf(stderr, "antjam merge: shard %u/%u is missing (%u of %u given)\n", i, m, n, m);
-            return 1;
-        }
+        p->next = (char *)q;
     }
     return 0;
 }
 
-int shard_merge(const char *const *paths, unsigned n, FILE *out)
+int shard_merge(const char *const *paths, unsigned n, FILE *out, shard_load_fn load,
+                void *ctx)
 {
     part_t *pt = calloc(n ? n : 1u, sizeof *pt);
     part_t **by_k = NULL;
-    unsigned i, r;
+    shard_sweep_t sw;
+    char *key0 = NULL;
+    unsigned i, m, given = 0;
     int st = 1;
     if (!pt || !n) {
         fprintf(stderr, "antjam merge: %s\n", n ? "out of memory" : "no shard given");
@@ -223,22 +296,43 @@ int shard_merge(const char *const *paths, unsigned n, FILE *out)
     }
     for (i = 0; i < n; i++) {
         pt[i].path = paths[i];
-        if (read_part(&pt[i]))
+        if (read_part(&pt[i], load, ctx, &sw))
             goto done;
-    }
-    if (check_parts(pt, n))
-        goto done;
-    by_k = calloc(pt[0].s.m, sizeof *by_k);
-    if (!by_k) {
-        fprintf(stderr, "antjam merge: out of memory\n");
-        goto done;
-    }
-    for (i = 0; i < n; i++)
+        if (i == 0 && (!(key0 = strdup(sw.key)) ||
+                       !(by_k = calloc(pt[0].s.m, sizeof *by_k)))) {
+            fprintf(stderr, "antjam merge: out of memory\n");
+            goto done;
+        }
+        if (pt[i].s.m != pt[0].s.m || strcmp(sw.key, key0)) {
+            fprintf(stderr, "antjam merge: %s and %s are shards of different sweeps (or of"
+                            " different splits)\n", pt[0].path, pt[i].path);
+            goto done;
+        }
+        if (by_k[pt[i].s.k]) {
+            fprintf(stderr, "antjam merge: shard %u/%u is given twice: %s and %s\n",
+                    pt[i].s.k, pt[0].s.m, by_k[pt[i].s.k]->path, pt[i].path);
+            goto done;
+        }
         by_k[pt[i].s.k] = &pt[i];
-    fwrite(pt[0].header, 1, line_len(pt[0].header), out);
-    for (i = 0; i < pt[0].items; i++) {
-        part_t *p = by_k[i % pt[0].s.m];
-        for (r = shard_item_rows(p->per, p->rows, i); r; r--) {
+        given++;
+    }
+    m = pt[0].s.m;
+    for (i = 0; i < m && by_k[i]; i++)
+        ;
+    if (i < m) {
+        fprintf(stderr, "antjam merge: shard %u/%u is missing (%u of %u given)\n", i, m, given,
+                m);
+        goto done;
+    }
+    if (check_rows(by_k, &sw))
+        goto done;
+    fputs(sw.header, out);
+    for (i = 0; i < m; i++)
+        by_k[i]->next = by_k[i]->header + strlen(sw.header);
+    for (i = 0; i < sw.items; i++) {
+        part_t *p = by_k[i % m];
+        unsigned r;
+        for (r = shard_item_rows(sw.per, sw.rows, i); r; r--) {
             size_t len = line_len(p->next);
             fwrite(p->next, 1, len, out);
             p->next += len;
@@ -254,130 +348,6 @@ done:
         free(pt[i].text);
     free(pt);
     free(by_k);
+    free(key0);
     return st;
-}
-
-int shard_key(const cli_args_t *a, const char *const *skip, char *buf, size_t size)
-{
-    size_t len = 0;
-    unsigned i;
-    buf[0] = '\0';
-    for (i = 0; i < a->n; i++) {
-        const char *name = a->flag[i]->name, *v = cli_text(a, name);
-        const char *const *k;
-        int n;
-        for (k = skip; *k && strcmp(*k, name); k++)
-            ;
-        if (*k || !v)
-            continue;
-        n = snprintf(buf + len, size - len, a->flag[i]->arg ? " --%s=%s" : " --%s", name, v);
-        if (n < 0 || (size_t)n >= size - len)
-            return -1;
-        for (; *(buf + len); len++)
-            if ((unsigned char)buf[len] < 0x20u || buf[len] == 0x7f)
-                buf[len] = '?';
-    }
-    return 0;
-}
-
-/* Whether the first len bytes of text are a start of head. */
-static bool head_start(const char *text, size_t len, const char *head)
-{
-    return len <= strlen(head) && memcmp(text, head, len) == 0;
-}
-
-/* Check what path holds against the run; the bytes to keep into *keep. */
-static int resume_scan(const char *path, const char *text, const shard_run_t *run,
-                       unsigned *done, size_t *keep)
-{
-    size_t hl = strlen(run->head), len = strlen(text);
-    const char *q;
-    unsigned j, r, nr, row = 0;
-    *done = 0;
-    *keep = 0;
-    if (len < hl) {
-        if (head_start(text, len, run->head))
-            return 0;
-        fprintf(stderr, "antjam sweep: --resume %s: its first lines are not this sweep's"
-                        " (other flags, or another file)\n", path);
-        return 1;
-    }
-    if (memcmp(text, run->head, hl)) {
-        fprintf(stderr, "antjam sweep: --resume %s: its first lines are not this sweep's"
-                        " (other flags, or another file)\n", path);
-        return 1;
-    }
-    q = text + hl;
-    *keep = hl;
-    for (j = 0; j < run->items; j++) {
-        nr = run->rows(run->ctx, j);
-        for (r = 0; r < nr; r++) {
-            size_t l = line_len(q);
-            if (!l || q[l - 1u] != '\n')
-                return 0; /* the item is incomplete: it runs again */
-            if (!run->row_ok(run->ctx, j, r, q, l - 1u)) {
-                fprintf(stderr, "antjam sweep: --resume %s: row %u after the header is not"
-                                " this sweep's (other flags?): %.*s\n",
-                        path, row + 1u, (int)(l - 1u < 60u ? l - 1u : 60u), q);
-                return 1;
-            }
-            q += l;
-            row++;
-        }
-        *keep = (size_t)(q - text);
-        ++*done;
-    }
-    if (*q) {
-        fprintf(stderr, "antjam sweep: --resume %s: it has more rows than this sweep\n", path);
-        return 1;
-    }
-    return 0;
-}
-
-int shard_resume(const char *path, const shard_run_t *run, unsigned *done, bool *fresh)
-{
-    FILE *f = fopen(path, "rb");
-    char *text;
-    size_t keep;
-    *done = 0;
-    *fresh = true;
-    if (!f) {
-        /* A new file: the whole run goes into it. */
-        if (!freopen(path, "wb", stdout)) {
-            fprintf(stderr, "antjam sweep: --resume %s: cannot create it\n", path);
-            return 1;
-        }
-        return 0;
-    }
-    fclose(f);
-    if (!(text = slurp(path))) {
-        fprintf(stderr, "antjam sweep: --resume %s: cannot read it\n", path);
-        return 1;
-    }
-    if (resume_scan(path, text, run, done, &keep)) {
-        free(text);
-        return 1;
-    }
-    *fresh = keep < strlen(run->head);
-    if (*fresh)
-        keep = 0;
-    if (keep < strlen(text)) {
-        /* Cut what runs again; rows complete but of an incomplete item too. */
-        f = fopen(path, "r+b");
-        if (!f || ftruncate(fileno(f), (off_t)keep) != 0) {
-            fprintf(stderr, "antjam sweep: --resume %s: cannot cut its last, incomplete"
-                            " rows\n", path);
-            if (f)
-                fclose(f);
-            free(text);
-            return 1;
-        }
-        fclose(f);
-    }
-    free(text);
-    if (!freopen(path, "ab", stdout)) {
-        fprintf(stderr, "antjam sweep: --resume %s: cannot append to it\n", path);
-        return 1;
-    }
-    return 0;
 }

@@ -1,6 +1,7 @@
-/* sweep.h - antjam sweep's grid and its rows (cli/sweep/sweep_rows.c), shared by
- * the command (cli/cmd_sweep.c, which parses the grid and decides which rows
- * run and where they go). Owns sweep_t.
+/* sweep.h - antjam sweep's flags and grid (cli/sweep/sweep_parse.c) and its
+ * rows (cli/sweep/sweep_rows.c), shared by the command (cli/cmd_sweep.c, which
+ * decides which rows run and where they go) and antjam merge (which rebuilds
+ * a shard's sweep from its tag to check every row). Owns sweep_t.
  *
  * The sweep's work is a list of items: its points (f outer, N inner), or
  * with the multispin engine its words of up to MULTISPIN_SLOTS points. Item i
@@ -10,8 +11,12 @@
 #define SWEEP_H
 
 #include <stdint.h>
+#include <stdbool.h>
+#include <stddef.h>
 #include "base/aj_config.h"
+#include "cli.h"
 #include "sweep/errbar.h"
+#include "sweep/shard.h"
 #include "text/fmt.h"
 #include "base/rng.h"
 #include "scaopt.h"
@@ -30,7 +35,32 @@ typedef struct {
     uint16_t L[SWEEP_MAX_N], N[SWEEP_MAX_N];
     prob_t f[SWEEP_MAX_F];
     unsigned nn, nf;
+    bool by_rho;        /* the grid is a --rho range (else a --N list) */
+    uint64_t rho[3];    /* its a, last value and step, in units of 1e-9 */
+    unsigned jobs;      /* --jobs (changes no byte) */
 } sweep_t;
+
+/* The longest key sweep_key writes, its NUL included: the --N list of
+ * SWEEP_MAX_N points of up to 5 digits, SWEEP_MAX_F f of up to 11
+ * characters, and the other flags. */
+#define SWEEP_KEY_MAX (SWEEP_MAX_N * 6u + SWEEP_MAX_F * 12u + 1024u)
+typedef char sweep_key_fits_tag[SWEEP_KEY_MAX + SHARD_TAG_EXTRA <= SHARD_TAG_MAX ? 1 : -1];
+
+/* antjam sweep's flags, usage and help. */
+extern const cli_cmd_t sweep_cmd;
+
+/* argv[0 .. argc-1] by cmd (sweep_cmd, or a copy of it that names another
+ * command in its messages; it must outlive a) into a, and the sweep they
+ * describe into w: the model, the grid, --jobs, --replicas and --batches.
+ * CLI_OK, CLI_HELP after the usage, or CLI_EXIT_USAGE after a message. */
+int sweep_parse(cli_args_t *a, const cli_cmd_t *cmd, int argc, char **argv, sweep_t *w);
+
+/* The sweep's key: every flag that shapes a row, as " --name=value" in one
+ * fixed order and form (the values as parsed, so --mcs 4e1 is --mcs=40; a
+ * --rho range ends at the last value it reaches; a flag the model does not
+ * read is left out), into buf (size bytes). sweep_parse reads it back into
+ * the same sweep. 0, or -1 when it does not fit. */
+int sweep_key(const sweep_t *w, char *buf, size_t size);
 
 /* The items of the sweep. */
 unsigned sweep_items(const sweep_t *w);
@@ -45,8 +75,14 @@ void sweep_run_item(void *ctx, unsigned it, const aj_out_t *out);
 /* The CSV header line of the sweep's model, with its newline. */
 void sweep_header(const sweep_t *w, const aj_out_t *o);
 
-/* The parameter columns row r of item it starts with, each followed by its
- * comma: what --resume checks a kept row against (nothing is run). */
-void sweep_row_params(const sweep_t *w, unsigned it, unsigned r, const aj_out_t *o);
+/* Whether line (len bytes, no newline) can be row r of item it: shorter
+ * than SHARD_ROW_MAX, the header's number of columns, and every column that
+ * the flags and the grid decide (L, N, rho, f, Q, q, mcs, burn, seed, init,
+ * engine, replicas, batches; the reduced model's L .. steps, seed) as this
+ * sweep prints them there. What --resume and merge check a row against
+ * (nothing is run); when it is not, what differs into why (size bytes):
+ * "batches 2, where this sweep has 4". */
+bool sweep_row_ok(const sweep_t *w, unsigned it, unsigned r, const char *line, size_t len,
+                  char *why, size_t size);
 
 #endif

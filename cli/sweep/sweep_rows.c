@@ -3,6 +3,7 @@
  * and the header and parameter columns of each. */
 #include <stdbool.h>
 #include <stdio.h>
+#include <string.h>
 #include "base/aj_err.h"
 #include "cli.h"
 #include "sweep/errbar.h"
@@ -178,13 +179,14 @@ static void run_stationary(void *ctx, unsigned i, const aj_out_t *out)
 }
 
 /* The parameter columns row r of item it would start with, each followed
- * by its comma: what --resume checks a kept row against. */
-void sweep_row_params(const sweep_t *w, unsigned it, unsigned r, const aj_out_t *o)
+ * by its comma: L .. engine of the SCA, L .. Gamma (.. seed) of the reduced
+ * model. */
+static void row_params(const sweep_t *w, unsigned it, unsigned r, const aj_out_t *o)
 {
     langevin_params_t lp;
     sca_params_t p;
     sca_counts_t c;
-    char row[512];
+    char row[SHARD_ROW_MAX];
     fmt_buf_t b;
     aj_out_t ro;
     unsigned i, commas;
@@ -207,6 +209,77 @@ void sweep_row_params(const sweep_t *w, unsigned it, unsigned r, const aj_out_t 
         fmt_char(o, row[i]);
         commas += row[i] == ',';
     }
+}
+
+/* The commas in s (n bytes). */
+static unsigned commas_in(const char *s, size_t n)
+{
+    unsigned c = 0;
+    size_t i;
+    for (i = 0; i < n; i++)
+        c += s[i] == ',';
+    return c;
+}
+
+/* Column k of s (n bytes) into *f, its length into *fl; false when s has
+ * fewer columns. */
+static bool column(const char *s, size_t n, unsigned k, const char **f, size_t *fl)
+{
+    const char *e = s + n, *c;
+    for (; k; k--) {
+        if (!(c = memchr(s, ',', (size_t)(e - s))))
+            return false;
+        s = c + 1;
+    }
+    c = memchr(s, ',', (size_t)(e - s));
+    *f = s;
+    *fl = (size_t)((c ? c : e) - s);
+    return true;
+}
+
+bool sweep_row_ok(const sweep_t *w, unsigned it, unsigned r, const char *line, size_t len,
+                  char *why, size_t size)
+{
+    char want[SHARD_ROW_MAX], head[SHARD_ROW_MAX];
+    fmt_buf_t b;
+    aj_out_t o;
+    const char *f, *g, *h;
+    size_t fl, gl, hl;
+    unsigned k, np, ncol;
+    bool eb = w->model == MODEL_SCA && errbar_on(&w->eb);
+    if (len + 1u > SHARD_ROW_MAX) {
+        snprintf(why, size, "it is longer than %u bytes", SHARD_ROW_MAX - 1u);
+        return false;
+    }
+    fmt_buf_init(&b, &o, head, sizeof head);
+    sweep_header(w, &o);
+    ncol = commas_in(head, strlen(head)) + 1u;
+    if (commas_in(line, len) + 1u != ncol) {
+        snprintf(why, size, "it has %u columns, the header %u", commas_in(line, len) + 1u, ncol);
+        return false;
+    }
+    /* The parameter columns, then (error bars) ",replicas,batches" after
+     * the SCA's 19 columns. */
+    fmt_buf_init(&b, &o, want, sizeof want);
+    row_params(w, it, r, &o);
+    np = commas_in(want, strlen(want));
+    if (eb) {
+        for (k = np + 1u; k < 19u; k++)
+            fmt_char(&o, ',');
+        errbar_columns(&o, &w->eb, NULL, (const int[]){ERRBAR_OBS});
+    }
+    for (k = 0; column(want, strlen(want), k, &g, &gl); k++) {
+        if (k >= np && (!eb || k < 19u))
+            continue;
+        column(line, len, k, &f, &fl);
+        if (fl != gl || memcmp(f, g, fl) != 0) {
+            column(head, strlen(head) - 1u, k, &h, &hl);
+            snprintf(why, size, "%.*s %.*s, where this sweep has %.*s", (int)hl, h,
+                     (int)(fl < 40u ? fl : 40u), f, (int)gl, g);
+            return false;
+        }
+    }
+    return true;
 }
 
 
