@@ -32,9 +32,12 @@ check-cli: $(BUILD)/antjam
 	@sh tools/counted.sh cli-errors sh tests/scripts/cli_errors_test.sh $(BUILD)/antjam
 	@sh tools/counted.sh cli-reduced sh tests/scripts/cli_reduced_test.sh $(BUILD)/antjam
 
-# A sweep split (--shard, antjam merge) and stopped (--resume), and its error columns.
+# A sweep split (--shard, antjam merge) and stopped (--resume), and its error
+# columns; then both as properties over random sweeps, cuts, kills and splits
+# (PROPERTY_CASES=n PROPERTY_SEED=s for more, or others).
 check-shard: $(BUILD)/antjam
 	@sh tools/counted.sh shard sh tests/scripts/shard_test.sh $(BUILD)/antjam
+	@sh tools/counted.sh shard-property sh tests/scripts/shard_property_test.sh $(BUILD)/antjam
 
 # A sweep split into shards and merged back: through the README's GNU
 # parallel line, then as a SLURM job array on a one-node cluster that

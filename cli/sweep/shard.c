@@ -74,7 +74,7 @@ static const char *file_kind(mode_t m)
         return "a device";
     if (S_ISSOCK(m))
         return "a socket";
-    return "not a file";
+    return "a special file";
 }
 
 int shard_open(const char *who, const char *path, bool missing_ok, int *fd, size_t *size)
@@ -88,7 +88,12 @@ int shard_open(const char *who, const char *path, bool missing_ok, int *fd, size
         fprintf(stderr, "%s%s: cannot read it (%s)\n", who, path, strerror(errno));
         return 1;
     }
-    if (fstat(f, &st) != 0 || !S_ISREG(st.st_mode)) {
+    if (fstat(f, &st) != 0) {
+        fprintf(stderr, "%s%s: cannot read it (%s)\n", who, path, strerror(errno));
+        close(f);
+        return 1;
+    }
+    if (!S_ISREG(st.st_mode)) {
         fprintf(stderr, "%s%s: %s, not a regular file (only a regular file is read)\n", who,
                 path, file_kind(st.st_mode));
         close(f);
@@ -103,20 +108,23 @@ int shard_read(const char *who, const char *path, int fd, size_t max, bool line,
                size_t *len)
 {
     size_t cap = *buf ? *len + 1u : 0;
-    ssize_t got;
-    do {
+    for (;;) {
+        ssize_t got;
+        if (*len > max)
+            return 2;
         if (line && *buf && memchr(*buf, '\n', *len))
             return 0;
-        if (cap - *len < 65537u) {
-            char *nb;
-            if (*len >= max + 1u)
-                return 2;
-            cap = *len + 65537u;
-            if (!(nb = realloc(*buf, cap))) {
+        if (cap - *len < 2u) {
+            /* Doubling, up to one byte past max (and the NUL). */
+            size_t want = cap < 32768u ? 65536u : cap * 2u;
+            char *nb = realloc(*buf, want = want < max + 2u ? want : max + 2u);
+            if (!nb) {
                 fprintf(stderr, "%s%s: out of memory\n", who, path);
                 return 1;
             }
             *buf = nb;
+            (*buf)[*len] = '\0';
+            cap = want;
         }
         got = read(fd, *buf + *len, cap - *len - 1u);
         if (got < 0 && errno == EINTR)
@@ -125,10 +133,11 @@ int shard_read(const char *who, const char *path, int fd, size_t max, bool line,
             fprintf(stderr, "%s%s: read error (%s)\n", who, path, strerror(errno));
             return 1;
         }
+        if (got == 0)
+            return 0;
         *len += (size_t)got;
         (*buf)[*len] = '\0';
-    } while (got > 0);
-    return *len > max ? 2 : 0;
+    }
 }
 
 typedef struct {

@@ -207,6 +207,132 @@ tail -n 1 "$T/r.csv" >>"$T/extra.csv"
 refused "resume refuses a file with more rows than the sweep" 1 "more rows" \
     "$AJ" sweep $R --resume "$T/extra.csv"
 
+# --- resume and merge take nothing mixed, moved, endless or stale ----------------
+# A file of one sweep resumed with other flags that the first 11 columns do
+# not show (--batches; --mcs x --replicas, whose mcs column is the product).
+# refused_kept NAME WORD FILE CMD...: refused (status 1, WORD in the message)
+# and FILE as it was.
+refused_kept() {
+    name=$1 word=$2 file=$3
+    shift 3
+    cp "$file" "$T/kept.copy"
+    refused "$name" 1 "$word" "$@"
+    same "  and leaves $(basename "$file") as it was" "$file" "$T/kept.copy"
+}
+G="--rho 0.02:0.1:0.02 --L 50"
+# shellcheck disable=SC2086
+"$AJ" sweep $G --mcs 40 --batches 2 | head -n 3 >"$T/b2.csv"
+# shellcheck disable=SC2086
+refused_kept "resume refuses --batches 2's rows for --batches 4" "batches 2, where" \
+    "$T/b2.csv" "$AJ" sweep $G --mcs 40 --batches 4 --resume "$T/b2.csv"
+# shellcheck disable=SC2086
+"$AJ" sweep $G --mcs 50 --replicas 4 | head -n 3 >"$T/r4.csv"
+# shellcheck disable=SC2086
+refused_kept "resume refuses --mcs 50 --replicas 4 for --mcs 100 --replicas 2 (mcs 200 both)" \
+    "replicas 4, where" "$T/r4.csv" "$AJ" sweep $G --mcs 100 --replicas 2 --resume "$T/r4.csv"
+# A row's own N and f at its place: a file with two rows swapped.
+# shellcheck disable=SC2086
+"$AJ" sweep $G --mcs 40 >"$T/g.csv"
+{ sed -n 1p "$T/g.csv"; sed -n 3p "$T/g.csv"; sed -n 2p "$T/g.csv"; } >"$T/gs.csv"
+# shellcheck disable=SC2086
+refused_kept "resume refuses a file whose rows were swapped" "row 1 after the header" \
+    "$T/gs.csv" "$AJ" sweep $G --mcs 40 --resume "$T/gs.csv"
+
+# merge rebuilds each part's sweep from its tag and checks every row there.
+S="--rho 0.02:0.3:0.02 --f 0,0.3 --mcs 40"
+# shellcheck disable=SC2086
+"$AJ" sweep $S >"$T/s.csv"
+for k in 0 1 2; do
+    # shellcheck disable=SC2086
+    "$AJ" sweep $S --shard "$k/3" >"$T/s$k.csv"
+done
+{ sed -n 1,2p "$T/s1.csv"; sed -n 4p "$T/s1.csv"; sed -n 3p "$T/s1.csv"; sed -n '5,$p' "$T/s1.csv"; } \
+    >"$T/s1swap.csv"
+refused "merge refuses a shard whose rows were swapped" 1 "s1swap.csv: row 1 after its header" \
+    "$AJ" merge "$T/s0.csv" "$T/s1swap.csv" "$T/s2.csv"
+sed '3s/^500,40,0.04,0,/500,42,0.042,0,/' "$T/s1.csv" >"$T/s1n.csv"
+refused "merge refuses a shard with a row's N edited" 1 "N 42, where this sweep has 40" \
+    "$AJ" merge "$T/s0.csv" "$T/s1n.csv" "$T/s2.csv"
+sed '4s/^\(500,[0-9]*,[0-9.]*\),0,/\1,0.5,/' "$T/s1.csv" >"$T/s1f.csv"
+refused "merge refuses a shard with a row's f edited" 1 "f 0.5, where this sweep has 0" \
+    "$AJ" merge "$T/s0.csv" "$T/s1f.csv" "$T/s2.csv"
+sed '3s/$/,7/' "$T/s1.csv" >"$T/s1c.csv"
+refused "merge refuses a row with a column more" 1 "20 columns, the header 19" \
+    "$AJ" merge "$T/s0.csv" "$T/s1c.csv" "$T/s2.csv"
+# Counts that agree with one another and with the rows given, in every
+# part, but not with the grid: the rows would merge in another order.
+for k in 0 1 2; do sed '1s/items=30 per=1/items=15 per=2/' "$T/s$k.csv" >"$T/s${k}t.csv"; done
+refused "merge refuses tags whose counts are not their sweep's" 1 "items=15 per=2 rows=30, but" \
+    "$AJ" merge "$T/s0t.csv" "$T/s1t.csv" "$T/s2t.csv"
+sed '1s/items=30 per=1 rows=30/items=4294967295 per=1 rows=4294967295/' "$T/s1.csv" >"$T/s1big.csv"
+refused "merge refuses items=4294967295 at once" 1 "items=4294967295" \
+    timeout 5 "$AJ" merge "$T/s1big.csv" "$T/s0.csv" "$T/s2.csv"
+# The key is the flags as parsed: --mcs 4e1 is --mcs 40, a part written
+# either way merges, and resumes.
+# shellcheck disable=SC2086
+"$AJ" sweep --rho 0.02:0.3:0.02 --f 0,0.3 --mcs 4e1 --shard 1/3 >"$T/s1e.csv"
+same "a shard's tag is the same for --mcs 4e1 and --mcs 40" "$T/s1.csv" "$T/s1e.csv"
+sed '1s/ --mcs=40 / --mcs=4e1 /' "$T/s1.csv" >"$T/s1w.csv"
+"$AJ" merge "$T/s0.csv" "$T/s1w.csv" "$T/s2.csv" >"$T/sw.csv" 2>&1 || :
+same "merge takes a part whose tag says --mcs=4e1 with parts saying --mcs=40" "$T/s.csv" "$T/sw.csv"
+head -n 6 "$T/s1.csv" >"$T/s1p.csv"
+# shellcheck disable=SC2086
+"$AJ" sweep --rho 0.02:0.3:0.02 --f 0,0.3 --mcs 4e1 --shard 1/3 --resume "$T/s1p.csv" 2>/dev/null ||
+    :
+same "resume with --mcs 4e1 of a part written with --mcs 40" "$T/s1.csv" "$T/s1p.csv"
+
+# Inputs: regular files of a size the sweep can write, refused at once.
+mkfifo "$T/fifo"
+# shellcheck disable=SC2086
+refused "resume refuses a FIFO at once" 1 "a FIFO or pipe, not a regular file" \
+    timeout 10 "$AJ" sweep $G --mcs 40 --resume "$T/fifo"
+refused "merge refuses a FIFO at once" 1 "a FIFO or pipe, not a regular file" \
+    timeout 10 "$AJ" merge "$T/fifo"
+for dev in /dev/zero /dev/full; do
+    # shellcheck disable=SC2086
+    refused "resume refuses $dev at once" 1 "$dev: a device, not a regular file" \
+        sh -c 'ulimit -v 400000; exec timeout 10 "$@"' sh "$AJ" sweep $G --mcs 40 --resume "$dev"
+done
+refused "merge refuses /dev/zero at once" 1 "/dev/zero: a device, not a regular file" \
+    sh -c 'ulimit -v 400000; exec timeout 10 "$@"' sh "$AJ" merge /dev/zero
+# shellcheck disable=SC2086
+refused "resume refuses a directory" 1 "a directory, not a regular file" \
+    "$AJ" sweep $G --mcs 40 --resume "$T"
+# A file far larger than the sweep writes (sparse: no disk used), and a
+# shard with such a tail.
+cp "$T/g.csv" "$T/huge.csv"
+truncate -s 3G "$T/huge.csv"
+# shellcheck disable=SC2086
+refused_kept "resume refuses a file larger than the sweep writes" "larger than this sweep" \
+    "$T/huge.csv" sh -c 'ulimit -v 400000; exec timeout 10 "$@"' sh "$AJ" sweep $G --mcs 40 \
+    --resume "$T/huge.csv"
+cp "$T/s1.csv" "$T/s1huge.csv"
+truncate -s 3G "$T/s1huge.csv"
+refused "merge refuses a shard larger than its part can be" 1 "larger than shard 1/3" \
+    sh -c 'ulimit -v 400000; exec timeout 10 "$@"' sh "$AJ" merge "$T/s0.csv" "$T/s1huge.csv" \
+    "$T/s2.csv"
+rm -f "$T/huge.csv" "$T/s1huge.csv"
+# A complete file: nothing to run, so a read-only one is fine and untouched.
+# Root writes a read-only file all the same: as root, antjam runs as nobody.
+unprivileged() {
+    if [ "$(id -u)" -eq 0 ]; then setpriv --reuid=65534 --regid=65534 --clear-groups "$@"
+    else "$@"; fi
+}
+chmod 711 "$T"
+mkdir -m 755 "$T/ro"
+cp "$T/g.csv" "$T/ro/ro.csv"
+chmod 444 "$T/ro/ro.csv"
+rc=0
+# shellcheck disable=SC2086
+unprivileged "$AJ" sweep $G --mcs 40 --resume "$T/ro/ro.csv" >"$T/ro.out" 2>"$T/ro.err" || rc=$?
+if [ $rc -eq 0 ] && [ ! -s "$T/ro.out" ] && [ ! -s "$T/ro.err" ] &&
+    cmp -s "$T/ro/ro.csv" "$T/g.csv"; then
+    ok "resume of a complete read-only file succeeds and leaves it untouched"
+else
+    fail "resume of a complete read-only file succeeds and leaves it untouched" \
+        "status $rc: $(cat "$T/ro.err")"
+fi
+
 # --- error columns keep the plain sweep's ---------------------------------------
 # shellcheck disable=SC2086
 "$AJ" sweep $R --replicas 1 >"$T/e1.csv"
