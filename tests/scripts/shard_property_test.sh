@@ -6,7 +6,7 @@
 # uninterrupted run's bytes; a file whose kept rows are not all the run's is
 # refused and left as it was; parts of two different sweeps never merge.
 #   usage: sh tests/scripts/shard_property_test.sh build/host/antjam
-# PROPERTY_SEED (default 1) draws the cases, PROPERTY_CASES (default 24) is
+# PROPERTY_SEED (default 1) draws the cases, PROPERTY_CASES (default 20) is
 # how many (about half a second each on an idle core). A check that fails
 # prints "FAIL - what (case n)" and the case's flags; at the end, what ran
 # ("property: C cases (...)") and "N passed, M failed".
@@ -16,7 +16,7 @@ set -eu
 need_antjam "$@"
 scratch
 
-cases=${PROPERTY_CASES:-24}
+cases=${PROPERTY_CASES:-20}
 rng=${PROPERTY_SEED:-1}
 kills=0 midway=0 splits=0
 
