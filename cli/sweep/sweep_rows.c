@@ -243,8 +243,8 @@ bool sweep_row_ok(const sweep_t *w, unsigned it, unsigned r, const char *line, s
     char want[SHARD_ROW_MAX], head[SHARD_ROW_MAX];
     fmt_buf_t b;
     aj_out_t o;
-    const char *f, *g, *h;
-    size_t fl, gl, hl;
+    const char *f = line, *g, *h = line;
+    size_t fl = 0, gl, hl = 0;
     unsigned k, np, ncol;
     bool eb = w->model == MODEL_SCA && errbar_on(&w->eb);
     if (len + 1u > SHARD_ROW_MAX) {
@@ -266,7 +266,10 @@ bool sweep_row_ok(const sweep_t *w, unsigned it, unsigned r, const char *line, s
     if (eb) {
         for (k = np + 1u; k < 19u; k++)
             fmt_char(&o, ',');
-        errbar_columns(&o, &w->eb, NULL, (const int[]){ERRBAR_OBS});
+        fmt_char(&o, ','); /* errbar_columns' ",R,B" */
+        fmt_u64(&o, w->eb.replicas);
+        fmt_char(&o, ',');
+        fmt_u64(&o, w->eb.batches);
     }
     for (k = 0; column(want, strlen(want), k, &g, &gl); k++) {
         if (k >= np && (!eb || k < 19u))
