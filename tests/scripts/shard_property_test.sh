@@ -229,7 +229,7 @@ killed() {
         rand 2
         "$AJ" sweep "$@" --jobs $((R + 1)) --resume "$T/k.csv" 2>/dev/null &
         pid=$!
-        rand $((ms + 1))
+        rand $((ms * 2 / 3 + 1))
         sleep "$(milli $((R + 1)))"
         kill -KILL $pid 2>/dev/null || :
         wait $pid 2>/dev/null || :
@@ -261,7 +261,8 @@ while [ $case -lt "$cases" ]; do
     ! cmp -s "$T/f1.csv" "$T/f1b.csv" || ok_=yes
     expect "the flags written otherwise print the same bytes" $ok_ "as: $F1B"
     # The same sweep, longer, for the runs killed mid-way: its MCS (or
-    # steps) times 4, 16, ... until a run takes 0.2 s; killed within that.
+    # steps) times 4, 16, ... until a run takes 0.2 s; killed in its first
+    # two thirds.
     m0=$mcs s0=$steps
     rand 4
     if [ $R -eq 0 ] && [ $model != stationary ]; then
