@@ -61,9 +61,9 @@ int shard_tag(char *buf, size_t size, const shard_t *s, unsigned items, unsigned
 
 /* An input of merge or --resume, opened as a regular file: a FIFO, a device
  * (/dev/zero) or a directory could block or never end, and is refused. who
- * starts each message and path follows it ("antjam merge: "). 0 with the open file in *fd and its
- * size in *size; -1 without a message when missing_ok and path does not
- * exist; 1 after a message naming path. */
+ * starts each message, path follows it ("antjam merge: "). 0 with the open
+ * file in *fd and its size in *size; -1 without a message when missing_ok
+ * and path does not exist; 1 after a message naming path. */
 int shard_open(const char *who, const char *path, bool missing_ok, int *fd, size_t *size);
 
 /* Read fd on into *buf (malloc'd, *len bytes held, kept NUL-terminated)

@@ -56,7 +56,8 @@ gen() {
     if [ $init = pbc ] || [ $R -eq 0 ]; then
         rand 5; n=$((R + 1)) grid=
         while [ $n -gt 0 ]; do
-            if [ $init = pbc ]; then rand 20; v=$((2 * R + 2)); else rand $((2 * L - 1)); v=$((R + 1)); fi
+            if [ $init = pbc ]; then rand 20; v=$((2 * R + 2))
+            else rand $((2 * L - 1)); v=$((R + 1)); fi
             grid="$grid${grid:+,}$v" n=$((n - 1))
         done
         grid="--N $grid"
@@ -72,7 +73,10 @@ gen() {
         rand 180; mcs=$((R + 20))
         rand 3; [ $R -ne 0 ] || { rand 30; burn=$R; }
         rand 3
-        case $R in 1) rand 3; eb="--replicas $((R + 2))" ;; 2) rand 4; eb="--batches $((R + 2))" ;; esac
+        case $R in
+        1) rand 3; eb="--replicas $((R + 2))" ;;
+        2) rand 4; eb="--batches $((R + 2))" ;;
+        esac
     elif [ $model = langevin ]; then
         rand 2000; steps=$((R + 500)); pick 0.5 1; dt=$P
     fi
@@ -87,7 +91,8 @@ milli() { printf '%d.%03d' $(($1 / 1000)) $(($1 % 1000)); }
 
 # mcs as given: 120 sometimes as 12e1 (the key must make it 120).
 mcs_text() {
-    if [ $((mcs % 10)) -eq 0 ] && [ $((rng % 3)) -eq 0 ]; then echo "$((mcs / 10))e1"; else echo "$mcs"; fi
+    if [ $((mcs % 10)) -eq 0 ] && [ $((rng % 3)) -eq 0 ]; then echo "$((mcs / 10))e1"
+    else echo "$mcs"; fi
 }
 
 flags() {
@@ -138,7 +143,8 @@ mutate() {
     case $P in
     eb) case $eb in
         --replicas*) r=${eb#--replicas }
-            if [ $((mcs % 2)) -eq 0 ]; then eb="--replicas $((r * 2))" mcs=$((mcs / 2)); else eb="--replicas $((r + 1))"; fi ;;
+            if [ $((mcs % 2)) -eq 0 ]; then eb="--replicas $((r * 2))" mcs=$((mcs / 2))
+            else eb="--replicas $((r + 1))"; fi ;;
         --batches*) eb="--batches $((${eb#--batches } + 1))" ;;
         *) eb="--batches 2" ;;
         esac ;;
@@ -172,7 +178,8 @@ run() {
 # more lines than FULL, and a last line cut short is a start of a head line
 # or a row's (which then runs again).
 oracle() {
-    if [ ! -s "$1" ] || [ "$(tail -c 1 "$1" | od -An -tx1 | tr -d ' ')" = 0a ]; then e=1; else e=0; fi
+    e=0
+    if [ ! -s "$1" ] || [ "$(tail -c 1 "$1" | od -An -tx1 | tr -d ' ')" = 0a ]; then e=1; fi
     awk -v full="$2" -v heads="$3" -v ends=$e '
     BEGIN { while ((getline l < full) > 0) row[++n] = l }
     { line[++k] = $0 }
@@ -344,7 +351,8 @@ while [ $case -lt "$cases" ]; do
     "$AJ" merge $order >"$T/merged.csv" 2>"$T/merge.err" || rc=$?
     ok_=no
     if [ $rc -eq 0 ] && cmp -s "$T/merged.csv" "$T/f1.csv"; then ok_=yes; fi
-    expect "the $m parts merged, the unsplit run's bytes" $ok_ "status $rc: $(head -c 300 "$T/merge.err")"
+    expect "the $m parts merged, the unsplit run's bytes" $ok_ \
+        "status $rc: $(head -c 300 "$T/merge.err")"
     # A part of the other flags' sweep in place of one of two or more:
     # refused unless its tag is the same (the same sweep, in the key's fixed
     # form).
@@ -381,7 +389,8 @@ while [ $case -lt "$cases" ]; do
         rand $nr; x=$((R + 3)); rand $nr; y=$((R + 3))
         awk -v x=$x -v y=$y '{ l[NR] = $0 } END { t = l[x]; l[x] = l[y]; l[y] = t
             for (i = 1; i <= NR; i++) print l[i] }' "$T/s$j.csv" >"$T/sw.csv"
-        px=$(sed -n "${x}p" "$T/s$j.csv" | cut -d, -f1-11) py=$(sed -n "${y}p" "$T/s$j.csv" | cut -d, -f1-11)
+        px=$(sed -n "${x}p" "$T/s$j.csv" | cut -d, -f1-11)
+        py=$(sed -n "${y}p" "$T/s$j.csv" | cut -d, -f1-11)
         if [ "$px" != "$py" ]; then
             set --
             k=0

@@ -246,7 +246,7 @@ for k in 0 1 2; do
     # shellcheck disable=SC2086
     "$AJ" sweep $S --shard "$k/3" >"$T/s$k.csv"
 done
-{ sed -n 1,2p "$T/s1.csv"; sed -n 4p "$T/s1.csv"; sed -n 3p "$T/s1.csv"; sed -n '5,$p' "$T/s1.csv"; } \
+awk 'NR == 3 { keep = $0; next } NR == 4 { print; print keep; next } { print }' "$T/s1.csv" \
     >"$T/s1swap.csv"
 refused "merge refuses a shard whose rows were swapped" 1 "s1swap.csv: row 1 after its header" \
     "$AJ" merge "$T/s0.csv" "$T/s1swap.csv" "$T/s2.csv"
