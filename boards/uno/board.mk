@@ -22,9 +22,9 @@ BOARD_CFLAGS += -DANTJAM_NO_RFREE
 # A two-line help, the command words and the parameter names (core/base/aj_config.h:
 # ANTJAM_TERSE_HELP): 258 bytes of flash less, which the Langevin model needs.
 BOARD_CFLAGS += -DANTJAM_TERSE_HELP
-# No cluster counts in the SCA's counters and no seed in its state
-# (core/base/aj_config.h: ANTJAM_NO_RECORD): the console never prints them;
-# 26 bytes of RAM.
+# No cluster counts or joining events in the SCA's counters and no seed in
+# its state (core/base/aj_config.h: ANTJAM_NO_RECORD): the console never
+# prints them; 34 bytes of RAM, and the flash of counting joins.
 BOARD_CFLAGS += -DANTJAM_NO_RECORD
 BOARD_TEST_EXCLUDE := tests/unit/test_rfree.c
 # Constant tables and texts in flash, not copied into the 2 KiB of RAM

@@ -68,12 +68,13 @@
  * console. */
 
 /* ANTJAM_NO_RECORD: define to leave out of the SCA's state what only the
- * host's records print (cli/record.c), never the console: the number of
- * clusters and their summed sizes in the counters (sca_counts_t:
- * cluster_sum, size_sum), and the seed and initial condition in sca_t.p
- * (sca_kept_params_t). 26 bytes of RAM less for the uno; a build with the
+ * host's commands read (cli/record.c, antjam drift), never the console: the
+ * number of clusters and their summed sizes and the joining events in the
+ * counters (sca_counts_t: cluster_sum, size_sum, joining_events), and the
+ * seed and initial condition in sca_t.p (sca_kept_params_t). 34 bytes of
+ * RAM less for the uno, and the flash of counting joins; a build with the
  * rejection-free engine needs it off (rfree_init takes sca_t.p whole in the
- * tests). */
+ * tests), and one with 8-bit words needs it on (sca_avr.c counts no joins). */
 
 /* ANTJAM_TERSE_HELP: define to make the console's `help` two lines, the
  * command words and the parameter names, without a description of each

@@ -21,6 +21,10 @@ static void move(sca_t *s, int y, int x, int ty, int tx, bool right)
         s->c.flux_events++;
     if (ev & EV_LEAVE)
         s->c.leaving_events++;
+#ifdef EV_JOIN
+    if (ev & EV_JOIN)
+        s->c.joining_events++;
+#endif
 }
 
 /* Lane 0 or 1 of a plane, chosen by a mask (0 or all ones): an offset, not
@@ -158,6 +162,10 @@ AJ_HOT_INLINE int occupied_sparse(sca_t *s, rng_t *r, unsigned c, unsigned bi, l
                     cluster_pbc_update(lat, &s->pbc, x0 < fx ? x0 : fx, x0 < fx ? fx : x0);
                     if (inside && !cluster_pbc_contains(&s->pbc, fx))
                         s->c.leaving_events++;
+#ifdef EV_JOIN
+                    else if (!inside && cluster_pbc_contains(&s->pbc, fx))
+                        s->c.joining_events++;
+#endif
                 }
             }
             if (with_f)

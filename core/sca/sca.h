@@ -65,6 +65,7 @@ typedef struct {
 #ifndef ANTJAM_NO_RECORD /* aj_config.h */
     uint64_t cluster_sum;    /* sum over MCS of the number of clusters */
     uint64_t size_sum;       /* sum over MCS of the summed cluster sizes */
+    uint64_t joining_events; /* moves into the PBC's span from outside it */
 #endif
 } sca_counts_t;
 

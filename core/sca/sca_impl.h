@@ -77,6 +77,13 @@ void sca_scan_hit_(sca_scan_t *sc, uint16_t c);
 /* The events of a move, for callers that count them themselves. */
 #define EV_FLUX 1u  /* a flux event */
 #define EV_LEAVE 2u /* a leaving event */
+#ifndef ANTJAM_NO_RECORD
+#define EV_JOIN 4u /* a joining event (sca_counts_t.joining_events) */
+#endif
+#if LATTICE_WBITS == 8 && !defined(ANTJAM_NO_RECORD)
+/* sca_avr.c counts moves, flux and leaving events alone (the uno's flash). */
+#error "8-bit lattice words count no joining events: build them with ANTJAM_NO_RECORD"
+#endif
 
 /* Step 3 of a move that happens: (y, x) to (ty, tx); its events. The
  * moves and the events are the caller's to count. */
@@ -116,6 +123,10 @@ AJ_HOT_INLINE unsigned sca_move_events(sca_t *s, int y, int x, int ty, int tx, b
         cluster_pbc_update(lat, &s->pbc, lo, hi);
         if (inside && !cluster_pbc_contains(&s->pbc, tx))
             ev |= EV_LEAVE;
+#ifdef EV_JOIN
+        else if (!inside && cluster_pbc_contains(&s->pbc, tx))
+            ev |= EV_JOIN;
+#endif
     }
     return ev;
 }

@@ -113,7 +113,7 @@ int sca_init(sca_t *s, const sca_params_t *p)
 /* Every counter of sca_counts_t, for the operations on all of them below
  * (the check after it keeps the list whole: every field is one of them). */
 #ifndef ANTJAM_NO_RECORD
-#define COUNTERS_RECORD(X) X(cluster_sum) X(size_sum)
+#define COUNTERS_RECORD(X) X(cluster_sum) X(size_sum) X(joining_events)
 #else
 #define COUNTERS_RECORD(X)
 #endif

@@ -59,7 +59,7 @@ void report_interval(report_t *r, const sca_t *s, sca_counts_t *d)
 {
     d->leaving_events = 0;
 #ifndef ANTJAM_NO_RECORD
-    d->cluster_sum = d->size_sum = 0;
+    d->cluster_sum = d->size_sum = d->joining_events = 0;
 #endif
     mark(r, s, d);
 }

@@ -167,7 +167,8 @@ static bool same_counts(const sca_counts_t *a, const sca_counts_t *b)
 {
     return a->mcs == b->mcs && a->moves == b->moves && a->flux_events == b->flux_events &&
            a->leaving_events == b->leaving_events && a->n_sum == b->n_sum &&
-           a->s_sum == b->s_sum && a->cluster_sum == b->cluster_sum && a->size_sum == b->size_sum;
+           a->s_sum == b->s_sum && a->cluster_sum == b->cluster_sum && a->size_sum == b->size_sum &&
+           a->joining_events == b->joining_events;
 }
 
 /* The packed tracker's PBC against a full scan; its bound must cover every
@@ -314,9 +315,11 @@ UT_TEST(reference_counts_particles_moves_and_flux_like_the_packed_engine_on_long
     UT_EQ(packed.c.s_sum, naive.c.s_sum);
     UT_EQ(packed.c.cluster_sum, naive.c.cluster_sum);
     UT_EQ(packed.c.size_sum, naive.c.size_sum);
+    UT_EQ(packed.c.joining_events, naive.c.joining_events);
     UT_EQ(packed.t, naive.t);
     /* The run must have exercised the counters it compares. */
-    UT_CHECK(naive.c.flux_events > 0 && naive.c.leaving_events > 0 && naive.c.cluster_sum > 0);
+    UT_CHECK(naive.c.flux_events > 0 && naive.c.leaving_events > 0 && naive.c.cluster_sum > 0 &&
+             naive.c.joining_events > 0);
 }
 
 UT_TEST(reference_refuses_what_sca_validate_refuses_and_lattices_beyond_its_size)

@@ -66,13 +66,19 @@ const char *inv_step(inv_t *iv, const lattice_t *lat, const sca_counts_t *c, uin
     if (c->moves < p->moves || c->flux_events < p->flux_events ||
         c->leaving_events < p->leaving_events || c->n_sum < p->n_sum || c->s_sum < p->s_sum
 #ifndef ANTJAM_NO_RECORD
-        || c->cluster_sum < p->cluster_sum || c->size_sum < p->size_sum
+        || c->cluster_sum < p->cluster_sum || c->size_sum < p->size_sum ||
+        c->joining_events < p->joining_events
 #endif
     )
         return "a counter went down";
     if (c->flux_events - p->flux_events > c->moves - p->moves ||
         c->leaving_events - p->leaving_events > c->moves - p->moves)
         return "more flux or leaving events than moves";
+#ifndef ANTJAM_NO_RECORD
+    if (c->joining_events - p->joining_events + c->leaving_events - p->leaving_events >
+        c->moves - p->moves)
+        return "more joining and leaving events than moves";
+#endif
     if (c->n_sum - p->n_sum > iv->N)
         return "n(t) above N";
     /* A particle found on pheromone stays on it until it moves, so the bare

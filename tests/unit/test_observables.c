@@ -1,5 +1,5 @@
 /* test_observables.c - the counters behind docs/model.md section 2 (leaving
- * events, flux, moves, S(t), n(t)) on hand-made lattices (the stats line and
+ * and joining events, flux, moves, S(t), n(t)) on hand-made lattices (the stats line and
  * the summary that print them are test_report.c's). Updates are steered as in
  * test_sca_rules.c: the stream is advanced until the next pick is the wanted
  * cell, and Q = q = 1, f = 0 make every move certain. The counters count the
@@ -39,6 +39,9 @@ static bool rfree_same_as_s(int y, int x)
            rf.s.c.moves == s.c.moves - start_counts.moves &&
            rf.s.c.flux_events == s.c.flux_events - start_counts.flux_events &&
            rf.s.c.leaving_events == s.c.leaving_events - start_counts.leaving_events &&
+#ifndef ANTJAM_NO_RECORD
+           rf.s.c.joining_events == s.c.joining_events - start_counts.joining_events &&
+#endif
            rf.s.pbc.pbc.count == s.pbc.pbc.count && rf.s.pbc.pbc.start == s.pbc.pbc.start &&
            rf.s.pbc.pbc.end == s.pbc.pbc.end;
 }
@@ -98,7 +101,7 @@ typedef struct {
 } span_t;
 
 /* One certain move (Q = q = 1) on a drawn lattice, and whether it is a
- * leaving event: a row of the leaving-event tests below. */
+ * leaving event or a joining event: a row of the tests below. */
 typedef struct {
     const char *lane0, *lane1;
     int8_t y, x;       /* the updated cell */
@@ -106,6 +109,7 @@ typedef struct {
     span_t before;     /* the PBC before the update */
     span_t after;      /* and after it */
     uint8_t leaving;   /* leaving events it counts (0 or 1) */
+    uint8_t joining;   /* joining events it counts (0 or 1) */
 } leave_row_t;
 
 static void check_span(const span_t *want)
@@ -132,11 +136,14 @@ static void leave_case(const leave_row_t *r)
     check_span(&r->after);
     UT_RETURN_IF_FAILED();
     UT_EQ(s.c.leaving_events, r->leaving);
+#ifndef ANTJAM_NO_RECORD
+    UT_EQ(s.c.joining_events, r->joining);
+#endif
     UT_EQ(s.c.moves, 1);
     RFREE_CHECK(rfree_same_as_s(r->y, r->x));
 }
 
-/* The rows of the leaving-event tests, in the order of the tests. */
+/* The rows of the leaving- and joining-event tests, in the order of the tests. */
 enum {
     OUT_PAST_A_DOUBLE_GAP,
     OUT_BY_ONE_COLUMN,
@@ -147,35 +154,45 @@ enum {
     WITHOUT_A_PBC,
     TO_THE_SIDE,
     LONE_TO_LONE,
+    MERGING,
 };
 
 static const leave_row_t leave_rows[] = {
     /* Columns 3, 4 full and one particle at 6: one cluster 3 .. 6. The particle
      * steps right to 7: columns 5, 6 are empty, the PBC is 3 .. 4, and the
      * particle is outside it. */
-    {"...>>.>", "...<<", 0, 6, 0, 7, {3, 6, 5}, {3, 4, 4}, 1},
+    {"...>>.>", "...<<", 0, 6, 0, 7, {3, 6, 5}, {3, 4, 4}, 1, 0},
     /* Columns 3, 4 full and one particle at 5 stepping to 6: a gap of one column
      * keeps it in the cluster, whose span grows to 3 .. 6. */
-    {"...>>>", "...<<", 0, 5, 0, 6, {3, 5, 5}, {3, 6, 5}, 0},
+    {"...>>>", "...<<", 0, 5, 0, 6, {3, 5, 5}, {3, 6, 5}, 0, 0},
     /* 2 3 . 5 . 7 8 9: one cluster of 11 held together by the particle at 5.
      * It steps left to 4: the cluster splits into 2 .. 4 (5 particles) and
      * 7 .. 9 (6 particles); the PBC is now 7 .. 9 and 4 lies outside it. */
-    {"..>>.<.>>>", "..<<...<<<", 0, 5, 0, 4, {2, 9, 11}, {7, 9, 6}, 1},
-    /* The same cluster; the particle at 5 steps right to 6 and joins 6 .. 9. */
-    {"..>>.>.>>>", "..<<...<<<", 0, 5, 0, 6, {2, 9, 11}, {6, 9, 7}, 0},
+    {"..>>.<.>>>", "..<<...<<<", 0, 5, 0, 4, {2, 9, 11}, {7, 9, 6}, 1, 0},
+    /* The same cluster; the particle at 5 steps right to 6 and joins 6 .. 9,
+     * now the PBC: it was inside the PBC's span before and is after, so it
+     * neither leaves nor joins. */
+    {"..>>.>.>>>", "..<<...<<<", 0, 5, 0, 6, {2, 9, 11}, {6, 9, 7}, 0, 0},
     /* Two particles at 3 and 5 form the only cluster; 5 steps to 6 and no
      * cluster is left, so its target lies outside every PBC span. */
-    {"...<.>", "", 0, 5, 0, 6, {3, 5, 2}, {0, 0, 0}, 1},
+    {"...<.>", "", 0, 5, 0, 6, {3, 5, 2}, {0, 0, 0}, 1, 0},
     /* Columns 3, 4 full; a lone particle at 7 steps left to 6 and joins. */
-    {"...>>", "...<<..<", 1, 7, 1, 6, {3, 4, 4}, {3, 6, 5}, 0},
-    /* Lone particles at 3 and 6; 6 steps to 5 and a cluster forms. */
-    {"...>..<", "", 0, 6, 0, 5, {0, 0, 0}, {3, 5, 2}, 0},
+    {"...>>", "...<<..<", 1, 7, 1, 6, {3, 4, 4}, {3, 6, 5}, 0, 1},
+    /* Lone particles at 3 and 6; 6 steps to 5 and a cluster forms: the mover
+     * came from outside every PBC and is inside the new one, a joining event. */
+    {"...>..<", "", 0, 6, 0, 5, {0, 0, 0}, {3, 5, 2}, 0, 1},
     /* A leftward particle at the PBC's right end, column 6, with column 5 full:
      * forward and diagonally forward are taken, so it moves to the side cell
      * (1, 6). Its column is the same before and after: inside. */
-    {"....>><", "....<<", 0, 6, 1, 6, {4, 6, 5}, {4, 6, 5}, 0},
+    {"....>><", "....<<", 0, 6, 1, 6, {4, 6, 5}, {4, 6, 5}, 0, 0},
     /* A PBC at 3 .. 4 and a lone particle at 10 moving to 11. */
-    {"...>>.....>", "...<<", 0, 10, 0, 11, {3, 4, 4}, {3, 4, 4}, 0},
+    {"...>>.....>", "...<<", 0, 10, 0, 11, {3, 4, 4}, {3, 4, 4}, 0, 0},
+    /* Columns 2, 3 full (the PBC), a cluster of three at 6 .. 7. The
+     * particle at (1, 6) steps left to 5, column 6 keeping (0, 6): one empty
+     * column is left at 4, so both clusters are one, 2 .. 7 with 7
+     * particles. One joining event for the mover, though the PBC gained
+     * three. */
+    {"..>>..<<", "..<<..<", 1, 6, 1, 5, {2, 3, 4}, {2, 7, 7}, 0, 1},
 };
 
 /* A leaving-event test: its row of leave_rows, checked by leave_case. */
@@ -210,6 +227,7 @@ LEAVE_TEST(a_particle_rejoining_the_pbc_is_no_leaving_event, REJOINING)
 LEAVE_TEST(a_move_without_a_pbc_before_it_is_no_leaving_event, WITHOUT_A_PBC)
 LEAVE_TEST(a_side_move_is_never_a_leaving_event, TO_THE_SIDE)
 LEAVE_TEST(a_move_from_one_lone_cell_to_another_is_no_leaving_event, LONE_TO_LONE)
+LEAVE_TEST(a_move_that_merges_a_cluster_into_the_pbc_is_one_joining_event, MERGING)
 
 UT_TEST(moves_and_flux_count_successful_moves_and_leftward_arrivals_at_x_0)
 {
@@ -323,6 +341,7 @@ static const ut_case_t cases[] = {
     UT_CASE(a_move_without_a_pbc_before_it_is_no_leaving_event),
     UT_CASE(a_side_move_is_never_a_leaving_event),
     UT_CASE(a_move_from_one_lone_cell_to_another_is_no_leaving_event),
+    UT_CASE(a_move_that_merges_a_cluster_into_the_pbc_is_one_joining_event),
     UT_CASE(moves_and_flux_count_successful_moves_and_leftward_arrivals_at_x_0),
     UT_CASE(snapshot_gives_n_as_pbc_particles_and_S_in_16_bit_fixed_point),
     UT_CASE(each_mcs_adds_its_snapshot_to_the_sums),

@@ -93,7 +93,8 @@ int ref_init(ref_t *r, const sca_params_t *p)
 }
 
 /* Step 3: the particle at (y, x) with direction d moves to (ty, tx). The PBC
- * is scanned in full just before and just after, for the leaving event. */
+ * is scanned in full just before and just after, for the leaving and the
+ * joining event. */
 static void move(ref_t *r, int y, int x, int d, int ty, int tx)
 {
     ref_scan_t before, after;
@@ -115,6 +116,8 @@ static void move(ref_t *r, int y, int x, int d, int ty, int tx)
     ref_scan(r, &after);
     if (in_pbc(&before, x) && !in_pbc(&after, tx))
         r->c.leaving_events++;
+    if (!in_pbc(&before, x) && in_pbc(&after, tx))
+        r->c.joining_events++;
 }
 
 void ref_update(ref_t *r)
