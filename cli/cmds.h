@@ -18,6 +18,8 @@
     X("diagram", cmd_diagram, "the space-time diagram: column states every K MCS, a matrix")  \
     X("leaving", cmd_leaving,                                                                  \
       "the PBC's leaving interval T_leaving over N and f, with a power-law fit")               \
+    X("drift", cmd_drift,                                                                      \
+      "the drift and noise of the PBC's size n against the reduced model's: CSV")                \
     X("rng", cmd_rng, "the random stream: decimal lines, or raw words for dieharder")
 
 #define CLI_REDUCED_COMMANDS(X)                                                                \

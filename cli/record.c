@@ -186,8 +186,8 @@ void record_csv_row(const aj_out_t *o, const sca_params_t *p, engine_kind_t eng,
     fmt_char(o, '\n');
 }
 
-void record_json(const aj_out_t *o, const sca_params_t *p, engine_kind_t eng, uint64_t burn,
-              const sca_counts_t *c)
+void record_json_open(const aj_out_t *o, const sca_params_t *p, engine_kind_t eng, uint64_t burn,
+                      const sca_counts_t *c)
 {
     run_t run = {p, eng, burn, c, NULL, false};
     unsigned i;
@@ -196,6 +196,12 @@ void record_json(const aj_out_t *o, const sca_params_t *p, engine_kind_t eng, ui
         record_key(o, i ? "," : "", cols[i].name);
         value(o, cols[i].col, &run, true);
     }
+}
+
+void record_json(const aj_out_t *o, const sca_params_t *p, engine_kind_t eng, uint64_t burn,
+              const sca_counts_t *c)
+{
+    record_json_open(o, p, eng, burn, c);
     fmt_str(o, "}\n");
 }
 

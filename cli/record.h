@@ -52,6 +52,11 @@ void record_csv_row_ms(const aj_out_t *o, const sca_params_t *p, uint64_t burn,
 void record_json(const aj_out_t *o, const sca_params_t *p, engine_kind_t eng, uint64_t burn,
               const sca_counts_t *c);
 
+/* record_json's object left open after its last value, for a caller that
+ * adds its own keys (record_key(o, ",", ...)) and then "}\n". */
+void record_json_open(const aj_out_t *o, const sca_params_t *p, engine_kind_t eng, uint64_t burn,
+                      const sca_counts_t *c);
+
 /* A stats line as JSON, {"t":..,"J":..,"v":..,"S":..,"n":..}, with the
  * decimals of report_line, over the interval counts d. */
 void record_json_line(const aj_out_t *o, uint64_t t, unsigned N, const sca_counts_t *d);

@@ -48,7 +48,8 @@ then make cli-docs. -->
 `antjam` is the host's program. It runs the model on the PC: the cellular
 automaton once (`sca`), over a grid of densities and evaporation rates
 (`sweep`, with `merge` for a sweep run in parts), as a space-time diagram
-(`diagram`) and from a full jam (`leaving`); the reduced model's Langevin
+(`diagram`), from a full jam (`leaving`) and for the drift and noise of
+the PBC's size (`drift`); the reduced model's Langevin
 equation, map, fixed points, saddle-node and exact stationary answer; and,
 for the boards, a recorder of a board's serial line (`monitor`) and the
 board's console on the host (`console`). `antjam help` lists the commands
@@ -63,10 +64,12 @@ died, shards that do not make one sweep, a board that answered `ERR` or went
 silent), and 2 for bad input: one line on stderr naming the flag, nothing on
 stdout. Runs print the text stats lines a board prints (`t=1000 J=0.0712
 v=0.9311 S=2.43 n=3.1`, then an `end` summary), or JSON lines with
-`--json`; `sweep`, `leaving` and `fixed-points` print CSV with a header
-row. Every number printed is an exact ratio of integer counts, or a Q32.32
-fixed-point value of the reduced model, rounded half up, so the same flags
-and seed give the same bytes on every build and every board. `sweep` and
+`--json`; `sweep`, `leaving`, `drift` and `fixed-points` print CSV with a
+header row. Every number printed is an exact ratio of integer counts, or a
+Q32.32 fixed-point value of the reduced model, rounded half up, so the same
+flags and seed give the same bytes on every build and every board; the
+statistics of the host alone (error bars, fits, `drift`) are doubles to 6
+significant digits. `sweep` and
 `leaving` redraw a progress line on stderr when it is a terminal; stdout is
 the same either way. For example:
 EOF

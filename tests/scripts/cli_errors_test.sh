@@ -157,6 +157,24 @@ bad "sweep --N list with an empty item" "--N: not a number" sweep --N 10,,20
 bad "sweep --jobs 0" "--jobs:" sweep --jobs 0
 bad "sweep has no --json" "--json: unknown flag" sweep --json
 bad "rng --count abc" "--count: not a number" rng --count abc
+bad "drift --tau 0" "antjam drift: --tau: must be 1 .. 1000000 (got '0')" drift --tau 0
+bad "drift --tau above 1e6" "--tau: must be 1 .. 1000000" drift --tau 2e6
+bad "drift --tau longer than the window" \
+    "antjam drift: --tau: the lag must be at most the window, --mcs 100 (got '101')" \
+    drift --mcs 100 --tau 101
+bad "drift --batches 1 gives no error" "--batches: must be 2 .. 100 (got '1')" drift --batches 1
+bad "drift --batches 101" "--batches: must be 2 .. 100" drift --batches 101
+bad "drift --batches more than start times" \
+    "--batches: each batch needs a start time: at most mcs - tau + 1 = 6 (got '10')" \
+    drift --mcs 10 --tau 5
+bad "drift --bin 0" "--bin: must be 1 .. 65535 (got '0')" drift --bin 0
+bad "drift --bin 1.5" "--bin: not a whole number" drift --bin 1.5
+bad "drift --jump 0" "--jump: must be 1 .. 65535" drift --jump 0
+bad "drift --engine multispin" "antjam drift: --engine: multispin is a sweep engine" \
+    drift --engine multispin
+bad "drift --N 1000 at L = 500" "antjam drift: --N: N must be in" drift --N 1000
+bad "drift --N with --rho" "--rho: cannot be used with --N" drift --N 10 --rho 0.1
+bad "drift --json=1" "--json: takes no value" drift --json=1
 
 
 tally
