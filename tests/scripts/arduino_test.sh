@@ -133,13 +133,9 @@ check "its banner: antjam $version board=arduino clock=$HZ max_l=500" \
 printf 'demo\nstop\nshow\n' | "$AJ" console >"$T/show"
 param() { sed -n "s/^$1=//p" "$T/show"; }
 last=$(grep ' t=[0-9]* J=' "$T/demo.lines" | tail -n 1 | sed 's/.* t=\([0-9]*\) .*/\1/')
-"$AJ" sca --L "$(param L)" --N "$(param N)" --f 0 --seed "$(param seed)" --mcs "$last" --every 1 |
-    awk -v N="$(param N)" -v K="$(param every)" '
-        /^t=/ { m = substr($1, 3) + 0; n = substr($5, 3) + 0
-                if (!on && 4 * n >= 3 * N) { on = 1; print "on", K * int(m / K) }
-                else if (on && 3 * n < N) { on = 0; print "off", K * int(m / K) } }' >"$T/led.want"
-awk -v last="$last" '$2 < last' "$T/led.seen" >"$T/led.seen.cut"
-awk -v last="$last" '$2 < last' "$T/led.want" >"$T/led.want.cut"
+led_rule "$AJ" "$(param L)" "$(param N)" "$(param seed)" "$last" "$(param every)" >"$T/led.want"
+led_before "$last" "$T/led.seen" "$T/led.seen.cut"
+led_before "$last" "$T/led.want" "$T/led.want.cut"
 ons=$(grep -c '^on' "$T/led.seen.cut" || :)
 if [ "$ons" -ge 2 ] && cmp -s "$T/led.seen.cut" "$T/led.want.cut"; then
     ok "the LED lights where the PBC reaches 3N/4 and goes dark below N/3 ($ons jams)"

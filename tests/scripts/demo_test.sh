@@ -106,16 +106,11 @@ check "docs/demo/uno-demo-color.txt: its view lines are the console's now" \
 # Where the runner saw PB5 change: after which view line (t; 0 before the first).
 awk '/ t=[0-9]* J=/ { sub(/.* t=/, ""); sub(/ .*/, ""); t = $0 }
      /^# led / { print ($3 == "on" ? "on" : "off"), t + 0 }' "$T/uno.txt" >"$T/led.seen"
-# Where console_jam's rule puts it for the host's n(t), every MCS of the run:
-# a change at MCS m comes after the line of t = every * floor(m / every).
-"$AJ" sca --L "$L" --N "$N" --f 0 --seed "$seed" --mcs "$last" --every 1 |
-    awk -v N="$N" -v K="$every" '
-        /^t=/ { m = substr($1, 3) + 0; n = substr($5, 3) + 0
-                if (!on && 4 * n >= 3 * N) { on = 1; print "on", K * int(m / K) }
-                else if (on && 3 * n < N) { on = 0; print "off", K * int(m / K) } }' >"$T/led.want"
-# Only the changes before the last line are sure to have been seen.
-awk -v last="$last" '$2 < last' "$T/led.seen" >"$T/led.seen.cut"
-awk -v last="$last" '$2 < last' "$T/led.want" >"$T/led.want.cut"
+# Where console_jam's rule puts it for the host's n(t), every MCS of the run
+# (lib.sh's led_rule), and of those only the changes before the last line.
+led_rule "$AJ" "$L" "$N" "$seed" "$last" "$every" >"$T/led.want"
+led_before "$last" "$T/led.seen" "$T/led.seen.cut"
+led_before "$last" "$T/led.want" "$T/led.want.cut"
 ons=$(grep -c '^on' "$T/led.seen.cut" || :)
 offs=$(grep -c '^off' "$T/led.seen.cut" || :)
 if cmp -s "$T/led.seen.cut" "$T/led.want.cut"; then

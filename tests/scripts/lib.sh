@@ -67,3 +67,20 @@ start_emu() {
     done
     [ -n "$PTY" ]
 }
+
+# led_rule ANTJAM L N SEED LAST EVERY: where console_jam's rule (the PBC
+# reaches 3N/4: on; below N/3: off) lights the LED for the host's n(t) of
+# that run, every MCS up to LAST, as "on T" / "off T" lines: a change at MCS
+# m comes after the stats line of t = EVERY * floor(m / EVERY). Then
+# led_before LAST IN OUT keeps the changes before LAST, the ones a run's
+# last line makes sure of.
+led_rule() {
+    "$1" sca --L "$2" --N "$3" --f 0 --seed "$4" --mcs "$5" --every 1 |
+        awk -v N="$3" -v K="$6" '
+            /^t=/ { m = substr($1, 3) + 0; n = substr($5, 3) + 0
+                    if (!on && 4 * n >= 3 * N) { on = 1; print "on", K * int(m / K) }
+                    else if (on && 3 * n < N) { on = 0; print "off", K * int(m / K) } }'
+}
+led_before() {
+    awk -v last="$1" '$2 < last' "$2" >"$3"
+}
