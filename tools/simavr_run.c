@@ -3,7 +3,7 @@
  * a pseudo-terminal for a terminal program or antjam monitor.
  *
  *   simavr_run [-m atmega328p] [-f 16000000] [--cycles] [--max-cycles N] [--pty]
- *              [--real-uart] [--boot-ms N] [--led] FW.elf
+ *              [--real-uart] [--boot-ms N] [--led] [--led-stderr] [--pace] FW.elf
  *
  * --pty opens a pseudo-terminal (raw), prints "simavr_run: char device
  * redirected to /dev/pts/N (label uart0)" on stderr, as QEMU's -serial pty
@@ -35,6 +35,13 @@
  * --led reports each change of pin PB5 (the Uno's LED, D13) as a line
  * "# led on cycle=N" or "# led off cycle=N" (N the CPU cycle it happened at)
  * on stdout, in order with the UART's bytes, or on stderr with --pty.
+ * --led-stderr is --led with the lines on stderr, for a terminal (make run:
+ * tools/term_run gives stderr's lines CR LF ends on a raw terminal).
+ *
+ * --pace runs the board at its own clock rate, -f cycles per second of wall
+ * time, instead of as fast as the host can (tools/pace.c): its lines,
+ * its LED and the line's input then come when they would on the chip. The
+ * bytes are the same either way; only wall time differs.
  *
  * The run ends when the firmware sleeps with interrupts off (what port_exit
  * does on AVR); the exit status is then the byte in GPIOR0, where port_exit
@@ -58,6 +65,7 @@
 #include <simavr/sim_avr.h>
 #include <simavr/sim_elf.h>
 #include "monitor/tty.h"
+#include "pace.h"
 
 #define GPIOR0_DATA_ADDR 0x3E /* I/O 0x1E */
 #define LINE_BAUD 115200u
@@ -71,6 +79,9 @@ static int in_fd = STDIN_FILENO;
 static int pty_fd = -1; /* the pseudo-terminal's master side with --pty */
 static int out_dirty;   /* stdout has bytes not flushed yet */
 static volatile sig_atomic_t stop_signal;
+static FILE *led_out; /* --led: stdout, or stderr with --pty or --led-stderr */
+static struct pace pace;
+static int pacing; /* --pace */
 
 /* --real-uart: the line's timing and what it lost. */
 static int real_uart;
@@ -124,9 +135,8 @@ static void on_led(struct avr_irq_t *irq, uint32_t value, void *param)
     if ((value != 0) == lit)
         return;
     lit = value != 0;
-    fprintf(pty_fd >= 0 ? stderr : stdout, "# led %s cycle=%llu\n", lit ? "on" : "off",
-            (unsigned long long)avr->cycle);
-    fflush(pty_fd >= 0 ? stderr : stdout);
+    fprintf(led_out, "# led %s cycle=%llu\n", lit ? "on" : "off", (unsigned long long)avr->cycle);
+    fflush(led_out);
 }
 
 static void on_xon(struct avr_irq_t *irq, uint32_t value, void *param)
@@ -259,11 +269,19 @@ static const char *open_pty(void)
     return name; /* the slave stays open until the runner exits */
 }
 
+/* --pace: what a host too slow (or too loaded) to keep up cost. */
+static void pace_report(void)
+{
+    if (pacing && pace.lost_ns)
+        fprintf(stderr, "simavr_run: --pace: the host fell behind, %llu ms of board time given up\n",
+                (unsigned long long)(pace.lost_ns / 1000000u));
+}
+
 static void usage(void)
 {
     fprintf(stderr,
             "usage: simavr_run [-m MCU] [-f HZ] [--cycles] [--max-cycles N] [--pty] "
-            "[--real-uart] [--boot-ms N] [--led] FW.elf\n");
+            "[--real-uart] [--boot-ms N] [--led] [--led-stderr] [--pace] FW.elf\n");
     exit(2);
 }
 
@@ -290,6 +308,10 @@ int main(int argc, char **argv)
             use_pty = 1;
         else if (!strcmp(argv[i], "--led"))
             led = 1;
+        else if (!strcmp(argv[i], "--led-stderr"))
+            led = 2;
+        else if (!strcmp(argv[i], "--pace"))
+            pacing = 1;
         else if (!strcmp(argv[i], "--real-uart"))
             real_uart = 1;
         else if (!strcmp(argv[i], "--boot-ms") && i + 1 < argc)
@@ -336,6 +358,7 @@ int main(int argc, char **argv)
     avr_irq_register_notify(avr_io_getirq(avr, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_OUT_XOFF),
                             on_xoff, NULL);
     uart_in = avr_io_getirq(avr, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_INPUT);
+    led_out = use_pty || led == 2 ? stderr : stdout;
     if (led)
         avr_irq_register_notify(avr_io_getirq(avr, AVR_IOCTL_IOPORT_GETIRQ('B'), IOPORT_IRQ_PIN5),
                                 on_led, avr);
@@ -355,12 +378,16 @@ int main(int argc, char **argv)
     signal(SIGINT, on_stop_signal);
     if (boot_ms)
         swallow_input(boot_ms);
+    if (pacing)
+        pace_start(&pace, freq, avr->cycle);
 
     for (;;) {
         state = avr_run(avr);
         if (state == cpu_Done || state == cpu_Crashed)
             break;
         ++n;
+        if (pacing)
+            pace_step(&pace, avr->cycle);
         if (real_uart) {
             /* Poll the input every 1024 instructions; a burst already read
              * goes on at the line's pace. */
@@ -380,6 +407,7 @@ int main(int argc, char **argv)
         if (max_cycles && avr->cycle > max_cycles) {
             fflush(stdout);
             fprintf(stderr, "simavr_run: over %llu cycles\n", max_cycles);
+            pace_report();
             return 124;
         }
     }
@@ -387,6 +415,7 @@ int main(int argc, char **argv)
     if (real_uart)
         fprintf(stderr, "simavr_run: real UART: %lu bytes received, %lu lost to overrun\n",
                 rx_in, rx_overrun);
+    pace_report();
     if (stop_signal)
         return 128 + stop_signal;
     if (show_cycles)

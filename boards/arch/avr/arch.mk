@@ -15,12 +15,18 @@ EMU_RUN = timeout 900 $(SIMAVR_RUN) -m $(AVR_MCU) -f $(F_CPU) </dev/null
 # EMU_TERM ELF (make run, through tools/term_run) and EMU_PTY ELF (UART0 on
 # a pseudo-terminal, its path on stderr): input as a real line brings it, at
 # line rate into a 3-byte receive buffer (simavr_run --real-uart), no limit.
-EMU_TERM = $(SIMAVR_RUN) --real-uart -m $(AVR_MCU) -f $(F_CPU)
-EMU_PTY = $(SIMAVR_RUN) --pty --real-uart -m $(AVR_MCU) -f $(F_CPU)
+# EMU_LIVE: what make run and run-pty add (firmware.mk): EMU_SHOW, the LED's
+# changes as they happen, on stderr (term_run shows them between the
+# board's lines), and EMU_PACE, the board at F_CPU cycles per second.
+EMU_TERM = $(SIMAVR_RUN) --real-uart $(EMU_LIVE) -m $(AVR_MCU) -f $(F_CPU)
+EMU_PTY = $(SIMAVR_RUN) --pty --real-uart $(EMU_LIVE) -m $(AVR_MCU) -f $(F_CPU)
+EMU_SHOW := --led-stderr
+EMU_PACE := --pace
 BENCH_RUN = $(EMU_RUN)
 
 # The pty's raw set-up is the host application's (cli/monitor/tty.c).
-$(SIMAVR_RUN): tools/simavr_run.c cli/monitor/tty.c cli/monitor/tty.h
+$(SIMAVR_RUN): tools/simavr_run.c tools/pace.c tools/pace.h cli/monitor/tty.c \
+               cli/monitor/tty.h
 	@mkdir -p $(dir $@)
 	@echo "  HOSTCC  $@"
 	@cc -std=c99 -O2 -Wall -Wextra -Werror -Icli $(filter %.c,$^) -lsimavr -o $@
