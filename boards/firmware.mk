@@ -25,7 +25,11 @@
 #                      boards/<name>/port_<name>.c, which every board has
 #   IMAGE              hex or bin: the image made next to antjam.elf
 #   QEMU_MACHINE       the emulator and machine (cortex-m, riscv)
-#   AVR_MCU, F_CPU     the MCU and clock in Hz (avr, for simavr)
+#   PACE_HZ            the real board's clock in Hz (cortex-m, riscv): make
+#                      run and run-pty hold QEMU to that many instructions
+#                      per second (tools/qemu_pace.c)
+#   AVR_MCU, F_CPU     the MCU and clock in Hz (avr, for simavr; make run
+#                      paces simavr to F_CPU)
 #   UART_IRQ           the UART's interrupt number (cortex-m): the vector
 #                      table's entry for board_uart_irq
 #
@@ -108,7 +112,7 @@ LANGEVIN_IDENT_EVERY := 300
 LANGEVIN_IDENT_HOST_ARGS := langevin --L 500 --N 75 --f 0 --Gamma 0.245 --dt 1 --seed 1 \
                        --steps $(LANGEVIN_IDENT_STEPS) --every $(LANGEVIN_IDENT_EVERY)
 
-.PHONY: ident size-row bench-row run-pty pty-cmd term-cmd
+.PHONY: ident size-row bench-row run-pty pty-cmd term-cmd pace-cmd
 .SECONDARY:
 
 all: $(BUILD)/antjam.elf $(BUILD)/antjam.$(IMAGE) $(BUILD)/antjam-demo.elf \
@@ -160,24 +164,44 @@ $(TERM_RUN): tools/term_run.c cli/monitor/tty.c cli/monitor/tty.h
 	@echo "  HOSTCC  $@"
 	@cc -std=c99 -O2 -Wall -Wextra -Werror -Icli $(filter %.c,$^) -o $@
 
-run: $(BUILD)/antjam.elf $(EMU_DEPS) $(TERM_RUN)
+# make run and run-pty run the board as a person watches it: at its own
+# clock rate (EMU_PACE, arch.mk: simavr_run --pace, or tools/qemu_pace at
+# PACE_HZ) unless FAST=1, and with what the emulator shows of the board
+# (EMU_SHOW: the uno's LED). Everything else (the tests, term-cmd and
+# pty-cmd) runs the emulator at full speed.
+QEMU_PACE := build/tools/qemu_pace
+$(QEMU_PACE): tools/qemu_pace.c tools/pace.c tools/pace.h
+	@mkdir -p $(dir $@)
+	@echo "  HOSTCC  $@"
+	@cc -std=c99 -O2 -Wall -Wextra -Werror $(filter %.c,$^) -o $@
+PACED := $(if $(filter 1,$(FAST)),,1)
+run run-pty: EMU_LIVE = $(EMU_SHOW) $(if $(PACED),$(EMU_PACE))
+
+run: $(BUILD)/antjam.elf $(EMU_DEPS) $(TERM_RUN) $(if $(PACED),$(EMU_PACE_DEPS))
 	$(TERM_RUN) $(EMU_TERM) $<
 
-# The command run runs, for scripts (tests/scripts/input_test.sh): `make -s BOARD=x
-# term-cmd`, once all is built.
+# The command run runs at full speed (FAST=1), for scripts
+# (tests/scripts/input_test.sh): `make -s BOARD=x term-cmd`, once all is built.
 term-cmd: $(BUILD)/antjam.elf $(EMU_DEPS) $(TERM_RUN)
-	@echo "$(TERM_RUN) $(EMU_TERM) $(BUILD)/antjam.elf"
+	@echo "$(strip $(TERM_RUN) $(EMU_TERM)) $(BUILD)/antjam.elf"
 
 # The firmware with its serial line on a pseudo-terminal, for a terminal program
 # or antjam monitor: the emulator prints "... redirected to /dev/pts/N" and
 # runs until Ctrl-C.
-run-pty: $(BUILD)/antjam.elf $(EMU_DEPS)
+run-pty: $(BUILD)/antjam.elf $(EMU_DEPS) $(if $(PACED),$(EMU_PACE_DEPS))
 	$(EMU_PTY) $<
 
-# The command run-pty runs, for scripts that start the emulator themselves
-# (tests/scripts/monitor_test.sh): `make -s BOARD=x pty-cmd`, once all is built.
+# The command run-pty runs at full speed (FAST=1), for scripts that start the
+# emulator themselves (tests/scripts/monitor_test.sh): `make -s BOARD=x
+# pty-cmd`, once all is built.
 pty-cmd: $(BUILD)/antjam.elf $(EMU_DEPS)
-	@echo "$(EMU_PTY) $(BUILD)/antjam.elf"
+	@echo "$(strip $(EMU_PTY)) $(BUILD)/antjam.elf"
+
+# For tests/scripts/pace_test.sh, on the QEMU boards: the board's pace and
+# the command that runs its demo firmware at full speed, on stdio
+# (`make -s BOARD=x pace-cmd`, once all is built).
+pace-cmd: $(BUILD)/antjam-demo.elf $(EMU_DEPS) $(EMU_PACE_DEPS)
+	@echo "$(PACE_HZ) $(strip $(EMU_TERM)) $(BUILD)/antjam-demo.elf"
 
 # The unit tests in the emulator: pass or fail is the emulator's exit status.
 # TEST_MAX_L (board.mk): build the tests with a smaller ANTJAM_MAX_L, in

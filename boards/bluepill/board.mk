@@ -3,6 +3,9 @@
 # The image is linked for what both chips have: 64 KiB flash, 8 KiB RAM.
 include boards/arch/cortex-m/cortex-m3.mk
 QEMU_MACHINE := qemu-system-arm -M stm32vldiscovery
+# make run's pace (firmware.mk): the real Blue Pill's 72 MHz (its PLL, which
+# port_init starts; under QEMU the chip stays at 8 MHz).
+PACE_HZ := 72000000
 # The tests: one image per suite, as on the uno: all of them together (and
 # their strings) no longer fit 64 KiB of flash.
 TEST_SPLIT := 1

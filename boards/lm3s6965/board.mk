@@ -2,6 +2,9 @@
 # flash, 64 KiB RAM), emulated by QEMU's lm3s6965evb.
 include boards/arch/cortex-m/cortex-m3.mk
 QEMU_MACHINE := qemu-system-arm -M lm3s6965evb
+# make run's pace (firmware.mk): the 8 MHz crystal port_init runs the chip
+# on (the PLL bypassed), not the 50 MHz the chip could reach.
+PACE_HZ := 8000000
 # UART0's interrupt (its vector: board_uart_irq), and a receive ring
 # (boards/common/rx_ring.h) of 256 bytes: more than a 64-byte paste, and more
 # than arrives at 115200 baud during one MCS at L = 500 (about 15 ms at 8 MHz).

@@ -4,6 +4,8 @@ ARCH := cortex-m
 CPU_FLAGS := -mcpu=cortex-m0 -mthumb
 IMAGE := hex
 QEMU_MACHINE := qemu-system-arm -M microbit
+# make run's pace (firmware.mk): the nRF51822's 16 MHz.
+PACE_HZ := 16000000
 # The tests: one image per suite, as on the bluepill: the console's state
 # with the rejection-free engine (over 8 KB) and the engine's own suites do
 # not fit 16 KiB of RAM in one image.

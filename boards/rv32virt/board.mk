@@ -4,6 +4,9 @@ ARCH := riscv
 CPU_FLAGS := -march=rv32imac -mabi=ilp32 -mcmodel=medany
 IMAGE := bin
 QEMU_MACHINE := qemu-system-riscv32 -M virt -bios none
+# make run's pace (firmware.mk): no chip to match, so the 10 MHz of virt's
+# timebase, the clock the banner gives.
+PACE_HZ := 10000000
 # A receive ring (boards/common/rx_ring.h) of 256 bytes: more than a 64-byte
 # paste, and more than arrives at 115200 baud during one MCS at L = 500.
 BOARD_CFLAGS += -DRX_RING_SIZE=256

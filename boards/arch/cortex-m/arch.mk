@@ -17,11 +17,15 @@ ARCH_LDFLAGS := $(CPU_FLAGS) -nostdlib -T $(LDSCRIPT) -Wl,--gc-sections -lgcc
 EMU_RUN = timeout 900 $(QEMU_MACHINE) -nographic -monitor none -serial stdio \
           -semihosting-config enable=on,target=native </dev/null -kernel
 # EMU_TERM ELF: the same with no time limit, for tools/term_run (make run).
-EMU_TERM = $(QEMU_MACHINE) -nographic -monitor none -serial stdio \
+# EMU_LIVE: what make run and run-pty put before it (firmware.mk): EMU_PACE,
+# tools/qemu_pace holding QEMU to the board's PACE_HZ (board.mk).
+EMU_TERM = $(EMU_LIVE) $(QEMU_MACHINE) -nographic -monitor none -serial stdio \
            -semihosting-config enable=on,target=native -kernel
 # EMU_PTY ELF: the same with the serial line on a pseudo-terminal.
-EMU_PTY = $(QEMU_MACHINE) -nographic -monitor none -serial pty \
+EMU_PTY = $(EMU_LIVE) $(QEMU_MACHINE) -nographic -monitor none -serial pty \
           -semihosting-config enable=on,target=native -kernel
+EMU_PACE = $(QEMU_PACE) $(PACE_HZ)
+EMU_PACE_DEPS = $(QEMU_PACE)
 # BENCH_RUN ELF: one virtual nanosecond per instruction, so SysTick counts
 # instructions (after calibration, boards/common/bench.c).
 BENCH_RUN = timeout 900 $(QEMU_MACHINE) -icount shift=0 -nographic -monitor none \
