@@ -66,7 +66,7 @@ help:
 	@echo "  make check           everything CI runs, in this order: make, test, check-san,"
 	@echo "                       check-freestanding, cppcheck, check-cli, check-shard,"
 	@echo "                       check-slurm, check-soak, check-identity, check-rng,"
-	@echo "                       check-boards, check-demo, check-monitor, check-fuzz"
+	@echo "                       check-boards, check-demo, check-pace, check-monitor, check-fuzz"
 	@echo "  make check-san       the unit tests built with AddressSanitizer and UBSan"
 	@echo "  make check-freestanding  core/ linked for a Cortex-M0 with no libc at all"
 	@echo "  make cppcheck        cppcheck over core, port, boards/host, cli and tests"
@@ -85,6 +85,9 @@ help:
 	@echo "  make deps            install the Debian packages the tests need (apt-get)"
 	@echo "  make check-demo      the demo on the uno under simavr: a minute of it, its bytes"
 	@echo "                       against antjam console's, its LED (PB5) against the jam rule"
+	@echo "  make check-pace      make run's pace: a paced minute of the uno's demo in 60 +- 3 s"
+	@echo "                       with an unpaced minute's bytes, each QEMU board paced too"
+	@echo "                       (the one slow check: about two minutes)"
 	@echo "  make check-monitor   antjam monitor: its parser, then end to end over ptys against"
 	@echo "                       antjam console --pty and every board (QEMU, simavr); then"
 	@echo "                       check-input"
@@ -102,7 +105,8 @@ help:
 	@echo "                       docs/figures/quick/*.png, *.svg (gnuplot); SCALE=paper for 10^7 MCS"
 	@echo "  make clean           remove build/"
 	@echo "boards: $(BOARDS); with BOARD=<name>: make, make run (Ctrl-A x quits),"
-	@echo "        make run-pty, make test"
+	@echo "        make run-pty, make test; run and run-pty at the board's own clock"
+	@echo "        rate, FAST=1 at full speed"
 
 ifeq ($(BOARD),host)
 # The host: the antjam application (cli/cli.mk) and the host's tests and
@@ -132,6 +136,7 @@ check: deps
 	$(MAKE) check-rng
 	$(MAKE) check-boards
 	$(MAKE) check-demo
+	$(MAKE) check-pace
 	$(MAKE) check-monitor
 	$(MAKE) check-fuzz
 	@sh tools/total.sh

@@ -13,7 +13,8 @@ CLI_LIB_SRC := $(filter-out cli/main.c cli/cmd_%.c,$(CLI_SRC))
 CLI_LIB_OBJ := $(call obj,$(CLI_LIB_SRC))
 PORT_OBJ := $(call obj,$(BOARD_SRC))
 
-.PHONY: run figures check-cli check-shard check-identity check-monitor check-input check-demo
+.PHONY: run figures check-cli check-shard check-identity check-monitor check-input check-demo \
+        check-pace
 .PHONY: cli-docs check-cli-docs
 .PHONY: check-rng rngtest
 
@@ -95,6 +96,18 @@ check-demo: $(BUILD)/antjam
 	@$(MAKE) BOARD=uno all build/tools/simavr_run >/dev/null
 	@sh tools/counted.sh demo sh tests/scripts/demo_test.sh $(BUILD)/antjam build/tools/simavr_run \
 	  build/uno/antjam-demo.elf build/uno/antjam.elf
+
+# make run's pace (tests/scripts/pace_test.sh): a paced minute of the uno's
+# demo in 60 +- 3 s of wall time with the bytes of an unpaced one, and each
+# QEMU board's demo paced with the bytes of an unpaced run. The one slow
+# check: about two minutes.
+PACE_BOARDS := $(filter-out uno,$(BOARDS))
+check-pace:
+	@$(MAKE) BOARD=uno all build/tools/simavr_run >/dev/null
+	@for b in $(PACE_BOARDS); do $(MAKE) BOARD=$$b pace-cmd term-cmd pty-cmd >/dev/null || exit 1; done
+	@$(MAKE) BOARD=uno term-cmd pty-cmd >/dev/null
+	@sh tools/counted.sh pace sh tests/scripts/pace_test.sh build/tools/simavr_run \
+	  build/uno/antjam-demo.elf build/tools/qemu_pace $(PACE_BOARDS)
 
 rngtest: $(BUILD)/antjam
 	sh tests/scripts/rngtest.sh $(BUILD)/antjam
