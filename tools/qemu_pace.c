@@ -48,6 +48,7 @@
 #define CONNECT_MS 10000    /* QEMU's longest start-up, to its QMP socket */
 
 static pid_t child = -1;
+static int child_ended, child_status; /* QEMU ended before it answered */
 static volatile sig_atomic_t got_signal;
 static char dir[64], sock_path[96];
 
@@ -116,7 +117,11 @@ static int connect_qmp(void)
         if (connect(fd, (struct sockaddr *)&a, sizeof a) == 0)
             return fd;
         close(fd);
-        if (waitpid(child, NULL, WNOHANG) != 0 || got_signal)
+        if (waitpid(child, &child_status, WNOHANG) == child) {
+            child_ended = 1;
+            return -1;
+        }
+        if (got_signal)
             return -1;
         nap_us(10000);
     }
@@ -394,12 +399,12 @@ int main(int argc, char **argv)
     fd = connect_qmp();
     if (fd < 0 || answer(fd, "\"QMP\"", buf, sizeof buf, ANSWER_MS) != 0 || /* the greeting */
         command(fd, "{\"execute\": \"qmp_capabilities\"}\n", buf, sizeof buf) != 0) {
+        if (child_ended) { /* its message is out */
+            cleanup();
+            return WIFEXITED(child_status) && WEXITSTATUS(child_status) ? WEXITSTATUS(child_status) : 1;
+        }
         if (got_signal)
             return finish(got_signal, 128 + got_signal);
-        if (waitpid(child, &n, WNOHANG) == child) { /* QEMU ended (its message is out) */
-            cleanup();
-            return WIFEXITED(n) && WEXITSTATUS(n) ? WEXITSTATUS(n) : 1;
-        }
         fprintf(stderr, "qemu_pace: no answer on QEMU's QMP socket\n");
         return finish(SIGTERM, 1);
     }
