@@ -63,7 +63,7 @@ $(BUILD)/obj/%.o: %.S
 # shows). A check is added here, and nowhere else.
 CHECKS := all test check-san check-freestanding cppcheck check-cli check-docs check-shard \
           check-slurm check-soak check-identity check-rng check-boards check-demo \
-          check-arduino check-flash check-monitor check-fuzz
+          check-arduino check-flash check-pace check-monitor check-fuzz
 about_all := build/host/antjam and the test runner, warnings as errors
 about_test := the unit, rule, differential and statistical suites
 about_check-san := the same suites under AddressSanitizer and UBSan
@@ -80,6 +80,7 @@ about_check-boards := every board: tests, identity in its emulator, footprint
 about_check-demo := the uno's demo under simavr: its bytes and its LED
 about_check-arduino := the Arduino library: examples built for Uno and Mega, run in simavr
 about_check-flash := make flash's errors; the uno flashed by avrdude through optiboot
+about_check-pace := make run at the board's pace: a paced minute of the uno in 60 +- 3 s
 about_check-monitor := antjam monitor: its states, over ptys, every board's serial input
 about_check-fuzz := the libFuzzer targets, FUZZ_TIME=30 seconds each (clang)
 print_checks = $(foreach c,$(CHECKS),printf '  %-20s %s\n' 'make$(if $(filter all,$(c)),, $(c))' \
