@@ -85,19 +85,20 @@
 #define CONSOLE_VIEW_COLS 64u
 #endif
 
-/* The demo (`demo`, docs/protocol.md): L = 64, rho = 0.195 (N = 25),
- * f = 0, seed 202, a view line every 16 MCS, format view, run until stop;
- * every other parameter at its default but color. Chosen by measurement
+/* The demo (`demo`, docs/protocol.md): the SCA at L = 64, rho = 0.195
+ * (N = 25), f = 0, seed 202, a stats line every 16 MCS, until stop; every
+ * other model parameter at its default. It runs these without setting them:
+ * the parameters `show` lists stay the person's own, and of them the demo
+ * takes format (text as view lines) and color. Chosen by measurement
  * (docs/boards.md, "The demo"; tools/demo_scan.sh) so that on the uno a jam forms
  * within a second and forms and dissolves again some eight times within the
- * first minute. A build may set CONSOLE_DEMO_N (rho then follows from it),
- * _SEED, _EVERY, and _L with _N (L at most ANTJAM_MAX_L). */
+ * first minute. A build may set CONSOLE_DEMO_N, _SEED, _EVERY, and _L with
+ * _N (L at most ANTJAM_MAX_L). */
 #ifndef CONSOLE_DEMO_L
 #define CONSOLE_DEMO_L 64u
 #endif
 #ifndef CONSOLE_DEMO_N
-#define CONSOLE_DEMO_N 25u              /* round(rho * 2L) */
-#define CONSOLE_DEMO_RHO_E9 195000000u  /* rho = 0.195, as show says */
+#define CONSOLE_DEMO_N 25u /* round(rho * 2L) */
 #endif
 #ifndef CONSOLE_DEMO_SEED
 #define CONSOLE_DEMO_SEED 202u
@@ -138,6 +139,8 @@ typedef struct {
 } console_params_t;
 
 enum { CONSOLE_MODEL_SCA = 0, CONSOLE_MODEL_LANGEVIN = 1 };
+/* console_t.running: idle, a run of the parameters, or the demo (one more). */
+enum { CONSOLE_IDLE = 0, CONSOLE_RUN = 1, CONSOLE_DEMO = 2 };
 enum { CONSOLE_FORMAT_TEXT = 0, CONSOLE_FORMAT_CSV = 1, CONSOLE_FORMAT_PLOT = 2, CONSOLE_FORMAT_VIEW = 3 };
 
 typedef struct {
@@ -162,7 +165,7 @@ typedef struct {
 #endif
     } run;
     uint64_t to_line;  /* MCS (steps) left until the next stats line */
-    bool running;
+    uint8_t running;   /* CONSOLE_IDLE (0), CONSOLE_RUN or CONSOLE_DEMO */
     bool jam;          /* console_jam */
     bool mid;          /* the last byte sent was not a line end */
     bool last_cr;      /* the previous byte received was CR */

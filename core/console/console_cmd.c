@@ -5,14 +5,14 @@
 #include "base/aj_config.h"
 #include "base/aj_err.h"
 
-/* The texts of ERR 1 .. 7, in the order of their codes. */
-static const char err_text[7][27] ANTJAM_ROM = {
-    CONSOLE_ERR_COMMAND_TEXT, CONSOLE_ERR_ARGS_TEXT, CONSOLE_ERR_NAME_TEXT, CONSOLE_ERR_NUMBER_TEXT,
-    CONSOLE_ERR_RANGE_TEXT,   CONSOLE_ERR_LONG_TEXT, CONSOLE_ERR_BUSY_TEXT};
+/* The texts of ERR 1 .. 7, in the order of their codes (a list: console_nth). */
+static const char err_text[] ANTJAM_ROM =
+    CONSOLE_ERR_COMMAND_TEXT "\0" CONSOLE_ERR_ARGS_TEXT "\0" CONSOLE_ERR_NAME_TEXT "\0"
+    CONSOLE_ERR_NUMBER_TEXT "\0" CONSOLE_ERR_RANGE_TEXT "\0" CONSOLE_ERR_LONG_TEXT "\0"
+    CONSOLE_ERR_BUSY_TEXT;
 
 enum { C_HELP, C_SHOW, C_SET, C_RUN, C_STOP, C_STATUS, C_RESET, C_DEMO, C_COUNT };
-static const char cmd_name[C_COUNT][7] ANTJAM_ROM = {"help", "show",   "set",   "run",
-                                                 "stop", "status", "reset", "demo"};
+static const char cmd_name[] ANTJAM_ROM = "help\0show\0set\0run\0stop\0status\0reset\0demo";
 
 static const char s_ok[] ANTJAM_ROM = "OK";
 static const char s_err[] ANTJAM_ROM = "ERR ";
@@ -21,11 +21,12 @@ static const char s_state_t[] ANTJAM_ROM = "state=running t=";
 static const char s_rx_lost[] ANTJAM_ROM = " rx_lost=";
 #ifdef ANTJAM_TERSE_HELP
 static const char s_help[] ANTJAM_ROM =
-    "help show run stop status reset demo, set <name> <value>\n"
+    "help [name] show run stop status reset demo, set <name> <value>\n"
     "names: model L N rho f Q q seed mcs every init engine Gamma dt format color\n";
 #else
 static const char s_help[] ANTJAM_ROM =
     "help                this list\n"
+    "help <name>         a parameter's values and default\n"
     "show                every parameter\n"
     "set <name> <value>  change one\n"
     "run                 start a run\n"
@@ -46,12 +47,17 @@ void console_ok(console_t *c, const char *what)
     console_newline(c);
 }
 
-void console_error(console_t *c, unsigned code, int why)
+void console_error_start(console_t *c, unsigned code, int why)
 {
     console_rom(c, s_err);
     fmt_u64(&c->o, code);
     fmt_char(&c->o, ' ');
-    console_rom(c, code == CONSOLE_ERR_RUN ? aj_strerror(why) : err_text[code - 1u]);
+    console_rom(c, code == CONSOLE_ERR_RUN ? aj_strerror(why) : console_nth(err_text, code - 1u));
+}
+
+void console_error(console_t *c, unsigned code, int why)
+{
+    console_error_start(c, code, why);
     console_newline(c);
 }
 
@@ -70,11 +76,19 @@ static bool is(const char *w, const char *r)
     return *w == '\0';
 }
 
-int console_find(const char *w, const char *table, unsigned width, unsigned n)
+const char *console_nth(const char *list, unsigned i)
+{
+    while (i)
+        if (ANTJAM_ROM_READ_U8(list++) == '\0')
+            i--;
+    return list;
+}
+
+int console_find(const char *w, const char *list, unsigned n)
 {
     unsigned i;
-    for (i = 0; i < n; i++)
-        if (is(w, table + i * width))
+    for (i = 0; i < n; i++, list = console_nth(list, 1))
+        if (is(w, list))
             return (int)i;
     return -1;
 }
@@ -100,24 +114,26 @@ static unsigned split(char *s, char *w[4])
     }
 }
 
-/* Each command's words (itself included), and whether it is carried out
- * while a run streams (the others get ERR 7 then). */
+/* Each command's words (itself included), whether its last word may be
+ * left out (help), and whether it is carried out while a run streams (the
+ * others get ERR 7 then). */
 #define WORDS 0x0Fu
 #define WHILE_RUNNING 0x10u
+#define LAST_OPTIONAL 0x20u
 static const uint8_t cmd_shape[C_COUNT] ANTJAM_ROM = {
-    1, 1, 3, 1, 1 | WHILE_RUNNING, 1 | WHILE_RUNNING, 1 | WHILE_RUNNING, 1};
+    2 | LAST_OPTIONAL, 1, 3, 1, 1 | WHILE_RUNNING, 1 | WHILE_RUNNING, 1 | WHILE_RUNNING, 1};
 
 void console_execute(console_t *c)
 {
     unsigned shape;
     char *w[4];
-    unsigned n, e;
+    unsigned n;
     int cmd;
     c->line[c->len] = '\0';
     n = split(c->line, w);
     if (n == 0)
         return;
-    cmd = console_find(w[0], cmd_name[0], sizeof cmd_name[0], C_COUNT);
+    cmd = console_find(w[0], cmd_name, C_COUNT);
     if (cmd < 0) {
         console_error(c, CONSOLE_ERR_COMMAND, 0);
         return;
@@ -127,31 +143,26 @@ void console_execute(console_t *c)
         console_error(c, CONSOLE_ERR_BUSY, 0);
         return;
     }
-    if (n != (shape & WORDS)) {
+    if (n != (shape & WORDS) && !(shape & LAST_OPTIONAL && n + 1u == (shape & WORDS))) {
         console_error(c, CONSOLE_ERR_ARGS, 0);
         return;
     }
     switch (cmd) {
     case C_HELP:
-        console_rom(c, s_help);
-        console_ok(c, 0);
+        if (n == 1u) {
+            console_rom(c, s_help);
+            console_ok(c, 0);
+        } else {
+            console_describe(c, w[1]);
+        }
         break;
     case C_SHOW:
         console_show(c);
         console_ok(c, 0);
         break;
-    case C_SET:
-        /* the reason matters only for ERR 8, an N outside 1 .. 2L-1 */
-        if ((e = console_set(c, w[1], w[2])))
-            console_error(c, e, AJ_ERR_N);
-        else
-            console_ok(c, 0);
-        break;
-    case C_RUN: console_run(c); break;
-    case C_DEMO:
-        console_demo_params(&c->p);
-        console_run(c);
-        break;
+    case C_SET: console_set_reply(c, w[1], w[2]); break;
+    case C_RUN: console_run(c, false); break;
+    case C_DEMO: console_run(c, true); break;
     case C_STOP: console_stop(c); break;
     case C_STATUS:
         if (c->running) {

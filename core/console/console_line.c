@@ -137,7 +137,7 @@ void console_init(console_t *c, const aj_out_t *out, const console_board_t *boar
     c->o.ctx = c;
     cksum_init(&c->cks, &c->o);
     console_defaults(&c->p);
-    c->running = false;
+    c->running = CONSOLE_IDLE;
     c->jam = false;
     c->mid = false;
     c->last_cr = false;

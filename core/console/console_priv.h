@@ -27,29 +27,32 @@ void console_prompt(console_t *c);
 /* The banner line: version, board, clock, capacity, protocol. */
 void console_banner(console_t *c);
 
-/* console_cmd.c: the replies, and a word among ANTJAM_ROM strings. */
+/* console_cmd.c: the replies, and words among ANTJAM_ROM strings. */
 /* "OK", or "OK" and the ANTJAM_ROM word what ("OK running"). */
 void console_ok(console_t *c, const char *what);
-/* "ERR <code> <message>"; for CONSOLE_ERR_RUN the message is aj_strerror(why). */
+/* "ERR <code> <message>"; for CONSOLE_ERR_RUN the message is aj_strerror(why).
+ * _start leaves the line open for more of the message. */
 void console_error(console_t *c, unsigned code, int why);
-/* The index of w among n ANTJAM_ROM strings of `width` bytes from table, or -1. */
-int console_find(const char *w, const char *table, unsigned width, unsigned n);
+void console_error_start(console_t *c, unsigned code, int why);
+/* A list is ANTJAM_ROM strings one after the other, each ending in its NUL
+ * ("sca\0langevin"): nth gives the i-th, find the index of w among the
+ * first n, or -1. */
+const char *console_nth(const char *list, unsigned i);
+int console_find(const char *w, const char *list, unsigned n);
 /* The complete line in c->line: split into words and carried out. */
 void console_execute(console_t *c);
 
-/* console_param.c: show, and set (0 or the reply code; a refused set
- * changes nothing). The code is CONSOLE_ERR_RUN for a value that would put N
- * outside 1 .. 2L-1, and its reason then AJ_ERR_N. */
+/* console_param.c: show; set with its reply (OK, or ERR with the allowed
+ * values of a word-valued parameter; a refused set changes nothing); and
+ * `help <name>`, a parameter's values and default, with the reply. */
 void console_show(console_t *c);
-unsigned console_set(console_t *c, const char *name, const char *val);
-/* The demo's parameters (console.h, CONSOLE_DEMO_*): every other one at its
- * default, color as it was. */
-void console_demo_params(console_params_t *p);
+void console_set_reply(console_t *c, const char *name, const char *val);
+void console_describe(console_t *c, const char *name);
 
-/* console_run.c: run starts one (or replies ERR 8); finish prints the end
- * line of the run so far and leaves it idle; stop is `stop` and Ctrl-C;
- * run_t is the running model's t. */
-void console_run(console_t *c);
+/* console_run.c: run starts one, of the parameters or the demo's (or
+ * replies ERR 8); finish prints the end line of the run so far and leaves
+ * it idle; stop is `stop` and Ctrl-C; run_t is the running model's t. */
+void console_run(console_t *c, bool demo);
 void console_finish(console_t *c);
 void console_stop(console_t *c);
 uint64_t console_run_t(const console_t *c);

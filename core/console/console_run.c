@@ -46,21 +46,51 @@ typedef struct {
 /* The function f of a row of models (an ANTJAM_ROM table), of type t. */
 #define FN(m, f, t) ANTJAM_ROM_READ_FN(t, &(m)->f)
 
+/* ---- the demo's parameters --------------------------------------------------- */
+
+/* The demo runs its own parameters (console.h, CONSOLE_DEMO_*) without
+ * setting them: c->p stays the person's, of which the demo takes format
+ * (text as view lines) and color. What a run reads of the rest comes
+ * through here and sca_start. */
+static inline bool demo(const console_t *c)
+{
+    return c->running == CONSOLE_DEMO;
+}
+
+/* MCS (steps) to the next stats line: every. */
+static void line_due(console_t *c)
+{
+    u64_copy(&c->to_line, &c->p.every);
+    if (demo(c))
+        c->to_line = CONSOLE_DEMO_EVERY;
+}
+
 /* ---- the SCA ----------------------------------------------------------------- */
 
+/* The parameters', or the demo's: every one at its default but L, N and
+ * seed. */
 static int sca_start(console_t *c)
 {
     const console_params_t *p = &c->p;
+    engine_kind_t kind = ENGINE_SEQUENTIAL;
     sca_params_t s;
     int err;
-    s.L = p->L;
-    s.N = p->N;
-    s.Q = p->Q;
-    s.q = p->q;
-    s.f = p->f;
-    u64_copy(&s.seed, &p->seed);
-    s.init = (sca_init_t)p->init;
-    if (!(err = engine_init(&c->run.sca.e, (engine_kind_t)p->engine, &s)))
+    if (demo(c)) {
+        sca_params_default(&s);
+        s.L = CONSOLE_DEMO_L;
+        s.N = CONSOLE_DEMO_N;
+        s.seed = CONSOLE_DEMO_SEED;
+    } else {
+        s.L = p->L;
+        s.N = p->N;
+        s.Q = p->Q;
+        s.q = p->q;
+        s.f = p->f;
+        u64_copy(&s.seed, &p->seed);
+        s.init = (sca_init_t)p->init;
+        kind = (engine_kind_t)p->engine;
+    }
+    if (!(err = engine_init(&c->run.sca.e, kind, &s)))
         report_start(&c->run.sca.rep, engine_sca(&c->run.sca.e));
     return err;
 }
@@ -184,12 +214,13 @@ static const model_t models[] ANTJAM_ROM = {
 #endif
 };
 
-/* Built with the SCA alone, `set model` takes nothing else and the index is
- * a constant, so the compiler calls the SCA's functions directly. */
+/* The running model: the demo's is the SCA. Built with the SCA alone, `set
+ * model` takes nothing else and the index is a constant, so the compiler
+ * calls the SCA's functions directly. */
 static const model_t *model(const console_t *c)
 {
 #if HAVE_LANGEVIN
-    return &models[c->p.model];
+    return &models[demo(c) ? CONSOLE_MODEL_SCA : c->p.model];
 #else
     (void)c;
     return &models[0];
@@ -203,17 +234,19 @@ uint64_t console_run_t(const console_t *c)
     return FN(model(c), time, time_fn)(c);
 }
 
-void console_run(console_t *c)
+void console_run(console_t *c, bool demo_run)
 {
-    const model_t *m = model(c);
-    int err = FN(m, start, start_fn)(c);
-    if (err) {
+    const model_t *m;
+    int err;
+    c->running = (uint8_t)(CONSOLE_RUN + demo_run); /* CONSOLE_DEMO: the demo */
+    m = model(c);
+    if ((err = FN(m, start, start_fn)(c))) {
+        c->running = CONSOLE_IDLE;
         console_error(c, CONSOLE_ERR_RUN, err);
         return;
     }
-    c->running = true;
     c->jam = false;
-    u64_copy(&c->to_line, &c->p.every);
+    line_due(c);
     console_ok(c, s_running);
     if (c->p.format == CONSOLE_FORMAT_CSV)
         FN(m, csv_header, header_fn)(&c->cks.out);
@@ -229,16 +262,22 @@ void console_finish(console_t *c)
         FN(m, csv_end, end_fn)(c, &c->cks.out);
     else if (c->p.format != CONSOLE_FORMAT_PLOT)
         FN(m, text_end, end_fn)(c, &c->cks.out);
-    c->running = false;
+    c->running = CONSOLE_IDLE;
     c->jam = false;
 }
 
+/* The demo's text format is view lines. */
 static void stats_line(console_t *c, const model_t *m)
 {
     switch (c->p.format) {
-    case CONSOLE_FORMAT_TEXT: FN(m, text_line, line_fn)(c, &c->cks.out); break;
     case CONSOLE_FORMAT_CSV: FN(m, row, row_fn)(c, &c->cks.out, false); break;
     case CONSOLE_FORMAT_PLOT: FN(m, row, row_fn)(c, &c->o, true); break;
+    case CONSOLE_FORMAT_TEXT:
+        if (!demo(c)) {
+            FN(m, text_line, line_fn)(c, &c->cks.out);
+            break;
+        }
+        /* fall through */
     default: FN(m, view_line, line_fn)(c, &c->cks.out); break;
     }
 }
@@ -246,7 +285,7 @@ static void stats_line(console_t *c, const model_t *m)
 /* console_jam's rule, at the end of each poll's MCS (steps). */
 static void update_jam(console_t *c, const model_t *m)
 {
-    unsigned n = FN(m, pbc_n, pbc_fn)(c), N = c->p.N;
+    unsigned n = FN(m, pbc_n, pbc_fn)(c), N = demo(c) ? CONSOLE_DEMO_N : c->p.N;
     if (4u * n >= 3u * N)
         c->jam = true;
     else if (3u * n < N)
@@ -265,7 +304,7 @@ bool console_poll(console_t *c)
     t = FN(m, time, time_fn)(c);
     update_jam(c, m);
     c->to_line -= k;
-    end = c->p.mcs && t >= c->p.mcs;
+    end = !demo(c) && c->p.mcs && t >= c->p.mcs;
     if (c->to_line && !end)
         return true;
     /* Output breaks into a half-typed command: that goes on a line of its
@@ -273,7 +312,7 @@ bool console_poll(console_t *c)
     console_fresh_line(c);
     if (c->to_line == 0) {
         stats_line(c, m);
-        u64_copy(&c->to_line, &c->p.every);
+        line_due(c);
     }
     if (!end) {
         console_retype(c);

@@ -1,22 +1,43 @@
 /* statfmt.c - csv rows, plot pairs and view lines. */
 #include "text/statfmt.h"
 #include "base/aj_config.h"
+#include "base/u64.h"
 
 static const char end_word[] ANTJAM_ROM = "end";
 
+/* The powers of ten that a plot line scales the SCA's line observables by,
+ * so that one axis shows them all: J (0 .. 0.3 flux events per MCS) per
+ * 1000 MCS, v (0 .. 1) per 100 particles, S and n as they are. The
+ * Langevin model's J the same. */
+static const uint8_t plot_pow[OBSERVABLES_SCA_COUNT] ANTJAM_ROM = {3, 2, 0, 0, 0};
+#define PLOT_POW_LANGEVIN_J 3u
+
 /* Before a value: "," in csv; " " and "name:" in a plot line (none before
- * the first). */
-static void sep(const aj_out_t *o, bool plot, const observables_t *t, bool first)
+ * the first), where a value scaled by 10^k has "x1" and k zeros after its
+ * name ("Jx1000:") and *num is multiplied by 10^k. Returns the decimals
+ * the value gives up for it: k in a plot line, else 0. */
+static unsigned sep(const aj_out_t *o, bool plot, const observables_t *t, bool first, unsigned k,
+                    uint64_t *num)
 {
+    unsigned z;
     if (!plot) {
         if (!first)
             fmt_char(o, ',');
-        return;
+        return 0;
     }
     if (!first)
         fmt_char(o, ' ');
     observables_name(o, t, false);
+    if (k) {
+        fmt_char(o, 'x');
+        fmt_char(o, '1');
+    }
+    for (z = k; z; z--) {
+        fmt_char(o, '0');
+        u64_mul_add(num, 10u, 0u);
+    }
     fmt_char(o, ':');
+    return k;
 }
 
 /* "t" and the brief names of a table's line observables, comma-separated. */
@@ -37,15 +58,15 @@ static void header(const aj_out_t *o, const observables_t *table, unsigned n)
 static void sca_values(const aj_out_t *o, const sca_counts_t *c, unsigned N, bool plot,
                        bool end, bool first)
 {
-    unsigned i;
+    unsigned i, k;
     for (i = 0; i < OBSERVABLES_SCA_COUNT; i++) {
         const observables_t *t = &observables_sca[i];
         aj_ratio_t v;
         if (!observables_in_lines(t))
             continue;
         observables_sca_ratio(i, c, N, &v);
-        sep(o, plot, t, first);
-        fmt_ratio(o, v.num, v.den, observables_decimals(t, end));
+        k = sep(o, plot, t, first, ANTJAM_ROM_READ_U8(&plot_pow[i]), &v.num);
+        fmt_ratio(o, v.num, v.den, observables_decimals(t, end) - k);
         first = false;
     }
     fmt_char(o, '\n');
@@ -74,10 +95,14 @@ void statfmt_sca_end(const sca_t *s, const aj_out_t *o)
 static void langevin_values(const aj_out_t *o, const reduced_model_t *m, fx_t n, bool plot, bool end,
                        bool first)
 {
-    sep(o, plot, &observables_langevin[OBSERVABLES_LANGEVIN_N], first);
-    fx_fmt(o, n, observables_decimals(&observables_langevin[OBSERVABLES_LANGEVIN_N], end));
-    sep(o, plot, &observables_langevin[OBSERVABLES_LANGEVIN_J], false);
-    fx_fmt(o, reduced_flux(m, n), observables_decimals(&observables_langevin[OBSERVABLES_LANGEVIN_J], end));
+    const observables_t *t = &observables_langevin[OBSERVABLES_LANGEVIN_N];
+    fx_t j = reduced_flux(m, n);
+    unsigned k;
+    sep(o, plot, t, first, 0, 0);
+    fx_fmt(o, n, observables_decimals(t, end));
+    t = &observables_langevin[OBSERVABLES_LANGEVIN_J];
+    k = sep(o, plot, t, false, PLOT_POW_LANGEVIN_J, (uint64_t *)(void *)&j);
+    fx_fmt(o, j, observables_decimals(t, end) - k);
     fmt_char(o, '\n');
 }
 

@@ -4,15 +4,17 @@
  * space-time view. The text format is report.h's and langevin.h's own lines;
  * checksums are cksum.h's business.
  *
- * Every value has the decimals of the text lines, so a csv row holds the same
- * digits as the text line of the same interval:
+ * Every value has the digits of the text lines, so a csv row or a plot line
+ * holds the same digits as the text line of the same interval; a plot line
+ * scales J by 1000 and v by 100 (labels Jx1000, vx100) so that a plotter
+ * draws every value on one axis:
  *   SCA       t,J,v,S,n         200,0.1000,0.9360,2.80,4.9
  *             end row           end,0.075000,0.766333,2.7855,5.170
- *             plot              J:0.1000 v:0.9360 S:2.80 n:4.9
+ *             plot              Jx1000:100.0 vx100:93.60 S:2.80 n:4.9
  *             view              ..>>X<<...<. t=200 J=0.1000 S=2.80 n=4.9
  *   Langevin  t,n,J             2000,52.31,0.0217
  *             end row           end,52.284631,0.021744
- *             plot              n:52.31 J:0.0217
+ *             plot              n:52.31 Jx1000:21.7
  * A row or plot line covers the MCS (steps) since the previous one, exactly
  * like report_line and langevin_report_line, and shares their interval state.
  */

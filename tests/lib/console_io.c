@@ -267,6 +267,33 @@ void cio_cmp_put(void *ctx, char c)
     m->pos++;
 }
 
+static void fnv_put(void *ctx, char c)
+{
+    cio_fnv_t *h = (cio_fnv_t *)ctx;
+    h->n++;
+    h->hash = (h->hash ^ (uint8_t)c) * 16777619u;
+}
+
+void cio_fnv_start(cio_fnv_t *h)
+{
+    h->n = 0;
+    h->hash = 2166136261u;
+    h->out.put = fnv_put;
+    h->out.ctx = h;
+}
+
+void cio_fnv_rom(cio_fnv_t *h, const char *s)
+{
+    char c;
+    while ((c = CIO_ROM_BYTE(s++)) != '\0')
+        fnv_put(h, c);
+}
+
+bool cio_fnv_same(const cio_fnv_t *h)
+{
+    return h->n == cio_cap.total && h->hash == cio_cap.hash;
+}
+
 void cio_small_params(sca_params_t *p)
 {
     sca_params_default(p);
@@ -274,6 +301,25 @@ void cio_small_params(sca_params_t *p)
     p->N = 6;
     p->f = RNG_PROB_ONE / 10u + 1u; /* parse_prob("0.1") */
     p->seed = 3;
+}
+
+bool cio_small_reference(engine_kind_t kind, const aj_out_t *out)
+{
+    engine_t *e = &cio_con.run.sca.e;
+    sca_params_t p;
+    report_t r;
+    unsigned t;
+    cio_small_params(&p);
+    if (engine_init(e, kind, &p) != AJ_OK)
+        return false;
+    report_start(&r, engine_sca(e));
+    for (t = 1; t <= 20u; t++) {
+        engine_mcs(e);
+        if (t % 5u == 0)
+            report_line(&r, engine_sca(e), out);
+    }
+    report_summary(engine_sca(e), out);
+    return true;
 }
 
 static const char s_run_head[] UT_ROM_ATTR = "run\nOK running\n";

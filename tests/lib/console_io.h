@@ -78,11 +78,29 @@ typedef struct {
 } cio_cmp_t;
 void cio_cmp_put(void *ctx, char c);
 
+/* A sink that counts and hashes what it is given as cio_cap does (FNV-1a),
+ * so that a reference output can be checked against the console's whole
+ * output, however long (the uno keeps only CIO_CAP bytes of it): start,
+ * print to out (and ROM strings with rom), then same: whether the console
+ * printed exactly that since cio_clear. h must stay put while out is used. */
+typedef struct {
+    uint32_t n, hash;
+    aj_out_t out;
+} cio_fnv_t;
+void cio_fnv_start(cio_fnv_t *h);
+void cio_fnv_rom(cio_fnv_t *h, const char *s);
+bool cio_fnv_same(const cio_fnv_t *h);
+
 /* The small SCA run the run tests type in, then set mcs 20 and every 5
  * (CIO_SMALL_SCA), and the same parameters as a reference run starts from
  * (cio_small_params). */
 #define CIO_SMALL_SCA "set L 16\rset N 6\rset f 0.1\rset seed 3\r"
 void cio_small_params(sca_params_t *p);
+/* What that run prints after its head, from engine `kind`, to out: its
+ * stats lines and end line. The reference runs on the idle console's own
+ * engine: a second engine_t would not fit the 8 KiB of RAM the bluepill's
+ * emulator has. False if the engine refuses the parameters. */
+bool cio_small_reference(engine_kind_t kind, const aj_out_t *out);
 
 /* The console's output after "run\nOK running\n", compared byte by byte
  * with what a reference run prints to k.out (a checksum filter on the

@@ -160,7 +160,7 @@ UT_TEST(a_wrong_number_of_arguments_gets_err_2)
     REFUSED("set f 1 2", cio_e2);
     REFUSED("set a b c d e", cio_e2);
     REFUSED("run now", cio_e2);
-    REFUSED("help me", cio_e2);
+    REFUSED("help me now", cio_e2);
     REFUSED("show x", cio_e2);
     REFUSED("stop x", cio_e2);
     REFUSED("status x", cio_e2);
@@ -173,6 +173,11 @@ UT_TEST(help_lists_every_command_then_ok)
     cio_clear();
     cio_type(UT_ROM_STR("help\r"));
     /* every command (ANTJAM_TERSE_HELP: the words alone, on one line) */
+#ifdef ANTJAM_TERSE_HELP
+    HAS("help [name] ");
+#else
+    HAS("help <name> ");
+#endif
     HAS("show ");
     HAS("set <name> <value>");
     HAS("stop ");

@@ -17,25 +17,6 @@ static void small_sca(void)
     cio_clear();
 }
 
-/* What small_sca's run prints after its head, from engine `kind` on e, to
- * out. The reference runs use the idle console's own engine: a second engine_t
- * would not fit the 8 KiB of RAM the bluepill's emulator has. */
-static void small_reference(engine_t *e, engine_kind_t kind, const aj_out_t *out)
-{
-    sca_params_t p;
-    report_t r;
-    unsigned t;
-    cio_small_params(&p);
-    UT_EQ_INT(engine_init(e, kind, &p), AJ_OK);
-    report_start(&r, engine_sca(e));
-    for (t = 1; t <= 20u; t++) {
-        engine_mcs(e);
-        if (t % 5u == 0)
-            report_line(&r, engine_sca(e), out);
-    }
-    report_summary(engine_sca(e), out);
-}
-
 UT_TEST(run_streams_stats_lines_then_the_end_line_then_ok_done)
 {
     small_sca();
@@ -55,8 +36,7 @@ UT_TEST(text_lines_are_report_lines_with_a_checksum)
     cio_type(UT_ROM_STR("run\r"));
     RUN_OUT();
     cio_ref_start(&ref);
-    small_reference(&cio_con.run.sca.e, ENGINE_SEQUENTIAL, &ref.k.out);
-    UT_RETURN_IF_FAILED();
+    UT_CHECK(cio_small_reference(ENGINE_SEQUENTIAL, &ref.k.out));
     REF_WHOLE(&ref);
 }
 
@@ -68,8 +48,7 @@ UT_TEST(rejection_free_runs_print_the_lines_of_that_engine_with_a_checksum)
     RUN_WITH("set engine rejection-free\r");
     UT_EQ_INT(cio_checked_lines(), 5);
     cio_ref_start(&ref);
-    small_reference(&cio_con.run.sca.e, ENGINE_RFREE, &ref.k.out);
-    UT_RETURN_IF_FAILED();
+    UT_CHECK(cio_small_reference(ENGINE_RFREE, &ref.k.out));
     REF_WHOLE(&ref);
 }
 #endif
@@ -89,13 +68,118 @@ UT_TEST(plot_sends_label_value_pairs_without_checksum_or_end_row)
 {
     small_sca();
     RUN_WITH("set format plot\r");
-    HAS("run\nOK running\nJ:");
-    HAS(" v:");
+    HAS("run\nOK running\nJx1000:");
+    HAS(" vx100:");
     HAS(" S:");
     HAS(" n:");
     HAS_NOT("*");
     HAS_NOT("end");
     ENDS("\nOK done\n> ");
+}
+
+/* The plot line that the text stats line at s (to its '*') becomes, into
+ * out: each field but t as "key:value", J with its decimal point moved 3
+ * places (Jx1000), v 2 places (vx100), leading zeros dropped ("0.0625" is
+ * "62.5"). Returns where the next line starts. */
+static const char *plot_of(const char *s, char *out)
+{
+    bool first = true;
+    while (*s != ' ')
+        s++; /* past t=.. */
+    while (*s == ' ') {
+        char key = s[1], digits[24];
+        unsigned k = key == 'J' ? 3u : key == 'v' ? 2u : 0u, n = 0, point = 0, i;
+        for (s += 3; *s != ' ' && *s != '*'; s++) { /* past " J=" */
+            if (*s == '.')
+                point = n;
+            else
+                digits[n++] = *s;
+        }
+        point += k;
+        if (!first)
+            *out++ = ' ';
+        first = false;
+        *out++ = key;
+        if (k) {
+            *out++ = 'x';
+            *out++ = '1';
+            for (i = 0; i < k; i++)
+                *out++ = '0';
+        }
+        *out++ = ':';
+        for (i = 0; i + 1u < point && digits[i] == '0'; i++)
+            ;
+        for (; i < n; i++) {
+            if (i == point)
+                *out++ = '.';
+            *out++ = digits[i];
+        }
+    }
+    *out = '\0';
+    while (*s != '\n')
+        s++;
+    return s + 1;
+}
+
+/* The next text stats line ("t=...") from the line at s on, or NULL. */
+static const char *next_stats_line(const char *s)
+{
+    while (*s != '\0') {
+        if (s[0] == 't' && s[1] == '=')
+            return s;
+        while (*s != '\0' && *s++ != '\n')
+            ;
+    }
+    return 0;
+}
+
+static char text_run[CIO_CAP];
+
+/* The run that the ROM string sets types in, in text format and then in
+ * plot format: whether each plot line is its text line's plot_of, and
+ * nothing else is there but the head and OK done. */
+static bool plot_lines_are_the_text_lines_scaled(const char *sets)
+{
+    char want[72];
+    const char *t = text_run;
+    unsigned i, j, lines = 0;
+    cio_boot();
+    cio_type(sets);
+    cio_clear();
+    cio_type(UT_ROM_STR("run\r"));
+    if (!cio_run_out())
+        return false;
+    for (i = 0; i <= cio_cap.n; i++)
+        text_run[i] = cio_cap.buf[i];
+    cio_type(UT_ROM_STR("set format plot\r"));
+    cio_clear();
+    cio_type(UT_ROM_STR("run\r"));
+    if (!cio_run_out())
+        return false;
+    i = 15; /* "run\nOK running\n" */
+    while ((t = next_stats_line(t)) != 0) {
+        t = plot_of(t, want);
+        for (j = 0; want[j] != '\0'; j++, i++)
+            if (i >= cio_cap.n || cio_cap.buf[i] != want[j])
+                return false;
+        if (i >= cio_cap.n || cio_cap.buf[i++] != '\n')
+            return false;
+        lines++;
+    }
+    return lines > 0 && i + 10u == cio_cap.total; /* then "OK done\n> " */
+}
+
+UT_TEST(plot_lines_hold_the_text_lines_digits_with_j_times_1000_and_v_times_100)
+{
+    UT_CHECK(plot_lines_are_the_text_lines_scaled(UT_ROM_STR(CIO_SMALL_SCA "set mcs 20\rset every 5\r")));
+    /* J of 0.5 and of none, v above 1 (v=1.5000 is vx100:150.00) */
+    UT_CHECK(plot_lines_are_the_text_lines_scaled(
+        UT_ROM_STR("set L 6\rset N 3\rset Q 1\rset q 1\rset seed 2\rset mcs 8\rset every 2\r")));
+#ifndef ANTJAM_NO_LANGEVIN
+    /* the Langevin model's n and J (n:5.53 Jx1000:12.3) */
+    UT_CHECK(plot_lines_are_the_text_lines_scaled(
+        UT_ROM_STR("set model langevin\rset L 20\rset N 6\rset mcs 60\rset every 20\r")));
+#endif
 }
 
 /* small_sca's run with mcs 0 (until it is stopped) started, polled n times
@@ -243,7 +327,7 @@ UT_TEST(langevin_sets_refuse_an_l_that_leaves_n_outside_1_to_2l_minus_1)
 UT_TEST(a_console_without_langevin_refuses_that_model)
 {
     cio_boot();
-    REFUSED("set model langevin", cio_e5);
+    REFUSED("set model langevin", UT_ROM_STR(CONSOLE_ERR_REPLY(RANGE) ": sca"));
 }
 
 #endif
@@ -256,6 +340,7 @@ static const ut_case_t cases[] = {
 #endif
     UT_CASE(csv_sends_a_header_then_rows_then_the_end_row_each_with_a_checksum),
     UT_CASE(plot_sends_label_value_pairs_without_checksum_or_end_row),
+    UT_CASE(plot_lines_hold_the_text_lines_digits_with_j_times_1000_and_v_times_100),
     UT_CASE(stop_ends_a_run_between_two_mcs_with_its_end_line),
     UT_CASE(ctrl_c_stops_a_run_at_once_and_drops_the_line_being_typed),
     UT_CASE(while_running_only_stop_status_and_reset_are_accepted),

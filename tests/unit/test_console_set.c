@@ -49,7 +49,7 @@ UT_TEST(a_console_without_the_rejection_free_engine_refuses_it_and_keeps_sequent
     cio_show();
     HAS("\ninit=random\nengine=sequential\nGamma=0.245\n");
     before = cio_cap.hash;
-    REFUSED("set engine rejection-free", cio_e5);
+    REFUSED("set engine rejection-free", UT_ROM_STR(CONSOLE_ERR_REPLY(RANGE) ": sequential"));
     UT_EQ(cio_con.p.engine, ENGINE_SEQUENTIAL);
     cio_show();
     UT_EQ(cio_cap.hash, before);
@@ -109,18 +109,68 @@ UT_TEST(values_out_of_range_get_err_5)
     REFUSED("set Gamma 1000.1", cio_e5);
     REFUSED("set dt 0", cio_e5);
     REFUSED("set dt 100.5", cio_e5);
-    REFUSED("set model ising", cio_e5);
-    REFUSED("set init full", cio_e5);
-    REFUSED("set engine fast", cio_e5);
-    REFUSED("set engine Sequential", cio_e5);
-    REFUSED("set engine rejection", cio_e5);
-    REFUSED("set engine rejection-freex", cio_e5);
-    REFUSED("set format json", cio_e5);
-    REFUSED("set format TEXT", cio_e5);
-    REFUSED("set format View", cio_e5);
-    REFUSED("set color 1", cio_e5);
-    REFUSED("set color ON", cio_e5);
-    REFUSED("set color yes", cio_e5);
+}
+
+/* The words of this build's models and engines, as ERR 5 and help list them. */
+#ifdef ANTJAM_NO_LANGEVIN
+#define MODELS "sca"
+#else
+#define MODELS "sca|langevin"
+#endif
+#ifdef ANTJAM_NO_RFREE
+#define ENGINES "sequential"
+#else
+#define ENGINES "sequential|rejection-free"
+#endif
+#define E5(words) UT_ROM_STR(CONSOLE_ERR_REPLY(RANGE) ": " words)
+
+UT_TEST(a_word_a_parameter_does_not_take_gets_err_5_with_the_words_it_takes)
+{
+    cio_boot();
+    REFUSED("set model ising", E5(MODELS));
+    REFUSED("set init full", E5("random|pbc"));
+    REFUSED("set engine fast", E5(ENGINES));
+    REFUSED("set engine Sequential", E5(ENGINES));
+    REFUSED("set engine rejection", E5(ENGINES));
+    REFUSED("set engine rejection-freex", E5(ENGINES));
+    REFUSED("set format json", E5("text|csv|plot|view"));
+    REFUSED("set format TEXT", E5("text|csv|plot|view"));
+    REFUSED("set format View", E5("text|csv|plot|view"));
+    REFUSED("set color 1", E5("off|on"));
+    REFUSED("set color ON", E5("off|on"));
+    REFUSED("set color yes", E5("off|on"));
+}
+
+/* The console's engine words are engine.h's names, in the order of
+ * engine_kind_t, of the engines this build has. */
+UT_TEST(the_engine_words_are_the_names_engine_h_gives_the_engines_of_the_build)
+{
+    cio_cmp_t m = {0, false};
+    aj_out_t mo = {cio_cmp_put, &m};
+    unsigned k, n = 0;
+    cio_boot();
+    cio_clear();
+    cio_type(UT_ROM_STR("set engine x\r"));
+    fmt_str_rom(&mo, UT_ROM_STR("set engine x\n" CONSOLE_ERR_REPLY(RANGE) ": "));
+    for (k = 0; k < ENGINE_KINDS; k++) {
+        if (!engine_available((engine_kind_t)k))
+            continue;
+        if (n++)
+            fmt_char(&mo, '|');
+        fmt_str_rom(&mo, engine_name((engine_kind_t)k));
+    }
+    fmt_str_rom(&mo, UT_ROM_STR("\n> "));
+    UT_CHECK(!m.bad && m.pos == cio_cap.total);
+    for (k = 0; k < ENGINE_KINDS; k++) {
+        if (!engine_available((engine_kind_t)k))
+            continue;
+        cio_type(UT_ROM_STR("set engine "));
+        cio_type(engine_name((engine_kind_t)k));
+        cio_clear();
+        cio_type(UT_ROM_STR("\r"));
+        IS("\nOK\n> ");
+        UT_EQ(cio_con.p.engine, k);
+    }
 }
 
 UT_TEST(n_beyond_2l_minus_1_is_out_of_range)
@@ -215,6 +265,8 @@ static const ut_case_t cases[] = {
     UT_CASE(a_set_of_l_or_rho_that_would_leave_n_outside_1_to_2l_minus_1_gets_err_8),
     UT_CASE(invalid_numbers_get_err_4),
     UT_CASE(values_out_of_range_get_err_5),
+    UT_CASE(a_word_a_parameter_does_not_take_gets_err_5_with_the_words_it_takes),
+    UT_CASE(the_engine_words_are_the_names_engine_h_gives_the_engines_of_the_build),
     UT_CASE(n_beyond_2l_minus_1_is_out_of_range),
     UT_CASE(unknown_parameter_names_get_err_3_and_names_are_case_sensitive),
     UT_CASE(a_refused_set_changes_nothing),

@@ -1,6 +1,6 @@
 /* test_console_view.c - the view format (statfmt.h): a character per column
  * state, the colours, a lattice wider than the view, the stats beside it;
- * the console's `set format view`, `set color`, the `demo` command, and the
+ * the console's `set format view` and `set color`, and the
  * jam that a board's LED shows (console_jam). */
 #include "base/aj_err.h"
 #include "text/cksum.h"
@@ -131,27 +131,6 @@ static void small_view(void)
     cio_clear();
 }
 
-/* A sink that counts and hashes what it is given as cio_cap does (FNV-1a),
- * so that a reference output can be checked against the console's whole
- * output, however long (the uno keeps only 320 bytes of it). */
-typedef struct {
-    uint32_t n, hash;
-} fnv_t;
-
-static void fnv_put(void *ctx, char c)
-{
-    fnv_t *h = (fnv_t *)ctx;
-    h->n++;
-    h->hash = (h->hash ^ (uint8_t)c) * 16777619u;
-}
-
-static void fnv_rom(const aj_out_t *o, const char *s)
-{
-    char c;
-    while ((c = CIO_ROM_BYTE(s++)) != '\0')
-        fmt_char(o, c);
-}
-
 /* ref started on p prints `lines` view lines to out, one every `every` MCS;
  * false if sca_init refuses p. */
 static bool view_lines(const sca_params_t *p, unsigned every, unsigned lines, bool color,
@@ -175,18 +154,18 @@ static bool view_lines(const sca_params_t *p, unsigned every, unsigned lines, bo
  * done\n> ". */
 static bool same_as_ref(bool color)
 {
-    fnv_t h = {0, 2166136261u};
-    aj_out_t ho = {fnv_put, &h};
+    cio_fnv_t h;
     cksum_t k;
     sca_params_t p;
-    cksum_init(&k, &ho);
+    cio_fnv_start(&h);
+    cksum_init(&k, &h.out);
     cio_small_params(&p);
-    fnv_rom(&ho, UT_ROM_STR("run\nOK running\n"));
+    cio_fnv_rom(&h, UT_ROM_STR("run\nOK running\n"));
     if (!view_lines(&p, 5, 4, color, &k.out))
         return false;
     report_summary(&ref, &k.out);
-    fnv_rom(&ho, UT_ROM_STR("OK done\n> "));
-    return h.n == cio_cap.total && h.hash == cio_cap.hash;
+    cio_fnv_rom(&h, UT_ROM_STR("OK done\n> "));
+    return cio_fnv_same(&h);
 }
 
 UT_TEST(set_format_view_streams_view_lines_with_a_checksum_then_the_text_end_line)
@@ -225,68 +204,6 @@ UT_TEST(the_langevin_model_has_no_lattice_and_prints_its_text_lines_in_view_form
     UT_EQ_INT(cio_checked_lines(), 3);
 }
 #endif
-
-UT_TEST(demo_runs_its_parameters_in_view_format_until_stop)
-{
-    fnv_t h = {0, 2166136261u};
-    aj_out_t ho = {fnv_put, &h};
-    cksum_t k;
-    sca_params_t p;
-    cio_boot();
-    cio_type(UT_ROM_STR("set f 0.3\rset Q 0.5\rset mcs 7\rset format csv\r"));
-    cio_clear();
-    cio_type(UT_ROM_STR("demo\r")); /* and a poll: 1 MCS */
-    cio_polls(2u * CONSOLE_DEMO_EVERY - 1u);
-    HAS("demo\nOK running\n");
-    /* the lines of the demo's run, whatever was set before */
-    cksum_init(&k, &ho);
-    fnv_rom(&ho, UT_ROM_STR("demo\nOK running\n"));
-    sca_params_default(&p);
-    p.L = CONSOLE_DEMO_L;
-    p.N = CONSOLE_DEMO_N;
-    p.seed = CONSOLE_DEMO_SEED;
-    UT_CHECK(view_lines(&p, CONSOLE_DEMO_EVERY, 2, false, &k.out));
-    UT_EQ(h.n, cio_cap.total);
-    UT_EQ(h.hash, cio_cap.hash);
-    UT_EQ_INT(cio_checked_lines(), 2);
-    /* it runs until stopped (mcs = 0) */
-    cio_polls(100);
-    UT_CHECK(cio_con.running);
-    cio_clear();
-    cio_type_raw(UT_ROM_STR("stop\r"));
-    HAS("stop\nend mcs=132 J=");
-    ENDS("\nOK stopped\n> ");
-    cio_show();
-    HAS("\nL=64\nN=25\nrho=0.195\nf=0\nQ=0.95\nq=0.25\nseed=202\nmcs=0\nevery=16\n");
-    HAS("\nformat=view\ncolor=off\nOK\n");
-}
-
-UT_TEST(demo_keeps_color_as_it_was)
-{
-    cio_boot();
-    cio_type(UT_ROM_STR("set color on\r"));
-    cio_clear();
-    cio_type(UT_ROM_STR("demo\r"));
-    cio_polls(CONSOLE_DEMO_EVERY);
-    HAS("demo\nOK running\n");
-    HAS("\033[4");
-    UT_EQ(cio_con.p.color, 1);
-    cio_type_raw(UT_ROM_STR("\x03"));
-    UT_CHECK(!cio_con.running);
-}
-
-UT_TEST(demo_takes_no_argument_and_is_busy_while_a_run_streams)
-{
-    cio_boot();
-    REFUSED("demo now", cio_e2);
-    REFUSED("Demo", cio_e1);
-    cio_type(UT_ROM_STR("set mcs 0\rrun\r"));
-    cio_clear();
-    cio_type_raw(UT_ROM_STR("demo\r"));
-    IS("demo\n" CONSOLE_ERR_REPLY(BUSY) "\n");
-    UT_EQ(cio_con.p.L, ANTJAM_MAX_L < 500 ? ANTJAM_MAX_L : 500); /* changed nothing */
-    cio_type_raw(UT_ROM_STR("stop\r"));
-}
 
 /* Whether n particles of N in the PBC set (1), clear (0) or keep (2) the jam. */
 static unsigned rule(unsigned n, unsigned N)
@@ -347,9 +264,6 @@ static const ut_case_t cases[] = {
 #ifndef ANTJAM_NO_LANGEVIN
     UT_CASE(the_langevin_model_has_no_lattice_and_prints_its_text_lines_in_view_format),
 #endif
-    UT_CASE(demo_runs_its_parameters_in_view_format_until_stop),
-    UT_CASE(demo_keeps_color_as_it_was),
-    UT_CASE(demo_takes_no_argument_and_is_busy_while_a_run_streams),
     UT_CASE(the_jam_is_set_at_three_quarters_of_n_in_the_pbc_and_cleared_below_a_third),
     UT_CASE(a_run_starts_without_a_jam_and_reset_clears_it),
 };
