@@ -11,6 +11,8 @@ static const char err_text[] ANTJAM_ROM =
     CONSOLE_ERR_NUMBER_TEXT "\0" CONSOLE_ERR_RANGE_TEXT "\0" CONSOLE_ERR_LONG_TEXT "\0"
     CONSOLE_ERR_BUSY_TEXT;
 
+typedef char err_codes_are_one_digit[CONSOLE_ERR_RUN < 10 ? 1 : -1];
+
 enum { C_HELP, C_SHOW, C_SET, C_RUN, C_STOP, C_STATUS, C_RESET, C_DEMO, C_COUNT };
 static const char cmd_name[] ANTJAM_ROM = "help\0show\0set\0run\0stop\0status\0reset\0demo";
 
@@ -50,7 +52,7 @@ void console_ok(console_t *c, const char *what)
 void console_error_start(console_t *c, unsigned code, int why)
 {
     console_rom(c, s_err);
-    fmt_u64(&c->o, code);
+    fmt_char(&c->o, (char)('0' + code)); /* one digit */
     fmt_char(&c->o, ' ');
     console_rom(c, code == CONSOLE_ERR_RUN ? aj_strerror(why) : console_nth(err_text, code - 1u));
 }

@@ -5,6 +5,8 @@
 #include "console/console_priv.h"
 #include "base/aj_config.h"
 
+typedef char protocol_is_one_digit[CONSOLE_PROTOCOL < 10 ? 1 : -1];
+
 static const char s_banner[] ANTJAM_ROM = "antjam " ANTJAM_VERSION " board=";
 static const char s_clock[] ANTJAM_ROM = " clock=";
 static const char s_max_l[] ANTJAM_ROM = " max_l=";
@@ -125,7 +127,7 @@ void console_banner(console_t *c)
     console_rom(c, s_max_l);
     fmt_u64(&c->o, ANTJAM_MAX_L);
     console_rom(c, s_protocol);
-    fmt_u64(&c->o, CONSOLE_PROTOCOL);
+    fmt_char(&c->o, (char)('0' + CONSOLE_PROTOCOL));
     console_newline(c);
 }
 

@@ -23,7 +23,7 @@ static const char par_name[] ANTJAM_ROM =
  * and dt. An image in ANTJAM_ROM copied whole: on AVR a store of each
  * 64-bit constant would take more flash than the image. */
 #define DEFAULT_L (ANTJAM_MAX_L < 500 ? ANTJAM_MAX_L : 500)
-#define DEFAULT_N2 ((DEFAULT_L * 150u + 500u) / 1000u) /* round(0.075 * 2L) */
+#define DEFAULT_N2 ((DEFAULT_L * 150ul + 500ul) / 1000ul) /* round(0.075 * 2L) */
 static const console_params_t defaults ANTJAM_ROM = {
     .model = CONSOLE_MODEL_SCA,
     .format = CONSOLE_FORMAT_TEXT,
