@@ -212,8 +212,9 @@ test: $(BUILD)/antjam-tests.elf $(EMU_DEPS)
 endif
 
 # Byte-for-byte the same stats lines as the host: SCA (with each engine the
-# board has) and Langevin.
-ident: $(IDENT_ELFS) $(EMU_DEPS)
+# board has) and Langevin; and the console's replies to the console
+# firmware's commands, those of antjam console.
+ident: $(IDENT_ELFS) $(BUILD)/antjam-ident-con.elf $(EMU_DEPS)
 	@$(MAKE) BOARD=host build/host/antjam
 	@sh tools/counted.sh ident-$(BOARD) sh tools/ident.sh "$(BOARD)" sca \
 	  "build/host/antjam $(IDENT_HOST_ARGS)" "$(EMU_RUN) $(BUILD)/antjam-ident.elf"
@@ -223,6 +224,8 @@ ifneq ($(NO_RFREE),1)
 endif
 	@sh tools/counted.sh ident-lgv-$(BOARD) sh tools/ident.sh "$(BOARD)" lgv \
 	  "build/host/antjam $(LANGEVIN_IDENT_HOST_ARGS)" "$(EMU_RUN) $(BUILD)/antjam-ident-lgv.elf"
+	@sh tools/counted.sh ident-con-$(BOARD) sh tools/ident_console.sh "$(BOARD)" build/host/antjam \
+	  "$(EMU_RUN) $(BUILD)/antjam-ident-con.elf"
 
 # One row of `make size`: flash and static RAM of the identity firmwares (the
 # console), the deepest stack of their runs and each run's: the SCA (each

@@ -15,8 +15,9 @@
  * console instead of reading the serial line: the parameters of the host's
  * identity command, FW_MCS MCS (steps) with a stats line every FW_EVERY,
  * then `run`. The console build (FW_IDENT = 4) types the other commands
- * instead: help, show, status, sets good and bad, an unknown command, a
- * line too long, a short run in csv, then stop and reset. When the script is
+ * instead: help, help of a parameter, show, status, sets good and bad (a
+ * word and a number), an unknown command, a line too long, a short run in
+ * csv, then stop and reset. When the script is
  * over they print the peak stack and exit, so an emulator run is a test
  * (tools/ident.sh, tools/size.sh). A
  * console built without the Langevin model (ANTJAM_NO_LANGEVIN, a board.mk's
@@ -75,8 +76,8 @@ static const char peak[] ANTJAM_ROM = "\n# stack_peak=";
 #endif
 #if FW_IDENT == 4
 static const char script[] ANTJAM_ROM =
-    "help\r\nshow\r\nstatus\r\nset L 100\r\nset rho 0.1\r\nset Gamma 2.5\r\n"
-    "set f 2\r\nset q x\r\nset nothing 1\r\nbogus\r\nrun now\r\n"
+    "help\r\nhelp L\r\nshow\r\nstatus\r\nset L 100\r\nset rho 0.1\r\nset Gamma 2.5\r\n"
+    "set f 2\r\nset q x\r\nset init x\r\nset nothing 1\r\nbogus\r\nrun now\r\n"
     "set L 10000000000000000000000000000000000000000000000000000000000000000000\r\n"
     "set format csv\r\nset mcs 30\r\nset every 10\r\nrun\r\nshow\r\nstop\r\nreset\r\nshow\r\n";
 #elif FW_IDENT && !FW_DIRECT
