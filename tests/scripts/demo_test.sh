@@ -1,8 +1,9 @@
 #!/bin/sh
 # demo_test.sh - the demo on the uno under simavr against the host: the
 # power-on demo firmware for a minute of board time, its view lines the bytes
-# `antjam console` prints for `demo` (plain, and in colour from the console
-# firmware after `set color on`), and the LED on PB5, watched by the runner
+# `antjam console` prints for `demo` (plain, and in colour or as plot lines
+# from the console firmware after `set color on` or `set format plot`), what
+# show says before and after it, and the LED on PB5, watched by the runner
 # (simavr_run --led), lighting and going dark exactly where console_jam's rule
 # puts it for the host's n(t) of the same run; and the demo's promise, jams
 # that form and dissolve at least twice in the first minute.
@@ -43,14 +44,19 @@ n=$(grep -c '' "$T/uno.view" || :)
 last=$(tail -n 1 "$T/uno.view" | sed 's/.* t=\([0-9]*\) .*/\1/')
 check "view lines stream all minute ($n lines, to t=$last)" [ "$n" -ge 100 ]
 
-# The demo's parameters, from the console itself.
-printf 'demo\nstop\nshow\n' | "$AJ" console >"$T/show"
-param() { sed -n "s/^$1=//p" "$T/show"; }
-L=$(param L) N=$(param N) seed=$(param seed) every=$(param every)
-params_ok() {
-    [ -n "$L" ] && [ -n "$N" ] && [ -n "$seed" ] && [ -n "$every" ] && [ "$(param format)" = view ]
+# The demo's parameters, from the console's header (it runs them without
+# setting them: show before and after the demo is the same).
+H=$(dirname "$0")/../../core/console/console.h
+param() { sed -n "s/^#define CONSOLE_DEMO_$1 \([0-9]*\)u.*/\1/p" "$H"; }
+L=$(param L) N=$(param N) seed=$(param SEED) every=$(param EVERY)
+check "the demo's parameters in console.h: L=$L N=$N seed=$seed every=$every" \
+    eval '[ -n "$L" ] && [ -n "$N" ] && [ -n "$seed" ] && [ -n "$every" ]'
+printf 'set L 40\nset f 0.3\nset format csv\nshow\ndemo\nstop\nshow\n' | "$AJ" console |
+    awk -v d="$T" '/^> show$/ { k++; on = 1; next } /^OK/ { on = 0 } on { print >(d "/show" k) }'
+same_show() {
+    grep -q '^L=40$' "$T/show1" && grep -q '^format=csv$' "$T/show1" && cmp -s "$T/show1" "$T/show2"
 }
-check "show after demo: L=$L N=$N seed=$seed every=$every format=view" params_ok
+check "show after demo and stop is show before it (L=40, f=0.3, format=csv)" same_show
 
 # --- the same bytes as the host -----------------------------------------------
 printf 'demo\n' | "$AJ" console | grep -a -m "$n" ' t=[0-9]* J=' >"$T/host.view" || :
@@ -85,6 +91,17 @@ check "the colours are ANSI SGR backgrounds: 41 red >, 44 blue <, 42 green X, 49
 sed "s/$E\[4[0-9]m//g; s/\*....\$//" "$T/color.view" >"$T/color.plain"
 sed 's/\*....$//' "$T/host.view" | head -n "$NC" >"$T/plain.head"
 check "stripped of its colours a coloured line is the plain one" cmp -s "$T/color.plain" "$T/plain.head"
+
+# In plot format the demo streams plot lines, the same bytes as the host's.
+NP=20
+{ sleep 0.5; printf 'set format plot\r'; sleep 0.5; printf 'demo\r'; } |
+    "$RUN" --max-cycles $((60 * HZ)) "$CONSOLE" 2>/dev/null | tr -d '\r' |
+    grep -a -m "$NP" '^Jx1000:' >"$T/plot.uno" || :
+printf 'set format plot\ndemo\n' | "$AJ" console | grep -a -m "$NP" '^Jx1000:' >"$T/plot.host" || :
+same_plot() {
+    [ "$(grep -c '' "$T/plot.uno")" -eq "$NP" ] && cmp -s "$T/plot.uno" "$T/plot.host"
+}
+check "set format plot, demo: the uno's first $NP plot lines are the host's" same_plot
 
 # The recorded sessions of docs/demo/ (docs/boards.md) are still what the uno prints: their view
 # lines, the first of the uno's minute (how many lines a minute holds and
