@@ -87,7 +87,7 @@ static const char *plot_of(const char *s, char *out)
     while (*s != ' ')
         s++; /* past t=.. */
     while (*s == ' ') {
-        char key = s[1], digits[24];
+        char key = s[1], digits[24] = {0};
         unsigned k = key == 'J' ? 3u : key == 'v' ? 2u : 0u, n = 0, point = 0, i;
         for (s += 3; *s != ' ' && *s != '*'; s++) { /* past " J=" */
             if (*s == '.')
