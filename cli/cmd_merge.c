@@ -12,8 +12,8 @@
 static const char usage_text[] =
     "usage: antjam merge SHARD...\n\n"
     "Checks that the files are the shards 0/m .. (m-1)/m of one antjam sweep\n"
-    "(--shard k/m, the same other flags, none missing or given twice, none cut\n"
-    "short) and prints the sweep's CSV: the header and every row in the order\n"
+    "or antjam lifetimes (--shard k/m, the same other flags, none missing or\n"
+    "given twice, none cut short) and prints the sweep's CSV: the header and every row in the order\n"
     "the unsplit sweep prints them, byte for byte. The sweep is rebuilt from\n"
     "each shard's tag: the flags there are compared as parsed (--mcs 4e1 is\n"
     "--mcs 40), and every row must have the parameter columns (L, N, rho, f,\n"
@@ -25,7 +25,7 @@ static const char usage_text[] =
 /* One shard's sweep, rebuilt from its tag (sweep.h's sweep_parse). */
 typedef struct {
     sweep_t w;
-    cli_cmd_t cmd;   /* sweep_cmd, its messages naming the file */
+    cli_cmd_t cmd;   /* sweep_cmd or lifetimes_cmd, its messages naming the file */
     char *name;      /* "merge: <file>: its shard tag" */
     char *words;     /* the key, a word per flag */
     char key[SWEEP_KEY_MAX], header[SHARD_ROW_MAX];
@@ -38,8 +38,8 @@ static bool loaded_row_ok(void *ctx, unsigned i, unsigned r, const char *line, s
     return sweep_row_ok(&ld->w, i, r, line, len, why, size);
 }
 
-/* Whether word ("--name=value") names a flag of sweep_cmd that a key has. */
-static bool key_word(const char *word)
+/* Whether word ("--name=value") names a flag of cmd that a key has. */
+static bool key_word(const cli_cmd_t *cmd, const char *word)
 {
     static const char *const not_in_key[] = {"jobs", "shard", "resume", NULL};
     const cli_flag_t *const *t;
@@ -53,7 +53,7 @@ static bool key_word(const char *word)
     for (k = not_in_key; *k; k++)
         if (strlen(*k) == len && strncmp(word + 2, *k, len) == 0)
             return false;
-    for (t = sweep_cmd.tables; *t; t++)
+    for (t = cmd->tables; *t; t++)
         for (f = *t; f->name; f++)
             if (f->arg && strlen(f->name) == len && strncmp(word + 2, f->name, len) == 0)
                 return true;
@@ -64,6 +64,7 @@ static int load(void *ctx, const char *path, const char *key, size_t len, shard_
 {
     loaded_t *ld = ctx;
     char *argv[CLI_MAX_FLAGS], *p;
+    const cli_cmd_t *cmd;
     int argc = 0;
     unsigned i;
     fmt_buf_t b;
@@ -80,15 +81,17 @@ static int load(void *ctx, const char *path, const char *key, size_t len, shard_
     sprintf(ld->name, "merge: %s: its shard tag", path);
     memcpy(ld->words, key, len);
     ld->words[len] = '\0';
+    /* A key of antjam lifetimes has --up (sweep has none). */
+    cmd = strstr(ld->words, " --up=") ? &lifetimes_cmd : &sweep_cmd;
     for (p = strtok(ld->words, " "); p; p = strtok(NULL, " ")) {
-        if (argc == CLI_MAX_FLAGS || !key_word(p)) {
+        if (argc == CLI_MAX_FLAGS || !key_word(cmd, p)) {
             fprintf(stderr, "antjam merge: %s: its shard tag is damaged (%.40s%s)\n", path, p,
                     argc == CLI_MAX_FLAGS ? ": too many flags" : ": not a sweep's flag");
             return 1;
         }
         argv[argc++] = p;
     }
-    ld->cmd = sweep_cmd;
+    ld->cmd = *cmd;
     ld->cmd.name = ld->name;
     if (sweep_parse(&a, &ld->cmd, argc, argv, &ld->w))
         return 1;

@@ -105,13 +105,14 @@ static int plan_start(const cli_args_t *a, plan_t *pl)
     return AJ_OK;
 }
 
-int cmd_sweep(int argc, char **argv)
+/* antjam sweep, or with lifetimes_cmd antjam lifetimes. */
+static int sweep_command(const cli_cmd_t *cmd, int argc, char **argv)
 {
     static sweep_t w;
     static plan_t pl;
     cli_args_t a;
     unsigned n;
-    int err = sweep_parse(&a, &sweep_cmd, argc, argv, &w);
+    int err = sweep_parse(&a, cmd, argc, argv, &w);
     if (err)
         return err == CLI_HELP ? CLI_OK : err;
     pl.w = &w;
@@ -121,7 +122,19 @@ int cmd_sweep(int argc, char **argv)
     /* Fewer multispin words than processes: the spare processes share each
      * word's replicas (the bytes do not change). */
     n = plan_count(&pl) - pl.skip;
+    if (w.model == MODEL_LIFETIMES)
+        return lifetimes_main(&a, &w, n, plan_item(&pl, 0), pl.sh.m);
     if (w.o.multispin && n && n < w.jobs)
         w.eb.workers = w.jobs / n;
     return jobs_run_rows(n, w.jobs, plan_run, &pl, plan_rows);
+}
+
+int cmd_sweep(int argc, char **argv)
+{
+    return sweep_command(&sweep_cmd, argc, argv);
+}
+
+int cmd_lifetimes(int argc, char **argv)
+{
+    return sweep_command(&lifetimes_cmd, argc, argv);
 }

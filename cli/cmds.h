@@ -20,6 +20,8 @@
       "the PBC's leaving interval T_leaving over N and f, with a power-law fit")               \
     X("drift", cmd_drift,                                                                      \
       "the drift and noise of the PBC's size n against the reduced model's: CSV")                \
+    X("lifetimes", cmd_lifetimes,                                                              \
+      "the spells of free flow and of the jam over N and f: mean lifetimes, CSV")              \
     X("rng", cmd_rng, "the random stream: decimal lines, or raw words for dieharder")
 
 #define CLI_REDUCED_COMMANDS(X)                                                                \

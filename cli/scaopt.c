@@ -42,6 +42,10 @@ int scaopt_engine(const cli_args_t *a, engine_kind_t *kind)
             return cli_fail(a, "engine", "multispin does not measure T_leaving, which leaving "
                                          "needs: use %s or %s",
                             engine_name(ENGINE_SEQUENTIAL), engine_name(ENGINE_RFREE));
+        if (strcmp(a->cmd->name, "lifetimes") == 0)
+            return cli_fail(a, "engine", "multispin's slots share one stream of picks, so "
+                                         "their spells are not independent: use %s or %s",
+                            engine_name(ENGINE_SEQUENTIAL), engine_name(ENGINE_RFREE));
         return cli_fail(a, "engine", "multispin is a sweep engine (antjam sweep --engine "
                                      "multispin): use %s or %s here",
                         engine_name(ENGINE_SEQUENTIAL), engine_name(ENGINE_RFREE));

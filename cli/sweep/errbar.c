@@ -91,7 +91,10 @@ int errbar_parse(const cli_args_t *a, uint64_t mcs, errbar_plan_t *pl)
     unsigned i;
     int err;
     for (i = 0; i < 2; i++) {
-        if ((err = cli_u64(a, names[i], cli_text(a, names[i]), ERRBAR_MAX, &v[i])))
+        /* a command without --batches (lifetimes) has one batch */
+        if (!cli_has(a, names[i]))
+            v[i] = 1;
+        else if ((err = cli_u64(a, names[i], cli_text(a, names[i]), ERRBAR_MAX, &v[i])))
             return err;
         if (v[i] == 0)
             return cli_fail(a, names[i], "at least 1 is needed (got '0')");

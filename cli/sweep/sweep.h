@@ -20,12 +20,14 @@
 #include "text/fmt.h"
 #include "base/rng.h"
 #include "scaopt.h"
+#include "sca/spell.h"
 
 /* Distinct N for one L fit in 2L - 1 values; a --N list may repeat some. */
 #define SWEEP_MAX_N (2u * ANTJAM_MAX_L)
 #define SWEEP_MAX_F 256u
 
-typedef enum { MODEL_SCA, MODEL_LANGEVIN, MODEL_STATIONARY } model_t;
+/* MODEL_LIFETIMES: antjam lifetimes, the SCA's spells (cli/sweep/lifetimes.c). */
+typedef enum { MODEL_SCA, MODEL_LANGEVIN, MODEL_STATIONARY, MODEL_LIFETIMES } model_t;
 
 typedef struct {
     scaopt_t o;
@@ -38,6 +40,7 @@ typedef struct {
     bool by_rho;        /* the grid is a --rho range (else a --N list) */
     uint64_t rho[3];    /* its a, last value and step, in units of 1e-9 */
     unsigned jobs;      /* --jobs (changes no byte) */
+    spell_rule_t rule;  /* --up, --down (lifetimes) */
 } sweep_t;
 
 /* The longest key sweep_key writes, its NUL included: the --N list of
@@ -46,8 +49,12 @@ typedef struct {
 #define SWEEP_KEY_MAX (SWEEP_MAX_N * 6u + SWEEP_MAX_F * 12u + 1024u)
 typedef char sweep_key_fits_tag[SWEEP_KEY_MAX + SHARD_TAG_EXTRA <= SHARD_TAG_MAX ? 1 : -1];
 
-/* antjam sweep's flags, usage and help. */
-extern const cli_cmd_t sweep_cmd;
+/* antjam sweep's flags, usage and help; antjam lifetimes' (its tables have
+ * no --model: sweep_parse makes its sweep MODEL_LIFETIMES). */
+extern const cli_cmd_t sweep_cmd, lifetimes_cmd;
+
+/* --rho, --N and --f, the grid's entries of both tables. */
+extern const cli_flag_t sweep_point_flags[];
 
 /* argv[0 .. argc-1] by cmd (sweep_cmd, or a copy of it that names another
  * command in its messages; it must outlive a) into a, and the sweep they
@@ -84,5 +91,21 @@ void sweep_header(const sweep_t *w, const aj_out_t *o);
  * "batches 2, where this sweep has 4". */
 bool sweep_row_ok(const sweep_t *w, unsigned it, unsigned r, const char *line, size_t len,
                   char *why, size_t size);
+
+/* The parameter columns of item it's row, each with its comma: L .. engine,
+ * and with MODEL_LIFETIMES up, down, replicas (what sweep_row_ok checks). */
+void sweep_row_params(const sweep_t *w, unsigned it, const aj_out_t *o);
+
+/* MODEL_LIFETIMES (cli/sweep/lifetimes.c): up,down,replicas, each with its
+ * comma; the header without its newline; item it run and its row written. */
+void lifetimes_params(const sweep_t *w, const aj_out_t *o);
+void lifetimes_header(const aj_out_t *o);
+void lifetimes_item(const sweep_t *w, unsigned it, const aj_out_t *o);
+
+/* Run the n items first, first + stride, ... in w->jobs processes, their
+ * rows to stdout in that order and with --hist their survival functions to
+ * its file. CLI_OK, or CLI_EXIT_FAIL after a message. */
+int lifetimes_main(const cli_args_t *a, const sweep_t *w, unsigned n, unsigned first,
+                   unsigned stride);
 
 #endif

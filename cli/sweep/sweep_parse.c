@@ -15,10 +15,11 @@
 #include "redopt.h"
 #include "scaopt.h"
 #include "sweep/sweep.h"
+#include "spellopt.h"
 
 #define MULTISPIN_SLOTS_TEXT CLI_STR(MULTISPIN_SLOTS)
 
-static const cli_flag_t point_flags[] = {
+const cli_flag_t sweep_point_flags[] = {
     {"rho", "a[:b:step]", NULL,
      "densities a, a+step, ... up to b inclusive (default " SCAOPT_RHO_DEFAULT ")"},
     {"N", "list", NULL, "particle numbers instead of --rho, comma-separated: 10,20,40"},
@@ -47,7 +48,7 @@ const cli_cmd_t sweep_cmd = {
     "With --replicas R or --batches B (R, B > 1) each row also has\n"
     "  replicas,batches,J_err,v_err,S_err,n_bar_err,T_leaving_err\n"
     "the standard errors of J, v, S, n_bar and T_leaving (empty when undefined).\n",
-    CLI_TABLES(point_flags, scaopt_flags, run_flags, redopt_sweep_flags),
+    CLI_TABLES(sweep_point_flags, scaopt_flags, run_flags, redopt_sweep_flags),
     "Each point's seed is rng_derive(--seed, N, f as a 2^-31 fixed-point integer)\n"
     "shifted right by one bit (so it has at most 19 digits), and the seed column\n"
     "prints that derived seed: `antjam sca --seed <seed>` with the row's other\n"
@@ -178,9 +179,14 @@ static int parse_model(const cli_args_t *a, sweep_t *w)
 {
     static const char *const sca_only[6] = {"mcs", "burn", "init", "engine", "replicas",
                                             "batches"};
-    const char *name = cli_text(a, "model");
+    const char *name;
     unsigned i;
     int err;
+    if (!cli_has(a, "model")) {
+        w->model = MODEL_LIFETIMES;
+        return spellopt_parse(a, &w->rule);
+    }
+    name = cli_text(a, "model");
     if (strcmp(name, "sca") == 0)
         w->model = MODEL_SCA;
     else if (strcmp(name, "langevin") == 0)
@@ -212,7 +218,7 @@ int sweep_parse(cli_args_t *a, const cli_cmd_t *cmd, int argc, char **argv, swee
         return err;
     w->nn = w->nf = 0;
     w->by_rho = !cli_given(a, "N");
-    if ((err = parse_model(a, w)) || (err = scaopt_parse_ms(a, &w->o, true)) ||
+    if ((err = parse_model(a, w)) || (err = scaopt_parse_ms(a, &w->o, w->model == MODEL_SCA)) ||
         (err = scaopt_f_list(a, w->f, SWEEP_MAX_F, &w->nf)))
         return err;
     if (cli_given(a, "N") && cli_given(a, "rho"))
@@ -291,7 +297,7 @@ int sweep_key(const sweep_t *w, char *buf, size_t size)
     static const char *const model[] = {"sca", "langevin", "stationary"};
     fmt_buf_t b;
     aj_out_t o;
-    bool sca = w->model == MODEL_SCA;
+    bool lt = w->model == MODEL_LIFETIMES, sca = w->model == MODEL_SCA || lt;
     if (size < 2u || size > 0xffffffffu)
         return -1;
     fmt_buf_init(&b, &o, buf, (unsigned)size);
@@ -311,8 +317,16 @@ int sweep_key(const sweep_t *w, char *buf, size_t size)
         key_word(&o, "init", scaopt_init_name(w->o.p.init));
         key_word(&o, "engine", w->o.multispin ? SCAOPT_MULTISPIN : engine_name(w->o.engine));
         key_u64(&o, "replicas", w->eb.replicas);
-        key_u64(&o, "batches", w->eb.batches);
     }
+    if (lt) { /* lifetimes has no --batches and no --model, but --up and --down */
+        key_flag(&o, "up");
+        spellopt_put(&o, w->rule.up_num, w->rule.up_den);
+        key_flag(&o, "down");
+        spellopt_put(&o, w->rule.down_num, w->rule.down_den);
+        return b.n + 1u < b.size ? 0 : -1;
+    }
+    if (sca)
+        key_u64(&o, "batches", w->eb.batches);
     key_word(&o, "model", model[w->model]);
     if (!sca)
         key_e9(&o, "Gamma", w->gamma_e9);

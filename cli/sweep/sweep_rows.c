@@ -190,7 +190,7 @@ static void row_params(const sweep_t *w, unsigned it, unsigned r, const aj_out_t
     fmt_buf_t b;
     aj_out_t ro;
     unsigned i, commas;
-    if (w->model != MODEL_SCA) {
+    if (w->model == MODEL_LANGEVIN || w->model == MODEL_STATIONARY) {
         reduced_at(w, it, &lp);
         reduced_columns(o, w, &lp);
         if (w->model == MODEL_LANGEVIN)
@@ -209,6 +209,13 @@ static void row_params(const sweep_t *w, unsigned it, unsigned r, const aj_out_t
         fmt_char(o, row[i]);
         commas += row[i] == ',';
     }
+    if (w->model == MODEL_LIFETIMES)
+        lifetimes_params(w, o);
+}
+
+void sweep_row_params(const sweep_t *w, unsigned it, const aj_out_t *o)
+{
+    row_params(w, it, 0, o);
 }
 
 /* The commas in s (n bytes). */
@@ -303,6 +310,7 @@ void sweep_run_item(void *ctx, unsigned it, const aj_out_t *out)
     switch (w->model) {
     case MODEL_LANGEVIN: run_langevin(ctx, it, out); break;
     case MODEL_STATIONARY: run_stationary(ctx, it, out); break;
+    case MODEL_LIFETIMES: lifetimes_item(w, it, out); break;
     default: (w->o.multispin ? run_word : run_point)(ctx, it, out);
     }
 }
@@ -312,6 +320,7 @@ void sweep_header(const sweep_t *w, const aj_out_t *o)
     switch (w->model) {
     case MODEL_LANGEVIN: fmt_str(o, "L,N,rho,f,Q,q,Gamma,dt,steps,seed,n_bar,J"); break;
     case MODEL_STATIONARY: fmt_str(o, "L,N,rho,f,Q,q,Gamma,n_bar,J,n_bar_err"); break;
+    case MODEL_LIFETIMES: lifetimes_header(o); break;
     default:
         record_csv_names(o);
         if (errbar_on(&w->eb))
