@@ -111,19 +111,27 @@ static int sweep_command(const cli_cmd_t *cmd, int argc, char **argv)
     static sweep_t w;
     static plan_t pl;
     cli_args_t a;
+    FILE *hist = NULL;
     unsigned n;
     int err = sweep_parse(&a, cmd, argc, argv, &w);
     if (err)
         return err == CLI_HELP ? CLI_OK : err;
+    /* --hist (lifetimes) before anything is written: a path it cannot
+     * write is bad input */
+    if (w.model == MODEL_LIFETIMES && (err = lifetimes_hist(&a, &hist)))
+        return err;
     pl.w = &w;
     pl.items = sweep_items(&w);
-    if ((err = plan_start(&a, &pl)))
+    if ((err = plan_start(&a, &pl))) {
+        if (hist)
+            fclose(hist);
         return err;
+    }
     /* Fewer multispin words than processes: the spare processes share each
      * word's replicas (the bytes do not change). */
     n = plan_count(&pl) - pl.skip;
     if (w.model == MODEL_LIFETIMES)
-        return lifetimes_main(&a, &w, n, plan_item(&pl, 0), pl.sh.m);
+        return lifetimes_main(&w, n, plan_item(&pl, 0), pl.sh.m, hist);
     if (w.o.multispin && n && n < w.jobs)
         w.eb.workers = w.jobs / n;
     return jobs_run_rows(n, w.jobs, plan_run, &pl, plan_rows);

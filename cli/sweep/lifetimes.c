@@ -48,8 +48,8 @@ const cli_cmd_t lifetimes_cmd = {
     "runs each point R times, replica r seeded as in antjam sweep (replica 0: the\n"
     "row's seed), and pools their spells: the counts and means are over all R\n"
     "runs' spells (mcs is R times --mcs), each run's first spell left out.\n"
-    "--engine sequential or rfree: both give n(t) at every MCS. multispin is\n"
-    "refused: its slots share one stream of picks.\n"
+    "--engine sequential or rejection-free: both give n(t) at every MCS; multispin\n"
+    "is refused: its slots share one stream of picks.\n"
     "--hist FILE writes, for each point this run runs and each state with a\n"
     "spell, the fraction of its spells longer than t MCS at t = 1, 2, 5, 10, 20,\n"
     "... up to the first t no spell outlasts:\n"
@@ -234,25 +234,28 @@ static void lt_done(void *ctx, unsigned j, const void *res)
         lt_hist(pl->hist, pl->w, it, res);
 }
 
-int lifetimes_main(const cli_args_t *a, const sweep_t *w, unsigned n, unsigned first,
-                   unsigned stride)
+int lifetimes_hist(const cli_args_t *a, FILE **hist)
+{
+    *hist = NULL;
+    if (!cli_given(a, "hist"))
+        return CLI_OK;
+    if (!(*hist = fopen(cli_text(a, "hist"), "w")))
+        return cli_fail(a, "hist", "cannot write '%s'", cli_text(a, "hist"));
+    fputs("L,N,f,state,spells,t,survival,exponential\n", *hist);
+    return CLI_OK;
+}
+
+int lifetimes_main(const sweep_t *w, unsigned n, unsigned first, unsigned stride, FILE *hist)
 {
     lt_plan_t pl;
     int st;
     pl.w = w;
     pl.first = first;
     pl.stride = stride;
-    pl.hist = NULL;
-    if (cli_given(a, "hist")) {
-        if (!(pl.hist = fopen(cli_text(a, "hist"), "w"))) {
-            fprintf(stderr, "antjam lifetimes: --hist: cannot write '%s'\n", cli_text(a, "hist"));
-            return CLI_EXIT_FAIL;
-        }
-        fputs("L,N,f,state,spells,t,survival,exponential\n", pl.hist);
-    }
+    pl.hist = hist;
     st = jobs_map(n, w->jobs, lt_task, lt_done, &pl, sizeof(lt_point_t));
-    if (pl.hist && fclose(pl.hist) != 0) {
-        fprintf(stderr, "antjam lifetimes: --hist: cannot write '%s'\n", cli_text(a, "hist"));
+    if (hist && fclose(hist) != 0) {
+        fprintf(stderr, "antjam lifetimes: --hist: a write failed\n");
         return CLI_EXIT_FAIL;
     }
     return st ? CLI_EXIT_FAIL : CLI_OK;

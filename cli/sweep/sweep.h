@@ -13,6 +13,7 @@
 #include <stdint.h>
 #include <stdbool.h>
 #include <stddef.h>
+#include <stdio.h>
 #include "base/aj_config.h"
 #include "cli.h"
 #include "sweep/errbar.h"
@@ -102,10 +103,13 @@ void lifetimes_params(const sweep_t *w, const aj_out_t *o);
 void lifetimes_header(const aj_out_t *o);
 void lifetimes_item(const sweep_t *w, unsigned it, const aj_out_t *o);
 
+/* --hist opened into *hist (NULL without it), its header written: CLI_OK,
+ * or CLI_EXIT_USAGE after a message. */
+int lifetimes_hist(const cli_args_t *a, FILE **hist);
+
 /* Run the n items first, first + stride, ... in w->jobs processes, their
- * rows to stdout in that order and with --hist their survival functions to
- * its file. CLI_OK, or CLI_EXIT_FAIL after a message. */
-int lifetimes_main(const cli_args_t *a, const sweep_t *w, unsigned n, unsigned first,
-                   unsigned stride);
+ * rows to stdout in that order and their survival functions to hist (if
+ * not NULL, closed then). CLI_OK, or CLI_EXIT_FAIL after a message. */
+int lifetimes_main(const sweep_t *w, unsigned n, unsigned first, unsigned stride, FILE *hist);
 
 #endif

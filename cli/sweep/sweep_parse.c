@@ -115,7 +115,8 @@ static int reduced_point(const cli_args_t *a, sweep_t *w, const scaopt_n_t *n)
 /* Check one point's N and keep it (rho ranges drop a repeated N). */
 static int add_n(const cli_args_t *a, sweep_t *w, const scaopt_n_t *n, bool dedup)
 {
-    int err = w->model == MODEL_SCA ? scaopt_point(a, &w->o, n) : reduced_point(a, w, n);
+    bool sca = w->model == MODEL_SCA || w->model == MODEL_LIFETIMES;
+    int err = sca ? scaopt_point(a, &w->o, n) : reduced_point(a, w, n);
     if (err)
         return err;
     if (dedup && w->nn && w->N[w->nn - 1] == w->o.p.N && w->L[w->nn - 1] == w->o.p.L)

@@ -218,4 +218,24 @@ bad "drift --N with --rho" "--rho: cannot be used with --N" drift --N 10 --rho 0
 bad "drift --json=1" "--json: takes no value" drift --json=1
 
 
+bad "lifetimes --engine multispin" \
+    "--engine: multispin's slots share one stream of picks, so their spells are not independent" \
+    lifetimes --N 20 --engine multispin
+bad "lifetimes --batches (not a flag of it)" "--batches: unknown flag" lifetimes --batches 2
+bad "lifetimes --model (not a flag of it)" "--model: unknown flag" lifetimes --model sca
+bad "lifetimes --down at --up" "--down: must be below --up (got '3/4' and --up '3/4')" \
+    lifetimes --N 20 --down 3/4
+bad "lifetimes --up above 1" "--up" lifetimes --N 20 --up 5/4
+bad "lifetimes --replicas 0" "--replicas: at least 1 is needed (got '0')" \
+    lifetimes --N 20 --replicas 0
+bad "lifetimes --N beyond 2L - 1" "--N: N must be in 1 .. 2L-1 (got '80'; L = 40)" \
+    lifetimes --L 40 --N 80
+bad "lifetimes --init pbc at another L" "--L: init pbc needs L = (N + 20) / 2" \
+    lifetimes --L 40 --N 16 --init pbc
+bad "lifetimes --N with --rho" "--rho: cannot be used with --N" lifetimes --N 20 --rho 0.1
+bad "lifetimes --shard 3/3" "--shard" lifetimes --N 20 --shard 3/3
+bad "lifetimes --mcs 0" "--mcs" lifetimes --N 20 --mcs 0
+bad "lifetimes --hist in no directory" "--hist: cannot write '$T/none/h.csv'" \
+    lifetimes --N 20 --mcs 10 --hist "$T/none/h.csv"
+
 tally

@@ -412,4 +412,30 @@ refused "--replicas with --model langevin is refused" 2 "only with --model sca" 
     "$AJ" sweep --model langevin --replicas 2
 refused "leaving --replicas 0 is refused" 2 "at least 1" "$AJ" leaving --N 20 --replicas 0
 
+# --- antjam lifetimes: its shards and --resume are the sweep's -------------------
+LT="--L 40 --N 14,16,18 --f 0,0.5 --mcs 2e4 --seed 3 --replicas 2"
+"$AJ" lifetimes $LT >"$T/lt.csv"
+for k in 0 1 2 3; do "$AJ" lifetimes $LT --shard $k/4 >"$T/lt$k.csv"; done
+check "lifetimes --shard: a tag line of --up and --down before the header" \
+    [ "$(head -n 1 "$T/lt1.csv")" = "# antjam shard 1/4 items=6 per=1 rows=6 of: --N=14,16,18 --f=0,0.5 --L=40 --Q=0.95 --q=0.25 --mcs=20000 --burn=0 --seed=3 --init=random --engine=sequential --replicas=2 --up=3/4 --down=1/3" ]
+"$AJ" merge "$T/lt3.csv" "$T/lt1.csv" "$T/lt0.csv" "$T/lt2.csv" >"$T/ltm.csv"
+same "lifetimes --replicas 2 in shards 0/4 .. 3/4, merged, is the unsplit run" \
+    "$T/lt.csv" "$T/ltm.csv"
+"$AJ" lifetimes $LT --shard 1/4 --down 0.3 >"$T/ltx.csv"
+refused "merge refuses lifetimes shards of another --down" 1 "different sweeps" \
+    "$AJ" merge "$T/lt0.csv" "$T/ltx.csv" "$T/lt2.csv" "$T/lt3.csv"
+head -n 3 "$T/lt.csv" >"$T/ltr.csv"
+printf '40,16,0.2,0.5' >>"$T/ltr.csv"
+"$AJ" lifetimes $LT --resume "$T/ltr.csv" --jobs 2 >"$T/ltr.out"
+same "lifetimes --resume of a run stopped mid-row ends as the uninterrupted run" \
+    "$T/lt.csv" "$T/ltr.csv"
+head -n 3 "$T/lt.csv" >"$T/lty.csv"
+cp "$T/lty.csv" "$T/lty0.csv"
+refused "lifetimes --resume refuses a file of another --up" 1 "not this sweep's" \
+    "$AJ" lifetimes $LT --up 0.7 --resume "$T/lty.csv"
+same "lifetimes: the refused --resume file is unchanged" "$T/lty0.csv" "$T/lty.csv"
+"$AJ" lifetimes $LT --shard 2/4 --resume "$T/lts.csv" >/dev/null
+same "lifetimes --shard 2/4 --resume into a new file is the shard" "$T/lt2.csv" "$T/lts.csv"
+
+
 tally
