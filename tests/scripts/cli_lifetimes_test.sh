@@ -2,8 +2,7 @@
 # cli_lifetimes_test.sh - antjam lifetimes: its help, the CSV's shape, golden
 # rows, what --jobs and --replicas 1 must not change, the sums a row must add
 # up to, and the --hist survival functions (its bad input is in
-# cli_errors_test.sh, its shards and --resume in shard_test.sh, the spell
-# counter against the exact chain in tests/host/test_spell_chain.c).
+# cli_errors_test.sh, its shards and --resume in shard_test.sh).
 #   usage: sh tests/scripts/cli_lifetimes_test.sh build/host/antjam
 # Prints "ok - name" or "FAIL - name" per check, then "N passed, M failed";
 # exits 1 when any check failed.
