@@ -13,14 +13,14 @@ static const char usage_text[] =
     "usage: antjam merge SHARD...\n\n"
     "Checks that the files are the shards 0/m .. (m-1)/m of one antjam sweep\n"
     "or antjam lifetimes (--shard k/m, the same other flags, none missing or\n"
-    "given twice, none cut short) and prints the sweep's CSV: the header and every row in the order\n"
-    "the unsplit sweep prints them, byte for byte. The sweep is rebuilt from\n"
-    "each shard's tag: the flags there are compared as parsed (--mcs 4e1 is\n"
-    "--mcs 40), and every row must have the parameter columns (L, N, rho, f,\n"
-    "..., replicas, batches) that sweep prints at its place. Each SHARD must be\n"
-    "a regular file, no larger than its part of the sweep can be. A refusal\n"
-    "names the file and what is wrong, prints nothing on stdout and exits with\n"
-    "status 1.\n";
+    "given twice, none cut short) and prints the sweep's CSV: the header and\n"
+    "every row in the order the unsplit sweep prints them, byte for byte. The\n"
+    "sweep is rebuilt from each shard's tag: the flags there are compared as\n"
+    "parsed (--mcs 4e1 is --mcs 40), and every row must have the parameter\n"
+    "columns (L, N, rho, f, ..., replicas, batches; lifetimes' up, down too)\n"
+    "that sweep prints at its place. Each SHARD must be a regular file, no\n"
+    "larger than its part of the sweep can be. A refusal names the file and\n"
+    "what is wrong, prints nothing on stdout and exits with status 1.\n";
 
 /* One shard's sweep, rebuilt from its tag (sweep.h's sweep_parse). */
 typedef struct {
