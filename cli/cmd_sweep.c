@@ -105,23 +105,44 @@ static int plan_start(const cli_args_t *a, plan_t *pl)
     return AJ_OK;
 }
 
-int cmd_sweep(int argc, char **argv)
+/* antjam sweep, or with lifetimes_cmd antjam lifetimes. */
+static int sweep_command(const cli_cmd_t *cmd, int argc, char **argv)
 {
     static sweep_t w;
     static plan_t pl;
     cli_args_t a;
+    FILE *hist = NULL;
     unsigned n;
-    int err = sweep_parse(&a, &sweep_cmd, argc, argv, &w);
+    int err = sweep_parse(&a, cmd, argc, argv, &w);
     if (err)
         return err == CLI_HELP ? CLI_OK : err;
+    /* --hist (lifetimes) before anything is written: a path it cannot
+     * write is bad input */
+    if (w.model == MODEL_LIFETIMES && (err = lifetimes_hist(&a, &hist)))
+        return err;
     pl.w = &w;
     pl.items = sweep_items(&w);
-    if ((err = plan_start(&a, &pl)))
+    if ((err = plan_start(&a, &pl))) {
+        if (hist)
+            fclose(hist);
         return err;
+    }
     /* Fewer multispin words than processes: the spare processes share each
      * word's replicas (the bytes do not change). */
     n = plan_count(&pl) - pl.skip;
+    if (w.model == MODEL_LIFETIMES)
+        return lifetimes_main(&w, n, plan_item(&pl, 0), pl.sh.m, hist);
     if (w.o.multispin && n && n < w.jobs)
         w.eb.workers = w.jobs / n;
     return jobs_run_rows(n, w.jobs, plan_run, &pl, plan_rows);
+}
+
+int cmd_sweep(int argc, char **argv)
+{
+    return sweep_command(&sweep_cmd, argc, argv);
+}
+
+int cmd_lifetimes(int argc, char **argv)
+{
+    return sweep_command(&lifetimes_cmd, argc, argv);
 }
