@@ -6,8 +6,9 @@
 //   Jx1000:93.8 vx100:73.13 S:3.54 n:6.4
 // gives the flux J (per 1000 MCS), the mean velocity v (in hundredths),
 // the mean cluster size S and n, the ants in the path-blocking cluster, over
-// those sweeps: the labels name the curves, and one axis holds them all. A jam shows as n climbing towards the number of ants while J and
-// v fall; the LED lights while one holds. The run goes on until `stop`.
+// those sweeps: the labels name the curves, and one axis holds them all. A
+// jam shows as n climbing towards the number of ants while J and v fall;
+// the LED lights while one holds. The run goes on until `stop`.
 //
 // The console's replies to the commands below are not sent, so that the
 // plotter sees nothing but these lines. After `stop` the console answers
