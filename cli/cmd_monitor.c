@@ -5,14 +5,10 @@
 #define _POSIX_C_SOURCE 200809L
 #include <errno.h>
 #include <fcntl.h>
-#include <poll.h>
-#include <signal.h>
 #include <stdint.h>
 #include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
-#include <time.h>
 #include <unistd.h>
 #include "cli.h"
 #include "cmds.h"
@@ -30,6 +26,11 @@ static const cli_flag_t monitor_flags[] = {
                           "fields), then one row each"},
     {"timeout", "s", "0", "give up after s seconds without the end line (0: wait for ever; "
                           "to the millisecond, and a positive s below 0.001 waits 0.001 s)"},
+    {"duration", "s", "0", "record s seconds, then stop the run and end with its end line "
+                           "(exit 0): from the run's OK running, or from the start when "
+                           "only listening (0: until the end line)"},
+    {"show", "fields", "n,J", "on a terminal, the fields drawn, comma-separated, at most 4 "
+                              "(n,J,S adds S)"},
     {"protocol", "v", "2", "read the lines as protocol version v (1 or 2) until a banner "
                            "names its version"},
     CLI_FLAGS_END};
@@ -41,43 +42,38 @@ static const cli_cmd_t monitor_cmd = {
     "or - for stdin. Only stats lines whose checksum holds and whose fields have\n"
     "the documented form are kept; the others are counted. The checksum is that of\n"
     "the protocol version the board's banner names (protocol=2: a CRC-16, *hhhh;\n"
-    "protocol=1: an XOR, *hh), or --protocol's before a banner has come. It stops\n"
-    "at the end-of-run line (end ...) and prints on stderr how many lines were\n"
-    "accepted, how many had a bad checksum and how many were other lines (not\n"
-    "data, not the console's own banner, echo or replies).\n"
-    "On a terminal it redraws the latest t, J, S, n, v (n, J for Langevin), a\n"
-    "sparkline of J and the bad-line count; otherwise it prints each accepted\n"
-    "record as text (t=200 J=0.1000 ...). The end line is printed either way.\n",
+    "protocol=1: an XOR, *hh), or --protocol's before a banner has come. Plot\n"
+    "lines (set format plot) have none: label:value pairs, or values under a\n"
+    "header of labels, are records as they come. It stops at the end-of-run line\n"
+    "(end ...; in plot format, which has none, at OK done) and prints on stderr\n"
+    "how many lines were accepted, how many had a bad checksum and how many were\n"
+    "other lines (not data, not the console's own banner, echo or replies).\n"
+    "On a terminal it redraws a view in place: t, the jam state (JAM from\n"
+    "4n >= 3N until 3n < N, the boards' LED rule; N from show's reply, which it\n"
+    "asks for before a run, or the demo's) and the bad-line count, then each\n"
+    "--show field with its latest value, a sparkline of its recent values and the\n"
+    "range the sparkline spans. Otherwise it prints each accepted record as text\n"
+    "(t=200 J=0.1000 ...). The end line is printed either way.\n",
     CLI_TABLES(monitor_flags),
     "Exit status: 0 at the end line, or when --send's commands start no run, once\n"
     "the last has its OK; 1 on an ERR reply (shown on stderr), a run that ended\n"
     "(OK done, OK stopped, the prompt) or a board that started again (its banner)\n"
-    "before the end line was read, a timeout, or a device that closed; 2 for bad\n"
-    "flags or a DEVICE that cannot be opened (then the --csv file is not touched).\n"
+    "before the end line was read, a timeout, a signal, or a device that closed;\n"
+    "2 for bad flags or a DEVICE that cannot be opened (then the --csv file is not\n"
+    "touched).\n"
     "Before the first --send it waits for the board's prompt (opening an Uno's port\n"
     "resets it), sending an empty line each second to ask an idle board for it;\n"
-    "after 10 s without one the commands are sent anyway. A command with no reply\n"
-    "within 5 s is reported and the next one is sent. With --send only the lines\n"
-    "after its own run's OK running are its run: a run already going when the\n"
-    "port was opened is left out (stderr says how many of its lines).\n"
+    "after 10 s without one the commands are sent anyway; a first command that a\n"
+    "running board carries out (stop, status, reset) goes as soon as a run is\n"
+    "seen streaming. A reply is a command's only after the command's echo (an\n"
+    "earlier run's OK done is no reply to stop). A command with no reply within\n"
+    "5 s is reported and the next one is sent. With --send only the lines after\n"
+    "its own run's OK running are its run: a run already going when the port was\n"
+    "opened is left out (stderr says how many of its lines). Leaving while its\n"
+    "own run may still go on (a signal, --duration, --timeout, an ERR) it sends\n"
+    "stop and waits up to 5 s for the reply, so the board is left idle.\n"
     "docs/protocol.md, \"Recording a run\", gives the monitor's states.\n"
     "Example: antjam monitor /dev/ttyACM0 --send 'set rho 0.08' --send run --csv run.csv\n"};
-
-
-static volatile sig_atomic_t interrupted;
-
-static void on_signal(int sig)
-{
-    (void)sig;
-    interrupted = 1;
-}
-
-static int64_t now_ms(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (int64_t)ts.tv_sec * 1000 + ts.tv_nsec / 1000000;
-}
 
 /* --send is the one repeatable flag, and DEVICE the one word that is not a
  * flag: take them out here, so cli_parse sees a command line it knows. */
@@ -139,6 +135,41 @@ static int parse_baud(const cli_args_t *a, speed_t *code)
     return cli_fail(a, "baud", "unsupported speed %s (one of %s)", cli_text(a, "baud"), list);
 }
 
+/* --show: one to MONITOR_MAX_SHOW field names, comma-separated, each a key
+ * of the protocol's form, none twice. The names point into the flag's text,
+ * kept in buf. */
+static int parse_show(const cli_args_t *a, monitor_t *m, char *buf, size_t size)
+{
+    const char *text = cli_text(a, "show");
+    char *p;
+    unsigned i;
+    if (strlen(text) >= size)
+        return cli_fail(a, "show", "too long (got '%s')", text);
+    strcpy(buf, text);
+    for (p = buf;;) {
+        char *c = strchr(p, ',');
+        const char *q;
+        if (c)
+            *c = '\0';
+        if (!*p)
+            return cli_fail(a, "show", "an empty field name (got '%s')", text);
+        for (q = p; *q; q++)
+            if (!((*q >= 'A' && *q <= 'Z') || (*q >= 'a' && *q <= 'z') ||
+                  (*q >= '0' && *q <= '9') || *q == '_'))
+                return cli_fail(a, "show", "a field name is letters, digits and _ (got '%s')",
+                                text);
+        for (i = 0; i < m->nshow; i++)
+            if (strcmp(m->show[i], p) == 0)
+                return cli_fail(a, "show", "%s named twice (got '%s')", p, text);
+        if (m->nshow == MONITOR_MAX_SHOW)
+            return cli_fail(a, "show", "at most %d fields (got '%s')", MONITOR_MAX_SHOW, text);
+        m->show[m->nshow++] = p;
+        if (!c)
+            return CLI_OK;
+        p = c + 1;
+    }
+}
+
 /* Whether a number that parsed (digits, a point, an exponent) is above 0:
  * whether its digits before any exponent hold one that is not 0. */
 static int positive(const char *s)
@@ -149,139 +180,14 @@ static int positive(const char *s)
     return 0;
 }
 
-/* cmd and CR LF to the board ("" for an empty line); 0, or -1 when it is gone. */
-static int send_cmd(monitor_t *m, const char *cmd)
+/* --timeout and --duration: seconds to the millisecond, 0 for none; a
+ * positive value that rounds to 0 ms is 1 ms. */
+static int parse_ms(const cli_args_t *a, const char *name, uint64_t *ms)
 {
-    char out[STATLINE_MAX_LINE + 3];
-    size_t len = (size_t)snprintf(out, sizeof out, "%s\r\n", cmd), off = 0;
-    int64_t give_up = now_ms() + MONITOR_REPLY_MS;
-    if (len >= sizeof out)
-        len = sizeof out - 1;
-    while (off < len) {
-        ssize_t w = write(m->fd, out + off, len - off);
-        if (w > 0) {
-            off += (size_t)w;
-        } else if (w < 0 && (errno == EAGAIN || errno == EINTR) && now_ms() < give_up) {
-            struct pollfd pfd = {m->fd, POLLOUT, 0};
-            poll(&pfd, 1, 100);
-        } else {
-            return -1;
-        }
-    }
-    return 0;
-}
-
-/* What the monitor waits for in its state, for a message: "prompt". */
-static const char *awaited(const monitor_t *m, char *buf, size_t size)
-{
-    if (m->state == MONITOR_PROMPT)
-        return "prompt";
-    if (m->state == MONITOR_SENT && m->awaiting) {
-        snprintf(buf, size, "reply to '%s'", m->send[m->next]);
-        return buf;
-    }
-    return "end line";
-}
-
-static void closed(monitor_t *m)
-{
-    char what[CONSOLE_LINE_MAX + 20];
-    monitor_fail(m, "%s: device closed before the %s", m->dev, awaited(m, what, sizeof what));
-}
-
-/* The step of MONITOR_PROMPT that time brings: the prompt taken once quiet,
- * the commands sent anyway after MONITOR_PROMPT_MS, an empty line to ask. */
-static void prompt_step(monitor_t *m, int64_t now)
-{
-    if (m->at_prompt && now - m->last_rx >= MONITOR_QUIET_MS) {
-        m->state = MONITOR_SENT;
-    } else if (now >= m->prompt_deadline) {
-        monitor_live_close(m);
-        fprintf(stderr, "antjam monitor: %s: no prompt within %d s; sending anyway\n", m->dev,
-                MONITOR_PROMPT_MS / 1000);
-        m->state = MONITOR_SENT;
-    } else if (!m->at_prompt && now >= m->nudge_at) {
-        if (send_cmd(m, "") != 0)
-            closed(m);
-        m->nudge_at = now + MONITOR_NUDGE_MS;
-    }
-}
-
-/* How long poll may wait before time brings a step (at least 0), or -1:
- * for ever. */
-static int64_t next_wait(const monitor_t *m, int64_t now, int64_t deadline)
-{
-    int64_t due = -1;
-    if (m->awaiting)
-        due = m->reply_deadline;
-    if (m->state == MONITOR_PROMPT) {
-        due = m->at_prompt ? m->last_rx + MONITOR_QUIET_MS : m->nudge_at;
-        if (m->prompt_deadline < due)
-            due = m->prompt_deadline;
-    }
-    if (deadline && (due < 0 || deadline < due))
-        due = deadline;
-    return due < 0 ? -1 : due > now ? due - now : 0;
-}
-
-static void run(monitor_t *m, int64_t timeout_ms, const char *timeout_text)
-{
-    int64_t deadline = timeout_ms ? now_ms() + timeout_ms : 0;
-    char chunk[512];
-    while (m->state < MONITOR_ENDED) {
-        struct pollfd pfd = {m->fd, POLLIN, 0};
-        int64_t now, wait;
-        ssize_t r;
-        if (interrupted) {
-            monitor_fail(m, "interrupted");
-            break;
-        }
-        now = now_ms();
-        if (m->state == MONITOR_PROMPT)
-            prompt_step(m, now);
-        if ((m->state == MONITOR_SENT || m->state == MONITOR_RUNNING) && !m->awaiting &&
-            m->next < m->nsend) {
-            if (send_cmd(m, m->send[m->next]) != 0) {
-                closed(m);
-                break;
-            }
-            m->awaiting = 1;
-            m->reply_deadline = now + MONITOR_REPLY_MS;
-        }
-        if (m->awaiting && now >= m->reply_deadline) {
-            fprintf(stderr, "antjam monitor: no reply to '%s' within %d s\n", m->send[m->next],
-                    MONITOR_REPLY_MS / 1000);
-            m->missed = 1;
-            monitor_next(m);
-            continue;
-        }
-        if (m->state >= MONITOR_ENDED)
-            break;
-        if (deadline && now >= deadline) {
-            char what[CONSOLE_LINE_MAX + 20];
-            monitor_fail(m, "%s: timeout: no %s within %s s", m->dev,
-                         awaited(m, what, sizeof what), timeout_text);
-            break;
-        }
-        wait = next_wait(m, now, deadline);
-        if (poll(&pfd, 1, wait < 0 ? -1 : (int)(wait > 60000 ? 60000 : wait)) < 0) {
-            if (errno == EINTR)
-                continue;
-            closed(m);
-            break;
-        }
-        if (!pfd.revents)
-            continue;
-        /* Read what is there even on a hangup: a board's last lines may be
-         * waiting behind it. Then EOF or EIO says it is gone. */
-        r = read(m->fd, chunk, sizeof chunk);
-        if (r > 0) {
-            m->last_rx = now_ms();
-            monitor_feed(m, chunk, (size_t)r);
-        } else if (r == 0 || (errno != EAGAIN && errno != EINTR)) {
-            closed(m);
-        }
-    }
+    int err = cli_fixed(a, name, cli_text(a, name), 3, 1000000000000ull, ms);
+    if (!err && *ms == 0 && positive(cli_text(a, name)))
+        *ms = 1;
+    return err;
 }
 
 int cmd_monitor(int argc, char **argv)
@@ -290,7 +196,8 @@ int cmd_monitor(int argc, char **argv)
     cli_args_t a;
     char *rest[64];
     int nrest = 0, err, status;
-    uint64_t timeout_ms, proto;
+    uint64_t timeout_ms, duration_ms, proto;
+    static char show[64];
     struct stat sb;
     speed_t speed = B115200;
 
@@ -307,12 +214,11 @@ int cmd_monitor(int argc, char **argv)
         return cli_fail(&a, NULL, "no DEVICE given (a tty, a pty, or - for stdin)");
     if ((err = parse_baud(&a, &speed)))
         return err;
-    if ((err = cli_fixed(&a, "timeout", cli_text(&a, "timeout"), 3, 1000000000000ull,
-                         &timeout_ms)))
+    if ((err = parse_ms(&a, "timeout", &timeout_ms)) ||
+        (err = parse_ms(&a, "duration", &duration_ms)))
         return err;
-    /* 0 means for ever: a positive timeout that rounds to 0 ms waits 1 ms. */
-    if (timeout_ms == 0 && positive(cli_text(&a, "timeout")))
-        timeout_ms = 1;
+    if ((err = parse_show(&a, &m, show, sizeof show)))
+        return err;
     if ((err = cli_u64(&a, "protocol", cli_text(&a, "protocol"), 2, &proto)))
         return err;
     if (proto == 0)
@@ -359,15 +265,17 @@ int cmd_monitor(int argc, char **argv)
     m.st.proto = (unsigned)proto;
     /* Commands wait for the prompt; a monitor that only listens need not. */
     m.listen = m.nsend == 0;
+    m.can_send = m.nsend > 0;
     m.state = m.listen ? MONITOR_RUNNING : MONITOR_PROMPT;
-    m.nudge_at = now_ms() + MONITOR_NUDGE_FIRST_MS;
-    m.prompt_deadline = now_ms() + MONITOR_PROMPT_MS;
+    m.duration_ms = (int64_t)duration_ms;
+    m.nudge_at = monitor_now_ms() + MONITOR_NUDGE_FIRST_MS;
+    m.prompt_deadline = monitor_now_ms() + MONITOR_PROMPT_MS;
 
-    tty_catch_signals(on_signal);
+    monitor_catch_signals();
 
     if (m.live)
         monitor_live_draw(&m);
-    run(&m, (int64_t)timeout_ms, cli_text(&a, "timeout"));
+    monitor_run(&m, (int64_t)timeout_ms, cli_text(&a, "timeout"));
     monitor_live_close(&m);
     fflush(stdout);
     if (m.stale)

@@ -75,9 +75,10 @@ FUZZ_FLAGS := -std=c99 -Wall -Wextra -Wpedantic -Werror -g -O1 \
 FUZZ_TIME ?= 30
 check-fuzz: fuzz-statline fuzz-console fuzz-cli
 
-# The monitor's line parser (cli/monitor/statline.c) with the checksum it uses (core/text/cksum.c,
+# The monitor's line parser (cli/monitor/statline*.c) with the checksum it uses (core/text/cksum.c,
 # which prints through core/text/fmt.c and its core/base/u64.c).
-build/fuzz/fuzz_statline: tests/fuzz/fuzz_statline.c cli/monitor/statline.c cli/monitor/statline.h core/text/cksum.c \
+build/fuzz/fuzz_statline: tests/fuzz/fuzz_statline.c cli/monitor/statline.c cli/monitor/statline_plot.c \
+                          cli/monitor/statline.h cli/monitor/statline_priv.h core/text/cksum.c \
                           core/text/fmt.c core/base/u64.c
 	@mkdir -p $(dir $@)
 	@echo "  FUZZCC  $@"

@@ -1,12 +1,14 @@
 /* statline.c - the protocol's lines, checked byte by byte (docs/protocol.md). */
 #include <string.h>
 #include "text/cksum.h"
-#include "monitor/statline.h"
+#include "monitor/statline_priv.h"
 
 void statline_init(statline_state_t *st)
 {
     st->proto = STATLINE_PROTOCOL;
     st->ncols = 0;
+    st->plot_hdr = 0;
+    st->after_running = 0;
     st->hdr[0] = '\0';
 }
 
@@ -58,7 +60,7 @@ static int all_of(const char *s, int (*ok)(char))
     return 1;
 }
 
-static int valid_key(const char *s)
+int statline_key_ok(const char *s)
 {
     return all_of(s, is_key_char);
 }
@@ -71,7 +73,7 @@ static int valid_whole(const char *s)
 /* What fmt_ratio prints: digits with an optional fraction, or "inf" (a ratio
  * over zero). The grammar's value rule admits more ("1.2.3"); no board sends
  * that, so it is refused rather than guessed at. */
-static int valid_decimal(const char *s)
+int statline_decimal_ok(const char *s)
 {
     if (strcmp(s, "inf") == 0)
         return 1;
@@ -106,7 +108,7 @@ static unsigned split(char *s, char sep, char **tok, unsigned max)
     }
 }
 
-static int has_duplicate(const char *const *key, unsigned n)
+int statline_duplicate(const char *const *key, unsigned n)
 {
     unsigned i, j;
     for (i = 0; i < n; i++)
@@ -116,7 +118,7 @@ static int has_duplicate(const char *const *key, unsigned n)
     return 0;
 }
 
-static statline_kind_t reject(statline_line_t *out)
+statline_kind_t statline_reject(statline_line_t *out)
 {
     out->n = 0;
     out->text = "";
@@ -136,7 +138,7 @@ static bool kv_fields(statline_line_t *out, char *const *tok, unsigned i0, unsig
         *eq = '\0';
         out->key[i] = tok[i];
         out->val[i] = eq + 1;
-        if (!valid_key(out->key[i]) || !(decimal ? valid_decimal(out->val[i]) : *out->val[i] != 0))
+        if (!statline_key_ok(out->key[i]) || !(decimal ? statline_decimal_ok(out->val[i]) : *out->val[i] != 0))
             return false;
     }
     return true;
@@ -148,13 +150,13 @@ static statline_kind_t text_fields(statline_line_t *out, char *s, statline_kind_
     char *tok[STATLINE_MAX_FIELDS];
     unsigned n = split(s, ' ', tok, STATLINE_MAX_FIELDS);
     if (n == 0 || !kv_fields(out, tok, 0, n, true))
-        return reject(out);
+        return statline_reject(out);
     out->n = n;
-    if (has_duplicate(out->key, n))
-        return reject(out);
+    if (statline_duplicate(out->key, n))
+        return statline_reject(out);
     if (kind == STATLINE_RECORD &&
         (n < 2 || strcmp(out->key[0], "t") != 0 || !valid_whole(out->val[0])))
-        return reject(out);
+        return statline_reject(out);
     return out->kind = kind;
 }
 
@@ -164,12 +166,12 @@ static statline_kind_t csv_header(statline_state_t *st, statline_line_t *out, si
     char *tok[STATLINE_MAX_FIELDS];
     unsigned n = split(out->buf, ',', tok, STATLINE_MAX_FIELDS), i;
     if (n < 2 || strcmp(tok[0], "t") != 0)
-        return reject(out);
+        return statline_reject(out);
     for (i = 0; i < n; i++)
-        if (!valid_key(tok[i]))
-            return reject(out);
-    if (has_duplicate((const char *const *)tok, n))
-        return reject(out);
+        if (!statline_key_ok(tok[i]))
+            return statline_reject(out);
+    if (statline_duplicate((const char *const *)tok, n))
+        return statline_reject(out);
     memcpy(st->hdr, out->buf, len + 1);
     for (i = 0; i < n; i++) {
         st->col[i] = (unsigned short)(tok[i] - out->buf);
@@ -177,6 +179,7 @@ static statline_kind_t csv_header(statline_state_t *st, statline_line_t *out, si
         out->val[i] = "";
     }
     st->ncols = n;
+    st->plot_hdr = 0;
     out->n = n;
     return out->kind = STATLINE_HEADER;
 }
@@ -186,16 +189,16 @@ static statline_kind_t csv_row(statline_state_t *st, statline_line_t *out, statl
 {
     char *tok[STATLINE_MAX_FIELDS];
     unsigned n, i, first;
-    if (st->ncols == 0)
-        return reject(out);
+    if (st->ncols == 0 || st->plot_hdr)
+        return statline_reject(out);
     n = split(out->buf, ',', tok, STATLINE_MAX_FIELDS);
     if (n != st->ncols)
-        return reject(out);
+        return statline_reject(out);
     if (kind == STATLINE_RECORD ? !valid_whole(tok[0]) : strcmp(tok[0], "end") != 0)
-        return reject(out);
+        return statline_reject(out);
     for (i = 1; i < n; i++)
-        if (!valid_decimal(tok[i]))
-            return reject(out);
+        if (!statline_decimal_ok(tok[i]))
+            return statline_reject(out);
     /* The end row's t column holds the word "end", not a time. */
     first = kind == STATLINE_END ? 1u : 0u;
     for (i = first; i < n; i++) {
@@ -238,11 +241,11 @@ static statline_kind_t data_line(statline_state_t *st, statline_line_t *out, siz
     /* A view line: its fields are a text stats line's, after the picture. */
     if ((f = skip_view(b)) != NULL) {
         if (!printable(f, len - (size_t)(f - b)) || strncmp(f, "t=", 2) != 0)
-            return reject(out);
+            return statline_reject(out);
         return text_fields(out, f, STATLINE_RECORD);
     }
     if (!printable(b, len))
-        return reject(out);
+        return statline_reject(out);
     if (strncmp(b, "t=", 2) == 0)
         return text_fields(out, b, STATLINE_RECORD);
     if (strncmp(b, "end ", 4) == 0) {
@@ -257,7 +260,7 @@ static statline_kind_t data_line(statline_state_t *st, statline_line_t *out, siz
         return csv_row(st, out, STATLINE_END);
     if (is_digit(b[0]))
         return csv_row(st, out, STATLINE_RECORD);
-    return reject(out);
+    return statline_reject(out);
 }
 
 /* "antjam 0.1.0 board=uno clock=16000000 max_l=500 protocol=2" */
@@ -268,16 +271,16 @@ static statline_kind_t banner(statline_state_t *st, statline_line_t *out)
     unsigned n = split(s, ' ', tok, STATLINE_MAX_FIELDS);
     const char *v;
     if (n < 2)
-        return reject(out);
+        return statline_reject(out);
     for (v = tok[0]; *v; v++)
         if (!is_key_char(*v) && *v != '.' && *v != '-' && *v != '+')
-            return reject(out);
+            return statline_reject(out);
     if (!*tok[0])
-        return reject(out);
+        return statline_reject(out);
     out->key[0] = "version";
     out->val[0] = tok[0];
     if (!kv_fields(out, tok, 1, n, false))
-        return reject(out);
+        return statline_reject(out);
     out->n = n;
     st->ncols = 0; /* a board that starts again starts without a header */
     if ((v = statline_field(out, "protocol")) != NULL)
@@ -285,12 +288,14 @@ static statline_kind_t banner(statline_state_t *st, statline_line_t *out)
     return out->kind = STATLINE_BANNER;
 }
 
-/* Lines without a checksum: replies and the banner, all printable text. */
-static statline_kind_t plain_line(statline_state_t *st, statline_line_t *out, size_t len)
+/* Lines without a checksum: replies, the banner and plot lines, all
+ * printable text. */
+static statline_kind_t plain_line(statline_state_t *st, statline_line_t *out, size_t len,
+                                  int after_running)
 {
     char *b = out->buf;
     if (!printable(b, len))
-        return reject(out);
+        return statline_reject(out);
     if (strcmp(b, "OK") == 0) {
         out->text = "";
         return out->kind = STATLINE_OK;
@@ -298,7 +303,12 @@ static statline_kind_t plain_line(statline_state_t *st, statline_line_t *out, si
     if (strncmp(b, "OK ", 3) == 0) {
         out->text = b + 3;
         if (!*out->text || strchr(out->text, ' '))
-            return reject(out);
+            return statline_reject(out);
+        if (strcmp(out->text, "running") == 0)
+            st->after_running = 1;
+        /* A plot run has no end line: its header lasts until the run ends. */
+        if (st->plot_hdr && (strcmp(out->text, "done") == 0 || strcmp(out->text, "stopped") == 0))
+            st->ncols = 0;
         return out->kind = STATLINE_OK;
     }
     if (strncmp(b, "ERR ", 4) == 0) {
@@ -309,14 +319,14 @@ static statline_kind_t plain_line(statline_state_t *st, statline_line_t *out, si
             digits++;
         }
         if (digits == 0 || *s != ' ' || !s[1])
-            return reject(out);
+            return statline_reject(out);
         out->code = code;
         out->text = s + 1;
         return out->kind = STATLINE_ERR;
     }
     if (strncmp(b, "antjam ", 7) == 0)
         return banner(st, out);
-    return reject(out);
+    return statline_plot(st, out, len, after_running);
 }
 
 /* The checksum's hex digits: 4 in version 2, 2 in version 1, none in a
@@ -345,6 +355,8 @@ statline_kind_t statline_parse(statline_state_t *st, const char *line, size_t le
 {
     size_t body;
     unsigned sum;
+    int after_running = st->after_running;
+    st->after_running = 0; /* only the line right after OK running */
     out->n = 0;
     out->text = "";
     out->code = 0;
@@ -359,7 +371,7 @@ statline_kind_t statline_parse(statline_state_t *st, const char *line, size_t le
     if (line[0] == '>' && (len == 1 || line[1] == ' ')) {
         const char *t = out->buf;
         if (!printable(t, len))
-            return reject(out);
+            return statline_reject(out);
         while (t[0] == '>' && (t[1] == ' ' || t[1] == '\0'))
             t += t[1] ? 2 : 1;
         out->text = t;
@@ -374,7 +386,7 @@ statline_kind_t statline_parse(statline_state_t *st, const char *line, size_t le
         out->buf[body] = '\0';
         return data_line(st, out, body);
     }
-    return plain_line(st, out, len);
+    return plain_line(st, out, len, after_running);
 }
 
 const char *statline_field(const statline_line_t *l, const char *key)

@@ -8,6 +8,8 @@
  *   - a bad checksum is reported only when the checksum's form is there and
  *     its value does not match;
  *   - a record starts with t=<whole number> and has at least one more field;
+ *   - a plot line never ends in a checksum's form, and a plot header comes
+ *     only right after "OK running";
  *   - every key and value is a NUL-terminated string inside the line's copy
  *     or the state's header;
  *   - the same line under the same state gets the same answer.
@@ -73,6 +75,12 @@ static void check_line(statline_state_t *st, const char *s, size_t n)
     if ((k == STATLINE_RECORD || k == STATLINE_END || k == STATLINE_HEADER) && !sum_ok(before.proto, s, n))
         abort();
     if (k == STATLINE_BAD_SUM && (!sum_form(before.proto, s, n) || sum_ok(before.proto, s, n)))
+        abort();
+    /* Plot lines have no checksum, and a plot header comes only right after
+     * OK running. */
+    if ((k == STATLINE_PLOT || k == STATLINE_PLOT_HEADER) && sum_form(before.proto, s, n))
+        abort();
+    if (k == STATLINE_PLOT_HEADER && !before.after_running)
         abort();
     if (st->proto > 2)
         abort();

@@ -5,7 +5,8 @@
  * (plain and in colour) for the SCA, text and csv for the Langevin model,
  * every stats line, csv header and row and end line. Each line is read by
  * antjam monitor's own parser (cli/monitor/statline.h) in the state the stream had
- * before it, and then, changed, must never be taken for data:
+ * before it, and then, changed, must never be taken for data (a record, an
+ * end line, a header, or a plot line, which has no checksum to hold):
  *   - every single-byte change: each position (the "*hhhh" included) set to
  *     each of the 255 other byte values;
  *   - every swap of two adjacent bytes that differ;
@@ -72,7 +73,7 @@ static statline_line_t parsed;
 
 static bool is_data(statline_kind_t k)
 {
-    return k == STATLINE_RECORD || k == STATLINE_END || k == STATLINE_HEADER;
+    return k == STATLINE_RECORD || k == STATLINE_END || k == STATLINE_HEADER || k == STATLINE_PLOT;
 }
 
 /* Cut out[] into lines and keep the data lines, each with the state before
