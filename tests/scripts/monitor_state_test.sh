@@ -177,6 +177,85 @@ if start_emu "'$AJ' console --pty"; then
 fi
 stop_emu
 
+# --- replies paired with their commands by the echo --------------------------------
+# A run going when the monitor opens the port, which ends on its own just as
+# the monitor's stop arrives: its end line and OK done come before stop's
+# echo and are no reply to stop (stop's own, idle, is OK). The stop goes as
+# soon as the run is seen streaming, not after 10 s without a prompt.
+{ step "= t=50 J=0.0000 v=0.4264 S=2.63 n=5.3" "< stop"
+  step "= end mcs=100 J=0.030000 v=0.598533 S=2.7912 n_bar=5.470 T_leaving=2.273"
+  step "> OK done\\r\\n> stop\\r\\nOK\\r\\n> "; setup; the_run; } >"$T/cross.play"
+if fake cross; then
+    mon "$PTY" --send stop --send 'set mcs 200' --send 'set every 20' --send run --timeout 30
+    expect "paired: an earlier run's OK done before stop's echo is not stop's reply; the run recorded" \
+        '[ $rc -eq 0 ] && host_run && ! grep -q "no prompt" "$T/err" &&
+         said "$PTY: 2 stats lines came before the run'"'"'s OK running (another run'"'"'s) and were not taken"'
+fi
+stop_emu
+# A reply that comes after its 5 s, once the next command is sent, is not
+# the next command's.
+{ greet; step "< set f 0.3" "~ 5.5" "> set f 0.3\\r\\nOK\\r\\n> "; setup; the_run; } >"$T/late.play"
+if fake late; then
+    mon "$PTY" --send 'set f 0.3' --send 'set mcs 200' --send 'set every 20' --send run --timeout 40
+    expect "paired: a reply late for its command is not taken for the next one; the run recorded" \
+        '[ $rc -eq 0 ] && host_run && said "no reply to '"'"'set f 0.3'"'"' within 5 s"'
+fi
+stop_emu
+
+# --- leaving: the run it started is stopped ----------------------------------------------
+# bg_mon ARGS...: the monitor in the background on $PTY (status in $rc once
+# fin has waited for it); it is sent SIGINT once its stdout has N lines.
+bg_mon() {
+    "$AJ" monitor "$PTY" "$@" >"$T/out" 2>"$T/err" &
+    mpid=$!
+}
+fin() {
+    rc=0
+    wait "$mpid" || rc=$?
+}
+lines_then() { # lines_then N SIGNAL: wait for N lines on stdout (10 s at most), send SIGNAL
+    n=0
+    while [ "$(grep -c '' "$T/out")" -lt "$1" ] && [ "$n" -lt 100 ]; do sleep 0.1; n=$((n + 1)); done
+    kill "-$2" "$mpid"
+}
+{ greet; setup; the_run 6 | sed '$d'; step "< stop" "> stop\\r\\n" "= $END" "> OK stopped\\r\\n> "; } >"$T/int.play"
+if fake int; then
+    bg_mon --send 'set mcs 200' --send 'set every 20' --send run --timeout 30
+    lines_then 6 INT
+    fin
+    expect "leaving on SIGINT: stop sent, its OK stopped awaited, exit 1, the records before it kept" \
+        '[ $rc -eq 1 ] && said interrupted && grep -q "^stop" "$T/int.log" &&
+         said "$PTY: stop sent to end the run it started: OK stopped" &&
+         [ "$(cat "$T/out")" = "$(head -n 6 "$T/host")" ]'
+fi
+stop_emu
+{ greet; setup; the_run 6 | sed '$d'; } >"$T/deaf.play"
+if fake deaf; then
+    bg_mon --send 'set mcs 200' --send 'set every 20' --send run --timeout 30
+    lines_then 6 TERM
+    fin
+    expect "leaving on SIGTERM, stop unanswered: exit 1 after 5 s, 'may still be going'" \
+        '[ $rc -eq 1 ] && grep -q "^stop" "$T/deaf.log" &&
+         said "$PTY: no reply to '"'"'stop'"'"' within 5 s: the run it started may still be going"'
+fi
+stop_emu
+{ greet; setup; the_run 6 | sed '$d'; step "< stop" "> stop\\r\\n" "= $END" "> OK stopped\\r\\n> "; } >"$T/dur.play"
+{ head -n 6 "$T/host"; echo "$END"; } >"$T/dur.want"
+if fake dur; then
+    std --duration 1 --csv "$T/rec.csv" --timeout 30
+    expect "--duration 1: stop sent after 1 s of the run, its end line printed, exit 0" \
+        '[ $rc -eq 0 ] && cmp -s "$T/out" "$T/dur.want" && summary 7 0 0 &&
+         [ "$(cat "$T/rec.csv")" = "$(head -n 7 "$T/host.csv")" ] && grep -q "^stop" "$T/dur.log"'
+fi
+stop_emu
+{ greet; setup; the_run 6 | sed '$d'; step "< stop" "> stop\\r\\n"; bad "$END"; step "> OK stopped\\r\\n> "; } >"$T/dur2.play"
+if fake dur2; then
+    std --duration 1 --timeout 30
+    expect "--duration 1, the end line corrupted: exit 1 at OK stopped, 'no end line read'" \
+        '[ $rc -eq 1 ] && said "$PTY: the run ended (OK stopped) with no end line read: it was corrupted or lost"'
+fi
+stop_emu
+
 # --- its run ---------------------------------------------------------------------------
 # The end line, the CSV header corrupted; the run's OK done or its prompt follow.
 { greet; setup; step "< run" "> run\\r\\nOK running\\r\\n"; sed '$d; s/^/= /' "$T/host"

@@ -135,7 +135,10 @@ check "every one of the $len single-byte changes of a line is refused (bad or ot
     ck "t=2000 n=52.31 J=0.0217" | tr F f            # lowercase hex (*9F1C is right)
     ck1 "t=2000 n=52.31 J=0.0217"                    # version 1's *hh, no banner
     printf 't=200 J=0.1000 v=0.9360 S=2.80 n=4.9\r\n'  # no checksum (old firmware)
-    printf 'J:0.1000 v:0.9360 S:2.80 n:4.9\r\n'        # plot format
+    printf 'J:0.1000 v:\r\n'                          # plot format, a value missing
+    printf 'J:0.1000 J:0.2000\r\n'                    # plot format, a label twice
+    printf 'J:0.1000  v:0.9360\r\n'                   # plot format, two spaces
+    printf '0.1000 0.9360 2.80 4.9\r\n'               # plot values with no header
     printf '%0600d*0000\r\n' 0                         # longer than any protocol line
     printf '\001\002\003\r\n'                          # control bytes
     ck "200,0.1000,0.9360,2.80,4.9"                   # a csv row with no header
@@ -257,14 +260,46 @@ for t in 0.0004 4e-10; do
         sh -c "[ $rc -eq 1 ] && grep -qx 'antjam monitor: /dev/zero: timeout: no end line within $t s' '$T/err'"
 done
 
-# Live view on a terminal: the line redrawn in place, the sparkline.
+# --- plot format: no checksum, no end line -------------------------------------------
+# The console's plot run, label:value pairs: each line a record, OK done its end.
+printf 'set format plot\nset mcs 200\nset every 20\nrun\n' | "$AJ" console >"$T/plot"
+{ echo "J,v,S,n"; sed -n '1,10s/^t=[0-9]* J=\([^ ]*\) v=\([^ ]*\) S=\([^ ]*\) n=\([^ ]*\)$/\1,\2,\3,\4/p' \
+    "$T/host"; } >"$T/plot.csv.want"
+sed -n '1,10s/^t=[0-9]* //p' "$T/host" >"$T/plot.want"
+mon - --csv "$T/rec.csv" <"$T/plot"
+expect "plot format: its 10 lines accepted as records (not other), exit 0 at OK done" \
+    '[ $rc -eq 0 ] && summary 10 0 0 && cmp -s "$T/out" "$T/plot.want"'
+expect "plot format: the CSV's columns are the lines' labels (J,v,S,n), the host's values" \
+    'cmp -s "$T/rec.csv" "$T/plot.csv.want"'
+# Labels that say a value is scaled are columns like any other.
+sed 's/^J:\([0-9.]*\) v:/Jx1000:\1 v:/' "$T/plot" >"$T/plot.scaled"
+mon - --csv "$T/rec.csv" <"$T/plot.scaled"
+expect "plot format with other labels (Jx1000:...): the CSV takes them as they are" \
+    '[ $rc -eq 0 ] && summary 10 0 0 && [ "$(head -n 1 "$T/rec.csv")" = "Jx1000,v,S,n" ]'
+# A header of labels right after OK running, then bare values in its order.
+{
+    printf 'antjam 0.1.0 board=uno clock=16000000 max_l=500 protocol=2\r\n> run\r\nOK running\r\n'
+    printf 'Jx1000 vx100 S n\r\n0.0 32.53 2.38 4.3\r\n50.0 45.07 2.74 5.4\r\n'
+    printf 'J v S n\r\n0.0 58.80 3.05 6.7\r\nOK done\r\n> '
+} >"$T/plot.hdr"
+mon - --csv "$T/rec.csv" <"$T/plot.hdr"
+expect "plot format with a header: its labels are the columns, 3 rows under it, a later label line is other" \
+    '[ $rc -eq 0 ] && summary 4 0 1 && [ "$(cat "$T/rec.csv")" = "Jx1000,vx100,S,n
+0.0,32.53,2.38,4.3
+50.0,45.07,2.74,5.4
+0.0,58.80,3.05,6.7" ] && [ "$(head -n 1 "$T/out")" = "Jx1000=0.0 vx100=32.53 S=2.38 n=4.3" ]'
+
+# Live view on a terminal (tests/scripts/monitor_view_test.sh checks it in full):
+# t and the state, then n and J each with its value, sparkline and scale.
 if command -v script >/dev/null 2>&1; then
     script -qc "'$AJ' monitor - <'$T/session'" /dev/null >"$T/tty" 2>&1 || :
-    if grep -q "$(printf '\r\033\\[K')t=200  J=0.1000  S=2.80  n=4.9  v=0.9360  " "$T/tty" &&
-        grep -q "$(printf '\342\226\201')" "$T/tty" && grep -q '  bad=0' "$T/tty"; then
-        ok "on a terminal: the latest J, S, n, v redrawn in place with a sparkline of J"
+    if grep -q "$(printf '\r\033\\[K')t=200  jam state: N not known  bad=0" "$T/tty" &&
+        grep -q "$(printf '\r\033\\[K')n *4\\.9  .*  0\\.\\.[0-9]" "$T/tty" &&
+        grep -q "$(printf '\r\033\\[K')J *0\\.1000  .*  0\\.\\.0\\.2000" "$T/tty" &&
+        grep -q "$(printf '\342\226\201')" "$T/tty"; then
+        ok "on a terminal: t, the state, and n and J redrawn in place with a sparkline and a scale"
     else
-        fail "on a terminal: the latest J, S, n, v redrawn in place with a sparkline of J" \
+        fail "on a terminal: t, the state, and n and J redrawn in place with a sparkline and a scale" \
             "$(od -c "$T/tty" | tail -n 5)"
     fi
 else
@@ -274,7 +309,7 @@ fi
 # --- flags and devices ------------------------------------------------------------
 mon --help
 missing=
-for fl in baud send csv timeout protocol help; do grep -q -- "--$fl" "$T/out" || missing="$missing $fl"; done
+for fl in baud send csv timeout duration show protocol help; do grep -q -- "--$fl" "$T/out" || missing="$missing $fl"; done
 check "--help exits 0 and lists every flag${missing:+ (missing:$missing)}" \
     sh -c "[ $rc -eq 0 ] && [ -z '$missing' ]"
 mon "$T/ttyUSB9"
