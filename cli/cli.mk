@@ -70,15 +70,21 @@ check-identity:
 	  $(foreach b,$(IDENT_BUILDS),build/ident-$(b)/antjam)
 
 # antjam monitor: its parser through stdin, its states against a scripted
-# board, then end to end over ptys against antjam console --pty and every
-# board's firmware in its emulator; then the boards' serial input (check-input).
+# board, its live view on a pty and plot format, then end to end over ptys
+# against antjam console --pty and every board's firmware in its emulator,
+# leaving a board idle (against the console and LEAVE_BOARDS); then the
+# boards' serial input (check-input).
 MONITOR_BOARDS := $(BOARDS)
+LEAVE_BOARDS ?= uno
 check-monitor: $(BUILD)/antjam
 	@for b in $(MONITOR_BOARDS); do $(MAKE) BOARD=$$b pty-cmd term-cmd >/dev/null || exit 1; done
 	@sh tools/counted.sh monitor sh tests/scripts/monitor_test.sh $(BUILD)/antjam
 	@sh tools/counted.sh monitor-state sh tests/scripts/monitor_state_test.sh $(BUILD)/antjam
+	@sh tools/counted.sh monitor-view sh tests/scripts/monitor_view_test.sh $(BUILD)/antjam
 	@sh tools/counted.sh monitor-pty sh tests/scripts/monitor_pty_test.sh $(BUILD)/antjam \
 	  $(foreach b,$(MONITOR_BOARDS),"$(b)=$$($(MAKE) -s BOARD=$(b) pty-cmd)")
+	@sh tools/counted.sh monitor-leave sh tests/scripts/monitor_leave_test.sh $(BUILD)/antjam \
+	  $(foreach b,$(LEAVE_BOARDS),"$(b)=$$($(MAKE) -s BOARD=$(b) pty-cmd)")
 	@sh tools/counted.sh input sh tests/scripts/input_test.sh $(MONITOR_BOARDS)
 
 # Every board's serial input in its emulator (tests/scripts/input_test.sh): a late

@@ -55,12 +55,12 @@ static const cli_cmd_t monitor_cmd = {
     "range the sparkline spans. Otherwise it prints each accepted record as text\n"
     "(t=200 J=0.1000 ...). The end line is printed either way.\n",
     CLI_TABLES(monitor_flags),
-    "Exit status: 0 at the end line, or when --send's commands start no run, once\n"
-    "the last has its OK; 1 on an ERR reply (shown on stderr), a run that ended\n"
-    "(OK done, OK stopped, the prompt) or a board that started again (its banner)\n"
-    "before the end line was read, a timeout, a signal, or a device that closed;\n"
-    "2 for bad flags or a DEVICE that cannot be opened (then the --csv file is not\n"
-    "touched).\n"
+    "Exit status: 0 at the end line (with --duration the stopped run's; in plot\n"
+    "format OK done), or when --send's commands start no run, once the last has\n"
+    "its OK; 1 on an ERR reply (shown on stderr), a run that ended (OK done, OK\n"
+    "stopped, the prompt) or a board that started again (its banner) before the\n"
+    "end line was read, a timeout, a signal, or a device that closed; 2 for bad\n"
+    "flags or a DEVICE that cannot be opened (then the --csv file is not touched).\n"
     "Before the first --send it waits for the board's prompt (opening an Uno's port\n"
     "resets it), sending an empty line each second to ask an idle board for it;\n"
     "after 10 s without one the commands are sent anyway; a first command that a\n"

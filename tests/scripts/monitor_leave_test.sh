@@ -59,12 +59,14 @@ fin() {
     cp "$T/first.err" "$T/err"
 }
 stopped() { said "$PTY: stop sent to end the run it started: OK stopped"; }
-# next_ok NAME TIMEOUT: the next monitor on $PTY finds the board idle: reset,
-# then the reference run, as the host has it, without waiting 10 s for a
-# prompt and without ERR 7 busy.
+# next_ok NAME TIMEOUT: the next monitor on $PTY finds the board idle: the
+# reference run's parameters set (those a demo or run before may have left)
+# and the run recorded as the host has it, without waiting 10 s for a prompt
+# and without ERR 7 busy.
 next_ok() {
     rc=0
-    timeout 120 "$AJ" monitor "$PTY" --send reset --send 'set mcs 200' --send 'set every 20' \
+    timeout 120 "$AJ" monitor "$PTY" --send 'set format text' --send 'set L 500' \
+        --send 'set rho 0.075' --send 'set seed 1' --send 'set mcs 200' --send 'set every 20' \
         --send run --timeout "$2" >"$T/out" 2>"$T/err" || rc=$?
     if [ "$rc" -eq 0 ] && cmp -s "$T/out" "$T/host" && ! grep -q 'no prompt\|busy' "$T/err"; then
         ok "$1: then the next monitor finds the board idle and records the reference run"

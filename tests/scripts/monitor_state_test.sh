@@ -180,11 +180,12 @@ stop_emu
 # --- replies paired with their commands by the echo --------------------------------
 # A run going when the monitor opens the port, which ends on its own just as
 # the monitor's stop arrives: its end line and OK done come before stop's
-# echo and are no reply to stop (stop's own, idle, is OK). The stop goes as
-# soon as the run is seen streaming, not after 10 s without a prompt.
+# echo and are no reply to stop (stop's own, idle, is OK, 0.3 s later: read
+# apart). The stop goes as soon as the run is seen streaming, not after 10 s
+# without a prompt.
 { step "= t=50 J=0.0000 v=0.4264 S=2.63 n=5.3" "< stop"
   step "= end mcs=100 J=0.030000 v=0.598533 S=2.7912 n_bar=5.470 T_leaving=2.273"
-  step "> OK done\\r\\n> stop\\r\\nOK\\r\\n> "; setup; the_run; } >"$T/cross.play"
+  step "> OK done\\r\\n> " "~ 0.3" "> stop\\r\\nOK\\r\\n> "; setup; the_run; } >"$T/cross.play"
 if fake cross; then
     mon "$PTY" --send stop --send 'set mcs 200' --send 'set every 20' --send run --timeout 30
     expect "paired: an earlier run's OK done before stop's echo is not stop's reply; the run recorded" \
@@ -193,8 +194,9 @@ if fake cross; then
 fi
 stop_emu
 # A reply that comes after its 5 s, once the next command is sent, is not
-# the next command's.
-{ greet; step "< set f 0.3" "~ 5.5" "> set f 0.3\\r\\nOK\\r\\n> "; setup; the_run; } >"$T/late.play"
+# the next command's (each reply comes 0.3 s after the one before: read apart).
+{ greet; step "< set f 0.3" "~ 5.5" "> set f 0.3\\r\\nOK\\r\\n> " "~ 0.3"
+  answer 'set mcs 200'; step "~ 0.3"; answer 'set every 20'; step "~ 0.3"; the_run; } >"$T/late.play"
 if fake late; then
     mon "$PTY" --send 'set f 0.3' --send 'set mcs 200' --send 'set every 20' --send run --timeout 40
     expect "paired: a reply late for its command is not taken for the next one; the run recorded" \
