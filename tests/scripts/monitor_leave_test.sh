@@ -42,6 +42,7 @@ said() { grep -qxF "antjam monitor: $1" "$T/err"; }
 # (30 s at most), send it SIGNAL; fin: its status into $rc, its stderr into
 # $T/err.
 first() {
+    : >"$T/first.out" # there before sig looks, whenever the child opens it
     "$AJ" monitor "$PTY" "$@" >"$T/first.out" 2>"$T/first.err" &
     MPID=$!
 }

@@ -205,9 +205,11 @@ fi
 stop_emu
 
 # --- leaving: the run it started is stopped ----------------------------------------------
-# bg_mon ARGS...: the monitor in the background on $PTY (status in $rc once
-# fin has waited for it); it is sent SIGINT once its stdout has N lines.
+# bg_mon ARGS...: the monitor in the background on $PTY; lines_then N SIGNAL:
+# once its stdout has N lines (10 s at most), SIGNAL to it; fin: its status
+# into $rc.
 bg_mon() {
+    : >"$T/out" # emptied now: lines_then must not count an earlier check's lines
     "$AJ" monitor "$PTY" "$@" >"$T/out" 2>"$T/err" &
     mpid=$!
 }
@@ -215,7 +217,7 @@ fin() {
     rc=0
     wait "$mpid" || rc=$?
 }
-lines_then() { # lines_then N SIGNAL: wait for N lines on stdout (10 s at most), send SIGNAL
+lines_then() {
     n=0
     while [ "$(grep -c '' "$T/out")" -lt "$1" ] && [ "$n" -lt 100 ]; do sleep 0.1; n=$((n + 1)); done
     kill "-$2" "$mpid"
