@@ -1,4 +1,5 @@
-/* statline.c - the protocol's lines, checked byte by byte (docs/protocol.md). */
+/* statline.c - the protocol's lines, checked byte by byte (docs/protocol.md);
+ * plot lines, which have no checksum, in statline_plot.c. */
 #include <string.h>
 #include "text/cksum.h"
 #include "monitor/statline_priv.h"
@@ -138,7 +139,8 @@ static bool kv_fields(statline_line_t *out, char *const *tok, unsigned i0, unsig
         *eq = '\0';
         out->key[i] = tok[i];
         out->val[i] = eq + 1;
-        if (!statline_key_ok(out->key[i]) || !(decimal ? statline_decimal_ok(out->val[i]) : *out->val[i] != 0))
+        if (!statline_key_ok(out->key[i]) ||
+            !(decimal ? statline_decimal_ok(out->val[i]) : *out->val[i] != 0))
             return false;
     }
     return true;
