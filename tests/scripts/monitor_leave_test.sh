@@ -52,7 +52,7 @@ sig() {
         sleep 0.1
         n=$((n + 1))
     done
-    kill "-$2" "$MPID"
+    kill "-$2" "$MPID" 2>/dev/null || : # one that already ended fails its check
 }
 fin() {
     rc=0

@@ -220,7 +220,7 @@ fin() {
 lines_then() {
     n=0
     while [ "$(grep -c '' "$T/out")" -lt "$1" ] && [ "$n" -lt 100 ]; do sleep 0.1; n=$((n + 1)); done
-    kill "-$2" "$mpid"
+    kill "-$2" "$mpid" 2>/dev/null || : # one that already ended fails its check
 }
 { greet; setup; the_run 6 | sed '$d'; step "< stop" "> stop\\r\\n" "= $END" "> OK stopped\\r\\n> "; } >"$T/int.play"
 if fake int; then
