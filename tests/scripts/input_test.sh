@@ -77,12 +77,13 @@ wait_end() {
     done
     return 1
 }
-# quiet: until the pty's output has not grown for half a second.
+# quiet: until the pty's output has not grown for a second and a half: on a
+# loaded host an emulator may answer the banner loop's last empty line late.
 quiet() {
     n=0
     while [ "$n" -lt 40 ]; do
         a=$(wc -c <"$T/rx")
-        sleep 0.5
+        sleep 1.5
         [ "$a" -ne "$(wc -c <"$T/rx")" ] || return 0
         n=$((n + 1))
     done
