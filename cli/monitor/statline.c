@@ -174,6 +174,13 @@ static statline_kind_t csv_header(statline_state_t *st, statline_line_t *out, si
             return statline_reject(out);
     if (statline_duplicate((const char *const *)tok, n))
         return statline_reject(out);
+    return statline_keep_header(st, out, len, tok, n, 0);
+}
+
+statline_kind_t statline_keep_header(statline_state_t *st, statline_line_t *out, size_t len,
+                                     char **tok, unsigned n, int plot)
+{
+    unsigned i;
     memcpy(st->hdr, out->buf, len + 1);
     for (i = 0; i < n; i++) {
         st->col[i] = (unsigned short)(tok[i] - out->buf);
@@ -181,9 +188,9 @@ static statline_kind_t csv_header(statline_state_t *st, statline_line_t *out, si
         out->val[i] = "";
     }
     st->ncols = n;
-    st->plot_hdr = 0;
+    st->plot_hdr = plot;
     out->n = n;
-    return out->kind = STATLINE_HEADER;
+    return out->kind = plot ? STATLINE_PLOT_HEADER : STATLINE_HEADER;
 }
 
 /* A csv row under the current header: "200,0.1000,..." or "end,0.075,...". */

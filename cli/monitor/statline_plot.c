@@ -49,16 +49,7 @@ static statline_kind_t header(statline_state_t *st, statline_line_t *out, size_t
             return statline_reject(out);
     if (statline_duplicate((const char *const *)tok, n))
         return statline_reject(out);
-    memcpy(st->hdr, out->buf, len + 1);
-    for (i = 0; i < n; i++) {
-        st->col[i] = (unsigned short)(tok[i] - out->buf);
-        out->key[i] = st->hdr + st->col[i];
-        out->val[i] = "";
-    }
-    st->ncols = n;
-    st->plot_hdr = 1;
-    out->n = n;
-    return out->kind = STATLINE_PLOT_HEADER;
+    return statline_keep_header(st, out, len, tok, n, 1);
 }
 
 statline_kind_t statline_plot(statline_state_t *st, statline_line_t *out, size_t len,

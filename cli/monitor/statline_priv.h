@@ -15,6 +15,11 @@ int statline_key_ok(const char *s);
 int statline_decimal_ok(const char *s);
 /* Whether two of the n keys are the same. */
 int statline_duplicate(const char *const *key, unsigned n);
+/* A header of n keys (tok, pointers into out->buf of len bytes) kept in st
+ * for the rows that follow, and out as that header: a csv header, or with
+ * plot a plot header. */
+statline_kind_t statline_keep_header(statline_state_t *st, statline_line_t *out, size_t len,
+                                     char **tok, unsigned n, int plot);
 /* out as STATLINE_OTHER, with no fields. */
 statline_kind_t statline_reject(statline_line_t *out);
 

@@ -263,19 +263,20 @@ done
 # --- plot format: no checksum, no end line -------------------------------------------
 # The console's plot run, label:value pairs: each line a record, OK done its end.
 printf 'set format plot\nset mcs 200\nset every 20\nrun\n' | "$AJ" console >"$T/plot"
-{ echo "J,v,S,n"; sed -n '1,10s/^t=[0-9]* J=\([^ ]*\) v=\([^ ]*\) S=\([^ ]*\) n=\([^ ]*\)$/\1,\2,\3,\4/p' \
-    "$T/host"; } >"$T/plot.csv.want"
-sed -n '1,10s/^t=[0-9]* //p' "$T/host" >"$T/plot.want"
+# (J per 1000 MCS and v in hundredths: Jx1000 and vx100, as they are).
+{ echo "Jx1000,vx100,S,n"; grep '^Jx1000:' "$T/plot" | tr -d '\r' | head -n 10 |
+    sed 's/^Jx1000:\([^ ]*\) vx100:\([^ ]*\) S:\([^ ]*\) n:\([^ ]*\)$/\1,\2,\3,\4/'; } >"$T/plot.csv.want"
+grep '^Jx1000:' "$T/plot" | tr -d '\r' | head -n 10 | sed 's/:/=/g' >"$T/plot.want"
 mon - --csv "$T/rec.csv" <"$T/plot"
 expect "plot format: its 10 lines accepted as records (not other), exit 0 at OK done" \
     '[ $rc -eq 0 ] && summary 10 0 0 && cmp -s "$T/out" "$T/plot.want"'
-expect "plot format: the CSV's columns are the lines' labels (J,v,S,n), the host's values" \
+expect "plot format: the CSV's columns are the lines' labels (Jx1000,vx100,S,n), their values" \
     'cmp -s "$T/rec.csv" "$T/plot.csv.want"'
-# Labels that say a value is scaled are columns like any other.
-sed 's/^J:\([0-9.]*\) v:/Jx1000:\1 v:/' "$T/plot" >"$T/plot.scaled"
-mon - --csv "$T/rec.csv" <"$T/plot.scaled"
-expect "plot format with other labels (Jx1000:...): the CSV takes them as they are" \
-    '[ $rc -eq 0 ] && summary 10 0 0 && [ "$(head -n 1 "$T/rec.csv")" = "Jx1000,v,S,n" ]'
+# Other labels are columns like any other.
+sed 's/^Jx1000:\([0-9.]*\) vx100:/J:\1 v:/' "$T/plot" >"$T/plot.other"
+mon - --csv "$T/rec.csv" <"$T/plot.other"
+expect "plot format with other labels (J:..., v:...): the CSV takes them as they are" \
+    '[ $rc -eq 0 ] && summary 10 0 0 && [ "$(head -n 1 "$T/rec.csv")" = "J,v,S,n" ]'
 # A header of labels right after OK running, then bare values in its order.
 {
     printf 'antjam 0.1.0 board=uno clock=16000000 max_l=500 protocol=2\r\n> run\r\nOK running\r\n'

@@ -72,14 +72,17 @@ else
 fi
 
 # --- plot format over a pty --------------------------------------------------------------
-{ echo "J,v,S,n"; sed -n '1,10s/^t=[0-9]* J=\([^ ]*\) v=\([^ ]*\) S=\([^ ]*\) n=\([^ ]*\)$/\1,\2,\3,\4/p' \
-    "$T/host"; } >"$T/plot.csv"
+# The same run's plot lines from antjam console: J per 1000 MCS, v in hundredths.
+{ echo "Jx1000,vx100,S,n"
+  printf 'set format plot\nset mcs 200\nset every 20\nrun\n' | "$AJ" console |
+      grep '^Jx1000:' | tr -d '\r' | head -n 10 |
+      sed 's/^Jx1000:\([^ ]*\) vx100:\([^ ]*\) S:\([^ ]*\) n:\([^ ]*\)$/\1,\2,\3,\4/'; } >"$T/plot.csv"
 if start_emu "'$AJ' console --pty"; then
     mon "$PTY" --send 'set format plot' --send 'set mcs 200' --send 'set every 20' --send run \
         --csv "$T/rec.csv" --timeout 20
     expect "plot format: 10 lines accepted, none other, exit 0 at OK done" \
         '[ $rc -eq 0 ] && summary 10 0 0 && [ "$(grep -c "" "$T/out")" -eq 10 ]'
-    expect "plot format: the CSV's columns are the plot line's (J,v,S,n), the host's values" \
+    expect "plot format: the CSV's columns are the plot line's (Jx1000,vx100,S,n), the console's values" \
         'cmp -s "$T/rec.csv" "$T/plot.csv"'
 fi
 stop_emu
