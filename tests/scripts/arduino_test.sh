@@ -155,11 +155,12 @@ tr -d '\r' <"$T/plot.raw" >"$T/plot.txt"
 k=$(tr -cd '\n' <"$T/plot.txt" | wc -c)
 head -n "$k" "$T/plot.txt" >"$T/plot.lines"
 only_plot() {
-    [ "$k" -ge 10 ] && ! grep -v '^J:[0-9.]* v:[0-9.]* S:[0-9.]* n:[0-9.]*$' "$T/plot.lines" | grep -q .
+    [ "$k" -ge 10 ] && ! grep -v '^Jx1000:[0-9.]* vx100:[0-9.]* S:[0-9.]* n:[0-9.]*$' "$T/plot.lines" | grep -q .
 }
 check "the Plotter (L=$L rho=$RHO every=$EVERY) prints plot lines alone ($k in $SECONDS_RUN s)" only_plot
-printf 'set L %s\nset rho %s\nset every %s\nset mcs 0\nset format plot\nrun\n' "$L" "$RHO" "$EVERY" |
-    "$AJ" console | grep '^J:' | head -n "$k" >"$T/host.plot" || :
+# The host's run ends after the lines the board printed (mcs 0 would never end).
+printf 'set L %s\nset rho %s\nset every %s\nset mcs %s\nset format plot\nrun\n' "$L" "$RHO" "$EVERY" \
+    $(((k + 1) * EVERY)) | "$AJ" console | grep '^Jx1000:' | head -n "$k" >"$T/host.plot" || :
 check "they are antjam console's for the same parameters, byte for byte" \
     eval '[ "$k" -ge 10 ] && cmp -s "$T/plot.lines" "$T/host.plot"'
 
