@@ -128,10 +128,10 @@ check "the Demo's $((k - 1)) lines after the banner are antjam console's for dem
 check "its banner: antjam $version board=arduino clock=$HZ max_l=500" \
     [ "$(head -n 1 "$T/demo.txt")" = "antjam $version board=arduino clock=$HZ max_l=500 protocol=2" ]
 # The LED (PB5, LED_BUILTIN) against console_jam's rule for the host's n(t)
-# of the demo's parameters (show lists them), every MCS: a change at MCS m
-# comes after the line of t = every floor(m / every).
-printf 'demo\nstop\nshow\n' | "$AJ" console >"$T/show"
-param() { sed -n "s/^$1=//p" "$T/show"; }
+# of the demo's parameters (core/console/console.h's CONSOLE_DEMO_*), every
+# MCS: a change at MCS m comes after the line of t = every floor(m / every).
+H=$(dirname "$0")/../../core/console/console.h
+param() { sed -n "s/^#define CONSOLE_DEMO_$(echo "$1" | tr a-z A-Z) \([0-9]*\)u.*/\1/p" "$H"; }
 last=$(grep ' t=[0-9]* J=' "$T/demo.lines" | tail -n 1 | sed 's/.* t=\([0-9]*\) .*/\1/')
 led_rule "$AJ" "$(param L)" "$(param N)" "$(param seed)" "$last" "$(param every)" >"$T/led.want"
 led_before "$last" "$T/led.seen" "$T/led.seen.cut"
