@@ -166,4 +166,16 @@ extern const char cio_e1[], cio_e2[], cio_e3[], cio_e4[], cio_e5[];
             UT_FAIL("the run must end");  \
     } while (0)
 
+/* The words of this build's models and engines, as ERR 5 and help list them. */
+#ifdef ANTJAM_NO_LANGEVIN
+#define MODELS "sca"
+#else
+#define MODELS "sca|langevin"
+#endif
+#ifdef ANTJAM_NO_RFREE
+#define ENGINES "sequential"
+#else
+#define ENGINES "sequential|rejection-free"
+#endif
+
 #endif

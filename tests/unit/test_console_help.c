@@ -6,16 +6,6 @@
 
 CIO_FILE();
 
-#ifdef ANTJAM_NO_LANGEVIN
-#define MODELS "sca"
-#else
-#define MODELS "sca|langevin"
-#endif
-#ifdef ANTJAM_NO_RFREE
-#define ENGINES "sequential"
-#else
-#define ENGINES "sequential|rejection-free"
-#endif
 
 UT_TEST(help_with_a_name_gives_its_values_and_its_default)
 {

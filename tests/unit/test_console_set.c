@@ -111,17 +111,6 @@ UT_TEST(values_out_of_range_get_err_5)
     REFUSED("set dt 100.5", cio_e5);
 }
 
-/* The words of this build's models and engines, as ERR 5 and help list them. */
-#ifdef ANTJAM_NO_LANGEVIN
-#define MODELS "sca"
-#else
-#define MODELS "sca|langevin"
-#endif
-#ifdef ANTJAM_NO_RFREE
-#define ENGINES "sequential"
-#else
-#define ENGINES "sequential|rejection-free"
-#endif
 #define E5(words) UT_ROM_STR(CONSOLE_ERR_REPLY(RANGE) ": " words)
 
 UT_TEST(a_word_a_parameter_does_not_take_gets_err_5_with_the_words_it_takes)
