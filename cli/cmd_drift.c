@@ -7,7 +7,6 @@
 #include "cli.h"
 #include "cmds.h"
 #include "drift_est.h"
-#include "port.h"
 #include "record.h"
 #include "reduced/langevin.h"
 #include "reduced/reduced.h"
@@ -24,6 +23,8 @@ static const cli_flag_t drift_flags[] = {
     {"jump", "k", "2",
      "an MCS is a jump when n changes by k or more beyond its joins less its leaves"},
     {"json", NULL, NULL, "JSON lines: one object per bin, then the run's record and totals"},
+    {"record", "file", NULL,
+     "also write the run's record and totals, --json's last line, to file"},
     CLI_FLAGS_END};
 
 static const cli_cmd_t drift_cmd = {
@@ -66,13 +67,15 @@ static const cli_cmd_t drift_cmd = {
     "it, then joining_events, tau, bin, batches, jump, samples, jumps, switches,\n"
     "Gamma_pooled and Gamma_pooled_err (Gamma as one constant: the mean square\n"
     "deviation of n(t + tau) - n(t) from its bin's mean, over 2 tau) and\n"
-    "Gamma_paper. Numbers are doubles to 6 significant digits. The same flags\n"
-    "and seed give the same bytes.\n"};
+    "Gamma_paper. --record FILE writes that line to FILE (with CSV or JSON on\n"
+    "standard output), so that the table stays plain CSV. Numbers are doubles\n"
+    "to 6 significant digits. The same flags and seed give the same bytes.\n"};
 
 typedef struct {
     scaopt_t o;
     unsigned tau, bin, batches, jump;
     bool json;
+    const char *record; /* --record's path, or NULL */
     reduced_model_t m;
     double gamma_paper;
 } drift_run_t;
@@ -110,6 +113,7 @@ static int parse(const cli_args_t *a, drift_run_t *w)
                                       "%llu (got '%s')",
                         (unsigned long long)(w->o.mcs - w->tau + 1u), cli_text(a, "batches"));
     w->json = cli_given(a, "json");
+    w->record = cli_given(a, "record") ? cli_text(a, "record") : NULL;
     rp.L = w->o.p.L;
     rp.N = FX_INT(w->o.p.N);
     rp.Q = w->o.p.Q;
@@ -133,12 +137,17 @@ static fx_t d_fx(double x)
 }
 
 /* A value: %.6g, and NaN empty (CSV) or null (JSON). */
-static void num(double x, bool json)
+static void num_to(FILE *fp, double x, bool json)
 {
     if (!isnan(x))
-        printf("%.6g", x);
+        fprintf(fp, "%.6g", x);
     else if (json)
-        fputs("null", stdout);
+        fputs("null", fp);
+}
+
+static void num(double x, bool json)
+{
+    num_to(stdout, x, json);
 }
 
 /* The columns of a row, in the CSV's order. */
@@ -170,24 +179,27 @@ static void row(const drift_run_t *w, const drift_row_t *r)
     puts(w->json ? "}" : "");
 }
 
-static void summary(const drift_run_t *w, const sca_t *s, const drift_est_t *e)
+/* The run's record and totals, one JSON line, to fp. */
+static void summary(FILE *fp, const drift_run_t *w, const sca_t *s, const drift_est_t *e)
 {
-    aj_out_t out = {port_put, NULL};
+    aj_out_t out = {cli_put_file, NULL};
     drift_pooled_t pl;
+    out.ctx = fp;
     drift_est_pooled(e, &pl);
-    fflush(stdout);
+    fflush(fp);
     record_json_open(&out, &w->o.p, w->o.engine, w->o.burn, &s->c);
-    printf(",\"joining_events\":%llu,\"tau\":%u,\"bin\":%u,\"batches\":%u,\"jump\":%u,"
-           "\"samples\":%llu,\"jumps\":%llu,\"switches\":%llu,\"Gamma_pooled\":",
-           (unsigned long long)s->c.joining_events, w->tau, w->bin, w->batches, w->jump,
-           (unsigned long long)pl.samples, (unsigned long long)pl.jumps,
-           (unsigned long long)pl.switches);
-    num(pl.Gamma, true);
-    fputs(",\"Gamma_pooled_err\":", stdout);
-    num(pl.Gamma_err, true);
-    fputs(",\"Gamma_paper\":", stdout);
-    num(w->gamma_paper, true);
-    puts("}");
+    fprintf(fp,
+            ",\"joining_events\":%llu,\"tau\":%u,\"bin\":%u,\"batches\":%u,\"jump\":%u,"
+            "\"samples\":%llu,\"jumps\":%llu,\"switches\":%llu,\"Gamma_pooled\":",
+            (unsigned long long)s->c.joining_events, w->tau, w->bin, w->batches, w->jump,
+            (unsigned long long)pl.samples, (unsigned long long)pl.jumps,
+            (unsigned long long)pl.switches);
+    num_to(fp, pl.Gamma, true);
+    fputs(",\"Gamma_pooled_err\":", fp);
+    num_to(fp, pl.Gamma_err, true);
+    fputs(",\"Gamma_paper\":", fp);
+    num_to(fp, w->gamma_paper, true);
+    fputs("}\n", fp);
 }
 
 static void observe(const sca_t *s, drift_obs_t *ob)
@@ -208,6 +220,7 @@ int cmd_drift(int argc, char **argv)
     drift_cfg_t c;
     drift_obs_t ob;
     drift_row_t r;
+    FILE *rec = NULL;
     cli_args_t a;
     uint64_t k;
     unsigned b;
@@ -216,6 +229,9 @@ int cmd_drift(int argc, char **argv)
         return err == CLI_HELP ? CLI_OK : err;
     if ((err = parse(&a, &w)))
         return err;
+    /* --record's file before the run: a path it cannot write fails at once */
+    if (w.record && !(rec = fopen(w.record, "w")))
+        return cli_fail(&a, "record", "cannot write '%s'", w.record);
     c.tau = w.tau;
     c.bin = w.bin;
     c.n_max = w.o.p.N;
@@ -225,6 +241,8 @@ int cmd_drift(int argc, char **argv)
     if (drift_est_init(&est, &c) != 0) {
         fprintf(stderr, "antjam drift: out of memory for --tau %u and %u batches\n", w.tau,
                 w.batches);
+        if (rec)
+            fclose(rec);
         return CLI_EXIT_FAIL;
     }
     scaopt_start(&e, &w.o);
@@ -244,7 +262,15 @@ int cmd_drift(int argc, char **argv)
         if (drift_est_row(&est, b, &r))
             row(&w, &r);
     if (w.json)
-        summary(&w, s, &est);
+        summary(stdout, &w, s, &est);
+    if (rec) {
+        summary(rec, &w, s, &est);
+        if (fclose(rec) != 0) {
+            drift_est_free(&est);
+            fprintf(stderr, "antjam drift: --record: writing '%s' failed\n", w.record);
+            return CLI_EXIT_FAIL;
+        }
+    }
     drift_est_free(&est);
     if (fflush(stdout) != 0 || ferror(stdout)) {
         fprintf(stderr, "antjam drift: writing the output failed\n");

@@ -16,7 +16,7 @@ HEAD="n,count,D,D_err,Gamma,Gamma_err,D_paper,Gamma_paper,join,join_err,join_pap
 RUN="--L 50 --N 30 --mcs 3000 --seed 3"
 
 help_mentions "drift --help exits 0 and lists every flag" \
-    "N rho f L Q q mcs burn seed init engine tau bin batches jump json help" drift --help
+    "N rho f L Q q mcs burn seed init engine tau bin batches jump json record help" drift --help
 
 # --- the CSV ------------------------------------------------------------------------
 "$AJ" drift $RUN >"$T/d1"
@@ -62,6 +62,9 @@ check "drift --json: a bin's object has the CSV's names, null where it is empty"
 rec=$("$AJ" sca $RUN --json | tail -n 1 | sed 's/}$//')
 check "drift --json: the last line is sca --json's record, then the totals" \
     [ "$(tail -n 1 "$T/j")" = "$rec"',"joining_events":236,"tau":1,"bin":1,"batches":10,"jump":2,"samples":3000,"jumps":78,"switches":5,"Gamma_pooled":0.315321,"Gamma_pooled_err":0.120208,"Gamma_paper":0.245}' ]
+"$AJ" drift $RUN --record "$T/rec" >"$T/dr"
+check "drift --record: the CSV on stdout as without it, --json's last line in the file" \
+    [ "$(cmp "$T/dr" "$T/d1" && echo same),$(tail -n 1 "$T/j" | cmp - "$T/rec" && echo same)" = same,same ]
 # At lag 1 every MCS of the window is one sample's, so count x join adds up to
 # the window's joining events and count x leave to its leaving events.
 sums=$(awk -F, 'NR > 1 { j += $2 * $9; l += $2 * $12 } END { printf "%.0f,%.0f", j, l }' "$T/d1")

@@ -210,6 +210,8 @@ bad "drift --batches more than start times" \
     drift --mcs 10 --tau 5
 bad "drift --bin 0" "--bin: must be 1 .. 65535 (got '0')" drift --bin 0
 bad "drift --bin 1.5" "--bin: not a whole number" drift --bin 1.5
+bad "drift --record where nothing can be written" \
+    "antjam drift: --record: cannot write '$T/none/r.json'" drift --record "$T/none/r.json"
 bad "drift --jump 0" "--jump: must be 1 .. 65535" drift --jump 0
 bad "drift --engine multispin" "antjam drift: --engine: multispin is a sweep engine" \
     drift --engine multispin
