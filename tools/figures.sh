@@ -1,6 +1,8 @@
 #!/bin/sh
-# figures.sh - the paper's Figs. 3-8 (and 8b) from the antjam CLI: CSV under
-# results/<scale>/, then gnuplot into docs/figures/<scale>/*.png and *.svg.
+# figures.sh - the paper's Figs. 3-8 (and 8b), and Figs. 9-10 (the reduced
+# model's first-passage times against the SCA's lifetimes, and the drift and
+# noise of n measured), from the antjam CLI: CSV under results/<scale>/, then
+# gnuplot into docs/figures/<scale>/*.png and *.svg.
 #   usage: sh tools/figures.sh quick|paper [path-to-antjam]   (make figures [SCALE=paper])
 #   JOBS=2 processes for the sweeps; PLOTS_ONLY=1 to redraw from existing CSVs;
 #   ESTIMATE_ONLY=1 to print the expected wall time and stop.
@@ -21,6 +23,7 @@ R=results/$SCALE
 D=docs/figures/$SCALE
 G=tools/figures
 mkdir -p "$R" "$D"
+. tools/figures/lifetimes.sh
 t0=$(date +%s)
 step() { echo "figures: $1 ($(($(date +%s) - t0)) s)" >&2; }
 
@@ -107,10 +110,23 @@ calibrate() {
     timed "$AJ" sweep --model stationary --rho "$CAL_RHO" --f "$F_LIST" --L "$L" --Gamma "$GAMMA" \
         --jobs "$JOBS"
     e_langevin=$((e_langevin + $(est "$cpu" "$NR_FULL" "$NR_CAL" "$JOBS")))
-    total=$((e_sweep + e_diag + e_leaving + e_langevin))
+    # Figs. 9-10: each group's lifetimes on its N list, scaled by its
+    # lifetimes and drift MCS; the lag scan at the first group's rate.
+    e_life=0
+    for g in $LIFE_GROUPS; do
+        timed "$AJ" lifetimes --N "$(group_field "$g" 2)" --f "$(group_field "$g" 1)" \
+            --L "$LIFE_L" --mcs "$CAL_MCS" --seed "$SEED" --engine "$ENGINE_LIFE" --jobs "$JOBS"
+        np=$(group_field "$g" 2 | awk -F, '{ print NF }')
+        [ "$e_life" -gt 0 ] || e_tau=$(est "$cpu" $(($(echo "$DRIFT_TAUS" | wc -w) * DRIFT_TAU_MCS)) \
+                                          $((np * CAL_MCS)) "$JOBS")
+        e_life=$((e_life + $(est "$cpu" $(($(group_field "$g" 3) + $(group_field "$g" 4))) "$CAL_MCS" "$JOBS")))
+    done
+    e_life=$((e_life + e_tau))
+    total=$((e_sweep + e_diag + e_leaving + e_langevin + e_life))
     echo "figures: $SCALE scale, expected wall time $(mmss "$total") on $JOBS idle cores:" \
         "Figs. 3-4 $(mmss "$e_sweep") ($SWEEP_ENGINE engine), Fig. 5 $(mmss "$e_diag")" \
-        "($DIAG_ENGINE), Fig. 6 $(mmss "$e_leaving") ($ENGINE), Figs. 8-8b $(mmss "$e_langevin");" \
+        "($DIAG_ENGINE), Fig. 6 $(mmss "$e_leaving") ($ENGINE), Figs. 8-8b $(mmss "$e_langevin")," \
+        "Figs. 9-10 $(mmss "$e_life") ($ENGINE_LIFE);" \
         "from a calibration of $(est $(($(now_ms) - w0)) 1 1) s" >&2
 }
 
@@ -148,6 +164,8 @@ step "Figs. 8, 8b: Langevin, $LANGEVIN_STEPS steps per point, and the stationary
 "$AJ" sweep --model stationary --rho "$RHO" --f "$F_LIST" --L "$L" --Gamma "$GAMMA" \
     --jobs "$JOBS" >"$R/stationary.csv"
 
+step "Figs. 9, 10: lifetimes and drift, $ENGINE_LIFE engine, L = $LIFE_L; mfpt"
+life_main
 fi
 
 step "plots"
@@ -212,11 +230,12 @@ for f in $FP_F; do
             "$R/fixed_points_f$f.csv" >"$R/fixed_points_f${f}_$kind.dat"
     done
 done
-for fig in fig3 fig4 fig5 fig6 fig7 fig8 fig8b; do
+life_vars=$(fig10_vars)
+for fig in fig3 fig4 fig5 fig6 fig7 fig8 fig8b fig9 fig10; do
     for term in png svg; do
         gnuplot -e "R='$R'; OUT='$D/$fig.$term'; TERM='$term'; $fits $errcols \
             ea=$DIAG_A_EVERY; eb=$DIAG_B_EVERY; t0a=$DIAG_A_BURN; t0b=$DIAG_B_BURN; \
-            ra='$DIAG_A_RHO'; rb='$DIAG_B_RHO'; scale='$SCALE'" \
+            ra='$DIAG_A_RHO'; rb='$DIAG_B_RHO'; scale='$SCALE'; $life_vars" \
             "$G/common.gp" "$G/$fig.gp"
     done
 done

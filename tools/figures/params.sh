@@ -34,6 +34,21 @@ DIAG_B_MCS=36000
 DIAG_B_EVERY=30
 DIAG_ENGINE=sequential
 
+# Figs. 9, 10: the spells of free flow and of the jam (antjam lifetimes, the
+# LED's rule) at each point of LIFE_GROUPS, f:N list:MCS of lifetimes:MCS of
+# drift, around each f's threshold (where both states last long enough to
+# count and short enough to recur); antjam drift at the same points, lag
+# DRIFT_TAU MCS and bins of DRIFT_BIN particles, for the calibrated reduced
+# model (antjam mfpt --drift-table); and drift at DRIFT_TAU_POINT (f:N) for
+# each lag of DRIFT_TAUS, DRIFT_TAU_MCS MCS each. Lifetimes counts whole
+# spells from the random start (the first is left out), so no burn-in.
+# ENGINE_LIFE: n(t) at every MCS needs a scalar engine; the rejection-free
+# one is the faster.
+ENGINE_LIFE=rejection-free
+DRIFT_TAU=10
+DRIFT_BIN=2
+DRIFT_TAUS="1 3 30 100"
+
 # The calibration run before the figures (tools/figures.sh prints the wall
 # time it predicts): the sweep on every CAL_RHO_EVERY-th density of the grid
 # for every f, each point CAL_BURN + CAL_MCS MCS; Fig. 6 on its whole grid
@@ -61,6 +76,13 @@ quick)
     CAL_MCS=5000
     CAL_STEPS=100000
     CAL_REPEAT=1
+    # L = 100: the thresholds are near N = 30 (f = 0, 1) and 38 (f = 0.3),
+    # and a spell lasts 10^2 to 10^5 MCS, so 10^6 MCS hold tens of them.
+    LIFE_L=100
+    LIFE_GROUPS="0:28,30,32,34,36:1000000:1000000 1:28,30,32,34,36:2000000:2000000
+                 0.3:34,36,38,40,42:1000000:1000000"
+    DRIFT_TAU_POINT=0:32
+    DRIFT_TAU_MCS=1000000
     ;;
 paper)
     # The paper's 10^7 MCS and 10^8 Langevin steps. Figs. 3 and 4 by the
@@ -80,6 +102,15 @@ paper)
     SWEEP_BURN=100000
     LEAVING_MCS=10000000
     LANGEVIN_STEPS=100000000
+    # The paper's L = 500, N = 65-85 at f = 0 and 1, 85-105 at f = 0.3:
+    # spells of 10^2 to 10^6 MCS, so 10^8 MCS (3 x 10^8 at f = 1, whose
+    # moves are q / Q slower) hold about a hundred of each where both states
+    # recur; the drift tables from 2 x 10^7 MCS (3 x 10^7 at f = 1).
+    LIFE_L=500
+    LIFE_GROUPS="0:65,70,75,80,85:100000000:20000000 1:65,70,75,80,85:300000000:30000000
+                 0.3:85,90,95,100,105:100000000:20000000"
+    DRIFT_TAU_POINT=0:75
+    DRIFT_TAU_MCS=20000000
     ;;
 *)
     echo "params.sh: SCALE must be quick or paper (got '$SCALE')" >&2

@@ -1,0 +1,128 @@
+#!/bin/sh
+# lifetimes.sh - Figs. 9 and 10's data: do the reduced model's first-passage
+# times predict the SCA's jams? Sourced by tools/figures.sh (with $AJ, $R,
+# $JOBS and tools/figures/params.sh's LIFE_* and DRIFT_* set); writes
+# results/<scale>/:
+#   lifetimes.csv       antjam lifetimes at every point of LIFE_GROUPS
+#   lifetimes_hist.csv  the survival function of each state's spells there
+#   drift/f<f>_N<N>.csv and .json   antjam drift at each point (lag DRIFT_TAU),
+#                       the table and its run's record (--record)
+#   drift/tau<k>.csv and .json      the same at DRIFT_TAU_POINT for each lag
+#                       of DRIFT_TAUS (how the estimates move with the lag)
+#   mfpt.csv            model,f,N,Gamma,T_free,T_free_err,T_jam,T_jam_err,
+#                       jam_fraction: antjam mfpt at every point for three
+#                       reduced models: paper (the paper's D(n) and Gamma),
+#                       drift (D_hat(n) and Gamma_hat(n) from the point's
+#                       drift table) and drift_const (D_hat(n) with the
+#                       run's Gamma_pooled, one constant as in the paper)
+# A LIFE_GROUPS item is f:N,N,...:MCS_LIFETIMES:MCS_DRIFT. Every run has
+# --seed $SEED, the rejection-free engine ($ENGINE_LIFE) and L = $LIFE_L.
+
+D_DIR=$R/drift
+mkdir -p "$D_DIR"
+
+# group_field ITEM K: field K (1 f, 2 the N list, 3 lifetimes MCS, 4 drift MCS).
+group_field() { echo "$1" | cut -d: -f"$2"; }
+
+# life_run ITEM: one group's lifetimes rows (no header) and survival rows.
+life_run() {
+    "$AJ" lifetimes --N "$(group_field "$1" 2)" --f "$(group_field "$1" 1)" --L "$LIFE_L" \
+        --mcs "$(group_field "$1" 3)" --seed "$SEED" --engine "$ENGINE_LIFE" --jobs "$JOBS" \
+        --hist "$R/lifetimes_hist.part" >"$R/lifetimes.part"
+}
+
+# drift_run F N MCS TAU OUT: one drift table and its record, OUT.csv and OUT.json.
+drift_run() {
+    "$AJ" drift --N "$2" --f "$1" --L "$LIFE_L" --mcs "$3" --tau "$4" --bin "$DRIFT_BIN" \
+        --seed "$SEED" --engine "$ENGINE_LIFE" --record "$5.json" >"$5.csv"
+}
+
+# Every drift run of the figures, one "F N MCS TAU OUT" line each.
+drift_runs() {
+    for g in $LIFE_GROUPS; do
+        f=$(group_field "$g" 1)
+        for n in $(group_field "$g" 2 | tr , ' '); do
+            echo "$f $n $(group_field "$g" 4) $DRIFT_TAU $D_DIR/f${f}_N$n"
+        done
+    done
+    f=${DRIFT_TAU_POINT%%:*} n=${DRIFT_TAU_POINT#*:}
+    for k in $DRIFT_TAUS; do
+        echo "$f $n $DRIFT_TAU_MCS $k $D_DIR/tau$k"
+    done
+}
+
+life_main() {
+    first=1
+    for g in $LIFE_GROUPS; do
+        life_run "$g"
+        if [ "$first" = 1 ]; then
+            cp "$R/lifetimes.part" "$R/lifetimes.csv"
+            cp "$R/lifetimes_hist.part" "$R/lifetimes_hist.csv"
+        else
+            tail -n +2 "$R/lifetimes.part" >>"$R/lifetimes.csv"
+            tail -n +2 "$R/lifetimes_hist.part" >>"$R/lifetimes_hist.csv"
+        fi
+        first=0
+    done
+    rm -f "$R/lifetimes.part" "$R/lifetimes_hist.part"
+    # The drift runs, JOBS at a time.
+    drift_runs | {
+        k=0
+        while read -r f n m tau out; do
+            drift_run "$f" "$n" "$m" "$tau" "$out" &
+            k=$((k + 1))
+            if [ "$k" -ge "$JOBS" ]; then wait; k=0; fi
+        done
+        wait
+    }
+    for g in $LIFE_GROUPS; do
+        for n in $(group_field "$g" 2 | tr , ' '); do
+            [ -s "$D_DIR/f$(group_field "$g" 1)_N$n.json" ] || {
+                echo "figures: drift f=$(group_field "$g" 1) N=$n failed" >&2
+                return 1
+            }
+        done
+    done
+    mfpt_main
+}
+
+# The pooled Gamma of a drift record.
+pooled() { sed -n 's/.*"Gamma_pooled":\([^,}]*\).*/\1/p' "$1"; }
+
+mfpt_main() {
+    echo "model,f,N,Gamma,T_free,T_free_err,T_jam,T_jam_err,jam_fraction" >"$R/mfpt.csv"
+    for g in $LIFE_GROUPS; do
+        f=$(group_field "$g" 1)
+        # mfpt's row: L,N,rho,f,Q,q,Gamma,up,down,T_free,...: model paper.
+        "$AJ" mfpt --N "$(group_field "$g" 2)" --f "$f" --L "$LIFE_L" --Gamma "$GAMMA" |
+            awk -F, -v OFS=, 'NR > 1 { print "paper", $4, $2, $7, $10, $11, $12, $13, $14 }' \
+                >>"$R/mfpt.csv"
+        # One block of rows per model, so that a figure's lines join up.
+        for model in drift drift_const; do
+            for n in $(group_field "$g" 2 | tr , ' '); do
+                d=$D_DIR/f${f}_N$n
+                # --drift-table's row: N,Gamma,up,down,T_free,...
+                if [ "$model" = drift ]; then
+                    "$AJ" mfpt --N "$n" --drift-table "$d.csv"
+                else
+                    "$AJ" mfpt --N "$n" --drift-table "$d.csv" --Gamma "$(pooled "$d.json")"
+                fi | awk -F, -v OFS=, -v m="$model" -v f="$f" \
+                         'NR > 1 { print m, f, $1, $2, $5, $6, $7, $8, $9 }' >>"$R/mfpt.csv"
+            done
+        done
+    done
+}
+
+# fig10_vars: gnuplot assignments for Fig. 10, the drift table at the middle
+# N of each group (dr<i>, drf<i>, drN<i>, gp<i> for i = 1 .. 3) and the lag.
+fig10_vars() {
+    i=0
+    for g in $LIFE_GROUPS; do
+        i=$((i + 1))
+        f=$(group_field "$g" 1)
+        n=$(group_field "$g" 2 | awk -F, '{ print $(int((NF + 1) / 2)) }')
+        printf "dr%d='%s'; drf%d='%s'; drN%d=%s; gp%d=%s; " "$i" "$D_DIR/f${f}_N$n" "$i" "$f" \
+            "$i" "$n" "$i" "$(pooled "$D_DIR/f${f}_N$n.json")"
+    done
+    printf "tau=%s; Lsize=%s;" "$DRIFT_TAU" "$LIFE_L"
+}
