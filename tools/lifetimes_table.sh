@@ -8,6 +8,8 @@
 #   spells counted) beside the mean first-passage times of three reduced
 #   models (mfpt.csv: paper, drift = D_hat(n) and Gamma_hat(n), drift_const
 #   = D_hat(n) and Gamma_hat one constant) and each model's ratio to the SCA;
+# - T(f = 1) / T(f = 0) at each N that both have, against Q / q (the
+#   paper: f = 1 is f = 0 slowed by Q / q), with its standard error;
 # - per point, Gamma_hat as one constant (drift's Gamma_pooled +- its error);
 # - at the lag-scan point, Gamma_pooled and the drift model's T_free, T_jam
 #   for each lag (antjam mfpt --drift-table on each lag's table), so that the
@@ -51,6 +53,25 @@ END {
         print ""
     }
 }' "$D/mfpt.csv" "$D/lifetimes.csv"
+
+# f = 1 against f = 0 at equal N: T(1) / T(0) +- its propagated error.
+awk -F, 'NR == 1 { next }
+{ k = $4 SUBSEP $2; tf[k] = $15; tfe[k] = $16; tj[k] = $17; tje[k] = $18; Qq = $5 / $6
+  if ($4 == 0) n0[$2] = 1 }
+function r(a, ae, b, be) { return (a == "" || b == "" || b == 0) ? "-" : \
+    sprintf("%.2f +- %.2f", a / b, a / b * sqrt((ae / a) ^ 2 + (be / b) ^ 2)) }
+END {
+    printf "### f = 1 against f = 0 at equal N (Q / q = %.2f)\n\n", Qq
+    print "| N | T_free(1) / T_free(0) | T_jam(1) / T_jam(0) |"
+    print "|---|---|---|"
+    for (N in n0) if ((1 SUBSEP N) in tf) list[++m] = N + 0
+    for (i = 1; i <= m; i++) for (j = i + 1; j <= m; j++) if (list[j] < list[i]) { t = list[i]; list[i] = list[j]; list[j] = t }
+    for (i = 1; i <= m; i++) {
+        a = 1 SUBSEP list[i]; b = 0 SUBSEP list[i]
+        printf "| %d | %s | %s |\n", list[i], r(tf[a], tfe[a], tf[b], tfe[b]), r(tj[a], tje[a], tj[b], tje[b])
+    }
+    print ""
+}' "$D/lifetimes.csv"
 
 # Gamma_hat as one constant, per point.
 pooled() { sed -n "s/.*\"$2\":\([^,}]*\).*/\1/p" "$1"; }

@@ -9,6 +9,7 @@
 #                       the table and its run's record (--record)
 #   drift/tau<k>.csv and .json      the same at DRIFT_TAU_POINT for each lag
 #                       of DRIFT_TAUS (how the estimates move with the lag)
+#   lifetimes_table.md  tools/lifetimes_table.sh's tables of all the above
 #   mfpt.csv            model,f,N,Gamma,T_free,T_free_err,T_jam,T_jam_err,
 #                       jam_fraction: antjam mfpt at every point for three
 #                       reduced models: paper (the paper's D(n) and Gamma),
@@ -84,6 +85,7 @@ life_main() {
         done
     done
     mfpt_main
+    sh tools/lifetimes_table.sh "$R" "$AJ" >"$R/lifetimes_table.md"
 }
 
 # The pooled Gamma of a drift record.
