@@ -5,7 +5,8 @@
 #   usage: sh tools/lifetimes_table.sh results/paper [path-to-antjam]
 # Prints markdown:
 # - per f and N, T_free and T_jam of the SCA (mean +- standard error, the
-#   spells counted) beside the mean first-passage times of three reduced
+#   spells counted, and their coefficient of variation sd / mean, 1 for the
+#   exponential lengths of memoryless flips) beside the mean first-passage times of three reduced
 #   models (mfpt.csv: paper, drift = D_hat(n) and Gamma_hat(n), drift_const
 #   = D_hat(n) and Gamma_hat one constant) and each model's ratio to the SCA;
 # - T(f = 1) / T(f = 0) at each N that both have, against Q / q (the
@@ -25,6 +26,7 @@ done
 awk -F, '
 function sig(x) { return (x == "") ? "-" : (x >= 1e5 || x < 1) ? sprintf("%.3g", x) : sprintf("%.0f", x) }
 function pm(x, e) { return (x == "") ? "- (no spell)" : sig(x) ((e == "") ? "" : " +- " sig(e)) }
+function cv(x, e, c) { return (x == "" || e == "" || x == 0) ? "-" : sprintf("%.2f", e * sqrt(c) / x) }
 function ratio(m, s) { return (s == "" || s == 0 || m == "") ? "-" : sprintf("%.2g", m / s) }
 FNR == 1 { file++; next }
 file == 1 {   # mfpt.csv: model,f,N,Gamma,T_free,T_free_err,T_jam,T_jam_err,jam_fraction
@@ -39,11 +41,12 @@ END {
     for (s = 1; s <= 2; s++) {
         print "### T_" (s == 1 ? "free" : "jam") " (MCS): SCA against the reduced models"
         print ""
-        print "| f | N | SCA | spells | paper | ratio | D_hat, Gamma_hat(n) | ratio | D_hat, Gamma_hat const | ratio |"
-        print "|---|---|---|---|---|---|---|---|---|---|"
+        print "| f | N | SCA | spells | sd / mean | paper | ratio | D_hat, Gamma_hat(n) | ratio | D_hat, Gamma_hat const | ratio |"
+        print "|---|---|---|---|---|---|---|---|---|---|---|"
         for (k = 1; k <= n; k++) {
             x = (s == 1) ? sf[k] : sj[k]; e = (s == 1) ? sfe[k] : sje[k]
-            line = "| " F[k] " | " N[k] " | " pm(x, e) " | " ((s == 1) ? cf[k] : cj[k])
+            c = (s == 1) ? cf[k] : cj[k]
+            line = "| " F[k] " | " N[k] " | " pm(x, e) " | " c " | " cv(x, e, c)
             for (m = 1; m <= 3; m++) {
                 t = (s == 1) ? tf[M[m], F[k], N[k]] : tj[M[m], F[k], N[k]]
                 line = line " | " sig(t) " | " ratio(t, x)
