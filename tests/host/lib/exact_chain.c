@@ -12,7 +12,6 @@
  * state's chance now and after the update under way. */
 uint32_t ch_slot_key[CAP], ch_used[CAP], ch_n_used;
 double ch_slot_p[CAP], ch_slot_next[CAP];
-double ch_slot_next[CAP];
 
 
 /* A cell's value 0 .. 5: 3 * pheromone + (0 empty, 1 rightward, 2 leftward),
@@ -93,13 +92,6 @@ void ch_snapshot_of(const ch_state_t *t, double *n, double *s16)
 }
 
 
-/* One possible result of an update of a given cell. */
-typedef struct {
-    uint32_t to;
-    double p;
-    bool moved, flux, leaving;
-} ch_outcome_t;
-
 static unsigned ch_add_outcome(ch_outcome_t *o, unsigned n, uint32_t to, double p, bool moved,
                             bool flux, bool leaving)
 {
@@ -115,7 +107,7 @@ static unsigned ch_add_outcome(ch_outcome_t *o, unsigned n, uint32_t to, double 
 
 /* The results of picking cell c in state `from`, with their chances given
  * the pick (they add up to 1). Steps 2-4 of docs/model.md section 1. */
-static unsigned ch_outcomes_of(const ch_model_t *m, uint32_t from, int c, ch_outcome_t *o)
+unsigned ch_outcomes_of(const ch_model_t *m, uint32_t from, int c, ch_outcome_t *o)
 {
     ch_state_t t;
     int L = m->L, y = c / L, x = c % L;
@@ -211,7 +203,7 @@ void ch_propagate(const ch_model_t *m, ch_expect_t *e)
         if (ch_slot_p[h] == 0)
             continue;
         for (c = 0; c < cells; c++) {
-            ch_outcome_t o[3];
+            ch_outcome_t o[CH_OUTCOMES_MAX];
             unsigned k, no = ch_outcomes_of(m, ch_slot_key[h] - 1u, c, o);
             for (k = 0; k < no; k++) {
                 double w = ch_slot_p[h] * o[k].p / cells;

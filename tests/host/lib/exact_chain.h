@@ -30,6 +30,17 @@ typedef struct {
     double Q, q, f;
 } ch_model_t;
 
+/* One possible result of an update of a given cell. */
+typedef struct {
+    uint32_t to;
+    double p;
+    bool moved, flux, leaving;
+} ch_outcome_t;
+
+/* The most results an update of one cell has (stay, move, move and
+ * evaporate). */
+#define CH_OUTCOMES_MAX 3u
+
 /* The expected counts of a law's propagation. */
 typedef struct {
     double moves, flux, leaving; /* expected counts over the k updates */
@@ -59,6 +70,11 @@ int ch_particles_of(const ch_state_t *t);
 
 /* n(t) and round(S(t) * 2^16), half up: what a snapshot adds to n_sum, s_sum. */
 void ch_snapshot_of(const ch_state_t *t, double *n, double *s16);
+
+/* The results of picking cell c (0 .. 2L-1) in state `from` into o[], at
+ * most CH_OUTCOMES_MAX of them, each of chance > 0 given the pick (they add
+ * up to 1); returns their number. */
+unsigned ch_outcomes_of(const ch_model_t *m, uint32_t from, int c, ch_outcome_t *o);
 
 /* Empty the law (no state reached). */
 void ch_law_clear(void);
