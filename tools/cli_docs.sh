@@ -69,9 +69,10 @@ header row. Every number printed is an exact ratio of integer counts, or a
 Q32.32 fixed-point value of the reduced model, rounded half up, so the same
 flags and seed give the same bytes on every build and every board; the
 statistics of the host alone (error bars, fits, `drift`) are doubles to 6
-significant digits. `sweep` and
-`leaving` redraw a progress line on stderr when it is a terminal; stdout is
-the same either way. For example:
+significant digits. `sweep`, `lifetimes` and `leaving` report the points
+done on stderr: a line redrawn in place when it is a terminal, else a plain
+line every 60 s (a SLURM log), or with `--progress S` plain lines every S
+seconds; stdout is the same bytes either way. For example:
 EOF
 example sca --mcs 2000 --every 1000
 example sweep --rho 0.05:0.1:0.05 --f 0,0.3 --mcs 1000

@@ -8,7 +8,6 @@
 #include <string.h>
 #include <sys/types.h>
 #include <sys/wait.h>
-#include <time.h>
 #include <unistd.h>
 #ifdef __linux__
 #include <sys/prctl.h>
@@ -16,6 +15,7 @@
 #include "base/aj_err.h"
 #include "cli.h"
 #include "sweep/jobs.h"
+#include "sweep/progress.h"
 #include "port.h"
 
 int jobs_count(const cli_args_t *a, unsigned *k)
@@ -27,7 +27,7 @@ int jobs_count(const cli_args_t *a, unsigned *k)
     if (v == 0)
         return cli_fail(a, "jobs", "at least 1 process is needed (got '0')");
     *k = (unsigned)v;
-    return AJ_OK;
+    return progress_parse(a);
 }
 
 static void worker(unsigned j, unsigned n, unsigned k, int fd, jobs_point_fn point, void *ctx)
@@ -55,19 +55,13 @@ static void worker(unsigned j, unsigned n, unsigned k, int fd, jobs_point_fn poi
 typedef struct {
     char buf[JOBS_LINE_MAX];
     unsigned len;
+    bool report; /* the run reports its progress (progress.h) */
 } line_t;
-
-/* A progress line stands on the terminal (cleared before the next row when
- * stdout is the same terminal). */
-static bool shown;
 
 static void line_put(line_t *l, char c)
 {
-    if (shown && l->len == 0) {
-        fputs("\r\033[K", stderr);
-        fflush(stderr);
-        shown = false;
-    }
+    if (l->report && l->len == 0)
+        progress_hold();
     port_putc(c);
     if (l->len + 1u < sizeof l->buf)
         l->buf[l->len++] = c;
@@ -91,40 +85,26 @@ static int copy_line(FILE *r, line_t *l)
     return -1;
 }
 
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
-/* Points done, elapsed, time left, redrawn in place on a terminal's stderr. */
-static void progress(unsigned done, unsigned n, double t0, bool on)
-{
-    double el, left;
-    if (!on)
-        return;
-    el = now_s() - t0;
-    left = done ? el * (double)(n - done) / (double)done : 0.0;
-    fprintf(stderr, "\r\033[K%u/%u points, %.0f s elapsed, about %.0f s left", done, n, el,
-            left);
-    if (done == n)
-        fputc('\n', stderr);
-    else
-        shown = isatty(1) == 1;
-    fflush(stderr);
-}
-
-/* After each point: its line to the hook, then the progress line. */
-static void point_done(line_t *l, unsigned i, unsigned n, double t0, bool on,
-                       jobs_line_fn hook, void *ctx)
+/* After each item: its line to the hook, then its points to the progress. */
+static void point_done(line_t *l, unsigned i, unsigned points, jobs_line_fn hook, void *ctx)
 {
     fflush(stdout);
     if (hook)
         hook(ctx, i, l->buf);
     l->len = 0;
     l->buf[0] = '\0';
-    progress(i + 1u, n, t0, on);
+    if (l->report) {
+        progress_hold(); /* an item with no row had none */
+        progress_step(points);
+    }
+}
+
+/* The progress is over (before a message, so that it is not drawn over). */
+static void report_end(bool *report)
+{
+    if (*report)
+        progress_end();
+    *report = false;
 }
 
 int jobs_run(unsigned n, unsigned k, jobs_point_fn point, void *ctx)
@@ -145,10 +125,15 @@ int jobs_run_rows(unsigned n, unsigned k, jobs_point_fn point, void *ctx, jobs_r
     return run_all(n, k, point, ctx, NULL, rows);
 }
 
-/* Lines of item i: rows(ctx, i), or 1. */
+/* The lines of item i: rows(ctx, i), or 1; each is a point. */
+static unsigned item_rows(jobs_rows_fn rows, void *ctx, unsigned i)
+{
+    return rows ? rows(ctx, i) : 1u;
+}
+
 static int copy_item(FILE *r, line_t *l, jobs_rows_fn rows, void *ctx, unsigned i)
 {
-    unsigned m, nl = rows ? rows(ctx, i) : 1u;
+    unsigned m, nl = item_rows(rows, ctx, i);
     for (m = 0; m < nl; m++)
         if (copy_line(r, l) != 0)
             return -1;
@@ -200,6 +185,7 @@ static pid_t spawn(unsigned j, int *rfd, int *wfd)
     }
     if (pid == 0) {
         unsigned m;
+        progress_worker();
         die_with(parent);
         for (m = 0; m < j; m++)
             close(rfd[m]);
@@ -238,20 +224,22 @@ static int run_all(unsigned n, unsigned k, jobs_point_fn point, void *ctx, jobs_
     int rfd[JOBS_MAX];
     pid_t pid[JOBS_MAX];
     aj_out_t o = {put_line, &line};
-    unsigned i, j, started = 0;
+    unsigned i, j, started = 0, points = 0;
     int status = 0;
-    bool tty = isatty(2) == 1;
-    double t0 = now_s();
 
+    for (i = 0; i < n; i++)
+        points += item_rows(rows, ctx, i);
     line.len = 0;
     line.buf[0] = '\0';
+    line.report = progress_start(points);
 
     k = workers_for(n, k);
     if (k <= 1) {
         for (i = 0; i < n; i++) {
             point(ctx, i, &o);
-            point_done(&line, i, n, t0, tty, hook, ctx);
+            point_done(&line, i, item_rows(rows, ctx, i), hook, ctx);
         }
+        report_end(&line.report);
         return 0;
     }
     fflush(stdout); /* the header must not be copied into every worker */
@@ -275,11 +263,13 @@ static int run_all(unsigned n, unsigned k, jobs_point_fn point, void *ctx, jobs_
     }
     for (i = 0; status == 0 && i < n; i++)
         if (copy_item(r[i % k], &line, rows, ctx, i) != 0) {
+            report_end(&line.report);
             fprintf(stderr, "antjam: worker %u ended before point %u\n", i % k, i);
             status = 1;
         } else {
-            point_done(&line, i, n, t0, tty, hook, ctx);
+            point_done(&line, i, item_rows(rows, ctx, i), hook, ctx);
         }
+    report_end(&line.report);
     for (j = 0; j < started; j++)
         if (r[j])
             fclose(r[j]);
@@ -302,6 +292,16 @@ static int fd_all(int fd, void *buf, size_t n, bool wr)
     return 0;
 }
 
+/* Task i's result to done, a point to the progress (done may print). */
+static void task_done(jobs_result_fn done, void *ctx, unsigned i, const void *res, bool report)
+{
+    if (report)
+        progress_hold();
+    done(ctx, i, res);
+    if (report)
+        progress_step(1);
+}
+
 int jobs_map(unsigned n, unsigned k, jobs_task_fn task, jobs_result_fn done, void *ctx,
              size_t size)
 {
@@ -309,17 +309,20 @@ int jobs_map(unsigned n, unsigned k, jobs_task_fn task, jobs_result_fn done, voi
     pid_t pid[JOBS_MAX];
     unsigned i, j, started = 0;
     int status = 0;
+    bool report;
     void *buf = malloc(size ? size : 1u);
     if (!buf) {
         fprintf(stderr, "antjam: out of memory\n");
         return 1;
     }
+    report = progress_start(n);
     k = workers_for(n, k);
     if (k <= 1) {
         for (i = 0; i < n; i++) {
             task(ctx, i, buf);
-            done(ctx, i, buf);
+            task_done(done, ctx, i, buf, report);
         }
+        report_end(&report);
         free(buf);
         return 0;
     }
@@ -343,11 +346,13 @@ int jobs_map(unsigned n, unsigned k, jobs_task_fn task, jobs_result_fn done, voi
     }
     for (i = 0; status == 0 && i < n; i++)
         if (fd_all(fd[i % k], buf, size, false) != 0) {
+            report_end(&report);
             fprintf(stderr, "antjam: worker %u ended before task %u\n", i % k, i);
             status = 1;
         } else {
-            done(ctx, i, buf);
+            task_done(done, ctx, i, buf, report);
         }
+    report_end(&report);
     for (j = 0; j < started; j++)
         close(fd[j]);
     free(buf);

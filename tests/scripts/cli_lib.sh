@@ -53,3 +53,28 @@ bad() {
 lines() {
     "$AJ" "$@" | wc -l | tr -d ' '
 }
+
+# on_pty ARGS...: run antjam ARGS with stderr on a pseudo-terminal and stdin
+# empty, leaving stdout in $T/out, what the terminal got in $T/tty (its line
+# ends made CR LF by the terminal), status in $rc.
+on_pty() {
+    rc=0
+    python3 -c '
+import os, subprocess, sys
+master, slave = os.openpty()
+child = subprocess.Popen(sys.argv[2:], stdin=subprocess.DEVNULL, stderr=slave)
+os.close(slave)
+got = []
+while True:
+    try:
+        data = os.read(master, 4096)
+    except OSError:  # EIO: the last writer closed the terminal
+        break
+    if not data:
+        break
+    got.append(data)
+with open(sys.argv[1], "wb") as f:
+    f.write(b"".join(got))
+sys.exit(child.wait())
+' "$T/tty" "$AJ" "$@" >"$T/out" || rc=$?
+}
