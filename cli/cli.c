@@ -136,25 +136,34 @@ static unsigned left(const cli_flag_t *f, const aj_out_t *o)
     return n;
 }
 
+/* The len bytes of word after column `col`, on the next line (indented to
+ * `indent`) when they would reach column 80. Returns the column reached. */
+static unsigned put_word(const char *word, unsigned len, unsigned col, unsigned indent,
+                         const aj_out_t *o)
+{
+    unsigned i;
+    if (col > indent && col + 1u + len > 79u) {
+        fmt_char(o, '\n');
+        for (col = 0; col < indent; col++)
+            fmt_char(o, ' ');
+    } else if (col > indent) {
+        fmt_char(o, ' ');
+        col++;
+    }
+    for (i = 0; i < len; i++)
+        fmt_char(o, word[i]);
+    return col + len;
+}
+
 /* Words of text after column `col`, wrapped before column 80 onto lines
  * indented to `indent`. Returns the column reached. */
 static unsigned wrap(const char *text, unsigned col, unsigned indent, const aj_out_t *o)
 {
     while (*text) {
-        unsigned len = 0, i;
+        unsigned len = 0;
         while (text[len] && text[len] != ' ')
             len++;
-        if (col > indent && col + 1u + len > 79u) {
-            fmt_char(o, '\n');
-            for (col = 0; col < indent; col++)
-                fmt_char(o, ' ');
-        } else if (col > indent) {
-            fmt_char(o, ' ');
-            col++;
-        }
-        for (i = 0; i < len; i++)
-            fmt_char(o, text[i]);
-        col += len;
+        col = put_word(text, len, col, indent, o);
         text += len;
         while (*text == ' ')
             text++;
@@ -173,10 +182,15 @@ static void usage_line(const cli_flag_t *f, unsigned width, const aj_out_t *o)
     }
     n = wrap(f->help, n, indent, o);
     if (f->def) {
-        n = wrap("(default", n, indent, o);
-        fmt_char(o, ' ');
-        fmt_str(o, f->def);
-        fmt_char(o, ')');
+        /* "(default x)" kept whole on one line, which it does not pass */
+        char buf[CLI_ITEM_MAX + 16u];
+        size_t d = strlen(f->def);
+        if (d > CLI_ITEM_MAX)
+            d = CLI_ITEM_MAX;
+        memcpy(buf, "(default ", 9u);
+        memcpy(buf + 9, f->def, d);
+        buf[9 + d] = ')';
+        n = put_word(buf, (unsigned)(10u + d), n, indent, o);
     }
     fmt_char(o, '\n');
 }
