@@ -41,14 +41,15 @@ static const cli_cmd_t drift_cmd = {
     "  leave,leave_err,leave_paper,jump_rate,jump_rate_err,jump_D,jump_Gamma,\n"
     "  switch_rate\n"
     "n: the mean n(t) of the bin's samples, where the paper's columns are taken;\n"
-    "count: its samples. join, leave: joining and leaving events per MCS (a move\n"
-    "into the PBC's span from outside it; out of it), against the paper's\n"
-    "reaching rate join_paper = 2v(N - n)/(2L - n) and its leaving rate\n"
-    "leave_paper = alpha(n) = 20c n^-1.85 (c/2 for n <= 10). The jump columns are\n"
-    "per MCS (lag 1) whatever --tau is: jump_rate, the MCS whose change of n\n"
-    "differs by --jump or more from its joins less its leaves (a cluster merged\n"
-    "into the PBC, the PBC split, another cluster became the largest); jump_D,\n"
-    "the drift they carry, E[dn; jump]; jump_Gamma, their part of Gamma at lag 1,\n"
+    "count: its samples (start times t); D_paper, Gamma_paper: the paper's D(n) at\n"
+    "that n, in particles per MCS, and its Gamma, 0.245. join, leave: joining and\n"
+    "leaving events per MCS (a move into the PBC's span from outside it; out of it),\n"
+    "against the paper's reaching rate join_paper = 2v(N - n)/(2L - n) and its\n"
+    "leaving rate leave_paper = alpha(n) = 20c n^-1.85 (c/2 for n <= 10). The jump\n"
+    "columns are per MCS (lag 1) whatever --tau is: jump_rate, the MCS whose change\n"
+    "of n differs by --jump or more from its joins less its leaves (a cluster merged\n"
+    "into the PBC, the PBC split, another cluster became the largest); jump_D, the\n"
+    "drift they carry, E[dn; jump]; jump_Gamma, their part of Gamma at lag 1,\n"
     "E[dn^2; jump] / 2; switch_rate, the MCS after which the PBC shares no column\n"
     "with the PBC before.\n"
     "The lag's bias: for a diffusion, D at lag tau is D(n) + tau/2 (D D' + Gamma\n"
@@ -62,14 +63,16 @@ static const cli_cmd_t drift_cmd = {
     "the threshold, the 1e5 to 1e6 MCS a jam or a free flow lasts), rough when\n"
     "few batches hold the bin, empty when fewer than two do.\n",
     CLI_TABLES(scaopt_point_flags, scaopt_flags, drift_flags),
-    "With --json each bin is an object with the CSV's names (null where the CSV\n"
-    "is empty), and the last line is the run's record as antjam sca --json gives\n"
-    "it, then joining_events, tau, bin, batches, jump, samples, jumps, switches,\n"
-    "Gamma_pooled and Gamma_pooled_err (Gamma as one constant: the mean square\n"
-    "deviation of n(t + tau) - n(t) from its bin's mean, over 2 tau) and\n"
+    "With --json each bin is an object with the CSV's names (null where the CSV is\n"
+    "empty), and the last line is the run's record as antjam sca --json gives it\n"
+    "(antjam sca --help defines its names), then joining_events (the window's moves\n"
+    "into the PBC's span from outside it), tau, bin, batches and jump (the flags'\n"
+    "values), samples (the start times t), jumps and switches (the MCS counted as\n"
+    "each), Gamma_pooled and Gamma_pooled_err (Gamma as one constant: the mean\n"
+    "square deviation of n(t + tau) - n(t) from its bin's mean, over 2 tau) and\n"
     "Gamma_paper. --record FILE writes that line to FILE (with CSV or JSON on\n"
-    "standard output), so that the table stays plain CSV. Numbers are doubles\n"
-    "to 6 significant digits. The same flags and seed give the same bytes.\n"};
+    "standard output), so that the table stays plain CSV. Numbers are doubles to 6\n"
+    "significant digits. The same flags and seed give the same bytes.\n"};
 
 typedef struct {
     scaopt_t o;

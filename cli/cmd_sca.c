@@ -20,16 +20,20 @@ static const cli_cmd_t sca_cmd = {
     "summary at the end, the same text a board prints:\n"
     "  t=1000 J=0.0712 v=0.9311 S=2.43 n=3.1      (the MCS since the last line)\n"
     "  end mcs=10000 J=0.071234 v=0.931100 ...    (the whole window)\n"
-    "t: MCS since the start; J: flux events per MCS; v: moves per particle per MCS;\n"
-    "S: mean cluster size in columns; n, n_bar: mean particles in the PBC;\n"
-    "T_leaving: window MCS per leaving event (inf when there was none).\n"
+    "A stats line's t is the MCS since the start and its n the n_bar of its MCS;\n"
+    "its J, v and S are those of its MCS too. The summary's mcs, J, v, S, n_bar,\n"
+    "T_leaving (inf when there was no leaving event), flux_events, moves and\n"
+    "leaving_events, and the JSON record's parameters, are:\n"
+    RECORD_COLUMNS_HELP
     "--engine rejection-free runs the same Markov chain with its own random stream:\n"
     "the same flags give the same bytes on the host and on a board, but not the\n"
     "bytes of the sequential engine (they agree in distribution).\n",
     CLI_TABLES(scaopt_point_flags, scaopt_flags, out_flags),
     "With --json each stats line is {\"t\":..,\"J\":..,\"v\":..,\"S\":..,\"n\":..} and the\n"
     "last line holds the parameters (the engine among them), the observables to 9\n"
-    "decimals (T_leaving null when undefined) and the raw counts. The same flags and seed give the same bytes.\n"};
+    "decimals (T_leaving null when undefined) and the raw counts:\n"
+    RECORD_JSON_HELP
+    "The same flags and seed give the same bytes.\n"};
 
 typedef struct {
     aj_out_t out;

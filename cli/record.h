@@ -16,6 +16,45 @@
 #include "base/rng.h"
 #include "sca/sca.h"
 
+/* What the record's columns mean, for the help of the commands that print
+ * them (antjam sweep's CSV, antjam sca's summary and JSON, antjam lifetimes'
+ * parameters): a name or a few a line, then the meaning, in the words of
+ * docs/model.md, section 2. The parameters L .. engine; */
+#define RECORD_PARAMS_HELP                                                             \
+    "  L, N            lane length; number of particles\n"                              \
+    "  rho             density N / (2L), as run\n"                                      \
+    "  f, Q, q         evaporation probability; move probabilities onto a cell\n"       \
+    "                  with pheromone and onto one without\n"                           \
+    "  mcs, burn       the measurement window and the burn-in before it, in MCS\n"      \
+    "                  (one Monte Carlo step is 2L elementary updates)\n"               \
+    "  seed            the seed of the run's random stream\n"                           \
+    "  init, engine    the initial condition; the engine that ran\n"
+
+/* the observables and counts J .. leaving_events; */
+#define RECORD_OBS_HELP                                                                \
+    "  J               flux: flux events (a leftward particle reaching x = 0) per\n"    \
+    "                  MCS, over the whole lattice\n"                                   \
+    "  v               mean velocity: successful moves per particle per MCS\n"          \
+    "  S               mean cluster size in columns (a cluster: occupied columns\n"     \
+    "                  with gaps of at most one empty column, 2 particles or more)\n"   \
+    "                  over the clusters after each MCS, then over the window\n"        \
+    "  n_bar           mean particles in the path-blocking cluster (PBC: the\n"         \
+    "                  cluster holding the most), sampled after each MCS\n"             \
+    "  T_leaving       MCS per leaving event (a move out of the PBC's span)\n"          \
+    "  flux_events, moves, leaving_events\n"                                            \
+    "                  the window's counts of flux events, moves, leaving events\n"
+
+/* all of the CSV's columns. */
+#define RECORD_COLUMNS_HELP RECORD_PARAMS_HELP RECORD_OBS_HELP
+
+/* The JSON record's raw counts beyond the CSV's columns, for its help. */
+#define RECORD_JSON_HELP                                                               \
+    "  cluster_sum     the clusters present after each MCS, summed over the window\n"   \
+    "  size_sum        their sizes in columns, summed likewise\n"                       \
+    "  n_sum, s_sum    n(t) and round(S(t) 2^16), summed likewise: n_bar is\n"          \
+    "                  n_sum / mcs, S is s_sum / (2^16 mcs)\n"                          \
+    "  updates         elementary updates in the window, 2L mcs\n"
+
 /* "\"name\":" after sep, a JSON object's key (sep "{" for the first, "," after). */
 void record_key(const aj_out_t *o, const char *sep, const char *name);
 
