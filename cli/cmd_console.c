@@ -37,7 +37,11 @@ static const cli_cmd_t console_cmd = {
     "open it; then the banner, and the console with CRLF line ends, until that\n"
     "peer closes it (a run in progress ends with it) or a signal ends antjam:\n"
     "  antjam console --pty          # prints e.g. /dev/pts/3\n"
-    "  picocom /dev/pts/3\n",
+    "  picocom /dev/pts/3\n"
+    "A run's stats lines and end line have antjam sca's fields (set model\n"
+    "langevin: antjam langevin's), defined in their --help, then the checksum\n"
+    "*hhhh, a CRC-16 of the line; show's key=value pairs are the parameters that\n"
+    "set takes; docs/protocol.md gives every reply and format.\n",
     CLI_TABLES(console_flags), NULL};
 
 /* Output: buffered, flushed whenever the console waits for input. */

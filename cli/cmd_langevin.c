@@ -35,11 +35,14 @@ static const cli_cmd_t langevin_cmd = {
     "text a board prints:\n"
     "  t=1000000 n=52.31 J=0.0217          (the steps since the last line)\n"
     "  end steps=100000000 n_bar=52.284631 J=0.021744\n"
-    "n, n_bar: the mean of n; J = v (N - n_bar) / (2L), the model's flux.\n",
+    "t: the steps since the start; steps: the steps run; n, n_bar: the mean of n,\n"
+    "the particles of the PBC, after each step of the line's steps or of the run;\n"
+    "J = v (N - n_bar) / (2L), the model's flux per unit of time (an MCS).\n",
     CLI_TABLES(redopt_n_flag, redopt_model_flags, redopt_gamma_flag, run_flags),
     "With --json each stats line is {\"t\":..,\"n\":..,\"J\":..} and the last line holds\n"
-    "the inputs, n_bar and J to 9 decimals. The same flags and seed give the same\n"
-    "bytes on every build and board (integer arithmetic only).\n"
+    "the inputs (L, N, f, Q, q, Gamma, dt, steps, seed: the flags' values), n_bar\n"
+    "and J to 9 decimals. The same flags and seed give the same bytes on every\n"
+    "build and board (integer arithmetic only).\n"
     "--spells cuts n(t), after every step, into spells by the LED's hysteresis (a\n"
     "jam from n >= up N, free flow again from n < down N) and adds a line\n"
     "  spells T_free=.. T_free_err=.. spells_free=.. T_jam=.. T_jam_err=..\n"

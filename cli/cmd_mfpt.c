@@ -54,11 +54,12 @@ static const cli_cmd_t mfpt_cmd = {
     "(int_y^N downward), U the integral of D from 0, the density of antjam\n"
     "stationary. For every f (outer) and N (inner) a CSV row\n"
     "  L,N,rho,f,Q,q,Gamma,up,down,T_free,T_free_err,T_jam,T_jam_err,jam_fraction\n"
-    "in the time unit of D (the paper's step, an MCS); jam_fraction is\n"
-    "T_jam / (T_free + T_jam), the long-run fraction of time in a jam. T_*_err\n"
-    "bounds |T - exact|: fourth-order Runge-Kutta on every smooth piece of D,\n"
-    "its Richardson estimate, the arithmetic's bound and D's own fixed-point\n"
-    "error (docs/model.md, section 3).\n"
+    "with L .. Gamma the point's parameters (rho = N / (2L)), up and down the\n"
+    "levels as fractions of N, and the times in the time unit of D (the paper's\n"
+    "step, an MCS); jam_fraction is T_jam / (T_free + T_jam), the long-run\n"
+    "fraction of time in a jam. T_*_err bounds |T - exact|: fourth-order\n"
+    "Runge-Kutta on every smooth piece of D, its Richardson estimate, the\n"
+    "arithmetic's bound and D's own fixed-point error (docs/model.md, section 3).\n"
     "With --drift-table FILE, D(n) and Gamma(n) are the straight lines through\n"
     "the table's rows (the end rows' values beyond them; rows with D or Gamma\n"
     "empty are left out, '#' lines skipped; with a column N, the rows of each N\n"
@@ -67,7 +68,7 @@ static const cli_cmd_t mfpt_cmd = {
     "with Gamma empty when it is the table's; --L, --f, --Q, --q do not apply.\n",
     CLI_TABLES(point_flags, redopt_gamma_flag, spell_flags, flags),
     "With --json each row is one object with the same names (Gamma null when it\n"
-    "is the table's, up and down as strings) and the Runge-Kutta steps.\n"};
+    "is the table's, up and down as strings) and steps, the Runge-Kutta steps.\n"};
 
 typedef struct {
     double T[2], err[2];

@@ -53,7 +53,11 @@ static const cli_cmd_t monitor_cmd = {
     "asks for before a run, or the demo's) and the bad-line count, then each\n"
     "--show field with its latest value, a sparkline of its recent values and the\n"
     "range the sparkline spans. Otherwise it prints each accepted record as text\n"
-    "(t=200 J=0.1000 ...). The end line is printed either way.\n",
+    "(t=200 J=0.1000 ...). The end line is printed either way.\n"
+    "A record's fields are the board's stats line's: t (MCS or steps since the\n"
+    "start) and, with model sca, J, v, S, n as antjam sca --help defines them,\n"
+    "with model langevin n, J as antjam langevin's; a plot line's labels are the\n"
+    "board's own. --csv's header names them in the order they come.\n",
     CLI_TABLES(monitor_flags),
     "Exit status: 0 at the end line (with --duration the stopped run's; in plot\n"
     "format OK done), or when --send's commands start no run, once the last has\n"
@@ -73,7 +77,8 @@ static const cli_cmd_t monitor_cmd = {
     "own run may still go on (a signal, --duration, --timeout, an ERR) it sends\n"
     "stop and waits up to 5 s for the reply, so the board is left idle.\n"
     "docs/protocol.md, \"Recording a run\", gives the monitor's states.\n"
-    "Example: antjam monitor /dev/ttyACM0 --send 'set rho 0.08' --send run --csv run.csv\n"};
+    "Example:\n"
+    "  antjam monitor /dev/ttyACM0 --send 'set rho 0.08' --send run --csv run.csv\n"};
 
 /* --send is the one repeatable flag, and DEVICE the one word that is not a
  * flag: take them out here, so cli_parse sees a command line it knows. */

@@ -32,9 +32,10 @@ static const cli_cmd_t map_cmd = {
     "map", "--N n --n0 n [flags]",
     "Iterates the deterministic map n_{t+1} = n_t + D(n_t), clamped into [0, N],\n"
     "D(n) = 2v (N - n) / (2L - n) - alpha(n), and prints the trajectory n_0, n_1,\n"
-    "..., n_steps, one value per line (9 decimals, trailing zeros trimmed).\n",
+    "..., n_steps, one value per line (9 decimals, trailing zeros trimmed): n_t,\n"
+    "the particles of the PBC after t steps of the map.\n",
     CLI_TABLES(redopt_n_flag, redopt_model_flags, map_flags, json_flag),
-    "With --json each line is {\"t\":..,\"n\":..}.\n"};
+    "With --json each line is {\"t\":..,\"n\":..}: t and n_t.\n"};
 
 /* --n0 into *n0_e9: 0 .. N (N_e9, N in units of 1e-9); out of it, a message
  * with both ends. */
@@ -103,7 +104,9 @@ static const cli_flag_t fp_flags[] = {
 static const cli_cmd_t fp_cmd = {
     "fixed-points", "--N a:b:step [flags]",
     "Prints every fixed point of the map in [0, N], for each N of the range, as\n"
-    "CSV rows N,n,stability (paper Fig. 7):\n"
+    "CSV (paper Fig. 7): the header N,n,stability, then a row per fixed point:\n"
+    "N of the range, n the fixed point, where D(n) = 0 (particles of the PBC, 9\n"
+    "decimals), and its stability:\n"
     "  stable      D > 0 below n, D < 0 above: the map and the noise come back\n"
     "  unstable    D < 0 below, D > 0 above: the threshold between the two\n"
     "  free-flow   n = 0 with D(0) <= 0: no cluster grows\n"
@@ -181,10 +184,12 @@ static const cli_cmd_t sn_cmd = {
     "Prints the saddle-node point of the map: the smallest N_c at which D has a\n"
     "pair of roots above n = 10, and the n_c where they meet:\n"
     "  N_c=47.874130186 n_c=31.264279023\n"
-    "(N_c = min g(n), g(n) = n + alpha(n) (2L - n) / (2v), found to 2^-32 in n).\n"
+    "(N_c = min g(n), g(n) = n + alpha(n) (2L - n) / (2v), found to 2^-32 in n):\n"
+    "N_c in particles of the lattice, n_c in particles of the PBC, 9 decimals.\n"
     "When there is none (g has no minimum above 10) both are printed as none.\n",
     CLI_TABLES(redopt_model_flags, json_flag),
-    "With --json one object holds the inputs, N_c and n_c (null when none).\n"};
+    "With --json one object holds the inputs (L, f, Q, q: the flags' values), N_c\n"
+    "and n_c (null when none).\n"};
 
 int cmd_saddle_node(int argc, char **argv)
 {
@@ -234,11 +239,12 @@ static const cli_cmd_t st_cmd = {
     "under the stationary density p(n) ~ exp(U(n) / Gamma) on [0, N], U the\n"
     "integral of D from 0, by quadrature, and its flux J = v (N - n_bar) / (2L):\n"
     "  n_bar=90.389260378 J=0.009130203 n_bar_err=0.000000012806\n"
+    "n_bar: the mean particles of the PBC; J: the flux per unit of time (an MCS);\n"
     "n_bar_err bounds |n_bar - exact|: the quadrature's Richardson estimate plus\n"
     "the fixed-point arithmetic's bound (docs/model.md, section 3).\n",
     CLI_TABLES(redopt_n_flag, redopt_model_flags, redopt_gamma_flag, json_flag),
-    "With --json one object holds the inputs, n_bar, J, n_bar_err and the number\n"
-    "of quadrature points.\n"};
+    "With --json one object holds the inputs (L, N, f, Q, q, Gamma: the flags'\n"
+    "values), n_bar, J, n_bar_err and points, the number of quadrature points.\n"};
 
 int cmd_stationary(int argc, char **argv)
 {

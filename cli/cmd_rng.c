@@ -25,7 +25,9 @@ static const cli_cmd_t rng_cmd = {
     "rng", "[flags]",
     "Prints rng_next's outputs from rng_seed(--seed): the stream every engine\n"
     "draws from, for checking it against other builds or feeding a test suite:\n"
-    "  antjam rng --raw --seed 1 | dieharder -a -g 200\n",
+    "  antjam rng --raw --seed 1 | dieharder -a -g 200\n"
+    "Each output is a 32-bit word of xoshiro128**, printed one a line in decimal\n"
+    "(0 .. 4294967295), or with --raw as its 4 bytes, least significant first.\n",
     CLI_TABLES(rng_flags),
     "A reader that closes the pipe ends --raw quietly, with exit status 0.\n"};
 
