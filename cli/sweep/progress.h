@@ -29,9 +29,9 @@
 /* --progress, the entry of a command's cli table (jobs.h's JOBS_FLAG). */
 #define PROGRESS_FLAG                                                                    \
     {"progress", "S", NULL,                                                              \
-     "a plain progress line on stderr every S seconds (1 .. " CLI_STR(PROGRESS_MAX_S) "), at the " \
-     "start and at the end (default: one redrawn on a terminal, else a line every "      \
-     "60 s)"}
+     "plain progress lines on stderr every S seconds (at most "                          \
+     CLI_STR(PROGRESS_MAX_S) "), at the start and at the end (default: a line "         \
+     "redrawn on a terminal, else one every 60 s)"}
 
 /* --progress (when the command's tables have it) into the process's
  * setting: AJ_OK, or CLI_EXIT_USAGE with the message printed. */
