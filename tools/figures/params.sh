@@ -105,12 +105,12 @@ paper)
     # The paper's L = 500, N = 65-85 at f = 0 and 1, 85-105 at f = 0.3:
     # spells of 10^2 to 10^6 MCS, so 10^8 MCS (3 x 10^8 at f = 1, whose
     # moves are q / Q slower) hold about a hundred of each where both states
-    # recur; the drift tables from 2 x 10^7 MCS (3 x 10^7 at f = 1).
+    # recur; the drift tables from 10^7 MCS (1.5 x 10^7 at f = 1).
     LIFE_L=500
-    LIFE_GROUPS="0:65,70,75,80,85:100000000:20000000 1:65,70,75,80,85:300000000:30000000
-                 0.3:85,90,95,100,105:100000000:20000000"
+    LIFE_GROUPS="0:65,70,75,80,85:100000000:10000000 1:65,70,75,80,85:300000000:15000000
+                 0.3:85,90,95,100,105:100000000:10000000"
     DRIFT_TAU_POINT=0:75
-    DRIFT_TAU_MCS=20000000
+    DRIFT_TAU_MCS=10000000
     ;;
 *)
     echo "params.sh: SCALE must be quick or paper (got '$SCALE')" >&2
