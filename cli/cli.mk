@@ -35,6 +35,7 @@ check-cli: $(BUILD)/antjam
 	@sh tools/counted.sh cli-errors sh tests/scripts/cli_errors_test.sh $(BUILD)/antjam
 	@sh tools/counted.sh cli-reduced sh tests/scripts/cli_reduced_test.sh $(BUILD)/antjam
 	@sh tools/counted.sh cli-drift sh tests/scripts/cli_drift_test.sh $(BUILD)/antjam
+	@sh tools/counted.sh cli-leaving sh tests/scripts/cli_leaving_test.sh $(BUILD)/antjam
 	@sh tools/counted.sh cli-lifetimes sh tests/scripts/cli_lifetimes_test.sh $(BUILD)/antjam
 	@$(MAKE) check-cli-docs
 

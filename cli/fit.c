@@ -78,7 +78,10 @@ int fit_power(const double *x, const double *y, unsigned n, fit_t *out)
             double r = v - (s.vbar + out->b * (u - s.ubar));
             rss += r * r;
         }
-    out->se_b = s.m > 2 ? sqrt(rss / (s.m - 2) / s.suu) : NAN; /* no residual, no error */
+    /* no residual, no error */
+    out->se_b = s.m > 2 ? sqrt(rss / (s.m - 2) / s.suu) : NAN;
+    out->se_A = s.m > 2 ? out->A * sqrt(rss / (s.m - 2) * (1.0 / s.W + s.ubar * s.ubar / s.suu))
+                        : NAN;
     return 0;
 }
 

@@ -1,6 +1,6 @@
 /* fit.h - a power law y = A x^b fitted by least squares in log-log (antjam
- * leaving, paper Fig. 6): unweighted, with the standard error of b from the
- * residuals (fit_power, fit_t), or weighted by each point's standard error
+ * leaving, paper Fig. 6): unweighted, with the standard errors of b and A
+ * from the residuals (fit_power, fit_t), or weighted by each point's standard error
  * of y, with the standard errors of b and A and the fit's chi-square
  * (fit_power_weighted, fitw_t). Owns fit_t and fitw_t.
  */
@@ -13,6 +13,10 @@ typedef struct {
     double A;    /* the prefactor: exp of the intercept */
     double se_b; /* standard error of b (residual variance over n - 2); NaN for n = 2
                   * (the line passes through both points: no degree of freedom) */
+    double se_A; /* standard error of A by the delta method, A * se(ln A), with
+                  * var(ln A) = s^2 (1 / n + ubar^2 / Suu), s^2 the residual
+                  * variance, ubar the mean of ln x, Suu the sum of (ln x - ubar)^2;
+                  * NaN for n = 2 */
 } fit_t;
 
 /* Fit the points (x[i], y[i]), i < n, skipping any with x <= 0 or y <= 0.
@@ -61,7 +65,7 @@ typedef struct {
  * of the errors from the scatter itself (as an unweighted fit does, while
  * keeping the relative weights). They are never scaled down: with a few
  * degrees of freedom a chi2_dof below 1 is mostly chance. With equal weights
- * and chi2_dof > 1, se_b_scaled is fit_power's se_b. With two points there
+ * and chi2_dof > 1, se_b_scaled and se_A_scaled are fit_power's se_b and se_A. With two points there
  * is no degree of freedom, nothing to judge the scatter by, and the scaled
  * errors are NaN, as fit_power's se_b is.
  *

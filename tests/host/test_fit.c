@@ -44,6 +44,8 @@ UT_TEST(known_noise_gives_the_least_squares_slope_and_its_textbook_standard_erro
     UT_EQ_INT(fit_power(x, y, 4, &ft), 0);
     UT_CHECK(fabs(ft.b - b) < 1e-12);
     UT_CHECK(fabs(ft.se_b - sqrt(rss / 2.0 / sxx)) < 1e-12);
+    /* var(ln A) = s^2 (1/n + mean(ln x)^2 / Sxx), s^2 = rss / (n - 2). */
+    UT_CHECK(fabs(ft.se_A / (ft.A * sqrt(rss / 2.0 * (0.25 + mx * mx / sxx))) - 1.0) < 1e-12);
 }
 
 UT_TEST(points_with_zero_values_are_skipped_and_too_few_points_is_an_error)
@@ -68,7 +70,7 @@ UT_TEST(two_points_give_the_line_through_both_and_no_error)
     UT_EQ_INT(fit_power(x, y, 2, &ft), 0);
     UT_EQ_INT(ft.n, 2);
     UT_CHECK(fabs(ft.b - log(25.0) / log(2.0)) < 1e-12);
-    UT_CHECK(isnan(ft.se_b));
+    UT_CHECK(isnan(ft.se_b) && isnan(ft.se_A));
     UT_EQ_INT(fit_power_weighted(x, y, sy, 2, &fw), 0);
     UT_EQ_INT(fw.n, 2);
     UT_CHECK(fabs(fw.b - log(25.0) / log(2.0)) < 1e-12);
@@ -166,7 +168,7 @@ UT_TEST(weighted_errors_are_scaled_by_the_root_of_chi2_per_dof_only_above_one)
 
 /* Equal weights are equal relative errors sy / y (not equal sy). Then the
  * weighted fit is the unweighted one: the same b and A, and, with the sy
- * small enough that chi2 / dof > 1, the scaled se_b is fit_power's se_b. */
+ * small enough that chi2 / dof > 1, the scaled se_b and se_A are fit_power's. */
 UT_TEST(weighted_with_equal_weights_gives_the_unweighted_fit)
 {
     static const double e[7] = {0.1, -0.05, 0.08, -0.12, 0.02, 0.07, -0.09};
@@ -186,6 +188,7 @@ UT_TEST(weighted_with_equal_weights_gives_the_unweighted_fit)
     UT_CHECK(near(ft.A, un.A, 1e-12));
     UT_CHECK(ft.chi2_dof > 1);
     UT_CHECK(near(ft.se_b_scaled, un.se_b, 1e-10));
+    UT_CHECK(near(ft.se_A_scaled, un.se_A, 1e-10));
 }
 
 /* Points with sy <= 0, a NaN or infinite sy, or x or y <= 0 are left out:
