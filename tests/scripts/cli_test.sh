@@ -1,8 +1,8 @@
 #!/bin/sh
 # cli_test.sh - the antjam host CLI's contract: help, output shape,
-# determinism, the engines, rng, the console, diagram and leaving, and one
-# physical sanity check (bad input: cli_errors_test.sh; the reduced model:
-# cli_reduced_test.sh).
+# determinism, the engines, rng, the console and diagram, and one physical
+# sanity check (bad input: cli_errors_test.sh; the reduced model:
+# cli_reduced_test.sh; leaving and its fit: cli_leaving_test.sh).
 #   usage: sh tests/scripts/cli_test.sh build/host/antjam
 # Prints "ok - name" or "FAIL - name" per check, then "N passed, M failed";
 # exits 1 when any check failed.
@@ -250,11 +250,11 @@ if grep -q '^# antjam diagram L=40 N=16 f=0 seed=5 burn=0 mcs=30 every=3 engine=
 then ok "diagram $RF: the comment names the engine, then mcs / every rows"
 else fail "diagram $RF: the comment names the engine, then mcs / every rows" "$(head -n 3 "$T/d1")"; fi
 # shellcheck disable=SC2086
-"$AJ" leaving --N 20,40,60 --f 0,1 --mcs 2000 $RF >"$T/l1"
+"$AJ" leaving --N 20,40,60 --f 0,1 --mcs 2000 $RF --fit-min 10 --fit "$T/l1.fit" >"$T/l1"
 lr=$(grep -cE '^[0-9]+,[0-9.]+,rejection-free,[0-9.]+,[0-9.]*,[0-9]+$' "$T/l1" || true)
-lf=$(grep -c '^# fit f=.*; paper: b=1.85 A=' "$T/l1" || true)
-check "leaving $RF: the header, 6 rows naming the engine, 2 fit lines" \
-    [ "$(head -n 1 "$T/l1"),$lr,$lf" = "N,f,engine,n_bar,T_leaving,leaving_events,6,2" ]
+lf=$(grep -c '^[01],10,3,0,[0-9.]*,[0-9.]*,[0-9.]*,[0-9.e-]*,,1.85,0\.' "$T/l1.fit" || true)
+check "leaving $RF: the header and 6 rows naming the engine; a fit of 3 points per f" \
+    [ "$(head -n 1 "$T/l1"),$lr,$(wc -l <"$T/l1"),$lf" = "N,f,engine,n_bar,T_leaving,leaving_events,6,7,2" ]
 # Both engines hold the PBC of the pbc start: N = 100 in L = 60, 20 empty cells.
 for eng in sequential rejection-free; do
     run sca --init pbc --N 100 --mcs 3000 --seed 2 --engine "$eng" --json --every 0
@@ -339,42 +339,6 @@ occ=$(grep -v '^#' "$T/d1" | head -n 1 | tr ' ' '\n' | grep -c '[123]')
 both "diagram: the first row has at most N = 16 occupied columns, and some" \
     '[ "$occ" -ge 8 ]' '[ "$occ" -le 16 ]'
 
-# --- leaving: T_leaving against n_bar, with the fit -------------------------------
-help_mentions "leaving --help exits 0 and lists every flag" \
-    "N f Q q mcs burn seed jobs engine help" leaving --help
-run leaving --N 21 --mcs 10
-both "leaving with an odd N: exit 2, nothing on stdout" '[ "$rc" -eq 2 ]' '[ ! -s "$T/out" ]'
-run leaving --f 0 --mcs 10
-check "leaving without --N: exit 2" [ "$rc" -eq 2 ]
-"$AJ" leaving --N 20,40,60 --f 0,1 --mcs 2000 --jobs 1 >"$T/l1"
-"$AJ" leaving --N 20,40,60 --f 0,1 --mcs 2000 --jobs 2 >"$T/l2"
-check "leaving: --jobs 2 gives the bytes of --jobs 1" cmp -s "$T/l1" "$T/l2"
-lh=$(head -n 1 "$T/l1")
-lr=$(grep -cE '^[0-9]+,[0-9.]+,sequential,[0-9.]+,[0-9.]*,[0-9]+$' "$T/l1" || true)
-lf=$(grep -c '^# fit f=.*: b=.* +- .* A=.*; paper: b=1.85 A=' "$T/l1" || true)
-check "leaving: the header, 6 rows, then one fit line per f with the paper's b" \
-    [ "$lh,$lr,$lf" = "N,f,engine,n_bar,T_leaving,leaving_events,6,2" ]
-check "leaving: the paper's A at f = 0 is 1 / (20 Q) = 0.0526316" \
-    grep -q '^# fit f=0: .*paper: b=1.85 A=0.0526316$' "$T/l1"
-# Two points with n_bar > 10 leave no degree of freedom: b and A, no error
-# (not "+- 0.0000"), weighted or not; one point is "1 point".
-"$AJ" leaving --N 20,40,60,80 --mcs 300 --f 0,1 >"$T/l2"
-check "leaving: a fit of 2 points says it has no error, 0 degrees of freedom" \
-    grep -qx '# fit f=0: b=4.5398 A=1.60798e-05 (no error: 2 points with n_bar > 10, 0 degrees of freedom); paper: b=1.85 A=0.0526316' "$T/l2"
-check "leaving: one point left is '1 point'" \
-    grep -q '^# fit f=1: no fit, 1 point with n_bar > 10 and a leaving event; paper' "$T/l2"
-"$AJ" leaving --N 20,40,60,80 --mcs 300 --f 0,1 --replicas 3 >"$T/l3"
-check "leaving --replicas: a weighted fit of 2 points has no error and no chi2/dof" \
-    grep -qx '# fit f=0: b=3.0902 A=0.00169049 (no error: 2 points with n_bar > 10, 0 degrees of freedom; weighted by T_leaving_err); paper: b=1.85 A=0.0526316' "$T/l3"
-# T_leaving_err is that of the pooled ratio, the replicas or batches without
-# a leaving event counted (their MCS, 0 events), and empty with no event.
-check "leaving --replicas: T_leaving_err from every replica, those without an event too" \
-    grep -qx '40,0,sequential,39.923333333,150,6,3,1,0.0226895,43.3013' "$T/l3"
-check "leaving --replicas: no leaving event at all, T_leaving and its error empty" \
-    grep -qx '60,0,sequential,60,,0,3,1,0,' "$T/l3"
-"$AJ" leaving --N 40 --mcs 300 --batches 3 >"$T/l4"
-check "leaving --batches: one event in three batches, T_leaving 300 +- 300" \
-    grep -qx '40,0,sequential,39.956666667,300,1,1,3,0.0433333,300' "$T/l4"
 "$AJ" sweep --rho 0.1 --L 50 --mcs 10 --batches 10 >"$T/s4"
 check "sweep --batches 10: 2 of 10 batches with an event, T_leaving 5 +- 3.33333, not +- 0" \
     [ "$(tail -n 1 "$T/s4" | cut -d, -f16,19,26)" = "5,2,3.33333" ]
