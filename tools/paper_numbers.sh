@@ -1,7 +1,8 @@
 #!/bin/sh
 # paper_numbers.sh - the numbers docs/results.md quotes, with their error
 # bars, from a scale's CSVs (results/<scale>/sweep.csv and leaving.csv, made
-# by tools/figures.sh with --replicas or --batches so they carry *_err).
+# by tools/figures.sh with --replicas or --batches so they carry *_err), and
+# leaving_fit.csv (antjam leaving --fit).
 #   usage: sh tools/paper_numbers.sh results/paper
 # Prints markdown: J / rho per f around the breaks, where each f leaves its
 # linear law, the f = 0 / f = 0.3 crossover, S at low density and its jump,
@@ -18,6 +19,7 @@ set -eu
 D=${1:?usage: $0 results/<scale>}
 S=$D/sweep.csv
 LV=$D/leaving.csv
+LF=$D/leaving_fit.csv
 [ -r "$S" ] || { echo "paper_numbers: no $S" >&2; exit 1; }
 
 # col NAME FILE: the column number of NAME in FILE's header.
@@ -123,34 +125,36 @@ END {
 function abs(x) { return x < 0 ? -x : x }' "$S"
 
 [ -r "$LV" ] || exit 0
-echo "### Fig. 6: T_leaving = A n^b, fitted over n_bar > 10"
+# Fig. 6's fits: the fit file of antjam leaving --fit (or --refit), by its
+# column names (antjam leaving --help), over its n_bar_min.
+if [ -r "$LF" ]; then
+cb=$(col b "$LF") cbe=$(col b_err "$LF") cA=$(col A "$LF") cAe=$(col A_err "$LF")
+cc=$(col chi2_dof "$LF") cp=$(col points "$LF") cAp=$(col A_paper "$LF")
+cm=$(col n_bar_min "$LF") cff=$(col f "$LF")
+echo "### Fig. 6: T_leaving = A n^b, fitted over n_bar > $(awk -F, -v c="$cm" 'NR == 2 { print $c }' "$LF")"
 echo ""
 echo "| f | b | (b - 1.85) / se | A | A (paper) | A / A (paper) | chi2/dof | points |"
 echo "|---|---|---|---|---|---|---|---|"
-awk '/^# fit f=/ {
-    line = $0; sub(/;.*paper:/, " paper:", line)
-    split(line, w, /[ :=();]+/)
-    f = ""; b = ""; be = ""; A = ""; Ae = ""; c = ""; np = ""; Ap = ""
-    for (i = 1; i <= length(w); i++) {
-        if (w[i] == "f" && f == "") f = w[i + 1]
-        else if (w[i] == "b" && b == "") { b = w[i + 1]; if (w[i + 2] == "+-") be = w[i + 3] }
-        else if (w[i] == "A" && A == "") { A = w[i + 1]; if (w[i + 2] == "+-") Ae = w[i + 3] }
-        else if (w[i] == "chi2/dof") c = w[i + 1]
-        else if (w[i] == "points" && np == "") np = w[i - 1]
-        else if (w[i] == "paper") { for (j = i; j <= length(w); j++) if (w[j] == "A") Ap = w[j + 1]; break }
-    }
+awk -F, -v cf="$cff" -v cb="$cb" -v cbe="$cbe" -v cA="$cA" -v cAe="$cAe" -v cc="$cc" \
+    -v cp="$cp" -v cAp="$cAp" '
+NR == 1 { next }
+{
+    f = $cf; b = $cb; be = $cbe; A = $cA; Ae = $cAe; c = $cc; np = $cp; Ap = $cAp
     if (b == "") { printf "| %s | no fit | | | | | | |\n", f; next }
     if (be == "") { printf "| %s | %s (no error) | | %s | %s | | | %s |\n", f, b, A, Ap, np; next }
     Af[f] = A; Aef[f] = Ae
     printf "| %s | %.3f +- %.3f | %.1f | %.4f +- %.4f | %.4f | %.2f +- %.2f | %s | %s |\n",
-        f, b, be, (b - 1.85) / be, A, Ae, Ap, A / Ap, Ae / Ap, c, np
+        f, b, be, (b - 1.85) / be, A, Ae, Ap, A / Ap, Ae / Ap, (c == "" ? "-" : sprintf("%.3g", c)), np
 }
 END {
     if (("0" in Af) && ("1" in Af) && Aef["0"] > 0) {
         r = Af["1"] / Af["0"]; e = r * sqrt((Aef["1"] / Af["1"]) ^ 2 + (Aef["0"] / Af["0"]) ^ 2)
         printf "\nA(f = 1) / A(f = 0) = %.2f +- %.2f (the paper: Q / q, the two time scales).\n", r, e
     }
-}' "$LV"
+}' "$LF"
+else
+    echo "paper_numbers: no $LF (antjam leaving --refit $LV --fit $LF makes it)" >&2
+fi
 # The two time scales point by point: T_leaving(f = 1) / T_leaving(f = 0) at
 # each N both ran with n_bar > 10, and their error-weighted mean in ln.
 cn=$(col N "$LV") cfl=$(col f "$LV") cnb=$(col n_bar "$LV") ct=$(col T_leaving "$LV")
@@ -177,8 +181,9 @@ END {
 
 # The fit again from the rows over n_bar > nmin for several nmin, by the
 # formulas of cli/fit.c's fit_power_weighted (weights 1 / (T_err / T)^2 in
-# ln T; errors multiplied by sqrt(chi2/dof) when it is above 1). nmin = 10
-# repeats antjam leaving's own fit lines, a check of both.
+# ln T; errors multiplied by sqrt(chi2/dof) when it is above 1). nmin = 20
+# repeats antjam leaving's fit file (--fit-min 20, its default), a check of
+# both.
 echo ""
 echo "### Fig. 6 refitted over n_bar > nmin (the same weighted fit)"
 echo ""
