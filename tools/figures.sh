@@ -2,7 +2,8 @@
 # figures.sh - the paper's Figs. 3-8 (and 8b), and Figs. 9-10 (the reduced
 # model's first-passage times against the SCA's lifetimes, and the drift and
 # noise of n measured), from the antjam CLI: CSV under results/<scale>/, then
-# gnuplot into docs/figures/<scale>/*.png and *.svg.
+# gnuplot into docs/figures/<scale>/*.png, *.svg and *.pdf (one style:
+# tools/figures/common.gp).
 #   usage: sh tools/figures.sh quick|paper [path-to-antjam]   (make figures [SCALE=paper])
 #   JOBS=2 processes for the sweeps; PLOTS_ONLY=1 to redraw from existing CSVs;
 #   ESTIMATE_ONLY=1 to print the expected wall time and stop.
@@ -151,7 +152,7 @@ wait "$pa"
 
 step "Fig. 6: leaving, $LEAVING_MCS MCS per point, $ENGINE engine"
 "$AJ" leaving --N "$LEAVING_N" --f "$F_LIST" --mcs "$LEAVING_MCS" --seed "$SEED" \
-    --engine "$ENGINE" --jobs "$JOBS" $LEAVING_ERRORS >"$R/leaving.csv"
+    --engine "$ENGINE" --jobs "$JOBS" $LEAVING_ERRORS --fit "$R/leaving_fit.csv" >"$R/leaving.csv"
 
 step "Fig. 7: fixed points"
 for f in $FP_F; do
@@ -169,40 +170,41 @@ life_main
 fi
 
 step "plots"
-# Fig. 6's fit lines, as gnuplot assignments b0=..;be0=..;A0=.. (f = 0, 0.01,
-# 0.3, 1; be the standard error of b). Each value is the first b= or A= after
-# `# fit f=`, in the part of the line before `paper:` (the paper's b and A,
-# which a line without a fit still prints), and be the number after the
-# `+-` that follows b's value. Both forms of the line are read:
-#   # fit f=0: b=1.8012 +- 0.0300 A=0.061 (6 points with n_bar > 10); paper: ...
-#   # fit f=0: b=1.8012 +- 0.0300 A=0.0611 +- 0.0021 chi2/dof=1.23 (6 points ...,
-#     weighted); paper: ...
-# Only numbers are passed on; a missing one stays undefined (NaN in fig6.gp).
-fits=$(awk '/^# fit f=/ {
-        s = $0
-        sub(/paper:.*/, "", s)
-        f = substr(s, 9)
-        sub(/:.*/, "", f)
-        k = (f == "0") ? 0 : (f == "0.01") ? 1 : (f == "0.3") ? 2 : (f == "1") ? 3 : -1
-        if (k < 0 || k in seen) next
-        seen[k] = 1
-        num = "^[-+]?[0-9.]+([eE][-+]?[0-9]+)?$"
-        n = split(s, t, " ")
-        gotb = gotA = 0
-        for (i = 1; i <= n; i++) {
-            if (!gotb && t[i] ~ /^b=/) {
-                gotb = 1
-                v = substr(t[i], 3)
-                if (v ~ num) printf "b%d=%s;", k, v
-                if (i + 2 <= n && t[i + 1] == "+-" && t[i + 2] ~ num) printf "be%d=%s;", k, t[i + 2]
-            }
-            if (!gotA && t[i] ~ /^A=/) {
-                gotA = 1
-                v = substr(t[i], 3)
-                if (v ~ num) printf "A%d=%s;", k, v
-            }
+# Fig. 6's fits, from leaving_fit.csv (antjam leaving --fit; its columns
+# found by name in the header), as gnuplot assignments b0=..;be0=..;A0=..
+# for f = 0, 0.01, 0.3, 1 (be the standard error of b) and fitmin=.., the
+# n_bar above which they were fitted. Only numbers are passed on; a value the
+# file leaves empty (no fit, no error) stays undefined, NaN in fig6.gp. A
+# leaving.csv without its fit file (one made before --fit) is refitted with
+# antjam leaving --refit.
+if [ -f "$R/leaving.csv" ] && [ ! -f "$R/leaving_fit.csv" ] && [ -x "$AJ" ]; then
+    "$AJ" leaving --refit "$R/leaving.csv" --fit "$R/leaving_fit.csv"
+fi
+fits=
+if [ -f "$R/leaving_fit.csv" ]; then
+    fits=$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+        {
+            f = $c["f"]
+            k = (f == "0") ? 0 : (f == "0.01") ? 1 : (f == "0.3") ? 2 : (f == "1") ? 3 : -1
+            if (k < 0 || k in seen) next
+            seen[k] = 1
+            num = "^[-+]?[0-9.]+([eE][-+]?[0-9]+)?$"
+            if ($c["b"] ~ num) printf "b%d=%s;", k, $c["b"]
+            if ($c["b_err"] ~ num) printf "be%d=%s;", k, $c["b_err"]
+            if ($c["A"] ~ num) printf "A%d=%s;", k, $c["A"]
+            if (!m && $c["n_bar_min"] ~ num) { printf "fitmin=%s;", $c["n_bar_min"]; m = 1 }
+        }' "$R/leaving_fit.csv")
+fi
+# The anchor of Fig. 6's line of the paper's slope b = 1.85: the f = 0 row
+# of leaving.csv whose n_bar is nearest 100 (in ln n), as an=..;aT=...
+if [ -f "$R/leaving.csv" ]; then
+    fits="$fits$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+        $c["f"] == "0" && $c["T_leaving"] != "" && $c["n_bar"] > 0 {
+            d = log($c["n_bar"] / 100); if (d < 0) d = -d
+            if (!got || d < best) { best = d; n = $c["n_bar"]; t = $c["T_leaving"]; got = 1 }
         }
-    }' "$R/leaving.csv")
+        END { if (got) printf "an=%s;aT=%s;", n, t }' "$R/leaving.csv")"
+fi
 # The error columns of sweep.csv (J_err, S_err: sweep --replicas or
 # --batches) and leaving.csv (T_leaving_err), found by name in the header;
 # 0 when the file has none, and the figure draws plain points.
@@ -220,6 +222,7 @@ errcols="$errcols T_err_col=$(errcol "$R/leaving.csv" T_leaving_err);"
 # free-flow n = 0, and stable and unstable each split at n = 10, where alpha
 # jumps, since a stable point below 10 and one above can share an N.
 for f in $FP_F; do
+    [ -f "$R/fixed_points_f$f.csv" ] || continue
     for kind in stable-lo stable-hi unstable-lo unstable-hi free-flow; do
         awk -F, -v k="$kind" 'NR > 1 {
                 b = $3
@@ -230,13 +233,39 @@ for f in $FP_F; do
             "$R/fixed_points_f$f.csv" >"$R/fixed_points_f${f}_$kind.dat"
     done
 done
-life_vars=$(fig10_vars)
+# The data each figure reads: a figure with a file missing is skipped, with
+# a note (at the paper scale, Figs. 9-10's runs may not have been made).
+fig_data() {
+    case $1 in
+    fig3 | fig4) echo "$R/sweep.csv" ;;
+    fig5) echo "$R/diagram_a.txt $R/diagram_b.txt" ;;
+    fig6) echo "$R/leaving.csv $R/leaving_fit.csv" ;;
+    fig7) for f in $FP_F; do echo "$R/fixed_points_f$f.csv"; done ;;
+    fig8) echo "$R/langevin.csv" ;;
+    fig8b) echo "$R/langevin.csv $R/stationary.csv" ;;
+    fig9) echo "$R/lifetimes.csv $R/mfpt.csv" ;;
+    fig10) fig10_files ;;
+    esac
+}
+missing() {
+    for file in $(fig_data "$1"); do
+        [ -f "$file" ] || { echo "$file"; return; }
+    done
+}
+life_vars="Lsize=$LIFE_L;"
+[ -n "$(missing fig10)" ] || life_vars=$(fig10_vars)
 for fig in fig3 fig4 fig5 fig6 fig7 fig8 fig8b fig9 fig10; do
-    for term in png svg; do
+    miss=$(missing "$fig")
+    if [ -n "$miss" ]; then
+        echo "figures: $fig skipped: no $miss" >&2
+        continue
+    fi
+    for term in png svg pdf; do
         gnuplot -e "R='$R'; OUT='$D/$fig.$term'; TERM='$term'; $fits $errcols \
             ea=$DIAG_A_EVERY; eb=$DIAG_B_EVERY; t0a=$DIAG_A_BURN; t0b=$DIAG_B_BURN; \
-            ra='$DIAG_A_RHO'; rb='$DIAG_B_RHO'; scale='$SCALE'; $life_vars" \
+            ma=$DIAG_A_MCS; mb=$DIAG_B_MCS; ra='$DIAG_A_RHO'; rb='$DIAG_B_RHO'; \
+            scale='$SCALE'; $life_vars" \
             "$G/common.gp" "$G/$fig.gp"
     done
 done
-step "done: $R/*.csv, $D/*.png, $D/*.svg"
+step "done: $R/*.csv, $D/*.png, $D/*.svg, $D/*.pdf"

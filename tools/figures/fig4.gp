@@ -1,26 +1,11 @@
 # Fig. 4: the mean cluster size S against the density rho (SCA, L = 500),
 # with S's error bars when the sweep has them (sweep --replicas or
 # --batches: S_err).
-set title sprintf('Fig. 4: mean cluster size S vs density (SCA, L = 500, %s scale)', scale)
-set xlabel 'ρ'
-set ylabel 'S'
+set xlabel 'density ρ'
+set ylabel 'mean cluster size S'
 set key top left
-set xrange [0:0.3]
 set yrange [0:*]
+set offsets graph 0.02, graph 0.02, graph 0.04, 0
 F = R.'/sweep.csv' # columns 3 rho, 4 f, 14 S, S_err_col S_err (antjam sweep --help)
-if (S_err_col > 0) {
-    e = S_err_col
-    plot F using 3:(is($4,0)&&has(e)?$14:1/0):(column(e)) with yerrorbars ls 1 title 'f = 0', \
-         F using 3:(is($4,0.01)&&has(e)?$14:1/0):(column(e)) with yerrorbars ls 2 title 'f = 0.01', \
-         F using 3:(is($4,0.3)&&has(e)?$14:1/0):(column(e)) with yerrorbars ls 3 title 'f = 0.3', \
-         F using 3:(is($4,1)&&has(e)?$14:1/0):(column(e)) with yerrorbars ls 4 title 'f = 1', \
-         F using 3:(is($4,0)&&!has(e)?$14:1/0) with points ls 1 notitle, \
-         F using 3:(is($4,0.01)&&!has(e)?$14:1/0) with points ls 2 notitle, \
-         F using 3:(is($4,0.3)&&!has(e)?$14:1/0) with points ls 3 notitle, \
-         F using 3:(is($4,1)&&!has(e)?$14:1/0) with points ls 4 notitle
-} else {
-    plot F using 3:(is($4,0)?$14:1/0) with points ls 1 title 'f = 0', \
-         F using 3:(is($4,0.01)?$14:1/0) with points ls 2 title 'f = 0.01', \
-         F using 3:(is($4,0.3)?$14:1/0) with points ls 3 title 'f = 0.3', \
-         F using 3:(is($4,1)?$14:1/0) with points ls 4 title 'f = 1'
-}
+set datafile columnheaders
+eval 'plot ' . series(F, 3, 14, 4, S_err_col)

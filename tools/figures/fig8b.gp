@@ -1,17 +1,17 @@
-# Fig. 8b: the Langevin equation's exact stationary flux (lines) beside the
-# simulated one (symbols), Gamma = 0.245.
-set title sprintf('Fig. 8b: stationary J_L (lines) and simulated (symbols), Γ = 0.245 (%s scale)', scale)
-set xlabel 'ρ'
-set ylabel 'J_L'
-set xrange [0:0.3]
-set yrange [0:*]
-F = R.'/langevin.csv'
-S = R.'/stationary.csv'
-plot S using 3:(is($4,0)?$9:1/0) with lines ls 1 title 'f = 0 stationary', \
-     S using 3:(is($4,0.01)?$9:1/0) with lines ls 2 title 'f = 0.01 stationary', \
-     S using 3:(is($4,0.3)?$9:1/0) with lines ls 3 title 'f = 0.3 stationary', \
-     S using 3:(is($4,1)?$9:1/0) with lines ls 4 title 'f = 1 stationary', \
-     F using 3:(is($4,0)?$12:1/0) with points ls 1 notitle, \
-     F using 3:(is($4,0.01)?$12:1/0) with points ls 2 notitle, \
-     F using 3:(is($4,0.3)?$12:1/0) with points ls 3 notitle, \
-     F using 3:(is($4,1)?$12:1/0) with points ls 4 notitle
+# Fig. 8b: the Langevin equation's exact stationary flux (curves, antjam
+# sweep --model stationary) beside the simulated one (points, Fig. 8's),
+# Gamma = 0.245, on Fig. 8's log y axis.
+set xlabel 'density ρ'
+set ylabel 'flux J_L'
+set logscale y
+eval ytics125
+set key bottom left noinvert
+F = R.'/langevin.csv'   # columns 3 rho, 4 f, 12 J
+S = R.'/stationary.csv' # columns 3 rho, 4 f, 9 J (antjam sweep --help)
+set datafile columnheaders
+SERIES_WITH = 'points'
+SERIES_KEY = 0
+stat(i) = sprintf("'%s' using 3:(is($4,%s)?$9:1/0) with lines ls %d notitle", S, word(F_LIST, i), 10 + i)
+eval 'plot ' . stat(4) . ', ' . stat(3) . ', ' . stat(2) . ', ' . stat(1) . ', ' . series(F, 3, 12, 4, 0) . \
+     ', NaN with linespoints ls 21 title "f = 0", NaN with linespoints ls 22 title "f = 0.01"' . \
+     ', NaN with linespoints ls 23 title "f = 0.3", NaN with linespoints ls 24 title "f = 1"'

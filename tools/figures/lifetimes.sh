@@ -113,6 +113,18 @@ mfpt_main() {
     done
 }
 
+# The drift run at the middle N of group ITEM, without .csv or .json.
+fig10_run() {
+    echo "$D_DIR/f$(group_field "$1" 1)_N$(group_field "$1" 2 | awk -F, '{ print $(int((NF + 1) / 2)) }')"
+}
+
+# The files Fig. 10 reads: each group's middle drift table and its record.
+fig10_files() {
+    for g in $LIFE_GROUPS; do
+        echo "$(fig10_run "$g").csv $(fig10_run "$g").json"
+    done
+}
+
 # fig10_vars: gnuplot assignments for Fig. 10, the drift table at the middle
 # N of each group (dr<i>, drf<i>, drN<i>, gp<i> for i = 1 .. 3) and the lag.
 fig10_vars() {
