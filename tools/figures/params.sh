@@ -7,7 +7,7 @@ F_LIST=0,0.01,0.3,1
 RHO=0.01:0.3:0.01       # Figs. 3, 4, 8, 8b: the density grid (L = 500)
 L=500
 GAMMA=0.245
-# Fig. 6: the pbc runs (L = (N + 20) / 2); the fit uses n_bar > 10.
+# Fig. 6: the pbc runs (L = (N + 20) / 2); the fit uses n_bar > 20 (leaving --fit-min).
 LEAVING_N=12,16,20,24,30,40,50,60,80,100,120,160,200,240
 # Fig. 7: the map's fixed points, f = 0 and 0.3.
 FP_N=1:400:1
