@@ -99,7 +99,7 @@ help:
 	@echo "  make bench-boards    per update: uno cycles, the other boards' instructions"
 	@echo "  make arduino         the Arduino IDE library: build/arduino/antjam.zip (docs/boards.md)"
 	@echo "  make cli-docs        rewrite docs/cli.md from antjam's help (check-cli holds it)"
-	@echo "  make figures         the paper's Figs. 3-8 (gnuplot); SCALE=paper for 10^7 MCS"
+	@echo "  make figures         the paper's Figs. 3-8 and Figs. 9-10 (gnuplot); SCALE=paper"
 	@echo "  make clean           remove build/"
 	@echo "the checks, in the order make check runs them:"
 	@$(print_checks)
