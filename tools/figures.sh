@@ -244,6 +244,7 @@ fig_data() {
     fig8) echo "$R/langevin.csv" ;;
     fig8b) echo "$R/langevin.csv $R/stationary.csv" ;;
     fig9) echo "$R/lifetimes.csv $R/mfpt.csv" ;;
+    fig9b) echo "$R/lifetimes_hist.csv"; fig10_files ;;
     fig10) fig10_files ;;
     esac
 }
@@ -254,7 +255,7 @@ missing() {
 }
 life_vars="Lsize=$LIFE_L;"
 [ -n "$(missing fig10)" ] || life_vars=$(fig10_vars)
-for fig in fig3 fig4 fig5 fig6 fig7 fig8 fig8b fig9 fig10; do
+for fig in fig3 fig4 fig5 fig6 fig7 fig8 fig8b fig9 fig9b fig10; do
     miss=$(missing "$fig")
     if [ -n "$miss" ]; then
         echo "figures: $fig skipped: no $miss" >&2
