@@ -268,5 +268,8 @@ for fig in fig3 fig4 fig5 fig6 fig7 fig8 fig8b fig9 fig9b fig10; do
             scale='$SCALE'; $life_vars" \
             "$G/common.gp" "$G/$fig.gp"
     done
+    # cairo stamps a PDF with the time it was drawn: a fixed stamp of the same
+    # length keeps the offsets, and a redraw gives the same bytes.
+    perl -0777 -pi -e 's{/CreationDate \(D:\d{14}Z\)}{/CreationDate (D:20000101000000Z)}' "$D/$fig.pdf"
 done
 step "done: $R/*.csv, $D/*.png, $D/*.svg, $D/*.pdf"
