@@ -190,6 +190,7 @@ int multispin_init(multispin_t *m, uint16_t L, uint64_t seed, const sca_params_t
     for (s = 0; s < MULTISPIN_SLOTS; s++) {
         sca_counts_zero(&m->c[s]);
         m->N[s] = 0;
+        m->n_now[s] = 0;
     }
     for (s = 0; s < nslots; s++) {
         prob_t pr[MULTISPIN_PROBS];
@@ -216,6 +217,10 @@ int multispin_init(multispin_t *m, uint16_t L, uint64_t seed, const sca_params_t
         m->key[k] = rng_derive(seed, MULTISPIN_KEY_A, MULTISPIN_KEY_B + k);
     m->upd = 0;
     m->t = 0;
+    /* n_now of the initial lattices: a census, its counts dropped. */
+    multispin_census(m);
+    for (s = 0; s < nslots; s++)
+        sca_counts_zero(&m->c[s]);
     return AJ_OK;
 }
 

@@ -42,7 +42,9 @@
  * Measured per slot: moves, flux events, and once per MCS the census of
  * sca_mcs (n(t), round(S(t) 2^16), clusters, their summed size), computed
  * for all slots at once on the occupancy words, into an sca_counts_t, so
- * that report.h's sca_J, sca_v, sca_S and sca_n_bar apply. Leaving events
+ * that report.h's sca_J, sca_v, sca_S and sca_n_bar apply; n(t) of the
+ * last census also in n_now, slot by slot, for rules on the series n(t)
+ * (spell.h's free flow and jam). Leaving events
  * (T_leaving) are not measured: they need the PBC tracked slot by slot at
  * every move, which would cost more than the rest of the engine;
  * `leaving_events` stays 0, and T_leaving comes from the scalar engines
@@ -50,12 +52,12 @@
  *
  * Memory: multispin_t holds 3 planes x 2 lanes x (ANTJAM_MAX_L + 2) words of
  * MULTISPIN_SLOTS bits, 61 words of shared threshold planes, masks and bit-sliced
- * counters, and per slot an sca_counts_t (64 bytes), an N and three 32-bit
- * probabilities: about (6 ANTJAM_MAX_L + 73) MULTISPIN_SLOTS / 8 + 78 MULTISPIN_SLOTS
- * bytes. sizeof(multispin_t) at ANTJAM_MAX_L = 500 is 59216 bytes with 128 slots,
- * 29632 with 64 and 14848 with 32; on the host (ANTJAM_MAX_L = 4096, 128
- * slots) 404432: place it static. The census needs some 4 MULTISPIN_CBITS words
- * of stack.
+ * counters, and per slot an sca_counts_t (64 bytes), an N, an n_now and three
+ * 32-bit probabilities: about (6 ANTJAM_MAX_L + 73) MULTISPIN_SLOTS / 8 + 80
+ * MULTISPIN_SLOTS bytes. sizeof(multispin_t) at ANTJAM_MAX_L = 500 (64-bit lattice
+ * words) is 60496 bytes with 128 slots, 30272 with 64 and 15168 with 32; on the
+ * host (ANTJAM_MAX_L = 4096, 128 slots) 405712: place it static. The census
+ * needs some 4 MULTISPIN_CBITS words of stack.
  *
  * Options: ANTJAM_MS_BITS, the word width and so the slot count: 128 (two
  * 64-bit lanes in a GCC/Clang vector; the default where lattice words are
@@ -181,6 +183,9 @@ typedef struct {
     sca_counts_t c[MULTISPIN_SLOTS];
     /* N of each slot (0 for an unused slot). */
     uint16_t N[MULTISPIN_SLOTS];
+    /* n(t) of each slot at the last census (multispin_init's, then each
+     * MCS's): the path-blocking cluster's size, as sca_t's n_now. */
+    uint16_t n_now[MULTISPIN_SLOTS];
     /* The cell pick stream, shared by all slots. */
     rng_t pick;
     /* The keys of the counter-based bit streams of the Bernoulli draws,

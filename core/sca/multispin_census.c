@@ -132,8 +132,9 @@ void multispin_census(multispin_t *m)
             sca_counts_t *k = &m->c[s];
             uint32_t most = (uint32_t)(v[j] & 0xFFFFu), clusters = (uint32_t)((v[j] >> 16) & 0xFFFFu);
             uint32_t size = (uint32_t)((v[j] >> 32) & 0xFFFFu);
+            m->n_now[s] = (uint16_t)(most > 1u ? most : 0u);
             k->mcs++;
-            k->n_sum += most > 1u ? most : 0u;
+            k->n_sum += m->n_now[s];
             k->s_sum += clusters ? ((size << SCA_S_FRAC_BITS) + clusters / 2u) / clusters : 0u;
 #ifndef ANTJAM_NO_RECORD
             k->cluster_sum += clusters;

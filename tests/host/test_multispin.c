@@ -9,8 +9,9 @@
  *   parameters and seed; a word refuses a slot of another L or whose
  *   parameters break a rule.
  * - Corner cases: N = 1 and N = 2L - 1, f = 0 and 1, q = 0, unused slots.
- * - The counters: each slot's census is its lattice's, and the bit-sliced
- *   counters stay exact across their fold.
+ * - The counters: each slot's census is its lattice's, its n_now its
+ *   lattice's n(t) from the start on, and the bit-sliced counters stay
+ *   exact across their fold.
  * The seeds are fixed, so a pass is reproducible.
  */
 #include "base/aj_err.h"
@@ -164,6 +165,39 @@ UT_TEST(the_census_of_each_slot_is_the_lattice_census_of_its_state)
     }
 }
 
+UT_TEST(each_slots_n_now_is_its_lattices_path_blocking_cluster_after_init_and_every_MCS)
+{
+    static sca_params_t p[MULTISPIN_SLOTS];
+    static lattice_t lat;
+    unsigned s, t, n = MULTISPIN_SLOTS - 3u;
+    /* random starts and PBC starts (L = (N + 20) / 2 = 60: N = 100), up to
+     * the full lattice; the last 3 slots unused */
+    for (s = 0; s < n; s++) {
+        fixture_params(&p[s], 60, (uint16_t)(s % 4u ? 1u + (s * 11u) % 119u : 100u), P_095, P_025,
+                       s % 3u ? P_001 : ONE, 900u + s);
+        if (s % 4u == 0)
+            p[s].init = SCA_INIT_PBC;
+    }
+    UT_EQ_INT(multispin_init(&multispin_a, 60, 14u, p, n), AJ_OK);
+    for (t = 0; t <= 30; t++) {
+        if (t)
+            multispin_mcs(&multispin_a);
+        for (s = 0; s < MULTISPIN_SLOTS; s++) {
+            cluster_census_t cen;
+            multispin_lattice(&multispin_a, s, &lat);
+            cluster_census(&lat, &cen);
+            UT_EQ(multispin_a.n_now[s], s < n ? cen.pbc.count : 0u);
+        }
+    }
+    /* the census at init counts nothing */
+    {
+        sca_counts_t c;
+        UT_EQ_INT(multispin_init(&multispin_a, 60, 14u, p, n), AJ_OK);
+        multispin_counts(&multispin_a, 0, &c);
+        UT_EQ(c.mcs + c.n_sum + c.s_sum + c.cluster_sum + c.size_sum, 0);
+    }
+}
+
 UT_TEST(counters_stay_exact_across_the_fold_of_the_bit_sliced_counters)
 {
     static sca_params_t p[MULTISPIN_SLOTS];
@@ -198,6 +232,7 @@ static const ut_case_t cases[] = {
     UT_CASE(pheromone_sits_only_under_particles_at_f_1_and_never_goes_at_f_0),
     UT_CASE(nothing_moves_at_q_0_from_a_lattice_without_pheromone_and_all_moves_at_Q_q_1),
     UT_CASE(the_census_of_each_slot_is_the_lattice_census_of_its_state),
+    UT_CASE(each_slots_n_now_is_its_lattices_path_blocking_cluster_after_init_and_every_MCS),
     UT_CASE(counters_stay_exact_across_the_fold_of_the_bit_sliced_counters),
 };
 UT_SUITE(suite_multispin, "multispin", cases);
