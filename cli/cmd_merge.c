@@ -17,10 +17,11 @@ static const char usage_text[] =
     "every row in the order the unsplit sweep prints them, byte for byte. The\n"
     "sweep is rebuilt from each shard's tag: the flags there are compared as\n"
     "parsed (--mcs 4e1 is --mcs 40), and every row must have the parameter\n"
-    "columns (L, N, rho, f, ..., replicas, batches; lifetimes' up, down too)\n"
-    "that sweep prints at its place. Each SHARD must be a regular file, no\n"
-    "larger than its part of the sweep can be. A refusal names the file and\n"
-    "what is wrong, prints nothing on stdout and exits with status 1.\n";
+    "columns (L, N, rho, f, ..., replicas, batches; up, down of lifetimes and of\n"
+    "sweep --jam-fraction too) that sweep prints at its place. Each SHARD must\n"
+    "be a regular file, no larger than its part of the sweep can be. A refusal\n"
+    "names the file and what is wrong, prints nothing on stdout and exits with\n"
+    "status 1.\n";
 
 /* One shard's sweep, rebuilt from its tag (sweep.h's sweep_parse). */
 typedef struct {
@@ -38,7 +39,8 @@ static bool loaded_row_ok(void *ctx, unsigned i, unsigned r, const char *line, s
     return sweep_row_ok(&ld->w, i, r, line, len, why, size);
 }
 
-/* Whether word ("--name=value") names a flag of cmd that a key has. */
+/* Whether word ("--name=value", or "--name" of a switch) names a flag of cmd
+ * that a key has. */
 static bool key_word(const cli_cmd_t *cmd, const char *word)
 {
     static const char *const not_in_key[] = {"jobs", "shard", "resume", NULL};
@@ -47,15 +49,15 @@ static bool key_word(const cli_cmd_t *cmd, const char *word)
     const char *eq = strchr(word, '=');
     const char *const *k;
     size_t len;
-    if (strncmp(word, "--", 2) != 0 || !eq)
+    if (strncmp(word, "--", 2) != 0)
         return false;
-    len = (size_t)(eq - word - 2);
+    len = eq ? (size_t)(eq - word - 2) : strlen(word + 2);
     for (k = not_in_key; *k; k++)
         if (strlen(*k) == len && strncmp(word + 2, *k, len) == 0)
             return false;
     for (t = cmd->tables; *t; t++)
         for (f = *t; f->name; f++)
-            if (f->arg && strlen(f->name) == len && strncmp(word + 2, f->name, len) == 0)
+            if (!f->arg == !eq && strlen(f->name) == len && strncmp(word + 2, f->name, len) == 0)
                 return true;
     return false;
 }
@@ -81,8 +83,8 @@ static int load(void *ctx, const char *path, const char *key, size_t len, shard_
     sprintf(ld->name, "merge: %s: its shard tag", path);
     memcpy(ld->words, key, len);
     ld->words[len] = '\0';
-    /* A key of antjam lifetimes has --up (sweep has none). */
-    cmd = strstr(ld->words, " --up=") ? &lifetimes_cmd : &sweep_cmd;
+    /* A key of antjam sweep has --model (lifetimes has none). */
+    cmd = strstr(ld->words, " --model=") ? &sweep_cmd : &lifetimes_cmd;
     for (p = strtok(ld->words, " "); p; p = strtok(NULL, " ")) {
         if (argc == CLI_MAX_FLAGS || !key_word(cmd, p)) {
             fprintf(stderr, "antjam merge: %s: its shard tag is damaged (%.40s%s)\n", path, p,

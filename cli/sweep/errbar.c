@@ -36,6 +36,9 @@ void errbar_clear(errbar_acc_t *a)
         a->mean[i] = a->m2[i] = 0;
     }
     a->e_mean = a->e_m2 = a->te_c2 = 0;
+    a->jam_mcs = 0;
+    a->jam_n = 0;
+    a->jam_mean = a->jam_m2 = 0;
 }
 
 /* Welford's update: the sample (mean, m2) of n - 1 values, and x its n-th. */
@@ -84,6 +87,19 @@ double errbar_se(const errbar_acc_t *a, int which)
     return sqrt((var > 0 ? var : 0) / n) / a->e_mean;
 }
 
+void errbar_add_jam(errbar_acc_t *a, uint64_t jam, uint64_t mcs)
+{
+    if (!mcs)
+        return;
+    a->jam_n++;
+    welford(a->jam_n, &a->jam_mean, &a->jam_m2, (double)jam / (double)mcs);
+}
+
+double errbar_jam_se(const errbar_acc_t *a)
+{
+    return a->jam_n < 2u ? NAN : sqrt(a->jam_m2 / (a->jam_n - 1u) / a->jam_n);
+}
+
 int errbar_parse(const cli_args_t *a, uint64_t mcs, errbar_plan_t *pl)
 {
     static const char *const names[2] = {"replicas", "batches"};
@@ -108,6 +124,7 @@ int errbar_parse(const cli_args_t *a, uint64_t mcs, errbar_plan_t *pl)
     pl->replicas = (unsigned)v[0];
     pl->batches = (unsigned)v[1];
     pl->workers = 1;
+    pl->jam = false;
     return AJ_OK;
 }
 
@@ -128,26 +145,40 @@ static uint64_t batch_end(const errbar_plan_t *pl, uint64_t mcs, unsigned b)
     return mcs / pl->batches * (b + 1u) + mcs % pl->batches * (b + 1u) / pl->batches;
 }
 
-/* A window that has ended: its counts into the total, and, with replicas,
- * its observables as one estimate. */
-static void window_done(const errbar_plan_t *pl, const sca_counts_t *c, unsigned N,
+/* A window that has ended, its counts c and jam MCS jam: into the totals,
+ * and, with replicas, its observables as one estimate. */
+static void window_done(const errbar_plan_t *pl, const sca_counts_t *c, uint64_t jam, unsigned N,
                         sca_counts_t *total, errbar_acc_t *acc)
 {
     sca_counts_add(total, c);
-    if (pl->replicas > 1u)
+    acc->jam_mcs += jam;
+    if (pl->replicas > 1u) {
         errbar_add(acc, c, N);
+        if (pl->jam)
+            errbar_add_jam(acc, jam, c->mcs);
+    }
 }
 
-/* A batch that has ended (counts now, then at its start): with batches, its
- * observables as one estimate. */
+/* A batch that has ended (counts and jam MCS now, then at its start): with
+ * batches, its observables as one estimate. */
 static void batch_done(const errbar_plan_t *pl, const sca_counts_t *now, const sca_counts_t *then,
-                       unsigned N, errbar_acc_t *acc)
+                       uint64_t jam, unsigned N, errbar_acc_t *acc)
 {
     sca_counts_t d;
     if (pl->batches < 2u)
         return;
     sca_counts_diff(&d, now, then);
     errbar_add(acc, &d, N);
+    if (pl->jam)
+        errbar_add_jam(acc, jam, d.mcs);
+}
+
+/* The jam state by pl's rule after an observation n of a system of N
+ * particles, from the state *jam before it; into *mcs when a jam. */
+static void jam_step(const errbar_plan_t *pl, bool *jam, uint64_t n, unsigned N, uint64_t *mcs)
+{
+    *jam = spell_next(&pl->rule, *jam, n, N);
+    *mcs += *jam;
 }
 
 void errbar_run_point(engine_t *e, const scaopt_t *o, const errbar_plan_t *pl, sca_counts_t *total,
@@ -156,7 +187,8 @@ void errbar_run_point(engine_t *e, const scaopt_t *o, const errbar_plan_t *pl, s
     scaopt_t pt = *o;
     sca_counts_t then;
     unsigned r, b;
-    uint64_t k, end;
+    uint64_t k, end, jm, jm_then;
+    bool jam;
     counts_zero(total);
     errbar_clear(acc);
     for (r = 0; r < pl->replicas; r++) {
@@ -164,13 +196,20 @@ void errbar_run_point(engine_t *e, const scaopt_t *o, const errbar_plan_t *pl, s
         pt.p.seed = errbar_replica_seed(o->p.seed, r);
         scaopt_start(e, &pt);
         counts_zero(&then);
+        /* the state at the window's start, not counted */
+        jam = pl->jam && spell_next(&pl->rule, false, s->n_now, o->p.N);
+        jm = jm_then = 0;
         for (k = 0, b = 0; b < pl->batches; b++) {
-            for (end = batch_end(pl, o->mcs, b); k < end; k++)
+            for (end = batch_end(pl, o->mcs, b); k < end; k++) {
                 engine_mcs(e);
-            batch_done(pl, &s->c, &then, o->p.N, acc);
+                if (pl->jam)
+                    jam_step(pl, &jam, s->n_now, o->p.N, &jm);
+            }
+            batch_done(pl, &s->c, &then, jm - jm_then, o->p.N, acc);
             sca_counts_copy(&then, &s->c);
+            jm_then = jm;
         }
-        window_done(pl, &s->c, o->p.N, total, acc);
+        window_done(pl, &s->c, jm, o->p.N, total, acc);
     }
 }
 
@@ -191,6 +230,7 @@ typedef struct {
 typedef struct {
     int err;
     sca_counts_t c[MULTISPIN_SLOTS];
+    uint64_t jam[MULTISPIN_SLOTS]; /* each slot's jam MCS (pl->jam) */
 } word_end_t;
 
 /* Replica r of the word (a jobs_map task), batch by batch (with batches,
@@ -202,6 +242,8 @@ static void word_replica(void *ctx, unsigned r, void *out)
     word_end_t *e = out;
     static sca_params_t rp[MULTISPIN_SLOTS];
     static sca_counts_t then[MULTISPIN_SLOTS];
+    static uint64_t jam_then[MULTISPIN_SLOTS];
+    static bool jam[MULTISPIN_SLOTS];
     const errbar_plan_t *pl = w->pl;
     sca_counts_t c;
     unsigned b, s;
@@ -210,6 +252,7 @@ static void word_replica(void *ctx, unsigned r, void *out)
         rp[s] = w->p[s];
         rp[s].seed = errbar_replica_seed(w->p[s].seed, r);
         counts_zero(&then[s]);
+        e->jam[s] = jam_then[s] = 0;
     }
     e->err = multispin_init(w->m, w->L, errbar_replica_seed(w->seed, r), rp, w->ns);
     if (e->err != AJ_OK)
@@ -217,13 +260,20 @@ static void word_replica(void *ctx, unsigned r, void *out)
     for (k = 0; k < w->burn; k++)
         multispin_mcs(w->m);
     multispin_reset_counts(w->m);
+    /* each slot's state at the window's start, not counted */
+    for (s = 0; s < w->ns; s++)
+        jam[s] = pl->jam && spell_next(&pl->rule, false, w->m->n_now[s], w->p[s].N);
     for (k = 0, b = 0; b < pl->batches; b++) {
-        for (end = batch_end(pl, w->mcs, b); k < end; k++)
+        for (end = batch_end(pl, w->mcs, b); k < end; k++) {
             multispin_mcs(w->m);
+            for (s = 0; s < w->ns && pl->jam; s++)
+                jam_step(pl, &jam[s], w->m->n_now[s], w->p[s].N, &e->jam[s]);
+        }
         for (s = 0; s < w->ns && pl->batches > 1u; s++) {
             multispin_counts(w->m, s, &c);
-            batch_done(pl, &c, &then[s], w->p[s].N, &w->acc[s]);
+            batch_done(pl, &c, &then[s], e->jam[s] - jam_then[s], w->p[s].N, &w->acc[s]);
             sca_counts_copy(&then[s], &c);
+            jam_then[s] = e->jam[s];
         }
     }
     for (s = 0; s < w->ns; s++)
@@ -242,7 +292,7 @@ static void word_done(void *ctx, unsigned r, const void *res)
         return;
     }
     for (s = 0; s < w->ns; s++)
-        window_done(w->pl, &e->c[s], w->p[s].N, &w->total[s], &w->acc[s]);
+        window_done(w->pl, &e->c[s], e->jam[s], w->p[s].N, &w->total[s], &w->acc[s]);
 }
 
 int errbar_run_word(multispin_t *m, uint16_t L, uint64_t seed, const sca_params_t *p, unsigned ns,

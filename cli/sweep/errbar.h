@@ -28,6 +28,7 @@
 #include "text/fmt.h"
 #include "sca/multispin.h"
 #include "sca/sca.h"
+#include "sca/spell.h"
 #include "scaopt.h"
 
 enum { ERRBAR_J, ERRBAR_V, ERRBAR_S, ERRBAR_N, ERRBAR_T, ERRBAR_OBS };
@@ -44,6 +45,12 @@ typedef struct {
     unsigned n[ERRBAR_OBS];
     double mean[ERRBAR_OBS], m2[ERRBAR_OBS];
     double e_mean, e_m2, te_c2;
+    /* The jam fraction (errbar_plan_t's jam): the MCS of the windows after
+     * which the state was a jam, summed (the row's value, over its MCS), and
+     * the sample of the estimates' jam fractions. */
+    uint64_t jam_mcs;
+    unsigned jam_n;
+    double jam_mean, jam_m2;
 } errbar_acc_t;
 
 void errbar_clear(errbar_acc_t *a);
@@ -58,6 +65,11 @@ void errbar_add(errbar_acc_t *a, const sca_counts_t *c, unsigned N);
  * sqrt(var(t - T e) / n) / mean(e) with T that ratio. NaN with fewer than
  * two estimates, and for T_leaving without any leaving event. */
 double errbar_se(const errbar_acc_t *a, int which);
+
+/* Add the jam fraction jam / mcs of one window as an estimate (none
+ * without an MCS), and its standard error (NaN with fewer than two). */
+void errbar_add_jam(errbar_acc_t *a, uint64_t jam, uint64_t mcs);
+double errbar_jam_se(const errbar_acc_t *a);
 
 /* --replicas and --batches, the entries of a command's cli table. */
 #define ERRBAR_FLAGS                                                                          \
@@ -82,6 +94,12 @@ typedef struct {
     /* Processes for the replicas of one multispin word (jobs.h's jobs_map;
      * 1: in this process). The rows are the same bytes whatever it is. */
     unsigned workers;
+    /* Whether to measure the jam fraction: the state by rule (spell.h) on
+     * n(t), from the window's start and after each of its MCS, and the MCS
+     * after which it was a jam (errbar_acc_t's jam_mcs). Off by
+     * errbar_parse. */
+    bool jam;
+    spell_rule_t rule;
 } errbar_plan_t;
 
 /* --replicas and --batches into *pl, checked against the window of mcs MCS
@@ -103,7 +121,8 @@ uint64_t errbar_replica_seed(uint64_t seed, unsigned r);
 /* The point o->p (L, N, f and its seed set) on e by pl: each replica from
  * scaopt_start with its seed, its window cut into the batches. *total gets
  * the counts summed over the replicas (the row's observables and counts),
- * *acc the estimates the errors come from (each replica's or each batch's). */
+ * *acc the estimates the errors come from (each replica's or each batch's),
+ * and with pl->jam the jam MCS. */
 void errbar_run_point(engine_t *e, const scaopt_t *o, const errbar_plan_t *pl, sca_counts_t *total,
                   errbar_acc_t *acc);
 

@@ -32,7 +32,7 @@ typedef enum { MODEL_SCA, MODEL_LANGEVIN, MODEL_STATIONARY, MODEL_LIFETIMES } mo
 
 typedef struct {
     scaopt_t o;
-    errbar_plan_t eb;   /* --replicas, --batches (the SCA only) */
+    errbar_plan_t eb;   /* --replicas, --batches, --jam-fraction (the SCA only) */
     model_t model;
     uint64_t gamma_e9, dt_e9, steps; /* the reduced model's */
     uint16_t L[SWEEP_MAX_N], N[SWEEP_MAX_N];
@@ -41,7 +41,7 @@ typedef struct {
     bool by_rho;        /* the grid is a --rho range (else a --N list) */
     uint64_t rho[3];    /* its a, last value and step, in units of 1e-9 */
     unsigned jobs;      /* --jobs (changes no byte) */
-    spell_rule_t rule;  /* --up, --down (lifetimes) */
+    spell_rule_t rule;  /* --up, --down (lifetimes, and sweep --jam-fraction) */
 } sweep_t;
 
 /* The longest key sweep_key writes, its NUL included: the --N list of
@@ -86,8 +86,8 @@ void sweep_header(const sweep_t *w, const aj_out_t *o);
 /* Whether line (len bytes, no newline) can be row r of item it: shorter
  * than SHARD_ROW_MAX, the header's number of columns, and every column that
  * the flags and the grid decide (L, N, rho, f, Q, q, mcs, burn, seed, init,
- * engine, replicas, batches; the reduced model's L .. steps, seed) as this
- * sweep prints them there. What --resume and merge check a row against
+ * engine, replicas, batches, up, down; the reduced model's L .. steps, seed)
+ * as this sweep prints them there. What --resume and merge check a row against
  * (nothing is run); when it is not, what differs into why (size bytes):
  * "batches 2, where this sweep has 4". */
 bool sweep_row_ok(const sweep_t *w, unsigned it, unsigned r, const char *line, size_t len,

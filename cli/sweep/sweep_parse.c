@@ -29,6 +29,9 @@ const cli_flag_t sweep_point_flags[] = {
 static const cli_flag_t run_flags[] = {
     JOBS_FLAG,
     ERRBAR_FLAGS,
+    {"jam-fraction", NULL, NULL,
+     "add each point's fraction of MCS after which n(t) is in a jam (by --up, --down)"},
+    SPELLOPT_FLAGS,
     {"shard", "k/m", NULL,
      "run only part k of m (k = 0 .. m-1: items k, k+m, ...), tagged for antjam merge"},
     {"resume", "file", NULL,
@@ -82,6 +85,15 @@ const cli_cmd_t sweep_cmd = {
     "standard error, good only when a batch is far longer than the correlation\n"
     "time (and conservative for J, whose neighbouring batches anticorrelate).\n"
     ERRBAR_T_HELP
+    "--jam-fraction (--model sca) adds the columns\n"
+    "  up,down,jam_fraction\n"
+    "and with --replicas or --batches then jam_fraction_err (the error of the runs'\n"
+    "or batches' jam fractions, as the others): the fraction of the window's MCS\n"
+    "after which n(t), the path-blocking cluster's size, is in a jam by antjam\n"
+    "lifetimes' hysteresis (a jam from n >= up N, free flow again from n < down N;\n"
+    "at the window's start, after the burn-in, a jam when n >= up N there). With a\n"
+    "scalar engine it is antjam lifetimes' jam_fraction at the same point, seed and\n"
+    "--burn; --engine multispin measures it slot by slot.\n"
     "--shard k/m runs items k, k + m, ... (items: the points, or the multispin\n"
     "engine's words) and prints a tag line before the header; antjam merge puts\n"
     "the m parts back into the unsplit sweep's bytes. With SLURM: --array=0-(m-1)\n"
@@ -178,8 +190,8 @@ static int rho_range(const cli_args_t *a, sweep_t *w)
 /* --model and the flags that belong to one model only. */
 static int parse_model(const cli_args_t *a, sweep_t *w)
 {
-    static const char *const sca_only[6] = {"mcs", "burn", "init", "engine", "replicas",
-                                            "batches"};
+    static const char *const sca_only[7] = {"mcs", "burn", "init", "engine", "replicas",
+                                            "batches", "jam-fraction"};
     const char *name;
     unsigned i;
     int err;
@@ -187,6 +199,8 @@ static int parse_model(const cli_args_t *a, sweep_t *w)
         w->model = MODEL_LIFETIMES;
         return spellopt_parse(a, &w->rule);
     }
+    if (!cli_given(a, "jam-fraction") && (cli_given(a, "up") || cli_given(a, "down")))
+        return cli_fail(a, cli_given(a, "up") ? "up" : "down", "only with --jam-fraction");
     name = cli_text(a, "model");
     if (strcmp(name, "sca") == 0)
         w->model = MODEL_SCA;
@@ -200,9 +214,9 @@ static int parse_model(const cli_args_t *a, sweep_t *w)
         if (cli_given(a, "Gamma") || cli_given(a, "dt") || cli_given(a, "steps"))
             return cli_fail(a, cli_given(a, "Gamma") ? "Gamma" : cli_given(a, "dt") ? "dt" : "steps",
                             "only with --model langevin or stationary");
-        return AJ_OK;
+        return cli_given(a, "jam-fraction") ? spellopt_parse(a, &w->rule) : AJ_OK;
     }
-    for (i = 0; i < 6; i++)
+    for (i = 0; i < 7; i++)
         if (cli_given(a, sca_only[i]))
             return cli_fail(a, sca_only[i], "only with --model sca");
     if (w->model == MODEL_STATIONARY && (cli_given(a, "dt") || cli_given(a, "steps")))
@@ -230,6 +244,10 @@ int sweep_parse(cli_args_t *a, const cli_cmd_t *cmd, int argc, char **argv, swee
     if ((err = cli_given(a, "N") ? cli_list(a, "N", n_item, w) : rho_range(a, w)) ||
         (err = jobs_count(a, &w->jobs)) || (err = errbar_parse(a, w->o.mcs, &w->eb)))
         return err;
+    if (w->model == MODEL_SCA && cli_given(a, "jam-fraction")) {
+        w->eb.jam = true;
+        w->eb.rule = w->rule;
+    }
     return AJ_OK;
 }
 
@@ -293,6 +311,15 @@ static void key_grid(const aj_out_t *o, const sweep_t *w)
     }
 }
 
+/* --up and --down, reduced. */
+static void key_rule(const aj_out_t *o, const sweep_t *w)
+{
+    key_flag(o, "up");
+    spellopt_put(o, w->rule.up_num, w->rule.up_den);
+    key_flag(o, "down");
+    spellopt_put(o, w->rule.down_num, w->rule.down_den);
+}
+
 int sweep_key(const sweep_t *w, char *buf, size_t size)
 {
     static const char *const model[] = {"sca", "langevin", "stationary"};
@@ -320,15 +347,16 @@ int sweep_key(const sweep_t *w, char *buf, size_t size)
         key_u64(&o, "replicas", w->eb.replicas);
     }
     if (lt) { /* lifetimes has no --batches and no --model, but --up and --down */
-        key_flag(&o, "up");
-        spellopt_put(&o, w->rule.up_num, w->rule.up_den);
-        key_flag(&o, "down");
-        spellopt_put(&o, w->rule.down_num, w->rule.down_den);
+        key_rule(&o, w);
         return b.n + 1u < b.size ? 0 : -1;
     }
     if (sca)
         key_u64(&o, "batches", w->eb.batches);
     key_word(&o, "model", model[w->model]);
+    if (w->eb.jam) {
+        fmt_str(&o, " --jam-fraction"); /* a switch: no value */
+        key_rule(&o, w);
+    }
     if (!sca)
         key_e9(&o, "Gamma", w->gamma_e9);
     if (w->model == MODEL_LANGEVIN) {

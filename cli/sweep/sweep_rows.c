@@ -1,6 +1,7 @@
 /* sweep_rows.c - the rows of antjam sweep: one SCA point (its replicas and
  * batches), one multispin word, one Langevin run, one stationary answer;
  * and the header and parameter columns of each. */
+#include <math.h>
 #include <stdbool.h>
 #include <stdio.h>
 #include <string.h>
@@ -12,6 +13,7 @@
 #include "record.h"
 #include "reduced/reduced.h"
 #include "reduced/langevin.h"
+#include "spellopt.h"
 #include "sweep/sweep.h"
 
 /* The observables with error columns, in the CSV's order. */
@@ -26,13 +28,49 @@ static void sca_at(const sweep_t *w, unsigned i, sca_params_t *p)
     scaopt_point_params(&w->o, w->f[i / w->nn], w->L[in], w->N[in], p);
 }
 
-/* One row of the SCA: its values, then the error columns when asked for. */
+/* The SCA's columns before --jam-fraction's, with error bars and without. */
+#define SCA_COLS 19u
+#define SCA_ERR_COLS 26u
+
+/* ",up,down" of --jam-fraction, the rule reduced. */
+static void jam_rule(const aj_out_t *out, const sweep_t *w)
+{
+    fmt_char(out, ',');
+    spellopt_put(out, w->rule.up_num, w->rule.up_den);
+    fmt_char(out, ',');
+    spellopt_put(out, w->rule.down_num, w->rule.down_den);
+}
+
+/* --jam-fraction's columns: ",up,down,jam_fraction" (the jam MCS over the
+ * row's MCS), then with error bars ",jam_fraction_err" (%.6g, empty when
+ * undefined). */
+static void jam_columns(const aj_out_t *out, const sweep_t *w, const errbar_acc_t *acc)
+{
+    char buf[32];
+    double se;
+    jam_rule(out, w);
+    fmt_char(out, ',');
+    fmt_ratio(out, acc->jam_mcs, w->o.mcs * w->eb.replicas, 6);
+    if (!errbar_on(&w->eb))
+        return;
+    fmt_char(out, ',');
+    se = errbar_jam_se(acc);
+    if (!isnan(se)) {
+        snprintf(buf, sizeof buf, "%.6g", se);
+        fmt_str(out, buf);
+    }
+}
+
+/* One row of the SCA: its values, then the error columns and the jam
+ * fraction's when asked for. */
 static void sca_row(const aj_out_t *out, const sweep_t *w, const sca_params_t *p, bool ms,
                     const sca_counts_t *c, const errbar_acc_t *acc)
 {
     record_csv_values(out, p, w->o.engine, ms, w->o.burn, c);
     if (errbar_on(&w->eb))
         errbar_columns(out, &w->eb, acc, errbar_which);
+    if (w->eb.jam)
+        jam_columns(out, w, acc);
     fmt_char(out, '\n');
 }
 
@@ -252,8 +290,9 @@ bool sweep_row_ok(const sweep_t *w, unsigned it, unsigned r, const char *line, s
     aj_out_t o;
     const char *f = line, *g, *h = line;
     size_t fl = 0, gl, hl = 0;
-    unsigned k, np, ncol;
-    bool eb = w->model == MODEL_SCA && errbar_on(&w->eb);
+    unsigned k, np, ncol, have;
+    bool eb = w->model == MODEL_SCA && errbar_on(&w->eb), jam = w->model == MODEL_SCA && w->eb.jam;
+    unsigned jc = eb ? SCA_ERR_COLS : SCA_COLS; /* --jam-fraction's up, down */
     if (len + 1u > SHARD_ROW_MAX) {
         snprintf(why, size, "it is longer than %u bytes", SHARD_ROW_MAX - 1u);
         return false;
@@ -266,20 +305,27 @@ bool sweep_row_ok(const sweep_t *w, unsigned it, unsigned r, const char *line, s
         return false;
     }
     /* The parameter columns, then (error bars) ",replicas,batches" after
-     * the SCA's 19 columns. */
+     * the SCA's 19 columns, and (--jam-fraction) ",up,down" after those
+     * and the errors; empty columns between them. */
     fmt_buf_init(&b, &o, want, sizeof want);
     row_params(w, it, r, &o);
-    np = commas_in(want, strlen(want));
+    have = np = commas_in(want, strlen(want));
     if (eb) {
-        for (k = np + 1u; k < 19u; k++)
+        for (; have < SCA_COLS - 1u; have++)
             fmt_char(&o, ',');
         fmt_char(&o, ','); /* errbar_columns' ",R,B" */
         fmt_u64(&o, w->eb.replicas);
         fmt_char(&o, ',');
         fmt_u64(&o, w->eb.batches);
+        have = SCA_COLS + 1u;
+    }
+    if (jam) {
+        for (; have < jc - 1u; have++)
+            fmt_char(&o, ',');
+        jam_rule(&o, w);
     }
     for (k = 0; column(want, strlen(want), k, &g, &gl); k++) {
-        if (k >= np && (!eb || k < 19u))
+        if (k >= np && (!eb || k < SCA_COLS || k >= SCA_COLS + 2u) && (!jam || k < jc))
             continue;
         column(line, len, k, &f, &fl);
         if (fl != gl || memcmp(f, g, fl) != 0) {
@@ -325,6 +371,9 @@ void sweep_header(const sweep_t *w, const aj_out_t *o)
         record_csv_names(o);
         if (errbar_on(&w->eb))
             errbar_header(o, errbar_names);
+        if (w->eb.jam)
+            fmt_str(o, errbar_on(&w->eb) ? ",up,down,jam_fraction,jam_fraction_err"
+                                         : ",up,down,jam_fraction");
     }
     fmt_char(o, '\n');
 }

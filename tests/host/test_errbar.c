@@ -47,6 +47,8 @@
 #define R 4u     /* replicas per group */
 #define B 10u    /* batches per run */
 #define Z 3.9
+/* A plan of r replicas, b batches, k workers, no jam fraction. */
+#define PLAN(r, b, k) {r, b, k, false, SPELL_RULE_LED}
 
 static engine_t e;
 
@@ -91,7 +93,7 @@ static bool agree(const char *what, int obs, double var, double want, unsigned d
 static void point(const sca_params_t *p, unsigned burn, unsigned batch, const int *obs,
                   unsigned nobs, bool j_one_sided)
 {
-    static const errbar_plan_t one = {1, 1, 1}, bat = {1, B, 1}, rep = {R, 1, 1};
+    static const errbar_plan_t one = PLAN(1, 1, 1), bat = PLAN(1, B, 1), rep = PLAN(R, 1, 1);
     sca_counts_t total;
     double grp_var[ERRBAR_OBS] = {0}, bat_var[ERRBAR_OBS] = {0};
     errbar_acc_t a, acc;
@@ -205,7 +207,7 @@ UT_TEST(t_leaving_err_is_undefined_without_an_event_or_with_one_window)
 
 UT_TEST(replicas_pool_the_counts_of_runs_from_their_own_seeds)
 {
-    static const errbar_plan_t rep = {3, 1, 1};
+    static const errbar_plan_t rep = PLAN(3, 1, 1);
     scaopt_t o = {0};
     sca_counts_t total, sum = {0};
     errbar_acc_t acc;
@@ -232,7 +234,7 @@ UT_TEST(replicas_pool_the_counts_of_runs_from_their_own_seeds)
 
 UT_TEST(batches_leave_the_window_and_its_counts_as_one_run)
 {
-    static const errbar_plan_t one = {1, 1, 1}, bat = {1, 7, 1};
+    static const errbar_plan_t one = PLAN(1, 1, 1), bat = PLAN(1, 7, 1);
     scaopt_t o = {0};
     sca_counts_t plain, cut;
     errbar_acc_t acc;
@@ -250,7 +252,7 @@ UT_TEST(batches_leave_the_window_and_its_counts_as_one_run)
 
 UT_TEST(a_multispin_word_s_replicas_and_batches_are_its_runs_from_the_replica_seeds)
 {
-    static const errbar_plan_t one = {1, 1, 1}, rep = {2, 1, 1}, bat = {1, 4, 1};
+    static const errbar_plan_t one = PLAN(1, 1, 1), rep = PLAN(2, 1, 1), bat = PLAN(1, 4, 1);
     static multispin_t m;
     sca_params_t p[3];
     sca_counts_t t1[3], t2[3], t3[3], c, sum[3] = {{0}};
@@ -290,7 +292,7 @@ UT_TEST(a_multispin_word_s_replicas_and_batches_are_its_runs_from_the_replica_se
 
 UT_TEST(a_multispin_word_s_replicas_in_three_processes_give_its_counts_and_errors_in_one)
 {
-    static const errbar_plan_t here = {3, 1, 1}, side = {3, 1, 3};
+    static const errbar_plan_t here = PLAN(3, 1, 1), side = PLAN(3, 1, 3);
     static multispin_t m;
     sca_params_t p[3];
     sca_counts_t t1[3], t3[3];
