@@ -7,7 +7,7 @@
 # (tests/host.mk), so its unit tests (tests/host/test_options.c, tests/host/test_fit.c)
 # test the objects the binary is made of; the commands themselves are tested
 # through the binary (tests/scripts/cli_test.sh, cli_errors_test.sh, cli_reduced_test.sh,
-# cli_drift_test.sh, cli_lifetimes_test.sh).
+# cli_drift_test.sh, cli_lifetimes_test.sh, cli_jam_test.sh).
 
 CLI_SRC := $(wildcard cli/*.c cli/*/*.c)
 CLI_LIB_SRC := $(filter-out cli/main.c cli/cmd_%.c,$(CLI_SRC))
@@ -36,6 +36,7 @@ check-cli: $(BUILD)/antjam
 	@sh tools/counted.sh cli-reduced sh tests/scripts/cli_reduced_test.sh $(BUILD)/antjam
 	@sh tools/counted.sh cli-drift sh tests/scripts/cli_drift_test.sh $(BUILD)/antjam
 	@sh tools/counted.sh cli-lifetimes sh tests/scripts/cli_lifetimes_test.sh $(BUILD)/antjam
+	@sh tools/counted.sh cli-jam sh tests/scripts/cli_jam_test.sh $(BUILD)/antjam
 	@$(MAKE) check-cli-docs
 
 # docs/cli.md is antjam's help, word for word (tools/cli_docs.sh): cli-docs

@@ -20,7 +20,7 @@ trap 'rm -rf "$T"' EXIT HUP INT TERM
 # tail draws), a coarse step that reflects often, walls hit at every step,
 # JSON, and the deterministic commands; then multispin sweeps of at most 32
 # points (one word at either width: slot s sees the same bits in both), with
-# both initial conditions.
+# both initial conditions, and one's jam fraction (--jam-fraction).
 cat >"$T/cmds" <<'EOF'
 langevin --N 100 --steps 200000 --every 20000
 langevin --N 35 --L 100 --Gamma 2 --dt 0.05 --steps 200000 --every 25000 --seed 9
@@ -37,6 +37,7 @@ sweep --model stationary --L 100 --rho 0.1:0.4:0.1 --f 0.3
 sweep --engine multispin --L 100 --rho 0.02:0.3:0.02 --f 0,0.3 --mcs 400 --seed 5
 sweep --engine multispin --L 37 --rho 0.1:0.8:0.1 --f 0.01,1 --Q 0.6 --q 0.4 --mcs 300 --burn 100
 sweep --engine multispin --init pbc --L 40 --N 60 --f 0,0.01,0.3,1 --mcs 500
+sweep --engine multispin --L 60 --rho 0.05:0.3:0.05 --f 0,0.01,0.3,1 --mcs 2000 --jam-fraction --replicas 2
 EOF
 
 i=0

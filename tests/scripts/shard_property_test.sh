@@ -46,10 +46,11 @@ other: $F2"; fi
 gen() {
     pick sca sca sca sca sca sca langevin stationary; model=$P
     engine=sequential init=random L='' grid='' fl='' mcs='' burn='' seed='' eb='' Q='' q=''
-    steps='' dt='' gamma=''
+    steps='' dt='' gamma='' jam=''
     if [ $model = sca ]; then
         pick sequential rejection-free multispin multispin; engine=$P
         rand 5; [ $R -ne 0 ] || init=pbc
+        rand 3; [ $R -ne 0 ] || { pick '' ' --up 0.6'; jam="--jam-fraction$P"; }
     fi
     pick 20 30 50 80; L=$P
     rand 2
@@ -104,6 +105,7 @@ flags() {
         [ $init = random ] || printf ' --init pbc'
         [ -z "$burn" ] || printf ' --burn %s' "$burn"
         [ -z "$eb" ] || printf ' %s' "$eb"
+        [ -z "$jam" ] || printf ' %s' "$jam"
     fi
     [ -z "$steps" ] || printf ' --steps %s --dt %s' "$steps" "$dt"
     [ -z "$seed" ] || printf ' --seed %s' "$seed"
@@ -127,6 +129,10 @@ respell() {
     if [ $model = sca ]; then
         set -- "$@" --mcs="${mcs}e0" --burn="${burn:-0}" --engine=$engine --init=$init
         case $eb in --*) set -- "$@" "${eb%% *}=${eb#* }" ;; esac
+        case $jam in
+        *--up*) set -- "$@" --jam-fraction --up=6/10 --down=2/6 ;;
+        --*) set -- "$@" --jam-fraction --up=0.7500 ;;
+        esac
     else
         set -- "$@" --Gamma="${gamma:-0.245}0"
     fi
@@ -137,10 +143,16 @@ respell() {
 
 # mutate: one flag of the sweep changed, the tricky ones first in line: the
 # replicas doubled and the MCS halved (the mcs column stays), the batches, the
-# seed, one more MCS, the f list, the grid, the engine, Q, the burn-in.
+# seed, one more MCS, the f list, the grid, the engine, Q, the burn-in, the
+# jam fraction (added, or its --up changed).
 mutate() {
-    pick eb eb eb seed mcs f grid engine Q burn steps
+    pick eb eb eb seed mcs f grid engine Q burn steps jam
     case $P in
+    jam) case $jam in
+        '') jam=--jam-fraction ;;
+        *--up*) jam=--jam-fraction ;;
+        *) jam="--jam-fraction --up 0.6" ;;
+        esac ;;
     eb) case $eb in
         --replicas*) r=${eb#--replicas }
             if [ $((mcs % 2)) -eq 0 ]; then eb="--replicas $((r * 2))" mcs=$((mcs / 2))
