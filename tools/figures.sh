@@ -1,8 +1,9 @@
 #!/bin/sh
 # figures.sh - the paper's Figs. 3-8 (and 8b), and Figs. 9-10 (the reduced
 # model's first-passage times against the SCA's lifetimes, and the drift and
-# noise of n measured), from the antjam CLI: CSV under results/<scale>/, then
-# gnuplot into docs/figures/<scale>/*.png and *.svg.
+# noise of n measured), and Fig. 11 (the (rho, f) plane), from the antjam
+# CLI: CSV under results/<scale>/, then gnuplot into docs/figures/<scale>/*.png
+# and *.svg.
 #   usage: sh tools/figures.sh quick|paper [path-to-antjam]   (make figures [SCALE=paper])
 #   JOBS=2 processes for the sweeps; PLOTS_ONLY=1 to redraw from existing CSVs;
 #   ESTIMATE_ONLY=1 to print the expected wall time and stop.
@@ -24,6 +25,7 @@ D=docs/figures/$SCALE
 G=tools/figures
 mkdir -p "$R" "$D"
 . tools/figures/lifetimes.sh
+. tools/figures/phase.sh
 t0=$(date +%s)
 step() { echo "figures: $1 ($(($(date +%s) - t0)) s)" >&2; }
 
@@ -122,11 +124,12 @@ calibrate() {
         e_life=$((e_life + $(est "$cpu" $(($(group_field "$g" 3) + $(group_field "$g" 4))) "$CAL_MCS" "$JOBS")))
     done
     e_life=$((e_life + e_tau))
-    total=$((e_sweep + e_diag + e_leaving + e_langevin + e_life))
+    phase_calibrate
+    total=$((e_sweep + e_diag + e_leaving + e_langevin + e_life + e_phase))
     echo "figures: $SCALE scale, expected wall time $(mmss "$total") on $JOBS idle cores:" \
         "Figs. 3-4 $(mmss "$e_sweep") ($SWEEP_ENGINE engine), Fig. 5 $(mmss "$e_diag")" \
         "($DIAG_ENGINE), Fig. 6 $(mmss "$e_leaving") ($ENGINE), Figs. 8-8b $(mmss "$e_langevin")," \
-        "Figs. 9-10 $(mmss "$e_life") ($ENGINE_LIFE);" \
+        "Figs. 9-10 $(mmss "$e_life") ($ENGINE_LIFE), Fig. 11 $(mmss "$e_phase") ($PHASE_ENGINE);" \
         "from a calibration of $(est $(($(now_ms) - w0)) 1 1) s" >&2
 }
 
@@ -166,6 +169,9 @@ step "Figs. 8, 8b: Langevin, $LANGEVIN_STEPS steps per point, and the stationary
 
 step "Figs. 9, 10: lifetimes and drift, $ENGINE_LIFE engine, L = $LIFE_L; mfpt"
 life_main
+
+step "Fig. 11: the (rho, f) plane, $PHASE_MCS MCS per point, $PHASE_ENGINE engine"
+phase_main
 fi
 
 step "plots"
@@ -230,8 +236,8 @@ for f in $FP_F; do
             "$R/fixed_points_f$f.csv" >"$R/fixed_points_f${f}_$kind.dat"
     done
 done
-life_vars=$(fig10_vars)
-for fig in fig3 fig4 fig5 fig6 fig7 fig8 fig8b fig9 fig10; do
+life_vars="$(fig10_vars) $(fig11_vars)"
+for fig in fig3 fig4 fig5 fig6 fig7 fig8 fig8b fig9 fig10 fig11; do
     for term in png svg; do
         gnuplot -e "R='$R'; OUT='$D/$fig.$term'; TERM='$term'; $fits $errcols \
             ea=$DIAG_A_EVERY; eb=$DIAG_B_EVERY; t0a=$DIAG_A_BURN; t0b=$DIAG_B_BURN; \

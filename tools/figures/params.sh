@@ -49,6 +49,14 @@ DRIFT_TAU=10
 DRIFT_BIN=2
 DRIFT_TAUS="1 3 30 100"
 
+# Fig. 11: the (rho, f) plane (tools/figures/phase.sh): antjam sweep
+# --jam-fraction at every density of PHASE_RHO for every f of PHASE_F (the
+# paper's four among them, log-spaced below 0.1), L = 500, PHASE_BURN MCS of
+# burn-in and a window of PHASE_MCS on PHASE_ENGINE, PHASE_ERRORS for error
+# columns; and antjam saddle-node's N_c at each f of PHASE_F.
+PHASE_RHO=0.01:0.3:0.01
+PHASE_F=0,0.001,0.002,0.005,0.01,0.02,0.05,0.1,0.2,0.3,0.4,0.5,0.6,0.7,0.8,0.9,1
+
 # The calibration run before the figures (tools/figures.sh prints the wall
 # time it predicts): the sweep on every CAL_RHO_EVERY-th density of the grid
 # for every f, each point CAL_BURN + CAL_MCS MCS; Fig. 6 on its whole grid
@@ -76,6 +84,11 @@ quick)
     CAL_MCS=5000
     CAL_STEPS=100000
     CAL_REPEAT=1
+    # Fig. 11: the sequential engine, 10^4 MCS a point.
+    PHASE_ENGINE=sequential
+    PHASE_MCS=10000
+    PHASE_BURN=2000
+    PHASE_ERRORS=
     # L = 100: the thresholds are near N = 30 (f = 0, 1) and 38 (f = 0.3),
     # and a spell lasts 10^2 to 10^5 MCS, so 10^6 MCS hold tens of them.
     LIFE_L=100
@@ -111,6 +124,12 @@ paper)
                  0.3:85,90,95,100,105:100000000:20000000"
     DRIFT_TAU_POINT=0:75
     DRIFT_TAU_MCS=20000000
+    # Fig. 11: 510 points in 4 multispin words, each point 10^6 MCS after
+    # 10^5 in each of 4 replicas (16 word-runs of about a minute).
+    PHASE_ENGINE=multispin
+    PHASE_MCS=1000000
+    PHASE_BURN=100000
+    PHASE_ERRORS="--replicas 4"
     ;;
 *)
     echo "params.sh: SCALE must be quick or paper (got '$SCALE')" >&2
