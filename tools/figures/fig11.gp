@@ -17,6 +17,10 @@ r(f) = row(f, 1)
 paper(f, i) = i > words(paper_f) ? 0 : is(real(word(paper_f, i)), f) ? 1 : paper(f, i + 1)
 F = R.'/phase.csv'        # columns 3 rho, 4 f, 12 J, 14 S, jam_col jam_fraction
 SN = R.'/phase_saddle.csv' # f,N_c,n_c,rho_c
+# Each map's colours from 0 to its largest value (autoscaling rounds; stats
+# before the ranges, which it would apply).
+stats F every ::1 using 12 name 'J' nooutput
+stats F every ::1 using 14 name 'S' nooutput
 set xrange [0.005:0.305]
 set yrange [-0.5:nf - 0.5]
 set xtics 0.05
@@ -37,15 +41,18 @@ do for [i = 1:words(paper_f)] {
 set lmargin 10
 set rmargin 22
 set colorbox user origin graph 1.13, graph 0 size graph 0.035, graph 1
-# The saddle-node line, white on the map: N_c / 2L at each f (none: no point).
-saddle = 'with linespoints lc rgb "#ffffff" lw 2 pt 7 ps 0.6 dt 1'
+# The saddle-node line, red on the map: N_c / 2L at each f (none: no point).
+saddle = 'with linespoints lc rgb "#ff3030" lw 2 pt 7 ps 0.6'
 set multiplot layout 3,1
 set cblabel 'J'
-set cbrange [0:*]
+set cbrange [0:J_max]
 unset xlabel
-plot F every ::1 using 3:(r($4)):(0.0051):(0.51):12 with boxxyerror fc palette, \
-     SN every ::1 using 4:(r($1)) @saddle
+set key top right opaque font ',10'
+plot F every ::1 using 3:(r($4)):(0.0051):(0.51):12 with boxxyerror fc palette notitle, \
+     SN every ::1 using 4:(r($1)) @saddle title 'N_c(f) / 2L, the saddle-node'
+unset key
 set cblabel 'S'
+set cbrange [0:S_max]
 plot F every ::1 using 3:(r($4)):(0.0051):(0.51):14 with boxxyerror fc palette, \
      SN every ::1 using 4:(r($1)) @saddle
 set cblabel 'fraction of time jammed'
