@@ -8,6 +8,7 @@
 # where the map's jam branch first appears. Variables from phase.sh's
 # fig11_vars: jam_col, jam_err_col, phase_f, paper_f, phase_L.
 eval size(5.6, 7.5)
+KF = fnt(7)
 nf = words(phase_f)
 # The row of f: its place in phase_f, from 0 (NaN for another f).
 row(f, i) = i > nf ? NaN : is(real(word(phase_f, i)), f) ? i - 1 : row(f, i + 1)
@@ -23,7 +24,7 @@ set xrange [0.005:0.305]
 set yrange [-0.5:nf - 0.5]
 set xtics 0.05
 set mxtics 5
-set ytics () font fnt(7)
+set ytics () font KF
 do for [i = 1:nf] {
     set ytics add (word(phase_f, i) i - 1)
 }
@@ -31,10 +32,10 @@ unset key
 set tics out nomirror
 set style fill solid 1.0 noborder
 set palette defined (0 '#440154', 0.25 '#3b528b', 0.5 '#21918c', 0.75 '#5ec962', 1 '#fde725')
-set cbtics font fnt(7)
+set cbtics font KF
 set ylabel 'f'
 do for [i = 1:words(paper_f)] {
-    set label i '◀ paper' at graph 1.01, first r(real(word(paper_f, i))) left font fnt(7) front
+    set label i '◀ paper' at graph 1.01, first r(real(word(paper_f, i))) left font KF front
 }
 set lmargin 10
 set rmargin 22
@@ -45,7 +46,7 @@ set multiplot layout 3,1
 set cblabel 'J'
 set cbrange [0:J_max]
 unset xlabel
-set key top right opaque font fnt(7)
+set key top right opaque font KF
 plot F every ::1 using 3:(r($4)):(0.0051):(0.51):12 with boxxyerror fc palette notitle, \
      SN every ::1 using 4:(r($1)) @saddle title 'N_c(f) / 2L, the saddle-node'
 unset key
