@@ -49,7 +49,7 @@ do for [i = 1:3] {
     set origin (i - 1) / 3.0, 0.2
     set size 1 / 3.0, 0.8
     set xrange [xl[i] : xh[i]]
-    set xtics 2
+    set xtics ((xh[i] - xl[i] > 12) ? 5 : 2)
     eval panel(sprintf('f = %s', fv))
     if (i > 1) { unset ylabel }
     plot MF using 3:(sel('paper', f, 5)) with lines ls 51, \
