@@ -116,9 +116,10 @@ paper)
     LEAVING_MCS=10000000
     LANGEVIN_STEPS=100000000
     # The paper's L = 500, N = 65-85 at f = 0 and 1, 85-105 at f = 0.3:
-    # spells of 10^2 to 10^6 MCS, so 10^8 MCS (3 x 10^8 at f = 1, whose
-    # moves are q / Q slower) hold about a hundred of each where both states
-    # recur; the drift tables from 10^7 MCS (1.5 x 10^7 at f = 1).
+    # mean spells of 10^5 to 10^7 MCS where both states recur (and up to
+    # 10^8 at the ends), so 10^8 MCS (3 x 10^8 at f = 1, whose moves are
+    # q / Q slower) hold 16 to 36 of each near the threshold; the drift
+    # tables from 10^7 MCS (1.5 x 10^7 at f = 1).
     LIFE_L=500
     LIFE_GROUPS="0:65,70,75,80,85:100000000:10000000 1:65,70,75,80,85:300000000:15000000
                  0.3:85,90,95,100,105:100000000:10000000"
