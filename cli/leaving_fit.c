@@ -5,51 +5,12 @@
 #include <stdlib.h>
 #include <string.h>
 #include "cli.h"
+#include "csvline.h"
 #include "fit.h"
 #include "leaving_fit.h"
 #include "record.h"
 
-#define LINE_MAX_LEN 1024
-#define FIELDS_MAX 32u
-
-typedef struct {
-    char buf[LINE_MAX_LEN];
-    char *f[FIELDS_MAX];
-    unsigned nf;
-} line_t;
-
-/* A copy of text cut at its commas (and its line end) into fields; false
- * when it is too long or has more than FIELDS_MAX fields. */
-static bool split(line_t *l, const char *text)
-{
-    char *p = l->buf;
-    size_t n = strcspn(text, "\r\n");
-    if (n >= sizeof l->buf)
-        return false;
-    memcpy(l->buf, text, n);
-    l->buf[n] = '\0';
-    l->nf = 0;
-    for (;;) {
-        if (l->nf == FIELDS_MAX)
-            return false;
-        l->f[l->nf++] = p;
-        p = strchr(p, ',');
-        if (!p)
-            return true;
-        *p++ = '\0';
-    }
-}
-
-/* A whole field as a finite double. */
-static bool number(const char *s, double *v)
-{
-    char *end;
-    if (!*s || strchr(" \t", *s))
-        return false;
-    errno = 0;
-    *v = strtod(s, &end);
-    return *end == '\0' && errno == 0 && isfinite(*v);
-}
+typedef csvline_t line_t;
 
 static int fail(char *msg, size_t size, const char *what, const char *field)
 {
@@ -71,7 +32,7 @@ int lvfit_header(lvfit_t *w, const char *line, char *msg, size_t size)
 {
     static line_t l;
     w->rows = w->nf = 0;
-    if (!split(&l, line))
+    if (!csvline_copy(&l, line))
         return fail(msg, size, "the header is too long", NULL);
     w->col_f = column(&l, "f");
     w->col_n = column(&l, "n_bar");
@@ -89,7 +50,7 @@ static int optional(const char *s, const char *name, double *v, char *msg, size_
     *v = 0;
     if (!*s)
         return 0;
-    if (number(s, v))
+    if (csvline_number(s, v))
         return 0;
     snprintf(what, sizeof what, "%s is not a number", name);
     return fail(msg, size, what, s);
@@ -100,7 +61,7 @@ int lvfit_row(lvfit_t *w, const char *line, char *msg, size_t size)
     static line_t l;
     unsigned i = w->rows, k;
     int need = w->col_f;
-    if (!split(&l, line))
+    if (!csvline_copy(&l, line))
         return fail(msg, size, "the line is too long or has too many columns", NULL);
     if (w->col_n > need)
         need = w->col_n;
@@ -113,7 +74,7 @@ int lvfit_row(lvfit_t *w, const char *line, char *msg, size_t size)
     if (i == LVFIT_MAX_ROWS)
         return fail(msg, size, "more rows than the fit holds (" CLI_STR(LVFIT_MAX_ROWS) ")",
                     NULL);
-    if (!number(l.f[w->col_n], &w->n_bar[i]))
+    if (!csvline_number(l.f[w->col_n], &w->n_bar[i]))
         return fail(msg, size, "n_bar is not a number", l.f[w->col_n]);
     if (optional(l.f[w->col_T], "T_leaving", &w->T[i], msg, size) ||
         (w->col_Te >= 0 &&
@@ -137,7 +98,7 @@ int lvfit_row(lvfit_t *w, const char *line, char *msg, size_t size)
 
 int lvfit_read(lvfit_t *w, const char *path, char *msg, size_t size)
 {
-    static char buf[LINE_MAX_LEN + 2];
+    static char buf[CSVLINE_LEN + 2];
     char why[CLI_MSG_MAX];
     unsigned ln = 0;
     bool head = false;

@@ -6,12 +6,10 @@
 #include <stdlib.h>
 #include <string.h>
 #include "base/aj_err.h"
+#include "csvline.h"
 #include "mfpt_table.h"
 #include "text/parse.h"
 
-#define LINE_MAX_LEN 4096
-#define FIELDS_MAX 64u
-#define FIELDS_MAX_TEXT "64"
 /* MFPT_TABLE_MAX as a message prints it. */
 #define TABLE_MAX_TEXT "4096"
 typedef char table_max_text[MFPT_TABLE_MAX == 4096u ? 1 : -1];
@@ -19,40 +17,7 @@ typedef char table_max_text[MFPT_TABLE_MAX == 4096u ? 1 : -1];
 enum { COL_n, COL_D, COL_Gamma, COL_N, COLS };
 static const char *const col_name[COLS] = {"n", "D", "Gamma", "N"};
 
-typedef struct {
-    char buf[LINE_MAX_LEN];
-    char *f[FIELDS_MAX];
-    unsigned nf;
-} line_t;
-
-/* Cut buf at its commas (and its line end) into fields; false when there
- * are more than FIELDS_MAX. */
-static bool split(line_t *l)
-{
-    char *p = l->buf;
-    l->buf[strcspn(l->buf, "\r\n")] = '\0';
-    l->nf = 0;
-    for (;;) {
-        if (l->nf == FIELDS_MAX)
-            return false;
-        l->f[l->nf++] = p;
-        p = strchr(p, ',');
-        if (!p)
-            return true;
-        *p++ = '\0';
-    }
-}
-
-/* A whole field as a finite double. */
-static bool number(const char *s, double *v)
-{
-    char *end;
-    if (!*s || strchr(" \t", *s))
-        return false;
-    errno = 0;
-    *v = strtod(s, &end);
-    return *end == '\0' && errno == 0 && isfinite(*v);
-}
+typedef csvline_t line_t;
 
 static int fail(char *msg, size_t size, unsigned line, const char *what, const char *field)
 {
@@ -99,11 +64,11 @@ static int row(mfpt_table_t *t, const line_t *l, const int col[COLS], uint64_t N
     }
     if (!*fd || (fg && !*fg))
         return 0; /* a level with no data */
-    if (!number(fn, &n))
+    if (!csvline_number(fn, &n))
         return fail(msg, size, ln, "n is not a number", fn);
-    if (!number(fd, &D))
+    if (!csvline_number(fd, &D))
         return fail(msg, size, ln, "D is not a number", fd);
-    if (fg && !number(fg, &G))
+    if (fg && !csvline_number(fg, &G))
         return fail(msg, size, ln, "Gamma is not a number", fg);
     if (!(G > 0))
         return fail(msg, size, ln, "Gamma must be above 0", fg);
@@ -138,8 +103,8 @@ int mfpt_table_read(mfpt_table_t *t, const char *path, uint64_t N_e9, double gam
             err = fail(msg, size, ln, "the line is too long", NULL);
         else if (l.buf[0] == '#' || l.buf[strspn(l.buf, "\r\n")] == '\0')
             continue;
-        else if (!split(&l))
-            err = fail(msg, size, ln, "more than " FIELDS_MAX_TEXT " columns", NULL);
+        else if (!csvline_split(&l))
+            err = fail(msg, size, ln, "more than " CSVLINE_FIELDS_TEXT " columns", NULL);
         else if (!head)
             err = header(&l, col, !(gamma > 0), msg, size, ln), head = true;
         else if ((unsigned)col[COL_n] >= l.nf || (unsigned)col[COL_D] >= l.nf ||
