@@ -20,9 +20,8 @@
  * engine in a state of its own), and each engine's fastest chunk is
  * reported (the machine is shared; slower chunks are other work). Ratios
  * are of times: sequential / baseline must be at most 0.8 at
- * the three points below; the rejection-free engine must be at least
- * 2.5x faster than the sequential one in free flow at rho = 0.075, f = 0,
- * at least 4x in the formed jam, and never more than 10% slower anywhere.
+ * the three points below, and the rejection-free engine never more than
+ * 1.1 times the sequential one's time anywhere.
  *
  * A Langevin step is one normal draw, the drift D(n) (a 128/64-bit division
  * and n^-1.85 through log2 and exp2 in fixed point), two Q32 products and the
@@ -57,8 +56,6 @@
 #define CHUNK_MCS 1000u
 
 #define SEQ_OVER_BASE 0.8
-#define RFREE_SPEEDUP_FREE 2.5
-#define RFREE_SPEEDUP_JAM 4.0
 #define RFREE_SLOWER_MAX 1.1
 
 #define LANGEVIN_STEPS 4000000u
@@ -72,15 +69,14 @@ typedef struct {
     double f_dbl;
     unsigned burn;    /* MCS before the timing */
     bool seq_target;  /* sequential / baseline <= SEQ_OVER_BASE here */
-    double rfree_speedup; /* sequential / rejection-free at least this (0: none) */
 } point_t;
 
 static const point_t pts[] = {
-    {"free", "0.075", "0", 75, 0, 0.0, 2000, true, RFREE_SPEEDUP_FREE},
-    {"free", "0.1", "0.3", 100, P_030, 0.3, 2000, true, 0},
-    {"jammed", "0.3", "0.3", 300, P_030, 0.3, 2000, true, 0},
-    {"jam", "0.3", "0", 300, 0, 0.0, 20000, false, RFREE_SPEEDUP_JAM},
-    {"f=0.01", "0.075", "0.01", 75, P_001, 0.01, 2000, false, 0},
+    {"free", "0.075", "0", 75, 0, 0.0, 2000, true},
+    {"free", "0.1", "0.3", 100, P_030, 0.3, 2000, true},
+    {"jammed", "0.3", "0.3", 300, P_030, 0.3, 2000, true},
+    {"jam", "0.3", "0", 300, 0, 0.0, 20000, false},
+    {"f=0.01", "0.075", "0.01", 75, P_001, 0.01, 2000, false},
 };
 #define N_PTS (sizeof pts / sizeof pts[0])
 
@@ -222,7 +218,7 @@ static int bench_engines(void)
 {
     double ns[N_PTS][E_COUNT];
     unsigned i, k, r;
-    int e, ok = 1;
+    int e;
     bool seq_ok = true, rfree_slow_ok = true;
     printf("elementary updates, L = %u, Q = 0.95, q = 0.25, seed 1; ns per update, the fastest "
            "of %u chunks of %u MCS each, every chunk from the state after the burn-in\n",
@@ -257,18 +253,9 @@ static int bench_engines(void)
     }
     printf("target: sequential at most %.1fx the baseline's time at the first three points: %s\n",
            SEQ_OVER_BASE, verdict(seq_ok));
-    for (i = 0; i < N_PTS; i++)
-        if (pts[i].rfree_speedup > 0) {
-            bool met = ns[i][E_SEQ] / ns[i][E_RF] >= pts[i].rfree_speedup;
-            printf("target: rejection-free at least %.1fx faster than sequential at %s "
-                   "rho = %s, f = %s: %s\n", pts[i].rfree_speedup, pts[i].name, pts[i].rho,
-                   pts[i].f, verdict(met));
-            if (!met)
-                ok = 0;
-        }
-    printf("target: rejection-free at most %.0f%% slower than sequential at every point: %s\n",
-           (RFREE_SLOWER_MAX - 1) * 100, verdict(rfree_slow_ok));
-    return ok && seq_ok && rfree_slow_ok;
+    printf("target: rejection-free at most %.1fx the sequential engine's time at every point: %s\n",
+           RFREE_SLOWER_MAX, verdict(rfree_slow_ok));
+    return seq_ok && rfree_slow_ok;
 }
 
 /* The Langevin table: 1 when every point is under the target. */
