@@ -96,6 +96,8 @@ tp=$(ls "$D"/drift/tau*.json 2>/dev/null | head -n 1)
 N=$(pooled "$tp" N)
 echo "### The lag: Gamma_hat and the drift model's times at one point (f = $(pooled "$tp" f), N = $N)"
 echo ""
+echo "Each lag's table is its own run (tau<k>.csv, and the point's own table for lag $(pooled "$D/drift/f$(pooled "$tp" f)_N$N.json" tau), $(pooled "$D/drift/f$(pooled "$tp" f)_N$N.json" mcs) MCS); the others' windows: $(pooled "$tp" mcs) MCS."
+echo ""
 echo "| lag (MCS) | Gamma_hat | T_free, D_hat and Gamma_hat(n) | T_jam |"
 echo "|---|---|---|---|"
 for j in "$D"/drift/tau*.json "$D/drift/f$(pooled "$tp" f)_N$N.json"; do

@@ -119,9 +119,10 @@ paper)
     # mean spells of 10^5 to 10^7 MCS where both states recur (and up to
     # 10^8 at the ends), so 10^8 MCS (3 x 10^8 at f = 1, whose moves are
     # q / Q slower) hold 16 to 36 of each near the threshold; the drift
-    # tables from 10^7 MCS (1.5 x 10^7 at f = 1).
+    # tables of f = 0 from 10^8 MCS too (the bins where a jam forms hold a
+    # few thousand MCS of them), the others' from 10^7 (1.5 x 10^7 at f = 1).
     LIFE_L=500
-    LIFE_GROUPS="0:65,70,75,80,85:100000000:10000000 1:65,70,75,80,85:300000000:15000000
+    LIFE_GROUPS="0:65,70,75,80,85:100000000:100000000 1:65,70,75,80,85:300000000:15000000
                  0.3:85,90,95,100,105:100000000:10000000"
     DRIFT_TAU_POINT=0:75
     DRIFT_TAU_MCS=10000000
