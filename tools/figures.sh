@@ -114,13 +114,15 @@ calibrate() {
     e_langevin=$((e_langevin + $(est "$cpu" "$NR_FULL" "$NR_CAL" "$JOBS")))
     # Figs. 9-10: each group's lifetimes on its N list, scaled by its
     # lifetimes and drift MCS; the lag scan at the first group's rate.
-    e_life=0
+    e_life=0 e_tau=
     for g in $LIFE_GROUPS; do
         timed "$AJ" lifetimes --N "$(group_field "$g" 2)" --f "$(group_field "$g" 1)" \
             --L "$LIFE_L" --mcs "$CAL_MCS" --seed "$SEED" --engine "$ENGINE_LIFE" --jobs "$JOBS"
-        np=$(group_field "$g" 2 | awk -F, '{ print NF }')
-        [ "$e_life" -gt 0 ] || e_tau=$(est "$cpu" $(($(echo "$DRIFT_TAUS" | wc -w) * DRIFT_TAU_MCS)) \
-                                          $((np * CAL_MCS)) "$JOBS")
+        if [ -z "$e_tau" ]; then
+            np=$(group_field "$g" 2 | awk -F, '{ print NF }')
+            e_tau=$(est "$cpu" $(($(echo "$DRIFT_TAUS" | wc -w) * DRIFT_TAU_MCS)) \
+                        $((np * CAL_MCS)) "$JOBS")
+        fi
         e_life=$((e_life + $(est "$cpu" $(($(group_field "$g" 3) + $(group_field "$g" 4))) "$CAL_MCS" "$JOBS")))
     done
     e_life=$((e_life + e_tau))

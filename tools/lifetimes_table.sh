@@ -77,7 +77,8 @@ END {
 }' "$D/lifetimes.csv"
 
 # Gamma_hat as one constant, per point.
-pooled() { sed -n "s/.*\"$2\":\([^,}]*\).*/\1/p" "$1"; }
+# field FILE NAME: a number or string of a drift record (antjam drift --record).
+field() { sed -n "s/.*\"$2\":\([^,}]*\).*/\1/p" "$1"; }
 echo "### Gamma_hat as one constant (drift's Gamma_pooled; the paper's Gamma is 0.245)"
 echo ""
 echo "| f | N | lag (MCS) | Gamma_hat | ratio to 0.245 |"
@@ -85,24 +86,24 @@ echo "|---|---|---|---|---|"
 for j in "$D"/drift/f*_N*.json; do
     b=$(basename "$j" .json)
     f=${b#f}; f=${f%%_N*}; nn=${b#*_N}
-    g=$(pooled "$j" Gamma_pooled); ge=$(pooled "$j" Gamma_pooled_err)
-    echo "$f $nn $(pooled "$j" tau) $g $ge"
+    g=$(field "$j" Gamma_pooled); ge=$(field "$j" Gamma_pooled_err)
+    echo "$f $nn $(field "$j" tau) $g $ge"
 done | sort -k1,1g -k2,2n | awk '{ printf "| %s | %s | %s | %.3g +- %.2g | %.2g |\n", $1, $2, $3, $4, $5, $4 / 0.245 }'
 echo ""
 
 # The lag scan.
 tp=$(ls "$D"/drift/tau*.json 2>/dev/null | head -n 1)
 [ -n "$tp" ] || exit 0
-N=$(pooled "$tp" N)
-echo "### The lag: Gamma_hat and the drift model's times at one point (f = $(pooled "$tp" f), N = $N)"
+N=$(field "$tp" N)
+echo "### The lag: Gamma_hat and the drift model's times at one point (f = $(field "$tp" f), N = $N)"
 echo ""
-echo "Each lag's table is its own run (tau<k>.csv, and the point's own table for lag $(pooled "$D/drift/f$(pooled "$tp" f)_N$N.json" tau), $(pooled "$D/drift/f$(pooled "$tp" f)_N$N.json" mcs) MCS); the others' windows: $(pooled "$tp" mcs) MCS."
+echo "Each lag's table is its own run (tau<k>.csv, and the point's own table for lag $(field "$D/drift/f$(field "$tp" f)_N$N.json" tau), $(field "$D/drift/f$(field "$tp" f)_N$N.json" mcs) MCS); the others' windows: $(field "$tp" mcs) MCS."
 echo ""
 echo "| lag (MCS) | Gamma_hat | T_free, D_hat and Gamma_hat(n) | T_jam |"
 echo "|---|---|---|---|"
-for j in "$D"/drift/tau*.json "$D/drift/f$(pooled "$tp" f)_N$N.json"; do
-    t=$(pooled "$j" tau)
+for j in "$D"/drift/tau*.json "$D/drift/f$(field "$tp" f)_N$N.json"; do
+    t=$(field "$j" tau)
     "$AJ" mfpt --N "$N" --drift-table "${j%.json}.csv" |
-        awk -F, -v t="$t" -v g="$(pooled "$j" Gamma_pooled)" \
+        awk -F, -v t="$t" -v g="$(field "$j" Gamma_pooled)" \
             'NR == 2 { printf "%s | %.3g | %.3g | %.3g\n", t, g, $5, $7 }'
 done | sort -t'|' -k1,1n | sed 's/^/| /; s/$/ |/'

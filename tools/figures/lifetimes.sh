@@ -20,7 +20,6 @@
 # --seed $SEED, the rejection-free engine ($ENGINE_LIFE) and L = $LIFE_L.
 
 D_DIR=$R/drift
-mkdir -p "$D_DIR"
 
 # group_field ITEM K: field K (1 f, 2 the N list, 3 lifetimes MCS, 4 drift MCS).
 group_field() { echo "$1" | cut -d: -f"$2"; }
@@ -53,6 +52,7 @@ drift_runs() {
 }
 
 life_main() {
+    mkdir -p "$D_DIR"
     first=1
     for g in $LIFE_GROUPS; do
         life_run "$g"
