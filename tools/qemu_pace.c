@@ -17,9 +17,14 @@
  * ahead at full speed for a second or so of guest time, then sleeps far more
  * than the guest ran, seconds per demo line (docs/boards.md).
  *
+ * QEMU starts stopped (-S) and is let go (QMP cont) once the pacer is
+ * connected, so board time and wall time both begin at its first
+ * instruction: a slow start-up is not run off at full speed.
+ *
  * --seconds S ends the run (QEMU gets SIGTERM) once QEMU's count has
  * reached S seconds of board time, S * HZ instructions (a little more: the
- * count comes late), with status 124; --fast counts without pacing, for a
+ * count comes late; paced, not before the wall clock has caught up with
+ * the count), with status 124; --fast counts without pacing, for a
  * test's unpaced run of the same length. QEMU's stdin, stdout and stderr are
  * ours. SIGINT, SIGTERM and SIGHUP go on to QEMU (resumed first); the exit
  * status is QEMU's, or 128 + the signal that ended it.
@@ -274,9 +279,16 @@ static int pace_loop(int fd, unsigned long hz, long long end, int fast)
     struct pace pace;
     struct gauge g;
     char buf[512];
-    int asked = 0, started = 0;
+    int asked = 0;
 
     memset(&g, 0, sizeof g);
+    /* QEMU was started stopped (-S): board time begins at its first
+     * instruction, when it is let go, whatever its start-up took. */
+    if (command(fd, "{\"execute\": \"cont\"}\n", buf, sizeof buf) != 0) {
+        fprintf(stderr, "qemu_pace: QEMU would not start its CPU: %s\n", buf);
+        return finish(SIGTERM, 2);
+    }
+    pace_start(&pace, hz, 0);
     g.running = 1;
     g.since = mono_ns();
     for (;;) {
@@ -288,7 +300,7 @@ static int pace_loop(int fd, unsigned long hz, long long end, int fast)
             if (!asked && send_line(fd, query) != 0)
                 return reap();
             asked = 1;
-            r = answer(fd, "\"icount\"", buf, sizeof buf, started ? 0 : ANSWER_MS);
+            r = answer(fd, "\"icount\"", buf, sizeof buf, 0);
             if (r < 0)
                 return reap(); /* QEMU has ended */
         }
@@ -301,15 +313,16 @@ static int pace_loop(int fd, unsigned long hz, long long end, int fast)
                 return finish(SIGTERM, 2);
             }
             gauge_count(&g, (uint64_t)c);
-            if (!started) {
-                pace_start(&pace, hz, (uint64_t)c); /* start-up is not board time */
-                started = 1;
-            }
         }
-        if (!started)
-            continue;
-        if (end && g.count >= (uint64_t)end)
+        if (end && g.count >= (uint64_t)end) {
+            /* the count comes late: held, the run ends no sooner than
+             * the board time it has run */
+            if (!fast && pace_ahead(&pace, g.count, &until)) {
+                hold(&g);
+                pace_sleep(&until);
+            }
             return finish(SIGTERM, 124);
+        }
         if (!fast && pace_ahead(&pace, gauge_estimate(&g), &until)) {
             hold(&g);
             pace_sleep(&until);
@@ -364,10 +377,11 @@ int main(int argc, char **argv)
     snprintf(shift, sizeof shift, "shift=%d", icount_shift(hz));
     snprintf(qmp, sizeof qmp, "unix:%s,server=on,wait=off", sock_path);
     n = argc - i;
-    args = calloc((size_t)n + 5, sizeof *args);
+    args = calloc((size_t)n + 6, sizeof *args);
     if (!args)
         return 2;
     memcpy(args, argv + i, (size_t)n * sizeof *args);
+    args[n++] = "-S";
     args[n++] = "-icount";
     args[n++] = shift;
     args[n++] = "-qmp";
