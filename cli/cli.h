@@ -21,7 +21,7 @@
 #define CLI_EXIT_USAGE 2 /* bad input */
 
 /* The most flags one subcommand may have (its tables together). */
-#define CLI_MAX_FLAGS 24
+#define CLI_MAX_FLAGS 32
 
 /* The room for one item of a list or one part of a range, its NUL included:
  * an item of 64 characters or more is refused, not cut. */

@@ -12,7 +12,38 @@
 
 CLI_SRC := $(wildcard cli/*.c cli/*/*.c)
 CLI_LIB_SRC := $(filter-out cli/main.c cli/cmd_%.c,$(CLI_SRC))
-CLI_LIB_OBJ := $(call obj,$(CLI_LIB_SRC))
+
+# The multispin engine's extra widths (cli/sweep/widths.h): where its own
+# lanes are 64 bits (not with ANTJAM_MS_BITS=32), the engine and
+# cli/sweep/width_impl.c once more per width, in $(BUILD)/obj/ms<bits>/, its
+# functions named ms<bits>_...; on x86-64 the 256- and 512-bit words with
+# AVX2 and AVX-512 (run only where the CPU has them).
+WIDTH_SRC := core/sca/multispin.c core/sca/multispin_census.c cli/sweep/width_impl.c
+ifneq ($(findstring ANTJAM_MS_BITS=32,$(BOARD_CFLAGS)),)
+WIDTHS :=
+else ifneq ($(findstring x86_64,$(shell $(CC) -dumpmachine)),)
+WIDTHS := 128 256 512
+else
+WIDTHS := 128
+endif
+width_flags_128 :=
+width_flags_256 := -mavx2
+width_flags_512 := -mavx512f -mavx512dq
+WIDTH_OBJ := $(foreach w,$(WIDTHS),$(patsubst %,$(BUILD)/obj/ms$(w)/%.o,$(basename $(WIDTH_SRC))))
+define width_rule
+$(BUILD)/obj/ms$(1)/%.o: %.c
+	@mkdir -p $$(dir $$@)
+	@echo "  CC      $$@"
+	@$$(CC) $$(CFLAGS_ALL) -UANTJAM_MS_BITS -DANTJAM_MS_BITS=$(1) -DMULTISPIN_PREFIX=ms$(1)_ \
+	  -DWIDTH_TABLE=widths_ms$(1) -Wno-psabi $$(width_flags_$(1)) -c $$< -o $$@
+endef
+$(foreach w,$(WIDTHS),$(eval $(call width_rule,$(w))))
+$(BUILD)/obj/cli/sweep/widths.o: CFLAGS_ALL += $(foreach w,$(WIDTHS),-DWIDTHS_HAVE_$(w))
+$(BUILD)/obj/cli/sweep/widths.o: $(BUILD)/widths.list
+$(BUILD)/widths.list: FORCE
+	@mkdir -p $(dir $@)
+	@echo '$(WIDTHS)' | cmp -s - $@ || echo '$(WIDTHS)' >$@
+CLI_LIB_OBJ := $(call obj,$(CLI_LIB_SRC)) $(WIDTH_OBJ)
 PORT_OBJ := $(call obj,$(BOARD_SRC))
 
 .PHONY: run figures check-cli check-shard check-identity check-monitor check-input check-demo \
@@ -20,7 +51,7 @@ PORT_OBJ := $(call obj,$(BOARD_SRC))
 .PHONY: cli-docs check-cli-docs
 .PHONY: check-rng rngtest
 
-$(BUILD)/antjam: $(CORE_OBJ) $(call obj,$(CLI_SRC)) $(PORT_OBJ)
+$(BUILD)/antjam: $(CORE_OBJ) $(call obj,$(CLI_SRC)) $(WIDTH_OBJ) $(PORT_OBJ)
 	$(CC) $^ $(LDFLAGS_ALL) -lm -o $@
 
 run: $(BUILD)/antjam

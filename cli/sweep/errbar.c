@@ -213,10 +213,11 @@ void errbar_run_point(engine_t *e, const scaopt_t *o, const errbar_plan_t *pl, s
     }
 }
 
-/* One replica of a word, as a task of jobs_map: its slots' counts at the
- * end of the window. */
+/* The replicas of a word's points, as tasks of jobs_map: task t runs
+ * replicas t lanes .. in the lanes of one word of we's width, replica
+ * t lanes + l in lane l. */
 typedef struct {
-    multispin_t *m;
+    const widths_engine_t *we;
     uint16_t L;
     uint64_t seed, burn, mcs;
     const sca_params_t *p;
@@ -224,90 +225,109 @@ typedef struct {
     const errbar_plan_t *pl;
     sca_counts_t *total;
     errbar_acc_t *acc;
-    int err; /* the first replica's multispin_init refusal, or AJ_OK */
+    int err; /* the first task's init refusal, or AJ_OK */
 } word_run_t;
 
 typedef struct {
     int err;
-    sca_counts_t c[MULTISPIN_SLOTS];
-    uint64_t jam[MULTISPIN_SLOTS]; /* each slot's jam MCS (pl->jam) */
+    sca_counts_t c[WIDTHS_MAX_LANES][MULTISPIN_LANE_BITS];
+    uint64_t jam[WIDTHS_MAX_LANES][MULTISPIN_LANE_BITS]; /* each slot's jam MCS (pl->jam) */
 } word_end_t;
 
-/* Replica r of the word (a jobs_map task), batch by batch (with batches,
- * there is one replica, run here), into acc as the batches end and into
- * *out, a word_end_t, at the window's end. */
-static void word_replica(void *ctx, unsigned r, void *out)
+/* Task t (see word_run_t), batch by batch (with batches, there is one
+ * replica, run here), into acc as the batches end and into *out, a
+ * word_end_t, at the window's end. */
+static void word_task(void *ctx, unsigned t, void *out)
 {
     const word_run_t *w = ctx;
+    const widths_engine_t *we = w->we;
     word_end_t *e = out;
-    static sca_params_t rp[MULTISPIN_SLOTS];
-    static sca_counts_t then[MULTISPIN_SLOTS];
-    static uint64_t jam_then[MULTISPIN_SLOTS];
-    static bool jam[MULTISPIN_SLOTS];
+    static sca_params_t rp[WIDTHS_MAX_LANES][MULTISPIN_LANE_BITS];
+    static sca_counts_t then[MULTISPIN_LANE_BITS];
+    static uint64_t jam_then[MULTISPIN_LANE_BITS];
+    static bool jam[WIDTHS_MAX_LANES][MULTISPIN_LANE_BITS];
+    const sca_params_t *lp[WIDTHS_MAX_LANES];
+    uint64_t seeds[WIDTHS_MAX_LANES];
+    unsigned nsl[WIDTHS_MAX_LANES];
     const errbar_plan_t *pl = w->pl;
+    unsigned r0 = t * we->lanes, nl = pl->replicas - r0 < we->lanes ? pl->replicas - r0 : we->lanes;
+    void *m = we->word();
     sca_counts_t c;
-    unsigned b, s;
+    unsigned b, s, l;
     uint64_t k, end;
-    for (s = 0; s < w->ns; s++) {
-        rp[s] = w->p[s];
-        rp[s].seed = errbar_replica_seed(w->p[s].seed, r);
-        counts_zero(&then[s]);
-        e->jam[s] = jam_then[s] = 0;
+    for (l = 0; l < we->lanes; l++) {
+        lp[l] = rp[l];
+        nsl[l] = l < nl ? w->ns : 0u;
+        seeds[l] = l < nl ? errbar_replica_seed(w->seed, r0 + l) : 0u;
+        for (s = 0; s < nsl[l]; s++) {
+            rp[l][s] = w->p[s];
+            rp[l][s].seed = errbar_replica_seed(w->p[s].seed, r0 + l);
+            e->jam[l][s] = 0;
+        }
     }
-    e->err = multispin_init(w->m, w->L, errbar_replica_seed(w->seed, r), rp, w->ns);
+    for (s = 0; s < w->ns; s++) {
+        counts_zero(&then[s]);
+        jam_then[s] = 0;
+    }
+    e->err = we->init_lanes(m, w->L, seeds, lp, nsl);
     if (e->err != AJ_OK)
         return;
     for (k = 0; k < w->burn; k++)
-        multispin_mcs(w->m);
-    multispin_reset_counts(w->m);
+        we->mcs(m);
+    we->reset_counts(m);
     /* each slot's state at the window's start, not counted */
-    for (s = 0; s < w->ns; s++)
-        jam[s] = pl->jam && spell_next(&pl->rule, false, w->m->n_now[s], w->p[s].N);
+    for (l = 0; l < nl; l++)
+        for (s = 0; s < w->ns; s++)
+            jam[l][s] = pl->jam && spell_next(&pl->rule, false, we->n_now(m, l * we->lane_bits + s), w->p[s].N);
     for (k = 0, b = 0; b < pl->batches; b++) {
         for (end = batch_end(pl, w->mcs, b); k < end; k++) {
-            multispin_mcs(w->m);
-            for (s = 0; s < w->ns && pl->jam; s++)
-                jam_step(pl, &jam[s], w->m->n_now[s], w->p[s].N, &e->jam[s]);
+            we->mcs(m);
+            for (l = 0; l < nl && pl->jam; l++)
+                for (s = 0; s < w->ns; s++)
+                    jam_step(pl, &jam[l][s], we->n_now(m, l * we->lane_bits + s), w->p[s].N, &e->jam[l][s]);
         }
+        /* batches: one replica, in lane 0 */
         for (s = 0; s < w->ns && pl->batches > 1u; s++) {
-            multispin_counts(w->m, s, &c);
-            batch_done(pl, &c, &then[s], e->jam[s] - jam_then[s], w->p[s].N, &w->acc[s]);
+            we->counts(m, s, &c);
+            batch_done(pl, &c, &then[s], e->jam[0][s] - jam_then[s], w->p[s].N, &w->acc[s]);
             sca_counts_copy(&then[s], &c);
-            jam_then[s] = e->jam[s];
+            jam_then[s] = e->jam[0][s];
         }
     }
-    for (s = 0; s < w->ns; s++)
-        multispin_counts(w->m, s, &e->c[s]);
+    for (l = 0; l < nl; l++)
+        for (s = 0; s < w->ns; s++)
+            we->counts(m, l * we->lane_bits + s, &e->c[l][s]);
 }
 
-/* A replica's end, in replica order: into the totals and the estimates. */
-static void word_done(void *ctx, unsigned r, const void *res)
+/* A task's end, in task order, so the replicas come in order: into the
+ * totals and the estimates. */
+static void word_done(void *ctx, unsigned t, const void *res)
 {
     word_run_t *w = ctx;
     const word_end_t *e = res;
-    unsigned s;
-    (void)r;
+    unsigned r0 = t * w->we->lanes, l, s;
     if (e->err != AJ_OK) {
         w->err = e->err;
         return;
     }
-    for (s = 0; s < w->ns; s++)
-        window_done(w->pl, &e->c[s], e->jam[s], w->p[s].N, &w->total[s], &w->acc[s]);
+    for (l = 0; l < w->we->lanes && r0 + l < w->pl->replicas; l++)
+        for (s = 0; s < w->ns; s++)
+            window_done(w->pl, &e->c[l][s], e->jam[l][s], w->p[s].N, &w->total[s], &w->acc[s]);
 }
 
-int errbar_run_word(multispin_t *m, uint16_t L, uint64_t seed, const sca_params_t *p, unsigned ns,
-                uint64_t burn, uint64_t mcs, const errbar_plan_t *pl, sca_counts_t *total,
-                errbar_acc_t *acc)
+int errbar_run_word(const widths_engine_t *we, uint16_t L, uint64_t seed, const sca_params_t *p,
+                    unsigned ns, uint64_t burn, uint64_t mcs, const errbar_plan_t *pl,
+                    sca_counts_t *total, errbar_acc_t *acc)
 {
-    word_run_t w = {m, L, seed, burn, mcs, p, ns, pl, total, acc, AJ_OK};
-    unsigned s;
+    word_run_t w = {we, L, seed, burn, mcs, p, ns, pl, total, acc, AJ_OK};
+    unsigned s, tasks = (pl->replicas + we->lanes - 1u) / we->lanes;
     for (s = 0; s < ns; s++) {
         counts_zero(&total[s]);
         errbar_clear(&acc[s]);
     }
-    /* Replicas side by side in pl->workers processes; batches (one replica,
-     * their estimates made as they end) in this one. */
-    if (jobs_map(pl->replicas, pl->batches > 1u ? 1u : pl->workers, word_replica, word_done, &w,
+    /* The words side by side in pl->workers processes; batches (one
+     * replica, their estimates made as they end) in this one. */
+    if (jobs_map(tasks, pl->batches > 1u ? 1u : pl->workers, word_task, word_done, &w,
                  sizeof(word_end_t)) != 0)
         return -2;
     return w.err != AJ_OK ? -1 : 0;

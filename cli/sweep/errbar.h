@@ -27,6 +27,7 @@
 #include "sca/engine.h"
 #include "text/fmt.h"
 #include "sca/multispin.h"
+#include "sweep/widths.h"
 #include "sca/sca.h"
 #include "sca/spell.h"
 #include "scaopt.h"
@@ -91,8 +92,9 @@ double errbar_jam_se(const errbar_acc_t *a);
  * each; one of the two is 1. Both 1: one run, no error columns. */
 typedef struct {
     unsigned replicas, batches;
-    /* Processes for the replicas of one multispin word (jobs.h's jobs_map;
-     * 1: in this process). The rows are the same bytes whatever it is. */
+    /* Processes for the words of one multispin item's replicas (jobs.h's
+     * jobs_map; 1: in this process). The rows are the same bytes whatever
+     * it is. */
     unsigned workers;
     /* Whether to measure the jam fraction: the state by rule (spell.h) on
      * n(t), from the window's start and after each of its MCS, and the MCS
@@ -126,16 +128,19 @@ uint64_t errbar_replica_seed(uint64_t seed, unsigned r);
 void errbar_run_point(engine_t *e, const scaopt_t *o, const errbar_plan_t *pl, sca_counts_t *total,
                   errbar_acc_t *acc);
 
-/* The multispin word of ns slots p[0 .. ns-1] (each with its point's seed)
- * at lane length L, its pick stream seeded seed, by pl: burn MCS of burn-in,
- * then a window of mcs MCS, per replica (seeds by errbar_replica_seed, of the
- * word's and each slot's) and batch. total[s] and acc[s] as errbar_run_point's,
- * for slot s; the replicas in pl->workers processes. 0, -1 when multispin_init
- * refuses the word, or -2 when a replica's process failed (a message said
- * why). */
-int errbar_run_word(multispin_t *m, uint16_t L, uint64_t seed, const sca_params_t *p, unsigned ns,
-                uint64_t burn, uint64_t mcs, const errbar_plan_t *pl, sca_counts_t *total,
-                errbar_acc_t *acc);
+/* The ns points p[0 .. ns-1] (ns <= MULTISPIN_LANE_BITS; each with its
+ * point's seed) at lane length L on the multispin engine we, a lane's pick
+ * stream seeded seed, by pl: burn MCS of burn-in, then a window of mcs
+ * MCS, per replica and batch. Replica r runs in a lane of its own, seeded
+ * errbar_replica_seed(seed, r), each slot's initial condition by
+ * errbar_replica_seed of its point's seed; the replicas fill words of we's
+ * lanes, side by side in pl->workers processes. So a replica gives the
+ * same bytes at every width. total[s] and acc[s] as errbar_run_point's,
+ * for point s. 0, -1 when the engine refuses the points, or -2 when a
+ * process failed (a message said why). */
+int errbar_run_word(const widths_engine_t *we, uint16_t L, uint64_t seed, const sca_params_t *p,
+                    unsigned ns, uint64_t burn, uint64_t mcs, const errbar_plan_t *pl,
+                    sca_counts_t *total, errbar_acc_t *acc);
 
 /* ",replicas,batches" and then ",<name>_err" for each name in names (NULL
  * ends it): the columns errbar_columns prints. */

@@ -4,7 +4,8 @@
  * a shard's sweep from its tag to check every row). Owns sweep_t.
  *
  * The sweep's work is a list of items: its points (f outer, N inner), or
- * with the multispin engine its words of up to MULTISPIN_SLOTS points. Item i
+ * with the multispin engine its lanes of up to MULTISPIN_LANE_BITS points
+ * (each replica a lane of its own, in words of widths.h's widths). Item i
  * writes sweep_item_rows rows, depending on nothing but the item.
  */
 #ifndef SWEEP_H
@@ -41,6 +42,7 @@ typedef struct {
     bool by_rho;        /* the grid is a --rho range (else a --N list) */
     uint64_t rho[3];    /* its a, last value and step, in units of 1e-9 */
     unsigned jobs;      /* --jobs (changes no byte) */
+    unsigned word_bits; /* --word-bits (multispin; changes no byte), 0: by the run */
     spell_rule_t rule;  /* --up, --down (lifetimes, and sweep --jam-fraction) */
 } sweep_t;
 

@@ -28,6 +28,9 @@ const cli_flag_t sweep_point_flags[] = {
 
 static const cli_flag_t run_flags[] = {
     JOBS_FLAG,
+    {"word-bits", "B", NULL,
+     "multispin's word width: 64, 128, 256 (AVX2) or 512 (AVX-512) bits (default: "
+     "by the CPU and the replicas; the rows are the same bytes)"},
     ERRBAR_FLAGS,
     {"jam-fraction", NULL, NULL,
      "add each point's fraction of MCS after which n(t) is in a jam (by --up, --down)"},
@@ -237,6 +240,25 @@ static int parse_model(const cli_args_t *a, sweep_t *w)
     return redopt_run(a, &w->dt_e9, &w->steps);
 }
 
+/* --word-bits: a width this build has and this CPU runs, multispin only. */
+static int word_bits(const cli_args_t *a, sweep_t *w)
+{
+    uint64_t b;
+    int err;
+    w->word_bits = 0;
+    if (!cli_given(a, "word-bits"))
+        return AJ_OK;
+    if (!w->o.multispin)
+        return cli_fail(a, "word-bits", "only with --engine multispin");
+    if ((err = cli_u64(a, "word-bits", cli_text(a, "word-bits"), 4096, &b)))
+        return err;
+    if (!widths_get((unsigned)b))
+        return cli_fail(a, "word-bits", "%s: %s (widths built: %s)", cli_text(a, "word-bits"),
+                        widths_why((unsigned)b), widths_built());
+    w->word_bits = (unsigned)b;
+    return AJ_OK;
+}
+
 int sweep_parse(cli_args_t *a, const cli_cmd_t *cmd, int argc, char **argv, sweep_t *w)
 {
     int err;
@@ -254,6 +276,8 @@ int sweep_parse(cli_args_t *a, const cli_cmd_t *cmd, int argc, char **argv, swee
                                    "--engine multispin runs all points at one L: give --L");
     if ((err = cli_given(a, "N") ? cli_list(a, "N", n_item, w) : rho_range(a, w)) ||
         (err = jobs_count(a, &w->jobs)) || (err = errbar_parse(a, w->o.mcs, &w->eb)))
+        return err;
+    if ((err = word_bits(a, w)))
         return err;
     if (w->model == MODEL_SCA && cli_given(a, "jam-fraction")) {
         w->eb.jam = true;

@@ -87,37 +87,46 @@ static void run_point(void *ctx, unsigned i, const aj_out_t *out)
     sca_row(out, w, &pt.p, false, &total, &acc);
 }
 
-/* The multispin engine's word wi: points MULTISPIN_SLOTS wi .. (the last word may
- * hold fewer). */
+/* The multispin engine's item wi: points MULTISPIN_LANE_BITS wi .., a lane's
+ * (the last may hold fewer). */
 static unsigned word_rows(const void *ctx, unsigned wi)
 {
     const sweep_t *w = ctx;
-    unsigned n = w->nn * w->nf, first = wi * MULTISPIN_SLOTS;
-    return n - first < MULTISPIN_SLOTS ? n - first : MULTISPIN_SLOTS;
+    unsigned n = w->nn * w->nf, first = wi * MULTISPIN_LANE_BITS;
+    return n - first < MULTISPIN_LANE_BITS ? n - first : MULTISPIN_LANE_BITS;
 }
 
-/* The seed of word wi: its first point's with f + 2^32 (never a point's own
+/* The seed of item wi: its first point's with f + 2^32 (never a point's own
  * f), so the pick stream is not any slot's initial-condition stream. */
 static uint64_t word_seed(const sweep_t *w, unsigned wi)
 {
     sca_params_t p;
-    sca_at(w, wi * MULTISPIN_SLOTS, &p);
+    sca_at(w, wi * MULTISPIN_LANE_BITS, &p);
     return scaopt_point_seed(w->o.p.seed, p.N, (uint64_t)p.f + 0x100000000ull);
 }
 
-/* Word wi of the grid on the multispin engine: one row per slot, in point order. */
+/* The multispin width item runs at: --word-bits, or the narrowest usable
+ * here whose lanes hold the replicas one process runs, else the widest. */
+static const widths_engine_t *word_engine(const sweep_t *w)
+{
+    unsigned per = w->eb.workers > 1u ? w->eb.workers : 1u;
+    if (w->word_bits)
+        return widths_get(w->word_bits);
+    return widths_for_lanes(w->eb.batches > 1u ? 1u : (w->eb.replicas + per - 1u) / per);
+}
+
+/* Item wi of the grid on the multispin engine: one row per slot, in point order. */
 static void run_word(void *ctx, unsigned wi, const aj_out_t *out)
 {
-    static multispin_t m;
-    static sca_params_t p[MULTISPIN_SLOTS];
-    static sca_counts_t total[MULTISPIN_SLOTS];
-    static errbar_acc_t acc[MULTISPIN_SLOTS];
+    static sca_params_t p[MULTISPIN_LANE_BITS];
+    static sca_counts_t total[MULTISPIN_LANE_BITS];
+    static errbar_acc_t acc[MULTISPIN_LANE_BITS];
     const sweep_t *w = ctx;
     unsigned ns = word_rows(ctx, wi), s;
     uint64_t seed = word_seed(w, wi);
     for (s = 0; s < ns; s++)
-        sca_at(w, wi * MULTISPIN_SLOTS + s, &p[s]);
-    switch (errbar_run_word(&m, p[0].L, seed, p, ns, w->o.burn, w->o.mcs, &w->eb, total, acc)) {
+        sca_at(w, wi * MULTISPIN_LANE_BITS + s, &p[s]);
+    switch (errbar_run_word(word_engine(w), p[0].L, seed, p, ns, w->o.burn, w->o.mcs, &w->eb, total, acc)) {
     case 0:
         break;
     case -1: /* every point was validated, all at one L: a harness bug */
@@ -236,7 +245,7 @@ static void row_params(const sweep_t *w, unsigned it, unsigned r, const aj_out_t
         return;
     }
     /* The SCA's row with no counts but its MCS, up to the engine column. */
-    sca_at(w, w->o.multispin ? it * MULTISPIN_SLOTS + r : it, &p);
+    sca_at(w, w->o.multispin ? it * MULTISPIN_LANE_BITS + r : it, &p);
     if (w->o.multispin)
         p.seed = word_seed(w, it);
     sca_counts_copy(&c, &(sca_counts_t){0});
@@ -342,7 +351,7 @@ bool sweep_row_ok(const sweep_t *w, unsigned it, unsigned r, const char *line, s
 unsigned sweep_items(const sweep_t *w)
 {
     unsigned n = w->nn * w->nf;
-    return w->model == MODEL_SCA && w->o.multispin ? (n + MULTISPIN_SLOTS - 1u) / MULTISPIN_SLOTS : n;
+    return w->model == MODEL_SCA && w->o.multispin ? (n + MULTISPIN_LANE_BITS - 1u) / MULTISPIN_LANE_BITS : n;
 }
 
 unsigned sweep_item_rows(const sweep_t *w, unsigned it)

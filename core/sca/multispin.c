@@ -1,7 +1,6 @@
 /* multispin.c - MULTISPIN_SLOTS systems of the SCA updated together, one per bit. */
 #include "sca/multispin.h"
 #include "base/aj_err.h"
-#include "reduced/fx.h"
 #include "sca/multispin_impl.h"
 
 /* The word with slot s alone set. */
@@ -19,17 +18,51 @@ static inline multispin_word_t multispin_slot(unsigned s)
 #define multispin_ctz(m) aj_ctz32(m)
 #endif
 
-/* Output number ctr of a wyrand stream whose state starts at key: the state
- * after ctr + 1 steps of its Weyl sequence, key + (ctr + 1) W, folded by one
- * 64 x 64 -> 128-bit product (the high and low halves xored). A
- * counter-based generator, so any word of it costs the same and none
- * depends on which others were drawn. */
-static inline uint64_t multispin_mix(uint64_t key, uint64_t ctr)
+/* The bit streams' generator: output number ctr of lane i's stream is
+ * SplitMix64's output function (Stafford's mix 13: two xor-shifts, each
+ * followed by a 64 x 64 -> 64-bit product, and a last xor-shift) of the
+ * Weyl sequence key_i + (ctr + 1) G: a counter-based generator, so any
+ * word of it costs the same and none depends on which others were drawn.
+ * Only shifts, xors, adds and low products, which a vector unit has for
+ * every lane at once (a 64-bit low product is three 32 x 32 -> 64 ones),
+ * so one call gives every lane's word. A 32-bit lane keeps the low 32
+ * bits. */
+#define MULTISPIN_GAMMA 0x9E3779B97F4A7C15u
+#define MULTISPIN_M1 0xBF58476D1CE4E5B9u
+#define MULTISPIN_M2 0x94D049BB133111EBu
+static inline uint64_t mix1(uint64_t key, uint64_t ctr)
 {
-    uint64_t z = key + (ctr + 1u) * 0xA0761D6478BD642Fu;
-    fx_u128_t p;
-    fx_umul128(z, z ^ 0xE7037ED1A0B428DBu, &p);
-    return p.hi ^ p.lo;
+    uint64_t z = key + (ctr + 1u) * MULTISPIN_GAMMA;
+    z = (z ^ (z >> 30)) * MULTISPIN_M1;
+    z = (z ^ (z >> 27)) * MULTISPIN_M2;
+    return z ^ (z >> 31);
+}
+
+#if MULTISPIN_LANES > 1
+static inline multispin_word_t mixv(multispin_key_t key, uint64_t ctr)
+{
+    multispin_key_t z = key + (ctr + 1u) * MULTISPIN_GAMMA;
+    z = (z ^ (z >> 30)) * MULTISPIN_M1;
+    z = (z ^ (z >> 27)) * MULTISPIN_M2;
+    return z ^ (z >> 31);
+}
+#else
+#define mixv(key, ctr) ((multispin_word_t)mix1(key, ctr))
+#endif
+
+uint64_t multispin_plane_bits(uint64_t key, uint64_t ctr)
+{
+    return mix1(key, ctr);
+}
+
+static inline uint64_t key_of(const multispin_t *m, unsigned i)
+{
+#if MULTISPIN_LANES > 1
+    return m->key[i];
+#else
+    (void)i;
+    return m->key;
+#endif
 }
 
 /* The slots of need whose Bernoulli draw (update i, draw k) succeeds, ctr
@@ -47,21 +80,20 @@ AJ_HOT_INLINE multispin_word_t multispin_draw(const multispin_t *m, uint64_t ctr
     multispin_word_t res = need & ((m->one[khi] & sel) | (m->one[klo] & nsel));
     multispin_word_t und = need & ((m->nz[khi] & sel) | (m->nz[klo] & nsel)) & ~res;
     uint64_t base = ctr * MULTISPIN_CTR_DRAW;
-    unsigned b, i;
+    unsigned b;
     /* All shared planes, whatever und: a test here would depend on the
      * draw's inputs and be mispredicted often, and a mispredicted branch
      * stops the next updates from overlapping this one. */
     AJ_UNROLL(16)
     for (b = 0; b < MULTISPIN_SHARED; b++) {
-        multispin_word_t u, p, d;
-        for (i = 0; i < MULTISPIN_LANES; i++)
-            MULTISPIN_LANE(u, i) = (multispin_lane_t)multispin_mix(m->key[i], base + b);
+        multispin_word_t u = mixv(m->key, base + b), p, d;
         p = (hi[b] & sel) | (lo[b] & nsel);
         d = (u ^ p) & und;
         res |= d & p;
         und &= ~d;
     }
-    if (multispin_any(und))
+    if (multispin_any(und)) {
+        unsigned i;
         for (i = 0; i < MULTISPIN_LANES; i++) {
             multispin_lane_t ul = MULTISPIN_LANE(und, i);
             while (ul) {
@@ -69,12 +101,13 @@ AJ_HOT_INLINE multispin_word_t multispin_draw(const multispin_t *m, uint64_t ctr
                 multispin_lane_t bit = (multispin_lane_t)((multispin_lane_t)1 << j);
                 uint32_t p = ((MULTISPIN_LANE(sel, i) & bit) ? m->prob[khi][s] : m->prob[klo][s]) &
                              MULTISPIN_TAIL_MASK;
-                uint32_t u = (uint32_t)multispin_mix(m->key[i], base + MULTISPIN_SHARED + j) & MULTISPIN_TAIL_MASK;
+                uint32_t u = (uint32_t)mix1(key_of(m, i), base + MULTISPIN_SHARED + j) & MULTISPIN_TAIL_MASK;
                 if (u < p)
                     MULTISPIN_LANE(res, i) |= bit;
                 ul &= (multispin_lane_t)(ul - 1u);
             }
         }
+    }
     return res;
 }
 
@@ -99,6 +132,8 @@ static void fold(multispin_t *m)
     unsigned s, i;
     flush_small(m);
     for (s = 0; s < m->nslots; s++) {
+        if (!m->N[s])
+            continue;
         m->c[s].moves += vget(m->v_moves, MULTISPIN_VBITS, s);
         m->c[s].flux_events += vget(m->v_flux, MULTISPIN_VBITS, s);
     }
@@ -145,27 +180,35 @@ static void place(multispin_t *m, unsigned s, const sca_params_t *p)
     }
 }
 
+uint64_t multispin_lane_seed(uint64_t seed, unsigned i)
+{
+    return i ? rng_derive(seed, MULTISPIN_LANE_A, i) : seed;
+}
+
 int multispin_init(multispin_t *m, uint16_t L, uint64_t seed, const sca_params_t *p, unsigned nslots)
 {
-    unsigned s, k, b, y, x;
-    if (L < 2 || L > ANTJAM_MAX_L)
-        return AJ_ERR_L;
+    uint64_t seeds[MULTISPIN_LANES];
+    const sca_params_t *lp[MULTISPIN_LANES];
+    unsigned ns[MULTISPIN_LANES], i;
     if (nslots < 1 || nslots > MULTISPIN_SLOTS)
         return AJ_ERR_ARG;
-    for (s = 0; s < nslots; s++) {
-        int err = sca_validate(&p[s]);
-        if (err)
-            return err;
-        if (p[s].L != L)
-            return AJ_ERR_L;
+    for (i = 0; i < MULTISPIN_LANES; i++) {
+        unsigned first = i * MULTISPIN_LANE_BITS;
+        seeds[i] = multispin_lane_seed(seed, i);
+        lp[i] = p + (first < nslots ? first : 0u);
+        ns[i] = first >= nslots ? 0u : nslots - first < MULTISPIN_LANE_BITS ? nslots - first : MULTISPIN_LANE_BITS;
     }
+    return multispin_init_lanes(m, L, seeds, lp, ns);
+}
+
+/* Clear everything a word holds but its slots. */
+static void clear(multispin_t *m, uint16_t L)
+{
+    unsigned s, k, b, y, x;
     m->L = L;
     m->cells = (uint16_t)(2u * L);
     m->cell_mask = (uint16_t)rng_mask_for(m->cells);
-    m->nslots = (uint8_t)nslots;
     m->used = ZERO;
-    for (s = 0; s < nslots; s++)
-        m->used |= multispin_slot(s);
     for (k = 0; k < LATTICE_PLANES; k++)
         for (y = 0; y < 2u; y++)
             for (x = 0; x < L + 2u; x++)
@@ -192,35 +235,75 @@ int multispin_init(multispin_t *m, uint16_t L, uint64_t seed, const sca_params_t
         m->N[s] = 0;
         m->n_now[s] = 0;
     }
-    for (s = 0; s < nslots; s++) {
-        prob_t pr[MULTISPIN_PROBS];
-        pr[MULTISPIN_Q] = p[s].Q;
-        pr[MULTISPIN_QB] = p[s].q;
-        pr[MULTISPIN_F] = p[s].f;
-        for (k = 0; k < MULTISPIN_PROBS; k++) {
-            if (pr[k] >= RNG_PROB_ONE)
-                m->one[k] |= multispin_slot(s);
-            else if (pr[k])
-                m->nz[k] |= multispin_slot(s);
-            if (pr[k] < RNG_PROB_ONE) {
-                m->prob[k][s] = pr[k];
-                for (b = 0; b < MULTISPIN_SHARED; b++)
-                    if ((pr[k] >> (30u - b)) & 1u)
-                        m->thr[k][b] |= multispin_slot(s);
-            }
+}
+
+/* Slot s runs *p. */
+static void slot_start(multispin_t *m, unsigned s, const sca_params_t *p)
+{
+    prob_t pr[MULTISPIN_PROBS];
+    unsigned k, b;
+    m->used |= multispin_slot(s);
+    pr[MULTISPIN_Q] = p->Q;
+    pr[MULTISPIN_QB] = p->q;
+    pr[MULTISPIN_F] = p->f;
+    for (k = 0; k < MULTISPIN_PROBS; k++) {
+        if (pr[k] >= RNG_PROB_ONE)
+            m->one[k] |= multispin_slot(s);
+        else if (pr[k])
+            m->nz[k] |= multispin_slot(s);
+        if (pr[k] < RNG_PROB_ONE) {
+            m->prob[k][s] = pr[k];
+            for (b = 0; b < MULTISPIN_SHARED; b++)
+                if ((pr[k] >> (30u - b)) & 1u)
+                    m->thr[k][b] |= multispin_slot(s);
         }
-        m->N[s] = p[s].N;
-        place(m, s, &p[s]);
     }
-    rng_seed(&m->pick, seed);
-    for (k = 0; k < MULTISPIN_LANES; k++)
-        m->key[k] = rng_derive(seed, MULTISPIN_KEY_A, MULTISPIN_KEY_B + k);
+    m->N[s] = p->N;
+    place(m, s, p);
+}
+
+int multispin_init_lanes(multispin_t *m, uint16_t L, const uint64_t *seed, const sca_params_t *const *p,
+                         const unsigned *ns)
+{
+    unsigned i, j, any = 0;
+    if (L < 2 || L > ANTJAM_MAX_L)
+        return AJ_ERR_L;
+    for (i = 0; i < MULTISPIN_LANES; i++) {
+        if (ns[i] > MULTISPIN_LANE_BITS)
+            return AJ_ERR_ARG;
+        any |= ns[i];
+        for (j = 0; j < ns[i]; j++) {
+            int err = sca_validate(&p[i][j]);
+            if (err)
+                return err;
+            if (p[i][j].L != L)
+                return AJ_ERR_L;
+        }
+    }
+    if (!any)
+        return AJ_ERR_ARG;
+    clear(m, L);
+    m->nslots = 0;
+    for (i = 0; i < MULTISPIN_LANES; i++) {
+        /* a lane without a slot runs on a seed of 0, its words empty */
+        uint64_t sd = ns[i] ? seed[i] : 0u;
+        for (j = 0; j < ns[i]; j++)
+            slot_start(m, i * MULTISPIN_LANE_BITS + j, &p[i][j]);
+        if (ns[i])
+            m->nslots = (uint16_t)(i * MULTISPIN_LANE_BITS + ns[i]);
+        rng_seed(&m->pick[i], sd);
+#if MULTISPIN_LANES > 1
+        m->key[i] = rng_derive(sd, MULTISPIN_KEY_A, MULTISPIN_KEY_B);
+#else
+        m->key = rng_derive(sd, MULTISPIN_KEY_A, MULTISPIN_KEY_B);
+#endif
+    }
     m->upd = 0;
     m->t = 0;
     /* n_now of the initial lattices: a census, its counts dropped. */
     multispin_census(m);
-    for (s = 0; s < nslots; s++)
-        sca_counts_zero(&m->c[s]);
+    for (i = 0; i < MULTISPIN_SLOTS; i++)
+        sca_counts_zero(&m->c[i]);
     return AJ_OK;
 }
 
@@ -241,41 +324,80 @@ static inline void first_free(multispin_word_t m, multispin_word_t c1, multispin
     t[4] = m & c5;
 }
 
-/* Step 3 into one target, column tx of a lane's rows o, d, ph, for the
- * slots of mt: occupy, deposit, and set the direction dnew. */
-static inline void arrive(multispin_word_t *o, multispin_word_t *d, multispin_word_t *ph, unsigned tx, multispin_word_t mt,
-                          multispin_word_t dnew)
+/* The words of one plane of a cell and its row's two neighbours: lane i's
+ * at lane offset o[i] (multispin_t's words as an array of lanes, plane
+ * k's at k MULTISPIN_PLANE_LANES), its left neighbour MULTISPIN_LANES lanes
+ * before, its right one as many after. One lane's cell is not another's,
+ * so the lanes are gathered one by one (with one lane, a load). */
+#define MULTISPIN_PLANE_LANES (2u * MULTISPIN_COLS * MULTISPIN_LANES)
+
+static inline multispin_word_t gather(const multispin_lane_t *w, const unsigned *o, int dx)
 {
-    o[tx] |= mt;
-    ph[tx] |= mt;
-    d[tx] |= mt & dnew; /* an empty cell's direction bit is 0 already */
+    multispin_word_t v;
+    unsigned i;
+    AJ_UNROLL(8)
+    for (i = 0; i < MULTISPIN_LANES; i++)
+        MULTISPIN_LANE(v, i) = w[(int)o[i] + dx * MULTISPIN_LANES];
+    return v;
 }
 
-/* The direction a mover with direction word dr has after arriving in padded
- * column tx: reversed at either end (x = L - 1 leftward, x = 0 rightward). */
-static inline multispin_word_t dir_after(const multispin_t *m, unsigned tx, multispin_word_t dr)
+static inline void scatter(multispin_lane_t *w, const unsigned *o, int dx, multispin_word_t v)
 {
-    return tx == m->L ? ZERO : tx == 1u ? ONES : dr;
+    unsigned i;
+    AJ_UNROLL(8)
+    for (i = 0; i < MULTISPIN_LANES; i++)
+        w[(int)o[i] + dx * MULTISPIN_LANES] = MULTISPIN_LANE(v, i);
 }
 
+/* One elementary update of every lane, each at the cell its own pick
+ * stream gives: the words of the cell and its five neighbours, gathered
+ * lane by lane (the six cells are distinct, so all are read first and
+ * written back last), then steps 2-4 on all slots at once as if every
+ * lane were at one cell; what depends on the column (the reversal at
+ * either end, the flux through column 0) is a mask of the lanes. */
 void multispin_update(multispin_t *m)
 {
-    unsigned c = rng_below_masked(&m->pick, m->cells, m->cell_mask);
-    unsigned y = c >= m->L, x = (y ? c - m->L : c) + 1u, z = 1u - y;
-    multispin_word_t *o0 = m->w[LATTICE_OCC][y], *o1 = m->w[LATTICE_OCC][z];
-    multispin_word_t *p0 = m->w[LATTICE_PHE][y], *p1 = m->w[LATTICE_PHE][z];
-    multispin_word_t *d0 = m->w[LATTICE_DIR][y], *d1 = m->w[LATTICE_DIR][z];
-    multispin_word_t o = o0[x];
+    multispin_lane_t *const W = (multispin_lane_t *)(void *)m->w;
+    multispin_lane_t *const Wo = W + LATTICE_OCC * MULTISPIN_PLANE_LANES;
+    multispin_lane_t *const Wd = W + LATTICE_DIR * MULTISPIN_PLANE_LANES;
+    multispin_lane_t *const Wp = W + LATTICE_PHE * MULTISPIN_PLANE_LANES;
+    unsigned oy[MULTISPIN_LANES], oz[MULTISPIN_LANES], i;
+    /* the lanes at padded column 1, 2, L - 1 and L */
+    multispin_word_t x1, x2, xl1, xl;
     uint64_t ctr = m->upd * 2u;
-    /* No branch on the lattice's words anywhere below: an empty mask
-     * changes nothing, and the branches would be mispredicted. */
-    multispin_word_t dr = d0[x];
-    multispin_word_t R = o & dr, Lf = o & (multispin_word_t)~dr;
-    /* The five neighbours' free masks. */
-    multispin_word_t a = (multispin_word_t)~o0[x + 1u], b = (multispin_word_t)~o1[x + 1u], sd = (multispin_word_t)~o1[x];
-    multispin_word_t e = (multispin_word_t)~o1[x - 1u], g = (multispin_word_t)~o0[x - 1u];
+    multispin_word_t o, dr, R, Lf, a, b, sd, e, g;
+    multispin_word_t oym, oyp, ozm, oz0, ozp, dym, dyp, dzm, dz0, dzp, pym, py0, pyp, pzm, pz0, pzp;
     multispin_word_t r[5], l[5];
     multispin_word_t tf, tdf, ts, tdb, tb, ph, mv, fl, need, gone;
+    AJ_UNROLL(8)
+    for (i = 0; i < MULTISPIN_LANES; i++) {
+        unsigned c = rng_below_masked(&m->pick[i], m->cells, m->cell_mask);
+        unsigned y = c >= m->L, x = (y ? c - m->L : c) + 1u;
+        oy[i] = (y * MULTISPIN_COLS + x) * MULTISPIN_LANES + i;
+        oz[i] = ((1u - y) * MULTISPIN_COLS + x) * MULTISPIN_LANES + i;
+        MULTISPIN_LANE(x1, i) = x == 1u ? (multispin_lane_t)~(multispin_lane_t)0 : 0u;
+        MULTISPIN_LANE(x2, i) = x == 2u ? (multispin_lane_t)~(multispin_lane_t)0 : 0u;
+        MULTISPIN_LANE(xl1, i) = x + 1u == m->L ? (multispin_lane_t)~(multispin_lane_t)0 : 0u;
+        MULTISPIN_LANE(xl, i) = x == m->L ? (multispin_lane_t)~(multispin_lane_t)0 : 0u;
+    }
+    o = gather(Wo, oy, 0);
+    oym = gather(Wo, oy, -1), oyp = gather(Wo, oy, 1);
+    ozm = gather(Wo, oz, -1), oz0 = gather(Wo, oz, 0), ozp = gather(Wo, oz, 1);
+    dr = gather(Wd, oy, 0);
+    dym = gather(Wd, oy, -1), dyp = gather(Wd, oy, 1);
+    dzm = gather(Wd, oz, -1), dz0 = gather(Wd, oz, 0), dzp = gather(Wd, oz, 1);
+    pym = gather(Wp, oy, -1), py0 = gather(Wp, oy, 0), pyp = gather(Wp, oy, 1);
+    pzm = gather(Wp, oz, -1), pz0 = gather(Wp, oz, 0), pzp = gather(Wp, oz, 1);
+    /* No branch on the lattice's words anywhere below: an empty mask
+     * changes nothing, and the branches would be mispredicted. */
+    R = o & dr;
+    Lf = o & (multispin_word_t)~dr;
+    /* The five neighbours' free masks. */
+    a = (multispin_word_t)~oyp;
+    b = (multispin_word_t)~ozp;
+    sd = (multispin_word_t)~oz0;
+    e = (multispin_word_t)~ozm;
+    g = (multispin_word_t)~oym;
     /* Rightward: (y,x+1) (z,x+1) (z,x) (z,x-1) (y,x-1). */
     first_free(R, a, b, sd, e, g, r);
     /* Leftward: (y,x-1) (z,x-1) (z,x) (z,x+1) (y,x+1). */
@@ -285,30 +407,33 @@ void multispin_update(multispin_t *m)
     ts = r[2] | l[2];  /* (z, x) */
     tdb = r[3] | l[1]; /* (z, x-1) */
     tb = r[4] | l[0];  /* (y, x-1) */
-    ph = (tf & p0[x + 1u]) | (tdf & p1[x + 1u]) | (ts & p1[x]) | (tdb & p1[x - 1u]) |
-         (tb & p0[x - 1u]);
+    ph = (tf & pyp) | (tdf & pzp) | (ts & pz0) | (tdb & pzm) | (tb & pym);
     mv = multispin_draw(m, ctr, tf | tdf | ts | tdb | tb, ph, MULTISPIN_Q, MULTISPIN_QB);
     {
-        multispin_word_t dn = dir_after(m, x + 1u, dr), d = dir_after(m, x, dr);
-        multispin_word_t db = dir_after(m, x - 1u, dr);
-        arrive(o0, d0, p0, x + 1u, tf & mv, dn);
-        arrive(o1, d1, p1, x + 1u, tdf & mv, dn);
-        arrive(o1, d1, p1, x, ts & mv, d);
-        arrive(o1, d1, p1, x - 1u, tdb & mv, db);
-        arrive(o0, d0, p0, x - 1u, tb & mv, db);
+        /* the direction after arriving: reversed at either end (padded
+         * column L leftward, column 1 rightward); an empty cell's
+         * direction bit is 0 already */
+        multispin_word_t dn = dr & (multispin_word_t)~xl1;
+        multispin_word_t d = (dr & (multispin_word_t)~xl) | x1;
+        multispin_word_t db = dr | x2;
+        multispin_word_t mf = tf & mv, mdf = tdf & mv, ms = ts & mv, mdb = tdb & mv, mb = tb & mv;
+        oyp |= mf, pyp |= mf, dyp |= mf & dn;
+        ozp |= mdf, pzp |= mdf, dzp |= mdf & dn;
+        oz0 |= ms, pz0 |= ms, dz0 |= ms & d;
+        ozm |= mdb, pzm |= mdb, dzm |= mdb & db;
+        oym |= mb, pym |= mb, dym |= mb & db;
     }
     /* Flux events: leftward movers that arrived in column 0 (padded 1). */
-    fl = ((x == 2u ? tb | tdb : ZERO) | (x == 1u ? ts : ZERO)) & mv & (multispin_word_t)~dr;
+    fl = ((x2 & (tb | tdb)) | (x1 & ts)) & mv & (multispin_word_t)~dr;
     o &= (multispin_word_t)~mv;
-    o0[x] = o;
-    d0[x] = dr & (multispin_word_t)~mv;
+    dr &= (multispin_word_t)~mv;
     vinc(m->v_small, MULTISPIN_SBITS, mv);
     if (++m->small == ((uint32_t)1 << MULTISPIN_SBITS) - 1u)
         flush_small(m);
     if (multispin_any(fl)) /* rare: only at the ends */
         vinc(m->v_flux, MULTISPIN_VBITS, fl);
     /* Step 4: the slots where c is empty now and holds pheromone. */
-    need = (multispin_word_t)~o & p0[x] & m->nz[MULTISPIN_F];
+    need = (multispin_word_t)~o & py0 & m->nz[MULTISPIN_F];
     gone = m->one[MULTISPIN_F] & (multispin_word_t)~o;
     /* A word with no slot at 0 < f < 1 draws nothing here: a branch on the
      * word's parameters, the same at every update. The draws are counted by
@@ -316,7 +441,15 @@ void multispin_update(multispin_t *m)
      * draw. */
     if (multispin_any(m->nz[MULTISPIN_F]))
         gone |= multispin_draw(m, ctr + 1u, need, ONES, MULTISPIN_F, MULTISPIN_F);
-    p0[x] &= (multispin_word_t)~gone;
+    py0 &= (multispin_word_t)~gone;
+    scatter(Wo, oy, 0, o);
+    scatter(Wo, oy, -1, oym), scatter(Wo, oy, 1, oyp);
+    scatter(Wo, oz, -1, ozm), scatter(Wo, oz, 0, oz0), scatter(Wo, oz, 1, ozp);
+    scatter(Wd, oy, 0, dr);
+    scatter(Wd, oy, -1, dym), scatter(Wd, oy, 1, dyp);
+    scatter(Wd, oz, -1, dzm), scatter(Wd, oz, 0, dz0), scatter(Wd, oz, 1, dzp);
+    scatter(Wp, oy, -1, pym), scatter(Wp, oy, 0, py0), scatter(Wp, oy, 1, pyp);
+    scatter(Wp, oz, -1, pzm), scatter(Wp, oz, 0, pz0), scatter(Wp, oz, 1, pzp);
     m->upd++;
     if (++m->pending == ((uint32_t)1 << MULTISPIN_VBITS) - 1u)
         fold(m);

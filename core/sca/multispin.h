@@ -73,10 +73,27 @@
 #include "base/rng.h"
 #include "sca/sca.h"
 
+/* MULTISPIN_PREFIX: with it, the functions below are named with that
+ * prefix (multispin_init is <prefix>init, ...), so that a program can link
+ * the engine built at several widths and choose one at run time (the host's
+ * antjam: cli/sweep/widths.h). */
+#ifdef MULTISPIN_PREFIX
+#define MULTISPIN_CAT2(a, b) a##b
+#define MULTISPIN_CAT(a, b) MULTISPIN_CAT2(a, b)
+#define multispin_init_lanes MULTISPIN_CAT(MULTISPIN_PREFIX, init_lanes)
+#define multispin_init MULTISPIN_CAT(MULTISPIN_PREFIX, init)
+#define multispin_lane_seed MULTISPIN_CAT(MULTISPIN_PREFIX, lane_seed)
+#define multispin_update MULTISPIN_CAT(MULTISPIN_PREFIX, update)
+#define multispin_mcs MULTISPIN_CAT(MULTISPIN_PREFIX, mcs)
+#define multispin_counts MULTISPIN_CAT(MULTISPIN_PREFIX, counts)
+#define multispin_reset_counts MULTISPIN_CAT(MULTISPIN_PREFIX, reset_counts)
+#define multispin_lattice MULTISPIN_CAT(MULTISPIN_PREFIX, lattice)
+#define multispin_census MULTISPIN_CAT(MULTISPIN_PREFIX, census)
+#define multispin_plane_bits MULTISPIN_CAT(MULTISPIN_PREFIX, plane_bits)
+#endif
+
 #ifndef ANTJAM_MS_BITS
-#if ANTJAM_WORD_BITS == 64 && (defined(__GNUC__) || defined(__clang__))
-#define ANTJAM_MS_BITS 128
-#elif ANTJAM_WORD_BITS == 64
+#if ANTJAM_WORD_BITS == 64
 #define ANTJAM_MS_BITS 64
 #else
 #define ANTJAM_MS_BITS 32
@@ -84,14 +101,14 @@
 #endif
 
 /* A word is MULTISPIN_LANES lanes of MULTISPIN_LANE_BITS slots: slot s is bit s %
- * MULTISPIN_LANE_BITS of lane s / MULTISPIN_LANE_BITS. A 128-bit word is a vector of two
- * 64-bit lanes (the GCC and Clang vector extension: one SIMD register where
- * the machine has them, two 64-bit registers where not); MULTISPIN_LANE(w, i) is
- * lane i of w, as a value or to assign. */
-#if ANTJAM_MS_BITS == 128
+ * MULTISPIN_LANE_BITS of lane s / MULTISPIN_LANE_BITS. A word of 128, 256 or 512
+ * bits is a vector of 64-bit lanes (the GCC and Clang vector extension: one
+ * SIMD register where the machine has one that wide, several where not);
+ * MULTISPIN_LANE(w, i) is lane i of w, as a value or to assign. */
+#if ANTJAM_MS_BITS == 128 || ANTJAM_MS_BITS == 256 || ANTJAM_MS_BITS == 512
 typedef uint64_t multispin_lane_t;
-typedef uint64_t multispin_word_t __attribute__((vector_size(16)));
-#define MULTISPIN_LANES 2
+typedef uint64_t multispin_word_t __attribute__((vector_size(ANTJAM_MS_BITS / 8)));
+#define MULTISPIN_LANES (ANTJAM_MS_BITS / 64)
 #define MULTISPIN_LANE(w, i) ((w)[i])
 #elif ANTJAM_MS_BITS == 64
 typedef uint64_t multispin_lane_t;
@@ -104,7 +121,7 @@ typedef uint32_t multispin_word_t;
 #define MULTISPIN_LANES 1
 #define MULTISPIN_LANE(w, i) (*((void)(i), &(w)))
 #else
-#error "ANTJAM_MS_BITS must be 32, 64 or 128"
+#error "ANTJAM_MS_BITS must be 32, 64, 128, 256 or 512"
 #endif
 #define MULTISPIN_LANE_BITS (ANTJAM_MS_BITS / MULTISPIN_LANES)
 
@@ -123,8 +140,12 @@ static inline unsigned multispin_bit(multispin_word_t w, unsigned s)
 /* true when some slot of w is set. */
 static inline bool multispin_any(multispin_word_t w)
 {
-#if MULTISPIN_LANES == 2
-    return (MULTISPIN_LANE(w, 0) | MULTISPIN_LANE(w, 1)) != 0;
+#if MULTISPIN_LANES > 1
+    multispin_lane_t a = 0;
+    unsigned i;
+    for (i = 0; i < MULTISPIN_LANES; i++)
+        a |= MULTISPIN_LANE(w, i);
+    return a != 0;
 #else
     return w != 0;
 #endif
@@ -152,6 +173,13 @@ static inline bool multispin_any(multispin_word_t w)
  * every 2^MULTISPIN_CSMALL - 1 columns. */
 #define MULTISPIN_CBITS 16
 #define MULTISPIN_CSMALL 4
+
+/* The keys of the lanes' bit streams: a vector of 64-bit keys, or one. */
+#if MULTISPIN_LANES > 1
+typedef multispin_word_t multispin_key_t;
+#else
+typedef uint64_t multispin_key_t;
+#endif
 
 enum { MULTISPIN_Q = 0, MULTISPIN_QB = 1, MULTISPIN_F = 2, MULTISPIN_PROBS = 3 };
 
@@ -186,11 +214,11 @@ typedef struct {
     /* n(t) of each slot at the last census (multispin_init's, then each
      * MCS's): the path-blocking cluster's size, as sca_t's n_now. */
     uint16_t n_now[MULTISPIN_SLOTS];
-    /* The cell pick stream, shared by all slots. */
-    rng_t pick;
+    /* The cell pick stream of each lane, shared by the lane's slots. */
+    rng_t pick[MULTISPIN_LANES];
     /* The keys of the counter-based bit streams of the Bernoulli draws,
-     * one per lane. */
-    uint64_t key[MULTISPIN_LANES];
+     * one per lane (lane i's in lane i of key). */
+    multispin_key_t key;
     /* Elementary updates since multispin_init (the draws' counter). */
     uint64_t upd;
     /* MCS done since multispin_init. */
@@ -198,22 +226,35 @@ typedef struct {
     uint16_t L;
     uint16_t cells;     /* 2L */
     uint16_t cell_mask; /* rng_mask_for(2L) */
-    uint8_t nslots;     /* slots in use: 0 .. nslots - 1 */
+    uint16_t nslots;    /* one past the last slot in use (slot s is when N[s] != 0) */
     /* The slots whose probability k is not 0 (the others need no draw). */
     multispin_word_t nz[MULTISPIN_PROBS];
 } multispin_t;
 
-/* Start a word at lane length L (2 .. ANTJAM_MAX_L) with nslots (1 ..
- * MULTISPIN_SLOTS) slots: slot s runs p[s], whose L must be L (sca_validate's
- * rules apply; p[s].seed seeds that slot's initial condition exactly as
- * sca_init does, so slot s's initial lattice is sca_init's for p[s]). seed
- * gives the pick stream (rng_seed(seed)) and the bit key
- * (rng_derive(seed, MULTISPIN_KEY_A, MULTISPIN_KEY_B)). Slots nslots .. MULTISPIN_SLOTS - 1 are
- * unused. AJ_OK, or the first error (aj_err.h) of the first slot that has
- * one, or AJ_ERR_L; on an error the word is not usable. */
+/* Start a word at lane length L (2 .. ANTJAM_MAX_L) whose lane i holds ns[i]
+ * (0 .. MULTISPIN_LANE_BITS, not all 0) slots: slot j of lane i runs
+ * p[i][j], whose L must be L (sca_validate's rules apply; its seed seeds
+ * that slot's initial condition exactly as sca_init does, so its initial
+ * lattice is sca_init's). seed[i] gives lane i's pick stream
+ * (rng_seed(seed[i])) and its bit key (rng_derive(seed[i], MULTISPIN_KEY_A,
+ * MULTISPIN_KEY_B)); a lane's trajectory depends on nothing else, so lane
+ * i of any width, seeded and filled alike, gives the same bytes as lane 0
+ * of a 64-bit word. The other slots are unused. AJ_OK, or the first error
+ * (aj_err.h) of the first slot that has one, AJ_ERR_L, or AJ_ERR_ARG (no
+ * slot, or too many in a lane); on an error the word is not usable. */
 #define MULTISPIN_KEY_A 0x6d756c7469737069u /* "multispi" */
 #define MULTISPIN_KEY_B 1u
+int multispin_init_lanes(multispin_t *m, uint16_t L, const uint64_t *seed, const sca_params_t *const *p,
+                         const unsigned *ns);
+
+/* multispin_init_lanes with nslots (1 .. MULTISPIN_SLOTS) slots in lane
+ * order, slot s running p[s] (lane s / MULTISPIN_LANE_BITS), and lane i's
+ * seed multispin_lane_seed(seed, i): lane 0's is seed itself. */
 int multispin_init(multispin_t *m, uint16_t L, uint64_t seed, const sca_params_t *p, unsigned nslots);
+
+/* The seed multispin_init gives lane i of a word seeded seed. */
+#define MULTISPIN_LANE_A 0x6c616e6573656564u /* "laneseed" */
+uint64_t multispin_lane_seed(uint64_t seed, unsigned i);
 
 /* One elementary update of every slot (model section 1, steps 1-4). */
 void multispin_update(multispin_t *m);

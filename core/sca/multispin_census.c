@@ -130,6 +130,8 @@ void multispin_census(multispin_t *m)
         counts_of_lane(M, nc, ns, i, v);
         for (j = 0; j < MULTISPIN_LANE_BITS && (s = i * MULTISPIN_LANE_BITS + j) < m->nslots; j++) {
             sca_counts_t *k = &m->c[s];
+            if (!m->N[s])
+                continue;
             uint32_t most = (uint32_t)(v[j] & 0xFFFFu), clusters = (uint32_t)((v[j] >> 16) & 0xFFFFu);
             uint32_t size = (uint32_t)((v[j] >> 32) & 0xFFFFu);
             m->n_now[s] = (uint16_t)(most > 1u ? most : 0u);

@@ -250,21 +250,22 @@ UT_TEST(batches_leave_the_window_and_its_counts_as_one_run)
     UT_EQ_INT(acc.n[ERRBAR_J], 7);
 }
 
-UT_TEST(a_multispin_word_s_replicas_and_batches_are_its_runs_from_the_replica_seeds)
+/* Every multispin width this build has and this CPU runs. */
+static const unsigned widths_all[] = {64, 128, 256, 512};
+
+UT_TEST(a_multispin_word_s_replicas_and_batches_are_its_runs_from_the_replica_seeds_at_every_width)
 {
-    static const errbar_plan_t one = PLAN(1, 1, 1), rep = PLAN(2, 1, 1), bat = PLAN(1, 4, 1);
+    static const errbar_plan_t one = PLAN(1, 1, 1), rep = PLAN(3, 1, 1), bat = PLAN(1, 4, 1);
     static multispin_t m;
     sca_params_t p[3];
-    sca_counts_t t1[3], t2[3], t3[3], c, sum[3] = {{0}};
+    sca_counts_t t1[3], t2[3], t3[3], c, sum[3] = {{0}}, first[3];
     errbar_acc_t acc[3];
-    unsigned s, r;
+    unsigned s, r, w, widths = 0;
     uint64_t k;
     for (s = 0; s < 3; s++)
         fixture_params(&p[s], 30, (uint16_t)(10 + 4 * s), P_095, P_025, P_030, 40u + s);
-    UT_EQ_INT(errbar_run_word(&m, 30, 77u, p, 3, 20, 90, &one, t1, acc), 0);
-    UT_EQ_INT(errbar_run_word(&m, 30, 77u, p, 3, 20, 90, &bat, t3, acc), 0);
-    UT_EQ_INT(errbar_run_word(&m, 30, 77u, p, 3, 20, 90, &rep, t2, acc), 0);
-    for (r = 0; r < 2; r++) {
+    /* each replica alone, on a 64-bit word of its own seeds */
+    for (r = 0; r < 3; r++) {
         sca_params_t rp[3];
         for (s = 0; s < 3; s++) {
             rp[s] = p[s];
@@ -280,28 +281,41 @@ UT_TEST(a_multispin_word_s_replicas_and_batches_are_its_runs_from_the_replica_se
             multispin_counts(&m, s, &c);
             sca_counts_add(&sum[s], &c);
             if (r == 0)
-                UT_CHECK(counts_equal(&c, &t1[s]));
+                first[s] = c;
         }
     }
-    for (s = 0; s < 3; s++) {
-        UT_CHECK(counts_equal(&t1[s], &t3[s]));
-        UT_CHECK(counts_equal(&t2[s], &sum[s]));
-        UT_EQ_INT(acc[s].n[ERRBAR_S], 2);
+    for (w = 0; w < sizeof widths_all / sizeof widths_all[0]; w++) {
+        const widths_engine_t *we = widths_get(widths_all[w]);
+        if (!we)
+            continue;
+        widths++;
+        UT_EQ_INT(errbar_run_word(we, 30, 77u, p, 3, 20, 90, &one, t1, acc), 0);
+        UT_EQ_INT(errbar_run_word(we, 30, 77u, p, 3, 20, 90, &bat, t3, acc), 0);
+        UT_EQ_INT(errbar_run_word(we, 30, 77u, p, 3, 20, 90, &rep, t2, acc), 0);
+        for (s = 0; s < 3; s++) {
+            UT_CHECK(counts_equal(&first[s], &t1[s]));
+            UT_CHECK(counts_equal(&t1[s], &t3[s]));
+            UT_CHECK(counts_equal(&t2[s], &sum[s]));
+            UT_EQ_INT(acc[s].n[ERRBAR_S], 3);
+        }
     }
+    /* 64 and 128 bits run everywhere */
+    UT_CHECK(widths >= 2u);
 }
 
-UT_TEST(a_multispin_word_s_replicas_in_three_processes_give_its_counts_and_errors_in_one)
+UT_TEST(a_multispin_word_s_replicas_in_three_processes_give_its_counts_and_errors_in_one_word)
 {
     static const errbar_plan_t here = PLAN(3, 1, 1), side = PLAN(3, 1, 3);
-    static multispin_t m;
     sca_params_t p[3];
     sca_counts_t t1[3], t3[3];
     errbar_acc_t a1[3], a3[3];
     unsigned s, o;
+    const widths_engine_t *wide = widths_for_lanes(4);
     for (s = 0; s < 3; s++)
         fixture_params(&p[s], 30, (uint16_t)(10 + 4 * s), P_095, P_025, P_030, 60u + s);
-    UT_EQ_INT(errbar_run_word(&m, 30, 78u, p, 3, 20, 90, &here, t1, a1), 0);
-    UT_EQ_INT(errbar_run_word(&m, 30, 78u, p, 3, 20, 90, &side, t3, a3), 0);
+    /* the widest word that holds all three, against one lane per process */
+    UT_EQ_INT(errbar_run_word(wide, 30, 78u, p, 3, 20, 90, &here, t1, a1), 0);
+    UT_EQ_INT(errbar_run_word(widths_get(64), 30, 78u, p, 3, 20, 90, &side, t3, a3), 0);
     for (s = 0; s < 3; s++) {
         UT_CHECK(counts_equal(&t1[s], &t3[s]));
         for (o = 0; o < ERRBAR_OBS; o++) {
@@ -349,8 +363,8 @@ static const ut_case_t cases[] = {
     UT_CASE(t_leaving_err_is_undefined_without_an_event_or_with_one_window),
     UT_CASE(replicas_pool_the_counts_of_runs_from_their_own_seeds),
     UT_CASE(batches_leave_the_window_and_its_counts_as_one_run),
-    UT_CASE(a_multispin_word_s_replicas_and_batches_are_its_runs_from_the_replica_seeds),
-    UT_CASE(a_multispin_word_s_replicas_in_three_processes_give_its_counts_and_errors_in_one),
+    UT_CASE(a_multispin_word_s_replicas_and_batches_are_its_runs_from_the_replica_seeds_at_every_width),
+    UT_CASE(a_multispin_word_s_replicas_in_three_processes_give_its_counts_and_errors_in_one_word),
     UT_CASE(replica_and_batch_errors_agree_with_the_spread_of_seeds_in_free_flow),
     UT_CASE(replica_and_batch_errors_agree_with_the_spread_of_seeds_for_a_pbc),
     UT_CASE(replica_and_batch_errors_of_t_leaving_agree_with_the_spread_of_seeds),

@@ -87,7 +87,7 @@ UT_TEST(each_slots_jam_mcs_over_two_replicas_are_the_rule_on_its_own_n_t_from_it
     static errbar_acc_t acc[MULTISPIN_SLOTS];
     static uint64_t jam[2][1][MULTISPIN_SLOTS];
     unsigned s, r, ns = word_params(p), jammed = 0, mixed = 0;
-    UT_EQ_INT(errbar_run_word(&multispin_a, 40, 31u, p, ns, 100, 1500, &pl, total, acc), 0);
+    UT_EQ_INT(errbar_run_word(widths_for_lanes(2), 40, 31u, p, ns, 100, 1500, &pl, total, acc), 0);
     for (r = 0; r < 2u; r++)
         recount(p, ns, 31u, r, 100, 1500, 1, jam[r]);
     for (s = 0; s < ns; s++) {
@@ -100,8 +100,8 @@ UT_TEST(each_slots_jam_mcs_over_two_replicas_are_the_rule_on_its_own_n_t_from_it
         mixed += acc[s].jam_mcs > 0 && acc[s].jam_mcs < 3000u;
     }
     /* the word holds jammed slots and slots that change state */
-    UT_CHECK(jammed >= 10u);
-    UT_CHECK(mixed >= 20u);
+    UT_CHECK(jammed >= ns / 12u);
+    UT_CHECK(mixed >= ns / 6u);
 }
 
 UT_TEST(each_slots_jam_mcs_batch_by_batch_are_the_rule_on_its_own_n_t_from_its_lattice)
@@ -112,7 +112,7 @@ UT_TEST(each_slots_jam_mcs_batch_by_batch_are_the_rule_on_its_own_n_t_from_its_l
     static errbar_acc_t acc[MULTISPIN_SLOTS];
     static uint64_t jam[4][MULTISPIN_SLOTS];
     unsigned s, b, ns = word_params(p);
-    UT_EQ_INT(errbar_run_word(&multispin_a, 40, 32u, p, ns, 0, 2000, &pl, total, acc), 0);
+    UT_EQ_INT(errbar_run_word(widths_get(64), 40, 32u, p, ns, 0, 2000, &pl, total, acc), 0);
     recount(p, ns, 32u, 0, 0, 2000, 4, jam);
     for (s = 0; s < ns; s++) {
         double mean = 0, m2 = 0, se;
@@ -154,7 +154,7 @@ UT_TEST(near_the_threshold_a_slots_jam_fraction_is_the_sequential_engines)
         for (s = 0; s < MULTISPIN_SLOTS; s++)
             fixture_params(&p[s], 40, Ns[s % EQ_POINTS], P_095, P_025, fs[s % EQ_POINTS],
                            rng_derive(61u, w, s));
-        UT_EQ_INT(errbar_run_word(&multispin_a, 40, rng_derive(62u, w, 0), p, MULTISPIN_SLOTS,
+        UT_EQ_INT(errbar_run_word(widths_get(64), 40, rng_derive(62u, w, 0), p, MULTISPIN_SLOTS,
                                   EQ_BURN, EQ_MCS, &pl, total, acc), 0);
         for (s = 0; s < MULTISPIN_SLOTS; s++)
             a[s % EQ_POINTS] += (double)acc[s].jam_mcs / EQ_MCS / copies;

@@ -129,7 +129,7 @@ static bool same_state_draws(prob_t pr, unsigned words, unsigned min_df, bool pa
                 multispin_a.w[LATTICE_PHE][y][x + 1u] = MULTISPIN_ONES;
         /* The cell the update picks (a copy of the pick stream tells), and
          * whether it holds the particle (in every slot alike). */
-        pick = multispin_a.pick;
+        pick = multispin_a.pick[0];
         k = rng_below_masked(&pick, multispin_a.cells, multispin_a.cell_mask);
         y = k / 2u;
         x = k % 2u;
