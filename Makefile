@@ -75,7 +75,7 @@ about_check-shard := sweep --shard, antjam merge, --resume, the error columns
 about_check-slurm := a sweep through GNU parallel and a one-node SLURM (root)
 about_check-soak := every engine for 1e7 updates, invariants at every MCS
 about_check-identity := the reduced model and multispin: same bytes from 8 builds
-about_check-rng := a minute of dieharder on antjam rng --raw
+about_check-rng := dieharder on antjam rng --raw: the picks and the planes
 about_check-boards := every board: tests, identity in its emulator, footprint
 about_check-demo := the uno's demo under simavr: its bytes and its LED
 about_check-arduino := the Arduino library: examples built for Uno and Mega, run in simavr
@@ -94,7 +94,7 @@ help:
 	@echo "  make check-input     every board's serial input (a part of check-monitor)"
 	@echo "  make soak            check-soak with SOAK_UPDATES=1e9 per engine (minutes)"
 	@echo "  make bench           ns per update: plain-C baseline, engines, Langevin step"
-	@echo "  make rngtest         the whole dieharder battery on antjam rng --raw (slow)"
+	@echo "  make rngtest         the whole dieharder battery on both streams (slow)"
 	@echo "  make size            flash, static RAM and peak stack of every board"
 	@echo "  make bench-boards    per update: uno cycles, the other boards' instructions"
 	@echo "  make arduino         the Arduino IDE library: build/arduino/antjam.zip (docs/boards.md)"

@@ -101,9 +101,10 @@ check-slurm: $(BUILD)/antjam
 # The reduced model and the multispin engine print the same bytes whatever
 # builds them: the CLI built with gcc and clang at -O0 and -O2, with the
 # portable 32-bit pieces instead of __int128 and the bit intrinsics, with
-# 64- and 32-bit multispin words (the host's are 128 bits), and with the byte-wise fixed point of the uno
+# 32-bit multispin words (the host's lanes are 64 bits, its words 64 to 512
+# bits, each build's widths run too), and with the byte-wise fixed point of the uno
 # (ANTJAM_FX_SMALL), each in build/ident-<name>/, against the same runs.
-IDENT_BUILDS := gcc-O0 gcc-O2 clang-O0 clang-O2 gcc-O2-portable gcc-O2-ms64 gcc-O2-ms32 gcc-O2-small
+IDENT_BUILDS := gcc-O0 gcc-O2 clang-O0 clang-O2 gcc-O2-portable gcc-O2-ms32 gcc-O2-small
 ident_flags = $(if $(findstring O0,$(1)),-O0,-O2) $(if $(findstring portable,$(1)),-DANTJAM_NO_INT128 -DANTJAM_NO_INTRINSICS) $(if $(findstring ms64,$(1)),-DANTJAM_MS_BITS=64) $(if $(findstring ms32,$(1)),-DANTJAM_MS_BITS=32) $(if $(findstring small,$(1)),-DANTJAM_NO_INT128 -DANTJAM_FX_SMALL)
 check-identity:
 	@$(foreach b,$(IDENT_BUILDS),$(MAKE) BUILD=build/ident-$(b) CC=$(firstword $(subst -, ,$(b))) \
@@ -170,8 +171,10 @@ check-pace:
 	  build/uno/antjam-demo.elf build/tools/qemu_pace $(PACE_BOARDS)
 
 rngtest: $(BUILD)/antjam
-	sh tests/scripts/rngtest.sh $(BUILD)/antjam
+	RNGTEST_STREAM=picks sh tests/scripts/rngtest.sh $(BUILD)/antjam
+	RNGTEST_STREAM=planes sh tests/scripts/rngtest.sh $(BUILD)/antjam
 
-# A minute of dieharder (six tests) for `make check`; `make rngtest` runs all.
+# Six dieharder tests on each stream for `make check`; `make rngtest` runs all.
 check-rng: $(BUILD)/antjam
-	@RNGTEST_QUICK=1 sh tools/counted.sh rngtest sh tests/scripts/rngtest.sh $(BUILD)/antjam
+	@RNGTEST_QUICK=1 RNGTEST_STREAM=picks sh tools/counted.sh rngtest sh tests/scripts/rngtest.sh $(BUILD)/antjam
+	@RNGTEST_QUICK=1 RNGTEST_STREAM=planes sh tools/counted.sh rngtest-planes sh tests/scripts/rngtest.sh $(BUILD)/antjam

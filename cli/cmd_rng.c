@@ -2,6 +2,7 @@
  * little-endian 32-bit words for statistical test suites (dieharder -g 200). */
 #define _POSIX_C_SOURCE 200809L
 #include <errno.h>
+#include <stdbool.h>
 #include <signal.h>
 #include <stdio.h>
 #include <string.h>
@@ -10,6 +11,7 @@
 #include "cmds.h"
 #include "port.h"
 #include "base/rng.h"
+#include "sca/multispin.h"
 
 /* 64 KiB per write: big enough that the generator, not the pipe, is the limit. */
 #define RAW_WORDS 16384u
@@ -19,6 +21,8 @@ static const cli_flag_t rng_flags[] = {
     {"seed", "n", "1", "seed, below 1e19, as for antjam sca --seed"},
     {"count", "n", NULL, "outputs to write (default 10; with --raw: no end, until the "
                          "reader stops)"},
+    {"stream", "name", "picks", "picks (xoshiro128**, every engine's) or planes (the multispin "
+                                "engine's bit planes)"},
     CLI_FLAGS_END};
 
 static const cli_cmd_t rng_cmd = {
@@ -27,11 +31,56 @@ static const cli_cmd_t rng_cmd = {
     "draws from, for checking it against other builds or feeding a test suite:\n"
     "  antjam rng --raw --seed 1 | dieharder -a -g 200\n"
     "Each output is a 32-bit word of xoshiro128**, printed one a line in decimal\n"
-    "(0 .. 4294967295), or with --raw as its 4 bytes, least significant first.\n",
+    "(0 .. 4294967295), or with --raw as its 4 bytes, least significant first.\n"
+    "--stream planes prints instead the multispin engine's bit planes\n"
+    "(core/sca/multispin.h): the counter-based streams of the 8 lanes of a word\n"
+    "seeded --seed, interleaved (lane 0's output 0, lane 1's output 0, ..., lane\n"
+    "7's, lane 0's output 1, ...), each 64-bit output as two 32-bit words, low\n"
+    "half first; so a test suite sees one lane's stream and the lanes against\n"
+    "each other at once.\n",
     CLI_TABLES(rng_flags),
     "A reader that closes the pipe ends --raw quietly, with exit status 0.\n"};
 
-static int raw(rng_t *r, uint64_t count, int endless)
+/* The stream --stream names: the pick stream, or the planes of 8 lanes. */
+#define PLANE_LANES 8u
+typedef struct {
+    bool planes;
+    rng_t r;
+    uint64_t key[PLANE_LANES], ctr;
+    uint32_t hi;  /* the high half of the last plane output, still to come */
+    unsigned at;  /* the next 32-bit word: its lane, and which half */
+} stream_t;
+
+static void stream_start(stream_t *g, bool planes, uint64_t seed)
+{
+    unsigned i;
+    g->planes = planes;
+    rng_seed(&g->r, seed);
+    for (i = 0; i < PLANE_LANES; i++)
+        g->key[i] = rng_derive(multispin_lane_seed(seed, i), MULTISPIN_KEY_A, MULTISPIN_KEY_B);
+    g->ctr = 0;
+    g->hi = 0;
+    g->at = 0;
+}
+
+static uint32_t stream_next(stream_t *g)
+{
+    uint64_t v;
+    if (!g->planes)
+        return rng_next(&g->r);
+    if (g->at & 1u) {
+        g->at = (g->at + 1u) % (2u * PLANE_LANES);
+        if (g->at == 0)
+            g->ctr++;
+        return g->hi;
+    }
+    v = multispin_plane_bits(g->key[g->at / 2u], g->ctr);
+    g->hi = (uint32_t)(v >> 32);
+    g->at++;
+    return (uint32_t)v;
+}
+
+static int raw(stream_t *r, uint64_t count, int endless)
 {
     static unsigned char buf[4u * RAW_WORDS];
     /* A closed pipe must show up as EPIPE from fwrite, not kill the process. */
@@ -39,7 +88,7 @@ static int raw(rng_t *r, uint64_t count, int endless)
     while (endless || count) {
         unsigned n = endless || count > RAW_WORDS ? RAW_WORDS : (unsigned)count, i;
         for (i = 0; i < n; i++) { /* little-endian on every host */
-            uint32_t w = rng_next(r);
+            uint32_t w = stream_next(r);
             buf[4u * i] = (unsigned char)w;
             buf[4u * i + 1u] = (unsigned char)(w >> 8);
             buf[4u * i + 2u] = (unsigned char)(w >> 16);
@@ -62,7 +111,8 @@ static int raw(rng_t *r, uint64_t count, int endless)
 int cmd_rng(int argc, char **argv)
 {
     cli_args_t a;
-    rng_t r;
+    stream_t r;
+    const char *name;
     uint64_t seed, count = 10, i;
     aj_out_t out = {port_put, NULL};
     int err = cli_parse(&a, &rng_cmd, argc, argv);
@@ -72,11 +122,14 @@ int cmd_rng(int argc, char **argv)
         (cli_given(&a, "count") &&
          (err = cli_u64(&a, "count", cli_text(&a, "count"), UINT64_MAX, &count))))
         return err;
-    rng_seed(&r, seed);
+    name = cli_text(&a, "stream");
+    if (strcmp(name, "picks") != 0 && strcmp(name, "planes") != 0)
+        return cli_fail(&a, "stream", "picks or planes (got '%s')", name);
+    stream_start(&r, strcmp(name, "planes") == 0, seed);
     if (cli_given(&a, "raw"))
         return raw(&r, count, !cli_given(&a, "count"));
     for (i = 0; i < count; i++) {
-        fmt_u64(&out, rng_next(&r));
+        fmt_u64(&out, stream_next(&r));
         fmt_char(&out, '\n');
     }
     return CLI_OK;

@@ -12,7 +12,8 @@ TEST_OBJ := $(call obj,$(TEST_SRC))
 $(BUILD)/antjam-tests: $(CORE_OBJ) $(TEST_OBJ) $(PORT_OBJ) $(CLI_LIB_OBJ) $(call obj,tests/harness/main_host.c)
 	$(CC) $^ $(LDFLAGS_ALL) -lm -o $@
 
-$(BUILD)/antjam-bench: $(CORE_OBJ) $(call obj,$(BENCH_SRC)) $(PORT_OBJ)
+$(BUILD)/antjam-bench: $(CORE_OBJ) $(call obj,$(BENCH_SRC) cli/sweep/widths.c cli/sweep/width_impl.c) \
+  $(WIDTH_OBJ) $(PORT_OBJ)
 	$(CC) $^ $(LDFLAGS_ALL) -lm -o $@
 
 test: $(BUILD)/antjam-tests

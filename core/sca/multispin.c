@@ -55,23 +55,16 @@ uint64_t multispin_plane_bits(uint64_t key, uint64_t ctr)
     return mix1(key, ctr);
 }
 
-static inline uint64_t key_of(const multispin_t *m, unsigned i)
-{
-#if MULTISPIN_LANES > 1
-    return m->key[i];
-#else
-    (void)i;
-    return m->key;
-#endif
-}
-
 /* The slots of need whose Bernoulli draw (update i, draw k) succeeds, ctr
  * = 2 i + k: slot s uses probability khi where bit s of sel is set, klo
- * where it is clear. u < p is settled at the first of the MULTISPIN_SHARED shared
- * planes where a slot's bit of u differs from its threshold's (u < p where
- * p has the 1); a slot still tied after them compares the rest of u, its
- * own word of the stream, with the rest of p as integers (ties to the end
- * are u == p, a failure). */
+ * where it is clear. u < p is settled at the first plane, most significant
+ * first, where a slot's bit of u differs from its threshold's (u < p where
+ * p has the 1); ties to the end are u == p, a failure. The first
+ * MULTISPIN_FIRST planes are compared whatever the slots (a test there
+ * would depend on the draw's inputs and be mispredicted often, and a
+ * mispredicted branch stops the next updates from overlapping this one);
+ * the rest only while a slot is still tied, about one in 2^MULTISPIN_FIRST
+ * after them. Which planes were looked at never changes a result. */
 AJ_HOT_INLINE multispin_word_t multispin_draw(const multispin_t *m, uint64_t ctr, multispin_word_t need, multispin_word_t sel,
                                 int khi, int klo)
 {
@@ -81,32 +74,20 @@ AJ_HOT_INLINE multispin_word_t multispin_draw(const multispin_t *m, uint64_t ctr
     multispin_word_t und = need & ((m->nz[khi] & sel) | (m->nz[klo] & nsel)) & ~res;
     uint64_t base = ctr * MULTISPIN_CTR_DRAW;
     unsigned b;
-    /* All shared planes, whatever und: a test here would depend on the
-     * draw's inputs and be mispredicted often, and a mispredicted branch
-     * stops the next updates from overlapping this one. */
     AJ_UNROLL(16)
-    for (b = 0; b < MULTISPIN_SHARED; b++) {
+    for (b = 0; b < MULTISPIN_FIRST; b++) {
         multispin_word_t u = mixv(m->key, base + b), p, d;
         p = (hi[b] & sel) | (lo[b] & nsel);
         d = (u ^ p) & und;
         res |= d & p;
         und &= ~d;
     }
-    if (multispin_any(und)) {
-        unsigned i;
-        for (i = 0; i < MULTISPIN_LANES; i++) {
-            multispin_lane_t ul = MULTISPIN_LANE(und, i);
-            while (ul) {
-                unsigned j = (unsigned)multispin_ctz(ul), s = i * MULTISPIN_LANE_BITS + j;
-                multispin_lane_t bit = (multispin_lane_t)((multispin_lane_t)1 << j);
-                uint32_t p = ((MULTISPIN_LANE(sel, i) & bit) ? m->prob[khi][s] : m->prob[klo][s]) &
-                             MULTISPIN_TAIL_MASK;
-                uint32_t u = (uint32_t)mix1(key_of(m, i), base + MULTISPIN_SHARED + j) & MULTISPIN_TAIL_MASK;
-                if (u < p)
-                    MULTISPIN_LANE(res, i) |= bit;
-                ul &= (multispin_lane_t)(ul - 1u);
-            }
-        }
+    for (; b < MULTISPIN_PLANES && multispin_any(und); b++) {
+        multispin_word_t u = mixv(m->key, base + b), p, d;
+        p = (hi[b] & sel) | (lo[b] & nsel);
+        d = (u ^ p) & und;
+        res |= d & p;
+        und &= ~d;
     }
     return res;
 }
@@ -219,10 +200,8 @@ static void clear(multispin_t *m, uint16_t L)
     }
     for (k = 0; k < MULTISPIN_PROBS; k++) {
         m->one[k] = m->nz[k] = ZERO;
-        for (b = 0; b < MULTISPIN_SHARED; b++)
+        for (b = 0; b < MULTISPIN_PLANES; b++)
             m->thr[k][b] = ZERO;
-        for (s = 0; s < MULTISPIN_SLOTS; s++)
-            m->prob[k][s] = 0;
     }
     for (b = 0; b < MULTISPIN_VBITS; b++)
         m->v_moves[b] = m->v_flux[b] = ZERO;
@@ -251,12 +230,10 @@ static void slot_start(multispin_t *m, unsigned s, const sca_params_t *p)
             m->one[k] |= multispin_slot(s);
         else if (pr[k])
             m->nz[k] |= multispin_slot(s);
-        if (pr[k] < RNG_PROB_ONE) {
-            m->prob[k][s] = pr[k];
-            for (b = 0; b < MULTISPIN_SHARED; b++)
+        if (pr[k] < RNG_PROB_ONE)
+            for (b = 0; b < MULTISPIN_PLANES; b++)
                 if ((pr[k] >> (30u - b)) & 1u)
                     m->thr[k][b] |= multispin_slot(s);
-        }
     }
     m->N[s] = p->N;
     place(m, s, p);

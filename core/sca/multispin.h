@@ -153,14 +153,13 @@ static inline bool multispin_any(multispin_word_t w)
 
 /* Columns per lane in the words: L plus a full (never free) column either side. */
 #define MULTISPIN_COLS (ANTJAM_MAX_L + 2)
-/* Planes of a probability's threshold shared by all slots (bits 30 ..
- * 31 - MULTISPIN_SHARED); the other 31 - MULTISPIN_SHARED bits are compared slot by slot
- * (MULTISPIN_TAIL_MASK). Each stream counter of a draw (update i, draw k) is
- * MULTISPIN_CTR_DRAW (2 i + k) + j: j < MULTISPIN_SHARED the shared planes, MULTISPIN_SHARED + s
- * slot s's tail. */
-#define MULTISPIN_SHARED 6
-#define MULTISPIN_TAIL_MASK (((uint32_t)1 << (31 - MULTISPIN_SHARED)) - 1u)
-#define MULTISPIN_CTR_DRAW 128u
+/* Planes of a probability's threshold: bit s of plane b is bit 30 - b of
+ * slot s's probability. A draw compares the first MULTISPIN_FIRST planes
+ * always, the others while a slot is tied. Each stream counter of a draw
+ * (update i, draw k) is MULTISPIN_CTR_DRAW (2 i + k) + b for plane b. */
+#define MULTISPIN_PLANES 31
+#define MULTISPIN_FIRST 6
+#define MULTISPIN_CTR_DRAW 32u
 /* Planes of the bit-sliced counters of moves and flux events: they are
  * folded into the 64-bit totals before 2^16 - 1 updates have passed. */
 #define MULTISPIN_VBITS 16
@@ -189,12 +188,10 @@ typedef struct {
      * always occupied in every slot (no candidate there is ever free), and
      * the direction bit of an empty cell is always 0. */
     multispin_word_t w[LATTICE_PLANES][2][MULTISPIN_COLS];
-    /* thr[k][b]: bit s is bit 30 - b of slot s's probability k (Q, q, f);
-     * one[k]: the slots whose probability k is 1 (2^31). */
-    multispin_word_t thr[MULTISPIN_PROBS][MULTISPIN_SHARED];
+    /* thr[k][b]: bit s is bit 30 - b of slot s's probability k (Q, q, f)
+     * when it is below 1; one[k]: the slots whose probability k is 1 (2^31). */
+    multispin_word_t thr[MULTISPIN_PROBS][MULTISPIN_PLANES];
     multispin_word_t one[MULTISPIN_PROBS];
-    /* prob[k][s]: slot s's probability k when it is below 1 (else 0). */
-    uint32_t prob[MULTISPIN_PROBS][MULTISPIN_SLOTS];
     /* The slots in use (the others stay empty and count nothing). */
     multispin_word_t used;
     /* Bit-sliced counters of moves and flux events since the last fold:
@@ -255,6 +252,12 @@ int multispin_init(multispin_t *m, uint16_t L, uint64_t seed, const sca_params_t
 /* The seed multispin_init gives lane i of a word seeded seed. */
 #define MULTISPIN_LANE_A 0x6c616e6573656564u /* "laneseed" */
 uint64_t multispin_lane_seed(uint64_t seed, unsigned i);
+
+/* Output number ctr of the bit-plane stream keyed key (a lane's key is
+ * rng_derive(its seed, MULTISPIN_KEY_A, MULTISPIN_KEY_B)): the generator the
+ * draws' planes and tails are taken from, for testing it (antjam rng
+ * --stream planes). */
+uint64_t multispin_plane_bits(uint64_t key, uint64_t ctr);
 
 /* One elementary update of every slot (model section 1, steps 1-4). */
 void multispin_update(multispin_t *m);

@@ -37,6 +37,7 @@
 #include "sca/engine.h"
 #include "reduced/langevin.h"
 #include "sca/multispin.h"
+#include "sweep/widths.h"
 #include "port.h"
 #include "sample.h"
 #include "sca/sca.h"
@@ -84,7 +85,6 @@ static sca_t start, seq;
 static engine_t rf;
 static base_t base;
 static langevin_t lgv;
-static multispin_t ms;
 
 static double cpu_ns(void)
 {
@@ -300,48 +300,75 @@ static int bench_langevin(void)
     return (int)ok;
 }
 
-/* The multispin engine over one word of mixed points (16 densities x 4 f at
- * L = 500, every point from its random start after MULTISPIN_BURN MCS), in ns per
- * slot-update, beside the sequential engine on the same points in the same
- * run: the fastest of MULTISPIN_ROUNDS rounds of MULTISPIN_MCS MCS each. */
+/* The multispin engine at every width usable here (cli/sweep/widths.h), in
+ * ns per slot-update: each lane of a word holds the 64 mixed points (16
+ * densities x 4 f at L = 500), every copy from its own random start and
+ * with its own pick stream, after MULTISPIN_BURN MCS; the fastest of
+ * MULTISPIN_ROUNDS rounds of MULTISPIN_MCS MCS, the widths in turn within
+ * each round (so a busy spell of the machine slows them alike), beside
+ * the sequential engine on the same points in the same run. The target
+ * is the widest width's. */
 #define MULTISPIN_BURN 200u
 #define MULTISPIN_MCS 200u
 #define MULTISPIN_ROUNDS 3u
-#define MULTISPIN_TARGET_NS 0.5
+#define MULTISPIN_TARGET_NS 0.12
+#define MS_WIDTHS 4u
 static int bench_multispin(void)
 {
     static const prob_t fs[4] = {0, 21474836u, 644245094u, RNG_PROB_ONE}; /* 0, 0.01, 0.3, 1 */
-    static sca_params_t mp[MULTISPIN_SLOTS];
-    double best_ms = 1e30, best_seq = 1e30;
-    unsigned n = 0, i, k, r;
-    /* A full word: the 64 points as often as it holds them (twice in the
-     * host's 128 slots, half of them in 32), each copy its own start. */
-    for (n = 0; n < MULTISPIN_SLOTS; n++) {
-        i = (n / 4u) % 16u;
-        k = n % 4u;
-        sca_params_default(&mp[n]);
-        mp[n].L = L_BENCH;
-        mp[n].N = (uint16_t)(L_BENCH * 2u * (2u + 2u * i) / 100u); /* rho 0.02 .. 0.32 */
-        mp[n].f = fs[k];
-        mp[n].seed = 100u + n;
+    static const unsigned bits[MS_WIDTHS] = {64, 128, 256, 512};
+    static sca_params_t mp[WIDTHS_MAX_LANES][64];
+    const widths_engine_t *we[MS_WIDTHS];
+    void *word[MS_WIDTHS];
+    double best[MS_WIDTHS], best_seq = 1e30;
+    unsigned n, i, k, r, l, wi, widest = 0;
+    for (l = 0; l < WIDTHS_MAX_LANES; l++)
+        for (n = 0; n < 64u; n++) {
+            i = (n / 4u) % 16u;
+            k = n % 4u;
+            sca_params_default(&mp[l][n]);
+            mp[l][n].L = L_BENCH;
+            mp[l][n].N = (uint16_t)(L_BENCH * 2u * (2u + 2u * i) / 100u); /* rho 0.02 .. 0.32 */
+            mp[l][n].f = fs[k];
+            mp[l][n].seed = 100u + 64u * l + n;
+        }
+    for (wi = 0; wi < MS_WIDTHS; wi++) {
+        const sca_params_t *lp[WIDTHS_MAX_LANES];
+        uint64_t seeds[WIDTHS_MAX_LANES];
+        unsigned ns[WIDTHS_MAX_LANES];
+        best[wi] = 1e30;
+        we[wi] = widths_get(bits[wi]);
+        if (!we[wi] || we[wi]->lane_bits != 64u)
+            continue;
+        for (l = 0; l < we[wi]->lanes; l++) {
+            lp[l] = mp[l];
+            ns[l] = 64u;
+            seeds[l] = 7u + l;
+        }
+        word[wi] = we[wi]->word();
+        if (we[wi]->init_lanes(word[wi], L_BENCH, seeds, lp, ns) != 0)
+            return 0;
+        for (k = 0; k < MULTISPIN_BURN; k++)
+            we[wi]->mcs(word[wi]);
+        widest = wi;
     }
-    if (multispin_init(&ms, L_BENCH, 7u, mp, n) != 0)
-        return 0;
-    for (k = 0; k < MULTISPIN_BURN; k++)
-        multispin_mcs(&ms);
-    for (r = 0; r < MULTISPIN_ROUNDS; r++) {
-        double t0 = cpu_ns(), t;
-        for (k = 0; k < MULTISPIN_MCS; k++)
-            multispin_mcs(&ms);
-        t = (cpu_ns() - t0) / ((double)MULTISPIN_MCS * 2.0 * L_BENCH * n);
-        if (t < best_ms)
-            best_ms = t;
-    }
+    for (r = 0; r < MULTISPIN_ROUNDS; r++)
+        for (wi = 0; wi < MS_WIDTHS; wi++) {
+            double t0, t;
+            if (!we[wi] || we[wi]->lane_bits != 64u)
+                continue;
+            t0 = cpu_ns();
+            for (k = 0; k < MULTISPIN_MCS; k++)
+                we[wi]->mcs(word[wi]);
+            t = (cpu_ns() - t0) / ((double)MULTISPIN_MCS * 2.0 * L_BENCH * we[wi]->bits);
+            if (t < best[wi])
+                best[wi] = t;
+        }
     for (r = 0; r < MULTISPIN_ROUNDS; r++) {
         double total = 0;
-        for (i = 0; i < n; i++) {
+        for (i = 0; i < 64u; i++) {
             double t0;
-            sca_init(&seq, &mp[i]);
+            sca_init(&seq, &mp[0][i]);
             for (k = 0; k < MULTISPIN_BURN; k++)
                 sca_mcs(&seq);
             t0 = cpu_ns();
@@ -349,19 +376,25 @@ static int bench_multispin(void)
                 sca_mcs(&seq);
             total += cpu_ns() - t0;
         }
-        total /= (double)(MULTISPIN_MCS / 4u) * 2.0 * L_BENCH * n;
+        total /= (double)(MULTISPIN_MCS / 4u) * 2.0 * L_BENCH * 64u;
         if (total < best_seq)
             best_seq = total;
     }
-    printf("\nmultispin, L = 500, one word of %u points (rho 0.02 .. 0.32 x f 0, 0.01, 0.3, 1"
-           "%s), after %u MCS, fastest of %u x %u MCS\n", n,
-           n > 64u ? ", each twice from its own start" : n < 64u ? ": the first 32" : "", MULTISPIN_BURN,
-           MULTISPIN_ROUNDS, MULTISPIN_MCS);
-    printf("%-28s %10.3f\n", "multispin ns/slot-update", best_ms);
+    printf("\nmultispin, L = 500, each 64-slot lane the 64 points rho 0.02 .. 0.32 x f 0, 0.01, 0.3, 1 "
+           "(its own starts and picks), after %u MCS, fastest of %u x %u MCS\n",
+           MULTISPIN_BURN, MULTISPIN_ROUNDS, MULTISPIN_MCS);
+    printf("%-12s %8s %16s %12s\n", "word bits", "lanes", "ns/slot-update", "sequential /");
+    for (wi = 0; wi < MS_WIDTHS; wi++) {
+        if (!we[wi] || we[wi]->lane_bits != 64u) {
+            printf("%-12u %8s %16s %12s\n", bits[wi], "-", "(not here)", "");
+            continue;
+        }
+        printf("%-12u %8u %16.3f %11.1fx\n", bits[wi], we[wi]->lanes, best[wi], best_seq / best[wi]);
+    }
     printf("%-28s %10.3f\n", "sequential ns/update", best_seq);
-    printf("%-28s %9.1fx\n", "sequential / multispin", best_seq / best_ms);
-    printf("target: at most %.1f ns per slot-update: %s\n", MULTISPIN_TARGET_NS, verdict(best_ms <= MULTISPIN_TARGET_NS));
-    return best_ms <= MULTISPIN_TARGET_NS;
+    printf("target: at most %.2f ns per slot-update at the widest width (%u bits): %s\n",
+           MULTISPIN_TARGET_NS, bits[widest], verdict(best[widest] <= MULTISPIN_TARGET_NS));
+    return best[widest] <= MULTISPIN_TARGET_NS;
 }
 
 int main(void)

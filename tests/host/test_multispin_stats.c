@@ -168,10 +168,10 @@ static bool same_state_draws(prob_t pr, unsigned words, unsigned min_df, bool pa
 
 UT_TEST(slots_in_the_same_state_draw_independent_bits_so_their_moves_and_evaporations_are_binomial)
 {
-    /* 1/2: settled by the first shared plane. 2^-7: every success comes
-     * from the slot's own tail (the shared planes of 2^-7 are all 0, so a
-     * slot succeeds only when its top MULTISPIN_SHARED bits are all 0 and its
-     * tail is below 2^24), and about one slot in 64 reaches it. */
+    /* 1/2: settled by the first plane. 2^-7: settled past the planes every
+     * draw compares (bits 30 .. 25 of p are 0, so a slot succeeds only when
+     * its top MULTISPIN_FIRST bits of u are 0 and bit 24 is too), in the
+     * planes compared while a slot is tied. */
     UT_CHECK(same_state_draws(RNG_PROB_HALF, 4u * BI_WORDS, 5u, false));
     UT_CHECK(same_state_draws((prob_t)1 << 24, 100u * BI_WORDS, 3u, true));
 }

@@ -1,7 +1,8 @@
 #!/bin/sh
 # ident_builds.sh - same seed, same bytes: the reduced model's output and the
 # multispin engine's must not depend on the compiler, its optimisation level,
-# the 128-bit path, the bit intrinsics or the multispin word's width.
+# the 128-bit path, the bit intrinsics or the multispin word's width (built
+# in, or chosen at run time with --word-bits).
 #   usage: sh tests/scripts/ident_builds.sh ANTJAM1 ANTJAM2 ...
 # Runs each command below with every binary and compares the outputs byte for
 # byte with the first binary's. Prints "ok - ..." or "FAIL - ..." per command,
@@ -64,5 +65,45 @@ while read -r cmd; do
         fail "antjam $cmd: differs from $first in:$bad"
     fi
 done <"$T/cmds"
+
+# The multispin word's width, chosen at run time (--word-bits): every width a
+# build runs here, against the first build's own choice, on sweeps of more
+# than one lane's points with replicas that fill a word, part of one and
+# more than one (the 32-bit build's lanes hold 32 points, so only builds
+# with 64-slot lanes, which run --word-bits 128, take part).
+cat >"$T/wide" <<'EOF'
+sweep --engine multispin --L 100 --rho 0.01:0.65:0.01 --f 0.3,1 --mcs 300 --seed 7 --replicas 3
+sweep --engine multispin --L 50 --rho 0.02:0.5:0.04 --f 0,0.01 --mcs 400 --replicas 8 --jam-fraction
+sweep --engine multispin --L 80 --rho 0.05:0.3:0.05 --f 0,0.3 --mcs 200 --replicas 5 --burn 50
+sweep --engine multispin --L 40 --rho 0.1:0.3:0.1 --f 0.3 --mcs 600 --batches 4
+EOF
+widths_of() {
+    for b in 64 128 256 512; do
+        "$1" sweep --engine multispin --word-bits "$b" --L 10 --N 4 --mcs 1 >/dev/null 2>&1 && printf ' %s' "$b"
+    done
+}
+i=0
+while read -r cmd; do
+    i=$((i + 1))
+    # shellcheck disable=SC2086
+    "$1" $cmd >"$T/wwant.$i" 2>/dev/null
+    bad="" runs=0
+    for aj in "$@"; do
+        ws=$(widths_of "$aj")
+        case "$ws" in *128*) ;; *) continue ;; esac
+        for b in $ws; do
+            runs=$((runs + 1))
+            # shellcheck disable=SC2086
+            if ! "$aj" $cmd --word-bits "$b" >"$T/wout" 2>/dev/null || ! cmp -s "$T/wout" "$T/wwant.$i"; then
+                bad="$bad $aj@$b"
+            fi
+        done
+    done
+    if [ -z "$bad" ] && [ -s "$T/wwant.$i" ] && [ "$runs" -ge 2 ]; then
+        ok "antjam $cmd: $runs runs at --word-bits$(widths_of "$1") and more builds, the same $(wc -c <"$T/wwant.$i" | tr -d ' ') bytes"
+    else
+        fail "antjam $cmd: differs at:$bad ($runs runs)"
+    fi
+done <"$T/wide"
 
 tally

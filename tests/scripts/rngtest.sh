@@ -4,7 +4,9 @@
 # Pipes `antjam rng --raw` (little-endian 32-bit words) into dieharder's raw
 # stdin generator. The full battery (dieharder -a) takes tens of minutes;
 # RNGTEST_QUICK=1 runs a handful of tests (a minute or so), for CI.
-# RNGTEST_SEED picks the seed (default 1).
+# RNGTEST_SEED picks the seed (default 1); RNGTEST_STREAM the stream, picks
+# (xoshiro128**, the default) or planes (the multispin engine's bit planes,
+# 8 lanes interleaved: antjam rng --help).
 # Exit status: 0 when no test FAILED (WEAK results are expected now and then
 # in a battery of 100+ p-values and are only counted), 1 when one did,
 # 2 when dieharder is missing or the arguments are wrong.
@@ -17,6 +19,7 @@ fi
 AJ=$1
 SEED=${RNGTEST_SEED:-1}
 QUICK=${RNGTEST_QUICK:-0}
+STREAM=${RNGTEST_STREAM:-picks}
 
 if ! command -v dieharder >/dev/null 2>&1; then
     echo "rngtest: dieharder is not installed; on Debian or Ubuntu:" >&2
@@ -37,11 +40,11 @@ trap 'rm -rf "$T"' EXIT HUP INT TERM
 # battery ARGS...: one dieharder run on a fresh stream, shown as it goes and
 # its result lines appended to the list.
 battery() {
-    "$AJ" rng --raw --seed "$SEED" | dieharder -g "$GEN" "$@" | tee "$T/run"
+    "$AJ" rng --raw --stream "$STREAM" --seed "$SEED" | dieharder -g "$GEN" "$@" | tee "$T/run"
     grep -E '\|[[:space:]]*(PASSED|WEAK|FAILED)[[:space:]]*$' "$T/run" >>"$T/results" || true
 }
 
-echo "rngtest: antjam rng --raw --seed $SEED | dieharder -g $GEN$([ "$QUICK" = 1 ] && echo ' (quick)')"
+echo "rngtest: antjam rng --raw --stream $STREAM --seed $SEED | dieharder -g $GEN$([ "$QUICK" = 1 ] && echo ' (quick)')"
 if [ "$QUICK" = 1 ]; then
     # Birthdays, OPERM5, 32x32 rank, STS monobit, runs and serial: quick, and
     # between them sensitive to bad low bits, short periods and linearity.
@@ -55,7 +58,7 @@ fi
 passed=$(grep -c 'PASSED[[:space:]]*$' "$T/results" || true)
 weak=$(grep -c 'WEAK[[:space:]]*$' "$T/results" || true)
 failed=$(grep -c 'FAILED[[:space:]]*$' "$T/results" || true)
-echo "rngtest: $passed passed, $weak weak, $failed failed"
+echo "rngtest ($STREAM): $passed passed, $weak weak, $failed failed"
 if [ "$passed" -eq 0 ] && [ "$failed" -eq 0 ]; then
     echo "rngtest: dieharder reported no results" >&2
     exit 1
