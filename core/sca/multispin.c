@@ -268,7 +268,17 @@ int multispin_init_lanes(multispin_t *m, uint16_t L, const uint64_t *seed, const
             slot_start(m, i * MULTISPIN_LANE_BITS + j, &p[i][j]);
         if (ns[i])
             m->nslots = (uint16_t)(i * MULTISPIN_LANE_BITS + ns[i]);
+#if MULTISPIN_LANES > 1
+        {
+            rng_t r;
+            unsigned k;
+            rng_seed(&r, sd);
+            for (k = 0; k < 4u; k++)
+                m->pickv[k][i] = r.s[k];
+        }
+#else
         rng_seed(&m->pick[i], sd);
+#endif
 #if MULTISPIN_LANES > 1
         m->key[i] = rng_derive(sd, MULTISPIN_KEY_A, MULTISPIN_KEY_B);
 #else
@@ -326,6 +336,90 @@ static inline void scatter(multispin_lane_t *w, const unsigned *o, int dx, multi
         w[(int)o[i] + dx * MULTISPIN_LANES] = MULTISPIN_LANE(v, i);
 }
 
+#if MULTISPIN_LANES > 1
+/* The next output of every lane's pick stream (rng.h's rng_next, lane by
+ * lane); lanes not in adv keep their state and get garbage. */
+static inline multispin_pick_t pick_next(multispin_pick_t *s, multispin_pick_t adv)
+{
+    multispin_pick_t s0 = s[0], s1 = s[1], s2 = s[2], s3 = s[3], t = s1 << 9, r;
+    r = s1 * 5u;
+    r = ((r << 7) | (r >> 25)) * 9u;
+    s2 ^= s0;
+    s3 ^= s1;
+    s1 ^= s2;
+    s0 ^= s3;
+    s2 ^= t;
+    s3 = (s3 << 11) | (s3 >> 21);
+    s[0] = (s0 & adv) | (s[0] & ~adv);
+    s[1] = (s1 & adv) | (s[1] & ~adv);
+    s[2] = (s2 & adv) | (s[2] & ~adv);
+    s[3] = (s3 & adv) | (s[3] & ~adv);
+    return r;
+}
+
+static inline bool pick_any(multispin_pick_t v)
+{
+    uint32_t a = 0;
+    unsigned i;
+    for (i = 0; i < MULTISPIN_LANES; i++)
+        a |= v[i];
+    return a != 0;
+}
+
+/* A 32-bit lane mask (0 or all ones) widened to the word's 64-bit lanes. */
+typedef int32_t multispin_spick_t __attribute__((vector_size(MULTISPIN_LANES * 4)));
+typedef int64_t multispin_sword_t __attribute__((vector_size(MULTISPIN_LANES * 8)));
+static inline multispin_word_t widen(multispin_pick_t v)
+{
+    return (multispin_word_t)__builtin_convertvector((multispin_spick_t)v, multispin_sword_t);
+}
+
+/* Each lane's cell (rng_below_masked on its own stream, all lanes at once:
+ * a lane that draws past 2L draws again, the others wait) as lane offsets
+ * of its row (oy) and the other row (oz), and the lanes at padded column
+ * 1, 2, L - 1 and L. */
+static inline void pick_cells(multispin_t *m, unsigned *oy, unsigned *oz, multispin_word_t *x1,
+                              multispin_word_t *x2, multispin_word_t *xl1, multispin_word_t *xl)
+{
+    const multispin_pick_t all = ~(multispin_pick_t){0};
+    multispin_pick_t c = pick_next(m->pickv, all) & m->cell_mask, bad, row2, x, lane, oyv, ozv;
+    unsigned i;
+    bad = (multispin_pick_t)(c >= m->cells);
+    while (pick_any(bad)) {
+        multispin_pick_t d = pick_next(m->pickv, bad) & m->cell_mask;
+        c = (d & bad) | (c & ~bad);
+        bad = (multispin_pick_t)(c >= m->cells);
+    }
+    row2 = (multispin_pick_t)(c >= m->L); /* all ones in the second row */
+    x = c - (row2 & m->L) + 1u;
+    for (i = 0; i < MULTISPIN_LANES; i++)
+        lane[i] = i;
+    oyv = (row2 & (MULTISPIN_COLS * MULTISPIN_LANES)) + x * MULTISPIN_LANES + lane;
+    ozv = (~row2 & (MULTISPIN_COLS * MULTISPIN_LANES)) + x * MULTISPIN_LANES + lane;
+    for (i = 0; i < MULTISPIN_LANES; i++) {
+        oy[i] = oyv[i];
+        oz[i] = ozv[i];
+    }
+    *x1 = widen((multispin_pick_t)(x == 1u));
+    *x2 = widen((multispin_pick_t)(x == 2u));
+    *xl1 = widen((multispin_pick_t)(x + 1u == m->L));
+    *xl = widen((multispin_pick_t)(x == m->L));
+}
+#else
+static inline void pick_cells(multispin_t *m, unsigned *oy, unsigned *oz, multispin_word_t *x1,
+                              multispin_word_t *x2, multispin_word_t *xl1, multispin_word_t *xl)
+{
+    unsigned c = rng_below_masked(&m->pick[0], m->cells, m->cell_mask);
+    unsigned y = c >= m->L, x = (y ? c - m->L : c) + 1u;
+    oy[0] = y * MULTISPIN_COLS + x;
+    oz[0] = (1u - y) * MULTISPIN_COLS + x;
+    *x1 = x == 1u ? ONES : ZERO;
+    *x2 = x == 2u ? ONES : ZERO;
+    *xl1 = x + 1u == m->L ? ONES : ZERO;
+    *xl = x == m->L ? ONES : ZERO;
+}
+#endif
+
 /* One elementary update of every lane, each at the cell its own pick
  * stream gives: the words of the cell and its five neighbours, gathered
  * lane by lane (the six cells are distinct, so all are read first and
@@ -338,7 +432,7 @@ void multispin_update(multispin_t *m)
     multispin_lane_t *const Wo = W + LATTICE_OCC * MULTISPIN_PLANE_LANES;
     multispin_lane_t *const Wd = W + LATTICE_DIR * MULTISPIN_PLANE_LANES;
     multispin_lane_t *const Wp = W + LATTICE_PHE * MULTISPIN_PLANE_LANES;
-    unsigned oy[MULTISPIN_LANES], oz[MULTISPIN_LANES], i;
+    unsigned oy[MULTISPIN_LANES], oz[MULTISPIN_LANES];
     /* the lanes at padded column 1, 2, L - 1 and L */
     multispin_word_t x1, x2, xl1, xl;
     uint64_t ctr = m->upd * 2u;
@@ -346,17 +440,7 @@ void multispin_update(multispin_t *m)
     multispin_word_t oym, oyp, ozm, oz0, ozp, dym, dyp, dzm, dz0, dzp, pym, py0, pyp, pzm, pz0, pzp;
     multispin_word_t r[5], l[5];
     multispin_word_t tf, tdf, ts, tdb, tb, ph, mv, fl, need, gone;
-    AJ_UNROLL(8)
-    for (i = 0; i < MULTISPIN_LANES; i++) {
-        unsigned c = rng_below_masked(&m->pick[i], m->cells, m->cell_mask);
-        unsigned y = c >= m->L, x = (y ? c - m->L : c) + 1u;
-        oy[i] = (y * MULTISPIN_COLS + x) * MULTISPIN_LANES + i;
-        oz[i] = ((1u - y) * MULTISPIN_COLS + x) * MULTISPIN_LANES + i;
-        MULTISPIN_LANE(x1, i) = x == 1u ? (multispin_lane_t)~(multispin_lane_t)0 : 0u;
-        MULTISPIN_LANE(x2, i) = x == 2u ? (multispin_lane_t)~(multispin_lane_t)0 : 0u;
-        MULTISPIN_LANE(xl1, i) = x + 1u == m->L ? (multispin_lane_t)~(multispin_lane_t)0 : 0u;
-        MULTISPIN_LANE(xl, i) = x == m->L ? (multispin_lane_t)~(multispin_lane_t)0 : 0u;
-    }
+    pick_cells(m, oy, oz, &x1, &x2, &xl1, &xl);
     o = gather(Wo, oy, 0);
     oym = gather(Wo, oy, -1), oyp = gather(Wo, oy, 1);
     ozm = gather(Wo, oz, -1), oz0 = gather(Wo, oz, 0), ozp = gather(Wo, oz, 1);

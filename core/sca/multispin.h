@@ -173,6 +173,11 @@ static inline bool multispin_any(multispin_word_t w)
 #define MULTISPIN_CBITS 16
 #define MULTISPIN_CSMALL 4
 
+/* The lanes' pick states: a vector of one 32-bit word of each lane's. */
+#if MULTISPIN_LANES > 1
+typedef uint32_t multispin_pick_t __attribute__((vector_size(MULTISPIN_LANES * 4)));
+#endif
+
 /* The keys of the lanes' bit streams: a vector of 64-bit keys, or one. */
 #if MULTISPIN_LANES > 1
 typedef multispin_word_t multispin_key_t;
@@ -211,8 +216,14 @@ typedef struct {
     /* n(t) of each slot at the last census (multispin_init's, then each
      * MCS's): the path-blocking cluster's size, as sca_t's n_now. */
     uint16_t n_now[MULTISPIN_SLOTS];
-    /* The cell pick stream of each lane, shared by the lane's slots. */
-    rng_t pick[MULTISPIN_LANES];
+    /* The cell pick stream of each lane, shared by the lane's slots: a
+     * xoshiro128** state per lane (rng.h), in a word of several lanes kept
+     * as four vectors, word k of every lane's state in pickv[k]. */
+#if MULTISPIN_LANES > 1
+    multispin_pick_t pickv[4];
+#else
+    rng_t pick[1];
+#endif
     /* The keys of the counter-based bit streams of the Bernoulli draws,
      * one per lane (lane i's in lane i of key). */
     multispin_key_t key;
