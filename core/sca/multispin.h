@@ -2,42 +2,44 @@
  * (docs/model.md, section 1) at one lane length L, one system per bit slot
  * of a word, updated together with word operations. Owns multispin_t.
  *
- * Slots: slot s is bit s of every word (bit s % MULTISPIN_LANE_BITS of lane
- * s / MULTISPIN_LANE_BITS). Each slot has its own N, Q, q, f, initial condition
- * and initial-condition seed (an sca_params_t whose L is the word's), its
- * own particles, directions and pheromone, its own Bernoulli draws and its
- * own counters. All slots share L and the cell pick: every elementary
- * update picks one cell c uniformly among the 2L from one xoshiro128**
- * stream (rng.h, rng_below), the same c for every slot, which for each
- * slot alone is exactly the model's step 1. Steps 2-4 are evaluated for
- * all slots at once on the words of c and its neighbours (rightward and
+ * Slots and lanes: slot s is bit s % MULTISPIN_LANE_BITS of lane s /
+ * MULTISPIN_LANE_BITS of every word. Each slot has its own N, Q, q, f,
+ * initial condition and initial-condition seed (an sca_params_t whose L is
+ * the word's), its own particles, directions and pheromone, its own
+ * Bernoulli draws and its own counters. The slots of a lane share the cell
+ * pick: every elementary update picks, in each lane, one cell c uniformly
+ * among the 2L from the lane's own xoshiro128** stream (rng.h,
+ * rng_below), the same c for every slot of the lane, which for each slot
+ * alone is exactly the model's step 1. The lanes are at different cells:
+ * the words of each lane's cell and its neighbours are gathered lane by
+ * lane, steps 2-4 evaluated for all slots at once on them (rightward and
  * leftward particles by masks; the first free candidate of each slot
- * peeled off in the candidate order).
+ * peeled off in the candidate order), and written back. So a word of k
+ * lanes is k independent systems of MULTISPIN_LANE_BITS slots, and a lane
+ * gives the same bytes at every width (multispin_init_lanes).
  *
  * Bernoulli draws, bit-sliced: probabilities are prob_t (rng.h), resolution
  * 2^-31. A draw compares a 31-bit uniform u against the slot's threshold
- * p and succeeds when u < p (p = 2^31: always). Its top MULTISPIN_SHARED bits are
- * compared for all slots at once, plane by plane, most significant first:
- * plane b of u for the slots of lane l is one output of a counter-based
- * generator, wyrand's output number MULTISPIN_CTR_DRAW (2 update + draw) + b of
- * the stream keyed by key[l] (draw 0 is the move, draw 1 the evaporation;
- * a 32-bit lane keeps the low 32 bits). A slot whose top bits of u equal
- * p's (chance 2^-MULTISPIN_SHARED) compares the rest of u, the low 31 - MULTISPIN_SHARED
- * bits of output number MULTISPIN_CTR_DRAW (2 update + draw) + MULTISPIN_SHARED + j of
- * its lane's stream (j its bit in the lane), with the rest of p as
- * integers. Every output is a fixed function of its counter, so which were
- * drawn (the tails depend on the other slots) never changes the bits a
- * slot sees. So each slot's chance is exactly p / 2^31, and a slot's
- * trajectory depends only on its own parameters and initial condition,
- * the pick stream and its lane's key: changing the other slots changes
- * nothing in it (tests/host/test_multispin_stats.c checks this). Lane 0 is the
- * same at every width, so a word of up to 32 points gives the same bytes
- * with 128-, 64- and 32-bit words, and one of up to 64 with 128 and 64.
+ * p and succeeds when u < p (p = 2^31: always), for all slots at once,
+ * plane by plane, most significant first, each slot settled at the first
+ * plane where its bits of u and p differ: plane b of u for the slots of
+ * lane l is output number MULTISPIN_CTR_DRAW (2 update + draw) + b of a
+ * counter-based generator keyed by lane l's key (draw 0 is the move, draw
+ * 1 the evaporation; a 32-bit lane keeps the low 32 bits): SplitMix64's
+ * output function of the Weyl sequence key + (number + 1) G, which vector
+ * units compute for every lane at once (multispin_plane_bits). The first
+ * MULTISPIN_FIRST planes are compared always, the rest while a slot is
+ * tied; every output is a fixed function of its number, so which were
+ * made (that depends on the other slots) never changes the bits a slot
+ * sees. So each slot's chance is exactly p / 2^31, and a slot's trajectory
+ * depends only on its own parameters and initial condition and its lane's
+ * seed: changing the other slots changes nothing in it
+ * (tests/host/test_multispin_stats.c checks this).
  *
- * Slots that share a word share the pick stream, so they are not
- * independent of one another: error bars come from independent words
- * (different seeds) or batch means, never from the spread of the slots of
- * one word.
+ * Slots that share a lane share its pick stream, so they are not
+ * independent of one another: error bars come from independent lanes
+ * (different seeds: sweep's replicas, one lane each) or batch means, never
+ * from the spread of the slots of one lane.
  *
  * Measured per slot: moves, flux events, and once per MCS the census of
  * sca_mcs (n(t), round(S(t) 2^16), clusters, their summed size), computed
@@ -51,18 +53,18 @@
  * (sca.h, rfree.h).
  *
  * Memory: multispin_t holds 3 planes x 2 lanes x (ANTJAM_MAX_L + 2) words of
- * MULTISPIN_SLOTS bits, 61 words of shared threshold planes, masks and bit-sliced
- * counters, and per slot an sca_counts_t (64 bytes), an N, an n_now and three
- * 32-bit probabilities: about (6 ANTJAM_MAX_L + 73) MULTISPIN_SLOTS / 8 + 80
- * MULTISPIN_SLOTS bytes. sizeof(multispin_t) at ANTJAM_MAX_L = 500 (64-bit lattice
- * words) is 60496 bytes with 128 slots, 30272 with 64 and 15168 with 32; on the
- * host (ANTJAM_MAX_L = 4096, 128 slots) 405712: place it static. The census
- * needs some 4 MULTISPIN_CBITS words of stack.
+ * MULTISPIN_SLOTS bits, 3 x 31 threshold planes, masks and bit-sliced
+ * counters, and per slot an sca_counts_t (64 bytes), an N and an n_now:
+ * about (6 ANTJAM_MAX_L + 150) MULTISPIN_SLOTS / 8 + 68 MULTISPIN_SLOTS
+ * bytes: 30 KB with 64 slots at ANTJAM_MAX_L = 500, 1.6 MB with 512 on the
+ * host (ANTJAM_MAX_L = 4096): place it static. The census needs some 4
+ * MULTISPIN_CBITS words of stack.
  *
- * Options: ANTJAM_MS_BITS, the word width and so the slot count: 128 (two
- * 64-bit lanes in a GCC/Clang vector; the default where lattice words are
- * 64 bits and the compiler has the extension, the host), 64, or 32 (the
- * default elsewhere).
+ * Options: ANTJAM_MS_BITS, the word width and so the slot count: 64 (one
+ * lane; the default where lattice words are 64 bits, the host), 32 (one
+ * lane of 32; the default elsewhere), or 128, 256 or 512 (2, 4 or 8 lanes
+ * of 64 in a GCC/Clang vector; the host's antjam builds all three beside
+ * its own, with MULTISPIN_PREFIX, and chooses at run time).
  */
 #ifndef MULTISPIN_H
 #define MULTISPIN_H
