@@ -90,6 +90,29 @@ static inline void fx_umul128(uint64_t a, uint64_t b, fx_u128_t *p)
 /* floor(n / d) and its remainder, for n->hi < d. */
 uint64_t fx_udiv128(const fx_u128_t *n, uint64_t d, uint64_t *rem);
 
+/* On x86-64 one divq does exactly that (n->hi < d: the quotient fits, so it
+ * never traps); elsewhere, or with ANTJAM_NO_INTRINSICS, fx_udiv128. The
+ * same exact quotient and remainder either way. */
+#if FX_HAVE_INT128 && defined(__x86_64__) && !defined(ANTJAM_NO_INTRINSICS)
+#define FX_HAVE_DIVQ 1
+#else
+#define FX_HAVE_DIVQ 0
+#endif
+static inline uint64_t fx_udiv128_fast(uint64_t hi, uint64_t lo, uint64_t d, uint64_t *rem)
+{
+#if FX_HAVE_DIVQ
+    uint64_t q, r;
+    __asm__("divq %4" : "=a"(q), "=d"(r) : "a"(lo), "d"(hi), "rm"(d) : "cc");
+    *rem = r;
+    return q;
+#else
+    fx_u128_t n;
+    n.hi = hi;
+    n.lo = lo;
+    return fx_udiv128(&n, d, rem);
+#endif
+}
+
 /* 128-bit helpers: r = a + b (mod 2^128); r = a - b; r = a >> k and
  * r = a << k for 0 <= k < 128; a < b; the number of leading zero bits. */
 void fx_u128_add(fx_u128_t *r, const fx_u128_t *a, const fx_u128_t *b);

@@ -254,7 +254,12 @@ uint64_t fx_u128_round_shr(const fx_u128_t *a, unsigned k)
 
 uint64_t fx_udiv128(const fx_u128_t *n, uint64_t d, uint64_t *rem)
 {
-#if FX_HAVE_INT128
+#if FX_HAVE_DIVQ
+    uint64_t r, q = fx_udiv128_fast(n->hi, n->lo, d, &r);
+    if (rem)
+        *rem = r;
+    return q;
+#elif FX_HAVE_INT128
     fx_u128n_ x = ((fx_u128n_)n->hi << 64) | n->lo;
     uint64_t q = (uint64_t)(x / d);
     if (rem)

@@ -77,6 +77,20 @@ void langevin_run(langevin_t *s, uint64_t k)
         step(s);
 }
 #else
+/* D(n) for n in [0, N], the same value as reduced_drift's (reduced.c: the
+ * reaching rate round(2v (N - n) / (2L - n)) from the exact 128-bit
+ * numerator, minus alpha), with the quotient and its remainder from
+ * fx_udiv128_fast: one instruction where the target has it, not a call. */
+AJ_HOT_INLINE fx_t drift(const reduced_model_t *m, fx_t n)
+{
+    fx_u128_t num;
+    uint64_t d = (uint64_t)(m->L2 - n), r, q;
+    fx_umul128(2u * (uint64_t)m->v, (uint64_t)(m->N - n), &num);
+    q = fx_udiv128_fast(num.hi, num.lo, d, &r); /* num.hi < d: q < 2v */
+    q += r >= d - r;
+    return (fx_t)q - (n > FX_INT(10) ? reduced_alpha(m, n) : m->alpha_low);
+}
+
 void langevin_run(langevin_t *s, uint64_t k)
 {
     /* Locals, so the compiler keeps the state in registers (copied word by
@@ -85,6 +99,7 @@ void langevin_run(langevin_t *s, uint64_t k)
     fx_t n = s->n, N = s->m.N, dt = s->dt, sdev = s->sdev;
     const fx_t ou_k = s->ou_k, ou_m = s->ou_m;
     const bool unit_dt = dt == FX_ONE; /* fx_mul(d, 1) is d: skip the product */
+    const uint64_t two_n = 2u * (uint64_t)N;
     fx_u128_t sum;
     uint64_t i;
     g.s[0] = s->rng.s[0];
@@ -94,10 +109,18 @@ void langevin_run(langevin_t *s, uint64_t k)
     sum.hi = s->sum.hi;
     sum.lo = s->sum.lo;
     for (i = 0; i < k; i++) {
-        fx_t d = ou_k ? -fx_mul(ou_k, n - ou_m) : reduced_drift(&s->m, n);
+        fx_t d = ou_k ? -fx_mul(ou_k, n - ou_m) : drift(&s->m, n);
+        uint64_t a, b;
         n += (unit_dt ? d : fx_mul(d, dt)) + fx_mul(sdev, normal_draw(&g));
-        if (n < 0 || n > N)
+        /* langevin_reflect without a branch for |n| < 2N: min(|n|, 2N - |n|),
+         * which is n itself inside [0, N]. Near a wall (free flow lives by
+         * n = 0) a branch on the side would be mispredicted often. */
+        a = n < 0 ? (uint64_t)0 - (uint64_t)n : (uint64_t)n;
+        b = two_n - a;
+        if (AJ_UNLIKELY(a >= two_n))
             n = langevin_reflect(n, N);
+        else
+            n = (fx_t)(b < a ? b : a);
         fx_u128_add64(&sum, (uint64_t)n);
     }
     s->rng.s[0] = g.s[0];
