@@ -10,7 +10,10 @@
  */
 #include <math.h>
 #include "fixture.h"
+#include "reduced/langevin.h"
+#include "reduced/normal.h"
 #include "reduced/reduced.h"
+#include "text/fmt.h"
 #include "unit.h"
 
 #define Q32 4294967296.0L
@@ -207,6 +210,100 @@ UT_TEST(the_map_started_near_a_stable_fixed_point_converges_to_it)
     }
 }
 
+/* The stated bound of reduced.h: D(n) within 2.5e-10 of the drift of the
+ * rounded parameters, over the whole of [0, N] (a grid with random offsets,
+ * and both sides of 10 and the ends), at points from L = 1 to the largest L,
+ * N from just above 1 to just below 2L, the four f and Q above, below or
+ * equal to q. The Langevin step's own drift (langevin.c) is checked to be
+ * the same value at each n: one step with dt = 1, less its noise. */
+#define DRIFT_BOUND 2.5e-10L
+#define DRIFT_GRID 1500u
+
+static const prob_t qs[4][2] = {
+    {2040109466u, 536870912u}, {536870912u, 2040109466u}, {RNG_PROB_ONE, 0}, {1073741824u, 1073741824u}};
+
+static bool step_drift_is(langevin_t *g, fx_t n, fx_t d)
+{
+    rng_t r = g->rng;
+    fx_t want = langevin_reflect(n + d + fx_mul(g->sdev, normal_draw(&r)), g->m.N);
+    g->n = n;
+    langevin_run(g, 1);
+    return g->n == want;
+}
+
+/* The largest |D(n) - reference| over the grid of one parameter point, and
+ * whether every Langevin step's drift was reduced_drift's. */
+static long double drift_worst(langevin_t *g, const ref_t *r, rng_t *jit, bool *same)
+{
+    const reduced_model_t *m = &g->m;
+    long double worst = 0;
+    unsigned i;
+    for (i = 0; i < DRIFT_GRID + 6u; i++) {
+        fx_t n;
+        long double e;
+        if (i < DRIFT_GRID)
+            n = (fx_t)(((uint64_t)m->N / DRIFT_GRID) * i + rng_next(jit) % ((uint64_t)m->N / DRIFT_GRID));
+        else
+            n = (fx_t[6]){0, FX_INT(10) - 1, FX_INT(10), FX_INT(10) + 1, m->N - 1, m->N}[i - DRIFT_GRID];
+        if (n < 0 || n > m->N)
+            continue;
+        e = fabsl(fx(reduced_drift(m, n)) - drift_ref(r, fx(n)));
+        if (!(e <= worst)) /* NaN too */
+            worst = e;
+        if (!step_drift_is(g, n, reduced_drift(m, n)))
+            *same = false;
+    }
+    return worst;
+}
+
+UT_TEST(the_drift_is_within_its_stated_bound_of_the_exact_formula_over_all_n_and_parameters)
+{
+    static const uint32_t Ls[7] = {1, 2, 7, 60, 500, 4096, REDUCED_L_MAX};
+    static const unsigned Nq[5] = {1, 37, 500, 900, 999}; /* N = 2L Nq / 1000 */
+    rng_t jit;
+    langevin_t g;
+    long double worst = 0;
+    unsigned a, b, c, d, points = 0;
+    bool same = true;
+    rng_seed(&jit, 7);
+    for (a = 0; a < 7; a++)
+        for (b = 0; b < 5; b++)
+            for (c = 0; c < 4; c++)
+                for (d = 0; d < 4; d++) {
+                    langevin_params_t p;
+                    ref_t r;
+                    long double w;
+                    langevin_params_default(&p);
+                    p.model.L = Ls[a];
+                    p.model.N = (fx_t)((uint64_t)FX_INT(2u * Ls[a]) / 1000u * Nq[b]);
+                    if (p.model.N < FX_ONE)
+                        p.model.N = FX_ONE + (Ls[a] > 1u ? FX_ONE / 3 : 0);
+                    p.model.f = fs[c];
+                    p.model.Q = qs[d][0];
+                    p.model.q = qs[d][1];
+                    if (langevin_init(&g, &p) != 0) {
+                        UT_FAIL("langevin_init refused a parameter point");
+                        return;
+                    }
+                    r.L2 = 2.0L * Ls[a];
+                    r.N = fx(g.m.N);
+                    r.v = fx(g.m.v);
+                    r.A = fx((fx_t)g.m.A);
+                    r.al = fx(g.m.alpha_low);
+                    w = drift_worst(&g, &r, &jit, &same);
+                    if (!(w <= worst))
+                        worst = w;
+                    points++;
+                }
+    fmt_str(ut_out(), "# worst |D - exact| over ");
+    fmt_u64(ut_out(), points);
+    fmt_str(ut_out(), " parameter points: ");
+    fmt_ratio(ut_out(), (uint64_t)(worst * 1e15L + 0.5L), 1000u, 3);
+    fmt_str(ut_out(), "e-12\n");
+    UT_CHECK(worst <= DRIFT_BOUND); /* false for NaN */
+    UT_CHECK(same);
+}
+
 /* U(n) in closed form, with the model's constants. */
 static long double potential_ref(const ref_t *r, long double n)
 {
@@ -291,5 +388,6 @@ static const ut_case_t cases[] = {
     UT_CASE(the_map_started_near_a_stable_fixed_point_converges_to_it),
     UT_CASE(the_potential_is_within_2_to_the_minus_37_of_the_closed_form),
     UT_CASE(the_stationary_mean_is_within_its_stated_bound_of_a_fine_long_double_quadrature),
+    UT_CASE(the_drift_is_within_its_stated_bound_of_the_exact_formula_over_all_n_and_parameters),
 };
 UT_SUITE(suite_reduced_host, "reduced_host", cases);
