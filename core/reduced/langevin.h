@@ -8,6 +8,14 @@
  * starting from n uniform in [1, N]. n_bar is the mean of n after each step,
  * kept as an exact 128-bit sum of Q32 values; J_L = v (N - n_bar) / (2L).
  *
+ * Accuracy of a step: D(n) is reduced_drift's, within 2.5e-10 of the exact
+ * real-valued drift of the rounded parameters c, v, c / 2 over all of
+ * [0, N] (reduced.h; tests/host/test_reduced_host.c checks it at 560
+ * parameter points, and that the step's drift is reduced_drift's);
+ * sqrt(2 Gamma dt) is correctly rounded, and D dt and sqrt(2 Gamma dt) g are
+ * each rounded to the nearest 2^-32. On the host the step computes the
+ * same values with the quotient from fx_udiv128_fast and branch-free walls.
+ *
  * Usage, the same on the host and on a board (all state in the caller's
  * langevin_t, about 150 bytes; nothing allocated, nothing global):
  *
