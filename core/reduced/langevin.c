@@ -77,19 +77,45 @@ void langevin_run(langevin_t *s, uint64_t k)
         step(s);
 }
 #else
+#if FX_HAVE_DIVQ
 /* D(n) for n in [0, N], the same value as reduced_drift's (reduced.c: the
- * reaching rate round(2v (N - n) / (2L - n)) from the exact 128-bit
- * numerator, minus alpha), with the quotient and its remainder from
- * fx_udiv128_fast: one instruction where the target has it, not a call. */
+ * reaching rate round(2v (N - n) / (2L - n)) of the exact 128-bit numerator
+ * P, minus alpha), from one divq (fx_udiv128_fast), not a call. The
+ * rounding goes in before the division, off the step's chain of latency:
+ * with P = q d + r, floor((P + floor(d / 2)) / d) is q + 1 exactly when
+ * r >= d - r, fx_udiv128_round's rule. The quotient is below 2v + 1, so it
+ * fits. Elsewhere reduced_drift itself: the boards' 128/64 division is a
+ * call either way, and inline it would only cost them flash and stack. */
 AJ_HOT_INLINE fx_t drift(const reduced_model_t *m, fx_t n)
 {
     fx_u128_t num;
-    uint64_t d = (uint64_t)(m->L2 - n), r, q;
+    uint64_t d = (uint64_t)(m->L2 - n), h = d >> 1, r, q;
     fx_umul128(2u * (uint64_t)m->v, (uint64_t)(m->N - n), &num);
-    q = fx_udiv128_fast(num.hi, num.lo, d, &r); /* num.hi < d: q < 2v */
-    q += r >= d - r;
+    num.lo += h;
+    num.hi += num.lo < h;
+    q = fx_udiv128_fast(num.hi, num.lo, d, &r);
     return (fx_t)q - (n > FX_INT(10) ? reduced_alpha(m, n) : m->alpha_low);
 }
+
+/* langevin_reflect without a branch for |n| < 2N: min(|n|, 2N - |n|), which
+ * is n itself inside [0, N]. Near a wall (free flow lives by n = 0) a branch
+ * on the side would be mispredicted often. */
+AJ_HOT_INLINE fx_t fold(fx_t n, fx_t N)
+{
+    uint64_t two_n = 2u * (uint64_t)N, a = n < 0 ? (uint64_t)0 - (uint64_t)n : (uint64_t)n;
+    uint64_t b = two_n - a;
+    if (AJ_UNLIKELY(a >= two_n))
+        return langevin_reflect(n, N);
+    return (fx_t)(b < a ? b : a);
+}
+#else
+/* The boards: as it was, which is the smallest code there. */
+#define drift reduced_drift
+AJ_HOT_INLINE fx_t fold(fx_t n, fx_t N)
+{
+    return n < 0 || n > N ? langevin_reflect(n, N) : n;
+}
+#endif
 
 void langevin_run(langevin_t *s, uint64_t k)
 {
@@ -99,7 +125,6 @@ void langevin_run(langevin_t *s, uint64_t k)
     fx_t n = s->n, N = s->m.N, dt = s->dt, sdev = s->sdev;
     const fx_t ou_k = s->ou_k, ou_m = s->ou_m;
     const bool unit_dt = dt == FX_ONE; /* fx_mul(d, 1) is d: skip the product */
-    const uint64_t two_n = 2u * (uint64_t)N;
     fx_u128_t sum;
     uint64_t i;
     g.s[0] = s->rng.s[0];
@@ -110,17 +135,7 @@ void langevin_run(langevin_t *s, uint64_t k)
     sum.lo = s->sum.lo;
     for (i = 0; i < k; i++) {
         fx_t d = ou_k ? -fx_mul(ou_k, n - ou_m) : drift(&s->m, n);
-        uint64_t a, b;
-        n += (unit_dt ? d : fx_mul(d, dt)) + fx_mul(sdev, normal_draw(&g));
-        /* langevin_reflect without a branch for |n| < 2N: min(|n|, 2N - |n|),
-         * which is n itself inside [0, N]. Near a wall (free flow lives by
-         * n = 0) a branch on the side would be mispredicted often. */
-        a = n < 0 ? (uint64_t)0 - (uint64_t)n : (uint64_t)n;
-        b = two_n - a;
-        if (AJ_UNLIKELY(a >= two_n))
-            n = langevin_reflect(n, N);
-        else
-            n = (fx_t)(b < a ? b : a);
+        n = fold(n + ((unit_dt ? d : fx_mul(d, dt)) + fx_mul(sdev, normal_draw(&g))), N);
         fx_u128_add64(&sum, (uint64_t)n);
     }
     s->rng.s[0] = g.s[0];
