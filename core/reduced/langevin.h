@@ -13,8 +13,9 @@
  * [0, N] (reduced.h; tests/host/test_reduced_host.c checks it at 560
  * parameter points, and that the step's drift is reduced_drift's);
  * sqrt(2 Gamma dt) is correctly rounded, and D dt and sqrt(2 Gamma dt) g are
- * each rounded to the nearest 2^-32. On the host the step computes the
- * same values with the quotient from fx_udiv128_fast and branch-free walls.
+ * each rounded to the nearest 2^-32. On x86-64 (fx.h: FX_HAVE_DIVQ) the
+ * step computes the same values with one divq for the reaching rate and
+ * branch-free walls; every other target steps with reduced_drift.
  *
  * Usage, the same on the host and on a board (all state in the caller's
  * langevin_t, about 150 bytes; nothing allocated, nothing global):
