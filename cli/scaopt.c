@@ -17,7 +17,7 @@ typedef char scaopt_red_L_fits[REDUCED_L_MAX <= 32767u ? 1 : -1];
     {"engine", "name", "sequential",                                                     \
      "sequential (the paper's random-sequential update) or rejection-free (the same "   \
      "chain, skipping the updates that change nothing; its own random stream); sweep "  \
-     "also multispin (up to " CLI_STR(MULTISPIN_SLOTS) " points in the bit slots of one word)"}
+     "also multispin (points in the bit slots of words, " CLI_STR(MULTISPIN_LANE_BITS) " a lane)"}
 
 const cli_flag_t scaopt_flags[] = {
     {"L", "n", NULL,
@@ -43,8 +43,8 @@ int scaopt_engine(const cli_args_t *a, engine_kind_t *kind)
                                          "needs: use %s or %s",
                             engine_name(ENGINE_SEQUENTIAL), engine_name(ENGINE_RFREE));
         if (strcmp(a->cmd->name, "lifetimes") == 0)
-            return cli_fail(a, "engine", "multispin's slots share one stream of picks, so "
-                                         "their spells are not independent: use %s or %s",
+            return cli_fail(a, "engine", "multispin's slots share their lane's stream of "
+                                         "picks, so their spells are not independent: use %s or %s",
                             engine_name(ENGINE_SEQUENTIAL), engine_name(ENGINE_RFREE));
         return cli_fail(a, "engine", "multispin is a sweep engine (antjam sweep --engine "
                                      "multispin): use %s or %s here",

@@ -17,7 +17,7 @@
 #include "sweep/sweep.h"
 #include "spellopt.h"
 
-#define MULTISPIN_SLOTS_TEXT CLI_STR(MULTISPIN_SLOTS)
+#define MULTISPIN_LANE_TEXT CLI_STR(MULTISPIN_LANE_BITS)
 
 const cli_flag_t sweep_point_flags[] = {
     {"rho", "a[:b:step]", NULL,
@@ -74,14 +74,17 @@ const cli_cmd_t sweep_cmd = {
     "prints that derived seed: `antjam sca --seed <seed>` with the row's other\n"
     "parameters (--engine included) reproduces the row exactly.\n"
     "--engine multispin runs the points (all at one L: --init pbc needs --L) in\n"
-    "words of up to " MULTISPIN_SLOTS_TEXT " points, one point per bit slot, in grid order; it\n"
+    "lanes of up to " MULTISPIN_LANE_TEXT " points, one point per bit slot, in grid order; it\n"
     "measures J, v, S and n_bar, not leaving events: T_leaving and leaving_events\n"
-    "are empty. The rows of one word share its seed, rng_derive(--seed, N, f +\n"
+    "are empty. The rows of one lane share its seed, rng_derive(--seed, N, f +\n"
     "2^32) of its first point shifted right by one bit, printed in each of its\n"
     "rows, and so share one stream of cell picks: they are not independent of one\n"
-    "another (error bars from independent words or runs, never from the rows of\n"
-    "one word). A slot's initial condition is seeded as the point's own. Rerunning\n"
-    "the same sweep reproduces a row; `antjam sca --seed` does not.\n"
+    "another (error bars from replicas, never from the rows of one lane). A\n"
+    "slot's initial condition is seeded as the point's own. Lanes run side by\n"
+    "side in words of 64 to 512 bits (--word-bits; by default the narrowest that\n"
+    "holds a process's replicas, of those this CPU runs); every width gives the\n"
+    "same bytes. Rerunning the same sweep reproduces a row; `antjam sca --seed`\n"
+    "does not.\n"
     "A --rho range is stepped in exact units of 1e-9; each rho becomes\n"
     "N = round(rho * 2L), and a point whose N equals the previous point's N is\n"
     "dropped, so every N runs once. A --N list runs as given.\n"
@@ -89,7 +92,8 @@ const cli_cmd_t sweep_cmd = {
     "Error bars (--model sca): --replicas R runs each point R times, replica r\n"
     "seeded rng_derive(<the row's seed>, r, 2^34) shifted right by one bit\n"
     "(replica 0: the row's seed, so --replicas 1 is the plain sweep), multispin\n"
-    "words likewise (their pick stream and every slot); the row's observables and\n"
+    "lanes likewise (each replica a lane of its own: its pick stream and every\n"
+    "slot); the row's observables and\n"
     "counts pool the R runs (mcs is R times --mcs) and *_err is the standard\n"
     "error of the R runs' mean. --batches B cuts each point's one window into B\n"
     "batches: the columns are those of the plain sweep, and *_err the batch-means\n"
@@ -106,7 +110,7 @@ const cli_cmd_t sweep_cmd = {
     "scalar engine it is antjam lifetimes' jam_fraction at the same point, seed and\n"
     "--burn; --engine multispin measures it slot by slot.\n"
     "--shard k/m runs items k, k + m, ... (items: the points, or the multispin\n"
-    "engine's words) and prints a tag line before the header,\n"
+    "engine's lanes of points) and prints a tag line before the header,\n"
     "  # antjam shard k/m items=I per=P rows=R of: <flags>\n"
     "(the whole sweep's items, the rows of its first item, all its rows, then\n"
     "every flag that shapes a row, in one fixed form); antjam merge puts\n"
@@ -114,7 +118,7 @@ const cli_cmd_t sweep_cmd = {
     "and --shard $SLURM_ARRAY_TASK_ID/m. --resume FILE appends to FILE (created\n"
     "if missing) the rows it does not have: a stopped run started again with the\n"
     "same flags ends byte-identical to an uninterrupted one; a row cut short (and\n"
-    "a multispin word with rows missing) runs again; a FILE from other flags (any\n"
+    "a multispin lane with rows missing) runs again; a FILE from other flags (any\n"
     "row whose parameter columns differ from this sweep's there) is refused and\n"
     "left as it is, and so is one that is not a regular file. A FILE that already\n"
     "holds the whole run is left untouched (nothing runs).\n"};
@@ -246,7 +250,7 @@ static int word_bits(const cli_args_t *a, sweep_t *w)
     uint64_t b;
     int err;
     w->word_bits = 0;
-    if (!cli_given(a, "word-bits"))
+    if (!cli_has(a, "word-bits") || !cli_given(a, "word-bits")) /* lifetimes has none */
         return AJ_OK;
     if (!w->o.multispin)
         return cli_fail(a, "word-bits", "only with --engine multispin");

@@ -111,21 +111,23 @@
 typedef uint64_t multispin_lane_t;
 typedef uint64_t multispin_word_t __attribute__((vector_size(ANTJAM_MS_BITS / 8)));
 #define MULTISPIN_LANES (ANTJAM_MS_BITS / 64)
+#define MULTISPIN_LANE_BITS 64
 #define MULTISPIN_LANE(w, i) ((w)[i])
 #elif ANTJAM_MS_BITS == 64
 typedef uint64_t multispin_lane_t;
 typedef uint64_t multispin_word_t;
 #define MULTISPIN_LANES 1
+#define MULTISPIN_LANE_BITS 64
 #define MULTISPIN_LANE(w, i) (*((void)(i), &(w)))
 #elif ANTJAM_MS_BITS == 32
 typedef uint32_t multispin_lane_t;
 typedef uint32_t multispin_word_t;
 #define MULTISPIN_LANES 1
+#define MULTISPIN_LANE_BITS 32
 #define MULTISPIN_LANE(w, i) (*((void)(i), &(w)))
 #else
 #error "ANTJAM_MS_BITS must be 32, 64, 128, 256 or 512"
 #endif
-#define MULTISPIN_LANE_BITS (ANTJAM_MS_BITS / MULTISPIN_LANES)
 
 /* Slots per word. */
 #define MULTISPIN_SLOTS ANTJAM_MS_BITS

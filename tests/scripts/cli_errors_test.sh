@@ -158,6 +158,11 @@ bad "sweep --f list with a bad item" "--f: a probability" sweep --f 0,1.5
 bad "sweep --N list with an empty item" "--N: not a number" sweep --N 10,,20
 bad "sweep --jobs 0" "--jobs:" sweep --jobs 0
 bad "sweep has no --json" "--json: unknown flag" sweep --json
+bad "sweep --word-bits 100" "--word-bits: 100: this build has no multispin words that wide (widths built: " \
+    sweep --engine multispin --L 10 --N 4 --word-bits 100
+bad "sweep --word-bits without multispin" "--word-bits: only with --engine multispin" \
+    sweep --L 10 --N 4 --word-bits 64
+bad "sweep --word-bits x" "--word-bits: " sweep --engine multispin --L 10 --N 4 --word-bits x
 bad "rng --count abc" "--count: not a number" rng --count abc
 bad "mfpt without --N" "antjam mfpt: --N: required" mfpt
 bad "mfpt --N 2L is too many" "--N: N must be at least 1 and below 2L (got '1000'; L = 500)" \
@@ -221,7 +226,7 @@ bad "drift --json=1" "--json: takes no value" drift --json=1
 
 
 bad "lifetimes --engine multispin" \
-    "--engine: multispin's slots share one stream of picks, so their spells are not independent" \
+    "--engine: multispin's slots share their lane's stream of picks, so their spells are not independent" \
     lifetimes --N 20 --engine multispin
 bad "lifetimes --batches (not a flag of it)" "--batches: unknown flag" lifetimes --batches 2
 bad "lifetimes --model (not a flag of it)" "--model: unknown flag" lifetimes --model sca

@@ -183,10 +183,10 @@ if [ "$(wc -l <"$T/s2")" -eq 7 ] && [ "$(cut -d, -f11 "$T/s2" | sort -u | tr '\n
 then ok "sweep $RF: one row per point, each naming the engine"
 else fail "sweep $RF: one row per point, each naming the engine" "$(cat "$T/s2")"; fi
 
-# --- sweep --engine multispin: words of points, the sequential sweep's rows ---------
-# 17 N x 9 f = 153 points: a full word of W slots (W, from the help: 128 on
-# this host, 64 or 32 elsewhere) and one of 153 - W.
-MSW=$("$AJ" sweep --help | sed -n 's/.*words of up to \([0-9][0-9]*\) points.*/\1/p')
+# --- sweep --engine multispin: lanes of points, the sequential sweep's rows ---------
+# 17 N x 9 f = 153 points: lanes of W slots (W, from the help: 64 on this
+# host, 32 elsewhere), two full and one of 153 - 2W (W = 64).
+MSW=$("$AJ" sweep --help | sed -n 's/.*lanes of up to \([0-9][0-9]*\) points.*/\1/p')
 MS="sweep --L 100 --N 10,20,30,40,50,60,70,80,90,100,110,120,130,140,150,160,170 --f 0,0.01,0.3,1,0.5,0.1,0.05,0.2,0.7 --mcs 300 --burn 20 --seed 9"
 # shellcheck disable=SC2086
 "$AJ" $MS --engine multispin --jobs 1 >"$T/m1"
@@ -202,11 +202,14 @@ check "sweep --engine multispin: the points in the sequential sweep's order" \
 mr=$(grep -cE '^100,[0-9]+,[0-9.]+,[0-9.]+,0\.95,0\.25,300,20,[0-9]+,random,multispin,[0-9.]+,[0-9.]+,[0-9.]+,[0-9.]+,,[0-9]+,[0-9]+,$' "$T/m1" || true)
 check "sweep --engine multispin: 153 rows naming the engine, T_leaving and leaving_events empty" \
     [ "$mr" = 153 ]
-ms1=$(sed -n "2,$((MSW + 1))p" "$T/m1" | cut -d, -f9 | sort -u | wc -l)
-ms2=$(sed -n "$((MSW + 2)),154p" "$T/m1" | cut -d, -f9 | sort -u | wc -l)
+# one seed per lane: the distinct seeds of each lane's rows, in order
+msl=$(sed 1d "$T/m1" | cut -d, -f9 | awk -v w="$MSW" '
+    { k = int((NR - 1) / w); if (!((k, $0) in seen)) { seen[k, $0] = 1; n[k]++ } }
+    END { for (i = 0; i in n; i++) printf "%s%d", i ? " " : "", n[i] }')
 msd=$(sed 1d "$T/m1" | cut -d, -f9 | sort -u | wc -l)
-check "sweep --engine multispin: one seed per word ($MSW rows, then $((153 - MSW))), two words" \
-    [ "$MSW,$ms1,$ms2,$msd" = "$MSW,1,1,2" ]
+msn=$(( (153 + MSW - 1) / MSW ))
+check "sweep --engine multispin: one seed per lane of $MSW rows, $msn lanes ($msl)" \
+    [ "$msl,$msd" = "$(awk -v n="$msn" 'BEGIN { for (i = 0; i < n; i++) printf "%s1", i ? " " : "" }'),$msn" ]
 # shellcheck disable=SC2086
 "$AJ" $MS --engine multispin --seed 10 >"$T/m3" 2>/dev/null || true
 check "sweep --engine multispin: another --seed, other rows" \
