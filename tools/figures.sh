@@ -72,27 +72,47 @@ NR_CAL=$(rho_count "$CAL_RHO")
 est() { awk -v t="$1" -v a="$2" -v b="$3" -v k="${4:-1}" 'BEGIN { printf "%.0f", t / 1000 * a / b / k }'; }
 mmss() { printf '%dm%02ds' $(($1 / 60)) $(($1 % 60)); }
 
+# ms_plan POINTS REPLICAS: how a multispin sweep of POINTS points with
+# REPLICAS replicas runs in JOBS processes, as antjam sweep decides it
+# (sweep --help): items of a lane's points (ms_lane, from the help), each
+# replica a lane of its own, in words of ms_bits bits (the narrowest this
+# CPU runs that holds the replicas of a process, else the widest), ms_wpi
+# words an item; ms_rounds word-runs one after another in the busiest
+# process.
+ms_plan() {
+    ms_lane=$("$AJ" sweep --help | sed -n 's/.*lanes of up to \([0-9][0-9]*\) points.*/\1/p')
+    ms_items=$((($1 + ms_lane - 1) / ms_lane))
+    ms_per=1
+    [ "$ms_items" -lt "$JOBS" ] && ms_per=$((JOBS / ms_items))
+    ms_want=$((($2 + ms_per - 1) / ms_per))
+    ms_bits=
+    for b in 64 128 256 512; do
+        "$AJ" sweep --engine multispin --word-bits "$b" --L 10 --N 4 --mcs 1 >/dev/null 2>&1 || continue
+        ms_bits=$b
+        [ $((b / 64)) -ge "$ms_want" ] && break
+    done
+    ms_lanes=$((ms_bits / 64))
+    [ "$ms_lanes" -ge 1 ] || ms_lanes=1
+    ms_wpi=$((($2 + ms_lanes - 1) / ms_lanes))
+    ms_rounds=$(((ms_items * ms_wpi + JOBS - 1) / JOBS))
+}
+
 calibrate() {
     w0=$(now_ms)
-    timed "$AJ" sweep --rho "$CAL_RHO" --f "$F_LIST" --L "$L" --mcs "$CAL_MCS" --burn "$CAL_BURN" \
-        --seed "$SEED" --engine "$SWEEP_ENGINE" --jobs "$JOBS"
+    nf=$(echo "$F_LIST" | awk -F, '{ print NF }')
     if [ "$SWEEP_ENGINE" = multispin ]; then
-        # Whole words of MULTISPIN_SLOTS points (the host's word: antjam sweep --help
-        # says), each on one core.
-        MULTISPIN_SLOTS=$("$AJ" sweep --help | sed -n 's/.*words of up to \([0-9][0-9]*\) points.*/\1/p')
-        nf=$(echo "$F_LIST" | awk -F, '{ print NF }')
-        w_full=$(((NR_FULL * nf + MULTISPIN_SLOTS - 1) / MULTISPIN_SLOTS))
-        w_cal=$(((NR_CAL * nf + MULTISPIN_SLOTS - 1) / MULTISPIN_SLOTS))
-        # A process runs its words one after another; with fewer words than
-        # processes, the spare ones share each word's replicas.
-        if [ "$w_full" -lt "$JOBS" ]; then
-            rw=$((JOBS / w_full))
-            rounds=$(((REPLICAS + rw - 1) / rw))
-        else
-            rounds=$((((w_full + JOBS - 1) / JOBS) * REPLICAS))
-        fi
-        e_sweep=$(est "$cpu" $((rounds * (SWEEP_BURN + SWEEP_MCS))) $((w_cal * (CAL_BURN + CAL_MCS))))
+        # The word-runs of the real sweep, timed at its width: the
+        # calibration grid's items with the same replicas, in one process.
+        ms_plan $((NR_FULL * nf)) "$REPLICAS"
+        r_full=$ms_rounds b_full=$ms_bits wpi=$ms_wpi
+        ms_plan $((NR_CAL * nf)) "$REPLICAS"
+        # shellcheck disable=SC2086
+        timed "$AJ" sweep --rho "$CAL_RHO" --f "$F_LIST" --L "$L" --mcs "$CAL_MCS" --burn "$CAL_BURN" \
+            --seed "$SEED" --engine multispin --jobs 1 --word-bits "$b_full" ${SWEEP_ERRORS:-}
+        e_sweep=$(est "$cpu" $((r_full * (SWEEP_BURN + SWEEP_MCS))) $((ms_items * wpi * (CAL_BURN + CAL_MCS))))
     else
+        timed "$AJ" sweep --rho "$CAL_RHO" --f "$F_LIST" --L "$L" --mcs "$CAL_MCS" --burn "$CAL_BURN" \
+            --seed "$SEED" --engine "$SWEEP_ENGINE" --jobs "$JOBS"
         e_sweep=$(est "$cpu" $((NR_FULL * (SWEEP_BURN + SWEEP_MCS) * REPLICAS)) $((NR_CAL * (CAL_BURN + CAL_MCS))) "$JOBS")
     fi
     timed "$AJ" diagram --rho "$DIAG_A_RHO" --f "$DIAG_F" --L "$L" --seed "$DIAG_A_SEED" \

@@ -99,8 +99,9 @@ quick)
     ;;
 paper)
     # The paper's 10^7 MCS and 10^8 Langevin steps. Figs. 3 and 4 by the
-    # multispin engine (the whole grid in one word of 128 slots, its replicas
-    # side by side on the 2 cores: the same chain in every
+    # multispin engine (the grid's 120 points in two lanes of 64 slots, each
+    # replica a lane of its own, in words side by side on the cores: the
+    # same chain in every
     # slot, J and S measured as by the others); Fig. 6 needs T_leaving, which
     # only the scalar engines measure: the rejection-free one. Error bars:
     # Figs. 3-4 from 4 independent replicas of each point (4 times the
@@ -126,8 +127,8 @@ paper)
                  0.3:85,90,95,100,105:100000000:10000000"
     DRIFT_TAU_POINT=0:75
     DRIFT_TAU_MCS=10000000
-    # Fig. 11: 510 points in 4 multispin words, each point 10^6 MCS after
-    # 10^5 in each of 4 replicas (16 word-runs of about a minute).
+    # Fig. 11: 510 points in 8 lanes of 64 slots, each point 10^6 MCS after
+    # 10^5 in each of 4 replicas (32 lane-runs, in words of 4 lanes).
     PHASE_ENGINE=multispin
     PHASE_MCS=1000000
     PHASE_BURN=100000

@@ -50,22 +50,22 @@ phase_calibrate() {
     ph_reps=$(echo "${PHASE_ERRORS:-}" |
         awk '{ for (i = 1; i < NF; i++) if ($i == "--replicas") r = $(i + 1) }
              END { print r ? r : 1 }')
-    timed phase_sweep "$ph_cal_rho" "$F_LIST" "$CAL_MCS" "$CAL_BURN"
     if [ "$PHASE_ENGINE" = multispin ]; then
-        ph_slots=$("$AJ" sweep --help | sed -n 's/.*words of up to \([0-9][0-9]*\) points.*/\1/p')
-        ph_w_full=$(((ph_np_full + ph_slots - 1) / ph_slots))
-        ph_w_cal=$(((ph_np_cal + ph_slots - 1) / ph_slots))
-        # Words one after another in each process; fewer words than
-        # processes share each word's replicas.
-        if [ "$ph_w_full" -lt "$JOBS" ]; then
-            ph_rw=$((JOBS / ph_w_full))
-            ph_rounds=$(((ph_reps + ph_rw - 1) / ph_rw))
-        else
-            ph_rounds=$((((ph_w_full + JOBS - 1) / JOBS) * ph_reps))
-        fi
-        e_phase=$(est "$cpu" $((ph_rounds * (PHASE_BURN + PHASE_MCS))) \
-                      $((ph_w_cal * (CAL_BURN + CAL_MCS))))
+        # The real plane's word-runs (figures.sh's ms_plan), timed at its
+        # width on the calibration grid in one process.
+        ms_plan "$ph_np_full" "$ph_reps"
+        ph_r_full=$ms_rounds ph_b_full=$ms_bits ph_wpi=$ms_wpi
+        ms_plan "$ph_np_cal" "$ph_reps"
+        ph_jobs=$JOBS
+        JOBS=1
+        # shellcheck disable=SC2086
+        timed phase_sweep "$ph_cal_rho" "$F_LIST" "$CAL_MCS" "$CAL_BURN" \
+            --word-bits "$ph_b_full" ${PHASE_ERRORS:-}
+        JOBS=$ph_jobs
+        e_phase=$(est "$cpu" $((ph_r_full * (PHASE_BURN + PHASE_MCS))) \
+                      $((ms_items * ph_wpi * (CAL_BURN + CAL_MCS))))
     else
+        timed phase_sweep "$ph_cal_rho" "$F_LIST" "$CAL_MCS" "$CAL_BURN"
         e_phase=$(est "$cpu" $((ph_np_full * (PHASE_BURN + PHASE_MCS) * ph_reps)) \
                       $((ph_np_cal * (CAL_BURN + CAL_MCS))) "$JOBS")
     fi
