@@ -2,6 +2,10 @@
 #include "sca/multispin.h"
 #include "base/aj_err.h"
 #include "sca/multispin_impl.h"
+#include "sca/multispin_segment.h"
+
+/* Segment word (multispin_segment.h) of plane k of column x - 1 + c. */
+#define SEG(c, k) ((c) * LATTICE_PLANES + (k))
 
 /* The word with slot s alone set. */
 static inline multispin_word_t multispin_slot(unsigned s)
@@ -125,12 +129,12 @@ static void fold(multispin_t *m)
 
 static bool slot_occ(const multispin_t *m, unsigned s, unsigned y, unsigned x)
 {
-    return multispin_bit(m->w[LATTICE_OCC][y][x + 1u], s) != 0;
+    return multispin_bit(multispin_get(m, LATTICE_OCC, y, x + 1u), s) != 0;
 }
 
 static void slot_set(multispin_t *m, int plane, unsigned s, unsigned y, unsigned x)
 {
-    m->w[plane][y][x + 1u] |= multispin_slot(s);
+    multispin_put(m, plane, y, x + 1u, multispin_get(m, plane, y, x + 1u) | multispin_slot(s));
 }
 
 /* sca_init's place_random and place_block, into slot s. */
@@ -193,10 +197,10 @@ static void clear(multispin_t *m, uint16_t L)
     for (k = 0; k < LATTICE_PLANES; k++)
         for (y = 0; y < 2u; y++)
             for (x = 0; x < L + 2u; x++)
-                m->w[k][y][x] = ZERO;
+                multispin_put(m, (int)k, y, x, ZERO);
     for (y = 0; y < 2u; y++) {
-        m->w[LATTICE_OCC][y][0] = ONES;
-        m->w[LATTICE_OCC][y][L + 1u] = ONES;
+        multispin_put(m, LATTICE_OCC, y, 0, ONES);
+        multispin_put(m, LATTICE_OCC, y, L + 1u, ONES);
     }
     for (k = 0; k < MULTISPIN_PROBS; k++) {
         m->one[k] = m->nz[k] = ZERO;
@@ -311,30 +315,23 @@ static inline void first_free(multispin_word_t m, multispin_word_t c1, multispin
     t[4] = m & c5;
 }
 
-/* The words of one plane of a cell and its row's two neighbours: lane i's
- * at lane offset o[i] (multispin_t's words as an array of lanes, plane
- * k's at k MULTISPIN_PLANE_LANES), its left neighbour MULTISPIN_LANES lanes
- * before, its right one as many after. One lane's cell is not another's,
- * so the lanes are gathered one by one (with one lane, a load). */
-#define MULTISPIN_PLANE_LANES (2u * MULTISPIN_COLS * MULTISPIN_LANES)
+#if MULTISPIN_LANES == 1
+/* The words of one plane of a cell and its row's two neighbours: the
+ * cell's at word offset o (multispin_t's w as an array of words, plane k's
+ * at k MULTISPIN_PLANE_WORDS), its left neighbour the word before, its
+ * right one the word after. */
+#define MULTISPIN_PLANE_WORDS (2u * MULTISPIN_COLS)
 
-static inline multispin_word_t gather(const multispin_lane_t *w, const unsigned *o, int dx)
+static inline multispin_word_t gather(const multispin_word_t *w, unsigned o, int dx)
 {
-    multispin_word_t v;
-    unsigned i;
-    AJ_UNROLL(8)
-    for (i = 0; i < MULTISPIN_LANES; i++)
-        MULTISPIN_LANE(v, i) = w[(int)o[i] + dx * MULTISPIN_LANES];
-    return v;
+    return w[(int)o + dx];
 }
 
-static inline void scatter(multispin_lane_t *w, const unsigned *o, int dx, multispin_word_t v)
+static inline void scatter(multispin_word_t *w, unsigned o, int dx, multispin_word_t v)
 {
-    unsigned i;
-    AJ_UNROLL(8)
-    for (i = 0; i < MULTISPIN_LANES; i++)
-        w[(int)o[i] + dx * MULTISPIN_LANES] = MULTISPIN_LANE(v, i);
+    w[(int)o + dx] = v;
 }
+#endif
 
 #if MULTISPIN_LANES > 1
 /* The next output of every lane's pick stream (rng.h's rng_next, lane by
@@ -375,12 +372,14 @@ static inline multispin_word_t widen(multispin_pick_t v)
 }
 
 /* Each lane's cell (rng_below_masked on its own stream, all lanes at once:
- * a lane that draws past 2L draws again, the others wait) as lane offsets
- * of its row (oy) and the other row (oz), and the lanes at padded column
- * 1, 2, L - 1 and L. */
-static inline void pick_cells(multispin_t *m, unsigned *oy, unsigned *oz, multispin_word_t *x1,
+ * a lane that draws past 2L draws again, the others wait) as where its
+ * row segments start (multispin_segment.h) in its row (by) and the other
+ * row (bz), and the lanes at padded column 1, 2, L - 1 and L. */
+#define MULTISPIN_ROW_WORDS (MULTISPIN_COLS * LATTICE_PLANES)
+static inline void pick_cells(multispin_t *m, multispin_lane_t **by, multispin_lane_t **bz, multispin_word_t *x1,
                               multispin_word_t *x2, multispin_word_t *xl1, multispin_word_t *xl)
 {
+    multispin_lane_t *const W = &m->lw[0][0][0][0];
     const multispin_pick_t all = ~(multispin_pick_t){0};
     multispin_pick_t c = pick_next(m->pickv, all) & m->cell_mask, bad, row2, x, lane, oyv, ozv;
     unsigned i;
@@ -393,12 +392,12 @@ static inline void pick_cells(multispin_t *m, unsigned *oy, unsigned *oz, multis
     row2 = (multispin_pick_t)(c >= m->L); /* all ones in the second row */
     x = c - (row2 & m->L) + 1u;
     for (i = 0; i < MULTISPIN_LANES; i++)
-        lane[i] = i;
-    oyv = (row2 & (MULTISPIN_COLS * MULTISPIN_LANES)) + x * MULTISPIN_LANES + lane;
-    ozv = (~row2 & (MULTISPIN_COLS * MULTISPIN_LANES)) + x * MULTISPIN_LANES + lane;
+        lane[i] = i * 2u * MULTISPIN_ROW_WORDS;
+    oyv = (row2 & MULTISPIN_ROW_WORDS) + (x - 1u) * LATTICE_PLANES + lane;
+    ozv = (~row2 & MULTISPIN_ROW_WORDS) + (x - 1u) * LATTICE_PLANES + lane;
     for (i = 0; i < MULTISPIN_LANES; i++) {
-        oy[i] = oyv[i];
-        oz[i] = ozv[i];
+        by[i] = W + oyv[i];
+        bz[i] = W + ozv[i];
     }
     *x1 = widen((multispin_pick_t)(x == 1u));
     *x2 = widen((multispin_pick_t)(x == 2u));
@@ -406,13 +405,15 @@ static inline void pick_cells(multispin_t *m, unsigned *oy, unsigned *oz, multis
     *xl = widen((multispin_pick_t)(x == m->L));
 }
 #else
+/* The cell as word offsets of its row (oy) and the other row (oz), and
+ * whether it is at padded column 1, 2, L - 1 and L. */
 static inline void pick_cells(multispin_t *m, unsigned *oy, unsigned *oz, multispin_word_t *x1,
                               multispin_word_t *x2, multispin_word_t *xl1, multispin_word_t *xl)
 {
     unsigned c = rng_below_masked(&m->pick[0], m->cells, m->cell_mask);
     unsigned y = c >= m->L, x = (y ? c - m->L : c) + 1u;
-    oy[0] = y * MULTISPIN_COLS + x;
-    oz[0] = (1u - y) * MULTISPIN_COLS + x;
+    *oy = y * MULTISPIN_COLS + x;
+    *oz = (1u - y) * MULTISPIN_COLS + x;
     *x1 = x == 1u ? ONES : ZERO;
     *x2 = x == 2u ? ONES : ZERO;
     *xl1 = x + 1u == m->L ? ONES : ZERO;
@@ -428,11 +429,16 @@ static inline void pick_cells(multispin_t *m, unsigned *oy, unsigned *oz, multis
  * either end, the flux through column 0) is a mask of the lanes. */
 void multispin_update(multispin_t *m)
 {
-    multispin_lane_t *const W = (multispin_lane_t *)(void *)m->w;
-    multispin_lane_t *const Wo = W + LATTICE_OCC * MULTISPIN_PLANE_LANES;
-    multispin_lane_t *const Wd = W + LATTICE_DIR * MULTISPIN_PLANE_LANES;
-    multispin_lane_t *const Wp = W + LATTICE_PHE * MULTISPIN_PLANE_LANES;
-    unsigned oy[MULTISPIN_LANES], oz[MULTISPIN_LANES];
+#if MULTISPIN_LANES > 1
+    multispin_lane_t *by[MULTISPIN_LANES], *bz[MULTISPIN_LANES];
+    multispin_word_t sy[MULTISPIN_SEG], sz[MULTISPIN_SEG];
+#else
+    multispin_word_t *const W = &m->w[0][0][0];
+    multispin_word_t *const Wo = W + LATTICE_OCC * MULTISPIN_PLANE_WORDS;
+    multispin_word_t *const Wd = W + LATTICE_DIR * MULTISPIN_PLANE_WORDS;
+    multispin_word_t *const Wp = W + LATTICE_PHE * MULTISPIN_PLANE_WORDS;
+    unsigned oy, oz;
+#endif
     /* the lanes at padded column 1, 2, L - 1 and L */
     multispin_word_t x1, x2, xl1, xl;
     uint64_t ctr = m->upd * 2u;
@@ -440,7 +446,18 @@ void multispin_update(multispin_t *m)
     multispin_word_t oym, oyp, ozm, oz0, ozp, dym, dyp, dzm, dz0, dzp, pym, py0, pyp, pzm, pz0, pzp;
     multispin_word_t r[5], l[5];
     multispin_word_t tf, tdf, ts, tdb, tb, ph, mv, fl, need, gone;
-    pick_cells(m, oy, oz, &x1, &x2, &xl1, &xl);
+#if MULTISPIN_LANES > 1
+    pick_cells(m, by, bz, &x1, &x2, &xl1, &xl);
+    multispin_seg_load((const multispin_lane_t *const *)by, sy);
+    multispin_seg_load((const multispin_lane_t *const *)bz, sz);
+    oym = sy[SEG(0, LATTICE_OCC)], o = sy[SEG(1, LATTICE_OCC)], oyp = sy[SEG(2, LATTICE_OCC)];
+    dym = sy[SEG(0, LATTICE_DIR)], dr = sy[SEG(1, LATTICE_DIR)], dyp = sy[SEG(2, LATTICE_DIR)];
+    pym = sy[SEG(0, LATTICE_PHE)], py0 = sy[SEG(1, LATTICE_PHE)], pyp = sy[SEG(2, LATTICE_PHE)];
+    ozm = sz[SEG(0, LATTICE_OCC)], oz0 = sz[SEG(1, LATTICE_OCC)], ozp = sz[SEG(2, LATTICE_OCC)];
+    dzm = sz[SEG(0, LATTICE_DIR)], dz0 = sz[SEG(1, LATTICE_DIR)], dzp = sz[SEG(2, LATTICE_DIR)];
+    pzm = sz[SEG(0, LATTICE_PHE)], pz0 = sz[SEG(1, LATTICE_PHE)], pzp = sz[SEG(2, LATTICE_PHE)];
+#else
+    pick_cells(m, &oy, &oz, &x1, &x2, &xl1, &xl);
     o = gather(Wo, oy, 0);
     oym = gather(Wo, oy, -1), oyp = gather(Wo, oy, 1);
     ozm = gather(Wo, oz, -1), oz0 = gather(Wo, oz, 0), ozp = gather(Wo, oz, 1);
@@ -449,6 +466,7 @@ void multispin_update(multispin_t *m)
     dzm = gather(Wd, oz, -1), dz0 = gather(Wd, oz, 0), dzp = gather(Wd, oz, 1);
     pym = gather(Wp, oy, -1), py0 = gather(Wp, oy, 0), pyp = gather(Wp, oy, 1);
     pzm = gather(Wp, oz, -1), pz0 = gather(Wp, oz, 0), pzp = gather(Wp, oz, 1);
+#endif
     /* No branch on the lattice's words anywhere below: an empty mask
      * changes nothing, and the branches would be mispredicted. */
     R = o & dr;
@@ -503,6 +521,16 @@ void multispin_update(multispin_t *m)
     if (multispin_any(m->nz[MULTISPIN_F]))
         gone |= multispin_draw(m, ctr + 1u, need, ONES, MULTISPIN_F, MULTISPIN_F);
     py0 &= (multispin_word_t)~gone;
+#if MULTISPIN_LANES > 1
+    sy[SEG(0, LATTICE_OCC)] = oym, sy[SEG(1, LATTICE_OCC)] = o, sy[SEG(2, LATTICE_OCC)] = oyp;
+    sy[SEG(0, LATTICE_DIR)] = dym, sy[SEG(1, LATTICE_DIR)] = dr, sy[SEG(2, LATTICE_DIR)] = dyp;
+    sy[SEG(0, LATTICE_PHE)] = pym, sy[SEG(1, LATTICE_PHE)] = py0, sy[SEG(2, LATTICE_PHE)] = pyp;
+    sz[SEG(0, LATTICE_OCC)] = ozm, sz[SEG(1, LATTICE_OCC)] = oz0, sz[SEG(2, LATTICE_OCC)] = ozp;
+    sz[SEG(0, LATTICE_DIR)] = dzm, sz[SEG(1, LATTICE_DIR)] = dz0, sz[SEG(2, LATTICE_DIR)] = dzp;
+    sz[SEG(0, LATTICE_PHE)] = pzm, sz[SEG(1, LATTICE_PHE)] = pz0, sz[SEG(2, LATTICE_PHE)] = pzp;
+    multispin_seg_store(by, sy);
+    multispin_seg_store(bz, sz);
+#else
     scatter(Wo, oy, 0, o);
     scatter(Wo, oy, -1, oym), scatter(Wo, oy, 1, oyp);
     scatter(Wo, oz, -1, ozm), scatter(Wo, oz, 0, oz0), scatter(Wo, oz, 1, ozp);
@@ -511,6 +539,7 @@ void multispin_update(multispin_t *m)
     scatter(Wd, oz, -1, dzm), scatter(Wd, oz, 0, dz0), scatter(Wd, oz, 1, dzp);
     scatter(Wp, oy, -1, pym), scatter(Wp, oy, 0, py0), scatter(Wp, oy, 1, pyp);
     scatter(Wp, oz, -1, pzm), scatter(Wp, oz, 0, pz0), scatter(Wp, oz, 1, pzp);
+#endif
     m->upd++;
     if (++m->pending == ((uint32_t)1 << MULTISPIN_VBITS) - 1u)
         fold(m);
@@ -548,10 +577,10 @@ void multispin_lattice(const multispin_t *m, unsigned s, lattice_t *out)
         for (x = 0; x < m->L; x++) {
             if (slot_occ(m, s, y, x)) {
                 lattice_set(out, LATTICE_OCC, (int)y, (int)x);
-                if (multispin_bit(m->w[LATTICE_DIR][y][x + 1u], s))
+                if (multispin_bit(multispin_get(m, LATTICE_DIR, y, x + 1u), s))
                     lattice_set(out, LATTICE_DIR, (int)y, (int)x);
             }
-            if (multispin_bit(m->w[LATTICE_PHE][y][x + 1u], s))
+            if (multispin_bit(multispin_get(m, LATTICE_PHE, y, x + 1u), s))
                 lattice_set(out, LATTICE_PHE, (int)y, (int)x);
         }
 }

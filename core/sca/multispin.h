@@ -190,11 +190,20 @@ typedef uint64_t multispin_key_t;
 enum { MULTISPIN_Q = 0, MULTISPIN_QB = 1, MULTISPIN_F = 2, MULTISPIN_PROBS = 3 };
 
 typedef struct {
-    /* w[plane][lane][x + 1]: bit s is slot s's cell (lane, x); planes as
-     * lattice.h's (LATTICE_OCC, LATTICE_DIR, LATTICE_PHE). Columns 0 and L + 1 are
-     * always occupied in every slot (no candidate there is ever free), and
-     * the direction bit of an empty cell is always 0. */
+    /* The lattice words, read and written through multispin_get and
+     * multispin_put: the word of plane k (lattice.h's LATTICE_OCC,
+     * LATTICE_DIR, LATTICE_PHE), row y and padded column x + 1 has bit s
+     * for slot s's cell (y, x). Columns 0 and L + 1 are always occupied in
+     * every slot (no candidate there is ever free), and the direction bit
+     * of an empty cell is always 0. One lane: w[k][y][x + 1]. Several:
+     * lane-major, lw[i][y][x + 1][k] is lane i of that word, so that one
+     * lane's three planes of three adjacent columns are 9 adjacent lane
+     * words (multispin_segment.h loads them with vector loads). */
+#if MULTISPIN_LANES > 1
+    multispin_lane_t lw[MULTISPIN_LANES][2][MULTISPIN_COLS][LATTICE_PLANES];
+#else
     multispin_word_t w[LATTICE_PLANES][2][MULTISPIN_COLS];
+#endif
     /* thr[k][b]: bit s is bit 30 - b of slot s's probability k (Q, q, f)
      * when it is below 1; one[k]: the slots whose probability k is 1 (2^31). */
     multispin_word_t thr[MULTISPIN_PROBS][MULTISPIN_PLANES];
@@ -240,6 +249,32 @@ typedef struct {
     /* The slots whose probability k is not 0 (the others need no draw). */
     multispin_word_t nz[MULTISPIN_PROBS];
 } multispin_t;
+
+/* The word of plane k, row y (0, 1) and padded column col (0 .. L + 1;
+ * cell x is column x + 1) of m, and setting it. */
+static inline multispin_word_t multispin_get(const multispin_t *m, int k, unsigned y, unsigned col)
+{
+#if MULTISPIN_LANES > 1
+    multispin_word_t v;
+    unsigned i;
+    for (i = 0; i < MULTISPIN_LANES; i++)
+        v[i] = m->lw[i][y][col][k];
+    return v;
+#else
+    return m->w[k][y][col];
+#endif
+}
+
+static inline void multispin_put(multispin_t *m, int k, unsigned y, unsigned col, multispin_word_t v)
+{
+#if MULTISPIN_LANES > 1
+    unsigned i;
+    for (i = 0; i < MULTISPIN_LANES; i++)
+        m->lw[i][y][col][k] = v[i];
+#else
+    m->w[k][y][col] = v;
+#endif
+}
 
 /* Start a word at lane length L (2 .. ANTJAM_MAX_L) whose lane i holds ns[i]
  * (0 .. MULTISPIN_LANE_BITS, not all 0) slots: slot j of lane i runs

@@ -71,18 +71,25 @@ static void counts_of_lane(const multispin_word_t *M, const multispin_word_t *nc
  * most any run held so far (M), and cleared. n(t) is M when M > 1. */
 void multispin_census(multispin_t *m)
 {
-    const multispin_word_t *a = m->w[LATTICE_OCC][0] + 1, *b = m->w[LATTICE_OCC][1] + 1;
     unsigned L = m->L, wp = planes_for(2u * L), wk = planes_for(L), x, i, j, s;
     multispin_word_t P[MULTISPIN_CBITS], M[MULTISPIN_CBITS], nc[MULTISPIN_CBITS], ns[MULTISPIN_CBITS];
     multispin_word_t smc[MULTISPIN_CSMALL], sms[MULTISPIN_CSMALL];
-    multispin_word_t fl = ZERO, c = a[0] | b[0], cn = a[1] | b[1], f = c, fn;
+    multispin_word_t a0 = multispin_get(m, LATTICE_OCC, 0, 1), b0 = multispin_get(m, LATTICE_OCC, 1, 1);
+    multispin_word_t a1 = multispin_get(m, LATTICE_OCC, 0, 2), b1 = multispin_get(m, LATTICE_OCC, 1, 2);
+    /* columns x and x + 1: C and D of x, C and D of x + 1 */
+    multispin_word_t fl = ZERO, c = a0 | b0, cn = a1 | b1, dc = a0 & b0, dn = a1 & b1, f = c, fn;
     for (i = 0; i < MULTISPIN_CBITS; i++)
         P[i] = M[i] = nc[i] = ns[i] = ZERO;
     for (i = 0; i < MULTISPIN_CSMALL; i++)
         smc[i] = sms[i] = ZERO;
     for (x = 0; x < L; x++) {
-        multispin_word_t d = a[x] & b[x], cnn = x + 2u < L ? a[x + 2u] | b[x + 2u] : ZERO;
+        multispin_word_t d = dc, cnn = ZERO, dnn = ZERO;
         multispin_word_t rs, re, one, cy, gt, eq;
+        if (x + 2u < L) {
+            multispin_word_t a2 = multispin_get(m, LATTICE_OCC, 0, x + 3u), b2 = multispin_get(m, LATTICE_OCC, 1, x + 3u);
+            cnn = a2 | b2;
+            dnn = a2 & b2;
+        }
         fn = cn | (c & cnn);
         rs = f & (multispin_word_t)~fl;
         re = f & (multispin_word_t)~fn;
@@ -122,6 +129,8 @@ void multispin_census(multispin_t *m)
         f = fn;
         c = cn;
         cn = cnn;
+        dc = dn;
+        dn = dnn;
     }
     vfold(nc, wk, smc, MULTISPIN_CSMALL);
     vfold(ns, wk, sms, MULTISPIN_CSMALL);

@@ -102,7 +102,7 @@ UT_TEST(pheromone_sits_only_under_particles_at_f_1_and_never_goes_at_f_0)
         multispin_word_t before[2][32];
         for (y = 0; y < 2u; y++)
             for (x = 0; x < 30u; x++)
-                before[y][x] = multispin_a.w[LATTICE_PHE][y][x + 1u];
+                before[y][x] = multispin_get(&multispin_a, LATTICE_PHE, y, x + 1u);
         multispin_update(&multispin_a);
         for (s = 0; s < MULTISPIN_SLOTS; s++)
             for (y = 0; y < 2u; y++)

@@ -126,7 +126,7 @@ static bool same_state_draws(prob_t pr, unsigned words, unsigned min_df, bool pa
             return false;
         for (y = 0; y < 2u; y++)
             for (x = 0; x < 2u; x++)
-                multispin_a.w[LATTICE_PHE][y][x + 1u] = MULTISPIN_ONES;
+                multispin_put(&multispin_a, LATTICE_PHE, y, x + 1u, MULTISPIN_ONES);
         /* The cell the update picks (a copy of the pick stream tells), and
          * whether it holds the particle (in every slot alike). */
         pick = multispin_a.pick[0];

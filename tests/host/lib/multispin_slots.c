@@ -22,7 +22,7 @@ bool slots_same_lattice(const lattice_t *a, const lattice_t *b, unsigned L)
 
 bool slots_bit(const multispin_t *m, int plane, unsigned s, unsigned y, unsigned x)
 {
-    return multispin_bit(m->w[plane][y][x + 1u], s) != 0;
+    return multispin_bit(multispin_get(m, plane, y, x + 1u), s) != 0;
 }
 
 bool slots_same_counts(const sca_counts_t *a, const sca_counts_t *b)
