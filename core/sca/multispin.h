@@ -158,9 +158,22 @@ static inline bool multispin_any(multispin_word_t w)
 /* Planes of a probability's threshold: bit s of plane b is bit 30 - b of
  * slot s's probability. A draw compares the first MULTISPIN_FIRST planes
  * always, the others while a slot is tied. Each stream counter of a draw
- * (update i, draw k) is MULTISPIN_CTR_DRAW (2 i + k) + b for plane b. */
+ * (update i, draw k) is MULTISPIN_CTR_DRAW (2 i + k) + b for plane b.
+ * Which planes are compared never changes a result, only the time: a
+ * slot is tied after b planes with chance 2^-b, and the more slots a word
+ * has, the likelier some slot is, and the test that goes on to the next
+ * plane is mispredicted; so wider words compare more planes always (the
+ * fastest measured on an x86-64 at each width: make bench). */
 #define MULTISPIN_PLANES 31
+#if MULTISPIN_LANES == 8
+#define MULTISPIN_FIRST 10
+#elif MULTISPIN_LANES == 4
+#define MULTISPIN_FIRST 9
+#elif MULTISPIN_LANES == 2
+#define MULTISPIN_FIRST 8
+#else
 #define MULTISPIN_FIRST 6
+#endif
 #define MULTISPIN_CTR_DRAW 32u
 /* Planes of the bit-sliced counters of moves and flux events: they are
  * folded into the 64-bit totals before 2^16 - 1 updates have passed. */
