@@ -213,6 +213,7 @@ static void clear(multispin_t *m, uint16_t L)
         m->v_small[b] = ZERO;
     m->pending = 0;
     m->small = 0;
+    m->n_most = 0;
     for (s = 0; s < MULTISPIN_SLOTS; s++) {
         sca_counts_zero(&m->c[s]);
         m->N[s] = 0;
@@ -240,6 +241,8 @@ static void slot_start(multispin_t *m, unsigned s, const sca_params_t *p)
                     m->thr[k][b] |= multispin_slot(s);
     }
     m->N[s] = p->N;
+    if (p->N > m->n_most)
+        m->n_most = p->N;
     place(m, s, p);
 }
 

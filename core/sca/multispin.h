@@ -259,6 +259,7 @@ typedef struct {
     uint16_t cells;     /* 2L */
     uint16_t cell_mask; /* rng_mask_for(2L) */
     uint16_t nslots;    /* one past the last slot in use (slot s is when N[s] != 0) */
+    uint16_t n_most;    /* the largest N of any slot */
     /* The slots whose probability k is not 0 (the others need no draw). */
     multispin_word_t nz[MULTISPIN_PROBS];
 } multispin_t;

@@ -71,7 +71,8 @@ static void counts_of_lane(const multispin_word_t *M, const multispin_word_t *nc
  * most any run held so far (M), and cleared. n(t) is M when M > 1. */
 void multispin_census(multispin_t *m)
 {
-    unsigned L = m->L, wp = planes_for(2u * L), wk = planes_for(L), x, i, j, s;
+    /* a run's particles, and so P and M, are at most the largest N */
+    unsigned L = m->L, wp = planes_for(m->n_most), wk = planes_for(L), x, i, j, s;
     multispin_word_t P[MULTISPIN_CBITS], M[MULTISPIN_CBITS], nc[MULTISPIN_CBITS], ns[MULTISPIN_CBITS];
     multispin_word_t smc[MULTISPIN_CSMALL], sms[MULTISPIN_CSMALL];
     multispin_word_t a0 = multispin_get(m, LATTICE_OCC, 0, 1), b0 = multispin_get(m, LATTICE_OCC, 1, 1);
