@@ -11,8 +11,9 @@
  * among the 2L from the lane's own xoshiro128** stream (rng.h,
  * rng_below), the same c for every slot of the lane, which for each slot
  * alone is exactly the model's step 1. The lanes are at different cells:
- * the words of each lane's cell and its neighbours are gathered lane by
- * lane, steps 2-4 evaluated for all slots at once on them (rightward and
+ * the words of each lane's cell and its neighbours are gathered (each
+ * lane's row segments loaded whole and transposed into words:
+ * multispin_segment.h), steps 2-4 evaluated for all slots at once on them (rightward and
  * leftward particles by masks; the first free candidate of each slot
  * peeled off in the candidate order), and written back. So a word of k
  * lanes is k independent systems of MULTISPIN_LANE_BITS slots, and a lane
