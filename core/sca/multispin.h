@@ -11,8 +11,9 @@
  * among the 2L from the lane's own xoshiro128** stream (rng.h,
  * rng_below), the same c for every slot of the lane, which for each slot
  * alone is exactly the model's step 1. The lanes are at different cells:
- * the words of each lane's cell and its neighbours are gathered lane by
- * lane, steps 2-4 evaluated for all slots at once on them (rightward and
+ * the words of each lane's cell and its neighbours are gathered (each
+ * lane's row segments loaded whole and transposed into words:
+ * multispin_segment.h), steps 2-4 evaluated for all slots at once on them (rightward and
  * leftward particles by masks; the first free candidate of each slot
  * peeled off in the candidate order), and written back. So a word of k
  * lanes is k independent systems of MULTISPIN_LANE_BITS slots, and a lane
@@ -160,9 +161,22 @@ static inline bool multispin_any(multispin_word_t w)
 /* Planes of a probability's threshold: bit s of plane b is bit 30 - b of
  * slot s's probability. A draw compares the first MULTISPIN_FIRST planes
  * always, the others while a slot is tied. Each stream counter of a draw
- * (update i, draw k) is MULTISPIN_CTR_DRAW (2 i + k) + b for plane b. */
+ * (update i, draw k) is MULTISPIN_CTR_DRAW (2 i + k) + b for plane b.
+ * Which planes are compared never changes a result, only the time: a
+ * slot is tied after b planes with chance 2^-b, and the more slots a word
+ * has, the likelier some slot is, and the test that goes on to the next
+ * plane is mispredicted; so wider words compare more planes always (the
+ * fastest measured on an x86-64 at each width: make bench). */
 #define MULTISPIN_PLANES 31
+#if MULTISPIN_LANES == 8
+#define MULTISPIN_FIRST 10
+#elif MULTISPIN_LANES == 4
+#define MULTISPIN_FIRST 9
+#elif MULTISPIN_LANES == 2
+#define MULTISPIN_FIRST 8
+#else
 #define MULTISPIN_FIRST 6
+#endif
 #define MULTISPIN_CTR_DRAW 32u
 /* Planes of the bit-sliced counters of moves and flux events: they are
  * folded into the 64-bit totals before 2^16 - 1 updates have passed. */
@@ -192,11 +206,20 @@ typedef uint64_t multispin_key_t;
 enum { MULTISPIN_Q = 0, MULTISPIN_QB = 1, MULTISPIN_F = 2, MULTISPIN_PROBS = 3 };
 
 typedef struct {
-    /* w[plane][lane][x + 1]: bit s is slot s's cell (lane, x); planes as
-     * lattice.h's (LATTICE_OCC, LATTICE_DIR, LATTICE_PHE). Columns 0 and L + 1 are
-     * always occupied in every slot (no candidate there is ever free), and
-     * the direction bit of an empty cell is always 0. */
+    /* The lattice words, read and written through multispin_get and
+     * multispin_put: the word of plane k (lattice.h's LATTICE_OCC,
+     * LATTICE_DIR, LATTICE_PHE), row y and padded column x + 1 has bit s
+     * for slot s's cell (y, x). Columns 0 and L + 1 are always occupied in
+     * every slot (no candidate there is ever free), and the direction bit
+     * of an empty cell is always 0. One lane: w[k][y][x + 1]. Several:
+     * lane-major, lw[i][y][x + 1][k] is lane i of that word, so that one
+     * lane's three planes of three adjacent columns are 9 adjacent lane
+     * words (multispin_segment.h loads them with vector loads). */
+#if MULTISPIN_LANES > 1
+    multispin_lane_t lw[MULTISPIN_LANES][2][MULTISPIN_COLS][LATTICE_PLANES];
+#else
     multispin_word_t w[LATTICE_PLANES][2][MULTISPIN_COLS];
+#endif
     /* thr[k][b]: bit s is bit 30 - b of slot s's probability k (Q, q, f)
      * when it is below 1; one[k]: the slots whose probability k is 1 (2^31). */
     multispin_word_t thr[MULTISPIN_PROBS][MULTISPIN_PLANES];
@@ -239,9 +262,36 @@ typedef struct {
     uint16_t cells;     /* 2L */
     uint16_t cell_mask; /* rng_mask_for(2L) */
     uint16_t nslots;    /* one past the last slot in use (slot s is when N[s] != 0) */
+    uint16_t n_most;    /* the largest N of any slot */
     /* The slots whose probability k is not 0 (the others need no draw). */
     multispin_word_t nz[MULTISPIN_PROBS];
 } multispin_t;
+
+/* The word of plane k, row y (0, 1) and padded column col (0 .. L + 1;
+ * cell x is column x + 1) of m, and setting it. */
+static inline multispin_word_t multispin_get(const multispin_t *m, int k, unsigned y, unsigned col)
+{
+#if MULTISPIN_LANES > 1
+    multispin_word_t v;
+    unsigned i;
+    for (i = 0; i < MULTISPIN_LANES; i++)
+        v[i] = m->lw[i][y][col][k];
+    return v;
+#else
+    return m->w[k][y][col];
+#endif
+}
+
+static inline void multispin_put(multispin_t *m, int k, unsigned y, unsigned col, multispin_word_t v)
+{
+#if MULTISPIN_LANES > 1
+    unsigned i;
+    for (i = 0; i < MULTISPIN_LANES; i++)
+        m->lw[i][y][col][k] = v[i];
+#else
+    m->w[k][y][col] = v;
+#endif
+}
 
 /* Start a word at lane length L (2 .. ANTJAM_MAX_L) whose lane i holds ns[i]
  * (0 .. MULTISPIN_LANE_BITS, not all 0) slots: slot j of lane i runs
