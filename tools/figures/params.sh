@@ -57,6 +57,17 @@ DRIFT_TAUS="1 3 30 100"
 PHASE_RHO=0.01:0.3:0.01
 PHASE_F=0,0.001,0.002,0.005,0.01,0.02,0.05,0.1,0.2,0.3,0.4,0.5,0.6,0.7,0.8,0.9,1
 
+# The fraction of time jammed across the threshold (tools/jam_fraction.sh,
+# not run by tools/figures.sh; docs/results.md quotes it): antjam sweep
+# --jam-fraction on the multispin engine at every density of JAM_RHO (N =
+# 40 to 120 in steps of 2) for each f of JAM_F (the paper's, without f =
+# 0.01, which is jammed part of the time at every density: Fig. 11), L =
+# 500, JAM_BURN MCS of burn-in and a window of JAM_MCS in each of
+# JAM_REPLICAS replicas (the 123 points fill two lanes of 64 slots, and
+# each replica runs its own lanes, so the run costs 2 JAM_REPLICAS lanes).
+JAM_RHO=0.04:0.12:0.002
+JAM_F=0,0.3,1
+
 # The calibration run before the figures (tools/figures.sh prints the wall
 # time it predicts): the sweep on every CAL_RHO_EVERY-th density of the grid
 # for every f, each point CAL_BURN + CAL_MCS MCS; Fig. 6 on its whole grid
@@ -89,6 +100,11 @@ quick)
     PHASE_MCS=10000
     PHASE_BURN=2000
     PHASE_ERRORS=
+    # The jam fraction: 4 replicas of 10^5 MCS, a few free or jammed spells
+    # at most near the threshold.
+    JAM_MCS=100000
+    JAM_BURN=20000
+    JAM_REPLICAS=4
     # L = 100: the thresholds are near N = 30 (f = 0, 1) and 38 (f = 0.3),
     # and a spell lasts 10^2 to 10^5 MCS, so 10^6 MCS hold tens of them.
     LIFE_L=100
@@ -132,6 +148,14 @@ paper)
     PHASE_MCS=1000000
     PHASE_BURN=100000
     PHASE_ERRORS="--replicas 4"
+    # The jam fraction: near the threshold a spell of free flow or of the
+    # jam lasts 10^5 to 10^7 MCS (lifetimes.csv), so each of 8 independent
+    # replicas runs 4 x 10^6 MCS after 2 x 10^5: a few spells each, and the
+    # spread of the 8 gives the error bar (16 lanes in two 512-bit words,
+    # one on each core: about 12 min on 2 idle cores).
+    JAM_MCS=4000000
+    JAM_BURN=200000
+    JAM_REPLICAS=8
     ;;
 *)
     echo "params.sh: SCALE must be quick or paper (got '$SCALE')" >&2
