@@ -8,7 +8,8 @@
 # test the objects the binary is made of; the commands themselves are tested
 # through the binary (tests/scripts/cli_test.sh, cli_errors_test.sh, cli_reduced_test.sh,
 # cli_drift_test.sh, cli_lifetimes_test.sh, cli_progress_test.sh,
-# cli_jam_test.sh).
+# cli_jam_test.sh), and so are the scripts that run them for docs/results.md
+# (tests/scripts/jam_fraction_test.sh).
 
 CLI_SRC := $(wildcard cli/*.c cli/*/*.c)
 CLI_LIB_SRC := $(filter-out cli/main.c cli/cmd_%.c,$(CLI_SRC))
@@ -71,6 +72,7 @@ check-cli: $(BUILD)/antjam
 	@sh tools/counted.sh cli-lifetimes sh tests/scripts/cli_lifetimes_test.sh $(BUILD)/antjam
 	@sh tools/counted.sh cli-progress sh tests/scripts/cli_progress_test.sh $(BUILD)/antjam
 	@sh tools/counted.sh cli-jam sh tests/scripts/cli_jam_test.sh $(BUILD)/antjam
+	@sh tools/counted.sh jam-fraction sh tests/scripts/jam_fraction_test.sh $(BUILD)/antjam
 	@$(MAKE) check-cli-docs
 
 # docs/cli.md is antjam's help, word for word (tools/cli_docs.sh): cli-docs
