@@ -2,7 +2,7 @@
 # cli_progress_test.sh - the progress of sweep, lifetimes and leaving on
 # stderr: plain lines with the points done off a terminal (--progress S),
 # nothing for a short run without it, the line redrawn in place on a
-# terminal, a multispin word counted as its points, and stdout the same
+# terminal, a multispin lane counted as its points, and stdout the same
 # bytes whatever the progress does. It asserts on what the lines say, never
 # on when they come: the one check that needs a line between the first and
 # the last reads the run's own elapsed time first.
@@ -19,7 +19,7 @@ scratch
 CR=$(printf '\r')
 ESC=$(printf '\033')
 SEQ="--rho 0.02:0.3:0.02 --mcs 200"    # 15 points
-MS="--L 60 --N $(seq -s, 2 2 80) --engine multispin --mcs 200"   # 40 points, one word
+MS="--L 60 --N $(seq -s, 2 2 80) --engine multispin --mcs 200"   # 40 points, one lane
 
 # plain NAME POINTS: $T/err holds plain progress lines of POINTS points,
 # the first at 0 done and the last at all of them, nothing else.
@@ -55,7 +55,7 @@ same "sweep --progress 1 --jobs 2: stdout is the sweep's bytes" "$T/seq"
 
 "$AJ" sweep $MS >"$T/ms"
 run sweep $MS --progress 1
-plain "sweep --engine multispin --progress 1: a word counts its 40 points" 40
+plain "sweep --engine multispin --progress 1: a lane counts its 40 points" 40
 same "sweep --engine multispin --progress 1: stdout is the sweep's bytes" "$T/ms"
 run sweep $MS --progress 1 --replicas 4 --jobs 2
 plain "multispin replicas in 2 processes: 0/40 to 40/40, the replicas silent" 40

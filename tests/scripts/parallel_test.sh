@@ -80,8 +80,8 @@ else
         "status $rc; $(cat "$T/err")"
 fi
 
-# The multispin engine: 153 points in two words of 128 slots (three of 64),
-# so some of the four shards have no word at all.
+# The multispin engine: 153 points in three lanes of 64 (five of 32), so
+# some of the four shards have no item at all.
 MS="--L 100 --N 10,20,30,40,50,60,70,80,90,100,110,120,130,140,150,160,170 --f 0,0.01,0.3,1,0.5,0.1,0.05,0.2,0.7 --mcs 300 --burn 20 --engine multispin"
 # shellcheck disable=SC2086
 "$AJ" sweep $MS >"$T/ms.csv"
@@ -89,9 +89,9 @@ cd "$T/ms"
 # shellcheck disable=SC2086
 if parallel "$AJ" sweep $MS --shard {}/4 --resume part{}.csv ::: 0 1 2 3 &&
     "$AJ" merge part*.csv >all.csv && cmp -s "$T/ms.csv" all.csv; then
-    ok "parallel: multispin, its words over 4 shards, gives the unsharded sweep's bytes"
+    ok "parallel: multispin, its lanes over 4 shards, gives the unsharded sweep's bytes"
 else
-    fail "parallel: multispin, its words over 4 shards, gives the unsharded sweep's bytes"
+    fail "parallel: multispin, its lanes over 4 shards, gives the unsharded sweep's bytes"
 fi
 
 tally

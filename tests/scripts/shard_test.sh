@@ -57,9 +57,9 @@ else
     fail "a shard is its tag line, the header and its 10 rows" "$(head -n 2 "$T/a1.csv")"
 fi
 
-# The multispin engine shards by words: 120 points are 1 word of 128 slots
-# (2 of 64, 4 of 32), so 3 parts leave part 2 empty. With more processes than
-# words, a word's replicas run side by side, in the same bytes.
+# The multispin engine shards by lanes of points: 120 points are 2 lanes of
+# 64 (4 of 32), so 3 parts leave part 2 empty. With more processes than
+# items, an item's replicas run side by side, in the same bytes.
 M="--rho 0.01:0.3:0.01 --f 0,0.01,0.3,1 --mcs 300 --engine multispin --replicas 2"
 # shellcheck disable=SC2086
 "$AJ" sweep $M >"$T/m.csv"
@@ -68,10 +68,10 @@ for k in 0 1 2; do
     "$AJ" sweep $M --shard "$k/3" --jobs 2 >"$T/m$k.csv"
 done
 "$AJ" merge "$T/m0.csv" "$T/m1.csv" "$T/m2.csv" >"$T/mm.csv"
-same "multispin --replicas 2 in 3 shards of its 2 words, merged, is the unsplit sweep" \
+same "multispin --replicas 2 in 3 shards of its 2 lanes, merged, is the unsplit sweep" \
     "$T/m.csv" "$T/mm.csv"
-if [ "$(wc -l <"$T/m2.csv")" -eq 2 ]; then ok "a shard with no word is its tag and header"
-else fail "a shard with no word is its tag and header" "$(wc -l <"$T/m2.csv") lines"; fi
+if [ "$(wc -l <"$T/m2.csv")" -eq 2 ]; then ok "a shard with no item is its tag and header"
+else fail "a shard with no item is its tag and header" "$(wc -l <"$T/m2.csv") lines"; fi
 M3="--rho 0.01:0.3:0.01 --f 0,0.01,0.3,1 --mcs 300 --engine multispin --replicas 3"
 # shellcheck disable=SC2086
 "$AJ" sweep $M3 --jobs 3 >"$T/mr3.csv"

@@ -237,10 +237,10 @@ done
 check "slurm: task k wrote shard k/3 into shard-k.csv" \
     [ "$tags" = "# antjam shard 0/3;# antjam shard 1/3;# antjam shard 2/3;" ]
 
-# 85 points in two words of the multispin engine: three shards, one with no item.
+# 85 points in two lanes of the multispin engine: three shards, one with no item.
 MS="--L 100 --N 10,20,30,40,50,60,70,80,90,100,110,120,130,140,150,160,170 --f 0,0.01,0.3,1,0.5 --mcs 300 --burn 20 --engine multispin"
 # shellcheck disable=SC2086
-sweep_on_slurm multispin "multispin engine, 85 points in 2 words" 3 $MS
+sweep_on_slurm multispin "multispin engine, 85 points in 2 lanes" 3 $MS
 
 # A restart: shard 0 complete, shard 1 cut in the middle of a row (its task
 # killed mid-run), shard 2 never started. The array submitted again must keep
