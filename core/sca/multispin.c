@@ -16,13 +16,6 @@ static inline multispin_word_t multispin_slot(unsigned s)
     return w;
 }
 
-/* Index of the lowest set bit of m (m != 0). */
-#if MULTISPIN_LANE_BITS == 64
-#define multispin_ctz(m) aj_ctz64(m)
-#else
-#define multispin_ctz(m) aj_ctz32(m)
-#endif
-
 /* The bit streams' generator: output number ctr of lane i's stream is
  * SplitMix64's output function (Stafford's mix 13: two xor-shifts, each
  * followed by a 64 x 64 -> 64-bit product, and a last xor-shift) of the
