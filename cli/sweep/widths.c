@@ -1,5 +1,6 @@
 /* widths.c - which multispin widths this build has and this CPU runs. */
 #include "sweep/widths.h"
+#include <stdio.h>
 
 extern const widths_engine_t widths_native;
 #ifdef WIDTHS_HAVE_128
@@ -82,21 +83,11 @@ const widths_engine_t *widths_for_lanes(unsigned lanes)
 const char *widths_built(void)
 {
     static char text[32];
-    unsigned i, n = 0, b;
+    size_t n = 0;
+    unsigned i;
     if (text[0])
         return text;
-    for (i = 0; i < NALL; i++) {
-        char d[4];
-        unsigned k = 0;
-        if (i) {
-            text[n++] = ',';
-            text[n++] = ' ';
-        }
-        for (b = all[i]->bits; b; b /= 10u)
-            d[k++] = (char)('0' + b % 10u);
-        while (k)
-            text[n++] = d[--k];
-    }
-    text[n] = 0;
+    for (i = 0; i < NALL && n < sizeof text; i++)
+        n += (size_t)snprintf(text + n, sizeof text - n, "%s%u", i ? ", " : "", all[i]->bits);
     return text;
 }
