@@ -57,7 +57,7 @@ static void stream_start(stream_t *g, bool planes, uint64_t seed)
     g->planes = planes;
     rng_seed(&g->r, seed);
     for (i = 0; i < PLANE_LANES; i++)
-        g->key[i] = rng_derive(multispin_lane_seed(seed, i), MULTISPIN_KEY_A, MULTISPIN_KEY_B);
+        g->key[i] = multispin_lane_key(multispin_lane_seed(seed, i));
     g->ctr = 0;
     g->hi = 0;
     g->at = 0;

@@ -48,9 +48,24 @@ static inline multispin_word_t mixv(multispin_key_t key, uint64_t ctr)
 #define mixv(key, ctr) ((multispin_word_t)mix1(key, ctr))
 #endif
 
+uint64_t multispin_lane_key(uint64_t seed)
+{
+    return rng_derive(seed, MULTISPIN_KEY_A, MULTISPIN_KEY_B);
+}
+
 uint64_t multispin_plane_bits(uint64_t key, uint64_t ctr)
 {
     return mix1(key, ctr);
+}
+
+/* One plane of a draw: the slots of *und whose bit of u differs from
+ * their threshold's p are settled, into *res where p has the 1. */
+static inline void draw_plane(multispin_word_t u, multispin_word_t p, multispin_word_t *res,
+                              multispin_word_t *und)
+{
+    multispin_word_t d = (u ^ p) & *und;
+    *res |= d & p;
+    *und &= ~d;
 }
 
 /* The slots of need whose Bernoulli draw (update i, draw k) succeeds, ctr
@@ -73,20 +88,10 @@ AJ_HOT_INLINE multispin_word_t multispin_draw(const multispin_t *m, uint64_t ctr
     uint64_t base = ctr * MULTISPIN_CTR_DRAW;
     unsigned b;
     AJ_UNROLL(16)
-    for (b = 0; b < MULTISPIN_FIRST; b++) {
-        multispin_word_t u = mixv(m->key, base + b), p, d;
-        p = (hi[b] & sel) | (lo[b] & nsel);
-        d = (u ^ p) & und;
-        res |= d & p;
-        und &= ~d;
-    }
-    for (; b < MULTISPIN_PLANES && multispin_any(und); b++) {
-        multispin_word_t u = mixv(m->key, base + b), p, d;
-        p = (hi[b] & sel) | (lo[b] & nsel);
-        d = (u ^ p) & und;
-        res |= d & p;
-        und &= ~d;
-    }
+    for (b = 0; b < MULTISPIN_FIRST; b++)
+        draw_plane(mixv(m->key, base + b), (hi[b] & sel) | (lo[b] & nsel), &res, &und);
+    for (; b < MULTISPIN_PLANES && multispin_any(und); b++)
+        draw_plane(mixv(m->key, base + b), (hi[b] & sel) | (lo[b] & nsel), &res, &und);
     return res;
 }
 
@@ -281,9 +286,9 @@ int multispin_init_lanes(multispin_t *m, uint16_t L, const uint64_t *seed, const
         rng_seed(&m->pick[i], sd);
 #endif
 #if MULTISPIN_LANES > 1
-        m->key[i] = rng_derive(sd, MULTISPIN_KEY_A, MULTISPIN_KEY_B);
+        m->key[i] = multispin_lane_key(sd);
 #else
-        m->key = rng_derive(sd, MULTISPIN_KEY_A, MULTISPIN_KEY_B);
+        m->key = multispin_lane_key(sd);
 #endif
     }
     m->upd = 0;

@@ -93,6 +93,7 @@
 #define multispin_lattice MULTISPIN_CAT(MULTISPIN_PREFIX, lattice)
 #define multispin_census MULTISPIN_CAT(MULTISPIN_PREFIX, census)
 #define multispin_plane_bits MULTISPIN_CAT(MULTISPIN_PREFIX, plane_bits)
+#define multispin_lane_key MULTISPIN_CAT(MULTISPIN_PREFIX, lane_key)
 #endif
 
 #ifndef ANTJAM_MS_BITS
@@ -318,10 +319,13 @@ int multispin_init(multispin_t *m, uint16_t L, uint64_t seed, const sca_params_t
 #define MULTISPIN_LANE_A 0x6c616e6573656564u /* "laneseed" */
 uint64_t multispin_lane_seed(uint64_t seed, unsigned i);
 
-/* Output number ctr of the bit-plane stream keyed key (a lane's key is
- * rng_derive(its seed, MULTISPIN_KEY_A, MULTISPIN_KEY_B)): the generator the
- * draws' planes and tails are taken from, for testing it (antjam rng
- * --stream planes). */
+/* The key of the bit-plane stream of a lane seeded seed: rng_derive(seed,
+ * MULTISPIN_KEY_A, MULTISPIN_KEY_B). */
+uint64_t multispin_lane_key(uint64_t seed);
+
+/* Output number ctr of the bit-plane stream keyed key (multispin_lane_key):
+ * the generator the draws' planes are taken from, for testing it (antjam
+ * rng --stream planes). */
 uint64_t multispin_plane_bits(uint64_t key, uint64_t ctr);
 
 /* One elementary update of every slot (model section 1, steps 1-4). */
