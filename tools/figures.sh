@@ -27,7 +27,12 @@ mkdir -p "$R" "$D"
 . tools/figures/lifetimes.sh
 . tools/figures/phase.sh
 t0=$(date +%s)
-step() { echo "figures: $1 ($(($(date +%s) - t0)) s)" >&2; }
+# Each step's start, as "seconds label", for timing.md (the end of the file).
+STEPS=$(mktemp)
+step() {
+    echo "figures: $1 ($(($(date +%s) - t0)) s)" >&2
+    echo "$(date +%s) $1" >>"$STEPS"
+}
 
 # --- the calibration: each phase on a small share of its work, timed --------
 # The CPU time (user + system) of each calibration command and its workers,
@@ -36,7 +41,7 @@ step() { echo "figures: $1 ($(($(date +%s) - t0)) s)" >&2; }
 # shared machine vary too much; the calibration's own wall time is printed
 # beside it.)
 TIMES=$(mktemp)
-trap 'rm -f "$TIMES"' EXIT
+trap 'rm -f "$TIMES" "$STEPS"' EXIT
 now_ms() { date +%s%3N; }
 # cpu_ms: the CPU milliseconds of this shell's finished children so far, from
 # the second line of `times` (run here, not in a subshell, whose children
@@ -148,17 +153,27 @@ calibrate() {
     e_life=$((e_life + e_tau))
     phase_calibrate
     total=$((e_sweep + e_diag + e_leaving + e_langevin + e_life + e_phase))
-    echo "figures: $SCALE scale, expected wall time $(mmss "$total") on $JOBS idle cores:" \
-        "Figs. 3-4 $(mmss "$e_sweep") ($SWEEP_ENGINE engine), Fig. 5 $(mmss "$e_diag")" \
-        "($DIAG_ENGINE), Fig. 6 $(mmss "$e_leaving") ($ENGINE), Figs. 8-8b $(mmss "$e_langevin")," \
-        "Figs. 9-10 $(mmss "$e_life") ($ENGINE_LIFE), Fig. 11 $(mmss "$e_phase") ($PHASE_ENGINE);" \
-        "from a calibration of $(est $(($(now_ms) - w0)) 1 1) s" >&2
+    estimate="figures: $SCALE scale, expected wall time $(mmss "$total") on $JOBS idle cores:"
+    estimate="$estimate Figs. 3-4 $(mmss "$e_sweep") ($SWEEP_ENGINE engine), Fig. 5 $(mmss "$e_diag")"
+    estimate="$estimate ($DIAG_ENGINE), Fig. 6 $(mmss "$e_leaving") ($ENGINE), Figs. 8-8b $(mmss "$e_langevin"),"
+    estimate="$estimate Figs. 9-10 $(mmss "$e_life") ($ENGINE_LIFE), Fig. 11 $(mmss "$e_phase") ($PHASE_ENGINE);"
+    estimate="$estimate from a calibration of $(est $(($(now_ms) - w0)) 1 1) s"
+    echo "$estimate" >&2
 }
 
 # PLOTS_ONLY=1 redraws the plots from the CSVs already in results/<scale>/.
 if [ "${PLOTS_ONLY:-0}" != 1 ]; then
+echo "$(date +%s) calibration" >>"$STEPS"
 calibrate
 if [ "${ESTIMATE_ONLY:-0}" = 1 ]; then exit 0; fi
+# The stamp of timing.md, taken before the runs: the tree as it was built.
+stamp="commit $(git describe --always --dirty 2>/dev/null || echo "unknown (no git)")"
+stamp="$stamp, on $(uname -m) ($(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo 2>/dev/null |
+    head -n 1), $(getconf _NPROCESSORS_ONLN 2>/dev/null || echo "?") cores)"
+stamp="$stamp with JOBS=$JOBS at nice $(nice)"
+load0=$(cut -d' ' -f1 /proc/loadavg 2>/dev/null || echo "?")
+cpu_ms
+cpu0=$ms
 
 step "Figs. 3, 4: sweep, $SWEEP_MCS MCS per point, $SWEEP_ENGINE engine"
 "$AJ" sweep --rho "$RHO" --f "$F_LIST" --L "$L" --mcs "$SWEEP_MCS" --burn "$SWEEP_BURN" \
@@ -302,3 +317,31 @@ for fig in fig3 fig4 fig5 fig6 fig7 fig8 fig8b fig9 fig9b fig10 fig11; do
     perl -0777 -pi -e 's{/CreationDate \(D:\d{14}Z\)}{/CreationDate (D:20000101000000Z)}' "$D/$fig.pdf"
 done
 step "done: $R/*.csv, $D/*.png, $D/*.svg, $D/*.pdf"
+# timing.md: the wall time of each step of this run, measured, beside the
+# calibration's estimate; the CPU time of all the runs says how much of the
+# JOBS cores they had (a shared machine gives them less).
+if [ "${PLOTS_ONLY:-0}" != 1 ]; then
+    cpu_ms
+    {
+        echo "# \`make figures SCALE=$SCALE\`: wall times"
+        echo
+        echo "Made by tools/figures.sh at $stamp, from" \
+             "$(date -u -d "@$(head -n 1 "$STEPS" | cut -d' ' -f1)" '+%Y-%m-%d %H:%M UTC') to" \
+             "$(date -u '+%Y-%m-%d %H:%M UTC'); the load average (1 min) was $load0 at the start" \
+             "and $(cut -d' ' -f1 /proc/loadavg 2>/dev/null || echo "?") at the end."
+        echo "The calibration's estimate, before the runs: ${estimate#figures: }."
+        echo
+        echo "| step | wall time |"
+        echo "|---|---|"
+        awk -v end="$(date +%s)" '
+            function mmss(t) { return sprintf("%dm%02ds", int(t / 60), t % 60) }
+            { t[NR] = $1; $1 = ""; sub(/^ /, ""); sub(/:.*/, ""); name[NR] = $0 }
+            END { for (i = 1; i < NR; i++) printf "| %s | %s |\n", name[i], mmss(t[i + 1] - t[i])
+                  printf "| all | %s |\n", mmss(t[NR] - t[1]) }' "$STEPS"
+        echo
+        awk -v c=$((ms - cpu0)) -v w=$(($(date +%s) - $(head -n 1 "$STEPS" | cut -d' ' -f1))) -v j="$JOBS" \
+            'BEGIN { printf "The runs took %dm%02ds of CPU time: %.0f%% of %d cores over the wall time.\n",
+                     int(c / 60000), int(c / 1000) % 60, (w > 0 ? 100 * c / 1000 / w / j : 0), j }'
+    } >"$R/timing.md"
+    echo "figures: wall times in $R/timing.md" >&2
+fi
