@@ -73,10 +73,8 @@ status=$(cat "$tmp/status")
              /^baseline against/ { print $0; print ""
                  print "| point | rho | f | J sequential | J baseline | z | S sequential | S baseline | z |"
                  print rule(9); mode = "skiphead"; next }
-             /^elementary updates/ || /^Langevin steps/ { print $0; print ""; mode = "head"
-                 name = /^Langevin/ ? "lgv" : "plain"; next }
-             /^multispin,/ { print $0; print ""; print "| measure | value |"; print rule(2)
-                 mode = "pairs"; next }
+             /^elementary updates/ || /^Langevin steps/ || /^multispin,/ { print $0; print ""
+                 mode = "head"; name = /^Langevin/ ? "lgv" : "plain"; next }
              mode == "skiphead" { mode = "rows"; name = "plain"; next }
              mode == "head" { print row(1, NF); print rule(NF); cols = NF; mode = "rows"; next }
              mode == "rows" { gsub(/\+- +/, "+-") }
@@ -84,7 +82,6 @@ status=$(cat "$tmp/status")
                  for (i = 2; i <= NF - cols + 1; i++) s = s " " $i
                  printf "| %s %s\n", s, row(NF - cols + 2, NF); next }
              mode == "rows" { print row(1, NF); next }
-             mode == "pairs" { v = $NF; $NF = ""; sub(/ +$/, ""); printf "| %s | %s |\n", $0, v; next }
              { print }' "$tmp/out" ;;
     esac
 } >"$tmp/md"

@@ -381,17 +381,17 @@ static int bench_multispin(void)
             best_seq = total;
     }
     printf("\nmultispin, L = 500, each 64-slot lane the 64 points rho 0.02 .. 0.32 x f 0, 0.01, 0.3, 1 "
-           "(its own starts and picks), after %u MCS, fastest of %u x %u MCS\n",
-           MULTISPIN_BURN, MULTISPIN_ROUNDS, MULTISPIN_MCS);
-    printf("%-12s %8s %16s %12s\n", "word bits", "lanes", "ns/slot-update", "sequential /");
+           "(its own starts and picks), after %u MCS, fastest of %u x %u MCS; the sequential engine "
+           "at the same 64 points: %.3f ns per update\n",
+           MULTISPIN_BURN, MULTISPIN_ROUNDS, MULTISPIN_MCS, best_seq);
+    printf("%-10s %6s %16s %18s\n", "word_bits", "lanes", "ns/slot-update", "sequential/this");
     for (wi = 0; wi < MS_WIDTHS; wi++) {
         if (!we[wi] || we[wi]->lane_bits != 64u) {
-            printf("%-12u %8s %16s %12s\n", bits[wi], "-", "(not here)", "");
+            printf("%-10u %6s %16s %18s\n", bits[wi], "-", "(not-here)", "-");
             continue;
         }
-        printf("%-12u %8u %16.3f %11.1fx\n", bits[wi], we[wi]->lanes, best[wi], best_seq / best[wi]);
+        printf("%-10u %6u %16.3f %17.1fx\n", bits[wi], we[wi]->lanes, best[wi], best_seq / best[wi]);
     }
-    printf("%-28s %10.3f\n", "sequential ns/update", best_seq);
     printf("target: at most %.2f ns per slot-update at the widest width (%u bits): %s\n",
            MULTISPIN_TARGET_NS, bits[widest], verdict(best[widest] <= MULTISPIN_TARGET_NS));
     return best[widest] <= MULTISPIN_TARGET_NS;
