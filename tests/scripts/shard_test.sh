@@ -223,11 +223,12 @@ for how in error signal; do
     fi
 done
 
-# A multispin word with rows missing runs again whole; a shard resumes too.
+# A multispin item (a lane of up to 64 points) with rows missing runs again
+# whole; a shard resumes too.
 head -c 5000 "$T/m.csv" >"$T/mp.csv"
 # shellcheck disable=SC2086
 "$AJ" sweep $M --resume "$T/mp.csv"
-same "resume of a multispin word cut after some of its rows" "$T/m.csv" "$T/mp.csv"
+same "resume of a multispin item (a lane of points) cut after some of its rows" "$T/m.csv" "$T/mp.csv"
 head -c 3000 "$T/m1.csv" >"$T/mp1.csv"
 # shellcheck disable=SC2086
 "$AJ" sweep $M --shard 1/3 --resume "$T/mp1.csv"
