@@ -24,17 +24,17 @@ D_DIR=$R/drift
 # group_field ITEM K: field K (1 f, 2 the N list, 3 lifetimes MCS, 4 drift MCS).
 group_field() { echo "$1" | cut -d: -f"$2"; }
 
-# life_run ITEM: one group's lifetimes rows (no header) and survival rows.
-life_run() {
-    "$AJ" lifetimes --N "$(group_field "$1" 2)" --f "$(group_field "$1" 1)" --L "$LIFE_L" \
-        --mcs "$(group_field "$1" 3)" --seed "$SEED" --engine "$ENGINE_LIFE" --jobs "$JOBS" \
-        --hist "$R/lifetimes_hist.part" >"$R/lifetimes.part"
+# life_cmd F N MCS OUT: the lifetimes run of one point, rows and survival rows
+# into OUT.csv and OUT.hist (one point of `lifetimes --N list`: the same bytes).
+life_cmd() {
+    echo "'$AJ' lifetimes --N $2 --f $1 --L $LIFE_L --mcs $3 --seed $SEED --engine $ENGINE_LIFE" \
+         "--jobs 1 --hist '$4.hist' >'$4.csv'"
 }
 
-# drift_run F N MCS TAU OUT: one drift table and its record, OUT.csv and OUT.json.
-drift_run() {
-    "$AJ" drift --N "$2" --f "$1" --L "$LIFE_L" --mcs "$3" --tau "$4" --bin "$DRIFT_BIN" \
-        --seed "$SEED" --engine "$ENGINE_LIFE" --record "$5.json" >"$5.csv"
+# drift_cmd F N MCS TAU OUT: one drift table and its record, OUT.csv and OUT.json.
+drift_cmd() {
+    echo "'$AJ' drift --N $2 --f $1 --L $LIFE_L --mcs $3 --tau $4 --bin $DRIFT_BIN" \
+         "--seed $SEED --engine $ENGINE_LIFE --record '$5.json' >'$5.csv'"
 }
 
 # Every drift run of the figures, one "F N MCS TAU OUT" line each.
@@ -51,31 +51,45 @@ drift_runs() {
     done
 }
 
+# Every run of Figs. 9-10, "MCS command" a line: each point's lifetimes and
+# drift runs, and the lag scan.
+life_jobs() {
+    for g in $LIFE_GROUPS; do
+        f=$(group_field "$g" 1)
+        for n in $(group_field "$g" 2 | tr , ' '); do
+            echo "$(group_field "$g" 3) $(life_cmd "$f" "$n" "$(group_field "$g" 3)" "$L_DIR/f${f}_N$n")"
+        done
+    done
+    drift_runs | while read -r f n m tau out; do
+        echo "$m $(drift_cmd "$f" "$n" "$m" "$tau" "$out")"
+    done
+}
+
 life_main() {
-    mkdir -p "$D_DIR"
+    L_DIR=$R/lifetimes.parts
+    mkdir -p "$D_DIR" "$L_DIR"
+    # One queue of JOBS workers, the longest runs first, so that no core
+    # waits for a group's last run while others are left.
+    life_jobs | sort -k1,1nr -s | cut -d' ' -f2- |
+        xargs -d '\n' -n 1 -P "$JOBS" sh -c 'eval "$1"' sh || {
+        echo "figures: a run of Figs. 9-10 failed" >&2
+        return 1
+    }
+    # lifetimes.csv and lifetimes_hist.csv in grid order, one header each.
     first=1
     for g in $LIFE_GROUPS; do
-        life_run "$g"
-        if [ "$first" = 1 ]; then
-            cp "$R/lifetimes.part" "$R/lifetimes.csv"
-            cp "$R/lifetimes_hist.part" "$R/lifetimes_hist.csv"
-        else
-            tail -n +2 "$R/lifetimes.part" >>"$R/lifetimes.csv"
-            tail -n +2 "$R/lifetimes_hist.part" >>"$R/lifetimes_hist.csv"
-        fi
-        first=0
-    done
-    rm -f "$R/lifetimes.part" "$R/lifetimes_hist.part"
-    # The drift runs, JOBS at a time.
-    drift_runs | {
-        k=0
-        while read -r f n m tau out; do
-            drift_run "$f" "$n" "$m" "$tau" "$out" &
-            k=$((k + 1))
-            if [ "$k" -ge "$JOBS" ]; then wait; k=0; fi
+        f=$(group_field "$g" 1)
+        for n in $(group_field "$g" 2 | tr , ' '); do
+            if [ "$first" = 1 ]; then
+                head -n 1 "$L_DIR/f${f}_N$n.csv" >"$R/lifetimes.csv"
+                head -n 1 "$L_DIR/f${f}_N$n.hist" >"$R/lifetimes_hist.csv"
+                first=0
+            fi
+            tail -n +2 "$L_DIR/f${f}_N$n.csv" >>"$R/lifetimes.csv"
+            tail -n +2 "$L_DIR/f${f}_N$n.hist" >>"$R/lifetimes_hist.csv"
         done
-        wait
-    }
+    done
+    rm -rf "$L_DIR"
     for g in $LIFE_GROUPS; do
         for n in $(group_field "$g" 2 | tr , ' '); do
             [ -s "$D_DIR/f$(group_field "$g" 1)_N$n.json" ] || {
