@@ -26,6 +26,7 @@ G=tools/figures
 mkdir -p "$R" "$D"
 . tools/figures/lifetimes.sh
 . tools/figures/phase.sh
+. tools/stamp.sh
 t0=$(date +%s)
 # Each step's start, as "seconds label", for timing.md (the end of the file).
 STEPS=$(mktemp)
@@ -167,10 +168,7 @@ echo "$(date +%s) calibration" >>"$STEPS"
 calibrate
 if [ "${ESTIMATE_ONLY:-0}" = 1 ]; then exit 0; fi
 # The stamp of timing.md, taken before the runs: the tree as it was built.
-stamp="commit $(git describe --always --dirty 2>/dev/null || echo "unknown (no git)")"
-stamp="$stamp, on $(uname -m) ($(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo 2>/dev/null |
-    head -n 1), $(getconf _NPROCESSORS_ONLN 2>/dev/null || echo "?") cores)"
-stamp="$stamp with JOBS=$JOBS at nice $(nice)"
+stamp="commit $(stamp_commit), on $(stamp_machine) with JOBS=$JOBS at nice $(nice)"
 load0=$(cut -d' ' -f1 /proc/loadavg 2>/dev/null || echo "?")
 cpu_ms
 cpu0=$ms
@@ -325,21 +323,22 @@ if [ "${PLOTS_ONLY:-0}" != 1 ]; then
     {
         echo "# \`make figures SCALE=$SCALE\`: wall times"
         echo
+        start=$(head -n 1 "$STEPS" | cut -d' ' -f1)
         echo "Made by tools/figures.sh at $stamp, from" \
-             "$(date -u -d "@$(head -n 1 "$STEPS" | cut -d' ' -f1)" '+%Y-%m-%d %H:%M UTC') to" \
+             "$(date -u -d "@$start" '+%Y-%m-%d %H:%M UTC') to" \
              "$(date -u '+%Y-%m-%d %H:%M UTC'); the load average (1 min) was $load0 at the start" \
              "and $(cut -d' ' -f1 /proc/loadavg 2>/dev/null || echo "?") at the end."
         echo "The calibration's estimate, before the runs: ${estimate#figures: }."
         echo
         echo "| step | wall time |"
         echo "|---|---|"
-        awk -v end="$(date +%s)" '
+        awk '
             function mmss(t) { return sprintf("%dm%02ds", int(t / 60), t % 60) }
             { t[NR] = $1; $1 = ""; sub(/^ /, ""); sub(/:.*/, ""); name[NR] = $0 }
             END { for (i = 1; i < NR; i++) printf "| %s | %s |\n", name[i], mmss(t[i + 1] - t[i])
                   printf "| all | %s |\n", mmss(t[NR] - t[1]) }' "$STEPS"
         echo
-        awk -v c=$((ms - cpu0)) -v w=$(($(date +%s) - $(head -n 1 "$STEPS" | cut -d' ' -f1))) -v j="$JOBS" \
+        awk -v c=$((ms - cpu0)) -v w=$(($(date +%s) - start)) -v j="$JOBS" \
             'BEGIN { printf "The runs took %dm%02ds of CPU time: %.0f%% of %d cores over the wall time.\n",
                      int(c / 60000), int(c / 1000) % 60, (w > 0 ? 100 * c / 1000 / w / j : 0), j }'
     } >"$R/timing.md"

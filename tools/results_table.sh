@@ -22,10 +22,10 @@ case $kind in
 esac
 
 # The stamp, taken before the run: the tree as it was built.
-commit=$(git describe --always --dirty 2>/dev/null || echo "no git")
+. "$(dirname "$0")/stamp.sh"
+commit=$(stamp_commit)
 when=$(date -u '+%Y-%m-%d %H:%M UTC')
-cpu=$(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo 2>/dev/null | head -n 1)
-cores=$(getconf _NPROCESSORS_ONLN 2>/dev/null || echo "?")
+machine=$(stamp_machine)
 versions=
 for t in $tools; do
     v=$($t --version 2>/dev/null | head -n 1)
@@ -46,8 +46,7 @@ status=$(cat "$tmp/status")
 {
     echo "# \`$target\`"
     echo
-    echo "Made by \`$target\` at commit $commit, $when, on $(uname -m)" \
-         "(${cpu:-CPU model unknown}, $cores cores); $versions."
+    echo "Made by \`$target\` at commit $commit, $when, on $machine; $versions."
     echo "[docs/performance.md](../../docs/performance.md) says what each number means."
     [ "$status" = 0 ] || { echo; echo "\`$target\` exited with status $status."; }
     echo
